@@ -1,0 +1,6 @@
+//! dtg-synth: synthesis and verification of the rebalance loops of dynamically tuned
+//! gyroscopes working as two-axis rate sensors.
+pub mod catalog;
+pub mod model;
+pub mod poly;
+pub mod spec;

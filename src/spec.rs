@@ -1,0 +1,148 @@
+//! What users write: synthesis specs and design files, as validated domain values.
+//! Parsing (YAML) lives in `crate::yaml` only; this module has no serde_yaml in it.
+
+use crate::model::{Compensator, Gyro, LoopParams};
+
+/// Requirements on a closed loop. Every one is optional.
+#[derive(Debug, Clone, PartialEq, Default, serde::Serialize)]
+pub struct Requirements {
+    /// Minimum -3 dB bandwidth of the main channel, Hz.
+    pub bandwidth_hz: Option<f64>,
+    /// Minimum loop-at-a-time gain margin, dB.
+    pub gain_margin_db: Option<f64>,
+    /// Minimum loop-at-a-time phase margin, degrees.
+    pub phase_margin_deg: Option<f64>,
+    /// Maximum cross-channel error at `cross_error_at_hz`, percent of the input rate.
+    pub cross_error_pct: Option<f64>,
+    /// Frequency of the cross-error requirement, Hz (default 20, as in the paper).
+    pub cross_error_at_hz: f64,
+    /// Optional band [lo, hi] in Hz over which `cross_error_pct` must hold everywhere
+    /// (instead of at the single frequency `cross_error_at_hz`).
+    pub cross_error_band_hz: Option<[f64; 2]>,
+    /// Maximum main-channel peak, dB.
+    pub peak_db: Option<f64>,
+    /// Maximum overshoot of the main-channel step response, percent.
+    pub overshoot_pct: Option<f64>,
+}
+
+pub const DEFAULT_CROSS_ERROR_AT_HZ: f64 = 20.0;
+
+/// Search bounds [min, max] for the loop parameters.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct SearchBounds {
+    #[serde(rename = "K")]
+    pub k: [f64; 2],
+    #[serde(rename = "T1")]
+    pub t1: [f64; 2],
+    #[serde(rename = "T2")]
+    pub t2: [f64; 2],
+}
+
+impl SearchBounds {
+    /// Defaults: K within [0.1, 10] times the gyro's catalog gain K_as·K_amp·K_tq,
+    /// T1 in [5e-4, 0.3] s, T2 in [3e-5, 5e-3] s (covers every Table 1 loop by a decade).
+    pub fn default_for(gyro: &Gyro) -> Self {
+        let k = gyro.catalog_gain();
+        Self {
+            k: [0.1 * k, 10.0 * k],
+            t1: [5e-4, 0.3],
+            t2: [3e-5, 5e-3],
+        }
+    }
+}
+
+/// What the synthesis optimizes among the designs that meet the requirements.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Objective {
+    /// Minimize the cross-channel error at `cross_error_at_hz` (or the worst over the band).
+    MinCrossError,
+    /// Maximize the loop-at-a-time phase margin.
+    MaxPhaseMargin,
+    /// Minimize the loop gain K: the least aggressive loop (lowest noise, torquer current).
+    MinGain,
+}
+
+impl Objective {
+    pub fn name(&self) -> &'static str {
+        match self {
+            Objective::MinCrossError => "min_cross_error",
+            Objective::MaxPhaseMargin => "max_phase_margin",
+            Objective::MinGain => "min_gain",
+        }
+    }
+}
+
+/// Spec key `compensator:` (issue 4): a decoupling compensator to design.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct CompensatorSpec {
+    /// Order of C(s) (numerator and denominator degree), 1..=4.
+    pub order: usize,
+    /// Band [lo, hi] in Hz over which the compensated cross error is minimized.
+    pub band_hz: [f64; 2],
+    /// Bound on |C(jw)| at high frequency (noise), dB.
+    pub max_gain_db: f64,
+    /// Allowed deviation of the compensated main channel from the uncompensated one in the
+    /// band, percent.
+    pub main_tolerance_pct: f64,
+    /// Sample rate of the discrete (Tustin) form written for firmware, Hz.
+    pub sample_rate_hz: Option<f64>,
+}
+
+/// Spec key `tolerances:` (issue 4): relative parameter spread, percent (each >= 0).
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
+pub struct Tolerances {
+    #[serde(rename = "A_pct")]
+    pub a_pct: f64,
+    #[serde(rename = "H_pct")]
+    pub h_pct: f64,
+    #[serde(rename = "K_pct")]
+    pub k_pct: f64,
+}
+
+/// A synthesis spec (`specs/*.yaml`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Spec {
+    pub name: String,
+    pub gyro: Gyro,
+    pub requirements: Requirements,
+    pub search: SearchBounds,
+    pub objective: Objective,
+    pub compensator: Option<CompensatorSpec>,
+    pub tolerances: Option<Tolerances>,
+}
+
+/// A design file: a gyro, its loop, an optional compensator and optional requirements.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DesignFile {
+    pub name: String,
+    pub gyro: Gyro,
+    pub lp: LoopParams,
+    pub compensator: Option<Compensator>,
+    pub requirements: Option<Requirements>,
+}
+
+/// An input error: which file, which field, which line (1-based) where known, and what.
+#[derive(Debug, Clone, PartialEq)]
+pub struct InputError {
+    pub file: String,
+    pub field: Option<String>,
+    pub line: Option<usize>,
+    pub message: String,
+}
+
+impl std::fmt::Display for InputError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}", self.file)?;
+        if let Some(l) = self.line {
+            write!(f, ":{l}")?;
+        }
+        write!(f, ": ")?;
+        if let Some(field) = &self.field {
+            write!(f, "field `{field}`: ")?;
+        }
+        write!(f, "{}", self.message)
+    }
+}
+
+impl std::error::Error for InputError {}
