@@ -4,3 +4,5 @@ pub mod catalog;
 pub mod model;
 pub mod poly;
 pub mod spec;
+pub mod testbench;
+pub mod yaml;

@@ -1,0 +1,1 @@
+//! Rotary-vibration test bench and ADC plan (paper, second half).
