@@ -74,8 +74,16 @@ impl Poly {
             .rev()
             .fold(Complex64::new(0.0, 0.0), |acc, &a| acc * s + a)
     }
+    /// First derivative.
+    pub fn derivative(&self) -> Poly {
+        if self.c.len() == 1 {
+            return Poly::from_ascending(&[0.0]);
+        }
+        let v: Vec<f64> = self.c.iter().enumerate().skip(1).map(|(i, a)| i as f64 * a).collect();
+        Poly::from_ascending(&v)
+    }
     /// Value and first derivative at s (Horner).
-    fn eval_with_derivative(&self, s: Complex64) -> (Complex64, Complex64) {
+    pub fn eval_with_derivative(&self, s: Complex64) -> (Complex64, Complex64) {
         let mut p = Complex64::new(0.0, 0.0);
         let mut dp = Complex64::new(0.0, 0.0);
         for &a in self.c.iter().rev() {

@@ -1,0 +1,689 @@
+//! Synthesis of the loop K, T1, T2 for a spec.
+//!
+//! The search, in the (kp, ki) = (K, K/T1) parametrization of DESIGN.md, for which
+//! Q(s) = (kp + ki/s)/(T2 s + 1)² is affine at fixed T2:
+//!
+//! * **Inner problem (fixed T2), convex subproblems.** A sequential linear programming /
+//!   convex-concave procedure: every requirement is a frequency-gridded constraint
+//!   (margins from the crossings found on the grid, bandwidth and peak from |main| on the
+//!   grid, cross error at its frequency or over its band), linearized around the current
+//!   iterate in (ln kp, ln ki); each linearization with a trust region and elastic slacks
+//!   is an LP solved by Clarabel. A step is kept only if it lowers the merit (objective plus
+//!   weighted violation), as in a trust-region method.
+//! * **Outer problem (T2), argmin.** What stays non-convex — T2 and the starting points —
+//!   is searched by a coarse log scan of T2 followed by Brent's method (argmin) around the
+//!   best scan point.
+//! * **Verification.** The best design is verified by `analysis::verify` (exact crossings,
+//!   roots of the characteristic polynomial), which shares none of this module's grids.
+//!   Where the verifier finds a violation the grid missed, the grid is refined, the
+//!   violated limit tightened by the miss, and the inner problem solved again.
+
+use crate::analysis;
+use crate::checks::{self, Check};
+use crate::model::{Gyro, LoopParams, RateSensor};
+use crate::poly::Poly;
+use crate::spec::{Objective, Requirements, Spec};
+use clarabel::algebra::CscMatrix;
+use clarabel::solver::{
+    DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus,
+};
+use num_complex::Complex64;
+use std::f64::consts::PI;
+
+const TWO_PI: f64 = 2.0 * PI;
+
+/// Deterministic account of the work done (no wall time here: outputs must be byte for
+/// byte reproducible; the CLI prints the wall time).
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize)]
+pub struct SearchRecord {
+    /// LPs solved by Clarabel.
+    pub convex_solves: usize,
+    /// Clarabel interior-point iterations, summed.
+    pub clarabel_iterations: usize,
+    /// T2 values the outer search solved the inner problem for.
+    pub outer_iterations: usize,
+    /// Gridded evaluations of a candidate loop.
+    pub evaluations: usize,
+    /// Times the verifier found a violation the grid missed and the grid was refined.
+    pub grid_refinements: usize,
+    /// Frequency points of the final optimizer grid.
+    pub grid_points: usize,
+}
+
+/// Outcome of a synthesis.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Synthesis {
+    pub lp: LoopParams,
+    /// All requirements met, as the verifier says.
+    pub met: bool,
+    pub metrics: analysis::Metrics,
+    pub checks: Vec<Check>,
+    /// Objective value of the design (the verifier's figure): percent, degrees or K.
+    pub objective_value: f64,
+    pub record: SearchRecord,
+}
+
+/// The requirement keys the optimizer constrains, in a fixed order.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Req {
+    Gm,
+    Pm,
+    Bw,
+    Peak,
+    Cross,
+    Overshoot,
+}
+
+/// The optimizer's own gridded evaluator (not the verifier).
+struct Evaluator<'a> {
+    gyro: &'a Gyro,
+    req: &'a Requirements,
+    objective: Objective,
+    /// rad/s, ascending.
+    grid: Vec<f64>,
+    /// rad/s: frequencies of the cross-error requirement (one, or a band grid).
+    cross_w: Vec<f64>,
+    /// Per-requirement tightening (in the requirement's unit) learnt from the verifier.
+    tighten: [f64; 6],
+    evaluations: usize,
+}
+
+/// Gridded figures of one candidate.
+#[derive(Debug, Clone, Copy)]
+struct Fast {
+    stable: bool,
+    gm_db: f64,
+    pm_deg: f64,
+    bw_hz: f64,
+    peak_db: f64,
+    cross_pct: f64,
+    overshoot_pct: f64,
+}
+
+/// Routh–Hurwitz test on the frequency-scaled real polynomial: all roots in the open LHP.
+fn hurwitz(p: &Poly) -> bool {
+    let c = p.ascending();
+    let n = c.len() - 1;
+    if c.iter().any(|x| !x.is_finite()) || n == 0 {
+        return n == 0;
+    }
+    let scale = (c[0].abs() / c[n].abs()).powf(1.0 / n as f64);
+    // descending, scaled, monic
+    let d: Vec<f64> = (0..=n)
+        .rev()
+        .map(|i| c[i] * scale.powi(i as i32 - n as i32) / c[n])
+        .collect();
+    if d.iter().any(|&x| x <= 0.0) {
+        return false;
+    }
+    let mut r0: Vec<f64> = d.iter().step_by(2).copied().collect();
+    let mut r1: Vec<f64> = d.iter().skip(1).step_by(2).copied().collect();
+    for _ in 0..n {
+        if r1.is_empty() {
+            break;
+        }
+        let piv = r1[0];
+        if !(piv > 0.0) {
+            return false;
+        }
+        let next: Vec<f64> = (0..r0.len().saturating_sub(1))
+            .map(|i| r0[i + 1] - r0[0] / piv * r1.get(i + 1).copied().unwrap_or(0.0))
+            .collect();
+        r0 = r1;
+        r1 = next;
+        while r1.last() == Some(&0.0) && r1.len() > 1 {
+            r1.pop();
+        }
+        if r1.len() == 1 && r1[0] == 0.0 {
+            return false;
+        }
+    }
+    true
+}
+
+impl<'a> Evaluator<'a> {
+    fn new(spec: &'a Spec, points_per_decade: f64) -> Self {
+        let g = &spec.gyro;
+        let b = &spec.search;
+        let nut = g.h / g.a;
+        let lo = 0.2 * (1.0 / b.t1[1]).min(b.k[0] / g.h).min(1.0);
+        let hi = 20.0 * (1.0 / b.t2[0]).max(nut).max(b.k[1] / g.h);
+        let dec = (hi / lo).log10();
+        let n = (dec * points_per_decade).ceil() as usize + 1;
+        let mut grid: Vec<f64> = (0..n)
+            .map(|i| lo * 10f64.powf(dec * i as f64 / (n - 1) as f64))
+            .collect();
+        // The nutation resonance is narrow: cluster points within ±10 % of H/A.
+        for k in -60..=60 {
+            grid.push(nut * (1.0 + k as f64 * 0.1 / 60.0));
+        }
+        for f in [spec.requirements.bandwidth_hz, Some(spec.requirements.cross_error_at_hz)]
+            .into_iter()
+            .flatten()
+        {
+            grid.push(TWO_PI * f);
+        }
+        grid.sort_by(f64::total_cmp);
+        grid.dedup();
+        let r = &spec.requirements;
+        let cross_w = match r.cross_error_band_hz {
+            Some([a, bb]) => {
+                let a = a.max(bb * 1e-3);
+                let m = 40;
+                (0..=m)
+                    .map(|i| TWO_PI * a * (bb / a).powf(i as f64 / m as f64))
+                    .collect()
+            }
+            None => vec![TWO_PI * r.cross_error_at_hz],
+        };
+        Self {
+            gyro: g,
+            req: &spec.requirements,
+            objective: spec.objective,
+            grid,
+            cross_w,
+            tighten: [0.0; 6],
+            evaluations: 0,
+        }
+    }
+
+    fn sensor(&self, kp: f64, ki: f64, t2: f64) -> RateSensor {
+        RateSensor::new(
+            self.gyro.clone(),
+            LoopParams {
+                k: kp,
+                t1: kp / ki,
+                t2,
+            },
+        )
+    }
+
+    fn eval(&mut self, kp: f64, ki: f64, t2: f64) -> Fast {
+        self.evaluations += 1;
+        let rs = self.sensor(kp, ki, t2);
+        let stable = hurwitz(&rs.characteristic_poly());
+        let (mut gm, mut pm) = (f64::INFINITY, f64::INFINITY);
+        let mut bw = f64::NAN;
+        let mut peak = 1.0f64;
+        let thr = std::f64::consts::FRAC_1_SQRT_2;
+        let mut prev: Option<(f64, Complex64, f64)> = None;
+        for &w in &self.grid {
+            let s = Complex64::new(0.0, w);
+            let l = rs.loop_at_a_time(s);
+            let m = rs.channels(s).main.norm();
+            peak = peak.max(m);
+            if let Some((w0, l0, m0)) = prev {
+                let (a0, a1) = (l0.norm().ln(), l.norm().ln());
+                if a0.signum() != a1.signum() {
+                    // secant in ln ω, then the exact value there
+                    let x = w0.ln() + (w.ln() - w0.ln()) * a0 / (a0 - a1);
+                    let v = rs.loop_at_a_time(Complex64::new(0.0, x.exp()));
+                    let ph = (v.arg().to_degrees() + 180.0).rem_euclid(360.0);
+                    pm = pm.min(ph.min(360.0 - ph));
+                }
+                if l0.im.signum() != l.im.signum() && (l0.re < 0.0 || l.re < 0.0) {
+                    let x = w0.ln() + (w.ln() - w0.ln()) * l0.im / (l0.im - l.im);
+                    let v = rs.loop_at_a_time(Complex64::new(0.0, x.exp()));
+                    if v.re < 0.0 {
+                        gm = gm.min((20.0 * v.norm().log10()).abs());
+                    }
+                }
+                if bw.is_nan() && m0 >= thr && m < thr {
+                    let x = w0.ln() + (w.ln() - w0.ln()) * (m0 - thr) / (m0 - m);
+                    bw = x.exp() / TWO_PI;
+                }
+            }
+            prev = Some((w, l, m));
+        }
+        if bw.is_nan() {
+            bw = self.grid[self.grid.len() - 1] / TWO_PI;
+        }
+        let cross = self
+            .cross_w
+            .iter()
+            .map(|&w| rs.channels(Complex64::new(0.0, w)).cross.norm())
+            .fold(0.0, f64::max);
+        let overshoot = if self.req.overshoot_pct.is_some() && stable {
+            analysis::simulate_step(&rs, None).overshoot_pct
+        } else {
+            0.0
+        };
+        Fast {
+            stable,
+            gm_db: gm,
+            pm_deg: pm,
+            bw_hz: bw,
+            peak_db: 20.0 * peak.log10(),
+            cross_pct: 100.0 * cross,
+            overshoot_pct: overshoot,
+        }
+    }
+
+    /// Normalized constraint values g_i >= 0 when met, with the optimizer's back-off.
+    fn constraints(&self, f: &Fast) -> Vec<(Req, f64)> {
+        let r = self.req;
+        let t = &self.tighten;
+        let mut g = Vec::new();
+        if let Some(v) = r.gain_margin_db {
+            g.push((Req::Gm, ((f.gm_db.min(v + 30.0)) - v - 0.01 - t[0]) / 3.0));
+        }
+        if let Some(v) = r.phase_margin_deg {
+            g.push((Req::Pm, ((f.pm_deg.min(v + 90.0)) - v - 0.01 - t[1]) / 10.0));
+        }
+        if let Some(v) = r.bandwidth_hz {
+            g.push((Req::Bw, (f.bw_hz / (v * (1.0005 + t[2]))).ln() / 0.1));
+        }
+        if let Some(v) = r.peak_db {
+            g.push((Req::Peak, (v - 0.01 - t[3] - f.peak_db) / 1.0));
+        }
+        if let Some(v) = r.cross_error_pct {
+            g.push((Req::Cross, (v * (0.9995 - t[4]) / f.cross_pct).ln() / 0.1));
+        }
+        if let Some(v) = r.overshoot_pct {
+            g.push((Req::Overshoot, (v - 0.01 - t[5] - f.overshoot_pct) / 5.0));
+        }
+        g
+    }
+
+    fn objective(&self, kp: f64, f: &Fast) -> f64 {
+        match self.objective {
+            Objective::MinCrossError => f.cross_pct.ln(),
+            Objective::MaxPhaseMargin => -f.pm_deg.min(180.0) / 10.0,
+            Objective::MinGain => kp.ln(),
+        }
+    }
+
+    /// Merit: objective plus weighted violation; unstable loops are out of the running.
+    fn merit(&mut self, u: [f64; 2], t2: f64) -> (f64, f64, Vec<(Req, f64)>) {
+        let (kp, ki) = (u[0].exp(), u[1].exp());
+        let f = self.eval(kp, ki, t2);
+        let g = self.constraints(&f);
+        let obj = self.objective(kp, &f);
+        if !f.stable || !obj.is_finite() {
+            return (1e6, obj, g);
+        }
+        let viol: f64 = g.iter().map(|(_, v)| (-v).max(0.0)).sum();
+        (obj + MU * viol, obj, g)
+    }
+}
+
+/// Penalty weight of constraint violation in the merit.
+const MU: f64 = 100.0;
+
+/// Bounds of u = (ln kp, ln ki) as linear constraints: ln K in [..], ln T1 = u0 - u1 in [..].
+struct Box2 {
+    lnk: [f64; 2],
+    lnt1: [f64; 2],
+}
+
+impl Box2 {
+    fn contains(&self, u: [f64; 2]) -> bool {
+        let t1 = u[0] - u[1];
+        u[0] >= self.lnk[0] - 1e-12
+            && u[0] <= self.lnk[1] + 1e-12
+            && t1 >= self.lnt1[0] - 1e-12
+            && t1 <= self.lnt1[1] + 1e-12
+    }
+}
+
+/// One LP of the sequential-linear-programming step, solved by Clarabel:
+/// min ∇f·d + MU Σ s  s.t.  g_i + ∇g_i·d + s_i >= 0, s >= 0, |d_j| <= rho, u + d in the box.
+/// Returns d and the predicted merit decrease.
+fn lp_step(
+    grad_f: [f64; 2],
+    g: &[f64],
+    grad_g: &[[f64; 2]],
+    u: [f64; 2],
+    rho: f64,
+    bx: &Box2,
+    rec: &mut SearchRecord,
+) -> Option<([f64; 2], f64)> {
+    let m = g.len();
+    let n = 2 + m;
+    let mut q = vec![0.0; n];
+    q[0] = grad_f[0];
+    q[1] = grad_f[1];
+    for qi in q.iter_mut().skip(2) {
+        *qi = MU;
+    }
+    // Rows of A x <= b.
+    let (mut ri, mut ci, mut vv, mut b) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let mut row = 0;
+    let mut push = |entries: &[(usize, f64)], rhs: f64| {
+        for &(c, v) in entries {
+            ri.push(row);
+            ci.push(c);
+            vv.push(v);
+        }
+        b.push(rhs);
+        row += 1;
+    };
+    for i in 0..m {
+        // -(∇g_i·d) - s_i <= g_i
+        push(&[(0, -grad_g[i][0]), (1, -grad_g[i][1]), (2 + i, -1.0)], g[i]);
+        push(&[(2 + i, -1.0)], 0.0);
+    }
+    for j in 0..2 {
+        push(&[(j, 1.0)], rho);
+        push(&[(j, -1.0)], rho);
+    }
+    // ln K bounds on u0 + d0, ln T1 bounds on (u0 + d0) - (u1 + d1).
+    push(&[(0, 1.0)], bx.lnk[1] - u[0]);
+    push(&[(0, -1.0)], u[0] - bx.lnk[0]);
+    let t1 = u[0] - u[1];
+    push(&[(0, 1.0), (1, -1.0)], bx.lnt1[1] - t1);
+    push(&[(0, -1.0), (1, 1.0)], t1 - bx.lnt1[0]);
+    let rows = b.len();
+    let a = CscMatrix::new_from_triplets(rows, n, ri, ci, vv);
+    let p = CscMatrix::<f64>::zeros((n, n));
+    let settings = DefaultSettingsBuilder::default()
+        .verbose(false)
+        .max_iter(100)
+        .build()
+        .ok()?;
+    let cones = [NonnegativeConeT(rows)];
+    let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings).ok()?;
+    solver.solve();
+    rec.convex_solves += 1;
+    rec.clarabel_iterations += solver.solution.iterations as usize;
+    if !matches!(
+        solver.solution.status,
+        SolverStatus::Solved | SolverStatus::AlmostSolved
+    ) {
+        return None;
+    }
+    let x = &solver.solution.x;
+    let d = [x[0], x[1]];
+    // Predicted merit decrease of the linear model.
+    let viol0: f64 = g.iter().map(|v| (-v).max(0.0)).sum();
+    let viol1: f64 = (0..m)
+        .map(|i| (-(g[i] + grad_g[i][0] * d[0] + grad_g[i][1] * d[1])).max(0.0))
+        .sum();
+    let pred = -(grad_f[0] * d[0] + grad_f[1] * d[1]) + MU * (viol0 - viol1);
+    Some((d, pred))
+}
+
+/// Inner problem at fixed T2 from a start u: trust-region SLP with Clarabel LPs.
+fn solve_inner(
+    ev: &mut Evaluator,
+    t2: f64,
+    start: [f64; 2],
+    bx: &Box2,
+    rec: &mut SearchRecord,
+) -> ([f64; 2], f64) {
+    let mut u = start;
+    let (mut merit, mut obj, mut g) = ev.merit(u, t2);
+    let mut rho = 0.5;
+    let h = 1e-5;
+    for _ in 0..60 {
+        if rho < 1e-5 {
+            break;
+        }
+        // Forward differences in u (the constraints are piecewise smooth).
+        let mut grad_f = [0.0; 2];
+        let mut grad_g = vec![[0.0; 2]; g.len()];
+        let mut ok = true;
+        for j in 0..2 {
+            let mut up = u;
+            up[j] += h;
+            if !bx.contains(up) {
+                up[j] -= 2.0 * h;
+            }
+            let step = up[j] - u[j];
+            let (m2, o2, g2) = ev.merit(up, t2);
+            if m2 >= 1e6 || g2.len() != g.len() {
+                ok = false;
+                break;
+            }
+            grad_f[j] = (o2 - obj) / step;
+            for i in 0..g.len() {
+                grad_g[i][j] = (g2[i].1 - g[i].1) / step;
+            }
+        }
+        if !ok || merit >= 1e6 {
+            break;
+        }
+        let gv: Vec<f64> = g.iter().map(|x| x.1).collect();
+        let Some((d, pred)) = lp_step(grad_f, &gv, &grad_g, u, rho, bx, rec) else {
+            break;
+        };
+        if pred <= 1e-9 {
+            break;
+        }
+        let trial = [u[0] + d[0], u[1] + d[1]];
+        let (m1, o1, g1) = ev.merit(trial, t2);
+        let actual = merit - m1;
+        if actual > 0.1 * pred {
+            u = trial;
+            merit = m1;
+            obj = o1;
+            g = g1;
+            if actual > 0.75 * pred {
+                rho = (rho * 2.0).min(1.0);
+            }
+        } else {
+            rho *= 0.25;
+        }
+    }
+    (u, merit)
+}
+
+/// Best start at fixed T2 from a coarse scan of (ln K, ln T1) inside the bounds.
+fn scan_start(ev: &mut Evaluator, t2: f64, bx: &Box2, n: usize) -> ([f64; 2], f64) {
+    let mut best = ([0.0; 2], f64::INFINITY);
+    for i in 0..n {
+        for j in 0..n {
+            let lnk = bx.lnk[0] + (bx.lnk[1] - bx.lnk[0]) * (i as f64 + 0.5) / n as f64;
+            let lnt1 = bx.lnt1[0] + (bx.lnt1[1] - bx.lnt1[0]) * (j as f64 + 0.5) / n as f64;
+            let u = [lnk, lnk - lnt1];
+            let (m, _, _) = ev.merit(u, t2);
+            if m < best.1 {
+                best = (u, m);
+            }
+        }
+    }
+    best
+}
+
+/// argmin problem: the inner optimum as a function of ln T2.
+struct OuterProblem<'e, 'a> {
+    ev: std::cell::RefCell<&'e mut Evaluator<'a>>,
+    bx: &'e Box2,
+    rec: std::cell::RefCell<&'e mut SearchRecord>,
+    /// Best (ln T2, u, merit) seen, for warm starts and the answer.
+    best: std::cell::RefCell<(f64, [f64; 2], f64)>,
+}
+
+impl OuterProblem<'_, '_> {
+    fn inner(&self, ln_t2: f64) -> f64 {
+        let t2 = ln_t2.exp();
+        let mut ev = self.ev.borrow_mut();
+        let mut rec = self.rec.borrow_mut();
+        rec.outer_iterations += 1;
+        let (mut start, mut m0) = scan_start(&mut ev, t2, self.bx, 6);
+        let warm = self.best.borrow().1;
+        if self.best.borrow().2.is_finite() {
+            let (mw, _, _) = ev.merit(warm, t2);
+            if mw < m0 {
+                start = warm;
+                m0 = mw;
+            }
+        }
+        let _ = m0;
+        let (u, merit) = solve_inner(&mut ev, t2, start, self.bx, &mut rec);
+        let mut best = self.best.borrow_mut();
+        if merit < best.2 {
+            *best = (ln_t2, u, merit);
+        }
+        merit
+    }
+}
+
+/// The outer problem as argmin sees it (argmin's executor owns its problem: lend it by
+/// reference so the best point stays readable afterwards).
+struct Outer<'p, 'e, 'a>(&'p OuterProblem<'e, 'a>);
+
+impl argmin::core::CostFunction for Outer<'_, '_, '_> {
+    type Param = f64;
+    type Output = f64;
+    fn cost(&self, p: &f64) -> Result<f64, argmin::core::Error> {
+        Ok(self.0.inner(*p))
+    }
+}
+
+/// Synthesize the loop for a spec and verify it.
+pub fn synthesize(spec: &Spec) -> Synthesis {
+    let b = &spec.search;
+    let bx = Box2 {
+        lnk: [b.k[0].ln(), b.k[1].ln()],
+        lnt1: [b.t1[0].ln(), b.t1[1].ln()],
+    };
+    let mut rec = SearchRecord::default();
+    let mut ppd = 40.0;
+    let mut ev = Evaluator::new(spec, ppd);
+    let cross_hz = cross_report_freqs(&spec.requirements);
+    let (lt2_lo, lt2_hi) = (b.t2[0].ln(), b.t2[1].ln());
+
+    // Outer scan of ln T2, then Brent (argmin) around the best scan point.
+    let n_scan = 7;
+    let (best_lt2, mut best_u, mut best_m);
+    {
+        let prob = OuterProblem {
+            ev: std::cell::RefCell::new(&mut ev),
+            bx: &bx,
+            rec: std::cell::RefCell::new(&mut rec),
+            best: std::cell::RefCell::new((0.0, [0.0; 2], f64::INFINITY)),
+        };
+        let pts: Vec<f64> = (0..n_scan)
+            .map(|i| {
+                if lt2_hi > lt2_lo {
+                    lt2_lo + (lt2_hi - lt2_lo) * i as f64 / (n_scan - 1) as f64
+                } else {
+                    lt2_lo
+                }
+            })
+            .collect();
+        let vals: Vec<f64> = pts.iter().map(|&p| prob.inner(p)).collect();
+        let ib = (0..pts.len())
+            .min_by(|&i, &j| vals[i].total_cmp(&vals[j]))
+            .unwrap_or(0);
+        if lt2_hi > lt2_lo {
+            let lo = pts[ib.saturating_sub(1)];
+            let hi = pts[(ib + 1).min(pts.len() - 1)];
+            if hi > lo {
+                let solver = argmin::solver::brent::BrentOpt::new(lo, hi).set_tolerance(1e-3, 1e-4);
+                let _ = argmin::core::Executor::new(Outer(&prob), solver)
+                    .configure(|s| s.max_iters(12))
+                    .run();
+            }
+        }
+        let best = *prob.best.borrow();
+        best_lt2 = best.0;
+        best_u = best.1;
+        best_m = best.2;
+    }
+
+    // Verify; refine the grid and tighten what the grid missed.
+    let mut result;
+    loop {
+        let t2 = best_lt2.exp();
+        let lp = LoopParams {
+            k: best_u[0].exp(),
+            t1: (best_u[0] - best_u[1]).exp(),
+            t2,
+        };
+        let rs = RateSensor::new(spec.gyro.clone(), lp);
+        let metrics = analysis::verify(&rs, None, &cross_hz);
+        let chk = checks::check(&spec.requirements, &rs, None, &metrics);
+        let met = checks::all_met(&chk);
+        // Did the optimizer believe this point feasible?
+        let fast = ev.eval(lp.k, lp.k / lp.t1, t2);
+        let believed: bool =
+            fast.stable && ev.constraints(&fast).iter().all(|(_, v)| *v >= -1e-9);
+        result = Synthesis {
+            lp,
+            met,
+            objective_value: objective_value(spec, &metrics, &rs),
+            metrics,
+            checks: chk,
+            record: rec.clone(),
+        };
+        if met || !believed || rec.grid_refinements >= 4 {
+            break;
+        }
+        // The grid missed a violation: tighten the violated limits by the miss, densify.
+        rec.grid_refinements += 1;
+        for c in result.checks.iter().filter(|c| !c.met) {
+            let idx = match c.requirement.as_str() {
+                "gain_margin_db" => 0,
+                "phase_margin_deg" => 1,
+                "bandwidth_hz" => 2,
+                "peak_db" => 3,
+                "cross_error_pct" => 4,
+                "overshoot_pct" => 5,
+                _ => continue,
+            };
+            let miss = c.value.map(|v| (v - c.limit).abs()).unwrap_or(0.0);
+            let rel = if matches!(idx, 2 | 4) { miss / c.limit } else { miss };
+            ev.tighten[idx] += 2.0 * rel + 1e-4;
+        }
+        ppd *= 2.0;
+        let tighten = ev.tighten;
+        let evals = ev.evaluations;
+        ev = Evaluator::new(spec, ppd);
+        ev.tighten = tighten;
+        ev.evaluations = evals;
+        let (u, m) = solve_inner(&mut ev, best_lt2.exp(), best_u, &bx, &mut rec);
+        best_u = u;
+        best_m = m;
+    }
+    let _ = best_m;
+    result.record = SearchRecord {
+        evaluations: ev.evaluations,
+        grid_points: ev.grid.len(),
+        ..rec
+    };
+    result
+}
+
+/// Cross-error frequencies the report gives: 20 Hz and the requirement's.
+pub fn cross_report_freqs(req: &Requirements) -> Vec<f64> {
+    let mut v = vec![crate::spec::DEFAULT_CROSS_ERROR_AT_HZ];
+    if req.cross_error_at_hz != crate::spec::DEFAULT_CROSS_ERROR_AT_HZ {
+        v.push(req.cross_error_at_hz);
+    }
+    v
+}
+
+/// The spec's objective evaluated by the verifier.
+pub fn objective_value(spec: &Spec, m: &analysis::Metrics, rs: &RateSensor) -> f64 {
+    match spec.objective {
+        Objective::MinCrossError => match spec.requirements.cross_error_band_hz {
+            Some(band) => analysis::worst_cross_error_pct(rs, None, band).1,
+            None => m
+                .outputs()
+                .cross_error_pct
+                .iter()
+                .find(|(f, _)| *f == spec.requirements.cross_error_at_hz)
+                .map(|x| x.1)
+                .unwrap_or(f64::NAN),
+        },
+        Objective::MaxPhaseMargin => m.loop_at_a_time.phase_margin_deg.unwrap_or(f64::INFINITY),
+        Objective::MinGain => rs.lp.k,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn hurwitz_by_hand() {
+        // (s+1)(s+2)(s+3): stable; s^3 + s^2 + s + 10: Routh 1·1 < 10 -> unstable.
+        let p = Poly::from_descending(&[1.0, 6.0, 11.0, 6.0]);
+        assert!(hurwitz(&p));
+        assert!(!hurwitz(&Poly::from_descending(&[1.0, 1.0, 1.0, 10.0])));
+        assert!(hurwitz(&Poly::from_descending(&[1.0, 1.0, 1.0, 0.9])));
+        assert!(!hurwitz(&Poly::from_descending(&[1.0, -1.0, 1.0])));
+    }
+}
