@@ -388,16 +388,84 @@ fn summarize(mut gains: Vec<GainCrossing>, mut phases: Vec<PhaseCrossing>) -> Ma
     }
 }
 
+/// A polynomial p(s) on the imaginary axis, p(jω) = re(ω) + j·im(ω), as two real
+/// polynomials in ω.
+fn on_axis(p: &Poly) -> (Poly, Poly) {
+    let c = p.ascending();
+    let mut re = vec![0.0; c.len()];
+    let mut im = vec![0.0; c.len()];
+    for (k, &a) in c.iter().enumerate() {
+        // j^k = 1, j, -1, -j
+        match k % 4 {
+            0 => re[k] = a,
+            1 => im[k] = a,
+            2 => re[k] = -a,
+            _ => im[k] = -a,
+        }
+    }
+    (Poly::from_ascending(&re), Poly::from_ascending(&im))
+}
+
+/// Seeds for the crossing brackets of L(jω) = (nr + j ni)/(dr + j di): the real roots ω of
+/// |num|² - |den|² (gain crossings) and of Im(num · conj den) (phase crossings), with the
+/// given sign of ω. A grazing crossing pair (|L| touching 1 over a fraction of a percent of
+/// frequency, next to the nutation resonance) can slip between grid points; with the seeds
+/// and their immediate neighbours in the grid, every crossing is bracketed, and each is
+/// still found by Brent's method on L itself.
+fn crossing_seeds(num: (Poly, Poly), den: (Poly, Poly), positive: bool) -> Vec<f64> {
+    let (nr, ni) = num;
+    let (dr, di) = den;
+    let gain = nr
+        .mul(&nr)
+        .add(&ni.mul(&ni))
+        .add(&dr.mul(&dr).scale(-1.0))
+        .add(&di.mul(&di).scale(-1.0));
+    let phase = ni.mul(&dr).add(&nr.mul(&di).scale(-1.0));
+    let mut seeds = Vec::new();
+    for p in [gain, phase] {
+        if p.degree() == 0 {
+            continue;
+        }
+        for r in p.roots() {
+            let w = if positive { r.re } else { -r.re };
+            if w > 0.0 && w.is_finite() && r.im.abs() <= 1e-3 * r.re.abs() {
+                for f in [1.0 - 1e-7, 1.0 - 1e-9, 1.0, 1.0 + 1e-9, 1.0 + 1e-7] {
+                    seeds.push(w * f);
+                }
+            }
+        }
+    }
+    seeds
+}
+
+/// Merge seeds inside (lo, hi) into a sorted grid.
+fn with_seeds(mut base: Vec<f64>, seeds: &[f64], lo: f64, hi: f64) -> Vec<f64> {
+    base.extend(seeds.iter().copied().filter(|&w| w > lo && w < hi));
+    base.sort_by(f64::total_cmp);
+    base.dedup();
+    base
+}
+
+/// Drop repeated crossings (the same root reached from two brackets).
+fn dedup_crossings(g: &mut Vec<GainCrossing>, p: &mut Vec<PhaseCrossing>) {
+    g.sort_by(|a, b| a.freq_hz.total_cmp(&b.freq_hz));
+    g.dedup_by(|a, b| (a.freq_hz - b.freq_hz).abs() <= 1e-12 * b.freq_hz.abs());
+    p.sort_by(|a, b| a.freq_hz.total_cmp(&b.freq_hz));
+    p.dedup_by(|a, b| (a.freq_hz - b.freq_hz).abs() <= 1e-12 * b.freq_hz.abs());
+}
+
 /// Loop-at-a-time margins: L_x = Q (Q + Hs)/(A²s⁴ + Hs(Q + Hs)) over ω > 0.
 pub fn loop_at_a_time_margins(rs: &RateSensor) -> Margins {
     let (lo, hi) = search_range_rad_s(rs);
     let (num, den) = rs.loop_at_a_time_tf();
     let mut special = den.roots();
     special.extend(num.roots());
+    let seeds = crossing_seeds(on_axis(&num), on_axis(&den), true);
     let l = |w: f64| rs.loop_at_a_time(Complex64::new(0.0, w));
-    let samples = sample(&l, &grid(lo, hi, &special));
+    let samples = sample(&l, &with_seeds(grid(lo, hi, &special), &seeds, lo, hi));
     let (mut g, mut p) = (Vec::new(), Vec::new());
     crossings_on(&l, &samples, 1.0, &mut g, &mut p);
+    dedup_crossings(&mut g, &mut p);
     summarize(g, p)
 }
 
@@ -411,12 +479,19 @@ pub fn simultaneous_margins(rs: &RateSensor) -> Margins {
         Complex64::new(-1.0 / rs.lp.t2, 0.0),
     ];
     let base = grid(lo, hi, &special);
+    // On the axis, s D(s) (H + jAs) at s = jω is (jω D(jω)) · (H - Aω): a real factor.
+    let (n, d) = (rs.q_num(), rs.q_den());
+    let (sdr, sdi) = on_axis(&d.mul(&Poly::from_descending(&[1.0, 0.0])));
+    let f = Poly::from_descending(&[-rs.gyro.a, rs.gyro.h]);
+    let den = (sdr.mul(&f), sdi.mul(&f));
     let (mut g, mut p) = (Vec::new(), Vec::new());
     for sign in [-1.0, 1.0] {
+        let seeds = crossing_seeds(on_axis(&n), den.clone(), sign > 0.0);
         let l = move |w: f64| rs.complex_loop(Complex64::new(0.0, sign * w));
-        let samples = sample(&l, &base);
+        let samples = sample(&l, &with_seeds(base.clone(), &seeds, lo, hi));
         crossings_on(&l, &samples, sign, &mut g, &mut p);
     }
+    dedup_crossings(&mut g, &mut p);
     summarize(g, p)
 }
 

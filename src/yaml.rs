@@ -1,1 +1,1550 @@
 //! YAML parsing of specs and design files (the only module that uses serde_yaml).
+//!
+//! The text is parsed into a `serde_yaml::Value`, then validated by hand, field by field,
+//! so that every error names the field (a dotted path such as `loop.K`) and, where it can
+//! be found, the line of that field in the file. `serde_yaml::Value` carries no positions,
+//! so a small, forgiving locator ([`Locator`]) finds the line of a dotted key path in the
+//! text itself (block style `K: 0.3` under `loop:`, and flow style `loop: {K: 0.3}`).
+//! The locator never fails hard: where it cannot find a key, the line is the parent's, or
+//! none.
+//!
+//! Rules common to both kinds of file:
+//! - an optional key whose value is null (`key:` or `key: ~`) counts as absent;
+//! - numbers must be YAML numbers (a quoted `"0.3"` is a string), finite (no `.nan`,
+//!   `.inf`), and in range;
+//! - unknown keys are errors, naming the key (design files: except the output-only keys
+//!   that the synthesis writes, which are ignored).
+
+use crate::catalog;
+use crate::model::{Compensator, Gyro, LoopParams};
+use crate::poly::Poly;
+use crate::spec::{
+    CompensatorSpec, DesignFile, InputError, Objective, Requirements, SearchBounds, Spec,
+    Tolerances, DEFAULT_CROSS_ERROR_AT_HZ,
+};
+use serde_yaml::Value;
+use std::path::Path;
+
+// ---------------------------------------------------------------------------------------
+// Public API
+// ---------------------------------------------------------------------------------------
+
+/// Parse and validate a synthesis spec. `file` is the path as the user wrote it.
+pub fn parse_spec(file: &str, text: &str) -> Result<Spec, InputError> {
+    let ctx = Ctx::new(file, text);
+    let root = ctx.load(text, SPEC_KEYS)?;
+    let top = ctx.table(&root, Vec::new(), SPEC_KEYS, &[])?;
+
+    let name = spec_name(&ctx, &top)?;
+    let gyro = gyro(&ctx, ctx.require(&top, "gyro")?, top.path_of("gyro"))?;
+    let requirements = match top.get("requirements") {
+        Some(v) => requirements(&ctx, v, top.path_of("requirements"))?,
+        None => Requirements {
+            cross_error_at_hz: DEFAULT_CROSS_ERROR_AT_HZ,
+            ..Requirements::default()
+        },
+    };
+    let search = match top.get("search") {
+        Some(v) => search(&ctx, v, top.path_of("search"), &gyro)?,
+        None => SearchBounds::default_for(&gyro),
+    };
+    let objective = match top.get("objective") {
+        Some(v) => objective(&ctx, v, top.path_of("objective"))?,
+        None => Objective::MinCrossError,
+    };
+    let compensator = match top.get("compensator") {
+        Some(v) => compensator_spec(
+            &ctx,
+            v,
+            top.path_of("compensator"),
+            requirements.cross_error_at_hz,
+        )?,
+        None => None,
+    };
+    let tolerances = match top.get("tolerances") {
+        Some(v) => tolerances(&ctx, v, top.path_of("tolerances"))?,
+        None => None,
+    };
+    Ok(Spec {
+        name,
+        gyro,
+        requirements,
+        search,
+        objective,
+        compensator,
+        tolerances,
+    })
+}
+
+/// Parse and validate a design file (hand-written, or written by the synthesis: its
+/// output-only keys are accepted and ignored).
+pub fn parse_design(file: &str, text: &str) -> Result<DesignFile, InputError> {
+    let ctx = Ctx::new(file, text);
+    let root = ctx.load(text, DESIGN_KEYS)?;
+    let top = ctx.table(&root, Vec::new(), DESIGN_KEYS, DESIGN_OUTPUT_KEYS)?;
+
+    let name = match top.get("name") {
+        Some(v) => nonempty_string(&ctx, v, top.path_of("name"))?,
+        None => Path::new(file)
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .filter(|s| !s.is_empty())
+            .unwrap_or_else(|| "design".to_string()),
+    };
+    let gyro = gyro(&ctx, ctx.require(&top, "gyro")?, top.path_of("gyro"))?;
+    let lp = loop_params(&ctx, ctx.require(&top, "loop")?, top.path_of("loop"))?;
+    let compensator = match top.get("compensator") {
+        Some(v) => compensator(&ctx, v, top.path_of("compensator"))?,
+        None => None,
+    };
+    let requirements = match top.get("requirements") {
+        Some(v) => Some(requirements(&ctx, v, top.path_of("requirements"))?),
+        None => None,
+    };
+    Ok(DesignFile {
+        name,
+        gyro,
+        lp,
+        compensator,
+        requirements,
+    })
+}
+
+/// Read and parse a spec file. A missing file, a directory or an unreadable file is an
+/// `InputError` with `field` None.
+pub fn read_spec(path: &Path) -> Result<Spec, InputError> {
+    let text = read_text(path)?;
+    parse_spec(&path.display().to_string(), &text)
+}
+
+/// Read and parse a design file (errors as [`read_spec`]).
+pub fn read_design(path: &Path) -> Result<DesignFile, InputError> {
+    let text = read_text(path)?;
+    parse_design(&path.display().to_string(), &text)
+}
+
+/// Which kind a YAML file is: true if it has a top-level `loop:` key (design file), false
+/// otherwise (spec). Errors as parse errors.
+pub fn is_design(file: &str, text: &str) -> Result<bool, InputError> {
+    let ctx = Ctx::new(file, text);
+    let root = ctx.load(
+        text,
+        &["name", "gyro", "loop (design) or requirements (spec)"],
+    )?;
+    match &root {
+        Value::Mapping(m) => Ok(m
+            .iter()
+            .any(|(k, _)| matches!(k, Value::String(s) if s == "loop"))),
+        _ => Ok(false),
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// Keys
+// ---------------------------------------------------------------------------------------
+
+const SPEC_KEYS: &[&str] = &[
+    "name",
+    "gyro",
+    "requirements",
+    "search",
+    "objective",
+    "compensator",
+    "tolerances",
+];
+const DESIGN_KEYS: &[&str] = &["name", "gyro", "loop", "compensator", "requirements"];
+/// Keys that the synthesis writes into design files; accepted and ignored on input.
+const DESIGN_OUTPUT_KEYS: &[&str] = &[
+    "status",
+    "metrics",
+    "checks",
+    "implied_amplifier_gain_a_per_v",
+    "search_record",
+    "compensator_discrete",
+    "robust",
+    "catalog_metrics",
+    "objective",
+    "spec_file",
+    "generated_by",
+    "notes",
+    "infeasibility",
+];
+const GYRO_KEYS: &[&str] = &[
+    "name",
+    "A",
+    "H",
+    "angle_sensor_gain",
+    "torquer_gain",
+    "amplifier_gain",
+    "rate_range_dps",
+];
+const LOOP_KEYS: &[&str] = &["K", "T1", "T2"];
+const COMPENSATOR_KEYS: &[&str] = &["num", "den"];
+const REQUIREMENT_KEYS: &[&str] = &[
+    "bandwidth_hz",
+    "gain_margin_db",
+    "phase_margin_deg",
+    "cross_error_pct",
+    "cross_error_at_hz",
+    "cross_error_band_hz",
+    "peak_db",
+    "overshoot_pct",
+];
+const SEARCH_KEYS: &[&str] = &["K", "T1", "T2"];
+const OBJECTIVES: &[&str] = &["min_cross_error", "max_phase_margin", "min_gain"];
+const COMPENSATOR_SPEC_KEYS: &[&str] = &[
+    "order",
+    "band_hz",
+    "max_gain_db",
+    "main_tolerance_pct",
+    "sample_rate_hz",
+];
+const TOLERANCE_KEYS: &[&str] = &["A_pct", "H_pct", "K_pct"];
+
+// ---------------------------------------------------------------------------------------
+// Sections
+// ---------------------------------------------------------------------------------------
+
+fn spec_name(ctx: &Ctx, top: &Table) -> R<String> {
+    let path = top.path_of("name");
+    let name = nonempty_string(ctx, ctx.require(top, "name")?, path.clone())?;
+    let ok_chars = name
+        .chars()
+        .all(|c| c.is_ascii_alphanumeric() || matches!(c, '.' | '_' | '-'));
+    if !ok_chars || name == "." || name == ".." {
+        return Err(ctx.at(
+            &path,
+            format!(
+                "invalid name {name:?}: it names the output folder, so only letters, digits, \
+                 '.', '_' and '-' are allowed (and not \".\" or \"..\")"
+            ),
+        ));
+    }
+    Ok(name)
+}
+
+fn gyro(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Gyro> {
+    match v {
+        Value::String(s) => match catalog::find(s) {
+            Some(e) => Ok(e.gyro),
+            None => Err(ctx.at(
+                &path,
+                format!(
+                    "unknown gyro {s:?} (catalog: {}); or give an inline table with keys \
+                     A, H, angle_sensor_gain, torquer_gain, amplifier_gain",
+                    catalog::names().join(", ")
+                ),
+            )),
+        },
+        Value::Mapping(_) => {
+            let t = ctx.table(v, path, GYRO_KEYS, &[])?;
+            let name = match t.get("name") {
+                Some(n) => nonempty_string(ctx, n, t.path_of("name"))?,
+                None => "inline".to_string(),
+            };
+            let req = |key: &str| -> R<f64> {
+                ctx.number(ctx.require(&t, key)?, &t.path_of(key), Rule::Positive)
+            };
+            let a = req("A")?;
+            let h = req("H")?;
+            let angle_sensor_gain = req("angle_sensor_gain")?;
+            let torquer_gain = req("torquer_gain")?;
+            let amplifier_gain = req("amplifier_gain")?;
+            let rate_range_dps = match t.get("rate_range_dps") {
+                Some(r) => Some(ctx.number(r, &t.path_of("rate_range_dps"), Rule::Positive)?),
+                None => None,
+            };
+            Ok(Gyro {
+                name,
+                a,
+                h,
+                angle_sensor_gain,
+                torquer_gain,
+                amplifier_gain,
+                rate_range_dps,
+            })
+        }
+        other => Err(ctx.at(
+            &path,
+            format!(
+                "expected a catalog gyro name ({}) or an inline table, found {}",
+                catalog::names().join(", "),
+                describe(other)
+            ),
+        )),
+    }
+}
+
+fn loop_params(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<LoopParams> {
+    let t = ctx.table(v, path, LOOP_KEYS, &[])?;
+    let req = |key: &str| -> R<f64> {
+        ctx.number(ctx.require(&t, key)?, &t.path_of(key), Rule::Positive)
+    };
+    Ok(LoopParams {
+        k: req("K")?,
+        t1: req("T1")?,
+        t2: req("T2")?,
+    })
+}
+
+/// `none`, null or absent: no compensator.
+fn is_none(v: &Value) -> bool {
+    match v {
+        Value::Null => true,
+        Value::String(s) => s.eq_ignore_ascii_case("none"),
+        _ => false,
+    }
+}
+
+fn compensator(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Option<Compensator>> {
+    if is_none(v) {
+        return Ok(None);
+    }
+    if !matches!(v, Value::Mapping(_)) {
+        return Err(ctx.at(
+            &path,
+            format!(
+                "expected a mapping {{num: [...], den: [...]}} or `none`, found {}",
+                describe(v)
+            ),
+        ));
+    }
+    let t = ctx.table(v, path, COMPENSATOR_KEYS, &[])?;
+    let num_path = t.path_of("num");
+    let den_path = t.path_of("den");
+    let num = coefficients(ctx, ctx.require(&t, "num")?, &num_path)?;
+    let den = coefficients(ctx, ctx.require(&t, "den")?, &den_path)?;
+
+    let den_trim = strip_leading_zeros(&den);
+    if den_trim.is_empty() {
+        return Err(ctx.at(&den_path, "denominator is identically zero"));
+    }
+    if den_trim.len() > MAX_COMPENSATOR_DEGREE + 1 {
+        return Err(ctx.at(
+            &den_path,
+            format!(
+                "denominator degree {} is too high (at most {MAX_COMPENSATOR_DEGREE})",
+                den_trim.len() - 1
+            ),
+        ));
+    }
+    let num_trim = strip_leading_zeros(&num);
+    let deg_num = num_trim.len().saturating_sub(1);
+    let deg_den = den_trim.len() - 1;
+    if deg_num > deg_den {
+        return Err(ctx.at(
+            &num_path,
+            format!(
+                "improper compensator: numerator degree {deg_num} > denominator degree \
+                 {deg_den} (C(s) must be proper)"
+            ),
+        ));
+    }
+    if let Err(msg) = check_hurwitz(den_trim) {
+        return Err(ctx.at(&den_path, msg));
+    }
+    Ok(Some(Compensator { num, den }))
+}
+
+/// Highest degree of a design file's compensator (the synthesis designs up to 4).
+const MAX_COMPENSATOR_DEGREE: usize = 32;
+
+fn strip_leading_zeros(c: &[f64]) -> &[f64] {
+    let first = c.iter().position(|&x| x != 0.0).unwrap_or(c.len());
+    &c[first..]
+}
+
+/// Strict Hurwitz test of a polynomial given in descending powers, with a nonzero leading
+/// coefficient. Degree 0 is fine.
+fn check_hurwitz(desc: &[f64]) -> Result<(), String> {
+    let n = desc.len().saturating_sub(1);
+    if n == 0 {
+        return Ok(());
+    }
+    let lead = desc[0];
+    // Monic form: the roots are unchanged; every coefficient must stay finite.
+    let monic: Vec<f64> = desc.iter().map(|&c| c / lead).collect();
+    let unstable = |r: &str| format!("unstable compensator: denominator root at s = {r} (1/s)");
+    if monic[n] == 0.0 {
+        return Err(unstable("0"));
+    }
+    let too_badly_scaled = || {
+        "denominator coefficients span too many decades to compute its roots; rescale C(s)"
+            .to_string()
+    };
+    // Check that the root finder's rescaling (s = c·σ) stays finite.
+    let scale = monic[n].abs().powf(1.0 / n as f64);
+    if !monic.iter().all(|c| c.is_finite()) || !scale.is_finite() || scale == 0.0 {
+        return Err(too_badly_scaled());
+    }
+    for (i, &c) in monic.iter().enumerate() {
+        // monic[i] multiplies s^(n-i); scaled coefficient c · scale^(-i).
+        if !(c * scale.powi(-(i as i32))).is_finite() {
+            return Err(too_badly_scaled());
+        }
+    }
+    let roots = Poly::from_descending(&monic).roots();
+    if roots.len() != n || roots.iter().any(|z| !z.re.is_finite() || !z.im.is_finite()) {
+        return Err(too_badly_scaled());
+    }
+    // All coefficients of a Hurwitz polynomial have the leading coefficient's sign
+    // (necessary condition, exact): catches marginal cases that rounding might hide.
+    let coeffs_ok = monic.iter().all(|&c| c > 0.0);
+    let worst =
+        roots
+            .iter()
+            .copied()
+            .fold(None, |acc: Option<num_complex::Complex64>, z| match acc {
+                Some(w) if w.re >= z.re => Some(w),
+                _ => Some(z),
+            });
+    match worst {
+        Some(w) if w.re >= 0.0 || !coeffs_ok => {
+            let r = if w.im == 0.0 {
+                fmt_num(w.re)
+            } else {
+                format!("{} ± {}j", fmt_num(w.re), fmt_num(w.im.abs()))
+            };
+            if w.re >= 0.0 {
+                Err(unstable(&r))
+            } else {
+                Err(format!(
+                    "unstable compensator: denominator coefficients {:?} change sign, so it \
+                     has a root with re >= 0 (nearest computed root s = {r} 1/s)",
+                    desc
+                ))
+            }
+        }
+        _ => Ok(()),
+    }
+}
+
+fn coefficients(ctx: &Ctx, v: &Value, path: &[String]) -> R<Vec<f64>> {
+    let seq = match v {
+        Value::Sequence(s) => s,
+        other => {
+            return Err(ctx.at(
+                path,
+                format!(
+                    "expected a list of coefficients in descending powers of s, found {}",
+                    describe(other)
+                ),
+            ))
+        }
+    };
+    if seq.is_empty() {
+        return Err(ctx.at(path, "expected a non-empty list of coefficients, found []"));
+    }
+    seq.iter()
+        .enumerate()
+        .map(|(i, x)| {
+            as_number(x)
+                .and_then(|x| Rule::Finite.check(x))
+                .map_err(|m| ctx.at(path, format!("element {}: {m}", i + 1)))
+        })
+        .collect()
+}
+
+fn requirements(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Requirements> {
+    let t = ctx.table(v, path, REQUIREMENT_KEYS, &[])?;
+    let opt = |key: &str, rule: Rule| -> R<Option<f64>> {
+        match t.get(key) {
+            Some(x) => Ok(Some(ctx.number(x, &t.path_of(key), rule)?)),
+            None => Ok(None),
+        }
+    };
+    let bandwidth_hz = opt("bandwidth_hz", Rule::Positive)?;
+    let gain_margin_db = opt("gain_margin_db", Rule::NonNegative)?;
+    let phase_margin_deg = opt("phase_margin_deg", Rule::NonNegative)?;
+    if let Some(pm) = phase_margin_deg {
+        if pm >= 180.0 {
+            return Err(ctx.at(
+                &t.path_of("phase_margin_deg"),
+                format!("must be in [0, 180) degrees, found {}", fmt_num(pm)),
+            ));
+        }
+    }
+    let cross_error_pct = opt("cross_error_pct", Rule::Positive)?;
+    let at_given = opt("cross_error_at_hz", Rule::Positive)?;
+    let cross_error_band_hz = match t.get("cross_error_band_hz") {
+        Some(x) => {
+            let p = t.path_of("cross_error_band_hz");
+            let [lo, hi] = ctx.pair(x, &p)?;
+            if lo < 0.0 {
+                return Err(ctx.at(
+                    &p,
+                    format!("lower edge must be >= 0, found {}", fmt_num(lo)),
+                ));
+            }
+            if lo >= hi {
+                return Err(ctx.at(
+                    &p,
+                    format!("empty band: lo {} >= hi {}", fmt_num(lo), fmt_num(hi)),
+                ));
+            }
+            Some([lo, hi])
+        }
+        None => None,
+    };
+    if let (Some(at), Some([lo, hi])) = (at_given, cross_error_band_hz) {
+        if at < lo || at > hi {
+            return Err(ctx.at(
+                &t.path_of("cross_error_at_hz"),
+                format!(
+                    "{} Hz contradicts cross_error_band_hz [{}, {}]: it lies outside the band \
+                     (drop one of the two, or move it into the band)",
+                    fmt_num(at),
+                    fmt_num(lo),
+                    fmt_num(hi)
+                ),
+            ));
+        }
+    }
+    let peak_db = opt("peak_db", Rule::NonNegative)?;
+    let overshoot_pct = opt("overshoot_pct", Rule::NonNegative)?;
+    Ok(Requirements {
+        bandwidth_hz,
+        gain_margin_db,
+        phase_margin_deg,
+        cross_error_pct,
+        cross_error_at_hz: at_given.unwrap_or(DEFAULT_CROSS_ERROR_AT_HZ),
+        cross_error_band_hz,
+        peak_db,
+        overshoot_pct,
+    })
+}
+
+fn search(ctx: &Ctx, v: &Value, path: Vec<String>, gyro: &Gyro) -> R<SearchBounds> {
+    let t = ctx.table(v, path, SEARCH_KEYS, &[])?;
+    let mut b = SearchBounds::default_for(gyro);
+    for (key, slot) in [("K", &mut b.k), ("T1", &mut b.t1), ("T2", &mut b.t2)] {
+        if let Some(x) = t.get(key) {
+            let p = t.path_of(key);
+            let [lo, hi] = ctx.pair(x, &p)?;
+            for (which, val) in [("min", lo), ("max", hi)] {
+                if val <= 0.0 {
+                    return Err(ctx.at(&p, format!("{which} must be > 0, found {}", fmt_num(val))));
+                }
+            }
+            if lo > hi {
+                return Err(ctx.at(&p, format!("min {} > max {}", fmt_num(lo), fmt_num(hi))));
+            }
+            *slot = [lo, hi];
+        }
+    }
+    Ok(b)
+}
+
+fn objective(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Objective> {
+    let expected = OBJECTIVES.join(", ");
+    match v {
+        Value::String(s) => match s.as_str() {
+            "min_cross_error" => Ok(Objective::MinCrossError),
+            "max_phase_margin" => Ok(Objective::MaxPhaseMargin),
+            "min_gain" => Ok(Objective::MinGain),
+            _ => Err(ctx.at(
+                &path,
+                format!("unknown objective {s:?} (expected one of {expected})"),
+            )),
+        },
+        other => Err(ctx.at(
+            &path,
+            format!("expected one of {expected}, found {}", describe(other)),
+        )),
+    }
+}
+
+fn compensator_spec(
+    ctx: &Ctx,
+    v: &Value,
+    path: Vec<String>,
+    cross_error_at_hz: f64,
+) -> R<Option<CompensatorSpec>> {
+    if is_none(v) {
+        return Ok(None);
+    }
+    if !matches!(v, Value::Mapping(_)) {
+        return Err(ctx.at(
+            &path,
+            format!(
+                "expected a mapping with keys {} or `none`, found {}",
+                COMPENSATOR_SPEC_KEYS.join(", "),
+                describe(v)
+            ),
+        ));
+    }
+    let t = ctx.table(v, path, COMPENSATOR_SPEC_KEYS, &[])?;
+    let order = match t.get("order") {
+        Some(x) => {
+            let p = t.path_of("order");
+            let o = ctx.number(x, &p, Rule::Finite)?;
+            if o.fract() != 0.0 || !(1.0..=4.0).contains(&o) {
+                return Err(ctx.at(
+                    &p,
+                    format!("must be an integer from 1 to 4, found {}", fmt_num(o)),
+                ));
+            }
+            o as usize
+        }
+        None => 2,
+    };
+    let band_hz = match t.get("band_hz") {
+        Some(x) => {
+            let p = t.path_of("band_hz");
+            let [lo, hi] = ctx.pair(x, &p)?;
+            if lo < 0.0 {
+                return Err(ctx.at(
+                    &p,
+                    format!("lower edge must be >= 0, found {}", fmt_num(lo)),
+                ));
+            }
+            if hi <= 0.0 {
+                return Err(ctx.at(&p, format!("upper edge must be > 0, found {}", fmt_num(hi))));
+            }
+            if lo >= hi {
+                return Err(ctx.at(
+                    &p,
+                    format!("empty band: lo {} >= hi {}", fmt_num(lo), fmt_num(hi)),
+                ));
+            }
+            [lo, hi]
+        }
+        None => {
+            let band = [0.1, cross_error_at_hz];
+            if band[0] >= band[1] {
+                return Err(ctx.at(
+                    &t.path,
+                    format!(
+                        "the default band_hz [0.1, cross_error_at_hz = {}] is empty; give \
+                         band_hz explicitly",
+                        fmt_num(cross_error_at_hz)
+                    ),
+                ));
+            }
+            band
+        }
+    };
+    let max_gain_db = match t.get("max_gain_db") {
+        Some(x) => ctx.number(x, &t.path_of("max_gain_db"), Rule::Finite)?,
+        None => 20.0,
+    };
+    let main_tolerance_pct = match t.get("main_tolerance_pct") {
+        Some(x) => ctx.number(x, &t.path_of("main_tolerance_pct"), Rule::Positive)?,
+        None => 1.0,
+    };
+    let sample_rate_hz = match t.get("sample_rate_hz") {
+        Some(x) => {
+            let p = t.path_of("sample_rate_hz");
+            let fs = ctx.number(x, &p, Rule::Positive)?;
+            if fs <= 2.0 * band_hz[1] {
+                return Err(ctx.at(
+                    &p,
+                    format!(
+                        "{} Hz must exceed twice the upper edge of band_hz (2 × {} = {} Hz)",
+                        fmt_num(fs),
+                        fmt_num(band_hz[1]),
+                        fmt_num(2.0 * band_hz[1])
+                    ),
+                ));
+            }
+            Some(fs)
+        }
+        None => None,
+    };
+    Ok(Some(CompensatorSpec {
+        order,
+        band_hz,
+        max_gain_db,
+        main_tolerance_pct,
+        sample_rate_hz,
+    }))
+}
+
+fn tolerances(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Option<Tolerances>> {
+    if is_none(v) {
+        return Ok(None);
+    }
+    let t = ctx.table(v, path, TOLERANCE_KEYS, &[])?;
+    let get = |key: &str| -> R<f64> {
+        match t.get(key) {
+            Some(x) => {
+                let p = t.path_of(key);
+                let pct = ctx.number(x, &p, Rule::NonNegative)?;
+                if pct >= 50.0 {
+                    return Err(ctx.at(
+                        &p,
+                        format!("must be in [0, 50) percent, found {}", fmt_num(pct)),
+                    ));
+                }
+                Ok(pct)
+            }
+            None => Ok(0.0),
+        }
+    };
+    Ok(Some(Tolerances {
+        a_pct: get("A_pct")?,
+        h_pct: get("H_pct")?,
+        k_pct: get("K_pct")?,
+    }))
+}
+
+fn nonempty_string(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<String> {
+    match v {
+        Value::String(s) if !s.trim().is_empty() => Ok(s.clone()),
+        Value::String(_) => Err(ctx.at(&path, "must not be empty")),
+        other => Err(ctx.at(
+            &path,
+            format!("expected a string, found {} (quote it)", describe(other)),
+        )),
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// Validation context
+// ---------------------------------------------------------------------------------------
+
+type R<T> = Result<T, InputError>;
+
+struct Ctx<'a> {
+    file: &'a str,
+    loc: Locator<'a>,
+}
+
+/// A validated mapping: its dotted path and its entries with string keys.
+struct Table<'v> {
+    path: Vec<String>,
+    entries: Vec<(String, &'v Value)>,
+}
+
+impl<'v> Table<'v> {
+    fn path_of(&self, key: &str) -> Vec<String> {
+        let mut p = self.path.clone();
+        p.push(key.to_string());
+        p
+    }
+    fn entry(&self, key: &str) -> Option<&'v Value> {
+        self.entries.iter().find(|(k, _)| k == key).map(|(_, v)| *v)
+    }
+    /// The value of an optional key; null counts as absent.
+    fn get(&self, key: &str) -> Option<&'v Value> {
+        self.entry(key).filter(|v| !matches!(v, Value::Null))
+    }
+}
+
+#[derive(Clone, Copy)]
+enum Rule {
+    Finite,
+    Positive,
+    NonNegative,
+}
+
+impl Rule {
+    fn check(self, x: f64) -> Result<f64, String> {
+        if !x.is_finite() {
+            return Err(format!("must be a finite number, found {}", fmt_num(x)));
+        }
+        match self {
+            Rule::Finite => Ok(x),
+            Rule::Positive if x > 0.0 => Ok(x),
+            Rule::Positive => Err(format!("must be > 0, found {}", fmt_num(x))),
+            Rule::NonNegative if x >= 0.0 => Ok(x),
+            Rule::NonNegative => Err(format!("must be >= 0, found {}", fmt_num(x))),
+        }
+    }
+}
+
+impl<'a> Ctx<'a> {
+    fn new(file: &'a str, text: &'a str) -> Self {
+        Self {
+            file,
+            loc: Locator::new(text),
+        }
+    }
+
+    fn error(&self, field: Option<String>, line: Option<usize>, message: String) -> InputError {
+        InputError {
+            file: self.file.to_string(),
+            field,
+            line,
+            message,
+        }
+    }
+
+    /// An error about the field at `path`, with the line where that field is.
+    fn at(&self, path: &[String], message: impl Into<String>) -> InputError {
+        self.error(Some(path.join(".")), self.loc.line(path), message.into())
+    }
+
+    /// Parse the YAML text; the top level must be a mapping. `keys` are named in messages.
+    fn load(&self, text: &str, keys: &[&str]) -> R<Value> {
+        let v: Value = serde_yaml::from_str(text).map_err(|e| self.yaml_error(&e))?;
+        match v {
+            Value::Mapping(_) => Ok(v),
+            Value::Null => Err(self.error(
+                None,
+                None,
+                format!(
+                    "empty file: expected a YAML mapping with keys such as {}",
+                    keys.join(", ")
+                ),
+            )),
+            other => Err(self.error(
+                None,
+                self.loc.first_content_line(),
+                format!(
+                    "the top level must be a mapping with keys such as {}, found {}",
+                    keys.join(", "),
+                    describe(&other)
+                ),
+            )),
+        }
+    }
+
+    /// A serde_yaml error: its message and line. For a duplicate key, serde_yaml points at
+    /// the mapping; the line is then that of the repeated key, where it can be found.
+    fn yaml_error(&self, e: &serde_yaml::Error) -> InputError {
+        let mut message = e.to_string();
+        let mut line = e.location().map(|l| l.line());
+        if let Some((parent, key)) = duplicate_key(&message) {
+            if let Some(l) = self.loc.second_occurrence(&parent, &key) {
+                if line != Some(l) {
+                    message.push_str(&format!(" (repeated at line {l})"));
+                }
+                line = Some(l);
+            }
+        }
+        self.error(None, line, message)
+    }
+
+    /// The value of a required key.
+    fn require<'v>(&self, t: &Table<'v>, key: &str) -> R<&'v Value> {
+        match t.entry(key) {
+            Some(Value::Null) => Err(self.at(&t.path_of(key), "has no value (required)")),
+            Some(v) => Ok(v),
+            None => Err(self.error(
+                Some(t.path_of(key).join(".")),
+                self.loc.line(&t.path),
+                format!("missing required key `{key}`"),
+            )),
+        }
+    }
+
+    /// Check that `v` is a mapping with string keys from `allowed` (keys in `ignored` are
+    /// dropped silently), and return its entries.
+    fn table<'v>(
+        &self,
+        v: &'v Value,
+        path: Vec<String>,
+        allowed: &[&str],
+        ignored: &[&str],
+    ) -> R<Table<'v>> {
+        let m = match v {
+            Value::Mapping(m) => m,
+            other => {
+                return Err(self.at(
+                    &path,
+                    format!(
+                        "expected a mapping with keys {}, found {}",
+                        allowed.join(", "),
+                        describe(other)
+                    ),
+                ))
+            }
+        };
+        let mut entries = Vec::with_capacity(m.len());
+        for (k, val) in m {
+            let key = match k {
+                Value::String(s) => s.clone(),
+                Value::Number(n) => n.to_string(),
+                Value::Bool(b) => b.to_string(),
+                Value::Null => "null".to_string(),
+                other => {
+                    return Err(self.at(
+                        &path,
+                        format!("keys must be plain names, found {}", describe(other)),
+                    ))
+                }
+            };
+            if allowed.contains(&key.as_str()) {
+                entries.push((key, val));
+            } else if ignored.contains(&key.as_str()) {
+                continue;
+            } else {
+                let mut p = path.clone();
+                p.push(key.clone());
+                let hint = allowed
+                    .iter()
+                    .find(|a| a.eq_ignore_ascii_case(&key))
+                    .map(|a| format!("; did you mean `{a}`?"))
+                    .unwrap_or_default();
+                return Err(self.at(
+                    &p,
+                    format!("unknown key (expected one of {}){hint}", allowed.join(", ")),
+                ));
+            }
+        }
+        Ok(Table { path, entries })
+    }
+
+    fn number(&self, v: &Value, path: &[String], rule: Rule) -> R<f64> {
+        as_number(v)
+            .and_then(|x| rule.check(x))
+            .map_err(|m| self.at(path, m))
+    }
+
+    /// A list [a, b] of two finite numbers.
+    fn pair(&self, v: &Value, path: &[String]) -> R<[f64; 2]> {
+        match v {
+            Value::Sequence(s) if s.len() == 2 => {
+                let mut out = [0.0; 2];
+                for (i, (slot, x)) in out.iter_mut().zip(s).enumerate() {
+                    *slot = as_number(x)
+                        .and_then(|x| Rule::Finite.check(x))
+                        .map_err(|m| {
+                            let which = if i == 0 { "min" } else { "max" };
+                            self.at(path, format!("{which} (element {}): {m}", i + 1))
+                        })?;
+                }
+                Ok(out)
+            }
+            Value::Sequence(s) => Err(self.at(
+                path,
+                format!(
+                    "expected a list [min, max] of 2 numbers, found a list of {} item{}",
+                    s.len(),
+                    if s.len() == 1 { "" } else { "s" }
+                ),
+            )),
+            other => Err(self.at(
+                path,
+                format!(
+                    "expected a list [min, max] of 2 numbers, found {}",
+                    describe(other)
+                ),
+            )),
+        }
+    }
+}
+
+/// A YAML number as f64 (possibly non-finite: the caller checks).
+fn as_number(v: &Value) -> Result<f64, String> {
+    match v {
+        Value::Number(n) => n
+            .as_f64()
+            .ok_or_else(|| format!("expected a number, found {n}")),
+        Value::String(s) => match s.trim().parse::<f64>() {
+            Ok(x) if !x.is_finite() => Err(format!("must be a finite number, found {s:?}")),
+            Ok(_) => Err(format!(
+                "expected a number, found the string {s:?} (remove the quotes)"
+            )),
+            Err(_) => Err(format!("expected a number, found the string {s:?}")),
+        },
+        other => Err(format!("expected a number, found {}", describe(other))),
+    }
+}
+
+fn describe(v: &Value) -> String {
+    match v {
+        Value::Null => "nothing (null)".to_string(),
+        Value::Bool(b) => format!("a boolean ({b})"),
+        Value::Number(n) => format!("a number ({n})"),
+        Value::String(s) => format!("the string {s:?}"),
+        Value::Sequence(s) => format!(
+            "a list of {} item{}",
+            s.len(),
+            if s.len() == 1 { "" } else { "s" }
+        ),
+        Value::Mapping(_) => "a mapping".to_string(),
+        Value::Tagged(t) => format!("a tagged value ({})", t.tag),
+    }
+}
+
+/// Numbers in messages: plain where readable, scientific otherwise.
+fn fmt_num(x: f64) -> String {
+    if x.is_nan() {
+        "NaN".to_string()
+    } else if x.is_infinite() {
+        if x > 0.0 { "inf" } else { "-inf" }.to_string()
+    } else if x == 0.0 || (x.abs() >= 1e-3 && x.abs() < 1e7) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
+fn read_text(path: &Path) -> R<String> {
+    let file = path.display().to_string();
+    let err = |message: String| InputError {
+        file: file.clone(),
+        field: None,
+        line: None,
+        message,
+    };
+    if path.is_dir() {
+        return Err(err("is a directory, expected a YAML file".to_string()));
+    }
+    let bytes = std::fs::read(path).map_err(|e| {
+        err(match e.kind() {
+            std::io::ErrorKind::NotFound => "file not found".to_string(),
+            std::io::ErrorKind::PermissionDenied => "cannot read: permission denied".to_string(),
+            _ => format!("cannot read: {e}"),
+        })
+    })?;
+    String::from_utf8(bytes).map_err(|e| {
+        err(format!(
+            "not UTF-8 text (invalid byte at offset {})",
+            e.utf8_error().valid_up_to()
+        ))
+    })
+}
+
+// ---------------------------------------------------------------------------------------
+// Locator: the line of a dotted key path in the YAML text
+// ---------------------------------------------------------------------------------------
+
+/// Finds the line of a key path in the text: block mappings (`loop:` then indented
+/// `K: 0.3`), flow mappings (`loop: {K: 0.3}`, possibly over several lines) and mixtures.
+/// Best effort and never panics: anchors, tags and comments are skipped; what it does not
+/// understand (keys inside sequences, complex keys) it reports as not found.
+struct Locator<'a> {
+    lines: Vec<&'a str>,
+}
+
+/// Where the value of a key is: an indented block of lines, or a flow collection starting
+/// at (line, byte column).
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Region {
+    Block { start: usize, end: usize },
+    Flow { line: usize, col: usize },
+}
+
+#[derive(Debug, Clone, PartialEq)]
+enum Tok {
+    Open(char),
+    Close,
+    Comma,
+    Colon,
+    Scalar(String),
+}
+
+impl<'a> Locator<'a> {
+    fn new(text: &'a str) -> Self {
+        let mut lines: Vec<&str> = text.lines().collect();
+        if let Some(first) = lines.first_mut() {
+            *first = first.strip_prefix('\u{feff}').unwrap_or(first);
+        }
+        Self { lines }
+    }
+
+    /// 1-based line of the key at `path`; if a key on the way is not found, the line of
+    /// the deepest ancestor that is; None for an empty path or nothing found.
+    fn line(&self, path: &[String]) -> Option<usize> {
+        let mut region = self.root_region()?;
+        let mut found = None;
+        for (i, key) in path.iter().enumerate() {
+            let hit = match region {
+                Region::Block { start, end } => self.find_in_block(start, end, key, 0),
+                Region::Flow { line, col } => self.find_in_flow(line, col, key, 0),
+            };
+            let Some((line, child)) = hit else { break };
+            found = Some(line + 1);
+            if i + 1 < path.len() {
+                match child {
+                    Some(c) => region = c,
+                    None => break,
+                }
+            }
+        }
+        found
+    }
+
+    /// 1-based line of the second occurrence of `key` in the mapping at `parent` (for
+    /// duplicate keys).
+    fn second_occurrence(&self, parent: &[String], key: &str) -> Option<usize> {
+        let mut region = self.root_region()?;
+        for k in parent {
+            let (_, child) = match region {
+                Region::Block { start, end } => self.find_in_block(start, end, k, 0)?,
+                Region::Flow { line, col } => self.find_in_flow(line, col, k, 0)?,
+            };
+            region = child?;
+        }
+        let (line, _) = match region {
+            Region::Block { start, end } => self.find_in_block(start, end, key, 1)?,
+            Region::Flow { line, col } => self.find_in_flow(line, col, key, 1)?,
+        };
+        Some(line + 1)
+    }
+
+    /// 1-based line of the first line with content.
+    fn first_content_line(&self) -> Option<usize> {
+        (0..self.lines.len())
+            .find(|&i| self.content(i).is_some())
+            .map(|i| i + 1)
+    }
+
+    /// The line without its comment and trailing blanks, or None if it has no content
+    /// (blank, comment, document marker or directive).
+    fn content(&self, i: usize) -> Option<&'a str> {
+        let line = *self.lines.get(i)?;
+        let c = strip_comment(line).trim_end();
+        let t = c.trim_start();
+        if t.is_empty() || line.starts_with('%') {
+            return None;
+        }
+        if (c.starts_with("---") || c.starts_with("...")) && c[3..].trim().is_empty() {
+            return None;
+        }
+        Some(c)
+    }
+
+    fn root_region(&self) -> Option<Region> {
+        let first = (0..self.lines.len()).find(|&i| self.content(i).is_some())?;
+        let c = self.content(first)?;
+        let body = c.strip_prefix("--- ").unwrap_or(c).trim_start();
+        if body.starts_with('{') {
+            let line = self.lines.get(first)?;
+            return Some(Region::Flow {
+                line: first,
+                col: offset_in(line, body),
+            });
+        }
+        Some(Region::Block {
+            start: first,
+            end: self.lines.len(),
+        })
+    }
+
+    /// A key of the block mapping in lines [start, end): its line and its value's region.
+    fn find_in_block(
+        &self,
+        start: usize,
+        end: usize,
+        key: &str,
+        mut skip: usize,
+    ) -> Option<(usize, Option<Region>)> {
+        let end = end.min(self.lines.len());
+        let first = (start..end).find(|&i| self.content(i).is_some())?;
+        let bi = indent(self.content(first)?);
+        for i in first..end {
+            let Some(c) = self.content(i) else { continue };
+            let ind = indent(c);
+            if ind < bi {
+                break;
+            }
+            if ind > bi {
+                continue;
+            }
+            let body = c.get(bi..)?;
+            let Some((k, rest)) = block_key(body) else {
+                continue;
+            };
+            if k != key {
+                continue;
+            }
+            if skip > 0 {
+                skip -= 1;
+                continue;
+            }
+            let rest = skip_properties(rest.trim());
+            let child = if rest.is_empty() {
+                // The value is the indented block below (or a sequence at the same indent).
+                let mut j = i + 1;
+                while j < end {
+                    if let Some(cj) = self.content(j) {
+                        let ij = indent(cj);
+                        if ij < bi || (ij == bi && !cj.trim_start().starts_with('-')) {
+                            break;
+                        }
+                    }
+                    j += 1;
+                }
+                Some(Region::Block {
+                    start: i + 1,
+                    end: j,
+                })
+            } else if rest.starts_with('{') || rest.starts_with('[') {
+                let line = self.lines.get(i)?;
+                Some(Region::Flow {
+                    line: i,
+                    col: offset_in(line, rest),
+                })
+            } else {
+                None
+            };
+            return Some((i, child));
+        }
+        None
+    }
+
+    /// A key of the flow mapping starting at (line, col): its line and its value's region.
+    fn find_in_flow(
+        &self,
+        line: usize,
+        col: usize,
+        key: &str,
+        mut skip: usize,
+    ) -> Option<(usize, Option<Region>)> {
+        let toks = self.flow_tokens(line, col);
+        if !matches!(toks.first(), Some((Tok::Open('{'), _, _))) {
+            return None;
+        }
+        let mut depth = 0usize;
+        let mut expecting_key = false;
+        for (t, (tok, tl, _)) in toks.iter().enumerate() {
+            match tok {
+                Tok::Open(_) => {
+                    depth += 1;
+                    expecting_key = depth == 1;
+                }
+                Tok::Close => {
+                    depth = depth.saturating_sub(1);
+                    if depth == 0 {
+                        break;
+                    }
+                }
+                Tok::Comma => {
+                    if depth == 1 {
+                        expecting_key = true;
+                    }
+                }
+                Tok::Colon => {
+                    if depth == 1 {
+                        expecting_key = false;
+                    }
+                }
+                Tok::Scalar(s) => {
+                    if depth == 1 && expecting_key {
+                        expecting_key = false;
+                        let colon = matches!(toks.get(t + 1), Some((Tok::Colon, _, _)));
+                        if colon && s == key && skip > 0 {
+                            skip -= 1;
+                        } else if colon && s == key {
+                            let child = match toks.get(t + 2) {
+                                Some((Tok::Open(_), l, c)) => {
+                                    Some(Region::Flow { line: *l, col: *c })
+                                }
+                                _ => None,
+                            };
+                            return Some((*tl, child));
+                        }
+                    }
+                }
+            }
+        }
+        None
+    }
+
+    /// Tokens of the flow collection starting at (line, col), up to its closing bracket,
+    /// each with its line and byte column.
+    fn flow_tokens(&self, line: usize, col: usize) -> Vec<(Tok, usize, usize)> {
+        let mut toks = Vec::new();
+        let mut depth = 0usize;
+        for li in line..self.lines.len() {
+            let Some(&text) = self.lines.get(li) else {
+                break;
+            };
+            let chars: Vec<(usize, char)> = text.char_indices().collect();
+            let mut j = if li == line {
+                chars
+                    .iter()
+                    .position(|&(b, _)| b >= col)
+                    .unwrap_or(chars.len())
+            } else {
+                0
+            };
+            let at = |k: usize| chars.get(k).map(|&(_, c)| c);
+            let flow_end = |c: Option<char>| {
+                matches!(c, None | Some(' ' | '\t' | ',' | '[' | ']' | '{' | '}'))
+            };
+            while j < chars.len() {
+                let (b, c) = chars[j];
+                match c {
+                    ' ' | '\t' => j += 1,
+                    '#' if j == 0 || matches!(at(j - 1), Some(' ' | '\t')) => break,
+                    '{' | '[' => {
+                        toks.push((Tok::Open(c), li, b));
+                        depth += 1;
+                        j += 1;
+                    }
+                    '}' | ']' => {
+                        toks.push((Tok::Close, li, b));
+                        depth = depth.saturating_sub(1);
+                        if depth == 0 {
+                            return toks;
+                        }
+                        j += 1;
+                    }
+                    ',' => {
+                        toks.push((Tok::Comma, li, b));
+                        j += 1;
+                    }
+                    ':' if flow_end(at(j + 1)) => {
+                        toks.push((Tok::Colon, li, b));
+                        j += 1;
+                    }
+                    '"' | '\'' => {
+                        let mut s = String::new();
+                        let mut k = j + 1;
+                        while let Some(ch) = at(k) {
+                            if c == '"' && ch == '\\' {
+                                if let Some(e) = at(k + 1) {
+                                    s.push(e);
+                                }
+                                k += 2;
+                                continue;
+                            }
+                            if ch == c {
+                                if c == '\'' && at(k + 1) == Some('\'') {
+                                    s.push('\'');
+                                    k += 2;
+                                    continue;
+                                }
+                                break;
+                            }
+                            s.push(ch);
+                            k += 1;
+                        }
+                        toks.push((Tok::Scalar(s), li, b));
+                        j = k + 1;
+                        // A colon right after a quoted key is a value indicator.
+                        if at(j) == Some(':') {
+                            toks.push((Tok::Colon, li, chars.get(j).map_or(b, |p| p.0)));
+                            j += 1;
+                        }
+                    }
+                    _ => {
+                        let mut k = j;
+                        while let Some(ch) = at(k) {
+                            if matches!(ch, ',' | '[' | ']' | '{' | '}') {
+                                break;
+                            }
+                            if ch == ':' && flow_end(at(k + 1)) {
+                                break;
+                            }
+                            if ch == '#' && matches!(at(k.wrapping_sub(1)), Some(' ' | '\t')) {
+                                break;
+                            }
+                            k += 1;
+                        }
+                        let s: String = chars[j..k].iter().map(|&(_, c)| c).collect();
+                        let s = skip_properties(s.trim());
+                        toks.push((Tok::Scalar(s.to_string()), li, b));
+                        j = k.max(j + 1);
+                    }
+                }
+            }
+        }
+        toks
+    }
+}
+
+/// From serde_yaml's message `[path: ]duplicate entry with key "K"[ at ...]`: the path of
+/// the mapping and the key (None for paths through sequences or unusual keys).
+fn duplicate_key(message: &str) -> Option<(Vec<String>, String)> {
+    const MARK: &str = "duplicate entry with key \"";
+    let at = message.find(MARK)?;
+    let prefix = message.get(..at)?;
+    let rest = message.get(at + MARK.len()..)?;
+    let key = rest.get(..rest.find('"')?)?;
+    if key.contains('\\') {
+        return None;
+    }
+    let path = match prefix.strip_suffix(": ") {
+        Some(p) if !p.is_empty() => {
+            if p.contains(['[', ']']) {
+                return None;
+            }
+            p.split('.').map(str::to_string).collect()
+        }
+        _ if prefix.is_empty() => Vec::new(),
+        _ => return None,
+    };
+    Some((path, key.to_string()))
+}
+
+/// Byte offset of `inner` (a subslice of `outer`) in `outer`; 0 if it is not one.
+fn offset_in(outer: &str, inner: &str) -> usize {
+    let (o, i) = (outer.as_ptr() as usize, inner.as_ptr() as usize);
+    if i >= o && i <= o + outer.len() {
+        i - o
+    } else {
+        0
+    }
+}
+
+fn indent(line: &str) -> usize {
+    line.len() - line.trim_start_matches(' ').len()
+}
+
+/// The line without a trailing `# comment` (a `#` at the start or after a blank, outside
+/// quotes).
+fn strip_comment(line: &str) -> &str {
+    let mut quote: Option<char> = None;
+    let mut prev: Option<char> = None;
+    let mut iter = line.char_indices().peekable();
+    while let Some((b, c)) = iter.next() {
+        match quote {
+            Some('"') => {
+                if c == '\\' {
+                    iter.next();
+                } else if c == '"' {
+                    quote = None;
+                }
+            }
+            Some(_) => {
+                if c == '\'' {
+                    if matches!(iter.peek(), Some((_, '\''))) {
+                        iter.next();
+                    } else {
+                        quote = None;
+                    }
+                }
+            }
+            None => {
+                let token_start = matches!(prev, None | Some(' ' | '\t' | '{' | '[' | ',' | ':'));
+                if (c == '"' || c == '\'') && token_start {
+                    quote = Some(c);
+                } else if c == '#' && matches!(prev, None | Some(' ' | '\t')) {
+                    return &line[..b];
+                }
+            }
+        }
+        prev = Some(c);
+    }
+    line
+}
+
+/// Skip anchors (`&a`) and tags (`!t`) in front of a value.
+fn skip_properties(mut s: &str) -> &str {
+    while s.starts_with('&') || s.starts_with('!') {
+        s = match s.find([' ', '\t']) {
+            Some(p) => s[p..].trim_start(),
+            None => "",
+        };
+    }
+    s
+}
+
+/// A block mapping key at the start of `body`: the key and the text after its colon.
+fn block_key(body: &str) -> Option<(String, &str)> {
+    if body.starts_with("- ") || body == "-" || body.starts_with('?') {
+        return None;
+    }
+    let colon_ok = |rest: &str| rest.is_empty() || rest.starts_with([' ', '\t']);
+    if let Some(q) = body.chars().next().filter(|&c| c == '"' || c == '\'') {
+        let mut key = String::new();
+        let mut iter = body.char_indices().skip(1).peekable();
+        while let Some((b, c)) = iter.next() {
+            if q == '"' && c == '\\' {
+                if let Some((_, e)) = iter.next() {
+                    key.push(e);
+                }
+                continue;
+            }
+            if c == q {
+                if q == '\'' && matches!(iter.peek(), Some((_, '\''))) {
+                    iter.next();
+                    key.push('\'');
+                    continue;
+                }
+                let after = body.get(b + 1..)?.trim_start();
+                let rest = after.strip_prefix(':')?;
+                return colon_ok(rest).then_some((key, rest));
+            }
+            key.push(c);
+        }
+        return None;
+    }
+    if body.starts_with(['{', '[']) {
+        return None;
+    }
+    let mut search = 0;
+    while let Some(p) = body.get(search..).and_then(|s| s.find(':')) {
+        let pos = search + p;
+        let rest = body.get(pos + 1..)?;
+        if colon_ok(rest) {
+            let key = skip_properties(body.get(..pos)?.trim_end());
+            return Some((key.to_string(), rest));
+        }
+        search = pos + 1;
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn line(text: &str, path: &str) -> Option<usize> {
+        let p: Vec<String> = path.split('.').map(str::to_string).collect();
+        Locator::new(text).line(&p)
+    }
+
+    #[test]
+    fn locates_block_and_flow_keys() {
+        let text = "# comment\nname: x   # a comment\ngyro:\n  A: 1 # c\n  \"H\": 2\nloop: {K: 1, T1: 2,\n   T2: 3}\nsearch:\n  K: [1, 2]\n  T1:\n    - 1\n    - 2\n";
+        assert_eq!(line(text, "name"), Some(2));
+        assert_eq!(line(text, "gyro"), Some(3));
+        assert_eq!(line(text, "gyro.A"), Some(4));
+        assert_eq!(line(text, "gyro.H"), Some(5));
+        assert_eq!(line(text, "loop.K"), Some(6));
+        assert_eq!(line(text, "loop.T2"), Some(7));
+        assert_eq!(line(text, "search.T1"), Some(10));
+        // Not found: the deepest ancestor's line, or None.
+        assert_eq!(line(text, "loop.T3"), Some(6));
+        assert_eq!(line(text, "nothing"), None);
+        assert_eq!(line("", "a.b"), None);
+        let flow = "---\n{name: x, loop: {K: 1,\n  T1: 2}}\n";
+        assert_eq!(line(flow, "loop.T1"), Some(3));
+        let nested = "a:\n  b: {c: {d: 1}}\n  e:\n    f: 1\ng: 2\n";
+        assert_eq!(line(nested, "a.b.c.d"), Some(2));
+        assert_eq!(line(nested, "a.e.f"), Some(4));
+        assert_eq!(line(nested, "g"), Some(5));
+    }
+
+    #[test]
+    fn locator_never_panics_on_odd_text() {
+        for text in [
+            "{",
+            "}",
+            "a: {",
+            "a: [",
+            "'",
+            "\"",
+            "a: 'x",
+            ": :",
+            "- a\n- b",
+            "\u{feff}a: 1",
+            "a: \"é#\" #ü",
+            "k: &x !t {b: 1}",
+            "a:\n\tb: 1",
+            "? a\n: b",
+            "\"a\\",
+            "a: {\"b\"",
+        ] {
+            for p in ["a", "a.b", "k.b", "b"] {
+                let _ = line(text, p);
+            }
+        }
+        assert_eq!(line("k: &x !t {b: 1}", "k.b"), Some(1));
+    }
+
+    #[test]
+    fn hurwitz() {
+        assert!(check_hurwitz(&[1.0]).is_ok());
+        assert!(check_hurwitz(&[5.3e-4, 1.0]).is_ok());
+        assert!(check_hurwitz(&[1.0, 2.0, 1.0]).is_ok());
+        assert!(check_hurwitz(&[1.0, -1.0]).is_err());
+        assert!(check_hurwitz(&[1.0, 0.0, 1.0]).is_err());
+        assert!(check_hurwitz(&[1.0, 1.0, 0.0]).is_err());
+        assert!(check_hurwitz(&[1e-300, 1e300]).is_err());
+    }
+}
+
+/// Emit a JSON value as YAML (the format of `design.yaml`). Key order is the value's own
+/// (serde_json with `preserve_order`), numbers in shortest round-trip form: deterministic,
+/// and read back exactly by `parse_design`.
+pub fn to_yaml(v: &serde_json::Value) -> String {
+    serde_yaml::to_string(v).unwrap_or_else(|e| format!("# could not emit YAML: {e}\n"))
+}
