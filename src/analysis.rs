@@ -129,11 +129,7 @@ pub fn closed_loop_poles(rs: &RateSensor) -> Vec<Pole> {
             }
         })
         .collect();
-    poles.sort_by(|a, b| {
-        a.freq_hz
-            .total_cmp(&b.freq_hz)
-            .then(a.im.total_cmp(&b.im))
-    });
+    poles.sort_by(|a, b| a.freq_hz.total_cmp(&b.freq_hz).then(a.im.total_cmp(&b.im)));
     poles
 }
 
@@ -154,8 +150,14 @@ pub fn search_range_rad_s(rs: &RateSensor) -> (f64, f64) {
 /// A frequency grid in rad/s: log-spaced (50 points a decade) plus dense clusters around
 /// each given lightly damped root (|ζ| < 0.3), sorted, positive.
 fn grid(lo: f64, hi: f64, roots: &[Complex64]) -> Vec<f64> {
-    let decades = (hi / lo).log10();
-    let n = (decades * 50.0).ceil() as usize + 1;
+    // Degenerate ranges (parameters spanning hundreds of decades) still get a finite grid.
+    let (lo, hi) = if lo > 0.0 && hi > lo && lo.is_finite() && hi.is_finite() {
+        (lo, hi)
+    } else {
+        (1e-3, 1e9)
+    };
+    let decades = (hi / lo).log10().min(60.0);
+    let n = ((decades * 50.0).ceil() as usize).max(2) + 1;
     let mut w: Vec<f64> = (0..n)
         .map(|i| lo * 10f64.powf(decades * i as f64 / (n - 1) as f64))
         .collect();
@@ -372,9 +374,11 @@ fn crossings_on(
 fn summarize(mut gains: Vec<GainCrossing>, mut phases: Vec<PhaseCrossing>) -> Margins {
     gains.sort_by(|a, b| a.freq_hz.total_cmp(&b.freq_hz));
     phases.sort_by(|a, b| a.freq_hz.total_cmp(&b.freq_hz));
-    let pm = gains
-        .iter()
-        .min_by(|a, b| a.phase_margin_deg.abs().total_cmp(&b.phase_margin_deg.abs()));
+    let pm = gains.iter().min_by(|a, b| {
+        a.phase_margin_deg
+            .abs()
+            .total_cmp(&b.phase_margin_deg.abs())
+    });
     let gm = phases
         .iter()
         .min_by(|a, b| a.gain_margin_db.abs().total_cmp(&b.gain_margin_db.abs()));
@@ -497,7 +501,7 @@ pub fn simultaneous_margins(rs: &RateSensor) -> Margins {
 
 /// Main and cross of the outputs at ω (rad/s), with the compensator if any:
 /// x_c = x + C·y, y_c = y - C·x.
-fn outputs_at(rs: &RateSensor, comp: Option<&Compensator>, w: f64) -> (Complex64, Complex64) {
+pub fn outputs_at(rs: &RateSensor, comp: Option<&Compensator>, w: f64) -> (Complex64, Complex64) {
     let s = Complex64::new(0.0, w);
     let ch = rs.channels(s);
     match comp {
@@ -547,13 +551,29 @@ fn band_max(f: &dyn Fn(f64) -> f64, lo: f64, hi: f64, roots: &[Complex64]) -> Op
     let vals: Vec<f64> = pts.iter().map(|&x| f(x)).collect();
     let mut best = (pts[0], vals[0]);
     for i in 0..pts.len() {
-        let left = if i > 0 { vals[i - 1] } else { f64::NEG_INFINITY };
-        let right = if i + 1 < pts.len() { vals[i + 1] } else { f64::NEG_INFINITY };
+        let left = if i > 0 {
+            vals[i - 1]
+        } else {
+            f64::NEG_INFINITY
+        };
+        let right = if i + 1 < pts.len() {
+            vals[i + 1]
+        } else {
+            f64::NEG_INFINITY
+        };
         if vals[i] >= left && vals[i] >= right {
             let a = pts[i.saturating_sub(1)];
             let b = pts[(i + 1).min(pts.len() - 1)];
-            let (x, v) = if a < b { golden_max(f, a, b) } else { (pts[i], vals[i]) };
-            let (x, v) = if v >= vals[i] { (x, v) } else { (pts[i], vals[i]) };
+            let (x, v) = if a < b {
+                golden_max(f, a, b)
+            } else {
+                (pts[i], vals[i])
+            };
+            let (x, v) = if v >= vals[i] {
+                (x, v)
+            } else {
+                (pts[i], vals[i])
+            };
             if v > best.1 {
                 best = (x, v);
             }
@@ -618,7 +638,11 @@ fn channel_metrics(
 /// Step response of the main output by partial fractions over the closed-loop poles (and
 /// the compensator's), checked against y(0) = 0; a near-repeated pole that spoils the
 /// residues falls back to exact-discretization simulation (`simulate_step`).
-fn step_metrics(rs: &RateSensor, comp: Option<&Compensator>, cl_roots: &[Complex64]) -> StepMetrics {
+fn step_metrics(
+    rs: &RateSensor,
+    comp: Option<&Compensator>,
+    cl_roots: &[Complex64],
+) -> StepMetrics {
     let (num, den, roots) = main_output_tf(rs, comp, cl_roots);
     let dden = den.derivative();
     // y(t) = y_final + Σ r_i e^{p_i t},  r_i = num(p_i) / (p_i den'(p_i)).
@@ -628,10 +652,7 @@ fn step_metrics(rs: &RateSensor, comp: Option<&Compensator>, cl_roots: &[Complex
         .map(|&p| num.eval(p) / (p * dden.eval(p)))
         .collect();
     let y0 = final_value + residues.iter().sum::<Complex64>().re;
-    let sigma_min = roots
-        .iter()
-        .map(|p| -p.re)
-        .fold(f64::INFINITY, f64::min);
+    let sigma_min = roots.iter().map(|p| -p.re).fold(f64::INFINITY, f64::min);
     if !(sigma_min > 0.0) || !final_value.is_finite() {
         return StepMetrics {
             overshoot_pct: f64::INFINITY,
@@ -691,12 +712,17 @@ fn step_from_modes(final_value: f64, poles: &[Complex64], residues: &[Complex64]
     }
     let ys: Vec<f64> = ts.iter().map(|&t| y(t)).collect();
     let n = ts.len() - 1;
-    let (imax, _) = ys
-        .iter()
-        .enumerate()
-        .fold((0, f64::NEG_INFINITY), |acc, (i, &v)| if v > acc.1 { (i, v) } else { acc });
+    let (imax, _) =
+        ys.iter().enumerate().fold(
+            (0, f64::NEG_INFINITY),
+            |acc, (i, &v)| if v > acc.1 { (i, v) } else { acc },
+        );
     let (tp, yp) = golden_max(&y, ts[imax.saturating_sub(1)], ts[(imax + 1).min(n)]);
-    let (tp, yp) = if yp >= ys[imax] { (tp, yp) } else { (ts[imax], ys[imax]) };
+    let (tp, yp) = if yp >= ys[imax] {
+        (tp, yp)
+    } else {
+        (ts[imax], ys[imax])
+    };
     let overshoot_pct = ((yp - final_value) / final_value * 100.0).max(0.0);
     let band = 0.02 * final_value.abs();
     let settling_time_s = match (0..=n).rev().find(|&i| (ys[i] - final_value).abs() > band) {
@@ -719,10 +745,11 @@ fn step_from_modes(final_value: f64, poles: &[Complex64], residues: &[Complex64]
 /// between samples.
 fn step_from_uniform_samples(dt: f64, ys: &[f64], final_value: f64) -> StepMetrics {
     let n = ys.len() - 1;
-    let (imax, ymax) = ys
-        .iter()
-        .enumerate()
-        .fold((0, f64::NEG_INFINITY), |acc, (i, &v)| if v > acc.1 { (i, v) } else { acc });
+    let (imax, ymax) =
+        ys.iter().enumerate().fold(
+            (0, f64::NEG_INFINITY),
+            |acc, (i, &v)| if v > acc.1 { (i, v) } else { acc },
+        );
     // Parabola through the three samples around the maximum.
     let (tp, yp) = if imax > 0 && imax < n {
         let (a, b, c) = (ys[imax - 1], ys[imax], ys[imax + 1]);
@@ -737,7 +764,10 @@ fn step_from_uniform_samples(dt: f64, ys: &[f64], final_value: f64) -> StepMetri
         None => Some(0.0),
         Some(i) if i == n => None,
         Some(i) => {
-            let (e0, e1) = ((ys[i] - final_value).abs() - band, (ys[i + 1] - final_value).abs() - band);
+            let (e0, e1) = (
+                (ys[i] - final_value).abs() - band,
+                (ys[i + 1] - final_value).abs() - band,
+            );
             Some((i as f64 + e0 / (e0 - e1)) * dt)
         }
     };
@@ -793,10 +823,12 @@ pub fn simulate_step_samples(
     // i' = e; v = K e + (K/T1) i; T2 l' = v - l; T2 u' = l - u.
     // State order: 0 p, 1 q, 2 α, 3 β, 4 iα, 5 lα, 6 uα, 7 iβ, 8 lβ, 9 uβ, then the
     // compensator's states (controllable form, driven by the loop's outputs).
-    let cdeg = comp.map(|c| Poly::from_descending(&c.den).degree()).unwrap_or(0);
+    let cdeg = comp
+        .map(|c| Poly::from_descending(&c.den).degree())
+        .unwrap_or(0);
     let n = 10 + 2 * cdeg;
     let mut f = DMatrix::<f64>::zeros(n + 1, n + 1); // last column: input w_x (constant 1)
-    // A p' = -H q - uβ;  A q' = H p + uα
+                                                     // A p' = -H q - uβ;  A q' = H p + uα
     f[(0, 1)] = -h / a;
     f[(0, 9)] = -1.0 / a;
     f[(1, 0)] = h / a;

@@ -1,1 +1,242 @@
-fn main(){}
+//! `dtg-synth`: command line. Thin: parsing of arguments, dispatch, exit codes.
+//!
+//! Exit codes: 0 verified and every requirement met; 1 input error (bad arguments, bad
+//! file; message `error: ...` on stderr); 2 some requirement not met (an unstable loop
+//! counts as not met).
+
+use clap::{Parser, Subcommand};
+use dtg_synth::spec::{DesignFile, InputError, Requirements, DEFAULT_CROSS_ERROR_AT_HZ};
+use dtg_synth::{analysis, checks, paper, report, yaml};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+const EXIT_OK: u8 = 0;
+const EXIT_INPUT: u8 = 1;
+const EXIT_NOT_MET: u8 = 2;
+
+#[derive(Parser, Debug)]
+#[command(
+    name = "dtg-synth",
+    version,
+    about = "Synthesis and verification of rebalance loops of dynamically tuned gyroscopes (rate mode)",
+    long_about = "Synthesis and verification of rebalance loops of dynamically tuned gyroscopes \
+                  (rate mode).\n\nMain job: `dtg-synth SPEC.yaml [--out DIR]` synthesizes K, T1, T2 \
+                  for a spec. Subcommands verify a design, print the catalog, or reproduce the \
+                  paper's figures.\n\nExit codes: 0 all requirements met, 1 input error, 2 some \
+                  requirement not met.",
+    args_conflicts_with_subcommands = true
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+
+    /// Synthesis spec (YAML), e.g. specs/mg4.yaml: synthesize a loop that meets it.
+    #[arg(value_name = "SPEC")]
+    spec: Option<PathBuf>,
+
+    /// Output directory of the synthesis.
+    #[arg(long, value_name = "DIR", requires = "spec")]
+    out: Option<PathBuf>,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Verify a design file (gyro, loop, optional compensator and requirements).
+    Verify {
+        /// Design file (YAML).
+        file: PathBuf,
+        /// Print the report as JSON instead of text.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Metrics of the five catalog loops of the paper's Table 1.
+    Catalog {
+        /// Print JSON (an array) instead of a table.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Reproduce the paper's cross-channel figures (Fig. 4 CSV, comparison README.md).
+    Paper {
+        /// Output directory.
+        #[arg(long, value_name = "DIR", default_value = "results/paper")]
+        out: PathBuf,
+    },
+}
+
+fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            // --help / --version are not errors; usage errors are input errors (exit 1,
+            // not clap's default 2, which here means "requirement not met").
+            let _ = e.print();
+            return ExitCode::from(if e.use_stderr() { EXIT_INPUT } else { EXIT_OK });
+        }
+    };
+    match cli.command {
+        Some(Command::Verify { file, json }) => run_verify(&file, json),
+        Some(Command::Catalog { json }) => run_catalog(json),
+        Some(Command::Paper { out }) => run_paper(&out),
+        None => match cli.spec {
+            Some(spec) => run_synthesis(&spec, cli.out.as_deref()),
+            None => {
+                eprintln!(
+                    "error: no spec file or subcommand given\n\n\
+                     usage: dtg-synth SPEC.yaml [--out DIR]\n       \
+                     dtg-synth verify FILE [--json]\n       \
+                     dtg-synth catalog [--json]\n       \
+                     dtg-synth paper [--out DIR]\n\nSee `dtg-synth --help`."
+                );
+                ExitCode::from(EXIT_INPUT)
+            }
+        },
+    }
+}
+
+// =======================================================================================
+// SYNTHESIS ENTRY POINT (lead: fill in).
+// `dtg-synth SPEC [--out DIR]`: the positional spec path with no subcommand. The clap
+// structure above already routes here; `out` is None when --out was not given (choose
+// the default output folder here, e.g. from the spec's name). Keep the exit codes:
+// 0 met, 1 input error (`error: <InputError>` on stderr), 2 not met.
+// =======================================================================================
+fn run_synthesis(spec_path: &Path, out: Option<&Path>) -> ExitCode {
+    let t0 = std::time::Instant::now();
+    match dtg_synth::synth_output::run_spec(spec_path, out) {
+        Ok((r, summary)) => {
+            print!("{summary}");
+            println!(
+                "synthesis and verification took {:.1} ms",
+                t0.elapsed().as_secs_f64() * 1e3
+            );
+            if r.met {
+                ExitCode::SUCCESS
+            } else {
+                ExitCode::from(EXIT_NOT_MET)
+            }
+        }
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::from(EXIT_INPUT)
+        }
+    }
+}
+// =======================================================================================
+
+fn input_error(e: &InputError) -> ExitCode {
+    eprintln!("error: {e}");
+    ExitCode::from(EXIT_INPUT)
+}
+
+/// Run `f`, turning a panic (a numerical failure on extreme but valid inputs) into an
+/// input-style error naming the file instead of a crash.
+fn guarded<T>(file: &str, f: impl FnOnce() -> T + std::panic::UnwindSafe) -> Result<T, InputError> {
+    let prev = std::panic::take_hook();
+    std::panic::set_hook(Box::new(|_| {}));
+    let r = std::panic::catch_unwind(f);
+    std::panic::set_hook(prev);
+    r.map_err(|p| {
+        let msg = p
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| p.downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "unknown failure".into());
+        InputError {
+            file: file.to_string(),
+            field: None,
+            line: None,
+            message: format!(
+                "the design could not be evaluated (parameters out of numerical range?): {msg}"
+            ),
+        }
+    })
+}
+
+fn requirements_of(design: &DesignFile) -> Requirements {
+    design.requirements.clone().unwrap_or(Requirements {
+        cross_error_at_hz: DEFAULT_CROSS_ERROR_AT_HZ,
+        ..Requirements::default()
+    })
+}
+
+fn run_verify(file: &Path, json: bool) -> ExitCode {
+    let design = match yaml::read_design(file) {
+        Ok(d) => d,
+        Err(mut e) => {
+            // A spec given to `verify`: say so rather than report its keys as unknown.
+            if let Ok(text) = std::fs::read_to_string(file) {
+                if let Ok(false) = yaml::is_design(&e.file, &text) {
+                    e.field = None;
+                    e.line = None;
+                    e.message = format!(
+                        "not a design file (no top-level `loop:`): this looks like a synthesis \
+                         spec; run `dtg-synth {}` to synthesize a loop for it",
+                        file.display()
+                    );
+                }
+            }
+            return input_error(&e);
+        }
+    };
+    let req = requirements_of(&design);
+    let name = file.display().to_string();
+    let d2 = design.clone();
+    let result = guarded(&name, move || {
+        let rs = dtg_synth::model::RateSensor::new(d2.gyro.clone(), d2.lp);
+        let comp = d2.compensator.as_ref();
+        let mut freqs = vec![DEFAULT_CROSS_ERROR_AT_HZ];
+        if req.cross_error_at_hz != DEFAULT_CROSS_ERROR_AT_HZ {
+            freqs.push(req.cross_error_at_hz);
+        }
+        let m = analysis::verify(&rs, comp, &freqs);
+        let chk = checks::check(&req, &rs, comp, &m);
+        let text = if json {
+            let v = report::verify_json(&d2, &m, &chk);
+            let mut s = serde_json::to_string_pretty(&v).expect("JSON without NaN");
+            s.push('\n');
+            s
+        } else {
+            report::verify_text(&d2, &m, &chk)
+        };
+        (text, checks::all_met(&chk))
+    });
+    match result {
+        Ok((text, met)) => {
+            print!("{text}");
+            ExitCode::from(if met { EXIT_OK } else { EXIT_NOT_MET })
+        }
+        Err(e) => input_error(&e),
+    }
+}
+
+fn run_catalog(json: bool) -> ExitCode {
+    let t = report::catalog_table();
+    if json {
+        match serde_json::to_string_pretty(&t.json()) {
+            Ok(s) => println!("{s}"),
+            Err(e) => {
+                eprintln!("error: {e}");
+                return ExitCode::from(EXIT_INPUT);
+            }
+        }
+    } else {
+        print!("{}", t.text());
+    }
+    ExitCode::from(EXIT_OK)
+}
+
+fn run_paper(out: &Path) -> ExitCode {
+    let p = paper::reproduce();
+    match p.write(out) {
+        Ok(files) => {
+            for f in files {
+                println!("wrote {}", f.display());
+            }
+            ExitCode::from(EXIT_OK)
+        }
+        Err(e) => {
+            eprintln!("error: {}: {e}", out.display());
+            ExitCode::from(EXIT_INPUT)
+        }
+    }
+}

@@ -169,7 +169,10 @@ impl RateSensor {
         let (a, h) = (self.gyro.a, self.gyro.h);
         let (n, d) = (self.q_num(), self.q_den());
         let hsd_n = d.mul(&Poly::from_descending(&[h, 0.0])).add(&n);
-        Poly::monomial(4, a * a).mul(&d).mul(&d).add(&hsd_n.mul(&hsd_n))
+        Poly::monomial(4, a * a)
+            .mul(&d)
+            .mul(&d)
+            .add(&hsd_n.mul(&hsd_n))
     }
 
     /// Main channel w_x_meas/w_x as real polynomials: N_Q (A²s³ D_Q + H² s D_Q + H N_Q) / (H · char).

@@ -79,7 +79,13 @@ impl Poly {
         if self.c.len() == 1 {
             return Poly::from_ascending(&[0.0]);
         }
-        let v: Vec<f64> = self.c.iter().enumerate().skip(1).map(|(i, a)| i as f64 * a).collect();
+        let v: Vec<f64> = self
+            .c
+            .iter()
+            .enumerate()
+            .skip(1)
+            .map(|(i, a)| i as f64 * a)
+            .collect();
         Poly::from_ascending(&v)
     }
     /// Value and first derivative at s (Horner).
@@ -136,8 +142,7 @@ impl Poly {
                     break;
                 }
                 let next = r - v / dv;
-                if !next.re.is_finite() || !next.im.is_finite() || p.eval(next).norm() >= v.norm()
-                {
+                if !next.re.is_finite() || !next.im.is_finite() || p.eval(next).norm() >= v.norm() {
                     break;
                 }
                 r = next;
@@ -177,7 +182,9 @@ mod tests {
         assert!((r[1] + 1e2).norm() < 1e-8);
         let w = Complex64::new(-1e3, 1e8f64.sqrt() * (1.0 - 0.01f64).sqrt());
         assert!(r[2..].iter().any(|z| (z - w).norm() / w.norm() < 1e-10));
-        assert!(r[2..].iter().any(|z| (z - w.conj()).norm() / w.norm() < 1e-10));
+        assert!(r[2..]
+            .iter()
+            .any(|z| (z - w.conj()).norm() / w.norm() < 1e-10));
     }
 
     #[test]

@@ -4,7 +4,7 @@
 use crate::model::{Compensator, Gyro, LoopParams};
 
 /// Requirements on a closed loop. Every one is optional.
-#[derive(Debug, Clone, PartialEq, Default, serde::Serialize)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Requirements {
     /// Minimum -3 dB bandwidth of the main channel, Hz.
     pub bandwidth_hz: Option<f64>,
@@ -26,6 +26,22 @@ pub struct Requirements {
 }
 
 pub const DEFAULT_CROSS_ERROR_AT_HZ: f64 = 20.0;
+
+impl Default for Requirements {
+    /// No requirement; the cross-error frequency at its default, 20 Hz.
+    fn default() -> Self {
+        Self {
+            bandwidth_hz: None,
+            gain_margin_db: None,
+            phase_margin_deg: None,
+            cross_error_pct: None,
+            cross_error_at_hz: DEFAULT_CROSS_ERROR_AT_HZ,
+            cross_error_band_hz: None,
+            peak_db: None,
+            overshoot_pct: None,
+        }
+    }
+}
 
 /// Search bounds [min, max] for the loop parameters.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]

@@ -28,7 +28,11 @@ pub struct CatalogComparison {
 pub fn compare_catalog(spec: &Spec) -> Option<CatalogComparison> {
     catalog_loop(spec).map(|lp| {
         let rs = RateSensor::new(spec.gyro.clone(), lp);
-        let metrics = analysis::verify(&rs, None, &synthesis::cross_report_freqs(&spec.requirements));
+        let metrics = analysis::verify(
+            &rs,
+            None,
+            &synthesis::cross_report_freqs(&spec.requirements),
+        );
         let checks = checks::check(&spec.requirements, &rs, None, &metrics);
         CatalogComparison {
             lp,
@@ -112,7 +116,10 @@ fn requirements_json(r: &Requirements) -> Value {
     put("peak_db", r.peak_db);
     put("overshoot_pct", r.overshoot_pct);
     if let Some([a, b]) = r.cross_error_band_hz {
-        o.insert("cross_error_band_hz".into(), json!([report::num(a), report::num(b)]));
+        o.insert(
+            "cross_error_band_hz".into(),
+            json!([report::num(a), report::num(b)]),
+        );
     }
     Value::Object(o)
 }
@@ -463,7 +470,10 @@ pub fn report_md(spec: &Spec, spec_file: &str, r: &Synthesis) -> String {
 pub enum RunError {
     Input(crate::spec::InputError),
     /// The output folder or a file in it could not be written.
-    Output { path: String, error: std::io::Error },
+    Output {
+        path: String,
+        error: std::io::Error,
+    },
 }
 
 impl std::fmt::Display for RunError {

@@ -22,7 +22,7 @@ use crate::analysis;
 use crate::checks::{self, Check};
 use crate::model::{Gyro, LoopParams, RateSensor};
 use crate::poly::Poly;
-use crate::spec::{Objective, Requirements, Spec};
+use crate::spec::{Objective, Requirements, Spec, Tolerances};
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
     DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus,
@@ -61,7 +61,25 @@ pub struct Synthesis {
     /// Objective value of the design (the verifier's figure): percent, degrees or K.
     pub objective_value: f64,
     pub record: SearchRecord,
+    /// The decoupling compensator, when the spec asks for one.
+    pub compensator: Option<crate::compensator::CompensatorDesign>,
+    /// Worst cross error over the compensator band (Hz, percent) by the verifier: of the
+    /// loop alone, and of the compensated outputs.
+    pub band_cross: Option<BandCross>,
+    /// Worst case over the tolerance box, when the spec gives tolerances.
+    pub robust: Option<crate::robust::BoxWorst>,
 }
+
+/// Worst cross error over a band, loop alone and compensated: (frequency Hz, percent).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BandCross {
+    pub band_hz: [f64; 2],
+    pub loop_only: (f64, f64),
+    pub compensated: (f64, f64),
+}
+
+/// Samples per axis of the tolerance box in the final verification (9×9 for A and H).
+pub const BOX_SAMPLES_PER_AXIS: usize = 9;
 
 /// The requirement keys the optimizer constrains, in a fixed order.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -76,7 +94,8 @@ enum Req {
 
 /// The optimizer's own gridded evaluator (not the verifier).
 struct Evaluator<'a> {
-    gyro: &'a Gyro,
+    /// The plant set: (gyro, factor on K); the nominal plant alone without tolerances.
+    plants: Vec<(Gyro, f64)>,
     req: &'a Requirements,
     objective: Objective,
     /// rad/s, ascending.
@@ -86,6 +105,8 @@ struct Evaluator<'a> {
     /// Per-requirement tightening (in the requirement's unit) learnt from the verifier.
     tighten: [f64; 6],
     evaluations: usize,
+    /// A compensator will be designed: the cross requirement is not the loop's.
+    compensated: bool,
 }
 
 /// Gridded figures of one candidate.
@@ -98,6 +119,34 @@ struct Fast {
     peak_db: f64,
     cross_pct: f64,
     overshoot_pct: f64,
+}
+
+/// The plants a design must hold for: the nominal gyro, and with tolerances every corner
+/// of the box A·(1 ± A_pct), H·(1 ± H_pct), K·(1 ± K_pct) (zero tolerances add no corner).
+pub fn plant_set(g: &Gyro, tol: Option<&Tolerances>) -> Vec<(Gyro, f64)> {
+    let mut v = vec![(g.clone(), 1.0)];
+    let Some(t) = tol else { return v };
+    let levels = |pct: f64| -> Vec<f64> {
+        if pct > 0.0 {
+            vec![1.0 - pct / 100.0, 1.0 + pct / 100.0]
+        } else {
+            vec![1.0]
+        }
+    };
+    for &fa in &levels(t.a_pct) {
+        for &fh in &levels(t.h_pct) {
+            for &fk in &levels(t.k_pct) {
+                if fa == 1.0 && fh == 1.0 && fk == 1.0 {
+                    continue;
+                }
+                let mut c = g.clone();
+                c.a *= fa;
+                c.h *= fh;
+                v.push((c, fk));
+            }
+        }
+    }
+    v
 }
 
 /// Routh–Hurwitz test on the frequency-scaled real polynomial: all roots in the open LHP.
@@ -145,6 +194,7 @@ impl<'a> Evaluator<'a> {
     fn new(spec: &'a Spec, points_per_decade: f64) -> Self {
         let g = &spec.gyro;
         let b = &spec.search;
+        let plants = plant_set(g, spec.tolerances.as_ref());
         let nut = g.h / g.a;
         let lo = 0.2 * (1.0 / b.t1[1]).min(b.k[0] / g.h).min(1.0);
         let hi = 20.0 * (1.0 / b.t2[0]).max(nut).max(b.k[1] / g.h);
@@ -153,13 +203,19 @@ impl<'a> Evaluator<'a> {
         let mut grid: Vec<f64> = (0..n)
             .map(|i| lo * 10f64.powf(dec * i as f64 / (n - 1) as f64))
             .collect();
-        // The nutation resonance is narrow: cluster points within ±10 % of H/A.
-        for k in -60..=60 {
-            grid.push(nut * (1.0 + k as f64 * 0.1 / 60.0));
+        // The nutation resonance is narrow: cluster points within ±10 % of each plant's H/A.
+        for (pg, _) in &plants {
+            let nut = pg.h / pg.a;
+            for k in -60..=60 {
+                grid.push(nut * (1.0 + k as f64 * 0.1 / 60.0));
+            }
         }
-        for f in [spec.requirements.bandwidth_hz, Some(spec.requirements.cross_error_at_hz)]
-            .into_iter()
-            .flatten()
+        for f in [
+            spec.requirements.bandwidth_hz,
+            Some(spec.requirements.cross_error_at_hz),
+        ]
+        .into_iter()
+        .flatten()
         {
             grid.push(TWO_PI * f);
         }
@@ -177,30 +233,50 @@ impl<'a> Evaluator<'a> {
             None => vec![TWO_PI * r.cross_error_at_hz],
         };
         Self {
-            gyro: g,
+            plants,
             req: &spec.requirements,
             objective: spec.objective,
             grid,
             cross_w,
             tighten: [0.0; 6],
             evaluations: 0,
+            compensated: spec.compensator.is_some(),
         }
     }
 
-    fn sensor(&self, kp: f64, ki: f64, t2: f64) -> RateSensor {
-        RateSensor::new(
-            self.gyro.clone(),
-            LoopParams {
-                k: kp,
-                t1: kp / ki,
-                t2,
-            },
-        )
-    }
-
+    /// Worst case over the plant set.
     fn eval(&mut self, kp: f64, ki: f64, t2: f64) -> Fast {
         self.evaluations += 1;
-        let rs = self.sensor(kp, ki, t2);
+        let mut worst: Option<Fast> = None;
+        for i in 0..self.plants.len() {
+            let (g, kf) = &self.plants[i];
+            let rs = RateSensor::new(
+                g.clone(),
+                LoopParams {
+                    k: kp * kf,
+                    t1: kp / ki,
+                    t2,
+                },
+            );
+            let f = self.eval_one(&rs);
+            worst = Some(match worst {
+                None => f,
+                Some(w) => Fast {
+                    stable: w.stable && f.stable,
+                    gm_db: w.gm_db.min(f.gm_db),
+                    pm_deg: w.pm_deg.min(f.pm_deg),
+                    bw_hz: w.bw_hz.min(f.bw_hz),
+                    peak_db: w.peak_db.max(f.peak_db),
+                    cross_pct: w.cross_pct.max(f.cross_pct),
+                    overshoot_pct: w.overshoot_pct.max(f.overshoot_pct),
+                },
+            });
+        }
+        worst.expect("the plant set holds the nominal plant")
+    }
+
+    fn eval_one(&self, rs: &RateSensor) -> Fast {
+        let rs = rs.clone();
         let stable = hurwitz(&rs.characteristic_poly());
         let (mut gm, mut pm) = (f64::INFINITY, f64::INFINITY);
         let mut bw = f64::NAN;
@@ -276,7 +352,9 @@ impl<'a> Evaluator<'a> {
         if let Some(v) = r.peak_db {
             g.push((Req::Peak, (v - 0.01 - t[3] - f.peak_db) / 1.0));
         }
-        if let Some(v) = r.cross_error_pct {
+        // With a compensator the cross-error requirement is on the compensated outputs,
+        // designed after the loop; the loop itself is not held to it.
+        if let (Some(v), false) = (r.cross_error_pct, self.compensated) {
             g.push((Req::Cross, (v * (0.9995 - t[4]) / f.cross_pct).ln() / 0.1));
         }
         if let Some(v) = r.overshoot_pct {
@@ -360,7 +438,10 @@ fn lp_step(
     };
     for i in 0..m {
         // -(∇g_i·d) - s_i <= g_i
-        push(&[(0, -grad_g[i][0]), (1, -grad_g[i][1]), (2 + i, -1.0)], g[i]);
+        push(
+            &[(0, -grad_g[i][0]), (1, -grad_g[i][1]), (2 + i, -1.0)],
+            g[i],
+        );
         push(&[(2 + i, -1.0)], 0.0);
     }
     for j in 0..2 {
@@ -598,8 +679,7 @@ pub fn synthesize(spec: &Spec) -> Synthesis {
         let met = checks::all_met(&chk);
         // Did the optimizer believe this point feasible?
         let fast = ev.eval(lp.k, lp.k / lp.t1, t2);
-        let believed: bool =
-            fast.stable && ev.constraints(&fast).iter().all(|(_, v)| *v >= -1e-9);
+        let believed: bool = fast.stable && ev.constraints(&fast).iter().all(|(_, v)| *v >= -1e-9);
         result = Synthesis {
             lp,
             met,
@@ -607,6 +687,9 @@ pub fn synthesize(spec: &Spec) -> Synthesis {
             metrics,
             checks: chk,
             record: rec.clone(),
+            compensator: None,
+            band_cross: None,
+            robust: None,
         };
         if met || !believed || rec.grid_refinements >= 4 {
             break;
@@ -624,7 +707,11 @@ pub fn synthesize(spec: &Spec) -> Synthesis {
                 _ => continue,
             };
             let miss = c.value.map(|v| (v - c.limit).abs()).unwrap_or(0.0);
-            let rel = if matches!(idx, 2 | 4) { miss / c.limit } else { miss };
+            let rel = if matches!(idx, 2 | 4) {
+                miss / c.limit
+            } else {
+                miss
+            };
             ev.tighten[idx] += 2.0 * rel + 1e-4;
         }
         ppd *= 2.0;
@@ -643,6 +730,51 @@ pub fn synthesize(spec: &Spec) -> Synthesis {
         grid_points: ev.grid.len(),
         ..rec
     };
+    let plants: Vec<RateSensor> = plant_set(&spec.gyro, spec.tolerances.as_ref())
+        .into_iter()
+        .map(|(g, kf)| {
+            RateSensor::new(
+                g,
+                LoopParams {
+                    k: result.lp.k * kf,
+                    ..result.lp
+                },
+            )
+        })
+        .collect();
+    let rs = RateSensor::new(spec.gyro.clone(), result.lp);
+    if let Some(cs) = &spec.compensator {
+        // The compensator for the loop found, over the same plant set; then the verifier
+        // on the compensated outputs.
+        if let Some(d) = crate::compensator::design(&plants, cs) {
+            result.record.convex_solves += d.convex_solves;
+            let metrics = analysis::verify(&rs, Some(&d.c), &cross_hz);
+            result.checks = checks::check(&spec.requirements, &rs, Some(&d.c), &metrics);
+            result.met = checks::all_met(&result.checks);
+            result.band_cross = Some(BandCross {
+                band_hz: cs.band_hz,
+                loop_only: analysis::worst_cross_error_pct(&rs, None, cs.band_hz),
+                compensated: analysis::worst_cross_error_pct(&rs, Some(&d.c), cs.band_hz),
+            });
+            result.metrics = metrics;
+            result.compensator = Some(d);
+        } else {
+            result.met = false;
+        }
+    }
+    if let Some(tol) = &spec.tolerances {
+        let bw = crate::robust::box_worst(
+            &spec.gyro,
+            result.lp,
+            result.compensator.as_ref().map(|d| &d.c),
+            &spec.requirements,
+            tol,
+            BOX_SAMPLES_PER_AXIS,
+            spec.compensator.as_ref().map(|c| c.band_hz),
+        );
+        result.met &= checks::all_met(&bw.checks);
+        result.robust = Some(bw);
+    }
     result
 }
 

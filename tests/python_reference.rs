@@ -76,20 +76,29 @@ fn test_loops() -> Vec<(String, RateSensor)> {
             t1: rng.log_uniform(5e-4, 0.5),
             t2: rng.log_uniform(2e-5, 1e-2),
         };
-        out.push((format!("rand{i:02}-{}", e.gyro.name), RateSensor::new(e.gyro.clone(), lp)));
+        out.push((
+            format!("rand{i:02}-{}", e.gyro.name),
+            RateSensor::new(e.gyro.clone(), lp),
+        ));
     }
     out
 }
 
 fn env_or(key: &str, default: u64) -> u64 {
-    std::env::var(key).ok().and_then(|v| v.parse().ok()).unwrap_or(default)
+    std::env::var(key)
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default)
 }
 
 fn run_python(input: &Value) -> Value {
     let script = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/python/margins_ref.py");
     let mut cmd = Command::new("python3");
     cmd.arg(script);
-    if std::env::var("DTG_PY_NO_SCALE").map(|v| v == "1").unwrap_or(false) {
+    if std::env::var("DTG_PY_NO_SCALE")
+        .map(|v| v == "1")
+        .unwrap_or(false)
+    {
         cmd.arg("--no-scale");
     }
     let mut child = cmd
@@ -187,7 +196,8 @@ fn match_crossings(
                 stats.max_freq_rel = stats.max_freq_rel.max(rel);
                 if is_deg && d > stats.max_deg {
                     stats.max_deg = d;
-                    stats.worst_deg = format!("{id} at {w:.9e} rad/s (python {m:.6}, ours {m2:.6})");
+                    stats.worst_deg =
+                        format!("{id} at {w:.9e} rad/s (python {m:.6}, ours {m2:.6})");
                 } else if !is_deg && d > stats.max_db {
                     stats.max_db = d;
                     stats.worst_db = format!("{id} at {w:.9e} rad/s (python {m:.6}, ours {m2:.6})");
@@ -248,16 +258,19 @@ fn compare_aggregate(
                 ));
             }
         }
-        _ => stats
-            .failures
-            .push(format!("{id}: aggregated {what}: python {py:?} vs ours {ours:?}")),
+        _ => stats.failures.push(format!(
+            "{id}: aggregated {what}: python {py:?} vs ours {ours:?}"
+        )),
     }
 }
 
 fn compare_loop(id: &str, py: &Value, m: &Margins, stats: &mut Stats) {
     let two_pi = 2.0 * PI;
     // Gain crossings: (w, phase margin deg).
-    let py_g: Vec<(f64, f64)> = floats(py, "wgc").into_iter().zip(floats(py, "pm")).collect();
+    let py_g: Vec<(f64, f64)> = floats(py, "wgc")
+        .into_iter()
+        .zip(floats(py, "pm"))
+        .collect();
     let our_g: Vec<(f64, f64)> = m
         .gain_crossings
         .iter()
@@ -273,13 +286,47 @@ fn compare_loop(id: &str, py: &Value, m: &Margins, stats: &mut Stats) {
         .iter()
         .map(|c| (c.freq_hz * two_pi, c.gain_margin_db))
         .collect();
-    match_crossings(id, "gain crossing (pm deg)", &py_g, &our_g, &deg_diff, TOL_DEG, stats, true);
-    match_crossings(id, "phase crossing (gm dB)", &py_p, &our_p, &|a, b| a - b, TOL_DB, stats, false);
+    match_crossings(
+        id,
+        "gain crossing (pm deg)",
+        &py_g,
+        &our_g,
+        &deg_diff,
+        TOL_DEG,
+        stats,
+        true,
+    );
+    match_crossings(
+        id,
+        "phase crossing (gm dB)",
+        &py_p,
+        &our_p,
+        &|a, b| a - b,
+        TOL_DB,
+        stats,
+        false,
+    );
     // Aggregated by the DESIGN.md rule, from python's lists.
     let py_pm = py_g.iter().map(|c| c.1.abs()).min_by(f64::total_cmp);
     let py_gm = py_p.iter().map(|c| c.1.abs()).min_by(f64::total_cmp);
-    compare_aggregate(id, "gain margin dB", py_gm, m.gain_margin_db, TOL_DB, stats, false);
-    compare_aggregate(id, "phase margin deg", py_pm, m.phase_margin_deg, TOL_DEG, stats, true);
+    compare_aggregate(
+        id,
+        "gain margin dB",
+        py_gm,
+        m.gain_margin_db,
+        TOL_DB,
+        stats,
+        false,
+    );
+    compare_aggregate(
+        id,
+        "phase margin deg",
+        py_pm,
+        m.phase_margin_deg,
+        TOL_DEG,
+        stats,
+        true,
+    );
 }
 
 /// Compare every loop with python-control; prints one line a loop and the summary.
@@ -292,7 +339,11 @@ fn compare_with_python(loops: &[(String, RateSensor)]) -> (Stats, usize, usize) 
         let (num, den) = rs.loop_at_a_time_tf();
         let sum = num.add(&den).descending();
         let chr = rs.characteristic_poly().descending();
-        assert_eq!(sum.len(), chr.len(), "{id}: degree of num+den vs characteristic_poly");
+        assert_eq!(
+            sum.len(),
+            chr.len(),
+            "{id}: degree of num+den vs characteristic_poly"
+        );
         let big = chr.iter().fold(0.0f64, |a, &c| a.max(c.abs()));
         for (k, (a, b)) in sum.iter().zip(&chr).enumerate() {
             // Coefficient-wise, relative to the coefficient itself (they span decades).
@@ -317,8 +368,13 @@ fn compare_with_python(loops: &[(String, RateSensor)]) -> (Stats, usize, usize) 
         std::fs::write(format!("{prefix}.out.json"), out.to_string()).unwrap();
     }
     let versions = &out["versions"];
-    eprintln!("python reference: {versions} (frequency-scaled: {})", out["scaled"]);
-    let results = out["loops"].as_array().expect("loops in the script's output");
+    eprintln!(
+        "python reference: {versions} (frequency-scaled: {})",
+        out["scaled"]
+    );
+    let results = out["loops"]
+        .as_array()
+        .expect("loops in the script's output");
     assert_eq!(results.len(), loops.len());
 
     let mut stats = Stats::default();
@@ -328,7 +384,11 @@ fn compare_with_python(loops: &[(String, RateSensor)]) -> (Stats, usize, usize) 
         let metrics = analysis::verify(rs, None, &[20.0]);
         let ours_stable = metrics.stable;
         let py_stable = py["stable"].as_bool().unwrap();
-        let our_max_re = metrics.poles.iter().map(|p| p.re).fold(f64::NEG_INFINITY, f64::max);
+        let our_max_re = metrics
+            .poles
+            .iter()
+            .map(|p| p.re)
+            .fold(f64::NEG_INFINITY, f64::max);
         if ours_stable != py_stable {
             stats.failures.push(format!(
                 "{id}: stability: ours {ours_stable} (max Re {our_max_re:e}) vs numpy \
@@ -392,7 +452,10 @@ fn loop_at_a_time_margins_agree_with_python_control() {
         stats.failures.len(),
         stats.failures.join("\n")
     );
-    assert!(n_stable >= 5 && n_unstable >= 5, "need >= 5 stable and >= 5 unstable loops: {n_stable} / {n_unstable}");
+    assert!(
+        n_stable >= 5 && n_unstable >= 5,
+        "need >= 5 stable and >= 5 unstable loops: {n_stable} / {n_unstable}"
+    );
 }
 
 /// Loops (from DTG_PY_RANDOM=600 with DTG_PY_SEED=1 and 2) where python-control finds a
@@ -406,19 +469,52 @@ fn loop_at_a_time_margins_agree_with_python_control() {
 #[test]
 fn known_missed_close_gain_crossing_pairs() {
     let cases: [(&str, f64, f64, f64); 6] = [
-        ("GVK-3", 22.85512439228532, 0.0037136544104027086, 9.023115532440831e-05), // unstable
-        ("GVK-6", 38.48974187673553, 0.0011107483678894695, 0.0008258087060683175), // unstable
-        ("GVK-3", 25.446897489496518, 0.056832367729365035, 0.0007336563666740921), // unstable
-        ("GVK-3", 19.31719046415434, 0.02562131521960547, 0.0014037110127470595), // stable
-        ("MG-4", 1.072168112700035, 0.03492036430517089, 0.0018230042390716872), // stable
-        ("KIND 05-91", 14.349531424236655, 0.21053259878490335, 0.0010186712986357286), // unstable
+        (
+            "GVK-3",
+            22.85512439228532,
+            0.0037136544104027086,
+            9.023115532440831e-05,
+        ), // unstable
+        (
+            "GVK-6",
+            38.48974187673553,
+            0.0011107483678894695,
+            0.0008258087060683175,
+        ), // unstable
+        (
+            "GVK-3",
+            25.446897489496518,
+            0.056832367729365035,
+            0.0007336563666740921,
+        ), // unstable
+        (
+            "GVK-3",
+            19.31719046415434,
+            0.02562131521960547,
+            0.0014037110127470595,
+        ), // stable
+        (
+            "MG-4",
+            1.072168112700035,
+            0.03492036430517089,
+            0.0018230042390716872,
+        ), // stable
+        (
+            "KIND 05-91",
+            14.349531424236655,
+            0.21053259878490335,
+            0.0010186712986357286,
+        ), // unstable
     ];
     let loops: Vec<(String, RateSensor)> = cases
         .iter()
         .enumerate()
         .map(|(i, &(name, k, t1, t2))| {
             let e = catalog::find(name).unwrap();
-            (format!("bug{i}-{name}"), RateSensor::new(e.gyro, LoopParams { k, t1, t2 }))
+            (
+                format!("bug{i}-{name}"),
+                RateSensor::new(e.gyro, LoopParams { k, t1, t2 }),
+            )
         })
         .collect();
     let (stats, _, _) = compare_with_python(&loops);

@@ -61,11 +61,20 @@ fn assert_not_worse(s: &Spec, n: [usize; 3]) {
         "{} {:?}: optimizer {:.6} at {:?} ({} LPs) | brute force {:.6} at {:?}",
         s.gyro.name, s.objective, r.objective_value, r.lp, r.record.convex_solves, bf.0, bf.1
     );
-    assert!(r.met, "optimizer returned a design the verifier rejects: {:?}", r.checks);
+    assert!(
+        r.met,
+        "optimizer returned a design the verifier rejects: {:?}",
+        r.checks
+    );
     // The verifier, called afresh on the returned loop, agrees.
     let rs = RateSensor::new(s.gyro.clone(), r.lp);
     let m = analysis::verify(&rs, None, &synthesis::cross_report_freqs(&s.requirements));
-    assert!(checks::all_met(&checks::check(&s.requirements, &rs, None, &m)));
+    assert!(checks::all_met(&checks::check(
+        &s.requirements,
+        &rs,
+        None,
+        &m
+    )));
     match s.objective {
         Objective::MaxPhaseMargin => assert!(
             r.objective_value >= 0.99 * bf.0,
@@ -96,7 +105,10 @@ fn mg4_req() -> Requirements {
 
 #[test]
 fn mg4_min_cross_error_vs_brute_force() {
-    assert_not_worse(&spec("MG-4", mg4_req(), Objective::MinCrossError), [30, 22, 12]);
+    assert_not_worse(
+        &spec("MG-4", mg4_req(), Objective::MinCrossError),
+        [30, 22, 12],
+    );
 }
 
 #[test]
@@ -106,7 +118,10 @@ fn mg4_min_gain_vs_brute_force() {
 
 #[test]
 fn mg4_max_phase_margin_vs_brute_force() {
-    assert_not_worse(&spec("MG-4", mg4_req(), Objective::MaxPhaseMargin), [30, 22, 12]);
+    assert_not_worse(
+        &spec("MG-4", mg4_req(), Objective::MaxPhaseMargin),
+        [30, 22, 12],
+    );
 }
 
 #[test]

@@ -1,0 +1,342 @@
+//! Requirement checks: each requirement present in a [`Requirements`] compared with the
+//! verifier's [`Metrics`], plus the implicit stability check.
+//!
+//! Conventions (also in README.md):
+//! - `stable` (always checked): every closed-loop pole (root of the characteristic
+//!   polynomial) has a negative real part; the value is max Re p, 1/s.
+//! - `bandwidth_hz` (min): the -3 dB bandwidth of the main channel. If |main| never falls
+//!   below 1/√2 within the verifier's search range, the bandwidth is "above range": the
+//!   check is met and its value is the upper end of the range.
+//! - `gain_margin_db`, `phase_margin_deg` (min): loop-at-a-time (classical) margins, the
+//!   minimum over every crossing. No crossover at all means an infinite margin: the check
+//!   is met and its value is None (null in JSON).
+//! - `cross_error_pct` (max): |cross| in percent of the input rate at `cross_error_at_hz`,
+//!   or the worst over `cross_error_band_hz` when a band is given.
+//! - `peak_db` (max), `overshoot_pct` (max): main-channel peak and step overshoot.
+//!
+//! With a compensator every channel figure is of the compensated outputs.
+
+use crate::analysis::{self, Metrics};
+use crate::model::{Compensator, RateSensor};
+use crate::spec::Requirements;
+use num_complex::Complex64;
+use std::f64::consts::PI;
+
+/// Whether a requirement is a lower (`Min`) or an upper (`Max`) bound.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Kind {
+    Min,
+    Max,
+}
+
+impl Kind {
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            Kind::Min => "min",
+            Kind::Max => "max",
+        }
+    }
+}
+
+/// One requirement compared with its metric.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Check {
+    /// Requirement key as in the spec (`bandwidth_hz`, ...), or `stable`.
+    pub requirement: String,
+    pub kind: Kind,
+    pub limit: f64,
+    /// The metric; None where it does not exist (no crossover: infinite margin; no
+    /// bandwidth found).
+    pub value: Option<f64>,
+    pub met: bool,
+    pub unit: String,
+    /// How the value was obtained where that is not obvious (frequency, band, "above range").
+    pub note: String,
+}
+
+/// Main and cross of the user's outputs at f (Hz): compensated if there is a compensator.
+fn outputs_hz(rs: &RateSensor, comp: Option<&Compensator>, f_hz: f64) -> (Complex64, Complex64) {
+    analysis::outputs_at(rs, comp, 2.0 * PI * f_hz)
+}
+
+/// Cross error (percent of the input rate) at `f_hz` of the outputs: from the metrics when
+/// the verifier evaluated that frequency, else evaluated from the model.
+pub fn cross_error_at(rs: &RateSensor, comp: Option<&Compensator>, m: &Metrics, f_hz: f64) -> f64 {
+    m.outputs()
+        .cross_error_pct
+        .iter()
+        .find(|(f, _)| *f == f_hz)
+        .map(|&(_, v)| v)
+        .unwrap_or_else(|| 100.0 * outputs_hz(rs, comp, f_hz).1.norm())
+}
+
+/// Bandwidth of the outputs as checked: (value, above_range). `above_range` is true when
+/// |main| stays above 1/√2 up to the top of the search range (value: that top, Hz).
+pub fn bandwidth_value(
+    rs: &RateSensor,
+    comp: Option<&Compensator>,
+    m: &Metrics,
+) -> (Option<f64>, bool) {
+    match m.outputs().bandwidth_hz {
+        Some(b) => (Some(b), false),
+        None => {
+            let top = m.freq_range_hz[1];
+            let main_top = outputs_hz(rs, comp, top).0.norm();
+            if main_top.is_finite() && main_top >= std::f64::consts::FRAC_1_SQRT_2 {
+                (Some(top), true)
+            } else {
+                (None, false)
+            }
+        }
+    }
+}
+
+fn fmt_hz(f: f64) -> String {
+    format!("{f}")
+}
+
+/// One check per requirement present, after the implicit `stable` check.
+pub fn check(
+    req: &Requirements,
+    rs: &RateSensor,
+    comp: Option<&Compensator>,
+    m: &Metrics,
+) -> Vec<Check> {
+    let mut out = Vec::new();
+    let max_re = m
+        .poles
+        .iter()
+        .map(|p| p.re)
+        .fold(f64::NEG_INFINITY, f64::max);
+    let max_re = if m.poles.is_empty() {
+        None
+    } else {
+        Some(max_re)
+    };
+    out.push(Check {
+        requirement: "stable".into(),
+        kind: Kind::Max,
+        limit: 0.0,
+        value: max_re,
+        met: m.stable,
+        unit: "1/s".into(),
+        note: "max real part of the closed-loop poles; stable if < 0".into(),
+    });
+    let outs = m.outputs();
+    let which = if comp.is_some() {
+        "compensated outputs"
+    } else {
+        "loop outputs"
+    };
+
+    if let Some(limit) = req.bandwidth_hz {
+        let (value, above) = bandwidth_value(rs, comp, m);
+        let met = match value {
+            Some(v) => above || v >= limit,
+            None => false,
+        };
+        let note = if above {
+            format!("-3 dB of the main channel ({which}); above the search range: value is its top")
+        } else if value.is_none() {
+            format!("-3 dB of the main channel ({which}); not found")
+        } else {
+            format!("-3 dB of the main channel ({which})")
+        };
+        out.push(Check {
+            requirement: "bandwidth_hz".into(),
+            kind: Kind::Min,
+            limit,
+            value,
+            met,
+            unit: "Hz".into(),
+            note,
+        });
+    }
+    let lat = &m.loop_at_a_time;
+    if let Some(limit) = req.gain_margin_db {
+        let (met, note) = match (lat.gain_margin_db, lat.gain_margin_hz) {
+            (Some(v), Some(f)) => (
+                v >= limit,
+                format!(
+                    "loop-at-a-time, minimum over phase crossovers, at {} Hz",
+                    sig(f)
+                ),
+            ),
+            (Some(v), None) => (v >= limit, "loop-at-a-time".to_string()),
+            (None, _) => (
+                true,
+                "loop-at-a-time; no phase crossover: infinite".to_string(),
+            ),
+        };
+        out.push(Check {
+            requirement: "gain_margin_db".into(),
+            kind: Kind::Min,
+            limit,
+            value: lat.gain_margin_db,
+            met,
+            unit: "dB".into(),
+            note,
+        });
+    }
+    if let Some(limit) = req.phase_margin_deg {
+        let (met, note) = match (lat.phase_margin_deg, lat.phase_margin_hz) {
+            (Some(v), Some(f)) => (
+                v >= limit,
+                format!(
+                    "loop-at-a-time, minimum over gain crossovers, at {} Hz",
+                    sig(f)
+                ),
+            ),
+            (Some(v), None) => (v >= limit, "loop-at-a-time".to_string()),
+            (None, _) => (
+                true,
+                "loop-at-a-time; no gain crossover: infinite".to_string(),
+            ),
+        };
+        out.push(Check {
+            requirement: "phase_margin_deg".into(),
+            kind: Kind::Min,
+            limit,
+            value: lat.phase_margin_deg,
+            met,
+            unit: "deg".into(),
+            note,
+        });
+    }
+    if let Some(limit) = req.cross_error_pct {
+        let (value, note) = match req.cross_error_band_hz {
+            Some(band) => {
+                let (f, v) = analysis::worst_cross_error_pct(rs, comp, band);
+                (
+                    v,
+                    format!(
+                        "worst over [{}, {}] Hz, at {} Hz ({which})",
+                        fmt_hz(band[0]),
+                        fmt_hz(band[1]),
+                        sig(f)
+                    ),
+                )
+            }
+            None => (
+                cross_error_at(rs, comp, m, req.cross_error_at_hz),
+                format!("at {} Hz ({which})", fmt_hz(req.cross_error_at_hz)),
+            ),
+        };
+        out.push(Check {
+            requirement: "cross_error_pct".into(),
+            kind: Kind::Max,
+            limit,
+            value: Some(value),
+            met: value.is_finite() && value <= limit,
+            unit: "%".into(),
+            note,
+        });
+    }
+    if let Some(limit) = req.peak_db {
+        let v = outs.peak_db;
+        out.push(Check {
+            requirement: "peak_db".into(),
+            kind: Kind::Max,
+            limit,
+            value: Some(v),
+            met: v.is_finite() && v <= limit,
+            unit: "dB".into(),
+            note: format!("max |main| ({which}), at {} Hz", sig(outs.peak_hz)),
+        });
+    }
+    if let Some(limit) = req.overshoot_pct {
+        let v = outs.step.overshoot_pct;
+        out.push(Check {
+            requirement: "overshoot_pct".into(),
+            kind: Kind::Max,
+            limit,
+            value: Some(v),
+            met: m.stable && v.is_finite() && v <= limit,
+            unit: "%".into(),
+            note: format!("main-channel unit step ({which})"),
+        });
+    }
+    out
+}
+
+/// True if every check is met.
+pub fn all_met(checks: &[Check]) -> bool {
+    checks.iter().all(|c| c.met)
+}
+
+/// Four significant digits, deterministic (used in notes).
+fn sig(x: f64) -> String {
+    crate::report::sig(x, 4)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::catalog;
+    use crate::spec::DEFAULT_CROSS_ERROR_AT_HZ;
+
+    fn mg4() -> RateSensor {
+        let e = catalog::find("MG-4").unwrap();
+        RateSensor::new(e.gyro, e.lp)
+    }
+
+    #[test]
+    fn stable_check_always_present_and_requirements_in_order() {
+        let rs = mg4();
+        let m = analysis::verify(&rs, None, &[20.0]);
+        let req = Requirements {
+            cross_error_at_hz: DEFAULT_CROSS_ERROR_AT_HZ,
+            ..Requirements::default()
+        };
+        let c = check(&req, &rs, None, &m);
+        assert_eq!(c.len(), 1);
+        assert_eq!(c[0].requirement, "stable");
+        assert!(c[0].met);
+        let req = Requirements {
+            bandwidth_hz: Some(1.0),
+            gain_margin_db: Some(1.0),
+            phase_margin_deg: Some(1.0),
+            cross_error_pct: Some(50.0),
+            cross_error_at_hz: 20.0,
+            cross_error_band_hz: None,
+            peak_db: Some(20.0),
+            overshoot_pct: Some(500.0),
+        };
+        let c = check(&req, &rs, None, &m);
+        let names: Vec<_> = c.iter().map(|c| c.requirement.as_str()).collect();
+        assert_eq!(
+            names,
+            [
+                "stable",
+                "bandwidth_hz",
+                "gain_margin_db",
+                "phase_margin_deg",
+                "cross_error_pct",
+                "peak_db",
+                "overshoot_pct"
+            ]
+        );
+        assert!(all_met(&c));
+        // Cross error at 20 Hz comes from the metrics.
+        assert_eq!(c[4].value.unwrap(), m.loop_channels.cross_error_pct[0].1);
+    }
+
+    #[test]
+    fn tight_requirements_fail_and_band_is_worse_than_point() {
+        let rs = mg4();
+        let m = analysis::verify(&rs, None, &[20.0]);
+        let req = Requirements {
+            cross_error_pct: Some(1.0),
+            cross_error_at_hz: 20.0,
+            cross_error_band_hz: Some([0.0, 20.0]),
+            peak_db: Some(0.1),
+            ..Requirements::default()
+        };
+        let c = check(&req, &rs, None, &m);
+        assert!(!all_met(&c));
+        assert!(!c[1].met && !c[2].met);
+        // Worst over [0, 20] Hz >= the value at 20 Hz.
+        assert!(c[1].value.unwrap() >= m.loop_channels.cross_error_pct[0].1 - 1e-9);
+    }
+}

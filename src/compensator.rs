@@ -1,0 +1,288 @@
+//! Decoupling compensator design (issue 4): `x_c = x + C·y`, `y_c = y - C·x`.
+//!
+//! With the basis chosen here, C(s) = Σ β_k (τs)^k / (τs + 1)^n, the compensated cross
+//! channel `cross - C·main` and the main-channel change `C·cross` are affine in the
+//! numerator coefficients β, so for a fixed τ the design is an SOCP:
+//!
+//!   minimize t  subject to, at every design frequency of the band and for every plant,
+//!     |cross - C·main| <= t                         (worst compensated cross error)
+//!     |C·cross| <= tol · |main|                       (main channel within tolerance)
+//!   and at every frequency above the band          |C(jω)| <= 10^(max_gain_db/20).
+//!
+//! Why this basis: the denominator (τs + 1)^n is stable by construction and deg num <= n
+//! keeps C proper, so no design can be unstable or improper; the coefficients of (τs)^k
+//! are all of the order of |C| in the band, which keeps the SOCP well scaled. The leading
+//! term of the cross channel is about (A/H)·s (DESIGN.md), which β_1 ≈ A/(Hτ) captures; the
+//! higher terms fit the loop's own phase and magnitude through the band. τ, the one
+//! non-convex parameter, is searched by Brent's method (argmin) after a log scan.
+
+use crate::model::{Compensator, RateSensor};
+use crate::poly::Poly;
+use crate::spec::CompensatorSpec;
+use clarabel::algebra::CscMatrix;
+use clarabel::solver::{
+    DefaultSettingsBuilder, DefaultSolver, IPSolver, SecondOrderConeT, SolverStatus, SupportedConeT,
+};
+use num_complex::Complex64;
+use std::f64::consts::PI;
+
+/// A designed compensator and the design's own account of it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CompensatorDesign {
+    pub c: Compensator,
+    /// τ of the denominator (τs + 1)^n, s.
+    pub tau_s: f64,
+    /// Worst compensated cross error on the design grid over all plants, percent.
+    pub design_worst_pct: f64,
+    /// SOCPs solved by Clarabel.
+    pub convex_solves: usize,
+}
+
+/// Design frequencies of the band, rad/s (log-spaced; a band from 0 starts at hi/1000).
+fn band_grid(spec: &CompensatorSpec, n: usize) -> Vec<f64> {
+    let hi = spec.band_hz[1];
+    let lo = spec.band_hz[0].max(hi * 1e-3);
+    (0..n)
+        .map(|i| 2.0 * PI * lo * (hi / lo).powf(i as f64 / (n - 1) as f64))
+        .collect()
+}
+
+/// Frequencies above the band where |C| is bounded, rad/s: from the band edge to 10⁴ times it.
+fn high_grid(spec: &CompensatorSpec) -> Vec<f64> {
+    let hi = spec.band_hz[1];
+    (0..=40)
+        .map(|i| 2.0 * PI * hi * 10f64.powf(4.0 * i as f64 / 40.0))
+        .collect()
+}
+
+/// C(s) = Σ β_k (τs)^k / (τs + 1)^n as num/den in descending powers of s.
+pub fn from_basis(beta: &[f64], tau: f64) -> Compensator {
+    let n = beta.len() - 1;
+    let num_asc: Vec<f64> = beta
+        .iter()
+        .enumerate()
+        .map(|(k, b)| b * tau.powi(k as i32))
+        .collect();
+    let mut den = Poly::from_ascending(&[1.0]);
+    for _ in 0..n {
+        den = den.mul(&Poly::from_ascending(&[1.0, tau]));
+    }
+    let mut num = Poly::from_ascending(&num_asc).descending();
+    // Keep num's length n + 1 so that the coefficient lists line up with den's.
+    while num.len() < n + 1 {
+        num.insert(0, 0.0);
+    }
+    Compensator {
+        num,
+        den: den.descending(),
+    }
+}
+
+/// The SOCP at fixed τ. Returns (β, worst |cross - C main| on the grid in percent).
+fn solve_fixed_tau(
+    plants: &[RateSensor],
+    spec: &CompensatorSpec,
+    tau: f64,
+    convex_solves: &mut usize,
+) -> Option<(Vec<f64>, f64)> {
+    let n = spec.order;
+    let nv = n + 2; // β_0..β_n, t
+    let it = n + 1;
+    let band = band_grid(spec, 60);
+    let high = high_grid(spec);
+    let g_max = 10f64.powf(spec.max_gain_db / 20.0);
+    let tol = spec.main_tolerance_pct / 100.0;
+    let (mut ri, mut ci, mut vv, mut b) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let mut cones: Vec<SupportedConeT<f64>> = Vec::new();
+    let mut row = 0usize;
+    // One SOC(3): s = b - A x with s0 >= |(s1, s2)|.
+    let mut soc =
+        |s0: (f64, &[(usize, f64)]), s1: (f64, Vec<(usize, f64)>), s2: (f64, Vec<(usize, f64)>)| {
+            for (k, (rhs, entries)) in [(s0.0, s0.1.to_vec()), s1, s2].into_iter().enumerate() {
+                for (c, v) in entries {
+                    ri.push(row + k);
+                    ci.push(c);
+                    vv.push(-v);
+                }
+                b.push(rhs);
+            }
+            row += 3;
+            cones.push(SecondOrderConeT(3));
+        };
+    for rs in plants {
+        for &w in &band {
+            let s = Complex64::new(0.0, w);
+            let ch = rs.channels(s);
+            let den = (tau * s + 1.0).powi(n as i32);
+            let basis: Vec<Complex64> = (0..=n).map(|k| (tau * s).powi(k as i32) / den).collect();
+            // r = cross - Σ β_k basis_k main
+            let re: Vec<(usize, f64)> = (0..=n).map(|k| (k, -(basis[k] * ch.main).re)).collect();
+            let im: Vec<(usize, f64)> = (0..=n).map(|k| (k, -(basis[k] * ch.main).im)).collect();
+            soc((0.0, &[(it, 1.0)]), (ch.cross.re, re), (ch.cross.im, im));
+            // |Σ β_k basis_k cross| <= tol |main|
+            let re: Vec<(usize, f64)> = (0..=n).map(|k| (k, (basis[k] * ch.cross).re)).collect();
+            let im: Vec<(usize, f64)> = (0..=n).map(|k| (k, (basis[k] * ch.cross).im)).collect();
+            soc((tol * ch.main.norm(), &[]), (0.0, re), (0.0, im));
+        }
+    }
+    for &w in &high {
+        let s = Complex64::new(0.0, w);
+        let den = (tau * s + 1.0).powi(n as i32);
+        let re: Vec<(usize, f64)> = (0..=n)
+            .map(|k| (k, ((tau * s).powi(k as i32) / den).re))
+            .collect();
+        let im: Vec<(usize, f64)> = (0..=n)
+            .map(|k| (k, ((tau * s).powi(k as i32) / den).im))
+            .collect();
+        soc((g_max, &[]), (0.0, re), (0.0, im));
+    }
+    // |C(∞)| = |β_n| <= g_max
+    soc((g_max, &[]), (0.0, vec![(n, 1.0)]), (0.0, vec![]));
+    let a = CscMatrix::new_from_triplets(row, nv, ri, ci, vv);
+    let p = CscMatrix::<f64>::zeros((nv, nv));
+    let mut q = vec![0.0; nv];
+    q[it] = 1.0;
+    let settings = DefaultSettingsBuilder::default()
+        .verbose(false)
+        .max_iter(200)
+        .build()
+        .ok()?;
+    let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings).ok()?;
+    solver.solve();
+    *convex_solves += 1;
+    if !matches!(
+        solver.solution.status,
+        SolverStatus::Solved | SolverStatus::AlmostSolved
+    ) {
+        return None;
+    }
+    let x = &solver.solution.x;
+    Some((x[..=n].to_vec(), 100.0 * x[it]))
+}
+
+/// Design C for a set of plants (the nominal one first). τ is scanned over
+/// [1/(2π·10⁴·hi), 1/(2π·0.1·hi)] and refined by Brent's method (argmin).
+pub fn design(plants: &[RateSensor], spec: &CompensatorSpec) -> Option<CompensatorDesign> {
+    let hi = spec.band_hz[1];
+    let (lt_lo, lt_hi) = (
+        (1.0 / (2.0 * PI * 1e4 * hi)).ln(),
+        (1.0 / (2.0 * PI * 0.1 * hi)).ln(),
+    );
+    let solves = std::cell::Cell::new(0usize);
+    let eval = |lt: f64| -> f64 {
+        let mut c = solves.get();
+        let r = solve_fixed_tau(plants, spec, lt.exp(), &mut c);
+        solves.set(c);
+        r.map(|x| x.1).unwrap_or(f64::INFINITY)
+    };
+    let n_scan = 13;
+    let pts: Vec<f64> = (0..n_scan)
+        .map(|i| lt_lo + (lt_hi - lt_lo) * i as f64 / (n_scan - 1) as f64)
+        .collect();
+    let vals: Vec<f64> = pts.iter().map(|&p| eval(p)).collect();
+    let ib = (0..n_scan).min_by(|&i, &j| vals[i].total_cmp(&vals[j]))?;
+    if !vals[ib].is_finite() {
+        return None;
+    }
+    struct Tau<'f>(&'f dyn Fn(f64) -> f64);
+    impl argmin::core::CostFunction for Tau<'_> {
+        type Param = f64;
+        type Output = f64;
+        fn cost(&self, p: &f64) -> Result<f64, argmin::core::Error> {
+            Ok((self.0)(*p))
+        }
+    }
+    let (lo, hi_b) = (pts[ib.saturating_sub(1)], pts[(ib + 1).min(n_scan - 1)]);
+    let mut best_lt = pts[ib];
+    if hi_b > lo {
+        let solver = argmin::solver::brent::BrentOpt::new(lo, hi_b).set_tolerance(1e-4, 1e-6);
+        if let Ok(res) = argmin::core::Executor::new(Tau(&eval), solver)
+            .configure(|s| s.max_iters(30))
+            .run()
+        {
+            if let Some(p) = res.state().best_param {
+                if res.state().best_cost <= vals[ib] {
+                    best_lt = p;
+                }
+            }
+        }
+    }
+    let mut c = solves.get();
+    let (beta, worst) = solve_fixed_tau(plants, spec, best_lt.exp(), &mut c)?;
+    Some(CompensatorDesign {
+        c: from_basis(&beta, best_lt.exp()),
+        tau_s: best_lt.exp(),
+        design_worst_pct: worst,
+        convex_solves: c,
+    })
+}
+
+/// Tustin (bilinear) discretization at `sample_rate_hz`: s = 2 f_s (1 - z⁻¹)/(1 + z⁻¹).
+/// Returns (b, a), coefficients of z⁻ᵏ, k = 0..n, normalized so a[0] = 1:
+/// y[k] = Σ b_i x[k-i] - Σ_{i>=1} a_i y[k-i].
+pub fn tustin(c: &Compensator, sample_rate_hz: f64) -> (Vec<f64>, Vec<f64>) {
+    let num = Poly::from_descending(&c.num);
+    let den = Poly::from_descending(&c.den);
+    let n = num.degree().max(den.degree());
+    let k = 2.0 * sample_rate_hz;
+    // p(s) → Σ p_i k^i (1 - x)^i (1 + x)^(n-i), x = z⁻¹.
+    let map = |p: &Poly| -> Vec<f64> {
+        let mut acc = Poly::from_ascending(&[0.0]);
+        for (i, &a) in p.ascending().iter().enumerate() {
+            let mut term = Poly::from_ascending(&[a * k.powi(i as i32)]);
+            for _ in 0..i {
+                term = term.mul(&Poly::from_ascending(&[1.0, -1.0]));
+            }
+            for _ in 0..(n - i) {
+                term = term.mul(&Poly::from_ascending(&[1.0, 1.0]));
+            }
+            acc = acc.add(&term);
+        }
+        let mut v = acc.ascending().to_vec();
+        v.resize(n + 1, 0.0);
+        v
+    };
+    let (b, a) = (map(&num), map(&den));
+    let a0 = a[0];
+    (
+        b.iter().map(|x| x / a0).collect(),
+        a.iter().map(|x| x / a0).collect(),
+    )
+}
+
+/// Evaluate the discrete compensator at frequency f (Hz) for the given sample rate.
+pub fn eval_discrete(b: &[f64], a: &[f64], sample_rate_hz: f64, f_hz: f64) -> Complex64 {
+    let zinv = Complex64::from_polar(1.0, -2.0 * PI * f_hz / sample_rate_hz);
+    let ev = |c: &[f64]| {
+        c.iter()
+            .rev()
+            .fold(Complex64::new(0.0, 0.0), |acc, &x| acc * zinv + x)
+    };
+    ev(b) / ev(a)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tustin_by_hand_first_order() {
+        // C = 1/(τs + 1), τ = 1e-3, f_s = 1 kHz: s = 2000 (1 - x)/(1 + x)
+        // → (1 + x) / (τ·2000 (1 - x) + (1 + x)) = (1 + x)/(3 - x) → b = [1/3, 1/3], a = [1, -1/3].
+        let c = Compensator {
+            num: vec![0.0, 1.0],
+            den: vec![1e-3, 1.0],
+        };
+        let (b, a) = tustin(&c, 1000.0);
+        assert!((b[0] - 1.0 / 3.0).abs() < 1e-15 && (b[1] - 1.0 / 3.0).abs() < 1e-15);
+        assert!((a[0] - 1.0).abs() < 1e-15 && (a[1] + 1.0 / 3.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn basis_is_proper_and_stable() {
+        let c = from_basis(&[0.0, 0.2, -0.05], 1e-3);
+        assert_eq!(c.num.len(), 3);
+        assert_eq!(c.den, vec![1e-6, 2e-3, 1.0]);
+        assert!((c.num[0] + 0.05e-6).abs() < 1e-20 && (c.num[1] - 0.2e-3).abs() < 1e-18);
+    }
+}

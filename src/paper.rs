@@ -1,0 +1,809 @@
+//! Reproduction of the paper's cross-channel figures (Podchezertsev & Nguyen 2021):
+//! Fig. 4 (cross error vs frequency up to 20 Hz, MG-4 and GVK-16, w_x0 = 10 °/s), the
+//! 20 Hz values it quotes (MG-4 8.3 %, GVK-16 13.0 %) and the Fig. 2 statement (MG-4
+//! orthogonal-channel error 41.7 % at 70 Hz), set beside the model's values, with every
+//! difference investigated numerically. Nothing here tunes the model: each hypothesis is a
+//! different *reading* of what the paper computed, evaluated on Table 1 as printed.
+//!
+//! Everything written (`fig4_cross_error.csv`, `README.md`) is generated from computed
+//! values, deterministically, and written with [`crate::io::write_atomic`].
+
+use crate::analysis;
+use crate::catalog;
+use crate::model::{Gyro, LoopParams, RateSensor};
+use crate::report::{self, fixed, sig, CatalogTable};
+use num_complex::Complex64;
+use std::f64::consts::PI;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+/// The paper's input rate amplitude of Fig. 4, °/s.
+pub const W_X0_DPS: f64 = 10.0;
+/// The Fig. 2 condition: oscillation amplitude γ, degrees, and frequency, Hz.
+pub const FIG2_GAMMA_DEG: f64 = 0.16;
+pub const FIG2_FREQ_HZ: f64 = 10.0;
+
+/// One figure the paper reports.
+#[derive(Debug, Clone, Copy)]
+pub struct PaperFigure {
+    pub gyro: &'static str,
+    pub freq_hz: f64,
+    pub pct: f64,
+    pub source: &'static str,
+}
+
+/// The paper's reported cross-channel errors.
+pub const PAPER_FIGURES: [PaperFigure; 3] = [
+    PaperFigure {
+        gyro: "MG-4",
+        freq_hz: 20.0,
+        pct: 8.3,
+        source: "Fig. 4 / text",
+    },
+    PaperFigure {
+        gyro: "GVK-16",
+        freq_hz: 20.0,
+        pct: 13.0,
+        source: "Fig. 4 / text",
+    },
+    PaperFigure {
+        gyro: "MG-4",
+        freq_hz: 70.0,
+        pct: 41.7,
+        source: "Fig. 2 / text",
+    },
+];
+
+/// A reading of the paper's figure and its value for each of [`PAPER_FIGURES`].
+#[derive(Debug, Clone)]
+pub struct Hypothesis {
+    pub id: &'static str,
+    pub description: &'static str,
+    /// One value per paper figure, percent (None: not computable).
+    pub values: Vec<Option<f64>>,
+}
+
+/// A one-entry decade misprint of Table 1 (×10 or ×0.1) and the resulting values.
+#[derive(Debug, Clone)]
+pub struct Misprint {
+    pub parameter: &'static str,
+    pub factor: f64,
+    pub values: Vec<f64>,
+}
+
+/// Where the model's curve reaches a paper figure (plot read-off hypothesis).
+#[derive(Debug, Clone, Copy)]
+pub struct ReadOff {
+    /// Lowest frequency at which |cross| reaches the figure, Hz (None: never).
+    pub freq_hz: Option<f64>,
+    /// Global maximum of |cross| over the search range: (Hz, percent).
+    pub peak: (f64, f64),
+}
+
+/// Everything the reproduction computes.
+#[derive(Debug, Clone)]
+pub struct Paper {
+    /// (freq Hz, MG-4 %, GVK-16 %), 0.5 .. 20 Hz step 0.5.
+    pub fig4: Vec<(f64, f64, f64)>,
+    pub catalog: CatalogTable,
+    pub hypotheses: Vec<Hypothesis>,
+    pub misprints: Vec<Misprint>,
+    pub read_off: Vec<ReadOff>,
+    /// Absolute cross error at 20 Hz for w_x0 = 10 °/s, °/s (MG-4, GVK-16).
+    pub abs_error_dps_20hz: [f64; 2],
+    /// Percent at 20 Hz computed from absolute errors for several amplitudes:
+    /// (amplitude label, MG-4 %, GVK-16 %).
+    pub amplitude_check: Vec<(String, f64, f64)>,
+}
+
+fn sensor(name: &str) -> RateSensor {
+    let e = catalog::find(name).expect("catalog gyro");
+    RateSensor::new(e.gyro, e.lp)
+}
+
+fn with(gyro: &Gyro, lp: LoopParams) -> RateSensor {
+    RateSensor::new(gyro.clone(), lp)
+}
+
+/// |cross| at f, percent of the input rate.
+pub fn cross_pct(rs: &RateSensor, f_hz: f64) -> f64 {
+    100.0 * rs.channels_hz(f_hz).cross.norm()
+}
+
+/// Q with a single lag: K (T1 s + 1)/(T1 s (T2 s + 1)).
+fn single_lag_cross(rs: &RateSensor, f_hz: f64) -> f64 {
+    let (a, h) = (rs.gyro.a, rs.gyro.h);
+    let LoopParams { k, t1, t2 } = rs.lp;
+    let s = Complex64::new(0.0, 2.0 * PI * f_hz);
+    let q = k * (t1 * s + 1.0) / (t1 * s * (t2 * s + 1.0));
+    let d = a * a * s * s * s * s + (h * s + q) * (h * s + q);
+    100.0 * (q * q * a * s / (h * d)).norm()
+}
+
+/// Response of num/den to u = cos(ωt) from rest: max |y(t)| over [0, horizon].
+/// y(t) = Re(G(jω) e^{jωt}) + Σ r_i e^{p_i t}, r_i = num(p_i)/den'(p_i) · p_i/(p_i² + ω²).
+/// None if the partial fractions fail their check y(0) = 0 (near-repeated poles).
+pub fn max_from_rest(
+    num: &crate::poly::Poly,
+    den: &crate::poly::Poly,
+    f_hz: f64,
+    horizon_s: f64,
+) -> Option<f64> {
+    let w = 2.0 * PI * f_hz;
+    let jw = Complex64::new(0.0, w);
+    let g = num.eval(jw) / den.eval(jw);
+    let roots = den.roots();
+    let dd = den.derivative();
+    let res: Vec<Complex64> = roots
+        .iter()
+        .map(|&p| num.eval(p) / dd.eval(p) * p / (p * p + w * w))
+        .collect();
+    let y = |t: f64| -> f64 {
+        (g * Complex64::new(0.0, w * t).exp()).re
+            + roots
+                .iter()
+                .zip(&res)
+                .map(|(p, r)| (r * (p * t).exp()).re)
+                .sum::<f64>()
+    };
+    if !(y(0.0).abs() <= 1e-6 * g.norm().max(1e-12)) || roots.iter().any(|p| p.re >= 0.0) {
+        return None;
+    }
+    let fastest = roots
+        .iter()
+        .map(|p| p.norm() / (2.0 * PI))
+        .fold(f_hz, f64::max);
+    let n = ((horizon_s * fastest * 200.0).ceil() as usize).clamp(1000, 2_000_000);
+    let dt = horizon_s / n as f64;
+    Some((0..=n).map(|i| y(i as f64 * dt).abs()).fold(0.0, f64::max))
+}
+
+/// Lowest frequency where |cross| reaches `pct` (scan 0.01 Hz then bisection), and the
+/// global peak.
+fn read_off(rs: &RateSensor, pct: f64) -> ReadOff {
+    let top = analysis::search_range_rad_s(rs).1 / (2.0 * PI);
+    let (pf, pv) = analysis::worst_cross_error_pct(rs, None, [0.0, top]);
+    let mut freq = None;
+    if pv >= pct {
+        let step = 0.01;
+        let mut f0 = step;
+        let g = |f: f64| cross_pct(rs, f) - pct;
+        if g(f0) >= 0.0 {
+            freq = Some(f0);
+        } else {
+            while f0 < pf {
+                let f1 = f0 + step;
+                if g(f1) >= 0.0 {
+                    let (mut a, mut b) = (f0, f1);
+                    for _ in 0..60 {
+                        let mid = 0.5 * (a + b);
+                        if g(mid) >= 0.0 {
+                            b = mid;
+                        } else {
+                            a = mid;
+                        }
+                    }
+                    freq = Some(0.5 * (a + b));
+                    break;
+                }
+                f0 = f1;
+            }
+            if freq.is_none() {
+                freq = Some(pf);
+            }
+        }
+    }
+    ReadOff {
+        freq_hz: freq,
+        peak: (pf, pv),
+    }
+}
+
+/// Compute everything.
+pub fn reproduce() -> Paper {
+    let mg4 = sensor("MG-4");
+    let gvk16 = sensor("GVK-16");
+    let fig4 = (1..=40)
+        .map(|i| {
+            let f = 0.5 * i as f64;
+            (f, cross_pct(&mg4, f), cross_pct(&gvk16, f))
+        })
+        .collect();
+    let targets: Vec<(RateSensor, f64)> = PAPER_FIGURES
+        .iter()
+        .map(|p| (sensor(p.gyro), p.freq_hz))
+        .collect();
+    let each = |f: &dyn Fn(&RateSensor, f64) -> Option<f64>| -> Vec<Option<f64>> {
+        targets.iter().map(|(rs, fr)| f(rs, *fr)).collect()
+    };
+    let deg = PI / 180.0;
+    let hypotheses = vec![
+        Hypothesis {
+            id: "H0",
+            description: "model as printed (eqs. 3-4): |w_y_meas / w_x|, % of the input rate amplitude",
+            values: each(&|rs, f| Some(cross_pct(rs, f))),
+        },
+        Hypothesis {
+            id: "H1",
+            description: "relative to the measured (main-channel output) rate: |cross / main|",
+            values: each(&|rs, f| {
+                let c = rs.channels_hz(f);
+                Some(100.0 * (c.cross / c.main).norm())
+            }),
+        },
+        Hypothesis {
+            id: "H2",
+            description: "main-channel dynamic error |1 - main| (complex difference)",
+            values: each(&|rs, f| Some(100.0 * (1.0 - rs.channels_hz(f).main).norm())),
+        },
+        Hypothesis {
+            id: "H3",
+            description: "main-channel amplitude error | |main| - 1 |",
+            values: each(&|rs, f| Some(100.0 * (rs.channels_hz(f).main.norm() - 1.0).abs())),
+        },
+        Hypothesis {
+            id: "H4",
+            description: "total error vector sqrt(|1 - main|² + |cross|²)",
+            values: each(&|rs, f| {
+                let c = rs.channels_hz(f);
+                Some(100.0 * ((1.0 - c.main).norm().powi(2) + c.cross.norm_sqr()).sqrt())
+            }),
+        },
+        Hypothesis {
+            id: "H5",
+            description: "Fig. 2 condition held at every f: gamma = 0.16° (rate amplitude gamma·2πf), error in % of 10 °/s",
+            values: each(&|rs, f| {
+                Some(cross_pct(rs, f) * FIG2_GAMMA_DEG * 2.0 * PI * f / W_X0_DPS)
+            }),
+        },
+        Hypothesis {
+            id: "H6a",
+            description: "degrees/radians mix: error computed in rad/s, divided by w_x0 in °/s",
+            values: each(&|rs, f| Some(cross_pct(rs, f) * deg)),
+        },
+        Hypothesis {
+            id: "H6b",
+            description: "degrees/radians mix: error computed in °/s, divided by w_x0 in rad/s",
+            values: each(&|rs, f| Some(cross_pct(rs, f) / deg)),
+        },
+        Hypothesis {
+            id: "H7",
+            description: "frequency axis in rad/s labelled Hz: model at omega = 20 (70) rad/s",
+            values: each(&|rs, f| Some(cross_pct(rs, f / (2.0 * PI)))),
+        },
+        Hypothesis {
+            id: "H8",
+            description: "single lag in W: K(T1 s + 1)/(T1 s (T2 s + 1)) instead of (T2 s + 1)²",
+            values: each(&|rs, f| Some(single_lag_cross(rs, f))),
+        },
+        Hypothesis {
+            id: "H9",
+            description: "leading term of the cross channel A·omega/H (low-frequency approximation)",
+            values: each(&|rs, f| Some(100.0 * rs.gyro.a * 2.0 * PI * f / rs.gyro.h)),
+        },
+        Hypothesis {
+            id: "H10",
+            description: "time history from rest (as Fig. 2a): max |w_y_meas(t)| over 0..0.5 s, w_x = w_x0 cos(omega t)",
+            values: each(&|rs, f| {
+                let (n, d) = rs.cross_tf();
+                max_from_rest(&n, &d, f, 0.5).map(|v| 100.0 * v)
+            }),
+        },
+    ];
+
+    // Decade misprints of one Table 1 entry (K_as, K_amp, K_tq enter only through K).
+    let mut misprints = Vec::new();
+    for parameter in ["A", "H", "K", "T1", "T2"] {
+        for factor in [0.1, 10.0] {
+            let values = targets
+                .iter()
+                .map(|(rs, f)| {
+                    let mut g = rs.gyro.clone();
+                    let mut lp = rs.lp;
+                    match parameter {
+                        "A" => g.a *= factor,
+                        "H" => g.h *= factor,
+                        "K" => lp.k *= factor,
+                        "T1" => lp.t1 *= factor,
+                        _ => lp.t2 *= factor,
+                    }
+                    cross_pct(&with(&g, lp), *f)
+                })
+                .collect();
+            misprints.push(Misprint {
+                parameter,
+                factor,
+                values,
+            });
+        }
+    }
+    let read_off = PAPER_FIGURES
+        .iter()
+        .map(|p| read_off(&sensor(p.gyro), p.pct))
+        .collect();
+
+    let abs_mg4 = cross_pct(&mg4, 20.0) / 100.0 * W_X0_DPS;
+    let abs_gvk = cross_pct(&gvk16, 20.0) / 100.0 * W_X0_DPS;
+    // Percent from absolute errors for several input amplitudes (linear: all equal).
+    let mut amplitude_check = Vec::new();
+    for (label, w0_dps) in [
+        ("w_x0 = 10 °/s (Fig. 4)".to_string(), W_X0_DPS),
+        (
+            format!(
+                "w_x0 = gamma·omega, gamma = 0.16°, f = 10 Hz (Fig. 2): {} °/s",
+                sig(FIG2_GAMMA_DEG * 2.0 * PI * FIG2_FREQ_HZ, 4)
+            ),
+            FIG2_GAMMA_DEG * 2.0 * PI * FIG2_FREQ_HZ,
+        ),
+        ("w_x0 = 10 rad/s".to_string(), 10.0 / deg),
+        (
+            "w_x0 = measuring range (MG-4 150 °/s), gamma by eq. 6".to_string(),
+            150.0,
+        ),
+    ] {
+        let e1 = mg4.channels_hz(20.0).cross.norm() * w0_dps;
+        let e2 = gvk16.channels_hz(20.0).cross.norm() * w0_dps;
+        amplitude_check.push((label, 100.0 * e1 / w0_dps, 100.0 * e2 / w0_dps));
+    }
+
+    Paper {
+        fig4,
+        catalog: report::catalog_table(),
+        hypotheses,
+        misprints,
+        read_off,
+        abs_error_dps_20hz: [abs_mg4, abs_gvk],
+        amplitude_check,
+    }
+}
+
+/// Escape `|` for Markdown table cells and inline text.
+fn md_escape(s: &str) -> String {
+    s.replace('|', "\\|")
+}
+
+/// "reproduces" (rounds to the paper's one decimal), "close" (within 5 %), or "no".
+fn verdict(value: f64, paper: f64) -> &'static str {
+    if (value * 10.0).round() / 10.0 == paper {
+        "reproduces"
+    } else if ((value - paper) / paper).abs() <= 0.05 {
+        "close (≤5 %)"
+    } else {
+        "no"
+    }
+}
+
+fn rel_pct(value: f64, paper: f64) -> f64 {
+    100.0 * (value - paper) / paper
+}
+
+impl Paper {
+    /// `fig4_cross_error.csv`.
+    pub fn fig4_csv(&self) -> String {
+        let mut o = String::from("freq_hz,mg4_pct,gvk16_pct\n");
+        for &(f, a, b) in &self.fig4 {
+            let _ = writeln!(o, "{},{},{}", fixed(f, 1), fixed(a, 4), fixed(b, 4));
+        }
+        o
+    }
+
+    fn model_value(&self, i: usize) -> f64 {
+        self.hypotheses[0].values[i].unwrap_or(f64::NAN)
+    }
+
+    /// `README.md` of the results folder.
+    pub fn readme(&self) -> String {
+        let mut o = String::new();
+        let w = |o: &mut String, s: &str| {
+            let _ = writeln!(o, "{s}");
+        };
+        w(
+            &mut o,
+            "# Paper reproduction: cross-channel error of DTG rate sensors",
+        );
+        w(&mut o, "");
+        w(
+            &mut o,
+            "Generated by `dtg-synth paper --out results/paper` (src/paper.rs); every number \
+             below is computed, none is typed in. Do not edit by hand.",
+        );
+        w(&mut o, "");
+        w(
+            &mut o,
+            "Model: the paper's eqs. (1)-(4) with identical channels and the Table 1 loops as \
+             printed, W(s) = K (T1 s + 1)/(T1 s (T2 s + 1)²), K = K_as·K_amp·K_tq. The \
+             cross-channel error at f is |w_y_meas/w_x|(j2πf) in percent of the input rate \
+             amplitude w_x0.",
+        );
+        w(&mut o, "");
+        let _ = writeln!(
+            o,
+            "**Amplitude.** The paper uses w_x0 = {} °/s (Fig. 4; the bench amplitude is then \
+             gamma = w_x0/omega by eq. 6, e.g. {}° at 20 Hz). The model is linear, so the error \
+             in percent of the input rate does not depend on the amplitude: at 20 Hz the \
+             absolute error is {} °/s (MG-4) and {} °/s (GVK-16) for 10 °/s, and the percentage \
+             computed from absolute errors is the same for every amplitude:",
+            sig(W_X0_DPS, 3),
+            sig(W_X0_DPS / (2.0 * PI * 20.0) * 1.0, 3),
+            sig(self.abs_error_dps_20hz[0], 4),
+            sig(self.abs_error_dps_20hz[1], 4)
+        );
+        w(&mut o, "");
+        w(
+            &mut o,
+            "| input amplitude | MG-4 at 20 Hz, % | GVK-16 at 20 Hz, % |",
+        );
+        w(&mut o, "|---|---:|---:|");
+        for (label, a, b) in &self.amplitude_check {
+            let _ = writeln!(o, "| {label} | {} | {} |", fixed(*a, 3), fixed(*b, 3));
+        }
+        w(&mut o, "");
+        let fig2_rate = FIG2_GAMMA_DEG * 2.0 * PI * FIG2_FREQ_HZ;
+        let _ = writeln!(
+            o,
+            "The Fig. 2 condition (gamma = {}°, f = {} Hz) is a rate amplitude of {} °/s, i.e. \
+             the same 10 °/s as Fig. 4.",
+            sig(FIG2_GAMMA_DEG, 2),
+            sig(FIG2_FREQ_HZ, 2),
+            sig(fig2_rate, 4)
+        );
+        w(&mut o, "");
+
+        // Cross errors of the five gyros.
+        w(&mut o, "## Cross-channel error of the five catalog loops");
+        w(&mut o, "");
+        w(
+            &mut o,
+            "| gyro | at 20 Hz, % | at 70 Hz, % | maximum, % | at, Hz |",
+        );
+        w(&mut o, "|---|---:|---:|---:|---:|");
+        for r in &self.catalog.rows {
+            let top = analysis::search_range_rad_s(&r.rs).1 / (2.0 * PI);
+            let (pf, pv) = analysis::worst_cross_error_pct(&r.rs, None, [0.0, top]);
+            let _ = writeln!(
+                o,
+                "| {} | {} | {} | {} | {} |",
+                r.rs.gyro.name,
+                fixed(cross_pct(&r.rs, 20.0), 3),
+                fixed(cross_pct(&r.rs, 70.0), 3),
+                fixed(pv, 3),
+                sig(pf, 4)
+            );
+        }
+        w(&mut o, "");
+        w(
+            &mut o,
+            "Fig. 4 data (0.5 to 20 Hz, step 0.5 Hz, MG-4 and GVK-16): `fig4_cross_error.csv`.",
+        );
+        w(&mut o, "");
+
+        // Comparison.
+        w(&mut o, "## The paper's figures beside the model");
+        w(&mut o, "");
+        w(
+            &mut o,
+            "| figure | paper, % | model, % | difference, points | difference, % of paper |",
+        );
+        w(&mut o, "|---|---:|---:|---:|---:|");
+        for (i, p) in PAPER_FIGURES.iter().enumerate() {
+            let v = self.model_value(i);
+            let _ = writeln!(
+                o,
+                "| {} at {} Hz ({}) | {} | {} | {} | {} |",
+                p.gyro,
+                report::hz_key(p.freq_hz),
+                p.source,
+                fixed(p.pct, 1),
+                fixed(v, 3),
+                fixed(v - p.pct, 3),
+                fixed(rel_pct(v, p.pct), 1)
+            );
+        }
+        w(&mut o, "");
+        let r_mg = PAPER_FIGURES[0].pct / self.model_value(0);
+        let r_gvk = PAPER_FIGURES[1].pct / self.model_value(1);
+        let _ = writeln!(
+            o,
+            "A common factor (input amplitude, units, a normalization shared by both gyros) \
+             cannot explain the 20 Hz differences: the paper/model ratio is {} for MG-4 but {} \
+             for GVK-16.",
+            fixed(r_mg, 3),
+            fixed(r_gvk, 3)
+        );
+        w(&mut o, "");
+
+        // Hypotheses.
+        w(
+            &mut o,
+            "## Hypotheses, checked numerically (Table 1 as printed, no tuning)",
+        );
+        w(&mut o, "");
+        let mut hdr = String::from("| id | reading of the paper's figure |");
+        let mut sep = String::from("|---|---|");
+        for p in &PAPER_FIGURES {
+            let _ = write!(
+                hdr,
+                " {} {} Hz (paper {}) |",
+                p.gyro,
+                report::hz_key(p.freq_hz),
+                fixed(p.pct, 1)
+            );
+            sep.push_str("---:|");
+        }
+        w(&mut o, &hdr);
+        w(&mut o, &sep);
+        for h in &self.hypotheses {
+            let cells: Vec<String> = h
+                .values
+                .iter()
+                .zip(PAPER_FIGURES.iter())
+                .map(|(v, p)| match v {
+                    Some(v) => {
+                        let vd = verdict(*v, p.pct);
+                        if vd == "no" {
+                            fixed(*v, 3)
+                        } else {
+                            format!("**{}** ({vd})", fixed(*v, 3))
+                        }
+                    }
+                    None => "n/a".into(),
+                })
+                .collect();
+            let _ = writeln!(
+                o,
+                "| {} | {} | {} |",
+                h.id,
+                md_escape(h.description),
+                cells.join(" | ")
+            );
+        }
+        w(&mut o, "");
+        w(
+            &mut o,
+            "\"reproduces\": rounds to the paper's figure at its one decimal; \"close\": within \
+             5 % of it.",
+        );
+        w(&mut o, "");
+
+        // Read-off.
+        w(
+            &mut o,
+            "### Plot read-off: where the model's curve reaches the paper's figure",
+        );
+        w(&mut o, "");
+        w(
+            &mut o,
+            "| figure | model reaches it at, Hz | model maximum, % | at, Hz |",
+        );
+        w(&mut o, "|---|---:|---:|---:|");
+        for (p, r) in PAPER_FIGURES.iter().zip(&self.read_off) {
+            let _ = writeln!(
+                o,
+                "| {} {} % at {} Hz | {} | {} | {} |",
+                p.gyro,
+                fixed(p.pct, 1),
+                report::hz_key(p.freq_hz),
+                r.freq_hz
+                    .map(|f| fixed(f, 2))
+                    .unwrap_or_else(|| "never".into()),
+                fixed(r.peak.1, 3),
+                sig(r.peak.0, 4)
+            );
+        }
+        w(&mut o, "");
+
+        // Misprints.
+        w(
+            &mut o,
+            "### One decade misprint in Table 1 (one entry ×10 or ×0.1)",
+        );
+        w(&mut o, "");
+        w(
+            &mut o,
+            "K_as, K_amp and K_tq enter only through K = K_as·K_amp·K_tq, so one row covers all \
+             three. The entry is changed in the row of the gyro of each column.",
+        );
+        w(&mut o, "");
+        let mut hdr = String::from("| entry | factor |");
+        let mut sep = String::from("|---|---:|");
+        for p in &PAPER_FIGURES {
+            let _ = write!(
+                hdr,
+                " {} {} Hz (paper {}) |",
+                p.gyro,
+                report::hz_key(p.freq_hz),
+                fixed(p.pct, 1)
+            );
+            sep.push_str("---:|");
+        }
+        w(&mut o, &hdr);
+        w(&mut o, &sep);
+        for mp in &self.misprints {
+            let cells: Vec<String> = mp
+                .values
+                .iter()
+                .zip(PAPER_FIGURES.iter())
+                .map(|(v, p)| {
+                    let vd = verdict(*v, p.pct);
+                    if vd == "no" {
+                        fixed(*v, 3)
+                    } else {
+                        format!("**{}** ({vd})", fixed(*v, 3))
+                    }
+                })
+                .collect();
+            let _ = writeln!(
+                o,
+                "| {} | {} | {} |",
+                mp.parameter,
+                sig(mp.factor, 1),
+                cells.join(" | ")
+            );
+        }
+        w(&mut o, "");
+
+        // Findings, generated from the values.
+        w(&mut o, "## Findings");
+        w(&mut o, "");
+        for (i, p) in PAPER_FIGURES.iter().enumerate() {
+            let model = self.model_value(i);
+            let repro: Vec<&str> = self
+                .hypotheses
+                .iter()
+                .skip(1)
+                .filter(|h| h.values[i].is_some_and(|v| verdict(v, p.pct) == "reproduces"))
+                .map(|h| h.id)
+                .collect();
+            // Nearest alternative reading (H0, the model as printed, excluded).
+            let best = self
+                .hypotheses
+                .iter()
+                .skip(1)
+                .filter_map(|h| h.values[i].map(|v| (h, v)))
+                .min_by(|a, b| (a.1 - p.pct).abs().total_cmp(&(b.1 - p.pct).abs()))
+                .expect("hypotheses");
+            let mis: Vec<String> = self
+                .misprints
+                .iter()
+                .filter(|m| verdict(m.values[i], p.pct) == "reproduces")
+                .map(|m| format!("{} ×{}", m.parameter, sig(m.factor, 1)))
+                .collect();
+            let ro = &self.read_off[i];
+            let _ = write!(
+                o,
+                "- **{} at {} Hz, paper {} % ({})**: the model as printed gives {} % ({} % of \
+                 the paper's value{}). ",
+                p.gyro,
+                report::hz_key(p.freq_hz),
+                fixed(p.pct, 1),
+                p.source,
+                fixed(model, 2),
+                fixed(rel_pct(model, p.pct), 1),
+                match verdict(model, p.pct) {
+                    "no" => "",
+                    "reproduces" => ": reproduced",
+                    _ => ": within 5 %",
+                }
+            );
+            if repro.is_empty() {
+                let _ = write!(o, "No alternative reading reproduces it; ");
+            } else {
+                let _ = write!(
+                    o,
+                    "Reproduced by the alternative reading {}; ",
+                    repro.join(", ")
+                );
+            }
+            let _ = write!(
+                o,
+                "the nearest alternative is {} ({}: {} %{}). ",
+                best.0.id,
+                md_escape(best.0.description),
+                fixed(best.1, 2),
+                if verdict(best.1, p.pct) == "no" {
+                    String::new()
+                } else {
+                    format!(
+                        ", {} % from the paper's figure: a plausible reading",
+                        fixed(rel_pct(best.1, p.pct), 1)
+                    )
+                }
+            );
+            if mis.is_empty() {
+                let _ = write!(o, "No single decade misprint of Table 1 reproduces it. ");
+            } else {
+                let _ = write!(o, "A decade misprint would: {}. ", mis.join(", "));
+            }
+            match ro.freq_hz {
+                Some(f) => {
+                    let _ = writeln!(
+                        o,
+                        "The model's curve reaches {} % at {} Hz.",
+                        fixed(p.pct, 1),
+                        fixed(f, 2)
+                    );
+                }
+                None => {
+                    let _ = writeln!(
+                        o,
+                        "The model's cross error never reaches {} %: its maximum is {} % at {} Hz.",
+                        fixed(p.pct, 1),
+                        fixed(ro.peak.1, 2),
+                        sig(ro.peak.0, 4)
+                    );
+                }
+            }
+        }
+        w(&mut o, "");
+        w(
+            &mut o,
+            "The model is kept as printed: these differences are reported, not tuned away.",
+        );
+        w(&mut o, "");
+
+        w(&mut o, "## Catalog loops: metrics (dtg-synth catalog)");
+        w(&mut o, "");
+        o.push_str(&self.catalog.markdown());
+        o
+    }
+
+    /// Write `fig4_cross_error.csv` and `README.md` into `out` (created if missing). All
+    /// content is computed before the first file is written; each file is written
+    /// atomically.
+    pub fn write(&self, out: &Path) -> std::io::Result<Vec<PathBuf>> {
+        let files = [
+            ("fig4_cross_error.csv", self.fig4_csv()),
+            ("README.md", self.readme()),
+        ];
+        std::fs::create_dir_all(out)?;
+        let mut written = Vec::new();
+        for (name, text) in files {
+            let p = out.join(name);
+            crate::io::write_atomic(&p, text.as_bytes())?;
+            written.push(p);
+        }
+        Ok(written)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fig4_grid_and_model_values() {
+        let p = reproduce();
+        assert_eq!(p.fig4.len(), 40);
+        assert_eq!(p.fig4[0].0, 0.5);
+        assert_eq!(p.fig4[39].0, 20.0);
+        // Monotone growth up to 20 Hz (Fig. 4).
+        assert!(p
+            .fig4
+            .windows(2)
+            .all(|w| w[1].1 > w[0].1 && w[1].2 > w[0].2));
+        let mg4_20 = p.hypotheses[0].values[0].unwrap();
+        assert!((mg4_20 - 7.41).abs() < 0.01, "{mg4_20}");
+        // Linear model: the percentage is the same for every amplitude.
+        for (_, a, b) in &p.amplitude_check {
+            assert!((a - mg4_20).abs() < 1e-9);
+            assert!(b.is_finite());
+        }
+    }
+
+    #[test]
+    fn from_rest_matches_steady_state_when_transient_is_small() {
+        // At 20 Hz the MG-4 cross response from rest peaks at its steady amplitude or above.
+        let rs = sensor("MG-4");
+        let (n, d) = rs.cross_tf();
+        let v = max_from_rest(&n, &d, 20.0, 0.5).unwrap();
+        assert!(v * 100.0 >= cross_pct(&rs, 20.0) - 1e-6);
+    }
+
+    #[test]
+    fn readme_is_deterministic() {
+        let a = reproduce().readme();
+        let b = reproduce().readme();
+        assert_eq!(a, b);
+        assert!(a.contains("8.3") && a.contains("41.7"));
+    }
+}

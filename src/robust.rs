@@ -1,0 +1,103 @@
+//! Worst case of a design over the parameter-tolerance box (issue 4), by the verifier on
+//! a sample of the box denser than the corner set the design used.
+
+use crate::analysis;
+use crate::checks::{self, Check, Kind};
+use crate::model::{Compensator, Gyro, LoopParams, RateSensor};
+use crate::spec::{Requirements, Tolerances};
+
+/// The worst case over the box.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BoxWorst {
+    /// Samples per axis of A and H (and K when K has a tolerance).
+    pub per_axis: usize,
+    /// Plants verified.
+    pub samples: usize,
+    /// Every sample stable.
+    pub all_stable: bool,
+    /// Per requirement: the worst value over the box against the limit.
+    pub checks: Vec<Check>,
+    /// Worst cross error over `band_hz` (compensated outputs if any), percent, and where
+    /// (A factor, H factor, K factor, frequency Hz).
+    pub worst_band_cross_pct: Option<(f64, [f64; 4])>,
+    pub band_hz: Option<[f64; 2]>,
+}
+
+/// Levels of one axis: `n` points evenly from 1 - pct to 1 + pct (just 1 without tolerance).
+fn levels(pct: f64, n: usize) -> Vec<f64> {
+    if pct > 0.0 && n > 1 {
+        (0..n)
+            .map(|i| 1.0 - pct / 100.0 + 2.0 * pct / 100.0 * i as f64 / (n - 1) as f64)
+            .collect()
+    } else {
+        vec![1.0]
+    }
+}
+
+/// Verify the loop (and compensator) on `per_axis`^d samples of the box, d the number of
+/// parameters with a tolerance, and keep the worst of every requirement.
+pub fn box_worst(
+    gyro: &Gyro,
+    lp: LoopParams,
+    comp: Option<&Compensator>,
+    req: &Requirements,
+    tol: &Tolerances,
+    per_axis: usize,
+    band_hz: Option<[f64; 2]>,
+) -> BoxWorst {
+    let cross_hz = crate::synthesis::cross_report_freqs(req);
+    let mut worst: Vec<Check> = Vec::new();
+    let mut samples = 0;
+    let mut all_stable = true;
+    let mut band_worst: Option<(f64, [f64; 4])> = None;
+    for &fa in &levels(tol.a_pct, per_axis) {
+        for &fh in &levels(tol.h_pct, per_axis) {
+            for &fk in &levels(tol.k_pct, per_axis) {
+                let mut g = gyro.clone();
+                g.a *= fa;
+                g.h *= fh;
+                let rs = RateSensor::new(g, LoopParams { k: lp.k * fk, ..lp });
+                let m = analysis::verify(&rs, comp, &cross_hz);
+                samples += 1;
+                all_stable &= m.stable;
+                let c = checks::check(req, &rs, comp, &m);
+                if worst.is_empty() {
+                    worst = c;
+                } else {
+                    for (w, x) in worst.iter_mut().zip(c) {
+                        let worse = match (w.value, x.value) {
+                            (_, None) => !x.met,
+                            (None, Some(_)) => w.met,
+                            (Some(a), Some(b)) => match w.kind {
+                                Kind::Min => b < a,
+                                Kind::Max => b > a,
+                            },
+                        };
+                        if worse || (!x.met && w.met) {
+                            *w = Check {
+                                note: format!(
+                                    "worst over the box at A×{fa:.4}, H×{fh:.4}, K×{fk:.4}"
+                                ),
+                                ..x
+                            };
+                        }
+                    }
+                }
+                if let Some(band) = band_hz {
+                    let (f, v) = analysis::worst_cross_error_pct(&rs, comp, band);
+                    if band_worst.map(|b| v > b.0).unwrap_or(true) {
+                        band_worst = Some((v, [fa, fh, fk, f]));
+                    }
+                }
+            }
+        }
+    }
+    BoxWorst {
+        per_axis,
+        samples,
+        all_stable,
+        checks: worst,
+        worst_band_cross_pct: band_worst,
+        band_hz,
+    }
+}
