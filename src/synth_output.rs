@@ -166,6 +166,21 @@ pub fn design_value(spec: &Spec, spec_file: &str, r: &Synthesis) -> Value {
         "loop".into(),
         json!({"K": report::num(r.lp.k), "T1": report::num(r.lp.t1), "T2": report::num(r.lp.t2)}),
     );
+    if let Some(d) = &r.compensator {
+        let nums: Vec<Value> = d.c.num.iter().map(|&x| report::num(x)).collect();
+        let dens: Vec<Value> = d.c.den.iter().map(|&x| report::num(x)).collect();
+        o.insert("compensator".into(), json!({"num": nums, "den": dens}));
+        if let Some(fs) = spec.compensator.as_ref().and_then(|c| c.sample_rate_hz) {
+            let (bz, az) = crate::compensator::tustin(&d.c, fs);
+            o.insert(
+                "compensator_discrete".into(),
+                json!({"method": "tustin", "sample_rate_hz": report::num(fs),
+                       "form": "C(z) = (b0 + b1 z^-1 + ...)/(1 + a1 z^-1 + ...); y[k] = sum b_i x[k-i] - sum_{i>=1} a_i y[k-i]",
+                       "b": bz.iter().map(|&x| report::num(x)).collect::<Vec<_>>(),
+                       "a": az.iter().map(|&x| report::num(x)).collect::<Vec<_>>()}),
+            );
+        }
+    }
     o.insert("requirements".into(), requirements_json(&spec.requirements));
     o.insert(
         "status".into(),
@@ -196,10 +211,44 @@ pub fn design_value(spec: &Spec, spec_file: &str, r: &Synthesis) -> Value {
             json!({"binding": sf, "search_bounds_hit": bounds_hit(spec, &r.lp)}),
         );
     }
+    let comp = r.compensator.as_ref().map(|d| &d.c);
     o.insert(
         "metrics".into(),
-        report::metrics_json(&rs, None, &r.metrics, &[]),
+        report::metrics_json(&rs, comp, &r.metrics, &[]),
     );
+    if let Some(bc) = &r.band_cross {
+        o.insert(
+            "band_cross_error".into(),
+            json!({"band_hz": [report::num(bc.band_hz[0]), report::num(bc.band_hz[1])],
+                   "loop_worst_pct": report::num(bc.loop_only.1), "loop_worst_at_hz": report::num(bc.loop_only.0),
+                   "compensated_worst_pct": report::num(bc.compensated.1),
+                   "compensated_worst_at_hz": report::num(bc.compensated.0)}),
+        );
+    }
+    if let Some(rb) = &r.robust {
+        let mut ro = Map::new();
+        ro.insert(
+            "tolerances".into(),
+            serde_json::to_value(spec.tolerances.unwrap_or_default()).unwrap_or(Value::Null),
+        );
+        ro.insert(
+            "design_plants".into(),
+            json!(crate::synthesis::plant_set(&spec.gyro, spec.tolerances.as_ref()).len()),
+        );
+        ro.insert("samples_per_axis".into(), json!(rb.per_axis));
+        ro.insert("samples".into(), json!(rb.samples));
+        ro.insert("all_stable".into(), json!(rb.all_stable));
+        ro.insert("worst_checks".into(), report::checks_json(&rb.checks));
+        if let Some((v, at)) = rb.worst_band_cross_pct {
+            ro.insert("worst_band_cross_pct".into(), report::num(v));
+            ro.insert(
+                "worst_band_cross_at".into(),
+                json!({"A_factor": report::num(at[0]), "H_factor": report::num(at[1]),
+                       "K_factor": report::num(at[2]), "freq_hz": report::num(at[3])}),
+            );
+        }
+        o.insert("robust".into(), Value::Object(ro));
+    }
     if let Some(c) = compare_catalog(spec) {
         let crs = RateSensor::new(spec.gyro.clone(), c.lp);
         o.insert(
@@ -295,8 +344,13 @@ pub fn summary_text(spec: &Spec, r: &Synthesis, out_dir: &str) -> String {
         s += &line([&row[0], &row[1], &row[2], &row[3], &row[4]]);
     }
     s += &format!(
-        "objective {} = {} {}; {} convex solves (Clarabel), {} outer iterations\n",
+        "objective {}{} = {} {}; {} convex solves (Clarabel), {} outer iterations\n",
         spec.objective.name(),
+        if r.compensator.is_some() {
+            " (loop alone)"
+        } else {
+            ""
+        },
         report::sig(r.objective_value, 5),
         objective_unit(spec.objective),
         r.record.convex_solves,
@@ -357,8 +411,13 @@ pub fn report_md(spec: &Spec, spec_file: &str, r: &Synthesis) -> String {
         s += "\n";
     }
     s += &format!(
-        "\nObjective `{}`: {} {}.\n\n",
+        "\nObjective `{}`{}: {} {}.\n\n",
         spec.objective.name(),
+        if r.compensator.is_some() {
+            " (of the loop alone; the compensator is designed for it afterwards)"
+        } else {
+            ""
+        },
         report::sig(r.objective_value, 5),
         objective_unit(spec.objective)
     );
@@ -397,6 +456,57 @@ pub fn report_md(spec: &Spec, spec_file: &str, r: &Synthesis) -> String {
         }
         for b in bounds_hit(spec, &r.lp) {
             s += &format!("- the design sits on the search bound {b}\n");
+        }
+    }
+    if let Some(d) = &r.compensator {
+        s += "\n## Decoupling compensator\n\n";
+        s += &format!(
+            "C(s) = num/den, descending powers of s, with x_c = x + C·y, y_c = y - C·x:\n\n- num = {:?}\n- den = {:?} (τ = {} s; den = (τs + 1)^n: stable and proper by construction)\n",
+            d.c.num, d.c.den, report::sig(d.tau_s, 5)
+        );
+        if let Some(bc) = &r.band_cross {
+            s +=
+                &format!(
+                "\nWorst cross-channel error over {}-{} Hz (verifier, dense grid and refinement): \
+                 **{} % compensated** (at {} Hz) against {} % for the loop alone (at {} Hz).\n",
+                report::sig(bc.band_hz[0], 3), report::sig(bc.band_hz[1], 3),
+                report::sig(bc.compensated.1, 4), report::sig(bc.compensated.0, 4),
+                report::sig(bc.loop_only.1, 4), report::sig(bc.loop_only.0, 4)
+            );
+        }
+        if let Some(fs) = spec.compensator.as_ref().and_then(|c| c.sample_rate_hz) {
+            let (bz, az) = crate::compensator::tustin(&d.c, fs);
+            s += &format!(
+                "\nDiscrete form (Tustin, {} Hz): b = {:?}, a = {:?}; y[k] = Σ b_i x[k-i] - Σ_(i>=1) a_i y[k-i].\n",
+                report::sig(fs, 6), bz, az
+            );
+        }
+    }
+    if let Some(rb) = &r.robust {
+        let t = spec.tolerances.unwrap_or_default();
+        s += &format!(
+            "\n## Robustness over the tolerance box\n\nTolerances A ±{} %, H ±{} %, K ±{} %. Designed over {} plants \
+             (nominal and corners); verified on {} samples ({} per axis): all stable: {}.\n\n\
+             | requirement | limit | worst over the box | | where |\n|---|---|---|---|---|\n",
+            t.a_pct, t.h_pct, t.k_pct,
+            crate::synthesis::plant_set(&spec.gyro, spec.tolerances.as_ref()).len(),
+            rb.samples, rb.per_axis, if rb.all_stable { "yes" } else { "NO" }
+        );
+        for c in &rb.checks {
+            s += &format!(
+                "| {} | {} | {} | {} | {} |\n",
+                c.requirement,
+                limit_str(c),
+                value_str(c.value),
+                if c.met { "pass" } else { "FAIL" },
+                c.note
+            );
+        }
+        if let Some((v, at)) = rb.worst_band_cross_pct {
+            s += &format!(
+                "\nWorst cross error over the compensator band on the box: {} % (A×{:.4}, H×{:.4}, K×{:.4}, {} Hz).\n",
+                report::sig(v, 4), at[0], at[1], at[2], report::sig(at[3], 4)
+            );
         }
     }
     s += "\n## Verification\n\n";
