@@ -725,11 +725,41 @@ fn step_from_modes(final_value: f64, poles: &[Complex64], residues: &[Complex64]
     };
     let overshoot_pct = ((yp - final_value) / final_value * 100.0).max(0.0);
     let band = 0.02 * final_value.abs();
-    let settling_time_s = match (0..=n).rev().find(|&i| (ys[i] - final_value).abs() > band) {
+    let dev = |t: f64| (y(t) - final_value).abs();
+    let last_out = (0..=n).rev().find(|&i| (ys[i] - final_value).abs() > band);
+    // A short, shallow exit from the band can fall between samples: refine every later
+    // local maximum of the deviation that comes near the band.
+    let start = last_out.map(|i| i + 1).unwrap_or(1);
+    for i in (start.max(1)..n).rev() {
+        let (d0, d1, d2) = (
+            (ys[i - 1] - final_value).abs(),
+            (ys[i] - final_value).abs(),
+            (ys[i + 1] - final_value).abs(),
+        );
+        if d1 >= d0 && d1 >= d2 && d1 > 0.8 * band {
+            let (tm, dm) = golden_max(&dev, ts[i - 1], ts[i + 1]);
+            if dm > band {
+                // The exit is after the refined maximum, before the next sample.
+                let g = |t: f64| dev(t) - band;
+                let exit = if tm < ts[i] && g(ts[i]) > 0.0 {
+                    ts[i]
+                } else {
+                    tm
+                };
+                return StepMetrics {
+                    overshoot_pct,
+                    peak_time_s: tp,
+                    settling_time_s: Some(brent(&g, exit, ts[i + 1])),
+                    final_value,
+                };
+            }
+        }
+    }
+    let settling_time_s = match last_out {
         None => Some(0.0),
         Some(i) if i == n => None,
         Some(i) => {
-            let g = |t: f64| (y(t) - final_value).abs() - band;
+            let g = |t: f64| dev(t) - band;
             Some(brent(&g, ts[i], ts[i + 1]))
         }
     };
@@ -878,9 +908,13 @@ pub fn simulate_step_samples(
     let poles = closed_loop_poles(rs);
     let sigma_min = poles.iter().map(|p| -p.re).fold(f64::INFINITY, f64::min);
     let w_max = poles.iter().map(|p| p.freq_hz * TWO_PI).fold(0.0, f64::max);
+    // 40 samples a period of the fastest pole; when ten time constants of the slowest pole
+    // would need more than 2·10⁶ steps (a nearly undamped mode), the horizon is cut
+    // rather than the step widened, and the step metrics say "not settled".
     let t_end = horizon_s.unwrap_or(10.0 / sigma_min.max(1e-9));
-    let steps = ((t_end * w_max / TWO_PI * 40.0).ceil() as usize).clamp(2000, 400_000);
-    let dt = t_end / steps as f64;
+    let dt_max = TWO_PI / (40.0 * w_max.max(1e-300));
+    let steps = ((t_end / dt_max).ceil() as usize).clamp(2000, 2_000_000);
+    let dt = (t_end / steps as f64).min(dt_max);
     let phi = (&f * dt).exp();
     let mut x = nalgebra::DVector::<f64>::zeros(n + 1);
     x[n] = 1.0;

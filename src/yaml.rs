@@ -168,6 +168,7 @@ const DESIGN_OUTPUT_KEYS: &[&str] = &[
     "generated_by",
     "notes",
     "infeasibility",
+    "band_cross_error",
 ];
 const GYRO_KEYS: &[&str] = &[
     "name",
