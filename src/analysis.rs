@@ -416,7 +416,21 @@ fn on_axis(p: &Poly) -> (Poly, Poly) {
 /// frequency, next to the nutation resonance) can slip between grid points; with the seeds
 /// and their immediate neighbours in the grid, every crossing is bracketed, and each is
 /// still found by Brent's method on L itself.
-fn crossing_seeds(num: (Poly, Poly), den: (Poly, Poly), positive: bool) -> Vec<f64> {
+fn crossing_seeds(num: (Poly, Poly), den: (Poly, Poly), sign: f64) -> Vec<f64> {
+    bracket_points(&crossing_seed_roots(num, den), sign)
+}
+
+/// Each seed root on the half `sign` (as a positive frequency) and its near neighbours.
+fn bracket_points(roots: &[f64], sign: f64) -> Vec<f64> {
+    roots
+        .iter()
+        .filter_map(|&w| (sign * w > 0.0).then_some(sign * w))
+        .flat_map(|w| [1.0 - 1e-7, 1.0 - 1e-9, 1.0, 1.0 + 1e-9, 1.0 + 1e-7].map(|f| w * f))
+        .collect()
+}
+
+/// The real roots ω (either sign) of |num(jω)|² - |den(jω)|² and Im(num · conj den).
+fn crossing_seed_roots(num: (Poly, Poly), den: (Poly, Poly)) -> Vec<f64> {
     let (nr, ni) = num;
     let (dr, di) = den;
     let gain = nr
@@ -431,11 +445,8 @@ fn crossing_seeds(num: (Poly, Poly), den: (Poly, Poly), positive: bool) -> Vec<f
             continue;
         }
         for r in p.roots() {
-            let w = if positive { r.re } else { -r.re };
-            if w > 0.0 && w.is_finite() && r.im.abs() <= 1e-3 * r.re.abs() {
-                for f in [1.0 - 1e-7, 1.0 - 1e-9, 1.0, 1.0 + 1e-9, 1.0 + 1e-7] {
-                    seeds.push(w * f);
-                }
+            if r.re != 0.0 && r.re.is_finite() && r.im.abs() <= 1e-3 * r.re.abs() {
+                seeds.push(r.re);
             }
         }
     }
@@ -462,11 +473,11 @@ fn dedup_crossings(g: &mut Vec<GainCrossing>, p: &mut Vec<PhaseCrossing>) {
 pub fn loop_at_a_time_margins(rs: &RateSensor) -> Margins {
     let (lo, hi) = search_range_rad_s(rs);
     let (num, den) = rs.loop_at_a_time_tf();
-    let mut special = den.roots();
-    special.extend(num.roots());
-    let seeds = crossing_seeds(on_axis(&num), on_axis(&den), true);
+    // The seeds bracket every crossing; the adaptive sampling between them is the check
+    // that no crossing is lost where the seeds are ill-conditioned.
+    let seeds = crossing_seeds(on_axis(&num), on_axis(&den), 1.0);
     let l = |w: f64| rs.loop_at_a_time(Complex64::new(0.0, w));
-    let samples = sample(&l, &with_seeds(grid(lo, hi, &special), &seeds, lo, hi));
+    let samples = sample(&l, &with_seeds(grid(lo, hi, &[]), &seeds, lo, hi));
     let (mut g, mut p) = (Vec::new(), Vec::new());
     crossings_on(&l, &samples, 1.0, &mut g, &mut p);
     dedup_crossings(&mut g, &mut p);
@@ -489,8 +500,9 @@ pub fn simultaneous_margins(rs: &RateSensor) -> Margins {
     let f = Poly::from_descending(&[-rs.gyro.a, rs.gyro.h]);
     let den = (sdr.mul(&f), sdi.mul(&f));
     let (mut g, mut p) = (Vec::new(), Vec::new());
+    let roots = crossing_seed_roots(on_axis(&n), den);
     for sign in [-1.0, 1.0] {
-        let seeds = crossing_seeds(on_axis(&n), den.clone(), sign > 0.0);
+        let seeds = bracket_points(&roots, sign);
         let l = move |w: f64| rs.complex_loop(Complex64::new(0.0, sign * w));
         let samples = sample(&l, &with_seeds(base.clone(), &seeds, lo, hi));
         crossings_on(&l, &samples, sign, &mut g, &mut p);

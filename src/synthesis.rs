@@ -276,7 +276,6 @@ impl<'a> Evaluator<'a> {
     }
 
     fn eval_one(&self, rs: &RateSensor) -> Fast {
-        let rs = rs.clone();
         let stable = hurwitz(&rs.characteristic_poly());
         let (mut gm, mut pm) = (f64::INFINITY, f64::INFINITY);
         let mut bw = f64::NAN;
@@ -320,7 +319,7 @@ impl<'a> Evaluator<'a> {
             .map(|&w| rs.channels(Complex64::new(0.0, w)).cross.norm())
             .fold(0.0, f64::max);
         let overshoot = if self.req.overshoot_pct.is_some() && stable {
-            analysis::simulate_step(&rs, None).overshoot_pct
+            analysis::simulate_step(rs, None).overshoot_pct
         } else {
             0.0
         };
@@ -581,16 +580,12 @@ impl OuterProblem<'_, '_> {
         let mut ev = self.ev.borrow_mut();
         let mut rec = self.rec.borrow_mut();
         rec.outer_iterations += 1;
-        let (mut start, mut m0) = scan_start(&mut ev, t2, self.bx, 6);
+        // Start from the best of a coarse (K, T1) scan and the best point found so far.
+        let (mut start, m0) = scan_start(&mut ev, t2, self.bx, 6);
         let warm = self.best.borrow().1;
-        if self.best.borrow().2.is_finite() {
-            let (mw, _, _) = ev.merit(warm, t2);
-            if mw < m0 {
-                start = warm;
-                m0 = mw;
-            }
+        if self.best.borrow().2.is_finite() && ev.merit(warm, t2).0 < m0 {
+            start = warm;
         }
-        let _ = m0;
         let (u, merit) = solve_inner(&mut ev, t2, start, self.bx, &mut rec);
         let mut best = self.best.borrow_mut();
         if merit < best.2 {
@@ -627,7 +622,7 @@ pub fn synthesize(spec: &Spec) -> Synthesis {
 
     // Outer scan of ln T2, then Brent (argmin) around the best scan point.
     let n_scan = 7;
-    let (best_lt2, mut best_u, mut best_m);
+    let (best_lt2, mut best_u);
     {
         let prob = OuterProblem {
             ev: std::cell::RefCell::new(&mut ev),
@@ -653,6 +648,8 @@ pub fn synthesize(spec: &Spec) -> Synthesis {
             let hi = pts[(ib + 1).min(pts.len() - 1)];
             if hi > lo {
                 let solver = argmin::solver::brent::BrentOpt::new(lo, hi).set_tolerance(1e-3, 1e-4);
+                // The result is read from `prob.best`, which every cost evaluation updates
+                // (a failed or early-stopped Brent run still leaves its best point there).
                 let _ = argmin::core::Executor::new(Outer(&prob), solver)
                     .configure(|s| s.max_iters(12))
                     .run();
@@ -661,7 +658,6 @@ pub fn synthesize(spec: &Spec) -> Synthesis {
         let best = *prob.best.borrow();
         best_lt2 = best.0;
         best_u = best.1;
-        best_m = best.2;
     }
 
     // Verify; refine the grid and tighten what the grid missed.
@@ -720,11 +716,8 @@ pub fn synthesize(spec: &Spec) -> Synthesis {
         ev = Evaluator::new(spec, ppd);
         ev.tighten = tighten;
         ev.evaluations = evals;
-        let (u, m) = solve_inner(&mut ev, best_lt2.exp(), best_u, &bx, &mut rec);
-        best_u = u;
-        best_m = m;
+        best_u = solve_inner(&mut ev, best_lt2.exp(), best_u, &bx, &mut rec).0;
     }
-    let _ = best_m;
     result.record = SearchRecord {
         evaluations: ev.evaluations,
         grid_points: ev.grid.len(),
