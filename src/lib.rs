@@ -11,6 +11,7 @@ pub mod poly;
 pub mod report;
 pub mod robust;
 pub mod spec;
+pub mod sweep;
 pub mod synth_output;
 pub mod synthesis;
 pub mod testbench;
