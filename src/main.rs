@@ -55,6 +55,9 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Design-space sweep: `sweep SWEEP.yaml [--out DIR] [--shard i/N] [--jobs N]`, or
+    /// `sweep merge DIR... --out DIR` to join shards. Exit 0 done, 130 interrupted, 1 error.
+    Sweep(SweepArgs),
     /// Reproduce the paper's cross-channel figures (Fig. 4 CSV, comparison README.md).
     Paper {
         /// Output directory.
@@ -77,6 +80,7 @@ fn main() -> ExitCode {
         Some(Command::Verify { file, json }) => run_verify(&file, json),
         Some(Command::Catalog { json }) => run_catalog(json),
         Some(Command::Paper { out }) => run_paper(&out),
+        Some(Command::Sweep(a)) => run_sweep(a),
         None => match cli.spec {
             Some(spec) => run_synthesis(&spec, cli.out.as_deref()),
             None => {
@@ -239,4 +243,50 @@ fn run_paper(out: &Path) -> ExitCode {
             ExitCode::from(EXIT_INPUT)
         }
     }
+}
+
+#[derive(clap::Args, Debug)]
+#[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
+struct SweepArgs {
+    #[command(subcommand)]
+    command: Option<SweepCommand>,
+    /// Sweep file (YAML), e.g. specs/sweeps/nightly.yaml.
+    #[arg(value_name = "SWEEP", required = true)]
+    file: Option<PathBuf>,
+    /// Output directory (default results/sweeps/<name>, a shard's .../shard-<i>-of-<N>).
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// Run the specs whose index mod N is i - 1 (i from 1 to N).
+    #[arg(long, value_name = "i/N")]
+    shard: Option<String>,
+    /// Worker threads (default: one per core).
+    #[arg(long, value_name = "N")]
+    jobs: Option<usize>,
+}
+
+#[derive(Subcommand, Debug)]
+enum SweepCommand {
+    /// Join the outputs of shards into one results.jsonl, summary.csv and summary.md.
+    Merge {
+        /// Output directories of the shards.
+        #[arg(value_name = "DIR", required = true)]
+        dirs: Vec<PathBuf>,
+        /// Directory of the merged outputs.
+        #[arg(long, value_name = "DIR")]
+        out: PathBuf,
+        /// Merge even if some specs are missing.
+        #[arg(long)]
+        partial: bool,
+    },
+}
+
+fn run_sweep(a: SweepArgs) -> ExitCode {
+    use dtg_synth::sweep;
+    ExitCode::from(match (a.command, a.file) {
+        (Some(SweepCommand::Merge { dirs, out, partial }), _) => {
+            sweep::cli_merge(&dirs, &out, partial)
+        }
+        (None, Some(f)) => sweep::cli_run(&f, a.out.as_deref(), a.shard.as_deref(), a.jobs),
+        (None, None) => EXIT_INPUT,
+    })
 }
