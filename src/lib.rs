@@ -7,6 +7,7 @@ pub mod compensator;
 pub mod io;
 pub mod model;
 pub mod paper;
+pub mod plots;
 pub mod poly;
 pub mod report;
 pub mod robust;

@@ -58,6 +58,40 @@ enum Command {
     /// Design-space sweep: `sweep SWEEP.yaml [--out DIR] [--shard i/N] [--jobs N]`, or
     /// `sweep merge DIR... --out DIR` to join shards. Exit 0 done, 130 interrupted, 1 error.
     Sweep(SweepArgs),
+    /// Regenerate report.md, report.html and the SVG figures of a design file, from the
+    /// file alone (default: into the design's folder).
+    Report {
+        /// Design file (YAML), e.g. results/mg4/design.yaml.
+        design: PathBuf,
+        /// Output directory (default: the design file's folder).
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+        /// Extra ADC modules for the test-bench plan (YAML list `adc_modules:`), added to
+        /// the paper's Table 2.
+        #[arg(long, value_name = "FILE")]
+        adc: Option<PathBuf>,
+        /// Measuring resistor of the bench plan, Ω.
+        #[arg(long, value_name = "OHM", default_value_t = 100.0)]
+        resistor_ohm: f64,
+        /// Wanted rate amplitude of the bench plan, °/s (capped by the gyro's range and the
+        /// bench's 2°).
+        #[arg(long, value_name = "DPS", default_value_t = 10.0)]
+        rate_dps: f64,
+    },
+    /// Two designs side by side: metrics table (printed), and with --out compare.md,
+    /// compare.html and overlaid figures.
+    Compare {
+        /// First design file (A).
+        a: PathBuf,
+        /// Second design file (B).
+        b: PathBuf,
+        /// Write compare.md, compare.html and the SVG figures here.
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+    },
+    /// Rotary-vibration bench suspension calculator (paper, eq. 7), with the paper's
+    /// inputs as defaults and a comparison with its stated figures.
+    Bench(BenchArgs),
     /// Reproduce the paper's cross-channel figures (Fig. 4 CSV, comparison README.md).
     Paper {
         /// Output directory.
@@ -81,6 +115,21 @@ fn main() -> ExitCode {
         Some(Command::Catalog { json }) => run_catalog(json),
         Some(Command::Paper { out }) => run_paper(&out),
         Some(Command::Sweep(a)) => run_sweep(a),
+        Some(Command::Report {
+            design,
+            out,
+            adc,
+            resistor_ohm,
+            rate_dps,
+        }) => run_report(
+            &design,
+            out.as_deref(),
+            adc.as_deref(),
+            resistor_ohm,
+            rate_dps,
+        ),
+        Some(Command::Compare { a, b, out }) => run_compare(&a, &b, out.as_deref()),
+        Some(Command::Bench(args)) => run_bench(&args),
         None => match cli.spec {
             Some(spec) => run_synthesis(&spec, cli.out.as_deref()),
             None => {
@@ -289,4 +338,179 @@ fn run_sweep(a: SweepArgs) -> ExitCode {
         (None, Some(f)) => sweep::cli_run(&f, a.out.as_deref(), a.shard.as_deref(), a.jobs),
         (None, None) => EXIT_INPUT,
     })
+}
+
+// ---------------------------------------------------------------------------------------
+// report, compare, bench
+// ---------------------------------------------------------------------------------------
+
+fn run_report(
+    design: &Path,
+    out: Option<&Path>,
+    adc: Option<&Path>,
+    resistor_ohm: f64,
+    rate_dps: f64,
+) -> ExitCode {
+    for (flag, x) in [("--resistor-ohm", resistor_ohm), ("--rate-dps", rate_dps)] {
+        if !(x.is_finite() && x > 0.0) {
+            eprintln!("error: {flag}: must be a finite number > 0, found {x}");
+            return ExitCode::from(EXIT_INPUT);
+        }
+    }
+    let mut opts = report::ReportOptions {
+        resistor_ohm,
+        rate_dps,
+        ..Default::default()
+    };
+    if let Some(f) = adc {
+        match yaml::read_adcs(f) {
+            Ok(list) => {
+                opts.extra_adcs = list;
+                opts.adc_source = Some(f.display().to_string());
+            }
+            Err(e) => return input_error(&e),
+        }
+    }
+    let name = design.display().to_string();
+    let d = design.to_path_buf();
+    let o = out.map(|p| p.to_path_buf());
+    let r = guarded(&name, move || {
+        dtg_synth::synth_output::write_design_report(&d, o.as_deref(), &opts)
+    });
+    match r {
+        Ok(Ok((files, met))) => {
+            for f in files {
+                println!("wrote {}", f.display());
+            }
+            ExitCode::from(if met { EXIT_OK } else { EXIT_NOT_MET })
+        }
+        Ok(Err(e)) => {
+            eprintln!("error: {e}");
+            ExitCode::from(EXIT_INPUT)
+        }
+        Err(e) => input_error(&e),
+    }
+}
+
+fn run_compare(a: &Path, b: &Path, out: Option<&Path>) -> ExitCode {
+    let da = match yaml::read_design(a) {
+        Ok(d) => d,
+        Err(e) => return input_error(&e),
+    };
+    let db = match yaml::read_design(b) {
+        Ok(d) => d,
+        Err(e) => return input_error(&e),
+    };
+    let names = [a.display().to_string(), b.display().to_string()];
+    let label = format!("{} and {}", names[0], names[1]);
+    let c = guarded(&label, move || {
+        report::compare(&da, &db, [names[0].as_str(), names[1].as_str()])
+    });
+    let c = match c {
+        Ok(Ok(c)) => c,
+        Ok(Err(m)) => {
+            eprintln!("error: {label}: {m}");
+            return ExitCode::from(EXIT_INPUT);
+        }
+        Err(e) => return input_error(&e),
+    };
+    print!("{}", c.text());
+    if let Some(dir) = out {
+        if let Err(e) = std::fs::create_dir_all(dir) {
+            eprintln!("error: {}: cannot write output: {e}", dir.display());
+            return ExitCode::from(EXIT_INPUT);
+        }
+        for (name, text) in &c.files {
+            let p = dir.join(name);
+            if let Err(e) = dtg_synth::io::write_atomic(&p, text.as_bytes()) {
+                eprintln!("error: {}: cannot write output: {e}", p.display());
+                return ExitCode::from(EXIT_INPUT);
+            }
+            println!("wrote {}", p.display());
+        }
+    }
+    ExitCode::from(EXIT_OK)
+}
+
+/// Inputs of the bench suspension calculator; the defaults are the paper's bench
+/// (R = 39 mm; steel 50KhFA strips L = 45 mm, b = 15 mm, h = 0.153 mm; 0.5 kg).
+#[derive(clap::Args, Debug)]
+struct BenchArgs {
+    /// Print JSON instead of text.
+    #[arg(long)]
+    json: bool,
+    /// Young's modulus E of the strips, Pa (paper: steel 50KhFA; 2.1e11 assumed).
+    #[arg(long, value_name = "PA", default_value_t = 2.1e11)]
+    youngs_modulus_pa: f64,
+    /// Poisson's ratio (shear-corrected vertical stiffness only).
+    #[arg(long, value_name = "NU", default_value_t = 0.3)]
+    poisson_ratio: f64,
+    /// Strip length L, m.
+    #[arg(long, value_name = "M", default_value_t = 45e-3)]
+    strip_length_m: f64,
+    /// Strip width b (along the rotation axis), m.
+    #[arg(long, value_name = "M", default_value_t = 15e-3)]
+    strip_width_m: f64,
+    /// Strip thickness h (in the plane of rotation), m.
+    #[arg(long, value_name = "M", default_value_t = 0.153e-3)]
+    strip_thickness_m: f64,
+    /// Platform radius R, m.
+    #[arg(long, value_name = "M", default_value_t = 39e-3)]
+    platform_radius_m: f64,
+    /// Mass of the platform with the gyro, kg.
+    #[arg(long, value_name = "KG", default_value_t = 0.5)]
+    platform_mass_kg: f64,
+    /// Moment of inertia of the platform with the gyro about its axis, kg·m² (not given
+    /// in the paper): gives the angular natural frequency.
+    #[arg(long, value_name = "KG_M2")]
+    platform_inertia_kg_m2: Option<f64>,
+    /// Number of strips (eq. 7's factor 16 is 4 strips).
+    #[arg(long, value_name = "N", default_value_t = 4)]
+    strips: usize,
+}
+
+fn run_bench(a: &BenchArgs) -> ExitCode {
+    use dtg_synth::testbench;
+    let mut checks: Vec<(&str, f64)> = vec![
+        ("--youngs-modulus-pa", a.youngs_modulus_pa),
+        ("--strip-length-m", a.strip_length_m),
+        ("--strip-width-m", a.strip_width_m),
+        ("--strip-thickness-m", a.strip_thickness_m),
+        ("--platform-radius-m", a.platform_radius_m),
+        ("--platform-mass-kg", a.platform_mass_kg),
+    ];
+    if let Some(j) = a.platform_inertia_kg_m2 {
+        checks.push(("--platform-inertia-kg-m2", j));
+    }
+    for (flag, x) in checks {
+        if !(x.is_finite() && x > 0.0) {
+            eprintln!("error: {flag}: must be a finite number > 0, found {x}");
+            return ExitCode::from(EXIT_INPUT);
+        }
+    }
+    if !(a.poisson_ratio.is_finite() && (0.0..0.5).contains(&a.poisson_ratio)) {
+        eprintln!(
+            "error: --poisson-ratio: must be in [0, 0.5), found {}",
+            a.poisson_ratio
+        );
+        return ExitCode::from(EXIT_INPUT);
+    }
+    if a.strips == 0 {
+        eprintln!("error: --strips: must be at least 1, found 0");
+        return ExitCode::from(EXIT_INPUT);
+    }
+    let p = testbench::SuspensionInputs {
+        youngs_modulus_pa: a.youngs_modulus_pa,
+        poisson_ratio: a.poisson_ratio,
+        strip_length_m: a.strip_length_m,
+        strip_width_m: a.strip_width_m,
+        strip_thickness_m: a.strip_thickness_m,
+        platform_radius_m: a.platform_radius_m,
+        platform_inertia_kg_m2: a.platform_inertia_kg_m2,
+        platform_mass_kg: a.platform_mass_kg,
+        strips: a.strips,
+    };
+    let text = report::bench_text(&p, a.json);
+    print!("{text}");
+    ExitCode::from(EXIT_OK)
 }

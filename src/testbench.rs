@@ -222,6 +222,138 @@ pub fn suspension(p: &SuspensionInputs) -> SuspensionResult {
 }
 
 // ---------------------------------------------------------------------------------------
+// 1b. Suspension against the paper's stated figures
+// ---------------------------------------------------------------------------------------
+
+/// One computed figure of the suspension beside the paper's stated one.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StatedComparison {
+    pub quantity: String,
+    pub unit: String,
+    pub computed: f64,
+    pub paper: f64,
+    /// computed / paper.
+    pub ratio: f64,
+    /// What the difference means, with the numbers that test the obvious explanations.
+    pub note: String,
+}
+
+/// Moment of inertia J_p that gives the platform the angular natural frequency `f_hz`
+/// with stiffness `k`: J_p = k/(2π f)², kg·m² (NaN unless both are positive).
+pub fn inertia_for_frequency(k: f64, f_hz: f64) -> f64 {
+    if k > 0.0 && f_hz > 0.0 && k.is_finite() && f_hz.is_finite() {
+        k / (2.0 * PI * f_hz).powi(2)
+    } else {
+        f64::NAN
+    }
+}
+
+/// Stiffness that gives `f_hz` with `inertia` (kg or kg·m²): (2π f)²·inertia.
+fn stiffness_for_frequency(f_hz: f64, inertia: f64) -> f64 {
+    (2.0 * PI * f_hz).powi(2) * inertia
+}
+
+fn g4(x: f64) -> String {
+    crate::report::sig(x, 4)
+}
+
+/// The suspension of `p` beside the paper's stated figures ([`paper_stated`]), each with a
+/// note that checks the obvious explanations numerically (never tuned to the paper).
+pub fn compare_with_paper(p: &SuspensionInputs, r: &SuspensionResult) -> Vec<StatedComparison> {
+    let s = paper_stated();
+    let row = |q: &str, unit: &str, computed: f64, paper: f64, note: String| StatedComparison {
+        quantity: q.to_string(),
+        unit: unit.to_string(),
+        computed,
+        paper,
+        ratio: computed / paper,
+        note,
+    };
+    let k = r.angular_stiffness_n_m_per_rad;
+    let want = s.angular_stiffness_n_m_per_rad;
+    let strips_needed = want / r.strip_angular_stiffness_n_m_per_rad;
+    let h_needed_mm = p.strip_thickness_m * (want / k).cbrt() * 1e3;
+    let e_needed = p.youngs_modulus_pa * want / k;
+    let m = p.platform_mass_kg;
+    vec![
+        row(
+            "angular stiffness k (eq. 7)",
+            "N·m/rad",
+            k,
+            want,
+            format!(
+                "eq. 7 as printed (factor 16 = {} strips × 4·E·J_z(3RL + 3R² + L²)/L³). The \
+                 paper's 2.9 would need {} strips, or h = {} mm, or E = {} Pa; the paper's own \
+                 f_p formula, (1/π)·sqrt(E·b·h³(…)/(3·J_p·L³)), has the same factor 16, so it \
+                 agrees with the computed value, not with 2.9",
+                p.strips,
+                g4(strips_needed),
+                g4(h_needed_mm),
+                g4(e_needed)
+            ),
+        ),
+        row(
+            "radial stiffness",
+            "N/m",
+            r.radial_stiffness_n_per_m,
+            s.radial_stiffness_n_per_m,
+            format!(
+                "strips/2·(E·b·h/L + 12·E·J_z/L³): two strips in tension per direction ({} N/m \
+                 each), the two others in thin bending",
+                g4(r.strip_axial_stiffness_n_per_m)
+            ),
+        ),
+        row(
+            "vertical stiffness",
+            "N/m",
+            r.vertical_stiffness_n_per_m,
+            s.vertical_stiffness_n_per_m,
+            format!(
+                "Euler-Bernoulli clamped-guided bending of the strips in the wide direction; \
+                 with Timoshenko shear {} N/m. The paper's figure lies between (the paper \
+                 mentions an ANSYS model); the 466 Hz it states with {} kg implies {} N/m",
+                g4(r.vertical_stiffness_shear_corrected_n_per_m),
+                g4(s.platform_mass_kg),
+                g4(stiffness_for_frequency(
+                    s.vertical_natural_hz,
+                    s.platform_mass_kg
+                ))
+            ),
+        ),
+        row(
+            "radial natural frequency",
+            "Hz",
+            r.radial_natural_hz,
+            s.radial_natural_hz,
+            format!(
+                "(1/2π)·sqrt(k_radial/m), m = {} kg. The paper's rounded 2.1e7 N/m would give {} \
+                 Hz: its frequencies were computed from unrounded stiffnesses",
+                g4(m),
+                g4(natural_frequency_hz(
+                    s.radial_stiffness_n_per_m,
+                    s.platform_mass_kg
+                ))
+            ),
+        ),
+        row(
+            "vertical natural frequency",
+            "Hz",
+            r.vertical_natural_hz,
+            s.vertical_natural_hz,
+            format!(
+                "(1/2π)·sqrt(k_vertical/m), Euler-Bernoulli; with shear {} Hz. The paper's \
+                 rounded 4.2e6 N/m would give {} Hz",
+                g4(r.vertical_natural_shear_corrected_hz),
+                g4(natural_frequency_hz(
+                    s.vertical_stiffness_n_per_m,
+                    s.platform_mass_kg
+                ))
+            ),
+        ),
+    ]
+}
+
+// ---------------------------------------------------------------------------------------
 // 2. ADC modules (Table 2)
 // ---------------------------------------------------------------------------------------
 

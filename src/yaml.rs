@@ -22,6 +22,7 @@ use crate::spec::{
     CompensatorSpec, DesignFile, InputError, Objective, Requirements, SearchBounds, Spec,
     Tolerances, DEFAULT_CROSS_ERROR_AT_HZ,
 };
+use crate::testbench::AdcModule;
 use serde_yaml::Value;
 use std::path::Path;
 
@@ -138,6 +139,203 @@ pub fn is_design(file: &str, text: &str) -> Result<bool, InputError> {
         _ => Ok(false),
     }
 }
+
+/// A YAML file as a generic JSON value (no validation beyond YAML syntax): the design
+/// report reads the output-only keys of a design file (`search_record`, `robust`,
+/// `status`, ...) with it, after [`read_design`] has validated the rest.
+pub fn read_value(path: &Path) -> Result<serde_json::Value, InputError> {
+    let text = read_text(path)?;
+    parse_value(&path.display().to_string(), &text)
+}
+
+/// [`read_value`] of a text.
+pub fn parse_value(file: &str, text: &str) -> Result<serde_json::Value, InputError> {
+    let ctx = Ctx::new(file, text);
+    serde_yaml::from_str::<serde_json::Value>(text).map_err(|e| ctx.yaml_error(&e))
+}
+
+/// Parse a file of extra ADC modules for the test-bench plan (added to the paper's
+/// Table 2):
+///
+/// ```yaml
+/// adc_modules:
+///   - name: NI USB-6211          # required, non-empty
+///     bits: 16                   # required, integer 1..=32
+///     ranges_v: [10, 5, 1, 0.2]  # required, ± full scale, V, each > 0
+///     resolution_mv: [0.31, 0.15, 0.031, 0.0061]  # optional, per range, mV (default 2·range/2^bits)
+///     max_sample_rate_hz: 250000 # required, > 0
+///     note: "datasheet rev. B"   # optional
+/// ```
+pub fn parse_adcs(file: &str, text: &str) -> Result<Vec<AdcModule>, InputError> {
+    let ctx = Ctx::new(file, text);
+    let root = ctx.load(text, &["adc_modules"])?;
+    let top = ctx.table(&root, Vec::new(), &["adc_modules"], &[])?;
+    let list_path = top.path_of("adc_modules");
+    let list = match ctx.require(&top, "adc_modules")? {
+        Value::Sequence(s) if !s.is_empty() => s,
+        other => {
+            return Err(ctx.at(
+                &list_path,
+                format!(
+                    "expected a non-empty list of ADC modules, found {}",
+                    describe(other)
+                ),
+            ))
+        }
+    };
+    let items = block_items(text, "adc_modules");
+    let mut out = Vec::with_capacity(list.len());
+    for (i, item) in list.iter().enumerate() {
+        let m = adc_module(&ctx, item, &list_path, i).map_err(|mut e| {
+            // The locator does not index into lists: give the line of the field within
+            // the i-th block item (or of the item), where the list is in block style.
+            if let Some(&(lo, hi)) = items.get(i) {
+                let key = e.field.as_deref().and_then(|f| f.split('.').nth(2));
+                e.line = key.and_then(|k| key_line_in(text, lo, hi, k)).or(Some(lo));
+            }
+            e
+        })?;
+        out.push(m);
+    }
+    Ok(out)
+}
+
+/// Lines (1-based, [first, end)) of the block-style items `- ...` of the top-level list
+/// `key:` (empty for a flow-style list).
+fn block_items(text: &str, key: &str) -> Vec<(usize, usize)> {
+    let lines: Vec<&str> = text.lines().collect();
+    let Some(start) = lines.iter().position(|l| l.starts_with(&format!("{key}:"))) else {
+        return Vec::new();
+    };
+    let mut starts = Vec::new();
+    let mut end = lines.len();
+    let mut item_indent: Option<usize> = None;
+    for (j, l) in lines.iter().enumerate().skip(start + 1) {
+        let body = strip_comment(l);
+        if body.trim().is_empty() {
+            continue;
+        }
+        let ind = indent(l);
+        if ind == 0 && !body.trim_start().starts_with('-') {
+            end = j;
+            break;
+        }
+        if body.trim_start().starts_with('-') && item_indent.is_none_or(|i| ind <= i) {
+            item_indent = Some(ind);
+            starts.push(j + 1);
+        }
+    }
+    let mut v = Vec::new();
+    for (k, &s0) in starts.iter().enumerate() {
+        let s1 = starts.get(k + 1).copied().unwrap_or(end + 1);
+        v.push((s0, s1));
+    }
+    v
+}
+
+/// The first line in [lo, hi) (1-based) where `key:` appears as a key.
+fn key_line_in(text: &str, lo: usize, hi: usize, key: &str) -> Option<usize> {
+    let pat = format!("{key}:");
+    text.lines()
+        .enumerate()
+        .skip(lo.saturating_sub(1))
+        .take(hi.saturating_sub(lo))
+        .find(|(_, l)| {
+            let b = strip_comment(l);
+            b.match_indices(&pat).any(|(at, _)| {
+                at == 0
+                    || b[..at]
+                        .chars()
+                        .last()
+                        .is_some_and(|c| c == ' ' || c == '{' || c == ',' || c == '-')
+            })
+        })
+        .map(|(j, _)| j + 1)
+}
+
+fn adc_module(ctx: &Ctx, item: &Value, list_path: &[String], i: usize) -> R<AdcModule> {
+    let mut path = list_path.to_vec();
+    path.push(format!("{}", i + 1));
+    let t = ctx.table(item, path.clone(), ADC_KEYS, &[])?;
+    let name = nonempty_string(ctx, ctx.require(&t, "name")?, t.path_of("name"))?;
+    let bits_path = t.path_of("bits");
+    let bits = ctx.number(ctx.require(&t, "bits")?, &bits_path, Rule::Positive)?;
+    if bits.fract() != 0.0 || bits > 32.0 {
+        return Err(ctx.at(
+            &bits_path,
+            format!("must be an integer from 1 to 32, found {}", fmt_num(bits)),
+        ));
+    }
+    let bits = bits as u32;
+    let positive_list = |key: &str| -> R<Vec<f64>> {
+        let p = t.path_of(key);
+        let v = coefficients(ctx, ctx.require(&t, key)?, &p)?;
+        for (j, &x) in v.iter().enumerate() {
+            if x <= 0.0 {
+                return Err(ctx.at(
+                    &p,
+                    format!("element {}: must be > 0, found {}", j + 1, fmt_num(x)),
+                ));
+            }
+        }
+        Ok(v)
+    };
+    let ranges_v = positive_list("ranges_v")?;
+    let resolution_mv = match t.get("resolution_mv") {
+        Some(_) => {
+            let r = positive_list("resolution_mv")?;
+            if r.len() != ranges_v.len() {
+                return Err(ctx.at(
+                    &t.path_of("resolution_mv"),
+                    format!(
+                        "expected one resolution per range ({} ranges), found {}",
+                        ranges_v.len(),
+                        r.len()
+                    ),
+                ));
+            }
+            r
+        }
+        None => ranges_v
+            .iter()
+            .map(|&r| 2.0 * r / 2f64.powi(bits as i32) * 1e3)
+            .collect(),
+    };
+    let max_sample_rate_hz = ctx.number(
+        ctx.require(&t, "max_sample_rate_hz")?,
+        &t.path_of("max_sample_rate_hz"),
+        Rule::Positive,
+    )?;
+    let note = match t.get("note") {
+        Some(v) => Some(nonempty_string(ctx, v, t.path_of("note"))?),
+        None => None,
+    };
+    Ok(AdcModule {
+        name,
+        bits,
+        ranges_v,
+        resolution_mv,
+        max_sample_rate_hz,
+        printed_value_doubtful: false,
+        note,
+        qualification_sample_rate_hz: None,
+    })
+}
+
+/// Read and parse a file of extra ADC modules ([`parse_adcs`]).
+pub fn read_adcs(path: &Path) -> Result<Vec<AdcModule>, InputError> {
+    let text = read_text(path)?;
+    parse_adcs(&path.display().to_string(), &text)
+}
+
+const ADC_KEYS: &[&str] = &[
+    "name",
+    "bits",
+    "ranges_v",
+    "resolution_mv",
+    "max_sample_rate_hz",
+    "note",
+];
 
 // ---------------------------------------------------------------------------------------
 // Keys

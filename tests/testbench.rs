@@ -296,3 +296,103 @@ fn closed_form_matches_channels_all_catalog() {
         }
     }
 }
+
+/// The plan in the design report (ReportOptions defaults: 10 °/s, R = 100 Ω, Table 2) for
+/// the MG-4 catalog loop with the paper's 20 Hz requirement frequency: 1, 2, 5, 10, 20 Hz.
+/// Hand values (python3 scratch, eq. 4 and the paper's U formula, w_x0 = 10 °/s =
+/// 0.174533 rad/s, γ = 10/(2πf) deg, all below 2° and the 150 °/s range):
+///
+/// | f, Hz | γ, deg | U main, V | U cross, V | U_min, mV |
+/// | 1 | 1.591549431 | 2.019546971 | 0.004241712661 | 0.04241712661 |
+/// | 2 | 0.7957747155 | 2.036335195 | 0.008625051538 | 0.08625051538 |
+/// | 5 | 0.3183098862 | 2.141507835 | 0.02384715193 | 0.2384715193 |
+/// | 10 | 0.1591549431 | 2.39491234 | 0.059641033 | 0.59641033 |
+/// | 20 | 0.07957747155 | 2.678456721 | 0.1492840965 | 1.492840965 |
+///
+/// Qualification (range: the smallest holding U main; resolution ≤ U_min):
+/// 1 and 2 Hz: E14-440 ±2.5 V has 0.31 mV ✗, ZETLAB 0.21 ✗, QMBox ±5 V 0.04 ✓, USB ±10 V
+/// 1.2 ✗; 5 Hz: ZETLAB 0.21 ≤ 0.238 ✓ too; 10 Hz: E14-440 ±2.5 V 0.31 ≤ 0.596 ✓ too;
+/// 20 Hz: U main 2.678 V > 2.5 so E14-440 ±10 V, 1.2 ≤ 1.49 ✓, USB-1402 1.2 ✓: all four.
+/// One range for the test: U_min 0.0424 mV (1 Hz), peak 2.678 V: QMBox17-16 ±5 V only.
+#[test]
+fn mg4_plan_as_in_the_design_report() {
+    use dtg_synth::report::{self, ReportOptions};
+    use dtg_synth::spec::Requirements;
+    let freqs = report::bench_freqs(&Requirements::default());
+    assert_eq!(freqs, [1.0, 2.0, 5.0, 10.0, 20.0]);
+    let o = ReportOptions::default();
+    assert_eq!((o.rate_dps, o.resistor_ohm), (10.0, 100.0));
+    let opts = BenchOptions {
+        resistor_ohm: o.resistor_ohm,
+        target_rate_dps: Some(o.rate_dps),
+        ..Default::default()
+    };
+    let plan = bench_plan(&mg4(), &freqs, &opts);
+    let hand = [
+        (1.591549431, 2.019546971, 0.004241712661),
+        (0.7957747155, 2.036335195, 0.008625051538),
+        // γ = 10/(2π·5) = 1/π deg
+        (std::f64::consts::FRAC_1_PI, 2.141507835, 0.02384715193),
+        (0.1591549431, 2.39491234, 0.059641033),
+        (0.07957747155, 2.678456721, 0.1492840965),
+    ];
+    let qualifying: [&[&str]; 5] = [
+        &["QMBox17-16"],
+        &["QMBox17-16"],
+        &["ZETLAB 210", "QMBox17-16"],
+        &["L-Card E14-440", "ZETLAB 210", "QMBox17-16"],
+        &["L-Card E14-440", "ZETLAB 210", "QMBox17-16", "USB-1402"],
+    ];
+    for ((p, (g, um, uc)), q) in plan.points.iter().zip(hand).zip(qualifying) {
+        assert_eq!(p.rate_limit, RateLimit::Target);
+        close(p.amplitude_deg, g, 1e-9);
+        close(p.main_voltage_v, um, 1e-9);
+        close(p.cross_voltage_v, uc, 1e-9);
+        close(p.required_resolution_mv, uc * 10.0, 1e-9);
+        let names: Vec<&str> = p
+            .modules
+            .iter()
+            .filter(|m| m.qualifies)
+            .map(|m| m.name.as_str())
+            .collect();
+        assert_eq!(names, q, "{} Hz", p.freq_hz);
+    }
+    assert_eq!(plan.points[2].modules[1].range_v, Some(7.0));
+    assert_eq!(plan.points[3].modules[0].range_v, Some(2.5));
+    assert_eq!(plan.points[4].modules[0].range_v, Some(10.0));
+    assert_eq!(plan.summary.qualifying, [("QMBox17-16".to_string(), 5.0)]);
+    close(plan.summary.max_peak_voltage_v.unwrap(), 2.678456721, 1e-9);
+
+    // The same numbers in the report of the MG-4 catalog design file.
+    let text = "name: mg4-catalog\ngyro: MG-4\nloop: {K: 0.312, T1: 0.015, T2: 0.001}\n";
+    let rep = dtg_synth::synth_output::report_files_of_text("design.yaml", text, &o).unwrap();
+    let md = &rep.files[0].1;
+    for row in [
+        "| 1 | 1.592 | 10.00 | wanted rate | 2.020 | 4.242 | 0.2106 | 0.04242 | 2 | QMBox17-16 (±5 V) |",
+        "| 5 | 0.3183 | 10.00 | wanted rate | 2.142 | 23.85 | 1.184 | 0.2385 | 10 | ZETLAB 210 (±7 V), QMBox17-16 (±5 V) |",
+        "| 20 | 0.07958 | 10.00 | wanted rate | 2.678 | 149.3 | 7.413 | 1.493 | 40 | L-Card E14-440 (±10 V), ZETLAB 210 (±7 V), QMBox17-16 (±5 V), USB-1402 (±10 V) |",
+        "the smallest cross voltage, 4.242 mV at 1 Hz, asks for a resolution U_min <= 0.04242 mV; the largest voltage to hold is 2.678 V; sampling >= 40 Hz.",
+        "| QMBox17-16 | 18 | ±5 | 0.04 (0.0381) | 1000 | yes | yes | yes | **yes** |",
+    ] {
+        assert!(md.contains(row), "no {row:?} in\n{md}");
+    }
+}
+
+/// Bench frequencies: 1-2-5 up to the requirement's frequency (or band top), included.
+#[test]
+fn bench_frequencies_follow_the_requirement() {
+    use dtg_synth::report::bench_freqs;
+    use dtg_synth::spec::Requirements;
+    let at = |f: f64| Requirements {
+        cross_error_at_hz: f,
+        ..Default::default()
+    };
+    assert_eq!(bench_freqs(&at(12.5)), [1.0, 2.0, 5.0, 10.0, 12.5]);
+    assert_eq!(bench_freqs(&at(0.5)), [0.5]);
+    assert_eq!(bench_freqs(&at(50.0)), [1.0, 2.0, 5.0, 10.0, 20.0, 50.0]);
+    let band = Requirements {
+        cross_error_band_hz: Some([0.1, 20.0]),
+        ..Default::default()
+    };
+    assert_eq!(bench_freqs(&band), [1.0, 2.0, 5.0, 10.0, 20.0]);
+}

@@ -1,0 +1,512 @@
+//! Design reports (issue 5): regenerated from the design file alone, byte for byte;
+//! figures are well-formed SVG with labelled axes; `report`, `compare` and `bench` on the
+//! command line.
+
+use dtg_synth::report::{self, ReportOptions};
+use dtg_synth::{synth_output, yaml};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_dtg-synth"))
+}
+
+const MG4_CATALOG: &str = "name: mg4-catalog\ngyro: MG-4\nloop: {K: 0.312, T1: 0.015, T2: 0.001}\n\
+requirements: {bandwidth_hz: 20, gain_margin_db: 6, phase_margin_deg: 30, cross_error_pct: 10}\n";
+
+fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+/// Every committed `results/<name>/design.yaml` regenerates its report.md, report.html and
+/// figures byte for byte (the same code path as `dtg-synth report`).
+#[test]
+fn committed_results_regenerate_byte_for_byte() {
+    let mut designs: Vec<PathBuf> = std::fs::read_dir(root().join("results"))
+        .map(|rd| {
+            rd.filter_map(|e| e.ok())
+                .map(|e| e.path().join("design.yaml"))
+                .filter(|p| p.is_file())
+                .collect()
+        })
+        .unwrap_or_default();
+    designs.sort();
+    assert!(
+        !designs.is_empty(),
+        "no results/*/design.yaml: regenerate results (README, \"Regenerating results\")"
+    );
+    for d in &designs {
+        let text = std::fs::read_to_string(d).unwrap();
+        let rep = synth_output::report_files_of_text(
+            &d.display().to_string(),
+            &text,
+            &ReportOptions::default(),
+        )
+        .unwrap_or_else(|e| panic!("{}: {e}", d.display()));
+        let dir = d.parent().unwrap();
+        for (name, content) in &rep.files {
+            let committed = std::fs::read(dir.join(name))
+                .unwrap_or_else(|e| panic!("{}/{name}: {e} (regenerate results)", dir.display()));
+            assert!(
+                committed == content.as_bytes(),
+                "{}/{name} differs from what its design.yaml gives now: regenerate results \
+                 (README, \"Regenerating results\")",
+                dir.display()
+            );
+        }
+    }
+}
+
+/// Well-formed XML with an `<svg>` root and a viewBox; returns the text of its `<text>`
+/// elements.
+fn svg_texts(svg: &str, what: &str) -> Vec<String> {
+    let doc = roxmltree::Document::parse(svg).unwrap_or_else(|e| panic!("{what}: {e}"));
+    let r = doc.root_element();
+    assert_eq!(r.tag_name().name(), "svg", "{what}");
+    assert!(r.attribute("viewBox").is_some(), "{what}: no viewBox");
+    assert!(
+        doc.descendants().any(|n| n.has_tag_name("polyline")),
+        "{what}: no curve"
+    );
+    doc.descendants()
+        .filter(|n| n.has_tag_name("text"))
+        .filter_map(|n| n.text().map(|t| t.trim().to_string()))
+        .collect()
+}
+
+fn check_figures(files: &[(String, String)], what: &str) {
+    let get = |n: &str| {
+        &files
+            .iter()
+            .find(|(f, _)| f == n)
+            .unwrap_or_else(|| panic!("{what}: no {n}"))
+            .1
+    };
+    // every axis has a label with its unit
+    let wanted: [(&str, &[&str]); 4] = [
+        (
+            "bode.svg",
+            &["frequency, Hz", "magnitude, dB", "phase, deg"],
+        ),
+        ("nyquist.svg", &["Re L_x (1;", "Im L_x (1;", "0 dB"]),
+        (
+            "cross_error.svg",
+            &["frequency, Hz", "cross-channel error, % of the input rate"],
+        ),
+        ("step.svg", &["time, ms", "(°/s)/(°/s)"]),
+    ];
+    for (name, labels) in wanted {
+        let texts = svg_texts(get(name), &format!("{what}/{name}"));
+        for l in labels {
+            assert!(
+                texts.iter().any(|t| t.contains(l)),
+                "{what}/{name}: no label {l:?} in {texts:?}"
+            );
+        }
+        // tick labels are numbers
+        assert!(
+            texts
+                .iter()
+                .filter(|t| t.trim_start_matches('-').parse::<f64>().is_ok())
+                .count()
+                >= 6,
+            "{what}/{name}: too few numeric ticks"
+        );
+    }
+}
+
+#[test]
+fn figures_are_well_formed_svg_with_units_and_the_html_is_self_contained() {
+    let rep =
+        synth_output::report_files_of_text("x/design.yaml", MG4_CATALOG, &ReportOptions::default())
+            .unwrap();
+    check_figures(&rep.files, "mg4-catalog");
+    let names: Vec<&str> = rep.files.iter().map(|f| f.0.as_str()).collect();
+    assert_eq!(
+        names,
+        [
+            "report.md",
+            "report.html",
+            "bode.svg",
+            "nyquist.svg",
+            "cross_error.svg",
+            "step.svg"
+        ]
+    );
+    let html = &rep.files[1].1;
+    assert_eq!(html.matches("<svg ").count(), 4);
+    assert_eq!(html.matches("</svg>").count(), 4);
+    for external in [
+        "<img", "<link", "<script", "src=", "href=", "@import", "url(",
+    ] {
+        assert!(!html.contains(external), "report.html refers to {external}");
+    }
+    // each inline figure is the SVG file itself
+    for (name, svg) in &rep.files[2..] {
+        assert!(html.contains(svg.trim_end()), "{name} not inline");
+    }
+    // the markdown refers to the four files beside it
+    let md = &rep.files[0].1;
+    for f in report::FIGURE_FILES {
+        assert!(md.contains(&format!("]({f})")), "{f} not in report.md");
+    }
+    // and every committed SVG of results/ parses too
+    for e in std::fs::read_dir(root().join("results"))
+        .into_iter()
+        .flatten()
+        .flatten()
+    {
+        for f in report::FIGURE_FILES {
+            let p = e.path().join(f);
+            if p.is_file() {
+                svg_texts(
+                    &std::fs::read_to_string(&p).unwrap(),
+                    &p.display().to_string(),
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn report_is_deterministic_and_path_independent() {
+    let a =
+        synth_output::report_files_of_text("a/design.yaml", MG4_CATALOG, &ReportOptions::default())
+            .unwrap();
+    let b = synth_output::report_files_of_text(
+        "/elsewhere/deep/design.yaml",
+        MG4_CATALOG,
+        &ReportOptions::default(),
+    )
+    .unwrap();
+    assert_eq!(a.files, b.files);
+    assert!(a.met);
+    let md = &a.files[0].1;
+    // requirement table with limit, achieved, margin and the catalog loop beside
+    assert!(md.contains(
+        "| requirement | unit | limit | achieved | margin to the limit | result | catalog loop |"
+    ));
+    assert!(
+        md.contains("| `cross_error_pct` | % | <= 10.00 | 7.413 | +2.587 | pass |"),
+        "{md}"
+    );
+    for s in [
+        "## Closed-loop poles",
+        "## Stability margins",
+        "## Test-bench plan",
+        "## Search record",
+        "This design is the catalog loop itself",
+        "None: this design file was not written by the synthesis",
+    ] {
+        assert!(md.contains(s), "no {s:?}");
+    }
+}
+
+/// A synthesized design with a compensator: its report shows the compensated outputs
+/// and the loop alone, the discrete form and the search record, from the file alone.
+#[test]
+fn synthesized_compensated_design_report() {
+    let dir = tempfile::tempdir().unwrap();
+    let (r, summary) =
+        synth_output::run_spec(&root().join("specs/mg4_comp.yaml"), Some(dir.path())).unwrap();
+    assert!(r.met);
+    assert!(summary.contains("report.html"));
+    let mut written: Vec<String> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    written.sort();
+    assert_eq!(
+        written,
+        [
+            "bode.svg",
+            "cross_error.svg",
+            "design.yaml",
+            "nyquist.svg",
+            "report.html",
+            "report.md",
+            "step.svg"
+        ]
+    );
+    let md = std::fs::read_to_string(dir.path().join("report.md")).unwrap();
+    for s in [
+        "### Decoupling compensator",
+        "Discrete form for firmware (tustin, 10000 Hz)",
+        "| input: rate on x | compensated outputs | loop alone | catalog loop |",
+        "worst cross error over 0.1-20 Hz",
+        "convex_solves",
+        "Status recorded by the synthesis: `met`",
+    ] {
+        assert!(md.contains(s), "no {s:?}");
+    }
+    let rep = synth_output::report_files_of_text(
+        &dir.path().join("design.yaml").display().to_string(),
+        &std::fs::read_to_string(dir.path().join("design.yaml")).unwrap(),
+        &ReportOptions::default(),
+    )
+    .unwrap();
+    check_figures(&rep.files, "mg4_comp");
+    // `dtg-synth report` regenerates the same bytes into another folder
+    let out = tempfile::tempdir().unwrap();
+    let o = bin()
+        .args(["report"])
+        .arg(dir.path().join("design.yaml"))
+        .arg("--out")
+        .arg(out.path())
+        .output()
+        .unwrap();
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    for (name, content) in &rep.files {
+        assert_eq!(
+            std::fs::read_to_string(out.path().join(name)).unwrap(),
+            *content,
+            "{name}"
+        );
+        assert_eq!(
+            std::fs::read_to_string(dir.path().join(name)).unwrap(),
+            *content,
+            "{name}"
+        );
+    }
+}
+
+#[test]
+fn report_cli_exit_codes_and_adc_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = write(dir.path(), "d.yaml", MG4_CATALOG);
+    let o = bin().args(["report"]).arg(&d).output().unwrap();
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    assert!(dir.path().join("report.html").is_file());
+    // not met: exit 2, the report is still written
+    let strict = write(
+        dir.path(),
+        "strict.yaml",
+        &MG4_CATALOG.replace("cross_error_pct: 10", "cross_error_pct: 5"),
+    );
+    let out2 = dir.path().join("strict");
+    let o = bin()
+        .args(["report"])
+        .arg(&strict)
+        .arg("--out")
+        .arg(&out2)
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    let md = std::fs::read_to_string(out2.join("report.md")).unwrap();
+    assert!(
+        md.contains("**Status: NOT MET**") && md.contains("short by 2.41 %"),
+        "{md}"
+    );
+    // extra ADC modules
+    let adc = write(
+        dir.path(),
+        "adc.yaml",
+        "adc_modules:\n  - name: Bench-ADC 24\n    bits: 24\n    ranges_v: [10, 2.5]\n    max_sample_rate_hz: 250000\n",
+    );
+    let out3 = dir.path().join("adc");
+    let o = bin()
+        .args(["report"])
+        .arg(&d)
+        .arg("--out")
+        .arg(&out3)
+        .arg("--adc")
+        .arg(&adc)
+        .output()
+        .unwrap();
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let md = std::fs::read_to_string(out3.join("report.md")).unwrap();
+    // 24 bit: ±2.5 V at 1-10 Hz (U main <= 2.4 V); the whole test needs ±10 V (2.678 V
+    // at 20 Hz): 2·10/2^24 V = 1.192e-3 mV <= 0.0424 mV.
+    assert!(
+        md.contains(
+            "| 1 | 1.592 | 10.00 | wanted rate | 2.020 | 4.242 | 0.2106 | 0.04242 | 2 | \
+             QMBox17-16 (±5 V), Bench-ADC 24 (±2.5 V) |"
+        ),
+        "{md}"
+    );
+    assert!(
+        md.contains(
+            "| Bench-ADC 24 | 24 | ±10 | 0.001192 (0.00119) | 250 | yes | yes | yes | **yes** |"
+        ),
+        "{md}"
+    );
+    assert!(md.contains("and 1 from `"), "{md}");
+    // a bad ADC file: input error naming file, field and line
+    let bad = write(
+        dir.path(),
+        "bad.yaml",
+        "adc_modules:\n  - name: X\n    bits: 12\n    ranges_v: [10, -1]\n    max_sample_rate_hz: 1000\n",
+    );
+    let o = bin()
+        .args(["report"])
+        .arg(&d)
+        .arg("--adc")
+        .arg(&bad)
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("bad.yaml:4: field `adc_modules.1.ranges_v`: element 2: must be > 0"),
+        "{err}"
+    );
+    // a missing design file: exit 1
+    let o = bin()
+        .args(["report", "/no/such/design.yaml"])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("file not found"));
+}
+
+#[test]
+fn adc_file_parsing() {
+    let m = yaml::parse_adcs(
+        "a.yaml",
+        "adc_modules:\n- {name: A, bits: 16, ranges_v: [5], resolution_mv: [0.2], max_sample_rate_hz: 1e6, note: n}\n",
+    )
+    .unwrap();
+    assert_eq!(m.len(), 1);
+    assert_eq!(m[0].resolution_mv, [0.2]);
+    assert_eq!(m[0].note.as_deref(), Some("n"));
+    for (text, msg) in [
+        ("adc_modules: []\n", "non-empty list"),
+        ("adc_modules:\n- {name: A, bits: 16.5, ranges_v: [5], max_sample_rate_hz: 1}\n", "integer from 1 to 32"),
+        ("adc_modules:\n- {name: A, bits: 16, ranges_v: [5], resolution_mv: [1, 2], max_sample_rate_hz: 1}\n", "one resolution per range"),
+        ("adc_modules:\n- {name: A, bits: 16, ranges_v: [5]}\n", "missing required key `max_sample_rate_hz`"),
+        ("adc_modules:\n- {name: A, bits: 16, ranges_v: [5], max_sample_rate_hz: 1, rate: 2}\n", "unknown key"),
+        ("adcs: []\n", "unknown key"),
+    ] {
+        let e = yaml::parse_adcs("a.yaml", text).unwrap_err();
+        assert!(e.to_string().contains(msg), "{text}: {e}");
+    }
+}
+
+#[test]
+fn compare_cli() {
+    let dir = tempfile::tempdir().unwrap();
+    let a = write(dir.path(), "a.yaml", MG4_CATALOG);
+    let b = write(
+        dir.path(),
+        "b.yaml",
+        "name: gvk16-catalog\ngyro: GVK-16\nloop: {K: 0.559, T1: 0.03, T2: 0.0015}\n",
+    );
+    let out = dir.path().join("cmp");
+    let o = bin()
+        .arg("compare")
+        .arg(&a)
+        .arg(&b)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(text.contains("A: mg4-catalog") && text.contains("B: gvk16-catalog"));
+    assert!(text.contains("cross error at 20 Hz, %"));
+    let line = text
+        .lines()
+        .find(|l| l.starts_with("cross error at 20 Hz"))
+        .unwrap();
+    assert!(line.contains("7.413"), "{line}");
+    let md = std::fs::read_to_string(out.join("compare.md")).unwrap();
+    assert!(md.contains("## Requirements of A (mg4-catalog), checked on both"));
+    let mut files = Vec::new();
+    for f in report::FIGURE_FILES {
+        files.push((f.to_string(), std::fs::read_to_string(out.join(f)).unwrap()));
+    }
+    check_figures(&files, "compare");
+    assert!(std::fs::read_to_string(out.join("compare.html"))
+        .unwrap()
+        .contains("<svg "));
+    // a bad file: exit 1
+    let o = bin()
+        .arg("compare")
+        .arg(&a)
+        .arg(dir.path().join("none.yaml"))
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(1));
+}
+
+#[test]
+fn bench_cli_paper_example_and_overrides() {
+    let o = bin().args(["bench", "--json"]).output().unwrap();
+    assert_eq!(o.status.code(), Some(0));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["inputs_are_the_papers"], true);
+    let r = &v["results"];
+    // hand values (tests/testbench.rs): k = 1.9566553104 N·m/rad; 1041.7112945 Hz radial;
+    // 491.0645753 Hz vertical (Euler-Bernoulli), 423.1638411 Hz with shear.
+    let close = |x: &serde_json::Value, want: f64| {
+        let x = x.as_f64().unwrap();
+        assert!((x - want).abs() < 1e-8 * want, "{x} vs {want}");
+    };
+    close(&r["angular_stiffness_n_m_per_rad"], 1.9566553104);
+    close(&r["radial_natural_hz"], 1041.7112945);
+    close(&r["vertical_natural_hz"], 491.0645753);
+    close(&r["vertical_natural_shear_corrected_hz"], 423.1638411);
+    assert!(r["angular_natural_hz"].is_null());
+    // J_p = k/(2π·20)² = 1.9566553104/15791.367042 = 1.239066450e-4 kg·m²
+    close(&r["platform_inertia_for_20_hz_kg_m2"], 1.239066450e-4);
+    let cmp = v["comparison"].as_array().unwrap();
+    assert_eq!(cmp[0]["paper"], 2.9);
+    // 2.9/1.9566553104 = 1.48212 → 2.9/(1.9566553104/4) = 5.928 strips
+    assert!(cmp[0]["note"].as_str().unwrap().contains("5.928 strips"));
+    assert_eq!(cmp[3]["paper"], 1042.0);
+    assert_eq!(cmp[4]["paper"], 466.0);
+    // text form, with an inertia: f = 7.0400751422 Hz for J_p = 1e-3 kg·m²
+    let o = bin()
+        .args(["bench", "--platform-inertia-kg-m2", "1e-3"])
+        .output()
+        .unwrap();
+    let t = String::from_utf8_lossy(&o.stdout);
+    assert!(t.contains("inputs differ from the paper's example"));
+    assert!(
+        t.contains("angular natural frequency") && t.contains("7.0401 Hz"),
+        "{t}"
+    );
+    // thicker strip: k ∝ h³
+    let o = bin()
+        .args(["bench", "--json", "--strip-thickness-m", "0.306e-3"])
+        .output()
+        .unwrap();
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    close(
+        &v["results"]["angular_stiffness_n_m_per_rad"],
+        8.0 * 1.9566553104,
+    );
+    // bad input: exit 1
+    let o = bin()
+        .args(["bench", "--platform-mass-kg", "0"])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--platform-mass-kg: must be"));
+}
