@@ -10,6 +10,7 @@ pub mod paper;
 pub mod plots;
 pub mod poly;
 pub mod report;
+pub mod results_index;
 pub mod robust;
 pub mod spec;
 pub mod sweep;

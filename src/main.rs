@@ -55,6 +55,16 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Write results/README.md: each spec's synthesized loop beside the catalog loop,
+    /// requirement by requirement (reads SPEC files and RESULTS/<name>/design.yaml).
+    Index {
+        /// Spec files.
+        #[arg(required = true)]
+        specs: Vec<PathBuf>,
+        /// Folder holding <name>/design.yaml; the index is written there as README.md.
+        #[arg(long, value_name = "DIR", default_value = "results")]
+        results: PathBuf,
+    },
     /// Design-space sweep: `sweep SWEEP.yaml [--out DIR] [--shard i/N] [--jobs N]`, or
     /// `sweep merge DIR... --out DIR` to join shards. Exit 0 done, 130 interrupted, 1 error.
     Sweep(SweepArgs),
@@ -115,6 +125,7 @@ fn main() -> ExitCode {
         Some(Command::Catalog { json }) => run_catalog(json),
         Some(Command::Paper { out }) => run_paper(&out),
         Some(Command::Sweep(a)) => run_sweep(a),
+        Some(Command::Index { specs, results }) => run_index(&specs, &results),
         Some(Command::Report {
             design,
             out,
@@ -175,6 +186,25 @@ fn run_synthesis(spec_path: &Path, out: Option<&Path>) -> ExitCode {
     }
 }
 // =======================================================================================
+
+fn run_index(specs: &[PathBuf], results: &Path) -> ExitCode {
+    match dtg_synth::results_index::index_markdown(specs, results) {
+        Ok(md) => {
+            let p = results.join("README.md");
+            match dtg_synth::io::write_atomic(&p, md.as_bytes()) {
+                Ok(()) => {
+                    println!("wrote {}", p.display());
+                    ExitCode::SUCCESS
+                }
+                Err(e) => {
+                    eprintln!("error: {}: cannot write output: {e}", p.display());
+                    ExitCode::from(EXIT_INPUT)
+                }
+            }
+        }
+        Err(e) => input_error(&e),
+    }
+}
 
 fn input_error(e: &InputError) -> ExitCode {
     eprintln!("error: {e}");
