@@ -368,8 +368,10 @@ fn error_record(item: &Item, message: &str) -> Value {
 /// an `error` line instead of ending the sweep.
 pub fn run_item(item: &Item) -> Value {
     let spec = item.point.spec.clone();
-    match std::panic::catch_unwind(move || synthesis::synthesize(&spec)) {
-        Ok(r) => result_record(item, &r),
+    let run =
+        std::panic::AssertUnwindSafe(move || result_record(item, &synthesis::synthesize(&spec)));
+    match std::panic::catch_unwind(run) {
+        Ok(v) => v,
         Err(p) => {
             let msg = p
                 .downcast_ref::<&str>()
@@ -609,11 +611,16 @@ impl Counts {
         self.done.fetch_add(1, Ordering::Relaxed);
     }
     fn text(&self) -> String {
+        let e = self.errors.load(Ordering::Relaxed);
         format!(
-            "{} met, {} infeasible, {} errors",
+            "{} met, {} infeasible{}",
             self.met.load(Ordering::Relaxed),
             self.infeasible.load(Ordering::Relaxed),
-            self.errors.load(Ordering::Relaxed)
+            if e > 0 {
+                format!(", {e} errors")
+            } else {
+                String::new()
+            }
         )
     }
 }
@@ -772,7 +779,7 @@ pub fn run(def: &SweepDef, opts: &RunOptions) -> Result<RunReport, SweepError> {
         let pb = indicatif::ProgressBar::new(pending.len() as u64);
         pb.set_style(
             indicatif::ProgressStyle::with_template(
-                "{elapsed_precise} [{bar:30}] {pos}/{len} {per_sec} eta {eta} {msg}",
+                "{elapsed_precise} [{bar:25}] {pos}/{len} eta {eta} {msg}",
             )
             .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
             .progress_chars("=> "),
@@ -1847,16 +1854,4 @@ pub fn cli_merge(dirs: &[PathBuf], out: &Path, partial: bool) -> u8 {
             1
         }
     }
-}
-
-/// Throughput figure for a report: `(syntheses, seconds)` summed from timings.jsonl of an
-/// output directory (CPU-side wall time per spec, not the run's wall time).
-pub fn timing_totals(out: &Path) -> Option<(usize, f64)> {
-    let t = read_jsonl(&out.join("timings.jsonl"), false).ok()?;
-    let ms: f64 = t
-        .lines
-        .iter()
-        .filter_map(|(_, _, v)| v.get("wall_ms")?.as_f64())
-        .sum();
-    Some((t.lines.len(), ms / 1e3))
 }
