@@ -9,8 +9,11 @@ pub struct CatalogEntry {
     pub lp: LoopParams,
 }
 
-/// (name, A, H, range °/s, K_as, K_tq, K_amp, T1, T2), Table 1 as printed.
-const TABLE1: [(&str, f64, f64, Option<f64>, f64, f64, f64, f64, f64); 5] = [
+/// One row of Table 1: (name, A, H, range °/s, K_as, K_tq, K_amp, T1, T2).
+type Row = (&'static str, f64, f64, Option<f64>, f64, f64, f64, f64, f64);
+
+/// Table 1 as printed.
+const TABLE1: [Row; 5] = [
     ("GVK-3", 16.9e-6, 280e-4, None, 8.6, 2.5e-1, 4.5, 2e-2, 1e-3),
     (
         "GVK-6",

@@ -1,5 +1,8 @@
 //! dtg-synth: synthesis and verification of the rebalance loops of dynamically tuned
 //! gyroscopes working as two-axis rate sensors.
+
+// `!(x > 0.0)` is how this crate says "not positive, or NaN": deliberate, not a slip.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 pub mod analysis;
 pub mod catalog;
 pub mod checks;

@@ -8,7 +8,12 @@ use std::path::Path;
 use std::process::Command;
 
 fn spec(name: &str) -> dtg_synth::spec::Spec {
-    yaml::read_spec(&Path::new(env!("CARGO_MANIFEST_DIR")).join("specs").join(name)).unwrap()
+    yaml::read_spec(
+        &Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("specs")
+            .join(name),
+    )
+    .unwrap()
 }
 
 #[test]
@@ -23,7 +28,12 @@ fn mg4_order2_compensator_below_0_2_pct_verified_from_num_den() {
         .args(["verify", design.to_str().unwrap(), "--json"])
         .output()
         .unwrap();
-    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let band = &v["metrics"]["cross_error_band"];
     let worst = band["worst_pct"].as_f64().unwrap();
@@ -37,7 +47,10 @@ fn mg4_order2_compensator_below_0_2_pct_verified_from_num_den() {
          (without: {without:.4} % at {f0:.2} Hz)"
     );
     assert!(worst < 0.2, "compensated worst {worst} %");
-    assert!(without > 3.0, "the loop alone has the physics' cross error: {without} %");
+    assert!(
+        without > 3.0,
+        "the loop alone has the physics' cross error: {without} %"
+    );
     // An independent brute-force look over the band (10 000 points) agrees with the
     // verifier's refined maximum.
     let c = d.compensator.clone().unwrap();
@@ -48,13 +61,15 @@ fn mg4_order2_compensator_below_0_2_pct_verified_from_num_den() {
             100.0 * cross.norm()
         })
         .fold(0.0, f64::max);
-    assert!(brute <= worst * (1.0 + 1e-9) && brute >= 0.99 * worst, "{brute} vs {worst}");
+    assert!(
+        brute <= worst * (1.0 + 1e-9) && brute >= 0.99 * worst,
+        "{brute} vs {worst}"
+    );
 }
 
 fn proper_and_stable(c: &Compensator) -> bool {
     let den = Poly::from_descending(&c.den);
-    Poly::from_descending(&c.num).degree() <= den.degree()
-        && den.roots().iter().all(|r| r.re < 0.0)
+    Poly::from_descending(&c.num).degree() <= den.degree() && den.roots().iter().all(|r| r.re < 0.0)
 }
 
 #[test]
@@ -71,10 +86,16 @@ fn compensators_are_proper_stable_and_tustin_matches() {
         let zd = compensator::eval_discrete(&b, &a, fs, f);
         let warped = 2.0 * fs * (std::f64::consts::PI * f / fs).tan();
         let zc = d.c.eval(num_complex::Complex64::new(0.0, warped));
-        assert!((zd - zc).norm() <= 1e-9 * zc.norm().max(1e-12), "{f} Hz: {zd} vs {zc}");
+        assert!(
+            (zd - zc).norm() <= 1e-9 * zc.norm().max(1e-12),
+            "{f} Hz: {zd} vs {zc}"
+        );
     }
     // Any coefficients in the basis give a proper, stable C.
-    for (beta, tau) in [(vec![1.0, -3.0, 2.0], 1e-3), (vec![0.0, 0.0, 0.0, 5.0], 2e-5)] {
+    for (beta, tau) in [
+        (vec![1.0, -3.0, 2.0], 1e-3),
+        (vec![0.0, 0.0, 0.0, 5.0], 2e-5),
+    ] {
         assert!(proper_and_stable(&compensator::from_basis(&beta, tau)));
     }
 }

@@ -23,6 +23,9 @@
 //! the script's docstring); DTG_PY_RANDOM=n and DTG_PY_SEED=s draw other random loops;
 //! DTG_PY_DUMP=prefix keeps the script's input and output as prefix.{in,out}.json.
 
+// `!(d <= tol)` also fails on NaN: deliberate.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 use dtg_synth::analysis::{self, Margins};
 use dtg_synth::catalog;
 use dtg_synth::model::{LoopParams, RateSensor};

@@ -61,14 +61,14 @@ fn linear_stiffness_and_frequencies() {
     close(r.strip_axial_stiffness_n_per_m, 1.071e7, 1e-12);
     // thin bending 12 E J_z / L³ = 12 · 2.1e11 · 4.47697125e-15 / 9.1125e-5 = 123.8076 N/m;
     // radial = 4/2 · (1.071e7 + 123.8076) = 21 420 247.6152 N/m (paper: 2.1e7).
-    close(r.radial_stiffness_n_per_m, 21_420_247.6152, 1e-10);
+    close(r.radial_stiffness_n_per_m, 21_420_247.615_2, 1e-10);
     // vertical = 4 · 12 E (h b³/12)/L³ = 4 E h (b/L)³ = 4 · 2.1e11 · 0.153e-3 / 27 = 4.76e6 N/m
     // (paper: 4.2e6).
     close(r.vertical_stiffness_n_per_m, 4.76e6, 1e-12);
     // shear: phi = E b²/(κ G L²) = (1/9) · 2(1+0.3) / (5/6) = 0.346667; 4.76e6/1.346667 = 3 534 653.47.
     close(
         r.vertical_stiffness_shear_corrected_n_per_m,
-        3_534_653.4653,
+        3_534_653.465_3,
         1e-9,
     );
     // f = sqrt(k/m)/2π with m = 0.5 kg:
