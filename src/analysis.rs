@@ -283,7 +283,7 @@ fn golden_max(f: &dyn Fn(f64) -> f64, mut a: f64, mut b: f64) -> (f64, f64) {
 }
 
 /// Sample a complex frequency function on a grid, subdividing any interval over which its
-/// phase turns by more than 15° or its magnitude changes by more than 1 dB (bounded depth):
+/// phase turns by more than 30° or its magnitude changes by more than 3 dB (bounded depth):
 /// narrow features between grid points are not skipped.
 fn sample(f: &dyn Fn(f64) -> Complex64, base: &[f64]) -> Vec<(f64, Complex64)> {
     let mut out: Vec<(f64, Complex64)> = Vec::with_capacity(base.len() * 2);
@@ -296,7 +296,7 @@ fn sample(f: &dyn Fn(f64) -> Complex64, base: &[f64]) -> Vec<(f64, Complex64)> {
     ) {
         let turn = (v1 / v0).arg().abs();
         let dmag = (v1.norm() / v0.norm()).ln().abs() * (20.0 / std::f64::consts::LN_10);
-        if depth < 12 && (turn > 15f64.to_radians() || dmag > 1.0 || !turn.is_finite()) {
+        if depth < 12 && (turn > 30f64.to_radians() || dmag > 3.0 || !turn.is_finite()) {
             let wm = (w0 * w1).sqrt();
             let vm = f(wm);
             push_refined(f, out, (w0, v0), (wm, vm), depth + 1);
@@ -722,7 +722,29 @@ fn step_from_modes(final_value: f64, poles: &[Complex64], residues: &[Complex64]
         t = (t + dt).min(t_end);
         ts.push(t);
     }
-    let ys: Vec<f64> = ts.iter().map(|&t| y(t)).collect();
+    // Samples by the recurrence z_i(t + dt) = z_i(t) e^{p_i dt} (one complex product a mode
+    // and step; e^{p_i dt} recomputed only where the step changes); y(t) itself, exact, is
+    // what the refinements below evaluate.
+    let mut z: Vec<Complex64> = residues.to_vec();
+    let mut step_factor: Vec<Complex64> = vec![Complex64::new(1.0, 0.0); poles.len()];
+    let mut last_dt = f64::NAN;
+    let mut ys: Vec<f64> = Vec::with_capacity(ts.len());
+    ys.push(final_value + z.iter().map(|v| v.re).sum::<f64>());
+    for w in ts.windows(2) {
+        let dt = w[1] - w[0];
+        if dt != last_dt {
+            for (f, p) in step_factor.iter_mut().zip(poles) {
+                *f = (p * dt).exp();
+            }
+            last_dt = dt;
+        }
+        let mut acc = final_value;
+        for (zi, f) in z.iter_mut().zip(&step_factor) {
+            *zi *= f;
+            acc += zi.re;
+        }
+        ys.push(acc);
+    }
     let n = ts.len() - 1;
     let (imax, _) =
         ys.iter().enumerate().fold(

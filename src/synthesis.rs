@@ -660,7 +660,17 @@ pub fn synthesize(spec: &Spec) -> Synthesis {
         best_u = best.1;
     }
 
-    // Verify; refine the grid and tighten what the grid missed.
+    // Verify; refine the grid and tighten what the grid missed. With a compensator the
+    // cross-error requirement is the compensated outputs', checked after its design: the
+    // loop alone is verified against the others.
+    let loop_req = Requirements {
+        cross_error_pct: if spec.compensator.is_some() {
+            None
+        } else {
+            spec.requirements.cross_error_pct
+        },
+        ..spec.requirements.clone()
+    };
     let mut result;
     loop {
         let t2 = best_lt2.exp();
@@ -671,7 +681,7 @@ pub fn synthesize(spec: &Spec) -> Synthesis {
         };
         let rs = RateSensor::new(spec.gyro.clone(), lp);
         let metrics = analysis::verify(&rs, None, &cross_hz);
-        let chk = checks::check(&spec.requirements, &rs, None, &metrics);
+        let chk = checks::check(&loop_req, &rs, None, &metrics);
         let met = checks::all_met(&chk);
         // Did the optimizer believe this point feasible?
         let fast = ev.eval(lp.k, lp.k / lp.t1, t2);
@@ -752,6 +762,8 @@ pub fn synthesize(spec: &Spec) -> Synthesis {
             result.metrics = metrics;
             result.compensator = Some(d);
         } else {
+            // No compensator could be designed: report the loop alone on every requirement.
+            result.checks = checks::check(&spec.requirements, &rs, None, &result.metrics);
             result.met = false;
         }
     }
