@@ -169,11 +169,22 @@ pub fn design(plants: &[RateSensor], spec: &CompensatorSpec) -> Option<Compensat
         (1.0 / (2.0 * PI * 0.1 * hi)).ln(),
     );
     let solves = std::cell::Cell::new(0usize);
+    // Best (ln τ, β, worst) over every SOCP solved: no final re-solve needed.
+    let best: std::cell::RefCell<Option<(f64, Vec<f64>, f64)>> = std::cell::RefCell::new(None);
     let eval = |lt: f64| -> f64 {
         let mut c = solves.get();
         let r = solve_fixed_tau(plants, spec, lt.exp(), &mut c);
         solves.set(c);
-        r.map(|x| x.1).unwrap_or(f64::INFINITY)
+        match r {
+            Some((beta, worst)) => {
+                let mut b = best.borrow_mut();
+                if b.as_ref().map(|x| worst < x.2).unwrap_or(true) {
+                    *b = Some((lt, beta, worst));
+                }
+                worst
+            }
+            None => f64::INFINITY,
+        }
     };
     let n_scan = 13;
     let pts: Vec<f64> = (0..n_scan)
@@ -193,27 +204,19 @@ pub fn design(plants: &[RateSensor], spec: &CompensatorSpec) -> Option<Compensat
         }
     }
     let (lo, hi_b) = (pts[ib.saturating_sub(1)], pts[(ib + 1).min(n_scan - 1)]);
-    let mut best_lt = pts[ib];
     if hi_b > lo {
-        let solver = argmin::solver::brent::BrentOpt::new(lo, hi_b).set_tolerance(1e-4, 1e-6);
-        if let Ok(res) = argmin::core::Executor::new(Tau(&eval), solver)
-            .configure(|s| s.max_iters(30))
-            .run()
-        {
-            if let Some(p) = res.state().best_param {
-                if res.state().best_cost <= vals[ib] {
-                    best_lt = p;
-                }
-            }
-        }
+        // The best point is kept by `eval` itself; the run's own result adds nothing.
+        let solver = argmin::solver::brent::BrentOpt::new(lo, hi_b).set_tolerance(1e-3, 1e-5);
+        let _ = argmin::core::Executor::new(Tau(&eval), solver)
+            .configure(|s| s.max_iters(20))
+            .run();
     }
-    let mut c = solves.get();
-    let (beta, worst) = solve_fixed_tau(plants, spec, best_lt.exp(), &mut c)?;
+    let (lt, beta, worst) = best.into_inner()?;
     Some(CompensatorDesign {
-        c: from_basis(&beta, best_lt.exp()),
-        tau_s: best_lt.exp(),
+        c: from_basis(&beta, lt.exp()),
+        tau_s: lt.exp(),
         design_worst_pct: worst,
-        convex_solves: c,
+        convex_solves: solves.get(),
     })
 }
 

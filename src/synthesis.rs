@@ -100,6 +100,8 @@ struct Evaluator<'a> {
     objective: Objective,
     /// rad/s, ascending.
     grid: Vec<f64>,
+    /// ln of the grid frequencies.
+    grid_ln: Vec<f64>,
     /// rad/s: frequencies of the cross-error requirement (one, or a band grid).
     cross_w: Vec<f64>,
     /// Per-requirement tightening (in the requirement's unit) learnt from the verifier.
@@ -233,6 +235,7 @@ impl<'a> Evaluator<'a> {
             None => vec![TWO_PI * r.cross_error_at_hz],
         };
         Self {
+            grid_ln: grid.iter().map(|w| w.ln()).collect(),
             plants,
             req: &spec.requirements,
             objective: spec.objective,
@@ -279,37 +282,43 @@ impl<'a> Evaluator<'a> {
         let stable = hurwitz(&rs.characteristic_poly());
         let (mut gm, mut pm) = (f64::INFINITY, f64::INFINITY);
         let mut bw = f64::NAN;
-        let mut peak = 1.0f64;
-        let thr = std::f64::consts::FRAC_1_SQRT_2;
-        let mut prev: Option<(f64, Complex64, f64)> = None;
-        for &w in &self.grid {
+        // Squared magnitudes on the grid (no square roots in the loop).
+        let mut peak_sq = 1.0f64;
+        let thr_sq = 0.5;
+        // (ln ω, L, ln |L|², |main|²) of the previous grid point
+        let mut prev: Option<(f64, Complex64, f64, f64)> = None;
+        for (&w, &lw) in self.grid.iter().zip(&self.grid_ln) {
             let s = Complex64::new(0.0, w);
             let l = rs.loop_at_a_time(s);
-            let m = rs.channels(s).main.norm();
-            peak = peak.max(m);
-            if let Some((w0, l0, m0)) = prev {
-                let (a0, a1) = (l0.norm().ln(), l.norm().ln());
-                if a0.signum() != a1.signum() {
+            let a = l.norm_sqr().ln();
+            let m = rs.channels(s).main.norm_sqr();
+            peak_sq = peak_sq.max(m);
+            if let Some((lw0, l0, a0, m0)) = prev {
+                if a0.signum() != a.signum() {
                     // secant in ln ω, then the exact value there
-                    let x = w0.ln() + (w.ln() - w0.ln()) * a0 / (a0 - a1);
+                    let x = lw0 + (lw - lw0) * a0 / (a0 - a);
                     let v = rs.loop_at_a_time(Complex64::new(0.0, x.exp()));
                     let ph = (v.arg().to_degrees() + 180.0).rem_euclid(360.0);
                     pm = pm.min(ph.min(360.0 - ph));
                 }
                 if l0.im.signum() != l.im.signum() && (l0.re < 0.0 || l.re < 0.0) {
-                    let x = w0.ln() + (w.ln() - w0.ln()) * l0.im / (l0.im - l.im);
+                    let x = lw0 + (lw - lw0) * l0.im / (l0.im - l.im);
                     let v = rs.loop_at_a_time(Complex64::new(0.0, x.exp()));
                     if v.re < 0.0 {
-                        gm = gm.min((20.0 * v.norm().log10()).abs());
+                        gm = gm.min((10.0 * v.norm_sqr().log10()).abs());
                     }
                 }
-                if bw.is_nan() && m0 >= thr && m < thr {
-                    let x = w0.ln() + (w.ln() - w0.ln()) * (m0 - thr) / (m0 - m);
+                if bw.is_nan() && m0 >= thr_sq && m < thr_sq {
+                    // secant on |main| (not its square), as the verifier's -3 dB level
+                    let (r0, r1) = (m0.sqrt(), m.sqrt());
+                    let thr = thr_sq.sqrt();
+                    let x = lw0 + (lw - lw0) * (r0 - thr) / (r0 - r1);
                     bw = x.exp() / TWO_PI;
                 }
             }
-            prev = Some((w, l, m));
+            prev = Some((lw, l, a, m));
         }
+        let peak = peak_sq.sqrt();
         if bw.is_nan() {
             bw = self.grid[self.grid.len() - 1] / TWO_PI;
         }
