@@ -11,7 +11,10 @@
 //! Rules common to both kinds of file:
 //! - an optional key whose value is null (`key:` or `key: ~`) counts as absent;
 //! - numbers must be YAML numbers (a quoted `"0.3"` is a string), finite (no `.nan`,
-//!   `.inf`), and in range;
+//!   `.inf`), and in range: every physical parameter has a documented plausible range
+//!   (module `ranges` below, README "Robustness and fuzzing"), wide enough for any real gyro and
+//!   narrow enough that the numerics (polynomial coefficients up to A²T1²T2⁴, frequency
+//!   ranges from the time constants, H/A and K/H) stay far from overflow and underflow;
 //! - unknown keys are errors, naming the key (design files: except the output-only keys
 //!   that the synthesis writes, which are ignored).
 
@@ -338,6 +341,67 @@ const ADC_KEYS: &[&str] = &[
 ];
 
 // ---------------------------------------------------------------------------------------
+// Plausible ranges
+// ---------------------------------------------------------------------------------------
+
+/// Closed ranges [lo, hi] of the physical inputs. Wide on purpose (the catalog gyros of
+/// Table 1 sit decades inside every one of them: A 5e-7..1.7e-5 N·m·s², H 1.5e-3..2.8e-2
+/// N·m·s, K 0.3..10 N·m/rad, T 6e-4..0.1 s); a value outside is physically absurd, and
+/// would drive the model out of the range where its numerics are meaningful.
+mod ranges {
+    /// A plausible range and its unit.
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    pub struct Range {
+        pub lo: f64,
+        pub hi: f64,
+        pub unit: &'static str,
+    }
+
+    const fn range(lo: f64, hi: f64, unit: &'static str) -> Range {
+        Range { lo, hi, unit }
+    }
+
+    /// Equatorial moment of inertia of the rotor A, N·m·s².
+    pub const INERTIA: Range = range(1e-12, 1.0, "N·m·s²");
+    /// Angular momentum of the rotor H, N·m·s.
+    pub const MOMENTUM: Range = range(1e-9, 10.0, "N·m·s");
+    /// Angle-sensor gain, V/rad.
+    pub const ANGLE_SENSOR_GAIN: Range = range(1e-9, 1e9, "V/rad");
+    /// Torquer gain, N·m/A.
+    pub const TORQUER_GAIN: Range = range(1e-9, 1e9, "N·m/A");
+    /// Amplifier gain, A/V.
+    pub const AMPLIFIER_GAIN: Range = range(1e-9, 1e9, "A/V");
+    /// The gyro's catalog loop gain K_as·K_amp·K_tq, N·m/rad: the default K search bounds
+    /// (0.1..10 times it) then stay inside [`LOOP_GAIN`].
+    pub const CATALOG_GAIN: Range = range(1e-8, 1e8, "N·m/rad");
+    /// Measuring range, °/s.
+    pub const RATE_RANGE: Range = range(1e-6, 1e6, "°/s");
+    /// Loop gain K, N·m/rad (design files and search bounds).
+    pub const LOOP_GAIN: Range = range(1e-9, 1e9, "N·m/rad");
+    /// Time constants T1, T2, s (design files and search bounds).
+    pub const TIME_CONSTANT: Range = range(1e-9, 1e3, "s");
+    /// Frequencies of requirements and bands, Hz.
+    pub const FREQUENCY: Range = range(1e-6, 1e7, "Hz");
+    /// Lower edges of bands, Hz (0 allowed).
+    pub const BAND_LOWER_EDGE: Range = range(0.0, 1e7, "Hz");
+    /// Sample rate of the discrete compensator, Hz.
+    pub const SAMPLE_RATE: Range = range(1e-6, 1e10, "Hz");
+    /// Gain margin and peak requirements, dB.
+    pub const DECIBELS: Range = range(0.0, 200.0, "dB");
+    /// Bound on the compensator's high-frequency gain, dB.
+    pub const COMPENSATOR_GAIN_DB: Range = range(-200.0, 200.0, "dB");
+    /// Cross-channel error requirement, percent of the input rate.
+    pub const CROSS_ERROR_PCT: Range = range(1e-9, 1e4, "%");
+    /// Overshoot requirement, percent.
+    pub const OVERSHOOT_PCT: Range = range(0.0, 1e4, "%");
+    /// Main-channel tolerance of the compensator design, percent.
+    pub const MAIN_TOLERANCE_PCT: Range = range(1e-6, 100.0, "%");
+    /// Nonzero coefficients of a design file's compensator C(s), in magnitude.
+    pub const COEFFICIENT: Range = range(1e-100, 1e100, "");
+}
+use ranges::Range;
+
+// ---------------------------------------------------------------------------------------
 // Keys
 // ---------------------------------------------------------------------------------------
 
@@ -441,18 +505,34 @@ fn gyro(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Gyro> {
                 Some(n) => nonempty_string(ctx, n, t.path_of("name"))?,
                 None => "inline".to_string(),
             };
-            let req = |key: &str| -> R<f64> {
-                ctx.number(ctx.require(&t, key)?, &t.path_of(key), Rule::Positive)
+            let req = |key: &str, range: Range| -> R<f64> {
+                ctx.number(ctx.require(&t, key)?, &t.path_of(key), Rule::In(range))
             };
-            let a = req("A")?;
-            let h = req("H")?;
-            let angle_sensor_gain = req("angle_sensor_gain")?;
-            let torquer_gain = req("torquer_gain")?;
-            let amplifier_gain = req("amplifier_gain")?;
+            let a = req("A", ranges::INERTIA)?;
+            let h = req("H", ranges::MOMENTUM)?;
+            let angle_sensor_gain = req("angle_sensor_gain", ranges::ANGLE_SENSOR_GAIN)?;
+            let torquer_gain = req("torquer_gain", ranges::TORQUER_GAIN)?;
+            let amplifier_gain = req("amplifier_gain", ranges::AMPLIFIER_GAIN)?;
             let rate_range_dps = match t.get("rate_range_dps") {
-                Some(r) => Some(ctx.number(r, &t.path_of("rate_range_dps"), Rule::Positive)?),
+                Some(r) => Some(ctx.number(
+                    r,
+                    &t.path_of("rate_range_dps"),
+                    Rule::In(ranges::RATE_RANGE),
+                )?),
                 None => None,
             };
+            let k = angle_sensor_gain * amplifier_gain * torquer_gain;
+            if let Err(m) = Rule::In(ranges::CATALOG_GAIN).check(k) {
+                return Err(ctx.at(
+                    &t.path_of("amplifier_gain"),
+                    format!(
+                        "the catalog loop gain K_as·K_amp·K_tq = {} · {} · {}: {m}",
+                        fmt_num(angle_sensor_gain),
+                        fmt_num(amplifier_gain),
+                        fmt_num(torquer_gain)
+                    ),
+                ));
+            }
             Ok(Gyro {
                 name,
                 a,
@@ -476,13 +556,13 @@ fn gyro(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Gyro> {
 
 fn loop_params(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<LoopParams> {
     let t = ctx.table(v, path, LOOP_KEYS, &[])?;
-    let req = |key: &str| -> R<f64> {
-        ctx.number(ctx.require(&t, key)?, &t.path_of(key), Rule::Positive)
+    let req = |key: &str, range: Range| -> R<f64> {
+        ctx.number(ctx.require(&t, key)?, &t.path_of(key), Rule::In(range))
     };
     Ok(LoopParams {
-        k: req("K")?,
-        t1: req("T1")?,
-        t2: req("T2")?,
+        k: req("K", ranges::LOOP_GAIN)?,
+        t1: req("T1", ranges::TIME_CONSTANT)?,
+        t2: req("T2", ranges::TIME_CONSTANT)?,
     })
 }
 
@@ -513,6 +593,26 @@ fn compensator(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Option<Compensator>
     let den_path = t.path_of("den");
     let num = coefficients(ctx, ctx.require(&t, "num")?, &num_path)?;
     let den = coefficients(ctx, ctx.require(&t, "den")?, &den_path)?;
+    for (c, p) in [(&num, &num_path), (&den, &den_path)] {
+        let r = ranges::COEFFICIENT;
+        if let Some((i, &x)) = c
+            .iter()
+            .enumerate()
+            .find(|(_, x)| **x != 0.0 && !(r.lo..=r.hi).contains(&x.abs()))
+        {
+            return Err(ctx.at(
+                p,
+                format!(
+                    "element {}: a nonzero coefficient must be in [{}, {}] in magnitude, found \
+                     {} (rescale C(s): num and den may be multiplied by one factor)",
+                    i + 1,
+                    fmt_num(r.lo),
+                    fmt_num(r.hi),
+                    fmt_num(x)
+                ),
+            ));
+        }
+    }
 
     let den_trim = strip_leading_zeros(&den);
     if den_trim.is_empty() {
@@ -652,8 +752,8 @@ fn requirements(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Requirements> {
             None => Ok(None),
         }
     };
-    let bandwidth_hz = opt("bandwidth_hz", Rule::Positive)?;
-    let gain_margin_db = opt("gain_margin_db", Rule::NonNegative)?;
+    let bandwidth_hz = opt("bandwidth_hz", Rule::In(ranges::FREQUENCY))?;
+    let gain_margin_db = opt("gain_margin_db", Rule::In(ranges::DECIBELS))?;
     let phase_margin_deg = opt("phase_margin_deg", Rule::NonNegative)?;
     if let Some(pm) = phase_margin_deg {
         if pm >= 180.0 {
@@ -663,25 +763,12 @@ fn requirements(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Requirements> {
             ));
         }
     }
-    let cross_error_pct = opt("cross_error_pct", Rule::Positive)?;
-    let at_given = opt("cross_error_at_hz", Rule::Positive)?;
+    let cross_error_pct = opt("cross_error_pct", Rule::In(ranges::CROSS_ERROR_PCT))?;
+    let at_given = opt("cross_error_at_hz", Rule::In(ranges::FREQUENCY))?;
     let cross_error_band_hz = match t.get("cross_error_band_hz") {
         Some(x) => {
             let p = t.path_of("cross_error_band_hz");
-            let [lo, hi] = ctx.pair(x, &p)?;
-            if lo < 0.0 {
-                return Err(ctx.at(
-                    &p,
-                    format!("lower edge must be >= 0, found {}", fmt_num(lo)),
-                ));
-            }
-            if lo >= hi {
-                return Err(ctx.at(
-                    &p,
-                    format!("empty band: lo {} >= hi {}", fmt_num(lo), fmt_num(hi)),
-                ));
-            }
-            Some([lo, hi])
+            Some(ctx.band(x, &p)?)
         }
         None => None,
     };
@@ -699,8 +786,8 @@ fn requirements(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Requirements> {
             ));
         }
     }
-    let peak_db = opt("peak_db", Rule::NonNegative)?;
-    let overshoot_pct = opt("overshoot_pct", Rule::NonNegative)?;
+    let peak_db = opt("peak_db", Rule::In(ranges::DECIBELS))?;
+    let overshoot_pct = opt("overshoot_pct", Rule::In(ranges::OVERSHOOT_PCT))?;
     Ok(Requirements {
         bandwidth_hz,
         gain_margin_db,
@@ -716,13 +803,17 @@ fn requirements(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Requirements> {
 fn search(ctx: &Ctx, v: &Value, path: Vec<String>, gyro: &Gyro) -> R<SearchBounds> {
     let t = ctx.table(v, path, SEARCH_KEYS, &[])?;
     let mut b = SearchBounds::default_for(gyro);
-    for (key, slot) in [("K", &mut b.k), ("T1", &mut b.t1), ("T2", &mut b.t2)] {
+    for (key, slot, range) in [
+        ("K", &mut b.k, ranges::LOOP_GAIN),
+        ("T1", &mut b.t1, ranges::TIME_CONSTANT),
+        ("T2", &mut b.t2, ranges::TIME_CONSTANT),
+    ] {
         if let Some(x) = t.get(key) {
             let p = t.path_of(key);
             let [lo, hi] = ctx.pair(x, &p)?;
             for (which, val) in [("min", lo), ("max", hi)] {
-                if val <= 0.0 {
-                    return Err(ctx.at(&p, format!("{which} must be > 0, found {}", fmt_num(val))));
+                if let Err(m) = Rule::In(range).check(val) {
+                    return Err(ctx.at(&p, format!("{which} {m}")));
                 }
             }
             if lo > hi {
@@ -788,26 +879,7 @@ fn compensator_spec(
         None => 2,
     };
     let band_hz = match t.get("band_hz") {
-        Some(x) => {
-            let p = t.path_of("band_hz");
-            let [lo, hi] = ctx.pair(x, &p)?;
-            if lo < 0.0 {
-                return Err(ctx.at(
-                    &p,
-                    format!("lower edge must be >= 0, found {}", fmt_num(lo)),
-                ));
-            }
-            if hi <= 0.0 {
-                return Err(ctx.at(&p, format!("upper edge must be > 0, found {}", fmt_num(hi))));
-            }
-            if lo >= hi {
-                return Err(ctx.at(
-                    &p,
-                    format!("empty band: lo {} >= hi {}", fmt_num(lo), fmt_num(hi)),
-                ));
-            }
-            [lo, hi]
-        }
+        Some(x) => ctx.band(x, &t.path_of("band_hz"))?,
         None => {
             let band = [0.1, cross_error_at_hz];
             if band[0] >= band[1] {
@@ -824,17 +896,25 @@ fn compensator_spec(
         }
     };
     let max_gain_db = match t.get("max_gain_db") {
-        Some(x) => ctx.number(x, &t.path_of("max_gain_db"), Rule::Finite)?,
+        Some(x) => ctx.number(
+            x,
+            &t.path_of("max_gain_db"),
+            Rule::In(ranges::COMPENSATOR_GAIN_DB),
+        )?,
         None => 20.0,
     };
     let main_tolerance_pct = match t.get("main_tolerance_pct") {
-        Some(x) => ctx.number(x, &t.path_of("main_tolerance_pct"), Rule::Positive)?,
+        Some(x) => ctx.number(
+            x,
+            &t.path_of("main_tolerance_pct"),
+            Rule::In(ranges::MAIN_TOLERANCE_PCT),
+        )?,
         None => 1.0,
     };
     let sample_rate_hz = match t.get("sample_rate_hz") {
         Some(x) => {
             let p = t.path_of("sample_rate_hz");
-            let fs = ctx.number(x, &p, Rule::Positive)?;
+            let fs = ctx.number(x, &p, Rule::In(ranges::SAMPLE_RATE))?;
             if fs <= 2.0 * band_hz[1] {
                 return Err(ctx.at(
                     &p,
@@ -935,6 +1015,8 @@ enum Rule {
     Finite,
     Positive,
     NonNegative,
+    /// In a plausible range; a range with lo > 0 reports a value <= 0 as "must be > 0".
+    In(Range),
 }
 
 impl Rule {
@@ -948,6 +1030,21 @@ impl Rule {
             Rule::Positive => Err(format!("must be > 0, found {}", fmt_num(x))),
             Rule::NonNegative if x >= 0.0 => Ok(x),
             Rule::NonNegative => Err(format!("must be >= 0, found {}", fmt_num(x))),
+            Rule::In(r) if r.lo > 0.0 && x <= 0.0 => {
+                Err(format!("must be > 0, found {}", fmt_num(x)))
+            }
+            Rule::In(r) if r.lo == 0.0 && x < 0.0 => {
+                Err(format!("must be >= 0, found {}", fmt_num(x)))
+            }
+            Rule::In(r) if x < r.lo || x > r.hi => Err(format!(
+                "must be in [{}, {}]{}{} (the plausible range), found {}",
+                fmt_num(r.lo),
+                fmt_num(r.hi),
+                if r.unit.is_empty() { "" } else { " " },
+                r.unit,
+                fmt_num(x)
+            )),
+            Rule::In(_) => Ok(x),
         }
     }
 }
@@ -1004,6 +1101,15 @@ impl<'a> Ctx<'a> {
     fn yaml_error(&self, e: &serde_yaml::Error) -> InputError {
         let mut message = e.to_string();
         let mut line = e.location().map(|l| l.line());
+        // A tab in the indentation: say so (YAML indents with spaces only).
+        let tab_indent = line
+            .and_then(|l| self.loc.lines.get(l.wrapping_sub(1)))
+            .is_some_and(|t| {
+                t.starts_with([' ', '\t']) && t.trim_start_matches(' ').starts_with('\t')
+            });
+        if tab_indent {
+            message.push_str(" (a tab in the indentation: YAML indents with spaces only)");
+        }
         if let Some((parent, key)) = duplicate_key(&message) {
             if let Some(l) = self.loc.second_occurrence(&parent, &key) {
                 if line != Some(l) {
@@ -1089,6 +1195,26 @@ impl<'a> Ctx<'a> {
         as_number(v)
             .and_then(|x| rule.check(x))
             .map_err(|m| self.at(path, m))
+    }
+
+    /// A frequency band [lo, hi], Hz: 0 <= lo < hi, both in the plausible range.
+    fn band(&self, v: &Value, path: &[String]) -> R<[f64; 2]> {
+        let [lo, hi] = self.pair(v, path)?;
+        for (which, x, range) in [
+            ("lower", lo, ranges::BAND_LOWER_EDGE),
+            ("upper", hi, ranges::FREQUENCY),
+        ] {
+            if let Err(m) = Rule::In(range).check(x) {
+                return Err(self.at(path, format!("{which} edge {m}")));
+            }
+        }
+        if lo >= hi {
+            return Err(self.at(
+                path,
+                format!("empty band: lo {} >= hi {}", fmt_num(lo), fmt_num(hi)),
+            ));
+        }
+        Ok([lo, hi])
     }
 
     /// A list [a, b] of two finite numbers.
@@ -2216,6 +2342,13 @@ fn unique_labels(labels: Vec<String>) -> Vec<String> {
         .collect()
 }
 
+/// Emit a JSON value as YAML (the format of `design.yaml`). Key order is the value's own
+/// (serde_json with `preserve_order`), numbers in shortest round-trip form: deterministic,
+/// and read back exactly by `parse_design`.
+pub fn to_yaml(v: &serde_json::Value) -> String {
+    serde_yaml::to_string(v).unwrap_or_else(|e| format!("# could not emit YAML: {e}\n"))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -2284,11 +2417,4 @@ mod tests {
         assert!(check_hurwitz(&[1.0, 1.0, 0.0]).is_err());
         assert!(check_hurwitz(&[1e-300, 1e300]).is_err());
     }
-}
-
-/// Emit a JSON value as YAML (the format of `design.yaml`). Key order is the value's own
-/// (serde_json with `preserve_order`), numbers in shortest round-trip form: deterministic,
-/// and read back exactly by `parse_design`.
-pub fn to_yaml(v: &serde_json::Value) -> String {
-    serde_yaml::to_string(v).unwrap_or_else(|e| format!("# could not emit YAML: {e}\n"))
 }
