@@ -683,10 +683,12 @@ pub fn synthesize(spec: &Spec) -> Synthesis {
     let mut result;
     loop {
         let t2 = best_lt2.exp();
+        // exp(ln x) can land a rounding error outside the search bounds (a touching bound
+        // min == max, or a design on a bound, read back as out of range): clamp.
         let lp = LoopParams {
-            k: best_u[0].exp(),
-            t1: (best_u[0] - best_u[1]).exp(),
-            t2,
+            k: best_u[0].exp().clamp(b.k[0], b.k[1]),
+            t1: (best_u[0] - best_u[1]).exp().clamp(b.t1[0], b.t1[1]),
+            t2: t2.clamp(b.t2[0], b.t2[1]),
         };
         let rs = RateSensor::new(spec.gyro.clone(), lp);
         let metrics = analysis::verify(&rs, None, &cross_hz);
