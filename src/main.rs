@@ -14,6 +14,35 @@ const EXIT_OK: u8 = 0;
 const EXIT_INPUT: u8 = 1;
 const EXIT_NOT_MET: u8 = 2;
 
+/// `print!` that ends the program quietly when stdout is closed (`dtg-synth ... | head`)
+/// instead of panicking on the broken pipe.
+macro_rules! out {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        if let Err(e) = write!(std::io::stdout(), $($arg)*) {
+            exit_on_stdout_error(e);
+        }
+    }};
+}
+
+/// `println!` counterpart of `out!`.
+macro_rules! outln {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        if let Err(e) = writeln!(std::io::stdout(), $($arg)*) {
+            exit_on_stdout_error(e);
+        }
+    }};
+}
+
+fn exit_on_stdout_error(e: std::io::Error) -> ! {
+    if e.kind() == std::io::ErrorKind::BrokenPipe {
+        std::process::exit(0);
+    }
+    eprintln!("error: cannot write to standard output: {e}");
+    std::process::exit(EXIT_INPUT as i32);
+}
+
 #[derive(Parser, Debug)]
 #[command(
     name = "dtg-synth",
@@ -168,8 +197,8 @@ fn run_synthesis(spec_path: &Path, out: Option<&Path>) -> ExitCode {
     let t0 = std::time::Instant::now();
     match dtg_synth::synth_output::run_spec(spec_path, out) {
         Ok((r, summary)) => {
-            print!("{summary}");
-            println!(
+            out!("{summary}");
+            outln!(
                 "synthesis and verification took {:.1} ms",
                 t0.elapsed().as_secs_f64() * 1e3
             );
@@ -193,7 +222,7 @@ fn run_index(specs: &[PathBuf], results: &Path) -> ExitCode {
             let p = results.join("README.md");
             match dtg_synth::io::write_atomic(&p, md.as_bytes()) {
                 Ok(()) => {
-                    println!("wrote {}", p.display());
+                    outln!("wrote {}", p.display());
                     ExitCode::SUCCESS
                 }
                 Err(e) => {
@@ -285,7 +314,7 @@ fn run_verify(file: &Path, json: bool) -> ExitCode {
     });
     match result {
         Ok((text, met)) => {
-            print!("{text}");
+            out!("{text}");
             ExitCode::from(if met { EXIT_OK } else { EXIT_NOT_MET })
         }
         Err(e) => input_error(&e),
@@ -296,14 +325,14 @@ fn run_catalog(json: bool) -> ExitCode {
     let t = report::catalog_table();
     if json {
         match serde_json::to_string_pretty(&t.json()) {
-            Ok(s) => println!("{s}"),
+            Ok(s) => outln!("{s}"),
             Err(e) => {
                 eprintln!("error: {e}");
                 return ExitCode::from(EXIT_INPUT);
             }
         }
     } else {
-        print!("{}", t.text());
+        out!("{}", t.text());
     }
     ExitCode::from(EXIT_OK)
 }
@@ -313,7 +342,7 @@ fn run_paper(out: &Path) -> ExitCode {
     match p.write(out) {
         Ok(files) => {
             for f in files {
-                println!("wrote {}", f.display());
+                outln!("wrote {}", f.display());
             }
             ExitCode::from(EXIT_OK)
         }
@@ -410,7 +439,7 @@ fn run_report(
     match r {
         Ok(Ok((files, met))) => {
             for f in files {
-                println!("wrote {}", f.display());
+                outln!("wrote {}", f.display());
             }
             ExitCode::from(if met { EXIT_OK } else { EXIT_NOT_MET })
         }
@@ -444,7 +473,7 @@ fn run_compare(a: &Path, b: &Path, out: Option<&Path>) -> ExitCode {
         }
         Err(e) => return input_error(&e),
     };
-    print!("{}", c.text());
+    out!("{}", c.text());
     if let Some(dir) = out {
         if let Err(e) = std::fs::create_dir_all(dir) {
             eprintln!("error: {}: cannot write output: {e}", dir.display());
@@ -456,7 +485,7 @@ fn run_compare(a: &Path, b: &Path, out: Option<&Path>) -> ExitCode {
                 eprintln!("error: {}: cannot write output: {e}", p.display());
                 return ExitCode::from(EXIT_INPUT);
             }
-            println!("wrote {}", p.display());
+            outln!("wrote {}", p.display());
         }
     }
     ExitCode::from(EXIT_OK)
@@ -541,6 +570,6 @@ fn run_bench(a: &BenchArgs) -> ExitCode {
         strips: a.strips,
     };
     let text = report::bench_text(&p, a.json);
-    print!("{text}");
+    out!("{text}");
     ExitCode::from(EXIT_OK)
 }
