@@ -1,0 +1,11 @@
+# GVK-6: the catalog loop's bandwidth (53.0 Hz) with 10 dB / 45 deg margins.
+name: gvk6
+gyro: GVK-6
+requirements:
+  bandwidth_hz: 52
+  gain_margin_db: 10
+  phase_margin_deg: 45
+  cross_error_pct: 6
+  cross_error_at_hz: 20
+  peak_db: 3
+objective: min_cross_error

@@ -1,0 +1,22 @@
+# MG-4 with the requirements of specs/mg4.yaml and an order-2 decoupling compensator:
+# the worst compensated cross-channel error over 0.1-20 Hz must stay below 0.2 %.
+name: mg4_comp
+gyro: MG-4
+requirements:
+  bandwidth_hz: 60
+  gain_margin_db: 10
+  phase_margin_deg: 45
+  cross_error_pct: 0.2
+  cross_error_band_hz: [0.1, 20]   # worst over the band, compensated outputs
+  peak_db: 3
+search:
+  K: [0.03, 6.0]
+  T1: [5.0e-4, 0.3]
+  T2: [3.0e-5, 5.0e-3]
+objective: min_cross_error
+compensator:
+  order: 2
+  band_hz: [0.1, 20]
+  max_gain_db: 20            # bound on |C(jw)| above the band (noise)
+  main_tolerance_pct: 1      # |main_c - main| <= 1 % of |main| in the band
+  sample_rate_hz: 10000      # Tustin form for firmware

@@ -1,0 +1,20 @@
+# As specs/mg4_comp.yaml, designed over the parameter spread A ±5 %, H ±2 % (nominal and
+# corners) and verified on a 9×9 sample of the box. A fixed compensator cannot follow a
+# ±7 % spread of A/H: the worst case over the box cannot reach 0.2 % (the report says by
+# how much), so the band requirement is set at 0.35 %.
+name: mg4_robust
+gyro: MG-4
+requirements:
+  bandwidth_hz: 60
+  gain_margin_db: 10
+  phase_margin_deg: 45
+  cross_error_pct: 0.35
+  cross_error_band_hz: [0.1, 20]
+  peak_db: 3
+search:
+  K: [0.03, 6.0]
+  T1: [5.0e-4, 0.3]
+  T2: [3.0e-5, 5.0e-3]
+objective: min_cross_error
+compensator: {order: 2, band_hz: [0.1, 20], max_gain_db: 20, main_tolerance_pct: 1, sample_rate_hz: 10000}
+tolerances: {A_pct: 5, H_pct: 2}
