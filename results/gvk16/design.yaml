@@ -2,8 +2,8 @@ generated_by: dtg-synth 0.1.0 from specs/gvk16.yaml; regenerate with `dtg-synth 
 name: gvk16
 gyro: GVK-16
 loop:
-  K: 0.5130618780267251
-  T1: 0.29999999876922323
+  K: 0.513061878026725
+  T1: 0.29999999876922284
   T2: 0.0011016662601493468
 requirements:
   bandwidth_hz: 93.0
@@ -17,26 +17,26 @@ objective:
   name: min_cross_error
   value: 9.710670475328289
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.589104454621871
+implied_amplifier_gain_a_per_v: 4.58910445462187
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -3.3662168838102233
+  value: -3.366216883810228
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 93.0
-  value: 93.0472301322022
+  value: 93.04723013220213
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 8.0
-  value: 8.257578334845007
+  value: 8.257578334845014
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 143.9 Hz
@@ -57,17 +57,17 @@ checks:
 - requirement: peak_db
   kind: max
   limit: 3.5
-  value: 0.752795560806254
+  value: 0.7527955608062521
   unit: dB
   met: true
   note: max |main| (loop outputs), at 40.30 Hz
 metrics:
   stable: true
-  bandwidth_hz: 93.0472301322022
+  bandwidth_hz: 93.04723013220213
   bandwidth_above_range: false
-  peak_db: 0.752795560806254
-  peak_hz: 40.30324358835271
-  gain_margin_db: 8.257578334845007
+  peak_db: 0.7527955608062521
+  peak_hz: 40.3032429531044
+  gain_margin_db: 8.257578334845014
   gain_margin_hz: 143.9359810178287
   phase_margin_deg: 40.07731728953843
   phase_margin_hz: 205.90394004833394
@@ -77,57 +77,57 @@ metrics:
   simultaneous_phase_margin_hz: 204.23634215035545
   cross_error_pct:
     '20': 9.710670475328289
-  overshoot_pct: 11.647772098743804
-  settling_time_s: 0.015893202942270583
-  peak_time_s: 0.008918998940101928
+  overshoot_pct: 11.647772098743836
+  settling_time_s: 0.015893202942270576
+  peak_time_s: 0.008918998933291917
   poles:
-  - re: -3.3662168838102233
-    im: -0.00008015228004477563
-    freq_hz: 0.5357500567296661
-    damping: 0.9999999997165231
-  - re: -3.3662168838102233
-    im: 0.00008015228004477563
-    freq_hz: 0.5357500567296661
-    damping: 0.9999999997165231
-  - re: -210.1071640451068
-    im: -321.6071395492216
-    freq_hz: 61.14039680202955
-    damping: 0.5469312514453368
-  - re: -210.1071640451068
-    im: 321.6071395492216
-    freq_hz: 61.14039680202955
-    damping: 0.5469312514453368
-  - re: -263.74508033935405
+  - re: -3.366216883810228
+    im: -0.00008015226681111002
+    freq_hz: 0.5357500567296668
+    damping: 0.9999999997165232
+  - re: -3.366216883810228
+    im: 0.00008015226681111002
+    freq_hz: 0.5357500567296668
+    damping: 0.9999999997165232
+  - re: -210.10716404510708
+    im: -321.6071395492213
+    freq_hz: 61.14039680202954
+    damping: 0.5469312514453376
+  - re: -210.10716404510708
+    im: 321.6071395492213
+    freq_hz: 61.14039680202954
+    damping: 0.5469312514453376
+  - re: -263.74508033935336
     im: -554.1024599496204
-    freq_hz: 97.66863138471415
-    damping: 0.4297831622809743
-  - re: -263.74508033935405
+    freq_hz: 97.66863138471409
+    damping: 0.4297831622809734
+  - re: -263.74508033935336
     im: 554.1024599496204
-    freq_hz: 97.66863138471415
-    damping: 0.4297831622809743
-  - re: -1282.4452229850062
-    im: -117.51314971819964
-    freq_hz: 204.96259365547814
-    damping: 0.9958280330201921
-  - re: -1282.4452229850062
-    im: 117.51314971819964
-    freq_hz: 204.96259365547814
-    damping: 0.9958280330201921
-  - re: -55.768150546557024
-    im: -1293.4684533908958
-    freq_hz: 206.05314969622677
-    damping: 0.043075181523129454
-  - re: -55.768150546557024
-    im: 1293.4684533908958
-    freq_hz: 206.05314969622677
-    damping: 0.043075181523129454
+    freq_hz: 97.66863138471409
+    damping: 0.4297831622809734
+  - re: -1282.4452229850067
+    im: -117.51314971820135
+    freq_hz: 204.96259365547826
+    damping: 0.9958280330201918
+  - re: -1282.4452229850067
+    im: 117.51314971820135
+    freq_hz: 204.96259365547826
+    damping: 0.9958280330201918
+  - re: -55.76815054655622
+    im: -1293.4684533908962
+    freq_hz: 206.0531496962268
+    damping: 0.04307518152312883
+  - re: -55.76815054655622
+    im: 1293.4684533908962
+    freq_hz: 206.0531496962268
+    damping: 0.04307518152312883
   loop_at_a_time:
-    gain_margin_db: 8.257578334845007
+    gain_margin_db: 8.257578334845014
     gain_margin_hz: 143.9359810178287
     phase_margin_deg: 40.07731728953843
     phase_margin_hz: 205.90394004833394
     gain_crossings:
-    - freq_hz: 49.891112188392015
+    - freq_hz: 49.89111218839201
       phase_margin_deg: 54.317613780160144
     - freq_hz: 205.90394004833394
       phase_margin_deg: -40.07731728953843
@@ -135,28 +135,28 @@ metrics:
       phase_margin_deg: -176.36937555437612
     phase_crossings:
     - freq_hz: 143.9359810178287
-      gain_margin_db: 8.257578334845007
+      gain_margin_db: 8.257578334845014
   simultaneous:
     gain_margin_db: 5.509058213732322
     gain_margin_hz: 143.93598101782868
     phase_margin_deg: 19.60113517130253
     phase_margin_hz: 204.23634215035545
     gain_crossings:
-    - freq_hz: -42.21105622828123
+    - freq_hz: -42.211056228281215
       phase_margin_deg: -56.70491851741235
-    - freq_hz: 63.6695901566762
-      phase_margin_deg: 41.95458579293131
+    - freq_hz: 63.66959015667618
+      phase_margin_deg: 41.95458579293134
     - freq_hz: 204.23634215035545
       phase_margin_deg: -19.60113517130253
     - freq_hz: 237.97112237587075
       phase_margin_deg: 152.39445740457154
     phase_crossings:
     - freq_hz: -143.9359810178287
-      gain_margin_db: 18.742031254261544
+      gain_margin_db: 18.742031254261548
     - freq_hz: 143.93598101782868
       gain_margin_db: 5.509058213732322
   freq_range_hz:
-  - 0.0005305164791494757
+  - 0.0005305164791494764
   - 224161.89167872586
 catalog_metrics:
   loop:

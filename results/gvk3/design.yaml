@@ -3,7 +3,7 @@ name: gvk3
 gyro: GVK-3
 loop:
   K: 10.122984839364998
-  T1: 0.2999999997110269
+  T1: 0.29999999971102653
   T2: 0.0009660775441921617
 requirements:
   bandwidth_hz: 97.0
@@ -15,148 +15,148 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 8.08437088848095
+  value: 8.084370888480953
   unit: '%'
 implied_amplifier_gain_a_per_v: 4.7083650415651155
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -3.364439544494113
+  value: -3.364439544494117
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 97.0
-  value: 97.04948191812443
+  value: 97.04948191812441
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 8.0
-  value: 9.578227637592672
+  value: 9.578227637592668
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 164.2 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 45.090760405883145
+  value: 45.090760405882975
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 246.2 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 9.0
-  value: 8.08437088848095
+  value: 8.084370888480953
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.560159891530529
+  value: 0.5601598915305308
   unit: dB
   met: true
   note: max |main| (loop outputs), at 41.40 Hz
 metrics:
   stable: true
-  bandwidth_hz: 97.04948191812443
+  bandwidth_hz: 97.04948191812441
   bandwidth_above_range: false
-  peak_db: 0.560159891530529
-  peak_hz: 41.403474366560786
-  gain_margin_db: 9.578227637592672
+  peak_db: 0.5601598915305308
+  peak_hz: 41.40347457822925
+  gain_margin_db: 9.578227637592668
   gain_margin_hz: 164.21207189648902
-  phase_margin_deg: 45.090760405883145
-  phase_margin_hz: 246.19265699841523
-  simultaneous_gain_margin_db: 6.633815249607396
-  simultaneous_gain_margin_hz: 164.21207189648902
+  phase_margin_deg: 45.090760405882975
+  phase_margin_hz: 246.19265699841515
+  simultaneous_gain_margin_db: 6.6338152496073945
+  simultaneous_gain_margin_hz: 164.212071896489
   simultaneous_phase_margin_deg: 22.13013543327395
   simultaneous_phase_margin_hz: 244.2683976994278
   cross_error_pct:
-    '20': 8.08437088848095
+    '20': 8.084370888480953
   overshoot_pct: 10.89315173197103
-  settling_time_s: 0.013828928015193368
-  peak_time_s: 0.00822753636806258
+  settling_time_s: 0.013828928015193328
+  peak_time_s: 0.008227536358185718
   poles:
-  - re: -3.364439544494113
-    im: -0.00006435282450117561
-    freq_hz: 0.5354671843380346
-    damping: 0.9999999998170722
-  - re: -3.364439544494113
-    im: 0.00006435282450117561
-    freq_hz: 0.5354671843380346
-    damping: 0.9999999998170722
-  - re: -245.04991142147634
-    im: -347.1663368889483
+  - re: -3.364439544494117
+    im: -0.00006435283629348486
+    freq_hz: 0.5354671843380353
+    damping: 0.9999999998170721
+  - re: -3.364439544494117
+    im: 0.00006435283629348486
+    freq_hz: 0.5354671843380353
+    damping: 0.9999999998170721
+  - re: -245.0499114214757
+    im: -347.16633688894876
     freq_hz: 67.63128671519803
-    damping: 0.5766695652441997
-  - re: -245.04991142147634
-    im: 347.1663368889483
+    damping: 0.5766695652441981
+  - re: -245.0499114214757
+    im: 347.16633688894876
     freq_hz: 67.63128671519803
-    damping: 0.5766695652441997
-  - re: -311.6392388066962
-    im: -584.8675612091224
-    freq_hz: 105.47411691898829
-    damping: 0.47024736273048734
-  - re: -311.6392388066962
-    im: 584.8675612091224
-    freq_hz: 105.47411691898829
-    damping: 0.47024736273048734
-  - re: -1452.7008467256971
-    im: -128.11839557622923
-    freq_hz: 232.10193882713494
-    damping: 0.9961335168439639
-  - re: -1452.7008467256971
-    im: 128.11839557622923
-    freq_hz: 232.10193882713494
-    damping: 0.9961335168439639
-  - re: -57.47275387940885
-    im: -1547.2218406310421
-    freq_hz: 246.4178329874737
-    damping: 0.037120174145337935
-  - re: -57.47275387940885
-    im: 1547.2218406310421
-    freq_hz: 246.4178329874737
-    damping: 0.037120174145337935
+    damping: 0.5766695652441981
+  - re: -311.6392388066979
+    im: -584.8675612091221
+    freq_hz: 105.47411691898836
+    damping: 0.47024736273048956
+  - re: -311.6392388066979
+    im: 584.8675612091221
+    freq_hz: 105.47411691898836
+    damping: 0.47024736273048956
+  - re: -1452.7008467256978
+    im: -128.1183955762395
+    freq_hz: 232.1019388271352
+    damping: 0.9961335168439633
+  - re: -1452.7008467256978
+    im: 128.1183955762395
+    freq_hz: 232.1019388271352
+    damping: 0.9961335168439633
+  - re: -57.472753879409346
+    im: -1547.2218406310417
+    freq_hz: 246.41783298747362
+    damping: 0.03712017414533827
+  - re: -57.472753879409346
+    im: 1547.2218406310417
+    freq_hz: 246.41783298747362
+    damping: 0.03712017414533827
   loop_at_a_time:
-    gain_margin_db: 9.578227637592672
+    gain_margin_db: 9.578227637592668
     gain_margin_hz: 164.21207189648902
-    phase_margin_deg: 45.090760405883145
-    phase_margin_hz: 246.19265699841523
+    phase_margin_deg: 45.090760405882975
+    phase_margin_hz: 246.19265699841515
     gain_crossings:
     - freq_hz: 53.20263162992685
-      phase_margin_deg: 55.988624103587824
-    - freq_hz: 246.19265699841523
-      phase_margin_deg: -45.090760405883145
-    - freq_hz: 263.1887648399121
-      phase_margin_deg: -176.72509940033436
+      phase_margin_deg: 55.98862410358785
+    - freq_hz: 246.19265699841515
+      phase_margin_deg: -45.090760405882975
+    - freq_hz: 263.18876483991204
+      phase_margin_deg: -176.72509940033422
     phase_crossings:
     - freq_hz: 164.21207189648902
-      gain_margin_db: 9.578227637592672
+      gain_margin_db: 9.578227637592668
   simultaneous:
-    gain_margin_db: 6.633815249607396
-    gain_margin_hz: 164.21207189648902
+    gain_margin_db: 6.6338152496073945
+    gain_margin_hz: 164.212071896489
     phase_margin_deg: 22.13013543327395
     phase_margin_hz: 244.2683976994278
     gain_crossings:
-    - freq_hz: -45.57577109644296
+    - freq_hz: -45.57577109644297
       phase_margin_deg: -58.405203295506396
-    - freq_hz: 66.14616263148673
-      phase_margin_deg: 45.78855572019529
+    - freq_hz: 66.14616263148672
+      phase_margin_deg: 45.78855572019532
     - freq_hz: 244.2683976994278
       phase_margin_deg: -22.13013543327395
     - freq_hz: 277.88795296076984
       phase_margin_deg: 151.21303993900318
     phase_crossings:
     - freq_hz: -164.21207189648902
-      gain_margin_db: 19.30625800327975
-    - freq_hz: 164.21207189648902
-      gain_margin_db: 6.633815249607396
+      gain_margin_db: 19.306258003279748
+    - freq_hz: 164.212071896489
+      gain_margin_db: 6.6338152496073945
   freq_range_hz:
-  - 0.0005305164774840011
+  - 0.0005305164774840017
   - 263688.6631108325
 catalog_metrics:
   loop:

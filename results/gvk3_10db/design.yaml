@@ -2,9 +2,9 @@ generated_by: dtg-synth 0.1.0 from specs/gvk3_10db.yaml; regenerate with `dtg-sy
 name: gvk3_10db
 gyro: GVK-3
 loop:
-  K: 10.13237368847195
+  K: 10.132373688471937
   T1: 0.29999999996873117
-  T2: 0.0010816986953029143
+  T2: 0.0010816986953029045
 requirements:
   bandwidth_hz: 97.0
   gain_margin_db: 10.0
@@ -15,9 +15,9 @@ requirements:
 status: infeasible
 objective:
   name: min_cross_error
-  value: 8.253544674769337
+  value: 8.253544674769321
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.712731948126489
+implied_amplifier_gain_a_per_v: 4.712731948126482
 checks:
 - requirement: stable
   kind: max
@@ -29,35 +29,35 @@ checks:
 - requirement: bandwidth_hz
   kind: min
   limit: 97.0
-  value: 97.04941211709637
+  value: 97.04941211709634
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 9.882042978722227
+  value: 9.88204297872224
   unit: dB
   met: false
   note: loop-at-a-time, minimum over phase crossovers, at 146.6 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 52.79117259992137
+  value: 52.79117259992165
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 52.19 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 9.0
-  value: 8.253544674769337
+  value: 8.253544674769321
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.9371998993737009
+  value: 0.9371998993736629
   unit: dB
   met: true
   note: max |main| (loop outputs), at 45.32 Hz
@@ -65,112 +65,112 @@ infeasibility:
   binding:
   - requirement: bandwidth_hz
     limit: 97.0
-    achieved: 97.04941211709637
+    achieved: 97.04941211709634
     shortfall: 0.0
     unit: Hz
     met: true
   - requirement: gain_margin_db
     limit: 10.0
-    achieved: 9.882042978722227
-    shortfall: 0.11795702127777297
+    achieved: 9.88204297872224
+    shortfall: 0.11795702127776053
     unit: dB
     met: false
   search_bounds_hit:
   - search.T1 max 0.3000
 metrics:
   stable: true
-  bandwidth_hz: 97.04941211709637
+  bandwidth_hz: 97.04941211709634
   bandwidth_above_range: false
-  peak_db: 0.9371998993737009
-  peak_hz: 45.32133264045262
-  gain_margin_db: 9.882042978722227
-  gain_margin_hz: 146.6027891883385
-  phase_margin_deg: 52.79117259992137
-  phase_margin_hz: 52.191756034798644
-  simultaneous_gain_margin_db: 7.052807613743363
-  simultaneous_gain_margin_hz: 146.6027891883385
-  simultaneous_phase_margin_deg: 28.70142191317916
-  simultaneous_phase_margin_hz: 247.69748567294172
+  peak_db: 0.9371998993736629
+  peak_hz: 45.32133304198101
+  gain_margin_db: 9.88204297872224
+  gain_margin_hz: 146.60278918833987
+  phase_margin_deg: 52.79117259992165
+  phase_margin_hz: 52.191756034798686
+  simultaneous_gain_margin_db: 7.052807613743356
+  simultaneous_gain_margin_hz: 146.60278918833984
+  simultaneous_phase_margin_deg: 28.701421913178592
+  simultaneous_phase_margin_hz: 247.69748567294155
   cross_error_pct:
-    '20': 8.253544674769337
-  overshoot_pct: 14.745978597648692
-  settling_time_s: 0.013673787430831185
-  peak_time_s: 0.008294115322587855
+    '20': 8.253544674769321
+  overshoot_pct: 14.745978597648381
+  settling_time_s: 0.013673787430831174
+  peak_time_s: 0.008294115273299648
   poles:
   - re: -3.364385471180969
-    im: -0.00006423739361937328
+    im: -0.00006423739007108473
     freq_hz: 0.5354585783026089
     damping: 0.999999999817722
   - re: -3.364385471180969
-    im: 0.00006423739361937328
+    im: 0.00006423739007108473
     freq_hz: 0.5354585783026089
     damping: 0.999999999817722
-  - re: -213.43674165304168
+  - re: -213.43674165304412
     im: -345.048057816691
-    freq_hz: 64.57326270776606
-    damping: 0.5260615779202991
-  - re: -213.43674165304168
+    freq_hz: 64.57326270776628
+    damping: 0.5260615779203034
+  - re: -213.43674165304412
     im: 345.048057816691
-    freq_hz: 64.57326270776606
-    damping: 0.5260615779202991
-  - re: -249.892161447165
-    im: -542.5732868174077
-    freq_hz: 95.07185021568537
-    damping: 0.41833174219294383
-  - re: -249.892161447165
-    im: 542.5732868174077
-    freq_hz: 95.07185021568537
-    damping: 0.41833174219294383
-  - re: -1325.2251318860376
-    im: -114.4572865818109
-    freq_hz: 211.70132941671136
-    damping: 0.9962910059676859
-  - re: -1325.2251318860376
-    im: 114.4572865818109
-    freq_hz: 211.70132941671136
-    damping: 0.9962910059676859
-  - re: -57.0252906560731
-    im: -1573.7367270715233
-    freq_hz: 250.63235984642415
-    damping: 0.03621183192277074
-  - re: -57.0252906560731
-    im: 1573.7367270715233
-    freq_hz: 250.63235984642415
-    damping: 0.03621183192277074
+    freq_hz: 64.57326270776628
+    damping: 0.5260615779203034
+  - re: -249.8921614471691
+    im: -542.5732868174101
+    freq_hz: 95.07185021568601
+    damping: 0.4183317421929479
+  - re: -249.8921614471691
+    im: 542.5732868174101
+    freq_hz: 95.07185021568601
+    damping: 0.4183317421929479
+  - re: -1325.2251318860476
+    im: -114.45728658180798
+    freq_hz: 211.7013294167129
+    damping: 0.9962910059676862
+  - re: -1325.2251318860476
+    im: 114.45728658180798
+    freq_hz: 211.7013294167129
+    damping: 0.9962910059676862
+  - re: -57.025290656073146
+    im: -1573.736727071522
+    freq_hz: 250.63235984642392
+    damping: 0.036211831922770804
+  - re: -57.025290656073146
+    im: 1573.736727071522
+    freq_hz: 250.63235984642392
+    damping: 0.036211831922770804
   loop_at_a_time:
-    gain_margin_db: 9.882042978722227
-    gain_margin_hz: 146.6027891883385
-    phase_margin_deg: 52.79117259992137
-    phase_margin_hz: 52.191756034798644
+    gain_margin_db: 9.88204297872224
+    gain_margin_hz: 146.60278918833987
+    phase_margin_deg: 52.79117259992165
+    phase_margin_hz: 52.191756034798686
     gain_crossings:
-    - freq_hz: 52.191756034798644
-      phase_margin_deg: 52.79117259992137
-    - freq_hz: 250.18810548956867
-      phase_margin_deg: -58.40477065158251
-    - freq_hz: 263.33143288998315
-      phase_margin_deg: -176.71997037117325
+    - freq_hz: 52.191756034798686
+      phase_margin_deg: 52.79117259992165
+    - freq_hz: 250.1881054895683
+      phase_margin_deg: -58.4047706515812
+    - freq_hz: 263.3314328899832
+      phase_margin_deg: -176.71997037117322
     phase_crossings:
-    - freq_hz: 146.6027891883385
-      gain_margin_db: 9.882042978722227
+    - freq_hz: 146.60278918833987
+      gain_margin_db: 9.88204297872224
   simultaneous:
-    gain_margin_db: 7.052807613743363
-    gain_margin_hz: 146.6027891883385
-    phase_margin_deg: 28.70142191317916
-    phase_margin_hz: 247.69748567294172
+    gain_margin_db: 7.052807613743356
+    gain_margin_hz: 146.60278918833984
+    phase_margin_deg: 28.701421913178592
+    phase_margin_hz: 247.69748567294155
     gain_crossings:
     - freq_hz: -44.99426218386416
-      phase_margin_deg: -55.31677641184092
-    - freq_hz: 63.95417282375368
-      phase_margin_deg: 42.53889349986886
-    - freq_hz: 247.69748567294172
-      phase_margin_deg: -28.70142191317916
-    - freq_hz: 275.8791972217759
-      phase_margin_deg: 146.03437162728304
+      phase_margin_deg: -55.31677641184126
+    - freq_hz: 63.95417282375378
+      phase_margin_deg: 42.538893499869175
+    - freq_hz: 247.69748567294155
+      phase_margin_deg: -28.701421913178592
+    - freq_hz: 275.87919722177605
+      phase_margin_deg: 146.03437162728346
     phase_crossings:
-    - freq_hz: -146.6027891883385
-      gain_margin_db: 17.944566962942897
-    - freq_hz: 146.6027891883385
-      gain_margin_db: 7.052807613743363
+    - freq_hz: -146.60278918833984
+      gain_margin_db: 17.94456696294301
+    - freq_hz: 146.60278918833984
+      gain_margin_db: 7.052807613743356
   freq_range_hz:
   - 0.0005305164770282799
   - 263688.6631108325

@@ -2,9 +2,9 @@ generated_by: dtg-synth 0.1.0 from specs/kind0591.yaml; regenerate with `dtg-syn
 name: kind0591
 gyro: KIND 05-91
 loop:
-  K: 3.14363316543052
-  T1: 0.012967000001016839
-  T2: 0.0004109296443737364
+  K: 3.1436331654305185
+  T1: 0.012967000001016367
+  T2: 0.00041092964437369664
 requirements:
   bandwidth_hz: 198.0
   gain_margin_db: 10.0
@@ -15,148 +15,148 @@ requirements:
 status: met
 objective:
   name: min_gain
-  value: 3.14363316543052
+  value: 3.1436331654305185
   unit: N·m/rad
-implied_amplifier_gain_a_per_v: 31.562581982234132
+implied_amplifier_gain_a_per_v: 31.562581982234118
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -86.84446650124389
+  value: -86.84446650124752
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 198.0
-  value: 198.09923686400663
+  value: 198.0992368640066
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 13.33901897230774
+  value: 13.33901897230806
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 374.8 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 53.417159148864556
+  value: 53.4171591488669
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 108.1 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 3.0
-  value: 2.9984999994088315
+  value: 2.9984999994088324
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 1.173705066565546
+  value: 1.1737050665653757
   unit: dB
   met: true
   note: max |main| (loop outputs), at 71.59 Hz
 metrics:
   stable: true
-  bandwidth_hz: 198.09923686400663
+  bandwidth_hz: 198.0992368640066
   bandwidth_above_range: false
-  peak_db: 1.173705066565546
-  peak_hz: 71.59278567403979
-  gain_margin_db: 13.33901897230774
-  gain_margin_hz: 374.82985880799185
-  phase_margin_deg: 53.417159148864556
-  phase_margin_hz: 108.14698731608834
-  simultaneous_gain_margin_db: 10.459655431877596
-  simultaneous_gain_margin_hz: 374.82985880799174
-  simultaneous_phase_margin_deg: 37.45674342640973
-  simultaneous_phase_margin_hz: 769.1071991884264
+  peak_db: 1.1737050665653757
+  peak_hz: 71.5927857232881
+  gain_margin_db: 13.33901897230806
+  gain_margin_hz: 374.8298588080289
+  phase_margin_deg: 53.4171591488669
+  phase_margin_hz: 108.14698731608965
+  simultaneous_gain_margin_db: 10.45965543187771
+  simultaneous_gain_margin_hz: 374.8298588080289
+  simultaneous_phase_margin_deg: 37.45674342640507
+  simultaneous_phase_margin_hz: 769.1071991884223
   cross_error_pct:
-    '20': 2.9984999994088315
-  overshoot_pct: 18.3083356401885
-  settling_time_s: 0.022613646103532475
-  peak_time_s: 0.0040647179834467076
+    '20': 2.9984999994088324
+  overshoot_pct: 18.308335640185902
+  settling_time_s: 0.022613646103532305
+  peak_time_s: 0.004064717992468162
   poles:
-  - re: -86.84446650124389
-    im: -0.21615178619288794
-    freq_hz: 13.821768935797511
-    damping: 0.9999969025711378
-  - re: -86.84446650124389
-    im: 0.21615178619288794
-    freq_hz: 13.821768935797511
-    damping: 0.9999969025711378
-  - re: -570.5599798959031
-    im: -690.4164591156708
-    freq_hz: 142.54931534748866
-    damping: 0.6370247440998684
-  - re: -570.5599798959031
-    im: 690.4164591156708
-    freq_hz: 142.54931534748866
-    damping: 0.6370247440998684
-  - re: -719.2725080528558
-    im: -1050.6506345926764
-    freq_hz: 202.64741463014397
-    damping: 0.5649012364438462
-  - re: -719.2725080528558
-    im: 1050.6506345926764
-    freq_hz: 202.64741463014397
-    damping: 0.5649012364438462
-  - re: -3392.4755190877004
-    im: -247.11566816293802
-    freq_hz: 541.359784965974
-    damping: 0.9973575119086231
-  - re: -3392.4755190877004
-    im: 247.11566816293802
-    freq_hz: 541.359784965974
-    damping: 0.9973575119086231
-  - re: -97.86071809521792
-    im: -4869.522483756884
-    freq_hz: 775.1650602281832
-    damping: 0.02009251683092069
-  - re: -97.86071809521792
-    im: 4869.522483756884
-    freq_hz: 775.1650602281832
-    damping: 0.02009251683092069
+  - re: -86.84446650124752
+    im: -0.21615178619738318
+    freq_hz: 13.821768935798092
+    damping: 0.9999969025711376
+  - re: -86.84446650124752
+    im: 0.21615178619738318
+    freq_hz: 13.821768935798092
+    damping: 0.9999969025711376
+  - re: -570.5599798959669
+    im: -690.4164591156554
+    freq_hz: 142.5493153474932
+    damping: 0.6370247440999193
+  - re: -570.5599798959669
+    im: 690.4164591156554
+    freq_hz: 142.5493153474932
+    damping: 0.6370247440999193
+  - re: -719.2725080529791
+    im: -1050.6506345927157
+    freq_hz: 202.64741463016023
+    damping: 0.5649012364438978
+  - re: -719.2725080529791
+    im: 1050.6506345927157
+    freq_hz: 202.64741463016023
+    damping: 0.5649012364438978
+  - re: -3392.4755190879737
+    im: -247.115668162949
+    freq_hz: 541.3597849660175
+    damping: 0.9973575119086233
+  - re: -3392.4755190879737
+    im: 247.115668162949
+    freq_hz: 541.3597849660175
+    damping: 0.9973575119086233
+  - re: -97.86071809522521
+    im: -4869.522483756857
+    freq_hz: 775.1650602281788
+    damping: 0.020092516830922297
+  - re: -97.86071809522521
+    im: 4869.522483756857
+    freq_hz: 775.1650602281788
+    damping: 0.020092516830922297
   loop_at_a_time:
-    gain_margin_db: 13.33901897230774
-    gain_margin_hz: 374.82985880799185
-    phase_margin_deg: 53.417159148864556
-    phase_margin_hz: 108.14698731608834
+    gain_margin_db: 13.33901897230806
+    gain_margin_hz: 374.8298588080289
+    phase_margin_deg: 53.4171591488669
+    phase_margin_hz: 108.14698731608965
     gain_crossings:
-    - freq_hz: 108.14698731608834
-      phase_margin_deg: 53.417159148864556
-    - freq_hz: 774.6056948797496
-      phase_margin_deg: -75.55496304719941
-    - freq_hz: 792.7376767858881
-      phase_margin_deg: -177.95210610708955
+    - freq_hz: 108.14698731608965
+      phase_margin_deg: 53.4171591488669
+    - freq_hz: 774.6056948797454
+      phase_margin_deg: -75.5549630471902
+    - freq_hz: 792.7376767858883
+      phase_margin_deg: -177.95210610709006
     phase_crossings:
-    - freq_hz: 374.82985880799185
-      gain_margin_db: 13.33901897230774
+    - freq_hz: 374.8298588080289
+      gain_margin_db: 13.33901897230806
   simultaneous:
-    gain_margin_db: 10.459655431877596
-    gain_margin_hz: 374.82985880799174
-    phase_margin_deg: 37.45674342640973
-    phase_margin_hz: 769.1071991884264
+    gain_margin_db: 10.45965543187771
+    gain_margin_hz: 374.8298588080289
+    phase_margin_deg: 37.45674342640507
+    phase_margin_hz: 769.1071991884223
     gain_crossings:
-    - freq_hz: -96.98349723238115
-      phase_margin_deg: -54.67092098458352
-    - freq_hz: 123.97836128683777
-      phase_margin_deg: 48.84583025160606
-    - freq_hz: 769.1071991884264
-      phase_margin_deg: -37.45674342640973
-    - freq_hz: 813.7063017448821
-      phase_margin_deg: 140.0424696529731
+    - freq_hz: -96.98349723238205
+      phase_margin_deg: -54.67092098458568
+    - freq_hz: 123.97836128683998
+      phase_margin_deg: 48.84583025160862
+    - freq_hz: 769.1071991884223
+      phase_margin_deg: -37.45674342640507
+    - freq_hz: 813.7063017448852
+      phase_margin_deg: 140.04246965297722
     phase_crossings:
-    - freq_hz: -374.82985880799174
-      gain_margin_db: 19.379568645847122
-    - freq_hz: 374.82985880799174
-      gain_margin_db: 10.459655431877596
+    - freq_hz: -374.8298588080289
+      gain_margin_db: 19.379568645848277
+    - freq_hz: 374.8298588080289
+      gain_margin_db: 10.45965543187771
   freq_range_hz:
-  - 0.012273844611661512
+  - 0.012273844611661958
   - 793046.3450064728
 catalog_metrics:
   loop:

@@ -2,9 +2,9 @@ generated_by: dtg-synth 0.1.0 from specs/mg4.yaml; regenerate with `dtg-synth sp
 name: mg4
 gyro: MG-4
 loop:
-  K: 0.40986534499767513
-  T1: 0.29999999627918805
-  T2: 0.0005124616661956194
+  K: 0.40986534499767463
+  T1: 0.29999999627918705
+  T2: 0.000512461666195623
 requirements:
   bandwidth_hz: 60.0
   gain_margin_db: 10.0
@@ -15,148 +15,148 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 3.911983689843196
+  value: 3.911983689843198
   unit: '%'
-implied_amplifier_gain_a_per_v: 5.254683910226604
+implied_amplifier_gain_a_per_v: 5.254683910226598
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -3.374872883682061
+  value: -3.3748728836820727
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.03054387829082
+  value: 60.03054387829087
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 17.81834213446434
+  value: 17.818342134464388
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 310.0 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 45.12139844747958
+  value: 45.121398447480715
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 464.8 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 5.0
-  value: 3.911983689843196
+  value: 3.911983689843198
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.09659811124066259
+  value: 0.09659811124066638
   unit: dB
   met: true
   note: max |main| (loop outputs), at 2.271 Hz
 metrics:
   stable: true
-  bandwidth_hz: 60.03054387829082
+  bandwidth_hz: 60.03054387829087
   bandwidth_above_range: false
-  peak_db: 0.09659811124066259
-  peak_hz: 2.2705434855130493
-  gain_margin_db: 17.81834213446434
-  gain_margin_hz: 310.03848991947643
-  phase_margin_deg: 45.12139844747958
-  phase_margin_hz: 464.7587493444642
-  simultaneous_gain_margin_db: 13.964295955091263
-  simultaneous_gain_margin_hz: 310.0384899194765
-  simultaneous_phase_margin_deg: 22.427542567269768
-  simultaneous_phase_margin_hz: 463.59027347863577
+  peak_db: 0.09659811124066638
+  peak_hz: 2.2705443372888117
+  gain_margin_db: 17.818342134464388
+  gain_margin_hz: 310.0384899194742
+  phase_margin_deg: 45.121398447480715
+  phase_margin_hz: 464.75874934446443
+  simultaneous_gain_margin_db: 13.964295955091323
+  simultaneous_gain_margin_hz: 310.0384899194742
+  simultaneous_phase_margin_deg: 22.427542567270166
+  simultaneous_phase_margin_hz: 463.5902734786359
   cross_error_pct:
-    '20': 3.911983689843196
-  overshoot_pct: 1.2377525357920134
-  settling_time_s: 0.009563001509904178
-  peak_time_s: 0.019657240184984298
+    '20': 3.911983689843198
+  overshoot_pct: 1.2377525357921026
+  settling_time_s: 0.009563001509904084
+  peak_time_s: 0.019657240186821173
   poles:
-  - re: -3.374872883682061
-    im: -0.000047907499506344396
-    freq_hz: 0.537127701798917
-    damping: 0.9999999998992459
-  - re: -3.374872883682061
-    im: 0.000047907499506344396
-    freq_hz: 0.537127701798917
-    damping: 0.9999999998992459
-  - re: -390.90052053817504
-    im: -104.4219163833997
-    freq_hz: 64.39526879216552
-    damping: 0.9661229973531004
-  - re: -390.90052053817504
-    im: 104.4219163833997
-    freq_hz: 64.39526879216552
-    damping: 0.9661229973531004
-  - re: -988.1258773134223
-    im: -349.0319584098274
-    freq_hz: 166.7877025079951
-    damping: 0.9429059541359667
-  - re: -988.1258773134223
-    im: 349.0319584098274
-    freq_hz: 166.7877025079951
-    damping: 0.9429059541359667
-  - re: -2484.3370628914654
-    im: -164.7001061818794
-    freq_hz: 396.26246639751855
-    damping: 0.9978096776617993
-  - re: -2484.3370628914654
-    im: 164.7001061818794
-    freq_hz: 396.26246639751855
-    damping: 0.9978096776617993
-  - re: -35.99260593303632
-    im: -2920.090016247953
-    freq_hz: 464.78206273914384
-    damping: 0.012324918726944164
-  - re: -35.99260593303632
-    im: 2920.090016247953
-    freq_hz: 464.78206273914384
-    damping: 0.012324918726944164
+  - re: -3.3748728836820727
+    im: -0.000047907483075171865
+    freq_hz: 0.5371277017989187
+    damping: 0.9999999998992462
+  - re: -3.3748728836820727
+    im: 0.000047907483075171865
+    freq_hz: 0.5371277017989187
+    damping: 0.9999999998992462
+  - re: -390.90052053817607
+    im: -104.42191638340094
+    freq_hz: 64.39526879216572
+    damping: 0.9661229973530998
+  - re: -390.90052053817607
+    im: 104.42191638340094
+    freq_hz: 64.39526879216572
+    damping: 0.9661229973530998
+  - re: -988.125877313413
+    im: -349.03195840982045
+    freq_hz: 166.78770250799332
+    damping: 0.9429059541359678
+  - re: -988.125877313413
+    im: 349.03195840982045
+    freq_hz: 166.78770250799332
+    damping: 0.9429059541359678
+  - re: -2484.3370628914445
+    im: -164.70010618183093
+    freq_hz: 396.26246639751474
+    damping: 0.9978096776618006
+  - re: -2484.3370628914445
+    im: 164.70010618183093
+    freq_hz: 396.26246639751474
+    damping: 0.9978096776618006
+  - re: -35.992605933037204
+    im: -2920.090016247954
+    freq_hz: 464.782062739144
+    damping: 0.01232491872694446
+  - re: -35.992605933037204
+    im: 2920.090016247954
+    freq_hz: 464.782062739144
+    damping: 0.01232491872694446
   loop_at_a_time:
-    gain_margin_db: 17.81834213446434
-    gain_margin_hz: 310.03848991947643
-    phase_margin_deg: 45.12139844747958
-    phase_margin_hz: 464.7587493444642
+    gain_margin_db: 17.818342134464388
+    gain_margin_hz: 310.0384899194742
+    phase_margin_deg: 45.121398447480715
+    phase_margin_hz: 464.75874934446443
     gain_crossings:
-    - freq_hz: 42.851807502080476
-      phase_margin_deg: 73.88859387086455
-    - freq_hz: 464.7587493444642
-      phase_margin_deg: -45.12139844747958
+    - freq_hz: 42.85180750208041
+      phase_margin_deg: 73.88859387086447
+    - freq_hz: 464.75874934446443
+      phase_margin_deg: -45.121398447480715
     - freq_hz: 477.2894330631566
       phase_margin_deg: -178.70677841837832
     phase_crossings:
-    - freq_hz: 310.03848991947643
-      gain_margin_db: 17.81834213446434
+    - freq_hz: 310.0384899194742
+      gain_margin_db: 17.818342134464388
   simultaneous:
-    gain_margin_db: 13.964295955091263
-    gain_margin_hz: 310.0384899194765
-    phase_margin_deg: 22.427542567269768
-    phase_margin_hz: 463.59027347863577
+    gain_margin_db: 13.964295955091323
+    gain_margin_hz: 310.0384899194742
+    phase_margin_deg: 22.427542567270166
+    phase_margin_hz: 463.5902734786359
     gain_crossings:
-    - freq_hz: -39.526553527335174
-      phase_margin_deg: -74.72481609928195
-    - freq_hz: 47.17026961014426
-      phase_margin_deg: 72.08311279843213
-    - freq_hz: 463.59027347863577
-      phase_margin_deg: -22.427542567269768
-    - freq_hz: 489.6315057517894
-      phase_margin_deg: 154.71119759253097
+    - freq_hz: -39.526553527335125
+      phase_margin_deg: -74.72481609928184
+    - freq_hz: 47.17026961014419
+      phase_margin_deg: 72.08311279843203
+    - freq_hz: 463.5902734786359
+      phase_margin_deg: -22.427542567270166
+    - freq_hz: 489.6315057517893
+      phase_margin_deg: 154.71119759253062
     phase_crossings:
-    - freq_hz: -310.0384899194765
-      gain_margin_db: 27.412868177245798
-    - freq_hz: 310.0384899194765
-      gain_margin_db: 13.964295955091263
+    - freq_hz: -310.0384899194742
+      gain_margin_db: 27.412868177245716
+    - freq_hz: 310.0384899194742
+      gain_margin_db: 13.964295955091323
   freq_range_hz:
-  - 0.0005305164835528247
+  - 0.0005305164835528266
   - 477464.829275686
 catalog_metrics:
   loop:

@@ -2,30 +2,30 @@ generated_by: dtg-synth 0.1.0 from specs/mg4_comp.yaml; regenerate with `dtg-syn
 name: mg4_comp
 gyro: MG-4
 loop:
-  K: 0.4090575279772679
-  T1: 0.29999999984836334
-  T2: 0.0005164066345309188
+  K: 0.40906033034660433
+  T1: 0.2999999996637258
+  T2: 0.0005164066345309183
 compensator:
   num:
-  - -8.084177431051654e-8
-  - 0.0003373129078443899
-  - -6.454206488390171e-6
+  - -7.359940425590216e-8
+  - 0.00033745355000068777
+  - -6.885196721449008e-6
   den:
-  - 2.9762752905452683e-6
-  - 0.0034503769594322695
+  - 3.013340781804298e-6
+  - 0.0034717953751938193
   - 1.0
 compensator_discrete:
   method: tustin
   sample_rate_hz: 10000.0
   form: C(z) = (b0 + b1 z^-1 + ...)/(1 + a1 z^-1 + ...); y[k] = sum b_i x[k-i] - sum_{i>=1} a_i y[k-i]
   b:
-  - -0.020301546679461303
-  - 0.05130702157371289
-  - -0.031005495375381584
+  - -0.017785853326960997
+  - 0.04615205496786611
+  - -0.028366223228447503
   a:
   - 1.0
-  - -1.8873359069838143
-  - 0.8905092064476043
+  - -1.8880115017847865
+  - 0.8911468577179114
 requirements:
   bandwidth_hz: 60.0
   gain_margin_db: 10.0
@@ -39,164 +39,164 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 3.913161052562586
+  value: 3.913168178794314
   unit: '%'
-implied_amplifier_gain_a_per_v: 5.244327281759845
+implied_amplifier_gain_a_per_v: 5.24436320957185
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -3.374955808883319
+  value: -3.374955518643409
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.699314551199144
+  value: 60.6958416653974
   unit: Hz
   met: true
   note: -3 dB of the main channel (compensated outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 17.87480395421062
+  value: 17.87474079540673
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 307.7 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 45.9803858860962
+  value: 45.9803649660405
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 465.0 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 0.2
-  value: 0.0006483253535330614
+  value: 0.0006928830467384909
   unit: '%'
   met: true
-  note: worst over [0.1, 20] Hz, at 12.12 Hz (compensated outputs)
+  note: worst over [0.1, 20] Hz, at 15.02 Hz (compensated outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.09661935162674809
+  value: 0.09661867639612301
   unit: dB
   met: true
   note: max |main| (compensated outputs), at 2.252 Hz
 metrics:
   stable: true
-  bandwidth_hz: 60.699314551199144
+  bandwidth_hz: 60.6958416653974
   bandwidth_above_range: false
-  peak_db: 0.09661935162674809
-  peak_hz: 2.251815356275164
-  gain_margin_db: 17.87480395421062
-  gain_margin_hz: 307.6659632920741
-  phase_margin_deg: 45.9803858860962
-  phase_margin_hz: 464.9716991123047
-  simultaneous_gain_margin_db: 14.036814422675906
-  simultaneous_gain_margin_hz: 307.66596329207414
-  simultaneous_phase_margin_deg: 22.854523740069112
-  simultaneous_phase_margin_hz: 463.77693931584804
+  peak_db: 0.09661867639612301
+  peak_hz: 2.2518157364208737
+  gain_margin_db: 17.87474079540673
+  gain_margin_hz: 307.66596329174735
+  phase_margin_deg: 45.9803649660405
+  phase_margin_hz: 464.9716068319733
+  simultaneous_gain_margin_db: 14.036754917627226
+  simultaneous_gain_margin_hz: 307.66596329174735
+  simultaneous_phase_margin_deg: 22.854512264243397
+  simultaneous_phase_margin_hz: 463.776838434806
   cross_error_pct:
-    '20': 0.000646205487993821
-  overshoot_pct: 1.201264601755847
-  settling_time_s: 0.009574395553671084
-  peak_time_s: 0.02180687448871381
+    '20': 0.000691925389731857
+  overshoot_pct: 1.201232191209689
+  settling_time_s: 0.009574198524273053
+  peak_time_s: 0.021807653306391134
   loop_cross_error_pct:
-    '20': 3.9131610525625846
-  loop_bandwidth_hz: 60.030018460872206
-  loop_peak_db: 0.09681782617780235
-  loop_peak_hz: 2.273705120029341
-  loop_overshoot_pct: 1.2401182874784755
-  loop_settling_time_s: 0.009554533918171937
+    '20': 3.913168178794313
+  loop_bandwidth_hz: 60.03054678724822
+  loop_peak_db: 0.09681723470888878
+  loop_peak_hz: 2.2737147116881955
+  loop_overshoot_pct: 1.2401133973905187
+  loop_settling_time_s: 0.009554433572520046
   poles:
-  - re: -3.374955808883319
-    im: -0.00004800671117959509
-    freq_hz: 0.537140899754827
-    damping: 0.9999999998988333
-  - re: -3.374955808883319
-    im: 0.00004800671117959509
-    freq_hz: 0.537140899754827
-    damping: 0.9999999998988333
-  - re: -391.1951189024293
-    im: -105.84305911526647
-    freq_hz: 64.49927098946033
-    damping: 0.9652921022458878
-  - re: -391.1951189024293
-    im: 105.84305911526647
-    freq_hz: 64.49927098946033
-    damping: 0.9652921022458878
-  - re: -974.6234262687585
-    im: -347.6754353265568
-    freq_hz: 164.69030456063055
-    damping: 0.9418656207944923
-  - re: -974.6234262687585
-    im: 347.6754353265568
-    freq_hz: 164.69030456063055
-    damping: 0.9418656207944923
-  - re: -2467.6179662325085
-    im: -163.2861297798884
-    freq_hz: 393.5924842731926
-    damping: 0.9978178260021777
-  - re: -2467.6179662325085
-    im: 163.2861297798884
-    freq_hz: 393.5924842731926
-    damping: 0.9978178260021777
-  - re: -36.105467359170376
-    im: -2921.453705561862
-    freq_hz: 464.99930578628414
-    damping: 0.012357789638284109
-  - re: -36.105467359170376
-    im: 2921.453705561862
-    freq_hz: 464.99930578628414
-    damping: 0.012357789638284109
+  - re: -3.374955518643409
+    im: -0.00004800635841289733
+    freq_hz: 0.5371408535617099
+    damping: 0.9999999998988347
+  - re: -3.374955518643409
+    im: 0.00004800635841289733
+    freq_hz: 0.5371408535617099
+    damping: 0.9999999998988347
+  - re: -391.19840646577546
+    im: -105.84612089302095
+    freq_hz: 64.49990333066927
+    damping: 0.9652907508947518
+  - re: -391.19840646577546
+    im: 105.84612089302095
+    freq_hz: 64.49990333066927
+    damping: 0.9652907508947518
+  - re: -974.6183133453485
+    im: -347.6795759055191
+    freq_hz: 164.68975953783934
+    damping: 0.9418637967053346
+  - re: -974.6183133453485
+    im: 347.6795759055191
+    freq_hz: 164.68975953783934
+    damping: 0.9418637967053346
+  - re: -2467.619520783975
+    im: -163.28662796046572
+    freq_hz: 393.5927363830014
+    damping: 0.9978178154707052
+  - re: -2467.619520783975
+    im: 163.28662796046572
+    freq_hz: 393.5927363830014
+    damping: 0.9978178154707052
+  - re: -36.10573845800942
+    im: -2921.4531249415945
+    freq_hz: 464.99921391795505
+    damping: 0.012357884868573666
+  - re: -36.10573845800942
+    im: 2921.4531249415945
+    freq_hz: 464.99921391795505
+    damping: 0.012357884868573666
   loop_at_a_time:
-    gain_margin_db: 17.87480395421062
-    gain_margin_hz: 307.6659632920741
-    phase_margin_deg: 45.9803858860962
-    phase_margin_hz: 464.9716991123047
+    gain_margin_db: 17.87474079540673
+    gain_margin_hz: 307.66596329174735
+    phase_margin_deg: 45.9803649660405
+    phase_margin_hz: 464.9716068319733
     gain_crossings:
-    - freq_hz: 42.7578116574395
-      phase_margin_deg: 73.80102196352424
-    - freq_hz: 464.9716991123047
-      phase_margin_deg: -45.9803858860962
-    - freq_hz: 477.29386524092894
-      phase_margin_deg: -178.70363516791141
+    - freq_hz: 42.758096095414516
+      phase_margin_deg: 73.80092761483165
+    - freq_hz: 464.9716068319733
+      phase_margin_deg: -45.9803649660405
+    - freq_hz: 477.29386289396683
+      phase_margin_deg: -178.703626062655
     phase_crossings:
-    - freq_hz: 307.6659632920741
-      gain_margin_db: 17.87480395421062
+    - freq_hz: 307.66596329174735
+      gain_margin_db: 17.87474079540673
   simultaneous:
-    gain_margin_db: 14.036814422675906
-    gain_margin_hz: 307.66596329207414
-    phase_margin_deg: 22.854523740069112
-    phase_margin_hz: 463.77693931584804
+    gain_margin_db: 14.036754917627226
+    gain_margin_hz: 307.66596329174735
+    phase_margin_deg: 22.854512264243397
+    phase_margin_hz: 463.776838434806
     gain_crossings:
-    - freq_hz: -39.447527053730276
-      phase_margin_deg: -74.64171713996018
-    - freq_hz: 47.05347077040829
-      phase_margin_deg: 71.99301163709825
-    - freq_hz: 463.77693931584804
-      phase_margin_deg: -22.854523740069112
-    - freq_hz: 489.48396445974873
-      phase_margin_deg: 154.32992736265984
+    - freq_hz: -39.44777079777258
+      phase_margin_deg: -74.64163273342751
+    - freq_hz: 47.05381503256059
+      phase_margin_deg: 71.99289127702343
+    - freq_hz: 463.776838434806
+      phase_margin_deg: -22.854512264243397
+    - freq_hz: 489.4840421599213
+      phase_margin_deg: 154.32991917079522
     phase_crossings:
-    - freq_hz: -307.6659632920741
-      gain_margin_db: 27.33695892535269
-    - freq_hz: 307.66596329207414
-      gain_margin_db: 14.036814422675906
+    - freq_hz: -307.6659632917473
+      gain_margin_db: 27.33689942028368
+    - freq_hz: 307.66596329174735
+      gain_margin_db: 14.036754917627226
   freq_range_hz:
-  - 0.000530516477241137
+  - 0.0005305164775676478
   - 477464.829275686
 band_cross_error:
   band_hz:
   - 0.1
   - 20.0
-  loop_worst_pct: 3.913161052562586
+  loop_worst_pct: 3.913168178794314
   loop_worst_at_hz: 20.000000000000004
-  compensated_worst_pct: 0.0006483253535330614
-  compensated_worst_at_hz: 12.121458513947024
+  compensated_worst_pct: 0.0006928830467384909
+  compensated_worst_at_hz: 15.020350986556583
 catalog_metrics:
   loop:
     K: 0.312
@@ -301,9 +301,9 @@ catalog_metrics:
     - 0.010610329539459692
     - 477464.829275686
 search_record:
-  convex_solves: 239
-  clarabel_iterations: 1925
+  convex_solves: 225
+  clarabel_iterations: 1853
   outer_iterations: 17
-  evaluations: 1283
-  grid_refinements: 4
-  grid_points: 4299
+  evaluations: 1255
+  grid_refinements: 0
+  grid_points: 385

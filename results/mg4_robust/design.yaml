@@ -2,30 +2,30 @@ generated_by: dtg-synth 0.1.0 from specs/mg4_robust.yaml; regenerate with `dtg-s
 name: mg4_robust
 gyro: MG-4
 loop:
-  K: 0.40999628507146996
-  T1: 0.2999999988475487
-  T2: 0.0005541533281171455
+  K: 0.40999920974144843
+  T1: 0.29999999880980477
+  T2: 0.0005541533281171377
 compensator:
   num:
-  - 1.309286739524096e-6
-  - 0.0003607064873535486
-  - 0.002212704089194941
+  - 1.3079528318557192e-6
+  - 0.00036070007277603166
+  - 0.0022140852750526904
   den:
-  - 0.000012745220113769958
-  - 0.007140089667159638
+  - 0.000012730836991505559
+  - 0.007136059694679006
   - 1.0
 compensator_discrete:
   method: tustin
   sample_rate_hz: 10000.0
   form: C(z) = (b0 + b1 z^-1 + ...)/(1 + a1 z^-1 + ...); y[k] = sum b_i x[k-i] - sum_{i>=1} a_i y[k-i]
   b:
-  - 0.10128618772674523
-  - -0.1998181950425449
-  - 0.0985336957939304
+  - 0.10129711165156198
+  - -0.19983702221926497
+  - 0.09854160198221731
   a:
   - 1.0
-  - -1.9447520654593047
-  - 0.9455151490270579
+  - -1.9447212962748033
+  - 0.9454852300461877
 requirements:
   bandwidth_hz: 60.0
   gain_margin_db: 10.0
@@ -39,164 +39,164 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 3.946628411461424
+  value: 3.9466356997136125
   unit: '%'
-implied_amplifier_gain_a_per_v: 5.256362629121409
+implied_amplifier_gain_a_per_v: 5.256400124890365
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -3.374847254117216
+  value: -3.374846950958901
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 62.13758818280115
+  value: 62.13816644483998
   unit: Hz
   met: true
   note: -3 dB of the main channel (compensated outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 18.086624724827594
+  value: 18.08655950414911
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 286.7 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 53.673178184165806
+  value: 53.67316000430719
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 466.6 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 0.35
-  value: 0.2244816633023138
+  value: 0.22462006400393547
   unit: '%'
   met: true
-  note: worst over [0.1, 20] Hz, at 1.406 Hz (compensated outputs)
+  note: worst over [0.1, 20] Hz, at 1.405 Hz (compensated outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.09689910668019018
+  value: 0.09689849859594435
   unit: dB
   met: true
   note: max |main| (compensated outputs), at 2.312 Hz
 metrics:
   stable: true
-  bandwidth_hz: 62.13758818280115
+  bandwidth_hz: 62.13816644483998
   bandwidth_above_range: false
-  peak_db: 0.09689910668019018
-  peak_hz: 2.312051301854668
-  gain_margin_db: 18.086624724827594
-  gain_margin_hz: 286.67279529461405
-  phase_margin_deg: 53.673178184165806
-  phase_margin_hz: 466.5825358432616
-  simultaneous_gain_margin_db: 14.414456591199777
-  simultaneous_gain_margin_hz: 286.672795294614
-  simultaneous_phase_margin_deg: 26.678196104844574
-  simultaneous_phase_margin_hz: 465.1392200875063
+  peak_db: 0.09689849859594435
+  peak_hz: 2.3120624978888866
+  gain_margin_db: 18.08655950414911
+  gain_margin_hz: 286.67279529455124
+  phase_margin_deg: 53.67316000430719
+  phase_margin_hz: 466.582452827449
+  simultaneous_gain_margin_db: 14.414394631442049
+  simultaneous_gain_margin_hz: 286.6727952945513
+  simultaneous_phase_margin_deg: 26.67818576339789
+  simultaneous_phase_margin_hz: 465.13912606483103
   cross_error_pct:
-    '20': 0.00722214816718059
-  overshoot_pct: 1.2060592719576047
-  settling_time_s: 0.00919923858829967
-  peak_time_s: 0.019667237935218393
+    '20': 0.0072221099791393364
+  overshoot_pct: 1.2060575144065
+  settling_time_s: 0.009199146141092029
+  peak_time_s: 0.01966724027757656
   loop_cross_error_pct:
-    '20': 3.946628411461424
-  loop_bandwidth_hz: 61.65323984501983
-  loop_peak_db: 0.09710828728999574
-  loop_peak_hz: 2.336870669187235
-  loop_overshoot_pct: 1.263978722184489
-  loop_settling_time_s: 0.009176843161035324
+    '20': 3.9466356997136116
+  loop_bandwidth_hz: 61.65381005944521
+  loop_peak_db: 0.0971076737501226
+  loop_peak_hz: 2.3368817034141247
+  loop_overshoot_pct: 1.2639766875024216
+  loop_settling_time_s: 0.009176744759021017
   poles:
-  - re: -3.374847254117216
-    im: -0.00004787669018700267
-    freq_hz: 0.5371236227269134
-    damping: 0.999999999899374
-  - re: -3.374847254117216
-    im: 0.00004787669018700267
-    freq_hz: 0.5371236227269134
-    damping: 0.999999999899374
-  - re: -401.50296226951286
-    im: -131.94894832034336
-    freq_hz: 67.26347223179837
-    damping: 0.9500131199147768
-  - re: -401.50296226951286
-    im: 131.94894832034336
-    freq_hz: 67.26347223179837
-    damping: 0.9500131199147768
-  - re: -843.4829495249138
-    im: -352.1971029003573
-    freq_hz: 145.47721967755527
-    damping: 0.9227869568044363
-  - re: -843.4829495249138
-    im: 352.1971029003573
-    freq_hz: 145.47721967755527
-    damping: 0.9227869568044363
-  - re: -2323.514163560371
-    im: -152.03609677639548
-    freq_hz: 370.5895780465056
-    damping: 0.9978660663475466
-  - re: -2323.514163560371
-    im: 152.03609677639548
-    freq_hz: 370.5895780465056
-    damping: 0.9978660663475466
-  - re: -37.23450346893026
-    im: -2931.78789431968
-    freq_hz: 466.6461652173653
-    damping: 0.012699247786365497
-  - re: -37.23450346893026
-    im: 2931.78789431968
-    freq_hz: 466.6461652173653
-    damping: 0.012699247786365497
+  - re: -3.374846950958901
+    im: -0.00004787632575145829
+    freq_hz: 0.5371235744777682
+    damping: 0.9999999998993756
+  - re: -3.374846950958901
+    im: 0.00004787632575145829
+    freq_hz: 0.5371235744777682
+    damping: 0.9999999998993756
+  - re: -401.5058571593953
+    im: -131.9529018485842
+    freq_hz: 67.26410638848374
+    damping: 0.9500110129792314
+  - re: -401.5058571593953
+    im: 131.9529018485842
+    freq_hz: 67.26410638848374
+    damping: 0.9500110129792314
+  - re: -843.4781859506247
+    im: -352.2020618728465
+    freq_hz: 145.47682417796122
+    damping: 0.9227842540747726
+  - re: -843.4781859506247
+    im: 352.2020618728465
+    freq_hz: 145.47682417796122
+    damping: 0.9227842540747726
+  - re: -2323.515741253541
+    im: -152.03658334621213
+    freq_hz: 370.5898336647226
+    damping: 0.9978660556211918
+  - re: -2323.515741253541
+    im: 152.03658334621213
+    freq_hz: 370.5898336647226
+    damping: 0.9978660556211918
+  - re: -37.23479476337734
+    im: -2931.7873754456273
+    freq_hz: 466.64608323140584
+    damping: 0.012699349366798434
+  - re: -37.23479476337734
+    im: 2931.7873754456273
+    freq_hz: 466.64608323140584
+    damping: 0.012699349366798434
   loop_at_a_time:
-    gain_margin_db: 18.086624724827594
-    gain_margin_hz: 286.67279529461405
-    phase_margin_deg: 53.673178184165806
-    phase_margin_hz: 466.5825358432616
+    gain_margin_db: 18.08655950414911
+    gain_margin_hz: 286.67279529455124
+    phase_margin_deg: 53.67316000430719
+    phase_margin_hz: 466.582452827449
     gain_crossings:
-    - freq_hz: 42.73447948012538
-      phase_margin_deg: 72.67733276830705
-    - freq_hz: 466.5825358432616
-      phase_margin_deg: -53.673178184165806
-    - freq_hz: 477.324711611397
-      phase_margin_deg: -178.66863007272835
+    - freq_hz: 42.734773900123955
+      phase_margin_deg: 72.67722773481302
+    - freq_hz: 466.582452827449
+      phase_margin_deg: -53.67316000430719
+    - freq_hz: 477.3247096091619
+      phase_margin_deg: -178.66862036393394
     phase_crossings:
-    - freq_hz: 286.67279529461405
-      gain_margin_db: 18.086624724827594
+    - freq_hz: 286.67279529455124
+      gain_margin_db: 18.08655950414911
   simultaneous:
-    gain_margin_db: 14.414456591199777
-    gain_margin_hz: 286.672795294614
-    phase_margin_deg: 26.678196104844574
-    phase_margin_hz: 465.1392200875063
+    gain_margin_db: 14.414394631442049
+    gain_margin_hz: 286.6727952945513
+    phase_margin_deg: 26.67818576339789
+    phase_margin_hz: 465.13912606483103
     gain_crossings:
-    - freq_hz: -39.44231232734068
-      phase_margin_deg: -73.59011901550434
-    - freq_hz: 46.99595968395583
-      phase_margin_deg: 70.76702247912357
-    - freq_hz: 465.1392200875063
-      phase_margin_deg: -26.678196104844574
-    - freq_hz: 488.39276821269505
-      phase_margin_deg: 150.85384957240097
+    - freq_hz: -39.4425650044514
+      phase_margin_deg: -73.5900250019489
+    - freq_hz: 46.996315148241194
+      phase_margin_deg: 70.76688924216786
+    - freq_hz: 465.13912606483103
+      phase_margin_deg: -26.67818576339789
+    - freq_hz: 488.39284205828
+      phase_margin_deg: 150.85384201096585
     phase_crossings:
-    - freq_hz: -286.67279529461405
-      gain_margin_db: 26.46668351231134
-    - freq_hz: 286.672795294614
-      gain_margin_db: 14.414456591199777
+    - freq_hz: -286.67279529455124
+      gain_margin_db: 26.466621552550038
+    - freq_hz: 286.6727952945513
+      gain_margin_db: 14.414394631442049
   freq_range_hz:
-  - 0.0005305164790109658
+  - 0.0005305164790777117
   - 477464.829275686
 band_cross_error:
   band_hz:
   - 0.1
   - 20.0
-  loop_worst_pct: 3.946628411461424
-  loop_worst_at_hz: 20.0
-  compensated_worst_pct: 0.2244816633023138
-  compensated_worst_at_hz: 1.4059018106403733
+  loop_worst_pct: 3.9466356997136125
+  loop_worst_at_hz: 20.000000000000004
+  compensated_worst_pct: 0.22462006400393547
+  compensated_worst_at_hz: 1.405067494197307
 robust:
   tolerances:
     A_pct: 5.0
@@ -210,51 +210,51 @@ robust:
   - requirement: stable
     kind: max
     limit: 0.0
-    value: -3.373996505236629
+    value: -3.373996208451042
     unit: 1/s
     met: true
     note: worst over the box at A×1.0500, H×0.9800, K×1.0000
   - requirement: bandwidth_hz
     kind: min
     limit: 60.0
-    value: 60.485857624564986
+    value: 60.48641659949771
     unit: Hz
     met: true
     note: worst over the box at A×1.0500, H×1.0200, K×1.0000
   - requirement: gain_margin_db
     kind: min
     limit: 10.0
-    value: 17.03557925143488
+    value: 17.035513052530437
     unit: dB
     met: true
     note: worst over the box at A×1.0500, H×0.9800, K×1.0000
   - requirement: phase_margin_deg
     kind: min
     limit: 45.0
-    value: 45.86803553694597
+    value: 45.86801128940613
     unit: deg
     met: true
     note: worst over the box at A×1.0500, H×0.9800, K×1.0000
   - requirement: cross_error_pct
     kind: max
     limit: 0.35
-    value: 0.28871941111457305
+    value: 0.2887218280322845
     unit: '%'
     met: true
     note: worst over the box at A×0.9500, H×1.0200, K×1.0000
   - requirement: peak_db
     kind: max
     limit: 3.0
-    value: 0.09863709863749805
+    value: 0.09863647873829215
     unit: dB
     met: true
     note: worst over the box at A×0.9500, H×1.0200, K×1.0000
-  worst_band_cross_pct: 0.28871941111457305
+  worst_band_cross_pct: 0.2887218280322845
   worst_band_cross_at:
     A_factor: 0.95
     H_factor: 1.02
     K_factor: 1.0
-    freq_hz: 16.162957986691456
+    freq_hz: 16.153594573478784
 catalog_metrics:
   loop:
     K: 0.312
@@ -359,9 +359,9 @@ catalog_metrics:
     - 0.010610329539459692
     - 477464.829275686
 search_record:
-  convex_solves: 166
-  clarabel_iterations: 1201
+  convex_solves: 149
+  clarabel_iterations: 1093
   outer_iterations: 17
-  evaluations: 1054
-  grid_refinements: 4
-  grid_points: 4776
+  evaluations: 1014
+  grid_refinements: 0
+  grid_points: 862
