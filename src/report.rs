@@ -1191,7 +1191,7 @@ fn margin_to_limit(c: &Check) -> String {
                 s
             }
         }
-        _ if c.met => "inf".into(),
+        _ if c.met => "unbounded".into(),
         _ => "-".into(),
     }
 }
@@ -2032,15 +2032,24 @@ pub fn design_report(
                     s.unit
                 )
             } else {
-                format!(
-                    "`{}` is not met: achieved {} against {} {}, short by {} {}",
-                    s.requirement,
-                    value_or_none(s.achieved),
-                    sig(s.limit, 4),
-                    s.unit,
-                    sig(s.shortfall, 3),
-                    s.unit
-                )
+                match s.achieved.filter(|x| x.is_finite()) {
+                    Some(a) if s.shortfall.is_finite() => format!(
+                        "`{}` is not met: achieved {} against {} {}, short by {} {}",
+                        s.requirement,
+                        sig(a, 4),
+                        sig(s.limit, 4),
+                        s.unit,
+                        sig(s.shortfall, 3),
+                        s.unit
+                    ),
+                    _ => format!(
+                        "`{}` is not met: the metric has no finite value for this loop \
+                         (limit {} {})",
+                        s.requirement,
+                        sig(s.limit, 4),
+                        s.unit
+                    ),
+                }
             });
         }
         if let Some(hits) = doc

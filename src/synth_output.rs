@@ -114,7 +114,15 @@ fn requirements_json(r: &Requirements) -> Value {
     put("gain_margin_db", r.gain_margin_db);
     put("phase_margin_deg", r.phase_margin_deg);
     put("cross_error_pct", r.cross_error_pct);
-    put("cross_error_at_hz", Some(r.cross_error_at_hz));
+    // With a band the frequency is written only where it lies in the band (the parser
+    // rejects a frequency outside it as a contradiction).
+    let at_in_band = r
+        .cross_error_band_hz
+        .map(|[a, b]| r.cross_error_at_hz >= a && r.cross_error_at_hz <= b)
+        .unwrap_or(true);
+    if at_in_band {
+        put("cross_error_at_hz", Some(r.cross_error_at_hz));
+    }
     put("peak_db", r.peak_db);
     put("overshoot_pct", r.overshoot_pct);
     if let Some([a, b]) = r.cross_error_band_hz {

@@ -20,7 +20,6 @@
 //! of failing on it.
 
 use dtg_synth::model::RateSensor;
-use dtg_synth::spec::DEFAULT_CROSS_ERROR_AT_HZ;
 use dtg_synth::{analysis, checks, synth_output, synthesis, yaml};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed, TestRunner};
@@ -231,21 +230,6 @@ fn non_finite_token(text: &str) -> Option<String> {
     None
 }
 
-/// KNOWN, reported (owner: synth_output.rs): design.yaml always writes `cross_error_at_hz`
-/// (the default 20 Hz when the spec gives none), and the reader rejects it as contradicting
-/// a `cross_error_band_hz` that excludes it, so `run_spec` fails on reading its own
-/// design.yaml. Only that error, in exactly that case, skips the case; once fixed, these
-/// cases get the full property check with no change here.
-fn known_band_bug(g: &GenSpec, error: &str) -> bool {
-    g.cross_error_at_hz.is_none()
-        && g.cross_error_band_hz
-            .is_some_and(|[lo, hi]| !(lo..=hi).contains(&DEFAULT_CROSS_ERROR_AT_HZ))
-        && error.contains("design.yaml")
-        && error.contains(
-            "field `requirements.cross_error_at_hz`: 20 Hz contradicts cross_error_band_hz",
-        )
-}
-
 fn check_spec(g: &GenSpec) -> Result<(), TestCaseError> {
     let text = yaml_of(g);
     let spec = yaml::parse_spec("extreme.yaml", &text)
@@ -256,11 +240,6 @@ fn check_spec(g: &GenSpec) -> Result<(), TestCaseError> {
     let out = dir.path().join("out");
     let (r, _summary) = match synth_output::run_spec(&spec_path, Some(&out)) {
         Ok(x) => x,
-        Err(e) if known_band_bug(g, &e.to_string()) => {
-            // Nothing may be written by the failed run.
-            prop_assert!(!out.exists(), "a failed run left {}", out.display());
-            return Ok(());
-        }
         Err(e) => return Err(TestCaseError::fail(format!("run_spec failed: {e}\n{text}"))),
     };
 
@@ -307,23 +286,9 @@ fn check_spec(g: &GenSpec) -> Result<(), TestCaseError> {
             .map_err(|e| TestCaseError::fail(format!("{n}: {e}")))?;
         others.push((n.clone(), body));
     }
-    // KNOWN, reported (owner: report.rs): (1) the requirements table writes an infinite
-    // margin (no crossover at all, the requirement met) as "inf" in its "margin to the
-    // limit" column (report.md and report.html); (2) an unstable best-effort design has no
-    // step overshoot, and its unmet overshoot requirement is "short by inf %". Exactly
-    // these are exempt; every other non-finite number fails. Drop them when fixed.
-    let unstable = !r.metrics.stable;
-    let known = |line: &str| -> bool {
-        let infinite_margin = (line.contains("| none (no crossover) | inf | pass |")
-            || line.contains("none (no crossover)</td><td class=\"r\">inf</td><td>pass</td>"))
-            && (line.contains("no phase crossover: infinite")
-                || line.contains("no gain crossover: infinite"));
-        let unstable_overshoot = unstable
-            && (line.starts_with("- `overshoot_pct` is not met: achieved none")
-                || line.starts_with("<li><code>overshoot_pct</code> is not met: achieved none"))
-            && line.contains("short by inf %");
-        infinite_margin || unstable_overshoot
-    };
+    // Every non-finite number in any output fails (the earlier exemptions for infinite
+    // margins and an unstable loop's overshoot are fixed in report.rs).
+    let known = |_line: &str| -> bool { false };
     let strip_known = |body: &str| -> String {
         body.lines()
             .filter(|l| !known(l))
