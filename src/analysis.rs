@@ -525,6 +525,15 @@ pub fn outputs_at(rs: &RateSensor, comp: Option<&Compensator>, w: f64) -> (Compl
     }
 }
 
+/// `outputs_at` at frequency f (Hz).
+pub fn outputs_hz(
+    rs: &RateSensor,
+    comp: Option<&Compensator>,
+    f_hz: f64,
+) -> (Complex64, Complex64) {
+    outputs_at(rs, comp, TWO_PI * f_hz)
+}
+
 /// Worst (largest) |cross| over a band [lo, hi] Hz of the given outputs, percent, and where.
 pub fn worst_cross_error_pct(
     rs: &RateSensor,

@@ -19,8 +19,6 @@
 use crate::analysis::{self, Metrics};
 use crate::model::{Compensator, RateSensor};
 use crate::spec::Requirements;
-use num_complex::Complex64;
-use std::f64::consts::PI;
 
 /// Whether a requirement is a lower (`Min`) or an upper (`Max`) bound.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
@@ -55,11 +53,6 @@ pub struct Check {
     pub note: String,
 }
 
-/// Main and cross of the user's outputs at f (Hz): compensated if there is a compensator.
-fn outputs_hz(rs: &RateSensor, comp: Option<&Compensator>, f_hz: f64) -> (Complex64, Complex64) {
-    analysis::outputs_at(rs, comp, 2.0 * PI * f_hz)
-}
-
 /// Cross error (percent of the input rate) at `f_hz` of the outputs: from the metrics when
 /// the verifier evaluated that frequency, else evaluated from the model.
 pub fn cross_error_at(rs: &RateSensor, comp: Option<&Compensator>, m: &Metrics, f_hz: f64) -> f64 {
@@ -68,7 +61,7 @@ pub fn cross_error_at(rs: &RateSensor, comp: Option<&Compensator>, m: &Metrics, 
         .iter()
         .find(|(f, _)| *f == f_hz)
         .map(|&(_, v)| v)
-        .unwrap_or_else(|| 100.0 * outputs_hz(rs, comp, f_hz).1.norm())
+        .unwrap_or_else(|| 100.0 * analysis::outputs_hz(rs, comp, f_hz).1.norm())
 }
 
 /// Bandwidth of the outputs as checked: (value, above_range). `above_range` is true when
@@ -82,7 +75,7 @@ pub fn bandwidth_value(
         Some(b) => (Some(b), false),
         None => {
             let top = m.freq_range_hz[1];
-            let main_top = outputs_hz(rs, comp, top).0.norm();
+            let main_top = analysis::outputs_hz(rs, comp, top).0.norm();
             if main_top.is_finite() && main_top >= std::f64::consts::FRAC_1_SQRT_2 {
                 (Some(top), true)
             } else {

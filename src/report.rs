@@ -9,7 +9,6 @@ use crate::catalog;
 use crate::checks::{self, Check};
 use crate::model::{Compensator, Gyro, LoopParams, RateSensor};
 use crate::spec::{DesignFile, Requirements, DEFAULT_CROSS_ERROR_AT_HZ};
-use num_complex::Complex64;
 use serde_json::{json, Map, Value};
 use std::f64::consts::PI;
 use std::fmt::Write as _;
@@ -103,19 +102,6 @@ fn opt_sig(x: Option<f64>, n: usize, none: &str) -> String {
 // JSON
 // ---------------------------------------------------------------------------------------
 
-/// Main and cross of the outputs at f (Hz), compensated if `comp` is given.
-fn outputs_hz(rs: &RateSensor, comp: Option<&Compensator>, f_hz: f64) -> (Complex64, Complex64) {
-    let s = Complex64::new(0.0, 2.0 * PI * f_hz);
-    let ch = rs.channels(s);
-    match comp {
-        None => (ch.main, ch.cross),
-        Some(c) => {
-            let cv = c.eval(s);
-            (ch.main + cv * ch.cross, ch.cross - cv * ch.main)
-        }
-    }
-}
-
 /// (frequency, percent) of one set of outputs: the verifier's values plus `extra`
 /// frequencies evaluated from the model, sorted by frequency, one per key.
 fn cross_list(
@@ -127,7 +113,7 @@ fn cross_list(
     let mut v: Vec<(f64, f64)> = ch.cross_error_pct.clone();
     for &f in extra {
         if f.is_finite() && f > 0.0 && !v.iter().any(|(g, _)| *g == f) {
-            v.push((f, 100.0 * outputs_hz(rs, comp, f).1.norm()));
+            v.push((f, 100.0 * analysis::outputs_hz(rs, comp, f).1.norm()));
         }
     }
     v.sort_by(|a, b| a.0.total_cmp(&b.0));

@@ -27,6 +27,18 @@ pub struct Requirements {
 
 pub const DEFAULT_CROSS_ERROR_AT_HZ: f64 = 20.0;
 
+/// The requirement keys of specs and design files, in the order files and tables list them.
+pub const REQUIREMENT_KEYS: &[&str] = &[
+    "bandwidth_hz",
+    "gain_margin_db",
+    "phase_margin_deg",
+    "cross_error_pct",
+    "cross_error_at_hz",
+    "cross_error_band_hz",
+    "peak_db",
+    "overshoot_pct",
+];
+
 impl Default for Requirements {
     /// No requirement; the cross-error frequency at its default, 20 Hz.
     fn default() -> Self {

@@ -1082,16 +1082,8 @@ impl Row {
     }
 }
 
-const REQ_COLUMNS: &[&str] = &[
-    "bandwidth_hz",
-    "gain_margin_db",
-    "phase_margin_deg",
-    "cross_error_pct",
-    "cross_error_at_hz",
-    "cross_error_band_hz",
-    "peak_db",
-    "overshoot_pct",
-];
+/// One summary column per requirement key.
+const REQ_COLUMNS: &[&str] = crate::spec::REQUIREMENT_KEYS;
 
 fn csv_field(s: &str) -> String {
     if s.contains([',', '"', '\n']) {

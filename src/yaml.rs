@@ -443,16 +443,7 @@ const GYRO_KEYS: &[&str] = &[
 ];
 const LOOP_KEYS: &[&str] = &["K", "T1", "T2"];
 const COMPENSATOR_KEYS: &[&str] = &["num", "den"];
-const REQUIREMENT_KEYS: &[&str] = &[
-    "bandwidth_hz",
-    "gain_margin_db",
-    "phase_margin_deg",
-    "cross_error_pct",
-    "cross_error_at_hz",
-    "cross_error_band_hz",
-    "peak_db",
-    "overshoot_pct",
-];
+use crate::spec::REQUIREMENT_KEYS;
 const SEARCH_KEYS: &[&str] = &["K", "T1", "T2"];
 const OBJECTIVES: &[&str] = &["min_cross_error", "max_phase_margin", "min_gain"];
 const COMPENSATOR_SPEC_KEYS: &[&str] = &[
