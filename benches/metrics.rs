@@ -4,7 +4,7 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use dtg_synth::model::RateSensor;
 use dtg_synth::spec::Requirements;
-use dtg_synth::{analysis, catalog, checks, report};
+use dtg_synth::{model::catalog, report, verify, verify::checks};
 use std::hint::black_box;
 
 fn mg4() -> RateSensor {
@@ -28,9 +28,9 @@ fn requirements() -> Requirements {
 fn bench_verify(c: &mut Criterion) {
     let rs = mg4();
     c.bench_function("verify MG-4 catalog loop (full metrics)", |b| {
-        b.iter(|| analysis::verify(black_box(&rs), None, black_box(&[20.0, 70.0])))
+        b.iter(|| verify::verify(black_box(&rs), None, black_box(&[20.0, 70.0])))
     });
-    let m = analysis::verify(&rs, None, &[20.0, 70.0]);
+    let m = verify::verify(&rs, None, &[20.0, 70.0]);
     let req = requirements();
     c.bench_function("checks MG-4 (point requirements)", |b| {
         b.iter(|| checks::check(black_box(&req), black_box(&rs), None, black_box(&m)))
@@ -44,7 +44,7 @@ fn bench_verify(c: &mut Criterion) {
     });
     c.bench_function("verify + checks + JSON report MG-4", |b| {
         b.iter(|| {
-            let m = analysis::verify(black_box(&rs), None, &[20.0]);
+            let m = verify::verify(black_box(&rs), None, &[20.0]);
             let chk = checks::check(&req, &rs, None, &m);
             black_box(report::metrics_json(&rs, None, &m, &[]));
             black_box(checks::all_met(&chk))

@@ -2,7 +2,7 @@
 //! and the final verification). `cargo bench --bench synthesis`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use dtg_synth::{synthesis, yaml};
+use dtg_synth::{format::yaml, synthesis};
 use std::hint::black_box;
 use std::path::Path;
 

@@ -1,7 +1,7 @@
 //! Output is written atomically (issue 7): a run killed while writing leaves the earlier
 //! files intact, and `io::write_atomic` leaves no temporary file when it fails.
 
-use dtg_synth::io::write_atomic;
+use dtg_synth::util::io::write_atomic;
 use std::collections::BTreeMap;
 use std::fs;
 use std::path::Path;

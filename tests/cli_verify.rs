@@ -1,7 +1,7 @@
 //! The `dtg-synth verify` command line: exit codes, error messages, JSON output.
 
 use dtg_synth::model::RateSensor;
-use dtg_synth::{analysis, catalog};
+use dtg_synth::{model::catalog, verify};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -146,7 +146,7 @@ fn json_has_metrics_equal_to_library() {
 
     let e = catalog::find("MG-4").unwrap();
     let rs = RateSensor::new(e.gyro, e.lp);
-    let lib = analysis::verify(&rs, None, &[20.0, 12.5]);
+    let lib = verify::verify(&rs, None, &[20.0, 12.5]);
     let close = |a: &serde_json::Value, b: f64| {
         let a = a.as_f64().unwrap_or_else(|| panic!("not a number: {a}"));
         assert!((a - b).abs() <= 1e-12 * b.abs().max(1.0), "{a} vs {b}");

@@ -2,8 +2,8 @@
 //! specs/, the synthesis, design.yaml, and `dtg-synth verify` reading C from num/den alone.
 
 use dtg_synth::model::{Compensator, RateSensor};
-use dtg_synth::poly::Poly;
-use dtg_synth::{analysis, compensator, robust, synth_output, synthesis, yaml};
+use dtg_synth::util::poly::Poly;
+use dtg_synth::{format::yaml, output, synthesis, synthesis::compensator, verify, verify::robust};
 use std::path::Path;
 use std::process::Command;
 
@@ -20,7 +20,7 @@ fn spec(name: &str) -> dtg_synth::spec::Spec {
 fn mg4_order2_compensator_below_0_2_pct_verified_from_num_den() {
     let dir = tempfile::tempdir().unwrap();
     let spec_path = Path::new(env!("CARGO_MANIFEST_DIR")).join("specs/mg4_comp.yaml");
-    let (r, _) = synth_output::run_spec(&spec_path, Some(dir.path())).unwrap();
+    let (r, _) = output::run_spec(&spec_path, Some(dir.path())).unwrap();
     assert!(r.met, "{:?}", r.checks);
     let design = dir.path().join("design.yaml");
     // verify reads only the design file: gyro, loop, compensator num/den, requirements.
@@ -41,7 +41,7 @@ fn mg4_order2_compensator_below_0_2_pct_verified_from_num_den() {
     // The same loop without the compensator, by the verifier.
     let d = yaml::read_design(&design).unwrap();
     let rs = RateSensor::new(d.gyro.clone(), d.lp);
-    let (f0, without) = analysis::worst_cross_error_pct(&rs, None, [0.1, 20.0]);
+    let (f0, without) = verify::worst_cross_error_pct(&rs, None, [0.1, 20.0]);
     eprintln!(
         "MG-4 order-2 compensator: worst cross error over 0.1-20 Hz {worst:.6} % \
          (without: {without:.4} % at {f0:.2} Hz)"
@@ -57,7 +57,7 @@ fn mg4_order2_compensator_below_0_2_pct_verified_from_num_den() {
     let brute = (0..=10_000)
         .map(|i| {
             let f = 0.1 * (200f64).powf(i as f64 / 10_000.0);
-            let (_, cross) = analysis::outputs_at(&rs, Some(&c), 2.0 * std::f64::consts::PI * f);
+            let (_, cross) = verify::outputs_at(&rs, Some(&c), 2.0 * std::f64::consts::PI * f);
             100.0 * cross.norm()
         })
         .fold(0.0, f64::max);

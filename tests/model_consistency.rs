@@ -7,7 +7,7 @@
 //!    p(s) = j A s² D_Q + H s D_Q + N_Q and its conjugate (hand-written Aberth solver);
 //! 4. low-frequency limits derived by hand; Table 1 gains K = K_as·K_amp·K_tq by hand.
 
-use dtg_synth::catalog;
+use dtg_synth::model::catalog;
 use dtg_synth::model::{Gyro, LoopParams, RateSensor};
 use num_complex::Complex64 as C;
 

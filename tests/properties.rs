@@ -4,12 +4,12 @@
 //! "Robustness and fuzzing"): tiny and huge A, H and loop gains, time-constant bounds
 //! spanning decades or touching (min == max), requirement values at the ends of their
 //! ranges, with and without a decoupling compensator and tolerances. Each spec is written
-//! as YAML, parsed by `yaml::parse_spec` and run through `synth_output::run_spec` (the code
+//! as YAML, parsed by `yaml::parse_spec` and run through `output::run_spec` (the code
 //! path of `dtg-synth SPEC --out DIR`). Properties:
 //!
 //! - never a panic;
 //! - the synthesis either meets its spec, as an independent re-run of the verifier
-//!   (`analysis::verify` + `checks::check` on the returned loop) confirms, or reports
+//!   (`verify::verify` + `checks::check` on the returned loop) confirms, or reports
 //!   `infeasible` (status in design.yaml, exit status 2 of the CLI);
 //! - no NaN or infinity in any output file (design.yaml, report.md, report.html, figures);
 //! - design.yaml reads back as a valid design file with the same loop.
@@ -20,7 +20,7 @@
 //! of failing on it.
 
 use dtg_synth::model::RateSensor;
-use dtg_synth::{analysis, checks, synth_output, synthesis, yaml};
+use dtg_synth::{format::yaml, output, verify, verify::checks};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed, TestRunner};
 use std::fmt::Write as _;
@@ -238,7 +238,7 @@ fn check_spec(g: &GenSpec) -> Result<(), TestCaseError> {
     let spec_path = dir.path().join("extreme.yaml");
     std::fs::write(&spec_path, &text).map_err(|e| TestCaseError::fail(e.to_string()))?;
     let out = dir.path().join("out");
-    let (r, _summary) = match synth_output::run_spec(&spec_path, Some(&out)) {
+    let (r, _summary) = match output::run_spec(&spec_path, Some(&out)) {
         Ok(x) => x,
         Err(e) => return Err(TestCaseError::fail(format!("run_spec failed: {e}\n{text}"))),
     };
@@ -247,10 +247,10 @@ fn check_spec(g: &GenSpec) -> Result<(), TestCaseError> {
     if r.met {
         let rs = RateSensor::new(spec.gyro.clone(), r.lp);
         let comp = r.compensator.as_ref().map(|d| &d.c);
-        let m = analysis::verify(
+        let m = verify::verify(
             &rs,
             comp,
-            &synthesis::cross_report_freqs(&spec.requirements),
+            &dtg_synth::spec::cross_report_freqs(&spec.requirements),
         );
         let chk = checks::check(&spec.requirements, &rs, comp, &m);
         prop_assert!(

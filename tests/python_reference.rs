@@ -15,7 +15,7 @@
 //! frequency (relative 1e-6) with the same margin (0.05 dB / 0.1°) and vice versa; then the
 //! aggregated margins (gm = min |dB| over phase crossings, pm = min |deg| over gain
 //! crossings) from python's lists against ours; then stability (ours from
-//! `analysis::verify`, python's from numpy). Python-control or numpy missing: the test
+//! `verify::verify`, python's from numpy). Python-control or numpy missing: the test
 //! FAILS and says to run `.ci/run`.
 //!
 //! Diagnostics only (the default run uses none of them): DTG_PY_NO_SCALE=1 hands
@@ -26,9 +26,9 @@
 // `!(d <= tol)` also fails on NaN: deliberate.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-use dtg_synth::analysis::{self, Margins};
-use dtg_synth::catalog;
+use dtg_synth::model::catalog;
 use dtg_synth::model::{LoopParams, RateSensor};
+use dtg_synth::verify::{self, Margins};
 use serde_json::{json, Value};
 use std::f64::consts::PI;
 use std::io::Write;
@@ -384,7 +384,7 @@ fn compare_with_python(loops: &[(String, RateSensor)]) -> (Stats, usize, usize) 
     let (mut n_stable, mut n_unstable) = (0usize, 0usize);
     for ((id, rs), py) in loops.iter().zip(results) {
         assert_eq!(py["id"].as_str(), Some(id.as_str()));
-        let metrics = analysis::verify(rs, None, &[20.0]);
+        let metrics = verify::verify(rs, None, &[20.0]);
         let ours_stable = metrics.stable;
         let py_stable = py["stable"].as_bool().unwrap();
         let our_max_re = metrics

@@ -3,7 +3,7 @@
 //! command line.
 
 use dtg_synth::report::{self, ReportOptions};
-use dtg_synth::{synth_output, yaml};
+use dtg_synth::{format::yaml, output};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -43,7 +43,7 @@ fn committed_results_regenerate_byte_for_byte() {
     );
     for d in &designs {
         let text = std::fs::read_to_string(d).unwrap();
-        let rep = synth_output::report_files_of_text(
+        let rep = output::report_files_of_text(
             &d.display().to_string(),
             &text,
             &ReportOptions::default(),
@@ -123,9 +123,8 @@ fn check_figures(files: &[(String, String)], what: &str) {
 
 #[test]
 fn figures_are_well_formed_svg_with_units_and_the_html_is_self_contained() {
-    let rep =
-        synth_output::report_files_of_text("x/design.yaml", MG4_CATALOG, &ReportOptions::default())
-            .unwrap();
+    let rep = output::report_files_of_text("x/design.yaml", MG4_CATALOG, &ReportOptions::default())
+        .unwrap();
     check_figures(&rep.files, "mg4-catalog");
     let names: Vec<&str> = rep.files.iter().map(|f| f.0.as_str()).collect();
     assert_eq!(
@@ -176,10 +175,9 @@ fn figures_are_well_formed_svg_with_units_and_the_html_is_self_contained() {
 
 #[test]
 fn report_is_deterministic_and_path_independent() {
-    let a =
-        synth_output::report_files_of_text("a/design.yaml", MG4_CATALOG, &ReportOptions::default())
-            .unwrap();
-    let b = synth_output::report_files_of_text(
+    let a = output::report_files_of_text("a/design.yaml", MG4_CATALOG, &ReportOptions::default())
+        .unwrap();
+    let b = output::report_files_of_text(
         "/elsewhere/deep/design.yaml",
         MG4_CATALOG,
         &ReportOptions::default(),
@@ -214,7 +212,7 @@ fn report_is_deterministic_and_path_independent() {
 fn synthesized_compensated_design_report() {
     let dir = tempfile::tempdir().unwrap();
     let (r, summary) =
-        synth_output::run_spec(&root().join("specs/mg4_comp.yaml"), Some(dir.path())).unwrap();
+        output::run_spec(&root().join("specs/mg4_comp.yaml"), Some(dir.path())).unwrap();
     assert!(r.met);
     assert!(summary.contains("report.html"));
     let mut written: Vec<String> = std::fs::read_dir(dir.path())
@@ -245,7 +243,7 @@ fn synthesized_compensated_design_report() {
     ] {
         assert!(md.contains(s), "no {s:?}");
     }
-    let rep = synth_output::report_files_of_text(
+    let rep = output::report_files_of_text(
         &dir.path().join("design.yaml").display().to_string(),
         &std::fs::read_to_string(dir.path().join("design.yaml")).unwrap(),
         &ReportOptions::default(),

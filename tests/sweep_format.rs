@@ -1,7 +1,7 @@
 //! The sweep file format (issue 6): expansion, ids, and errors that name file, field, line.
 
+use dtg_synth::format::yaml::parse_sweep;
 use dtg_synth::sweep::{self, Shard};
-use dtg_synth::yaml::parse_sweep;
 
 fn err(text: &str) -> String {
     match parse_sweep("sw.yaml", text) {

@@ -4,7 +4,7 @@
 
 use dtg_synth::model::{LoopParams, RateSensor};
 use dtg_synth::spec::{Objective, Requirements, SearchBounds, Spec};
-use dtg_synth::{analysis, catalog, checks, synthesis};
+use dtg_synth::{model::catalog, synthesis, verify, verify::checks};
 
 fn spec(gyro: &str, req: Requirements, objective: Objective) -> Spec {
     let g = catalog::find(gyro).unwrap().gyro;
@@ -28,14 +28,14 @@ fn logspace(b: [f64; 2], n: usize) -> Vec<f64> {
 /// Best objective over a dense log grid of (K, T1, T2), feasibility by the verifier.
 /// Returns (objective, loop) of the best feasible point, or None.
 fn brute_force(s: &Spec, n: [usize; 3]) -> Option<(f64, LoopParams)> {
-    let cross_hz = synthesis::cross_report_freqs(&s.requirements);
+    let cross_hz = dtg_synth::spec::cross_report_freqs(&s.requirements);
     let mut best: Option<(f64, LoopParams)> = None;
     for &t2 in &logspace(s.search.t2, n[2]) {
         for &t1 in &logspace(s.search.t1, n[1]) {
             for &k in &logspace(s.search.k, n[0]) {
                 let lp = LoopParams { k, t1, t2 };
                 let rs = RateSensor::new(s.gyro.clone(), lp);
-                let m = analysis::verify(&rs, None, &cross_hz);
+                let m = verify::verify(&rs, None, &cross_hz);
                 if !checks::all_met(&checks::check(&s.requirements, &rs, None, &m)) {
                     continue;
                 }
@@ -68,7 +68,11 @@ fn assert_not_worse(s: &Spec, n: [usize; 3]) {
     );
     // The verifier, called afresh on the returned loop, agrees.
     let rs = RateSensor::new(s.gyro.clone(), r.lp);
-    let m = analysis::verify(&rs, None, &synthesis::cross_report_freqs(&s.requirements));
+    let m = verify::verify(
+        &rs,
+        None,
+        &dtg_synth::spec::cross_report_freqs(&s.requirements),
+    );
     assert!(checks::all_met(&checks::check(
         &s.requirements,
         &rs,

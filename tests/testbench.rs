@@ -2,9 +2,9 @@
 //! (arithmetic in the comments; the literals were derived with a pocket calculator /
 //! python3 scratch computations from the paper's formulas, not from the Rust code).
 
-use dtg_synth::catalog;
+use dtg_synth::model::catalog;
+use dtg_synth::model::testbench::*;
 use dtg_synth::model::RateSensor;
-use dtg_synth::testbench::*;
 
 fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs()
@@ -365,7 +365,7 @@ fn mg4_plan_as_in_the_design_report() {
 
     // The same numbers in the report of the MG-4 catalog design file.
     let text = "name: mg4-catalog\ngyro: MG-4\nloop: {K: 0.312, T1: 0.015, T2: 0.001}\n";
-    let rep = dtg_synth::synth_output::report_files_of_text("design.yaml", text, &o).unwrap();
+    let rep = dtg_synth::output::report_files_of_text("design.yaml", text, &o).unwrap();
     let md = &rep.files[0].1;
     for row in [
         "| 1 | 1.592 | 10.00 | wanted rate | 2.020 | 4.242 | 0.2106 | 0.04242 | 2 | QMBox17-16 (±5 V) |",

@@ -8,9 +8,9 @@
 //!    step response vs main(s)/s;
 //! 9. an unstable loop is reported unstable.
 
-use dtg_synth::analysis;
-use dtg_synth::catalog;
+use dtg_synth::model::catalog;
 use dtg_synth::model::{Gyro, LoopParams, RateSensor};
+use dtg_synth::verify;
 use num_complex::Complex64 as C;
 
 mod common;
@@ -262,7 +262,7 @@ fn compare_margins(
     l_at: &dyn Fn(f64) -> C,
     gains: &[Crossing],
     phases: &[Crossing],
-    m: &analysis::Margins,
+    m: &verify::Margins,
 ) -> (f64, f64, f64, usize) {
     summary_check(name, gains, phases, m);
     let gain_exc = |w: f64| l_at(w).norm().ln().abs();
@@ -304,7 +304,7 @@ fn compare_margins(
     (f1.max(f2), pm, gm, dropped)
 }
 
-fn summary_check(name: &str, mine_g: &[Crossing], mine_p: &[Crossing], m: &analysis::Margins) {
+fn summary_check(name: &str, mine_g: &[Crossing], mine_p: &[Crossing], m: &verify::Margins) {
     let pm = mine_g
         .iter()
         .map(|c| c.margin.abs())
@@ -351,7 +351,7 @@ fn lat_crossings(rs: &RateSensor) -> (Vec<Crossing>, Vec<Crossing>, usize) {
     assert!(pim.iter().step_by(2).all(|&x| x == 0.0));
     let g_u: Vec<f64> = g.iter().step_by(2).copied().collect();
     let p_u: Vec<f64> = pim.iter().skip(1).step_by(2).copied().collect();
-    let (lo, hi) = analysis::search_range_rad_s(rs);
+    let (lo, hi) = verify::search_range_rad_s(rs);
     let mut outside = 0;
     let l_at = |w: f64| rs.loop_at_a_time(C::new(0.0, w));
     let jw = |w: f64| (n.eval(C::new(0.0, w)), d.eval(C::new(0.0, w)));
@@ -409,7 +409,7 @@ fn loop_at_a_time_crossings_by_polynomial_roots() {
         }
         let (gains, phases, outside) = lat_crossings(&rs);
         nout += outside;
-        let m = analysis::loop_at_a_time_margins(&rs);
+        let m = verify::loop_at_a_time_margins(&rs);
         let l_at = |w: f64| rs.loop_at_a_time(C::new(0.0, w));
         let (f, pm, gm, dropped) = compare_margins(name, "LAT", &l_at, &gains, &phases, &m);
         ngraze += dropped;
@@ -475,7 +475,7 @@ fn simultaneous_crossings(rs: &RateSensor) -> (Vec<Crossing>, Vec<Crossing>, usi
             .map(|z| z.re)
             .collect()
     };
-    let (lo, hi) = analysis::search_range_rad_s(rs);
+    let (lo, hi) = verify::search_range_rad_s(rs);
     let in_range = |w: f64| w.abs() >= lo && w.abs() <= hi;
     let l_at = |w: f64| rs.complex_loop(C::new(0.0, w));
     let mut outside = 0;
@@ -533,7 +533,7 @@ fn simultaneous_margins_by_polynomial_roots() {
         let (gains, phases, outside) = simultaneous_crossings(&rs);
         nout += outside;
         nneg += gains.iter().chain(&phases).filter(|c| c.w < 0.0).count();
-        let m = analysis::simultaneous_margins(&rs);
+        let m = verify::simultaneous_margins(&rs);
         let l_at = |w: f64| rs.complex_loop(C::new(0.0, w));
         let (f, pm, gm, dropped) =
             compare_margins(name, "simultaneous", &l_at, &gains, &phases, &m);
@@ -578,8 +578,8 @@ fn bandwidth_peak_cross_by_brute_force() {
     let n_loops = loops.len();
     for rs in loops {
         let name = rs.gyro.name.clone();
-        let m = analysis::verify(&rs, None, &[20.0]);
-        let (lo, hi) = analysis::search_range_rad_s(&rs);
+        let m = verify::verify(&rs, None, &[20.0]);
+        let (lo, hi) = verify::search_range_rad_s(&rs);
         let n = 200_000;
         let ratio = (hi / lo).ln();
         let ws: Vec<f64> = (0..n)
@@ -652,7 +652,7 @@ fn paper_cross_error_figures_reported() {
         let e = catalog::find(name).unwrap();
         let rs = RateSensor::new(e.gyro, e.lp);
         let model = 100.0 * paper_cross_error(&rs, 20.0);
-        let verifier = analysis::verify(&rs, None, &[20.0])
+        let verifier = verify::verify(&rs, None, &[20.0])
             .loop_channels
             .cross_error_pct[0]
             .1;
@@ -675,10 +675,10 @@ fn step_response_two_methods_and_laplace() {
     let n_loops = loops.len();
     for rs in loops {
         let name = rs.gyro.name.clone();
-        let m = analysis::verify(&rs, None, &[]);
+        let m = verify::verify(&rs, None, &[]);
         assert!(m.stable, "{name}");
         let st = m.loop_channels.step;
-        let sim = analysis::simulate_step(&rs, None);
+        let sim = verify::simulate_step(&rs, None);
         assert!(
             (st.final_value - 1.0).abs() < 1e-12,
             "{name}: final value {}",
@@ -708,7 +708,7 @@ fn step_response_two_methods_and_laplace() {
             .map(|p| -p.re)
             .fold(f64::INFINITY, f64::min);
         let horizon = (40.0 * ts).max(30.0 / sigma_eff);
-        let (t, y) = analysis::simulate_step_samples(&rs, None, Some(horizon));
+        let (t, y) = verify::simulate_step_samples(&rs, None, Some(horizon));
         let t_end = *t.last().unwrap();
         let y_end = *y.last().unwrap();
         e_fin = e_fin.max((y_end - 1.0).abs());
@@ -749,7 +749,7 @@ fn step_response_two_methods_and_laplace() {
 fn unstable_loop_is_reported_unstable() {
     for rs in catalog_loops() {
         assert!(stable_by_hand(&rs), "{}", rs.gyro.name);
-        assert!(analysis::verify(&rs, None, &[]).stable, "{}", rs.gyro.name);
+        assert!(verify::verify(&rs, None, &[]).stable, "{}", rs.gyro.name);
     }
     let e = catalog::find("MG-4").unwrap();
     let mut found = 0;
@@ -760,13 +760,13 @@ fn unstable_loop_is_reported_unstable() {
             t2: e.lp.t2 * dt2,
         };
         let rs = RateSensor::new(e.gyro.clone(), lp);
-        let poles = analysis::closed_loop_poles(&rs);
+        let poles = verify::closed_loop_poles(&rs);
         let rhp_src = poles.iter().filter(|p| p.re > 0.0).count();
         let rhp_hand = quintic_roots(&rs).iter().filter(|z| z.re > 0.0).count();
         assert_eq!(rhp_src, rhp_hand, "K×{dk} T2×{dt2}: RHP pole counts");
         if rhp_hand > 0 {
             found += 1;
-            let m = analysis::verify(&rs, None, &[20.0]);
+            let m = verify::verify(&rs, None, &[20.0]);
             assert!(
                 !m.stable,
                 "MG-4 K×{dk} T2×{dt2} has {rhp_hand} RHP poles but stable = true"
@@ -846,7 +846,7 @@ fn lat_margins_find_narrow_pair_of_gain_crossings() {
     let l_before = rs.loop_at_a_time(C::new(0.0, TWO_PI * 32.0)).norm();
     let l_after = rs.loop_at_a_time(C::new(0.0, TWO_PI * 34.0)).norm();
     assert!(l_before > 1.0 && l_mid < 1.0 && l_after > 1.0);
-    let m = analysis::loop_at_a_time_margins(&rs);
+    let m = verify::loop_at_a_time_margins(&rs);
     let theirs: Vec<(f64, f64)> = m
         .gain_crossings
         .iter()
@@ -876,12 +876,12 @@ fn simulate_step_resolves_lightly_damped_nutation() {
     );
     assert!(stable_by_hand(&rs));
     let (os, ts) = step_truth(&rs, 0.2, 1_000_000);
-    let st = analysis::verify(&rs, None, &[]).loop_channels.step;
+    let st = verify::verify(&rs, None, &[]).loop_channels.step;
     assert!(
         (st.overshoot_pct - os).abs() < 0.05,
         "verify {st:?} vs truth {os} {ts}"
     );
-    let sim = analysis::simulate_step(&rs, None);
+    let sim = verify::simulate_step(&rs, None);
     assert!(
         (sim.overshoot_pct - os).abs() < 0.05
             && (sim.settling_time_s.unwrap() - ts).abs() < 0.005 * ts,
@@ -910,7 +910,7 @@ fn settling_time_catches_shallow_late_excursion() {
     let rs = RateSensor::new(gyro, lp);
     assert!(stable_by_hand(&rs));
     let (os, ts) = step_truth(&rs, 0.3, 600_000);
-    let st = analysis::verify(&rs, None, &[]).loop_channels.step;
+    let st = verify::verify(&rs, None, &[]).loop_channels.step;
     assert!((st.overshoot_pct - os).abs() < 0.05, "{st:?} vs {os}");
     let got = st.settling_time_s.unwrap();
     assert!(

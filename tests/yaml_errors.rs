@@ -1,8 +1,8 @@
 //! Parsing of specs and design files through the public API: valid inputs, defaults, and
 //! bad inputs whose errors must name the field, the line and what is wrong.
 
+use dtg_synth::format::yaml::{is_design, parse_design, parse_spec, read_design, read_spec};
 use dtg_synth::spec::{InputError, Objective, DEFAULT_CROSS_ERROR_AT_HZ};
-use dtg_synth::yaml::{is_design, parse_design, parse_spec, read_design, read_spec};
 
 const DESIGN: &str = "\
 name: mg4-catalog

@@ -3,7 +3,7 @@
 //! (Aberth), independent of src/poly.rs.
 #![allow(dead_code)]
 
-use dtg_synth::catalog;
+use dtg_synth::model::catalog;
 use dtg_synth::model::{Gyro, LoopParams, RateSensor};
 use num_complex::Complex64 as C;
 use std::f64::consts::PI;

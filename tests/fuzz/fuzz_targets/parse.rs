@@ -8,7 +8,7 @@
 
 use dtg_synth::model::{Gyro, LoopParams};
 use dtg_synth::spec::Requirements;
-use dtg_synth::yaml::{is_design, parse_design, parse_spec};
+use dtg_synth::format::yaml::{is_design, parse_design, parse_spec};
 use libfuzzer_sys::fuzz_target;
 
 /// x in [lo, hi] (so finite).

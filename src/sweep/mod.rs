@@ -1,6 +1,6 @@
 //! Design-space sweeps (issue 6): `dtg-synth sweep SWEEP.yaml` and `dtg-synth sweep merge`.
 //!
-//! A sweep file (parsed by `crate::yaml::parse_sweep`) expands to a list of specs, the
+//! A sweep file (parsed by `crate::format::yaml::parse_sweep`) expands to a list of specs, the
 //! product of its axes in a fixed order: gyro, then the requirement keys in the order
 //! `bandwidth_hz, gain_margin_db, phase_margin_deg, cross_error_pct, cross_error_at_hz,
 //! cross_error_band_hz, peak_db, overshoot_pct`, then `search` K, T1, T2, `objective`,
@@ -26,10 +26,11 @@
 //! specs in flight finish and are written, the summary is written, and the run exits with
 //! status 130. A second signal exits at once (the lines written so far stay valid).
 
-use crate::checks::{self, Check};
 use crate::model::RateSensor;
+pub use crate::spec::sweep::{SweepDef, SweepPoint, MAX_RANGE_STEPS, MAX_SWEEP_SPECS};
 use crate::spec::{InputError, Spec};
 use crate::synthesis::{self, Synthesis};
+use crate::verify::checks::{self, Check};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use serde_json::{json, Map, Value};
@@ -41,10 +42,6 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
-/// Largest number of specs one sweep file may expand to.
-pub const MAX_SWEEP_SPECS: usize = 1_000_000;
-/// Largest `steps` of a range.
-pub const MAX_RANGE_STEPS: usize = 10_000;
 /// `results.jsonl` is fsync'd after this many lines ...
 pub const SYNC_EVERY_LINES: usize = 64;
 /// ... or this long after the last fsync, whichever comes first.
@@ -56,34 +53,6 @@ pub const FORMAT: u32 = 1;
 
 /// Exit status of a sweep stopped by a signal (128 + SIGINT).
 pub const EXIT_INTERRUPTED: u8 = 130;
-
-/// A parsed and expanded sweep file.
-#[derive(Debug, Clone)]
-pub struct SweepDef {
-    pub name: String,
-    /// Gyro labels (catalog or inline names, `#k` added where they repeat), in order.
-    pub gyros: Vec<String>,
-    /// Compensator labels (`none`, `order 2, 0.1-20 Hz`, ...), in order.
-    pub compensators: Vec<String>,
-    /// Requirement keys of the feasibility maps: x, then y (0, 1 or 2 keys).
-    pub map: Vec<String>,
-    /// Values of each map axis, in sweep order (None: no requirement).
-    pub map_values: Vec<Vec<Option<f64>>>,
-    /// Every axis and its number of values, in product order.
-    pub axes: Vec<(String, usize)>,
-    /// The specs, in product order.
-    pub points: Vec<SweepPoint>,
-}
-
-/// One spec of a sweep.
-#[derive(Debug, Clone)]
-pub struct SweepPoint {
-    /// Index into [`SweepDef::gyros`].
-    pub gyro: usize,
-    /// Index into [`SweepDef::compensators`].
-    pub compensator: usize,
-    pub spec: Spec,
-}
 
 /// `sweep.json`: what identifies a sweep's outputs, and what the summaries need.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -875,7 +844,7 @@ fn write_json<T: Serialize>(path: &Path, v: &T) -> Result<(), SweepError> {
     let mut s = serde_json::to_string_pretty(v)
         .map_err(|e| SweepError::Output(format!("{}: {e}", path.display())))?;
     s.push('\n');
-    crate::io::write_atomic(path, s.as_bytes()).map_err(|e| io_err(path, "cannot write", e))
+    crate::util::io::write_atomic(path, s.as_bytes()).map_err(|e| io_err(path, "cannot write", e))
 }
 
 /// Sort results.jsonl and timings.jsonl by id, write the summaries. Returns the files.
@@ -930,7 +899,7 @@ fn write_lines(path: &Path, lines: &[Line]) -> Result<(), SweepError> {
         s.push_str(l);
         s.push('\n');
     }
-    crate::io::write_atomic(path, s.as_bytes()).map_err(|e| io_err(path, "cannot write", e))
+    crate::util::io::write_atomic(path, s.as_bytes()).map_err(|e| io_err(path, "cannot write", e))
 }
 
 // ---------------------------------------------------------------------------------------
@@ -1380,7 +1349,8 @@ fn pareto(points: &[ParetoPoint]) -> Vec<ParetoPoint> {
 }
 
 fn write_text(path: &Path, s: &str) -> Result<PathBuf, SweepError> {
-    crate::io::write_atomic(path, s.as_bytes()).map_err(|e| io_err(path, "cannot write", e))?;
+    crate::util::io::write_atomic(path, s.as_bytes())
+        .map_err(|e| io_err(path, "cannot write", e))?;
     Ok(path.to_path_buf())
 }
 
@@ -1776,7 +1746,7 @@ pub fn cli_run(file: &Path, out: Option<&Path>, shard: Option<&str>, jobs: Optio
         eprintln!("error: --jobs must be at least 1");
         return 1;
     }
-    let def = match crate::yaml::read_sweep(file) {
+    let def = match crate::format::yaml::read_sweep(file) {
         Ok(d) => d,
         Err(e) => {
             eprintln!("error: {e}");

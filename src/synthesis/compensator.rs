@@ -17,8 +17,8 @@
 //! non-convex parameter, is searched by Brent's method (argmin) after a log scan.
 
 use crate::model::{Compensator, RateSensor};
-use crate::poly::Poly;
 use crate::spec::CompensatorSpec;
+use crate::util::poly::Poly;
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
     DefaultSettingsBuilder, DefaultSolver, IPSolver, SecondOrderConeT, SolverStatus, SupportedConeT,

@@ -6,7 +6,7 @@
 
 use clap::{Parser, Subcommand};
 use dtg_synth::spec::{DesignFile, InputError, Requirements, DEFAULT_CROSS_ERROR_AT_HZ};
-use dtg_synth::{analysis, checks, paper, report, yaml};
+use dtg_synth::{format::yaml, report, report::paper, verify, verify::checks};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -195,7 +195,7 @@ fn main() -> ExitCode {
 // =======================================================================================
 fn run_synthesis(spec_path: &Path, out: Option<&Path>) -> ExitCode {
     let t0 = std::time::Instant::now();
-    match dtg_synth::synth_output::run_spec(spec_path, out) {
+    match dtg_synth::output::run_spec(spec_path, out) {
         Ok((r, summary)) => {
             out!("{summary}");
             outln!(
@@ -217,10 +217,10 @@ fn run_synthesis(spec_path: &Path, out: Option<&Path>) -> ExitCode {
 // =======================================================================================
 
 fn run_index(specs: &[PathBuf], results: &Path) -> ExitCode {
-    match dtg_synth::results_index::index_markdown(specs, results) {
+    match dtg_synth::report::results_index::index_markdown(specs, results) {
         Ok(md) => {
             let p = results.join("README.md");
-            match dtg_synth::io::write_atomic(&p, md.as_bytes()) {
+            match dtg_synth::util::io::write_atomic(&p, md.as_bytes()) {
                 Ok(()) => {
                     outln!("wrote {}", p.display());
                     ExitCode::SUCCESS
@@ -300,7 +300,7 @@ fn run_verify(file: &Path, json: bool) -> ExitCode {
         if req.cross_error_at_hz != DEFAULT_CROSS_ERROR_AT_HZ {
             freqs.push(req.cross_error_at_hz);
         }
-        let m = analysis::verify(&rs, comp, &freqs);
+        let m = verify::verify(&rs, comp, &freqs);
         let chk = checks::check(&req, &rs, comp, &m);
         let text = if json {
             let v = report::verify_json(&d2, &m, &chk);
@@ -434,7 +434,7 @@ fn run_report(
     let d = design.to_path_buf();
     let o = out.map(|p| p.to_path_buf());
     let r = guarded(&name, move || {
-        dtg_synth::synth_output::write_design_report(&d, o.as_deref(), &opts)
+        dtg_synth::output::write_design_report(&d, o.as_deref(), &opts)
     });
     match r {
         Ok(Ok((files, met))) => {
@@ -481,7 +481,7 @@ fn run_compare(a: &Path, b: &Path, out: Option<&Path>) -> ExitCode {
         }
         for (name, text) in &c.files {
             let p = dir.join(name);
-            if let Err(e) = dtg_synth::io::write_atomic(&p, text.as_bytes()) {
+            if let Err(e) = dtg_synth::util::io::write_atomic(&p, text.as_bytes()) {
                 eprintln!("error: {}: cannot write output: {e}", p.display());
                 return ExitCode::from(EXIT_INPUT);
             }
@@ -529,7 +529,7 @@ struct BenchArgs {
 }
 
 fn run_bench(a: &BenchArgs) -> ExitCode {
-    use dtg_synth::testbench;
+    use dtg_synth::model::testbench;
     let mut checks: Vec<(&str, f64)> = vec![
         ("--youngs-modulus-pa", a.youngs_modulus_pa),
         ("--strip-length-m", a.strip_length_m),

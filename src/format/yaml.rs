@@ -18,14 +18,14 @@
 //! - unknown keys are errors, naming the key (design files: except the output-only keys
 //!   that the synthesis writes, which are ignored).
 
-use crate::catalog;
+use crate::model::catalog;
+use crate::model::testbench::AdcModule;
 use crate::model::{Compensator, Gyro, LoopParams};
-use crate::poly::Poly;
 use crate::spec::{
     CompensatorSpec, DesignFile, InputError, Objective, Requirements, SearchBounds, Spec,
     Tolerances, DEFAULT_CROSS_ERROR_AT_HZ,
 };
-use crate::testbench::AdcModule;
+use crate::util::poly::Poly;
 use serde_yaml::Value;
 use std::path::Path;
 
@@ -1813,8 +1813,8 @@ const SWEEP_KEYS: &[&str] = &[
 const RANGE_KEYS: &[&str] = &["from", "to", "steps", "log"];
 
 /// Parse, validate and expand a sweep file. `file` is the path as the user wrote it.
-pub fn parse_sweep(file: &str, text: &str) -> Result<crate::sweep::SweepDef, InputError> {
-    use crate::sweep::{SweepDef, SweepPoint, MAX_SWEEP_SPECS};
+pub fn parse_sweep(file: &str, text: &str) -> Result<crate::spec::sweep::SweepDef, InputError> {
+    use crate::spec::sweep::{SweepDef, SweepPoint, MAX_SWEEP_SPECS};
     let ctx = Ctx::new(file, text);
     let root = ctx.load(text, SWEEP_KEYS)?;
     let top = ctx.table(&root, Vec::new(), SWEEP_KEYS, &[])?;
@@ -2059,7 +2059,7 @@ pub fn parse_sweep(file: &str, text: &str) -> Result<crate::sweep::SweepDef, Inp
 }
 
 /// Read and parse a sweep file (errors as [`read_spec`]).
-pub fn read_sweep(path: &Path) -> Result<crate::sweep::SweepDef, InputError> {
+pub fn read_sweep(path: &Path) -> Result<crate::spec::sweep::SweepDef, InputError> {
     let text = read_text(path)?;
     parse_sweep(&path.display().to_string(), &text)
 }
@@ -2166,7 +2166,7 @@ fn sweep_values(ctx: &Ctx, v: &Value, path: &[String], pair: bool) -> R<Vec<Opti
 /// endpoints included. Values are rounded to 12 significant digits, so that the specs (and
 /// their ids) do not depend on the last bit of a platform's `exp`/`ln`.
 fn sweep_range(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Vec<Option<Value>>> {
-    use crate::sweep::MAX_RANGE_STEPS;
+    use crate::spec::sweep::MAX_RANGE_STEPS;
     let t = ctx.table(v, path, RANGE_KEYS, &[])?;
     let from = ctx.number(ctx.require(&t, "from")?, &t.path_of("from"), Rule::Finite)?;
     let to = ctx.number(ctx.require(&t, "to")?, &t.path_of("to"), Rule::Finite)?;

@@ -2,12 +2,11 @@
 //! requirement by requirement, generated from `specs/*.yaml` and the `design.yaml` files
 //! the synthesis wrote (`dtg-synth index`). Both loops are re-verified here.
 
-use crate::analysis;
-use crate::checks::{self, Check, Kind};
 use crate::model::RateSensor;
 use crate::report;
 use crate::spec::{InputError, Spec};
-use crate::synth_output;
+use crate::verify;
+use crate::verify::checks::{self, Check, Kind};
 use std::path::{Path, PathBuf};
 
 fn value(c: Option<&Check>) -> String {
@@ -27,7 +26,7 @@ fn value(c: Option<&Check>) -> String {
 pub fn index_markdown(spec_files: &[PathBuf], results: &Path) -> Result<String, InputError> {
     let mut specs: Vec<(PathBuf, Spec)> = Vec::new();
     for f in spec_files {
-        specs.push((f.clone(), crate::yaml::read_spec(f)?));
+        specs.push((f.clone(), crate::format::yaml::read_spec(f)?));
     }
     specs.sort_by(|a, b| a.1.name.cmp(&b.1.name));
     let mut s = String::new();
@@ -43,13 +42,13 @@ pub fn index_markdown(spec_files: &[PathBuf], results: &Path) -> Result<String, 
     let mut details = String::new();
     for (file, spec) in &specs {
         let design_path = results.join(&spec.name).join("design.yaml");
-        let d = crate::yaml::read_design(&design_path)?;
+        let d = crate::format::yaml::read_design(&design_path)?;
         let rs = RateSensor::new(d.gyro.clone(), d.lp);
-        let cross_hz = crate::synthesis::cross_report_freqs(&spec.requirements);
-        let m = analysis::verify(&rs, d.compensator.as_ref(), &cross_hz);
+        let cross_hz = crate::spec::cross_report_freqs(&spec.requirements);
+        let m = verify::verify(&rs, d.compensator.as_ref(), &cross_hz);
         let chk = checks::check(&spec.requirements, &rs, d.compensator.as_ref(), &m);
         let met = checks::all_met(&chk);
-        let cat = synth_output::compare_catalog(spec);
+        let cat = crate::verify::catalog::compare_catalog(spec);
         s += &format!(
             "| [{}]({}/report.md) | {} | {} | {} | {} | {} |",
             spec.name,

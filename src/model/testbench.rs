@@ -254,7 +254,7 @@ fn stiffness_for_frequency(f_hz: f64, inertia: f64) -> f64 {
 }
 
 fn g4(x: f64) -> String {
-    crate::report::sig(x, 4)
+    crate::util::fmt::sig(x, 4)
 }
 
 /// The suspension of `p` beside the paper's stated figures ([`paper_stated`]), each with a
@@ -781,7 +781,7 @@ pub fn paper_cross_voltage_v(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::catalog;
+    use crate::model::catalog;
 
     fn rel(a: f64, b: f64) -> f64 {
         (a - b).abs() / b.abs()

@@ -4,104 +4,15 @@
 //! byte; and the terminal summary. Pure functions of the spec and the synthesis result:
 //! same input, same bytes.
 
-use crate::analysis::{self, Metrics};
-use crate::catalog;
-use crate::checks::{self, Check, Kind};
-use crate::model::{LoopParams, RateSensor};
+use crate::model::RateSensor;
 use crate::report;
 use crate::spec::{Objective, Requirements, Spec};
+use crate::synthesis::bounds_hit;
 use crate::synthesis::{self, Synthesis};
+use crate::verify::catalog::{catalog_loop, compare_catalog, CatalogComparison};
+use crate::verify::checks::shortfalls;
+use crate::verify::checks::{self, Check, Kind};
 use serde_json::{json, Map, Value};
-
-/// The catalog loop of the spec's gyro, when the gyro is a catalog one (same parameters).
-pub fn catalog_loop(spec: &Spec) -> Option<LoopParams> {
-    catalog::find(&spec.gyro.name)
-        .filter(|e| e.gyro == spec.gyro)
-        .map(|e| e.lp)
-}
-
-/// The catalog loop verified against the same requirements.
-pub struct CatalogComparison {
-    pub lp: LoopParams,
-    pub metrics: Metrics,
-    pub checks: Vec<Check>,
-}
-
-pub fn compare_catalog(spec: &Spec) -> Option<CatalogComparison> {
-    catalog_loop(spec).map(|lp| {
-        let rs = RateSensor::new(spec.gyro.clone(), lp);
-        let metrics = analysis::verify(
-            &rs,
-            None,
-            &synthesis::cross_report_freqs(&spec.requirements),
-        );
-        let checks = checks::check(&spec.requirements, &rs, None, &metrics);
-        CatalogComparison {
-            lp,
-            metrics,
-            checks,
-        }
-    })
-}
-
-/// A requirement that is not met, or that binds (met, within 0.5 % of its limit or 0.05 of
-/// its unit): what the report's infeasibility section lists.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Shortfall {
-    pub requirement: String,
-    pub limit: f64,
-    pub achieved: Option<f64>,
-    /// How far the achieved value is on the wrong side of the limit (0 when met), in the
-    /// requirement's unit.
-    pub shortfall: f64,
-    pub unit: String,
-    pub met: bool,
-    pub binding: bool,
-}
-
-pub fn shortfalls(checks: &[Check]) -> Vec<Shortfall> {
-    checks
-        .iter()
-        .filter(|c| c.requirement != "stable" || !c.met)
-        .map(|c| {
-            let gap = match (c.value, c.kind) {
-                (Some(v), Kind::Min) => v - c.limit,
-                (Some(v), Kind::Max) => c.limit - v,
-                (None, _) => {
-                    if c.met {
-                        f64::INFINITY
-                    } else {
-                        f64::NEG_INFINITY
-                    }
-                }
-            };
-            let tol = (0.005 * c.limit.abs()).max(0.05);
-            Shortfall {
-                requirement: c.requirement.clone(),
-                limit: c.limit,
-                achieved: c.value,
-                shortfall: (-gap).max(0.0),
-                unit: c.unit.clone(),
-                met: c.met,
-                binding: !c.met || gap.abs() <= tol,
-            }
-        })
-        .collect()
-}
-
-/// Search bounds the design sits on (within 0.1 %): a binding bound is a reason too.
-pub fn bounds_hit(spec: &Spec, lp: &LoopParams) -> Vec<String> {
-    let b = &spec.search;
-    let mut v = Vec::new();
-    for (name, x, [lo, hi]) in [("K", lp.k, b.k), ("T1", lp.t1, b.t1), ("T2", lp.t2, b.t2)] {
-        if (x / lo).ln().abs() < 1e-3 {
-            v.push(format!("search.{name} min {}", report::sig(lo, 4)));
-        } else if (x / hi).ln().abs() < 1e-3 {
-            v.push(format!("search.{name} max {}", report::sig(hi, 4)));
-        }
-    }
-    v
-}
 
 fn requirements_json(r: &Requirements) -> Value {
     let mut o = Map::new();
@@ -142,7 +53,7 @@ fn objective_unit(o: Objective) -> &'static str {
     }
 }
 
-/// `design.yaml` as a JSON value (emitted as YAML by `crate::yaml`).
+/// `design.yaml` as a JSON value (emitted as YAML by `crate::format::yaml`).
 pub fn design_value(spec: &Spec, spec_file: &str, r: &Synthesis) -> Value {
     let rs = RateSensor::new(spec.gyro.clone(), r.lp);
     let mut o = Map::new();
@@ -181,7 +92,7 @@ pub fn design_value(spec: &Spec, spec_file: &str, r: &Synthesis) -> Value {
         let dens: Vec<Value> = d.c.den.iter().map(|&x| report::num(x)).collect();
         o.insert("compensator".into(), json!({"num": nums, "den": dens}));
         if let Some(fs) = spec.compensator.as_ref().and_then(|c| c.sample_rate_hz) {
-            let (bz, az) = crate::compensator::tustin(&d.c, fs);
+            let (bz, az) = crate::synthesis::compensator::tustin(&d.c, fs);
             o.insert(
                 "compensator_discrete".into(),
                 json!({"method": "tustin", "sample_rate_hz": report::num(fs),
@@ -243,7 +154,7 @@ pub fn design_value(spec: &Spec, spec_file: &str, r: &Synthesis) -> Value {
         );
         ro.insert(
             "design_plants".into(),
-            json!(crate::synthesis::plant_set(&spec.gyro, spec.tolerances.as_ref()).len()),
+            json!(crate::verify::robust::plant_set(&spec.gyro, spec.tolerances.as_ref()).len()),
         );
         ro.insert("samples_per_axis".into(), json!(rb.per_axis));
         ro.insert("samples".into(), json!(rb.samples));
@@ -408,11 +319,11 @@ pub fn run_spec(
     spec_path: &std::path::Path,
     out: Option<&std::path::Path>,
 ) -> Result<(Synthesis, String), RunError> {
-    let spec = crate::yaml::read_spec(spec_path).map_err(RunError::Input)?;
+    let spec = crate::format::yaml::read_spec(spec_path).map_err(RunError::Input)?;
     let spec_file = spec_path.display().to_string();
     let r = synthesis::synthesize(&spec);
     let dir = out_dir(&spec, out);
-    let design = crate::yaml::to_yaml(&design_value(&spec, &spec_file, &r));
+    let design = crate::format::yaml::to_yaml(&design_value(&spec, &spec_file, &r));
     let design_path = dir.join("design.yaml");
     let rep = report_files_of_text(
         &design_path.display().to_string(),
@@ -424,13 +335,14 @@ pub fn run_spec(
         error: e,
     };
     std::fs::create_dir_all(&dir).map_err(|e| err(&dir, e))?;
-    crate::io::write_atomic(&design_path, design.as_bytes()).map_err(|e| err(&design_path, e))?;
+    crate::util::io::write_atomic(&design_path, design.as_bytes())
+        .map_err(|e| err(&design_path, e))?;
     write_files(&dir, &rep.files)?;
     let summary = summary_text(&spec, &r, &dir.display().to_string());
     Ok((r, summary))
 }
 
-/// The report files of a design file's text: parsed ([`crate::yaml::parse_design`]) and
+/// The report files of a design file's text: parsed ([`crate::format::yaml::parse_design`]) and
 /// read as a generic value for its output-only keys, then [`report::design_report`].
 /// `file` names the design file in error messages; the report itself names only
 /// `design.yaml`'s bare file name, so its bytes do not depend on where it lies.
@@ -439,8 +351,8 @@ pub fn report_files_of_text(
     text: &str,
     opts: &report::ReportOptions,
 ) -> Result<report::ReportFiles, RunError> {
-    let design = crate::yaml::parse_design(file, text).map_err(RunError::Input)?;
-    let doc = crate::yaml::parse_value(file, text).map_err(RunError::Input)?;
+    let design = crate::format::yaml::parse_design(file, text).map_err(RunError::Input)?;
+    let doc = crate::format::yaml::parse_value(file, text).map_err(RunError::Input)?;
     let source = std::path::Path::new(file)
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
@@ -458,7 +370,7 @@ fn write_files(
     let mut written = Vec::new();
     for (name, text) in files {
         let p = dir.join(name);
-        crate::io::write_atomic(&p, text.as_bytes()).map_err(|e| RunError::Output {
+        crate::util::io::write_atomic(&p, text.as_bytes()).map_err(|e| RunError::Output {
             path: p.display().to_string(),
             error: e,
         })?;
@@ -477,7 +389,7 @@ pub fn write_design_report(
 ) -> Result<(Vec<std::path::PathBuf>, bool), RunError> {
     let file = design_path.display().to_string();
     // read_design gives the same messages as `verify` (missing file, directory, UTF-8).
-    crate::yaml::read_design(design_path).map_err(RunError::Input)?;
+    crate::format::yaml::read_design(design_path).map_err(RunError::Input)?;
     let text = std::fs::read_to_string(design_path).map_err(|e| RunError::Output {
         path: file.clone(),
         error: e,

@@ -16,9 +16,9 @@
 //!
 //! With a compensator every channel figure is of the compensated outputs.
 
-use crate::analysis::{self, Metrics};
 use crate::model::{Compensator, RateSensor};
 use crate::spec::Requirements;
+use crate::verify::{self, Metrics};
 
 /// Whether a requirement is a lower (`Min`) or an upper (`Max`) bound.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
@@ -61,7 +61,7 @@ pub fn cross_error_at(rs: &RateSensor, comp: Option<&Compensator>, m: &Metrics, 
         .iter()
         .find(|(f, _)| *f == f_hz)
         .map(|&(_, v)| v)
-        .unwrap_or_else(|| 100.0 * analysis::outputs_hz(rs, comp, f_hz).1.norm())
+        .unwrap_or_else(|| 100.0 * verify::outputs_hz(rs, comp, f_hz).1.norm())
 }
 
 /// Bandwidth of the outputs as checked: (value, above_range). `above_range` is true when
@@ -75,7 +75,7 @@ pub fn bandwidth_value(
         Some(b) => (Some(b), false),
         None => {
             let top = m.freq_range_hz[1];
-            let main_top = analysis::outputs_hz(rs, comp, top).0.norm();
+            let main_top = verify::outputs_hz(rs, comp, top).0.norm();
             if main_top.is_finite() && main_top >= std::f64::consts::FRAC_1_SQRT_2 {
                 (Some(top), true)
             } else {
@@ -200,7 +200,7 @@ pub fn check(
     if let Some(limit) = req.cross_error_pct {
         let (value, note) = match req.cross_error_band_hz {
             Some(band) => {
-                let (f, v) = analysis::worst_cross_error_pct(rs, comp, band);
+                let (f, v) = verify::worst_cross_error_pct(rs, comp, band);
                 (
                     v,
                     format!(
@@ -260,13 +260,58 @@ pub fn all_met(checks: &[Check]) -> bool {
 
 /// Four significant digits, deterministic (used in notes).
 fn sig(x: f64) -> String {
-    crate::report::sig(x, 4)
+    crate::util::fmt::sig(x, 4)
+}
+
+/// A requirement that is not met, or that binds (met, within 0.5 % of its limit or 0.05 of
+/// its unit): what the report's infeasibility section lists.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Shortfall {
+    pub requirement: String,
+    pub limit: f64,
+    pub achieved: Option<f64>,
+    /// How far the achieved value is on the wrong side of the limit (0 when met), in the
+    /// requirement's unit.
+    pub shortfall: f64,
+    pub unit: String,
+    pub met: bool,
+    pub binding: bool,
+}
+
+pub fn shortfalls(checks: &[Check]) -> Vec<Shortfall> {
+    checks
+        .iter()
+        .filter(|c| c.requirement != "stable" || !c.met)
+        .map(|c| {
+            let gap = match (c.value, c.kind) {
+                (Some(v), Kind::Min) => v - c.limit,
+                (Some(v), Kind::Max) => c.limit - v,
+                (None, _) => {
+                    if c.met {
+                        f64::INFINITY
+                    } else {
+                        f64::NEG_INFINITY
+                    }
+                }
+            };
+            let tol = (0.005 * c.limit.abs()).max(0.05);
+            Shortfall {
+                requirement: c.requirement.clone(),
+                limit: c.limit,
+                achieved: c.value,
+                shortfall: (-gap).max(0.0),
+                unit: c.unit.clone(),
+                met: c.met,
+                binding: !c.met || gap.abs() <= tol,
+            }
+        })
+        .collect()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::catalog;
+    use crate::model::catalog;
     use crate::spec::DEFAULT_CROSS_ERROR_AT_HZ;
 
     fn mg4() -> RateSensor {
@@ -277,7 +322,7 @@ mod tests {
     #[test]
     fn stable_check_always_present_and_requirements_in_order() {
         let rs = mg4();
-        let m = analysis::verify(&rs, None, &[20.0]);
+        let m = verify::verify(&rs, None, &[20.0]);
         let req = Requirements {
             cross_error_at_hz: DEFAULT_CROSS_ERROR_AT_HZ,
             ..Requirements::default()
@@ -318,7 +363,7 @@ mod tests {
     #[test]
     fn tight_requirements_fail_and_band_is_worse_than_point() {
         let rs = mg4();
-        let m = analysis::verify(&rs, None, &[20.0]);
+        let m = verify::verify(&rs, None, &[20.0]);
         let req = Requirements {
             cross_error_pct: Some(1.0),
             cross_error_at_hz: 20.0,

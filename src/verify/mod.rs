@@ -7,8 +7,12 @@
 //! refined by root-finding (Brent) or golden-section search — never read off grid points.
 //! This module shares no code with the synthesis: it only reads the model.
 
+pub mod catalog;
+pub mod checks;
+pub mod robust;
+
 use crate::model::{Compensator, RateSensor};
-use crate::poly::Poly;
+use crate::util::poly::Poly;
 use num_complex::Complex64;
 use std::f64::consts::PI;
 

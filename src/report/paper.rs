@@ -6,12 +6,12 @@
 //! different *reading* of what the paper computed, evaluated on Table 1 as printed.
 //!
 //! Everything written (`fig4_cross_error.csv`, `README.md`) is generated from computed
-//! values, deterministically, and written with [`crate::io::write_atomic`].
+//! values, deterministically, and written with [`crate::util::io::write_atomic`].
 
-use crate::analysis;
-use crate::catalog;
+use crate::model::catalog;
 use crate::model::{Gyro, LoopParams, RateSensor};
 use crate::report::{self, fixed, sig, CatalogTable};
+use crate::verify;
 use num_complex::Complex64;
 use std::f64::consts::PI;
 use std::fmt::Write as _;
@@ -124,8 +124,8 @@ fn single_lag_cross(rs: &RateSensor, f_hz: f64) -> f64 {
 /// y(t) = Re(G(jω) e^{jωt}) + Σ r_i e^{p_i t}, r_i = num(p_i)/den'(p_i) · p_i/(p_i² + ω²).
 /// None if the partial fractions fail their check y(0) = 0 (near-repeated poles).
 pub fn max_from_rest(
-    num: &crate::poly::Poly,
-    den: &crate::poly::Poly,
+    num: &crate::util::poly::Poly,
+    den: &crate::util::poly::Poly,
     f_hz: f64,
     horizon_s: f64,
 ) -> Option<f64> {
@@ -161,8 +161,8 @@ pub fn max_from_rest(
 /// Lowest frequency where |cross| reaches `pct` (scan 0.01 Hz then bisection), and the
 /// global peak.
 fn read_off(rs: &RateSensor, pct: f64) -> ReadOff {
-    let top = analysis::search_range_rad_s(rs).1 / (2.0 * PI);
-    let (pf, pv) = analysis::worst_cross_error_pct(rs, None, [0.0, top]);
+    let top = verify::search_range_rad_s(rs).1 / (2.0 * PI);
+    let (pf, pv) = verify::worst_cross_error_pct(rs, None, [0.0, top]);
     let mut freq = None;
     if pv >= pct {
         let step = 0.01;
@@ -458,8 +458,8 @@ impl Paper {
         );
         w(&mut o, "|---|---:|---:|---:|---:|");
         for r in &self.catalog.rows {
-            let top = analysis::search_range_rad_s(&r.rs).1 / (2.0 * PI);
-            let (pf, pv) = analysis::worst_cross_error_pct(&r.rs, None, [0.0, top]);
+            let top = verify::search_range_rad_s(&r.rs).1 / (2.0 * PI);
+            let (pf, pv) = verify::worst_cross_error_pct(&r.rs, None, [0.0, top]);
             let _ = writeln!(
                 o,
                 "| {} | {} | {} | {} | {} |",
@@ -759,7 +759,7 @@ impl Paper {
         let mut written = Vec::new();
         for (name, text) in files {
             let p = out.join(name);
-            crate::io::write_atomic(&p, text.as_bytes())?;
+            crate::util::io::write_atomic(&p, text.as_bytes())?;
             written.push(p);
         }
         Ok(written)

@@ -1,5 +1,7 @@
 //! What users write: synthesis specs and design files, as validated domain values.
-//! Parsing (YAML) lives in `crate::yaml` only; this module has no serde_yaml in it.
+//! Parsing (YAML) lives in `crate::format::yaml` only; this module has no serde_yaml in it.
+
+pub mod sweep;
 
 use crate::model::{Compensator, Gyro, LoopParams};
 
@@ -174,3 +176,12 @@ impl std::fmt::Display for InputError {
 }
 
 impl std::error::Error for InputError {}
+
+/// Cross-error frequencies the report gives: 20 Hz and the requirement's.
+pub fn cross_report_freqs(req: &Requirements) -> Vec<f64> {
+    let mut v = vec![DEFAULT_CROSS_ERROR_AT_HZ];
+    if req.cross_error_at_hz != DEFAULT_CROSS_ERROR_AT_HZ {
+        v.push(req.cross_error_at_hz);
+    }
+    v
+}

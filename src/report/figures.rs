@@ -6,10 +6,10 @@
 //! Everything is a pure function of the traces given: no clock, no randomness, fixed
 //! frequency grids and fixed number formats, so the same design gives the same bytes.
 
-use crate::analysis::{self, Margins};
 use crate::model::{Compensator, RateSensor};
-use crate::poly::Poly;
 use crate::spec::Requirements;
+use crate::util::poly::Poly;
+use crate::verify::{self, Margins};
 use num_complex::Complex64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -328,7 +328,7 @@ pub fn bode_svg(traces: &[Trace]) -> PlotResult<String> {
         .map(|t| {
             let (m, c): (Vec<Complex64>, Vec<Complex64>) = f
                 .iter()
-                .map(|&fh| analysis::outputs_at(t.rs, t.comp, TWO_PI * fh))
+                .map(|&fh| verify::outputs_at(t.rs, t.comp, TWO_PI * fh))
                 .unzip();
             Resp {
                 mag_main: m.iter().map(|z| db(z.norm())).collect(),
@@ -518,7 +518,7 @@ pub fn nyquist_svg(traces: &[Trace], marks: &[Marks]) -> PlotResult<String> {
     let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
     for t in traces {
         roots.extend(t.rs.loop_at_a_time_tf().1.roots());
-        let (a, b) = analysis::search_range_rad_s(t.rs);
+        let (a, b) = verify::search_range_rad_s(t.rs);
         lo = lo.min(a / TWO_PI);
         hi = hi.max(b / TWO_PI);
     }
@@ -656,8 +656,8 @@ pub fn nyquist_svg(traces: &[Trace], marks: &[Marks]) -> PlotResult<String> {
                     c,
                     format!(
                         "{n} gain crossover {} Hz: PM {} deg",
-                        crate::report::sig(g.freq_hz, 4),
-                        crate::report::fixed(g.phase_margin_deg, 1)
+                        crate::util::fmt::sig(g.freq_hz, 4),
+                        crate::util::fmt::fixed(g.phase_margin_deg, 1)
                     ),
                 ));
             }
@@ -680,8 +680,8 @@ pub fn nyquist_svg(traces: &[Trace], marks: &[Marks]) -> PlotResult<String> {
                     c,
                     format!(
                         "{n} phase crossover {} Hz: GM {} dB",
-                        crate::report::sig(pc.freq_hz, 4),
-                        crate::report::fixed(pc.gain_margin_db, 2)
+                        crate::util::fmt::sig(pc.freq_hz, 4),
+                        crate::util::fmt::fixed(pc.gain_margin_db, 2)
                     ),
                 ));
             }
@@ -748,7 +748,7 @@ pub fn cross_error_svg(traces: &[Trace], req: Option<&Requirements>) -> PlotResu
         .iter()
         .map(|t| {
             f.iter()
-                .map(|&fh| 100.0 * analysis::outputs_at(t.rs, t.comp, TWO_PI * fh).1.norm())
+                .map(|&fh| 100.0 * verify::outputs_at(t.rs, t.comp, TWO_PI * fh).1.norm())
                 .collect()
         })
         .collect();
@@ -821,9 +821,9 @@ pub fn cross_error_svg(traces: &[Trace], req: Option<&Requirements>) -> PlotResu
                     .map_err(perr)?
                     .label(format!(
                         "requirement: <= {} % over {}-{} Hz",
-                        crate::report::short(l),
-                        crate::report::short(a),
-                        crate::report::short(b)
+                        crate::util::fmt::short(l),
+                        crate::util::fmt::short(a),
+                        crate::util::fmt::short(b)
                     ))
                     .legend(move |(x, y)| {
                         PathElement::new(vec![(x, y), (x + 24, y)], solid(red, 3))
@@ -853,8 +853,8 @@ pub fn cross_error_svg(traces: &[Trace], req: Option<&Requirements>) -> PlotResu
                     .map_err(perr)?
                     .label(format!(
                         "requirement: <= {} % at {} Hz",
-                        crate::report::short(l),
-                        crate::report::hz_key(at)
+                        crate::util::fmt::short(l),
+                        crate::util::fmt::hz_key(at)
                     ))
                     .legend(move |(x, y)| {
                         TriangleMarker::new((x + 12, y), 6, solid(red, 2).filled())
@@ -895,7 +895,7 @@ pub fn step_horizon_s(settling: &[Option<f64>]) -> Option<f64> {
 pub fn step_svg(traces: &[Trace], horizon_s: Option<f64>) -> PlotResult<String> {
     let sims: Vec<(Vec<f64>, Vec<f64>)> = traces
         .iter()
-        .map(|t| analysis::simulate_step_samples(t.rs, t.comp, horizon_s))
+        .map(|t| verify::simulate_step_samples(t.rs, t.comp, horizon_s))
         .collect();
     let t_end = sims
         .iter()

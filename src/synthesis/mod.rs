@@ -13,16 +13,19 @@
 //! * **Outer problem (T2), argmin.** What stays non-convex — T2 and the starting points —
 //!   is searched by a coarse log scan of T2 followed by Brent's method (argmin) around the
 //!   best scan point.
-//! * **Verification.** The best design is verified by `analysis::verify` (exact crossings,
+//! * **Verification.** The best design is verified by `verify::verify` (exact crossings,
 //!   roots of the characteristic polynomial), which shares none of this module's grids.
 //!   Where the verifier finds a violation the grid missed, the grid is refined, the
 //!   violated limit tightened by the miss, and the inner problem solved again.
 
-use crate::analysis;
-use crate::checks::{self, Check};
+pub mod compensator;
+
 use crate::model::{Gyro, LoopParams, RateSensor};
-use crate::poly::Poly;
-use crate::spec::{Objective, Requirements, Spec, Tolerances};
+use crate::spec::{cross_report_freqs, Objective, Requirements, Spec};
+use crate::util::poly::Poly;
+use crate::verify;
+use crate::verify::checks::{self, Check};
+use crate::verify::robust::plant_set;
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
     DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus,
@@ -56,18 +59,18 @@ pub struct Synthesis {
     pub lp: LoopParams,
     /// All requirements met, as the verifier says.
     pub met: bool,
-    pub metrics: analysis::Metrics,
+    pub metrics: verify::Metrics,
     pub checks: Vec<Check>,
     /// Objective value of the design (the verifier's figure): percent, degrees or K.
     pub objective_value: f64,
     pub record: SearchRecord,
     /// The decoupling compensator, when the spec asks for one.
-    pub compensator: Option<crate::compensator::CompensatorDesign>,
+    pub compensator: Option<crate::synthesis::compensator::CompensatorDesign>,
     /// Worst cross error over the compensator band (Hz, percent) by the verifier: of the
     /// loop alone, and of the compensated outputs.
     pub band_cross: Option<BandCross>,
     /// Worst case over the tolerance box, when the spec gives tolerances.
-    pub robust: Option<crate::robust::BoxWorst>,
+    pub robust: Option<crate::verify::robust::BoxWorst>,
 }
 
 /// Worst cross error over a band, loop alone and compensated: (frequency Hz, percent).
@@ -121,34 +124,6 @@ struct Fast {
     peak_db: f64,
     cross_pct: f64,
     overshoot_pct: f64,
-}
-
-/// The plants a design must hold for: the nominal gyro, and with tolerances every corner
-/// of the box A·(1 ± A_pct), H·(1 ± H_pct), K·(1 ± K_pct) (zero tolerances add no corner).
-pub fn plant_set(g: &Gyro, tol: Option<&Tolerances>) -> Vec<(Gyro, f64)> {
-    let mut v = vec![(g.clone(), 1.0)];
-    let Some(t) = tol else { return v };
-    let levels = |pct: f64| -> Vec<f64> {
-        if pct > 0.0 {
-            vec![1.0 - pct / 100.0, 1.0 + pct / 100.0]
-        } else {
-            vec![1.0]
-        }
-    };
-    for &fa in &levels(t.a_pct) {
-        for &fh in &levels(t.h_pct) {
-            for &fk in &levels(t.k_pct) {
-                if fa == 1.0 && fh == 1.0 && fk == 1.0 {
-                    continue;
-                }
-                let mut c = g.clone();
-                c.a *= fa;
-                c.h *= fh;
-                v.push((c, fk));
-            }
-        }
-    }
-    v
 }
 
 /// Routh–Hurwitz test on the frequency-scaled real polynomial: all roots in the open LHP.
@@ -328,7 +303,7 @@ impl<'a> Evaluator<'a> {
             .map(|&w| rs.channels(Complex64::new(0.0, w)).cross.norm())
             .fold(0.0, f64::max);
         let overshoot = if self.req.overshoot_pct.is_some() && stable {
-            analysis::simulate_step(rs, None).overshoot_pct
+            verify::simulate_step(rs, None).overshoot_pct
         } else {
             0.0
         };
@@ -691,7 +666,7 @@ pub fn synthesize(spec: &Spec) -> Synthesis {
             t2: t2.clamp(b.t2[0], b.t2[1]),
         };
         let rs = RateSensor::new(spec.gyro.clone(), lp);
-        let metrics = analysis::verify(&rs, None, &cross_hz);
+        let metrics = verify::verify(&rs, None, &cross_hz);
         let chk = checks::check(&loop_req, &rs, None, &metrics);
         let met = checks::all_met(&chk);
         // Did the optimizer believe this point feasible?
@@ -760,15 +735,15 @@ pub fn synthesize(spec: &Spec) -> Synthesis {
     if let Some(cs) = &spec.compensator {
         // The compensator for the loop found, over the same plant set; then the verifier
         // on the compensated outputs.
-        if let Some(d) = crate::compensator::design(&plants, cs) {
+        if let Some(d) = crate::synthesis::compensator::design(&plants, cs) {
             result.record.convex_solves += d.convex_solves;
-            let metrics = analysis::verify(&rs, Some(&d.c), &cross_hz);
+            let metrics = verify::verify(&rs, Some(&d.c), &cross_hz);
             result.checks = checks::check(&spec.requirements, &rs, Some(&d.c), &metrics);
             result.met = checks::all_met(&result.checks);
             result.band_cross = Some(BandCross {
                 band_hz: cs.band_hz,
-                loop_only: analysis::worst_cross_error_pct(&rs, None, cs.band_hz),
-                compensated: analysis::worst_cross_error_pct(&rs, Some(&d.c), cs.band_hz),
+                loop_only: verify::worst_cross_error_pct(&rs, None, cs.band_hz),
+                compensated: verify::worst_cross_error_pct(&rs, Some(&d.c), cs.band_hz),
             });
             result.metrics = metrics;
             result.compensator = Some(d);
@@ -779,7 +754,7 @@ pub fn synthesize(spec: &Spec) -> Synthesis {
         }
     }
     if let Some(tol) = &spec.tolerances {
-        let bw = crate::robust::box_worst(
+        let bw = crate::verify::robust::box_worst(
             &spec.gyro,
             result.lp,
             result.compensator.as_ref().map(|d| &d.c),
@@ -794,20 +769,11 @@ pub fn synthesize(spec: &Spec) -> Synthesis {
     result
 }
 
-/// Cross-error frequencies the report gives: 20 Hz and the requirement's.
-pub fn cross_report_freqs(req: &Requirements) -> Vec<f64> {
-    let mut v = vec![crate::spec::DEFAULT_CROSS_ERROR_AT_HZ];
-    if req.cross_error_at_hz != crate::spec::DEFAULT_CROSS_ERROR_AT_HZ {
-        v.push(req.cross_error_at_hz);
-    }
-    v
-}
-
 /// The spec's objective evaluated by the verifier.
-pub fn objective_value(spec: &Spec, m: &analysis::Metrics, rs: &RateSensor) -> f64 {
+pub fn objective_value(spec: &Spec, m: &verify::Metrics, rs: &RateSensor) -> f64 {
     match spec.objective {
         Objective::MinCrossError => match spec.requirements.cross_error_band_hz {
-            Some(band) => analysis::worst_cross_error_pct(rs, None, band).1,
+            Some(band) => verify::worst_cross_error_pct(rs, None, band).1,
             None => m
                 .outputs()
                 .cross_error_pct
@@ -819,6 +785,26 @@ pub fn objective_value(spec: &Spec, m: &analysis::Metrics, rs: &RateSensor) -> f
         Objective::MaxPhaseMargin => m.loop_at_a_time.phase_margin_deg.unwrap_or(f64::INFINITY),
         Objective::MinGain => rs.lp.k,
     }
+}
+
+/// Search bounds the design sits on (within 0.1 %): a binding bound is a reason too.
+pub fn bounds_hit(spec: &Spec, lp: &LoopParams) -> Vec<String> {
+    let b = &spec.search;
+    let mut v = Vec::new();
+    for (name, x, [lo, hi]) in [("K", lp.k, b.k), ("T1", lp.t1, b.t1), ("T2", lp.t2, b.t2)] {
+        if (x / lo).ln().abs() < 1e-3 {
+            v.push(format!(
+                "search.{name} min {}",
+                crate::util::fmt::sig(lo, 4)
+            ));
+        } else if (x / hi).ln().abs() < 1e-3 {
+            v.push(format!(
+                "search.{name} max {}",
+                crate::util::fmt::sig(hi, 4)
+            ));
+        }
+    }
+    v
 }
 
 #[cfg(test)]

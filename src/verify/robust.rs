@@ -1,10 +1,10 @@
 //! Worst case of a design over the parameter-tolerance box (issue 4), by the verifier on
 //! a sample of the box denser than the corner set the design used.
 
-use crate::analysis;
-use crate::checks::{self, Check, Kind};
 use crate::model::{Compensator, Gyro, LoopParams, RateSensor};
 use crate::spec::{Requirements, Tolerances};
+use crate::verify;
+use crate::verify::checks::{self, Check, Kind};
 
 /// The worst case over the box.
 #[derive(Debug, Clone, PartialEq)]
@@ -45,7 +45,7 @@ pub fn box_worst(
     per_axis: usize,
     band_hz: Option<[f64; 2]>,
 ) -> BoxWorst {
-    let cross_hz = crate::synthesis::cross_report_freqs(req);
+    let cross_hz = crate::spec::cross_report_freqs(req);
     let mut worst: Vec<Check> = Vec::new();
     let mut samples = 0;
     let mut all_stable = true;
@@ -57,7 +57,7 @@ pub fn box_worst(
                 g.a *= fa;
                 g.h *= fh;
                 let rs = RateSensor::new(g, LoopParams { k: lp.k * fk, ..lp });
-                let m = analysis::verify(&rs, comp, &cross_hz);
+                let m = verify::verify(&rs, comp, &cross_hz);
                 samples += 1;
                 all_stable &= m.stable;
                 let c = checks::check(req, &rs, comp, &m);
@@ -84,7 +84,7 @@ pub fn box_worst(
                     }
                 }
                 if let Some(band) = band_hz {
-                    let (f, v) = analysis::worst_cross_error_pct(&rs, comp, band);
+                    let (f, v) = verify::worst_cross_error_pct(&rs, comp, band);
                     if band_worst.map(|b| v > b.0).unwrap_or(true) {
                         band_worst = Some((v, [fa, fh, fk, f]));
                     }
@@ -100,4 +100,32 @@ pub fn box_worst(
         worst_band_cross_pct: band_worst,
         band_hz,
     }
+}
+
+/// The plants a design must hold for: the nominal gyro, and with tolerances every corner
+/// of the box A·(1 ± A_pct), H·(1 ± H_pct), K·(1 ± K_pct) (zero tolerances add no corner).
+pub fn plant_set(g: &Gyro, tol: Option<&Tolerances>) -> Vec<(Gyro, f64)> {
+    let mut v = vec![(g.clone(), 1.0)];
+    let Some(t) = tol else { return v };
+    let levels = |pct: f64| -> Vec<f64> {
+        if pct > 0.0 {
+            vec![1.0 - pct / 100.0, 1.0 + pct / 100.0]
+        } else {
+            vec![1.0]
+        }
+    };
+    for &fa in &levels(t.a_pct) {
+        for &fh in &levels(t.h_pct) {
+            for &fk in &levels(t.k_pct) {
+                if fa == 1.0 && fh == 1.0 && fk == 1.0 {
+                    continue;
+                }
+                let mut c = g.clone();
+                c.a *= fa;
+                c.h *= fh;
+                v.push((c, fk));
+            }
+        }
+    }
+    v
 }

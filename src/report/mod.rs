@@ -4,95 +4,19 @@
 //! Every number goes through [`num`] (JSON: non-finite -> null, never NaN/inf) or the
 //! fixed-format helpers [`sig`] / [`fixed`] (text): the output is deterministic.
 
-use crate::analysis::{self, ChannelMetrics, Margins, Metrics};
-use crate::catalog;
-use crate::checks::{self, Check};
+pub mod figures;
+pub mod paper;
+pub mod results_index;
+
+use crate::model::catalog;
 use crate::model::{Compensator, Gyro, LoopParams, RateSensor};
 use crate::spec::{DesignFile, Requirements, DEFAULT_CROSS_ERROR_AT_HZ};
+pub use crate::util::fmt::{fixed, hz_key, num, opt, sci, short, sig};
+use crate::verify::checks::{self, Check};
+use crate::verify::{self, ChannelMetrics, Margins, Metrics};
 use serde_json::{json, Map, Value};
 use std::f64::consts::PI;
 use std::fmt::Write as _;
-
-// ---------------------------------------------------------------------------------------
-// Number formatting
-// ---------------------------------------------------------------------------------------
-
-/// A JSON number, or null if not finite.
-pub fn num(x: f64) -> Value {
-    if x.is_finite() {
-        // -0.0 -> 0.0 for stable output.
-        json!(if x == 0.0 { 0.0 } else { x })
-    } else {
-        Value::Null
-    }
-}
-
-/// `num` of an optional value.
-pub fn opt(x: Option<f64>) -> Value {
-    x.map(num).unwrap_or(Value::Null)
-}
-
-/// A frequency as an object key: shortest round-trip decimal, integers without a decimal
-/// point ("20", "12.5", "0.5").
-pub fn hz_key(f: f64) -> String {
-    let f = if f == 0.0 { 0.0 } else { f };
-    format!("{f}")
-}
-
-/// `n` significant digits: fixed notation for 1e-3 <= |x| < 1e6, else scientific
-/// (`1.500e-7`). Non-finite: "inf", "-inf", "nan".
-pub fn sig(x: f64, n: usize) -> String {
-    let n = n.max(1);
-    if x.is_nan() {
-        return "nan".into();
-    }
-    if x.is_infinite() {
-        return if x > 0.0 { "inf".into() } else { "-inf".into() };
-    }
-    if x == 0.0 {
-        return "0".into();
-    }
-    // Decide the exponent after rounding to n digits (9.9996 -> 10.00).
-    let sci = format!("{:.*e}", n - 1, x);
-    let e: i32 = sci
-        .split('e')
-        .nth(1)
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(0);
-    if (-3..6).contains(&e) {
-        let decimals = (n as i32 - 1 - e).max(0) as usize;
-        clean_zero(format!("{:.*}", decimals, x))
-    } else {
-        sci
-    }
-}
-
-/// Fixed decimals; non-finite as in [`sig`]; never "-0.00".
-pub fn fixed(x: f64, decimals: usize) -> String {
-    if !x.is_finite() {
-        return sig(x, 1);
-    }
-    clean_zero(format!("{:.*}", decimals, x))
-}
-
-/// Scientific notation with `n` significant digits (`1.50e-2`); non-finite as in [`sig`].
-pub fn sci(x: f64, n: usize) -> String {
-    if !x.is_finite() {
-        return sig(x, 1);
-    }
-    if x == 0.0 {
-        return "0".into();
-    }
-    format!("{:.*e}", n.max(1) - 1, x)
-}
-
-fn clean_zero(s: String) -> String {
-    if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') {
-        s[1..].to_string()
-    } else {
-        s
-    }
-}
 
 fn opt_sig(x: Option<f64>, n: usize, none: &str) -> String {
     x.map(|v| sig(v, n)).unwrap_or_else(|| none.to_string())
@@ -113,7 +37,7 @@ fn cross_list(
     let mut v: Vec<(f64, f64)> = ch.cross_error_pct.clone();
     for &f in extra {
         if f.is_finite() && f > 0.0 && !v.iter().any(|(g, _)| *g == f) {
-            v.push((f, 100.0 * analysis::outputs_hz(rs, comp, f).1.norm()));
+            v.push((f, 100.0 * verify::outputs_hz(rs, comp, f).1.norm()));
         }
     }
     v.sort_by(|a, b| a.0.total_cmp(&b.0));
@@ -312,7 +236,7 @@ pub fn verify_json(design: &DesignFile, m: &Metrics, checks: &[Check]) -> Value 
         .as_ref()
         .and_then(|r| r.cross_error_band_hz)
     {
-        let (f, v) = analysis::worst_cross_error_pct(&rs, comp, band);
+        let (f, v) = verify::worst_cross_error_pct(&rs, comp, band);
         metrics["cross_error_band"] = json!({
             "band_hz": [num(band[0]), num(band[1])],
             "worst_pct": num(v),
@@ -679,7 +603,7 @@ pub fn catalog_table() -> CatalogTable {
             .into_iter()
             .map(|e| {
                 let rs = RateSensor::new(e.gyro, e.lp);
-                let metrics = analysis::verify(&rs, None, &CATALOG_CROSS_HZ);
+                let metrics = verify::verify(&rs, None, &CATALOG_CROSS_HZ);
                 CatalogRow { rs, metrics }
             })
             .collect(),
@@ -1052,7 +976,7 @@ impl Doc {
 #[derive(Debug, Clone, PartialEq)]
 pub struct ReportOptions {
     /// ADC modules added to the paper's Table 2 (`--adc FILE.yaml`).
-    pub extra_adcs: Vec<crate::testbench::AdcModule>,
+    pub extra_adcs: Vec<crate::model::testbench::AdcModule>,
     /// Where the extra modules came from (named in the report).
     pub adc_source: Option<String>,
     /// Measuring resistor R_x = R_y, Ω (100 Ω in the paper).
@@ -1099,7 +1023,7 @@ fn verified(
     req: &Requirements,
 ) -> Verified {
     let rs = RateSensor::new(gyro.clone(), lp);
-    let m = analysis::verify(&rs, comp, &crate::synthesis::cross_report_freqs(req));
+    let m = verify::verify(&rs, comp, &crate::spec::cross_report_freqs(req));
     let chk = checks::check(req, &rs, comp, &m);
     Verified {
         rs,
@@ -1120,17 +1044,6 @@ fn catalog_of(design: &DesignFile) -> Option<Verified> {
     catalog::find(&design.gyro.name)
         .filter(|e| e.gyro == design.gyro)
         .map(|e| verified(&e.gyro, e.lp, None, &requirements_or_default(design)))
-}
-
-/// A short plain number for inputs and settings: Rust's shortest round-trip form where it
-/// is at most 8 characters ("10", "0.0015", "12.5"), else [`sig`] with 4 digits.
-pub fn short(x: f64) -> String {
-    let s = format!("{}", if x == 0.0 { 0.0 } else { x });
-    if s.len() <= 8 {
-        s
-    } else {
-        sig(x, 4)
-    }
 }
 
 fn jnum(v: &Value) -> String {
@@ -1218,8 +1131,8 @@ fn traces_of<'a>(
     main: &'a Verified,
     label: &str,
     other: Option<(&'a Verified, &str)>,
-) -> Vec<crate::plots::Trace<'a>> {
-    use crate::plots::Trace;
+) -> Vec<crate::report::figures::Trace<'a>> {
+    use crate::report::figures::Trace;
     let mut t = Vec::new();
     match &main.comp {
         Some(c) => {
@@ -1252,25 +1165,25 @@ fn traces_of<'a>(
 
 /// The four figures for `traces`; crossings marked for the traces in `marks`.
 fn figures(
-    traces: &[crate::plots::Trace],
-    marks: &[crate::plots::Marks],
+    traces: &[crate::report::figures::Trace],
+    marks: &[crate::report::figures::Marks],
     req: Option<&Requirements>,
     settling: &[Option<f64>],
 ) -> Result<Vec<(String, String)>, String> {
-    use crate::plots;
+    use crate::report::figures;
     Ok(vec![
-        ("bode.svg".to_string(), plots::bode_svg(traces)?),
+        ("bode.svg".to_string(), figures::bode_svg(traces)?),
         (
             "nyquist.svg".to_string(),
-            plots::nyquist_svg(traces, marks)?,
+            figures::nyquist_svg(traces, marks)?,
         ),
         (
             "cross_error.svg".to_string(),
-            plots::cross_error_svg(traces, req)?,
+            figures::cross_error_svg(traces, req)?,
         ),
         (
             "step.svg".to_string(),
-            plots::step_svg(traces, plots::step_horizon_s(settling))?,
+            figures::step_svg(traces, figures::step_horizon_s(settling))?,
         ),
     ])
 }
@@ -1290,7 +1203,7 @@ fn figure_blocks(figs: &[(String, String)], captions: &[String; 4]) -> Vec<Block
 /// report frequencies, overshoot, settling, peak time).
 fn channel_cells(v: &Verified, comp: Option<&Compensator>, ch: &ChannelMetrics) -> Vec<String> {
     let (_, above) = checks::bandwidth_value(&v.rs, comp, &v.m);
-    let freqs = crate::synthesis::cross_report_freqs(&v.req);
+    let freqs = crate::spec::cross_report_freqs(&v.req);
     let cross = cross_list(&v.rs, comp, ch, &freqs);
     let mut c = vec![
         bw_text(ch.bandwidth_hz, above, v.m.freq_range_hz[1]),
@@ -1307,7 +1220,7 @@ fn channel_cells(v: &Verified, comp: Option<&Compensator>, ch: &ChannelMetrics) 
         );
     }
     if let Some(band) = v.req.cross_error_band_hz {
-        let (f, p) = analysis::worst_cross_error_pct(&v.rs, comp, band);
+        let (f, p) = verify::worst_cross_error_pct(&v.rs, comp, band);
         c.push(format!("{} (at {} Hz)", sig(p, 4), sig(f, 4)));
     }
     let na = |s: String| {
@@ -1329,7 +1242,7 @@ fn channel_labels(req: &Requirements) -> Vec<String> {
         "peak of main, dB".to_string(),
         "peak frequency, Hz".to_string(),
     ];
-    for f in crate::synthesis::cross_report_freqs(req) {
+    for f in crate::spec::cross_report_freqs(req) {
         l.push(format!(
             "cross error at {} Hz, % of the input rate",
             hz_key(f)
@@ -1448,7 +1361,7 @@ fn poly_s(c: &[f64]) -> String {
 
 /// The test-bench plan section (paper, second half) for the loop's own outputs.
 fn bench_blocks(v: &Verified, opts: &ReportOptions) -> Vec<Block> {
-    use crate::testbench::{self, BenchOptions, RateLimit};
+    use crate::model::testbench::{self, BenchOptions, RateLimit};
     let mut adcs = testbench::table2();
     adcs.extend(opts.extra_adcs.iter().cloned());
     let bo = BenchOptions {
@@ -2005,7 +1918,7 @@ pub fn design_report(
     if !met {
         b.push(Block::Heading(3, "Why the requirements are not met".into()));
         let mut items = Vec::new();
-        for s in crate::synth_output::shortfalls(&v.chk)
+        for s in crate::verify::checks::shortfalls(&v.chk)
             .iter()
             .filter(|s| s.binding)
         {
@@ -2390,7 +2303,7 @@ pub fn compare(a: &DesignFile, b: &DesignFile, names: [&str; 2]) -> Result<Compa
             ),
             &|v| {
                 sig(
-                    analysis::worst_cross_error_pct(&v.rs, v.comp.as_ref(), band).1,
+                    verify::worst_cross_error_pct(&v.rs, v.comp.as_ref(), band).1,
                     4,
                 )
             },
@@ -2482,12 +2395,12 @@ pub fn compare(a: &DesignFile, b: &DesignFile, names: [&str; 2]) -> Result<Compa
     let la = format!("A: {}", a.name);
     let lb = format!("B: {}", b.name);
     let traces = vec![
-        crate::plots::Trace {
+        crate::report::figures::Trace {
             label: la,
             rs: &va.rs,
             comp: va.comp.as_ref(),
         },
-        crate::plots::Trace {
+        crate::report::figures::Trace {
             label: lb,
             rs: &vb.rs,
             comp: vb.comp.as_ref(),
@@ -2541,10 +2454,10 @@ pub fn compare(a: &DesignFile, b: &DesignFile, names: [&str; 2]) -> Result<Compa
 // ---------------------------------------------------------------------------------------
 
 /// `dtg-synth bench`: the suspension of the rotary-vibration bench (eq. 7 and the linear
-/// stiffnesses, [`crate::testbench::suspension`]) for `p`, beside the paper's stated
+/// stiffnesses, [`crate::model::testbench::suspension`]) for `p`, beside the paper's stated
 /// figures; text, or JSON when `json`.
-pub fn bench_text(p: &crate::testbench::SuspensionInputs, json: bool) -> String {
-    use crate::testbench as tb;
+pub fn bench_text(p: &crate::model::testbench::SuspensionInputs, json: bool) -> String {
+    use crate::model::testbench as tb;
     let r = tb::suspension(p);
     let cmp = tb::compare_with_paper(p, &r);
     let is_paper = *p == tb::paper_example();

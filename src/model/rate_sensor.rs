@@ -5,7 +5,7 @@
 //! Everything here is an exact evaluation of the paper's closed forms or of the
 //! equivalent complex-loop form (DESIGN.md); nothing is gridded.
 
-use crate::poly::Poly;
+use crate::util::poly::Poly;
 use num_complex::Complex64;
 
 /// Gyro parameters (paper, Table 1). SI units.

@@ -1,0 +1,3 @@
+//! File formats: YAML parsing (the only module that touches serde_yaml).
+
+pub mod yaml;

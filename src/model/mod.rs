@@ -1,0 +1,8 @@
+//! The gyro and its loop (paper, eqs. 1-4), the catalog (Table 1), and the test bench
+//! and ADC physics (eqs. 6-7, Table 2).
+
+mod rate_sensor;
+pub use rate_sensor::*;
+
+pub mod catalog;
+pub mod testbench;

@@ -1,0 +1,93 @@
+//! Number formatting shared by every output: JSON numbers ([`num`], [`opt`]), frequency
+//! keys ([`hz_key`]) and the fixed-format text helpers ([`sig`], [`fixed`], [`sci`],
+//! [`short`]). Deterministic: the same number always prints the same bytes.
+
+use serde_json::{json, Value};
+
+/// A JSON number, or null if not finite.
+pub fn num(x: f64) -> Value {
+    if x.is_finite() {
+        // -0.0 -> 0.0 for stable output.
+        json!(if x == 0.0 { 0.0 } else { x })
+    } else {
+        Value::Null
+    }
+}
+
+/// `num` of an optional value.
+pub fn opt(x: Option<f64>) -> Value {
+    x.map(num).unwrap_or(Value::Null)
+}
+
+/// A frequency as an object key: shortest round-trip decimal, integers without a decimal
+/// point ("20", "12.5", "0.5").
+pub fn hz_key(f: f64) -> String {
+    let f = if f == 0.0 { 0.0 } else { f };
+    format!("{f}")
+}
+
+/// `n` significant digits: fixed notation for 1e-3 <= |x| < 1e6, else scientific
+/// (`1.500e-7`). Non-finite: "inf", "-inf", "nan".
+pub fn sig(x: f64, n: usize) -> String {
+    let n = n.max(1);
+    if x.is_nan() {
+        return "nan".into();
+    }
+    if x.is_infinite() {
+        return if x > 0.0 { "inf".into() } else { "-inf".into() };
+    }
+    if x == 0.0 {
+        return "0".into();
+    }
+    // Decide the exponent after rounding to n digits (9.9996 -> 10.00).
+    let sci = format!("{:.*e}", n - 1, x);
+    let e: i32 = sci
+        .split('e')
+        .nth(1)
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(0);
+    if (-3..6).contains(&e) {
+        let decimals = (n as i32 - 1 - e).max(0) as usize;
+        clean_zero(format!("{:.*}", decimals, x))
+    } else {
+        sci
+    }
+}
+
+/// Fixed decimals; non-finite as in [`sig`]; never "-0.00".
+pub fn fixed(x: f64, decimals: usize) -> String {
+    if !x.is_finite() {
+        return sig(x, 1);
+    }
+    clean_zero(format!("{:.*}", decimals, x))
+}
+
+/// Scientific notation with `n` significant digits (`1.50e-2`); non-finite as in [`sig`].
+pub fn sci(x: f64, n: usize) -> String {
+    if !x.is_finite() {
+        return sig(x, 1);
+    }
+    if x == 0.0 {
+        return "0".into();
+    }
+    format!("{:.*e}", n.max(1) - 1, x)
+}
+
+pub fn clean_zero(s: String) -> String {
+    if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') {
+        s[1..].to_string()
+    } else {
+        s
+    }
+}
+
+/// A short plain number for inputs and settings: Rust's shortest round-trip form where it
+/// is at most 8 characters ("10", "0.0015", "12.5"), else [`sig`] with 4 digits.
+pub fn short(x: f64) -> String {
+    let s = format!("{}", if x == 0.0 { 0.0 } else { x });
+    if s.len() <= 8 {
+        s
+    } else {
+        sig(x, 4)
+    }
+}

@@ -1,0 +1,6 @@
+//! Building blocks with no domain knowledge: number formatting, polynomials, atomic file
+//! writes.
+
+pub mod fmt;
+pub mod io;
+pub mod poly;
