@@ -124,7 +124,7 @@ pub fn design_value(spec: &Spec, spec_file: &str, r: &Synthesis) -> Value {
             .map(|s| {
                 json!({"requirement": s.requirement, "limit": report::num(s.limit),
                        "achieved": report::opt(s.achieved), "shortfall": report::num(s.shortfall),
-                       "unit": s.unit, "met": s.met})
+                       "unit": s.unit(), "met": s.met})
             })
             .collect();
         o.insert(
@@ -196,7 +196,7 @@ fn value_str(v: Option<f64>) -> String {
 fn limit_str(c: &Check) -> String {
     format!(
         "{} {}",
-        if c.kind == Kind::Min { ">=" } else { "<=" },
+        if c.kind() == Kind::Min { ">=" } else { "<=" },
         report::sig(c.limit, 4)
     )
 }
@@ -216,10 +216,10 @@ fn rows(r: &Synthesis, cat: Option<&CatalogComparison>) -> Vec<[String; 5]> {
                     )
                 })
                 .unwrap_or_else(|| "-".into());
-            let name = if c.unit.is_empty() {
-                c.requirement.clone()
+            let name = if c.unit().is_empty() {
+                c.requirement.to_string()
             } else {
-                format!("{} [{}]", c.requirement, c.unit)
+                format!("{} [{}]", c.requirement, c.unit())
             };
             [
                 name,

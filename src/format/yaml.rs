@@ -443,7 +443,7 @@ const GYRO_KEYS: &[&str] = &[
 ];
 const LOOP_KEYS: &[&str] = &["K", "T1", "T2"];
 const COMPENSATOR_KEYS: &[&str] = &["num", "den"];
-use crate::spec::REQUIREMENT_KEYS;
+use crate::spec::requirement_keys;
 const SEARCH_KEYS: &[&str] = &["K", "T1", "T2"];
 const OBJECTIVES: &[&str] = &["min_cross_error", "max_phase_margin", "min_gain"];
 const COMPENSATOR_SPEC_KEYS: &[&str] = &[
@@ -736,7 +736,7 @@ fn coefficients(ctx: &Ctx, v: &Value, path: &[String]) -> R<Vec<f64>> {
 }
 
 fn requirements(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Requirements> {
-    let t = ctx.table(v, path, REQUIREMENT_KEYS, &[])?;
+    let t = ctx.table(v, path, &requirement_keys(), &[])?;
     let opt = |key: &str, rule: Rule| -> R<Option<f64>> {
         match t.get(key) {
             Some(x) => Ok(Some(ctx.number(x, &t.path_of(key), rule)?)),
@@ -2087,16 +2087,17 @@ fn sweep_gyros(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<(Vec<Gyro>, Vec<Str
     Ok((gyros, labels))
 }
 
-/// The requirement axes: (key, values; None = no requirement), in REQUIREMENT_KEYS order,
+/// The requirement axes: (key, values; None = no requirement), in `requirement_keys()` order,
 /// each value checked alone by the spec's rules.
 fn sweep_requirement_axes(
     ctx: &Ctx,
     v: &Value,
     path: Vec<String>,
 ) -> R<Vec<(String, Vec<Option<Value>>)>> {
-    let t = ctx.table(v, path.clone(), REQUIREMENT_KEYS, &[])?;
+    let keys = requirement_keys();
+    let t = ctx.table(v, path.clone(), &keys, &[])?;
     let mut axes = Vec::new();
-    for key in REQUIREMENT_KEYS {
+    for key in &keys {
         let Some(x) = t.get(key) else { continue };
         let p = t.path_of(key);
         let vals = sweep_values(ctx, x, &p, *key == "cross_error_band_hz")?;

@@ -204,10 +204,10 @@ pub fn checks_json(checks: &[Check]) -> Value {
             .map(|c| {
                 json!({
                     "requirement": c.requirement,
-                    "kind": c.kind.as_str(),
+                    "kind": c.kind().as_str(),
                     "limit": num(c.limit),
                     "value": opt(c.value),
-                    "unit": c.unit,
+                    "unit": c.unit(),
                     "met": c.met,
                     "note": c.note,
                 })
@@ -554,10 +554,10 @@ pub fn verify_text(design: &DesignFile, m: &Metrics, checks: &[Check]) -> String
             o,
             "  {:<18} {:>4} {:>12} {:>12} {:<5} {:<6} {}",
             c.requirement,
-            c.kind.as_str(),
+            c.kind().as_str(),
             sig(c.limit, 5),
             value,
-            c.unit,
+            c.unit(),
             if c.met { "PASS" } else { "FAIL" },
             c.note
         );
@@ -1068,7 +1068,7 @@ fn value_or_none(v: Option<f64>) -> String {
 }
 
 fn kind_sign(c: &Check) -> &'static str {
-    match c.kind {
+    match c.kind() {
         checks::Kind::Min => ">=",
         checks::Kind::Max => "<=",
     }
@@ -1079,7 +1079,7 @@ fn kind_sign(c: &Check) -> &'static str {
 fn margin_to_limit(c: &Check) -> String {
     match c.value {
         Some(v) if v.is_finite() => {
-            let d = match c.kind {
+            let d = match c.kind() {
                 checks::Kind::Min => v - c.limit,
                 checks::Kind::Max => c.limit - v,
             };
@@ -1871,7 +1871,7 @@ pub fn design_report(
         .map(|c| {
             let mut r = vec![
                 format!("`{}`", c.requirement),
-                c.unit.clone(),
+                c.unit().to_string(),
                 format!("{} {}", kind_sign(c), sig(c.limit, 4)),
                 value_or_none(c.value),
                 margin_to_limit(c),
@@ -1928,7 +1928,7 @@ pub fn design_report(
                     s.requirement,
                     value_or_none(s.achieved),
                     sig(s.limit, 4),
-                    s.unit
+                    s.unit()
                 )
             } else {
                 match s.achieved.filter(|x| x.is_finite()) {
@@ -1937,16 +1937,16 @@ pub fn design_report(
                         s.requirement,
                         sig(a, 4),
                         sig(s.limit, 4),
-                        s.unit,
+                        s.unit(),
                         sig(s.shortfall, 3),
-                        s.unit
+                        s.unit()
                     ),
                     _ => format!(
                         "`{}` is not met: the metric has no finite value for this loop \
                          (limit {} {})",
                         s.requirement,
                         sig(s.limit, 4),
-                        s.unit
+                        s.unit()
                     ),
                 }
             });
@@ -1961,7 +1961,10 @@ pub fn design_report(
                 ));
             }
         }
-        if v.chk.iter().any(|c| c.requirement == "stable" && !c.met) {
+        if v.chk
+            .iter()
+            .any(|c| c.requirement == crate::spec::Requirement::Stable && !c.met)
+        {
             items.push(
                 "the loop is unstable: the frequency-domain figures describe no steady \
                  state and the step response diverges"
@@ -2373,7 +2376,7 @@ pub fn compare(a: &DesignFile, b: &DesignFile, names: [&str; 2]) -> Result<Compa
                     (cell(o), cell(Some(c)))
                 };
                 vec![
-                    format!("`{}` [{}]", c.requirement, c.unit),
+                    format!("`{}` [{}]", c.requirement, c.unit()),
                     format!("{} {}", kind_sign(c), sig(c.limit, 4)),
                     ca,
                     cb,

@@ -85,7 +85,7 @@ pub fn index_markdown(spec_files: &[PathBuf], results: &Path) -> Result<String, 
         for c in &chk {
             let lim = format!(
                 "{} {}",
-                if c.kind == Kind::Min { "≥" } else { "≤" },
+                if c.kind() == Kind::Min { "≥" } else { "≤" },
                 report::sig(c.limit, 4)
             );
             let catc = cat
@@ -94,7 +94,7 @@ pub fn index_markdown(spec_files: &[PathBuf], results: &Path) -> Result<String, 
             details += &format!(
                 "| {} [{}] | {} | {} | {} |\n",
                 c.requirement,
-                c.unit,
+                c.unit(),
                 lim,
                 value(Some(c)),
                 value(catc)

@@ -1,7 +1,10 @@
 //! What users write: synthesis specs and design files, as validated domain values.
 //! Parsing (YAML) lives in `crate::format::yaml` only; this module has no serde_yaml in it.
 
+pub mod requirement;
 pub mod sweep;
+
+pub use requirement::{requirement_keys, Kind, Requirement};
 
 use crate::model::{Compensator, Gyro, LoopParams};
 
@@ -29,17 +32,20 @@ pub struct Requirements {
 
 pub const DEFAULT_CROSS_ERROR_AT_HZ: f64 = 20.0;
 
-/// The requirement keys of specs and design files, in the order files and tables list them.
-pub const REQUIREMENT_KEYS: &[&str] = &[
-    "bandwidth_hz",
-    "gain_margin_db",
-    "phase_margin_deg",
-    "cross_error_pct",
-    "cross_error_at_hz",
-    "cross_error_band_hz",
-    "peak_db",
-    "overshoot_pct",
-];
+impl Requirements {
+    /// The limit this spec states for `r` (None: not required; `Stable` is always 0).
+    pub fn limit(&self, r: Requirement) -> Option<f64> {
+        match r {
+            Requirement::Stable => Some(0.0),
+            Requirement::BandwidthHz => self.bandwidth_hz,
+            Requirement::GainMarginDb => self.gain_margin_db,
+            Requirement::PhaseMarginDeg => self.phase_margin_deg,
+            Requirement::CrossErrorPct => self.cross_error_pct,
+            Requirement::PeakDb => self.peak_db,
+            Requirement::OvershootPct => self.overshoot_pct,
+        }
+    }
+}
 
 impl Default for Requirements {
     /// No requirement; the cross-error frequency at its default, 20 Hz.

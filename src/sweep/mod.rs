@@ -241,7 +241,7 @@ pub fn result_record(item: &Item, r: &Synthesis) -> Value {
     let cross_req = r
         .checks
         .iter()
-        .find(|c| c.requirement == "cross_error_pct")
+        .find(|c| c.requirement == crate::spec::Requirement::CrossErrorPct)
         .and_then(|c| c.value)
         .unwrap_or_else(|| checks::cross_error_at(&rs, comp, m, at));
     let loop20 = m
@@ -1051,9 +1051,6 @@ impl Row {
     }
 }
 
-/// One summary column per requirement key.
-const REQ_COLUMNS: &[&str] = crate::spec::REQUIREMENT_KEYS;
-
 fn csv_field(s: &str) -> String {
     if s.contains([',', '"', '\n']) {
         format!("\"{}\"", s.replace('"', "\"\""))
@@ -1082,7 +1079,11 @@ fn summary_csv(rows: &[Row]) -> String {
         .iter()
         .map(|s| s.to_string())
         .collect();
-    head.extend(REQ_COLUMNS.iter().map(|k| format!("req_{k}")));
+    head.extend(
+        crate::spec::requirement_keys()
+            .iter()
+            .map(|k| format!("req_{k}")),
+    );
     head.extend(
         [
             "search_K",
@@ -1119,8 +1120,8 @@ fn summary_csv(rows: &[Row]) -> String {
             r.compensator.clone(),
             cell(inp.get("objective")),
         ];
-        for k in REQ_COLUMNS {
-            f.push(cell(inp["requirements"].get(*k)));
+        for k in crate::spec::requirement_keys() {
+            f.push(cell(inp["requirements"].get(k)));
         }
         for k in ["K", "T1", "T2"] {
             f.push(cell(inp["search"].get(k)));

@@ -21,7 +21,7 @@
 pub mod compensator;
 
 use crate::model::{Gyro, LoopParams, RateSensor};
-use crate::spec::{cross_report_freqs, Objective, Requirements, Spec};
+use crate::spec::{cross_report_freqs, Objective, Requirement, Requirements, Spec};
 use crate::util::poly::Poly;
 use crate::verify;
 use crate::verify::checks::{self, Check};
@@ -689,14 +689,14 @@ pub fn synthesize(spec: &Spec) -> Synthesis {
         // The grid missed a violation: tighten the violated limits by the miss, densify.
         rec.grid_refinements += 1;
         for c in result.checks.iter().filter(|c| !c.met) {
-            let idx = match c.requirement.as_str() {
-                "gain_margin_db" => 0,
-                "phase_margin_deg" => 1,
-                "bandwidth_hz" => 2,
-                "peak_db" => 3,
-                "cross_error_pct" => 4,
-                "overshoot_pct" => 5,
-                _ => continue,
+            let idx = match c.requirement {
+                Requirement::GainMarginDb => 0,
+                Requirement::PhaseMarginDeg => 1,
+                Requirement::BandwidthHz => 2,
+                Requirement::PeakDb => 3,
+                Requirement::CrossErrorPct => 4,
+                Requirement::OvershootPct => 5,
+                Requirement::Stable => continue,
             };
             let miss = c.value.map(|v| (v - c.limit).abs()).unwrap_or(0.0);
             let rel = if matches!(idx, 2 | 4) {

@@ -18,37 +18,19 @@
 
 use crate::model::{Compensator, RateSensor};
 use crate::spec::Requirements;
+pub use crate::spec::{Kind, Requirement};
 use crate::verify::{self, Metrics};
-
-/// Whether a requirement is a lower (`Min`) or an upper (`Max`) bound.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Kind {
-    Min,
-    Max,
-}
-
-impl Kind {
-    pub fn as_str(&self) -> &'static str {
-        match self {
-            Kind::Min => "min",
-            Kind::Max => "max",
-        }
-    }
-}
 
 /// One requirement compared with its metric.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Check {
-    /// Requirement key as in the spec (`bandwidth_hz`, ...), or `stable`.
-    pub requirement: String,
-    pub kind: Kind,
+    /// The requirement (`Stable` for the implicit stability check).
+    pub requirement: Requirement,
     pub limit: f64,
     /// The metric; None where it does not exist (no crossover: infinite margin; no
     /// bandwidth found).
     pub value: Option<f64>,
     pub met: bool,
-    pub unit: String,
     /// How the value was obtained where that is not obvious (frequency, band, "above range").
     pub note: String,
 }
@@ -108,12 +90,10 @@ pub fn check(
         Some(max_re)
     };
     out.push(Check {
-        requirement: "stable".into(),
-        kind: Kind::Max,
+        requirement: Requirement::Stable,
         limit: 0.0,
         value: max_re,
         met: m.stable,
-        unit: "1/s".into(),
         note: "max real part of the closed-loop poles; stable if < 0".into(),
     });
     let outs = m.outputs();
@@ -137,12 +117,10 @@ pub fn check(
             format!("-3 dB of the main channel ({which})")
         };
         out.push(Check {
-            requirement: "bandwidth_hz".into(),
-            kind: Kind::Min,
+            requirement: Requirement::BandwidthHz,
             limit,
             value,
             met,
-            unit: "Hz".into(),
             note,
         });
     }
@@ -163,12 +141,10 @@ pub fn check(
             ),
         };
         out.push(Check {
-            requirement: "gain_margin_db".into(),
-            kind: Kind::Min,
+            requirement: Requirement::GainMarginDb,
             limit,
             value: lat.gain_margin_db,
             met,
-            unit: "dB".into(),
             note,
         });
     }
@@ -188,12 +164,10 @@ pub fn check(
             ),
         };
         out.push(Check {
-            requirement: "phase_margin_deg".into(),
-            kind: Kind::Min,
+            requirement: Requirement::PhaseMarginDeg,
             limit,
             value: lat.phase_margin_deg,
             met,
-            unit: "deg".into(),
             note,
         });
     }
@@ -217,40 +191,53 @@ pub fn check(
             ),
         };
         out.push(Check {
-            requirement: "cross_error_pct".into(),
-            kind: Kind::Max,
+            requirement: Requirement::CrossErrorPct,
             limit,
             value: Some(value),
             met: value.is_finite() && value <= limit,
-            unit: "%".into(),
             note,
         });
     }
     if let Some(limit) = req.peak_db {
         let v = outs.peak_db;
         out.push(Check {
-            requirement: "peak_db".into(),
-            kind: Kind::Max,
+            requirement: Requirement::PeakDb,
             limit,
             value: Some(v),
             met: v.is_finite() && v <= limit,
-            unit: "dB".into(),
             note: format!("max |main| ({which}), at {} Hz", sig(outs.peak_hz)),
         });
     }
     if let Some(limit) = req.overshoot_pct {
         let v = outs.step.overshoot_pct;
         out.push(Check {
-            requirement: "overshoot_pct".into(),
-            kind: Kind::Max,
+            requirement: Requirement::OvershootPct,
             limit,
             value: Some(v),
             met: m.stable && v.is_finite() && v <= limit,
-            unit: "%".into(),
             note: format!("main-channel unit step ({which})"),
         });
     }
     out
+}
+
+impl Check {
+    /// Lower or upper bound (from the requirement).
+    pub fn kind(&self) -> Kind {
+        self.requirement.kind()
+    }
+
+    /// Unit of the limit and value (from the requirement).
+    pub fn unit(&self) -> &'static str {
+        self.requirement.unit()
+    }
+}
+
+impl Shortfall {
+    /// Unit of the limit, value and shortfall (from the requirement).
+    pub fn unit(&self) -> &'static str {
+        self.requirement.unit()
+    }
 }
 
 /// True if every check is met.
@@ -267,13 +254,12 @@ fn sig(x: f64) -> String {
 /// its unit): what the report's infeasibility section lists.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Shortfall {
-    pub requirement: String,
+    pub requirement: Requirement,
     pub limit: f64,
     pub achieved: Option<f64>,
     /// How far the achieved value is on the wrong side of the limit (0 when met), in the
     /// requirement's unit.
     pub shortfall: f64,
-    pub unit: String,
     pub met: bool,
     pub binding: bool,
 }
@@ -281,9 +267,9 @@ pub struct Shortfall {
 pub fn shortfalls(checks: &[Check]) -> Vec<Shortfall> {
     checks
         .iter()
-        .filter(|c| c.requirement != "stable" || !c.met)
+        .filter(|c| c.requirement != Requirement::Stable || !c.met)
         .map(|c| {
-            let gap = match (c.value, c.kind) {
+            let gap = match (c.value, c.kind()) {
                 (Some(v), Kind::Min) => v - c.limit,
                 (Some(v), Kind::Max) => c.limit - v,
                 (None, _) => {
@@ -296,11 +282,10 @@ pub fn shortfalls(checks: &[Check]) -> Vec<Shortfall> {
             };
             let tol = (0.005 * c.limit.abs()).max(0.05);
             Shortfall {
-                requirement: c.requirement.clone(),
+                requirement: c.requirement,
                 limit: c.limit,
                 achieved: c.value,
                 shortfall: (-gap).max(0.0),
-                unit: c.unit.clone(),
                 met: c.met,
                 binding: !c.met || gap.abs() <= tol,
             }
@@ -329,7 +314,7 @@ mod tests {
         };
         let c = check(&req, &rs, None, &m);
         assert_eq!(c.len(), 1);
-        assert_eq!(c[0].requirement, "stable");
+        assert_eq!(c[0].requirement, Requirement::Stable);
         assert!(c[0].met);
         let req = Requirements {
             bandwidth_hz: Some(1.0),

@@ -68,7 +68,7 @@ pub fn box_worst(
                         let worse = match (w.value, x.value) {
                             (_, None) => !x.met,
                             (None, Some(_)) => w.met,
-                            (Some(a), Some(b)) => match w.kind {
+                            (Some(a), Some(b)) => match w.kind() {
                                 Kind::Min => b < a,
                                 Kind::Max => b > a,
                             },

@@ -1,0 +1,160 @@
+//! The closed set of requirements a spec can state, with what every layer needs to know of
+//! each: its key in files, its unit, and whether it is a lower or an upper bound. Parsing,
+//! checks, synthesis constraints, report rows and sweep columns all iterate this enum, so
+//! a new requirement is a new variant here (plus its check in `verify::checks`).
+
+use serde::Serialize;
+
+/// Whether a requirement is a lower (`Min`) or an upper (`Max`) bound.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Kind {
+    Min,
+    Max,
+}
+
+impl Kind {
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            Kind::Min => "min",
+            Kind::Max => "max",
+        }
+    }
+}
+
+/// One requirement. `Stable` is implicit (always checked, never written in a spec); the
+/// others are the keys of `requirements:` in specs, design files and sweep files.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Requirement {
+    /// Every closed-loop pole in the open left half-plane; value: max Re p, 1/s.
+    Stable,
+    /// Minimum -3 dB bandwidth of the main channel, Hz.
+    BandwidthHz,
+    /// Minimum loop-at-a-time gain margin, dB.
+    GainMarginDb,
+    /// Minimum loop-at-a-time phase margin, degrees.
+    PhaseMarginDeg,
+    /// Maximum cross-channel error, percent of the input rate (at a frequency or over a band).
+    CrossErrorPct,
+    /// Maximum main-channel peak, dB.
+    PeakDb,
+    /// Maximum overshoot of the main-channel step response, percent.
+    OvershootPct,
+}
+
+/// Spec keys that qualify a requirement rather than bound a metric: where the cross error
+/// is taken (`cross_error_at_hz`, `cross_error_band_hz`). Listed after `cross_error_pct`.
+pub const CROSS_ERROR_PARAMETER_KEYS: [&str; 2] = ["cross_error_at_hz", "cross_error_band_hz"];
+
+impl Requirement {
+    /// The requirements a spec can state, in the order files and tables list them.
+    pub const STATED: [Requirement; 6] = [
+        Requirement::BandwidthHz,
+        Requirement::GainMarginDb,
+        Requirement::PhaseMarginDeg,
+        Requirement::CrossErrorPct,
+        Requirement::PeakDb,
+        Requirement::OvershootPct,
+    ];
+
+    /// Key in specs, design files, sweep files, JSON and reports.
+    pub fn key(self) -> &'static str {
+        match self {
+            Requirement::Stable => "stable",
+            Requirement::BandwidthHz => "bandwidth_hz",
+            Requirement::GainMarginDb => "gain_margin_db",
+            Requirement::PhaseMarginDeg => "phase_margin_deg",
+            Requirement::CrossErrorPct => "cross_error_pct",
+            Requirement::PeakDb => "peak_db",
+            Requirement::OvershootPct => "overshoot_pct",
+        }
+    }
+
+    /// Same as [`Requirement::key`].
+    pub fn as_str(self) -> &'static str {
+        self.key()
+    }
+
+    /// Unit of the limit and of the metric, as reports print it.
+    pub fn unit(self) -> &'static str {
+        match self {
+            Requirement::Stable => "1/s",
+            Requirement::BandwidthHz => "Hz",
+            Requirement::GainMarginDb | Requirement::PeakDb => "dB",
+            Requirement::PhaseMarginDeg => "deg",
+            Requirement::CrossErrorPct | Requirement::OvershootPct => "%",
+        }
+    }
+
+    /// Lower or upper bound.
+    pub fn kind(self) -> Kind {
+        match self {
+            Requirement::BandwidthHz | Requirement::GainMarginDb | Requirement::PhaseMarginDeg => {
+                Kind::Min
+            }
+            Requirement::Stable
+            | Requirement::CrossErrorPct
+            | Requirement::PeakDb
+            | Requirement::OvershootPct => Kind::Max,
+        }
+    }
+
+    /// The requirement of a spec key, if the key names one.
+    pub fn from_key(key: &str) -> Option<Requirement> {
+        std::iter::once(Requirement::Stable)
+            .chain(Requirement::STATED)
+            .find(|r| r.key() == key)
+    }
+}
+
+impl std::fmt::Display for Requirement {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.pad(self.key())
+    }
+}
+
+/// Every key of a `requirements:` mapping, in file order: the stated requirements with the
+/// cross-error parameters after `cross_error_pct`.
+pub fn requirement_keys() -> Vec<&'static str> {
+    let mut v = Vec::new();
+    for r in Requirement::STATED {
+        v.push(r.key());
+        if r == Requirement::CrossErrorPct {
+            v.extend(CROSS_ERROR_PARAMETER_KEYS);
+        }
+    }
+    v
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn keys_round_trip_and_serialize_as_keys() {
+        for r in std::iter::once(Requirement::Stable).chain(Requirement::STATED) {
+            assert_eq!(Requirement::from_key(r.key()), Some(r));
+            assert_eq!(serde_json::to_value(r).unwrap(), r.key());
+            assert_eq!(r.to_string(), r.key());
+        }
+        assert_eq!(Requirement::from_key("cross_error_at_hz"), None);
+    }
+
+    #[test]
+    fn file_order_of_keys() {
+        assert_eq!(
+            requirement_keys(),
+            [
+                "bandwidth_hz",
+                "gain_margin_db",
+                "phase_margin_deg",
+                "cross_error_pct",
+                "cross_error_at_hz",
+                "cross_error_band_hz",
+                "peak_db",
+                "overshoot_pct",
+            ]
+        );
+    }
+}
