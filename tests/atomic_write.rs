@@ -1,7 +1,7 @@
 //! Output is written atomically (issue 7): a run killed while writing leaves the earlier
 //! files intact, and `io::write_atomic` leaves no temporary file when it fails.
 
-use dtg_synth::util::io::write_atomic;
+use dtg_synth::util::io::{write_atomic, TEMP_PREFIX};
 use std::collections::BTreeMap;
 use std::fs;
 use std::path::Path;
@@ -157,11 +157,9 @@ fn killed_runs_leave_old_or_new_complete_files() {
         for n in names_in(&out) {
             if !new_files.contains_key(&n) {
                 assert!(
-                    n.starts_with('.')
-                        && n.contains(".tmp.")
-                        && new_files
-                            .keys()
-                            .any(|f| n.starts_with(&format!(".{f}.tmp."))),
+                    new_files
+                        .keys()
+                        .any(|f| n.starts_with(&format!("{TEMP_PREFIX}{f}."))),
                     "run {i}: unexpected file {n:?}"
                 );
                 saw_tmp += 1;
@@ -211,7 +209,11 @@ fn replacing_keeps_exactly_one_complete_file() {
         assert_eq!(names_in(dir.path()), ["report.md"]);
     }
     // A stale temporary file of a killed run does not stop the next write.
-    fs::write(dir.path().join(".report.md.tmp.1.0"), "partial").unwrap();
+    fs::write(
+        dir.path().join(format!("{TEMP_PREFIX}report.md.1.0.0")),
+        "partial",
+    )
+    .unwrap();
     write_atomic(&p, b"after a kill\n").unwrap();
     assert_eq!(fs::read_to_string(&p).unwrap(), "after a kill\n");
 }

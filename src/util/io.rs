@@ -9,9 +9,42 @@ use std::sync::atomic::{AtomicU64, Ordering};
 
 static COUNTER: AtomicU64 = AtomicU64::new(0);
 
+/// Prefix of every temporary file this tool creates: `<prefix><file name>.<pid>.<random>`.
+/// Cleaning up after a killed run removes only names with this prefix.
+pub const TEMP_PREFIX: &str = ".dtg-synth-tmp.";
+
+/// A hard-to-guess suffix: the process id, a per-process counter and a hash of the clock,
+/// so another user cannot plant a file (or a link) at the name before it is created.
+fn temp_suffix() -> String {
+    use std::hash::{BuildHasher, Hasher};
+    let n = COUNTER.fetch_add(1, Ordering::Relaxed);
+    let mut h = std::collections::hash_map::RandomState::new().build_hasher();
+    h.write_u64(n);
+    if let Ok(t) = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH) {
+        h.write_u128(t.as_nanos());
+    }
+    format!("{}.{}.{:016x}", std::process::id(), n, h.finish())
+}
+
+/// Create a new file for writing, never opening an existing one: `create_new` (O_CREAT |
+/// O_EXCL) fails on any existing path, a symbolic link included, so nothing is followed.
+/// Mode 0644 before the umask.
+pub fn create_exclusive(path: &Path) -> std::io::Result<File> {
+    let mut o = fs::OpenOptions::new();
+    o.write(true).create_new(true);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::OpenOptionsExt;
+        o.mode(0o644);
+    }
+    o.open(path)
+}
+
 /// Write `bytes` to `path` atomically (temp file in the same directory, fsync, rename).
-/// The parent directory must exist. On any error the temporary file is removed and the
-/// target is left untouched.
+/// The parent directory must exist. The temporary file is created exclusively with an
+/// unpredictable name ([`create_exclusive`]); the rename replaces `path` itself, never the
+/// target of a link at `path`. On any error the temporary file is removed and the target
+/// is left untouched.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     let file_name = path.file_name().ok_or_else(|| {
         std::io::Error::new(
@@ -23,18 +56,15 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
         Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
         _ => PathBuf::from("."),
     };
-    let n = COUNTER.fetch_add(1, Ordering::Relaxed);
     let tmp = dir.join(format!(
-        ".{}.tmp.{}.{}",
+        "{TEMP_PREFIX}{}.{}",
         file_name.to_string_lossy(),
-        std::process::id(),
-        n
+        temp_suffix()
     ));
+    let mut f = create_exclusive(&tmp)?;
     let result = (|| {
-        let mut f = File::create(&tmp)?;
         f.write_all(bytes)?;
         f.sync_all()?;
-        drop(f);
         fs::rename(&tmp, path)?;
         // Make the rename itself durable (best effort: not every platform can open a
         // directory for syncing).
@@ -43,6 +73,7 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
         }
         Ok(())
     })();
+    drop(f);
     if result.is_err() {
         let _ = fs::remove_file(&tmp);
     }
@@ -62,6 +93,33 @@ mod tests {
         assert_eq!(fs::read_to_string(&p).unwrap(), "two");
         let names: Vec<_> = fs::read_dir(dir.path()).unwrap().collect();
         assert_eq!(names.len(), 1, "no temporary files left behind");
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_link_is_never_followed() {
+        let dir = tempfile::tempdir().unwrap();
+        let victim = dir.path().join("victim");
+        fs::write(&victim, "keep").unwrap();
+        // a link planted where a temp file would go is refused, not opened
+        let planted = dir.path().join("planted");
+        std::os::unix::fs::symlink(&victim, &planted).unwrap();
+        let e = create_exclusive(&planted).unwrap_err();
+        assert_eq!(e.kind(), std::io::ErrorKind::AlreadyExists);
+        // a link at the target itself is replaced, its target untouched
+        let out = dir.path().join("out.txt");
+        std::os::unix::fs::symlink(&victim, &out).unwrap();
+        write_atomic(&out, b"new").unwrap();
+        assert_eq!(fs::read_to_string(&victim).unwrap(), "keep");
+        assert_eq!(fs::read_to_string(&out).unwrap(), "new");
+        assert!(!fs::symlink_metadata(&out).unwrap().file_type().is_symlink());
+    }
+
+    #[test]
+    fn temp_names_are_unpredictable() {
+        let (a, b) = (temp_suffix(), temp_suffix());
+        assert_ne!(a, b);
+        assert!(a.starts_with(&format!("{}.", std::process::id())));
     }
 
     #[test]
