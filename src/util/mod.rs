@@ -4,3 +4,4 @@
 pub mod fmt;
 pub mod io;
 pub mod poly;
+pub mod roots;

@@ -1,0 +1,345 @@
+//! Step response of the main output: partial fractions over the closed-loop poles, and by
+//! exact-discretization simulation as the second, independent method.
+
+use super::poles::closed_loop_poles;
+use crate::model::{Compensator, RateSensor};
+use crate::util::poly::Poly;
+use crate::util::roots::{brent, golden_max};
+use num_complex::Complex64;
+use std::f64::consts::TAU;
+
+/// Step response of the main channel (input: a unit step of w_x).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct StepMetrics {
+    /// (max y - y_final)/y_final, percent (0 if no overshoot).
+    pub overshoot_pct: f64,
+    /// Time of the maximum, s.
+    pub peak_time_s: f64,
+    /// Last time |y - y_final| > 2 % y_final, s (None if not settled within the horizon).
+    pub settling_time_s: Option<f64>,
+    /// Final value y(∞) = main(0).
+    pub final_value: f64,
+}
+
+/// Step response of the main output by partial fractions over the closed-loop poles (and
+/// the compensator's), checked against y(0) = 0; a near-repeated pole that spoils the
+/// residues falls back to exact-discretization simulation (`simulate_step`).
+pub(crate) fn step_metrics(
+    rs: &RateSensor,
+    comp: Option<&Compensator>,
+    cl_roots: &[Complex64],
+) -> StepMetrics {
+    let (num, den, roots) = main_output_tf(rs, comp, cl_roots);
+    let dden = den.derivative();
+    // y(t) = y_final + Σ r_i e^{p_i t},  r_i = num(p_i) / (p_i den'(p_i)).
+    let final_value = num.ascending()[0] / den.ascending()[0];
+    let residues: Vec<Complex64> = roots
+        .iter()
+        .map(|&p| num.eval(p) / (p * dden.eval(p)))
+        .collect();
+    let y0 = final_value + residues.iter().sum::<Complex64>().re;
+    let sigma_min = roots.iter().map(|p| -p.re).fold(f64::INFINITY, f64::min);
+    if !(sigma_min > 0.0) || !final_value.is_finite() {
+        return StepMetrics {
+            overshoot_pct: f64::INFINITY,
+            peak_time_s: f64::NAN,
+            settling_time_s: None,
+            final_value,
+        };
+    }
+    if y0.abs() > 1e-6 * final_value.abs().max(1.0) {
+        return simulate_step(rs, comp);
+    }
+    step_from_modes(final_value, &roots, &residues)
+}
+
+/// Overshoot and 2 % settling time of a sum of modes y(t) = y_final + Σ r_i e^{p_i t}.
+///
+/// Sampled on a time grid whose step follows the fastest mode still visible (amplitude
+/// above 1e-7 of the final value: a fast, well-damped mode only sets the step while it
+/// lasts), over ten time constants of the slowest mode; the maximum is refined by golden
+/// section and the last exit from the 2 % band by Brent's method on the exact y(t).
+fn step_from_modes(final_value: f64, poles: &[Complex64], residues: &[Complex64]) -> StepMetrics {
+    let y = |t: f64| -> f64 {
+        final_value
+            + poles
+                .iter()
+                .zip(residues)
+                .map(|(p, r)| (r * (p * t).exp()).re)
+                .sum::<f64>()
+    };
+    let sigma_min = poles.iter().map(|p| -p.re).fold(f64::INFINITY, f64::min);
+    let t_end = 10.0 / sigma_min;
+    let floor = 1e-7 * final_value.abs().max(1e-300);
+    // Time each mode stays visible, and the step it needs (20 samples a period or a time
+    // constant, whichever is shorter).
+    let modes: Vec<(f64, f64)> = poles
+        .iter()
+        .zip(residues)
+        .map(|(p, r)| {
+            let visible = if r.norm() > floor {
+                (r.norm() / floor).ln() / (-p.re)
+            } else {
+                0.0
+            };
+            (visible, 1.0 / (20.0 * p.norm() / TAU).max(1e-300))
+        })
+        .collect();
+    let mut ts = vec![0.0];
+    let mut t = 0.0;
+    while t < t_end && ts.len() < 400_000 {
+        let dt = modes
+            .iter()
+            .filter(|m| m.0 > t)
+            .map(|m| m.1)
+            .fold(t_end / 2000.0, f64::min);
+        t = (t + dt).min(t_end);
+        ts.push(t);
+    }
+    // Samples by the recurrence z_i(t + dt) = z_i(t) e^{p_i dt} (one complex product a mode
+    // and step; e^{p_i dt} recomputed only where the step changes); y(t) itself, exact, is
+    // what the refinements below evaluate.
+    let mut z: Vec<Complex64> = residues.to_vec();
+    let mut step_factor: Vec<Complex64> = vec![Complex64::new(1.0, 0.0); poles.len()];
+    let mut last_dt = f64::NAN;
+    let mut ys: Vec<f64> = Vec::with_capacity(ts.len());
+    ys.push(final_value + z.iter().map(|v| v.re).sum::<f64>());
+    for w in ts.windows(2) {
+        let dt = w[1] - w[0];
+        if dt != last_dt {
+            for (f, p) in step_factor.iter_mut().zip(poles) {
+                *f = (p * dt).exp();
+            }
+            last_dt = dt;
+        }
+        let mut acc = final_value;
+        for (zi, f) in z.iter_mut().zip(&step_factor) {
+            *zi *= f;
+            acc += zi.re;
+        }
+        ys.push(acc);
+    }
+    let n = ts.len() - 1;
+    let (imax, _) =
+        ys.iter().enumerate().fold(
+            (0, f64::NEG_INFINITY),
+            |acc, (i, &v)| if v > acc.1 { (i, v) } else { acc },
+        );
+    let (tp, yp) = golden_max(&y, ts[imax.saturating_sub(1)], ts[(imax + 1).min(n)]);
+    let (tp, yp) = if yp >= ys[imax] {
+        (tp, yp)
+    } else {
+        (ts[imax], ys[imax])
+    };
+    let overshoot_pct = ((yp - final_value) / final_value * 100.0).max(0.0);
+    let band = 0.02 * final_value.abs();
+    let dev = |t: f64| (y(t) - final_value).abs();
+    let last_out = (0..=n).rev().find(|&i| (ys[i] - final_value).abs() > band);
+    // A short, shallow exit from the band can fall between samples: refine every later
+    // local maximum of the deviation that comes near the band.
+    let start = last_out.map(|i| i + 1).unwrap_or(1);
+    for i in (start.max(1)..n).rev() {
+        let (d0, d1, d2) = (
+            (ys[i - 1] - final_value).abs(),
+            (ys[i] - final_value).abs(),
+            (ys[i + 1] - final_value).abs(),
+        );
+        if d1 >= d0 && d1 >= d2 && d1 > 0.8 * band {
+            let (tm, dm) = golden_max(&dev, ts[i - 1], ts[i + 1]);
+            if dm > band {
+                // The exit is after the refined maximum, before the next sample.
+                let g = |t: f64| dev(t) - band;
+                let exit = if tm < ts[i] && g(ts[i]) > 0.0 {
+                    ts[i]
+                } else {
+                    tm
+                };
+                return StepMetrics {
+                    overshoot_pct,
+                    peak_time_s: tp,
+                    settling_time_s: Some(brent(&g, exit, ts[i + 1])),
+                    final_value,
+                };
+            }
+        }
+    }
+    let settling_time_s = match last_out {
+        None => Some(0.0),
+        Some(i) if i == n => None,
+        Some(i) => {
+            let g = |t: f64| dev(t) - band;
+            Some(brent(&g, ts[i], ts[i + 1]))
+        }
+    };
+    StepMetrics {
+        overshoot_pct,
+        peak_time_s: tp,
+        settling_time_s,
+        final_value,
+    }
+}
+
+/// Overshoot and settling of uniformly sampled data (the simulation), linear interpolation
+/// between samples.
+fn step_from_uniform_samples(dt: f64, ys: &[f64], final_value: f64) -> StepMetrics {
+    let n = ys.len() - 1;
+    let (imax, ymax) =
+        ys.iter().enumerate().fold(
+            (0, f64::NEG_INFINITY),
+            |acc, (i, &v)| if v > acc.1 { (i, v) } else { acc },
+        );
+    // Parabola through the three samples around the maximum.
+    let (tp, yp) = if imax > 0 && imax < n {
+        let (a, b, c) = (ys[imax - 1], ys[imax], ys[imax + 1]);
+        let den = a - 2.0 * b + c;
+        let off = if den != 0.0 { 0.5 * (a - c) / den } else { 0.0 };
+        ((imax as f64 + off) * dt, b - 0.25 * (a - c) * off)
+    } else {
+        (imax as f64 * dt, ymax)
+    };
+    let band = 0.02 * final_value.abs();
+    let settling_time_s = match (0..=n).rev().find(|&i| (ys[i] - final_value).abs() > band) {
+        None => Some(0.0),
+        Some(i) if i == n => None,
+        Some(i) => {
+            let (e0, e1) = (
+                (ys[i] - final_value).abs() - band,
+                (ys[i + 1] - final_value).abs() - band,
+            );
+            Some((i as f64 + e0 / (e0 - e1)) * dt)
+        }
+    };
+    StepMetrics {
+        overshoot_pct: ((yp - final_value) / final_value * 100.0).max(0.0),
+        peak_time_s: tp,
+        settling_time_s,
+        final_value,
+    }
+}
+
+/// The main output as one rational function num/den with den's roots: H·char for the loop
+/// alone; (N_main·D_C + N_C·N_cross)/(H·char·D_C) with a compensator.
+fn main_output_tf(
+    rs: &RateSensor,
+    comp: Option<&Compensator>,
+    cl_roots: &[Complex64],
+) -> (Poly, Poly, Vec<Complex64>) {
+    let (nm, den) = rs.main_tf();
+    match comp {
+        None => (nm, den, cl_roots.to_vec()),
+        Some(c) => {
+            let (nc, _) = rs.cross_tf();
+            let cn = Poly::from_descending(&c.num);
+            let cd = Poly::from_descending(&c.den);
+            let mut roots = cl_roots.to_vec();
+            roots.extend(cd.roots());
+            (nm.mul(&cd).add(&cn.mul(&nc)), den.mul(&cd), roots)
+        }
+    }
+}
+
+/// Step response by direct simulation of eq. (1) in state space (states: absolute rotor
+/// rates p = α' + w_x, q = β' + w_y, angles α, β, and per channel the integrator and two
+/// lags of Q), discretized exactly with the matrix exponential (nalgebra). A second,
+/// independent method for the step response; used where partial fractions are unreliable.
+pub fn simulate_step(rs: &RateSensor, comp: Option<&Compensator>) -> StepMetrics {
+    let (t, y) = simulate_step_samples(rs, comp, None);
+    step_from_uniform_samples(t[1] - t[0], &y, 1.0)
+}
+
+/// Samples (t, y) of the main-output step response by exact-discretization simulation.
+/// `horizon_s` defaults to 10 time constants of the slowest closed-loop pole.
+pub fn simulate_step_samples(
+    rs: &RateSensor,
+    comp: Option<&Compensator>,
+    horizon_s: Option<f64>,
+) -> (Vec<f64>, Vec<f64>) {
+    use nalgebra::DMatrix;
+    let (a, h) = (rs.gyro.a, rs.gyro.h);
+    let (k, t1, t2) = (rs.lp.k, rs.lp.t1, rs.lp.t2);
+    // Controller realization of Q = K (T1 s + 1)/(T1 s) · 1/(T2 s + 1)^2 per channel:
+    // i' = e; v = K e + (K/T1) i; T2 l' = v - l; T2 u' = l - u.
+    // State order: 0 p, 1 q, 2 α, 3 β, 4 iα, 5 lα, 6 uα, 7 iβ, 8 lβ, 9 uβ, then the
+    // compensator's states (controllable form, driven by the loop's outputs).
+    let cdeg = comp
+        .map(|c| Poly::from_descending(&c.den).degree())
+        .unwrap_or(0);
+    let n = 10 + 2 * cdeg;
+    let mut f = DMatrix::<f64>::zeros(n + 1, n + 1); // last column: input w_x (constant 1)
+                                                     // A p' = -H q - uβ;  A q' = H p + uα
+    f[(0, 1)] = -h / a;
+    f[(0, 9)] = -1.0 / a;
+    f[(1, 0)] = h / a;
+    f[(1, 6)] = 1.0 / a;
+    // α' = p - w_x; β' = q - w_y (w_y = 0)
+    f[(2, 0)] = 1.0;
+    f[(2, n)] = -1.0;
+    f[(3, 1)] = 1.0;
+    for (e, base) in [(2usize, 4usize), (3, 7)] {
+        f[(base, e)] = 1.0;
+        // l' = (K e + K/T1 i - l)/T2
+        f[(base + 1, e)] = k / t2;
+        f[(base + 1, base)] = k / (t1 * t2);
+        f[(base + 1, base + 1)] = -1.0 / t2;
+        f[(base + 2, base + 1)] = 1.0 / t2;
+        f[(base + 2, base + 2)] = -1.0 / t2;
+    }
+    // Outputs: main x = -uα/H, cross y = -uβ/H.
+    let out_main = |x: &nalgebra::DVector<f64>| -x[6] / h;
+    let out_cross = |x: &nalgebra::DVector<f64>| -x[9] / h;
+    // Compensator C = num/den in controllable canonical form, one copy on y (for x_c).
+    let mut c_out: Option<(Vec<f64>, f64)> = None;
+    if let Some(c) = comp {
+        let den = Poly::from_descending(&c.den);
+        let num = Poly::from_descending(&c.num);
+        let d = den.ascending();
+        let lead = d[cdeg];
+        let nasc: Vec<f64> = (0..=cdeg)
+            .map(|i| num.ascending().get(i).copied().unwrap_or(0.0) / lead)
+            .collect();
+        let dn: Vec<f64> = d.iter().map(|x| x / lead).collect();
+        if cdeg > 0 {
+            let s0 = 10;
+            for i in 0..cdeg - 1 {
+                f[(s0 + i, s0 + i + 1)] = 1.0;
+            }
+            for i in 0..cdeg {
+                f[(s0 + cdeg - 1, s0 + i)] = -dn[i];
+            }
+            // input: cross output y = -uβ/H into the last state
+            f[(s0 + cdeg - 1, 9)] = -1.0 / h;
+        }
+        // y_C = Σ (b_i - b_n a_i) x_i + b_n u
+        let cvec: Vec<f64> = (0..cdeg).map(|i| nasc[i] - nasc[cdeg] * dn[i]).collect();
+        c_out = Some((cvec, nasc[cdeg]));
+    }
+    let poles = closed_loop_poles(rs);
+    let sigma_min = poles.iter().map(|p| -p.re).fold(f64::INFINITY, f64::min);
+    let w_max = poles.iter().map(|p| p.freq_hz * TAU).fold(0.0, f64::max);
+    // 40 samples a period of the fastest pole; when ten time constants of the slowest pole
+    // would need more than 2·10⁶ steps (a nearly undamped mode), the horizon is cut
+    // rather than the step widened, and the step metrics say "not settled".
+    let t_end = horizon_s.unwrap_or(10.0 / sigma_min.max(1e-9));
+    let dt_max = TAU / (40.0 * w_max.max(1e-300));
+    let steps = ((t_end / dt_max).ceil() as usize).clamp(2000, 2_000_000);
+    let dt = (t_end / steps as f64).min(dt_max);
+    let phi = (&f * dt).exp();
+    let mut x = nalgebra::DVector::<f64>::zeros(n + 1);
+    x[n] = 1.0;
+    let mut t = Vec::with_capacity(steps + 1);
+    let mut y = Vec::with_capacity(steps + 1);
+    for i in 0..=steps {
+        let mut v = out_main(&x);
+        if let Some((cv, d)) = &c_out {
+            let mut cy = d * out_cross(&x);
+            for (j, cj) in cv.iter().enumerate() {
+                cy += cj * x[10 + j];
+            }
+            v += cy;
+        }
+        t.push(i as f64 * dt);
+        y.push(v);
+        x = &phi * &x;
+    }
+    (t, y)
+}
