@@ -15,6 +15,9 @@
 //! - `peak_db` (max), `overshoot_pct` (max): main-channel peak and step overshoot.
 //!
 //! With a compensator every channel figure is of the compensated outputs.
+//!
+//! Each requirement has its own check fn; `check_one` dispatches on [`Requirement`] with an
+//! exhaustive match, so a new requirement is a new variant plus its check fn.
 
 use crate::model::{Compensator, RateSensor};
 use crate::spec::Requirements;
@@ -71,14 +74,57 @@ fn fmt_hz(f: f64) -> String {
     format!("{f}")
 }
 
-/// One check per requirement present, after the implicit `stable` check.
+/// One check per requirement present, after the implicit `stable` check, in the order of
+/// [`Requirement::STATED`].
 pub fn check(
     req: &Requirements,
     rs: &RateSensor,
     comp: Option<&Compensator>,
     m: &Metrics,
 ) -> Vec<Check> {
-    let mut out = Vec::new();
+    let ctx = Context {
+        req,
+        rs,
+        comp,
+        m,
+        which: if comp.is_some() {
+            "compensated outputs"
+        } else {
+            "loop outputs"
+        },
+    };
+    std::iter::once(Requirement::Stable)
+        .chain(Requirement::STATED)
+        .filter_map(|r| req.limit(r).map(|limit| check_one(&ctx, r, limit)))
+        .collect()
+}
+
+/// What every check reads: the spec, the loop, the compensator, the metrics, and which
+/// outputs the channel figures are of.
+struct Context<'a> {
+    req: &'a Requirements,
+    rs: &'a RateSensor,
+    comp: Option<&'a Compensator>,
+    m: &'a Metrics,
+    which: &'static str,
+}
+
+/// The check of one requirement against its limit.
+fn check_one(ctx: &Context, r: Requirement, limit: f64) -> Check {
+    match r {
+        Requirement::Stable => check_stable(ctx, limit),
+        Requirement::BandwidthHz => check_bandwidth(ctx, limit),
+        Requirement::GainMarginDb => check_gain_margin(ctx, limit),
+        Requirement::PhaseMarginDeg => check_phase_margin(ctx, limit),
+        Requirement::CrossErrorPct => check_cross_error(ctx, limit),
+        Requirement::PeakDb => check_peak(ctx, limit),
+        Requirement::OvershootPct => check_overshoot(ctx, limit),
+    }
+}
+
+/// Stability: the value is the largest real part of the closed-loop poles (None: no pole).
+fn check_stable(ctx: &Context, limit: f64) -> Check {
+    let m = ctx.m;
     let max_re = m
         .poles
         .iter()
@@ -89,136 +135,145 @@ pub fn check(
     } else {
         Some(max_re)
     };
-    out.push(Check {
+    Check {
         requirement: Requirement::Stable,
-        limit: 0.0,
+        limit,
         value: max_re,
         met: m.stable,
         note: "max real part of the closed-loop poles; stable if < 0".into(),
-    });
-    let outs = m.outputs();
-    let which = if comp.is_some() {
-        "compensated outputs"
-    } else {
-        "loop outputs"
-    };
+    }
+}
 
-    if let Some(limit) = req.bandwidth_hz {
-        let (value, above) = bandwidth_value(rs, comp, m);
-        let met = match value {
-            Some(v) => above || v >= limit,
-            None => false,
-        };
-        let note = if above {
-            format!("-3 dB of the main channel ({which}); above the search range: value is its top")
-        } else if value.is_none() {
-            format!("-3 dB of the main channel ({which}); not found")
-        } else {
-            format!("-3 dB of the main channel ({which})")
-        };
-        out.push(Check {
-            requirement: Requirement::BandwidthHz,
-            limit,
-            value,
-            met,
-            note,
-        });
+/// -3 dB bandwidth of the main channel; met when above the search range.
+fn check_bandwidth(ctx: &Context, limit: f64) -> Check {
+    let which = ctx.which;
+    let (value, above) = bandwidth_value(ctx.rs, ctx.comp, ctx.m);
+    let met = match value {
+        Some(v) => above || v >= limit,
+        None => false,
+    };
+    let note = if above {
+        format!("-3 dB of the main channel ({which}); above the search range: value is its top")
+    } else if value.is_none() {
+        format!("-3 dB of the main channel ({which}); not found")
+    } else {
+        format!("-3 dB of the main channel ({which})")
+    };
+    Check {
+        requirement: Requirement::BandwidthHz,
+        limit,
+        value,
+        met,
+        note,
     }
-    let lat = &m.loop_at_a_time;
-    if let Some(limit) = req.gain_margin_db {
-        let (met, note) = match (lat.gain_margin_db, lat.gain_margin_hz) {
-            (Some(v), Some(f)) => (
-                v >= limit,
+}
+
+/// Loop-at-a-time gain margin, the minimum over phase crossovers.
+fn check_gain_margin(ctx: &Context, limit: f64) -> Check {
+    let lat = &ctx.m.loop_at_a_time;
+    margin_check(
+        Requirement::GainMarginDb,
+        limit,
+        (lat.gain_margin_db, lat.gain_margin_hz),
+        "phase",
+    )
+}
+
+/// Loop-at-a-time phase margin, the minimum over gain crossovers.
+fn check_phase_margin(ctx: &Context, limit: f64) -> Check {
+    let lat = &ctx.m.loop_at_a_time;
+    margin_check(
+        Requirement::PhaseMarginDeg,
+        limit,
+        (lat.phase_margin_deg, lat.phase_margin_hz),
+        "gain",
+    )
+}
+
+/// A loop-at-a-time margin (value, frequency Hz) set by the `crossover` ("gain" or "phase")
+/// crossovers; no crossover: infinite, met.
+fn margin_check(
+    requirement: Requirement,
+    limit: f64,
+    (value, freq_hz): (Option<f64>, Option<f64>),
+    crossover: &str,
+) -> Check {
+    let (met, note) = match (value, freq_hz) {
+        (Some(v), Some(f)) => (
+            v >= limit,
+            format!(
+                "loop-at-a-time, minimum over {crossover} crossovers, at {} Hz",
+                sig(f)
+            ),
+        ),
+        (Some(v), None) => (v >= limit, "loop-at-a-time".to_string()),
+        (None, _) => (
+            true,
+            format!("loop-at-a-time; no {crossover} crossover: infinite"),
+        ),
+    };
+    Check {
+        requirement,
+        limit,
+        value,
+        met,
+        note,
+    }
+}
+
+/// Cross error at `cross_error_at_hz`, or the worst over `cross_error_band_hz`.
+fn check_cross_error(ctx: &Context, limit: f64) -> Check {
+    let (req, rs, comp, which) = (ctx.req, ctx.rs, ctx.comp, ctx.which);
+    let (value, note) = match req.cross_error_band_hz {
+        Some(band) => {
+            let (f, v) = verify::worst_cross_error_pct(rs, comp, band);
+            (
+                v,
                 format!(
-                    "loop-at-a-time, minimum over phase crossovers, at {} Hz",
+                    "worst over [{}, {}] Hz, at {} Hz ({which})",
+                    fmt_hz(band[0]),
+                    fmt_hz(band[1]),
                     sig(f)
                 ),
-            ),
-            (Some(v), None) => (v >= limit, "loop-at-a-time".to_string()),
-            (None, _) => (
-                true,
-                "loop-at-a-time; no phase crossover: infinite".to_string(),
-            ),
-        };
-        out.push(Check {
-            requirement: Requirement::GainMarginDb,
-            limit,
-            value: lat.gain_margin_db,
-            met,
-            note,
-        });
+            )
+        }
+        None => (
+            cross_error_at(rs, comp, ctx.m, req.cross_error_at_hz),
+            format!("at {} Hz ({which})", fmt_hz(req.cross_error_at_hz)),
+        ),
+    };
+    Check {
+        requirement: Requirement::CrossErrorPct,
+        limit,
+        value: Some(value),
+        met: value.is_finite() && value <= limit,
+        note,
     }
-    if let Some(limit) = req.phase_margin_deg {
-        let (met, note) = match (lat.phase_margin_deg, lat.phase_margin_hz) {
-            (Some(v), Some(f)) => (
-                v >= limit,
-                format!(
-                    "loop-at-a-time, minimum over gain crossovers, at {} Hz",
-                    sig(f)
-                ),
-            ),
-            (Some(v), None) => (v >= limit, "loop-at-a-time".to_string()),
-            (None, _) => (
-                true,
-                "loop-at-a-time; no gain crossover: infinite".to_string(),
-            ),
-        };
-        out.push(Check {
-            requirement: Requirement::PhaseMarginDeg,
-            limit,
-            value: lat.phase_margin_deg,
-            met,
-            note,
-        });
+}
+
+/// Peak of |main| over all frequencies.
+fn check_peak(ctx: &Context, limit: f64) -> Check {
+    let outs = ctx.m.outputs();
+    let v = outs.peak_db;
+    Check {
+        requirement: Requirement::PeakDb,
+        limit,
+        value: Some(v),
+        met: v.is_finite() && v <= limit,
+        note: format!("max |main| ({}), at {} Hz", ctx.which, sig(outs.peak_hz)),
     }
-    if let Some(limit) = req.cross_error_pct {
-        let (value, note) = match req.cross_error_band_hz {
-            Some(band) => {
-                let (f, v) = verify::worst_cross_error_pct(rs, comp, band);
-                (
-                    v,
-                    format!(
-                        "worst over [{}, {}] Hz, at {} Hz ({which})",
-                        fmt_hz(band[0]),
-                        fmt_hz(band[1]),
-                        sig(f)
-                    ),
-                )
-            }
-            None => (
-                cross_error_at(rs, comp, m, req.cross_error_at_hz),
-                format!("at {} Hz ({which})", fmt_hz(req.cross_error_at_hz)),
-            ),
-        };
-        out.push(Check {
-            requirement: Requirement::CrossErrorPct,
-            limit,
-            value: Some(value),
-            met: value.is_finite() && value <= limit,
-            note,
-        });
+}
+
+/// Overshoot of the main-channel unit step; an unstable loop never meets it.
+fn check_overshoot(ctx: &Context, limit: f64) -> Check {
+    let v = ctx.m.outputs().step.overshoot_pct;
+    Check {
+        requirement: Requirement::OvershootPct,
+        limit,
+        value: Some(v),
+        met: ctx.m.stable && v.is_finite() && v <= limit,
+        note: format!("main-channel unit step ({})", ctx.which),
     }
-    if let Some(limit) = req.peak_db {
-        let v = outs.peak_db;
-        out.push(Check {
-            requirement: Requirement::PeakDb,
-            limit,
-            value: Some(v),
-            met: v.is_finite() && v <= limit,
-            note: format!("max |main| ({which}), at {} Hz", sig(outs.peak_hz)),
-        });
-    }
-    if let Some(limit) = req.overshoot_pct {
-        let v = outs.step.overshoot_pct;
-        out.push(Check {
-            requirement: Requirement::OvershootPct,
-            limit,
-            value: Some(v),
-            met: m.stable && v.is_finite() && v <= limit,
-            note: format!("main-channel unit step ({which})"),
-        });
-    }
-    out
 }
 
 impl Check {
