@@ -4,5 +4,8 @@
 mod rate_sensor;
 pub use rate_sensor::*;
 
+pub mod adc;
+pub mod bench;
+pub mod bench_plan;
 pub mod catalog;
 pub mod testbench;
