@@ -1,0 +1,43 @@
+//! The spec's objective by the verifier, and the search bounds a design sits on.
+
+use crate::model::{LoopParams, RateSensor};
+use crate::spec::{Objective, Spec};
+use crate::verify;
+
+/// The spec's objective evaluated by the verifier.
+pub fn objective_value(spec: &Spec, m: &verify::Metrics, rs: &RateSensor) -> f64 {
+    match spec.objective {
+        Objective::MinCrossError => match spec.requirements.cross_error_band_hz {
+            Some(band) => verify::worst_cross_error_pct(rs, None, band).1,
+            None => m
+                .outputs()
+                .cross_error_pct
+                .iter()
+                .find(|(f, _)| *f == spec.requirements.cross_error_at_hz)
+                .map(|x| x.1)
+                .unwrap_or(f64::NAN),
+        },
+        Objective::MaxPhaseMargin => m.loop_at_a_time.phase_margin_deg.unwrap_or(f64::INFINITY),
+        Objective::MinGain => rs.lp.k,
+    }
+}
+
+/// Search bounds the design sits on (within 0.1 %): a binding bound is a reason too.
+pub fn bounds_hit(spec: &Spec, lp: &LoopParams) -> Vec<String> {
+    let b = &spec.search;
+    let mut v = Vec::new();
+    for (name, x, [lo, hi]) in [("K", lp.k, b.k), ("T1", lp.t1, b.t1), ("T2", lp.t2, b.t2)] {
+        if (x / lo).ln().abs() < 1e-3 {
+            v.push(format!(
+                "search.{name} min {}",
+                crate::util::fmt::sig(lo, 4)
+            ));
+        } else if (x / hi).ln().abs() < 1e-3 {
+            v.push(format!(
+                "search.{name} max {}",
+                crate::util::fmt::sig(hi, 4)
+            ));
+        }
+    }
+    v
+}

@@ -1,0 +1,110 @@
+//! Exact re-verification of the optimizer's best loop and grid refinement: the verifier
+//! (exact crossings, characteristic-polynomial roots) judges the design; where it finds a
+//! violation the optimizer's grid missed, the violated limits are tightened by the miss,
+//! the grid densified, and the inner problem solved again from the same point.
+
+use super::evaluator::Evaluator;
+use super::objective::objective_value;
+use super::slp::{solve_inner, Box2};
+use super::{SearchRecord, Synthesis};
+use crate::model::{LoopParams, RateSensor};
+use crate::spec::{Requirement, Requirements, Spec};
+use crate::verify;
+use crate::verify::checks::{self, Check};
+
+/// Verify the design (best_lt2, best_u); refine and re-solve while the verifier rejects a
+/// point the grid believed feasible. `ev` ends as the last evaluator used.
+#[allow(clippy::too_many_arguments)]
+pub(super) fn verify_and_refine<'a>(
+    spec: &'a Spec,
+    ev: &mut Evaluator<'a>,
+    mut ppd: f64,
+    bx: &Box2,
+    rec: &mut SearchRecord,
+    best_lt2: f64,
+    mut best_u: [f64; 2],
+    cross_hz: &[f64],
+) -> Synthesis {
+    let b = &spec.search;
+    // With a compensator the cross-error requirement is the compensated outputs', checked
+    // after its design: the loop alone is verified against the others.
+    let loop_req = Requirements {
+        cross_error_pct: if spec.compensator.is_some() {
+            None
+        } else {
+            spec.requirements.cross_error_pct
+        },
+        ..spec.requirements.clone()
+    };
+    let mut result;
+    loop {
+        let t2 = best_lt2.exp();
+        // exp(ln x) can land a rounding error outside the search bounds (a touching bound
+        // min == max, or a design on a bound, read back as out of range): clamp.
+        let lp = LoopParams {
+            k: best_u[0].exp().clamp(b.k[0], b.k[1]),
+            t1: (best_u[0] - best_u[1]).exp().clamp(b.t1[0], b.t1[1]),
+            t2: t2.clamp(b.t2[0], b.t2[1]),
+        };
+        let rs = RateSensor::new(spec.gyro.clone(), lp);
+        let metrics = verify::verify(&rs, None, cross_hz);
+        let chk = checks::check(&loop_req, &rs, None, &metrics);
+        let met = checks::all_met(&chk);
+        // Did the optimizer believe this point feasible?
+        let fast = ev.eval(lp.k, lp.k / lp.t1, t2);
+        let believed: bool = fast.stable && ev.constraints(&fast).iter().all(|(_, v)| *v >= -1e-9);
+        result = Synthesis {
+            lp,
+            met,
+            objective_value: objective_value(spec, &metrics, &rs),
+            metrics,
+            checks: chk,
+            record: rec.clone(),
+            compensator: None,
+            band_cross: None,
+            robust: None,
+        };
+        if met || !believed || rec.grid_refinements >= 4 {
+            break;
+        }
+        // The grid missed a violation: tighten the violated limits by the miss, densify.
+        rec.grid_refinements += 1;
+        tighten_by_misses(ev, &result.checks);
+        ppd *= 2.0;
+        let tighten = ev.tighten;
+        let evals = ev.evaluations;
+        *ev = Evaluator::new(spec, ppd);
+        ev.tighten = tighten;
+        ev.evaluations = evals;
+        best_u = solve_inner(ev, best_lt2.exp(), best_u, bx, rec).0;
+    }
+    result.record = SearchRecord {
+        evaluations: ev.evaluations,
+        grid_points: ev.grid.len(),
+        ..rec.clone()
+    };
+    result
+}
+
+/// Tighten every violated limit by twice the verifier's miss (relative for the bandwidth
+/// and the cross error, absolute for the others), plus a small floor.
+fn tighten_by_misses(ev: &mut Evaluator, checks: &[Check]) {
+    for c in checks.iter().filter(|c| !c.met) {
+        let idx = match c.requirement {
+            Requirement::GainMarginDb => 0,
+            Requirement::PhaseMarginDeg => 1,
+            Requirement::BandwidthHz => 2,
+            Requirement::PeakDb => 3,
+            Requirement::CrossErrorPct => 4,
+            Requirement::OvershootPct => 5,
+            Requirement::Stable => continue,
+        };
+        let miss = c.value.map(|v| (v - c.limit).abs()).unwrap_or(0.0);
+        let rel = if matches!(idx, 2 | 4) {
+            miss / c.limit
+        } else {
+            miss
+        };
+        ev.tighten[idx] += 2.0 * rel + 1e-4;
+    }
+}

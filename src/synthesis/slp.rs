@@ -1,0 +1,188 @@
+//! The inner problem at fixed T2: sequential linear programming in u = (ln kp, ln ki),
+//! each step an LP (linearized constraints, elastic slacks, trust region) solved by
+//! Clarabel, kept only if the merit drops as predicted (a trust-region method).
+
+use super::evaluator::{Evaluator, MU};
+use super::SearchRecord;
+use clarabel::algebra::CscMatrix;
+use clarabel::solver::{
+    DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus,
+};
+
+/// Bounds of u = (ln kp, ln ki) as linear constraints: ln K in [..], ln T1 = u0 - u1 in [..].
+pub(super) struct Box2 {
+    pub(super) lnk: [f64; 2],
+    pub(super) lnt1: [f64; 2],
+}
+
+impl Box2 {
+    fn contains(&self, u: [f64; 2]) -> bool {
+        let t1 = u[0] - u[1];
+        u[0] >= self.lnk[0] - 1e-12
+            && u[0] <= self.lnk[1] + 1e-12
+            && t1 >= self.lnt1[0] - 1e-12
+            && t1 <= self.lnt1[1] + 1e-12
+    }
+}
+
+/// One LP of the sequential-linear-programming step, solved by Clarabel:
+/// min ∇f·d + MU Σ s  s.t.  g_i + ∇g_i·d + s_i >= 0, s >= 0, |d_j| <= rho, u + d in the box.
+/// Returns d and the predicted merit decrease.
+fn lp_step(
+    grad_f: [f64; 2],
+    g: &[f64],
+    grad_g: &[[f64; 2]],
+    u: [f64; 2],
+    rho: f64,
+    bx: &Box2,
+    rec: &mut SearchRecord,
+) -> Option<([f64; 2], f64)> {
+    let m = g.len();
+    let n = 2 + m;
+    let mut q = vec![0.0; n];
+    q[0] = grad_f[0];
+    q[1] = grad_f[1];
+    for qi in q.iter_mut().skip(2) {
+        *qi = MU;
+    }
+    // Rows of A x <= b.
+    let (mut ri, mut ci, mut vv, mut b) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let mut row = 0;
+    let mut push = |entries: &[(usize, f64)], rhs: f64| {
+        for &(c, v) in entries {
+            ri.push(row);
+            ci.push(c);
+            vv.push(v);
+        }
+        b.push(rhs);
+        row += 1;
+    };
+    for i in 0..m {
+        // -(∇g_i·d) - s_i <= g_i
+        push(
+            &[(0, -grad_g[i][0]), (1, -grad_g[i][1]), (2 + i, -1.0)],
+            g[i],
+        );
+        push(&[(2 + i, -1.0)], 0.0);
+    }
+    for j in 0..2 {
+        push(&[(j, 1.0)], rho);
+        push(&[(j, -1.0)], rho);
+    }
+    // ln K bounds on u0 + d0, ln T1 bounds on (u0 + d0) - (u1 + d1).
+    push(&[(0, 1.0)], bx.lnk[1] - u[0]);
+    push(&[(0, -1.0)], u[0] - bx.lnk[0]);
+    let t1 = u[0] - u[1];
+    push(&[(0, 1.0), (1, -1.0)], bx.lnt1[1] - t1);
+    push(&[(0, -1.0), (1, 1.0)], t1 - bx.lnt1[0]);
+    let rows = b.len();
+    let a = CscMatrix::new_from_triplets(rows, n, ri, ci, vv);
+    let p = CscMatrix::<f64>::zeros((n, n));
+    let settings = DefaultSettingsBuilder::default()
+        .verbose(false)
+        .max_iter(100)
+        .build()
+        .ok()?;
+    let cones = [NonnegativeConeT(rows)];
+    let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings).ok()?;
+    solver.solve();
+    rec.convex_solves += 1;
+    rec.clarabel_iterations += solver.solution.iterations as usize;
+    if !matches!(
+        solver.solution.status,
+        SolverStatus::Solved | SolverStatus::AlmostSolved
+    ) {
+        return None;
+    }
+    let x = &solver.solution.x;
+    let d = [x[0], x[1]];
+    // Predicted merit decrease of the linear model.
+    let viol0: f64 = g.iter().map(|v| (-v).max(0.0)).sum();
+    let viol1: f64 = (0..m)
+        .map(|i| (-(g[i] + grad_g[i][0] * d[0] + grad_g[i][1] * d[1])).max(0.0))
+        .sum();
+    let pred = -(grad_f[0] * d[0] + grad_f[1] * d[1]) + MU * (viol0 - viol1);
+    Some((d, pred))
+}
+
+/// Inner problem at fixed T2 from a start u: trust-region SLP with Clarabel LPs.
+pub(super) fn solve_inner(
+    ev: &mut Evaluator,
+    t2: f64,
+    start: [f64; 2],
+    bx: &Box2,
+    rec: &mut SearchRecord,
+) -> ([f64; 2], f64) {
+    let mut u = start;
+    let (mut merit, mut obj, mut g) = ev.merit(u, t2);
+    let mut rho = 0.5;
+    let h = 1e-5;
+    for _ in 0..60 {
+        if rho < 1e-5 {
+            break;
+        }
+        // Forward differences in u (the constraints are piecewise smooth).
+        let mut grad_f = [0.0; 2];
+        let mut grad_g = vec![[0.0; 2]; g.len()];
+        let mut ok = true;
+        for j in 0..2 {
+            let mut up = u;
+            up[j] += h;
+            if !bx.contains(up) {
+                up[j] -= 2.0 * h;
+            }
+            let step = up[j] - u[j];
+            let (m2, o2, g2) = ev.merit(up, t2);
+            if m2 >= 1e6 || g2.len() != g.len() {
+                ok = false;
+                break;
+            }
+            grad_f[j] = (o2 - obj) / step;
+            for i in 0..g.len() {
+                grad_g[i][j] = (g2[i].1 - g[i].1) / step;
+            }
+        }
+        if !ok || merit >= 1e6 {
+            break;
+        }
+        let gv: Vec<f64> = g.iter().map(|x| x.1).collect();
+        let Some((d, pred)) = lp_step(grad_f, &gv, &grad_g, u, rho, bx, rec) else {
+            break;
+        };
+        if pred <= 1e-9 {
+            break;
+        }
+        let trial = [u[0] + d[0], u[1] + d[1]];
+        let (m1, o1, g1) = ev.merit(trial, t2);
+        let actual = merit - m1;
+        if actual > 0.1 * pred {
+            u = trial;
+            merit = m1;
+            obj = o1;
+            g = g1;
+            if actual > 0.75 * pred {
+                rho = (rho * 2.0).min(1.0);
+            }
+        } else {
+            rho *= 0.25;
+        }
+    }
+    (u, merit)
+}
+
+/// Best start at fixed T2 from a coarse scan of (ln K, ln T1) inside the bounds.
+pub(super) fn scan_start(ev: &mut Evaluator, t2: f64, bx: &Box2, n: usize) -> ([f64; 2], f64) {
+    let mut best = ([0.0; 2], f64::INFINITY);
+    for i in 0..n {
+        for j in 0..n {
+            let lnk = bx.lnk[0] + (bx.lnk[1] - bx.lnk[0]) * (i as f64 + 0.5) / n as f64;
+            let lnt1 = bx.lnt1[0] + (bx.lnt1[1] - bx.lnt1[0]) * (j as f64 + 0.5) / n as f64;
+            let u = [lnk, lnk - lnt1];
+            let (m, _, _) = ev.merit(u, t2);
+            if m < best.1 {
+                best = (u, m);
+            }
+        }
+    }
+    best
+}
