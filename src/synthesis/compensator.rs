@@ -38,6 +38,48 @@ pub struct CompensatorDesign {
     pub convex_solves: usize,
 }
 
+/// The tunables of the compensator search.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CompensatorSettings {
+    /// Log-spaced design frequencies in the band (60).
+    pub band_points: usize,
+    /// Log intervals of the high-frequency grid where |C| is bounded (40).
+    pub high_intervals: usize,
+    /// Decades above the band edge the high-frequency grid covers (4).
+    pub high_decades: f64,
+    /// τ scan from 1/(2π · this · band top) (10⁴: a pole far above the band)...
+    pub tau_fast_factor: f64,
+    /// ... to 1/(2π · this · band top) (0.1: a pole a decade below the band top).
+    pub tau_slow_factor: f64,
+    /// Points of the log scan of τ (13).
+    pub tau_scan_points: usize,
+    /// Brent's relative tolerance eps in ln τ (1e-3).
+    pub brent_eps: f64,
+    /// Brent's absolute tolerance t in ln τ (1e-5).
+    pub brent_t: f64,
+    /// Brent's iteration limit (20).
+    pub brent_max_iters: u64,
+    /// Clarabel iteration limit of one SOCP (200, Clarabel's own default).
+    pub socp_max_iter: u32,
+}
+
+impl Default for CompensatorSettings {
+    fn default() -> Self {
+        Self {
+            band_points: 60,
+            high_intervals: 40,
+            high_decades: 4.0,
+            tau_fast_factor: 1e4,
+            tau_slow_factor: 0.1,
+            tau_scan_points: 13,
+            brent_eps: 1e-3,
+            brent_t: 1e-5,
+            brent_max_iters: 20,
+            socp_max_iter: 200,
+        }
+    }
+}
+
 /// Design frequencies of the band, rad/s (log-spaced; a band from 0 starts at hi/1000).
 fn band_grid(spec: &CompensatorSpec, n: usize) -> Vec<f64> {
     let hi = spec.band_hz[1];
@@ -47,11 +89,12 @@ fn band_grid(spec: &CompensatorSpec, n: usize) -> Vec<f64> {
         .collect()
 }
 
-/// Frequencies above the band where |C| is bounded, rad/s: from the band edge to 10⁴ times it.
-fn high_grid(spec: &CompensatorSpec) -> Vec<f64> {
+/// Frequencies above the band where |C| is bounded, rad/s: from the band edge to
+/// 10^decades times it, `n` log intervals.
+fn high_grid(spec: &CompensatorSpec, n: usize, decades: f64) -> Vec<f64> {
     let hi = spec.band_hz[1];
-    (0..=40)
-        .map(|i| 2.0 * PI * hi * 10f64.powf(4.0 * i as f64 / 40.0))
+    (0..=n)
+        .map(|i| 2.0 * PI * hi * 10f64.powf(decades * i as f64 / n as f64))
         .collect()
 }
 
@@ -83,13 +126,14 @@ fn solve_fixed_tau(
     plants: &[RateSensor],
     spec: &CompensatorSpec,
     tau: f64,
+    settings: &CompensatorSettings,
     convex_solves: &mut usize,
 ) -> Option<(Vec<f64>, f64)> {
     let n = spec.order;
     let nv = n + 2; // β_0..β_n, t
     let it = n + 1;
-    let band = band_grid(spec, 60);
-    let high = high_grid(spec);
+    let band = band_grid(spec, settings.band_points);
+    let high = high_grid(spec, settings.high_intervals, settings.high_decades);
     let g_max = 10f64.powf(spec.max_gain_db / 20.0);
     let tol = spec.main_tolerance_pct / 100.0;
     let (mut ri, mut ci, mut vv, mut b) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
@@ -144,7 +188,7 @@ fn solve_fixed_tau(
     q[it] = 1.0;
     let settings = DefaultSettingsBuilder::default()
         .verbose(false)
-        .max_iter(200)
+        .max_iter(settings.socp_max_iter)
         .build()
         .ok()?;
     let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings).ok()?;
@@ -160,20 +204,29 @@ fn solve_fixed_tau(
     Some((x[..=n].to_vec(), 100.0 * x[it]))
 }
 
-/// Design C for a set of plants (the nominal one first). τ is scanned over
-/// [1/(2π·10⁴·hi), 1/(2π·0.1·hi)] and refined by Brent's method (argmin).
+/// Design C for a set of plants (the nominal one first), with the default settings.
 pub fn design(plants: &[RateSensor], spec: &CompensatorSpec) -> Option<CompensatorDesign> {
+    design_with(plants, spec, &CompensatorSettings::default())
+}
+
+/// Design C for a set of plants (the nominal one first). τ is scanned over
+/// [1/(2π·10⁴·hi), 1/(2π·0.1·hi)] (by default) and refined by Brent's method (argmin).
+pub fn design_with(
+    plants: &[RateSensor],
+    spec: &CompensatorSpec,
+    settings: &CompensatorSettings,
+) -> Option<CompensatorDesign> {
     let hi = spec.band_hz[1];
     let (lt_lo, lt_hi) = (
-        (1.0 / (2.0 * PI * 1e4 * hi)).ln(),
-        (1.0 / (2.0 * PI * 0.1 * hi)).ln(),
+        (1.0 / (2.0 * PI * settings.tau_fast_factor * hi)).ln(),
+        (1.0 / (2.0 * PI * settings.tau_slow_factor * hi)).ln(),
     );
     let solves = std::cell::Cell::new(0usize);
     // Best (ln τ, β, worst) over every SOCP solved: no final re-solve needed.
     let best: std::cell::RefCell<Option<(f64, Vec<f64>, f64)>> = std::cell::RefCell::new(None);
     let eval = |lt: f64| -> f64 {
         let mut c = solves.get();
-        let r = solve_fixed_tau(plants, spec, lt.exp(), &mut c);
+        let r = solve_fixed_tau(plants, spec, lt.exp(), settings, &mut c);
         solves.set(c);
         match r {
             Some((beta, worst)) => {
@@ -186,7 +239,7 @@ pub fn design(plants: &[RateSensor], spec: &CompensatorSpec) -> Option<Compensat
             None => f64::INFINITY,
         }
     };
-    let n_scan = 13;
+    let n_scan = settings.tau_scan_points;
     let pts: Vec<f64> = (0..n_scan)
         .map(|i| lt_lo + (lt_hi - lt_lo) * i as f64 / (n_scan - 1) as f64)
         .collect();
@@ -206,9 +259,10 @@ pub fn design(plants: &[RateSensor], spec: &CompensatorSpec) -> Option<Compensat
     let (lo, hi_b) = (pts[ib.saturating_sub(1)], pts[(ib + 1).min(n_scan - 1)]);
     if hi_b > lo {
         // The best point is kept by `eval` itself; the run's own result adds nothing.
-        let solver = argmin::solver::brent::BrentOpt::new(lo, hi_b).set_tolerance(1e-3, 1e-5);
+        let solver = argmin::solver::brent::BrentOpt::new(lo, hi_b)
+            .set_tolerance(settings.brent_eps, settings.brent_t);
         let _ = argmin::core::Executor::new(Tau(&eval), solver)
-            .configure(|s| s.max_iters(20))
+            .configure(|s| s.max_iters(settings.brent_max_iters))
             .run();
     }
     let (lt, beta, worst) = best.into_inner()?;

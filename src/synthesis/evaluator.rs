@@ -2,6 +2,7 @@
 //! candidate loop over the plant set on a frequency grid, the requirements as normalized
 //! constraints g >= 0, and the merit (objective plus weighted violation) the SLP descends.
 
+use super::settings::Settings;
 use crate::model::{Gyro, LoopParams, RateSensor};
 use crate::spec::{Objective, Requirements, Spec};
 use crate::util::poly::Poly;
@@ -28,6 +29,8 @@ pub(super) struct Evaluator<'a> {
     /// The plant set: (gyro, factor on K); the nominal plant alone without tolerances.
     pub(super) plants: Vec<(Gyro, f64)>,
     pub(super) req: &'a Requirements,
+    /// The tunables of the grids, the constraints and the merit.
+    pub(super) settings: &'a Settings,
     pub(super) objective: Objective,
     /// rad/s, ascending.
     pub(super) grid: Vec<f64>,
@@ -96,13 +99,14 @@ pub(super) fn hurwitz(p: &Poly) -> bool {
 }
 
 impl<'a> Evaluator<'a> {
-    pub(super) fn new(spec: &'a Spec, points_per_decade: f64) -> Self {
+    pub(super) fn new(spec: &'a Spec, settings: &'a Settings, points_per_decade: f64) -> Self {
+        let gs = &settings.grid;
         let g = &spec.gyro;
         let b = &spec.search;
         let plants = plant_set(g, spec.tolerances.as_ref());
         let nut = g.h / g.a;
-        let lo = 0.2 * (1.0 / b.t1[1]).min(b.k[0] / g.h).min(1.0);
-        let hi = 20.0 * (1.0 / b.t2[0]).max(nut).max(b.k[1] / g.h);
+        let lo = gs.low_factor * (1.0 / b.t1[1]).min(b.k[0] / g.h).min(1.0);
+        let hi = gs.high_factor * (1.0 / b.t2[0]).max(nut).max(b.k[1] / g.h);
         let dec = (hi / lo).log10();
         let n = (dec * points_per_decade).ceil() as usize + 1;
         let mut grid: Vec<f64> = (0..n)
@@ -111,8 +115,9 @@ impl<'a> Evaluator<'a> {
         // The nutation resonance is narrow: cluster points within ±10 % of each plant's H/A.
         for (pg, _) in &plants {
             let nut = pg.h / pg.a;
-            for k in -60..=60 {
-                grid.push(nut * (1.0 + k as f64 * 0.1 / 60.0));
+            let n_side = gs.nutation_points_per_side;
+            for k in -n_side..=n_side {
+                grid.push(nut * (1.0 + k as f64 * gs.nutation_halfwidth / n_side as f64));
             }
         }
         for f in [
@@ -129,8 +134,8 @@ impl<'a> Evaluator<'a> {
         let r = &spec.requirements;
         let cross_w = match r.cross_error_band_hz {
             Some([a, bb]) => {
-                let a = a.max(bb * 1e-3);
-                let m = 40;
+                let a = a.max(bb * gs.cross_band_floor);
+                let m = gs.cross_band_intervals;
                 (0..=m)
                     .map(|i| TWO_PI * a * (bb / a).powf(i as f64 / m as f64))
                     .collect()
@@ -141,6 +146,7 @@ impl<'a> Evaluator<'a> {
             grid_ln: grid.iter().map(|w| w.ln()).collect(),
             plants,
             req: &spec.requirements,
+            settings,
             objective: spec.objective,
             grid,
             cross_w,
@@ -250,34 +256,58 @@ impl<'a> Evaluator<'a> {
     pub(super) fn constraints(&self, f: &Fast) -> Vec<(Req, f64)> {
         let r = self.req;
         let t = &self.tighten;
+        let c = &self.settings.constraints;
         let mut g = Vec::new();
         if let Some(v) = r.gain_margin_db {
-            g.push((Req::Gm, ((f.gm_db.min(v + 30.0)) - v - 0.01 - t[0]) / 3.0));
+            g.push((
+                Req::Gm,
+                ((f.gm_db.min(v + c.gain_margin_cap_db)) - v - c.back_off - t[0])
+                    / c.gain_margin_scale_db,
+            ));
         }
         if let Some(v) = r.phase_margin_deg {
-            g.push((Req::Pm, ((f.pm_deg.min(v + 90.0)) - v - 0.01 - t[1]) / 10.0));
+            g.push((
+                Req::Pm,
+                ((f.pm_deg.min(v + c.phase_margin_cap_deg)) - v - c.back_off - t[1])
+                    / c.phase_margin_scale_deg,
+            ));
         }
         if let Some(v) = r.bandwidth_hz {
-            g.push((Req::Bw, (f.bw_hz / (v * (1.0005 + t[2]))).ln() / 0.1));
+            g.push((
+                Req::Bw,
+                (f.bw_hz / (v * (c.bandwidth_back_off_factor + t[2]))).ln() / c.bandwidth_scale_ln,
+            ));
         }
         if let Some(v) = r.peak_db {
-            g.push((Req::Peak, (v - 0.01 - t[3] - f.peak_db) / 1.0));
+            g.push((
+                Req::Peak,
+                (v - c.back_off - t[3] - f.peak_db) / c.peak_scale_db,
+            ));
         }
         // With a compensator the cross-error requirement is on the compensated outputs,
         // designed after the loop; the loop itself is not held to it.
         if let (Some(v), false) = (r.cross_error_pct, self.compensated) {
-            g.push((Req::Cross, (v * (0.9995 - t[4]) / f.cross_pct).ln() / 0.1));
+            g.push((
+                Req::Cross,
+                (v * (c.cross_back_off_factor - t[4]) / f.cross_pct).ln() / c.cross_scale_ln,
+            ));
         }
         if let Some(v) = r.overshoot_pct {
-            g.push((Req::Overshoot, (v - 0.01 - t[5] - f.overshoot_pct) / 5.0));
+            g.push((
+                Req::Overshoot,
+                (v - c.back_off - t[5] - f.overshoot_pct) / c.overshoot_scale_pct,
+            ));
         }
         g
     }
 
     fn objective(&self, kp: f64, f: &Fast) -> f64 {
+        let c = &self.settings.constraints;
         match self.objective {
             Objective::MinCrossError => f.cross_pct.ln(),
-            Objective::MaxPhaseMargin => -f.pm_deg.min(180.0) / 10.0,
+            Objective::MaxPhaseMargin => {
+                -f.pm_deg.min(c.phase_objective_cap_deg) / c.phase_margin_scale_deg
+            }
             Objective::MinGain => kp.ln(),
         }
     }
@@ -289,15 +319,20 @@ impl<'a> Evaluator<'a> {
         let g = self.constraints(&f);
         let obj = self.objective(kp, &f);
         if !f.stable || !obj.is_finite() {
-            return (1e6, obj, g);
+            return (UNSTABLE_MERIT, obj, g);
         }
         let viol: f64 = g.iter().map(|(_, v)| (-v).max(0.0)).sum();
-        (obj + MU * viol, obj, g)
+        (
+            obj + self.settings.constraints.violation_weight * viol,
+            obj,
+            g,
+        )
     }
 }
 
-/// Penalty weight of constraint violation in the merit.
-pub(super) const MU: f64 = 100.0;
+/// Merit of an unstable loop (or one whose objective is not finite): above any merit a
+/// stable loop reaches, and the SLP's marker of a point it must not step to.
+pub(super) const UNSTABLE_MERIT: f64 = 1e6;
 
 #[cfg(test)]
 mod tests {

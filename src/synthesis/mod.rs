@@ -17,15 +17,21 @@
 //!   roots of the characteristic polynomial), which shares none of this module's grids.
 //!   Where the verifier finds a violation the grid missed, the grid is refined, the
 //!   violated limit tightened by the miss, and the inner problem solved again.
+//!
+//! Every tunable of these steps (grid density, constraint scalings, the merit's weight MU,
+//! trust-region factors, iteration limits, scan sizes) is a documented field of
+//! [`Settings`]; `synthesize` uses `Settings::default()`.
 
 pub mod compensator;
 mod evaluator;
 mod objective;
 mod outer;
 mod refine;
+pub mod settings;
 mod slp;
 
 pub use objective::{bounds_hit, objective_value};
+pub use settings::Settings;
 
 use crate::model::{LoopParams, RateSensor};
 use crate::spec::{cross_report_freqs, Spec};
@@ -84,23 +90,26 @@ pub struct BandCross {
 /// Samples per axis of the tolerance box in the final verification (9×9 for A and H).
 pub const BOX_SAMPLES_PER_AXIS: usize = 9;
 
-/// Synthesize the loop for a spec and verify it.
+/// Synthesize the loop for a spec and verify it, with the default settings.
 pub fn synthesize(spec: &Spec) -> Synthesis {
+    synthesize_with(spec, &Settings::default())
+}
+
+/// Synthesize the loop for a spec and verify it, with the given optimizer settings.
+pub fn synthesize_with(spec: &Spec, settings: &Settings) -> Synthesis {
     let b = &spec.search;
     let bx = Box2 {
         lnk: [b.k[0].ln(), b.k[1].ln()],
         lnt1: [b.t1[0].ln(), b.t1[1].ln()],
     };
     let mut rec = SearchRecord::default();
-    let ppd = 40.0;
-    let mut ev = Evaluator::new(spec, ppd);
+    let mut ev = Evaluator::new(spec, settings, settings.grid.points_per_decade);
     let cross_hz = cross_report_freqs(&spec.requirements);
     let (best_lt2, best_u) = outer::search_t2(&mut ev, &bx, &mut rec, b);
-    let mut result = refine::verify_and_refine(
-        spec, &mut ev, ppd, &bx, &mut rec, best_lt2, best_u, &cross_hz,
-    );
+    let mut result =
+        refine::verify_and_refine(spec, &mut ev, &bx, &mut rec, best_lt2, best_u, &cross_hz);
     if let Some(cs) = &spec.compensator {
-        add_compensator(spec, cs, &mut result, &cross_hz);
+        add_compensator(spec, cs, settings, &mut result, &cross_hz);
     }
     if let Some(tol) = &spec.tolerances {
         let bw = crate::verify::robust::box_worst(
@@ -123,6 +132,7 @@ pub fn synthesize(spec: &Spec) -> Synthesis {
 fn add_compensator(
     spec: &Spec,
     cs: &crate::spec::CompensatorSpec,
+    settings: &Settings,
     result: &mut Synthesis,
     cross_hz: &[f64],
 ) {
@@ -139,7 +149,8 @@ fn add_compensator(
         })
         .collect();
     let rs = RateSensor::new(spec.gyro.clone(), result.lp);
-    if let Some(d) = crate::synthesis::compensator::design(&plants, cs) {
+    if let Some(d) = crate::synthesis::compensator::design_with(&plants, cs, &settings.compensator)
+    {
         result.record.convex_solves += d.convex_solves;
         let metrics = verify::verify(&rs, Some(&d.c), cross_hz);
         result.checks = checks::check(&spec.requirements, &rs, Some(&d.c), &metrics);

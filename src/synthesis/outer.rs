@@ -23,7 +23,8 @@ impl OuterProblem<'_, '_> {
         let mut rec = self.rec.borrow_mut();
         rec.outer_iterations += 1;
         // Start from the best of a coarse (K, T1) scan and the best point found so far.
-        let (mut start, m0) = scan_start(&mut ev, t2, self.bx, 6);
+        let n = ev.settings.slp.start_scan_per_axis;
+        let (mut start, m0) = scan_start(&mut ev, t2, self.bx, n);
         let warm = self.best.borrow().1;
         if self.best.borrow().2.is_finite() && ev.merit(warm, t2).0 < m0 {
             start = warm;
@@ -57,8 +58,9 @@ pub(super) fn search_t2(
     b: &SearchBounds,
 ) -> (f64, [f64; 2]) {
     let (lt2_lo, lt2_hi) = (b.t2[0].ln(), b.t2[1].ln());
+    let os = &ev.settings.outer;
     // Outer scan of ln T2, then Brent (argmin) around the best scan point.
-    let n_scan = 7;
+    let n_scan = os.scan_points;
     let prob = OuterProblem {
         ev: std::cell::RefCell::new(ev),
         bx,
@@ -82,11 +84,12 @@ pub(super) fn search_t2(
         let lo = pts[ib.saturating_sub(1)];
         let hi = pts[(ib + 1).min(pts.len() - 1)];
         if hi > lo {
-            let solver = argmin::solver::brent::BrentOpt::new(lo, hi).set_tolerance(1e-3, 1e-4);
+            let solver = argmin::solver::brent::BrentOpt::new(lo, hi)
+                .set_tolerance(os.brent_eps, os.brent_t);
             // The result is read from `prob.best`, which every cost evaluation updates
             // (a failed or early-stopped Brent run still leaves its best point there).
             let _ = argmin::core::Executor::new(Outer(&prob), solver)
-                .configure(|s| s.max_iters(12))
+                .configure(|s| s.max_iters(os.brent_max_iters))
                 .run();
         }
     }

@@ -18,7 +18,6 @@ use crate::verify::checks::{self, Check};
 pub(super) fn verify_and_refine<'a>(
     spec: &'a Spec,
     ev: &mut Evaluator<'a>,
-    mut ppd: f64,
     bx: &Box2,
     rec: &mut SearchRecord,
     best_lt2: f64,
@@ -26,6 +25,8 @@ pub(super) fn verify_and_refine<'a>(
     cross_hz: &[f64],
 ) -> Synthesis {
     let b = &spec.search;
+    let settings = ev.settings;
+    let refine = &settings.refinement;
     // With a compensator the cross-error requirement is the compensated outputs', checked
     // after its design: the loop alone is verified against the others.
     let loop_req = Requirements {
@@ -36,6 +37,7 @@ pub(super) fn verify_and_refine<'a>(
         },
         ..spec.requirements.clone()
     };
+    let mut ppd = settings.grid.points_per_decade;
     let mut result;
     loop {
         let t2 = best_lt2.exp();
@@ -52,7 +54,11 @@ pub(super) fn verify_and_refine<'a>(
         let met = checks::all_met(&chk);
         // Did the optimizer believe this point feasible?
         let fast = ev.eval(lp.k, lp.k / lp.t1, t2);
-        let believed: bool = fast.stable && ev.constraints(&fast).iter().all(|(_, v)| *v >= -1e-9);
+        let believed: bool = fast.stable
+            && ev
+                .constraints(&fast)
+                .iter()
+                .all(|(_, v)| *v >= -refine.believed_tolerance);
         result = Synthesis {
             lp,
             met,
@@ -64,16 +70,16 @@ pub(super) fn verify_and_refine<'a>(
             band_cross: None,
             robust: None,
         };
-        if met || !believed || rec.grid_refinements >= 4 {
+        if met || !believed || rec.grid_refinements >= refine.max_refinements {
             break;
         }
         // The grid missed a violation: tighten the violated limits by the miss, densify.
         rec.grid_refinements += 1;
         tighten_by_misses(ev, &result.checks);
-        ppd *= 2.0;
+        ppd *= refine.density_factor;
         let tighten = ev.tighten;
         let evals = ev.evaluations;
-        *ev = Evaluator::new(spec, ppd);
+        *ev = Evaluator::new(spec, settings, ppd);
         ev.tighten = tighten;
         ev.evaluations = evals;
         best_u = solve_inner(ev, best_lt2.exp(), best_u, bx, rec).0;
@@ -89,6 +95,7 @@ pub(super) fn verify_and_refine<'a>(
 /// Tighten every violated limit by twice the verifier's miss (relative for the bandwidth
 /// and the cross error, absolute for the others), plus a small floor.
 fn tighten_by_misses(ev: &mut Evaluator, checks: &[Check]) {
+    let rs = &ev.settings.refinement;
     for c in checks.iter().filter(|c| !c.met) {
         let idx = match c.requirement {
             Requirement::GainMarginDb => 0,
@@ -105,6 +112,6 @@ fn tighten_by_misses(ev: &mut Evaluator, checks: &[Check]) {
         } else {
             miss
         };
-        ev.tighten[idx] += 2.0 * rel + 1e-4;
+        ev.tighten[idx] += rs.miss_factor * rel + rs.tighten_floor;
     }
 }

@@ -2,7 +2,8 @@
 //! each step an LP (linearized constraints, elastic slacks, trust region) solved by
 //! Clarabel, kept only if the merit drops as predicted (a trust-region method).
 
-use super::evaluator::{Evaluator, MU};
+use super::evaluator::{Evaluator, UNSTABLE_MERIT};
+use super::settings::Settings;
 use super::SearchRecord;
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
@@ -16,34 +17,43 @@ pub(super) struct Box2 {
 }
 
 impl Box2 {
-    fn contains(&self, u: [f64; 2]) -> bool {
+    /// Inside the box, with a rounding `slack`.
+    fn contains(&self, u: [f64; 2], slack: f64) -> bool {
         let t1 = u[0] - u[1];
-        u[0] >= self.lnk[0] - 1e-12
-            && u[0] <= self.lnk[1] + 1e-12
-            && t1 >= self.lnt1[0] - 1e-12
-            && t1 <= self.lnt1[1] + 1e-12
+        u[0] >= self.lnk[0] - slack
+            && u[0] <= self.lnk[1] + slack
+            && t1 >= self.lnt1[0] - slack
+            && t1 <= self.lnt1[1] + slack
     }
 }
 
+/// The linear model at u: gradient of the objective, constraint values and gradients.
+struct Linearization {
+    grad_f: [f64; 2],
+    g: Vec<f64>,
+    grad_g: Vec<[f64; 2]>,
+}
+
 /// One LP of the sequential-linear-programming step, solved by Clarabel:
-/// min ∇f·d + MU Σ s  s.t.  g_i + ∇g_i·d + s_i >= 0, s >= 0, |d_j| <= rho, u + d in the box.
+/// min ∇f·d + MU Σ s (MU the merit's violation weight)  s.t.  g_i + ∇g_i·d + s_i >= 0, s >= 0, |d_j| <= rho, u + d in the box.
 /// Returns d and the predicted merit decrease.
 fn lp_step(
-    grad_f: [f64; 2],
-    g: &[f64],
-    grad_g: &[[f64; 2]],
+    lin: &Linearization,
     u: [f64; 2],
     rho: f64,
     bx: &Box2,
+    s: &Settings,
     rec: &mut SearchRecord,
 ) -> Option<([f64; 2], f64)> {
+    let (grad_f, g, grad_g) = (lin.grad_f, &lin.g, &lin.grad_g);
+    let mu = s.constraints.violation_weight;
     let m = g.len();
     let n = 2 + m;
     let mut q = vec![0.0; n];
     q[0] = grad_f[0];
     q[1] = grad_f[1];
     for qi in q.iter_mut().skip(2) {
-        *qi = MU;
+        *qi = mu;
     }
     // Rows of A x <= b.
     let (mut ri, mut ci, mut vv, mut b) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
@@ -80,7 +90,7 @@ fn lp_step(
     let p = CscMatrix::<f64>::zeros((n, n));
     let settings = DefaultSettingsBuilder::default()
         .verbose(false)
-        .max_iter(100)
+        .max_iter(s.slp.lp_max_iter)
         .build()
         .ok()?;
     let cones = [NonnegativeConeT(rows)];
@@ -101,7 +111,7 @@ fn lp_step(
     let viol1: f64 = (0..m)
         .map(|i| (-(g[i] + grad_g[i][0] * d[0] + grad_g[i][1] * d[1])).max(0.0))
         .sum();
-    let pred = -(grad_f[0] * d[0] + grad_f[1] * d[1]) + MU * (viol0 - viol1);
+    let pred = -(grad_f[0] * d[0] + grad_f[1] * d[1]) + mu * (viol0 - viol1);
     Some((d, pred))
 }
 
@@ -115,10 +125,12 @@ pub(super) fn solve_inner(
 ) -> ([f64; 2], f64) {
     let mut u = start;
     let (mut merit, mut obj, mut g) = ev.merit(u, t2);
-    let mut rho = 0.5;
-    let h = 1e-5;
-    for _ in 0..60 {
-        if rho < 1e-5 {
+    let s = ev.settings;
+    let sl = &s.slp;
+    let mut rho = sl.initial_trust_radius;
+    let h = sl.difference_step;
+    for _ in 0..sl.max_steps {
+        if rho < sl.min_trust_radius {
             break;
         }
         // Forward differences in u (the constraints are piecewise smooth).
@@ -128,12 +140,12 @@ pub(super) fn solve_inner(
         for j in 0..2 {
             let mut up = u;
             up[j] += h;
-            if !bx.contains(up) {
+            if !bx.contains(up, sl.box_slack) {
                 up[j] -= 2.0 * h;
             }
             let step = up[j] - u[j];
             let (m2, o2, g2) = ev.merit(up, t2);
-            if m2 >= 1e6 || g2.len() != g.len() {
+            if m2 >= UNSTABLE_MERIT || g2.len() != g.len() {
                 ok = false;
                 break;
             }
@@ -142,29 +154,33 @@ pub(super) fn solve_inner(
                 grad_g[i][j] = (g2[i].1 - g[i].1) / step;
             }
         }
-        if !ok || merit >= 1e6 {
+        if !ok || merit >= UNSTABLE_MERIT {
             break;
         }
-        let gv: Vec<f64> = g.iter().map(|x| x.1).collect();
-        let Some((d, pred)) = lp_step(grad_f, &gv, &grad_g, u, rho, bx, rec) else {
+        let lin = Linearization {
+            grad_f,
+            g: g.iter().map(|x| x.1).collect(),
+            grad_g,
+        };
+        let Some((d, pred)) = lp_step(&lin, u, rho, bx, s, rec) else {
             break;
         };
-        if pred <= 1e-9 {
+        if pred <= sl.min_predicted_decrease {
             break;
         }
         let trial = [u[0] + d[0], u[1] + d[1]];
         let (m1, o1, g1) = ev.merit(trial, t2);
         let actual = merit - m1;
-        if actual > 0.1 * pred {
+        if actual > sl.accept_ratio * pred {
             u = trial;
             merit = m1;
             obj = o1;
             g = g1;
-            if actual > 0.75 * pred {
-                rho = (rho * 2.0).min(1.0);
+            if actual > sl.expand_ratio * pred {
+                rho = (rho * sl.expand_factor).min(sl.max_trust_radius);
             }
         } else {
-            rho *= 0.25;
+            rho *= sl.shrink_factor;
         }
     }
     (u, merit)

@@ -1,0 +1,210 @@
+//! The optimizer's tunables, one named field each. `Settings::default()` is what
+//! `synthesize` uses and what every committed result was computed with; tests and benches
+//! may pass others through `synthesize_with`.
+
+use super::compensator::CompensatorSettings;
+
+/// Every tunable of the synthesis, grouped by the step that uses it.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Settings {
+    pub grid: GridSettings,
+    pub constraints: ConstraintSettings,
+    pub slp: SlpSettings,
+    pub outer: OuterSettings,
+    pub refinement: RefinementSettings,
+    /// The decoupling compensator's SOCP search (when the spec asks for one).
+    pub compensator: CompensatorSettings,
+}
+
+/// The optimizer's frequency grids (`Evaluator`): dense enough that the crossings and the
+/// -3 dB point found by secant between grid points are close to the verifier's.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GridSettings {
+    /// Log-spaced points per decade of the first grid (40: crossings within a few 0.1 %).
+    pub points_per_decade: f64,
+    /// The grid starts this factor below the lowest corner (1/T1 max, K min/H, 1 rad/s).
+    pub low_factor: f64,
+    /// The grid ends this factor above the highest corner (1/T2 min, H/A, K max/H).
+    pub high_factor: f64,
+    /// Extra points cluster within ± this fraction of each plant's nutation H/A (0.1:
+    /// ±10 %, the resonance is narrow).
+    pub nutation_halfwidth: f64,
+    /// Extra points on each side of the nutation frequency (60 per side).
+    pub nutation_points_per_side: i32,
+    /// Log intervals of the cross-error band grid (40: 41 frequencies).
+    pub cross_band_intervals: usize,
+    /// A band starting at 0 Hz starts at this fraction of its upper edge instead (1e-3).
+    pub cross_band_floor: f64,
+}
+
+/// Constraints as normalized values g >= 0 (`Evaluator::constraints`): a back-off keeps
+/// the grid's design off the limit the verifier will judge exactly; the scales bring every
+/// g to about one unit per "meaningful miss", so one weight MU fits all in the merit.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ConstraintSettings {
+    /// Weight MU of the summed violation in the merit (100: feasibility first).
+    pub violation_weight: f64,
+    /// Absolute back-off from the gain-margin, phase-margin, peak and overshoot limits,
+    /// in each one's unit (0.01).
+    pub back_off: f64,
+    /// Bandwidth must exceed its limit times this factor (1.0005: 0.05 % margin).
+    pub bandwidth_back_off_factor: f64,
+    /// Cross error must stay below its limit times this factor (0.9995).
+    pub cross_back_off_factor: f64,
+    /// Gain margin counts up to this much above its limit, dB (30: a huge or infinite
+    /// margin is no better than enough).
+    pub gain_margin_cap_db: f64,
+    /// Phase margin counts up to this much above its limit, degrees (90).
+    pub phase_margin_cap_deg: f64,
+    /// dB of gain margin per unit of g (3).
+    pub gain_margin_scale_db: f64,
+    /// Degrees of phase margin per unit of g (10); also the phase-margin objective's scale.
+    pub phase_margin_scale_deg: f64,
+    /// ln of the bandwidth ratio per unit of g (0.1: 10 %).
+    pub bandwidth_scale_ln: f64,
+    /// dB of peak per unit of g (1).
+    pub peak_scale_db: f64,
+    /// ln of the cross-error ratio per unit of g (0.1).
+    pub cross_scale_ln: f64,
+    /// Percent overshoot per unit of g (5).
+    pub overshoot_scale_pct: f64,
+    /// The phase-margin objective counts phase up to this, degrees (180).
+    pub phase_objective_cap_deg: f64,
+}
+
+/// The inner trust-region SLP at fixed T2 (`slp::solve_inner`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SlpSettings {
+    /// At most this many LP steps per inner solve (60).
+    pub max_steps: usize,
+    /// First trust radius in (ln kp, ln ki) (0.5: a factor 1.65 on K or 1/T1).
+    pub initial_trust_radius: f64,
+    /// Largest trust radius (1: a factor e).
+    pub max_trust_radius: f64,
+    /// Stop once the trust radius falls below this (1e-5).
+    pub min_trust_radius: f64,
+    /// Forward-difference step in u for the gradients (1e-5).
+    pub difference_step: f64,
+    /// Accept a step whose actual merit decrease exceeds this fraction of the predicted
+    /// one (0.1).
+    pub accept_ratio: f64,
+    /// Grow the trust radius when the actual decrease exceeds this fraction (0.75).
+    pub expand_ratio: f64,
+    /// Factor the trust radius grows by (2).
+    pub expand_factor: f64,
+    /// Factor the trust radius shrinks by after a rejected step (0.25).
+    pub shrink_factor: f64,
+    /// Stop when the LP predicts no more than this merit decrease (1e-9).
+    pub min_predicted_decrease: f64,
+    /// Rounding slack of the (ln K, ln T1) box test (1e-12).
+    pub box_slack: f64,
+    /// Starting points: the best of a n×n scan of (ln K, ln T1) per T2 (6).
+    pub start_scan_per_axis: usize,
+    /// Clarabel iteration limit of one LP (100).
+    pub lp_max_iter: u32,
+}
+
+/// The outer search in ln T2 (`outer::search_t2`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct OuterSettings {
+    /// Points of the coarse log scan of T2 (7).
+    pub scan_points: usize,
+    /// Brent's relative tolerance eps (tol = eps·|x| + t, in ln T2) (1e-3).
+    pub brent_eps: f64,
+    /// Brent's absolute tolerance t, in ln T2 (1e-4).
+    pub brent_t: f64,
+    /// Brent's iteration limit (12).
+    pub brent_max_iters: u64,
+}
+
+/// Exact re-verification and grid refinement (`refine::verify_and_refine`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct RefinementSettings {
+    /// At most this many refinements (4).
+    pub max_refinements: usize,
+    /// The grid density grows by this factor per refinement (2).
+    pub density_factor: f64,
+    /// A violated limit tightens by this many times the verifier's miss (2).
+    pub miss_factor: f64,
+    /// ... plus this floor (1e-4), so that every refinement tightens.
+    pub tighten_floor: f64,
+    /// The grid "believed" a point feasible when every g >= -this (1e-9).
+    pub believed_tolerance: f64,
+}
+
+impl Default for GridSettings {
+    fn default() -> Self {
+        Self {
+            points_per_decade: 40.0,
+            low_factor: 0.2,
+            high_factor: 20.0,
+            nutation_halfwidth: 0.1,
+            nutation_points_per_side: 60,
+            cross_band_intervals: 40,
+            cross_band_floor: 1e-3,
+        }
+    }
+}
+
+impl Default for ConstraintSettings {
+    fn default() -> Self {
+        Self {
+            violation_weight: 100.0,
+            back_off: 0.01,
+            bandwidth_back_off_factor: 1.0005,
+            cross_back_off_factor: 0.9995,
+            gain_margin_cap_db: 30.0,
+            phase_margin_cap_deg: 90.0,
+            gain_margin_scale_db: 3.0,
+            phase_margin_scale_deg: 10.0,
+            bandwidth_scale_ln: 0.1,
+            peak_scale_db: 1.0,
+            cross_scale_ln: 0.1,
+            overshoot_scale_pct: 5.0,
+            phase_objective_cap_deg: 180.0,
+        }
+    }
+}
+
+impl Default for SlpSettings {
+    fn default() -> Self {
+        Self {
+            max_steps: 60,
+            initial_trust_radius: 0.5,
+            max_trust_radius: 1.0,
+            min_trust_radius: 1e-5,
+            difference_step: 1e-5,
+            accept_ratio: 0.1,
+            expand_ratio: 0.75,
+            expand_factor: 2.0,
+            shrink_factor: 0.25,
+            min_predicted_decrease: 1e-9,
+            box_slack: 1e-12,
+            start_scan_per_axis: 6,
+            lp_max_iter: 100,
+        }
+    }
+}
+
+impl Default for OuterSettings {
+    fn default() -> Self {
+        Self {
+            scan_points: 7,
+            brent_eps: 1e-3,
+            brent_t: 1e-4,
+            brent_max_iters: 12,
+        }
+    }
+}
+
+impl Default for RefinementSettings {
+    fn default() -> Self {
+        Self {
+            max_refinements: 4,
+            density_factor: 2.0,
+            miss_factor: 2.0,
+            tighten_floor: 1e-4,
+            believed_tolerance: 1e-9,
+        }
+    }
+}
