@@ -18,11 +18,8 @@
 
 use crate::model::{Compensator, RateSensor};
 use crate::spec::CompensatorSpec;
+use crate::util::conic::{self, Cone, ConicLimits, Triplets};
 use crate::util::poly::Poly;
-use clarabel::algebra::CscMatrix;
-use clarabel::solver::{
-    DefaultSettingsBuilder, DefaultSolver, IPSolver, SecondOrderConeT, SolverStatus, SupportedConeT,
-};
 use num_complex::Complex64;
 use std::f64::consts::PI;
 
@@ -59,8 +56,9 @@ pub struct CompensatorSettings {
     pub brent_t: f64,
     /// Brent's iteration limit (20).
     pub brent_max_iters: u64,
-    /// Clarabel iteration limit of one SOCP (200, Clarabel's own default).
-    pub socp_max_iter: u32,
+    /// Clarabel's limits for one SOCP (200 iterations, Clarabel's own default, and its
+    /// default tolerances).
+    pub socp_limits: ConicLimits,
 }
 
 impl Default for CompensatorSettings {
@@ -75,7 +73,7 @@ impl Default for CompensatorSettings {
             brent_eps: 1e-3,
             brent_t: 1e-5,
             brent_max_iters: 20,
-            socp_max_iter: 200,
+            socp_limits: ConicLimits::with_max_iter(200),
         }
     }
 }
@@ -137,7 +135,7 @@ fn solve_fixed_tau(
     let g_max = 10f64.powf(spec.max_gain_db / 20.0);
     let tol = spec.main_tolerance_pct / 100.0;
     let (mut ri, mut ci, mut vv, mut b) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
-    let mut cones: Vec<SupportedConeT<f64>> = Vec::new();
+    let mut cones: Vec<Cone> = Vec::new();
     let mut row = 0usize;
     // One SOC(3): s = b - A x with s0 >= |(s1, s2)|.
     let mut soc =
@@ -151,7 +149,7 @@ fn solve_fixed_tau(
                 b.push(rhs);
             }
             row += 3;
-            cones.push(SecondOrderConeT(3));
+            cones.push(Cone::SecondOrder(3));
         };
     for rs in plants {
         for &w in &band {
@@ -182,25 +180,28 @@ fn solve_fixed_tau(
     }
     // |C(∞)| = |β_n| <= g_max
     soc((g_max, &[]), (0.0, vec![(n, 1.0)]), (0.0, vec![]));
-    let a = CscMatrix::new_from_triplets(row, nv, ri, ci, vv);
-    let p = CscMatrix::<f64>::zeros((nv, nv));
+    let a = Triplets {
+        nrows: row,
+        ncols: nv,
+        rows: ri,
+        cols: ci,
+        vals: vv,
+    };
     let mut q = vec![0.0; nv];
     q[it] = 1.0;
-    let settings = DefaultSettingsBuilder::default()
-        .verbose(false)
-        .max_iter(settings.socp_max_iter)
-        .build()
-        .ok()?;
-    let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings).ok()?;
-    solver.solve();
+    let sol = conic::solve(
+        &Triplets::zeros(nv, nv),
+        &q,
+        &a,
+        &b,
+        &cones,
+        &settings.socp_limits,
+    )?;
     *convex_solves += 1;
-    if !matches!(
-        solver.solution.status,
-        SolverStatus::Solved | SolverStatus::AlmostSolved
-    ) {
+    if !sol.status.is_solved() {
         return None;
     }
-    let x = &solver.solution.x;
+    let x = &sol.x;
     Some((x[..=n].to_vec(), 100.0 * x[it]))
 }
 

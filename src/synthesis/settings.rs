@@ -3,6 +3,7 @@
 //! may pass others through `synthesize_with`.
 
 use super::compensator::CompensatorSettings;
+use crate::util::conic::ConicLimits;
 
 /// Every tunable of the synthesis, grouped by the step that uses it.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -100,8 +101,8 @@ pub struct SlpSettings {
     pub box_slack: f64,
     /// Starting points: the best of a n×n scan of (ln K, ln T1) per T2 (6).
     pub start_scan_per_axis: usize,
-    /// Clarabel iteration limit of one LP (100).
-    pub lp_max_iter: u32,
+    /// Clarabel's limits for one LP (100 iterations; Clarabel's default tolerances).
+    pub lp_limits: ConicLimits,
 }
 
 /// The outer search in ln T2 (`outer::search_t2`).
@@ -181,7 +182,7 @@ impl Default for SlpSettings {
             min_predicted_decrease: 1e-9,
             box_slack: 1e-12,
             start_scan_per_axis: 6,
-            lp_max_iter: 100,
+            lp_limits: ConicLimits::with_max_iter(100),
         }
     }
 }

@@ -5,10 +5,7 @@
 use super::evaluator::{Evaluator, UNSTABLE_MERIT};
 use super::settings::Settings;
 use super::SearchRecord;
-use clarabel::algebra::CscMatrix;
-use clarabel::solver::{
-    DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus,
-};
+use crate::util::conic::{self, Cone, Triplets};
 
 /// Bounds of u = (ln kp, ln ki) as linear constraints: ln K in [..], ln T1 = u0 - u1 in [..].
 pub(super) struct Box2 {
@@ -85,26 +82,21 @@ fn lp_step(
     let t1 = u[0] - u[1];
     push(&[(0, 1.0), (1, -1.0)], bx.lnt1[1] - t1);
     push(&[(0, -1.0), (1, 1.0)], t1 - bx.lnt1[0]);
-    let rows = b.len();
-    let a = CscMatrix::new_from_triplets(rows, n, ri, ci, vv);
-    let p = CscMatrix::<f64>::zeros((n, n));
-    let settings = DefaultSettingsBuilder::default()
-        .verbose(false)
-        .max_iter(s.slp.lp_max_iter)
-        .build()
-        .ok()?;
-    let cones = [NonnegativeConeT(rows)];
-    let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings).ok()?;
-    solver.solve();
+    let a = Triplets {
+        nrows: b.len(),
+        ncols: n,
+        rows: ri,
+        cols: ci,
+        vals: vv,
+    };
+    let cones = [Cone::Nonnegative(a.nrows)];
+    let sol = conic::solve(&Triplets::zeros(n, n), &q, &a, &b, &cones, &s.slp.lp_limits)?;
     rec.convex_solves += 1;
-    rec.clarabel_iterations += solver.solution.iterations as usize;
-    if !matches!(
-        solver.solution.status,
-        SolverStatus::Solved | SolverStatus::AlmostSolved
-    ) {
+    rec.clarabel_iterations += sol.iterations as usize;
+    if !sol.status.is_solved() {
         return None;
     }
-    let x = &solver.solution.x;
+    let x = &sol.x;
     let d = [x[0], x[1]];
     // Predicted merit decrease of the linear model.
     let viol0: f64 = g.iter().map(|v| (-v).max(0.0)).sum();
