@@ -4,7 +4,7 @@
 
 use super::settings::Settings;
 use crate::model::{Gyro, LoopParams, RateSensor};
-use crate::spec::{Objective, Requirements, Spec};
+use crate::spec::{Objective, Requirement, Requirements, Spec};
 use crate::util::poly::Poly;
 use crate::verify;
 use crate::verify::robust::plant_set;
@@ -13,15 +13,27 @@ use std::f64::consts::PI;
 
 const TWO_PI: f64 = 2.0 * PI;
 
-/// The requirement keys the optimizer constrains, in a fixed order.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(super) enum Req {
-    Gm,
-    Pm,
-    Bw,
-    Peak,
-    Cross,
-    Overshoot,
+/// Per-requirement tightening of the limits learnt from the verifier's misses (in the
+/// requirement's unit; relative for the bandwidth and the cross error), by the stated
+/// requirements' order.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub(super) struct Tightening([f64; Requirement::STATED.len()]);
+
+impl Tightening {
+    fn index(r: Requirement) -> usize {
+        Requirement::STATED
+            .iter()
+            .position(|&s| s == r)
+            .expect("only stated requirements are tightened")
+    }
+
+    pub(super) fn get(&self, r: Requirement) -> f64 {
+        self.0[Self::index(r)]
+    }
+
+    pub(super) fn add(&mut self, r: Requirement, x: f64) {
+        self.0[Self::index(r)] += x;
+    }
 }
 
 /// The optimizer's own gridded evaluator (not the verifier).
@@ -38,8 +50,8 @@ pub(super) struct Evaluator<'a> {
     pub(super) grid_ln: Vec<f64>,
     /// rad/s: frequencies of the cross-error requirement (one, or a band grid).
     pub(super) cross_w: Vec<f64>,
-    /// Per-requirement tightening (in the requirement's unit) learnt from the verifier.
-    pub(super) tighten: [f64; 6],
+    /// Per-requirement tightening learnt from the verifier.
+    pub(super) tighten: Tightening,
     pub(super) evaluations: usize,
     /// A compensator will be designed: the cross requirement is not the loop's.
     pub(super) compensated: bool,
@@ -150,7 +162,7 @@ impl<'a> Evaluator<'a> {
             objective: spec.objective,
             grid,
             cross_w,
-            tighten: [0.0; 6],
+            tighten: Tightening::default(),
             evaluations: 0,
             compensated: spec.compensator.is_some(),
         }
@@ -253,49 +265,60 @@ impl<'a> Evaluator<'a> {
     }
 
     /// Normalized constraint values g_i >= 0 when met, with the optimizer's back-off.
-    pub(super) fn constraints(&self, f: &Fast) -> Vec<(Req, f64)> {
+    pub(super) fn constraints(&self, f: &Fast) -> Vec<(Requirement, f64)> {
         let r = self.req;
         let t = &self.tighten;
         let c = &self.settings.constraints;
         let mut g = Vec::new();
         if let Some(v) = r.gain_margin_db {
             g.push((
-                Req::Gm,
-                ((f.gm_db.min(v + c.gain_margin_cap_db)) - v - c.back_off - t[0])
+                Requirement::GainMarginDb,
+                ((f.gm_db.min(v + c.gain_margin_cap_db))
+                    - v
+                    - c.back_off
+                    - t.get(Requirement::GainMarginDb))
                     / c.gain_margin_scale_db,
             ));
         }
         if let Some(v) = r.phase_margin_deg {
             g.push((
-                Req::Pm,
-                ((f.pm_deg.min(v + c.phase_margin_cap_deg)) - v - c.back_off - t[1])
+                Requirement::PhaseMarginDeg,
+                ((f.pm_deg.min(v + c.phase_margin_cap_deg))
+                    - v
+                    - c.back_off
+                    - t.get(Requirement::PhaseMarginDeg))
                     / c.phase_margin_scale_deg,
             ));
         }
         if let Some(v) = r.bandwidth_hz {
             g.push((
-                Req::Bw,
-                (f.bw_hz / (v * (c.bandwidth_back_off_factor + t[2]))).ln() / c.bandwidth_scale_ln,
+                Requirement::BandwidthHz,
+                (f.bw_hz / (v * (c.bandwidth_back_off_factor + t.get(Requirement::BandwidthHz))))
+                    .ln()
+                    / c.bandwidth_scale_ln,
             ));
         }
         if let Some(v) = r.peak_db {
             g.push((
-                Req::Peak,
-                (v - c.back_off - t[3] - f.peak_db) / c.peak_scale_db,
+                Requirement::PeakDb,
+                (v - c.back_off - t.get(Requirement::PeakDb) - f.peak_db) / c.peak_scale_db,
             ));
         }
         // With a compensator the cross-error requirement is on the compensated outputs,
         // designed after the loop; the loop itself is not held to it.
         if let (Some(v), false) = (r.cross_error_pct, self.compensated) {
             g.push((
-                Req::Cross,
-                (v * (c.cross_back_off_factor - t[4]) / f.cross_pct).ln() / c.cross_scale_ln,
+                Requirement::CrossErrorPct,
+                (v * (c.cross_back_off_factor - t.get(Requirement::CrossErrorPct)) / f.cross_pct)
+                    .ln()
+                    / c.cross_scale_ln,
             ));
         }
         if let Some(v) = r.overshoot_pct {
             g.push((
-                Req::Overshoot,
-                (v - c.back_off - t[5] - f.overshoot_pct) / c.overshoot_scale_pct,
+                Requirement::OvershootPct,
+                (v - c.back_off - t.get(Requirement::OvershootPct) - f.overshoot_pct)
+                    / c.overshoot_scale_pct,
             ));
         }
         g
@@ -313,7 +336,7 @@ impl<'a> Evaluator<'a> {
     }
 
     /// Merit: objective plus weighted violation; unstable loops are out of the running.
-    pub(super) fn merit(&mut self, u: [f64; 2], t2: f64) -> (f64, f64, Vec<(Req, f64)>) {
+    pub(super) fn merit(&mut self, u: [f64; 2], t2: f64) -> (f64, f64, Vec<(Requirement, f64)>) {
         let (kp, ki) = (u[0].exp(), u[1].exp());
         let f = self.eval(kp, ki, t2);
         let g = self.constraints(&f);

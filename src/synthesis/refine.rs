@@ -97,21 +97,19 @@ pub(super) fn verify_and_refine<'a>(
 fn tighten_by_misses(ev: &mut Evaluator, checks: &[Check]) {
     let rs = &ev.settings.refinement;
     for c in checks.iter().filter(|c| !c.met) {
-        let idx = match c.requirement {
-            Requirement::GainMarginDb => 0,
-            Requirement::PhaseMarginDeg => 1,
-            Requirement::BandwidthHz => 2,
-            Requirement::PeakDb => 3,
-            Requirement::CrossErrorPct => 4,
-            Requirement::OvershootPct => 5,
-            Requirement::Stable => continue,
-        };
+        if c.requirement == Requirement::Stable {
+            continue;
+        }
         let miss = c.value.map(|v| (v - c.limit).abs()).unwrap_or(0.0);
-        let rel = if matches!(idx, 2 | 4) {
+        let rel = if matches!(
+            c.requirement,
+            Requirement::BandwidthHz | Requirement::CrossErrorPct
+        ) {
             miss / c.limit
         } else {
             miss
         };
-        ev.tighten[idx] += rs.miss_factor * rel + rs.tighten_floor;
+        ev.tighten
+            .add(c.requirement, rs.miss_factor * rel + rs.tighten_floor);
     }
 }
