@@ -1,0 +1,193 @@
+//! A design file's compensator C(s): proper, with a strictly Hurwitz denominator.
+
+use super::ctx::{as_number, describe, fmt_num, is_none, ranges, Ctx, Rule, R};
+use crate::model::Compensator;
+use crate::util::poly::Poly;
+use serde_yaml::Value;
+
+const COMPENSATOR_KEYS: &[&str] = &["num", "den"];
+
+pub(super) fn compensator(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Option<Compensator>> {
+    if is_none(v) {
+        return Ok(None);
+    }
+    if !matches!(v, Value::Mapping(_)) {
+        return Err(ctx.at(
+            &path,
+            format!(
+                "expected a mapping {{num: [...], den: [...]}} or `none`, found {}",
+                describe(v)
+            ),
+        ));
+    }
+    let t = ctx.table(v, path, COMPENSATOR_KEYS, &[])?;
+    let num_path = t.path_of("num");
+    let den_path = t.path_of("den");
+    let num = coefficients(ctx, ctx.require(&t, "num")?, &num_path)?;
+    let den = coefficients(ctx, ctx.require(&t, "den")?, &den_path)?;
+    for (c, p) in [(&num, &num_path), (&den, &den_path)] {
+        let r = ranges::COEFFICIENT;
+        if let Some((i, &x)) = c
+            .iter()
+            .enumerate()
+            .find(|(_, x)| **x != 0.0 && !(r.lo..=r.hi).contains(&x.abs()))
+        {
+            return Err(ctx.at(
+                p,
+                format!(
+                    "element {}: a nonzero coefficient must be in [{}, {}] in magnitude, found \
+                     {} (rescale C(s): num and den may be multiplied by one factor)",
+                    i + 1,
+                    fmt_num(r.lo),
+                    fmt_num(r.hi),
+                    fmt_num(x)
+                ),
+            ));
+        }
+    }
+
+    let den_trim = strip_leading_zeros(&den);
+    if den_trim.is_empty() {
+        return Err(ctx.at(&den_path, "denominator is identically zero"));
+    }
+    if den_trim.len() > MAX_COMPENSATOR_DEGREE + 1 {
+        return Err(ctx.at(
+            &den_path,
+            format!(
+                "denominator degree {} is too high (at most {MAX_COMPENSATOR_DEGREE})",
+                den_trim.len() - 1
+            ),
+        ));
+    }
+    let num_trim = strip_leading_zeros(&num);
+    let deg_num = num_trim.len().saturating_sub(1);
+    let deg_den = den_trim.len() - 1;
+    if deg_num > deg_den {
+        return Err(ctx.at(
+            &num_path,
+            format!(
+                "improper compensator: numerator degree {deg_num} > denominator degree \
+                 {deg_den} (C(s) must be proper)"
+            ),
+        ));
+    }
+    if let Err(msg) = check_hurwitz(den_trim) {
+        return Err(ctx.at(&den_path, msg));
+    }
+    Ok(Some(Compensator { num, den }))
+}
+
+/// Highest degree of a design file's compensator (the synthesis designs up to 4).
+pub(super) const MAX_COMPENSATOR_DEGREE: usize = 32;
+
+pub(super) fn strip_leading_zeros(c: &[f64]) -> &[f64] {
+    let first = c.iter().position(|&x| x != 0.0).unwrap_or(c.len());
+    &c[first..]
+}
+
+/// Strict Hurwitz test of a polynomial given in descending powers, with a nonzero leading
+/// coefficient. Degree 0 is fine.
+pub(super) fn check_hurwitz(desc: &[f64]) -> Result<(), String> {
+    let n = desc.len().saturating_sub(1);
+    if n == 0 {
+        return Ok(());
+    }
+    let lead = desc[0];
+    // Monic form: the roots are unchanged; every coefficient must stay finite.
+    let monic: Vec<f64> = desc.iter().map(|&c| c / lead).collect();
+    let unstable = |r: &str| format!("unstable compensator: denominator root at s = {r} (1/s)");
+    if monic[n] == 0.0 {
+        return Err(unstable("0"));
+    }
+    let too_badly_scaled = || {
+        "denominator coefficients span too many decades to compute its roots; rescale C(s)"
+            .to_string()
+    };
+    // Check that the root finder's rescaling (s = c·σ) stays finite.
+    let scale = monic[n].abs().powf(1.0 / n as f64);
+    if !monic.iter().all(|c| c.is_finite()) || !scale.is_finite() || scale == 0.0 {
+        return Err(too_badly_scaled());
+    }
+    for (i, &c) in monic.iter().enumerate() {
+        // monic[i] multiplies s^(n-i); scaled coefficient c · scale^(-i).
+        if !(c * scale.powi(-(i as i32))).is_finite() {
+            return Err(too_badly_scaled());
+        }
+    }
+    let roots = Poly::from_descending(&monic).roots();
+    if roots.len() != n || roots.iter().any(|z| !z.re.is_finite() || !z.im.is_finite()) {
+        return Err(too_badly_scaled());
+    }
+    // All coefficients of a Hurwitz polynomial have the leading coefficient's sign
+    // (necessary condition, exact): catches marginal cases that rounding might hide.
+    let coeffs_ok = monic.iter().all(|&c| c > 0.0);
+    let worst =
+        roots
+            .iter()
+            .copied()
+            .fold(None, |acc: Option<num_complex::Complex64>, z| match acc {
+                Some(w) if w.re >= z.re => Some(w),
+                _ => Some(z),
+            });
+    match worst {
+        Some(w) if w.re >= 0.0 || !coeffs_ok => {
+            let r = if w.im == 0.0 {
+                fmt_num(w.re)
+            } else {
+                format!("{} ± {}j", fmt_num(w.re), fmt_num(w.im.abs()))
+            };
+            if w.re >= 0.0 {
+                Err(unstable(&r))
+            } else {
+                Err(format!(
+                    "unstable compensator: denominator coefficients {:?} change sign, so it \
+                     has a root with re >= 0 (nearest computed root s = {r} 1/s)",
+                    desc
+                ))
+            }
+        }
+        _ => Ok(()),
+    }
+}
+
+pub(super) fn coefficients(ctx: &Ctx, v: &Value, path: &[String]) -> R<Vec<f64>> {
+    let seq = match v {
+        Value::Sequence(s) => s,
+        other => {
+            return Err(ctx.at(
+                path,
+                format!(
+                    "expected a list of coefficients in descending powers of s, found {}",
+                    describe(other)
+                ),
+            ))
+        }
+    };
+    if seq.is_empty() {
+        return Err(ctx.at(path, "expected a non-empty list of coefficients, found []"));
+    }
+    seq.iter()
+        .enumerate()
+        .map(|(i, x)| {
+            as_number(x)
+                .and_then(|x| Rule::Finite.check(x))
+                .map_err(|m| ctx.at(path, format!("element {}: {m}", i + 1)))
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn hurwitz() {
+        assert!(check_hurwitz(&[1.0]).is_ok());
+        assert!(check_hurwitz(&[5.3e-4, 1.0]).is_ok());
+        assert!(check_hurwitz(&[1.0, 2.0, 1.0]).is_ok());
+        assert!(check_hurwitz(&[1.0, -1.0]).is_err());
+        assert!(check_hurwitz(&[1.0, 0.0, 1.0]).is_err());
+        assert!(check_hurwitz(&[1.0, 1.0, 0.0]).is_err());
+        assert!(check_hurwitz(&[1e-300, 1e300]).is_err());
+    }
+}

@@ -1,0 +1,406 @@
+//! The validation context: the file, the typed readers of fields, and the rules numbers obey.
+
+use super::locator::{duplicate_key, Locator};
+use crate::spec::InputError;
+use serde_yaml::Value;
+
+// ---------------------------------------------------------------------------------------
+// Plausible ranges
+// ---------------------------------------------------------------------------------------
+
+/// Closed ranges [lo, hi] of the physical inputs. Wide on purpose (the catalog gyros of
+/// Table 1 sit decades inside every one of them: A 5e-7..1.7e-5 N·m·s², H 1.5e-3..2.8e-2
+/// N·m·s, K 0.3..10 N·m/rad, T 6e-4..0.1 s); a value outside is physically absurd, and
+/// would drive the model out of the range where its numerics are meaningful.
+pub(super) mod ranges {
+    /// A plausible range and its unit.
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    pub struct Range {
+        pub lo: f64,
+        pub hi: f64,
+        pub unit: &'static str,
+    }
+
+    const fn range(lo: f64, hi: f64, unit: &'static str) -> Range {
+        Range { lo, hi, unit }
+    }
+
+    /// Equatorial moment of inertia of the rotor A, N·m·s².
+    pub const INERTIA: Range = range(1e-12, 1.0, "N·m·s²");
+    /// Angular momentum of the rotor H, N·m·s.
+    pub const MOMENTUM: Range = range(1e-9, 10.0, "N·m·s");
+    /// Angle-sensor gain, V/rad.
+    pub const ANGLE_SENSOR_GAIN: Range = range(1e-9, 1e9, "V/rad");
+    /// Torquer gain, N·m/A.
+    pub const TORQUER_GAIN: Range = range(1e-9, 1e9, "N·m/A");
+    /// Amplifier gain, A/V.
+    pub const AMPLIFIER_GAIN: Range = range(1e-9, 1e9, "A/V");
+    /// The gyro's catalog loop gain K_as·K_amp·K_tq, N·m/rad: the default K search bounds
+    /// (0.1..10 times it) then stay inside [`LOOP_GAIN`].
+    pub const CATALOG_GAIN: Range = range(1e-8, 1e8, "N·m/rad");
+    /// Measuring range, °/s.
+    pub const RATE_RANGE: Range = range(1e-6, 1e6, "°/s");
+    /// Loop gain K, N·m/rad (design files and search bounds).
+    pub const LOOP_GAIN: Range = range(1e-9, 1e9, "N·m/rad");
+    /// Time constants T1, T2, s (design files and search bounds).
+    pub const TIME_CONSTANT: Range = range(1e-9, 1e3, "s");
+    /// Frequencies of requirements and bands, Hz.
+    pub const FREQUENCY: Range = range(1e-6, 1e7, "Hz");
+    /// Lower edges of bands, Hz (0 allowed).
+    pub const BAND_LOWER_EDGE: Range = range(0.0, 1e7, "Hz");
+    /// Sample rate of the discrete compensator, Hz.
+    pub const SAMPLE_RATE: Range = range(1e-6, 1e10, "Hz");
+    /// Gain margin and peak requirements, dB.
+    pub const DECIBELS: Range = range(0.0, 200.0, "dB");
+    /// Bound on the compensator's high-frequency gain, dB.
+    pub const COMPENSATOR_GAIN_DB: Range = range(-200.0, 200.0, "dB");
+    /// Cross-channel error requirement, percent of the input rate.
+    pub const CROSS_ERROR_PCT: Range = range(1e-9, 1e4, "%");
+    /// Overshoot requirement, percent.
+    pub const OVERSHOOT_PCT: Range = range(0.0, 1e4, "%");
+    /// Main-channel tolerance of the compensator design, percent.
+    pub const MAIN_TOLERANCE_PCT: Range = range(1e-6, 100.0, "%");
+    /// Nonzero coefficients of a design file's compensator C(s), in magnitude.
+    pub const COEFFICIENT: Range = range(1e-100, 1e100, "");
+}
+pub(super) use ranges::Range;
+
+pub(super) type R<T> = Result<T, InputError>;
+
+pub(super) struct Ctx<'a> {
+    pub(super) file: &'a str,
+    pub(super) loc: Locator<'a>,
+}
+
+/// A validated mapping: its dotted path and its entries with string keys.
+pub(super) struct Table<'v> {
+    pub(super) path: Vec<String>,
+    pub(super) entries: Vec<(String, &'v Value)>,
+}
+
+impl<'v> Table<'v> {
+    pub(super) fn path_of(&self, key: &str) -> Vec<String> {
+        let mut p = self.path.clone();
+        p.push(key.to_string());
+        p
+    }
+    pub(super) fn entry(&self, key: &str) -> Option<&'v Value> {
+        self.entries.iter().find(|(k, _)| k == key).map(|(_, v)| *v)
+    }
+    /// The value of an optional key; null counts as absent.
+    pub(super) fn get(&self, key: &str) -> Option<&'v Value> {
+        self.entry(key).filter(|v| !matches!(v, Value::Null))
+    }
+}
+
+#[derive(Clone, Copy)]
+pub(super) enum Rule {
+    Finite,
+    Positive,
+    NonNegative,
+    /// In a plausible range; a range with lo > 0 reports a value <= 0 as "must be > 0".
+    In(Range),
+}
+
+impl Rule {
+    pub(super) fn check(self, x: f64) -> Result<f64, String> {
+        if !x.is_finite() {
+            return Err(format!("must be a finite number, found {}", fmt_num(x)));
+        }
+        match self {
+            Rule::Finite => Ok(x),
+            Rule::Positive if x > 0.0 => Ok(x),
+            Rule::Positive => Err(format!("must be > 0, found {}", fmt_num(x))),
+            Rule::NonNegative if x >= 0.0 => Ok(x),
+            Rule::NonNegative => Err(format!("must be >= 0, found {}", fmt_num(x))),
+            Rule::In(r) if r.lo > 0.0 && x <= 0.0 => {
+                Err(format!("must be > 0, found {}", fmt_num(x)))
+            }
+            Rule::In(r) if r.lo == 0.0 && x < 0.0 => {
+                Err(format!("must be >= 0, found {}", fmt_num(x)))
+            }
+            Rule::In(r) if x < r.lo || x > r.hi => Err(format!(
+                "must be in [{}, {}]{}{} (the plausible range), found {}",
+                fmt_num(r.lo),
+                fmt_num(r.hi),
+                if r.unit.is_empty() { "" } else { " " },
+                r.unit,
+                fmt_num(x)
+            )),
+            Rule::In(_) => Ok(x),
+        }
+    }
+}
+
+impl<'a> Ctx<'a> {
+    pub(super) fn new(file: &'a str, text: &'a str) -> Self {
+        Self {
+            file,
+            loc: Locator::new(text),
+        }
+    }
+
+    pub(super) fn error(
+        &self,
+        field: Option<String>,
+        line: Option<usize>,
+        message: String,
+    ) -> InputError {
+        InputError {
+            file: self.file.to_string(),
+            field,
+            line,
+            message,
+        }
+    }
+
+    /// An error about the field at `path`, with the line where that field is.
+    pub(super) fn at(&self, path: &[String], message: impl Into<String>) -> InputError {
+        self.error(Some(path.join(".")), self.loc.line(path), message.into())
+    }
+
+    /// Parse the YAML text; the top level must be a mapping. `keys` are named in messages.
+    pub(super) fn load(&self, text: &str, keys: &[&str]) -> R<Value> {
+        let v: Value = serde_yaml::from_str(text).map_err(|e| self.yaml_error(&e))?;
+        match v {
+            Value::Mapping(_) => Ok(v),
+            Value::Null => Err(self.error(
+                None,
+                None,
+                format!(
+                    "empty file: expected a YAML mapping with keys such as {}",
+                    keys.join(", ")
+                ),
+            )),
+            other => Err(self.error(
+                None,
+                self.loc.first_content_line(),
+                format!(
+                    "the top level must be a mapping with keys such as {}, found {}",
+                    keys.join(", "),
+                    describe(&other)
+                ),
+            )),
+        }
+    }
+
+    /// A serde_yaml error: its message and line. For a duplicate key, serde_yaml points at
+    /// the mapping; the line is then that of the repeated key, where it can be found.
+    pub(super) fn yaml_error(&self, e: &serde_yaml::Error) -> InputError {
+        let mut message = e.to_string();
+        let mut line = e.location().map(|l| l.line());
+        // A tab in the indentation: say so (YAML indents with spaces only).
+        let tab_indent = line
+            .and_then(|l| self.loc.lines.get(l.wrapping_sub(1)))
+            .is_some_and(|t| {
+                t.starts_with([' ', '\t']) && t.trim_start_matches(' ').starts_with('\t')
+            });
+        if tab_indent {
+            message.push_str(" (a tab in the indentation: YAML indents with spaces only)");
+        }
+        if let Some((parent, key)) = duplicate_key(&message) {
+            if let Some(l) = self.loc.second_occurrence(&parent, &key) {
+                if line != Some(l) {
+                    message.push_str(&format!(" (repeated at line {l})"));
+                }
+                line = Some(l);
+            }
+        }
+        self.error(None, line, message)
+    }
+
+    /// The value of a required key.
+    pub(super) fn require<'v>(&self, t: &Table<'v>, key: &str) -> R<&'v Value> {
+        match t.entry(key) {
+            Some(Value::Null) => Err(self.at(&t.path_of(key), "has no value (required)")),
+            Some(v) => Ok(v),
+            None => Err(self.error(
+                Some(t.path_of(key).join(".")),
+                self.loc.line(&t.path),
+                format!("missing required key `{key}`"),
+            )),
+        }
+    }
+
+    /// Check that `v` is a mapping with string keys from `allowed` (keys in `ignored` are
+    /// dropped silently), and return its entries.
+    pub(super) fn table<'v>(
+        &self,
+        v: &'v Value,
+        path: Vec<String>,
+        allowed: &[&str],
+        ignored: &[&str],
+    ) -> R<Table<'v>> {
+        let m = match v {
+            Value::Mapping(m) => m,
+            other => {
+                return Err(self.at(
+                    &path,
+                    format!(
+                        "expected a mapping with keys {}, found {}",
+                        allowed.join(", "),
+                        describe(other)
+                    ),
+                ))
+            }
+        };
+        let mut entries = Vec::with_capacity(m.len());
+        for (k, val) in m {
+            let key = match k {
+                Value::String(s) => s.clone(),
+                Value::Number(n) => n.to_string(),
+                Value::Bool(b) => b.to_string(),
+                Value::Null => "null".to_string(),
+                other => {
+                    return Err(self.at(
+                        &path,
+                        format!("keys must be plain names, found {}", describe(other)),
+                    ))
+                }
+            };
+            if allowed.contains(&key.as_str()) {
+                entries.push((key, val));
+            } else if ignored.contains(&key.as_str()) {
+                continue;
+            } else {
+                let mut p = path.clone();
+                p.push(key.clone());
+                let hint = allowed
+                    .iter()
+                    .find(|a| a.eq_ignore_ascii_case(&key))
+                    .map(|a| format!("; did you mean `{a}`?"))
+                    .unwrap_or_default();
+                return Err(self.at(
+                    &p,
+                    format!("unknown key (expected one of {}){hint}", allowed.join(", ")),
+                ));
+            }
+        }
+        Ok(Table { path, entries })
+    }
+
+    pub(super) fn number(&self, v: &Value, path: &[String], rule: Rule) -> R<f64> {
+        as_number(v)
+            .and_then(|x| rule.check(x))
+            .map_err(|m| self.at(path, m))
+    }
+
+    /// A frequency band [lo, hi], Hz: 0 <= lo < hi, both in the plausible range.
+    pub(super) fn band(&self, v: &Value, path: &[String]) -> R<[f64; 2]> {
+        let [lo, hi] = self.pair(v, path)?;
+        for (which, x, range) in [
+            ("lower", lo, ranges::BAND_LOWER_EDGE),
+            ("upper", hi, ranges::FREQUENCY),
+        ] {
+            if let Err(m) = Rule::In(range).check(x) {
+                return Err(self.at(path, format!("{which} edge {m}")));
+            }
+        }
+        if lo >= hi {
+            return Err(self.at(
+                path,
+                format!("empty band: lo {} >= hi {}", fmt_num(lo), fmt_num(hi)),
+            ));
+        }
+        Ok([lo, hi])
+    }
+
+    /// A list [a, b] of two finite numbers.
+    pub(super) fn pair(&self, v: &Value, path: &[String]) -> R<[f64; 2]> {
+        match v {
+            Value::Sequence(s) if s.len() == 2 => {
+                let mut out = [0.0; 2];
+                for (i, (slot, x)) in out.iter_mut().zip(s).enumerate() {
+                    *slot = as_number(x)
+                        .and_then(|x| Rule::Finite.check(x))
+                        .map_err(|m| {
+                            let which = if i == 0 { "min" } else { "max" };
+                            self.at(path, format!("{which} (element {}): {m}", i + 1))
+                        })?;
+                }
+                Ok(out)
+            }
+            Value::Sequence(s) => Err(self.at(
+                path,
+                format!(
+                    "expected a list [min, max] of 2 numbers, found a list of {} item{}",
+                    s.len(),
+                    if s.len() == 1 { "" } else { "s" }
+                ),
+            )),
+            other => Err(self.at(
+                path,
+                format!(
+                    "expected a list [min, max] of 2 numbers, found {}",
+                    describe(other)
+                ),
+            )),
+        }
+    }
+}
+
+/// A YAML number as f64 (possibly non-finite: the caller checks).
+pub(super) fn as_number(v: &Value) -> Result<f64, String> {
+    match v {
+        Value::Number(n) => n
+            .as_f64()
+            .ok_or_else(|| format!("expected a number, found {n}")),
+        Value::String(s) => match s.trim().parse::<f64>() {
+            Ok(x) if !x.is_finite() => Err(format!("must be a finite number, found {s:?}")),
+            Ok(_) => Err(format!(
+                "expected a number, found the string {s:?} (remove the quotes)"
+            )),
+            Err(_) => Err(format!("expected a number, found the string {s:?}")),
+        },
+        other => Err(format!("expected a number, found {}", describe(other))),
+    }
+}
+
+pub(super) fn describe(v: &Value) -> String {
+    match v {
+        Value::Null => "nothing (null)".to_string(),
+        Value::Bool(b) => format!("a boolean ({b})"),
+        Value::Number(n) => format!("a number ({n})"),
+        Value::String(s) => format!("the string {s:?}"),
+        Value::Sequence(s) => format!(
+            "a list of {} item{}",
+            s.len(),
+            if s.len() == 1 { "" } else { "s" }
+        ),
+        Value::Mapping(_) => "a mapping".to_string(),
+        Value::Tagged(t) => format!("a tagged value ({})", t.tag),
+    }
+}
+
+/// Numbers in messages: plain where readable, scientific otherwise.
+pub(super) fn fmt_num(x: f64) -> String {
+    if x.is_nan() {
+        "NaN".to_string()
+    } else if x.is_infinite() {
+        if x > 0.0 { "inf" } else { "-inf" }.to_string()
+    } else if x == 0.0 || (x.abs() >= 1e-3 && x.abs() < 1e7) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
+/// `none`, null or absent: no compensator.
+pub(super) fn is_none(v: &Value) -> bool {
+    match v {
+        Value::Null => true,
+        Value::String(s) => s.eq_ignore_ascii_case("none"),
+        _ => false,
+    }
+}
+
+pub(super) fn nonempty_string(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<String> {
+    match v {
+        Value::String(s) if !s.trim().is_empty() => Ok(s.clone()),
+        Value::String(_) => Err(ctx.at(&path, "must not be empty")),
+        other => Err(ctx.at(
+            &path,
+            format!("expected a string, found {} (quote it)", describe(other)),
+        )),
+    }
+}

@@ -1,0 +1,233 @@
+//! YAML parsing of specs and design files (the only module that uses serde_yaml).
+//!
+//! The text is parsed into a `serde_yaml::Value`, then validated by hand, field by field,
+//! so that every error names the field (a dotted path such as `loop.K`) and, where it can
+//! be found, the line of that field in the file. `serde_yaml::Value` carries no positions,
+//! so a small, forgiving locator ([`Locator`]) finds the line of a dotted key path in the
+//! text itself (block style `K: 0.3` under `loop:`, and flow style `loop: {K: 0.3}`).
+//! The locator never fails hard: where it cannot find a key, the line is the parent's, or
+//! none.
+//!
+//! Rules common to both kinds of file:
+//! - an optional key whose value is null (`key:` or `key: ~`) counts as absent;
+//! - numbers must be YAML numbers (a quoted `"0.3"` is a string), finite (no `.nan`,
+//!   `.inf`), and in range: every physical parameter has a documented plausible range
+//!   (module `ranges` below, README "Robustness and fuzzing"), wide enough for any real gyro and
+//!   narrow enough that the numerics (polynomial coefficients up to A²T1²T2⁴, frequency
+//!   ranges from the time constants, H/A and K/H) stay far from overflow and underflow;
+//! - unknown keys are errors, naming the key (design files: except the output-only keys
+//!   that the synthesis writes, which are ignored).
+
+mod adc;
+mod compensator;
+mod ctx;
+mod locator;
+mod spec;
+mod sweep;
+
+pub use adc::{parse_adcs, read_adcs};
+pub use sweep::{parse_sweep, read_sweep};
+
+use crate::spec::{
+    DesignFile, InputError, Objective, Requirements, SearchBounds, Spec, DEFAULT_CROSS_ERROR_AT_HZ,
+};
+use compensator::compensator;
+use ctx::{nonempty_string, Ctx, R};
+use serde_yaml::Value;
+use spec::{
+    compensator_spec, gyro, loop_params, objective, requirements, search, spec_name, tolerances,
+};
+use std::path::Path;
+
+// ---------------------------------------------------------------------------------------
+// Public API
+// ---------------------------------------------------------------------------------------
+
+/// Parse and validate a synthesis spec. `file` is the path as the user wrote it.
+pub fn parse_spec(file: &str, text: &str) -> Result<Spec, InputError> {
+    let ctx = Ctx::new(file, text);
+    let root = ctx.load(text, SPEC_KEYS)?;
+    let top = ctx.table(&root, Vec::new(), SPEC_KEYS, &[])?;
+
+    let name = spec_name(&ctx, &top)?;
+    let gyro = gyro(&ctx, ctx.require(&top, "gyro")?, top.path_of("gyro"))?;
+    let requirements = match top.get("requirements") {
+        Some(v) => requirements(&ctx, v, top.path_of("requirements"))?,
+        None => Requirements {
+            cross_error_at_hz: DEFAULT_CROSS_ERROR_AT_HZ,
+            ..Requirements::default()
+        },
+    };
+    let search = match top.get("search") {
+        Some(v) => search(&ctx, v, top.path_of("search"), &gyro)?,
+        None => SearchBounds::default_for(&gyro),
+    };
+    let objective = match top.get("objective") {
+        Some(v) => objective(&ctx, v, top.path_of("objective"))?,
+        None => Objective::MinCrossError,
+    };
+    let compensator = match top.get("compensator") {
+        Some(v) => compensator_spec(
+            &ctx,
+            v,
+            top.path_of("compensator"),
+            requirements.cross_error_at_hz,
+        )?,
+        None => None,
+    };
+    let tolerances = match top.get("tolerances") {
+        Some(v) => tolerances(&ctx, v, top.path_of("tolerances"))?,
+        None => None,
+    };
+    Ok(Spec {
+        name,
+        gyro,
+        requirements,
+        search,
+        objective,
+        compensator,
+        tolerances,
+    })
+}
+
+/// Parse and validate a design file (hand-written, or written by the synthesis: its
+/// output-only keys are accepted and ignored).
+pub fn parse_design(file: &str, text: &str) -> Result<DesignFile, InputError> {
+    let ctx = Ctx::new(file, text);
+    let root = ctx.load(text, DESIGN_KEYS)?;
+    let top = ctx.table(&root, Vec::new(), DESIGN_KEYS, DESIGN_OUTPUT_KEYS)?;
+
+    let name = match top.get("name") {
+        Some(v) => nonempty_string(&ctx, v, top.path_of("name"))?,
+        None => Path::new(file)
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .filter(|s| !s.is_empty())
+            .unwrap_or_else(|| "design".to_string()),
+    };
+    let gyro = gyro(&ctx, ctx.require(&top, "gyro")?, top.path_of("gyro"))?;
+    let lp = loop_params(&ctx, ctx.require(&top, "loop")?, top.path_of("loop"))?;
+    let compensator = match top.get("compensator") {
+        Some(v) => compensator(&ctx, v, top.path_of("compensator"))?,
+        None => None,
+    };
+    let requirements = match top.get("requirements") {
+        Some(v) => Some(requirements(&ctx, v, top.path_of("requirements"))?),
+        None => None,
+    };
+    Ok(DesignFile {
+        name,
+        gyro,
+        lp,
+        compensator,
+        requirements,
+    })
+}
+
+/// Read and parse a spec file. A missing file, a directory or an unreadable file is an
+/// `InputError` with `field` None.
+pub fn read_spec(path: &Path) -> Result<Spec, InputError> {
+    let text = read_text(path)?;
+    parse_spec(&path.display().to_string(), &text)
+}
+
+/// Read and parse a design file (errors as [`read_spec`]).
+pub fn read_design(path: &Path) -> Result<DesignFile, InputError> {
+    let text = read_text(path)?;
+    parse_design(&path.display().to_string(), &text)
+}
+
+/// Which kind a YAML file is: true if it has a top-level `loop:` key (design file), false
+/// otherwise (spec). Errors as parse errors.
+pub fn is_design(file: &str, text: &str) -> Result<bool, InputError> {
+    let ctx = Ctx::new(file, text);
+    let root = ctx.load(
+        text,
+        &["name", "gyro", "loop (design) or requirements (spec)"],
+    )?;
+    match &root {
+        Value::Mapping(m) => Ok(m
+            .iter()
+            .any(|(k, _)| matches!(k, Value::String(s) if s == "loop"))),
+        _ => Ok(false),
+    }
+}
+
+/// A YAML file as a generic JSON value (no validation beyond YAML syntax): the design
+/// report reads the output-only keys of a design file (`search_record`, `robust`,
+/// `status`, ...) with it, after [`read_design`] has validated the rest.
+pub fn read_value(path: &Path) -> Result<serde_json::Value, InputError> {
+    let text = read_text(path)?;
+    parse_value(&path.display().to_string(), &text)
+}
+
+/// [`read_value`] of a text.
+pub fn parse_value(file: &str, text: &str) -> Result<serde_json::Value, InputError> {
+    let ctx = Ctx::new(file, text);
+    serde_yaml::from_str::<serde_json::Value>(text).map_err(|e| ctx.yaml_error(&e))
+}
+
+// ---------------------------------------------------------------------------------------
+// Keys
+// ---------------------------------------------------------------------------------------
+
+const SPEC_KEYS: &[&str] = &[
+    "name",
+    "gyro",
+    "requirements",
+    "search",
+    "objective",
+    "compensator",
+    "tolerances",
+];
+const DESIGN_KEYS: &[&str] = &["name", "gyro", "loop", "compensator", "requirements"];
+/// Keys that the synthesis writes into design files; accepted and ignored on input.
+const DESIGN_OUTPUT_KEYS: &[&str] = &[
+    "status",
+    "metrics",
+    "checks",
+    "implied_amplifier_gain_a_per_v",
+    "search_record",
+    "compensator_discrete",
+    "robust",
+    "catalog_metrics",
+    "objective",
+    "spec_file",
+    "generated_by",
+    "notes",
+    "infeasibility",
+    "band_cross_error",
+];
+
+pub(super) fn read_text(path: &Path) -> R<String> {
+    let file = path.display().to_string();
+    let err = |message: String| InputError {
+        file: file.clone(),
+        field: None,
+        line: None,
+        message,
+    };
+    if path.is_dir() {
+        return Err(err("is a directory, expected a YAML file".to_string()));
+    }
+    let bytes = std::fs::read(path).map_err(|e| {
+        err(match e.kind() {
+            std::io::ErrorKind::NotFound => "file not found".to_string(),
+            std::io::ErrorKind::PermissionDenied => "cannot read: permission denied".to_string(),
+            _ => format!("cannot read: {e}"),
+        })
+    })?;
+    String::from_utf8(bytes).map_err(|e| {
+        err(format!(
+            "not UTF-8 text (invalid byte at offset {})",
+            e.utf8_error().valid_up_to()
+        ))
+    })
+}
+
+/// Emit a JSON value as YAML (the format of `design.yaml`). Key order is the value's own
+/// (serde_json with `preserve_order`), numbers in shortest round-trip form: deterministic,
+/// and read back exactly by `parse_design`.
+pub fn to_yaml(v: &serde_json::Value) -> String {
+    serde_yaml::to_string(v).unwrap_or_else(|e| format!("# could not emit YAML: {e}\n"))
+}

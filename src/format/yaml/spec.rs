@@ -1,0 +1,353 @@
+//! The sections of a spec: name, gyro, loop, requirements, search, objective, compensator
+//! design and tolerances.
+
+use super::ctx::{describe, fmt_num, is_none, nonempty_string, ranges, Ctx, Range, Rule, Table, R};
+use crate::model::catalog;
+use crate::model::{Gyro, LoopParams};
+use crate::spec::{
+    CompensatorSpec, Objective, Requirements, SearchBounds, Tolerances, DEFAULT_CROSS_ERROR_AT_HZ,
+};
+use serde_yaml::Value;
+
+pub(super) const GYRO_KEYS: &[&str] = &[
+    "name",
+    "A",
+    "H",
+    "angle_sensor_gain",
+    "torquer_gain",
+    "amplifier_gain",
+    "rate_range_dps",
+];
+pub(super) const LOOP_KEYS: &[&str] = &["K", "T1", "T2"];
+use crate::spec::requirement_keys;
+pub(super) const SEARCH_KEYS: &[&str] = &["K", "T1", "T2"];
+pub(super) const OBJECTIVES: &[&str] = &["min_cross_error", "max_phase_margin", "min_gain"];
+pub(super) const COMPENSATOR_SPEC_KEYS: &[&str] = &[
+    "order",
+    "band_hz",
+    "max_gain_db",
+    "main_tolerance_pct",
+    "sample_rate_hz",
+];
+pub(super) const TOLERANCE_KEYS: &[&str] = &["A_pct", "H_pct", "K_pct"];
+
+pub(super) fn spec_name(ctx: &Ctx, top: &Table) -> R<String> {
+    let path = top.path_of("name");
+    let name = nonempty_string(ctx, ctx.require(top, "name")?, path.clone())?;
+    let ok_chars = name
+        .chars()
+        .all(|c| c.is_ascii_alphanumeric() || matches!(c, '.' | '_' | '-'));
+    if !ok_chars || name == "." || name == ".." {
+        return Err(ctx.at(
+            &path,
+            format!(
+                "invalid name {name:?}: it names the output folder, so only letters, digits, \
+                 '.', '_' and '-' are allowed (and not \".\" or \"..\")"
+            ),
+        ));
+    }
+    Ok(name)
+}
+
+pub(super) fn gyro(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Gyro> {
+    match v {
+        Value::String(s) => match catalog::find(s) {
+            Some(e) => Ok(e.gyro),
+            None => Err(ctx.at(
+                &path,
+                format!(
+                    "unknown gyro {s:?} (catalog: {}); or give an inline table with keys \
+                     A, H, angle_sensor_gain, torquer_gain, amplifier_gain",
+                    catalog::names().join(", ")
+                ),
+            )),
+        },
+        Value::Mapping(_) => {
+            let t = ctx.table(v, path, GYRO_KEYS, &[])?;
+            let name = match t.get("name") {
+                Some(n) => nonempty_string(ctx, n, t.path_of("name"))?,
+                None => "inline".to_string(),
+            };
+            let req = |key: &str, range: Range| -> R<f64> {
+                ctx.number(ctx.require(&t, key)?, &t.path_of(key), Rule::In(range))
+            };
+            let a = req("A", ranges::INERTIA)?;
+            let h = req("H", ranges::MOMENTUM)?;
+            let angle_sensor_gain = req("angle_sensor_gain", ranges::ANGLE_SENSOR_GAIN)?;
+            let torquer_gain = req("torquer_gain", ranges::TORQUER_GAIN)?;
+            let amplifier_gain = req("amplifier_gain", ranges::AMPLIFIER_GAIN)?;
+            let rate_range_dps = match t.get("rate_range_dps") {
+                Some(r) => Some(ctx.number(
+                    r,
+                    &t.path_of("rate_range_dps"),
+                    Rule::In(ranges::RATE_RANGE),
+                )?),
+                None => None,
+            };
+            let k = angle_sensor_gain * amplifier_gain * torquer_gain;
+            if let Err(m) = Rule::In(ranges::CATALOG_GAIN).check(k) {
+                return Err(ctx.at(
+                    &t.path_of("amplifier_gain"),
+                    format!(
+                        "the catalog loop gain K_as·K_amp·K_tq = {} · {} · {}: {m}",
+                        fmt_num(angle_sensor_gain),
+                        fmt_num(amplifier_gain),
+                        fmt_num(torquer_gain)
+                    ),
+                ));
+            }
+            Ok(Gyro {
+                name,
+                a,
+                h,
+                angle_sensor_gain,
+                torquer_gain,
+                amplifier_gain,
+                rate_range_dps,
+            })
+        }
+        other => Err(ctx.at(
+            &path,
+            format!(
+                "expected a catalog gyro name ({}) or an inline table, found {}",
+                catalog::names().join(", "),
+                describe(other)
+            ),
+        )),
+    }
+}
+
+pub(super) fn loop_params(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<LoopParams> {
+    let t = ctx.table(v, path, LOOP_KEYS, &[])?;
+    let req = |key: &str, range: Range| -> R<f64> {
+        ctx.number(ctx.require(&t, key)?, &t.path_of(key), Rule::In(range))
+    };
+    Ok(LoopParams {
+        k: req("K", ranges::LOOP_GAIN)?,
+        t1: req("T1", ranges::TIME_CONSTANT)?,
+        t2: req("T2", ranges::TIME_CONSTANT)?,
+    })
+}
+
+pub(super) fn requirements(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Requirements> {
+    let t = ctx.table(v, path, &requirement_keys(), &[])?;
+    let opt = |key: &str, rule: Rule| -> R<Option<f64>> {
+        match t.get(key) {
+            Some(x) => Ok(Some(ctx.number(x, &t.path_of(key), rule)?)),
+            None => Ok(None),
+        }
+    };
+    let bandwidth_hz = opt("bandwidth_hz", Rule::In(ranges::FREQUENCY))?;
+    let gain_margin_db = opt("gain_margin_db", Rule::In(ranges::DECIBELS))?;
+    let phase_margin_deg = opt("phase_margin_deg", Rule::NonNegative)?;
+    if let Some(pm) = phase_margin_deg {
+        if pm >= 180.0 {
+            return Err(ctx.at(
+                &t.path_of("phase_margin_deg"),
+                format!("must be in [0, 180) degrees, found {}", fmt_num(pm)),
+            ));
+        }
+    }
+    let cross_error_pct = opt("cross_error_pct", Rule::In(ranges::CROSS_ERROR_PCT))?;
+    let at_given = opt("cross_error_at_hz", Rule::In(ranges::FREQUENCY))?;
+    let cross_error_band_hz = match t.get("cross_error_band_hz") {
+        Some(x) => {
+            let p = t.path_of("cross_error_band_hz");
+            Some(ctx.band(x, &p)?)
+        }
+        None => None,
+    };
+    if let (Some(at), Some([lo, hi])) = (at_given, cross_error_band_hz) {
+        if at < lo || at > hi {
+            return Err(ctx.at(
+                &t.path_of("cross_error_at_hz"),
+                format!(
+                    "{} Hz contradicts cross_error_band_hz [{}, {}]: it lies outside the band \
+                     (drop one of the two, or move it into the band)",
+                    fmt_num(at),
+                    fmt_num(lo),
+                    fmt_num(hi)
+                ),
+            ));
+        }
+    }
+    let peak_db = opt("peak_db", Rule::In(ranges::DECIBELS))?;
+    let overshoot_pct = opt("overshoot_pct", Rule::In(ranges::OVERSHOOT_PCT))?;
+    Ok(Requirements {
+        bandwidth_hz,
+        gain_margin_db,
+        phase_margin_deg,
+        cross_error_pct,
+        cross_error_at_hz: at_given.unwrap_or(DEFAULT_CROSS_ERROR_AT_HZ),
+        cross_error_band_hz,
+        peak_db,
+        overshoot_pct,
+    })
+}
+
+pub(super) fn search(ctx: &Ctx, v: &Value, path: Vec<String>, gyro: &Gyro) -> R<SearchBounds> {
+    let t = ctx.table(v, path, SEARCH_KEYS, &[])?;
+    let mut b = SearchBounds::default_for(gyro);
+    for (key, slot, range) in [
+        ("K", &mut b.k, ranges::LOOP_GAIN),
+        ("T1", &mut b.t1, ranges::TIME_CONSTANT),
+        ("T2", &mut b.t2, ranges::TIME_CONSTANT),
+    ] {
+        if let Some(x) = t.get(key) {
+            let p = t.path_of(key);
+            let [lo, hi] = ctx.pair(x, &p)?;
+            for (which, val) in [("min", lo), ("max", hi)] {
+                if let Err(m) = Rule::In(range).check(val) {
+                    return Err(ctx.at(&p, format!("{which} {m}")));
+                }
+            }
+            if lo > hi {
+                return Err(ctx.at(&p, format!("min {} > max {}", fmt_num(lo), fmt_num(hi))));
+            }
+            *slot = [lo, hi];
+        }
+    }
+    Ok(b)
+}
+
+pub(super) fn objective(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Objective> {
+    let expected = OBJECTIVES.join(", ");
+    match v {
+        Value::String(s) => match s.as_str() {
+            "min_cross_error" => Ok(Objective::MinCrossError),
+            "max_phase_margin" => Ok(Objective::MaxPhaseMargin),
+            "min_gain" => Ok(Objective::MinGain),
+            _ => Err(ctx.at(
+                &path,
+                format!("unknown objective {s:?} (expected one of {expected})"),
+            )),
+        },
+        other => Err(ctx.at(
+            &path,
+            format!("expected one of {expected}, found {}", describe(other)),
+        )),
+    }
+}
+
+pub(super) fn compensator_spec(
+    ctx: &Ctx,
+    v: &Value,
+    path: Vec<String>,
+    cross_error_at_hz: f64,
+) -> R<Option<CompensatorSpec>> {
+    if is_none(v) {
+        return Ok(None);
+    }
+    if !matches!(v, Value::Mapping(_)) {
+        return Err(ctx.at(
+            &path,
+            format!(
+                "expected a mapping with keys {} or `none`, found {}",
+                COMPENSATOR_SPEC_KEYS.join(", "),
+                describe(v)
+            ),
+        ));
+    }
+    let t = ctx.table(v, path, COMPENSATOR_SPEC_KEYS, &[])?;
+    let order = match t.get("order") {
+        Some(x) => {
+            let p = t.path_of("order");
+            let o = ctx.number(x, &p, Rule::Finite)?;
+            if o.fract() != 0.0 || !(1.0..=4.0).contains(&o) {
+                return Err(ctx.at(
+                    &p,
+                    format!("must be an integer from 1 to 4, found {}", fmt_num(o)),
+                ));
+            }
+            o as usize
+        }
+        None => 2,
+    };
+    let band_hz = match t.get("band_hz") {
+        Some(x) => ctx.band(x, &t.path_of("band_hz"))?,
+        None => {
+            let band = [0.1, cross_error_at_hz];
+            if band[0] >= band[1] {
+                return Err(ctx.at(
+                    &t.path,
+                    format!(
+                        "the default band_hz [0.1, cross_error_at_hz = {}] is empty; give \
+                         band_hz explicitly",
+                        fmt_num(cross_error_at_hz)
+                    ),
+                ));
+            }
+            band
+        }
+    };
+    let max_gain_db = match t.get("max_gain_db") {
+        Some(x) => ctx.number(
+            x,
+            &t.path_of("max_gain_db"),
+            Rule::In(ranges::COMPENSATOR_GAIN_DB),
+        )?,
+        None => 20.0,
+    };
+    let main_tolerance_pct = match t.get("main_tolerance_pct") {
+        Some(x) => ctx.number(
+            x,
+            &t.path_of("main_tolerance_pct"),
+            Rule::In(ranges::MAIN_TOLERANCE_PCT),
+        )?,
+        None => 1.0,
+    };
+    let sample_rate_hz = match t.get("sample_rate_hz") {
+        Some(x) => {
+            let p = t.path_of("sample_rate_hz");
+            let fs = ctx.number(x, &p, Rule::In(ranges::SAMPLE_RATE))?;
+            if fs <= 2.0 * band_hz[1] {
+                return Err(ctx.at(
+                    &p,
+                    format!(
+                        "{} Hz must exceed twice the upper edge of band_hz (2 × {} = {} Hz)",
+                        fmt_num(fs),
+                        fmt_num(band_hz[1]),
+                        fmt_num(2.0 * band_hz[1])
+                    ),
+                ));
+            }
+            Some(fs)
+        }
+        None => None,
+    };
+    Ok(Some(CompensatorSpec {
+        order,
+        band_hz,
+        max_gain_db,
+        main_tolerance_pct,
+        sample_rate_hz,
+    }))
+}
+
+pub(super) fn tolerances(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Option<Tolerances>> {
+    if is_none(v) {
+        return Ok(None);
+    }
+    let t = ctx.table(v, path, TOLERANCE_KEYS, &[])?;
+    let get = |key: &str| -> R<f64> {
+        match t.get(key) {
+            Some(x) => {
+                let p = t.path_of(key);
+                let pct = ctx.number(x, &p, Rule::NonNegative)?;
+                if pct >= 50.0 {
+                    return Err(ctx.at(
+                        &p,
+                        format!("must be in [0, 50) percent, found {}", fmt_num(pct)),
+                    ));
+                }
+                Ok(pct)
+            }
+            None => Ok(0.0),
+        }
+    };
+    Ok(Some(Tolerances {
+        a_pct: get("A_pct")?,
+        h_pct: get("H_pct")?,
+        k_pct: get("K_pct")?,
+    }))
+}

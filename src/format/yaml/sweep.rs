@@ -1,0 +1,609 @@
+//! Sweep files (issue 6): `dtg-synth sweep SWEEP.yaml`.
+
+use super::ctx::{as_number, describe, fmt_num, is_none, Ctx, Rule, Table, R};
+use super::read_text;
+use super::spec::{
+    compensator_spec, gyro, objective, requirements, search, spec_name, tolerances, SEARCH_KEYS,
+};
+use crate::model::catalog;
+use crate::model::Gyro;
+use crate::spec::sweep::{SweepDef, SweepPoint, MAX_RANGE_STEPS, MAX_SWEEP_SPECS};
+use crate::spec::{
+    requirement_keys, CompensatorSpec, InputError, Objective, Requirements, SearchBounds, Spec,
+    Tolerances,
+};
+use serde_yaml::Value;
+use std::path::Path;
+
+//
+// A sweep file has the keys of a spec, except that `gyro` becomes `gyros` (a list), and
+// that every requirement, search, objective, compensator and tolerances key may give a
+// list of values (or, for a scalar requirement, a range `{from, to, steps[, log]}`). The
+// product of all the lists is the set of specs, each validated by the same code and rules
+// as a spec file (so the errors are the same: file, field, line). The expansion order is
+// fixed (see `crate::sweep`): it, and not the order of the keys in the file, defines the
+// spec indices.
+
+pub(super) const SWEEP_KEYS: &[&str] = &[
+    "name",
+    "gyros",
+    "requirements",
+    "search",
+    "objective",
+    "compensator",
+    "tolerances",
+    "map",
+];
+pub(super) const RANGE_KEYS: &[&str] = &["from", "to", "steps", "log"];
+
+/// One swept axis: a key and its values (None: no value, e.g. no requirement).
+type Axis = (String, Vec<Option<Value>>);
+/// One combination of axis values.
+type Combo = Vec<(String, Option<Value>)>;
+
+/// Parse, validate and expand a sweep file. `file` is the path as the user wrote it.
+pub fn parse_sweep(file: &str, text: &str) -> Result<SweepDef, InputError> {
+    let ctx = Ctx::new(file, text);
+    let root = ctx.load(text, SWEEP_KEYS)?;
+    let top = ctx.table(&root, Vec::new(), SWEEP_KEYS, &[])?;
+    let name = spec_name(&ctx, &top)?;
+    let (gyros, gyro_labels) =
+        sweep_gyros(&ctx, ctx.require(&top, "gyros")?, top.path_of("gyros"))?;
+
+    // Requirements: the axes (canonical key order), then every combination validated.
+    let req_path = top.path_of("requirements");
+    let req_axes = match top.get("requirements") {
+        Some(v) => sweep_requirement_axes(&ctx, v, req_path.clone())?,
+        None => Vec::new(),
+    };
+    let req_combos = product(&req_axes);
+    // Search: axes per key (None: the gyro's default bounds).
+    let search_path = top.path_of("search");
+    let search_axes = sweep_search_axes(&ctx, &top, &search_path)?;
+    let search_combos = product(&search_axes);
+    let objectives = sweep_objectives(&ctx, &top)?;
+    let comp_values: Vec<Value> = match top.get("compensator") {
+        Some(v) => sweep_list(v),
+        None => vec![Value::Null],
+    };
+    let tolerance_values = sweep_tolerances(&ctx, &top)?;
+
+    // Size first: a typo in `steps` must not allocate a billion specs.
+    let dims: Vec<(String, usize)> = std::iter::once(("gyros".to_string(), gyros.len()))
+        .chain(req_axes.iter().map(|(k, v)| (k.clone(), v.len())))
+        .chain(
+            search_axes
+                .iter()
+                .map(|(k, v)| (format!("search.{k}"), v.len())),
+        )
+        .chain([
+            ("objective".to_string(), objectives.len()),
+            ("compensator".to_string(), comp_values.len()),
+            ("tolerances".to_string(), tolerance_values.len()),
+        ])
+        .collect();
+    let total = sweep_size(&ctx, &dims)?;
+
+    let reqs = sweep_requirements(&ctx, &req_combos, &req_path)?;
+    // Compensators: resolved per requirement combination (the default band ends at the
+    // requirement's cross_error_at_hz); labels from the first resolution.
+    let comps = sweep_compensators(&ctx, &comp_values, &reqs, &top.path_of("compensator"))?;
+    let compensator_labels = unique_labels(
+        comp_values
+            .iter()
+            .zip(&comps[0])
+            .map(|(v, c)| compensator_label(v, c.as_ref()))
+            .collect(),
+    );
+    let (map, map_values) = sweep_map(&ctx, &top, &req_axes)?;
+
+    // The product, in the fixed order: gyro, requirements, search, objective,
+    // compensator, tolerances (the last varies fastest).
+    let mut points = Vec::with_capacity(total);
+    for (gi, g) in gyros.iter().enumerate() {
+        let bounds = sweep_bounds(&ctx, &search_combos, &search_path, g)?;
+        for (ri, r) in reqs.iter().enumerate() {
+            for b in &bounds {
+                for &o in &objectives {
+                    for (ci, c) in comps[ri].iter().enumerate() {
+                        for t in &tolerance_values {
+                            points.push(SweepPoint {
+                                gyro: gi,
+                                compensator: ci,
+                                spec: Spec {
+                                    name: name.clone(),
+                                    gyro: g.clone(),
+                                    requirements: r.clone(),
+                                    search: *b,
+                                    objective: o,
+                                    compensator: c.clone(),
+                                    tolerances: *t,
+                                },
+                            });
+                        }
+                    }
+                }
+            }
+        }
+    }
+    Ok(SweepDef {
+        name,
+        gyros: gyro_labels,
+        compensators: compensator_labels,
+        map,
+        map_values,
+        axes: dims,
+        points,
+    })
+}
+
+/// `search:` axes, one per given key, in `SEARCH_KEYS` order.
+fn sweep_search_axes(ctx: &Ctx, top: &Table, search_path: &[String]) -> R<Vec<Axis>> {
+    let Some(v) = top.get("search") else {
+        return Ok(Vec::new());
+    };
+    let t = ctx.table(v, search_path.to_vec(), SEARCH_KEYS, &[])?;
+    let mut axes = Vec::new();
+    for key in SEARCH_KEYS {
+        if let Some(x) = t.get(key) {
+            let vals = sweep_values(ctx, x, &t.path_of(key), true)?;
+            axes.push((key.to_string(), vals));
+        }
+    }
+    Ok(axes)
+}
+
+/// `objective:` one objective or a list of them.
+fn sweep_objectives(ctx: &Ctx, top: &Table) -> R<Vec<Objective>> {
+    match top.get("objective") {
+        Some(v) => sweep_list(v)
+            .iter()
+            .enumerate()
+            .map(|(i, x)| {
+                objective(ctx, x, top.path_of("objective"))
+                    .map_err(|e| element_error(e, i, sweep_list(v).len()))
+            })
+            .collect::<R<_>>(),
+        None => Ok(vec![Objective::MinCrossError]),
+    }
+}
+
+/// `tolerances:` one table (or `none`) or a list of them.
+fn sweep_tolerances(ctx: &Ctx, top: &Table) -> R<Vec<Option<Tolerances>>> {
+    let tol_path = top.path_of("tolerances");
+    match top.get("tolerances") {
+        Some(v) => {
+            let list = sweep_list(v);
+            list.iter()
+                .enumerate()
+                .map(|(i, x)| {
+                    tolerances(ctx, x, tol_path.clone())
+                        .map_err(|e| element_error(e, i, list.len()))
+                })
+                .collect::<R<_>>()
+        }
+        None => Ok(vec![None]),
+    }
+}
+
+/// The number of specs of the product of `dims`, at most `MAX_SWEEP_SPECS`.
+fn sweep_size(ctx: &Ctx, dims: &[(String, usize)]) -> R<usize> {
+    let total = dims
+        .iter()
+        .try_fold(1usize, |acc, (_, n)| acc.checked_mul(*n))
+        .unwrap_or(usize::MAX);
+    if total > MAX_SWEEP_SPECS {
+        let shape: Vec<String> = dims
+            .iter()
+            .filter(|(_, n)| *n > 1)
+            .map(|(k, n)| format!("{k} {n}"))
+            .collect();
+        return Err(ctx.error(
+            None,
+            None,
+            format!(
+                "the sweep expands to {total} specs ({}), more than the limit of \
+                 {MAX_SWEEP_SPECS}; split it into several sweep files",
+                shape.join(" × ")
+            ),
+        ));
+    }
+    Ok(total)
+}
+
+/// Every requirement combination, validated as a spec's `requirements:` section.
+fn sweep_requirements(ctx: &Ctx, combos: &[Combo], req_path: &[String]) -> R<Vec<Requirements>> {
+    let mut reqs = Vec::with_capacity(combos.len());
+    for combo in combos {
+        let m = mapping_of(combo);
+        let r = requirements(ctx, &m, req_path.to_vec()).map_err(|mut e| {
+            e.message = format!("with {}: {}", describe_combo(combo), e.message);
+            e
+        })?;
+        reqs.push(r);
+    }
+    Ok(reqs)
+}
+
+/// The compensator values, resolved for each requirement combination (row per `reqs`).
+fn sweep_compensators(
+    ctx: &Ctx,
+    comp_values: &[Value],
+    reqs: &[Requirements],
+    comp_path: &[String],
+) -> R<Vec<Vec<Option<CompensatorSpec>>>> {
+    let mut comps = Vec::with_capacity(reqs.len());
+    for r in reqs {
+        let row = comp_values
+            .iter()
+            .enumerate()
+            .map(|(i, x)| {
+                compensator_spec(ctx, x, comp_path.to_vec(), r.cross_error_at_hz)
+                    .map_err(|e| element_error(e, i, comp_values.len()))
+            })
+            .collect::<R<Vec<_>>>()?;
+        comps.push(row);
+    }
+    Ok(comps)
+}
+
+/// The search bounds of every search combination for gyro `g`.
+fn sweep_bounds(
+    ctx: &Ctx,
+    search_combos: &[Combo],
+    search_path: &[String],
+    g: &Gyro,
+) -> R<Vec<SearchBounds>> {
+    let mut bounds = Vec::with_capacity(search_combos.len());
+    for combo in search_combos {
+        let m = mapping_of(combo);
+        let b = search(ctx, &m, search_path.to_vec(), g).map_err(|mut e| {
+            if search_combos.len() > 1 {
+                e.message = format!("with {}: {}", describe_combo(combo), e.message);
+            }
+            e
+        })?;
+        bounds.push(b);
+    }
+    Ok(bounds)
+}
+
+/// The map axes (given, or the first two swept scalar requirements) and their values.
+fn sweep_map(ctx: &Ctx, top: &Table, req_axes: &[Axis]) -> R<(Vec<String>, Vec<Vec<Option<f64>>>)> {
+    let scalar_axes: Vec<&Axis> = req_axes
+        .iter()
+        .filter(|(k, _)| k != "cross_error_band_hz")
+        .collect();
+    let map: Vec<String> = match top.get("map") {
+        Some(v) => map_keys(ctx, v, &top.path_of("map"), &scalar_axes)?,
+        None => scalar_axes
+            .iter()
+            .filter(|(_, v)| v.len() > 1)
+            .take(2)
+            .map(|(k, _)| k.clone())
+            .collect(),
+    };
+    let map_values: Vec<Vec<Option<f64>>> = map
+        .iter()
+        .map(|k| {
+            let (_, vals) = req_axes.iter().find(|(kk, _)| kk == k).expect("map key");
+            vals.iter()
+                .map(|v| v.as_ref().and_then(|x| as_number(x).ok()))
+                .collect()
+        })
+        .collect();
+    Ok((map, map_values))
+}
+
+/// `map:` one or two distinct keys of swept scalar requirements.
+fn map_keys(ctx: &Ctx, v: &Value, map_path: &[String], scalar_axes: &[&Axis]) -> R<Vec<String>> {
+    let list = sweep_list(v);
+    if list.is_empty() || list.len() > 2 {
+        return Err(ctx.at(
+            map_path,
+            format!(
+                "expected one or two requirement keys (x, then y), found {}",
+                describe(v)
+            ),
+        ));
+    }
+    let mut keys = Vec::new();
+    for x in &list {
+        let Value::String(s) = x else {
+            return Err(ctx.at(
+                map_path,
+                format!("expected a requirement key, found {}", describe(x)),
+            ));
+        };
+        if !scalar_axes.iter().any(|(k, _)| k == s) {
+            let given: Vec<&str> = scalar_axes.iter().map(|(k, _)| k.as_str()).collect();
+            return Err(ctx.at(
+                map_path,
+                format!(
+                    "{s:?} is not a (scalar) requirement of this sweep (given: {})",
+                    if given.is_empty() {
+                        "none".to_string()
+                    } else {
+                        given.join(", ")
+                    }
+                ),
+            ));
+        }
+        if keys.contains(s) {
+            return Err(ctx.at(map_path, format!("{s:?} is given twice")));
+        }
+        keys.push(s.clone());
+    }
+    Ok(keys)
+}
+
+/// Read and parse a sweep file (errors as [`read_spec`]).
+pub fn read_sweep(path: &Path) -> Result<crate::spec::sweep::SweepDef, InputError> {
+    let text = read_text(path)?;
+    parse_sweep(&path.display().to_string(), &text)
+}
+
+/// `gyros:` `all` (the whole catalog), one catalog name or inline table, or a list of them.
+fn sweep_gyros(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<(Vec<Gyro>, Vec<String>)> {
+    let gyros: Vec<Gyro> = match v {
+        Value::String(s) if s.eq_ignore_ascii_case("all") => {
+            catalog::all().into_iter().map(|e| e.gyro).collect()
+        }
+        Value::Sequence(list) => {
+            if list.is_empty() {
+                return Err(ctx.at(&path, "empty list: name at least one gyro"));
+            }
+            list.iter()
+                .enumerate()
+                .map(|(i, x)| {
+                    gyro(ctx, x, path.clone()).map_err(|e| element_error(e, i, list.len()))
+                })
+                .collect::<R<_>>()?
+        }
+        other => vec![gyro(ctx, other, path)?],
+    };
+    let labels = unique_labels(gyros.iter().map(|g| g.name.clone()).collect());
+    Ok((gyros, labels))
+}
+
+/// The requirement axes: (key, values; None = no requirement), in `requirement_keys()` order,
+/// each value checked alone by the spec's rules.
+fn sweep_requirement_axes(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Vec<Axis>> {
+    let keys = requirement_keys();
+    let t = ctx.table(v, path.clone(), &keys, &[])?;
+    let mut axes = Vec::new();
+    for key in &keys {
+        let Some(x) = t.get(key) else { continue };
+        let p = t.path_of(key);
+        let vals = sweep_values(ctx, x, &p, *key == "cross_error_band_hz")?;
+        for (i, val) in vals.iter().enumerate() {
+            let combo = vec![(key.to_string(), val.clone())];
+            requirements(ctx, &mapping_of(&combo), path.clone())
+                .map_err(|e| element_error(e, i, vals.len()))?;
+        }
+        axes.push((key.to_string(), vals));
+    }
+    Ok(axes)
+}
+
+/// The values of one swept key: a scalar, `none`, a list (of scalars / `none`), or a range
+/// `{from, to, steps, log}`. For a pair-valued key (`[lo, hi]`): one pair, or a list of
+/// pairs / `none`.
+fn sweep_values(ctx: &Ctx, v: &Value, path: &[String], pair: bool) -> R<Vec<Option<Value>>> {
+    let item = |x: &Value| -> Option<Value> {
+        if is_none(x) {
+            None
+        } else {
+            Some(x.clone())
+        }
+    };
+    match v {
+        Value::Mapping(_) if pair => Err(ctx.at(
+            path,
+            "a range {from, to, steps} is for single numbers; for [min, max] pairs give one \
+             pair or a list of pairs, e.g. [[0.1, 20], [0.1, 50]]",
+        )),
+        Value::Mapping(_) => sweep_range(ctx, v, path.to_vec()),
+        Value::Sequence(list) if list.is_empty() => Err(ctx.at(
+            path,
+            "empty list: give at least one value (or remove the key)",
+        )),
+        Value::Sequence(list) if pair => {
+            let is_list_of_pairs = list
+                .iter()
+                .any(|x| matches!(x, Value::Sequence(_)) || is_none(x));
+            if is_list_of_pairs {
+                Ok(list.iter().map(item).collect())
+            } else {
+                Ok(vec![Some(v.clone())])
+            }
+        }
+        Value::Sequence(list) => {
+            for (i, x) in list.iter().enumerate() {
+                if matches!(x, Value::Sequence(_) | Value::Mapping(_)) {
+                    return Err(ctx.at(
+                        path,
+                        format!(
+                            "value {} of {}: expected a number or `none`, found {}",
+                            i + 1,
+                            list.len(),
+                            describe(x)
+                        ),
+                    ));
+                }
+            }
+            Ok(list.iter().map(item).collect())
+        }
+        other => Ok(vec![item(other)]),
+    }
+}
+
+/// A range `{from, to, steps}` (linear) or `{from, to, steps, log: true}` (geometric),
+/// endpoints included. Values are rounded to 12 significant digits, so that the specs (and
+/// their ids) do not depend on the last bit of a platform's `exp`/`ln`.
+fn sweep_range(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Vec<Option<Value>>> {
+    let t = ctx.table(v, path, RANGE_KEYS, &[])?;
+    let from = ctx.number(ctx.require(&t, "from")?, &t.path_of("from"), Rule::Finite)?;
+    let to = ctx.number(ctx.require(&t, "to")?, &t.path_of("to"), Rule::Finite)?;
+    let sp = t.path_of("steps");
+    let steps = ctx.number(ctx.require(&t, "steps")?, &sp, Rule::Positive)?;
+    if steps.fract() != 0.0 || steps > MAX_RANGE_STEPS as f64 {
+        return Err(ctx.at(
+            &sp,
+            format!(
+                "must be a whole number from 1 to {MAX_RANGE_STEPS}, found {}",
+                fmt_num(steps)
+            ),
+        ));
+    }
+    let steps = steps as usize;
+    let log = match t.get("log") {
+        Some(Value::Bool(b)) => *b,
+        Some(other) => {
+            return Err(ctx.at(
+                &t.path_of("log"),
+                format!("expected true or false, found {}", describe(other)),
+            ))
+        }
+        None => false,
+    };
+    if log && (from <= 0.0 || to <= 0.0) {
+        return Err(ctx.at(
+            &t.path_of("log"),
+            format!(
+                "a log range needs from > 0 and to > 0, found from {} to {}",
+                fmt_num(from),
+                fmt_num(to)
+            ),
+        ));
+    }
+    if steps == 1 && from != to {
+        return Err(ctx.at(
+            &sp,
+            format!(
+                "1 step cannot span from {} to {}: give steps >= 2, or a single value",
+                fmt_num(from),
+                fmt_num(to)
+            ),
+        ));
+    }
+    Ok((0..steps)
+        .map(|i| {
+            let x = if i == 0 {
+                from
+            } else if i + 1 == steps {
+                to
+            } else {
+                let u = i as f64 / (steps - 1) as f64;
+                if log {
+                    (from.ln() + (to.ln() - from.ln()) * u).exp()
+                } else {
+                    from + (to - from) * u
+                }
+            };
+            let x: f64 = format!("{x:.11e}").parse().unwrap_or(x);
+            Some(Value::Number(serde_yaml::Number::from(x)))
+        })
+        .collect())
+}
+
+/// A value given as a list is its elements; anything else is a list of one.
+fn sweep_list(v: &Value) -> Vec<Value> {
+    match v {
+        Value::Sequence(s) => s.clone(),
+        other => vec![other.clone()],
+    }
+}
+
+/// The cartesian product of the axes (the last varies fastest); one empty combination if
+/// there is no axis.
+fn product(axes: &[Axis]) -> Vec<Combo> {
+    let mut out: Vec<Combo> = vec![Vec::new()];
+    for (key, vals) in axes {
+        out = out
+            .into_iter()
+            .flat_map(|c| {
+                vals.iter().map(move |v| {
+                    let mut c = c.clone();
+                    c.push((key.clone(), v.clone()));
+                    c
+                })
+            })
+            .collect();
+    }
+    out
+}
+
+/// A mapping with the combination's present values.
+fn mapping_of(combo: &[(String, Option<Value>)]) -> Value {
+    let mut m = serde_yaml::Mapping::new();
+    for (k, v) in combo {
+        if let Some(v) = v {
+            m.insert(Value::String(k.clone()), v.clone());
+        }
+    }
+    Value::Mapping(m)
+}
+
+fn describe_value(v: &Value) -> String {
+    match v {
+        Value::Number(n) => n.to_string(),
+        Value::String(s) => s.clone(),
+        Value::Sequence(s) => format!(
+            "[{}]",
+            s.iter().map(describe_value).collect::<Vec<_>>().join(", ")
+        ),
+        other => describe(other),
+    }
+}
+
+fn describe_combo(combo: &[(String, Option<Value>)]) -> String {
+    combo
+        .iter()
+        .map(|(k, v)| match v {
+            Some(v) => format!("{k} = {}", describe_value(v)),
+            None => format!("{k} = none"),
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// Name the element of a list an error is about (when there is more than one).
+fn element_error(mut e: InputError, i: usize, n: usize) -> InputError {
+    if n > 1 {
+        e.message = format!("value {} of {}: {}", i + 1, n, e.message);
+    }
+    e
+}
+
+fn compensator_label(v: &Value, c: Option<&CompensatorSpec>) -> String {
+    let Some(c) = c else {
+        return "none".to_string();
+    };
+    let band_given = matches!(v, Value::Mapping(m) if m.contains_key("band_hz"));
+    if band_given {
+        format!(
+            "order {}, {}-{} Hz",
+            c.order,
+            fmt_num(c.band_hz[0]),
+            fmt_num(c.band_hz[1])
+        )
+    } else {
+        format!("order {}", c.order)
+    }
+}
+
+/// Labels made unique by a `#k` suffix (k: 1-based position) where they repeat.
+fn unique_labels(labels: Vec<String>) -> Vec<String> {
+    labels
+        .iter()
+        .enumerate()
+        .map(|(i, l)| {
+            if labels.iter().filter(|x| *x == l).count() > 1 {
+                format!("{l} #{}", i + 1)
+            } else {
+                l.clone()
+            }
+        })
+        .collect()
+}
