@@ -1,10 +1,13 @@
 //! What users write: synthesis specs and design files, as validated domain values.
 //! Parsing (YAML) lives in `crate::format::yaml` only; this module has no serde_yaml in it.
 
+pub mod ranges;
 pub mod requirement;
 pub mod sweep;
+pub mod validate;
 
 pub use requirement::{requirement_keys, Kind, Requirement};
+pub use validate::SpecError;
 
 use crate::model::{Compensator, Gyro, LoopParams};
 

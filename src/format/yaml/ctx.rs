@@ -1,69 +1,11 @@
 //! The validation context: the file, the typed readers of fields, and the rules numbers obey.
 
 use super::locator::{duplicate_key, Locator};
+use crate::spec::validate::check_band;
 use crate::spec::InputError;
 use serde_yaml::Value;
 
-// ---------------------------------------------------------------------------------------
-// Plausible ranges
-// ---------------------------------------------------------------------------------------
-
-/// Closed ranges [lo, hi] of the physical inputs. Wide on purpose (the catalog gyros of
-/// Table 1 sit decades inside every one of them: A 5e-7..1.7e-5 N·m·s², H 1.5e-3..2.8e-2
-/// N·m·s, K 0.3..10 N·m/rad, T 6e-4..0.1 s); a value outside is physically absurd, and
-/// would drive the model out of the range where its numerics are meaningful.
-pub(super) mod ranges {
-    /// A plausible range and its unit.
-    #[derive(Debug, Clone, Copy, PartialEq)]
-    pub struct Range {
-        pub lo: f64,
-        pub hi: f64,
-        pub unit: &'static str,
-    }
-
-    const fn range(lo: f64, hi: f64, unit: &'static str) -> Range {
-        Range { lo, hi, unit }
-    }
-
-    /// Equatorial moment of inertia of the rotor A, N·m·s².
-    pub const INERTIA: Range = range(1e-12, 1.0, "N·m·s²");
-    /// Angular momentum of the rotor H, N·m·s.
-    pub const MOMENTUM: Range = range(1e-9, 10.0, "N·m·s");
-    /// Angle-sensor gain, V/rad.
-    pub const ANGLE_SENSOR_GAIN: Range = range(1e-9, 1e9, "V/rad");
-    /// Torquer gain, N·m/A.
-    pub const TORQUER_GAIN: Range = range(1e-9, 1e9, "N·m/A");
-    /// Amplifier gain, A/V.
-    pub const AMPLIFIER_GAIN: Range = range(1e-9, 1e9, "A/V");
-    /// The gyro's catalog loop gain K_as·K_amp·K_tq, N·m/rad: the default K search bounds
-    /// (0.1..10 times it) then stay inside [`LOOP_GAIN`].
-    pub const CATALOG_GAIN: Range = range(1e-8, 1e8, "N·m/rad");
-    /// Measuring range, °/s.
-    pub const RATE_RANGE: Range = range(1e-6, 1e6, "°/s");
-    /// Loop gain K, N·m/rad (design files and search bounds).
-    pub const LOOP_GAIN: Range = range(1e-9, 1e9, "N·m/rad");
-    /// Time constants T1, T2, s (design files and search bounds).
-    pub const TIME_CONSTANT: Range = range(1e-9, 1e3, "s");
-    /// Frequencies of requirements and bands, Hz.
-    pub const FREQUENCY: Range = range(1e-6, 1e7, "Hz");
-    /// Lower edges of bands, Hz (0 allowed).
-    pub const BAND_LOWER_EDGE: Range = range(0.0, 1e7, "Hz");
-    /// Sample rate of the discrete compensator, Hz.
-    pub const SAMPLE_RATE: Range = range(1e-6, 1e10, "Hz");
-    /// Gain margin and peak requirements, dB.
-    pub const DECIBELS: Range = range(0.0, 200.0, "dB");
-    /// Bound on the compensator's high-frequency gain, dB.
-    pub const COMPENSATOR_GAIN_DB: Range = range(-200.0, 200.0, "dB");
-    /// Cross-channel error requirement, percent of the input rate.
-    pub const CROSS_ERROR_PCT: Range = range(1e-9, 1e4, "%");
-    /// Overshoot requirement, percent.
-    pub const OVERSHOOT_PCT: Range = range(0.0, 1e4, "%");
-    /// Main-channel tolerance of the compensator design, percent.
-    pub const MAIN_TOLERANCE_PCT: Range = range(1e-6, 100.0, "%");
-    /// Nonzero coefficients of a design file's compensator C(s), in magnitude.
-    pub const COEFFICIENT: Range = range(1e-100, 1e100, "");
-}
-pub(super) use ranges::Range;
+pub(super) use crate::spec::ranges::{self, fmt_num, Range};
 
 pub(super) type R<T> = Result<T, InputError>;
 
@@ -97,37 +39,26 @@ impl<'v> Table<'v> {
 pub(super) enum Rule {
     Finite,
     Positive,
-    NonNegative,
     /// In a plausible range; a range with lo > 0 reports a value <= 0 as "must be > 0".
     In(Range),
+    /// A rule of `crate::spec::ranges` (it checks finiteness itself).
+    With(fn(f64) -> Result<f64, String>),
 }
 
 impl Rule {
     pub(super) fn check(self, x: f64) -> Result<f64, String> {
-        if !x.is_finite() {
-            return Err(format!("must be a finite number, found {}", fmt_num(x)));
-        }
         match self {
-            Rule::Finite => Ok(x),
-            Rule::Positive if x > 0.0 => Ok(x),
-            Rule::Positive => Err(format!("must be > 0, found {}", fmt_num(x))),
-            Rule::NonNegative if x >= 0.0 => Ok(x),
-            Rule::NonNegative => Err(format!("must be >= 0, found {}", fmt_num(x))),
-            Rule::In(r) if r.lo > 0.0 && x <= 0.0 => {
-                Err(format!("must be > 0, found {}", fmt_num(x)))
+            Rule::Finite => ranges::check_finite(x),
+            Rule::Positive => {
+                ranges::check_finite(x)?;
+                if x > 0.0 {
+                    Ok(x)
+                } else {
+                    Err(format!("must be > 0, found {}", fmt_num(x)))
+                }
             }
-            Rule::In(r) if r.lo == 0.0 && x < 0.0 => {
-                Err(format!("must be >= 0, found {}", fmt_num(x)))
-            }
-            Rule::In(r) if x < r.lo || x > r.hi => Err(format!(
-                "must be in [{}, {}]{}{} (the plausible range), found {}",
-                fmt_num(r.lo),
-                fmt_num(r.hi),
-                if r.unit.is_empty() { "" } else { " " },
-                r.unit,
-                fmt_num(x)
-            )),
-            Rule::In(_) => Ok(x),
+            Rule::In(r) => r.check(x),
+            Rule::With(f) => f(x),
         }
     }
 }
@@ -288,20 +219,7 @@ impl<'a> Ctx<'a> {
     /// A frequency band [lo, hi], Hz: 0 <= lo < hi, both in the plausible range.
     pub(super) fn band(&self, v: &Value, path: &[String]) -> R<[f64; 2]> {
         let [lo, hi] = self.pair(v, path)?;
-        for (which, x, range) in [
-            ("lower", lo, ranges::BAND_LOWER_EDGE),
-            ("upper", hi, ranges::FREQUENCY),
-        ] {
-            if let Err(m) = Rule::In(range).check(x) {
-                return Err(self.at(path, format!("{which} edge {m}")));
-            }
-        }
-        if lo >= hi {
-            return Err(self.at(
-                path,
-                format!("empty band: lo {} >= hi {}", fmt_num(lo), fmt_num(hi)),
-            ));
-        }
+        check_band([lo, hi]).map_err(|m| self.at(path, m))?;
         Ok([lo, hi])
     }
 
@@ -369,19 +287,6 @@ pub(super) fn describe(v: &Value) -> String {
         ),
         Value::Mapping(_) => "a mapping".to_string(),
         Value::Tagged(t) => format!("a tagged value ({})", t.tag),
-    }
-}
-
-/// Numbers in messages: plain where readable, scientific otherwise.
-pub(super) fn fmt_num(x: f64) -> String {
-    if x.is_nan() {
-        "NaN".to_string()
-    } else if x.is_infinite() {
-        if x > 0.0 { "inf" } else { "-inf" }.to_string()
-    } else if x == 0.0 || (x.abs() >= 1e-3 && x.abs() < 1e7) {
-        format!("{x}")
-    } else {
-        format!("{x:e}")
     }
 }
 

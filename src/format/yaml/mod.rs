@@ -79,7 +79,7 @@ pub fn parse_spec(file: &str, text: &str) -> Result<Spec, InputError> {
         Some(v) => tolerances(&ctx, v, top.path_of("tolerances"))?,
         None => None,
     };
-    Ok(Spec {
+    let spec = Spec {
         name,
         gyro,
         requirements,
@@ -87,7 +87,10 @@ pub fn parse_spec(file: &str, text: &str) -> Result<Spec, InputError> {
         objective,
         compensator,
         tolerances,
-    })
+    };
+    // The fields passed the same rules one by one; this keeps the two from drifting.
+    spec.validate().map_err(|e| ctx.at(&e.path(), e.message))?;
+    Ok(spec)
 }
 
 /// Parse and validate a design file (hand-written, or written by the synthesis: its
@@ -115,13 +118,17 @@ pub fn parse_design(file: &str, text: &str) -> Result<DesignFile, InputError> {
         Some(v) => Some(requirements(&ctx, v, top.path_of("requirements"))?),
         None => None,
     };
-    Ok(DesignFile {
+    let design = DesignFile {
         name,
         gyro,
         lp,
         compensator,
         requirements,
-    })
+    };
+    design
+        .validate()
+        .map_err(|e| ctx.at(&e.path(), e.message))?;
+    Ok(design)
 }
 
 /// Read and parse a spec file. A missing file, a directory or an unreadable file is an

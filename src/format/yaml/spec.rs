@@ -4,6 +4,11 @@
 use super::ctx::{describe, fmt_num, is_none, nonempty_string, ranges, Ctx, Range, Rule, Table, R};
 use crate::model::catalog;
 use crate::model::{Gyro, LoopParams};
+use crate::spec::ranges::{check_phase_margin, check_tolerance_pct};
+use crate::spec::validate::{
+    check_at_in_band, check_bounds, check_catalog_gain, check_order, check_sample_rate,
+    check_spec_name,
+};
 use crate::spec::{
     CompensatorSpec, Objective, Requirements, SearchBounds, Tolerances, DEFAULT_CROSS_ERROR_AT_HZ,
 };
@@ -34,18 +39,7 @@ pub(super) const TOLERANCE_KEYS: &[&str] = &["A_pct", "H_pct", "K_pct"];
 pub(super) fn spec_name(ctx: &Ctx, top: &Table) -> R<String> {
     let path = top.path_of("name");
     let name = nonempty_string(ctx, ctx.require(top, "name")?, path.clone())?;
-    let ok_chars = name
-        .chars()
-        .all(|c| c.is_ascii_alphanumeric() || matches!(c, '.' | '_' | '-'));
-    if !ok_chars || name == "." || name == ".." {
-        return Err(ctx.at(
-            &path,
-            format!(
-                "invalid name {name:?}: it names the output folder, so only letters, digits, \
-                 '.', '_' and '-' are allowed (and not \".\" or \"..\")"
-            ),
-        ));
-    }
+    check_spec_name(&name).map_err(|m| ctx.at(&path, m))?;
     Ok(name)
 }
 
@@ -84,18 +78,8 @@ pub(super) fn gyro(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Gyro> {
                 )?),
                 None => None,
             };
-            let k = angle_sensor_gain * amplifier_gain * torquer_gain;
-            if let Err(m) = Rule::In(ranges::CATALOG_GAIN).check(k) {
-                return Err(ctx.at(
-                    &t.path_of("amplifier_gain"),
-                    format!(
-                        "the catalog loop gain K_as·K_amp·K_tq = {} · {} · {}: {m}",
-                        fmt_num(angle_sensor_gain),
-                        fmt_num(amplifier_gain),
-                        fmt_num(torquer_gain)
-                    ),
-                ));
-            }
+            check_catalog_gain(angle_sensor_gain, amplifier_gain, torquer_gain)
+                .map_err(|m| ctx.at(&t.path_of("amplifier_gain"), m))?;
             Ok(Gyro {
                 name,
                 a,
@@ -139,15 +123,7 @@ pub(super) fn requirements(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Require
     };
     let bandwidth_hz = opt("bandwidth_hz", Rule::In(ranges::FREQUENCY))?;
     let gain_margin_db = opt("gain_margin_db", Rule::In(ranges::DECIBELS))?;
-    let phase_margin_deg = opt("phase_margin_deg", Rule::NonNegative)?;
-    if let Some(pm) = phase_margin_deg {
-        if pm >= 180.0 {
-            return Err(ctx.at(
-                &t.path_of("phase_margin_deg"),
-                format!("must be in [0, 180) degrees, found {}", fmt_num(pm)),
-            ));
-        }
-    }
+    let phase_margin_deg = opt("phase_margin_deg", Rule::With(check_phase_margin))?;
     let cross_error_pct = opt("cross_error_pct", Rule::In(ranges::CROSS_ERROR_PCT))?;
     let at_given = opt("cross_error_at_hz", Rule::In(ranges::FREQUENCY))?;
     let cross_error_band_hz = match t.get("cross_error_band_hz") {
@@ -157,19 +133,8 @@ pub(super) fn requirements(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Require
         }
         None => None,
     };
-    if let (Some(at), Some([lo, hi])) = (at_given, cross_error_band_hz) {
-        if at < lo || at > hi {
-            return Err(ctx.at(
-                &t.path_of("cross_error_at_hz"),
-                format!(
-                    "{} Hz contradicts cross_error_band_hz [{}, {}]: it lies outside the band \
-                     (drop one of the two, or move it into the band)",
-                    fmt_num(at),
-                    fmt_num(lo),
-                    fmt_num(hi)
-                ),
-            ));
-        }
+    if let (Some(at), Some(band)) = (at_given, cross_error_band_hz) {
+        check_at_in_band(at, band).map_err(|m| ctx.at(&t.path_of("cross_error_at_hz"), m))?;
     }
     let peak_db = opt("peak_db", Rule::In(ranges::DECIBELS))?;
     let overshoot_pct = opt("overshoot_pct", Rule::In(ranges::OVERSHOOT_PCT))?;
@@ -196,14 +161,7 @@ pub(super) fn search(ctx: &Ctx, v: &Value, path: Vec<String>, gyro: &Gyro) -> R<
         if let Some(x) = t.get(key) {
             let p = t.path_of(key);
             let [lo, hi] = ctx.pair(x, &p)?;
-            for (which, val) in [("min", lo), ("max", hi)] {
-                if let Err(m) = Rule::In(range).check(val) {
-                    return Err(ctx.at(&p, format!("{which} {m}")));
-                }
-            }
-            if lo > hi {
-                return Err(ctx.at(&p, format!("min {} > max {}", fmt_num(lo), fmt_num(hi))));
-            }
+            check_bounds(range, [lo, hi]).map_err(|m| ctx.at(&p, m))?;
             *slot = [lo, hi];
         }
     }
@@ -253,13 +211,7 @@ pub(super) fn compensator_spec(
         Some(x) => {
             let p = t.path_of("order");
             let o = ctx.number(x, &p, Rule::Finite)?;
-            if o.fract() != 0.0 || !(1.0..=4.0).contains(&o) {
-                return Err(ctx.at(
-                    &p,
-                    format!("must be an integer from 1 to 4, found {}", fmt_num(o)),
-                ));
-            }
-            o as usize
+            check_order(o).map_err(|m| ctx.at(&p, m))?
         }
         None => 2,
     };
@@ -300,17 +252,7 @@ pub(super) fn compensator_spec(
         Some(x) => {
             let p = t.path_of("sample_rate_hz");
             let fs = ctx.number(x, &p, Rule::In(ranges::SAMPLE_RATE))?;
-            if fs <= 2.0 * band_hz[1] {
-                return Err(ctx.at(
-                    &p,
-                    format!(
-                        "{} Hz must exceed twice the upper edge of band_hz (2 × {} = {} Hz)",
-                        fmt_num(fs),
-                        fmt_num(band_hz[1]),
-                        fmt_num(2.0 * band_hz[1])
-                    ),
-                ));
-            }
+            check_sample_rate(fs, band_hz[1]).map_err(|m| ctx.at(&p, m))?;
             Some(fs)
         }
         None => None,
@@ -333,14 +275,7 @@ pub(super) fn tolerances(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Option<To
         match t.get(key) {
             Some(x) => {
                 let p = t.path_of(key);
-                let pct = ctx.number(x, &p, Rule::NonNegative)?;
-                if pct >= 50.0 {
-                    return Err(ctx.at(
-                        &p,
-                        format!("must be in [0, 50) percent, found {}", fmt_num(pct)),
-                    ));
-                }
-                Ok(pct)
+                ctx.number(x, &p, Rule::With(check_tolerance_pct))
             }
             None => Ok(0.0),
         }

@@ -126,6 +126,11 @@ pub fn parse_sweep(file: &str, text: &str) -> Result<SweepDef, InputError> {
             }
         }
     }
+    for p in &points {
+        p.spec
+            .validate()
+            .map_err(|e| ctx.at(&e.path(), e.message))?;
+    }
     Ok(SweepDef {
         name,
         gyros: gyro_labels,

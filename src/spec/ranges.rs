@@ -1,0 +1,147 @@
+//! Closed ranges [lo, hi] of the physical inputs. Wide on purpose (the catalog gyros of
+//! Table 1 sit decades inside every one of them: A 5e-7..1.7e-5 N·m·s², H 1.5e-3..2.8e-2
+//! N·m·s, K 0.3..10 N·m/rad, T 6e-4..0.1 s); a value outside is physically absurd, and
+//! would drive the model out of the range where its numerics are meaningful.
+//!
+//! The parser (`crate::format::yaml`) reads every number through these ranges and rules,
+//! and `Spec::validate` checks a spec built in code against the same ones, so the two
+//! cannot drift.
+
+use crate::spec::Requirement;
+
+/// A plausible range and its unit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Range {
+    pub lo: f64,
+    pub hi: f64,
+    pub unit: &'static str,
+}
+
+const fn range(lo: f64, hi: f64, unit: &'static str) -> Range {
+    Range { lo, hi, unit }
+}
+
+/// Equatorial moment of inertia of the rotor A, N·m·s².
+pub const INERTIA: Range = range(1e-12, 1.0, "N·m·s²");
+/// Angular momentum of the rotor H, N·m·s.
+pub const MOMENTUM: Range = range(1e-9, 10.0, "N·m·s");
+/// Angle-sensor gain, V/rad.
+pub const ANGLE_SENSOR_GAIN: Range = range(1e-9, 1e9, "V/rad");
+/// Torquer gain, N·m/A.
+pub const TORQUER_GAIN: Range = range(1e-9, 1e9, "N·m/A");
+/// Amplifier gain, A/V.
+pub const AMPLIFIER_GAIN: Range = range(1e-9, 1e9, "A/V");
+/// The gyro's catalog loop gain K_as·K_amp·K_tq, N·m/rad: the default K search bounds
+/// (0.1..10 times it) then stay inside [`LOOP_GAIN`].
+pub const CATALOG_GAIN: Range = range(1e-8, 1e8, "N·m/rad");
+/// Measuring range, °/s.
+pub const RATE_RANGE: Range = range(1e-6, 1e6, "°/s");
+/// Loop gain K, N·m/rad (design files and search bounds).
+pub const LOOP_GAIN: Range = range(1e-9, 1e9, "N·m/rad");
+/// Time constants T1, T2, s (design files and search bounds).
+pub const TIME_CONSTANT: Range = range(1e-9, 1e3, "s");
+/// Frequencies of requirements and bands, Hz.
+pub const FREQUENCY: Range = range(1e-6, 1e7, "Hz");
+/// Lower edges of bands, Hz (0 allowed).
+pub const BAND_LOWER_EDGE: Range = range(0.0, 1e7, "Hz");
+/// Sample rate of the discrete compensator, Hz.
+pub const SAMPLE_RATE: Range = range(1e-6, 1e10, "Hz");
+/// Gain margin and peak requirements, dB.
+pub const DECIBELS: Range = range(0.0, 200.0, "dB");
+/// Bound on the compensator's high-frequency gain, dB.
+pub const COMPENSATOR_GAIN_DB: Range = range(-200.0, 200.0, "dB");
+/// Cross-channel error requirement, percent of the input rate.
+pub const CROSS_ERROR_PCT: Range = range(1e-9, 1e4, "%");
+/// Overshoot requirement, percent.
+pub const OVERSHOOT_PCT: Range = range(0.0, 1e4, "%");
+/// Main-channel tolerance of the compensator design, percent.
+pub const MAIN_TOLERANCE_PCT: Range = range(1e-6, 100.0, "%");
+/// Nonzero coefficients of a design file's compensator C(s), in magnitude.
+pub const COEFFICIENT: Range = range(1e-100, 1e100, "");
+
+impl Range {
+    /// `x` if finite and in the range; else the message the parser gives (a range with
+    /// lo > 0 reports a value <= 0 as "must be > 0", one with lo = 0 a negative value as
+    /// "must be >= 0").
+    pub fn check(self, x: f64) -> Result<f64, String> {
+        check_finite(x)?;
+        if self.lo > 0.0 && x <= 0.0 {
+            Err(format!("must be > 0, found {}", fmt_num(x)))
+        } else if self.lo == 0.0 && x < 0.0 {
+            Err(format!("must be >= 0, found {}", fmt_num(x)))
+        } else if x < self.lo || x > self.hi {
+            Err(format!(
+                "must be in [{}, {}]{}{} (the plausible range), found {}",
+                fmt_num(self.lo),
+                fmt_num(self.hi),
+                if self.unit.is_empty() { "" } else { " " },
+                self.unit,
+                fmt_num(x)
+            ))
+        } else {
+            Ok(x)
+        }
+    }
+}
+
+/// `x` if finite.
+pub fn check_finite(x: f64) -> Result<f64, String> {
+    if x.is_finite() {
+        Ok(x)
+    } else {
+        Err(format!("must be a finite number, found {}", fmt_num(x)))
+    }
+}
+
+/// `x` if finite and >= 0.
+pub fn check_non_negative(x: f64) -> Result<f64, String> {
+    check_finite(x)?;
+    if x >= 0.0 {
+        Ok(x)
+    } else {
+        Err(format!("must be >= 0, found {}", fmt_num(x)))
+    }
+}
+
+/// A phase-margin requirement, degrees: in [0, 180).
+pub fn check_phase_margin(x: f64) -> Result<f64, String> {
+    check_non_negative(x)?;
+    if x >= 180.0 {
+        return Err(format!("must be in [0, 180) degrees, found {}", fmt_num(x)));
+    }
+    Ok(x)
+}
+
+/// A parameter tolerance, percent: in [0, 50).
+pub fn check_tolerance_pct(x: f64) -> Result<f64, String> {
+    check_non_negative(x)?;
+    if x >= 50.0 {
+        return Err(format!("must be in [0, 50) percent, found {}", fmt_num(x)));
+    }
+    Ok(x)
+}
+
+/// The limit of a stated requirement: in its plausible range (phase margin: [0, 180)).
+pub fn check_limit(r: Requirement, x: f64) -> Result<f64, String> {
+    match r {
+        Requirement::Stable => check_finite(x),
+        Requirement::BandwidthHz => FREQUENCY.check(x),
+        Requirement::GainMarginDb | Requirement::PeakDb => DECIBELS.check(x),
+        Requirement::PhaseMarginDeg => check_phase_margin(x),
+        Requirement::CrossErrorPct => CROSS_ERROR_PCT.check(x),
+        Requirement::OvershootPct => OVERSHOOT_PCT.check(x),
+    }
+}
+
+/// Numbers in messages: plain where readable, scientific otherwise.
+pub fn fmt_num(x: f64) -> String {
+    if x.is_nan() {
+        "NaN".to_string()
+    } else if x.is_infinite() {
+        if x > 0.0 { "inf" } else { "-inf" }.to_string()
+    } else if x == 0.0 || (x.abs() >= 1e-3 && x.abs() < 1e7) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}

@@ -1,0 +1,403 @@
+//! Checks of a spec built in code against the plausible ranges and the cross-field rules
+//! (`crate::spec::ranges`). The YAML parser applies the same rules field by field (with file
+//! and line) and calls these checks on what it built, so a spec from a file and one from
+//! code obey one set of rules.
+
+use super::ranges::{self, check_limit, check_tolerance_pct, fmt_num, Range};
+use super::DEFAULT_CROSS_ERROR_AT_HZ;
+use super::{
+    CompensatorSpec, DesignFile, Requirement, Requirements, SearchBounds, Spec, Tolerances,
+};
+use crate::model::{Gyro, LoopParams};
+
+/// A value out of its range or inconsistent with another: which field (dotted path such as
+/// `gyro.A`), and the same message the parser gives for it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpecError {
+    pub field: String,
+    pub message: String,
+}
+
+impl SpecError {
+    /// The field as a key path.
+    pub fn path(&self) -> Vec<String> {
+        self.field.split('.').map(str::to_string).collect()
+    }
+}
+
+impl std::fmt::Display for SpecError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "field `{}`: {}", self.field, self.message)
+    }
+}
+
+impl std::error::Error for SpecError {}
+
+/// A check's message, put on `prefix.key`.
+fn at<T>(prefix: &str, key: &str, r: Result<T, String>) -> Result<T, SpecError> {
+    r.map_err(|message| SpecError {
+        field: format!("{prefix}.{key}"),
+        message,
+    })
+}
+
+// ---------------------------------------------------------------------------------------
+// Cross-field rules, shared with the parser
+// ---------------------------------------------------------------------------------------
+
+/// A spec name names the output folder: letters, digits, '.', '_' and '-', not "." or "..".
+pub fn check_spec_name(name: &str) -> Result<(), String> {
+    if name.trim().is_empty() {
+        return Err("must not be empty".to_string());
+    }
+    let ok_chars = name
+        .chars()
+        .all(|c| c.is_ascii_alphanumeric() || matches!(c, '.' | '_' | '-'));
+    if !ok_chars || name == "." || name == ".." {
+        return Err(format!(
+            "invalid name {name:?}: it names the output folder, so only letters, digits, \
+             '.', '_' and '-' are allowed (and not \".\" or \"..\")"
+        ));
+    }
+    Ok(())
+}
+
+/// The catalog loop gain K_as·K_amp·K_tq in its plausible range.
+pub fn check_catalog_gain(
+    angle_sensor_gain: f64,
+    amplifier_gain: f64,
+    torquer_gain: f64,
+) -> Result<(), String> {
+    let k = angle_sensor_gain * amplifier_gain * torquer_gain;
+    ranges::CATALOG_GAIN.check(k).map(|_| ()).map_err(|m| {
+        format!(
+            "the catalog loop gain K_as·K_amp·K_tq = {} · {} · {}: {m}",
+            fmt_num(angle_sensor_gain),
+            fmt_num(amplifier_gain),
+            fmt_num(torquer_gain)
+        )
+    })
+}
+
+/// A frequency band [lo, hi], Hz: 0 <= lo < hi, both in the plausible range.
+pub fn check_band([lo, hi]: [f64; 2]) -> Result<(), String> {
+    for (which, x, range) in [
+        ("lower", lo, ranges::BAND_LOWER_EDGE),
+        ("upper", hi, ranges::FREQUENCY),
+    ] {
+        if let Err(m) = range.check(x) {
+            return Err(format!("{which} edge {m}"));
+        }
+    }
+    if lo >= hi {
+        return Err(format!(
+            "empty band: lo {} >= hi {}",
+            fmt_num(lo),
+            fmt_num(hi)
+        ));
+    }
+    Ok(())
+}
+
+/// Search bounds [min, max]: both in `range`, min <= max.
+pub fn check_bounds(range: Range, [lo, hi]: [f64; 2]) -> Result<(), String> {
+    for (which, val) in [("min", lo), ("max", hi)] {
+        if let Err(m) = range.check(val) {
+            return Err(format!("{which} {m}"));
+        }
+    }
+    if lo > hi {
+        return Err(format!("min {} > max {}", fmt_num(lo), fmt_num(hi)));
+    }
+    Ok(())
+}
+
+/// A cross-error frequency given together with a band must lie in it.
+pub fn check_at_in_band(at: f64, [lo, hi]: [f64; 2]) -> Result<(), String> {
+    if at < lo || at > hi {
+        return Err(format!(
+            "{} Hz contradicts cross_error_band_hz [{}, {}]: it lies outside the band \
+             (drop one of the two, or move it into the band)",
+            fmt_num(at),
+            fmt_num(lo),
+            fmt_num(hi)
+        ));
+    }
+    Ok(())
+}
+
+/// The order of a compensator to design: an integer from 1 to 4.
+pub fn check_order(o: f64) -> Result<usize, String> {
+    if o.fract() != 0.0 || !(1.0..=4.0).contains(&o) {
+        return Err(format!(
+            "must be an integer from 1 to 4, found {}",
+            fmt_num(o)
+        ));
+    }
+    Ok(o as usize)
+}
+
+/// The discrete compensator's sample rate must exceed twice the band's upper edge.
+pub fn check_sample_rate(fs: f64, band_hi: f64) -> Result<(), String> {
+    if fs <= 2.0 * band_hi {
+        return Err(format!(
+            "{} Hz must exceed twice the upper edge of band_hz (2 × {} = {} Hz)",
+            fmt_num(fs),
+            fmt_num(band_hi),
+            fmt_num(2.0 * band_hi)
+        ));
+    }
+    Ok(())
+}
+
+// ---------------------------------------------------------------------------------------
+// Whole values
+// ---------------------------------------------------------------------------------------
+
+/// A gyro's parameters in their plausible ranges (fields under `prefix`, e.g. `gyro`).
+pub fn validate_gyro(g: &Gyro, prefix: &str) -> Result<(), SpecError> {
+    if g.name.trim().is_empty() {
+        at(
+            prefix,
+            "name",
+            Err::<(), _>("must not be empty".to_string()),
+        )?;
+    }
+    at(prefix, "A", ranges::INERTIA.check(g.a))?;
+    at(prefix, "H", ranges::MOMENTUM.check(g.h))?;
+    let asg = at(
+        prefix,
+        "angle_sensor_gain",
+        ranges::ANGLE_SENSOR_GAIN.check(g.angle_sensor_gain),
+    )?;
+    let tq = at(
+        prefix,
+        "torquer_gain",
+        ranges::TORQUER_GAIN.check(g.torquer_gain),
+    )?;
+    let amp = at(
+        prefix,
+        "amplifier_gain",
+        ranges::AMPLIFIER_GAIN.check(g.amplifier_gain),
+    )?;
+    if let Some(r) = g.rate_range_dps {
+        at(prefix, "rate_range_dps", ranges::RATE_RANGE.check(r))?;
+    }
+    at(prefix, "amplifier_gain", check_catalog_gain(asg, amp, tq))
+}
+
+/// Loop parameters K, T1, T2 in their plausible ranges.
+pub fn validate_loop(lp: &LoopParams, prefix: &str) -> Result<(), SpecError> {
+    at(prefix, "K", ranges::LOOP_GAIN.check(lp.k))?;
+    at(prefix, "T1", ranges::TIME_CONSTANT.check(lp.t1))?;
+    at(prefix, "T2", ranges::TIME_CONSTANT.check(lp.t2))?;
+    Ok(())
+}
+
+impl Requirements {
+    /// Every stated limit in its range; the cross-error frequency and band consistent (a
+    /// frequency at its default, 20 Hz, counts as not given, as in files).
+    pub fn validate(&self, prefix: &str) -> Result<(), SpecError> {
+        for r in Requirement::STATED {
+            if let Some(x) = self.limit(r) {
+                at(prefix, r.key(), check_limit(r, x))?;
+            }
+            if r == Requirement::CrossErrorPct {
+                let at_hz = self.cross_error_at_hz;
+                at(prefix, "cross_error_at_hz", ranges::FREQUENCY.check(at_hz))?;
+                if let Some(band) = self.cross_error_band_hz {
+                    at(prefix, "cross_error_band_hz", check_band(band))?;
+                    if at_hz != DEFAULT_CROSS_ERROR_AT_HZ {
+                        at(prefix, "cross_error_at_hz", check_at_in_band(at_hz, band))?;
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+impl SearchBounds {
+    /// Every [min, max] in the range of its parameter, min <= max.
+    pub fn validate(&self, prefix: &str) -> Result<(), SpecError> {
+        at(prefix, "K", check_bounds(ranges::LOOP_GAIN, self.k))?;
+        at(prefix, "T1", check_bounds(ranges::TIME_CONSTANT, self.t1))?;
+        at(prefix, "T2", check_bounds(ranges::TIME_CONSTANT, self.t2))
+    }
+}
+
+impl CompensatorSpec {
+    /// Order 1..=4, a non-empty band, gains and tolerance in range, a sample rate above
+    /// twice the band.
+    pub fn validate(&self, prefix: &str) -> Result<(), SpecError> {
+        at(prefix, "order", check_order(self.order as f64))?;
+        at(prefix, "band_hz", check_band(self.band_hz))?;
+        at(
+            prefix,
+            "max_gain_db",
+            ranges::COMPENSATOR_GAIN_DB.check(self.max_gain_db),
+        )?;
+        let tol = ranges::MAIN_TOLERANCE_PCT.check(self.main_tolerance_pct);
+        at(prefix, "main_tolerance_pct", tol)?;
+        if let Some(fs) = self.sample_rate_hz {
+            at(prefix, "sample_rate_hz", ranges::SAMPLE_RATE.check(fs))?;
+            at(
+                prefix,
+                "sample_rate_hz",
+                check_sample_rate(fs, self.band_hz[1]),
+            )?;
+        }
+        Ok(())
+    }
+}
+
+impl Tolerances {
+    /// Every spread in [0, 50) percent.
+    pub fn validate(&self, prefix: &str) -> Result<(), SpecError> {
+        at(prefix, "A_pct", check_tolerance_pct(self.a_pct))?;
+        at(prefix, "H_pct", check_tolerance_pct(self.h_pct))?;
+        at(prefix, "K_pct", check_tolerance_pct(self.k_pct))?;
+        Ok(())
+    }
+}
+
+impl Spec {
+    /// Check a spec (from a file or built in code) against the plausible ranges and the
+    /// cross-field rules; the error names the field.
+    pub fn validate(&self) -> Result<(), SpecError> {
+        if let Err(message) = check_spec_name(&self.name) {
+            return Err(SpecError {
+                field: "name".to_string(),
+                message,
+            });
+        }
+        validate_gyro(&self.gyro, "gyro")?;
+        self.requirements.validate("requirements")?;
+        self.search.validate("search")?;
+        if let Some(c) = &self.compensator {
+            c.validate("compensator")?;
+        }
+        if let Some(t) = &self.tolerances {
+            t.validate("tolerances")?;
+        }
+        Ok(())
+    }
+}
+
+impl DesignFile {
+    /// Check the gyro, the loop and the requirements (the compensator's stability is the
+    /// parser's check).
+    pub fn validate(&self) -> Result<(), SpecError> {
+        if self.name.trim().is_empty() {
+            return Err(SpecError {
+                field: "name".to_string(),
+                message: "must not be empty".to_string(),
+            });
+        }
+        validate_gyro(&self.gyro, "gyro")?;
+        validate_loop(&self.lp, "loop")?;
+        if let Some(r) = &self.requirements {
+            r.validate("requirements")?;
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::catalog;
+    use crate::spec::Objective;
+
+    fn catalog_spec(gyro: Gyro) -> Spec {
+        Spec {
+            name: "mg4".to_string(),
+            search: SearchBounds::default_for(&gyro),
+            gyro,
+            requirements: Requirements {
+                bandwidth_hz: Some(50.0),
+                phase_margin_deg: Some(45.0),
+                cross_error_pct: Some(1.0),
+                cross_error_band_hz: Some([0.1, 20.0]),
+                ..Requirements::default()
+            },
+            objective: Objective::MinCrossError,
+            compensator: Some(CompensatorSpec {
+                order: 2,
+                band_hz: [0.1, 20.0],
+                max_gain_db: 20.0,
+                main_tolerance_pct: 1.0,
+                sample_rate_hz: Some(1000.0),
+            }),
+            tolerances: Some(Tolerances {
+                a_pct: 5.0,
+                h_pct: 5.0,
+                k_pct: 10.0,
+            }),
+        }
+    }
+
+    fn mg4() -> Spec {
+        catalog_spec(catalog::find("MG-4").expect("MG-4").gyro)
+    }
+
+    #[test]
+    fn catalog_specs_pass() {
+        for e in catalog::all() {
+            assert_eq!(catalog_spec(e.gyro).validate(), Ok(()));
+        }
+    }
+
+    #[test]
+    fn out_of_range_inertia_names_the_field() {
+        let mut s = mg4();
+        s.gyro.a = 10.0;
+        let e = s.validate().unwrap_err();
+        assert_eq!(e.field, "gyro.A");
+        assert!(e.message.contains("plausible range"), "{e}");
+    }
+
+    #[test]
+    fn nan_names_the_field() {
+        let mut s = mg4();
+        s.requirements.bandwidth_hz = Some(f64::NAN);
+        let e = s.validate().unwrap_err();
+        assert_eq!(e.field, "requirements.bandwidth_hz");
+        assert_eq!(e.message, "must be a finite number, found NaN");
+    }
+
+    #[test]
+    fn inverted_search_bound_names_the_field() {
+        let mut s = mg4();
+        s.search.t1 = [0.1, 0.01];
+        let e = s.validate().unwrap_err();
+        assert_eq!(e.field, "search.T1");
+        assert_eq!(e.message, "min 0.1 > max 0.01");
+        assert_eq!(e.to_string(), "field `search.T1`: min 0.1 > max 0.01");
+    }
+
+    #[test]
+    fn cross_field_rules() {
+        let mut s = mg4();
+        s.requirements.cross_error_band_hz = Some([30.0, 10.0]);
+        assert_eq!(
+            s.validate().unwrap_err().field,
+            "requirements.cross_error_band_hz"
+        );
+        let mut s = mg4();
+        s.requirements.cross_error_at_hz = 50.0;
+        assert_eq!(
+            s.validate().unwrap_err().field,
+            "requirements.cross_error_at_hz"
+        );
+        let mut s = mg4();
+        s.compensator.as_mut().unwrap().sample_rate_hz = Some(30.0);
+        assert_eq!(
+            s.validate().unwrap_err().field,
+            "compensator.sample_rate_hz"
+        );
+        let mut s = mg4();
+        s.name = "a/b".to_string();
+        assert_eq!(s.validate().unwrap_err().field, "name");
+    }
+}
