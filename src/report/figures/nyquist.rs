@@ -1,0 +1,355 @@
+//! Nyquist plot of the loop-at-a-time loop L_x(jω) in a log-polar view, with the gain
+//! and phase crossovers marked, numbered and listed beside the plot.
+
+use super::axes::decade_label;
+use super::grid::{db, grid_hz};
+use super::style::{color, curve, finite_runs, legend, solid, svg_of, Chart, Dash, FONT};
+use super::{perr, PlotResult, Trace};
+use crate::model::RateSensor;
+use crate::verify::{self, GainCrossing, Margins, PhaseCrossing};
+use num_complex::Complex64;
+use plotters::coord::types::RangedCoordf64;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+use std::f64::consts::TAU;
+
+/// Width of the Nyquist figure (square plot and the list of crossings beside it), px.
+const NYQ_WIDTH: u32 = 1060;
+const NYQ_DB_PER_UNIT: f64 = 40.0;
+const NYQ_RHO_MAX: f64 = 3.0;
+
+// The plotting area is square (644 × 644 px) so that circles stay circles: no chart
+// caption (the title is drawn on the figure), fixed margins and label areas.
+const TITLE_H: u32 = 36;
+const MARGIN: u32 = 12;
+const XLAB: u32 = 56;
+const YLAB: u32 = 70;
+const INNER: u32 = 644;
+
+type PlaneChart<'a, 'b> = Chart<'a, 'b, RangedCoordf64, RangedCoordf64>;
+
+/// Radius of the log-polar view: rho = 1 + (20 log10 |L|)/40, i.e. |L| = 1 (0 dB) on the
+/// unit circle, 40 dB per unit of radius, -40 dB at the origin, +80 dB at radius 3. The
+/// phase is kept, so -1 stays at -1, gain crossovers lie on the unit circle and phase
+/// crossovers on the negative real axis.
+pub fn log_polar_radius(mag: f64) -> f64 {
+    (1.0 + db(mag) / NYQ_DB_PER_UNIT).clamp(0.0, NYQ_RHO_MAX)
+}
+
+/// The point of `z` in the log-polar view.
+fn log_polar(z: Complex64) -> (f64, f64) {
+    let m = z.norm();
+    if !m.is_finite() {
+        return (f64::NAN, f64::NAN);
+    }
+    let rho = log_polar_radius(m);
+    let a = z.arg();
+    (rho * a.cos(), rho * a.sin())
+}
+
+/// The value of L on the real axis at log-polar abscissa x (tick labels).
+fn log_polar_axis_label(x: f64) -> String {
+    if x.abs() < 1e-9 {
+        return "0".into();
+    }
+    let m = 10f64.powf((x.abs() - 1.0) * NYQ_DB_PER_UNIT / 20.0);
+    let s = decade_label(m);
+    if x < 0.0 {
+        format!("-{s}")
+    } else {
+        s
+    }
+}
+
+/// Marked crossings of one trace: (index of the trace, its loop-at-a-time margins).
+pub type Marks<'a> = (usize, &'a Margins);
+
+/// Frequency grid, Hz: the verifier's search ranges of all traces, with clusters at the
+/// lightly damped poles of L_x.
+fn nyquist_grid_hz(traces: &[Trace]) -> Vec<f64> {
+    let mut roots = Vec::new();
+    let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
+    for t in traces {
+        roots.extend(t.rs.loop_at_a_time_tf().1.roots());
+        let (a, b) = verify::search_range_rad_s(t.rs);
+        lo = lo.min(a / TAU);
+        hi = hi.max(b / TAU);
+    }
+    grid_hz(lo.max(1e-4), hi.min(1e7), 2000, &roots)
+}
+
+/// Nyquist plot of the loop-at-a-time loop L_x(jω) of every trace (ω > 0 solid; the
+/// mirror image ω < 0 thin), in the log-polar view of [`log_polar_radius`], with the
+/// gain crossovers (circles, on the unit circle) and phase crossovers (squares, on the
+/// negative real axis) of `marks` numbered and listed.
+pub fn nyquist_svg(traces: &[Trace], marks: &[Marks]) -> PlotResult<String> {
+    let f = nyquist_grid_hz(traces);
+    let lim = NYQ_RHO_MAX + 0.15;
+    let height = TITLE_H + 2 * MARGIN + XLAB + INNER;
+    let plot_w = 2 * MARGIN + YLAB + INNER;
+    svg_of((NYQ_WIDTH, height), |root| {
+        let (title, body) = root.split_vertically(TITLE_H);
+        title
+            .draw(&Text::new(
+                "Nyquist, loop-at-a-time L_x(jw), log-polar view".to_string(),
+                ((plot_w / 2) as i32, 12),
+                TextStyle::from((FONT, 18).into_font()).pos(Pos::new(HPos::Center, VPos::Top)),
+            ))
+            .map_err(perr)?;
+        let (plot, side) = body.split_horizontally(plot_w);
+        let mut ch = ChartBuilder::on(&plot)
+            .margin(MARGIN)
+            .x_label_area_size(XLAB)
+            .y_label_area_size(YLAB)
+            .build_cartesian_2d(-lim..lim, -lim..lim)
+            .map_err(perr)?;
+        ch.configure_mesh()
+            .x_desc("Re L_x (1; log-polar: radius 1 + dB/40, ticks give L on the axis)")
+            .y_desc("Im L_x (1; log-polar)")
+            .x_labels(13)
+            .y_labels(13)
+            .x_label_formatter(&|v| log_polar_axis_label(*v))
+            .y_label_formatter(&|v| log_polar_axis_label(*v))
+            .label_style((FONT, 13))
+            .axis_desc_style((FONT, 15))
+            .disable_mesh()
+            .draw()
+            .map_err(perr)?;
+        db_rings_and_axes(&mut ch, lim)?;
+        loop_curves(&mut ch, traces, &f)?;
+        // critical point
+        ch.draw_series(std::iter::once(Cross::new(
+            (-1.0, 0.0),
+            7,
+            solid(RGBColor(200, 0, 0), 2),
+        )))
+        .map_err(perr)?
+        .label("-1 (critical point)")
+        .legend(|(x, y)| Cross::new((x + 12, y), 5, solid(RGBColor(200, 0, 0), 2)));
+        let lines = mark_crossings(&mut ch, traces, marks)?;
+        legend(&mut ch, SeriesLabelPosition::LowerLeft)?;
+        side_panel(&side, &lines)
+    })
+}
+
+/// Rings at -20 to +80 dB (0 dB, the unit circle, heavier) and the axes through the
+/// origin.
+fn db_rings_and_axes(ch: &mut PlaneChart, lim: f64) -> PlotResult<()> {
+    let grey = RGBColor(170, 170, 170);
+    for (dbv, label) in [
+        (-20.0, "-20 dB"),
+        (0.0, "0 dB"),
+        (20.0, "+20 dB"),
+        (40.0, "+40 dB"),
+        (60.0, "+60 dB"),
+        (80.0, "+80 dB"),
+    ] {
+        let rho = 1.0 + dbv / NYQ_DB_PER_UNIT;
+        let ring: Vec<(f64, f64)> = (0..=240)
+            .map(|i| {
+                let a = TAU * i as f64 / 240.0;
+                (rho * a.cos(), rho * a.sin())
+            })
+            .collect();
+        let w = if dbv == 0.0 { 2 } else { 1 };
+        let c = if dbv == 0.0 {
+            RGBColor(90, 90, 90)
+        } else {
+            grey
+        };
+        ch.draw_series(LineSeries::new(ring, solid(c, w)))
+            .map_err(perr)?;
+        let a = 0.62f64; // label angle, rad (upper right quadrant)
+        ch.draw_series(std::iter::once(Text::new(
+            label.to_string(),
+            (rho * a.cos(), rho * a.sin()),
+            (FONT, 12).into_font().color(&RGBColor(110, 110, 110)),
+        )))
+        .map_err(perr)?;
+    }
+    for seg in [vec![(-lim, 0.0), (lim, 0.0)], vec![(0.0, -lim), (0.0, lim)]] {
+        ch.draw_series(LineSeries::new(seg, solid(grey, 1)))
+            .map_err(perr)?;
+    }
+    Ok(())
+}
+
+/// L_x(jω) of every distinct loop on the grid `f` (Hz): ω > 0 solid, ω < 0 thin dashed.
+fn loop_curves<'a, 'b: 'a>(
+    ch: &mut PlaneChart<'a, 'b>,
+    traces: &[Trace],
+    f: &[f64],
+) -> PlotResult<()> {
+    let mut seen: Vec<&RateSensor> = Vec::new();
+    for (i, t) in traces.iter().enumerate() {
+        if seen.contains(&t.rs) {
+            continue;
+        }
+        seen.push(t.rs);
+        let c = color(i);
+        let z: Vec<Complex64> = f
+            .iter()
+            .map(|&fh| t.rs.loop_at_a_time(Complex64::new(0.0, TAU * fh)))
+            .collect();
+        let pos: Vec<(f64, f64)> = z.iter().map(|&v| log_polar(v)).collect();
+        let neg: Vec<(f64, f64)> = pos.iter().map(|&(x, y)| (x, -y)).collect();
+        for run in finite_runs(neg) {
+            ch.draw_series(DashedLineSeries::new(run, 4, 4, solid(c.mix(0.45), 1)))
+                .map_err(perr)?;
+        }
+        curve(
+            ch,
+            pos,
+            c,
+            Dash::Solid,
+            &format!("L_x, {} (w > 0; w < 0 thin dashed)", t.label),
+        )?;
+    }
+    Ok(())
+}
+
+/// Mark the crossings of `marks` on the plot, numbered from 1; returns the lines of the
+/// crossing list (color, text).
+fn mark_crossings(
+    ch: &mut PlaneChart,
+    traces: &[Trace],
+    marks: &[Marks],
+) -> PlotResult<Vec<(RGBColor, String)>> {
+    let mut lines: Vec<(RGBColor, String)> = Vec::new();
+    let mut n = 0;
+    for &(ti, mg) in marks {
+        let Some(t) = traces.get(ti) else { continue };
+        let c = color(ti);
+        lines.push((c, format!("crossings, {}:", t.label)));
+        for g in &mg.gain_crossings {
+            n += 1;
+            lines.push((c, mark_gain_crossing(ch, t.rs, c, n, g)?));
+        }
+        for pc in &mg.phase_crossings {
+            n += 1;
+            lines.push((c, mark_phase_crossing(ch, t.rs, c, n, pc)?));
+        }
+    }
+    Ok(lines)
+}
+
+/// A numbered circle at gain crossover `n` (|L_x| = 1); returns its list line.
+fn mark_gain_crossing(
+    ch: &mut PlaneChart,
+    rs: &RateSensor,
+    c: RGBColor,
+    n: usize,
+    g: &GainCrossing,
+) -> PlotResult<String> {
+    let p = log_polar(rs.loop_at_a_time(Complex64::new(0.0, TAU * g.freq_hz)));
+    ch.draw_series(std::iter::once(Circle::new(p, 6, solid(c, 2))))
+        .map_err(perr)?;
+    ch.draw_series(std::iter::once(Text::new(
+        format!("{n}"),
+        (p.0 + 0.07, p.1 + 0.07),
+        (FONT, 14).into_font().color(&c),
+    )))
+    .map_err(perr)?;
+    Ok(format!(
+        "{n} gain crossover {} Hz: PM {} deg",
+        crate::util::fmt::sig(g.freq_hz, 4),
+        crate::util::fmt::fixed(g.phase_margin_deg, 1)
+    ))
+}
+
+/// A numbered square at phase crossover `n` (arg L_x = 180°); returns its list line.
+fn mark_phase_crossing(
+    ch: &mut PlaneChart,
+    rs: &RateSensor,
+    c: RGBColor,
+    n: usize,
+    pc: &PhaseCrossing,
+) -> PlotResult<String> {
+    let p = log_polar(rs.loop_at_a_time(Complex64::new(0.0, TAU * pc.freq_hz)));
+    let d = 0.05;
+    ch.draw_series(std::iter::once(Rectangle::new(
+        [(p.0 - d, p.1 - d), (p.0 + d, p.1 + d)],
+        solid(c, 2),
+    )))
+    .map_err(perr)?;
+    ch.draw_series(std::iter::once(Text::new(
+        format!("{n}"),
+        (p.0 + 0.07, p.1 - 0.09),
+        (FONT, 14).into_font().color(&c),
+    )))
+    .map_err(perr)?;
+    Ok(format!(
+        "{n} phase crossover {} Hz: GM {} dB",
+        crate::util::fmt::sig(pc.freq_hz, 4),
+        crate::util::fmt::fixed(pc.gain_margin_db, 2)
+    ))
+}
+
+/// Side panel: the key to the marks, the crossing list and the scale of the view.
+fn side_panel(
+    side: &DrawingArea<SVGBackend, Shift>,
+    lines: &[(RGBColor, String)],
+) -> PlotResult<()> {
+    let mut y = 60;
+    let text = |s: &str, y: i32, c: RGBColor, size: u32| {
+        side.draw(&Text::new(
+            s.to_string(),
+            (4, y),
+            (FONT, size).into_font().color(&c),
+        ))
+        .map_err(perr)
+    };
+    text("circles: gain crossovers (|L_x| = 1)", y, BLACK, 13)?;
+    y += 18;
+    text(
+        "squares: phase crossovers (arg L_x = 180 deg)",
+        y,
+        BLACK,
+        13,
+    )?;
+    y += 18;
+    text("PM = |wrap(arg L_x + 180 deg)|", y, BLACK, 13)?;
+    y += 18;
+    text("GM = |20 log10 |L_x|| at a phase crossover", y, BLACK, 13)?;
+    y += 28;
+    for (c, s) in lines {
+        text(s, y, *c, 13)?;
+        y += 18;
+    }
+    y += 10;
+    for s in [
+        "log-polar view: the phase is true; the",
+        "radius is 1 + (20 log10 |L_x|)/40, so 0 dB",
+        "is the unit circle, -40 dB the origin and",
+        "+80 dB the outer ring (larger |L_x|, at low",
+        "frequency, is drawn on that ring). The",
+        "nutation loops near 0 dB stay readable.",
+    ] {
+        text(s, y, RGBColor(60, 60, 60), 13)?;
+        y += 17;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn log_polar_axis_labels() {
+        assert_eq!(log_polar_axis_label(-1.0), "-1");
+        assert_eq!(log_polar_axis_label(2.0), "100");
+        assert_eq!(log_polar_axis_label(0.5), "0.1");
+    }
+
+    #[test]
+    fn log_polar_keeps_unit_circle() {
+        assert_eq!(log_polar_radius(1.0), 1.0);
+        assert_eq!(log_polar_radius(100.0), 2.0);
+        assert_eq!(log_polar_radius(1e-9), 0.0);
+        assert_eq!(log_polar_radius(1e9), NYQ_RHO_MAX);
+        let (x, y) = log_polar(Complex64::new(-1.0, 0.0));
+        assert!((x + 1.0).abs() < 1e-12 && y.abs() < 1e-12);
+    }
+}

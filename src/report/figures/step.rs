@@ -1,0 +1,114 @@
+//! Main-channel step response, with the ±2 % settling band.
+
+use super::axes::{ceil_to, floor_to, tick_label};
+use super::style::{color, curve, dash_of, legend, solid, svg_of, Chart, FONT};
+use super::{perr, PlotResult, Trace, WIDTH};
+use crate::verify;
+use plotters::coord::types::RangedCoordf64;
+use plotters::prelude::*;
+
+/// Horizon of the step figure, s: 3 times the longest 2 % settling time of the given
+/// ones (10 ms at least), or None (the simulator's default, 10 time constants of the
+/// slowest pole) when one has not settled.
+pub fn step_horizon_s(settling: &[Option<f64>]) -> Option<f64> {
+    let mut h: f64 = 0.0;
+    for s in settling {
+        match s {
+            Some(t) if t.is_finite() && *t > 0.0 => h = h.max(3.0 * t),
+            _ => return None,
+        }
+    }
+    Some(h.max(0.01))
+}
+
+/// Output axis: [0, 1.1] widened to the finite samples (within ±10), in steps of 0.1.
+fn output_range(sims: &[(Vec<f64>, Vec<f64>)]) -> (f64, f64) {
+    let mut ymax: f64 = 1.1;
+    let mut ymin: f64 = 0.0;
+    for (_, y) in sims {
+        for &v in y {
+            if v.is_finite() {
+                ymax = ymax.max(v);
+                ymin = ymin.min(v);
+            }
+        }
+    }
+    let ymax = ceil_to(ymax.min(10.0) + 0.05, 0.1);
+    let ymin = floor_to(ymin.max(-10.0), 0.1);
+    (ymin, ymax)
+}
+
+/// Main-channel unit step response of every trace (w_x steps from 0 to 1) by the
+/// verifier's exact-discretization simulation, with the ±2 % band around 1.
+pub fn step_svg(traces: &[Trace], horizon_s: Option<f64>) -> PlotResult<String> {
+    let sims: Vec<(Vec<f64>, Vec<f64>)> = traces
+        .iter()
+        .map(|t| verify::simulate_step_samples(t.rs, t.comp, horizon_s))
+        .collect();
+    let t_end = sims
+        .iter()
+        .filter_map(|(t, _)| t.last().copied())
+        .fold(0.0, f64::max)
+        .max(1e-6);
+    // time unit: ms below 2 s
+    let (scale, unit) = if t_end < 2.0 { (1e3, "ms") } else { (1.0, "s") };
+    let (ymin, ymax) = output_range(&sims);
+    svg_of((WIDTH, 520), |root| {
+        let mut ch = ChartBuilder::on(root)
+            .caption(
+                "Main-channel step response: w_x,meas for a unit step of w_x",
+                (FONT, 18),
+            )
+            .margin(12)
+            .x_label_area_size(44)
+            .y_label_area_size(70)
+            .build_cartesian_2d(0.0..t_end * scale, ymin..ymax)
+            .map_err(perr)?;
+        ch.configure_mesh()
+            .x_desc(format!("time, {unit}"))
+            .y_desc("w_x,meas / step height of w_x, (°/s)/(°/s)")
+            .x_label_formatter(&|v| tick_label(*v))
+            .y_label_formatter(&|v| tick_label(*v))
+            .label_style((FONT, 14))
+            .axis_desc_style((FONT, 16))
+            .light_line_style(RGBColor(235, 235, 235))
+            .draw()
+            .map_err(perr)?;
+        settling_band(&mut ch, t_end * scale)?;
+        for (i, (t, (ts, ys))) in traces.iter().zip(&sims).enumerate() {
+            // at most ~1500 points per curve
+            let stride = (ts.len() / 1500).max(1);
+            let pts: Vec<(f64, f64)> = ts
+                .iter()
+                .zip(ys)
+                .step_by(stride)
+                .map(|(&a, &b)| (a * scale, b.clamp(ymin, ymax)))
+                .collect();
+            curve(&mut ch, pts, color(i), dash_of(traces, i), &t.label)?;
+        }
+        legend(&mut ch, SeriesLabelPosition::LowerRight)
+    })
+}
+
+/// Dashed levels 0.98 and 1.02 from 0 to `x_end` (one legend entry).
+fn settling_band(
+    ch: &mut Chart<'_, '_, RangedCoordf64, RangedCoordf64>,
+    x_end: f64,
+) -> PlotResult<()> {
+    let grey = RGBColor(130, 130, 130);
+    for (k, lvl) in [0.98, 1.02].into_iter().enumerate() {
+        let s = ch
+            .draw_series(DashedLineSeries::new(
+                vec![(0.0, lvl), (x_end, lvl)],
+                4,
+                4,
+                solid(grey, 1),
+            ))
+            .map_err(perr)?;
+        if k == 0 {
+            s.label("±2 % settling band")
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], solid(grey, 1)));
+        }
+    }
+    Ok(())
+}
