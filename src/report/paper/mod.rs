@@ -17,6 +17,8 @@ use std::f64::consts::PI;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
+mod readme;
+
 /// The paper's input rate amplitude of Fig. 4, °/s.
 pub const W_X0_DPS: f64 = 10.0;
 /// The Fig. 2 condition: oscillation amplitude γ, degrees, and frequency, Hz.
@@ -199,6 +201,9 @@ fn read_off(rs: &RateSensor, pct: f64) -> ReadOff {
     }
 }
 
+/// A paper figure's loop (Table 1 as printed) and frequency, Hz.
+type Target = (RateSensor, f64);
+
 /// Compute everything.
 pub fn reproduce() -> Paper {
     let mg4 = sensor("MG-4");
@@ -209,16 +214,40 @@ pub fn reproduce() -> Paper {
             (f, cross_pct(&mg4, f), cross_pct(&gvk16, f))
         })
         .collect();
-    let targets: Vec<(RateSensor, f64)> = PAPER_FIGURES
+    let targets: Vec<Target> = PAPER_FIGURES
         .iter()
         .map(|p| (sensor(p.gyro), p.freq_hz))
         .collect();
+    let hypotheses = hypotheses(&targets);
+    let misprints = misprints(&targets);
+    let read_off = PAPER_FIGURES
+        .iter()
+        .map(|p| read_off(&sensor(p.gyro), p.pct))
+        .collect();
+
+    let abs_mg4 = cross_pct(&mg4, 20.0) / 100.0 * W_X0_DPS;
+    let abs_gvk = cross_pct(&gvk16, 20.0) / 100.0 * W_X0_DPS;
+    let amplitude_check = amplitude_check(&mg4, &gvk16);
+
+    Paper {
+        fig4,
+        catalog: report::catalog_table(),
+        hypotheses,
+        misprints,
+        read_off,
+        abs_error_dps_20hz: [abs_mg4, abs_gvk],
+        amplitude_check,
+    }
+}
+
+/// The readings H0 (the model as printed) to H10 of the paper's figures, each evaluated
+/// at every target.
+fn hypotheses(targets: &[Target]) -> Vec<Hypothesis> {
     let each = |f: &dyn Fn(&RateSensor, f64) -> Option<f64>| -> Vec<Option<f64>> {
         targets.iter().map(|(rs, fr)| f(rs, *fr)).collect()
     };
     let deg = PI / 180.0;
-    let hypotheses = vec![
-        Hypothesis {
+    vec![        Hypothesis {
             id: "H0",
             description: "model as printed (eqs. 3-4): |w_y_meas / w_x|, % of the input rate amplitude",
             values: each(&|rs, f| Some(cross_pct(rs, f))),
@@ -289,9 +318,11 @@ pub fn reproduce() -> Paper {
                 max_from_rest(&n, &d, f, 0.5).map(|v| 100.0 * v)
             }),
         },
-    ];
+    ]
+}
 
-    // Decade misprints of one Table 1 entry (K_as, K_amp, K_tq enter only through K).
+/// Decade misprints of one Table 1 entry (K_as, K_amp, K_tq enter only through K).
+fn misprints(targets: &[Target]) -> Vec<Misprint> {
     let mut misprints = Vec::new();
     for parameter in ["A", "H", "K", "T1", "T2"] {
         for factor in [0.1, 10.0] {
@@ -317,14 +348,13 @@ pub fn reproduce() -> Paper {
             });
         }
     }
-    let read_off = PAPER_FIGURES
-        .iter()
-        .map(|p| read_off(&sensor(p.gyro), p.pct))
-        .collect();
+    misprints
+}
 
-    let abs_mg4 = cross_pct(&mg4, 20.0) / 100.0 * W_X0_DPS;
-    let abs_gvk = cross_pct(&gvk16, 20.0) / 100.0 * W_X0_DPS;
-    // Percent from absolute errors for several input amplitudes (linear: all equal).
+/// Percent at 20 Hz from absolute errors for several input amplitudes (linear: all
+/// equal): (amplitude label, MG-4 %, GVK-16 %).
+fn amplitude_check(mg4: &RateSensor, gvk16: &RateSensor) -> Vec<(String, f64, f64)> {
+    let deg = PI / 180.0;
     let mut amplitude_check = Vec::new();
     for (label, w0_dps) in [
         ("w_x0 = 10 °/s (Fig. 4)".to_string(), W_X0_DPS),
@@ -345,36 +375,7 @@ pub fn reproduce() -> Paper {
         let e2 = gvk16.channels_hz(20.0).cross.norm() * w0_dps;
         amplitude_check.push((label, 100.0 * e1 / w0_dps, 100.0 * e2 / w0_dps));
     }
-
-    Paper {
-        fig4,
-        catalog: report::catalog_table(),
-        hypotheses,
-        misprints,
-        read_off,
-        abs_error_dps_20hz: [abs_mg4, abs_gvk],
-        amplitude_check,
-    }
-}
-
-/// Escape `|` for Markdown table cells and inline text.
-fn md_escape(s: &str) -> String {
-    s.replace('|', "\\|")
-}
-
-/// "reproduces" (rounds to the paper's one decimal), "close" (within 5 %), or "no".
-fn verdict(value: f64, paper: f64) -> &'static str {
-    if (value * 10.0).round() / 10.0 == paper {
-        "reproduces"
-    } else if ((value - paper) / paper).abs() <= 0.05 {
-        "close (≤5 %)"
-    } else {
-        "no"
-    }
-}
-
-fn rel_pct(value: f64, paper: f64) -> f64 {
-    100.0 * (value - paper) / paper
+    amplitude_check
 }
 
 impl Paper {
@@ -384,366 +385,6 @@ impl Paper {
         for &(f, a, b) in &self.fig4 {
             let _ = writeln!(o, "{},{},{}", fixed(f, 1), fixed(a, 4), fixed(b, 4));
         }
-        o
-    }
-
-    fn model_value(&self, i: usize) -> f64 {
-        self.hypotheses[0].values[i].unwrap_or(f64::NAN)
-    }
-
-    /// `README.md` of the results folder.
-    pub fn readme(&self) -> String {
-        let mut o = String::new();
-        let w = |o: &mut String, s: &str| {
-            let _ = writeln!(o, "{s}");
-        };
-        w(
-            &mut o,
-            "# Paper reproduction: cross-channel error of DTG rate sensors",
-        );
-        w(&mut o, "");
-        w(
-            &mut o,
-            "Generated by `dtg-synth paper --out results/paper` (src/paper.rs); every number \
-             below is computed, none is typed in. Do not edit by hand.",
-        );
-        w(&mut o, "");
-        w(
-            &mut o,
-            "Model: the paper's eqs. (1)-(4) with identical channels and the Table 1 loops as \
-             printed, W(s) = K (T1 s + 1)/(T1 s (T2 s + 1)²), K = K_as·K_amp·K_tq. The \
-             cross-channel error at f is |w_y_meas/w_x|(j2πf) in percent of the input rate \
-             amplitude w_x0.",
-        );
-        w(&mut o, "");
-        let _ = writeln!(
-            o,
-            "**Amplitude.** The paper uses w_x0 = {} °/s (Fig. 4; the bench amplitude is then \
-             gamma = w_x0/omega by eq. 6, e.g. {}° at 20 Hz). The model is linear, so the error \
-             in percent of the input rate does not depend on the amplitude: at 20 Hz the \
-             absolute error is {} °/s (MG-4) and {} °/s (GVK-16) for 10 °/s, and the percentage \
-             computed from absolute errors is the same for every amplitude:",
-            sig(W_X0_DPS, 3),
-            sig(W_X0_DPS / (2.0 * PI * 20.0) * 1.0, 3),
-            sig(self.abs_error_dps_20hz[0], 4),
-            sig(self.abs_error_dps_20hz[1], 4)
-        );
-        w(&mut o, "");
-        w(
-            &mut o,
-            "| input amplitude | MG-4 at 20 Hz, % | GVK-16 at 20 Hz, % |",
-        );
-        w(&mut o, "|---|---:|---:|");
-        for (label, a, b) in &self.amplitude_check {
-            let _ = writeln!(o, "| {label} | {} | {} |", fixed(*a, 3), fixed(*b, 3));
-        }
-        w(&mut o, "");
-        let fig2_rate = FIG2_GAMMA_DEG * 2.0 * PI * FIG2_FREQ_HZ;
-        let _ = writeln!(
-            o,
-            "The Fig. 2 condition (gamma = {}°, f = {} Hz) is a rate amplitude of {} °/s, i.e. \
-             the same 10 °/s as Fig. 4.",
-            sig(FIG2_GAMMA_DEG, 2),
-            sig(FIG2_FREQ_HZ, 2),
-            sig(fig2_rate, 4)
-        );
-        w(&mut o, "");
-
-        // Cross errors of the five gyros.
-        w(&mut o, "## Cross-channel error of the five catalog loops");
-        w(&mut o, "");
-        w(
-            &mut o,
-            "| gyro | at 20 Hz, % | at 70 Hz, % | maximum, % | at, Hz |",
-        );
-        w(&mut o, "|---|---:|---:|---:|---:|");
-        for r in &self.catalog.rows {
-            let top = verify::search_range_rad_s(&r.rs).1 / (2.0 * PI);
-            let (pf, pv) = verify::worst_cross_error_pct(&r.rs, None, [0.0, top]);
-            let _ = writeln!(
-                o,
-                "| {} | {} | {} | {} | {} |",
-                r.rs.gyro.name,
-                fixed(cross_pct(&r.rs, 20.0), 3),
-                fixed(cross_pct(&r.rs, 70.0), 3),
-                fixed(pv, 3),
-                sig(pf, 4)
-            );
-        }
-        w(&mut o, "");
-        w(
-            &mut o,
-            "Fig. 4 data (0.5 to 20 Hz, step 0.5 Hz, MG-4 and GVK-16): `fig4_cross_error.csv`.",
-        );
-        w(&mut o, "");
-
-        // Comparison.
-        w(&mut o, "## The paper's figures beside the model");
-        w(&mut o, "");
-        w(
-            &mut o,
-            "| figure | paper, % | model, % | difference, points | difference, % of paper |",
-        );
-        w(&mut o, "|---|---:|---:|---:|---:|");
-        for (i, p) in PAPER_FIGURES.iter().enumerate() {
-            let v = self.model_value(i);
-            let _ = writeln!(
-                o,
-                "| {} at {} Hz ({}) | {} | {} | {} | {} |",
-                p.gyro,
-                report::hz_key(p.freq_hz),
-                p.source,
-                fixed(p.pct, 1),
-                fixed(v, 3),
-                fixed(v - p.pct, 3),
-                fixed(rel_pct(v, p.pct), 1)
-            );
-        }
-        w(&mut o, "");
-        let r_mg = PAPER_FIGURES[0].pct / self.model_value(0);
-        let r_gvk = PAPER_FIGURES[1].pct / self.model_value(1);
-        let _ = writeln!(
-            o,
-            "A common factor (input amplitude, units, a normalization shared by both gyros) \
-             cannot explain the 20 Hz differences: the paper/model ratio is {} for MG-4 but {} \
-             for GVK-16.",
-            fixed(r_mg, 3),
-            fixed(r_gvk, 3)
-        );
-        w(&mut o, "");
-
-        // Hypotheses.
-        w(
-            &mut o,
-            "## Hypotheses, checked numerically (Table 1 as printed, no tuning)",
-        );
-        w(&mut o, "");
-        let mut hdr = String::from("| id | reading of the paper's figure |");
-        let mut sep = String::from("|---|---|");
-        for p in &PAPER_FIGURES {
-            let _ = write!(
-                hdr,
-                " {} {} Hz (paper {}) |",
-                p.gyro,
-                report::hz_key(p.freq_hz),
-                fixed(p.pct, 1)
-            );
-            sep.push_str("---:|");
-        }
-        w(&mut o, &hdr);
-        w(&mut o, &sep);
-        for h in &self.hypotheses {
-            let cells: Vec<String> = h
-                .values
-                .iter()
-                .zip(PAPER_FIGURES.iter())
-                .map(|(v, p)| match v {
-                    Some(v) => {
-                        let vd = verdict(*v, p.pct);
-                        if vd == "no" {
-                            fixed(*v, 3)
-                        } else {
-                            format!("**{}** ({vd})", fixed(*v, 3))
-                        }
-                    }
-                    None => "n/a".into(),
-                })
-                .collect();
-            let _ = writeln!(
-                o,
-                "| {} | {} | {} |",
-                h.id,
-                md_escape(h.description),
-                cells.join(" | ")
-            );
-        }
-        w(&mut o, "");
-        w(
-            &mut o,
-            "\"reproduces\": rounds to the paper's figure at its one decimal; \"close\": within \
-             5 % of it.",
-        );
-        w(&mut o, "");
-
-        // Read-off.
-        w(
-            &mut o,
-            "### Plot read-off: where the model's curve reaches the paper's figure",
-        );
-        w(&mut o, "");
-        w(
-            &mut o,
-            "| figure | model reaches it at, Hz | model maximum, % | at, Hz |",
-        );
-        w(&mut o, "|---|---:|---:|---:|");
-        for (p, r) in PAPER_FIGURES.iter().zip(&self.read_off) {
-            let _ = writeln!(
-                o,
-                "| {} {} % at {} Hz | {} | {} | {} |",
-                p.gyro,
-                fixed(p.pct, 1),
-                report::hz_key(p.freq_hz),
-                r.freq_hz
-                    .map(|f| fixed(f, 2))
-                    .unwrap_or_else(|| "never".into()),
-                fixed(r.peak.1, 3),
-                sig(r.peak.0, 4)
-            );
-        }
-        w(&mut o, "");
-
-        // Misprints.
-        w(
-            &mut o,
-            "### One decade misprint in Table 1 (one entry ×10 or ×0.1)",
-        );
-        w(&mut o, "");
-        w(
-            &mut o,
-            "K_as, K_amp and K_tq enter only through K = K_as·K_amp·K_tq, so one row covers all \
-             three. The entry is changed in the row of the gyro of each column.",
-        );
-        w(&mut o, "");
-        let mut hdr = String::from("| entry | factor |");
-        let mut sep = String::from("|---|---:|");
-        for p in &PAPER_FIGURES {
-            let _ = write!(
-                hdr,
-                " {} {} Hz (paper {}) |",
-                p.gyro,
-                report::hz_key(p.freq_hz),
-                fixed(p.pct, 1)
-            );
-            sep.push_str("---:|");
-        }
-        w(&mut o, &hdr);
-        w(&mut o, &sep);
-        for mp in &self.misprints {
-            let cells: Vec<String> = mp
-                .values
-                .iter()
-                .zip(PAPER_FIGURES.iter())
-                .map(|(v, p)| {
-                    let vd = verdict(*v, p.pct);
-                    if vd == "no" {
-                        fixed(*v, 3)
-                    } else {
-                        format!("**{}** ({vd})", fixed(*v, 3))
-                    }
-                })
-                .collect();
-            let _ = writeln!(
-                o,
-                "| {} | {} | {} |",
-                mp.parameter,
-                sig(mp.factor, 1),
-                cells.join(" | ")
-            );
-        }
-        w(&mut o, "");
-
-        // Findings, generated from the values.
-        w(&mut o, "## Findings");
-        w(&mut o, "");
-        for (i, p) in PAPER_FIGURES.iter().enumerate() {
-            let model = self.model_value(i);
-            let repro: Vec<&str> = self
-                .hypotheses
-                .iter()
-                .skip(1)
-                .filter(|h| h.values[i].is_some_and(|v| verdict(v, p.pct) == "reproduces"))
-                .map(|h| h.id)
-                .collect();
-            // Nearest alternative reading (H0, the model as printed, excluded).
-            let best = self
-                .hypotheses
-                .iter()
-                .skip(1)
-                .filter_map(|h| h.values[i].map(|v| (h, v)))
-                .min_by(|a, b| (a.1 - p.pct).abs().total_cmp(&(b.1 - p.pct).abs()))
-                .expect("hypotheses");
-            let mis: Vec<String> = self
-                .misprints
-                .iter()
-                .filter(|m| verdict(m.values[i], p.pct) == "reproduces")
-                .map(|m| format!("{} ×{}", m.parameter, sig(m.factor, 1)))
-                .collect();
-            let ro = &self.read_off[i];
-            let _ = write!(
-                o,
-                "- **{} at {} Hz, paper {} % ({})**: the model as printed gives {} % ({} % of \
-                 the paper's value{}). ",
-                p.gyro,
-                report::hz_key(p.freq_hz),
-                fixed(p.pct, 1),
-                p.source,
-                fixed(model, 2),
-                fixed(rel_pct(model, p.pct), 1),
-                match verdict(model, p.pct) {
-                    "no" => "",
-                    "reproduces" => ": reproduced",
-                    _ => ": within 5 %",
-                }
-            );
-            if repro.is_empty() {
-                let _ = write!(o, "No alternative reading reproduces it; ");
-            } else {
-                let _ = write!(
-                    o,
-                    "Reproduced by the alternative reading {}; ",
-                    repro.join(", ")
-                );
-            }
-            let _ = write!(
-                o,
-                "the nearest alternative is {} ({}: {} %{}). ",
-                best.0.id,
-                md_escape(best.0.description),
-                fixed(best.1, 2),
-                if verdict(best.1, p.pct) == "no" {
-                    String::new()
-                } else {
-                    format!(
-                        ", {} % from the paper's figure: a plausible reading",
-                        fixed(rel_pct(best.1, p.pct), 1)
-                    )
-                }
-            );
-            if mis.is_empty() {
-                let _ = write!(o, "No single decade misprint of Table 1 reproduces it. ");
-            } else {
-                let _ = write!(o, "A decade misprint would: {}. ", mis.join(", "));
-            }
-            match ro.freq_hz {
-                Some(f) => {
-                    let _ = writeln!(
-                        o,
-                        "The model's curve reaches {} % at {} Hz.",
-                        fixed(p.pct, 1),
-                        fixed(f, 2)
-                    );
-                }
-                None => {
-                    let _ = writeln!(
-                        o,
-                        "The model's cross error never reaches {} %: its maximum is {} % at {} Hz.",
-                        fixed(p.pct, 1),
-                        fixed(ro.peak.1, 2),
-                        sig(ro.peak.0, 4)
-                    );
-                }
-            }
-        }
-        w(&mut o, "");
-        w(
-            &mut o,
-            "The model is kept as printed: these differences are reported, not tuned away.",
-        );
-        w(&mut o, "");
-
-        w(&mut o, "## Catalog loops: metrics (dtg-synth catalog)");
-        w(&mut o, "");
-        o.push_str(&self.catalog.markdown());
         o
     }
 
