@@ -1,0 +1,102 @@
+//! Table cells shared by the reports: optional values, bandwidth, limits and margins to
+//! them, pass/fail, numbers recorded in a design file, polynomials in s.
+
+use crate::util::fmt::sig;
+use crate::verify::checks::{self, Check};
+use serde_json::Value;
+
+pub(crate) fn opt_sig(x: Option<f64>, n: usize, none: &str) -> String {
+    x.map(|v| sig(v, n)).unwrap_or_else(|| none.to_string())
+}
+
+pub(crate) fn bw_text(bw: Option<f64>, above: bool, top: f64) -> String {
+    match bw {
+        Some(b) => sig(b, 5),
+        None if above => format!("> {}", sig(top, 4)),
+        None => "not found".into(),
+    }
+}
+
+pub(crate) fn jnum(v: &Value) -> String {
+    if let Some(i) = v.as_i64() {
+        return format!("{i}");
+    }
+    match v.as_f64() {
+        Some(x) => sig(x, 5),
+        None => match v {
+            Value::Null => "-".into(),
+            Value::String(s) => s.clone(),
+            other => other.to_string(),
+        },
+    }
+}
+
+pub(crate) fn value_or_none(v: Option<f64>) -> String {
+    match v {
+        Some(x) if x.is_finite() => sig(x, 4),
+        _ => "none (no crossover)".into(),
+    }
+}
+
+pub(crate) fn kind_sign(c: &Check) -> &'static str {
+    match c.kind() {
+        checks::Kind::Min => ">=",
+        checks::Kind::Max => "<=",
+    }
+}
+
+/// Distance of the achieved value from the limit on the good side (negative: violated),
+/// in the requirement's unit.
+pub(crate) fn margin_to_limit(c: &Check) -> String {
+    match c.value {
+        Some(v) if v.is_finite() => {
+            let d = match c.kind() {
+                checks::Kind::Min => v - c.limit,
+                checks::Kind::Max => c.limit - v,
+            };
+            let s = sig(d, 4);
+            if d > 0.0 {
+                format!("+{s}")
+            } else {
+                s
+            }
+        }
+        _ if c.met => "unbounded".into(),
+        _ => "-".into(),
+    }
+}
+
+pub(crate) fn pass(met: bool) -> String {
+    if met { "pass" } else { "**FAIL**" }.into()
+}
+
+/// A polynomial in descending powers of s with signs folded in: "-8.08e-8·s^2 + 3.37e-4·s - 6.45e-6".
+pub(crate) fn poly_s(c: &[f64]) -> String {
+    let n = c.len();
+    let mut o = String::new();
+    for (i, &x) in c.iter().enumerate() {
+        if x == 0.0 && n > 1 {
+            continue;
+        }
+        let p = n - 1 - i;
+        let mag = sig(x.abs(), 6);
+        let term = match p {
+            0 => mag,
+            1 => format!("{mag}·s"),
+            _ => format!("{mag}·s^{p}"),
+        };
+        if o.is_empty() {
+            if x < 0.0 {
+                o.push('-');
+            }
+        } else {
+            o += if x < 0.0 { " - " } else { " + " };
+        }
+        o += &term;
+    }
+    if o.is_empty() {
+        "0".into()
+    } else {
+        o
+    }
+}

@@ -1,0 +1,111 @@
+//! The traces of the design report's figures: the design (compensated and loop alone)
+//! and the catalog loop of its gyro.
+
+use super::Ctx;
+use crate::report::doc::Block;
+use crate::report::svg_set::{figure_blocks, figures};
+use crate::report::verified::Verified;
+
+pub(crate) fn traces_of<'a>(
+    main: &'a Verified,
+    label: &str,
+    other: Option<(&'a Verified, &str)>,
+) -> Vec<crate::report::figures::Trace<'a>> {
+    use crate::report::figures::Trace;
+    let mut t = Vec::new();
+    match &main.comp {
+        Some(c) => {
+            t.push(Trace {
+                label: format!("{label}, compensated outputs"),
+                rs: &main.rs,
+                comp: Some(c),
+            });
+            t.push(Trace {
+                label: format!("{label}, loop alone"),
+                rs: &main.rs,
+                comp: None,
+            });
+        }
+        None => t.push(Trace {
+            label: label.to_string(),
+            rs: &main.rs,
+            comp: None,
+        }),
+    }
+    if let Some((o, l)) = other {
+        t.push(Trace {
+            label: l.to_string(),
+            rs: &o.rs,
+            comp: o.comp.as_ref(),
+        });
+    }
+    t
+}
+
+/// The figures section and the SVG files.
+pub(crate) fn figure_section(x: &Ctx) -> Result<(Vec<Block>, Vec<(String, String)>), String> {
+    let design = x.design;
+    let v = &x.v;
+    let cat = &x.cat;
+    let cat_same = x.cat_same;
+    let req = &x.v.req;
+    let mut b: Vec<Block> = Vec::new();
+    b.push(Block::Heading(2, "Figures".into()));
+    let label = "this design";
+    let traces = traces_of(
+        &v,
+        label,
+        cat.as_ref()
+            .filter(|_| !cat_same)
+            .map(|c| (c, "catalog loop (Table 1)")),
+    );
+    let mut settling: Vec<Option<f64>> = traces
+        .iter()
+        .map(|t| {
+            if t.comp.is_some() {
+                v.m.outputs().step.settling_time_s
+            } else if std::ptr::eq(t.rs, &v.rs) {
+                v.m.loop_channels.step.settling_time_s
+            } else {
+                cat.as_ref()
+                    .and_then(|c| c.m.loop_channels.step.settling_time_s)
+            }
+        })
+        .collect();
+    if !v.m.stable {
+        settling.push(None);
+    }
+    let figs = figures(&traces, &[(0, &v.m.loop_at_a_time)], Some(&req), &settling)?;
+    let beside = if traces.len() > 1 + usize::from(design.compensator.is_some()) {
+        " beside the catalog loop of the same gyro"
+    } else {
+        ""
+    };
+    let captions = [
+        format!(
+            "Bode plot of the main channel w_x,meas/w_x (solid) and the cross channel \
+             w_y,meas/w_x (dashed){beside}{}.",
+            if design.compensator.is_some() {
+                "; compensated outputs and the loop alone"
+            } else {
+                ""
+            }
+        ),
+        "Nyquist plot of the loop-at-a-time loop L_x = Q (Q + H s)/(A² s⁴ + H s (Q + H s)) in \
+         a log-polar view (radius 1 + dB/40: the unit circle is 0 dB, the origin -40 dB; the \
+         phase is true, so -1 stays at -1), with every gain crossover (circle) and phase \
+         crossover (square) numbered and listed with its margin."
+            .into(),
+        format!(
+            "Cross-channel error |w_y,meas/w_x| in % of the input rate, 0.5 to 100 Hz, with the \
+             requirement in red{beside}."
+        ),
+        format!(
+            "Main-channel response to a unit step of w_x (exact-discretization simulation of \
+             eq. 1), with the ±2 % settling band{beside}."
+        ),
+    ];
+    b.extend(figure_blocks(&figs, &captions));
+
+    Ok((b, figs))
+}

@@ -1,0 +1,120 @@
+//! The design report of a design file (report.md, report.html and the figures), a
+//! sequence of sections, one file each.
+
+pub mod bench;
+mod channels;
+mod graphs;
+mod requirements;
+mod robust;
+mod search;
+mod stability;
+mod summary;
+
+use super::doc::Doc;
+use super::verified::{catalog_of, requirements_or_default, verified, Verified};
+use crate::spec::DesignFile;
+use crate::verify::checks;
+use bench::bench_blocks;
+use channels::channel_section;
+use graphs::figure_section;
+use requirements::{requirement_table, why_not_met};
+use robust::robust_blocks;
+use search::search_blocks;
+use serde_json::Value;
+use stability::stability_section;
+use summary::{header, loop_section};
+
+/// Settings of a design report that are not in the design file. The defaults are the
+/// ones the synthesis uses, so `dtg-synth report DESIGN.yaml` without options regenerates
+/// a synthesis's report byte for byte.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ReportOptions {
+    /// ADC modules added to the paper's Table 2 (`--adc FILE.yaml`).
+    pub extra_adcs: Vec<crate::model::testbench::AdcModule>,
+    /// Where the extra modules came from (named in the report).
+    pub adc_source: Option<String>,
+    /// Measuring resistor R_x = R_y, Ω (100 Ω in the paper).
+    pub resistor_ohm: f64,
+    /// Wanted rate amplitude of the bench plan, °/s (10 °/s: the paper's Fig. 4), capped
+    /// by the gyro's range (eq. 6) and the bench's 2° amplitude.
+    pub rate_dps: f64,
+}
+
+impl Default for ReportOptions {
+    fn default() -> Self {
+        Self {
+            extra_adcs: Vec::new(),
+            adc_source: None,
+            resistor_ohm: 100.0,
+            rate_dps: 10.0,
+        }
+    }
+}
+
+/// The files of a report: (file name, contents), and whether every requirement is met.
+#[derive(Debug, Clone)]
+pub struct ReportFiles {
+    pub files: Vec<(String, String)>,
+    pub met: bool,
+}
+
+/// What every section reads: the design file, the same file as a generic value, the
+/// design re-verified, and the catalog loop of its gyro when it is a catalog gyro.
+pub(crate) struct Ctx<'a> {
+    pub(crate) design: &'a DesignFile,
+    pub(crate) doc: &'a Value,
+    pub(crate) v: Verified,
+    pub(crate) cat: Option<Verified>,
+    /// The design is the catalog loop itself (no compensator).
+    pub(crate) cat_same: bool,
+    pub(crate) met: bool,
+}
+
+/// The whole report of a design file: `design` is the parsed file, `doc` the same file as
+/// a generic value (for the output-only keys the synthesis writes: status, objective,
+/// search record, robust worst case), `source` the file name shown in the report (the
+/// bare name keeps the bytes independent of where the file lies).
+pub fn design_report(
+    design: &DesignFile,
+    doc: &Value,
+    source: &str,
+    opts: &ReportOptions,
+) -> Result<ReportFiles, String> {
+    let req = requirements_or_default(design);
+    let v = verified(&design.gyro, design.lp, design.compensator.as_ref(), &req);
+    let cat = catalog_of(design);
+    let cat_same = cat
+        .as_ref()
+        .is_some_and(|c| c.rs.lp == design.lp && design.compensator.is_none());
+    let met = checks::all_met(&v.chk);
+    let x = Ctx {
+        design,
+        doc,
+        v,
+        cat,
+        cat_same,
+        met,
+    };
+    let mut b = header(&x, source);
+    b.extend(loop_section(&x));
+    b.extend(requirement_table(&x));
+    b.extend(why_not_met(&x));
+    let (figure_blocks, figs) = figure_section(&x)?;
+    b.extend(figure_blocks);
+    b.extend(channel_section(&x));
+    b.extend(stability_section(&x));
+    b.extend(robust_blocks(doc));
+    b.extend(bench_blocks(&x.v, opts));
+    b.extend(search_blocks(doc));
+
+    let d = Doc {
+        title: format!("Design report: {}", design.name),
+        blocks: b,
+    };
+    let mut files = vec![
+        ("report.md".to_string(), d.markdown()),
+        ("report.html".to_string(), d.html()),
+    ];
+    files.extend(figs);
+    Ok(ReportFiles { files, met })
+}

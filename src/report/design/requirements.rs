@@ -1,0 +1,150 @@
+//! The requirements section: every check re-verified, its margin to the limit, and why
+//! the requirements are not met when they are not.
+
+use super::Ctx;
+use crate::report::cells::{kind_sign, margin_to_limit, pass, value_or_none};
+use crate::report::doc::Block;
+use crate::util::fmt::sig;
+
+/// The requirements table: limit, achieved, margin to the limit, result, catalog loop.
+pub(crate) fn requirement_table(x: &Ctx) -> Vec<Block> {
+    let design = x.design;
+    let v = &x.v;
+    let cat = &x.cat;
+    let mut b: Vec<Block> = Vec::new();
+    b.push(Block::Heading(2, "Requirements".into()));
+    let mut head: Vec<String> = [
+        "requirement",
+        "unit",
+        "limit",
+        "achieved",
+        "margin to the limit",
+        "result",
+    ]
+    .map(String::from)
+    .to_vec();
+    if cat.is_some() {
+        head.push("catalog loop".into());
+        head.push("catalog result".into());
+    }
+    head.push("how".into());
+    let rows: Vec<Vec<String>> = v
+        .chk
+        .iter()
+        .map(|c| {
+            let mut r = vec![
+                format!("`{}`", c.requirement),
+                c.unit().to_string(),
+                format!("{} {}", kind_sign(c), sig(c.limit, 4)),
+                value_or_none(c.value),
+                margin_to_limit(c),
+                pass(c.met),
+            ];
+            if let Some(cv) = &cat {
+                match cv.chk.iter().find(|x| x.requirement == c.requirement) {
+                    Some(x) => {
+                        r.push(value_or_none(x.value));
+                        r.push(pass(x.met));
+                    }
+                    None => {
+                        r.push("-".into());
+                        r.push("-".into());
+                    }
+                }
+            }
+            r.push(c.note.clone());
+            r
+        })
+        .collect();
+    let n = head.len();
+    let mut right = vec![false; n];
+    for i in [2, 3, 4] {
+        right[i] = true;
+    }
+    if cat.is_some() {
+        right[6] = true;
+    }
+    b.push(Block::Table { head, right, rows });
+    b.push(Block::Para(
+        "Margin to the limit: achieved - limit for a minimum, limit - achieved for a maximum \
+         (negative: violated). Gain and phase margins are loop-at-a-time (classical: one \
+         channel broken, the other closed); `stable` is max Re of the closed-loop poles."
+            .into(),
+    ));
+    if design.requirements.is_none() {
+        b.push(Block::Para(
+            "The design file has no requirements: only stability is checked; cross errors \
+             are reported at 20 Hz (the paper's frequency)."
+                .into(),
+        ));
+    }
+    b
+}
+
+/// Why the requirements are not met: the binding shortfalls, search bounds hit, instability.
+pub(crate) fn why_not_met(x: &Ctx) -> Vec<Block> {
+    let doc = x.doc;
+    let v = &x.v;
+    let met = x.met;
+    let mut b: Vec<Block> = Vec::new();
+    if !met {
+        b.push(Block::Heading(3, "Why the requirements are not met".into()));
+        let mut items = Vec::new();
+        for s in crate::verify::checks::shortfalls(&v.chk)
+            .iter()
+            .filter(|s| s.binding)
+        {
+            items.push(if s.met {
+                format!(
+                    "`{}` binds: achieved {} at the limit {} {}",
+                    s.requirement,
+                    value_or_none(s.achieved),
+                    sig(s.limit, 4),
+                    s.unit()
+                )
+            } else {
+                match s.achieved.filter(|x| x.is_finite()) {
+                    Some(a) if s.shortfall.is_finite() => format!(
+                        "`{}` is not met: achieved {} against {} {}, short by {} {}",
+                        s.requirement,
+                        sig(a, 4),
+                        sig(s.limit, 4),
+                        s.unit(),
+                        sig(s.shortfall, 3),
+                        s.unit()
+                    ),
+                    _ => format!(
+                        "`{}` is not met: the metric has no finite value for this loop \
+                         (limit {} {})",
+                        s.requirement,
+                        sig(s.limit, 4),
+                        s.unit()
+                    ),
+                }
+            });
+        }
+        if let Some(hits) = doc
+            .pointer("/infeasibility/search_bounds_hit")
+            .and_then(|h| h.as_array())
+        {
+            for h in hits.iter().filter_map(|h| h.as_str()) {
+                items.push(format!(
+                    "the synthesis ended on the search bound {h} (recorded in the file)"
+                ));
+            }
+        }
+        if v.chk
+            .iter()
+            .any(|c| c.requirement == crate::spec::Requirement::Stable && !c.met)
+        {
+            items.push(
+                "the loop is unstable: the frequency-domain figures describe no steady \
+                 state and the step response diverges"
+                    .into(),
+            );
+        }
+        b.push(Block::List(items));
+    }
+
+    b
+}

@@ -1,0 +1,143 @@
+//! The tables of the stability sections: closed-loop poles and every margin crossing.
+
+use super::Ctx;
+use crate::report::cells::value_or_none;
+use crate::report::doc::Block;
+use crate::util::fmt::{fixed, sig};
+use crate::verify::{Margins, Metrics};
+
+pub(crate) fn poles_table(m: &Metrics) -> Block {
+    Block::Table {
+        head: vec![
+            "#".into(),
+            "re, 1/s".into(),
+            "im, rad/s".into(),
+            "frequency |p|/2π, Hz".into(),
+            "damping -Re p/|p|".into(),
+            "".into(),
+        ],
+        right: vec![true, true, true, true, true, false],
+        rows: m
+            .poles
+            .iter()
+            .enumerate()
+            .map(|(i, p)| {
+                vec![
+                    format!("{}", i + 1),
+                    sig(p.re, 5),
+                    sig(p.im, 5),
+                    sig(p.freq_hz, 5),
+                    fixed(p.damping, 4),
+                    if p.re >= 0.0 {
+                        "**unstable**".into()
+                    } else if p.damping < 0.1 {
+                        "lightly damped".into()
+                    } else {
+                        String::new()
+                    },
+                ]
+            })
+            .collect(),
+    }
+}
+
+pub(crate) fn crossings_table(mg: &Margins) -> Block {
+    let mut rows = Vec::new();
+    for c in &mg.gain_crossings {
+        let min = mg.phase_margin_hz == Some(c.freq_hz);
+        rows.push(vec![
+            "gain crossover (|L_x| = 1)".into(),
+            sig(c.freq_hz, 6),
+            format!("phase margin {} deg", fixed(c.phase_margin_deg, 2)),
+            if min { "minimum".into() } else { String::new() },
+        ]);
+    }
+    for c in &mg.phase_crossings {
+        let min = mg.gain_margin_hz == Some(c.freq_hz);
+        rows.push(vec![
+            "phase crossover (arg L_x = 180°)".into(),
+            sig(c.freq_hz, 6),
+            format!("gain margin {} dB", fixed(c.gain_margin_db, 2)),
+            if min { "minimum".into() } else { String::new() },
+        ]);
+    }
+    Block::Table {
+        head: vec![
+            "crossing".into(),
+            "frequency, Hz".into(),
+            "margin there".into(),
+            "".into(),
+        ],
+        right: vec![false, true, false, false],
+        rows,
+    }
+}
+
+/// The closed-loop poles and the stability margins.
+pub(crate) fn stability_section(x: &Ctx) -> Vec<Block> {
+    let v = &x.v;
+    let cat = &x.cat;
+    let mut b: Vec<Block> = Vec::new();
+    b.push(Block::Heading(2, "Closed-loop poles".into()));
+    let max_re =
+        v.m.poles
+            .iter()
+            .map(|p| p.re)
+            .fold(f64::NEG_INFINITY, f64::max);
+    let least =
+        v.m.poles
+            .iter()
+            .min_by(|a, b| a.damping.total_cmp(&b.damping));
+    b.push(Block::Para(format!(
+        "Roots of the characteristic polynomial A²s⁴D_Q² + (H s D_Q + N_Q)²: {} ({} poles, \
+         max Re p = {} 1/s{}).",
+        if v.m.stable {
+            "**stable**, all in the open left half-plane"
+        } else {
+            "**UNSTABLE**"
+        },
+        v.m.poles.len(),
+        sig(max_re, 5),
+        least
+            .map(|p| format!(
+                "; least damped ζ = {} at {} Hz",
+                fixed(p.damping, 4),
+                sig(p.freq_hz, 5)
+            ))
+            .unwrap_or_default()
+    )));
+    b.push(poles_table(&v.m));
+    b.push(Block::Heading(2, "Stability margins".into()));
+    b.push(Block::Para(
+        "Loop-at-a-time (classical; what a bench measures by breaking one channel while the \
+         other stays closed), L_x(s) = Q (Q + H s)/(A² s⁴ + H s (Q + H s)), ω > 0. Every \
+         crossing counts; the margin is the minimum."
+            .into(),
+    ));
+    b.push(crossings_table(&v.m.loop_at_a_time));
+    let mg = |m: &Margins| {
+        format!(
+            "gain {} dB, phase {} deg",
+            value_or_none(m.gain_margin_db),
+            value_or_none(m.phase_margin_deg)
+        )
+    };
+    let mut items = vec![
+        format!("loop-at-a-time: {}", mg(&v.m.loop_at_a_time)),
+        format!(
+            "simultaneous (the same gain/phase change in both channels; complex loop \
+             L = Q/(s (H + j A s)) over both frequency halves): {}",
+            mg(&v.m.simultaneous)
+        ),
+    ];
+    if let Some(c) = &cat {
+        items.push(format!(
+            "catalog loop: loop-at-a-time {}; simultaneous {}",
+            mg(&c.m.loop_at_a_time),
+            mg(&c.m.simultaneous)
+        ));
+    }
+    b.push(Block::List(items));
+
+    b
+}

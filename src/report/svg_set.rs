@@ -1,0 +1,43 @@
+//! The four SVG figures of a report (Bode, Nyquist, cross error, step) and their blocks.
+
+use super::doc::Block;
+use crate::spec::Requirements;
+
+/// Names of the figure files, in the order of the report.
+pub const FIGURE_FILES: [&str; 4] = ["bode.svg", "nyquist.svg", "cross_error.svg", "step.svg"];
+
+/// The four figures for `traces`; crossings marked for the traces in `marks`.
+pub(crate) fn figures(
+    traces: &[crate::report::figures::Trace],
+    marks: &[crate::report::figures::Marks],
+    req: Option<&Requirements>,
+    settling: &[Option<f64>],
+) -> Result<Vec<(String, String)>, String> {
+    use crate::report::figures;
+    Ok(vec![
+        ("bode.svg".to_string(), figures::bode_svg(traces)?),
+        (
+            "nyquist.svg".to_string(),
+            figures::nyquist_svg(traces, marks)?,
+        ),
+        (
+            "cross_error.svg".to_string(),
+            figures::cross_error_svg(traces, req)?,
+        ),
+        (
+            "step.svg".to_string(),
+            figures::step_svg(traces, figures::step_horizon_s(settling))?,
+        ),
+    ])
+}
+
+pub(crate) fn figure_blocks(figs: &[(String, String)], captions: &[String; 4]) -> Vec<Block> {
+    figs.iter()
+        .zip(captions)
+        .map(|((file, svg), cap)| Block::Figure {
+            file: file.clone(),
+            caption: cap.clone(),
+            svg: svg.clone(),
+        })
+        .collect()
+}
