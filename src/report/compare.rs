@@ -2,7 +2,7 @@
 
 use super::cells::{bw_text, kind_sign, opt_sig, value_or_none};
 use super::doc::{Block, Doc};
-use super::svg_set::{figure_blocks, figures};
+use super::svg_set::{figure_blocks, figures, SvgFiles};
 use super::verified::{requirements_or_default, verified, Verified};
 use crate::spec::{DesignFile, DEFAULT_CROSS_ERROR_AT_HZ};
 use crate::util::fmt::{fixed, hz_key, sig};
@@ -276,7 +276,7 @@ fn comparison_figures(
     b: &DesignFile,
     va: &Verified,
     vb: &Verified,
-) -> Result<(Vec<Block>, Vec<(String, String)>), String> {
+) -> Result<(Vec<Block>, SvgFiles), String> {
     let mut blocks = Vec::new();
     let la = format!("A: {}", a.name);
     let lb = format!("B: {}", b.name);

@@ -41,3 +41,6 @@ pub(crate) fn figure_blocks(figs: &[(String, String)], captions: &[String; 4]) -
         })
         .collect()
 }
+
+/// The SVG files of a report: (file name, contents), in the order of [`FIGURE_FILES`].
+pub(crate) type SvgFiles = Vec<(String, String)>;

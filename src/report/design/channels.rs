@@ -88,20 +88,20 @@ pub(crate) fn channel_section(x: &Ctx) -> Vec<Block> {
     match &v.comp {
         Some(c) => {
             head.push("compensated outputs".into());
-            cols.push(channel_cells(&v, Some(c), v.m.outputs()));
+            cols.push(channel_cells(v, Some(c), v.m.outputs()));
             head.push("loop alone".into());
-            cols.push(channel_cells(&v, None, &v.m.loop_channels));
+            cols.push(channel_cells(v, None, &v.m.loop_channels));
         }
         None => {
             head.push("this design".into());
-            cols.push(channel_cells(&v, None, &v.m.loop_channels));
+            cols.push(channel_cells(v, None, &v.m.loop_channels));
         }
     }
     if let Some(c) = &cat {
         head.push("catalog loop".into());
         cols.push(channel_cells(c, None, &c.m.loop_channels));
     }
-    let labels = channel_labels(&req);
+    let labels = channel_labels(req);
     let rows: Vec<Vec<String>> = labels
         .iter()
         .enumerate()

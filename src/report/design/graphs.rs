@@ -3,7 +3,7 @@
 
 use super::Ctx;
 use crate::report::doc::Block;
-use crate::report::svg_set::{figure_blocks, figures};
+use crate::report::svg_set::{figure_blocks, figures, SvgFiles};
 use crate::report::verified::Verified;
 
 pub(crate) fn traces_of<'a>(
@@ -43,7 +43,7 @@ pub(crate) fn traces_of<'a>(
 }
 
 /// The figures section and the SVG files.
-pub(crate) fn figure_section(x: &Ctx) -> Result<(Vec<Block>, Vec<(String, String)>), String> {
+pub(crate) fn figure_section(x: &Ctx) -> Result<(Vec<Block>, SvgFiles), String> {
     let design = x.design;
     let v = &x.v;
     let cat = &x.cat;
@@ -53,7 +53,7 @@ pub(crate) fn figure_section(x: &Ctx) -> Result<(Vec<Block>, Vec<(String, String
     b.push(Block::Heading(2, "Figures".into()));
     let label = "this design";
     let traces = traces_of(
-        &v,
+        v,
         label,
         cat.as_ref()
             .filter(|_| !cat_same)
@@ -75,7 +75,7 @@ pub(crate) fn figure_section(x: &Ctx) -> Result<(Vec<Block>, Vec<(String, String
     if !v.m.stable {
         settling.push(None);
     }
-    let figs = figures(&traces, &[(0, &v.m.loop_at_a_time)], Some(&req), &settling)?;
+    let figs = figures(&traces, &[(0, &v.m.loop_at_a_time)], Some(req), &settling)?;
     let beside = if traces.len() > 1 + usize::from(design.compensator.is_some()) {
         " beside the catalog loop of the same gyro"
     } else {
