@@ -91,3 +91,26 @@ pub fn short(x: f64) -> String {
         sig(x, 4)
     }
 }
+
+/// `n` significant digits for the sweep's summary tables and axis labels: fixed notation
+/// for 1e-3 <= |x| < 1e6 (exponent taken before rounding) with trailing zeros and point
+/// trimmed ("12.5", "0.002"), else scientific (`1.500e-7`); non-finite as "-".
+pub fn sig_trimmed(x: f64, n: usize) -> String {
+    if !x.is_finite() {
+        return "-".into();
+    }
+    if x == 0.0 {
+        return "0".into();
+    }
+    let e = x.abs().log10().floor() as i32;
+    if !(-3..6).contains(&e) {
+        return format!("{:.*e}", n.saturating_sub(1), x);
+    }
+    let dec = (n as i32 - 1 - e).max(0) as usize;
+    let s = format!("{x:.dec$}");
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
+}
