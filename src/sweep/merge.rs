@@ -19,8 +19,14 @@ pub struct MergeReport {
 
 /// Join the outputs of the shards (or of any runs of the same sweep) in `dirs` into `out`:
 /// results.jsonl, timings.jsonl, sweep.json and the summaries, identical to those of an
-/// unsharded run. Every spec must be present unless `partial`.
-pub fn merge(dirs: &[PathBuf], out: &Path, partial: bool) -> Result<MergeReport, SweepError> {
+/// unsharded run. Every spec must be present unless `partial`. Problems that do not stop
+/// the merge (a shard given twice, a torn last line) go to `warn`, as they are met.
+pub fn merge(
+    dirs: &[PathBuf],
+    out: &Path,
+    partial: bool,
+    warn: &mut dyn FnMut(&str),
+) -> Result<MergeReport, SweepError> {
     if dirs.is_empty() {
         return Err(SweepError::Output(
             "sweep merge: name at least one directory".into(),
@@ -44,11 +50,11 @@ pub fn merge(dirs: &[PathBuf], out: &Path, partial: bool) -> Result<MergeReport,
         })?;
         if let Some(s) = &m.shard {
             if let Some(other) = shards_seen.insert(s.clone(), d.clone()) {
-                eprintln!(
-                    "sweep merge: warning: shard {s} given twice ({} and {})",
+                warn(&format!(
+                    "shard {s} given twice ({} and {})",
                     other.display(),
                     d.display()
-                );
+                ));
             }
         }
         match &man {
@@ -70,11 +76,10 @@ pub fn merge(dirs: &[PathBuf], out: &Path, partial: bool) -> Result<MergeReport,
         let rp = d.join("results.jsonl");
         let r = read_jsonl(&rp, true)?;
         if r.torn_at.is_some() {
-            eprintln!(
-                "sweep merge: warning: {}: ignoring a torn last line (run the shard again to \
-                 finish it)",
+            warn(&format!(
+                "{}: ignoring a torn last line (run the shard again to finish it)",
                 rp.display()
-            );
+            ));
         }
         lines.extend(r.lines);
         timings.extend(read_jsonl(&d.join("timings.jsonl"), false)?.lines);

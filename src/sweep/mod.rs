@@ -26,7 +26,6 @@
 //! specs in flight finish and are written, the summary is written, and the run exits with
 //! status 130. A second signal exits at once (the lines written so far stay valid).
 
-mod cli;
 mod figures;
 mod jsonl;
 mod maps;
@@ -34,14 +33,15 @@ mod merge;
 mod plan;
 mod record;
 mod run;
+mod sink;
 mod summary;
 
 pub use crate::spec::sweep::{SweepDef, SweepPoint, MAX_RANGE_STEPS, MAX_SWEEP_SPECS};
-pub use cli::{cli_merge, cli_run};
 pub use merge::{merge, MergeReport};
 pub use plan::{default_out, fnv1a64, inputs_json, items, manifest, Item, Manifest, Shard};
 pub use record::{result_record, run_item};
-pub use run::{request_stop, run, Progress, RunOptions, RunReport};
+pub use run::{run, ProgressEvent, RunOptions, RunReport, RunStart, Tally};
+pub use sink::{request_stop, stop_requested};
 pub use summary::slug;
 
 use crate::spec::InputError;

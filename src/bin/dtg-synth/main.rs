@@ -10,6 +10,9 @@ use dtg_synth::{format::yaml, report, report::paper, verify, verify::checks};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+mod sweep;
+use sweep::run_sweep;
+
 const EXIT_OK: u8 = 0;
 const EXIT_INPUT: u8 = 1;
 const EXIT_NOT_MET: u8 = 2;
@@ -386,17 +389,6 @@ enum SweepCommand {
         #[arg(long)]
         partial: bool,
     },
-}
-
-fn run_sweep(a: SweepArgs) -> ExitCode {
-    use dtg_synth::sweep;
-    ExitCode::from(match (a.command, a.file) {
-        (Some(SweepCommand::Merge { dirs, out, partial }), _) => {
-            sweep::cli_merge(&dirs, &out, partial)
-        }
-        (None, Some(f)) => sweep::cli_run(&f, a.out.as_deref(), a.shard.as_deref(), a.jobs),
-        (None, None) => EXIT_INPUT,
-    })
 }
 
 // ---------------------------------------------------------------------------------------
