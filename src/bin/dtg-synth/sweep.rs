@@ -7,7 +7,7 @@
 //! SIGINT/SIGTERM/SIGHUP is installed (once per process); the first signal calls
 //! [`sweep::request_stop`] and says so on stderr, the second exits at once with 130.
 
-use crate::{SweepArgs, SweepCommand};
+use crate::args::{SweepArgs, SweepCommand};
 use crate::EXIT_INPUT;
 use dtg_synth::sweep::{self, ProgressEvent, RunOptions, RunStart, Shard, Tally};
 use std::io::IsTerminal;
@@ -18,7 +18,7 @@ use std::sync::{Mutex, OnceLock};
 use std::time::Instant;
 
 /// `dtg-synth sweep ...`: run or merge.
-pub fn run_sweep(a: SweepArgs) -> ExitCode {
+pub(crate) fn run_sweep(a: SweepArgs) -> ExitCode {
     ExitCode::from(match (a.command, a.file) {
         (Some(SweepCommand::Merge { dirs, out, partial }), _) => cli_merge(&dirs, &out, partial),
         (None, Some(f)) => cli_run(&f, a.out.as_deref(), a.shard.as_deref(), a.jobs),

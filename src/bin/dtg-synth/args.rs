@@ -1,0 +1,173 @@
+//! The command line's arguments (clap): the top level, the subcommands and their options.
+//! Doc comments here are the `--help` text.
+
+use clap::{Parser, Subcommand};
+use std::path::PathBuf;
+
+#[derive(Parser, Debug)]
+#[command(
+    name = "dtg-synth",
+    version,
+    about = "Synthesis and verification of rebalance loops of dynamically tuned gyroscopes (rate mode)",
+    long_about = "Synthesis and verification of rebalance loops of dynamically tuned gyroscopes \
+                  (rate mode).\n\nMain job: `dtg-synth SPEC.yaml [--out DIR]` synthesizes K, T1, T2 \
+                  for a spec. Subcommands verify a design, print the catalog, or reproduce the \
+                  paper's figures.\n\nExit codes: 0 all requirements met, 1 input error, 2 some \
+                  requirement not met.",
+    args_conflicts_with_subcommands = true
+)]
+pub(crate) struct Cli {
+    #[command(subcommand)]
+    pub(crate) command: Option<Command>,
+
+    /// Synthesis spec (YAML), e.g. specs/mg4.yaml: synthesize a loop that meets it.
+    #[arg(value_name = "SPEC")]
+    pub(crate) spec: Option<PathBuf>,
+
+    /// Output directory of the synthesis.
+    #[arg(long, value_name = "DIR", requires = "spec")]
+    pub(crate) out: Option<PathBuf>,
+}
+
+#[derive(Subcommand, Debug)]
+pub(crate) enum Command {
+    /// Verify a design file (gyro, loop, optional compensator and requirements).
+    Verify {
+        /// Design file (YAML).
+        file: PathBuf,
+        /// Print the report as JSON instead of text.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Metrics of the five catalog loops of the paper's Table 1.
+    Catalog {
+        /// Print JSON (an array) instead of a table.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Write results/README.md: each spec's synthesized loop beside the catalog loop,
+    /// requirement by requirement (reads SPEC files and RESULTS/<name>/design.yaml).
+    Index {
+        /// Spec files.
+        #[arg(required = true)]
+        specs: Vec<PathBuf>,
+        /// Folder holding <name>/design.yaml; the index is written there as README.md.
+        #[arg(long, value_name = "DIR", default_value = "results")]
+        results: PathBuf,
+    },
+    /// Design-space sweep: `sweep SWEEP.yaml [--out DIR] [--shard i/N] [--jobs N]`, or
+    /// `sweep merge DIR... --out DIR` to join shards. Exit 0 done, 130 interrupted, 1 error.
+    Sweep(SweepArgs),
+    /// Regenerate report.md, report.html and the SVG figures of a design file, from the
+    /// file alone (default: into the design's folder).
+    Report {
+        /// Design file (YAML), e.g. results/mg4/design.yaml.
+        design: PathBuf,
+        /// Output directory (default: the design file's folder).
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+        /// Extra ADC modules for the test-bench plan (YAML list `adc_modules:`), added to
+        /// the paper's Table 2.
+        #[arg(long, value_name = "FILE")]
+        adc: Option<PathBuf>,
+        /// Measuring resistor of the bench plan, Ω.
+        #[arg(long, value_name = "OHM", default_value_t = 100.0)]
+        resistor_ohm: f64,
+        /// Wanted rate amplitude of the bench plan, °/s (capped by the gyro's range and the
+        /// bench's 2°).
+        #[arg(long, value_name = "DPS", default_value_t = 10.0)]
+        rate_dps: f64,
+    },
+    /// Two designs side by side: metrics table (printed), and with --out compare.md,
+    /// compare.html and overlaid figures.
+    Compare {
+        /// First design file (A).
+        a: PathBuf,
+        /// Second design file (B).
+        b: PathBuf,
+        /// Write compare.md, compare.html and the SVG figures here.
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+    },
+    /// Rotary-vibration bench suspension calculator (paper, eq. 7), with the paper's
+    /// inputs as defaults and a comparison with its stated figures.
+    Bench(BenchArgs),
+    /// Reproduce the paper's cross-channel figures (Fig. 4 CSV, comparison README.md).
+    Paper {
+        /// Output directory.
+        #[arg(long, value_name = "DIR", default_value = "results/paper")]
+        out: PathBuf,
+    },
+}
+
+#[derive(clap::Args, Debug)]
+#[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
+pub(crate) struct SweepArgs {
+    #[command(subcommand)]
+    pub(crate) command: Option<SweepCommand>,
+    /// Sweep file (YAML), e.g. specs/sweeps/nightly.yaml.
+    #[arg(value_name = "SWEEP", required = true)]
+    pub(crate) file: Option<PathBuf>,
+    /// Output directory (default results/sweeps/<name>, a shard's .../shard-<i>-of-<N>).
+    #[arg(long, value_name = "DIR")]
+    pub(crate) out: Option<PathBuf>,
+    /// Run the specs whose index mod N is i - 1 (i from 1 to N).
+    #[arg(long, value_name = "i/N")]
+    pub(crate) shard: Option<String>,
+    /// Worker threads (default: one per core).
+    #[arg(long, value_name = "N")]
+    pub(crate) jobs: Option<usize>,
+}
+
+#[derive(Subcommand, Debug)]
+pub(crate) enum SweepCommand {
+    /// Join the outputs of shards into one results.jsonl, summary.csv and summary.md.
+    Merge {
+        /// Output directories of the shards.
+        #[arg(value_name = "DIR", required = true)]
+        dirs: Vec<PathBuf>,
+        /// Directory of the merged outputs.
+        #[arg(long, value_name = "DIR")]
+        out: PathBuf,
+        /// Merge even if some specs are missing.
+        #[arg(long)]
+        partial: bool,
+    },
+}
+
+/// Inputs of the bench suspension calculator; the defaults are the paper's bench
+/// (R = 39 mm; steel 50KhFA strips L = 45 mm, b = 15 mm, h = 0.153 mm; 0.5 kg).
+#[derive(clap::Args, Debug)]
+pub(crate) struct BenchArgs {
+    /// Print JSON instead of text.
+    #[arg(long)]
+    pub(crate) json: bool,
+    /// Young's modulus E of the strips, Pa (paper: steel 50KhFA; 2.1e11 assumed).
+    #[arg(long, value_name = "PA", default_value_t = 2.1e11)]
+    pub(crate) youngs_modulus_pa: f64,
+    /// Poisson's ratio (shear-corrected vertical stiffness only).
+    #[arg(long, value_name = "NU", default_value_t = 0.3)]
+    pub(crate) poisson_ratio: f64,
+    /// Strip length L, m.
+    #[arg(long, value_name = "M", default_value_t = 45e-3)]
+    pub(crate) strip_length_m: f64,
+    /// Strip width b (along the rotation axis), m.
+    #[arg(long, value_name = "M", default_value_t = 15e-3)]
+    pub(crate) strip_width_m: f64,
+    /// Strip thickness h (in the plane of rotation), m.
+    #[arg(long, value_name = "M", default_value_t = 0.153e-3)]
+    pub(crate) strip_thickness_m: f64,
+    /// Platform radius R, m.
+    #[arg(long, value_name = "M", default_value_t = 39e-3)]
+    pub(crate) platform_radius_m: f64,
+    /// Mass of the platform with the gyro, kg.
+    #[arg(long, value_name = "KG", default_value_t = 0.5)]
+    pub(crate) platform_mass_kg: f64,
+    /// Moment of inertia of the platform with the gyro about its axis, kg·m² (not given
+    /// in the paper): gives the angular natural frequency.
+    #[arg(long, value_name = "KG_M2")]
+    pub(crate) platform_inertia_kg_m2: Option<f64>,
+    /// Number of strips (eq. 7's factor 16 is 4 strips).
+    #[arg(long, value_name = "N", default_value_t = 4)]
+    pub(crate) strips: usize,
+}

@@ -1,0 +1,45 @@
+//! `dtg-synth compare A B [--out DIR]`: two designs side by side.
+use crate::{guarded, input_error, EXIT_INPUT, EXIT_OK};
+use dtg_synth::{format::yaml, report};
+use std::path::Path;
+use std::process::ExitCode;
+
+pub(crate) fn run_compare(a: &Path, b: &Path, out: Option<&Path>) -> ExitCode {
+    let da = match yaml::read_design(a) {
+        Ok(d) => d,
+        Err(e) => return input_error(&e),
+    };
+    let db = match yaml::read_design(b) {
+        Ok(d) => d,
+        Err(e) => return input_error(&e),
+    };
+    let names = [a.display().to_string(), b.display().to_string()];
+    let label = format!("{} and {}", names[0], names[1]);
+    let c = guarded(&label, move || {
+        report::compare(&da, &db, [names[0].as_str(), names[1].as_str()])
+    });
+    let c = match c {
+        Ok(Ok(c)) => c,
+        Ok(Err(m)) => {
+            eprintln!("error: {label}: {m}");
+            return ExitCode::from(EXIT_INPUT);
+        }
+        Err(e) => return input_error(&e),
+    };
+    out!("{}", c.text());
+    if let Some(dir) = out {
+        if let Err(e) = std::fs::create_dir_all(dir) {
+            eprintln!("error: {}: cannot write output: {e}", dir.display());
+            return ExitCode::from(EXIT_INPUT);
+        }
+        for (name, text) in &c.files {
+            let p = dir.join(name);
+            if let Err(e) = dtg_synth::util::io::write_atomic(&p, text.as_bytes()) {
+                eprintln!("error: {}: cannot write output: {e}", p.display());
+                return ExitCode::from(EXIT_INPUT);
+            }
+            outln!("wrote {}", p.display());
+        }
+    }
+    ExitCode::from(EXIT_OK)
+}

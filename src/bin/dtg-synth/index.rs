@@ -1,0 +1,24 @@
+//! `dtg-synth index SPEC... [--results DIR]`: results/README.md, each spec's loop beside the
+//! catalog loop.
+use crate::{input_error, EXIT_INPUT};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+pub(crate) fn run_index(specs: &[PathBuf], results: &Path) -> ExitCode {
+    match dtg_synth::report::results_index::index_markdown(specs, results) {
+        Ok(md) => {
+            let p = results.join("README.md");
+            match dtg_synth::util::io::write_atomic(&p, md.as_bytes()) {
+                Ok(()) => {
+                    outln!("wrote {}", p.display());
+                    ExitCode::SUCCESS
+                }
+                Err(e) => {
+                    eprintln!("error: {}: cannot write output: {e}", p.display());
+                    ExitCode::from(EXIT_INPUT)
+                }
+            }
+        }
+        Err(e) => input_error(&e),
+    }
+}
