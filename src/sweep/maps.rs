@@ -3,6 +3,7 @@
 
 use super::plan::Manifest;
 use super::summary::Row;
+use crate::spec::Requirement;
 
 /// One cell of a feasibility map.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -95,7 +96,7 @@ pub(super) fn met_points(rows: &[&Row], comp: &str) -> Vec<ParetoPoint> {
     rows.iter()
         .filter(|r| r.compensator == comp && r.status == "met")
         .filter_map(|r| {
-            let bw = r.f(&["metrics", "bandwidth_hz"])?;
+            let bw = r.f(&["metrics", Requirement::BandwidthHz.key()])?;
             let cross = r.f(&["metrics", "cross_error_20hz_pct"])?;
             let above = r.v["metrics"]["bandwidth_above_range"]
                 .as_bool()

@@ -3,6 +3,7 @@
 
 use super::plan::Item;
 use crate::model::RateSensor;
+use crate::spec::Requirement;
 use crate::synthesis::{self, Synthesis};
 use crate::verify::checks::{self, Check};
 use serde_json::{json, Map, Value};
@@ -45,16 +46,16 @@ pub fn result_record(item: &Item, r: &Synthesis) -> Value {
         .find(|(f, _)| *f == crate::spec::DEFAULT_CROSS_ERROR_AT_HZ)
         .map(|x| x.1);
     let mut mm = Map::new();
-    mm.insert("stable".into(), json!(m.stable));
-    mm.insert("bandwidth_hz".into(), opt(bw));
+    mm.insert(Requirement::Stable.key().into(), json!(m.stable));
+    mm.insert(Requirement::BandwidthHz.key().into(), opt(bw));
     mm.insert("bandwidth_above_range".into(), json!(above));
-    mm.insert("peak_db".into(), num(out.peak_db));
+    mm.insert(Requirement::PeakDb.key().into(), num(out.peak_db));
     mm.insert(
-        "gain_margin_db".into(),
+        Requirement::GainMarginDb.key().into(),
         opt(m.loop_at_a_time.gain_margin_db),
     );
     mm.insert(
-        "phase_margin_deg".into(),
+        Requirement::PhaseMarginDeg.key().into(),
         opt(m.loop_at_a_time.phase_margin_deg),
     );
     mm.insert(
@@ -63,7 +64,10 @@ pub fn result_record(item: &Item, r: &Synthesis) -> Value {
     );
     mm.insert("cross_error_req_pct".into(), num(cross_req));
     mm.insert("loop_cross_error_20hz_pct".into(), opt(loop20));
-    mm.insert("overshoot_pct".into(), num(out.step.overshoot_pct));
+    mm.insert(
+        Requirement::OvershootPct.key().into(),
+        num(out.step.overshoot_pct),
+    );
     mm.insert("settling_time_s".into(), opt(out.step.settling_time_s));
     if let Some(bc) = &r.band_cross {
         mm.insert(

@@ -6,6 +6,7 @@ use super::jsonl::{write_text, Line};
 use super::maps::{feasibility, met_points, pareto, FeasMap};
 use super::plan::Manifest;
 use super::SweepError;
+use crate::spec::Requirement;
 use crate::util::fmt::sig_trimmed as sig;
 use serde_json::Value;
 use std::path::{Path, PathBuf};
@@ -76,15 +77,15 @@ pub(super) fn summary_csv(rows: &[Row]) -> String {
             "K",
             "T1",
             "T2",
-            "bandwidth_hz",
+            Requirement::BandwidthHz.key(),
             "bandwidth_above_range",
-            "peak_db",
-            "gain_margin_db",
-            "phase_margin_deg",
+            Requirement::PeakDb.key(),
+            Requirement::GainMarginDb.key(),
+            Requirement::PhaseMarginDeg.key(),
             "cross_error_20hz_pct",
             "cross_error_req_pct",
             "loop_cross_error_20hz_pct",
-            "overshoot_pct",
+            Requirement::OvershootPct.key(),
             "objective_value",
             "failed",
         ]
@@ -122,15 +123,15 @@ pub(super) fn summary_csv(rows: &[Row]) -> String {
         }
         let m = v.get("metrics");
         for k in [
-            "bandwidth_hz",
+            Requirement::BandwidthHz.key(),
             "bandwidth_above_range",
-            "peak_db",
-            "gain_margin_db",
-            "phase_margin_deg",
+            Requirement::PeakDb.key(),
+            Requirement::GainMarginDb.key(),
+            Requirement::PhaseMarginDeg.key(),
             "cross_error_20hz_pct",
             "cross_error_req_pct",
             "loop_cross_error_20hz_pct",
-            "overshoot_pct",
+            Requirement::OvershootPct.key(),
         ] {
             f.push(cell(m.and_then(|m| m.get(k))));
         }
