@@ -1,0 +1,368 @@
+//! Running (or resuming) a sweep into a directory: the lock, the manifest check, the
+//! resumption from `results.jsonl`, the worker pool. Progress goes to the caller's
+//! callback ([`ProgressEvent`]); the library prints nothing.
+
+use super::jsonl::{
+    dedup_sorted, dedup_sorted_lenient, open_append, read_jsonl, truncate, write_json, write_lines,
+};
+use super::plan::{items, manifest, Item, Manifest, Shard};
+use super::record::run_item;
+use super::sink::{clear_stop, stop_requested, Counts, Sink};
+use super::summary::write_summaries;
+use super::{io_err, SweepError};
+use crate::spec::sweep::SweepDef;
+use rayon::prelude::*;
+use serde_json::json;
+use std::collections::{HashMap, HashSet};
+use std::fs::{self, File};
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+use std::time::Instant;
+
+/// What a run tells its caller, in order: `Armed`, `Started`, one `SpecDone` per spec
+/// finished (from the worker threads), `Finished`.
+#[derive(Debug, Clone, Copy)]
+pub enum ProgressEvent<'a> {
+    /// The stop flag is cleared: from now on [`super::request_stop`] (e.g. from a signal
+    /// handler installed here) stops the run gracefully.
+    Armed,
+    /// The specs to run are known and the workers are about to start.
+    Started(&'a RunStart<'a>),
+    /// One more spec is done.
+    SpecDone(Tally),
+    /// The workers have stopped (every spec done, or a stop requested).
+    Finished,
+}
+
+/// The start of a run: what it has to do.
+#[derive(Debug, Clone, Copy)]
+pub struct RunStart<'a> {
+    pub sweep: &'a str,
+    /// Specs of this run (the shard's, or all).
+    pub specs: usize,
+    /// `i/N` of a shard.
+    pub shard: Option<&'a str>,
+    /// Specs of the whole sweep.
+    pub all_specs: usize,
+    /// Found done in results.jsonl.
+    pub resumed: usize,
+    /// To run now.
+    pub pending: usize,
+    pub threads: usize,
+    pub out: &'a Path,
+    /// results.jsonl, if a torn last line was cut off it.
+    pub truncated: Option<&'a Path>,
+}
+
+/// Progress of a run after one more spec.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Tally {
+    /// Specs finished by this run so far.
+    pub done: usize,
+    pub met: usize,
+    pub infeasible: usize,
+    pub errors: usize,
+    /// Found done at start.
+    pub resumed: usize,
+    /// Specs of this run.
+    pub specs: usize,
+    /// To run at start.
+    pub pending: usize,
+    /// Since the workers started, s.
+    pub elapsed_s: f64,
+}
+
+/// Where and how to run, and who hears of the progress.
+#[derive(Clone, Copy)]
+pub struct RunOptions<'a> {
+    pub out: &'a Path,
+    pub shard: Option<Shard>,
+    /// Worker threads (None: one per core).
+    pub jobs: Option<usize>,
+    /// Called on every [`ProgressEvent`], from the worker threads too.
+    pub progress: &'a (dyn Fn(ProgressEvent<'_>) + Sync),
+}
+
+/// What a run did.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunReport {
+    /// Specs of this run (the shard's, or all).
+    pub specs: usize,
+    /// Found done in results.jsonl at start.
+    pub resumed: usize,
+    /// Synthesized by this run.
+    pub ran: usize,
+    pub met: usize,
+    pub infeasible: usize,
+    pub errors: usize,
+    /// Stopped by a signal before every spec was done.
+    pub interrupted: bool,
+    /// A torn last line was cut off results.jsonl at start.
+    pub truncated: bool,
+    pub wall_s: f64,
+    pub threads: usize,
+    pub files: Vec<PathBuf>,
+}
+
+impl RunReport {
+    pub fn complete(&self) -> bool {
+        !self.interrupted && self.resumed + self.ran == self.specs
+    }
+    /// Syntheses per second of this run.
+    pub fn rate(&self) -> f64 {
+        if self.wall_s > 0.0 {
+            self.ran as f64 / self.wall_s
+        } else {
+            0.0
+        }
+    }
+}
+
+/// Run (or resume) a sweep into `opts.out`.
+pub fn run(def: &SweepDef, opts: &RunOptions) -> Result<RunReport, SweepError> {
+    let all = items(def);
+    let man = manifest(def, &all, opts.shard);
+    let mine: Vec<&Item> = all
+        .iter()
+        .filter(|it| opts.shard.is_none_or(|s| s.contains(it.index)))
+        .collect();
+    let out = opts.out;
+    let lock = lock_dir(out)?;
+    check_manifest(out, &man)?;
+
+    // Resume: what is done already.
+    let results_path = out.join("results.jsonl");
+    let timings_path = out.join("timings.jsonl");
+    let (done, truncated) = resume(&results_path, &timings_path, &mine, &man)?;
+    let pending: Vec<&Item> = mine
+        .iter()
+        .copied()
+        .filter(|it| !done.contains(&it.id))
+        .collect();
+    let resumed = done.len();
+
+    let sink = Mutex::new(Sink {
+        results: open_append(&results_path)?,
+        timings: open_append(&timings_path)?,
+        results_path: results_path.clone(),
+        unsynced: 0,
+        last_sync: Instant::now(),
+        error: None,
+    });
+    clear_stop();
+    (opts.progress)(ProgressEvent::Armed);
+
+    let mut builder = rayon::ThreadPoolBuilder::new();
+    if let Some(j) = opts.jobs {
+        builder = builder.num_threads(j.max(1));
+    }
+    let pool = builder
+        .build()
+        .map_err(|e| SweepError::Output(format!("cannot start worker threads: {e}")))?;
+    let threads = pool.current_num_threads();
+    (opts.progress)(ProgressEvent::Started(&RunStart {
+        sweep: &def.name,
+        specs: mine.len(),
+        shard: man.shard.as_deref(),
+        all_specs: all.len(),
+        resumed,
+        pending: pending.len(),
+        threads,
+        out,
+        truncated: truncated.then_some(results_path.as_path()),
+    }));
+
+    let counts = Counts::default();
+    let t_run = Instant::now();
+    let tally = |c: &Counts| {
+        let (done, met, infeasible, errors) = c.get();
+        Tally {
+            done,
+            met,
+            infeasible,
+            errors,
+            resumed,
+            specs: mine.len(),
+            pending: pending.len(),
+            elapsed_s: t_run.elapsed().as_secs_f64(),
+        }
+    };
+    // Quiet panics inside syntheses: they become `error` lines.
+    let prev_hook = std::panic::take_hook();
+    std::panic::set_hook(Box::new(|_| {}));
+    pool.install(|| {
+        pending.par_iter().with_max_len(1).for_each(|it| {
+            if stop_requested() {
+                return;
+            }
+            let status = run_one(it, &sink);
+            counts.add(&status);
+            (opts.progress)(ProgressEvent::SpecDone(tally(&counts)));
+        });
+    });
+    std::panic::set_hook(prev_hook);
+    (opts.progress)(ProgressEvent::Finished);
+    let wall_run = t_run.elapsed().as_secs_f64();
+    let mut sink = sink.into_inner().unwrap_or_else(|p| p.into_inner());
+    sink.sync();
+    if let Some(e) = sink.error.take() {
+        return Err(e);
+    }
+    drop(sink);
+
+    // Final form: sorted by id, rewritten atomically; then the summaries.
+    let files = finish(out, &man)?;
+    let (ran, met, infeasible, errors) = counts.get();
+    let interrupted = resumed + ran < mine.len();
+    drop(lock);
+    Ok(RunReport {
+        specs: mine.len(),
+        resumed,
+        ran,
+        met,
+        infeasible,
+        errors,
+        interrupted,
+        truncated,
+        wall_s: wall_run,
+        threads,
+        files,
+    })
+}
+
+/// Synthesize one spec and append its result and timing lines. Returns its status.
+fn run_one(it: &Item, sink: &Mutex<Sink>) -> String {
+    let t = Instant::now();
+    let rec = run_item(it);
+    let ms = t.elapsed().as_secs_f64() * 1e3;
+    let status = rec
+        .get("status")
+        .and_then(|s| s.as_str())
+        .unwrap_or("error")
+        .to_string();
+    let mut line = serde_json::to_string(&rec).unwrap_or_default();
+    line.push('\n');
+    let timing = format!(
+        "{}\n",
+        json!({"id": it.id, "wall_ms": (ms * 1000.0).round() / 1000.0,
+               "thread": rayon::current_thread_index()})
+    );
+    if let Ok(mut s) = sink.lock() {
+        s.put(&line, &timing);
+    }
+    status
+}
+
+/// Create the output directory and take its lock (one run per directory at a time; the
+/// lock goes with the process, even on SIGKILL); remove temporary files of an atomic write
+/// a SIGKILL interrupted.
+fn lock_dir(out: &Path) -> Result<File, SweepError> {
+    fs::create_dir_all(out).map_err(|e| io_err(out, "cannot create the output directory", e))?;
+
+    let lock_path = out.join(".sweep.lock");
+    let lock = File::create(&lock_path).map_err(|e| io_err(&lock_path, "cannot create", e))?;
+    if lock.try_lock().is_err() {
+        return Err(SweepError::Output(format!(
+            "{}: another sweep is running in this directory",
+            out.display()
+        )));
+    }
+    // Temporary files of an atomic write a SIGKILL interrupted.
+    if let Ok(rd) = fs::read_dir(out) {
+        for e in rd.flatten() {
+            let n = e.file_name().to_string_lossy().into_owned();
+            if n.starts_with('.') && n.contains(".tmp.") {
+                let _ = fs::remove_file(e.path());
+            }
+        }
+    }
+    Ok(lock)
+}
+
+/// The manifest: a resumed run must be the same sweep (and shard); a new one writes it.
+fn check_manifest(out: &Path, man: &Manifest) -> Result<(), SweepError> {
+    let man_path = out.join("sweep.json");
+    match fs::read_to_string(&man_path) {
+        Ok(text) => {
+            let old: Manifest = serde_json::from_str(&text).map_err(|e| {
+                SweepError::Output(format!("{}: not a sweep manifest: {e}", man_path.display()))
+            })?;
+            if old.sweep_hash != man.sweep_hash || old.shard != man.shard {
+                return Err(SweepError::Output(format!(
+                    "{} holds the results of another sweep (`{}`, {} specs{}); this one is `{}`, \
+                     {} specs{}. Use another --out directory, or remove that one to start over",
+                    out.display(),
+                    old.sweep,
+                    old.specs,
+                    old.shard
+                        .map(|s| format!(", shard {s}"))
+                        .unwrap_or_default(),
+                    man.sweep,
+                    man.specs,
+                    man.shard
+                        .as_ref()
+                        .map(|s| format!(", shard {s}"))
+                        .unwrap_or_default(),
+                )));
+            }
+        }
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+            write_json(&man_path, man)?;
+        }
+        Err(e) => return Err(io_err(&man_path, "cannot read", e)),
+    }
+    Ok(())
+}
+
+/// The ids done already in results.jsonl (each must be a spec of this run), after cutting
+/// a torn last line off results.jsonl and timings.jsonl; and whether results.jsonl was cut.
+fn resume(
+    results_path: &Path,
+    timings_path: &Path,
+    mine: &[&Item],
+    man: &Manifest,
+) -> Result<(HashSet<String>, bool), SweepError> {
+    let existing = read_jsonl(results_path, true)?;
+    let mut truncated = false;
+    if let Some(len) = existing.torn_at {
+        truncate(results_path, len)?;
+        truncated = true;
+    }
+    let timings = read_jsonl(timings_path, false)?;
+    if let Some(len) = timings.torn_at {
+        truncate(timings_path, len)?;
+    }
+    let wanted: HashMap<&str, usize> = mine.iter().map(|it| (it.id.as_str(), it.index)).collect();
+    let mut done: HashSet<String> = HashSet::new();
+    for (n, (id, _, _)) in existing.lines.iter().enumerate() {
+        if !wanted.contains_key(id.as_str()) {
+            return Err(SweepError::Output(format!(
+                "{}:{}: id {id} is not a spec of this sweep{}: the directory holds another \
+                 sweep's results (use another --out directory)",
+                results_path.display(),
+                n + 1,
+                man.shard
+                    .as_ref()
+                    .map(|s| format!(" (shard {s})"))
+                    .unwrap_or_default()
+            )));
+        }
+        done.insert(id.clone());
+    }
+    Ok((done, truncated))
+}
+
+/// Sort results.jsonl and timings.jsonl by id, write the summaries. Returns the files.
+fn finish(out: &Path, man: &Manifest) -> Result<Vec<PathBuf>, SweepError> {
+    let results_path = out.join("results.jsonl");
+    let timings_path = out.join("timings.jsonl");
+    let results = read_jsonl(&results_path, true)?;
+    let timings = read_jsonl(&timings_path, false)?;
+    let lines = dedup_sorted(results.lines, &results_path)?;
+    write_lines(&results_path, &lines)?;
+    let tl = dedup_sorted_lenient(timings.lines);
+    write_lines(&timings_path, &tl)?;
+    let mut files = vec![results_path, timings_path];
+    files.extend(write_summaries(out, man, &lines)?);
+    Ok(files)
+}
