@@ -267,14 +267,10 @@ fn lock_dir(out: &Path) -> Result<File, SweepError> {
             out.display()
         )));
     }
-    // Temporary files of an atomic write a SIGKILL interrupted.
-    if let Ok(rd) = fs::read_dir(out) {
-        for e in rd.flatten() {
-            let n = e.file_name().to_string_lossy().into_owned();
-            if n.starts_with('.') && n.contains(".tmp.") {
-                let _ = fs::remove_file(e.path());
-            }
-        }
+    // Temporary files of an atomic write a SIGKILL interrupted (this tool's own, of a
+    // process that is gone; nothing else in the folder is touched).
+    for p in crate::util::io::stale_temp_files(out) {
+        let _ = fs::remove_file(p);
     }
     Ok(lock)
 }

@@ -80,6 +80,44 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     result
 }
 
+/// Temporary files in `dir` left by a run of this tool that was killed mid-write: names
+/// with [`TEMP_PREFIX`] whose process is gone (checked in `/proc`; where there is no
+/// `/proc`, nothing is taken for stale). Regular files only; a user's files, and the temp
+/// files of a live process, are never listed.
+pub fn stale_temp_files(dir: &Path) -> Vec<PathBuf> {
+    let Ok(rd) = fs::read_dir(dir) else {
+        return Vec::new();
+    };
+    let proc_fs = Path::new("/proc/self").exists();
+    let mut v: Vec<PathBuf> = rd
+        .flatten()
+        .filter(|e| e.file_type().is_ok_and(|t| t.is_file()))
+        .filter(|e| {
+            let name = e.file_name().to_string_lossy().into_owned();
+            let Some(rest) = name.strip_prefix(TEMP_PREFIX) else {
+                return false;
+            };
+            // <file name>.<pid>.<n>.<hex>
+            let parts: Vec<&str> = rest.rsplitn(4, '.').collect();
+            let [hex, n, pid, _name] = parts[..] else {
+                return false;
+            };
+            let well_formed = hex.len() == 16
+                && hex.chars().all(|c| c.is_ascii_hexdigit())
+                && n.parse::<u64>().is_ok();
+            match pid.parse::<u32>() {
+                Ok(pid) if well_formed && proc_fs && pid != std::process::id() => {
+                    !Path::new(&format!("/proc/{pid}")).exists()
+                }
+                _ => false,
+            }
+        })
+        .map(|e| e.path())
+        .collect();
+    v.sort();
+    v
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -113,6 +151,27 @@ mod tests {
         assert_eq!(fs::read_to_string(&victim).unwrap(), "keep");
         assert_eq!(fs::read_to_string(&out).unwrap(), "new");
         assert!(!fs::symlink_metadata(&out).unwrap().file_type().is_symlink());
+    }
+
+    #[cfg(target_os = "linux")]
+    #[test]
+    fn only_own_temp_files_of_dead_processes_are_stale() {
+        let dir = tempfile::tempdir().unwrap();
+        // pid 2^22 + 1 is above Linux's pid_max limit: never a live process
+        let dead = format!("{TEMP_PREFIX}design.yaml.4194305.0.00000000000000ab");
+        let live = format!(
+            "{TEMP_PREFIX}design.yaml.{}.0.00000000000000ab",
+            std::process::id()
+        );
+        for n in [
+            dead.as_str(),
+            live.as_str(),
+            ".design.yaml.tmp.1.0",
+            ".notes.tmp.x",
+        ] {
+            fs::write(dir.path().join(n), "x").unwrap();
+        }
+        assert_eq!(stale_temp_files(dir.path()), [dir.path().join(&dead)]);
     }
 
     #[test]
