@@ -68,57 +68,7 @@ fn step_from_modes(final_value: f64, poles: &[Complex64], residues: &[Complex64]
                 .map(|(p, r)| (r * (p * t).exp()).re)
                 .sum::<f64>()
     };
-    let sigma_min = poles.iter().map(|p| -p.re).fold(f64::INFINITY, f64::min);
-    let t_end = 10.0 / sigma_min;
-    let floor = 1e-7 * final_value.abs().max(1e-300);
-    // Time each mode stays visible, and the step it needs (20 samples a period or a time
-    // constant, whichever is shorter).
-    let modes: Vec<(f64, f64)> = poles
-        .iter()
-        .zip(residues)
-        .map(|(p, r)| {
-            let visible = if r.norm() > floor {
-                (r.norm() / floor).ln() / (-p.re)
-            } else {
-                0.0
-            };
-            (visible, 1.0 / (20.0 * p.norm() / TAU).max(1e-300))
-        })
-        .collect();
-    let mut ts = vec![0.0];
-    let mut t = 0.0;
-    while t < t_end && ts.len() < 400_000 {
-        let dt = modes
-            .iter()
-            .filter(|m| m.0 > t)
-            .map(|m| m.1)
-            .fold(t_end / 2000.0, f64::min);
-        t = (t + dt).min(t_end);
-        ts.push(t);
-    }
-    // Samples by the recurrence z_i(t + dt) = z_i(t) e^{p_i dt} (one complex product a mode
-    // and step; e^{p_i dt} recomputed only where the step changes); y(t) itself, exact, is
-    // what the refinements below evaluate.
-    let mut z: Vec<Complex64> = residues.to_vec();
-    let mut step_factor: Vec<Complex64> = vec![Complex64::new(1.0, 0.0); poles.len()];
-    let mut last_dt = f64::NAN;
-    let mut ys: Vec<f64> = Vec::with_capacity(ts.len());
-    ys.push(final_value + z.iter().map(|v| v.re).sum::<f64>());
-    for w in ts.windows(2) {
-        let dt = w[1] - w[0];
-        if dt != last_dt {
-            for (f, p) in step_factor.iter_mut().zip(poles) {
-                *f = (p * dt).exp();
-            }
-            last_dt = dt;
-        }
-        let mut acc = final_value;
-        for (zi, f) in z.iter_mut().zip(&step_factor) {
-            *zi *= f;
-            acc += zi.re;
-        }
-        ys.push(acc);
-    }
+    let (ts, ys) = sample_modes(final_value, poles, residues);
     let n = ts.len() - 1;
     let (imax, _) =
         ys.iter().enumerate().fold(
@@ -177,6 +127,66 @@ fn step_from_modes(final_value: f64, poles: &[Complex64], residues: &[Complex64]
         settling_time_s,
         final_value,
     }
+}
+
+/// Samples (t, y) of a sum of modes on the time grid of [`step_from_modes`].
+fn sample_modes(
+    final_value: f64,
+    poles: &[Complex64],
+    residues: &[Complex64],
+) -> (Vec<f64>, Vec<f64>) {
+    let sigma_min = poles.iter().map(|p| -p.re).fold(f64::INFINITY, f64::min);
+    let t_end = 10.0 / sigma_min;
+    let floor = 1e-7 * final_value.abs().max(1e-300);
+    // Time each mode stays visible, and the step it needs (20 samples a period or a time
+    // constant, whichever is shorter).
+    let modes: Vec<(f64, f64)> = poles
+        .iter()
+        .zip(residues)
+        .map(|(p, r)| {
+            let visible = if r.norm() > floor {
+                (r.norm() / floor).ln() / (-p.re)
+            } else {
+                0.0
+            };
+            (visible, 1.0 / (20.0 * p.norm() / TAU).max(1e-300))
+        })
+        .collect();
+    let mut ts = vec![0.0];
+    let mut t = 0.0;
+    while t < t_end && ts.len() < 400_000 {
+        let dt = modes
+            .iter()
+            .filter(|m| m.0 > t)
+            .map(|m| m.1)
+            .fold(t_end / 2000.0, f64::min);
+        t = (t + dt).min(t_end);
+        ts.push(t);
+    }
+    // Samples by the recurrence z_i(t + dt) = z_i(t) e^{p_i dt} (one complex product a mode
+    // and step; e^{p_i dt} recomputed only where the step changes); y(t) itself, exact, is
+    // what the refinements below evaluate.
+    let mut z: Vec<Complex64> = residues.to_vec();
+    let mut step_factor: Vec<Complex64> = vec![Complex64::new(1.0, 0.0); poles.len()];
+    let mut last_dt = f64::NAN;
+    let mut ys: Vec<f64> = Vec::with_capacity(ts.len());
+    ys.push(final_value + z.iter().map(|v| v.re).sum::<f64>());
+    for w in ts.windows(2) {
+        let dt = w[1] - w[0];
+        if dt != last_dt {
+            for (f, p) in step_factor.iter_mut().zip(poles) {
+                *f = (p * dt).exp();
+            }
+            last_dt = dt;
+        }
+        let mut acc = final_value;
+        for (zi, f) in z.iter_mut().zip(&step_factor) {
+            *zi *= f;
+            acc += zi.re;
+        }
+        ys.push(acc);
+    }
+    (ts, ys)
 }
 
 /// Overshoot and settling of uniformly sampled data (the simulation), linear interpolation
