@@ -48,6 +48,20 @@ impl Requirements {
             Requirement::OvershootPct => self.overshoot_pct,
         }
     }
+
+    /// Set the limit of `r` (None: not required; `Stable` has no limit to set).
+    pub fn set_limit(&mut self, r: Requirement, limit: Option<f64>) {
+        let slot = match r {
+            Requirement::Stable => return,
+            Requirement::BandwidthHz => &mut self.bandwidth_hz,
+            Requirement::GainMarginDb => &mut self.gain_margin_db,
+            Requirement::PhaseMarginDeg => &mut self.phase_margin_deg,
+            Requirement::CrossErrorPct => &mut self.cross_error_pct,
+            Requirement::PeakDb => &mut self.peak_db,
+            Requirement::OvershootPct => &mut self.overshoot_pct,
+        };
+        *slot = limit;
+    }
 }
 
 impl Default for Requirements {
@@ -103,6 +117,13 @@ pub enum Objective {
 }
 
 impl Objective {
+    /// Every objective, in the order messages list them.
+    pub const ALL: [Objective; 3] = [
+        Objective::MinCrossError,
+        Objective::MaxPhaseMargin,
+        Objective::MinGain,
+    ];
+
     pub fn name(&self) -> &'static str {
         match self {
             Objective::MinCrossError => "min_cross_error",

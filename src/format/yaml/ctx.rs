@@ -2,7 +2,7 @@
 
 use super::locator::{duplicate_key, Locator};
 use crate::spec::validate::check_band;
-use crate::spec::InputError;
+use crate::spec::{InputError, Requirement};
 use serde_yaml::Value;
 
 pub(super) use crate::spec::ranges::{self, fmt_num, Range};
@@ -43,6 +43,8 @@ pub(super) enum Rule {
     In(Range),
     /// A rule of `crate::spec::ranges` (it checks finiteness itself).
     With(fn(f64) -> Result<f64, String>),
+    /// The limit of a stated requirement (`crate::spec::ranges::check_limit`).
+    Limit(Requirement),
 }
 
 impl Rule {
@@ -59,6 +61,7 @@ impl Rule {
             }
             Rule::In(r) => r.check(x),
             Rule::With(f) => f(x),
+            Rule::Limit(r) => ranges::check_limit(r, x),
         }
     }
 }

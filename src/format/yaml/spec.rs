@@ -4,13 +4,14 @@
 use super::ctx::{describe, fmt_num, is_none, nonempty_string, ranges, Ctx, Range, Rule, Table, R};
 use crate::model::catalog;
 use crate::model::{Gyro, LoopParams};
-use crate::spec::ranges::{check_phase_margin, check_tolerance_pct};
+use crate::spec::ranges::check_tolerance_pct;
 use crate::spec::validate::{
     check_at_in_band, check_bounds, check_catalog_gain, check_order, check_sample_rate,
     check_spec_name,
 };
 use crate::spec::{
-    CompensatorSpec, Objective, Requirements, SearchBounds, Tolerances, DEFAULT_CROSS_ERROR_AT_HZ,
+    CompensatorSpec, Objective, Requirement, Requirements, SearchBounds, Tolerances,
+    DEFAULT_CROSS_ERROR_AT_HZ,
 };
 use serde_yaml::Value;
 
@@ -26,7 +27,6 @@ pub(super) const GYRO_KEYS: &[&str] = &[
 pub(super) const LOOP_KEYS: &[&str] = &["K", "T1", "T2"];
 use crate::spec::requirement_keys;
 pub(super) const SEARCH_KEYS: &[&str] = &["K", "T1", "T2"];
-pub(super) const OBJECTIVES: &[&str] = &["min_cross_error", "max_phase_margin", "min_gain"];
 pub(super) const COMPENSATOR_SPEC_KEYS: &[&str] = &[
     "order",
     "band_hz",
@@ -121,33 +121,26 @@ pub(super) fn requirements(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Require
             None => Ok(None),
         }
     };
-    let bandwidth_hz = opt("bandwidth_hz", Rule::In(ranges::FREQUENCY))?;
-    let gain_margin_db = opt("gain_margin_db", Rule::In(ranges::DECIBELS))?;
-    let phase_margin_deg = opt("phase_margin_deg", Rule::With(check_phase_margin))?;
-    let cross_error_pct = opt("cross_error_pct", Rule::In(ranges::CROSS_ERROR_PCT))?;
-    let at_given = opt("cross_error_at_hz", Rule::In(ranges::FREQUENCY))?;
-    let cross_error_band_hz = match t.get("cross_error_band_hz") {
-        Some(x) => {
-            let p = t.path_of("cross_error_band_hz");
-            Some(ctx.band(x, &p)?)
+    // The stated requirements in file order, the cross-error parameters after
+    // `cross_error_pct` (so the first error is the same as in key order).
+    let mut req = Requirements::default();
+    for r in Requirement::STATED {
+        req.set_limit(r, opt(r.key(), Rule::Limit(r))?);
+        if r != Requirement::CrossErrorPct {
+            continue;
         }
-        None => None,
-    };
-    if let (Some(at), Some(band)) = (at_given, cross_error_band_hz) {
-        check_at_in_band(at, band).map_err(|m| ctx.at(&t.path_of("cross_error_at_hz"), m))?;
+        let at_given = opt("cross_error_at_hz", Rule::In(ranges::FREQUENCY))?;
+        let cross_error_band_hz = match t.get("cross_error_band_hz") {
+            Some(x) => Some(ctx.band(x, &t.path_of("cross_error_band_hz"))?),
+            None => None,
+        };
+        if let (Some(at), Some(band)) = (at_given, cross_error_band_hz) {
+            check_at_in_band(at, band).map_err(|m| ctx.at(&t.path_of("cross_error_at_hz"), m))?;
+        }
+        req.cross_error_at_hz = at_given.unwrap_or(DEFAULT_CROSS_ERROR_AT_HZ);
+        req.cross_error_band_hz = cross_error_band_hz;
     }
-    let peak_db = opt("peak_db", Rule::In(ranges::DECIBELS))?;
-    let overshoot_pct = opt("overshoot_pct", Rule::In(ranges::OVERSHOOT_PCT))?;
-    Ok(Requirements {
-        bandwidth_hz,
-        gain_margin_db,
-        phase_margin_deg,
-        cross_error_pct,
-        cross_error_at_hz: at_given.unwrap_or(DEFAULT_CROSS_ERROR_AT_HZ),
-        cross_error_band_hz,
-        peak_db,
-        overshoot_pct,
-    })
+    Ok(req)
 }
 
 pub(super) fn search(ctx: &Ctx, v: &Value, path: Vec<String>, gyro: &Gyro) -> R<SearchBounds> {
@@ -169,17 +162,17 @@ pub(super) fn search(ctx: &Ctx, v: &Value, path: Vec<String>, gyro: &Gyro) -> R<
 }
 
 pub(super) fn objective(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Objective> {
-    let expected = OBJECTIVES.join(", ");
+    let expected = Objective::ALL.map(|o| o.name()).join(", ");
     match v {
-        Value::String(s) => match s.as_str() {
-            "min_cross_error" => Ok(Objective::MinCrossError),
-            "max_phase_margin" => Ok(Objective::MaxPhaseMargin),
-            "min_gain" => Ok(Objective::MinGain),
-            _ => Err(ctx.at(
-                &path,
-                format!("unknown objective {s:?} (expected one of {expected})"),
-            )),
-        },
+        Value::String(s) => Objective::ALL
+            .into_iter()
+            .find(|o| o.name() == s)
+            .ok_or_else(|| {
+                ctx.at(
+                    &path,
+                    format!("unknown objective {s:?} (expected one of {expected})"),
+                )
+            }),
         other => Err(ctx.at(
             &path,
             format!("expected one of {expected}, found {}", describe(other)),

@@ -7,6 +7,7 @@ use super::spec::{
 };
 use crate::model::catalog;
 use crate::model::Gyro;
+use crate::spec::requirement::CROSS_ERROR_PARAMETER_KEYS;
 use crate::spec::sweep::{SweepDef, SweepPoint, MAX_RANGE_STEPS, MAX_SWEEP_SPECS};
 use crate::spec::{
     requirement_keys, CompensatorSpec, InputError, Objective, Requirements, SearchBounds, Spec,
@@ -35,6 +36,9 @@ pub(super) const SWEEP_KEYS: &[&str] = &[
     "map",
 ];
 pub(super) const RANGE_KEYS: &[&str] = &["from", "to", "steps", "log"];
+
+/// `cross_error_band_hz`: the one requirement key with a [lo, hi] pair as value.
+const BAND_KEY: &str = CROSS_ERROR_PARAMETER_KEYS[1];
 
 /// One swept axis: a key and its values (None: no value, e.g. no requirement).
 type Axis = (String, Vec<Option<Value>>);
@@ -275,10 +279,7 @@ fn sweep_bounds(
 
 /// The map axes (given, or the first two swept scalar requirements) and their values.
 fn sweep_map(ctx: &Ctx, top: &Table, req_axes: &[Axis]) -> R<(Vec<String>, Vec<Vec<Option<f64>>>)> {
-    let scalar_axes: Vec<&Axis> = req_axes
-        .iter()
-        .filter(|(k, _)| k != "cross_error_band_hz")
-        .collect();
+    let scalar_axes: Vec<&Axis> = req_axes.iter().filter(|(k, _)| k != BAND_KEY).collect();
     let map: Vec<String> = match top.get("map") {
         Some(v) => map_keys(ctx, v, &top.path_of("map"), &scalar_axes)?,
         None => scalar_axes
@@ -380,7 +381,7 @@ fn sweep_requirement_axes(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Vec<Axis
     for key in &keys {
         let Some(x) = t.get(key) else { continue };
         let p = t.path_of(key);
-        let vals = sweep_values(ctx, x, &p, *key == "cross_error_band_hz")?;
+        let vals = sweep_values(ctx, x, &p, *key == BAND_KEY)?;
         for (i, val) in vals.iter().enumerate() {
             let combo = vec![(key.to_string(), val.clone())];
             requirements(ctx, &mapping_of(&combo), path.clone())
