@@ -42,6 +42,8 @@ const BAND_KEY: &str = CROSS_ERROR_PARAMETER_KEYS[1];
 
 /// One swept axis: a key and its values (None: no value, e.g. no requirement).
 type Axis = (String, Vec<Option<Value>>);
+/// The map's requirement keys (x, then y) and the values of each.
+type MapAxes = (Vec<String>, Vec<Vec<Option<f64>>>);
 /// One combination of axis values.
 type Combo = Vec<(String, Option<Value>)>;
 
@@ -278,7 +280,7 @@ fn sweep_bounds(
 }
 
 /// The map axes (given, or the first two swept scalar requirements) and their values.
-fn sweep_map(ctx: &Ctx, top: &Table, req_axes: &[Axis]) -> R<(Vec<String>, Vec<Vec<Option<f64>>>)> {
+fn sweep_map(ctx: &Ctx, top: &Table, req_axes: &[Axis]) -> R<MapAxes> {
     let scalar_axes: Vec<&Axis> = req_axes.iter().filter(|(k, _)| k != BAND_KEY).collect();
     let map: Vec<String> = match top.get("map") {
         Some(v) => map_keys(ctx, v, &top.path_of("map"), &scalar_axes)?,
