@@ -4,186 +4,35 @@
 //! byte; and the terminal summary. Pure functions of the spec and the synthesis result:
 //! same input, same bytes.
 
+use crate::format::design::{objective_unit, CatalogMetrics, DesignRecord, LoopRecord, Num};
 use crate::model::RateSensor;
 use crate::report;
-use crate::spec::{Objective, Requirements, Spec};
-use crate::synthesis::bounds_hit;
+use crate::spec::Spec;
 use crate::synthesis::{self, Synthesis};
-use crate::verify::catalog::{catalog_loop, compare_catalog, CatalogComparison};
-use crate::verify::checks::shortfalls;
+use crate::verify::catalog::{compare_catalog, CatalogComparison};
 use crate::verify::checks::{self, Check, Kind};
-use serde_json::{json, Map, Value};
+use serde_json::Value;
 
-fn requirements_json(r: &Requirements) -> Value {
-    let mut o = Map::new();
-    let mut put = |k: &str, v: Option<f64>| {
-        if let Some(x) = v {
-            o.insert(k.into(), report::num(x));
-        }
-    };
-    put("bandwidth_hz", r.bandwidth_hz);
-    put("gain_margin_db", r.gain_margin_db);
-    put("phase_margin_deg", r.phase_margin_deg);
-    put("cross_error_pct", r.cross_error_pct);
-    // With a band the frequency is written only where it lies in the band (the parser
-    // rejects a frequency outside it as a contradiction).
-    let at_in_band = r
-        .cross_error_band_hz
-        .map(|[a, b]| r.cross_error_at_hz >= a && r.cross_error_at_hz <= b)
-        .unwrap_or(true);
-    if at_in_band {
-        put("cross_error_at_hz", Some(r.cross_error_at_hz));
-    }
-    put("peak_db", r.peak_db);
-    put("overshoot_pct", r.overshoot_pct);
-    if let Some([a, b]) = r.cross_error_band_hz {
-        o.insert(
-            "cross_error_band_hz".into(),
-            json!([report::num(a), report::num(b)]),
-        );
-    }
-    Value::Object(o)
-}
-
-fn objective_unit(o: Objective) -> &'static str {
-    match o {
-        Objective::MinCrossError => "%",
-        Objective::MaxPhaseMargin => "deg",
-        Objective::MinGain => "N·m/rad",
-    }
-}
-
-/// `design.yaml` as a JSON value (emitted as YAML by `crate::format::yaml`).
+/// `design.yaml` as a JSON value (emitted as YAML by `crate::format::yaml`): the typed
+/// [`DesignRecord`] with the report's metrics filled in.
 pub fn design_value(spec: &Spec, spec_file: &str, r: &Synthesis) -> Value {
     let rs = RateSensor::new(spec.gyro.clone(), r.lp);
-    let mut o = Map::new();
-    o.insert(
-        "generated_by".into(),
-        json!(format!(
-            "dtg-synth {} from {}; regenerate with `dtg-synth {}`",
-            env!("CARGO_PKG_VERSION"),
-            spec_file,
-            spec_file
-        )),
-    );
-    o.insert("name".into(), json!(spec.name));
-    if catalog_loop(spec).is_some() {
-        o.insert("gyro".into(), json!(spec.gyro.name));
-    } else {
-        let g = &spec.gyro;
-        let mut gm = Map::new();
-        gm.insert("name".into(), json!(g.name));
-        gm.insert("A".into(), report::num(g.a));
-        gm.insert("H".into(), report::num(g.h));
-        gm.insert("angle_sensor_gain".into(), report::num(g.angle_sensor_gain));
-        gm.insert("torquer_gain".into(), report::num(g.torquer_gain));
-        gm.insert("amplifier_gain".into(), report::num(g.amplifier_gain));
-        if let Some(x) = g.rate_range_dps {
-            gm.insert("rate_range_dps".into(), report::num(x));
-        }
-        o.insert("gyro".into(), Value::Object(gm));
-    }
-    o.insert(
-        "loop".into(),
-        json!({"K": report::num(r.lp.k), "T1": report::num(r.lp.t1), "T2": report::num(r.lp.t2)}),
-    );
-    if let Some(d) = &r.compensator {
-        let nums: Vec<Value> = d.c.num.iter().map(|&x| report::num(x)).collect();
-        let dens: Vec<Value> = d.c.den.iter().map(|&x| report::num(x)).collect();
-        o.insert("compensator".into(), json!({"num": nums, "den": dens}));
-        if let Some(fs) = spec.compensator.as_ref().and_then(|c| c.sample_rate_hz) {
-            let (bz, az) = crate::synthesis::compensator::tustin(&d.c, fs);
-            o.insert(
-                "compensator_discrete".into(),
-                json!({"method": "tustin", "sample_rate_hz": report::num(fs),
-                       "form": "C(z) = (b0 + b1 z^-1 + ...)/(1 + a1 z^-1 + ...); y[k] = sum b_i x[k-i] - sum_{i>=1} a_i y[k-i]",
-                       "b": bz.iter().map(|&x| report::num(x)).collect::<Vec<_>>(),
-                       "a": az.iter().map(|&x| report::num(x)).collect::<Vec<_>>()}),
-            );
-        }
-    }
-    o.insert("requirements".into(), requirements_json(&spec.requirements));
-    o.insert(
-        "status".into(),
-        json!(if r.met { "met" } else { "infeasible" }),
-    );
-    o.insert(
-        "objective".into(),
-        json!({"name": spec.objective.name(), "value": report::num(r.objective_value),
-               "unit": objective_unit(spec.objective)}),
-    );
-    o.insert(
-        "implied_amplifier_gain_a_per_v".into(),
-        report::num(spec.gyro.implied_amplifier_gain(r.lp.k)),
-    );
-    o.insert("checks".into(), report::checks_json(&r.checks));
-    if !r.met {
-        let sf: Vec<Value> = shortfalls(&r.checks)
-            .iter()
-            .filter(|s| s.binding)
-            .map(|s| {
-                json!({"requirement": s.requirement, "limit": report::num(s.limit),
-                       "achieved": report::opt(s.achieved), "shortfall": report::num(s.shortfall),
-                       "unit": s.unit(), "met": s.met})
-            })
-            .collect();
-        o.insert(
-            "infeasibility".into(),
-            json!({"binding": sf, "search_bounds_hit": bounds_hit(spec, &r.lp)}),
-        );
-    }
+    let mut rec = DesignRecord::new(spec, spec_file, r);
     let comp = r.compensator.as_ref().map(|d| &d.c);
-    o.insert(
-        "metrics".into(),
-        report::metrics_json(&rs, comp, &r.metrics, &[]),
-    );
-    if let Some(bc) = &r.band_cross {
-        o.insert(
-            "band_cross_error".into(),
-            json!({"band_hz": [report::num(bc.band_hz[0]), report::num(bc.band_hz[1])],
-                   "loop_worst_pct": report::num(bc.loop_only.1), "loop_worst_at_hz": report::num(bc.loop_only.0),
-                   "compensated_worst_pct": report::num(bc.compensated.1),
-                   "compensated_worst_at_hz": report::num(bc.compensated.0)}),
-        );
-    }
-    if let Some(rb) = &r.robust {
-        let mut ro = Map::new();
-        ro.insert(
-            "tolerances".into(),
-            serde_json::to_value(spec.tolerances.unwrap_or_default()).unwrap_or(Value::Null),
-        );
-        ro.insert(
-            "design_plants".into(),
-            json!(crate::verify::robust::plant_set(&spec.gyro, spec.tolerances.as_ref()).len()),
-        );
-        ro.insert("samples_per_axis".into(), json!(rb.per_axis));
-        ro.insert("samples".into(), json!(rb.samples));
-        ro.insert("all_stable".into(), json!(rb.all_stable));
-        ro.insert("worst_checks".into(), report::checks_json(&rb.checks));
-        if let Some((v, at)) = rb.worst_band_cross_pct {
-            ro.insert("worst_band_cross_pct".into(), report::num(v));
-            ro.insert(
-                "worst_band_cross_at".into(),
-                json!({"A_factor": report::num(at[0]), "H_factor": report::num(at[1]),
-                       "K_factor": report::num(at[2]), "freq_hz": report::num(at[3])}),
-            );
-        }
-        o.insert("robust".into(), Value::Object(ro));
-    }
-    if let Some(c) = compare_catalog(spec) {
+    rec.metrics = report::metrics_json(&rs, comp, &r.metrics, &[]);
+    rec.catalog_metrics = compare_catalog(spec).map(|c| {
         let crs = RateSensor::new(spec.gyro.clone(), c.lp);
-        o.insert(
-            "catalog_metrics".into(),
-            json!({"loop": {"K": report::num(c.lp.k), "T1": report::num(c.lp.t1), "T2": report::num(c.lp.t2)},
-                   "met": checks::all_met(&c.checks),
-                   "metrics": report::metrics_json(&crs, None, &c.metrics, &[])}),
-        );
-    }
-    o.insert(
-        "search_record".into(),
-        serde_json::to_value(&r.record).unwrap_or(Value::Null),
-    );
-    Value::Object(o)
+        CatalogMetrics {
+            lp: LoopRecord {
+                k: Num(c.lp.k),
+                t1: Num(c.lp.t1),
+                t2: Num(c.lp.t2),
+            },
+            met: checks::all_met(&c.checks),
+            metrics: report::metrics_json(&crs, None, &c.metrics, &[]),
+        }
+    });
+    serde_json::to_value(&rec).unwrap_or(Value::Null)
 }
 
 fn value_str(v: Option<f64>) -> String {

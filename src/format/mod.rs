@@ -1,3 +1,4 @@
 //! File formats: YAML parsing (the only module that touches serde_yaml).
 
 pub mod yaml;
+pub mod design;

@@ -1,0 +1,496 @@
+//! The `design.yaml` a synthesis writes, as one typed record: written by the output
+//! (`serde_json::to_value` then YAML), read back by the report for the synthesis-only
+//! sections (status, objective, robust worst case, infeasibility, search record).
+//!
+//! Reading is lenient: every key is optional and a section of an unexpected shape reads
+//! as absent, so a design file written by hand or by an older version still reports.
+//! The metrics are the report's JSON (`report::metrics_json`, a higher layer), kept as a
+//! value here.
+
+use crate::spec::{Objective, Requirements, Spec};
+use crate::synthesis::{bounds_hit, Synthesis};
+use crate::verify::checks::{shortfalls, Check};
+use serde::de::{DeserializeOwned, Deserializer};
+use serde::{Deserialize, Serialize, Serializer};
+use serde_json::{Map, Value};
+
+/// A number of the file: non-finite -> null, -0.0 -> 0.0 (as `util::fmt::num`); null reads
+/// back as NaN.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Num(pub f64);
+
+impl Serialize for Num {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let x = self.0;
+        if x.is_finite() {
+            s.serialize_f64(if x == 0.0 { 0.0 } else { x })
+        } else {
+            s.serialize_none()
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for Num {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        Ok(Num(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN)))
+    }
+}
+
+fn nums(v: &[f64]) -> Vec<Num> {
+    v.iter().map(|&x| Num(x)).collect()
+}
+
+/// Any value of the wrong shape reads as the default (absent).
+fn lenient<'de, D: Deserializer<'de>, T: DeserializeOwned + Default>(d: D) -> Result<T, D::Error> {
+    let v = Value::deserialize(d)?;
+    Ok(serde_json::from_value(v).unwrap_or_default())
+}
+
+/// The gyro: a catalog name, or its parameters (eqs. 1-4).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum GyroRecord {
+    Catalog(String),
+    Params(GyroParams),
+}
+
+impl Default for GyroRecord {
+    fn default() -> Self {
+        GyroRecord::Catalog(String::new())
+    }
+}
+
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct GyroParams {
+    pub name: String,
+    #[serde(rename = "A")]
+    pub a: Num,
+    #[serde(rename = "H")]
+    pub h: Num,
+    pub angle_sensor_gain: Num,
+    pub torquer_gain: Num,
+    pub amplifier_gain: Num,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rate_range_dps: Option<Num>,
+}
+
+/// The loop W(s) = K (T1 s + 1)/(T1 s (T2 s + 1)²).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct LoopRecord {
+    #[serde(rename = "K")]
+    pub k: Num,
+    #[serde(rename = "T1")]
+    pub t1: Num,
+    #[serde(rename = "T2")]
+    pub t2: Num,
+}
+
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct CompensatorRecord {
+    pub num: Vec<Num>,
+    pub den: Vec<Num>,
+}
+
+/// The compensator's discrete form for firmware (Tustin).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(default)]
+pub struct DiscreteRecord {
+    pub method: String,
+    pub sample_rate_hz: Num,
+    pub form: String,
+    pub b: Vec<Num>,
+    pub a: Vec<Num>,
+}
+
+/// The stated requirements, in the order of the file; absent keys are not written.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(default)]
+pub struct RequirementsRecord {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub bandwidth_hz: Option<Num>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub gain_margin_db: Option<Num>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub phase_margin_deg: Option<Num>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cross_error_pct: Option<Num>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cross_error_at_hz: Option<Num>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub peak_db: Option<Num>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub overshoot_pct: Option<Num>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cross_error_band_hz: Option<[Num; 2]>,
+}
+
+impl RequirementsRecord {
+    fn new(r: &Requirements) -> Self {
+        let n = |v: Option<f64>| v.map(Num);
+        // With a band the frequency is written only where it lies in the band (the parser
+        // rejects a frequency outside it as a contradiction).
+        let at_in_band = r
+            .cross_error_band_hz
+            .map(|[a, b]| r.cross_error_at_hz >= a && r.cross_error_at_hz <= b)
+            .unwrap_or(true);
+        Self {
+            bandwidth_hz: n(r.bandwidth_hz),
+            gain_margin_db: n(r.gain_margin_db),
+            phase_margin_deg: n(r.phase_margin_deg),
+            cross_error_pct: n(r.cross_error_pct),
+            cross_error_at_hz: n(Some(r.cross_error_at_hz).filter(|_| at_in_band)),
+            peak_db: n(r.peak_db),
+            overshoot_pct: n(r.overshoot_pct),
+            cross_error_band_hz: r.cross_error_band_hz.map(|[a, b]| [Num(a), Num(b)]),
+        }
+    }
+}
+
+/// The objective of the synthesis and its value.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(default)]
+pub struct ObjectiveRecord {
+    pub name: String,
+    pub value: Num,
+    pub unit: String,
+}
+
+/// The unit of an objective's value.
+pub fn objective_unit(o: Objective) -> &'static str {
+    match o {
+        Objective::MinCrossError => "%",
+        Objective::MaxPhaseMargin => "deg",
+        Objective::MinGain => "N·m/rad",
+    }
+}
+
+/// One check as written (same keys as `report::checks_json`).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(default)]
+pub struct CheckRecord {
+    pub requirement: String,
+    pub kind: String,
+    pub limit: Num,
+    pub value: Num,
+    pub unit: String,
+    pub met: bool,
+    pub note: String,
+}
+
+impl CheckRecord {
+    pub fn new(c: &Check) -> Self {
+        Self {
+            requirement: c.requirement.key().to_string(),
+            kind: c.kind().as_str().to_string(),
+            limit: Num(c.limit),
+            value: Num(c.value.unwrap_or(f64::NAN)),
+            unit: c.unit().to_string(),
+            met: c.met,
+            note: c.note.clone(),
+        }
+    }
+
+    pub fn list(checks: &[Check]) -> Vec<Self> {
+        checks.iter().map(Self::new).collect()
+    }
+}
+
+/// A binding requirement of an infeasible synthesis.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(default)]
+pub struct ShortfallRecord {
+    pub requirement: String,
+    pub limit: Num,
+    pub achieved: Num,
+    pub shortfall: Num,
+    pub unit: String,
+    pub met: bool,
+}
+
+/// Why a synthesis is infeasible: the binding requirements and the search bounds hit.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Infeasibility {
+    pub binding: Vec<ShortfallRecord>,
+    pub search_bounds_hit: Vec<String>,
+}
+
+/// Worst cross error over the compensator band: the loop alone and compensated.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(default)]
+pub struct BandCrossRecord {
+    pub band_hz: [Num; 2],
+    pub loop_worst_pct: Num,
+    pub loop_worst_at_hz: Num,
+    pub compensated_worst_pct: Num,
+    pub compensated_worst_at_hz: Num,
+}
+
+/// Tolerances of the robust design, percent.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(default)]
+pub struct TolerancesRecord {
+    #[serde(rename = "A_pct")]
+    pub a_pct: f64,
+    #[serde(rename = "H_pct")]
+    pub h_pct: f64,
+    #[serde(rename = "K_pct")]
+    pub k_pct: f64,
+}
+
+/// Where on the tolerance box the worst band cross error lies.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(default)]
+pub struct BoxPoint {
+    #[serde(rename = "A_factor")]
+    pub a_factor: Num,
+    #[serde(rename = "H_factor")]
+    pub h_factor: Num,
+    #[serde(rename = "K_factor")]
+    pub k_factor: Num,
+    pub freq_hz: Num,
+}
+
+/// The robust worst case over the tolerance box.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(default)]
+pub struct RobustRecord {
+    pub tolerances: TolerancesRecord,
+    pub design_plants: usize,
+    pub samples_per_axis: usize,
+    pub samples: usize,
+    pub all_stable: bool,
+    pub worst_checks: Vec<CheckRecord>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub worst_band_cross_pct: Option<Num>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub worst_band_cross_at: Option<BoxPoint>,
+}
+
+/// The catalog loop of the gyro with its metrics (`report::metrics_json`).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(default)]
+pub struct CatalogMetrics {
+    #[serde(rename = "loop")]
+    pub lp: LoopRecord,
+    pub met: bool,
+    pub metrics: Value,
+}
+
+/// `design.yaml`, keys in the order of the file.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct DesignRecord {
+    #[serde(
+        default,
+        deserialize_with = "lenient",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub generated_by: Option<String>,
+    #[serde(default, deserialize_with = "lenient")]
+    pub name: String,
+    #[serde(default, deserialize_with = "lenient")]
+    pub gyro: GyroRecord,
+    #[serde(rename = "loop", default, deserialize_with = "lenient")]
+    pub lp: LoopRecord,
+    #[serde(
+        default,
+        deserialize_with = "lenient",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub compensator: Option<CompensatorRecord>,
+    #[serde(
+        default,
+        deserialize_with = "lenient",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub compensator_discrete: Option<DiscreteRecord>,
+    #[serde(default, deserialize_with = "lenient")]
+    pub requirements: RequirementsRecord,
+    #[serde(
+        default,
+        deserialize_with = "lenient",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub status: Option<String>,
+    #[serde(
+        default,
+        deserialize_with = "lenient",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub objective: Option<ObjectiveRecord>,
+    #[serde(
+        default,
+        deserialize_with = "lenient",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub implied_amplifier_gain_a_per_v: Option<Num>,
+    #[serde(default, deserialize_with = "lenient")]
+    pub checks: Vec<CheckRecord>,
+    #[serde(
+        default,
+        deserialize_with = "lenient",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub infeasibility: Option<Infeasibility>,
+    #[serde(
+        default,
+        deserialize_with = "lenient",
+        skip_serializing_if = "Value::is_null"
+    )]
+    pub metrics: Value,
+    #[serde(
+        default,
+        deserialize_with = "lenient",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub band_cross_error: Option<BandCrossRecord>,
+    #[serde(
+        default,
+        deserialize_with = "lenient",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub robust: Option<RobustRecord>,
+    #[serde(
+        default,
+        deserialize_with = "lenient",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub catalog_metrics: Option<CatalogMetrics>,
+    /// The synthesis's counts (`synthesis::SearchRecord`), with any extra key of the file.
+    #[serde(
+        default,
+        deserialize_with = "lenient",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub search_record: Option<Map<String, Value>>,
+}
+
+impl DesignRecord {
+    /// The record of a synthesis of `spec` (read from `spec_file`). `metrics` and
+    /// `catalog_metrics` are the report's JSON and filled in by the output.
+    pub fn new(spec: &Spec, spec_file: &str, r: &Synthesis) -> Self {
+        let lp = |l: &crate::model::LoopParams| LoopRecord {
+            k: Num(l.k),
+            t1: Num(l.t1),
+            t2: Num(l.t2),
+        };
+        Self {
+            generated_by: Some(format!(
+                "dtg-synth {} from {}; regenerate with `dtg-synth {}`",
+                env!("CARGO_PKG_VERSION"),
+                spec_file,
+                spec_file
+            )),
+            name: spec.name.clone(),
+            gyro: gyro_record(spec),
+            lp: lp(&r.lp),
+            compensator: r.compensator.as_ref().map(|d| CompensatorRecord {
+                num: nums(&d.c.num),
+                den: nums(&d.c.den),
+            }),
+            compensator_discrete: discrete_record(spec, r),
+            requirements: RequirementsRecord::new(&spec.requirements),
+            status: Some(if r.met { "met" } else { "infeasible" }.to_string()),
+            objective: Some(ObjectiveRecord {
+                name: spec.objective.name().to_string(),
+                value: Num(r.objective_value),
+                unit: objective_unit(spec.objective).to_string(),
+            }),
+            implied_amplifier_gain_a_per_v: Some(Num(spec.gyro.implied_amplifier_gain(r.lp.k))),
+            checks: CheckRecord::list(&r.checks),
+            infeasibility: (!r.met).then(|| infeasibility(spec, r)),
+            metrics: Value::Null,
+            band_cross_error: r.band_cross.as_ref().map(|bc| BandCrossRecord {
+                band_hz: [Num(bc.band_hz[0]), Num(bc.band_hz[1])],
+                loop_worst_pct: Num(bc.loop_only.1),
+                loop_worst_at_hz: Num(bc.loop_only.0),
+                compensated_worst_pct: Num(bc.compensated.1),
+                compensated_worst_at_hz: Num(bc.compensated.0),
+            }),
+            robust: robust_record(spec, r),
+            catalog_metrics: None,
+            search_record: match serde_json::to_value(&r.record) {
+                Ok(Value::Object(m)) => Some(m),
+                _ => None,
+            },
+        }
+    }
+
+    /// The record of a parsed design file (any shape reads; see the module doc).
+    pub fn from_value(v: &Value) -> Self {
+        serde_json::from_value(v.clone()).unwrap_or_default()
+    }
+}
+
+fn gyro_record(spec: &Spec) -> GyroRecord {
+    if crate::verify::catalog::catalog_loop(spec).is_some() {
+        return GyroRecord::Catalog(spec.gyro.name.clone());
+    }
+    let g = &spec.gyro;
+    GyroRecord::Params(GyroParams {
+        name: g.name.clone(),
+        a: Num(g.a),
+        h: Num(g.h),
+        angle_sensor_gain: Num(g.angle_sensor_gain),
+        torquer_gain: Num(g.torquer_gain),
+        amplifier_gain: Num(g.amplifier_gain),
+        rate_range_dps: g.rate_range_dps.map(Num),
+    })
+}
+
+fn discrete_record(spec: &Spec, r: &Synthesis) -> Option<DiscreteRecord> {
+    let d = r.compensator.as_ref()?;
+    let fs = spec.compensator.as_ref().and_then(|c| c.sample_rate_hz)?;
+    let (bz, az) = crate::synthesis::compensator::tustin(&d.c, fs);
+    Some(DiscreteRecord {
+        method: "tustin".into(),
+        sample_rate_hz: Num(fs),
+        form: "C(z) = (b0 + b1 z^-1 + ...)/(1 + a1 z^-1 + ...); y[k] = sum b_i x[k-i] - \
+               sum_{i>=1} a_i y[k-i]"
+            .into(),
+        b: nums(&bz),
+        a: nums(&az),
+    })
+}
+
+fn infeasibility(spec: &Spec, r: &Synthesis) -> Infeasibility {
+    Infeasibility {
+        binding: shortfalls(&r.checks)
+            .iter()
+            .filter(|s| s.binding)
+            .map(|s| ShortfallRecord {
+                requirement: s.requirement.key().to_string(),
+                limit: Num(s.limit),
+                achieved: Num(s.achieved.unwrap_or(f64::NAN)),
+                shortfall: Num(s.shortfall),
+                unit: s.unit().to_string(),
+                met: s.met,
+            })
+            .collect(),
+        search_bounds_hit: bounds_hit(spec, &r.lp),
+    }
+}
+
+fn robust_record(spec: &Spec, r: &Synthesis) -> Option<RobustRecord> {
+    let rb = r.robust.as_ref()?;
+    let t = spec.tolerances.unwrap_or_default();
+    Some(RobustRecord {
+        tolerances: TolerancesRecord {
+            a_pct: t.a_pct,
+            h_pct: t.h_pct,
+            k_pct: t.k_pct,
+        },
+        design_plants: crate::verify::robust::plant_set(&spec.gyro, spec.tolerances.as_ref()).len(),
+        samples_per_axis: rb.per_axis,
+        samples: rb.samples,
+        all_stable: rb.all_stable,
+        worst_checks: CheckRecord::list(&rb.checks),
+        worst_band_cross_pct: rb.worst_band_cross_pct.map(|(v, _)| Num(v)),
+        worst_band_cross_at: rb.worst_band_cross_pct.map(|(_, at)| BoxPoint {
+            a_factor: Num(at[0]),
+            h_factor: Num(at[1]),
+            k_factor: Num(at[2]),
+            freq_hz: Num(at[3]),
+        }),
+    })
+}
