@@ -16,8 +16,15 @@ use serde_json::{Map, Value};
 
 /// A number of the file: non-finite -> null, -0.0 -> 0.0 (as `util::fmt::num`); null reads
 /// back as NaN.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Num(pub f64);
+
+/// Absent reads as null (NaN), not as zero.
+impl Default for Num {
+    fn default() -> Self {
+        Num(f64::NAN)
+    }
+}
 
 impl Serialize for Num {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
@@ -231,11 +238,11 @@ pub struct BandCrossRecord {
 #[serde(default)]
 pub struct TolerancesRecord {
     #[serde(rename = "A_pct")]
-    pub a_pct: f64,
+    pub a_pct: Option<f64>,
     #[serde(rename = "H_pct")]
-    pub h_pct: f64,
+    pub h_pct: Option<f64>,
     #[serde(rename = "K_pct")]
-    pub k_pct: f64,
+    pub k_pct: Option<f64>,
 }
 
 /// Where on the tolerance box the worst band cross error lies.
@@ -256,11 +263,12 @@ pub struct BoxPoint {
 #[serde(default)]
 pub struct RobustRecord {
     pub tolerances: TolerancesRecord,
-    pub design_plants: usize,
-    pub samples_per_axis: usize,
-    pub samples: usize,
+    pub design_plants: Option<usize>,
+    pub samples_per_axis: Option<usize>,
+    pub samples: Option<usize>,
     pub all_stable: bool,
-    pub worst_checks: Vec<CheckRecord>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub worst_checks: Option<Vec<CheckRecord>>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub worst_band_cross_pct: Option<Num>,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -476,15 +484,17 @@ fn robust_record(spec: &Spec, r: &Synthesis) -> Option<RobustRecord> {
     let t = spec.tolerances.unwrap_or_default();
     Some(RobustRecord {
         tolerances: TolerancesRecord {
-            a_pct: t.a_pct,
-            h_pct: t.h_pct,
-            k_pct: t.k_pct,
+            a_pct: Some(t.a_pct),
+            h_pct: Some(t.h_pct),
+            k_pct: Some(t.k_pct),
         },
-        design_plants: crate::verify::robust::plant_set(&spec.gyro, spec.tolerances.as_ref()).len(),
-        samples_per_axis: rb.per_axis,
-        samples: rb.samples,
+        design_plants: Some(
+            crate::verify::robust::plant_set(&spec.gyro, spec.tolerances.as_ref()).len(),
+        ),
+        samples_per_axis: Some(rb.per_axis),
+        samples: Some(rb.samples),
         all_stable: rb.all_stable,
-        worst_checks: CheckRecord::list(&rb.checks),
+        worst_checks: Some(CheckRecord::list(&rb.checks)),
         worst_band_cross_pct: rb.worst_band_cross_pct.map(|(v, _)| Num(v)),
         worst_band_cross_at: rb.worst_band_cross_pct.map(|(_, at)| BoxPoint {
             a_factor: Num(at[0]),

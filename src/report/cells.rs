@@ -100,3 +100,17 @@ pub(crate) fn poly_s(c: &[f64]) -> String {
         o
     }
 }
+
+/// A number recorded in the design file (as [`jnum`] on a float): null -> "-".
+pub(crate) fn rec_num(x: f64) -> String {
+    if x.is_finite() {
+        sig(x, 5)
+    } else {
+        "-".into()
+    }
+}
+
+/// A count recorded in the design file; absent -> "-".
+pub(crate) fn rec_count(n: Option<usize>) -> String {
+    n.map(|n| n.to_string()).unwrap_or_else(|| "-".into())
+}

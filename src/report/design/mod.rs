@@ -12,6 +12,7 @@ mod summary;
 
 use super::doc::Doc;
 use super::verified::{catalog_of, requirements_or_default, verified, Verified};
+use crate::format::design::DesignRecord;
 use crate::spec::DesignFile;
 use crate::verify::checks;
 use bench::bench_blocks;
@@ -63,6 +64,8 @@ pub struct ReportFiles {
 pub(crate) struct Ctx<'a> {
     pub(crate) design: &'a DesignFile,
     pub(crate) doc: &'a Value,
+    /// The same file read as the synthesis's record (its optional sections).
+    pub(crate) rec: DesignRecord,
     pub(crate) v: Verified,
     pub(crate) cat: Option<Verified>,
     /// The design is the catalog loop itself (no compensator).
@@ -90,6 +93,7 @@ pub fn design_report(
     let x = Ctx {
         design,
         doc,
+        rec: DesignRecord::from_value(doc),
         v,
         cat,
         cat_same,
@@ -103,9 +107,9 @@ pub fn design_report(
     b.extend(figure_blocks);
     b.extend(channel_section(&x));
     b.extend(stability_section(&x));
-    b.extend(robust_blocks(doc));
+    b.extend(robust_blocks(&x.rec));
     b.extend(bench_blocks(&x.v, opts));
-    b.extend(search_blocks(doc));
+    b.extend(search_blocks(&x.rec));
 
     let d = Doc {
         title: format!("Design report: {}", design.name),

@@ -83,7 +83,6 @@ pub(crate) fn requirement_table(x: &Ctx) -> Vec<Block> {
 
 /// Why the requirements are not met: the binding shortfalls, search bounds hit, instability.
 pub(crate) fn why_not_met(x: &Ctx) -> Vec<Block> {
-    let doc = x.doc;
     let v = &x.v;
     let met = x.met;
     let mut b: Vec<Block> = Vec::new();
@@ -123,11 +122,8 @@ pub(crate) fn why_not_met(x: &Ctx) -> Vec<Block> {
                 }
             });
         }
-        if let Some(hits) = doc
-            .pointer("/infeasibility/search_bounds_hit")
-            .and_then(|h| h.as_array())
-        {
-            for h in hits.iter().filter_map(|h| h.as_str()) {
+        if let Some(inf) = &x.rec.infeasibility {
+            for h in &inf.search_bounds_hit {
                 items.push(format!(
                     "the synthesis ended on the search bound {h} (recorded in the file)"
                 ));

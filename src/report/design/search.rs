@@ -1,8 +1,8 @@
 //! The search-record section: the synthesis's deterministic counts.
 
+use crate::format::design::DesignRecord;
 use crate::report::cells::jnum;
 use crate::report::doc::Block;
-use serde_json::Value;
 
 pub(crate) const SEARCH_RECORD_KEYS: [(&str, &str); 6] = [
     (
@@ -25,9 +25,9 @@ pub(crate) const SEARCH_RECORD_KEYS: [(&str, &str); 6] = [
     ),
 ];
 
-pub(crate) fn search_blocks(doc: &Value) -> Vec<Block> {
+pub(crate) fn search_blocks(record: &DesignRecord) -> Vec<Block> {
     let mut b = vec![Block::Heading(2, "Search record".into())];
-    match doc.get("search_record").and_then(|v| v.as_object()) {
+    match &record.search_record {
         Some(rec) => {
             let mut rows: Vec<Vec<String>> = Vec::new();
             for (k, what) in SEARCH_RECORD_KEYS {

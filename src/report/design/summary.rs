@@ -10,7 +10,6 @@ use std::f64::consts::PI;
 /// The header: where the report comes from, the status, the gyro.
 pub(crate) fn header(x: &Ctx, source: &str) -> Vec<Block> {
     let design = x.design;
-    let doc = x.doc;
     let v = &x.v;
     let met = x.met;
     let g = &design.gyro;
@@ -21,7 +20,7 @@ pub(crate) fn header(x: &Ctx, source: &str) -> Vec<Block> {
          `dtg-synth report {source}`.",
         env!("CARGO_PKG_VERSION")
     );
-    if let Some(gb) = doc.get("generated_by").and_then(|x| x.as_str()) {
+    if let Some(gb) = &x.rec.generated_by {
         head += &format!(" The design file says: \"{gb}\".");
     }
     b.push(Block::Para(head));
@@ -39,7 +38,7 @@ pub(crate) fn header(x: &Ctx, source: &str) -> Vec<Block> {
     } else {
         format!("**Status: NOT MET** — failing: {}.", failed.join(", "))
     };
-    if let Some(s) = doc.get("status").and_then(|x| x.as_str()) {
+    if let Some(s) = &x.rec.status {
         status += &format!(" Status recorded by the synthesis: `{s}`.");
     }
     b.push(Block::Para(status));
