@@ -7,7 +7,7 @@
 //! The metrics are the report's JSON (`report::metrics_json`, a higher layer), kept as a
 //! value here.
 
-use crate::spec::{Objective, Requirements, Spec};
+use crate::spec::{Objective, Requirement, Requirements, Spec};
 use crate::synthesis::{bounds_hit, Synthesis};
 use crate::verify::checks::{shortfalls, Check};
 use serde::de::{DeserializeOwned, Deserializer};
@@ -141,13 +141,13 @@ impl RequirementsRecord {
             .map(|[a, b]| r.cross_error_at_hz >= a && r.cross_error_at_hz <= b)
             .unwrap_or(true);
         Self {
-            bandwidth_hz: n(r.bandwidth_hz),
-            gain_margin_db: n(r.gain_margin_db),
-            phase_margin_deg: n(r.phase_margin_deg),
-            cross_error_pct: n(r.cross_error_pct),
+            bandwidth_hz: n(r.limit(Requirement::BandwidthHz)),
+            gain_margin_db: n(r.limit(Requirement::GainMarginDb)),
+            phase_margin_deg: n(r.limit(Requirement::PhaseMarginDeg)),
+            cross_error_pct: n(r.limit(Requirement::CrossErrorPct)),
             cross_error_at_hz: n(Some(r.cross_error_at_hz).filter(|_| at_in_band)),
-            peak_db: n(r.peak_db),
-            overshoot_pct: n(r.overshoot_pct),
+            peak_db: n(r.limit(Requirement::PeakDb)),
+            overshoot_pct: n(r.limit(Requirement::OvershootPct)),
             cross_error_band_hz: r.cross_error_band_hz.map(|[a, b]| [Num(a), Num(b)]),
         }
     }
@@ -503,4 +503,53 @@ fn robust_record(spec: &Spec, r: &Synthesis) -> Option<RobustRecord> {
             freq_hz: Num(at[3]),
         }),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The keys of `requirements:` are the spec's requirement keys, every one.
+    #[test]
+    fn requirement_keys_are_the_specs() {
+        let mut r = Requirements::default();
+        for q in Requirement::STATED {
+            match q {
+                Requirement::BandwidthHz => r.bandwidth_hz = Some(1.0),
+                Requirement::GainMarginDb => r.gain_margin_db = Some(1.0),
+                Requirement::PhaseMarginDeg => r.phase_margin_deg = Some(1.0),
+                Requirement::CrossErrorPct => r.cross_error_pct = Some(1.0),
+                Requirement::PeakDb => r.peak_db = Some(1.0),
+                Requirement::OvershootPct => r.overshoot_pct = Some(1.0),
+                Requirement::Stable => {}
+            }
+        }
+        r.cross_error_band_hz = Some([0.5, 100.0]);
+        let v = serde_json::to_value(RequirementsRecord::new(&r)).unwrap();
+        let mut keys: Vec<&str> = v.as_object().unwrap().keys().map(|k| k.as_str()).collect();
+        let mut want = crate::spec::requirement_keys();
+        keys.sort();
+        want.sort();
+        assert_eq!(keys, want);
+        for q in Requirement::STATED {
+            assert_eq!(v[q.key()].as_f64(), r.limit(q));
+        }
+    }
+
+    #[test]
+    fn numbers_as_util_fmt_num() {
+        let v =
+            serde_json::to_value([Num(-0.0), Num(f64::NAN), Num(f64::INFINITY), Num(2.5)]).unwrap();
+        assert_eq!(v, serde_json::json!([0.0, null, null, 2.5]));
+        let back: Vec<Num> = serde_json::from_value(v).unwrap();
+        assert!(back[1].0.is_nan());
+    }
+
+    #[test]
+    fn a_hand_written_file_reads_without_the_synthesis_sections() {
+        let v = serde_json::json!({"name": "x", "gyro": "MG-4", "robust": 3, "search_record": []});
+        let r = DesignRecord::from_value(&v);
+        assert_eq!(r.name, "x");
+        assert!(r.robust.is_none() && r.search_record.is_none() && r.status.is_none());
+    }
 }
