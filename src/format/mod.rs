@@ -1,4 +1,5 @@
-//! File formats: YAML parsing (the only module that touches serde_yaml).
+//! File formats: YAML parsing (`yaml/`, the only module that touches serde_yaml) and the
+//! typed design record (`design`) that writes and reads `design.yaml`.
 
-pub mod yaml;
 pub mod design;
+pub mod yaml;

@@ -283,7 +283,7 @@ fn md_feasibility(
     let maps: Vec<(String, FeasMap)> = man
         .compensators
         .iter()
-        .map(|c| (c.clone(), feasibility(man, &rs, c)))
+        .map(|c| (c.clone(), feasibility(man, rs, c)))
         .collect();
     let expected = maps
         .first()
@@ -356,7 +356,7 @@ fn md_pareto(
            where there is a compensator). ≥: bandwidth above the analysed range.\n\n";
     let mut series = Vec::new();
     for c in &man.compensators {
-        let pts = met_points(&rs, c);
+        let pts = met_points(rs, c);
         let front = pareto(&pts);
         md += &format!(
             "Compensator: {c} ({} met designs, {} on the front)\n\n",
