@@ -25,58 +25,62 @@ fn poly_text(c: &[f64]) -> String {
     terms.join(" + ")
 }
 
+/// One table of crossings, (frequency, margin) each, the minimum (at `min_f`) marked.
+fn crossings_rows(
+    out: &mut String,
+    [title, freq_hdr, margin_hdr]: [&str; 3],
+    rows: &[(f64, f64)],
+    min_f: Option<f64>,
+) {
+    let _ = writeln!(out, "  {title}: {}", rows.len());
+    if rows.is_empty() {
+        return;
+    }
+    let _ = writeln!(out, "    {:>18}  {:>18}", freq_hdr, margin_hdr);
+    for &(f, margin) in rows {
+        let mark = if Some(f) == min_f { "  <- minimum" } else { "" };
+        let _ = writeln!(
+            out,
+            "    {:>18}  {:>18}{}",
+            sig(f, 5),
+            fixed(margin, 2),
+            mark
+        );
+    }
+}
+
 fn margins_text(out: &mut String, mg: &Margins, neg_freqs: bool) {
     let freq_hdr = if neg_freqs {
         "freq (Hz, signed)"
     } else {
         "freq (Hz)"
     };
-    let _ = writeln!(
+    let gains: Vec<(f64, f64)> = mg
+        .gain_crossings
+        .iter()
+        .map(|c| (c.freq_hz, c.phase_margin_deg))
+        .collect();
+    crossings_rows(
         out,
-        "  gain crossovers (|L| = 1): {}",
-        mg.gain_crossings.len()
+        ["gain crossovers (|L| = 1)", freq_hdr, "phase margin (deg)"],
+        &gains,
+        mg.phase_margin_hz,
     );
-    if !mg.gain_crossings.is_empty() {
-        let _ = writeln!(out, "    {:>18}  {:>18}", freq_hdr, "phase margin (deg)");
-        let min_f = mg.phase_margin_hz;
-        for c in &mg.gain_crossings {
-            let mark = if Some(c.freq_hz) == min_f {
-                "  <- minimum"
-            } else {
-                ""
-            };
-            let _ = writeln!(
-                out,
-                "    {:>18}  {:>18}{}",
-                sig(c.freq_hz, 5),
-                fixed(c.phase_margin_deg, 2),
-                mark
-            );
-        }
-    }
-    let _ = writeln!(
+    let phases: Vec<(f64, f64)> = mg
+        .phase_crossings
+        .iter()
+        .map(|c| (c.freq_hz, c.gain_margin_db))
+        .collect();
+    crossings_rows(
         out,
-        "  phase crossovers (arg L = 180 deg): {}",
-        mg.phase_crossings.len()
+        [
+            "phase crossovers (arg L = 180 deg)",
+            freq_hdr,
+            "gain margin (dB)",
+        ],
+        &phases,
+        mg.gain_margin_hz,
     );
-    if !mg.phase_crossings.is_empty() {
-        let _ = writeln!(out, "    {:>18}  {:>18}", freq_hdr, "gain margin (dB)");
-        let min_f = mg.gain_margin_hz;
-        for c in &mg.phase_crossings {
-            let mark = if Some(c.freq_hz) == min_f {
-                "  <- minimum"
-            } else {
-                ""
-            };
-            let _ = writeln!(
-                out,
-                "    {:>18}  {:>18}{}",
-                sig(c.freq_hz, 5),
-                fixed(c.gain_margin_db, 2),
-                mark
-            );
-        }
-    }
     let gm = match (mg.gain_margin_db, mg.gain_margin_hz) {
         (Some(v), Some(f)) => format!("{} dB at {} Hz", fixed(v, 2), sig(f, 5)),
         (Some(v), None) => format!("{} dB", fixed(v, 2)),
