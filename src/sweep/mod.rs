@@ -27,6 +27,7 @@
 //! status 130. A second signal exits at once (the lines written so far stay valid).
 
 mod figures;
+pub mod jobs;
 mod jsonl;
 mod maps;
 mod merge;
@@ -34,6 +35,7 @@ mod plan;
 mod record;
 mod run;
 mod sink;
+mod status;
 mod summary;
 
 pub use crate::spec::sweep::{SweepDef, SweepPoint, MAX_RANGE_STEPS, MAX_SWEEP_SPECS};
@@ -42,6 +44,7 @@ pub use plan::{default_out, fnv1a64, inputs_json, items, manifest, Item, Manifes
 pub use record::{result_record, run_item};
 pub use run::{run, ProgressEvent, RunOptions, RunReport, RunStart, Tally};
 pub use sink::{request_stop, stop_requested};
+pub use status::{shard_size, status, JobsStatus, ShardState, ShardStatus};
 pub use summary::slug;
 
 use crate::spec::InputError;

@@ -56,7 +56,9 @@ pub(crate) enum Command {
         results: PathBuf,
     },
     /// Design-space sweep: `sweep SWEEP.yaml [--out DIR] [--shard i/N] [--jobs N]`, or
-    /// `sweep merge DIR... --out DIR` to join shards. Exit 0 done, 130 interrupted, 1 error.
+    /// `sweep merge DIR... --out DIR` to join shards, `sweep slurm|k8s SWEEP --shards N
+    /// --out DIR` to write job scripts, `sweep status DIR...` to see what they did. Exit 0
+    /// done, 130 interrupted, 1 error.
     Sweep(SweepArgs),
     /// Regenerate report.md, report.html and the SVG figures of a design file, from the
     /// file alone (default: into the design's folder).
@@ -133,6 +135,63 @@ pub(crate) enum SweepCommand {
         #[arg(long)]
         partial: bool,
     },
+    /// Write Slurm job scripts of a sharded sweep into DIR: sweep.sbatch (a job array,
+    /// shard i -> DIR/shard-i-of-N), merge.sbatch (-> DIR/merged) and submit.sh (submits
+    /// both, the merge with --dependency=afterany; prints the job ids).
+    Slurm(Box<JobsArgs>),
+    /// Write Kubernetes manifests of a sharded sweep into DIR (untested): k8s-sweep.yaml
+    /// (an indexed Job), k8s-merge.yaml, and the sweep file copied to DIR/sweep.yaml.
+    K8s(Box<K8sArgs>),
+    /// Per shard of jobs directories (`sweep slurm`, `sweep k8s`): specs done, and the
+    /// tasks to resubmit. Exit 0 every shard done, 2 some not done, 1 error.
+    Status {
+        /// Jobs directories.
+        #[arg(value_name = "DIR", required = true)]
+        dirs: Vec<PathBuf>,
+    },
+}
+
+/// Options of `sweep k8s`.
+#[derive(clap::Args, Debug)]
+pub(crate) struct K8sArgs {
+    #[command(flatten)]
+    pub(crate) jobs: JobsArgs,
+    /// Container image with dtg-synth on its PATH.
+    #[arg(long, value_name = "IMAGE")]
+    pub(crate) image: String,
+    /// PersistentVolumeClaim mounted at DIR's path in every pod (DIR must be on it).
+    #[arg(long, value_name = "NAME")]
+    pub(crate) claim: String,
+}
+
+/// Options of `sweep slurm` and `sweep k8s`.
+#[derive(clap::Args, Debug)]
+pub(crate) struct JobsArgs {
+    /// Sweep file (YAML).
+    #[arg(value_name = "SWEEP")]
+    pub(crate) file: PathBuf,
+    /// Number of shards N (array tasks 1-N).
+    #[arg(long, value_name = "N")]
+    pub(crate) shards: usize,
+    /// Jobs directory: scripts, shards, merge and logs.
+    #[arg(long, value_name = "DIR")]
+    pub(crate) out: PathBuf,
+    /// CPUs per task (dtg-synth's worker threads).
+    #[arg(long, value_name = "C", default_value_t = 1)]
+    pub(crate) cpus_per_task: usize,
+    /// Slurm time limit per task (e.g. 01:00:00).
+    #[arg(long, value_name = "HH:MM:SS")]
+    pub(crate) time: Option<String>,
+    /// Slurm partition.
+    #[arg(long, value_name = "P")]
+    pub(crate) partition: Option<String>,
+    /// Memory per task (Slurm --mem, e.g. 500M; Kubernetes request, e.g. 500Mi).
+    #[arg(long, value_name = "M")]
+    pub(crate) mem: Option<String>,
+    /// The dtg-synth the jobs run (default: this one's absolute path; Kubernetes:
+    /// `dtg-synth` on the image's PATH). Must exist at that path on every node.
+    #[arg(long, value_name = "PATH")]
+    pub(crate) bin: Option<PathBuf>,
 }
 
 /// Inputs of the bench suspension calculator; the defaults are the paper's bench

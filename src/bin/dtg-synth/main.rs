@@ -49,6 +49,7 @@ mod index;
 mod paper;
 mod report;
 mod sweep;
+mod sweep_jobs;
 mod synthesize;
 mod verify;
 

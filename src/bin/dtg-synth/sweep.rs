@@ -21,6 +21,9 @@ use std::time::Instant;
 pub(crate) fn run_sweep(a: SweepArgs) -> ExitCode {
     ExitCode::from(match (a.command, a.file) {
         (Some(SweepCommand::Merge { dirs, out, partial }), _) => cli_merge(&dirs, &out, partial),
+        (Some(SweepCommand::Slurm(j)), _) => crate::sweep_jobs::cli_slurm(&j),
+        (Some(SweepCommand::K8s(k)), _) => crate::sweep_jobs::cli_k8s(&k.jobs, &k.image, &k.claim),
+        (Some(SweepCommand::Status { dirs }), _) => crate::sweep_jobs::cli_status(&dirs),
         (None, Some(f)) => cli_run(&f, a.out.as_deref(), a.shard.as_deref(), a.jobs),
         (None, None) => EXIT_INPUT,
     })

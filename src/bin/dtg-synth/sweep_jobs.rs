@@ -1,0 +1,196 @@
+//! `dtg-synth sweep slurm|k8s|status`: writing the batch-system job scripts of a sharded
+//! sweep (texts from `dtg_synth::sweep::jobs`), and the status of a jobs directory.
+
+use crate::args::JobsArgs;
+use crate::{EXIT_INPUT, EXIT_NOT_MET, EXIT_OK};
+use dtg_synth::sweep::jobs::{self, JobSpec, K8sOptions, SlurmOptions};
+use dtg_synth::sweep::{self, ShardState};
+use dtg_synth::util::io::write_atomic;
+use std::path::{Path, PathBuf};
+
+/// What every jobs directory needs: the sweep read (name, size), its absolute path, and the
+/// jobs directory created, absolute.
+struct Prepared {
+    name: String,
+    specs: usize,
+    file: PathBuf,
+    out: PathBuf,
+}
+
+fn prepare(a: &JobsArgs) -> Result<Prepared, String> {
+    let def = dtg_synth::format::yaml::read_sweep(&a.file).map_err(|e| e.to_string())?;
+    let file = std::fs::canonicalize(&a.file).map_err(|e| format!("{}: {e}", a.file.display()))?;
+    let out = std::path::absolute(&a.out).map_err(|e| format!("{}: {e}", a.out.display()))?;
+    Ok(Prepared {
+        name: def.name.clone(),
+        specs: def.points.len(),
+        file,
+        out,
+    })
+}
+
+/// Create the jobs directory (and its logs folder) and write the files atomically;
+/// `executable`: the names to mark executable.
+fn write_files(out: &Path, files: &[(&str, &str)], executable: &[&str]) -> Result<(), String> {
+    let logs = out.join(jobs::LOGS);
+    std::fs::create_dir_all(&logs)
+        .map_err(|e| format!("{}: cannot create: {e}", logs.display()))?;
+    for (name, text) in files {
+        let p = out.join(name);
+        write_atomic(&p, text.as_bytes())
+            .map_err(|e| format!("{}: cannot write: {e}", p.display()))?;
+        if executable.contains(name) {
+            use std::os::unix::fs::PermissionsExt;
+            std::fs::set_permissions(&p, std::fs::Permissions::from_mode(0o755))
+                .map_err(|e| format!("{}: cannot make executable: {e}", p.display()))?;
+        }
+        println!("wrote {}", p.display());
+    }
+    Ok(())
+}
+
+fn done(r: Result<(), String>) -> u8 {
+    match r {
+        Ok(()) => EXIT_OK,
+        Err(m) => {
+            eprintln!("error: {m}");
+            EXIT_INPUT
+        }
+    }
+}
+
+/// `dtg-synth sweep slurm SWEEP --shards N --out DIR ...`.
+pub(crate) fn cli_slurm(a: &JobsArgs) -> u8 {
+    done((|| {
+        let p = prepare(a)?;
+        let bin = match &a.bin {
+            // A bare name is looked up on PATH by the job's shell (documented).
+            Some(b) if b.components().count() == 1 => b.clone(),
+            Some(b) => std::path::absolute(b).map_err(|e| format!("{}: {e}", b.display()))?,
+            None => std::env::current_exe()
+                .and_then(std::fs::canonicalize)
+                .map_err(|e| format!("cannot find the path of this dtg-synth: {e}"))?,
+        };
+        let spec = JobSpec {
+            sweep_name: &p.name,
+            specs: p.specs,
+            sweep_file: &p.file,
+            bin: &bin,
+            out: &p.out,
+            shards: a.shards,
+            cpus_per_task: a.cpus_per_task,
+        };
+        let o = SlurmOptions {
+            time: a.time.as_deref(),
+            partition: a.partition.as_deref(),
+            mem: a.mem.as_deref(),
+        };
+        let s = jobs::slurm_scripts(&spec, &o)?;
+        write_files(
+            &p.out,
+            &[
+                (jobs::SWEEP_SBATCH, &s.sweep_sbatch),
+                (jobs::MERGE_SBATCH, &s.merge_sbatch),
+                (jobs::SUBMIT_SH, &s.submit_sh),
+            ],
+            &[jobs::SUBMIT_SH],
+        )?;
+        println!(
+            "sweep {}: {} specs in {} shards; submit with {}",
+            p.name,
+            p.specs,
+            a.shards,
+            p.out.join(jobs::SUBMIT_SH).display()
+        );
+        Ok(())
+    })())
+}
+
+/// `dtg-synth sweep k8s SWEEP --shards N --out DIR --image IMAGE --claim PVC ...`.
+pub(crate) fn cli_k8s(a: &JobsArgs, image: &str, claim: &str) -> u8 {
+    done((|| {
+        let p = prepare(a)?;
+        if a.time.is_some() || a.partition.is_some() {
+            return Err("--time and --partition are Slurm options (not for sweep k8s)".into());
+        }
+        let bin = a.bin.clone().unwrap_or_else(|| PathBuf::from("dtg-synth"));
+        let copy = p.out.join(jobs::K8S_SWEEP_COPY);
+        let spec = JobSpec {
+            sweep_name: &p.name,
+            specs: p.specs,
+            sweep_file: &copy,
+            bin: &bin,
+            out: &p.out,
+            shards: a.shards,
+            cpus_per_task: a.cpus_per_task,
+        };
+        let o = K8sOptions {
+            image,
+            claim,
+            memory: a.mem.as_deref(),
+        };
+        let m = jobs::k8s_manifests(&spec, &o)?;
+        let text = std::fs::read_to_string(&p.file)
+            .map_err(|e| format!("{}: cannot read: {e}", p.file.display()))?;
+        write_files(
+            &p.out,
+            &[
+                (jobs::K8S_SWEEP_COPY, &text),
+                (jobs::K8S_SWEEP, &m.sweep_job),
+                (jobs::K8S_MERGE, &m.merge_job),
+            ],
+            &[],
+        )?;
+        Ok(())
+    })())
+}
+
+/// `dtg-synth sweep status DIR...`: exit 0 every shard done, 2 some not, 1 error.
+pub(crate) fn cli_status(dirs: &[PathBuf]) -> u8 {
+    let mut code = EXIT_OK;
+    for d in dirs {
+        let st = match sweep::status(d) {
+            Ok(s) => s,
+            Err(e) => {
+                eprintln!("error: {e}");
+                code = EXIT_INPUT;
+                continue;
+            }
+        };
+        let n = st.shards.len();
+        println!(
+            "{}: sweep {}, {} specs in {n} shards: {} done",
+            d.display(),
+            st.sweep.as_deref().unwrap_or("(not started)"),
+            st.specs.map_or("?".into(), |s| s.to_string()),
+            st.done()
+        );
+        for s in &st.shards {
+            let what = match &s.state {
+                ShardState::Done { total } => format!("done ({total}/{total} specs)"),
+                ShardState::Partial { done, total } => {
+                    format!("{done}/{total} specs: unfinished (running, or stopped)")
+                }
+                ShardState::NotStarted => match st.specs {
+                    Some(specs) => format!(
+                        "0/{} specs: not started (pending, or never ran)",
+                        sweep::shard_size(s.shard, specs)
+                    ),
+                    None => "not started (pending, or never ran)".into(),
+                },
+                ShardState::Broken(m) => format!("broken: {m}"),
+            };
+            println!("  shard {} (task {}): {what}", s.shard.label(), s.shard.i);
+        }
+        let again = st.resubmit();
+        if again.is_empty() {
+            println!("all shards done");
+        } else {
+            if code == EXIT_OK {
+                code = EXIT_NOT_MET;
+            }
+            println!("resubmit: {}", jobs::task_list(&again));
+        }
+    }
+    code
+}

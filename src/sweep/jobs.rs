@@ -1,0 +1,418 @@
+//! Batch-system job scripts of a sharded sweep (issue 13): `dtg-synth sweep slurm` (a Slurm
+//! job array, its merge, and a submit script) and `dtg-synth sweep k8s` (a Kubernetes
+//! indexed Job and its merge Job). Pure functions returning the texts; the binary writes
+//! them. Shard `i` of `N` writes `DIR/shard-i-of-N`; the merge writes `DIR/merged`.
+//!
+//! The number of shards is written once: the line `SHARDS=N` of `sweep.sbatch`. The
+//! submit and merge scripts and `dtg-synth sweep status` read it from there
+//! ([`shards_in_script`]); `--array` is given by `submit.sh` on the command line.
+//! Every program is started with `exec`, so that dtg-synth is the task's process and the
+//! SIGTERM of `scancel` or of the time limit reaches it (it then finishes the specs in
+//! flight, writes the summaries and exits 130; the shard resumes when run again).
+
+use super::plan::fnv1a64;
+use std::path::Path;
+
+/// File names in the jobs directory.
+pub const SWEEP_SBATCH: &str = "sweep.sbatch";
+pub const MERGE_SBATCH: &str = "merge.sbatch";
+pub const SUBMIT_SH: &str = "submit.sh";
+pub const K8S_SWEEP: &str = "k8s-sweep.yaml";
+pub const K8S_MERGE: &str = "k8s-merge.yaml";
+/// The copy of the sweep file a Kubernetes job reads (on the shared volume).
+pub const K8S_SWEEP_COPY: &str = "sweep.yaml";
+/// Where the merge writes, inside the jobs directory.
+pub const MERGED: &str = "merged";
+/// Slurm's output files (one per task and submission, one per merge).
+pub const LOGS: &str = "logs";
+
+/// `shard-i-of-N`.
+pub fn shard_dir_name(i: usize, n: usize) -> String {
+    format!("shard-{i}-of-{n}")
+}
+
+/// What a set of job scripts runs. Every path absolute.
+#[derive(Debug, Clone)]
+pub struct JobSpec<'a> {
+    pub sweep_name: &'a str,
+    /// Specs of the whole sweep.
+    pub specs: usize,
+    pub sweep_file: &'a Path,
+    /// The dtg-synth binary (Slurm: an absolute path valid on every node; Kubernetes: the
+    /// program name or path inside the image).
+    pub bin: &'a Path,
+    /// The jobs directory (shards and merge under it).
+    pub out: &'a Path,
+    pub shards: usize,
+    pub cpus_per_task: usize,
+}
+
+/// Slurm options of `sweep slurm`.
+#[derive(Debug, Clone, Default)]
+pub struct SlurmOptions<'a> {
+    /// `--time` (e.g. `01:00:00`).
+    pub time: Option<&'a str>,
+    pub partition: Option<&'a str>,
+    /// `--mem` per task (e.g. `500M`).
+    pub mem: Option<&'a str>,
+}
+
+/// The three files of `sweep slurm`.
+#[derive(Debug, Clone)]
+pub struct SlurmScripts {
+    pub sweep_sbatch: String,
+    pub merge_sbatch: String,
+    pub submit_sh: String,
+}
+
+/// The job name of a sweep's array (the merge's is this + `-merge`): the sweep name and a
+/// hash of the jobs directory, so that two directories of one sweep do not meet.
+pub fn job_name(sweep_name: &str, out: &Path) -> String {
+    let h = fnv1a64(out.to_string_lossy().as_bytes());
+    format!("dtg-{sweep_name}-{:08x}", (h >> 32) as u32)
+}
+
+/// The shard count of a jobs directory's script: the `SHARDS=N` line (`sweep.sbatch`) or
+/// the `completions: N` line (`k8s-sweep.yaml`).
+pub fn shards_in_script(text: &str) -> Option<usize> {
+    text.lines().find_map(|l| {
+        let l = l.trim();
+        l.strip_prefix("SHARDS=")
+            .or_else(|| l.strip_prefix("completions: "))
+            .and_then(|n| n.trim().parse().ok())
+            .filter(|&n| n > 0)
+    })
+}
+
+/// `1-3,5,7-8` from sorted task ids.
+pub fn task_list(ids: &[usize]) -> String {
+    let mut parts: Vec<String> = Vec::new();
+    let mut i = 0;
+    while i < ids.len() {
+        let mut j = i;
+        while j + 1 < ids.len() && ids[j + 1] == ids[j] + 1 {
+            j += 1;
+        }
+        parts.push(if j > i {
+            format!("{}-{}", ids[i], ids[j])
+        } else {
+            ids[i].to_string()
+        });
+        i = j + 1;
+    }
+    parts.join(",")
+}
+
+/// A path as one word of a shell command (single-quoted unless plain).
+fn sh_word(p: &Path) -> String {
+    let s = p.to_string_lossy();
+    if !s.is_empty()
+        && s.chars()
+            .all(|c| c.is_ascii_alphanumeric() || "/._-+:=@,".contains(c))
+    {
+        s.into_owned()
+    } else {
+        format!("'{}'", s.replace('\'', r"'\''"))
+    }
+}
+
+/// Values that go into `#SBATCH` lines or YAML unquoted: checked here.
+fn check_value(what: &str, v: &str, ok: impl Fn(char) -> bool) -> Result<(), String> {
+    if v.is_empty() || !v.chars().all(ok) {
+        return Err(format!("{what} {v:?}: unexpected characters"));
+    }
+    Ok(())
+}
+
+fn check_spec(j: &JobSpec) -> Result<(), String> {
+    if j.shards == 0 {
+        return Err("--shards must be at least 1".into());
+    }
+    if j.shards > j.specs {
+        return Err(format!(
+            "--shards {}: the sweep `{}` has only {} specs",
+            j.shards, j.sweep_name, j.specs
+        ));
+    }
+    if j.cpus_per_task == 0 {
+        return Err("--cpus-per-task must be at least 1".into());
+    }
+    let dir = j.out.to_string_lossy();
+    if dir
+        .chars()
+        .any(|c| c.is_whitespace() || c.is_control() || "'\"\\$%`".contains(c))
+    {
+        return Err(format!(
+            "{dir}: the jobs directory's path goes into #SBATCH and YAML lines: it may not \
+             hold spaces, quotes, `$`, `%`, backquotes or backslashes"
+        ));
+    }
+    Ok(())
+}
+
+/// The `#SBATCH` lines common to the array and the merge.
+fn sbatch_head(name: &str, cpus: usize, o: &SlurmOptions, output: &str) -> Result<String, String> {
+    let mut s = format!("#!/bin/bash\n#SBATCH --job-name={name}\n#SBATCH --cpus-per-task={cpus}\n");
+    if let Some(t) = o.time {
+        check_value("--time", t, |c| c.is_ascii_digit() || c == ':' || c == '-')?;
+        s += &format!("#SBATCH --time={t}\n");
+    }
+    if let Some(p) = o.partition {
+        check_value("--partition", p, |c| {
+            c.is_ascii_alphanumeric() || "_.,-".contains(c)
+        })?;
+        s += &format!("#SBATCH --partition={p}\n");
+    }
+    if let Some(m) = o.mem {
+        check_value("--mem", m, |c| c.is_ascii_alphanumeric())?;
+        s += &format!("#SBATCH --mem={m}\n");
+    }
+    s += &format!("#SBATCH --output={output}\n");
+    Ok(s)
+}
+
+/// `SHARDS=$(...)`: the shard count read from sweep.sbatch (its one place).
+const READ_SHARDS: &str =
+    "SHARDS=$(sed -n 's/^SHARDS=\\([0-9][0-9]*\\)$/\\1/p' \"$DIR/sweep.sbatch\")\n\
+[ -n \"$SHARDS\" ] || { echo \"no SHARDS=N line in $DIR/sweep.sbatch\" >&2; exit 1; }\n";
+
+/// `sweep.sbatch`, `merge.sbatch` and `submit.sh` of a sweep.
+pub fn slurm_scripts(j: &JobSpec, o: &SlurmOptions) -> Result<SlurmScripts, String> {
+    check_spec(j)?;
+    let name = job_name(j.sweep_name, j.out);
+    let dir = j.out.to_string_lossy();
+    let (bin, sweep, n) = (sh_word(j.bin), sh_word(j.sweep_file), j.shards);
+    let mut sweep_sbatch = sbatch_head(
+        &name,
+        j.cpus_per_task,
+        o,
+        &format!("{dir}/{LOGS}/shard-%a.%A.out"),
+    )?;
+    sweep_sbatch += &format!(
+        "#
+# Sweep `{sn}` ({specs} specs) in shards, one per task of a Slurm job array: task i runs
+# shard i/$SHARDS into $DIR/shard-i-of-$SHARDS. Written by `dtg-synth sweep slurm`.
+# Submit with $DIR/submit.sh (it adds --array=1-$SHARDS and the merge job); resubmit tasks
+# with $DIR/submit.sh 2,5 (what `dtg-synth sweep status $DIR` says). A task resumes: the
+# specs done are skipped. dtg-synth is exec'd, so it is the task's process and gets the
+# SIGTERM of scancel or of the time limit: it finishes the specs in flight and exits 130.
+# Needs a filesystem shared by all nodes (binary, sweep file, $DIR).
+set -euo pipefail
+SHARDS={n}
+DTG={bin}
+SWEEP={sweep}
+DIR={dir}
+task=${{SLURM_ARRAY_TASK_ID:-}}
+case $task in
+  '' | *[!0-9]*)
+    echo \"sweep.sbatch: not a job array task: submit with $DIR/submit.sh\" >&2
+    exit 1 ;;
+esac
+if [ \"$task\" -lt 1 ] || [ \"$task\" -gt \"$SHARDS\" ]; then
+  echo \"sweep.sbatch: task $task is not a shard (1-$SHARDS)\" >&2
+  exit 1
+fi
+exec \"$DTG\" sweep \"$SWEEP\" --shard \"$task/$SHARDS\" --out \"$DIR/shard-$task-of-$SHARDS\" \\
+  --jobs \"${{SLURM_CPUS_PER_TASK:-1}}\"
+",
+        sn = j.sweep_name,
+        specs = j.specs,
+    );
+    let mut merge_sbatch = sbatch_head(
+        &format!("{name}-merge"),
+        1,
+        o,
+        &format!("{dir}/{LOGS}/merge.%j.out"),
+    )?;
+    merge_sbatch += &format!(
+        "#
+# Merge of the shards of sweep `{sn}` into $DIR/{MERGED}. Written by `dtg-synth sweep slurm`;
+# $DIR/submit.sh submits it with --dependency=afterany on the array: it runs once every
+# task has ended in whatever state (so a cancelled or failed task cannot leave it pending
+# forever), and first checks that every shard is done. If one is not, it fails and its
+# output says which tasks to resubmit ($DIR/submit.sh TASKS, which submits a new merge).
+set -euo pipefail
+DTG={bin}
+DIR={dir}
+{READ_SHARDS}if ! \"$DTG\" sweep status \"$DIR\"; then
+  echo \"merge.sbatch: not every shard is done: resubmit the tasks above with $DIR/submit.sh TASKS\" >&2
+  exit 1
+fi
+dirs=()
+for ((i = 1; i <= SHARDS; i++)); do dirs+=(\"$DIR/shard-$i-of-$SHARDS\"); done
+exec \"$DTG\" sweep merge \"${{dirs[@]}}\" --out \"$DIR/{MERGED}\"
+",
+        sn = j.sweep_name,
+    );
+    let submit_sh = format!(
+        "#!/bin/bash
+# Submit sweep `{sn}` to Slurm: the job array of $DIR/sweep.sbatch (every task, or the
+# tasks given, e.g. `submit.sh 2,5` as `dtg-synth sweep status $DIR` prints them) and
+# $DIR/merge.sbatch with --dependency=afterany on it; prints both job ids. Written by
+# `dtg-synth sweep slurm`. Run it from any directory where sbatch works (paths are absolute).
+set -euo pipefail
+DIR={dir}
+NAME={name}
+{READ_SHARDS}tasks=${{1:-1-$SHARDS}}
+mkdir -p \"$DIR/{LOGS}\"
+# A merge of an earlier submission that is still waiting would run before the tasks
+# submitted now: cancel it, the merge submitted below replaces it.
+scancel --name=\"$NAME-merge\" --state=PENDING || true
+array=$(sbatch --parsable --array=\"$tasks\" \"$DIR/sweep.sbatch\")
+array=${{array%%;*}}
+# The merge waits for this array and for any earlier array of this sweep still queued.
+deps=$({{ echo \"$array\"; squeue -h --name=\"$NAME\" -o %F || true; }} | sort -un | paste -sd: -)
+merge=$(sbatch --parsable --dependency=\"afterany:$deps\" \"$DIR/merge.sbatch\")
+merge=${{merge%%;*}}
+echo \"array job $array: tasks $tasks of 1-$SHARDS -> $DIR/shard-<task>-of-$SHARDS (logs in $DIR/{LOGS})\"
+echo \"merge job $merge: after job(s) $deps end -> $DIR/{MERGED}\"
+",
+        sn = j.sweep_name,
+    );
+    Ok(SlurmScripts {
+        sweep_sbatch,
+        merge_sbatch,
+        submit_sh,
+    })
+}
+
+/// Kubernetes options of `sweep k8s`.
+#[derive(Debug, Clone)]
+pub struct K8sOptions<'a> {
+    pub image: &'a str,
+    /// PersistentVolumeClaim holding the jobs directory, mounted at its path in the pods.
+    pub claim: &'a str,
+    /// Memory request per pod (e.g. `500Mi`).
+    pub memory: Option<&'a str>,
+}
+
+/// The two manifests of `sweep k8s`.
+#[derive(Debug, Clone)]
+pub struct K8sManifests {
+    pub sweep_job: String,
+    pub merge_job: String,
+}
+
+/// A Kubernetes name: lower-case letters, digits and `-`, at most 63 characters.
+fn k8s_name(s: &str) -> String {
+    let mut n: String = s
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() {
+                c.to_ascii_lowercase()
+            } else {
+                '-'
+            }
+        })
+        .collect();
+    n.truncate(63);
+    n.trim_matches('-').to_string()
+}
+
+/// The indexed Job of the shards and the Job of the merge. The pods read the sweep file
+/// at `DIR/sweep.yaml` (the binary copies it there) and write under DIR, a volume
+/// (`claim`) mounted at DIR's path. Untested on a real cluster.
+pub fn k8s_manifests(j: &JobSpec, o: &K8sOptions) -> Result<K8sManifests, String> {
+    check_spec(j)?;
+    check_value("--image", o.image, |c| {
+        c.is_ascii_alphanumeric() || "/._-:@".contains(c)
+    })?;
+    check_value("--claim", o.claim, |c| {
+        c.is_ascii_alphanumeric() || "._-".contains(c)
+    })?;
+    let mem = match o.memory {
+        Some(m) => {
+            check_value("--memory", m, |c| c.is_ascii_alphanumeric())?;
+            format!(", memory: \"{m}\"")
+        }
+        None => String::new(),
+    };
+    let name = k8s_name(&job_name(j.sweep_name, j.out));
+    let dir = j.out.to_string_lossy();
+    let bin = j.bin.to_string_lossy();
+    let (n, cpus) = (j.shards, j.cpus_per_task);
+    let pod = |container: &str, cpus: usize, script: &str| {
+        format!(
+            "  template:
+    spec:
+      restartPolicy: Never
+      terminationGracePeriodSeconds: 60
+      containers:
+        - name: {container}
+          image: \"{img}\"
+          resources: {{requests: {{cpu: \"{cpus}\"{mem}}}}}
+          env: [{{name: DIR, value: \"{dir}\"}}, {{name: DTG, value: \"{bin}\"}}]
+          command: [\"/bin/sh\", \"-c\"]
+          args:
+            - >-
+{script}
+          volumeMounts: [{{name: sweep, mountPath: \"{dir}\"}}]
+      volumes:
+        - name: sweep
+          persistentVolumeClaim: {{claimName: \"{claim}\"}}
+",
+            img = o.image,
+            claim = o.claim,
+        )
+    };
+    let head = |what: &str| {
+        format!(
+            "# {what} of sweep `{sn}` ({specs} specs), written by `dtg-synth sweep k8s`.
+# UNTESTED: no Kubernetes cluster in this project's CI (the Slurm scripts are tested).
+# The volume of claim `{claim}` is mounted at {dir} in every pod: it holds the sweep file
+# ({dir}/{K8S_SWEEP_COPY}), the shards ({dir}/shard-i-of-N) and the merge ({dir}/{MERGED}).
+",
+            sn = j.sweep_name,
+            specs = j.specs,
+            claim = o.claim,
+        )
+    };
+    let sweep_job = format!(
+        "{h}# kubectl apply -f {K8S_SWEEP}; kubectl wait --for=condition=complete --timeout=-1s \\
+#   job/{name}; then kubectl apply -f {K8S_MERGE}. backoffLimitPerIndex needs Kubernetes
+# 1.29+. A shard is resumable: delete the Job and apply it again to rerun failed indexes
+# (the shards done finish at once). JOB_COMPLETION_INDEX is 0-based, shards 1-based.
+apiVersion: batch/v1
+kind: Job
+metadata: {{name: {name}}}
+spec:
+  completions: {n}
+  parallelism: {n}
+  completionMode: Indexed
+  backoffLimitPerIndex: 3
+{pod}",
+        h = head("Indexed Job of the shards"),
+        pod = pod(
+            "sweep",
+            cpus,
+            &format!(
+                "              i=$((JOB_COMPLETION_INDEX + 1));
+              exec \"$DTG\" sweep \"$DIR/{K8S_SWEEP_COPY}\" --shard \"$i/{n}\"
+              --out \"$DIR/shard-$i-of-{n}\" --jobs {cpus}"
+            )
+        ),
+    );
+    let merge_job = format!(
+        "{h}# Apply once the shards' Job is complete (`dtg-synth sweep status` checks first).
+apiVersion: batch/v1
+kind: Job
+metadata: {{name: {name}-merge}}
+spec:
+  backoffLimit: 0
+{pod}",
+        h = head("Merge Job"),
+        pod = pod(
+            "merge",
+            1,
+            &format!(
+                "              \"$DTG\" sweep status \"$DIR\" &&
+              exec \"$DTG\" sweep merge $(seq -f \"$DIR/shard-%g-of-{n}\" 1 {n})
+              --out \"$DIR/{MERGED}\""
+            )
+        ),
+    );
+    Ok(K8sManifests {
+        sweep_job,
+        merge_job,
+    })
+}
