@@ -36,9 +36,13 @@ mod run;
 mod sink;
 mod summary;
 
-pub use crate::spec::sweep::{SweepDef, SweepPoint, MAX_RANGE_STEPS, MAX_SWEEP_SPECS};
+pub use crate::spec::sweep::{
+    PointSource, SweepDef, SweepPlan, SweepPoint, MAX_RANGE_STEPS, MAX_SWEEP_SPECS,
+};
 pub use merge::{merge, MergeReport};
-pub use plan::{default_out, fnv1a64, inputs_json, items, manifest, Item, Manifest, Shard};
+pub use plan::{
+    default_out, fnv1a64, inputs_json, items, manifest, plan_items, Item, Manifest, Shard,
+};
 pub use record::{result_record, run_item};
 pub use run::{run, ProgressEvent, RunOptions, RunReport, RunStart, Tally};
 pub use sink::{request_stop, stop_requested};

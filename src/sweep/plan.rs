@@ -2,8 +2,8 @@
 //! (`sweep.json`) that identifies its outputs, shards, and the default output directory.
 
 use super::FORMAT;
-use crate::spec::sweep::{SweepDef, SweepPoint};
-use crate::spec::Spec;
+use crate::spec::sweep::{SweepDef, SweepPlan, SweepPoint};
+use crate::spec::{InputError, Spec};
 use serde::{Deserialize, Serialize};
 use serde_json::{json, Value};
 use std::path::{Path, PathBuf};
@@ -90,9 +90,50 @@ pub struct Item<'a> {
     pub index: usize,
     pub id: String,
     pub inputs: Value,
-    pub point: &'a SweepPoint,
+    pub point: SweepPoint,
     pub gyro_label: &'a str,
     pub compensator_label: &'a str,
+}
+
+/// The text [`inputs_json`] serializes to, written directly (same fields, same order):
+/// what an id hashes.
+fn inputs_text(spec: &Spec) -> String {
+    #[derive(Serialize)]
+    struct Inputs<'a> {
+        gyro: &'a crate::model::Gyro,
+        requirements: &'a crate::spec::Requirements,
+        search: &'a crate::spec::SearchBounds,
+        objective: &'a str,
+        compensator: &'a Option<crate::spec::CompensatorSpec>,
+        tolerances: &'a Option<crate::spec::Tolerances>,
+    }
+    serde_json::to_string(&Inputs {
+        gyro: &spec.gyro,
+        requirements: &spec.requirements,
+        search: &spec.search,
+        objective: spec.objective.name(),
+        compensator: &spec.compensator,
+        tolerances: &spec.tolerances,
+    })
+    .unwrap_or_default()
+}
+
+/// The id of spec number `index`.
+fn id_of(index: usize, spec: &Spec) -> String {
+    let h = fnv1a64(inputs_text(spec).as_bytes());
+    format!("{index:06}-{:08x}", (h >> 32) as u32)
+}
+
+/// Spec number `index` with its id (labels from the sweep's lists).
+fn item<'a>(gyros: &'a [String], comps: &'a [String], index: usize, point: SweepPoint) -> Item<'a> {
+    Item {
+        index,
+        id: id_of(index, &point.spec),
+        inputs: inputs_json(&point.spec),
+        gyro_label: gyros.get(point.gyro).map_or("", |s| s.as_str()),
+        compensator_label: comps.get(point.compensator).map_or("", |s| s.as_str()),
+        point,
+    }
 }
 
 /// Every spec with its id, in order.
@@ -100,32 +141,20 @@ pub fn items(def: &SweepDef) -> Vec<Item<'_>> {
     def.points
         .iter()
         .enumerate()
-        .map(|(index, point)| {
-            let inputs = inputs_json(&point.spec);
-            let text = serde_json::to_string(&inputs).unwrap_or_default();
-            let h = fnv1a64(text.as_bytes());
-            Item {
-                index,
-                id: format!("{index:06}-{:08x}", (h >> 32) as u32),
-                inputs,
-                point,
-                gyro_label: def.gyros.get(point.gyro).map_or("", |s| s.as_str()),
-                compensator_label: def
-                    .compensators
-                    .get(point.compensator)
-                    .map_or("", |s| s.as_str()),
-            }
-        })
+        .map(|(index, point)| item(&def.gyros, &def.compensators, index, point.clone()))
         .collect()
 }
 
 /// The manifest of a sweep (or of one shard of it).
 pub fn manifest(def: &SweepDef, items: &[Item], shard: Option<Shard>) -> Manifest {
-    let ids: Vec<&str> = items.iter().map(|i| i.id.as_str()).collect();
+    let mut hash = IdHash::default();
+    for it in items {
+        hash.add(&it.id);
+    }
     Manifest {
         format: FORMAT,
         sweep: def.name.clone(),
-        sweep_hash: format!("{:016x}", fnv1a64(ids.join("\n").as_bytes())),
+        sweep_hash: hash.hex(),
         specs: items.len(),
         shard: shard.map(|s| s.label()),
         gyros: def.gyros.clone(),
@@ -136,11 +165,125 @@ pub fn manifest(def: &SweepDef, items: &[Item], shard: Option<Shard>) -> Manifes
     }
 }
 
-/// Default output directory: `results/sweeps/<name>` (a shard: `.../shard-<i>-of-<N>`).
-pub fn default_out(def: &SweepDef, shard: Option<Shard>) -> PathBuf {
-    let base = Path::new("results").join("sweeps").join(&def.name);
+/// The manifest of a planned sweep (or of one shard of it), and the specs of the shard
+/// (all without one) with their ids. Every spec of the sweep is built once, validated and
+/// its id hashed into the manifest, but only the shard's are kept: the memory is that of
+/// the shard, whatever the size of the sweep.
+pub fn plan_items(
+    plan: &SweepPlan,
+    shard: Option<Shard>,
+) -> Result<(Manifest, Vec<Item<'_>>), InputError> {
+    let mut hash = IdHash::default();
+    let mut mine = Vec::new();
+    plan.each(0, 1, |index, point| {
+        if shard.is_none_or(|s| s.contains(index)) {
+            let it = item(&plan.gyros, &plan.compensators, index, point);
+            hash.add(&it.id);
+            mine.push(it);
+        } else {
+            hash.add(&id_of(index, &point.spec));
+        }
+    })?;
+    let man = Manifest {
+        format: FORMAT,
+        sweep: plan.name.clone(),
+        sweep_hash: hash.hex(),
+        specs: plan.specs,
+        shard: shard.map(|s| s.label()),
+        gyros: plan.gyros.clone(),
+        compensators: plan.compensators.clone(),
+        map: plan.map.clone(),
+        map_values: plan.map_values.clone(),
+        axes: plan.axes.clone(),
+    };
+    Ok((man, mine))
+}
+
+/// [`fnv1a64`] of the ids joined by newlines, fed one id at a time.
+struct IdHash {
+    h: u64,
+    first: bool,
+}
+
+impl Default for IdHash {
+    fn default() -> Self {
+        IdHash {
+            h: fnv1a64(b""),
+            first: true,
+        }
+    }
+}
+
+impl IdHash {
+    fn feed(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.h ^= b as u64;
+            self.h = self.h.wrapping_mul(0x0000_0100_0000_01b3);
+        }
+    }
+    fn add(&mut self, id: &str) {
+        if !self.first {
+            self.feed(b"\n");
+        }
+        self.first = false;
+        self.feed(id.as_bytes());
+    }
+    fn hex(&self) -> String {
+        format!("{:016x}", self.h)
+    }
+}
+
+/// Default output directory of sweep `name`: `results/sweeps/<name>` (a shard:
+/// `.../shard-<i>-of-<N>`).
+pub fn default_out(name: &str, shard: Option<Shard>) -> PathBuf {
+    let base = Path::new("results").join("sweeps").join(name);
     match shard {
         Some(s) => base.join(format!("shard-{}-of-{}", s.i, s.n)),
         None => base,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::spec::{CompensatorSpec, Objective, Requirements, SearchBounds, Tolerances};
+
+    /// The id hashes the text of `inputs` (written without building it).
+    #[test]
+    fn inputs_text_is_the_text_of_inputs_json() {
+        let gyro = crate::model::catalog::all()[0].gyro.clone();
+        let mut requirements = Requirements::default();
+        requirements.bandwidth_hz = Some(40.0);
+        requirements.cross_error_band_hz = Some([0.1, 20.0]);
+        let search = SearchBounds::default_for(&gyro);
+        for (compensator, tolerances) in [
+            (None, None),
+            (
+                Some(CompensatorSpec {
+                    order: 2,
+                    band_hz: [0.1, 20.0],
+                    max_gain_db: 20.0,
+                    main_tolerance_pct: 1.0,
+                    sample_rate_hz: Some(1000.0),
+                }),
+                Some(Tolerances {
+                    a_pct: 5.0,
+                    h_pct: 0.0,
+                    k_pct: 2.5,
+                }),
+            ),
+        ] {
+            let spec = Spec {
+                name: "s".into(),
+                gyro: gyro.clone(),
+                requirements: requirements.clone(),
+                search,
+                objective: Objective::MinCrossError,
+                compensator,
+                tolerances,
+            };
+            let via_value = serde_json::to_string(&inputs_json(&spec)).unwrap();
+            assert_eq!(inputs_text(&spec), via_value);
+        }
     }
 }

@@ -5,12 +5,12 @@
 use super::jsonl::{
     dedup_sorted, dedup_sorted_lenient, open_append, read_jsonl, truncate, write_json, write_lines,
 };
-use super::plan::{items, manifest, Item, Manifest, Shard};
+use super::plan::{plan_items, Item, Manifest, Shard};
 use super::record::run_item;
 use super::sink::{clear_stop, stop_requested, Counts, Sink};
 use super::summary::write_summaries;
 use super::{io_err, SweepError};
-use crate::spec::sweep::SweepDef;
+use crate::spec::sweep::SweepPlan;
 use rayon::prelude::*;
 use serde_json::json;
 use std::collections::{HashMap, HashSet};
@@ -119,13 +119,10 @@ impl RunReport {
 }
 
 /// Run (or resume) a sweep into `opts.out`.
-pub fn run(def: &SweepDef, opts: &RunOptions) -> Result<RunReport, SweepError> {
-    let all = items(def);
-    let man = manifest(def, &all, opts.shard);
-    let mine: Vec<&Item> = all
-        .iter()
-        .filter(|it| opts.shard.is_none_or(|s| s.contains(it.index)))
-        .collect();
+pub fn run(def: &SweepPlan, opts: &RunOptions) -> Result<RunReport, SweepError> {
+    // Only the shard's specs are kept (every spec is validated and its id hashed).
+    let (man, own) = plan_items(def, opts.shard).map_err(SweepError::Input)?;
+    let mine: Vec<&Item> = own.iter().collect();
     let out = opts.out;
     let lock = lock_dir(out)?;
     check_manifest(out, &man)?;
@@ -164,7 +161,7 @@ pub fn run(def: &SweepDef, opts: &RunOptions) -> Result<RunReport, SweepError> {
         sweep: &def.name,
         specs: mine.len(),
         shard: man.shard.as_deref(),
-        all_specs: all.len(),
+        all_specs: man.specs,
         resumed,
         pending: pending.len(),
         threads,

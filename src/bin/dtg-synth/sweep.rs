@@ -165,7 +165,7 @@ fn cli_run(file: &Path, out: Option<&Path>, shard: Option<&str>, jobs: Option<us
         eprintln!("error: --jobs must be at least 1");
         return 1;
     }
-    let def = match dtg_synth::format::yaml::read_sweep(file) {
+    let def = match dtg_synth::format::yaml::read_sweep_plan(file) {
         Ok(d) => d,
         Err(e) => {
             eprintln!("error: {e}");
@@ -174,7 +174,7 @@ fn cli_run(file: &Path, out: Option<&Path>, shard: Option<&str>, jobs: Option<us
     };
     let out = out
         .map(Path::to_path_buf)
-        .unwrap_or_else(|| sweep::default_out(&def, shard));
+        .unwrap_or_else(|| sweep::default_out(&def.name, shard));
     let display = Display::new();
     let progress = |e: ProgressEvent<'_>| display.event(e);
     let opts = RunOptions {

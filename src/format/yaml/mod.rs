@@ -24,9 +24,10 @@ mod ctx;
 mod locator;
 mod spec;
 mod sweep;
+mod sweep_points;
 
 pub use adc::{parse_adcs, read_adcs};
-pub use sweep::{parse_sweep, read_sweep};
+pub use sweep::{parse_sweep, plan_sweep, read_sweep, read_sweep_plan};
 
 use crate::spec::{
     DesignFile, InputError, Objective, Requirements, SearchBounds, Spec, DEFAULT_CROSS_ERROR_AT_HZ,

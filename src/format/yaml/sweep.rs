@@ -2,19 +2,16 @@
 
 use super::ctx::{as_number, describe, fmt_num, is_none, Ctx, Rule, Table, R};
 use super::read_text;
-use super::spec::{
-    compensator_spec, gyro, objective, requirements, search, spec_name, tolerances, SEARCH_KEYS,
-};
+use super::spec::{gyro, objective, requirements, spec_name, tolerances, SEARCH_KEYS};
+use super::sweep_points::{combos, element_error, mapping_of, Axis, Expansion};
 use crate::model::catalog;
 use crate::model::Gyro;
 use crate::spec::requirement::CROSS_ERROR_PARAMETER_KEYS;
-use crate::spec::sweep::{SweepDef, SweepPoint, MAX_RANGE_STEPS, MAX_SWEEP_SPECS};
-use crate::spec::{
-    requirement_keys, CompensatorSpec, InputError, Objective, Requirements, SearchBounds, Spec,
-    Tolerances,
-};
+use crate::spec::sweep::{SweepDef, SweepPlan, MAX_RANGE_STEPS, MAX_SWEEP_SPECS};
+use crate::spec::{requirement_keys, CompensatorSpec, InputError, Objective, Tolerances};
 use serde_yaml::Value;
 use std::path::Path;
+use std::sync::Arc;
 
 //
 // A sweep file has the keys of a spec, except that `gyro` becomes `gyros` (a list), and
@@ -40,15 +37,19 @@ pub(super) const RANGE_KEYS: &[&str] = &["from", "to", "steps", "log"];
 /// `cross_error_band_hz`: the one requirement key with a [lo, hi] pair as value.
 const BAND_KEY: &str = CROSS_ERROR_PARAMETER_KEYS[1];
 
-/// One swept axis: a key and its values (None: no value, e.g. no requirement).
-type Axis = (String, Vec<Option<Value>>);
 /// The map's requirement keys (x, then y) and the values of each.
 type MapAxes = (Vec<String>, Vec<Vec<Option<f64>>>);
-/// One combination of axis values.
-type Combo = Vec<(String, Option<Value>)>;
 
 /// Parse, validate and expand a sweep file. `file` is the path as the user wrote it.
 pub fn parse_sweep(file: &str, text: &str) -> Result<SweepDef, InputError> {
+    plan_sweep(file, text)?.expand()
+}
+
+/// Parse and validate a sweep file without building its specs: the size is checked from
+/// the axis lengths, every value of an axis, every requirement combination (with its
+/// compensators) and every gyro's search bounds are validated; each spec is built (and
+/// validated as a whole) when [`SweepPlan::each`] comes to it.
+pub fn plan_sweep(file: &str, text: &str) -> Result<SweepPlan, InputError> {
     let ctx = Ctx::new(file, text);
     let root = ctx.load(text, SWEEP_KEYS)?;
     let top = ctx.table(&root, Vec::new(), SWEEP_KEYS, &[])?;
@@ -56,25 +57,25 @@ pub fn parse_sweep(file: &str, text: &str) -> Result<SweepDef, InputError> {
     let (gyros, gyro_labels) =
         sweep_gyros(&ctx, ctx.require(&top, "gyros")?, top.path_of("gyros"))?;
 
-    // Requirements: the axes (canonical key order), then every combination validated.
+    // Requirements: the axes (canonical key order), each value checked alone.
     let req_path = top.path_of("requirements");
     let req_axes = match top.get("requirements") {
         Some(v) => sweep_requirement_axes(&ctx, v, req_path.clone())?,
         None => Vec::new(),
     };
-    let req_combos = product(&req_axes);
     // Search: axes per key (None: the gyro's default bounds).
     let search_path = top.path_of("search");
     let search_axes = sweep_search_axes(&ctx, &top, &search_path)?;
-    let search_combos = product(&search_axes);
     let objectives = sweep_objectives(&ctx, &top)?;
+    let comp_path = top.path_of("compensator");
     let comp_values: Vec<Value> = match top.get("compensator") {
-        Some(v) => sweep_list(v),
+        Some(v) => nonempty_list(&ctx, v, &comp_path)?,
         None => vec![Value::Null],
     };
     let tolerance_values = sweep_tolerances(&ctx, &top)?;
 
-    // Size first: a typo in `steps` must not allocate a billion specs.
+    // Size first, from the axis lengths alone: a typo in `steps` must not allocate a
+    // billion specs (nor a billion requirement combinations).
     let dims: Vec<(String, usize)> = std::iter::once(("gyros".to_string(), gyros.len()))
         .chain(req_axes.iter().map(|(k, v)| (k.clone(), v.len())))
         .chain(
@@ -88,63 +89,63 @@ pub fn parse_sweep(file: &str, text: &str) -> Result<SweepDef, InputError> {
             ("tolerances".to_string(), tolerance_values.len()),
         ])
         .collect();
-    let total = sweep_size(&ctx, &dims)?;
+    let specs = sweep_size(&ctx, &dims)?;
 
-    let reqs = sweep_requirements(&ctx, &req_combos, &req_path)?;
-    // Compensators: resolved per requirement combination (the default band ends at the
-    // requirement's cross_error_at_hz); labels from the first resolution.
-    let comps = sweep_compensators(&ctx, &comp_values, &reqs, &top.path_of("compensator"))?;
-    let compensator_labels = unique_labels(
-        comp_values
-            .iter()
-            .zip(&comps[0])
-            .map(|(v, c)| compensator_label(v, c.as_ref()))
-            .collect(),
-    );
-    let (map, map_values) = sweep_map(&ctx, &top, &req_axes)?;
-
-    // The product, in the fixed order: gyro, requirements, search, objective,
-    // compensator, tolerances (the last varies fastest).
-    let mut points = Vec::with_capacity(total);
-    for (gi, g) in gyros.iter().enumerate() {
-        let bounds = sweep_bounds(&ctx, &search_combos, &search_path, g)?;
-        for (ri, r) in reqs.iter().enumerate() {
-            for b in &bounds {
-                for &o in &objectives {
-                    for (ci, c) in comps[ri].iter().enumerate() {
-                        for t in &tolerance_values {
-                            points.push(SweepPoint {
-                                gyro: gi,
-                                compensator: ci,
-                                spec: Spec {
-                                    name: name.clone(),
-                                    gyro: g.clone(),
-                                    requirements: r.clone(),
-                                    search: *b,
-                                    objective: o,
-                                    compensator: c.clone(),
-                                    tolerances: *t,
-                                },
-                            });
-                        }
-                    }
-                }
+    let ex = Expansion {
+        file: file.to_string(),
+        text: text.to_string(),
+        name: name.clone(),
+        gyros,
+        req_axes,
+        req_path,
+        search_axes,
+        search_path,
+        objectives,
+        comp_values,
+        comp_path,
+        tolerances: tolerance_values,
+        specs,
+    };
+    // Every requirement combination, then (for each) the compensators: the default band
+    // ends at the combination's cross_error_at_hz. A requirement error comes first.
+    let mut comp_error = None;
+    let mut first_comps = Vec::new();
+    for r in 0..combos(&ex.req_axes) {
+        let req = ex.requirements_at(&ctx, r)?;
+        if comp_error.is_none() {
+            match ex.compensators_for(&ctx, &req) {
+                Ok(c) if r == 0 => first_comps = c,
+                Ok(_) => {}
+                Err(e) => comp_error = Some(e),
             }
         }
     }
-    for p in &points {
-        p.spec
-            .validate()
-            .map_err(|e| ctx.at(&e.path(), e.message))?;
+    if let Some(e) = comp_error {
+        return Err(e);
     }
-    Ok(SweepDef {
+    // Labels from the first resolution.
+    let compensator_labels = unique_labels(
+        ex.comp_values
+            .iter()
+            .zip(&first_comps)
+            .map(|(v, c)| compensator_label(v, c.as_ref()))
+            .collect(),
+    );
+    let (map, map_values) = sweep_map(&ctx, &top, &ex.req_axes)?;
+    for g in &ex.gyros {
+        for b in 0..combos(&ex.search_axes) {
+            ex.bounds_at(&ctx, g, b)?;
+        }
+    }
+    Ok(SweepPlan {
         name,
         gyros: gyro_labels,
         compensators: compensator_labels,
         map,
         map_values,
         axes: dims,
-        points,
+        specs,
+        source: Arc::new(ex),
     })
 }
 
@@ -166,15 +167,17 @@ fn sweep_search_axes(ctx: &Ctx, top: &Table, search_path: &[String]) -> R<Vec<Ax
 
 /// `objective:` one objective or a list of them.
 fn sweep_objectives(ctx: &Ctx, top: &Table) -> R<Vec<Objective>> {
+    let path = top.path_of("objective");
     match top.get("objective") {
-        Some(v) => sweep_list(v)
-            .iter()
-            .enumerate()
-            .map(|(i, x)| {
-                objective(ctx, x, top.path_of("objective"))
-                    .map_err(|e| element_error(e, i, sweep_list(v).len()))
-            })
-            .collect::<R<_>>(),
+        Some(v) => {
+            let list = nonempty_list(ctx, v, &path)?;
+            list.iter()
+                .enumerate()
+                .map(|(i, x)| {
+                    objective(ctx, x, path.clone()).map_err(|e| element_error(e, i, list.len()))
+                })
+                .collect::<R<_>>()
+        }
         None => Ok(vec![Objective::MinCrossError]),
     }
 }
@@ -184,7 +187,7 @@ fn sweep_tolerances(ctx: &Ctx, top: &Table) -> R<Vec<Option<Tolerances>>> {
     let tol_path = top.path_of("tolerances");
     match top.get("tolerances") {
         Some(v) => {
-            let list = sweep_list(v);
+            let list = nonempty_list(ctx, v, &tol_path)?;
             list.iter()
                 .enumerate()
                 .map(|(i, x)| {
@@ -197,86 +200,44 @@ fn sweep_tolerances(ctx: &Ctx, top: &Table) -> R<Vec<Option<Tolerances>>> {
     }
 }
 
-/// The number of specs of the product of `dims`, at most `MAX_SWEEP_SPECS`.
+/// [`sweep_list`], refusing an empty list (it would make a sweep of no specs).
+fn nonempty_list(ctx: &Ctx, v: &Value, path: &[String]) -> R<Vec<Value>> {
+    let list = sweep_list(v);
+    if list.is_empty() {
+        return Err(ctx.at(
+            path,
+            "empty list: give at least one value (or remove the key)",
+        ));
+    }
+    Ok(list)
+}
+
+/// The number of specs of the product of `dims` (from the lengths alone, nothing built),
+/// at most `MAX_SWEEP_SPECS`.
 fn sweep_size(ctx: &Ctx, dims: &[(String, usize)]) -> R<usize> {
     let total = dims
         .iter()
-        .try_fold(1usize, |acc, (_, n)| acc.checked_mul(*n))
-        .unwrap_or(usize::MAX);
-    if total > MAX_SWEEP_SPECS {
-        let shape: Vec<String> = dims
-            .iter()
-            .filter(|(_, n)| *n > 1)
-            .map(|(k, n)| format!("{k} {n}"))
-            .collect();
-        return Err(ctx.error(
-            None,
-            None,
-            format!(
-                "the sweep expands to {total} specs ({}), more than the limit of \
-                 {MAX_SWEEP_SPECS}; split it into several sweep files",
-                shape.join(" × ")
-            ),
-        ));
+        .try_fold(1u128, |acc, (_, n)| acc.checked_mul(*n as u128));
+    match total {
+        Some(t) if t <= MAX_SWEEP_SPECS as u128 => Ok(t as usize),
+        _ => {
+            let shape: Vec<String> = dims
+                .iter()
+                .filter(|(_, n)| *n > 1)
+                .map(|(k, n)| format!("{k} {n}"))
+                .collect();
+            let count = total.map_or_else(|| "more than 10^38".to_string(), |t| t.to_string());
+            Err(ctx.error(
+                None,
+                None,
+                format!(
+                    "the sweep expands to {count} specs ({}), more than the limit of \
+                     {MAX_SWEEP_SPECS}; split it into several sweep files",
+                    shape.join(" × ")
+                ),
+            ))
+        }
     }
-    Ok(total)
-}
-
-/// Every requirement combination, validated as a spec's `requirements:` section.
-fn sweep_requirements(ctx: &Ctx, combos: &[Combo], req_path: &[String]) -> R<Vec<Requirements>> {
-    let mut reqs = Vec::with_capacity(combos.len());
-    for combo in combos {
-        let m = mapping_of(combo);
-        let r = requirements(ctx, &m, req_path.to_vec()).map_err(|mut e| {
-            e.message = format!("with {}: {}", describe_combo(combo), e.message);
-            e
-        })?;
-        reqs.push(r);
-    }
-    Ok(reqs)
-}
-
-/// The compensator values, resolved for each requirement combination (row per `reqs`).
-fn sweep_compensators(
-    ctx: &Ctx,
-    comp_values: &[Value],
-    reqs: &[Requirements],
-    comp_path: &[String],
-) -> R<Vec<Vec<Option<CompensatorSpec>>>> {
-    let mut comps = Vec::with_capacity(reqs.len());
-    for r in reqs {
-        let row = comp_values
-            .iter()
-            .enumerate()
-            .map(|(i, x)| {
-                compensator_spec(ctx, x, comp_path.to_vec(), r.cross_error_at_hz)
-                    .map_err(|e| element_error(e, i, comp_values.len()))
-            })
-            .collect::<R<Vec<_>>>()?;
-        comps.push(row);
-    }
-    Ok(comps)
-}
-
-/// The search bounds of every search combination for gyro `g`.
-fn sweep_bounds(
-    ctx: &Ctx,
-    search_combos: &[Combo],
-    search_path: &[String],
-    g: &Gyro,
-) -> R<Vec<SearchBounds>> {
-    let mut bounds = Vec::with_capacity(search_combos.len());
-    for combo in search_combos {
-        let m = mapping_of(combo);
-        let b = search(ctx, &m, search_path.to_vec(), g).map_err(|mut e| {
-            if search_combos.len() > 1 {
-                e.message = format!("with {}: {}", describe_combo(combo), e.message);
-            }
-            e
-        })?;
-        bounds.push(b);
-    }
-    Ok(bounds)
 }
 
 /// The map axes (given, or the first two swept scalar requirements) and their values.
@@ -346,9 +307,14 @@ fn map_keys(ctx: &Ctx, v: &Value, map_path: &[String], scalar_axes: &[&Axis]) ->
 }
 
 /// Read and parse a sweep file (errors as [`read_spec`]).
-pub fn read_sweep(path: &Path) -> Result<crate::spec::sweep::SweepDef, InputError> {
+pub fn read_sweep(path: &Path) -> Result<SweepDef, InputError> {
+    read_sweep_plan(path)?.expand()
+}
+
+/// Read and parse a sweep file without building its specs (see [`plan_sweep`]).
+pub fn read_sweep_plan(path: &Path) -> Result<SweepPlan, InputError> {
     let text = read_text(path)?;
-    parse_sweep(&path.display().to_string(), &text)
+    plan_sweep(&path.display().to_string(), &text)
 }
 
 /// `gyros:` `all` (the whole catalog), one catalog name or inline table, or a list of them.
@@ -521,67 +487,6 @@ fn sweep_list(v: &Value) -> Vec<Value> {
         Value::Sequence(s) => s.clone(),
         other => vec![other.clone()],
     }
-}
-
-/// The cartesian product of the axes (the last varies fastest); one empty combination if
-/// there is no axis.
-fn product(axes: &[Axis]) -> Vec<Combo> {
-    let mut out: Vec<Combo> = vec![Vec::new()];
-    for (key, vals) in axes {
-        out = out
-            .into_iter()
-            .flat_map(|c| {
-                vals.iter().map(move |v| {
-                    let mut c = c.clone();
-                    c.push((key.clone(), v.clone()));
-                    c
-                })
-            })
-            .collect();
-    }
-    out
-}
-
-/// A mapping with the combination's present values.
-fn mapping_of(combo: &[(String, Option<Value>)]) -> Value {
-    let mut m = serde_yaml::Mapping::new();
-    for (k, v) in combo {
-        if let Some(v) = v {
-            m.insert(Value::String(k.clone()), v.clone());
-        }
-    }
-    Value::Mapping(m)
-}
-
-fn describe_value(v: &Value) -> String {
-    match v {
-        Value::Number(n) => n.to_string(),
-        Value::String(s) => s.clone(),
-        Value::Sequence(s) => format!(
-            "[{}]",
-            s.iter().map(describe_value).collect::<Vec<_>>().join(", ")
-        ),
-        other => describe(other),
-    }
-}
-
-fn describe_combo(combo: &[(String, Option<Value>)]) -> String {
-    combo
-        .iter()
-        .map(|(k, v)| match v {
-            Some(v) => format!("{k} = {}", describe_value(v)),
-            None => format!("{k} = none"),
-        })
-        .collect::<Vec<_>>()
-        .join(", ")
-}
-
-/// Name the element of a list an error is about (when there is more than one).
-fn element_error(mut e: InputError, i: usize, n: usize) -> InputError {
-    if n > 1 {
-        e.message = format!("value {} of {}: {}", i + 1, n, e.message);
-    }
-    e
 }
 
 fn compensator_label(v: &Value, c: Option<&CompensatorSpec>) -> String {
