@@ -252,9 +252,11 @@ mod tests {
     #[test]
     fn inputs_text_is_the_text_of_inputs_json() {
         let gyro = crate::model::catalog::all()[0].gyro.clone();
-        let mut requirements = Requirements::default();
-        requirements.bandwidth_hz = Some(40.0);
-        requirements.cross_error_band_hz = Some([0.1, 20.0]);
+        let requirements = Requirements {
+            bandwidth_hz: Some(40.0),
+            cross_error_band_hz: Some([0.1, 20.0]),
+            ..Requirements::default()
+        };
         let search = SearchBounds::default_for(&gyro);
         for (compensator, tolerances) in [
             (None, None),
