@@ -237,12 +237,8 @@ pub fn write_design_report(
     opts: &report::ReportOptions,
 ) -> Result<(Vec<std::path::PathBuf>, bool), RunError> {
     let file = design_path.display().to_string();
-    // read_design gives the same messages as `verify` (missing file, directory, UTF-8).
-    crate::format::yaml::read_design(design_path).map_err(RunError::Input)?;
-    let text = std::fs::read_to_string(design_path).map_err(|e| RunError::Output {
-        path: file.clone(),
-        error: e,
-    })?;
+    // read_text gives the same messages as `verify` (missing file, directory, size, UTF-8).
+    let text = crate::format::yaml::read_text(design_path).map_err(RunError::Input)?;
     let rep = report_files_of_text(&file, &text, opts)?;
     let dir = match out {
         Some(d) => d.to_path_buf(),

@@ -17,7 +17,7 @@ pub(crate) fn run_verify(file: &Path, json: bool) -> ExitCode {
         Ok(d) => d,
         Err(mut e) => {
             // A spec given to `verify`: say so rather than report its keys as unknown.
-            if let Ok(text) = std::fs::read_to_string(file) {
+            if let Ok(text) = yaml::read_text(file) {
                 if let Ok(false) = yaml::is_design(&e.file, &text) {
                     e.field = None;
                     e.line = None;

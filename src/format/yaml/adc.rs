@@ -22,6 +22,7 @@ use std::path::Path;
 ///     note: "datasheet rev. B"   # optional
 /// ```
 pub fn parse_adcs(file: &str, text: &str) -> Result<Vec<AdcModule>, InputError> {
+    let text = super::limits::strip_bom(text);
     let ctx = Ctx::new(file, text);
     let root = ctx.load(text, &["adc_modules"])?;
     let top = ctx.table(&root, Vec::new(), &["adc_modules"], &[])?;

@@ -77,7 +77,8 @@ pub(super) fn compensator(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Option<C
     Ok(Some(Compensator { num, den }))
 }
 
-/// Highest degree of a design file's compensator (the synthesis designs up to 4).
+/// Highest degree of a design file's compensator (the synthesis designs up to 4); its
+/// `num` and `den` lists hold at most one coefficient more.
 pub(super) const MAX_COMPENSATOR_DEGREE: usize = 32;
 
 pub(super) fn strip_leading_zeros(c: &[f64]) -> &[f64] {
@@ -165,6 +166,18 @@ pub(super) fn coefficients(ctx: &Ctx, v: &Value, path: &[String]) -> R<Vec<f64>>
     };
     if seq.is_empty() {
         return Err(ctx.at(path, "expected a non-empty list of coefficients, found []"));
+    }
+    // Before any work per coefficient (and long before the roots of the denominator).
+    if seq.len() > MAX_COMPENSATOR_DEGREE + 1 {
+        return Err(ctx.at(
+            path,
+            format!(
+                "too many coefficients: {} (the degree is at most {MAX_COMPENSATOR_DEGREE}: at \
+                 most {} coefficients, leading zeros included)",
+                seq.len(),
+                MAX_COMPENSATOR_DEGREE + 1
+            ),
+        ));
     }
     seq.iter()
         .enumerate()

@@ -1,5 +1,6 @@
 //! The validation context: the file, the typed readers of fields, and the rules numbers obey.
 
+use super::limits::{self, strip_bom};
 use super::locator::{duplicate_key, Locator};
 use crate::spec::validate::check_band;
 use crate::spec::{InputError, Requirement};
@@ -93,9 +94,17 @@ impl<'a> Ctx<'a> {
         self.error(Some(path.join(".")), self.loc.line(path), message.into())
     }
 
+    /// Parse YAML text (a leading byte order mark dropped) into `T`, once the text has
+    /// passed the size and nesting limits ([`limits`]). Every parse of an input goes here.
+    pub(super) fn parse<T: serde::de::DeserializeOwned>(&self, text: &str) -> R<T> {
+        let text = strip_bom(text);
+        limits::check(text).map_err(|(line, m)| self.error(None, line, m))?;
+        serde_yaml::from_str(text).map_err(|e| self.yaml_error(&e))
+    }
+
     /// Parse the YAML text; the top level must be a mapping. `keys` are named in messages.
     pub(super) fn load(&self, text: &str, keys: &[&str]) -> R<Value> {
-        let v: Value = serde_yaml::from_str(text).map_err(|e| self.yaml_error(&e))?;
+        let v: Value = self.parse(text)?;
         match v {
             Value::Mapping(_) => Ok(v),
             Value::Null => Err(self.error(
@@ -123,6 +132,9 @@ impl<'a> Ctx<'a> {
     pub(super) fn yaml_error(&self, e: &serde_yaml::Error) -> InputError {
         let mut message = e.to_string();
         let mut line = e.location().map(|l| l.line());
+        if let Some((field, m)) = integer_out_of_range(&message) {
+            return self.error(field, line, m);
+        }
         // A tab in the indentation: say so (YAML indents with spaces only).
         let tab_indent = line
             .and_then(|l| self.loc.lines.get(l.wrapping_sub(1)))
@@ -258,6 +270,35 @@ impl<'a> Ctx<'a> {
             )),
         }
     }
+}
+
+/// serde_yaml's message for a plain integer beyond ±2^64 (`[PATH: ]invalid type: integer
+/// `N` as u128, expected any YAML value`, which no `Value` can hold): the field (the path
+/// up to its first list index) and a message as for any number out of range.
+fn integer_out_of_range(message: &str) -> Option<(Option<String>, String)> {
+    const MARK: &str = "invalid type: integer `";
+    let at = message.find(MARK)?;
+    let rest = &message[at + MARK.len()..];
+    let (n, tail) = rest.split_once('`')?;
+    if !(tail.starts_with(" as u128") || tail.starts_with(" as i128")) {
+        return None;
+    }
+    let path = message[..at].strip_suffix(": ").unwrap_or("");
+    let (field, element) = match path.split_once('[') {
+        Some((f, idx)) => {
+            let i: usize = idx.split(']').next()?.parse().ok()?;
+            (f, format!("element {}: ", i + 1))
+        }
+        None => (path, String::new()),
+    };
+    let as_float = n.parse::<f64>().map(fmt_num).unwrap_or_default();
+    Some((
+        (!field.is_empty()).then(|| field.to_string()),
+        format!(
+            "{element}expected a number in range, found the integer {n} (integers must lie \
+             within ±2^64; write a larger value as a float, e.g. {as_float})"
+        ),
+    ))
 }
 
 /// A YAML number as f64 (possibly non-finite: the caller checks).

@@ -27,7 +27,7 @@ pub(super) enum Tok {
 
 impl<'a> Locator<'a> {
     pub(super) fn new(text: &'a str) -> Self {
-        let mut lines: Vec<&str> = text.lines().collect();
+        let mut lines = split_lines(text);
         if let Some(first) = lines.first_mut() {
             *first = first.strip_prefix('\u{feff}').unwrap_or(first);
         }
@@ -470,10 +470,35 @@ pub(super) fn block_key(body: &str) -> Option<(String, &str)> {
     None
 }
 
+/// The lines of a text, split where libyaml (and so serde_yaml's error positions) counts a
+/// line break: LF, CRLF, a lone CR (old Mac files), NEL, LS and PS. Like `str::lines`, a
+/// final line break ends the last line rather than starting an empty one.
+pub(super) fn split_lines(text: &str) -> Vec<&str> {
+    let mut lines = Vec::new();
+    let mut start = 0;
+    let mut it = text.char_indices().peekable();
+    while let Some((i, c)) = it.next() {
+        let end = match c {
+            '\r' if it.peek().is_some_and(|&(_, n)| n == '\n') => {
+                it.next();
+                i + 2
+            }
+            '\n' | '\r' | '\u{85}' | '\u{2028}' | '\u{2029}' => i + c.len_utf8(),
+            _ => continue,
+        };
+        lines.push(&text[start..i]);
+        start = end;
+    }
+    if start < text.len() {
+        lines.push(&text[start..]);
+    }
+    lines
+}
+
 /// Lines (1-based, [first, end)) of the block-style items `- ...` of the top-level list
 /// `key:` (empty for a flow-style list).
 pub(super) fn block_items(text: &str, key: &str) -> Vec<(usize, usize)> {
-    let lines: Vec<&str> = text.lines().collect();
+    let lines = split_lines(text);
     let Some(start) = lines.iter().position(|l| l.starts_with(&format!("{key}:"))) else {
         return Vec::new();
     };
@@ -506,7 +531,8 @@ pub(super) fn block_items(text: &str, key: &str) -> Vec<(usize, usize)> {
 /// The first line in [lo, hi) (1-based) where `key:` appears as a key.
 pub(super) fn key_line_in(text: &str, lo: usize, hi: usize, key: &str) -> Option<usize> {
     let pat = format!("{key}:");
-    text.lines()
+    split_lines(text)
+        .into_iter()
         .enumerate()
         .skip(lo.saturating_sub(1))
         .take(hi.saturating_sub(lo))

@@ -21,11 +21,13 @@
 mod adc;
 mod compensator;
 mod ctx;
+mod limits;
 mod locator;
 mod spec;
 mod sweep;
 
 pub use adc::{parse_adcs, read_adcs};
+pub use limits::{MAX_INPUT_BYTES, MAX_NESTING_DEPTH};
 pub use sweep::{parse_sweep, read_sweep};
 
 use crate::spec::{
@@ -45,6 +47,7 @@ use std::path::Path;
 
 /// Parse and validate a synthesis spec. `file` is the path as the user wrote it.
 pub fn parse_spec(file: &str, text: &str) -> Result<Spec, InputError> {
+    let text = limits::strip_bom(text);
     let ctx = Ctx::new(file, text);
     let root = ctx.load(text, SPEC_KEYS)?;
     let top = ctx.table(&root, Vec::new(), SPEC_KEYS, &[])?;
@@ -96,6 +99,7 @@ pub fn parse_spec(file: &str, text: &str) -> Result<Spec, InputError> {
 /// Parse and validate a design file (hand-written, or written by the synthesis: its
 /// output-only keys are accepted and ignored).
 pub fn parse_design(file: &str, text: &str) -> Result<DesignFile, InputError> {
+    let text = limits::strip_bom(text);
     let ctx = Ctx::new(file, text);
     let root = ctx.load(text, DESIGN_KEYS)?;
     let top = ctx.table(&root, Vec::new(), DESIGN_KEYS, DESIGN_OUTPUT_KEYS)?;
@@ -147,6 +151,7 @@ pub fn read_design(path: &Path) -> Result<DesignFile, InputError> {
 /// Which kind a YAML file is: true if it has a top-level `loop:` key (design file), false
 /// otherwise (spec). Errors as parse errors.
 pub fn is_design(file: &str, text: &str) -> Result<bool, InputError> {
+    let text = limits::strip_bom(text);
     let ctx = Ctx::new(file, text);
     let root = ctx.load(
         text,
@@ -170,8 +175,9 @@ pub fn read_value(path: &Path) -> Result<serde_json::Value, InputError> {
 
 /// [`read_value`] of a text.
 pub fn parse_value(file: &str, text: &str) -> Result<serde_json::Value, InputError> {
+    let text = limits::strip_bom(text);
     let ctx = Ctx::new(file, text);
-    serde_yaml::from_str::<serde_json::Value>(text).map_err(|e| ctx.yaml_error(&e))
+    ctx.parse(text)
 }
 
 // ---------------------------------------------------------------------------------------
@@ -206,7 +212,15 @@ const DESIGN_OUTPUT_KEYS: &[&str] = &[
     "band_cross_error",
 ];
 
-pub(super) fn read_text(path: &Path) -> R<String> {
+/// The text of an input file: every reader of the tool's input files (spec, design, sweep,
+/// ADC files; `verify`, `report`, `compare`) goes through here. Refused before parsing:
+/// a missing or unreadable file, anything but a regular file (a symlink to one is fine; a
+/// directory, FIFO or device such as `/dev/zero` is not: checked on the path and again on
+/// the opened file), a file over [`MAX_INPUT_BYTES`] (from its size, and by reading at
+/// most one byte more, so a file growing meanwhile cannot exceed it) and text that is not
+/// UTF-8. A leading byte order mark is dropped. Errors are `InputError`s with `field` None.
+pub fn read_text(path: &Path) -> R<String> {
+    use std::io::Read;
     let file = path.display().to_string();
     let err = |message: String| InputError {
         file: file.clone(),
@@ -214,22 +228,69 @@ pub(super) fn read_text(path: &Path) -> R<String> {
         line: None,
         message,
     };
-    if path.is_dir() {
-        return Err(err("is a directory, expected a YAML file".to_string()));
-    }
-    let bytes = std::fs::read(path).map_err(|e| {
+    let io_err = |e: std::io::Error| {
         err(match e.kind() {
             std::io::ErrorKind::NotFound => "file not found".to_string(),
             std::io::ErrorKind::PermissionDenied => "cannot read: permission denied".to_string(),
             _ => format!("cannot read: {e}"),
         })
-    })?;
-    String::from_utf8(bytes).map_err(|e| {
+    };
+    let regular = |meta: &std::fs::Metadata| {
+        if meta.is_dir() {
+            Err(err("is a directory, expected a YAML file".to_string()))
+        } else if !meta.is_file() {
+            Err(err(format!(
+                "not a regular file ({}), expected a YAML file",
+                file_kind(meta)
+            )))
+        } else if meta.len() > MAX_INPUT_BYTES as u64 {
+            Err(err(limits::too_large(Some(meta.len()))))
+        } else {
+            Ok(())
+        }
+    };
+    // The path first: opening a FIFO would wait for a writer.
+    regular(&std::fs::metadata(path).map_err(io_err)?)?;
+    let mut f = std::fs::File::open(path).map_err(io_err)?;
+    regular(&f.metadata().map_err(io_err)?)?;
+    let mut bytes = Vec::new();
+    (&mut f)
+        .take(MAX_INPUT_BYTES as u64 + 1)
+        .read_to_end(&mut bytes)
+        .map_err(io_err)?;
+    if bytes.len() > MAX_INPUT_BYTES {
+        return Err(err(limits::too_large(None)));
+    }
+    let text = String::from_utf8(bytes).map_err(|e| {
         err(format!(
             "not UTF-8 text (invalid byte at offset {})",
             e.utf8_error().valid_up_to()
         ))
+    })?;
+    Ok(match limits::strip_bom(&text).len() {
+        n if n == text.len() => text,
+        _ => text[3..].to_string(),
     })
+}
+
+/// What a file that is not a regular file or a directory is, for messages.
+fn file_kind(meta: &std::fs::Metadata) -> &'static str {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::FileTypeExt;
+        let t = meta.file_type();
+        if t.is_fifo() {
+            return "a FIFO";
+        }
+        if t.is_char_device() || t.is_block_device() {
+            return "a device";
+        }
+        if t.is_socket() {
+            return "a socket";
+        }
+    }
+    let _ = meta;
+    "a special file"
 }
 
 /// Emit a JSON value as YAML (the format of `design.yaml`). Key order is the value's own

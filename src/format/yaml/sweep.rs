@@ -49,6 +49,7 @@ type Combo = Vec<(String, Option<Value>)>;
 
 /// Parse, validate and expand a sweep file. `file` is the path as the user wrote it.
 pub fn parse_sweep(file: &str, text: &str) -> Result<SweepDef, InputError> {
+    let text = super::limits::strip_bom(text);
     let ctx = Ctx::new(file, text);
     let root = ctx.load(text, SWEEP_KEYS)?;
     let top = ctx.table(&root, Vec::new(), SWEEP_KEYS, &[])?;
