@@ -50,6 +50,7 @@ pub fn parse_sweep(file: &str, text: &str) -> Result<SweepDef, InputError> {
 /// compensators) and every gyro's search bounds are validated; each spec is built (and
 /// validated as a whole) when [`SweepPlan::each`] comes to it.
 pub fn plan_sweep(file: &str, text: &str) -> Result<SweepPlan, InputError> {
+    let text = super::limits::strip_bom(text);
     let ctx = Ctx::new(file, text);
     let root = ctx.load(text, SWEEP_KEYS)?;
     let top = ctx.table(&root, Vec::new(), SWEEP_KEYS, &[])?;
