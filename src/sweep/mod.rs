@@ -18,7 +18,10 @@
 //!   No wall time in it: it is byte-identical between runs, shardings and resumptions.
 //! - `timings.jsonl`: `{id, wall_ms, thread}` per spec (not deterministic, kept apart).
 //! - `summary.csv`, `summary.md`, `<gyro>-feasibility.svg`, `<gyro>-pareto.svg`: written
-//!   at the end of every run (also an interrupted one) from `results.jsonl` alone.
+//!   at the end of every run (also an interrupted one) from `results.jsonl` alone, the
+//!   figures and sections only for the gyros (and compensator options) with results in the
+//!   directory; `<gyro>` is the gyro's slug, or the slug and a hash of its label where
+//!   slugs collide or are long (`names`: distinct names of at most 80 bytes).
 //!
 //! Resumption: on start, `results.jsonl` is read; a torn last line (a run killed in the
 //! middle of a write, or a crash before the data reached the disk) is cut off, and every id
@@ -30,6 +33,7 @@ mod figures;
 mod jsonl;
 mod maps;
 mod merge;
+mod names;
 mod plan;
 mod record;
 mod run;
@@ -38,6 +42,7 @@ mod summary;
 
 pub use crate::spec::sweep::{SweepDef, SweepPoint, MAX_RANGE_STEPS, MAX_SWEEP_SPECS};
 pub use merge::{merge, MergeReport};
+pub use names::{figure_stems, MAX_FIGURE_STEM};
 pub use plan::{default_out, fnv1a64, inputs_json, items, manifest, Item, Manifest, Shard};
 pub use record::{result_record, run_item};
 pub use run::{run, ProgressEvent, RunOptions, RunReport, RunStart, Tally};

@@ -4,11 +4,13 @@
 use super::figures::{svg_feasibility, svg_pareto};
 use super::jsonl::{write_text, Line};
 use super::maps::{feasibility, met_points, pareto, FeasMap};
+use super::names::figure_stems;
 use super::plan::Manifest;
 use super::SweepError;
 use crate::spec::Requirement;
 use crate::util::fmt::sig_trimmed as sig;
 use serde_json::Value;
+use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
 /// The fields of a result line the summaries use.
@@ -181,7 +183,10 @@ pub fn slug(label: &str) -> String {
 }
 
 /// The summaries of `lines` (sorted by id) into `out`: summary.csv, summary.md and two
-/// SVGs per gyro. Returns the files written.
+/// SVGs per gyro that has results here (named by [`figure_stems`]). Returns the files
+/// written. What is written grows with the results present, not with the sweep: a gyro or
+/// compensator option without results in this directory (a shard's, or a run not
+/// finished) gets no figure and no section.
 pub(super) fn write_summaries(
     out: &Path,
     man: &Manifest,
@@ -189,15 +194,43 @@ pub(super) fn write_summaries(
 ) -> Result<Vec<PathBuf>, SweepError> {
     let rows = rows_of(lines);
     let mut files = vec![write_text(&out.join("summary.csv"), &summary_csv(&rows))?];
-    let mut md = md_overview(man, &rows);
-    for g in &man.gyros {
-        let rs: Vec<&Row> = rows.iter().filter(|r| &r.gyro == g).collect();
+    let by_gyro = rows_by_gyro(&rows);
+    let mut md = md_overview(man, &rows, &by_gyro);
+    let stems = figure_stems(&man.gyros);
+    for (g, stem) in man.gyros.iter().zip(&stems) {
+        let Some(rs) = by_gyro.get(g.as_str()) else {
+            continue;
+        };
+        let comps: Vec<&String> = man
+            .compensators
+            .iter()
+            .filter(|c| rs.iter().any(|r| &r.compensator == *c))
+            .collect();
+        let sec = Section { g, stem, rs, comps };
         md += &format!("## {g}\n\n");
-        md += &md_feasibility(out, man, g, &rs, &mut files)?;
-        md += &md_pareto(out, man, g, &rs, &mut files)?;
+        md += &md_feasibility(out, man, &sec, &mut files)?;
+        md += &md_pareto(out, &sec, &mut files)?;
     }
     files.push(write_text(&out.join("summary.md"), &md)?);
     Ok(files)
+}
+
+/// The results of one gyro, for its sections: its label, the stem of its figures, its rows
+/// and the compensator options (in the manifest's order) that have rows.
+struct Section<'a> {
+    g: &'a str,
+    stem: &'a str,
+    rs: &'a [&'a Row],
+    comps: Vec<&'a String>,
+}
+
+/// The rows of each gyro label.
+fn rows_by_gyro(rows: &[Row]) -> HashMap<&str, Vec<&Row>> {
+    let mut m: HashMap<&str, Vec<&Row>> = HashMap::new();
+    for r in rows {
+        m.entry(r.gyro.as_str()).or_default().push(r);
+    }
+    m
 }
 
 /// The summaries' view of result lines.
@@ -215,7 +248,7 @@ fn rows_of(lines: &[Line]) -> Vec<Row> {
 }
 
 /// Head of summary.md: the sweep's shape, the counts, and one row of counts per gyro.
-fn md_overview(man: &Manifest, rows: &[Row]) -> String {
+fn md_overview(man: &Manifest, rows: &[Row], by_gyro: &HashMap<&str, Vec<&Row>>) -> String {
     let mut md = String::new();
     let count = |rs: &[&Row], s: &str| rs.iter().filter(|r| r.status == s).count();
     let all: Vec<&Row> = rows.iter().collect();
@@ -253,17 +286,33 @@ fn md_overview(man: &Manifest, rows: &[Row]) -> String {
            search bounds that meets them all (the line lists the ones that fail). Full \
            results: `results.jsonl` (one line per spec) and `summary.csv`.\n\n";
     md += "| gyro | specs | met | infeasible | errors |\n|---|---|---|---|---|\n";
+    let mut absent = 0;
     for g in &man.gyros {
-        let rs: Vec<&Row> = rows.iter().filter(|r| &r.gyro == g).collect();
+        let Some(rs) = by_gyro.get(g.as_str()) else {
+            absent += 1;
+            continue;
+        };
         md += &format!(
             "| {g} | {} | {} | {} | {} |\n",
             rs.len(),
-            count(&rs, "met"),
-            count(&rs, "infeasible"),
-            count(&rs, "error")
+            count(rs, "met"),
+            count(rs, "infeasible"),
+            count(rs, "error")
         );
     }
     md += "\n";
+    if absent > 0 {
+        md += &format!(
+            "{absent} of the sweep's {} gyros have no result here ({}): no table, map or \
+             figure for them.\n\n",
+            man.gyros.len(),
+            if man.shard.is_some() {
+                "in other shards, or not run yet"
+            } else {
+                "not run yet"
+            }
+        );
+    }
 
     md
 }
@@ -272,18 +321,17 @@ fn md_overview(man: &Manifest, rows: &[Row]) -> String {
 fn md_feasibility(
     out: &Path,
     man: &Manifest,
-    g: &str,
-    rs: &[&Row],
+    sec: &Section<'_>,
     files: &mut Vec<PathBuf>,
 ) -> Result<String, SweepError> {
+    let (g, rs) = (sec.g, sec.rs);
     let mut md = String::new();
     let xk = man.map.first().cloned();
     let yk = man.map.get(1).cloned();
-    let slug = slug(g);
-    let maps: Vec<(String, FeasMap)> = man
-        .compensators
+    let maps: Vec<(String, FeasMap)> = sec
+        .comps
         .iter()
-        .map(|c| (c.clone(), feasibility(man, rs, c)))
+        .map(|c| (c.to_string(), feasibility(man, rs, c)))
         .collect();
     let expected = maps
         .first()
@@ -331,7 +379,7 @@ fn md_feasibility(
         }
         md += "\n";
     }
-    let fname = format!("{slug}-feasibility.svg");
+    let fname = format!("{}-feasibility.svg", sec.stem);
     files.push(write_text(
         &out.join(&fname),
         &svg_feasibility(g, xk.as_deref(), yk.as_deref(), &maps),
@@ -343,19 +391,17 @@ fn md_feasibility(
 /// The Pareto section of one gyro (a table of the front per compensator option, and its SVG).
 fn md_pareto(
     out: &Path,
-    man: &Manifest,
-    g: &str,
-    rs: &[&Row],
+    sec: &Section<'_>,
     files: &mut Vec<PathBuf>,
 ) -> Result<String, SweepError> {
+    let (g, rs) = (sec.g, sec.rs);
     let mut md = String::new();
-    let slug = slug(g);
     md += "### Pareto front: bandwidth vs cross error at 20 Hz (met designs)\n\n";
     md += "Non-dominated met designs: no other met design has both a higher bandwidth \
            and a lower cross error (main and cross channel of the outputs: compensated \
            where there is a compensator). ≥: bandwidth above the analysed range.\n\n";
     let mut series = Vec::new();
-    for c in &man.compensators {
+    for &c in &sec.comps {
         let pts = met_points(rs, c);
         let front = pareto(&pts);
         md += &format!(
@@ -382,7 +428,7 @@ fn md_pareto(
         }
         series.push((c.clone(), pts, front));
     }
-    let fname = format!("{slug}-pareto.svg");
+    let fname = format!("{}-pareto.svg", sec.stem);
     files.push(write_text(&out.join(&fname), &svg_pareto(g, &series))?);
     md += &format!("![Pareto front of {g}]({fname})\n\n");
     Ok(md)
