@@ -112,7 +112,10 @@ fn a_long_gyro_name_gives_short_file_names() {
         assert!(n.starts_with("gxxx"), "{n}");
     }
     let md = fs::read_to_string(out.join("summary.md")).unwrap();
-    assert!(md.contains(&format!("## {long}")), "the section names the gyro");
+    assert!(
+        md.contains(&format!("## {long}")),
+        "the section names the gyro"
+    );
 }
 
 #[test]
@@ -136,7 +139,10 @@ fn a_shard_writes_figures_only_for_the_gyros_it_holds() {
     assert!(md.contains("## g1\n"));
     assert!(!md.contains("## g0\n") && !md.contains("| g0 |"));
     assert!(
-        md.contains(&format!("{} of the sweep's {n} gyros have no result here", n - 1)),
+        md.contains(&format!(
+            "{} of the sweep's {n} gyros have no result here",
+            n - 1
+        )),
         "{md}"
     );
     assert!(md.len() < 20_000, "summary.md of {} bytes", md.len());

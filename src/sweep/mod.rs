@@ -62,6 +62,18 @@ pub const PLAIN_PROGRESS_EVERY: Duration = Duration::from_secs(10);
 /// Version of the output format (sweep.json, results.jsonl).
 pub const FORMAT: u32 = 1;
 
+/// Most worker threads a sweep starts per core ...
+pub const MAX_JOBS_PER_CORE: usize = 4;
+/// ... and in all: a larger `--jobs` is capped at [`max_jobs`].
+pub const MAX_JOBS: usize = 256;
+
+/// The most worker threads worth starting here: [`MAX_JOBS_PER_CORE`] per core (as
+/// `std::thread::available_parallelism` counts them), at most [`MAX_JOBS`].
+pub fn max_jobs() -> usize {
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    cores.saturating_mul(MAX_JOBS_PER_CORE).clamp(1, MAX_JOBS)
+}
+
 /// Exit status of a sweep stopped by a signal (128 + SIGINT).
 pub const EXIT_INTERRUPTED: u8 = 130;
 

@@ -2,6 +2,7 @@
 //! Doc comments here are the `--help` text.
 
 use clap::{Parser, Subcommand};
+use dtg_synth::spec::ranges::Range;
 use std::path::PathBuf;
 
 #[derive(Parser, Debug)]
@@ -70,11 +71,11 @@ pub(crate) enum Command {
         /// the paper's Table 2.
         #[arg(long, value_name = "FILE")]
         adc: Option<PathBuf>,
-        /// Measuring resistor of the bench plan, Ω.
+        /// Measuring resistor of the bench plan, Ω (1e-3 to 1e9).
         #[arg(long, value_name = "OHM", default_value_t = 100.0)]
         resistor_ohm: f64,
         /// Wanted rate amplitude of the bench plan, °/s (capped by the gyro's range and the
-        /// bench's 2°).
+        /// bench's 2°; 1e-3 to 1e6).
         #[arg(long, value_name = "DPS", default_value_t = 10.0)]
         rate_dps: f64,
     },
@@ -114,9 +115,27 @@ pub(crate) struct SweepArgs {
     /// Run the specs whose index mod N is i - 1 (i from 1 to N).
     #[arg(long, value_name = "i/N")]
     pub(crate) shard: Option<String>,
-    /// Worker threads (default: one per core).
+    /// Worker threads (default: one per core). At most 4 per core and 256 in all: a larger
+    /// N is capped, with a note on stderr.
     #[arg(long, value_name = "N")]
     pub(crate) jobs: Option<usize>,
+}
+
+impl SweepArgs {
+    /// `--jobs` capped at `dtg_synth::sweep::max_jobs()`, saying so on stderr when it is.
+    pub(crate) fn with_capped_jobs(mut self) -> SweepArgs {
+        let cap = dtg_synth::sweep::max_jobs();
+        if let Some(j) = self.jobs.filter(|&j| j > cap) {
+            eprintln!(
+                "note: --jobs {j} capped at {cap} worker threads (at most {} per core and {} \
+                 in all)",
+                dtg_synth::sweep::MAX_JOBS_PER_CORE,
+                dtg_synth::sweep::MAX_JOBS
+            );
+            self.jobs = Some(cap);
+        }
+        self
+    }
 }
 
 #[derive(Subcommand, Debug)]
@@ -136,38 +155,72 @@ pub(crate) enum SweepCommand {
 }
 
 /// Inputs of the bench suspension calculator; the defaults are the paper's bench
-/// (R = 39 mm; steel 50KhFA strips L = 45 mm, b = 15 mm, h = 0.153 mm; 0.5 kg).
+/// (R = 39 mm; steel 50KhFA strips L = 45 mm, b = 15 mm, h = 0.153 mm; 0.5 kg). Each
+/// number must lie in its plausible range ([`BENCH_RANGES`], given in the help).
 #[derive(clap::Args, Debug)]
 pub(crate) struct BenchArgs {
     /// Print JSON instead of text.
     #[arg(long)]
     pub(crate) json: bool,
-    /// Young's modulus E of the strips, Pa (paper: steel 50KhFA; 2.1e11 assumed).
+    /// Young's modulus E of the strips, Pa (paper: steel 50KhFA; 2.1e11 assumed; 1e6 to
+    /// 1e13).
     #[arg(long, value_name = "PA", default_value_t = 2.1e11)]
     pub(crate) youngs_modulus_pa: f64,
-    /// Poisson's ratio (shear-corrected vertical stiffness only).
+    /// Poisson's ratio (shear-corrected vertical stiffness only; 0 to 0.5, excluded).
     #[arg(long, value_name = "NU", default_value_t = 0.3)]
     pub(crate) poisson_ratio: f64,
-    /// Strip length L, m.
+    /// Strip length L, m (1e-6 to 10).
     #[arg(long, value_name = "M", default_value_t = 45e-3)]
     pub(crate) strip_length_m: f64,
-    /// Strip width b (along the rotation axis), m.
+    /// Strip width b (along the rotation axis), m (1e-6 to 10).
     #[arg(long, value_name = "M", default_value_t = 15e-3)]
     pub(crate) strip_width_m: f64,
-    /// Strip thickness h (in the plane of rotation), m.
+    /// Strip thickness h (in the plane of rotation), m (1e-6 to 10).
     #[arg(long, value_name = "M", default_value_t = 0.153e-3)]
     pub(crate) strip_thickness_m: f64,
-    /// Platform radius R, m.
+    /// Platform radius R, m (1e-6 to 10).
     #[arg(long, value_name = "M", default_value_t = 39e-3)]
     pub(crate) platform_radius_m: f64,
-    /// Mass of the platform with the gyro, kg.
+    /// Mass of the platform with the gyro, kg (1e-6 to 1e4).
     #[arg(long, value_name = "KG", default_value_t = 0.5)]
     pub(crate) platform_mass_kg: f64,
     /// Moment of inertia of the platform with the gyro about its axis, kg·m² (not given
-    /// in the paper): gives the angular natural frequency.
+    /// in the paper): gives the angular natural frequency (1e-12 to 1e4).
     #[arg(long, value_name = "KG_M2")]
     pub(crate) platform_inertia_kg_m2: Option<f64>,
-    /// Number of strips (eq. 7's factor 16 is 4 strips).
+    /// Number of strips (eq. 7's factor 16 is 4 strips; 1 to 1000).
     #[arg(long, value_name = "N", default_value_t = 4)]
     pub(crate) strips: usize,
+}
+
+/// Plausible ranges of the `bench` options (flag, range): wide, and narrow enough that no
+/// figure of the calculation overflows or underflows.
+pub(crate) const BENCH_RANGES: &[(&str, Range)] = &[
+    ("--youngs-modulus-pa", range(1e6, 1e13, "Pa")),
+    ("--strip-length-m", range(1e-6, 10.0, "m")),
+    ("--strip-width-m", range(1e-6, 10.0, "m")),
+    ("--strip-thickness-m", range(1e-6, 10.0, "m")),
+    ("--platform-radius-m", range(1e-6, 10.0, "m")),
+    ("--platform-mass-kg", range(1e-6, 1e4, "kg")),
+    ("--platform-inertia-kg-m2", range(1e-12, 1e4, "kg·m²")),
+    ("--strips", range(1.0, 1000.0, "")),
+];
+
+/// Plausible ranges of the `report` options: every voltage of the bench plan is
+/// proportional to both, and stays finite and nonzero.
+pub(crate) const REPORT_RANGES: &[(&str, Range)] = &[
+    ("--resistor-ohm", range(1e-3, 1e9, "Ω")),
+    ("--rate-dps", range(1e-3, 1e6, "°/s")),
+];
+
+const fn range(lo: f64, hi: f64, unit: &'static str) -> Range {
+    Range { lo, hi, unit }
+}
+
+/// `x` if it lies in the range of `flag` in `ranges`; else the message `FLAG: must be ...`.
+pub(crate) fn check_option(ranges: &[(&str, Range)], flag: &str, x: f64) -> Result<f64, String> {
+    match ranges.iter().find(|(f, _)| *f == flag) {
+        Some((_, r)) => r.check(x).map_err(|m| format!("{flag}: {m}")),
+        None => Ok(x),
+    }
 }

@@ -68,7 +68,7 @@ fn main() -> ExitCode {
         Some(Command::Verify { file, json }) => verify::run_verify(&file, json),
         Some(Command::Catalog { json }) => catalog::run_catalog(json),
         Some(Command::Paper { out }) => paper::run_paper(&out),
-        Some(Command::Sweep(a)) => sweep::run_sweep(a),
+        Some(Command::Sweep(a)) => sweep::run_sweep(a.with_capped_jobs()),
         Some(Command::Index { specs, results }) => index::run_index(&specs, &results),
         Some(Command::Report {
             design,

@@ -1,5 +1,6 @@
 //! `dtg-synth report DESIGN [--out DIR] [--adc FILE] ...`: report.md, report.html and the
 //! SVG figures of a design file, from the file alone.
+use crate::args::{check_option, REPORT_RANGES};
 use crate::{guarded, input_error, EXIT_INPUT, EXIT_NOT_MET, EXIT_OK};
 use dtg_synth::{format::yaml, report};
 use std::path::Path;
@@ -13,8 +14,8 @@ pub(crate) fn run_report(
     rate_dps: f64,
 ) -> ExitCode {
     for (flag, x) in [("--resistor-ohm", resistor_ohm), ("--rate-dps", rate_dps)] {
-        if !(x.is_finite() && x > 0.0) {
-            eprintln!("error: {flag}: must be a finite number > 0, found {x}");
+        if let Err(m) = check_option(REPORT_RANGES, flag, x) {
+            eprintln!("error: {m}");
             return ExitCode::from(EXIT_INPUT);
         }
     }
