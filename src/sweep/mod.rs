@@ -18,7 +18,10 @@
 //!   No wall time in it: it is byte-identical between runs, shardings and resumptions.
 //! - `timings.jsonl`: `{id, wall_ms, thread}` per spec (not deterministic, kept apart).
 //! - `summary.csv`, `summary.md`, `<gyro>-feasibility.svg`, `<gyro>-pareto.svg`: written
-//!   at the end of every run (also an interrupted one) from `results.jsonl` alone.
+//!   at the end of every run (also an interrupted one) from `results.jsonl` alone, the
+//!   figures and sections only for the gyros (and compensator options) with results in the
+//!   directory; `<gyro>` is the gyro's slug, or the slug and a hash of its label where
+//!   slugs collide or are long (`names`: distinct names of at most 80 bytes).
 //!
 //! Resumption: on start, `results.jsonl` is read; a torn last line (a run killed in the
 //! middle of a write, or a crash before the data reached the disk) is cut off, and every id
@@ -31,6 +34,7 @@ pub mod jobs;
 mod jsonl;
 mod maps;
 mod merge;
+mod names;
 mod plan;
 mod record;
 mod run;
@@ -42,6 +46,7 @@ pub use crate::spec::sweep::{
     PointSource, SweepDef, SweepPlan, SweepPoint, MAX_RANGE_STEPS, MAX_SWEEP_SPECS,
 };
 pub use merge::{merge, MergeReport};
+pub use names::{figure_stems, MAX_FIGURE_STEM};
 pub use plan::{
     default_out, fnv1a64, inputs_json, items, manifest, plan_items, Item, Manifest, Shard,
 };
@@ -63,6 +68,18 @@ pub const SYNC_EVERY: Duration = Duration::from_secs(5);
 pub const PLAIN_PROGRESS_EVERY: Duration = Duration::from_secs(10);
 /// Version of the output format (sweep.json, results.jsonl).
 pub const FORMAT: u32 = 1;
+
+/// Most worker threads a sweep starts per core ...
+pub const MAX_JOBS_PER_CORE: usize = 4;
+/// ... and in all: a larger `--jobs` is capped at [`max_jobs`].
+pub const MAX_JOBS: usize = 256;
+
+/// The most worker threads worth starting here: [`MAX_JOBS_PER_CORE`] per core (as
+/// `std::thread::available_parallelism` counts them), at most [`MAX_JOBS`].
+pub fn max_jobs() -> usize {
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    cores.saturating_mul(MAX_JOBS_PER_CORE).clamp(1, MAX_JOBS)
+}
 
 /// Exit status of a sweep stopped by a signal (128 + SIGINT).
 pub const EXIT_INTERRUPTED: u8 = 130;
