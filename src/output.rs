@@ -113,6 +113,9 @@ pub fn summary_text(spec: &Spec, r: &Synthesis, out_dir: &str) -> String {
     for row in &table {
         s += &line([&row[0], &row[1], &row[2], &row[3], &row[4]]);
     }
+    if let Some(why) = &r.compensator_failure {
+        s += &format!("INFEASIBLE: the compensator could not be designed: {why}\n");
+    }
     s += &format!(
         "objective {}{} = {} {}; {} convex solves (Clarabel), {} outer iterations\n",
         spec.objective.name(),
@@ -161,34 +164,69 @@ pub fn out_dir(spec: &Spec, out: Option<&std::path::Path>) -> std::path::PathBuf
 
 /// Read a spec, synthesize, and write `design.yaml` and, generated from that design file
 /// alone ([`report_files_of_text`]), `report.md`, `report.html` and the figures
-/// (`bode.svg`, `nyquist.svg`, `cross_error.svg`, `step.svg`). Every file is written
-/// atomically (a temporary file renamed into place) and nothing is written before the
-/// synthesis and the report are done. Returns the synthesis and the terminal summary.
+/// (`bode.svg`, `nyquist.svg`, `cross_error.svg`, `step.svg`). The files are written as
+/// one ([`crate::util::io::write_all_atomic`]: each to a temporary file, all renamed into
+/// place only once every one was written), and nothing is written before the synthesis
+/// and the report are done. An output that is the spec itself is refused (exit 1) before
+/// the synthesis. Returns the synthesis and the terminal summary.
 pub fn run_spec(
     spec_path: &std::path::Path,
     out: Option<&std::path::Path>,
 ) -> Result<(Synthesis, String), RunError> {
     let spec = crate::format::yaml::read_spec(spec_path).map_err(RunError::Input)?;
     let spec_file = spec_path.display().to_string();
-    let r = synthesis::synthesize(&spec);
     let dir = out_dir(&spec, out);
-    let design = crate::format::yaml::to_yaml(&design_value(&spec, &spec_file, &r));
     let design_path = dir.join("design.yaml");
+    // Refuse before the synthesis: the spec must not be one of the files this run writes.
+    let mut planned = vec![design_path.clone()];
+    planned.extend(
+        ["report.md", "report.html"]
+            .iter()
+            .chain(report::FIGURE_FILES.iter())
+            .map(|n| dir.join(n)),
+    );
+    refuse_overwriting_inputs(&[spec_path], &planned)?;
+    let r = synthesis::synthesize(&spec);
+    let design = crate::format::yaml::to_yaml(&design_value(&spec, &spec_file, &r));
     let rep = report_files_of_text(
         &design_path.display().to_string(),
         &design,
         &report::ReportOptions::default(),
     )?;
-    let err = |p: &std::path::Path, e| RunError::Output {
-        path: p.display().to_string(),
+    std::fs::create_dir_all(&dir).map_err(|e| RunError::Output {
+        path: dir.display().to_string(),
         error: e,
-    };
-    std::fs::create_dir_all(&dir).map_err(|e| err(&dir, e))?;
-    crate::util::io::write_atomic(&design_path, design.as_bytes())
-        .map_err(|e| err(&design_path, e))?;
-    write_files(&dir, &rep.files)?;
+    })?;
+    let mut files = vec![(design_path, design.into_bytes())];
+    files.extend(
+        rep.files
+            .into_iter()
+            .map(|(name, text)| (dir.join(name), text.into_bytes())),
+    );
+    write_files(&[spec_path], files)?;
     let summary = summary_text(&spec, &r, &dir.display().to_string());
     Ok((r, summary))
+}
+
+/// Exit-1 refusal when an output path is an input file ([`crate::util::io::same_file`]:
+/// the same inode, through links, or the same canonical path).
+pub fn refuse_overwriting_inputs(
+    inputs: &[&std::path::Path],
+    outputs: &[std::path::PathBuf],
+) -> Result<(), RunError> {
+    match crate::util::io::output_overwriting_input(inputs, outputs) {
+        Some((o, i)) => Err(RunError::Input(crate::spec::InputError {
+            file: o.display().to_string(),
+            field: None,
+            line: None,
+            message: format!(
+                "refusing to write this output: it is the input file {} (choose another \
+                 output folder)",
+                i.display()
+            ),
+        })),
+        None => Ok(()),
+    }
 }
 
 /// The report files of a design file's text: parsed ([`crate::format::yaml::parse_design`]) and
@@ -212,29 +250,34 @@ pub fn report_files_of_text(
     })
 }
 
+/// Write the files of one run as one ([`crate::util::io::write_all_atomic`]): nothing is
+/// replaced unless every file could be written, and no output may be an input.
 fn write_files(
-    dir: &std::path::Path,
-    files: &[(String, String)],
+    inputs: &[&std::path::Path],
+    files: Vec<(std::path::PathBuf, Vec<u8>)>,
 ) -> Result<Vec<std::path::PathBuf>, RunError> {
-    let mut written = Vec::new();
-    for (name, text) in files {
-        let p = dir.join(name);
-        crate::util::io::write_atomic(&p, text.as_bytes()).map_err(|e| RunError::Output {
-            path: p.display().to_string(),
-            error: e,
-        })?;
-        written.push(p);
-    }
-    Ok(written)
+    let paths: Vec<std::path::PathBuf> = files.iter().map(|(p, _)| p.clone()).collect();
+    refuse_overwriting_inputs(inputs, &paths)?;
+    let refs: Vec<(std::path::PathBuf, &[u8])> = files
+        .iter()
+        .map(|(p, b)| (p.clone(), b.as_slice()))
+        .collect();
+    crate::util::io::write_all_atomic(&refs).map_err(|e| RunError::Output {
+        path: e.path.display().to_string(),
+        error: std::io::Error::new(e.error.kind(), e.to_string()),
+    })?;
+    Ok(paths)
 }
 
 /// `dtg-synth report DESIGN.yaml [--out DIR]`: regenerate `report.md`, `report.html` and
 /// the figures of a design file into `out` (default: the design's folder), each written
-/// atomically. Returns the files written and whether every requirement is met.
+/// as one run ([`write_files`]); none of them may be the design or one of `extra_inputs`
+/// (an ADC file). Returns the files written and whether every requirement is met.
 pub fn write_design_report(
     design_path: &std::path::Path,
     out: Option<&std::path::Path>,
     opts: &report::ReportOptions,
+    extra_inputs: &[&std::path::Path],
 ) -> Result<(Vec<std::path::PathBuf>, bool), RunError> {
     let file = design_path.display().to_string();
     // read_design gives the same messages as `verify` (missing file, directory, UTF-8).
@@ -255,6 +298,13 @@ pub fn write_design_report(
         path: dir.display().to_string(),
         error: e,
     })?;
-    let written = write_files(&dir, &rep.files)?;
+    let files = rep
+        .files
+        .into_iter()
+        .map(|(name, text)| (dir.join(name), text.into_bytes()))
+        .collect();
+    let mut inputs = vec![design_path];
+    inputs.extend(extra_inputs);
+    let written = write_files(&inputs, files)?;
     Ok((written, rep.met))
 }

@@ -220,6 +220,9 @@ pub struct ShortfallRecord {
 pub struct Infeasibility {
     pub binding: Vec<ShortfallRecord>,
     pub search_bounds_hit: Vec<String>,
+    /// Why the spec's compensator could not be designed, when it could not.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub compensator: Option<String>,
 }
 
 /// Worst cross error over the compensator band: the loop alone and compensated.
@@ -476,6 +479,7 @@ fn infeasibility(spec: &Spec, r: &Synthesis) -> Infeasibility {
             })
             .collect(),
         search_bounds_hit: bounds_hit(spec, &r.lp),
+        compensator: r.compensator_failure.clone(),
     }
 }
 

@@ -119,6 +119,32 @@ pub fn from_basis(beta: &[f64], tau: f64) -> Compensator {
     }
 }
 
+/// Why a compensator cannot be written to a design file: a coefficient that is not finite,
+/// or nonzero and outside [`crate::spec::ranges::COEFFICIENT`] in magnitude (the rule of
+/// the design-file reader). `None`: usable. Its denominator (τs + 1)^n is stable and
+/// deg num <= deg den by construction.
+pub fn unusable(c: &Compensator) -> Option<String> {
+    let r = crate::spec::ranges::COEFFICIENT;
+    for (name, list) in [("num", &c.num), ("den", &c.den)] {
+        if let Some((i, &x)) = list
+            .iter()
+            .enumerate()
+            .find(|(_, x)| !x.is_finite() || (**x != 0.0 && !(r.lo..=r.hi).contains(&x.abs())))
+        {
+            return Some(format!(
+                "{name} coefficient {} is {}, outside the \
+                 range a design file can hold (nonzero coefficients {:e} to {:e} in \
+                 magnitude)",
+                i + 1,
+                crate::util::fmt::sig(x, 4),
+                r.lo,
+                r.hi
+            ));
+        }
+    }
+    None
+}
+
 /// The SOCP at fixed τ. Returns (β, worst |cross - C main| on the grid in percent).
 fn solve_fixed_tau(
     plants: &[RateSensor],
@@ -217,6 +243,17 @@ pub fn design_with(
     spec: &CompensatorSpec,
     settings: &CompensatorSettings,
 ) -> Option<CompensatorDesign> {
+    design_or_reason(plants, spec, settings).ok()
+}
+
+/// [`design_with`], or why there is no compensator. A τ whose solution a design file
+/// could not hold ([`unusable`]) counts as a failed solve: the search keeps the best usable
+/// design; when there is none, the reason names the last unusable one.
+pub fn design_or_reason(
+    plants: &[RateSensor],
+    spec: &CompensatorSpec,
+    settings: &CompensatorSettings,
+) -> Result<CompensatorDesign, String> {
     let hi = spec.band_hz[1];
     let (lt_lo, lt_hi) = (
         (1.0 / (2.0 * PI * settings.tau_fast_factor * hi)).ln(),
@@ -225,10 +262,22 @@ pub fn design_with(
     let solves = std::cell::Cell::new(0usize);
     // Best (ln τ, β, worst) over every SOCP solved: no final re-solve needed.
     let best: std::cell::RefCell<Option<(f64, Vec<f64>, f64)>> = std::cell::RefCell::new(None);
+    let rejected: std::cell::RefCell<Option<String>> = std::cell::RefCell::new(None);
     let eval = |lt: f64| -> f64 {
         let mut c = solves.get();
         let r = solve_fixed_tau(plants, spec, lt.exp(), settings, &mut c);
         solves.set(c);
+        let why = r
+            .as_ref()
+            .and_then(|(beta, _)| unusable(&from_basis(beta, lt.exp())));
+        if let Some(m) = why {
+            *rejected.borrow_mut() = Some(format!(
+                "no compensator a design file can hold: at every τ searched the best one was \
+                 unusable (last, at τ = {} s: {m})",
+                crate::util::fmt::sig(lt.exp(), 4)
+            ));
+            return f64::INFINITY;
+        }
         match r {
             Some((beta, worst)) => {
                 let mut b = best.borrow_mut();
@@ -245,9 +294,16 @@ pub fn design_with(
         .map(|i| lt_lo + (lt_hi - lt_lo) * i as f64 / (n_scan - 1) as f64)
         .collect();
     let vals: Vec<f64> = pts.iter().map(|&p| eval(p)).collect();
-    let ib = (0..n_scan).min_by(|&i, &j| vals[i].total_cmp(&vals[j]))?;
+    let no_design = || {
+        rejected.borrow().clone().unwrap_or_else(|| {
+            "no compensator: the SOCP is infeasible or failed at every τ of the scan".to_string()
+        })
+    };
+    let Some(ib) = (0..n_scan).min_by(|&i, &j| vals[i].total_cmp(&vals[j])) else {
+        return Err(no_design());
+    };
     if !vals[ib].is_finite() {
-        return None;
+        return Err(no_design());
     }
     struct Tau<'f>(&'f dyn Fn(f64) -> f64);
     impl argmin::core::CostFunction for Tau<'_> {
@@ -266,8 +322,10 @@ pub fn design_with(
             .configure(|s| s.max_iters(settings.brent_max_iters))
             .run();
     }
-    let (lt, beta, worst) = best.into_inner()?;
-    Some(CompensatorDesign {
+    let Some((lt, beta, worst)) = best.into_inner() else {
+        return Err(no_design());
+    };
+    Ok(CompensatorDesign {
         c: from_basis(&beta, lt.exp()),
         tau_s: lt.exp(),
         design_worst_pct: worst,

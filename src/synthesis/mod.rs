@@ -72,6 +72,8 @@ pub struct Synthesis {
     pub record: SearchRecord,
     /// The decoupling compensator, when the spec asks for one.
     pub compensator: Option<crate::synthesis::compensator::CompensatorDesign>,
+    /// Why the spec's compensator could not be designed (then `met` is false).
+    pub compensator_failure: Option<String>,
     /// Worst cross error over the compensator band (Hz, percent) by the verifier: of the
     /// loop alone, and of the compensated outputs.
     pub band_cross: Option<BandCross>,
@@ -149,8 +151,9 @@ fn add_compensator(
         })
         .collect();
     let rs = RateSensor::new(spec.gyro.clone(), result.lp);
-    if let Some(d) = crate::synthesis::compensator::design_with(&plants, cs, &settings.compensator)
-    {
+    let designed =
+        crate::synthesis::compensator::design_or_reason(&plants, cs, &settings.compensator);
+    if let Ok(d) = designed {
         result.record.convex_solves += d.convex_solves;
         let metrics = verify::verify(&rs, Some(&d.c), cross_hz);
         result.checks = checks::check(&spec.requirements, &rs, Some(&d.c), &metrics);
@@ -162,9 +165,10 @@ fn add_compensator(
         });
         result.metrics = metrics;
         result.compensator = Some(d);
-    } else {
+    } else if let Err(why) = designed {
         // No compensator could be designed: report the loop alone on every requirement.
         result.checks = checks::check(&spec.requirements, &rs, None, &result.metrics);
         result.met = false;
+        result.compensator_failure = Some(why);
     }
 }

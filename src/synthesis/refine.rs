@@ -67,6 +67,7 @@ pub(super) fn verify_and_refine<'a>(
             checks: chk,
             record: rec.clone(),
             compensator: None,
+            compensator_failure: None,
             band_cross: None,
             robust: None,
         };

@@ -46,21 +46,7 @@ pub fn create_exclusive(path: &Path) -> std::io::Result<File> {
 /// target of a link at `path`. On any error the temporary file is removed and the target
 /// is left untouched.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
-    let file_name = path.file_name().ok_or_else(|| {
-        std::io::Error::new(
-            std::io::ErrorKind::InvalidInput,
-            format!("{}: not a file path", path.display()),
-        )
-    })?;
-    let dir = match path.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
-    let tmp = dir.join(format!(
-        "{TEMP_PREFIX}{}.{}",
-        file_name.to_string_lossy(),
-        temp_suffix()
-    ));
+    let (tmp, dir) = temp_path(path)?;
     let mut f = create_exclusive(&tmp)?;
     let result = (|| {
         f.write_all(bytes)?;
@@ -78,6 +64,154 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
         let _ = fs::remove_file(&tmp);
     }
     result
+}
+
+/// Whether `a` and `b` name the same existing file: the same (device, inode) after
+/// following links, or the same canonical path. A path that does not exist is no file.
+pub fn same_file(a: &Path, b: &Path) -> bool {
+    let (Ok(ma), Ok(mb)) = (fs::metadata(a), fs::metadata(b)) else {
+        return false;
+    };
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::MetadataExt;
+        if (ma.dev(), ma.ino()) == (mb.dev(), mb.ino()) {
+            return true;
+        }
+    }
+    let _ = (ma, mb);
+    matches!((fs::canonicalize(a), fs::canonicalize(b)), (Ok(x), Ok(y)) if x == y)
+}
+
+/// The first output that is one of the inputs ([`same_file`]): (output, input). A run
+/// must refuse it before writing anything, or it would replace what it reads.
+pub fn output_overwriting_input<'a>(
+    inputs: &[&'a Path],
+    outputs: &'a [PathBuf],
+) -> Option<(&'a Path, &'a Path)> {
+    outputs.iter().find_map(|o| {
+        inputs
+            .iter()
+            .find(|i| same_file(o, i))
+            .map(|i| (o.as_path(), *i))
+    })
+}
+
+/// Why [`write_all_atomic`] failed: the file, the error, and the files already replaced
+/// by new versions (empty unless a rename failed after others succeeded: then those are
+/// new and the rest are as before).
+#[derive(Debug)]
+pub struct WriteAllError {
+    pub path: PathBuf,
+    pub error: std::io::Error,
+    pub replaced: Vec<PathBuf>,
+}
+
+impl std::fmt::Display for WriteAllError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}", self.error)?;
+        if !self.replaced.is_empty() {
+            let names: Vec<String> = self
+                .replaced
+                .iter()
+                .map(|p| p.display().to_string())
+                .collect();
+            write!(
+                f,
+                " (already replaced by their new versions: {}; every other output is \
+                 the previous run's, stale)",
+                names.join(", ")
+            )?;
+        }
+        Ok(())
+    }
+}
+
+/// Write several files as one: every file to its own exclusive temporary file in its
+/// folder ([`create_exclusive`], fsync), and only when all were written, each renamed
+/// into place. A failure while writing (a full disk, a quota) removes every temporary
+/// file and leaves every target as before; a target that is a directory is refused before
+/// anything is written. Only a rename failing after others succeeded (the folder changed
+/// under the run) leaves a mix, which the error lists.
+pub fn write_all_atomic(files: &[(PathBuf, &[u8])]) -> Result<(), WriteAllError> {
+    let fail = |path: &Path, error: std::io::Error| WriteAllError {
+        path: path.to_path_buf(),
+        error,
+        replaced: Vec::new(),
+    };
+    for (path, _) in files {
+        if fs::symlink_metadata(path).is_ok_and(|m| m.is_dir()) {
+            let e = std::io::Error::new(
+                std::io::ErrorKind::IsADirectory,
+                "is a directory, not a file",
+            );
+            return Err(fail(path, e));
+        }
+    }
+    let mut temps: Vec<(PathBuf, &Path)> = Vec::new();
+    let cleanup = |temps: &[(PathBuf, &Path)]| {
+        for (t, _) in temps {
+            let _ = fs::remove_file(t);
+        }
+    };
+    for (path, bytes) in files {
+        let written = (|| {
+            let (tmp, dir) = temp_path(path)?;
+            let mut f = create_exclusive(&tmp)?;
+            temps.push((tmp, path.as_path()));
+            f.write_all(bytes)?;
+            f.sync_all()?;
+            Ok::<_, std::io::Error>(dir)
+        })();
+        if let Err(e) = written {
+            cleanup(&temps);
+            return Err(fail(path, e));
+        }
+    }
+    let mut replaced = Vec::new();
+    for (i, (tmp, path)) in temps.iter().enumerate() {
+        if let Err(error) = fs::rename(tmp, path) {
+            cleanup(&temps[i..]);
+            return Err(WriteAllError {
+                path: path.to_path_buf(),
+                error,
+                replaced,
+            });
+        }
+        replaced.push(path.to_path_buf());
+    }
+    let mut dirs: Vec<PathBuf> = files.iter().map(|(p, _)| parent_dir(p)).collect();
+    dirs.dedup();
+    for d in dirs {
+        if let Ok(d) = File::open(&d) {
+            let _ = d.sync_all();
+        }
+    }
+    Ok(())
+}
+
+fn parent_dir(path: &Path) -> PathBuf {
+    match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => PathBuf::from("."),
+    }
+}
+
+/// A fresh temporary name beside `path` (and its folder).
+fn temp_path(path: &Path) -> std::io::Result<(PathBuf, PathBuf)> {
+    let file_name = path.file_name().ok_or_else(|| {
+        std::io::Error::new(
+            std::io::ErrorKind::InvalidInput,
+            format!("{}: not a file path", path.display()),
+        )
+    })?;
+    let dir = parent_dir(path);
+    let tmp = dir.join(format!(
+        "{TEMP_PREFIX}{}.{}",
+        file_name.to_string_lossy(),
+        temp_suffix()
+    ));
+    Ok((tmp, dir))
 }
 
 /// Temporary files in `dir` left by a run of this tool that was killed mid-write: names

@@ -26,18 +26,29 @@ pub(crate) fn run_compare(a: &Path, b: &Path, out: Option<&Path>) -> ExitCode {
         }
         Err(e) => return input_error(&e),
     };
+    if let Some(dir) = out {
+        let paths: Vec<std::path::PathBuf> = c.files.iter().map(|(n, _)| dir.join(n)).collect();
+        if let Err(e) = dtg_synth::output::refuse_overwriting_inputs(&[a, b], &paths) {
+            eprintln!("error: {e}");
+            return ExitCode::from(EXIT_INPUT);
+        }
+    }
     out!("{}", c.text());
     if let Some(dir) = out {
         if let Err(e) = std::fs::create_dir_all(dir) {
             eprintln!("error: {}: cannot write output: {e}", dir.display());
             return ExitCode::from(EXIT_INPUT);
         }
-        for (name, text) in &c.files {
-            let p = dir.join(name);
-            if let Err(e) = dtg_synth::util::io::write_atomic(&p, text.as_bytes()) {
-                eprintln!("error: {}: cannot write output: {e}", p.display());
-                return ExitCode::from(EXIT_INPUT);
-            }
+        let files: Vec<(std::path::PathBuf, &[u8])> = c
+            .files
+            .iter()
+            .map(|(name, text)| (dir.join(name), text.as_bytes()))
+            .collect();
+        if let Err(e) = dtg_synth::util::io::write_all_atomic(&files) {
+            eprintln!("error: {}: cannot write output: {e}", e.path.display());
+            return ExitCode::from(EXIT_INPUT);
+        }
+        for (p, _) in &files {
             outln!("wrote {}", p.display());
         }
     }

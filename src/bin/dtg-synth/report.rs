@@ -35,8 +35,10 @@ pub(crate) fn run_report(
     let name = design.display().to_string();
     let d = design.to_path_buf();
     let o = out.map(|p| p.to_path_buf());
+    let a = adc.map(|p| p.to_path_buf());
     let r = guarded(&name, move || {
-        dtg_synth::output::write_design_report(&d, o.as_deref(), &opts)
+        let extra: Vec<&Path> = a.as_deref().into_iter().collect();
+        dtg_synth::output::write_design_report(&d, o.as_deref(), &opts, &extra)
     });
     match r {
         Ok(Ok((files, met))) => {

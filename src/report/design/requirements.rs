@@ -123,6 +123,12 @@ pub(crate) fn why_not_met(x: &Ctx) -> Vec<Block> {
             });
         }
         if let Some(inf) = &x.rec.infeasibility {
+            if let Some(why) = &inf.compensator {
+                items.push(format!(
+                    "the spec's decoupling compensator could not be designed (recorded in \
+                     the file): {why}"
+                ));
+            }
             for h in &inf.search_bounds_hit {
                 items.push(format!(
                     "the synthesis ended on the search bound {h} (recorded in the file)"

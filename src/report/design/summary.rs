@@ -128,22 +128,74 @@ pub(crate) fn loop_section(x: &Ctx) -> Vec<Block> {
             poly_s(&c.den)
         )));
         if let Some(d) = doc.get("compensator_discrete").filter(|d| d.is_object()) {
-            let list = |k: &str| -> String {
-                d[k].as_array()
-                    .map(|a| a.iter().map(jnum).collect::<Vec<_>>().join(", "))
-                    .unwrap_or_else(|| "-".into())
-            };
-            b.push(Block::Para(format!(
-                "Discrete form for firmware ({}, {} Hz), as recorded in the design file: \
-                 b = [{}], a = [{}]; {}.",
-                d["method"].as_str().unwrap_or("-"),
-                jnum(&d["sample_rate_hz"]),
-                list("b"),
-                list("a"),
-                d["form"].as_str().unwrap_or("")
-            )));
+            b.push(Block::Para(discrete(c, d)));
         }
     }
 
     b
+}
+
+/// The discrete form of the compensator: the design file's `compensator_discrete` where it
+/// is the Tustin form of num/den at its sample rate; else (num/den edited after the
+/// synthesis) recomputed from num/den, and the stale record named.
+fn discrete(c: &crate::model::Compensator, d: &serde_json::Value) -> String {
+    let list = |k: &str| -> String {
+        d[k].as_array()
+            .map(|a| a.iter().map(jnum).collect::<Vec<_>>().join(", "))
+            .unwrap_or_else(|| "-".into())
+    };
+    let recorded =
+        |k: &str| -> Option<Vec<f64>> { d[k].as_array()?.iter().map(|x| x.as_f64()).collect() };
+    let same = |r: Option<Vec<f64>>, x: &[f64]| -> bool {
+        let scale = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        r.is_some_and(|r| {
+            r.len() == x.len()
+                && r.iter()
+                    .zip(x)
+                    .all(|(a, b)| (a - b).abs() <= 1e-9 * scale.max(f64::MIN_POSITIVE))
+        })
+    };
+    let form = d["form"].as_str().unwrap_or("");
+    let fs = d["sample_rate_hz"]
+        .as_f64()
+        .filter(|f| f.is_finite() && *f > 0.0);
+    let Some(fs) = fs else {
+        return format!(
+            "Discrete form for firmware ({}, {} Hz), as recorded in the design file: b = \
+             [{}], a = [{}]; {}. It cannot be checked against num/den: its sample_rate_hz is \
+             not a positive number.",
+            d["method"].as_str().unwrap_or("-"),
+            jnum(&d["sample_rate_hz"]),
+            list("b"),
+            list("a"),
+            form
+        );
+    };
+    let (bz, az) = crate::synthesis::compensator::tustin(c, fs);
+    if d["method"].as_str() == Some("tustin")
+        && same(recorded("b"), &bz)
+        && same(recorded("a"), &az)
+    {
+        return format!(
+            "Discrete form for firmware ({}, {} Hz), as recorded in the design file: \
+             b = [{}], a = [{}]; {}.",
+            d["method"].as_str().unwrap_or("-"),
+            jnum(&d["sample_rate_hz"]),
+            list("b"),
+            list("a"),
+            form
+        );
+    }
+    let fmt = |v: &[f64]| v.iter().map(|x| sig(*x, 5)).collect::<Vec<_>>().join(", ");
+    format!(
+        "Discrete form for firmware (tustin, {} Hz), recomputed from num/den: b = [{}], \
+         a = [{}]; C(z) = (b0 + b1 z^-1 + ...)/(1 + a1 z^-1 + ...). The design file's \
+         `compensator_discrete` (b = [{}], a = [{}]) is not the Tustin form of num/den \
+         (stale: num/den edited after the synthesis?) and is not used.",
+        jnum(&d["sample_rate_hz"]),
+        fmt(&bz),
+        fmt(&az),
+        list("b"),
+        list("a")
+    )
 }
