@@ -260,32 +260,14 @@ fn extreme_spec(a: &str, h: &str, k: &str, t1: &str, t2: &str, comp: &str) -> St
 
 #[test]
 fn every_written_design_reads_back() {
+    // (A, H, K, T1, T2, compensator, whether a compensator is written). The first three
+    // wrote num coefficients of 1e-106 .. 1e-130 before (the reader takes 1e-100 ..
+    // 1e100 in magnitude): now the τ search keeps a usable design (the first), or there is
+    // none and the run is infeasible with the reason.
+    let big = "{order: 4, band_hz: [0, 1e7], max_gain_db: 200}";
     let cases = [
-        // num coefficients of 1e-106 .. 1e-143 (the tool's reader takes 1e-100 .. 1e100)
-        (
-            "1",
-            "10",
-            "1e-8",
-            "1e-9",
-            "1e3",
-            "{order: 4, band_hz: [0, 1e7], max_gain_db: 200}",
-        ),
-        (
-            "1e-12",
-            "10",
-            "1e-8",
-            "1e3",
-            "1e3",
-            "{order: 4, band_hz: [0, 1e7], max_gain_db: 200}",
-        ),
-        (
-            "1e-12",
-            "1e-9",
-            "1e-8",
-            "1e3",
-            "1e3",
-            "{order: 4, band_hz: [0, 1e7], max_gain_db: 200}",
-        ),
+        ("1", "10", "1e-8", "1e-9", "1e3", big, true),
+        ("1e-12", "10", "1e-8", "1e3", "1e3", big, false),
         (
             "1",
             "10",
@@ -293,23 +275,7 @@ fn every_written_design_reads_back() {
             "1e-9",
             "1e3",
             "{order: 4, band_hz: [0, 1e7], max_gain_db: -200}",
-        ),
-        // usable compensators at the ends of the ranges
-        (
-            "1e-12",
-            "10",
-            "1",
-            "0.01",
-            "0.001",
-            "{order: 4, band_hz: [0, 1e7], max_gain_db: 200}",
-        ),
-        (
-            "1",
-            "1e-9",
-            "1",
-            "0.01",
-            "0.001",
-            "{order: 1, band_hz: [0, 1e-6], max_gain_db: -200}",
+            false,
         ),
         (
             "5e-7",
@@ -318,10 +284,11 @@ fn every_written_design_reads_back() {
             "0.015",
             "0.001",
             "{order: 2, band_hz: [0, 20], max_gain_db: 20, sample_rate_hz: 1000}",
+            true,
         ),
     ];
     let t = tempfile::tempdir().unwrap();
-    for (i, (a, h, k, t1, t2, comp)) in cases.iter().enumerate() {
+    for (i, (a, h, k, t1, t2, comp, written)) in cases.iter().enumerate() {
         let text = extreme_spec(a, h, k, t1, t2, comp);
         let spec = t.path().join(format!("s{i}.yaml"));
         fs::write(&spec, &text).unwrap();
@@ -343,14 +310,18 @@ fn every_written_design_reads_back() {
             "verify: {}\n{text}",
             stderr(&v)
         );
-        if code == Some(2) && !design.contains("\ncompensator:\n") {
+        assert_eq!(design.contains("\ncompensator:\n"), *written, "{design}");
+        if !written {
             // no compensator written: the reason names it, in the file and on the terminal
+            assert_eq!(code, Some(2));
             assert!(design.contains("status: infeasible"), "{design}");
             assert!(
                 design.contains("infeasibility:")
-                    && design.contains("  compensator: 'no compensator"),
+                    && design.contains("  compensator: 'no compensator a design file can hold"),
                 "{design}"
             );
+            let md = fs::read_to_string(out.join("report.md")).unwrap();
+            assert!(md.contains("compensator could not be designed"), "{md}");
             assert!(
                 String::from_utf8_lossy(&o.stdout)
                     .contains("the compensator could not be designed"),

@@ -309,6 +309,23 @@ mod tests {
     }
 
     #[test]
+    fn several_files_all_or_none() {
+        let dir = tempfile::tempdir().unwrap();
+        let (a, b) = (dir.path().join("a"), dir.path().join("b"));
+        write_all_atomic(&[(a.clone(), b"1"), (b.clone(), b"2")]).unwrap();
+        // a directory among the targets: refused before anything is replaced
+        let d = dir.path().join("d");
+        fs::create_dir(&d).unwrap();
+        let e = write_all_atomic(&[(a.clone(), b"x"), (d.clone(), b"y")]).unwrap_err();
+        assert_eq!(e.path, d);
+        assert!(e.replaced.is_empty());
+        assert_eq!(fs::read_to_string(&a).unwrap(), "1");
+        assert_eq!(fs::read_dir(dir.path()).unwrap().count(), 3, "no temp file left");
+        assert!(same_file(&a, &dir.path().join(".").join("a")));
+        assert!(!same_file(&a, &b) && !same_file(&a, &dir.path().join("none")));
+    }
+
+    #[test]
     fn temp_names_are_unpredictable() {
         let (a, b) = (temp_suffix(), temp_suffix());
         assert_ne!(a, b);
