@@ -320,7 +320,11 @@ mod tests {
         assert_eq!(e.path, d);
         assert!(e.replaced.is_empty());
         assert_eq!(fs::read_to_string(&a).unwrap(), "1");
-        assert_eq!(fs::read_dir(dir.path()).unwrap().count(), 3, "no temp file left");
+        assert_eq!(
+            fs::read_dir(dir.path()).unwrap().count(),
+            3,
+            "no temp file left"
+        );
         assert!(same_file(&a, &dir.path().join(".").join("a")));
         assert!(!same_file(&a, &b) && !same_file(&a, &dir.path().join("none")));
     }

@@ -397,13 +397,15 @@ impl Paper {
             ("README.md", self.readme()),
         ];
         std::fs::create_dir_all(out)?;
-        let mut written = Vec::new();
-        for (name, text) in files {
-            let p = out.join(name);
-            crate::util::io::write_atomic(&p, text.as_bytes())?;
-            written.push(p);
-        }
-        Ok(written)
+        // All or none: each file to a temporary file, renamed once both are written.
+        let files: Vec<(PathBuf, &[u8])> = files
+            .iter()
+            .map(|(name, text)| (out.join(name), text.as_bytes()))
+            .collect();
+        crate::util::io::write_all_atomic(&files).map_err(|e| {
+            std::io::Error::new(e.error.kind(), format!("{}: {e}", e.path.display()))
+        })?;
+        Ok(files.into_iter().map(|(p, _)| p).collect())
     }
 }
 
