@@ -7,17 +7,70 @@ use serde_json::Value;
 use std::fs::{self, File, OpenOptions};
 use std::path::{Path, PathBuf};
 
-/// Lines of a JSONL file. A torn tail (bytes after the last newline, or trailing lines
-/// that are not JSON objects with an `id`: a crash before the data reached the disk) is
-/// reported as `torn_at` (byte offset where the valid part ends). An invalid line followed
-/// by valid ones is an error.
+/// Lines of a JSONL file. Only a torn last line (bytes after the last newline: a run
+/// killed in the middle of a write, or a crash before the data reached the disk) is
+/// reported, as `torn_at` (the byte offset where the complete lines end); a complete line
+/// that is not a JSON object with an `id` is an error (the file is not this tool's, or is
+/// damaged): nothing but a torn last line is ever cut.
 pub(super) struct Jsonl {
     /// (id, the line without its newline, parsed).
     pub(super) lines: Vec<(String, String, Value)>,
     pub(super) torn_at: Option<u64>,
 }
 
-pub(super) fn read_jsonl(path: &Path, strict: bool) -> Result<Jsonl, SweepError> {
+/// Refuse a path that exists and is not a regular file (a symbolic link, a directory, a
+/// FIFO, a device): a lock or result file is never followed, truncated or appended to
+/// through a link.
+pub(super) fn check_regular(path: &Path) -> Result<(), SweepError> {
+    match fs::symlink_metadata(path) {
+        Ok(m) if m.file_type().is_file() => Ok(()),
+        Ok(m) => {
+            let kind = if m.file_type().is_symlink() {
+                "a symbolic link"
+            } else if m.is_dir() {
+                "a directory"
+            } else {
+                "not a regular file"
+            };
+            Err(SweepError::Output(format!(
+                "{}: {kind}, not a regular file: refusing to read, follow or write it (remove \
+                 it, or use another --out directory)",
+                path.display()
+            )))
+        }
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(()),
+        Err(e) => Err(io_err(path, "cannot read", e)),
+    }
+}
+
+/// Open options that never follow a symbolic link at the last component (O_NOFOLLOW:
+/// the open fails with ELOOP), on top of [`check_regular`] (which also refuses a link
+/// planted before the check, and FIFOs, whose open would block).
+fn no_follow() -> OpenOptions {
+    let mut o = OpenOptions::new();
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::OpenOptionsExt;
+        o.custom_flags(libc::O_NOFOLLOW);
+    }
+    o
+}
+
+/// Open (creating it) the lock file of an output directory, without truncating it or
+/// following a link.
+pub(super) fn open_lock(path: &Path) -> Result<File, SweepError> {
+    check_regular(path)?;
+    no_follow()
+        .create(true)
+        .truncate(false)
+        .write(true)
+        .open(path)
+        .map_err(|e| io_err(path, "cannot create", e))
+}
+
+/// `what`: "result" or "timing", for the messages.
+pub(super) fn read_jsonl(path: &Path, what: &str) -> Result<Jsonl, SweepError> {
+    check_regular(path)?;
     let bytes = match fs::read(path) {
         Ok(b) => b,
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
@@ -29,17 +82,14 @@ pub(super) fn read_jsonl(path: &Path, strict: bool) -> Result<Jsonl, SweepError>
         Err(e) => return Err(io_err(path, "cannot read", e)),
     };
     let mut lines = Vec::new();
-    let mut valid_end = 0usize;
-    let mut first_bad: Option<(usize, usize)> = None; // (line number, byte offset)
+    let mut torn_at = None;
     let mut pos = 0usize;
     let mut lineno = 0usize;
     while pos < bytes.len() {
         lineno += 1;
         let Some(nl) = bytes[pos..].iter().position(|&b| b == b'\n') else {
             // No newline: a torn last line.
-            if first_bad.is_none() {
-                first_bad = Some((lineno, pos));
-            }
+            torn_at = Some(pos as u64);
             break;
         };
         let raw = &bytes[pos..pos + nl];
@@ -51,35 +101,25 @@ pub(super) fn read_jsonl(path: &Path, strict: bool) -> Result<Jsonl, SweepError>
                 Some((id, s.to_string(), v))
             });
         match parsed {
-            Some(entry) => {
-                if let Some((bad_line, _)) = first_bad {
-                    if strict {
-                        return Err(SweepError::Output(format!(
-                            "{}:{bad_line}: not a result line, and valid lines follow it: the \
-                             file is damaged (move it away to start the sweep again)",
-                            path.display()
-                        )));
-                    }
-                    first_bad = None;
-                }
-                lines.push(entry);
-                valid_end = pos + nl + 1;
-            }
+            Some(entry) => lines.push(entry),
             None => {
-                if first_bad.is_none() {
-                    first_bad = Some((lineno, pos));
-                }
+                return Err(SweepError::Output(format!(
+                    "{}:{lineno}: not a {what} line of a sweep: the file is not this tool's, or \
+                     is damaged; it is left as it is (move it away, or use another --out \
+                     directory)",
+                    path.display()
+                )))
             }
         }
         pos += nl + 1;
     }
-    let torn_at = first_bad.map(|_| valid_end as u64);
     Ok(Jsonl { lines, torn_at })
 }
 
 /// Cut a torn tail off a JSONL file.
 pub(super) fn truncate(path: &Path, len: u64) -> Result<(), SweepError> {
-    let f = OpenOptions::new()
+    check_regular(path)?;
+    let f = no_follow()
         .write(true)
         .open(path)
         .map_err(|e| io_err(path, "cannot open", e))?;
@@ -89,7 +129,8 @@ pub(super) fn truncate(path: &Path, len: u64) -> Result<(), SweepError> {
 }
 
 pub(super) fn open_append(path: &Path) -> Result<File, SweepError> {
-    OpenOptions::new()
+    check_regular(path)?;
+    no_follow()
         .create(true)
         .append(true)
         .open(path)

@@ -20,11 +20,21 @@
 //! - `summary.csv`, `summary.md`, `<gyro>-feasibility.svg`, `<gyro>-pareto.svg`: written
 //!   at the end of every run (also an interrupted one) from `results.jsonl` alone.
 //!
-//! Resumption: on start, `results.jsonl` is read; a torn last line (a run killed in the
-//! middle of a write, or a crash before the data reached the disk) is cut off, and every id
-//! present is skipped. Ctrl-C (SIGINT), SIGTERM and SIGHUP stop the taking of new specs; the
-//! specs in flight finish and are written, the summary is written, and the run exits with
-//! status 130. A second signal exits at once (the lines written so far stay valid).
+//! Resumption: on start, `results.jsonl` is read; a torn last line (bytes after the last
+//! newline: a run killed in the middle of a write, or a crash before the data reached the
+//! disk) is cut off, and every id present is skipped. Any complete line that is not a
+//! result line of this sweep stops the run (exit 1), the file untouched. `.sweep.lock`,
+//! `results.jsonl` and `timings.jsonl` must be regular files: a symbolic link (or anything
+//! else) there is refused, never followed. Ctrl-C (SIGINT), SIGTERM and SIGHUP stop the
+//! taking of new specs; the specs in flight that finish within [`CANCEL_AFTER`] are
+//! written, the others are cancelled (not written: they run again on resume); the summary
+//! is written, and the run exits with status 130. A second signal exits at once (the lines
+//! written so far stay valid).
+//!
+//! A merge takes the lock of its output directory, refuses one holding another sweep's (or
+//! a shard's) manifest or named among its inputs, and checks every result line against the
+//! sweep: its id is that of its index and inputs, one line per index, and, when every spec
+//! is present, the ids hash to the manifest's `sweep_hash`.
 
 mod figures;
 mod jsonl;
@@ -39,9 +49,9 @@ mod summary;
 pub use crate::spec::sweep::{SweepDef, SweepPoint, MAX_RANGE_STEPS, MAX_SWEEP_SPECS};
 pub use merge::{merge, MergeReport};
 pub use plan::{default_out, fnv1a64, inputs_json, items, manifest, Item, Manifest, Shard};
-pub use record::{result_record, run_item};
+pub use record::{result_record, run_item, run_item_cancellable};
 pub use run::{run, ProgressEvent, RunOptions, RunReport, RunStart, Tally};
-pub use sink::{request_stop, stop_requested};
+pub use sink::{request_stop, stop_requested, CANCEL_AFTER};
 pub use summary::slug;
 
 use crate::spec::InputError;

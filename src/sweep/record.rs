@@ -134,9 +134,18 @@ fn error_record(item: &Item, message: &str) -> Value {
 /// Synthesize one spec; a panic (numerical failure on an extreme but valid spec) becomes
 /// an `error` line instead of ending the sweep.
 pub fn run_item(item: &Item) -> Value {
+    run_item_cancellable(item, || false).unwrap_or(Value::Null)
+}
+
+/// As [`run_item`], but None (no line: the spec is not done) as soon as `cancelled()`
+/// returns true: a sweep stopped by a signal does not wait for a slow spec.
+pub fn run_item_cancellable(item: &Item, cancelled: fn() -> bool) -> Option<Value> {
     let spec = item.point.spec.clone();
-    let run =
-        std::panic::AssertUnwindSafe(move || result_record(item, &synthesis::synthesize(&spec)));
+    let settings = synthesis::Settings::default();
+    let run = std::panic::AssertUnwindSafe(move || {
+        synthesis::synthesize_cancellable(&spec, &settings, cancelled)
+            .map(|r| result_record(item, &r))
+    });
     match std::panic::catch_unwind(run) {
         Ok(v) => v,
         Err(p) => {
@@ -145,7 +154,7 @@ pub fn run_item(item: &Item) -> Value {
                 .map(|s| s.to_string())
                 .or_else(|| p.downcast_ref::<String>().cloned())
                 .unwrap_or_else(|| "unknown failure".into());
-            error_record(item, &format!("synthesis failed: {msg}"))
+            Some(error_record(item, &format!("synthesis failed: {msg}")))
         }
     }
 }

@@ -3,11 +3,12 @@
 //! callback ([`ProgressEvent`]); the library prints nothing.
 
 use super::jsonl::{
-    dedup_sorted, dedup_sorted_lenient, open_append, read_jsonl, truncate, write_json, write_lines,
+    check_regular, dedup_sorted, dedup_sorted_lenient, open_append, open_lock, read_jsonl,
+    truncate, write_json, write_lines,
 };
 use super::plan::{items, manifest, Item, Manifest, Shard};
-use super::record::run_item;
-use super::sink::{clear_stop, stop_requested, Counts, Sink};
+use super::record::run_item_cancellable;
+use super::sink::{cancel_requested, clear_stop, stop_requested, Counts, Sink};
 use super::summary::write_summaries;
 use super::{io_err, SweepError};
 use crate::spec::sweep::SweepDef;
@@ -128,11 +129,13 @@ pub fn run(def: &SweepDef, opts: &RunOptions) -> Result<RunReport, SweepError> {
         .collect();
     let out = opts.out;
     let lock = lock_dir(out)?;
-    check_manifest(out, &man)?;
-
-    // Resume: what is done already.
     let results_path = out.join("results.jsonl");
     let timings_path = out.join("timings.jsonl");
+    check_regular(&results_path)?;
+    check_regular(&timings_path)?;
+    let new_manifest = check_manifest(out, &man)?;
+
+    // Resume: what is done already (checked before the manifest of a new run is written).
     let (done, truncated) = resume(&results_path, &timings_path, &mine, &man)?;
     let pending: Vec<&Item> = mine
         .iter()
@@ -140,6 +143,9 @@ pub fn run(def: &SweepDef, opts: &RunOptions) -> Result<RunReport, SweepError> {
         .filter(|it| !done.contains(&it.id))
         .collect();
     let resumed = done.len();
+    if new_manifest {
+        write_json(&out.join("sweep.json"), &man)?;
+    }
 
     let sink = Mutex::new(Sink {
         results: open_append(&results_path)?,
@@ -195,9 +201,11 @@ pub fn run(def: &SweepDef, opts: &RunOptions) -> Result<RunReport, SweepError> {
             if stop_requested() {
                 return;
             }
-            let status = run_one(it, &sink);
-            counts.add(&status);
-            (opts.progress)(ProgressEvent::SpecDone(tally(&counts)));
+            // None: cancelled after a stop request (not written; it runs on resume).
+            if let Some(status) = run_one(it, &sink) {
+                counts.add(&status);
+                (opts.progress)(ProgressEvent::SpecDone(tally(&counts)));
+            }
         });
     });
     std::panic::set_hook(prev_hook);
@@ -230,10 +238,11 @@ pub fn run(def: &SweepDef, opts: &RunOptions) -> Result<RunReport, SweepError> {
     })
 }
 
-/// Synthesize one spec and append its result and timing lines. Returns its status.
-fn run_one(it: &Item, sink: &Mutex<Sink>) -> String {
+/// Synthesize one spec and append its result and timing lines. Returns its status, or None
+/// if it was cancelled (nothing written).
+fn run_one(it: &Item, sink: &Mutex<Sink>) -> Option<String> {
     let t = Instant::now();
-    let rec = run_item(it);
+    let rec = run_item_cancellable(it, cancel_requested)?;
     let ms = t.elapsed().as_secs_f64() * 1e3;
     let status = rec
         .get("status")
@@ -250,17 +259,17 @@ fn run_one(it: &Item, sink: &Mutex<Sink>) -> String {
     if let Ok(mut s) = sink.lock() {
         s.put(&line, &timing);
     }
-    status
+    Some(status)
 }
 
 /// Create the output directory and take its lock (one run per directory at a time; the
 /// lock goes with the process, even on SIGKILL); remove temporary files of an atomic write
 /// a SIGKILL interrupted.
-fn lock_dir(out: &Path) -> Result<File, SweepError> {
+pub(super) fn lock_dir(out: &Path) -> Result<File, SweepError> {
     fs::create_dir_all(out).map_err(|e| io_err(out, "cannot create the output directory", e))?;
 
     let lock_path = out.join(".sweep.lock");
-    let lock = File::create(&lock_path).map_err(|e| io_err(&lock_path, "cannot create", e))?;
+    let lock = open_lock(&lock_path)?;
     if lock.try_lock().is_err() {
         return Err(SweepError::Output(format!(
             "{}: another sweep is running in this directory",
@@ -275,8 +284,9 @@ fn lock_dir(out: &Path) -> Result<File, SweepError> {
     Ok(lock)
 }
 
-/// The manifest: a resumed run must be the same sweep (and shard); a new one writes it.
-fn check_manifest(out: &Path, man: &Manifest) -> Result<(), SweepError> {
+/// The manifest: a resumed run must be the same sweep (and shard). Returns whether there is
+/// none yet (a new run writes it).
+pub(super) fn check_manifest(out: &Path, man: &Manifest) -> Result<bool, SweepError> {
     let man_path = out.join("sweep.json");
     match fs::read_to_string(&man_path) {
         Ok(text) => {
@@ -302,12 +312,10 @@ fn check_manifest(out: &Path, man: &Manifest) -> Result<(), SweepError> {
                 )));
             }
         }
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
-            write_json(&man_path, man)?;
-        }
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(true),
         Err(e) => return Err(io_err(&man_path, "cannot read", e)),
     }
-    Ok(())
+    Ok(false)
 }
 
 /// The ids done already in results.jsonl (each must be a spec of this run), after cutting
@@ -318,20 +326,13 @@ fn resume(
     mine: &[&Item],
     man: &Manifest,
 ) -> Result<(HashSet<String>, bool), SweepError> {
-    let existing = read_jsonl(results_path, true)?;
-    let mut truncated = false;
-    if let Some(len) = existing.torn_at {
-        truncate(results_path, len)?;
-        truncated = true;
-    }
-    let timings = read_jsonl(timings_path, false)?;
-    if let Some(len) = timings.torn_at {
-        truncate(timings_path, len)?;
-    }
+    // Every complete line is checked before anything is cut.
+    let existing = read_jsonl(results_path, "result")?;
+    let timings = read_jsonl(timings_path, "timing")?;
     let wanted: HashMap<&str, usize> = mine.iter().map(|it| (it.id.as_str(), it.index)).collect();
     let mut done: HashSet<String> = HashSet::new();
-    for (n, (id, _, _)) in existing.lines.iter().enumerate() {
-        if !wanted.contains_key(id.as_str()) {
+    for (n, (id, _, v)) in existing.lines.iter().enumerate() {
+        let Some(&index) = wanted.get(id.as_str()) else {
             return Err(SweepError::Output(format!(
                 "{}:{}: id {id} is not a spec of this sweep{}: the directory holds another \
                  sweep's results (use another --out directory)",
@@ -342,18 +343,49 @@ fn resume(
                     .map(|s| format!(" (shard {s})"))
                     .unwrap_or_default()
             )));
+        };
+        if let Some(what) = bad_result_line(v, index) {
+            return Err(SweepError::Output(format!(
+                "{}:{}: not a result line of this sweep ({what}); the file is left as it is \
+                 (move it away, or use another --out directory)",
+                results_path.display(),
+                n + 1,
+            )));
         }
         done.insert(id.clone());
     }
+    let truncated = existing.torn_at.is_some();
+    if let Some(len) = existing.torn_at {
+        truncate(results_path, len)?;
+    }
+    if let Some(len) = timings.torn_at {
+        truncate(timings_path, len)?;
+    }
     Ok((done, truncated))
+}
+
+/// What is wrong with a result line of spec `index` (its id is one of the sweep's), if
+/// anything: the fields every line has (see `record.rs`).
+fn bad_result_line(v: &serde_json::Value, index: usize) -> Option<&'static str> {
+    if v.get("index").and_then(|i| i.as_u64()) != Some(index as u64) {
+        return Some("its index does not match its id");
+    }
+    match v.get("status").and_then(|s| s.as_str()) {
+        Some("met" | "infeasible" | "error") => {}
+        _ => return Some("no status met, infeasible or error"),
+    }
+    if v.get("inputs").is_none_or(|i| !i.is_object()) {
+        return Some("no inputs");
+    }
+    None
 }
 
 /// Sort results.jsonl and timings.jsonl by id, write the summaries. Returns the files.
 fn finish(out: &Path, man: &Manifest) -> Result<Vec<PathBuf>, SweepError> {
     let results_path = out.join("results.jsonl");
     let timings_path = out.join("timings.jsonl");
-    let results = read_jsonl(&results_path, true)?;
-    let timings = read_jsonl(&timings_path, false)?;
+    let results = read_jsonl(&results_path, "result")?;
+    let timings = read_jsonl(&timings_path, "timing")?;
     let lines = dedup_sorted(results.lines, &results_path)?;
     write_lines(&results_path, &lines)?;
     let tl = dedup_sorted_lenient(timings.lines);

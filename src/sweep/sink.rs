@@ -4,21 +4,46 @@
 //!
 //! Signals: the library installs no handler and prints nothing. The binary installs the
 //! SIGINT/SIGTERM/SIGHUP handler (on [`super::ProgressEvent::Armed`]); the handler calls
-//! [`request_stop`], which makes the workers stop taking specs.
+//! [`request_stop`], which makes the workers stop taking specs; a spec still in flight
+//! [`CANCEL_AFTER`] later is cancelled (not written: it runs again on resume).
 
 use super::{io_err, SweepError, SYNC_EVERY, SYNC_EVERY_LINES};
 use std::fs::File;
 use std::io::Write;
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
-use std::time::Instant;
+use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
+use std::sync::OnceLock;
+use std::time::{Duration, Instant};
 
 static STOP: AtomicBool = AtomicBool::new(false);
+/// When the stop was requested: ms since [`epoch`].
+static STOP_AT_MS: AtomicU64 = AtomicU64::new(0);
+
+/// After a stop request, the specs in flight have this long to finish (and be written);
+/// then they are cancelled, and run again on resume.
+pub const CANCEL_AFTER: Duration = Duration::from_secs(2);
+
+fn epoch() -> Instant {
+    static E: OnceLock<Instant> = OnceLock::new();
+    *E.get_or_init(Instant::now)
+}
 
 /// Ask a running sweep (in this process) to stop taking specs, as a signal does: the specs
-/// in flight finish and are written, then the summaries.
+/// in flight that finish within [`CANCEL_AFTER`] are written, the others cancelled; then
+/// the summaries.
 pub fn request_stop() {
-    STOP.store(true, Ordering::SeqCst);
+    // The time first, then the flag: a worker that sees the flag sees the time.
+    if !STOP.load(Ordering::SeqCst) {
+        STOP_AT_MS.store(epoch().elapsed().as_millis() as u64, Ordering::SeqCst);
+        STOP.store(true, Ordering::SeqCst);
+    }
+}
+
+/// Whether a spec in flight is to be cancelled: a stop was requested [`CANCEL_AFTER`] ago.
+pub(super) fn cancel_requested() -> bool {
+    stop_requested()
+        && epoch().elapsed().as_millis() as u64
+            >= STOP_AT_MS.load(Ordering::SeqCst) + CANCEL_AFTER.as_millis() as u64
 }
 
 /// Whether a stop was requested since the run started.

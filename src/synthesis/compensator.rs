@@ -127,6 +127,7 @@ fn solve_fixed_tau(
     settings: &CompensatorSettings,
     convex_solves: &mut usize,
 ) -> Option<(Vec<f64>, f64)> {
+    super::cancel::point();
     let n = spec.order;
     let nv = n + 2; // β_0..β_n, t
     let it = n + 1;

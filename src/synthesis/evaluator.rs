@@ -170,6 +170,7 @@ impl<'a> Evaluator<'a> {
 
     /// Worst case over the plant set.
     pub(super) fn eval(&mut self, kp: f64, ki: f64, t2: f64) -> Fast {
+        super::cancel::point();
         self.evaluations += 1;
         let mut worst: Option<Fast> = None;
         for i in 0..self.plants.len() {

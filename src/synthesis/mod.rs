@@ -22,6 +22,7 @@
 //! trust-region factors, iteration limits, scan sizes) is a documented field of
 //! [`Settings`]; `synthesize` uses `Settings::default()`.
 
+mod cancel;
 pub mod compensator;
 mod evaluator;
 mod objective;
@@ -30,6 +31,7 @@ mod refine;
 pub mod settings;
 mod slp;
 
+pub use cancel::synthesize_cancellable;
 pub use objective::{bounds_hit, objective_value};
 pub use settings::Settings;
 
@@ -108,9 +110,11 @@ pub fn synthesize_with(spec: &Spec, settings: &Settings) -> Synthesis {
     let (best_lt2, best_u) = outer::search_t2(&mut ev, &bx, &mut rec, b);
     let mut result =
         refine::verify_and_refine(spec, &mut ev, &bx, &mut rec, best_lt2, best_u, &cross_hz);
+    cancel::point();
     if let Some(cs) = &spec.compensator {
         add_compensator(spec, cs, settings, &mut result, &cross_hz);
     }
+    cancel::point();
     if let Some(tol) = &spec.tolerances {
         let bw = crate::verify::robust::box_worst(
             &spec.gyro,

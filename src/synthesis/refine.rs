@@ -40,6 +40,7 @@ pub(super) fn verify_and_refine<'a>(
     let mut ppd = settings.grid.points_per_decade;
     let mut result;
     loop {
+        super::cancel::point();
         let t2 = best_lt2.exp();
         // exp(ln x) can land a rounding error outside the search bounds (a touching bound
         // min == max, or a design on a bound, read back as out of range): clamp.

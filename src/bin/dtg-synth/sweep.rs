@@ -5,7 +5,8 @@
 //!
 //! Signals live here, not in the library: on [`ProgressEvent::Armed`] the handler of
 //! SIGINT/SIGTERM/SIGHUP is installed (once per process); the first signal calls
-//! [`sweep::request_stop`] and says so on stderr, the second exits at once with 130.
+//! [`sweep::request_stop`] and says so on stderr (specs in flight get
+//! [`sweep::CANCEL_AFTER`] to finish), the second exits at once with 130.
 
 use crate::args::{SweepArgs, SweepCommand};
 use crate::EXIT_INPUT;
@@ -38,8 +39,10 @@ fn install_signal_handler() {
             if SIGNALS.fetch_add(1, Ordering::SeqCst) == 0 {
                 sweep::request_stop();
                 eprintln!(
-                    "\nsweep: interrupted; finishing the specs in flight (signal again to quit \
-                     at once; the sweep resumes where it stopped)"
+                    "\nsweep: interrupted; finishing the specs in flight (those not done in \
+                     {} s are cancelled; signal again to quit at once; the sweep resumes \
+                     where it stopped)",
+                    sweep::CANCEL_AFTER.as_secs()
                 );
             } else {
                 std::process::exit(sweep::EXIT_INTERRUPTED as i32);
