@@ -328,8 +328,8 @@ fn merge_refuses_result_lines_that_are_not_the_sweeps() {
     }
 }
 
-/// A few specs of several seconds each (step simulation inside the optimizer, a
-/// compensator and a tolerance box).
+/// Two specs of about 5 s of CPU each (the step simulation inside the optimizer for the
+/// overshoot requirement).
 const SLOW: &str = "\
 name: slow
 gyros: [MG-4]
@@ -350,11 +350,12 @@ search:
 fn sigterm_on_slow_specs_exits_130_within_seconds_and_resumes_to_the_same_results() {
     let dir = tempfile::tempdir().unwrap();
     let f = write_sweep(dir.path(), "slow", SLOW);
-    // The uninterrupted run, beside the interrupted one.
+    // The uninterrupted run, beside the interrupted one (it also keeps the cores busy: the
+    // specs in flight at the signal would need several more seconds to finish).
     let reference = dir.path().join("reference");
     let reference_run = {
         let (f, r) = (f.clone(), reference.clone());
-        std::thread::spawn(move || sweep(&f, &r, &["--jobs", "1"]))
+        std::thread::spawn(move || sweep(&f, &r, &["--jobs", "2"]))
     };
     let out = dir.path().join("out");
     let mut child = Command::new(BIN)
