@@ -93,48 +93,14 @@ pub fn merge(
                 rp.display()
             ));
         }
-        let shard = m.shard.as_deref().and_then(|s| Shard::parse(s).ok());
-        for (n, (id, _, v)) in r.lines.iter().enumerate() {
-            if let Err(what) = check_line(id, v, m.specs, shard) {
-                return Err(SweepError::Output(format!(
-                    "{}:{}: spec {id} is not one of the sweep `{}` ({} specs{}): {what}",
-                    rp.display(),
-                    n + 1,
-                    m.sweep,
-                    m.specs,
-                    m.shard
-                        .as_ref()
-                        .map(|s| format!(", shard {s}"))
-                        .unwrap_or_default()
-                )));
-            }
-        }
+        check_lines(&rp, &r.lines, &m)?;
         lines.extend(r.lines);
         timings.extend(read_jsonl(&d.join("timings.jsonl"), "timing")?.lines);
     }
     let (mut man, _) = man.expect("at least one directory");
     man.shard = None;
     let lines = dedup_sorted(lines, Path::new("merged results"))?;
-    // One line per spec: two different ids for one index are two sweeps mixed.
-    for w in lines.windows(2) {
-        let (a, b) = (&w[0].0, &w[1].0);
-        if a.split('-').next() == b.split('-').next() {
-            return Err(SweepError::Output(format!(
-                "sweep merge: specs {a} and {b} have the same index: the directories hold \
-                 results of different sweeps"
-            )));
-        }
-    }
-    let ids: Vec<&str> = lines.iter().map(|(id, _, _)| id.as_str()).collect();
-    if ids.len() == man.specs
-        && format!("{:016x}", fnv1a64(ids.join("\n").as_bytes())) != man.sweep_hash
-    {
-        return Err(SweepError::Output(format!(
-            "sweep merge: the ids of the results are not those of the sweep `{}` (its \
-             sweep.json's sweep_hash {}): results of another sweep mixed in",
-            man.sweep, man.sweep_hash
-        )));
-    }
+    check_ids(&lines, &man)?;
     let present = lines.len();
     if present < man.specs && !partial {
         let have: HashSet<u64> = lines
@@ -197,6 +163,53 @@ fn check_line(
     let h = fnv1a64(text.as_bytes());
     if id != format!("{index:06}-{:08x}", (h >> 32) as u32) {
         return Err("the id is not that of its index and inputs".into());
+    }
+    Ok(())
+}
+
+/// Every line of `path` (of the directory of manifest `m`) against the sweep ([`check_line`]).
+fn check_lines(path: &Path, lines: &[Line], m: &Manifest) -> Result<(), SweepError> {
+    let shard = m.shard.as_deref().and_then(|s| Shard::parse(s).ok());
+    for (n, (id, _, v)) in lines.iter().enumerate() {
+        if let Err(what) = check_line(id, v, m.specs, shard) {
+            return Err(SweepError::Output(format!(
+                "{}:{}: spec {id} is not one of the sweep `{}` ({} specs{}): {what}",
+                path.display(),
+                n + 1,
+                m.sweep,
+                m.specs,
+                m.shard
+                    .as_ref()
+                    .map(|s| format!(", shard {s}"))
+                    .unwrap_or_default()
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// The merged lines (sorted by id) against the sweep: one per index, and when every spec
+/// is present, the hash of all the ids is the manifest's `sweep_hash`.
+fn check_ids(lines: &[Line], man: &Manifest) -> Result<(), SweepError> {
+    // One line per spec: two different ids for one index are two sweeps mixed.
+    for w in lines.windows(2) {
+        let (a, b) = (&w[0].0, &w[1].0);
+        if a.split('-').next() == b.split('-').next() {
+            return Err(SweepError::Output(format!(
+                "sweep merge: specs {a} and {b} have the same index: the directories hold \
+                 results of different sweeps"
+            )));
+        }
+    }
+    let ids: Vec<&str> = lines.iter().map(|(id, _, _)| id.as_str()).collect();
+    if ids.len() == man.specs
+        && format!("{:016x}", fnv1a64(ids.join("\n").as_bytes())) != man.sweep_hash
+    {
+        return Err(SweepError::Output(format!(
+            "sweep merge: the ids of the results are not those of the sweep `{}` (its \
+             sweep.json's sweep_hash {}): results of another sweep mixed in",
+            man.sweep, man.sweep_hash
+        )));
     }
     Ok(())
 }
