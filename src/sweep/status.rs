@@ -138,7 +138,7 @@ fn read_shard(d: &Path, s: Shard) -> Result<Option<(Manifest, usize)>, String> {
             s.label()
         ));
     }
-    let r = read_jsonl(&d.join("results.jsonl"), true).map_err(|e| e.to_string())?;
+    let r = read_jsonl(&d.join("results.jsonl"), "result").map_err(|e| e.to_string())?;
     let ids: HashSet<&str> = r.lines.iter().map(|(id, _, _)| id.as_str()).collect();
     Ok(Some((m, ids.len())))
 }
