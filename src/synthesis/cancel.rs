@@ -1,26 +1,15 @@
 //! Cancelling a synthesis in flight (a sweep stopped by a signal must exit within seconds,
-//! and one synthesis can take minutes). [`synthesize_cancellable`] installs a check for the
-//! thread it runs on; the optimizer's loops call [`point`], which unwinds out of the
-//! synthesis (`resume_unwind`, no panic message) once the check says so. The unwinding is
-//! caught at once by `synthesize_cancellable`: nothing outside sees it. The checks have no
-//! other effect: results are the same as `synthesize_with`'s.
+//! and one synthesis can take minutes), by `crate::util::cancel`: the optimizer's loops and
+//! the robust-box verification (`verify::robust`, one point per plant) are its points. The
+//! checks have no other effect: results are the same as `synthesize_with`'s.
 
 use super::{synthesize_with, Settings, Synthesis};
 use crate::spec::Spec;
-use std::cell::Cell;
+use crate::util::cancel::run_cancellable;
 
-thread_local! {
-    static CHECK: Cell<Option<fn() -> bool>> = const { Cell::new(None) };
-}
-
-/// The payload of the unwinding.
-struct Cancelled;
-
-/// A cancellation point: unwind out of the synthesis if its check says so.
+/// A cancellation point of the optimizer's loops (see `crate::util::cancel`).
 pub(super) fn point() {
-    if CHECK.get().is_some_and(|cancelled| cancelled()) {
-        std::panic::resume_unwind(Box::new(Cancelled));
-    }
+    crate::util::cancel::point();
 }
 
 /// As [`synthesize_with`], but None as soon as `cancelled()` (polled in the optimizer's
@@ -30,14 +19,5 @@ pub fn synthesize_cancellable(
     settings: &Settings,
     cancelled: fn() -> bool,
 ) -> Option<Synthesis> {
-    let prev = CHECK.replace(Some(cancelled));
-    let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-        synthesize_with(spec, settings)
-    }));
-    CHECK.set(prev);
-    match r {
-        Ok(s) => Some(s),
-        Err(p) if p.is::<Cancelled>() => None,
-        Err(p) => std::panic::resume_unwind(p),
-    }
+    run_cancellable(cancelled, || synthesize_with(spec, settings))
 }

@@ -1,6 +1,7 @@
 //! Building blocks with no domain knowledge: number formatting, polynomials, atomic file
 //! writes.
 
+pub mod cancel;
 pub mod conic;
 pub mod fmt;
 pub mod io;

@@ -53,6 +53,9 @@ pub fn box_worst(
     for &fa in &levels(tol.a_pct, per_axis) {
         for &fh in &levels(tol.h_pct, per_axis) {
             for &fk in &levels(tol.k_pct, per_axis) {
+                // each plant is a full verification: a cancellation point (no-op unless a
+                // cancellable run installed a check)
+                crate::util::cancel::point();
                 let mut g = gyro.clone();
                 g.a *= fa;
                 g.h *= fh;
