@@ -9,9 +9,8 @@ use crate::util::poly::Poly;
 use crate::verify;
 use crate::verify::robust::plant_set;
 use num_complex::Complex64;
-use std::f64::consts::PI;
+use std::f64::consts::TAU;
 
-const TWO_PI: f64 = 2.0 * PI;
 
 /// Per-requirement tightening of the limits learnt from the verifier's misses (in the
 /// requirement's unit; relative for the bandwidth and the cross error), by the stated
@@ -139,7 +138,7 @@ impl<'a> Evaluator<'a> {
         .into_iter()
         .flatten()
         {
-            grid.push(TWO_PI * f);
+            grid.push(TAU * f);
         }
         grid.sort_by(f64::total_cmp);
         grid.dedup();
@@ -149,10 +148,10 @@ impl<'a> Evaluator<'a> {
                 let a = a.max(bb * gs.cross_band_floor);
                 let m = gs.cross_band_intervals;
                 (0..=m)
-                    .map(|i| TWO_PI * a * (bb / a).powf(i as f64 / m as f64))
+                    .map(|i| TAU * a * (bb / a).powf(i as f64 / m as f64))
                     .collect()
             }
-            None => vec![TWO_PI * r.cross_error_at_hz],
+            None => vec![TAU * r.cross_error_at_hz],
         };
         Self {
             grid_ln: grid.iter().map(|w| w.ln()).collect(),
@@ -235,14 +234,14 @@ impl<'a> Evaluator<'a> {
                     let (r0, r1) = (m0.sqrt(), m.sqrt());
                     let thr = thr_sq.sqrt();
                     let x = lw0 + (lw - lw0) * (r0 - thr) / (r0 - r1);
-                    bw = x.exp() / TWO_PI;
+                    bw = x.exp() / TAU;
                 }
             }
             prev = Some((lw, l, a, m));
         }
         let peak = peak_sq.sqrt();
         if bw.is_nan() {
-            bw = self.grid[self.grid.len() - 1] / TWO_PI;
+            bw = self.grid[self.grid.len() - 1] / TAU;
         }
         let cross = self
             .cross_w
