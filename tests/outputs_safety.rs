@@ -331,3 +331,37 @@ fn every_written_design_reads_back() {
         }
     }
 }
+
+/// Item 3: a link planted at an output name is replaced by the new file, never followed:
+/// its target stays as it was.
+#[test]
+fn links_at_output_names_are_replaced_not_followed() {
+    let dir = tempfile::tempdir().unwrap();
+    let spec = dir.path().join("quick.yaml");
+    fs::write(&spec, QUICK_SPEC).unwrap();
+    let out = dir.path().join("out");
+    fs::create_dir(&out).unwrap();
+    let victims: Vec<PathBuf> = ["design.yaml", "report.md", "bode.svg"]
+        .iter()
+        .map(|n| {
+            let v = dir.path().join(format!("victim-{n}"));
+            fs::write(&v, "precious").unwrap();
+            std::os::unix::fs::symlink(&v, out.join(n)).unwrap();
+            v
+        })
+        .collect();
+    let o = run(&[s(&spec), "--out", s(&out)]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for (n, v) in ["design.yaml", "report.md", "bode.svg"]
+        .iter()
+        .zip(&victims)
+    {
+        assert_eq!(
+            fs::read_to_string(v).unwrap(),
+            "precious",
+            "{n}'s link target"
+        );
+        let m = fs::symlink_metadata(out.join(n)).unwrap();
+        assert!(m.file_type().is_file(), "{n} is now a regular file");
+    }
+}

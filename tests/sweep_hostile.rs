@@ -405,3 +405,42 @@ fn sigterm_on_slow_specs_exits_130_within_seconds_and_resumes_to_the_same_result
         );
     }
 }
+
+/// Item 4: a user's files that look like temporary files (`.x.tmp.y`), and this tool's own
+/// temporary file of a live process, survive a sweep run and its resumption; a stale one of
+/// a dead process is removed.
+#[test]
+fn only_own_temp_files_of_dead_runs_are_removed_from_a_sweep_folder() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = write_sweep(dir.path(), "quick", QUICK);
+    let out = dir.path().join("out");
+    fs::create_dir(&out).unwrap();
+    let user = [".results.jsonl.tmp.1.0", ".notes.tmp.draft", "notes.tmp"];
+    for n in user {
+        fs::write(out.join(n), "mine").unwrap();
+    }
+    // pid 2^22 + 1 is above Linux's pid_max: never a live process
+    let stale = format!(
+        "{}summary.md.4194305.0.00000000000000ab",
+        dtg_synth::util::io::TEMP_PREFIX
+    );
+    let live = format!(
+        "{}summary.md.{}.0.00000000000000ab",
+        dtg_synth::util::io::TEMP_PREFIX,
+        std::process::id()
+    );
+    fs::write(out.join(&stale), "torn").unwrap();
+    fs::write(out.join(&live), "in flight").unwrap();
+    for _ in 0..2 {
+        let o = sweep(&f, &out, &[]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        for n in user {
+            assert_eq!(fs::read_to_string(out.join(n)).unwrap(), "mine", "{n}");
+        }
+        assert_eq!(fs::read_to_string(out.join(&live)).unwrap(), "in flight");
+        assert!(
+            !out.join(&stale).exists(),
+            "the dead run's temp file is removed"
+        );
+    }
+}
