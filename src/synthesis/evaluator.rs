@@ -11,7 +11,6 @@ use crate::verify::robust::plant_set;
 use num_complex::Complex64;
 use std::f64::consts::TAU;
 
-
 /// Per-requirement tightening of the limits learnt from the verifier's misses (in the
 /// requirement's unit; relative for the bandwidth and the cross error), by the stated
 /// requirements' order.
