@@ -127,6 +127,12 @@ fn imports_only_go_down() {
 }
 
 #[test]
+fn the_length_counter_skips_literals_and_sees_every_visibility() {
+    let t = "pub(super) fn a() {\n    let x = '{';\n    let s = \"}}{\";\n    f('\\'');\n}\nfn b() {}\n";
+    assert_eq!(function_lengths(t), [("a".to_string(), 5), ("b".to_string(), 1)]);
+}
+
+#[test]
 fn the_checker_sees_grouped_and_nested_imports() {
     let t =
         "use crate::{model::{Gyro, X}, spec, verify::checks};\nlet x = crate::report::sig(1.0);";
@@ -158,16 +164,53 @@ fn files_and_functions_stay_small() {
     assert!(bad.is_empty(), "too large:\n{}", bad.join("\n"));
 }
 
+/// The code characters of a line: without its `//` comment, string literals and char
+/// literals (so `'{'` or `"}"` do not count as braces). Strings spanning lines are rare
+/// enough here to be ignored.
+fn code_chars(line: &str) -> Vec<char> {
+    let c: Vec<char> = line.chars().collect();
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < c.len() {
+        match c[i] {
+            '/' if c.get(i + 1) == Some(&'/') => break,
+            '"' => {
+                i += 1;
+                while i < c.len() && c[i] != '"' {
+                    i += if c[i] == '\\' { 2 } else { 1 };
+                }
+                i += 1;
+            }
+            '\'' if c.get(i + 1) == Some(&'\\') => {
+                // an escaped char literal: up to its closing quote
+                i += 2;
+                while i < c.len() && c[i] != '\'' {
+                    i += 1;
+                }
+                i += 1;
+            }
+            '\'' if c.get(i + 2) == Some(&'\'') => i += 3,
+            ch => {
+                out.push(ch);
+                i += 1;
+            }
+        }
+    }
+    out
+}
+
 /// (name, lines) of every `fn` item: from its `fn` line to the line of the brace that
-/// closes its body (braces inside strings and comments are rare enough here; the body of
-/// a `fn` declaration without a body is skipped).
+/// closes its body (the body of a `fn` declaration without a body is skipped).
 fn function_lengths(text: &str) -> Vec<(String, usize)> {
     let lines: Vec<&str> = text.lines().collect();
     let mut out = Vec::new();
     for (i, l) in lines.iter().enumerate() {
         let t = l.trim_start();
-        let t = t.strip_prefix("pub(crate) ").unwrap_or(t);
-        let t = t.strip_prefix("pub ").unwrap_or(t);
+        // any visibility: `pub`, `pub(crate)`, `pub(super)`, `pub(in ..)`
+        let t = match t.strip_prefix("pub(") {
+            Some(r) => r.split_once(") ").map_or(t, |(_, rest)| rest),
+            None => t.strip_prefix("pub ").unwrap_or(t),
+        };
         let Some(rest) = t.strip_prefix("fn ") else {
             continue;
         };
@@ -178,8 +221,7 @@ fn function_lengths(text: &str) -> Vec<(String, usize)> {
         let mut depth = 0i64;
         let mut opened = false;
         'scan: for (j, body) in lines.iter().enumerate().skip(i) {
-            let code = body.split("//").next().unwrap_or("");
-            for c in code.chars() {
+            for c in code_chars(body) {
                 match c {
                     '{' => {
                         depth += 1;
