@@ -129,7 +129,10 @@ fn imports_only_go_down() {
 #[test]
 fn the_length_counter_skips_literals_and_sees_every_visibility() {
     let t = "pub(super) fn a() {\n    let x = '{';\n    let s = \"}}{\";\n    f('\\'');\n}\nfn b() {}\n";
-    assert_eq!(function_lengths(t), [("a".to_string(), 5), ("b".to_string(), 1)]);
+    assert_eq!(
+        function_lengths(t),
+        [("a".to_string(), 5), ("b".to_string(), 1)]
+    );
 }
 
 #[test]
