@@ -59,7 +59,7 @@ impl Requirement {
     ];
 
     /// Key in specs, design files, sweep files, JSON and reports.
-    pub fn key(self) -> &'static str {
+    pub const fn key(self) -> &'static str {
         match self {
             Requirement::Stable => "stable",
             Requirement::BandwidthHz => "bandwidth_hz",

@@ -59,6 +59,19 @@ pub(super) fn cell(v: Option<&Value>) -> String {
     }
 }
 
+/// The metric columns of `summary.csv`, in order: the header and every row use this list.
+const METRIC_COLUMNS: [&str; 9] = [
+    Requirement::BandwidthHz.key(),
+    "bandwidth_above_range",
+    Requirement::PeakDb.key(),
+    Requirement::GainMarginDb.key(),
+    Requirement::PhaseMarginDeg.key(),
+    "cross_error_20hz_pct",
+    "cross_error_req_pct",
+    "loop_cross_error_20hz_pct",
+    Requirement::OvershootPct.key(),
+];
+
 pub(super) fn summary_csv(rows: &[Row]) -> String {
     let mut head: Vec<String> = ["id", "gyro", "compensator", "objective"]
         .iter()
@@ -79,19 +92,10 @@ pub(super) fn summary_csv(rows: &[Row]) -> String {
             "K",
             "T1",
             "T2",
-            Requirement::BandwidthHz.key(),
-            "bandwidth_above_range",
-            Requirement::PeakDb.key(),
-            Requirement::GainMarginDb.key(),
-            Requirement::PhaseMarginDeg.key(),
-            "cross_error_20hz_pct",
-            "cross_error_req_pct",
-            "loop_cross_error_20hz_pct",
-            Requirement::OvershootPct.key(),
-            "objective_value",
-            "failed",
         ]
-        .iter()
+        .into_iter()
+        .chain(METRIC_COLUMNS)
+        .chain(["objective_value", "failed"])
         .map(|s| s.to_string()),
     );
     let mut s = head.join(",");
@@ -124,17 +128,7 @@ pub(super) fn summary_csv(rows: &[Row]) -> String {
             f.push(cell(v.get("loop").and_then(|l| l.get(k))));
         }
         let m = v.get("metrics");
-        for k in [
-            Requirement::BandwidthHz.key(),
-            "bandwidth_above_range",
-            Requirement::PeakDb.key(),
-            Requirement::GainMarginDb.key(),
-            Requirement::PhaseMarginDeg.key(),
-            "cross_error_20hz_pct",
-            "cross_error_req_pct",
-            "loop_cross_error_20hz_pct",
-            Requirement::OvershootPct.key(),
-        ] {
+        for k in METRIC_COLUMNS {
             f.push(cell(m.and_then(|m| m.get(k))));
         }
         f.push(cell(v.get("objective").and_then(|o| o.get("value"))));
