@@ -22,6 +22,7 @@ fn requirements() -> Requirements {
         cross_error_band_hz: None,
         peak_db: Some(6.0),
         overshoot_pct: Some(50.0),
+        ..Default::default()
     }
 }
 

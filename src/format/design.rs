@@ -128,6 +128,22 @@ pub struct RequirementsRecord {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub overshoot_pct: Option<Num>,
     #[serde(skip_serializing_if = "Option::is_none")]
+    pub simultaneous_gain_margin_db: Option<Num>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub simultaneous_phase_margin_deg: Option<Num>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub disk_margin_db: Option<Num>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub disk_margin_deg: Option<Num>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sensitivity_peak_db: Option<Num>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub complementary_peak_db: Option<Num>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub min_damping: Option<Num>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub min_decay_rate_per_s: Option<Num>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub cross_error_band_hz: Option<[Num; 2]>,
 }
 
@@ -148,6 +164,14 @@ impl RequirementsRecord {
             cross_error_at_hz: n(Some(r.cross_error_at_hz).filter(|_| at_in_band)),
             peak_db: n(r.limit(Requirement::PeakDb)),
             overshoot_pct: n(r.limit(Requirement::OvershootPct)),
+            simultaneous_gain_margin_db: n(r.limit(Requirement::SimultaneousGainMarginDb)),
+            simultaneous_phase_margin_deg: n(r.limit(Requirement::SimultaneousPhaseMarginDeg)),
+            disk_margin_db: n(r.limit(Requirement::DiskMarginDb)),
+            disk_margin_deg: n(r.limit(Requirement::DiskMarginDeg)),
+            sensitivity_peak_db: n(r.limit(Requirement::SensitivityPeakDb)),
+            complementary_peak_db: n(r.limit(Requirement::ComplementaryPeakDb)),
+            min_damping: n(r.limit(Requirement::MinDamping)),
+            min_decay_rate_per_s: n(r.limit(Requirement::MinDecayRatePerS)),
             cross_error_band_hz: r.cross_error_band_hz.map(|[a, b]| [Num(a), Num(b)]),
         }
     }
@@ -518,15 +542,7 @@ mod tests {
     fn requirement_keys_are_the_specs() {
         let mut r = Requirements::default();
         for q in Requirement::STATED {
-            match q {
-                Requirement::BandwidthHz => r.bandwidth_hz = Some(1.0),
-                Requirement::GainMarginDb => r.gain_margin_db = Some(1.0),
-                Requirement::PhaseMarginDeg => r.phase_margin_deg = Some(1.0),
-                Requirement::CrossErrorPct => r.cross_error_pct = Some(1.0),
-                Requirement::PeakDb => r.peak_db = Some(1.0),
-                Requirement::OvershootPct => r.overshoot_pct = Some(1.0),
-                Requirement::Stable => {}
-            }
+            r.set_limit(q, Some(1.0));
         }
         r.cross_error_band_hz = Some([0.5, 100.0]);
         let v = serde_json::to_value(RequirementsRecord::new(&r)).unwrap();

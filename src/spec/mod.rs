@@ -31,6 +31,22 @@ pub struct Requirements {
     pub peak_db: Option<f64>,
     /// Maximum overshoot of the main-channel step response, percent.
     pub overshoot_pct: Option<f64>,
+    /// Minimum simultaneous gain margin (both channels at once, complex loop), dB.
+    pub simultaneous_gain_margin_db: Option<f64>,
+    /// Minimum simultaneous phase margin (both channels at once, complex loop), degrees.
+    pub simultaneous_phase_margin_deg: Option<f64>,
+    /// Minimum balanced disk margin of the 2×2 loop as a gain margin, dB.
+    pub disk_margin_db: Option<f64>,
+    /// Minimum balanced disk margin of the 2×2 loop as a phase margin, degrees.
+    pub disk_margin_deg: Option<f64>,
+    /// Maximum peak of σ_max of the 2×2 output sensitivity, dB.
+    pub sensitivity_peak_db: Option<f64>,
+    /// Maximum peak of σ_max of the 2×2 complementary sensitivity, dB.
+    pub complementary_peak_db: Option<f64>,
+    /// Minimum damping ratio of the closed-loop poles.
+    pub min_damping: Option<f64>,
+    /// Minimum decay rate −max Re p of the closed-loop poles, 1/s.
+    pub min_decay_rate_per_s: Option<f64>,
 }
 
 pub const DEFAULT_CROSS_ERROR_AT_HZ: f64 = 20.0;
@@ -46,6 +62,14 @@ impl Requirements {
             Requirement::CrossErrorPct => self.cross_error_pct,
             Requirement::PeakDb => self.peak_db,
             Requirement::OvershootPct => self.overshoot_pct,
+            Requirement::SimultaneousGainMarginDb => self.simultaneous_gain_margin_db,
+            Requirement::SimultaneousPhaseMarginDeg => self.simultaneous_phase_margin_deg,
+            Requirement::DiskMarginDb => self.disk_margin_db,
+            Requirement::DiskMarginDeg => self.disk_margin_deg,
+            Requirement::SensitivityPeakDb => self.sensitivity_peak_db,
+            Requirement::ComplementaryPeakDb => self.complementary_peak_db,
+            Requirement::MinDamping => self.min_damping,
+            Requirement::MinDecayRatePerS => self.min_decay_rate_per_s,
         }
     }
 
@@ -59,6 +83,14 @@ impl Requirements {
             Requirement::CrossErrorPct => &mut self.cross_error_pct,
             Requirement::PeakDb => &mut self.peak_db,
             Requirement::OvershootPct => &mut self.overshoot_pct,
+            Requirement::SimultaneousGainMarginDb => &mut self.simultaneous_gain_margin_db,
+            Requirement::SimultaneousPhaseMarginDeg => &mut self.simultaneous_phase_margin_deg,
+            Requirement::DiskMarginDb => &mut self.disk_margin_db,
+            Requirement::DiskMarginDeg => &mut self.disk_margin_deg,
+            Requirement::SensitivityPeakDb => &mut self.sensitivity_peak_db,
+            Requirement::ComplementaryPeakDb => &mut self.complementary_peak_db,
+            Requirement::MinDamping => &mut self.min_damping,
+            Requirement::MinDecayRatePerS => &mut self.min_decay_rate_per_s,
         };
         *slot = limit;
     }
@@ -76,6 +108,14 @@ impl Default for Requirements {
             cross_error_band_hz: None,
             peak_db: None,
             overshoot_pct: None,
+            simultaneous_gain_margin_db: None,
+            simultaneous_phase_margin_deg: None,
+            disk_margin_db: None,
+            disk_margin_deg: None,
+            sensitivity_peak_db: None,
+            complementary_peak_db: None,
+            min_damping: None,
+            min_decay_rate_per_s: None,
         }
     }
 }

@@ -54,6 +54,10 @@ pub const COMPENSATOR_GAIN_DB: Range = range(-200.0, 200.0, "dB");
 pub const CROSS_ERROR_PCT: Range = range(1e-9, 1e4, "%");
 /// Overshoot requirement, percent.
 pub const OVERSHOOT_PCT: Range = range(0.0, 1e4, "%");
+/// Minimum damping ratio of the closed-loop poles.
+pub const DAMPING: Range = range(0.0, 1.0, "");
+/// Minimum decay rate of the closed-loop poles, 1/s.
+pub const DECAY_RATE: Range = range(0.0, 1e9, "1/s");
 /// Main-channel tolerance of the compensator design, percent.
 pub const MAIN_TOLERANCE_PCT: Range = range(1e-6, 100.0, "%");
 /// Nonzero coefficients of a design file's compensator C(s), in magnitude.
@@ -112,6 +116,16 @@ pub fn check_phase_margin(x: f64) -> Result<f64, String> {
     Ok(x)
 }
 
+/// A disk-margin phase requirement, degrees: in [0, 90) (2 atan(α/2) < 90° for every α
+/// a loop with a finite sensitivity peak can have).
+pub fn check_disk_phase_margin(x: f64) -> Result<f64, String> {
+    check_non_negative(x)?;
+    if x >= 90.0 {
+        return Err(format!("must be in [0, 90) degrees, found {}", fmt_num(x)));
+    }
+    Ok(x)
+}
+
 /// A parameter tolerance, percent: in [0, 50).
 pub fn check_tolerance_pct(x: f64) -> Result<f64, String> {
     check_non_negative(x)?;
@@ -121,15 +135,26 @@ pub fn check_tolerance_pct(x: f64) -> Result<f64, String> {
     Ok(x)
 }
 
-/// The limit of a stated requirement: in its plausible range (phase margin: [0, 180)).
+/// The limit of a stated requirement: in its plausible range (phase margins: [0, 180),
+/// disk phase margin [0, 90)).
 pub fn check_limit(r: Requirement, x: f64) -> Result<f64, String> {
     match r {
         Requirement::Stable => check_finite(x),
         Requirement::BandwidthHz => FREQUENCY.check(x),
-        Requirement::GainMarginDb | Requirement::PeakDb => DECIBELS.check(x),
-        Requirement::PhaseMarginDeg => check_phase_margin(x),
+        Requirement::GainMarginDb
+        | Requirement::PeakDb
+        | Requirement::SimultaneousGainMarginDb
+        | Requirement::DiskMarginDb
+        | Requirement::SensitivityPeakDb
+        | Requirement::ComplementaryPeakDb => DECIBELS.check(x),
+        Requirement::PhaseMarginDeg | Requirement::SimultaneousPhaseMarginDeg => {
+            check_phase_margin(x)
+        }
+        Requirement::DiskMarginDeg => check_disk_phase_margin(x),
         Requirement::CrossErrorPct => CROSS_ERROR_PCT.check(x),
         Requirement::OvershootPct => OVERSHOOT_PCT.check(x),
+        Requirement::MinDamping => DAMPING.check(x),
+        Requirement::MinDecayRatePerS => DECAY_RATE.check(x),
     }
 }
 

@@ -41,6 +41,22 @@ pub enum Requirement {
     PeakDb,
     /// Maximum overshoot of the main-channel step response, percent.
     OvershootPct,
+    /// Minimum simultaneous gain margin (the same gain change in both channels), dB.
+    SimultaneousGainMarginDb,
+    /// Minimum simultaneous phase margin (the same phase change in both channels), degrees.
+    SimultaneousPhaseMarginDeg,
+    /// Minimum balanced disk margin of the 2×2 loop, as a gain margin, dB.
+    DiskMarginDb,
+    /// Minimum balanced disk margin of the 2×2 loop, as a phase margin, degrees.
+    DiskMarginDeg,
+    /// Maximum peak of σ_max of the 2×2 output sensitivity (I + L)⁻¹, dB.
+    SensitivityPeakDb,
+    /// Maximum peak of σ_max of the 2×2 complementary sensitivity L (I + L)⁻¹, dB.
+    ComplementaryPeakDb,
+    /// Minimum damping ratio over the closed-loop poles.
+    MinDamping,
+    /// Minimum decay rate −max Re p of the closed-loop poles, 1/s.
+    MinDecayRatePerS,
 }
 
 /// Spec keys that qualify a requirement rather than bound a metric: where the cross error
@@ -49,13 +65,21 @@ pub const CROSS_ERROR_PARAMETER_KEYS: [&str; 2] = ["cross_error_at_hz", "cross_e
 
 impl Requirement {
     /// The requirements a spec can state, in the order files and tables list them.
-    pub const STATED: [Requirement; 6] = [
+    pub const STATED: [Requirement; 14] = [
         Requirement::BandwidthHz,
         Requirement::GainMarginDb,
         Requirement::PhaseMarginDeg,
         Requirement::CrossErrorPct,
         Requirement::PeakDb,
         Requirement::OvershootPct,
+        Requirement::SimultaneousGainMarginDb,
+        Requirement::SimultaneousPhaseMarginDeg,
+        Requirement::DiskMarginDb,
+        Requirement::DiskMarginDeg,
+        Requirement::SensitivityPeakDb,
+        Requirement::ComplementaryPeakDb,
+        Requirement::MinDamping,
+        Requirement::MinDecayRatePerS,
     ];
 
     /// Key in specs, design files, sweep files, JSON and reports.
@@ -68,6 +92,14 @@ impl Requirement {
             Requirement::CrossErrorPct => "cross_error_pct",
             Requirement::PeakDb => "peak_db",
             Requirement::OvershootPct => "overshoot_pct",
+            Requirement::SimultaneousGainMarginDb => "simultaneous_gain_margin_db",
+            Requirement::SimultaneousPhaseMarginDeg => "simultaneous_phase_margin_deg",
+            Requirement::DiskMarginDb => "disk_margin_db",
+            Requirement::DiskMarginDeg => "disk_margin_deg",
+            Requirement::SensitivityPeakDb => "sensitivity_peak_db",
+            Requirement::ComplementaryPeakDb => "complementary_peak_db",
+            Requirement::MinDamping => "min_damping",
+            Requirement::MinDecayRatePerS => "min_decay_rate_per_s",
         }
     }
 
@@ -76,27 +108,43 @@ impl Requirement {
         self.key()
     }
 
-    /// Unit of the limit and of the metric, as reports print it.
+    /// Unit of the limit and of the metric, as reports print it ("" for the damping ratio).
     pub fn unit(self) -> &'static str {
         match self {
-            Requirement::Stable => "1/s",
+            Requirement::Stable | Requirement::MinDecayRatePerS => "1/s",
             Requirement::BandwidthHz => "Hz",
-            Requirement::GainMarginDb | Requirement::PeakDb => "dB",
-            Requirement::PhaseMarginDeg => "deg",
+            Requirement::GainMarginDb
+            | Requirement::PeakDb
+            | Requirement::SimultaneousGainMarginDb
+            | Requirement::DiskMarginDb
+            | Requirement::SensitivityPeakDb
+            | Requirement::ComplementaryPeakDb => "dB",
+            Requirement::PhaseMarginDeg
+            | Requirement::SimultaneousPhaseMarginDeg
+            | Requirement::DiskMarginDeg => "deg",
             Requirement::CrossErrorPct | Requirement::OvershootPct => "%",
+            Requirement::MinDamping => "",
         }
     }
 
     /// Lower or upper bound.
     pub fn kind(self) -> Kind {
         match self {
-            Requirement::BandwidthHz | Requirement::GainMarginDb | Requirement::PhaseMarginDeg => {
-                Kind::Min
-            }
+            Requirement::BandwidthHz
+            | Requirement::GainMarginDb
+            | Requirement::PhaseMarginDeg
+            | Requirement::SimultaneousGainMarginDb
+            | Requirement::SimultaneousPhaseMarginDeg
+            | Requirement::DiskMarginDb
+            | Requirement::DiskMarginDeg
+            | Requirement::MinDamping
+            | Requirement::MinDecayRatePerS => Kind::Min,
             Requirement::Stable
             | Requirement::CrossErrorPct
             | Requirement::PeakDb
-            | Requirement::OvershootPct => Kind::Max,
+            | Requirement::OvershootPct
+            | Requirement::SensitivityPeakDb
+            | Requirement::ComplementaryPeakDb => Kind::Max,
         }
     }
 
@@ -154,6 +202,14 @@ mod tests {
                 "cross_error_band_hz",
                 "peak_db",
                 "overshoot_pct",
+                "simultaneous_gain_margin_db",
+                "simultaneous_phase_margin_deg",
+                "disk_margin_db",
+                "disk_margin_deg",
+                "sensitivity_peak_db",
+                "complementary_peak_db",
+                "min_damping",
+                "min_decay_rate_per_s",
             ]
         );
     }

@@ -43,19 +43,28 @@ pub fn worst_cross_error_pct(
     let lo = band_hz[0].max(1e-6 * band_hz[1].max(1e-9));
     let hi = band_hz[1];
     let f = |fhz: f64| outputs_at(rs, comp, TAU * fhz).1.norm();
-    band_max(&f, lo, hi, &closed_loop_roots_and_comp(rs, comp))
+    let roots_hz: Vec<Complex64> = closed_loop_roots_and_comp(rs, comp)
+        .iter()
+        .map(|r| r / TAU)
+        .collect();
+    band_max(&f, lo, hi, &roots_hz)
         .map(|(fhz, v)| (fhz, 100.0 * v))
         .unwrap_or((hi, 100.0 * f(hi)))
 }
 
-/// Global maximum of a real function of frequency (Hz) over [lo, hi]: dense grid with
-/// clusters at lightly damped roots, each local maximum refined by golden section.
-fn band_max(f: &dyn Fn(f64) -> f64, lo: f64, hi: f64, roots: &[Complex64]) -> Option<(f64, f64)> {
+/// Global maximum of a real function of frequency over [lo, hi]: dense grid with clusters
+/// at lightly damped roots, each local maximum refined by golden section. The roots are in
+/// the unit of the frequency (rad/s roots for a function of rad/s, Hz for Hz).
+pub(super) fn band_max(
+    f: &dyn Fn(f64) -> f64,
+    lo: f64,
+    hi: f64,
+    roots: &[Complex64],
+) -> Option<(f64, f64)> {
     if !(hi > lo) {
         return None;
     }
-    let roots_hz: Vec<Complex64> = roots.iter().map(|r| r / TAU).collect();
-    let mut pts = grid(lo, hi, &roots_hz);
+    let mut pts = grid(lo, hi, roots);
     pts.insert(0, lo);
     pts.push(hi);
     pts.sort_by(f64::total_cmp);

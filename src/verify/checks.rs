@@ -13,6 +13,12 @@
 //! - `cross_error_pct` (max): |cross| in percent of the input rate at `cross_error_at_hz`,
 //!   or the worst over `cross_error_band_hz` when a band is given.
 //! - `peak_db` (max), `overshoot_pct` (max): main-channel peak and step overshoot.
+//! - `simultaneous_gain_margin_db`, `simultaneous_phase_margin_deg` (min): the same gain
+//!   (phase) change in both channels, from the complex loop over ±ω.
+//! - `disk_margin_db`, `disk_margin_deg` (min): balanced disk margin of the 2×2 loop,
+//!   α = 1/max σ_max((S − T)/2); `sensitivity_peak_db`, `complementary_peak_db` (max):
+//!   peaks of σ_max of S and T; `min_damping`, `min_decay_rate_per_s` (min): of the
+//!   closed-loop poles. An unstable loop meets none of these.
 //!
 //! With a compensator every channel figure is of the compensated outputs.
 //!
@@ -119,6 +125,14 @@ fn check_one(ctx: &Context, r: Requirement, limit: f64) -> Check {
         Requirement::CrossErrorPct => check_cross_error(ctx, limit),
         Requirement::PeakDb => check_peak(ctx, limit),
         Requirement::OvershootPct => check_overshoot(ctx, limit),
+        Requirement::SimultaneousGainMarginDb => check_simultaneous_gain_margin(ctx, limit),
+        Requirement::SimultaneousPhaseMarginDeg => check_simultaneous_phase_margin(ctx, limit),
+        Requirement::DiskMarginDb => check_disk_gain_margin(ctx, limit),
+        Requirement::DiskMarginDeg => check_disk_phase_margin(ctx, limit),
+        Requirement::SensitivityPeakDb => check_sensitivity_peak(ctx, limit),
+        Requirement::ComplementaryPeakDb => check_complementary_peak(ctx, limit),
+        Requirement::MinDamping => check_min_damping(ctx, limit),
+        Requirement::MinDecayRatePerS => check_min_decay_rate(ctx, limit),
     }
 }
 
@@ -195,6 +209,18 @@ fn check_phase_margin(ctx: &Context, limit: f64) -> Check {
 fn margin_check(
     requirement: Requirement,
     limit: f64,
+    value_freq: (Option<f64>, Option<f64>),
+    crossover: &str,
+) -> Check {
+    margin_check_of("loop-at-a-time", requirement, limit, value_freq, crossover)
+}
+
+/// A classical margin of the loop `which` ("loop-at-a-time" or "simultaneous"); no
+/// crossover: infinite, met.
+fn margin_check_of(
+    which: &str,
+    requirement: Requirement,
+    limit: f64,
     (value, freq_hz): (Option<f64>, Option<f64>),
     crossover: &str,
 ) -> Check {
@@ -202,15 +228,12 @@ fn margin_check(
         (Some(v), Some(f)) => (
             v >= limit,
             format!(
-                "loop-at-a-time, minimum over {crossover} crossovers, at {} Hz",
+                "{which}, minimum over {crossover} crossovers, at {} Hz",
                 sig(f)
             ),
         ),
-        (Some(v), None) => (v >= limit, "loop-at-a-time".to_string()),
-        (None, _) => (
-            true,
-            format!("loop-at-a-time; no {crossover} crossover: infinite"),
-        ),
+        (Some(v), None) => (v >= limit, which.to_string()),
+        (None, _) => (true, format!("{which}; no {crossover} crossover: infinite")),
     };
     Check {
         requirement,
@@ -273,6 +296,132 @@ fn check_overshoot(ctx: &Context, limit: f64) -> Check {
         value: Some(v),
         met: ctx.m.stable && v.is_finite() && v <= limit,
         note: format!("main-channel unit step ({})", ctx.which),
+    }
+}
+
+/// Simultaneous gain margin: the same gain change in both channels (complex loop, ±ω).
+/// An unstable loop has none.
+fn check_simultaneous_gain_margin(ctx: &Context, limit: f64) -> Check {
+    let sm = &ctx.m.simultaneous;
+    let mut c = margin_check_of(
+        "simultaneous",
+        Requirement::SimultaneousGainMarginDb,
+        limit,
+        (sm.gain_margin_db, sm.gain_margin_hz),
+        "phase",
+    );
+    c.met &= ctx.m.stable;
+    c
+}
+
+/// Simultaneous phase margin: the same phase change in both channels. An unstable loop has
+/// none.
+fn check_simultaneous_phase_margin(ctx: &Context, limit: f64) -> Check {
+    let sm = &ctx.m.simultaneous;
+    let mut c = margin_check_of(
+        "simultaneous",
+        Requirement::SimultaneousPhaseMarginDeg,
+        limit,
+        (sm.phase_margin_deg, sm.phase_margin_hz),
+        "gain",
+    );
+    c.met &= ctx.m.stable;
+    c
+}
+
+/// Balanced disk margin as a gain margin; α >= 2 means every gain increase is tolerated
+/// (value None, met).
+fn check_disk_gain_margin(ctx: &Context, limit: f64) -> Check {
+    let d = &ctx.m.robustness.disk;
+    Check {
+        requirement: Requirement::DiskMarginDb,
+        limit,
+        value: d.gain_margin_db,
+        met: ctx.m.stable && d.gain_margin_db.is_none_or(|v| v >= limit),
+        note: disk_note(ctx),
+    }
+}
+
+/// Balanced disk margin as a phase margin.
+fn check_disk_phase_margin(ctx: &Context, limit: f64) -> Check {
+    let d = &ctx.m.robustness.disk;
+    Check {
+        requirement: Requirement::DiskMarginDeg,
+        limit,
+        value: Some(d.phase_margin_deg),
+        met: ctx.m.stable && d.phase_margin_deg >= limit,
+        note: disk_note(ctx),
+    }
+}
+
+fn disk_note(ctx: &Context) -> String {
+    let d = &ctx.m.robustness.disk;
+    format!(
+        "balanced disk margin of the 2×2 loop, alpha = {}, at {} Hz",
+        sig(d.alpha),
+        sig(d.freq_hz)
+    )
+}
+
+/// Peak of σ_max of the 2×2 output sensitivity.
+fn check_sensitivity_peak(ctx: &Context, limit: f64) -> Check {
+    let p = &ctx.m.robustness.sensitivity;
+    peak_check(ctx, Requirement::SensitivityPeakDb, limit, p, "(I + L)^-1")
+}
+
+/// Peak of σ_max of the 2×2 complementary sensitivity.
+fn check_complementary_peak(ctx: &Context, limit: f64) -> Check {
+    let p = &ctx.m.robustness.complementary;
+    peak_check(
+        ctx,
+        Requirement::ComplementaryPeakDb,
+        limit,
+        p,
+        "L (I + L)^-1",
+    )
+}
+
+/// A σ_max peak against its limit; an unstable loop never meets it.
+fn peak_check(
+    ctx: &Context,
+    requirement: Requirement,
+    limit: f64,
+    p: &verify::SigmaPeak,
+    what: &str,
+) -> Check {
+    Check {
+        requirement,
+        limit,
+        value: Some(p.peak_db),
+        met: ctx.m.stable && p.peak_db.is_finite() && p.peak_db <= limit,
+        note: format!(
+            "max sigma_max of {what}, 2×2 loop, at {} Hz",
+            sig(p.freq_hz)
+        ),
+    }
+}
+
+/// Least damping ratio over the closed-loop poles.
+fn check_min_damping(ctx: &Context, limit: f64) -> Check {
+    let v = ctx.m.robustness.min_damping;
+    Check {
+        requirement: Requirement::MinDamping,
+        limit,
+        value: Some(v),
+        met: ctx.m.stable && v >= limit,
+        note: "least -Re p/|p| over the closed-loop poles".to_string(),
+    }
+}
+
+/// Decay rate of the slowest closed-loop mode.
+fn check_min_decay_rate(ctx: &Context, limit: f64) -> Check {
+    let v = ctx.m.robustness.min_decay_rate_per_s;
+    Check {
+        requirement: Requirement::MinDecayRatePerS,
+        limit,
+        value: Some(v),
+        met: ctx.m.stable && v >= limit,
+        note: "-max Re p over the closed-loop poles (slowest mode)".to_string(),
     }
 }
 
@@ -380,6 +529,7 @@ mod tests {
             cross_error_band_hz: None,
             peak_db: Some(20.0),
             overshoot_pct: Some(500.0),
+            ..Requirements::default()
         };
         let c = check(&req, &rs, None, &m);
         let names: Vec<_> = c.iter().map(|c| c.requirement.as_str()).collect();

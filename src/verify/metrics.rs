@@ -4,6 +4,7 @@ use super::channels::channel_metrics;
 use super::grid::search_range_rad_s;
 use super::margins::{loop_at_a_time_margins, simultaneous_margins, Margins};
 use super::poles::{closed_loop_poles, Pole};
+use super::robustness::{robustness, Robustness};
 use super::step::StepMetrics;
 use crate::model::{Compensator, RateSensor};
 use num_complex::Complex64;
@@ -35,6 +36,8 @@ pub struct Metrics {
     /// Simultaneous margins: the same gain (phase) change in both channels, from the
     /// complex loop L over negative and positive frequencies.
     pub simultaneous: Margins,
+    /// Sensitivity peaks, disk margin, damping and decay of the 2×2 loop.
+    pub robustness: Robustness,
     /// Outputs of the loop alone.
     pub loop_channels: ChannelMetrics,
     /// Outputs after the decoupling compensator (None without one).
@@ -60,6 +63,7 @@ pub fn verify(rs: &RateSensor, comp: Option<&Compensator>, cross_at_hz: &[f64]) 
     let (lo, hi) = search_range_rad_s(rs);
     Metrics {
         stable,
+        robustness: robustness(rs, &poles),
         poles,
         loop_at_a_time: loop_at_a_time_margins(rs),
         simultaneous: simultaneous_margins(rs),

@@ -12,6 +12,8 @@
 //! * `grid`: the search range and the adaptive frequency sampling.
 //! * `margins`: gain and phase crossings, loop-at-a-time and simultaneous.
 //! * `channels`: the outputs over frequency (bandwidth, peak, cross errors, band maxima).
+//! * `robustness`: σ_max peaks of S, T and (S − T)/2 of the 2×2 loop (disk margin),
+//!   damping and decay rate of the closed-loop poles.
 //! * `step`: the step response, by partial fractions and by simulation.
 //! * `metrics`: the `verify` entry point and what it reports.
 //! * `checks`, `robust`, `catalog`: requirements against metrics, tolerance boxes, Table 1.
@@ -24,6 +26,7 @@ mod margins;
 mod metrics;
 mod poles;
 pub mod robust;
+mod robustness;
 mod step;
 
 pub use channels::{outputs_at, outputs_hz, worst_cross_error_pct};
@@ -33,4 +36,5 @@ pub use margins::{
 };
 pub use metrics::{verify, ChannelMetrics, Metrics};
 pub use poles::{closed_loop_poles, Pole};
+pub use robustness::{robustness, DiskMargin, Robustness, SigmaPeak};
 pub use step::{simulate_step, simulate_step_samples, StepMetrics};

@@ -1,0 +1,142 @@
+//! Robustness of the coupled two-axis loop: peaks of the 2×2 output sensitivity S, of the
+//! complementary sensitivity T and of (S − T)/2 (the balanced disk margin), and the
+//! damping and decay rate of the closed-loop poles.
+//!
+//! The real 2×2 loop of eqs. (1)-(2) is L(s) = P(s) C(s) with
+//! P = [[A s², H s], [−H s, A s²]]⁻¹ and C = Q [[0, 1], [−1, 0]], so L = a I + b J with
+//! J = [[0, −1], [1, 0]]: a normal matrix whose eigenvalues at s = jω are the complex loop
+//! L_c(jω) = Q/(s(H + jAs)) and conj L_c(−jω) (docs/model.md). Every function f of L
+//! (S = (I + L)⁻¹, T = L (I + L)⁻¹, (S − T)/2) is normal with the eigenvalues f(L_c(jω))
+//! and conj f(L_c(−jω)), so σ_max f(L)(jω) = max(|f(L_c(jω))|, |f(L_c(−jω))|): the peak
+//! over ω of σ_max is the peak of |f(L_c)| over negative and positive frequencies.
+//! Each half is searched on the verifier's grid (clustered at the lightly damped closed-loop
+//! poles) and every local maximum refined by golden section, as the main-channel peak.
+
+use super::channels::band_max;
+use super::grid::search_range_rad_s;
+use super::poles::Pole;
+use crate::model::RateSensor;
+use num_complex::Complex64;
+use std::f64::consts::TAU;
+
+/// The peak over frequency of σ_max of a 2×2 closed-loop transfer matrix.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct SigmaPeak {
+    /// 20 log10 max_ω σ_max, dB.
+    pub peak_db: f64,
+    /// Where, Hz: the frequency of the complex loop, negative on its negative half.
+    pub freq_hz: f64,
+}
+
+/// Balanced (skew 0) disk margin of the 2×2 loop, both channels perturbed at once
+/// (Seiler, Packard, Gahinet 2020): α = 1 / max_ω σ_max((S − T)/2).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct DiskMargin {
+    /// α, the radius of the disk of complex gain perturbations tolerated (0: unstable).
+    pub alpha: f64,
+    /// 20 log10((2 + α)/(2 − α)), dB (None: α >= 2, any gain increase is tolerated).
+    pub gain_margin_db: Option<f64>,
+    /// 2 atan(α/2), degrees.
+    pub phase_margin_deg: f64,
+    /// Frequency of the peak of σ_max((S − T)/2), Hz (complex-loop convention).
+    pub freq_hz: f64,
+}
+
+/// Everything this module reports about one loop.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Robustness {
+    /// Output sensitivity S = (I + L)⁻¹.
+    pub sensitivity: SigmaPeak,
+    /// Complementary sensitivity T = L (I + L)⁻¹.
+    pub complementary: SigmaPeak,
+    pub disk: DiskMargin,
+    /// Least damping ratio −Re p/|p| over the closed-loop poles.
+    pub min_damping: f64,
+    /// −max Re p over the closed-loop poles, 1/s: the decay rate of the slowest mode
+    /// (negative when the loop is unstable).
+    pub min_decay_rate_per_s: f64,
+}
+
+/// Peak of |f(L_c(jω))| over ω in ±[lo, hi] (rad/s): (value, signed frequency rad/s).
+fn peak_both_halves(
+    rs: &RateSensor,
+    f: &dyn Fn(Complex64) -> f64,
+    roots: &[Complex64],
+) -> (f64, f64) {
+    let (lo, hi) = search_range_rad_s(rs);
+    let mut best = (f64::NEG_INFINITY, 0.0);
+    for sign in [-1.0, 1.0] {
+        let g = |w: f64| f(rs.complex_loop(Complex64::new(0.0, sign * w)));
+        if let Some((w, v)) = band_max(&g, lo, hi, roots) {
+            if v > best.0 {
+                best = (v, sign * w);
+            }
+        }
+    }
+    best
+}
+
+/// Sensitivity and complementary peaks, disk margin, damping and decay of a loop whose
+/// closed-loop poles are `poles`.
+pub fn robustness(rs: &RateSensor, poles: &[Pole]) -> Robustness {
+    let roots: Vec<Complex64> = poles.iter().map(|p| Complex64::new(p.re, p.im)).collect();
+    let stable = !poles.is_empty() && poles.iter().all(|p| p.re < 0.0);
+    let peak = |f: &dyn Fn(Complex64) -> f64| {
+        let (v, w) = peak_both_halves(rs, f, &roots);
+        SigmaPeak {
+            peak_db: 20.0 * v.log10(),
+            freq_hz: w / TAU,
+        }
+    };
+    let sensitivity = peak(&|l| (1.0 + l).inv().norm());
+    let complementary = peak(&|l| (l / (1.0 + l)).norm());
+    let (sd, wd) = peak_both_halves(rs, &|l| ((1.0 - l) / (2.0 * (1.0 + l))).norm(), &roots);
+    // An unstable loop has no disk margin: α = 0.
+    let alpha = if stable && sd > 0.0 { 1.0 / sd } else { 0.0 };
+    let disk = DiskMargin {
+        alpha,
+        gain_margin_db: (alpha < 2.0).then(|| 20.0 * ((2.0 + alpha) / (2.0 - alpha)).log10()),
+        phase_margin_deg: (2.0 * (alpha / 2.0).atan()).to_degrees(),
+        freq_hz: wd / TAU,
+    };
+    Robustness {
+        sensitivity,
+        complementary,
+        disk,
+        min_damping: poles
+            .iter()
+            .map(|p| p.damping)
+            .fold(f64::INFINITY, f64::min),
+        min_decay_rate_per_s: -poles.iter().map(|p| p.re).fold(f64::NEG_INFINITY, f64::max),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::catalog;
+
+    /// The disk-margin formulas by hand: α = 1 gives 20 log10 3 = 9.542 dB and
+    /// 2 atan(1/2) = 53.130°.
+    #[test]
+    fn disk_margin_formulas_by_hand() {
+        let e = catalog::find("MG-4").unwrap();
+        let rs = RateSensor::new(e.gyro.clone(), e.lp);
+        let poles = super::super::poles::closed_loop_poles(&rs);
+        let r = robustness(&rs, &poles);
+        let a = r.disk.alpha;
+        let sd = 1.0 / a;
+        assert!((20.0 * sd.log10() + 20.0 * a.log10()).abs() < 1e-12);
+        assert!((r.disk.phase_margin_deg - 2.0 * (a / 2.0).atan().to_degrees()).abs() < 1e-12);
+        let gm1 = 20.0 * (3.0f64).log10();
+        assert!((gm1 - 9.542_425_094).abs() < 1e-9);
+        assert!((2.0 * 0.5f64.atan().to_degrees() - 53.130_102_354).abs() < 1e-9);
+        // S + T = I: |S| and |T| differ by at most 1 at every frequency, so the peaks
+        // (linear) differ by at most 1.
+        let s = 10f64.powf(r.sensitivity.peak_db / 20.0);
+        let t = 10f64.powf(r.complementary.peak_db / 20.0);
+        assert!((s - t).abs() <= 1.0 + 1e-9);
+        // The disk peak is at least 1/2 (its high-frequency value): α <= 2.
+        assert!(a <= 2.0);
+    }
+}
