@@ -114,3 +114,35 @@ pub(crate) fn rec_num(x: f64) -> String {
 pub(crate) fn rec_count(n: Option<usize>) -> String {
     n.map(|n| n.to_string()).unwrap_or_else(|| "-".into())
 }
+
+/// The robustness figures of the 2×2 loop as (label with unit, value) rows, in the order
+/// of the requirements: what the verify text, report.md and `compare` print.
+pub(crate) fn robustness_rows(m: &crate::verify::Metrics) -> Vec<(String, String)> {
+    use crate::spec::Requirement as R;
+    let r = &m.robustness;
+    m.robustness_figures()
+        .into_iter()
+        .map(|(q, v)| {
+            let value = match q {
+                R::DiskMarginDb => v.map(|x| sig(x, 4)).unwrap_or_else(|| "inf".into()),
+                R::DiskMarginDeg => v.map(|x| sig(x, 4)).unwrap_or_default(),
+                R::MinDamping => v.map(|x| format!("{x:.4}")).unwrap_or_default(),
+                _ => value_or_none(v),
+            };
+            let at = match q {
+                R::DiskMarginDb | R::DiskMarginDeg => Some(r.disk.freq_hz),
+                R::SensitivityPeakDb => Some(r.sensitivity.freq_hz),
+                R::ComplementaryPeakDb => Some(r.complementary.freq_hz),
+                _ => None,
+            };
+            (q, value, at)
+        })
+        .map(|(q, value, at)| {
+            let label = match at {
+                Some(f) => format!("{} (at {} Hz)", q.label_with_unit(), sig(f, 4)),
+                None => q.label_with_unit(),
+            };
+            (label, value)
+        })
+        .collect()
+}

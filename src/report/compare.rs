@@ -145,14 +145,6 @@ fn metric_rows(va: &Verified, vb: &Verified, names: [&str; 2]) -> Vec<Vec<String
             4,
         )
     });
-    row("least damping of the poles", &|v| {
-        v.m.poles
-            .iter()
-            .map(|p| p.damping)
-            .min_by(f64::total_cmp)
-            .map(|d| fixed(d, 4))
-            .unwrap_or_else(|| "-".into())
-    });
     row("bandwidth, Hz", &|v| {
         let (_, above) = checks::bandwidth_value(&v.rs, v.comp.as_ref(), &v.m);
         bw_text(v.m.outputs().bandwidth_hz, above, v.m.freq_range_hz[1])
@@ -164,12 +156,13 @@ fn metric_rows(va: &Verified, vb: &Verified, names: [&str; 2]) -> Vec<Vec<String
     row("phase margin (loop-at-a-time), deg", &|v| {
         value_or_none(v.m.loop_at_a_time.phase_margin_deg)
     });
-    row("gain margin (simultaneous), dB", &|v| {
-        value_or_none(v.m.simultaneous.gain_margin_db)
-    });
-    row("phase margin (simultaneous), deg", &|v| {
-        value_or_none(v.m.simultaneous.phase_margin_deg)
-    });
+    // The robustness figures of the 2×2 loop, labelled without their frequencies (those
+    // differ between the two designs).
+    for (i, q) in verify::Metrics::ROBUSTNESS_REQUIREMENTS.iter().enumerate() {
+        row(&q.label_with_unit(), &|v| {
+            super::cells::robustness_rows(&v.m)[i].1.clone()
+        });
+    }
     for &f in &freqs {
         row(&format!("cross error at {} Hz, %", hz_key(f)), &|v| {
             sig(checks::cross_error_at(&v.rs, v.comp.as_ref(), &v.m, f), 4)

@@ -5,8 +5,8 @@
 use crate::model::RateSensor;
 use crate::report;
 use crate::spec::{InputError, Spec};
-use crate::verify;
 use crate::verify::checks::{self, Check, Kind};
+use crate::verify::{self, Metrics};
 use std::path::{Path, PathBuf};
 
 fn value(c: Option<&Check>) -> String {
@@ -40,6 +40,7 @@ pub fn index_markdown(spec_files: &[PathBuf], results: &Path) -> Result<String, 
     s += "| spec | gyro | status | K, N·m/rad | T1, s | T2, s | catalog K | catalog T1 | catalog T2 | catalog meets spec |\n";
     s += "|---|---|---|---|---|---|---|---|---|---|\n";
     let mut details = String::new();
+    let mut robust_rows: Vec<(String, String, Metrics, Option<Metrics>)> = Vec::new();
     for (file, spec) in &specs {
         let design_path = results.join(&spec.name).join("design.yaml");
         let d = crate::format::yaml::read_design(&design_path)?;
@@ -49,6 +50,13 @@ pub fn index_markdown(spec_files: &[PathBuf], results: &Path) -> Result<String, 
         let chk = checks::check(&spec.requirements, &rs, d.compensator.as_ref(), &m);
         let met = checks::all_met(&chk);
         let cat = crate::verify::catalog::compare_catalog(spec);
+        robust_rows.push((
+            spec.name.clone(),
+            spec.gyro.name.clone(),
+            m.clone(),
+            cat.as_ref()
+                .map(|c| verify::verify(&RateSensor::new(spec.gyro.clone(), c.lp), None, &[20.0])),
+        ));
         s += &format!(
             "| [{}]({}/report.md) | {} | {} | {} | {} | {} |",
             spec.name,
@@ -101,5 +109,52 @@ pub fn index_markdown(spec_files: &[PathBuf], results: &Path) -> Result<String, 
             );
         }
     }
-    Ok(s + &details)
+    Ok(s + &robustness_table(&robust_rows) + &details)
+}
+
+/// Cross error at 20 Hz beside the robustness figures of the 2×2 loop, for every design and
+/// for the catalog loop of every gyro: what robustness costs in cross error.
+fn robustness_table(rows: &[(String, String, Metrics, Option<Metrics>)]) -> String {
+    let figures = |m: &Metrics| {
+        let cross = m
+            .outputs()
+            .cross_error_pct
+            .iter()
+            .find(|(f, _)| *f == crate::spec::DEFAULT_CROSS_ERROR_AT_HZ)
+            .map(|x| report::sig(x.1, 4))
+            .unwrap_or_else(|| "-".into());
+        let cells: Vec<String> = report::cells::robustness_rows(m)
+            .into_iter()
+            .map(|(_, v)| v)
+            .collect();
+        format!("{cross} | {} |", cells.join(" | "))
+    };
+    let mut s = String::from(
+        "\n## Robustness of the 2×2 loop, and what it costs in cross error\n\n\
+         Both channels perturbed at once (README, \"Metric definitions\"; docs/model.md). \
+         Specs named `*_classic` state only the classical (loop-at-a-time) requirements of \
+         the spec without the suffix: the difference of the two rows is the cross error paid \
+         for the robustness limits. The cross error is of the outputs (compensated where the \
+         design has a compensator). Each gyro's catalog loop (Table 1) is listed once.\n\n",
+    );
+    let head: Vec<String> = verify::Metrics::ROBUSTNESS_REQUIREMENTS
+        .iter()
+        .map(|q| q.label_with_unit())
+        .collect();
+    s += &format!(
+        "| design | gyro | cross error at 20 Hz, % | {} |\n|---|---|---|{}\n",
+        head.join(" | "),
+        "---|".repeat(head.len())
+    );
+    let mut catalog_done: Vec<&str> = Vec::new();
+    for (name, gyro, m, _) in rows {
+        s += &format!("| {name} | {gyro} | {}\n", figures(m));
+    }
+    for (_, gyro, _, cat) in rows {
+        if let (Some(c), false) = (cat, catalog_done.contains(&gyro.as_str())) {
+            catalog_done.push(gyro);
+            s += &format!("| catalog loop | {gyro} | {}\n", figures(c));
+        }
+    }
+    s
 }

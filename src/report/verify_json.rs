@@ -86,21 +86,24 @@ pub fn metrics_json(
     o.insert("gain_margin_hz".into(), opt(lat.gain_margin_hz));
     o.insert("phase_margin_deg".into(), opt(lat.phase_margin_deg));
     o.insert("phase_margin_hz".into(), opt(lat.phase_margin_hz));
-    o.insert(
-        "simultaneous_gain_margin_db".into(),
-        opt(sim.gain_margin_db),
-    );
+    for (r, v) in m.robustness_figures() {
+        o.insert(r.key().into(), opt(v));
+    }
+    let rb = &m.robustness;
     o.insert(
         "simultaneous_gain_margin_hz".into(),
         opt(sim.gain_margin_hz),
     );
     o.insert(
-        "simultaneous_phase_margin_deg".into(),
-        opt(sim.phase_margin_deg),
-    );
-    o.insert(
         "simultaneous_phase_margin_hz".into(),
         opt(sim.phase_margin_hz),
+    );
+    o.insert("disk_margin_alpha".into(), num(rb.disk.alpha));
+    o.insert("disk_margin_hz".into(), num(rb.disk.freq_hz));
+    o.insert("sensitivity_peak_hz".into(), num(rb.sensitivity.freq_hz));
+    o.insert(
+        "complementary_peak_hz".into(),
+        num(rb.complementary.freq_hz),
     );
     o.insert(
         "cross_error_pct".into(),

@@ -214,6 +214,15 @@ fn margins_sections_text(o: &mut String, m: &Metrics) {
     );
     margins_text(o, &m.simultaneous, true);
     let _ = writeln!(o);
+    let _ = writeln!(
+        o,
+        "robustness of the 2×2 loop (both channels perturbed at once; S = (I + L)^-1, \
+         T = L (I + L)^-1, sigma_max over both frequency halves):"
+    );
+    for (label, value) in super::cells::robustness_rows(m) {
+        let _ = writeln!(o, "  {label:<50} {value:>10}");
+    }
+    let _ = writeln!(o);
 }
 
 /// The channel figures of the outputs (and of the loop alone with a compensator).
@@ -308,9 +317,14 @@ fn channels_text(o: &mut String, design: &DesignFile, m: &Metrics) {
 /// The checks and the status line.
 fn requirements_text(o: &mut String, checks: &[Check]) {
     let _ = writeln!(o, "requirements:");
+    // The key column fits the longest key checked (at least 18 wide).
+    let w = checks
+        .iter()
+        .map(|c| c.requirement.key().len())
+        .fold(18, usize::max);
     let _ = writeln!(
         o,
-        "  {:<18} {:>4} {:>12} {:>12} {:<5} {:<6} note",
+        "  {:<w$} {:>4} {:>12} {:>12} {:<5} {:<6} note",
         "requirement", "kind", "limit", "value", "unit", "result"
     );
     for c in checks {
@@ -320,7 +334,7 @@ fn requirements_text(o: &mut String, checks: &[Check]) {
         };
         let _ = writeln!(
             o,
-            "  {:<18} {:>4} {:>12} {:>12} {:<5} {:<6} {}",
+            "  {:<w$} {:>4} {:>12} {:>12} {:<5} {:<6} {}",
             c.requirement,
             c.kind().as_str(),
             sig(c.limit, 5),

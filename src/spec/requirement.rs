@@ -103,6 +103,35 @@ impl Requirement {
         }
     }
 
+    /// What the requirement bounds, in words (reports print it with the unit).
+    pub fn label(self) -> &'static str {
+        match self {
+            Requirement::Stable => "max Re of the poles",
+            Requirement::BandwidthHz => "bandwidth",
+            Requirement::GainMarginDb => "gain margin (loop-at-a-time)",
+            Requirement::PhaseMarginDeg => "phase margin (loop-at-a-time)",
+            Requirement::CrossErrorPct => "cross error",
+            Requirement::PeakDb => "peak of main",
+            Requirement::OvershootPct => "step overshoot",
+            Requirement::SimultaneousGainMarginDb => "gain margin (simultaneous)",
+            Requirement::SimultaneousPhaseMarginDeg => "phase margin (simultaneous)",
+            Requirement::DiskMarginDb => "disk margin (balanced), gain",
+            Requirement::DiskMarginDeg => "disk margin (balanced), phase",
+            Requirement::SensitivityPeakDb => "sensitivity peak σ_max(S)",
+            Requirement::ComplementaryPeakDb => "complementary peak σ_max(T)",
+            Requirement::MinDamping => "least damping ratio of the poles",
+            Requirement::MinDecayRatePerS => "decay rate of the slowest mode",
+        }
+    }
+
+    /// The label with the unit, e.g. "bandwidth, Hz" (no unit: the label alone).
+    pub fn label_with_unit(self) -> String {
+        match self.unit() {
+            "" => self.label().to_string(),
+            u => format!("{}, {u}", self.label()),
+        }
+    }
+
     /// Same as [`Requirement::key`].
     pub fn as_str(self) -> &'static str {
         self.key()

@@ -3,7 +3,8 @@
 //! A sweep file (parsed by `crate::format::yaml::parse_sweep`) expands to a list of specs, the
 //! product of its axes in a fixed order: gyro, then the requirement keys in the order
 //! `bandwidth_hz, gain_margin_db, phase_margin_deg, cross_error_pct, cross_error_at_hz,
-//! cross_error_band_hz, peak_db, overshoot_pct`, then `search` K, T1, T2, `objective`,
+//! cross_error_band_hz, peak_db, overshoot_pct`, then the robustness keys (as
+//! `spec::requirement_keys`), then `search` K, T1, T2, `objective`,
 //! `compensator`, `tolerances` (the last varies fastest). Spec number `index` (0-based, in
 //! that order) has the id `{index:06}-{hash}`, `hash` 8 hex digits of a 64-bit FNV-1a hash
 //! of the spec's canonical JSON (`inputs` in the result line): the same file gives the same

@@ -69,6 +69,9 @@ pub fn result_record(item: &Item, r: &Synthesis) -> Value {
         num(out.step.overshoot_pct),
     );
     mm.insert("settling_time_s".into(), opt(out.step.settling_time_s));
+    for (r, v) in m.robustness_figures() {
+        mm.insert(r.key().into(), opt(v));
+    }
     if let Some(bc) = &r.band_cross {
         mm.insert(
             "band_cross".into(),

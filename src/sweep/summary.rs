@@ -60,7 +60,7 @@ pub(super) fn cell(v: Option<&Value>) -> String {
 }
 
 /// The metric columns of `summary.csv`, in order: the header and every row use this list.
-const METRIC_COLUMNS: [&str; 9] = [
+const METRIC_COLUMNS: [&str; 17] = [
     Requirement::BandwidthHz.key(),
     "bandwidth_above_range",
     Requirement::PeakDb.key(),
@@ -70,6 +70,14 @@ const METRIC_COLUMNS: [&str; 9] = [
     "cross_error_req_pct",
     "loop_cross_error_20hz_pct",
     Requirement::OvershootPct.key(),
+    Requirement::SimultaneousGainMarginDb.key(),
+    Requirement::SimultaneousPhaseMarginDeg.key(),
+    Requirement::DiskMarginDb.key(),
+    Requirement::DiskMarginDeg.key(),
+    Requirement::SensitivityPeakDb.key(),
+    Requirement::ComplementaryPeakDb.key(),
+    Requirement::MinDamping.key(),
+    Requirement::MinDecayRatePerS.key(),
 ];
 
 pub(super) fn summary_csv(rows: &[Row]) -> String {

@@ -7,6 +7,7 @@ use super::poles::{closed_loop_poles, Pole};
 use super::robustness::{robustness, Robustness};
 use super::step::StepMetrics;
 use crate::model::{Compensator, RateSensor};
+use crate::spec::Requirement;
 use num_complex::Complex64;
 use std::f64::consts::TAU;
 
@@ -47,6 +48,38 @@ pub struct Metrics {
 }
 
 impl Metrics {
+    /// The requirements of [`Metrics::robustness_figures`], in its order.
+    pub const ROBUSTNESS_REQUIREMENTS: [Requirement; 8] = [
+        Requirement::SimultaneousGainMarginDb,
+        Requirement::SimultaneousPhaseMarginDeg,
+        Requirement::DiskMarginDb,
+        Requirement::DiskMarginDeg,
+        Requirement::SensitivityPeakDb,
+        Requirement::ComplementaryPeakDb,
+        Requirement::MinDamping,
+        Requirement::MinDecayRatePerS,
+    ];
+
+    /// The robustness requirements' metrics, each under its requirement (None: infinite —
+    /// no crossover, or a disk α >= 2), in the order of [`Requirement::STATED`].
+    pub fn robustness_figures(&self) -> [(Requirement, Option<f64>); 8] {
+        let (sim, r) = (&self.simultaneous, &self.robustness);
+        Self::ROBUSTNESS_REQUIREMENTS.map(|q| {
+            let v = match q {
+                Requirement::SimultaneousGainMarginDb => sim.gain_margin_db,
+                Requirement::SimultaneousPhaseMarginDeg => sim.phase_margin_deg,
+                Requirement::DiskMarginDb => r.disk.gain_margin_db,
+                Requirement::DiskMarginDeg => Some(r.disk.phase_margin_deg),
+                Requirement::SensitivityPeakDb => Some(r.sensitivity.peak_db),
+                Requirement::ComplementaryPeakDb => Some(r.complementary.peak_db),
+                Requirement::MinDamping => Some(r.min_damping),
+                Requirement::MinDecayRatePerS => Some(r.min_decay_rate_per_s),
+                _ => None,
+            };
+            (q, v)
+        })
+    }
+
     /// The outputs a user reads: compensated if there is a compensator, else the loop's.
     pub fn outputs(&self) -> &ChannelMetrics {
         self.compensated.as_ref().unwrap_or(&self.loop_channels)

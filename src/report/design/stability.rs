@@ -138,6 +138,41 @@ pub(crate) fn stability_section(x: &Ctx) -> Vec<Block> {
         ));
     }
     b.push(Block::List(items));
-
+    b.push(Block::Heading(2, "Robustness of the 2×2 loop".into()));
+    b.push(Block::Para(
+        "Both channels perturbed at once: S = (I + L)⁻¹ and T = L (I + L)⁻¹ of the real 2×2 \
+         loop, σ_max over frequency (from the complex loop at +ω and −ω, which are its two \
+         singular values); balanced disk margin α = 1/max σ_max((S − T)/2), gain margin \
+         20 log10((2 + α)/(2 − α)), phase margin 2 atan(α/2)."
+            .into(),
+    ));
+    b.push(robustness_table(&v.m, cat.as_ref().map(|c| &c.m)));
     b
+}
+
+/// This design's robustness figures, beside the catalog loop's where there is one.
+fn robustness_table(m: &crate::verify::Metrics, cat: Option<&crate::verify::Metrics>) -> Block {
+    let rows = crate::report::cells::robustness_rows(m);
+    let cat_rows = cat.map(crate::report::cells::robustness_rows);
+    let mut head = vec!["figure".to_string(), "this design".to_string()];
+    if cat_rows.is_some() {
+        head.push("catalog loop".to_string());
+    }
+    let body = rows
+        .into_iter()
+        .enumerate()
+        .map(|(i, (label, value))| {
+            let mut r = vec![label, value];
+            if let Some(c) = &cat_rows {
+                r.push(c[i].1.clone());
+            }
+            r
+        })
+        .collect();
+    let right = (0..head.len()).map(|i| i > 0).collect();
+    Block::Table {
+        head,
+        right,
+        rows: body,
+    }
 }
