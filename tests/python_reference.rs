@@ -95,9 +95,14 @@ fn env_or(key: &str, default: u64) -> u64 {
 }
 
 fn run_python(input: &Value) -> Value {
-    let script = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/python/margins_ref.py");
+    run_script("margins_ref.py", input)
+}
+
+/// Run tests/python/`name` with `input` as JSON on stdin; its JSON output.
+fn run_script(name: &str, input: &Value) -> Value {
+    let script = format!("{}/tests/python/{name}", env!("CARGO_MANIFEST_DIR"));
     let mut cmd = Command::new("python3");
-    cmd.arg(script);
+    cmd.arg(&script);
     if std::env::var("DTG_PY_NO_SCALE")
         .map(|v| v == "1")
         .unwrap_or(false)
@@ -125,7 +130,7 @@ fn run_python(input: &Value) -> Value {
         out.status,
         String::from_utf8_lossy(&out.stderr)
     );
-    serde_json::from_slice(&out.stdout).expect("JSON from margins_ref.py")
+    serde_json::from_slice(&out.stdout).unwrap_or_else(|e| panic!("JSON from {name}: {e}"))
 }
 
 fn floats(v: &Value, key: &str) -> Vec<f64> {
@@ -526,5 +531,427 @@ fn known_missed_close_gain_crossing_pairs() {
         "{} disagreements with python-control:\n{}",
         stats.failures.len(),
         stats.failures.join("\n")
+    );
+}
+
+// ---------------------------------------------------------------------------------------
+// Robustness metrics of the 2×2 loop (issue 10, item 1).
+
+const TOL_PEAK_DB: f64 = 1e-3;
+const TOL_DISK_DEG: f64 = 0.01;
+const TOL_REL: f64 = 1e-6;
+
+/// Largest deviation per metric, where it was, and the failures.
+#[derive(Default)]
+struct Dev {
+    max: std::collections::BTreeMap<&'static str, (f64, String)>,
+    failures: Vec<String>,
+}
+
+impl Dev {
+    /// Record |ours - python| (or the relative difference) of one metric against `tol`.
+    fn check(&mut self, id: &str, what: &'static str, py: f64, ours: f64, tol: f64, rel: bool) {
+        let d = if rel {
+            (ours - py).abs() / py.abs()
+        } else {
+            (ours - py).abs()
+        };
+        let e = self.max.entry(what).or_insert((0.0, String::new()));
+        if d > e.0 || d.is_nan() {
+            *e = (d, format!("{id} (python {py:.9e}, ours {ours:.9e})"));
+        }
+        if !(d <= tol) {
+            self.failures.push(format!(
+                "{id}: {what}: python {py:.9e} vs ours {ours:.9e} (|diff| {d:.3e} > {tol:e})"
+            ));
+        }
+    }
+    fn fail(&mut self, msg: String) {
+        self.failures.push(msg);
+    }
+}
+
+fn num(v: &Value, key: &str) -> f64 {
+    v[key]
+        .as_f64()
+        .unwrap_or_else(|| panic!("missing number {key} in {v}"))
+}
+
+fn opt_num(v: &Value) -> Option<f64> {
+    v.as_f64()
+}
+
+fn db(x: f64) -> f64 {
+    20.0 * x.log10()
+}
+
+/// Both present and equal within `tol` (absolute), or both absent.
+fn check_opt(
+    dev: &mut Dev,
+    id: &str,
+    what: &'static str,
+    py: Option<f64>,
+    ours: Option<f64>,
+    tol: f64,
+) {
+    match (py, ours) {
+        (Some(p), Some(o)) => dev.check(id, what, p, o, tol, false),
+        (None, None) => {}
+        _ => dev.fail(format!("{id}: {what}: python {py:?} vs ours {ours:?}")),
+    }
+}
+
+/// Crossing lists matched one to one: every python crossing (w rad/s >= 0, margin) must have
+/// one of ours at |f|·2π within TOL_FREQ_REL with |margin| within `tol` (python's eigenvalue
+/// on the negative half is the conjugate one: the sign of a phase margin flips), and the
+/// counts must agree. Two crossings can share a frequency (both eigenvalues of L(jω) are
+/// real at the same ω), so among the candidates the closest margin is taken.
+fn match_sim_crossings(
+    dev: &mut Dev,
+    id: &str,
+    what: &'static str,
+    py: &[(f64, f64)],
+    ours: &[(f64, f64)],
+    tol: f64,
+) {
+    if py.len() != ours.len() {
+        dev.fail(format!(
+            "{id}: {what}: python finds {} crossings, ours {}: python {py:?}, ours {ours:?}",
+            py.len(),
+            ours.len()
+        ));
+        return;
+    }
+    let mut used = vec![false; ours.len()];
+    for &(w, m) in py {
+        let best = ours
+            .iter()
+            .enumerate()
+            .filter(|(j, (w2, _))| !used[*j] && (w2 - w).abs() <= TOL_FREQ_REL * w)
+            .min_by(|a, b| {
+                let da = (a.1 .1.abs() - m.abs()).abs();
+                let db = (b.1 .1.abs() - m.abs()).abs();
+                da.total_cmp(&db)
+            });
+        match best {
+            Some((j, &(_, m2))) => {
+                used[j] = true;
+                dev.check(id, what, m.abs(), m2.abs(), tol, false);
+            }
+            None => dev.fail(format!(
+                "{id}: {what}: python crossing at {w:.9e} rad/s ({m:.6}) has no match; \
+                 ours {ours:?}"
+            )),
+        }
+    }
+}
+
+/// One loop: ours (verify::verify) against the script's figures.
+fn compare_robustness(id: &str, py: &Value, m: &verify::Metrics, dev: &mut Dev) {
+    let r = &m.robustness;
+    let peaks = [
+        (
+            "sens",
+            "S peak dB",
+            "S peak dB at our frequency",
+            r.sensitivity,
+        ),
+        (
+            "comp",
+            "T peak dB",
+            "T peak dB at our frequency",
+            r.complementary,
+        ),
+    ];
+    for (k, (key, what, what_at, ours)) in peaks.into_iter().enumerate() {
+        let p = &py[key];
+        dev.check(
+            id,
+            what,
+            db(num(p, "peak")),
+            ours.peak_db,
+            TOL_PEAK_DB,
+            false,
+        );
+        // Python's σ_max at our (|signed|) frequency: our frequency is where the peak is.
+        let at = p["at_hints"][k].as_f64().unwrap();
+        dev.check(id, what_at, db(num(p, "peak")), db(at), TOL_PEAK_DB, false);
+    }
+    let stable = py["poles"]["stable"].as_bool().unwrap();
+    if stable != m.stable {
+        dev.fail(format!(
+            "{id}: stable: python {stable} vs ours {}",
+            m.stable
+        ));
+    }
+    let d = &r.disk;
+    if stable {
+        dev.check(
+            id,
+            "disk alpha (rel)",
+            num(py, "disk_alpha"),
+            d.alpha,
+            TOL_REL,
+            true,
+        );
+        let at = py["disk"]["at_hints"][2].as_f64().unwrap();
+        dev.check(
+            id,
+            "disk peak dB at our frequency",
+            db(num(&py["disk"], "peak")),
+            db(at),
+            TOL_PEAK_DB,
+            false,
+        );
+        check_opt(
+            dev,
+            id,
+            "disk gm dB",
+            opt_num(&py["disk_gm_db"]),
+            d.gain_margin_db,
+            TOL_PEAK_DB,
+        );
+        dev.check(
+            id,
+            "disk pm deg",
+            num(py, "disk_pm_deg"),
+            d.phase_margin_deg,
+            TOL_DISK_DEG,
+            false,
+        );
+        if let Some(dm) = py["disk_margins"].as_object() {
+            let dm = Value::Object(dm.clone());
+            dev.check(
+                id,
+                "disk_margins alpha (rel)",
+                num(&dm, "alpha"),
+                d.alpha,
+                TOL_REL,
+                true,
+            );
+            check_opt(
+                dev,
+                id,
+                "disk_margins gm dB",
+                opt_num(&dm["gm_db"]),
+                d.gain_margin_db,
+                TOL_PEAK_DB,
+            );
+            dev.check(
+                id,
+                "disk_margins pm deg",
+                num(&dm, "pm_deg"),
+                d.phase_margin_deg,
+                TOL_DISK_DEG,
+                false,
+            );
+        }
+    } else if d.alpha != 0.0 || d.gain_margin_db != Some(0.0) || d.phase_margin_deg != 0.0 {
+        dev.fail(format!(
+            "{id}: unstable loop with disk margin {d:?} (expected α = 0)"
+        ));
+    }
+    let poles = &py["poles"];
+    dev.check(
+        id,
+        "min damping (rel)",
+        num(poles, "min_damping"),
+        r.min_damping,
+        TOL_REL,
+        true,
+    );
+    dev.check(
+        id,
+        "min decay rate 1/s (rel)",
+        -num(poles, "max_re"),
+        r.min_decay_rate_per_s,
+        TOL_REL,
+        true,
+    );
+    // Simultaneous margins.
+    let s = &m.simultaneous;
+    let sim = &py["sim"];
+    let pairs = |key: &str| -> Vec<(f64, f64)> {
+        sim[key]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|c| (c[0].as_f64().unwrap(), c[1].as_f64().unwrap()))
+            .collect()
+    };
+    let two_pi = 2.0 * PI;
+    let our_p: Vec<(f64, f64)> = s
+        .phase_crossings
+        .iter()
+        .map(|c| (c.freq_hz.abs() * two_pi, c.gain_margin_db))
+        .collect();
+    let our_g: Vec<(f64, f64)> = s
+        .gain_crossings
+        .iter()
+        .map(|c| (c.freq_hz.abs() * two_pi, c.phase_margin_deg))
+        .collect();
+    match_sim_crossings(
+        dev,
+        id,
+        "sim phase crossing gm dB",
+        &pairs("phase_crossings"),
+        &our_p,
+        TOL_PEAK_DB,
+    );
+    match_sim_crossings(
+        dev,
+        id,
+        "sim gain crossing pm deg",
+        &pairs("gain_crossings"),
+        &our_g,
+        TOL_DISK_DEG,
+    );
+    check_opt(
+        dev,
+        id,
+        "sim gm dB (eigenvalues)",
+        opt_num(&sim["gm_db"]),
+        s.gain_margin_db,
+        TOL_PEAK_DB,
+    );
+    check_opt(
+        dev,
+        id,
+        "sim pm deg (eigenvalues)",
+        opt_num(&sim["pm_deg"]),
+        s.phase_margin_deg,
+        TOL_DISK_DEG,
+    );
+    if let Some(b) = py["bisect"].as_object() {
+        let min_of = |a: &str, c: &str| -> Option<f64> {
+            [b[a].as_f64(), b[c].as_f64()]
+                .into_iter()
+                .flatten()
+                .min_by(f64::total_cmp)
+        };
+        check_opt(
+            dev,
+            id,
+            "sim gm dB (closed-loop poles)",
+            min_of("gm_up_db", "gm_down_db"),
+            s.gain_margin_db,
+            TOL_PEAK_DB,
+        );
+        check_opt(
+            dev,
+            id,
+            "sim pm deg (closed-loop poles)",
+            min_of("pm_pos_deg", "pm_neg_deg"),
+            s.phase_margin_deg,
+            TOL_DISK_DEG,
+        );
+    }
+}
+
+/// Robustness metrics of `verify::verify` against tests/python/robustness_ref.py
+/// (python-control 0.10.2 on the real 2×2 MIMO loop of eqs. 1-4: P from eqs. 1-2 with
+/// w = 0 as a 4-state system, C = Q·[[0, 1], [−1, 0]], L = P C, S = feedback(I, L),
+/// T = feedback(L, I); see the script's docstring). Acceptance of issue 10, item 1:
+/// 5 catalog + 45 random loops (`test_loops`), per loop:
+///
+/// * σ_max peaks of S and T (numpy SVD on python's own dense grid, refined by scipy's
+///   bounded minimisation on the 2×2 SVD): ours within 1e-3 dB, and python's σ_max at our
+///   reported |frequency| within 1e-3 dB of python's peak (ours is where the peak is);
+/// * balanced disk margin α = 1/max σ_max((S − T)/2): 1e-6 relative, its gain and phase
+///   margins from python-control's disk_margins formulas, 1e-3 dB / 0.01°, stable loops;
+///   an unstable loop must report α = 0 (0 dB, 0°). python-control's `control.disk_margins`
+///   itself needs slycot for a MIMO loop (ab13md, μ for independent complex perturbations of
+///   both channels; equal to σ_max here, L being normal) and .ci/run does not install slycot:
+///   the script uses it when slycot is importable (the summary line says whether) and the
+///   SVD α is the reference otherwise;
+/// * least damping and decay rate −max Re p of the closed-loop poles (eigenvalues of the
+///   10-state python-control closed loop): 1e-6 relative;
+/// * simultaneous margins: python's crossings from the eigenvalues of the real L(jω) on a
+///   dense grid (numpy eig, tracked by eigenvectors, brentq), matched one to one with ours
+///   (1e-6 relative frequency, 1e-3 dB / 0.01°), the aggregated gm/pm likewise, and for
+///   stable loops also the first gain change k·I and input rotation R(±φ) that destabilise
+///   the state-space closed loop (scan + bisection on its eigenvalues).
+///
+/// Python-control, numpy or scipy missing: the test FAILS and says to run `.ci/run`.
+/// DTG_PY_DUMP=prefix keeps the script's input and output as prefix.rob.{in,out}.json.
+#[test]
+fn robustness_agrees_with_python_control() {
+    let loops = test_loops();
+    assert!(loops.len() - 5 >= 40);
+    let metrics: Vec<verify::Metrics> = loops
+        .iter()
+        .map(|(_, rs)| verify::verify(rs, None, &[20.0]))
+        .collect();
+    let input = Value::Array(
+        loops
+            .iter()
+            .zip(&metrics)
+            .map(|((id, rs), m)| {
+                let r = &m.robustness;
+                let hints: Vec<f64> = [
+                    r.sensitivity.freq_hz,
+                    r.complementary.freq_hz,
+                    r.disk.freq_hz,
+                ]
+                .iter()
+                .map(|f| f.abs() * 2.0 * PI)
+                .collect();
+                json!({"id": id, "A": rs.gyro.a, "H": rs.gyro.h, "K": rs.lp.k, "T1": rs.lp.t1,
+                       "T2": rs.lp.t2, "hints_rad_s": hints})
+            })
+            .collect(),
+    );
+    let out = run_script("robustness_ref.py", &input);
+    if let Ok(prefix) = std::env::var("DTG_PY_DUMP") {
+        std::fs::write(format!("{prefix}.rob.in.json"), input.to_string()).unwrap();
+        std::fs::write(format!("{prefix}.rob.out.json"), out.to_string()).unwrap();
+    }
+    let results = out["loops"]
+        .as_array()
+        .expect("loops in the script's output");
+    assert_eq!(results.len(), loops.len());
+    let mut dev = Dev::default();
+    let (mut n_stable, mut n_unstable) = (0, 0);
+    for (((id, _), m), py) in loops.iter().zip(&metrics).zip(results) {
+        assert_eq!(py["id"].as_str(), Some(id.as_str()));
+        if m.stable {
+            n_stable += 1;
+        } else {
+            n_unstable += 1;
+        }
+        let r = &m.robustness;
+        eprintln!(
+            "{id:<18} stable={:<5} S {:.4} dB @ {:.3} Hz, T {:.4} dB, α {:.6}, ζmin {:.3e}, \
+             sim gm {:?} pm {:?}",
+            m.stable,
+            r.sensitivity.peak_db,
+            r.sensitivity.freq_hz,
+            r.complementary.peak_db,
+            r.disk.alpha,
+            r.min_damping,
+            m.simultaneous.gain_margin_db,
+            m.simultaneous.phase_margin_deg
+        );
+        compare_robustness(id, py, m, &mut dev);
+    }
+    eprintln!(
+        "SUMMARY robustness vs python {}: {} loops ({n_stable} stable, {n_unstable} unstable), \
+         control.disk_margins used: {}",
+        out["versions"],
+        loops.len(),
+        out["slycot"]
+    );
+    for (what, (d, at)) in &dev.max {
+        eprintln!("  max |diff| {what:<36} {d:.3e}  at {at}");
+    }
+    assert!(
+        dev.failures.is_empty(),
+        "{} disagreements with python-control:\n{}",
+        dev.failures.len(),
+        dev.failures.join("\n")
+    );
+    assert!(
+        n_stable >= 5 && n_unstable >= 5,
+        "need >= 5 stable and >= 5 unstable loops: {n_stable} / {n_unstable}"
     );
 }

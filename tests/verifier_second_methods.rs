@@ -6,7 +6,9 @@
 //! 7. simultaneous margins of the complex loop by the same polynomial method on ω ∈ ℝ\{0};
 //! 8. step response: residues vs state-space simulation; Laplace transform of the sampled
 //!    step response vs main(s)/s;
-//! 9. an unstable loop is reported unstable.
+//! 9. an unstable loop is reported unstable;
+//! 10. σ_max peaks of S, T, (S − T)/2 from the real 2×2 matrices on a dense grid, closed-loop
+//!     poles as eigenvalues of a state-space realization of the 2×2 closed loop.
 
 use dtg_synth::model::catalog;
 use dtg_synth::model::{Gyro, LoopParams, RateSensor};
@@ -916,5 +918,253 @@ fn settling_time_catches_shallow_late_excursion() {
     assert!(
         (got - ts).abs() < 0.005 * ts,
         "verify settling {got} s vs truth {ts} s"
+    );
+}
+
+// ---------------------------------------------------------------------------------------
+// Check 10: robustness of the 2×2 loop from the real matrices, by hand (issue 10).
+
+type M2 = [[C; 2]; 2];
+
+fn m2_mul(a: &M2, b: &M2) -> M2 {
+    let mut r = [[C::new(0.0, 0.0); 2]; 2];
+    for i in 0..2 {
+        for j in 0..2 {
+            r[i][j] = a[i][0] * b[0][j] + a[i][1] * b[1][j];
+        }
+    }
+    r
+}
+
+fn m2_inv(a: &M2) -> M2 {
+    let det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
+    [
+        [a[1][1] / det, -a[0][1] / det],
+        [-a[1][0] / det, a[0][0] / det],
+    ]
+}
+
+/// x·a + y·b.
+fn m2_lin(x: f64, a: &M2, y: f64, b: &M2) -> M2 {
+    let mut r = *a;
+    for i in 0..2 {
+        for j in 0..2 {
+            r[i][j] = x * a[i][j] + y * b[i][j];
+        }
+    }
+    r
+}
+
+const I2: M2 = [
+    [C::new(1.0, 0.0), C::new(0.0, 0.0)],
+    [C::new(0.0, 0.0), C::new(1.0, 0.0)],
+];
+
+/// σ_max of a complex 2×2 in closed form: √ of the largest eigenvalue of MᴴM = [[p, q],
+/// [q̄, r]], (p + r)/2 + √(((p − r)/2)² + |q|²).
+fn sigma_max2(m: &M2) -> f64 {
+    let col = |j: usize| [m[0][j], m[1][j]];
+    let (c0, c1) = (col(0), col(1));
+    let p = c0[0].norm_sqr() + c0[1].norm_sqr();
+    let r = c1[0].norm_sqr() + c1[1].norm_sqr();
+    let q = c0[0].conj() * c1[0] + c0[1].conj() * c1[1];
+    let half = 0.5 * (p - r);
+    (0.5 * (p + r) + (half * half + q.norm_sqr()).sqrt()).sqrt()
+}
+
+/// (S, T, (S − T)/2) at s = jω from the real 2×2 matrices of eqs. (1)-(2), w = 0:
+/// P = [[A s², H s], [−H s, A s²]]⁻¹ (torques → angles), C = Q [[0, 1], [−1, 0]]
+/// (M_x_tq = −Q β, M_y_tq = +Q α, u = −C y), L = P C, S = (I + L)⁻¹, T = L S.
+fn sens_2x2(rs: &RateSensor, w: f64) -> (M2, M2, M2) {
+    let (a, h) = (rs.gyro.a, rs.gyro.h);
+    let LoopParams { k, t1, t2 } = rs.lp;
+    let s = C::new(0.0, w);
+    let one = C::new(1.0, 0.0);
+    let q = k * (t1 * s + one) / (t1 * s * (t2 * s + one) * (t2 * s + one));
+    let z = C::new(0.0, 0.0);
+    let p = m2_inv(&[[a * s * s, h * s], [-h * s, a * s * s]]);
+    let c = [[z, q], [-q, z]];
+    let l = m2_mul(&p, &c);
+    let sm = m2_inv(&m2_lin(1.0, &I2, 1.0, &l));
+    let tm = m2_mul(&l, &sm);
+    let dm = m2_lin(0.5, &sm, -0.5, &tm);
+    (sm, tm, dm)
+}
+
+/// The real 10-state closed loop: plant states α, β, α', β'; one controllable-canonical
+/// realization of Q per channel (input β for M_x = −Q β, α for M_y = +Q α).
+fn closed_loop_matrix(rs: &RateSensor) -> nalgebra::DMatrix<f64> {
+    let (a, h) = (rs.gyro.a, rs.gyro.h);
+    let LoopParams { k, t1, t2 } = rs.lp;
+    // Q = (b1 s + b0)/(s³ + a2 s² + a1 s): b1 = K/T2², b0 = K/(T1 T2²), a2 = 2/T2, a1 = 1/T2².
+    let (b1, b0, a2, a1) = (k / (t2 * t2), k / (t1 * t2 * t2), 2.0 / t2, 1.0 / (t2 * t2));
+    let mut m = nalgebra::DMatrix::<f64>::zeros(10, 10);
+    m[(0, 2)] = 1.0;
+    m[(1, 3)] = 1.0;
+    // Controllers: x-channel states 4..7 driven by β (state 1), y-channel 7..10 by α (0).
+    for (base, input) in [(4usize, 1usize), (7, 0)] {
+        m[(base, base + 1)] = 1.0;
+        m[(base + 1, base + 2)] = 1.0;
+        m[(base + 2, base + 1)] = -a1;
+        m[(base + 2, base + 2)] = -a2;
+        m[(base + 2, input)] = 1.0;
+    }
+    // Q outputs: b0 z0 + b1 z1 of each controller.
+    // A α'' = M_x − H β' = −Q_x − H β';  A β'' = M_y + H α' = +Q_y + H α'.
+    m[(2, 3)] = -h / a;
+    m[(2, 4)] = -b0 / a;
+    m[(2, 5)] = -b1 / a;
+    m[(3, 2)] = h / a;
+    m[(3, 7)] = b0 / a;
+    m[(3, 8)] = b1 / a;
+    m
+}
+
+/// Parlett–Reinsch balancing by powers of 2 (exact similarity D⁻¹ M D): the closed-loop
+/// matrix mixes entries from 1 to 1e13 (K/(T1 T2² A)), and unbalanced its eigenvalues come out
+/// with errors of 1e-2 relative.
+fn balanced(mut m: nalgebra::DMatrix<f64>) -> nalgebra::DMatrix<f64> {
+    let n = m.nrows();
+    loop {
+        let mut done = true;
+        for i in 0..n {
+            let c: f64 = (0..n).filter(|&j| j != i).map(|j| m[(j, i)].abs()).sum();
+            let r: f64 = (0..n).filter(|&j| j != i).map(|j| m[(i, j)].abs()).sum();
+            if c == 0.0 || r == 0.0 {
+                continue;
+            }
+            let mut f = 1.0;
+            let (mut cc, rr) = (c, r);
+            while cc < rr / 2.0 {
+                cc *= 4.0;
+                f *= 2.0;
+            }
+            while cc > rr * 2.0 {
+                cc /= 4.0;
+                f /= 2.0;
+            }
+            if (c * f + r / f) < 0.95 * (c + r) {
+                done = false;
+                for j in 0..n {
+                    m[(i, j)] /= f;
+                    m[(j, i)] *= f;
+                }
+            }
+        }
+        if done {
+            return m;
+        }
+    }
+}
+
+/// Check 10: σ_max of S, T and (S − T)/2 of the real 2×2 loop on a dense grid (20 000 log
+/// points over the verifier's range, 10 001 points at 1e-5 relative spacing within ±5 % of
+/// the nutation H/A): no grid value above the verifier's peak (+1e-9 relative), the grid
+/// maximum within 0.05 dB below it; the disk α = 1/peak for stable loops. Closed-loop poles:
+/// the roots of the characteristic polynomial (verifier) against the eigenvalues of a
+/// 10-state realization of the real 2×2 closed loop, and the damping and decay figures.
+#[test]
+fn robustness_peaks_and_poles_from_real_2x2() {
+    let mut loops = catalog_loops();
+    loops.extend(random_loops(8, 0x5851_F42D_4C95_7F2D));
+    let (mut e_hi, mut e_lo, mut e_pole, mut e_alpha) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    let n_loops = loops.len();
+    let mut n_unstable = 0;
+    for rs in loops {
+        let name = rs.gyro.name.clone();
+        let m = verify::verify(&rs, None, &[20.0]);
+        n_unstable += usize::from(!m.stable);
+        let r = &m.robustness;
+        let (lo, hi) = verify::search_range_rad_s(&rs);
+        let n = 20_000;
+        let ratio = (hi / lo).ln();
+        let nut = rs.gyro.h / rs.gyro.a;
+        let mut ws: Vec<f64> = (0..n)
+            .map(|i| lo * (ratio * i as f64 / (n - 1) as f64).exp())
+            .collect();
+        ws.extend((-5000..=5000).map(|i| nut * (1.0 + 1e-5 * i as f64)));
+        let mut max = [0.0f64; 3];
+        for &w in &ws {
+            let (s, t, d) = sens_2x2(&rs, w);
+            for (mx, mat) in max.iter_mut().zip([s, t, d]) {
+                let v = sigma_max2(&mat);
+                if v.is_finite() {
+                    *mx = mx.max(v);
+                }
+            }
+        }
+        let sd_verifier = if r.disk.alpha > 0.0 {
+            Some(1.0 / r.disk.alpha)
+        } else {
+            None
+        };
+        let ours = [
+            ("S", Some(10f64.powf(r.sensitivity.peak_db / 20.0))),
+            ("T", Some(10f64.powf(r.complementary.peak_db / 20.0))),
+            ("(S-T)/2", sd_verifier),
+        ];
+        for ((what, v), g) in ours.into_iter().zip(max) {
+            let Some(v) = v else { continue };
+            let below_db = 20.0 * (v / g).log10();
+            e_hi = e_hi.max(g / v - 1.0);
+            e_lo = e_lo.max(below_db);
+            assert!(
+                g <= v * (1.0 + 1e-9),
+                "{name}: {what}: grid σ_max {g:.12e} above the verifier's peak {v:.12e}"
+            );
+            assert!(
+                below_db <= 0.05,
+                "{name}: {what}: grid max {g:.12e} is {below_db:.4} dB below the verifier's peak"
+            );
+        }
+        if m.stable {
+            e_alpha = e_alpha.max((r.disk.alpha * max[2] - 1.0).abs());
+        } else {
+            assert_eq!(
+                r.disk.alpha, 0.0,
+                "{name}: unstable loop with a disk margin"
+            );
+        }
+        // Poles: eigenvalues of the state-space closed loop vs the verifier's.
+        let eig = balanced(closed_loop_matrix(&rs)).complex_eigenvalues();
+        assert_eq!(eig.len(), m.poles.len(), "{name}: pole count");
+        let mut used = vec![false; eig.len()];
+        for p in &m.poles {
+            let pz = C::new(p.re, p.im);
+            let (j, d) = eig
+                .iter()
+                .enumerate()
+                .filter(|(j, _)| !used[*j])
+                .map(|(j, e)| (j, (e - pz).norm() / pz.norm()))
+                .min_by(|a, b| a.1.total_cmp(&b.1))
+                .unwrap();
+            used[j] = true;
+            e_pole = e_pole.max(d);
+            assert!(
+                d < 1e-8,
+                "{name}: pole {pz} vs eigenvalue {} (rel {d:e})",
+                eig[j]
+            );
+        }
+        let zeta = eig
+            .iter()
+            .map(|e| -e.re / e.norm())
+            .fold(f64::INFINITY, f64::min);
+        let decay = -eig.iter().map(|e| e.re).fold(f64::NEG_INFINITY, f64::max);
+        assert!(
+            (zeta - r.min_damping).abs() <= 1e-7 * zeta.abs(),
+            "{name}: min damping {} vs eigenvalues {zeta}",
+            r.min_damping
+        );
+        assert!(
+            (decay - r.min_decay_rate_per_s).abs() <= 1e-7 * decay.abs(),
+            "{name}: decay rate {} vs eigenvalues {decay}",
+            r.min_decay_rate_per_s
+        );
+    }
+    eprintln!(
+        "check 10 ({n_loops} loops, {n_unstable} unstable): grid σ_max over the verifier's peaks at most {e_hi:.2e} \
+         (relative), below by at most {e_lo:.2e} dB; α·grid max − 1: {e_alpha:.2e}; poles vs \
+         state-space eigenvalues {e_pole:.2e} (relative)"
     );
 }
