@@ -1,4 +1,6 @@
-//! python-control as the independent reference for the loop-at-a-time margins.
+//! python-control as the independent reference for the loop-at-a-time margins and (second
+//! part, `robustness_agrees_with_python_control`, tests/python/robustness_ref.py) for the
+//! robustness metrics of the 2×2 loop (issue 10).
 //!
 //! Acceptance: "Loop-at-a-time margins agree with python-control's `stability_margins`
 //! within 0.05 dB and 0.1° on the five catalog loops and on at least 30 randomized loops

@@ -955,11 +955,6 @@ fn m2_lin(x: f64, a: &M2, y: f64, b: &M2) -> M2 {
     r
 }
 
-const I2: M2 = [
-    [C::new(1.0, 0.0), C::new(0.0, 0.0)],
-    [C::new(0.0, 0.0), C::new(1.0, 0.0)],
-];
-
 /// σ_max of a complex 2×2 in closed form: √ of the largest eigenvalue of MᴴM = [[p, q],
 /// [q̄, r]], (p + r)/2 + √(((p − r)/2)² + |q|²).
 fn sigma_max2(m: &M2) -> f64 {
@@ -973,8 +968,10 @@ fn sigma_max2(m: &M2) -> f64 {
 }
 
 /// (S, T, (S − T)/2) at s = jω from the real 2×2 matrices of eqs. (1)-(2), w = 0:
-/// P = [[A s², H s], [−H s, A s²]]⁻¹ (torques → angles), C = Q [[0, 1], [−1, 0]]
-/// (M_x_tq = −Q β, M_y_tq = +Q α, u = −C y), L = P C, S = (I + L)⁻¹, T = L S.
+/// P = M⁻¹, M = [[A s², H s], [−H s, A s²]] (torques → angles), C = Q [[0, 1], [−1, 0]]
+/// (M_x_tq = −Q β, M_y_tq = +Q α, u = −C y), L = P C, S = (I + L)⁻¹, T = L (I + L)⁻¹.
+/// Written as S = (M + C)⁻¹ M and T = (M + C)⁻¹ C: M itself is singular at the nutation
+/// frequency H/A (det M = s²(A² s² + H²)), and inverting it there loses every digit.
 fn sens_2x2(rs: &RateSensor, w: f64) -> (M2, M2, M2) {
     let (a, h) = (rs.gyro.a, rs.gyro.h);
     let LoopParams { k, t1, t2 } = rs.lp;
@@ -982,11 +979,11 @@ fn sens_2x2(rs: &RateSensor, w: f64) -> (M2, M2, M2) {
     let one = C::new(1.0, 0.0);
     let q = k * (t1 * s + one) / (t1 * s * (t2 * s + one) * (t2 * s + one));
     let z = C::new(0.0, 0.0);
-    let p = m2_inv(&[[a * s * s, h * s], [-h * s, a * s * s]]);
+    let mm = [[a * s * s, h * s], [-h * s, a * s * s]];
     let c = [[z, q], [-q, z]];
-    let l = m2_mul(&p, &c);
-    let sm = m2_inv(&m2_lin(1.0, &I2, 1.0, &l));
-    let tm = m2_mul(&l, &sm);
+    let inv = m2_inv(&m2_lin(1.0, &mm, 1.0, &c));
+    let sm = m2_mul(&inv, &mm);
+    let tm = m2_mul(&inv, &c);
     let dm = m2_lin(0.5, &sm, -0.5, &tm);
     (sm, tm, dm)
 }
@@ -1066,8 +1063,9 @@ fn balanced(mut m: nalgebra::DMatrix<f64>) -> nalgebra::DMatrix<f64> {
 #[test]
 fn robustness_peaks_and_poles_from_real_2x2() {
     let mut loops = catalog_loops();
-    loops.extend(random_loops(8, 0x5851_F42D_4C95_7F2D));
-    let (mut e_hi, mut e_lo, mut e_pole, mut e_alpha) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    loops.extend(random_loops(40, 0x5851_F42D_4C95_7F2D));
+    let (mut e_hi, mut e_lo, mut e_pole, mut e_alpha) = (f64::NEG_INFINITY, 0.0f64, 0.0f64, 0.0f64);
+    let (mut e_at, mut e_pole_mean) = (0.0f64, 0.0f64);
     let n_loops = loops.len();
     let mut n_unstable = 0;
     for rs in loops {
@@ -1083,13 +1081,22 @@ fn robustness_peaks_and_poles_from_real_2x2() {
             .map(|i| lo * (ratio * i as f64 / (n - 1) as f64).exp())
             .collect();
         ws.extend((-5000..=5000).map(|i| nut * (1.0 + 1e-5 * i as f64)));
+        // The closed-loop poles, as eigenvalues of the state-space closed loop (checked
+        // against the verifier's below): 201 points across each lightly damped resonance.
+        let eig = balanced(closed_loop_matrix(&rs)).complex_eigenvalues();
+        for e in eig.iter().filter(|e| -e.re < 0.3 * e.norm() && e.im != 0.0) {
+            let half = e.re.abs().max(1e-9 * e.norm());
+            ws.extend((-100..=100).map(|k| e.im.abs() + half * 0.05 * k as f64));
+        }
+        ws.retain(|&w| w > 0.0);
         let mut max = [0.0f64; 3];
+        let mut argmax = [0.0f64; 3];
         for &w in &ws {
             let (s, t, d) = sens_2x2(&rs, w);
-            for (mx, mat) in max.iter_mut().zip([s, t, d]) {
+            for ((mx, am), mat) in max.iter_mut().zip(argmax.iter_mut()).zip([s, t, d]) {
                 let v = sigma_max2(&mat);
-                if v.is_finite() {
-                    *mx = mx.max(v);
+                if v > *mx {
+                    (*mx, *am) = (v, w);
                 }
             }
         }
@@ -1103,14 +1110,34 @@ fn robustness_peaks_and_poles_from_real_2x2() {
             ("T", Some(10f64.powf(r.complementary.peak_db / 20.0))),
             ("(S-T)/2", sd_verifier),
         ];
-        for ((what, v), g) in ours.into_iter().zip(max) {
+        let freqs = [
+            r.sensitivity.freq_hz,
+            r.complementary.freq_hz,
+            r.disk.freq_hz,
+        ];
+        for (k, (((what, v), g), f)) in ours.into_iter().zip(max).zip(freqs).enumerate() {
             let Some(v) = v else { continue };
+            // σ_max of the 2×2 at the verifier's |frequency| is its peak.
+            let (s, t, d) = sens_2x2(&rs, f.abs() * TWO_PI);
+            let at = sigma_max2(&[s, t, d][k]);
+            e_at = e_at.max((at / v - 1.0).abs());
+            assert!(
+                (at / v - 1.0).abs() < 1e-9,
+                "{name}: {what}: σ_max {at:.12e} at the verifier's {f} Hz vs its peak {v:.12e}"
+            );
             let below_db = 20.0 * (v / g).log10();
             e_hi = e_hi.max(g / v - 1.0);
             e_lo = e_lo.max(below_db);
             assert!(
                 g <= v * (1.0 + 1e-9),
-                "{name}: {what}: grid σ_max {g:.12e} above the verifier's peak {v:.12e}"
+                "{name}: {what}: grid σ_max {g:.12e} above the verifier's peak {v:.12e} \
+                 at {} rad/s (A {:e} H {:e} K {:e} T1 {:e} T2 {:e}; verifier at {f} Hz)",
+                argmax[k],
+                rs.gyro.a,
+                rs.gyro.h,
+                rs.lp.k,
+                rs.lp.t1,
+                rs.lp.t2
             );
             assert!(
                 below_db <= 0.05,
@@ -1125,46 +1152,68 @@ fn robustness_peaks_and_poles_from_real_2x2() {
                 "{name}: unstable loop with a disk margin"
             );
         }
-        // Poles: eigenvalues of the state-space closed loop vs the verifier's.
-        let eig = balanced(closed_loop_matrix(&rs)).complex_eigenvalues();
+        // Poles: eigenvalues of the state-space closed loop vs the verifier's. A pole with
+        // another within 1e-3 of its magnitude (a near-double root: a quintic root z with a
+        // tiny imaginary part next to its conjugate) is conditioned like √ε in both methods:
+        // 1e-5 relative for it, and 1e-8 for the mean of the pair, which is well conditioned.
         assert_eq!(eig.len(), m.poles.len(), "{name}: pole count");
+        let pz: Vec<C> = m.poles.iter().map(|p| C::new(p.re, p.im)).collect();
         let mut used = vec![false; eig.len()];
-        for p in &m.poles {
-            let pz = C::new(p.re, p.im);
+        let mut matched = vec![0usize; pz.len()];
+        let mut d_loop = 0.0f64;
+        for (i, &p) in pz.iter().enumerate() {
             let (j, d) = eig
                 .iter()
                 .enumerate()
                 .filter(|(j, _)| !used[*j])
-                .map(|(j, e)| (j, (e - pz).norm() / pz.norm()))
+                .map(|(j, e)| (j, (e - p).norm() / p.norm()))
                 .min_by(|a, b| a.1.total_cmp(&b.1))
                 .unwrap();
             used[j] = true;
+            matched[i] = j;
+            d_loop = d_loop.max(d);
+            let partner = (0..pz.len())
+                .filter(|&k| k != i)
+                .min_by(|&a, &b| (pz[a] - p).norm().total_cmp(&(pz[b] - p).norm()))
+                .filter(|&k| (pz[k] - p).norm() < 1e-3 * p.norm());
+            let tol = if partner.is_some() { 1e-5 } else { 1e-8 };
             e_pole = e_pole.max(d);
             assert!(
-                d < 1e-8,
-                "{name}: pole {pz} vs eigenvalue {} (rel {d:e})",
+                d < tol,
+                "{name}: pole {p} vs eigenvalue {} (rel {d:e})",
                 eig[j]
             );
+            if let Some(k) = partner.filter(|&k| k < i) {
+                let mean_p = (p + pz[k]) / 2.0;
+                let mean_e = (eig[j] + eig[matched[k]]) / 2.0;
+                let dm = (mean_p - mean_e).norm() / mean_p.norm();
+                e_pole_mean = e_pole_mean.max(dm);
+                assert!(dm < 1e-8, "{name}: pole pair mean {mean_p} vs {mean_e}");
+            }
         }
+        // Damping and decay from the eigenvalues, as accurate as the eigenvalues themselves.
+        let tol = 1e-7f64.max(2.0 * d_loop);
         let zeta = eig
             .iter()
             .map(|e| -e.re / e.norm())
             .fold(f64::INFINITY, f64::min);
         let decay = -eig.iter().map(|e| e.re).fold(f64::NEG_INFINITY, f64::max);
+        let fastest = eig.iter().map(|e| e.norm()).fold(0.0, f64::max);
         assert!(
-            (zeta - r.min_damping).abs() <= 1e-7 * zeta.abs(),
+            (zeta - r.min_damping).abs() <= tol * zeta.abs(),
             "{name}: min damping {} vs eigenvalues {zeta}",
             r.min_damping
         );
         assert!(
-            (decay - r.min_decay_rate_per_s).abs() <= 1e-7 * decay.abs(),
+            (decay - r.min_decay_rate_per_s).abs() <= tol * decay.abs().max(1e-3 * fastest),
             "{name}: decay rate {} vs eigenvalues {decay}",
             r.min_decay_rate_per_s
         );
     }
     eprintln!(
-        "check 10 ({n_loops} loops, {n_unstable} unstable): grid σ_max over the verifier's peaks at most {e_hi:.2e} \
-         (relative), below by at most {e_lo:.2e} dB; α·grid max − 1: {e_alpha:.2e}; poles vs \
-         state-space eigenvalues {e_pole:.2e} (relative)"
+        "check 10 ({n_loops} loops, {n_unstable} unstable): max of grid σ_max / verifier peak − 1: {e_hi:.2e} \
+         (relative), below by at most {e_lo:.2e} dB; σ_max at the verifier's frequencies vs its peaks \
+         {e_at:.2e} (relative); α·grid max − 1: {e_alpha:.2e}; poles vs \
+         state-space eigenvalues {e_pole:.2e} (relative; pair means {e_pole_mean:.2e})"
     );
 }
