@@ -89,6 +89,29 @@ fn test_loops() -> Vec<(String, RateSensor)> {
     out
 }
 
+/// `n` random STABLE loops near the catalog ones (random catalog gyro, K log-uniform in
+/// [0.4, 2.5]×, T1 in [0.3, 5]×, T2 in [0.4, 2]× its catalog values; unstable draws are
+/// skipped), so that the disk margin — zero for an unstable loop — is compared on at least
+/// 40 random loops besides the catalog ones.
+fn near_catalog_stable_loops(n: usize) -> Vec<(String, RateSensor)> {
+    let cat = catalog::all();
+    let mut rng = Rng(0x51_7CC1_B727_220A);
+    let mut out = Vec::new();
+    while out.len() < n {
+        let e = &cat[(rng.next_u64() % cat.len() as u64) as usize];
+        let lp = LoopParams {
+            k: e.lp.k * rng.log_uniform(0.4, 2.5),
+            t1: e.lp.t1 * rng.log_uniform(0.3, 5.0),
+            t2: e.lp.t2 * rng.log_uniform(0.4, 2.0),
+        };
+        let rs = RateSensor::new(e.gyro.clone(), lp);
+        if verify::closed_loop_poles(&rs).iter().all(|p| p.re < 0.0) {
+            out.push((format!("near{:02}-{}", out.len(), e.gyro.name), rs));
+        }
+    }
+    out
+}
+
 fn env_or(key: &str, default: u64) -> u64 {
     std::env::var(key)
         .ok()
@@ -854,7 +877,8 @@ fn compare_robustness(id: &str, py: &Value, m: &verify::Metrics, dev: &mut Dev) 
 /// (python-control 0.10.2 on the real 2×2 MIMO loop of eqs. 1-4: P from eqs. 1-2 with
 /// w = 0 as a 4-state system, C = Q·[[0, 1], [−1, 0]], L = P C, S = feedback(I, L),
 /// T = feedback(L, I); see the script's docstring). Acceptance of issue 10, item 1:
-/// 5 catalog + 45 random loops (`test_loops`), per loop:
+/// 5 catalog + 45 random loops (`test_loops`, most of them unstable) + 40 random stable
+/// loops near the catalog ones (`near_catalog_stable_loops`), per loop:
 ///
 /// * σ_max peaks of S and T (numpy SVD on python's own dense grid, refined by scipy's
 ///   bounded minimisation on the 2×2 SVD): ours within 1e-3 dB, and python's σ_max at our
@@ -863,9 +887,8 @@ fn compare_robustness(id: &str, py: &Value, m: &verify::Metrics, dev: &mut Dev) 
 ///   margins from python-control's disk_margins formulas, 1e-3 dB / 0.01°, stable loops;
 ///   an unstable loop must report α = 0 (0 dB, 0°). python-control's `control.disk_margins`
 ///   itself needs slycot for a MIMO loop (ab13md, μ for independent complex perturbations of
-///   both channels; equal to σ_max here, L being normal) and .ci/run does not install slycot:
-///   the script uses it when slycot is importable (the summary line says whether) and the
-///   SVD α is the reference otherwise;
+///   both channels; equal to σ_max here, L being normal): .ci/run installs slycot 0.7.1 and
+///   the test requires it, so α is checked against both;
 /// * least damping and decay rate −max Re p of the closed-loop poles (eigenvalues of the
 ///   10-state python-control closed loop): 1e-6 relative;
 /// * simultaneous margins: python's crossings from the eigenvalues of the real L(jω) on a
@@ -878,8 +901,9 @@ fn compare_robustness(id: &str, py: &Value, m: &verify::Metrics, dev: &mut Dev) 
 /// DTG_PY_DUMP=prefix keeps the script's input and output as prefix.rob.{in,out}.json.
 #[test]
 fn robustness_agrees_with_python_control() {
-    let loops = test_loops();
-    assert!(loops.len() - 5 >= 40);
+    let mut loops = test_loops();
+    loops.extend(near_catalog_stable_loops(40));
+    assert!(loops.len() - 5 >= 80);
     let metrics: Vec<verify::Metrics> = loops
         .iter()
         .map(|(_, rs)| verify::verify(rs, None, &[20.0]))
@@ -953,7 +977,14 @@ fn robustness_agrees_with_python_control() {
         dev.failures.join("\n")
     );
     assert!(
-        n_stable >= 5 && n_unstable >= 5,
-        "need >= 5 stable and >= 5 unstable loops: {n_stable} / {n_unstable}"
+        n_stable >= 45 && n_unstable >= 5,
+        "need >= 45 stable and >= 5 unstable loops: {n_stable} / {n_unstable}"
+    );
+    // .ci/run installs slycot: python-control's own MIMO `disk_margins` is then a
+    // reference of α besides the SVD.
+    assert_eq!(
+        out["slycot"],
+        Value::Bool(true),
+        "slycot missing: python-control's disk_margins was not checked; run .ci/run"
     );
 }

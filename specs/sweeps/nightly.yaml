@@ -27,6 +27,11 @@ requirements:
   gain_margin_db: [6, 10]        # min, loop-at-a-time
   phase_margin_deg: [35, 45]     # min, loop-at-a-time
   peak_db: 3.5                   # max main-channel peak
+  # Robustness of the coupled 2×2 loop (README, "Metric definitions"): without these the
+  # optimizer drives every design to a fragile corner (disk margin ~20°, |S| peaks ~9 dB).
+  disk_margin_deg: 30            # min, balanced disk margin (both channels at once)
+  sensitivity_peak_db: 6         # max, peak of sigma_max of (I + L)^-1
+  min_decay_rate_per_s: 5        # min, slowest closed-loop mode (prices a slow integrator)
 objective: min_cross_error
 compensator: [none, {order: 2, band_hz: [0.1, 20]}]
 # Axes of the feasibility maps in summary.md and <gyro>-feasibility.svg (x, then y).
