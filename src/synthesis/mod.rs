@@ -28,11 +28,13 @@ mod evaluator;
 mod objective;
 mod outer;
 mod refine;
+pub mod sensitivity;
 pub mod settings;
 mod slp;
 
 pub use cancel::synthesize_cancellable;
 pub use objective::{bounds_hit, objective_value};
+pub use sensitivity::{ActiveConstraint, ActiveKind, BoundSide, LoopParam};
 pub use settings::Settings;
 
 use crate::model::{LoopParams, RateSensor};
@@ -81,6 +83,11 @@ pub struct Synthesis {
     pub band_cross: Option<BandCross>,
     /// Worst case over the tolerance box, when the spec gives tolerances.
     pub robust: Option<crate::verify::robust::BoxWorst>,
+    /// What sets the design: the constraints active at the loop (requirements the
+    /// optimizer imposes, search bounds) with the objective's sensitivity to each
+    /// (`sensitivity`). Empty when the design is infeasible. With a compensator the
+    /// objective is the loop's alone (the compensator is designed after it).
+    pub active_constraints: Vec<ActiveConstraint>,
 }
 
 /// Worst cross error over a band, loop alone and compensated: (frequency Hz, percent).
@@ -129,6 +136,10 @@ pub fn synthesize_with(spec: &Spec, settings: &Settings) -> Synthesis {
         );
         result.met &= checks::all_met(&bw.checks);
         result.robust = Some(bw);
+    }
+    if result.met {
+        result.active_constraints =
+            sensitivity::active_constraints(spec, &mut ev, result.lp, &result.checks);
     }
     result
 }

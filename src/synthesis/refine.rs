@@ -71,6 +71,7 @@ pub(super) fn verify_and_refine<'a>(
             compensator_failure: None,
             band_cross: None,
             robust: None,
+            active_constraints: Vec::new(),
         };
         if met || !believed || rec.grid_refinements >= refine.max_refinements {
             break;

@@ -125,6 +125,10 @@ pub struct ConicSolution {
     pub status: ConicStatus,
     /// The primal solution x (meaningful when `status.is_solved()`).
     pub x: Vec<f64>,
+    /// The dual z of the cone rows (meaningful when solved): Px + q + Aᵀz = 0, so for an
+    /// LP z_i = -∂(optimal value)/∂b_i, the Lagrange multiplier of row i (what relaxing
+    /// that row's right-hand side is worth).
+    pub z: Vec<f64>,
     /// Interior-point iterations taken.
     pub iterations: u32,
 }
@@ -159,6 +163,47 @@ pub fn solve(
     Some(ConicSolution {
         status: ConicStatus::from_clarabel(solver.solution.status),
         x: solver.solution.x.clone(),
+        z: solver.solution.z.clone(),
         iterations: solver.solution.iterations,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// min -x0 - 2 x1 s.t. x0 + x1 <= 4, x1 <= 3, x >= 0: optimum (1, 3), value -7. By hand
+    /// the multipliers are 1 on x0 + x1 <= 4 and 1 on x1 <= 3 (−q = 1·(1,1) + 1·(0,1)), 0
+    /// on x >= 0; and relaxing the first row by 0.5 lowers the value by 0.5.
+    #[test]
+    fn duals_are_the_multipliers() {
+        let a = Triplets {
+            nrows: 4,
+            ncols: 2,
+            rows: vec![0, 0, 1, 2, 3],
+            cols: vec![0, 1, 1, 0, 1],
+            vals: vec![1.0, 1.0, 1.0, -1.0, -1.0],
+        };
+        let lim = ConicLimits::with_max_iter(100);
+        let q = [-1.0, -2.0];
+        let solve_b = |b: &[f64]| {
+            solve(
+                &Triplets::zeros(2, 2),
+                &q,
+                &a,
+                b,
+                &[Cone::Nonnegative(4)],
+                &lim,
+            )
+            .unwrap()
+        };
+        let s = solve_b(&[4.0, 3.0, 0.0, 0.0]);
+        assert!(s.status.is_solved());
+        for (got, want) in s.z.iter().zip([1.0, 1.0, 0.0, 0.0]) {
+            assert!((got - want).abs() < 1e-6, "{:?}", s.z);
+        }
+        let value = |s: &ConicSolution| q[0] * s.x[0] + q[1] * s.x[1];
+        let relaxed = solve_b(&[4.5, 3.0, 0.0, 0.0]);
+        assert!((value(&relaxed) - value(&s) + 0.5 * s.z[0]).abs() < 1e-6);
+    }
 }
