@@ -4,7 +4,10 @@
 //! byte; and the terminal summary. Pure functions of the spec and the synthesis result:
 //! same input, same bytes.
 
-use crate::format::design::{objective_unit, CatalogMetrics, DesignRecord, LoopRecord, Num};
+use crate::format::design::{
+    objective_unit, ActiveConstraintRecord, CatalogMetrics, DesignRecord, LoopRecord, Num,
+    ObjectiveRecord,
+};
 use crate::model::RateSensor;
 use crate::report;
 use crate::spec::Spec;
@@ -129,10 +132,40 @@ pub fn summary_text(spec: &Spec, r: &Synthesis, out_dir: &str) -> String {
         r.record.convex_solves,
         r.record.outer_iterations
     );
+    s += &active_summary(spec, r);
     s += &format!(
         "wrote {out_dir}/design.yaml, {out_dir}/report.md, {out_dir}/report.html and the figures ({})\n",
         report::FIGURE_FILES.join(", ")
     );
+    s
+}
+
+/// "What sets the design": one line per active constraint (the report's words), or
+/// nothing for an infeasible design.
+fn active_summary(spec: &Spec, r: &Synthesis) -> String {
+    let Some(list) = ActiveConstraintRecord::list(r, spec.objective) else {
+        return String::new();
+    };
+    let obj = ObjectiveRecord {
+        name: spec.objective.name().to_string(),
+        value: Num(r.objective_value),
+        unit: objective_unit(spec.objective).to_string(),
+    };
+    let lines = report::active_lines(&list, &obj);
+    if lines.is_empty() {
+        return "what sets the design: no requirement or search bound binds\n".into();
+    }
+    let mut s = format!(
+        "what sets the design{}:\n",
+        if r.compensator.is_some() {
+            " (the loop's objective; the compensator is designed after it)"
+        } else {
+            ""
+        }
+    );
+    for l in lines {
+        s += &format!("  {l}\n");
+    }
     s
 }
 

@@ -8,7 +8,7 @@
 //! value here.
 
 use crate::spec::{Objective, Requirement, Requirements, Spec};
-use crate::synthesis::{bounds_hit, Synthesis};
+use crate::synthesis::{bounds_hit, ActiveConstraint, ActiveKind, BoundSide, Synthesis};
 use crate::verify::checks::{shortfalls, Check};
 use serde::de::{DeserializeOwned, Deserializer};
 use serde::{Deserialize, Serialize, Serializer};
@@ -249,6 +249,77 @@ pub struct Infeasibility {
     pub compensator: Option<String>,
 }
 
+/// One constraint that sets the design (`synthesis::ActiveConstraint`): a requirement or a
+/// search bound active at the loop, and what relaxing it is worth to the objective.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(default)]
+pub struct ActiveConstraintRecord {
+    /// A requirement key, or `search.K`, `search.T1`, `search.T2`.
+    pub constraint: String,
+    /// `min` or `max`: the requirement's kind, or a lower or upper search bound.
+    pub kind: String,
+    pub limit: Num,
+    /// The design's value (the verifier's figure, or the loop parameter).
+    pub value: Num,
+    pub unit: String,
+    /// d(objective)/d(limit), in `sensitivity_unit`; for a bound per unit relative change
+    /// of the bound (d/d ln bound).
+    pub sensitivity: Num,
+    pub sensitivity_unit: String,
+    /// The limit relaxed by 10 % (a minimum lowered, a maximum raised).
+    pub relaxed_limit: Num,
+    /// First-order change of the objective for that relaxation, in the objective's unit.
+    pub objective_change: Num,
+}
+
+impl ActiveConstraintRecord {
+    pub fn new(a: &ActiveConstraint, objective: Objective) -> Self {
+        let ou = objective_unit(objective);
+        let (constraint, kind, unit, per) = match a.constraint {
+            ActiveKind::Requirement(r) => (
+                r.key().to_string(),
+                r.kind().as_str(),
+                r.unit(),
+                if r.unit().is_empty() {
+                    "unit"
+                } else {
+                    r.unit()
+                },
+            ),
+            ActiveKind::Bound { param, side } => (
+                format!("search.{}", param.name()),
+                match side {
+                    BoundSide::Lower => "min",
+                    BoundSide::Upper => "max",
+                },
+                param.unit(),
+                "unit relative change",
+            ),
+        };
+        Self {
+            constraint,
+            kind: kind.to_string(),
+            limit: Num(a.limit),
+            value: Num(a.value),
+            unit: unit.to_string(),
+            sensitivity: Num(a.sensitivity),
+            sensitivity_unit: format!("{ou} per {per}"),
+            relaxed_limit: Num(a.relaxed_limit),
+            objective_change: Num(a.objective_change),
+        }
+    }
+
+    /// The records of a synthesis (None when it is infeasible: nothing was computed).
+    pub fn list(r: &Synthesis, objective: Objective) -> Option<Vec<Self>> {
+        r.met.then(|| {
+            r.active_constraints
+                .iter()
+                .map(|a| Self::new(a, objective))
+                .collect()
+        })
+    }
+}
+
 /// Worst cross error over the compensator band: the loop alone and compensated.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 #[serde(default)]
@@ -367,6 +438,13 @@ pub struct DesignRecord {
         skip_serializing_if = "Option::is_none"
     )]
     pub infeasibility: Option<Infeasibility>,
+    /// What sets the design: the active constraints and their sensitivities (met designs).
+    #[serde(
+        default,
+        deserialize_with = "lenient",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub active_constraints: Option<Vec<ActiveConstraintRecord>>,
     #[serde(
         default,
         deserialize_with = "lenient",
@@ -434,6 +512,7 @@ impl DesignRecord {
             implied_amplifier_gain_a_per_v: Some(Num(spec.gyro.implied_amplifier_gain(r.lp.k))),
             checks: CheckRecord::list(&r.checks),
             infeasibility: (!r.met).then(|| infeasibility(spec, r)),
+            active_constraints: ActiveConstraintRecord::list(r, spec.objective),
             metrics: Value::Null,
             band_cross_error: r.band_cross.as_ref().map(|bc| BandCrossRecord {
                 band_hz: [Num(bc.band_hz[0]), Num(bc.band_hz[1])],

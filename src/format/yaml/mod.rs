@@ -211,6 +211,7 @@ const DESIGN_OUTPUT_KEYS: &[&str] = &[
     "notes",
     "infeasibility",
     "band_cross_error",
+    "active_constraints",
 ];
 
 /// The text of an input file: every reader of the tool's input files (spec, design, sweep,

@@ -1,6 +1,7 @@
 //! The design report of a design file (report.md, report.html and the figures), a
 //! sequence of sections, one file each.
 
+mod active;
 pub mod bench;
 mod channels;
 mod graphs;
@@ -15,6 +16,8 @@ use super::verified::{catalog_of, requirements_or_default, verified, Verified};
 use crate::format::design::DesignRecord;
 use crate::spec::DesignFile;
 use crate::verify::checks;
+use active::active_blocks;
+pub use active::active_lines;
 use bench::bench_blocks;
 use channels::channel_section;
 use graphs::figure_section;
@@ -103,6 +106,7 @@ pub fn design_report(
     b.extend(loop_section(&x));
     b.extend(requirement_table(&x));
     b.extend(why_not_met(&x));
+    b.extend(active_blocks(&x));
     let (figure_blocks, figs) = figure_section(&x)?;
     b.extend(figure_blocks);
     b.extend(channel_section(&x));
