@@ -3,16 +3,19 @@
 //!
 //! At the loop x = (ln K, ln T1, ln T2) the optimizer's evaluator (its grid, worst case over
 //! the design plant set) gives the objective φ and every requirement's figure in the
-//! requirement's own unit; central differences in x linearize them. Active: a requirement
-//! whose normalized constraint g (the optimizer's own, back-off included) is within
-//! [`ACTIVE_G`] of binding, a search bound within 0.1 % (as [`super::bounds_hit`]). The LP
+//! requirement's own unit; one-sided differences in x linearize them (where a worst-case
+//! figure kinks — two crossovers, plants or frequencies tied — into its two linear pieces,
+//! see `pieces`). Active: a requirement whose normalized constraint g (the optimizer's own,
+//! back-off included) is within [`ACTIVE_G`] of binding, a search bound within 0.1 % (as [`super::bounds_hit`]). The LP
 //!
-//!   min σ ∇φ·d  s.t.  each active constraint, linearized, relaxed by δ_i;  |d_j| <= TRUST
+//!   min t  s.t.  σ∇φ_k·d <= t for each piece k of the objective,
+//!                each piece of each active constraint, linearized, relaxed by δ_i,
+//!                |d_j| <= TRUST
 //!
 //! (σ = +1 for a minimized objective, -1 for the maximized phase margin; δ_i in the
 //! requirement's unit, in ln of the bound for a bound) is solved by Clarabel at δ = 0: its
-//! duals z_i = -∂(LP value)/∂δ_i are the Lagrange multipliers, so relaxing constraint i by
-//! δ_i changes φ by -σ z_i δ_i to first order. The trust region keeps the LP bounded when
+//! duals z_i = -∂(LP value)/∂δ_i (summed over a constraint's pieces) are the Lagrange
+//! multipliers, so relaxing constraint i by δ_i changes φ by -σ z_i δ_i to first order. The trust region keeps the LP bounded when
 //! fewer than three constraints are active and the optimum is stationary in the remaining
 //! direction only to the outer search's tolerance.
 
@@ -166,6 +169,9 @@ fn rows_at(ev: &mut Evaluator, o: Objective, req: &[Requirement], x: [f64; 3]) -
     v.iter().all(|x| x.is_finite()).then_some(v)
 }
 
+/// A pair of coordinates (i, j), i < j: the direction e_i + e_j.
+type DiagKey = (usize, usize);
+
 /// One-sided differences of one row function h: forward and backward, per coordinate.
 struct Sided {
     fwd: [f64; 3],
@@ -256,20 +262,16 @@ fn linear_rows(
     for j in 0..3 {
         let mut d = [0.0; 3];
         d[j] = DIFF_STEP;
-        let Some(hp) = at(ev, d) else {
-            return None;
-        };
+        let hp = at(ev, d)?;
         d[j] = -DIFF_STEP;
-        let Some(hm) = at(ev, d) else {
-            return None;
-        };
+        let hm = at(ev, d)?;
         for i in 0..n {
             sided[i].fwd[j] = (hp[i] - h0[i]) / DIFF_STEP;
             sided[i].bwd[j] = (h0[i] - hm[i]) / DIFF_STEP;
         }
     }
     // Forward differences along e_i + e_j, evaluated only where a kink asks for them.
-    let mut diag_cache: Vec<((usize, usize), Option<Vec<f64>>)> = Vec::new();
+    let mut diag_cache: Vec<(DiagKey, Option<Vec<f64>>)> = Vec::new();
     let mut rows: Vec<Row> = Vec::new();
     for (i, sd) in sided.iter().enumerate() {
         // Fill the cache for the pairs this row may need, then split it.
