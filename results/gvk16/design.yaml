@@ -57,16 +57,44 @@ checks:
 - requirement: peak_db
   kind: max
   limit: 3.5
-  value: 0.7527955608062521
+  value: 0.7527955608062555
   unit: dB
   met: true
   note: max |main| (loop outputs), at 40.30 Hz
+active_constraints:
+- constraint: phase_margin_deg
+  kind: min
+  limit: 40.0
+  value: 40.07731728953843
+  unit: deg
+  sensitivity: 0.015504216063155109
+  sensitivity_unit: '% per deg'
+  relaxed_limit: 36.0
+  objective_change: -0.062016864252620436
+- constraint: bandwidth_hz
+  kind: min
+  limit: 93.0
+  value: 93.04723013220213
+  unit: Hz
+  sensitivity: 0.007560711699795332
+  sensitivity_unit: '% per Hz'
+  relaxed_limit: 83.7
+  objective_change: -0.0703146188080966
+- constraint: search.T1
+  kind: max
+  limit: 0.3
+  value: 0.29999999876922284
+  unit: s
+  sensitivity: -0.19254506239207841
+  sensitivity_unit: '% per unit relative change'
+  relaxed_limit: 0.33
+  objective_change: -0.018351504517023956
 metrics:
   stable: true
   bandwidth_hz: 93.04723013220213
   bandwidth_above_range: false
-  peak_db: 0.7527955608062521
-  peak_hz: 40.3032429531044
+  peak_db: 0.7527955608062555
+  peak_hz: 40.30324439500474
   gain_margin_db: 8.257578334845014
   gain_margin_hz: 143.9359810178287
   phase_margin_deg: 40.07731728953843
@@ -169,7 +197,7 @@ catalog_metrics:
     bandwidth_hz: 93.0486470446698
     bandwidth_above_range: false
     peak_db: 3.518992635849024
-    peak_hz: 46.40597594073651
+    peak_hz: 46.405975933946586
     gain_margin_db: 7.152143474519873
     gain_margin_hz: 100.65842420897407
     phase_margin_deg: 38.31474549719471

@@ -61,12 +61,40 @@ checks:
   unit: dB
   met: true
   note: max |main| (loop outputs), at 41.40 Hz
+active_constraints:
+- constraint: phase_margin_deg
+  kind: min
+  limit: 45.0
+  value: 45.090760405882975
+  unit: deg
+  sensitivity: 0.010961803538770225
+  sensitivity_unit: '% per deg'
+  relaxed_limit: 40.5
+  objective_change: -0.049328115924466016
+- constraint: bandwidth_hz
+  kind: min
+  limit: 97.0
+  value: 97.04948191812441
+  unit: Hz
+  sensitivity: 0.006024567286517541
+  sensitivity_unit: '% per Hz'
+  relaxed_limit: 87.3
+  objective_change: -0.05843830267922016
+- constraint: search.T1
+  kind: max
+  limit: 0.3
+  value: 0.29999999971102653
+  unit: s
+  sensitivity: -0.1504264335083201
+  sensitivity_unit: '% per unit relative change'
+  relaxed_limit: 0.33
+  objective_change: -0.014337170425001319
 metrics:
   stable: true
   bandwidth_hz: 97.04948191812441
   bandwidth_above_range: false
   peak_db: 0.5601598915305308
-  peak_hz: 41.40347457822925
+  peak_hz: 41.403475821025374
   gain_margin_db: 9.578227637592668
   gain_margin_hz: 164.21207189648902
   phase_margin_deg: 45.090760405882975
@@ -168,8 +196,8 @@ catalog_metrics:
     stable: true
     bandwidth_hz: 97.54377197484452
     bandwidth_above_range: false
-    peak_db: 1.9351277269865486
-    peak_hz: 39.11891881766094
+    peak_db: 1.935127726986547
+    peak_hz: 39.11891858607363
     gain_margin_db: 9.81482797336151
     gain_margin_hz: 150.9876363134611
     phase_margin_deg: 48.06155708352367

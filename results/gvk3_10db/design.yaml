@@ -82,7 +82,7 @@ metrics:
   bandwidth_hz: 97.04941211709634
   bandwidth_above_range: false
   peak_db: 0.9371998993736629
-  peak_hz: 45.32133304198101
+  peak_hz: 45.32133249005205
   gain_margin_db: 9.88204297872224
   gain_margin_hz: 146.60278918833987
   phase_margin_deg: 52.79117259992165
@@ -184,8 +184,8 @@ catalog_metrics:
     stable: true
     bandwidth_hz: 97.54377197484452
     bandwidth_above_range: false
-    peak_db: 1.9351277269865486
-    peak_hz: 39.11891881766094
+    peak_db: 1.935127726986547
+    peak_hz: 39.11891858607363
     gain_margin_db: 9.81482797336151
     gain_margin_hz: 150.9876363134611
     phase_margin_deg: 48.06155708352367

@@ -61,6 +61,25 @@ checks:
   unit: dB
   met: true
   note: max |main| (loop outputs), at 2.316 Hz
+active_constraints:
+- constraint: bandwidth_hz
+  kind: min
+  limit: 52.0
+  value: 52.0262414968566
+  unit: Hz
+  sensitivity: 0.030830981254273828
+  sensitivity_unit: '% per Hz'
+  relaxed_limit: 46.8
+  objective_change: -0.16032110252222392
+- constraint: search.T1
+  kind: max
+  limit: 0.3
+  value: 0.2999999999634817
+  unit: s
+  sensitivity: -0.13310941538158383
+  sensitivity_unit: '% per unit relative change'
+  relaxed_limit: 0.33
+  objective_change: -0.01268668231366733
 metrics:
   stable: true
   bandwidth_hz: 52.0262414968566

@@ -61,6 +61,25 @@ checks:
   unit: dB
   met: true
   note: max |main| (loop outputs), at 71.59 Hz
+active_constraints:
+- constraint: bandwidth_hz
+  kind: min
+  limit: 198.0
+  value: 198.0992368640066
+  unit: Hz
+  sensitivity: 0.014953428639011966
+  sensitivity_unit: N·m/rad per Hz
+  relaxed_limit: 178.2
+  objective_change: -0.2960778870524369
+- constraint: cross_error_pct
+  kind: max
+  limit: 3.0
+  value: 2.9984999994088324
+  unit: '%'
+  sensitivity: -0.4420871861603314
+  sensitivity_unit: N·m/rad per %
+  relaxed_limit: 3.3
+  objective_change: -0.13262615584809945
 metrics:
   stable: true
   bandwidth_hz: 198.0992368640066
@@ -169,7 +188,7 @@ catalog_metrics:
     bandwidth_hz: 198.75342443098157
     bandwidth_above_range: false
     peak_db: 2.140271488859329
-    peak_hz: 113.10966180333908
+    peak_hz: 113.10965948414177
     gain_margin_db: 10.925326268445318
     gain_margin_hz: 263.66188554271037
     phase_margin_deg: 45.58650419317743

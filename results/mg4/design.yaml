@@ -61,6 +61,34 @@ checks:
   unit: dB
   met: true
   note: max |main| (loop outputs), at 2.271 Hz
+active_constraints:
+- constraint: phase_margin_deg
+  kind: min
+  limit: 45.0
+  value: 45.121398447480715
+  unit: deg
+  sensitivity: 0.0014119364038267998
+  sensitivity_unit: '% per deg'
+  relaxed_limit: 40.5
+  objective_change: -0.006353713817220599
+- constraint: bandwidth_hz
+  kind: min
+  limit: 60.0
+  value: 60.03054387829087
+  unit: Hz
+  sensitivity: 0.013732476603095055
+  sensitivity_unit: '% per Hz'
+  relaxed_limit: 54.0
+  objective_change: -0.08239485961857033
+- constraint: search.T1
+  kind: max
+  limit: 0.3
+  value: 0.29999999627918705
+  unit: s
+  sensitivity: -0.08068073748012831
+  sensitivity_unit: '% per unit relative change'
+  relaxed_limit: 0.33
+  objective_change: -0.0076896955959765674
 metrics:
   stable: true
   bandwidth_hz: 60.03054387829087

@@ -85,6 +85,25 @@ checks:
   unit: dB
   met: true
   note: max |main| (compensated outputs), at 2.252 Hz
+active_constraints:
+- constraint: bandwidth_hz
+  kind: min
+  limit: 60.0
+  value: 60.6958416653974
+  unit: Hz
+  sensitivity: 0.013731898921873894
+  sensitivity_unit: '% per Hz'
+  relaxed_limit: 54.0
+  objective_change: -0.08239139353124336
+- constraint: search.T1
+  kind: max
+  limit: 0.3
+  value: 0.2999999996637258
+  unit: s
+  sensitivity: -0.08109572945356942
+  sensitivity_unit: '% per unit relative change'
+  relaxed_limit: 0.33
+  objective_change: -0.007729248555582591
 metrics:
   stable: true
   bandwidth_hz: 60.6958416653974

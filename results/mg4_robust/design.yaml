@@ -85,6 +85,25 @@ checks:
   unit: dB
   met: true
   note: max |main| (compensated outputs), at 2.312 Hz
+active_constraints:
+- constraint: bandwidth_hz
+  kind: min
+  limit: 60.0
+  value: 62.13816644483998
+  unit: Hz
+  sensitivity: 0.013791564999805231
+  sensitivity_unit: '% per Hz'
+  relaxed_limit: 54.0
+  objective_change: -0.08274938999883139
+- constraint: search.T1
+  kind: max
+  limit: 0.3
+  value: 0.29999999880980477
+  unit: s
+  sensitivity: -0.08784207011325618
+  sensitivity_unit: '% per unit relative change'
+  relaxed_limit: 0.33
+  objective_change: -0.008372243496878564
 metrics:
   stable: true
   bandwidth_hz: 62.13816644483998
