@@ -1,10 +1,35 @@
-//! Optimality of the synthesis against a dense brute-force search over (K, T1, T2) inside
-//! the same bounds, every candidate judged by the verifier (exact crossings, polynomial
-//! roots) and its requirement checks — the optimizer's gridded shortcuts play no part.
+//! Optimality of the synthesis against a brute-force search over (K, T1, T2) inside the
+//! same bounds, every candidate judged by the verifier (exact crossings, polynomial roots)
+//! and its requirement checks — the optimizer's gridded shortcuts play no part.
+//!
+//! The brute force is a log grid of the box, then a pattern search (all 26 neighbour
+//! directions, step halved down to 1/64 of a grid cell) from each of its best few distinct
+//! grid points, still judged by the verifier: the optimum of such specs lies on the
+//! boundary of the feasible set, which a grid alone only approaches to within a cell.
+//! Every returned design must be feasible and within 1 % of the brute-force optimum (or
+//! better), and the optimizer must not call "infeasible" a spec the brute force meets.
+//! The cases run in parallel threads; `--nocapture` shows the table.
 
 use dtg_synth::model::{LoopParams, RateSensor};
-use dtg_synth::spec::{Objective, Requirements, SearchBounds, Spec};
+use dtg_synth::spec::{cross_report_freqs, Objective, Requirements, SearchBounds, Spec};
 use dtg_synth::{model::catalog, synthesis, verify, verify::checks};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Mutex;
+
+/// Points per axis (ln K, ln T1, ln T2) of the brute force's grid of a full box.
+const GRID: [usize; 3] = [26, 14, 12];
+/// Distinct grid points the pattern search starts from.
+const REFINE_STARTS: usize = 3;
+/// Halvings of the pattern-search step (from one grid cell down to 1/64 of it).
+const REFINE_HALVINGS: u32 = 6;
+/// Relative optimality tolerance.
+const TOLERANCE: f64 = 0.01;
+
+/// One case: a spec, and a label saying what it varies.
+struct Case {
+    label: String,
+    spec: Spec,
+}
 
 fn spec(gyro: &str, req: Requirements, objective: Objective) -> Spec {
     let g = catalog::find(gyro).unwrap().gyro;
@@ -19,80 +44,203 @@ fn spec(gyro: &str, req: Requirements, objective: Objective) -> Spec {
     }
 }
 
-fn logspace(b: [f64; 2], n: usize) -> Vec<f64> {
-    (0..n)
-        .map(|i| b[0] * (b[1] / b[0]).powf(i as f64 / (n - 1) as f64))
-        .collect()
+fn case(label: &str, s: Spec) -> Case {
+    Case {
+        label: label.into(),
+        spec: s,
+    }
 }
 
-/// Best objective over a dense log grid of (K, T1, T2), feasibility by the verifier.
-/// Returns (objective, loop) of the best feasible point, or None.
-fn brute_force(s: &Spec, n: [usize; 3]) -> Option<(f64, LoopParams)> {
-    let cross_hz = dtg_synth::spec::cross_report_freqs(&s.requirements);
-    let mut best: Option<(f64, LoopParams)> = None;
-    for &t2 in &logspace(s.search.t2, n[2]) {
-        for &t1 in &logspace(s.search.t1, n[1]) {
-            for &k in &logspace(s.search.k, n[0]) {
-                let lp = LoopParams { k, t1, t2 };
-                let rs = RateSensor::new(s.gyro.clone(), lp);
-                let m = verify::verify(&rs, None, &cross_hz);
-                if !checks::all_met(&checks::check(&s.requirements, &rs, None, &m)) {
-                    continue;
-                }
-                let v = synthesis::objective_value(s, &m, &rs);
-                let better = match (s.objective, &best) {
-                    (_, None) => true,
-                    (Objective::MaxPhaseMargin, Some((b, _))) => v > *b,
-                    (_, Some((b, _))) => v < *b,
-                };
-                if better {
-                    best = Some((v, lp));
+/// Verifier's objective, as a value to minimize (the phase margin negated); None when a
+/// requirement fails.
+fn judged(s: &Spec, x: [f64; 3]) -> Option<f64> {
+    let lp = LoopParams {
+        k: x[0].exp(),
+        t1: x[1].exp(),
+        t2: x[2].exp(),
+    };
+    let rs = RateSensor::new(s.gyro.clone(), lp);
+    let m = verify::verify(&rs, None, &cross_report_freqs(&s.requirements));
+    if !checks::all_met(&checks::check(&s.requirements, &rs, None, &m)) {
+        return None;
+    }
+    let v = synthesis::objective_value(s, &m, &rs);
+    Some(match s.objective {
+        Objective::MaxPhaseMargin => -v,
+        _ => v,
+    })
+}
+
+/// ln bounds of the box, per axis.
+fn ln_box(s: &Spec) -> [[f64; 2]; 3] {
+    let b = &s.search;
+    [b.k, b.t1, b.t2].map(|a| [a[0].ln(), a[1].ln()])
+}
+
+/// Best verifier-feasible objective (to minimize) and its point (ln K, ln T1, ln T2).
+fn brute_force(s: &Spec) -> Option<(f64, [f64; 3])> {
+    let bx = ln_box(s);
+    let step: [f64; 3] =
+        std::array::from_fn(|a| (bx[a][1] - bx[a][0]) / (GRID[a] - 1).max(1) as f64);
+    let n: [usize; 3] = std::array::from_fn(|a| if step[a] > 0.0 { GRID[a] } else { 1 });
+    let mut pts: Vec<(f64, [usize; 3])> = Vec::new();
+    for i in 0..n[0] {
+        for j in 0..n[1] {
+            for k in 0..n[2] {
+                let c = [i, j, k];
+                let x = std::array::from_fn(|a| bx[a][0] + step[a] * c[a] as f64);
+                if let Some(v) = judged(s, x) {
+                    pts.push((v, c));
                 }
             }
         }
     }
+    pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+    // Distinct starts: no two in neighbouring cells.
+    let mut starts: Vec<(f64, [usize; 3])> = Vec::new();
+    for p in &pts {
+        let near = |q: &(f64, [usize; 3])| (0..3).all(|a| p.1[a].abs_diff(q.1[a]) <= 1);
+        if !starts.iter().any(near) {
+            starts.push(*p);
+        }
+        if starts.len() == REFINE_STARTS {
+            break;
+        }
+    }
+    starts
+        .iter()
+        .map(|&(v, c)| {
+            let x = std::array::from_fn(|a| bx[a][0] + step[a] * c[a] as f64);
+            pattern_search(s, &bx, step, (v, x))
+        })
+        .min_by(|a, b| a.0.total_cmp(&b.0))
+}
+
+/// Pattern search from a feasible point over all 26 neighbour directions, step halved when
+/// no neighbour improves; every point judged by the verifier.
+fn pattern_search(
+    s: &Spec,
+    bx: &[[f64; 2]; 3],
+    cell: [f64; 3],
+    mut best: (f64, [f64; 3]),
+) -> (f64, [f64; 3]) {
+    let dirs: Vec<[f64; 3]> = (0..27)
+        .map(|d| [d / 9, (d / 3) % 3, d % 3].map(|x| x as f64 - 1.0))
+        .filter(|d| d.iter().any(|&x| x != 0.0))
+        .collect();
+    let mut h = 1.0;
+    for _ in 0..=REFINE_HALVINGS {
+        loop {
+            let mut moved = false;
+            for d in &dirs {
+                let x: [f64; 3] = std::array::from_fn(|a| {
+                    (best.1[a] + h * cell[a] * d[a]).clamp(bx[a][0], bx[a][1])
+                });
+                if let Some(v) = judged(s, x) {
+                    if v < best.0 - 1e-12 * best.0.abs() {
+                        best = (v, x);
+                        moved = true;
+                    }
+                }
+            }
+            if !moved {
+                break;
+            }
+        }
+        h *= 0.5;
+    }
     best
 }
 
-fn assert_not_worse(s: &Spec, n: [usize; 3]) {
+/// One row of the table: the case's outcome, and what is wrong with it (if anything).
+struct Row {
+    label: String,
+    objective: Objective,
+    optimizer: Option<f64>,
+    brute: Option<f64>,
+    evaluations: usize,
+    failure: Option<String>,
+}
+
+fn run_case(c: &Case) -> Row {
+    let s = &c.spec;
     let r = synthesis::synthesize(s);
-    let bf = brute_force(s, n).expect("brute force found no feasible point: spec too hard");
-    eprintln!(
-        "{} {:?}: optimizer {:.6} at {:?} ({} LPs) | brute force {:.6} at {:?}",
-        s.gyro.name, s.objective, r.objective_value, r.lp, r.record.convex_solves, bf.0, bf.1
-    );
-    assert!(
-        r.met,
-        "optimizer returned a design the verifier rejects: {:?}",
-        r.checks
-    );
-    // The verifier, called afresh on the returned loop, agrees.
-    let rs = RateSensor::new(s.gyro.clone(), r.lp);
-    let m = verify::verify(
-        &rs,
-        None,
-        &dtg_synth::spec::cross_report_freqs(&s.requirements),
-    );
-    assert!(checks::all_met(&checks::check(
-        &s.requirements,
-        &rs,
-        None,
-        &m
-    )));
-    match s.objective {
-        Objective::MaxPhaseMargin => assert!(
-            r.objective_value >= 0.99 * bf.0,
-            "phase margin {} < 99 % of brute force {}",
-            r.objective_value,
-            bf.0
-        ),
-        _ => assert!(
-            r.objective_value <= 1.01 * bf.0,
-            "objective {} > 101 % of brute force {}",
-            r.objective_value,
-            bf.0
-        ),
+    let bf = brute_force(s);
+    let sign = if s.objective == Objective::MaxPhaseMargin {
+        -1.0
+    } else {
+        1.0
+    };
+    // The verifier, called afresh on the returned loop, judges it.
+    let fresh = judged(s, [r.lp.k.ln(), r.lp.t1.ln(), r.lp.t2.ln()]);
+    let failure = match (bf, fresh) {
+        (None, _) => Some("brute force found no feasible point: case too hard".to_string()),
+        (Some(_), None) => Some(format!("optimizer's design {:?} is infeasible", r.lp)),
+        (Some((b, _)), Some(v)) if v > b + TOLERANCE * b.abs() => Some(format!(
+            "objective {} worse than brute force {} by more than 1 % ({:?})",
+            sign * v,
+            sign * b,
+            r.lp
+        )),
+        _ if !r.met => Some("verified feasible but reported unmet".into()),
+        _ => None,
+    };
+    Row {
+        label: c.label.clone(),
+        objective: s.objective,
+        optimizer: fresh.map(|v| sign * v),
+        brute: bf.map(|b| sign * b.0),
+        evaluations: r.record.evaluations,
+        failure,
     }
+}
+
+/// Run the cases on every core, print the table, fail on any bad row.
+fn run_all(cases: &[Case]) {
+    let next = AtomicUsize::new(0);
+    let rows: Mutex<Vec<(usize, Row)>> = Mutex::new(Vec::new());
+    let workers = std::thread::available_parallelism().map_or(2, |n| n.get());
+    std::thread::scope(|sc| {
+        for _ in 0..workers {
+            sc.spawn(|| loop {
+                let i = next.fetch_add(1, Ordering::Relaxed);
+                let Some(c) = cases.get(i) else { break };
+                let row = run_case(c);
+                rows.lock().unwrap().push((i, row));
+            });
+        }
+    });
+    let mut rows = rows.into_inner().unwrap();
+    rows.sort_by_key(|r| r.0);
+    let f = |x: Option<f64>| x.map_or("infeasible".to_string(), |v| format!("{v:.5}"));
+    eprintln!(
+        "{:<44} {:<15} {:>12} {:>12} {:>8} {:>6}",
+        "spec", "objective", "optimizer", "brute force", "gap %", "evals"
+    );
+    let mut bad = Vec::new();
+    for (_, r) in &rows {
+        let gap = match (r.optimizer, r.brute) {
+            (Some(o), Some(b)) if r.objective == Objective::MaxPhaseMargin => {
+                format!("{:+.2}", 100.0 * (b - o) / b)
+            }
+            (Some(o), Some(b)) => format!("{:+.2}", 100.0 * (o - b) / b),
+            _ => "-".into(),
+        };
+        eprintln!(
+            "{:<44} {:<15} {:>12} {:>12} {:>8} {:>6}{}",
+            r.label,
+            r.objective.name(),
+            f(r.optimizer),
+            f(r.brute),
+            gap,
+            r.evaluations,
+            if r.failure.is_some() { "  FAIL" } else { "" }
+        );
+        if let Some(why) = &r.failure {
+            bad.push(format!("{}: {why}", r.label));
+        }
+    }
+    assert!(bad.is_empty(), "{}", bad.join("\n"));
 }
 
 fn mg4_req() -> Requirements {
@@ -107,48 +255,249 @@ fn mg4_req() -> Requirements {
     }
 }
 
-#[test]
-fn mg4_min_cross_error_vs_brute_force() {
-    assert_not_worse(
-        &spec("MG-4", mg4_req(), Objective::MinCrossError),
-        [30, 22, 12],
+/// Classical margins and a bandwidth (the issue's family when T1's upper bound binds).
+fn margins_bw(bw_hz: f64, gm_db: f64, pm_deg: f64) -> Requirements {
+    Requirements {
+        bandwidth_hz: Some(bw_hz),
+        gain_margin_db: Some(gm_db),
+        phase_margin_deg: Some(pm_deg),
+        ..Default::default()
+    }
+}
+
+fn with_t1_max(mut s: Spec, t1_max: f64) -> Spec {
+    s.search.t1[1] = t1_max;
+    s
+}
+
+fn with_bounds(mut s: Spec, k: [f64; 2], t1: [f64; 2], t2: [f64; 2]) -> Spec {
+    s.search = SearchBounds { k, t1, t2 };
+    s
+}
+
+/// The issue's failing family (issue 10 item 3): T1's upper bound binding at 0.04-0.06 s,
+/// gain margin 10 dB or less, bandwidth binding; MG-4 and KIND 05-91.
+fn issue_family() -> Vec<Case> {
+    let cross = Objective::MinCrossError;
+    vec![
+        case(
+            "MG-4 T1<=0.04 gm10 pm45 bw100",
+            with_t1_max(spec("MG-4", margins_bw(100.0, 10.0, 45.0), cross), 0.04),
+        ),
+        case(
+            "MG-4 T1<=0.05 gm10 pm45 bw100",
+            with_t1_max(spec("MG-4", margins_bw(100.0, 10.0, 45.0), cross), 0.05),
+        ),
+        case(
+            "MG-4 T1<=0.06 gm8 pm45 bw120",
+            with_t1_max(spec("MG-4", margins_bw(120.0, 8.0, 45.0), cross), 0.06),
+        ),
+        case(
+            "KIND T1<=0.05 gm10 pm45 bw198",
+            with_t1_max(
+                spec("KIND 05-91", margins_bw(198.0, 10.0, 45.0), cross),
+                0.05,
+            ),
+        ),
+        case(
+            "KIND T1<=0.04 gm9 pm50 bw150",
+            with_t1_max(
+                spec("KIND 05-91", margins_bw(150.0, 9.0, 50.0), cross),
+                0.04,
+            ),
+        ),
+    ]
+}
+
+/// Every gyro, the three objectives, wide and narrow boxes, classical requirements only.
+fn classical() -> Vec<Case> {
+    let (cross, gain, phase) = (
+        Objective::MinCrossError,
+        Objective::MinGain,
+        Objective::MaxPhaseMargin,
     );
-}
-
-#[test]
-fn mg4_min_gain_vs_brute_force() {
-    assert_not_worse(&spec("MG-4", mg4_req(), Objective::MinGain), [30, 22, 12]);
-}
-
-#[test]
-fn mg4_max_phase_margin_vs_brute_force() {
-    assert_not_worse(
-        &spec("MG-4", mg4_req(), Objective::MaxPhaseMargin),
-        [30, 22, 12],
-    );
-}
-
-#[test]
-fn gvk6_min_cross_error_vs_brute_force() {
-    let req = Requirements {
+    let gvk6 = Requirements {
         bandwidth_hz: Some(53.0),
         gain_margin_db: Some(10.0),
         phase_margin_deg: Some(45.0),
         cross_error_pct: Some(6.0),
-        cross_error_at_hz: 20.0,
         ..Default::default()
     };
-    assert_not_worse(&spec("GVK-6", req, Objective::MinCrossError), [30, 22, 12]);
+    let kind = margins_bw(198.0, 10.0, 45.0);
+    vec![
+        case("MG-4 wide mg4.yaml", spec("MG-4", mg4_req(), cross)),
+        case("MG-4 wide mg4.yaml", spec("MG-4", mg4_req(), gain)),
+        case("MG-4 wide mg4.yaml", spec("MG-4", mg4_req(), phase)),
+        case("GVK-6 wide bw53 cross6", spec("GVK-6", gvk6.clone(), cross)),
+        case("KIND wide gm10 pm45 bw198", spec("KIND 05-91", kind, gain)),
+        case(
+            "GVK-3 wide gm10 pm45 bw30",
+            spec("GVK-3", margins_bw(30.0, 10.0, 45.0), cross),
+        ),
+        case(
+            "GVK-3 narrow-K gm12 pm50 bw25",
+            with_bounds(
+                spec("GVK-3", margins_bw(25.0, 12.0, 50.0), phase),
+                [5.0, 20.0],
+                [5e-4, 0.3],
+                [3e-5, 5e-3],
+            ),
+        ),
+        case(
+            "GVK-16 wide gm10 pm45 bw80 peak3",
+            spec(
+                "GVK-16",
+                Requirements {
+                    peak_db: Some(3.0),
+                    ..margins_bw(80.0, 10.0, 45.0)
+                },
+                cross,
+            ),
+        ),
+        case(
+            "GVK-16 narrow-T1 gm10 pm45 bw60",
+            with_bounds(
+                spec("GVK-16", margins_bw(60.0, 10.0, 45.0), gain),
+                [0.056, 5.6],
+                [0.01, 0.04],
+                [3e-5, 5e-3],
+            ),
+        ),
+        case(
+            "GVK-6 narrow-T2 gm10 pm45 cross6",
+            with_bounds(
+                spec("GVK-6", gvk6.clone(), phase),
+                [0.43, 43.0],
+                [5e-4, 0.3],
+                [5e-4, 1.5e-3],
+            ),
+        ),
+        case(
+            "MG-4 narrow-all mg4.yaml",
+            with_bounds(
+                spec("MG-4", mg4_req(), cross),
+                [0.2, 0.6],
+                [0.01, 0.1],
+                [4e-4, 1.5e-3],
+            ),
+        ),
+        case(
+            "KIND narrow-K gm10 pm45 bw198",
+            with_bounds(
+                spec("KIND 05-91", margins_bw(198.0, 10.0, 45.0), cross),
+                [2.0, 6.0],
+                [5e-4, 0.3],
+                [3e-5, 5e-3],
+            ),
+        ),
+        case(
+            "GVK-3 band cross 5-20 Hz gm10 pm45 bw30",
+            spec(
+                "GVK-3",
+                Requirements {
+                    cross_error_band_hz: Some([5.0, 20.0]),
+                    ..margins_bw(30.0, 10.0, 45.0)
+                },
+                cross,
+            ),
+        ),
+        case(
+            "MG-4 overshoot20 gm10 pm45 bw60",
+            spec(
+                "MG-4",
+                Requirements {
+                    overshoot_pct: Some(20.0),
+                    ..margins_bw(60.0, 10.0, 45.0)
+                },
+                gain,
+            ),
+        ),
+        case(
+            "GVK-16 narrow-all gm6 pm40 bw60",
+            with_bounds(
+                spec("GVK-16", margins_bw(60.0, 6.0, 40.0), phase),
+                [0.2, 2.0],
+                [0.005, 0.05],
+                [5e-4, 3e-3],
+            ),
+        ),
+    ]
+}
+
+/// Cases with the issue-10 robustness requirements, which the optimizer does not enforce
+/// yet: the verifier rejects its designs until it does.
+fn robust_requirements() -> Vec<Case> {
+    let (cross, gain, phase) = (
+        Objective::MinCrossError,
+        Objective::MinGain,
+        Objective::MaxPhaseMargin,
+    );
+    vec![
+        case(
+            "MG-4 wide mg4.yaml + disk40 + S6",
+            spec(
+                "MG-4",
+                Requirements {
+                    disk_margin_deg: Some(40.0),
+                    sensitivity_peak_db: Some(6.0),
+                    ..mg4_req()
+                },
+                cross,
+            ),
+        ),
+        case(
+            "KIND wide bw198 + simultaneous pm40",
+            spec(
+                "KIND 05-91",
+                Requirements {
+                    simultaneous_phase_margin_deg: Some(40.0),
+                    ..margins_bw(198.0, 10.0, 45.0)
+                },
+                gain,
+            ),
+        ),
+        case(
+            "GVK-16 wide bw60 + decay 100/s",
+            spec(
+                "GVK-16",
+                Requirements {
+                    min_decay_rate_per_s: Some(100.0),
+                    ..margins_bw(60.0, 10.0, 45.0)
+                },
+                phase,
+            ),
+        ),
+        case(
+            "GVK-6 narrow-T1 bw53 + damping0.3",
+            with_bounds(
+                spec(
+                    "GVK-6",
+                    Requirements {
+                        min_damping: Some(0.3),
+                        ..margins_bw(53.0, 10.0, 45.0)
+                    },
+                    cross,
+                ),
+                [0.43, 43.0],
+                [0.01, 0.1],
+                [3e-5, 5e-3],
+            ),
+        ),
+    ]
 }
 
 #[test]
-fn kind_min_gain_vs_brute_force() {
-    let req = Requirements {
-        bandwidth_hz: Some(198.0),
-        gain_margin_db: Some(10.0),
-        phase_margin_deg: Some(45.0),
-        cross_error_at_hz: 20.0,
-        ..Default::default()
-    };
-    assert_not_worse(&spec("KIND 05-91", req, Objective::MinGain), [30, 22, 12]);
+fn issue_family_reaches_the_best_basin() {
+    run_all(&issue_family());
+}
+
+#[test]
+fn classical_requirements_vs_brute_force() {
+    run_all(&classical());
+}
+
+#[test]
+#[ignore = "needs the new-requirement constraints (branch evalfast)"]
+fn robustness_requirements_vs_brute_force() {
+    run_all(&robust_requirements());
 }

@@ -10,9 +10,12 @@
 //!   iterate in (ln kp, ln ki); each linearization with a trust region and elastic slacks
 //!   is an LP solved by Clarabel. A step is kept only if it lowers the merit (objective plus
 //!   weighted violation), as in a trust-region method.
-//! * **Outer problem (T2), argmin.** What stays non-convex — T2 and the starting points —
-//!   is searched by a coarse log scan of T2 followed by Brent's method (argmin) around the
-//!   best scan point.
+//! * **Basins, then T2 by argmin.** What stays non-convex — the starting points and T2 — is
+//!   searched by a coarse log scan of (ln K, ln T1, ln T2) with the merit: each of the best
+//!   few discrete local minima of the scan (basins, feasible or nearly so) is solved by the
+//!   SLP at its T2, from the basin and from the far end of its K run (both ends of a
+//!   feasible K interval can be local minima), then by Brent's method (argmin) in T2
+//!   around it; the best basin's result wins (`basins`).
 //! * **Verification.** The best design is verified by `verify::verify` (exact crossings,
 //!   roots of the characteristic polynomial), which shares none of this module's grids.
 //!   Where the verifier finds a violation the grid missed, the grid is refined, the
@@ -22,6 +25,7 @@
 //! trust-region factors, iteration limits, scan sizes) is a documented field of
 //! [`Settings`]; `synthesize` uses `Settings::default()`.
 
+mod basins;
 mod cancel;
 pub mod compensator;
 mod evaluator;
@@ -109,7 +113,7 @@ pub fn synthesize_with(spec: &Spec, settings: &Settings) -> Synthesis {
     let mut rec = SearchRecord::default();
     let mut ev = Evaluator::new(spec, settings, settings.grid.points_per_decade);
     let cross_hz = cross_report_freqs(&spec.requirements);
-    let (best_lt2, best_u) = outer::search_t2(&mut ev, &bx, &mut rec, b);
+    let (best_lt2, best_u) = basins::search(&mut ev, &bx, &mut rec, b);
     let mut result =
         refine::verify_and_refine(spec, &mut ev, &bx, &mut rec, best_lt2, best_u, &cross_hz);
     cancel::point();

@@ -11,6 +11,7 @@ pub struct Settings {
     pub grid: GridSettings,
     pub constraints: ConstraintSettings,
     pub slp: SlpSettings,
+    pub basins: BasinSettings,
     pub outer: OuterSettings,
     pub refinement: RefinementSettings,
     /// The decoupling compensator's SOCP search (when the spec asks for one).
@@ -99,17 +100,32 @@ pub struct SlpSettings {
     pub min_predicted_decrease: f64,
     /// Rounding slack of the (ln K, ln T1) box test (1e-12).
     pub box_slack: f64,
-    /// Starting points: the best of a n×n scan of (ln K, ln T1) per T2 (6).
-    pub start_scan_per_axis: usize,
     /// Clarabel's limits for one LP (100 iterations; Clarabel's default tolerances).
     pub lp_limits: ConicLimits,
 }
 
-/// The outer search in ln T2 (`outer::search_t2`).
+/// The starting points (`basins::search`): a coarse log scan of (ln K, ln T1, ln T2) by
+/// the optimizer's merit, whose discrete local minima are the basins a local solve starts
+/// from. The merit is not convex even at fixed T2 (along K the cross error can rise and
+/// fall, so both ends of the feasible K interval are local minima): one start is not enough.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BasinSettings {
+    /// Points of the scan along ln K, ln T1 and ln T2, bounds included (9, 6, 7).
+    pub scan_points: [usize; 3],
+    /// At most this many basins get a local solve, best merit first (3).
+    pub max_basins: usize,
+    /// Only basins whose scan merit is within this of the best one's are solved (3: the
+    /// merit's violation weight makes that a summed violation of 0.03, or a factor e³ on a
+    /// logarithmic objective).
+    pub merit_window: f64,
+    /// A scan point is "nearly feasible" when its summed violation is at most this (0.05);
+    /// the far end of a basin's nearly feasible run along K is a second start at its T2.
+    pub near_feasible_violation: f64,
+}
+
+/// The T2 refinement of each basin (`outer::refine_t2`).
 #[derive(Debug, Clone, PartialEq)]
 pub struct OuterSettings {
-    /// Points of the coarse log scan of T2 (7).
-    pub scan_points: usize,
     /// Brent's relative tolerance eps (tol = eps·|x| + t, in ln T2) (1e-3).
     pub brent_eps: f64,
     /// Brent's absolute tolerance t, in ln T2 (1e-4).
@@ -181,8 +197,18 @@ impl Default for SlpSettings {
             shrink_factor: 0.25,
             min_predicted_decrease: 1e-9,
             box_slack: 1e-12,
-            start_scan_per_axis: 6,
             lp_limits: ConicLimits::with_max_iter(100),
+        }
+    }
+}
+
+impl Default for BasinSettings {
+    fn default() -> Self {
+        Self {
+            scan_points: [9, 6, 7],
+            max_basins: 3,
+            merit_window: 3.0,
+            near_feasible_violation: 0.05,
         }
     }
 }
@@ -190,7 +216,6 @@ impl Default for SlpSettings {
 impl Default for OuterSettings {
     fn default() -> Self {
         Self {
-            scan_points: 7,
             brent_eps: 1e-3,
             brent_t: 1e-4,
             brent_max_iters: 12,

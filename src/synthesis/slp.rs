@@ -177,20 +177,3 @@ pub(super) fn solve_inner(
     }
     (u, merit)
 }
-
-/// Best start at fixed T2 from a coarse scan of (ln K, ln T1) inside the bounds.
-pub(super) fn scan_start(ev: &mut Evaluator, t2: f64, bx: &Box2, n: usize) -> ([f64; 2], f64) {
-    let mut best = ([0.0; 2], f64::INFINITY);
-    for i in 0..n {
-        for j in 0..n {
-            let lnk = bx.lnk[0] + (bx.lnk[1] - bx.lnk[0]) * (i as f64 + 0.5) / n as f64;
-            let lnt1 = bx.lnt1[0] + (bx.lnt1[1] - bx.lnt1[0]) * (j as f64 + 0.5) / n as f64;
-            let u = [lnk, lnk - lnt1];
-            let (m, _, _) = ev.merit(u, t2);
-            if m < best.1 {
-                best = (u, m);
-            }
-        }
-    }
-    best
-}
