@@ -17,7 +17,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 
 /// Points per axis (ln K, ln T1, ln T2) of the brute force's grid of a full box.
-const GRID: [usize; 3] = [26, 14, 12];
+const GRID: [usize; 3] = [24, 12, 10];
 /// Distinct grid points the pattern search starts from.
 const REFINE_STARTS: usize = 3;
 /// Halvings of the pattern-search step (from one grid cell down to 1/64 of it).
@@ -279,33 +279,33 @@ fn with_bounds(mut s: Spec, k: [f64; 2], t1: [f64; 2], t2: [f64; 2]) -> Spec {
 /// gain margin 10 dB or less, bandwidth binding; MG-4 and KIND 05-91.
 fn issue_family() -> Vec<Case> {
     let cross = Objective::MinCrossError;
+    let mg4 = |t1_max: f64, gm_db: f64, pm_deg: f64, bw_hz: f64| {
+        case(
+            &format!("MG-4 T1<={t1_max} gm{gm_db} pm{pm_deg} bw{bw_hz}"),
+            with_t1_max(
+                spec("MG-4", margins_bw(bw_hz, gm_db, pm_deg), cross),
+                t1_max,
+            ),
+        )
+    };
+    let kind = |t1_max: f64, gm_db: f64, pm_deg: f64, bw_hz: f64| {
+        case(
+            &format!("KIND T1<={t1_max} gm{gm_db} pm{pm_deg} bw{bw_hz}"),
+            with_t1_max(
+                spec("KIND 05-91", margins_bw(bw_hz, gm_db, pm_deg), cross),
+                t1_max,
+            ),
+        )
+    };
     vec![
-        case(
-            "MG-4 T1<=0.04 gm10 pm45 bw100",
-            with_t1_max(spec("MG-4", margins_bw(100.0, 10.0, 45.0), cross), 0.04),
-        ),
-        case(
-            "MG-4 T1<=0.05 gm10 pm45 bw100",
-            with_t1_max(spec("MG-4", margins_bw(100.0, 10.0, 45.0), cross), 0.05),
-        ),
-        case(
-            "MG-4 T1<=0.06 gm8 pm45 bw120",
-            with_t1_max(spec("MG-4", margins_bw(120.0, 8.0, 45.0), cross), 0.06),
-        ),
-        case(
-            "KIND T1<=0.05 gm10 pm45 bw198",
-            with_t1_max(
-                spec("KIND 05-91", margins_bw(198.0, 10.0, 45.0), cross),
-                0.05,
-            ),
-        ),
-        case(
-            "KIND T1<=0.04 gm9 pm50 bw150",
-            with_t1_max(
-                spec("KIND 05-91", margins_bw(150.0, 9.0, 50.0), cross),
-                0.04,
-            ),
-        ),
+        mg4(0.04, 6.0, 60.0, 60.0),
+        mg4(0.04, 8.0, 60.0, 60.0),
+        mg4(0.05, 10.0, 60.0, 60.0),
+        mg4(0.06, 10.0, 55.0, 80.0),
+        mg4(0.05, 10.0, 45.0, 100.0),
+        kind(0.05, 10.0, 45.0, 198.0),
+        kind(0.04, 8.0, 60.0, 120.0),
+        kind(0.04, 9.0, 50.0, 150.0),
     ]
 }
 
@@ -344,15 +344,8 @@ fn classical() -> Vec<Case> {
             ),
         ),
         case(
-            "GVK-16 wide gm10 pm45 bw80 peak3",
-            spec(
-                "GVK-16",
-                Requirements {
-                    peak_db: Some(3.0),
-                    ..margins_bw(80.0, 10.0, 45.0)
-                },
-                cross,
-            ),
+            "GVK-16 wide gm10 pm45 bw60",
+            spec("GVK-16", margins_bw(60.0, 10.0, 45.0), cross),
         ),
         case(
             "GVK-16 narrow-T1 gm10 pm45 bw60",

@@ -208,3 +208,62 @@ pub(super) fn search(
     let best = best.expect("at least one basin");
     (best.lt2, best.u)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A 5×1×1 scan along K with merits m and violations v.
+    fn line(m: &[f64], v: &[f64]) -> Scan {
+        Scan {
+            n: [m.len(), 1, 1],
+            axes: [axis(0.0, 1.0, m.len()), vec![0.0], vec![0.0]],
+            merit: m.to_vec(),
+            violation: v.to_vec(),
+        }
+    }
+
+    #[test]
+    fn both_ends_of_a_hump_are_minima() {
+        // Rises then falls along K: the two ends are the local minima, the lower first.
+        let s = line(&[2.0, 3.0, 4.0, 3.5, 1.0], &[0.0; 5]);
+        assert_eq!(s.local_minima(), vec![[4, 0, 0], [0, 0, 0]]);
+        // From either end, the far end of the feasible run is the other end.
+        assert_eq!(s.far_end_along_k([4, 0, 0], 0.05), Some([0, 0, 0]));
+        assert_eq!(s.far_end_along_k([0, 0, 0], 0.05), Some([4, 0, 0]));
+    }
+
+    #[test]
+    fn runs_stop_at_infeasible_points_and_plateaus_give_one_minimum() {
+        let s = line(&[5.0, 1.0, 1.0, 1.0, 5.0], &[1.0, 0.0, 0.0, 0.01, 1.0]);
+        // The plateau of equal merits: the first index only.
+        assert_eq!(s.local_minima(), vec![[1, 0, 0]]);
+        assert_eq!(s.far_end_along_k([1, 0, 0], 0.05), Some([3, 0, 0]));
+        // A tighter "nearly feasible" cuts the run at index 2.
+        assert_eq!(s.far_end_along_k([1, 0, 0], 0.001), Some([2, 0, 0]));
+        assert_eq!(s.far_end_along_k([0, 0, 0], 0.05), None);
+        // Unstable points are never minima.
+        let u = line(&[UNSTABLE_MERIT; 3], &[0.0; 3]);
+        assert!(u.local_minima().is_empty());
+    }
+
+    #[test]
+    fn minima_in_three_dimensions_see_all_26_neighbours() {
+        // 3×3×3 with the centre lowest except for one diagonal corner even lower.
+        let mut m = vec![10.0; 27];
+        m[13] = 1.0; // centre (1,1,1)
+        m[26] = 0.5; // corner (2,2,2), a diagonal neighbour of the centre
+        let s = Scan {
+            n: [3, 3, 3],
+            axes: [axis(0.0, 1.0, 3), axis(0.0, 1.0, 3), axis(0.0, 1.0, 3)],
+            merit: m,
+            violation: vec![0.0; 27],
+        };
+        assert_eq!(s.local_minima(), vec![[2, 2, 2]]);
+        assert_eq!(s.neighbours([1, 1, 1]).count(), 26);
+        assert_eq!(s.neighbours([0, 0, 0]).count(), 7);
+        // Points of the axis: bounds included, a touching bound gives one point.
+        assert_eq!(axis(0.0, 1.0, 3), vec![0.0, 0.5, 1.0]);
+        assert_eq!(axis(2.0, 2.0, 7), vec![2.0]);
+    }
+}
