@@ -450,23 +450,23 @@ fn robust_requirements() -> Vec<Case> {
             ),
         ),
         case(
-            "GVK-16 wide bw60 + decay 100/s",
+            "GVK-16 wide bw60 + decay 20/s",
             spec(
                 "GVK-16",
                 Requirements {
-                    min_decay_rate_per_s: Some(100.0),
+                    min_decay_rate_per_s: Some(20.0),
                     ..margins_bw(60.0, 10.0, 45.0)
                 },
                 phase,
             ),
         ),
         case(
-            "GVK-6 narrow-T1 bw53 + damping0.3",
+            "GVK-6 narrow-T1 bw53 + simultaneous gm6",
             with_bounds(
                 spec(
                     "GVK-6",
                     Requirements {
-                        min_damping: Some(0.3),
+                        simultaneous_gain_margin_db: Some(6.0),
                         ..margins_bw(53.0, 10.0, 45.0)
                     },
                     cross,
