@@ -1,12 +1,14 @@
 //! The optimizer's own gridded evaluator (not the verifier): worst-case figures of a
 //! candidate loop over the plant set on a frequency grid, the requirements as normalized
 //! constraints g >= 0, and the merit (objective plus weighted violation) the SLP descends.
+//! The per-point arithmetic is in `frequency` (one Q value per grid point, every loop form
+//! from it, lag factors kept per T2), the step overshoot in `step_fast`, the constraints in
+//! `constraints`. Only the figures the spec asks for are computed.
 
-use super::settings::Settings;
-use crate::model::{Gyro, LoopParams, RateSensor};
+use super::frequency::{self, Gains, Needs, PlantPoint};
+use super::settings::{ConstraintSettings, Settings};
 use crate::spec::{Objective, Requirement, Requirements, Spec};
 use crate::util::poly::Poly;
-use crate::verify;
 use crate::verify::robust::plant_set;
 use num_complex::Complex64;
 use std::f64::consts::TAU;
@@ -34,18 +36,29 @@ impl Tightening {
     }
 }
 
+/// One plant of the set with its grid factors.
+pub(super) struct PlantGrid {
+    pub(super) a: f64,
+    pub(super) h: f64,
+    /// Factor on K.
+    pub(super) kf: f64,
+    /// Plant-only factors on the grid.
+    pub(super) pts: Vec<PlantPoint>,
+    /// ... at the cross-error frequencies.
+    pub(super) cross: Vec<PlantPoint>,
+}
+
 /// The optimizer's own gridded evaluator (not the verifier).
 pub(super) struct Evaluator<'a> {
-    /// The plant set: (gyro, factor on K); the nominal plant alone without tolerances.
-    pub(super) plants: Vec<(Gyro, f64)>,
+    /// The plant set (`verify::robust::plant_set`: the nominal plant alone without
+    /// tolerances) with its grid factors.
+    pub(super) plant_grids: Vec<PlantGrid>,
     pub(super) req: &'a Requirements,
     /// The tunables of the grids, the constraints and the merit.
     pub(super) settings: &'a Settings,
     pub(super) objective: Objective,
     /// rad/s, ascending.
     pub(super) grid: Vec<f64>,
-    /// ln of the grid frequencies.
-    pub(super) grid_ln: Vec<f64>,
     /// rad/s: frequencies of the cross-error requirement (one, or a band grid).
     pub(super) cross_w: Vec<f64>,
     /// Per-requirement tightening learnt from the verifier.
@@ -53,9 +66,16 @@ pub(super) struct Evaluator<'a> {
     pub(super) evaluations: usize,
     /// A compensator will be designed: the cross requirement is not the loop's.
     pub(super) compensated: bool,
+    /// The figures the spec asks for beyond the loop-at-a-time ones.
+    needs: Needs,
+    /// T2 of the lag factors below (NaN: none yet).
+    lag_t2: f64,
+    /// 1/(1 + jT2ω)² and that over jω on the grid, and at the cross frequencies.
+    lag: Vec<[Complex64; 2]>,
+    cross_lag: Vec<[Complex64; 2]>,
 }
 
-/// Gridded figures of one candidate.
+/// Gridded figures of one candidate (worst case over the plant set in `eval`).
 #[derive(Debug, Clone, Copy)]
 pub(super) struct Fast {
     pub(super) stable: bool,
@@ -65,43 +85,95 @@ pub(super) struct Fast {
     pub(super) peak_db: f64,
     pub(super) cross_pct: f64,
     pub(super) overshoot_pct: f64,
+    /// Simultaneous margins of the complex loop over ±ω (infinite: no crossing).
+    pub(super) sim_gm_db: f64,
+    pub(super) sim_pm_deg: f64,
+    /// Balanced disk margin as gain (infinite when α >= 2) and phase margins.
+    pub(super) disk_gm_db: f64,
+    pub(super) disk_pm_deg: f64,
+    /// Grid maxima over ±ω of |1/(1 + L_c)| and |L_c/(1 + L_c)|, dB.
+    pub(super) sensitivity_peak_db: f64,
+    pub(super) complementary_peak_db: f64,
+    /// Least damping −Re p/|p| and decay rate −max Re p (1/s) of the closed-loop poles.
+    pub(super) min_damping: f64,
+    pub(super) decay_per_s: f64,
 }
 
-/// Routh–Hurwitz test on the frequency-scaled real polynomial: all roots in the open LHP.
-pub(super) fn hurwitz(p: &Poly) -> bool {
-    let c = p.ascending();
+impl Fast {
+    /// The worse of two candidates' figures, figure by figure.
+    fn worst(self, f: Fast) -> Fast {
+        Fast {
+            stable: self.stable && f.stable,
+            gm_db: self.gm_db.min(f.gm_db),
+            pm_deg: self.pm_deg.min(f.pm_deg),
+            bw_hz: self.bw_hz.min(f.bw_hz),
+            peak_db: self.peak_db.max(f.peak_db),
+            cross_pct: self.cross_pct.max(f.cross_pct),
+            overshoot_pct: self.overshoot_pct.max(f.overshoot_pct),
+            sim_gm_db: self.sim_gm_db.min(f.sim_gm_db),
+            sim_pm_deg: self.sim_pm_deg.min(f.sim_pm_deg),
+            disk_gm_db: self.disk_gm_db.min(f.disk_gm_db),
+            disk_pm_deg: self.disk_pm_deg.min(f.disk_pm_deg),
+            sensitivity_peak_db: self.sensitivity_peak_db.max(f.sensitivity_peak_db),
+            complementary_peak_db: self.complementary_peak_db.max(f.complementary_peak_db),
+            min_damping: self.min_damping.min(f.min_damping),
+            decay_per_s: self.decay_per_s.min(f.decay_per_s),
+        }
+    }
+}
+
+/// Routh–Hurwitz test on the frequency-scaled real polynomial of ascending coefficients
+/// (degree at most 15), without allocation: all roots in the open LHP.
+pub(super) fn hurwitz_ascending(c: &[f64]) -> bool {
+    // trailing zero coefficients are no degree
+    let c = &c[..c.iter().rposition(|&x| x != 0.0).map_or(1, |i| i + 1)];
     let n = c.len() - 1;
     if c.iter().any(|x| !x.is_finite()) || n == 0 {
         return n == 0;
     }
     let scale = (c[0].abs() / c[n].abs()).powf(1.0 / n as f64);
     // descending, scaled, monic
-    let d: Vec<f64> = (0..=n)
-        .rev()
-        .map(|i| c[i] * scale.powi(i as i32 - n as i32) / c[n])
-        .collect();
-    if d.iter().any(|&x| x <= 0.0) {
+    let mut d = [0.0; 16];
+    for (k, i) in (0..=n).rev().enumerate() {
+        d[k] = c[i] * scale.powi(i as i32 - n as i32) / c[n];
+    }
+    if d[..=n].iter().any(|&x| x <= 0.0) {
         return false;
     }
-    let mut r0: Vec<f64> = d.iter().step_by(2).copied().collect();
-    let mut r1: Vec<f64> = d.iter().skip(1).step_by(2).copied().collect();
+    // Routh rows r0 (even), r1 (odd) as fixed arrays with lengths.
+    let (mut r0, mut r1) = ([0.0; 9], [0.0; 9]);
+    let (mut l0, mut l1) = (0, 0);
+    for (k, &x) in d[..=n].iter().enumerate() {
+        if k % 2 == 0 {
+            r0[l0] = x;
+            l0 += 1;
+        } else {
+            r1[l1] = x;
+            l1 += 1;
+        }
+    }
     for _ in 0..n {
-        if r1.is_empty() {
+        if l1 == 0 {
             break;
         }
         let piv = r1[0];
         if !(piv > 0.0) {
             return false;
         }
-        let next: Vec<f64> = (0..r0.len().saturating_sub(1))
-            .map(|i| r0[i + 1] - r0[0] / piv * r1.get(i + 1).copied().unwrap_or(0.0))
-            .collect();
-        r0 = r1;
-        r1 = next;
-        while r1.last() == Some(&0.0) && r1.len() > 1 {
-            r1.pop();
+        let mut next = [0.0; 9];
+        let ln = l0.saturating_sub(1);
+        for i in 0..ln {
+            let b = if i + 1 < l1 { r1[i + 1] } else { 0.0 };
+            next[i] = r0[i + 1] - r0[0] / piv * b;
         }
-        if r1.len() == 1 && r1[0] == 0.0 {
+        r0 = r1;
+        l0 = l1;
+        r1 = next;
+        l1 = ln;
+        while l1 > 1 && r1[l1 - 1] == 0.0 {
+            l1 -= 1;
+        }
+        if l1 == 1 && r1[0] == 0.0 {
             return false;
         }
     }
@@ -119,15 +191,17 @@ impl<'a> Evaluator<'a> {
         let hi = gs.high_factor * (1.0 / b.t2[0]).max(nut).max(b.k[1] / g.h);
         let dec = (hi / lo).log10();
         let n = (dec * points_per_decade).ceil() as usize + 1;
-        let mut grid: Vec<f64> = (0..n)
-            .map(|i| lo * 10f64.powf(dec * i as f64 / (n - 1) as f64))
+        // (ω, in the nutation cluster)
+        let mut grid: Vec<(f64, bool)> = (0..n)
+            .map(|i| (lo * 10f64.powf(dec * i as f64 / (n - 1) as f64), false))
             .collect();
         // The nutation resonance is narrow: cluster points within ±10 % of each plant's H/A.
         for (pg, _) in &plants {
             let nut = pg.h / pg.a;
             let n_side = gs.nutation_points_per_side;
             for k in -n_side..=n_side {
-                grid.push(nut * (1.0 + k as f64 * gs.nutation_halfwidth / n_side as f64));
+                let w = nut * (1.0 + k as f64 * gs.nutation_halfwidth / n_side as f64);
+                grid.push((w, true));
             }
         }
         for f in [
@@ -137,10 +211,10 @@ impl<'a> Evaluator<'a> {
         .into_iter()
         .flatten()
         {
-            grid.push(TAU * f);
+            grid.push((TAU * f, false));
         }
-        grid.sort_by(f64::total_cmp);
-        grid.dedup();
+        grid.sort_by(|x, y| x.0.total_cmp(&y.0));
+        grid.dedup_by(|x, y| x.0 == y.0);
         let r = &spec.requirements;
         let cross_w = match r.cross_error_band_hz {
             Some([a, bb]) => {
@@ -152,17 +226,52 @@ impl<'a> Evaluator<'a> {
             }
             None => vec![TAU * r.cross_error_at_hz],
         };
+        let plant_grids = plants
+            .iter()
+            .map(|(pg, kf)| PlantGrid {
+                a: pg.a,
+                h: pg.h,
+                kf: *kf,
+                pts: grid
+                    .iter()
+                    .map(|&(w, c)| PlantPoint::new(pg.a, pg.h, w, c))
+                    .collect(),
+                cross: cross_w
+                    .iter()
+                    .map(|&w| PlantPoint::new(pg.a, pg.h, w, false))
+                    .collect(),
+            })
+            .collect();
+        let needs = Needs {
+            complex: [
+                r.simultaneous_gain_margin_db,
+                r.simultaneous_phase_margin_deg,
+                r.disk_margin_db,
+                r.disk_margin_deg,
+                r.sensitivity_peak_db,
+                r.complementary_peak_db,
+            ]
+            .iter()
+            .any(Option::is_some),
+            roots: r.min_damping.is_some()
+                || r.min_decay_rate_per_s.is_some()
+                || r.overshoot_pct.is_some(),
+            overshoot: r.overshoot_pct.is_some(),
+        };
         Self {
-            grid_ln: grid.iter().map(|w| w.ln()).collect(),
-            plants,
+            plant_grids,
             req: &spec.requirements,
             settings,
             objective: spec.objective,
-            grid,
+            grid: grid.iter().map(|x| x.0).collect(),
             cross_w,
             tighten: Tightening::default(),
             evaluations: 0,
             compensated: spec.compensator.is_some(),
+            needs,
+            lag_t2: f64::NAN,
+            lag: Vec::new(),
+            cross_lag: Vec::new(),
         }
     }
 
@@ -170,97 +279,95 @@ impl<'a> Evaluator<'a> {
     pub(super) fn eval(&mut self, kp: f64, ki: f64, t2: f64) -> Fast {
         super::cancel::point();
         self.evaluations += 1;
+        if self.lag_t2.to_bits() != t2.to_bits() {
+            self.lag = self
+                .grid
+                .iter()
+                .map(|&w| frequency::lag_factors(t2, w))
+                .collect();
+            self.cross_lag = self
+                .cross_w
+                .iter()
+                .map(|&w| frequency::lag_factors(t2, w))
+                .collect();
+            self.lag_t2 = t2;
+        }
         let mut worst: Option<Fast> = None;
-        for i in 0..self.plants.len() {
-            let (g, kf) = &self.plants[i];
-            let rs = RateSensor::new(
-                g.clone(),
-                LoopParams {
-                    k: kp * kf,
-                    t1: kp / ki,
-                    t2,
-                },
-            );
-            let f = self.eval_one(&rs);
+        for pg in &self.plant_grids {
+            let g = Gains {
+                kpk: kp * pg.kf,
+                kik: ki * pg.kf,
+                t2,
+            };
+            let f = self.eval_one(pg, &g);
             worst = Some(match worst {
                 None => f,
-                Some(w) => Fast {
-                    stable: w.stable && f.stable,
-                    gm_db: w.gm_db.min(f.gm_db),
-                    pm_deg: w.pm_deg.min(f.pm_deg),
-                    bw_hz: w.bw_hz.min(f.bw_hz),
-                    peak_db: w.peak_db.max(f.peak_db),
-                    cross_pct: w.cross_pct.max(f.cross_pct),
-                    overshoot_pct: w.overshoot_pct.max(f.overshoot_pct),
-                },
+                Some(w) => w.worst(f),
             });
         }
         worst.expect("the plant set holds the nominal plant")
     }
 
-    fn eval_one(&self, rs: &RateSensor) -> Fast {
-        let stable = hurwitz(&rs.characteristic_poly());
-        let (mut gm, mut pm) = (f64::INFINITY, f64::INFINITY);
-        let mut bw = f64::NAN;
-        // Squared magnitudes on the grid (no square roots in the loop).
-        let mut peak_sq = 1.0f64;
-        let thr_sq = 0.5;
-        // (ln ω, L, ln |L|², |main|²) of the previous grid point
-        let mut prev: Option<(f64, Complex64, f64, f64)> = None;
-        for (&w, &lw) in self.grid.iter().zip(&self.grid_ln) {
-            let s = Complex64::new(0.0, w);
-            let l = rs.loop_at_a_time(s);
-            let a = l.norm_sqr().ln();
-            let m = rs.channels(s).main.norm_sqr();
-            peak_sq = peak_sq.max(m);
-            if let Some((lw0, l0, a0, m0)) = prev {
-                if a0.signum() != a.signum() {
-                    // secant in ln ω, then the exact value there
-                    let x = lw0 + (lw - lw0) * a0 / (a0 - a);
-                    let v = rs.loop_at_a_time(Complex64::new(0.0, x.exp()));
-                    let ph = (v.arg().to_degrees() + 180.0).rem_euclid(360.0);
-                    pm = pm.min(ph.min(360.0 - ph));
-                }
-                if l0.im.signum() != l.im.signum() && (l0.re < 0.0 || l.re < 0.0) {
-                    let x = lw0 + (lw - lw0) * l0.im / (l0.im - l.im);
-                    let v = rs.loop_at_a_time(Complex64::new(0.0, x.exp()));
-                    if v.re < 0.0 {
-                        gm = gm.min((10.0 * v.norm_sqr().log10()).abs());
-                    }
-                }
-                if bw.is_nan() && m0 >= thr_sq && m < thr_sq {
-                    // secant on |main| (not its square), as the verifier's -3 dB level
-                    let (r0, r1) = (m0.sqrt(), m.sqrt());
-                    let thr = thr_sq.sqrt();
-                    let x = lw0 + (lw - lw0) * (r0 - thr) / (r0 - r1);
-                    bw = x.exp() / TAU;
-                }
-            }
-            prev = Some((lw, l, a, m));
-        }
-        let peak = peak_sq.sqrt();
-        if bw.is_nan() {
-            bw = self.grid[self.grid.len() - 1] / TAU;
-        }
-        let cross = self
-            .cross_w
+    fn eval_one(&self, pg: &PlantGrid, g: &Gains) -> Fast {
+        let pl = (pg.a, pg.h);
+        let cp = frequency::char_poly(pl, g);
+        let stable = hurwitz_ascending(&cp);
+        let sw = frequency::sweep(pl, &pg.pts, &self.lag, g, self.needs.complex);
+        let bw = if sw.bw_rad_s.is_nan() {
+            self.grid[self.grid.len() - 1] / TAU
+        } else {
+            sw.bw_rad_s / TAU
+        };
+        let cross = pg
+            .cross
             .iter()
-            .map(|&w| rs.channels(Complex64::new(0.0, w)).cross.norm())
+            .zip(&self.cross_lag)
+            .map(|(pt, lag)| frequency::cross_abs(pl, pt, lag, g))
             .fold(0.0, f64::max);
-        let overshoot = if self.req.overshoot_pct.is_some() && stable {
-            verify::simulate_step(rs, None).overshoot_pct
+        // Balanced disk margin from the peak of |(1 - L)/(2(1 + L))|; none if unstable.
+        let alpha = if stable && sw.disk_peak_sq > 0.0 {
+            1.0 / sw.disk_peak_sq.sqrt()
         } else {
             0.0
         };
-        Fast {
+        let mut f = Fast {
             stable,
-            gm_db: gm,
-            pm_deg: pm,
+            gm_db: sw.gm_db,
+            pm_deg: sw.pm_deg,
             bw_hz: bw,
-            peak_db: 20.0 * peak.log10(),
+            peak_db: 10.0 * sw.peak_sq.log10(),
             cross_pct: 100.0 * cross,
-            overshoot_pct: overshoot,
+            overshoot_pct: 0.0,
+            sim_gm_db: sw.sim_gm_db,
+            sim_pm_deg: sw.sim_pm_deg,
+            disk_gm_db: if alpha < 2.0 {
+                20.0 * ((2.0 + alpha) / (2.0 - alpha)).log10()
+            } else {
+                f64::INFINITY
+            },
+            disk_pm_deg: (2.0 * (alpha / 2.0).atan()).to_degrees(),
+            sensitivity_peak_db: 10.0 * sw.s_peak_sq.log10(),
+            complementary_peak_db: 10.0 * sw.t_peak_sq.log10(),
+            min_damping: f64::INFINITY,
+            decay_per_s: f64::INFINITY,
+        };
+        if self.needs.roots {
+            let roots = Poly::from_ascending(&cp).roots();
+            f.min_damping = roots
+                .iter()
+                .map(|p| -p.re / p.norm())
+                .fold(f64::INFINITY, f64::min);
+            f.decay_per_s = -roots.iter().map(|p| p.re).fold(f64::NEG_INFINITY, f64::max);
+            if self.needs.overshoot && stable {
+                let num = frequency::main_num(pl, g);
+                let den = cp.map(|c| c * pg.h);
+                // bounded, so that the merit and its differences stay finite
+                f.overshoot_pct =
+                    super::step_fast::overshoot_pct(&num, &den, &roots, &self.settings.step)
+                        .min(OVERSHOOT_CAP_PCT);
+            }
         }
+        f
     }
 
     /// Normalized constraint values g_i >= 0 when met, with the optimizer's back-off.
@@ -320,6 +427,7 @@ impl<'a> Evaluator<'a> {
                     / c.overshoot_scale_pct,
             ));
         }
+        robustness_constraints(r, t, c, f, &mut g);
         g
     }
 
@@ -352,6 +460,79 @@ impl<'a> Evaluator<'a> {
     }
 }
 
+/// The constraints of the robustness requirements (simultaneous and disk margins, σ peaks,
+/// damping, decay), appended to `g` in the order of `Requirement::STATED`.
+fn robustness_constraints(
+    r: &Requirements,
+    t: &Tightening,
+    c: &ConstraintSettings,
+    f: &Fast,
+    g: &mut Vec<(Requirement, f64)>,
+) {
+    use Requirement as R;
+    // A lower bound in dB or degrees: the figure (capped) above limit + back-off, scaled.
+    let lower = |req: R, v: f64, x: f64, cap: f64, scale: f64| {
+        (req, (x.min(v + cap) - v - c.back_off - t.get(req)) / scale)
+    };
+    let upper =
+        |req: R, v: f64, x: f64, scale: f64| (req, (v - c.back_off - t.get(req) - x) / scale);
+    if let Some(v) = r.simultaneous_gain_margin_db {
+        let (cap, sc) = (c.gain_margin_cap_db, c.simultaneous_gain_margin_scale_db);
+        g.push(lower(R::SimultaneousGainMarginDb, v, f.sim_gm_db, cap, sc));
+    }
+    if let Some(v) = r.simultaneous_phase_margin_deg {
+        let (cap, sc) = (
+            c.phase_margin_cap_deg,
+            c.simultaneous_phase_margin_scale_deg,
+        );
+        g.push(lower(
+            R::SimultaneousPhaseMarginDeg,
+            v,
+            f.sim_pm_deg,
+            cap,
+            sc,
+        ));
+    }
+    if let Some(v) = r.disk_margin_db {
+        let (cap, sc) = (c.gain_margin_cap_db, c.disk_margin_scale_db);
+        g.push(lower(R::DiskMarginDb, v, f.disk_gm_db, cap, sc));
+    }
+    if let Some(v) = r.disk_margin_deg {
+        let (cap, sc) = (c.phase_margin_cap_deg, c.disk_margin_scale_deg);
+        g.push(lower(R::DiskMarginDeg, v, f.disk_pm_deg, cap, sc));
+    }
+    if let Some(v) = r.sensitivity_peak_db {
+        g.push(upper(
+            R::SensitivityPeakDb,
+            v,
+            f.sensitivity_peak_db,
+            c.sigma_peak_scale_db,
+        ));
+    }
+    if let Some(v) = r.complementary_peak_db {
+        let x = f.complementary_peak_db;
+        g.push(upper(R::ComplementaryPeakDb, v, x, c.sigma_peak_scale_db));
+    }
+    if let Some(v) = r.min_damping {
+        let d = t.get(R::MinDamping);
+        g.push((
+            R::MinDamping,
+            (f.min_damping - v - c.damping_back_off - d) / c.damping_scale,
+        ));
+    }
+    // A decay-rate limit of 0 is stability itself: no constraint beyond it.
+    if let Some(v) = r.min_decay_rate_per_s.filter(|&v| v > 0.0) {
+        let lim = v * (c.decay_back_off_factor + t.get(R::MinDecayRatePerS));
+        g.push((
+            R::MinDecayRatePerS,
+            (f.decay_per_s.max(f64::MIN_POSITIVE) / lim).ln() / c.decay_scale_ln,
+        ));
+    }
+}
+
+/// Largest overshoot the evaluator reports, percent (a bound, not a figure).
+const OVERSHOOT_CAP_PCT: f64 = 1e6;
+
 /// Merit of an unstable loop (or one whose objective is not finite): above any merit a
 /// stable loop reaches, and the SLP's marker of a point it must not step to.
 pub(super) const UNSTABLE_MERIT: f64 = 1e6;
@@ -363,10 +544,10 @@ mod tests {
     #[test]
     fn hurwitz_by_hand() {
         // (s+1)(s+2)(s+3): stable; s^3 + s^2 + s + 10: Routh 1·1 < 10 -> unstable.
-        let p = Poly::from_descending(&[1.0, 6.0, 11.0, 6.0]);
-        assert!(hurwitz(&p));
-        assert!(!hurwitz(&Poly::from_descending(&[1.0, 1.0, 1.0, 10.0])));
-        assert!(hurwitz(&Poly::from_descending(&[1.0, 1.0, 1.0, 0.9])));
-        assert!(!hurwitz(&Poly::from_descending(&[1.0, -1.0, 1.0])));
+        let hurwitz = |d: &[f64]| hurwitz_ascending(Poly::from_descending(d).ascending());
+        assert!(hurwitz(&[1.0, 6.0, 11.0, 6.0]));
+        assert!(!hurwitz(&[1.0, 1.0, 1.0, 10.0]));
+        assert!(hurwitz(&[1.0, 1.0, 1.0, 0.9]));
+        assert!(!hurwitz(&[1.0, -1.0, 1.0]));
     }
 }

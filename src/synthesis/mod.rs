@@ -25,11 +25,13 @@
 mod cancel;
 pub mod compensator;
 mod evaluator;
+mod frequency;
 mod objective;
 mod outer;
 mod refine;
 pub mod settings;
 mod slp;
+mod step_fast;
 
 pub use cancel::synthesize_cancellable;
 pub use objective::{bounds_hit, objective_value};

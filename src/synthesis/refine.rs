@@ -94,8 +94,8 @@ pub(super) fn verify_and_refine<'a>(
     result
 }
 
-/// Tighten every violated limit by twice the verifier's miss (relative for the bandwidth
-/// and the cross error, absolute for the others), plus a small floor.
+/// Tighten every violated limit by twice the verifier's miss (relative for the bandwidth,
+/// the cross error and the decay rate, absolute for the others), plus a small floor.
 fn tighten_by_misses(ev: &mut Evaluator, checks: &[Check]) {
     let rs = &ev.settings.refinement;
     for c in checks.iter().filter(|c| !c.met) {
@@ -103,13 +103,14 @@ fn tighten_by_misses(ev: &mut Evaluator, checks: &[Check]) {
             continue;
         }
         let miss = c.value.map(|v| (v - c.limit).abs()).unwrap_or(0.0);
-        let rel = if matches!(
-            c.requirement,
-            Requirement::BandwidthHz | Requirement::CrossErrorPct
-        ) {
-            miss / c.limit
-        } else {
-            miss
+        // Relative for the figures constrained as ratios (bandwidth, cross error, decay
+        // rate), absolute for those in dB, degrees, percent or the damping ratio.
+        let rel = match c.requirement {
+            Requirement::BandwidthHz | Requirement::CrossErrorPct => miss / c.limit,
+            Requirement::MinDecayRatePerS if c.limit > 0.0 => miss / c.limit,
+            // a zero decay-rate limit is no constraint of the optimizer's (stability is)
+            Requirement::MinDecayRatePerS => continue,
+            _ => miss,
         };
         ev.tighten
             .add(c.requirement, rs.miss_factor * rel + rs.tighten_floor);

@@ -13,6 +13,8 @@ pub struct Settings {
     pub slp: SlpSettings,
     pub outer: OuterSettings,
     pub refinement: RefinementSettings,
+    /// The optimizer's step overshoot (`step_fast`).
+    pub step: StepSettings,
     /// The decoupling compensator's SOCP search (when the spec asks for one).
     pub compensator: CompensatorSettings,
 }
@@ -71,6 +73,50 @@ pub struct ConstraintSettings {
     pub overshoot_scale_pct: f64,
     /// The phase-margin objective counts phase up to this, degrees (180).
     pub phase_objective_cap_deg: f64,
+    /// dB of simultaneous gain margin per unit of g (3). The simultaneous margins use the
+    /// loop-at-a-time caps (`gain_margin_cap_db`, `phase_margin_cap_deg`) and `back_off`.
+    pub simultaneous_gain_margin_scale_db: f64,
+    /// Degrees of simultaneous phase margin per unit of g (10).
+    pub simultaneous_phase_margin_scale_deg: f64,
+    /// dB of disk gain margin per unit of g (3); back-off `back_off`.
+    pub disk_margin_scale_db: f64,
+    /// Degrees of disk phase margin per unit of g (10); back-off `back_off`.
+    pub disk_margin_scale_deg: f64,
+    /// dB of sensitivity or complementary-sensitivity peak per unit of g (1); back-off
+    /// `back_off`.
+    pub sigma_peak_scale_db: f64,
+    /// Absolute back-off from the least-damping limit (0.002).
+    pub damping_back_off: f64,
+    /// Damping ratio per unit of g (0.05).
+    pub damping_scale: f64,
+    /// The decay rate must exceed its limit times this factor (1.0005).
+    pub decay_back_off_factor: f64,
+    /// ln of the decay-rate ratio per unit of g (0.1: 10 %).
+    pub decay_scale_ln: f64,
+}
+
+/// The optimizer's own step overshoot (`step_fast`): partial fractions over the
+/// closed-loop poles on a time grid set by the modes still visible.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StepSettings {
+    /// Samples per 2π/|p| of the fastest visible mode (16: enough to bracket every
+    /// maximum of the oscillation, which Newton steps then refine).
+    pub samples_per_period: f64,
+    /// A mode whose envelope |r| e^{Re p t} is below this (relative to the final value) no
+    /// longer sets the step, and the scan stops once the summed envelope is below the
+    /// overshoot found plus this (1e-6).
+    pub mode_tolerance: f64,
+    /// Steps between re-evaluations of the visible modes (32).
+    pub segment_steps: usize,
+    /// At most this many samples (200 000).
+    pub max_samples: usize,
+    /// The residues are trusted when |y(0)| (relative) is below this (1e-6); else the
+    /// fallback.
+    pub residue_check: f64,
+    /// Fallback horizon, in time constants of the slowest pole (10).
+    pub horizon_time_constants: f64,
+    /// Fallback uniform steps (4000).
+    pub fallback_samples: usize,
 }
 
 /// The inner trust-region SLP at fixed T2 (`slp::solve_inner`).
@@ -163,6 +209,29 @@ impl Default for ConstraintSettings {
             cross_scale_ln: 0.1,
             overshoot_scale_pct: 5.0,
             phase_objective_cap_deg: 180.0,
+            simultaneous_gain_margin_scale_db: 3.0,
+            simultaneous_phase_margin_scale_deg: 10.0,
+            disk_margin_scale_db: 3.0,
+            disk_margin_scale_deg: 10.0,
+            sigma_peak_scale_db: 1.0,
+            damping_back_off: 0.002,
+            damping_scale: 0.05,
+            decay_back_off_factor: 1.0005,
+            decay_scale_ln: 0.1,
+        }
+    }
+}
+
+impl Default for StepSettings {
+    fn default() -> Self {
+        Self {
+            samples_per_period: 16.0,
+            mode_tolerance: 1e-6,
+            segment_steps: 32,
+            max_samples: 200_000,
+            residue_check: 1e-6,
+            horizon_time_constants: 10.0,
+            fallback_samples: 4000,
         }
     }
 }

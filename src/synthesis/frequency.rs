@@ -1,0 +1,317 @@
+//! The optimizer's frequency sweep of one plant on its grid (not the verifier's).
+//!
+//! At fixed T2, Q(jω) = kf (kp + ki/(jω))/(1 + jT2ω)² is affine in (kp, ki): the evaluator
+//! keeps c(ω) = 1/(1 + jT2ω)² and c(ω)/(jω) per grid point for the current T2, so one
+//! point costs Q = kf kp c + kf ki c/(jω) and, from that one Q value, every loop form:
+//!
+//! * loop-at-a-time L_x = Q (Q + jHω)/(A²ω⁴ + jHω (Q + jHω)) (margins by secant crossings),
+//! * the main channel |main|² = |Q|² |jm + HQ|²/(H² |Δ0|²), m = H²ω − A²ω³,
+//!   Δ0 = A²ω⁴ + (Q + jHω)² (bandwidth and peak),
+//! * the complex loop at ±ω (only when a spec asks for a figure of it):
+//!   L_c(jω) = −jQ/(ω(H − Aω)) and L_c(−jω) = j conj(Q)/(ω(H + Aω)), a complex numerator
+//!   over a real denominator: its phase crossings are zeros of Im of the numerator (±Re Q),
+//!   free of the open-loop pole at +jH/A, and the peaks of |S|, |T| and |(S − T)/2| need
+//!   one real division each.
+//!
+//! Signs of |L|² − 1, Im L and Re L are read from numerators and denominators without
+//! division or logarithm; the exact loop is evaluated only at a bracketed crossing.
+
+use num_complex::Complex64;
+
+/// Plant-only factors at one grid frequency ω.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct PlantPoint {
+    /// ω, rad/s.
+    pub(super) w: f64,
+    /// ln ω.
+    pub(super) lw: f64,
+    /// H ω.
+    pub(super) hw: f64,
+    /// A² ω⁴.
+    pub(super) p: f64,
+    /// H² ω − A² ω³.
+    pub(super) m: f64,
+    /// ω (H − A ω): the complex loop's denominator at +ω.
+    pub(super) d_pos: f64,
+    /// ω (H + A ω): at −ω.
+    pub(super) d_neg: f64,
+    /// The point is one of the nutation cluster (needed on the +ω side only).
+    pub(super) cluster: bool,
+}
+
+impl PlantPoint {
+    pub(super) fn new(a: f64, h: f64, w: f64, cluster: bool) -> Self {
+        Self {
+            w,
+            lw: w.ln(),
+            hw: h * w,
+            p: a * a * w * w * w * w,
+            m: h * h * w - a * a * w * w * w,
+            d_pos: w * (h - a * w),
+            d_neg: w * (h + a * w),
+            cluster,
+        }
+    }
+}
+
+/// The T2-dependent factors at ω: c = 1/(1 + jT2ω)² and c/(jω).
+pub(super) fn lag_factors(t2: f64, w: f64) -> [Complex64; 2] {
+    let lag = Complex64::new(1.0, t2 * w);
+    let c = (lag * lag).inv();
+    [c, Complex64::new(c.im / w, -c.re / w)]
+}
+
+/// Q(jω) exactly (away from the grid): kf (kp + ki/(jω))/(1 + jT2ω)².
+pub(super) fn q_at(kpk: f64, kik: f64, t2: f64, w: f64) -> Complex64 {
+    let [c, d] = lag_factors(t2, w);
+    kpk * c + kik * d
+}
+
+/// The loop gains of one evaluation: kf·kp, kf·ki and T2.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Gains {
+    pub(super) kpk: f64,
+    pub(super) kik: f64,
+    pub(super) t2: f64,
+}
+
+/// Which figures the spec asks for beyond the loop-at-a-time ones.
+#[derive(Debug, Clone, Copy, Default)]
+pub(super) struct Needs {
+    /// Simultaneous margins, disk margin, σ peaks: the complex loop at ±ω.
+    pub(super) complex: bool,
+    /// Damping, decay or overshoot: the roots of the characteristic polynomial.
+    pub(super) roots: bool,
+    /// Step overshoot.
+    pub(super) overshoot: bool,
+}
+
+/// Figures of one plant's sweep (margins in dB/deg, peaks as squared magnitudes).
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Sweep {
+    pub(super) gm_db: f64,
+    pub(super) pm_deg: f64,
+    /// rad/s (NaN: |main| never fell below −3 dB on the grid).
+    pub(super) bw_rad_s: f64,
+    pub(super) peak_sq: f64,
+    pub(super) sim_gm_db: f64,
+    pub(super) sim_pm_deg: f64,
+    pub(super) s_peak_sq: f64,
+    pub(super) t_peak_sq: f64,
+    /// max |(1 − L)/(2(1 + L))|² over ±ω.
+    pub(super) disk_peak_sq: f64,
+}
+
+/// Phase margin at a gain crossing where the loop is v: |wrap(arg v + 180°)|.
+fn pm_of(v: Complex64) -> f64 {
+    let ph = (v.arg().to_degrees() + 180.0).rem_euclid(360.0);
+    ph.min(360.0 - ph)
+}
+
+/// The loop-at-a-time loop from Q at ω (plant a, h).
+fn lx_of(a: f64, h: f64, q: Complex64, w: f64) -> Complex64 {
+    let hs = Complex64::new(0.0, h * w);
+    let qh = q + hs;
+    q * qh / (a * a * w * w * w * w + hs * qh)
+}
+
+/// The complex loop at sign·ω from Q(jω).
+fn lc_of(a: f64, h: f64, q: Complex64, w: f64, positive: bool) -> Complex64 {
+    if positive {
+        Complex64::new(q.im, -q.re) / (w * (h - a * w))
+    } else {
+        Complex64::new(q.im, q.re) / (w * (h + a * w))
+    }
+}
+
+/// Running state of one half of the complex loop: previous point and figures so far.
+#[derive(Debug, Clone, Copy)]
+struct Half {
+    positive: bool,
+    /// (ln ω, numerator, real denominator) of the previous point.
+    prev: Option<(f64, Complex64, f64)>,
+    gm: f64,
+    pm: f64,
+    s_sq: f64,
+    t_sq: f64,
+    k_sq: f64,
+}
+
+impl Half {
+    fn new(positive: bool) -> Self {
+        Self {
+            positive,
+            prev: None,
+            gm: f64::INFINITY,
+            pm: f64::INFINITY,
+            s_sq: 0.0,
+            t_sq: 0.0,
+            k_sq: 0.0,
+        }
+    }
+
+    /// One grid point: L = n/d.
+    fn point(&mut self, pl: (f64, f64), g: &Gains, lw: f64, n: Complex64, d: f64) {
+        let (a, h) = pl;
+        let nn = n.norm_sqr();
+        let dd = d * d;
+        let sum = Complex64::new(d + n.re, n.im).norm_sqr();
+        let diff = Complex64::new(d - n.re, -n.im).norm_sqr();
+        let inv = 1.0 / sum;
+        self.s_sq = self.s_sq.max(dd * inv);
+        self.t_sq = self.t_sq.max(nn * inv);
+        self.k_sq = self.k_sq.max(0.25 * diff * inv);
+        if let Some((lw0, n0, d0)) = self.prev {
+            let nn0 = n0.norm_sqr();
+            let dd0 = d0 * d0;
+            if (nn0 - dd0).signum() != (nn - dd).signum() {
+                let (a0, a1) = ((nn0 / dd0).ln(), (nn / dd).ln());
+                let x = lw0 + (lw - lw0) * a0 / (a0 - a1);
+                let w = x.exp();
+                let v = lc_of(a, h, q_at(g.kpk, g.kik, g.t2, w), w, self.positive);
+                self.pm = self.pm.min(pm_of(v));
+            }
+            // Im L = Im n / d, Re L = Re n / d (d real, nonzero off the pole).
+            if n0.im.signum() != n.im.signum() && (n0.re * d0 < 0.0 || n.re * d < 0.0) {
+                let x = lw0 + (lw - lw0) * n0.im / (n0.im - n.im);
+                let w = x.exp();
+                let v = lc_of(a, h, q_at(g.kpk, g.kik, g.t2, w), w, self.positive);
+                if v.re < 0.0 {
+                    self.gm = self.gm.min((10.0 * v.norm_sqr().log10()).abs());
+                }
+            }
+        }
+        self.prev = Some((lw, n, d));
+    }
+}
+
+/// The sweep of one plant (A = a, H = h) over its points, with the lag factors of the
+/// current T2.
+pub(super) fn sweep(
+    pl: (f64, f64),
+    pts: &[PlantPoint],
+    lag: &[[Complex64; 2]],
+    g: &Gains,
+    complex: bool,
+) -> Sweep {
+    let (a, h) = pl;
+    let (mut gm, mut pm) = (f64::INFINITY, f64::INFINITY);
+    let mut bw = f64::NAN;
+    let mut peak_sq = 1.0f64;
+    let thr_sq = 0.5;
+    let (mut pos, mut neg) = (Half::new(true), Half::new(false));
+    // (ln ω, numerator, denominator of L_x, |main|²) of the previous point
+    let mut prev: Option<(f64, Complex64, Complex64, f64)> = None;
+    let hh = 1.0 / (h * h);
+    for (pt, &[c, d]) in pts.iter().zip(lag) {
+        let q = g.kpk * c + g.kik * d;
+        let qh = Complex64::new(q.re, q.im + pt.hw);
+        let num = q * qh;
+        let den = Complex64::new(pt.p - pt.hw * qh.im, pt.hw * qh.re);
+        let delta = Complex64::new(pt.p, 0.0) + qh * qh;
+        let inner = Complex64::new(h * q.re, h * q.im + pt.m);
+        let m = q.norm_sqr() * inner.norm_sqr() * hh / delta.norm_sqr();
+        peak_sq = peak_sq.max(m);
+        let lw = pt.lw;
+        if let Some((lw0, n0, d0, m0)) = prev {
+            let (nn0, dd0, nn, dd) = (n0.norm_sqr(), d0.norm_sqr(), num.norm_sqr(), den.norm_sqr());
+            if (nn0 - dd0).signum() != (nn - dd).signum() {
+                // secant in ln ω on ln |L|², then the exact value there
+                let (a0, a1) = ((nn0 / dd0).ln(), (nn / dd).ln());
+                let x = lw0 + (lw - lw0) * a0 / (a0 - a1);
+                let w = x.exp();
+                pm = pm.min(pm_of(lx_of(a, h, q_at(g.kpk, g.kik, g.t2, w), w)));
+            }
+            // sign of Im L, Re L: those of num · conj(den)
+            let p0 = n0 * d0.conj();
+            let p1 = num * den.conj();
+            if p0.im.signum() != p1.im.signum() && (p0.re < 0.0 || p1.re < 0.0) {
+                let (l0, l1) = (n0 / d0, num / den);
+                let x = lw0 + (lw - lw0) * l0.im / (l0.im - l1.im);
+                let w = x.exp();
+                let v = lx_of(a, h, q_at(g.kpk, g.kik, g.t2, w), w);
+                if v.re < 0.0 {
+                    gm = gm.min((10.0 * v.norm_sqr().log10()).abs());
+                }
+            }
+            if bw.is_nan() && m0 >= thr_sq && m < thr_sq {
+                // secant on |main| (not its square), as the verifier's -3 dB level
+                let (r0, r1) = (m0.sqrt(), m.sqrt());
+                let thr = thr_sq.sqrt();
+                bw = (lw0 + (lw - lw0) * (r0 - thr) / (r0 - r1)).exp();
+            }
+        }
+        prev = Some((lw, num, den, m));
+        if complex {
+            pos.point(pl, g, lw, Complex64::new(q.im, -q.re), pt.d_pos);
+            if !pt.cluster {
+                neg.point(pl, g, lw, Complex64::new(q.im, q.re), pt.d_neg);
+            }
+        }
+    }
+    Sweep {
+        gm_db: gm,
+        pm_deg: pm,
+        bw_rad_s: bw,
+        peak_sq,
+        sim_gm_db: pos.gm.min(neg.gm),
+        sim_pm_deg: pos.pm.min(neg.pm),
+        s_peak_sq: pos.s_sq.max(neg.s_sq),
+        t_peak_sq: pos.t_sq.max(neg.t_sq),
+        disk_peak_sq: pos.k_sq.max(neg.k_sq),
+    }
+}
+
+/// |cross(jω)| = |Q|² A ω/(H |Δ0|) at one point.
+pub(super) fn cross_abs(pl: (f64, f64), pt: &PlantPoint, lag: &[Complex64; 2], g: &Gains) -> f64 {
+    let (a, h) = pl;
+    let q = g.kpk * lag[0] + g.kik * lag[1];
+    let qh = Complex64::new(q.re, q.im + pt.hw);
+    let delta = Complex64::new(pt.p, 0.0) + qh * qh;
+    q.norm_sqr() * a * pt.w / (h * delta.norm())
+}
+
+/// Characteristic polynomial divided by T1², ascending: A² s⁴ D² + (H s D + N)², with
+/// D = s (T2 s + 1)², N = kf (kp s + ki). Degree 10, no allocation.
+pub(super) fn char_poly(pl: (f64, f64), g: &Gains) -> [f64; 11] {
+    let (a, h) = pl;
+    let t2 = g.t2;
+    let d = [0.0, 1.0, 2.0 * t2, t2 * t2];
+    let e = [g.kik, g.kpk, h, 2.0 * h * t2, h * t2 * t2];
+    let mut c = [0.0; 11];
+    for i in 0..4 {
+        for j in 0..4 {
+            c[i + j + 4] += a * a * d[i] * d[j];
+        }
+    }
+    for i in 0..5 {
+        for j in 0..5 {
+            c[i + j] += e[i] * e[j];
+        }
+    }
+    c
+}
+
+/// Main-channel numerator over T1² (ascending): N (A² s³ D + H² s D + H N), with D, N as
+/// in [`char_poly`]; the denominator is H times the characteristic polynomial.
+pub(super) fn main_num(pl: (f64, f64), g: &Gains) -> [f64; 11] {
+    let (a, h) = pl;
+    let t2 = g.t2;
+    let d = [0.0, 1.0, 2.0 * t2, t2 * t2];
+    let n = [g.kik, g.kpk];
+    // inner = A² s³ D + H² s D + H N
+    let mut inner = [0.0; 7];
+    for (i, &di) in d.iter().enumerate() {
+        inner[i + 3] += a * a * di;
+        inner[i + 1] += h * h * di;
+    }
+    inner[0] += h * n[0];
+    inner[1] += h * n[1];
+    let mut c = [0.0; 11];
+    for (i, &ni) in n.iter().enumerate() {
+        for (j, &ij) in inner.iter().enumerate() {
+            c[i + j] += ni * ij;
+        }
+    }
+    c
+}
