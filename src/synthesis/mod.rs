@@ -32,6 +32,8 @@ mod refine;
 pub mod settings;
 mod slp;
 mod step_fast;
+#[cfg(test)]
+mod tests;
 
 pub use cancel::synthesize_cancellable;
 pub use objective::{bounds_hit, objective_value};
