@@ -1,5 +1,6 @@
 //! Benchmark of the main job: the MG-4 synthesis of specs/mg4.yaml (search, Clarabel LPs,
-//! and the final verification). `cargo bench --bench synthesis`.
+//! and the final verification), alone and with an overshoot or robustness requirements.
+//! `cargo bench --bench synthesis`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use dtg_synth::{format::yaml, synthesis};
@@ -18,6 +19,23 @@ fn bench_synthesis(c: &mut Criterion) {
     g.sample_size(20);
     g.bench_function("MG-4 specs/mg4.yaml", |b| {
         b.iter(|| synthesis::synthesize(black_box(&spec)))
+    });
+    // The same spec with a step requirement: the optimizer's own step overshoot
+    // (partial fractions over the closed-loop poles) at every evaluation.
+    let mut with_os = spec.clone();
+    with_os.requirements.overshoot_pct = Some(20.0);
+    assert!(synthesis::synthesize(&with_os).met);
+    g.bench_function("MG-4 with overshoot", |b| {
+        b.iter(|| synthesis::synthesize(black_box(&with_os)))
+    });
+    // With the robustness requirements of issue 10 (complex loop at ±ω, poles' damping).
+    let mut robust = spec.clone();
+    robust.requirements.disk_margin_deg = Some(45.0);
+    robust.requirements.sensitivity_peak_db = Some(6.0);
+    robust.requirements.min_damping = Some(0.01);
+    assert!(synthesis::synthesize(&robust).met);
+    g.bench_function("MG-4 with disk margin, S peak, damping", |b| {
+        b.iter(|| synthesis::synthesize(black_box(&robust)))
     });
     g.finish();
 }

@@ -13,8 +13,10 @@
 //!   free of the open-loop pole at +jH/A, and the peaks of |S|, |T| and |(S − T)/2| need
 //!   one real division each.
 //!
-//! Signs of |L|² − 1, Im L and Re L are read from numerators and denominators without
-//! division or logarithm; the exact loop is evaluated only at a bracketed crossing.
+//! Signs of |L|² − 1, Im L and Re L are read from numerators and denominators, and the
+//! maxima of ratios compared by cross-multiplication: no division or logarithm per point
+//! (the division's latency was a third of the sweep); the exact loop is evaluated only at
+//! a bracketed crossing.
 
 use num_complex::Complex64;
 
@@ -128,13 +130,14 @@ fn lc_of(a: f64, h: f64, q: Complex64, w: f64, positive: bool) -> Complex64 {
 #[derive(Debug, Clone, Copy)]
 struct Half {
     positive: bool,
-    /// (ln ω, numerator, real denominator) of the previous point.
-    prev: Option<(f64, Complex64, f64)>,
+    /// (ln ω, numerator, real denominator, |n|² − d²) of the previous point.
+    prev: Option<(f64, Complex64, f64, f64)>,
     gm: f64,
     pm: f64,
-    s_sq: f64,
-    t_sq: f64,
-    k_sq: f64,
+    /// Maxima of |S|², |T|², |(S − T)/2|².
+    s_sq: RatioMax,
+    t_sq: RatioMax,
+    k_sq: RatioMax,
 }
 
 impl Half {
@@ -144,9 +147,9 @@ impl Half {
             prev: None,
             gm: f64::INFINITY,
             pm: f64::INFINITY,
-            s_sq: 0.0,
-            t_sq: 0.0,
-            k_sq: 0.0,
+            s_sq: RatioMax::new(0.0, 1.0),
+            t_sq: RatioMax::new(0.0, 1.0),
+            k_sq: RatioMax::new(0.0, 1.0),
         }
     }
 
@@ -157,15 +160,13 @@ impl Half {
         let dd = d * d;
         let sum = Complex64::new(d + n.re, n.im).norm_sqr();
         let diff = Complex64::new(d - n.re, -n.im).norm_sqr();
-        let inv = 1.0 / sum;
-        self.s_sq = self.s_sq.max(dd * inv);
-        self.t_sq = self.t_sq.max(nn * inv);
-        self.k_sq = self.k_sq.max(0.25 * diff * inv);
-        if let Some((lw0, n0, d0)) = self.prev {
-            let nn0 = n0.norm_sqr();
-            let dd0 = d0 * d0;
-            if (nn0 - dd0).signum() != (nn - dd).signum() {
-                let (a0, a1) = ((nn0 / dd0).ln(), (nn / dd).ln());
+        self.s_sq.push(dd, sum);
+        self.t_sq.push(nn, sum);
+        self.k_sq.push(0.25 * diff, sum);
+        let gain = nn - dd;
+        if let Some((lw0, n0, d0, gain0)) = self.prev {
+            if gain0.signum() != gain.signum() {
+                let (a0, a1) = ((n0.norm_sqr() / (d0 * d0)).ln(), (nn / dd).ln());
                 let x = lw0 + (lw - lw0) * a0 / (a0 - a1);
                 let w = x.exp();
                 let v = lc_of(a, h, q_at(g.kpk, g.kik, g.t2, w), w, self.positive);
@@ -181,7 +182,47 @@ impl Half {
                 }
             }
         }
-        self.prev = Some((lw, n, d));
+        self.prev = Some((lw, n, d, gain));
+    }
+}
+
+/// What the loop-at-a-time sweep keeps of a grid point for the next one.
+#[derive(Debug, Clone, Copy)]
+struct Point {
+    lw: f64,
+    /// Numerator and denominator of L_x.
+    num: Complex64,
+    den: Complex64,
+    /// |num|² − |den|²: the sign of ln |L_x|.
+    gain: f64,
+    /// num · conj(den): the signs of Im L_x and Re L_x.
+    nd: Complex64,
+    /// |main|² = m_num / m_den.
+    m_num: f64,
+    m_den: f64,
+}
+
+/// A running maximum of ratios a/b (b > 0) kept as the pair: no division per point.
+#[derive(Debug, Clone, Copy)]
+struct RatioMax {
+    a: f64,
+    b: f64,
+}
+
+impl RatioMax {
+    fn new(a: f64, b: f64) -> Self {
+        Self { a, b }
+    }
+
+    /// Take a/b if it is larger (NaN never is).
+    fn push(&mut self, a: f64, b: f64) {
+        if a * self.b > self.a * b {
+            *self = Self { a, b };
+        }
+    }
+
+    fn value(&self) -> f64 {
+        self.a / self.b
     }
 }
 
@@ -197,11 +238,10 @@ pub(super) fn sweep(
     let (a, h) = pl;
     let (mut gm, mut pm) = (f64::INFINITY, f64::INFINITY);
     let mut bw = f64::NAN;
-    let mut peak_sq = 1.0f64;
+    let mut peak = RatioMax::new(1.0, 1.0);
     let thr_sq = 0.5;
     let (mut pos, mut neg) = (Half::new(true), Half::new(false));
-    // (ln ω, numerator, denominator of L_x, |main|²) of the previous point
-    let mut prev: Option<(f64, Complex64, Complex64, f64)> = None;
+    let mut prev: Option<Point> = None;
     let hh = 1.0 / (h * h);
     for (pt, &[c, d]) in pts.iter().zip(lag) {
         let q = g.kpk * c + g.kik * d;
@@ -210,23 +250,33 @@ pub(super) fn sweep(
         let den = Complex64::new(pt.p - pt.hw * qh.im, pt.hw * qh.re);
         let delta = Complex64::new(pt.p, 0.0) + qh * qh;
         let inner = Complex64::new(h * q.re, h * q.im + pt.m);
-        let m = q.norm_sqr() * inner.norm_sqr() * hh / delta.norm_sqr();
-        peak_sq = peak_sq.max(m);
-        let lw = pt.lw;
-        if let Some((lw0, n0, d0, m0)) = prev {
-            let (nn0, dd0, nn, dd) = (n0.norm_sqr(), d0.norm_sqr(), num.norm_sqr(), den.norm_sqr());
-            if (nn0 - dd0).signum() != (nn - dd).signum() {
+        // |main|² = m_num / m_den; no division per point (maxima by cross-multiplication)
+        let m_num = q.norm_sqr() * inner.norm_sqr() * hh;
+        let m_den = delta.norm_sqr();
+        peak.push(m_num, m_den);
+        let cur = Point {
+            lw: pt.lw,
+            num,
+            den,
+            gain: num.norm_sqr() - den.norm_sqr(),
+            // sign of Im L, Re L: those of num · conj(den)
+            nd: num * den.conj(),
+            m_num,
+            m_den,
+        };
+        if let Some(p0) = prev {
+            let lw = cur.lw;
+            let lw0 = p0.lw;
+            if p0.gain.signum() != cur.gain.signum() {
                 // secant in ln ω on ln |L|², then the exact value there
-                let (a0, a1) = ((nn0 / dd0).ln(), (nn / dd).ln());
+                let a0 = (p0.num.norm_sqr() / p0.den.norm_sqr()).ln();
+                let a1 = (num.norm_sqr() / den.norm_sqr()).ln();
                 let x = lw0 + (lw - lw0) * a0 / (a0 - a1);
                 let w = x.exp();
                 pm = pm.min(pm_of(lx_of(a, h, q_at(g.kpk, g.kik, g.t2, w), w)));
             }
-            // sign of Im L, Re L: those of num · conj(den)
-            let p0 = n0 * d0.conj();
-            let p1 = num * den.conj();
-            if p0.im.signum() != p1.im.signum() && (p0.re < 0.0 || p1.re < 0.0) {
-                let (l0, l1) = (n0 / d0, num / den);
+            if p0.nd.im.signum() != cur.nd.im.signum() && (p0.nd.re < 0.0 || cur.nd.re < 0.0) {
+                let (l0, l1) = (p0.num / p0.den, num / den);
                 let x = lw0 + (lw - lw0) * l0.im / (l0.im - l1.im);
                 let w = x.exp();
                 let v = lx_of(a, h, q_at(g.kpk, g.kik, g.t2, w), w);
@@ -234,14 +284,15 @@ pub(super) fn sweep(
                     gm = gm.min((10.0 * v.norm_sqr().log10()).abs());
                 }
             }
-            if bw.is_nan() && m0 >= thr_sq && m < thr_sq {
+            if bw.is_nan() && p0.m_num >= thr_sq * p0.m_den && m_num < thr_sq * m_den {
                 // secant on |main| (not its square), as the verifier's -3 dB level
-                let (r0, r1) = (m0.sqrt(), m.sqrt());
+                let (r0, r1) = ((p0.m_num / p0.m_den).sqrt(), (m_num / m_den).sqrt());
                 let thr = thr_sq.sqrt();
                 bw = (lw0 + (lw - lw0) * (r0 - thr) / (r0 - r1)).exp();
             }
         }
-        prev = Some((lw, num, den, m));
+        let lw = cur.lw;
+        prev = Some(cur);
         if complex {
             pos.point(pl, g, lw, Complex64::new(q.im, -q.re), pt.d_pos);
             if !pt.cluster {
@@ -253,12 +304,12 @@ pub(super) fn sweep(
         gm_db: gm,
         pm_deg: pm,
         bw_rad_s: bw,
-        peak_sq,
+        peak_sq: peak.value(),
         sim_gm_db: pos.gm.min(neg.gm),
         sim_pm_deg: pos.pm.min(neg.pm),
-        s_peak_sq: pos.s_sq.max(neg.s_sq),
-        t_peak_sq: pos.t_sq.max(neg.t_sq),
-        disk_peak_sq: pos.k_sq.max(neg.k_sq),
+        s_peak_sq: pos.s_sq.value().max(neg.s_sq.value()),
+        t_peak_sq: pos.t_sq.value().max(neg.t_sq.value()),
+        disk_peak_sq: pos.k_sq.value().max(neg.k_sq.value()),
     }
 }
 
