@@ -29,12 +29,16 @@ mod basins;
 mod cancel;
 pub mod compensator;
 mod evaluator;
+mod frequency;
 mod objective;
 mod outer;
 mod refine;
 pub mod sensitivity;
 pub mod settings;
 mod slp;
+mod step_fast;
+#[cfg(test)]
+mod tests;
 
 pub use cancel::synthesize_cancellable;
 pub use objective::{bounds_hit, objective_value};
