@@ -490,7 +490,6 @@ fn classical_requirements_vs_brute_force() {
 }
 
 #[test]
-#[ignore = "needs the new-requirement constraints (branch evalfast)"]
 fn robustness_requirements_vs_brute_force() {
     run_all(&robust_requirements());
 }

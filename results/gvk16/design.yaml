@@ -2,9 +2,9 @@ generated_by: dtg-synth 0.1.0 from specs/gvk16.yaml; regenerate with `dtg-synth 
 name: gvk16
 gyro: GVK-16
 loop:
-  K: 0.513061878026725
-  T1: 0.29999999876922284
-  T2: 0.0011016662601493468
+  K: 0.5323715674640733
+  T1: 0.10277790334886051
+  T2: 0.001204454543827218
 requirements:
   bandwidth_hz: 93.0
   gain_margin_db: 8.0
@@ -12,179 +12,204 @@ requirements:
   cross_error_pct: 11.0
   cross_error_at_hz: 20.0
   peak_db: 3.5
+  disk_margin_deg: 25.0
+  sensitivity_peak_db: 8.0
+  min_decay_rate_per_s: 10.0
 status: met
 objective:
   name: min_cross_error
-  value: 9.710670475328289
+  value: 10.313490306170381
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.58910445462187
+implied_amplifier_gain_a_per_v: 4.761820818104413
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -3.366216883810228
+  value: -10.005000030354804
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 93.0
-  value: 93.04723013220213
+  value: 96.8144227085727
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 8.0
-  value: 8.257578334845014
+  value: 8.246166485699217
   unit: dB
   met: true
-  note: loop-at-a-time, minimum over phase crossovers, at 143.9 Hz
+  note: loop-at-a-time, minimum over phase crossovers, at 130.6 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 40.0
-  value: 40.07731728953843
+  value: 49.843323362926526
   unit: deg
   met: true
-  note: loop-at-a-time, minimum over gain crossovers, at 205.9 Hz
+  note: loop-at-a-time, minimum over gain crossovers, at 50.59 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 11.0
-  value: 9.710670475328289
+  value: 10.313490306170381
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.5
-  value: 0.7527955608062555
+  value: 1.3776706211106386
   unit: dB
   met: true
-  note: max |main| (loop outputs), at 40.30 Hz
-active_constraints:
-- constraint: phase_margin_deg
+  note: max |main| (loop outputs), at 44.00 Hz
+- requirement: disk_margin_deg
   kind: min
-  limit: 40.0
-  value: 40.07731728953843
+  limit: 25.0
+  value: 25.00995646375103
   unit: deg
-  sensitivity: 0.015504216063155109
-  sensitivity_unit: '% per deg'
-  relaxed_limit: 36.0
-  objective_change: -0.062016864252620436
-- constraint: bandwidth_hz
-  kind: min
-  limit: 93.0
-  value: 93.04723013220213
-  unit: Hz
-  sensitivity: 0.007560711699795332
-  sensitivity_unit: '% per Hz'
-  relaxed_limit: 83.7
-  objective_change: -0.0703146188080966
-- constraint: search.T1
+  met: true
+  note: balanced disk margin of the 2×2 loop, alpha = 0.4436, at 205.1 Hz
+- requirement: sensitivity_peak_db
   kind: max
-  limit: 0.3
-  value: 0.29999999876922284
-  unit: s
-  sensitivity: -0.19254506239207841
-  sensitivity_unit: '% per unit relative change'
-  relaxed_limit: 0.33
-  objective_change: -0.018351504517023956
+  limit: 8.0
+  value: 7.802652172328664
+  unit: dB
+  met: true
+  note: max sigma_max of (I + L)^-1, 2×2 loop, at 96.56 Hz
+- requirement: min_decay_rate_per_s
+  kind: min
+  limit: 10.0
+  value: 10.005000030354804
+  unit: 1/s
+  met: true
+  note: -max Re p over the closed-loop poles (slowest mode)
+active_constraints:
+- constraint: disk_margin_deg
+  kind: min
+  limit: 25.0
+  value: 25.00995646375103
+  unit: deg
+  sensitivity: 0.039104405282397836
+  sensitivity_unit: '% per deg'
+  relaxed_limit: 22.5
+  objective_change: -0.09776101320599459
+- constraint: min_decay_rate_per_s
+  kind: min
+  limit: 10.0
+  value: 10.005000030354804
+  unit: 1/s
+  sensitivity: 0.058213861057604274
+  sensitivity_unit: '% per 1/s'
+  relaxed_limit: 9.0
+  objective_change: -0.058213861057604274
 metrics:
   stable: true
-  bandwidth_hz: 93.04723013220213
+  bandwidth_hz: 96.8144227085727
   bandwidth_above_range: false
-  peak_db: 0.7527955608062555
-  peak_hz: 40.30324439500474
-  gain_margin_db: 8.257578334845014
-  gain_margin_hz: 143.9359810178287
-  phase_margin_deg: 40.07731728953843
-  phase_margin_hz: 205.90394004833394
-  simultaneous_gain_margin_db: 5.509058213732322
-  simultaneous_gain_margin_hz: 143.93598101782868
-  simultaneous_phase_margin_deg: 19.60113517130253
-  simultaneous_phase_margin_hz: 204.23634215035545
+  peak_db: 1.3776706211106386
+  peak_hz: 44.002111539723934
+  gain_margin_db: 8.246166485699217
+  gain_margin_hz: 130.58089066768005
+  phase_margin_deg: 49.843323362926526
+  phase_margin_hz: 50.59294330061853
+  simultaneous_gain_margin_db: 5.608834187889372
+  simultaneous_phase_margin_deg: 25.151503354872034
+  disk_margin_db: 3.917918833636567
+  disk_margin_deg: 25.00995646375103
+  sensitivity_peak_db: 7.802652172328664
+  complementary_peak_db: 7.293292834936561
+  min_damping: 0.04600349563288999
+  min_decay_rate_per_s: 10.005000030354804
+  simultaneous_gain_margin_hz: 130.58089066768005
+  simultaneous_phase_margin_hz: 206.3076797375192
+  disk_margin_alpha: 0.44357164256251297
+  disk_margin_hz: 205.12992919150477
+  sensitivity_peak_hz: 96.56400257109442
+  complementary_peak_hz: 207.61804977672884
   cross_error_pct:
-    '20': 9.710670475328289
-  overshoot_pct: 11.647772098743836
-  settling_time_s: 0.015893202942270576
-  peak_time_s: 0.008918998933291917
+    '20': 10.313490306170381
+  overshoot_pct: 18.327665909716462
+  settling_time_s: 0.03580904830772933
+  peak_time_s: 0.008662699645670232
   poles:
-  - re: -3.366216883810228
-    im: -0.00008015226681111002
-    freq_hz: 0.5357500567296668
-    damping: 0.9999999997165232
-  - re: -3.366216883810228
-    im: 0.00008015226681111002
-    freq_hz: 0.5357500567296668
-    damping: 0.9999999997165232
-  - re: -210.10716404510708
-    im: -321.6071395492213
-    freq_hz: 61.14039680202954
-    damping: 0.5469312514453376
-  - re: -210.10716404510708
-    im: 321.6071395492213
-    freq_hz: 61.14039680202954
-    damping: 0.5469312514453376
-  - re: -263.74508033935336
-    im: -554.1024599496204
-    freq_hz: 97.66863138471409
-    damping: 0.4297831622809734
-  - re: -263.74508033935336
-    im: 554.1024599496204
-    freq_hz: 97.66863138471409
-    damping: 0.4297831622809734
-  - re: -1282.4452229850067
-    im: -117.51314971820135
-    freq_hz: 204.96259365547826
-    damping: 0.9958280330201918
-  - re: -1282.4452229850067
-    im: 117.51314971820135
-    freq_hz: 204.96259365547826
-    damping: 0.9958280330201918
-  - re: -55.76815054655622
-    im: -1293.4684533908962
-    freq_hz: 206.0531496962268
-    damping: 0.04307518152312883
-  - re: -55.76815054655622
-    im: 1293.4684533908962
-    freq_hz: 206.0531496962268
-    damping: 0.04307518152312883
+  - re: -10.005000030354804
+    im: -0.0020678957301145814
+    freq_hz: 1.5923452444773842
+    damping: 0.999999978640402
+  - re: -10.005000030354804
+    im: 0.0020678957301145814
+    freq_hz: 1.5923452444773842
+    damping: 0.999999978640402
+  - re: -182.9235547228747
+    im: -324.4207094783779
+    freq_hz: 59.27529736550663
+    damping: 0.49115211961851446
+  - re: -182.9235547228747
+    im: 324.4207094783779
+    freq_hz: 59.27529736550663
+    damping: 0.49115211961851446
+  - re: -209.36852289753816
+    im: -529.3451825901017
+    freq_hz: 90.59838354151707
+    damping: 0.3677994467939036
+  - re: -209.36852289753816
+    im: 529.3451825901017
+    freq_hz: 90.59838354151707
+    damping: 0.3677994467939036
+  - re: -1197.749600310216
+    im: -109.24559141269094
+    freq_hz: 191.41905188796565
+    damping: 0.9958662295918383
+  - re: -1197.749600310216
+    im: 109.24559141269094
+    freq_hz: 191.41905188796565
+    damping: 0.9958662295918383
+  - re: -60.45600373001155
+    im: -1312.7697546305876
+    freq_hz: 209.1552326804985
+    damping: 0.04600349563288999
+  - re: -60.45600373001155
+    im: 1312.7697546305876
+    freq_hz: 209.1552326804985
+    damping: 0.04600349563288999
   loop_at_a_time:
-    gain_margin_db: 8.257578334845014
-    gain_margin_hz: 143.9359810178287
-    phase_margin_deg: 40.07731728953843
-    phase_margin_hz: 205.90394004833394
+    gain_margin_db: 8.246166485699217
+    gain_margin_hz: 130.58089066768005
+    phase_margin_deg: 49.843323362926526
+    phase_margin_hz: 50.59294330061853
     gain_crossings:
-    - freq_hz: 49.89111218839201
-      phase_margin_deg: 54.317613780160144
-    - freq_hz: 205.90394004833394
-      phase_margin_deg: -40.07731728953843
-    - freq_hz: 223.58476348124276
-      phase_margin_deg: -176.36937555437612
+    - freq_hz: 50.59294330061853
+      phase_margin_deg: 49.843323362926526
+    - freq_hz: 208.64831172980314
+      phase_margin_deg: -51.46485400806711
+    - freq_hz: 223.6830217083588
+      phase_margin_deg: -176.1221438545526
     phase_crossings:
-    - freq_hz: 143.9359810178287
-      gain_margin_db: 8.257578334845014
+    - freq_hz: 130.58089066768005
+      gain_margin_db: 8.246166485699217
   simultaneous:
-    gain_margin_db: 5.509058213732322
-    gain_margin_hz: 143.93598101782868
-    phase_margin_deg: 19.60113517130253
-    phase_margin_hz: 204.23634215035545
+    gain_margin_db: 5.608834187889372
+    gain_margin_hz: 130.58089066768005
+    phase_margin_deg: 25.151503354872034
+    phase_margin_hz: 206.3076797375192
     gain_crossings:
-    - freq_hz: -42.211056228281215
-      phase_margin_deg: -56.70491851741235
-    - freq_hz: 63.66959015667618
-      phase_margin_deg: 41.95458579293134
-    - freq_hz: 204.23634215035545
-      phase_margin_deg: -19.60113517130253
-    - freq_hz: 237.97112237587075
-      phase_margin_deg: 152.39445740457154
+    - freq_hz: -42.91447540775226
+      phase_margin_deg: -51.94908390892368
+    - freq_hz: 64.0559620117213
+      phase_margin_deg: 36.890341395964896
+    - freq_hz: 206.3076797375192
+      phase_margin_deg: -25.151503354872034
+    - freq_hz: 236.85182457340622
+      phase_margin_deg: 147.9393230369662
     phase_crossings:
-    - freq_hz: -143.9359810178287
-      gain_margin_db: 18.742031254261548
-    - freq_hz: 143.93598101782868
-      gain_margin_db: 5.509058213732322
+    - freq_hz: -130.58089066768005
+      gain_margin_db: 17.183351819504118
+    - freq_hz: 130.58089066768005
+      gain_margin_db: 5.608834187889372
   freq_range_hz:
-  - 0.0005305164791494764
+  - 0.0015485326894796971
   - 224161.89167872586
 catalog_metrics:
   loop:
@@ -203,9 +228,19 @@ catalog_metrics:
     phase_margin_deg: 38.31474549719471
     phase_margin_hz: 50.05127027550573
     simultaneous_gain_margin_db: 4.979561305299506
-    simultaneous_gain_margin_hz: 100.65842420897408
     simultaneous_phase_margin_deg: 24.933105627148507
+    disk_margin_db: 3.1127040688088043
+    disk_margin_deg: 20.10682585580663
+    sensitivity_peak_db: 10.036878973298247
+    complementary_peak_db: 8.233213445458611
+    min_damping: 0.04082939121232029
+    min_decay_rate_per_s: 36.53213898490879
+    simultaneous_gain_margin_hz: 100.65842420897408
     simultaneous_phase_margin_hz: 61.41958729613032
+    disk_margin_alpha: 0.35457670933753777
+    disk_margin_hz: 74.14890502598952
+    sensitivity_peak_hz: 76.29534747606534
+    complementary_peak_hz: 70.8922971382505
     cross_error_pct:
       '20': 12.462215638852452
     overshoot_pct: 39.44375520868206
@@ -290,9 +325,9 @@ catalog_metrics:
     - 0.005305164769729846
     - 224161.89167872586
 search_record:
-  convex_solves: 132
-  clarabel_iterations: 1094
-  outer_iterations: 18
-  evaluations: 1070
+  convex_solves: 93
+  clarabel_iterations: 867
+  outer_iterations: 12
+  evaluations: 658
   grid_refinements: 0
   grid_points: 385

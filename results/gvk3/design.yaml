@@ -2,9 +2,9 @@ generated_by: dtg-synth 0.1.0 from specs/gvk3.yaml; regenerate with `dtg-synth s
 name: gvk3
 gyro: GVK-3
 loop:
-  K: 10.122984839364998
-  T1: 0.29999999971102653
-  T2: 0.0009660775441921617
+  K: 10.056442035143617
+  T1: 0.10143168073755271
+  T2: 0.001064827731281913
 requirements:
   bandwidth_hz: 97.0
   gain_margin_db: 8.0
@@ -12,179 +12,204 @@ requirements:
   cross_error_pct: 9.0
   cross_error_at_hz: 20.0
   peak_db: 3.0
+  disk_margin_deg: 28.0
+  sensitivity_peak_db: 7.0
+  min_decay_rate_per_s: 10.0
 status: met
 objective:
   name: min_cross_error
-  value: 8.084370888480953
+  value: 8.550217056658145
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.7083650415651155
+implied_amplifier_gain_a_per_v: 4.677414900066799
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -3.364439544494117
+  value: -10.138923269522767
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 97.0
-  value: 97.04948191812441
+  value: 97.04936763708422
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 8.0
-  value: 9.578227637592668
+  value: 9.878807940030367
   unit: dB
   met: true
-  note: loop-at-a-time, minimum over phase crossovers, at 164.2 Hz
+  note: loop-at-a-time, minimum over phase crossovers, at 147.9 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 45.090760405882975
+  value: 52.33158438903813
   unit: deg
   met: true
-  note: loop-at-a-time, minimum over gain crossovers, at 246.2 Hz
+  note: loop-at-a-time, minimum over gain crossovers, at 52.03 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 9.0
-  value: 8.084370888480953
+  value: 8.550217056658145
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.5601598915305308
+  value: 1.0347264390355795
   unit: dB
   met: true
-  note: max |main| (loop outputs), at 41.40 Hz
-active_constraints:
-- constraint: phase_margin_deg
+  note: max |main| (loop outputs), at 44.17 Hz
+- requirement: disk_margin_deg
   kind: min
-  limit: 45.0
-  value: 45.090760405882975
+  limit: 28.0
+  value: 28.009440558704135
   unit: deg
-  sensitivity: 0.010961803538770225
-  sensitivity_unit: '% per deg'
-  relaxed_limit: 40.5
-  objective_change: -0.049328115924466016
+  met: true
+  note: balanced disk margin of the 2×2 loop, alpha = 0.4988, at 246.6 Hz
+- requirement: sensitivity_peak_db
+  kind: max
+  limit: 7.0
+  value: 6.725550347862498
+  unit: dB
+  met: true
+  note: max sigma_max of (I + L)^-1, 2×2 loop, at 243.7 Hz
+- requirement: min_decay_rate_per_s
+  kind: min
+  limit: 10.0
+  value: 10.138923269522767
+  unit: 1/s
+  met: true
+  note: -max Re p over the closed-loop poles (slowest mode)
+active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 97.0
-  value: 97.04948191812441
+  value: 97.04936763708422
   unit: Hz
-  sensitivity: 0.006024567286517541
+  sensitivity: 0.002803691268861352
   sensitivity_unit: '% per Hz'
   relaxed_limit: 87.3
-  objective_change: -0.05843830267922016
-- constraint: search.T1
-  kind: max
-  limit: 0.3
-  value: 0.29999999971102653
-  unit: s
-  sensitivity: -0.1504264335083201
-  sensitivity_unit: '% per unit relative change'
-  relaxed_limit: 0.33
-  objective_change: -0.014337170425001319
+  objective_change: -0.02719580530795512
+- constraint: disk_margin_deg
+  kind: min
+  limit: 28.0
+  value: 28.009440558704135
+  unit: deg
+  sensitivity: 0.029938825624300607
+  sensitivity_unit: '% per deg'
+  relaxed_limit: 25.2
+  objective_change: -0.08382871174804171
 metrics:
   stable: true
-  bandwidth_hz: 97.04948191812441
+  bandwidth_hz: 97.04936763708422
   bandwidth_above_range: false
-  peak_db: 0.5601598915305308
-  peak_hz: 41.403475821025374
-  gain_margin_db: 9.578227637592668
-  gain_margin_hz: 164.21207189648902
-  phase_margin_deg: 45.090760405882975
-  phase_margin_hz: 246.19265699841515
-  simultaneous_gain_margin_db: 6.6338152496073945
-  simultaneous_gain_margin_hz: 164.212071896489
-  simultaneous_phase_margin_deg: 22.13013543327395
-  simultaneous_phase_margin_hz: 244.2683976994278
+  peak_db: 1.0347264390355795
+  peak_hz: 44.17493147431522
+  gain_margin_db: 9.878807940030367
+  gain_margin_hz: 147.88802898365495
+  phase_margin_deg: 52.33158438903813
+  phase_margin_hz: 52.029848879442476
+  simultaneous_gain_margin_db: 7.037365656235474
+  simultaneous_phase_margin_deg: 28.08659471706767
+  disk_margin_db: 4.426146146870612
+  disk_margin_deg: 28.009440558704135
+  sensitivity_peak_db: 6.725550347862498
+  complementary_peak_db: 6.427245144287826
+  min_damping: 0.036392034957880404
+  min_decay_rate_per_s: 10.138923269522767
+  simultaneous_gain_margin_hz: 147.88802898365495
+  simultaneous_phase_margin_hz: 247.3966914193646
+  disk_margin_alpha: 0.4988310208786655
+  disk_margin_hz: 246.61735444255214
+  sensitivity_peak_hz: 243.72714390323404
+  complementary_peak_hz: 249.15652156474755
   cross_error_pct:
-    '20': 8.084370888480953
-  overshoot_pct: 10.89315173197103
-  settling_time_s: 0.013828928015193328
-  peak_time_s: 0.008227536358185718
+    '20': 8.550217056658145
+  overshoot_pct: 16.146682842302535
+  settling_time_s: 0.037472375929736346
+  peak_time_s: 0.008350409198246806
   poles:
-  - re: -3.364439544494117
-    im: -0.00006435283629348486
-    freq_hz: 0.5354671843380353
-    damping: 0.9999999998170721
-  - re: -3.364439544494117
-    im: 0.00006435283629348486
-    freq_hz: 0.5354671843380353
-    damping: 0.9999999998170721
-  - re: -245.0499114214757
-    im: -347.16633688894876
-    freq_hz: 67.63128671519803
-    damping: 0.5766695652441981
-  - re: -245.0499114214757
-    im: 347.16633688894876
-    freq_hz: 67.63128671519803
-    damping: 0.5766695652441981
-  - re: -311.6392388066979
-    im: -584.8675612091221
-    freq_hz: 105.47411691898836
-    damping: 0.47024736273048956
-  - re: -311.6392388066979
-    im: 584.8675612091221
-    freq_hz: 105.47411691898836
-    damping: 0.47024736273048956
-  - re: -1452.7008467256978
-    im: -128.1183955762395
-    freq_hz: 232.1019388271352
-    damping: 0.9961335168439633
-  - re: -1452.7008467256978
-    im: 128.1183955762395
-    freq_hz: 232.1019388271352
-    damping: 0.9961335168439633
-  - re: -57.472753879409346
-    im: -1547.2218406310417
-    freq_hz: 246.41783298747362
-    damping: 0.03712017414533827
-  - re: -57.472753879409346
-    im: 1547.2218406310417
-    freq_hz: 246.41783298747362
-    damping: 0.03712017414533827
+  - re: -10.138923269522767
+    im: -0.001812983698127179
+    freq_hz: 1.6136597817719927
+    damping: 0.999999984012737
+  - re: -10.138923269522767
+    im: 0.001812983698127179
+    freq_hz: 1.6136597817719927
+    damping: 0.999999984012737
+  - re: -215.0657377050454
+    im: -340.5665025904839
+    freq_hz: 64.10582791298003
+    damping: 0.5339417079508992
+  - re: -215.0657377050454
+    im: 340.5665025904839
+    freq_hz: 64.10582791298003
+    damping: 0.5339417079508992
+  - re: -255.5868574703067
+    im: -541.656300643902
+    freq_hz: 95.3225431574334
+    damping: 0.42673968201351853
+  - re: -255.5868574703067
+    im: 541.656300643902
+    freq_hz: 95.3225431574334
+    damping: 0.42673968201351853
+  - re: -1340.2200630703649
+    im: -115.74605081965066
+    freq_hz: 214.09664480800882
+    damping: 0.9962914087694343
+  - re: -1340.2200630703649
+    im: 115.74605081965066
+    freq_hz: 214.09664480800882
+    damping: 0.9962914087694343
+  - re: -57.226504557389916
+    im: -1571.4591735103484
+    freq_hz: 250.27127740234383
+    damping: 0.036392034957880404
+  - re: -57.226504557389916
+    im: 1571.4591735103484
+    freq_hz: 250.27127740234383
+    damping: 0.036392034957880404
   loop_at_a_time:
-    gain_margin_db: 9.578227637592668
-    gain_margin_hz: 164.21207189648902
-    phase_margin_deg: 45.090760405882975
-    phase_margin_hz: 246.19265699841515
+    gain_margin_db: 9.878807940030367
+    gain_margin_hz: 147.88802898365495
+    phase_margin_deg: 52.33158438903813
+    phase_margin_hz: 52.029848879442476
     gain_crossings:
-    - freq_hz: 53.20263162992685
-      phase_margin_deg: 55.98862410358785
-    - freq_hz: 246.19265699841515
-      phase_margin_deg: -45.090760405882975
-    - freq_hz: 263.18876483991204
-      phase_margin_deg: -176.72509940033422
+    - freq_hz: 52.029848879442476
+      phase_margin_deg: 52.33158438903813
+    - freq_hz: 249.84087080093968
+      phase_margin_deg: -57.16102919332468
+    - freq_hz: 263.3194561608249
+      phase_margin_deg: -176.71363279442647
     phase_crossings:
-    - freq_hz: 164.21207189648902
-      gain_margin_db: 9.578227637592668
+    - freq_hz: 147.88802898365495
+      gain_margin_db: 9.878807940030367
   simultaneous:
-    gain_margin_db: 6.6338152496073945
-    gain_margin_hz: 164.212071896489
-    phase_margin_deg: 22.13013543327395
-    phase_margin_hz: 244.2683976994278
+    gain_margin_db: 7.037365656235474
+    gain_margin_hz: 147.88802898365495
+    phase_margin_deg: 28.08659471706767
+    phase_margin_hz: 247.3966914193646
     gain_crossings:
-    - freq_hz: -45.57577109644297
-      phase_margin_deg: -58.405203295506396
-    - freq_hz: 66.14616263148672
-      phase_margin_deg: 45.78855572019532
-    - freq_hz: 244.2683976994278
-      phase_margin_deg: -22.13013543327395
-    - freq_hz: 277.88795296076984
-      phase_margin_deg: 151.21303993900318
+    - freq_hz: -44.84593842933089
+      phase_margin_deg: -54.59320832603936
+    - freq_hz: 63.80410562523593
+      phase_margin_deg: 42.357725402407794
+    - freq_hz: 247.3966914193646
+      phase_margin_deg: -28.08659471706767
+    - freq_hz: 276.06547182934094
+      phase_margin_deg: 146.53773061548557
     phase_crossings:
-    - freq_hz: -164.21207189648902
-      gain_margin_db: 19.306258003279748
-    - freq_hz: 164.212071896489
-      gain_margin_db: 6.6338152496073945
+    - freq_hz: -147.88802898365492
+      gain_margin_db: 18.052162351233306
+    - freq_hz: 147.88802898365495
+      gain_margin_db: 7.037365656235474
   freq_range_hz:
-  - 0.0005305164774840017
+  - 0.0015690851411966395
   - 263688.6631108325
 catalog_metrics:
   loop:
@@ -203,9 +228,19 @@ catalog_metrics:
     phase_margin_deg: 48.06155708352367
     phase_margin_hz: 51.38162086628496
     simultaneous_gain_margin_db: 6.952319544434865
-    simultaneous_gain_margin_hz: 150.9876363134611
     simultaneous_phase_margin_deg: 26.11993645728421
+    disk_margin_db: 4.090515627090946
+    disk_margin_deg: 26.037346312969447
+    sensitivity_peak_db: 7.311468578170014
+    complementary_peak_db: 7.010565319484127
+    min_damping: 0.03695943152032052
+    min_decay_rate_per_s: 57.82759064123289
+    simultaneous_gain_margin_hz: 150.9876363134611
     simultaneous_phase_margin_hz: 246.34467938853368
+    disk_margin_alpha: 0.46242299194074576
+    disk_margin_hz: 245.5143664388447
+    sensitivity_peak_hz: 242.879971109259
+    complementary_peak_hz: 247.88775139372888
     cross_error_pct:
       '20': 10.613040407427174
     overshoot_pct: 25.58104809547972
@@ -290,9 +325,9 @@ catalog_metrics:
     - 0.007957747154594767
     - 263688.6631108325
 search_record:
-  convex_solves: 84
-  clarabel_iterations: 711
-  outer_iterations: 18
-  evaluations: 925
+  convex_solves: 74
+  clarabel_iterations: 621
+  outer_iterations: 12
+  evaluations: 602
   grid_refinements: 0
   grid_points: 385

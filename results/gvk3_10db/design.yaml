@@ -4,7 +4,7 @@ gyro: GVK-3
 loop:
   K: 10.132373688471937
   T1: 0.29999999996873117
-  T2: 0.0010816986953029045
+  T2: 0.0010816986953029008
 requirements:
   bandwidth_hz: 97.0
   gain_margin_db: 10.0
@@ -15,7 +15,7 @@ requirements:
 status: infeasible
 objective:
   name: min_cross_error
-  value: 8.253544674769321
+  value: 8.253544674769318
   unit: '%'
 implied_amplifier_gain_a_per_v: 4.712731948126482
 checks:
@@ -29,35 +29,35 @@ checks:
 - requirement: bandwidth_hz
   kind: min
   limit: 97.0
-  value: 97.04941211709634
+  value: 97.04941211709637
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 9.88204297872224
+  value: 9.882042978722234
   unit: dB
   met: false
   note: loop-at-a-time, minimum over phase crossovers, at 146.6 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 52.79117259992165
+  value: 52.79117259992175
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 52.19 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 9.0
-  value: 8.253544674769321
+  value: 8.253544674769318
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.9371998993736629
+  value: 0.9371998993736472
   unit: dB
   met: true
   note: max |main| (loop outputs), at 45.32 Hz
@@ -65,112 +65,122 @@ infeasibility:
   binding:
   - requirement: bandwidth_hz
     limit: 97.0
-    achieved: 97.04941211709634
+    achieved: 97.04941211709637
     shortfall: 0.0
     unit: Hz
     met: true
   - requirement: gain_margin_db
     limit: 10.0
-    achieved: 9.88204297872224
-    shortfall: 0.11795702127776053
+    achieved: 9.882042978722234
+    shortfall: 0.11795702127776586
     unit: dB
     met: false
   search_bounds_hit:
   - search.T1 max 0.3000
 metrics:
   stable: true
-  bandwidth_hz: 97.04941211709634
+  bandwidth_hz: 97.04941211709637
   bandwidth_above_range: false
-  peak_db: 0.9371998993736629
-  peak_hz: 45.32133249005205
-  gain_margin_db: 9.88204297872224
-  gain_margin_hz: 146.60278918833987
-  phase_margin_deg: 52.79117259992165
-  phase_margin_hz: 52.191756034798686
-  simultaneous_gain_margin_db: 7.052807613743356
-  simultaneous_gain_margin_hz: 146.60278918833984
-  simultaneous_phase_margin_deg: 28.701421913178592
-  simultaneous_phase_margin_hz: 247.69748567294155
+  peak_db: 0.9371998993736472
+  peak_hz: 45.321331687469105
+  gain_margin_db: 9.882042978722234
+  gain_margin_hz: 146.60278918834035
+  phase_margin_deg: 52.79117259992175
+  phase_margin_hz: 52.191756034798715
+  simultaneous_gain_margin_db: 7.052807613743352
+  simultaneous_phase_margin_deg: 28.70142191317842
+  disk_margin_db: 4.532368631198377
+  disk_margin_deg: 28.626272350399244
+  sensitivity_peak_db: 6.581243572499663
+  complementary_peak_db: 6.255141767874385
+  min_damping: 0.03621183192277125
+  min_decay_rate_per_s: 3.364385471180969
+  simultaneous_gain_margin_hz: 146.60278918834032
+  simultaneous_phase_margin_hz: 247.69748567294144
+  disk_margin_alpha: 0.5102819674441054
+  disk_margin_hz: 246.9350976824019
+  sensitivity_peak_hz: 102.00242701402487
+  complementary_peak_hz: 249.52429932174897
   cross_error_pct:
-    '20': 8.253544674769321
-  overshoot_pct: 14.745978597648381
-  settling_time_s: 0.013673787430831174
-  peak_time_s: 0.008294115273299648
+    '20': 8.253544674769318
+  overshoot_pct: 14.745978597648138
+  settling_time_s: 0.013673787430831167
+  peak_time_s: 0.008294115249134298
   poles:
   - re: -3.364385471180969
-    im: -0.00006423739007108473
+    im: -0.00006423738798968919
     freq_hz: 0.5354585783026089
     damping: 0.999999999817722
   - re: -3.364385471180969
-    im: 0.00006423739007108473
+    im: 0.00006423738798968919
     freq_hz: 0.5354585783026089
     damping: 0.999999999817722
-  - re: -213.43674165304412
-    im: -345.048057816691
-    freq_hz: 64.57326270776628
-    damping: 0.5260615779203034
-  - re: -213.43674165304412
-    im: 345.048057816691
-    freq_hz: 64.57326270776628
-    damping: 0.5260615779203034
-  - re: -249.8921614471691
-    im: -542.5732868174101
-    freq_hz: 95.07185021568601
-    damping: 0.4183317421929479
-  - re: -249.8921614471691
-    im: 542.5732868174101
-    freq_hz: 95.07185021568601
-    damping: 0.4183317421929479
-  - re: -1325.2251318860476
-    im: -114.45728658180798
-    freq_hz: 211.7013294167129
-    damping: 0.9962910059676862
-  - re: -1325.2251318860476
-    im: 114.45728658180798
-    freq_hz: 211.7013294167129
-    damping: 0.9962910059676862
-  - re: -57.025290656073146
-    im: -1573.736727071522
-    freq_hz: 250.63235984642392
-    damping: 0.036211831922770804
-  - re: -57.025290656073146
-    im: 1573.736727071522
-    freq_hz: 250.63235984642392
-    damping: 0.036211831922770804
+  - re: -213.43674165304526
+    im: -345.0480578166909
+    freq_hz: 64.57326270776635
+    damping: 0.5260615779203056
+  - re: -213.43674165304526
+    im: 345.0480578166909
+    freq_hz: 64.57326270776635
+    damping: 0.5260615779203056
+  - re: -249.89216144717062
+    im: -542.5732868174119
+    freq_hz: 95.07185021568637
+    damping: 0.4183317421929489
+  - re: -249.89216144717062
+    im: 542.5732868174119
+    freq_hz: 95.07185021568637
+    damping: 0.4183317421929489
+  - re: -1325.225131886051
+    im: -114.45728658181214
+    freq_hz: 211.7013294167135
+    damping: 0.9962910059676859
+  - re: -1325.225131886051
+    im: 114.45728658181214
+    freq_hz: 211.7013294167135
+    damping: 0.9962910059676859
+  - re: -57.02529065607382
+    im: -1573.7367270715213
+    freq_hz: 250.6323598464238
+    damping: 0.03621183192277125
+  - re: -57.02529065607382
+    im: 1573.7367270715213
+    freq_hz: 250.6323598464238
+    damping: 0.03621183192277125
   loop_at_a_time:
-    gain_margin_db: 9.88204297872224
-    gain_margin_hz: 146.60278918833987
-    phase_margin_deg: 52.79117259992165
-    phase_margin_hz: 52.191756034798686
+    gain_margin_db: 9.882042978722234
+    gain_margin_hz: 146.60278918834035
+    phase_margin_deg: 52.79117259992175
+    phase_margin_hz: 52.191756034798715
     gain_crossings:
-    - freq_hz: 52.191756034798686
-      phase_margin_deg: 52.79117259992165
+    - freq_hz: 52.191756034798715
+      phase_margin_deg: 52.79117259992175
     - freq_hz: 250.1881054895683
       phase_margin_deg: -58.4047706515812
-    - freq_hz: 263.3314328899832
-      phase_margin_deg: -176.71997037117322
+    - freq_hz: 263.33143288998315
+      phase_margin_deg: -176.7199703711733
     phase_crossings:
-    - freq_hz: 146.60278918833987
-      gain_margin_db: 9.88204297872224
+    - freq_hz: 146.60278918834035
+      gain_margin_db: 9.882042978722234
   simultaneous:
-    gain_margin_db: 7.052807613743356
-    gain_margin_hz: 146.60278918833984
-    phase_margin_deg: 28.701421913178592
-    phase_margin_hz: 247.69748567294155
+    gain_margin_db: 7.052807613743352
+    gain_margin_hz: 146.60278918834032
+    phase_margin_deg: 28.70142191317842
+    phase_margin_hz: 247.69748567294144
     gain_crossings:
-    - freq_hz: -44.99426218386416
-      phase_margin_deg: -55.31677641184126
-    - freq_hz: 63.95417282375378
-      phase_margin_deg: 42.538893499869175
-    - freq_hz: 247.69748567294155
-      phase_margin_deg: -28.701421913178592
-    - freq_hz: 275.87919722177605
-      phase_margin_deg: 146.03437162728346
+    - freq_hz: -44.994262183864166
+      phase_margin_deg: -55.31677641184132
+    - freq_hz: 63.95417282375385
+      phase_margin_deg: 42.53889349986929
+    - freq_hz: 247.69748567294144
+      phase_margin_deg: -28.70142191317842
+    - freq_hz: 275.8791972217761
+      phase_margin_deg: 146.03437162728358
     phase_crossings:
-    - freq_hz: -146.60278918833984
-      gain_margin_db: 17.94456696294301
-    - freq_hz: 146.60278918833984
-      gain_margin_db: 7.052807613743356
+    - freq_hz: -146.60278918834035
+      gain_margin_db: 17.944566962943053
+    - freq_hz: 146.60278918834032
+      gain_margin_db: 7.052807613743352
   freq_range_hz:
   - 0.0005305164770282799
   - 263688.6631108325
@@ -191,9 +201,19 @@ catalog_metrics:
     phase_margin_deg: 48.06155708352367
     phase_margin_hz: 51.38162086628496
     simultaneous_gain_margin_db: 6.952319544434865
-    simultaneous_gain_margin_hz: 150.9876363134611
     simultaneous_phase_margin_deg: 26.11993645728421
+    disk_margin_db: 4.090515627090946
+    disk_margin_deg: 26.037346312969447
+    sensitivity_peak_db: 7.311468578170014
+    complementary_peak_db: 7.010565319484127
+    min_damping: 0.03695943152032052
+    min_decay_rate_per_s: 57.82759064123289
+    simultaneous_gain_margin_hz: 150.9876363134611
     simultaneous_phase_margin_hz: 246.34467938853368
+    disk_margin_alpha: 0.46242299194074576
+    disk_margin_hz: 245.5143664388447
+    sensitivity_peak_hz: 242.879971109259
+    complementary_peak_hz: 247.88775139372888
     cross_error_pct:
       '20': 10.613040407427174
     overshoot_pct: 25.58104809547972
@@ -278,9 +298,9 @@ catalog_metrics:
     - 0.007957747154594767
     - 263688.6631108325
 search_record:
-  convex_solves: 104
-  clarabel_iterations: 859
-  outer_iterations: 17
-  evaluations: 948
+  convex_solves: 78
+  clarabel_iterations: 627
+  outer_iterations: 11
+  evaluations: 613
   grid_refinements: 0
   grid_points: 385

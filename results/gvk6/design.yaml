@@ -2,9 +2,9 @@ generated_by: dtg-synth 0.1.0 from specs/gvk6.yaml; regenerate with `dtg-synth s
 name: gvk6
 gyro: GVK-6
 loop:
-  K: 4.48419230877456
-  T1: 0.2999999999634817
-  T2: 0.0007429094185875874
+  K: 4.260653910262107
+  T1: 0.10478806227283594
+  T2: 0.000849272236005925
 requirements:
   bandwidth_hz: 52.0
   gain_margin_db: 10.0
@@ -12,170 +12,204 @@ requirements:
   cross_error_pct: 6.0
   cross_error_at_hz: 20.0
   peak_db: 3.0
+  disk_margin_deg: 30.0
+  sensitivity_peak_db: 6.0
+  min_decay_rate_per_s: 10.0
 status: met
 objective:
   name: min_cross_error
-  value: 5.518306828804617
+  value: 5.87227425065517
   unit: '%'
-implied_amplifier_gain_a_per_v: 31.445948869386815
+implied_amplifier_gain_a_per_v: 29.87835841698532
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -3.3841563052149106
+  value: -10.005000011805118
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 52.0
-  value: 52.0262414968566
+  value: 52.02622955849305
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 16.448162624311532
+  value: 17.133973094040403
   unit: dB
   met: true
-  note: loop-at-a-time, minimum over phase crossovers, at 213.7 Hz
+  note: loop-at-a-time, minimum over phase crossovers, at 185.9 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 46.569556815104306
+  value: 61.49117480673675
   unit: deg
   met: true
-  note: loop-at-a-time, minimum over gain crossovers, at 324.8 Hz
+  note: loop-at-a-time, minimum over gain crossovers, at 327.8 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 6.0
-  value: 5.518306828804617
+  value: 5.87227425065517
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.11848091638016198
+  value: 0.3454841875556921
   unit: dB
   met: true
-  note: max |main| (loop outputs), at 2.316 Hz
+  note: max |main| (loop outputs), at 5.174 Hz
+- requirement: disk_margin_deg
+  kind: min
+  limit: 30.0
+  value: 30.537644499730952
+  unit: deg
+  met: true
+  note: balanced disk margin of the 2×2 loop, alpha = 0.5460, at 326.3 Hz
+- requirement: sensitivity_peak_db
+  kind: max
+  limit: 6.0
+  value: 5.939839814682365
+  unit: dB
+  met: true
+  note: max sigma_max of (I + L)^-1, 2×2 loop, at 324.8 Hz
+- requirement: min_decay_rate_per_s
+  kind: min
+  limit: 10.0
+  value: 10.005000011805118
+  unit: 1/s
+  met: true
+  note: -max Re p over the closed-loop poles (slowest mode)
 active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 52.0
-  value: 52.0262414968566
+  value: 52.02622955849305
   unit: Hz
-  sensitivity: 0.030830981254273828
+  sensitivity: 0.03348505341968496
   sensitivity_unit: '% per Hz'
   relaxed_limit: 46.8
-  objective_change: -0.16032110252222392
-- constraint: search.T1
-  kind: max
-  limit: 0.3
-  value: 0.2999999999634817
-  unit: s
-  sensitivity: -0.13310941538158383
-  sensitivity_unit: '% per unit relative change'
-  relaxed_limit: 0.33
-  objective_change: -0.01268668231366733
+  objective_change: -0.1741222777823618
+- constraint: min_decay_rate_per_s
+  kind: min
+  limit: 10.0
+  value: 10.005000011805118
+  unit: 1/s
+  sensitivity: 0.04363905702873941
+  sensitivity_unit: '% per 1/s'
+  relaxed_limit: 9.0
+  objective_change: -0.04363905702873941
 metrics:
   stable: true
-  bandwidth_hz: 52.0262414968566
+  bandwidth_hz: 52.02622955849305
   bandwidth_above_range: false
-  peak_db: 0.11848091638016198
-  peak_hz: 2.3163993859589675
-  gain_margin_db: 16.448162624311532
-  gain_margin_hz: 213.70078803756158
-  phase_margin_deg: 46.569556815104306
-  phase_margin_hz: 324.84558272115726
-  simultaneous_gain_margin_db: 12.724814158257116
-  simultaneous_gain_margin_hz: 213.70078803756164
-  simultaneous_phase_margin_deg: 23.118839306810514
-  simultaneous_phase_margin_hz: 323.82249207277914
+  peak_db: 0.3454841875556921
+  peak_hz: 5.1740971619487475
+  gain_margin_db: 17.133973094040403
+  gain_margin_hz: 185.87652917989627
+  phase_margin_deg: 61.49117480673675
+  phase_margin_hz: 327.7524447371881
+  simultaneous_gain_margin_db: 13.700850688819052
+  simultaneous_phase_margin_deg: 30.547802050166183
+  disk_margin_db: 4.865584239806798
+  disk_margin_deg: 30.537644499730952
+  sensitivity_peak_db: 5.939839814682365
+  complementary_peak_db: 5.830763067780755
+  min_damping: 0.014282042638374634
+  min_decay_rate_per_s: 10.005000011805118
+  simultaneous_gain_margin_hz: 185.87652917989627
+  simultaneous_phase_margin_hz: 326.43650399897615
+  disk_margin_alpha: 0.5459685023185109
+  disk_margin_hz: 326.3006277895113
+  sensitivity_peak_hz: 324.764512298706
+  complementary_peak_hz: 327.6245696429702
   cross_error_pct:
-    '20': 5.518306828804617
-  overshoot_pct: 1.6944781709886225
-  settling_time_s: 0.01062641243098084
-  peak_time_s: 0.018873423943615915
+    '20': 5.87227425065517
+  overshoot_pct: 4.635681493585609
+  settling_time_s: 0.09309770489523743
+  peak_time_s: 0.016206376598467936
   poles:
-  - re: -3.3841563052149106
-    im: -0.00008421987541542806
-    freq_hz: 0.5386052043373475
-    damping: 0.9999999996903306
-  - re: -3.3841563052149106
-    im: 0.00008421987541542806
-    freq_hz: 0.5386052043373475
-    damping: 0.9999999996903306
-  - re: -317.6324074044495
-    im: -139.8642812724014
-    freq_hz: 55.23670888357799
-    damping: 0.9152023852678585
-  - re: -317.6324074044495
-    im: 139.8642812724014
-    freq_hz: 55.23670888357799
-    damping: 0.9152023852678585
-  - re: -597.2993513983668
-    im: -325.81923508958187
-    freq_hz: 108.2867460038933
-    damping: 0.8778834694803296
-  - re: -597.2993513983668
-    im: 325.81923508958187
-    freq_hz: 108.2867460038933
-    damping: 0.8778834694803296
-  - re: -1743.3991661615826
-    im: -121.73947165245491
-    freq_hz: 278.1462542557165
-    damping: 0.9975708492619468
-  - re: -1743.3991661615826
-    im: 121.73947165245491
-    freq_hz: 278.1462542557165
-    damping: 0.9975708492619468
-  - re: -30.403163512342076
-    im: -2041.0475915101447
-    freq_hz: 324.8788504270136
-    damping: 0.014894209802393605
-  - re: -30.403163512342076
-    im: 2041.0475915101447
-    freq_hz: 324.8788504270136
-    damping: 0.014894209802393605
+  - re: -10.005000011805118
+    im: -0.002416489334075798
+    freq_hz: 1.592345253958666
+    damping: 0.9999999708320729
+  - re: -10.005000011805118
+    im: 0.002416489334075798
+    freq_hz: 1.592345253958666
+    damping: 0.9999999708320729
+  - re: -291.11198070194274
+    im: -153.0472564468299
+    freq_hz: 52.34471504116886
+    damping: 0.8851306323006403
+  - re: -291.11198070194274
+    im: 153.0472564468299
+    freq_hz: 52.34471504116886
+    damping: 0.8851306323006403
+  - re: -476.7630588051408
+    im: -302.09761277086784
+    freq_hz: 89.8296754315888
+    damping: 0.8447007865483955
+  - re: -476.7630588051408
+    im: 302.09761277086784
+    freq_hz: 89.8296754315888
+    damping: 0.8447007865483955
+  - re: -1547.658628939448
+    im: -103.42535316068326
+    freq_hz: 246.86691629533638
+    damping: 0.9977745285231314
+  - re: -1547.658628939448
+    im: 103.42535316068326
+    freq_hz: 246.86691629533638
+    damping: 0.9977745285231314
+  - re: -29.418805962206577
+    im: -2059.6357382420724
+    freq_hz: 327.83464573659546
+    damping: 0.014282042638374634
+  - re: -29.418805962206577
+    im: 2059.6357382420724
+    freq_hz: 327.83464573659546
+    damping: 0.014282042638374634
   loop_at_a_time:
-    gain_margin_db: 16.448162624311532
-    gain_margin_hz: 213.70078803756158
-    phase_margin_deg: 46.569556815104306
-    phase_margin_hz: 324.84558272115726
+    gain_margin_db: 17.133973094040403
+    gain_margin_hz: 185.87652917989627
+    phase_margin_deg: 61.49117480673675
+    phase_margin_hz: 327.7524447371881
     gain_crossings:
-    - freq_hz: 34.95349415738438
-      phase_margin_deg: 71.04005044394192
-    - freq_hz: 324.84558272115726
-      phase_margin_deg: -46.569556815104306
-    - freq_hz: 334.902627426991
-      phase_margin_deg: -178.465502751905
+    - freq_hz: 33.07706644940491
+      phase_margin_deg: 67.77237071323898
+    - freq_hz: 327.7524447371881
+      phase_margin_deg: -61.49117480673675
+    - freq_hz: 334.96547993133225
+      phase_margin_deg: -178.5121473446425
     phase_crossings:
-    - freq_hz: 213.70078803756158
-      gain_margin_db: 16.448162624311532
+    - freq_hz: 185.87652917989627
+      gain_margin_db: 17.133973094040403
   simultaneous:
-    gain_margin_db: 12.724814158257116
-    gain_margin_hz: 213.70078803756164
-    phase_margin_deg: 23.118839306810514
-    phase_margin_hz: 323.82249207277914
+    gain_margin_db: 13.700850688819052
+    gain_margin_hz: 185.87652917989627
+    phase_margin_deg: 30.547802050166183
+    phase_margin_hz: 326.43650399897615
     gain_crossings:
-    - freq_hz: -31.88205866573446
-      phase_margin_deg: -72.11739185351786
-    - freq_hz: 39.09958096855844
-      phase_margin_deg: 68.53616116641928
-    - freq_hz: 323.82249207277914
-      phase_margin_deg: -23.118839306810514
-    - freq_hz: 344.726195193271
-      phase_margin_deg: 153.63004211948777
+    - freq_hz: -30.334590792535028
+      phase_margin_deg: -68.74427237705265
+    - freq_hz: 36.70078999715567
+      phase_margin_deg: 65.46904693338519
+    - freq_hz: 326.43650399897615
+      phase_margin_deg: -30.547802050166183
+    - freq_hz: 342.6943547369244
+      phase_margin_deg: 147.08993562915
     phase_crossings:
-    - freq_hz: -213.70078803756158
-      gain_margin_db: 25.83085127427376
-    - freq_hz: 213.70078803756164
-      gain_margin_db: 12.724814158257116
+    - freq_hz: -185.8765291798963
+      gain_margin_db: 24.562006563477297
+    - freq_hz: 185.87652917989627
+      gain_margin_db: 13.700850688819052
   freq_range_hz:
-  - 0.000530516477037563
+  - 0.0015188270461334113
   - 335063.0380882007
 catalog_metrics:
   loop:
@@ -194,9 +228,19 @@ catalog_metrics:
     phase_margin_deg: 55.773945173184075
     phase_margin_hz: 326.7475282154163
     simultaneous_gain_margin_db: 13.45035036010038
-    simultaneous_gain_margin_hz: 195.7346994397237
     simultaneous_phase_margin_deg: 27.69957674635623
+    disk_margin_db: 4.370997351900077
+    disk_margin_deg: 27.687788322059273
+    sensitivity_peak_db: 6.718037600938651
+    complementary_peak_db: 6.6041030699909244
+    min_damping: 0.014607049452168086
+    min_decay_rate_per_s: 22.228457496551194
+    simultaneous_gain_margin_hz: 195.7346994397237
     simultaneous_phase_margin_hz: 325.53452105750637
+    disk_margin_alpha: 0.49287205704895976
+    disk_margin_hz: 325.38102437122666
+    sensitivity_peak_hz: 324.01149897562703
+    complementary_peak_hz: 326.5991274597268
     cross_error_pct:
       '20': 6.393657152969541
     overshoot_pct: 8.48968301977737
@@ -281,9 +325,9 @@ catalog_metrics:
     - 0.003183098861837907
     - 335063.0380882007
 search_record:
-  convex_solves: 90
-  clarabel_iterations: 743
-  outer_iterations: 17
-  evaluations: 906
+  convex_solves: 53
+  clarabel_iterations: 427
+  outer_iterations: 14
+  evaluations: 538
   grid_refinements: 0
   grid_points: 385

@@ -2,9 +2,9 @@ generated_by: dtg-synth 0.1.0 from specs/kind0591.yaml; regenerate with `dtg-syn
 name: kind0591
 gyro: KIND 05-91
 loop:
-  K: 3.1436331654305185
-  T1: 0.012967000001016367
-  T2: 0.00041092964437369664
+  K: 3.0981789966810496
+  T1: 0.004939254398828695
+  T2: 0.00038729833462074144
 requirements:
   bandwidth_hz: 198.0
   gain_margin_db: 10.0
@@ -12,177 +12,211 @@ requirements:
   cross_error_pct: 3.0
   cross_error_at_hz: 20.0
   peak_db: 3.0
+  disk_margin_deg: 30.0
+  sensitivity_peak_db: 6.0
+  min_decay_rate_per_s: 10.0
 status: met
 objective:
   name: min_gain
-  value: 3.1436331654305185
+  value: 3.0981789966810496
   unit: N·m/rad
-implied_amplifier_gain_a_per_v: 31.562581982234118
+implied_amplifier_gain_a_per_v: 31.106214826114954
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -86.84446650124752
+  value: -104.08385157929939
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 198.0
-  value: 198.0992368640066
+  value: 206.829143580276
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 13.33901897230806
+  value: 13.0055551817387
   unit: dB
   met: true
-  note: loop-at-a-time, minimum over phase crossovers, at 374.8 Hz
+  note: loop-at-a-time, minimum over phase crossovers, at 377.3 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 53.4171591488669
+  value: 45.01045434380379
   unit: deg
   met: true
-  note: loop-at-a-time, minimum over gain crossovers, at 108.1 Hz
+  note: loop-at-a-time, minimum over gain crossovers, at 110.9 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 3.0
-  value: 2.9984999994088324
+  value: 2.998499999938289
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 1.1737050665653757
+  value: 2.778947758853367
   unit: dB
   met: true
-  note: max |main| (loop outputs), at 71.59 Hz
-active_constraints:
-- constraint: bandwidth_hz
+  note: max |main| (loop outputs), at 79.70 Hz
+- requirement: disk_margin_deg
   kind: min
-  limit: 198.0
-  value: 198.0992368640066
-  unit: Hz
-  sensitivity: 0.014953428639011966
-  sensitivity_unit: N·m/rad per Hz
-  relaxed_limit: 178.2
-  objective_change: -0.2960778870524369
+  limit: 30.0
+  value: 36.02115198243837
+  unit: deg
+  met: true
+  note: balanced disk margin of the 2×2 loop, alpha = 0.6502, at 766.3 Hz
+- requirement: sensitivity_peak_db
+  kind: max
+  limit: 6.0
+  value: 5.241144079122597
+  unit: dB
+  met: true
+  note: max sigma_max of (I + L)^-1, 2×2 loop, at 205.6 Hz
+- requirement: min_decay_rate_per_s
+  kind: min
+  limit: 10.0
+  value: 104.08385157929939
+  unit: 1/s
+  met: true
+  note: -max Re p over the closed-loop poles (slowest mode)
+active_constraints:
+- constraint: phase_margin_deg
+  kind: min
+  limit: 45.0
+  value: 45.01045434380379
+  unit: deg
+  sensitivity: 2.0428769629682403e-10
+  sensitivity_unit: N·m/rad per deg
+  relaxed_limit: 40.5
+  objective_change: -9.192946333357082e-10
 - constraint: cross_error_pct
   kind: max
   limit: 3.0
-  value: 2.9984999994088324
+  value: 2.998499999938289
   unit: '%'
-  sensitivity: -0.4420871861603314
+  sensitivity: -5.785637577141706
   sensitivity_unit: N·m/rad per %
   relaxed_limit: 3.3
-  objective_change: -0.13262615584809945
+  objective_change: -1.7356912731425123
 metrics:
   stable: true
-  bandwidth_hz: 198.0992368640066
+  bandwidth_hz: 206.829143580276
   bandwidth_above_range: false
-  peak_db: 1.1737050665653757
-  peak_hz: 71.5927857232881
-  gain_margin_db: 13.33901897230806
-  gain_margin_hz: 374.8298588080289
-  phase_margin_deg: 53.4171591488669
-  phase_margin_hz: 108.14698731608965
-  simultaneous_gain_margin_db: 10.45965543187771
-  simultaneous_gain_margin_hz: 374.8298588080289
-  simultaneous_phase_margin_deg: 37.45674342640507
-  simultaneous_phase_margin_hz: 769.1071991884223
+  peak_db: 2.778947758853367
+  peak_hz: 79.70259841886762
+  gain_margin_db: 13.0055551817387
+  gain_margin_hz: 377.340535924881
+  phase_margin_deg: 45.01045434380379
+  phase_margin_hz: 110.871125845429
+  simultaneous_gain_margin_db: 10.135395902116981
+  simultaneous_phase_margin_deg: 36.039758195912555
+  disk_margin_db: 5.8606464730469305
+  disk_margin_deg: 36.02115198243837
+  sensitivity_peak_db: 5.241144079122597
+  complementary_peak_db: 4.543181865003567
+  min_damping: 0.021425436704228484
+  min_decay_rate_per_s: 104.08385157929939
+  simultaneous_gain_margin_hz: 377.340535924881
+  simultaneous_phase_margin_hz: 766.9380435492127
+  disk_margin_alpha: 0.6502475631848644
+  disk_margin_hz: 766.2996903564534
+  sensitivity_peak_hz: 205.58413658209216
+  complementary_peak_hz: 772.0163495069547
   cross_error_pct:
-    '20': 2.9984999994088324
-  overshoot_pct: 18.308335640185902
-  settling_time_s: 0.022613646103532305
-  peak_time_s: 0.004064717992468162
+    '20': 2.998499999938289
+  overshoot_pct: 32.05964235650367
+  settling_time_s: 0.011209845643687369
+  peak_time_s: 0.004051115035330818
   poles:
-  - re: -86.84446650124752
-    im: -0.21615178619738318
-    freq_hz: 13.821768935798092
-    damping: 0.9999969025711376
-  - re: -86.84446650124752
-    im: 0.21615178619738318
-    freq_hz: 13.821768935798092
-    damping: 0.9999969025711376
-  - re: -570.5599798959669
-    im: -690.4164591156554
-    freq_hz: 142.5493153474932
-    damping: 0.6370247440999193
-  - re: -570.5599798959669
-    im: 690.4164591156554
-    freq_hz: 142.5493153474932
-    damping: 0.6370247440999193
-  - re: -719.2725080529791
-    im: -1050.6506345927157
-    freq_hz: 202.64741463016023
-    damping: 0.5649012364438978
-  - re: -719.2725080529791
-    im: 1050.6506345927157
-    freq_hz: 202.64741463016023
-    damping: 0.5649012364438978
-  - re: -3392.4755190879737
-    im: -247.115668162949
-    freq_hz: 541.3597849660175
-    damping: 0.9973575119086233
-  - re: -3392.4755190879737
-    im: 247.115668162949
-    freq_hz: 541.3597849660175
-    damping: 0.9973575119086233
-  - re: -97.86071809522521
-    im: -4869.522483756857
-    freq_hz: 775.1650602281788
-    damping: 0.020092516830922297
-  - re: -97.86071809522521
-    im: 4869.522483756857
-    freq_hz: 775.1650602281788
-    damping: 0.020092516830922297
+  - re: -301.2103109706672
+    im: -14.078722790799873
+    freq_hz: 47.99144702031641
+    damping: 0.9989094490302487
+  - re: -301.2103109706672
+    im: 14.078722790799873
+    freq_hz: 47.99144702031641
+    damping: 0.9989094490302487
+  - re: -490.221034178022
+    im: -586.7258011127883
+    freq_hz: 121.68473504482056
+    damping: 0.641174102637569
+  - re: -490.221034178022
+    im: 586.7258011127883
+    freq_hz: 121.68473504482056
+    damping: 0.641174102637569
+  - re: -725.4101643777957
+    im: -957.3718264979194
+    freq_hz: 191.17024504561346
+    damping: 0.6039256444028902
+  - re: -725.4101643777957
+    im: 957.3718264979194
+    freq_hz: 191.17024504561346
+    damping: 0.6039256444028902
+  - re: -3543.0524338374403
+    im: -258.7095199996451
+    freq_hz: 565.3955813739095
+    damping: 0.997344738897212
+  - re: -3543.0524338374403
+    im: 258.7095199996451
+    freq_hz: 565.3955813739095
+    damping: 0.997344738897212
+  - re: -104.08385157929939
+    im: -4856.841914680883
+    freq_hz: 773.1678800096219
+    damping: 0.021425436704228484
+  - re: -104.08385157929939
+    im: 4856.841914680883
+    freq_hz: 773.1678800096219
+    damping: 0.021425436704228484
   loop_at_a_time:
-    gain_margin_db: 13.33901897230806
-    gain_margin_hz: 374.8298588080289
-    phase_margin_deg: 53.4171591488669
-    phase_margin_hz: 108.14698731608965
+    gain_margin_db: 13.0055551817387
+    gain_margin_hz: 377.340535924881
+    phase_margin_deg: 45.01045434380379
+    phase_margin_hz: 110.871125845429
     gain_crossings:
-    - freq_hz: 108.14698731608965
-      phase_margin_deg: 53.4171591488669
-    - freq_hz: 774.6056948797454
-      phase_margin_deg: -75.5549630471902
-    - freq_hz: 792.7376767858883
-      phase_margin_deg: -177.95210610709006
+    - freq_hz: 110.871125845429
+      phase_margin_deg: 45.01045434380379
+    - freq_hz: 772.5626312852697
+      phase_margin_deg: -72.74026633534322
+    - freq_hz: 792.6835077648401
+      phase_margin_deg: -177.83735380283449
     phase_crossings:
-    - freq_hz: 374.8298588080289
-      gain_margin_db: 13.33901897230806
+    - freq_hz: 377.340535924881
+      gain_margin_db: 13.0055551817387
   simultaneous:
-    gain_margin_db: 10.45965543187771
-    gain_margin_hz: 374.8298588080289
-    phase_margin_deg: 37.45674342640507
-    phase_margin_hz: 769.1071991884223
+    gain_margin_db: 10.135395902116981
+    gain_margin_hz: 377.340535924881
+    phase_margin_deg: 36.039758195912555
+    phase_margin_hz: 766.9380435492127
     gain_crossings:
-    - freq_hz: -96.98349723238205
-      phase_margin_deg: -54.67092098458568
-    - freq_hz: 123.97836128683998
-      phase_margin_deg: 48.84583025160862
-    - freq_hz: 769.1071991884223
-      phase_margin_deg: -37.45674342640507
-    - freq_hz: 813.7063017448852
-      phase_margin_deg: 140.04246965297722
+    - freq_hz: -99.70865694565714
+      phase_margin_deg: -44.813826902501205
+    - freq_hz: 126.82102593335081
+      phase_margin_deg: 41.44204646233692
+    - freq_hz: 766.9380435492127
+      phase_margin_deg: -36.039758195912555
+    - freq_hz: 815.3459389768141
+      phase_margin_deg: 141.23327517001044
     phase_crossings:
-    - freq_hz: -374.8298588080289
-      gain_margin_db: 19.379568645848277
-    - freq_hz: 374.8298588080289
-      gain_margin_db: 10.45965543187771
+    - freq_hz: -377.34053592488095
+      gain_margin_db: 19.12626293559675
+    - freq_hz: 377.340535924881
+      gain_margin_db: 10.135395902116981
   freq_range_hz:
-  - 0.012273844611661958
+  - 0.03222246319801581
   - 793046.3450064728
 catalog_metrics:
   loop:
     K: 3.486
     T1: 0.1
     T2: 0.0006
-  met: true
+  met: false
   metrics:
     stable: true
     bandwidth_hz: 198.75342443098157
@@ -194,9 +228,19 @@ catalog_metrics:
     phase_margin_deg: 45.58650419317743
     phase_margin_hz: 109.72518013194377
     simultaneous_gain_margin_db: 8.785348330774703
-    simultaneous_gain_margin_hz: 263.66188554271037
     simultaneous_phase_margin_deg: 39.2162467404481
+    disk_margin_db: 5.131443971107595
+    disk_margin_deg: 32.036261373302764
+    sensitivity_peak_db: 6.523304328748183
+    complementary_peak_db: 3.847690863860892
+    min_damping: 0.013831491812416667
+    min_decay_rate_per_s: 10.126707374599526
+    simultaneous_gain_margin_hz: 263.66188554271037
     simultaneous_phase_margin_hz: 123.82544561963297
+    disk_margin_alpha: 0.5741757513179035
+    disk_margin_hz: 164.10702057997548
+    sensitivity_peak_hz: 174.22593184788553
+    complementary_peak_hz: 144.4813886805599
     cross_error_pct:
       '20': 2.6462306331988135
     overshoot_pct: 24.082720345755064
@@ -281,9 +325,9 @@ catalog_metrics:
     - 0.0015915494309189536
     - 793046.3450064728
 search_record:
-  convex_solves: 81
-  clarabel_iterations: 656
-  outer_iterations: 14
-  evaluations: 766
+  convex_solves: 95
+  clarabel_iterations: 849
+  outer_iterations: 13
+  evaluations: 664
   grid_refinements: 0
   grid_points: 385

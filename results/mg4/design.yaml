@@ -2,9 +2,9 @@ generated_by: dtg-synth 0.1.0 from specs/mg4.yaml; regenerate with `dtg-synth sp
 name: mg4
 gyro: MG-4
 loop:
-  K: 0.40986534499767463
-  T1: 0.29999999627918705
-  T2: 0.000512461666195623
+  K: 0.3690228424049771
+  T1: 0.10412319491299833
+  T2: 0.0007264280412262578
 requirements:
   bandwidth_hz: 60.0
   gain_margin_db: 10.0
@@ -12,179 +12,220 @@ requirements:
   cross_error_pct: 5.0
   cross_error_at_hz: 20.0
   peak_db: 3.0
+  simultaneous_phase_margin_deg: 40.0
+  disk_margin_deg: 40.0
+  sensitivity_peak_db: 4.5
+  complementary_peak_db: 4.5
+  min_decay_rate_per_s: 10.0
 status: met
 objective:
   name: min_cross_error
-  value: 3.911983689843198
+  value: 4.181541306486132
   unit: '%'
-implied_amplifier_gain_a_per_v: 5.254683910226598
+implied_amplifier_gain_a_per_v: 4.731062082115091
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -3.3748728836820727
+  value: -10.00500000119458
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.03054387829087
+  value: 60.03062553045122
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 17.818342134464388
+  value: 18.60431710674666
   unit: dB
   met: true
-  note: loop-at-a-time, minimum over phase crossovers, at 310.0 Hz
+  note: loop-at-a-time, minimum over phase crossovers, at 217.6 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 45.121398447480715
+  value: 68.22047490062567
   unit: deg
   met: true
-  note: loop-at-a-time, minimum over gain crossovers, at 464.8 Hz
+  note: loop-at-a-time, minimum over gain crossovers, at 38.15 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 5.0
-  value: 3.911983689843198
+  value: 4.181541306486132
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.09659811124066638
+  value: 0.30211985190616175
   unit: dB
   met: true
-  note: max |main| (loop outputs), at 2.271 Hz
-active_constraints:
-- constraint: phase_margin_deg
+  note: max |main| (loop outputs), at 5.366 Hz
+- requirement: simultaneous_phase_margin_deg
   kind: min
-  limit: 45.0
-  value: 45.121398447480715
+  limit: 40.0
+  value: 40.23602683510558
   unit: deg
-  sensitivity: 0.0014119364038267998
-  sensitivity_unit: '% per deg'
-  relaxed_limit: 40.5
-  objective_change: -0.006353713817220599
+  met: true
+  note: simultaneous, minimum over gain crossovers, at 470.4 Hz
+- requirement: disk_margin_deg
+  kind: min
+  limit: 40.0
+  value: 40.232521783887584
+  unit: deg
+  met: true
+  note: balanced disk margin of the 2×2 loop, alpha = 0.7325, at 470.3 Hz
+- requirement: sensitivity_peak_db
+  kind: max
+  limit: 4.5
+  value: 3.8356616088932687
+  unit: dB
+  met: true
+  note: max sigma_max of (I + L)^-1, 2×2 loop, at 468.0 Hz
+- requirement: complementary_peak_db
+  kind: max
+  limit: 4.5
+  value: 3.7677279865053275
+  unit: dB
+  met: true
+  note: max sigma_max of L (I + L)^-1, 2×2 loop, at 472.1 Hz
+- requirement: min_decay_rate_per_s
+  kind: min
+  limit: 10.0
+  value: 10.00500000119458
+  unit: 1/s
+  met: true
+  note: -max Re p over the closed-loop poles (slowest mode)
+active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.03054387829087
+  value: 60.03062553045122
   unit: Hz
-  sensitivity: 0.013732476603095055
+  sensitivity: 0.015008949905396137
   sensitivity_unit: '% per Hz'
   relaxed_limit: 54.0
-  objective_change: -0.08239485961857033
-- constraint: search.T1
-  kind: max
-  limit: 0.3
-  value: 0.29999999627918705
-  unit: s
-  sensitivity: -0.08068073748012831
-  sensitivity_unit: '% per unit relative change'
-  relaxed_limit: 0.33
-  objective_change: -0.0076896955959765674
+  objective_change: -0.09005369943237682
+- constraint: min_decay_rate_per_s
+  kind: min
+  limit: 10.0
+  value: 10.00500000119458
+  unit: 1/s
+  sensitivity: 0.028610163970934743
+  sensitivity_unit: '% per 1/s'
+  relaxed_limit: 9.0
+  objective_change: -0.028610163970934743
 metrics:
   stable: true
-  bandwidth_hz: 60.03054387829087
+  bandwidth_hz: 60.03062553045122
   bandwidth_above_range: false
-  peak_db: 0.09659811124066638
-  peak_hz: 2.2705443372888117
-  gain_margin_db: 17.818342134464388
-  gain_margin_hz: 310.0384899194742
-  phase_margin_deg: 45.121398447480715
-  phase_margin_hz: 464.75874934446443
-  simultaneous_gain_margin_db: 13.964295955091323
-  simultaneous_gain_margin_hz: 310.0384899194742
-  simultaneous_phase_margin_deg: 22.427542567270166
-  simultaneous_phase_margin_hz: 463.5902734786359
+  peak_db: 0.30211985190616175
+  peak_hz: 5.365888473739185
+  gain_margin_db: 18.60431710674666
+  gain_margin_hz: 217.55861543358128
+  phase_margin_deg: 68.22047490062567
+  phase_margin_hz: 38.154531448135614
+  simultaneous_gain_margin_db: 15.572963818035428
+  simultaneous_phase_margin_deg: 40.23602683510558
+  disk_margin_db: 6.672642898729011
+  disk_margin_deg: 40.232521783887584
+  sensitivity_peak_db: 3.8356616088932687
+  complementary_peak_db: 3.7677279865053275
+  min_damping: 0.009997303191044494
+  min_decay_rate_per_s: 10.00500000119458
+  simultaneous_gain_margin_hz: 217.5586154335813
+  simultaneous_phase_margin_hz: 470.37944603358113
+  disk_margin_alpha: 0.732539759037894
+  disk_margin_hz: 470.3035243478305
+  sensitivity_peak_hz: 467.95597903380127
+  complementary_peak_hz: 472.07904654138605
   cross_error_pct:
-    '20': 3.911983689843198
-  overshoot_pct: 1.2377525357921026
-  settling_time_s: 0.009563001509904084
-  peak_time_s: 0.019657240186821173
+    '20': 4.181541306486132
+  overshoot_pct: 4.034991398238819
+  settling_time_s: 0.07765886307740755
+  peak_time_s: 0.015146121040672427
   poles:
-  - re: -3.3748728836820727
-    im: -0.000047907483075171865
-    freq_hz: 0.5371277017989187
-    damping: 0.9999999998992462
-  - re: -3.3748728836820727
-    im: 0.000047907483075171865
-    freq_hz: 0.5371277017989187
-    damping: 0.9999999998992462
-  - re: -390.90052053817607
-    im: -104.42191638340094
-    freq_hz: 64.39526879216572
-    damping: 0.9661229973530998
-  - re: -390.90052053817607
-    im: 104.42191638340094
-    freq_hz: 64.39526879216572
-    damping: 0.9661229973530998
-  - re: -988.125877313413
-    im: -349.03195840982045
-    freq_hz: 166.78770250799332
-    damping: 0.9429059541359678
-  - re: -988.125877313413
-    im: 349.03195840982045
-    freq_hz: 166.78770250799332
-    damping: 0.9429059541359678
-  - re: -2484.3370628914445
-    im: -164.70010618183093
-    freq_hz: 396.26246639751474
-    damping: 0.9978096776618006
-  - re: -2484.3370628914445
-    im: 164.70010618183093
-    freq_hz: 396.26246639751474
-    damping: 0.9978096776618006
-  - re: -35.992605933037204
-    im: -2920.090016247954
-    freq_hz: 464.782062739144
-    damping: 0.01232491872694446
-  - re: -35.992605933037204
-    im: 2920.090016247954
-    freq_hz: 464.782062739144
-    damping: 0.01232491872694446
+  - re: -10.00500000119458
+    im: -0.0014529213595362784
+    freq_hz: 1.5923452226147898
+    damping: 0.9999999894556448
+  - re: -10.00500000119458
+    im: 0.0014529213595362784
+    freq_hz: 1.5923452226147898
+    damping: 0.9999999894556448
+  - re: -353.81151026659484
+    im: -179.45242535079456
+    freq_hz: 63.13974830649952
+    damping: 0.8918447141788952
+  - re: -353.81151026659484
+    im: 179.45242535079456
+    freq_hz: 63.13974830649952
+    damping: 0.8918447141788952
+  - re: -536.1130877244098
+    im: -320.00368974654236
+    freq_hz: 99.36924035223197
+    damping: 0.8586666021109641
+  - re: -536.1130877244098
+    im: 320.00368974654236
+    freq_hz: 99.36924035223197
+    damping: 0.8586666021109641
+  - re: -1823.6049229378968
+    im: -107.52082347402559
+    freq_hz: 290.73978074048455
+    damping: 0.9982663431646003
+  - re: -1823.6049229378968
+    im: 107.52082347402559
+    freq_hz: 290.73978074048455
+    damping: 0.9982663431646003
+  - re: -29.663162110705166
+    im: -2966.968106156914
+    freq_hz: 472.2312395090725
+    damping: 0.009997303191044494
+  - re: -29.663162110705166
+    im: 2966.968106156914
+    freq_hz: 472.2312395090725
+    damping: 0.009997303191044494
   loop_at_a_time:
-    gain_margin_db: 17.818342134464388
-    gain_margin_hz: 310.0384899194742
-    phase_margin_deg: 45.121398447480715
-    phase_margin_hz: 464.75874934446443
+    gain_margin_db: 18.60431710674666
+    gain_margin_hz: 217.55861543358128
+    phase_margin_deg: 68.22047490062567
+    phase_margin_hz: 38.154531448135614
     gain_crossings:
-    - freq_hz: 42.85180750208041
-      phase_margin_deg: 73.88859387086447
-    - freq_hz: 464.75874934446443
-      phase_margin_deg: -45.121398447480715
-    - freq_hz: 477.2894330631566
-      phase_margin_deg: -178.70677841837832
+    - freq_hz: 38.154531448135614
+      phase_margin_deg: 68.22047490062567
+    - freq_hz: 472.14404940052793
+      phase_margin_deg: -80.79872029114699
+    - freq_hz: 477.41623030315293
+      phase_margin_deg: -178.91830793289216
     phase_crossings:
-    - freq_hz: 310.0384899194742
-      gain_margin_db: 17.818342134464388
+    - freq_hz: 217.55861543358128
+      gain_margin_db: 18.60431710674666
   simultaneous:
-    gain_margin_db: 13.964295955091323
-    gain_margin_hz: 310.0384899194742
-    phase_margin_deg: 22.427542567270166
-    phase_margin_hz: 463.5902734786359
+    gain_margin_db: 15.572963818035428
+    gain_margin_hz: 217.5586154335813
+    phase_margin_deg: 40.23602683510558
+    phase_margin_hz: 470.37944603358113
     gain_crossings:
-    - freq_hz: -39.526553527335125
-      phase_margin_deg: -74.72481609928184
-    - freq_hz: 47.17026961014419
-      phase_margin_deg: 72.08311279843203
-    - freq_hz: 463.5902734786359
-      phase_margin_deg: -22.427542567270166
-    - freq_hz: 489.6315057517893
-      phase_margin_deg: 154.71119759253062
+    - freq_hz: -35.540426880958016
+      phase_margin_deg: -69.10921289998043
+    - freq_hz: 41.42260857649329
+      phase_margin_deg: 66.47425413634612
+    - freq_hz: 470.37944603358113
+      phase_margin_deg: -40.23602683510558
+    - freq_hz: 484.03251320038555
+      phase_margin_deg: 138.52589219718553
     phase_crossings:
-    - freq_hz: -310.0384899194742
-      gain_margin_db: 27.412868177245716
-    - freq_hz: 310.0384899194742
-      gain_margin_db: 13.964295955091323
+    - freq_hz: -217.55861543358128
+      gain_margin_db: 24.116619654541328
+    - freq_hz: 217.5586154335813
+      gain_margin_db: 15.572963818035428
   freq_range_hz:
-  - 0.0005305164835528266
+  - 0.0015285253513866875
   - 477464.829275686
 catalog_metrics:
   loop:
@@ -203,9 +244,19 @@ catalog_metrics:
     phase_margin_deg: 48.990258354404716
     phase_margin_hz: 33.358138864812624
     simultaneous_gain_margin_db: 15.189372487356273
-    simultaneous_gain_margin_hz: 148.16518863250744
     simultaneous_phase_margin_deg: 48.19843323505296
+    disk_margin_db: 8.08032226961098
+    disk_margin_deg: 46.9472165979365
+    sensitivity_peak_db: 3.598347963577071
+    complementary_peak_db: 2.525966548509307
+    min_damping: 0.005801673807188249
+    min_decay_rate_per_s: 17.335415116096495
+    simultaneous_gain_margin_hz: 148.16518863250744
     simultaneous_phase_margin_hz: 35.5523509244601
+    disk_margin_alpha: 0.8685295529588655
+    disk_margin_hz: 46.68720895494831
+    sensitivity_peak_hz: 63.73219662583137
+    complementary_peak_hz: -20.405279455341525
     cross_error_pct:
       '20': 7.41290218562352
     overshoot_pct: 27.770969174338546
@@ -290,9 +341,9 @@ catalog_metrics:
     - 0.010610329539459692
     - 477464.829275686
 search_record:
-  convex_solves: 87
-  clarabel_iterations: 754
-  outer_iterations: 17
-  evaluations: 896
+  convex_solves: 121
+  clarabel_iterations: 989
+  outer_iterations: 11
+  evaluations: 743
   grid_refinements: 0
   grid_points: 385

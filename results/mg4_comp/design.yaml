@@ -2,30 +2,30 @@ generated_by: dtg-synth 0.1.0 from specs/mg4_comp.yaml; regenerate with `dtg-syn
 name: mg4_comp
 gyro: MG-4
 loop:
-  K: 0.40906033034660433
-  T1: 0.2999999996637258
-  T2: 0.0005164066345309183
+  K: 0.3690228429028865
+  T1: 0.1041231948813159
+  T2: 0.0007264280412262578
 compensator:
   num:
-  - -7.359940425590216e-8
-  - 0.00033745355000068777
-  - -6.885196721449008e-6
+  - -2.8107789637957406e-7
+  - 0.00034653297609589094
+  - -0.00006743986341627624
   den:
-  - 3.013340781804298e-6
-  - 0.0034717953751938193
+  - 2.8313989913876382e-6
+  - 0.003365352279561614
   - 1.0
 compensator_discrete:
   method: tustin
   sample_rate_hz: 10000.0
   form: C(z) = (b0 + b1 z^-1 + ...)/(1 + a1 z^-1 + ...); y[k] = sum b_i x[k-i] - sum_{i>=1} a_i y[k-i]
   b:
-  - -0.017785853326960997
-  - 0.04615205496786611
-  - -0.028366223228447503
+  - -0.08785369063230529
+  - 0.18724991962641266
+  - -0.09939645363141862
   a:
   - 1.0
-  - -1.8880115017847865
-  - 0.8911468577179114
+  - -1.8845716199304845
+  - 0.8879025476618526
 requirements:
   bandwidth_hz: 60.0
   gain_margin_db: 10.0
@@ -33,189 +33,239 @@ requirements:
   cross_error_pct: 0.2
   cross_error_at_hz: 20.0
   peak_db: 3.0
+  simultaneous_phase_margin_deg: 40.0
+  disk_margin_deg: 40.0
+  sensitivity_peak_db: 4.5
+  complementary_peak_db: 4.5
+  min_decay_rate_per_s: 10.0
   cross_error_band_hz:
   - 0.1
   - 20.0
 status: met
 objective:
   name: min_cross_error
-  value: 3.913168178794314
+  value: 4.181541308080067
   unit: '%'
-implied_amplifier_gain_a_per_v: 5.24436320957185
+implied_amplifier_gain_a_per_v: 4.731062088498545
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -3.374955518643409
+  value: -10.005000003781689
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.6958416653974
+  value: 60.755047216746945
   unit: Hz
   met: true
   note: -3 dB of the main channel (compensated outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 17.87474079540673
+  value: 18.60431709465413
   unit: dB
   met: true
-  note: loop-at-a-time, minimum over phase crossovers, at 307.7 Hz
+  note: loop-at-a-time, minimum over phase crossovers, at 217.6 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 45.9803649660405
+  value: 68.22047487887622
   unit: deg
   met: true
-  note: loop-at-a-time, minimum over gain crossovers, at 465.0 Hz
+  note: loop-at-a-time, minimum over gain crossovers, at 38.15 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 0.2
-  value: 0.0006928830467384909
+  value: 0.006747371711243426
   unit: '%'
   met: true
-  note: worst over [0.1, 20] Hz, at 15.02 Hz (compensated outputs)
+  note: worst over [0.1, 20] Hz, at 8.536 Hz (compensated outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.09661867639612301
+  value: 0.3009957371597896
   unit: dB
   met: true
-  note: max |main| (compensated outputs), at 2.252 Hz
+  note: max |main| (compensated outputs), at 5.306 Hz
+- requirement: simultaneous_phase_margin_deg
+  kind: min
+  limit: 40.0
+  value: 40.236026834237805
+  unit: deg
+  met: true
+  note: simultaneous, minimum over gain crossovers, at 470.4 Hz
+- requirement: disk_margin_deg
+  kind: min
+  limit: 40.0
+  value: 40.23252178300935
+  unit: deg
+  met: true
+  note: balanced disk margin of the 2×2 loop, alpha = 0.7325, at 470.3 Hz
+- requirement: sensitivity_peak_db
+  kind: max
+  limit: 4.5
+  value: 3.835661609109175
+  unit: dB
+  met: true
+  note: max sigma_max of (I + L)^-1, 2×2 loop, at 468.0 Hz
+- requirement: complementary_peak_db
+  kind: max
+  limit: 4.5
+  value: 3.7677279866193416
+  unit: dB
+  met: true
+  note: max sigma_max of L (I + L)^-1, 2×2 loop, at 472.1 Hz
+- requirement: min_decay_rate_per_s
+  kind: min
+  limit: 10.0
+  value: 10.005000003781689
+  unit: 1/s
+  met: true
+  note: -max Re p over the closed-loop poles (slowest mode)
 active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.6958416653974
+  value: 60.755047216746945
   unit: Hz
-  sensitivity: 0.013731898921873894
+  sensitivity: 0.01500894981541236
   sensitivity_unit: '% per Hz'
   relaxed_limit: 54.0
-  objective_change: -0.08239139353124336
-- constraint: search.T1
-  kind: max
-  limit: 0.3
-  value: 0.2999999996637258
-  unit: s
-  sensitivity: -0.08109572945356942
-  sensitivity_unit: '% per unit relative change'
-  relaxed_limit: 0.33
-  objective_change: -0.007729248555582591
+  objective_change: -0.09005369889247417
+- constraint: min_decay_rate_per_s
+  kind: min
+  limit: 10.0
+  value: 10.005000003781689
+  unit: 1/s
+  sensitivity: 0.02861016396604545
+  sensitivity_unit: '% per 1/s'
+  relaxed_limit: 9.0
+  objective_change: -0.02861016396604545
 metrics:
   stable: true
-  bandwidth_hz: 60.6958416653974
+  bandwidth_hz: 60.755047216746945
   bandwidth_above_range: false
-  peak_db: 0.09661867639612301
-  peak_hz: 2.2518157364208737
-  gain_margin_db: 17.87474079540673
-  gain_margin_hz: 307.66596329174735
-  phase_margin_deg: 45.9803649660405
-  phase_margin_hz: 464.9716068319733
-  simultaneous_gain_margin_db: 14.036754917627226
-  simultaneous_gain_margin_hz: 307.66596329174735
-  simultaneous_phase_margin_deg: 22.854512264243397
-  simultaneous_phase_margin_hz: 463.776838434806
+  peak_db: 0.3009957371597896
+  peak_hz: 5.305535536036763
+  gain_margin_db: 18.60431709465413
+  gain_margin_hz: 217.55861543311286
+  phase_margin_deg: 68.22047487887622
+  phase_margin_hz: 38.154531496994174
+  simultaneous_gain_margin_db: 15.572963806294123
+  simultaneous_phase_margin_deg: 40.236026834237805
+  disk_margin_db: 6.672642898554619
+  disk_margin_deg: 40.23252178300935
+  sensitivity_peak_db: 3.835661609109175
+  complementary_peak_db: 3.7677279866193416
+  min_damping: 0.009997303205506342
+  min_decay_rate_per_s: 10.005000003781689
+  simultaneous_gain_margin_hz: 217.55861543311292
+  simultaneous_phase_margin_hz: 470.3794460236246
+  disk_margin_alpha: 0.7325397590205096
+  disk_margin_hz: 470.3035244134487
+  sensitivity_peak_hz: 467.95597906210185
+  complementary_peak_hz: 472.0790465045078
   cross_error_pct:
-    '20': 0.000691925389731857
-  overshoot_pct: 1.201232191209689
-  settling_time_s: 0.009574198524273053
-  peak_time_s: 0.021807653306391134
+    '20': 0.006740722053251853
+  overshoot_pct: 3.8746901571024672
+  settling_time_s: 0.0776653065562313
+  peak_time_s: 0.015121169891868578
   loop_cross_error_pct:
-    '20': 3.913168178794313
-  loop_bandwidth_hz: 60.03054678724822
-  loop_peak_db: 0.09681723470888878
-  loop_peak_hz: 2.2737147116881955
-  loop_overshoot_pct: 1.2401133973905187
-  loop_settling_time_s: 0.009554433572520046
+    '20': 4.1815413080800665
+  loop_bandwidth_hz: 60.03062563381323
+  loop_peak_db: 0.30211985168129
+  loop_peak_hz: 5.365887980082474
+  loop_overshoot_pct: 4.034991399550714
+  loop_settling_time_s: 0.07765886295515037
   poles:
-  - re: -3.374955518643409
-    im: -0.00004800635841289733
-    freq_hz: 0.5371408535617099
-    damping: 0.9999999998988347
-  - re: -3.374955518643409
-    im: 0.00004800635841289733
-    freq_hz: 0.5371408535617099
-    damping: 0.9999999998988347
-  - re: -391.19840646577546
-    im: -105.84612089302095
-    freq_hz: 64.49990333066927
-    damping: 0.9652907508947518
-  - re: -391.19840646577546
-    im: 105.84612089302095
-    freq_hz: 64.49990333066927
-    damping: 0.9652907508947518
-  - re: -974.6183133453485
-    im: -347.6795759055191
-    freq_hz: 164.68975953783934
-    damping: 0.9418637967053346
-  - re: -974.6183133453485
-    im: 347.6795759055191
-    freq_hz: 164.68975953783934
-    damping: 0.9418637967053346
-  - re: -2467.619520783975
-    im: -163.28662796046572
-    freq_hz: 393.5927363830014
-    damping: 0.9978178154707052
-  - re: -2467.619520783975
-    im: 163.28662796046572
-    freq_hz: 393.5927363830014
-    damping: 0.9978178154707052
-  - re: -36.10573845800942
-    im: -2921.4531249415945
-    freq_hz: 464.99921391795505
-    damping: 0.012357884868573666
-  - re: -36.10573845800942
-    im: 2921.4531249415945
-    freq_hz: 464.99921391795505
-    damping: 0.012357884868573666
+  - re: -10.005000003781689
+    im: -0.0014529213527369868
+    freq_hz: 1.592345223026541
+    damping: 0.9999999894556448
+  - re: -10.005000003781689
+    im: 0.0014529213527369868
+    freq_hz: 1.592345223026541
+    damping: 0.9999999894556448
+  - re: -353.811510414721
+    im: -179.45242609565793
+    freq_hz: 63.13974838114928
+    damping: 0.8918447134978505
+  - re: -353.811510414721
+    im: 179.45242609565793
+    freq_hz: 63.13974838114928
+    damping: 0.8918447134978505
+  - re: -536.1130872746155
+    im: -320.00369060417324
+    freq_hz: 99.36924036072163
+    damping: 0.8586666013171895
+  - re: -536.1130872746155
+    im: 320.00369060417324
+    freq_hz: 99.36924036072163
+    damping: 0.8586666013171895
+  - re: -1823.6049231945171
+    im: -107.52082354136786
+    freq_hz: 290.7397807818869
+    damping: 0.998266343162921
+  - re: -1823.6049231945171
+    im: 107.52082354136786
+    freq_hz: 290.7397807818869
+    damping: 0.998266343162921
+  - re: -29.663162153165135
+    im: -2966.9681061114734
+    freq_hz: 472.2312395019083
+    damping: 0.009997303205506342
+  - re: -29.663162153165135
+    im: 2966.9681061114734
+    freq_hz: 472.2312395019083
+    damping: 0.009997303205506342
   loop_at_a_time:
-    gain_margin_db: 17.87474079540673
-    gain_margin_hz: 307.66596329174735
-    phase_margin_deg: 45.9803649660405
-    phase_margin_hz: 464.9716068319733
+    gain_margin_db: 18.60431709465413
+    gain_margin_hz: 217.55861543311286
+    phase_margin_deg: 68.22047487887622
+    phase_margin_hz: 38.154531496994174
     gain_crossings:
-    - freq_hz: 42.758096095414516
-      phase_margin_deg: 73.80092761483165
-    - freq_hz: 464.9716068319733
-      phase_margin_deg: -45.9803649660405
-    - freq_hz: 477.29386289396683
-      phase_margin_deg: -178.703626062655
+    - freq_hz: 38.154531496994174
+      phase_margin_deg: 68.22047487887622
+    - freq_hz: 472.1440493931078
+      phase_margin_deg: -80.79872028989041
+    - freq_hz: 477.4162303030218
+      phase_margin_deg: -178.91830793141654
     phase_crossings:
-    - freq_hz: 307.66596329174735
-      gain_margin_db: 17.87474079540673
+    - freq_hz: 217.55861543311286
+      gain_margin_db: 18.60431709465413
   simultaneous:
-    gain_margin_db: 14.036754917627226
-    gain_margin_hz: 307.66596329174735
-    phase_margin_deg: 22.854512264243397
-    phase_margin_hz: 463.776838434806
+    gain_margin_db: 15.572963806294123
+    gain_margin_hz: 217.55861543311292
+    phase_margin_deg: 40.236026834237805
+    phase_margin_hz: 470.3794460236246
     gain_crossings:
-    - freq_hz: -39.44777079777258
-      phase_margin_deg: -74.64163273342751
-    - freq_hz: 47.05381503256059
-      phase_margin_deg: 71.99289127702343
-    - freq_hz: 463.776838434806
-      phase_margin_deg: -22.854512264243397
-    - freq_hz: 489.4840421599213
-      phase_margin_deg: 154.32991917079522
+    - freq_hz: -35.540426923699656
+      phase_margin_deg: -69.10921288040811
+    - freq_hz: 41.42260863381127
+      phase_margin_deg: 66.47425410968096
+    - freq_hz: 470.3794460236246
+      phase_margin_deg: -40.236026834237805
+    - freq_hz: 484.0325132089384
+      phase_margin_deg: 138.525892196373
     phase_crossings:
-    - freq_hz: -307.6659632917473
-      gain_margin_db: 27.33689942028368
-    - freq_hz: 307.66596329174735
-      gain_margin_db: 14.036754917627226
+    - freq_hz: -217.5586154331129
+      gain_margin_db: 24.11661964277851
+    - freq_hz: 217.55861543311292
+      gain_margin_db: 15.572963806294123
   freq_range_hz:
-  - 0.0005305164775676478
+  - 0.0015285253518517849
   - 477464.829275686
 band_cross_error:
   band_hz:
   - 0.1
   - 20.0
-  loop_worst_pct: 3.913168178794314
+  loop_worst_pct: 4.181541308080067
   loop_worst_at_hz: 20.000000000000004
-  compensated_worst_pct: 0.0006928830467384909
-  compensated_worst_at_hz: 15.020350986556583
+  compensated_worst_pct: 0.006747371711243426
+  compensated_worst_at_hz: 8.535928210458481
 catalog_metrics:
   loop:
     K: 0.312
@@ -233,9 +283,19 @@ catalog_metrics:
     phase_margin_deg: 48.990258354404716
     phase_margin_hz: 33.358138864812624
     simultaneous_gain_margin_db: 15.189372487356273
-    simultaneous_gain_margin_hz: 148.16518863250744
     simultaneous_phase_margin_deg: 48.19843323505296
+    disk_margin_db: 8.08032226961098
+    disk_margin_deg: 46.9472165979365
+    sensitivity_peak_db: 3.598347963577071
+    complementary_peak_db: 2.525966548509307
+    min_damping: 0.005801673807188249
+    min_decay_rate_per_s: 17.335415116096495
+    simultaneous_gain_margin_hz: 148.16518863250744
     simultaneous_phase_margin_hz: 35.5523509244601
+    disk_margin_alpha: 0.8685295529588655
+    disk_margin_hz: 46.68720895494831
+    sensitivity_peak_hz: 63.73219662583137
+    complementary_peak_hz: -20.405279455341525
     cross_error_pct:
       '20': 7.41290218562352
     overshoot_pct: 27.770969174338546
@@ -320,9 +380,9 @@ catalog_metrics:
     - 0.010610329539459692
     - 477464.829275686
 search_record:
-  convex_solves: 225
-  clarabel_iterations: 1853
-  outer_iterations: 17
-  evaluations: 1255
+  convex_solves: 145
+  clarabel_iterations: 1025
+  outer_iterations: 11
+  evaluations: 759
   grid_refinements: 0
   grid_points: 385

@@ -195,10 +195,13 @@ impl<'a> Evaluator<'a> {
         let mut grid: Vec<(f64, bool)> = (0..n)
             .map(|i| (lo * 10f64.powf(dec * i as f64 / (n - 1) as f64), false))
             .collect();
-        // The nutation resonance is narrow: cluster points within ±10 % of each plant's H/A.
+        // The nutation resonance is narrow: cluster points within ±10 % of each plant's H/A,
+        // as many more as the log grid has when a refinement densifies it (the peaks of S,
+        // T and the disk margin's (S - T)/2 sit there).
+        let n_side = (gs.nutation_points_per_side as f64 * points_per_decade / gs.points_per_decade)
+            .round() as i32;
         for (pg, _) in &plants {
             let nut = pg.h / pg.a;
-            let n_side = gs.nutation_points_per_side;
             for k in -n_side..=n_side {
                 let w = nut * (1.0 + k as f64 * gs.nutation_halfwidth / n_side as f64);
                 grid.push((w, true));

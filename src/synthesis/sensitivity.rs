@@ -148,7 +148,15 @@ fn figure(r: Requirement, f: &Fast) -> Option<f64> {
         Requirement::PeakDb => Some(f.peak_db),
         Requirement::CrossErrorPct => Some(f.cross_pct),
         Requirement::OvershootPct => Some(f.overshoot_pct),
-        _ => None,
+        Requirement::SimultaneousGainMarginDb => Some(f.sim_gm_db),
+        Requirement::SimultaneousPhaseMarginDeg => Some(f.sim_pm_deg),
+        Requirement::DiskMarginDb => Some(f.disk_gm_db),
+        Requirement::DiskMarginDeg => Some(f.disk_pm_deg),
+        Requirement::SensitivityPeakDb => Some(f.sensitivity_peak_db),
+        Requirement::ComplementaryPeakDb => Some(f.complementary_peak_db),
+        Requirement::MinDamping => Some(f.min_damping),
+        Requirement::MinDecayRatePerS => Some(f.decay_per_s),
+        Requirement::Stable => None,
     }
 }
 
