@@ -12,12 +12,12 @@ requirements:
   cross_error_band_hz: [0.1, 20]
   peak_db: 3
   # Robustness of the coupled two-axis loop (README, "Metric definitions"): limits the
-  # catalog loop meets (48.2°, 47.0°, 3.6 dB, 2.5 dB, 17.3 1/s).
+  # catalog loop meets (48.2°, 47.0°, 3.6 dB, 2.5 dB). No decay-rate limit: T1 then ends on
+  # its search bound, and the report says what raising it would be worth.
   simultaneous_phase_margin_deg: 40  # min, the same phase change in both channels
   disk_margin_deg: 40         # min, balanced disk margin of the 2×2 loop
   sensitivity_peak_db: 4.5    # max, peak of sigma_max of S = (I + L)^-1
   complementary_peak_db: 4.5  # max, peak of sigma_max of T = L (I + L)^-1
-  min_decay_rate_per_s: 10    # min, slowest closed-loop mode: bounds T1 by what it costs
 search:
   K: [0.03, 6.0]
   T1: [5.0e-4, 0.3]

@@ -3,7 +3,7 @@ name: gvk3
 gyro: GVK-3
 loop:
   K: 10.056442035143617
-  T1: 0.10143168073755271
+  T1: 0.10143168073755261
   T2: 0.001064827731281913
 requirements:
   bandwidth_hz: 97.0
@@ -18,14 +18,14 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 8.550217056658145
+  value: 8.550217056658143
   unit: '%'
 implied_amplifier_gain_a_per_v: 4.677414900066799
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -10.138923269522767
+  value: -10.13892326952278
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
@@ -53,14 +53,14 @@ checks:
 - requirement: cross_error_pct
   kind: max
   limit: 9.0
-  value: 8.550217056658145
+  value: 8.550217056658143
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 1.0347264390355795
+  value: 1.0347264390355777
   unit: dB
   met: true
   note: max |main| (loop outputs), at 44.17 Hz
@@ -74,14 +74,14 @@ checks:
 - requirement: sensitivity_peak_db
   kind: max
   limit: 7.0
-  value: 6.725550347862498
+  value: 6.725550347862495
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 243.7 Hz
 - requirement: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.138923269522767
+  value: 10.13892326952278
   unit: 1/s
   met: true
   note: -max Re p over the closed-loop poles (slowest mode)
@@ -108,79 +108,79 @@ metrics:
   stable: true
   bandwidth_hz: 97.04936763708422
   bandwidth_above_range: false
-  peak_db: 1.0347264390355795
-  peak_hz: 44.17493147431522
+  peak_db: 1.0347264390355777
+  peak_hz: 44.17493082986174
   gain_margin_db: 9.878807940030367
   gain_margin_hz: 147.88802898365495
   phase_margin_deg: 52.33158438903813
-  phase_margin_hz: 52.029848879442476
-  simultaneous_gain_margin_db: 7.037365656235474
+  phase_margin_hz: 52.02984887944248
+  simultaneous_gain_margin_db: 7.037365656235476
   simultaneous_phase_margin_deg: 28.08659471706767
   disk_margin_db: 4.426146146870612
   disk_margin_deg: 28.009440558704135
-  sensitivity_peak_db: 6.725550347862498
-  complementary_peak_db: 6.427245144287826
-  min_damping: 0.036392034957880404
-  min_decay_rate_per_s: 10.138923269522767
+  sensitivity_peak_db: 6.725550347862495
+  complementary_peak_db: 6.427245144287827
+  min_damping: 0.03639203495788015
+  min_decay_rate_per_s: 10.13892326952278
   simultaneous_gain_margin_hz: 147.88802898365495
   simultaneous_phase_margin_hz: 247.3966914193646
   disk_margin_alpha: 0.4988310208786655
-  disk_margin_hz: 246.61735444255214
-  sensitivity_peak_hz: 243.72714390323404
-  complementary_peak_hz: 249.15652156474755
+  disk_margin_hz: 246.61735424071873
+  sensitivity_peak_hz: 243.72714392931607
+  complementary_peak_hz: 249.1565215256303
   cross_error_pct:
-    '20': 8.550217056658145
-  overshoot_pct: 16.146682842302535
-  settling_time_s: 0.037472375929736346
-  peak_time_s: 0.008350409198246806
+    '20': 8.550217056658143
+  overshoot_pct: 16.146682842302603
+  settling_time_s: 0.03747237592973633
+  peak_time_s: 0.008350409260892951
   poles:
-  - re: -10.138923269522767
-    im: -0.001812983698127179
-    freq_hz: 1.6136597817719927
+  - re: -10.13892326952278
+    im: -0.0018129836974059355
+    freq_hz: 1.6136597817719947
     damping: 0.999999984012737
-  - re: -10.138923269522767
-    im: 0.001812983698127179
-    freq_hz: 1.6136597817719927
+  - re: -10.13892326952278
+    im: 0.0018129836974059355
+    freq_hz: 1.6136597817719947
     damping: 0.999999984012737
-  - re: -215.0657377050454
-    im: -340.5665025904839
-    freq_hz: 64.10582791298003
-    damping: 0.5339417079508992
-  - re: -215.0657377050454
-    im: 340.5665025904839
-    freq_hz: 64.10582791298003
-    damping: 0.5339417079508992
-  - re: -255.5868574703067
-    im: -541.656300643902
-    freq_hz: 95.3225431574334
-    damping: 0.42673968201351853
-  - re: -255.5868574703067
-    im: 541.656300643902
-    freq_hz: 95.3225431574334
-    damping: 0.42673968201351853
-  - re: -1340.2200630703649
-    im: -115.74605081965066
-    freq_hz: 214.09664480800882
-    damping: 0.9962914087694343
-  - re: -1340.2200630703649
-    im: 115.74605081965066
-    freq_hz: 214.09664480800882
-    damping: 0.9962914087694343
-  - re: -57.226504557389916
-    im: -1571.4591735103484
-    freq_hz: 250.27127740234383
-    damping: 0.036392034957880404
-  - re: -57.226504557389916
-    im: 1571.4591735103484
-    freq_hz: 250.27127740234383
-    damping: 0.036392034957880404
+  - re: -215.0657377050452
+    im: -340.56650259048433
+    freq_hz: 64.10582791298009
+    damping: 0.5339417079508983
+  - re: -215.0657377050452
+    im: 340.56650259048433
+    freq_hz: 64.10582791298009
+    damping: 0.5339417079508983
+  - re: -255.58685747030736
+    im: -541.6563006439011
+    freq_hz: 95.32254315743332
+    damping: 0.42673968201352
+  - re: -255.58685747030736
+    im: 541.6563006439011
+    freq_hz: 95.32254315743332
+    damping: 0.42673968201352
+  - re: -1340.2200630703635
+    im: -115.74605081964815
+    freq_hz: 214.09664480800856
+    damping: 0.9962914087694346
+  - re: -1340.2200630703635
+    im: 115.74605081964815
+    freq_hz: 214.09664480800856
+    damping: 0.9962914087694346
+  - re: -57.226504557389504
+    im: -1571.4591735103481
+    freq_hz: 250.2712774023438
+    damping: 0.03639203495788015
+  - re: -57.226504557389504
+    im: 1571.4591735103481
+    freq_hz: 250.2712774023438
+    damping: 0.03639203495788015
   loop_at_a_time:
     gain_margin_db: 9.878807940030367
     gain_margin_hz: 147.88802898365495
     phase_margin_deg: 52.33158438903813
-    phase_margin_hz: 52.029848879442476
+    phase_margin_hz: 52.02984887944248
     gain_crossings:
-    - freq_hz: 52.029848879442476
+    - freq_hz: 52.02984887944248
       phase_margin_deg: 52.33158438903813
     - freq_hz: 249.84087080093968
       phase_margin_deg: -57.16102919332468
@@ -190,26 +190,26 @@ metrics:
     - freq_hz: 147.88802898365495
       gain_margin_db: 9.878807940030367
   simultaneous:
-    gain_margin_db: 7.037365656235474
+    gain_margin_db: 7.037365656235476
     gain_margin_hz: 147.88802898365495
     phase_margin_deg: 28.08659471706767
     phase_margin_hz: 247.3966914193646
     gain_crossings:
     - freq_hz: -44.84593842933089
       phase_margin_deg: -54.59320832603936
-    - freq_hz: 63.80410562523593
+    - freq_hz: 63.804105625235906
       phase_margin_deg: 42.357725402407794
     - freq_hz: 247.3966914193646
       phase_margin_deg: -28.08659471706767
     - freq_hz: 276.06547182934094
       phase_margin_deg: 146.53773061548557
     phase_crossings:
-    - freq_hz: -147.88802898365492
+    - freq_hz: -147.88802898365495
       gain_margin_db: 18.052162351233306
     - freq_hz: 147.88802898365495
-      gain_margin_db: 7.037365656235474
+      gain_margin_db: 7.037365656235476
   freq_range_hz:
-  - 0.0015690851411966395
+  - 0.001569085141196641
   - 263688.6631108325
 catalog_metrics:
   loop:

@@ -2,9 +2,9 @@ generated_by: dtg-synth 0.1.0 from specs/gvk6.yaml; regenerate with `dtg-synth s
 name: gvk6
 gyro: GVK-6
 loop:
-  K: 4.260653910262107
-  T1: 0.10478806227283594
-  T2: 0.000849272236005925
+  K: 4.260653910262113
+  T1: 0.10478806227283603
+  T2: 0.0008492722360059175
 requirements:
   bandwidth_hz: 52.0
   gain_margin_db: 10.0
@@ -18,42 +18,42 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 5.87227425065517
+  value: 5.872274250655161
   unit: '%'
-implied_amplifier_gain_a_per_v: 29.87835841698532
+implied_amplifier_gain_a_per_v: 29.878358416985364
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -10.005000011805118
+  value: -10.005000011805105
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 52.0
-  value: 52.02622955849305
+  value: 52.026229558493
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 17.133973094040403
+  value: 17.133973094040392
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 185.9 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 61.49117480673675
+  value: 61.49117480673601
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 327.8 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 6.0
-  value: 5.87227425065517
+  value: 5.872274250655161
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
@@ -67,21 +67,21 @@ checks:
 - requirement: disk_margin_deg
   kind: min
   limit: 30.0
-  value: 30.537644499730952
+  value: 30.537644499730487
   unit: deg
   met: true
   note: balanced disk margin of the 2×2 loop, alpha = 0.5460, at 326.3 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 6.0
-  value: 5.939839814682365
+  value: 5.9398398146824825
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 324.8 Hz
 - requirement: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.005000011805118
+  value: 10.005000011805105
   unit: 1/s
   met: true
   note: -max Re p over the closed-loop poles (slowest mode)
@@ -89,127 +89,127 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 52.0
-  value: 52.02622955849305
+  value: 52.026229558493
   unit: Hz
-  sensitivity: 0.03348505341968496
+  sensitivity: 0.033485053419629915
   sensitivity_unit: '% per Hz'
   relaxed_limit: 46.8
-  objective_change: -0.1741222777823618
+  objective_change: -0.17412227778207556
 - constraint: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.005000011805118
+  value: 10.005000011805105
   unit: 1/s
-  sensitivity: 0.04363905702873941
+  sensitivity: 0.04363905702938995
   sensitivity_unit: '% per 1/s'
   relaxed_limit: 9.0
-  objective_change: -0.04363905702873941
+  objective_change: -0.04363905702938995
 metrics:
   stable: true
-  bandwidth_hz: 52.02622955849305
+  bandwidth_hz: 52.026229558493
   bandwidth_above_range: false
   peak_db: 0.3454841875556921
-  peak_hz: 5.1740971619487475
-  gain_margin_db: 17.133973094040403
-  gain_margin_hz: 185.87652917989627
-  phase_margin_deg: 61.49117480673675
-  phase_margin_hz: 327.7524447371881
-  simultaneous_gain_margin_db: 13.700850688819052
-  simultaneous_phase_margin_deg: 30.547802050166183
-  disk_margin_db: 4.865584239806798
-  disk_margin_deg: 30.537644499730952
-  sensitivity_peak_db: 5.939839814682365
-  complementary_peak_db: 5.830763067780755
-  min_damping: 0.014282042638374634
-  min_decay_rate_per_s: 10.005000011805118
-  simultaneous_gain_margin_hz: 185.87652917989627
-  simultaneous_phase_margin_hz: 326.43650399897615
-  disk_margin_alpha: 0.5459685023185109
-  disk_margin_hz: 326.3006277895113
-  sensitivity_peak_hz: 324.764512298706
-  complementary_peak_hz: 327.6245696429702
+  peak_hz: 5.1740971390391515
+  gain_margin_db: 17.133973094040392
+  gain_margin_hz: 185.87652917989791
+  phase_margin_deg: 61.49117480673601
+  phase_margin_hz: 327.75244473718794
+  simultaneous_gain_margin_db: 13.700850688819024
+  simultaneous_phase_margin_deg: 30.54780205016573
+  disk_margin_db: 4.865584239806715
+  disk_margin_deg: 30.537644499730487
+  sensitivity_peak_db: 5.9398398146824825
+  complementary_peak_db: 5.830763067780874
+  min_damping: 0.014282042638374667
+  min_decay_rate_per_s: 10.005000011805105
+  simultaneous_gain_margin_hz: 185.87652917989791
+  simultaneous_phase_margin_hz: 326.43650399897604
+  disk_margin_alpha: 0.5459685023185022
+  disk_margin_hz: 326.30062785963406
+  sensitivity_peak_hz: 324.76451227332086
+  complementary_peak_hz: 327.6245697466361
   cross_error_pct:
-    '20': 5.87227425065517
-  overshoot_pct: 4.635681493585609
-  settling_time_s: 0.09309770489523743
-  peak_time_s: 0.016206376598467936
+    '20': 5.872274250655161
+  overshoot_pct: 4.635681493585564
+  settling_time_s: 0.09309770489523732
+  peak_time_s: 0.016206376583672005
   poles:
-  - re: -10.005000011805118
-    im: -0.002416489334075798
-    freq_hz: 1.592345253958666
+  - re: -10.005000011805105
+    im: -0.00241648933637529
+    freq_hz: 1.592345253958664
     damping: 0.9999999708320729
-  - re: -10.005000011805118
-    im: 0.002416489334075798
-    freq_hz: 1.592345253958666
+  - re: -10.005000011805105
+    im: 0.00241648933637529
+    freq_hz: 1.592345253958664
     damping: 0.9999999708320729
-  - re: -291.11198070194274
-    im: -153.0472564468299
-    freq_hz: 52.34471504116886
-    damping: 0.8851306323006403
-  - re: -291.11198070194274
-    im: 153.0472564468299
-    freq_hz: 52.34471504116886
-    damping: 0.8851306323006403
-  - re: -476.7630588051408
-    im: -302.09761277086784
-    freq_hz: 89.8296754315888
-    damping: 0.8447007865483955
-  - re: -476.7630588051408
-    im: 302.09761277086784
-    freq_hz: 89.8296754315888
-    damping: 0.8447007865483955
-  - re: -1547.658628939448
-    im: -103.42535316068326
-    freq_hz: 246.86691629533638
-    damping: 0.9977745285231314
-  - re: -1547.658628939448
-    im: 103.42535316068326
-    freq_hz: 246.86691629533638
-    damping: 0.9977745285231314
-  - re: -29.418805962206577
-    im: -2059.6357382420724
-    freq_hz: 327.83464573659546
-    damping: 0.014282042638374634
-  - re: -29.418805962206577
-    im: 2059.6357382420724
-    freq_hz: 327.83464573659546
-    damping: 0.014282042638374634
+  - re: -291.11198070194325
+    im: -153.04725644682802
+    freq_hz: 52.34471504116879
+    damping: 0.885130632300643
+  - re: -291.11198070194325
+    im: 153.04725644682802
+    freq_hz: 52.34471504116879
+    damping: 0.885130632300643
+  - re: -476.76305880514576
+    im: -302.09761277086966
+    freq_hz: 89.8296754315896
+    damping: 0.8447007865483966
+  - re: -476.76305880514576
+    im: 302.09761277086966
+    freq_hz: 89.8296754315896
+    damping: 0.8447007865483966
+  - re: -1547.6586289394618
+    im: -103.42535316073415
+    freq_hz: 246.8669162953391
+    damping: 0.9977745285231293
+  - re: -1547.6586289394618
+    im: 103.42535316073415
+    freq_hz: 246.8669162953391
+    damping: 0.9977745285231293
+  - re: -29.418805962206626
+    im: -2059.635738242071
+    freq_hz: 327.83464573659523
+    damping: 0.014282042638374667
+  - re: -29.418805962206626
+    im: 2059.635738242071
+    freq_hz: 327.83464573659523
+    damping: 0.014282042638374667
   loop_at_a_time:
-    gain_margin_db: 17.133973094040403
-    gain_margin_hz: 185.87652917989627
-    phase_margin_deg: 61.49117480673675
-    phase_margin_hz: 327.7524447371881
+    gain_margin_db: 17.133973094040392
+    gain_margin_hz: 185.87652917989791
+    phase_margin_deg: 61.49117480673601
+    phase_margin_hz: 327.75244473718794
     gain_crossings:
-    - freq_hz: 33.07706644940491
-      phase_margin_deg: 67.77237071323898
-    - freq_hz: 327.7524447371881
-      phase_margin_deg: -61.49117480673675
-    - freq_hz: 334.96547993133225
-      phase_margin_deg: -178.5121473446425
+    - freq_hz: 33.077066449404974
+      phase_margin_deg: 67.77237071323913
+    - freq_hz: 327.75244473718794
+      phase_margin_deg: -61.49117480673601
+    - freq_hz: 334.9654799313323
+      phase_margin_deg: -178.51214734464284
     phase_crossings:
-    - freq_hz: 185.87652917989627
-      gain_margin_db: 17.133973094040403
+    - freq_hz: 185.87652917989791
+      gain_margin_db: 17.133973094040392
   simultaneous:
-    gain_margin_db: 13.700850688819052
-    gain_margin_hz: 185.87652917989627
-    phase_margin_deg: 30.547802050166183
-    phase_margin_hz: 326.43650399897615
+    gain_margin_db: 13.700850688819024
+    gain_margin_hz: 185.87652917989791
+    phase_margin_deg: 30.54780205016573
+    phase_margin_hz: 326.43650399897604
     gain_crossings:
-    - freq_hz: -30.334590792535028
-      phase_margin_deg: -68.74427237705265
-    - freq_hz: 36.70078999715567
-      phase_margin_deg: 65.46904693338519
-    - freq_hz: 326.43650399897615
-      phase_margin_deg: -30.547802050166183
-    - freq_hz: 342.6943547369244
-      phase_margin_deg: 147.08993562915
+    - freq_hz: -30.33459079253507
+      phase_margin_deg: -68.74427237705277
+    - freq_hz: 36.700789997155766
+      phase_margin_deg: 65.46904693338533
+    - freq_hz: 326.43650399897604
+      phase_margin_deg: -30.54780205016573
+    - freq_hz: 342.6943547369246
+      phase_margin_deg: 147.08993562915043
     phase_crossings:
-    - freq_hz: -185.8765291798963
-      gain_margin_db: 24.562006563477297
-    - freq_hz: 185.87652917989627
-      gain_margin_db: 13.700850688819052
+    - freq_hz: -185.87652917989791
+      gain_margin_db: 24.562006563477393
+    - freq_hz: 185.87652917989791
+      gain_margin_db: 13.700850688819024
   freq_range_hz:
-  - 0.0015188270461334113
+  - 0.0015188270461334097
   - 335063.0380882007
 catalog_metrics:
   loop:

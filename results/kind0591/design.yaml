@@ -2,8 +2,8 @@ generated_by: dtg-synth 0.1.0 from specs/kind0591.yaml; regenerate with `dtg-syn
 name: kind0591
 gyro: KIND 05-91
 loop:
-  K: 3.0981789966810496
-  T1: 0.004939254398828695
+  K: 3.098178996681057
+  T1: 0.004939254398828708
   T2: 0.00038729833462074144
 requirements:
   bandwidth_hz: 198.0
@@ -18,28 +18,28 @@ requirements:
 status: met
 objective:
   name: min_gain
-  value: 3.0981789966810496
+  value: 3.098178996681057
   unit: N·m/rad
-implied_amplifier_gain_a_per_v: 31.106214826114954
+implied_amplifier_gain_a_per_v: 31.10621482611503
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -104.08385157929939
+  value: -104.0838515792997
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 198.0
-  value: 206.829143580276
+  value: 206.82914358027637
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 13.0055551817387
+  value: 13.005555181738675
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 377.3 Hz
@@ -53,35 +53,35 @@ checks:
 - requirement: cross_error_pct
   kind: max
   limit: 3.0
-  value: 2.998499999938289
+  value: 2.998499999938288
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 2.778947758853367
+  value: 2.778947758853361
   unit: dB
   met: true
   note: max |main| (loop outputs), at 79.70 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 30.0
-  value: 36.02115198243837
+  value: 36.02115198243836
   unit: deg
   met: true
   note: balanced disk margin of the 2×2 loop, alpha = 0.6502, at 766.3 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 6.0
-  value: 5.241144079122597
+  value: 5.241144079122604
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 205.6 Hz
 - requirement: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 104.08385157929939
+  value: 104.0838515792997
   unit: 1/s
   met: true
   note: -max Re p over the closed-loop poles (slowest mode)
@@ -91,125 +91,125 @@ active_constraints:
   limit: 45.0
   value: 45.01045434380379
   unit: deg
-  sensitivity: 2.0428769629682403e-10
+  sensitivity: 2.0428768562086323e-10
   sensitivity_unit: N·m/rad per deg
   relaxed_limit: 40.5
-  objective_change: -9.192946333357082e-10
+  objective_change: -9.192945852938845e-10
 - constraint: cross_error_pct
   kind: max
   limit: 3.0
-  value: 2.998499999938289
+  value: 2.998499999938288
   unit: '%'
-  sensitivity: -5.785637577141706
+  sensitivity: -5.785637577093727
   sensitivity_unit: N·m/rad per %
   relaxed_limit: 3.3
-  objective_change: -1.7356912731425123
+  objective_change: -1.7356912731281184
 metrics:
   stable: true
-  bandwidth_hz: 206.829143580276
+  bandwidth_hz: 206.82914358027637
   bandwidth_above_range: false
-  peak_db: 2.778947758853367
-  peak_hz: 79.70259841886762
-  gain_margin_db: 13.0055551817387
-  gain_margin_hz: 377.340535924881
+  peak_db: 2.778947758853361
+  peak_hz: 79.7025983356306
+  gain_margin_db: 13.005555181738675
+  gain_margin_hz: 377.34053592488107
   phase_margin_deg: 45.01045434380379
-  phase_margin_hz: 110.871125845429
-  simultaneous_gain_margin_db: 10.135395902116981
+  phase_margin_hz: 110.8711258454292
+  simultaneous_gain_margin_db: 10.135395902116962
   simultaneous_phase_margin_deg: 36.039758195912555
   disk_margin_db: 5.8606464730469305
-  disk_margin_deg: 36.02115198243837
-  sensitivity_peak_db: 5.241144079122597
-  complementary_peak_db: 4.543181865003567
-  min_damping: 0.021425436704228484
-  min_decay_rate_per_s: 104.08385157929939
+  disk_margin_deg: 36.02115198243836
+  sensitivity_peak_db: 5.241144079122604
+  complementary_peak_db: 4.543181865003571
+  min_damping: 0.021425436704228557
+  min_decay_rate_per_s: 104.0838515792997
   simultaneous_gain_margin_hz: 377.340535924881
-  simultaneous_phase_margin_hz: 766.9380435492127
-  disk_margin_alpha: 0.6502475631848644
-  disk_margin_hz: 766.2996903564534
-  sensitivity_peak_hz: 205.58413658209216
-  complementary_peak_hz: 772.0163495069547
+  simultaneous_phase_margin_hz: 766.9380435492126
+  disk_margin_alpha: 0.6502475631848643
+  disk_margin_hz: 766.2996905869586
+  sensitivity_peak_hz: 205.58413721585893
+  complementary_peak_hz: 772.01634973796
   cross_error_pct:
-    '20': 2.998499999938289
-  overshoot_pct: 32.05964235650367
-  settling_time_s: 0.011209845643687369
-  peak_time_s: 0.004051115035330818
+    '20': 2.998499999938288
+  overshoot_pct: 32.05964235650312
+  settling_time_s: 0.011209845643687332
+  peak_time_s: 0.004051115035883742
   poles:
-  - re: -301.2103109706672
-    im: -14.078722790799873
-    freq_hz: 47.99144702031641
+  - re: -301.21031097066503
+    im: -14.078722790800049
+    freq_hz: 47.991447020316066
     damping: 0.9989094490302487
-  - re: -301.2103109706672
-    im: 14.078722790799873
-    freq_hz: 47.99144702031641
+  - re: -301.21031097066503
+    im: 14.078722790800049
+    freq_hz: 47.991447020316066
     damping: 0.9989094490302487
-  - re: -490.221034178022
-    im: -586.7258011127883
-    freq_hz: 121.68473504482056
-    damping: 0.641174102637569
-  - re: -490.221034178022
-    im: 586.7258011127883
-    freq_hz: 121.68473504482056
-    damping: 0.641174102637569
-  - re: -725.4101643777957
-    im: -957.3718264979194
-    freq_hz: 191.17024504561346
-    damping: 0.6039256444028902
-  - re: -725.4101643777957
-    im: 957.3718264979194
-    freq_hz: 191.17024504561346
-    damping: 0.6039256444028902
-  - re: -3543.0524338374403
-    im: -258.7095199996451
-    freq_hz: 565.3955813739095
-    damping: 0.997344738897212
-  - re: -3543.0524338374403
-    im: 258.7095199996451
-    freq_hz: 565.3955813739095
-    damping: 0.997344738897212
-  - re: -104.08385157929939
-    im: -4856.841914680883
-    freq_hz: 773.1678800096219
-    damping: 0.021425436704228484
-  - re: -104.08385157929939
-    im: 4856.841914680883
-    freq_hz: 773.1678800096219
-    damping: 0.021425436704228484
+  - re: -490.22103417802174
+    im: -586.7258011127918
+    freq_hz: 121.68473504482095
+    damping: 0.6411741026375666
+  - re: -490.22103417802174
+    im: 586.7258011127918
+    freq_hz: 121.68473504482095
+    damping: 0.6411741026375666
+  - re: -725.4101643777972
+    im: -957.3718264979221
+    freq_hz: 191.1702450456139
+    damping: 0.6039256444028899
+  - re: -725.4101643777972
+    im: 957.3718264979221
+    freq_hz: 191.1702450456139
+    damping: 0.6039256444028899
+  - re: -3543.0524338374416
+    im: -258.7095199996728
+    freq_hz: 565.39558137391
+    damping: 0.9973447388972114
+  - re: -3543.0524338374416
+    im: 258.7095199996728
+    freq_hz: 565.39558137391
+    damping: 0.9973447388972114
+  - re: -104.0838515792997
+    im: -4856.841914680881
+    freq_hz: 773.1678800096216
+    damping: 0.021425436704228557
+  - re: -104.0838515792997
+    im: 4856.841914680881
+    freq_hz: 773.1678800096216
+    damping: 0.021425436704228557
   loop_at_a_time:
-    gain_margin_db: 13.0055551817387
-    gain_margin_hz: 377.340535924881
+    gain_margin_db: 13.005555181738675
+    gain_margin_hz: 377.34053592488107
     phase_margin_deg: 45.01045434380379
-    phase_margin_hz: 110.871125845429
+    phase_margin_hz: 110.8711258454292
     gain_crossings:
-    - freq_hz: 110.871125845429
+    - freq_hz: 110.8711258454292
       phase_margin_deg: 45.01045434380379
-    - freq_hz: 772.5626312852697
-      phase_margin_deg: -72.74026633534322
-    - freq_hz: 792.6835077648401
-      phase_margin_deg: -177.83735380283449
+    - freq_hz: 772.5626312852696
+      phase_margin_deg: -72.740266335343
+    - freq_hz: 792.6835077648402
+      phase_margin_deg: -177.8373538028347
     phase_crossings:
-    - freq_hz: 377.340535924881
-      gain_margin_db: 13.0055551817387
+    - freq_hz: 377.34053592488107
+      gain_margin_db: 13.005555181738675
   simultaneous:
-    gain_margin_db: 10.135395902116981
+    gain_margin_db: 10.135395902116962
     gain_margin_hz: 377.340535924881
     phase_margin_deg: 36.039758195912555
-    phase_margin_hz: 766.9380435492127
+    phase_margin_hz: 766.9380435492126
     gain_crossings:
-    - freq_hz: -99.70865694565714
-      phase_margin_deg: -44.813826902501205
-    - freq_hz: 126.82102593335081
+    - freq_hz: -99.7086569456573
+      phase_margin_deg: -44.81382690250126
+    - freq_hz: 126.8210259333511
       phase_margin_deg: 41.44204646233692
-    - freq_hz: 766.9380435492127
+    - freq_hz: 766.9380435492126
       phase_margin_deg: -36.039758195912555
-    - freq_hz: 815.3459389768141
+    - freq_hz: 815.3459389768142
       phase_margin_deg: 141.23327517001044
     phase_crossings:
-    - freq_hz: -377.34053592488095
-      gain_margin_db: 19.12626293559675
+    - freq_hz: -377.34053592488107
+      gain_margin_db: 19.12626293559673
     - freq_hz: 377.340535924881
-      gain_margin_db: 10.135395902116981
+      gain_margin_db: 10.135395902116962
   freq_range_hz:
-  - 0.03222246319801581
+  - 0.032222463198015736
   - 793046.3450064728
 catalog_metrics:
   loop:

@@ -2,8 +2,8 @@ generated_by: dtg-synth 0.1.0 from specs/mg4.yaml; regenerate with `dtg-synth sp
 name: mg4
 gyro: MG-4
 loop:
-  K: 0.3690228424049771
-  T1: 0.10412319491299833
+  K: 0.373928859428352
+  T1: 0.29999999991186116
   T2: 0.0007264280412262578
 requirements:
   bandwidth_hz: 60.0
@@ -16,216 +16,226 @@ requirements:
   disk_margin_deg: 40.0
   sensitivity_peak_db: 4.5
   complementary_peak_db: 4.5
-  min_decay_rate_per_s: 10.0
 status: met
 objective:
   name: min_cross_error
-  value: 4.181541306486132
+  value: 3.9964848711994927
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.731062082115091
+implied_amplifier_gain_a_per_v: 4.793959736260923
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -10.00500000119458
+  value: -3.3789076648637226
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.03062553045122
+  value: 60.03071267168595
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 18.60431710674666
+  value: 18.544668214074115
   unit: dB
   met: true
-  note: loop-at-a-time, minimum over phase crossovers, at 217.6 Hz
+  note: loop-at-a-time, minimum over phase crossovers, at 218.6 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 68.22047490062567
+  value: 69.49616712705279
   unit: deg
   met: true
-  note: loop-at-a-time, minimum over gain crossovers, at 38.15 Hz
+  note: loop-at-a-time, minimum over gain crossovers, at 38.61 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 5.0
-  value: 4.181541306486132
+  value: 3.9964848711994927
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.30211985190616175
+  value: 0.10790280576541252
   unit: dB
   met: true
-  note: max |main| (loop outputs), at 5.366 Hz
+  note: max |main| (loop outputs), at 2.503 Hz
 - requirement: simultaneous_phase_margin_deg
   kind: min
   limit: 40.0
-  value: 40.23602683510558
+  value: 40.10532501177232
   unit: deg
   met: true
-  note: simultaneous, minimum over gain crossovers, at 470.4 Hz
+  note: simultaneous, minimum over gain crossovers, at 470.3 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 40.0
-  value: 40.232521783887584
+  value: 40.101711601648326
   unit: deg
   met: true
-  note: balanced disk margin of the 2×2 loop, alpha = 0.7325, at 470.3 Hz
+  note: balanced disk margin of the 2×2 loop, alpha = 0.7300, at 470.2 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 4.5
-  value: 3.8356616088932687
+  value: 3.8597069643852855
   unit: dB
   met: true
-  note: max sigma_max of (I + L)^-1, 2×2 loop, at 468.0 Hz
+  note: max sigma_max of (I + L)^-1, 2×2 loop, at 467.8 Hz
 - requirement: complementary_peak_db
   kind: max
   limit: 4.5
-  value: 3.7677279865053275
+  value: 3.790753689034865
   unit: dB
   met: true
-  note: max sigma_max of L (I + L)^-1, 2×2 loop, at 472.1 Hz
-- requirement: min_decay_rate_per_s
-  kind: min
-  limit: 10.0
-  value: 10.00500000119458
-  unit: 1/s
-  met: true
-  note: -max Re p over the closed-loop poles (slowest mode)
+  note: max sigma_max of L (I + L)^-1, 2×2 loop, at 472.0 Hz
 active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.03062553045122
+  value: 60.03071267168595
   unit: Hz
-  sensitivity: 0.015008949905396137
+  sensitivity: 0.01534544757791412
   sensitivity_unit: '% per Hz'
   relaxed_limit: 54.0
-  objective_change: -0.09005369943237682
-- constraint: min_decay_rate_per_s
+  objective_change: -0.09207268546748472
+- constraint: simultaneous_phase_margin_deg
   kind: min
-  limit: 10.0
-  value: 10.00500000119458
-  unit: 1/s
-  sensitivity: 0.028610163970934743
-  sensitivity_unit: '% per 1/s'
-  relaxed_limit: 9.0
-  objective_change: -0.028610163970934743
+  limit: 40.0
+  value: 40.10532501177232
+  unit: deg
+  sensitivity: 0.0040068894687046025
+  sensitivity_unit: '% per deg'
+  relaxed_limit: 36.0
+  objective_change: -0.01602755787481841
+- constraint: disk_margin_deg
+  kind: min
+  limit: 40.0
+  value: 40.101711601648326
+  unit: deg
+  sensitivity: 0.004188640219064572
+  sensitivity_unit: '% per deg'
+  relaxed_limit: 36.0
+  objective_change: -0.016754560876258286
+- constraint: search.T1
+  kind: max
+  limit: 0.3
+  value: 0.29999999991186116
+  unit: s
+  sensitivity: -0.09254121167861067
+  sensitivity_unit: '% per unit relative change'
+  relaxed_limit: 0.33
+  objective_change: -0.008820119524398477
 metrics:
   stable: true
-  bandwidth_hz: 60.03062553045122
+  bandwidth_hz: 60.03071267168595
   bandwidth_above_range: false
-  peak_db: 0.30211985190616175
-  peak_hz: 5.365888473739185
-  gain_margin_db: 18.60431710674666
-  gain_margin_hz: 217.55861543358128
-  phase_margin_deg: 68.22047490062567
-  phase_margin_hz: 38.154531448135614
-  simultaneous_gain_margin_db: 15.572963818035428
-  simultaneous_phase_margin_deg: 40.23602683510558
-  disk_margin_db: 6.672642898729011
-  disk_margin_deg: 40.232521783887584
-  sensitivity_peak_db: 3.8356616088932687
-  complementary_peak_db: 3.7677279865053275
-  min_damping: 0.009997303191044494
-  min_decay_rate_per_s: 10.00500000119458
-  simultaneous_gain_margin_hz: 217.5586154335813
-  simultaneous_phase_margin_hz: 470.37944603358113
-  disk_margin_alpha: 0.732539759037894
-  disk_margin_hz: 470.3035243478305
-  sensitivity_peak_hz: 467.95597903380127
-  complementary_peak_hz: 472.07904654138605
+  peak_db: 0.10790280576541252
+  peak_hz: 2.5028738666095234
+  gain_margin_db: 18.544668214074115
+  gain_margin_hz: 218.56134994199618
+  phase_margin_deg: 69.49616712705279
+  phase_margin_hz: 38.61012073716437
+  simultaneous_gain_margin_db: 15.504556723964685
+  simultaneous_phase_margin_deg: 40.10532501177232
+  disk_margin_db: 6.646692409660371
+  disk_margin_deg: 40.101711601648326
+  sensitivity_peak_db: 3.8597069643852855
+  complementary_peak_db: 3.790753689034865
+  min_damping: 0.010115869007472012
+  min_decay_rate_per_s: 3.3789076648637226
+  simultaneous_gain_margin_hz: 218.56134994199618
+  simultaneous_phase_margin_hz: 470.2813213894552
+  disk_margin_alpha: 0.7299514898207647
+  disk_margin_hz: 470.2032904856764
+  sensitivity_peak_hz: 467.84053780776793
+  complementary_peak_hz: 471.99380224862836
   cross_error_pct:
-    '20': 4.181541306486132
-  overshoot_pct: 4.034991398238819
-  settling_time_s: 0.07765886307740755
-  peak_time_s: 0.015146121040672427
+    '20': 3.9964848711994927
+  overshoot_pct: 1.677426586835118
+  settling_time_s: 0.009063099010348147
+  peak_time_s: 0.015041565697823963
   poles:
-  - re: -10.00500000119458
-    im: -0.0014529213595362784
-    freq_hz: 1.5923452226147898
-    damping: 0.9999999894556448
-  - re: -10.00500000119458
-    im: 0.0014529213595362784
-    freq_hz: 1.5923452226147898
-    damping: 0.9999999894556448
-  - re: -353.81151026659484
-    im: -179.45242535079456
-    freq_hz: 63.13974830649952
-    damping: 0.8918447141788952
-  - re: -353.81151026659484
-    im: 179.45242535079456
-    freq_hz: 63.13974830649952
-    damping: 0.8918447141788952
-  - re: -536.1130877244098
-    im: -320.00368974654236
-    freq_hz: 99.36924035223197
-    damping: 0.8586666021109641
-  - re: -536.1130877244098
-    im: 320.00368974654236
-    freq_hz: 99.36924035223197
-    damping: 0.8586666021109641
-  - re: -1823.6049229378968
-    im: -107.52082347402559
-    freq_hz: 290.73978074048455
-    damping: 0.9982663431646003
-  - re: -1823.6049229378968
-    im: 107.52082347402559
-    freq_hz: 290.73978074048455
-    damping: 0.9982663431646003
-  - re: -29.663162110705166
-    im: -2966.968106156914
-    freq_hz: 472.2312395090725
-    damping: 0.009997303191044494
-  - re: -29.663162110705166
-    im: 2966.968106156914
-    freq_hz: 472.2312395090725
-    damping: 0.009997303191044494
+  - re: -3.3789076648637226
+    im: -0.00005274996841078222
+    freq_hz: 0.5377698571796875
+    damping: 0.9999999998781398
+  - re: -3.3789076648637226
+    im: 0.00005274996841078222
+    freq_hz: 0.5377698571796875
+    damping: 0.9999999998781398
+  - re: -360.4938253786887
+    im: -193.58735937631562
+    freq_hz: 65.12371807637673
+    damping: 0.881005814131136
+  - re: -360.4938253786887
+    im: 193.58735937631562
+    freq_hz: 65.12371807637673
+    damping: 0.881005814131136
+  - re: -532.5215815460241
+    im: -335.451012237947
+    freq_hz: 100.16734900232586
+    damping: 0.8461184492782734
+  - re: -532.5215815460241
+    im: 335.451012237947
+    freq_hz: 100.16734900232586
+    damping: 0.8461184492782734
+  - re: -1826.7935932320363
+    im: -108.3156926332503
+    freq_hz: 291.2538555380496
+    damping: 0.9982468037526145
+  - re: -1826.7935932320363
+    im: 108.3156926332503
+    freq_hz: 291.2538555380496
+    damping: 0.9982468037526145
+  - re: -30.009775219189166
+    im: -2966.451987021663
+    freq_hz: 472.1496555246726
+    damping: 0.010115869007472012
+  - re: -30.009775219189166
+    im: 2966.451987021663
+    freq_hz: 472.1496555246726
+    damping: 0.010115869007472012
   loop_at_a_time:
-    gain_margin_db: 18.60431710674666
-    gain_margin_hz: 217.55861543358128
-    phase_margin_deg: 68.22047490062567
-    phase_margin_hz: 38.154531448135614
+    gain_margin_db: 18.544668214074115
+    gain_margin_hz: 218.56134994199618
+    phase_margin_deg: 69.49616712705279
+    phase_margin_hz: 38.61012073716437
     gain_crossings:
-    - freq_hz: 38.154531448135614
-      phase_margin_deg: 68.22047490062567
-    - freq_hz: 472.14404940052793
-      phase_margin_deg: -80.79872029114699
-    - freq_hz: 477.41623030315293
-      phase_margin_deg: -178.91830793289216
+    - freq_hz: 38.61012073716437
+      phase_margin_deg: 69.49616712705279
+    - freq_hz: 472.06065647050394
+      phase_margin_deg: -80.54106467647443
+    - freq_hz: 477.4149291646214
+      phase_margin_deg: -178.90639640314905
     phase_crossings:
-    - freq_hz: 217.55861543358128
-      gain_margin_db: 18.60431710674666
+    - freq_hz: 218.56134994199618
+      gain_margin_db: 18.544668214074115
   simultaneous:
-    gain_margin_db: 15.572963818035428
-    gain_margin_hz: 217.5586154335813
-    phase_margin_deg: 40.23602683510558
-    phase_margin_hz: 470.37944603358113
+    gain_margin_db: 15.504556723964685
+    gain_margin_hz: 218.56134994199618
+    phase_margin_deg: 40.10532501177232
+    phase_margin_hz: 470.2813213894552
     gain_crossings:
-    - freq_hz: -35.540426880958016
-      phase_margin_deg: -69.10921289998043
-    - freq_hz: 41.42260857649329
-      phase_margin_deg: 66.47425413634612
-    - freq_hz: 470.37944603358113
-      phase_margin_deg: -40.23602683510558
-    - freq_hz: 484.03251320038555
-      phase_margin_deg: 138.52589219718553
+    - freq_hz: -35.9353177628185
+      phase_margin_deg: -70.52488892962054
+    - freq_hz: 41.96210706434114
+      phase_margin_deg: 67.59090314032926
+    - freq_hz: 470.2813213894552
+      phase_margin_deg: -40.10532501177232
+    - freq_hz: 484.1167202241821
+      phase_margin_deg: 138.63655050577728
     phase_crossings:
-    - freq_hz: -217.55861543358128
-      gain_margin_db: 24.116619654541328
-    - freq_hz: 217.5586154335813
-      gain_margin_db: 15.572963818035428
+    - freq_hz: -218.56134994199618
+      gain_margin_db: 24.09431048270957
+    - freq_hz: 218.56134994199618
+      gain_margin_db: 15.504556723964685
   freq_range_hz:
-  - 0.0015285253513866875
+  - 0.0005305164771288482
   - 477464.829275686
 catalog_metrics:
   loop:
@@ -341,9 +351,9 @@ catalog_metrics:
     - 0.010610329539459692
     - 477464.829275686
 search_record:
-  convex_solves: 121
-  clarabel_iterations: 989
+  convex_solves: 102
+  clarabel_iterations: 908
   outer_iterations: 11
-  evaluations: 743
+  evaluations: 688
   grid_refinements: 0
   grid_points: 385

@@ -2,30 +2,30 @@ generated_by: dtg-synth 0.1.0 from specs/mg4_comp.yaml; regenerate with `dtg-syn
 name: mg4_comp
 gyro: MG-4
 loop:
-  K: 0.3690228429028865
-  T1: 0.1041231948813159
+  K: 0.3739288594229527
+  T1: 0.29999999995476173
   T2: 0.0007264280412262578
 compensator:
   num:
-  - -2.8107789637957406e-7
-  - 0.00034653297609589094
-  - -0.00006743986341627624
+  - -2.6610825759435473e-7
+  - 0.00033803741915327157
+  - -0.000025094180836405546
   den:
-  - 2.8313989913876382e-6
-  - 0.003365352279561614
+  - 2.705228502166314e-6
+  - 0.003289515771153143
   - 1.0
 compensator_discrete:
   method: tustin
   sample_rate_hz: 10000.0
   form: C(z) = (b0 + b1 z^-1 + ...)/(1 + a1 z^-1 + ...); y[k] = sum b_i x[k-i] - sum_{i>=1} a_i y[k-i]
   b:
-  - -0.08785369063230529
-  - 0.18724991962641266
-  - -0.09939645363141862
+  - -0.08676487608384152
+  - 0.18529893275232667
+  - -0.09853414403755192
   a:
   - 1.0
-  - -1.8845716199304845
-  - 0.8879025476618526
+  - -1.8819890429765087
+  - 0.8854706894709087
 requirements:
   bandwidth_hz: 60.0
   gain_margin_db: 10.0
@@ -37,235 +37,245 @@ requirements:
   disk_margin_deg: 40.0
   sensitivity_peak_db: 4.5
   complementary_peak_db: 4.5
-  min_decay_rate_per_s: 10.0
   cross_error_band_hz:
   - 0.1
   - 20.0
 status: met
 objective:
   name: min_cross_error
-  value: 4.181541308080067
+  value: 3.99648487116814
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.731062088498545
+implied_amplifier_gain_a_per_v: 4.793959736191701
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -10.005000003781689
+  value: -3.378907664374544
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.755047216746945
+  value: 60.76608853639056
   unit: Hz
   met: true
   note: -3 dB of the main channel (compensated outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 18.60431709465413
+  value: 18.54466821420771
   unit: dB
   met: true
-  note: loop-at-a-time, minimum over phase crossovers, at 217.6 Hz
+  note: loop-at-a-time, minimum over phase crossovers, at 218.6 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 68.22047487887622
+  value: 69.49616712741403
   unit: deg
   met: true
-  note: loop-at-a-time, minimum over gain crossovers, at 38.15 Hz
+  note: loop-at-a-time, minimum over gain crossovers, at 38.61 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 0.2
-  value: 0.006747371711243426
+  value: 0.0024920896541639165
   unit: '%'
   met: true
-  note: worst over [0.1, 20] Hz, at 8.536 Hz (compensated outputs)
+  note: worst over [0.1, 20] Hz, at 13.26 Hz (compensated outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.3009957371597896
+  value: 0.10766267276827064
   unit: dB
   met: true
-  note: max |main| (compensated outputs), at 5.306 Hz
+  note: max |main| (compensated outputs), at 2.472 Hz
 - requirement: simultaneous_phase_margin_deg
   kind: min
   limit: 40.0
-  value: 40.236026834237805
+  value: 40.10532501177312
   unit: deg
   met: true
-  note: simultaneous, minimum over gain crossovers, at 470.4 Hz
+  note: simultaneous, minimum over gain crossovers, at 470.3 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 40.0
-  value: 40.23252178300935
+  value: 40.10171160164927
   unit: deg
   met: true
-  note: balanced disk margin of the 2×2 loop, alpha = 0.7325, at 470.3 Hz
+  note: balanced disk margin of the 2×2 loop, alpha = 0.7300, at 470.2 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 4.5
-  value: 3.835661609109175
+  value: 3.8597069643844795
   unit: dB
   met: true
-  note: max sigma_max of (I + L)^-1, 2×2 loop, at 468.0 Hz
+  note: max sigma_max of (I + L)^-1, 2×2 loop, at 467.8 Hz
 - requirement: complementary_peak_db
   kind: max
   limit: 4.5
-  value: 3.7677279866193416
+  value: 3.7907536890351667
   unit: dB
   met: true
-  note: max sigma_max of L (I + L)^-1, 2×2 loop, at 472.1 Hz
-- requirement: min_decay_rate_per_s
-  kind: min
-  limit: 10.0
-  value: 10.005000003781689
-  unit: 1/s
-  met: true
-  note: -max Re p over the closed-loop poles (slowest mode)
+  note: max sigma_max of L (I + L)^-1, 2×2 loop, at 472.0 Hz
 active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.755047216746945
+  value: 60.76608853639056
   unit: Hz
-  sensitivity: 0.01500894981541236
+  sensitivity: 0.015345447579002533
   sensitivity_unit: '% per Hz'
   relaxed_limit: 54.0
-  objective_change: -0.09005369889247417
-- constraint: min_decay_rate_per_s
+  objective_change: -0.0920726854740152
+- constraint: simultaneous_phase_margin_deg
   kind: min
-  limit: 10.0
-  value: 10.005000003781689
-  unit: 1/s
-  sensitivity: 0.02861016396604545
-  sensitivity_unit: '% per 1/s'
-  relaxed_limit: 9.0
-  objective_change: -0.02861016396604545
+  limit: 40.0
+  value: 40.10532501177312
+  unit: deg
+  sensitivity: 0.004006889475396197
+  sensitivity_unit: '% per deg'
+  relaxed_limit: 36.0
+  objective_change: -0.016027557901584787
+- constraint: disk_margin_deg
+  kind: min
+  limit: 40.0
+  value: 40.10171160164927
+  unit: deg
+  sensitivity: 0.00418864021167804
+  sensitivity_unit: '% per deg'
+  relaxed_limit: 36.0
+  objective_change: -0.01675456084671216
+- constraint: search.T1
+  kind: max
+  limit: 0.3
+  value: 0.29999999995476173
+  unit: s
+  sensitivity: -0.09254121166023141
+  sensitivity_unit: '% per unit relative change'
+  relaxed_limit: 0.33
+  objective_change: -0.008820119522646747
 metrics:
   stable: true
-  bandwidth_hz: 60.755047216746945
+  bandwidth_hz: 60.76608853639056
   bandwidth_above_range: false
-  peak_db: 0.3009957371597896
-  peak_hz: 5.305535536036763
-  gain_margin_db: 18.60431709465413
-  gain_margin_hz: 217.55861543311286
-  phase_margin_deg: 68.22047487887622
-  phase_margin_hz: 38.154531496994174
-  simultaneous_gain_margin_db: 15.572963806294123
-  simultaneous_phase_margin_deg: 40.236026834237805
-  disk_margin_db: 6.672642898554619
-  disk_margin_deg: 40.23252178300935
-  sensitivity_peak_db: 3.835661609109175
-  complementary_peak_db: 3.7677279866193416
-  min_damping: 0.009997303205506342
-  min_decay_rate_per_s: 10.005000003781689
-  simultaneous_gain_margin_hz: 217.55861543311292
-  simultaneous_phase_margin_hz: 470.3794460236246
-  disk_margin_alpha: 0.7325397590205096
-  disk_margin_hz: 470.3035244134487
-  sensitivity_peak_hz: 467.95597906210185
-  complementary_peak_hz: 472.0790465045078
+  peak_db: 0.10766267276827064
+  peak_hz: 2.4717345919260003
+  gain_margin_db: 18.54466821420771
+  gain_margin_hz: 218.56134994207227
+  phase_margin_deg: 69.49616712741403
+  phase_margin_hz: 38.61012073663434
+  simultaneous_gain_margin_db: 15.5045567240936
+  simultaneous_phase_margin_deg: 40.10532501177312
+  disk_margin_db: 6.6466924096605595
+  disk_margin_deg: 40.10171160164927
+  sensitivity_peak_db: 3.8597069643844795
+  complementary_peak_db: 3.7907536890351667
+  min_damping: 0.010115869007313313
+  min_decay_rate_per_s: 3.378907664374544
+  simultaneous_gain_margin_hz: 218.5613499420723
+  simultaneous_phase_margin_hz: 470.2813213895633
+  disk_margin_alpha: 0.7299514898207835
+  disk_margin_hz: 470.20329062053503
+  sensitivity_peak_hz: 467.8405376915901
+  complementary_peak_hz: 471.99380234111237
   cross_error_pct:
-    '20': 0.006740722053251853
-  overshoot_pct: 3.8746901571024672
-  settling_time_s: 0.0776653065562313
-  peak_time_s: 0.015121169891868578
+    '20': 0.0024751298680278084
+  overshoot_pct: 1.5194111322723636
+  settling_time_s: 0.00899359136604375
+  peak_time_s: 0.015036727765289564
   loop_cross_error_pct:
-    '20': 4.1815413080800665
-  loop_bandwidth_hz: 60.03062563381323
-  loop_peak_db: 0.30211985168129
-  loop_peak_hz: 5.365887980082474
-  loop_overshoot_pct: 4.034991399550714
-  loop_settling_time_s: 0.07765886295515037
+    '20': 3.99648487116814
+  loop_bandwidth_hz: 60.0307126704804
+  loop_peak_db: 0.10790280575179478
+  loop_peak_hz: 2.5028736111108576
+  loop_overshoot_pct: 1.6774265866237315
+  loop_settling_time_s: 0.009063099010606004
   poles:
-  - re: -10.005000003781689
-    im: -0.0014529213527369868
-    freq_hz: 1.592345223026541
-    damping: 0.9999999894556448
-  - re: -10.005000003781689
-    im: 0.0014529213527369868
-    freq_hz: 1.592345223026541
-    damping: 0.9999999894556448
-  - re: -353.811510414721
-    im: -179.45242609565793
-    freq_hz: 63.13974838114928
-    damping: 0.8918447134978505
-  - re: -353.811510414721
-    im: 179.45242609565793
-    freq_hz: 63.13974838114928
-    damping: 0.8918447134978505
-  - re: -536.1130872746155
-    im: -320.00369060417324
-    freq_hz: 99.36924036072163
-    damping: 0.8586666013171895
-  - re: -536.1130872746155
-    im: 320.00369060417324
-    freq_hz: 99.36924036072163
-    damping: 0.8586666013171895
-  - re: -1823.6049231945171
-    im: -107.52082354136786
-    freq_hz: 290.7397807818869
-    damping: 0.998266343162921
-  - re: -1823.6049231945171
-    im: 107.52082354136786
-    freq_hz: 290.7397807818869
-    damping: 0.998266343162921
-  - re: -29.663162153165135
-    im: -2966.9681061114734
-    freq_hz: 472.2312395019083
-    damping: 0.009997303205506342
-  - re: -29.663162153165135
-    im: 2966.9681061114734
-    freq_hz: 472.2312395019083
-    damping: 0.009997303205506342
+  - re: -3.378907664374544
+    im: -0.00005274993373023819
+    freq_hz: 0.5377698571018322
+    damping: 0.99999999987814
+  - re: -3.378907664374544
+    im: 0.00005274993373023819
+    freq_hz: 0.5377698571018322
+    damping: 0.99999999987814
+  - re: -360.49382537787955
+    im: -193.5873593690358
+    freq_hz: 65.12371807571512
+    damping: 0.8810058141381089
+  - re: -360.49382537787955
+    im: 193.5873593690358
+    freq_hz: 65.12371807571512
+    damping: 0.8810058141381089
+  - re: -532.5215815505003
+    im: -335.45101222946084
+    freq_hz: 100.16734900220878
+    damping: 0.8461184492863746
+  - re: -532.5215815505003
+    im: 335.45101222946084
+    freq_hz: 100.16734900220878
+    damping: 0.8461184492863746
+  - re: -1826.793593229322
+    im: -108.31569263253432
+    freq_hz: 291.25385553761157
+    damping: 0.9982468037526325
+  - re: -1826.793593229322
+    im: 108.31569263253432
+    freq_hz: 291.25385553761157
+    damping: 0.9982468037526325
+  - re: -30.00977521872326
+    im: -2966.4519870221516
+    freq_hz: 472.1496555247496
+    damping: 0.010115869007313313
+  - re: -30.00977521872326
+    im: 2966.4519870221516
+    freq_hz: 472.1496555247496
+    damping: 0.010115869007313313
   loop_at_a_time:
-    gain_margin_db: 18.60431709465413
-    gain_margin_hz: 217.55861543311286
-    phase_margin_deg: 68.22047487887622
-    phase_margin_hz: 38.154531496994174
+    gain_margin_db: 18.54466821420771
+    gain_margin_hz: 218.56134994207227
+    phase_margin_deg: 69.49616712741403
+    phase_margin_hz: 38.61012073663434
     gain_crossings:
-    - freq_hz: 38.154531496994174
-      phase_margin_deg: 68.22047487887622
-    - freq_hz: 472.1440493931078
-      phase_margin_deg: -80.79872028989041
-    - freq_hz: 477.4162303030218
-      phase_margin_deg: -178.91830793141654
+    - freq_hz: 38.61012073663434
+      phase_margin_deg: 69.49616712741403
+    - freq_hz: 472.06065647058387
+      phase_margin_deg: -80.54106467646983
+    - freq_hz: 477.41492916462283
+      phase_margin_deg: -178.9063964031649
     phase_crossings:
-    - freq_hz: 217.55861543311286
-      gain_margin_db: 18.60431709465413
+    - freq_hz: 218.56134994207227
+      gain_margin_db: 18.54466821420771
   simultaneous:
-    gain_margin_db: 15.572963806294123
-    gain_margin_hz: 217.55861543311292
-    phase_margin_deg: 40.236026834237805
-    phase_margin_hz: 470.3794460236246
+    gain_margin_db: 15.5045567240936
+    gain_margin_hz: 218.5613499420723
+    phase_margin_deg: 40.10532501177312
+    phase_margin_hz: 470.2813213895633
     gain_crossings:
-    - freq_hz: -35.540426923699656
-      phase_margin_deg: -69.10921288040811
-    - freq_hz: 41.42260863381127
-      phase_margin_deg: 66.47425410968096
-    - freq_hz: 470.3794460236246
-      phase_margin_deg: -40.236026834237805
-    - freq_hz: 484.0325132089384
-      phase_margin_deg: 138.525892196373
+    - freq_hz: -35.93531776235529
+      phase_margin_deg: -70.5248889299665
+    - freq_hz: 41.96210706371844
+      phase_margin_deg: 67.59090314073624
+    - freq_hz: 470.2813213895633
+      phase_margin_deg: -40.10532501177312
+    - freq_hz: 484.11672022408936
+      phase_margin_deg: 138.63655050579447
     phase_crossings:
-    - freq_hz: -217.5586154331129
-      gain_margin_db: 24.11661964277851
-    - freq_hz: 217.55861543311292
-      gain_margin_db: 15.572963806294123
+    - freq_hz: -218.56134994207227
+      gain_margin_db: 24.094310482841983
+    - freq_hz: 218.5613499420723
+      gain_margin_db: 15.5045567240936
   freq_range_hz:
-  - 0.0015285253518517849
+  - 0.0005305164770529834
   - 477464.829275686
 band_cross_error:
   band_hz:
   - 0.1
   - 20.0
-  loop_worst_pct: 4.181541308080067
-  loop_worst_at_hz: 20.000000000000004
-  compensated_worst_pct: 0.006747371711243426
-  compensated_worst_at_hz: 8.535928210458481
+  loop_worst_pct: 3.99648487116814
+  loop_worst_at_hz: 20.0
+  compensated_worst_pct: 0.0024920896541639165
+  compensated_worst_at_hz: 13.255298830020402
 catalog_metrics:
   loop:
     K: 0.312
@@ -380,9 +390,9 @@ catalog_metrics:
     - 0.010610329539459692
     - 477464.829275686
 search_record:
-  convex_solves: 145
-  clarabel_iterations: 1025
+  convex_solves: 137
+  clarabel_iterations: 1002
   outer_iterations: 11
-  evaluations: 759
+  evaluations: 727
   grid_refinements: 0
   grid_points: 385

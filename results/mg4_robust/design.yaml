@@ -2,30 +2,30 @@ generated_by: dtg-synth 0.1.0 from specs/mg4_robust.yaml; regenerate with `dtg-s
 name: mg4_robust
 gyro: MG-4
 loop:
-  K: 0.3699789753062071
-  T1: 0.10402074518541347
-  T2: 0.0007800465097289815
+  K: 0.37462060041362066
+  T1: 0.2999999999256366
+  T2: 0.0007811284668619958
 compensator:
   num:
-  - -1.4806732304519578e-7
-  - 0.00035468179730689973
-  - -0.00008274954285445598
+  - -2.455151402297497e-7
+  - 0.00034180668488722674
+  - -0.000016421950523785662
   den:
-  - 3.5989015244871596e-6
-  - 0.003794154200602374
+  - 2.842379553676104e-6
+  - 0.0033718716189535475
   - 1.0
 compensator_discrete:
   method: tustin
   sample_rate_hz: 10000.0
   form: C(z) = (b0 + b1 z^-1 + ...)/(1 + a1 z^-1 + ...); y[k] = sum b_i x[k-i] - sum_{i>=1} a_i y[k-i]
   b:
-  - -0.0343787087080078
-  - 0.07811281976431471
-  - -0.04373432932894887
+  - -0.07580118913812134
+  - 0.16294493974675822
+  - -0.08714380510373206
   a:
   - 1.0
-  - -1.8972819309676732
-  - 0.8999196813941057
+  - -1.8847883666503304
+  - 0.8881067967651051
 requirements:
   bandwidth_hz: 60.0
   gain_margin_db: 10.0
@@ -37,235 +37,245 @@ requirements:
   disk_margin_deg: 40.0
   sensitivity_peak_db: 4.5
   complementary_peak_db: 4.5
-  min_decay_rate_per_s: 10.0
   cross_error_band_hz:
   - 0.1
   - 20.0
 status: met
 objective:
   name: min_cross_error
-  value: 4.239276015507699
+  value: 4.0493518447499675
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.743320196233425
+implied_amplifier_gain_a_per_v: 4.802828210431034
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -10.01367848744452
+  value: -3.378803869398078
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 62.25556962821546
+  value: 62.366588113492355
   unit: Hz
   met: true
   note: -3 dB of the main channel (compensated outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 18.274222741035917
+  value: 18.223398096764992
   unit: dB
   met: true
-  note: loop-at-a-time, minimum over phase crossovers, at 202.5 Hz
+  note: loop-at-a-time, minimum over phase crossovers, at 203.2 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 66.83105790958817
+  value: 68.08457954365316
   unit: deg
   met: true
-  note: loop-at-a-time, minimum over gain crossovers, at 38.09 Hz
+  note: loop-at-a-time, minimum over gain crossovers, at 38.51 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 0.35
-  value: 0.03967421124409636
+  value: 0.019888800141439136
   unit: '%'
   met: true
-  note: worst over [0.1, 20] Hz, at 11.27 Hz (compensated outputs)
+  note: worst over [0.1, 20] Hz, at 11.99 Hz (compensated outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.30501057100628304
+  value: 0.10843908901205904
   unit: dB
   met: true
-  note: max |main| (compensated outputs), at 5.597 Hz
+  note: max |main| (compensated outputs), at 2.613 Hz
 - requirement: simultaneous_phase_margin_deg
   kind: min
   limit: 40.0
-  value: 43.35875555795758
+  value: 43.289237133834035
   unit: deg
   met: true
-  note: simultaneous, minimum over gain crossovers, at 471.2 Hz
+  note: simultaneous, minimum over gain crossovers, at 471.1 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 40.0
-  value: 43.35600138681262
+  value: 43.286416275365156
   unit: deg
   met: true
-  note: balanced disk margin of the 2×2 loop, alpha = 0.7950, at 471.1 Hz
+  note: balanced disk margin of the 2×2 loop, alpha = 0.7936, at 471.1 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 4.5
-  value: 3.3022493748830795
+  value: 3.3138465389589062
   unit: dB
   met: true
-  note: max sigma_max of (I + L)^-1, 2×2 loop, at 468.6 Hz
+  note: max sigma_max of (I + L)^-1, 2×2 loop, at 468.5 Hz
 - requirement: complementary_peak_db
   kind: max
   limit: 4.5
-  value: 3.241631636987443
+  value: 3.2524998582599878
   unit: dB
   met: true
   note: max sigma_max of L (I + L)^-1, 2×2 loop, at 472.9 Hz
-- requirement: min_decay_rate_per_s
-  kind: min
-  limit: 10.0
-  value: 10.01367848744452
-  unit: 1/s
-  met: true
-  note: -max Re p over the closed-loop poles (slowest mode)
 active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 62.25556962821546
+  value: 62.366588113492355
   unit: Hz
-  sensitivity: 0.014998523994975844
+  sensitivity: 0.01565932671213531
   sensitivity_unit: '% per Hz'
   relaxed_limit: 54.0
-  objective_change: -0.08999114396985507
-- constraint: min_decay_rate_per_s
+  objective_change: -0.09395596027281186
+- constraint: simultaneous_phase_margin_deg
   kind: min
-  limit: 10.0
-  value: 10.01367848744452
-  unit: 1/s
-  sensitivity: 0.03130754971415462
-  sensitivity_unit: '% per 1/s'
-  relaxed_limit: 9.0
-  objective_change: -0.03130754971415462
+  limit: 40.0
+  value: 43.289237133834035
+  unit: deg
+  sensitivity: 0.005336398420708534
+  sensitivity_unit: '% per deg'
+  relaxed_limit: 36.0
+  objective_change: -0.021345593682834136
+- constraint: disk_margin_deg
+  kind: min
+  limit: 40.0
+  value: 43.286416275365156
+  unit: deg
+  sensitivity: 0.005313328131852944
+  sensitivity_unit: '% per deg'
+  relaxed_limit: 36.0
+  objective_change: -0.021253312527411777
+- constraint: search.T1
+  kind: max
+  limit: 0.3
+  value: 0.2999999999256366
+  unit: s
+  sensitivity: -0.10116149674107838
+  sensitivity_unit: '% per unit relative change'
+  relaxed_limit: 0.33
+  objective_change: -0.009641720443666811
 metrics:
   stable: true
-  bandwidth_hz: 62.25556962821546
+  bandwidth_hz: 62.366588113492355
   bandwidth_above_range: false
-  peak_db: 0.30501057100628304
-  peak_hz: 5.597293978945113
-  gain_margin_db: 18.274222741035917
-  gain_margin_hz: 202.4968217745682
-  phase_margin_deg: 66.83105790958817
-  phase_margin_hz: 38.08614823706062
-  simultaneous_gain_margin_db: 15.412032940041964
-  simultaneous_phase_margin_deg: 43.35875555795758
-  disk_margin_db: 7.307970297977018
-  disk_margin_deg: 43.35600138681262
-  sensitivity_peak_db: 3.3022493748830795
-  complementary_peak_db: 3.241631636987443
-  min_damping: 0.009346611875451372
-  min_decay_rate_per_s: 10.01367848744452
-  simultaneous_gain_margin_hz: 202.49682177456816
-  simultaneous_phase_margin_hz: 471.1836403536314
-  disk_margin_alpha: 0.7950072695458549
-  disk_margin_hz: 471.1209272555419
-  sensitivity_peak_hz: 468.6103900462627
-  complementary_peak_hz: 472.9238187655722
+  peak_db: 0.10843908901205904
+  peak_hz: 2.6132871968307114
+  gain_margin_db: 18.223398096764992
+  gain_margin_hz: 203.21881405307496
+  phase_margin_deg: 68.08457954365316
+  phase_margin_hz: 38.506802230252
+  simultaneous_gain_margin_db: 15.354771317225946
+  simultaneous_phase_margin_deg: 43.289237133834035
+  disk_margin_db: 7.293470437279356
+  disk_margin_deg: 43.286416275365156
+  sensitivity_peak_db: 3.3138465389589062
+  complementary_peak_db: 3.2524998582599878
+  min_damping: 0.009437379421607996
+  min_decay_rate_per_s: 3.378803869398078
+  simultaneous_gain_margin_hz: 203.21881405307494
+  simultaneous_phase_margin_hz: 471.11730199333493
+  disk_margin_alpha: 0.7936012190528968
+  disk_margin_hz: 471.05320798423827
+  sensitivity_peak_hz: 468.5251022866747
+  complementary_peak_hz: 472.8706879193026
   cross_error_pct:
-    '20': 0.007805240675397503
-  overshoot_pct: 4.343879046003973
-  settling_time_s: 0.07733873732713761
-  peak_time_s: 0.013219344806316619
+    '20': 0.007607754182276825
+  overshoot_pct: 2.010433031627934
+  settling_time_s: 0.013214591801163392
+  peak_time_s: 0.012901815313807736
   loop_cross_error_pct:
-    '20': 4.2392760155076985
-  loop_bandwidth_hz: 61.58703711647986
-  loop_peak_db: 0.30628731305409285
-  loop_peak_hz: 5.675474798051968
-  loop_overshoot_pct: 4.4623603254583255
-  loop_settling_time_s: 0.07733661613796709
+    '20': 4.049351844749966
+  loop_bandwidth_hz: 61.62536917867326
+  loop_peak_db: 0.10871102739787608
+  loop_peak_hz: 2.6545843427458635
+  loop_overshoot_pct: 2.136121413125103
+  loop_settling_time_s: 0.014528187780563846
   poles:
-  - re: -10.01367848744452
-    im: -0.0014509291464936361
-    freq_hz: 1.593726446539498
-    damping: 0.9999999895027603
-  - re: -10.01367848744452
-    im: 0.0014509291464936361
-    freq_hz: 1.593726446539498
-    damping: 0.9999999895027603
-  - re: -337.83905754186935
-    im: -205.90174018003495
-    freq_hz: 62.9680105580701
-    damping: 0.8539059039781696
-  - re: -337.83905754186935
-    im: 205.90174018003495
-    freq_hz: 62.9680105580701
-    damping: 0.8539059039781696
-  - re: -471.9089437816646
-    im: -332.79422527064145
-    freq_hz: 91.90423481521408
-    damping: 0.8172272065932473
-  - re: -471.9089437816646
-    im: 332.79422527064145
-    freq_hz: 91.90423481521408
-    damping: 0.8172272065932473
-  - re: -1716.4069415742965
-    im: -99.07752183290636
-    freq_hz: 273.6293845716285
-    damping: 0.9983381336637177
-  - re: -1716.4069415742965
-    im: 99.07752183290636
-    freq_hz: 273.6293845716285
-    damping: 0.9983381336637177
-  - re: -27.781059890624228
-    im: -2972.1835858131535
-    freq_hz: 473.0583728995711
-    damping: 0.009346611875451372
-  - re: -27.781059890624228
-    im: 2972.1835858131535
-    freq_hz: 473.0583728995711
-    damping: 0.009346611875451372
+  - re: -3.378803869398078
+    im: -0.00005262467759569996
+    freq_hz: 0.5377533376179506
+    damping: 0.9999999998787106
+  - re: -3.378803869398078
+    im: 0.00005262467759569996
+    freq_hz: 0.5377533376179506
+    damping: 0.9999999998787106
+  - re: -342.2852647525138
+    im: -218.69774251799737
+    freq_hz: 64.64667397912133
+    damping: 0.8426789574738939
+  - re: -342.2852647525138
+    im: 218.69774251799737
+    freq_hz: 64.64667397912133
+    damping: 0.8426789574738939
+  - re: -469.3126535726292
+    im: -346.45981390610694
+    freq_hz: 92.84188292656393
+    damping: 0.8045229837781209
+  - re: -469.3126535726292
+    im: 346.45981390610694
+    freq_hz: 92.84188292656393
+    damping: 0.8045229837781209
+  - re: -1717.3737218282056
+    im: -99.6261780945212
+    freq_hz: 273.7880400625063
+    damping: 0.998321610040684
+  - re: -1717.3737218282056
+    im: 99.6261780945212
+    freq_hz: 273.7880400625063
+    damping: 0.998321610040684
+  - re: -28.047857724647866
+    im: -2971.8640540817405
+    freq_hz: 473.00791889273364
+    damping: 0.009437379421607996
+  - re: -28.047857724647866
+    im: 2971.8640540817405
+    freq_hz: 473.00791889273364
+    damping: 0.009437379421607996
   loop_at_a_time:
-    gain_margin_db: 18.274222741035917
-    gain_margin_hz: 202.4968217745682
-    phase_margin_deg: 66.83105790958817
-    phase_margin_hz: 38.08614823706062
+    gain_margin_db: 18.223398096764992
+    gain_margin_hz: 203.21881405307496
+    phase_margin_deg: 68.08457954365316
+    phase_margin_hz: 38.506802230252
     gain_crossings:
-    - freq_hz: 38.08614823706062
-      phase_margin_deg: 66.83105790958817
-    - freq_hz: 472.97541996039297
-      phase_margin_deg: -87.03288404780454
-    - freq_hz: 477.42633436889616
-      phase_margin_deg: -178.98167796491367
+    - freq_hz: 38.506802230252
+      phase_margin_deg: 68.08457954365316
+    - freq_hz: 472.9234265146778
+      phase_margin_deg: -86.89706430341965
+    - freq_hz: 477.42554702807115
+      phase_margin_deg: -178.97238036026482
     phase_crossings:
-    - freq_hz: 202.4968217745682
-      gain_margin_db: 18.274222741035917
+    - freq_hz: 203.21881405307496
+      gain_margin_db: 18.223398096764992
   simultaneous:
-    gain_margin_db: 15.412032940041964
-    gain_margin_hz: 202.49682177456816
-    phase_margin_deg: 43.35875555795758
-    phase_margin_hz: 471.1836403536314
+    gain_margin_db: 15.354771317225946
+    gain_margin_hz: 203.21881405307494
+    phase_margin_deg: 43.289237133834035
+    phase_margin_hz: 471.11730199333493
     gain_crossings:
-    - freq_hz: -35.498695980551254
-      phase_margin_deg: -67.79235964828234
-    - freq_hz: 41.310119354039564
-      phase_margin_deg: 64.98717534003127
-    - freq_hz: 471.1836403536314
-      phase_margin_deg: -43.35875555795758
-    - freq_hz: 483.3302249204973
-      phase_margin_deg: 135.5916535078054
+    - freq_hz: -35.864261557549526
+      phase_margin_deg: -69.18654185601912
+    - freq_hz: 41.80623022453173
+      phase_margin_deg: 66.08248347878674
+    - freq_hz: 471.11730199333493
+      phase_margin_deg: -43.289237133834035
+    - freq_hz: 483.3879159772359
+      phase_margin_deg: 135.64837019343176
     phase_crossings:
-    - freq_hz: -202.49682177456816
-      gain_margin_db: 23.276078002097563
-    - freq_hz: 202.49682177456816
-      gain_margin_db: 15.412032940041964
+    - freq_hz: -203.21881405307496
+      gain_margin_db: 23.25087109147678
+    - freq_hz: 203.21881405307494
+      gain_margin_db: 15.354771317225946
   freq_range_hz:
-  - 0.0015300307915330448
+  - 0.0005305164771044878
   - 477464.829275686
 band_cross_error:
   band_hz:
   - 0.1
   - 20.0
-  loop_worst_pct: 4.239276015507699
+  loop_worst_pct: 4.0493518447499675
   loop_worst_at_hz: 20.000000000000004
-  compensated_worst_pct: 0.03967421124409636
-  compensated_worst_at_hz: 11.269227202763636
+  compensated_worst_pct: 0.019888800141439136
+  compensated_worst_at_hz: 11.99048392311808
 robust:
   tolerances:
     A_pct: 5.0
@@ -279,84 +289,77 @@ robust:
   - requirement: stable
     kind: max
     limit: 0.0
-    value: -10.005000003156141
+    value: -3.377869891557938
     unit: 1/s
     met: true
     note: worst over the box at A×1.0500, H×0.9800, K×1.0000
   - requirement: bandwidth_hz
     kind: min
     limit: 60.0
-    value: 60.68581126792209
+    value: 60.75337915778652
     unit: Hz
     met: true
     note: worst over the box at A×1.0500, H×1.0200, K×1.0000
   - requirement: gain_margin_db
     kind: min
     limit: 10.0
-    value: 17.76703760519178
+    value: 17.712981229035204
     unit: dB
     met: true
     note: worst over the box at A×1.0500, H×0.9800, K×1.0000
   - requirement: phase_margin_deg
     kind: min
     limit: 45.0
-    value: 66.4767615890479
+    value: 67.6979170904535
     unit: deg
     met: true
-    note: loop-at-a-time, minimum over gain crossovers, at 38.81 Hz
+    note: loop-at-a-time, minimum over gain crossovers, at 39.24 Hz
   - requirement: cross_error_pct
     kind: max
     limit: 0.35
-    value: 0.310658265810637
+    value: 0.29767033022795886
     unit: '%'
     met: true
-    note: worst over the box at A×1.0500, H×0.9800, K×1.0000
+    note: worst over the box at A×0.9500, H×1.0200, K×1.0000
   - requirement: peak_db
     kind: max
     limit: 3.0
-    value: 0.30967849482861143
+    value: 0.11028927103219632
     unit: dB
     met: true
     note: worst over the box at A×0.9500, H×1.0200, K×1.0000
   - requirement: simultaneous_phase_margin_deg
     kind: min
     limit: 40.0
-    value: 40.28353588430912
+    value: 40.20589192134554
     unit: deg
     met: true
     note: worst over the box at A×1.0500, H×0.9800, K×1.0000
   - requirement: disk_margin_deg
     kind: min
     limit: 40.0
-    value: 40.27927044464243
+    value: 40.20152069723914
     unit: deg
     met: true
     note: worst over the box at A×1.0500, H×0.9800, K×1.0000
   - requirement: sensitivity_peak_db
     kind: max
     limit: 4.5
-    value: 3.8313945483480754
+    value: 3.8458257032440124
     unit: dB
     met: true
     note: worst over the box at A×1.0500, H×0.9800, K×1.0000
   - requirement: complementary_peak_db
     kind: max
     limit: 4.5
-    value: 3.7563812309749975
+    value: 3.7698998281860114
     unit: dB
     met: true
     note: worst over the box at A×1.0500, H×0.9800, K×1.0000
-  - requirement: min_decay_rate_per_s
-    kind: min
-    limit: 10.0
-    value: 10.005000003156141
-    unit: 1/s
-    met: true
-    note: worst over the box at A×1.0500, H×0.9800, K×1.0000
-  worst_band_cross_pct: 0.310658265810637
+  worst_band_cross_pct: 0.29767033022795886
   worst_band_cross_at:
-    A_factor: 1.05
-    H_factor: 0.98
+    A_factor: 0.95
+    H_factor: 1.02
     K_factor: 1.0
     freq_hz: 20.0
 catalog_metrics:
@@ -473,9 +476,9 @@ catalog_metrics:
     - 0.010610329539459692
     - 477464.829275686
 search_record:
-  convex_solves: 103
-  clarabel_iterations: 715
+  convex_solves: 98
+  clarabel_iterations: 681
   outer_iterations: 12
-  evaluations: 623
+  evaluations: 602
   grid_refinements: 0
   grid_points: 862

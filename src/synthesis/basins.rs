@@ -143,15 +143,19 @@ fn scan(ev: &mut Evaluator, bx: &Box2, lt2: [f64; 2]) -> Scan {
 }
 
 /// Search the box: the best (ln T2, u = (ln kp, ln ki)) over the basins solved.
+/// `scan_ev` is the optimizer's evaluator on the scan's coarser frequency grid (it only ranks
+/// the basins; every local solve uses `ev`).
 pub(super) fn search(
     ev: &mut Evaluator,
+    scan_ev: &mut Evaluator,
     bx: &Box2,
     rec: &mut SearchRecord,
     b: &SearchBounds,
 ) -> (f64, [f64; 2]) {
     let lt2 = [b.t2[0].ln(), b.t2[1].ln()];
     let bs = ev.settings.basins.clone();
-    let sc = scan(ev, bx, lt2);
+    let sc = scan(scan_ev, bx, lt2);
+    ev.evaluations += scan_ev.evaluations;
     let minima = sc.local_minima();
     let step_lt2 = if sc.n[2] > 1 {
         sc.axes[2][1] - sc.axes[2][0]

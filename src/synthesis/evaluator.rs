@@ -8,7 +8,6 @@
 use super::frequency::{self, Gains, Needs, PlantPoint};
 use super::settings::{ConstraintSettings, Settings};
 use crate::spec::{Objective, Requirement, Requirements, Spec};
-use crate::util::poly::Poly;
 use crate::verify::robust::plant_set;
 use num_complex::Complex64;
 use std::f64::consts::TAU;
@@ -73,6 +72,8 @@ pub(super) struct Evaluator<'a> {
     /// 1/(1 + jT2ω)² and that over jω on the grid, and at the cross frequencies.
     lag: Vec<[Complex64; 2]>,
     cross_lag: Vec<[Complex64; 2]>,
+    /// The last characteristic roots per plant: warm starts of the next evaluation's.
+    warm: Vec<super::warm_roots::WarmRoots>,
 }
 
 /// Gridded figures of one candidate (worst case over the plant set in `eval`).
@@ -275,6 +276,7 @@ impl<'a> Evaluator<'a> {
             lag_t2: f64::NAN,
             lag: Vec::new(),
             cross_lag: Vec::new(),
+            warm: Vec::new(),
         }
     }
 
@@ -296,22 +298,25 @@ impl<'a> Evaluator<'a> {
             self.lag_t2 = t2;
         }
         let mut worst: Option<Fast> = None;
-        for pg in &self.plant_grids {
+        let mut warm = std::mem::take(&mut self.warm);
+        warm.resize_with(self.plant_grids.len(), Default::default);
+        for (pg, wr) in self.plant_grids.iter().zip(warm.iter_mut()) {
             let g = Gains {
                 kpk: kp * pg.kf,
                 kik: ki * pg.kf,
                 t2,
             };
-            let f = self.eval_one(pg, &g);
+            let f = self.eval_one(pg, &g, wr);
             worst = Some(match worst {
                 None => f,
                 Some(w) => w.worst(f),
             });
         }
+        self.warm = warm;
         worst.expect("the plant set holds the nominal plant")
     }
 
-    fn eval_one(&self, pg: &PlantGrid, g: &Gains) -> Fast {
+    fn eval_one(&self, pg: &PlantGrid, g: &Gains, warm: &mut super::warm_roots::WarmRoots) -> Fast {
         let pl = (pg.a, pg.h);
         let cp = frequency::char_poly(pl, g);
         let stable = hurwitz_ascending(&cp);
@@ -355,7 +360,8 @@ impl<'a> Evaluator<'a> {
             decay_per_s: f64::INFINITY,
         };
         if self.needs.roots {
-            let roots = Poly::from_ascending(&cp).roots();
+            let n = cp.iter().rposition(|&x| x != 0.0).map_or(0, |i| i + 1);
+            let roots = warm.roots(&cp[..n]);
             f.min_damping = roots
                 .iter()
                 .map(|p| -p.re / p.norm())
@@ -547,7 +553,8 @@ mod tests {
     #[test]
     fn hurwitz_by_hand() {
         // (s+1)(s+2)(s+3): stable; s^3 + s^2 + s + 10: Routh 1·1 < 10 -> unstable.
-        let hurwitz = |d: &[f64]| hurwitz_ascending(Poly::from_descending(d).ascending());
+        let hurwitz =
+            |d: &[f64]| hurwitz_ascending(crate::util::poly::Poly::from_descending(d).ascending());
         assert!(hurwitz(&[1.0, 6.0, 11.0, 6.0]));
         assert!(!hurwitz(&[1.0, 1.0, 1.0, 10.0]));
         assert!(hurwitz(&[1.0, 1.0, 1.0, 0.9]));

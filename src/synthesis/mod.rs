@@ -39,6 +39,7 @@ mod slp;
 mod step_fast;
 #[cfg(test)]
 mod tests;
+mod warm_roots;
 
 pub use cancel::synthesize_cancellable;
 pub use objective::{bounds_hit, objective_value};
@@ -124,7 +125,9 @@ pub fn synthesize_with(spec: &Spec, settings: &Settings) -> Synthesis {
     let mut rec = SearchRecord::default();
     let mut ev = Evaluator::new(spec, settings, settings.grid.points_per_decade);
     let cross_hz = cross_report_freqs(&spec.requirements);
-    let (best_lt2, best_u) = basins::search(&mut ev, &bx, &mut rec, b);
+    let scan_ppd = settings.grid.points_per_decade * settings.basins.scan_grid_factor;
+    let mut scan_ev = Evaluator::new(spec, settings, scan_ppd);
+    let (best_lt2, best_u) = basins::search(&mut ev, &mut scan_ev, &bx, &mut rec, b);
     let mut result =
         refine::verify_and_refine(spec, &mut ev, &bx, &mut rec, best_lt2, best_u, &cross_hz);
     cancel::point();

@@ -167,6 +167,10 @@ pub struct BasinSettings {
     /// A scan point is "nearly feasible" when its summed violation is at most this (0.05);
     /// the far end of a basin's nearly feasible run along K is a second start at its T2.
     pub near_feasible_violation: f64,
+    /// The scan's frequency grid is the first grid's density times this (0.5: 20 points a
+    /// decade, half the nutation cluster): it only ranks the basins, the local solves use
+    /// the full grid.
+    pub scan_grid_factor: f64,
 }
 
 /// The T2 refinement of each basin (`outer::refine_t2`).
@@ -278,6 +282,7 @@ impl Default for BasinSettings {
             max_basins: 3,
             merit_window: 3.0,
             near_feasible_violation: 0.05,
+            scan_grid_factor: 0.5,
         }
     }
 }
