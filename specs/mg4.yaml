@@ -11,9 +11,9 @@ requirements:
   cross_error_at_hz: 20       # ... at this frequency
   peak_db: 3                  # maximum main-channel peak
   # Robustness of the coupled two-axis loop (README, "Metric definitions"): limits the
-  # catalog loop meets (48.2°, 47.0°, 3.6 dB, 2.5 dB). No decay-rate limit: T1 then ends on
+  # catalog loop meets (47.0°, 3.6 dB, 2.5 dB; the simultaneous phase margin, 48.2° there,
+  # follows the disk margin closely for this loop). No decay-rate limit: T1 then ends on
   # its search bound, and the report says what raising it would be worth.
-  simultaneous_phase_margin_deg: 40  # min, the same phase change in both channels
   disk_margin_deg: 40         # min, balanced disk margin of the 2×2 loop
   sensitivity_peak_db: 4.5    # max, peak of sigma_max of S = (I + L)^-1
   complementary_peak_db: 4.5  # max, peak of sigma_max of T = L (I + L)^-1

@@ -19,9 +19,9 @@ fn spec(name: &str) -> Spec {
         .expect("a committed spec")
 }
 
-/// specs/mg4.yaml with the phase margin as the objective (no committed spec maximizes it).
+/// specs/mg4_classic.yaml with the phase margin as the objective (no committed spec maximizes it).
 fn mg4_max_phase_margin() -> Spec {
-    let mut s = spec("mg4");
+    let mut s = spec("mg4_classic");
     s.objective = Objective::MaxPhaseMargin;
     s
 }
@@ -29,9 +29,9 @@ fn mg4_max_phase_margin() -> Spec {
 /// Three objectives: min cross error (mg4, gvk3), min gain (kind0591), max phase margin.
 fn specs() -> Vec<(&'static str, Spec)> {
     vec![
-        ("mg4", spec("mg4")),
-        ("gvk3", spec("gvk3")),
-        ("kind0591", spec("kind0591")),
+        ("mg4", spec("mg4_classic")),
+        ("gvk3", spec("gvk3_classic")),
+        ("kind0591", spec("kind0591_classic")),
         ("mg4 max_phase_margin", mg4_max_phase_margin()),
     ]
 }
@@ -244,9 +244,9 @@ fn default_synthesis_reports_the_same_active_set() {
 /// an infeasible synthesis has none.
 #[test]
 fn design_file_keeps_them() {
-    let s = spec("mg4");
+    let s = spec("mg4_classic");
     let r = synthesis::synthesize(&s);
-    let v = dtg_synth::output::design_value(&s, "specs/mg4.yaml", &r);
+    let v = dtg_synth::output::design_value(&s, "specs/mg4_classic.yaml", &r);
     let back = DesignRecord::from_value(&v)
         .active_constraints
         .expect("written");

@@ -328,17 +328,18 @@ fn merge_refuses_result_lines_that_are_not_the_sweeps() {
     }
 }
 
-/// Two specs of about 5 s of CPU each (the step simulation inside the optimizer for the
-/// overshoot requirement).
+/// Twelve specs of about a second of CPU each (a tolerance box: the design over 5 plants
+/// and the verification over 9 × 9 × 9 samples of A, H and K).
 const SLOW: &str = "\
 name: slow
 gyros: [MG-4]
 requirements:
-  bandwidth_hz: 60
+  bandwidth_hz: [50, 55, 60, 65, 70, 75]
   gain_margin_db: 10
   phase_margin_deg: 45
   peak_db: 3
   overshoot_pct: [20, 25]
+tolerances: {A_pct: 5, H_pct: 2, K_pct: 10}
 search:
   K: [0.03, 6.0]
   T1: [5.0e-4, 0.3]

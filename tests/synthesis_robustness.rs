@@ -1,6 +1,6 @@
 //! The robustness requirements of issue 10 (simultaneous and disk margins, σ peaks of S
 //! and T, least damping, decay rate) and the step overshoot as constraints of the
-//! synthesis: on MG-4 (specs/mg4.yaml plus one requirement), each limit is violated by the
+//! synthesis: on MG-4 (specs/mg4_classic.yaml plus one requirement), each limit is violated by the
 //! plain mg4 design, binds the new one, and the verifier (an independent, exact judge)
 //! passes it; an impossible limit is reported infeasible with its shortfall.
 
@@ -10,9 +10,10 @@ use dtg_synth::{format::yaml, synthesis};
 use std::path::Path;
 
 fn mg4_with(extra: &str) -> Spec {
-    let base =
-        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("specs/mg4.yaml"))
-            .unwrap();
+    let base = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("specs/mg4_classic.yaml"),
+    )
+    .unwrap();
     let text = base.replace("  peak_db: 3 ", &format!("{extra}\n  peak_db: 3 "));
     assert_ne!(text, base, "the requirement was inserted");
     yaml::parse_spec("mg4_extra.yaml", &text).unwrap()

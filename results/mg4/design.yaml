@@ -2,8 +2,8 @@ generated_by: dtg-synth 0.1.0 from specs/mg4.yaml; regenerate with `dtg-synth sp
 name: mg4
 gyro: MG-4
 loop:
-  K: 0.373928859428352
-  T1: 0.29999999991186116
+  K: 0.37392885950032045
+  T1: 0.299999999964366
   T2: 0.0007264280412262578
 requirements:
   bandwidth_hz: 60.0
@@ -12,84 +12,76 @@ requirements:
   cross_error_pct: 5.0
   cross_error_at_hz: 20.0
   peak_db: 3.0
-  simultaneous_phase_margin_deg: 40.0
   disk_margin_deg: 40.0
   sensitivity_peak_db: 4.5
   complementary_peak_db: 4.5
 status: met
 objective:
   name: min_cross_error
-  value: 3.9964848711994927
+  value: 3.996484871406654
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.793959736260923
+implied_amplifier_gain_a_per_v: 4.793959737183595
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -3.3789076648637226
+  value: -3.378907664255189
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.03071267168595
+  value: 60.03071268661765
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 18.544668214074115
+  value: 18.544668212357664
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 218.6 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 69.49616712705279
+  value: 69.49616712387441
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 38.61 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 5.0
-  value: 3.9964848711994927
+  value: 3.996484871406654
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.10790280576541252
+  value: 0.1079028057293519
   unit: dB
   met: true
   note: max |main| (loop outputs), at 2.503 Hz
-- requirement: simultaneous_phase_margin_deg
-  kind: min
-  limit: 40.0
-  value: 40.10532501177232
-  unit: deg
-  met: true
-  note: simultaneous, minimum over gain crossovers, at 470.3 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 40.0
-  value: 40.101711601648326
+  value: 40.101711601501286
   unit: deg
   met: true
   note: balanced disk margin of the 2×2 loop, alpha = 0.7300, at 470.2 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 4.5
-  value: 3.8597069643852855
+  value: 3.8597069644202326
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 467.8 Hz
 - requirement: complementary_peak_db
   kind: max
   limit: 4.5
-  value: 3.790753689034865
+  value: 3.7907536890550357
   unit: dB
   met: true
   note: max sigma_max of L (I + L)^-1, 2×2 loop, at 472.0 Hz
@@ -97,145 +89,136 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.03071267168595
+  value: 60.03071268661765
   unit: Hz
-  sensitivity: 0.01534544757791412
+  sensitivity: 0.015296111163648457
   sensitivity_unit: '% per Hz'
   relaxed_limit: 54.0
-  objective_change: -0.09207268546748472
-- constraint: simultaneous_phase_margin_deg
-  kind: min
-  limit: 40.0
-  value: 40.10532501177232
-  unit: deg
-  sensitivity: 0.0040068894687046025
-  sensitivity_unit: '% per deg'
-  relaxed_limit: 36.0
-  objective_change: -0.01602755787481841
+  objective_change: -0.09177666698189074
 - constraint: disk_margin_deg
   kind: min
   limit: 40.0
-  value: 40.101711601648326
+  value: 40.101711601501286
   unit: deg
-  sensitivity: 0.004188640219064572
+  sensitivity: 0.008358958541588118
   sensitivity_unit: '% per deg'
   relaxed_limit: 36.0
-  objective_change: -0.016754560876258286
+  objective_change: -0.03343583416635247
 - constraint: search.T1
   kind: max
   limit: 0.3
-  value: 0.29999999991186116
+  value: 0.299999999964366
   unit: s
-  sensitivity: -0.09254121167861067
+  sensitivity: -0.0925570008015068
   sensitivity_unit: '% per unit relative change'
   relaxed_limit: 0.33
-  objective_change: -0.008820119524398477
+  objective_change: -0.008821624388540662
 metrics:
   stable: true
-  bandwidth_hz: 60.03071267168595
+  bandwidth_hz: 60.03071268661765
   bandwidth_above_range: false
-  peak_db: 0.10790280576541252
-  peak_hz: 2.5028738666095234
-  gain_margin_db: 18.544668214074115
-  gain_margin_hz: 218.56134994199618
-  phase_margin_deg: 69.49616712705279
-  phase_margin_hz: 38.61012073716437
-  simultaneous_gain_margin_db: 15.504556723964685
-  simultaneous_phase_margin_deg: 40.10532501177232
-  disk_margin_db: 6.646692409660371
-  disk_margin_deg: 40.101711601648326
-  sensitivity_peak_db: 3.8597069643852855
-  complementary_peak_db: 3.790753689034865
-  min_damping: 0.010115869007472012
-  min_decay_rate_per_s: 3.3789076648637226
-  simultaneous_gain_margin_hz: 218.56134994199618
-  simultaneous_phase_margin_hz: 470.2813213894552
-  disk_margin_alpha: 0.7299514898207647
-  disk_margin_hz: 470.2032904856764
-  sensitivity_peak_hz: 467.84053780776793
-  complementary_peak_hz: 471.99380224862836
+  peak_db: 0.1079028057293519
+  peak_hz: 2.50287328385922
+  gain_margin_db: 18.544668212357664
+  gain_margin_hz: 218.56134994208935
+  phase_margin_deg: 69.49616712387441
+  phase_margin_hz: 38.61012074421458
+  simultaneous_gain_margin_db: 15.504556722297224
+  simultaneous_phase_margin_deg: 40.10532501162686
+  disk_margin_db: 6.646692409631231
+  disk_margin_deg: 40.101711601501286
+  sensitivity_peak_db: 3.8597069644202326
+  complementary_peak_db: 3.7907536890550357
+  min_damping: 0.010115869009557658
+  min_decay_rate_per_s: 3.378907664255189
+  simultaneous_gain_margin_hz: 218.56134994208927
+  simultaneous_phase_margin_hz: 470.28132138801436
+  disk_margin_alpha: 0.7299514898178566
+  disk_margin_hz: 470.2032904866978
+  sensitivity_peak_hz: 467.8405376893519
+  complementary_peak_hz: 471.99380222175137
   cross_error_pct:
-    '20': 3.9964848711994927
-  overshoot_pct: 1.677426586835118
-  settling_time_s: 0.009063099010348147
-  peak_time_s: 0.015041565697823963
+    '20': 3.996484871406654
+  overshoot_pct: 1.67742658696437
+  settling_time_s: 0.009063099007851799
+  peak_time_s: 0.015041565715531204
   poles:
-  - re: -3.3789076648637226
-    im: -0.00005274996841078222
-    freq_hz: 0.5377698571796875
-    damping: 0.9999999998781398
-  - re: -3.3789076648637226
-    im: 0.00005274996841078222
-    freq_hz: 0.5377698571796875
-    damping: 0.9999999998781398
-  - re: -360.4938253786887
-    im: -193.58735937631562
-    freq_hz: 65.12371807637673
-    damping: 0.881005814131136
-  - re: -360.4938253786887
-    im: 193.58735937631562
-    freq_hz: 65.12371807637673
-    damping: 0.881005814131136
-  - re: -532.5215815460241
-    im: -335.451012237947
-    freq_hz: 100.16734900232586
-    damping: 0.8461184492782734
-  - re: -532.5215815460241
-    im: 335.451012237947
-    freq_hz: 100.16734900232586
-    damping: 0.8461184492782734
-  - re: -1826.7935932320363
-    im: -108.3156926332503
-    freq_hz: 291.2538555380496
-    damping: 0.9982468037526145
-  - re: -1826.7935932320363
-    im: 108.3156926332503
-    freq_hz: 291.2538555380496
-    damping: 0.9982468037526145
-  - re: -30.009775219189166
-    im: -2966.451987021663
-    freq_hz: 472.1496555246726
-    damping: 0.010115869007472012
-  - re: -30.009775219189166
-    im: 2966.451987021663
-    freq_hz: 472.1496555246726
-    damping: 0.010115869007472012
+  - re: -3.378907664255189
+    im: -0.00005274992774079535
+    freq_hz: 0.5377698570828362
+    damping: 0.99999999987814
+  - re: -3.378907664255189
+    im: 0.00005274992774079535
+    freq_hz: 0.5377698570828362
+    damping: 0.99999999987814
+  - re: -360.49382539508656
+    im: -193.58735948080385
+    freq_hz: 65.12371808654365
+    damping: 0.8810058140336706
+  - re: -360.49382539508656
+    im: 193.58735948080385
+    freq_hz: 65.12371808654365
+    damping: 0.8810058140336706
+  - re: -532.5215814871832
+    im: -335.45101235872056
+    freq_hz: 100.16734900464719
+    damping: 0.8461184491651733
+  - re: -532.5215814871832
+    im: 335.45101235872056
+    freq_hz: 100.16734900464719
+    damping: 0.8461184491651733
+  - re: -1826.7935932689654
+    im: -108.31569264295045
+    freq_hz: 291.2538555440081
+    damping: 0.9982468037523721
+  - re: -1826.7935932689654
+    im: 108.31569264295045
+    freq_hz: 291.2538555440081
+    damping: 0.9982468037523721
+  - re: -30.009775225310328
+    im: -2966.451987015065
+    freq_hz: 472.14965552363236
+    damping: 0.010115869009557658
+  - re: -30.009775225310328
+    im: 2966.451987015065
+    freq_hz: 472.14965552363236
+    damping: 0.010115869009557658
   loop_at_a_time:
-    gain_margin_db: 18.544668214074115
-    gain_margin_hz: 218.56134994199618
-    phase_margin_deg: 69.49616712705279
-    phase_margin_hz: 38.61012073716437
+    gain_margin_db: 18.544668212357664
+    gain_margin_hz: 218.56134994208935
+    phase_margin_deg: 69.49616712387441
+    phase_margin_hz: 38.61012074421458
     gain_crossings:
-    - freq_hz: 38.61012073716437
-      phase_margin_deg: 69.49616712705279
-    - freq_hz: 472.06065647050394
-      phase_margin_deg: -80.54106467647443
-    - freq_hz: 477.4149291646214
-      phase_margin_deg: -178.90639640314905
+    - freq_hz: 38.61012074421458
+      phase_margin_deg: 69.49616712387441
+    - freq_hz: 472.0606564694266
+      phase_margin_deg: -80.54106467625184
+    - freq_hz: 477.4149291646021
+      phase_margin_deg: -178.90639640293574
     phase_crossings:
-    - freq_hz: 218.56134994199618
-      gain_margin_db: 18.544668214074115
+    - freq_hz: 218.56134994208935
+      gain_margin_db: 18.544668212357664
   simultaneous:
-    gain_margin_db: 15.504556723964685
-    gain_margin_hz: 218.56134994199618
-    phase_margin_deg: 40.10532501177232
-    phase_margin_hz: 470.2813213894552
+    gain_margin_db: 15.504556722297224
+    gain_margin_hz: 218.56134994208927
+    phase_margin_deg: 40.10532501162686
+    phase_margin_hz: 470.28132138801436
     gain_crossings:
-    - freq_hz: -35.9353177628185
-      phase_margin_deg: -70.52488892962054
-    - freq_hz: 41.96210706434114
-      phase_margin_deg: 67.59090314032926
-    - freq_hz: 470.2813213894552
-      phase_margin_deg: -40.10532501177232
-    - freq_hz: 484.1167202241821
-      phase_margin_deg: 138.63655050577728
+    - freq_hz: -35.93531776897822
+      phase_margin_deg: -70.52488892677621
+    - freq_hz: 41.962107072626885
+      phase_margin_deg: 67.59090313641869
+    - freq_hz: 470.28132138801436
+      phase_margin_deg: -40.10532501162686
+    - freq_hz: 484.11672022541717
+      phase_margin_deg: 138.6365505056786
     phase_crossings:
-    - freq_hz: -218.56134994199618
-      gain_margin_db: 24.09431048270957
-    - freq_hz: 218.56134994199618
-      gain_margin_db: 15.504556723964685
+    - freq_hz: -218.5613499420893
+      gain_margin_db: 24.0943104810464
+    - freq_hz: 218.56134994208927
+      gain_margin_db: 15.504556722297224
   freq_range_hz:
-  - 0.0005305164771288482
+  - 0.0005305164770359992
   - 477464.829275686
 catalog_metrics:
   loop:
@@ -351,9 +334,9 @@ catalog_metrics:
     - 0.010610329539459692
     - 477464.829275686
 search_record:
-  convex_solves: 102
-  clarabel_iterations: 908
+  convex_solves: 135
+  clarabel_iterations: 1180
   outer_iterations: 11
-  evaluations: 688
+  evaluations: 787
   grid_refinements: 0
   grid_points: 385

@@ -2,30 +2,30 @@ generated_by: dtg-synth 0.1.0 from specs/mg4_comp.yaml; regenerate with `dtg-syn
 name: mg4_comp
 gyro: MG-4
 loop:
-  K: 0.3739288594229527
-  T1: 0.29999999995476173
+  K: 0.37392886249221746
+  T1: 0.2999999998864373
   T2: 0.0007264280412262578
 compensator:
   num:
-  - -2.6610825759435473e-7
-  - 0.00033803741915327157
-  - -0.000025094180836405546
+  - -2.661082623326383e-7
+  - 0.00033803741910938523
+  - -0.000025094181419735524
   den:
-  - 2.705228502166314e-6
-  - 0.003289515771153143
+  - 2.7052284251346063e-6
+  - 0.0032895157243184635
   - 1.0
 compensator_discrete:
   method: tustin
   sample_rate_hz: 10000.0
   form: C(z) = (b0 + b1 z^-1 + ...)/(1 + a1 z^-1 + ...); y[k] = sum b_i x[k-i] - sum_{i>=1} a_i y[k-i]
   b:
-  - -0.08676487608384152
-  - 0.18529893275232667
-  - -0.09853414403755192
+  - -0.0867648801320586
+  - 0.1852989411724725
+  - -0.09853414840948509
   a:
   - 1.0
-  - -1.8819890429765087
-  - 0.8854706894709087
+  - -1.8819890413458906
+  - 0.8854706879365061
 requirements:
   bandwidth_hz: 60.0
   gain_margin_db: 10.0
@@ -33,7 +33,6 @@ requirements:
   cross_error_pct: 0.2
   cross_error_at_hz: 20.0
   peak_db: 3.0
-  simultaneous_phase_margin_deg: 40.0
   disk_margin_deg: 40.0
   sensitivity_peak_db: 4.5
   complementary_peak_db: 4.5
@@ -43,77 +42,70 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 3.99648487116814
+  value: 3.996484880781906
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.793959736191701
+implied_amplifier_gain_a_per_v: 4.793959775541249
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -3.378907664374544
+  value: -3.3789076647702716
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.76608853639056
+  value: 60.766089202276014
   unit: Hz
   met: true
   note: -3 dB of the main channel (compensated outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 18.54466821420771
+  value: 18.54466814076788
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 218.6 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 69.49616712741403
+  value: 69.49616698581622
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 38.61 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 0.2
-  value: 0.0024920896541639165
+  value: 0.002492089715755649
   unit: '%'
   met: true
   note: worst over [0.1, 20] Hz, at 13.26 Hz (compensated outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.10766267276827064
+  value: 0.10766267203089852
   unit: dB
   met: true
   note: max |main| (compensated outputs), at 2.472 Hz
-- requirement: simultaneous_phase_margin_deg
-  kind: min
-  limit: 40.0
-  value: 40.10532501177312
-  unit: deg
-  met: true
-  note: simultaneous, minimum over gain crossovers, at 470.3 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 40.0
-  value: 40.10171160164927
+  value: 40.10171159587562
   unit: deg
   met: true
   note: balanced disk margin of the 2×2 loop, alpha = 0.7300, at 470.2 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 4.5
-  value: 3.8597069643844795
+  value: 3.8597069657854552
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 467.8 Hz
 - requirement: complementary_peak_db
   kind: max
   limit: 4.5
-  value: 3.7907536890351667
+  value: 3.790753689806061
   unit: dB
   met: true
   note: max sigma_max of L (I + L)^-1, 2×2 loop, at 472.0 Hz
@@ -121,161 +113,152 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.76608853639056
+  value: 60.766089202276014
   unit: Hz
-  sensitivity: 0.015345447579002533
+  sensitivity: 0.015296110586638788
   sensitivity_unit: '% per Hz'
   relaxed_limit: 54.0
-  objective_change: -0.0920726854740152
-- constraint: simultaneous_phase_margin_deg
-  kind: min
-  limit: 40.0
-  value: 40.10532501177312
-  unit: deg
-  sensitivity: 0.004006889475396197
-  sensitivity_unit: '% per deg'
-  relaxed_limit: 36.0
-  objective_change: -0.016027557901584787
+  objective_change: -0.09177666351983273
 - constraint: disk_margin_deg
   kind: min
   limit: 40.0
-  value: 40.10171160164927
+  value: 40.10171159587562
   unit: deg
-  sensitivity: 0.00418864021167804
+  sensitivity: 0.008358958836092419
   sensitivity_unit: '% per deg'
   relaxed_limit: 36.0
-  objective_change: -0.01675456084671216
+  objective_change: -0.033435835344369676
 - constraint: search.T1
   kind: max
   limit: 0.3
-  value: 0.29999999995476173
+  value: 0.2999999998864373
   unit: s
-  sensitivity: -0.09254121166023141
+  sensitivity: -0.09255700073438893
   sensitivity_unit: '% per unit relative change'
   relaxed_limit: 0.33
-  objective_change: -0.008820119522646747
+  objective_change: -0.008821624382143643
 metrics:
   stable: true
-  bandwidth_hz: 60.76608853639056
+  bandwidth_hz: 60.766089202276014
   bandwidth_above_range: false
-  peak_db: 0.10766267276827064
-  peak_hz: 2.4717345919260003
-  gain_margin_db: 18.54466821420771
-  gain_margin_hz: 218.56134994207227
-  phase_margin_deg: 69.49616712741403
-  phase_margin_hz: 38.61012073663434
-  simultaneous_gain_margin_db: 15.5045567240936
-  simultaneous_phase_margin_deg: 40.10532501177312
-  disk_margin_db: 6.6466924096605595
-  disk_margin_deg: 40.10171160164927
-  sensitivity_peak_db: 3.8597069643844795
-  complementary_peak_db: 3.7907536890351667
-  min_damping: 0.010115869007313313
-  min_decay_rate_per_s: 3.378907664374544
-  simultaneous_gain_margin_hz: 218.5613499420723
-  simultaneous_phase_margin_hz: 470.2813213895633
-  disk_margin_alpha: 0.7299514898207835
-  disk_margin_hz: 470.20329062053503
-  sensitivity_peak_hz: 467.8405376915901
-  complementary_peak_hz: 471.99380234111237
+  peak_db: 0.10766267203089852
+  peak_hz: 2.4717342563210583
+  gain_margin_db: 18.54466814076788
+  gain_margin_hz: 218.56134994195122
+  phase_margin_deg: 69.49616698581622
+  phase_margin_hz: 38.61012103736026
+  simultaneous_gain_margin_db: 15.504556652792928
+  simultaneous_phase_margin_deg: 40.105325006065186
+  disk_margin_db: 6.646692408516268
+  disk_margin_deg: 40.10171159587562
+  sensitivity_peak_db: 3.8597069657854552
+  complementary_peak_db: 3.790753689806061
+  min_damping: 0.010115869096360832
+  min_decay_rate_per_s: 3.3789076647702716
+  simultaneous_gain_margin_hz: 218.56134994195114
+  simultaneous_phase_margin_hz: 470.28132132811896
+  disk_margin_alpha: 0.729951489706591
+  disk_margin_hz: 470.20329042677196
+  sensitivity_peak_hz: 467.8405375830185
+  complementary_peak_hz: 471.99380233943896
   cross_error_pct:
-    '20': 0.0024751298680278084
-  overshoot_pct: 1.5194111322723636
-  settling_time_s: 0.00899359136604375
-  peak_time_s: 0.015036727765289564
+    '20': 0.002475129926067936
+  overshoot_pct: 1.5194111439756686
+  settling_time_s: 0.008993591255681131
+  peak_time_s: 0.015036727652855466
   loop_cross_error_pct:
-    '20': 3.99648487116814
-  loop_bandwidth_hz: 60.0307126704804
-  loop_peak_db: 0.10790280575179478
-  loop_peak_hz: 2.5028736111108576
-  loop_overshoot_pct: 1.6774265866237315
-  loop_settling_time_s: 0.009063099010606004
+    '20': 3.9964848807819044
+  loop_bandwidth_hz: 60.03071331148162
+  loop_peak_db: 0.10790280501805843
+  loop_peak_hz: 2.5028736296817424
+  loop_overshoot_pct: 1.6774266020749389
+  loop_settling_time_s: 0.009063098900665699
   poles:
-  - re: -3.378907664374544
-    im: -0.00005274993373023819
-    freq_hz: 0.5377698571018322
-    damping: 0.99999999987814
-  - re: -3.378907664374544
-    im: 0.00005274993373023819
-    freq_hz: 0.5377698571018322
-    damping: 0.99999999987814
-  - re: -360.49382537787955
-    im: -193.5873593690358
-    freq_hz: 65.12371807571512
-    damping: 0.8810058141381089
-  - re: -360.49382537787955
-    im: 193.5873593690358
-    freq_hz: 65.12371807571512
-    damping: 0.8810058141381089
-  - re: -532.5215815505003
-    im: -335.45101222946084
-    freq_hz: 100.16734900220878
-    damping: 0.8461184492863746
-  - re: -532.5215815505003
-    im: 335.45101222946084
-    freq_hz: 100.16734900220878
-    damping: 0.8461184492863746
-  - re: -1826.793593229322
-    im: -108.31569263253432
-    freq_hz: 291.25385553761157
-    damping: 0.9982468037526325
-  - re: -1826.793593229322
-    im: 108.31569263253432
-    freq_hz: 291.25385553761157
-    damping: 0.9982468037526325
-  - re: -30.00977521872326
-    im: -2966.4519870221516
-    freq_hz: 472.1496555247496
-    damping: 0.010115869007313313
-  - re: -30.00977521872326
-    im: 2966.4519870221516
-    freq_hz: 472.1496555247496
-    damping: 0.010115869007313313
+  - re: -3.3789076647702716
+    im: -0.000052749981341297895
+    freq_hz: 0.5377698571648143
+    damping: 0.9999999998781397
+  - re: -3.3789076647702716
+    im: 0.000052749981341297895
+    freq_hz: 0.5377698571648143
+    damping: 0.9999999998781397
+  - re: -360.49382605644666
+    im: -193.58736379769766
+    freq_hz: 65.12371850432665
+    damping: 0.8810058099981128
+  - re: -360.49382605644666
+    im: 193.58736379769766
+    freq_hz: 65.12371850432665
+    damping: 0.8810058099981128
+  - re: -532.5215790380649
+    im: -335.4510173517466
+    freq_hz: 100.16734909839158
+    damping: 0.8461184444819294
+  - re: -532.5215790380649
+    im: 335.4510173517466
+    freq_hz: 100.16734909839158
+    damping: 0.8461184444819294
+  - re: -1826.793594801443
+    im: -108.31569304508214
+    freq_hz: 291.2538557912701
+    damping: 0.9982468037423222
+  - re: -1826.793594801443
+    im: 108.31569304508214
+    freq_hz: 291.2538557912701
+    damping: 0.9982468037423222
+  - re: -30.009775480075472
+    im: -2966.4519867410704
+    freq_hz: 472.1496554804372
+    damping: 0.010115869096360832
+  - re: -30.009775480075472
+    im: 2966.4519867410704
+    freq_hz: 472.1496554804372
+    damping: 0.010115869096360832
   loop_at_a_time:
-    gain_margin_db: 18.54466821420771
-    gain_margin_hz: 218.56134994207227
-    phase_margin_deg: 69.49616712741403
-    phase_margin_hz: 38.61012073663434
+    gain_margin_db: 18.54466814076788
+    gain_margin_hz: 218.56134994195122
+    phase_margin_deg: 69.49616698581622
+    phase_margin_hz: 38.61012103736026
     gain_crossings:
-    - freq_hz: 38.61012073663434
-      phase_margin_deg: 69.49616712741403
-    - freq_hz: 472.06065647058387
-      phase_margin_deg: -80.54106467646983
-    - freq_hz: 477.41492916462283
-      phase_margin_deg: -178.9063964031649
+    - freq_hz: 38.61012103736026
+      phase_margin_deg: 69.49616698581622
+    - freq_hz: 472.06065642468354
+      phase_margin_deg: -80.54106466800306
+    - freq_hz: 477.41492916380304
+      phase_margin_deg: -178.90639639408508
     phase_crossings:
-    - freq_hz: 218.56134994207227
-      gain_margin_db: 18.54466821420771
+    - freq_hz: 218.56134994195122
+      gain_margin_db: 18.54466814076788
   simultaneous:
-    gain_margin_db: 15.5045567240936
-    gain_margin_hz: 218.5613499420723
-    phase_margin_deg: 40.10532501177312
-    phase_margin_hz: 470.2813213895633
+    gain_margin_db: 15.504556652792928
+    gain_margin_hz: 218.56134994195114
+    phase_margin_deg: 40.105325006065186
+    phase_margin_hz: 470.28132132811896
     gain_crossings:
-    - freq_hz: -35.93531776235529
-      phase_margin_deg: -70.5248889299665
-    - freq_hz: 41.96210706371844
-      phase_margin_deg: 67.59090314073624
-    - freq_hz: 470.2813213895633
-      phase_margin_deg: -40.10532501177312
-    - freq_hz: 484.11672022408936
-      phase_margin_deg: 138.63655050579447
+    - freq_hz: -35.93531802510457
+      phase_margin_deg: -70.52488880213218
+    - freq_hz: 41.96210741713673
+      phase_margin_deg: 67.59090296836428
+    - freq_hz: 470.28132132811896
+      phase_margin_deg: -40.105325006065186
+    - freq_hz: 484.1167202767639
+      phase_margin_deg: 138.6365505011036
     phase_crossings:
-    - freq_hz: -218.56134994207227
-      gain_margin_db: 24.094310482841983
-    - freq_hz: 218.5613499420723
-      gain_margin_db: 15.5045567240936
+    - freq_hz: -218.56134994195114
+      gain_margin_db: 24.094310411535744
+    - freq_hz: 218.56134994195114
+      gain_margin_db: 15.504556652792928
   freq_range_hz:
-  - 0.0005305164770529834
+  - 0.0005305164771738075
   - 477464.829275686
 band_cross_error:
   band_hz:
   - 0.1
   - 20.0
-  loop_worst_pct: 3.99648487116814
-  loop_worst_at_hz: 20.0
-  compensated_worst_pct: 0.0024920896541639165
-  compensated_worst_at_hz: 13.255298830020402
+  loop_worst_pct: 3.996484880781906
+  loop_worst_at_hz: 20.000000000000004
+  compensated_worst_pct: 0.002492089715755649
+  compensated_worst_at_hz: 13.255298192655339
 catalog_metrics:
   loop:
     K: 0.312
@@ -390,9 +373,9 @@ catalog_metrics:
     - 0.010610329539459692
     - 477464.829275686
 search_record:
-  convex_solves: 137
-  clarabel_iterations: 1002
+  convex_solves: 157
+  clarabel_iterations: 1162
   outer_iterations: 11
-  evaluations: 727
+  evaluations: 787
   grid_refinements: 0
   grid_points: 385

@@ -2,30 +2,30 @@ generated_by: dtg-synth 0.1.0 from specs/mg4_robust.yaml; regenerate with `dtg-s
 name: mg4_robust
 gyro: MG-4
 loop:
-  K: 0.37462060041362066
-  T1: 0.2999999999256366
+  K: 0.3746206001164222
+  T1: 0.2999999992865325
   T2: 0.0007811284668619958
 compensator:
   num:
-  - -2.455151402297497e-7
-  - 0.00034180668488722674
-  - -0.000016421950523785662
+  - -2.4551514607738563e-7
+  - 0.0003418066846638498
+  - -0.000016421951806509887
   den:
-  - 2.842379553676104e-6
-  - 0.0033718716189535475
+  - 2.842379528809268e-6
+  - 0.0033718716042039727
   - 1.0
 compensator_discrete:
   method: tustin
   sample_rate_hz: 10000.0
   form: C(z) = (b0 + b1 z^-1 + ...)/(1 + a1 z^-1 + ...); y[k] = sum b_i x[k-i] - sum_{i>=1} a_i y[k-i]
   b:
-  - -0.07580118913812134
-  - 0.16294493974675822
-  - -0.08714380510373206
+  - -0.07580119172637921
+  - 0.16294494501223047
+  - -0.08714380778095114
   a:
   - 1.0
-  - -1.8847883666503304
-  - 0.8881067967651051
+  - -1.884788366160876
+  - 0.888106796303846
 requirements:
   bandwidth_hz: 60.0
   gain_margin_db: 10.0
@@ -33,7 +33,6 @@ requirements:
   cross_error_pct: 0.35
   cross_error_at_hz: 20.0
   peak_db: 3.0
-  simultaneous_phase_margin_deg: 40.0
   disk_margin_deg: 40.0
   sensitivity_peak_db: 4.5
   complementary_peak_db: 4.5
@@ -43,77 +42,70 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 4.0493518447499675
+  value: 4.049351844062291
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.802828210431034
+implied_amplifier_gain_a_per_v: 4.802828206620797
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -3.378803869398078
+  value: -3.378803876732185
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 62.366588113492355
+  value: 62.366588053402104
   unit: Hz
   met: true
   note: -3 dB of the main channel (compensated outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 18.223398096764992
+  value: 18.22339810376889
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 203.2 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 68.08457954365316
+  value: 68.08457955649956
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 38.51 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 0.35
-  value: 0.019888800141439136
+  value: 0.019888799019521494
   unit: '%'
   met: true
   note: worst over [0.1, 20] Hz, at 11.99 Hz (compensated outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.10843908901205904
+  value: 0.10843908930948587
   unit: dB
   met: true
   note: max |main| (compensated outputs), at 2.613 Hz
-- requirement: simultaneous_phase_margin_deg
-  kind: min
-  limit: 40.0
-  value: 43.289237133834035
-  unit: deg
-  met: true
-  note: simultaneous, minimum over gain crossovers, at 471.1 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 40.0
-  value: 43.286416275365156
+  value: 43.2864162759698
   unit: deg
   met: true
   note: balanced disk margin of the 2×2 loop, alpha = 0.7936, at 471.1 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 4.5
-  value: 3.3138465389589062
+  value: 3.313846538830008
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 468.5 Hz
 - requirement: complementary_peak_db
   kind: max
   limit: 4.5
-  value: 3.2524998582599878
+  value: 3.2524998581848923
   unit: dB
   met: true
   note: max sigma_max of L (I + L)^-1, 2×2 loop, at 472.9 Hz
@@ -121,161 +113,152 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 62.366588113492355
+  value: 62.366588053402104
   unit: Hz
-  sensitivity: 0.01565932671213531
+  sensitivity: 0.01566638829596472
   sensitivity_unit: '% per Hz'
   relaxed_limit: 54.0
-  objective_change: -0.09395596027281186
-- constraint: simultaneous_phase_margin_deg
-  kind: min
-  limit: 40.0
-  value: 43.289237133834035
-  unit: deg
-  sensitivity: 0.005336398420708534
-  sensitivity_unit: '% per deg'
-  relaxed_limit: 36.0
-  objective_change: -0.021345593682834136
+  objective_change: -0.09399832977578833
 - constraint: disk_margin_deg
   kind: min
   limit: 40.0
-  value: 43.286416275365156
+  value: 43.2864162759698
   unit: deg
-  sensitivity: 0.005313328131852944
+  sensitivity: 0.01062695776235413
   sensitivity_unit: '% per deg'
   relaxed_limit: 36.0
-  objective_change: -0.021253312527411777
+  objective_change: -0.04250783104941652
 - constraint: search.T1
   kind: max
   limit: 0.3
-  value: 0.2999999999256366
+  value: 0.2999999992865325
   unit: s
-  sensitivity: -0.10116149674107838
+  sensitivity: -0.10115945474126581
   sensitivity_unit: '% per unit relative change'
   relaxed_limit: 0.33
-  objective_change: -0.009641720443666811
+  objective_change: -0.009641525820297515
 metrics:
   stable: true
-  bandwidth_hz: 62.366588113492355
+  bandwidth_hz: 62.366588053402104
   bandwidth_above_range: false
-  peak_db: 0.10843908901205904
-  peak_hz: 2.6132871968307114
-  gain_margin_db: 18.223398096764992
-  gain_margin_hz: 203.21881405307496
-  phase_margin_deg: 68.08457954365316
-  phase_margin_hz: 38.506802230252
-  simultaneous_gain_margin_db: 15.354771317225946
-  simultaneous_phase_margin_deg: 43.289237133834035
-  disk_margin_db: 7.293470437279356
-  disk_margin_deg: 43.286416275365156
-  sensitivity_peak_db: 3.3138465389589062
-  complementary_peak_db: 3.2524998582599878
-  min_damping: 0.009437379421607996
-  min_decay_rate_per_s: 3.378803869398078
-  simultaneous_gain_margin_hz: 203.21881405307494
-  simultaneous_phase_margin_hz: 471.11730199333493
-  disk_margin_alpha: 0.7936012190528968
-  disk_margin_hz: 471.05320798423827
-  sensitivity_peak_hz: 468.5251022866747
-  complementary_peak_hz: 472.8706879193026
+  peak_db: 0.10843908930948587
+  peak_hz: 2.613287200096541
+  gain_margin_db: 18.22339810376889
+  gain_margin_hz: 203.21881405194188
+  phase_margin_deg: 68.08457955649956
+  phase_margin_hz: 38.50680220151804
+  simultaneous_gain_margin_db: 15.354771324055768
+  simultaneous_phase_margin_deg: 43.28923713443373
+  disk_margin_db: 7.293470437405278
+  disk_margin_deg: 43.2864162759698
+  sensitivity_peak_db: 3.313846538830008
+  complementary_peak_db: 3.2524998581848923
+  min_damping: 0.00943737941367547
+  min_decay_rate_per_s: 3.378803876732185
+  simultaneous_gain_margin_hz: 203.21881405194188
+  simultaneous_phase_margin_hz: 471.11730199855964
+  disk_margin_alpha: 0.7936012190651116
+  disk_margin_hz: 471.053208002187
+  sensitivity_peak_hz: 468.5251023200809
+  complementary_peak_hz: 472.87068800425357
   cross_error_pct:
-    '20': 0.007607754182276825
-  overshoot_pct: 2.010433031627934
-  settling_time_s: 0.013214591801163392
-  peak_time_s: 0.012901815313807736
+    '20': 0.007607754183010057
+  overshoot_pct: 2.0104330289401506
+  settling_time_s: 0.013214591773971227
+  peak_time_s: 0.01290181532818695
   loop_cross_error_pct:
-    '20': 4.049351844749966
-  loop_bandwidth_hz: 61.62536917867326
-  loop_peak_db: 0.10871102739787608
-  loop_peak_hz: 2.6545843427458635
-  loop_overshoot_pct: 2.136121413125103
-  loop_settling_time_s: 0.014528187780563846
+    '20': 4.049351844062291
+  loop_bandwidth_hz: 61.62536911706061
+  loop_peak_db: 0.108711027695505
+  loop_peak_hz: 2.6545837125270633
+  loop_overshoot_pct: 2.1361214110294684
+  loop_settling_time_s: 0.014528187793827583
   poles:
-  - re: -3.378803869398078
-    im: -0.00005262467759569996
-    freq_hz: 0.5377533376179506
+  - re: -3.378803876732185
+    im: -0.00005262468014601854
+    freq_hz: 0.53775333878521
     damping: 0.9999999998787106
-  - re: -3.378803869398078
-    im: 0.00005262467759569996
-    freq_hz: 0.5377533376179506
+  - re: -3.378803876732185
+    im: 0.00005262468014601854
+    freq_hz: 0.53775333878521
     damping: 0.9999999998787106
-  - re: -342.2852647525138
-    im: -218.69774251799737
-    freq_hz: 64.64667397912133
-    damping: 0.8426789574738939
-  - re: -342.2852647525138
-    im: 218.69774251799737
-    freq_hz: 64.64667397912133
-    damping: 0.8426789574738939
-  - re: -469.3126535726292
-    im: -346.45981390610694
-    freq_hz: 92.84188292656393
-    damping: 0.8045229837781209
-  - re: -469.3126535726292
-    im: 346.45981390610694
-    freq_hz: 92.84188292656393
-    damping: 0.8045229837781209
-  - re: -1717.3737218282056
-    im: -99.6261780945212
-    freq_hz: 273.7880400625063
-    damping: 0.998321610040684
-  - re: -1717.3737218282056
-    im: 99.6261780945212
-    freq_hz: 273.7880400625063
-    damping: 0.998321610040684
-  - re: -28.047857724647866
-    im: -2971.8640540817405
-    freq_hz: 473.00791889273364
-    damping: 0.009437379421607996
-  - re: -28.047857724647866
-    im: 2971.8640540817405
-    freq_hz: 473.00791889273364
-    damping: 0.009437379421607996
+  - re: -342.2852647337761
+    im: -218.69774213124904
+    freq_hz: 64.6466739434672
+    damping: 0.84267895789252
+  - re: -342.2852647337761
+    im: 218.69774213124904
+    freq_hz: 64.6466739434672
+    damping: 0.84267895789252
+  - re: -469.31265375552215
+    im: -346.45981345953857
+    freq_hz: 92.8418829077701
+    damping: 0.8045229842545049
+  - re: -469.31265375552215
+    im: 346.45981345953857
+    freq_hz: 92.8418829077701
+    damping: 0.8045229842545049
+  - re: -1717.373721680079
+    im: -99.6261780573681
+    freq_hz: 273.7880400386283
+    damping: 0.9983216100416438
+  - re: -1717.373721680079
+    im: 99.6261780573681
+    freq_hz: 273.7880400386283
+    damping: 0.9983216100416438
+  - re: -28.047857701284375
+    im: -2971.86405410442
+    freq_hz: 473.00791889630796
+    damping: 0.00943737941367547
+  - re: -28.047857701284375
+    im: 2971.86405410442
+    freq_hz: 473.00791889630796
+    damping: 0.00943737941367547
   loop_at_a_time:
-    gain_margin_db: 18.223398096764992
-    gain_margin_hz: 203.21881405307496
-    phase_margin_deg: 68.08457954365316
-    phase_margin_hz: 38.506802230252
+    gain_margin_db: 18.22339810376889
+    gain_margin_hz: 203.21881405194188
+    phase_margin_deg: 68.08457955649956
+    phase_margin_hz: 38.50680220151804
     gain_crossings:
-    - freq_hz: 38.506802230252
-      phase_margin_deg: 68.08457954365316
-    - freq_hz: 472.9234265146778
-      phase_margin_deg: -86.89706430341965
-    - freq_hz: 477.42554702807115
-      phase_margin_deg: -178.97238036026482
+    - freq_hz: 38.50680220151804
+      phase_margin_deg: 68.08457955649956
+    - freq_hz: 472.9234265183955
+      phase_margin_deg: -86.89706430434774
+    - freq_hz: 477.4255470281335
+      phase_margin_deg: -178.9723803610853
     phase_crossings:
-    - freq_hz: 203.21881405307496
-      gain_margin_db: 18.223398096764992
+    - freq_hz: 203.21881405194188
+      gain_margin_db: 18.22339810376889
   simultaneous:
-    gain_margin_db: 15.354771317225946
-    gain_margin_hz: 203.21881405307494
-    phase_margin_deg: 43.289237133834035
-    phase_margin_hz: 471.11730199333493
+    gain_margin_db: 15.354771324055768
+    gain_margin_hz: 203.21881405194188
+    phase_margin_deg: 43.28923713443373
+    phase_margin_hz: 471.11730199855964
     gain_crossings:
-    - freq_hz: -35.864261557549526
-      phase_margin_deg: -69.18654185601912
-    - freq_hz: 41.80623022453173
-      phase_margin_deg: 66.08248347878674
-    - freq_hz: 471.11730199333493
-      phase_margin_deg: -43.289237133834035
-    - freq_hz: 483.3879159772359
-      phase_margin_deg: 135.64837019343176
+    - freq_hz: -35.86426153238954
+      phase_margin_deg: -69.18654186734454
+    - freq_hz: 41.80623019087498
+      phase_margin_deg: 66.08248349481707
+    - freq_hz: 471.11730199855964
+      phase_margin_deg: -43.28923713443373
+    - freq_hz: 483.3879159726873
+      phase_margin_deg: 135.64837019368315
     phase_crossings:
-    - freq_hz: -203.21881405307496
-      gain_margin_db: 23.25087109147678
-    - freq_hz: 203.21881405307494
-      gain_margin_db: 15.354771317225946
+    - freq_hz: -203.21881405194182
+      gain_margin_db: 23.250871098256248
+    - freq_hz: 203.21881405194188
+      gain_margin_db: 15.354771324055768
   freq_range_hz:
-  - 0.0005305164771044878
+  - 0.0005305164782346721
   - 477464.829275686
 band_cross_error:
   band_hz:
   - 0.1
   - 20.0
-  loop_worst_pct: 4.0493518447499675
+  loop_worst_pct: 4.049351844062291
   loop_worst_at_hz: 20.000000000000004
-  compensated_worst_pct: 0.019888800141439136
-  compensated_worst_at_hz: 11.99048392311808
+  compensated_worst_pct: 0.019888799019521494
+  compensated_worst_at_hz: 11.99048332864007
 robust:
   tolerances:
     A_pct: 5.0
@@ -289,74 +272,67 @@ robust:
   - requirement: stable
     kind: max
     limit: 0.0
-    value: -3.377869891557938
+    value: -3.3778698988871856
     unit: 1/s
     met: true
     note: worst over the box at A×1.0500, H×0.9800, K×1.0000
   - requirement: bandwidth_hz
     kind: min
     limit: 60.0
-    value: 60.75337915778652
+    value: 60.75337909887743
     unit: Hz
     met: true
     note: worst over the box at A×1.0500, H×1.0200, K×1.0000
   - requirement: gain_margin_db
     kind: min
     limit: 10.0
-    value: 17.712981229035204
+    value: 17.712981236085234
     unit: dB
     met: true
     note: worst over the box at A×1.0500, H×0.9800, K×1.0000
   - requirement: phase_margin_deg
     kind: min
     limit: 45.0
-    value: 67.6979170904535
+    value: 67.69791710358666
     unit: deg
     met: true
     note: loop-at-a-time, minimum over gain crossovers, at 39.24 Hz
   - requirement: cross_error_pct
     kind: max
     limit: 0.35
-    value: 0.29767033022795886
+    value: 0.2976703302014703
     unit: '%'
     met: true
     note: worst over the box at A×0.9500, H×1.0200, K×1.0000
   - requirement: peak_db
     kind: max
     limit: 3.0
-    value: 0.11028927103219632
+    value: 0.1102892713346253
     unit: dB
     met: true
     note: worst over the box at A×0.9500, H×1.0200, K×1.0000
-  - requirement: simultaneous_phase_margin_deg
-    kind: min
-    limit: 40.0
-    value: 40.20589192134554
-    unit: deg
-    met: true
-    note: worst over the box at A×1.0500, H×0.9800, K×1.0000
   - requirement: disk_margin_deg
     kind: min
     limit: 40.0
-    value: 40.20152069723914
+    value: 40.201520698001524
     unit: deg
     met: true
     note: worst over the box at A×1.0500, H×0.9800, K×1.0000
   - requirement: sensitivity_peak_db
     kind: max
     limit: 4.5
-    value: 3.8458257032440124
+    value: 3.8458257030682965
     unit: dB
     met: true
     note: worst over the box at A×1.0500, H×0.9800, K×1.0000
   - requirement: complementary_peak_db
     kind: max
     limit: 4.5
-    value: 3.7698998281860114
+    value: 3.769899828078105
     unit: dB
     met: true
     note: worst over the box at A×1.0500, H×0.9800, K×1.0000
-  worst_band_cross_pct: 0.29767033022795886
+  worst_band_cross_pct: 0.2976703302014703
   worst_band_cross_at:
     A_factor: 0.95
     H_factor: 1.02
@@ -476,9 +452,9 @@ catalog_metrics:
     - 0.010610329539459692
     - 477464.829275686
 search_record:
-  convex_solves: 98
-  clarabel_iterations: 681
+  convex_solves: 120
+  clarabel_iterations: 934
   outer_iterations: 12
-  evaluations: 602
+  evaluations: 669
   grid_refinements: 0
   grid_points: 862
