@@ -2,7 +2,7 @@ generated_by: dtg-synth 0.1.0 from specs/gvk16.yaml; regenerate with `dtg-synth 
 name: gvk16
 gyro: GVK-16
 loop:
-  K: 0.5323715674640738
+  K: 0.5323715674640735
   T1: 0.10277790334886056
   T2: 0.001204454543827218
 requirements:
@@ -20,7 +20,7 @@ objective:
   name: min_cross_error
   value: 10.313490306170381
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.761820818104416
+implied_amplifier_gain_a_per_v: 4.761820818104415
 checks:
 - requirement: stable
   kind: max
@@ -32,21 +32,21 @@ checks:
 - requirement: bandwidth_hz
   kind: min
   limit: 93.0
-  value: 96.81442270857278
+  value: 96.81442270857272
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 8.0
-  value: 8.246166485699211
+  value: 8.246166485699213
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 130.6 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 40.0
-  value: 49.843323362926526
+  value: 49.843323362926554
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 50.59 Hz
@@ -60,21 +60,21 @@ checks:
 - requirement: peak_db
   kind: max
   limit: 3.5
-  value: 1.3776706211106402
+  value: 1.3776706211106386
   unit: dB
   met: true
   note: max |main| (loop outputs), at 44.00 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 25.0
-  value: 25.00995646375102
+  value: 25.00995646375103
   unit: deg
   met: true
   note: balanced disk margin of the 2×2 loop, alpha = 0.4436, at 205.1 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 8.0
-  value: 7.8026521723286715
+  value: 7.802652172328665
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 96.56 Hz
@@ -89,125 +89,125 @@ active_constraints:
 - constraint: disk_margin_deg
   kind: min
   limit: 25.0
-  value: 25.00995646375102
+  value: 25.00995646375103
   unit: deg
-  sensitivity: 0.03910440528267059
+  sensitivity: 0.03910440528240906
   sensitivity_unit: '% per deg'
   relaxed_limit: 22.5
-  objective_change: -0.09776101320667648
+  objective_change: -0.09776101320602265
 - constraint: min_decay_rate_per_s
   kind: min
   limit: 10.0
   value: 10.005000030354799
   unit: 1/s
-  sensitivity: 0.05821386105558057
+  sensitivity: 0.05821386105569203
   sensitivity_unit: '% per 1/s'
   relaxed_limit: 9.0
-  objective_change: -0.05821386105558057
+  objective_change: -0.05821386105569203
 metrics:
   stable: true
-  bandwidth_hz: 96.81442270857278
+  bandwidth_hz: 96.81442270857272
   bandwidth_above_range: false
-  peak_db: 1.3776706211106402
-  peak_hz: 44.0021110433925
-  gain_margin_db: 8.246166485699211
+  peak_db: 1.3776706211106386
+  peak_hz: 44.002111025883586
+  gain_margin_db: 8.246166485699213
   gain_margin_hz: 130.58089066768005
-  phase_margin_deg: 49.843323362926526
-  phase_margin_hz: 50.59294330061856
-  simultaneous_gain_margin_db: 5.608834187889366
+  phase_margin_deg: 49.843323362926554
+  phase_margin_hz: 50.592943300618536
+  simultaneous_gain_margin_db: 5.60883418788937
   simultaneous_phase_margin_deg: 25.151503354872034
   disk_margin_db: 3.917918833636567
-  disk_margin_deg: 25.00995646375102
-  sensitivity_peak_db: 7.8026521723286715
+  disk_margin_deg: 25.00995646375103
+  sensitivity_peak_db: 7.802652172328665
   complementary_peak_db: 7.293292834936561
-  min_damping: 0.04600349563288991
+  min_damping: 0.04600349563288994
   min_decay_rate_per_s: 10.005000030354799
-  simultaneous_gain_margin_hz: 130.58089066768008
+  simultaneous_gain_margin_hz: 130.58089066768005
   simultaneous_phase_margin_hz: 206.30767973751912
-  disk_margin_alpha: 0.4435716425625128
-  disk_margin_hz: 205.12992905916752
-  sensitivity_peak_hz: 96.56400275651339
-  complementary_peak_hz: 207.618049499034
+  disk_margin_alpha: 0.443571642562513
+  disk_margin_hz: 205.12992944876086
+  sensitivity_peak_hz: 96.56400273093391
+  complementary_peak_hz: 207.61804950882208
   cross_error_pct:
     '20': 10.313490306170381
-  overshoot_pct: 18.327665909716526
-  settling_time_s: 0.03580904830772955
-  peak_time_s: 0.008662699695665315
+  overshoot_pct: 18.327665909716508
+  settling_time_s: 0.03580904830772953
+  peak_time_s: 0.008662699786440325
   poles:
   - re: -10.005000030354799
-    im: -0.002067895730468251
-    freq_hz: 1.5923452444773836
-    damping: 0.999999978640402
+    im: -0.002067895736274254
+    freq_hz: 1.5923452444773838
+    damping: 0.9999999786404018
   - re: -10.005000030354799
-    im: 0.002067895730468251
-    freq_hz: 1.5923452444773836
-    damping: 0.999999978640402
-  - re: -182.92355472287485
-    im: -324.4207094783782
-    freq_hz: 59.27529736550669
-    damping: 0.4911521196185144
-  - re: -182.92355472287485
-    im: 324.4207094783782
-    freq_hz: 59.27529736550669
-    damping: 0.4911521196185144
-  - re: -209.3685228975382
-    im: -529.3451825901019
-    freq_hz: 90.5983835415171
-    damping: 0.36779944679390353
-  - re: -209.3685228975382
-    im: 529.3451825901019
-    freq_hz: 90.5983835415171
-    damping: 0.36779944679390353
+    im: 0.002067895736274254
+    freq_hz: 1.5923452444773838
+    damping: 0.9999999786404018
+  - re: -182.9235547228747
+    im: -324.4207094783779
+    freq_hz: 59.27529736550663
+    damping: 0.49115211961851446
+  - re: -182.9235547228747
+    im: 324.4207094783779
+    freq_hz: 59.27529736550663
+    damping: 0.49115211961851446
+  - re: -209.36852289753844
+    im: -529.3451825901021
+    freq_hz: 90.59838354151714
+    damping: 0.36779944679390375
+  - re: -209.36852289753844
+    im: 529.3451825901021
+    freq_hz: 90.59838354151714
+    damping: 0.36779944679390375
   - re: -1197.7496003102156
-    im: -109.24559141269174
+    im: -109.24559141269154
     freq_hz: 191.4190518879656
     damping: 0.9958662295918383
   - re: -1197.7496003102156
-    im: 109.24559141269174
+    im: 109.24559141269154
     freq_hz: 191.4190518879656
     damping: 0.9958662295918383
-  - re: -60.456003730011425
-    im: -1312.769754630587
-    freq_hz: 209.1552326804984
-    damping: 0.04600349563288991
-  - re: -60.456003730011425
-    im: 1312.769754630587
-    freq_hz: 209.1552326804984
-    damping: 0.04600349563288991
+  - re: -60.45600373001147
+    im: -1312.7697546305872
+    freq_hz: 209.15523268049841
+    damping: 0.04600349563288994
+  - re: -60.45600373001147
+    im: 1312.7697546305872
+    freq_hz: 209.15523268049841
+    damping: 0.04600349563288994
   loop_at_a_time:
-    gain_margin_db: 8.246166485699211
+    gain_margin_db: 8.246166485699213
     gain_margin_hz: 130.58089066768005
-    phase_margin_deg: 49.843323362926526
-    phase_margin_hz: 50.59294330061856
+    phase_margin_deg: 49.843323362926554
+    phase_margin_hz: 50.592943300618536
     gain_crossings:
-    - freq_hz: 50.59294330061856
-      phase_margin_deg: 49.843323362926526
+    - freq_hz: 50.592943300618536
+      phase_margin_deg: 49.843323362926554
     - freq_hz: 208.64831172980314
       phase_margin_deg: -51.464854008067164
     - freq_hz: 223.6830217083588
       phase_margin_deg: -176.12214385455258
     phase_crossings:
     - freq_hz: 130.58089066768005
-      gain_margin_db: 8.246166485699211
+      gain_margin_db: 8.246166485699213
   simultaneous:
-    gain_margin_db: 5.608834187889366
-    gain_margin_hz: 130.58089066768008
+    gain_margin_db: 5.60883418788937
+    gain_margin_hz: 130.58089066768005
     phase_margin_deg: 25.151503354872034
     phase_margin_hz: 206.30767973751912
     gain_crossings:
-    - freq_hz: -42.914475407752285
+    - freq_hz: -42.91447540775227
       phase_margin_deg: -51.94908390892368
-    - freq_hz: 64.05596201172135
+    - freq_hz: 64.05596201172133
       phase_margin_deg: 36.89034139596487
     - freq_hz: 206.30767973751912
       phase_margin_deg: -25.151503354872034
     - freq_hz: 236.85182457340628
       phase_margin_deg: 147.9393230369662
     phase_crossings:
-    - freq_hz: -130.58089066768008
+    - freq_hz: -130.58089066768005
       gain_margin_db: 17.183351819504118
-    - freq_hz: 130.58089066768008
-      gain_margin_db: 5.608834187889366
+    - freq_hz: 130.58089066768005
+      gain_margin_db: 5.60883418788937
   freq_range_hz:
   - 0.0015485326894796965
   - 224161.89167872586
@@ -325,9 +325,9 @@ catalog_metrics:
     - 0.005305164769729846
     - 224161.89167872586
 search_record:
-  convex_solves: 93
-  clarabel_iterations: 867
+  convex_solves: 80
+  clarabel_iterations: 740
   outer_iterations: 12
-  evaluations: 658
+  evaluations: 620
   grid_refinements: 0
   grid_points: 385

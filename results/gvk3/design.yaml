@@ -3,7 +3,7 @@ name: gvk3
 gyro: GVK-3
 loop:
   K: 10.056442035143617
-  T1: 0.10143168073755261
+  T1: 0.10143168073755325
   T2: 0.001064827731281913
 requirements:
   bandwidth_hz: 97.0
@@ -18,21 +18,21 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 8.550217056658143
+  value: 8.550217056658141
   unit: '%'
 implied_amplifier_gain_a_per_v: 4.677414900066799
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -10.13892326952278
+  value: -10.138923269522712
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 97.0
-  value: 97.04936763708422
+  value: 97.0493676370842
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
@@ -53,35 +53,35 @@ checks:
 - requirement: cross_error_pct
   kind: max
   limit: 9.0
-  value: 8.550217056658143
+  value: 8.550217056658141
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 1.0347264390355777
+  value: 1.0347264390355744
   unit: dB
   met: true
   note: max |main| (loop outputs), at 44.17 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 28.0
-  value: 28.009440558704135
+  value: 28.009440558704142
   unit: deg
   met: true
   note: balanced disk margin of the 2×2 loop, alpha = 0.4988, at 246.6 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 7.0
-  value: 6.725550347862495
+  value: 6.725550347862498
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 243.7 Hz
 - requirement: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.13892326952278
+  value: 10.138923269522712
   unit: 1/s
   met: true
   note: -max Re p over the closed-loop poles (slowest mode)
@@ -89,91 +89,91 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 97.0
-  value: 97.04936763708422
+  value: 97.0493676370842
   unit: Hz
-  sensitivity: 0.002803691268861352
+  sensitivity: 0.002803691268805403
   sensitivity_unit: '% per Hz'
   relaxed_limit: 87.3
-  objective_change: -0.02719580530795512
+  objective_change: -0.02719580530741241
 - constraint: disk_margin_deg
   kind: min
   limit: 28.0
-  value: 28.009440558704135
+  value: 28.009440558704142
   unit: deg
-  sensitivity: 0.029938825624300607
+  sensitivity: 0.029938825624602226
   sensitivity_unit: '% per deg'
   relaxed_limit: 25.2
-  objective_change: -0.08382871174804171
+  objective_change: -0.08382871174888624
 metrics:
   stable: true
-  bandwidth_hz: 97.04936763708422
+  bandwidth_hz: 97.0493676370842
   bandwidth_above_range: false
-  peak_db: 1.0347264390355777
-  peak_hz: 44.17493082986174
+  peak_db: 1.0347264390355744
+  peak_hz: 44.17493063082092
   gain_margin_db: 9.878807940030367
   gain_margin_hz: 147.88802898365495
   phase_margin_deg: 52.33158438903813
   phase_margin_hz: 52.02984887944248
-  simultaneous_gain_margin_db: 7.037365656235476
+  simultaneous_gain_margin_db: 7.0373656562354725
   simultaneous_phase_margin_deg: 28.08659471706767
   disk_margin_db: 4.426146146870612
-  disk_margin_deg: 28.009440558704135
-  sensitivity_peak_db: 6.725550347862495
-  complementary_peak_db: 6.427245144287827
-  min_damping: 0.03639203495788015
-  min_decay_rate_per_s: 10.13892326952278
-  simultaneous_gain_margin_hz: 147.88802898365495
-  simultaneous_phase_margin_hz: 247.3966914193646
-  disk_margin_alpha: 0.4988310208786655
-  disk_margin_hz: 246.61735424071873
-  sensitivity_peak_hz: 243.72714392931607
-  complementary_peak_hz: 249.1565215256303
+  disk_margin_deg: 28.009440558704142
+  sensitivity_peak_db: 6.725550347862498
+  complementary_peak_db: 6.42724514428783
+  min_damping: 0.03639203495788042
+  min_decay_rate_per_s: 10.138923269522712
+  simultaneous_gain_margin_hz: 147.8880289836549
+  simultaneous_phase_margin_hz: 247.39669141936454
+  disk_margin_alpha: 0.4988310208786656
+  disk_margin_hz: 246.61735417471843
+  sensitivity_peak_hz: 243.72714393464952
+  complementary_peak_hz: 249.1565215054671
   cross_error_pct:
-    '20': 8.550217056658143
-  overshoot_pct: 16.146682842302603
-  settling_time_s: 0.03747237592973633
-  peak_time_s: 0.008350409260892951
+    '20': 8.550217056658141
+  overshoot_pct: 16.146682842302535
+  settling_time_s: 0.03747237592973628
+  peak_time_s: 0.008350409193790964
   poles:
-  - re: -10.13892326952278
-    im: -0.0018129836974059355
-    freq_hz: 1.6136597817719947
-    damping: 0.999999984012737
-  - re: -10.13892326952278
-    im: 0.0018129836974059355
-    freq_hz: 1.6136597817719947
-    damping: 0.999999984012737
-  - re: -215.0657377050452
-    im: -340.56650259048433
-    freq_hz: 64.10582791298009
-    damping: 0.5339417079508983
-  - re: -215.0657377050452
-    im: 340.56650259048433
-    freq_hz: 64.10582791298009
-    damping: 0.5339417079508983
-  - re: -255.58685747030736
+  - re: -10.138923269522712
+    im: -0.0018129837045222491
+    freq_hz: 1.6136597817719842
+    damping: 0.9999999840127369
+  - re: -10.138923269522712
+    im: 0.0018129837045222491
+    freq_hz: 1.6136597817719842
+    damping: 0.9999999840127369
+  - re: -215.06573770504576
+    im: -340.5665025904844
+    freq_hz: 64.10582791298013
+    damping: 0.5339417079508993
+  - re: -215.06573770504576
+    im: 340.5665025904844
+    freq_hz: 64.10582791298013
+    damping: 0.5339417079508993
+  - re: -255.58685747030722
     im: -541.6563006439011
     freq_hz: 95.32254315743332
-    damping: 0.42673968201352
-  - re: -255.58685747030736
+    damping: 0.4267396820135198
+  - re: -255.58685747030722
     im: 541.6563006439011
     freq_hz: 95.32254315743332
-    damping: 0.42673968201352
-  - re: -1340.2200630703635
-    im: -115.74605081964815
-    freq_hz: 214.09664480800856
-    damping: 0.9962914087694346
-  - re: -1340.2200630703635
-    im: 115.74605081964815
-    freq_hz: 214.09664480800856
-    damping: 0.9962914087694346
-  - re: -57.226504557389504
-    im: -1571.4591735103481
-    freq_hz: 250.2712774023438
-    damping: 0.03639203495788015
-  - re: -57.226504557389504
-    im: 1571.4591735103481
-    freq_hz: 250.2712774023438
-    damping: 0.03639203495788015
+    damping: 0.4267396820135198
+  - re: -1340.2200630703644
+    im: -115.74605081965267
+    freq_hz: 214.09664480800876
+    damping: 0.9962914087694342
+  - re: -1340.2200630703644
+    im: 115.74605081965267
+    freq_hz: 214.09664480800876
+    damping: 0.9962914087694342
+  - re: -57.22650455738992
+    im: -1571.459173510348
+    freq_hz: 250.27127740234377
+    damping: 0.03639203495788042
+  - re: -57.22650455738992
+    im: 1571.459173510348
+    freq_hz: 250.27127740234377
+    damping: 0.03639203495788042
   loop_at_a_time:
     gain_margin_db: 9.878807940030367
     gain_margin_hz: 147.88802898365495
@@ -182,34 +182,34 @@ metrics:
     gain_crossings:
     - freq_hz: 52.02984887944248
       phase_margin_deg: 52.33158438903813
-    - freq_hz: 249.84087080093968
-      phase_margin_deg: -57.16102919332468
-    - freq_hz: 263.3194561608249
-      phase_margin_deg: -176.71363279442647
+    - freq_hz: 249.84087080093977
+      phase_margin_deg: -57.16102919332491
+    - freq_hz: 263.31945616082504
+      phase_margin_deg: -176.71363279442673
     phase_crossings:
     - freq_hz: 147.88802898365495
       gain_margin_db: 9.878807940030367
   simultaneous:
-    gain_margin_db: 7.037365656235476
-    gain_margin_hz: 147.88802898365495
+    gain_margin_db: 7.0373656562354725
+    gain_margin_hz: 147.8880289836549
     phase_margin_deg: 28.08659471706767
-    phase_margin_hz: 247.3966914193646
+    phase_margin_hz: 247.39669141936454
     gain_crossings:
     - freq_hz: -44.84593842933089
-      phase_margin_deg: -54.59320832603936
-    - freq_hz: 63.804105625235906
+      phase_margin_deg: -54.59320832603942
+    - freq_hz: 63.80410562523593
       phase_margin_deg: 42.357725402407794
-    - freq_hz: 247.3966914193646
+    - freq_hz: 247.39669141936454
       phase_margin_deg: -28.08659471706767
     - freq_hz: 276.06547182934094
       phase_margin_deg: 146.53773061548557
     phase_crossings:
     - freq_hz: -147.88802898365495
       gain_margin_db: 18.052162351233306
-    - freq_hz: 147.88802898365495
-      gain_margin_db: 7.037365656235476
+    - freq_hz: 147.8880289836549
+      gain_margin_db: 7.0373656562354725
   freq_range_hz:
-  - 0.001569085141196641
+  - 0.001569085141196631
   - 263688.6631108325
 catalog_metrics:
   loop:
@@ -325,9 +325,9 @@ catalog_metrics:
     - 0.007957747154594767
     - 263688.6631108325
 search_record:
-  convex_solves: 74
-  clarabel_iterations: 621
+  convex_solves: 70
+  clarabel_iterations: 586
   outer_iterations: 12
-  evaluations: 602
+  evaluations: 590
   grid_refinements: 0
   grid_points: 385

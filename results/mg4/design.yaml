@@ -334,9 +334,9 @@ catalog_metrics:
     - 0.010610329539459692
     - 477464.829275686
 search_record:
-  convex_solves: 135
-  clarabel_iterations: 1180
+  convex_solves: 116
+  clarabel_iterations: 1003
   outer_iterations: 11
-  evaluations: 787
+  evaluations: 730
   grid_refinements: 0
   grid_points: 385

@@ -373,9 +373,9 @@ catalog_metrics:
     - 0.010610329539459692
     - 477464.829275686
 search_record:
-  convex_solves: 157
-  clarabel_iterations: 1162
+  convex_solves: 137
+  clarabel_iterations: 990
   outer_iterations: 11
-  evaluations: 787
+  evaluations: 727
   grid_refinements: 0
   grid_points: 385

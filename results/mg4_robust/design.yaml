@@ -452,9 +452,9 @@ catalog_metrics:
     - 0.010610329539459692
     - 477464.829275686
 search_record:
-  convex_solves: 120
-  clarabel_iterations: 934
+  convex_solves: 112
+  clarabel_iterations: 847
   outer_iterations: 12
-  evaluations: 669
+  evaluations: 645
   grid_refinements: 0
   grid_points: 862

@@ -129,7 +129,8 @@ pub struct SlpSettings {
     pub initial_trust_radius: f64,
     /// Largest trust radius (1: a factor e).
     pub max_trust_radius: f64,
-    /// Stop once the trust radius falls below this (1e-5).
+    /// Stop once the trust radius falls below this (1e-4: steps below a factor 1.0001 on K
+    /// or 1/T1 no longer pay their LP).
     pub min_trust_radius: f64,
     /// Forward-difference step in u for the gradients (1e-5).
     pub difference_step: f64,
@@ -262,7 +263,7 @@ impl Default for SlpSettings {
             max_steps: 60,
             initial_trust_radius: 0.5,
             max_trust_radius: 1.0,
-            min_trust_radius: 1e-5,
+            min_trust_radius: 1e-4,
             difference_step: 1e-5,
             accept_ratio: 0.1,
             expand_ratio: 0.75,
