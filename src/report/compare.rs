@@ -158,9 +158,14 @@ fn metric_rows(va: &Verified, vb: &Verified, names: [&str; 2]) -> Vec<Vec<String
     });
     // The robustness figures of the 2×2 loop, labelled without their frequencies (those
     // differ between the two designs).
+    let (ra, rb) = (
+        super::cells::robustness_rows(&va.m),
+        super::cells::robustness_rows(&vb.m),
+    );
     for (i, q) in verify::Metrics::ROBUSTNESS_REQUIREMENTS.iter().enumerate() {
         row(&q.label_with_unit(), &|v| {
-            super::cells::robustness_rows(&v.m)[i].1.clone()
+            let rows = if std::ptr::eq(v, va) { &ra } else { &rb };
+            rows[i].1.clone()
         });
     }
     for &f in &freqs {

@@ -54,8 +54,8 @@ pub fn index_markdown(spec_files: &[PathBuf], results: &Path) -> Result<String, 
             spec.name.clone(),
             spec.gyro.name.clone(),
             m.clone(),
-            cat.as_ref()
-                .map(|c| verify::verify(&RateSensor::new(spec.gyro.clone(), c.lp), None, &[20.0])),
+            // the catalog loop as verified for the comparison (20 Hz always among its freqs)
+            cat.as_ref().map(|c| c.metrics.clone()),
         ));
         s += &format!(
             "| [{}]({}/report.md) | {} | {} | {} | {} | {} |",

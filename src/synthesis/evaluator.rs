@@ -338,6 +338,7 @@ impl<'a> Evaluator<'a> {
         } else {
             0.0
         };
+        let (disk_gm, disk_pm) = crate::verify::DiskMargin::margins_of_alpha(alpha);
         let mut f = Fast {
             stable,
             gm_db: sw.gm_db,
@@ -348,12 +349,8 @@ impl<'a> Evaluator<'a> {
             overshoot_pct: 0.0,
             sim_gm_db: sw.sim_gm_db,
             sim_pm_deg: sw.sim_pm_deg,
-            disk_gm_db: if alpha < 2.0 {
-                20.0 * ((2.0 + alpha) / (2.0 - alpha)).log10()
-            } else {
-                f64::INFINITY
-            },
-            disk_pm_deg: (2.0 * (alpha / 2.0).atan()).to_degrees(),
+            disk_gm_db: disk_gm.unwrap_or(f64::INFINITY),
+            disk_pm_deg: disk_pm,
             sensitivity_peak_db: 10.0 * sw.s_peak_sq.log10(),
             complementary_peak_db: 10.0 * sw.t_peak_sq.log10(),
             min_damping: f64::INFINITY,

@@ -42,6 +42,18 @@ pub struct DiskMargin {
     pub freq_hz: f64,
 }
 
+impl DiskMargin {
+    /// The gain margin (None: α >= 2, any gain increase) and phase margin, degrees, of a
+    /// balanced disk of radius α: 20 log10((2 + α)/(2 − α)) and 2 atan(α/2) (Seiler,
+    /// Packard, Gahinet 2020). The conversion is the model's, shared with the optimizer.
+    pub fn margins_of_alpha(alpha: f64) -> (Option<f64>, f64) {
+        (
+            (alpha < 2.0).then(|| 20.0 * ((2.0 + alpha) / (2.0 - alpha)).log10()),
+            (2.0 * (alpha / 2.0).atan()).to_degrees(),
+        )
+    }
+}
+
 /// Everything this module reports about one loop.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Robustness {
@@ -93,10 +105,11 @@ pub fn robustness(rs: &RateSensor, poles: &[Pole]) -> Robustness {
     let (sd, wd) = peak_both_halves(rs, &|l| ((1.0 - l) / (2.0 * (1.0 + l))).norm(), &roots);
     // An unstable loop has no disk margin: α = 0.
     let alpha = if stable && sd > 0.0 { 1.0 / sd } else { 0.0 };
+    let (gain_margin_db, phase_margin_deg) = DiskMargin::margins_of_alpha(alpha);
     let disk = DiskMargin {
         alpha,
-        gain_margin_db: (alpha < 2.0).then(|| 20.0 * ((2.0 + alpha) / (2.0 - alpha)).log10()),
-        phase_margin_deg: (2.0 * (alpha / 2.0).atan()).to_degrees(),
+        gain_margin_db,
+        phase_margin_deg,
         freq_hz: wd / TAU,
     };
     Robustness {
@@ -116,27 +129,42 @@ mod tests {
     use super::*;
     use crate::model::catalog;
 
-    /// The disk-margin formulas by hand: α = 1 gives 20 log10 3 = 9.542 dB and
-    /// 2 atan(1/2) = 53.130°.
+    /// The disk-margin conversion against the disk itself: a gain f is in the balanced disk
+    /// of radius α when |δ| <= α, δ = 2 (f − 1)/(f + 1). The real gain 10^(gm/20) and the
+    /// unit phase e^(j pm) that the conversion gives must lie on its boundary, |δ| = α.
     #[test]
-    fn disk_margin_formulas_by_hand() {
+    fn disk_margins_lie_on_the_disk() {
+        for alpha in [0.05, 0.5, 0.8685, 1.0, 1.9] {
+            let (gm, pm) = DiskMargin::margins_of_alpha(alpha);
+            let delta = |f: Complex64| (2.0 * (f - 1.0) / (f + 1.0)).norm();
+            let f_gain = Complex64::new(10f64.powf(gm.unwrap() / 20.0), 0.0);
+            assert!((delta(f_gain) - alpha).abs() < 1e-12, "gain, α = {alpha}");
+            let f_phase = Complex64::from_polar(1.0, pm.to_radians());
+            assert!((delta(f_phase) - alpha).abs() < 1e-12, "phase, α = {alpha}");
+        }
+        assert_eq!(DiskMargin::margins_of_alpha(2.0).0, None);
+        // By hand: α = 1 gives 20 log10 3 dB and 2 atan(1/2).
+        let (gm, pm) = DiskMargin::margins_of_alpha(1.0);
+        assert!((gm.unwrap() - 9.542_425_094).abs() < 1e-9);
+        assert!((pm - 53.130_102_354).abs() < 1e-9);
+    }
+
+    /// S + T = I and (S − T)/2 → ±1/2 at both ends, on the MG-4 catalog loop.
+    #[test]
+    fn peaks_of_the_catalog_loop_are_consistent() {
         let e = catalog::find("MG-4").unwrap();
         let rs = RateSensor::new(e.gyro.clone(), e.lp);
         let poles = super::super::poles::closed_loop_poles(&rs);
         let r = robustness(&rs, &poles);
         let a = r.disk.alpha;
-        let sd = 1.0 / a;
-        assert!((20.0 * sd.log10() + 20.0 * a.log10()).abs() < 1e-12);
-        assert!((r.disk.phase_margin_deg - 2.0 * (a / 2.0).atan().to_degrees()).abs() < 1e-12);
-        let gm1 = 20.0 * (3.0f64).log10();
-        assert!((gm1 - 9.542_425_094).abs() < 1e-9);
-        assert!((2.0 * 0.5f64.atan().to_degrees() - 53.130_102_354).abs() < 1e-9);
         // S + T = I: |S| and |T| differ by at most 1 at every frequency, so the peaks
         // (linear) differ by at most 1.
         let s = 10f64.powf(r.sensitivity.peak_db / 20.0);
         let t = 10f64.powf(r.complementary.peak_db / 20.0);
         assert!((s - t).abs() <= 1.0 + 1e-9);
-        // The disk peak is at least 1/2 (its high-frequency value): α <= 2.
+        // The disk peak is at least 1/2 (its high-frequency value): α <= 2; and
+        // σ((S − T)/2) <= (σ(S) + σ(T))/2 bounds it: α >= 2/(M_s + M_t) (docs/model.md).
         assert!(a <= 2.0);
+        assert!(a >= 2.0 / (s + t) - 1e-12, "α {a}, M_s {s}, M_t {t}");
     }
 }
