@@ -7,6 +7,17 @@ use plotters::prelude::*;
 
 pub(super) const FONT: &str = "sans-serif";
 
+/// Drawing scale: every pixel size of a figure (font sizes, stroke widths, margins, label
+/// areas, dash patterns, legend offsets) goes through [`px`], so that the canvas can be
+/// drawn at SCALE times its displayed size (plotters' SVG backend writes whole-pixel
+/// coordinates) and shown at 1× through the SVG's viewBox.
+pub(super) const SCALE: u32 = 1;
+
+/// `n` displayed pixels in canvas units.
+pub(super) const fn px(n: u32) -> u32 {
+    n * SCALE
+}
+
 /// Colors of the traces, in order (colour-blind-safe Okabe-Ito blue, vermillion, green,
 /// purple).
 const PALETTE: [RGBColor; 4] = [
