@@ -3,7 +3,7 @@
 //!
 //! Layers, lowest first; a module imports only from layers below it (`tests/layering.rs`):
 //! `util` -> `model` -> `spec` -> `verify` -> `synthesis` -> `format` -> `report`, `sweep`
-//! -> `output`; the `dtg-synth` binary sits on top. README.md ("Architecture") says what
+//! -> `output`; the `dtg-synth` binary sits on top. docs/development.md ("Architecture") says what
 //! each layer owns.
 //!
 //! The common path, re-exported here: read a spec ([`read_spec`]), [`synthesize`] it,

@@ -6,7 +6,7 @@
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 
-/// Lowest first. Keep in step with the table in README.md ("Architecture").
+/// Lowest first. Keep in step with the table in docs/development.md ("Architecture").
 const LAYERS: &[(&str, u32)] = &[
     ("util", 0),
     ("model", 1),

@@ -28,13 +28,14 @@
 // `!(d <= tol)` also fails on NaN: deliberate.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+mod common;
 use dtg_synth::model::catalog;
 use dtg_synth::model::{LoopParams, RateSensor};
 use dtg_synth::verify::{self, Margins};
 use serde_json::{json, Value};
 use std::f64::consts::PI;
 use std::io::Write;
-use std::process::{Command, Stdio};
+use std::process::Stdio;
 
 const TOL_DB: f64 = 0.05;
 const TOL_DEG: f64 = 0.1;
@@ -126,7 +127,7 @@ fn run_python(input: &Value) -> Value {
 /// Run tests/python/`name` with `input` as JSON on stdin; its JSON output.
 fn run_script(name: &str, input: &Value) -> Value {
     let script = format!("{}/tests/python/{name}", env!("CARGO_MANIFEST_DIR"));
-    let mut cmd = Command::new("python3");
+    let mut cmd = common::python3();
     cmd.arg(&script);
     if std::env::var("DTG_PY_NO_SCALE")
         .map(|v| v == "1")
@@ -140,7 +141,7 @@ fn run_script(name: &str, input: &Value) -> Value {
         .stderr(Stdio::piped())
         .spawn()
         .unwrap_or_else(|e| {
-            panic!("cannot start python3 ({e}): run `bash .ci/run` (installs python-control)")
+            panic!("cannot start python3 ({e}): run `bash .ci/run` (installs python-control into .venv/)")
         });
     child
         .stdin

@@ -187,3 +187,14 @@ pub fn aberth_roots(coeffs: &[C]) -> Vec<C> {
     }
     roots
 }
+
+/// The python interpreter of the independent references: the checkout's virtual
+/// environment (`.venv/`, made by `.ci/run`) if there is one, else `python3` on PATH.
+pub fn python3() -> std::process::Command {
+    let venv = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(".venv/bin/python3");
+    if venv.is_file() {
+        std::process::Command::new(venv)
+    } else {
+        std::process::Command::new("python3")
+    }
+}

@@ -1,0 +1,323 @@
+//! The README cannot drift from the tool: every example of it is run here.
+//!
+//! - A ```` ```console ```` block is a session: each `$ command` line is run by `sh` in a
+//!   fresh copy of `specs/`, `examples/` and `results/` (one copy per block, shared by the
+//!   block's commands, so a block may write a file and read it back), with the `dtg-synth`
+//!   under test first on PATH and stderr merged into stdout. The lines after it, up to the
+//!   next `$`, are its expected output: each must equal an output line (trailing blanks
+//!   aside), in order; a line `...` stands for any number of lines, `[..]` in a line for
+//!   any text. A command expects exit
+//!   status 0 unless its line ends in `# exit N`. Lines `$ cargo ...` and `$ bash .ci/run`
+//!   are the set-up, which CI runs itself: they are checked to be one of the documented
+//!   set-up commands, not run.
+//! - A ```` ```sh ```` block is a synopsis (placeholders such as DIR): every `dtg-synth`
+//!   command in it must name a real subcommand, and each of its `--flags` must appear in
+//!   that subcommand's `--help`.
+//! - A ```` ```yaml ```` block whose first line is `# examples/NAME` must equal that file.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const BIN: &str = env!("CARGO_BIN_EXE_dtg-synth");
+
+fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// A fenced block: its info string, first line number (1-based, of the fence) and lines.
+struct Block {
+    lang: String,
+    line: usize,
+    lines: Vec<String>,
+}
+
+fn blocks(text: &str) -> Vec<Block> {
+    let mut out = Vec::new();
+    let mut cur: Option<Block> = None;
+    for (i, l) in text.lines().enumerate() {
+        if let Some(rest) = l.strip_prefix("```") {
+            match cur.take() {
+                Some(b) => out.push(b),
+                None => {
+                    cur = Some(Block {
+                        lang: rest.trim().to_string(),
+                        line: i + 1,
+                        lines: Vec::new(),
+                    })
+                }
+            }
+        } else if let Some(b) = cur.as_mut() {
+            b.lines.push(l.to_string());
+        }
+    }
+    assert!(cur.is_none(), "README.md: unclosed code block");
+    out
+}
+
+/// `$ command` lines with their expected output and exit status.
+struct Step {
+    line: usize,
+    command: String,
+    exit: i32,
+    expected: Vec<String>,
+}
+
+fn steps(b: &Block) -> Vec<Step> {
+    let mut out: Vec<Step> = Vec::new();
+    for (k, l) in b.lines.iter().enumerate() {
+        if let Some(cmd) = l.strip_prefix("$ ") {
+            let (command, exit) = match cmd.rsplit_once("# exit ") {
+                Some((c, n)) => (c.trim().to_string(), n.trim().parse().expect("exit code")),
+                None => (cmd.trim().to_string(), 0),
+            };
+            out.push(Step {
+                line: b.line + 1 + k,
+                command,
+                exit,
+                expected: Vec::new(),
+            });
+        } else {
+            let s = out.last_mut().unwrap_or_else(|| {
+                panic!(
+                    "README.md:{}: console block does not start with `$ `",
+                    b.line
+                )
+            });
+            s.expected.push(l.trim_end().to_string());
+        }
+    }
+    out
+}
+
+/// Whether `got` matches `expected`, where a `...` line matches any run of lines.
+fn matches(expected: &[String], got: &[&str]) -> bool {
+    match expected.split_first() {
+        None => got.is_empty(),
+        Some((e, rest)) if e == "..." => (0..=got.len()).any(|k| matches(rest, &got[k..])),
+        Some((e, rest)) => !got.is_empty() && line_matches(e, got[0]) && matches(rest, &got[1..]),
+    }
+}
+
+/// Whether one output line matches an expected line, in which `[..]` stands for any text.
+fn line_matches(expected: &str, got: &str) -> bool {
+    let got = got.trim_end();
+    let parts: Vec<&str> = expected.split("[..]").collect();
+    if parts.len() == 1 {
+        return got == expected;
+    }
+    let (first, last) = (parts[0], parts[parts.len() - 1]);
+    if !got.starts_with(first) || got.len() < first.len() + last.len() || !got.ends_with(last) {
+        return false;
+    }
+    let mut rest = &got[first.len()..got.len() - last.len()];
+    for p in &parts[1..parts.len() - 1] {
+        match rest.find(p) {
+            Some(i) => rest = &rest[i + p.len()..],
+            None => return false,
+        }
+    }
+    true
+}
+
+fn copy_dir(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).unwrap();
+    for e in std::fs::read_dir(from).unwrap() {
+        let e = e.unwrap();
+        let t = to.join(e.file_name());
+        if e.file_type().unwrap().is_dir() {
+            copy_dir(&e.path(), &t);
+        } else {
+            std::fs::copy(e.path(), &t).unwrap();
+        }
+    }
+}
+
+/// A fresh work folder: specs/, examples/, results/ and a bin/ with dtg-synth, and the
+/// PATH that finds it first.
+fn workspace() -> (tempfile::TempDir, String) {
+    let d = tempfile::tempdir().unwrap();
+    for sub in ["specs", "examples", "results"] {
+        copy_dir(&root().join(sub), &d.path().join(sub));
+    }
+    let bin = d.path().join("bin");
+    std::fs::create_dir_all(&bin).unwrap();
+    std::os::unix::fs::symlink(BIN, bin.join("dtg-synth")).unwrap();
+    // `target/release/dtg-synth`, as the regeneration commands name it
+    let rel = d.path().join("target/release");
+    std::fs::create_dir_all(&rel).unwrap();
+    std::os::unix::fs::symlink(BIN, rel.join("dtg-synth")).unwrap();
+    std::fs::create_dir_all(d.path().join("tmp")).unwrap();
+    let path = format!(
+        "{}:{}",
+        bin.display(),
+        std::env::var("PATH").unwrap_or_default()
+    );
+    (d, path)
+}
+
+/// The set-up lines, which are not run here (CI runs them).
+const SETUP: [&str; 4] = [
+    "cargo install --path .",
+    "cargo run --release -- specs/mg4.yaml",
+    "bash .ci/run",
+    "cargo build --release",
+];
+
+fn run_console(b: &Block, failures: &mut Vec<String>) -> usize {
+    let (dir, path) = workspace();
+    let mut n = 0;
+    for s in steps(b) {
+        if s.command.starts_with("cargo ") || s.command.starts_with("bash .ci/run") {
+            if !SETUP.contains(&s.command.as_str()) {
+                failures.push(format!(
+                    "README.md:{}: `{}` is neither run here nor a known set-up command",
+                    s.line, s.command
+                ));
+            }
+            continue;
+        }
+        n += 1;
+        // /tmp/... paths of the examples go to the work folder's tmp/ (nothing is left
+        // behind, parallel runs do not meet), and are shown as /tmp/... again
+        let tmp = format!("{}/tmp/", dir.path().display());
+        let command = s.command.replace("/tmp/", &tmp);
+        let out = Command::new("sh")
+            .arg("-c")
+            .arg(format!("exec 2>&1\n{command}"))
+            .current_dir(dir.path())
+            .env("PATH", &path)
+            .env("TMPDIR", dir.path().join("tmp"))
+            .env_remove("CI")
+            .output()
+            .unwrap();
+        let text = String::from_utf8_lossy(&out.stdout).replace(&tmp, "/tmp/");
+        let got: Vec<&str> = text.lines().collect();
+        let code = out.status.code().unwrap_or(-1);
+        if code != s.exit || !matches(&s.expected, &got) {
+            failures.push(format!(
+                "README.md:{}: `{}`: exit {code} (README: {})\n--- README shows:\n{}\n--- \
+                 the tool prints:\n{}",
+                s.line,
+                s.command,
+                s.exit,
+                s.expected.join("\n"),
+                text.trim_end()
+            ));
+        }
+    }
+    n
+}
+
+/// The subcommand names in `dtg-synth --help`.
+fn help_of(args: &[&str]) -> String {
+    let out = Command::new(BIN).args(args).arg("--help").output().unwrap();
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+fn check_synopsis(b: &Block, failures: &mut Vec<String>) -> usize {
+    let mut n = 0;
+    for (k, l) in b.lines.iter().enumerate() {
+        let l = l.split('#').next().unwrap_or("");
+        let Some(i) = l.find("dtg-synth ") else {
+            continue;
+        };
+        let words: Vec<&str> = l[i + "dtg-synth ".len()..].split_whitespace().collect();
+        // the subcommand path: leading lower-case words that are subcommands
+        let mut sub: Vec<&str> = Vec::new();
+        for w in &words {
+            let mut probe = sub.clone();
+            probe.push(w);
+            let ok = w
+                .chars()
+                .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '-')
+                && Command::new(BIN)
+                    .args(&probe)
+                    .arg("--help")
+                    .output()
+                    .map(|o| o.status.success())
+                    .unwrap_or(false)
+                && help_of(&probe) != help_of(&sub);
+            if ok {
+                sub.push(w);
+            } else {
+                break;
+            }
+        }
+        let help = help_of(&sub);
+        for w in &words {
+            let flag = w.trim_start_matches('[').split(['=', ']']).next().unwrap();
+            if flag.starts_with("--") && !help.contains(flag) {
+                failures.push(format!(
+                    "README.md:{}: `dtg-synth {}`: no option {flag} in its --help",
+                    b.line + 1 + k,
+                    sub.join(" ")
+                ));
+            }
+        }
+        n += 1;
+    }
+    n
+}
+
+fn check_yaml(b: &Block, failures: &mut Vec<String>) -> usize {
+    let Some(name) = b.lines.first().and_then(|l| l.strip_prefix("# examples/")) else {
+        return 0;
+    };
+    let name = name.split_whitespace().next().unwrap_or("");
+    let file: PathBuf = root().join("examples").join(name);
+    let on_disk = std::fs::read_to_string(&file).unwrap_or_default();
+    let shown = b.lines.join("\n") + "\n";
+    if on_disk != shown {
+        failures.push(format!(
+            "README.md:{}: the block differs from examples/{name}",
+            b.line
+        ));
+    }
+    1
+}
+
+#[test]
+fn every_readme_example_runs_as_shown() {
+    let text = std::fs::read_to_string(root().join("README.md")).unwrap();
+    let mut failures = Vec::new();
+    let (mut run, mut synopses, mut files) = (0, 0, 0);
+    for b in blocks(&text) {
+        match b.lang.as_str() {
+            "console" => run += run_console(&b, &mut failures),
+            "sh" => synopses += check_synopsis(&b, &mut failures),
+            "yaml" => files += check_yaml(&b, &mut failures),
+            _ => {}
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n\n"));
+    // the README has examples of every kind (so this test cannot pass by finding none)
+    assert!(run >= 10, "only {run} commands run");
+    assert!(synopses >= 5, "only {synopses} synopsis lines");
+    assert!(files >= 2, "only {files} example files shown");
+}
+
+#[test]
+fn every_example_file_is_used_by_the_readme() {
+    let text = std::fs::read_to_string(root().join("README.md")).unwrap();
+    for e in std::fs::read_dir(root().join("examples")).unwrap() {
+        let name = e.unwrap().file_name().into_string().unwrap();
+        assert!(
+            text.contains(&format!("examples/{name}")),
+            "examples/{name} is not used by README.md"
+        );
+    }
+}
+
+#[test]
+fn matcher() {
+    let e = |v: &[&str]| v.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+    assert!(matches(&e(&["a", "...", "c"]), &["a", "b", "b", "c"]));
+    assert!(matches(&e(&["a", "...", "c"]), &["a", "c"]));
+    assert!(!matches(&e(&["a", "c"]), &["a", "b", "c"]));
+    assert!(!matches(&e(&["a", "...", "c"]), &["a", "b"]));
+    assert!(matches(&e(&["..."]), &[]));
+    assert!(matches(&e(&["in [..] s, [..]/s"]), &["in 0.2 s, 51.4 syntheses/s"]));
+    assert!(!matches(&e(&["in [..] s"]), &["in 0.2 ms"]));
+    assert!(matches(&e(&["[..]"]), &[""]));
+    assert!(!matches(&e(&[]), &["x"]));
+}
