@@ -1,5 +1,7 @@
-//! File formats: YAML parsing (`yaml/`, the only module that touches serde_yaml) and the
-//! typed design record (`design`) that writes and reads `design.yaml`.
+//! File formats: YAML parsing (`yaml/`, the only module that touches serde_yaml), the
+//! typed design record (`design`) that writes and reads `design.yaml`, and the exports of a
+//! design to python-control, MATLAB and JSON state space (`export`).
 
 pub mod design;
+pub mod export;
 pub mod yaml;

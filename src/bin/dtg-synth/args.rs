@@ -95,6 +95,18 @@ pub(crate) enum Command {
     /// Rotary-vibration bench suspension calculator (paper, eq. 7), with the paper's
     /// inputs as defaults and a comparison with its stated figures.
     Bench(BenchArgs),
+    /// Write a design as a python-control script, a MATLAB script or a JSON file of its
+    /// state-space matrices (plant, loop, compensator, closed loop, L_x); stdout without --out.
+    Export {
+        /// Design file (YAML), e.g. results/mg4/design.yaml.
+        design: PathBuf,
+        /// Target format.
+        #[arg(long, value_enum)]
+        to: crate::export::ExportTo,
+        /// Output file (written atomically).
+        #[arg(long, value_name = "FILE")]
+        out: Option<PathBuf>,
+    },
     /// Reproduce the paper's cross-channel figures (Fig. 4 CSV, comparison README.md).
     Paper {
         /// Output directory.

@@ -45,6 +45,7 @@ mod args;
 mod bench;
 mod catalog;
 mod compare;
+mod export;
 mod index;
 mod paper;
 mod report;
@@ -86,6 +87,9 @@ fn main() -> ExitCode {
         ),
         Some(Command::Compare { a, b, out }) => compare::run_compare(&a, &b, out.as_deref()),
         Some(Command::Bench(args)) => bench::run_bench(&args),
+        Some(Command::Export { design, to, out }) => {
+            export::run_export(&design, to, out.as_deref())
+        }
         None => match cli.spec {
             Some(spec) => synthesize::run_synthesis(&spec, cli.out.as_deref()),
             None => {

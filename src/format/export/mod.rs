@@ -1,0 +1,205 @@
+//! `dtg-synth export`: a design as a python-control script, a MATLAB script or a JSON file
+//! of state-space matrices, each rebuilding the real 2×2 plant (eqs. 1-2), the loop Q(s),
+//! the compensator, the closed loop and the loop-at-a-time L_x.
+//!
+//! The realizations are built here (`ss`), not by the target tool, so that every export
+//! carries the same matrices; the scripts rebuild the interconnection themselves with the
+//! tool's own `feedback`/`connect` and can compare. Numbers are written with Rust's shortest
+//! round-trip formatting (`{:e}`): parsing them back gives the same f64. The output is a
+//! pure function of the design (deterministic bytes).
+
+mod json_ss;
+mod matlab;
+mod python_control;
+pub mod ss;
+
+use crate::model::{Compensator, RateSensor};
+use crate::spec::{cross_report_freqs, DesignFile, Requirements, DEFAULT_CROSS_ERROR_AT_HZ};
+use ss::StateSpace;
+
+/// What `dtg-synth export --to` writes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Target {
+    /// A runnable python-control script (`python3 FILE --check` prints JSON metrics).
+    PythonControl,
+    /// A MATLAB script (Control System Toolbox: tf, ss, connect, getLoopTransfer).
+    Matlab,
+    /// A JSON file of state-space matrices (format `dtg-synth-ss`).
+    JsonSs,
+}
+
+/// Everything an export writes, computed once from the design.
+#[derive(Debug, Clone)]
+pub struct Model {
+    pub design: DesignFile,
+    pub rs: RateSensor,
+    /// Q(s) = K (T1 s + 1)/(T1 s (T2 s + 1)²): numerator and denominator, descending.
+    pub q_num: Vec<f64>,
+    pub q_den: Vec<f64>,
+    /// The compensator with leading zero coefficients removed.
+    pub comp: Option<Compensator>,
+    /// L_x(s) = Q (Q + H s)/(A² s⁴ + H s (Q + H s)), multiplied through by D_Q², descending.
+    pub lx_num: Vec<f64>,
+    pub lx_den: Vec<f64>,
+    /// Main and cross channel from w_x (eqs. 3-4) as ratios of polynomials, descending.
+    pub main_num: Vec<f64>,
+    pub main_den: Vec<f64>,
+    pub cross_num: Vec<f64>,
+    pub cross_den: Vec<f64>,
+    pub plant: StateSpace,
+    pub controller: StateSpace,
+    pub closed_loop: StateSpace,
+    pub compensator: Option<StateSpace>,
+    /// The closed loop followed by the compensator (outputs w_x_c, w_y_c).
+    pub closed_loop_comp: Option<StateSpace>,
+    /// Frequencies (Hz) of the cross error `verify` reports: 20 Hz and the requirement's.
+    pub cross_at_hz: Vec<f64>,
+}
+
+/// Build every transfer function and realization of a design.
+pub fn model(design: &DesignFile) -> Model {
+    let rs = RateSensor::new(design.gyro.clone(), design.lp);
+    let comp = design.compensator.as_ref().map(|c| Compensator {
+        num: ss::trim(&c.num),
+        den: ss::trim(&c.den),
+    });
+    let (lx_n, lx_d) = rs.loop_at_a_time_tf();
+    let (mn, md) = rs.main_tf();
+    let (cn, cd) = rs.cross_tf();
+    let closed_loop = ss::closed_loop(&rs);
+    let compensator = comp.as_ref().map(ss::compensator);
+    let closed_loop_comp = compensator.as_ref().map(|c| ss::series(&closed_loop, c));
+    let cross_at_hz = match &design.requirements {
+        Some(r) => cross_report_freqs(r),
+        None => cross_report_freqs(&Requirements {
+            cross_error_at_hz: DEFAULT_CROSS_ERROR_AT_HZ,
+            ..Requirements::default()
+        }),
+    };
+    Model {
+        q_num: rs.q_num().descending(),
+        q_den: rs.q_den().descending(),
+        lx_num: lx_n.descending(),
+        lx_den: lx_d.descending(),
+        main_num: mn.descending(),
+        main_den: md.descending(),
+        cross_num: cn.descending(),
+        cross_den: cd.descending(),
+        plant: ss::plant(&rs),
+        controller: ss::controller(&rs),
+        closed_loop,
+        compensator,
+        closed_loop_comp,
+        comp,
+        cross_at_hz,
+        design: design.clone(),
+        rs,
+    }
+}
+
+/// The export of a design for a target, as text (a script or JSON, ending in a newline).
+pub fn export(design: &DesignFile, target: Target) -> String {
+    let m = model(design);
+    match target {
+        Target::PythonControl => python_control::script(&m),
+        Target::Matlab => matlab::script(&m),
+        Target::JsonSs => json_ss::document(&m),
+    }
+}
+
+/// A number with full round-trip precision (shortest `{:e}` form; parses back exactly).
+pub(crate) fn num(x: f64) -> String {
+    format!("{x:e}")
+}
+
+/// Numbers joined by `sep`.
+pub(crate) fn nums(v: &[f64], sep: &str) -> String {
+    v.iter().map(|&x| num(x)).collect::<Vec<_>>().join(sep)
+}
+
+/// The lines of the parameter comment block shared by the scripts (prefix: `#` or `%`).
+pub(crate) fn header_lines(m: &Model, c: &str) -> Vec<String> {
+    let g = &m.rs.gyro;
+    let mut v = vec![
+        format!(
+            "{c} dtg-synth export of design `{}` (gyro {}).",
+            m.design.name, g.name
+        ),
+        format!("{c} Model: paper eqs. 1-4 (Podchezertsev & Nguyen 2021); see docs/model.md."),
+        format!("{c} Feedback u = -C y with C(s) = Q(s) [[0, 1], [-1, 0]] (M_x_tq = -Q beta,"),
+        format!(
+            "{c} M_y_tq = +Q alpha); measured rates w_x_meas = -Q alpha/H, w_y_meas = -Q beta/H;"
+        ),
+        format!("{c} compensator: x_c = x + Cc y, y_c = y - Cc x. Main = w_x_meas/w_x,"),
+        format!("{c} cross = w_y_meas/w_x. L_x: loop-at-a-time loop (channel x broken at the"),
+        format!("{c} torquer, channel y closed). Polynomials in descending powers of s."),
+    ];
+    if let Some(r) = g.rate_range_dps {
+        v.push(format!(
+            "{c} Measuring range of the gyro: +-{} deg/s.",
+            num(r)
+        ));
+    }
+    v
+}
+
+/// The scalar parameters of the scripts: (name, value, comment with the unit), ASCII.
+pub(crate) fn params(m: &Model) -> Vec<(&'static str, f64, &'static str)> {
+    let g = &m.rs.gyro;
+    let lp = &m.rs.lp;
+    vec![
+        (
+            "A",
+            g.a,
+            "equatorial moment of inertia of the rotor, N*m*s^2",
+        ),
+        ("H", g.h, "angular momentum of the rotor, N*m*s"),
+        ("K_AS", g.angle_sensor_gain, "angle-sensor gain, V/rad"),
+        ("K_TQ", g.torquer_gain, "torquer gain, N*m/A"),
+        (
+            "K_AMP_CATALOG",
+            g.amplifier_gain,
+            "amplifier gain of the catalog loop (Table 1), A/V",
+        ),
+        ("K", lp.k, "loop gain K = K_as*K_amp*K_tq, N*m/rad"),
+        ("T1", lp.t1, "integrator / lead time constant, s"),
+        ("T2", lp.t2, "double-lag time constant, s"),
+        (
+            "K_AMP",
+            g.implied_amplifier_gain(lp.k),
+            "amplifier gain this K implies, K/(K_as*K_tq), A/V",
+        ),
+    ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_round_trip() {
+        for x in [
+            0.37392885950032045,
+            -2.661082623326383e-7,
+            1.0,
+            0.0,
+            5e-7,
+            1e300,
+        ] {
+            assert_eq!(num(x).parse::<f64>().unwrap().to_bits(), x.to_bits());
+        }
+    }
+
+    #[test]
+    fn ccf_matches_the_transfer_function() {
+        // C(s) = (2 s² + 3 s + 4)/(5 s² + 6 s + 7): D = 2/5, at s = j: hand value.
+        let g = ss::ccf(&[2.0, 3.0, 4.0], &[5.0, 6.0, 7.0], "c");
+        let s = num_complex::Complex64::new(0.0, 1.0);
+        let want = (2.0 * s * s + 3.0 * s + 4.0) / (5.0 * s * s + 6.0 * s + 7.0);
+        // (sI − A)^-1 B for the 2-state companion: [1, s]ᵀ / (s² + a1 s + a0).
+        let (a0, a1) = (-g.a[1][0], -g.a[1][1]);
+        let den = s * s + a1 * s + a0;
+        let got = (g.c[0][0] + g.c[0][1] * s) / den + g.d[0][0];
+        assert!((got - want).norm() < 1e-15 * want.norm(), "{got} vs {want}");
+    }
+}

@@ -1,0 +1,140 @@
+//! `--to python-control`: a runnable script (python-control + numpy). Without arguments it
+//! builds the objects; with `--check` it prints JSON: closed-loop poles, loop-at-a-time
+//! margins of L_x, the main channel's -3 dB bandwidth and the cross error, computed by
+//! python-control from its own interconnection of the plant and the controller.
+
+use super::ss::StateSpace;
+use super::{header_lines, num, nums, params, Model};
+use std::fmt::Write as _;
+
+/// A Python list literal of numbers.
+fn list(v: &[f64]) -> String {
+    format!("[{}]", nums(v, ", "))
+}
+
+fn strings(v: &[String]) -> String {
+    let q: Vec<String> = v.iter().map(|s| format!("\"{s}\"")).collect();
+    format!("[{}]", q.join(", "))
+}
+
+/// A matrix as `_mat([[...], ...], rows, cols)` (reshape keeps empty matrices 2-D).
+fn mat(m: &[Vec<f64>], cols: usize) -> String {
+    let rows: Vec<String> = m.iter().map(|r| list(r)).collect();
+    format!("_mat([{}], {}, {cols})", rows.join(", "), m.len())
+}
+
+fn ss_dict(name: &str, s: &StateSpace) -> String {
+    let (n, m) = (s.a.len(), s.inputs.len());
+    format!(
+        "{name} = dict(\n    A={},\n    B={},\n    C={},\n    D={},\n    states={},\n    \
+         inputs={},\n    outputs={},\n)\n",
+        mat(&s.a, n),
+        mat(&s.b, m),
+        mat(&s.c, n),
+        mat(&s.d, m),
+        strings(&s.states),
+        strings(&s.inputs),
+        strings(&s.outputs)
+    )
+}
+
+fn opt_list(v: Option<&Vec<f64>>) -> String {
+    v.map(|x| list(x)).unwrap_or_else(|| "None".into())
+}
+
+/// The script's data part: parameters, polynomials, matrices.
+fn data(m: &Model) -> String {
+    let mut s = String::new();
+    for (name, v, comment) in params(m) {
+        let _ = writeln!(s, "{name} = {}  # {comment}", num(v));
+    }
+    let _ = writeln!(s, "NAME = \"{}\"", m.design.name.replace('"', "'"));
+    let _ = writeln!(s, "GYRO = \"{}\"", m.rs.gyro.name.replace('"', "'"));
+    let _ = writeln!(s, "\n# Q(s) = K (T1 s + 1)/(T1 s (T2 s + 1)^2), N*m/rad");
+    let _ = writeln!(s, "Q_NUM = {}\nQ_DEN = {}", list(&m.q_num), list(&m.q_den));
+    let _ = writeln!(
+        s,
+        "# Compensator Cc(s) on the measured rates (None: no compensator)"
+    );
+    let _ = writeln!(
+        s,
+        "COMP_NUM = {}\nCOMP_DEN = {}",
+        opt_list(m.comp.as_ref().map(|c| &c.num)),
+        opt_list(m.comp.as_ref().map(|c| &c.den))
+    );
+    let _ = writeln!(
+        s,
+        "# L_x(s) = Q (Q + H s)/(A^2 s^4 + H s (Q + H s)), times D_Q^2"
+    );
+    let _ = writeln!(
+        s,
+        "LX_NUM = {}\nLX_DEN = {}",
+        list(&m.lx_num),
+        list(&m.lx_den)
+    );
+    let _ = writeln!(
+        s,
+        "# Main and cross channel from w_x (eqs. 3-4), times D_Q^2"
+    );
+    let _ = writeln!(
+        s,
+        "MAIN_NUM = {}\nMAIN_DEN = {}",
+        list(&m.main_num),
+        list(&m.main_den)
+    );
+    let _ = writeln!(
+        s,
+        "CROSS_NUM = {}\nCROSS_DEN = {}",
+        list(&m.cross_num),
+        list(&m.cross_den)
+    );
+    let _ = writeln!(
+        s,
+        "# Frequencies of the cross error `dtg-synth verify` reports, Hz"
+    );
+    let _ = writeln!(s, "CROSS_ERROR_AT_HZ = {}\n", list(&m.cross_at_hz));
+    let _ = writeln!(
+        s,
+        "\ndef _mat(rows, r, c):\n    return np.array(rows, dtype=float).reshape(r, c)\n\n"
+    );
+    let _ = writeln!(
+        s,
+        "# State space built by dtg-synth. Units: alpha, beta rad; p = alpha' + w_x,"
+    );
+    let _ = writeln!(
+        s,
+        "# q = beta' + w_y rad/s; M N*m; w rad/s; q?_int rad*s, q?_lag* N*m."
+    );
+    s.push_str(&ss_dict("PLANT", &m.plant));
+    s.push_str(&ss_dict("CONTROLLER", &m.controller));
+    s.push_str(&ss_dict("CLOSED_LOOP", &m.closed_loop));
+    match (&m.compensator, &m.closed_loop_comp) {
+        (Some(c), Some(cl)) => {
+            s.push_str(&ss_dict("COMPENSATOR", c));
+            s.push_str(&ss_dict("CLOSED_LOOP_COMP", cl));
+        }
+        _ => s.push_str("COMPENSATOR = None\nCLOSED_LOOP_COMP = None\n"),
+    }
+    s
+}
+
+/// The script's code part (no design data in it).
+const CODE: &str = include_str!("python_control_code.py");
+
+/// The whole script.
+pub fn script(m: &Model) -> String {
+    let mut s = String::from("#!/usr/bin/env python3\n");
+    for l in header_lines(m, "#") {
+        let _ = writeln!(s, "{l}");
+    }
+    s.push_str(
+        "\"\"\"python-control model of a dtg-synth design.\n\n\
+         python3 FILE          builds the objects (import it to use them: build())\n\
+         python3 FILE --check  prints JSON: poles, loop-at-a-time margins, bandwidth, cross error\n\
+         \"\"\"\n\nimport json\nimport math\nimport sys\n\nimport numpy as np\nimport control\n\n",
+    );
+    s.push_str(&data(m));
+    s.push('\n');
+    s.push_str(CODE);
+    s
+}
