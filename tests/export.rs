@@ -1,0 +1,526 @@
+//! `dtg-synth export` (issue part 4): the python-control script's `--check` figures against
+//! `dtg-synth verify --json`; the JSON state space against the verifier's channels and
+//! poles; the MATLAB script's numbers parsed back; determinism; bad inputs.
+//!
+//! Python policy as tests/python_reference.rs: python3 with python-control 0.10.2, numpy and
+//! scipy is required (`.ci/run` installs them); missing, the test FAILS and says so.
+
+use dtg_synth::format::{export, yaml};
+use dtg_synth::model::{catalog, Compensator, RateSensor};
+use dtg_synth::spec::DesignFile;
+use dtg_synth::verify;
+use nalgebra::DMatrix;
+use num_complex::Complex64;
+use serde_json::Value;
+use std::f64::consts::TAU;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+const BIN: &str = env!("CARGO_BIN_EXE_dtg-synth");
+
+fn run(args: &[&str]) -> Output {
+    Command::new(BIN)
+        .args(args)
+        .output()
+        .expect("run dtg-synth")
+}
+
+fn root(p: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join(p)
+}
+
+/// The catalog MG-4 loop (Table 1) as a design file, without requirements.
+fn catalog_design(dir: &Path) -> PathBuf {
+    let e = catalog::find("MG-4").unwrap();
+    let lp = e.lp;
+    let p = dir.join("mg4_catalog.yaml");
+    let text = format!(
+        "name: mg4-catalog\ngyro: MG-4\nloop:\n  K: {:e}\n  T1: {:e}\n  T2: {:e}\n",
+        lp.k, lp.t1, lp.t2
+    );
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+/// The three designs of the acceptance: catalog MG-4, results/mg4, results/mg4_comp.
+fn designs(dir: &Path) -> Vec<PathBuf> {
+    vec![
+        catalog_design(dir),
+        root("results/mg4/design.yaml"),
+        root("results/mg4_comp/design.yaml"),
+    ]
+}
+
+fn read(p: &Path) -> DesignFile {
+    yaml::read_design(p).unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs()
+}
+
+fn f(v: &Value, key: &str) -> f64 {
+    v[key]
+        .as_f64()
+        .unwrap_or_else(|| panic!("no number {key} in {v}"))
+}
+
+/// Python --check figures against verify --json: margins, crossings, poles, bandwidth,
+/// cross error (tolerances 1e-6 relative, 1e-3°).
+fn compare(id: &str, py: &Value, vj: &Value, comp: bool) {
+    let m = &vj["metrics"];
+    let (pl, vl) = (&py["loop_at_a_time"], &m["loop_at_a_time"]);
+    assert_eq!(py["stable"], m["stable"], "{id}: stable");
+    assert_eq!(py["n_states"], 10, "{id}");
+    for (k, tol) in [
+        ("gain_margin_db", 1e-6),
+        ("gain_margin_hz", 1e-6),
+        ("phase_margin_hz", 1e-6),
+    ] {
+        let d = rel(f(pl, k), f(vl, k));
+        assert!(
+            d < tol,
+            "{id}: {k}: python {} verify {} ({d:e})",
+            pl[k],
+            vl[k]
+        );
+    }
+    let dpm = (f(pl, "phase_margin_deg") - f(vl, "phase_margin_deg")).abs();
+    assert!(
+        dpm < 1e-3,
+        "{id}: phase margin: {} vs {}",
+        pl["phase_margin_deg"],
+        vl["phase_margin_deg"]
+    );
+    for (key, what, tol_abs) in [
+        ("phase_crossings", "gain_margin_db", 1e-6),
+        ("gain_crossings", "phase_margin_deg", 1e-3),
+    ] {
+        let (a, b) = (pl[key].as_array().unwrap(), vl[key].as_array().unwrap());
+        assert_eq!(a.len(), b.len(), "{id}: {key}: python {a:?} verify {b:?}");
+        for (x, y) in a.iter().zip(b) {
+            assert!(
+                rel(f(x, "freq_hz"), f(y, "freq_hz")) < 1e-6,
+                "{id}: {key} {x} {y}"
+            );
+            assert!(
+                (f(x, what) - f(y, what)).abs() < tol_abs,
+                "{id}: {key} {x} {y}"
+            );
+        }
+    }
+    assert_eq!(pl["unconfirmed_rad_s"].as_array().unwrap().len(), 0, "{id}");
+    let bw = [
+        ("bandwidth_hz", "bandwidth_hz"),
+        (
+            "loop_bandwidth_hz",
+            if comp {
+                "loop_bandwidth_hz"
+            } else {
+                "bandwidth_hz"
+            },
+        ),
+    ];
+    for (pk, vk) in bw {
+        let d = rel(f(py, pk), f(m, vk));
+        assert!(
+            d < 1e-6,
+            "{id}: {pk}: python {} verify {} ({d:e})",
+            py[pk],
+            m[vk]
+        );
+    }
+    let loop_key = if comp {
+        "loop_cross_error_pct"
+    } else {
+        "cross_error_pct"
+    };
+    for (pk, vk) in [
+        ("cross_error_pct", "cross_error_pct"),
+        ("loop_cross_error_pct", loop_key),
+    ] {
+        let d = rel(f(&py[pk], "20"), f(&m[vk], "20"));
+        assert!(
+            d < 1e-6,
+            "{id}: {pk}: python {} verify {} ({d:e})",
+            py[pk],
+            m[vk]
+        );
+    }
+    // Poles: every verifier pole has a python eigenvalue within 1e-6 |p| (one to one).
+    let ours: Vec<Complex64> = m["poles"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| Complex64::new(f(p, "re"), f(p, "im")))
+        .collect();
+    let theirs: Vec<Complex64> = py["poles"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| Complex64::new(p[0].as_f64().unwrap(), p[1].as_f64().unwrap()))
+        .collect();
+    assert_poles_match(id, &ours, &theirs, 1e-6);
+    let d = rel(f(py, "max_pole_re_per_s"), -f(m, "min_decay_rate_per_s"));
+    assert!(d < 1e-6, "{id}: max Re p ({d:e})");
+    for (k, v) in py["deviations_rel"].as_object().unwrap() {
+        assert!(
+            v.as_f64().unwrap() < 1e-9,
+            "{id}: python's {k} deviates by {v}"
+        );
+    }
+}
+
+/// One-to-one match of two pole sets within `tol`·|p| (greedy, nearest first).
+fn assert_poles_match(id: &str, want: &[Complex64], got: &[Complex64], tol: f64) {
+    assert_eq!(want.len(), got.len(), "{id}: pole counts {want:?} {got:?}");
+    let mut used = vec![false; got.len()];
+    for p in want {
+        let (j, d) = got
+            .iter()
+            .enumerate()
+            .filter(|(j, _)| !used[*j])
+            .map(|(j, q)| (j, (q - p).norm()))
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+            .unwrap();
+        assert!(
+            d <= tol * p.norm(),
+            "{id}: pole {p} nearest {} (|diff| {d:e})",
+            got[j]
+        );
+        used[j] = true;
+    }
+}
+
+#[test]
+fn python_control_export_agrees_with_verify() {
+    let dir = tempfile::tempdir().unwrap();
+    for design in designs(dir.path()) {
+        let d = design.to_str().unwrap();
+        let script = dir.path().join("out.py");
+        let o = run(&[
+            "export",
+            d,
+            "--to",
+            "python-control",
+            "--out",
+            script.to_str().unwrap(),
+        ]);
+        assert_eq!(
+            o.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        let py = Command::new("python3")
+            .arg(&script)
+            .arg("--check")
+            .output()
+            .unwrap_or_else(|e| panic!("cannot start python3 ({e}): run `bash .ci/run`"));
+        assert!(
+            py.status.success(),
+            "{d}: python3 out.py --check failed: {}\n=> python-control/numpy/scipy missing? \
+             run `bash .ci/run`",
+            String::from_utf8_lossy(&py.stderr)
+        );
+        let pj: Value = serde_json::from_slice(&py.stdout).unwrap();
+        // Without --check the script only builds the objects: no output.
+        let quiet = Command::new("python3").arg(&script).output().unwrap();
+        assert!(
+            quiet.status.success() && quiet.stdout.is_empty(),
+            "{d}: plain run"
+        );
+        let v = run(&["verify", d, "--json"]);
+        assert!(matches!(v.status.code(), Some(0 | 2)), "{d}: verify");
+        let vj: Value = serde_json::from_slice(&v.stdout).unwrap();
+        let comp = !vj["compensator"].is_null();
+        eprintln!(
+            "{d}: python gm {} dB pm {} deg bw {} Hz cross {} % (verify {} {} {} {})",
+            pj["loop_at_a_time"]["gain_margin_db"],
+            pj["loop_at_a_time"]["phase_margin_deg"],
+            pj["bandwidth_hz"],
+            pj["cross_error_pct"]["20"],
+            vj["metrics"]["gain_margin_db"],
+            vj["metrics"]["phase_margin_deg"],
+            vj["metrics"]["bandwidth_hz"],
+            vj["metrics"]["cross_error_pct"]["20"]
+        );
+        compare(d, &pj, &vj, comp);
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// JSON state space against the verifier.
+
+fn matrix(v: &Value) -> DMatrix<f64> {
+    let rows = v.as_array().unwrap();
+    let r = rows.len();
+    let c = rows
+        .first()
+        .map(|x| x.as_array().unwrap().len())
+        .unwrap_or(0);
+    let data: Vec<f64> = rows
+        .iter()
+        .flat_map(|row| row.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()))
+        .collect();
+    DMatrix::from_row_slice(r, c, &data)
+}
+
+/// C (sI − A)^-1 B + D of a json-ss system at s.
+fn resp(sys: &Value, s: Complex64) -> DMatrix<Complex64> {
+    let c64 = |m: DMatrix<f64>| m.map(|x| Complex64::new(x, 0.0));
+    let (a, b, c, d) = (
+        c64(matrix(&sys["A"])),
+        c64(matrix(&sys["B"])),
+        c64(matrix(&sys["C"])),
+        c64(matrix(&sys["D"])),
+    );
+    let n = a.nrows();
+    let m = DMatrix::<Complex64>::identity(n, n) * s - a;
+    let x = m.lu().solve(&b).expect("s is no pole");
+    c * x + d
+}
+
+fn eigenvalues(sys: &Value) -> Vec<Complex64> {
+    matrix(&sys["A"])
+        .complex_eigenvalues()
+        .iter()
+        .copied()
+        .collect()
+}
+
+const FREQS_HZ: [f64; 12] = [
+    0.01, 0.1, 1.0, 5.0, 20.0, 60.0, 200.0, 470.0, 475.0, 477.5, 1000.0, 20000.0,
+];
+
+fn check_close(id: &str, what: &str, got: Complex64, want: Complex64, tol: f64) {
+    let d = (got - want).norm() / want.norm();
+    assert!(d < tol, "{id}: {what}: {got} vs {want} ({d:e})");
+}
+
+#[test]
+fn json_ss_matches_the_verifier() {
+    let dir = tempfile::tempdir().unwrap();
+    for design in designs(dir.path()) {
+        let id = design.display().to_string();
+        let df = read(&design);
+        let text = export::export(&df, export::Target::JsonSs);
+        let v: Value = serde_json::from_str(&text).unwrap();
+        assert_eq!(v["format"], "dtg-synth-ss");
+        assert_eq!(v["version"], 1);
+        let rs = RateSensor::new(df.gyro.clone(), df.lp);
+        let comp: Option<&Compensator> = df.compensator.as_ref();
+        let ss = &v["ss"];
+        let (a, h) = (rs.gyro.a, rs.gyro.h);
+        let mut worst: f64 = 0.0;
+        for fhz in FREQS_HZ {
+            let s = Complex64::new(0.0, TAU * fhz);
+            // Closed loop (loop outputs) against the paper's closed forms (verify module).
+            let (main, cross) = verify::outputs_hz(&rs, None, fhz);
+            let r = resp(&ss["closed_loop"], s);
+            check_close(&id, "main", r[(0, 0)], main, 1e-9);
+            check_close(&id, "cross", r[(1, 0)], cross, 1e-9);
+            // From w_y by symmetry: w_y_meas = main, w_x_meas = -cross.
+            check_close(&id, "main from w_y", r[(1, 1)], main, 1e-9);
+            check_close(&id, "cross from w_y", r[(0, 1)], -cross, 1e-9);
+            worst = worst.max(((r[(1, 0)] - cross) / cross).norm());
+            if let Some(c) = comp {
+                let (mc, cc) = verify::outputs_hz(&rs, Some(c), fhz);
+                let r = resp(&ss["closed_loop_compensated"], s);
+                check_close(&id, "compensated main", r[(0, 0)], mc, 1e-9);
+                check_close(&id, "compensated cross", r[(1, 0)], cc, 1e-9);
+                let rc = resp(&ss["compensator"], s);
+                check_close(&id, "compensator", rc[(0, 1)], c.eval(s), 1e-12);
+                check_close(&id, "compensator", rc[(1, 0)], -c.eval(s), 1e-12);
+            }
+            // Plant: [[A s², H s], [−H s, A s²]]^-1 (hand inverse); rate inputs −I/s.
+            let p = resp(&ss["plant"], s);
+            let det = a * a * s.powi(4) + h * h * s * s;
+            check_close(&id, "P11", p[(0, 0)], a * s * s / det, 1e-12);
+            check_close(&id, "P12", p[(0, 1)], -h * s / det, 1e-12);
+            check_close(&id, "P21", p[(1, 0)], h * s / det, 1e-12);
+            check_close(&id, "P alpha/w_x", p[(0, 2)], -1.0 / s, 1e-12);
+            // Controller C = Q [[0, 1], [−1, 0]].
+            let c = resp(&ss["controller"], s);
+            check_close(&id, "C12", c[(0, 1)], rs.q(s), 1e-12);
+            check_close(&id, "C21", c[(1, 0)], -rs.q(s), 1e-12);
+            assert_eq!(c[(0, 0)], Complex64::new(0.0, 0.0));
+            // L_x and Q as transfer functions.
+            let tf = |t: &Value| {
+                let ev = |k: &str| {
+                    t[k].as_array()
+                        .unwrap()
+                        .iter()
+                        .fold(Complex64::new(0.0, 0.0), |acc, x| {
+                            acc * s + x.as_f64().unwrap()
+                        })
+                };
+                ev("num") / ev("den")
+            };
+            check_close(
+                &id,
+                "L_x tf",
+                tf(&v["tf"]["L_x"]),
+                rs.loop_at_a_time(s),
+                1e-10,
+            );
+            check_close(&id, "Q tf", tf(&v["tf"]["Q"]), rs.q(s), 1e-12);
+        }
+        // Eigenvalues of the closed loop: the verifier's poles (and the compensator's).
+        let poles: Vec<Complex64> = verify::closed_loop_poles(&rs)
+            .iter()
+            .map(|p| Complex64::new(p.re, p.im))
+            .collect();
+        let eig = eigenvalues(&ss["closed_loop"]);
+        assert_poles_match(&id, &poles, &eig, 1e-6);
+        if let Some(c) = comp {
+            let mut all = poles.clone();
+            let roots = dtg_synth::util::poly::Poly::from_descending(&c.den).roots();
+            all.extend(roots.iter().chain(roots.iter()));
+            assert_poles_match(
+                &id,
+                &all,
+                &eigenvalues(&ss["closed_loop_compensated"]),
+                1e-6,
+            );
+        }
+        eprintln!("{id}: worst cross relative deviation {worst:e}");
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// Determinism, MATLAB numbers, bad inputs.
+
+#[test]
+fn exports_are_deterministic_and_stdout_equals_out() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = root("results/mg4_comp/design.yaml");
+    let d = d.to_str().unwrap();
+    for to in ["python-control", "matlab", "json-ss"] {
+        let a = run(&["export", d, "--to", to]);
+        let b = run(&["export", d, "--to", to]);
+        assert_eq!(
+            a.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&a.stderr)
+        );
+        assert!(!a.stdout.is_empty());
+        assert_eq!(a.stdout, b.stdout, "{to}: two runs differ");
+        let out = dir.path().join(format!("x.{to}"));
+        let o = run(&["export", d, "--to", to, "--out", out.to_str().unwrap()]);
+        assert_eq!(o.status.code(), Some(0));
+        assert!(o.stdout.is_empty());
+        assert_eq!(
+            std::fs::read(&out).unwrap(),
+            a.stdout,
+            "{to}: --out differs from stdout"
+        );
+    }
+}
+
+/// `NAME = [a b c];` or `NAME = x;` of a MATLAB script, parsed.
+fn matlab_values(text: &str, name: &str) -> Vec<f64> {
+    let prefix = format!("{name} = ");
+    let line = text
+        .lines()
+        .find(|l| l.starts_with(&prefix))
+        .unwrap_or_else(|| panic!("no {name} in the MATLAB script"));
+    let rhs = line[prefix.len()..].split(';').next().unwrap();
+    rhs.trim_matches(|c| c == '[' || c == ']')
+        .split_whitespace()
+        .map(|x| {
+            x.parse::<f64>()
+                .unwrap_or_else(|e| panic!("{name}: {x}: {e}"))
+        })
+        .collect()
+}
+
+#[test]
+fn matlab_script_has_every_coefficient_to_full_precision() {
+    for p in ["results/mg4/design.yaml", "results/mg4_comp/design.yaml"] {
+        let df = read(&root(p));
+        let text = export::export(&df, export::Target::Matlab);
+        let m = export::model(&df);
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        let scalar = |n: &str| matlab_values(&text, n)[0].to_bits();
+        assert_eq!(scalar("A"), df.gyro.a.to_bits());
+        assert_eq!(scalar("H"), df.gyro.h.to_bits());
+        assert_eq!(scalar("K"), df.lp.k.to_bits());
+        assert_eq!(scalar("T1"), df.lp.t1.to_bits());
+        assert_eq!(scalar("T2"), df.lp.t2.to_bits());
+        // Q's coefficients: K T1, K and T1 T2², 2 T1 T2, T1, 0 (hand expansion).
+        let (k, t1, t2) = (df.lp.k, df.lp.t1, df.lp.t2);
+        let q_num = matlab_values(&text, "Q_NUM");
+        let q_den = matlab_values(&text, "Q_DEN");
+        assert_eq!(bits(&q_num), bits(&[k * t1, k]));
+        assert_eq!(bits(&q_den), bits(&[t1 * t2 * t2, 2.0 * t1 * t2, t1, 0.0]));
+        assert_eq!(bits(&matlab_values(&text, "LX_NUM")), bits(&m.lx_num));
+        assert_eq!(bits(&matlab_values(&text, "LX_DEN")), bits(&m.lx_den));
+        match &df.compensator {
+            Some(c) => {
+                assert_eq!(bits(&matlab_values(&text, "COMP_NUM")), bits(&c.num));
+                assert_eq!(bits(&matlab_values(&text, "COMP_DEN")), bits(&c.den));
+            }
+            None => assert!(!text.contains("COMP_NUM")),
+        }
+        // The closed-loop matrix: rows joined by `; ...` continuation lines.
+        let start = text.find("CL_RUST_A = [").unwrap() + "CL_RUST_A = [".len();
+        let body = &text[start..start + text[start..].find("];").unwrap()];
+        let rows: Vec<Vec<f64>> = body
+            .split(';')
+            .map(|r| {
+                r.replace("...", " ")
+                    .split_whitespace()
+                    .map(|x| x.parse().unwrap())
+                    .collect()
+            })
+            .collect();
+        assert_eq!(rows, m.closed_loop.a);
+        for needle in [
+            "connect(",
+            "getLoopTransfer(CL, 'M_x', -1)",
+            "allmargin(Lx)",
+            "ss(P_A",
+        ] {
+            assert!(text.contains(needle), "{p}: no {needle}");
+        }
+    }
+}
+
+#[test]
+fn bad_inputs_exit_1_naming_the_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let missing = dir.path().join("nope.yaml");
+    let o = run(&["export", missing.to_str().unwrap(), "--to", "json-ss"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("nope.yaml"));
+    let spec = root("specs/mg4.yaml");
+    let o = run(&["export", spec.to_str().unwrap(), "--to", "matlab"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("mg4.yaml"));
+    let d = root("results/mg4/design.yaml");
+    let o = run(&["export", d.to_str().unwrap(), "--to", "excel"]);
+    assert_eq!(o.status.code(), Some(1));
+    // --out the design itself: refused, the design untouched.
+    let copy = dir.path().join("d.yaml");
+    std::fs::copy(&d, &copy).unwrap();
+    let before = std::fs::read(&copy).unwrap();
+    let c = copy.to_str().unwrap();
+    let o = run(&["export", c, "--to", "json-ss", "--out", c]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("d.yaml"));
+    assert_eq!(std::fs::read(&copy).unwrap(), before);
+    // Unwritable --out: exit 1 naming it.
+    let bad = dir.path().join("no/such/dir/x.json");
+    let o = run(&[
+        "export",
+        c,
+        "--to",
+        "json-ss",
+        "--out",
+        bad.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("x.json"));
+}
