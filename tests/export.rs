@@ -524,3 +524,68 @@ fn bad_inputs_exit_1_naming_the_file() {
     assert_eq!(o.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&o.stderr).contains("x.json"));
 }
+
+/// tests/python/json_ss_check.py (numpy + python-control reading the json-ss file) against
+/// verify --json: poles, cross error, loop-at-a-time margins.
+#[test]
+fn json_ss_read_by_python_control_agrees_with_verify() {
+    let dir = tempfile::tempdir().unwrap();
+    let checker = root("tests/python/json_ss_check.py");
+    for design in designs(dir.path()) {
+        let d = design.to_str().unwrap();
+        let out = dir.path().join("ss.json");
+        let o = run(&[
+            "export",
+            d,
+            "--to",
+            "json-ss",
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert_eq!(
+            o.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        let py = Command::new("python3")
+            .arg(&checker)
+            .arg(&out)
+            .output()
+            .unwrap_or_else(|e| panic!("cannot start python3 ({e}): run `bash .ci/run`"));
+        assert!(
+            py.status.success(),
+            "{d}: json_ss_check.py failed: {}\n=> python-control/numpy missing? run `bash .ci/run`",
+            String::from_utf8_lossy(&py.stderr)
+        );
+        let pj: Value = serde_json::from_slice(&py.stdout).unwrap();
+        let vj: Value = serde_json::from_slice(&run(&["verify", d, "--json"]).stdout).unwrap();
+        let m = &vj["metrics"];
+        let comp = !vj["compensator"].is_null();
+        let loop_key = if comp {
+            "loop_cross_error_pct"
+        } else {
+            "cross_error_pct"
+        };
+        for (pk, vk) in [
+            ("cross_error_pct", "cross_error_pct"),
+            ("loop_cross_error_pct", loop_key),
+        ] {
+            let dv = rel(f(&pj[pk], "20"), f(&m[vk], "20"));
+            assert!(dv < 1e-6, "{d}: {pk}: {} vs {} ({dv:e})", pj[pk], m[vk]);
+        }
+        let dg = rel(f(&pj, "gain_margin_db"), f(m, "gain_margin_db"));
+        assert!(dg < 1e-6, "{d}: gain margin ({dg:e})");
+        let dp = (f(&pj, "phase_margin_deg") - f(m, "phase_margin_deg")).abs();
+        assert!(dp < 1e-3, "{d}: phase margin ({dp:e})");
+        let c = |p: &Value| Complex64::new(p[0].as_f64().unwrap(), p[1].as_f64().unwrap());
+        let got: Vec<Complex64> = pj["poles"].as_array().unwrap().iter().map(c).collect();
+        let want: Vec<Complex64> = m["poles"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|p| Complex64::new(f(p, "re"), f(p, "im")))
+            .collect();
+        assert_poles_match(d, &want, &got, 1e-6);
+    }
+}
