@@ -202,4 +202,57 @@ mod tests {
         let got = (g.c[0][0] + g.c[0][1] * s) / den + g.d[0][0];
         assert!((got - want).norm() < 1e-15 * want.norm(), "{got} vs {want}");
     }
+
+    /// C (sI − A)^-1 B + D, entry (i, j), by nalgebra's LU.
+    fn resp(
+        x: &StateSpace,
+        s: num_complex::Complex64,
+        i: usize,
+        j: usize,
+    ) -> num_complex::Complex64 {
+        use nalgebra::DMatrix;
+        let m = |v: &ss::Mat, r: usize, c: usize| {
+            DMatrix::from_fn(r, c, |a, b| num_complex::Complex64::new(v[a][b], 0.0))
+        };
+        let (n, ni, no) = (x.a.len(), x.inputs.len(), x.outputs.len());
+        let lhs = DMatrix::identity(n, n) * s - m(&x.a, n, n);
+        let sol = lhs.lu().solve(&m(&x.b, n, ni)).unwrap();
+        (m(&x.c, no, n) * sol + m(&x.d, no, ni))[(i, j)]
+    }
+
+    #[test]
+    fn constant_and_zero_padded_compensators() {
+        // C_c = 2e-4 written as (0 s + 2e-4)/(0 s + 1): no compensator state; and a
+        // first-order one with a leading zero: (0 s² + 1e-3 s + 2e-5)/(0 s² + 1e-3 s + 1).
+        let e = crate::model::catalog::find("MG-4").unwrap();
+        for (num, den, states) in [
+            (vec![0.0, 2e-4], vec![0.0, 1.0], 10),
+            (vec![0.0, 1e-3, 2e-5], vec![0.0, 1e-3, 1.0], 12),
+        ] {
+            let c = Compensator { num, den };
+            let d = DesignFile {
+                name: "t".into(),
+                gyro: e.gyro.clone(),
+                lp: e.lp,
+                compensator: Some(c.clone()),
+                requirements: None,
+            };
+            let m = model(&d);
+            let cl = m.closed_loop_comp.as_ref().unwrap();
+            assert_eq!(cl.states.len(), states);
+            for f_hz in [1.0, 20.0, 300.0] {
+                let (main, cross) = crate::verify::outputs_hz(&m.rs, Some(&c), f_hz);
+                let s = num_complex::Complex64::new(0.0, std::f64::consts::TAU * f_hz);
+                let (gm, gc) = (resp(cl, s, 0, 0), resp(cl, s, 1, 0));
+                assert!((gm - main).norm() < 1e-10 * main.norm(), "{gm} vs {main}");
+                assert!(
+                    (gc - cross).norm() < 1e-10 * cross.norm(),
+                    "{gc} vs {cross}"
+                );
+            }
+            for t in [Target::PythonControl, Target::Matlab, Target::JsonSs] {
+                assert!(export(&d, t).contains("COMP_NUM") || t == Target::JsonSs);
+            }
+        }
+    }
 }
