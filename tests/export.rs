@@ -5,6 +5,7 @@
 //! Python policy as tests/python_reference.rs: python3 with python-control 0.10.2, numpy and
 //! scipy is required (`.ci/run` installs them); missing, the test FAILS and says so.
 
+mod common;
 use dtg_synth::format::{export, yaml};
 use dtg_synth::model::{catalog, Compensator, RateSensor};
 use dtg_synth::spec::DesignFile;
@@ -212,7 +213,7 @@ fn python_control_export_agrees_with_verify() {
             "{}",
             String::from_utf8_lossy(&o.stderr)
         );
-        let py = Command::new("python3")
+        let py = common::python3()
             .arg(&script)
             .arg("--check")
             .output()
@@ -225,7 +226,7 @@ fn python_control_export_agrees_with_verify() {
         );
         let pj: Value = serde_json::from_slice(&py.stdout).unwrap();
         // Without --check the script only builds the objects: no output.
-        let quiet = Command::new("python3").arg(&script).output().unwrap();
+        let quiet = common::python3().arg(&script).output().unwrap();
         assert!(
             quiet.status.success() && quiet.stdout.is_empty(),
             "{d}: plain run"
@@ -548,7 +549,7 @@ fn json_ss_read_by_python_control_agrees_with_verify() {
             "{}",
             String::from_utf8_lossy(&o.stderr)
         );
-        let py = Command::new("python3")
+        let py = common::python3()
             .arg(&checker)
             .arg(&out)
             .output()
