@@ -169,6 +169,49 @@ fn active_summary(spec: &Spec, r: &Synthesis) -> String {
     s
 }
 
+/// Keys of `design.yaml` the JSON summary repeats, in this order (those present).
+const SUMMARY_JSON_KEYS: [&str; 11] = [
+    "name",
+    "status",
+    "gyro",
+    "loop",
+    "compensator",
+    "implied_amplifier_gain_a_per_v",
+    "objective",
+    "checks",
+    "active_constraints",
+    "infeasibility",
+    "band_cross_error",
+];
+
+/// The terminal summary as JSON (`dtg-synth SPEC --json`): the sections of `design.yaml`
+/// that the text summary gives (status, loop, checks with limit, value and `met`,
+/// objective, active constraints or why infeasible), taken from the design file's own
+/// value so the two cannot disagree, and the output folder with the files written there.
+/// Deterministic: no timing.
+pub fn summary_json(design: &Value, out_dir: &str, files: &[String]) -> Value {
+    let mut o = serde_json::Map::new();
+    for key in SUMMARY_JSON_KEYS {
+        if let Some(v) = design.get(key) {
+            o.insert(key.to_string(), v.clone());
+        }
+    }
+    o.insert(
+        "output".into(),
+        serde_json::json!({ "dir": out_dir, "files": files }),
+    );
+    Value::Object(o)
+}
+
+/// The form of the summary [`run_spec_as`] returns.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SummaryFormat {
+    /// [`summary_text`].
+    Text,
+    /// [`summary_json`], pretty-printed, with a final newline.
+    Json,
+}
+
 /// Why a run could not produce its outputs.
 #[derive(Debug)]
 pub enum RunError {
@@ -206,6 +249,15 @@ pub fn run_spec(
     spec_path: &std::path::Path,
     out: Option<&std::path::Path>,
 ) -> Result<(Synthesis, String), RunError> {
+    run_spec_as(spec_path, out, SummaryFormat::Text)
+}
+
+/// [`run_spec`] with the summary in the given form.
+pub fn run_spec_as(
+    spec_path: &std::path::Path,
+    out: Option<&std::path::Path>,
+    format: SummaryFormat,
+) -> Result<(Synthesis, String), RunError> {
     let spec = crate::format::yaml::read_spec(spec_path).map_err(RunError::Input)?;
     let spec_file = spec_path.display().to_string();
     let dir = out_dir(&spec, out);
@@ -220,7 +272,8 @@ pub fn run_spec(
     );
     refuse_overwriting_inputs(&[spec_path], &planned)?;
     let r = synthesis::synthesize(&spec);
-    let design = crate::format::yaml::to_yaml(&design_value(&spec, &spec_file, &r));
+    let design_v = design_value(&spec, &spec_file, &r);
+    let design = crate::format::yaml::to_yaml(&design_v);
     let rep = report_files_of_text(
         &design_path.display().to_string(),
         &design,
@@ -236,8 +289,20 @@ pub fn run_spec(
             .into_iter()
             .map(|(name, text)| (dir.join(name), text.into_bytes())),
     );
+    let names: Vec<String> = files
+        .iter()
+        .filter_map(|(p, _)| p.file_name())
+        .map(|n| n.to_string_lossy().into_owned())
+        .collect();
     write_files(&[spec_path], files)?;
-    let summary = summary_text(&spec, &r, &dir.display().to_string());
+    let dir_s = dir.display().to_string();
+    let summary = match format {
+        SummaryFormat::Text => summary_text(&spec, &r, &dir_s),
+        SummaryFormat::Json => {
+            let v = summary_json(&design_v, &dir_s, &names);
+            serde_json::to_string_pretty(&v).unwrap_or_else(|_| "null".into()) + "\n"
+        }
+    };
     Ok((r, summary))
 }
 

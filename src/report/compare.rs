@@ -101,6 +101,24 @@ pub fn compare(a: &DesignFile, b: &DesignFile, names: [&str; 2]) -> Result<Compa
     Ok(Comparison { head, rows, files })
 }
 
+/// Both designs re-verified, as JSON: `{"a": ..., "b": ...}`, each the `verify --json`
+/// report of that design file (name, gyro, loop, compensator, metrics, checks, status)
+/// with the file as given under `file`.
+pub fn compare_json(a: &DesignFile, b: &DesignFile, names: [&str; 2]) -> serde_json::Value {
+    let one = |d: &DesignFile, name: &str| {
+        let v = verified(
+            &d.gyro,
+            d.lp,
+            d.compensator.as_ref(),
+            &requirements_or_default(d),
+        );
+        let mut j = super::verify_json(d, &v.m, &v.chk);
+        j["file"] = serde_json::Value::String(name.to_string());
+        j
+    };
+    serde_json::json!({ "a": one(a, names[0]), "b": one(b, names[1]) })
+}
+
 /// The metrics table: one row per metric, A and B.
 fn metric_rows(va: &Verified, vb: &Verified, names: [&str; 2]) -> Vec<Vec<String>> {
     let vs = [va, vb];

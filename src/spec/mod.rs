@@ -4,6 +4,7 @@
 pub mod ranges;
 pub mod requirement;
 pub mod sweep;
+pub mod template;
 pub mod validate;
 
 pub use requirement::{requirement_keys, Kind, Requirement};
@@ -164,6 +165,9 @@ impl Objective {
         Objective::MinGain,
     ];
 
+    /// The objective of a spec that names none.
+    pub const DEFAULT: Objective = Objective::MinCrossError;
+
     pub fn name(&self) -> &'static str {
         match self {
             Objective::MinCrossError => "min_cross_error",
@@ -187,6 +191,15 @@ pub struct CompensatorSpec {
     pub main_tolerance_pct: f64,
     /// Sample rate of the discrete (Tustin) form written for firmware, Hz.
     pub sample_rate_hz: Option<f64>,
+}
+
+impl CompensatorSpec {
+    /// Defaults of the keys a `compensator:` mapping leaves out (the band's upper edge
+    /// defaults to the requirements' `cross_error_at_hz`).
+    pub const DEFAULT_ORDER: usize = 2;
+    pub const DEFAULT_BAND_LO_HZ: f64 = 0.1;
+    pub const DEFAULT_MAX_GAIN_DB: f64 = 20.0;
+    pub const DEFAULT_MAIN_TOLERANCE_PCT: f64 = 1.0;
 }
 
 /// Spec key `tolerances:` (issue 4): relative parameter spread, percent (each >= 0).

@@ -158,6 +158,30 @@ pub fn check_limit(r: Requirement, x: f64) -> Result<f64, String> {
     }
 }
 
+/// The bounds [lo, hi] that [`check_limit`] accepts for a stated requirement, its unit, and
+/// whether hi itself is excluded (the phase margins): what `dtg-synth init` and `--help`
+/// print (a unit test holds the two together).
+pub fn limit_bounds(r: Requirement) -> (Range, bool) {
+    match r {
+        Requirement::Stable => (range(f64::NEG_INFINITY, f64::INFINITY, "1/s"), false),
+        Requirement::BandwidthHz => (FREQUENCY, false),
+        Requirement::GainMarginDb
+        | Requirement::PeakDb
+        | Requirement::SimultaneousGainMarginDb
+        | Requirement::DiskMarginDb
+        | Requirement::SensitivityPeakDb
+        | Requirement::ComplementaryPeakDb => (DECIBELS, false),
+        Requirement::PhaseMarginDeg | Requirement::SimultaneousPhaseMarginDeg => {
+            (range(0.0, 180.0, "deg"), true)
+        }
+        Requirement::DiskMarginDeg => (range(0.0, 90.0, "deg"), true),
+        Requirement::CrossErrorPct => (CROSS_ERROR_PCT, false),
+        Requirement::OvershootPct => (OVERSHOOT_PCT, false),
+        Requirement::MinDamping => (DAMPING, false),
+        Requirement::MinDecayRatePerS => (DECAY_RATE, false),
+    }
+}
+
 /// Numbers in messages: plain where readable, scientific otherwise.
 pub fn fmt_num(x: f64) -> String {
     if x.is_nan() {
@@ -168,5 +192,29 @@ pub fn fmt_num(x: f64) -> String {
         format!("{x}")
     } else {
         format!("{x:e}")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `limit_bounds` says what `check_limit` does: both ends accepted (hi rejected where
+    /// it is excluded), and a step beyond either end rejected.
+    #[test]
+    fn limit_bounds_agree_with_check_limit() {
+        for r in Requirement::STATED {
+            let (b, hi_excluded) = limit_bounds(r);
+            assert_eq!(b.unit, r.unit(), "{r}");
+            assert!(check_limit(r, b.lo).is_ok(), "{r} lo");
+            assert!(
+                check_limit(r, b.lo - b.lo.abs().max(1.0) * 1e-6).is_err(),
+                "{r}"
+            );
+            assert_eq!(check_limit(r, b.hi).is_err(), hi_excluded, "{r} hi");
+            let below_hi = b.hi * (1.0 - 1e-9);
+            assert!(check_limit(r, below_hi).is_ok(), "{r} below hi");
+            assert!(check_limit(r, b.hi * (1.0 + 1e-6)).is_err(), "{r} above hi");
+        }
     }
 }

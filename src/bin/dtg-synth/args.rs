@@ -11,11 +11,13 @@ use std::path::PathBuf;
     version,
     about = "Synthesis and verification of rebalance loops of dynamically tuned gyroscopes (rate mode)",
     long_about = "Synthesis and verification of rebalance loops of dynamically tuned gyroscopes \
-                  (rate mode).\n\nMain job: `dtg-synth SPEC.yaml [--out DIR]` synthesizes K, T1, T2 \
-                  for a spec. Subcommands verify a design, print the catalog, or reproduce the \
-                  paper's figures.\n\nExit codes: 0 all requirements met, 1 input error, 2 some \
+                  (rate mode).\n\nMain job: `dtg-synth SPEC.yaml [--out DIR] [--json]` \
+                  synthesizes K, T1, T2 for a spec, verifies the loop and writes design.yaml \
+                  and its report. `dtg-synth init` prints a commented spec to start from.\n\n\
+                  Exit codes: 0 all requirements met, 1 input or usage error, 2 some \
                   requirement not met.",
-    args_conflicts_with_subcommands = true
+    args_conflicts_with_subcommands = true,
+    arg_required_else_help = true
 )]
 pub(crate) struct Cli {
     #[command(subcommand)]
@@ -25,10 +27,17 @@ pub(crate) struct Cli {
     #[arg(value_name = "SPEC")]
     pub(crate) spec: Option<PathBuf>,
 
-    /// Output directory of the synthesis.
+    /// Output directory of the synthesis (default results/<name>).
     #[arg(long, value_name = "DIR", requires = "spec")]
     pub(crate) out: Option<PathBuf>,
+
+    /// Print the synthesis summary as JSON instead of text (the files are written alike).
+    #[arg(long, requires = "spec")]
+    pub(crate) json: bool,
 }
+
+/// Top-level options that take a value: the first other word is the SPEC or a subcommand.
+pub(crate) const TOP_LEVEL_VALUE_OPTIONS: &[&str] = &["--out"];
 
 #[derive(Subcommand, Debug)]
 pub(crate) enum Command {
@@ -46,8 +55,9 @@ pub(crate) enum Command {
         #[arg(long)]
         json: bool,
     },
-    /// Write results/README.md: each spec's synthesized loop beside the catalog loop,
-    /// requirement by requirement (reads SPEC files and RESULTS/<name>/design.yaml).
+    /// Write results/README.md: each spec's loop beside the catalog loop.
+    ///
+    /// Requirement by requirement; reads the SPEC files and RESULTS/<name>/design.yaml.
     Index {
         /// Spec files.
         #[arg(required = true)]
@@ -56,13 +66,16 @@ pub(crate) enum Command {
         #[arg(long, value_name = "DIR", default_value = "results")]
         results: PathBuf,
     },
-    /// Design-space sweep: `sweep SWEEP.yaml [--out DIR] [--shard i/N] [--jobs N]`, or
-    /// `sweep merge DIR... --out DIR` to join shards, `sweep slurm|k8s SWEEP --shards N
-    /// --out DIR` to write job scripts, `sweep status DIR...` to see what they did. Exit 0
-    /// done, 130 interrupted, 1 error.
+    /// Design-space sweep: many specs from one sweep file, sharded, merged, on a cluster.
+    ///
+    /// `sweep SWEEP.yaml [--out DIR] [--shard i/N] [--jobs N]`, or `sweep merge DIR...
+    /// --out DIR` to join shards, `sweep slurm|k8s SWEEP --shards N --out DIR` to write job
+    /// scripts, `sweep status DIR...` to see what they did. `dtg-synth init --sweep` prints
+    /// a small sweep file. Exit 0 done, 130 interrupted, 1 error.
     Sweep(SweepArgs),
-    /// Regenerate report.md, report.html and the SVG figures of a design file, from the
-    /// file alone (default: into the design's folder).
+    /// Regenerate report.md, report.html and the figures of a design file.
+    ///
+    /// From the design file alone (default: into the design's folder).
     Report {
         /// Design file (YAML), e.g. results/mg4/design.yaml.
         design: PathBuf,
@@ -81,8 +94,10 @@ pub(crate) enum Command {
         #[arg(long, value_name = "DPS", default_value_t = 10.0)]
         rate_dps: f64,
     },
-    /// Two designs side by side: metrics table (printed), and with --out compare.md,
-    /// compare.html and overlaid figures.
+    /// Two designs side by side: metrics, checks, and with --out overlaid figures.
+    ///
+    /// Prints the metrics table (or with --json both designs' metrics and checks); with
+    /// --out also writes compare.md, compare.html and the overlaid figures.
     Compare {
         /// First design file (A).
         a: PathBuf,
@@ -91,15 +106,42 @@ pub(crate) enum Command {
         /// Write compare.md, compare.html and the SVG figures here.
         #[arg(long, value_name = "DIR")]
         out: Option<PathBuf>,
+        /// Print both designs' metrics and checks as JSON instead of the table.
+        #[arg(long)]
+        json: bool,
     },
-    /// Rotary-vibration bench suspension calculator (paper, eq. 7), with the paper's
-    /// inputs as defaults and a comparison with its stated figures.
+    /// Rotary-vibration bench suspension calculator (paper, eq. 7).
+    ///
+    /// The paper's inputs are the defaults; the output compares with its stated figures.
     Bench(BenchArgs),
     /// Reproduce the paper's cross-channel figures (Fig. 4 CSV, comparison README.md).
     Paper {
         /// Output directory.
         #[arg(long, value_name = "DIR", default_value = "results/paper")]
         out: PathBuf,
+    },
+    /// Print (or write) a commented spec, or a small sweep file, to start from.
+    ///
+    /// Every spec key with its unit, range and default; the file synthesizes as it is:
+    /// `dtg-synth init --gyro MG-4 --out mg4.yaml && dtg-synth mg4.yaml`.
+    Init {
+        /// Catalog gyro of the spec (its name as `dtg-synth catalog` prints it).
+        #[arg(long, value_name = "NAME", default_value = "MG-4")]
+        gyro: String,
+        /// A sweep file (two specs) instead of a spec: run it with `dtg-synth sweep FILE`.
+        #[arg(long)]
+        sweep: bool,
+        /// Write the file here instead of printing it (an existing file is not replaced).
+        #[arg(long, value_name = "FILE")]
+        out: Option<PathBuf>,
+    },
+    /// Print a shell completion script (bash, zsh, fish, powershell, elvish).
+    ///
+    /// E.g. `dtg-synth completions bash > ~/.local/share/bash-completion/completions/dtg-synth`.
+    Completions {
+        /// The shell.
+        #[arg(value_enum)]
+        shell: clap_complete::Shell,
     },
 }
 

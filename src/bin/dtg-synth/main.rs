@@ -4,7 +4,6 @@
 //! file; message `error: ...` on stderr); 2 some requirement not met (an unstable loop
 //! counts as not met).
 
-use clap::Parser;
 use dtg_synth::spec::InputError;
 use std::process::ExitCode;
 
@@ -45,18 +44,21 @@ mod args;
 mod bench;
 mod catalog;
 mod compare;
+mod completions;
 mod index;
+mod init;
 mod paper;
+mod parse;
 mod report;
 mod sweep;
 mod sweep_jobs;
 mod synthesize;
 mod verify;
 
-use args::{Cli, Command};
+use args::Command;
 
 fn main() -> ExitCode {
-    let cli = match Cli::try_parse() {
+    let cli = match parse::parse() {
         Ok(c) => c,
         Err(e) => {
             // --help / --version are not errors; usage errors are input errors (exit 1,
@@ -84,18 +86,17 @@ fn main() -> ExitCode {
             resistor_ohm,
             rate_dps,
         ),
-        Some(Command::Compare { a, b, out }) => compare::run_compare(&a, &b, out.as_deref()),
+        Some(Command::Compare { a, b, out, json }) => {
+            compare::run_compare(&a, &b, out.as_deref(), json)
+        }
         Some(Command::Bench(args)) => bench::run_bench(&args),
+        Some(Command::Init { gyro, sweep, out }) => init::run_init(&gyro, sweep, out.as_deref()),
+        Some(Command::Completions { shell }) => completions::run_completions(shell),
         None => match cli.spec {
-            Some(spec) => synthesize::run_synthesis(&spec, cli.out.as_deref()),
+            Some(spec) => synthesize::run_synthesis(&spec, cli.out.as_deref(), cli.json),
             None => {
-                eprintln!(
-                    "error: no spec file or subcommand given\n\n\
-                     usage: dtg-synth SPEC.yaml [--out DIR]\n       \
-                     dtg-synth verify FILE [--json]\n       \
-                     dtg-synth catalog [--json]\n       \
-                     dtg-synth paper [--out DIR]\n\nSee `dtg-synth --help`."
-                );
+                // Not reached (arg_required_else_help prints the help), kept as a guard.
+                let _ = parse::command().print_help();
                 ExitCode::from(EXIT_INPUT)
             }
         },

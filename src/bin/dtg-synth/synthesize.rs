@@ -1,4 +1,5 @@
-//! `dtg-synth SPEC [--out DIR]`: synthesize a loop for a spec, verify it, write its outputs.
+//! `dtg-synth SPEC [--out DIR] [--json]`: synthesize a loop for a spec, verify it, write its
+//! outputs, print the summary (text, or JSON: `dtg_synth::output::summary_json`).
 //! A run that lasts (an overshoot requirement on an extreme gyro, a robust box) shows a
 //! spinner on stderr when stderr is a terminal: elapsed time and the optimizer's
 //! evaluations so far, counted at its cancellation points (`dtg_synth::util::cancel`).
@@ -42,11 +43,17 @@ fn spinner(spec_path: &Path) -> Option<(indicatif::ProgressBar, std::thread::Joi
     Some((pb, updater))
 }
 
-pub(crate) fn run_synthesis(spec_path: &Path, out: Option<&Path>) -> ExitCode {
+pub(crate) fn run_synthesis(spec_path: &Path, out: Option<&Path>, json: bool) -> ExitCode {
+    use dtg_synth::output::SummaryFormat;
+    let format = if json {
+        SummaryFormat::Json
+    } else {
+        SummaryFormat::Text
+    };
     let t0 = std::time::Instant::now();
     let progress = spinner(spec_path);
     let result = dtg_synth::util::cancel::run_cancellable(count_point, || {
-        dtg_synth::output::run_spec(spec_path, out)
+        dtg_synth::output::run_spec_as(spec_path, out, format)
     })
     .expect("count_point never cancels");
     if let Some((pb, updater)) = progress {
@@ -56,10 +63,12 @@ pub(crate) fn run_synthesis(spec_path: &Path, out: Option<&Path>) -> ExitCode {
     match result {
         Ok((r, summary)) => {
             out!("{summary}");
-            outln!(
-                "synthesis and verification took {:.1} ms",
-                t0.elapsed().as_secs_f64() * 1e3
-            );
+            if !json {
+                outln!(
+                    "synthesis and verification took {:.1} ms",
+                    t0.elapsed().as_secs_f64() * 1e3
+                );
+            }
             if r.met {
                 ExitCode::SUCCESS
             } else {

@@ -15,21 +15,8 @@ fn requirements_of(design: &DesignFile) -> Requirements {
 pub(crate) fn run_verify(file: &Path, json: bool) -> ExitCode {
     let design = match yaml::read_design(file) {
         Ok(d) => d,
-        Err(mut e) => {
-            // A spec given to `verify`: say so rather than report its keys as unknown.
-            if let Ok(text) = yaml::read_text(file) {
-                if let Ok(false) = yaml::is_design(&e.file, &text) {
-                    e.field = None;
-                    e.line = None;
-                    e.message = format!(
-                        "not a design file (no top-level `loop:`): this looks like a synthesis \
-                         spec; run `dtg-synth {}` to synthesize a loop for it",
-                        file.display()
-                    );
-                }
-            }
-            return input_error(&e);
-        }
+        // A spec given to `verify` is said to be one (`yaml::parse_design`).
+        Err(e) => return input_error(&e),
     };
     let req = requirements_of(&design);
     let name = file.display().to_string();

@@ -51,7 +51,9 @@ pub fn parse_spec(file: &str, text: &str) -> Result<Spec, InputError> {
     let text = limits::strip_bom(text);
     let ctx = Ctx::new(file, text);
     let root = ctx.load(text, SPEC_KEYS)?;
-    let top = ctx.table(&root, Vec::new(), SPEC_KEYS, &[])?;
+    let top = ctx
+        .table(&root, Vec::new(), SPEC_KEYS, &[])
+        .map_err(|e| not_a_spec_hint(e, &root))?;
 
     let name = spec_name(&ctx, &top)?;
     let gyro = gyro(&ctx, ctx.require(&top, "gyro")?, top.path_of("gyro"))?;
@@ -68,7 +70,7 @@ pub fn parse_spec(file: &str, text: &str) -> Result<Spec, InputError> {
     };
     let objective = match top.get("objective") {
         Some(v) => objective(&ctx, v, top.path_of("objective"))?,
-        None => Objective::MinCrossError,
+        None => Objective::DEFAULT,
     };
     let compensator = match top.get("compensator") {
         Some(v) => compensator_spec(
@@ -97,9 +99,69 @@ pub fn parse_spec(file: &str, text: &str) -> Result<Spec, InputError> {
     Ok(spec)
 }
 
+/// A top-level key that only a design file has (`loop`), and one only a sweep file has.
+const DESIGN_ONLY_KEY: &str = "loop";
+const SWEEP_ONLY_KEY: &str = "gyros";
+
+/// Whether the top level of a YAML document is a mapping with `key`.
+fn has_top_key(root: &Value, key: &str) -> bool {
+    matches!(root, Value::Mapping(m) if m.iter().any(|(k, _)| k.as_str() == Some(key)))
+}
+
+/// An unknown-key error of a spec's top level, with what the file is when it is a design
+/// file (it has `loop:`) or a sweep file (`gyros:`), and the command that takes it.
+fn not_a_spec_hint(mut e: InputError, root: &Value) -> InputError {
+    let hint = if has_top_key(root, DESIGN_ONLY_KEY) {
+        format!(
+            "this is a design file (it has `{DESIGN_ONLY_KEY}:`), not a synthesis spec: use \
+             `dtg-synth verify {f}` or `dtg-synth report {f}`",
+            f = e.file
+        )
+    } else if has_top_key(root, SWEEP_ONLY_KEY) {
+        format!(
+            "this is a sweep file (it has `{SWEEP_ONLY_KEY}:`), not a synthesis spec: use \
+             `dtg-synth sweep {}`",
+            e.file
+        )
+    } else {
+        return e;
+    };
+    e.message = format!("{}; {hint}", e.message);
+    e
+}
+
 /// Parse and validate a design file (hand-written, or written by the synthesis: its
-/// output-only keys are accepted and ignored).
+/// output-only keys are accepted and ignored). A file without `loop:` that fails to parse
+/// as a design is said to be a synthesis spec (or a sweep file), with the command to use.
 pub fn parse_design(file: &str, text: &str) -> Result<DesignFile, InputError> {
+    parse_design_fields(file, text).map_err(|e| {
+        // Loaded again within the input limits (the error may be one of them).
+        let plain = limits::strip_bom(text);
+        let root = Ctx::new(file, plain).load(plain, DESIGN_KEYS).ok();
+        match root {
+            Some(root @ Value::Mapping(_)) if !has_top_key(&root, DESIGN_ONLY_KEY) => {
+                let (what, cmd) = if has_top_key(&root, SWEEP_ONLY_KEY) {
+                    ("a sweep file", format!("dtg-synth sweep {file}"))
+                } else {
+                    ("a synthesis spec", format!("dtg-synth {file}"))
+                };
+                InputError {
+                    file: e.file,
+                    field: None,
+                    line: None,
+                    message: format!(
+                        "not a design file (no top-level `{DESIGN_ONLY_KEY}:`): this looks \
+                         like {what}; run `{cmd}` to synthesize (a design file gives the \
+                         loop: `{DESIGN_ONLY_KEY}: {{K, T1, T2}}`)"
+                    ),
+                }
+            }
+            _ => e,
+        }
+    })
+}
+
+fn parse_design_fields(file: &str, text: &str) -> Result<DesignFile, InputError> {
     let text = limits::strip_bom(text);
     let ctx = Ctx::new(file, text);
     let root = ctx.load(text, DESIGN_KEYS)?;

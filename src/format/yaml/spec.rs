@@ -206,12 +206,12 @@ pub(super) fn compensator_spec(
             let o = ctx.number(x, &p, Rule::Finite)?;
             check_order(o).map_err(|m| ctx.at(&p, m))?
         }
-        None => 2,
+        None => CompensatorSpec::DEFAULT_ORDER,
     };
     let band_hz = match t.get("band_hz") {
         Some(x) => ctx.band(x, &t.path_of("band_hz"))?,
         None => {
-            let band = [0.1, cross_error_at_hz];
+            let band = [CompensatorSpec::DEFAULT_BAND_LO_HZ, cross_error_at_hz];
             if band[0] >= band[1] {
                 return Err(ctx.at(
                     &t.path,
@@ -231,7 +231,7 @@ pub(super) fn compensator_spec(
             &t.path_of("max_gain_db"),
             Rule::In(ranges::COMPENSATOR_GAIN_DB),
         )?,
-        None => 20.0,
+        None => CompensatorSpec::DEFAULT_MAX_GAIN_DB,
     };
     let main_tolerance_pct = match t.get("main_tolerance_pct") {
         Some(x) => ctx.number(
@@ -239,7 +239,7 @@ pub(super) fn compensator_spec(
             &t.path_of("main_tolerance_pct"),
             Rule::In(ranges::MAIN_TOLERANCE_PCT),
         )?,
-        None => 1.0,
+        None => CompensatorSpec::DEFAULT_MAIN_TOLERANCE_PCT,
     };
     let sample_rate_hz = match t.get("sample_rate_hz") {
         Some(x) => {

@@ -1,0 +1,385 @@
+//! What `dtg-synth init` prints (a commented spec, or a small sweep file, that synthesizes
+//! as it is) and the key reference of `dtg-synth --help`. Both are generated from the
+//! spec's own tables — the [`Requirement`] enum (keys, units, kinds, labels), the ranges
+//! of [`crate::spec::ranges`] and the defaults the parser applies — so keys, units and
+//! defaults cannot drift from the parser.
+
+use crate::model::{catalog, Gyro};
+use crate::spec::ranges::{self, fmt_num, limit_bounds, Range};
+use crate::spec::requirement::CROSS_ERROR_PARAMETER_KEYS;
+use crate::spec::{
+    CompensatorSpec, Objective, Requirement, SearchBounds, DEFAULT_CROSS_ERROR_AT_HZ,
+};
+
+/// (key, documentation) of the cross-error parameters (`CROSS_ERROR_PARAMETER_KEYS`).
+fn cross_error_parameters() -> [(&'static str, String); 2] {
+    let [at, band] = CROSS_ERROR_PARAMETER_KEYS;
+    [
+        (
+            at,
+            format!(
+                "Hz, in {}: frequency of cross_error_pct (default {})",
+                interval(ranges::FREQUENCY, false),
+                fmt_num(DEFAULT_CROSS_ERROR_AT_HZ)
+            ),
+        ),
+        (
+            band,
+            "[lo, hi] Hz, 0 <= lo < hi: cross_error_pct must hold over this band \
+             (default: none)"
+                .to_string(),
+        ),
+    ]
+}
+
+/// The requirements the template states (the others are written commented out): a
+/// bandwidth every catalog loop of Table 1 has (53 to 199 Hz), the classical margins and
+/// peak, the robustness of the coupled loop, without which the optimizer drives a design
+/// to a fragile corner (disk margin ~20°, |S| peaks ~9 dB), and a decay rate, without
+/// which a loop without a bandwidth floor can end with a slow integrator (T1 on its bound).
+const TEMPLATE_ACTIVE: [Requirement; 7] = [
+    Requirement::BandwidthHz,
+    Requirement::MinDecayRatePerS,
+    Requirement::GainMarginDb,
+    Requirement::PhaseMarginDeg,
+    Requirement::PeakDb,
+    Requirement::DiskMarginDeg,
+    Requirement::SensitivityPeakDb,
+];
+
+/// The value the template writes for a requirement (active or commented out): a moderate
+/// level of each, valid all together.
+fn example_limit(r: Requirement) -> f64 {
+    match r {
+        Requirement::Stable => 0.0,
+        Requirement::BandwidthHz => 50.0,
+        Requirement::GainMarginDb | Requirement::SimultaneousGainMarginDb => 6.0,
+        Requirement::PhaseMarginDeg | Requirement::SimultaneousPhaseMarginDeg => 35.0,
+        Requirement::CrossErrorPct => 5.0,
+        Requirement::PeakDb => 3.5,
+        Requirement::OvershootPct => 20.0,
+        Requirement::DiskMarginDb => 4.0,
+        Requirement::DiskMarginDeg => 30.0,
+        Requirement::SensitivityPeakDb | Requirement::ComplementaryPeakDb => 6.0,
+        Requirement::MinDamping => 0.3,
+        Requirement::MinDecayRatePerS => 5.0,
+    }
+}
+
+/// A number as YAML reads it back as a float (`5.0e-4`, not `5e-4`).
+fn yaml_num(x: f64) -> String {
+    let s = fmt_num(x);
+    match s.find('e') {
+        Some(i) if !s[..i].contains('.') => format!("{}.0{}", &s[..i], &s[i..]),
+        _ => s,
+    }
+}
+
+fn unit_or(u: &str, none: &str) -> String {
+    if u.is_empty() {
+        none.to_string()
+    } else {
+        u.to_string()
+    }
+}
+
+/// "[lo, hi]" or "[lo, hi)" of a range.
+fn interval(r: Range, hi_excluded: bool) -> String {
+    format!(
+        "[{}, {}{}",
+        fmt_num(r.lo),
+        fmt_num(r.hi),
+        if hi_excluded { ")" } else { "]" }
+    )
+}
+
+/// One line of documentation per requirement key: "min, dB, in [0, 200]: gain margin
+/// (loop-at-a-time)".
+pub fn requirement_doc(r: Requirement) -> String {
+    let (b, hi_excluded) = limit_bounds(r);
+    format!(
+        "{}, {}, in {}: {}",
+        r.kind().as_str(),
+        unit_or(r.unit(), "no unit"),
+        interval(b, hi_excluded),
+        r.label()
+    )
+}
+
+/// Name of the spec `init` writes for a gyro: its catalog name in lower case without
+/// spaces, '-' or '_' ("MG-4" -> "mg4", "KIND 05-91" -> "kind0591").
+pub fn spec_name_of(gyro: &str) -> String {
+    gyro.chars()
+        .filter(|c| !matches!(c, ' ' | '-' | '_'))
+        .flat_map(char::to_lowercase)
+        .collect()
+}
+
+/// A catalog gyro by name, or the message listing the catalog.
+pub fn catalog_gyro(name: &str) -> Result<Gyro, String> {
+    catalog::find(name).map(|e| e.gyro).ok_or_else(|| {
+        format!(
+            "unknown gyro {name:?} (catalog: {})",
+            catalog::names().join(", ")
+        )
+    })
+}
+
+/// Aligned `key: value  # comment` line, commented out if `active` is false (a key of
+/// a commented-out section as `#   key: value`, so that deleting every `# ` restores it).
+fn line(indent: usize, active: bool, key: &str, value: &str, comment: &str) -> String {
+    let body = format!("{}{key}: {value}", if active { "" } else { "# " });
+    format!("{}{body:<34} # {comment}\n", " ".repeat(indent))
+}
+
+/// A key of a commented-out section: `#   key: value  # comment`.
+fn sub_line(key: &str, value: &str, comment: &str) -> String {
+    format!("{:<36} # {comment}\n", format!("#   {key}: {value}"))
+}
+
+/// The gyro's name as a shell word (quoted where it has a space).
+fn shell_word(name: &str) -> String {
+    if name.contains(' ') {
+        format!("{name:?}")
+    } else {
+        name.to_string()
+    }
+}
+
+/// The `requirements:` section: every key, the template's requirements active.
+fn requirements_section(active: &[Requirement]) -> String {
+    let mut s = String::from(
+        "requirements:                      # every requirement is optional; a commented-out \
+         one is not required\n",
+    );
+    for r in Requirement::STATED {
+        let on = active.contains(&r);
+        s += &line(
+            2,
+            on,
+            r.key(),
+            &yaml_num(example_limit(r)),
+            &requirement_doc(r),
+        );
+        if r == Requirement::CrossErrorPct {
+            let [(at, at_doc), (band, band_doc)] = cross_error_parameters();
+            s += &line(2, false, at, &yaml_num(DEFAULT_CROSS_ERROR_AT_HZ), &at_doc);
+            s += &line(2, false, band, "[1.0, 30.0]", &band_doc);
+        }
+    }
+    s
+}
+
+/// The `search:`, `objective:`, `compensator:` and `tolerances:` sections (defaults
+/// written out, the optional blocks commented out).
+fn other_sections(gyro: &Gyro) -> String {
+    let b = SearchBounds::default_for(gyro);
+    let pair = |p: [f64; 2]| format!("[{}, {}]", yaml_num(p[0]), yaml_num(p[1]));
+    let mut s = String::from(
+        "# search:                          # bounds [min, max] of the loop parameters \
+         (default as below)\n",
+    );
+    s += &sub_line(
+        "K",
+        &pair(b.k.map(|k| crate::util::fmt::sig_trimmed(k, 6).parse().unwrap_or(k))),
+        &format!(
+            "{}; default 0.1 to 10 times the gyro's catalog gain",
+            ranges::LOOP_GAIN.unit
+        ),
+    );
+    s += &sub_line("T1", &pair(b.t1), ranges::TIME_CONSTANT.unit);
+    s += &sub_line("T2", &pair(b.t2), ranges::TIME_CONSTANT.unit);
+    let names: Vec<&str> = Objective::ALL.iter().map(|o| o.name()).collect();
+    s += &line(
+        0,
+        true,
+        "objective",
+        Objective::DEFAULT.name(),
+        &format!(
+            "one of {}; default {}",
+            names.join(", "),
+            Objective::DEFAULT.name()
+        ),
+    );
+    s += "# compensator:                     # decoupling compensator C(s) (default: none)\n";
+    s += &sub_line(
+        "order",
+        &CompensatorSpec::DEFAULT_ORDER.to_string(),
+        "degree of C(s), 1 to 4",
+    );
+    s += &sub_line(
+        "band_hz",
+        &format!(
+            "[{}, {}]",
+            yaml_num(CompensatorSpec::DEFAULT_BAND_LO_HZ),
+            yaml_num(DEFAULT_CROSS_ERROR_AT_HZ)
+        ),
+        "Hz; band of the minimized cross error (default [0.1, cross_error_at_hz])",
+    );
+    s += &sub_line(
+        "max_gain_db",
+        &yaml_num(CompensatorSpec::DEFAULT_MAX_GAIN_DB),
+        &format!(
+            "dB, in {}: bound on |C| at high frequency",
+            interval(ranges::COMPENSATOR_GAIN_DB, false)
+        ),
+    );
+    s += &sub_line(
+        "main_tolerance_pct",
+        &yaml_num(CompensatorSpec::DEFAULT_MAIN_TOLERANCE_PCT),
+        &format!(
+            "%, in {}: allowed change of the main channel in the band",
+            interval(ranges::MAIN_TOLERANCE_PCT, false)
+        ),
+    );
+    s += &sub_line(
+        "sample_rate_hz",
+        "2000",
+        "Hz; also write the discrete (Tustin) form (default: none)",
+    );
+    s += "# tolerances:                      # robust synthesis over a parameter box (default: \
+          none)\n";
+    for key in ["A_pct", "H_pct", "K_pct"] {
+        s += &sub_line(key, "5", "%, in [0, 50): relative spread (default 0)");
+    }
+    s
+}
+
+/// A commented synthesis spec for a catalog gyro: every key, with its unit, range and
+/// default; it synthesizes as it is (`dtg-synth FILE`).
+pub fn spec_template(gyro_name: &str) -> Result<String, String> {
+    let gyro = catalog_gyro(gyro_name)?;
+    let name = spec_name_of(&gyro.name);
+    let mut s = format!(
+        "# dtg-synth synthesis spec for {g} (written by `dtg-synth init --gyro {w}`).\n\
+         # Synthesize: dtg-synth {name}.yaml [--out DIR]   (default output: results/{name}/)\n\
+         # Exit codes: 0 every requirement met, 1 input error, 2 some requirement not met.\n\
+         # Uncomment a line to state that requirement; `min` keys are lower bounds, `max`\n\
+         # keys upper bounds.\n",
+        g = gyro.name,
+        w = shell_word(&gyro.name),
+    );
+    s += &line(
+        0,
+        true,
+        "name",
+        &name,
+        "names the output folder (letters, digits, '.', '_', '-')",
+    );
+    s += &line(
+        0,
+        true,
+        "gyro",
+        &format!("{:?}", gyro.name),
+        &format!(
+            "catalog: {}; or an inline table (see `dtg-synth --help`)",
+            catalog::names().join(", ")
+        ),
+    );
+    s += &requirements_section(&TEMPLATE_ACTIVE);
+    s += &other_sections(&gyro);
+    Ok(s)
+}
+
+/// A small sweep file for a catalog gyro (two specs: two gain-margin levels), with the
+/// sweep format in comments; `dtg-synth sweep FILE` runs it.
+pub fn sweep_template(gyro_name: &str) -> Result<String, String> {
+    let gyro = catalog_gyro(gyro_name)?;
+    let name = format!("{}_sweep", spec_name_of(&gyro.name));
+    let mut s = format!(
+        "# dtg-synth sweep file for {g} (written by `dtg-synth init --sweep --gyro {w}`).\n\
+         # Run: dtg-synth sweep {name}.yaml [--out DIR] [--jobs N]   (default output:\n\
+         # results/sweeps/{name}/). The keys of a spec (`dtg-synth init` prints one), with\n\
+         # `gyros` (a list, or `all`) instead of `gyro`; any requirement, search, objective,\n\
+         # compensator or tolerances key may give a list of values, and the specs are the\n\
+         # product of all the lists:\n\
+         #   a list:              gain_margin_db: [6, 10]      (`none`: no requirement)\n\
+         #   a linear range:      bandwidth_hz: {{from: 20, to: 100, steps: 5}}\n\
+         #   a geometric range:   cross_error_pct: {{from: 1, to: 16, steps: 5, log: true}}\n\
+         #   pairs [min, max]:    search: {{T2: [[3.0e-5, 5.0e-3], [1.0e-4, 2.0e-3]]}}\n",
+        g = gyro.name,
+        w = shell_word(&gyro.name),
+    );
+    s += &line(0, true, "name", &name, "names the output folder");
+    s += &line(
+        0,
+        true,
+        "gyros",
+        &format!("[{:?}]", gyro.name),
+        &format!("a list, or `all` ({})", catalog::names().join(", ")),
+    );
+    s += "requirements:\n";
+    for r in TEMPLATE_ACTIVE {
+        let v = if r == Requirement::GainMarginDb {
+            format!("[{}, {}]", yaml_num(example_limit(r)), yaml_num(10.0))
+        } else {
+            yaml_num(example_limit(r))
+        };
+        s += &line(2, true, r.key(), &v, &requirement_doc(r));
+    }
+    s += &line(
+        0,
+        true,
+        "objective",
+        Objective::DEFAULT.name(),
+        "one value or a list",
+    );
+    Ok(s)
+}
+
+/// The spec-key reference of `dtg-synth --help`: every key with its unit, range and
+/// default.
+pub fn keys_help() -> String {
+    let mut s = String::from(
+        "Spec keys (`dtg-synth init [--gyro NAME]` prints a commented spec with all of them):\n\
+         \x20 name                     names the output folder results/<name>/ (required)\n",
+    );
+    s += &format!(
+        "  gyro                     catalog name ({}) or an inline table: A [{}], H [{}], \
+         angle_sensor_gain [{}], torquer_gain [{}], amplifier_gain [{}], optional \
+         rate_range_dps [{}] (required)\n",
+        catalog::names().join(", "),
+        ranges::INERTIA.unit,
+        ranges::MOMENTUM.unit,
+        ranges::ANGLE_SENSOR_GAIN.unit,
+        ranges::TORQUER_GAIN.unit,
+        ranges::AMPLIFIER_GAIN.unit,
+        ranges::RATE_RANGE.unit,
+    );
+    s += "  requirements.<key>       each optional (default: not required):\n";
+    for r in Requirement::STATED {
+        s += &format!("    {:<30} {}\n", r.key(), requirement_doc(r));
+        if r == Requirement::CrossErrorPct {
+            for (k, doc) in cross_error_parameters() {
+                s += &format!("    {k:<30} {doc}\n");
+            }
+        }
+    }
+    let names: Vec<&str> = Objective::ALL.iter().map(|o| o.name()).collect();
+    // T1 and T2 bounds do not depend on the gyro.
+    let b = SearchBounds::default_for(&catalog::all()[0].gyro);
+    s += &format!(
+        "  search.K, .T1, .T2       [min, max] in {}, {}, {}; default K 0.1 to 10 times the \
+         catalog gain, T1 [{}, {}], T2 [{}, {}]\n\
+         \x20 objective                {} (default {})\n\
+         \x20 compensator              order (default {}), band_hz (default [{}, \
+         cross_error_at_hz]), max_gain_db (default {}), main_tolerance_pct (default {}), \
+         sample_rate_hz (default none); default: no compensator\n\
+         \x20 tolerances               A_pct, H_pct, K_pct, each % in [0, 50) (default 0); \
+         default: none\n",
+        ranges::LOOP_GAIN.unit,
+        ranges::TIME_CONSTANT.unit,
+        ranges::TIME_CONSTANT.unit,
+        fmt_num(b.t1[0]),
+        fmt_num(b.t1[1]),
+        fmt_num(b.t2[0]),
+        fmt_num(b.t2[1]),
+        names.join(" | "),
+        Objective::DEFAULT.name(),
+        CompensatorSpec::DEFAULT_ORDER,
+        fmt_num(CompensatorSpec::DEFAULT_BAND_LO_HZ),
+        fmt_num(CompensatorSpec::DEFAULT_MAX_GAIN_DB),
+        fmt_num(CompensatorSpec::DEFAULT_MAIN_TOLERANCE_PCT),
+    );
+    s
+}
