@@ -1,0 +1,209 @@
+//! `dtg-synth init` through the binary: the spec it writes for every catalog gyro
+//! synthesizes as it is (exit 0 or 2, never 1), states exactly the requirements it shows
+//! uncommented, and with every `# ` removed states every key of the parser with the
+//! parser's defaults; `init --sweep` runs with `dtg-synth sweep`.
+
+use dtg_synth::format::yaml::parse_spec;
+use dtg_synth::model::catalog;
+use dtg_synth::spec::{CompensatorSpec, Objective, Requirement, SearchBounds, Tolerances};
+use std::fs;
+use std::process::{Command, Output};
+
+const BIN: &str = env!("CARGO_BIN_EXE_dtg-synth");
+
+fn bin(args: &[&str]) -> Output {
+    Command::new(BIN).args(args).output().unwrap()
+}
+
+fn text(b: &[u8]) -> String {
+    String::from_utf8_lossy(b).into_owned()
+}
+
+/// The template with every commented-out key restored: `  # key: v` -> `  key: v`,
+/// `#   key: v` and `# section:` -> `  key: v`, `section:` (the header comments, before
+/// `name:`, stay).
+fn uncomment_all(t: &str) -> String {
+    let body = t.find("\nname:").expect("name line") + 1;
+    let (head, rest) = t.split_at(body);
+    head.to_string()
+        + &rest
+            .lines()
+            .map(|l| {
+                let trimmed = l.trim_start();
+                let indent = l.len() - trimmed.len();
+                match trimmed.strip_prefix("# ") {
+                    Some(rest)
+                        if rest.trim_start().split_once(':').is_some_and(|(k, _)| {
+                            !k.is_empty()
+                                && k.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+                        }) =>
+                    {
+                        format!("{}{rest}", " ".repeat(indent))
+                    }
+                    _ => l.to_string(),
+                }
+            })
+            .collect::<Vec<_>>()
+            .join("\n")
+}
+
+#[test]
+fn init_spec_synthesizes_as_is_for_every_catalog_gyro() {
+    let dir = tempfile::tempdir().unwrap();
+    for e in catalog::all() {
+        let name = &e.gyro.name;
+        let spec = dir.path().join(format!("{}.yaml", name.replace(' ', "_")));
+        let o = bin(&["init", "--gyro", name, "--out", spec.to_str().unwrap()]);
+        assert!(o.status.success(), "{name}: {}", text(&o.stderr));
+        let written = fs::read_to_string(&spec).unwrap();
+        // The same text is printed without --out.
+        let printed = bin(&["init", "--gyro", name]);
+        assert_eq!(text(&printed.stdout), written, "{name}");
+
+        // The stated requirements are the uncommented lines, with the values written.
+        let s = parse_spec("t.yaml", &written).unwrap();
+        assert_eq!(s.gyro, e.gyro, "{name}");
+        let expected = [
+            (Requirement::BandwidthHz, 50.0),
+            (Requirement::MinDecayRatePerS, 5.0),
+            (Requirement::GainMarginDb, 6.0),
+            (Requirement::PhaseMarginDeg, 35.0),
+            (Requirement::PeakDb, 3.5),
+            (Requirement::DiskMarginDeg, 30.0),
+            (Requirement::SensitivityPeakDb, 6.0),
+        ];
+        for r in Requirement::STATED {
+            let want = expected.iter().find(|(q, _)| *q == r).map(|(_, v)| *v);
+            assert_eq!(s.requirements.limit(r), want, "{name} {r}");
+        }
+        assert_eq!(s.search, SearchBounds::default_for(&e.gyro));
+        assert_eq!(s.objective, Objective::MinCrossError);
+        assert!(s.compensator.is_none() && s.tolerances.is_none());
+
+        // It synthesizes: exit 0 (met) or 2 (not met), not 1.
+        let out = dir.path().join(format!("out-{}", s.name));
+        let o = Command::new(BIN)
+            .arg(&spec)
+            .arg("--out")
+            .arg(&out)
+            .output()
+            .unwrap();
+        let code = o.status.code();
+        assert!(
+            code == Some(0) || code == Some(2),
+            "{name}: {code:?} {}",
+            text(&o.stderr)
+        );
+        assert!(out.join("design.yaml").is_file());
+    }
+}
+
+#[test]
+fn init_spec_uncommented_states_every_key_with_the_parsers_defaults() {
+    let t = text(&bin(&["init", "--gyro", "GVK-16"]).stdout);
+    let all = uncomment_all(&t);
+    let s = parse_spec("all.yaml", &all).unwrap_or_else(|e| panic!("{e}\n{all}"));
+    for r in Requirement::STATED {
+        assert!(s.requirements.limit(r).is_some(), "{r} missing:\n{all}");
+        assert!(t.contains(r.key()), "{r}");
+    }
+    assert_eq!(s.requirements.cross_error_at_hz, 20.0);
+    assert_eq!(s.requirements.cross_error_band_hz, Some([1.0, 30.0]));
+    // The search lines show the defaults (K rounded to 6 digits for reading).
+    let d = SearchBounds::default_for(&catalog::find("GVK-16").unwrap().gyro);
+    assert_eq!((s.search.t1, s.search.t2), (d.t1, d.t2));
+    for (got, want) in s.search.k.iter().zip(d.k) {
+        assert!((got / want - 1.0).abs() < 1e-5, "{got} vs {want}");
+    }
+    // The compensator lines are the parser's defaults (hand values: order 2, band [0.1,
+    // 20] Hz, 20 dB, 1 %), plus a sample rate.
+    let c = s.compensator.expect("compensator");
+    assert_eq!(
+        (c.order, c.band_hz, c.max_gain_db, c.main_tolerance_pct),
+        (2, [0.1, 20.0], 20.0, 1.0)
+    );
+    assert_eq!(
+        (
+            CompensatorSpec::DEFAULT_ORDER,
+            CompensatorSpec::DEFAULT_MAX_GAIN_DB
+        ),
+        (2, 20.0)
+    );
+    assert_eq!(c.sample_rate_hz, Some(2000.0));
+    assert_eq!(
+        s.tolerances,
+        Some(Tolerances {
+            a_pct: 5.0,
+            h_pct: 5.0,
+            k_pct: 5.0
+        })
+    );
+    // A compensator block with only `order` gets the documented defaults from the parser.
+    let only_order = "name: x\ngyro: MG-4\ncompensator:\n  order: 2\n";
+    let c = parse_spec("x.yaml", only_order)
+        .unwrap()
+        .compensator
+        .unwrap();
+    assert_eq!(
+        (c.band_hz, c.max_gain_db, c.main_tolerance_pct),
+        ([0.1, 20.0], 20.0, 1.0)
+    );
+}
+
+#[test]
+fn init_sweep_runs_with_sweep() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = dir.path().join("sw.yaml");
+    let o = bin(&[
+        "init",
+        "--sweep",
+        "--gyro",
+        "GVK-6",
+        "--out",
+        f.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let out = dir.path().join("out");
+    let o = Command::new(BIN)
+        .arg("sweep")
+        .arg(&f)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    let lines = fs::read_to_string(out.join("results.jsonl")).unwrap();
+    // Two specs: gain_margin_db [6, 10].
+    assert_eq!(lines.lines().count(), 2, "{lines}");
+    // The sweep file is not a spec, and says so.
+    let o = Command::new(BIN).arg(&f).output().unwrap();
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        text(&o.stderr).contains("this is a sweep file"),
+        "{}",
+        text(&o.stderr)
+    );
+}
+
+#[test]
+fn init_refuses_to_replace_a_file_and_unknown_gyros() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = dir.path().join("mine.yaml");
+    fs::write(&f, "edited by hand\n").unwrap();
+    let o = bin(&["init", "--out", f.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        text(&o.stderr).contains("already exists"),
+        "{}",
+        text(&o.stderr)
+    );
+    assert_eq!(fs::read_to_string(&f).unwrap(), "edited by hand\n");
+
+    let o = bin(&["init", "--gyro", "XYZ-1"]);
+    assert_eq!(o.status.code(), Some(1));
+    let e = text(&o.stderr);
+    assert!(o.stdout.is_empty());
+    for n in catalog::names() {
+        assert!(e.contains(n), "{e}");
+    }
+}
