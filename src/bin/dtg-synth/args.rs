@@ -16,8 +16,7 @@ use std::path::PathBuf;
                   and its report. `dtg-synth init` prints a commented spec to start from.\n\n\
                   Exit codes: 0 all requirements met, 1 input or usage error, 2 some \
                   requirement not met.",
-    args_conflicts_with_subcommands = true,
-    arg_required_else_help = true
+    args_conflicts_with_subcommands = true
 )]
 pub(crate) struct Cli {
     #[command(subcommand)]

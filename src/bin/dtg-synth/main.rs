@@ -95,8 +95,11 @@ fn main() -> ExitCode {
         None => match cli.spec {
             Some(spec) => synthesize::run_synthesis(&spec, cli.out.as_deref(), cli.json),
             None => {
-                // Not reached (arg_required_else_help prints the help), kept as a guard.
-                let _ = parse::command().print_help();
+                // The short help: every subcommand, one line each.
+                eprintln!(
+                    "error: no spec file or subcommand given\n\n{}",
+                    parse::command().render_help()
+                );
                 ExitCode::from(EXIT_INPUT)
             }
         },

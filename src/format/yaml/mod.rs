@@ -108,6 +108,17 @@ fn has_top_key(root: &Value, key: &str) -> bool {
     matches!(root, Value::Mapping(m) if m.iter().any(|(k, _)| k.as_str() == Some(key)))
 }
 
+/// Keys a spec (or a sweep file) has and a design file has not, or not without `loop:`.
+const SPEC_NOT_DESIGN_KEYS: &[&str] = &["requirements", "search", "objective", "tolerances"];
+
+/// A mapping without `loop:` and with a key of a spec or a sweep file (`name:` and
+/// `gyro:` alone say nothing: the error is then the missing `loop`).
+fn looks_like_spec_or_sweep(root: &Value) -> bool {
+    !has_top_key(root, DESIGN_ONLY_KEY)
+        && (has_top_key(root, SWEEP_ONLY_KEY)
+            || SPEC_NOT_DESIGN_KEYS.iter().any(|k| has_top_key(root, k)))
+}
+
 /// An unknown-key error of a spec's top level, with what the file is when it is a design
 /// file (it has `loop:`) or a sweep file (`gyros:`), and the command that takes it.
 fn not_a_spec_hint(mut e: InputError, root: &Value) -> InputError {
@@ -131,15 +142,15 @@ fn not_a_spec_hint(mut e: InputError, root: &Value) -> InputError {
 }
 
 /// Parse and validate a design file (hand-written, or written by the synthesis: its
-/// output-only keys are accepted and ignored). A file without `loop:` that fails to parse
-/// as a design is said to be a synthesis spec (or a sweep file), with the command to use.
+/// output-only keys are accepted and ignored). A file without `loop:` and with keys of a
+/// spec (or a sweep file) is said to be one, with the command to use.
 pub fn parse_design(file: &str, text: &str) -> Result<DesignFile, InputError> {
     parse_design_fields(file, text).map_err(|e| {
         // Loaded again within the input limits (the error may be one of them).
         let plain = limits::strip_bom(text);
         let root = Ctx::new(file, plain).load(plain, DESIGN_KEYS).ok();
         match root {
-            Some(root @ Value::Mapping(_)) if !has_top_key(&root, DESIGN_ONLY_KEY) => {
+            Some(root) if looks_like_spec_or_sweep(&root) => {
                 let (what, cmd) = if has_top_key(&root, SWEEP_ONLY_KEY) {
                     ("a sweep file", format!("dtg-synth sweep {file}"))
                 } else {
