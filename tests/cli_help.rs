@@ -197,3 +197,20 @@ fn completions_for_every_shell_name_every_subcommand() {
     let o = bin(&["completions", "tcsh"]);
     assert_eq!(o.status.code(), Some(1));
 }
+
+#[test]
+fn a_spec_or_a_design_given_to_sweep_names_the_command() {
+    for (file, says) in [
+        ("specs/mg4.yaml", "run `dtg-synth specs/mg4.yaml`"),
+        (
+            "results/mg4/design.yaml",
+            "use `dtg-synth verify results/mg4/design.yaml`",
+        ),
+    ] {
+        let dir = tempfile::tempdir().unwrap();
+        let o = bin(&["sweep", file, "--out", dir.path().to_str().unwrap()]);
+        assert_eq!(o.status.code(), Some(1), "{file}");
+        let e = text(&o.stderr);
+        assert!(e.contains("unknown key") && e.contains(says), "{file}: {e}");
+    }
+}

@@ -383,3 +383,41 @@ pub fn keys_help() -> String {
     );
     s
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_read_back_as_floats_and_names_are_folder_names() {
+        assert_eq!(yaml_num(5e-4), "5.0e-4");
+        assert_eq!(yaml_num(3.5e-5), "3.5e-5");
+        assert_eq!(yaml_num(0.3), "0.3");
+        assert_eq!(yaml_num(20.0), "20");
+        assert_eq!(spec_name_of("MG-4"), "mg4");
+        assert_eq!(spec_name_of("KIND 05-91"), "kind0591");
+        for n in catalog::names() {
+            assert!(crate::spec::validate::check_spec_name(&spec_name_of(n)).is_ok());
+        }
+        assert!(catalog_gyro("nope").unwrap_err().contains("MG-4"));
+    }
+
+    #[test]
+    fn every_requirement_key_is_in_the_template_and_the_help_with_its_doc() {
+        let t = spec_template("MG-4").unwrap();
+        let h = keys_help();
+        for r in Requirement::STATED {
+            let doc = requirement_doc(r);
+            assert!(
+                t.contains(&format!("{}: ", r.key())) && t.contains(&doc),
+                "{r}"
+            );
+            assert!(h.contains(r.key()) && h.contains(&doc), "{r}");
+            // The example limit of each passes the parser's check for it.
+            assert!(ranges::check_limit(r, example_limit(r)).is_ok(), "{r}");
+        }
+        for k in CROSS_ERROR_PARAMETER_KEYS {
+            assert!(t.contains(k) && h.contains(k), "{k}");
+        }
+    }
+}

@@ -141,6 +141,28 @@ fn not_a_spec_hint(mut e: InputError, root: &Value) -> InputError {
     e
 }
 
+/// An unknown-key error of a sweep file's top level, with what the file is when it is a
+/// design file (`loop:`) or a spec (`gyro:`, where a sweep has `gyros:`).
+pub(super) fn not_a_sweep_hint(mut e: InputError, root: &Value) -> InputError {
+    let hint = if has_top_key(root, DESIGN_ONLY_KEY) {
+        format!(
+            "this is a design file (it has `{DESIGN_ONLY_KEY}:`), not a sweep file: use \
+             `dtg-synth verify {f}` or `dtg-synth report {f}`",
+            f = e.file
+        )
+    } else if has_top_key(root, "gyro") && !has_top_key(root, SWEEP_ONLY_KEY) {
+        format!(
+            "this looks like a synthesis spec (it has `gyro:`; a sweep file has \
+             `{SWEEP_ONLY_KEY}:`, a list): run `dtg-synth {}`",
+            e.file
+        )
+    } else {
+        return e;
+    };
+    e.message = format!("{}; {hint}", e.message);
+    e
+}
+
 /// Parse and validate a design file (hand-written, or written by the synthesis: its
 /// output-only keys are accepted and ignored). A file without `loop:` and with keys of a
 /// spec (or a sweep file) is said to be one, with the command to use.

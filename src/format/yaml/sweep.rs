@@ -53,7 +53,9 @@ pub fn plan_sweep(file: &str, text: &str) -> Result<SweepPlan, InputError> {
     let text = super::limits::strip_bom(text);
     let ctx = Ctx::new(file, text);
     let root = ctx.load(text, SWEEP_KEYS)?;
-    let top = ctx.table(&root, Vec::new(), SWEEP_KEYS, &[])?;
+    let top = ctx
+        .table(&root, Vec::new(), SWEEP_KEYS, &[])
+        .map_err(|e| super::not_a_sweep_hint(e, &root))?;
     let name = spec_name(&ctx, &top)?;
     let (gyros, gyro_labels) =
         sweep_gyros(&ctx, ctx.require(&top, "gyros")?, top.path_of("gyros"))?;
