@@ -52,7 +52,13 @@ fn parse_from(args: Vec<OsString>) -> Result<Cli, clap::Error> {
     let mut cmd = command();
     if let Some(word) = first_word(&args) {
         if meant_as_subcommand(&cmd, word) {
+            // The top-level options stay, so that `--out DIR verfy` is the same error.
             let subcommands_only = clap::Command::new("dtg-synth")
+                .args(
+                    cmd.get_arguments()
+                        .filter(|a| a.get_id() != "spec" && a.get_long().is_some())
+                        .cloned(),
+                )
                 .subcommands(cmd.get_subcommands().cloned())
                 .subcommand_required(true);
             subcommands_only.try_get_matches_from(&args)?;
@@ -96,6 +102,8 @@ mod tests {
         let c = parse_from(args(&["no/such.yaml"])).unwrap();
         assert_eq!(c.spec, Some("no/such.yaml".into()));
         assert!(c.command.is_none());
+        let e = parse_from(args(&["--out", "d", "verfy"])).unwrap_err();
+        assert!(e.to_string().contains("'verify'"), "{e}");
         let c = parse_from(args(&["init", "--gyro", "GVK-3"])).unwrap();
         assert!(c.command.is_some());
     }
