@@ -2,7 +2,9 @@
 
 use super::axes::{ceil_to, decade_label, finite_extent, floor_to, tick_label};
 use super::grid::{closed_loop_roots, db, grid_hz, unwrap_deg};
-use super::style::{color, curve, legend, solid, svg_of, Chart, Dash, FONT};
+use super::style::{
+    color, curve, font, legend, legend_line, px, solid, std_mesh, svg_of, Chart, Dash,
+};
 use super::{perr, PlotResult, Trace, WIDTH};
 use crate::verify;
 use num_complex::Complex64;
@@ -83,7 +85,7 @@ pub fn bode_svg(traces: &[Trace]) -> PlotResult<String> {
         hi,
     };
     svg_of((WIDTH, 860), |root| {
-        let (top, bottom) = root.split_vertically(460);
+        let (top, bottom) = root.split_vertically(px(460));
         magnitude_panel(&top, &data)?;
         phase_panel(&bottom, &data)
     })
@@ -122,21 +124,18 @@ fn magnitude_panel(area: &DrawingArea<SVGBackend, Shift>, d: &BodeData) -> PlotR
     let mut ch = ChartBuilder::on(area)
         .caption(
             "Bode: magnitude of w_x,meas/w_x (main, solid) and w_y,meas/w_x (cross, dashed)",
-            (FONT, 18),
+            font(18),
         )
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(70)
+        .margin(px(12))
+        .x_label_area_size(px(40))
+        .y_label_area_size(px(70))
         .build_cartesian_2d((lo..hi).log_scale(), ymin..ymax)
         .map_err(perr)?;
-    ch.configure_mesh()
+    std_mesh(&mut ch.configure_mesh())
         .x_desc("frequency, Hz")
         .y_desc("magnitude, dB")
         .x_label_formatter(&xfmt)
         .y_label_formatter(&|v| tick_label(*v))
-        .label_style((FONT, 14))
-        .axis_desc_style((FONT, 16))
-        .light_line_style(RGBColor(235, 235, 235))
         .draw()
         .map_err(perr)?;
     // drawn last to first, so the first trace (the design) lies on top
@@ -148,15 +147,13 @@ fn magnitude_panel(area: &DrawingArea<SVGBackend, Shift>, d: &BodeData) -> PlotR
     // -3 dB line (bandwidth)
     ch.draw_series(DashedLineSeries::new(
         vec![(lo, -3.0), (hi, -3.0)],
-        3,
-        4,
-        solid(RGBColor(120, 120, 120), 1),
+        px(3),
+        px(4),
+        solid(RGBColor(120, 120, 120), px(1)),
     ))
     .map_err(perr)?
     .label("-3 dB (bandwidth)")
-    .legend(|(x, y)| {
-        PathElement::new(vec![(x, y), (x + 24, y)], solid(RGBColor(120, 120, 120), 1))
-    });
+    .legend(|(x, y)| legend_line(x, y, solid(RGBColor(120, 120, 120), px(1))));
     legend(&mut ch, SeriesLabelPosition::LowerLeft)
 }
 
@@ -172,22 +169,19 @@ fn phase_panel(area: &DrawingArea<SVGBackend, Shift>, d: &BodeData) -> PlotResul
     let pmax = ceil_to(pmax, 90.0).max(pmin + 90.0);
     let xfmt = |v: &f64| decade_label(*v);
     let mut ch = ChartBuilder::on(area)
-        .caption("Bode: phase (unwrapped)", (FONT, 18))
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(70)
+        .caption("Bode: phase (unwrapped)", font(18))
+        .margin(px(12))
+        .x_label_area_size(px(40))
+        .y_label_area_size(px(70))
         .build_cartesian_2d((d.lo..d.hi).log_scale(), pmin..pmax)
         .map_err(perr)?;
     let nlab = (((pmax - pmin) / 90.0) as usize + 1).clamp(3, 13);
-    ch.configure_mesh()
+    std_mesh(&mut ch.configure_mesh())
         .x_desc("frequency, Hz")
         .y_desc("phase, deg")
         .x_label_formatter(&xfmt)
         .y_labels(nlab)
         .y_label_formatter(&|v| tick_label(*v))
-        .label_style((FONT, 14))
-        .axis_desc_style((FONT, 16))
-        .light_line_style(RGBColor(235, 235, 235))
         .draw()
         .map_err(perr)?;
     for (i, (t, r)) in d.traces.iter().zip(&d.resp).enumerate().rev() {

@@ -1,7 +1,9 @@
 //! Cross-channel error vs frequency, to 100 Hz, with the requirement marked.
 
 use super::axes::{decade_label, tick_label};
-use super::style::{color, curve, dash_of, legend, solid, svg_of, Chart, FONT};
+use super::style::{
+    color, curve, dash_of, font, legend, legend_line, px, pxi, solid, std_mesh, svg_of, Chart,
+};
 use super::{perr, PlotResult, Trace, WIDTH};
 use crate::spec::Requirements;
 use crate::verify;
@@ -60,22 +62,19 @@ pub fn cross_error_svg(traces: &[Trace], req: Option<&Requirements>) -> PlotResu
         let mut ch = ChartBuilder::on(root)
             .caption(
                 "Cross-channel error |w_y,meas / w_x| vs frequency of the case oscillation",
-                (FONT, 18),
+                font(18),
             )
-            .margin(12)
-            .x_label_area_size(44)
-            .y_label_area_size(70)
+            .margin(px(12))
+            .x_label_area_size(px(44))
+            .y_label_area_size(px(70))
             .build_cartesian_2d(0.0..CROSS_FIG_MAX_HZ, (ylo..yhi).log_scale())
             .map_err(perr)?;
-        ch.configure_mesh()
+        std_mesh(&mut ch.configure_mesh())
             .x_desc("frequency, Hz")
             .y_desc("cross-channel error, % of the input rate")
             .x_labels(11)
             .x_label_formatter(&|v| tick_label(*v))
             .y_label_formatter(&|v| decade_label(*v))
-            .label_style((FONT, 14))
-            .axis_desc_style((FONT, 16))
-            .light_line_style(RGBColor(235, 235, 235))
             .draw()
             .map_err(perr)?;
         for (i, (t, v)) in traces.iter().zip(&curves).enumerate() {
@@ -105,7 +104,7 @@ fn band_requirement(ch: &mut ErrorChart, l: f64, a: f64, b: f64, ylo: f64) -> Pl
     let b = b.min(CROSS_FIG_MAX_HZ);
     ch.draw_series(LineSeries::new(
         vec![(a.max(0.0), l), (b, l)],
-        solid(red, 3),
+        solid(red, px(3)),
     ))
     .map_err(perr)?
     .label(format!(
@@ -114,11 +113,11 @@ fn band_requirement(ch: &mut ErrorChart, l: f64, a: f64, b: f64, ylo: f64) -> Pl
         crate::util::fmt::short(a),
         crate::util::fmt::short(b)
     ))
-    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], solid(red, 3)));
+    .legend(move |(x, y)| legend_line(x, y, solid(red, px(3))));
     for x in [a.max(0.0), b] {
         ch.draw_series(LineSeries::new(
             vec![(x, ylo), (x, l)],
-            solid(red.mix(0.5), 1),
+            solid(red.mix(0.5), px(1)),
         ))
         .map_err(perr)?;
     }
@@ -132,15 +131,15 @@ fn point_requirement(ch: &mut ErrorChart, l: f64, at: f64, y: (f64, f64)) -> Plo
     let (ylo, yhi) = y;
     ch.draw_series(DashedLineSeries::new(
         vec![(0.0, l), (CROSS_FIG_MAX_HZ, l)],
-        6,
-        4,
-        solid(red, 1),
+        px(6),
+        px(4),
+        solid(red, px(1)),
     ))
     .map_err(perr)?;
     ch.draw_series(std::iter::once(TriangleMarker::new(
         (at, l),
-        8,
-        solid(red, 2).filled(),
+        px(8),
+        solid(red, px(2)).filled(),
     )))
     .map_err(perr)?
     .label(format!(
@@ -148,10 +147,10 @@ fn point_requirement(ch: &mut ErrorChart, l: f64, at: f64, y: (f64, f64)) -> Plo
         crate::util::fmt::short(l),
         crate::util::fmt::hz_key(at)
     ))
-    .legend(move |(x, y)| TriangleMarker::new((x + 12, y), 6, solid(red, 2).filled()));
+    .legend(move |(x, y)| TriangleMarker::new((x + pxi(12), y), px(6), solid(red, px(2)).filled()));
     ch.draw_series(LineSeries::new(
         vec![(at, ylo), (at, yhi)],
-        solid(red.mix(0.4), 1),
+        solid(red.mix(0.4), px(1)),
     ))
     .map_err(perr)?;
     Ok(())

@@ -3,7 +3,9 @@
 
 use super::axes::decade_label;
 use super::grid::{db, grid_hz};
-use super::style::{color, curve, finite_runs, legend, solid, svg_of, Chart, Dash, FONT};
+use super::style::{
+    color, curve, finite_runs, font, legend, px, pxi, solid, std_mesh, svg_of, Chart, Dash,
+};
 use super::{perr, PlotResult, Trace};
 use crate::model::RateSensor;
 use crate::verify::{self, GainCrossing, Margins, PhaseCrossing};
@@ -89,30 +91,28 @@ pub fn nyquist_svg(traces: &[Trace], marks: &[Marks]) -> PlotResult<String> {
     let height = TITLE_H + 2 * MARGIN + XLAB + INNER;
     let plot_w = 2 * MARGIN + YLAB + INNER;
     svg_of((NYQ_WIDTH, height), |root| {
-        let (title, body) = root.split_vertically(TITLE_H);
+        let (title, body) = root.split_vertically(px(TITLE_H));
         title
             .draw(&Text::new(
                 "Nyquist, loop-at-a-time L_x(jw), log-polar view".to_string(),
-                ((plot_w / 2) as i32, 12),
-                TextStyle::from((FONT, 18).into_font()).pos(Pos::new(HPos::Center, VPos::Top)),
+                (px(plot_w / 2) as i32, pxi(12)),
+                TextStyle::from(font(18).into_font()).pos(Pos::new(HPos::Center, VPos::Top)),
             ))
             .map_err(perr)?;
-        let (plot, side) = body.split_horizontally(plot_w);
+        let (plot, side) = body.split_horizontally(px(plot_w));
         let mut ch = ChartBuilder::on(&plot)
-            .margin(MARGIN)
-            .x_label_area_size(XLAB)
-            .y_label_area_size(YLAB)
+            .margin(px(MARGIN))
+            .x_label_area_size(px(XLAB))
+            .y_label_area_size(px(YLAB))
             .build_cartesian_2d(-lim..lim, -lim..lim)
             .map_err(perr)?;
-        ch.configure_mesh()
+        std_mesh(&mut ch.configure_mesh())
             .x_desc("Re L_x (1; log-polar: radius 1 + dB/40, ticks give L on the axis)")
             .y_desc("Im L_x (1; log-polar)")
             .x_labels(13)
             .y_labels(13)
             .x_label_formatter(&|v| log_polar_axis_label(*v))
             .y_label_formatter(&|v| log_polar_axis_label(*v))
-            .label_style((FONT, 13))
-            .axis_desc_style((FONT, 15))
             .disable_mesh()
             .draw()
             .map_err(perr)?;
@@ -121,12 +121,12 @@ pub fn nyquist_svg(traces: &[Trace], marks: &[Marks]) -> PlotResult<String> {
         // critical point
         ch.draw_series(std::iter::once(Cross::new(
             (-1.0, 0.0),
-            7,
-            solid(RGBColor(200, 0, 0), 2),
+            px(7),
+            solid(RGBColor(200, 0, 0), px(2)),
         )))
         .map_err(perr)?
         .label("-1 (critical point)")
-        .legend(|(x, y)| Cross::new((x + 12, y), 5, solid(RGBColor(200, 0, 0), 2)));
+        .legend(|(x, y)| Cross::new((x + pxi(12), y), px(5), solid(RGBColor(200, 0, 0), px(2))));
         let lines = mark_crossings(&mut ch, traces, marks)?;
         legend(&mut ch, SeriesLabelPosition::LowerLeft)?;
         side_panel(&side, &lines)
@@ -164,12 +164,12 @@ fn db_rings_and_axes(ch: &mut PlaneChart, lim: f64) -> PlotResult<()> {
         ch.draw_series(std::iter::once(Text::new(
             label.to_string(),
             (rho * a.cos(), rho * a.sin()),
-            (FONT, 12).into_font().color(&RGBColor(110, 110, 110)),
+            font(12).into_font().color(&RGBColor(110, 110, 110)),
         )))
         .map_err(perr)?;
     }
     for seg in [vec![(-lim, 0.0), (lim, 0.0)], vec![(0.0, -lim), (0.0, lim)]] {
-        ch.draw_series(LineSeries::new(seg, solid(grey, 1)))
+        ch.draw_series(LineSeries::new(seg, solid(grey, px(1))))
             .map_err(perr)?;
     }
     Ok(())
@@ -195,8 +195,13 @@ fn loop_curves<'a, 'b: 'a>(
         let pos: Vec<(f64, f64)> = z.iter().map(|&v| log_polar(v)).collect();
         let neg: Vec<(f64, f64)> = pos.iter().map(|&(x, y)| (x, -y)).collect();
         for run in finite_runs(neg) {
-            ch.draw_series(DashedLineSeries::new(run, 4, 4, solid(c.mix(0.45), 1)))
-                .map_err(perr)?;
+            ch.draw_series(DashedLineSeries::new(
+                run,
+                px(4),
+                px(4),
+                solid(c.mix(0.45), px(1)),
+            ))
+            .map_err(perr)?;
         }
         curve(
             ch,
@@ -243,12 +248,12 @@ fn mark_gain_crossing(
     g: &GainCrossing,
 ) -> PlotResult<String> {
     let p = log_polar(rs.loop_at_a_time(Complex64::new(0.0, TAU * g.freq_hz)));
-    ch.draw_series(std::iter::once(Circle::new(p, 6, solid(c, 2))))
+    ch.draw_series(std::iter::once(Circle::new(p, px(6), solid(c, px(2)))))
         .map_err(perr)?;
     ch.draw_series(std::iter::once(Text::new(
         format!("{n}"),
         (p.0 + 0.07, p.1 + 0.07),
-        (FONT, 14).into_font().color(&c),
+        font(14).into_font().color(&c),
     )))
     .map_err(perr)?;
     Ok(format!(
@@ -270,13 +275,13 @@ fn mark_phase_crossing(
     let d = 0.05;
     ch.draw_series(std::iter::once(Rectangle::new(
         [(p.0 - d, p.1 - d), (p.0 + d, p.1 + d)],
-        solid(c, 2),
+        solid(c, px(2)),
     )))
     .map_err(perr)?;
     ch.draw_series(std::iter::once(Text::new(
         format!("{n}"),
         (p.0 + 0.07, p.1 - 0.09),
-        (FONT, 14).into_font().color(&c),
+        font(14).into_font().color(&c),
     )))
     .map_err(perr)?;
     Ok(format!(
@@ -295,8 +300,8 @@ fn side_panel(
     let text = |s: &str, y: i32, c: RGBColor, size: u32| {
         side.draw(&Text::new(
             s.to_string(),
-            (4, y),
-            (FONT, size).into_font().color(&c),
+            (pxi(4), pxi(y)),
+            font(size).into_font().color(&c),
         ))
         .map_err(perr)
     };

@@ -1,7 +1,9 @@
 //! Main-channel step response, with the ±2 % settling band.
 
 use super::axes::{ceil_to, floor_to, tick_label};
-use super::style::{color, curve, dash_of, legend, solid, svg_of, Chart, FONT};
+use super::style::{
+    color, curve, dash_of, font, legend, legend_line, px, solid, std_mesh, svg_of, Chart,
+};
 use super::{perr, PlotResult, Trace, WIDTH};
 use crate::verify;
 use plotters::coord::types::RangedCoordf64;
@@ -57,21 +59,18 @@ pub fn step_svg(traces: &[Trace], horizon_s: Option<f64>) -> PlotResult<String> 
         let mut ch = ChartBuilder::on(root)
             .caption(
                 "Main-channel step response: w_x,meas for a unit step of w_x",
-                (FONT, 18),
+                font(18),
             )
-            .margin(12)
-            .x_label_area_size(44)
-            .y_label_area_size(70)
+            .margin(px(12))
+            .x_label_area_size(px(44))
+            .y_label_area_size(px(70))
             .build_cartesian_2d(0.0..t_end * scale, ymin..ymax)
             .map_err(perr)?;
-        ch.configure_mesh()
+        std_mesh(&mut ch.configure_mesh())
             .x_desc(format!("time, {unit}"))
             .y_desc("w_x,meas / step height of w_x, (°/s)/(°/s)")
             .x_label_formatter(&|v| tick_label(*v))
             .y_label_formatter(&|v| tick_label(*v))
-            .label_style((FONT, 14))
-            .axis_desc_style((FONT, 16))
-            .light_line_style(RGBColor(235, 235, 235))
             .draw()
             .map_err(perr)?;
         settling_band(&mut ch, t_end * scale)?;
@@ -100,14 +99,14 @@ fn settling_band(
         let s = ch
             .draw_series(DashedLineSeries::new(
                 vec![(0.0, lvl), (x_end, lvl)],
-                4,
-                4,
-                solid(grey, 1),
+                px(4),
+                px(4),
+                solid(grey, px(1)),
             ))
             .map_err(perr)?;
         if k == 0 {
             s.label("±2 % settling band")
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], solid(grey, 1)));
+                .legend(move |(x, y)| legend_line(x, y, solid(grey, px(1))));
         }
     }
     Ok(())

@@ -2,6 +2,7 @@
 //! the legend box and the SVG canvas.
 
 use super::{perr, PlotResult, Trace};
+use plotters::chart::MeshStyle;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -11,11 +12,37 @@ pub(super) const FONT: &str = "sans-serif";
 /// areas, dash patterns, legend offsets) goes through [`px`], so that the canvas can be
 /// drawn at SCALE times its displayed size (plotters' SVG backend writes whole-pixel
 /// coordinates) and shown at 1× through the SVG's viewBox.
-pub(super) const SCALE: u32 = 1;
+pub(super) const SCALE: u32 = 10;
 
 /// `n` displayed pixels in canvas units.
 pub(super) const fn px(n: u32) -> u32 {
     n * SCALE
+}
+
+/// `n` displayed pixels in canvas units, signed (element offsets, text positions).
+pub(super) const fn pxi(n: i32) -> i32 {
+    n * SCALE as i32
+}
+
+/// The font at `size` displayed px.
+pub(super) fn font(size: u32) -> (&'static str, u32) {
+    (FONT, px(size))
+}
+
+/// The grid, axes, ticks and label fonts shared by every Cartesian chart, in display px.
+pub(super) fn std_mesh<'m, 'a, 'b, 'c, X, Y>(
+    m: &'m mut MeshStyle<'a, 'b, X, Y, SVGBackend<'c>>,
+) -> &'m mut MeshStyle<'a, 'b, X, Y, SVGBackend<'c>>
+where
+    X: Ranged,
+    Y: Ranged,
+{
+    m.label_style(font(14))
+        .axis_desc_style(font(16))
+        .light_line_style(solid(RGBColor(235, 235, 235), px(1)))
+        .bold_line_style(solid(RGBColor(205, 205, 205), px(1)))
+        .axis_style(solid(BLACK, px(1)))
+        .set_all_tick_mark_size(px(5))
 }
 
 /// Colors of the traces, in order (colour-blind-safe Okabe-Ito blue, vermillion, green,
@@ -89,7 +116,7 @@ where
     X: Ranged<ValueType = f64>,
     Y: Ranged<ValueType = f64>,
 {
-    let style = solid(c, 2);
+    let style = solid(c, px(2));
     let mut first = true;
     for run in finite_runs(pts) {
         let ann = match dash {
@@ -97,16 +124,16 @@ where
                 .draw_series(LineSeries::new(run, style))
                 .map_err(perr)?,
             Dash::Dashed => chart
-                .draw_series(DashedLineSeries::new(run, 7, 5, style))
+                .draw_series(DashedLineSeries::new(run, px(7), px(5), style))
                 .map_err(perr)?,
         };
         if first && !label.is_empty() {
             ann.label(label).legend(move |(x, y)| match dash {
-                Dash::Solid => PathElement::new(vec![(x, y), (x + 24, y)], style).into_dyn(),
+                Dash::Solid => legend_line(x, y, style).into_dyn(),
                 Dash::Dashed => plotters::element::DashedPathElement::new(
-                    vec![(x, y), (x + 24, y)],
-                    7,
-                    5,
+                    vec![(x, y), (x + pxi(24), y)],
+                    px(7),
+                    px(5),
                     style,
                 )
                 .into_dyn(),
@@ -130,23 +157,47 @@ where
         .configure_series_labels()
         .position(pos)
         .background_style(WHITE.mix(0.9))
-        .border_style(BLACK)
-        .label_font((FONT, 14))
+        .border_style(solid(BLACK, px(1)))
+        .margin(px(10))
+        .legend_area_size(px(30))
+        .label_font(font(14))
         .draw()
         .map_err(perr)
 }
 
-/// The SVG text of a white canvas of `size` px on which `draw` draws.
+/// A legend sample line of `style` starting at (x, y), 24 displayed px long.
+pub(super) fn legend_line(x: i32, y: i32, style: ShapeStyle) -> PathElement<(i32, i32)> {
+    PathElement::new(vec![(x, y), (x + pxi(24), y)], style)
+}
+
+/// The SVG text of a white figure of `size` displayed px on which `draw` draws: the
+/// canvas is SCALE times larger (so whole canvas units are sub-pixel positions) and the
+/// root element keeps the displayed width and height with the canvas as its viewBox.
 pub(super) fn svg_of(
     size: (u32, u32),
     draw: impl FnOnce(&DrawingArea<SVGBackend, Shift>) -> PlotResult<()>,
 ) -> PlotResult<String> {
+    let canvas = (px(size.0), px(size.1));
     let mut buf = String::new();
     {
-        let root = SVGBackend::with_string(&mut buf, size).into_drawing_area();
+        let root = SVGBackend::with_string(&mut buf, canvas).into_drawing_area();
         root.fill(&WHITE).map_err(perr)?;
         draw(&root)?;
         root.present().map_err(perr)?;
     }
-    Ok(buf)
+    let head = format!(
+        "<svg width=\"{}\" height=\"{}\" viewBox=\"0 0 {} {}\"",
+        canvas.0, canvas.1, canvas.0, canvas.1
+    );
+    let shown = format!(
+        "<svg width=\"{}\" height=\"{}\" viewBox=\"0 0 {} {}\"",
+        size.0, size.1, canvas.0, canvas.1
+    );
+    if !buf.starts_with(&head) {
+        return Err(format!(
+            "plot: unexpected SVG root {:?}",
+            &buf[..buf.len().min(80)]
+        ));
+    }
+    Ok(buf.replacen(&head, &shown, 1))
 }
