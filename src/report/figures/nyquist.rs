@@ -273,10 +273,9 @@ fn mark_phase_crossing(
 ) -> PlotResult<String> {
     let p = log_polar(rs.loop_at_a_time(Complex64::new(0.0, TAU * pc.freq_hz)));
     let d = 0.05;
-    ch.draw_series(std::iter::once(Rectangle::new(
-        [(p.0 - d, p.1 - d), (p.0 + d, p.1 + d)],
-        solid(c, px(2)),
-    )))
+    // a closed path, not a Rectangle: the SVG backend writes no stroke width for rects
+    let sq = [(-d, -d), (d, -d), (d, d), (-d, d), (-d, -d)].map(|(a, b)| (p.0 + a, p.1 + b));
+    ch.draw_series(std::iter::once(PathElement::new(sq.to_vec(), solid(c, px(2)))))
     .map_err(perr)?;
     ch.draw_series(std::iter::once(Text::new(
         format!("{n}"),

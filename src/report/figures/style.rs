@@ -199,5 +199,16 @@ pub(super) fn svg_of(
             &buf[..buf.len().min(80)]
         ));
     }
-    Ok(buf.replacen(&head, &shown, 1))
+    // the backend writes rectangle outlines (legend border) without a stroke width,
+    // i.e. one canvas unit: give them one displayed pixel
+    let outline = format!("fill=\"none\" stroke-width=\"{}\" stroke=", px(1));
+    let mut out = String::with_capacity(buf.len() + 64);
+    for line in buf.replacen(&head, &shown, 1).split_inclusive('\n') {
+        if line.starts_with("<rect ") && !line.contains("stroke-width") {
+            out.push_str(&line.replace("fill=\"none\" stroke=", &outline));
+        } else {
+            out.push_str(line);
+        }
+    }
+    Ok(out)
 }
