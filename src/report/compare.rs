@@ -281,11 +281,13 @@ fn comparison_figures(
     let traces = vec![
         crate::report::figures::Trace {
             label: la,
+            role: crate::report::figures::Role::Design,
             rs: &va.rs,
             comp: va.comp.as_ref(),
         },
         crate::report::figures::Trace {
             label: lb,
+            role: crate::report::figures::Role::SecondDesign,
             rs: &vb.rs,
             comp: vb.comp.as_ref(),
         },

@@ -11,23 +11,26 @@ pub(crate) fn traces_of<'a>(
     label: &str,
     other: Option<(&'a Verified, &str)>,
 ) -> Vec<crate::report::figures::Trace<'a>> {
-    use crate::report::figures::Trace;
+    use crate::report::figures::{Role, Trace};
     let mut t = Vec::new();
     match &main.comp {
         Some(c) => {
             t.push(Trace {
                 label: format!("{label}, compensated outputs"),
+                role: Role::Design,
                 rs: &main.rs,
                 comp: Some(c),
             });
             t.push(Trace {
                 label: format!("{label}, loop alone"),
+                role: Role::LoopAlone,
                 rs: &main.rs,
                 comp: None,
             });
         }
         None => t.push(Trace {
             label: label.to_string(),
+            role: Role::Design,
             rs: &main.rs,
             comp: None,
         }),
@@ -35,6 +38,7 @@ pub(crate) fn traces_of<'a>(
     if let Some((o, l)) = other {
         t.push(Trace {
             label: l.to_string(),
+            role: Role::Catalog,
             rs: &o.rs,
             comp: o.comp.as_ref(),
         });

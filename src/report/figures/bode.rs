@@ -2,10 +2,8 @@
 
 use super::axes::{ceil_to, decade_label, finite_extent, floor_to, tick_label};
 use super::grid::{closed_loop_roots, db, grid_hz, unwrap_deg};
-use super::style::{
-    color, curve, font, legend, legend_line, px, solid, std_mesh, svg_of, Chart, Dash,
-};
-use super::{perr, PlotResult, Trace, WIDTH};
+use super::style::{curve, font, legend, legend_line, px, solid, std_mesh, svg_of, Chart, Dash};
+use super::{perr, PlotResult, Role, Trace, WIDTH};
 use crate::verify;
 use num_complex::Complex64;
 use plotters::coord::Shift;
@@ -95,7 +93,6 @@ pub fn bode_svg(traces: &[Trace]) -> PlotResult<String> {
 fn channel_pair<'a, 'b: 'a, X, Y>(
     ch: &mut Chart<'a, 'b, X, Y>,
     t: &Trace,
-    i: usize,
     main: Vec<(f64, f64)>,
     cross: Vec<(f64, f64)>,
 ) -> PlotResult<()>
@@ -103,7 +100,7 @@ where
     X: Ranged<ValueType = f64>,
     Y: Ranged<ValueType = f64>,
 {
-    let c = color(i);
+    let c = t.role.color();
     curve(ch, main, c, Dash::Solid, &format!("main, {}", t.label))?;
     curve(ch, cross, c, Dash::Dashed, &format!("cross, {}", t.label))
 }
@@ -139,21 +136,21 @@ fn magnitude_panel(area: &DrawingArea<SVGBackend, Shift>, d: &BodeData) -> PlotR
         .draw()
         .map_err(perr)?;
     // drawn last to first, so the first trace (the design) lies on top
-    for (i, (t, r)) in d.traces.iter().zip(&d.resp).enumerate().rev() {
+    for (t, r) in d.traces.iter().zip(&d.resp).rev() {
         let main = d.points(&r.mag_main, clip);
         let cross = d.points(&r.mag_cross, clip);
-        channel_pair(&mut ch, t, i, main, cross)?;
+        channel_pair(&mut ch, t, main, cross)?;
     }
     // -3 dB line (bandwidth)
     ch.draw_series(DashedLineSeries::new(
         vec![(lo, -3.0), (hi, -3.0)],
         px(3),
         px(4),
-        solid(RGBColor(120, 120, 120), px(1)),
+        solid(Role::Reference.color(), px(1)),
     ))
     .map_err(perr)?
     .label("-3 dB (bandwidth)")
-    .legend(|(x, y)| legend_line(x, y, solid(RGBColor(120, 120, 120), px(1))));
+    .legend(|(x, y)| legend_line(x, y, solid(Role::Reference.color(), px(1))));
     legend(&mut ch, SeriesLabelPosition::LowerLeft)
 }
 
@@ -184,10 +181,10 @@ fn phase_panel(area: &DrawingArea<SVGBackend, Shift>, d: &BodeData) -> PlotResul
         .y_label_formatter(&|v| tick_label(*v))
         .draw()
         .map_err(perr)?;
-    for (i, (t, r)) in d.traces.iter().zip(&d.resp).enumerate().rev() {
+    for (t, r) in d.traces.iter().zip(&d.resp).rev() {
         let main = d.points(&r.ph_main, |y| y);
         let cross = d.points(&r.ph_cross, |y| y);
-        channel_pair(&mut ch, t, i, main, cross)?;
+        channel_pair(&mut ch, t, main, cross)?;
     }
     legend(&mut ch, SeriesLabelPosition::LowerLeft)
 }

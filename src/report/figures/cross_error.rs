@@ -2,9 +2,9 @@
 
 use super::axes::{decade_label, tick_label};
 use super::style::{
-    color, curve, dash_of, font, legend, legend_line, px, pxi, solid, std_mesh, svg_of, Chart,
+    curve, dash_of, font, legend, legend_line, px, pxi, solid, std_mesh, svg_of, Chart,
 };
-use super::{perr, PlotResult, Trace, WIDTH};
+use super::{perr, PlotResult, Role, Trace, WIDTH};
 use crate::spec::Requirements;
 use crate::verify;
 use plotters::coord::types::RangedCoordf64;
@@ -77,13 +77,13 @@ pub fn cross_error_svg(traces: &[Trace], req: Option<&Requirements>) -> PlotResu
             .y_label_formatter(&|v| decade_label(*v))
             .draw()
             .map_err(perr)?;
-        for (i, (t, v)) in traces.iter().zip(&curves).enumerate() {
+        for (t, v) in traces.iter().zip(&curves) {
             let pts: Vec<(f64, f64)> = f
                 .iter()
                 .zip(v)
                 .map(|(&x, &y)| (x, if y > 0.0 { y } else { f64::NAN }))
                 .collect();
-            curve(&mut ch, pts, color(i), dash_of(traces, i), &t.label)?;
+            curve(&mut ch, pts, t.role.color(), dash_of(t), &t.label)?;
         }
         if let (Some(r), Some(l)) = (req, limit) {
             match r.cross_error_band_hz {
@@ -95,12 +95,10 @@ pub fn cross_error_svg(traces: &[Trace], req: Option<&Requirements>) -> PlotResu
     })
 }
 
-const RED: RGBColor = RGBColor(200, 0, 0);
-
 /// The limit `l` (%) over the band [a, b] Hz: a heavy line with thin verticals at its
 /// ends down to the axis bottom `ylo`.
 fn band_requirement(ch: &mut ErrorChart, l: f64, a: f64, b: f64, ylo: f64) -> PlotResult<()> {
-    let red = RED;
+    let red = Role::Requirement.color();
     let b = b.min(CROSS_FIG_MAX_HZ);
     ch.draw_series(LineSeries::new(
         vec![(a.max(0.0), l), (b, l)],
@@ -127,7 +125,7 @@ fn band_requirement(ch: &mut ErrorChart, l: f64, a: f64, b: f64, ylo: f64) -> Pl
 /// The limit `l` (%) at one frequency `at` (Hz): a dashed level, a triangle at the
 /// point and a thin vertical over the axis range `y`.
 fn point_requirement(ch: &mut ErrorChart, l: f64, at: f64, y: (f64, f64)) -> PlotResult<()> {
-    let red = RED;
+    let red = Role::Requirement.color();
     let (ylo, yhi) = y;
     ch.draw_series(DashedLineSeries::new(
         vec![(0.0, l), (CROSS_FIG_MAX_HZ, l)],

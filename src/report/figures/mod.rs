@@ -20,6 +20,7 @@ pub use bode::bode_svg;
 pub use cross_error::{cross_error_svg, CROSS_FIG_MAX_HZ};
 pub use nyquist::{log_polar_radius, nyquist_svg, Marks};
 pub use step::{step_horizon_s, step_svg};
+pub use style::Role;
 
 /// Figure width, px.
 pub const WIDTH: u32 = 960;
@@ -30,6 +31,8 @@ pub const WIDTH: u32 = 960;
 pub struct Trace<'a> {
     /// Legend text, e.g. "synthesized" or "catalog loop (Table 1)".
     pub label: String,
+    /// What the trace stands for: fixes its colour.
+    pub role: Role,
     pub rs: &'a RateSensor,
     pub comp: Option<&'a Compensator>,
 }

@@ -4,9 +4,9 @@
 use super::axes::decade_label;
 use super::grid::{db, grid_hz};
 use super::style::{
-    color, curve, finite_runs, font, legend, px, pxi, solid, std_mesh, svg_of, Chart, Dash,
+    curve, finite_runs, font, legend, px, pxi, solid, std_mesh, svg_of, Chart, Dash,
 };
-use super::{perr, PlotResult, Trace};
+use super::{perr, PlotResult, Role, Trace};
 use crate::model::RateSensor;
 use crate::verify::{self, GainCrossing, Margins, PhaseCrossing};
 use num_complex::Complex64;
@@ -122,11 +122,17 @@ pub fn nyquist_svg(traces: &[Trace], marks: &[Marks]) -> PlotResult<String> {
         ch.draw_series(std::iter::once(Cross::new(
             (-1.0, 0.0),
             px(7),
-            solid(RGBColor(200, 0, 0), px(2)),
+            solid(Role::Requirement.color(), px(2)),
         )))
         .map_err(perr)?
         .label("-1 (critical point)")
-        .legend(|(x, y)| Cross::new((x + pxi(12), y), px(5), solid(RGBColor(200, 0, 0), px(2))));
+        .legend(|(x, y)| {
+            Cross::new(
+                (x + pxi(12), y),
+                px(5),
+                solid(Role::Requirement.color(), px(2)),
+            )
+        });
         let lines = mark_crossings(&mut ch, traces, marks)?;
         legend(&mut ch, SeriesLabelPosition::LowerLeft)?;
         side_panel(&side, &lines)
@@ -182,12 +188,12 @@ fn loop_curves<'a, 'b: 'a>(
     f: &[f64],
 ) -> PlotResult<()> {
     let mut seen: Vec<&RateSensor> = Vec::new();
-    for (i, t) in traces.iter().enumerate() {
+    for t in traces {
         if seen.contains(&t.rs) {
             continue;
         }
         seen.push(t.rs);
-        let c = color(i);
+        let c = t.role.color();
         let z: Vec<Complex64> = f
             .iter()
             .map(|&fh| t.rs.loop_at_a_time(Complex64::new(0.0, TAU * fh)))
@@ -225,7 +231,7 @@ fn mark_crossings(
     let mut n = 0;
     for &(ti, mg) in marks {
         let Some(t) = traces.get(ti) else { continue };
-        let c = color(ti);
+        let c = t.role.color();
         lines.push((c, format!("crossings, {}:", t.label)));
         for g in &mg.gain_crossings {
             n += 1;
@@ -275,7 +281,10 @@ fn mark_phase_crossing(
     let d = 0.05;
     // a closed path, not a Rectangle: the SVG backend writes no stroke width for rects
     let sq = [(-d, -d), (d, -d), (d, d), (-d, d), (-d, -d)].map(|(a, b)| (p.0 + a, p.1 + b));
-    ch.draw_series(std::iter::once(PathElement::new(sq.to_vec(), solid(c, px(2)))))
+    ch.draw_series(std::iter::once(PathElement::new(
+        sq.to_vec(),
+        solid(c, px(2)),
+    )))
     .map_err(perr)?;
     ch.draw_series(std::iter::once(Text::new(
         format!("{n}"),

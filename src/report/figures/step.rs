@@ -1,10 +1,8 @@
 //! Main-channel step response, with the ±2 % settling band.
 
 use super::axes::{ceil_to, floor_to, tick_label};
-use super::style::{
-    color, curve, dash_of, font, legend, legend_line, px, solid, std_mesh, svg_of, Chart,
-};
-use super::{perr, PlotResult, Trace, WIDTH};
+use super::style::{curve, dash_of, font, legend, legend_line, px, solid, std_mesh, svg_of, Chart};
+use super::{perr, PlotResult, Role, Trace, WIDTH};
 use crate::verify;
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
@@ -74,7 +72,7 @@ pub fn step_svg(traces: &[Trace], horizon_s: Option<f64>) -> PlotResult<String> 
             .draw()
             .map_err(perr)?;
         settling_band(&mut ch, t_end * scale)?;
-        for (i, (t, (ts, ys))) in traces.iter().zip(&sims).enumerate() {
+        for (t, (ts, ys)) in traces.iter().zip(&sims) {
             // at most ~1500 points per curve
             let stride = (ts.len() / 1500).max(1);
             let pts: Vec<(f64, f64)> = ts
@@ -83,7 +81,7 @@ pub fn step_svg(traces: &[Trace], horizon_s: Option<f64>) -> PlotResult<String> 
                 .step_by(stride)
                 .map(|(&a, &b)| (a * scale, b.clamp(ymin, ymax)))
                 .collect();
-            curve(&mut ch, pts, color(i), dash_of(traces, i), &t.label)?;
+            curve(&mut ch, pts, t.role.color(), dash_of(t), &t.label)?;
         }
         legend(&mut ch, SeriesLabelPosition::LowerRight)
     })
@@ -94,7 +92,7 @@ fn settling_band(
     ch: &mut Chart<'_, '_, RangedCoordf64, RangedCoordf64>,
     x_end: f64,
 ) -> PlotResult<()> {
-    let grey = RGBColor(130, 130, 130);
+    let grey = Role::Reference.color();
     for (k, lvl) in [0.98, 1.02].into_iter().enumerate() {
         let s = ch
             .draw_series(DashedLineSeries::new(

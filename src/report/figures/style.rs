@@ -45,18 +45,38 @@ where
         .set_all_tick_mark_size(px(5))
 }
 
-/// Colors of the traces, in order (colour-blind-safe Okabe-Ito blue, vermillion, green,
-/// purple).
-const PALETTE: [RGBColor; 4] = [
-    RGBColor(0, 114, 178),
-    RGBColor(213, 94, 0),
-    RGBColor(0, 158, 115),
-    RGBColor(204, 121, 167),
-];
+/// What a curve or line of a figure stands for; each role has one fixed colour in every
+/// figure and report (colour-blind-safe Okabe-Ito hues for the loops), so that e.g. the
+/// catalog loop looks the same whatever else is drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Role {
+    /// The design of the report (compensated outputs when it has a compensator); in a
+    /// comparison, design A.
+    Design,
+    /// The design's loop without its decoupling compensator (drawn dashed).
+    LoopAlone,
+    /// The catalog loop (Table 1) of the design's gyro.
+    Catalog,
+    /// Design B of a comparison.
+    SecondDesign,
+    /// A requirement or limit (red).
+    Requirement,
+    /// Reference lines: 0 dB, -3 dB, -180°, settling band (grey).
+    Reference,
+}
 
-/// Color of trace `i`.
-pub(super) fn color(i: usize) -> RGBColor {
-    PALETTE[i % PALETTE.len()]
+impl Role {
+    /// The colour of the role.
+    pub fn color(self) -> RGBColor {
+        match self {
+            Role::Design => RGBColor(0, 114, 178),
+            Role::LoopAlone => RGBColor(86, 180, 233),
+            Role::Catalog => RGBColor(230, 159, 0),
+            Role::SecondDesign => RGBColor(204, 121, 167),
+            Role::Requirement => RGBColor(200, 0, 0),
+            Role::Reference => RGBColor(120, 120, 120),
+        }
+    }
 }
 
 /// An unfilled stroke of color `c` and width `w`, px.
@@ -92,10 +112,9 @@ pub(super) enum Dash {
     Dashed,
 }
 
-/// Dashed for the "loop alone" trace that follows its compensated trace, else solid.
-pub(super) fn dash_of(traces: &[Trace], i: usize) -> Dash {
-    let t = &traces[i];
-    if i > 0 && traces[i - 1].rs == t.rs && t.comp.is_none() {
+/// Dashed for the "loop alone" trace (beside its compensated trace), else solid.
+pub(super) fn dash_of(t: &Trace) -> Dash {
+    if t.role == Role::LoopAlone {
         Dash::Dashed
     } else {
         Dash::Solid
@@ -211,4 +230,27 @@ pub(super) fn svg_of(
         }
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn roles_have_distinct_colours() {
+        let all = [
+            Role::Design,
+            Role::LoopAlone,
+            Role::Catalog,
+            Role::SecondDesign,
+            Role::Requirement,
+            Role::Reference,
+        ];
+        for (i, a) in all.iter().enumerate() {
+            for b in &all[i + 1..] {
+                assert_ne!(a.color(), b.color(), "{a:?} and {b:?}");
+            }
+        }
+        assert_eq!(Role::Requirement.color(), RGBColor(200, 0, 0));
+    }
 }
