@@ -309,6 +309,10 @@ fn comparison_figures(
         "Bode plot of the main channel (solid) and the cross channel (dashed), A and B \
          overlaid."
             .to_string(),
+        "Open-loop gain and phase (wrapped into (-360°, 0]) of the loop-at-a-time loop L_x \
+         of A and B, every crossing marked with its margin as in MATLAB `margin` (filled: \
+         the minimum margins, given in the title)."
+            .to_string(),
         "Nyquist plot of the loop-at-a-time loop L_x in the log-polar view (radius \
          1 + dB/40, true phase), every crossing of A and B numbered and listed."
             .to_string(),

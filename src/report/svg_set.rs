@@ -1,12 +1,19 @@
-//! The four SVG figures of a report (Bode, Nyquist, cross error, step) and their blocks.
+//! The five SVG figures of a report (Bode, margin, Nyquist, cross error, step) and their
+//! blocks.
 
 use super::doc::Block;
 use crate::spec::Requirements;
 
 /// Names of the figure files, in the order of the report.
-pub const FIGURE_FILES: [&str; 4] = ["bode.svg", "nyquist.svg", "cross_error.svg", "step.svg"];
+pub const FIGURE_FILES: [&str; 5] = [
+    "bode.svg",
+    "margin.svg",
+    "nyquist.svg",
+    "cross_error.svg",
+    "step.svg",
+];
 
-/// The four figures for `traces`; crossings marked for the traces in `marks`.
+/// The five figures for `traces`; crossings marked for the traces in `marks`.
 pub(crate) fn figures(
     traces: &[crate::report::figures::Trace],
     marks: &[crate::report::figures::Marks],
@@ -16,6 +23,10 @@ pub(crate) fn figures(
     use crate::report::figures;
     Ok(vec![
         ("bode.svg".to_string(), figures::bode_svg(traces)?),
+        (
+            "margin.svg".to_string(),
+            figures::margin_svg(traces, marks, req)?,
+        ),
         (
             "nyquist.svg".to_string(),
             figures::nyquist_svg(traces, marks)?,
@@ -31,7 +42,7 @@ pub(crate) fn figures(
     ])
 }
 
-pub(crate) fn figure_blocks(figs: &[(String, String)], captions: &[String; 4]) -> Vec<Block> {
+pub(crate) fn figure_blocks(figs: &[(String, String)], captions: &[String; 5]) -> Vec<Block> {
     figs.iter()
         .zip(captions)
         .map(|((file, svg), cap)| Block::Figure {

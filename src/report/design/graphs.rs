@@ -95,6 +95,13 @@ pub(crate) fn figure_section(x: &Ctx) -> Result<(Vec<Block>, SvgFiles), String> 
                 ""
             }
         ),
+        format!(
+            "Open loop, loop at a time: gain and phase of L_x (the phase wrapped into \
+             (-360°, 0], with the 0 dB and -180° references){beside}, like MATLAB `margin`: \
+             at every gain crossover a drop line and the phase margin as a segment from \
+             -180°, at every phase crossover the gain margin as a segment from 0 dB (the \
+             verifier's crossings; filled marks set the minimum margins, given in the title)."
+        ),
         "Nyquist plot of the loop-at-a-time loop L_x = Q (Q + H s)/(A² s⁴ + H s (Q + H s)) in \
          a log-polar view (radius 1 + dB/40: the unit circle is 0 dB, the origin -40 dB; the \
          phase is true, so -1 stays at -1), with every gain crossover (circle) and phase \

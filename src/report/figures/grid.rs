@@ -1,6 +1,7 @@
 //! Frequency grids and the responses drawn on them.
 
 use super::Trace;
+use crate::spec::Requirements;
 use crate::util::poly::Poly;
 use num_complex::Complex64;
 use std::f64::consts::TAU;
@@ -69,6 +70,98 @@ pub(super) fn unwrap_deg(z: &[Complex64]) -> Vec<f64> {
     out
 }
 
+/// Frequency axis of every figure with one, Hz: decades from the one at or below half
+/// the lowest requirement frequency (cross-error band edge or point, minimum bandwidth;
+/// 0.1 Hz at most) to the one above 5 times the highest nutation frequency H/A of the
+/// traces and twice the highest requirement frequency (1 kHz at least), a hair wider so
+/// that both end ticks are drawn.
+pub(super) fn freq_range_hz(traces: &[Trace], req: Option<&Requirements>) -> (f64, f64) {
+    let nut = traces
+        .iter()
+        .map(|t| t.rs.gyro.nutation_rad_s() / TAU)
+        .fold(0.0, f64::max);
+    let req_f = requirement_freqs_hz(req);
+    let f_lo = req_f.iter().fold(0.2f64, |a, &b| a.min(b)) / 2.0;
+    let f_hi = req_f
+        .iter()
+        .fold(5.0 * nut, |a, &b| a.max(2.0 * b))
+        .max(1e3);
+    let lo = 10f64.powf(f_lo.max(1e-6).log10().floor());
+    let hi = 10f64.powf(f_hi.min(1e7).log10().ceil());
+    (lo * (1.0 - 1e-9), hi * (1.0 + 1e-9))
+}
+
+/// The frequencies the requirements name, Hz: the cross-error band edges (or its point
+/// when there is a limit) and the minimum bandwidth.
+pub(super) fn requirement_freqs_hz(req: Option<&Requirements>) -> Vec<f64> {
+    let mut v = Vec::new();
+    if let Some(r) = req {
+        if r.cross_error_pct.is_some() {
+            match r.cross_error_band_hz {
+                Some([a, b]) => v.extend([a, b]),
+                None => v.push(r.cross_error_at_hz),
+            }
+        }
+        v.extend(r.bandwidth_hz);
+    }
+    v.retain(|f| f.is_finite() && *f > 0.0);
+    v
+}
+
+/// A phase in degrees wrapped into the window (-360°, 0] of the margin figure: -180° is
+/// inside, and the phase margin at a gain crossover is this value + 180°.
+pub(super) fn wrap_window_deg(p: f64) -> f64 {
+    let w = p.rem_euclid(360.0);
+    if w == 0.0 {
+        0.0
+    } else {
+        w - 360.0
+    }
+}
+
+/// The polyline (Hz, wrapped deg) of phases `p_deg` (any branch) on `f_hz`, cut where
+/// the phase leaves the window (-360°, 0]: each piece is closed at the window edge at the
+/// interpolated frequency and the next starts at the opposite edge, so no vertical jump
+/// is drawn.
+pub(super) fn wrapped_runs(f_hz: &[f64], p_deg: &[f64]) -> Vec<Vec<(f64, f64)>> {
+    let mut runs: Vec<Vec<(f64, f64)>> = Vec::new();
+    let mut cur: Vec<(f64, f64)> = Vec::new();
+    let mut prev: Option<(f64, f64)> = None;
+    for (&f, &p) in f_hz.iter().zip(p_deg) {
+        if !(f.is_finite() && p.is_finite()) {
+            runs.extend((!cur.is_empty()).then(|| std::mem::take(&mut cur)));
+            prev = None;
+            continue;
+        }
+        let w = wrap_window_deg(p);
+        if let Some((f0, w0)) = prev {
+            // the true change, |d| <= 180°
+            let d = wrap_window_deg(w - w0 + 180.0) + 180.0;
+            let u = w0 + d;
+            let edge = if u > 0.0 {
+                Some((0.0, -360.0))
+            } else if u <= -360.0 {
+                Some((-360.0, 0.0))
+            } else {
+                None
+            };
+            if let Some((out, back)) = edge {
+                let t = if d != 0.0 { (out - w0) / d } else { 0.0 };
+                let ft = f0 * (f / f0).powf(t.clamp(0.0, 1.0));
+                cur.push((ft, out));
+                runs.push(std::mem::take(&mut cur));
+                cur.push((ft, back));
+            }
+        }
+        cur.push((f, w));
+        prev = Some((f, w));
+    }
+    if !cur.is_empty() {
+        runs.push(cur);
+    }
+    runs
+}
+
 /// Magnitude in dB.
 pub(super) fn db(x: f64) -> f64 {
     20.0 * x.log10()
@@ -77,6 +170,46 @@ pub(super) fn db(x: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn window_wraps_into_minus_360_to_0() {
+        for (p, w) in [
+            (-90.0, -90.0),
+            (0.0, 0.0),
+            (180.0, -180.0),
+            (-180.0, -180.0),
+            (10.0, -350.0),
+            (-360.0, 0.0),
+            (-450.0, -90.0),
+            (725.0, -355.0),
+        ] {
+            assert!(
+                (wrap_window_deg(p) - w).abs() < 1e-12,
+                "{p} -> {}",
+                wrap_window_deg(p)
+            );
+        }
+    }
+
+    #[test]
+    fn wrapped_runs_stay_in_the_window_and_close_at_the_edges() {
+        // a phase falling linearly from -90° to -900° (2.25 turns) over 3 decades
+        let f: Vec<f64> = (0..301).map(|i| 10f64.powf(i as f64 / 100.0)).collect();
+        let p: Vec<f64> = (0..301).map(|i| -90.0 - 810.0 * i as f64 / 300.0).collect();
+        let runs = wrapped_runs(&f, &p);
+        // leaves the window through -360° twice (at -360° and -720°)
+        assert_eq!(runs.len(), 3);
+        for r in &runs {
+            assert!(r.iter().all(|&(_, y)| (-360.0..=0.0).contains(&y)));
+            // no jump inside a run
+            assert!(r.windows(2).all(|w| (w[1].1 - w[0].1).abs() < 10.0));
+        }
+        // the first run ends at -360° where the line reaches -360°: i = 100, 10 Hz
+        let end = runs[0].last().unwrap();
+        assert_eq!(end.1, -360.0);
+        assert!((end.0 / 10.0 - 1.0).abs() < 1e-9, "{}", end.0);
+        assert_eq!(runs[1][0].1, 0.0);
+    }
 
     #[test]
     fn unwrap_is_continuous() {

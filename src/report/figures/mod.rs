@@ -12,12 +12,14 @@ mod axes;
 mod bode;
 mod cross_error;
 mod grid;
+mod margin;
 mod nyquist;
 mod step;
 mod style;
 
 pub use bode::bode_svg;
 pub use cross_error::{cross_error_svg, CROSS_FIG_MAX_HZ};
+pub use margin::{margin_marks, margin_svg, MarginMark, MarkKind};
 pub use nyquist::{log_polar_radius, nyquist_svg, Marks};
 pub use step::{step_horizon_s, step_svg};
 pub use style::Role;

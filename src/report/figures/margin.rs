@@ -1,0 +1,421 @@
+//! Open-loop loop-at-a-time L_x(jω) as gain and phase vs frequency, like MATLAB
+//! `margin`: 0 dB and -180° references, every gain crossover marked with its phase
+//! margin and every phase crossover with its gain margin (the verifier's crossings, not
+//! recomputed here), the minimum ones heavier and in the title.
+
+use super::axes::{ceil_to, decade_label, finite_extent, floor_to, tick_label};
+use super::grid::{db, freq_range_hz, grid_hz, wrapped_runs};
+use super::nyquist::Marks;
+use super::style::{
+    curve, font, legend, legend_line, px, pxi, solid, std_mesh, svg_of, Chart, Dash, FONT,
+};
+use super::{perr, PlotResult, Role, Trace};
+use crate::model::RateSensor;
+use crate::spec::Requirements;
+use crate::util::fmt::{fixed, sig};
+use crate::verify::Margins;
+use num_complex::Complex64;
+use plotters::coord::types::RangedCoordf64;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+use std::f64::consts::TAU;
+
+/// Width of the margin figure (plots and the list of crossings beside them), px.
+const MARGIN_WIDTH: u32 = 1080;
+/// Width of the plots, px.
+const PLOT_W: u32 = 800;
+const PANEL_H: u32 = 370;
+
+type BodeChart<'a, 'b> = Chart<'a, 'b, LogCoord<f64>, RangedCoordf64>;
+
+/// What a mark stands for.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum MarkKind {
+    /// A gain crossover (|L_x| = 1), value = phase margin, degrees.
+    GainCrossover,
+    /// A phase crossover (arg L_x = 180°), value = gain margin, dB.
+    PhaseCrossover,
+}
+
+/// One marked crossing of the margin figure, straight from the verifier's list.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MarginMark {
+    pub trace: usize,
+    pub kind: MarkKind,
+    pub freq_hz: f64,
+    /// Phase margin (deg) or gain margin (dB) as the verifier gives it (signed).
+    pub value: f64,
+    /// The crossing that sets the minimum margin of its kind.
+    pub minimum: bool,
+}
+
+/// The marks of the figure: every positive-frequency crossing of `marks` (L_x is real,
+/// so its negative-frequency half mirrors the positive one).
+pub fn margin_marks(marks: &[Marks]) -> Vec<MarginMark> {
+    let mut v = Vec::new();
+    for &(trace, m) in marks {
+        for g in m.gain_crossings.iter().filter(|g| g.freq_hz > 0.0) {
+            v.push(MarginMark {
+                trace,
+                kind: MarkKind::GainCrossover,
+                freq_hz: g.freq_hz,
+                value: g.phase_margin_deg,
+                minimum: m.phase_margin_hz == Some(g.freq_hz),
+            });
+        }
+        for p in m.phase_crossings.iter().filter(|p| p.freq_hz > 0.0) {
+            v.push(MarginMark {
+                trace,
+                kind: MarkKind::PhaseCrossover,
+                freq_hz: p.freq_hz,
+                value: p.gain_margin_db,
+                minimum: m.gain_margin_hz == Some(p.freq_hz),
+            });
+        }
+    }
+    v
+}
+
+/// The title line of one trace: its minimum GM and PM with their frequencies.
+fn title_of(t: &Trace, m: &Margins) -> String {
+    let gm = match (m.gain_margin_db, m.gain_margin_hz) {
+        (Some(g), Some(f)) => format!("GM = {} dB (at {} Hz)", fixed(g, 2), sig(f, 4)),
+        _ => "GM = inf (no phase crossover)".into(),
+    };
+    let pm = match (m.phase_margin_deg, m.phase_margin_hz) {
+        (Some(p), Some(f)) => format!("PM = {} deg (at {} Hz)", fixed(p, 1), sig(f, 4)),
+        _ => "PM = inf (no gain crossover)".into(),
+    };
+    format!("{}: {gm}, {pm}", t.label)
+}
+
+/// Gain (dB) and phase (deg, any branch) of L_x on `f` (Hz).
+fn loop_response(rs: &RateSensor, f: &[f64]) -> (Vec<f64>, Vec<f64>) {
+    f.iter()
+        .map(|&fh| {
+            let z = rs.loop_at_a_time(Complex64::new(0.0, TAU * fh));
+            (db(z.norm()), z.arg().to_degrees())
+        })
+        .unzip()
+}
+
+/// The distinct loops of `traces` (index of the first trace of each).
+fn distinct_loops(traces: &[Trace]) -> Vec<usize> {
+    let mut v: Vec<usize> = Vec::new();
+    for (i, t) in traces.iter().enumerate() {
+        if !v.iter().any(|&j| traces[j].rs == t.rs) {
+            v.push(i);
+        }
+    }
+    v
+}
+
+/// Open-loop gain and phase of the loop-at-a-time loop L_x of every distinct loop of
+/// `traces`, phase wrapped into (-360°, 0], with the crossings of `marks` marked: at a
+/// gain crossover a drop line through both panels and the phase margin as a segment
+/// from -180° to the phase; at a phase crossover the gain margin as a segment from 0 dB
+/// to the gain. The frequency axis is the one of the other figures (requirement bands
+/// and the nutation frequency inside).
+pub fn margin_svg(
+    traces: &[Trace],
+    marks: &[Marks],
+    req: Option<&Requirements>,
+) -> PlotResult<String> {
+    let (lo, hi) = freq_range_hz(traces, req);
+    let loops = distinct_loops(traces);
+    let mut roots = Vec::new();
+    for &i in &loops {
+        roots.extend(traces[i].rs.loop_at_a_time_tf().1.roots());
+    }
+    let f = grid_hz(lo, hi, 1200, &roots);
+    let resp: Vec<(Vec<f64>, Vec<f64>)> = loops
+        .iter()
+        .map(|&i| loop_response(traces[i].rs, &f))
+        .collect();
+    let mm = margin_marks(marks);
+    let title_h = 16 + 22 * marks.len().max(1) as u32;
+    let height = title_h + 2 * PANEL_H;
+    svg_of((MARGIN_WIDTH, height), |root| {
+        let (title, body) = root.split_vertically(px(title_h));
+        for (k, &(ti, m)) in marks.iter().enumerate() {
+            let Some(t) = traces.get(ti) else { continue };
+            title
+                .draw(&Text::new(
+                    title_of(t, m),
+                    (px(PLOT_W / 2) as i32, pxi(8 + 22 * k as i32)),
+                    TextStyle::from(font(16).into_font().color(&t.role.color()))
+                        .pos(Pos::new(HPos::Center, VPos::Top)),
+                ))
+                .map_err(perr)?;
+        }
+        let (plots, side) = body.split_horizontally(px(PLOT_W));
+        let (top, bottom) = plots.split_vertically(px(PANEL_H));
+        let ctx = Panels {
+            traces,
+            loops: &loops,
+            f: &f,
+            resp: &resp,
+            marks: &mm,
+            range: (lo, hi),
+        };
+        gain_panel(&top, &ctx)?;
+        phase_panel(&bottom, &ctx)?;
+        side_list(&side, traces, &mm)
+    })
+}
+
+/// What both panels draw.
+struct Panels<'p, 'a> {
+    traces: &'p [Trace<'a>],
+    loops: &'p [usize],
+    f: &'p [f64],
+    resp: &'p [(Vec<f64>, Vec<f64>)],
+    marks: &'p [MarginMark],
+    range: (f64, f64),
+}
+
+fn panel_chart<'a, 'b>(
+    area: &'a DrawingArea<SVGBackend<'b>, Shift>,
+    range: (f64, f64),
+    y: (f64, f64),
+    y_desc: &str,
+    y_labels: usize,
+    y_unit: f64,
+) -> PlotResult<BodeChart<'a, 'b>> {
+    let mut ch = ChartBuilder::on(area)
+        .margin(px(10))
+        .x_label_area_size(px(40))
+        .y_label_area_size(px(70))
+        .build_cartesian_2d((range.0..range.1).log_scale(), y.0..y.1)
+        .map_err(perr)?;
+    std_mesh(&mut ch.configure_mesh())
+        .x_desc("frequency, Hz")
+        .y_desc(y_desc)
+        .x_label_formatter(&|v| decade_label(*v))
+        .y_labels(y_labels)
+        .y_label_formatter(&|v| tick_label(*v * y_unit))
+        .draw()
+        .map_err(perr)?;
+    Ok(ch)
+}
+
+/// A reference line at level `y` over the frequency range, labelled `label`.
+fn level(ch: &mut BodeChart, range: (f64, f64), y: f64, label: &str) -> PlotResult<()> {
+    let st = solid(Role::Reference.color(), px(1));
+    ch.draw_series(DashedLineSeries::new(
+        vec![(range.0, y), (range.1, y)],
+        px(6),
+        px(4),
+        st,
+    ))
+    .map_err(perr)?
+    .label(label)
+    .legend(move |(x, y)| legend_line(x, y, st));
+    Ok(())
+}
+
+/// Upper panel: |L_x| in dB, the 0 dB line, gain margins as segments from 0 dB.
+fn gain_panel(area: &DrawingArea<SVGBackend, Shift>, p: &Panels) -> PlotResult<()> {
+    let (gmin, gmax) = finite_extent(p.resp.iter().flat_map(|r| r.0.iter().copied()));
+    let ymin = floor_to(gmin.max(-120.0), 20.0).min(-40.0);
+    let ymax = ceil_to(gmax.min(120.0), 20.0).max(40.0);
+    let mut ch = panel_chart(area, p.range, (ymin, ymax), "gain of L_x, dB", 9, 1.0)?;
+    level(&mut ch, p.range, 0.0, "0 dB")?;
+    for (k, &i) in p.loops.iter().enumerate().rev() {
+        let t = &p.traces[i];
+        let pts =
+            p.f.iter()
+                .zip(&p.resp[k].0)
+                .map(|(&x, &y)| (x, if y >= ymin && y <= ymax { y } else { f64::NAN }))
+                .collect();
+        curve(
+            &mut ch,
+            pts,
+            t.role.color(),
+            Dash::Solid,
+            &format!("L_x, {}", t.label),
+        )?;
+    }
+    for (k, m) in p.marks.iter().enumerate() {
+        let c = p.traces[m.trace].role.color();
+        let w = if m.minimum { px(3) } else { px(1) };
+        match m.kind {
+            MarkKind::GainCrossover => {
+                drop_line(&mut ch, m.freq_hz, (0.0, ymin), c)?;
+                dot(&mut ch, (m.freq_hz, 0.0), c, m.minimum)?;
+            }
+            MarkKind::PhaseCrossover => {
+                let g = -m.value;
+                ch.draw_series(LineSeries::new(
+                    vec![(m.freq_hz, 0.0), (m.freq_hz, g)],
+                    solid(c, w),
+                ))
+                .map_err(perr)?;
+                dot(&mut ch, (m.freq_hz, g), c, m.minimum)?;
+                mark_label(
+                    &mut ch,
+                    (m.freq_hz, g),
+                    k,
+                    false,
+                    format!("GM {} dB", fixed(m.value, 1)),
+                    c,
+                )?;
+            }
+        }
+    }
+    legend(&mut ch, SeriesLabelPosition::UpperRight)
+}
+
+/// Lower panel: arg L_x wrapped into (-360°, 0] (no jumps drawn at the wraps), the
+/// -180° line, phase margins as segments from -180°.
+fn phase_panel(area: &DrawingArea<SVGBackend, Shift>, p: &Panels) -> PlotResult<()> {
+    // drawn in quarter turns (deg / 90), so that the ticks fall on multiples of 90°
+    let q = |d: f64| d / 90.0;
+    let mut ch = panel_chart(
+        area,
+        p.range,
+        (-4.0 - 1e-9, 1e-9),
+        "phase of L_x, deg (wrapped)",
+        5,
+        90.0,
+    )?;
+    level(&mut ch, p.range, q(-180.0), "-180 deg")?;
+    for (k, &i) in p.loops.iter().enumerate().rev() {
+        let c = p.traces[i].role.color();
+        for run in wrapped_runs(p.f, &p.resp[k].1) {
+            let run: Vec<(f64, f64)> = run.into_iter().map(|(x, y)| (x, q(y))).collect();
+            ch.draw_series(LineSeries::new(run, solid(c, px(2))))
+                .map_err(perr)?;
+        }
+    }
+    for (k, m) in p.marks.iter().enumerate() {
+        let c = p.traces[m.trace].role.color();
+        let w = if m.minimum { px(3) } else { px(1) };
+        match m.kind {
+            MarkKind::GainCrossover => {
+                let ph = q(m.value - 180.0);
+                drop_line(&mut ch, m.freq_hz, (0.0, ph), c)?;
+                ch.draw_series(LineSeries::new(
+                    vec![(m.freq_hz, q(-180.0)), (m.freq_hz, ph)],
+                    solid(c, w),
+                ))
+                .map_err(perr)?;
+                dot(&mut ch, (m.freq_hz, ph), c, m.minimum)?;
+                let above = ph < q(-180.0);
+                mark_label(
+                    &mut ch,
+                    (m.freq_hz, ph),
+                    k,
+                    above,
+                    format!("PM {} deg", fixed(m.value, 1)),
+                    c,
+                )?;
+            }
+            MarkKind::PhaseCrossover => {
+                drop_line(&mut ch, m.freq_hz, (0.0, q(-180.0)), c)?;
+                dot(&mut ch, (m.freq_hz, q(-180.0)), c, m.minimum)?;
+            }
+        }
+    }
+    legend(&mut ch, SeriesLabelPosition::LowerLeft)
+}
+
+/// A thin dotted vertical at `f` between the levels `y`.
+fn drop_line(ch: &mut BodeChart, f: f64, y: (f64, f64), c: RGBColor) -> PlotResult<()> {
+    ch.draw_series(DashedLineSeries::new(
+        vec![(f, y.0), (f, y.1)],
+        px(2),
+        px(3),
+        solid(c.mix(0.7), px(1)),
+    ))
+    .map_err(perr)?;
+    Ok(())
+}
+
+/// A mark at `p`: filled when it sets the minimum margin.
+fn dot(ch: &mut BodeChart, p: (f64, f64), c: RGBColor, minimum: bool) -> PlotResult<()> {
+    let st = if minimum {
+        solid(c, px(2)).filled()
+    } else {
+        solid(c, px(2))
+    };
+    ch.draw_series(std::iter::once(Circle::new(p, px(4), st)))
+        .map_err(perr)?;
+    Ok(())
+}
+
+/// A short label right of the mark at `p` (below it, or above it when `above`), `k`-th
+/// of its panel (staggered so that the labels of nearby crossings do not overlap).
+fn mark_label(
+    ch: &mut BodeChart,
+    p: (f64, f64),
+    k: usize,
+    above: bool,
+    s: String,
+    c: RGBColor,
+) -> PlotResult<()> {
+    let stagger = 15 * (k % 3) as i32;
+    let dy = if above {
+        -pxi(18 + stagger)
+    } else {
+        pxi(4 + stagger)
+    };
+    ch.draw_series(std::iter::once(
+        EmptyElement::at(p) + Text::new(s, (pxi(6), dy), font(12).into_font().color(&c)),
+    ))
+    .map_err(perr)?;
+    Ok(())
+}
+
+/// The list of crossings beside the plots.
+fn side_list(
+    side: &DrawingArea<SVGBackend, Shift>,
+    traces: &[Trace],
+    marks: &[MarginMark],
+) -> PlotResult<()> {
+    let mut y = 20;
+    let text = |s: &str, y: i32, c: RGBColor| {
+        side.draw(&Text::new(
+            s.to_string(),
+            (pxi(8), pxi(y)),
+            (FONT, px(13)).into_font().color(&c),
+        ))
+        .map_err(perr)
+    };
+    for s in [
+        "filled: the minimum margin",
+        "PM = wrap(arg L_x + 180 deg)",
+        "GM = -20 log10 |L_x| at arg L_x = 180 deg",
+    ] {
+        text(s, y, BLACK)?;
+        y += 18;
+    }
+    y += 10;
+    let mut last = usize::MAX;
+    for m in marks {
+        let t = &traces[m.trace];
+        let c = t.role.color();
+        if m.trace != last {
+            y += 8;
+            text(&format!("crossings, {}:", t.label), y, c)?;
+            y += 18;
+            last = m.trace;
+        }
+        let s = match m.kind {
+            MarkKind::GainCrossover => format!(
+                "gain crossover {} Hz: PM {} deg",
+                sig(m.freq_hz, 4),
+                fixed(m.value, 1)
+            ),
+            MarkKind::PhaseCrossover => format!(
+                "phase crossover {} Hz: GM {} dB",
+                sig(m.freq_hz, 4),
+                fixed(m.value, 2)
+            ),
+        };
+        text(&s, y, c)?;
+        y += 18;
+    }
+    Ok(())
+}
