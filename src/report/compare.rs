@@ -306,8 +306,8 @@ fn comparison_figures(
     blocks.push(Block::Heading(2, "Figures".into()));
     let which = if a.requirements.is_some() { "A" } else { "B" };
     let captions = [
-        "Bode plot of the main channel (solid) and the cross channel (dashed), A and B \
-         overlaid."
+        "Closed-loop Bode plot of the main channel (solid) and the cross channel (dashed), A \
+         and B overlaid, phase wrapped into (-180°, 180], requirements in red."
             .to_string(),
         "Open-loop gain and phase (wrapped into (-360°, 0]) of the loop-at-a-time loop L_x \
          of A and B, every crossing marked with its margin as in MATLAB `margin` (filled: \
@@ -317,7 +317,7 @@ fn comparison_figures(
          1 + dB/40, true phase), every crossing of A and B numbered and listed."
             .to_string(),
         format!(
-            "Cross-channel error in % of the input rate, 0.5 to 100 Hz{}.",
+            "Cross-channel error in % of the input rate, past the nutation frequency{}.",
             if req.is_some() {
                 format!("; requirement of {which} in red")
             } else {

@@ -22,7 +22,7 @@ pub(crate) fn figures(
 ) -> Result<Vec<(String, String)>, String> {
     use crate::report::figures;
     Ok(vec![
-        ("bode.svg".to_string(), figures::bode_svg(traces)?),
+        ("bode.svg".to_string(), figures::bode_svg(traces, req)?),
         (
             "margin.svg".to_string(),
             figures::margin_svg(traces, marks, req)?,

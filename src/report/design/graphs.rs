@@ -87,8 +87,10 @@ pub(crate) fn figure_section(x: &Ctx) -> Result<(Vec<Block>, SvgFiles), String> 
     };
     let captions = [
         format!(
-            "Bode plot of the main channel w_x,meas/w_x (solid) and the cross channel \
-             w_y,meas/w_x (dashed){beside}{}.",
+            "Closed-loop Bode plot of the main channel w_x,meas/w_x (solid) and the cross \
+             channel w_y,meas/w_x (dashed){beside}{}, phase wrapped into (-180°, 180]; the \
+             requirements in red: minimum bandwidth (the main channel stays out of the shade \
+             below -3 dB), peak limit, cross-error limit as a cross magnitude.",
             if design.compensator.is_some() {
                 "; compensated outputs and the loop alone"
             } else {
@@ -108,7 +110,8 @@ pub(crate) fn figure_section(x: &Ctx) -> Result<(Vec<Block>, SvgFiles), String> 
          crossover (square) numbered and listed with its margin."
             .into(),
         format!(
-            "Cross-channel error |w_y,meas/w_x| in % of the input rate, 0.5 to 100 Hz, with the \
+            "Cross-channel error |w_y,meas/w_x| in % of the input rate, from below the requirement band to past the nutation \
+             frequency (both axes logarithmic), with the \
              requirement in red{beside}."
         ),
         format!(

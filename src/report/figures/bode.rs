@@ -1,28 +1,22 @@
 //! Bode plot of the main and cross channels: magnitude panel above, phase panel below.
 
 use super::axes::{ceil_to, decade_label, finite_extent, floor_to, tick_label};
-use super::grid::{closed_loop_roots, db, grid_hz, unwrap_deg};
-use super::style::{curve, font, legend, legend_line, px, solid, std_mesh, svg_of, Chart, Dash};
+use super::grid::{closed_loop_roots, db, freq_range_hz, grid_hz, wrapped_runs};
+use super::style::{
+    curve, font, legend, legend_line, px, pxi, solid, std_mesh, svg_of, Chart, Dash,
+};
 use super::{perr, PlotResult, Role, Trace, WIDTH};
+use crate::spec::Requirements;
+use crate::util::fmt::{fixed, hz_key};
 use crate::verify;
 use num_complex::Complex64;
+use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::f64::consts::TAU;
 
-/// Frequency range of the Bode plot, Hz: 0.1 Hz to the decade above 5 times the highest
-/// nutation frequency H/A of the traces (at least 1 kHz).
-fn bode_range_hz(traces: &[Trace]) -> (f64, f64) {
-    let nut = traces
-        .iter()
-        .map(|t| t.rs.gyro.nutation_rad_s() / TAU)
-        .fold(0.0, f64::max);
-    let hi = 10f64.powf((5.0 * nut).max(1e3).log10().ceil()).min(1e6);
-    // a hair beyond the decades, so that both end ticks are drawn
-    (0.1 * (1.0 - 1e-9), hi * (1.0 + 1e-9))
-}
-
-/// Frequency response of one trace's outputs on the grid: dB and unwrapped degrees.
+/// Frequency response of one trace's outputs on the grid: dB and degrees (any branch:
+/// the phase panel wraps them).
 struct Resp {
     mag_main: Vec<f64>,
     mag_cross: Vec<f64>,
@@ -41,8 +35,8 @@ fn responses(traces: &[Trace], f: &[f64]) -> Vec<Resp> {
             Resp {
                 mag_main: m.iter().map(|z| db(z.norm())).collect(),
                 mag_cross: c.iter().map(|z| db(z.norm())).collect(),
-                ph_main: unwrap_deg(&m),
-                ph_cross: unwrap_deg(&c),
+                ph_main: m.iter().map(|z| z.arg().to_degrees()).collect(),
+                ph_cross: c.iter().map(|z| z.arg().to_degrees()).collect(),
             }
         })
         .collect()
@@ -51,6 +45,7 @@ fn responses(traces: &[Trace], f: &[f64]) -> Vec<Resp> {
 /// Everything both panels draw: traces, grid (Hz), responses and frequency range (Hz).
 struct BodeData<'t, 'a> {
     traces: &'t [Trace<'a>],
+    req: Option<&'t Requirements>,
     f: Vec<f64>,
     resp: Vec<Resp>,
     lo: f64,
@@ -64,11 +59,14 @@ impl BodeData<'_, '_> {
     }
 }
 
-/// Bode plot (magnitude in dB above, phase in degrees below) of the main channel
-/// (solid) and the cross channel (dashed) of every trace, 0.1 Hz to the decade above 5×
-/// the nutation frequency.
-pub fn bode_svg(traces: &[Trace]) -> PlotResult<String> {
-    let (lo, hi) = bode_range_hz(traces);
+/// Closed-loop Bode plot (magnitude in dB above, phase in degrees wrapped into
+/// (-180°, 180] below) of the main channel (solid) and the cross channel (dashed) of
+/// every trace, with the requirements of `req` drawn on the magnitude: the -3 dB line
+/// and the minimum bandwidth (the shaded region the main channel must stay out of), the
+/// peak limit, the cross-error limit as a cross magnitude at its frequency or over its
+/// band. The frequency axis covers the requirements and the nutation frequency.
+pub fn bode_svg(traces: &[Trace], req: Option<&Requirements>) -> PlotResult<String> {
+    let (lo, hi) = freq_range_hz(traces, req);
     let mut roots = Vec::new();
     for t in traces {
         roots.extend(closed_loop_roots(t));
@@ -77,6 +75,7 @@ pub fn bode_svg(traces: &[Trace]) -> PlotResult<String> {
     let resp = responses(traces, &f);
     let data = BodeData {
         traces,
+        req,
         f,
         resp,
         lo,
@@ -113,8 +112,9 @@ fn magnitude_panel(area: &DrawingArea<SVGBackend, Shift>, d: &BodeData) -> PlotR
             .flat_map(|r| r.mag_main.iter().chain(&r.mag_cross))
             .copied(),
     );
-    let ymin = floor_to(ymin.max(-140.0), 20.0).min(-20.0);
-    let ymax = ceil_to(ymax, 10.0).max(10.0);
+    let (rmin, rmax) = finite_extent(requirement_levels_db(d.req).into_iter());
+    let ymin = floor_to(ymin.max(-140.0).min(rmin - 10.0), 20.0).min(-20.0);
+    let ymax = ceil_to(ymax.max(rmax + 2.0), 10.0).max(10.0);
     let clip = |y: f64| if y < ymin { f64::NAN } else { y };
     let xfmt = |v: &f64| decade_label(*v);
     let (lo, hi) = (d.lo, d.hi);
@@ -151,40 +151,135 @@ fn magnitude_panel(area: &DrawingArea<SVGBackend, Shift>, d: &BodeData) -> PlotR
     .map_err(perr)?
     .label("-3 dB (bandwidth)")
     .legend(|(x, y)| legend_line(x, y, solid(Role::Reference.color(), px(1))));
+    if let Some(r) = d.req {
+        requirements(&mut ch, r, (lo, hi), ymin)?;
+    }
     legend(&mut ch, SeriesLabelPosition::LowerLeft)
 }
 
-/// Lower panel: unwrapped phases in degrees, ticks every 90° or coarser.
+/// Lower panel: phases wrapped into (-180°, 180] (no jump drawn at a wrap), with the
+/// ±180° references; drawn in quarter turns (deg / 90) so that the ticks fall on
+/// multiples of 90°.
 fn phase_panel(area: &DrawingArea<SVGBackend, Shift>, d: &BodeData) -> PlotResult<()> {
-    let (pmin, pmax) = finite_extent(
-        d.resp
-            .iter()
-            .flat_map(|r| r.ph_main.iter().chain(&r.ph_cross))
-            .copied(),
-    );
-    let pmin = floor_to(pmin, 90.0);
-    let pmax = ceil_to(pmax, 90.0).max(pmin + 90.0);
+    let q = |v: f64| v / 90.0;
     let xfmt = |v: &f64| decade_label(*v);
     let mut ch = ChartBuilder::on(area)
-        .caption("Bode: phase (unwrapped)", font(18))
+        .caption("Bode: phase (wrapped into (-180, 180] deg)", font(18))
         .margin(px(12))
         .x_label_area_size(px(40))
         .y_label_area_size(px(70))
-        .build_cartesian_2d((d.lo..d.hi).log_scale(), pmin..pmax)
+        .build_cartesian_2d((d.lo..d.hi).log_scale(), -2.0 - 1e-9..2.0 + 1e-9)
         .map_err(perr)?;
-    let nlab = (((pmax - pmin) / 90.0) as usize + 1).clamp(3, 13);
     std_mesh(&mut ch.configure_mesh())
         .x_desc("frequency, Hz")
         .y_desc("phase, deg")
         .x_label_formatter(&xfmt)
-        .y_labels(nlab)
-        .y_label_formatter(&|v| tick_label(*v))
+        .y_labels(5)
+        .y_label_formatter(&|v| tick_label(*v * 90.0))
         .draw()
         .map_err(perr)?;
-    for (t, r) in d.traces.iter().zip(&d.resp).rev() {
-        let main = d.points(&r.ph_main, |y| y);
-        let cross = d.points(&r.ph_cross, |y| y);
-        channel_pair(&mut ch, t, main, cross)?;
+    for level in [-2.0, 2.0] {
+        ch.draw_series(DashedLineSeries::new(
+            vec![(d.lo, level), (d.hi, level)],
+            px(6),
+            px(4),
+            solid(Role::Reference.color(), px(1)),
+        ))
+        .map_err(perr)?;
     }
-    legend(&mut ch, SeriesLabelPosition::LowerLeft)
+    for (t, r) in d.traces.iter().zip(&d.resp).rev() {
+        let c = t.role.color();
+        for (ph, dash) in [(&r.ph_main, Dash::Solid), (&r.ph_cross, Dash::Dashed)] {
+            for run in wrapped_runs(&d.f, ph, 180.0) {
+                let run = run.into_iter().map(|(x, y)| (x, q(y))).collect();
+                curve(&mut ch, run, c, dash, "")?;
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Magnitude levels the requirements draw, dB: the peak limit and the cross-error limit.
+fn requirement_levels_db(req: Option<&Requirements>) -> Vec<f64> {
+    let mut v = Vec::new();
+    if let Some(r) = req {
+        v.extend(r.peak_db);
+        v.extend(r.cross_error_pct.map(|p| db(p / 100.0)));
+    }
+    v
+}
+
+/// The requirements on the magnitude panel (red): the minimum bandwidth as the shaded
+/// region below -3 dB up to it, the peak limit, the cross limit at its frequency or band.
+fn requirements<'a, 'b: 'a>(
+    ch: &mut Chart<'a, 'b, LogCoord<f64>, RangedCoordf64>,
+    r: &Requirements,
+    (lo, hi): (f64, f64),
+    ymin: f64,
+) -> PlotResult<()> {
+    let red = Role::Requirement.color();
+    let short = crate::util::fmt::short;
+    if let Some(bw) = r.bandwidth_hz {
+        ch.draw_series(std::iter::once(Rectangle::new(
+            [(lo, -3.0), (bw, ymin)],
+            red.mix(0.10).filled(),
+        )))
+        .map_err(perr)?;
+        ch.draw_series(LineSeries::new(
+            vec![(bw, ymin), (bw, -3.0)],
+            solid(red, px(2)),
+        ))
+        .map_err(perr)?
+        .label(format!(
+            "min bandwidth {} Hz (main stays out of the shade)",
+            short(bw)
+        ))
+        .legend(move |(x, y)| legend_line(x, y, solid(red, px(2))));
+    }
+    if let Some(pk) = r.peak_db {
+        let st = solid(red, px(2));
+        ch.draw_series(DashedLineSeries::new(
+            vec![(lo, pk), (hi, pk)],
+            px(8),
+            px(4),
+            st,
+        ))
+        .map_err(perr)?
+        .label(format!("peak limit {} dB (main)", short(pk)))
+        .legend(move |(x, y)| legend_line(x, y, st));
+    }
+    if let Some(pct) = r.cross_error_pct {
+        let l = db(pct / 100.0);
+        let what = format!("cross limit {} % = {} dB", short(pct), fixed(l, 1));
+        match r.cross_error_band_hz {
+            Some([a, b]) => {
+                let st = solid(red, px(3));
+                ch.draw_series(LineSeries::new(vec![(a, l), (b, l)], st))
+                    .map_err(perr)?
+                    .label(format!("{what} over {}-{} Hz (cross)", short(a), short(b)))
+                    .legend(move |(x, y)| legend_line(x, y, st));
+                for x in [a, b] {
+                    ch.draw_series(LineSeries::new(
+                        vec![(x, l - 6.0), (x, l + 6.0)],
+                        solid(red, px(2)),
+                    ))
+                    .map_err(perr)?;
+                }
+            }
+            None => {
+                let at = r.cross_error_at_hz;
+                let st = solid(red, px(2)).filled();
+                ch.draw_series(std::iter::once(TriangleMarker::new((at, l), px(8), st)))
+                    .map_err(perr)?
+                    .label(format!("{what} at {} Hz (cross)", hz_key(at)))
+                    .legend(move |(x, y)| TriangleMarker::new((x + pxi(12), y), px(6), st));
+                ch.draw_series(LineSeries::new(
+                    vec![(at / 1.25, l), (at * 1.25, l)],
+                    solid(red, px(2)),
+                ))
+                .map_err(perr)?;
+            }
+        }
+    }
+    Ok(())
 }

@@ -1,20 +1,34 @@
-//! Cross-channel error vs frequency, to 100 Hz, with the requirement marked.
+//! Cross-channel error vs frequency, past the nutation frequency, with the requirement
+//! marked.
 
-use super::axes::{decade_label, tick_label};
+use super::axes::decade_label;
+use super::grid::{closed_loop_roots, freq_range_hz, grid_hz, requirement_freqs_hz};
 use super::style::{
     curve, dash_of, font, legend, legend_line, px, pxi, solid, std_mesh, svg_of, Chart,
 };
 use super::{perr, PlotResult, Role, Trace, WIDTH};
 use crate::spec::Requirements;
 use crate::verify;
-use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use std::f64::consts::TAU;
 
-/// Highest frequency of the cross-error figure, Hz.
-pub const CROSS_FIG_MAX_HZ: f64 = 100.0;
+type ErrorChart<'a, 'b> = Chart<'a, 'b, LogCoord<f64>, LogCoord<f64>>;
 
-type ErrorChart<'a, 'b> = Chart<'a, 'b, RangedCoordf64, LogCoord<f64>>;
+/// Frequency axis of the cross-error figure, Hz: from the common lower end (at or below
+/// the requirement band) to the decade above twice the highest nutation frequency (the
+/// error above it only falls).
+fn cross_range_hz(traces: &[Trace], req: Option<&Requirements>) -> (f64, f64) {
+    let (lo, _) = freq_range_hz(traces, req);
+    let nut = traces
+        .iter()
+        .map(|t| t.rs.gyro.nutation_rad_s() / TAU)
+        .fold(0.0, f64::max);
+    let top = requirement_freqs_hz(req)
+        .into_iter()
+        .fold(2.0 * nut, |a, b| a.max(2.0 * b))
+        .max(100.0);
+    (lo, 10f64.powf(top.log10().ceil()) * (1.0 + 1e-9))
+}
 
 /// Percent axis: the decades around the curves and the limit, (0.01, 100) if none.
 fn percent_range(curves: &[Vec<f64>], limit: Option<f64>) -> (f64, f64) {
@@ -41,13 +55,16 @@ fn percent_range(curves: &[Vec<f64>], limit: Option<f64>) -> (f64, f64) {
     }
 }
 
-/// Cross-channel error |w_y,meas/w_x| in percent vs frequency, 0.5 to 100 Hz (linear
-/// frequency, logarithmic percent), with the requirement (limit at its frequency or over
-/// its band) marked.
+/// Cross-channel error |w_y,meas/w_x| in percent vs frequency (both logarithmic), from
+/// below the requirement band to past the nutation frequency, with the requirement
+/// (limit at its frequency or over its band) marked.
 pub fn cross_error_svg(traces: &[Trace], req: Option<&Requirements>) -> PlotResult<String> {
-    let f: Vec<f64> = (0..=398)
-        .map(|i| 0.5 + (CROSS_FIG_MAX_HZ - 0.5) * i as f64 / 398.0)
-        .collect();
+    let (lo, hi) = cross_range_hz(traces, req);
+    let mut roots = Vec::new();
+    for t in traces {
+        roots.extend(closed_loop_roots(t));
+    }
+    let f = grid_hz(lo, hi, 700, &roots);
     let curves: Vec<Vec<f64>> = traces
         .iter()
         .map(|t| {
@@ -57,7 +74,15 @@ pub fn cross_error_svg(traces: &[Trace], req: Option<&Requirements>) -> PlotResu
         })
         .collect();
     let limit = req.and_then(|r| r.cross_error_pct);
-    let (ylo, yhi) = percent_range(&curves, limit);
+    // at most 6 decades below the largest value, so the fall past the nutation does not
+    // squash the band
+    let top = curves.iter().flatten().fold(0.0f64, |a, &b| a.max(b));
+    let floor = top * 1e-6;
+    let kept: Vec<Vec<f64>> = curves
+        .iter()
+        .map(|c| c.iter().map(|&v| v.max(floor)).collect())
+        .collect();
+    let (ylo, yhi) = percent_range(&kept, limit);
     svg_of((WIDTH, 560), |root| {
         let mut ch = ChartBuilder::on(root)
             .caption(
@@ -65,15 +90,15 @@ pub fn cross_error_svg(traces: &[Trace], req: Option<&Requirements>) -> PlotResu
                 font(18),
             )
             .margin(px(12))
+            .margin_right(px(30))
             .x_label_area_size(px(44))
             .y_label_area_size(px(70))
-            .build_cartesian_2d(0.0..CROSS_FIG_MAX_HZ, (ylo..yhi).log_scale())
+            .build_cartesian_2d((lo..hi).log_scale(), (ylo..yhi).log_scale())
             .map_err(perr)?;
         std_mesh(&mut ch.configure_mesh())
             .x_desc("frequency, Hz")
             .y_desc("cross-channel error, % of the input rate")
-            .x_labels(11)
-            .x_label_formatter(&|v| tick_label(*v))
+            .x_label_formatter(&|v| decade_label(*v))
             .y_label_formatter(&|v| decade_label(*v))
             .draw()
             .map_err(perr)?;
@@ -81,14 +106,14 @@ pub fn cross_error_svg(traces: &[Trace], req: Option<&Requirements>) -> PlotResu
             let pts: Vec<(f64, f64)> = f
                 .iter()
                 .zip(v)
-                .map(|(&x, &y)| (x, if y > 0.0 { y } else { f64::NAN }))
+                .map(|(&x, &y)| (x, if y >= ylo { y } else { f64::NAN }))
                 .collect();
             curve(&mut ch, pts, t.role.color(), dash_of(t), &t.label)?;
         }
         if let (Some(r), Some(l)) = (req, limit) {
             match r.cross_error_band_hz {
                 Some([a, b]) => band_requirement(&mut ch, l, a, b, ylo)?,
-                None => point_requirement(&mut ch, l, r.cross_error_at_hz, (ylo, yhi))?,
+                None => point_requirement(&mut ch, l, r.cross_error_at_hz, (lo, hi), (ylo, yhi))?,
             }
         }
         legend(&mut ch, SeriesLabelPosition::LowerRight)
@@ -99,20 +124,16 @@ pub fn cross_error_svg(traces: &[Trace], req: Option<&Requirements>) -> PlotResu
 /// ends down to the axis bottom `ylo`.
 fn band_requirement(ch: &mut ErrorChart, l: f64, a: f64, b: f64, ylo: f64) -> PlotResult<()> {
     let red = Role::Requirement.color();
-    let b = b.min(CROSS_FIG_MAX_HZ);
-    ch.draw_series(LineSeries::new(
-        vec![(a.max(0.0), l), (b, l)],
-        solid(red, px(3)),
-    ))
-    .map_err(perr)?
-    .label(format!(
-        "requirement: <= {} % over {}-{} Hz",
-        crate::util::fmt::short(l),
-        crate::util::fmt::short(a),
-        crate::util::fmt::short(b)
-    ))
-    .legend(move |(x, y)| legend_line(x, y, solid(red, px(3))));
-    for x in [a.max(0.0), b] {
+    ch.draw_series(LineSeries::new(vec![(a, l), (b, l)], solid(red, px(3))))
+        .map_err(perr)?
+        .label(format!(
+            "requirement: <= {} % over {}-{} Hz",
+            crate::util::fmt::short(l),
+            crate::util::fmt::short(a),
+            crate::util::fmt::short(b)
+        ))
+        .legend(move |(x, y)| legend_line(x, y, solid(red, px(3))));
+    for x in [a, b] {
         ch.draw_series(LineSeries::new(
             vec![(x, ylo), (x, l)],
             solid(red.mix(0.5), px(1)),
@@ -124,11 +145,17 @@ fn band_requirement(ch: &mut ErrorChart, l: f64, a: f64, b: f64, ylo: f64) -> Pl
 
 /// The limit `l` (%) at one frequency `at` (Hz): a dashed level, a triangle at the
 /// point and a thin vertical over the axis range `y`.
-fn point_requirement(ch: &mut ErrorChart, l: f64, at: f64, y: (f64, f64)) -> PlotResult<()> {
+fn point_requirement(
+    ch: &mut ErrorChart,
+    l: f64,
+    at: f64,
+    x: (f64, f64),
+    y: (f64, f64),
+) -> PlotResult<()> {
     let red = Role::Requirement.color();
     let (ylo, yhi) = y;
     ch.draw_series(DashedLineSeries::new(
-        vec![(0.0, l), (CROSS_FIG_MAX_HZ, l)],
+        vec![(x.0, l), (x.1, l)],
         px(6),
         px(4),
         solid(red, px(1)),

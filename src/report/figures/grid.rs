@@ -45,31 +45,6 @@ pub(super) fn closed_loop_roots(t: &Trace) -> Vec<Complex64> {
     r
 }
 
-/// Phase in degrees, unwrapped along the sequence (no jump above 180°).
-pub(super) fn unwrap_deg(z: &[Complex64]) -> Vec<f64> {
-    let mut out = Vec::with_capacity(z.len());
-    let mut prev: Option<f64> = None;
-    let mut offset = 0.0;
-    for c in z {
-        let p = c.arg().to_degrees();
-        if let Some(q) = prev {
-            let mut d = p + offset - q;
-            while d > 180.0 {
-                offset -= 360.0;
-                d -= 360.0;
-            }
-            while d < -180.0 {
-                offset += 360.0;
-                d += 360.0;
-            }
-        }
-        let v = p + offset;
-        out.push(v);
-        prev = Some(v);
-    }
-    out
-}
-
 /// Frequency axis of every figure with one, Hz: decades from the one at or below half
 /// the lowest requirement frequency (cross-error band edge or point, minimum bandwidth;
 /// 0.1 Hz at most) to the one above 5 times the highest nutation frequency H/A of the
@@ -120,10 +95,18 @@ pub(super) fn wrap_window_deg(p: f64) -> f64 {
 }
 
 /// The polyline (Hz, wrapped deg) of phases `p_deg` (any branch) on `f_hz`, cut where
-/// the phase leaves the window (-360°, 0]: each piece is closed at the window edge at the
-/// interpolated frequency and the next starts at the opposite edge, so no vertical jump
-/// is drawn.
-pub(super) fn wrapped_runs(f_hz: &[f64], p_deg: &[f64]) -> Vec<Vec<(f64, f64)>> {
+/// the phase leaves the window (top - 360°, top]: each piece is closed at the window
+/// edge at the interpolated frequency and the next starts at the opposite edge, so no
+/// vertical jump is drawn.
+pub(super) fn wrapped_runs(f_hz: &[f64], p_deg: &[f64], top: f64) -> Vec<Vec<(f64, f64)>> {
+    wrapped_runs_0(f_hz, &p_deg.iter().map(|p| p - top).collect::<Vec<_>>())
+        .into_iter()
+        .map(|r| r.into_iter().map(|(f, y)| (f, y + top)).collect())
+        .collect()
+}
+
+/// [`wrapped_runs`] for the window (-360°, 0].
+fn wrapped_runs_0(f_hz: &[f64], p_deg: &[f64]) -> Vec<Vec<(f64, f64)>> {
     let mut runs: Vec<Vec<(f64, f64)>> = Vec::new();
     let mut cur: Vec<(f64, f64)> = Vec::new();
     let mut prev: Option<(f64, f64)> = None;
@@ -196,7 +179,7 @@ mod tests {
         // a phase falling linearly from -90° to -900° (2.25 turns) over 3 decades
         let f: Vec<f64> = (0..301).map(|i| 10f64.powf(i as f64 / 100.0)).collect();
         let p: Vec<f64> = (0..301).map(|i| -90.0 - 810.0 * i as f64 / 300.0).collect();
-        let runs = wrapped_runs(&f, &p);
+        let runs = wrapped_runs(&f, &p, 0.0);
         // leaves the window through -360° twice (at -360° and -720°)
         assert_eq!(runs.len(), 3);
         for r in &runs {
@@ -209,14 +192,12 @@ mod tests {
         assert_eq!(end.1, -360.0);
         assert!((end.0 / 10.0 - 1.0).abs() < 1e-9, "{}", end.0);
         assert_eq!(runs[1][0].1, 0.0);
-    }
-
-    #[test]
-    fn unwrap_is_continuous() {
-        let z: Vec<Complex64> = (0..100)
-            .map(|i| Complex64::from_polar(1.0, -0.1 * i as f64))
-            .collect();
-        let p = unwrap_deg(&z);
-        assert!((p[99] - (-9.9f64).to_degrees()).abs() < 1e-9);
+        // the same in (-180°, 180]: wraps at -180° and -540°
+        let runs = wrapped_runs(&f, &p, 180.0);
+        assert_eq!(runs.len(), 3);
+        assert!(runs
+            .iter()
+            .flatten()
+            .all(|&(_, y)| (-180.0..=180.0).contains(&y)));
     }
 }

@@ -283,7 +283,7 @@ fn phase_panel(area: &DrawingArea<SVGBackend, Shift>, p: &Panels) -> PlotResult<
     level(&mut ch, p.range, q(-180.0), "-180 deg")?;
     for (k, &i) in p.loops.iter().enumerate().rev() {
         let c = p.traces[i].role.color();
-        for run in wrapped_runs(p.f, &p.resp[k].1) {
+        for run in wrapped_runs(p.f, &p.resp[k].1, 0.0) {
             let run: Vec<(f64, f64)> = run.into_iter().map(|(x, y)| (x, q(y))).collect();
             ch.draw_series(LineSeries::new(run, solid(c, px(2))))
                 .map_err(perr)?;

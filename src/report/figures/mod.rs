@@ -1,7 +1,8 @@
 //! Figures of the design reports as SVG, drawn with `plotters` (SVG backend): Bode
 //! magnitude/phase of the main and cross channels, the loop-at-a-time Nyquist plot in a
-//! log-polar view with every crossing marked, the cross-channel error to 100 Hz with the
-//! requirement, and the main-channel step response.
+//! log-polar view with every crossing marked, the open-loop L_x gain and phase with its
+//! margins (MATLAB `margin`), the cross-channel error past the nutation frequency with
+//! the requirement, and the main-channel step response.
 //!
 //! Everything is a pure function of the traces given: no clock, no randomness, fixed
 //! frequency grids and fixed number formats, so the same design gives the same bytes.
@@ -18,7 +19,7 @@ mod step;
 mod style;
 
 pub use bode::bode_svg;
-pub use cross_error::{cross_error_svg, CROSS_FIG_MAX_HZ};
+pub use cross_error::cross_error_svg;
 pub use margin::{margin_marks, margin_svg, MarginMark, MarkKind};
 pub use nyquist::{log_polar_radius, nyquist_svg, Marks};
 pub use step::{step_horizon_s, step_svg};
