@@ -297,11 +297,16 @@ fn comparison_figures(
         vb.m.outputs().step.settling_time_s,
     ];
     let req = a.requirements.as_ref().or(b.requirements.as_ref());
+    let decay = [
+        super::svg_set::slowest_decay_per_s(&va.m.poles),
+        super::svg_set::slowest_decay_per_s(&vb.m.poles),
+    ];
     let figs = figures(
         &traces,
         &[(0, &va.m.loop_at_a_time), (1, &vb.m.loop_at_a_time)],
         req,
         &settling,
+        &decay,
     )?;
     blocks.push(Block::Heading(2, "Figures".into()));
     let which = if a.requirements.is_some() { "A" } else { "B" };

@@ -13,12 +13,15 @@ pub const FIGURE_FILES: [&str; 5] = [
     "step.svg",
 ];
 
-/// The five figures for `traces`; crossings marked for the traces in `marks`.
+/// The five figures for `traces`; crossings marked for the traces in `marks`; the step
+/// horizon from the traces' settling times and the decay rates -max Re p of their
+/// closed-loop poles.
 pub(crate) fn figures(
     traces: &[crate::report::figures::Trace],
     marks: &[crate::report::figures::Marks],
     req: Option<&Requirements>,
     settling: &[Option<f64>],
+    decay_per_s: &[f64],
 ) -> Result<Vec<(String, String)>, String> {
     use crate::report::figures;
     Ok(vec![
@@ -37,9 +40,14 @@ pub(crate) fn figures(
         ),
         (
             "step.svg".to_string(),
-            figures::step_svg(traces, figures::step_horizon_s(settling))?,
+            figures::step_svg(traces, figures::step_horizon_s(settling, decay_per_s))?,
         ),
     ])
+}
+
+/// -max Re p of the verifier's closed-loop poles, 1/s: the decay rate of the slowest mode.
+pub(crate) fn slowest_decay_per_s(poles: &[crate::verify::Pole]) -> f64 {
+    -poles.iter().map(|p| p.re).fold(f64::NEG_INFINITY, f64::max)
 }
 
 pub(crate) fn figure_blocks(figs: &[(String, String)], captions: &[String; 5]) -> Vec<Block> {

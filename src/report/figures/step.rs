@@ -7,10 +7,15 @@ use crate::verify;
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
-/// Horizon of the step figure, s: 3 times the longest 2 % settling time of the given
-/// ones (10 ms at least), or None (the simulator's default, 10 time constants of the
-/// slowest pole) when one has not settled.
-pub fn step_horizon_s(settling: &[Option<f64>]) -> Option<f64> {
+/// Horizon of the step figure, s: long enough for both the settling and the slowest
+/// closed-loop mode, i.e. the larger of 3 times the longest 2 % settling time and 5 time
+/// constants 5/σ of the slowest pole (σ = -max Re p, from the verifier's poles; 5 time
+/// constants leave e^-5 < 1 % of that mode, so its creep to the final value is seen, as
+/// a settling-based horizon alone hides it when its residue is small), capped at 200
+/// times the settling-based horizon (a nearly undamped mode would otherwise flatten the
+/// transient into the first pixels), 10 ms at least. None (the simulator's default, 10
+/// time constants of the slowest pole) when a trace has not settled.
+pub fn step_horizon_s(settling: &[Option<f64>], decay_per_s: &[f64]) -> Option<f64> {
     let mut h: f64 = 0.0;
     for s in settling {
         match s {
@@ -18,7 +23,13 @@ pub fn step_horizon_s(settling: &[Option<f64>]) -> Option<f64> {
             _ => return None,
         }
     }
-    Some(h.max(0.01))
+    let h = h.max(0.01);
+    let slow = decay_per_s
+        .iter()
+        .filter(|d| d.is_finite() && **d > 0.0)
+        .map(|d| 5.0 / d)
+        .fold(0.0, f64::max);
+    Some(h.max(slow.min(200.0 * h)))
 }
 
 /// Output axis: [0, 1.1] widened to the finite samples (within ±10), in steps of 0.1.
