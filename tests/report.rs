@@ -80,6 +80,28 @@ fn svg_texts(svg: &str, what: &str) -> Vec<String> {
         .collect()
 }
 
+/// The root shows the figure at its displayed size with a viewBox 8 or more times larger
+/// in both directions (the same factor): sub-pixel coordinates from whole canvas units.
+fn displayed_size_and_view_box(svg: &str, what: &str) {
+    let doc = roxmltree::Document::parse(svg).unwrap();
+    let r = doc.root_element();
+    let num = |a: &str| -> f64 { r.attribute(a).unwrap().parse().unwrap() };
+    let vb: Vec<f64> = r
+        .attribute("viewBox")
+        .unwrap()
+        .split_whitespace()
+        .map(|v| v.parse().unwrap())
+        .collect();
+    let (w, h) = (num("width"), num("height"));
+    assert_eq!(&vb[..2], &[0.0, 0.0], "{what}");
+    let (kx, ky) = (vb[2] / w, vb[3] / h);
+    assert!(
+        kx >= 8.0 && (kx - ky).abs() < 1e-9,
+        "{what}: {w}x{h} vs {vb:?}"
+    );
+    assert!((400.0..=1400.0).contains(&w), "{what}: displayed width {w}");
+}
+
 fn check_figures(files: &[(String, String)], what: &str) {
     let get = |n: &str| {
         &files
@@ -89,10 +111,20 @@ fn check_figures(files: &[(String, String)], what: &str) {
             .1
     };
     // every axis has a label with its unit
-    let wanted: [(&str, &[&str]); 4] = [
+    let wanted: [(&str, &[&str]); 5] = [
         (
             "bode.svg",
             &["frequency, Hz", "magnitude, dB", "phase, deg"],
+        ),
+        (
+            "margin.svg",
+            &[
+                "frequency, Hz",
+                "gain of L_x, dB",
+                "phase of L_x, deg",
+                "GM = ",
+                "PM = ",
+            ],
         ),
         ("nyquist.svg", &["Re L_x (1;", "Im L_x (1;", "0 dB"]),
         (
@@ -102,6 +134,7 @@ fn check_figures(files: &[(String, String)], what: &str) {
         ("step.svg", &["time, ms", "(°/s)/(°/s)"]),
     ];
     for (name, labels) in wanted {
+        displayed_size_and_view_box(get(name), &format!("{what}/{name}"));
         let texts = svg_texts(get(name), &format!("{what}/{name}"));
         for l in labels {
             assert!(
@@ -133,14 +166,15 @@ fn figures_are_well_formed_svg_with_units_and_the_html_is_self_contained() {
             "report.md",
             "report.html",
             "bode.svg",
+            "margin.svg",
             "nyquist.svg",
             "cross_error.svg",
             "step.svg"
         ]
     );
     let html = &rep.files[1].1;
-    assert_eq!(html.matches("<svg ").count(), 4);
-    assert_eq!(html.matches("</svg>").count(), 4);
+    assert_eq!(html.matches("<svg ").count(), 5);
+    assert_eq!(html.matches("</svg>").count(), 5);
     for external in [
         "<img", "<link", "<script", "src=", "href=", "@import", "url(",
     ] {
@@ -226,6 +260,7 @@ fn synthesized_compensated_design_report() {
             "bode.svg",
             "cross_error.svg",
             "design.yaml",
+            "margin.svg",
             "nyquist.svg",
             "report.html",
             "report.md",
@@ -250,6 +285,18 @@ fn synthesized_compensated_design_report() {
     )
     .unwrap();
     check_figures(&rep.files, "mg4_comp");
+    // the cross-error figure starts at or below the band's lower edge (0.1 Hz) and goes
+    // past the nutation frequency H/A of MG-4 (~477 Hz): decade ticks 0.1 and 1000
+    let cross = &rep
+        .files
+        .iter()
+        .find(|f| f.0 == "cross_error.svg")
+        .unwrap()
+        .1;
+    let ticks = svg_texts(cross, "mg4_comp/cross_error.svg");
+    for t in ["0.1", "1000"] {
+        assert!(ticks.iter().any(|x| x == t), "no tick {t} in {ticks:?}");
+    }
     // `dtg-synth report` regenerates the same bytes into another folder
     let out = tempfile::tempdir().unwrap();
     let o = bin()
@@ -507,4 +554,49 @@ fn bench_cli_paper_example_and_overrides() {
         .unwrap();
     assert_eq!(o.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&o.stderr).contains("--platform-mass-kg: must be"));
+}
+
+/// The margin figure lists exactly the verifier's loop-at-a-time crossings of the design
+/// (positive frequencies), and its title gives the verifier's minimum margins.
+#[test]
+fn margin_figure_lists_the_verifiers_crossings() {
+    use dtg_synth::util::fmt::{fixed, sig};
+    let rep = output::report_files_of_text("x/design.yaml", MG4_CATALOG, &ReportOptions::default())
+        .unwrap();
+    let svg = &rep.files.iter().find(|f| f.0 == "margin.svg").unwrap().1;
+    let texts = svg_texts(svg, "margin.svg");
+    let e = dtg_synth::model::catalog::find("MG-4").unwrap();
+    let rs = dtg_synth::model::RateSensor::new(e.gyro, e.lp);
+    let m = dtg_synth::verify::loop_at_a_time_margins(&rs);
+    let mut want: Vec<String> = Vec::new();
+    for g in m.gain_crossings.iter().filter(|g| g.freq_hz > 0.0) {
+        want.push(format!(
+            "gain crossover {} Hz: PM {} deg",
+            sig(g.freq_hz, 4),
+            fixed(g.phase_margin_deg, 1)
+        ));
+    }
+    for p in m.phase_crossings.iter().filter(|p| p.freq_hz > 0.0) {
+        want.push(format!(
+            "phase crossover {} Hz: GM {} dB",
+            sig(p.freq_hz, 4),
+            fixed(p.gain_margin_db, 2)
+        ));
+    }
+    let listed: Vec<&String> = texts
+        .iter()
+        .filter(|t| t.starts_with("gain crossover") || t.starts_with("phase crossover"))
+        .collect();
+    assert_eq!(listed, want.iter().collect::<Vec<_>>());
+    let title = format!(
+        "GM = {} dB (at {} Hz), PM = {} deg (at {} Hz)",
+        fixed(m.gain_margin_db.unwrap(), 2),
+        sig(m.gain_margin_hz.unwrap(), 4),
+        fixed(m.phase_margin_deg.unwrap(), 1),
+        sig(m.phase_margin_hz.unwrap(), 4)
+    );
+    assert!(
+        texts.iter().any(|t| t.contains(&title)),
+        "{title} not in {texts:?}"
+    );
 }

@@ -153,6 +153,37 @@ pub(super) fn db(x: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::{catalog, RateSensor};
+
+    #[test]
+    fn frequency_range_covers_the_requirement_band_and_the_nutation() {
+        let e = catalog::find("MG-4").unwrap();
+        let rs = RateSensor::new(e.gyro, e.lp);
+        let t = [Trace {
+            label: String::new(),
+            role: super::super::Role::Design,
+            rs: &rs,
+            comp: None,
+        }];
+        // nutation H/A of MG-4 by hand, Hz
+        let nut_hz = rs.gyro.h / rs.gyro.a / TAU;
+        let mut req = Requirements {
+            cross_error_pct: Some(5.0),
+            cross_error_band_hz: Some([0.05, 20.0]),
+            bandwidth_hz: Some(60.0),
+            ..Requirements::default()
+        };
+        let (lo, hi) = freq_range_hz(&t, Some(&req));
+        assert!(lo <= 0.05 / 1.5 && hi >= 2.0 * nut_hz, "{lo} {hi} {nut_hz}");
+        // decades
+        assert!((lo.log10() - lo.log10().round()).abs() < 1e-6);
+        req.cross_error_band_hz = Some([0.1, 3000.0]);
+        let (lo, hi) = freq_range_hz(&t, Some(&req));
+        assert!(lo < 0.1 && hi >= 3000.0 * 1.5, "{lo} {hi}");
+        // no requirements: at least 0.1 Hz to past 5x the nutation
+        let (lo, hi) = freq_range_hz(&t, None);
+        assert!(lo <= 0.1 && hi >= 5.0 * nut_hz);
+    }
 
     #[test]
     fn window_wraps_into_minus_360_to_0() {
@@ -176,9 +207,9 @@ mod tests {
 
     #[test]
     fn wrapped_runs_stay_in_the_window_and_close_at_the_edges() {
-        // a phase falling linearly from -90° to -900° (2.25 turns) over 3 decades
+        // a phase falling linearly from -90° to -880° (2.2 turns) over 3 decades
         let f: Vec<f64> = (0..301).map(|i| 10f64.powf(i as f64 / 100.0)).collect();
-        let p: Vec<f64> = (0..301).map(|i| -90.0 - 810.0 * i as f64 / 300.0).collect();
+        let p: Vec<f64> = (0..301).map(|i| -90.0 - 790.0 * i as f64 / 300.0).collect();
         let runs = wrapped_runs(&f, &p, 0.0);
         // leaves the window through -360° twice (at -360° and -720°)
         assert_eq!(runs.len(), 3);
@@ -187,10 +218,12 @@ mod tests {
             // no jump inside a run
             assert!(r.windows(2).all(|w| (w[1].1 - w[0].1).abs() < 10.0));
         }
-        // the first run ends at -360° where the line reaches -360°: i = 100, 10 Hz
+        // the first run ends at -360° where the line reaches -360°: after 270/790 of the
+        // 3 decades (log-frequency interpolation between samples)
         let end = runs[0].last().unwrap();
         assert_eq!(end.1, -360.0);
-        assert!((end.0 / 10.0 - 1.0).abs() < 1e-9, "{}", end.0);
+        let f_edge = 10f64.powf(3.0 * 270.0 / 790.0);
+        assert!((end.0 / f_edge - 1.0).abs() < 1e-9, "{} {f_edge}", end.0);
         assert_eq!(runs[1][0].1, 0.0);
         // the same in (-180°, 180]: wraps at -180° and -540°
         let runs = wrapped_runs(&f, &p, 180.0);

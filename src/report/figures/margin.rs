@@ -419,3 +419,48 @@ fn side_list(
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::catalog;
+    use crate::verify::loop_at_a_time_margins;
+
+    /// The marks are the verifier's positive-frequency crossings, each a true crossing
+    /// of L_x (|L_x| = 1 or arg L_x = 180°, checked on the model), with the minima the
+    /// verifier reports flagged.
+    #[test]
+    fn marks_are_the_verifiers_crossings() {
+        let e = catalog::find("MG-4").unwrap();
+        let rs = RateSensor::new(e.gyro, e.lp);
+        let m = loop_at_a_time_margins(&rs);
+        let mm = margin_marks(&[(0, &m)]);
+        let n_pos = m.gain_crossings.iter().filter(|g| g.freq_hz > 0.0).count()
+            + m.phase_crossings.iter().filter(|p| p.freq_hz > 0.0).count();
+        assert_eq!(mm.len(), n_pos);
+        assert!(mm.len() >= 2);
+        for k in &mm {
+            let z = rs.loop_at_a_time(Complex64::new(0.0, TAU * k.freq_hz));
+            match k.kind {
+                MarkKind::GainCrossover => {
+                    assert!((z.norm() - 1.0).abs() < 1e-4, "{k:?} {}", z.norm());
+                    // PM = wrap(arg L + 180°), the mark's phase in the window is PM - 180°
+                    let ph = super::super::grid::wrap_window_deg(z.arg().to_degrees());
+                    assert!((ph - (k.value - 180.0)).abs() < 1e-3, "{k:?} {ph}");
+                }
+                MarkKind::PhaseCrossover => {
+                    assert!(z.im.abs() < 1e-4 * z.norm() && z.re < 0.0, "{k:?} {z}");
+                    assert!((-db(z.norm()) - k.value).abs() < 1e-3, "{k:?}");
+                }
+            }
+        }
+        let min_pm = mm
+            .iter()
+            .filter(|k| k.kind == MarkKind::GainCrossover)
+            .min_by(|a, b| a.value.abs().total_cmp(&b.value.abs()))
+            .unwrap();
+        assert!(min_pm.minimum);
+        assert_eq!(Some(min_pm.value.abs()), m.phase_margin_deg);
+        assert_eq!(mm.iter().filter(|k| k.minimum).count(), 2);
+    }
+}

@@ -120,3 +120,38 @@ fn settling_band(
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{catalog, RateSensor};
+
+    /// The horizon covers 5 time constants of the slowest closed-loop pole (from the
+    /// roots of the characteristic polynomial, not the verifier's pole list) and 3
+    /// settling times; not settled: the simulator's default.
+    #[test]
+    fn horizon_covers_the_slowest_mode() {
+        let e = catalog::find("MG-4").unwrap();
+        let rs = RateSensor::new(e.gyro, e.lp);
+        let sigma = -rs
+            .characteristic_poly()
+            .roots()
+            .iter()
+            .map(|r| r.re)
+            .fold(f64::NEG_INFINITY, f64::max);
+        assert!(sigma > 0.0);
+        let m = verify::simulate_step(&rs, None);
+        let ts = m.settling_time_s.unwrap();
+        let decay = -verify::closed_loop_poles(&rs)
+            .iter()
+            .map(|p| p.re)
+            .fold(f64::NEG_INFINITY, f64::max);
+        let h = step_horizon_s(&[Some(ts)], &[decay]).unwrap();
+        assert!(h >= 5.0 / sigma * (1.0 - 1e-9), "{h} {sigma}");
+        assert!(h >= 3.0 * ts);
+        // the cap: a nearly undamped mode does not stretch it without bound
+        let h2 = step_horizon_s(&[Some(0.001)], &[1e-6]).unwrap();
+        assert!((h2 - 200.0 * 0.01).abs() < 1e-12, "{h2}");
+        assert_eq!(step_horizon_s(&[None], &[decay]), None);
+    }
+}
