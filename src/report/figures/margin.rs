@@ -144,7 +144,9 @@ pub fn margin_svg(
                 .draw(&Text::new(
                     title_of(t, m),
                     (px(PLOT_W / 2) as i32, pxi(8 + 22 * k as i32)),
-                    TextStyle::from(font(16).into_font().color(&t.role.color()))
+                    font(16)
+                        .into_font()
+                        .color(&t.role.color())
                         .pos(Pos::new(HPos::Center, VPos::Top)),
                 ))
                 .map_err(perr)?;
