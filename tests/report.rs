@@ -100,6 +100,18 @@ fn displayed_size_and_view_box(svg: &str, what: &str) {
         "{what}: {w}x{h} vs {vb:?}"
     );
     assert!((400.0..=1400.0).contains(&w), "{what}: displayed width {w}");
+    // every stroke is at least one displayed pixel wide and every font at least 8
+    // displayed pixels: no size was left in canvas units
+    for n in doc.descendants().filter(|n| n.is_element()) {
+        if let Some(sw) = n.attribute("stroke-width") {
+            let sw: f64 = sw.parse().unwrap();
+            assert!(sw >= kx, "{what}: stroke-width {sw} < 1 px in {n:?}");
+        }
+        if let Some(fs) = n.attribute("font-size") {
+            let fs: f64 = fs.parse().unwrap();
+            assert!(fs >= 8.0 * kx, "{what}: font-size {fs} < 8 px");
+        }
+    }
 }
 
 fn check_figures(files: &[(String, String)], what: &str) {

@@ -158,7 +158,7 @@ fn db_rings_and_axes(ch: &mut PlaneChart, lim: f64) -> PlotResult<()> {
                 (rho * a.cos(), rho * a.sin())
             })
             .collect();
-        let w = if dbv == 0.0 { 2 } else { 1 };
+        let w = if dbv == 0.0 { px(2) } else { px(1) };
         let c = if dbv == 0.0 {
             RGBColor(90, 90, 90)
         } else {
