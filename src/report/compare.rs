@@ -299,11 +299,13 @@ fn comparison_figures(
     let traces = vec![
         crate::report::figures::Trace {
             label: la,
+            role: crate::report::figures::Role::Design,
             rs: &va.rs,
             comp: va.comp.as_ref(),
         },
         crate::report::figures::Trace {
             label: lb,
+            role: crate::report::figures::Role::SecondDesign,
             rs: &vb.rs,
             comp: vb.comp.as_ref(),
         },
@@ -313,23 +315,32 @@ fn comparison_figures(
         vb.m.outputs().step.settling_time_s,
     ];
     let req = a.requirements.as_ref().or(b.requirements.as_ref());
+    let decay = [
+        super::svg_set::slowest_decay_per_s(&va.m.poles),
+        super::svg_set::slowest_decay_per_s(&vb.m.poles),
+    ];
     let figs = figures(
         &traces,
         &[(0, &va.m.loop_at_a_time), (1, &vb.m.loop_at_a_time)],
         req,
         &settling,
+        &decay,
     )?;
     blocks.push(Block::Heading(2, "Figures".into()));
     let which = if a.requirements.is_some() { "A" } else { "B" };
     let captions = [
-        "Bode plot of the main channel (solid) and the cross channel (dashed), A and B \
-         overlaid."
+        "Closed-loop Bode plot of the main channel (solid) and the cross channel (dashed), A \
+         and B overlaid, phase wrapped into (-180°, 180], requirements in red."
+            .to_string(),
+        "Open-loop gain and phase (wrapped into (-360°, 0]) of the loop-at-a-time loop L_x \
+         of A and B, every crossing marked with its margin as in MATLAB `margin` (filled: \
+         the minimum margins, given in the title)."
             .to_string(),
         "Nyquist plot of the loop-at-a-time loop L_x in the log-polar view (radius \
          1 + dB/40, true phase), every crossing of A and B numbered and listed."
             .to_string(),
         format!(
-            "Cross-channel error in % of the input rate, 0.5 to 100 Hz{}.",
+            "Cross-channel error in % of the input rate, past the nutation frequency{}.",
             if req.is_some() {
                 format!("; requirement of {which} in red")
             } else {

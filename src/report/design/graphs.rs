@@ -3,7 +3,7 @@
 
 use super::Ctx;
 use crate::report::doc::Block;
-use crate::report::svg_set::{figure_blocks, figures, SvgFiles};
+use crate::report::svg_set::{figure_blocks, figures, slowest_decay_per_s, SvgFiles};
 use crate::report::verified::Verified;
 
 pub(crate) fn traces_of<'a>(
@@ -11,23 +11,26 @@ pub(crate) fn traces_of<'a>(
     label: &str,
     other: Option<(&'a Verified, &str)>,
 ) -> Vec<crate::report::figures::Trace<'a>> {
-    use crate::report::figures::Trace;
+    use crate::report::figures::{Role, Trace};
     let mut t = Vec::new();
     match &main.comp {
         Some(c) => {
             t.push(Trace {
                 label: format!("{label}, compensated outputs"),
+                role: Role::Design,
                 rs: &main.rs,
                 comp: Some(c),
             });
             t.push(Trace {
                 label: format!("{label}, loop alone"),
+                role: Role::LoopAlone,
                 rs: &main.rs,
                 comp: None,
             });
         }
         None => t.push(Trace {
             label: label.to_string(),
+            role: Role::Design,
             rs: &main.rs,
             comp: None,
         }),
@@ -35,6 +38,7 @@ pub(crate) fn traces_of<'a>(
     if let Some((o, l)) = other {
         t.push(Trace {
             label: l.to_string(),
+            role: Role::Catalog,
             rs: &o.rs,
             comp: o.comp.as_ref(),
         });
@@ -75,7 +79,15 @@ pub(crate) fn figure_section(x: &Ctx) -> Result<(Vec<Block>, SvgFiles), String> 
     if !v.m.stable {
         settling.push(None);
     }
-    let figs = figures(&traces, &[(0, &v.m.loop_at_a_time)], Some(req), &settling)?;
+    let mut decay: Vec<f64> = vec![slowest_decay_per_s(&v.m.poles)];
+    decay.extend(cat.as_ref().map(|c| slowest_decay_per_s(&c.m.poles)));
+    let figs = figures(
+        &traces,
+        &[(0, &v.m.loop_at_a_time)],
+        Some(req),
+        &settling,
+        &decay,
+    )?;
     let beside = if traces.len() > 1 + usize::from(design.compensator.is_some()) {
         " beside the catalog loop of the same gyro"
     } else {
@@ -83,13 +95,22 @@ pub(crate) fn figure_section(x: &Ctx) -> Result<(Vec<Block>, SvgFiles), String> 
     };
     let captions = [
         format!(
-            "Bode plot of the main channel w_x,meas/w_x (solid) and the cross channel \
-             w_y,meas/w_x (dashed){beside}{}.",
+            "Closed-loop Bode plot of the main channel w_x,meas/w_x (solid) and the cross \
+             channel w_y,meas/w_x (dashed){beside}{}, phase wrapped into (-180°, 180]; the \
+             requirements in red: minimum bandwidth (the main channel stays out of the shade \
+             below -3 dB), peak limit, cross-error limit as a cross magnitude.",
             if design.compensator.is_some() {
                 "; compensated outputs and the loop alone"
             } else {
                 ""
             }
+        ),
+        format!(
+            "Open loop, loop at a time: gain and phase of L_x (the phase wrapped into \
+             (-360°, 0], with the 0 dB and -180° references){beside}, like MATLAB `margin`: \
+             at every gain crossover a drop line and the phase margin as a segment from \
+             -180°, at every phase crossover the gain margin as a segment from 0 dB (the \
+             verifier's crossings; filled marks set the minimum margins, given in the title)."
         ),
         "Nyquist plot of the loop-at-a-time loop L_x = Q (Q + H s)/(A² s⁴ + H s (Q + H s)) in \
          a log-polar view (radius 1 + dB/40: the unit circle is 0 dB, the origin -40 dB; the \
@@ -97,7 +118,8 @@ pub(crate) fn figure_section(x: &Ctx) -> Result<(Vec<Block>, SvgFiles), String> 
          crossover (square) numbered and listed with its margin."
             .into(),
         format!(
-            "Cross-channel error |w_y,meas/w_x| in % of the input rate, 0.5 to 100 Hz, with the \
+            "Cross-channel error |w_y,meas/w_x| in % of the input rate, from below the requirement band to past the nutation \
+             frequency (both axes logarithmic), with the \
              requirement in red{beside}."
         ),
         format!(

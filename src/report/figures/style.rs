@@ -2,6 +2,7 @@
 //! the legend box and the SVG canvas.
 
 use super::{perr, PlotResult, Trace};
+use plotters::chart::MeshStyle;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -11,25 +12,71 @@ pub(super) const FONT: &str = "sans-serif";
 /// areas, dash patterns, legend offsets) goes through [`px`], so that the canvas can be
 /// drawn at SCALE times its displayed size (plotters' SVG backend writes whole-pixel
 /// coordinates) and shown at 1× through the SVG's viewBox.
-pub(super) const SCALE: u32 = 1;
+pub(super) const SCALE: u32 = 10;
 
 /// `n` displayed pixels in canvas units.
 pub(super) const fn px(n: u32) -> u32 {
     n * SCALE
 }
 
-/// Colors of the traces, in order (colour-blind-safe Okabe-Ito blue, vermillion, green,
-/// purple).
-const PALETTE: [RGBColor; 4] = [
-    RGBColor(0, 114, 178),
-    RGBColor(213, 94, 0),
-    RGBColor(0, 158, 115),
-    RGBColor(204, 121, 167),
-];
+/// `n` displayed pixels in canvas units, signed (element offsets, text positions).
+pub(super) const fn pxi(n: i32) -> i32 {
+    n * SCALE as i32
+}
 
-/// Color of trace `i`.
-pub(super) fn color(i: usize) -> RGBColor {
-    PALETTE[i % PALETTE.len()]
+/// The font at `size` displayed px.
+pub(super) fn font(size: u32) -> (&'static str, u32) {
+    (FONT, px(size))
+}
+
+/// The grid, axes, ticks and label fonts shared by every Cartesian chart, in display px.
+pub(super) fn std_mesh<'m, 'a, 'b, 'c, X, Y>(
+    m: &'m mut MeshStyle<'a, 'b, X, Y, SVGBackend<'c>>,
+) -> &'m mut MeshStyle<'a, 'b, X, Y, SVGBackend<'c>>
+where
+    X: Ranged,
+    Y: Ranged,
+{
+    m.label_style(font(14))
+        .axis_desc_style(font(16))
+        .light_line_style(solid(RGBColor(235, 235, 235), px(1)))
+        .bold_line_style(solid(RGBColor(205, 205, 205), px(1)))
+        .axis_style(solid(BLACK, px(1)))
+        .set_all_tick_mark_size(px(5))
+}
+
+/// What a curve or line of a figure stands for; each role has one fixed colour in every
+/// figure and report (colour-blind-safe Okabe-Ito hues for the loops), so that e.g. the
+/// catalog loop looks the same whatever else is drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Role {
+    /// The design of the report (compensated outputs when it has a compensator); in a
+    /// comparison, design A.
+    Design,
+    /// The design's loop without its decoupling compensator (drawn dashed).
+    LoopAlone,
+    /// The catalog loop (Table 1) of the design's gyro.
+    Catalog,
+    /// Design B of a comparison.
+    SecondDesign,
+    /// A requirement or limit (red).
+    Requirement,
+    /// Reference lines: 0 dB, -3 dB, -180°, settling band (grey).
+    Reference,
+}
+
+impl Role {
+    /// The colour of the role.
+    pub fn color(self) -> RGBColor {
+        match self {
+            Role::Design => RGBColor(0, 114, 178),
+            Role::LoopAlone => RGBColor(86, 180, 233),
+            Role::Catalog => RGBColor(230, 159, 0),
+            Role::SecondDesign => RGBColor(204, 121, 167),
+            Role::Requirement => RGBColor(200, 0, 0),
+            Role::Reference => RGBColor(120, 120, 120),
+        }
+    }
 }
 
 /// An unfilled stroke of color `c` and width `w`, px.
@@ -65,10 +112,9 @@ pub(super) enum Dash {
     Dashed,
 }
 
-/// Dashed for the "loop alone" trace that follows its compensated trace, else solid.
-pub(super) fn dash_of(traces: &[Trace], i: usize) -> Dash {
-    let t = &traces[i];
-    if i > 0 && traces[i - 1].rs == t.rs && t.comp.is_none() {
+/// Dashed for the "loop alone" trace (beside its compensated trace), else solid.
+pub(super) fn dash_of(t: &Trace) -> Dash {
+    if t.role == Role::LoopAlone {
         Dash::Dashed
     } else {
         Dash::Solid
@@ -89,7 +135,7 @@ where
     X: Ranged<ValueType = f64>,
     Y: Ranged<ValueType = f64>,
 {
-    let style = solid(c, 2);
+    let style = solid(c, px(2));
     let mut first = true;
     for run in finite_runs(pts) {
         let ann = match dash {
@@ -97,16 +143,16 @@ where
                 .draw_series(LineSeries::new(run, style))
                 .map_err(perr)?,
             Dash::Dashed => chart
-                .draw_series(DashedLineSeries::new(run, 7, 5, style))
+                .draw_series(DashedLineSeries::new(run, px(7), px(5), style))
                 .map_err(perr)?,
         };
         if first && !label.is_empty() {
             ann.label(label).legend(move |(x, y)| match dash {
-                Dash::Solid => PathElement::new(vec![(x, y), (x + 24, y)], style).into_dyn(),
+                Dash::Solid => legend_line(x, y, style).into_dyn(),
                 Dash::Dashed => plotters::element::DashedPathElement::new(
-                    vec![(x, y), (x + 24, y)],
-                    7,
-                    5,
+                    vec![(x, y), (x + pxi(24), y)],
+                    px(7),
+                    px(5),
                     style,
                 )
                 .into_dyn(),
@@ -130,23 +176,81 @@ where
         .configure_series_labels()
         .position(pos)
         .background_style(WHITE.mix(0.9))
-        .border_style(BLACK)
-        .label_font((FONT, 14))
+        .border_style(solid(BLACK, px(1)))
+        .margin(px(10))
+        .legend_area_size(px(30))
+        .label_font(font(14))
         .draw()
         .map_err(perr)
 }
 
-/// The SVG text of a white canvas of `size` px on which `draw` draws.
+/// A legend sample line of `style` starting at (x, y), 24 displayed px long.
+pub(super) fn legend_line(x: i32, y: i32, style: ShapeStyle) -> PathElement<(i32, i32)> {
+    PathElement::new(vec![(x, y), (x + pxi(24), y)], style)
+}
+
+/// The SVG text of a white figure of `size` displayed px on which `draw` draws: the
+/// canvas is SCALE times larger (so whole canvas units are sub-pixel positions) and the
+/// root element keeps the displayed width and height with the canvas as its viewBox.
 pub(super) fn svg_of(
     size: (u32, u32),
     draw: impl FnOnce(&DrawingArea<SVGBackend, Shift>) -> PlotResult<()>,
 ) -> PlotResult<String> {
+    let canvas = (px(size.0), px(size.1));
     let mut buf = String::new();
     {
-        let root = SVGBackend::with_string(&mut buf, size).into_drawing_area();
+        let root = SVGBackend::with_string(&mut buf, canvas).into_drawing_area();
         root.fill(&WHITE).map_err(perr)?;
         draw(&root)?;
         root.present().map_err(perr)?;
     }
-    Ok(buf)
+    let head = format!(
+        "<svg width=\"{}\" height=\"{}\" viewBox=\"0 0 {} {}\"",
+        canvas.0, canvas.1, canvas.0, canvas.1
+    );
+    let shown = format!(
+        "<svg width=\"{}\" height=\"{}\" viewBox=\"0 0 {} {}\"",
+        size.0, size.1, canvas.0, canvas.1
+    );
+    if !buf.starts_with(&head) {
+        return Err(format!(
+            "plot: unexpected SVG root {:?}",
+            &buf[..buf.len().min(80)]
+        ));
+    }
+    // the backend writes rectangle outlines (legend border) without a stroke width,
+    // i.e. one canvas unit: give them one displayed pixel
+    let outline = format!("fill=\"none\" stroke-width=\"{}\" stroke=", px(1));
+    let mut out = String::with_capacity(buf.len() + 64);
+    for line in buf.replacen(&head, &shown, 1).split_inclusive('\n') {
+        if line.starts_with("<rect ") && !line.contains("stroke-width") {
+            out.push_str(&line.replace("fill=\"none\" stroke=", &outline));
+        } else {
+            out.push_str(line);
+        }
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn roles_have_distinct_colours() {
+        let all = [
+            Role::Design,
+            Role::LoopAlone,
+            Role::Catalog,
+            Role::SecondDesign,
+            Role::Requirement,
+            Role::Reference,
+        ];
+        for (i, a) in all.iter().enumerate() {
+            for b in &all[i + 1..] {
+                assert_ne!(a.color(), b.color(), "{a:?} and {b:?}");
+            }
+        }
+        assert_eq!(Role::Requirement.color(), RGBColor(200, 0, 0));
+    }
 }
