@@ -147,6 +147,11 @@ fn workspace() -> (tempfile::TempDir, String) {
     std::fs::create_dir_all(&rel).unwrap();
     std::os::unix::fs::symlink(BIN, rel.join("dtg-synth")).unwrap();
     std::fs::create_dir_all(d.path().join("tmp")).unwrap();
+    // `python3` of the examples: the checkout's .venv (python-control), as in tests/common
+    let venv = root().join(".venv/bin/python3");
+    if venv.is_file() {
+        std::os::unix::fs::symlink(venv, bin.join("python3")).unwrap();
+    }
     let path = format!(
         "{}:{}",
         bin.display(),
