@@ -12,13 +12,17 @@ mod axes;
 mod bode;
 mod cross_error;
 mod grid;
+mod nichols;
 mod nyquist;
+mod sensitivity;
 mod step;
 mod style;
 
 pub use bode::bode_svg;
 pub use cross_error::{cross_error_svg, CROSS_FIG_MAX_HZ};
+pub use nichols::{m_circle_point, nichols_curve, nichols_point, nichols_svg, wrap_phase_deg};
 pub use nyquist::{log_polar_radius, nyquist_svg, Marks};
+pub use sensitivity::{sensitivity_svg, sigma_max_db};
 pub use step::{step_horizon_s, step_svg};
 
 /// Figure width, px.
