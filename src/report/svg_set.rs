@@ -1,12 +1,20 @@
-//! The four SVG figures of a report (Bode, Nyquist, cross error, step) and their blocks.
+//! The SVG figures of a report (Bode, Nyquist, cross error, step, Nichols, sensitivity)
+//! and their blocks.
 
 use super::doc::Block;
 use crate::spec::Requirements;
 
 /// Names of the figure files, in the order of the report.
-pub const FIGURE_FILES: [&str; 4] = ["bode.svg", "nyquist.svg", "cross_error.svg", "step.svg"];
+pub const FIGURE_FILES: [&str; 6] = [
+    "bode.svg",
+    "nyquist.svg",
+    "cross_error.svg",
+    "step.svg",
+    "nichols.svg",
+    "sensitivity.svg",
+];
 
-/// The four figures for `traces`; crossings marked for the traces in `marks`.
+/// The figures for `traces`; crossings marked for the traces in `marks`.
 pub(crate) fn figures(
     traces: &[crate::report::figures::Trace],
     marks: &[crate::report::figures::Marks],
@@ -28,15 +36,25 @@ pub(crate) fn figures(
             "step.svg".to_string(),
             figures::step_svg(traces, figures::step_horizon_s(settling))?,
         ),
+        (
+            "nichols.svg".to_string(),
+            figures::nichols_svg(traces, marks)?,
+        ),
+        (
+            "sensitivity.svg".to_string(),
+            figures::sensitivity_svg(traces, req)?,
+        ),
     ])
 }
 
-pub(crate) fn figure_blocks(figs: &[(String, String)], captions: &[String; 4]) -> Vec<Block> {
+/// One block per figure; a figure without a caption in `captions` is captioned by its
+/// file name.
+pub(crate) fn figure_blocks(figs: &[(String, String)], captions: &[String]) -> Vec<Block> {
     figs.iter()
-        .zip(captions)
-        .map(|((file, svg), cap)| Block::Figure {
+        .enumerate()
+        .map(|(i, (file, svg))| Block::Figure {
             file: file.clone(),
-            caption: cap.clone(),
+            caption: captions.get(i).cloned().unwrap_or_else(|| file.clone()),
             svg: svg.clone(),
         })
         .collect()

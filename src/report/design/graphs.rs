@@ -104,6 +104,16 @@ pub(crate) fn figure_section(x: &Ctx) -> Result<(Vec<Block>, SvgFiles), String> 
             "Main-channel response to a unit step of w_x (exact-discretization simulation of \
              eq. 1), with the ±2 % settling band{beside}."
         ),
+        "Nichols chart of the loop-at-a-time loop L_x: gain (dB) against phase (wrapped into \
+         [-360°, 0°)), with the critical point (-180°, 0 dB), the M-circles |L_x/(1 + L_x)| = \
+         0.5, 1, 3 and 6 dB, decade frequencies along the curve and the same numbered \
+         crossovers as the Nyquist plot."
+            .into(),
+        format!(
+            "σ_max of the 2×2 output sensitivity S (solid), complementary sensitivity T \
+             (dashed) and (S − T)/2 (thin, its peak is 1/α), with the verifier's peaks marked, \
+             the peak requirements in red when stated and the balanced disk margin listed{beside}."
+        ),
     ];
     b.extend(figure_blocks(&figs, &captions));
 
