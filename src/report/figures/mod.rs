@@ -14,6 +14,7 @@ mod cross_error;
 mod grid;
 mod nichols;
 mod nyquist;
+mod paper_fig4;
 mod sensitivity;
 mod step;
 mod style;
@@ -22,6 +23,7 @@ pub use bode::bode_svg;
 pub use cross_error::{cross_error_svg, CROSS_FIG_MAX_HZ};
 pub use nichols::{m_circle_point, nichols_curve, nichols_point, nichols_svg, wrap_phase_deg};
 pub use nyquist::{log_polar_radius, nyquist_svg, Marks};
+pub use paper_fig4::{paper_fig4_svg, Fig4Curve, Fig4Point};
 pub use sensitivity::{sensitivity_svg, sigma_max_db};
 pub use step::{step_horizon_s, step_svg};
 

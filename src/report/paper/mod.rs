@@ -5,7 +5,7 @@
 //! difference investigated numerically. Nothing here tunes the model: each hypothesis is a
 //! different *reading* of what the paper computed, evaluated on Table 1 as printed.
 //!
-//! Everything written (`fig4_cross_error.csv`, `README.md`) is generated from computed
+//! Everything written (`fig4_cross_error.csv`, `fig4_cross_error.svg`, `README.md`) is generated from computed
 //! values, deterministically, and written with [`crate::util::io::write_atomic`].
 
 use crate::model::catalog;
@@ -388,12 +388,41 @@ impl Paper {
         o
     }
 
-    /// Write `fig4_cross_error.csv` and `README.md` into `out` (created if missing). All
-    /// content is computed before the first file is written; each file is written
-    /// atomically.
+    /// `fig4_cross_error.svg`: the data of [`Paper::fig4_csv`] drawn on log-log axes, with
+    /// the paper's printed Fig. 4 values ([`PAPER_FIGURES`] from Fig. 4) marked.
+    pub fn fig4_svg(&self) -> Result<String, String> {
+        let names = ["MG-4", "GVK-16"];
+        let curves: Vec<report::figures::Fig4Curve> = names
+            .iter()
+            .enumerate()
+            .map(|(k, n)| {
+                let pts = self
+                    .fig4
+                    .iter()
+                    .map(|&(f, a, b)| (f, if k == 0 { a } else { b }))
+                    .collect();
+                (format!("{n}, Table 1 loop (model)"), pts)
+            })
+            .collect();
+        let points: Vec<report::figures::Fig4Point> = PAPER_FIGURES
+            .iter()
+            .filter(|p| p.source.starts_with("Fig. 4"))
+            .filter_map(|p| {
+                let ci = names.iter().position(|n| *n == p.gyro)?;
+                Some((ci, p.freq_hz, p.pct, format!("paper {}:", p.gyro)))
+            })
+            .collect();
+        report::figures::paper_fig4_svg(&curves, &points)
+    }
+
+    /// Write `fig4_cross_error.csv`, `fig4_cross_error.svg` and `README.md` into `out`
+    /// (created if missing). All content is computed before the first file is written;
+    /// each file is written atomically.
     pub fn write(&self, out: &Path) -> std::io::Result<Vec<PathBuf>> {
+        let svg = self.fig4_svg().map_err(std::io::Error::other)?;
         let files = [
             ("fig4_cross_error.csv", self.fig4_csv()),
+            ("fig4_cross_error.svg", svg),
             ("README.md", self.readme()),
         ];
         std::fs::create_dir_all(out)?;
@@ -440,6 +469,37 @@ mod tests {
         let (n, d) = rs.cross_tf();
         let v = max_from_rest(&n, &d, 20.0, 0.5).unwrap();
         assert!(v * 100.0 >= cross_pct(&rs, 20.0) - 1e-6);
+    }
+
+    /// The Fig. 4 SVG parses, is deterministic, marks both printed 20 Hz values and the
+    /// model's value beside each, and draws each curve through the CSV's points.
+    #[test]
+    fn fig4_svg_parses_and_marks_the_printed_values() {
+        let p = reproduce();
+        let svg = p.fig4_svg().unwrap();
+        assert_eq!(svg, reproduce().fig4_svg().unwrap());
+        let doc = roxmltree::Document::parse(&svg).unwrap();
+        let texts: Vec<&str> = doc
+            .descendants()
+            .filter_map(|n| n.text())
+            .map(str::trim)
+            .collect();
+        let (mg4, gvk) = (p.fig4[39].1, p.fig4[39].2);
+        for want in [
+            format!("paper MG-4: 8.3 % at 20 Hz; model {} %", fixed(mg4, 2)),
+            format!("paper GVK-16: 13.0 % at 20 Hz; model {} %", fixed(gvk, 2)),
+        ] {
+            assert!(texts.contains(&want.as_str()), "{want} not in {texts:?}");
+        }
+        // One polyline per curve with one vertex per CSV row.
+        let lines: Vec<usize> = doc
+            .descendants()
+            .filter(|n| n.has_tag_name("polyline"))
+            .map(|n| n.attribute("points").unwrap().split_whitespace().count())
+            .filter(|&k| k == p.fig4.len())
+            .collect();
+        assert_eq!(lines.len(), 2, "curves with {} points", p.fig4.len());
+        assert!(p.readme().contains("fig4_cross_error.svg"));
     }
 
     #[test]

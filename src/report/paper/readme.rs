@@ -2,7 +2,7 @@
 //! computed by [`super::reproduce`].
 
 use super::{cross_pct, Paper, PaperFigure, FIG2_FREQ_HZ, FIG2_GAMMA_DEG, PAPER_FIGURES, W_X0_DPS};
-use crate::report::{self, fixed, sig};
+use crate::report::{self, fixed, short, sig};
 use crate::verify;
 use std::f64::consts::PI;
 use std::fmt::Write as _;
@@ -164,6 +164,30 @@ impl Paper {
             o,
             "Fig. 4 data (0.5 to 20 Hz, step 0.5 Hz, MG-4 and GVK-16): `fig4_cross_error.csv`.",
         );
+        w(o, "");
+        let printed: Vec<String> = PAPER_FIGURES
+            .iter()
+            .filter(|p| p.source.starts_with("Fig. 4"))
+            .map(|p| {
+                format!(
+                    "{} {} % at {} Hz",
+                    p.gyro,
+                    fixed(p.pct, 1),
+                    short(p.freq_hz)
+                )
+            })
+            .collect();
+        w(
+            o,
+            &format!(
+                "The same data drawn on log-log axes, with the values the paper prints ({}) \
+                 marked (filled diamonds) beside the model's (open circles): \
+                 `fig4_cross_error.svg`.",
+                printed.join(", ")
+            ),
+        );
+        w(o, "");
+        w(o, "![Fig. 4 from the model](fig4_cross_error.svg)");
         w(o, "");
     }
 
