@@ -140,13 +140,16 @@ pub fn nichols_svg(traces: &[Trace], marks: &[Marks]) -> PlotResult<String> {
             .x_desc("open-loop phase arg L_x, deg")
             .y_desc("open-loop gain |L_x|, dB")
             .x_labels(9)
+            .max_light_lines(1)
             .y_labels(((g.1 - g.0) / 10.0) as usize + 1)
             .x_label_formatter(&|v| format!("{v:.0}"))
             .y_label_formatter(&|v| format!("{v:.0}"))
             .label_style((FONT, px(14)))
             .axis_desc_style((FONT, px(15)))
-            .light_line_style(RGBColor(238, 238, 238))
-            .bold_line_style(RGBColor(215, 215, 215))
+            .light_line_style(solid(RGBColor(238, 238, 238), px(1)))
+            .bold_line_style(solid(RGBColor(212, 212, 212), px(1)))
+            .axis_style(solid(BLACK, px(1)))
+            .set_all_tick_mark_size(px(5))
             .draw()
             .map_err(perr)?;
         m_circles(&mut ch, g)?;

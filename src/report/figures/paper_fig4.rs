@@ -53,7 +53,10 @@ pub fn paper_fig4_svg(curves: &[Fig4Curve], points: &[Fig4Point]) -> PlotResult<
             .axis_desc_style((FONT, px(16)))
             .x_labels(12)
             .max_light_lines(4)
-            .light_line_style(RGBColor(238, 238, 238))
+            .light_line_style(solid(RGBColor(238, 238, 238), px(1)))
+            .bold_line_style(solid(RGBColor(212, 212, 212), px(1)))
+            .axis_style(solid(BLACK, px(1)))
+            .set_all_tick_mark_size(px(5))
             .draw()
             .map_err(perr)?;
         for (i, (label, pts)) in curves.iter().enumerate() {

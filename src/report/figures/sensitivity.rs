@@ -138,7 +138,10 @@ pub fn sensitivity_svg(traces: &[Trace], req: Option<&Requirements>) -> PlotResu
             .y_label_formatter(&|v| format!("{v:.0}"))
             .label_style((FONT, px(14)))
             .axis_desc_style((FONT, px(15)))
-            .light_line_style(RGBColor(238, 238, 238))
+            .light_line_style(solid(RGBColor(238, 238, 238), px(1)))
+            .bold_line_style(solid(RGBColor(212, 212, 212), px(1)))
+            .axis_style(solid(BLACK, px(1)))
+            .set_all_tick_mark_size(px(5))
             .draw()
             .map_err(perr)?;
         requirement_lines(&mut ch, req, (flo, fhi))?;
