@@ -89,7 +89,12 @@ fn check_figures(files: &[(String, String)], what: &str) {
             .1
     };
     // every axis has a label with its unit
-    let wanted: [(&str, &[&str]); 4] = [
+    let wanted: [(&str, &[&str]); 6] = [
+        (
+            "nichols.svg",
+            &["open-loop phase arg L_x, deg", "open-loop gain |L_x|, dB"],
+        ),
+        ("sensitivity.svg", &["frequency, Hz", "sigma_max, dB"]),
         (
             "bode.svg",
             &["frequency, Hz", "magnitude, dB", "phase, deg"],
@@ -135,12 +140,14 @@ fn figures_are_well_formed_svg_with_units_and_the_html_is_self_contained() {
             "bode.svg",
             "nyquist.svg",
             "cross_error.svg",
-            "step.svg"
+            "step.svg",
+            "nichols.svg",
+            "sensitivity.svg"
         ]
     );
     let html = &rep.files[1].1;
-    assert_eq!(html.matches("<svg ").count(), 4);
-    assert_eq!(html.matches("</svg>").count(), 4);
+    assert_eq!(html.matches("<svg ").count(), 6);
+    assert_eq!(html.matches("</svg>").count(), 6);
     for external in [
         "<img", "<link", "<script", "src=", "href=", "@import", "url(",
     ] {
@@ -226,9 +233,11 @@ fn synthesized_compensated_design_report() {
             "bode.svg",
             "cross_error.svg",
             "design.yaml",
+            "nichols.svg",
             "nyquist.svg",
             "report.html",
             "report.md",
+            "sensitivity.svg",
             "step.svg"
         ]
     );
