@@ -239,7 +239,7 @@ fn spec_given_to_verify_is_named_as_a_spec() {
 }
 
 #[test]
-fn paper_writes_csv_and_readme() {
+fn paper_writes_csv_svg_and_readme() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("paper");
     let o = run(&["paper", "--out", out.to_str().unwrap()]);
@@ -251,6 +251,9 @@ fn paper_writes_csv_and_readme() {
     assert!(lines[40].starts_with("20.0,"));
     let readme = std::fs::read_to_string(out.join("README.md")).unwrap();
     assert!(readme.contains("MG-4") && readme.contains("GVK-16") && readme.contains("41.7"));
-    // Only the two files: no temporary leftovers.
-    assert_eq!(std::fs::read_dir(&out).unwrap().count(), 2);
+    assert!(readme.contains("fig4_cross_error.svg"));
+    let svg = std::fs::read_to_string(out.join("fig4_cross_error.svg")).unwrap();
+    roxmltree::Document::parse(&svg).unwrap();
+    // Only the three files: no temporary leftovers.
+    assert_eq!(std::fs::read_dir(&out).unwrap().count(), 3);
 }

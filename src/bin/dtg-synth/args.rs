@@ -95,7 +95,7 @@ pub(crate) enum Command {
     /// Rotary-vibration bench suspension calculator (paper, eq. 7), with the paper's
     /// inputs as defaults and a comparison with its stated figures.
     Bench(BenchArgs),
-    /// Reproduce the paper's cross-channel figures (Fig. 4 CSV, comparison README.md).
+    /// Reproduce the paper's cross-channel figures (Fig. 4 CSV and SVG, comparison README.md).
     Paper {
         /// Output directory.
         #[arg(long, value_name = "DIR", default_value = "results/paper")]
