@@ -444,6 +444,34 @@ mod tests {
         }
     }
 
+    /// Every text of the Pareto figure is at least 12.5 px on screen.
+    #[test]
+    fn pareto_text_is_legible() {
+        let pt = |i: usize, bw: f64, cross: f64| ParetoPoint {
+            bw,
+            above: false,
+            cross,
+            row: crate::sweep::summary::Row {
+                id: format!("{i}-x"),
+                gyro: "MG-4".into(),
+                compensator: "none".into(),
+                status: "met".into(),
+                v: serde_json::Value::Null,
+            },
+        };
+        let all = vec![pt(0, 30.0, 2.0), pt(1, 60.0, 3.0), pt(2, 50.0, 5.0)];
+        let front = vec![all[0].clone(), all[1].clone()];
+        let svg = svg_pareto("MG-4", &[("none".into(), all, front)]);
+        let doc = roxmltree::Document::parse(&svg).unwrap();
+        let sizes: Vec<f64> = doc
+            .descendants()
+            .filter(|n| n.has_tag_name("text"))
+            .map(|n| num(n, "font-size"))
+            .collect();
+        assert!(sizes.len() > 8);
+        assert!(sizes.iter().all(|&s| s >= 12.5), "{sizes:?}");
+    }
+
     #[test]
     fn share_colors_run_from_vermillion_to_green() {
         assert_eq!(share_color(0.0), RGBColor(235, 125, 95));
