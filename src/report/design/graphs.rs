@@ -111,8 +111,9 @@ pub(crate) fn figure_section(x: &Ctx) -> Result<(Vec<Block>, SvgFiles), String> 
             .into(),
         format!(
             "σ_max of the 2×2 output sensitivity S (solid), complementary sensitivity T \
-             (dashed) and (S − T)/2 (thin, its peak is 1/α), with the verifier's peaks marked, \
-             the peak requirements in red when stated and the balanced disk margin listed{beside}."
+             (dashed) and (S − T)/2 (thin, its peak is 1/α){beside}, with the verifier's peaks \
+             marked, the peak requirements in red when stated and the balanced disk margins \
+             listed under the chart."
         ),
     ];
     b.extend(figure_blocks(&figs, &captions));
