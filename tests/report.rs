@@ -123,7 +123,12 @@ fn check_figures(files: &[(String, String)], what: &str) {
             .1
     };
     // every axis has a label with its unit
-    let wanted: [(&str, &[&str]); 5] = [
+    let wanted: [(&str, &[&str]); 7] = [
+        (
+            "nichols.svg",
+            &["open-loop phase arg L_x, deg", "open-loop gain |L_x|, dB"],
+        ),
+        ("sensitivity.svg", &["frequency, Hz", "sigma_max, dB"]),
         (
             "bode.svg",
             &["frequency, Hz", "magnitude, dB", "phase, deg"],
@@ -181,12 +186,14 @@ fn figures_are_well_formed_svg_with_units_and_the_html_is_self_contained() {
             "margin.svg",
             "nyquist.svg",
             "cross_error.svg",
-            "step.svg"
+            "step.svg",
+            "nichols.svg",
+            "sensitivity.svg"
         ]
     );
     let html = &rep.files[1].1;
-    assert_eq!(html.matches("<svg ").count(), 5);
-    assert_eq!(html.matches("</svg>").count(), 5);
+    assert_eq!(html.matches("<svg ").count(), 7);
+    assert_eq!(html.matches("</svg>").count(), 7);
     for external in [
         "<img", "<link", "<script", "src=", "href=", "@import", "url(",
     ] {
@@ -273,9 +280,11 @@ fn synthesized_compensated_design_report() {
             "cross_error.svg",
             "design.yaml",
             "margin.svg",
+            "nichols.svg",
             "nyquist.svg",
             "report.html",
             "report.md",
+            "sensitivity.svg",
             "step.svg"
         ]
     );

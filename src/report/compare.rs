@@ -348,6 +348,12 @@ fn comparison_figures(
             }
         ),
         "Main-channel unit-step response, A and B, with the ±2 % band.".to_string(),
+        "Nichols chart of the loop-at-a-time loop L_x of A and B, with the critical point \
+         and the M-circles 0.5, 1, 3 and 6 dB."
+            .to_string(),
+        "σ_max of the 2×2 S (solid), T (dashed) and (S − T)/2 (thin) of A and B, the \
+         verifier's peaks marked, the peak requirements in red when stated."
+            .to_string(),
     ];
     blocks.extend(figure_blocks(&figs, &captions));
     Ok((blocks, figs))

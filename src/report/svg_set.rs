@@ -1,19 +1,21 @@
-//! The five SVG figures of a report (Bode, margin, Nyquist, cross error, step) and their
-//! blocks.
+//! The seven SVG figures of a report (Bode, margin, Nyquist, cross error, step, Nichols,
+//! sensitivity) and their blocks.
 
 use super::doc::Block;
 use crate::spec::Requirements;
 
 /// Names of the figure files, in the order of the report.
-pub const FIGURE_FILES: [&str; 5] = [
+pub const FIGURE_FILES: [&str; 7] = [
     "bode.svg",
     "margin.svg",
     "nyquist.svg",
     "cross_error.svg",
     "step.svg",
+    "nichols.svg",
+    "sensitivity.svg",
 ];
 
-/// The five figures for `traces`; crossings marked for the traces in `marks`; the step
+/// The seven figures for `traces`; crossings marked for the traces in `marks`; the step
 /// horizon from the traces' settling times and the decay rates -max Re p of their
 /// closed-loop poles.
 pub(crate) fn figures(
@@ -42,6 +44,14 @@ pub(crate) fn figures(
             "step.svg".to_string(),
             figures::step_svg(traces, figures::step_horizon_s(settling, decay_per_s))?,
         ),
+        (
+            "nichols.svg".to_string(),
+            figures::nichols_svg(traces, marks)?,
+        ),
+        (
+            "sensitivity.svg".to_string(),
+            figures::sensitivity_svg(traces, req)?,
+        ),
     ])
 }
 
@@ -50,12 +60,14 @@ pub(crate) fn slowest_decay_per_s(poles: &[crate::verify::Pole]) -> f64 {
     -poles.iter().map(|p| p.re).fold(f64::NEG_INFINITY, f64::max)
 }
 
-pub(crate) fn figure_blocks(figs: &[(String, String)], captions: &[String; 5]) -> Vec<Block> {
+/// One block per figure; a figure without a caption in `captions` is captioned by its
+/// file name.
+pub(crate) fn figure_blocks(figs: &[(String, String)], captions: &[String]) -> Vec<Block> {
     figs.iter()
-        .zip(captions)
-        .map(|((file, svg), cap)| Block::Figure {
+        .enumerate()
+        .map(|(i, (file, svg))| Block::Figure {
             file: file.clone(),
-            caption: cap.clone(),
+            caption: captions.get(i).cloned().unwrap_or_else(|| file.clone()),
             svg: svg.clone(),
         })
         .collect()

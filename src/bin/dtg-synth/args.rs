@@ -125,7 +125,7 @@ pub(crate) enum Command {
         #[arg(long, value_name = "FILE")]
         out: Option<PathBuf>,
     },
-    /// Reproduce the paper's cross-channel figures (Fig. 4 CSV, comparison README.md).
+    /// Reproduce the paper's cross-channel figures (Fig. 4 CSV and SVG, comparison README.md).
     Paper {
         /// Output directory.
         #[arg(long, value_name = "DIR", default_value = "results/paper")]
