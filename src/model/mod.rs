@@ -9,3 +9,4 @@ pub mod bench;
 pub mod bench_plan;
 pub mod catalog;
 pub mod testbench;
+pub mod unit;

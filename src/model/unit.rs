@@ -1,0 +1,354 @@
+//! One physical unit: its true parameters, and the real 2×2 model of its rate sensor with
+//! per-channel gains (paper, eqs. 1-2 with K_x ≠ K_y), for acceptance-test simulation and
+//! per-unit calibration (issue 15).
+//!
+//! One A and one H: eqs. 1-2 have a single equatorial moment of inertia and a single
+//! angular momentum, because a DTG rotor is a body of revolution about its spin axis (the
+//! same A about x and y). What differs between the channels of a real unit are the gains
+//! of the electronics and of the sensors: the paper's own eqs. 1-4 keep K_x^ДУ, K_y^ДУ,
+//! K_x^УС, K_y^УС, K_x^ДМ, K_y^ДМ separate before assuming equal channels.
+//!
+//! Channel naming (per-channel pairs `[x, y]`): channel x is the loop that drives the
+//! x torquer, M_x = K_tq,x·J_x, J_x = −K_amp,x·W·K_as,x·β; its angle sensor reads β (the
+//! paper's K_y^ДУ). Channel y drives the y torquer, M_y = K_tq,y·J_y,
+//! J_y = K_amp,y·W·K_as,y·α (its sensor reads α, the paper's K_x^ДУ). So
+//! K_x = K_as,x·K_amp,x·K_tq,x is the paper's K_x = K_y^ДУ·K_x^УС·K_x^ДМ.
+//!
+//! Nothing here uses the complex loop of [`RateSensor`]: with K_x ≠ K_y the two channels
+//! are no longer one complex-coefficient loop.
+
+use super::{Channels, Compensator, Gyro, LoopParams, RateSensor};
+use nalgebra::{DMatrix, DVector};
+use num_complex::Complex64;
+use serde::{Deserialize, Serialize};
+
+/// A case axis: the axis the bench oscillates about.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Axis {
+    X,
+    Y,
+}
+
+impl Axis {
+    /// 0 for x, 1 for y.
+    pub fn index(self) -> usize {
+        match self {
+            Axis::X => 0,
+            Axis::Y => 1,
+        }
+    }
+    pub fn other(self) -> Axis {
+        match self {
+            Axis::X => Axis::Y,
+            Axis::Y => Axis::X,
+        }
+    }
+    pub fn name(self) -> &'static str {
+        match self {
+            Axis::X => "x",
+            Axis::Y => "y",
+        }
+    }
+}
+
+/// True parameters of one unit (SI units). Per-channel pairs are `[channel x, channel y]`
+/// as defined in the module doc.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Unit {
+    pub name: String,
+    /// Equatorial moment of inertia of the rotor, N·m·s².
+    #[serde(rename = "A")]
+    pub a: f64,
+    /// Angular momentum of the rotor, N·m·s.
+    #[serde(rename = "H")]
+    pub h: f64,
+    /// Angle-sensor gain of each channel's loop, V/rad.
+    pub angle_sensor_gain: [f64; 2],
+    /// Amplifier gain of each channel, A/V.
+    pub amplifier_gain: [f64; 2],
+    /// Torquer gain of each channel, N·m/A.
+    pub torquer_gain: [f64; 2],
+}
+
+impl Unit {
+    /// A unit equal to the nominal gyro in both channels, with amplifier gain `k_amp`.
+    pub fn nominal(gyro: &Gyro, k_amp: f64) -> Self {
+        Self {
+            name: gyro.name.clone(),
+            a: gyro.a,
+            h: gyro.h,
+            angle_sensor_gain: [gyro.angle_sensor_gain; 2],
+            amplifier_gain: [k_amp; 2],
+            torquer_gain: [gyro.torquer_gain; 2],
+        }
+    }
+    /// Loop gains [K_x, K_y], K_i = K_as,i·K_amp,i·K_tq,i, N·m/rad.
+    pub fn loop_gains(&self) -> [f64; 2] {
+        [0, 1].map(|i| self.angle_sensor_gain[i] * self.amplifier_gain[i] * self.torquer_gain[i])
+    }
+}
+
+/// The unit closed by a design's loop: per channel Q_i(s) = K_i·(T1 s + 1)/(T1 s (T2 s + 1)²)
+/// with the design's T1, T2 and the unit's own K_i; the optional decoupling compensator acts
+/// in software on the measured rates (x_c = x + C·y, y_c = y − C·x).
+#[derive(Debug, Clone, PartialEq)]
+pub struct UnitLoop {
+    pub unit: Unit,
+    /// T1, s.
+    pub t1: f64,
+    /// T2, s.
+    pub t2: f64,
+    pub compensator: Option<Compensator>,
+}
+
+/// A 2×2 transfer matrix at one frequency: `m[out][input]`, inputs (w_x, w_y).
+pub type Matrix2 = [[Complex64; 2]; 2];
+
+/// Real state-space model x' = F x + B w, y = C x (no feedthrough) of the closed loop.
+///
+/// States: 0 p = α' + w_x, 1 q = β' + w_y (absolute rotor rates), 2 α, 3 β, then per channel
+/// the integrator, first and second lag of Q (4-6 channel x, fed by β; 7-9 channel y, fed by
+/// α). Inputs: w_x, w_y (rad/s). Outputs: 0 w_x_meas, 1 w_y_meas (rad/s, the loop's own
+/// outputs, eq. 4), 2 J_x, 3 J_y (torquer currents, A).
+#[derive(Debug, Clone, PartialEq)]
+pub struct StateSpace {
+    pub f: DMatrix<f64>,
+    pub b: DMatrix<f64>,
+    pub c: DMatrix<f64>,
+}
+
+impl UnitLoop {
+    /// The unit with the design's time constants (its K is the unit's own, per channel).
+    pub fn new(unit: Unit, lp: &LoopParams, compensator: Option<Compensator>) -> Self {
+        Self {
+            unit,
+            t1: lp.t1,
+            t2: lp.t2,
+            compensator,
+        }
+    }
+
+    /// Q_i(s) of channel `ch` (0 x, 1 y).
+    pub fn q(&self, ch: usize, s: Complex64) -> Complex64 {
+        let k = self.unit.loop_gains()[ch];
+        let lag = self.t2 * s + 1.0;
+        k * (self.t1 * s + 1.0) / (self.t1 * s * lag * lag)
+    }
+
+    /// Rotor angles (α, β) per unit input, `[angle][input]`, by solving eq. 2 at s:
+    /// [[A s², H s + Q_x], [−(H s + Q_y), A s²]]·(α, β) = (−A s w_x − H w_y, H w_x − A s w_y).
+    pub fn angle_response(&self, s: Complex64) -> Matrix2 {
+        let (a, h) = (self.unit.a, self.unit.h);
+        let (qx, qy) = (self.q(0, s), self.q(1, s));
+        let as2 = a * s * s;
+        let (m01, m10) = (h * s + qx, -(h * s + qy));
+        let det = as2 * as2 - m01 * m10;
+        // right-hand sides per input: w_x = 1 and w_y = 1
+        let rhs = [[-a * s, Complex64::from(h)], [Complex64::from(-h), -a * s]];
+        let mut out = [[Complex64::new(0.0, 0.0); 2]; 2];
+        for (j, r) in rhs.iter().enumerate() {
+            out[0][j] = (r[0] * as2 - m01 * r[1]) / det;
+            out[1][j] = (as2 * r[1] - m10 * r[0]) / det;
+        }
+        out
+    }
+
+    /// Torquer moments (M_x, M_y) per unit input: M_x = −Q_x β, M_y = Q_y α (eq. 1).
+    fn moment_response(&self, s: Complex64) -> Matrix2 {
+        let ang = self.angle_response(s);
+        let (qx, qy) = (self.q(0, s), self.q(1, s));
+        [
+            [-qx * ang[1][0], -qx * ang[1][1]],
+            [qy * ang[0][0], qy * ang[0][1]],
+        ]
+    }
+
+    /// The loop's measured rates per unit input (eq. 4): w_x_meas = −M_y/H,
+    /// w_y_meas = M_x/H; `[measured][input]`.
+    pub fn rate_response(&self, s: Complex64) -> Matrix2 {
+        let m = self.moment_response(s);
+        let h = self.unit.h;
+        [[-m[1][0] / h, -m[1][1] / h], [m[0][0] / h, m[0][1] / h]]
+    }
+
+    /// Measured rates after the compensator (x_c = x + C·y, y_c = y − C·x); the loop's own
+    /// rates without one.
+    pub fn compensated_rate_response(&self, s: Complex64) -> Matrix2 {
+        let g = self.rate_response(s);
+        match &self.compensator {
+            None => g,
+            Some(c) => {
+                let cs = c.eval(s);
+                [
+                    [g[0][0] + cs * g[1][0], g[0][1] + cs * g[1][1]],
+                    [g[1][0] - cs * g[0][0], g[1][1] - cs * g[0][1]],
+                ]
+            }
+        }
+    }
+
+    /// Torquer currents (J_x, J_y) per unit input rate, A per rad/s: J_i = M_i/K_tq,i.
+    pub fn current_response(&self, s: Complex64) -> Matrix2 {
+        let m = self.moment_response(s);
+        let k = self.unit.torquer_gain;
+        [
+            [m[0][0] / k[0], m[0][1] / k[0]],
+            [m[1][0] / k[1], m[1][1] / k[1]],
+        ]
+    }
+
+    /// Main and cross outputs of the loop for a rate about `axis` (main: the measured rate
+    /// about the same axis; cross: about the other one), per unit input.
+    pub fn channels(&self, axis: Axis, s: Complex64) -> Channels {
+        let g = self.rate_response(s);
+        let i = axis.index();
+        Channels {
+            main: g[i][i],
+            cross: g[1 - i][i],
+        }
+    }
+
+    /// [`Self::channels`] at f (Hz) on the imaginary axis.
+    pub fn channels_hz(&self, axis: Axis, f_hz: f64) -> Channels {
+        self.channels(axis, Complex64::new(0.0, std::f64::consts::TAU * f_hz))
+    }
+
+    /// The real state-space model of the closed loop (see [`StateSpace`]), from eq. 1:
+    /// A p' = −H q + M_x, A q' = H p + M_y, α' = p − w_x, β' = q − w_y, M_x = −u_x, M_y = u_y
+    /// with u_i = Q_i·e_i realised as i' = e; l' = (K e + (K/T1) i − l)/T2; u' = (l − u)/T2.
+    pub fn state_space(&self) -> StateSpace {
+        let (a, h) = (self.unit.a, self.unit.h);
+        let k = self.unit.loop_gains();
+        let (t1, t2) = (self.t1, self.t2);
+        let mut f = DMatrix::<f64>::zeros(10, 10);
+        let mut b = DMatrix::<f64>::zeros(10, 2);
+        let mut c = DMatrix::<f64>::zeros(4, 10);
+        // A p' = −H q − u_x;  A q' = H p + u_y
+        f[(0, 1)] = -h / a;
+        f[(0, 6)] = -1.0 / a;
+        f[(1, 0)] = h / a;
+        f[(1, 9)] = 1.0 / a;
+        f[(2, 0)] = 1.0;
+        f[(3, 1)] = 1.0;
+        b[(2, 0)] = -1.0;
+        b[(3, 1)] = -1.0;
+        // channel x fed by β (state 3), channel y fed by α (state 2)
+        for (ch, e, base) in [(0usize, 3usize, 4usize), (1, 2, 7)] {
+            f[(base, e)] = 1.0;
+            f[(base + 1, e)] = k[ch] / t2;
+            f[(base + 1, base)] = k[ch] / (t1 * t2);
+            f[(base + 1, base + 1)] = -1.0 / t2;
+            f[(base + 2, base + 1)] = 1.0 / t2;
+            f[(base + 2, base + 2)] = -1.0 / t2;
+        }
+        // w_x_meas = −M_y/H = −u_y/H; w_y_meas = M_x/H = −u_x/H; J_x = −u_x/K_tq,x; J_y = u_y/K_tq,y
+        c[(0, 9)] = -1.0 / h;
+        c[(1, 6)] = -1.0 / h;
+        c[(2, 6)] = -1.0 / self.unit.torquer_gain[0];
+        c[(3, 9)] = 1.0 / self.unit.torquer_gain[1];
+        StateSpace { f, b, c }
+    }
+
+    /// Closed-loop poles: the eigenvalues of the state matrix (nalgebra, real Schur form),
+    /// sorted by modulus then imaginary part.
+    pub fn poles(&self) -> Vec<Complex64> {
+        let mut p: Vec<Complex64> = self
+            .state_space()
+            .f
+            .complex_eigenvalues()
+            .iter()
+            .copied()
+            .collect();
+        p.sort_by(|a, b| a.norm().total_cmp(&b.norm()).then(a.im.total_cmp(&b.im)));
+        p
+    }
+}
+
+impl StateSpace {
+    /// C (s I − F)⁻¹ B at s: `[output][input]` (outputs as in [`StateSpace`]).
+    pub fn response(&self, s: Complex64) -> Vec<[Complex64; 2]> {
+        let n = self.f.nrows();
+        let m = DMatrix::<Complex64>::from_fn(n, n, |i, j| {
+            let d = if i == j { s } else { Complex64::new(0.0, 0.0) };
+            d - self.f[(i, j)]
+        });
+        let lu = m.lu();
+        let mut out = vec![[Complex64::new(0.0, 0.0); 2]; self.c.nrows()];
+        for j in 0..2 {
+            let rhs = DVector::<Complex64>::from_fn(n, |i, _| Complex64::from(self.b[(i, j)]));
+            let x = lu.solve(&rhs).expect("s is not a pole");
+            for (r, row) in out.iter_mut().enumerate() {
+                row[j] = (0..n).map(|i| x[i] * self.c[(r, i)]).sum();
+            }
+        }
+        out
+    }
+}
+
+/// The symmetric model of a unit with equal channels, for comparison: the design's
+/// [`RateSensor`] with the unit's A, H and K_x.
+pub fn symmetric_equivalent(ul: &UnitLoop) -> RateSensor {
+    let u = &ul.unit;
+    let gyro = Gyro {
+        name: u.name.clone(),
+        a: u.a,
+        h: u.h,
+        angle_sensor_gain: u.angle_sensor_gain[0],
+        torquer_gain: u.torquer_gain[0],
+        amplifier_gain: u.amplifier_gain[0],
+        rate_range_dps: None,
+    };
+    let lp = LoopParams {
+        k: u.loop_gains()[0],
+        t1: ul.t1,
+        t2: ul.t2,
+    };
+    RateSensor::new(gyro, lp)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::catalog;
+
+    fn rel(a: Complex64, b: Complex64) -> f64 {
+        (a - b).norm() / b.norm()
+    }
+
+    fn mg4_unit(scale_x: f64, scale_y: f64) -> UnitLoop {
+        let e = catalog::find("MG-4").unwrap();
+        let mut u = Unit::nominal(&e.gyro, e.gyro.amplifier_gain);
+        u.torquer_gain = [u.torquer_gain[0] * scale_x, u.torquer_gain[1] * scale_y];
+        UnitLoop::new(u, &e.lp, None)
+    }
+
+    #[test]
+    fn state_space_equals_eq2_solve() {
+        // second method: C (sI − F)⁻¹ B against the Cramer solve of eq. 2, asymmetric unit
+        let ul = mg4_unit(1.05, 0.9);
+        let ss = ul.state_space();
+        for f_hz in [0.3, 1.0, 7.0, 20.0, 150.0, 470.0, 2000.0] {
+            let s = Complex64::new(0.0, std::f64::consts::TAU * f_hz);
+            let (g, j, r) = (ul.rate_response(s), ul.current_response(s), ss.response(s));
+            for inp in 0..2 {
+                for out in 0..2 {
+                    assert!(rel(r[out][inp], g[out][inp]) < 1e-9, "{f_hz} {out} {inp}");
+                    assert!(
+                        rel(r[2 + out][inp], j[out][inp]) < 1e-9,
+                        "{f_hz} {out} {inp}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn loop_gains_are_products() {
+        let ul = mg4_unit(1.02, 0.98);
+        // MG-4: K_as 6.0, K_amp 4.0, K_tq 0.013 (Table 1), by hand
+        let k = ul.unit.loop_gains();
+        assert!((k[0] - 6.0 * 4.0 * 0.013 * 1.02).abs() < 1e-15);
+        assert!((k[1] - 6.0 * 4.0 * 0.013 * 0.98).abs() < 1e-15);
+    }
+}
