@@ -10,3 +10,4 @@ pub mod bench_plan;
 pub mod catalog;
 pub mod testbench;
 pub mod unit;
+pub mod bench_sim;

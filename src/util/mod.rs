@@ -6,4 +6,5 @@ pub mod conic;
 pub mod fmt;
 pub mod io;
 pub mod poly;
+pub mod rng;
 pub mod roots;
