@@ -7,7 +7,7 @@ pub use rate_sensor::*;
 pub mod adc;
 pub mod bench;
 pub mod bench_plan;
+pub mod bench_sim;
 pub mod catalog;
 pub mod testbench;
 pub mod unit;
-pub mod bench_sim;

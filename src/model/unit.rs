@@ -89,6 +89,32 @@ impl Unit {
     }
 }
 
+/// A unit as its file gives it: the amplifier gains may be left to the design (the
+/// amplifier built for the design's K, K_amp = K/(K_as·K_tq) of the nominal gyro).
+#[derive(Debug, Clone, PartialEq)]
+pub struct UnitParams {
+    pub name: String,
+    pub a: f64,
+    pub h: f64,
+    pub angle_sensor_gain: [f64; 2],
+    pub torquer_gain: [f64; 2],
+    pub amplifier_gain: Option<[f64; 2]>,
+}
+
+impl UnitParams {
+    /// The unit, with `design_amplifier_gain` in both channels where the file gives none.
+    pub fn into_unit(self, design_amplifier_gain: f64) -> Unit {
+        Unit {
+            name: self.name,
+            a: self.a,
+            h: self.h,
+            angle_sensor_gain: self.angle_sensor_gain,
+            amplifier_gain: self.amplifier_gain.unwrap_or([design_amplifier_gain; 2]),
+            torquer_gain: self.torquer_gain,
+        }
+    }
+}
+
 /// The unit closed by a design's loop: per channel Q_i(s) = K_i·(T1 s + 1)/(T1 s (T2 s + 1)²)
 /// with the design's T1, T2 and the unit's own K_i; the optional decoupling compensator acts
 /// in software on the measured rates (x_c = x + C·y, y_c = y − C·x).
