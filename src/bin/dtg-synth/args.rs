@@ -95,6 +95,15 @@ pub(crate) enum Command {
     /// Rotary-vibration bench suspension calculator (paper, eq. 7), with the paper's
     /// inputs as defaults and a comparison with its stated figures.
     Bench(BenchArgs),
+    /// Simulate the acceptance test of one unit (true parameters, per-channel gains) with a
+    /// design's loop, its bench plan and a Table 2 ADC; write the bench record.
+    BenchSim(crate::bench_sim::BenchSimArgs),
+    /// Read and check a bench record (docs/bench-record.md); print each test's main and
+    /// cross voltage amplitude and phase.
+    BenchRecord {
+        /// The record (CSV under a JSON header).
+        record: PathBuf,
+    },
     /// Reproduce the paper's cross-channel figures (Fig. 4 CSV, comparison README.md).
     Paper {
         /// Output directory.

@@ -43,6 +43,7 @@ pub(crate) fn exit_on_stdout_error(e: std::io::Error) -> ! {
 
 mod args;
 mod bench;
+mod bench_sim;
 mod catalog;
 mod compare;
 mod index;
@@ -86,6 +87,8 @@ fn main() -> ExitCode {
         ),
         Some(Command::Compare { a, b, out }) => compare::run_compare(&a, &b, out.as_deref()),
         Some(Command::Bench(args)) => bench::run_bench(&args),
+        Some(Command::BenchSim(args)) => bench_sim::run_bench_sim(&args),
+        Some(Command::BenchRecord { record }) => bench_sim::run_bench_record(&record),
         None => match cli.spec {
             Some(spec) => synthesize::run_synthesis(&spec, cli.out.as_deref()),
             None => {
