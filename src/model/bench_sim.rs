@@ -275,7 +275,8 @@ fn digitize(rec: &mut SimTest, adc: &AdcModel, rng: &mut SplitMix64) {
             *v
         };
         *v = if adc.quantise {
-            (noisy / lsb_v).round().clamp(-half, half - 1.0) * lsb_v
+            // + 0.0: a code of zero is written 0, not -0
+            (noisy / lsb_v).round().clamp(-half, half - 1.0) * lsb_v + 0.0
         } else {
             noisy
         };

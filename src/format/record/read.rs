@@ -127,7 +127,10 @@ fn parse_header(ctx: &Ctx, lines: &[&str]) -> R<RecordHeader> {
     let h: RecordHeader = serde_json::from_str(&json).map_err(|e| {
         let line = e.line().clamp(1, lines.len());
         let col = e.column() + offsets[line - 1];
-        ctx.at(line, Some(col), format!("header: {e}"))
+        let full = e.to_string();
+        let suffix = format!(" at line {} column {}", e.line(), e.column());
+        let m = full.strip_suffix(&suffix).unwrap_or(&full);
+        ctx.at(line, Some(col), format!("header: {m}"))
     })?;
     check_header(ctx, lines, &h)?;
     Ok(h)
