@@ -202,3 +202,57 @@ fn asymmetric_unit_agrees_with_python_control() {
     }
     eprintln!("worst relative difference from python-control: {worst:e}");
 }
+
+#[test]
+fn equal_channels_compensated_outputs_equal_the_verifiers() {
+    use dtg_synth::model::Compensator;
+    use dtg_synth::verify::outputs_hz;
+    // a first-order decoupling compensator C = 2e-4 s/(1e-3 s + 1), the shape of eq. 4's
+    // cross channel at low frequency
+    let comp = Compensator {
+        num: vec![2e-4, 0.0],
+        den: vec![1e-3, 1.0],
+    };
+    for (rs, ul) in symmetric_cases().into_iter().take(5) {
+        let ul = UnitLoop::new(ul.unit, &rs.lp, Some(comp.clone()));
+        for f in freqs_hz() {
+            let s = C::new(0.0, std::f64::consts::TAU * f);
+            let g = ul.compensated_rate_response(s);
+            let (main, cross) = outputs_hz(&rs, Some(&comp), f);
+            assert!(rel(g[0][0], main) < 1e-10, "{} {f} Hz main", rs.gyro.name);
+            assert!(rel(g[1][0], cross) < 1e-9, "{} {f} Hz cross", rs.gyro.name);
+            // without the compensator the outputs differ (it does act)
+            assert!(rel(ul.rate_response(s)[1][0], cross) > 1e-6);
+        }
+    }
+}
+
+#[test]
+fn an_unstable_unit_is_refused_by_the_bench_simulation() {
+    use dtg_synth::model::adc::table2;
+    use dtg_synth::model::bench_sim::{simulate_bench, tests_of_plan, AdcModel, BenchSimError};
+    let rs = &common::catalog_loops()[1];
+    let mut u = Unit::nominal(&rs.gyro, rs.gyro.implied_amplifier_gain(rs.lp.k));
+    // a loop gain 1000 times the design's in one channel
+    u.amplifier_gain[0] *= 1000.0;
+    let ul = UnitLoop::new(u, &rs.lp, None);
+    let max_re = ul
+        .poles()
+        .iter()
+        .map(|p| p.re)
+        .fold(f64::NEG_INFINITY, f64::max);
+    assert!(max_re > 0.0, "{max_re}");
+    let adc = AdcModel {
+        module: table2()[0].clone(),
+        sample_rate_hz: 2000.0,
+        quantise: true,
+        noise_rms_lsb: 0.5,
+    };
+    let r = simulate_bench(
+        &ul,
+        &tests_of_plan(&[(1.0, 1.0)]),
+        &adc,
+        &Default::default(),
+    );
+    assert!(matches!(r, Err(BenchSimError::Unstable { .. })), "{r:?}");
+}

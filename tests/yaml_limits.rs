@@ -103,8 +103,24 @@ fn every_reader(file: &str) -> Vec<Vec<String>> {
         v(&["compare", file, "d.yaml"]),
         v(&["compare", "d.yaml", file]),
         v(&["sweep", file, "--out", "out"]),
-        v(&["bench-sim", "--design", file, "--unit", "u.yaml", "--out", "out"]),
-        v(&["bench-sim", "--design", "d.yaml", "--unit", file, "--out", "out"]),
+        v(&[
+            "bench-sim",
+            "--design",
+            file,
+            "--unit",
+            "u.yaml",
+            "--out",
+            "out",
+        ]),
+        v(&[
+            "bench-sim",
+            "--design",
+            "d.yaml",
+            "--unit",
+            file,
+            "--out",
+            "out",
+        ]),
     ]
 }
 
