@@ -358,6 +358,7 @@ mod tests {
             ..Default::default()
         };
         let recs = simulate_bench(&ul, &tests, &exact_adc(20_000.0), &opts).unwrap();
+        let mut worst: f64 = 0.0;
         for r in &recs {
             let w = Complex64::new(0.0, r.test.omega_rad_s());
             let j = ul.current_response(w);
@@ -367,13 +368,15 @@ mod tests {
                 let (p, c) = sine_fit(&r.t_s, u, r.test.omega_rad_s());
                 let want = j[k][i] * w0 * opts.resistor_ohm;
                 let err = (p - want).norm() / want.norm();
-                assert!(err < 1e-6, "{:?} U{k}: {p} vs {want} ({err:e})", r.test);
+                worst = worst.max(err);
+                assert!(err < 1e-9, "{:?} U{k}: {p} vs {want} ({err:e})", r.test);
                 assert!(c.abs() < 1e-6 * want.norm(), "offset {c}");
             }
             let (pa, _) = sine_fit(&r.t_s, &r.angle_deg, r.test.omega_rad_s());
             // γ sin ωt = Re(−jγ e^{jωt})
             assert!((pa - Complex64::new(0.0, -r.test.amplitude_deg)).norm() < 1e-12);
         }
+        eprintln!("worst relative difference, sine fit vs frequency response: {worst:e}");
     }
 
     #[test]
