@@ -1,7 +1,9 @@
 //! File formats: YAML parsing (`yaml/`, the only module that touches serde_yaml), the
-//! typed design record (`design`) that writes and reads `design.yaml`, and the exports of a
-//! design to python-control, MATLAB and JSON state space (`export`).
+//! typed design record (`design`) that writes and reads `design.yaml`, bench records
+//! (`record`, CSV under a JSON header), and the exports of a design to python-control,
+//! MATLAB and JSON state space (`export`).
 
 pub mod design;
 pub mod export;
+pub mod record;
 pub mod yaml;

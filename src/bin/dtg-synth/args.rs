@@ -125,6 +125,18 @@ pub(crate) enum Command {
         #[arg(long, value_name = "FILE")]
         out: Option<PathBuf>,
     },
+    /// Simulate a unit's acceptance test on the bench and write its bench record.
+    ///
+    /// The unit's true parameters (per-channel gains), a design's loop, its bench plan and a
+    /// Table 2 ADC (quantisation and noise, from a seed).
+    BenchSim(crate::bench_sim::BenchSimArgs),
+    /// Read and check a bench record; print each test's main and cross amplitude and phase.
+    ///
+    /// The record format is docs/bench-record.md (CSV under a JSON header).
+    BenchRecord {
+        /// The record (CSV under a JSON header).
+        record: PathBuf,
+    },
     /// Reproduce the paper's cross-channel figures (Fig. 4 CSV and SVG, comparison README.md).
     Paper {
         /// Output directory.

@@ -42,6 +42,7 @@ pub(crate) fn exit_on_stdout_error(e: std::io::Error) -> ! {
 
 mod args;
 mod bench;
+mod bench_sim;
 mod catalog;
 mod compare;
 mod completions;
@@ -96,6 +97,8 @@ fn main() -> ExitCode {
         Some(Command::Export { design, to, out }) => {
             export::run_export(&design, to, out.as_deref())
         }
+        Some(Command::BenchSim(args)) => bench_sim::run_bench_sim(&args),
+        Some(Command::BenchRecord { record }) => bench_sim::run_bench_record(&record),
         None => match cli.spec {
             Some(spec) => synthesize::run_synthesis(&spec, cli.out.as_deref(), cli.json),
             None => {
