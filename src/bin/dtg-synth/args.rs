@@ -113,8 +113,10 @@ pub(crate) enum Command {
     ///
     /// The paper's inputs are the defaults; the output compares with its stated figures.
     Bench(BenchArgs),
-    /// Write a design as a python-control script, a MATLAB script or a JSON file of its
-    /// state-space matrices (plant, loop, compensator, closed loop, L_x); stdout without --out.
+    /// Write a design as a python-control or MATLAB script, or as state-space JSON.
+    ///
+    /// The script or file rebuilds the 2×2 plant, the loop, the compensator, the closed loop
+    /// and L_x (transfer functions and state space); stdout without --out.
     Export {
         /// Design file (YAML), e.g. results/mg4/design.yaml.
         design: PathBuf,
