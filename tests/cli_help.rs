@@ -11,7 +11,7 @@ const BIN: &str = env!("CARGO_BIN_EXE_dtg-synth");
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 
 /// Every subcommand (the expectation, written out by hand).
-const SUBCOMMANDS: [&str; 10] = [
+const SUBCOMMANDS: [&str; 13] = [
     "verify",
     "catalog",
     "index",
@@ -19,6 +19,9 @@ const SUBCOMMANDS: [&str; 10] = [
     "report",
     "compare",
     "bench",
+    "export",
+    "bench-sim",
+    "bench-record",
     "paper",
     "init",
     "completions",

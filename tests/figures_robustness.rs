@@ -4,7 +4,7 @@
 
 use dtg_synth::model::{catalog, RateSensor};
 use dtg_synth::report::figures::{
-    m_circle_point, nichols_curve, nichols_svg, sensitivity_svg, sigma_max_db, Trace,
+    m_circle_point, nichols_curve, nichols_svg, sensitivity_svg, sigma_max_db, Role, Trace,
 };
 use dtg_synth::verify;
 use num_complex::Complex64;
@@ -163,11 +163,13 @@ fn figures_parse_and_are_deterministic() {
             label: "MG-4".into(),
             rs: &rs,
             comp: None,
+            role: Role::Design,
         },
         Trace {
             label: "GVK-16".into(),
             rs: &cat,
             comp: None,
+            role: Role::Catalog,
         },
     ];
     let m = verify::loop_at_a_time_margins(&rs);

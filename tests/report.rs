@@ -103,7 +103,11 @@ fn displayed_size_and_view_box(svg: &str, what: &str) {
     // every stroke is at least one displayed pixel wide and every font at least 8
     // displayed pixels: no size was left in canvas units
     for n in doc.descendants().filter(|n| n.is_element()) {
-        if let Some(sw) = n.attribute("stroke-width") {
+        // (a filled shape without stroke, `stroke="none"`, draws no line at all)
+        if let Some(sw) = n
+            .attribute("stroke-width")
+            .filter(|_| n.attribute("stroke") != Some("none"))
+        {
             let sw: f64 = sw.parse().unwrap();
             assert!(sw >= kx, "{what}: stroke-width {sw} < 1 px in {n:?}");
         }

@@ -81,11 +81,11 @@ pub fn margin_marks(marks: &[Marks]) -> Vec<MarginMark> {
 fn title_of(t: &Trace, m: &Margins) -> String {
     let gm = match (m.gain_margin_db, m.gain_margin_hz) {
         (Some(g), Some(f)) => format!("GM = {} dB (at {} Hz)", fixed(g, 2), sig(f, 4)),
-        _ => "GM = inf (no phase crossover)".into(),
+        _ => "GM unlimited (no phase crossover)".into(),
     };
     let pm = match (m.phase_margin_deg, m.phase_margin_hz) {
         (Some(p), Some(f)) => format!("PM = {} deg (at {} Hz)", fixed(p, 1), sig(f, 4)),
-        _ => "PM = inf (no gain crossover)".into(),
+        _ => "PM unlimited (no gain crossover)".into(),
     };
     format!("{}: {gm}, {pm}", t.label)
 }
