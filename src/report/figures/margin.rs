@@ -7,9 +7,10 @@ use super::axes::{ceil_to, decade_label, finite_extent, floor_to, tick_label};
 use super::grid::{db, freq_range_hz, grid_hz, wrapped_runs};
 use super::nyquist::Marks;
 use super::style::{
-    curve, font, legend, legend_line, px, pxi, solid, std_mesh, svg_of, Chart, Dash, FONT,
+    curve, finite_runs, font, legend, legend_line, px, pxi, solid, std_mesh, svg_of, Chart, Dash,
+    FONT,
 };
-use super::{perr, PlotResult, Role, Trace};
+use super::{loop_label, perr, PlotResult, Role, Trace};
 use crate::model::RateSensor;
 use crate::spec::Requirements;
 use crate::util::fmt::{fixed, sig};
@@ -78,7 +79,7 @@ pub fn margin_marks(marks: &[Marks]) -> Vec<MarginMark> {
 }
 
 /// The title line of one trace: its minimum GM and PM with their frequencies.
-fn title_of(t: &Trace, m: &Margins) -> String {
+fn title_of(traces: &[Trace], i: usize, m: &Margins) -> String {
     let gm = match (m.gain_margin_db, m.gain_margin_hz) {
         (Some(g), Some(f)) => format!("GM = {} dB (at {} Hz)", fixed(g, 2), sig(f, 4)),
         _ => "GM = inf (no phase crossover)".into(),
@@ -87,7 +88,7 @@ fn title_of(t: &Trace, m: &Margins) -> String {
         (Some(p), Some(f)) => format!("PM = {} deg (at {} Hz)", fixed(p, 1), sig(f, 4)),
         _ => "PM = inf (no gain crossover)".into(),
     };
-    format!("{}: {gm}, {pm}", t.label)
+    format!("{}: {gm}, {pm}", loop_label(traces, i))
 }
 
 /// Gain (dB) and phase (deg, any branch) of L_x on `f` (Hz).
@@ -142,7 +143,7 @@ pub fn margin_svg(
             let Some(t) = traces.get(ti) else { continue };
             title
                 .draw(&Text::new(
-                    title_of(t, m),
+                    title_of(traces, ti, m),
                     (px(PLOT_W / 2) as i32, pxi(8 + 22 * k as i32)),
                     font(16)
                         .into_font()
@@ -224,22 +225,31 @@ fn gain_panel(area: &DrawingArea<SVGBackend, Shift>, p: &Panels) -> PlotResult<(
     let ymax = ceil_to(gmax.min(120.0), 20.0).max(40.0);
     let mut ch = panel_chart(area, p.range, (ymin, ymax), "gain of L_x, dB", 9, 1.0)?;
     level(&mut ch, p.range, 0.0, "0 dB")?;
+    // what the GM labels must not cover: the curves and the 0 dB line
+    let mut curves = vec![vec![(p.range.0, 0.0), (p.range.1, 0.0)]];
+    curves.extend(
+        p.marks
+            .iter()
+            .map(|m| vec![(m.freq_hz, ymin), (m.freq_hz, ymax)]),
+    );
+    let mut placed = Vec::new();
     for (k, &i) in p.loops.iter().enumerate().rev() {
         let t = &p.traces[i];
-        let pts =
+        let pts: Vec<(f64, f64)> =
             p.f.iter()
                 .zip(&p.resp[k].0)
                 .map(|(&x, &y)| (x, if y >= ymin && y <= ymax { y } else { f64::NAN }))
                 .collect();
+        curves.extend(finite_runs(pts.clone()));
         curve(
             &mut ch,
             pts,
             t.role.color(),
             Dash::Solid,
-            &format!("L_x, {}", t.label),
+            &format!("L_x, {}", loop_label(p.traces, i)),
         )?;
     }
-    for (k, m) in p.marks.iter().enumerate() {
+    for m in p.marks {
         let c = p.traces[m.trace].role.color();
         let w = if m.minimum { px(3) } else { px(1) };
         match m.kind {
@@ -258,8 +268,8 @@ fn gain_panel(area: &DrawingArea<SVGBackend, Shift>, p: &Panels) -> PlotResult<(
                 mark_label(
                     &mut ch,
                     (m.freq_hz, g),
-                    k,
-                    false,
+                    &curves,
+                    &mut placed,
                     format!("GM {} dB", fixed(m.value, 1)),
                     c,
                 )?;
@@ -283,15 +293,24 @@ fn phase_panel(area: &DrawingArea<SVGBackend, Shift>, p: &Panels) -> PlotResult<
         90.0,
     )?;
     level(&mut ch, p.range, q(-180.0), "-180 deg")?;
+    // what the PM labels must not cover: the curves and the -180° line
+    let mut curves = vec![vec![(p.range.0, q(-180.0)), (p.range.1, q(-180.0))]];
+    curves.extend(
+        p.marks
+            .iter()
+            .map(|m| vec![(m.freq_hz, -4.0), (m.freq_hz, 0.0)]),
+    );
+    let mut placed = Vec::new();
     for (k, &i) in p.loops.iter().enumerate().rev() {
         let c = p.traces[i].role.color();
         for run in wrapped_runs(p.f, &p.resp[k].1, 0.0) {
             let run: Vec<(f64, f64)> = run.into_iter().map(|(x, y)| (x, q(y))).collect();
+            curves.push(run.clone());
             ch.draw_series(LineSeries::new(run, solid(c, px(2))))
                 .map_err(perr)?;
         }
     }
-    for (k, m) in p.marks.iter().enumerate() {
+    for m in p.marks {
         let c = p.traces[m.trace].role.color();
         let w = if m.minimum { px(3) } else { px(1) };
         match m.kind {
@@ -304,12 +323,11 @@ fn phase_panel(area: &DrawingArea<SVGBackend, Shift>, p: &Panels) -> PlotResult<
                 ))
                 .map_err(perr)?;
                 dot(&mut ch, (m.freq_hz, ph), c, m.minimum)?;
-                let above = ph < q(-180.0);
                 mark_label(
                     &mut ch,
                     (m.freq_hz, ph),
-                    k,
-                    above,
+                    &curves,
+                    &mut placed,
                     format!("PM {} deg", fixed(m.value, 1)),
                     c,
                 )?;
@@ -347,27 +365,85 @@ fn dot(ch: &mut BodeChart, p: (f64, f64), c: RGBColor, minimum: bool) -> PlotRes
     Ok(())
 }
 
-/// A short label right of the mark at `p` (below it, or above it when `above`), `k`-th
-/// of its panel (staggered so that the labels of nearby crossings do not overlap).
+/// A pixel box (x0, y0, x1, y1), backend coordinates.
+type PixBox = (i32, i32, i32, i32);
+
+/// A label in a white box beside the mark at `p`: at the first of a few places around
+/// it (right or left, above or below, nearer first) where the box stays inside the
+/// plotting area, crosses none of `curves` (data coordinates) and none of the labels
+/// already `placed`; the nearest place if none is free.
 fn mark_label(
     ch: &mut BodeChart,
     p: (f64, f64),
-    k: usize,
-    above: bool,
+    curves: &[Vec<(f64, f64)>],
+    placed: &mut Vec<PixBox>,
     s: String,
     c: RGBColor,
 ) -> PlotResult<()> {
-    let stagger = 15 * (k % 3) as i32;
-    let dy = if above {
-        -pxi(18 + stagger)
-    } else {
-        pxi(4 + stagger)
+    let style = font(12).into_font().color(&c);
+    let (w, h) = ch
+        .plotting_area()
+        .estimate_text_size(&s, &style)
+        .map_err(perr)?;
+    let (pad, w, h) = (pxi(3), w as i32, h as i32);
+    let (bw, bh) = (w + 2 * pad, h + 2 * pad);
+    let a = ch.backend_coord(&p);
+    let (rx, ry) = ch.plotting_area().get_pixel_range();
+    let pix: Vec<Vec<(i32, i32)>> = curves
+        .iter()
+        .map(|cv| cv.iter().map(|q| ch.backend_coord(q)).collect())
+        .collect();
+    let g = pxi(8);
+    let mut cands: Vec<(i32, i32)> = Vec::new();
+    for d in [g, pxi(30), pxi(56)] {
+        for (dx, dy) in [(g, -d - bh), (g, d), (-g - bw, -d - bh), (-g - bw, d)] {
+            cands.push((a.0 + dx, a.1 + dy));
+        }
+    }
+    let boxes = cands.iter().map(|&(x, y)| (x, y, x + bw, y + bh));
+    let inside = |b: &PixBox| rx.start <= b.0 && b.2 <= rx.end && ry.start <= b.1 && b.3 <= ry.end;
+    let free = |b: &PixBox| {
+        inside(b)
+            && !placed.iter().any(|o| overlap(b, o))
+            && !pix.iter().any(|cv| polyline_hits(cv, b))
     };
+    let chosen = boxes
+        .clone()
+        .find(|b| free(b))
+        .or_else(|| boxes.clone().find(|b| inside(b)))
+        .unwrap_or((a.0 + g, a.1 + g, a.0 + g + bw, a.1 + g + bh));
+    placed.push(chosen);
+    let rel = (chosen.0 - a.0, chosen.1 - a.1);
     ch.draw_series(std::iter::once(
-        EmptyElement::at(p) + Text::new(s, (pxi(6), dy), font(12).into_font().color(&c)),
+        EmptyElement::at(p)
+            + Rectangle::new([rel, (rel.0 + bw, rel.1 + bh)], WHITE.mix(0.9).filled())
+            + Rectangle::new([rel, (rel.0 + bw, rel.1 + bh)], solid(c, px(1)))
+            + Text::new(s, (rel.0 + pad, rel.1 + pad), style),
     ))
     .map_err(perr)?;
     Ok(())
+}
+
+/// Whether two pixel boxes overlap.
+fn overlap(a: &PixBox, b: &PixBox) -> bool {
+    a.0 < b.2 && b.0 < a.2 && a.1 < b.3 && b.1 < a.3
+}
+
+/// Whether the polyline `pts` (pixels) enters the box `b`: tested at its vertices and at
+/// 8 points along every segment.
+fn polyline_hits(pts: &[(i32, i32)], b: &PixBox) -> bool {
+    let inb =
+        |x: f64, y: f64| b.0 as f64 <= x && x <= b.2 as f64 && b.1 as f64 <= y && y <= b.3 as f64;
+    pts.windows(2).any(|w| {
+        let (p, q) = (
+            (w[0].0 as f64, w[0].1 as f64),
+            (w[1].0 as f64, w[1].1 as f64),
+        );
+        (0..=8).any(|k| {
+            let t = k as f64 / 8.0;
+            inb(p.0 + t * (q.0 - p.0), p.1 + t * (q.1 - p.1))
+        })
+    })
 }
 
 /// The list of crossings beside the plots.
@@ -400,7 +476,11 @@ fn side_list(
         let c = t.role.color();
         if m.trace != last {
             y += 8;
-            text(&format!("crossings, {}:", t.label), y, c)?;
+            text(
+                &format!("crossings, {}:", loop_label(traces, m.trace)),
+                y,
+                c,
+            )?;
             y += 18;
             last = m.trace;
         }

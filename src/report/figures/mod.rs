@@ -43,6 +43,60 @@ pub struct Trace<'a> {
 /// Result of drawing a figure: the SVG text, or the plotting backend's error as text.
 type PlotResult<T> = Result<T, String>;
 
+/// The label of the loop of trace `i` (for the open-loop L_x figures): the leading
+/// comma-separated parts of its label that every trace with the same loop shares, so
+/// "this design, compensated outputs" and "this design, loop alone" give "this design"
+/// (L_x does not depend on the decoupling compensator, which acts on the measured rates
+/// after the loop); a loop drawn by one trace keeps its whole label.
+fn loop_label(traces: &[Trace], i: usize) -> String {
+    let mut parts: Vec<&str> = traces[i].label.split(", ").collect();
+    for t in traces.iter().filter(|t| t.rs == traces[i].rs) {
+        let n = parts
+            .iter()
+            .zip(t.label.split(", "))
+            .take_while(|(a, b)| *a == b)
+            .count();
+        parts.truncate(n);
+    }
+    if parts.is_empty() {
+        traces[i].label.clone()
+    } else {
+        parts.join(", ")
+    }
+}
+
 fn perr<E: std::fmt::Debug>(e: E) -> String {
     format!("plot: {e:?}")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::catalog;
+
+    #[test]
+    fn loop_label_drops_what_only_the_outputs_differ_by() {
+        let e = catalog::find("MG-4").unwrap();
+        let a = RateSensor::new(e.gyro.clone(), e.lp);
+        let mut lp = e.lp;
+        lp.k *= 2.0;
+        let b = RateSensor::new(e.gyro, lp);
+        let t = |label: &str, rs| Trace {
+            label: label.into(),
+            role: Role::Design,
+            rs,
+            comp: None,
+        };
+        let tr = [
+            t("this design, compensated outputs", &a),
+            t("this design, loop alone", &a),
+            t("catalog loop (Table 1)", &b),
+        ];
+        assert_eq!(loop_label(&tr, 0), "this design");
+        assert_eq!(loop_label(&tr, 1), "this design");
+        assert_eq!(loop_label(&tr, 2), "catalog loop (Table 1)");
+        // same loop, nothing in common: the trace's own label
+        let tr = [t("A: x", &a), t("B: y", &a)];
+        assert_eq!(loop_label(&tr, 0), "A: x");
+    }
 }

@@ -6,7 +6,7 @@ use super::grid::{db, grid_hz};
 use super::style::{
     curve, finite_runs, font, legend, px, pxi, solid, std_mesh, svg_of, Chart, Dash,
 };
-use super::{perr, PlotResult, Role, Trace};
+use super::{loop_label, perr, PlotResult, Role, Trace};
 use crate::model::RateSensor;
 use crate::verify::{self, GainCrossing, Margins, PhaseCrossing};
 use num_complex::Complex64;
@@ -188,7 +188,7 @@ fn loop_curves<'a, 'b: 'a>(
     f: &[f64],
 ) -> PlotResult<()> {
     let mut seen: Vec<&RateSensor> = Vec::new();
-    for t in traces {
+    for (i, t) in traces.iter().enumerate() {
         if seen.contains(&t.rs) {
             continue;
         }
@@ -214,7 +214,7 @@ fn loop_curves<'a, 'b: 'a>(
             pos,
             c,
             Dash::Solid,
-            &format!("L_x, {} (w > 0; w < 0 thin dashed)", t.label),
+            &format!("L_x, {}", loop_label(traces, i)),
         )?;
     }
     Ok(())
@@ -232,7 +232,7 @@ fn mark_crossings(
     for &(ti, mg) in marks {
         let Some(t) = traces.get(ti) else { continue };
         let c = t.role.color();
-        lines.push((c, format!("crossings, {}:", t.label)));
+        lines.push((c, format!("crossings, {}:", loop_label(traces, ti))));
         for g in &mg.gain_crossings {
             n += 1;
             lines.push((c, mark_gain_crossing(ch, t.rs, c, n, g)?));
@@ -313,6 +313,8 @@ fn side_panel(
         ))
         .map_err(perr)
     };
+    text("solid: w > 0; thin dashed: w < 0", y, BLACK, 13)?;
+    y += 18;
     text("circles: gain crossovers (|L_x| = 1)", y, BLACK, 13)?;
     y += 18;
     text(
