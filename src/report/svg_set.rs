@@ -40,7 +40,7 @@ pub(crate) fn figures(
         ),
         (
             "step.svg".to_string(),
-            figures::step_svg(traces, figures::step_horizon_s(settling, decay_per_s))?,
+            figures::step_svg(traces, settling, decay_per_s)?,
         ),
     ])
 }

@@ -1,21 +1,22 @@
-//! Main-channel step response, with the ±2 % settling band.
+//! Main-channel step response in two panels: the transient with the ±2 % settling band
+//! above, the whole horizon to the slowest closed-loop mode (output zoomed around 1)
+//! below.
 
 use super::axes::{ceil_to, floor_to, tick_label};
-use super::style::{curve, dash_of, font, legend, legend_line, px, solid, std_mesh, svg_of, Chart};
+use super::style::{
+    curve, curve_entry, dash_of, font, legend_box, legend_width, px, solid, std_mesh, svg_of,
+    Chart, Dash, Entry, Sample, LEGEND_GAP,
+};
 use super::{perr, PlotResult, Role, Trace, WIDTH};
+use crate::util::fmt::{short, sig};
 use crate::verify;
 use plotters::coord::types::RangedCoordf64;
+use plotters::coord::Shift;
 use plotters::prelude::*;
 
-/// Horizon of the step figure, s: long enough for both the settling and the slowest
-/// closed-loop mode, i.e. the larger of 3 times the longest 2 % settling time and 5 time
-/// constants 5/σ of the slowest pole (σ = -max Re p, from the verifier's poles; 5 time
-/// constants leave e^-5 < 1 % of that mode, so its creep to the final value is seen, as
-/// a settling-based horizon alone hides it when its residue is small), capped at 200
-/// times the settling-based horizon (a nearly undamped mode would otherwise flatten the
-/// transient into the first pixels), 10 ms at least. None (the simulator's default, 10
-/// time constants of the slowest pole) when a trace has not settled.
-pub fn step_horizon_s(settling: &[Option<f64>], decay_per_s: &[f64]) -> Option<f64> {
+/// Horizon of the transient (top) panel, s: 3 times the longest 2 % settling time, 10 ms
+/// at least. None when a trace has not settled.
+pub fn transient_horizon_s(settling: &[Option<f64>]) -> Option<f64> {
     let mut h: f64 = 0.0;
     for s in settling {
         match s {
@@ -23,13 +24,31 @@ pub fn step_horizon_s(settling: &[Option<f64>], decay_per_s: &[f64]) -> Option<f
             _ => return None,
         }
     }
-    let h = h.max(0.01);
-    let slow = decay_per_s
+    Some(h.max(0.01))
+}
+
+/// Horizon of the step figure (its whole-horizon, bottom panel), s: long enough for
+/// both the settling and the slowest closed-loop mode, i.e. the larger of the transient
+/// horizon (3 times the longest 2 % settling time) and 5 time constants 5/σ of the
+/// slowest pole (σ = -max Re p, from the verifier's poles; 5 time constants leave
+/// e^-5 < 1 % of that mode, so its creep to the final value is seen, as a
+/// settling-based horizon alone hides it when its residue is small), capped at 200
+/// times the transient horizon (a nearly undamped mode would otherwise stretch it
+/// without bound), 10 ms at least. None (the simulator's default, 10 time constants of
+/// the slowest pole) when a trace has not settled.
+pub fn step_horizon_s(settling: &[Option<f64>], decay_per_s: &[f64]) -> Option<f64> {
+    let h = transient_horizon_s(settling)?;
+    let slow = slowest_time_constant_s(decay_per_s).map_or(0.0, |tau| 5.0 * tau);
+    Some(h.max(slow.min(200.0 * h)))
+}
+
+/// 1/σ of the slowest mode, s (the largest of the finite positive decay rates' inverses).
+fn slowest_time_constant_s(decay_per_s: &[f64]) -> Option<f64> {
+    decay_per_s
         .iter()
         .filter(|d| d.is_finite() && **d > 0.0)
-        .map(|d| 5.0 / d)
-        .fold(0.0, f64::max);
-    Some(h.max(slow.min(200.0 * h)))
+        .map(|d| 1.0 / d)
+        .reduce(f64::max)
 }
 
 /// Output axis: [0, 1.1] widened to the finite samples (within ±10), in steps of 0.1.
@@ -49,74 +68,158 @@ fn output_range(sims: &[(Vec<f64>, Vec<f64>)]) -> (f64, f64) {
     (ymin, ymax)
 }
 
+/// Half-width of the bottom panel's output axis around 1, as a fraction: the largest
+/// |y - 1| after `t_from` s, rounded up to a whole percent plus one, 3 % at least (the
+/// ±2 % band stays inside). None (no zoom) when that exceeds 10 % (not settled).
+fn creep_zoom(sims: &[(Vec<f64>, Vec<f64>)], t_from: f64) -> Option<f64> {
+    let dev = sims
+        .iter()
+        .flat_map(|(t, y)| t.iter().zip(y).filter(|(a, _)| **a >= t_from))
+        .map(|(_, v)| (v - 1.0).abs())
+        .fold(0.0, f64::max);
+    let pct = ((dev * 100.0).ceil() + 1.0).max(3.0);
+    (dev.is_finite() && pct <= 10.0).then_some(pct / 100.0)
+}
+
+/// The samples of `sims` up to `t_end` s.
+fn up_to(sims: &[(Vec<f64>, Vec<f64>)], t_end: f64) -> Vec<(Vec<f64>, Vec<f64>)> {
+    sims.iter()
+        .map(|(t, y)| {
+            let n = t.partition_point(|&a| a <= t_end * (1.0 + 1e-12));
+            (t[..n].to_vec(), y[..n].to_vec())
+        })
+        .collect()
+}
+
 /// Main-channel unit step response of every trace (w_x steps from 0 to 1) by the
-/// verifier's exact-discretization simulation, with the ±2 % band around 1.
-pub fn step_svg(traces: &[Trace], horizon_s: Option<f64>) -> PlotResult<String> {
+/// verifier's exact-discretization simulation over [`step_horizon_s`], in two panels:
+/// above, the transient over [`transient_horizon_s`] (3 settling times) with the ±2 %
+/// band around 1; below, the whole horizon (5 time constants of the slowest closed-loop
+/// mode), the output axis zoomed to 1 ± a few % so that the slow creep is seen.
+pub fn step_svg(
+    traces: &[Trace],
+    settling: &[Option<f64>],
+    decay_per_s: &[f64],
+) -> PlotResult<String> {
+    let long_s = step_horizon_s(settling, decay_per_s);
     let sims: Vec<(Vec<f64>, Vec<f64>)> = traces
         .iter()
-        .map(|t| verify::simulate_step_samples(t.rs, t.comp, horizon_s))
+        .map(|t| verify::simulate_step_samples(t.rs, t.comp, long_s))
         .collect();
     let t_end = sims
         .iter()
         .filter_map(|(t, _)| t.last().copied())
         .fold(0.0, f64::max)
         .max(1e-6);
-    // time unit: ms below 2 s
-    let (scale, unit) = if t_end < 2.0 { (1e3, "ms") } else { (1.0, "s") };
-    let (ymin, ymax) = output_range(&sims);
-    svg_of((WIDTH, 520), |root| {
-        let mut ch = ChartBuilder::on(root)
-            .caption(
-                "Main-channel step response: w_x,meas for a unit step of w_x",
-                font(18),
+    let t_top = transient_horizon_s(settling).map_or(t_end, |h| h.min(t_end));
+    let top = up_to(&sims, t_top);
+    let zoom = creep_zoom(&sims, t_top);
+    let bottom_y = zoom.map_or_else(|| output_range(&sims), |z| (1.0 - z, 1.0 + z));
+    let zoom_text = zoom.map_or("output not zoomed".to_string(), |z| {
+        format!("output zoomed to 1 ± {} %", short(100.0 * z))
+    });
+    let reach = match (long_s, slowest_time_constant_s(decay_per_s)) {
+        (Some(h), Some(tau)) if (h - 5.0 * tau).abs() <= 1e-9 * h => {
+            format!(
+                "5 time constants of the slowest mode (1/σ = {} s)",
+                sig(tau, 3)
             )
-            .margin(px(12))
-            .x_label_area_size(px(44))
-            .y_label_area_size(px(70))
-            .build_cartesian_2d(0.0..t_end * scale, ymin..ymax)
-            .map_err(perr)?;
-        std_mesh(&mut ch.configure_mesh())
-            .x_desc(format!("time, {unit}"))
-            .y_desc("w_x,meas / step height of w_x, (°/s)/(°/s)")
-            .x_label_formatter(&|v| tick_label(*v))
-            .y_label_formatter(&|v| tick_label(*v))
-            .draw()
-            .map_err(perr)?;
-        settling_band(&mut ch, t_end * scale)?;
-        for (t, (ts, ys)) in traces.iter().zip(&sims) {
-            // at most ~1500 points per curve
-            let stride = (ts.len() / 1500).max(1);
-            let pts: Vec<(f64, f64)> = ts
-                .iter()
-                .zip(ys)
-                .step_by(stride)
-                .map(|(&a, &b)| (a * scale, b.clamp(ymin, ymax)))
-                .collect();
-            curve(&mut ch, pts, t.role.color(), dash_of(t), &t.label)?;
         }
-        legend(&mut ch, SeriesLabelPosition::LowerRight)
+        (Some(_), Some(tau)) if 5.0 * tau > t_top => {
+            format!("200 × the top panel (slowest mode 1/σ = {} s)", sig(tau, 3))
+        }
+        (Some(_), _) => "3 settling times (longer than 5/σ of the slowest mode)".into(),
+        (None, _) => "10 time constants of the slowest mode (not settled)".into(),
+    };
+    let mut entries: Vec<Entry> = traces
+        .iter()
+        .map(|t| curve_entry(t.label.clone(), t.role.color(), dash_of(t)))
+        .collect();
+    entries.push((
+        "±2 % settling band".into(),
+        Sample::Line(solid(Role::Reference.color(), px(1)), Dash::Dashed),
+    ));
+    let lw = legend_width(&entries);
+    let width = WIDTH + LEGEND_GAP + lw;
+    svg_of((width, 900), |root| {
+        let (a, b) = root.split_vertically(px(470));
+        let cap = "Main-channel step response: w_x,meas for a unit step of w_x (transient, 3 \
+                   settling times)";
+        panel(&a, traces, &top, t_top, output_range(&top), cap, "", lw)?;
+        let cap = format!("Whole horizon, to {reach}; {zoom_text}");
+        panel(&b, traces, &sims, t_end, bottom_y, &cap, &zoom_text, lw)?;
+        legend_box(root, ((width - 12 - lw) as i32, 40), &entries)
     })
 }
 
-/// Dashed levels 0.98 and 1.02 from 0 to `x_end` (one legend entry).
+/// One panel over [0, `t_end`] s and outputs `y`; samples outside `y` are not drawn.
+/// Every panel leaves a right margin of `legend_w` px for the figure's legend, so that
+/// their time axes line up.
+#[allow(clippy::too_many_arguments)]
+fn panel(
+    area: &DrawingArea<SVGBackend, Shift>,
+    traces: &[Trace],
+    sims: &[(Vec<f64>, Vec<f64>)],
+    t_end: f64,
+    (ymin, ymax): (f64, f64),
+    caption: &str,
+    y_note: &str,
+    legend_w: u32,
+) -> PlotResult<()> {
+    // time unit: ms below 2 s
+    let (scale, unit) = if t_end < 2.0 { (1e3, "ms") } else { (1.0, "s") };
+    let mut ch = ChartBuilder::on(area)
+        .caption(caption, font(16))
+        .margin(px(12))
+        .margin_right(px(12 + LEGEND_GAP + legend_w))
+        .x_label_area_size(px(44))
+        .y_label_area_size(px(70))
+        .build_cartesian_2d(0.0..t_end * scale, ymin..ymax)
+        .map_err(perr)?;
+    let y_desc = if y_note.is_empty() {
+        "w_x,meas / step of w_x, (°/s)/(°/s)".to_string()
+    } else {
+        format!("w_x,meas / step, {y_note}")
+    };
+    std_mesh(&mut ch.configure_mesh())
+        .x_desc(format!("time, {unit}"))
+        .y_desc(y_desc)
+        .x_label_formatter(&|v| tick_label(*v))
+        .y_label_formatter(&|v| tick_label(*v))
+        .draw()
+        .map_err(perr)?;
+    settling_band(&mut ch, t_end * scale)?;
+    for (t, (ts, ys)) in traces.iter().zip(sims) {
+        // at most ~1500 points per curve
+        let stride = (ts.len() / 1500).max(1);
+        let pts: Vec<(f64, f64)> = ts
+            .iter()
+            .zip(ys)
+            .step_by(stride)
+            .map(|(&a, &b)| {
+                let inside = (ymin..=ymax).contains(&b);
+                (a * scale, if inside { b } else { f64::NAN })
+            })
+            .collect();
+        curve(&mut ch, pts, t.role.color(), dash_of(t), "")?;
+    }
+    Ok(())
+}
+
+/// Dashed levels 0.98 and 1.02 from 0 to `x_end`.
 fn settling_band(
     ch: &mut Chart<'_, '_, RangedCoordf64, RangedCoordf64>,
     x_end: f64,
 ) -> PlotResult<()> {
     let grey = Role::Reference.color();
-    for (k, lvl) in [0.98, 1.02].into_iter().enumerate() {
-        let s = ch
-            .draw_series(DashedLineSeries::new(
-                vec![(0.0, lvl), (x_end, lvl)],
-                px(4),
-                px(4),
-                solid(grey, px(1)),
-            ))
-            .map_err(perr)?;
-        if k == 0 {
-            s.label("±2 % settling band")
-                .legend(move |(x, y)| legend_line(x, y, solid(grey, px(1))));
-        }
+    for lvl in [0.98, 1.02] {
+        ch.draw_series(DashedLineSeries::new(
+            vec![(0.0, lvl), (x_end, lvl)],
+            px(4),
+            px(4),
+            solid(grey, px(1)),
+        ))
+        .map_err(perr)?;
     }
     Ok(())
 }
@@ -153,5 +256,60 @@ mod tests {
         let h2 = step_horizon_s(&[Some(0.001)], &[1e-6]).unwrap();
         assert!((h2 - 200.0 * 0.01).abs() < 1e-12, "{h2}");
         assert_eq!(step_horizon_s(&[None], &[decay]), None);
+    }
+
+    /// The top panel spans 3 settling times (the verifier's settling time, times 3), the
+    /// bottom one 5 time constants of the slowest pole (roots of the characteristic
+    /// polynomial): for MG-4 these differ (0.11 s, 0.29 s), the bottom one not capped.
+    #[test]
+    fn top_panel_from_settling_bottom_from_poles() {
+        let e = catalog::find("MG-4").unwrap();
+        let rs = RateSensor::new(e.gyro, e.lp);
+        let sigma = -rs
+            .characteristic_poly()
+            .roots()
+            .iter()
+            .map(|r| r.re)
+            .fold(f64::NEG_INFINITY, f64::max);
+        let ts = verify::simulate_step(&rs, None).settling_time_s.unwrap();
+        let decay = [crate::report::svg_set::slowest_decay_per_s(
+            &verify::closed_loop_poles(&rs),
+        )];
+        let top = transient_horizon_s(&[Some(ts)]).unwrap();
+        let bottom = step_horizon_s(&[Some(ts)], &decay).unwrap();
+        assert!((top - 3.0 * ts.max(0.01 / 3.0)).abs() < 1e-12, "{top} {ts}");
+        assert!(
+            (bottom / (5.0 / sigma) - 1.0).abs() < 1e-6,
+            "{bottom} {sigma}"
+        );
+        assert!(bottom > 2.0 * top, "{top} {bottom}");
+        // the longest settling time sets the top panel
+        let top2 = transient_horizon_s(&[Some(0.02), Some(0.05)]).unwrap();
+        assert!((top2 - 0.15).abs() < 1e-12);
+        assert_eq!(transient_horizon_s(&[Some(0.02), None]), None);
+    }
+
+    /// The bottom panel's zoom: the largest |y - 1| after the top panel's end, in whole
+    /// percent plus one, at least 3 %, none past 10 %.
+    #[test]
+    fn creep_zoom_bounds_the_tail() {
+        let t: Vec<f64> = (0..=100).map(|i| i as f64 * 0.01).collect();
+        // 2 (out of range) until 0.1 s, then a creep 1 + 0.042 e^-t
+        let y: Vec<f64> = t
+            .iter()
+            .map(|&a| {
+                if a < 0.1 {
+                    2.0
+                } else {
+                    1.0 + 0.042 * (-a).exp()
+                }
+            })
+            .collect();
+        let z = creep_zoom(&[(t.clone(), y.clone())], 0.1).unwrap();
+        // max deviation 0.042 e^-0.1 = 3.80 %: 4 + 1 = 5 %
+        assert!((z - 0.05).abs() < 1e-12, "{z}");
+        let flat = vec![1.0; t.len()];
+        assert_eq!(creep_zoom(&[(t.clone(), flat)], 0.1), Some(0.03));
+        assert_eq!(creep_zoom(&[(t, y)], 0.0), None);
     }
 }

@@ -184,6 +184,120 @@ where
         .map_err(perr)
 }
 
+/// The sample drawn before a legend entry's text.
+#[derive(Clone, Copy)]
+pub(super) enum Sample {
+    /// A line of the style, solid or dashed.
+    Line(ShapeStyle, Dash),
+    /// A filled triangle marker of the colour.
+    Triangle(RGBColor),
+    /// A cross marker of the colour.
+    Cross(RGBColor),
+}
+
+/// One legend entry: text and sample.
+pub(super) type Entry = (String, Sample);
+
+/// The entry of a curve drawn by [`curve`] in colour `c`.
+pub(super) fn curve_entry(label: impl Into<String>, c: RGBColor, dash: Dash) -> Entry {
+    (label.into(), Sample::Line(solid(c, px(2)), dash))
+}
+
+const LEGEND_FONT: u32 = 14;
+const LEGEND_ROW: i32 = 20;
+const LEGEND_PAD: i32 = 8;
+const LEGEND_SAMPLE: i32 = 24;
+
+/// Width of a legend box holding `entries`, displayed px: the widest text in the legend
+/// font, the sample and the paddings.
+pub(super) fn legend_width(entries: &[Entry]) -> u32 {
+    let f = font(LEGEND_FONT).into_font();
+    let text = entries
+        .iter()
+        .filter_map(|(l, _)| f.box_size(l).ok())
+        .map(|(w, _)| w)
+        .max()
+        .unwrap_or(0);
+    text.div_ceil(SCALE) + (3 * LEGEND_PAD + LEGEND_SAMPLE) as u32 + 2
+}
+
+/// Height of a legend box of `n` entries, displayed px.
+pub(super) fn legend_height(n: usize) -> u32 {
+    (LEGEND_ROW * n as i32 + 2 * LEGEND_PAD) as u32
+}
+
+/// A legend box of `entries` with its top-left corner at `at` (displayed px) of `area`:
+/// drawn in its own area beside the plots, so it cannot cover data.
+pub(super) fn legend_box(
+    area: &DrawingArea<SVGBackend, Shift>,
+    at: (i32, i32),
+    entries: &[Entry],
+) -> PlotResult<()> {
+    if entries.is_empty() {
+        return Ok(());
+    }
+    let (x0, y0) = (pxi(at.0), pxi(at.1));
+    let w = pxi(legend_width(entries) as i32);
+    let h = pxi(legend_height(entries.len()) as i32);
+    area.draw(&Rectangle::new(
+        [(x0, y0), (x0 + w, y0 + h)],
+        WHITE.filled(),
+    ))
+    .map_err(perr)?;
+    // the border as a closed path: the SVG backend writes no stroke width for rects
+    area.draw(&PathElement::new(
+        vec![
+            (x0, y0),
+            (x0 + w, y0),
+            (x0 + w, y0 + h),
+            (x0, y0 + h),
+            (x0, y0),
+        ],
+        solid(BLACK, px(1)),
+    ))
+    .map_err(perr)?;
+    for (k, (label, sample)) in entries.iter().enumerate() {
+        let yc = y0 + pxi(LEGEND_PAD + LEGEND_ROW * k as i32 + LEGEND_ROW / 2);
+        let xs = x0 + pxi(LEGEND_PAD);
+        let xe = xs + pxi(LEGEND_SAMPLE);
+        match *sample {
+            Sample::Line(st, Dash::Solid) => {
+                area.draw(&PathElement::new(vec![(xs, yc), (xe, yc)], st))
+            }
+            Sample::Line(st, Dash::Dashed) => {
+                area.draw(&plotters::element::DashedPathElement::new(
+                    vec![(xs, yc), (xe, yc)],
+                    px(7),
+                    px(5),
+                    st,
+                ))
+            }
+            Sample::Triangle(c) => area.draw(&TriangleMarker::new(
+                ((xs + xe) / 2, yc),
+                px(6),
+                solid(c, px(2)).filled(),
+            )),
+            Sample::Cross(c) => area.draw(&Cross::new(((xs + xe) / 2, yc), px(5), solid(c, px(2)))),
+        }
+        .map_err(perr)?;
+        area.draw(&Text::new(
+            label.clone(),
+            (xe + pxi(LEGEND_PAD), yc),
+            TextStyle::from(font(LEGEND_FONT).into_font()).pos(
+                plotters::style::text_anchor::Pos::new(
+                    plotters::style::text_anchor::HPos::Left,
+                    plotters::style::text_anchor::VPos::Center,
+                ),
+            ),
+        ))
+        .map_err(perr)?;
+    }
+    Ok(())
+}
+
+/// Gap between a plotting area and the legend beside it, displayed px.
+pub(super) const LEGEND_GAP: u32 = 14;
+
 /// A legend sample line of `style` starting at (x, y), 24 displayed px long.
 pub(super) fn legend_line(x: i32, y: i32, style: ShapeStyle) -> PathElement<(i32, i32)> {
     PathElement::new(vec![(x, y), (x + pxi(24), y)], style)
