@@ -3,7 +3,8 @@
 use super::axes::{ceil_to, decade_label, finite_extent, floor_to, tick_label};
 use super::grid::{closed_loop_roots, db, freq_range_hz, grid_hz, wrapped_runs};
 use super::style::{
-    curve, font, legend, legend_line, px, pxi, solid, std_mesh, svg_of, Chart, Dash,
+    curve, curve_entry, font, legend_box, legend_width, px, solid, std_mesh, svg_of, Chart, Dash,
+    Entry, Sample, LEGEND_GAP,
 };
 use super::{perr, PlotResult, Role, Trace, WIDTH};
 use crate::spec::Requirements;
@@ -81,11 +82,65 @@ pub fn bode_svg(traces: &[Trace], req: Option<&Requirements>) -> PlotResult<Stri
         lo,
         hi,
     };
-    svg_of((WIDTH, 860), |root| {
+    let mut entries: Vec<Entry> = Vec::new();
+    for t in traces {
+        let c = t.role.color();
+        entries.push(curve_entry(format!("main, {}", t.label), c, Dash::Solid));
+        entries.push(curve_entry(format!("cross, {}", t.label), c, Dash::Dashed));
+    }
+    entries.push((
+        "-3 dB (bandwidth)".into(),
+        Sample::Line(solid(Role::Reference.color(), px(1)), Dash::Dashed),
+    ));
+    entries.extend(req.map(requirement_entries).unwrap_or_default());
+    let lw = legend_width(&entries);
+    let width = WIDTH + LEGEND_GAP + lw;
+    svg_of((width, 860), |root| {
         let (top, bottom) = root.split_vertically(px(460));
-        magnitude_panel(&top, &data)?;
-        phase_panel(&bottom, &data)
+        magnitude_panel(&top, &data, lw)?;
+        phase_panel(&bottom, &data, lw)?;
+        legend_box(root, ((width - 12 - lw) as i32, 40), &entries)
     })
+}
+
+/// The legend entries of the requirements [`requirements`] draws, in its order.
+fn requirement_entries(r: &Requirements) -> Vec<Entry> {
+    let red = Role::Requirement.color();
+    let short = crate::util::fmt::short;
+    let mut v = Vec::new();
+    if let Some(bw) = r.bandwidth_hz {
+        v.push((
+            format!(
+                "min bandwidth {} Hz (main stays out of the shade)",
+                short(bw)
+            ),
+            Sample::Line(solid(red, px(2)), Dash::Solid),
+        ));
+    }
+    if let Some(pk) = r.peak_db {
+        v.push((
+            format!("peak limit {} dB (main)", short(pk)),
+            Sample::Line(solid(red, px(2)), Dash::Dashed),
+        ));
+    }
+    if let Some(pct) = r.cross_error_pct {
+        let what = format!(
+            "cross limit {} % = {} dB",
+            short(pct),
+            fixed(db(pct / 100.0), 1)
+        );
+        v.push(match r.cross_error_band_hz {
+            Some([a, b]) => (
+                format!("{what} over {}-{} Hz (cross)", short(a), short(b)),
+                Sample::Line(solid(red, px(3)), Dash::Solid),
+            ),
+            None => (
+                format!("{what} at {} Hz (cross)", hz_key(r.cross_error_at_hz)),
+                Sample::Triangle(red),
+            ),
+        });
+    }
+    v
 }
 
 /// Main (solid) and cross (dashed) curve of trace `i`, labelled with the trace.
@@ -100,12 +155,17 @@ where
     Y: Ranged<ValueType = f64>,
 {
     let c = t.role.color();
-    curve(ch, main, c, Dash::Solid, &format!("main, {}", t.label))?;
-    curve(ch, cross, c, Dash::Dashed, &format!("cross, {}", t.label))
+    curve(ch, main, c, Dash::Solid)?;
+    curve(ch, cross, c, Dash::Dashed)
 }
 
 /// Upper panel: magnitudes in dB (clipped below the axis), with the -3 dB line.
-fn magnitude_panel(area: &DrawingArea<SVGBackend, Shift>, d: &BodeData) -> PlotResult<()> {
+/// Both panels leave a right margin of `legend_w` px for the figure's legend.
+fn magnitude_panel(
+    area: &DrawingArea<SVGBackend, Shift>,
+    d: &BodeData,
+    legend_w: u32,
+) -> PlotResult<()> {
     let (ymin, ymax) = finite_extent(
         d.resp
             .iter()
@@ -124,6 +184,7 @@ fn magnitude_panel(area: &DrawingArea<SVGBackend, Shift>, d: &BodeData) -> PlotR
             font(18),
         )
         .margin(px(12))
+        .margin_right(px(12 + LEGEND_GAP + legend_w))
         .x_label_area_size(px(40))
         .y_label_area_size(px(70))
         .build_cartesian_2d((lo..hi).log_scale(), ymin..ymax)
@@ -148,24 +209,27 @@ fn magnitude_panel(area: &DrawingArea<SVGBackend, Shift>, d: &BodeData) -> PlotR
         px(4),
         solid(Role::Reference.color(), px(1)),
     ))
-    .map_err(perr)?
-    .label("-3 dB (bandwidth)")
-    .legend(|(x, y)| legend_line(x, y, solid(Role::Reference.color(), px(1))));
+    .map_err(perr)?;
     if let Some(r) = d.req {
         requirements(&mut ch, r, (lo, hi), ymin)?;
     }
-    legend(&mut ch, SeriesLabelPosition::LowerLeft)
+    Ok(())
 }
 
 /// Lower panel: phases wrapped into (-180°, 180] (no jump drawn at a wrap), with the
 /// ±180° references; drawn in quarter turns (deg / 90) so that the ticks fall on
 /// multiples of 90°.
-fn phase_panel(area: &DrawingArea<SVGBackend, Shift>, d: &BodeData) -> PlotResult<()> {
+fn phase_panel(
+    area: &DrawingArea<SVGBackend, Shift>,
+    d: &BodeData,
+    legend_w: u32,
+) -> PlotResult<()> {
     let q = |v: f64| v / 90.0;
     let xfmt = |v: &f64| decade_label(*v);
     let mut ch = ChartBuilder::on(area)
         .caption("Bode: phase (wrapped into (-180, 180] deg)", font(18))
         .margin(px(12))
+        .margin_right(px(12 + LEGEND_GAP + legend_w))
         .x_label_area_size(px(40))
         .y_label_area_size(px(70))
         .build_cartesian_2d((d.lo..d.hi).log_scale(), -2.0 - 1e-9..2.0 + 1e-9)
@@ -192,7 +256,7 @@ fn phase_panel(area: &DrawingArea<SVGBackend, Shift>, d: &BodeData) -> PlotResul
         for (ph, dash) in [(&r.ph_main, Dash::Solid), (&r.ph_cross, Dash::Dashed)] {
             for run in wrapped_runs(&d.f, ph, 180.0) {
                 let run = run.into_iter().map(|(x, y)| (x, q(y))).collect();
-                curve(&mut ch, run, c, dash, "")?;
+                curve(&mut ch, run, c, dash)?;
             }
         }
     }
@@ -218,7 +282,6 @@ fn requirements<'a, 'b: 'a>(
     ymin: f64,
 ) -> PlotResult<()> {
     let red = Role::Requirement.color();
-    let short = crate::util::fmt::short;
     if let Some(bw) = r.bandwidth_hz {
         ch.draw_series(std::iter::once(Rectangle::new(
             [(lo, -3.0), (bw, ymin)],
@@ -229,12 +292,7 @@ fn requirements<'a, 'b: 'a>(
             vec![(bw, ymin), (bw, -3.0)],
             solid(red, px(2)),
         ))
-        .map_err(perr)?
-        .label(format!(
-            "min bandwidth {} Hz (main stays out of the shade)",
-            short(bw)
-        ))
-        .legend(move |(x, y)| legend_line(x, y, solid(red, px(2))));
+        .map_err(perr)?;
     }
     if let Some(pk) = r.peak_db {
         let st = solid(red, px(2));
@@ -244,20 +302,15 @@ fn requirements<'a, 'b: 'a>(
             px(4),
             st,
         ))
-        .map_err(perr)?
-        .label(format!("peak limit {} dB (main)", short(pk)))
-        .legend(move |(x, y)| legend_line(x, y, st));
+        .map_err(perr)?;
     }
     if let Some(pct) = r.cross_error_pct {
         let l = db(pct / 100.0);
-        let what = format!("cross limit {} % = {} dB", short(pct), fixed(l, 1));
         match r.cross_error_band_hz {
             Some([a, b]) => {
                 let st = solid(red, px(3));
                 ch.draw_series(LineSeries::new(vec![(a, l), (b, l)], st))
-                    .map_err(perr)?
-                    .label(format!("{what} over {}-{} Hz (cross)", short(a), short(b)))
-                    .legend(move |(x, y)| legend_line(x, y, st));
+                    .map_err(perr)?;
                 for x in [a, b] {
                     ch.draw_series(LineSeries::new(
                         vec![(x, l - 6.0), (x, l + 6.0)],
@@ -270,9 +323,7 @@ fn requirements<'a, 'b: 'a>(
                 let at = r.cross_error_at_hz;
                 let st = solid(red, px(2)).filled();
                 ch.draw_series(std::iter::once(TriangleMarker::new((at, l), px(8), st)))
-                    .map_err(perr)?
-                    .label(format!("{what} at {} Hz (cross)", hz_key(at)))
-                    .legend(move |(x, y)| TriangleMarker::new((x + pxi(12), y), px(6), st));
+                    .map_err(perr)?;
                 ch.draw_series(LineSeries::new(
                     vec![(at / 1.25, l), (at * 1.25, l)],
                     solid(red, px(2)),

@@ -4,7 +4,8 @@
 use super::axes::decade_label;
 use super::grid::{closed_loop_roots, freq_range_hz, grid_hz, requirement_freqs_hz};
 use super::style::{
-    curve, dash_of, font, legend, legend_line, px, pxi, solid, std_mesh, svg_of, Chart,
+    curve, curve_entry, dash_of, font, legend_box, legend_width, px, solid, std_mesh, svg_of,
+    Chart, Dash, Entry, Sample, LEGEND_GAP,
 };
 use super::{perr, PlotResult, Role, Trace, WIDTH};
 use crate::spec::Requirements;
@@ -83,14 +84,23 @@ pub fn cross_error_svg(traces: &[Trace], req: Option<&Requirements>) -> PlotResu
         .map(|c| c.iter().map(|&v| v.max(floor)).collect())
         .collect();
     let (ylo, yhi) = percent_range(&kept, limit);
-    svg_of((WIDTH, 560), |root| {
+    let mut entries: Vec<Entry> = traces
+        .iter()
+        .map(|t| curve_entry(t.label.clone(), t.role.color(), dash_of(t)))
+        .collect();
+    if let (Some(r), Some(l)) = (req, limit) {
+        entries.push(requirement_entry(r, l));
+    }
+    let lw = legend_width(&entries);
+    let width = WIDTH + LEGEND_GAP + lw;
+    svg_of((width, 560), |root| {
         let mut ch = ChartBuilder::on(root)
             .caption(
                 "Cross-channel error |w_y,meas / w_x| vs frequency of the case oscillation",
                 font(18),
             )
             .margin(px(12))
-            .margin_right(px(30))
+            .margin_right(px(12 + LEGEND_GAP + lw))
             .x_label_area_size(px(44))
             .y_label_area_size(px(70))
             .build_cartesian_2d((lo..hi).log_scale(), (ylo..yhi).log_scale())
@@ -108,7 +118,7 @@ pub fn cross_error_svg(traces: &[Trace], req: Option<&Requirements>) -> PlotResu
                 .zip(v)
                 .map(|(&x, &y)| (x, if y >= ylo { y } else { f64::NAN }))
                 .collect();
-            curve(&mut ch, pts, t.role.color(), dash_of(t), &t.label)?;
+            curve(&mut ch, pts, t.role.color(), dash_of(t))?;
         }
         if let (Some(r), Some(l)) = (req, limit) {
             match r.cross_error_band_hz {
@@ -116,8 +126,34 @@ pub fn cross_error_svg(traces: &[Trace], req: Option<&Requirements>) -> PlotResu
                 None => point_requirement(&mut ch, l, r.cross_error_at_hz, (lo, hi), (ylo, yhi))?,
             }
         }
-        legend(&mut ch, SeriesLabelPosition::LowerRight)
+        legend_box(root, ((width - 12 - lw) as i32, 40), &entries)
     })
+}
+
+/// The legend entry of the requirement of `r` with limit `l` (%): over its band or at
+/// its frequency.
+fn requirement_entry(r: &Requirements, l: f64) -> Entry {
+    let red = Role::Requirement.color();
+    let short = crate::util::fmt::short;
+    match r.cross_error_band_hz {
+        Some([a, b]) => (
+            format!(
+                "requirement: <= {} % over {}-{} Hz",
+                short(l),
+                short(a),
+                short(b)
+            ),
+            Sample::Line(solid(red, px(3)), Dash::Solid),
+        ),
+        None => (
+            format!(
+                "requirement: <= {} % at {} Hz",
+                short(l),
+                crate::util::fmt::hz_key(r.cross_error_at_hz)
+            ),
+            Sample::Triangle(red),
+        ),
+    }
 }
 
 /// The limit `l` (%) over the band [a, b] Hz: a heavy line with thin verticals at its
@@ -125,14 +161,7 @@ pub fn cross_error_svg(traces: &[Trace], req: Option<&Requirements>) -> PlotResu
 fn band_requirement(ch: &mut ErrorChart, l: f64, a: f64, b: f64, ylo: f64) -> PlotResult<()> {
     let red = Role::Requirement.color();
     ch.draw_series(LineSeries::new(vec![(a, l), (b, l)], solid(red, px(3))))
-        .map_err(perr)?
-        .label(format!(
-            "requirement: <= {} % over {}-{} Hz",
-            crate::util::fmt::short(l),
-            crate::util::fmt::short(a),
-            crate::util::fmt::short(b)
-        ))
-        .legend(move |(x, y)| legend_line(x, y, solid(red, px(3))));
+        .map_err(perr)?;
     for x in [a, b] {
         ch.draw_series(LineSeries::new(
             vec![(x, ylo), (x, l)],
@@ -166,13 +195,7 @@ fn point_requirement(
         px(8),
         solid(red, px(2)).filled(),
     )))
-    .map_err(perr)?
-    .label(format!(
-        "requirement: <= {} % at {} Hz",
-        crate::util::fmt::short(l),
-        crate::util::fmt::hz_key(at)
-    ))
-    .legend(move |(x, y)| TriangleMarker::new((x + pxi(12), y), px(6), solid(red, px(2)).filled()));
+    .map_err(perr)?;
     ch.draw_series(LineSeries::new(
         vec![(at, ylo), (at, yhi)],
         solid(red.mix(0.4), px(1)),

@@ -7,8 +7,8 @@ use super::axes::{ceil_to, decade_label, finite_extent, floor_to, tick_label};
 use super::grid::{db, freq_range_hz, grid_hz, wrapped_runs};
 use super::nyquist::Marks;
 use super::style::{
-    curve, finite_runs, font, legend, legend_line, px, pxi, solid, std_mesh, svg_of, Chart, Dash,
-    FONT,
+    curve, curve_entry, finite_runs, font, legend_box, legend_height, legend_width, px, pxi, solid,
+    std_mesh, svg_of, Chart, Dash, Entry, Sample, FONT,
 };
 use super::{loop_label, perr, PlotResult, Role, Trace};
 use crate::model::RateSensor;
@@ -22,7 +22,8 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::f64::consts::TAU;
 
-/// Width of the margin figure (plots and the list of crossings beside them), px.
+/// Width of the margin figure (plots and the legend and list of crossings beside them),
+/// px, at least.
 const MARGIN_WIDTH: u32 = 1080;
 /// Width of the plots, px.
 const PLOT_W: u32 = 800;
@@ -137,7 +138,21 @@ pub fn margin_svg(
     let mm = margin_marks(marks);
     let title_h = 16 + 22 * marks.len().max(1) as u32;
     let height = title_h + 2 * PANEL_H;
-    svg_of((MARGIN_WIDTH, height), |root| {
+    // the legend, at the top of the column beside the plots
+    let mut entries: Vec<Entry> = vec![(
+        "0 dB and -180 deg (references)".into(),
+        Sample::Line(solid(Role::Reference.color(), px(1)), Dash::Dashed),
+    )];
+    for &i in &loops {
+        let c = traces[i].role.color();
+        entries.push(curve_entry(
+            format!("L_x, {}", loop_label(traces, i)),
+            c,
+            Dash::Solid,
+        ));
+    }
+    let width = MARGIN_WIDTH.max(PLOT_W + 16 + legend_width(&entries));
+    svg_of((width, height), |root| {
         let (title, body) = root.split_vertically(px(title_h));
         for (k, &(ti, m)) in marks.iter().enumerate() {
             let Some(t) = traces.get(ti) else { continue };
@@ -164,7 +179,9 @@ pub fn margin_svg(
         };
         gain_panel(&top, &ctx)?;
         phase_panel(&bottom, &ctx)?;
-        side_list(&side, traces, &mm)
+        legend_box(&side, (8, 10), &entries)?;
+        let list_top = 10 + legend_height(entries.len()) as i32 + 24;
+        side_list(&side, list_top, traces, &mm)
     })
 }
 
@@ -203,8 +220,8 @@ fn panel_chart<'a, 'b>(
     Ok(ch)
 }
 
-/// A reference line at level `y` over the frequency range, labelled `label`.
-fn level(ch: &mut BodeChart, range: (f64, f64), y: f64, label: &str) -> PlotResult<()> {
+/// A reference line at level `y` over the frequency range.
+fn level(ch: &mut BodeChart, range: (f64, f64), y: f64) -> PlotResult<()> {
     let st = solid(Role::Reference.color(), px(1));
     ch.draw_series(DashedLineSeries::new(
         vec![(range.0, y), (range.1, y)],
@@ -212,9 +229,7 @@ fn level(ch: &mut BodeChart, range: (f64, f64), y: f64, label: &str) -> PlotResu
         px(4),
         st,
     ))
-    .map_err(perr)?
-    .label(label)
-    .legend(move |(x, y)| legend_line(x, y, st));
+    .map_err(perr)?;
     Ok(())
 }
 
@@ -224,7 +239,7 @@ fn gain_panel(area: &DrawingArea<SVGBackend, Shift>, p: &Panels) -> PlotResult<(
     let ymin = floor_to(gmin.max(-120.0), 20.0).min(-40.0);
     let ymax = ceil_to(gmax.min(120.0), 20.0).max(40.0);
     let mut ch = panel_chart(area, p.range, (ymin, ymax), "gain of L_x, dB", 9, 1.0)?;
-    level(&mut ch, p.range, 0.0, "0 dB")?;
+    level(&mut ch, p.range, 0.0)?;
     // what the GM labels must not cover: the curves and the 0 dB line
     let mut curves = vec![vec![(p.range.0, 0.0), (p.range.1, 0.0)]];
     curves.extend(
@@ -241,13 +256,7 @@ fn gain_panel(area: &DrawingArea<SVGBackend, Shift>, p: &Panels) -> PlotResult<(
                 .map(|(&x, &y)| (x, if y >= ymin && y <= ymax { y } else { f64::NAN }))
                 .collect();
         curves.extend(finite_runs(pts.clone()));
-        curve(
-            &mut ch,
-            pts,
-            t.role.color(),
-            Dash::Solid,
-            &format!("L_x, {}", loop_label(p.traces, i)),
-        )?;
+        curve(&mut ch, pts, t.role.color(), Dash::Solid)?;
     }
     for m in p.marks {
         let c = p.traces[m.trace].role.color();
@@ -276,7 +285,7 @@ fn gain_panel(area: &DrawingArea<SVGBackend, Shift>, p: &Panels) -> PlotResult<(
             }
         }
     }
-    legend(&mut ch, SeriesLabelPosition::UpperRight)
+    Ok(())
 }
 
 /// Lower panel: arg L_x wrapped into (-360°, 0] (no jumps drawn at the wraps), the
@@ -292,7 +301,7 @@ fn phase_panel(area: &DrawingArea<SVGBackend, Shift>, p: &Panels) -> PlotResult<
         5,
         90.0,
     )?;
-    level(&mut ch, p.range, q(-180.0), "-180 deg")?;
+    level(&mut ch, p.range, q(-180.0))?;
     // what the PM labels must not cover: the curves and the -180° line
     let mut curves = vec![vec![(p.range.0, q(-180.0)), (p.range.1, q(-180.0))]];
     curves.extend(
@@ -338,7 +347,7 @@ fn phase_panel(area: &DrawingArea<SVGBackend, Shift>, p: &Panels) -> PlotResult<
             }
         }
     }
-    legend(&mut ch, SeriesLabelPosition::LowerLeft)
+    Ok(())
 }
 
 /// A thin dotted vertical at `f` between the levels `y`.
@@ -446,13 +455,13 @@ fn polyline_hits(pts: &[(i32, i32)], b: &PixBox) -> bool {
     })
 }
 
-/// The list of crossings beside the plots.
+/// The list of crossings beside the plots, from `y` px down.
 fn side_list(
     side: &DrawingArea<SVGBackend, Shift>,
+    mut y: i32,
     traces: &[Trace],
     marks: &[MarginMark],
 ) -> PlotResult<()> {
-    let mut y = 20;
     let text = |s: &str, y: i32, c: RGBColor| {
         side.draw(&Text::new(
             s.to_string(),

@@ -4,7 +4,8 @@
 use super::axes::decade_label;
 use super::grid::{db, grid_hz};
 use super::style::{
-    curve, finite_runs, font, legend, px, pxi, solid, std_mesh, svg_of, Chart, Dash,
+    curve, curve_entry, finite_runs, font, legend_box, legend_height, legend_width, px, pxi, solid,
+    std_mesh, svg_of, Chart, Dash, Entry, Sample,
 };
 use super::{loop_label, perr, PlotResult, Role, Trace};
 use crate::model::RateSensor;
@@ -90,7 +91,22 @@ pub fn nyquist_svg(traces: &[Trace], marks: &[Marks]) -> PlotResult<String> {
     let lim = NYQ_RHO_MAX + 0.15;
     let height = TITLE_H + 2 * MARGIN + XLAB + INNER;
     let plot_w = 2 * MARGIN + YLAB + INNER;
-    svg_of((NYQ_WIDTH, height), |root| {
+    // the legend, at the top of the column beside the plot
+    let mut entries: Vec<Entry> = Vec::new();
+    let mut seen: Vec<&RateSensor> = Vec::new();
+    for (i, t) in traces.iter().enumerate() {
+        if !seen.contains(&t.rs) {
+            seen.push(t.rs);
+            let label = format!("L_x, {}", loop_label(traces, i));
+            entries.push(curve_entry(label, t.role.color(), Dash::Solid));
+        }
+    }
+    entries.push((
+        "-1 (critical point)".into(),
+        Sample::Cross(Role::Requirement.color()),
+    ));
+    let width = NYQ_WIDTH.max(plot_w + 16 + legend_width(&entries));
+    svg_of((width, height), |root| {
         let (title, body) = root.split_vertically(px(TITLE_H));
         title
             .draw(&Text::new(
@@ -124,18 +140,11 @@ pub fn nyquist_svg(traces: &[Trace], marks: &[Marks]) -> PlotResult<String> {
             px(7),
             solid(Role::Requirement.color(), px(2)),
         )))
-        .map_err(perr)?
-        .label("-1 (critical point)")
-        .legend(|(x, y)| {
-            Cross::new(
-                (x + pxi(12), y),
-                px(5),
-                solid(Role::Requirement.color(), px(2)),
-            )
-        });
+        .map_err(perr)?;
         let lines = mark_crossings(&mut ch, traces, marks)?;
-        legend(&mut ch, SeriesLabelPosition::LowerLeft)?;
-        side_panel(&side, &lines)
+        legend_box(&side, (4, MARGIN as i32), &entries)?;
+        let list_top = MARGIN as i32 + legend_height(entries.len()) as i32 + 28;
+        side_panel(&side, list_top, &lines)
     })
 }
 
@@ -188,7 +197,7 @@ fn loop_curves<'a, 'b: 'a>(
     f: &[f64],
 ) -> PlotResult<()> {
     let mut seen: Vec<&RateSensor> = Vec::new();
-    for (i, t) in traces.iter().enumerate() {
+    for t in traces {
         if seen.contains(&t.rs) {
             continue;
         }
@@ -209,13 +218,7 @@ fn loop_curves<'a, 'b: 'a>(
             ))
             .map_err(perr)?;
         }
-        curve(
-            ch,
-            pos,
-            c,
-            Dash::Solid,
-            &format!("L_x, {}", loop_label(traces, i)),
-        )?;
+        curve(ch, pos, c, Dash::Solid)?;
     }
     Ok(())
 }
@@ -299,12 +302,13 @@ fn mark_phase_crossing(
     ))
 }
 
-/// Side panel: the key to the marks, the crossing list and the scale of the view.
+/// Side panel below the legend, from `y` px down: the key to the marks, the crossing
+/// list and the scale of the view.
 fn side_panel(
     side: &DrawingArea<SVGBackend, Shift>,
+    mut y: i32,
     lines: &[(RGBColor, String)],
 ) -> PlotResult<()> {
-    let mut y = 60;
     let text = |s: &str, y: i32, c: RGBColor, size: u32| {
         side.draw(&Text::new(
             s.to_string(),

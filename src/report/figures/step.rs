@@ -201,7 +201,7 @@ fn panel(
                 (a * scale, if inside { b } else { f64::NAN })
             })
             .collect();
-        curve(&mut ch, pts, t.role.color(), dash_of(t), "")?;
+        curve(&mut ch, pts, t.role.color(), dash_of(t))?;
     }
     Ok(())
 }

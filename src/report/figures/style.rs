@@ -123,65 +123,26 @@ pub(super) fn dash_of(t: &Trace) -> Dash {
 
 pub(super) type Chart<'a, 'b, X, Y> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<X, Y>>;
 
-/// Draw one curve (split at non-finite points) with a legend entry.
+/// Draw one curve (split at non-finite points); its legend entry is [`curve_entry`].
 pub(super) fn curve<'a, 'b: 'a, X, Y>(
     chart: &mut Chart<'a, 'b, X, Y>,
     pts: Vec<(f64, f64)>,
     c: RGBColor,
     dash: Dash,
-    label: &str,
 ) -> PlotResult<()>
 where
     X: Ranged<ValueType = f64>,
     Y: Ranged<ValueType = f64>,
 {
     let style = solid(c, px(2));
-    let mut first = true;
     for run in finite_runs(pts) {
-        let ann = match dash {
-            Dash::Solid => chart
-                .draw_series(LineSeries::new(run, style))
-                .map_err(perr)?,
-            Dash::Dashed => chart
-                .draw_series(DashedLineSeries::new(run, px(7), px(5), style))
-                .map_err(perr)?,
-        };
-        if first && !label.is_empty() {
-            ann.label(label).legend(move |(x, y)| match dash {
-                Dash::Solid => legend_line(x, y, style).into_dyn(),
-                Dash::Dashed => plotters::element::DashedPathElement::new(
-                    vec![(x, y), (x + pxi(24), y)],
-                    px(7),
-                    px(5),
-                    style,
-                )
-                .into_dyn(),
-            });
+        match dash {
+            Dash::Solid => chart.draw_series(LineSeries::new(run, style)),
+            Dash::Dashed => chart.draw_series(DashedLineSeries::new(run, px(7), px(5), style)),
         }
-        first = false;
+        .map_err(perr)?;
     }
     Ok(())
-}
-
-/// The legend box of the chart's labelled series at `pos`.
-pub(super) fn legend<'a, 'b: 'a, X, Y>(
-    chart: &mut Chart<'a, 'b, X, Y>,
-    pos: SeriesLabelPosition,
-) -> PlotResult<()>
-where
-    X: Ranged<ValueType = f64>,
-    Y: Ranged<ValueType = f64>,
-{
-    chart
-        .configure_series_labels()
-        .position(pos)
-        .background_style(WHITE.mix(0.9))
-        .border_style(solid(BLACK, px(1)))
-        .margin(px(10))
-        .legend_area_size(px(30))
-        .label_font(font(14))
-        .draw()
-        .map_err(perr)
 }
 
 /// The sample drawn before a legend entry's text.
@@ -297,11 +258,6 @@ pub(super) fn legend_box(
 
 /// Gap between a plotting area and the legend beside it, displayed px.
 pub(super) const LEGEND_GAP: u32 = 14;
-
-/// A legend sample line of `style` starting at (x, y), 24 displayed px long.
-pub(super) fn legend_line(x: i32, y: i32, style: ShapeStyle) -> PathElement<(i32, i32)> {
-    PathElement::new(vec![(x, y), (x + pxi(24), y)], style)
-}
 
 /// The SVG text of a white figure of `size` displayed px on which `draw` draws: the
 /// canvas is SCALE times larger (so whole canvas units are sub-pixel positions) and the
