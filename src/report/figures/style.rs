@@ -123,71 +123,141 @@ pub(super) fn dash_of(t: &Trace) -> Dash {
 
 pub(super) type Chart<'a, 'b, X, Y> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<X, Y>>;
 
-/// Draw one curve (split at non-finite points) with a legend entry.
+/// Draw one curve (split at non-finite points); its legend entry is [`curve_entry`].
 pub(super) fn curve<'a, 'b: 'a, X, Y>(
     chart: &mut Chart<'a, 'b, X, Y>,
     pts: Vec<(f64, f64)>,
     c: RGBColor,
     dash: Dash,
-    label: &str,
 ) -> PlotResult<()>
 where
     X: Ranged<ValueType = f64>,
     Y: Ranged<ValueType = f64>,
 {
     let style = solid(c, px(2));
-    let mut first = true;
     for run in finite_runs(pts) {
-        let ann = match dash {
-            Dash::Solid => chart
-                .draw_series(LineSeries::new(run, style))
-                .map_err(perr)?,
-            Dash::Dashed => chart
-                .draw_series(DashedLineSeries::new(run, px(7), px(5), style))
-                .map_err(perr)?,
-        };
-        if first && !label.is_empty() {
-            ann.label(label).legend(move |(x, y)| match dash {
-                Dash::Solid => legend_line(x, y, style).into_dyn(),
-                Dash::Dashed => plotters::element::DashedPathElement::new(
-                    vec![(x, y), (x + pxi(24), y)],
-                    px(7),
-                    px(5),
-                    style,
-                )
-                .into_dyn(),
-            });
+        match dash {
+            Dash::Solid => chart.draw_series(LineSeries::new(run, style)),
+            Dash::Dashed => chart.draw_series(DashedLineSeries::new(run, px(7), px(5), style)),
         }
-        first = false;
+        .map_err(perr)?;
     }
     Ok(())
 }
 
-/// The legend box of the chart's labelled series at `pos`.
-pub(super) fn legend<'a, 'b: 'a, X, Y>(
-    chart: &mut Chart<'a, 'b, X, Y>,
-    pos: SeriesLabelPosition,
-) -> PlotResult<()>
-where
-    X: Ranged<ValueType = f64>,
-    Y: Ranged<ValueType = f64>,
-{
-    chart
-        .configure_series_labels()
-        .position(pos)
-        .background_style(WHITE.mix(0.9))
-        .border_style(solid(BLACK, px(1)))
-        .margin(px(10))
-        .legend_area_size(px(30))
-        .label_font(font(14))
-        .draw()
-        .map_err(perr)
+/// The sample drawn before a legend entry's text.
+#[derive(Clone, Copy)]
+pub(super) enum Sample {
+    /// A line of the style, solid or dashed.
+    Line(ShapeStyle, Dash),
+    /// A filled triangle marker of the colour.
+    Triangle(RGBColor),
+    /// A cross marker of the colour.
+    Cross(RGBColor),
 }
 
-/// A legend sample line of `style` starting at (x, y), 24 displayed px long.
-pub(super) fn legend_line(x: i32, y: i32, style: ShapeStyle) -> PathElement<(i32, i32)> {
-    PathElement::new(vec![(x, y), (x + pxi(24), y)], style)
+/// One legend entry: text and sample.
+pub(super) type Entry = (String, Sample);
+
+/// The entry of a curve drawn by [`curve`] in colour `c`.
+pub(super) fn curve_entry(label: impl Into<String>, c: RGBColor, dash: Dash) -> Entry {
+    (label.into(), Sample::Line(solid(c, px(2)), dash))
 }
+
+const LEGEND_FONT: u32 = 14;
+const LEGEND_ROW: i32 = 20;
+const LEGEND_PAD: i32 = 8;
+const LEGEND_SAMPLE: i32 = 24;
+
+/// Width of a legend box holding `entries`, displayed px: the widest text in the legend
+/// font, the sample and the paddings.
+pub(super) fn legend_width(entries: &[Entry]) -> u32 {
+    let f = font(LEGEND_FONT).into_font();
+    let text = entries
+        .iter()
+        .filter_map(|(l, _)| f.box_size(l).ok())
+        .map(|(w, _)| w)
+        .max()
+        .unwrap_or(0);
+    text.div_ceil(SCALE) + (3 * LEGEND_PAD + LEGEND_SAMPLE) as u32 + 2
+}
+
+/// Height of a legend box of `n` entries, displayed px.
+pub(super) fn legend_height(n: usize) -> u32 {
+    (LEGEND_ROW * n as i32 + 2 * LEGEND_PAD) as u32
+}
+
+/// A legend box of `entries` with its top-left corner at `at` (displayed px) of `area`:
+/// drawn in its own area beside the plots, so it cannot cover data.
+pub(super) fn legend_box(
+    area: &DrawingArea<SVGBackend, Shift>,
+    at: (i32, i32),
+    entries: &[Entry],
+) -> PlotResult<()> {
+    if entries.is_empty() {
+        return Ok(());
+    }
+    let (x0, y0) = (pxi(at.0), pxi(at.1));
+    let w = pxi(legend_width(entries) as i32);
+    let h = pxi(legend_height(entries.len()) as i32);
+    area.draw(&Rectangle::new(
+        [(x0, y0), (x0 + w, y0 + h)],
+        WHITE.filled(),
+    ))
+    .map_err(perr)?;
+    // the border as a closed path: the SVG backend writes no stroke width for rects
+    area.draw(&PathElement::new(
+        vec![
+            (x0, y0),
+            (x0 + w, y0),
+            (x0 + w, y0 + h),
+            (x0, y0 + h),
+            (x0, y0),
+        ],
+        solid(BLACK, px(1)),
+    ))
+    .map_err(perr)?;
+    for (k, (label, sample)) in entries.iter().enumerate() {
+        let yc = y0 + pxi(LEGEND_PAD + LEGEND_ROW * k as i32 + LEGEND_ROW / 2);
+        let xs = x0 + pxi(LEGEND_PAD);
+        let xe = xs + pxi(LEGEND_SAMPLE);
+        match *sample {
+            Sample::Line(st, Dash::Solid) => {
+                area.draw(&PathElement::new(vec![(xs, yc), (xe, yc)], st))
+            }
+            Sample::Line(st, Dash::Dashed) => {
+                area.draw(&plotters::element::DashedPathElement::new(
+                    vec![(xs, yc), (xe, yc)],
+                    px(7),
+                    px(5),
+                    st,
+                ))
+            }
+            Sample::Triangle(c) => area.draw(&TriangleMarker::new(
+                ((xs + xe) / 2, yc),
+                px(6),
+                solid(c, px(2)).filled(),
+            )),
+            Sample::Cross(c) => area.draw(&Cross::new(((xs + xe) / 2, yc), px(5), solid(c, px(2)))),
+        }
+        .map_err(perr)?;
+        area.draw(&Text::new(
+            label.clone(),
+            (xe + pxi(LEGEND_PAD), yc),
+            TextStyle::from(font(LEGEND_FONT).into_font()).pos(
+                plotters::style::text_anchor::Pos::new(
+                    plotters::style::text_anchor::HPos::Left,
+                    plotters::style::text_anchor::VPos::Center,
+                ),
+            ),
+        ))
+        .map_err(perr)?;
+    }
+    Ok(())
+}
+
+/// Gap between a plotting area and the legend beside it, displayed px.
+pub(super) const LEGEND_GAP: u32 = 14;
 
 /// The SVG text of a white figure of `size` displayed px on which `draw` draws: the
 /// canvas is SCALE times larger (so whole canvas units are sub-pixel positions) and the
