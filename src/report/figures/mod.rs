@@ -13,6 +13,7 @@ mod axes;
 mod bode;
 mod cross_error;
 mod grid;
+mod inner_legend;
 mod margin;
 mod nichols;
 mod nyquist;

@@ -5,7 +5,8 @@
 
 use super::axes::{ceil_to, finite_extent, floor_to};
 use super::grid::{db, grid_hz};
-use super::style::{curve, legend, px, solid, svg_of, Chart, Dash, FONT};
+use super::inner_legend::{labelled_curve, legend};
+use super::style::{px, solid, svg_of, Chart, Dash, FONT};
 use super::{perr, Marks, PlotResult, Trace};
 use crate::model::RateSensor;
 use crate::util::fmt::{fixed, sig};
@@ -155,7 +156,7 @@ pub fn nichols_svg(traces: &[Trace], marks: &[Marks]) -> PlotResult<String> {
         m_circles(&mut ch, g)?;
         for (k, &(i, rs)) in loops.iter().enumerate() {
             let run = nichols_runs(&curves[k], g);
-            curve(
+            labelled_curve(
                 &mut ch,
                 run,
                 traces[i].role.color(),

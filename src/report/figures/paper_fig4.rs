@@ -2,7 +2,8 @@
 //! loops on log-log axes, with the values the paper prints marked beside the curves.
 
 use super::axes::decade_label;
-use super::style::{curve, legend, px, solid, svg_of, Dash, Role, FONT};
+use super::inner_legend::{labelled_curve, legend};
+use super::style::{px, solid, svg_of, Dash, Role, FONT};
 use super::{perr, PlotResult, WIDTH};
 use crate::util::fmt::{fixed, short};
 use plotters::prelude::*;
@@ -60,7 +61,7 @@ pub fn paper_fig4_svg(curves: &[Fig4Curve], points: &[Fig4Point]) -> PlotResult<
             .draw()
             .map_err(perr)?;
         for (i, (label, pts)) in curves.iter().enumerate() {
-            curve(&mut ch, pts.clone(), paper_color(i), Dash::Solid, label)?;
+            labelled_curve(&mut ch, pts.clone(), paper_color(i), Dash::Solid, label)?;
         }
         let mut notes = Vec::new();
         for (k, (ci, f, pct, label)) in points.iter().enumerate() {

@@ -10,7 +10,8 @@
 
 use super::axes::decade_label;
 use super::grid::{db, grid_hz};
-use super::style::{curve, legend, px, solid, svg_of, Chart, Dash, FONT};
+use super::inner_legend::{labelled_curve, legend};
+use super::style::{px, solid, svg_of, Chart, Dash, FONT};
 use super::{perr, PlotResult, Trace, WIDTH};
 use crate::model::RateSensor;
 use crate::spec::Requirements;
@@ -150,8 +151,8 @@ pub fn sensitivity_svg(traces: &[Trace], req: Option<&Requirements>) -> PlotResu
             let c = traces[i].role.color();
             let [s, t, d] = sigma_curves(rs, &f);
             let label = &traces[i].label;
-            curve(&mut ch, s, c, Dash::Solid, &format!("S, {label}"))?;
-            curve(&mut ch, t, c, Dash::Dashed, &format!("T, {label}"))?;
+            labelled_curve(&mut ch, s, c, Dash::Solid, &format!("S, {label}"))?;
+            labelled_curve(&mut ch, t, c, Dash::Dashed, &format!("T, {label}"))?;
             for run in super::style::finite_runs(d) {
                 ch.draw_series(LineSeries::new(run, solid(c.mix(0.6), px(1))))
                     .map_err(perr)?;
