@@ -321,7 +321,10 @@ fn matcher() {
     assert!(!matches(&e(&["a", "c"]), &["a", "b", "c"]));
     assert!(!matches(&e(&["a", "...", "c"]), &["a", "b"]));
     assert!(matches(&e(&["..."]), &[]));
-    assert!(matches(&e(&["in [..] s, [..]/s"]), &["in 0.2 s, 51.4 syntheses/s"]));
+    assert!(matches(
+        &e(&["in [..] s, [..]/s"]),
+        &["in 0.2 s, 51.4 syntheses/s"]
+    ));
     assert!(!matches(&e(&["in [..] s"]), &["in 0.2 ms"]));
     assert!(matches(&e(&["[..]"]), &[""]));
     assert!(!matches(&e(&[]), &["x"]));

@@ -26,6 +26,7 @@
 //! [`Settings`]; `synthesize` uses `Settings::default()`.
 
 mod basins;
+pub mod calibrate;
 mod cancel;
 pub mod compensator;
 mod evaluator;

@@ -2,7 +2,7 @@
 //! loops on log-log axes, with the values the paper prints marked beside the curves.
 
 use super::axes::decade_label;
-use super::style::{curve, Role, legend, px, solid, svg_of, Dash, FONT};
+use super::style::{curve, legend, px, solid, svg_of, Dash, Role, FONT};
 use super::{perr, PlotResult, WIDTH};
 use crate::util::fmt::{fixed, short};
 use plotters::prelude::*;

@@ -1,0 +1,213 @@
+//! Weighted nonlinear least squares of the identifiable parameters (log scale) to the
+//! observed currents: Levenberg-Marquardt on nalgebra with a central-difference Jacobian.
+//!
+//! Why not argmin: its Gauss-Newton solver has no damping and its trust-region solvers
+//! want the problem as gradient/Hessian operators; five parameters and a few dozen
+//! residuals make a small LM (Marquardt's diagonal scaling) shorter than the adapter, and
+//! the covariance needs the Jacobian at the optimum anyway.
+
+use super::{t95, Identifiable, Observation};
+use nalgebra::{DMatrix, DVector, SMatrix};
+use num_complex::Complex64;
+
+/// The result of [`fit`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct CalibrationFit {
+    /// The fitted parameters.
+    pub params: Identifiable,
+    /// Natural logarithms of the parameters (order of `PARAM_NAMES`).
+    pub log_params: [f64; 5],
+    /// Covariance of `log_params`: (JᵀWJ)⁻¹ scaled by the reduced χ².
+    pub cov_log: SMatrix<f64, 5, 5>,
+    /// Weighted sum of squared residuals at the optimum.
+    pub chi2: f64,
+    /// Real residuals (2 per current and test) minus 5.
+    pub dof: usize,
+    /// Per observation and channel, (measured − model)/σ (real and imaginary parts).
+    pub normalized_residuals: Vec<[Complex64; 2]>,
+    pub iterations: usize,
+}
+
+impl CalibrationFit {
+    pub fn chi2_per_dof(&self) -> f64 {
+        self.chi2 / self.dof as f64
+    }
+    /// Standard error of log parameter `i` (= relative standard error of the parameter).
+    pub fn sigma_log(&self, i: usize) -> f64 {
+        self.cov_log[(i, i)].max(0.0).sqrt()
+    }
+    /// 95 % interval of parameter `i`: exp(ln p ± t₀.₉₇₅(dof)·σ_ln p).
+    pub fn ci95(&self, i: usize) -> [f64; 2] {
+        self.ci95_of(&unit_vector(i), self.log_params[i])
+    }
+    /// 95 % interval of a derived quantity q with ln q = cᵀ·ln p + ln_q_offset (any
+    /// product of powers of the parameters times a known constant): its value and interval.
+    pub fn derived(&self, c: &[f64; 5], ln_q_offset: f64) -> (f64, [f64; 2]) {
+        let ln_q = ln_q_offset + (0..5).map(|i| c[i] * self.log_params[i]).sum::<f64>();
+        (ln_q.exp(), self.ci95_of(c, ln_q))
+    }
+    fn ci95_of(&self, c: &[f64; 5], ln_q: f64) -> [f64; 2] {
+        let cv = nalgebra::SVector::<f64, 5>::from_column_slice(c);
+        let var = (cv.transpose() * self.cov_log * cv)[(0, 0)].max(0.0);
+        let half = t95(self.dof as f64) * var.sqrt();
+        [(ln_q - half).exp(), (ln_q + half).exp()]
+    }
+}
+
+fn unit_vector(i: usize) -> [f64; 5] {
+    let mut c = [0.0; 5];
+    c[i] = 1.0;
+    c
+}
+
+/// Why a fit failed.
+#[derive(Debug, Clone, PartialEq)]
+pub enum FitError {
+    /// Fewer real residuals than parameters + 1.
+    TooFewTests { residuals: usize },
+    /// A response or sigma is not finite, or a sigma is not positive.
+    BadData { index: usize },
+    /// JᵀWJ is singular at the optimum: the tests do not determine the parameters.
+    Singular,
+}
+
+impl std::fmt::Display for FitError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::TooFewTests { residuals } => write!(
+                f,
+                "{residuals} real residuals for 5 parameters: at least 2 tests are needed"
+            ),
+            Self::BadData { index } => {
+                write!(
+                    f,
+                    "test {}: response or uncertainty not finite/positive",
+                    index + 1
+                )
+            }
+            Self::Singular => write!(
+                f,
+                "the tests do not determine the parameters (JᵀWJ singular)"
+            ),
+        }
+    }
+}
+
+/// Weighted residuals r = (measured − model)/σ, real and imaginary parts of each channel.
+fn residuals(obs: &[Observation], p: &[f64; 5], t1: f64, t2: f64) -> DVector<f64> {
+    let ul = Identifiable::from_log(p).representative(t1, t2);
+    let mut r = DVector::zeros(4 * obs.len());
+    for (k, o) in obs.iter().enumerate() {
+        let s = Complex64::new(0.0, std::f64::consts::TAU * o.freq_hz);
+        let j = ul.current_response(s);
+        for ch in 0..2 {
+            let d = (o.response[ch] - j[ch][o.axis.index()]) / o.sigma[ch];
+            r[4 * k + 2 * ch] = d.re;
+            r[4 * k + 2 * ch + 1] = d.im;
+        }
+    }
+    r
+}
+
+/// Central-difference Jacobian of [`residuals`] in the log parameters (step 1e-6: the
+/// truncation error of a relative step h is O(h²) = 1e-12).
+fn jacobian(obs: &[Observation], p: &[f64; 5], t1: f64, t2: f64) -> DMatrix<f64> {
+    let h = 1e-6;
+    let mut jac = DMatrix::zeros(4 * obs.len(), 5);
+    for i in 0..5 {
+        let (mut a, mut b) = (*p, *p);
+        a[i] += h;
+        b[i] -= h;
+        let d = (residuals(obs, &a, t1, t2) - residuals(obs, &b, t1, t2)) / (2.0 * h);
+        jac.set_column(i, &d);
+    }
+    jac
+}
+
+/// Fit the identifiable parameters to `obs` from `initial` (e.g. the nominal unit), the
+/// loop's T1, T2 known (the design's). Levenberg-Marquardt: (JᵀJ + λ·diag JᵀJ) δ = −Jᵀr,
+/// λ ÷ 10 on a decrease of χ², × 10 otherwise; stops when the relative decrease of χ² is
+/// below 1e-14 and the step below 1e-12 in log scale, or after 200 iterations.
+pub fn fit(
+    obs: &[Observation],
+    initial: &Identifiable,
+    t1: f64,
+    t2: f64,
+) -> Result<CalibrationFit, FitError> {
+    let m = 4 * obs.len();
+    if m < 6 {
+        return Err(FitError::TooFewTests { residuals: m });
+    }
+    for (i, o) in obs.iter().enumerate() {
+        let ok = (0..2).all(|c| {
+            o.response[c].re.is_finite()
+                && o.response[c].im.is_finite()
+                && o.sigma[c].is_finite()
+                && o.sigma[c] > 0.0
+        });
+        if !ok || !(o.freq_hz > 0.0) {
+            return Err(FitError::BadData { index: i });
+        }
+    }
+    let mut p = initial.to_log();
+    let mut r = residuals(obs, &p, t1, t2);
+    let mut chi2 = r.norm_squared();
+    let mut lambda = 1e-3;
+    let mut iterations = 0;
+    while iterations < 200 {
+        iterations += 1;
+        let jac = jacobian(obs, &p, t1, t2);
+        let jtj = jac.transpose() * &jac;
+        let g = jac.transpose() * &r;
+        let mut improved = false;
+        let mut small_step = false;
+        for _ in 0..30 {
+            let mut a = jtj.clone();
+            for i in 0..5 {
+                a[(i, i)] += lambda * jtj[(i, i)].max(1e-300);
+            }
+            let Some(delta) = a.lu().solve(&(-&g)) else {
+                lambda *= 10.0;
+                continue;
+            };
+            let mut q = p;
+            for i in 0..5 {
+                q[i] += delta[i];
+            }
+            let rq = residuals(obs, &q, t1, t2);
+            let chi2_q = rq.norm_squared();
+            if chi2_q.is_finite() && chi2_q <= chi2 {
+                let rel = (chi2 - chi2_q) / chi2.max(1e-300);
+                small_step = delta.amax() < 1e-12 || rel < 1e-14;
+                p = q;
+                r = rq;
+                chi2 = chi2_q;
+                lambda = (lambda / 10.0).max(1e-12);
+                improved = true;
+                break;
+            }
+            lambda *= 10.0;
+        }
+        if !improved || small_step {
+            break;
+        }
+    }
+    let jac = jacobian(obs, &p, t1, t2);
+    let jtj = jac.transpose() * &jac;
+    let dof = m - 5;
+    let s2 = chi2 / dof as f64;
+    let inv = jtj.try_inverse().ok_or(FitError::Singular)?;
+    let cov_log = SMatrix::<f64, 5, 5>::from_fn(|i, j| inv[(i, j)] * s2);
+    let normalized_residuals = (0..obs.len())
+        .map(|k| [0, 1].map(|c| Complex64::new(r[4 * k + 2 * c], r[4 * k + 2 * c + 1])))
+        .collect();
+    Ok(CalibrationFit {
+        params: Identifiable::from_log(&p),
+        log_params: p,
+        cov_log,
+        chi2,
+        dof,
+        normalized_residuals,
+        iterations,
+    })
+}
