@@ -221,8 +221,8 @@ pub fn test_errors(obs: &Observation, nominal_h_over_ktq: [f64; 2]) -> TestError
 }
 
 /// Two-sided 95 % quantile of Student's t with `dof` degrees of freedom (Cornish-Fisher
-/// expansion about z = 1.959964; within 2e-3 of the exact value for dof ≥ 5, e.g. 2.5706
-/// exact at 5, 2.0423 at 30).
+/// expansion about z = 1.959964, to 1/dof³; below the exact value by 2.8e-3 at dof 5,
+/// 1.7e-4 at 10, 1.5e-6 at 30; a calibration of 10 tests has dof 35).
 pub fn t95(dof: f64) -> f64 {
     let z: f64 = 1.959_963_984_540_054;
     if !(dof > 0.0) || dof.is_infinite() {
@@ -242,18 +242,19 @@ mod tests {
     #[test]
     fn t95_matches_tables() {
         // Student t 0.975 quantiles (standard tables)
-        for (dof, want) in [
-            (5.0, 2.570_58),
-            (10.0, 2.228_14),
-            (30.0, 2.042_27),
-            (100.0, 1.983_97),
-        ] {
+        let table = [
+            (5.0, 2.570_582, 3e-3),
+            (10.0, 2.228_139, 2e-4),
+            (30.0, 2.042_272, 5e-6),
+        ];
+        for (dof, want, tol) in table {
             assert!(
-                (t95(dof) - want).abs() < 2e-3,
+                (t95(dof) - want).abs() < tol,
                 "{dof}: {} vs {want}",
                 t95(dof)
             );
         }
+        assert!((t95(1e6) - 1.959_964).abs() < 1e-5);
     }
 
     #[test]
