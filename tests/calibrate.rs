@@ -178,3 +178,115 @@ fn intervals_cover_the_true_parameters() {
         );
     }
 }
+
+fn bin() -> std::process::Command {
+    std::process::Command::new(env!("CARGO_BIN_EXE_dtg-synth"))
+}
+
+#[test]
+fn binary_end_to_end_on_a_bench_sim_record() {
+    let dir = tempfile::tempdir().unwrap();
+    let rec = dir.path().join("rec.csv");
+    let design = "results/mg4/design.yaml";
+    let out = bin()
+        .args([
+            "bench-sim",
+            "--design",
+            design,
+            "--unit",
+            "examples/unit_mg4.yaml",
+        ])
+        .args(["--sample-rate-hz", "2000", "--seed", "3", "--out"])
+        .arg(&rec)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let cal = dir.path().join("cal");
+    let out = bin()
+        .arg("calibrate")
+        .arg(&rec)
+        .args(["--design", design, "--out"])
+        .arg(&cal)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let stdout = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        stdout.contains("main error") && stdout.contains("A_over_H"),
+        "{stdout}"
+    );
+    let text = std::fs::read_to_string(cal.join("unit.yaml")).unwrap();
+    let y: serde_yaml::Value = serde_yaml::from_str(&text).unwrap();
+    // the true unit: examples/unit_mg4.yaml with the amplifier built for the design's K
+    let d = dtg_synth::format::yaml::read_design(std::path::Path::new(design)).unwrap();
+    let u = dtg_synth::format::yaml::read_unit(std::path::Path::new("examples/unit_mg4.yaml"))
+        .unwrap()
+        .into_unit(d.gyro.implied_amplifier_gain(d.lp.k));
+    let id = Identifiable::of_unit(&u).values();
+    let k_amp = [0, 1].map(|i| u.angle_sensor_gain[i] * u.amplifier_gain[i]);
+    // what K_tq,x = the design's makes of A: the true A times K_tq,x(design)/K_tq,x(true)
+    let a_scaled = u.a * d.gyro.torquer_gain / u.torquer_gain[0];
+    let truth = [
+        (PARAM_NAMES[0], id[0]),
+        (PARAM_NAMES[1], id[1]),
+        (PARAM_NAMES[2], id[2]),
+        (PARAM_NAMES[3], id[3]),
+        (PARAM_NAMES[4], id[4]),
+        ("K_as_K_amp_x", k_amp[0]),
+        ("K_as_K_amp_y", k_amp[1]),
+        ("A", a_scaled),
+    ];
+    let ci = |name: &str| -> [f64; 2] {
+        let c = &y["fitted"][name]["ci95"];
+        [c[0].as_f64().unwrap(), c[1].as_f64().unwrap()]
+    };
+    for (name, want) in truth {
+        let [lo, hi] = ci(name);
+        assert!(
+            lo <= want && want <= hi,
+            "{name}: {want:e} not in [{lo:e}, {hi:e}]"
+        );
+        let v = y["fitted"][name]["value"].as_f64().unwrap();
+        assert!((v / want - 1.0).abs() < 1e-3, "{name}: {v:e} vs {want:e}");
+    }
+    // the unit's own A is 2 % off K_tq,x: not identifiable, and the interval says so
+    let [lo, hi] = ci("A");
+    assert!(!(lo <= u.a && u.a <= hi));
+    let chi2 = y["chi2_per_dof"].as_f64().unwrap();
+    assert!(chi2 > 0.3 && chi2 < 3.0, "{chi2}");
+    assert_eq!(y["dof"].as_u64(), Some(35));
+}
+
+#[test]
+fn binary_bad_input_exits_1_naming_the_file() {
+    let out = bin()
+        .args([
+            "calibrate",
+            "/nonexistent/rec.csv",
+            "--design",
+            "results/mg4/design.yaml",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("/nonexistent/rec.csv"));
+    let dir = tempfile::tempdir().unwrap();
+    let rec = dir.path().join("bad.csv");
+    std::fs::write(&rec, "# {\"format\": 1}\n").unwrap();
+    let out = bin()
+        .arg("calibrate")
+        .arg(&rec)
+        .args(["--design", "results/mg4/design.yaml"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("bad.csv:1"));
+}

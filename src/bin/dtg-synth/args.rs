@@ -137,6 +137,21 @@ pub(crate) enum Command {
         /// The record (CSV under a JSON header).
         record: PathBuf,
     },
+    /// Fit a unit's parameters to its bench record, with 95 % intervals and residuals.
+    ///
+    /// Demodulates each test, fits A/H, K_x/H, K_y/H and H/K_tq per channel (all the
+    /// voltages identify; docs/calibration.md) and prints them beside the design's nominal
+    /// ones with each test's main and cross error; --out writes DIR/unit.yaml.
+    Calibrate {
+        /// The bench record (docs/bench-record.md).
+        record: PathBuf,
+        /// The design the unit was tested with (its loop T1, T2 and nominal gyro).
+        #[arg(long, value_name = "DESIGN.yaml")]
+        design: PathBuf,
+        /// Directory for unit.yaml (created if missing; written atomically).
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+    },
     /// Reproduce the paper's cross-channel figures (Fig. 4 CSV and SVG, comparison README.md).
     Paper {
         /// Output directory.

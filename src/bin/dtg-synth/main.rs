@@ -43,6 +43,7 @@ pub(crate) fn exit_on_stdout_error(e: std::io::Error) -> ! {
 mod args;
 mod bench;
 mod bench_sim;
+mod calibrate;
 mod catalog;
 mod compare;
 mod completions;
@@ -99,6 +100,11 @@ fn main() -> ExitCode {
         }
         Some(Command::BenchSim(args)) => bench_sim::run_bench_sim(&args),
         Some(Command::BenchRecord { record }) => bench_sim::run_bench_record(&record),
+        Some(Command::Calibrate {
+            record,
+            design,
+            out,
+        }) => calibrate::run_calibrate(&record, &design, out.as_deref()),
         None => match cli.spec {
             Some(spec) => synthesize::run_synthesis(&spec, cli.out.as_deref(), cli.json),
             None => {

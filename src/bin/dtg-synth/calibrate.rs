@@ -1,0 +1,294 @@
+//! `dtg-synth calibrate RECORD --design DESIGN.yaml [--out DIR]`: fit one unit's
+//! identifiable parameters to its bench record (issue 15; docs/calibration.md) and print
+//! them beside the design's nominal ones, with each test's measured errors and residuals.
+use crate::{input_error, EXIT_INPUT, EXIT_OK};
+use dtg_synth::format::record::{self, Record, RecordHeader};
+use dtg_synth::format::yaml;
+use dtg_synth::model::unit::{Axis, Unit};
+use dtg_synth::spec::DesignFile;
+use dtg_synth::synthesis::calibrate::{
+    demodulate, fit, pool_sigma, test_errors, CalibrationFit, Demodulated, Identifiable,
+    Observation, PARAM_NAMES, PARAM_UNITS,
+};
+use dtg_synth::util::io::write_atomic;
+use num_complex::Complex64;
+use std::path::Path;
+use std::process::ExitCode;
+
+fn fail(m: impl std::fmt::Display) -> ExitCode {
+    eprintln!("error: {m}");
+    ExitCode::from(EXIT_INPUT)
+}
+
+/// One quantity of the report: name, value, interval, nominal, unit.
+struct Row {
+    name: &'static str,
+    value: f64,
+    ci95: [f64; 2],
+    nominal: f64,
+    unit: &'static str,
+}
+
+/// The observations of a record: per test, the currents per unit bench rate
+/// U/(R·w0) with standard errors. Form (a): sine fit of each voltage, the residual variance
+/// pooled over the record in LSB (in V when not quantised); form (b): no uncertainty in the
+/// record, so every voltage gets σ = 1 V and the covariance scaling by χ²/dof sets the level.
+fn observations(file: &str, rec: &Record) -> Result<Vec<Observation>, String> {
+    match rec {
+        Record::TimeSeries { header, data, .. } => {
+            let mut d: Vec<Demodulated> = Vec::new();
+            let mut unit = Vec::new();
+            for (t, s) in header.tests.iter().zip(data) {
+                let omega = std::f64::consts::TAU * t.freq_hz;
+                for u in [&s.u_x_v, &s.u_y_v] {
+                    let x = demodulate(&s.t_s, u, omega).ok_or_else(|| {
+                        format!("{file}: test {}: too few samples for a sine fit", t.id)
+                    })?;
+                    d.push(x);
+                    unit.push(t.lsb_v.unwrap_or(1.0));
+                }
+            }
+            pool_sigma(&mut d, &unit);
+            let obs = header.tests.iter().enumerate().map(|(k, t)| {
+                let scale = header.resistor_ohm * t.rate_amplitude_dps.to_radians();
+                let pair = [d[2 * k], d[2 * k + 1]];
+                let peak = pair.iter().map(|x| x.amplitude.norm()).fold(0.0, f64::max);
+                Observation {
+                    axis: t.axis,
+                    freq_hz: t.freq_hz,
+                    response: pair.map(|x| x.amplitude / scale),
+                    // floor for exact records: 1e-12 of the test's larger amplitude
+                    sigma: pair.map(|x| x.sigma.max(1e-12 * peak).max(1e-300) / scale),
+                }
+            });
+            Ok(obs.collect())
+        }
+        Record::FrequencyResponse { header, rows } => Ok(rows
+            .iter()
+            .map(|r| {
+                let scale = header.resistor_ohm * r.rate_amplitude_dps.to_radians();
+                let main = Complex64::from_polar(r.main_amplitude_v, r.main_phase_deg.to_radians());
+                let cross =
+                    Complex64::from_polar(r.cross_amplitude_v, r.cross_phase_deg.to_radians());
+                let response = match r.axis {
+                    Axis::X => [cross, main],
+                    Axis::Y => [main, cross],
+                };
+                Observation {
+                    axis: r.axis,
+                    freq_hz: r.freq_hz,
+                    response: response.map(|v| v / scale),
+                    sigma: [1.0 / scale; 2],
+                }
+            })
+            .collect()),
+    }
+}
+
+/// The record must have been made with the design's loop (its T1, T2 enter the fit).
+fn check_loop(
+    header: &RecordHeader,
+    design: &DesignFile,
+    rf: &str,
+    df: &str,
+) -> Result<(), String> {
+    let (a, b) = (&header.design.lp, &design.lp);
+    let close = |x: f64, y: f64| (x - y).abs() <= 1e-9 * x.abs().max(y.abs());
+    if close(a.k, b.k) && close(a.t1, b.t1) && close(a.t2, b.t2) {
+        Ok(())
+    } else {
+        Err(format!(
+            "{rf}: recorded with the loop K = {}, T1 = {}, T2 = {}; {df} has K = {}, T1 = {}, \
+             T2 = {}",
+            a.k, a.t1, a.t2, b.k, b.t1, b.t2
+        ))
+    }
+}
+
+/// The identified parameters, then those fixed by taking K_tq,x as the design's (module
+/// doc of `synthesis::calibrate`): ln q = c·ln p + offset.
+fn rows(f: &CalibrationFit, nominal: &Unit, ktq_x: f64) -> Vec<Row> {
+    let nom = Identifiable::of_unit(nominal).values();
+    let mut out: Vec<Row> = (0..5)
+        .map(|i| Row {
+            name: PARAM_NAMES[i],
+            value: f.params.values()[i],
+            ci95: f.ci95(i),
+            nominal: nom[i],
+            unit: PARAM_UNITS[i],
+        })
+        .collect();
+    let k = nominal.loop_gains();
+    let g = [0, 1].map(|i| nominal.angle_sensor_gain[i] * nominal.amplifier_gain[i]);
+    let l = ktq_x.ln();
+    let derived: [(&'static str, [f64; 5], f64, f64, &'static str); 7] = [
+        ("K_as_K_amp_x", [0., 1., 0., 1., 0.], 0.0, g[0], "A/rad"),
+        ("K_as_K_amp_y", [0., 0., 1., 0., 1.], 0.0, g[1], "A/rad"),
+        ("A", [1., 0., 0., 1., 0.], l, nominal.a, "N·m·s²"),
+        ("H", [0., 0., 0., 1., 0.], l, nominal.h, "N·m·s"),
+        ("K_x", [0., 1., 0., 1., 0.], l, k[0], "N·m/rad"),
+        ("K_y", [0., 0., 1., 1., 0.], l, k[1], "N·m/rad"),
+        (
+            "K_tq_y",
+            [0., 0., 0., 1., -1.],
+            l,
+            nominal.torquer_gain[1],
+            "N·m/A",
+        ),
+    ];
+    for (name, c, off, nominal, unit) in derived {
+        let (value, ci95) = f.derived(&c, off);
+        out.push(Row {
+            name,
+            value,
+            ci95,
+            nominal,
+            unit,
+        });
+    }
+    out
+}
+
+/// DIR/unit.yaml: the fitted parameters with their intervals (units in comments).
+fn unit_yaml(rows: &[Row], f: &CalibrationFit, rf: &str, df: &str, ktq_x: f64) -> String {
+    let q = |s: &str| serde_json::to_string(s).unwrap_or_default();
+    let mut s = String::from(
+        "# dtg-synth calibrate: the fitted parameters of one unit, 95 % intervals\n\
+         # (docs/calibration.md)\n",
+    );
+    s += &format!("record: {}\ndesign: {}\n", q(rf), q(df));
+    s += &format!("chi2_per_dof: {:e}\ndof: {}\n", f.chi2_per_dof(), f.dof);
+    s += &format!("torquer_gain_x_assumed: {ktq_x:e}   # N·m/A, the design's (see below)\n");
+    s += "fitted:\n  # identified by the voltages alone\n";
+    for (i, r) in rows.iter().enumerate() {
+        if i == 7 {
+            s +=
+                "  # with K_tq,x = torquer_gain_x_assumed: A, H, K_x, K_y and K_tq,y are known\n  \
+                  # only up to the common factor K_tq,x(true)/torquer_gain_x_assumed\n";
+        }
+        s += &format!(
+            "  {}: {{value: {:e}, ci95: [{:e}, {:e}]}}   # {}\n",
+            r.name, r.value, r.ci95[0], r.ci95[1], r.unit
+        );
+    }
+    s
+}
+
+fn print_report(rows: &[Row], f: &CalibrationFit, obs: &[Observation], nominal: &Unit) {
+    outln!(
+        "fit: chi2/dof = {:.4} ({} dof, {} iterations)",
+        f.chi2_per_dof(),
+        f.dof,
+        f.iterations
+    );
+    outln!(
+        "{:<14} {:>13} {:>27} {:>13}  unit",
+        "parameter",
+        "fitted",
+        "95 % interval",
+        "nominal"
+    );
+    for (i, r) in rows.iter().enumerate() {
+        if i == 7 {
+            outln!(
+                "(with K_tq,x = the design's {:e} N·m/A)",
+                nominal.torquer_gain[0]
+            );
+        }
+        outln!(
+            "{:<14} {:>13.6e} [{:>12.6e}, {:>12.6e}] {:>13.6e}  {}",
+            r.name,
+            r.value,
+            r.ci95[0],
+            r.ci95[1],
+            r.nominal,
+            r.unit
+        );
+    }
+    let scale = [0, 1].map(|i| nominal.h / nominal.torquer_gain[i]);
+    outln!("axis  f (Hz)  main error (%)          cross error (%)        residuals/σ (main re, im; cross re, im)");
+    for (o, res) in obs.iter().zip(&f.normalized_residuals) {
+        let e = test_errors(o, scale);
+        let (m, c) = o.main_cross();
+        outln!(
+            "{:<4} {:>7} {:>+10.5} ± {:<9.2e} {:>9.5} ± {:<9.2e}   {:>+6.2} {:>+6.2}; {:>+6.2} {:>+6.2}",
+            o.axis.name(),
+            o.freq_hz,
+            e.main_pct,
+            e.main_sigma_pct,
+            e.cross_pct,
+            e.cross_sigma_pct,
+            res[m].re,
+            res[m].im,
+            res[c].re,
+            res[c].im
+        );
+    }
+}
+
+pub(crate) fn run_calibrate(
+    record_path: &Path,
+    design_path: &Path,
+    out: Option<&Path>,
+) -> ExitCode {
+    let rf = record_path.display().to_string();
+    let df = design_path.display().to_string();
+    let rec = match record::read_record(record_path) {
+        Ok(r) => r,
+        Err(e) => return fail(e),
+    };
+    let design = match yaml::read_design(design_path) {
+        Ok(d) => d,
+        Err(e) => return input_error(&e),
+    };
+    let header = match &rec {
+        Record::TimeSeries { header, .. } | Record::FrequencyResponse { header, .. } => header,
+    };
+    if let Err(m) = check_loop(header, &design, &rf, &df) {
+        return fail(m);
+    }
+    let obs = match observations(&rf, &rec) {
+        Ok(o) => o,
+        Err(m) => return fail(m),
+    };
+    let nominal = Unit::nominal(
+        &design.gyro,
+        design.gyro.implied_amplifier_gain(design.lp.k),
+    );
+    let mut obs = obs;
+    let start = Identifiable::of_unit(&nominal);
+    let mut f = match fit(&obs, &start, design.lp.t1, design.lp.t2) {
+        Ok(f) => f,
+        Err(e) => return fail(format!("{rf}: {e}")),
+    };
+    if matches!(rec, Record::FrequencyResponse { .. }) {
+        // no uncertainty in form (b): σ from the fit's residuals (χ²/dof = 1 by construction)
+        let k = f.chi2_per_dof().sqrt();
+        obs.iter_mut()
+            .for_each(|o| o.sigma = o.sigma.map(|s| s * k));
+        f = match fit(&obs, &f.params, design.lp.t1, design.lp.t2) {
+            Ok(f) => f,
+            Err(e) => return fail(format!("{rf}: {e}")),
+        };
+        outln!("(frequency-response record: no uncertainties in it; σ from the fit's residuals)");
+    }
+    let rows = rows(&f, &nominal, nominal.torquer_gain[0]);
+    outln!(
+        "{rf}: {} tests; design {} ({df}), gyro {}",
+        obs.len(),
+        design.name,
+        design.gyro.name
+    );
+    print_report(&rows, &f, &obs, &nominal);
+    if let Some(dir) = out {
+        let path = dir.join("unit.yaml");
+        let text = unit_yaml(&rows, &f, &rf, &df, nominal.torquer_gain[0]);
+        if let Err(e) =
+            std::fs::create_dir_all(dir).and_then(|_| write_atomic(&path, text.as_bytes()))
+        {
+            return fail(format!("{}: cannot write: {e}", path.display()));
+        }
+        outln!("wrote {}", path.display());
+    }
+    ExitCode::from(EXIT_OK)
+}
