@@ -290,3 +290,63 @@ fn binary_bad_input_exits_1_naming_the_file() {
     assert_eq!(out.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&out.stderr).contains("bad.csv:1"));
 }
+
+#[test]
+fn frequency_response_record_calibrates_with_sigma_from_the_residuals() {
+    let dir = tempfile::tempdir().unwrap();
+    let rec = dir.path().join("rec_b.csv");
+    let design = "results/mg4/design.yaml";
+    let out = bin()
+        .args([
+            "bench-sim",
+            "--design",
+            design,
+            "--unit",
+            "examples/unit_mg4.yaml",
+        ])
+        .args([
+            "--sample-rate-hz",
+            "2000",
+            "--form",
+            "frequency-response",
+            "--out",
+        ])
+        .arg(&rec)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let cal = dir.path().join("cal");
+    let out = bin()
+        .arg("calibrate")
+        .arg(&rec)
+        .args(["--design", design, "--out"])
+        .arg(&cal)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let y: serde_yaml::Value =
+        serde_yaml::from_str(&std::fs::read_to_string(cal.join("unit.yaml")).unwrap()).unwrap();
+    let d = dtg_synth::format::yaml::read_design(std::path::Path::new(design)).unwrap();
+    let u = dtg_synth::format::yaml::read_unit(std::path::Path::new("examples/unit_mg4.yaml"))
+        .unwrap()
+        .into_unit(d.gyro.implied_amplifier_gain(d.lp.k));
+    let want = Identifiable::of_unit(&u).values();
+    for (i, name) in PARAM_NAMES.iter().enumerate() {
+        let c = &y["fitted"][*name]["ci95"];
+        let (lo, hi) = (c[0].as_f64().unwrap(), c[1].as_f64().unwrap());
+        assert!(
+            lo <= want[i] && want[i] <= hi,
+            "{name}: {:e} not in [{lo:e}, {hi:e}]",
+            want[i]
+        );
+    }
+    assert!((y["chi2_per_dof"].as_f64().unwrap() - 1.0).abs() < 1e-6);
+}

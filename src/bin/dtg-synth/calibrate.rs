@@ -270,7 +270,6 @@ pub(crate) fn run_calibrate(
             Ok(f) => f,
             Err(e) => return fail(format!("{rf}: {e}")),
         };
-        outln!("(frequency-response record: no uncertainties in it; σ from the fit's residuals)");
     }
     let rows = rows(&f, &nominal, nominal.torquer_gain[0]);
     outln!(
@@ -279,6 +278,9 @@ pub(crate) fn run_calibrate(
         design.name,
         design.gyro.name
     );
+    if matches!(rec, Record::FrequencyResponse { .. }) {
+        outln!("(frequency-response record: no uncertainties in it; σ from the fit's residuals)");
+    }
     print_report(&rows, &f, &obs, &nominal);
     if let Some(dir) = out {
         let path = dir.join("unit.yaml");
