@@ -11,7 +11,7 @@ const BIN: &str = env!("CARGO_BIN_EXE_dtg-synth");
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 
 /// Every subcommand (the expectation, written out by hand).
-const SUBCOMMANDS: [&str; 13] = [
+const SUBCOMMANDS: [&str; 14] = [
     "verify",
     "catalog",
     "index",
@@ -22,6 +22,7 @@ const SUBCOMMANDS: [&str; 13] = [
     "export",
     "bench-sim",
     "bench-record",
+    "calibrate",
     "paper",
     "init",
     "completions",

@@ -34,8 +34,6 @@ use dtg_synth::model::{LoopParams, RateSensor};
 use dtg_synth::verify::{self, Margins};
 use serde_json::{json, Value};
 use std::f64::consts::PI;
-use std::io::Write;
-use std::process::Stdio;
 
 const TOL_DB: f64 = 0.05;
 const TOL_DEG: f64 = 0.1;
@@ -126,37 +124,8 @@ fn run_python(input: &Value) -> Value {
 
 /// Run tests/python/`name` with `input` as JSON on stdin; its JSON output.
 fn run_script(name: &str, input: &Value) -> Value {
-    let script = format!("{}/tests/python/{name}", env!("CARGO_MANIFEST_DIR"));
-    let mut cmd = common::python3();
-    cmd.arg(&script);
-    if std::env::var("DTG_PY_NO_SCALE")
-        .map(|v| v == "1")
-        .unwrap_or(false)
-    {
-        cmd.arg("--no-scale");
-    }
-    let mut child = cmd
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap_or_else(|e| {
-            panic!("cannot start python3 ({e}): run `bash .ci/run` (installs python-control into .venv/)")
-        });
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(input.to_string().as_bytes())
-        .unwrap();
-    let out = child.wait_with_output().unwrap();
-    assert!(
-        out.status.success(),
-        "{script} failed ({}): {}\n=> python-control/numpy/scipy missing? run `bash .ci/run`",
-        out.status,
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).unwrap_or_else(|e| panic!("JSON from {name}: {e}"))
+    let no_scale = std::env::var("DTG_PY_NO_SCALE").is_ok_and(|v| v == "1");
+    common::run_python_json(name, if no_scale { &["--no-scale"] } else { &[] }, input)
 }
 
 fn floats(v: &Value, key: &str) -> Vec<f64> {

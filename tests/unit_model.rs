@@ -16,8 +16,6 @@ use dtg_synth::model::RateSensor;
 use dtg_synth::verify::closed_loop_poles;
 use num_complex::Complex64 as C;
 use serde_json::{json, Value};
-use std::io::Write;
-use std::process::Stdio;
 
 fn rel(a: C, b: C) -> f64 {
     (a - b).norm() / b.norm()
@@ -135,27 +133,7 @@ fn asymmetric_unit_agrees_with_python_control() {
     if let Ok(prefix) = std::env::var("DTG_PY_DUMP") {
         std::fs::write(format!("{prefix}.unit.in.json"), input.to_string()).unwrap();
     }
-    let script = format!("{}/tests/python/unit2x2_ref.py", env!("CARGO_MANIFEST_DIR"));
-    let mut child = common::python3()
-        .arg(&script)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("cannot start python3: run `bash .ci/run` (installs python-control)");
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(input.to_string().as_bytes())
-        .unwrap();
-    let out = child.wait_with_output().unwrap();
-    assert!(
-        out.status.success(),
-        "unit2x2_ref.py failed (run `bash .ci/run`): {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v: Value = common::run_python_json("unit2x2_ref.py", &[], &input);
     let cx = |z: &Value| C::new(z[0].as_f64().unwrap(), z[1].as_f64().unwrap());
     let mut worst: f64 = 0.0;
     for (ul, py) in units.iter().zip(v["units"].as_array().unwrap()) {

@@ -198,3 +198,36 @@ pub fn python3() -> std::process::Command {
         std::process::Command::new("python3")
     }
 }
+
+/// Run tests/python/`name` (extra arguments `args`) with `input` as JSON on stdin; its
+/// JSON output. Fails, naming the script and its stderr, where python or python-control
+/// is missing (CI installs them: `bash .ci/run`).
+pub fn run_python_json(name: &str, args: &[&str], input: &serde_json::Value) -> serde_json::Value {
+    use std::io::Write as _;
+    use std::process::Stdio;
+    let script = format!("{}/tests/python/{name}", env!("CARGO_MANIFEST_DIR"));
+    let mut child = python3()
+        .arg(&script)
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap_or_else(|e| {
+            panic!("cannot start python3 ({e}): run `bash .ci/run` (installs python-control into .venv/)")
+        });
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(input.to_string().as_bytes())
+        .unwrap();
+    let out = child.wait_with_output().unwrap();
+    assert!(
+        out.status.success(),
+        "{script} failed ({}): {}\n=> python-control/numpy/scipy missing? run `bash .ci/run`",
+        out.status,
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap_or_else(|e| panic!("JSON from {name}: {e}"))
+}
