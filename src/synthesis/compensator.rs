@@ -16,7 +16,8 @@
 //! higher terms fit the loop's own phase and magnitude through the band. τ, the one
 //! non-convex parameter, is searched by Brent's method (argmin) after a log scan.
 
-use crate::model::{Compensator, RateSensor};
+use crate::model::unit::{Axis, UnitLoop};
+use crate::model::{Channels, Compensator, RateSensor};
 use crate::spec::CompensatorSpec;
 use crate::util::conic::{self, Cone, ConicLimits, Triplets};
 use crate::util::poly::Poly;
@@ -145,9 +146,46 @@ pub fn unusable(c: &Compensator) -> Option<String> {
     None
 }
 
+/// A plant as the SOCP sees it: one or more response sets (main, cross), each of which
+/// must satisfy the cross-error and main-tolerance constraints.
+#[derive(Debug, Clone, Copy)]
+pub enum Plant<'a> {
+    /// The symmetric model: one set (a rate about x; about y it is the same up to signs).
+    Symmetric(&'a RateSensor),
+    /// A unit's asymmetric 2×2 loop: two sets, a rate about x and a rate about y.
+    Unit(&'a UnitLoop),
+}
+
+impl Plant<'_> {
+    /// Number of response sets.
+    pub fn sets(&self) -> usize {
+        match self {
+            Plant::Symmetric(_) => 1,
+            Plant::Unit(_) => 2,
+        }
+    }
+    /// Response set `k` at s, in the SOCP's form: compensated cross = cross − C·main and
+    /// main change = C·cross (up to a sign). For a rate about y, x_c = x + C·y gives the
+    /// compensated cross output cross_y + C·main_y = −((−cross_y) − C·main_y) and
+    /// y_c = y − C·x the main change −C·cross_y: the set is (main_y, −cross_y).
+    pub fn response(&self, k: usize, s: Complex64) -> Channels {
+        match self {
+            Plant::Symmetric(rs) => rs.channels(s),
+            Plant::Unit(ul) if k == 0 => ul.channels(Axis::X, s),
+            Plant::Unit(ul) => {
+                let c = ul.channels(Axis::Y, s);
+                Channels {
+                    main: c.main,
+                    cross: -c.cross,
+                }
+            }
+        }
+    }
+}
+
 /// The SOCP at fixed τ. Returns (β, worst |cross - C main| on the grid in percent).
 fn solve_fixed_tau(
-    plants: &[RateSensor],
+    plants: &[Plant],
     spec: &CompensatorSpec,
     tau: f64,
     settings: &CompensatorSettings,
@@ -178,10 +216,13 @@ fn solve_fixed_tau(
             row += 3;
             cones.push(Cone::SecondOrder(3));
         };
-    for rs in plants {
+    for (p, k) in plants
+        .iter()
+        .flat_map(|p| (0..p.sets()).map(move |k| (p, k)))
+    {
         for &w in &band {
             let s = Complex64::new(0.0, w);
-            let ch = rs.channels(s);
+            let ch = p.response(k, s);
             let den = (tau * s + 1.0).powi(n as i32);
             let basis: Vec<Complex64> = (0..=n).map(|k| (tau * s).powi(k as i32) / den).collect();
             // r = cross - Σ β_k basis_k main
@@ -252,6 +293,16 @@ pub fn design_with(
 /// design; when there is none, the reason names the last unusable one.
 pub fn design_or_reason(
     plants: &[RateSensor],
+    spec: &CompensatorSpec,
+    settings: &CompensatorSettings,
+) -> Result<CompensatorDesign, String> {
+    let p: Vec<Plant> = plants.iter().map(Plant::Symmetric).collect();
+    design_plants_or_reason(&p, spec, settings)
+}
+
+/// [`design_or_reason`] for any [`Plant`]s (e.g. a unit's asymmetric loop: both axes).
+pub fn design_plants_or_reason(
+    plants: &[Plant],
     spec: &CompensatorSpec,
     settings: &CompensatorSettings,
 ) -> Result<CompensatorDesign, String> {

@@ -7,9 +7,11 @@ use dtg_synth::format::yaml;
 use dtg_synth::model::unit::{Axis, Unit};
 use dtg_synth::spec::DesignFile;
 use dtg_synth::synthesis::calibrate::{
-    demodulate, fit, pool_sigma, test_errors, CalibrationFit, Demodulated, Identifiable,
-    Observation, PARAM_NAMES, PARAM_UNITS,
+    default_unit_spec, demodulate, fit, pool_sigma, test_errors, unit_compensator,
+    worst_cross_error_pct, CalibrationFit, Demodulated, Identifiable, Observation, PARAM_NAMES,
+    PARAM_UNITS, UNIT_BAND_HZ,
 };
+use dtg_synth::synthesis::compensator::CompensatorDesign;
 use dtg_synth::util::io::write_atomic;
 use num_complex::Complex64;
 use std::path::Path;
@@ -174,6 +176,43 @@ fn unit_yaml(rows: &[Row], f: &CalibrationFit, rf: &str, df: &str, ktq_x: f64) -
     s
 }
 
+/// Points of the log grid of the predicted worst cross error over [`UNIT_BAND_HZ`].
+const PREDICTED_POINTS: usize = 400;
+
+/// The unit-specific compensator (default spec, docs/calibration.md) on the fitted model and
+/// its predicted worst cross error over [`UNIT_BAND_HZ`], both axes, percent.
+fn unit_comp(f: &CalibrationFit, d: &DesignFile) -> Result<(CompensatorDesign, f64), String> {
+    let c = unit_compensator(&f.params, d.lp.t1, d.lp.t2, &default_unit_spec())?;
+    let ul = f.params.representative(d.lp.t1, d.lp.t2);
+    let worst = worst_cross_error_pct(&ul, Some(&c.c), UNIT_BAND_HZ, PREDICTED_POINTS);
+    Ok((c, worst))
+}
+
+/// unit.yaml's compensator (design-file convention: descending powers of s) and its
+/// predicted worst cross error; a comment when there is none.
+fn comp_yaml(comp: &Result<(CompensatorDesign, f64), String>) -> String {
+    match comp {
+        Ok((d, worst)) => {
+            let list = |v: &[f64]| {
+                v.iter()
+                    .map(|x| format!("{x:e}"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            };
+            format!(
+                "compensator:   # unit-specific, on the fitted model; x_c = x + C·y, y_c = y − C·x\n  \
+                 num: [{}]\n  den: [{}]\n\
+                 predicted_worst_cross_error_pct: {worst:e}   # {}-{} Hz, both axes, fitted model\n",
+                list(&d.c.num),
+                list(&d.c.den),
+                UNIT_BAND_HZ[0],
+                UNIT_BAND_HZ[1]
+            )
+        }
+        Err(m) => format!("# no unit compensator: {}\n", m.replace('\n', " ")),
+    }
+}
+
 fn print_report(rows: &[Row], f: &CalibrationFit, obs: &[Observation], nominal: &Unit) {
     outln!(
         "fit: chi2/dof = {:.4} ({} dof, {} iterations)",
@@ -282,9 +321,23 @@ pub(crate) fn run_calibrate(
         outln!("(frequency-response record: no uncertainties in it; σ from the fit's residuals)");
     }
     print_report(&rows, &f, &obs, &nominal);
+    let comp = unit_comp(&f, &design);
+    match &comp {
+        Ok((d, worst)) => outln!(
+            "unit compensator (order {}, {}-{} Hz): num {:?}, den {:?}; predicted worst cross \
+             error {worst:.4} % (fitted model, both axes)",
+            d.c.num.len() - 1,
+            UNIT_BAND_HZ[0],
+            UNIT_BAND_HZ[1],
+            d.c.num,
+            d.c.den
+        ),
+        Err(m) => outln!("unit compensator: none ({m})"),
+    }
     if let Some(dir) = out {
         let path = dir.join("unit.yaml");
-        let text = unit_yaml(&rows, &f, &rf, &df, nominal.torquer_gain[0]);
+        let mut text = unit_yaml(&rows, &f, &rf, &df, nominal.torquer_gain[0]);
+        text += &comp_yaml(&comp);
         if let Err(e) =
             std::fs::create_dir_all(dir).and_then(|_| write_atomic(&path, text.as_bytes()))
         {

@@ -10,8 +10,10 @@
 //! on plain data (frequencies, complex responses, sigmas) and the model only; reading a
 //! record is the caller's (`format` is a higher layer). docs/calibration.md has the details.
 
+mod compensate;
 mod fit;
 
+pub use compensate::{default_unit_spec, unit_compensator, worst_cross_error_pct, UNIT_BAND_HZ};
 pub use fit::{fit, CalibrationFit, FitError};
 
 use crate::model::unit::{Axis, Unit, UnitLoop};
