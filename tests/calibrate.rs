@@ -263,6 +263,32 @@ fn binary_end_to_end_on_a_bench_sim_record() {
     let chi2 = y["chi2_per_dof"].as_f64().unwrap();
     assert!(chi2 > 0.3 && chi2 < 3.0, "{chi2}");
     assert_eq!(y["dof"].as_u64(), Some(35));
+    // the unit compensator: order 2 in the design-file convention, and its predicted worst
+    // cross error recomputed here from the written coefficients and fitted ratios
+    let list = |k: &str| -> Vec<f64> {
+        y["compensator"][k]
+            .as_sequence()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect()
+    };
+    let c = dtg_synth::model::Compensator {
+        num: list("num"),
+        den: list("den"),
+    };
+    assert_eq!((c.num.len(), c.den.len(), c.den[2]), (3, 3, 1.0));
+    let v = |n: &str| y["fitted"][n]["value"].as_f64().unwrap();
+    let logp = PARAM_NAMES.map(|n| v(n).ln());
+    let fitted = Identifiable::from_log(&logp).representative(d.lp.t1, d.lp.t2);
+    let want =
+        dtg_synth::synthesis::calibrate::worst_cross_error_pct(&fitted, Some(&c), [0.1, 20.0], 400);
+    let got = y["predicted_worst_cross_error_pct"].as_f64().unwrap();
+    assert!((got / want - 1.0).abs() < 1e-6, "{got} vs {want}");
+    let none =
+        dtg_synth::synthesis::calibrate::worst_cross_error_pct(&fitted, None, [0.1, 20.0], 400);
+    assert!(got < 0.1 * none, "{got} vs uncompensated {none}");
+    assert!(stdout.contains("predicted worst cross"), "{stdout}");
 }
 
 #[test]

@@ -81,7 +81,7 @@ fn mg4_comp() -> (dtg_synth::spec::DesignFile, LoopParams) {
     let d =
         dtg_synth::format::yaml::read_design(std::path::Path::new("results/mg4_comp/design.yaml"))
             .unwrap();
-    let lp = d.lp.clone();
+    let lp = d.lp;
     (d, lp)
 }
 
@@ -133,7 +133,7 @@ fn symmetric_unit_as_plant_matches_the_symmetric_design() {
     let nom = Unit::nominal(&d.gyro, d.gyro.implied_amplifier_gain(lp.k));
     let spec = default_unit_spec();
     let unit = unit_compensator(&Identifiable::of_unit(&nom), lp.t1, lp.t2, &spec).unwrap();
-    let rs = dtg_synth::model::RateSensor::new(d.gyro.clone(), lp.clone());
+    let rs = dtg_synth::model::RateSensor::new(d.gyro.clone(), lp);
     let sym = dtg_synth::synthesis::compensator::design(&[rs], &spec).unwrap();
     let rel = (unit.design_worst_pct / sym.design_worst_pct - 1.0).abs();
     assert!(
