@@ -316,8 +316,8 @@ fn comparison_figures(
     ];
     let req = a.requirements.as_ref().or(b.requirements.as_ref());
     let decay = [
-        super::svg_set::slowest_decay_per_s(&va.m.poles),
-        super::svg_set::slowest_decay_per_s(&vb.m.poles),
+        va.m.robustness.min_decay_rate_per_s,
+        vb.m.robustness.min_decay_rate_per_s,
     ];
     let figs = figures(
         &traces,

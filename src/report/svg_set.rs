@@ -55,11 +55,6 @@ pub(crate) fn figures(
     ])
 }
 
-/// -max Re p of the verifier's closed-loop poles, 1/s: the decay rate of the slowest mode.
-pub(crate) fn slowest_decay_per_s(poles: &[crate::verify::Pole]) -> f64 {
-    -poles.iter().map(|p| p.re).fold(f64::NEG_INFINITY, f64::max)
-}
-
 /// One block per figure; a figure without a caption in `captions` is captioned by its
 /// file name.
 pub(crate) fn figure_blocks(figs: &[(String, String)], captions: &[String]) -> Vec<Block> {

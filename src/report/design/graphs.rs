@@ -3,7 +3,7 @@
 
 use super::Ctx;
 use crate::report::doc::Block;
-use crate::report::svg_set::{figure_blocks, figures, slowest_decay_per_s, SvgFiles};
+use crate::report::svg_set::{figure_blocks, figures, SvgFiles};
 use crate::report::verified::Verified;
 
 pub(crate) fn traces_of<'a>(
@@ -79,8 +79,8 @@ pub(crate) fn figure_section(x: &Ctx) -> Result<(Vec<Block>, SvgFiles), String> 
     if !v.m.stable {
         settling.push(None);
     }
-    let mut decay: Vec<f64> = vec![slowest_decay_per_s(&v.m.poles)];
-    decay.extend(cat.as_ref().map(|c| slowest_decay_per_s(&c.m.poles)));
+    let mut decay: Vec<f64> = vec![v.m.robustness.min_decay_rate_per_s];
+    decay.extend(cat.as_ref().map(|c| c.m.robustness.min_decay_rate_per_s));
     let figs = figures(
         &traces,
         &[(0, &v.m.loop_at_a_time)],

@@ -245,10 +245,9 @@ mod tests {
         assert!(sigma > 0.0);
         let m = verify::simulate_step(&rs, None);
         let ts = m.settling_time_s.unwrap();
-        let decay = -verify::closed_loop_poles(&rs)
-            .iter()
-            .map(|p| p.re)
-            .fold(f64::NEG_INFINITY, f64::max);
+        let decay = verify::verify(&rs, None, &[])
+            .robustness
+            .min_decay_rate_per_s;
         let h = step_horizon_s(&[Some(ts)], &[decay]).unwrap();
         assert!(h >= 5.0 / sigma * (1.0 - 1e-9), "{h} {sigma}");
         assert!(h >= 3.0 * ts);
@@ -272,9 +271,9 @@ mod tests {
             .map(|r| r.re)
             .fold(f64::NEG_INFINITY, f64::max);
         let ts = verify::simulate_step(&rs, None).settling_time_s.unwrap();
-        let decay = [crate::report::svg_set::slowest_decay_per_s(
-            &verify::closed_loop_poles(&rs),
-        )];
+        let decay = [verify::verify(&rs, None, &[])
+            .robustness
+            .min_decay_rate_per_s];
         let top = transient_horizon_s(&[Some(ts)]).unwrap();
         let bottom = step_horizon_s(&[Some(ts)], &decay).unwrap();
         assert!((top - 3.0 * ts.max(0.01 / 3.0)).abs() < 1e-12, "{top} {ts}");
