@@ -12,6 +12,7 @@ use crate::model::RateSensor;
 use crate::report;
 use crate::spec::Spec;
 use crate::synthesis::{self, Synthesis};
+use crate::util::io::Durability;
 use crate::verify::catalog::{compare_catalog, CatalogComparison};
 use crate::verify::checks::{self, Check, Kind};
 use serde_json::Value;
@@ -19,11 +20,21 @@ use serde_json::Value;
 /// `design.yaml` as a JSON value (emitted as YAML by `crate::format::yaml`): the typed
 /// [`DesignRecord`] with the report's metrics filled in.
 pub fn design_value(spec: &Spec, spec_file: &str, r: &Synthesis) -> Value {
+    design_value_with(spec, spec_file, r, compare_catalog(spec).as_ref())
+}
+
+/// [`design_value`] with the catalog comparison `compare_catalog(spec)` given.
+pub fn design_value_with(
+    spec: &Spec,
+    spec_file: &str,
+    r: &Synthesis,
+    cat: Option<&CatalogComparison>,
+) -> Value {
     let rs = RateSensor::new(spec.gyro.clone(), r.lp);
     let mut rec = DesignRecord::new(spec, spec_file, r);
     let comp = r.compensator.as_ref().map(|d| &d.c);
     rec.metrics = report::metrics_json(&rs, comp, &r.metrics, &[]);
-    rec.catalog_metrics = compare_catalog(spec).map(|c| {
+    rec.catalog_metrics = cat.map(|c| {
         let crs = RateSensor::new(spec.gyro.clone(), c.lp);
         CatalogMetrics {
             lp: LoopRecord {
@@ -86,7 +97,16 @@ fn rows(r: &Synthesis, cat: Option<&CatalogComparison>) -> Vec<[String; 5]> {
 
 /// The short terminal summary.
 pub fn summary_text(spec: &Spec, r: &Synthesis, out_dir: &str) -> String {
-    let cat = compare_catalog(spec);
+    summary_text_with(spec, r, out_dir, compare_catalog(spec).as_ref())
+}
+
+/// [`summary_text`] with the catalog comparison `compare_catalog(spec)` given.
+pub fn summary_text_with(
+    spec: &Spec,
+    r: &Synthesis,
+    out_dir: &str,
+    cat: Option<&CatalogComparison>,
+) -> String {
     let mut s = String::new();
     s += &format!(
         "{}: {} — K = {} N·m/rad, T1 = {} s, T2 = {} s (amplifier gain {} A/V)\n",
@@ -97,7 +117,7 @@ pub fn summary_text(spec: &Spec, r: &Synthesis, out_dir: &str) -> String {
         report::sig(r.lp.t2, 5),
         report::sig(spec.gyro.implied_amplifier_gain(r.lp.k), 4)
     );
-    let table = rows(r, cat.as_ref());
+    let table = rows(r, cat);
     let head = ["requirement", "limit", "achieved", "", "catalog loop"];
     let mut w = head.map(|h| h.chars().count());
     for row in &table {
@@ -271,13 +291,22 @@ pub fn run_spec_as(
             .map(|n| dir.join(n)),
     );
     refuse_overwriting_inputs(&[spec_path], &planned)?;
-    let r = synthesis::synthesize(&spec);
-    let design_v = design_value(&spec, &spec_file, &r);
+    // The catalog loop's verification does not depend on the synthesis: on another
+    // thread meanwhile (the synthesis stays on this one, with its cancellation check).
+    let (r, cat) = std::thread::scope(|sc| {
+        let cat = sc.spawn(|| compare_catalog(&spec));
+        let r = synthesis::synthesize(&spec);
+        (r, cat.join())
+    });
+    let cat = cat.unwrap_or_else(|p| std::panic::resume_unwind(p));
+    let design_v = design_value_with(&spec, &spec_file, &r, cat.as_ref());
     let design = crate::format::yaml::to_yaml(&design_v);
-    let rep = report_files_of_text(
+    let known = known_metrics(&spec, &r, cat.as_ref());
+    let rep = report_files_of_text_known(
         &design_path.display().to_string(),
         &design,
         &report::ReportOptions::default(),
+        &known,
     )?;
     std::fs::create_dir_all(&dir).map_err(|e| RunError::Output {
         path: dir.display().to_string(),
@@ -297,13 +326,38 @@ pub fn run_spec_as(
     write_files(&[spec_path], files)?;
     let dir_s = dir.display().to_string();
     let summary = match format {
-        SummaryFormat::Text => summary_text(&spec, &r, &dir_s),
+        SummaryFormat::Text => summary_text_with(&spec, &r, &dir_s, cat.as_ref()),
         SummaryFormat::Json => {
             let v = summary_json(&design_v, &dir_s, &names);
             serde_json::to_string_pretty(&v).unwrap_or_else(|_| "null".into()) + "\n"
         }
     };
     Ok((r, summary))
+}
+
+/// The metrics a run already has, for its report ([`report::KnownMetrics`]: used only
+/// for the very loops they are of): the synthesis's final verification (of the design
+/// with its compensator, or of the loop alone when there is none) and the catalog loop's
+/// (`cat` = `compare_catalog(spec)`).
+pub fn known_metrics(
+    spec: &Spec,
+    r: &Synthesis,
+    cat: Option<&CatalogComparison>,
+) -> Vec<report::KnownMetrics> {
+    let cross_hz = crate::spec::cross_report_freqs(&spec.requirements);
+    let rs = RateSensor::new(spec.gyro.clone(), r.lp);
+    let comp = r.compensator.as_ref().map(|d| &d.c);
+    let mut known = vec![report::KnownMetrics::new(
+        &rs,
+        comp,
+        &cross_hz,
+        r.metrics.clone(),
+    )];
+    known.extend(cat.map(|c| {
+        let crs = RateSensor::new(spec.gyro.clone(), c.lp);
+        report::KnownMetrics::new(&crs, None, &cross_hz, c.metrics.clone())
+    }));
+    known
 }
 
 /// Exit-1 refusal when an output path is an input file ([`crate::util::io::same_file`]:
@@ -336,20 +390,36 @@ pub fn report_files_of_text(
     text: &str,
     opts: &report::ReportOptions,
 ) -> Result<report::ReportFiles, RunError> {
+    report_files_of_text_known(file, text, opts, &[])
+}
+
+/// [`report_files_of_text`] with metrics the caller already has
+/// ([`report::design_report_known`]): the same bytes.
+pub fn report_files_of_text_known(
+    file: &str,
+    text: &str,
+    opts: &report::ReportOptions,
+    known: &[report::KnownMetrics],
+) -> Result<report::ReportFiles, RunError> {
     let design = crate::format::yaml::parse_design(file, text).map_err(RunError::Input)?;
     let doc = crate::format::yaml::parse_value(file, text).map_err(RunError::Input)?;
     let source = std::path::Path::new(file)
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_else(|| "design.yaml".into());
-    report::design_report(&design, &doc, &source, opts).map_err(|m| RunError::Output {
+    report::design_report_known(&design, &doc, &source, opts, known).map_err(|m| RunError::Output {
         path: file.to_string(),
         error: std::io::Error::other(m),
     })
 }
 
-/// Write the files of one run as one ([`crate::util::io::write_all_atomic`]): nothing is
-/// replaced unless every file could be written, and no output may be an input.
+/// Write the files of one run as one ([`crate::util::io::write_all_atomic_with`]): nothing
+/// is replaced unless every file could be written, and no output may be an input. Without
+/// fsync ([`Durability::Unsynced`]): the files are a pure function of the spec or design
+/// file, which a rerun regenerates byte for byte, and the ten device flushes would be most
+/// of a run's time (about 4 ms each here); the renames keep every file whole for readers
+/// and against an interrupted run, but a power loss within seconds of a run can leave a
+/// file old or empty.
 fn write_files(
     inputs: &[&std::path::Path],
     files: Vec<(std::path::PathBuf, Vec<u8>)>,
@@ -360,9 +430,11 @@ fn write_files(
         .iter()
         .map(|(p, b)| (p.clone(), b.as_slice()))
         .collect();
-    crate::util::io::write_all_atomic(&refs).map_err(|e| RunError::Output {
-        path: e.path.display().to_string(),
-        error: std::io::Error::new(e.error.kind(), e.to_string()),
+    crate::util::io::write_all_atomic_with(&refs, Durability::Unsynced).map_err(|e| {
+        RunError::Output {
+            path: e.path.display().to_string(),
+            error: std::io::Error::new(e.error.kind(), e.to_string()),
+        }
     })?;
     Ok(paths)
 }

@@ -36,7 +36,9 @@ pub use bench_text::bench_text;
 pub use catalog_table::{catalog_table, CatalogRow, CatalogTable, CATALOG_CROSS_HZ};
 pub use compare::{compare, compare_json, Comparison};
 pub use design::bench::bench_freqs;
-pub use design::{active_lines, design_report, ReportFiles, ReportOptions};
+pub use design::{
+    active_lines, design_report, design_report_known, KnownMetrics, ReportFiles, ReportOptions,
+};
 pub use doc::{Block, Doc};
 pub use svg_set::FIGURE_FILES;
 pub use verify_json::{checks_json, metrics_json, status, verify_json};

@@ -15,9 +15,14 @@ pub const FIGURE_FILES: [&str; 7] = [
     "sensitivity.svg",
 ];
 
+/// A figure's drawing: its SVG text, or the plotting error.
+type Draw<'a> = Box<dyn Fn() -> Result<String, String> + Send + Sync + 'a>;
+
 /// The seven figures for `traces`; crossings marked for the traces in `marks`; the step
 /// horizon from the traces' settling times and the decay rates -max Re p of their
-/// closed-loop poles.
+/// closed-loop poles. Each figure is a pure function of these inputs: they are drawn in
+/// parallel (rayon), and returned in the order of [`FIGURE_FILES`], the same bytes as one
+/// after the other. The first figure (in that order) that fails gives the error.
 pub(crate) fn figures(
     traces: &[crate::report::figures::Trace],
     marks: &[crate::report::figures::Marks],
@@ -26,33 +31,28 @@ pub(crate) fn figures(
     decay_per_s: &[f64],
 ) -> Result<Vec<(String, String)>, String> {
     use crate::report::figures;
-    Ok(vec![
-        ("bode.svg".to_string(), figures::bode_svg(traces, req)?),
+    use rayon::prelude::*;
+    // The step response (the longest to draw: two simulations) first, so that it starts
+    // first; the others in their order.
+    let jobs: [(usize, Draw); 7] = [
         (
-            "margin.svg".to_string(),
-            figures::margin_svg(traces, marks, req)?,
+            4,
+            Box::new(|| figures::step_svg(traces, settling, decay_per_s)),
         ),
-        (
-            "nyquist.svg".to_string(),
-            figures::nyquist_svg(traces, marks)?,
-        ),
-        (
-            "cross_error.svg".to_string(),
-            figures::cross_error_svg(traces, req)?,
-        ),
-        (
-            "step.svg".to_string(),
-            figures::step_svg(traces, settling, decay_per_s)?,
-        ),
-        (
-            "nichols.svg".to_string(),
-            figures::nichols_svg(traces, marks)?,
-        ),
-        (
-            "sensitivity.svg".to_string(),
-            figures::sensitivity_svg(traces, req)?,
-        ),
-    ])
+        (0, Box::new(|| figures::bode_svg(traces, req))),
+        (1, Box::new(|| figures::margin_svg(traces, marks, req))),
+        (2, Box::new(|| figures::nyquist_svg(traces, marks))),
+        (3, Box::new(|| figures::cross_error_svg(traces, req))),
+        (5, Box::new(|| figures::nichols_svg(traces, marks))),
+        (6, Box::new(|| figures::sensitivity_svg(traces, req))),
+    ];
+    let mut drawn: Vec<(usize, Result<String, String>)> =
+        jobs.par_iter().map(|(i, draw)| (*i, draw())).collect();
+    drawn.sort_by_key(|(i, _)| *i);
+    drawn
+        .into_iter()
+        .map(|(i, svg)| svg.map(|svg| (FIGURE_FILES[i].to_string(), svg)))
+        .collect()
 }
 
 /// One block per figure; a figure without a caption in `captions` is captioned by its

@@ -1,6 +1,8 @@
 //! Output files are written atomically: a temporary file in the same directory, flushed to
 //! disk (fsync), then renamed over the target. A reader never sees a partial file, and an
-//! interrupted run leaves either the old file or the new one.
+//! interrupted run leaves either the old file or the new one. [`write_all_atomic_with`]
+//! can leave out the fsync calls ([`Durability::Unsynced`]) for outputs a rerun
+//! regenerates: still atomic, only not durable across a power loss.
 
 use std::fs::{self, File};
 use std::io::Write;
@@ -127,13 +129,40 @@ impl std::fmt::Display for WriteAllError {
     }
 }
 
+/// How far [`write_all_atomic_with`] goes to make the files it writes survive a crash of
+/// the machine. Both are atomic for readers and for the process: a reader never sees a
+/// partial file, and a killed or failing run leaves every target either as before or
+/// new (see [`write_all_atomic_with`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Durability {
+    /// Each temporary file is fsync'd before the renames and each folder after them: once
+    /// the call returns the new files are on disk, and a power loss at any time leaves
+    /// each target old or new. One device flush per file (milliseconds each on common
+    /// disks).
+    Synced,
+    /// No fsync: the data reaches the disk when the kernel writes it back (seconds later).
+    /// A power loss (or kernel crash) before that can leave a target old, new, or empty,
+    /// depending on the file system. For outputs that are a pure function of their inputs
+    /// (a synthesis's design file and report), which a rerun regenerates byte for byte.
+    Unsynced,
+}
+
 /// Write several files as one: every file to its own exclusive temporary file in its
 /// folder ([`create_exclusive`], fsync), and only when all were written, each renamed
 /// into place. A failure while writing (a full disk, a quota) removes every temporary
 /// file and leaves every target as before; a target that is a directory is refused before
 /// anything is written. Only a rename failing after others succeeded (the folder changed
-/// under the run) leaves a mix, which the error lists.
+/// under the run) leaves a mix, which the error lists. [`Durability::Synced`].
 pub fn write_all_atomic(files: &[(PathBuf, &[u8])]) -> Result<(), WriteAllError> {
+    write_all_atomic_with(files, Durability::Synced)
+}
+
+/// [`write_all_atomic`] with the given [`Durability`] (the fsync calls are all it changes).
+pub fn write_all_atomic_with(
+    files: &[(PathBuf, &[u8])],
+    durability: Durability,
+) -> Result<(), WriteAllError> {
+    let synced = durability == Durability::Synced;
     let fail = |path: &Path, error: std::io::Error| WriteAllError {
         path: path.to_path_buf(),
         error,
@@ -160,7 +189,9 @@ pub fn write_all_atomic(files: &[(PathBuf, &[u8])]) -> Result<(), WriteAllError>
             let mut f = create_exclusive(&tmp)?;
             temps.push((tmp, path.as_path()));
             f.write_all(bytes)?;
-            f.sync_all()?;
+            if synced {
+                f.sync_all()?;
+            }
             Ok::<_, std::io::Error>(dir)
         })();
         if let Err(e) = written {
@@ -182,6 +213,9 @@ pub fn write_all_atomic(files: &[(PathBuf, &[u8])]) -> Result<(), WriteAllError>
     }
     let mut dirs: Vec<PathBuf> = files.iter().map(|(p, _)| parent_dir(p)).collect();
     dirs.dedup();
+    if !synced {
+        dirs.clear();
+    }
     for d in dirs {
         if let Ok(d) = File::open(&d) {
             let _ = d.sync_all();
@@ -327,6 +361,26 @@ mod tests {
         );
         assert!(same_file(&a, &dir.path().join(".").join("a")));
         assert!(!same_file(&a, &b) && !same_file(&a, &dir.path().join("none")));
+    }
+
+    #[test]
+    fn unsynced_is_as_atomic() {
+        // Durability changes only the fsync calls: the same files, the same refusal, no
+        // temp file left either way.
+        for d in [Durability::Synced, Durability::Unsynced] {
+            let dir = tempfile::tempdir().unwrap();
+            let (a, b) = (dir.path().join("a"), dir.path().join("b"));
+            write_all_atomic_with(&[(a.clone(), b"1"), (b.clone(), b"22")], d).unwrap();
+            write_all_atomic_with(&[(a.clone(), b"333")], d).unwrap();
+            assert_eq!(fs::read_to_string(&a).unwrap(), "333");
+            assert_eq!(fs::read_to_string(&b).unwrap(), "22");
+            let sub = dir.path().join("d");
+            fs::create_dir(&sub).unwrap();
+            let e = write_all_atomic_with(&[(a.clone(), b"x"), (sub.clone(), b"y")], d);
+            assert_eq!(e.unwrap_err().path, sub);
+            assert_eq!(fs::read_to_string(&a).unwrap(), "333");
+            assert_eq!(fs::read_dir(dir.path()).unwrap().count(), 3, "{d:?}");
+        }
     }
 
     #[test]

@@ -12,7 +12,8 @@ mod stability;
 mod summary;
 
 use super::doc::Doc;
-use super::verified::{catalog_of, requirements_or_default, verified, Verified};
+pub use super::verified::KnownMetrics;
+use super::verified::{catalog_of, requirements_or_default, verified_known, Verified};
 use crate::format::design::DesignRecord;
 use crate::spec::DesignFile;
 use crate::verify::checks;
@@ -86,9 +87,32 @@ pub fn design_report(
     source: &str,
     opts: &ReportOptions,
 ) -> Result<ReportFiles, String> {
+    design_report_known(design, doc, source, opts, &[])
+}
+
+/// [`design_report`], with metrics the caller already has ([`KnownMetrics`]: used only
+/// for exactly the loops they were computed for, so the bytes are the same). The design
+/// and its catalog loop are verified in parallel when they are not known.
+pub fn design_report_known(
+    design: &DesignFile,
+    doc: &Value,
+    source: &str,
+    opts: &ReportOptions,
+    known: &[KnownMetrics],
+) -> Result<ReportFiles, String> {
     let req = requirements_or_default(design);
-    let v = verified(&design.gyro, design.lp, design.compensator.as_ref(), &req);
-    let cat = catalog_of(design);
+    let (v, cat) = rayon::join(
+        || {
+            verified_known(
+                &design.gyro,
+                design.lp,
+                design.compensator.as_ref(),
+                &req,
+                known,
+            )
+        },
+        || catalog_of(design, known),
+    );
     let cat_same = cat
         .as_ref()
         .is_some_and(|c| c.rs.lp == design.lp && design.compensator.is_none());

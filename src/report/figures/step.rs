@@ -13,6 +13,7 @@ use crate::verify;
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use rayon::prelude::*;
 
 /// Horizon of the transient (top) panel, s: 3 times the longest 2 % settling time, 10 ms
 /// at least. None when a trace has not settled.
@@ -102,8 +103,9 @@ pub fn step_svg(
     decay_per_s: &[f64],
 ) -> PlotResult<String> {
     let long_s = step_horizon_s(settling, decay_per_s);
+    // One simulation per trace, in parallel (each a pure function of its trace).
     let sims: Vec<(Vec<f64>, Vec<f64>)> = traces
-        .iter()
+        .par_iter()
         .map(|t| verify::simulate_step_samples(t.rs, t.comp, long_s))
         .collect();
     let t_end = sims
