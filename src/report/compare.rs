@@ -325,6 +325,7 @@ fn comparison_figures(
         req,
         &settling,
         &decay,
+        &[(&va.rs, &va.m.robustness), (&vb.rs, &vb.m.robustness)],
     )?;
     blocks.push(Block::Heading(2, "Figures".into()));
     let which = if a.requirements.is_some() { "A" } else { "B" };

@@ -2,7 +2,9 @@
 //! sensitivity) and their blocks.
 
 use super::doc::Block;
+use crate::model::RateSensor;
 use crate::spec::Requirements;
+use crate::verify::Robustness;
 
 /// Names of the figure files, in the order of the report.
 pub const FIGURE_FILES: [&str; 7] = [
@@ -20,7 +22,8 @@ type Draw<'a> = Box<dyn Fn() -> Result<String, String> + Send + Sync + 'a>;
 
 /// The seven figures for `traces`; crossings marked for the traces in `marks`; the step
 /// horizon from the traces' settling times and the decay rates -max Re p of their
-/// closed-loop poles. Each figure is a pure function of these inputs: they are drawn in
+/// closed-loop poles; the verifier's robustness of the loops in `robustness` (the
+/// sensitivity figure's peaks). Each figure is a pure function of these inputs: they are drawn in
 /// parallel (rayon), and returned in the order of [`FIGURE_FILES`], the same bytes as one
 /// after the other. The first figure (in that order) that fails gives the error.
 pub(crate) fn figures(
@@ -29,6 +32,7 @@ pub(crate) fn figures(
     req: Option<&Requirements>,
     settling: &[Option<f64>],
     decay_per_s: &[f64],
+    robustness: &[(&RateSensor, &Robustness)],
 ) -> Result<Vec<(String, String)>, String> {
     use crate::report::figures;
     use rayon::prelude::*;
@@ -44,7 +48,10 @@ pub(crate) fn figures(
         (2, Box::new(|| figures::nyquist_svg(traces, marks))),
         (3, Box::new(|| figures::cross_error_svg(traces, req))),
         (5, Box::new(|| figures::nichols_svg(traces, marks))),
-        (6, Box::new(|| figures::sensitivity_svg(traces, req))),
+        (
+            6,
+            Box::new(|| figures::sensitivity_svg_known(traces, req, robustness)),
+        ),
     ];
     let mut drawn: Vec<(usize, Result<String, String>)> =
         jobs.par_iter().map(|(i, draw)| (*i, draw())).collect();

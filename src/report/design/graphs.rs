@@ -81,12 +81,15 @@ pub(crate) fn figure_section(x: &Ctx) -> Result<(Vec<Block>, SvgFiles), String> 
     }
     let mut decay: Vec<f64> = vec![v.m.robustness.min_decay_rate_per_s];
     decay.extend(cat.as_ref().map(|c| c.m.robustness.min_decay_rate_per_s));
+    let mut rob = vec![(&v.rs, &v.m.robustness)];
+    rob.extend(cat.as_ref().map(|c| (&c.rs, &c.m.robustness)));
     let figs = figures(
         &traces,
         &[(0, &v.m.loop_at_a_time)],
         Some(req),
         &settling,
         &decay,
+        &rob,
     )?;
     let beside = if traces.len() > 1 + usize::from(design.compensator.is_some()) {
         " beside the catalog loop of the same gyro"
