@@ -41,7 +41,8 @@ fn bench_sweep(c: &mut Criterion) {
     g.sampling_mode(SamplingMode::Flat);
     g.sample_size(10);
     g.warm_up_time(Duration::from_millis(1));
-    g.measurement_time(Duration::from_secs(10));
+    // about 6 s a sweep: one sweep per sample, 10 samples
+    g.measurement_time(Duration::from_secs(60));
     g.bench_function("nightly shard 1/14 (100 specs)", |b| {
         b.iter_custom(|iters| (0..iters).map(|_| run().0).sum())
     });

@@ -103,10 +103,12 @@ pub fn sensitivity_svg_known(
     }
     let rob: Vec<Robustness> = loops
         .iter()
-        .map(|(_, rs)| match known.iter().find(|(k, _)| std::ptr::eq(*k, *rs)) {
-            Some((_, r)) => **r,
-            None => verify::robustness(rs, &verify::closed_loop_poles(rs)),
-        })
+        .map(
+            |(_, rs)| match known.iter().find(|(k, _)| std::ptr::eq(*k, *rs)) {
+                Some((_, r)) => **r,
+                None => verify::robustness(rs, &verify::closed_loop_poles(rs)),
+            },
+        )
         .collect();
     let rss: Vec<&RateSensor> = loops.iter().map(|l| l.1).collect();
     let f = sens_grid_hz(&rss);
