@@ -55,7 +55,7 @@ fn wrap_deg(x: f64) -> f64 {
 }
 
 /// Crossings of one frequency half of a loop L(sign·jω), ω on the sampled grid.
-fn crossings_on(
+pub(super) fn crossings_on(
     l: &dyn Fn(f64) -> Complex64,
     samples: &[(f64, Complex64)],
     sign: f64,
@@ -99,7 +99,7 @@ fn crossings_on(
     }
 }
 
-fn summarize(mut gains: Vec<GainCrossing>, mut phases: Vec<PhaseCrossing>) -> Margins {
+pub(super) fn summarize(mut gains: Vec<GainCrossing>, mut phases: Vec<PhaseCrossing>) -> Margins {
     gains.sort_by(|a, b| a.freq_hz.total_cmp(&b.freq_hz));
     phases.sort_by(|a, b| a.freq_hz.total_cmp(&b.freq_hz));
     let pm = gains.iter().min_by(|a, b| {
@@ -122,7 +122,7 @@ fn summarize(mut gains: Vec<GainCrossing>, mut phases: Vec<PhaseCrossing>) -> Ma
 
 /// A polynomial p(s) on the imaginary axis, p(jω) = re(ω) + j·im(ω), as two real
 /// polynomials in ω.
-fn on_axis(p: &Poly) -> (Poly, Poly) {
+pub(super) fn on_axis(p: &Poly) -> (Poly, Poly) {
     let c = p.ascending();
     let mut re = vec![0.0; c.len()];
     let mut im = vec![0.0; c.len()];
@@ -144,7 +144,7 @@ fn on_axis(p: &Poly) -> (Poly, Poly) {
 /// frequency, next to the nutation resonance) can slip between grid points; with the seeds
 /// and their immediate neighbours in the grid, every crossing is bracketed, and each is
 /// still found by Brent's method on L itself.
-fn crossing_seeds(num: (Poly, Poly), den: (Poly, Poly), sign: f64) -> Vec<f64> {
+pub(super) fn crossing_seeds(num: (Poly, Poly), den: (Poly, Poly), sign: f64) -> Vec<f64> {
     bracket_points(&crossing_seed_roots(num, den), sign)
 }
 
@@ -182,7 +182,7 @@ fn crossing_seed_roots(num: (Poly, Poly), den: (Poly, Poly)) -> Vec<f64> {
 }
 
 /// Merge seeds inside (lo, hi) into a sorted grid.
-fn with_seeds(mut base: Vec<f64>, seeds: &[f64], lo: f64, hi: f64) -> Vec<f64> {
+pub(super) fn with_seeds(mut base: Vec<f64>, seeds: &[f64], lo: f64, hi: f64) -> Vec<f64> {
     base.extend(seeds.iter().copied().filter(|&w| w > lo && w < hi));
     base.sort_by(f64::total_cmp);
     base.dedup();
@@ -190,7 +190,7 @@ fn with_seeds(mut base: Vec<f64>, seeds: &[f64], lo: f64, hi: f64) -> Vec<f64> {
 }
 
 /// Drop repeated crossings (the same root reached from two brackets).
-fn dedup_crossings(g: &mut Vec<GainCrossing>, p: &mut Vec<PhaseCrossing>) {
+pub(super) fn dedup_crossings(g: &mut Vec<GainCrossing>, p: &mut Vec<PhaseCrossing>) {
     g.sort_by(|a, b| a.freq_hz.total_cmp(&b.freq_hz));
     g.dedup_by(|a, b| (a.freq_hz - b.freq_hz).abs() <= 1e-12 * b.freq_hz.abs());
     p.sort_by(|a, b| a.freq_hz.total_cmp(&b.freq_hz));

@@ -28,6 +28,7 @@ mod poles;
 pub mod robust;
 mod robustness;
 mod step;
+pub mod unit;
 
 pub use channels::{outputs_at, outputs_hz, worst_cross_error_pct};
 pub use grid::search_range_rad_s;
