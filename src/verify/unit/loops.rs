@@ -215,32 +215,43 @@ mod tests {
         }
     }
 
-    /// σ_max against a second method: the largest eigenvalue of Mᴴ M by the quadratic
-    /// formula would be the same formula, so check instead the defining property
-    /// ‖M v‖ <= σ_max ‖v‖ for many unit vectors, with equality approached.
+    /// σ_max against a second method: power iteration on Mᴴ M (its largest eigenvalue is
+    /// σ²_max), and the bound ‖M v‖ <= σ_max ‖v‖ on many unit vectors.
     #[test]
-    fn sigma_max_bounds_and_attains() {
+    fn sigma_max_equals_power_iteration() {
         let m: Matrix2 = [
             [Complex64::new(1.0, 2.0), Complex64::new(-0.5, 0.3)],
             [Complex64::new(0.2, -1.0), Complex64::new(3.0, 0.1)],
         ];
         let s = sigma_max(&m);
-        let mut best: f64 = 0.0;
-        for i in 0..2000 {
-            let th = i as f64 * 0.0031;
-            for k in 0..64 {
-                let ph = k as f64 * TAU / 64.0;
-                let v = [
-                    Complex64::new(th.cos(), 0.0),
-                    Complex64::from_polar(th.sin(), ph),
-                ];
-                let r0 = m[0][0] * v[0] + m[0][1] * v[1];
-                let r1 = m[1][0] * v[0] + m[1][1] * v[1];
-                let n = (r0.norm_sqr() + r1.norm_sqr()).sqrt();
-                assert!(n <= s * (1.0 + 1e-12));
-                best = best.max(n);
-            }
+        let apply = |v: [Complex64; 2]| {
+            [
+                m[0][0] * v[0] + m[0][1] * v[1],
+                m[1][0] * v[0] + m[1][1] * v[1],
+            ]
+        };
+        let apply_h = |v: [Complex64; 2]| {
+            [
+                m[0][0].conj() * v[0] + m[1][0].conj() * v[1],
+                m[0][1].conj() * v[0] + m[1][1].conj() * v[1],
+            ]
+        };
+        let norm = |v: [Complex64; 2]| (v[0].norm_sqr() + v[1].norm_sqr()).sqrt();
+        let mut v = [ONE, Complex64::new(0.3, 0.7)];
+        for _ in 0..200 {
+            let w = apply_h(apply(v));
+            let n = norm(w);
+            v = [w[0] / n, w[1] / n];
         }
-        assert!(best > s * (1.0 - 1e-4), "{best} vs {s}");
+        let power = norm(apply(v)) / norm(v);
+        assert!((power - s).abs() < 1e-12 * s, "{power} vs {s}");
+        for i in 0..500 {
+            let th = i as f64 * 0.0127;
+            let v = [
+                Complex64::new(th.cos(), 0.0),
+                Complex64::from_polar(th.sin(), 0.37 * i as f64),
+            ];
+            assert!(norm(apply(v)) <= s * (1.0 + 1e-12));
+        }
     }
 }
