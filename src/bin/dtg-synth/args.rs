@@ -47,6 +47,10 @@ pub(crate) enum Command {
         /// Print the report as JSON instead of text.
         #[arg(long)]
         json: bool,
+        /// Verify the design on this unit (true-unit file, as examples/unit_mg4.yaml) with
+        /// the real 2×2 model: per-channel margins and per-axis outputs.
+        #[arg(long, value_name = "UNIT.yaml")]
+        unit: Option<PathBuf>,
     },
     /// Metrics of the five catalog loops of the paper's Table 1.
     Catalog {

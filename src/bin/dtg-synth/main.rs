@@ -57,6 +57,7 @@ mod sweep;
 mod sweep_jobs;
 mod synthesize;
 mod verify;
+mod verify_unit;
 
 use args::Command;
 
@@ -71,7 +72,10 @@ fn main() -> ExitCode {
         }
     };
     match cli.command {
-        Some(Command::Verify { file, json }) => verify::run_verify(&file, json),
+        Some(Command::Verify { file, json, unit }) => match unit {
+            None => verify::run_verify(&file, json),
+            Some(u) => verify_unit::run_verify_unit(&file, &u, json),
+        },
         Some(Command::Catalog { json }) => catalog::run_catalog(json),
         Some(Command::Paper { out }) => paper::run_paper(&out),
         Some(Command::Sweep(a)) => sweep::run_sweep(a.with_capped_jobs()),

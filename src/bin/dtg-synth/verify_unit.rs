@@ -1,0 +1,240 @@
+//! `dtg-synth verify DESIGN --unit UNIT [--json]`: the design verified on one unit with the
+//! real 2×2 model (`verify::unit`): per-channel loop-at-a-time margins, per-axis outputs,
+//! σ_max peaks and disk margin of the 2×2 loop, and the design's requirements on each.
+use crate::{guarded, input_error, EXIT_NOT_MET, EXIT_OK};
+use dtg_synth::format::yaml;
+use dtg_synth::model::unit::{Axis, UnitLoop};
+use dtg_synth::spec::{DesignFile, Requirements, DEFAULT_CROSS_ERROR_AT_HZ};
+use dtg_synth::util::fmt::{sci, sig};
+use dtg_synth::verify::unit::checks::{check_unit, Scope, UnitChecks};
+use dtg_synth::verify::unit::{verify_unit, UnitMetrics};
+use dtg_synth::verify::Margins;
+use std::fmt::Write as _;
+use std::path::Path;
+use std::process::ExitCode;
+
+pub(crate) fn run_verify_unit(file: &Path, unit_file: &Path, json: bool) -> ExitCode {
+    let design = match yaml::read_design(file) {
+        Ok(d) => d,
+        Err(e) => return input_error(&e),
+    };
+    let unit = match yaml::read_unit(unit_file) {
+        Ok(u) => u.into_unit(design.gyro.implied_amplifier_gain(design.lp.k)),
+        Err(e) => return input_error(&e),
+    };
+    let req = design.requirements.clone().unwrap_or(Requirements {
+        cross_error_at_hz: DEFAULT_CROSS_ERROR_AT_HZ,
+        ..Requirements::default()
+    });
+    let files = (file.display().to_string(), unit_file.display().to_string());
+    let d2 = design.clone();
+    let result = guarded(&files.0.clone(), move || {
+        let ul = UnitLoop::new(unit, &d2.lp, d2.compensator.clone());
+        let mut freqs = vec![DEFAULT_CROSS_ERROR_AT_HZ];
+        if req.cross_error_at_hz != DEFAULT_CROSS_ERROR_AT_HZ {
+            freqs.push(req.cross_error_at_hz);
+        }
+        let m = verify_unit(&ul, &freqs);
+        let chk = check_unit(&req, &ul, &m);
+        let text = if json {
+            let v = serde_json::json!({
+                "design": d2.name, "design_file": files.0, "unit_file": files.1,
+                "model": "2x2", "loop_gains_n_m_per_rad": ul.unit.loop_gains(),
+                "metrics": m, "checks": chk.checks, "not_evaluated": chk.not_evaluated,
+                "met": chk.all_met(),
+            });
+            let mut s = serde_json::to_string_pretty(&v).expect("JSON without NaN");
+            s.push('\n');
+            s
+        } else {
+            text_report(&d2, &ul, &m, &chk, &files)
+        };
+        (text, chk.all_met())
+    });
+    match result {
+        Ok((text, met)) => {
+            out!("{text}");
+            ExitCode::from(if met { EXIT_OK } else { EXIT_NOT_MET })
+        }
+        Err(e) => input_error(&e),
+    }
+}
+
+fn opt(x: Option<f64>, n: usize) -> String {
+    x.map(|v| sig(v, n)).unwrap_or_else(|| "none".into())
+}
+
+fn freqs(v: &[f64]) -> String {
+    v.iter().map(|f| sig(*f, 5)).collect::<Vec<_>>().join(", ")
+}
+
+fn margins_line(o: &mut String, ch: Axis, mg: &Margins) {
+    let g: Vec<f64> = mg.gain_crossings.iter().map(|c| c.freq_hz).collect();
+    let p: Vec<f64> = mg.phase_crossings.iter().map(|c| c.freq_hz).collect();
+    let _ = writeln!(
+        o,
+        "  channel {}: gain margin {} dB at {} Hz, phase margin {} deg at {} Hz \
+         (gain crossovers [{}] Hz, phase crossovers [{}] Hz)",
+        ch.name(),
+        opt(mg.gain_margin_db, 5),
+        opt(mg.gain_margin_hz, 5),
+        opt(mg.phase_margin_deg, 5),
+        opt(mg.phase_margin_hz, 5),
+        freqs(&g),
+        freqs(&p)
+    );
+}
+
+/// The terminal report: unit, loop, poles, margins per channel, 2×2 robustness, outputs per
+/// axis, checks.
+fn text_report(
+    d: &DesignFile,
+    ul: &UnitLoop,
+    m: &UnitMetrics,
+    chk: &UnitChecks,
+    files: &(String, String),
+) -> String {
+    let mut o = String::new();
+    let u = &ul.unit;
+    let k = u.loop_gains();
+    let _ = writeln!(o, "design: {} ({})", d.name, files.0);
+    let _ = writeln!(o, "unit: {} ({}), real 2×2 model", u.name, files.1);
+    let _ = writeln!(
+        o,
+        "  A = {} N·m·s², H = {} N·m·s, K_x = {} N·m/rad, K_y = {} N·m/rad \
+         (K_y/K_x − 1 = {} %), T1 = {} s, T2 = {} s",
+        sci(u.a, 4),
+        sci(u.h, 4),
+        sig(k[0], 5),
+        sig(k[1], 5),
+        sig(100.0 * (k[1] / k[0] - 1.0), 3),
+        sci(ul.t1, 4),
+        sci(ul.t2, 4)
+    );
+    let _ = writeln!(
+        o,
+        "  compensator: {}",
+        if ul.compensator.is_some() {
+            "the design's (x_c = x + C·y, y_c = y − C·x)"
+        } else {
+            "none"
+        }
+    );
+    let r = &m.robustness;
+    let max_re = m
+        .poles
+        .iter()
+        .map(|p| p.re)
+        .fold(f64::NEG_INFINITY, f64::max);
+    let _ = writeln!(
+        o,
+        "\nclosed-loop poles (eigenvalues of the 10-state F): {}, {} (max Re p = {} 1/s); \
+         least damping {}, decay rate {} 1/s",
+        m.poles.len(),
+        if m.stable { "stable" } else { "UNSTABLE" },
+        sig(max_re, 5),
+        sig(r.min_damping, 4),
+        sig(r.min_decay_rate_per_s, 5)
+    );
+    for p in &m.poles {
+        let _ = writeln!(
+            o,
+            "  {} {} {} j rad/s   {} Hz, damping {}",
+            sig(p.re, 6),
+            if p.im < 0.0 { "-" } else { "+" },
+            sig(p.im.abs(), 6),
+            sig(p.freq_hz, 5),
+            sig(p.damping, 4)
+        );
+    }
+    let _ = writeln!(
+        o,
+        "\nloop-at-a-time margins (one channel broken at its torquer, the other closed):"
+    );
+    for ch in [Axis::X, Axis::Y] {
+        margins_line(&mut o, ch, &m.loop_at_a_time[ch.index()]);
+    }
+    let _ = writeln!(
+        o,
+        "\n2×2 loop: sigma_max(S) peak {} dB at {} Hz, sigma_max(T) peak {} dB at {} Hz; \
+         balanced disk margin alpha = {} ({} dB, {} deg) at {} Hz",
+        sig(r.sensitivity.peak_db, 5),
+        sig(r.sensitivity.freq_hz, 5),
+        sig(r.complementary.peak_db, 5),
+        sig(r.complementary.freq_hz, 5),
+        sig(r.disk.alpha, 5),
+        opt(r.disk.gain_margin_db, 5),
+        sig(r.disk.phase_margin_deg, 5),
+        sig(r.disk.freq_hz, 5)
+    );
+    let which = if m.compensated.is_some() {
+        "compensated outputs"
+    } else {
+        "loop outputs"
+    };
+    let _ = writeln!(o, "\noutputs per input axis ({which}):");
+    for am in m.outputs() {
+        let cross: Vec<String> = am
+            .cross_error_pct
+            .iter()
+            .map(|(f, v)| format!("{} % at {} Hz", sig(*v, 5), sig(*f, 5)))
+            .collect();
+        let _ = writeln!(
+            o,
+            "  rate about {}: bandwidth {} Hz, peak {} dB at {} Hz, cross error {}",
+            am.axis.name(),
+            opt(am.bandwidth_hz, 5),
+            sig(am.peak_db, 4),
+            sig(am.peak_hz, 4),
+            cross.join(", ")
+        );
+    }
+    checks_text(&mut o, chk);
+    o
+}
+
+fn checks_text(o: &mut String, chk: &UnitChecks) {
+    let _ = writeln!(o, "\nrequirements on this unit:");
+    for c in &chk.checks {
+        let scope = match c.scope {
+            Scope::Loop => "2×2 loop".to_string(),
+            Scope::Channel(a) => format!("channel {}", a.name()),
+            Scope::Axis(a) => format!("rate about {}", a.name()),
+        };
+        let ch = &c.check;
+        let rel = match ch.kind() {
+            dtg_synth::spec::Kind::Min => ">=",
+            dtg_synth::spec::Kind::Max => "<=",
+        };
+        let _ = writeln!(
+            o,
+            "  {:<9} {:<22} {:<14} {} {} (required {} {} {}); {}",
+            if ch.met { "[met]" } else { "[NOT MET]" },
+            ch.requirement.as_str(),
+            scope,
+            opt(ch.value, 5),
+            ch.unit(),
+            rel,
+            sig(ch.limit, 5),
+            ch.unit(),
+            ch.note
+        );
+    }
+    for r in &chk.not_evaluated {
+        let _ = writeln!(
+            o,
+            "  [not evaluated] {}: not computed by the 2×2 verifier (see `dtg-synth verify` \
+             without --unit for the nominal design)",
+            r.as_str()
+        );
+    }
+    let _ = writeln!(
+        o,
+        "\nresult: {}",
+        if chk.all_met() {
+            "every evaluated requirement met on this unit"
+        } else {
+            "NOT MET on this unit"
+        }
+    );
+}
