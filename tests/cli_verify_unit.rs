@@ -1,0 +1,184 @@
+//! `dtg-synth verify DESIGN --unit UNIT.yaml [--json]`: the design on one unit with the 2×2
+//! verifier. A unit equal to the catalog gyro gives the plain verifier's figures and verdict
+//! (exit 0); examples/unit_mg4.yaml (torquer gains ±2 %, A +3 %, H −1 %) misses the x-axis
+//! bandwidth and the disk margin of results/mg4 (exit 2), as the library says; a missing or
+//! malformed unit file is an input error (exit 1).
+
+use dtg_synth::format::yaml;
+use dtg_synth::model::unit::UnitLoop;
+use dtg_synth::verify::unit::verify_unit;
+use serde_json::Value;
+use std::path::Path;
+use std::process::{Command, Output};
+
+const BIN: &str = env!("CARGO_BIN_EXE_dtg-synth");
+
+fn run(args: &[&str]) -> Output {
+    Command::new(BIN)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn json_of(o: &Output) -> Value {
+    serde_json::from_slice(&o.stdout).unwrap()
+}
+
+#[test]
+fn nominal_unit_gives_the_plain_verifiers_figures() {
+    let dir = tempfile::tempdir().unwrap();
+    let unit = dir.path().join("nominal.yaml");
+    // MG-4 of Table 1; the amplifier is the design's (omitted)
+    std::fs::write(
+        &unit,
+        "name: nominal\nA: 5e-7\nH: 1.5e-3\nangle_sensor_gain: 6.0\ntorquer_gain: 0.013\n",
+    )
+    .unwrap();
+    let u = unit.to_str().unwrap();
+    let o = run(&["verify", "results/mg4/design.yaml", "--unit", u, "--json"]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let ours = json_of(&o);
+    let plain = json_of(&run(&["verify", "results/mg4/design.yaml", "--json"]));
+    let pm = &plain["metrics"];
+    let um = &ours["metrics"];
+    let close = |a: &Value, b: &Value, what: &str| {
+        let (a, b) = (a.as_f64().unwrap(), b.as_f64().unwrap());
+        assert!(
+            (a - b).abs() <= 1e-9 * b.abs().max(1.0),
+            "{what}: {a} vs {b}"
+        );
+    };
+    for ch in 0..2 {
+        close(
+            &um["loop_at_a_time"][ch]["gain_margin_db"],
+            &pm["gain_margin_db"],
+            "gm",
+        );
+        close(
+            &um["loop_at_a_time"][ch]["phase_margin_deg"],
+            &pm["phase_margin_deg"],
+            "pm",
+        );
+        close(
+            &um["loop_outputs"][ch]["bandwidth_hz"],
+            &pm["bandwidth_hz"],
+            "bw",
+        );
+        close(&um["loop_outputs"][ch]["peak_db"], &pm["peak_db"], "peak");
+    }
+    close(
+        &um["robustness"]["disk"]["phase_margin_deg"],
+        &pm["disk_margin_deg"],
+        "disk",
+    );
+    close(
+        &um["robustness"]["sensitivity"]["peak_db"],
+        &pm["sensitivity_peak_db"],
+        "S",
+    );
+    assert_eq!(ours["met"], Value::Bool(true));
+    // every check met, and the per-scope checks are there: 2 per channel/axis requirement
+    let checks = ours["checks"].as_array().unwrap();
+    assert!(checks.iter().all(|c| c["met"] == Value::Bool(true)));
+    let n_axis = checks
+        .iter()
+        .filter(|c| c["scope"].get("axis").is_some())
+        .count();
+    let n_channel = checks
+        .iter()
+        .filter(|c| c["scope"].get("channel").is_some())
+        .count();
+    assert_eq!((n_axis, n_channel), (6, 4), "{checks:?}");
+}
+
+#[test]
+fn asymmetric_unit_misses_what_the_library_says() {
+    let o = run(&[
+        "verify",
+        "results/mg4/design.yaml",
+        "--unit",
+        "examples/unit_mg4.yaml",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let text = String::from_utf8(o.stdout).unwrap();
+    for want in [
+        "channel x: gain margin",
+        "channel y: gain margin",
+        "rate about y:",
+    ] {
+        assert!(text.contains(want), "{want}\n{text}");
+    }
+    // the figures printed are the library's
+    let d = yaml::read_design(Path::new("results/mg4/design.yaml")).unwrap();
+    let u = yaml::read_unit(Path::new("examples/unit_mg4.yaml"))
+        .unwrap()
+        .into_unit(d.gyro.implied_amplifier_gain(d.lp.k));
+    let m = verify_unit(&UnitLoop::new(u, &d.lp, None), &[20.0]);
+    let gm = dtg_synth::util::fmt::sig(m.loop_at_a_time[0].gain_margin_db.unwrap(), 5);
+    assert!(
+        text.contains(&format!("channel x: gain margin {gm} dB")),
+        "{text}"
+    );
+    let j = json_of(&run(&[
+        "verify",
+        "results/mg4/design.yaml",
+        "--unit",
+        "examples/unit_mg4.yaml",
+        "--json",
+    ]));
+    let failed: Vec<(String, Value)> = j["checks"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|c| c["met"] == Value::Bool(false))
+        .map(|c| {
+            (
+                c["requirement"].as_str().unwrap().to_string(),
+                c["scope"].clone(),
+            )
+        })
+        .collect();
+    let bw = m.loop_outputs[0].bandwidth_hz.unwrap();
+    assert!(bw < 60.0, "{bw}");
+    assert!(m.robustness.disk.phase_margin_deg < 40.0);
+    assert_eq!(failed.len(), 2, "{failed:?}");
+    assert_eq!(failed[0].0, "bandwidth_hz");
+    assert_eq!(failed[0].1["axis"], "x");
+    assert_eq!(failed[1].0, "disk_margin_deg");
+}
+
+#[test]
+fn bad_unit_file_is_an_input_error() {
+    let o = run(&[
+        "verify",
+        "results/mg4/design.yaml",
+        "--unit",
+        "no/such/unit.yaml",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("bad.yaml");
+    std::fs::write(
+        &bad,
+        "A: -1\nH: 1.5e-3\nangle_sensor_gain: 6\ntorquer_gain: 0.013\n",
+    )
+    .unwrap();
+    let o = run(&[
+        "verify",
+        "results/mg4/design.yaml",
+        "--unit",
+        bad.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(1),
+        "{}",
+        String::from_utf8_lossy(&o.stdout)
+    );
+}
