@@ -182,3 +182,105 @@ fn bad_unit_file_is_an_input_error() {
         String::from_utf8_lossy(&o.stdout)
     );
 }
+
+/// bench-sim → calibrate → verify --unit DIR/unit.yaml: the fitted model with its
+/// unit-specific compensator. unit.yaml's `verified:` block (written by calibrate) holds
+/// the same figures as `verify --unit` on it; the fitted model's margins are the true
+/// unit's to the fit's accuracy; the verifier's worst cross error over 0.1-20 Hz is at least
+/// the calibrate grid's predicted one and within 1e-6 of it.
+#[test]
+fn calibrated_unit_file_is_verified_with_its_compensator() {
+    let dir = tempfile::tempdir().unwrap();
+    let rec = dir.path().join("rec.csv");
+    let cal = dir.path().join("cal");
+    let design = "results/mg4/design.yaml";
+    let o = run(&[
+        "bench-sim",
+        "--design",
+        design,
+        "--unit",
+        "examples/unit_mg4.yaml",
+        "--sample-rate-hz",
+        "2000",
+        "--seed",
+        "3",
+        "--out",
+        rec.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let o = run(&[
+        "calibrate",
+        rec.to_str().unwrap(),
+        "--design",
+        design,
+        "--out",
+        cal.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let unit_yaml = cal.join("unit.yaml");
+    let y: serde_yaml::Value =
+        serde_yaml::from_str(&std::fs::read_to_string(&unit_yaml).unwrap()).unwrap();
+    let u = unit_yaml.to_str().unwrap();
+    let o = run(&["verify", design, "--unit", u]);
+    let text = String::from_utf8_lossy(&o.stdout).to_string();
+    assert!(text.contains("the unit file's, unit-specific"), "{text}");
+    let j = json_of(&run(&["verify", design, "--unit", u, "--json"]));
+    let m = &j["metrics"];
+    let yv = |path: &[&str]| -> f64 {
+        let mut v = &y["verified"];
+        for p in path {
+            v = &v[*p];
+        }
+        v.as_f64().unwrap_or_else(|| panic!("{path:?}"))
+    };
+    let close = |a: f64, b: f64, tol: f64, what: &str| {
+        assert!((a - b).abs() <= tol * b.abs(), "{what}: {a} vs {b}");
+    };
+    for (i, ch) in ["x", "y"].iter().enumerate() {
+        let lat = &m["loop_at_a_time"][i];
+        let gm = lat["gain_margin_db"].as_f64().unwrap();
+        close(
+            yv(&["loop_at_a_time", ch, "gain_margin_db"]),
+            gm,
+            1e-12,
+            "gm",
+        );
+        let pm = lat["phase_margin_deg"].as_f64().unwrap();
+        close(
+            yv(&["loop_at_a_time", ch, "phase_margin_deg"]),
+            pm,
+            1e-12,
+            "pm",
+        );
+    }
+    let disk = m["robustness"]["disk"]["phase_margin_deg"]
+        .as_f64()
+        .unwrap();
+    close(yv(&["disk_margin_deg"]), disk, 1e-12, "disk");
+    // the true unit (examples/unit_mg4.yaml): margins to 0.01 dB / 0.01 deg
+    let t = json_of(&run(&[
+        "verify",
+        design,
+        "--unit",
+        "examples/unit_mg4.yaml",
+        "--json",
+    ]));
+    for i in 0..2 {
+        let (a, b) = (&m["loop_at_a_time"][i], &t["metrics"]["loop_at_a_time"][i]);
+        for k in ["gain_margin_db", "phase_margin_deg"] {
+            let (a, b) = (a[k].as_f64().unwrap(), b[k].as_f64().unwrap());
+            assert!((a - b).abs() < 0.01, "{k} channel {i}: fitted {a} true {b}");
+        }
+    }
+    let predicted = y["predicted_worst_cross_error_pct"].as_f64().unwrap();
+    // predicted: the larger of both axes on calibrate's grid; the exact search finds at
+    // least that
+    let w = ["x", "y"].map(|ax| yv(&["worst_cross_error_pct", ax]));
+    assert!(
+        w[0].max(w[1]) >= predicted * (1.0 - 1e-12),
+        "{w:?} < {predicted}"
+    );
+    for v in w {
+        assert!((v / predicted - 1.0).abs() < 1e-6, "{v} vs {predicted}");
+    }
+}

@@ -338,6 +338,9 @@ pub(crate) fn run_calibrate(
         let path = dir.join("unit.yaml");
         let mut text = unit_yaml(&rows, &f, &rf, &df, nominal.torquer_gain[0]);
         text += &comp_yaml(&comp);
+        let mut ul = f.params.representative(design.lp.t1, design.lp.t2);
+        ul.compensator = comp.as_ref().ok().map(|(d, _)| d.c.clone());
+        text += &crate::verify_unit::verified_yaml(&ul);
         if let Err(e) =
             std::fs::create_dir_all(dir).and_then(|_| write_atomic(&path, text.as_bytes()))
         {

@@ -1,14 +1,18 @@
 //! `dtg-synth verify DESIGN --unit UNIT [--json]`: the design verified on one unit with the
 //! real 2×2 model (`verify::unit`): per-channel loop-at-a-time margins, per-axis outputs,
 //! σ_max peaks and disk margin of the 2×2 loop, and the design's requirements on each.
+//! UNIT is a true-unit file or the unit.yaml written by `calibrate` (see [`load_unit`]).
 use crate::{guarded, input_error, EXIT_NOT_MET, EXIT_OK};
 use dtg_synth::format::yaml;
-use dtg_synth::model::unit::{Axis, UnitLoop};
-use dtg_synth::spec::{DesignFile, Requirements, DEFAULT_CROSS_ERROR_AT_HZ};
+use dtg_synth::model::unit::{Axis, Unit, UnitLoop};
+use dtg_synth::model::Compensator;
+use dtg_synth::spec::{DesignFile, InputError, Requirements, DEFAULT_CROSS_ERROR_AT_HZ};
+use dtg_synth::synthesis::calibrate::{Identifiable, PARAM_NAMES, UNIT_BAND_HZ};
 use dtg_synth::util::fmt::{sci, sig};
 use dtg_synth::verify::unit::checks::{check_unit, Scope, UnitChecks};
-use dtg_synth::verify::unit::{verify_unit, UnitMetrics};
+use dtg_synth::verify::unit::{verify_unit, worst_cross_error_pct, Outputs, UnitMetrics};
 use dtg_synth::verify::Margins;
+use num_complex::Complex64;
 use std::fmt::Write as _;
 use std::path::Path;
 use std::process::ExitCode;
@@ -18,8 +22,8 @@ pub(crate) fn run_verify_unit(file: &Path, unit_file: &Path, json: bool) -> Exit
         Ok(d) => d,
         Err(e) => return input_error(&e),
     };
-    let unit = match yaml::read_unit(unit_file) {
-        Ok(u) => u.into_unit(design.gyro.implied_amplifier_gain(design.lp.k)),
+    let (unit, comp, from) = match load_unit(unit_file, &design) {
+        Ok(u) => u,
         Err(e) => return input_error(&e),
     };
     let req = design.requirements.clone().unwrap_or(Requirements {
@@ -29,7 +33,7 @@ pub(crate) fn run_verify_unit(file: &Path, unit_file: &Path, json: bool) -> Exit
     let files = (file.display().to_string(), unit_file.display().to_string());
     let d2 = design.clone();
     let result = guarded(&files.0.clone(), move || {
-        let ul = UnitLoop::new(unit, &d2.lp, d2.compensator.clone());
+        let ul = UnitLoop::new(unit, &d2.lp, comp);
         let mut freqs = vec![DEFAULT_CROSS_ERROR_AT_HZ];
         if req.cross_error_at_hz != DEFAULT_CROSS_ERROR_AT_HZ {
             freqs.push(req.cross_error_at_hz);
@@ -47,7 +51,7 @@ pub(crate) fn run_verify_unit(file: &Path, unit_file: &Path, json: bool) -> Exit
             s.push('\n');
             s
         } else {
-            text_report(&d2, &ul, &m, &chk, &files)
+            text_report(&d2, &ul, from, &m, &chk, &files)
         };
         (text, chk.all_met())
     });
@@ -58,6 +62,131 @@ pub(crate) fn run_verify_unit(file: &Path, unit_file: &Path, json: bool) -> Exit
         }
         Err(e) => input_error(&e),
     }
+}
+
+/// The unit and the compensator to verify it with. A true-unit file (examples/unit_mg4.yaml):
+/// that unit, the design's compensator. A `unit.yaml` written by `calibrate` (it has a
+/// `fitted:` table): the fitted model's representative unit (H = 1: every unit with the
+/// fitted A/H, K_x/H, K_y/H has the same poles, margins and rates) with the file's
+/// unit-specific compensator, or the design's if the file has none.
+fn load_unit(
+    path: &Path,
+    design: &DesignFile,
+) -> Result<(Unit, Option<Compensator>, CompFrom), InputError> {
+    let file = path.display().to_string();
+    let v = yaml::read_value(path)?;
+    if v.get("fitted").is_none() {
+        let u = yaml::read_unit(path)?;
+        let u = u.into_unit(design.gyro.implied_amplifier_gain(design.lp.k));
+        return Ok((u, design.compensator.clone(), CompFrom::Design));
+    }
+    let err = |field: String, message: String| InputError {
+        file: file.clone(),
+        field: Some(field),
+        line: None,
+        message,
+    };
+    let mut logp = [0.0; 5];
+    for (i, name) in PARAM_NAMES.iter().enumerate() {
+        let x = v["fitted"][*name]["value"]
+            .as_f64()
+            .filter(|x| *x > 0.0 && x.is_finite());
+        let x = x.ok_or_else(|| {
+            err(
+                format!("fitted.{name}.value"),
+                "a positive number is required".into(),
+            )
+        })?;
+        logp[i] = x.ln();
+    }
+    let mut ul = Identifiable::from_log(&logp).representative(design.lp.t1, design.lp.t2);
+    ul.unit.name = format!("fitted model of {file}");
+    let (comp, from) = match v.get("compensator") {
+        None => (design.compensator.clone(), CompFrom::Design),
+        Some(c) => {
+            let list = |k: &str| -> Result<Vec<f64>, InputError> {
+                c[k].as_array()
+                    .and_then(|a| a.iter().map(|x| x.as_f64()).collect::<Option<Vec<f64>>>())
+                    .filter(|a| !a.is_empty() && a.iter().all(|x| x.is_finite()))
+                    .ok_or_else(|| {
+                        err(
+                            format!("compensator.{k}"),
+                            "a list of numbers is required".into(),
+                        )
+                    })
+            };
+            let c = Compensator {
+                num: list("num")?,
+                den: list("den")?,
+            };
+            (Some(c), CompFrom::UnitFile)
+        }
+    };
+    Ok((ul.unit, comp, from))
+}
+
+/// unit.yaml's `verified:` block (calibrate): the 2×2 verifier's figures on the fitted
+/// model closed by the design's loop, with the unit compensator if any.
+pub(crate) fn verified_yaml(ul: &UnitLoop) -> String {
+    let m = verify_unit(ul, &[DEFAULT_CROSS_ERROR_AT_HZ]);
+    let o = |x: Option<f64>| x.map(|v| format!("{v:e}")).unwrap_or_else(|| "null".into());
+    let max_re = m
+        .poles
+        .iter()
+        .map(|p| p.re)
+        .fold(f64::NEG_INFINITY, f64::max);
+    let mut s = String::from(
+        "verified:   # 2×2 verifier (verify::unit) on the fitted model, design's T1, T2, with the \
+         unit compensator above if any\n",
+    );
+    s += &format!(
+        "  stable: {}\n  max_real_pole_per_s: {max_re:e}\n",
+        m.stable
+    );
+    s += "  loop_at_a_time:   # one channel broken at its torquer, the other closed\n";
+    for ch in [Axis::X, Axis::Y] {
+        let g = &m.loop_at_a_time[ch.index()];
+        s += &format!(
+            "    {}: {{gain_margin_db: {}, gain_margin_hz: {}, phase_margin_deg: {}, phase_margin_hz: {}}}\n",
+            ch.name(),
+            o(g.gain_margin_db),
+            o(g.gain_margin_hz),
+            o(g.phase_margin_deg),
+            o(g.phase_margin_hz)
+        );
+    }
+    let r = &m.robustness;
+    s += &format!(
+        "  disk_margin_deg: {:e}\n  sensitivity_peak_db: {:e}\n  complementary_peak_db: {:e}\n",
+        r.disk.phase_margin_deg, r.sensitivity.peak_db, r.complementary.peak_db
+    );
+    let roots: Vec<Complex64> = m.poles.iter().map(|p| Complex64::new(p.re, p.im)).collect();
+    let which = if ul.compensator.is_some() {
+        Outputs::Compensated
+    } else {
+        Outputs::Loop
+    };
+    let w = [Axis::X, Axis::Y].map(|a| worst_cross_error_pct(ul, which, a, UNIT_BAND_HZ, &roots).1);
+    s += &format!(
+        "  worst_cross_error_pct: {{x: {:e}, y: {:e}}}   # {}-{} Hz, {} outputs\n",
+        w[0],
+        w[1],
+        UNIT_BAND_HZ[0],
+        UNIT_BAND_HZ[1],
+        if ul.compensator.is_some() {
+            "compensated"
+        } else {
+            "loop"
+        }
+    );
+    s
+}
+
+/// Where the compensator verified with the unit comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum CompFrom {
+    Design,
+    UnitFile,
 }
 
 fn opt(x: Option<f64>, n: usize) -> String {
@@ -90,6 +219,7 @@ fn margins_line(o: &mut String, ch: Axis, mg: &Margins) {
 fn text_report(
     d: &DesignFile,
     ul: &UnitLoop,
+    from: CompFrom,
     m: &UnitMetrics,
     chk: &UnitChecks,
     files: &(String, String),
@@ -114,10 +244,12 @@ fn text_report(
     let _ = writeln!(
         o,
         "  compensator: {}",
-        if ul.compensator.is_some() {
-            "the design's (x_c = x + C·y, y_c = y − C·x)"
-        } else {
-            "none"
+        match (&ul.compensator, from) {
+            (None, _) => "none",
+            (Some(_), CompFrom::Design) => "the design's (x_c = x + C·y, y_c = y − C·x)",
+            (Some(_), CompFrom::UnitFile) => {
+                "the unit file's, unit-specific (x_c = x + C·y, y_c = y − C·x)"
+            }
         }
     );
     let r = &m.robustness;
