@@ -1,5 +1,6 @@
 //! The 2×2 verifier of a unit (`verify::unit`) against the symmetric verifier (`verify`,
-//! complex loop) on units with equal channels: every metric must agree. The two share no
+//! complex loop) on units with equal channels: every metric must agree (the simultaneous
+//! margins from the 2×2 eigenloci against the complex loop over ±ω). The two share no
 //! model code (2×2 matrices and the state matrix against the complex loop and the
 //! characteristic polynomial), so this checks both. Catalog loops and random loops around
 //! them, with and without the committed MG-4 compensator.
@@ -43,6 +44,45 @@ fn same_margins(a: &Margins, b: &Margins, what: &str) {
     for (x, y) in a.phase_crossings.iter().zip(&b.phase_crossings) {
         close(x.freq_hz, y.freq_hz, 1e-9, what);
         close(x.gain_margin_db, y.gain_margin_db, 1e-9, what);
+    }
+    close_opt(a.gain_margin_db, b.gain_margin_db, 1e-9, what);
+    close_opt(a.phase_margin_deg, b.phase_margin_deg, 1e-9, what);
+}
+
+/// Margins equal, crossings compared at |f| with |margin|: the symmetric verifier lists the
+/// complex loop's crossings over ±ω (signed), the 2×2 eigenloci over ω > 0.
+fn same_margins_abs(a: &Margins, b: &Margins, what: &str) {
+    // by margin: two branches may cross at the same frequency
+    let key =
+        |v: &mut Vec<(f64, f64)>| v.sort_by(|x, y| x.1.total_cmp(&y.1).then(x.0.total_cmp(&y.0)));
+    let mut ga: Vec<_> = a
+        .gain_crossings
+        .iter()
+        .map(|c| (c.freq_hz.abs(), c.phase_margin_deg.abs()))
+        .collect();
+    let mut gb: Vec<_> = b
+        .gain_crossings
+        .iter()
+        .map(|c| (c.freq_hz.abs(), c.phase_margin_deg.abs()))
+        .collect();
+    let mut pa: Vec<_> = a
+        .phase_crossings
+        .iter()
+        .map(|c| (c.freq_hz.abs(), c.gain_margin_db))
+        .collect();
+    let mut pb: Vec<_> = b
+        .phase_crossings
+        .iter()
+        .map(|c| (c.freq_hz.abs(), c.gain_margin_db))
+        .collect();
+    for v in [&mut ga, &mut gb, &mut pa, &mut pb] {
+        key(v);
+    }
+    assert_eq!(ga.len(), gb.len(), "{what}: {ga:?} vs {gb:?}");
+    assert_eq!(pa.len(), pb.len(), "{what}: {pa:?} vs {pb:?}");
+    for (x, y) in ga.iter().zip(&gb).chain(pa.iter().zip(&pb)) {
+        close(x.0, y.0, 1e-9, what);
+        close(x.1, y.1, 1e-9, what);
     }
     close_opt(a.gain_margin_db, b.gain_margin_db, 1e-9, what);
     close_opt(a.phase_margin_deg, b.phase_margin_deg, 1e-9, what);
@@ -95,6 +135,11 @@ fn equal_channels_every_metric_equals_the_symmetric_verifiers() {
         }
         close(m.freq_range_hz[0], sym.freq_range_hz[0], 1e-15, "range");
         close(m.freq_range_hz[1], sym.freq_range_hz[1], 1e-15, "range");
+        same_margins_abs(
+            &m.simultaneous,
+            &sym.simultaneous,
+            &format!("{name} simultaneous"),
+        );
         for ch in 0..2 {
             same_margins(
                 &m.loop_at_a_time[ch],

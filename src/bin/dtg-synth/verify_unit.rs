@@ -286,6 +286,16 @@ fn text_report(
     for ch in [Axis::X, Axis::Y] {
         margins_line(&mut o, ch, &m.loop_at_a_time[ch.index()]);
     }
+    let sm = &m.simultaneous;
+    let _ = writeln!(
+        o,
+        "simultaneous margins (the same change in both channels, eigenloci of L(jω)): gain \
+         margin {} dB at {} Hz, phase margin {} deg at {} Hz",
+        opt(sm.gain_margin_db, 5),
+        opt(sm.gain_margin_hz, 5),
+        opt(sm.phase_margin_deg, 5),
+        opt(sm.phase_margin_hz, 5)
+    );
     let _ = writeln!(
         o,
         "\n2×2 loop: sigma_max(S) peak {} dB at {} Hz, sigma_max(T) peak {} dB at {} Hz; \

@@ -3,7 +3,7 @@
 //! ones (bandwidth, peak, cross error) for a rate about x and about y. Conventions as in
 //! `verify::checks` (no crossover: infinite margin, met; bandwidth above the range: met;
 //! an unstable loop meets no robustness requirement). Requirements this verifier does not
-//! compute (overshoot, simultaneous margins) are listed as not evaluated.
+//! compute (overshoot) are listed as not evaluated.
 
 use super::super::checks::Check;
 use super::super::margins::Margins;
@@ -60,12 +60,23 @@ pub fn check_unit(req: &Requirements, ul: &UnitLoop, m: &UnitMetrics) -> UnitChe
     for r in std::iter::once(Requirement::Stable).chain(Requirement::STATED) {
         let Some(limit) = req.limit(r) else { continue };
         match r {
-            Requirement::OvershootPct
-            | Requirement::SimultaneousGainMarginDb
-            | Requirement::SimultaneousPhaseMarginDeg => out.not_evaluated.push(r),
+            Requirement::OvershootPct => out.not_evaluated.push(r),
+            Requirement::SimultaneousGainMarginDb | Requirement::SimultaneousPhaseMarginDeg => {
+                let mut c = margin_check(r, limit, &m.simultaneous);
+                c.met &= m.stable;
+                c.note = format!(
+                    "simultaneous (both channels at once, eigenloci of L); {}",
+                    c.note
+                );
+                out.checks.push(UnitCheck {
+                    scope: Scope::Loop,
+                    check: c,
+                });
+            }
             Requirement::GainMarginDb | Requirement::PhaseMarginDeg => {
                 for ch in [Axis::X, Axis::Y] {
-                    let c = margin_check(r, limit, &m.loop_at_a_time[ch.index()]);
+                    let mut c = margin_check(r, limit, &m.loop_at_a_time[ch.index()]);
+                    c.note = format!("loop-at-a-time (other channel closed); {}", c.note);
                     out.checks.push(UnitCheck {
                         scope: Scope::Channel(ch),
                         check: c,
@@ -97,7 +108,11 @@ pub fn check_unit(req: &Requirements, ul: &UnitLoop, m: &UnitMetrics) -> UnitChe
 
 /// A loop-at-a-time margin of one channel; no crossover: infinite, met.
 fn margin_check(r: Requirement, limit: f64, mg: &Margins) -> Check {
-    let (value, freq, crossover) = if r == Requirement::GainMarginDb {
+    let gain = matches!(
+        r,
+        Requirement::GainMarginDb | Requirement::SimultaneousGainMarginDb
+    );
+    let (value, freq, crossover) = if gain {
         (mg.gain_margin_db, mg.gain_margin_hz, "phase")
     } else {
         (mg.phase_margin_deg, mg.phase_margin_hz, "gain")
@@ -105,12 +120,9 @@ fn margin_check(r: Requirement, limit: f64, mg: &Margins) -> Check {
     let (met, note) = match (value, freq) {
         (Some(v), Some(f)) => (
             v >= limit,
-            format!(
-                "loop-at-a-time (other channel closed), minimum over {crossover} crossovers, at {} Hz",
-                sig(f)
-            ),
+            format!("minimum over {crossover} crossovers, at {} Hz", sig(f)),
         ),
-        (Some(v), None) => (v >= limit, "loop-at-a-time".to_string()),
+        (Some(v), None) => (v >= limit, String::new()),
         (None, _) => (true, format!("no {crossover} crossover: infinite")),
     };
     Check {

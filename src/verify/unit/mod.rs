@@ -10,11 +10,13 @@
 //! * σ_max peaks of S, T and (S − T)/2 of the 2×2 output loop L = P K (balanced disk
 //!   margin α = 1/max σ_max((S − T)/2), as `verify::robustness` defines it), golden-section
 //!   refined;
+//! * simultaneous margins: the same gain (phase) change in both channels, from the
+//!   eigenloci of L(jω) (`simultaneous`);
 //! * per input axis: bandwidth, main peak, cross errors (compensated if the unit loop has a
 //!   compensator), worst cross error over a band.
 //!
-//! Not computed here: the simultaneous classical margins (eigenloci of L) and the step
-//! response; [`checks::check_unit`] lists their requirements as not evaluated.
+//! Not computed here: the step response; [`checks::check_unit`] lists the overshoot
+//! requirement as not evaluated.
 //!
 //! Naming: *channel* x is the loop that drives the x torquer (its sensor reads β); *axis* x
 //! is the case axis of the input rate (its main output w_x_meas = −M_y/H comes from channel
@@ -23,6 +25,7 @@
 pub mod checks;
 mod loops;
 mod outputs;
+mod simultaneous;
 
 pub use loops::{
     broken_loop, broken_loop_tf, input_loop, loop_at_a_time_margins, output_loop,
@@ -31,6 +34,7 @@ pub use loops::{
 pub use outputs::{
     axis_metrics, cross_error_pct, outputs_at, worst_cross_error_pct, AxisMetrics, Outputs,
 };
+pub use simultaneous::{eigenvalues, simultaneous_margins};
 
 use super::margins::Margins;
 use super::poles::Pole;
@@ -49,6 +53,9 @@ pub struct UnitMetrics {
     pub poles: Vec<Pole>,
     /// Loop-at-a-time margins of channel x and channel y, the other channel closed.
     pub loop_at_a_time: [Margins; 2],
+    /// Simultaneous margins: the same gain (phase) change in both channels, from the
+    /// eigenloci of L(jω), ω > 0.
+    pub simultaneous: Margins,
     /// σ_max peaks of S and T, disk margin, damping and decay of the 2×2 loop.
     pub robustness: Robustness,
     /// Outputs of the loop alone, for a rate about x and about y.
@@ -99,6 +106,7 @@ pub fn verify_unit(ul: &UnitLoop, cross_at_hz: &[f64]) -> UnitMetrics {
         robustness: unit_robustness(ul, &poles),
         poles,
         loop_at_a_time: [Axis::X, Axis::Y].map(|c| loop_at_a_time_margins(ul, c)),
+        simultaneous: simultaneous_margins(ul),
         loop_outputs: per_axis(Outputs::Loop),
         compensated: ul
             .compensator
