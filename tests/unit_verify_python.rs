@@ -3,7 +3,8 @@
 //! (tests/python/unit_verify_ref.py): poles of the interconnected closed loop, loop-at-a-time
 //! margins of the SISO loop broken at each torquer with the other channel closed
 //! (control.stability_margins, every crossing), σ_max peaks of S, T and (S − T)/2 by numpy
-//! SVD on a dense grid (refined), and per axis the bandwidth, main peak, cross error at
+//! SVD on a dense grid (refined), the simultaneous margins from numpy's eigenvalues of the
+//! 2×2 L(jω) (every eigenlocus crossing), and per axis the bandwidth, main peak, cross error at
 //! 20 Hz and worst cross error over 0-50 Hz.
 //!
 //! Units: examples/unit_mg4.yaml (torquer gains +2 % / −2 %) closed by results/mg4's design,
@@ -180,6 +181,42 @@ fn asymmetric_unit_agrees_with_python_control() {
                 &what,
             );
         }
+        // simultaneous margins: every eigenlocus crossing numpy finds, and no other
+        let (ours, theirs) = (&m.simultaneous, &py["simultaneous"]);
+        let list = |key: &str| -> Vec<f64> {
+            let lo = m.freq_range_hz[0];
+            theirs[key]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(f)
+                .filter(|&x| x > lo)
+                .collect()
+        };
+        let mut og: Vec<f64> = ours.gain_crossings.iter().map(|c| c.freq_hz).collect();
+        let mut op: Vec<f64> = ours.phase_crossings.iter().map(|c| c.freq_hz).collect();
+        og.sort_by(f64::total_cmp);
+        op.sort_by(f64::total_cmp);
+        let (tg, tp) = (list("gain_crossings_hz"), list("phase_crossings_hz"));
+        assert_eq!(og.len(), tg.len(), "{id} simultaneous: {og:?} {tg:?}");
+        assert_eq!(op.len(), tp.len(), "{id} simultaneous: {op:?} {tp:?}");
+        for (a, b) in og.iter().zip(&tg).chain(op.iter().zip(&tp)) {
+            w.check("simultaneous crossing Hz", *a, *b, 1e-8, id);
+        }
+        w.check(
+            "simultaneous gm dB",
+            ours.gain_margin_db.unwrap(),
+            f(&theirs["gm_db"]),
+            1e-8,
+            id,
+        );
+        w.check(
+            "simultaneous pm deg",
+            ours.phase_margin_deg.unwrap(),
+            f(&theirs["pm_deg"]),
+            1e-8,
+            id,
+        );
         // the asymmetry shows in the margins
         let (gx, gy) = (
             m.loop_at_a_time[0].gain_margin_db.unwrap(),

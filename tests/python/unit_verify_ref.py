@@ -24,6 +24,8 @@ Frequencies are scaled by c = H/A and moments by H c, so the matrices are O(1).
 * sigma_max of S = (I + L)^-1, T = L S and (S - T)/2 with L = P_M diag(Q_x, -Q_y) (the
   loop broken at the angle sensors), numpy SVD on a dense log grid over range_rad_s, the
   largest value refined by scipy's bounded scalar minimisation;
+* simultaneous margins: the eigenvalues of L(jw) by numpy (sorted by modulus) on the grid,
+  sign changes of log|lambda| and of Im lambda (Re < 0) refined by brentq;
 * per input axis, from the closed loop's frequency response (w_x_meas = -M_y/H,
   w_y_meas = M_x/H, compensated W_c = [[1, C], [-C, 1]] W if comp): -3 dB bandwidth
   (first fall below 1/sqrt 2 on the grid, brentq), peak of |main| (grid + refinement), cross
@@ -131,6 +133,38 @@ def refine_max(f, xs, vals):
     return (float(r.x), float(-r.fun)) if -r.fun >= vals[i] else (float(xs[i]), float(vals[i]))
 
 
+def simultaneous_margins(eig_sorted, ws):
+    """Crossings of the two eigenloci of L(jw) (numpy eigvals, branches by modulus) on the
+    grid ws (rad/s), refined by brentq: gain crossings |lambda| = 1, phase crossings lambda
+    real negative (Im lambda = 0 with Re lambda < 0, checked at the root)."""
+    e = eig_sorted(ws)
+    gains, phases = [], []
+    for b in (0, 1):
+        lam = lambda w: eig_sorted(w)[0, b]
+        lm = np.log(np.abs(e[:, b]))
+        for k in np.nonzero(np.sign(lm[:-1]) != np.sign(lm[1:]))[0]:
+            w = brentq(lambda x: math.log(abs(lam(x))), ws[k], ws[k + 1], xtol=1e-15 * ws[k])
+            v = lam(w)
+            if abs(abs(v) - 1) < 1e-6:
+                gains.append((w / (2 * math.pi), abs(wrap(math.degrees(np.angle(v)) + 180.0))))
+        si = e[:, b].imag / np.abs(e[:, b])
+        for k in np.nonzero(np.sign(si[:-1]) != np.sign(si[1:]))[0]:
+            if not (e[k, b].real < 0 or e[k + 1, b].real < 0):
+                continue
+            w = brentq(lambda x: lam(x).imag / abs(lam(x)), ws[k], ws[k + 1],
+                       xtol=1e-15 * ws[k])
+            v = lam(w)
+            if v.real < 0 and abs(v.imag / abs(v)) < 1e-6:
+                phases.append((w / (2 * math.pi), -20 * math.log10(abs(v))))
+    out = {"gain_crossings_hz": sorted(f for f, _ in gains),
+           "phase_crossings_hz": sorted(f for f, _ in phases)}
+    if gains:
+        out["pm_deg"] = min(p for _, p in gains)
+    if phases:
+        out["gm_db"] = min(abs(g) for _, g in phases)
+    return out
+
+
 def one(u):
     P, Qx, Qy, c, tu = parts(u)
     H = u["H"]
@@ -162,6 +196,13 @@ def one(u):
     for kind in ("S", "T", "D"):
         w, v = refine_max(lambda x: sig(kind, x)[0], ws, sig(kind, ws))
         sigma[kind] = {"peak": v, "hz": w / (2 * math.pi)}
+
+    def eig_sorted(w):  # (n, 2) eigenvalues of L(jw), sorted by modulus, largest first
+        e = np.linalg.eigvals(loop(w))
+        idx = np.argsort(-np.abs(e), axis=1)
+        return np.take_along_axis(e, idx, axis=1)
+
+    simultaneous = simultaneous_margins(eig_sorted, ws)
 
     def wmeas(w):  # (n, 2, 2) measured rates per unit input, [meas][input]
         r = np.asarray(cl.frequency_response(np.atleast_1d(w) / c).complex) * tu / c
@@ -197,7 +238,8 @@ def one(u):
             "cross_pct": [100 * float(cross(2 * math.pi * f)[0]) for f in u["cross_at_hz"]],
             "worst_cross_pct": 100 * cv, "worst_cross_hz": cw,
         })
-    return {"id": u["id"], "poles": poles, "margins": mg, "sigma": sigma, "axes": axes}
+    return {"id": u["id"], "poles": poles, "margins": mg, "sigma": sigma, "axes": axes,
+            "simultaneous": simultaneous}
 
 
 def main():
