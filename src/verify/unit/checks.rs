@@ -265,3 +265,65 @@ fn loop_check(r: Requirement, limit: f64, m: &UnitMetrics) -> Check {
         note,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::catalog;
+    use crate::model::unit::Unit;
+    use crate::verify::unit::verify_unit;
+
+    fn unit() -> UnitLoop {
+        let e = catalog::find("MG-4").unwrap();
+        let mut u = Unit::nominal(&e.gyro, e.gyro.amplifier_gain);
+        u.torquer_gain = [u.torquer_gain[0] * 1.02, u.torquer_gain[1] * 0.98];
+        UnitLoop::new(u, &e.lp, None)
+    }
+
+    #[test]
+    fn scopes_values_and_not_evaluated() {
+        let ul = unit();
+        let m = verify_unit(&ul, &[20.0]);
+        let req = Requirements {
+            gain_margin_db: Some(1000.0),
+            cross_error_pct: Some(100.0),
+            cross_error_band_hz: Some([0.0, 20.0]),
+            overshoot_pct: Some(50.0),
+            simultaneous_gain_margin_db: Some(1.0),
+            min_damping: Some(0.0),
+            ..Requirements::default()
+        };
+        let c = check_unit(&req, &ul, &m);
+        assert_eq!(c.not_evaluated, vec![Requirement::OvershootPct]);
+        let scopes: Vec<(Requirement, Scope)> = c
+            .checks
+            .iter()
+            .map(|c| (c.check.requirement, c.scope))
+            .collect();
+        assert_eq!(
+            scopes,
+            [
+                (Requirement::Stable, Scope::Loop),
+                (Requirement::GainMarginDb, Scope::Channel(Axis::X)),
+                (Requirement::GainMarginDb, Scope::Channel(Axis::Y)),
+                (Requirement::CrossErrorPct, Scope::Axis(Axis::X)),
+                (Requirement::CrossErrorPct, Scope::Axis(Axis::Y)),
+                (Requirement::SimultaneousGainMarginDb, Scope::Loop),
+                (Requirement::MinDamping, Scope::Loop),
+            ]
+        );
+        // values are the metrics'; 1000 dB is not met on either channel
+        for (i, k) in [1, 2].into_iter().enumerate() {
+            assert_eq!(c.checks[k].check.value, m.loop_at_a_time[i].gain_margin_db);
+            assert!(!c.checks[k].check.met);
+        }
+        assert_eq!(c.checks[5].check.value, m.simultaneous.gain_margin_db);
+        assert!(c.checks[5].check.met);
+        // the worst over [0, 20] Hz is at least the value at 20 Hz, per axis
+        for (i, k) in [3, 4].into_iter().enumerate() {
+            let at20 = m.loop_outputs[i].cross_error_pct[0].1;
+            assert!(c.checks[k].check.value.unwrap() >= at20 * (1.0 - 1e-12));
+        }
+        assert!(!c.all_met());
+    }
+}
