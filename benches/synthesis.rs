@@ -1,6 +1,8 @@
 //! Benchmark of the main job: the MG-4 synthesis of specs/mg4.yaml (search, Clarabel LPs,
 //! and the final verification), alone and with an overshoot or robustness requirements.
-//! `cargo bench --bench synthesis`.
+//! `cargo bench --bench synthesis`. With `DTG_SYNTH_ITERS=N` in the environment the bench
+//! binary only runs N syntheses of specs/mg4.yaml and exits, a fixed amount of work for
+//! `perf stat -e instructions:u` or `perf record`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use dtg_synth::{format::yaml, synthesis};
@@ -10,6 +12,15 @@ use std::path::Path;
 fn bench_synthesis(c: &mut Criterion) {
     let spec = yaml::read_spec(&Path::new(env!("CARGO_MANIFEST_DIR")).join("specs/mg4.yaml"))
         .expect("specs/mg4.yaml");
+    if let Some(n) = std::env::var("DTG_SYNTH_ITERS")
+        .ok()
+        .and_then(|v| v.parse::<usize>().ok())
+    {
+        for _ in 0..n {
+            black_box(synthesis::synthesize(black_box(&spec)));
+        }
+        std::process::exit(0);
+    }
     let r = synthesis::synthesize(&spec);
     eprintln!(
         "MG-4 synthesis: met = {}, {} convex solves, {} outer iterations, {} evaluations",

@@ -72,6 +72,9 @@ pub(super) struct Evaluator<'a> {
     /// 1/(1 + jT2ω)² and that over jω on the grid, and at the cross frequencies.
     lag: Vec<[Complex64; 2]>,
     cross_lag: Vec<[Complex64; 2]>,
+    /// The lag factors of the last few other T2 values (T2 bits, grid, cross), oldest
+    /// first: the basin scan cycles through its T2 axis at every point.
+    lag_store: Vec<(u64, LagFactors, LagFactors)>,
     /// The last characteristic roots per plant: warm starts of the next evaluation's.
     warm: Vec<super::warm_roots::WarmRoots>,
 }
@@ -276,8 +279,39 @@ impl<'a> Evaluator<'a> {
             lag_t2: f64::NAN,
             lag: Vec::new(),
             cross_lag: Vec::new(),
+            lag_store: Vec::new(),
             warm: Vec::new(),
         }
+    }
+
+    /// The evaluations carry warm root starts from one to the next (damping, decay or
+    /// overshoot asked for): then the sequence of evaluations reaches the last digits.
+    pub(super) fn carries_warm_state(&self) -> bool {
+        self.needs.roots
+    }
+
+    /// Make the lag factors those of `t2`: from the store when it holds them (the same
+    /// values, computed once), else computed; the current ones go to the store.
+    fn switch_lag(&mut self, t2: f64) {
+        if !self.lag_t2.is_nan() {
+            let lag = std::mem::take(&mut self.lag);
+            let cross = std::mem::take(&mut self.cross_lag);
+            self.lag_store.push((self.lag_t2.to_bits(), lag, cross));
+            if self.lag_store.len() > LAG_TABLES {
+                self.lag_store.remove(0);
+            }
+        }
+        let bits = t2.to_bits();
+        if let Some(i) = self.lag_store.iter().position(|e| e.0 == bits) {
+            let (_, lag, cross) = self.lag_store.remove(i);
+            self.lag = lag;
+            self.cross_lag = cross;
+        } else {
+            let table = |ws: &[f64]| ws.iter().map(|&w| frequency::lag_factors(t2, w)).collect();
+            self.lag = table(&self.grid);
+            self.cross_lag = table(&self.cross_w);
+        }
+        self.lag_t2 = t2;
     }
 
     /// Worst case over the plant set.
@@ -285,17 +319,7 @@ impl<'a> Evaluator<'a> {
         super::cancel::point();
         self.evaluations += 1;
         if self.lag_t2.to_bits() != t2.to_bits() {
-            self.lag = self
-                .grid
-                .iter()
-                .map(|&w| frequency::lag_factors(t2, w))
-                .collect();
-            self.cross_lag = self
-                .cross_w
-                .iter()
-                .map(|&w| frequency::lag_factors(t2, w))
-                .collect();
-            self.lag_t2 = t2;
+            self.switch_lag(t2);
         }
         let mut worst: Option<Fast> = None;
         let mut warm = std::mem::take(&mut self.warm);
@@ -535,6 +559,13 @@ fn robustness_constraints(
         ));
     }
 }
+
+/// Lag factors 1/(1 + jT2ω)² and that over jω, per frequency.
+type LagFactors = Vec<[Complex64; 2]>;
+
+/// T2 values whose lag factors the evaluator keeps besides the current one (the basin
+/// scan's T2 axis has 7 points by default).
+const LAG_TABLES: usize = 8;
 
 /// Largest overshoot the evaluator reports, percent (a bound, not a figure).
 const OVERSHOOT_CAP_PCT: f64 = 1e6;

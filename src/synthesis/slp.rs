@@ -120,39 +120,22 @@ pub(super) fn solve_inner(
     let s = ev.settings;
     let sl = &s.slp;
     let mut rho = sl.initial_trust_radius;
-    let h = sl.difference_step;
+    // The linearization at u, kept across a rejected step (u unchanged): the finite
+    // differences would recompute the same values. Not when the evaluator carries warm
+    // root starts from one evaluation to the next (damping, decay, overshoot): there the
+    // sequence of evaluations is part of the result's last digits.
+    let reuse = !ev.carries_warm_state();
+    let mut kept: Option<Linearization> = None;
     for _ in 0..sl.max_steps {
         if rho < sl.min_trust_radius {
             break;
         }
-        // Forward differences in u (the constraints are piecewise smooth).
-        let mut grad_f = [0.0; 2];
-        let mut grad_g = vec![[0.0; 2]; g.len()];
-        let mut ok = true;
-        for j in 0..2 {
-            let mut up = u;
-            up[j] += h;
-            if !bx.contains(up, sl.box_slack) {
-                up[j] -= 2.0 * h;
-            }
-            let step = up[j] - u[j];
-            let (m2, o2, g2) = ev.merit(up, t2);
-            if m2 >= UNSTABLE_MERIT || g2.len() != g.len() {
-                ok = false;
-                break;
-            }
-            grad_f[j] = (o2 - obj) / step;
-            for i in 0..g.len() {
-                grad_g[i][j] = (g2[i].1 - g[i].1) / step;
-            }
-        }
-        if !ok || merit >= UNSTABLE_MERIT {
-            break;
-        }
-        let lin = Linearization {
-            grad_f,
-            g: g.iter().map(|x| x.1).collect(),
-            grad_g,
+        let lin = match kept.take() {
+            Some(lin) => lin,
+            None => match linearize(ev, u, t2, obj, &g, bx) {
+                Some(lin) if merit < UNSTABLE_MERIT => lin,
+                _ => break,
+            },
         };
         let Some((d, pred)) = lp_step(&lin, u, rho, bx, s, rec) else {
             break;
@@ -173,7 +156,48 @@ pub(super) fn solve_inner(
             }
         } else {
             rho *= sl.shrink_factor;
+            if reuse {
+                kept = Some(lin);
+            }
         }
     }
     (u, merit)
+}
+
+/// Forward differences in u of the objective and the constraints at u (the constraints
+/// are piecewise smooth); None when a differenced point is unstable or changes the set of
+/// constraints.
+fn linearize(
+    ev: &mut Evaluator,
+    u: [f64; 2],
+    t2: f64,
+    obj: f64,
+    g: &[(crate::spec::Requirement, f64)],
+    bx: &Box2,
+) -> Option<Linearization> {
+    let sl = &ev.settings.slp;
+    let (h, box_slack) = (sl.difference_step, sl.box_slack);
+    let mut grad_f = [0.0; 2];
+    let mut grad_g = vec![[0.0; 2]; g.len()];
+    for j in 0..2 {
+        let mut up = u;
+        up[j] += h;
+        if !bx.contains(up, box_slack) {
+            up[j] -= 2.0 * h;
+        }
+        let step = up[j] - u[j];
+        let (m2, o2, g2) = ev.merit(up, t2);
+        if m2 >= UNSTABLE_MERIT || g2.len() != g.len() {
+            return None;
+        }
+        grad_f[j] = (o2 - obj) / step;
+        for i in 0..g.len() {
+            grad_g[i][j] = (g2[i].1 - g[i].1) / step;
+        }
+    }
+    Some(Linearization {
+        grad_f,
+        g: g.iter().map(|x| x.1).collect(),
+        grad_g,
+    })
 }
