@@ -31,6 +31,7 @@ mod cancel;
 pub mod compensator;
 mod evaluator;
 mod frequency;
+mod lp2;
 mod objective;
 mod outer;
 mod refine;

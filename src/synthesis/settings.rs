@@ -149,6 +149,9 @@ pub struct SlpSettings {
     pub box_slack: f64,
     /// Clarabel's limits for one LP (100 iterations; Clarabel's default tolerances).
     pub lp_limits: ConicLimits,
+    /// Solve each step's LP exactly by vertex enumeration (`lp2`, two variables, slacks
+    /// eliminated) instead of by Clarabel: the same optimum, about a thousand times cheaper.
+    pub exact_lp: bool,
 }
 
 /// The starting points (`basins::search`): a coarse log scan of (ln K, ln T1, ln T2) by
@@ -272,6 +275,7 @@ impl Default for SlpSettings {
             min_predicted_decrease: 1e-9,
             box_slack: 1e-12,
             lp_limits: ConicLimits::with_max_iter(100),
+            exact_lp: true,
         }
     }
 }

@@ -45,6 +45,64 @@ fn lp_step(
     let (grad_f, g, grad_g) = (lin.grad_f, &lin.g, &lin.grad_g);
     let mu = s.constraints.violation_weight;
     let m = g.len();
+    let d = if s.slp.exact_lp {
+        exact_step(lin, u, rho, bx, mu, rec)?
+    } else {
+        clarabel_step(lin, u, rho, bx, s, rec)?
+    };
+    // Predicted merit decrease of the linear model.
+    let viol0: f64 = g.iter().map(|v| (-v).max(0.0)).sum();
+    let viol1: f64 = (0..m)
+        .map(|i| (-(g[i] + grad_g[i][0] * d[0] + grad_g[i][1] * d[1])).max(0.0))
+        .sum();
+    let pred = -(grad_f[0] * d[0] + grad_f[1] * d[1]) + mu * (viol0 - viol1);
+    Some((d, pred))
+}
+
+/// The step's LP by vertex enumeration (`lp2`): the rows of the trust region and the box
+/// on d; None when they leave no point.
+fn exact_step(
+    lin: &Linearization,
+    u: [f64; 2],
+    rho: f64,
+    bx: &Box2,
+    mu: f64,
+    rec: &mut SearchRecord,
+) -> Option<[f64; 2]> {
+    let t1 = u[0] - u[1];
+    let rows = [
+        ([1.0, 0.0], rho),
+        ([-1.0, 0.0], rho),
+        ([0.0, 1.0], rho),
+        ([0.0, -1.0], rho),
+        ([1.0, 0.0], bx.lnk[1] - u[0]),
+        ([-1.0, 0.0], u[0] - bx.lnk[0]),
+        ([1.0, -1.0], bx.lnt1[1] - t1),
+        ([-1.0, 1.0], t1 - bx.lnt1[0]),
+    ];
+    let lp = super::lp2::StepLp {
+        grad_f: lin.grad_f,
+        g: &lin.g,
+        grad_g: &lin.grad_g,
+        mu,
+        rows: &rows,
+    };
+    rec.convex_solves += 1;
+    lp.solve()
+}
+
+/// The step's LP with the slacks as variables, by Clarabel.
+fn clarabel_step(
+    lin: &Linearization,
+    u: [f64; 2],
+    rho: f64,
+    bx: &Box2,
+    s: &Settings,
+    rec: &mut SearchRecord,
+) -> Option<[f64; 2]> {
+    let (grad_f, g, grad_g) = (lin.grad_f, &lin.g, &lin.grad_g);
+    let mu = s.constraints.violation_weight;
+    let m = g.len();
     let n = 2 + m;
     let mut q = vec![0.0; n];
     q[0] = grad_f[0];
@@ -96,15 +154,7 @@ fn lp_step(
     if !sol.status.is_solved() {
         return None;
     }
-    let x = &sol.x;
-    let d = [x[0], x[1]];
-    // Predicted merit decrease of the linear model.
-    let viol0: f64 = g.iter().map(|v| (-v).max(0.0)).sum();
-    let viol1: f64 = (0..m)
-        .map(|i| (-(g[i] + grad_g[i][0] * d[0] + grad_g[i][1] * d[1])).max(0.0))
-        .sum();
-    let pred = -(grad_f[0] * d[0] + grad_f[1] * d[1]) + mu * (viol0 - viol1);
-    Some((d, pred))
+    Some([sol.x[0], sol.x[1]])
 }
 
 /// Inner problem at fixed T2 from a start u: trust-region SLP with Clarabel LPs.
