@@ -60,9 +60,10 @@ use slp::Box2;
 /// byte reproducible; the CLI prints the wall time).
 #[derive(Debug, Clone, Default, PartialEq, serde::Serialize)]
 pub struct SearchRecord {
-    /// LPs solved by Clarabel.
+    /// Convex subproblems solved: the SLP steps' LPs (exactly by `lp2`, or by Clarabel with
+    /// `exact_lp` off) and the compensator's SOCPs.
     pub convex_solves: usize,
-    /// Clarabel interior-point iterations, summed.
+    /// Clarabel interior-point iterations, summed (none for the exact LPs).
     pub clarabel_iterations: usize,
     /// T2 values the outer search solved the inner problem for.
     pub outer_iterations: usize,
