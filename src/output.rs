@@ -140,7 +140,7 @@ pub fn summary_text_with(
         s += &format!("INFEASIBLE: the compensator could not be designed: {why}\n");
     }
     s += &format!(
-        "objective {}{} = {} {}; {} convex solves (Clarabel), {} outer iterations\n",
+        "objective {}{} = {} {}; {} convex solves (exact LPs, Clarabel SOCPs), {} outer iterations\n",
         spec.objective.name(),
         if r.compensator.is_some() {
             " (loop alone)"

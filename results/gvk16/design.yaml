@@ -2,9 +2,9 @@ generated_by: dtg-synth 0.1.0 from specs/gvk16.yaml; regenerate with `dtg-synth 
 name: gvk16
 gyro: GVK-16
 loop:
-  K: 0.5323715674640735
-  T1: 0.10277790334886056
-  T2: 0.001204454543827218
+  K: 0.5323696241934994
+  T1: 0.10277791370749391
+  T2: 0.0012044545438432462
 requirements:
   bandwidth_hz: 93.0
   gain_margin_db: 8.0
@@ -18,70 +18,70 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 10.313490306170381
+  value: 10.3134903948872
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.761820818104415
+implied_amplifier_gain_a_per_v: 4.761803436435594
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -10.005000030354799
+  value: -10.005000055959702
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 93.0
-  value: 96.81442270857272
+  value: 96.81406188464334
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 8.0
-  value: 8.246166485699213
+  value: 8.246205024120707
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 130.6 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 40.0
-  value: 49.843323362926554
+  value: 49.843403199932396
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 50.59 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 11.0
-  value: 10.313490306170381
+  value: 10.3134903948872
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.5
-  value: 1.3776706211106386
+  value: 1.3776591564030314
   unit: dB
   met: true
   note: max |main| (loop outputs), at 44.00 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 25.0
-  value: 25.00995646375103
+  value: 25.00997883974216
   unit: deg
   met: true
   note: balanced disk margin of the 2×2 loop, alpha = 0.4436, at 205.1 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 8.0
-  value: 7.802652172328665
+  value: 7.8026153326717935
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 96.56 Hz
 - requirement: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.005000030354799
+  value: 10.005000055959702
   unit: 1/s
   met: true
   note: -max Re p over the closed-loop poles (slowest mode)
@@ -89,127 +89,127 @@ active_constraints:
 - constraint: disk_margin_deg
   kind: min
   limit: 25.0
-  value: 25.00995646375103
+  value: 25.00997883974216
   unit: deg
-  sensitivity: 0.03910440528240906
+  sensitivity: 0.03910417304715499
   sensitivity_unit: '% per deg'
   relaxed_limit: 22.5
-  objective_change: -0.09776101320602265
+  objective_change: -0.09776043261788747
 - constraint: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.005000030354799
+  value: 10.005000055959702
   unit: 1/s
-  sensitivity: 0.05821386105569203
+  sensitivity: 0.05821408620510555
   sensitivity_unit: '% per 1/s'
   relaxed_limit: 9.0
-  objective_change: -0.05821386105569203
+  objective_change: -0.05821408620510555
 metrics:
   stable: true
-  bandwidth_hz: 96.81442270857272
+  bandwidth_hz: 96.81406188464334
   bandwidth_above_range: false
-  peak_db: 1.3776706211106386
-  peak_hz: 44.002111025883586
-  gain_margin_db: 8.246166485699213
-  gain_margin_hz: 130.58089066768005
-  phase_margin_deg: 49.843323362926554
-  phase_margin_hz: 50.592943300618536
-  simultaneous_gain_margin_db: 5.60883418788937
-  simultaneous_phase_margin_deg: 25.151503354872034
-  disk_margin_db: 3.917918833636567
-  disk_margin_deg: 25.00995646375103
-  sensitivity_peak_db: 7.802652172328665
-  complementary_peak_db: 7.293292834936561
-  min_damping: 0.04600349563288994
-  min_decay_rate_per_s: 10.005000030354799
-  simultaneous_gain_margin_hz: 130.58089066768005
-  simultaneous_phase_margin_hz: 206.30767973751912
-  disk_margin_alpha: 0.443571642562513
-  disk_margin_hz: 205.12992944876086
-  sensitivity_peak_hz: 96.56400273093391
-  complementary_peak_hz: 207.61804950882208
+  peak_db: 1.3776591564030314
+  peak_hz: 44.001941345094544
+  gain_margin_db: 8.246205024120707
+  gain_margin_hz: 130.58089082385462
+  phase_margin_deg: 49.843403199932396
+  phase_margin_hz: 50.59278978013434
+  simultaneous_gain_margin_db: 5.60886589970672
+  simultaneous_phase_margin_deg: 25.15152393261252
+  disk_margin_db: 3.917922576754267
+  disk_margin_deg: 25.00997883974216
+  sensitivity_peak_db: 7.8026153326717935
+  complementary_peak_db: 7.293286743485286
+  min_damping: 0.04600324354648189
+  min_decay_rate_per_s: 10.005000055959702
+  simultaneous_gain_margin_hz: 130.58089082385462
+  simultaneous_phase_margin_hz: 206.30776215875647
+  disk_margin_alpha: 0.44357205230724234
+  disk_margin_hz: 205.13002601813798
+  sensitivity_peak_hz: 96.56385352733108
+  complementary_peak_hz: 207.61813304215448
   cross_error_pct:
-    '20': 10.313490306170381
-  overshoot_pct: 18.327665909716508
-  settling_time_s: 0.03580904830772953
-  peak_time_s: 0.008662699786440325
+    '20': 10.3134903948872
+  overshoot_pct: 18.327585461022796
+  settling_time_s: 0.03580910535648498
+  peak_time_s: 0.008662731375739202
   poles:
-  - re: -10.005000030354799
-    im: -0.002067895736274254
-    freq_hz: 1.5923452444773838
-    damping: 0.9999999786404018
-  - re: -10.005000030354799
-    im: 0.002067895736274254
-    freq_hz: 1.5923452444773838
-    damping: 0.9999999786404018
-  - re: -182.9235547228747
-    im: -324.4207094783779
-    freq_hz: 59.27529736550663
-    damping: 0.49115211961851446
-  - re: -182.9235547228747
-    im: 324.4207094783779
-    freq_hz: 59.27529736550663
-    damping: 0.49115211961851446
-  - re: -209.36852289753844
-    im: -529.3451825901021
-    freq_hz: 90.59838354151714
-    damping: 0.36779944679390375
-  - re: -209.36852289753844
-    im: 529.3451825901021
-    freq_hz: 90.59838354151714
-    damping: 0.36779944679390375
-  - re: -1197.7496003102156
-    im: -109.24559141269154
-    freq_hz: 191.4190518879656
-    damping: 0.9958662295918383
-  - re: -1197.7496003102156
-    im: 109.24559141269154
-    freq_hz: 191.4190518879656
-    damping: 0.9958662295918383
-  - re: -60.45600373001147
-    im: -1312.7697546305872
-    freq_hz: 209.15523268049841
-    damping: 0.04600349563288994
-  - re: -60.45600373001147
-    im: 1312.7697546305872
-    freq_hz: 209.15523268049841
-    damping: 0.04600349563288994
+  - re: -10.005000055959702
+    im: -0.002067903727860659
+    freq_hz: 1.5923452485527934
+    damping: 0.9999999786402369
+  - re: -10.005000055959702
+    im: 0.002067903727860659
+    freq_hz: 1.5923452485527934
+    damping: 0.9999999786402369
+  - re: -182.92377081319205
+    im: -324.4198723360096
+    freq_hz: 59.27519819938812
+    damping: 0.4911535215116162
+  - re: -182.92377081319205
+    im: 324.4198723360096
+    freq_hz: 59.27519819938812
+    damping: 0.4911535215116162
+  - re: -209.3691580795631
+    im: -529.3437476903061
+    freq_hz: 90.59820835967163
+    damping: 0.3678012738073497
+  - re: -209.3691580795631
+    im: 529.3437476903061
+    freq_hz: 90.59820835967163
+    damping: 0.3678012738073497
+  - re: -1197.7490613947455
+    im: -109.2454188381779
+    freq_hz: 191.41896397666378
+    damping: 0.9958662388742816
+  - re: -1197.7490613947455
+    im: 109.2454188381779
+    freq_hz: 191.41896397666378
+    damping: 0.9958662388742816
+  - re: -60.45569132543807
+    im: -1312.7701798055002
+    freq_hz: 209.1552979902244
+    damping: 0.04600324354648189
+  - re: -60.45569132543807
+    im: 1312.7701798055002
+    freq_hz: 209.1552979902244
+    damping: 0.04600324354648189
   loop_at_a_time:
-    gain_margin_db: 8.246166485699213
-    gain_margin_hz: 130.58089066768005
-    phase_margin_deg: 49.843323362926554
-    phase_margin_hz: 50.592943300618536
+    gain_margin_db: 8.246205024120707
+    gain_margin_hz: 130.58089082385462
+    phase_margin_deg: 49.843403199932396
+    phase_margin_hz: 50.59278978013434
     gain_crossings:
-    - freq_hz: 50.592943300618536
-      phase_margin_deg: 49.843323362926554
-    - freq_hz: 208.64831172980314
-      phase_margin_deg: -51.464854008067164
-    - freq_hz: 223.6830217083588
-      phase_margin_deg: -176.12214385455258
+    - freq_hz: 50.59278978013434
+      phase_margin_deg: 49.843403199932396
+    - freq_hz: 208.64838305257268
+      phase_margin_deg: -51.464889044843176
+    - freq_hz: 223.68302524571646
+      phase_margin_deg: -176.122158926502
     phase_crossings:
-    - freq_hz: 130.58089066768005
-      gain_margin_db: 8.246166485699213
+    - freq_hz: 130.58089082385462
+      gain_margin_db: 8.246205024120707
   simultaneous:
-    gain_margin_db: 5.60883418788937
-    gain_margin_hz: 130.58089066768005
-    phase_margin_deg: 25.151503354872034
-    phase_margin_hz: 206.30767973751912
+    gain_margin_db: 5.60886589970672
+    gain_margin_hz: 130.58089082385462
+    phase_margin_deg: 25.15152393261252
+    phase_margin_hz: 206.30776215875647
     gain_crossings:
-    - freq_hz: -42.91447540775227
-      phase_margin_deg: -51.94908390892368
-    - freq_hz: 64.05596201172133
-      phase_margin_deg: 36.89034139596487
-    - freq_hz: 206.30767973751912
-      phase_margin_deg: -25.151503354872034
-    - freq_hz: 236.85182457340628
-      phase_margin_deg: 147.9393230369662
+    - freq_hz: -42.91435960916142
+      phase_margin_deg: -51.949169385123696
+    - freq_hz: 64.05572367554736
+      phase_margin_deg: 36.8905037427414
+    - freq_hz: 206.30776215875647
+      phase_margin_deg: -25.15152393261252
+    - freq_hz: 236.85178377245222
+      phase_margin_deg: 147.93933140829142
     phase_crossings:
-    - freq_hz: -130.58089066768005
-      gain_margin_db: 17.183351819504118
-    - freq_hz: 130.58089066768005
-      gain_margin_db: 5.60883418788937
+    - freq_hz: -130.5808908238546
+      gain_margin_db: 17.18338354964103
+    - freq_hz: 130.58089082385462
+      gain_margin_db: 5.60886589970672
   freq_range_hz:
-  - 0.0015485326894796965
+  - 0.0015485325334083986
   - 224161.89167872586
 catalog_metrics:
   loop:
@@ -325,9 +325,9 @@ catalog_metrics:
     - 0.005305164769729846
     - 224161.89167872586
 search_record:
-  convex_solves: 80
-  clarabel_iterations: 740
+  convex_solves: 91
+  clarabel_iterations: 0
   outer_iterations: 12
-  evaluations: 620
+  evaluations: 656
   grid_refinements: 0
   grid_points: 385

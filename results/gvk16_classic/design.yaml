@@ -2,8 +2,8 @@ generated_by: dtg-synth 0.1.0 from specs/gvk16_classic.yaml; regenerate with `dt
 name: gvk16_classic
 gyro: GVK-16
 loop:
-  K: 0.5130618780267251
-  T1: 0.29999999876922323
+  K: 0.5130618778297394
+  T1: 0.2999999999999999
   T2: 0.0011016662601493468
 requirements:
   bandwidth_hz: 93.0
@@ -15,49 +15,49 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 9.710670475328289
+  value: 9.710670474262399
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.589104454621871
+implied_amplifier_gain_a_per_v: 4.589104452859924
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -3.3662168838102233
+  value: -3.3662168698763355
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 93.0
-  value: 93.0472301322022
+  value: 93.04723008835752
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 8.0
-  value: 8.257578334845007
+  value: 8.257578339043864
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 143.9 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 40.0
-  value: 40.07731728953843
+  value: 40.07731729305317
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 205.9 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 11.0
-  value: 9.710670475328289
+  value: 9.710670474262399
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.5
-  value: 0.7527955608062555
+  value: 0.7527955594008628
   unit: dB
   met: true
   note: max |main| (loop outputs), at 40.30 Hz
@@ -65,136 +65,136 @@ active_constraints:
 - constraint: phase_margin_deg
   kind: min
   limit: 40.0
-  value: 40.07731728953843
+  value: 40.07731729305317
   unit: deg
-  sensitivity: 0.01550421606326122
+  sensitivity: 0.01550421605470809
   sensitivity_unit: '% per deg'
   relaxed_limit: 36.0
-  objective_change: -0.06201686425304488
+  objective_change: -0.06201686421883236
 - constraint: bandwidth_hz
   kind: min
   limit: 93.0
-  value: 93.0472301322022
+  value: 93.04723008835752
   unit: Hz
-  sensitivity: 0.007560711699537437
+  sensitivity: 0.007560711733030991
   sensitivity_unit: '% per Hz'
   relaxed_limit: 83.7
-  objective_change: -0.07031461880569817
+  objective_change: -0.07031461911718823
 - constraint: search.T1
   kind: max
   limit: 0.3
-  value: 0.29999999876922323
+  value: 0.2999999999999999
   unit: s
-  sensitivity: -0.1925450624054465
+  sensitivity: -0.19254506165678126
   sensitivity_unit: '% per unit relative change'
   relaxed_limit: 0.33
-  objective_change: -0.018351504518298072
+  objective_change: -0.018351504446942654
 metrics:
   stable: true
-  bandwidth_hz: 93.0472301322022
+  bandwidth_hz: 93.04723008835752
   bandwidth_above_range: false
-  peak_db: 0.7527955608062555
-  peak_hz: 40.30324410945319
-  gain_margin_db: 8.257578334845007
-  gain_margin_hz: 143.9359810178287
-  phase_margin_deg: 40.07731728953843
-  phase_margin_hz: 205.90394004833394
-  simultaneous_gain_margin_db: 5.509058213732322
-  simultaneous_phase_margin_deg: 19.60113517130253
-  disk_margin_db: 3.0063204440085096
-  disk_margin_deg: 19.446469500498065
-  sensitivity_peak_db: 9.743252548103076
-  complementary_peak_db: 9.372899492364091
-  min_damping: 0.043075181523129454
-  min_decay_rate_per_s: 3.3662168838102233
-  simultaneous_gain_margin_hz: 143.93598101782868
-  simultaneous_phase_margin_hz: 204.23634215035545
-  disk_margin_alpha: 0.34270106163613306
-  disk_margin_hz: 203.02008997637853
-  sensitivity_peak_hz: 201.23276476537382
-  complementary_peak_hz: 204.75169333500102
+  peak_db: 0.7527955594008628
+  peak_hz: 40.30324357652172
+  gain_margin_db: 8.257578339043864
+  gain_margin_hz: 143.93598102001323
+  phase_margin_deg: 40.07731729305317
+  phase_margin_hz: 205.9039400573895
+  simultaneous_gain_margin_db: 5.50905821709433
+  simultaneous_phase_margin_deg: 19.601135173304954
+  disk_margin_db: 3.0063204443644675
+  disk_margin_deg: 19.44646950271216
+  sensitivity_peak_db: 9.743252547026156
+  complementary_peak_db: 9.37289949153585
+  min_damping: 0.043075181496495876
+  min_decay_rate_per_s: 3.3662168698763355
+  simultaneous_gain_margin_hz: 143.9359810200132
+  simultaneous_phase_margin_hz: 204.23634216026085
+  disk_margin_alpha: 0.3427010616759109
+  disk_margin_hz: 203.020090015516
+  sensitivity_peak_hz: 201.23276452804726
+  complementary_peak_hz: 204.75169326079924
   cross_error_pct:
-    '20': 9.710670475328289
-  overshoot_pct: 11.647772098743804
-  settling_time_s: 0.015893202942270583
-  peak_time_s: 0.008918998940101928
+    '20': 9.710670474262399
+  overshoot_pct: 11.647772088967026
+  settling_time_s: 0.015893202940389397
+  peak_time_s: 0.008918999015516115
   poles:
-  - re: -3.3662168838102233
-    im: -0.00008015228004477563
-    freq_hz: 0.5357500567296661
-    damping: 0.9999999997165231
-  - re: -3.3662168838102233
-    im: 0.00008015228004477563
-    freq_hz: 0.5357500567296661
-    damping: 0.9999999997165231
-  - re: -210.1071640451068
-    im: -321.6071395492216
-    freq_hz: 61.14039680202955
-    damping: 0.5469312514453368
-  - re: -210.1071640451068
-    im: 321.6071395492216
-    freq_hz: 61.14039680202955
-    damping: 0.5469312514453368
-  - re: -263.74508033935405
-    im: -554.1024599496204
-    freq_hz: 97.66863138471415
-    damping: 0.4297831622809743
-  - re: -263.74508033935405
-    im: 554.1024599496204
-    freq_hz: 97.66863138471415
-    damping: 0.4297831622809743
-  - re: -1282.4452229850062
-    im: -117.51314971819964
-    freq_hz: 204.96259365547814
-    damping: 0.9958280330201921
-  - re: -1282.4452229850062
-    im: 117.51314971819964
-    freq_hz: 204.96259365547814
-    damping: 0.9958280330201921
-  - re: -55.768150546557024
-    im: -1293.4684533908958
-    freq_hz: 206.05314969622677
-    damping: 0.043075181523129454
-  - re: -55.768150546557024
-    im: 1293.4684533908958
-    freq_hz: 206.05314969622677
-    damping: 0.043075181523129454
+  - re: -3.3662168698763355
+    im: -0.00008015226207306922
+    freq_hz: 0.535750054512019
+    damping: 0.9999999997165232
+  - re: -3.3662168698763355
+    im: 0.00008015226207306922
+    freq_hz: 0.535750054512019
+    damping: 0.9999999997165232
+  - re: -210.10716407312208
+    im: -321.60713946005825
+    freq_hz: 61.140396792587985
+    damping: 0.546931251602723
+  - re: -210.10716407312208
+    im: 321.60713946005825
+    freq_hz: 61.140396792587985
+    damping: 0.546931251602723
+  - re: -263.74508041378795
+    im: -554.1024597845986
+    freq_hz: 97.66863136609093
+    damping: 0.4297831624842173
+  - re: -263.74508041378795
+    im: 554.1024597845986
+    freq_hz: 97.66863136609093
+    damping: 0.4297831624842173
+  - re: -1282.4452229285816
+    im: -117.51314969928399
+    freq_hz: 204.96259364626064
+    damping: 0.995828033021162
+  - re: -1282.4452229285816
+    im: 117.51314969928399
+    freq_hz: 204.96259364626064
+    damping: 0.995828033021162
+  - re: -55.768150514466434
+    im: -1293.468453447841
+    freq_hz: 206.0531497050615
+    damping: 0.043075181496495876
+  - re: -55.768150514466434
+    im: 1293.468453447841
+    freq_hz: 206.0531497050615
+    damping: 0.043075181496495876
   loop_at_a_time:
-    gain_margin_db: 8.257578334845007
-    gain_margin_hz: 143.9359810178287
-    phase_margin_deg: 40.07731728953843
-    phase_margin_hz: 205.90394004833394
+    gain_margin_db: 8.257578339043864
+    gain_margin_hz: 143.93598102001323
+    phase_margin_deg: 40.07731729305317
+    phase_margin_hz: 205.9039400573895
     gain_crossings:
-    - freq_hz: 49.891112188392015
-      phase_margin_deg: 54.317613780160144
-    - freq_hz: 205.90394004833394
-      phase_margin_deg: -40.07731728953843
-    - freq_hz: 223.58476348124276
-      phase_margin_deg: -176.36937555437612
+    - freq_hz: 49.89111217187466
+      phase_margin_deg: 54.317613791156674
+    - freq_hz: 205.9039400573895
+      phase_margin_deg: -40.07731729305317
+    - freq_hz: 223.5847634816921
+      phase_margin_deg: -176.3693755559477
     phase_crossings:
-    - freq_hz: 143.9359810178287
-      gain_margin_db: 8.257578334845007
+    - freq_hz: 143.93598102001323
+      gain_margin_db: 8.257578339043864
   simultaneous:
-    gain_margin_db: 5.509058213732322
-    gain_margin_hz: 143.93598101782868
-    phase_margin_deg: 19.60113517130253
-    phase_margin_hz: 204.23634215035545
+    gain_margin_db: 5.50905821709433
+    gain_margin_hz: 143.9359810200132
+    phase_margin_deg: 19.601135173304954
+    phase_margin_hz: 204.23634216026085
     gain_crossings:
-    - freq_hz: -42.21105622828123
-      phase_margin_deg: -56.70491851741235
-    - freq_hz: 63.6695901566762
-      phase_margin_deg: 41.95458579293131
-    - freq_hz: 204.23634215035545
-      phase_margin_deg: -19.60113517130253
-    - freq_hz: 237.97112237587075
-      phase_margin_deg: 152.39445740457154
+    - freq_hz: -42.21105621594482
+      phase_margin_deg: -56.70491852917132
+    - freq_hz: 63.66959013033283
+      phase_margin_deg: 41.95458581218935
+    - freq_hz: 204.23634216026085
+      phase_margin_deg: -19.601135173304954
+    - freq_hz: 237.97112237123116
+      phase_margin_deg: 152.39445740608411
     phase_crossings:
-    - freq_hz: -143.9359810178287
-      gain_margin_db: 18.742031254261544
-    - freq_hz: 143.93598101782868
-      gain_margin_db: 5.509058213732322
+    - freq_hz: -143.93598102001323
+      gain_margin_db: 18.742031257911616
+    - freq_hz: 143.9359810200132
+      gain_margin_db: 5.50905821709433
   freq_range_hz:
-  - 0.0005305164791494757
+  - 0.0005305164769729847
   - 224161.89167872586
 catalog_metrics:
   loop:
@@ -310,9 +310,9 @@ catalog_metrics:
     - 0.005305164769729846
     - 224161.89167872586
 search_record:
-  convex_solves: 88
-  clarabel_iterations: 731
+  convex_solves: 93
+  clarabel_iterations: 0
   outer_iterations: 12
-  evaluations: 645
+  evaluations: 644
   grid_refinements: 0
   grid_points: 385

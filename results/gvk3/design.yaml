@@ -2,8 +2,8 @@ generated_by: dtg-synth 0.1.0 from specs/gvk3.yaml; regenerate with `dtg-synth s
 name: gvk3
 gyro: GVK-3
 loop:
-  K: 10.056442035143617
-  T1: 0.10143168073755325
+  K: 10.056442025225234
+  T1: 0.10143168304587095
   T2: 0.001064827731281913
 requirements:
   bandwidth_hz: 97.0
@@ -18,70 +18,70 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 8.550217056658141
+  value: 8.550217045076213
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.677414900066799
+implied_amplifier_gain_a_per_v: 4.677414895453597
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -10.138923269522712
+  value: -10.138923032484893
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 97.0
-  value: 97.0493676370842
+  value: 97.04936752020731
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 8.0
-  value: 9.878807940030367
+  value: 9.87880795211054
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 147.9 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 52.33158438903813
+  value: 52.33158444921965
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 52.03 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 9.0
-  value: 8.550217056658141
+  value: 8.550217045076213
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 1.0347264390355744
+  value: 1.0347264299440142
   unit: dB
   met: true
   note: max |main| (loop outputs), at 44.17 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 28.0
-  value: 28.009440558704142
+  value: 28.009440554577
   unit: deg
   met: true
   note: balanced disk margin of the 2×2 loop, alpha = 0.4988, at 246.6 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 7.0
-  value: 6.725550347862498
+  value: 6.725550348767552
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 243.7 Hz
 - requirement: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.138923269522712
+  value: 10.138923032484893
   unit: 1/s
   met: true
   note: -max Re p over the closed-loop poles (slowest mode)
@@ -89,127 +89,127 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 97.0
-  value: 97.0493676370842
+  value: 97.04936752020731
   unit: Hz
-  sensitivity: 0.002803691268805403
+  sensitivity: 0.0028036914468261144
   sensitivity_unit: '% per Hz'
   relaxed_limit: 87.3
-  objective_change: -0.02719580530741241
+  objective_change: -0.02719580703421331
 - constraint: disk_margin_deg
   kind: min
   limit: 28.0
-  value: 28.009440558704142
+  value: 28.009440554577
   unit: deg
-  sensitivity: 0.029938825624602226
+  sensitivity: 0.029938825529752976
   sensitivity_unit: '% per deg'
   relaxed_limit: 25.2
-  objective_change: -0.08382871174888624
+  objective_change: -0.08382871148330834
 metrics:
   stable: true
-  bandwidth_hz: 97.0493676370842
+  bandwidth_hz: 97.04936752020731
   bandwidth_above_range: false
-  peak_db: 1.0347264390355744
-  peak_hz: 44.17493063082092
-  gain_margin_db: 9.878807940030367
-  gain_margin_hz: 147.88802898365495
-  phase_margin_deg: 52.33158438903813
-  phase_margin_hz: 52.02984887944248
-  simultaneous_gain_margin_db: 7.0373656562354725
-  simultaneous_phase_margin_deg: 28.08659471706767
-  disk_margin_db: 4.426146146870612
-  disk_margin_deg: 28.009440558704142
-  sensitivity_peak_db: 6.725550347862498
-  complementary_peak_db: 6.42724514428783
-  min_damping: 0.03639203495788042
-  min_decay_rate_per_s: 10.138923269522712
-  simultaneous_gain_margin_hz: 147.8880289836549
-  simultaneous_phase_margin_hz: 247.39669141936454
-  disk_margin_alpha: 0.4988310208786656
-  disk_margin_hz: 246.61735417471843
-  sensitivity_peak_hz: 243.72714393464952
-  complementary_peak_hz: 249.1565215054671
+  peak_db: 1.0347264299440142
+  peak_hz: 44.17493149546868
+  gain_margin_db: 9.87880795211054
+  gain_margin_hz: 147.88802901974407
+  phase_margin_deg: 52.33158444921965
+  phase_margin_hz: 52.02984883491312
+  simultaneous_gain_margin_db: 7.0373656663344075
+  simultaneous_phase_margin_deg: 28.08659471270613
+  disk_margin_db: 4.426146146161943
+  disk_margin_deg: 28.009440554577
+  sensitivity_peak_db: 6.725550348767552
+  complementary_peak_db: 6.427245145679731
+  min_damping: 0.03639203490069557
+  min_decay_rate_per_s: 10.138923032484893
+  simultaneous_gain_margin_hz: 147.88802901974404
+  simultaneous_phase_margin_hz: 247.39669143856483
+  disk_margin_alpha: 0.49883102080215236
+  disk_margin_hz: 246.61735428102315
+  sensitivity_peak_hz: 243.72714406260386
+  complementary_peak_hz: 249.1565214394206
   cross_error_pct:
-    '20': 8.550217056658141
-  overshoot_pct: 16.146682842302535
-  settling_time_s: 0.03747237592973628
-  peak_time_s: 0.008350409193790964
+    '20': 8.550217045076213
+  overshoot_pct: 16.146682746075548
+  settling_time_s: 0.03747237563878245
+  peak_time_s: 0.008350409178512205
   poles:
-  - re: -10.138923269522712
-    im: -0.0018129837045222491
-    freq_hz: 1.6136597817719842
-    damping: 0.9999999840127369
-  - re: -10.138923269522712
-    im: 0.0018129837045222491
-    freq_hz: 1.6136597817719842
-    damping: 0.9999999840127369
-  - re: -215.06573770504576
-    im: -340.5665025904844
-    freq_hz: 64.10582791298013
-    damping: 0.5339417079508993
-  - re: -215.06573770504576
-    im: 340.5665025904844
-    freq_hz: 64.10582791298013
-    damping: 0.5339417079508993
-  - re: -255.58685747030722
-    im: -541.6563006439011
-    freq_hz: 95.32254315743332
-    damping: 0.4267396820135198
-  - re: -255.58685747030722
-    im: 541.6563006439011
-    freq_hz: 95.32254315743332
-    damping: 0.4267396820135198
-  - re: -1340.2200630703644
-    im: -115.74605081965267
-    freq_hz: 214.09664480800876
-    damping: 0.9962914087694342
-  - re: -1340.2200630703644
-    im: 115.74605081965267
-    freq_hz: 214.09664480800876
-    damping: 0.9962914087694342
-  - re: -57.22650455738992
-    im: -1571.459173510348
-    freq_hz: 250.27127740234377
-    damping: 0.03639203495788042
-  - re: -57.22650455738992
-    im: 1571.459173510348
-    freq_hz: 250.27127740234377
-    damping: 0.03639203495788042
+  - re: -10.138923032484893
+    im: -0.0018129835839063788
+    freq_hz: 1.6136597440462408
+    damping: 0.9999999840127383
+  - re: -10.138923032484893
+    im: 0.0018129835839063788
+    freq_hz: 1.6136597440462408
+    damping: 0.9999999840127383
+  - re: -215.06573787538574
+    im: -340.5665024380093
+    freq_hz: 64.10582790693714
+    damping: 0.5339417084241334
+  - re: -215.06573787538574
+    im: 340.5665024380093
+    freq_hz: 64.10582790693714
+    damping: 0.5339417084241334
+  - re: -255.58685775621544
+    im: -541.6563003619153
+    freq_hz: 95.32254313626375
+    damping: 0.4267396825856573
+  - re: -255.58685775621544
+    im: 541.6563003619153
+    freq_hz: 95.32254313626375
+    damping: 0.4267396825856573
+  - re: -1340.2200629380727
+    im: -115.74605077578232
+    freq_hz: 214.0966447864312
+    damping: 0.9962914087715018
+  - re: -1340.2200629380727
+    im: 115.74605077578232
+    freq_hz: 214.0966447864312
+    damping: 0.9962914087715018
+  - re: -57.2265044704707
+    im: -1571.4591735961135
+    freq_hz: 250.2712774154813
+    damping: 0.03639203490069557
+  - re: -57.2265044704707
+    im: 1571.4591735961135
+    freq_hz: 250.2712774154813
+    damping: 0.03639203490069557
   loop_at_a_time:
-    gain_margin_db: 9.878807940030367
-    gain_margin_hz: 147.88802898365495
-    phase_margin_deg: 52.33158438903813
-    phase_margin_hz: 52.02984887944248
+    gain_margin_db: 9.87880795211054
+    gain_margin_hz: 147.88802901974407
+    phase_margin_deg: 52.33158444921965
+    phase_margin_hz: 52.02984883491312
     gain_crossings:
-    - freq_hz: 52.02984887944248
-      phase_margin_deg: 52.33158438903813
-    - freq_hz: 249.84087080093977
-      phase_margin_deg: -57.16102919332491
-    - freq_hz: 263.31945616082504
-      phase_margin_deg: -176.71363279442673
+    - freq_hz: 52.02984883491312
+      phase_margin_deg: 52.33158444921965
+    - freq_hz: 249.84087081577405
+      phase_margin_deg: -57.161029182899995
+    - freq_hz: 263.3194561615595
+      phase_margin_deg: -176.71363279855692
     phase_crossings:
-    - freq_hz: 147.88802898365495
-      gain_margin_db: 9.878807940030367
+    - freq_hz: 147.88802901974407
+      gain_margin_db: 9.87880795211054
   simultaneous:
-    gain_margin_db: 7.0373656562354725
-    gain_margin_hz: 147.8880289836549
-    phase_margin_deg: 28.08659471706767
-    phase_margin_hz: 247.39669141936454
+    gain_margin_db: 7.0373656663344075
+    gain_margin_hz: 147.88802901974404
+    phase_margin_deg: 28.08659471270613
+    phase_margin_hz: 247.39669143856483
     gain_crossings:
-    - freq_hz: -44.84593842933089
-      phase_margin_deg: -54.59320832603942
-    - freq_hz: 63.80410562523593
-      phase_margin_deg: 42.357725402407794
-    - freq_hz: 247.39669141936454
-      phase_margin_deg: -28.08659471706767
-    - freq_hz: 276.06547182934094
-      phase_margin_deg: 146.53773061548557
+    - freq_hz: -44.8459383946612
+      phase_margin_deg: -54.59320839444217
+    - freq_hz: 63.80410556076472
+      phase_margin_deg: 42.357725474840976
+    - freq_hz: 247.39669143856483
+      phase_margin_deg: -28.08659471270613
+    - freq_hz: 276.06547181837675
+      phase_margin_deg: 146.5377306247889
     phase_crossings:
-    - freq_hz: -147.88802898365495
-      gain_margin_db: 18.052162351233306
-    - freq_hz: 147.8880289836549
-      gain_margin_db: 7.0373656562354725
+    - freq_hz: -147.88802901974404
+      gain_margin_db: 18.05216236480081
+    - freq_hz: 147.88802901974404
+      gain_margin_db: 7.0373656663344075
   freq_range_hz:
-  - 0.001569085141196631
+  - 0.0015690851054883897
   - 263688.6631108325
 catalog_metrics:
   loop:
@@ -325,9 +325,9 @@ catalog_metrics:
     - 0.007957747154594767
     - 263688.6631108325
 search_record:
-  convex_solves: 70
-  clarabel_iterations: 586
+  convex_solves: 73
+  clarabel_iterations: 0
   outer_iterations: 12
-  evaluations: 590
+  evaluations: 599
   grid_refinements: 0
   grid_points: 385

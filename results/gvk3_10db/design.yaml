@@ -2,9 +2,9 @@ generated_by: dtg-synth 0.1.0 from specs/gvk3_10db.yaml; regenerate with `dtg-sy
 name: gvk3_10db
 gyro: GVK-3
 loop:
-  K: 10.132373688521884
-  T1: 0.29999999996873133
-  T2: 0.0010816986953526336
+  K: 10.132373688694784
+  T1: 0.2999999999999999
+  T2: 0.0010816986955165936
 requirements:
   bandwidth_hz: 97.0
   gain_margin_db: 10.0
@@ -15,49 +15,49 @@ requirements:
 status: infeasible
 objective:
   name: min_cross_error
-  value: 8.253544674845138
+  value: 8.253544675078626
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.712731948149714
+implied_amplifier_gain_a_per_v: 4.712731948230132
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -3.3643854711808006
+  value: -3.3643854708262877
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 97.0
-  value: 97.04941211709624
+  value: 97.04941211714441
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 9.882042978710569
+  value: 9.882042978667434
   unit: dB
   met: false
   note: loop-at-a-time, minimum over phase crossovers, at 146.6 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 52.79117259848262
+  value: 52.791172593776096
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 52.19 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 9.0
-  value: 8.253544674845138
+  value: 8.253544675078626
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.9371998995618093
+  value: 0.9371999001753061
   unit: dB
   met: true
   note: max |main| (loop outputs), at 45.32 Hz
@@ -65,124 +65,124 @@ infeasibility:
   binding:
   - requirement: bandwidth_hz
     limit: 97.0
-    achieved: 97.04941211709624
+    achieved: 97.04941211714441
     shortfall: 0.0
     unit: Hz
     met: true
   - requirement: gain_margin_db
     limit: 10.0
-    achieved: 9.882042978710569
-    shortfall: 0.1179570212894312
+    achieved: 9.882042978667434
+    shortfall: 0.11795702133256647
     unit: dB
     met: false
   search_bounds_hit:
   - search.T1 max 0.3000
 metrics:
   stable: true
-  bandwidth_hz: 97.04941211709624
+  bandwidth_hz: 97.04941211714441
   bandwidth_above_range: false
-  peak_db: 0.9371998995618093
-  peak_hz: 45.321332778101976
-  gain_margin_db: 9.882042978710569
-  gain_margin_hz: 146.60278918157562
-  phase_margin_deg: 52.79117259848262
-  phase_margin_hz: 52.191756034562765
-  simultaneous_gain_margin_db: 7.052807613800123
-  simultaneous_phase_margin_deg: 28.701421915734954
-  disk_margin_db: 4.532368631641574
-  disk_margin_deg: 28.626272352965394
-  sensitivity_peak_db: 6.581243572672037
-  complementary_peak_db: 6.255141767169058
-  min_damping: 0.036211831922054336
-  min_decay_rate_per_s: 3.3643854711808006
-  simultaneous_gain_margin_hz: 146.60278918157556
-  simultaneous_phase_margin_hz: 247.69748567414152
-  disk_margin_alpha: 0.5102819674918087
-  disk_margin_hz: 246.9350976265998
-  sensitivity_peak_hz: 102.00242814421708
-  complementary_peak_hz: 249.5242994865462
+  peak_db: 0.9371999001753061
+  peak_hz: 45.321332865975215
+  gain_margin_db: 9.882042978667434
+  gain_margin_hz: 146.60278915932886
+  phase_margin_deg: 52.791172593776096
+  phase_margin_hz: 52.191756033820226
+  simultaneous_gain_margin_db: 7.052807613982692
+  simultaneous_phase_margin_deg: 28.701421924147326
+  disk_margin_db: 4.5323686330999315
+  disk_margin_deg: 28.626272361409416
+  sensitivity_peak_db: 6.5812435732419985
+  complementary_peak_db: 6.255141764848043
+  min_damping: 0.03621183191971936
+  min_decay_rate_per_s: 3.3643854708262877
+  simultaneous_gain_margin_hz: 146.60278915932886
+  simultaneous_phase_margin_hz: 247.69748567808264
+  disk_margin_alpha: 0.5102819676487784
+  disk_margin_hz: 246.93509771915063
+  sensitivity_peak_hz: 102.00242772793383
+  complementary_peak_hz: 249.52429930714118
   cross_error_pct:
-    '20': 8.253544674845138
-  overshoot_pct: 14.745978599424504
-  settling_time_s: 0.013673787430750222
-  peak_time_s: 0.00829411528463392
+    '20': 8.253544675078626
+  overshoot_pct: 14.745978605185407
+  settling_time_s: 0.013673787430412233
+  peak_time_s: 0.008294115317247157
   poles:
-  - re: -3.3643854711808006
-    im: -0.00006423740298424232
-    freq_hz: 0.5354585783025821
+  - re: -3.3643854708262877
+    im: -0.00006423740847869625
+    freq_hz: 0.5354585782461597
     damping: 0.9999999998177219
-  - re: -3.3643854711808006
-    im: 0.00006423740298424232
-    freq_hz: 0.5354585783025821
+  - re: -3.3643854708262877
+    im: 0.00006423740847869625
+    freq_hz: 0.5354585782461597
     damping: 0.9999999998177219
-  - re: -213.43674164040033
-    im: -345.04805781618336
-    freq_hz: 64.57326270663894
-    damping: 0.526061577898324
-  - re: -213.43674164040033
-    im: 345.04805781618336
-    freq_hz: 64.57326270663894
-    damping: 0.526061577898324
-  - re: -249.89216142429055
-    im: -542.5732868026267
-    freq_hz: 95.07185021202568
-    damping: 0.41833174217075414
-  - re: -249.89216142429055
-    im: 542.5732868026267
-    freq_hz: 95.07185021202568
-    damping: 0.41833174217075414
-  - re: -1325.2251318373671
-    im: -114.45728657668123
-    freq_hz: 211.7013294089237
-    damping: 0.9962910059677456
-  - re: -1325.2251318373671
-    im: 114.45728657668123
-    freq_hz: 211.7013294089237
-    damping: 0.9962910059677456
-  - re: -57.02529065527476
-    im: -1573.7367270806667
-    freq_hz: 250.63235984787377
-    damping: 0.036211831922054336
-  - re: -57.02529065527476
-    im: 1573.7367270806667
-    freq_hz: 250.63235984787377
-    damping: 0.036211831922054336
+  - re: -213.4367415988188
+    im: -345.04805781487886
+    freq_hz: 64.57326270298095
+    damping: 0.5260615778256379
+  - re: -213.4367415988188
+    im: 345.04805781487886
+    freq_hz: 64.57326270298095
+    damping: 0.5260615778256379
+  - re: -249.89216134889116
+    im: -542.5732867544001
+    freq_hz: 95.071850200034
+    damping: 0.41833174209729723
+  - re: -249.89216134889116
+    im: 542.5732867544001
+    freq_hz: 95.071850200034
+    damping: 0.41833174209729723
+  - re: -1325.2251316770396
+    im: -114.45728655981569
+    freq_hz: 211.70132938327043
+    damping: 0.9962910059679402
+  - re: -1325.2251316770396
+    im: 114.45728655981569
+    freq_hz: 211.70132938327043
+    damping: 0.9962910059679402
+  - re: -57.02529065268196
+    im: -1573.736727110722
+    freq_hz: 250.63235985263915
+    damping: 0.03621183191971936
+  - re: -57.02529065268196
+    im: 1573.736727110722
+    freq_hz: 250.63235985263915
+    damping: 0.03621183191971936
   loop_at_a_time:
-    gain_margin_db: 9.882042978710569
-    gain_margin_hz: 146.60278918157562
-    phase_margin_deg: 52.79117259848262
-    phase_margin_hz: 52.191756034562765
+    gain_margin_db: 9.882042978667434
+    gain_margin_hz: 146.60278915932886
+    phase_margin_deg: 52.791172593776096
+    phase_margin_hz: 52.191756033820226
     gain_crossings:
-    - freq_hz: 52.191756034562765
-      phase_margin_deg: 52.79117259848262
-    - freq_hz: 250.18810549096307
-      phase_margin_deg: -58.40477065674247
-    - freq_hz: 263.3314328900301
-      phase_margin_deg: -176.71997037119345
+    - freq_hz: 52.191756033820226
+      phase_margin_deg: 52.791172593776096
+    - freq_hz: 250.1881054955465
+      phase_margin_deg: -58.40477067372677
+    - freq_hz: 263.33143289018415
+      phase_margin_deg: -176.71997037125868
     phase_crossings:
-    - freq_hz: 146.60278918157562
-      gain_margin_db: 9.882042978710569
+    - freq_hz: 146.60278915932886
+      gain_margin_db: 9.882042978667434
   simultaneous:
-    gain_margin_db: 7.052807613800123
-    gain_margin_hz: 146.60278918157556
-    phase_margin_deg: 28.701421915734954
-    phase_margin_hz: 247.69748567414152
+    gain_margin_db: 7.052807613982692
+    gain_margin_hz: 146.60278915932886
+    phase_margin_deg: 28.701421924147326
+    phase_margin_hz: 247.69748567808264
     gain_crossings:
-    - freq_hz: -44.99426218376394
-      phase_margin_deg: -55.31677641043785
-    - freq_hz: 63.954172823133156
-      phase_margin_deg: 42.538893498345146
-    - freq_hz: 247.69748567414152
-      phase_margin_deg: -28.701421915734954
-    - freq_hz: 275.87919722104596
-      phase_margin_deg: 146.03437162522164
+    - freq_hz: -44.994262183460684
+      phase_margin_deg: -55.3167764058623
+    - freq_hz: 63.954172821138485
+      phase_margin_deg: 42.53889349333633
+    - freq_hz: 247.69748567808264
+      phase_margin_deg: -28.701421924147326
+    - freq_hz: 275.87919721864773
+      phase_margin_deg: 146.0343716184336
     phase_crossings:
-    - freq_hz: -146.60278918157556
-      gain_margin_db: 17.944566962354777
-    - freq_hz: 146.60278918157556
-      gain_margin_db: 7.052807613800123
+    - freq_hz: -146.60278915932886
+      gain_margin_db: 17.944566960416036
+    - freq_hz: 146.60278915932886
+      gain_margin_db: 7.052807613982692
   freq_range_hz:
-  - 0.0005305164770282796
+  - 0.0005305164769729847
   - 263688.6631108325
 catalog_metrics:
   loop:
@@ -298,9 +298,9 @@ catalog_metrics:
     - 0.007957747154594767
     - 263688.6631108325
 search_record:
-  convex_solves: 73
-  clarabel_iterations: 582
+  convex_solves: 75
+  clarabel_iterations: 0
   outer_iterations: 11
-  evaluations: 599
+  evaluations: 585
   grid_refinements: 0
   grid_points: 385

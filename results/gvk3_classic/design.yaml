@@ -2,8 +2,8 @@ generated_by: dtg-synth 0.1.0 from specs/gvk3_classic.yaml; regenerate with `dtg
 name: gvk3_classic
 gyro: GVK-3
 loop:
-  K: 10.122984839364998
-  T1: 0.29999999971102664
+  K: 10.122984838555254
+  T1: 0.3
   T2: 0.0009660775441921617
 requirements:
   bandwidth_hz: 97.0
@@ -15,49 +15,49 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 8.08437088848095
+  value: 8.08437088828753
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.7083650415651155
+implied_amplifier_gain_a_per_v: 4.7083650411884905
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -3.364439544494115
+  value: -3.3644395412255474
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 97.0
-  value: 97.04948191812448
+  value: 97.04948190907915
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 8.0
-  value: 9.57822763759268
+  value: 9.578227638435447
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 164.2 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 45.090760405883145
+  value: 45.09076040638013
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 246.2 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 9.0
-  value: 8.08437088848095
+  value: 8.08437088828753
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.5601598915305308
+  value: 0.5601598912536503
   unit: dB
   met: true
   note: max |main| (loop outputs), at 41.40 Hz
@@ -65,136 +65,136 @@ active_constraints:
 - constraint: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 45.090760405883145
+  value: 45.09076040638013
   unit: deg
-  sensitivity: 0.01096180353858744
+  sensitivity: 0.01096180353731816
   sensitivity_unit: '% per deg'
   relaxed_limit: 40.5
-  objective_change: -0.04932811592364348
+  objective_change: -0.049328115917931716
 - constraint: bandwidth_hz
   kind: min
   limit: 97.0
-  value: 97.04948191812448
+  value: 97.04948190907915
   unit: Hz
-  sensitivity: 0.00602456728696392
+  sensitivity: 0.006024567291710546
   sensitivity_unit: '% per Hz'
   relaxed_limit: 87.3
-  objective_change: -0.058438302683550034
+  objective_change: -0.0584383027295923
 - constraint: search.T1
   kind: max
   limit: 0.3
-  value: 0.29999999971102664
+  value: 0.3
   unit: s
-  sensitivity: -0.15042643350195695
+  sensitivity: -0.1504264333794967
   sensitivity_unit: '% per unit relative change'
   relaxed_limit: 0.33
-  objective_change: -0.014337170424394845
+  objective_change: -0.014337170412723138
 metrics:
   stable: true
-  bandwidth_hz: 97.04948191812448
+  bandwidth_hz: 97.04948190907915
   bandwidth_above_range: false
-  peak_db: 0.5601598915305308
-  peak_hz: 41.40347484817054
-  gain_margin_db: 9.57822763759268
-  gain_margin_hz: 164.212071896489
-  phase_margin_deg: 45.090760405883145
-  phase_margin_hz: 246.19265699841523
-  simultaneous_gain_margin_db: 6.633815249607395
-  simultaneous_phase_margin_deg: 22.13013543327395
-  disk_margin_db: 3.4249476129328302
-  disk_margin_deg: 22.02872052195996
-  sensitivity_peak_db: 8.68056668044288
-  complementary_peak_db: 8.367303001301412
-  min_damping: 0.03712017414533823
-  min_decay_rate_per_s: 3.364439544494115
-  simultaneous_gain_margin_hz: 164.21207189648902
-  simultaneous_phase_margin_hz: 244.2683976994278
-  disk_margin_alpha: 0.38928085105187044
-  disk_margin_hz: 243.306262156022
-  sensitivity_peak_hz: 241.20704568389533
-  complementary_peak_hz: 245.28759315276903
+  peak_db: 0.5601598912536503
+  peak_hz: 41.403475020767914
+  gain_margin_db: 9.578227638435447
+  gain_margin_hz: 164.2120718970017
+  phase_margin_deg: 45.09076040638013
+  phase_margin_hz: 246.19265700012727
+  simultaneous_gain_margin_db: 6.633815250311654
+  simultaneous_phase_margin_deg: 22.130135433569535
+  disk_margin_db: 3.4249476129854513
+  disk_margin_deg: 22.028720522281724
+  sensitivity_peak_db: 8.680566680301617
+  complementary_peak_db: 8.367303001200225
+  min_damping: 0.037120174140928525
+  min_decay_rate_per_s: 3.3644395412255474
+  simultaneous_gain_margin_hz: 164.21207189700172
+  simultaneous_phase_margin_hz: 244.2683977013429
+  disk_margin_alpha: 0.38928085105769905
+  disk_margin_hz: 243.30626188294272
+  sensitivity_peak_hz: 241.2070458579229
+  complementary_peak_hz: 245.28759290747595
   cross_error_pct:
-    '20': 8.08437088848095
-  overshoot_pct: 10.893151731971074
-  settling_time_s: 0.013828928015193356
-  peak_time_s: 0.008227536340722144
+    '20': 8.08437088828753
+  overshoot_pct: 10.893151729523453
+  settling_time_s: 0.013828928014942843
+  peak_time_s: 0.008227536337958223
   poles:
-  - re: -3.364439544494115
-    im: -0.00006435284840612344
-    freq_hz: 0.5354671843380351
-    damping: 0.9999999998170721
-  - re: -3.364439544494115
-    im: 0.00006435284840612344
-    freq_hz: 0.5354671843380351
-    damping: 0.9999999998170721
-  - re: -245.0499114214762
-    im: -347.16633688894905
-    freq_hz: 67.63128671519812
-    damping: 0.5766695652441985
-  - re: -245.0499114214762
-    im: 347.16633688894905
-    freq_hz: 67.63128671519812
-    damping: 0.5766695652441985
-  - re: -311.63923880669745
-    im: -584.8675612091223
-    freq_hz: 105.47411691898836
-    damping: 0.4702473627304889
-  - re: -311.63923880669745
-    im: 584.8675612091223
-    freq_hz: 105.47411691898836
-    damping: 0.4702473627304889
-  - re: -1452.7008467256983
-    im: -128.1183955762248
-    freq_hz: 232.10193882713506
-    damping: 0.9961335168439642
-  - re: -1452.7008467256983
-    im: 128.1183955762248
-    freq_hz: 232.10193882713506
-    damping: 0.9961335168439642
-  - re: -57.47275387940929
-    im: -1547.2218406310415
-    freq_hz: 246.4178329874736
-    damping: 0.03712017414533823
-  - re: -57.47275387940929
-    im: 1547.2218406310415
-    freq_hz: 246.4178329874736
-    damping: 0.03712017414533823
+  - re: -3.3644395412255474
+    im: -0.00006435282629268244
+    freq_hz: 0.5354671838178263
+    damping: 0.9999999998170722
+  - re: -3.3644395412255474
+    im: 0.00006435282629268244
+    freq_hz: 0.5354671838178263
+    damping: 0.9999999998170722
+  - re: -245.0499114278335
+    im: -347.16633686755733
+    freq_hz: 67.6312867130001
+    damping: 0.5766695652779008
+  - re: -245.0499114278335
+    im: 347.16633686755733
+    freq_hz: 67.6312867130001
+    damping: 0.5766695652779008
+  - re: -311.6392388232233
+    im: -584.8675611727792
+    freq_hz: 105.47411691512046
+    damping: 0.4702473627726702
+  - re: -311.6392388232233
+    im: 584.8675611727792
+    freq_hz: 105.47411691512046
+    damping: 0.4702473627726702
+  - re: -1452.7008467125254
+    im: -128.11839557189705
+    freq_hz: 232.10193882498612
+    damping: 0.9961335168441542
+  - re: -1452.7008467125254
+    im: 128.11839557189705
+    freq_hz: 232.10193882498612
+    damping: 0.9961335168441542
+  - re: -57.47275387296678
+    im: -1547.2218406416596
+    freq_hz: 246.4178329891243
+    damping: 0.037120174140928525
+  - re: -57.47275387296678
+    im: 1547.2218406416596
+    freq_hz: 246.4178329891243
+    damping: 0.037120174140928525
   loop_at_a_time:
-    gain_margin_db: 9.57822763759268
-    gain_margin_hz: 164.212071896489
-    phase_margin_deg: 45.090760405883145
-    phase_margin_hz: 246.19265699841523
+    gain_margin_db: 9.578227638435447
+    gain_margin_hz: 164.2120718970017
+    phase_margin_deg: 45.09076040638013
+    phase_margin_hz: 246.19265700012727
     gain_crossings:
-    - freq_hz: 53.20263162992685
-      phase_margin_deg: 55.988624103587824
-    - freq_hz: 246.19265699841523
-      phase_margin_deg: -45.090760405883145
-    - freq_hz: 263.1887648399121
-      phase_margin_deg: -176.72509940033444
+    - freq_hz: 53.20263162621064
+      phase_margin_deg: 55.9886241059577
+    - freq_hz: 246.19265700012727
+      phase_margin_deg: -45.09076040638013
+    - freq_hz: 263.18876483999287
+      phase_margin_deg: -176.72509940062514
     phase_crossings:
-    - freq_hz: 164.212071896489
-      gain_margin_db: 9.57822763759268
+    - freq_hz: 164.2120718970017
+      gain_margin_db: 9.578227638435447
   simultaneous:
-    gain_margin_db: 6.633815249607395
-    gain_margin_hz: 164.21207189648902
-    phase_margin_deg: 22.13013543327395
-    phase_margin_hz: 244.2683976994278
+    gain_margin_db: 6.633815250311654
+    gain_margin_hz: 164.21207189700172
+    phase_margin_deg: 22.130135433569535
+    phase_margin_hz: 244.2683977013429
     gain_crossings:
-    - freq_hz: -45.57577109644297
-      phase_margin_deg: -58.405203295506396
-    - freq_hz: 66.14616263148669
-      phase_margin_deg: 45.78855572019532
-    - freq_hz: 244.2683976994278
-      phase_margin_deg: -22.13013543327395
-    - freq_hz: 277.8879529607699
-      phase_margin_deg: 151.21303993900318
+    - freq_hz: -45.57577109361161
+      phase_margin_deg: -58.40520329793674
+    - freq_hz: 66.14616262587076
+      phase_margin_deg: 45.78855572396293
+    - freq_hz: 244.2683977013429
+      phase_margin_deg: -22.130135433569535
+    - freq_hz: 277.8879529597618
+      phase_margin_deg: 151.21303993929052
     phase_crossings:
-    - freq_hz: -164.21207189648902
-      gain_margin_db: 19.306258003279748
-    - freq_hz: 164.21207189648902
-      gain_margin_db: 6.633815249607395
+    - freq_hz: -164.2120718970017
+      gain_margin_db: 19.30625800403918
+    - freq_hz: 164.21207189700172
+      gain_margin_db: 6.633815250311654
   freq_range_hz:
-  - 0.0005305164774840015
+  - 0.0005305164769729845
   - 263688.6631108325
 catalog_metrics:
   loop:
@@ -310,9 +310,9 @@ catalog_metrics:
     - 0.007957747154594767
     - 263688.6631108325
 search_record:
-  convex_solves: 52
-  clarabel_iterations: 422
+  convex_solves: 60
+  clarabel_iterations: 0
   outer_iterations: 12
-  evaluations: 535
+  evaluations: 545
   grid_refinements: 0
   grid_points: 385

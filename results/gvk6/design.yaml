@@ -2,9 +2,9 @@ generated_by: dtg-synth 0.1.0 from specs/gvk6.yaml; regenerate with `dtg-synth s
 name: gvk6
 gyro: GVK-6
 loop:
-  K: 4.260653910262113
-  T1: 0.10478806227283603
-  T2: 0.0008492722360059175
+  K: 4.260653905173479
+  T1: 0.10478806239654115
+  T2: 0.0008492722371028033
 requirements:
   bandwidth_hz: 52.0
   gain_margin_db: 10.0
@@ -18,70 +18,70 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 5.872274250655161
+  value: 5.872274249229101
   unit: '%'
-implied_amplifier_gain_a_per_v: 29.878358416985364
+implied_amplifier_gain_a_per_v: 29.878358381300693
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -10.005000011805105
+  value: -10.004999999999994
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 52.0
-  value: 52.026229558493
+  value: 52.02622950053893
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 17.133973094040392
+  value: 17.133973104645833
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 185.9 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 61.49117480673601
+  value: 61.49117494259531
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 327.8 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 6.0
-  value: 5.872274250655161
+  value: 5.872274249229101
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.3454841875556921
+  value: 0.34548418756722427
   unit: dB
   met: true
   note: max |main| (loop outputs), at 5.174 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 30.0
-  value: 30.537644499730487
+  value: 30.537644567750423
   unit: deg
   met: true
   note: balanced disk margin of the 2×2 loop, alpha = 0.5460, at 326.3 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 6.0
-  value: 5.9398398146824825
+  value: 5.93983979708465
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 324.8 Hz
 - requirement: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.005000011805105
+  value: 10.004999999999994
   unit: 1/s
   met: true
   note: -max Re p over the closed-loop poles (slowest mode)
@@ -89,127 +89,127 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 52.0
-  value: 52.026229558493
+  value: 52.02622950053893
   unit: Hz
-  sensitivity: 0.033485053419629915
+  sensitivity: 0.03348505356396255
   sensitivity_unit: '% per Hz'
   relaxed_limit: 46.8
-  objective_change: -0.17412227778207556
+  objective_change: -0.17412227853260528
 - constraint: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.005000011805105
+  value: 10.004999999999994
   unit: 1/s
-  sensitivity: 0.04363905702938995
+  sensitivity: 0.043639057047377326
   sensitivity_unit: '% per 1/s'
   relaxed_limit: 9.0
-  objective_change: -0.04363905702938995
+  objective_change: -0.043639057047377326
 metrics:
   stable: true
-  bandwidth_hz: 52.026229558493
+  bandwidth_hz: 52.02622950053893
   bandwidth_above_range: false
-  peak_db: 0.3454841875556921
-  peak_hz: 5.1740971390391515
-  gain_margin_db: 17.133973094040392
-  gain_margin_hz: 185.87652917989791
-  phase_margin_deg: 61.49117480673601
-  phase_margin_hz: 327.75244473718794
-  simultaneous_gain_margin_db: 13.700850688819024
-  simultaneous_phase_margin_deg: 30.54780205016573
-  disk_margin_db: 4.865584239806715
-  disk_margin_deg: 30.537644499730487
-  sensitivity_peak_db: 5.9398398146824825
-  complementary_peak_db: 5.830763067780874
-  min_damping: 0.014282042638374667
-  min_decay_rate_per_s: 10.005000011805105
-  simultaneous_gain_margin_hz: 185.87652917989791
-  simultaneous_phase_margin_hz: 326.43650399897604
-  disk_margin_alpha: 0.5459685023185022
-  disk_margin_hz: 326.30062785963406
-  sensitivity_peak_hz: 324.76451227332086
-  complementary_peak_hz: 327.6245697466361
+  peak_db: 0.34548418756722427
+  peak_hz: 5.174098243673988
+  gain_margin_db: 17.133973104645833
+  gain_margin_hz: 185.87652893965728
+  phase_margin_deg: 61.49117494259531
+  phase_margin_hz: 327.75244476701016
+  simultaneous_gain_margin_db: 13.70085070194584
+  simultaneous_phase_margin_deg: 30.54780211812431
+  disk_margin_db: 4.865584251778964
+  disk_margin_deg: 30.537644567750423
+  sensitivity_peak_db: 5.93983979708465
+  complementary_peak_db: 5.830763050441763
+  min_damping: 0.014282042613728504
+  min_decay_rate_per_s: 10.004999999999994
+  simultaneous_gain_margin_hz: 185.87652893965728
+  simultaneous_phase_margin_hz: 326.4365040279569
+  disk_margin_alpha: 0.5459685035941425
+  disk_margin_hz: 326.3006278652718
+  sensitivity_peak_hz: 324.764512381766
+  complementary_peak_hz: 327.62456972346
   cross_error_pct:
-    '20': 5.872274250655161
-  overshoot_pct: 4.635681493585564
-  settling_time_s: 0.09309770489523732
-  peak_time_s: 0.016206376583672005
+    '20': 5.872274249229101
+  overshoot_pct: 4.635681492588417
+  settling_time_s: 0.09309770497148874
+  peak_time_s: 0.016206376652710394
   poles:
-  - re: -10.005000011805105
-    im: -0.00241648933637529
-    freq_hz: 1.592345253958664
-    damping: 0.9999999708320729
-  - re: -10.005000011805105
-    im: 0.00241648933637529
-    freq_hz: 1.592345253958664
-    damping: 0.9999999708320729
-  - re: -291.11198070194325
-    im: -153.04725644682802
-    freq_hz: 52.34471504116879
-    damping: 0.885130632300643
-  - re: -291.11198070194325
-    im: 153.04725644682802
-    freq_hz: 52.34471504116879
-    damping: 0.885130632300643
-  - re: -476.76305880514576
-    im: -302.09761277086966
-    freq_hz: 89.8296754315896
-    damping: 0.8447007865483966
-  - re: -476.76305880514576
-    im: 302.09761277086966
-    freq_hz: 89.8296754315896
-    damping: 0.8447007865483966
-  - re: -1547.6586289394618
-    im: -103.42535316073415
-    freq_hz: 246.8669162953391
-    damping: 0.9977745285231293
-  - re: -1547.6586289394618
-    im: 103.42535316073415
-    freq_hz: 246.8669162953391
-    damping: 0.9977745285231293
-  - re: -29.418805962206626
-    im: -2059.635738242071
-    freq_hz: 327.83464573659523
-    damping: 0.014282042638374667
-  - re: -29.418805962206626
-    im: 2059.635738242071
-    freq_hz: 327.83464573659523
-    damping: 0.014282042638374667
+  - re: -10.004999999999994
+    im: -0.00241648932832446
+    freq_hz: 1.5923452520798218
+    damping: 0.9999999708320731
+  - re: -10.004999999999994
+    im: 0.00241648932832446
+    freq_hz: 1.5923452520798218
+    damping: 0.9999999708320731
+  - re: -291.11198041328277
+    im: -153.04725632222068
+    freq_hz: 52.34471499127572
+    damping: 0.8851306322666403
+  - re: -291.11198041328277
+    im: 153.04725632222068
+    freq_hz: 52.34471499127572
+    damping: 0.8851306322666403
+  - re: -476.76305799592706
+    im: -302.09761225968043
+    freq_hz: 89.82967527925351
+    damping: 0.8447007865471418
+  - re: -476.76305799592706
+    im: 302.09761225968043
+    freq_hz: 89.82967527925351
+    damping: 0.8447007865471418
+  - re: -1547.6586270556616
+    im: -103.42535296276527
+    freq_hz: 246.86691599408937
+    damping: 0.997774528526221
+  - re: -1547.6586270556616
+    im: 103.42535296276527
+    freq_hz: 246.86691599408937
+    damping: 0.997774528526221
+  - re: -29.418805914123247
+    im: -2059.6357384307
+    freq_hz: 327.834645766504
+    damping: 0.014282042613728504
+  - re: -29.418805914123247
+    im: 2059.6357384307
+    freq_hz: 327.834645766504
+    damping: 0.014282042613728504
   loop_at_a_time:
-    gain_margin_db: 17.133973094040392
-    gain_margin_hz: 185.87652917989791
-    phase_margin_deg: 61.49117480673601
-    phase_margin_hz: 327.75244473718794
+    gain_margin_db: 17.133973104645833
+    gain_margin_hz: 185.87652893965728
+    phase_margin_deg: 61.49117494259531
+    phase_margin_hz: 327.75244476701016
     gain_crossings:
-    - freq_hz: 33.077066449404974
-      phase_margin_deg: 67.77237071323913
-    - freq_hz: 327.75244473718794
-      phase_margin_deg: -61.49117480673601
-    - freq_hz: 334.9654799313323
-      phase_margin_deg: -178.51214734464284
+    - freq_hz: 33.07706640934697
+      phase_margin_deg: 67.77237071056818
+    - freq_hz: 327.75244476701016
+      phase_margin_deg: -61.49117494259531
+    - freq_hz: 334.9654799319502
+      phase_margin_deg: -178.51214734684208
     phase_crossings:
-    - freq_hz: 185.87652917989791
-      gain_margin_db: 17.133973094040392
+    - freq_hz: 185.87652893965728
+      gain_margin_db: 17.133973104645833
   simultaneous:
-    gain_margin_db: 13.700850688819024
-    gain_margin_hz: 185.87652917989791
-    phase_margin_deg: 30.54780205016573
-    phase_margin_hz: 326.43650399897604
+    gain_margin_db: 13.70085070194584
+    gain_margin_hz: 185.87652893965728
+    phase_margin_deg: 30.54780211812431
+    phase_margin_hz: 326.4365040279569
     gain_crossings:
-    - freq_hz: -30.33459079253507
-      phase_margin_deg: -68.74427237705277
-    - freq_hz: 36.700789997155766
-      phase_margin_deg: 65.46904693338533
-    - freq_hz: 326.43650399897604
-      phase_margin_deg: -30.54780205016573
-    - freq_hz: 342.6943547369246
-      phase_margin_deg: 147.08993562915043
+    - freq_hz: -30.334590758820188
+      phase_margin_deg: -68.74427237399465
+    - freq_hz: 36.70078994738682
+      phase_margin_deg: 65.4690469343641
+    - freq_hz: 326.4365040279569
+      phase_margin_deg: -30.54780211812431
+    - freq_hz: 342.6943547139354
+      phase_margin_deg: 147.089935570366
     phase_crossings:
-    - freq_hz: -185.87652917989791
-      gain_margin_db: 24.562006563477393
-    - freq_hz: 185.87652917989791
-      gain_margin_db: 13.700850688819024
+    - freq_hz: -185.87652893965722
+      gain_margin_db: 24.562006558611333
+    - freq_hz: 185.87652893965728
+      gain_margin_db: 13.70085070194584
   freq_range_hz:
-  - 0.0015188270461334097
+  - 0.0015188270443403937
   - 335063.0380882007
 catalog_metrics:
   loop:
@@ -325,9 +325,9 @@ catalog_metrics:
     - 0.003183098861837907
     - 335063.0380882007
 search_record:
-  convex_solves: 53
-  clarabel_iterations: 427
+  convex_solves: 57
+  clarabel_iterations: 0
   outer_iterations: 14
-  evaluations: 538
+  evaluations: 550
   grid_refinements: 0
   grid_points: 385

@@ -2,8 +2,8 @@ generated_by: dtg-synth 0.1.0 from specs/gvk6_classic.yaml; regenerate with `dtg
 name: gvk6_classic
 gyro: GVK-6
 loop:
-  K: 4.484192308778731
-  T1: 0.29999999996348164
+  K: 4.48419230821549
+  T1: 0.3
   T2: 0.0007429094185875874
 requirements:
   bandwidth_hz: 52.0
@@ -15,49 +15,49 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 5.51830682880652
+  value: 5.518306828531084
   unit: '%'
-implied_amplifier_gain_a_per_v: 31.445948869416064
+implied_amplifier_gain_a_per_v: 31.445948865466267
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -3.3841563052148635
+  value: -3.3841563048031515
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 52.0
-  value: 52.026241496918935
+  value: 52.02624148843408
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 16.448162624302864
+  value: 16.448162625474872
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 213.7 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 46.569556815100896
+  value: 46.56955681553188
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 324.8 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 6.0
-  value: 5.51830682880652
+  value: 5.518306828531084
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.11848091638006875
+  value: 0.11848091637902047
   unit: dB
   met: true
   note: max |main| (loop outputs), at 2.316 Hz
@@ -65,127 +65,127 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 52.0
-  value: 52.026241496918935
+  value: 52.02624148843408
   unit: Hz
-  sensitivity: 0.030830981254224326
+  sensitivity: 0.03083098126986302
   sensitivity_unit: '% per Hz'
   relaxed_limit: 46.8
-  objective_change: -0.1603211025219665
+  objective_change: -0.16032110260328772
 - constraint: search.T1
   kind: max
   limit: 0.3
-  value: 0.29999999996348164
+  value: 0.3
   unit: s
-  sensitivity: -0.1331094153827074
+  sensitivity: -0.1331094153626593
   sensitivity_unit: '% per unit relative change'
   relaxed_limit: 0.33
-  objective_change: -0.012686682313774417
+  objective_change: -0.01268668231186363
 metrics:
   stable: true
-  bandwidth_hz: 52.026241496918935
+  bandwidth_hz: 52.02624148843408
   bandwidth_above_range: false
-  peak_db: 0.11848091638006875
-  peak_hz: 2.3163999475572337
-  gain_margin_db: 16.448162624302864
-  gain_margin_hz: 213.7007880375616
-  phase_margin_deg: 46.569556815100896
-  phase_margin_hz: 324.8455827211468
-  simultaneous_gain_margin_db: 12.724814158249039
-  simultaneous_phase_margin_deg: 23.11883930680858
-  disk_margin_db: 3.601440501472928
-  disk_margin_deg: 23.103783632827845
-  sensitivity_peak_db: 8.188305469074768
-  complementary_peak_db: 8.067693031157816
-  min_damping: 0.014894209802409259
-  min_decay_rate_per_s: 3.3841563052148635
-  simultaneous_gain_margin_hz: 213.70078803756158
-  simultaneous_phase_margin_hz: 323.8224920727677
-  disk_margin_alpha: 0.40879129069774667
-  disk_margin_hz: 323.6356197626654
-  sensitivity_peak_hz: 322.53464922318716
-  complementary_peak_hz: 324.6586892839391
+  peak_db: 0.11848091637902047
+  peak_hz: 2.3163999739026546
+  gain_margin_db: 16.448162625474872
+  gain_margin_hz: 213.70078803762635
+  phase_margin_deg: 46.56955681553188
+  phase_margin_hz: 324.84558272254867
+  simultaneous_gain_margin_db: 12.724814159340667
+  simultaneous_phase_margin_deg: 23.118839307047494
+  disk_margin_db: 3.6014405015130464
+  disk_margin_deg: 23.103783633071263
+  sensitivity_peak_db: 8.188305468978957
+  complementary_peak_db: 8.067693031079987
+  min_damping: 0.014894209800247929
+  min_decay_rate_per_s: 3.3841563048031515
+  simultaneous_gain_margin_hz: 213.70078803762627
+  simultaneous_phase_margin_hz: 323.82249207430743
+  disk_margin_alpha: 0.40879129070217257
+  disk_margin_hz: 323.6356196045486
+  sensitivity_peak_hz: 322.53464921441514
+  complementary_peak_hz: 324.6586892737108
   cross_error_pct:
-    '20': 5.51830682880652
-  overshoot_pct: 1.6944781709890222
-  settling_time_s: 0.010626412430965274
-  peak_time_s: 0.018873424083256797
+    '20': 5.518306828531084
+  overshoot_pct: 1.6944781707654455
+  settling_time_s: 0.010626412433161411
+  peak_time_s: 0.018873424059686686
   poles:
-  - re: -3.3841563052148635
-    im: -0.00008421985900475553
-    freq_hz: 0.5386052043373399
-    damping: 0.9999999996903307
-  - re: -3.3841563052148635
-    im: 0.00008421985900475553
-    freq_hz: 0.5386052043373399
-    damping: 0.9999999996903307
-  - re: -317.6324074046315
-    im: -139.8642812728314
-    freq_hz: 55.236708883632076
-    damping: 0.9152023852674867
-  - re: -317.6324074046315
-    im: 139.8642812728314
-    freq_hz: 55.236708883632076
-    damping: 0.9152023852674867
-  - re: -597.299351397996
-    im: -325.81923509012853
-    freq_hz: 108.28674600388317
-    damping: 0.8778834694798668
-  - re: -597.299351397996
-    im: 325.81923509012853
-    freq_hz: 108.28674600388317
-    damping: 0.8778834694798668
-  - re: -1743.3991661617415
-    im: -121.73947165251943
-    freq_hz: 278.1462542557424
-    damping: 0.9975708492619447
-  - re: -1743.3991661617415
-    im: 121.73947165251943
-    freq_hz: 278.1462542557424
-    damping: 0.9975708492619447
-  - re: -30.403163512373062
-    im: -2041.0475915100792
-    freq_hz: 324.8788504270033
-    damping: 0.014894209802409259
-  - re: -30.403163512373062
-    im: 2041.0475915100792
-    freq_hz: 324.8788504270033
-    damping: 0.014894209802409259
+  - re: -3.3841563048031515
+    im: -0.00008421988534598832
+    freq_hz: 0.538605204271814
+    damping: 0.9999999996903305
+  - re: -3.3841563048031515
+    im: 0.00008421988534598832
+    freq_hz: 0.538605204271814
+    damping: 0.9999999996903305
+  - re: -317.6324073806685
+    im: -139.86428121509
+    freq_hz: 55.2367088764382
+    damping: 0.9152023853176348
+  - re: -317.6324073806685
+    im: 139.86428121509
+    freq_hz: 55.2367088764382
+    damping: 0.9152023853176348
+  - re: -597.2993514477492
+    im: -325.81923501680546
+    freq_hz: 108.28674600524631
+    damping: 0.8778834695419407
+  - re: -597.2993514477492
+    im: 325.81923501680546
+    freq_hz: 108.28674600524631
+    damping: 0.8778834695419407
+  - re: -1743.3991661406453
+    im: -121.73947164574241
+    freq_hz: 278.1462542523179
+    damping: 0.9975708492621557
+  - re: -1743.3991661406453
+    im: 121.73947164574241
+    freq_hz: 278.1462542523179
+    damping: 0.9975708492621557
+  - re: -30.403163508091485
+    im: -2041.0475915188917
+    freq_hz: 324.8788504283955
+    damping: 0.014894209800247929
+  - re: -30.403163508091485
+    im: 2041.0475915188917
+    freq_hz: 324.8788504283955
+    damping: 0.014894209800247929
   loop_at_a_time:
-    gain_margin_db: 16.448162624302864
-    gain_margin_hz: 213.7007880375616
-    phase_margin_deg: 46.569556815100896
-    phase_margin_hz: 324.8455827211468
+    gain_margin_db: 16.448162625474872
+    gain_margin_hz: 213.70078803762635
+    phase_margin_deg: 46.56955681553188
+    phase_margin_hz: 324.84558272254867
     gain_crossings:
-    - freq_hz: 34.95349415741561
-      phase_margin_deg: 71.04005044392736
-    - freq_hz: 324.8455827211468
-      phase_margin_deg: -46.569556815100896
-    - freq_hz: 334.90262742699065
-      phase_margin_deg: -178.46550275190367
+    - freq_hz: 34.95349415319757
+      phase_margin_deg: 71.04005044600054
+    - freq_hz: 324.84558272254867
+      phase_margin_deg: -46.56955681553188
+    - freq_hz: 334.9026274270311
+      phase_margin_deg: -178.46550275210302
     phase_crossings:
-    - freq_hz: 213.7007880375616
-      gain_margin_db: 16.448162624302864
+    - freq_hz: 213.70078803762635
+      gain_margin_db: 16.448162625474872
   simultaneous:
-    gain_margin_db: 12.724814158249039
-    gain_margin_hz: 213.70078803756158
-    phase_margin_deg: 23.11883930680858
-    phase_margin_hz: 323.8224920727677
+    gain_margin_db: 12.724814159340667
+    gain_margin_hz: 213.70078803762627
+    phase_margin_deg: 23.118839307047494
+    phase_margin_hz: 323.82249207430743
     gain_crossings:
-    - freq_hz: -31.88205866576069
-      phase_margin_deg: -72.1173918535049
-    - freq_hz: 39.099580968597444
-      phase_margin_deg: 68.53616116639986
-    - freq_hz: 323.8224920727677
-      phase_margin_deg: -23.11883930680858
-    - freq_hz: 344.72619519327947
-      phase_margin_deg: 153.63004211948652
+    - freq_hz: -31.88205866221743
+      phase_margin_deg: -72.11739185536919
+    - freq_hz: 39.09958096333014
+      phase_margin_deg: 68.5361611691164
+    - freq_hz: 323.82249207430743
+      phase_margin_deg: -23.118839307047494
+    - freq_hz: 344.72619519214345
+      phase_margin_deg: 153.63004211966626
     phase_crossings:
-    - freq_hz: -213.70078803756158
-      gain_margin_db: 25.830851274265683
-    - freq_hz: 213.70078803756158
-      gain_margin_db: 12.724814158249039
+    - freq_hz: -213.70078803762632
+      gain_margin_db: 25.830851275362967
+    - freq_hz: 213.70078803762627
+      gain_margin_db: 12.724814159340667
   freq_range_hz:
-  - 0.0005305164770375632
+  - 0.0005305164769729845
   - 335063.0380882007
 catalog_metrics:
   loop:
@@ -302,8 +302,8 @@ catalog_metrics:
     - 335063.0380882007
 search_record:
   convex_solves: 61
-  clarabel_iterations: 478
+  clarabel_iterations: 0
   outer_iterations: 11
-  evaluations: 562
+  evaluations: 546
   grid_refinements: 0
   grid_points: 385

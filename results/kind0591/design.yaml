@@ -2,8 +2,8 @@ generated_by: dtg-synth 0.1.0 from specs/kind0591.yaml; regenerate with `dtg-syn
 name: kind0591
 gyro: KIND 05-91
 loop:
-  K: 3.098178996681057
-  T1: 0.004939254398828708
+  K: 3.0981789961815296
+  T1: 0.0049392543983504565
   T2: 0.00038729833462074144
 requirements:
   bandwidth_hz: 198.0
@@ -18,70 +18,70 @@ requirements:
 status: met
 objective:
   name: min_gain
-  value: 3.098178996681057
+  value: 3.0981789961815296
   unit: N·m/rad
-implied_amplifier_gain_a_per_v: 31.10621482611503
+implied_amplifier_gain_a_per_v: 31.10621482109969
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -104.0838515792997
+  value: -104.08385156070068
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 198.0
-  value: 206.82914358027637
+  value: 206.82914355128952
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 13.005555181738675
+  value: 13.005555183130708
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 377.3 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 45.01045434380379
+  value: 45.01045434367413
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 110.9 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 3.0
-  value: 2.998499999938288
+  value: 2.998499999999992
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 2.778947758853361
+  value: 2.7789477591188083
   unit: dB
   met: true
   note: max |main| (loop outputs), at 79.70 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 30.0
-  value: 36.02115198243836
+  value: 36.02115198295059
   unit: deg
   met: true
   note: balanced disk margin of the 2×2 loop, alpha = 0.6502, at 766.3 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 6.0
-  value: 5.241144079122604
+  value: 5.241144078460758
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 205.6 Hz
 - requirement: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 104.0838515792997
+  value: 104.08385156070068
   unit: 1/s
   met: true
   note: -max Re p over the closed-loop poles (slowest mode)
@@ -89,127 +89,127 @@ active_constraints:
 - constraint: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 45.01045434380379
+  value: 45.01045434367413
   unit: deg
-  sensitivity: 2.0428768562086323e-10
+  sensitivity: 2.0428777590952188e-10
   sensitivity_unit: N·m/rad per deg
   relaxed_limit: 40.5
-  objective_change: -9.192945852938845e-10
+  objective_change: -9.192949915928485e-10
 - constraint: cross_error_pct
   kind: max
   limit: 3.0
-  value: 2.998499999938288
+  value: 2.998499999999992
   unit: '%'
-  sensitivity: -5.785637577093727
+  sensitivity: -5.78563757539307
   sensitivity_unit: N·m/rad per %
   relaxed_limit: 3.3
-  objective_change: -1.7356912731281184
+  objective_change: -1.7356912726179214
 metrics:
   stable: true
-  bandwidth_hz: 206.82914358027637
+  bandwidth_hz: 206.82914355128952
   bandwidth_above_range: false
-  peak_db: 2.778947758853361
-  peak_hz: 79.7025983356306
-  gain_margin_db: 13.005555181738675
-  gain_margin_hz: 377.34053592488107
-  phase_margin_deg: 45.01045434380379
-  phase_margin_hz: 110.8711258454292
-  simultaneous_gain_margin_db: 10.135395902116962
-  simultaneous_phase_margin_deg: 36.039758195912555
-  disk_margin_db: 5.8606464730469305
-  disk_margin_deg: 36.02115198243836
-  sensitivity_peak_db: 5.241144079122604
-  complementary_peak_db: 4.543181865003571
-  min_damping: 0.021425436704228557
-  min_decay_rate_per_s: 104.0838515792997
-  simultaneous_gain_margin_hz: 377.340535924881
-  simultaneous_phase_margin_hz: 766.9380435492126
-  disk_margin_alpha: 0.6502475631848643
-  disk_margin_hz: 766.2996905869586
-  sensitivity_peak_hz: 205.58413721585893
-  complementary_peak_hz: 772.01634973796
+  peak_db: 2.7789477591188083
+  peak_hz: 79.70259900290291
+  gain_margin_db: 13.005555183130708
+  gain_margin_hz: 377.3405359214833
+  phase_margin_deg: 45.01045434367413
+  phase_margin_hz: 110.87112583115385
+  simultaneous_gain_margin_db: 10.13539590343198
+  simultaneous_phase_margin_deg: 36.039758196417324
+  disk_margin_db: 5.860646473142939
+  disk_margin_deg: 36.02115198295059
+  sensitivity_peak_db: 5.241144078460758
+  complementary_peak_db: 4.543181864910552
+  min_damping: 0.02142543670030529
+  min_decay_rate_per_s: 104.08385156070068
+  simultaneous_gain_margin_hz: 377.3405359214833
+  simultaneous_phase_margin_hz: 766.9380435538184
+  disk_margin_alpha: 0.6502475631947494
+  disk_margin_hz: 766.2996908599483
+  sensitivity_peak_hz: 205.58413564269551
+  complementary_peak_hz: 772.016349777812
   cross_error_pct:
-    '20': 2.998499999938288
-  overshoot_pct: 32.05964235650312
-  settling_time_s: 0.011209845643687332
-  peak_time_s: 0.004051115035883742
+    '20': 2.998499999999992
+  overshoot_pct: 32.05964235751318
+  settling_time_s: 0.011209845642600566
+  peak_time_s: 0.004051115063151522
   poles:
-  - re: -301.21031097066503
-    im: -14.078722790800049
-    freq_hz: 47.991447020316066
-    damping: 0.9989094490302487
-  - re: -301.21031097066503
-    im: 14.078722790800049
-    freq_hz: 47.991447020316066
-    damping: 0.9989094490302487
-  - re: -490.22103417802174
-    im: -586.7258011127918
-    freq_hz: 121.68473504482095
-    damping: 0.6411741026375666
-  - re: -490.22103417802174
-    im: 586.7258011127918
-    freq_hz: 121.68473504482095
-    damping: 0.6411741026375666
-  - re: -725.4101643777972
-    im: -957.3718264979221
-    freq_hz: 191.1702450456139
-    damping: 0.6039256444028899
-  - re: -725.4101643777972
-    im: 957.3718264979221
-    freq_hz: 191.1702450456139
-    damping: 0.6039256444028899
-  - re: -3543.0524338374416
-    im: -258.7095199996728
-    freq_hz: 565.39558137391
-    damping: 0.9973447388972114
-  - re: -3543.0524338374416
-    im: 258.7095199996728
-    freq_hz: 565.39558137391
-    damping: 0.9973447388972114
-  - re: -104.0838515792997
-    im: -4856.841914680881
-    freq_hz: 773.1678800096216
-    damping: 0.021425436704228557
-  - re: -104.0838515792997
-    im: 4856.841914680881
-    freq_hz: 773.1678800096216
-    damping: 0.021425436704228557
+  - re: -301.2103110504111
+    im: -14.078722809044821
+    freq_hz: 47.99144703312979
+    damping: 0.9989094490280033
+  - re: -301.2103110504111
+    im: 14.078722809044821
+    freq_hz: 47.99144703312979
+    damping: 0.9989094490280033
+  - re: -490.22103413274107
+    im: -586.7258009539361
+    freq_hz: 121.68473502079844
+    damping: 0.6411741027049207
+  - re: -490.22103413274107
+    im: 586.7258009539361
+    freq_hz: 121.68473502079844
+    damping: 0.6411741027049207
+  - re: -725.4101644290927
+    im: -957.3718262794865
+    freq_hz: 191.17024502283513
+    damping: 0.6039256445175554
+  - re: -725.4101644290927
+    im: 957.3718262794865
+    freq_hz: 191.17024502283513
+    damping: 0.6039256445175554
+  - re: -3543.0524337702795
+    im: -258.7095199802055
+    freq_hz: 565.3955813630236
+    damping: 0.9973447388975091
+  - re: -3543.0524337702795
+    im: 258.7095199802055
+    freq_hz: 565.3955813630236
+    damping: 0.9973447388975091
+  - re: -104.08385156070068
+    im: -4856.841914702756
+    freq_hz: 773.1678800130388
+    damping: 0.02142543670030529
+  - re: -104.08385156070068
+    im: 4856.841914702756
+    freq_hz: 773.1678800130388
+    damping: 0.02142543670030529
   loop_at_a_time:
-    gain_margin_db: 13.005555181738675
-    gain_margin_hz: 377.34053592488107
-    phase_margin_deg: 45.01045434380379
-    phase_margin_hz: 110.8711258454292
+    gain_margin_db: 13.005555183130708
+    gain_margin_hz: 377.3405359214833
+    phase_margin_deg: 45.01045434367413
+    phase_margin_hz: 110.87112583115385
     gain_crossings:
-    - freq_hz: 110.8711258454292
-      phase_margin_deg: 45.01045434380379
-    - freq_hz: 772.5626312852696
-      phase_margin_deg: -72.740266335343
-    - freq_hz: 792.6835077648402
-      phase_margin_deg: -177.8373538028347
+    - freq_hz: 110.87112583115385
+      phase_margin_deg: 45.01045434367413
+    - freq_hz: 772.5626312889102
+      phase_margin_deg: -72.74026633623077
+    - freq_hz: 792.6835077649573
+      phase_margin_deg: -177.83735380318112
     phase_crossings:
-    - freq_hz: 377.34053592488107
-      gain_margin_db: 13.005555181738675
+    - freq_hz: 377.3405359214833
+      gain_margin_db: 13.005555183130708
   simultaneous:
-    gain_margin_db: 10.135395902116962
-    gain_margin_hz: 377.340535924881
-    phase_margin_deg: 36.039758195912555
-    phase_margin_hz: 766.9380435492126
+    gain_margin_db: 10.13539590343198
+    gain_margin_hz: 377.3405359214833
+    phase_margin_deg: 36.039758196417324
+    phase_margin_hz: 766.9380435538184
     gain_crossings:
-    - freq_hz: -99.7086569456573
-      phase_margin_deg: -44.81382690250126
-    - freq_hz: 126.8210259333511
-      phase_margin_deg: 41.44204646233692
-    - freq_hz: 766.9380435492126
-      phase_margin_deg: -36.039758195912555
-    - freq_hz: 815.3459389768142
-      phase_margin_deg: 141.23327517001044
+    - freq_hz: -99.70865693414764
+      phase_margin_deg: -44.813826901973755
+    - freq_hz: 126.82102591448216
+      phase_margin_deg: 41.44204646378236
+    - freq_hz: 766.9380435538184
+      phase_margin_deg: -36.039758196417324
+    - freq_hz: 815.3459389734602
+      phase_margin_deg: 141.23327516997168
     phase_crossings:
-    - freq_hz: -377.34053592488107
-      gain_margin_db: 19.12626293559673
-    - freq_hz: 377.340535924881
-      gain_margin_db: 10.135395902116962
+    - freq_hz: -377.3405359214833
+      gain_margin_db: 19.126262936815543
+    - freq_hz: 377.3405359214833
+      gain_margin_db: 10.13539590343198
   freq_range_hz:
-  - 0.032222463198015736
+  - 0.03222246320113572
   - 793046.3450064728
 catalog_metrics:
   loop:
@@ -325,9 +325,9 @@ catalog_metrics:
     - 0.0015915494309189536
     - 793046.3450064728
 search_record:
-  convex_solves: 95
-  clarabel_iterations: 849
+  convex_solves: 99
+  clarabel_iterations: 0
   outer_iterations: 13
-  evaluations: 664
+  evaluations: 676
   grid_refinements: 0
   grid_points: 385

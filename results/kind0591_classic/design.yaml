@@ -2,9 +2,9 @@ generated_by: dtg-synth 0.1.0 from specs/kind0591_classic.yaml; regenerate with 
 name: kind0591_classic
 gyro: KIND 05-91
 loop:
-  K: 2.908399281383177
-  T1: 0.003948547860473535
-  T2: 0.0003230954874290726
+  K: 2.9083992807404444
+  T1: 0.003948547797648966
+  T2: 0.0003230954808342688
 requirements:
   bandwidth_hz: 198.0
   gain_margin_db: 10.0
@@ -15,49 +15,49 @@ requirements:
 status: met
 objective:
   name: min_gain
-  value: 2.908399281383177
+  value: 2.9083992807404444
   unit: N·m/rad
-implied_amplifier_gain_a_per_v: 29.20079599782306
+implied_amplifier_gain_a_per_v: 29.200795991369922
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -104.96768290069377
+  value: -104.9676828727624
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 198.0
-  value: 198.0987720091862
+  value: 198.098771979018
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 13.779614813530866
+  value: 13.779614803543346
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 450.5 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 46.079898324334096
+  value: 46.079898506411325
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 109.0 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 3.0
-  value: 2.9627109134788197
+  value: 2.9627109082680074
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 2.9931601024296532
+  value: 2.9931601045026346
   unit: dB
   met: true
   note: max |main| (loop outputs), at 73.43 Hz
@@ -65,127 +65,127 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 198.0
-  value: 198.0987720091862
+  value: 198.098771979018
   unit: Hz
-  sensitivity: 0.014767964092591868
+  sensitivity: 0.014767964020746415
   sensitivity_unit: N·m/rad per Hz
   relaxed_limit: 178.2
-  objective_change: -0.292405689033319
+  objective_change: -0.292405687610779
 - constraint: peak_db
   kind: max
   limit: 3.0
-  value: 2.9931601024296532
+  value: 2.9931601045026346
   unit: dB
-  sensitivity: -0.13595643199120044
+  sensitivity: -0.13595643568188764
   sensitivity_unit: N·m/rad per dB
   relaxed_limit: 3.3
-  objective_change: -0.04078692959736014
+  objective_change: -0.0407869307045663
 metrics:
   stable: true
-  bandwidth_hz: 198.0987720091862
+  bandwidth_hz: 198.098771979018
   bandwidth_above_range: false
-  peak_db: 2.9931601024296532
-  peak_hz: 73.42922598363457
-  gain_margin_db: 13.779614813530866
-  gain_margin_hz: 450.4872863404897
-  phase_margin_deg: 46.079898324334096
-  phase_margin_hz: 108.95245075288791
-  simultaneous_gain_margin_db: 10.507101033645757
-  simultaneous_phase_margin_deg: 27.153790472606715
-  disk_margin_db: 4.275391690652779
-  disk_margin_deg: 27.127926222823696
-  sensitivity_peak_db: 6.910635275403565
-  complementary_peak_db: 6.7422338250696345
-  min_damping: 0.02184254458248321
-  min_decay_rate_per_s: 104.96768290069377
-  simultaneous_gain_margin_hz: 450.48728634048985
-  simultaneous_phase_margin_hz: 760.2545939782548
-  disk_margin_alpha: 0.48251957588571803
-  disk_margin_hz: 759.445591110715
-  sensitivity_peak_hz: 754.6883546524591
-  complementary_peak_hz: 763.7009577907824
+  peak_db: 2.9931601045026346
+  peak_hz: 73.42922704926026
+  gain_margin_db: 13.779614803543346
+  gain_margin_hz: 450.48729573388647
+  phase_margin_deg: 46.079898506411325
+  phase_margin_hz: 108.95245108112545
+  simultaneous_gain_margin_db: 10.50710098232691
+  simultaneous_phase_margin_deg: 27.153789385648565
+  disk_margin_db: 4.275391505317028
+  disk_margin_deg: 27.127925134763355
+  sensitivity_peak_db: 6.91063559751944
+  complementary_peak_db: 6.742234145912532
+  min_damping: 0.021842544612584225
+  min_decay_rate_per_s: 104.9676828727624
+  simultaneous_gain_margin_hz: 450.48729573388647
+  simultaneous_phase_margin_hz: 760.2545929324322
+  disk_margin_alpha: 0.48251955579013167
+  disk_margin_hz: 759.445590068311
+  sensitivity_peak_hz: 754.6883538022004
+  complementary_peak_hz: 763.7009565558352
   cross_error_pct:
-    '20': 2.9627109134788197
-  overshoot_pct: 31.54973744749716
-  settling_time_s: 0.009915833339024026
-  peak_time_s: 0.004191977282151074
+    '20': 2.9627109082680074
+  overshoot_pct: 31.549737295251077
+  settling_time_s: 0.009915833288737722
+  peak_time_s: 0.004191977333958236
   poles:
-  - re: -471.8476998651709
-    im: -125.30642395117839
-    freq_hz: 77.69988523653913
-    damping: 0.9664994174890742
-  - re: -471.8476998651709
-    im: 125.30642395117839
-    freq_hz: 77.69988523653913
-    damping: 0.9664994174890742
-  - re: -432.7385609615511
-    im: -444.3092511165623
-    freq_hz: 98.71114608395443
-    damping: 0.6977173680561655
-  - re: -432.7385609615511
-    im: 444.3092511165623
-    freq_hz: 98.71114608395443
-    damping: 0.6977173680561655
-  - re: -1087.0713247983012
-    im: -800.648610170219
-    freq_hz: 214.87463199576882
-    damping: 0.805180086770372
-  - re: -1087.0713247983012
-    im: 800.648610170219
-    freq_hz: 214.87463199576882
-    damping: 0.805180086770372
-  - re: -4093.4952308794254
-    im: -303.294802270682
-    freq_hz: 653.2857929534928
-    damping: 0.9972664453211828
-  - re: -4093.4952308794254
-    im: 303.294802270682
-    freq_hz: 653.2857929534928
-    damping: 0.9972664453211828
-  - re: -104.96768290069377
-    im: -4804.506162122957
-    freq_hz: 764.8433787309577
-    damping: 0.02184254458248321
-  - re: -104.96768290069377
-    im: 4804.506162122957
-    freq_hz: 764.8433787309577
-    damping: 0.02184254458248321
+  - re: -471.8477087146918
+    im: -125.30644169508425
+    freq_hz: 77.69988732264093
+    damping: 0.96649940966704
+  - re: -471.8477087146918
+    im: 125.30644169508425
+    freq_hz: 77.69988732264093
+    damping: 0.96649940966704
+  - re: -432.73855452324256
+    im: -444.3092454146088
+    freq_hz: 98.71114471890701
+    damping: 0.6977173673240158
+  - re: -432.73855452324256
+    im: 444.3092454146088
+    freq_hz: 98.71114471890701
+    damping: 0.6977173673240158
+  - re: -1087.0713785620874
+    im: -800.648600848116
+    freq_hz: 214.8746380056569
+    damping: 0.8051801040722285
+  - re: -1087.0713785620874
+    im: 800.648600848116
+    freq_hz: 214.8746380056569
+    damping: 0.8051801040722285
+  - re: -4093.495301080868
+    im: -303.294808491749
+    freq_hz: 653.2858041690165
+    damping: 0.997266445302877
+  - re: -4093.495301080868
+    im: 303.294808491749
+    freq_hz: 653.2858041690165
+    damping: 0.997266445302877
+  - re: -104.9676828727624
+    im: -4804.506154220295
+    freq_hz: 764.8433774734128
+    damping: 0.021842544612584225
+  - re: -104.9676828727624
+    im: 4804.506154220295
+    freq_hz: 764.8433774734128
+    damping: 0.021842544612584225
   loop_at_a_time:
-    gain_margin_db: 13.779614813530866
-    gain_margin_hz: 450.4872863404897
-    phase_margin_deg: 46.079898324334096
-    phase_margin_hz: 108.95245075288791
+    gain_margin_db: 13.779614803543346
+    gain_margin_hz: 450.48729573388647
+    phase_margin_deg: 46.079898506411325
+    phase_margin_hz: 108.95245108112545
     gain_crossings:
-    - freq_hz: 108.95245075288791
-      phase_margin_deg: 46.079898324334096
-    - freq_hz: 764.4714852554043
-      phase_margin_deg: -54.85201758229266
-    - freq_hz: 792.4920318695711
-      phase_margin_deg: -177.84101598870907
+    - freq_hz: 108.95245108112545
+      phase_margin_deg: 46.079898506411325
+    - freq_hz: 764.4714840353022
+      phase_margin_deg: -54.85201539130617
+    - freq_hz: 792.4920318370032
+      phase_margin_deg: -177.84101599022188
     phase_crossings:
-    - freq_hz: 450.4872863404897
-      gain_margin_db: 13.779614813530866
+    - freq_hz: 450.48729573388647
+      gain_margin_db: 13.779614803543346
   simultaneous:
-    gain_margin_db: 10.507101033645757
-    gain_margin_hz: 450.48728634048985
-    phase_margin_deg: 27.153790472606715
-    phase_margin_hz: 760.2545939782548
+    gain_margin_db: 10.50710098232691
+    gain_margin_hz: 450.48729573388647
+    phase_margin_deg: 27.153789385648565
+    phase_margin_hz: 760.2545929324322
     gain_crossings:
-    - freq_hz: -98.21050405017651
-      phase_margin_deg: -45.135055209500706
-    - freq_hz: 124.42699893010877
-      phase_margin_deg: 43.69842214203405
-    - freq_hz: 760.2545939782548
-      phase_margin_deg: -27.153790472606715
-    - freq_hz: 820.283366091469
-      phase_margin_deg: 149.15792201641707
+    - freq_hz: -98.21050431830902
+      phase_margin_deg: -45.13505533274815
+    - freq_hz: 124.42699938224791
+      phase_margin_deg: 43.6984223923109
+    - freq_hz: 760.2545929324322
+      phase_margin_deg: -27.153789385648565
+    - freq_hz: 820.2833668420664
+      phase_margin_deg: 149.15792296033476
     phase_crossings:
-    - freq_hz: -450.4872863404897
-      gain_margin_db: 21.705542608007615
-    - freq_hz: 450.48728634048985
-      gain_margin_db: 10.507101033645757
+    - freq_hz: -450.48729573388664
+      gain_margin_db: 21.705542860478133
+    - freq_hz: 450.48729573388647
+      gain_margin_db: 10.50710098232691
   freq_range_hz:
-  - 0.040307208805823745
+  - 0.04030720944714382
   - 793046.3450064728
 catalog_metrics:
   loop:
@@ -301,9 +301,9 @@ catalog_metrics:
     - 0.0015915494309189536
     - 793046.3450064728
 search_record:
-  convex_solves: 68
-  clarabel_iterations: 606
+  convex_solves: 72
+  clarabel_iterations: 0
   outer_iterations: 11
-  evaluations: 583
+  evaluations: 565
   grid_refinements: 0
   grid_points: 385

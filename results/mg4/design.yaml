@@ -2,8 +2,8 @@ generated_by: dtg-synth 0.1.0 from specs/mg4.yaml; regenerate with `dtg-synth sp
 name: mg4
 gyro: MG-4
 loop:
-  K: 0.37392885950032045
-  T1: 0.299999999964366
+  K: 0.37392885935590214
+  T1: 0.2999999999999999
   T2: 0.0007264280412262578
 requirements:
   bandwidth_hz: 60.0
@@ -18,70 +18,70 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 3.996484871406654
+  value: 3.9964848709433536
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.793959737183595
+implied_amplifier_gain_a_per_v: 4.793959735332079
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -3.378907664255189
+  value: -3.378907663866396
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.03071268661765
+  value: 60.03071265639755
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 18.544668212357664
+  value: 18.544668215816568
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 218.6 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 69.49616712387441
+  value: 69.49616713062203
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 38.61 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 5.0
-  value: 3.996484871406654
+  value: 3.9964848709433536
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.1079028057293519
+  value: 0.10790280575258147
   unit: dB
   met: true
   note: max |main| (loop outputs), at 2.503 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 40.0
-  value: 40.101711601501286
+  value: 40.10171160176597
   unit: deg
   met: true
   note: balanced disk margin of the 2×2 loop, alpha = 0.7300, at 470.2 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 4.5
-  value: 3.8597069644202326
+  value: 3.859706964355566
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 467.8 Hz
 - requirement: complementary_peak_db
   kind: max
   limit: 4.5
-  value: 3.7907536890550357
+  value: 3.79075368902002
   unit: dB
   met: true
   note: max sigma_max of L (I + L)^-1, 2×2 loop, at 472.0 Hz
@@ -89,136 +89,136 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.03071268661765
+  value: 60.03071265639755
   unit: Hz
-  sensitivity: 0.015296111163648457
+  sensitivity: 0.015296111191531238
   sensitivity_unit: '% per Hz'
   relaxed_limit: 54.0
-  objective_change: -0.09177666698189074
+  objective_change: -0.09177666714918743
 - constraint: disk_margin_deg
   kind: min
   limit: 40.0
-  value: 40.101711601501286
+  value: 40.10171160176597
   unit: deg
-  sensitivity: 0.008358958541588118
+  sensitivity: 0.008358958527310646
   sensitivity_unit: '% per deg'
   relaxed_limit: 36.0
-  objective_change: -0.03343583416635247
+  objective_change: -0.033435834109242585
 - constraint: search.T1
   kind: max
   limit: 0.3
-  value: 0.299999999964366
+  value: 0.2999999999999999
   unit: s
-  sensitivity: -0.0925570008015068
+  sensitivity: -0.09255700079366046
   sensitivity_unit: '% per unit relative change'
   relaxed_limit: 0.33
-  objective_change: -0.008821624388540662
+  objective_change: -0.008821624387792824
 metrics:
   stable: true
-  bandwidth_hz: 60.03071268661765
+  bandwidth_hz: 60.03071265639755
   bandwidth_above_range: false
-  peak_db: 0.1079028057293519
-  peak_hz: 2.50287328385922
-  gain_margin_db: 18.544668212357664
-  gain_margin_hz: 218.56134994208935
-  phase_margin_deg: 69.49616712387441
-  phase_margin_hz: 38.61012074421458
-  simultaneous_gain_margin_db: 15.504556722297224
-  simultaneous_phase_margin_deg: 40.10532501162686
-  disk_margin_db: 6.646692409631231
-  disk_margin_deg: 40.101711601501286
-  sensitivity_peak_db: 3.8597069644202326
-  complementary_peak_db: 3.7907536890550357
-  min_damping: 0.010115869009557658
-  min_decay_rate_per_s: 3.378907664255189
-  simultaneous_gain_margin_hz: 218.56134994208927
-  simultaneous_phase_margin_hz: 470.28132138801436
-  disk_margin_alpha: 0.7299514898178566
-  disk_margin_hz: 470.2032904866978
-  sensitivity_peak_hz: 467.8405376893519
-  complementary_peak_hz: 471.99380222175137
+  peak_db: 0.10790280575258147
+  peak_hz: 2.5028739542881775
+  gain_margin_db: 18.544668215816568
+  gain_margin_hz: 218.5613499421525
+  phase_margin_deg: 69.49616713062203
+  phase_margin_hz: 38.610120730063734
+  simultaneous_gain_margin_db: 15.504556725654774
+  simultaneous_phase_margin_deg: 40.1053250118884
+  disk_margin_db: 6.646692409683689
+  disk_margin_deg: 40.10171160176597
+  sensitivity_peak_db: 3.859706964355566
+  complementary_peak_db: 3.79075368902002
+  min_damping: 0.010115869005366153
+  min_decay_rate_per_s: 3.378907663866396
+  simultaneous_gain_margin_hz: 218.56134994215242
+  simultaneous_phase_margin_hz: 470.28132139090553
+  disk_margin_alpha: 0.7299514898230917
+  disk_margin_hz: 470.2032904870941
+  sensitivity_peak_hz: 467.8405375238005
+  complementary_peak_hz: 471.9938022705824
   cross_error_pct:
-    '20': 3.996484871406654
-  overshoot_pct: 1.67742658696437
-  settling_time_s: 0.009063099007851799
-  peak_time_s: 0.015041565715531204
+    '20': 3.9964848709433536
+  overshoot_pct: 1.6774265860977193
+  settling_time_s: 0.009063099013073728
+  peak_time_s: 0.015041565708365042
   poles:
-  - re: -3.378907664255189
-    im: -0.00005274992774079535
-    freq_hz: 0.5377698570828362
-    damping: 0.99999999987814
-  - re: -3.378907664255189
-    im: 0.00005274992774079535
-    freq_hz: 0.5377698570828362
-    damping: 0.99999999987814
-  - re: -360.49382539508656
-    im: -193.58735948080385
-    freq_hz: 65.12371808654365
-    damping: 0.8810058140336706
-  - re: -360.49382539508656
-    im: 193.58735948080385
-    freq_hz: 65.12371808654365
-    damping: 0.8810058140336706
-  - re: -532.5215814871832
-    im: -335.45101235872056
-    freq_hz: 100.16734900464719
-    damping: 0.8461184491651733
-  - re: -532.5215814871832
-    im: 335.45101235872056
-    freq_hz: 100.16734900464719
-    damping: 0.8461184491651733
-  - re: -1826.7935932689654
-    im: -108.31569264295045
-    freq_hz: 291.2538555440081
-    damping: 0.9982468037523721
-  - re: -1826.7935932689654
-    im: 108.31569264295045
-    freq_hz: 291.2538555440081
-    damping: 0.9982468037523721
-  - re: -30.009775225310328
-    im: -2966.451987015065
-    freq_hz: 472.14965552363236
-    damping: 0.010115869009557658
-  - re: -30.009775225310328
-    im: 2966.451987015065
-    freq_hz: 472.14965552363236
-    damping: 0.010115869009557658
+  - re: -3.378907663866396
+    im: -0.00005274995215987605
+    freq_hz: 0.537769857020958
+    damping: 0.9999999998781398
+  - re: -3.378907663866396
+    im: 0.00005274995215987605
+    freq_hz: 0.537769857020958
+    damping: 0.9999999998781398
+  - re: -360.4938253634499
+    im: -193.58735927280705
+    freq_hz: 65.12371806644612
+    damping: 0.8810058142282373
+  - re: -360.4938253634499
+    im: 193.58735927280705
+    freq_hz: 65.12371806644612
+    damping: 0.8810058142282373
+  - re: -532.5215816054447
+    im: -335.45101211810044
+    freq_hz: 100.16734900016125
+    damping: 0.8461184493909708
+  - re: -532.5215816054447
+    im: 335.45101211810044
+    freq_hz: 100.16734900016125
+    damping: 0.8461184493909708
+  - re: -1826.79359319503
+    im: -108.31569262354532
+    freq_hz: 291.2538555320788
+    damping: 0.998246803752857
+  - re: -1826.79359319503
+    im: 108.31569262354532
+    freq_hz: 291.2538555320788
+    damping: 0.998246803752857
+  - re: -30.009775213008286
+    im: -2966.451987028287
+    freq_hz: 472.14965552571687
+    damping: 0.010115869005366153
+  - re: -30.009775213008286
+    im: 2966.451987028287
+    freq_hz: 472.14965552571687
+    damping: 0.010115869005366153
   loop_at_a_time:
-    gain_margin_db: 18.544668212357664
-    gain_margin_hz: 218.56134994208935
-    phase_margin_deg: 69.49616712387441
-    phase_margin_hz: 38.61012074421458
+    gain_margin_db: 18.544668215816568
+    gain_margin_hz: 218.5613499421525
+    phase_margin_deg: 69.49616713062203
+    phase_margin_hz: 38.610120730063734
     gain_crossings:
-    - freq_hz: 38.61012074421458
-      phase_margin_deg: 69.49616712387441
-    - freq_hz: 472.0606564694266
-      phase_margin_deg: -80.54106467625184
-    - freq_hz: 477.4149291646021
-      phase_margin_deg: -178.90639640293574
+    - freq_hz: 38.610120730063734
+      phase_margin_deg: 69.49616713062203
+    - freq_hz: 472.06065647158596
+      phase_margin_deg: -80.54106467663763
+    - freq_hz: 477.41492916464074
+      phase_margin_deg: -178.90639640336317
     phase_crossings:
-    - freq_hz: 218.56134994208935
-      gain_margin_db: 18.544668212357664
+    - freq_hz: 218.5613499421525
+      gain_margin_db: 18.544668215816568
   simultaneous:
-    gain_margin_db: 15.504556722297224
-    gain_margin_hz: 218.56134994208927
-    phase_margin_deg: 40.10532501162686
-    phase_margin_hz: 470.28132138801436
+    gain_margin_db: 15.504556725654774
+    gain_margin_hz: 218.56134994215242
+    phase_margin_deg: 40.1053250118884
+    phase_margin_hz: 470.28132139090553
     gain_crossings:
-    - freq_hz: -35.93531776897822
-      phase_margin_deg: -70.52488892677621
-    - freq_hz: 41.962107072626885
-      phase_margin_deg: 67.59090313641869
-    - freq_hz: 470.28132138801436
-      phase_margin_deg: -40.10532501162686
-    - freq_hz: 484.11672022541717
-      phase_margin_deg: 138.6365505056786
+    - freq_hz: -35.93531775661431
+      phase_margin_deg: -70.52488893288296
+    - freq_hz: 41.96210705599673
+      phase_margin_deg: 67.59090314460794
+    - freq_hz: 470.28132139090553
+      phase_margin_deg: -40.1053250118884
+    - freq_hz: 484.1167202229387
+      phase_margin_deg: 138.63655050590614
     phase_crossings:
-    - freq_hz: -218.5613499420893
-      gain_margin_db: 24.0943104810464
-    - freq_hz: 218.56134994208927
-      gain_margin_db: 15.504556722297224
+    - freq_hz: -218.56134994215245
+      gain_margin_db: 24.094310484406854
+    - freq_hz: 218.56134994215242
+      gain_margin_db: 15.504556725654774
   freq_range_hz:
-  - 0.0005305164770359992
+  - 0.0005305164769729847
   - 477464.829275686
 catalog_metrics:
   loop:
@@ -334,9 +334,9 @@ catalog_metrics:
     - 0.010610329539459692
     - 477464.829275686
 search_record:
-  convex_solves: 116
-  clarabel_iterations: 1003
+  convex_solves: 117
+  clarabel_iterations: 0
   outer_iterations: 11
-  evaluations: 730
+  evaluations: 673
   grid_refinements: 0
   grid_points: 385

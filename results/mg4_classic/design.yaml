@@ -2,9 +2,9 @@ generated_by: dtg-synth 0.1.0 from specs/mg4_classic.yaml; regenerate with `dtg-
 name: mg4_classic
 gyro: MG-4
 loop:
-  K: 0.40986534506118655
-  T1: 0.2999999962791812
-  T2: 0.0005124616658854875
+  K: 0.4098653439717757
+  T1: 0.3
+  T2: 0.0005124616672162839
 requirements:
   bandwidth_hz: 60.0
   gain_margin_db: 10.0
@@ -15,49 +15,49 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 3.911983689750577
+  value: 3.9119836869758133
   unit: '%'
-implied_amplifier_gain_a_per_v: 5.254683911040853
+implied_amplifier_gain_a_per_v: 5.254683897074048
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -3.3748728836756294
+  value: -3.374872841404451
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.03054387829077
+  value: 60.030543717228824
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 17.81834212990009
+  value: 17.818342167968456
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 310.0 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 45.12139837956545
+  value: 45.12139867556823
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 464.8 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 5.0
-  value: 3.911983689750577
+  value: 3.9119836869758133
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.096598111223428
+  value: 0.09659811032048334
   unit: dB
   met: true
   note: max |main| (loop outputs), at 2.271 Hz
@@ -65,136 +65,136 @@ active_constraints:
 - constraint: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 45.12139837956545
+  value: 45.12139867556823
   unit: deg
-  sensitivity: 0.0014119364033479292
+  sensitivity: 0.001411936394668112
   sensitivity_unit: '% per deg'
   relaxed_limit: 40.5
-  objective_change: -0.006353713815065681
+  objective_change: -0.006353713776006503
 - constraint: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.03054387829077
+  value: 60.030543717228824
   unit: Hz
-  sensitivity: 0.013732476600040375
+  sensitivity: 0.01373247673471861
   sensitivity_unit: '% per Hz'
   relaxed_limit: 54.0
-  objective_change: -0.08239485960024226
+  objective_change: -0.08239486040831165
 - constraint: search.T1
   kind: max
   limit: 0.3
-  value: 0.2999999962791812
+  value: 0.3
   unit: s
-  sensitivity: -0.08068073747322696
+  sensitivity: -0.08068073653014143
   sensitivity_unit: '% per unit relative change'
   relaxed_limit: 0.33
-  objective_change: -0.0076896955953187985
+  objective_change: -0.0076896955054331475
 metrics:
   stable: true
-  bandwidth_hz: 60.03054387829077
+  bandwidth_hz: 60.030543717228824
   bandwidth_above_range: false
-  peak_db: 0.096598111223428
-  peak_hz: 2.2705439413522974
-  gain_margin_db: 17.81834212990009
-  gain_margin_hz: 310.0384901074273
-  phase_margin_deg: 45.12139837956545
-  phase_margin_hz: 464.7587493275753
-  simultaneous_gain_margin_db: 13.964295949269195
-  simultaneous_phase_margin_deg: 22.427542533514043
-  disk_margin_db: 3.4885195439753196
-  disk_margin_deg: 22.41691761741922
-  sensitivity_peak_db: 8.42561085365418
-  complementary_peak_db: 8.325637535945987
-  min_damping: 0.0123249187241082
-  min_decay_rate_per_s: 3.3748728836756294
-  simultaneous_gain_margin_hz: 310.0384901074273
-  simultaneous_phase_margin_hz: 463.59027346384056
-  disk_margin_alpha: 0.3963175174290782
-  disk_margin_hz: 463.4028096604061
-  sensitivity_peak_hz: 462.15302953114644
-  complementary_peak_hz: 464.56907570274643
+  peak_db: 0.09659811032048334
+  peak_hz: 2.2705445483184215
+  gain_margin_db: 17.818342167968456
+  gain_margin_hz: 310.03848930750866
+  phase_margin_deg: 45.12139867556823
+  phase_margin_hz: 464.7587494272968
+  simultaneous_gain_margin_db: 13.964295991590783
+  simultaneous_phase_margin_deg: 22.42754268094768
+  disk_margin_db: 3.488519568169574
+  disk_margin_deg: 22.416917764954622
+  sensitivity_peak_db: 8.42561079935127
+  complementary_peak_db: 8.325637481864165
+  min_damping: 0.012324918708227226
+  min_decay_rate_per_s: 3.374872841404451
+  simultaneous_gain_margin_hz: 310.03848930750866
+  simultaneous_phase_margin_hz: 463.5902735571016
+  disk_margin_alpha: 0.3963175201051682
+  disk_margin_hz: 463.4028096374388
+  sensitivity_peak_hz: 462.1530295618186
+  complementary_peak_hz: 464.56907594729523
   cross_error_pct:
-    '20': 3.911983689750577
-  overshoot_pct: 1.237752535609804
-  settling_time_s: 0.009563001510575693
-  peak_time_s: 0.0196572402224984
+    '20': 3.9119836869758133
+  overshoot_pct: 1.2377525236539455
+  settling_time_s: 0.0095630015464504
+  peak_time_s: 0.019657240138634072
   poles:
-  - re: -3.3748728836756294
-    im: -0.00004790747688201236
-    freq_hz: 0.5371277017978933
+  - re: -3.374872841404451
+    im: -0.0000479074823670793
+    freq_hz: 0.5371276950702262
     damping: 0.9999999998992462
-  - re: -3.3748728836756294
-    im: 0.00004790747688201236
-    freq_hz: 0.5371277017978933
+  - re: -3.374872841404451
+    im: 0.0000479074823670793
+    freq_hz: 0.5371276950702262
     damping: 0.9999999998992462
-  - re: -390.9005205140628
-    im: -104.4219162725799
-    freq_hz: 64.39526878390602
-    damping: 0.9661229974174237
-  - re: -390.9005205140628
-    im: 104.4219162725799
-    freq_hz: 64.39526878390602
-    damping: 0.9661229974174237
-  - re: -988.1258783852857
-    im: -349.0319585190147
-    freq_hz: 166.78770267463543
-    damping: 0.9429059542167052
-  - re: -988.1258783852857
-    im: 349.0319585190147
-    freq_hz: 166.78770267463543
-    damping: 0.9429059542167052
-  - re: -2484.337064215191
-    im: -164.70010629371117
-    freq_hz: 396.26246660891195
-    damping: 0.9978096776611611
-  - re: -2484.337064215191
-    im: 164.70010629371117
-    freq_hz: 396.26246660891195
-    damping: 0.9978096776611611
-  - re: -35.99260592341994
-    im: -2920.0900161397876
-    freq_hz: 464.7820627219112
-    damping: 0.0123249187241082
-  - re: -35.99260592341994
-    im: 2920.0900161397876
-    freq_hz: 464.7820627219112
-    damping: 0.0123249187241082
+  - re: -390.9005197143612
+    im: -104.42191590409648
+    freq_hz: 64.39526864580583
+    damping: 0.9661229975128547
+  - re: -390.9005197143612
+    im: 104.42191590409648
+    freq_hz: 64.39526864580583
+    damping: 0.9661229975128547
+  - re: -988.1258752611485
+    im: -349.0319568898391
+    freq_hz: 166.78770211944266
+    damping: 0.9429059543742271
+  - re: -988.1258752611485
+    im: 349.0319568898391
+    freq_hz: 166.78770211944266
+    damping: 0.9429059543742271
+  - re: -2484.3370580849682
+    im: -164.70010566864687
+    freq_hz: 396.26246562881295
+    damping: 0.9978096776669578
+  - re: -2484.3370580849682
+    im: 164.70010566864687
+    freq_hz: 396.26246562881295
+    damping: 0.9978096776669578
+  - re: -35.99260588487064
+    im: -2920.0900167754553
+    freq_hz: 464.78206282299755
+    damping: 0.012324918708227226
+  - re: -35.99260588487064
+    im: 2920.0900167754553
+    freq_hz: 464.78206282299755
+    damping: 0.012324918708227226
   loop_at_a_time:
-    gain_margin_db: 17.81834212990009
-    gain_margin_hz: 310.0384901074273
-    phase_margin_deg: 45.12139837956545
-    phase_margin_hz: 464.7587493275753
+    gain_margin_db: 17.818342167968456
+    gain_margin_hz: 310.03848930750866
+    phase_margin_deg: 45.12139867556823
+    phase_margin_hz: 464.7587494272968
     gain_crossings:
-    - freq_hz: 42.851807509472344
-      phase_margin_deg: 73.88859387776905
-    - freq_hz: 464.7587493275753
-      phase_margin_deg: -45.12139837956545
-    - freq_hz: 477.28943306280325
-      phase_margin_deg: -178.70677841864725
+    - freq_hz: 42.85180739470782
+      phase_margin_deg: 73.88859388421523
+    - freq_hz: 464.7587494272968
+      phase_margin_deg: -45.12139867556823
+    - freq_hz: 477.28943306502
+      phase_margin_deg: -178.7067784201776
     phase_crossings:
-    - freq_hz: 310.0384901074273
-      gain_margin_db: 17.81834212990009
+    - freq_hz: 310.03848930750866
+      gain_margin_db: 17.818342167968456
   simultaneous:
-    gain_margin_db: 13.964295949269195
-    gain_margin_hz: 310.0384901074273
-    phase_margin_deg: 22.427542533514043
-    phase_margin_hz: 463.59027346384056
+    gain_margin_db: 13.964295991590783
+    gain_margin_hz: 310.03848930750866
+    phase_margin_deg: 22.42754268094768
+    phase_margin_hz: 463.5902735571016
     gain_crossings:
-    - freq_hz: -39.52655353354843
-      phase_margin_deg: -74.72481610583219
-    - freq_hz: 47.1702696193327
-      phase_margin_deg: 72.08311280553919
-    - freq_hz: 463.59027346384056
-      phase_margin_deg: -22.427542533514043
-    - freq_hz: 489.6315057634715
-      phase_margin_deg: 154.71119762266318
+    - freq_hz: -39.5265534357409
+      phase_margin_deg: -74.72481611170917
+    - freq_hz: 47.17026947934189
+      phase_margin_deg: 72.08311281792814
+    - freq_hz: 463.5902735571016
+      phase_margin_deg: -22.42754268094768
+    - freq_hz: 489.6315056904724
+      phase_margin_deg: 154.71119749655202
     phase_crossings:
-    - freq_hz: -310.0384901074274
-      gain_margin_db: 27.412868183247447
-    - freq_hz: 310.0384901074273
-      gain_margin_db: 13.964295949269195
+    - freq_hz: -310.03848930750866
+      gain_margin_db: 27.412868175247326
+    - freq_hz: 310.03848930750866
+      gain_margin_db: 13.964295991590783
   freq_range_hz:
-  - 0.0005305164835528367
+  - 0.0005305164769729845
   - 477464.829275686
 catalog_metrics:
   loop:
@@ -310,9 +310,9 @@ catalog_metrics:
     - 0.010610329539459692
     - 477464.829275686
 search_record:
-  convex_solves: 56
-  clarabel_iterations: 511
+  convex_solves: 57
+  clarabel_iterations: 0
   outer_iterations: 12
-  evaluations: 547
+  evaluations: 538
   grid_refinements: 0
   grid_points: 385

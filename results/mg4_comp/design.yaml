@@ -2,30 +2,30 @@ generated_by: dtg-synth 0.1.0 from specs/mg4_comp.yaml; regenerate with `dtg-syn
 name: mg4_comp
 gyro: MG-4
 loop:
-  K: 0.37392886249221746
-  T1: 0.2999999998864373
+  K: 0.37392885935590214
+  T1: 0.2999999999999999
   T2: 0.0007264280412262578
 compensator:
   num:
-  - -2.661082623326383e-7
-  - 0.00033803741910938523
-  - -0.000025094181419735524
+  - -2.661082574905619e-7
+  - 0.0003380374191535674
+  - -0.000025094180822316458
   den:
-  - 2.7052284251346063e-6
-  - 0.0032895157243184635
+  - 2.7052285038409658e-6
+  - 0.003289515772171318
   - 1.0
 compensator_discrete:
   method: tustin
   sample_rate_hz: 10000.0
   form: C(z) = (b0 + b1 z^-1 + ...)/(1 + a1 z^-1 + ...); y[k] = sum b_i x[k-i] - sum_{i>=1} a_i y[k-i]
   b:
-  - -0.0867648801320586
-  - 0.1852989411724725
-  - -0.09853414840948509
+  - -0.08676487599557282
+  - 0.18529893256872898
+  - -0.0985341439422228
   a:
   - 1.0
-  - -1.8819890413458906
-  - 0.8854706879365061
+  - -1.8819890430119577
+  - 0.8854706895042662
 requirements:
   bandwidth_hz: 60.0
   gain_margin_db: 10.0
@@ -42,70 +42,70 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 3.996484880781906
+  value: 3.9964848709433536
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.793959775541249
+implied_amplifier_gain_a_per_v: 4.793959735332079
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -3.3789076647702716
+  value: -3.378907663866396
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.766089202276014
+  value: 60.76608852176272
   unit: Hz
   met: true
   note: -3 dB of the main channel (compensated outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 18.54466814076788
+  value: 18.544668215816568
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 218.6 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 69.49616698581622
+  value: 69.49616713062203
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 38.61 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 0.2
-  value: 0.002492089715755649
+  value: 0.0024920896526951257
   unit: '%'
   met: true
   note: worst over [0.1, 20] Hz, at 13.26 Hz (compensated outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.10766267203089852
+  value: 0.1076626727691869
   unit: dB
   met: true
   note: max |main| (compensated outputs), at 2.472 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 40.0
-  value: 40.10171159587562
+  value: 40.10171160176597
   unit: deg
   met: true
   note: balanced disk margin of the 2×2 loop, alpha = 0.7300, at 470.2 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 4.5
-  value: 3.8597069657854552
+  value: 3.859706964355566
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 467.8 Hz
 - requirement: complementary_peak_db
   kind: max
   limit: 4.5
-  value: 3.790753689806061
+  value: 3.79075368902002
   unit: dB
   met: true
   note: max sigma_max of L (I + L)^-1, 2×2 loop, at 472.0 Hz
@@ -113,152 +113,152 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.766089202276014
+  value: 60.76608852176272
   unit: Hz
-  sensitivity: 0.015296110586638788
+  sensitivity: 0.015296111191531238
   sensitivity_unit: '% per Hz'
   relaxed_limit: 54.0
-  objective_change: -0.09177666351983273
+  objective_change: -0.09177666714918743
 - constraint: disk_margin_deg
   kind: min
   limit: 40.0
-  value: 40.10171159587562
+  value: 40.10171160176597
   unit: deg
-  sensitivity: 0.008358958836092419
+  sensitivity: 0.008358958527310646
   sensitivity_unit: '% per deg'
   relaxed_limit: 36.0
-  objective_change: -0.033435835344369676
+  objective_change: -0.033435834109242585
 - constraint: search.T1
   kind: max
   limit: 0.3
-  value: 0.2999999998864373
+  value: 0.2999999999999999
   unit: s
-  sensitivity: -0.09255700073438893
+  sensitivity: -0.09255700079366046
   sensitivity_unit: '% per unit relative change'
   relaxed_limit: 0.33
-  objective_change: -0.008821624382143643
+  objective_change: -0.008821624387792824
 metrics:
   stable: true
-  bandwidth_hz: 60.766089202276014
+  bandwidth_hz: 60.76608852176272
   bandwidth_above_range: false
-  peak_db: 0.10766267203089852
-  peak_hz: 2.4717342563210583
-  gain_margin_db: 18.54466814076788
-  gain_margin_hz: 218.56134994195122
-  phase_margin_deg: 69.49616698581622
-  phase_margin_hz: 38.61012103736026
-  simultaneous_gain_margin_db: 15.504556652792928
-  simultaneous_phase_margin_deg: 40.105325006065186
-  disk_margin_db: 6.646692408516268
-  disk_margin_deg: 40.10171159587562
-  sensitivity_peak_db: 3.8597069657854552
-  complementary_peak_db: 3.790753689806061
-  min_damping: 0.010115869096360832
-  min_decay_rate_per_s: 3.3789076647702716
-  simultaneous_gain_margin_hz: 218.56134994195114
-  simultaneous_phase_margin_hz: 470.28132132811896
-  disk_margin_alpha: 0.729951489706591
-  disk_margin_hz: 470.20329042677196
-  sensitivity_peak_hz: 467.8405375830185
-  complementary_peak_hz: 471.99380233943896
+  peak_db: 0.1076626727691869
+  peak_hz: 2.4717344624171917
+  gain_margin_db: 18.544668215816568
+  gain_margin_hz: 218.5613499421525
+  phase_margin_deg: 69.49616713062203
+  phase_margin_hz: 38.610120730063734
+  simultaneous_gain_margin_db: 15.504556725654774
+  simultaneous_phase_margin_deg: 40.1053250118884
+  disk_margin_db: 6.646692409683689
+  disk_margin_deg: 40.10171160176597
+  sensitivity_peak_db: 3.859706964355566
+  complementary_peak_db: 3.79075368902002
+  min_damping: 0.010115869005366153
+  min_decay_rate_per_s: 3.378907663866396
+  simultaneous_gain_margin_hz: 218.56134994215242
+  simultaneous_phase_margin_hz: 470.28132139090553
+  disk_margin_alpha: 0.7299514898230917
+  disk_margin_hz: 470.2032904870941
+  sensitivity_peak_hz: 467.8405375238005
+  complementary_peak_hz: 471.9938022705824
   cross_error_pct:
-    '20': 0.002475129926067936
-  overshoot_pct: 1.5194111439756686
-  settling_time_s: 0.008993591255681131
-  peak_time_s: 0.015036727652855466
+    '20': 0.00247512986662363
+  overshoot_pct: 1.5194111318289405
+  settling_time_s: 0.00899359136853483
+  peak_time_s: 0.015036727767753439
   loop_cross_error_pct:
-    '20': 3.9964848807819044
-  loop_bandwidth_hz: 60.03071331148162
-  loop_peak_db: 0.10790280501805843
-  loop_peak_hz: 2.5028736296817424
-  loop_overshoot_pct: 1.6774266020749389
-  loop_settling_time_s: 0.009063098900665699
+    '20': 3.9964848709433536
+  loop_bandwidth_hz: 60.03071265639755
+  loop_peak_db: 0.10790280575258147
+  loop_peak_hz: 2.5028739542881775
+  loop_overshoot_pct: 1.6774265860977193
+  loop_settling_time_s: 0.009063099013073728
   poles:
-  - re: -3.3789076647702716
-    im: -0.000052749981341297895
-    freq_hz: 0.5377698571648143
-    damping: 0.9999999998781397
-  - re: -3.3789076647702716
-    im: 0.000052749981341297895
-    freq_hz: 0.5377698571648143
-    damping: 0.9999999998781397
-  - re: -360.49382605644666
-    im: -193.58736379769766
-    freq_hz: 65.12371850432665
-    damping: 0.8810058099981128
-  - re: -360.49382605644666
-    im: 193.58736379769766
-    freq_hz: 65.12371850432665
-    damping: 0.8810058099981128
-  - re: -532.5215790380649
-    im: -335.4510173517466
-    freq_hz: 100.16734909839158
-    damping: 0.8461184444819294
-  - re: -532.5215790380649
-    im: 335.4510173517466
-    freq_hz: 100.16734909839158
-    damping: 0.8461184444819294
-  - re: -1826.793594801443
-    im: -108.31569304508214
-    freq_hz: 291.2538557912701
-    damping: 0.9982468037423222
-  - re: -1826.793594801443
-    im: 108.31569304508214
-    freq_hz: 291.2538557912701
-    damping: 0.9982468037423222
-  - re: -30.009775480075472
-    im: -2966.4519867410704
-    freq_hz: 472.1496554804372
-    damping: 0.010115869096360832
-  - re: -30.009775480075472
-    im: 2966.4519867410704
-    freq_hz: 472.1496554804372
-    damping: 0.010115869096360832
+  - re: -3.378907663866396
+    im: -0.00005274995215987605
+    freq_hz: 0.537769857020958
+    damping: 0.9999999998781398
+  - re: -3.378907663866396
+    im: 0.00005274995215987605
+    freq_hz: 0.537769857020958
+    damping: 0.9999999998781398
+  - re: -360.4938253634499
+    im: -193.58735927280705
+    freq_hz: 65.12371806644612
+    damping: 0.8810058142282373
+  - re: -360.4938253634499
+    im: 193.58735927280705
+    freq_hz: 65.12371806644612
+    damping: 0.8810058142282373
+  - re: -532.5215816054447
+    im: -335.45101211810044
+    freq_hz: 100.16734900016125
+    damping: 0.8461184493909708
+  - re: -532.5215816054447
+    im: 335.45101211810044
+    freq_hz: 100.16734900016125
+    damping: 0.8461184493909708
+  - re: -1826.79359319503
+    im: -108.31569262354532
+    freq_hz: 291.2538555320788
+    damping: 0.998246803752857
+  - re: -1826.79359319503
+    im: 108.31569262354532
+    freq_hz: 291.2538555320788
+    damping: 0.998246803752857
+  - re: -30.009775213008286
+    im: -2966.451987028287
+    freq_hz: 472.14965552571687
+    damping: 0.010115869005366153
+  - re: -30.009775213008286
+    im: 2966.451987028287
+    freq_hz: 472.14965552571687
+    damping: 0.010115869005366153
   loop_at_a_time:
-    gain_margin_db: 18.54466814076788
-    gain_margin_hz: 218.56134994195122
-    phase_margin_deg: 69.49616698581622
-    phase_margin_hz: 38.61012103736026
+    gain_margin_db: 18.544668215816568
+    gain_margin_hz: 218.5613499421525
+    phase_margin_deg: 69.49616713062203
+    phase_margin_hz: 38.610120730063734
     gain_crossings:
-    - freq_hz: 38.61012103736026
-      phase_margin_deg: 69.49616698581622
-    - freq_hz: 472.06065642468354
-      phase_margin_deg: -80.54106466800306
-    - freq_hz: 477.41492916380304
-      phase_margin_deg: -178.90639639408508
+    - freq_hz: 38.610120730063734
+      phase_margin_deg: 69.49616713062203
+    - freq_hz: 472.06065647158596
+      phase_margin_deg: -80.54106467663763
+    - freq_hz: 477.41492916464074
+      phase_margin_deg: -178.90639640336317
     phase_crossings:
-    - freq_hz: 218.56134994195122
-      gain_margin_db: 18.54466814076788
+    - freq_hz: 218.5613499421525
+      gain_margin_db: 18.544668215816568
   simultaneous:
-    gain_margin_db: 15.504556652792928
-    gain_margin_hz: 218.56134994195114
-    phase_margin_deg: 40.105325006065186
-    phase_margin_hz: 470.28132132811896
+    gain_margin_db: 15.504556725654774
+    gain_margin_hz: 218.56134994215242
+    phase_margin_deg: 40.1053250118884
+    phase_margin_hz: 470.28132139090553
     gain_crossings:
-    - freq_hz: -35.93531802510457
-      phase_margin_deg: -70.52488880213218
-    - freq_hz: 41.96210741713673
-      phase_margin_deg: 67.59090296836428
-    - freq_hz: 470.28132132811896
-      phase_margin_deg: -40.105325006065186
-    - freq_hz: 484.1167202767639
-      phase_margin_deg: 138.6365505011036
+    - freq_hz: -35.93531775661431
+      phase_margin_deg: -70.52488893288296
+    - freq_hz: 41.96210705599673
+      phase_margin_deg: 67.59090314460794
+    - freq_hz: 470.28132139090553
+      phase_margin_deg: -40.1053250118884
+    - freq_hz: 484.1167202229387
+      phase_margin_deg: 138.63655050590614
     phase_crossings:
-    - freq_hz: -218.56134994195114
-      gain_margin_db: 24.094310411535744
-    - freq_hz: 218.56134994195114
-      gain_margin_db: 15.504556652792928
+    - freq_hz: -218.56134994215245
+      gain_margin_db: 24.094310484406854
+    - freq_hz: 218.56134994215242
+      gain_margin_db: 15.504556725654774
   freq_range_hz:
-  - 0.0005305164771738075
+  - 0.0005305164769729847
   - 477464.829275686
 band_cross_error:
   band_hz:
   - 0.1
   - 20.0
-  loop_worst_pct: 3.996484880781906
-  loop_worst_at_hz: 20.000000000000004
-  compensated_worst_pct: 0.002492089715755649
-  compensated_worst_at_hz: 13.255298192655339
+  loop_worst_pct: 3.9964848709433536
+  loop_worst_at_hz: 20.0
+  compensated_worst_pct: 0.0024920896526951257
+  compensated_worst_at_hz: 13.255299387008677
 catalog_metrics:
   loop:
     K: 0.312
@@ -373,9 +373,9 @@ catalog_metrics:
     - 0.010610329539459692
     - 477464.829275686
 search_record:
-  convex_solves: 137
-  clarabel_iterations: 990
+  convex_solves: 138
+  clarabel_iterations: 0
   outer_iterations: 11
-  evaluations: 727
+  evaluations: 672
   grid_refinements: 0
   grid_points: 385

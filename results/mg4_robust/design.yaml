@@ -2,30 +2,30 @@ generated_by: dtg-synth 0.1.0 from specs/mg4_robust.yaml; regenerate with `dtg-s
 name: mg4_robust
 gyro: MG-4
 loop:
-  K: 0.3746206001164222
-  T1: 0.2999999992865325
+  K: 0.3746206000167247
+  T1: 0.3
   T2: 0.0007811284668619958
 compensator:
   num:
-  - -2.4551514607738563e-7
-  - 0.0003418066846638498
-  - -0.000016421951806509887
+  - -2.455142222061557e-7
+  - 0.0003418067198500925
+  - -0.000016421759603788128
   den:
-  - 2.842379528809268e-6
-  - 0.0033718716042039727
+  - 2.84238431562037e-6
+  - 0.00337187444346338
   - 1.0
 compensator_discrete:
   method: tustin
   sample_rate_hz: 10000.0
   form: C(z) = (b0 + b1 z^-1 + ...)/(1 + a1 z^-1 + ...); y[k] = sum b_i x[k-i] - sum_{i>=1} a_i y[k-i]
   b:
-  - -0.07580119172637921
-  - 0.16294494501223047
-  - -0.08714380778095114
+  - -0.0758007605840398
+  - 0.16294406534419048
+  - -0.08714335925452364
   a:
   - 1.0
-  - -1.884788366160876
-  - 0.888106796303846
+  - -1.884788460379639
+  - 0.8881068850950626
 requirements:
   bandwidth_hz: 60.0
   gain_margin_db: 10.0
@@ -42,70 +42,70 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 4.049351844062291
+  value: 4.049351843511309
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.802828206620797
+implied_amplifier_gain_a_per_v: 4.802828205342625
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -3.378803876732185
+  value: -3.37880386859853
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 62.366588053402104
+  value: 62.366587487160366
   unit: Hz
   met: true
   note: -3 dB of the main channel (compensated outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 18.22339810376889
+  value: 18.223398106227528
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 203.2 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 68.08457955649956
+  value: 68.0845795632479
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 38.51 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 0.35
-  value: 0.019888799019521494
+  value: 0.019888965455911838
   unit: '%'
   met: true
   note: worst over [0.1, 20] Hz, at 11.99 Hz (compensated outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.10843908930948587
+  value: 0.10843908905714962
   unit: dB
   met: true
   note: max |main| (compensated outputs), at 2.613 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 40.0
-  value: 43.2864162759698
+  value: 43.28641627597308
   unit: deg
   met: true
   note: balanced disk margin of the 2×2 loop, alpha = 0.7936, at 471.1 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 4.5
-  value: 3.313846538830008
+  value: 3.3138465388188667
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 468.5 Hz
 - requirement: complementary_peak_db
   kind: max
   limit: 4.5
-  value: 3.2524998581848923
+  value: 3.2524998581917375
   unit: dB
   met: true
   note: max sigma_max of L (I + L)^-1, 2×2 loop, at 472.9 Hz
@@ -113,152 +113,152 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 62.366588053402104
+  value: 62.366587487160366
   unit: Hz
-  sensitivity: 0.01566638829596472
+  sensitivity: 0.015666388317755714
   sensitivity_unit: '% per Hz'
   relaxed_limit: 54.0
-  objective_change: -0.09399832977578833
+  objective_change: -0.09399832990653428
 - constraint: disk_margin_deg
   kind: min
   limit: 40.0
-  value: 43.2864162759698
+  value: 43.28641627597308
   unit: deg
-  sensitivity: 0.01062695776235413
+  sensitivity: 0.010626957748491473
   sensitivity_unit: '% per deg'
   relaxed_limit: 36.0
-  objective_change: -0.04250783104941652
+  objective_change: -0.04250783099396589
 - constraint: search.T1
   kind: max
   limit: 0.3
-  value: 0.2999999992865325
+  value: 0.3
   unit: s
-  sensitivity: -0.10115945474126581
+  sensitivity: -0.10115945449079516
   sensitivity_unit: '% per unit relative change'
   relaxed_limit: 0.33
-  objective_change: -0.009641525820297515
+  objective_change: -0.009641525796425113
 metrics:
   stable: true
-  bandwidth_hz: 62.366588053402104
+  bandwidth_hz: 62.366587487160366
   bandwidth_above_range: false
-  peak_db: 0.10843908930948587
-  peak_hz: 2.613287200096541
-  gain_margin_db: 18.22339810376889
-  gain_margin_hz: 203.21881405194188
-  phase_margin_deg: 68.08457955649956
-  phase_margin_hz: 38.50680220151804
-  simultaneous_gain_margin_db: 15.354771324055768
-  simultaneous_phase_margin_deg: 43.28923713443373
-  disk_margin_db: 7.293470437405278
-  disk_margin_deg: 43.2864162759698
-  sensitivity_peak_db: 3.313846538830008
-  complementary_peak_db: 3.2524998581848923
-  min_damping: 0.00943737941367547
-  min_decay_rate_per_s: 3.378803876732185
-  simultaneous_gain_margin_hz: 203.21881405194188
-  simultaneous_phase_margin_hz: 471.11730199855964
-  disk_margin_alpha: 0.7936012190651116
-  disk_margin_hz: 471.053208002187
-  sensitivity_peak_hz: 468.5251023200809
-  complementary_peak_hz: 472.87068800425357
+  peak_db: 0.10843908905714962
+  peak_hz: 2.613286934708977
+  gain_margin_db: 18.223398106227528
+  gain_margin_hz: 203.21881405320684
+  phase_margin_deg: 68.0845795632479
+  phase_margin_hz: 38.50680219185777
+  simultaneous_gain_margin_db: 15.354771326435408
+  simultaneous_phase_margin_deg: 43.28923713443538
+  disk_margin_db: 7.29347043740596
+  disk_margin_deg: 43.28641627597308
+  sensitivity_peak_db: 3.3138465388188667
+  complementary_peak_db: 3.2524998581917375
+  min_damping: 0.009437379410981949
+  min_decay_rate_per_s: 3.37880386859853
+  simultaneous_gain_margin_hz: 203.21881405320684
+  simultaneous_phase_margin_hz: 471.1173020003123
+  disk_margin_alpha: 0.7936012190651779
+  disk_margin_hz: 471.05320800338484
+  sensitivity_peak_hz: 468.5251024307115
+  complementary_peak_hz: 472.87068793406957
   cross_error_pct:
-    '20': 0.007607754183010057
-  overshoot_pct: 2.0104330289401506
-  settling_time_s: 0.013214591773971227
-  peak_time_s: 0.01290181532818695
+    '20': 0.007607754563918764
+  overshoot_pct: 2.010433112740717
+  settling_time_s: 0.013214593107909687
+  peak_time_s: 0.012901815533398558
   loop_cross_error_pct:
-    '20': 4.049351844062291
-  loop_bandwidth_hz: 61.62536911706061
-  loop_peak_db: 0.108711027695505
-  loop_peak_hz: 2.6545837125270633
-  loop_overshoot_pct: 2.1361214110294684
-  loop_settling_time_s: 0.014528187793827583
+    '20': 4.049351843511309
+  loop_bandwidth_hz: 61.625369094800014
+  loop_peak_db: 0.10871102746802686
+  loop_peak_hz: 2.654583949493562
+  loop_overshoot_pct: 2.13612140632311
+  loop_settling_time_s: 0.014528187758067664
   poles:
-  - re: -3.378803876732185
-    im: -0.00005262468014601854
-    freq_hz: 0.53775333878521
-    damping: 0.9999999998787106
-  - re: -3.378803876732185
-    im: 0.00005262468014601854
-    freq_hz: 0.53775333878521
-    damping: 0.9999999998787106
-  - re: -342.2852647337761
-    im: -218.69774213124904
-    freq_hz: 64.6466739434672
-    damping: 0.84267895789252
-  - re: -342.2852647337761
-    im: 218.69774213124904
-    freq_hz: 64.6466739434672
-    damping: 0.84267895789252
-  - re: -469.31265375552215
-    im: -346.45981345953857
-    freq_hz: 92.8418829077701
-    damping: 0.8045229842545049
-  - re: -469.31265375552215
-    im: 346.45981345953857
-    freq_hz: 92.8418829077701
-    damping: 0.8045229842545049
-  - re: -1717.373721680079
-    im: -99.6261780573681
-    freq_hz: 273.7880400386283
-    damping: 0.9983216100416438
-  - re: -1717.373721680079
-    im: 99.6261780573681
-    freq_hz: 273.7880400386283
-    damping: 0.9983216100416438
-  - re: -28.047857701284375
-    im: -2971.86405410442
-    freq_hz: 473.00791889630796
-    damping: 0.00943737941367547
-  - re: -28.047857701284375
-    im: 2971.86405410442
-    freq_hz: 473.00791889630796
-    damping: 0.00943737941367547
+  - re: -3.37880386859853
+    im: -0.000052624640538239125
+    freq_hz: 0.5377533374906985
+    damping: 0.9999999998787107
+  - re: -3.37880386859853
+    im: 0.000052624640538239125
+    freq_hz: 0.5377533374906985
+    damping: 0.9999999998787107
+  - re: -342.2852647344999
+    im: -218.69774201154956
+    freq_hz: 64.64667393330703
+    damping: 0.8426789580267412
+  - re: -342.2852647344999
+    im: 218.69774201154956
+    freq_hz: 64.64667393330703
+    damping: 0.8426789580267412
+  - re: -469.3126538194277
+    im: -346.4598133200953
+    freq_hz: 92.84188290277187
+    damping: 0.8045229844073677
+  - re: -469.3126538194277
+    im: 346.4598133200953
+    freq_hz: 92.84188290277187
+    damping: 0.8045229844073677
+  - re: -1717.3737216315205
+    im: -99.6261780451382
+    freq_hz: 273.78804003080023
+    damping: 0.9983216100419602
+  - re: -1717.3737216315205
+    im: 99.6261780451382
+    freq_hz: 273.78804003080023
+    damping: 0.9983216100419602
+  - re: -28.047857693349354
+    im: -2971.864054111925
+    freq_hz: 473.0079188974904
+    damping: 0.009437379410981949
+  - re: -28.047857693349354
+    im: 2971.864054111925
+    freq_hz: 473.0079188974904
+    damping: 0.009437379410981949
   loop_at_a_time:
-    gain_margin_db: 18.22339810376889
-    gain_margin_hz: 203.21881405194188
-    phase_margin_deg: 68.08457955649956
-    phase_margin_hz: 38.50680220151804
+    gain_margin_db: 18.223398106227528
+    gain_margin_hz: 203.21881405320684
+    phase_margin_deg: 68.0845795632479
+    phase_margin_hz: 38.50680219185777
     gain_crossings:
-    - freq_hz: 38.50680220151804
-      phase_margin_deg: 68.08457955649956
-    - freq_hz: 472.9234265183955
-      phase_margin_deg: -86.89706430434774
-    - freq_hz: 477.4255470281335
-      phase_margin_deg: -178.9723803610853
+    - freq_hz: 38.50680219185777
+      phase_margin_deg: 68.0845795632479
+    - freq_hz: 472.9234265196269
+      phase_margin_deg: -86.89706430425537
+    - freq_hz: 477.4255470281545
+      phase_margin_deg: -178.97238036136534
     phase_crossings:
-    - freq_hz: 203.21881405194188
-      gain_margin_db: 18.22339810376889
+    - freq_hz: 203.21881405320684
+      gain_margin_db: 18.223398106227528
   simultaneous:
-    gain_margin_db: 15.354771324055768
-    gain_margin_hz: 203.21881405194188
-    phase_margin_deg: 43.28923713443373
-    phase_margin_hz: 471.11730199855964
+    gain_margin_db: 15.354771326435408
+    gain_margin_hz: 203.21881405320684
+    phase_margin_deg: 43.28923713443538
+    phase_margin_hz: 471.1173020003123
     gain_crossings:
-    - freq_hz: -35.86426153238954
-      phase_margin_deg: -69.18654186734454
-    - freq_hz: 41.80623019087498
-      phase_margin_deg: 66.08248349481707
-    - freq_hz: 471.11730199855964
-      phase_margin_deg: -43.28923713443373
-    - freq_hz: 483.3879159726873
-      phase_margin_deg: 135.64837019368315
+    - freq_hz: -35.864261523927965
+      phase_margin_deg: -69.1865418737757
+    - freq_hz: 41.806230179563435
+      phase_margin_deg: 66.08248350245398
+    - freq_hz: 471.1173020003123
+      phase_margin_deg: -43.28923713443538
+    - freq_hz: 483.3879159711615
+      phase_margin_deg: 135.64837019396197
     phase_crossings:
-    - freq_hz: -203.21881405194182
-      gain_margin_db: 23.250871098256248
-    - freq_hz: 203.21881405194188
-      gain_margin_db: 15.354771324055768
+    - freq_hz: -203.21881405320684
+      gain_margin_db: 23.250871100692095
+    - freq_hz: 203.21881405320684
+      gain_margin_db: 15.354771326435408
   freq_range_hz:
-  - 0.0005305164782346721
+  - 0.0005305164769729845
   - 477464.829275686
 band_cross_error:
   band_hz:
   - 0.1
   - 20.0
-  loop_worst_pct: 4.049351844062291
-  loop_worst_at_hz: 20.000000000000004
-  compensated_worst_pct: 0.019888799019521494
-  compensated_worst_at_hz: 11.99048332864007
+  loop_worst_pct: 4.049351843511309
+  loop_worst_at_hz: 20.0
+  compensated_worst_pct: 0.019888965455911838
+  compensated_worst_at_hz: 11.990476372497849
 robust:
   tolerances:
     A_pct: 5.0
@@ -272,67 +272,67 @@ robust:
   - requirement: stable
     kind: max
     limit: 0.0
-    value: -3.3778698988871856
+    value: -3.37786989075782
     unit: 1/s
     met: true
     note: worst over the box at A×1.0500, H×0.9800, K×1.0000
   - requirement: bandwidth_hz
     kind: min
     limit: 60.0
-    value: 60.75337909887743
+    value: 60.753378561825436
     unit: Hz
     met: true
     note: worst over the box at A×1.0500, H×1.0200, K×1.0000
   - requirement: gain_margin_db
     kind: min
     limit: 10.0
-    value: 17.712981236085234
+    value: 17.712981238553283
     unit: dB
     met: true
     note: worst over the box at A×1.0500, H×0.9800, K×1.0000
   - requirement: phase_margin_deg
     kind: min
     limit: 45.0
-    value: 67.69791710358666
+    value: 67.69791711038593
     unit: deg
     met: true
     note: loop-at-a-time, minimum over gain crossovers, at 39.24 Hz
   - requirement: cross_error_pct
     kind: max
     limit: 0.35
-    value: 0.2976703302014703
+    value: 0.29767033017115313
     unit: '%'
     met: true
     note: worst over the box at A×0.9500, H×1.0200, K×1.0000
   - requirement: peak_db
     kind: max
     limit: 3.0
-    value: 0.1102892713346253
+    value: 0.11028927108158107
     unit: dB
     met: true
     note: worst over the box at A×0.9500, H×1.0200, K×1.0000
   - requirement: disk_margin_deg
     kind: min
     limit: 40.0
-    value: 40.201520698001524
+    value: 40.20152069804276
     unit: deg
     met: true
     note: worst over the box at A×1.0500, H×0.9800, K×1.0000
   - requirement: sensitivity_peak_db
     kind: max
     limit: 4.5
-    value: 3.8458257030682965
+    value: 3.845825703047776
     unit: dB
     met: true
     note: worst over the box at A×1.0500, H×0.9800, K×1.0000
   - requirement: complementary_peak_db
     kind: max
     limit: 4.5
-    value: 3.769899828078105
+    value: 3.7698998280803053
     unit: dB
     met: true
     note: worst over the box at A×1.0500, H×0.9800, K×1.0000
-  worst_band_cross_pct: 0.2976703302014703
+  worst_band_cross_pct: 0.29767033017115313
   worst_band_cross_at:
     A_factor: 0.95
     H_factor: 1.02
@@ -452,9 +452,9 @@ catalog_metrics:
     - 0.010610329539459692
     - 477464.829275686
 search_record:
-  convex_solves: 112
-  clarabel_iterations: 847
+  convex_solves: 114
+  clarabel_iterations: 0
   outer_iterations: 12
-  evaluations: 645
+  evaluations: 603
   grid_refinements: 0
   grid_points: 862

@@ -8,7 +8,8 @@
 //!   (margins from the crossings found on the grid, bandwidth and peak from |main| on the
 //!   grid, cross error at its frequency or over its band), linearized around the current
 //!   iterate in (ln kp, ln ki); each linearization with a trust region and elastic slacks
-//!   is an LP solved by Clarabel. A step is kept only if it lowers the merit (objective plus
+//!   is an LP in two variables once the slacks are eliminated, solved exactly by vertex
+//!   enumeration (`lp2`; Clarabel with `slp.exact_lp: false`). A step is kept only if it lowers the merit (objective plus
 //!   weighted violation), as in a trust-region method.
 //! * **Basins, then T2 by argmin.** What stays non-convex — the starting points and T2 — is
 //!   searched by a coarse log scan of (ln K, ln T1, ln T2) with the merit: each of the best

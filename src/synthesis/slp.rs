@@ -31,7 +31,7 @@ struct Linearization {
     grad_g: Vec<[f64; 2]>,
 }
 
-/// One LP of the sequential-linear-programming step, solved by Clarabel:
+/// One LP of the sequential-linear-programming step (exactly by `lp2`, or by Clarabel):
 /// min ∇f·d + MU Σ s (MU the merit's violation weight)  s.t.  g_i + ∇g_i·d + s_i >= 0, s >= 0, |d_j| <= rho, u + d in the box.
 /// Returns d and the predicted merit decrease.
 fn lp_step(

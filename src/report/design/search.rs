@@ -7,7 +7,7 @@ use crate::report::doc::Block;
 pub(crate) const SEARCH_RECORD_KEYS: [(&str, &str); 6] = [
     (
         "convex_solves",
-        "convex subproblems (LPs/SOCPs) solved by Clarabel",
+        "convex subproblems solved: the SLP steps' two-variable LPs exactly (vertex enumeration), SOCPs by Clarabel",
     ),
     (
         "clarabel_iterations",
