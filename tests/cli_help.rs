@@ -11,7 +11,7 @@ const BIN: &str = env!("CARGO_BIN_EXE_dtg-synth");
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 
 /// Every subcommand (the expectation, written out by hand).
-const SUBCOMMANDS: [&str; 14] = [
+const SUBCOMMANDS: [&str; 15] = [
     "verify",
     "catalog",
     "index",
@@ -23,6 +23,7 @@ const SUBCOMMANDS: [&str; 14] = [
     "bench-sim",
     "bench-record",
     "calibrate",
+    "calibration-study",
     "paper",
     "init",
     "completions",

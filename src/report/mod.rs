@@ -18,6 +18,7 @@
 //!   index of results/.
 
 pub mod bench_text;
+pub mod calibration;
 pub mod catalog_table;
 mod cells;
 pub mod compare;

@@ -44,6 +44,7 @@ mod args;
 mod bench;
 mod bench_sim;
 mod calibrate;
+mod calibration_study;
 mod catalog;
 mod compare;
 mod completions;
@@ -73,6 +74,7 @@ fn main() -> ExitCode {
     match cli.command {
         Some(Command::Verify { file, json }) => verify::run_verify(&file, json),
         Some(Command::Catalog { json }) => catalog::run_catalog(json),
+        Some(Command::CalibrationStudy(a)) => calibration_study::run_calibration_study(&a),
         Some(Command::Paper { out }) => paper::run_paper(&out),
         Some(Command::Sweep(a)) => sweep::run_sweep(a.with_capped_jobs()),
         Some(Command::Index { specs, results }) => index::run_index(&specs, &results),

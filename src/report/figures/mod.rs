@@ -11,6 +11,7 @@ use crate::model::{Compensator, RateSensor};
 
 mod axes;
 mod bode;
+mod calibration;
 mod cross_error;
 mod grid;
 mod inner_legend;
@@ -23,6 +24,9 @@ mod step;
 mod style;
 
 pub use bode::bode_svg;
+pub use calibration::{
+    coverage_svg, loglog_svg, palette, CoverageGroup, LegendAt, LogLogChart, Mark, Series,
+};
 pub use cross_error::cross_error_svg;
 pub use margin::{margin_marks, margin_svg, MarginMark, MarkKind};
 pub use nichols::{m_circle_point, nichols_curve, nichols_point, nichols_svg, wrap_phase_deg};

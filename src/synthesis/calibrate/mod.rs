@@ -12,6 +12,8 @@
 
 mod compensate;
 mod fit;
+pub mod resolution;
+pub mod study;
 
 pub use compensate::{default_unit_spec, unit_compensator, worst_cross_error_pct, UNIT_BAND_HZ};
 pub use fit::{fit, CalibrationFit, FitError};
