@@ -63,18 +63,18 @@ fn file<'a>(files: &'a [(String, String)], name: &str) -> &'a str {
     &files.iter().find(|f| f.0 == name).unwrap().1
 }
 
-/// P(X ≤ k), X ~ Binomial(n, p), by the product recurrence of the pmf.
+/// P(X ≤ k), X ~ Binomial(n, p), the pmf by its product recurrence down from
+/// P(X = n) = p^n (no underflow for large n).
 fn binom_cdf(n: usize, p: f64, k: i64) -> f64 {
     if k < 0 {
         return 0.0;
     }
-    let mut term = (1.0 - p).powi(n as i32);
-    let mut sum = term;
-    for j in 1..=(k as usize).min(n) {
-        term *= (n - j + 1) as f64 / j as f64 * p / (1.0 - p);
-        sum += term;
+    let mut pmf = vec![0.0; n + 1];
+    pmf[n] = p.powi(n as i32);
+    for j in (1..=n).rev() {
+        pmf[j - 1] = pmf[j] * j as f64 / (n - j + 1) as f64 * (1.0 - p) / p;
     }
-    sum
+    pmf[..=(k as usize).min(n)].iter().sum()
 }
 
 #[test]

@@ -75,14 +75,14 @@ fn coverage_csv(s: &Study) -> String {
     );
     for r in &s.coverage {
         for u in &r.records {
-            for i in 0..5 {
+            for (i, name) in PARAM_NAMES.iter().enumerate() {
                 let _ = writeln!(
                     t,
                     "{},{},{},{},{},{},{},{},{},{}",
                     r.module.name,
                     r.sample_rate_hz,
                     u.unit,
-                    PARAM_NAMES[i],
+                    name,
                     u.truth[i],
                     u.fitted[i],
                     u.ci95[i][0],

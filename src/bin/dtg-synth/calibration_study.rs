@@ -68,8 +68,8 @@ pub(crate) fn run_calibration_study(a: &CalibrationStudyArgs) -> ExitCode {
     let points = plan_points(&nominal);
     let study = run_study(&nominal, &robust, &points, &StudyConfig::default());
     let mut command = String::from("dtg-synth calibration-study");
-    if a.nominal_design != PathBuf::from(NOMINAL_DESIGN)
-        || a.robust_design != PathBuf::from(ROBUST_DESIGN)
+    if a.nominal_design.as_path() != std::path::Path::new(NOMINAL_DESIGN)
+        || a.robust_design.as_path() != std::path::Path::new(ROBUST_DESIGN)
     {
         command += &format!(
             " --nominal-design {} --robust-design {}",

@@ -5,7 +5,9 @@ use super::{
     FILES,
 };
 use crate::synthesis::calibrate::resolution::{closed_form_threshold_v, DELTA};
-use crate::synthesis::calibrate::study::{binomial_band, Study};
+use crate::synthesis::calibrate::study::{
+    binomial_band, median, module, CompRecord, LoopComparison, Study,
+};
 use crate::synthesis::calibrate::PARAM_NAMES;
 use crate::util::fmt::{fixed, short, sig};
 use std::fmt::Write as _;
@@ -219,11 +221,9 @@ fn compensators(t: &mut String, s: &Study) {
     );
     t.push_str("| loop design | compensator | median, % | max, % |\n|---|---|---:|---:|\n");
     for c in [n, r] {
-        let rows: [(&str, fn(&_) -> f64); 4] = [
-            (
-                "none (loop alone)",
-                |x: &crate::synthesis::calibrate::study::CompRecord| x.none_pct,
-            ),
+        type Column = fn(&CompRecord) -> f64;
+        let rows: [(&str, Column); 4] = [
+            ("none (loop alone)", |x| x.none_pct),
             ("the design's", |x| x.design_pct),
             ("unit-specific", |x| x.unit_pct),
             ("unit-specific, predicted on the fitted model", |x| {
@@ -235,7 +235,7 @@ fn compensators(t: &mut String, s: &Study) {
             let _ = writeln!(t, "| {} | {name} | {} | {} |", c.design, pct(m), pct(x));
         }
     }
-    let wins = |c: &crate::synthesis::calibrate::study::LoopComparison| {
+    let wins = |c: &LoopComparison| {
         c.records
             .iter()
             .filter(|x| x.unit_pct < x.design_pct)
@@ -379,7 +379,7 @@ fn sweep_table(t: &mut String, s: &Study) {
         let _ = writeln!(
             t,
             " {} | {} of {}{} | {} |",
-            sig(crate::synthesis::calibrate::study::median(&ah), 3),
+            sig(median(&ah), 3),
             p0.comp_wins(),
             p0.comp.len() + p0.comp_failures,
             if p0.failures + p0.comp_failures > 0 {
@@ -387,7 +387,7 @@ fn sweep_table(t: &mut String, s: &Study) {
             } else {
                 String::new()
             },
-            sig(crate::synthesis::calibrate::study::median(&uc), 3)
+            sig(median(&uc), 3)
         );
     }
     t.push_str("\n![resolution](resolution.svg)\n\n![resolution, compensators](resolution_compensator.svg)\n\n");
@@ -433,7 +433,7 @@ fn thresholds(t: &mut String, s: &Study) {
                 .map_or("not within the sweep".into(), |x| sig(x, 3))
         );
     }
-    let cl = crate::synthesis::calibrate::study::module("L-Card E14-440");
+    let cl = module("L-Card E14-440");
     if let Some(m) = cl {
         let rate = m.effective_sample_rate_hz();
         let samples = (s.config.periods as f64 * rate / r.min_cross_freq_hz).round() as usize;

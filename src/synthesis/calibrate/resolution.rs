@@ -352,8 +352,8 @@ mod tests {
         assert!((r - 2.0).abs() < 1e-12);
         // 0.5 LSB noise plus rounding: sqrt(0.25 + 1/12) = 1/sqrt(3) LSB per sample
         assert!((sample_sigma_v(1.0, 0.5) - 1.0 / 3f64.sqrt()).abs() < 1e-15);
-        // hand value: 0.01·4.3 mV/(1.96·0.57735·sqrt(2/8000)) = 2.4009 mV
-        assert!((lsb * 1e3 - 2.4009).abs() < 1e-3, "{}", lsb * 1e3);
+        // hand value: 0.01·4.3 mV/(1.959964·0.57735·sqrt(2/8000)) = 0.043/0.0178923 = 2.4033 mV
+        assert!((lsb * 1e3 - 2.4033).abs() < 1e-3, "{}", lsb * 1e3);
     }
 
     #[test]

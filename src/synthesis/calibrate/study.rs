@@ -315,7 +315,8 @@ pub fn coverage_run(
 ) -> CoverageRun {
     let nominal = nominal_unit(design);
     let setup = BenchSetup::new(points, module.clone(), rate_hz, cfg);
-    let out: Vec<Option<(CoverageRecord, Vec<(f64, f64)>)>> = units
+    type Ranged = (CoverageRecord, Vec<(f64, f64)>);
+    let out: Vec<Option<Ranged>> = units
         .par_iter()
         .enumerate()
         .map(|(k, dev)| {
@@ -536,15 +537,15 @@ pub fn run_study(
 mod tests {
     use super::*;
 
-    /// P(X ≤ k) of Binomial(n, p) by direct products (independent of the log-space pmf).
+    /// P(X ≤ k) of Binomial(n, p) by direct products (independent of the log-space pmf),
+    /// the pmf built down from P(X = n) = p^n (P(X = 0) = 0.05^n underflows for n = 400).
     fn cdf(n: usize, p: f64, k: usize) -> f64 {
-        let mut term = (1.0 - p).powi(n as i32); // P(X = 0)
-        let mut sum = term;
-        for j in 1..=k {
-            term *= (n - j + 1) as f64 / j as f64 * p / (1.0 - p);
-            sum += term;
+        let mut pmf = vec![0.0; n + 1];
+        pmf[n] = p.powi(n as i32);
+        for j in (1..=n).rev() {
+            pmf[j - 1] = pmf[j] * j as f64 / (n - j + 1) as f64 * (1.0 - p) / p;
         }
-        sum
+        pmf[..=k.min(n)].iter().sum()
     }
 
     #[test]
