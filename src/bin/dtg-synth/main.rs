@@ -44,6 +44,7 @@ mod args;
 mod bench;
 mod bench_sim;
 mod calibrate;
+mod calibration_study;
 mod catalog;
 mod compare;
 mod completions;
@@ -77,6 +78,7 @@ fn main() -> ExitCode {
             Some(u) => verify_unit::run_verify_unit(&file, &u, json),
         },
         Some(Command::Catalog { json }) => catalog::run_catalog(json),
+        Some(Command::CalibrationStudy(a)) => calibration_study::run_calibration_study(&a),
         Some(Command::Paper { out }) => paper::run_paper(&out),
         Some(Command::Sweep(a)) => sweep::run_sweep(a.with_capped_jobs()),
         Some(Command::Index { specs, results }) => index::run_index(&specs, &results),
