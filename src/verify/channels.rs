@@ -64,12 +64,23 @@ pub(super) fn band_max(
     if !(hi > lo) {
         return None;
     }
-    let mut pts = grid(lo, hi, roots);
+    let pts = with_ends(grid(lo, hi, roots), lo, hi);
+    let vals: Vec<f64> = pts.iter().map(|&x| f(x)).collect();
+    Some(band_max_on(f, &pts, &vals))
+}
+
+/// The points [`band_max`] searches: a grid with both ends of the band added, sorted.
+pub(super) fn with_ends(mut pts: Vec<f64>, lo: f64, hi: f64) -> Vec<f64> {
     pts.insert(0, lo);
     pts.push(hi);
     pts.sort_by(f64::total_cmp);
     pts.dedup();
-    let vals: Vec<f64> = pts.iter().map(|&x| f(x)).collect();
+    pts
+}
+
+/// [`band_max`] on given points `pts` (sorted, not empty) with `vals[i] = f(pts[i])`:
+/// callers that search several functions of one response share its evaluations.
+pub(super) fn band_max_on(f: &dyn Fn(f64) -> f64, pts: &[f64], vals: &[f64]) -> (f64, f64) {
     let mut best = (pts[0], vals[0]);
     for i in 0..pts.len() {
         let left = if i > 0 {
@@ -100,7 +111,7 @@ pub(super) fn band_max(
             }
         }
     }
-    Some(best)
+    best
 }
 
 /// Bandwidth, peak, cross errors and step response of one pair of outputs.
@@ -115,27 +126,40 @@ pub(crate) fn channel_metrics(
     if let Some(c) = comp {
         roots.extend(Poly::from_descending(&c.den).roots());
     }
+    channel_metrics_on(rs, comp, cross_at_hz, cl_roots, &grid(lo, hi, &roots))
+}
+
+/// [`channel_metrics`] on the search grid `base` (`grid` over the search range with the
+/// closed-loop roots and the compensator's poles), which the caller may share.
+pub(crate) fn channel_metrics_on(
+    rs: &RateSensor,
+    comp: Option<&Compensator>,
+    cross_at_hz: &[f64],
+    cl_roots: &[Complex64],
+    base: &[f64],
+) -> ChannelMetrics {
+    let (lo, hi) = search_range_rad_s(rs);
     let main_mag = |w: f64| outputs_at(rs, comp, w).0.norm();
-    let base = grid(lo, hi, &roots);
+    // |main| on the grid, once: the bandwidth scan and the peak search both read it.
+    let base_vals: Vec<f64> = base.iter().map(|&w| main_mag(w)).collect();
 
     // Bandwidth: first fall of |main| below 1/√2.
     let target = std::f64::consts::FRAC_1_SQRT_2;
     let mut bandwidth_hz = None;
     let g = |w: f64| main_mag(w) - target;
-    let mut prev = (base[0], g(base[0]));
-    for &w in &base[1..] {
-        let cur = (w, g(w));
-        if prev.1 >= 0.0 && cur.1 < 0.0 {
-            bandwidth_hz = Some(brent(&g, prev.0, cur.0) / TAU);
+    for i in 1..base.len() {
+        if base_vals[i - 1] - target >= 0.0 && base_vals[i] - target < 0.0 {
+            bandwidth_hz = Some(brent(&g, base[i - 1], base[i]) / TAU);
             break;
         }
-        prev = cur;
     }
 
     // Peak of |main|, dB; DC value |main(0)| = 1 (0 dB) is the floor.
     let dc = outputs_at(rs, comp, 0.0).0.norm();
     let (mut peak_w, mut peak) = (0.0, if dc.is_finite() { dc } else { 1.0 });
-    if let Some((w, v)) = band_max(&main_mag, lo, hi, &roots) {
+    if hi > lo {
+        let (pts, vals) = with_ends_vals(base, &base_vals, lo, hi, &main_mag);
+        let (w, v) = band_max_on(&main_mag, &pts, &vals);
         if v > peak {
             peak = v;
             peak_w = w;
@@ -153,5 +177,49 @@ pub(crate) fn channel_metrics(
         peak_hz: peak_w / TAU,
         cross_error_pct,
         step: step_metrics(rs, comp, cl_roots),
+    }
+}
+
+/// [`with_ends`] of a sorted, deduplicated grid together with the values `f` takes there,
+/// given on the grid: only the added ends are evaluated.
+fn with_ends_vals(
+    base: &[f64],
+    base_vals: &[f64],
+    lo: f64,
+    hi: f64,
+    f: &dyn Fn(f64) -> f64,
+) -> (Vec<f64>, Vec<f64>) {
+    let mut pv: Vec<(f64, f64)> = base.iter().copied().zip(base_vals.iter().copied()).collect();
+    for e in [lo, hi] {
+        if !pv.iter().any(|p| p.0 == e) {
+            pv.push((e, f(e)));
+        }
+    }
+    pv.sort_by(|a, b| a.0.total_cmp(&b.0));
+    pv.into_iter().unzip()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The shared-evaluation peak search is the plain one, bit for bit, and so are the
+    /// points: `with_ends_vals` equals `with_ends` with `f` evaluated everywhere.
+    #[test]
+    fn shared_grid_search_equals_the_plain_one() {
+        let f = |x: f64| (1.0 / ((x - 3.0).powi(2) + 0.01)).sqrt() + (x * 0.7).sin();
+        let roots = [Complex64::new(-0.05, 3.0), Complex64::new(-0.4, 11.0)];
+        for (lo, hi) in [(0.1, 100.0), (0.37, 2.9), (1e-3, 1e3)] {
+            let base = grid(lo, hi, &roots);
+            let vals: Vec<f64> = base.iter().map(|&x| f(x)).collect();
+            let (pts, pv) = with_ends_vals(&base, &vals, lo, hi, &f);
+            assert_eq!(pts, with_ends(base.clone(), lo, hi));
+            let direct: Vec<f64> = pts.iter().map(|&x| f(x)).collect();
+            assert_eq!(pv, direct);
+            assert_eq!(
+                Some(band_max_on(&f, &pts, &pv)),
+                band_max(&f, lo, hi, &roots)
+            );
+        }
     }
 }

@@ -1,10 +1,10 @@
 //! What the verifier reports about one design, and the `verify` entry point.
 
-use super::channels::channel_metrics;
-use super::grid::search_range_rad_s;
+use super::channels::{channel_metrics, channel_metrics_on, with_ends};
+use super::grid::{grid, search_range_rad_s};
 use super::margins::{loop_at_a_time_margins, simultaneous_margins, Margins};
 use super::poles::{closed_loop_poles, Pole};
-use super::robustness::{robustness, Robustness};
+use super::robustness::{robustness_on, Robustness};
 use super::step::StepMetrics;
 use crate::model::{Compensator, RateSensor};
 use crate::spec::Requirement;
@@ -91,12 +91,20 @@ pub fn verify(rs: &RateSensor, comp: Option<&Compensator>, cross_at_hz: &[f64]) 
     let poles = closed_loop_poles(rs);
     let stable = poles.iter().all(|p| p.re < 0.0);
     let cl_roots: Vec<Complex64> = poles.iter().map(|p| Complex64::new(p.re, p.im)).collect();
-    let loop_channels = channel_metrics(rs, None, cross_at_hz, &cl_roots);
-    let compensated = comp.map(|c| channel_metrics(rs, Some(c), cross_at_hz, &cl_roots));
     let (lo, hi) = search_range_rad_s(rs);
+    // One search grid (clustered at the closed-loop poles) for the loop's outputs and the
+    // robustness peaks.
+    let base = grid(lo, hi, &cl_roots);
+    let loop_channels = channel_metrics_on(rs, None, cross_at_hz, &cl_roots, &base);
+    let compensated = comp.map(|c| channel_metrics(rs, Some(c), cross_at_hz, &cl_roots));
+    let pts = if hi > lo {
+        with_ends(base, lo, hi)
+    } else {
+        Vec::new()
+    };
     Metrics {
         stable,
-        robustness: robustness(rs, &poles),
+        robustness: robustness_on(rs, &poles, &pts),
         poles,
         loop_at_a_time: loop_at_a_time_margins(rs),
         simultaneous: simultaneous_margins(rs),

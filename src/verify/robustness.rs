@@ -12,8 +12,8 @@
 //! Each half is searched on the verifier's grid (clustered at the lightly damped closed-loop
 //! poles) and every local maximum refined by golden section, as the main-channel peak.
 
-use super::channels::band_max;
-use super::grid::search_range_rad_s;
+use super::channels::{band_max_on, with_ends};
+use super::grid::{grid, search_range_rad_s};
 use super::poles::Pole;
 use crate::model::RateSensor;
 use num_complex::Complex64;
@@ -69,19 +69,29 @@ pub struct Robustness {
     pub min_decay_rate_per_s: f64,
 }
 
-/// Peak of |f(L_c(jω))| over ω in ±[lo, hi] (rad/s): (value, signed frequency rad/s).
-fn peak_both_halves(
+/// Peaks of |f_k(L_c(jω))| over ω in ±[lo, hi] (rad/s), for each of the functions `fs`:
+/// (value, signed frequency rad/s). `pts` are the search points of each half (empty: no
+/// range); the loop is evaluated once a point and half for all the functions.
+fn peaks_both_halves<const N: usize>(
     rs: &RateSensor,
-    f: &dyn Fn(Complex64) -> f64,
-    roots: &[Complex64],
-) -> (f64, f64) {
-    let (lo, hi) = search_range_rad_s(rs);
-    let mut best = (f64::NEG_INFINITY, 0.0);
+    fs: [&dyn Fn(Complex64) -> f64; N],
+    pts: &[f64],
+) -> [(f64, f64); N] {
+    let mut best = [(f64::NEG_INFINITY, 0.0); N];
+    if pts.is_empty() {
+        return best;
+    }
     for sign in [-1.0, 1.0] {
-        let g = |w: f64| f(rs.complex_loop(Complex64::new(0.0, sign * w)));
-        if let Some((w, v)) = band_max(&g, lo, hi, roots) {
+        let ls: Vec<Complex64> = pts
+            .iter()
+            .map(|&w| rs.complex_loop(Complex64::new(0.0, sign * w)))
+            .collect();
+        for (f, best) in fs.iter().zip(best.iter_mut()) {
+            let g = |w: f64| f(rs.complex_loop(Complex64::new(0.0, sign * w)));
+            let vals: Vec<f64> = ls.iter().map(|&l| f(l)).collect();
+            let (w, v) = band_max_on(&g, pts, &vals);
             if v > best.0 {
-                best = (v, sign * w);
+                *best = (v, sign * w);
             }
         }
     }
@@ -92,17 +102,34 @@ fn peak_both_halves(
 /// closed-loop poles are `poles`.
 pub fn robustness(rs: &RateSensor, poles: &[Pole]) -> Robustness {
     let roots: Vec<Complex64> = poles.iter().map(|p| Complex64::new(p.re, p.im)).collect();
-    let stable = !poles.is_empty() && poles.iter().all(|p| p.re < 0.0);
-    let peak = |f: &dyn Fn(Complex64) -> f64| {
-        let (v, w) = peak_both_halves(rs, f, &roots);
-        SigmaPeak {
-            peak_db: 20.0 * v.log10(),
-            freq_hz: w / TAU,
-        }
+    let (lo, hi) = search_range_rad_s(rs);
+    let pts = if hi > lo {
+        with_ends(grid(lo, hi, &roots), lo, hi)
+    } else {
+        Vec::new()
     };
-    let sensitivity = peak(&|l| (1.0 + l).inv().norm());
-    let complementary = peak(&|l| (l / (1.0 + l)).norm());
-    let (sd, wd) = peak_both_halves(rs, &|l| ((1.0 - l) / (2.0 * (1.0 + l))).norm(), &roots);
+    robustness_on(rs, poles, &pts)
+}
+
+/// [`robustness`] on the search points `pts` (the search grid over the range with the
+/// closed-loop poles, both ends added; empty when the range is empty), which the caller
+/// may share.
+pub(crate) fn robustness_on(rs: &RateSensor, poles: &[Pole], pts: &[f64]) -> Robustness {
+    let stable = !poles.is_empty() && poles.iter().all(|p| p.re < 0.0);
+    let [(vs, ws), (vt, wt), (sd, wd)] = peaks_both_halves(
+        rs,
+        [
+            &|l: Complex64| (1.0 + l).inv().norm(),
+            &|l: Complex64| (l / (1.0 + l)).norm(),
+            &|l: Complex64| ((1.0 - l) / (2.0 * (1.0 + l))).norm(),
+        ],
+        pts,
+    );
+    let peak = |v: f64, w: f64| SigmaPeak {
+        peak_db: 20.0 * v.log10(),
+        freq_hz: w / TAU,
+    };
+    let (sensitivity, complementary) = (peak(vs, ws), peak(vt, wt));
     // An unstable loop has no disk margin: α = 0.
     let alpha = if stable && sd > 0.0 { 1.0 / sd } else { 0.0 };
     let (gain_margin_db, phase_margin_deg) = DiskMargin::margins_of_alpha(alpha);
@@ -147,6 +174,48 @@ mod tests {
         let (gm, pm) = DiskMargin::margins_of_alpha(1.0);
         assert!((gm.unwrap() - 9.542_425_094).abs() < 1e-9);
         assert!((pm - 53.130_102_354).abs() < 1e-9);
+    }
+
+    /// The shared-evaluation peaks equal one [`band_max`] per function and half, bit for
+    /// bit (the search before the loop was evaluated once for the three functions), on
+    /// catalog loops with the gain and time constants scaled.
+    #[test]
+    fn shared_peaks_equal_one_search_per_function() {
+        use super::super::channels::band_max;
+        for e in catalog::all() {
+            for (fk, f1, f2) in [(1.0, 1.0, 1.0), (2.5, 0.3, 1.7), (0.4, 3.0, 0.5)] {
+                let lp = crate::model::LoopParams {
+                    k: e.lp.k * fk,
+                    t1: e.lp.t1 * f1,
+                    t2: e.lp.t2 * f2,
+                };
+                let rs = RateSensor::new(e.gyro.clone(), lp);
+                let poles = super::super::poles::closed_loop_poles(&rs);
+                let roots: Vec<Complex64> =
+                    poles.iter().map(|p| Complex64::new(p.re, p.im)).collect();
+                let (lo, hi) = search_range_rad_s(&rs);
+                let reference = |f: &dyn Fn(Complex64) -> f64| {
+                    let mut best = (f64::NEG_INFINITY, 0.0);
+                    for sign in [-1.0, 1.0] {
+                        let g = |w: f64| f(rs.complex_loop(Complex64::new(0.0, sign * w)));
+                        let (w, v) = band_max(&g, lo, hi, &roots).unwrap();
+                        if v > best.0 {
+                            best = (v, sign * w);
+                        }
+                    }
+                    (20.0 * best.0.log10(), best.1 / TAU)
+                };
+                let r = robustness(&rs, &poles);
+                let s = reference(&|l| (1.0 + l).inv().norm());
+                assert_eq!((r.sensitivity.peak_db, r.sensitivity.freq_hz), s);
+                let t = reference(&|l| (l / (1.0 + l)).norm());
+                assert_eq!((r.complementary.peak_db, r.complementary.freq_hz), t);
+                let d = reference(&|l| ((1.0 - l) / (2.0 * (1.0 + l))).norm());
+                assert_eq!(r.disk.freq_hz, d.1);
+                let sd = 10f64.powf(d.0 / 20.0);
+                assert!((r.disk.alpha * sd - 1.0).abs() < 1e-12 || r.disk.alpha == 0.0);
+            }
+        }
     }
 
     /// S + T = I and (S − T)/2 → ±1/2 at both ends, on the MG-4 catalog loop.
