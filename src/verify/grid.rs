@@ -67,9 +67,7 @@ pub(crate) fn sample(f: &dyn Fn(f64) -> Complex64, base: &[f64]) -> Vec<(f64, Co
         (w1, v1): (f64, Complex64),
         depth: u32,
     ) {
-        let turn = (v1 / v0).arg().abs();
-        let dmag = (v1.norm() / v0.norm()).ln().abs() * (20.0 / std::f64::consts::LN_10);
-        if depth < 12 && (turn > 30f64.to_radians() || dmag > 3.0 || !turn.is_finite()) {
+        if depth < 12 && turns_quickly(v0, v1) {
             let wm = (w0 * w1).sqrt();
             let vm = f(wm);
             push_refined(f, out, (w0, v0), (wm, vm), depth + 1);
@@ -86,4 +84,87 @@ pub(crate) fn sample(f: &dyn Fn(f64) -> Complex64, base: &[f64]) -> Vec<(f64, Co
         prev = cur;
     }
     out
+}
+
+/// Whether the response turns by more than 30° or changes by more than 3 dB from v0 to v1
+/// (or either is not finite): [`turns_quickly_exact`], decided without the arctangent, the
+/// hypotenuses and the logarithm wherever the ratio is clearly on one side of both limits
+/// (a margin of 1e-3 relative against rounding errors of order 1e-16), else by it.
+fn turns_quickly(v0: Complex64, v1: Complex64) -> bool {
+    let r = v1 / v0;
+    let (n0, n1) = (v0.norm_sqr(), v1.norm_sqr());
+    if !(r.re.is_finite() && r.im.is_finite() && n0.is_normal() && n1.is_normal()) {
+        return turns_quickly_exact(v0, v1);
+    }
+    // tan 30° = 0.57735…: |arg r| < 30° well inside, > 30° well outside.
+    if r.re < 0.0 || r.im.abs() > 0.578 * r.re {
+        return true;
+    }
+    if !(r.re > 0.0 && r.im.abs() < 0.577 * r.re) {
+        return turns_quickly_exact(v0, v1);
+    }
+    // 3 dB: |v1|²/|v0|² against 10^±0.3 = 1.99526…, 0.50119….
+    let q = n1 / n0;
+    if q > 1.9972 || q < 0.5007 {
+        true
+    } else if q < 1.9933 && q > 0.5017 {
+        false
+    } else {
+        turns_quickly_exact(v0, v1)
+    }
+}
+
+/// The subdivision test itself: |arg(v1/v0)| > 30°, |20 log10(|v1|/|v0|)| > 3 dB, or a
+/// phase that is not finite.
+fn turns_quickly_exact(v0: Complex64, v1: Complex64) -> bool {
+    let turn = (v1 / v0).arg().abs();
+    let dmag = (v1.norm() / v0.norm()).ln().abs() * (20.0 / std::f64::consts::LN_10);
+    turn > 30f64.to_radians() || dmag > 3.0 || !turn.is_finite()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::util::rng::SplitMix64;
+
+    /// The fast subdivision test decides as the exact one, on random pairs spread over
+    /// magnitudes and phases, on pairs placed within rounding of both limits, and on zeros,
+    /// infinities and NaN.
+    #[test]
+    fn fast_subdivision_test_decides_as_the_exact_one() {
+        let mut rng = SplitMix64::new(7);
+        let mut u = || rng.uniform_open0();
+        let lim_arg = 30f64.to_radians();
+        let lim_mag = 10f64.powf(3.0 / 20.0);
+        for i in 0..400_000 {
+            let v0 = Complex64::from_polar(10f64.powf(40.0 * u() - 20.0), 7.0 * u() - 3.5);
+            let (mag, arg) = match i % 4 {
+                0 => (10f64.powf(4.0 * u() - 2.0), 7.0 * u() - 3.5),
+                // near the phase limit
+                1 => (
+                    10f64.powf(0.2 * u() - 0.1),
+                    (lim_arg + 1e-9 * (u() - 0.5)) * if u() < 0.5 { -1.0 } else { 1.0 },
+                ),
+                // near the magnitude limit
+                2 => (
+                    lim_mag.powf(if u() < 0.5 { -1.0 } else { 1.0 }) * (1.0 + 1e-12 * (u() - 0.5)),
+                    0.8 * u() - 0.4,
+                ),
+                _ => (1.0 + 1e-3 * (u() - 0.5), 1.0 * u() - 0.5),
+            };
+            let v1 = v0 * Complex64::from_polar(mag, arg);
+            assert_eq!(turns_quickly(v0, v1), turns_quickly_exact(v0, v1), "{v0} {v1}");
+        }
+        let z = Complex64::new(0.0, 0.0);
+        let one = Complex64::new(1.0, 0.0);
+        let inf = Complex64::new(f64::INFINITY, 0.0);
+        let nan = Complex64::new(f64::NAN, 1.0);
+        let tiny = Complex64::new(1e-200, 1e-200);
+        for (a, b) in [(z, one), (one, z), (z, z), (inf, one), (one, inf), (nan, one)] {
+            assert_eq!(turns_quickly(a, b), turns_quickly_exact(a, b));
+        }
+        for (a, b) in [(one, nan), (tiny, tiny * 1.1), (tiny * 1e100, tiny * 1e100)] {
+            assert_eq!(turns_quickly(a, b), turns_quickly_exact(a, b));
+        }
+    }
 }

@@ -68,13 +68,17 @@ fn crossings_on(
         let v = l(w);
         v.im / v.norm()
     };
-    for pair in samples.windows(2) {
+    // |L| at every sample, once.
+    let norms: Vec<f64> = samples.iter().map(|(_, v)| v.norm()).collect();
+    for (i, pair) in samples.windows(2).enumerate() {
         let ((w0, v0), (w1, v1)) = (pair[0], pair[1]);
-        if !(v0.norm().is_finite() && v1.norm().is_finite()) {
+        let (n0, n1) = (norms[i], norms[i + 1]);
+        if !(n0.is_finite() && n1.is_finite()) {
             continue;
         }
-        let (m0, m1) = (v0.norm().ln(), v1.norm().ln());
-        if m0 == 0.0 || m0.signum() != m1.signum() {
+        // A sign change of ln |L| (taken with signum, ln 1 = +0 counting as positive),
+        // read off |L| itself: ln n >= +0 exactly when n >= 1.
+        if n0 == 1.0 || (n0 >= 1.0) != (n1 >= 1.0) {
             let w = brent(&logmag, w0, w1);
             let v = l(w);
             if (v.norm() - 1.0).abs() < 1e-6 {
@@ -84,7 +88,7 @@ fn crossings_on(
                 });
             }
         }
-        let (s0, s1) = (v0.im / v0.norm(), v1.im / v1.norm());
+        let (s0, s1) = (v0.im / n0, v1.im / n1);
         if (s0 == 0.0 || s0.signum() != s1.signum()) && (v0.re < 0.0 || v1.re < 0.0) {
             let w = brent(&sin_arg, w0, w1);
             let v = l(w);
