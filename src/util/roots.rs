@@ -1,8 +1,9 @@
 //! Root finding and maximisation of a real function of one variable on a bracket: Brent's
 //! method and golden-section search. No domain knowledge.
 
-/// Brent's method for a root of f in [a, b], f(a), f(b) of opposite signs.
-pub fn brent(f: &dyn Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
+/// Brent's method for a root of f in [a, b], f(a), f(b) of opposite signs. Generic over the
+/// function (a closure or a `dyn Fn`) so that a concrete one is inlined into the iteration.
+pub fn brent<F: Fn(f64) -> f64 + ?Sized>(f: &F, mut a: f64, mut b: f64) -> f64 {
     let (mut fa, mut fb) = (f(a), f(b));
     if fa == 0.0 {
         return a;
@@ -69,8 +70,8 @@ pub fn brent(f: &dyn Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
     b
 }
 
-/// Golden-section search for a maximum of f on [a, b].
-pub fn golden_max(f: &dyn Fn(f64) -> f64, mut a: f64, mut b: f64) -> (f64, f64) {
+/// Golden-section search for a maximum of f on [a, b] (generic as [`brent`]).
+pub fn golden_max<F: Fn(f64) -> f64 + ?Sized>(f: &F, mut a: f64, mut b: f64) -> (f64, f64) {
     let g = 0.5 * (5f64.sqrt() - 1.0);
     let mut x1 = b - g * (b - a);
     let mut x2 = a + g * (b - a);

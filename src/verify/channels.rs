@@ -80,7 +80,11 @@ pub(super) fn with_ends(mut pts: Vec<f64>, lo: f64, hi: f64) -> Vec<f64> {
 
 /// [`band_max`] on given points `pts` (sorted, not empty) with `vals[i] = f(pts[i])`:
 /// callers that search several functions of one response share its evaluations.
-pub(super) fn band_max_on(f: &dyn Fn(f64) -> f64, pts: &[f64], vals: &[f64]) -> (f64, f64) {
+pub(super) fn band_max_on<F: Fn(f64) -> f64 + ?Sized>(
+    f: &F,
+    pts: &[f64],
+    vals: &[f64],
+) -> (f64, f64) {
     let mut best = (pts[0], vals[0]);
     for i in 0..pts.len() {
         let left = if i > 0 {

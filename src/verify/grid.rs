@@ -58,10 +58,13 @@ pub(crate) fn grid(lo: f64, hi: f64, roots: &[Complex64]) -> Vec<f64> {
 /// Sample a complex frequency function on a grid, subdividing any interval over which its
 /// phase turns by more than 30° or its magnitude changes by more than 3 dB (bounded depth):
 /// narrow features between grid points are not skipped.
-pub(crate) fn sample(f: &dyn Fn(f64) -> Complex64, base: &[f64]) -> Vec<(f64, Complex64)> {
+pub(crate) fn sample<F: Fn(f64) -> Complex64 + ?Sized>(
+    f: &F,
+    base: &[f64],
+) -> Vec<(f64, Complex64)> {
     let mut out: Vec<(f64, Complex64)> = Vec::with_capacity(base.len() * 2);
-    fn push_refined(
-        f: &dyn Fn(f64) -> Complex64,
+    fn push_refined<F: Fn(f64) -> Complex64 + ?Sized>(
+        f: &F,
         out: &mut Vec<(f64, Complex64)>,
         (w0, v0): (f64, Complex64),
         (w1, v1): (f64, Complex64),

@@ -69,30 +69,35 @@ pub struct Robustness {
     pub min_decay_rate_per_s: f64,
 }
 
-/// Peaks of |f_k(L_c(jω))| over ω in ±[lo, hi] (rad/s), for each of the functions `fs`:
-/// (value, signed frequency rad/s). `pts` are the search points of each half (empty: no
-/// range); the loop is evaluated once a point and half for all the functions.
-fn peaks_both_halves<const N: usize>(
+/// The loop L_c(jω) on the search points `pts` of both halves (ω < 0, ω > 0), once for
+/// every function of it that is searched.
+fn loop_on_both_halves(rs: &RateSensor, pts: &[f64]) -> [Vec<Complex64>; 2] {
+    [-1.0, 1.0].map(|sign: f64| {
+        pts.iter()
+            .map(|&w| rs.complex_loop(Complex64::new(0.0, sign * w)))
+            .collect()
+    })
+}
+
+/// Peak of |f(L_c(jω))| over ω in ±[lo, hi] (rad/s): (value, signed frequency rad/s), from
+/// the loop `ls` on the search points `pts` of each half (empty: no range, -∞). Generic
+/// over f so that it is inlined into the refinement.
+fn peak_both_halves<F: Fn(Complex64) -> f64>(
     rs: &RateSensor,
-    fs: [&dyn Fn(Complex64) -> f64; N],
+    f: F,
     pts: &[f64],
-) -> [(f64, f64); N] {
-    let mut best = [(f64::NEG_INFINITY, 0.0); N];
+    ls: &[Vec<Complex64>; 2],
+) -> (f64, f64) {
+    let mut best = (f64::NEG_INFINITY, 0.0);
     if pts.is_empty() {
         return best;
     }
-    for sign in [-1.0, 1.0] {
-        let ls: Vec<Complex64> = pts
-            .iter()
-            .map(|&w| rs.complex_loop(Complex64::new(0.0, sign * w)))
-            .collect();
-        for (f, best) in fs.iter().zip(best.iter_mut()) {
-            let g = |w: f64| f(rs.complex_loop(Complex64::new(0.0, sign * w)));
-            let vals: Vec<f64> = ls.iter().map(|&l| f(l)).collect();
-            let (w, v) = band_max_on(&g, pts, &vals);
-            if v > best.0 {
-                *best = (v, sign * w);
-            }
+    for (sign, l) in [-1.0, 1.0].into_iter().zip(ls) {
+        let g = |w: f64| f(rs.complex_loop(Complex64::new(0.0, sign * w)));
+        let vals: Vec<f64> = l.iter().map(|&l| f(l)).collect();
+        let (w, v) = band_max_on(&g, pts, &vals);
+        if v > best.0 {
+            best = (v, sign * w);
         }
     }
     best
@@ -116,15 +121,10 @@ pub fn robustness(rs: &RateSensor, poles: &[Pole]) -> Robustness {
 /// may share.
 pub(crate) fn robustness_on(rs: &RateSensor, poles: &[Pole], pts: &[f64]) -> Robustness {
     let stable = !poles.is_empty() && poles.iter().all(|p| p.re < 0.0);
-    let [(vs, ws), (vt, wt), (sd, wd)] = peaks_both_halves(
-        rs,
-        [
-            &|l: Complex64| (1.0 + l).inv().norm(),
-            &|l: Complex64| (l / (1.0 + l)).norm(),
-            &|l: Complex64| ((1.0 - l) / (2.0 * (1.0 + l))).norm(),
-        ],
-        pts,
-    );
+    let ls = loop_on_both_halves(rs, pts);
+    let (vs, ws) = peak_both_halves(rs, |l| (1.0 + l).inv().norm(), pts, &ls);
+    let (vt, wt) = peak_both_halves(rs, |l| (l / (1.0 + l)).norm(), pts, &ls);
+    let (sd, wd) = peak_both_halves(rs, |l| ((1.0 - l) / (2.0 * (1.0 + l))).norm(), pts, &ls);
     let peak = |v: f64, w: f64| SigmaPeak {
         peak_db: 20.0 * v.log10(),
         freq_hz: w / TAU,
