@@ -193,7 +193,11 @@ fn with_ends_vals(
     hi: f64,
     f: &dyn Fn(f64) -> f64,
 ) -> (Vec<f64>, Vec<f64>) {
-    let mut pv: Vec<(f64, f64)> = base.iter().copied().zip(base_vals.iter().copied()).collect();
+    let mut pv: Vec<(f64, f64)> = base
+        .iter()
+        .copied()
+        .zip(base_vals.iter().copied())
+        .collect();
     for e in [lo, hi] {
         if !pv.iter().any(|p| p.0 == e) {
             pv.push((e, f(e)));

@@ -156,14 +156,25 @@ mod tests {
                 _ => (1.0 + 1e-3 * (u() - 0.5), 1.0 * u() - 0.5),
             };
             let v1 = v0 * Complex64::from_polar(mag, arg);
-            assert_eq!(turns_quickly(v0, v1), turns_quickly_exact(v0, v1), "{v0} {v1}");
+            assert_eq!(
+                turns_quickly(v0, v1),
+                turns_quickly_exact(v0, v1),
+                "{v0} {v1}"
+            );
         }
         let z = Complex64::new(0.0, 0.0);
         let one = Complex64::new(1.0, 0.0);
         let inf = Complex64::new(f64::INFINITY, 0.0);
         let nan = Complex64::new(f64::NAN, 1.0);
         let tiny = Complex64::new(1e-200, 1e-200);
-        for (a, b) in [(z, one), (one, z), (z, z), (inf, one), (one, inf), (nan, one)] {
+        for (a, b) in [
+            (z, one),
+            (one, z),
+            (z, z),
+            (inf, one),
+            (one, inf),
+            (nan, one),
+        ] {
             assert_eq!(turns_quickly(a, b), turns_quickly_exact(a, b));
         }
         for (a, b) in [(one, nan), (tiny, tiny * 1.1), (tiny * 1e100, tiny * 1e100)] {

@@ -186,7 +186,20 @@ fn sample_modes(
             && poles[k] == poles[k - 1].conj()
             && residues[k] == residues[k - 1].conj()
     };
-    let mut mirror: Vec<bool> = (0..poles.len()).map(conj_pair).collect();
+    // A mirror's partner is never a mirror itself.
+    let mut mirror = vec![false; poles.len()];
+    for k in 1..poles.len() {
+        mirror[k] = !mirror[k - 1] && conj_pair(k);
+    }
+    // The modes carried, in order, each with whether a mirror follows it (its real part
+    // then counts twice, in the same order of additions).
+    let plan = |mirror: &[bool]| -> Vec<(usize, bool)> {
+        (0..mirror.len())
+            .filter(|&k| !mirror[k])
+            .map(|k| (k, mirror.get(k + 1) == Some(&true)))
+            .collect()
+    };
+    let mut order = plan(&mirror);
     let mut last_dt = f64::NAN;
     let mut ys: Vec<f64> = Vec::with_capacity(ts.len());
     ys.push(final_value + z.iter().map(|v| v.re).sum::<f64>());
@@ -201,17 +214,18 @@ fn sample_modes(
                     // No longer provably conjugate: carry the mode itself from here.
                     z[k] = z[k - 1].conj();
                     mirror[k] = false;
+                    order = plan(&mirror);
                 }
             }
             last_dt = dt;
         }
         let mut acc = final_value;
-        for k in 0..z.len() {
-            if mirror[k] {
-                acc += z[k - 1].re;
-            } else {
-                z[k] *= step_factor[k];
-                acc += z[k].re;
+        for &(k, twice) in &order {
+            let v = z[k] * step_factor[k];
+            z[k] = v;
+            acc += v.re;
+            if twice {
+                acc += v.re;
             }
         }
         ys.push(acc);
