@@ -108,7 +108,7 @@ fn turns_quickly(v0: Complex64, v1: Complex64) -> bool {
     }
     // 3 dB: |v1|²/|v0|² against 10^±0.3 = 1.99526…, 0.50119….
     let q = n1 / n0;
-    if q > 1.9972 || q < 0.5007 {
+    if !(0.5007..=1.9972).contains(&q) {
         true
     } else if q < 1.9933 && q > 0.5017 {
         false

@@ -233,123 +233,6 @@ fn sample_modes(
     (ts, ys)
 }
 
-/// [`sample_modes`] as it was before the cached step and the conjugate modes: the reference
-/// of the test that the two give the same samples, bit for bit.
-#[cfg(test)]
-fn sample_modes_reference(
-    final_value: f64,
-    poles: &[Complex64],
-    residues: &[Complex64],
-) -> (Vec<f64>, Vec<f64>) {
-    let sigma_min = poles.iter().map(|p| -p.re).fold(f64::INFINITY, f64::min);
-    let t_end = 10.0 / sigma_min;
-    let floor = 1e-7 * final_value.abs().max(1e-300);
-    let modes: Vec<(f64, f64)> = poles
-        .iter()
-        .zip(residues)
-        .map(|(p, r)| {
-            let visible = if r.norm() > floor {
-                (r.norm() / floor).ln() / (-p.re)
-            } else {
-                0.0
-            };
-            (visible, 1.0 / (20.0 * p.norm() / TAU).max(1e-300))
-        })
-        .collect();
-    let mut ts = vec![0.0];
-    let mut t = 0.0;
-    while t < t_end && ts.len() < 400_000 {
-        let dt = modes
-            .iter()
-            .filter(|m| m.0 > t)
-            .map(|m| m.1)
-            .fold(t_end / 2000.0, f64::min);
-        t = (t + dt).min(t_end);
-        ts.push(t);
-    }
-    let mut z: Vec<Complex64> = residues.to_vec();
-    let mut step_factor: Vec<Complex64> = vec![Complex64::new(1.0, 0.0); poles.len()];
-    let mut last_dt = f64::NAN;
-    let mut ys: Vec<f64> = Vec::with_capacity(ts.len());
-    ys.push(final_value + z.iter().map(|v| v.re).sum::<f64>());
-    for w in ts.windows(2) {
-        let dt = w[1] - w[0];
-        if dt != last_dt {
-            for (f, p) in step_factor.iter_mut().zip(poles) {
-                *f = (p * dt).exp();
-            }
-            last_dt = dt;
-        }
-        let mut acc = final_value;
-        for (zi, f) in z.iter_mut().zip(&step_factor) {
-            *zi *= f;
-            acc += zi.re;
-        }
-        ys.push(acc);
-    }
-    (ts, ys)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::model::{catalog, LoopParams};
-    use crate::util::rng::SplitMix64;
-
-    /// The samples of the step response equal those of the method before (step recomputed
-    /// every sample, every mode multiplied), bit for bit, on catalog loops with random gain
-    /// and time constants, with and without a compensator, and on modes with a conjugate
-    /// pair whose residues are not conjugate.
-    #[test]
-    fn step_samples_equal_the_reference() {
-        let comp = Compensator {
-            num: vec![-2.66e-7, 3.38e-4, -2.51e-5],
-            den: vec![2.71e-6, 3.29e-3, 1.0],
-        };
-        let mut rng = SplitMix64::new(3);
-        let mut cases = 0;
-        for e in catalog::all() {
-            for i in 0..16 {
-                let mut f = |s: f64| (s * (2.0 * rng.uniform_open0() - 1.0)).exp();
-                let lp = LoopParams {
-                    k: e.lp.k * f(1.0),
-                    t1: e.lp.t1 * f(1.5),
-                    t2: e.lp.t2 * f(1.5),
-                };
-                let rs = RateSensor::new(e.gyro.clone(), lp);
-                let c = (i % 2 == 1).then_some(&comp);
-                let cl: Vec<Complex64> = rs.characteristic_poly().roots();
-                let (num, den, roots) = main_output_tf(&rs, c, &cl);
-                let dden = den.derivative();
-                let fv = num.ascending()[0] / den.ascending()[0];
-                let res: Vec<Complex64> = roots
-                    .iter()
-                    .map(|&p| num.eval(p) / (p * dden.eval(p)))
-                    .collect();
-                if roots.iter().any(|p| p.re >= 0.0) {
-                    continue;
-                }
-                assert_eq!(
-                    sample_modes(fv, &roots, &res),
-                    sample_modes_reference(fv, &roots, &res)
-                );
-                cases += 1;
-            }
-        }
-        assert!(cases > 40, "{cases}");
-        let p = [Complex64::new(-3.0, 40.0), Complex64::new(-3.0, -40.0)];
-        for r in [
-            [Complex64::new(0.2, 0.1), Complex64::new(0.2, -0.1)],
-            [Complex64::new(0.2, 0.1), Complex64::new(0.2, 0.1)],
-        ] {
-            assert_eq!(
-                sample_modes(1.0, &p, &r),
-                sample_modes_reference(1.0, &p, &r)
-            );
-        }
-    }
-}
-
 /// Overshoot and settling of uniformly sampled data (the simulation), linear interpolation
 /// between samples.
 fn step_from_uniform_samples(dt: f64, ys: &[f64], final_value: f64) -> StepMetrics {
@@ -513,4 +396,121 @@ pub fn simulate_step_samples(
         x = &phi * &x;
     }
     (t, y)
+}
+
+/// [`sample_modes`] as it was before the cached step and the conjugate modes: the reference
+/// of the test that the two give the same samples, bit for bit.
+#[cfg(test)]
+fn sample_modes_reference(
+    final_value: f64,
+    poles: &[Complex64],
+    residues: &[Complex64],
+) -> (Vec<f64>, Vec<f64>) {
+    let sigma_min = poles.iter().map(|p| -p.re).fold(f64::INFINITY, f64::min);
+    let t_end = 10.0 / sigma_min;
+    let floor = 1e-7 * final_value.abs().max(1e-300);
+    let modes: Vec<(f64, f64)> = poles
+        .iter()
+        .zip(residues)
+        .map(|(p, r)| {
+            let visible = if r.norm() > floor {
+                (r.norm() / floor).ln() / (-p.re)
+            } else {
+                0.0
+            };
+            (visible, 1.0 / (20.0 * p.norm() / TAU).max(1e-300))
+        })
+        .collect();
+    let mut ts = vec![0.0];
+    let mut t = 0.0;
+    while t < t_end && ts.len() < 400_000 {
+        let dt = modes
+            .iter()
+            .filter(|m| m.0 > t)
+            .map(|m| m.1)
+            .fold(t_end / 2000.0, f64::min);
+        t = (t + dt).min(t_end);
+        ts.push(t);
+    }
+    let mut z: Vec<Complex64> = residues.to_vec();
+    let mut step_factor: Vec<Complex64> = vec![Complex64::new(1.0, 0.0); poles.len()];
+    let mut last_dt = f64::NAN;
+    let mut ys: Vec<f64> = Vec::with_capacity(ts.len());
+    ys.push(final_value + z.iter().map(|v| v.re).sum::<f64>());
+    for w in ts.windows(2) {
+        let dt = w[1] - w[0];
+        if dt != last_dt {
+            for (f, p) in step_factor.iter_mut().zip(poles) {
+                *f = (p * dt).exp();
+            }
+            last_dt = dt;
+        }
+        let mut acc = final_value;
+        for (zi, f) in z.iter_mut().zip(&step_factor) {
+            *zi *= f;
+            acc += zi.re;
+        }
+        ys.push(acc);
+    }
+    (ts, ys)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{catalog, LoopParams};
+    use crate::util::rng::SplitMix64;
+
+    /// The samples of the step response equal those of the method before (step recomputed
+    /// every sample, every mode multiplied), bit for bit, on catalog loops with random gain
+    /// and time constants, with and without a compensator, and on modes with a conjugate
+    /// pair whose residues are not conjugate.
+    #[test]
+    fn step_samples_equal_the_reference() {
+        let comp = Compensator {
+            num: vec![-2.66e-7, 3.38e-4, -2.51e-5],
+            den: vec![2.71e-6, 3.29e-3, 1.0],
+        };
+        let mut rng = SplitMix64::new(3);
+        let mut cases = 0;
+        for e in catalog::all() {
+            for i in 0..16 {
+                let mut f = |s: f64| (s * (2.0 * rng.uniform_open0() - 1.0)).exp();
+                let lp = LoopParams {
+                    k: e.lp.k * f(1.0),
+                    t1: e.lp.t1 * f(1.5),
+                    t2: e.lp.t2 * f(1.5),
+                };
+                let rs = RateSensor::new(e.gyro.clone(), lp);
+                let c = (i % 2 == 1).then_some(&comp);
+                let cl: Vec<Complex64> = rs.characteristic_poly().roots();
+                let (num, den, roots) = main_output_tf(&rs, c, &cl);
+                let dden = den.derivative();
+                let fv = num.ascending()[0] / den.ascending()[0];
+                let res: Vec<Complex64> = roots
+                    .iter()
+                    .map(|&p| num.eval(p) / (p * dden.eval(p)))
+                    .collect();
+                if roots.iter().any(|p| p.re >= 0.0) {
+                    continue;
+                }
+                assert_eq!(
+                    sample_modes(fv, &roots, &res),
+                    sample_modes_reference(fv, &roots, &res)
+                );
+                cases += 1;
+            }
+        }
+        assert!(cases > 40, "{cases}");
+        let p = [Complex64::new(-3.0, 40.0), Complex64::new(-3.0, -40.0)];
+        for r in [
+            [Complex64::new(0.2, 0.1), Complex64::new(0.2, -0.1)],
+            [Complex64::new(0.2, 0.1), Complex64::new(0.2, 0.1)],
+        ] {
+            assert_eq!(
+                sample_modes(1.0, &p, &r),
+                sample_modes_reference(1.0, &p, &r)
+            );
+        }
+    }
 }
