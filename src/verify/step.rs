@@ -380,6 +380,7 @@ pub fn simulate_step_samples(
     let phi = (&f * dt).exp();
     let mut x = nalgebra::DVector::<f64>::zeros(n + 1);
     x[n] = 1.0;
+    let mut next = x.clone();
     let mut t = Vec::with_capacity(steps + 1);
     let mut y = Vec::with_capacity(steps + 1);
     for i in 0..=steps {
@@ -393,9 +394,31 @@ pub fn simulate_step_samples(
         }
         t.push(i as f64 * dt);
         y.push(v);
-        x = &phi * &x;
+        mat_vec_into(&phi, &x, &mut next);
+        std::mem::swap(&mut x, &mut next);
     }
     (t, y)
+}
+
+/// out = m·x, column by column (out = m[:,0]·x_0, then out += m[:,j]·x_j), the order of
+/// nalgebra's product for a column right-hand side, so the samples are the same bits;
+/// without its allocation and dispatch per step (a step simulation takes 10⁴-10⁶ steps).
+fn mat_vec_into(
+    m: &nalgebra::DMatrix<f64>,
+    x: &nalgebra::DVector<f64>,
+    out: &mut nalgebra::DVector<f64>,
+) {
+    let (rows, cols) = m.shape();
+    let (mv, xv, ov) = (m.as_slice(), x.as_slice(), out.as_mut_slice());
+    for (o, &a) in ov.iter_mut().zip(&mv[..rows]) {
+        *o = a * xv[0];
+    }
+    for j in 1..cols {
+        let xj = xv[j];
+        for (o, &a) in ov.iter_mut().zip(&mv[j * rows..(j + 1) * rows]) {
+            *o += a * xj;
+        }
+    }
 }
 
 /// [`sample_modes`] as it was before the cached step and the conjugate modes: the reference
@@ -511,6 +534,33 @@ mod tests {
                 sample_modes(1.0, &p, &r),
                 sample_modes_reference(1.0, &p, &r)
             );
+        }
+    }
+
+    #[test]
+    fn mat_vec_is_nalgebras_product_bit_for_bit() {
+        // Wide-ranging entries (10^-6..10^6, both signs) so rounding differs with any other
+        // summation order.
+        let mut state = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            let u = (state >> 11) as f64 / (1u64 << 53) as f64;
+            let e = ((state >> 3) % 13) as i32 - 6;
+            (u - 0.5) * 10f64.powi(e)
+        };
+        for n in [1, 2, 11, 15] {
+            for _ in 0..200 {
+                let m = nalgebra::DMatrix::<f64>::from_fn(n, n, |_, _| next());
+                let x = nalgebra::DVector::<f64>::from_fn(n, |_, _| next());
+                let mut out = nalgebra::DVector::<f64>::zeros(n);
+                super::mat_vec_into(&m, &x, &mut out);
+                let reference = &m * &x;
+                for i in 0..n {
+                    assert_eq!(out[i].to_bits(), reference[i].to_bits(), "n = {n}, row {i}");
+                }
+            }
         }
     }
 }
