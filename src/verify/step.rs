@@ -59,7 +59,11 @@ pub(crate) fn step_metrics(
 /// above 1e-7 of the final value: a fast, well-damped mode only sets the step while it
 /// lasts), over ten time constants of the slowest mode; the maximum is refined by golden
 /// section and the last exit from the 2 % band by Brent's method on the exact y(t).
-fn step_from_modes(final_value: f64, poles: &[Complex64], residues: &[Complex64]) -> StepMetrics {
+pub(crate) fn step_from_modes(
+    final_value: f64,
+    poles: &[Complex64],
+    residues: &[Complex64],
+) -> StepMetrics {
     let y = |t: f64| -> f64 {
         final_value
             + poles
@@ -235,7 +239,7 @@ fn sample_modes(
 
 /// Overshoot and settling of uniformly sampled data (the simulation), linear interpolation
 /// between samples.
-fn step_from_uniform_samples(dt: f64, ys: &[f64], final_value: f64) -> StepMetrics {
+pub(crate) fn step_from_uniform_samples(dt: f64, ys: &[f64], final_value: f64) -> StepMetrics {
     let n = ys.len() - 1;
     let (imax, ymax) =
         ys.iter().enumerate().fold(

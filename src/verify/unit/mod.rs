@@ -13,10 +13,8 @@
 //! * simultaneous margins: the same gain (phase) change in both channels, from the
 //!   eigenloci of L(jω) (`simultaneous`);
 //! * per input axis: bandwidth, main peak, cross errors (compensated if the unit loop has a
-//!   compensator), worst cross error over a band.
-//!
-//! Not computed here: the step response; [`checks::check_unit`] lists the overshoot
-//! requirement as not evaluated.
+//!   compensator), worst cross error over a band, and the main output's unit-step response
+//!   (overshoot, peak and 2 % settling time) from the modes of the state matrix (`step`).
 //!
 //! Naming: *channel* x is the loop that drives the x torquer (its sensor reads β); *axis* x
 //! is the case axis of the input rate (its main output w_x_meas = −M_y/H comes from channel
@@ -26,6 +24,7 @@ pub mod checks;
 mod loops;
 mod outputs;
 mod simultaneous;
+mod step;
 
 pub use loops::{
     broken_loop, broken_loop_tf, input_loop, loop_at_a_time_margins, output_loop,
@@ -35,6 +34,10 @@ pub use outputs::{
     axis_metrics, cross_error_pct, outputs_at, worst_cross_error_pct, AxisMetrics, Outputs,
 };
 pub use simultaneous::{eigenvalues, simultaneous_margins};
+pub use step::{
+    main_output_model, simulate_unit_step, simulate_unit_step_samples, unit_step_metrics,
+    MainOutputModel,
+};
 
 use super::margins::Margins;
 use super::poles::Pole;

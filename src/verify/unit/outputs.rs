@@ -1,10 +1,13 @@
 //! The outputs of a unit for a rate about one axis (main: the measured rate about the same
 //! axis; cross: about the other one), from the 2×2 rate response: bandwidth, peak, cross
-//! errors at given frequencies and the worst over a band.
+//! errors at given frequencies and the worst over a band, and the main output's step
+//! response (`super::step`).
 
 use super::super::channels::band_max;
 use super::super::grid::grid;
+use super::super::step::StepMetrics;
 use super::loops::search_range_rad_s;
+use super::step::unit_step_metrics;
 use crate::model::unit::{Axis, UnitLoop};
 use crate::util::poly::Poly;
 use crate::util::roots::brent;
@@ -32,6 +35,8 @@ pub struct AxisMetrics {
     pub peak_hz: f64,
     /// (frequency Hz, |cross| in percent of the input rate), in the order asked.
     pub cross_error_pct: Vec<(f64, f64)>,
+    /// Unit step of the rate about `axis`: the main output's response.
+    pub step: StepMetrics,
 }
 
 /// (main, cross) for a unit rate about `axis` at ω (rad/s).
@@ -104,6 +109,7 @@ pub fn axis_metrics(
             .iter()
             .map(|&f| (f, cross_error_pct(ul, which, axis, f)))
             .collect(),
+        step: unit_step_metrics(ul, which, axis),
     }
 }
 
