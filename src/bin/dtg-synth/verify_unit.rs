@@ -44,7 +44,7 @@ pub(crate) fn run_verify_unit(file: &Path, unit_file: &Path, json: bool) -> Exit
             let v = serde_json::json!({
                 "design": d2.name, "design_file": files.0, "unit_file": files.1,
                 "model": "2x2", "loop_gains_n_m_per_rad": ul.unit.loop_gains(),
-                "metrics": m, "checks": chk.checks, "not_evaluated": chk.not_evaluated,
+                "metrics": m, "checks": chk.checks,
                 "met": chk.all_met(),
             });
             let mut s = serde_json::to_string_pretty(&v).expect("JSON without NaN");
@@ -309,6 +309,13 @@ fn text_report(
         sig(r.disk.phase_margin_deg, 5),
         sig(r.disk.freq_hz, 5)
     );
+    outputs_text(&mut o, m);
+    checks_text(&mut o, chk);
+    o
+}
+
+/// Per input axis: bandwidth, peak, cross errors and the main output's unit step.
+fn outputs_text(o: &mut String, m: &UnitMetrics) {
     let which = if m.compensated.is_some() {
         "compensated outputs"
     } else {
@@ -330,9 +337,16 @@ fn text_report(
             sig(am.peak_hz, 4),
             cross.join(", ")
         );
+        let st = &am.step;
+        let _ = writeln!(
+            o,
+            "    unit step: overshoot {} % at {} s, settling (2 %) {} s, final value {}",
+            sig(st.overshoot_pct, 5),
+            sig(st.peak_time_s, 5),
+            opt(st.settling_time_s, 5),
+            sig(st.final_value, 6)
+        );
     }
-    checks_text(&mut o, chk);
-    o
 }
 
 fn checks_text(o: &mut String, chk: &UnitChecks) {
@@ -362,19 +376,11 @@ fn checks_text(o: &mut String, chk: &UnitChecks) {
             ch.note
         );
     }
-    for r in &chk.not_evaluated {
-        let _ = writeln!(
-            o,
-            "  [not evaluated] {}: not computed by the 2×2 verifier (see `dtg-synth verify` \
-             without --unit for the nominal design)",
-            r.as_str()
-        );
-    }
     let _ = writeln!(
         o,
         "\nresult: {}",
         if chk.all_met() {
-            "every evaluated requirement met on this unit"
+            "every requirement met on this unit"
         } else {
             "NOT MET on this unit"
         }

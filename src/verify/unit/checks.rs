@@ -2,8 +2,8 @@
 //! once, the per-channel ones (loop-at-a-time margins) for channel x and y, the per-axis
 //! ones (bandwidth, peak, cross error) for a rate about x and about y. Conventions as in
 //! `verify::checks` (no crossover: infinite margin, met; bandwidth above the range: met;
-//! an unstable loop meets no robustness requirement). Requirements this verifier does not
-//! compute (overshoot) are listed as not evaluated.
+//! an unstable loop meets no robustness requirement, nor the overshoot). The overshoot is
+//! per axis: the main output's unit step (`super::step`).
 
 use super::super::checks::Check;
 use super::super::margins::Margins;
@@ -32,11 +32,10 @@ pub struct UnitCheck {
     pub check: Check,
 }
 
-/// The checks, and the requirements stated but not computed by the 2×2 verifier.
+/// The checks of every stated requirement on one unit.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct UnitChecks {
     pub checks: Vec<UnitCheck>,
-    pub not_evaluated: Vec<Requirement>,
 }
 
 impl UnitChecks {
@@ -53,14 +52,10 @@ fn sig(x: f64) -> String {
 /// Checks of every requirement present, in the order of [`Requirement::STATED`] after the
 /// implicit stability check.
 pub fn check_unit(req: &Requirements, ul: &UnitLoop, m: &UnitMetrics) -> UnitChecks {
-    let mut out = UnitChecks {
-        checks: Vec::new(),
-        not_evaluated: Vec::new(),
-    };
+    let mut out = UnitChecks { checks: Vec::new() };
     for r in std::iter::once(Requirement::Stable).chain(Requirement::STATED) {
         let Some(limit) = req.limit(r) else { continue };
         match r {
-            Requirement::OvershootPct => out.not_evaluated.push(r),
             Requirement::SimultaneousGainMarginDb | Requirement::SimultaneousPhaseMarginDeg => {
                 let mut c = margin_check(r, limit, &m.simultaneous);
                 c.met &= m.stable;
@@ -83,7 +78,10 @@ pub fn check_unit(req: &Requirements, ul: &UnitLoop, m: &UnitMetrics) -> UnitChe
                     });
                 }
             }
-            Requirement::BandwidthHz | Requirement::PeakDb | Requirement::CrossErrorPct => {
+            Requirement::BandwidthHz
+            | Requirement::PeakDb
+            | Requirement::CrossErrorPct
+            | Requirement::OvershootPct => {
                 for ax in [Axis::X, Axis::Y] {
                     out.checks.push(UnitCheck {
                         scope: Scope::Axis(ax),
@@ -134,7 +132,7 @@ fn margin_check(r: Requirement, limit: f64, mg: &Margins) -> Check {
     }
 }
 
-/// Bandwidth, peak or cross error of the outputs for a rate about `ax`.
+/// Bandwidth, peak, overshoot or cross error of the outputs for a rate about `ax`.
 fn axis_check(
     r: Requirement,
     limit: f64,
@@ -167,6 +165,21 @@ fn axis_check(
                 }
             }
         },
+        Requirement::OvershootPct => {
+            let st = &am.step;
+            let settled = match st.settling_time_s {
+                Some(t) => format!("settled (2 %) at {} s", sig(t)),
+                None => "not settled within the horizon".to_string(),
+            };
+            (
+                Some(st.overshoot_pct),
+                m.stable && st.overshoot_pct.is_finite() && st.overshoot_pct <= limit,
+                format!(
+                    "main-output unit step ({wname}), peak at {} s, {settled}",
+                    sig(st.peak_time_s)
+                ),
+            )
+        }
         Requirement::PeakDb => (
             Some(am.peak_db),
             am.peak_db.is_finite() && am.peak_db <= limit,
@@ -281,7 +294,7 @@ mod tests {
     }
 
     #[test]
-    fn scopes_values_and_not_evaluated() {
+    fn scopes_and_values() {
         let ul = unit();
         let m = verify_unit(&ul, &[20.0]);
         let req = Requirements {
@@ -294,7 +307,6 @@ mod tests {
             ..Requirements::default()
         };
         let c = check_unit(&req, &ul, &m);
-        assert_eq!(c.not_evaluated, vec![Requirement::OvershootPct]);
         let scopes: Vec<(Requirement, Scope)> = c
             .checks
             .iter()
@@ -308,6 +320,8 @@ mod tests {
                 (Requirement::GainMarginDb, Scope::Channel(Axis::Y)),
                 (Requirement::CrossErrorPct, Scope::Axis(Axis::X)),
                 (Requirement::CrossErrorPct, Scope::Axis(Axis::Y)),
+                (Requirement::OvershootPct, Scope::Axis(Axis::X)),
+                (Requirement::OvershootPct, Scope::Axis(Axis::Y)),
                 (Requirement::SimultaneousGainMarginDb, Scope::Loop),
                 (Requirement::MinDamping, Scope::Loop),
             ]
@@ -317,8 +331,14 @@ mod tests {
             assert_eq!(c.checks[k].check.value, m.loop_at_a_time[i].gain_margin_db);
             assert!(!c.checks[k].check.met);
         }
-        assert_eq!(c.checks[5].check.value, m.simultaneous.gain_margin_db);
-        assert!(c.checks[5].check.met);
+        assert_eq!(c.checks[7].check.value, m.simultaneous.gain_margin_db);
+        assert!(c.checks[7].check.met);
+        // overshoot per axis: the axis's main-output step (about 28 %, under 50 %)
+        for (i, k) in [5, 6].into_iter().enumerate() {
+            let v = m.loop_outputs[i].step.overshoot_pct;
+            assert_eq!(c.checks[k].check.value, Some(v));
+            assert!(v > 1.0 && c.checks[k].check.met);
+        }
         // the worst over [0, 20] Hz is at least the value at 20 Hz, per axis
         for (i, k) in [3, 4].into_iter().enumerate() {
             let at20 = m.loop_outputs[i].cross_error_pct[0].1;
