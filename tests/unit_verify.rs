@@ -3,7 +3,8 @@
 //! margins from the 2×2 eigenloci against the complex loop over ±ω). The two share no
 //! model code (2×2 matrices and the state matrix against the complex loop and the
 //! characteristic polynomial), so this checks both. Catalog loops and random loops around
-//! them, with and without the committed MG-4 compensator.
+//! them, with and without the committed MG-4 compensator; the step response of both axes
+//! too (eigenvectors of the 2×2 state matrix against partial fractions).
 
 mod common;
 use dtg_synth::model::unit::{Axis, Unit, UnitLoop};
@@ -113,6 +114,7 @@ fn equal_channels_every_metric_equals_the_symmetric_verifiers() {
     let freqs = [20.0, 70.0];
     let mut n_stable = 0;
     let mut worst_peak: f64 = 0.0;
+    let (mut worst_step, mut n_steps): (f64, usize) = (0.0, 0);
     for (rs, comp) in cases() {
         let name = rs.gyro.name.clone();
         let amp = rs.gyro.implied_amplifier_gain(rs.lp.k);
@@ -182,6 +184,31 @@ fn equal_channels_every_metric_equals_the_symmetric_verifiers() {
                     assert_eq!(f, g);
                     close(*v, *w, 1e-9, &what);
                 }
+                // step: modes of the 2×2 state matrix against partial fractions over the
+                // characteristic polynomial's roots, both refined on the exact y(t)
+                let (a, b) = (&am.step, &so.step);
+                if !sym.stable {
+                    assert!(a.overshoot_pct.is_infinite() && b.overshoot_pct.is_infinite());
+                    continue;
+                }
+                for (x, y, q) in [
+                    (a.overshoot_pct, b.overshoot_pct, "overshoot"),
+                    (a.peak_time_s, b.peak_time_s, "peak time"),
+                    (a.final_value, b.final_value, "final value"),
+                ] {
+                    let e = (x - y).abs() / y.abs().max(1e-300);
+                    worst_step = worst_step.max(e);
+                    assert!(e < 1e-6, "{what} {q}: {x} vs {y}");
+                }
+                match (a.settling_time_s, b.settling_time_s) {
+                    (Some(x), Some(y)) => {
+                        let e = (x - y).abs() / y;
+                        worst_step = worst_step.max(e);
+                        assert!(e < 1e-6, "{what} settling: {x} vs {y}");
+                    }
+                    (x, y) => assert_eq!(x.is_some(), y.is_some(), "{what} settling"),
+                }
+                n_steps += 1;
             }
         }
         // worst cross over a band, both axes
@@ -199,6 +226,7 @@ fn equal_channels_every_metric_equals_the_symmetric_verifiers() {
     }
     assert!(n_stable >= 20, "{n_stable} stable cases");
     eprintln!("worst |Δ peak| S/T vs symmetric verifier: {worst_peak:e} dB");
+    eprintln!("step metrics of {n_steps} axes, worst relative difference: {worst_step:e}");
     eprintln!(
         "worst relative difference of any metric: {:e}",
         WORST.with(|w| w.get())
