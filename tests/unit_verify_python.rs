@@ -5,7 +5,8 @@
 //! (control.stability_margins, every crossing), σ_max peaks of S, T and (S − T)/2 by numpy
 //! SVD on a dense grid (refined), the simultaneous margins from numpy's eigenvalues of the
 //! 2×2 L(jω) (every eigenlocus crossing), and per axis the bandwidth, main peak, cross error at
-//! 20 Hz and worst cross error over 0-50 Hz.
+//! 20 Hz and worst cross error over 0-50 Hz, and the unit step of each axis's main output
+//! (control.step_response: overshoot, peak and settling time, final value).
 //!
 //! Units: examples/unit_mg4.yaml (torquer gains +2 % / −2 %) closed by results/mg4's design,
 //! the same unit with results/mg4_comp's design and compensator, and a unit 10 % apart.
@@ -107,6 +108,7 @@ fn asymmetric_unit_agrees_with_python_control() {
     }
     let v = common::run_python_json("unit_verify_ref.py", &[], &input);
     let mut w = Worst(Vec::new());
+    let mut step_worst = [0.0f64; 4];
     for (((id, ul), m), py) in cases
         .iter()
         .zip(&metrics)
@@ -272,9 +274,41 @@ fn asymmetric_unit_agrees_with_python_control() {
             }
             let (_, worst) = worst_cross_error_pct(ul, which, ax, BAND_HZ, &roots);
             w.check("worst cross", worst, f(&pa["worst_cross_pct"]), 1e-9, &what);
+            // step: python-control's sampled response (N_STEP points over ten time constants,
+            // parabola at the peak, linear interpolation at the band) against the exact modes.
+            // Both interpolations err by O(dt²): times within half a sample dt, overshoot
+            // within 1e-4 points (measured: 1.0e-6 points, 0.04 dt), final value 1e-9
+            let (st, ps) = (&am.step, &pa["step"]);
+            let dt = f(&ps["dt_s"]);
+            let d_os = (st.overshoot_pct - f(&ps["overshoot_pct"])).abs();
+            let d_tp = (st.peak_time_s - f(&ps["peak_time_s"])).abs();
+            let d_ts = (st.settling_time_s.unwrap() - f(&ps["settling_time_s"])).abs();
+            assert!(d_os <= 1e-4, "{what} overshoot: {st:?} vs {ps}");
+            assert!(
+                d_tp <= 0.5 * dt && d_ts <= 0.5 * dt,
+                "{what} times: {st:?} vs {ps}"
+            );
+            assert!(st.overshoot_pct > 1.0, "{what}: an overshoot to compare");
+            w.check(
+                "step final value",
+                st.final_value,
+                f(&ps["final_value"]),
+                1e-9,
+                &what,
+            );
+            step_worst = [
+                step_worst[0].max(d_os),
+                step_worst[1].max(d_tp / dt),
+                step_worst[2].max(d_ts / dt),
+                step_worst[3].max(dt),
+            ];
         }
     }
     eprintln!("python-control {}", v["versions"]);
+    eprintln!(
+        "step vs control.step_response: overshoot {:e} points, peak time {:e} dt, settling {:e} dt (dt <= {:e} s)",
+        step_worst[0], step_worst[1], step_worst[2], step_worst[3]
+    );
     for (k, e) in &w.0 {
         eprintln!("worst relative difference, {k}: {e:e}");
     }

@@ -29,7 +29,12 @@ Frequencies are scaled by c = H/A and moments by H c, so the matrices are O(1).
 * per input axis, from the closed loop's frequency response (w_x_meas = -M_y/H,
   w_y_meas = M_x/H, compensated W_c = [[1, C], [-C, 1]] W if comp): -3 dB bandwidth
   (first fall below 1/sqrt 2 on the grid, brentq), peak of |main| (grid + refinement), cross
-  error at each frequency and the worst over band_hz (grid + refinement).
+  error at each frequency and the worst over band_hz (grid + refinement);
+* per input axis, the unit step of that rate: control.step_response of the same closed
+  loop (measured rates, times [[1, C], [-C, 1]] if comp, as a python-control MIMO system)
+  on a uniform grid of N_STEP points over ten time constants of the slowest pole; overshoot
+  and peak time from the largest sample with a parabola through its neighbours, 2 %
+  settling time by linear interpolation at the last exit from the band.
 
 Writes JSON {"versions", "units": [{"id", "poles", "margins": [x, y], "sigma": {...},
 "axes": [x, y]}]}.
@@ -165,6 +170,45 @@ def simultaneous_margins(eig_sorted, ws):
     return out
 
 
+N_STEP = 200001
+
+
+def step_metrics(cl, u, c, tu):
+    """Step metrics of both axes' main outputs, in seconds (the model runs in scaled time
+    t c)."""
+    H = u["H"]
+    g = tu / (c * H)
+    meas = control.ss([], [], [], [[0.0, -g], [g, 0.0]])  # (M_x, M_y) -> (w_x_meas, w_y_meas)
+    sysm = meas * cl
+    if u["comp"] is not None:
+        # C(s) in scaled time: the coefficient of s^k times c^k
+        num, den = np.asarray(u["comp"]["num"], float), np.asarray(u["comp"]["den"], float)
+        ns = num * c ** np.arange(len(num) - 1, -1, -1)
+        ds = den * c ** np.arange(len(den) - 1, -1, -1)
+        wc = control.tf([[[1.0], list(ns)], [list(-ns), [1.0]]],
+                        [[[1.0], list(ds)], [list(ds), [1.0]]])
+        sysm = control.ss(wc) * sysm
+    sigma = min(-p.real for p in control.poles(sysm))
+    t = np.linspace(0.0, 10.0 / sigma, N_STEP)  # scaled time
+    dt = (t[1] - t[0]) / c
+    out = []
+    for i in (0, 1):
+        y = np.asarray(control.step_response(sysm, T=t, input=i, output=i).outputs).reshape(-1)
+        fv = float(control.dcgain(sysm)[i, i])
+        k = int(np.argmax(y))
+        a, b, cc = y[k - 1], y[k], y[k + 1]
+        off = 0.5 * (a - cc) / (a - 2 * b + cc)
+        tp, yp = (k + off) * dt, b - 0.25 * (a - cc) * off
+        band = 0.02 * abs(fv)
+        outside = np.nonzero(np.abs(y - fv) > band)[0]
+        j = int(outside[-1])
+        e0, e1 = abs(y[j] - fv) - band, abs(y[j + 1] - fv) - band
+        out.append({"overshoot_pct": max(0.0, (yp - fv) / fv * 100), "peak_time_s": tp,
+                    "settling_time_s": (j + e0 / (e0 - e1)) * dt, "final_value": fv,
+                    "dt_s": dt})
+    return out
+
+
 def one(u):
     P, Qx, Qy, c, tu = parts(u)
     H = u["H"]
@@ -217,6 +261,7 @@ def one(u):
             g[:, 1, :] = y - cs[:, None] * x
         return g
 
+    steps = step_metrics(cl, u, c, tu)
     axes = []
     for i in (0, 1):
         main = lambda w: np.abs(wmeas(w)[:, i, i])
@@ -236,7 +281,7 @@ def one(u):
             "bandwidth_hz": bw,
             "peak_db": 20 * math.log10(max(pv, 1.0)), "peak_hz": pw / (2 * math.pi),
             "cross_pct": [100 * float(cross(2 * math.pi * f)[0]) for f in u["cross_at_hz"]],
-            "worst_cross_pct": 100 * cv, "worst_cross_hz": cw,
+            "worst_cross_pct": 100 * cv, "worst_cross_hz": cw, "step": steps[i],
         })
     return {"id": u["id"], "poles": poles, "margins": mg, "sigma": sigma, "axes": axes,
             "simultaneous": simultaneous}
