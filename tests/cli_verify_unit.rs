@@ -95,6 +95,67 @@ fn nominal_unit_gives_the_plain_verifiers_figures() {
         .filter(|c| c["scope"].get("channel").is_some())
         .count();
     assert_eq!((n_axis, n_channel), (6, 4), "{checks:?}");
+    // equal channels: both axes' step equals the plain verifier's
+    for ax in 0..2 {
+        let st = &um["loop_outputs"][ax]["step"];
+        close(&st["overshoot_pct"], &pm["overshoot_pct"], "overshoot");
+        close(&st["peak_time_s"], &pm["peak_time_s"], "peak time");
+        close(&st["settling_time_s"], &pm["settling_time_s"], "settling");
+    }
+}
+
+/// An overshoot requirement is checked per axis on the unit: results/mg4 with
+/// overshoot_pct 1.75 (its nominal 1.68 % meets it, exit 0) on examples/unit_mg4.yaml,
+/// whose y axis overshoots more: that check fails with the library's figure.
+#[test]
+fn overshoot_is_checked_per_axis() {
+    let dir = tempfile::tempdir().unwrap();
+    let design = dir.path().join("design.yaml");
+    let text = std::fs::read_to_string("results/mg4/design.yaml").unwrap();
+    let text = text.replacen(
+        "requirements:\n",
+        "requirements:\n  overshoot_pct: 1.75\n",
+        1,
+    );
+    std::fs::write(&design, text).unwrap();
+    let dz = design.to_str().unwrap();
+    let plain = run(&["verify", dz, "--json"]);
+    assert_eq!(plain.status.code(), Some(0));
+    let pv = json_of(&plain)["metrics"]["overshoot_pct"]
+        .as_f64()
+        .unwrap();
+    assert!(pv < 1.75, "{pv}");
+    let j = json_of(&run(&[
+        "verify",
+        dz,
+        "--unit",
+        "examples/unit_mg4.yaml",
+        "--json",
+    ]));
+    let d = yaml::read_design(&design).unwrap();
+    let u = yaml::read_unit(Path::new("examples/unit_mg4.yaml"))
+        .unwrap()
+        .into_unit(d.gyro.implied_amplifier_gain(d.lp.k));
+    let m = verify_unit(&UnitLoop::new(u, &d.lp, None), &[20.0]);
+    let os: Vec<&Value> = j["checks"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|c| c["requirement"] == "overshoot_pct")
+        .collect();
+    assert_eq!(os.len(), 2, "{os:?}");
+    for (ax, c) in ["x", "y"].iter().zip(&os) {
+        let i = usize::from(*ax == "y");
+        let v = m.loop_outputs[i].step.overshoot_pct;
+        assert_eq!(c["scope"]["axis"], *ax);
+        assert_eq!(c["value"].as_f64().unwrap(), v);
+        assert_eq!(c["met"], Value::Bool(v <= 1.75));
+    }
+    assert_eq!(
+        (os[0]["met"].clone(), os[1]["met"].clone()),
+        (true.into(), false.into())
+    );
+    assert_eq!(j["met"], Value::Bool(false));
 }
 
 #[test]
