@@ -2,7 +2,8 @@
 //! verifier. A unit equal to the catalog gyro gives the plain verifier's figures and verdict
 //! (exit 0); examples/unit_mg4.yaml (torquer gains ±2 %, A +3 %, H −1 %) misses the x-axis
 //! bandwidth and the disk margin of results/mg4 (exit 2), as the library says; a missing or
-//! malformed unit file is an input error (exit 1).
+//! malformed unit file is an input error (exit 1); an overshoot requirement is checked per
+//! axis.
 
 use dtg_synth::format::yaml;
 use dtg_synth::model::unit::UnitLoop;
