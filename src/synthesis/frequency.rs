@@ -153,13 +153,24 @@ impl Half {
         }
     }
 
-    /// One grid point: L = n/d.
-    fn point(&mut self, pl: (f64, f64), g: &Gains, lw: f64, n: Complex64, d: f64) {
+    /// One grid point: L = n/d, n = (Im Q, ∓Re Q); `nn` = |n|² = |Q|² and `im_sq` =
+    /// (Im n)² = (Re Q)², shared by the two halves (the same roundings as from n).
+    #[allow(clippy::too_many_arguments)]
+    fn point(
+        &mut self,
+        pl: (f64, f64),
+        g: &Gains,
+        lw: f64,
+        n: Complex64,
+        d: f64,
+        nn: f64,
+        im_sq: f64,
+    ) {
         let (a, h) = pl;
-        let nn = n.norm_sqr();
         let dd = d * d;
-        let sum = Complex64::new(d + n.re, n.im).norm_sqr();
-        let diff = Complex64::new(d - n.re, -n.im).norm_sqr();
+        let (sp, sm) = (d + n.re, d - n.re);
+        let sum = sp * sp + im_sq;
+        let diff = sm * sm + im_sq;
         self.s_sq.push(dd, sum);
         self.t_sq.push(nn, sum);
         self.k_sq.push(0.25 * diff, sum);
@@ -195,11 +206,17 @@ struct Point {
     den: Complex64,
     /// |num|² − |den|²: the sign of ln |L_x|.
     gain: f64,
-    /// num · conj(den): the signs of Im L_x and Re L_x.
-    nd: Complex64,
+    /// Im (num · conj(den)): the sign of Im L_x (that of Re L_x is read at a sign change
+    /// of this only).
+    nd_im: f64,
     /// |main|² = m_num / m_den.
     m_num: f64,
     m_den: f64,
+}
+
+/// Re (num · conj(den)), as `Complex64` multiplication rounds it: the sign of Re L_x.
+fn nd_re(num: Complex64, den: Complex64) -> f64 {
+    num.re * den.re + num.im * den.im
 }
 
 /// A running maximum of ratios a/b (b > 0) kept as the pair: no division per point.
@@ -251,7 +268,8 @@ pub(super) fn sweep(
         let delta = Complex64::new(pt.p, 0.0) + qh * qh;
         let inner = Complex64::new(h * q.re, h * q.im + pt.m);
         // |main|² = m_num / m_den; no division per point (maxima by cross-multiplication)
-        let m_num = q.norm_sqr() * inner.norm_sqr() * hh;
+        let q_sq = q.norm_sqr();
+        let m_num = q_sq * inner.norm_sqr() * hh;
         let m_den = delta.norm_sqr();
         peak.push(m_num, m_den);
         let cur = Point {
@@ -259,8 +277,8 @@ pub(super) fn sweep(
             num,
             den,
             gain: num.norm_sqr() - den.norm_sqr(),
-            // sign of Im L, Re L: those of num · conj(den)
-            nd: num * den.conj(),
+            // sign of Im L: that of Im (num · conj(den)), as in `Complex64` multiplication
+            nd_im: num.im * den.re - num.re * den.im,
             m_num,
             m_den,
         };
@@ -275,7 +293,9 @@ pub(super) fn sweep(
                 let w = x.exp();
                 pm = pm.min(pm_of(lx_of(a, h, q_at(g.kpk, g.kik, g.t2, w), w)));
             }
-            if p0.nd.im.signum() != cur.nd.im.signum() && (p0.nd.re < 0.0 || cur.nd.re < 0.0) {
+            if p0.nd_im.signum() != cur.nd_im.signum()
+                && (nd_re(p0.num, p0.den) < 0.0 || nd_re(num, den) < 0.0)
+            {
                 let (l0, l1) = (p0.num / p0.den, num / den);
                 let x = lw0 + (lw - lw0) * l0.im / (l0.im - l1.im);
                 let w = x.exp();
@@ -294,9 +314,11 @@ pub(super) fn sweep(
         let lw = cur.lw;
         prev = Some(cur);
         if complex {
-            pos.point(pl, g, lw, Complex64::new(q.im, -q.re), pt.d_pos);
+            // |n|² = Im Q² + Re Q², the same sum as |Q|² (addition commutes exactly)
+            let (nn, im_sq) = (q_sq, q.re * q.re);
+            pos.point(pl, g, lw, Complex64::new(q.im, -q.re), pt.d_pos, nn, im_sq);
             if !pt.cluster {
-                neg.point(pl, g, lw, Complex64::new(q.im, q.re), pt.d_neg);
+                neg.point(pl, g, lw, Complex64::new(q.im, q.re), pt.d_neg, nn, im_sq);
             }
         }
     }
