@@ -176,7 +176,7 @@ impl Half {
         self.k_sq.push(0.25 * diff, sum);
         let gain = nn - dd;
         if let Some((lw0, n0, d0, gain0)) = self.prev {
-            if gain0.signum() != gain.signum() {
+            if sign_change(gain0, gain) {
                 let (a0, a1) = ((n0.norm_sqr() / (d0 * d0)).ln(), (nn / dd).ln());
                 let x = lw0 + (lw - lw0) * a0 / (a0 - a1);
                 let w = x.exp();
@@ -184,7 +184,7 @@ impl Half {
                 self.pm = self.pm.min(pm_of(v));
             }
             // Im L = Im n / d, Re L = Re n / d (d real, nonzero off the pole).
-            if n0.im.signum() != n.im.signum() && (n0.re * d0 < 0.0 || n.re * d < 0.0) {
+            if sign_change(n0.im, n.im) && (n0.re * d0 < 0.0 || n.re * d < 0.0) {
                 let x = lw0 + (lw - lw0) * n0.im / (n0.im - n.im);
                 let w = x.exp();
                 let v = lc_of(a, h, q_at(g.kpk, g.kik, g.t2, w), w, self.positive);
@@ -217,6 +217,13 @@ struct Point {
 /// Re (num · conj(den)), as `Complex64` multiplication rounds it: the sign of Re L_x.
 fn nd_re(num: Complex64, den: Complex64) -> f64 {
     num.re * den.re + num.im * den.im
+}
+
+/// `a.signum() != b.signum()` by the sign bits (signum keeps the sign of a zero; a NaN
+/// is always a change), without signum's selects.
+#[inline]
+fn sign_change(a: f64, b: f64) -> bool {
+    (a.to_bits() ^ b.to_bits()) >> 63 != 0 || a.is_nan() || b.is_nan()
 }
 
 /// A running maximum of ratios a/b (b > 0) kept as the pair: no division per point.
@@ -285,7 +292,7 @@ pub(super) fn sweep(
         if let Some(p0) = prev {
             let lw = cur.lw;
             let lw0 = p0.lw;
-            if p0.gain.signum() != cur.gain.signum() {
+            if sign_change(p0.gain, cur.gain) {
                 // secant in ln ω on ln |L|², then the exact value there
                 let a0 = (p0.num.norm_sqr() / p0.den.norm_sqr()).ln();
                 let a1 = (num.norm_sqr() / den.norm_sqr()).ln();
@@ -293,7 +300,7 @@ pub(super) fn sweep(
                 let w = x.exp();
                 pm = pm.min(pm_of(lx_of(a, h, q_at(g.kpk, g.kik, g.t2, w), w)));
             }
-            if p0.nd_im.signum() != cur.nd_im.signum()
+            if sign_change(p0.nd_im, cur.nd_im)
                 && (nd_re(p0.num, p0.den) < 0.0 || nd_re(num, den) < 0.0)
             {
                 let (l0, l1) = (p0.num / p0.den, num / den);
@@ -387,4 +394,34 @@ pub(super) fn main_num(pl: (f64, f64), g: &Gains) -> [f64; 11] {
         }
     }
     c
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sign_change_is_signum_inequality() {
+        let xs = [
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            f64::MIN_POSITIVE,
+            -5e-324,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+            -f64::NAN,
+        ];
+        for &a in &xs {
+            for &b in &xs {
+                assert_eq!(sign_change(a, b), a.signum() != b.signum(), "{a} {b}");
+            }
+        }
+        // by hand: a zero's sign counts, a NaN is always a change
+        assert!(sign_change(0.0, -0.0));
+        assert!(!sign_change(-2.0, -0.0));
+        assert!(sign_change(f64::NAN, f64::NAN));
+    }
 }
