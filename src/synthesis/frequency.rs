@@ -153,19 +153,30 @@ impl Half {
         }
     }
 
-    /// One grid point: L = n/d.
-    fn point(&mut self, pl: (f64, f64), g: &Gains, lw: f64, n: Complex64, d: f64) {
+    /// One grid point: L = n/d, n = (Im Q, ∓Re Q); `nn` = |n|² = |Q|² and `im_sq` =
+    /// (Im n)² = (Re Q)², shared by the two halves (the same roundings as from n).
+    #[allow(clippy::too_many_arguments)]
+    fn point(
+        &mut self,
+        pl: (f64, f64),
+        g: &Gains,
+        lw: f64,
+        n: Complex64,
+        d: f64,
+        nn: f64,
+        im_sq: f64,
+    ) {
         let (a, h) = pl;
-        let nn = n.norm_sqr();
         let dd = d * d;
-        let sum = Complex64::new(d + n.re, n.im).norm_sqr();
-        let diff = Complex64::new(d - n.re, -n.im).norm_sqr();
+        let (sp, sm) = (d + n.re, d - n.re);
+        let sum = sp * sp + im_sq;
+        let diff = sm * sm + im_sq;
         self.s_sq.push(dd, sum);
         self.t_sq.push(nn, sum);
         self.k_sq.push(0.25 * diff, sum);
         let gain = nn - dd;
         if let Some((lw0, n0, d0, gain0)) = self.prev {
-            if gain0.signum() != gain.signum() {
+            if sign_change(gain0, gain) {
                 let (a0, a1) = ((n0.norm_sqr() / (d0 * d0)).ln(), (nn / dd).ln());
                 let x = lw0 + (lw - lw0) * a0 / (a0 - a1);
                 let w = x.exp();
@@ -173,7 +184,7 @@ impl Half {
                 self.pm = self.pm.min(pm_of(v));
             }
             // Im L = Im n / d, Re L = Re n / d (d real, nonzero off the pole).
-            if n0.im.signum() != n.im.signum() && (n0.re * d0 < 0.0 || n.re * d < 0.0) {
+            if sign_change(n0.im, n.im) && (n0.re * d0 < 0.0 || n.re * d < 0.0) {
                 let x = lw0 + (lw - lw0) * n0.im / (n0.im - n.im);
                 let w = x.exp();
                 let v = lc_of(a, h, q_at(g.kpk, g.kik, g.t2, w), w, self.positive);
@@ -195,11 +206,24 @@ struct Point {
     den: Complex64,
     /// |num|² − |den|²: the sign of ln |L_x|.
     gain: f64,
-    /// num · conj(den): the signs of Im L_x and Re L_x.
-    nd: Complex64,
+    /// Im (num · conj(den)): the sign of Im L_x (that of Re L_x is read at a sign change
+    /// of this only).
+    nd_im: f64,
     /// |main|² = m_num / m_den.
     m_num: f64,
     m_den: f64,
+}
+
+/// Re (num · conj(den)), as `Complex64` multiplication rounds it: the sign of Re L_x.
+fn nd_re(num: Complex64, den: Complex64) -> f64 {
+    num.re * den.re + num.im * den.im
+}
+
+/// `a.signum() != b.signum()` by the sign bits (signum keeps the sign of a zero; a NaN
+/// is always a change), without signum's selects.
+#[inline]
+fn sign_change(a: f64, b: f64) -> bool {
+    (a.to_bits() ^ b.to_bits()) >> 63 != 0 || a.is_nan() || b.is_nan()
 }
 
 /// A running maximum of ratios a/b (b > 0) kept as the pair: no division per point.
@@ -251,7 +275,8 @@ pub(super) fn sweep(
         let delta = Complex64::new(pt.p, 0.0) + qh * qh;
         let inner = Complex64::new(h * q.re, h * q.im + pt.m);
         // |main|² = m_num / m_den; no division per point (maxima by cross-multiplication)
-        let m_num = q.norm_sqr() * inner.norm_sqr() * hh;
+        let q_sq = q.norm_sqr();
+        let m_num = q_sq * inner.norm_sqr() * hh;
         let m_den = delta.norm_sqr();
         peak.push(m_num, m_den);
         let cur = Point {
@@ -259,15 +284,15 @@ pub(super) fn sweep(
             num,
             den,
             gain: num.norm_sqr() - den.norm_sqr(),
-            // sign of Im L, Re L: those of num · conj(den)
-            nd: num * den.conj(),
+            // sign of Im L: that of Im (num · conj(den)), as in `Complex64` multiplication
+            nd_im: num.im * den.re - num.re * den.im,
             m_num,
             m_den,
         };
         if let Some(p0) = prev {
             let lw = cur.lw;
             let lw0 = p0.lw;
-            if p0.gain.signum() != cur.gain.signum() {
+            if sign_change(p0.gain, cur.gain) {
                 // secant in ln ω on ln |L|², then the exact value there
                 let a0 = (p0.num.norm_sqr() / p0.den.norm_sqr()).ln();
                 let a1 = (num.norm_sqr() / den.norm_sqr()).ln();
@@ -275,7 +300,9 @@ pub(super) fn sweep(
                 let w = x.exp();
                 pm = pm.min(pm_of(lx_of(a, h, q_at(g.kpk, g.kik, g.t2, w), w)));
             }
-            if p0.nd.im.signum() != cur.nd.im.signum() && (p0.nd.re < 0.0 || cur.nd.re < 0.0) {
+            if sign_change(p0.nd_im, cur.nd_im)
+                && (nd_re(p0.num, p0.den) < 0.0 || nd_re(num, den) < 0.0)
+            {
                 let (l0, l1) = (p0.num / p0.den, num / den);
                 let x = lw0 + (lw - lw0) * l0.im / (l0.im - l1.im);
                 let w = x.exp();
@@ -294,9 +321,11 @@ pub(super) fn sweep(
         let lw = cur.lw;
         prev = Some(cur);
         if complex {
-            pos.point(pl, g, lw, Complex64::new(q.im, -q.re), pt.d_pos);
+            // |n|² = Im Q² + Re Q², the same sum as |Q|² (addition commutes exactly)
+            let (nn, im_sq) = (q_sq, q.re * q.re);
+            pos.point(pl, g, lw, Complex64::new(q.im, -q.re), pt.d_pos, nn, im_sq);
             if !pt.cluster {
-                neg.point(pl, g, lw, Complex64::new(q.im, q.re), pt.d_neg);
+                neg.point(pl, g, lw, Complex64::new(q.im, q.re), pt.d_neg, nn, im_sq);
             }
         }
     }
@@ -365,4 +394,34 @@ pub(super) fn main_num(pl: (f64, f64), g: &Gains) -> [f64; 11] {
         }
     }
     c
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sign_change_is_signum_inequality() {
+        let xs = [
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            f64::MIN_POSITIVE,
+            -5e-324,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+            -f64::NAN,
+        ];
+        for &a in &xs {
+            for &b in &xs {
+                assert_eq!(sign_change(a, b), a.signum() != b.signum(), "{a} {b}");
+            }
+        }
+        // by hand: a zero's sign counts, a NaN is always a change
+        assert!(sign_change(0.0, -0.0));
+        assert!(!sign_change(-2.0, -0.0));
+        assert!(sign_change(f64::NAN, f64::NAN));
+    }
 }
