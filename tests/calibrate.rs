@@ -225,6 +225,7 @@ fn binary_end_to_end_on_a_bench_sim_record() {
     );
     let text = std::fs::read_to_string(cal.join("unit.yaml")).unwrap();
     let y: serde_yaml::Value = serde_yaml::from_str(&text).unwrap();
+    check_fit_report(&cal);
     // the true unit: examples/unit_mg4.yaml with the amplifier built for the design's K
     let d = dtg_synth::format::yaml::read_design(std::path::Path::new(design)).unwrap();
     let u = dtg_synth::format::yaml::read_unit(std::path::Path::new("examples/unit_mg4.yaml"))
@@ -375,4 +376,33 @@ fn frequency_response_record_calibrates_with_sigma_from_the_residuals() {
         );
     }
     assert!((y["chi2_per_dof"].as_f64().unwrap() - 1.0).abs() < 1e-6);
+}
+
+/// calibration.md: a row per test whose fitted main and cross errors lie within 5 standard
+/// errors of the measured ones (χ²/dof ≈ 1), and the two figures well-formed SVG.
+fn check_fit_report(cal: &std::path::Path) {
+    let md = std::fs::read_to_string(cal.join("calibration.md")).unwrap();
+    let rows: Vec<Vec<&str>> = md
+        .lines()
+        .filter(|l| l.starts_with("| x |") || l.starts_with("| y |"))
+        .map(|l| l.split('|').map(str::trim).collect())
+        .collect();
+    assert_eq!(rows.len(), 10, "{md}");
+    for r in &rows {
+        // cells: "", axis, f, main ± σ, fitted, nominal, cross ± σ, fitted, nominal, residuals
+        for (measured, fitted) in [(r[3], r[4]), (r[6], r[7])] {
+            let (v, s) = measured.split_once(" ± ").unwrap();
+            let (v, s, f): (f64, f64, f64) = (
+                v.parse().unwrap(),
+                s.parse().unwrap(),
+                fitted.parse().unwrap(),
+            );
+            assert!((f - v).abs() <= 5.0 * s, "{r:?}");
+        }
+    }
+    for name in ["calibration_cross.svg", "calibration_main.svg"] {
+        let svg = std::fs::read_to_string(cal.join(name)).unwrap();
+        roxmltree::Document::parse(&svg).unwrap();
+        assert!(md.contains(name));
+    }
 }

@@ -15,6 +15,7 @@ use crate::util::fmt::{fixed, sig};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
+pub mod fit_report;
 mod readme;
 
 /// The files of the directory, in the order written (README.md last).

@@ -4,7 +4,8 @@
 use crate::{input_error, EXIT_INPUT, EXIT_OK};
 use dtg_synth::format::record::{self, Record, RecordHeader};
 use dtg_synth::format::yaml;
-use dtg_synth::model::unit::{Axis, Unit};
+use dtg_synth::model::unit::{Axis, Unit, UnitLoop};
+use dtg_synth::report::calibration::fit_report::{fit_report, FitLoops};
 use dtg_synth::spec::DesignFile;
 use dtg_synth::synthesis::calibrate::{
     default_unit_spec, demodulate, fit, pool_sigma, test_errors, unit_compensator,
@@ -12,7 +13,7 @@ use dtg_synth::synthesis::calibrate::{
     PARAM_UNITS, UNIT_BAND_HZ,
 };
 use dtg_synth::synthesis::compensator::CompensatorDesign;
-use dtg_synth::util::io::write_atomic;
+use dtg_synth::util::io::write_all_atomic;
 use num_complex::Complex64;
 use std::path::Path;
 use std::process::ExitCode;
@@ -341,12 +342,37 @@ pub(crate) fn run_calibrate(
         let mut ul = f.params.representative(design.lp.t1, design.lp.t2);
         ul.compensator = comp.as_ref().ok().map(|(d, _)| d.c.clone());
         text += &crate::verify_unit::verified_yaml(&ul);
-        if let Err(e) =
-            std::fs::create_dir_all(dir).and_then(|_| write_atomic(&path, text.as_bytes()))
+        let nominal_loop = UnitLoop::new(nominal.clone(), &design.lp, None);
+        let fitted_loop = f.params.representative(design.lp.t1, design.lp.t2);
+        let loops = FitLoops {
+            fitted: &fitted_loop,
+            nominal: &nominal_loop,
+            h_over_ktq: [0, 1].map(|i| nominal.h / nominal.torquer_gain[i]),
+        };
+        let title = format!("{rf}, design {} ({})", design.name, design.gyro.name);
+        let report = match fit_report(&title, &obs, &f, &loops) {
+            Ok(r) => r,
+            Err(m) => return fail(format!("{}: report: {m}", dir.display())),
+        };
+        let mut files = vec![(path, text.into_bytes())];
+        files.extend(
+            report
+                .into_iter()
+                .map(|(name, body)| (dir.join(name), body.into_bytes())),
+        );
+        let refs: Vec<(std::path::PathBuf, &[u8])> = files
+            .iter()
+            .map(|(p, b)| (p.clone(), b.as_slice()))
+            .collect();
+        if let Err(e) = std::fs::create_dir_all(dir)
+            .map_err(|e| format!("{}: cannot create: {e}", dir.display()))
+            .and_then(|_| write_all_atomic(&refs).map_err(|e| e.to_string()))
         {
-            return fail(format!("{}: cannot write: {e}", path.display()));
+            return fail(e);
         }
-        outln!("wrote {}", path.display());
+        for (p, _) in &files {
+            outln!("wrote {}", p.display());
+        }
     }
     ExitCode::from(EXIT_OK)
 }
