@@ -18,9 +18,13 @@ pub struct Pole {
 
 /// Closed-loop poles, sorted by frequency then imaginary part.
 pub fn closed_loop_poles(rs: &RateSensor) -> Vec<Pole> {
-    let mut poles: Vec<Pole> = rs
-        .characteristic_poly()
-        .roots()
+    sorted_poles(rs.characteristic_poly().roots())
+}
+
+/// Poles from roots (frequency |p|/2π, damping −Re p/|p|, 1 at the origin), sorted by
+/// frequency then imaginary part: the order every report lists them in.
+pub fn sorted_poles(roots: impl IntoIterator<Item = Complex64>) -> Vec<Pole> {
+    let mut poles: Vec<Pole> = roots
         .into_iter()
         .map(|p| {
             let m = p.norm();

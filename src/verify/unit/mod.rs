@@ -78,21 +78,7 @@ impl UnitMetrics {
 
 /// Closed-loop poles of the unit: the eigenvalues of its state matrix.
 pub fn unit_poles(ul: &UnitLoop) -> Vec<Pole> {
-    let mut p: Vec<Pole> = ul
-        .poles()
-        .into_iter()
-        .map(|p| {
-            let m = p.norm();
-            Pole {
-                re: p.re,
-                im: p.im,
-                freq_hz: m / TAU,
-                damping: if m > 0.0 { -p.re / m } else { 1.0 },
-            }
-        })
-        .collect();
-    p.sort_by(|a, b| a.freq_hz.total_cmp(&b.freq_hz).then(a.im.total_cmp(&b.im)));
-    p
+    super::poles::sorted_poles(ul.poles())
 }
 
 /// Full verification of a unit loop on the 2×2 model; cross errors at `cross_at_hz`.
