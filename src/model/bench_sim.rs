@@ -293,7 +293,19 @@ fn digitize(rec: &mut SimTest, adc: &AdcModel, rng: &mut SplitMix64) {
 /// Least-squares fit y ≈ Re(P·e^{jωt}) + c = Re P·cos ωt − Im P·sin ωt + c at a known ω:
 /// returns (P, c). For a response to w0·cos ωt, P/w0 is the frequency response at jω.
 pub fn sine_fit(t: &[f64], y: &[f64], omega: f64) -> (Complex64, f64) {
-    // normal equations of the 3-parameter fit (cos, sin, 1), solved by nalgebra's LU
+    // solved by nalgebra's LU
+    let (ata, aty) = sine_normal_equations(t, y, omega);
+    let p = ata.lu().solve(&aty).unwrap_or_else(SVector::zeros);
+    (Complex64::new(p[0], -p[1]), p[2])
+}
+
+/// Normal equations (XᵀX, Xᵀy) of the 3-parameter sine fit at known ω, rows
+/// (cos ωt, sin ωt, 1): shared by [`sine_fit`] and the calibration's demodulation.
+pub fn sine_normal_equations(
+    t: &[f64],
+    y: &[f64],
+    omega: f64,
+) -> (SMatrix<f64, 3, 3>, SVector<f64, 3>) {
     let mut ata = SMatrix::<f64, 3, 3>::zeros();
     let mut aty = SVector::<f64, 3>::zeros();
     for (&ti, &yi) in t.iter().zip(y) {
@@ -301,8 +313,7 @@ pub fn sine_fit(t: &[f64], y: &[f64], omega: f64) -> (Complex64, f64) {
         ata += row * row.transpose();
         aty += row * yi;
     }
-    let p = ata.lu().solve(&aty).unwrap_or_else(SVector::zeros);
-    (Complex64::new(p[0], -p[1]), p[2])
+    (ata, aty)
 }
 
 /// The tests of a bench plan: about x at every frequency, then about y, with the plan's

@@ -120,34 +120,46 @@ pub fn robustness(rs: &RateSensor, poles: &[Pole]) -> Robustness {
 /// closed-loop poles, both ends added; empty when the range is empty), which the caller
 /// may share.
 pub(crate) fn robustness_on(rs: &RateSensor, poles: &[Pole], pts: &[f64]) -> Robustness {
-    let stable = !poles.is_empty() && poles.iter().all(|p| p.re < 0.0);
     let ls = loop_on_both_halves(rs, pts);
-    let (vs, ws) = peak_both_halves(rs, |l| (1.0 + l).inv().norm(), pts, &ls);
-    let (vt, wt) = peak_both_halves(rs, |l| (l / (1.0 + l)).norm(), pts, &ls);
-    let (sd, wd) = peak_both_halves(rs, |l| ((1.0 - l) / (2.0 * (1.0 + l))).norm(), pts, &ls);
-    let peak = |v: f64, w: f64| SigmaPeak {
-        peak_db: 20.0 * v.log10(),
-        freq_hz: w / TAU,
-    };
-    let (sensitivity, complementary) = (peak(vs, ws), peak(vt, wt));
-    // An unstable loop has no disk margin: α = 0.
-    let alpha = if stable && sd > 0.0 { 1.0 / sd } else { 0.0 };
-    let (gain_margin_db, phase_margin_deg) = DiskMargin::margins_of_alpha(alpha);
-    let disk = DiskMargin {
-        alpha,
-        gain_margin_db,
-        phase_margin_deg,
-        freq_hz: wd / TAU,
-    };
-    Robustness {
-        sensitivity,
-        complementary,
-        disk,
-        min_damping: poles
-            .iter()
-            .map(|p| p.damping)
-            .fold(f64::INFINITY, f64::min),
-        min_decay_rate_per_s: -poles.iter().map(|p| p.re).fold(f64::NEG_INFINITY, f64::max),
+    let s = peak_both_halves(rs, |l| (1.0 + l).inv().norm(), pts, &ls);
+    let t = peak_both_halves(rs, |l| (l / (1.0 + l)).norm(), pts, &ls);
+    let d = peak_both_halves(rs, |l| ((1.0 - l) / (2.0 * (1.0 + l))).norm(), pts, &ls);
+    Robustness::from_peaks(s, t, d, poles)
+}
+
+impl Robustness {
+    /// From the peaks (value, ω in rad/s) of σ_max of S, T and (S − T)/2 and the closed-loop
+    /// poles: the peaks in dB, the balanced disk margin α = 1/peak of (S − T)/2 (an unstable
+    /// loop has none: α = 0), the least damping and the decay rate −max Re p. Shared by the
+    /// complex-loop verifier and the 2×2 one (`verify::unit`), which find the peaks apart.
+    pub(crate) fn from_peaks(
+        (vs, ws): (f64, f64),
+        (vt, wt): (f64, f64),
+        (sd, wd): (f64, f64),
+        poles: &[Pole],
+    ) -> Self {
+        let stable = !poles.is_empty() && poles.iter().all(|p| p.re < 0.0);
+        let peak = |v: f64, w: f64| SigmaPeak {
+            peak_db: 20.0 * v.log10(),
+            freq_hz: w / TAU,
+        };
+        let alpha = if stable && sd > 0.0 { 1.0 / sd } else { 0.0 };
+        let (gain_margin_db, phase_margin_deg) = DiskMargin::margins_of_alpha(alpha);
+        Robustness {
+            sensitivity: peak(vs, ws),
+            complementary: peak(vt, wt),
+            disk: DiskMargin {
+                alpha,
+                gain_margin_db,
+                phase_margin_deg,
+                freq_hz: wd / TAU,
+            },
+            min_damping: poles
+                .iter()
+                .map(|p| p.damping)
+                .fold(f64::INFINITY, f64::min),
+            min_decay_rate_per_s: -poles.iter().map(|p| p.re).fold(f64::NEG_INFINITY, f64::max),
+        }
     }
 }
 

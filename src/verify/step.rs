@@ -21,6 +21,19 @@ pub struct StepMetrics {
     pub final_value: f64,
 }
 
+impl StepMetrics {
+    /// What an unstable loop (or one without a finite final value) gets: infinite
+    /// overshoot, no peak time, never settled.
+    pub(crate) fn unstable(final_value: f64) -> Self {
+        StepMetrics {
+            overshoot_pct: f64::INFINITY,
+            peak_time_s: f64::NAN,
+            settling_time_s: None,
+            final_value,
+        }
+    }
+}
+
 /// Step response of the main output by partial fractions over the closed-loop poles (and
 /// the compensator's), checked against y(0) = 0; a near-repeated pole that spoils the
 /// residues falls back to exact-discretization simulation (`simulate_step`).
@@ -40,12 +53,7 @@ pub(crate) fn step_metrics(
     let y0 = final_value + residues.iter().sum::<Complex64>().re;
     let sigma_min = roots.iter().map(|p| -p.re).fold(f64::INFINITY, f64::min);
     if !(sigma_min > 0.0) || !final_value.is_finite() {
-        return StepMetrics {
-            overshoot_pct: f64::INFINITY,
-            peak_time_s: f64::NAN,
-            settling_time_s: None,
-            final_value,
-        };
+        return StepMetrics::unstable(final_value);
     }
     if y0.abs() > 1e-6 * final_value.abs().max(1.0) {
         return simulate_step(rs, comp);

@@ -18,9 +18,9 @@ pub mod study;
 pub use compensate::{default_unit_spec, unit_compensator, worst_cross_error_pct, UNIT_BAND_HZ};
 pub use fit::{fit, CalibrationFit, FitError};
 
+use crate::model::bench_sim::sine_normal_equations;
 use crate::model::unit::{Axis, Unit, UnitLoop};
 use crate::model::Compensator;
-use nalgebra::{SMatrix, SVector};
 use num_complex::Complex64;
 
 /// Names of the five identifiable parameters, in the order of [`Identifiable::to_log`].
@@ -141,13 +141,7 @@ pub fn pool_sigma(d: &mut [Demodulated], unit: &[f64]) -> f64 {
 /// The 3-parameter sine fit at known ω with its standard error (see [`Demodulated`]).
 /// Needs at least 4 samples spanning a nonsingular (cos, sin, 1) design.
 pub fn demodulate(t: &[f64], y: &[f64], omega: f64) -> Option<Demodulated> {
-    let mut xtx = SMatrix::<f64, 3, 3>::zeros();
-    let mut xty = SVector::<f64, 3>::zeros();
-    for (&ti, &yi) in t.iter().zip(y) {
-        let row = SVector::<f64, 3>::new((omega * ti).cos(), (omega * ti).sin(), 1.0);
-        xtx += row * row.transpose();
-        xty += row * yi;
-    }
+    let (xtx, xty) = sine_normal_equations(t, y, omega);
     let n = t.len().min(y.len());
     if n < 4 {
         return None;

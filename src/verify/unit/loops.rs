@@ -12,11 +12,10 @@ use super::super::margins::{
     crossing_seeds, crossings_on, dedup_crossings, on_axis, summarize, with_seeds, Margins,
 };
 use super::super::poles::Pole;
-use super::super::robustness::{DiskMargin, Robustness, SigmaPeak};
+use super::super::robustness::Robustness;
 use crate::model::unit::{Axis, Matrix2, UnitLoop};
 use crate::util::poly::Poly;
 use num_complex::Complex64;
-use std::f64::consts::TAU;
 
 const ZERO: Complex64 = Complex64::new(0.0, 0.0);
 const ONE: Complex64 = Complex64::new(1.0, 0.0);
@@ -153,34 +152,12 @@ pub fn sigma_disk(l: &Matrix2) -> f64 {
 /// (definitions of `verify::robustness`), damping and decay of `poles`.
 pub fn unit_robustness(ul: &UnitLoop, poles: &[Pole]) -> Robustness {
     let roots: Vec<Complex64> = poles.iter().map(|p| Complex64::new(p.re, p.im)).collect();
-    let stable = !poles.is_empty() && poles.iter().all(|p| p.re < 0.0);
+    // peak_of gives (ω, value); from_peaks takes (value, ω)
     let peak = |f: &dyn Fn(&Matrix2) -> f64| {
         let (w, v) = peak_of(ul, f, &roots);
-        SigmaPeak {
-            peak_db: 20.0 * v.log10(),
-            freq_hz: w / TAU,
-        }
+        (v, w)
     };
-    let sensitivity = peak(&sigma_s);
-    let complementary = peak(&sigma_t);
-    let (wd, sd) = peak_of(ul, &sigma_disk, &roots);
-    let alpha = if stable && sd > 0.0 { 1.0 / sd } else { 0.0 };
-    let (gain_margin_db, phase_margin_deg) = DiskMargin::margins_of_alpha(alpha);
-    Robustness {
-        sensitivity,
-        complementary,
-        disk: DiskMargin {
-            alpha,
-            gain_margin_db,
-            phase_margin_deg,
-            freq_hz: wd / TAU,
-        },
-        min_damping: poles
-            .iter()
-            .map(|p| p.damping)
-            .fold(f64::INFINITY, f64::min),
-        min_decay_rate_per_s: -poles.iter().map(|p| p.re).fold(f64::NEG_INFINITY, f64::max),
-    }
+    Robustness::from_peaks(peak(&sigma_s), peak(&sigma_t), peak(&sigma_disk), poles)
 }
 
 #[cfg(test)]
@@ -188,6 +165,7 @@ mod tests {
     use super::*;
     use crate::model::catalog;
     use crate::model::unit::Unit;
+    use std::f64::consts::TAU;
 
     fn unit(sx: f64, sy: f64) -> UnitLoop {
         let e = catalog::find("MG-4").unwrap();

@@ -122,12 +122,7 @@ pub fn unit_step_metrics(ul: &UnitLoop, which: Outputs, axis: Axis) -> StepMetri
     let (final_value, poles, residues) = modes(&model);
     let sigma_min = poles.iter().map(|p| -p.re).fold(f64::INFINITY, f64::min);
     if !(sigma_min > 0.0) || !final_value.is_finite() {
-        return StepMetrics {
-            overshoot_pct: f64::INFINITY,
-            peak_time_s: f64::NAN,
-            settling_time_s: None,
-            final_value,
-        };
+        return StepMetrics::unstable(final_value);
     }
     let y0 = final_value + residues.iter().sum::<Complex64>().re;
     if !y0.is_finite() || y0.abs() > 1e-6 * final_value.abs().max(1.0) {
