@@ -107,6 +107,44 @@ impl Poly {
     /// companion matrix (faer's dense eigensolver), scaled back and polished by Newton steps
     /// on the original polynomial.
     pub fn roots(&self) -> Vec<Complex64> {
+        self.roots_with(|n, b| {
+            let companion = faer::Mat::<f64>::from_fn(n, n, |i, j| {
+                if i == 0 {
+                    -b[n - 1 - j]
+                } else if i == j + 1 {
+                    1.0
+                } else {
+                    0.0
+                }
+            });
+            companion
+                .eigenvalues()
+                .unwrap_or_else(|_| vec![Complex64::new(f64::NAN, f64::NAN); n])
+        })
+    }
+
+    /// All complex roots as [`Poly::roots`], the companion eigenvalues found instead by a
+    /// small dense solver: the matrix balanced and reduced by the Francis double-shift QR
+    /// iteration (EISPACK `balanc`/`hqr`), without the blocking and dispatch that a general
+    /// solver spends on a matrix of order 5-20. The same rescaling and Newton polish, so the
+    /// roots agree with [`Poly::roots`] to rounding (tests compare the two).
+    pub fn roots_qr(&self) -> Vec<Complex64> {
+        self.roots_with(|n, b| {
+            let mut a = vec![0.0; n * n];
+            for j in 0..n {
+                a[j] = -b[n - 1 - j];
+            }
+            for i in 1..n {
+                a[i * n + i - 1] = 1.0;
+            }
+            balance(&mut a, n);
+            hqr(&mut a, n).unwrap_or_else(|| vec![Complex64::new(f64::NAN, f64::NAN); n])
+        })
+    }
+
+    /// The roots from `eig(n, b)`, the eigenvalues of the companion matrix of the monic
+    /// rescaled polynomial Σ b_i σ^i (order n): scaled back and Newton-polished.
+    fn roots_with(&self, eig: impl FnOnce(usize, &[f64]) -> Vec<Complex64>) -> Vec<Complex64> {
         // Roots at the origin come out exactly.
         let zeros = self.c.iter().take_while(|&&a| a == 0.0).count();
         let c = &self.c[zeros..];
@@ -120,18 +158,7 @@ impl Poly {
         let b: Vec<f64> = (0..=n)
             .map(|i| c[i] * scale.powi(i as i32 - n as i32) / c[n])
             .collect();
-        let companion = faer::Mat::<f64>::from_fn(n, n, |i, j| {
-            if i == 0 {
-                -b[n - 1 - j]
-            } else if i == j + 1 {
-                1.0
-            } else {
-                0.0
-            }
-        });
-        let eig = companion
-            .eigenvalues()
-            .unwrap_or_else(|_| vec![Complex64::new(f64::NAN, f64::NAN); n]);
+        let eig = eig(n, &b);
         let p = Poly::from_ascending(c);
         for z in eig {
             let mut r = Complex64::new(z.re, z.im) * scale;
@@ -150,6 +177,222 @@ impl Poly {
             roots.push(r);
         }
         roots
+    }
+}
+
+/// Balance a real n×n matrix (row-major) in place by powers of 2 (EISPACK `balanc`): a
+/// diagonal similarity, so the eigenvalues and an upper Hessenberg form are kept, making
+/// each row and column norm alike for an accurate QR iteration.
+fn balance(a: &mut [f64], n: usize) {
+    const RADIX: f64 = 2.0;
+    let mut done = false;
+    let mut sweeps = 0;
+    while !done && sweeps < 100 {
+        done = true;
+        sweeps += 1;
+        for i in 0..n {
+            let (mut c, mut r) = (0.0f64, 0.0f64);
+            for j in 0..n {
+                if j != i {
+                    c += a[j * n + i].abs();
+                    r += a[i * n + j].abs();
+                }
+            }
+            if c == 0.0 || r == 0.0 || !(c + r).is_finite() {
+                continue;
+            }
+            let s = c + r;
+            let mut f = 1.0;
+            let mut g = r / RADIX;
+            while c < g {
+                f *= RADIX;
+                c *= RADIX * RADIX;
+            }
+            g = r * RADIX;
+            while c > g {
+                f /= RADIX;
+                c /= RADIX * RADIX;
+            }
+            if (c + r) / f < 0.95 * s {
+                done = false;
+                for j in 0..n {
+                    a[i * n + j] /= f;
+                    a[j * n + i] *= f;
+                }
+            }
+        }
+    }
+}
+
+/// Eigenvalues of a real upper Hessenberg n×n matrix (row-major, destroyed) by the Francis
+/// double-shift QR iteration with deflation (EISPACK `hqr`, as in Numerical Recipes);
+/// None if an eigenvalue takes more than 60 iterations.
+fn hqr(a: &mut [f64], n: usize) -> Option<Vec<Complex64>> {
+    // 1-based indices as in the reference algorithm: at(i, j) = a[(i-1)n + j-1].
+    let ix = |i: usize, j: usize| (i - 1) * n + (j - 1);
+    let mut wr = vec![0.0; n + 1];
+    let mut wi = vec![0.0; n + 1];
+    let mut anorm = 0.0;
+    for i in 1..=n {
+        for j in i.saturating_sub(1).max(1)..=n {
+            anorm += a[ix(i, j)].abs();
+        }
+    }
+    let mut nn = n;
+    let mut t = 0.0;
+    while nn >= 1 {
+        let mut its = 0;
+        loop {
+            let mut l = nn;
+            while l >= 2 {
+                let mut s = a[ix(l - 1, l - 1)].abs() + a[ix(l, l)].abs();
+                if s == 0.0 {
+                    s = anorm;
+                }
+                if a[ix(l, l - 1)].abs() + s == s {
+                    a[ix(l, l - 1)] = 0.0;
+                    break;
+                }
+                l -= 1;
+            }
+            let mut x = a[ix(nn, nn)];
+            if l == nn {
+                wr[nn] = x + t;
+                wi[nn] = 0.0;
+                nn -= 1;
+            } else {
+                let mut y = a[ix(nn - 1, nn - 1)];
+                let mut w = a[ix(nn, nn - 1)] * a[ix(nn - 1, nn)];
+                if l == nn - 1 {
+                    let p = 0.5 * (y - x);
+                    let q = p * p + w;
+                    let z = q.abs().sqrt();
+                    x += t;
+                    if q >= 0.0 {
+                        let z = p + if p >= 0.0 { z } else { -z };
+                        wr[nn - 1] = x + z;
+                        wr[nn] = if z != 0.0 { x - w / z } else { x + z };
+                        wi[nn - 1] = 0.0;
+                        wi[nn] = 0.0;
+                    } else {
+                        wr[nn - 1] = x + p;
+                        wr[nn] = x + p;
+                        wi[nn - 1] = -z;
+                        wi[nn] = z;
+                    }
+                    nn -= 2;
+                } else {
+                    if its == 60 {
+                        return None;
+                    }
+                    if its == 10 || its == 20 {
+                        // Exceptional shift.
+                        t += x;
+                        for i in 1..=nn {
+                            a[ix(i, i)] -= x;
+                        }
+                        let s = a[ix(nn, nn - 1)].abs() + a[ix(nn - 1, nn - 2)].abs();
+                        x = 0.75 * s;
+                        y = x;
+                        w = -0.4375 * s * s;
+                    }
+                    its += 1;
+                    francis_step(a, n, l, nn, x, y, w);
+                }
+            }
+            if nn < 2 || l + 1 >= nn {
+                break;
+            }
+        }
+    }
+    Some((1..=n).map(|i| Complex64::new(wr[i], wi[i])).collect())
+}
+
+/// One double-shift QR step on rows and columns l..=nn (1-based) of the Hessenberg matrix,
+/// shifts from x, y, w (the trailing 2×2 block): part of [`hqr`].
+fn francis_step(a: &mut [f64], n: usize, l: usize, nn: usize, x: f64, y: f64, w: f64) {
+    let ix = |i: usize, j: usize| (i - 1) * n + (j - 1);
+    let (mut p, mut q, mut r) = (0.0, 0.0, 0.0);
+    let mut m = nn - 2;
+    loop {
+        let z = a[ix(m, m)];
+        let rr = x - z;
+        let s = y - z;
+        p = (rr * s - w) / a[ix(m + 1, m)] + a[ix(m, m + 1)];
+        q = a[ix(m + 1, m + 1)] - z - rr - s;
+        r = a[ix(m + 2, m + 1)];
+        let s = p.abs() + q.abs() + r.abs();
+        p /= s;
+        q /= s;
+        r /= s;
+        if m == l {
+            break;
+        }
+        let u = a[ix(m, m - 1)].abs() * (q.abs() + r.abs());
+        let v = p.abs() * (a[ix(m - 1, m - 1)].abs() + z.abs() + a[ix(m + 1, m + 1)].abs());
+        if u + v == v {
+            break;
+        }
+        m -= 1;
+    }
+    for i in m + 2..=nn {
+        a[ix(i, i - 2)] = 0.0;
+        if i != m + 2 {
+            a[ix(i, i - 3)] = 0.0;
+        }
+    }
+    for k in m..nn {
+        let mut xk = 0.0;
+        if k != m {
+            p = a[ix(k, k - 1)];
+            q = a[ix(k + 1, k - 1)];
+            r = if k != nn - 1 {
+                a[ix(k + 2, k - 1)]
+            } else {
+                0.0
+            };
+            xk = p.abs() + q.abs() + r.abs();
+            if xk != 0.0 {
+                p /= xk;
+                q /= xk;
+                r /= xk;
+            }
+        }
+        let s = (p * p + q * q + r * r).sqrt();
+        let s = if p >= 0.0 { s } else { -s };
+        if s == 0.0 {
+            continue;
+        }
+        if k == m {
+            if l != m {
+                a[ix(k, k - 1)] = -a[ix(k, k - 1)];
+            }
+        } else {
+            a[ix(k, k - 1)] = -s * xk;
+        }
+        p += s;
+        let (xx, yy, zz) = (p / s, q / s, r / s);
+        q /= p;
+        r /= p;
+        for j in k..=nn {
+            let mut pp = a[ix(k, j)] + q * a[ix(k + 1, j)];
+            if k != nn - 1 {
+                pp += r * a[ix(k + 2, j)];
+                a[ix(k + 2, j)] -= pp * zz;
+            }
+            a[ix(k + 1, j)] -= pp * yy;
+            a[ix(k, j)] -= pp * xx;
+        }
+        let mmin = nn.min(k + 3);
+        for i in l..=mmin {
+            let mut pp = xx * a[ix(i, k)] + yy * a[ix(i, k + 1)];
+            if k != nn - 1 {
+                pp += zz * a[ix(i, k + 2)];
+                a[ix(i, k + 2)] -= pp * r;
+            }
+            a[ix(i, k + 1)] -= pp * q;
+            a[ix(i, k)] -= pp;
+        }
     }
 }
 
@@ -198,5 +441,78 @@ mod tests {
         let w = (s + 2.0) * (3.0 * s * s - 1.0);
         assert!((v - w).norm() < 1e-14);
         assert_eq!(Poly::from_descending(&[0.0, 0.0, 1.0, 0.0]).degree(), 1);
+    }
+
+    /// Each root of `a` paired with the nearest of `b` (both sets the same size): the
+    /// largest distance relative to the root's magnitude.
+    pub(crate) fn worst_relative_mismatch(a: &[Complex64], b: &[Complex64]) -> f64 {
+        assert_eq!(a.len(), b.len());
+        let mut used = vec![false; b.len()];
+        let mut worst: f64 = 0.0;
+        for x in a {
+            let (k, d) = b
+                .iter()
+                .enumerate()
+                .filter(|(k, _)| !used[*k])
+                .map(|(k, y)| (k, (x - y).norm()))
+                .fold((usize::MAX, f64::INFINITY), |acc, v| {
+                    if v.1 < acc.1 {
+                        v
+                    } else {
+                        acc
+                    }
+                });
+            used[k] = true;
+            worst = worst.max(d / x.norm().max(1e-300));
+        }
+        worst
+    }
+
+    /// The small dense QR solver finds the roots faer's eigensolver finds, and both the
+    /// known roots, on random products of real and complex factors whose roots span eight
+    /// decades (damping from 0.001 to 1), degrees 1 to 16, with and without roots at 0.
+    #[test]
+    fn qr_roots_equal_faer_roots_and_known_roots() {
+        let mut rng = crate::util::rng::SplitMix64::new(11);
+        let mut u = || rng.uniform_open0();
+        for case in 0..3000 {
+            let mut known: Vec<Complex64> = Vec::new();
+            let mut p = Poly::from_descending(&[1.0]);
+            let degree = 1 + case % 16;
+            while known.len() < degree {
+                let w = 10f64.powf(8.0 * u() - 4.0);
+                if known.len() + 2 <= degree && u() < 0.5 {
+                    let zeta = 10f64.powf(-3.0 * u());
+                    let r = Complex64::new(-zeta * w, w * (1.0 - zeta * zeta).sqrt());
+                    p = p.mul(&Poly::from_descending(&[1.0, -2.0 * r.re, r.norm_sqr()]));
+                    known.extend([r, r.conj()]);
+                } else {
+                    let r = if u() < 0.5 { -w } else { w };
+                    p = p.mul(&Poly::from_descending(&[1.0, -r]));
+                    known.push(Complex64::new(r, 0.0));
+                }
+            }
+            if case % 5 == 0 {
+                p = p.mul(&Poly::from_descending(&[1.0, 0.0]));
+                known.push(Complex64::new(0.0, 0.0));
+            }
+            let p = p.scale(10f64.powf(20.0 * u() - 10.0));
+            let (qr, fa) = (p.roots_qr(), p.roots());
+            // A double-precision root of a polynomial whose roots span 8 decades carries
+            // about cond · 1e-16 of error: the QR roots must be as close to the known roots
+            // as faer's (balancing makes them closer where faer's unbalanced companion
+            // matrix loses the small roots).
+            let agree = worst_relative_mismatch(&qr, &fa);
+            let exact_qr = worst_relative_mismatch(&known, &qr);
+            let exact_fa = worst_relative_mismatch(&known, &fa);
+            assert!(
+                exact_qr <= (10.0 * exact_fa).max(1e-9),
+                "case {case}: {exact_qr} vs faer {exact_fa}, {p:?}"
+            );
+            // Where faer is accurate, the two agree as closely.
+            if exact_fa <= 1e-9 {
+                assert!(agree <= 1e-8, "case {case}: {agree} {qr:?} {fa:?}");
+            }
+        }
     }
 }

@@ -128,7 +128,7 @@ pub(crate) fn channel_metrics(
     let (lo, hi) = search_range_rad_s(rs);
     let mut roots: Vec<Complex64> = cl_roots.to_vec();
     if let Some(c) = comp {
-        roots.extend(Poly::from_descending(&c.den).roots());
+        roots.extend(Poly::from_descending(&c.den).roots_qr());
     }
     channel_metrics_on(rs, comp, cross_at_hz, cl_roots, &grid(lo, hi, &roots))
 }

@@ -163,6 +163,51 @@ fn bracket_points(roots: &[f64], sign: f64) -> Vec<f64> {
 
 /// The real roots ω (either sign) of |num(jω)|² - |den(jω)|² and Im(num · conj den).
 fn crossing_seed_roots(num: (Poly, Poly), den: (Poly, Poly)) -> Vec<f64> {
+    let mut seeds = Vec::new();
+    for p in crossing_polys(num, den) {
+        if p.degree() == 0 {
+            continue;
+        }
+        for r in roots_by_parity(&p) {
+            if r.re != 0.0 && r.re.is_finite() && r.im.abs() <= 1e-3 * r.re.abs() {
+                seeds.push(r.re);
+            }
+        }
+    }
+    seeds
+}
+
+/// All roots of p (as `Poly::roots_qr`), from the polynomial in ω² where p is even or odd
+/// (its coefficients of one parity exactly zero, as the loop-at-a-time crossing
+/// polynomials: |num(jω)|² - |den(jω)|² is even, Im(num · conj den) odd): a root x of
+/// q(ω²) = p(ω) (or p(ω)/ω) gives ω = ±√x. Half the degree, an eighth of the QR work.
+fn roots_by_parity(p: &Poly) -> Vec<Complex64> {
+    let c = p.ascending();
+    let zero_at = |parity: usize| c.iter().skip(parity).step_by(2).all(|&a| a == 0.0);
+    let parity = if c.len() < 3 {
+        None
+    } else if zero_at(1) {
+        Some(0)
+    } else if zero_at(0) {
+        Some(1)
+    } else {
+        None
+    };
+    let Some(parity) = parity else {
+        return p.roots_qr();
+    };
+    let q: Vec<f64> = c.iter().skip(parity).step_by(2).copied().collect();
+    let mut roots: Vec<Complex64> = vec![Complex64::new(0.0, 0.0); parity];
+    for x in Poly::from_ascending(&q).roots_qr() {
+        let w = x.sqrt();
+        roots.extend([w, -w]);
+    }
+    roots
+}
+
+/// The gain and phase crossing polynomials in ω, |num(jω)|² - |den(jω)|² and
+/// Im(num · conj den).
+fn crossing_polys(num: (Poly, Poly), den: (Poly, Poly)) -> [Poly; 2] {
     let (nr, ni) = num;
     let (dr, di) = den;
     let gain = nr
@@ -171,18 +216,7 @@ fn crossing_seed_roots(num: (Poly, Poly), den: (Poly, Poly)) -> Vec<f64> {
         .add(&dr.mul(&dr).scale(-1.0))
         .add(&di.mul(&di).scale(-1.0));
     let phase = ni.mul(&dr).add(&nr.mul(&di).scale(-1.0));
-    let mut seeds = Vec::new();
-    for p in [gain, phase] {
-        if p.degree() == 0 {
-            continue;
-        }
-        for r in p.roots() {
-            if r.re != 0.0 && r.re.is_finite() && r.im.abs() <= 1e-3 * r.re.abs() {
-                seeds.push(r.re);
-            }
-        }
-    }
-    seeds
+    [gain, phase]
 }
 
 /// Merge seeds inside (lo, hi) into a sorted grid.
@@ -241,4 +275,84 @@ pub fn simultaneous_margins(rs: &RateSensor) -> Margins {
     }
     dedup_crossings(&mut g, &mut p);
     summarize(g, p)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{catalog, LoopParams};
+    use crate::util::rng::SplitMix64;
+
+    /// Each root of `a` paired with the nearest unused one of `b`: the largest distance
+    /// relative to the root's magnitude.
+    fn worst_relative_mismatch(a: &[Complex64], b: &[Complex64]) -> f64 {
+        assert_eq!(a.len(), b.len());
+        let mut used = vec![false; b.len()];
+        let mut worst: f64 = 0.0;
+        for x in a {
+            let (k, d) = (0..b.len())
+                .filter(|&k| !used[k])
+                .map(|k| (k, (x - b[k]).norm()))
+                .fold(
+                    (0, f64::INFINITY),
+                    |acc, v| if v.1 < acc.1 { v } else { acc },
+                );
+            used[k] = true;
+            worst = worst.max(d / x.norm().max(1e-300));
+        }
+        worst
+    }
+
+    /// The verifier's roots (`Poly::roots_qr`) equal faer's companion eigenvalues
+    /// (`Poly::roots`, the second method) on every polynomial it solves — the closed-loop
+    /// characteristic polynomial and the loop-at-a-time and simultaneous crossing
+    /// polynomials — of catalog loops with random gain and time constants; where the two
+    /// differ by more than 1e-9, the QR roots have the smaller residual.
+    #[test]
+    fn verifier_roots_equal_faer_roots_on_catalog_loops() {
+        let mut rng = SplitMix64::new(5);
+        let mut checked = 0;
+        for e in catalog::all() {
+            for _ in 0..40 {
+                let mut f = |s: f64| (s * (2.0 * rng.uniform_open0() - 1.0)).exp();
+                let lp = LoopParams {
+                    k: e.lp.k * f(1.5),
+                    t1: e.lp.t1 * f(1.5),
+                    t2: e.lp.t2 * f(1.5),
+                };
+                let rs = RateSensor::new(e.gyro.clone(), lp);
+                let (num, den) = rs.loop_at_a_time_tf();
+                let (n, d) = (rs.q_num(), rs.q_den());
+                let (sdr, sdi) = on_axis(&d.mul(&Poly::from_descending(&[1.0, 0.0])));
+                let fac = Poly::from_descending(&[-rs.gyro.a, rs.gyro.h]);
+                let mut polys = vec![rs.characteristic_poly()];
+                polys.extend(crossing_polys(on_axis(&num), on_axis(&den)));
+                polys.extend(crossing_polys(on_axis(&n), (sdr.mul(&fac), sdi.mul(&fac))));
+                for p in polys {
+                    let (qr, fa) = (p.roots_qr(), p.roots());
+                    // Through ω², the same roots (where p has a parity; else the same call).
+                    let by_parity = roots_by_parity(&p);
+                    assert!(
+                        worst_relative_mismatch(&by_parity, &qr) < 1e-9
+                            || worst_relative_mismatch(&by_parity, &fa) < 1e-9,
+                        "{by_parity:?} {qr:?}"
+                    );
+                    let worst = worst_relative_mismatch(&qr, &fa);
+                    if worst > 1e-9 {
+                        let residual = |r: &[Complex64]| {
+                            r.iter()
+                                .map(|&z| {
+                                    p.eval(z).norm()
+                                        / p.eval(Complex64::new(z.norm(), 0.0)).norm().max(1e-300)
+                                })
+                                .fold(0.0, f64::max)
+                        };
+                        assert!(residual(&qr) <= residual(&fa), "{worst} {qr:?} {fa:?}");
+                    }
+                    checked += 1;
+                }
+            }
+        }
+        assert!(checked > 500, "{checked}");
+    }
 }

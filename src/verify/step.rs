@@ -298,7 +298,7 @@ fn main_output_tf(
             let cn = Poly::from_descending(&c.num);
             let cd = Poly::from_descending(&c.den);
             let mut roots = cl_roots.to_vec();
-            roots.extend(cd.roots());
+            roots.extend(cd.roots_qr());
             (nm.mul(&cd).add(&cn.mul(&nc)), den.mul(&cd), roots)
         }
     }
@@ -518,7 +518,7 @@ mod tests {
                 };
                 let rs = RateSensor::new(e.gyro.clone(), lp);
                 let c = (i % 2 == 1).then_some(&comp);
-                let cl: Vec<Complex64> = rs.characteristic_poly().roots();
+                let cl: Vec<Complex64> = rs.characteristic_poly().roots_qr();
                 let (num, den, roots) = main_output_tf(&rs, c, &cl);
                 let dden = den.derivative();
                 let fv = num.ascending()[0] / den.ascending()[0];
