@@ -312,7 +312,7 @@ fn hqr(a: &mut [f64], n: usize) -> Option<Vec<Complex64>> {
 /// shifts from x, y, w (the trailing 2×2 block): part of [`hqr`].
 fn francis_step(a: &mut [f64], n: usize, l: usize, nn: usize, x: f64, y: f64, w: f64) {
     let ix = |i: usize, j: usize| (i - 1) * n + (j - 1);
-    let (mut p, mut q, mut r) = (0.0, 0.0, 0.0);
+    let (mut p, mut q, mut r): (f64, f64, f64);
     let mut m = nn - 2;
     loop {
         let z = a[ix(m, m)];

@@ -1,7 +1,7 @@
 //! The outputs (main and cross, with the compensator if any) over frequency: bandwidth,
 //! peak, cross errors and band maxima.
 
-use super::grid::{grid, search_range_rad_s};
+use super::grid::{fast_norm, grid, search_range_rad_s};
 use super::metrics::ChannelMetrics;
 use super::poles::closed_loop_roots_and_comp;
 use super::step::step_metrics;
@@ -143,7 +143,8 @@ pub(crate) fn channel_metrics_on(
     base: &[f64],
 ) -> ChannelMetrics {
     let (lo, hi) = search_range_rad_s(rs);
-    let main_mag = |w: f64| outputs_at(rs, comp, w).0.norm();
+    // |main| from its square (`fast_norm`, a few ulps from `norm`'s hypot).
+    let main_mag = |w: f64| fast_norm(outputs_at(rs, comp, w).0);
     // |main| on the grid, once: the bandwidth scan and the peak search both read it.
     let base_vals: Vec<f64> = base.iter().map(|&w| main_mag(w)).collect();
 

@@ -125,10 +125,68 @@ fn turns_quickly_exact(v0: Complex64, v1: Complex64) -> bool {
     turn > 30f64.to_radians() || dmag > 3.0 || !turn.is_finite()
 }
 
+/// |a|/|b| as √(|a|²/|b|²): one square root instead of a complex division and `hypot`
+/// (libm's correctly scaled hypotenuse), within a few ulps of `(a / b).norm()`; that,
+/// exactly, wherever a square or the quotient is not a normal number (overflow, underflow,
+/// zero, infinity, NaN).
+pub(crate) fn ratio_norm(a: Complex64, b: Complex64) -> f64 {
+    let (na, nb) = (a.norm_sqr(), b.norm_sqr());
+    let q = na / nb;
+    if na.is_normal() && nb.is_normal() && q.is_normal() {
+        q.sqrt()
+    } else {
+        (a / b).norm()
+    }
+}
+
+/// |a| as √|a|² (see [`ratio_norm`]); `a.norm()` where |a|² is not a normal number.
+pub(crate) fn fast_norm(a: Complex64) -> f64 {
+    let n = a.norm_sqr();
+    if n.is_normal() {
+        n.sqrt()
+    } else {
+        a.norm()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::util::rng::SplitMix64;
+
+    /// The square-root magnitudes are within 4 ulps of the hypotenuse ones on values spread
+    /// over 600 decades, and equal to them at zeros, infinities, NaN and underflow.
+    #[test]
+    fn fast_magnitudes_equal_hypot_ones() {
+        let mut rng = SplitMix64::new(9);
+        let mut u = || rng.uniform_open0();
+        let mut z = || Complex64::from_polar(10f64.powf(300.0 * u() - 150.0), 7.0 * u() - 3.5);
+        for _ in 0..200_000 {
+            let (a, b) = (z(), z());
+            let (fast, exact) = (ratio_norm(a, b), (a / b).norm());
+            assert!(
+                (fast - exact).abs() <= 4.0 * f64::EPSILON * exact,
+                "{a} {b}"
+            );
+            let (fast, exact) = (fast_norm(a), a.norm());
+            assert!((fast - exact).abs() <= 2.0 * f64::EPSILON * exact, "{a}");
+        }
+        let one = Complex64::new(1.0, 0.0);
+        for x in [
+            Complex64::new(0.0, 0.0),
+            Complex64::new(f64::INFINITY, 1.0),
+            Complex64::new(f64::NAN, 1.0),
+            Complex64::new(1e-200, 1e-200),
+            Complex64::new(1e200, -1e200),
+        ] {
+            for (a, b) in [(x, one), (one, x), (x, x)] {
+                let (fast, exact) = (ratio_norm(a, b), (a / b).norm());
+                assert!(fast.to_bits() == exact.to_bits() || (fast.is_nan() && exact.is_nan()));
+            }
+            let (fast, exact) = (fast_norm(x), x.norm());
+            assert!(fast.to_bits() == exact.to_bits() || (fast.is_nan() && exact.is_nan()));
+        }
+    }
 
     /// The fast subdivision test decides as the exact one, on random pairs spread over
     /// magnitudes and phases, on pairs placed within rounding of both limits, and on zeros,

@@ -13,7 +13,7 @@
 //! poles) and every local maximum refined by golden section, as the main-channel peak.
 
 use super::channels::{band_max_on, with_ends};
-use super::grid::{grid, search_range_rad_s};
+use super::grid::{grid, ratio_norm, search_range_rad_s};
 use super::poles::Pole;
 use crate::model::RateSensor;
 use num_complex::Complex64;
@@ -103,6 +103,15 @@ fn peak_both_halves<F: Fn(Complex64) -> f64>(
     best
 }
 
+/// |S|, |T| and |(S − T)/2| as functions of the complex loop l: |1/(1 + l)|, |l/(1 + l)|,
+/// |(1 − l)/(2 (1 + l))|, each from squared magnitudes (`ratio_norm`: a few ulps from the
+/// complex quotient's `norm`, without its `hypot`).
+const SIGMA_FUNCTIONS: [fn(Complex64) -> f64; 3] = [
+    |l| ratio_norm(Complex64::new(1.0, 0.0), 1.0 + l),
+    |l| ratio_norm(l, 1.0 + l),
+    |l| 0.5 * ratio_norm(1.0 - l, 1.0 + l),
+];
+
 /// Sensitivity and complementary peaks, disk margin, damping and decay of a loop whose
 /// closed-loop poles are `poles`.
 pub fn robustness(rs: &RateSensor, poles: &[Pole]) -> Robustness {
@@ -121,9 +130,7 @@ pub fn robustness(rs: &RateSensor, poles: &[Pole]) -> Robustness {
 /// may share.
 pub(crate) fn robustness_on(rs: &RateSensor, poles: &[Pole], pts: &[f64]) -> Robustness {
     let ls = loop_on_both_halves(rs, pts);
-    let s = peak_both_halves(rs, |l| (1.0 + l).inv().norm(), pts, &ls);
-    let t = peak_both_halves(rs, |l| (l / (1.0 + l)).norm(), pts, &ls);
-    let d = peak_both_halves(rs, |l| ((1.0 - l) / (2.0 * (1.0 + l))).norm(), pts, &ls);
+    let [s, t, d] = SIGMA_FUNCTIONS.map(|f| peak_both_halves(rs, f, pts, &ls));
     Robustness::from_peaks(s, t, d, poles)
 }
 
@@ -218,14 +225,36 @@ mod tests {
                     (20.0 * best.0.log10(), best.1 / TAU)
                 };
                 let r = robustness(&rs, &poles);
-                let s = reference(&|l| (1.0 + l).inv().norm());
+                let [fs, ft, fd] = SIGMA_FUNCTIONS;
+                let s = reference(&fs);
                 assert_eq!((r.sensitivity.peak_db, r.sensitivity.freq_hz), s);
-                let t = reference(&|l| (l / (1.0 + l)).norm());
+                let t = reference(&ft);
                 assert_eq!((r.complementary.peak_db, r.complementary.freq_hz), t);
-                let d = reference(&|l| ((1.0 - l) / (2.0 * (1.0 + l))).norm());
+                let d = reference(&fd);
                 assert_eq!(r.disk.freq_hz, d.1);
                 let sd = 10f64.powf(d.0 / 20.0);
                 assert!((r.disk.alpha * sd - 1.0).abs() < 1e-12 || r.disk.alpha == 0.0);
+                // The functions themselves against the complex quotients' magnitudes (the
+                // peaks then agree to rounding: the same search on values a few ulps apart).
+                let hypot = |l: Complex64| {
+                    [
+                        (1.0 + l).inv().norm(),
+                        (l / (1.0 + l)).norm(),
+                        ((1.0 - l) / (2.0 * (1.0 + l))).norm(),
+                    ]
+                };
+                let (lo, _) = search_range_rad_s(&rs);
+                for k in 0..400 {
+                    let w = lo * 10f64.powf(k as f64 * 0.02);
+                    for sign in [-1.0, 1.0] {
+                        let l = rs.complex_loop(Complex64::new(0.0, sign * w));
+                        for (f, exact) in SIGMA_FUNCTIONS.iter().zip(hypot(l)) {
+                            assert!((f(l) - exact).abs() <= 8.0 * f64::EPSILON * exact);
+                        }
+                    }
+                }
+                let s_hypot = reference(&|l| hypot(l)[0]);
+                assert!((s.0 - s_hypot.0).abs() <= 1e-12 * s.0.abs().max(1.0));
             }
         }
     }

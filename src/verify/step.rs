@@ -72,6 +72,17 @@ pub(crate) fn step_from_modes(
     poles: &[Complex64],
     residues: &[Complex64],
 ) -> StepMetrics {
+    let samples = sample_modes(final_value, poles, residues, true);
+    metrics_from_samples(final_value, poles, residues, samples)
+}
+
+/// [`step_from_modes`] from the samples (t, y) of the modes on its time grid.
+fn metrics_from_samples(
+    final_value: f64,
+    poles: &[Complex64],
+    residues: &[Complex64],
+    (ts, ys): (Vec<f64>, Vec<f64>),
+) -> StepMetrics {
     let y = |t: f64| -> f64 {
         final_value
             + poles
@@ -80,7 +91,6 @@ pub(crate) fn step_from_modes(
                 .map(|(p, r)| (r * (p * t).exp()).re)
                 .sum::<f64>()
     };
-    let (ts, ys) = sample_modes(final_value, poles, residues);
     let n = ts.len() - 1;
     let (imax, _) =
         ys.iter().enumerate().fold(
@@ -142,10 +152,19 @@ pub(crate) fn step_from_modes(
 }
 
 /// Samples (t, y) of a sum of modes on the time grid of [`step_from_modes`].
+///
+/// With `stop_when_settled`, the samples end at the first (checked every 32 samples)
+/// where the envelope E(t) = Σ |r_i| e^{Re p_i t} of the modes, which only decreases
+/// (all poles stable), bounds every later sample below 0.8 of the 2 % band around the
+/// final value and below the largest sample so far (a margin of 1e-6 relative covers the
+/// rounding of the recurrence): no later sample can be the maximum, outside the band, or
+/// a local maximum of the deviation that [`step_from_modes`] refines, so its metrics are
+/// those of the full samples, bit for bit, from a prefix of them.
 fn sample_modes(
     final_value: f64,
     poles: &[Complex64],
     residues: &[Complex64],
+    stop_when_settled: bool,
 ) -> (Vec<f64>, Vec<f64>) {
     let sigma_min = poles.iter().map(|p| -p.re).fold(f64::INFINITY, f64::min);
     let t_end = 10.0 / sigma_min;
@@ -215,7 +234,22 @@ fn sample_modes(
     let mut last_dt = f64::NAN;
     let mut ys: Vec<f64> = Vec::with_capacity(ts.len());
     ys.push(final_value + z.iter().map(|v| v.re).sum::<f64>());
-    for w in ts.windows(2) {
+    let stable = poles.iter().all(|p| p.re < 0.0);
+    let amplitudes: Vec<f64> = residues.iter().map(|r| r.norm()).collect();
+    let limit = 0.8 * (0.02 * final_value.abs());
+    let mut y_max = ys[0];
+    for (i, w) in ts.windows(2).enumerate() {
+        if stop_when_settled && stable && i > 0 && i % 32 == 0 {
+            let e: f64 = poles
+                .iter()
+                .zip(&amplitudes)
+                .map(|(p, a)| a * (p.re * w[0]).exp())
+                .sum();
+            let bound = (1.0 + 1e-6) * e + 1e-13 * (final_value.abs() + e);
+            if bound < limit && final_value + bound < y_max {
+                break;
+            }
+        }
         let dt = w[1] - w[0];
         if dt != last_dt {
             for (f, p) in step_factor.iter_mut().zip(poles) {
@@ -240,8 +274,10 @@ fn sample_modes(
                 acc += v.re;
             }
         }
+        y_max = y_max.max(acc);
         ys.push(acc);
     }
+    ts.truncate(ys.len());
     (ts, ys)
 }
 
@@ -507,7 +543,7 @@ mod tests {
             den: vec![2.71e-6, 3.29e-3, 1.0],
         };
         let mut rng = SplitMix64::new(3);
-        let mut cases = 0;
+        let (mut cases, mut shortened) = (0, 0);
         for e in catalog::all() {
             for i in 0..16 {
                 let mut f = |s: f64| (s * (2.0 * rng.uniform_open0() - 1.0)).exp();
@@ -529,22 +565,33 @@ mod tests {
                 if roots.iter().any(|p| p.re >= 0.0) {
                     continue;
                 }
+                let full = sample_modes(fv, &roots, &res, false);
+                assert_eq!(full, sample_modes_reference(fv, &roots, &res));
+                // The samples that stop when settled are a prefix of them, and the metrics
+                // from it are those from all the samples.
+                let (ts, ys) = sample_modes(fv, &roots, &res, true);
                 assert_eq!(
-                    sample_modes(fv, &roots, &res),
-                    sample_modes_reference(fv, &roots, &res)
+                    (&full.0[..ts.len()], &full.1[..ys.len()]),
+                    (&ts[..], &ys[..])
                 );
+                shortened += usize::from(ts.len() < full.0.len());
+                let fast = step_from_modes(fv, &roots, &res);
+                assert_eq!(fast, metrics_from_samples(fv, &roots, &res, full));
                 cases += 1;
             }
         }
         assert!(cases > 40, "{cases}");
+        assert!(shortened > cases / 2, "{shortened} of {cases}");
         let p = [Complex64::new(-3.0, 40.0), Complex64::new(-3.0, -40.0)];
         for r in [
             [Complex64::new(0.2, 0.1), Complex64::new(0.2, -0.1)],
             [Complex64::new(0.2, 0.1), Complex64::new(0.2, 0.1)],
         ] {
+            let full = sample_modes(1.0, &p, &r, false);
+            assert_eq!(full, sample_modes_reference(1.0, &p, &r));
             assert_eq!(
-                sample_modes(1.0, &p, &r),
-                sample_modes_reference(1.0, &p, &r)
+                step_from_modes(1.0, &p, &r),
+                metrics_from_samples(1.0, &p, &r, full)
             );
         }
     }
