@@ -80,6 +80,11 @@ pub(super) fn with_ends(mut pts: Vec<f64>, lo: f64, hi: f64) -> Vec<f64> {
 
 /// [`band_max`] on given points `pts` (sorted, not empty) with `vals[i] = f(pts[i])`:
 /// callers that search several functions of one response share its evaluations.
+///
+/// A sample equal to both its neighbours and not above the best so far (a plateau: a
+/// response at its asymptote to machine precision, |S| = 1 or |(S − T)/2| = 1/2 beyond the
+/// loop's frequencies, where most grid points are such "maxima") is not refined: there the
+/// search would return its value, which replaces no best that is already as large.
 pub(super) fn band_max_on<F: Fn(f64) -> f64 + ?Sized>(
     f: &F,
     pts: &[f64],
@@ -87,6 +92,11 @@ pub(super) fn band_max_on<F: Fn(f64) -> f64 + ?Sized>(
 ) -> (f64, f64) {
     let mut best = (pts[0], vals[0]);
     for i in 0..pts.len() {
+        let plateau =
+            i > 0 && i + 1 < pts.len() && vals[i - 1] == vals[i] && vals[i + 1] == vals[i];
+        if plateau && vals[i] <= best.1 {
+            continue;
+        }
         let left = if i > 0 {
             vals[i - 1]
         } else {
@@ -211,6 +221,113 @@ fn with_ends_vals(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::catalog;
+
+    /// [`band_max_on`] as it was, every local maximum refined (plateaus too): the reference.
+    fn band_max_on_reference<F: Fn(f64) -> f64 + ?Sized>(
+        f: &F,
+        pts: &[f64],
+        vals: &[f64],
+    ) -> (f64, f64) {
+        let mut best = (pts[0], vals[0]);
+        for i in 0..pts.len() {
+            let left = if i > 0 {
+                vals[i - 1]
+            } else {
+                f64::NEG_INFINITY
+            };
+            let right = if i + 1 < pts.len() {
+                vals[i + 1]
+            } else {
+                f64::NEG_INFINITY
+            };
+            if vals[i] >= left && vals[i] >= right {
+                let a = pts[i.saturating_sub(1)];
+                let b = pts[(i + 1).min(pts.len() - 1)];
+                let (x, v) = if a < b {
+                    golden_max(f, a, b)
+                } else {
+                    (pts[i], vals[i])
+                };
+                let (x, v) = if v >= vals[i] {
+                    (x, v)
+                } else {
+                    (pts[i], vals[i])
+                };
+                if v > best.1 {
+                    best = (x, v);
+                }
+            }
+        }
+        best
+    }
+
+    /// The search that skips plateaus finds the peaks of the reference, bit for bit, on
+    /// |main|, |cross|, |S|, |T| and |(S − T)/2| (both halves) of catalog loops with the
+    /// gain and time constants scaled, and on a function with plateaus at both ends.
+    #[test]
+    fn plateau_skip_equals_full_refinement() {
+        let one = Complex64::new(1.0, 0.0);
+        let mut plateaus = 0;
+        for e in catalog::all() {
+            for (fk, f1, f2) in [
+                (1.0, 1.0, 1.0),
+                (2.5, 0.3, 1.7),
+                (0.4, 3.0, 0.5),
+                (6.0, 1.0, 3.0),
+            ] {
+                let lp = crate::model::LoopParams {
+                    k: e.lp.k * fk,
+                    t1: e.lp.t1 * f1,
+                    t2: e.lp.t2 * f2,
+                };
+                let rs = RateSensor::new(e.gyro.clone(), lp);
+                let roots = closed_loop_roots_and_comp(&rs, None);
+                let (lo, hi) = search_range_rad_s(&rs);
+                let pts = with_ends(grid(lo, hi, &roots), lo, hi);
+                let fs: Vec<Box<dyn Fn(f64) -> f64 + '_>> = vec![
+                    Box::new(|w| outputs_at(&rs, None, w).0.norm()),
+                    Box::new(|w| outputs_at(&rs, None, w).1.norm()),
+                    Box::new(|w| (one / (1.0 + rs.complex_loop(Complex64::new(0.0, w)))).norm()),
+                    Box::new(|w| (one / (1.0 + rs.complex_loop(Complex64::new(0.0, -w)))).norm()),
+                    Box::new(|w| {
+                        let l = rs.complex_loop(Complex64::new(0.0, w));
+                        (l / (1.0 + l)).norm()
+                    }),
+                    Box::new(|w| {
+                        let l = rs.complex_loop(Complex64::new(0.0, -w));
+                        ((1.0 - l) / (2.0 * (1.0 + l))).norm()
+                    }),
+                ];
+                for f in &fs {
+                    let vals: Vec<f64> = pts.iter().map(|&x| f(x)).collect();
+                    plateaus += (1..vals.len() - 1)
+                        .filter(|&i| vals[i - 1] == vals[i] && vals[i + 1] == vals[i])
+                        .count();
+                    assert_eq!(
+                        band_max_on(f, &pts, &vals),
+                        band_max_on_reference(f, &pts, &vals)
+                    );
+                }
+            }
+        }
+        assert!(plateaus > 100, "{plateaus}");
+        let f = |x: f64| {
+            if x < 1.0 {
+                2.0
+            } else if x > 5.0 {
+                1.0
+            } else {
+                2.0 + (x - 1.0) * (5.0 - x)
+            }
+        };
+        let pts: Vec<f64> = (0..200).map(|i| 0.05 * i as f64).collect();
+        let vals: Vec<f64> = pts.iter().map(|&x| f(x)).collect();
+        assert_eq!(
+            band_max_on(&f, &pts, &vals),
+            band_max_on_reference(&f, &pts, &vals)
+        );
+    }
 
     /// The shared-evaluation peak search is the plain one, bit for bit, and so are the
     /// points: `with_ends_vals` equals `with_ends` with `f` evaluated everywhere.

@@ -106,11 +106,23 @@ fn peak_both_halves<F: Fn(Complex64) -> f64>(
 /// |S|, |T| and |(S − T)/2| as functions of the complex loop l: |1/(1 + l)|, |l/(1 + l)|,
 /// |(1 − l)/(2 (1 + l))|, each from squared magnitudes (`ratio_norm`: a few ulps from the
 /// complex quotient's `norm`, without its `hypot`).
-const SIGMA_FUNCTIONS: [fn(Complex64) -> f64; 3] = [
-    |l| ratio_norm(Complex64::new(1.0, 0.0), 1.0 + l),
-    |l| ratio_norm(l, 1.0 + l),
-    |l| 0.5 * ratio_norm(1.0 - l, 1.0 + l),
-];
+#[cfg(test)]
+const SIGMA_FUNCTIONS: [fn(Complex64) -> f64; 3] = [sens_mag, comp_mag, disk_mag];
+
+/// |S| = |1/(1 + l)| (see [`SIGMA_FUNCTIONS`]).
+fn sens_mag(l: Complex64) -> f64 {
+    ratio_norm(Complex64::new(1.0, 0.0), 1.0 + l)
+}
+
+/// |T| = |l/(1 + l)|.
+fn comp_mag(l: Complex64) -> f64 {
+    ratio_norm(l, 1.0 + l)
+}
+
+/// |(S − T)/2| = |(1 − l)/(2 (1 + l))|.
+fn disk_mag(l: Complex64) -> f64 {
+    0.5 * ratio_norm(1.0 - l, 1.0 + l)
+}
 
 /// Sensitivity and complementary peaks, disk margin, damping and decay of a loop whose
 /// closed-loop poles are `poles`.
@@ -130,7 +142,11 @@ pub fn robustness(rs: &RateSensor, poles: &[Pole]) -> Robustness {
 /// may share.
 pub(crate) fn robustness_on(rs: &RateSensor, poles: &[Pole], pts: &[f64]) -> Robustness {
     let ls = loop_on_both_halves(rs, pts);
-    let [s, t, d] = SIGMA_FUNCTIONS.map(|f| peak_both_halves(rs, f, pts, &ls));
+    // Each function passed as itself (not through the array of pointers), so that it is
+    // inlined into the search.
+    let s = peak_both_halves(rs, sens_mag, pts, &ls);
+    let t = peak_both_halves(rs, comp_mag, pts, &ls);
+    let d = peak_both_halves(rs, disk_mag, pts, &ls);
     Robustness::from_peaks(s, t, d, poles)
 }
 
