@@ -104,6 +104,28 @@ pub(super) struct Fast {
 }
 
 impl Fast {
+    /// An unstable loop: no figure computed (NaN).
+    fn unstable() -> Fast {
+        let x = f64::NAN;
+        Fast {
+            stable: false,
+            gm_db: x,
+            pm_deg: x,
+            bw_hz: x,
+            peak_db: x,
+            cross_pct: x,
+            overshoot_pct: x,
+            sim_gm_db: x,
+            sim_pm_deg: x,
+            disk_gm_db: x,
+            disk_pm_deg: x,
+            sensitivity_peak_db: x,
+            complementary_peak_db: x,
+            min_damping: x,
+            decay_per_s: x,
+        }
+    }
+
     /// The worse of two candidates' figures, figure by figure.
     fn worst(self, f: Fast) -> Fast {
         Fast {
@@ -330,7 +352,13 @@ impl<'a> Evaluator<'a> {
                 kik: ki * pg.kf,
                 t2,
             };
-            let f = self.eval_one(pg, &g, wr);
+            // Once a plant is unstable the worst case is unstable, whose figures no one
+            // reads: the later plants only keep their warm roots in step.
+            let f = if worst.is_some_and(|w| !w.stable) {
+                self.unstable_one(pg, &g, wr)
+            } else {
+                self.eval_one(pg, &g, wr)
+            };
             worst = Some(match worst {
                 None => f,
                 Some(w) => w.worst(f),
@@ -340,10 +368,32 @@ impl<'a> Evaluator<'a> {
         worst.expect("the plant set holds the nominal plant")
     }
 
+    /// An unstable plant's figures: none computed (NaN; every reader of `Fast` checks
+    /// `stable` first: the merit is `UNSTABLE_MERIT`, the search never steps there), only
+    /// the warm roots kept in step when the spec needs roots, so that the sequence of
+    /// root computations, and with it every later evaluation's last digits, is unchanged.
+    /// Three quarters of the basin scan's points are unstable: their sweep was its cost.
+    fn unstable_one(
+        &self,
+        pg: &PlantGrid,
+        g: &Gains,
+        warm: &mut super::warm_roots::WarmRoots,
+    ) -> Fast {
+        if self.needs.roots {
+            let cp = frequency::char_poly((pg.a, pg.h), g);
+            let n = cp.iter().rposition(|&x| x != 0.0).map_or(0, |i| i + 1);
+            warm.roots(&cp[..n]);
+        }
+        Fast::unstable()
+    }
+
     fn eval_one(&self, pg: &PlantGrid, g: &Gains, warm: &mut super::warm_roots::WarmRoots) -> Fast {
         let pl = (pg.a, pg.h);
         let cp = frequency::char_poly(pl, g);
         let stable = hurwitz_ascending(&cp);
+        if !stable {
+            return self.unstable_one(pg, g, warm);
+        }
         let sw = frequency::sweep(pl, &pg.pts, &self.lag, g, self.needs.complex);
         let bw = if sw.bw_rad_s.is_nan() {
             self.grid[self.grid.len() - 1] / TAU
