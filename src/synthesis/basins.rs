@@ -128,16 +128,20 @@ fn scan(ev: &mut Evaluator, bx: &Box2, lt2: [f64; 2]) -> Scan {
         merit: Vec::with_capacity(n.iter().product()),
         violation: Vec::with_capacity(n.iter().product()),
     };
+    // Every point, in index order (in parallel when the evaluator allows it: `batch`).
+    let mut points = Vec::with_capacity(n.iter().product());
     for i in 0..n[0] {
         for j in 0..n[1] {
             for k in 0..n[2] {
                 let (u, lt2) = s.point([i, j, k]);
-                let (m, _, g) = ev.merit(u, lt2.exp());
-                s.merit.push(m);
-                s.violation
-                    .push(g.iter().map(|(_, v)| (-v).max(0.0)).sum::<f64>());
+                points.push((u, lt2.exp()));
             }
         }
+    }
+    for (m, _, g) in ev.merits(&points) {
+        s.merit.push(m);
+        s.violation
+            .push(g.iter().map(|(_, v)| (-v).max(0.0)).sum::<f64>());
     }
     s
 }

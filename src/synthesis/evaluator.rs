@@ -36,6 +36,7 @@ impl Tightening {
 }
 
 /// One plant of the set with its grid factors.
+#[derive(Clone)]
 pub(super) struct PlantGrid {
     pub(super) a: f64,
     pub(super) h: f64,
@@ -48,6 +49,7 @@ pub(super) struct PlantGrid {
 }
 
 /// The optimizer's own gridded evaluator (not the verifier).
+#[derive(Clone)]
 pub(super) struct Evaluator<'a> {
     /// The plant set (`verify::robust::plant_set`: the nominal plant alone without
     /// tolerances) with its grid factors.
@@ -68,13 +70,13 @@ pub(super) struct Evaluator<'a> {
     /// The figures the spec asks for beyond the loop-at-a-time ones.
     needs: Needs,
     /// T2 of the lag factors below (NaN: none yet).
-    lag_t2: f64,
+    pub(super) lag_t2: f64,
     /// 1/(1 + jT2ω)² and that over jω on the grid, and at the cross frequencies.
-    lag: Vec<[Complex64; 2]>,
-    cross_lag: Vec<[Complex64; 2]>,
+    pub(super) lag: Vec<[Complex64; 2]>,
+    pub(super) cross_lag: Vec<[Complex64; 2]>,
     /// The lag factors of the last few other T2 values (T2 bits, grid, cross), oldest
     /// first: the basin scan cycles through its T2 axis at every point.
-    lag_store: Vec<(u64, LagFactors, LagFactors)>,
+    pub(super) lag_store: Vec<(u64, LagFactors, LagFactors)>,
     /// The last characteristic roots per plant: warm starts of the next evaluation's.
     warm: Vec<super::warm_roots::WarmRoots>,
 }
@@ -329,11 +331,15 @@ impl<'a> Evaluator<'a> {
             self.lag = lag;
             self.cross_lag = cross;
         } else {
-            let table = |ws: &[f64]| ws.iter().map(|&w| frequency::lag_factors(t2, w)).collect();
-            self.lag = table(&self.grid);
-            self.cross_lag = table(&self.cross_w);
+            (self.lag, self.cross_lag) = self.lag_tables(t2);
         }
         self.lag_t2 = t2;
+    }
+
+    /// The lag factors of `t2` on the grid and at the cross frequencies.
+    pub(super) fn lag_tables(&self, t2: f64) -> (LagFactors, LagFactors) {
+        let table = |ws: &[f64]| ws.iter().map(|&w| frequency::lag_factors(t2, w)).collect();
+        (table(&self.grid), table(&self.cross_w))
     }
 
     /// Worst case over the plant set.
@@ -343,9 +349,23 @@ impl<'a> Evaluator<'a> {
         if self.lag_t2.to_bits() != t2.to_bits() {
             self.switch_lag(t2);
         }
-        let mut worst: Option<Fast> = None;
         let mut warm = std::mem::take(&mut self.warm);
         warm.resize_with(self.plant_grids.len(), Default::default);
+        let f = self.worst_case([kp, ki, t2], [&self.lag, &self.cross_lag], &mut warm);
+        self.warm = warm;
+        f
+    }
+
+    /// Worst case over the plant set at (kp, ki, T2) with the lag factors of T2 (on the
+    /// grid, at the cross frequencies) and the warm roots per plant; no count, no state.
+    pub(super) fn worst_case(
+        &self,
+        x: [f64; 3],
+        lag: [&[[Complex64; 2]]; 2],
+        warm: &mut [super::warm_roots::WarmRoots],
+    ) -> Fast {
+        let [kp, ki, t2] = x;
+        let mut worst: Option<Fast> = None;
         for (pg, wr) in self.plant_grids.iter().zip(warm.iter_mut()) {
             let g = Gains {
                 kpk: kp * pg.kf,
@@ -357,14 +377,13 @@ impl<'a> Evaluator<'a> {
             let f = if worst.is_some_and(|w| !w.stable) {
                 self.unstable_one(pg, &g, wr)
             } else {
-                self.eval_one(pg, &g, wr)
+                self.eval_one(pg, &g, lag, wr)
             };
             worst = Some(match worst {
                 None => f,
                 Some(w) => w.worst(f),
             });
         }
-        self.warm = warm;
         worst.expect("the plant set holds the nominal plant")
     }
 
@@ -387,14 +406,20 @@ impl<'a> Evaluator<'a> {
         Fast::unstable()
     }
 
-    fn eval_one(&self, pg: &PlantGrid, g: &Gains, warm: &mut super::warm_roots::WarmRoots) -> Fast {
+    fn eval_one(
+        &self,
+        pg: &PlantGrid,
+        g: &Gains,
+        lag: [&[[Complex64; 2]]; 2],
+        warm: &mut super::warm_roots::WarmRoots,
+    ) -> Fast {
         let pl = (pg.a, pg.h);
         let cp = frequency::char_poly(pl, g);
         let stable = hurwitz_ascending(&cp);
         if !stable {
             return self.unstable_one(pg, g, warm);
         }
-        let sw = frequency::sweep(pl, &pg.pts, &self.lag, g, self.needs.complex);
+        let sw = frequency::sweep(pl, &pg.pts, lag[0], g, self.needs.complex);
         let bw = if sw.bw_rad_s.is_nan() {
             self.grid[self.grid.len() - 1] / TAU
         } else {
@@ -403,7 +428,7 @@ impl<'a> Evaluator<'a> {
         let cross = pg
             .cross
             .iter()
-            .zip(&self.cross_lag)
+            .zip(lag[1])
             .map(|(pt, lag)| frequency::cross_abs(pl, pt, lag, g))
             .fold(0.0, f64::max);
         // Balanced disk margin from the peak of |(1 - L)/(2(1 + L))|; none if unstable.
@@ -523,9 +548,15 @@ impl<'a> Evaluator<'a> {
     }
 
     /// Merit: objective plus weighted violation; unstable loops are out of the running.
-    pub(super) fn merit(&mut self, u: [f64; 2], t2: f64) -> (f64, f64, Vec<(Requirement, f64)>) {
+    pub(super) fn merit(&mut self, u: [f64; 2], t2: f64) -> Merit {
         let (kp, ki) = (u[0].exp(), u[1].exp());
         let f = self.eval(kp, ki, t2);
+        self.merit_of(kp, &f)
+    }
+
+    /// The merit of the figures `f` of a loop of gain kp.
+    pub(super) fn merit_of(&self, kp: f64, f: &Fast) -> Merit {
+        let f = *f;
         let g = self.constraints(&f);
         let obj = self.objective(kp, &f);
         if !f.stable || !obj.is_finite() {
@@ -610,8 +641,11 @@ fn robustness_constraints(
     }
 }
 
+/// A merit, the objective, and the normalized constraints (`Evaluator::merit`).
+pub(super) type Merit = (f64, f64, Vec<(Requirement, f64)>);
+
 /// Lag factors 1/(1 + jT2ω)² and that over jω, per frequency.
-type LagFactors = Vec<[Complex64; 2]>;
+pub(super) type LagFactors = Vec<[Complex64; 2]>;
 
 /// T2 values whose lag factors the evaluator keeps besides the current one (the basin
 /// scan's T2 axis has 7 points by default).

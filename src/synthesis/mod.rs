@@ -27,6 +27,7 @@
 //! [`Settings`]; `synthesize` uses `Settings::default()`.
 
 mod basins;
+mod batch;
 pub mod calibrate;
 mod cancel;
 pub mod compensator;

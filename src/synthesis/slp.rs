@@ -229,15 +229,32 @@ fn linearize(
     let (h, box_slack) = (sl.difference_step, sl.box_slack);
     let mut grad_f = [0.0; 2];
     let mut grad_g = vec![[0.0; 2]; g.len()];
-    for j in 0..2 {
+    let ups = [0, 1].map(|j| {
         let mut up = u;
         up[j] += h;
         if !bx.contains(up, box_slack) {
             up[j] -= 2.0 * h;
         }
+        up
+    });
+    // Both differenced points at once (in parallel: `batch`), unless the evaluations carry
+    // warm state: then one after the other, the second only if the first is usable.
+    let mut both = if ev.carries_warm_state() {
+        Vec::new()
+    } else {
+        ev.merits(&[(ups[0], t2), (ups[1], t2)])
+    }
+    .into_iter();
+    for (j, up) in ups.into_iter().enumerate() {
         let step = up[j] - u[j];
-        let (m2, o2, g2) = ev.merit(up, t2);
+        let (m2, o2, g2) = match both.next() {
+            Some(r) => r,
+            None => ev.merit(up, t2),
+        };
         if m2 >= UNSTABLE_MERIT || g2.len() != g.len() {
+            // The record counts the evaluations the method needs: not the second point's,
+            // evaluated alongside the first but unused.
+            ev.evaluations -= both.len();
             return None;
         }
         grad_f[j] = (o2 - obj) / step;
