@@ -284,6 +284,8 @@ impl<'a> Evaluator<'a> {
             ]
             .iter()
             .any(Option::is_some),
+            simultaneous: r.simultaneous_gain_margin_db.is_some()
+                || r.simultaneous_phase_margin_deg.is_some(),
             roots: r.min_damping.is_some()
                 || r.min_decay_rate_per_s.is_some()
                 || r.overshoot_pct.is_some(),
@@ -419,7 +421,7 @@ impl<'a> Evaluator<'a> {
         if !stable {
             return self.unstable_one(pg, g, warm);
         }
-        let sw = frequency::sweep(pl, &pg.pts, lag[0], g, self.needs.complex);
+        let sw = frequency::sweep(pl, &pg.pts, lag[0], g, self.needs);
         let bw = if sw.bw_rad_s.is_nan() {
             self.grid[self.grid.len() - 1] / TAU
         } else {

@@ -82,6 +82,8 @@ pub(super) struct Gains {
 pub(super) struct Needs {
     /// Simultaneous margins, disk margin, σ peaks: the complex loop at ±ω.
     pub(super) complex: bool,
+    /// Simultaneous margins: the complex loop's crossings too (not only its peaks).
+    pub(super) simultaneous: bool,
     /// Damping, decay or overshoot: the roots of the characteristic polynomial.
     pub(super) roots: bool,
     /// Step overshoot.
@@ -130,6 +132,8 @@ fn lc_of(a: f64, h: f64, q: Complex64, w: f64, positive: bool) -> Complex64 {
 #[derive(Debug, Clone, Copy)]
 struct Half {
     positive: bool,
+    /// Look for the crossings (simultaneous margins asked for); else `gm`, `pm` stay ∞.
+    margins: bool,
     /// (ln ω, numerator, real denominator, |n|² − d²) of the previous point.
     prev: Option<(f64, Complex64, f64, f64)>,
     gm: f64,
@@ -141,9 +145,10 @@ struct Half {
 }
 
 impl Half {
-    fn new(positive: bool) -> Self {
+    fn new(positive: bool, margins: bool) -> Self {
         Self {
             positive,
+            margins,
             prev: None,
             gm: f64::INFINITY,
             pm: f64::INFINITY,
@@ -156,6 +161,7 @@ impl Half {
     /// One grid point: L = n/d, n = (Im Q, ∓Re Q); `nn` = |n|² = |Q|² and `im_sq` =
     /// (Im n)² = (Re Q)², shared by the two halves (the same roundings as from n).
     #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
     fn point(
         &mut self,
         pl: (f64, f64),
@@ -174,6 +180,9 @@ impl Half {
         self.s_sq.push(dd, sum);
         self.t_sq.push(nn, sum);
         self.k_sq.push(0.25 * diff, sum);
+        if !self.margins {
+            return;
+        }
         let gain = nn - dd;
         if let Some((lw0, n0, d0, gain0)) = self.prev {
             if sign_change(gain0, gain) {
@@ -257,14 +266,18 @@ pub(super) fn sweep(
     pts: &[PlantPoint],
     lag: &[[Complex64; 2]],
     g: &Gains,
-    complex: bool,
+    needs: Needs,
 ) -> Sweep {
+    let complex = needs.complex;
     let (a, h) = pl;
     let (mut gm, mut pm) = (f64::INFINITY, f64::INFINITY);
     let mut bw = f64::NAN;
     let mut peak = RatioMax::new(1.0, 1.0);
     let thr_sq = 0.5;
-    let (mut pos, mut neg) = (Half::new(true), Half::new(false));
+    let (mut pos, mut neg) = (
+        Half::new(true, needs.simultaneous),
+        Half::new(false, needs.simultaneous),
+    );
     let mut prev: Option<Point> = None;
     let hh = 1.0 / (h * h);
     for (pt, &[c, d]) in pts.iter().zip(lag) {
