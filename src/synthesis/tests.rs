@@ -135,3 +135,101 @@ fn gridded_figures_close_to_the_verifier() {
     assert!(r.met, "{:?}", r.checks);
     compare(&spec, r.lp);
 }
+
+/// MG-4 without the requirements that need roots: no warm state, so `merits` runs in
+/// parallel.
+fn mg4_without_roots() -> Spec {
+    mg4_spec(|r| {
+        r.overshoot_pct = None;
+        r.min_damping = None;
+        r.min_decay_rate_per_s = None;
+    })
+}
+
+/// Points (u = (ln kp, ln ki), T2) over the search box, stable and unstable ones.
+fn box_points(spec: &Spec) -> Vec<([f64; 2], f64)> {
+    let b = &spec.search;
+    let mut v = Vec::new();
+    for &k in &[b.k[0], 0.06, 0.1, 0.2, 0.4, 1.5, b.k[1]] {
+        for &t1 in &[b.t1[0], 0.02, b.t1[1]] {
+            for &t2 in &[b.t2[0], 3e-4, b.t2[1]] {
+                v.push(([k.ln(), (k / t1).ln()], t2));
+            }
+        }
+    }
+    v
+}
+
+/// `merits` (in parallel, the lag factors of each T2 looked up or computed) gives bit for
+/// bit the merits and constraints of `merit` called one after the other, with the same
+/// evaluation count; and a merit is `UNSTABLE_MERIT` exactly where the verifier's own
+/// stability test (the roots of the characteristic polynomial) says unstable.
+#[test]
+fn batch_merits_equal_sequential_merits_and_unstable_points_are_the_verifiers() {
+    let spec = mg4_without_roots();
+    let s = Settings::default();
+    let points = box_points(&spec);
+    let mut par = Evaluator::new(&spec, &s, s.grid.points_per_decade);
+    let mut seq = Evaluator::new(&spec, &s, s.grid.points_per_decade);
+    assert!(!par.carries_warm_state());
+    // a current lag table for one T2 first, as in a linearization
+    par.merit(points[1].0, points[1].1);
+    seq.merit(points[1].0, points[1].1);
+    let got = par.merits(&points);
+    assert_eq!(got.len(), points.len());
+    let (mut stable, mut unstable) = (0, 0);
+    for (&(u, t2), (m, o, g)) in points.iter().zip(got) {
+        let (m1, o1, g1) = seq.merit(u, t2);
+        assert_eq!(m.to_bits(), m1.to_bits(), "merit at {u:?}, {t2}");
+        let lp = LoopParams {
+            k: u[0].exp(),
+            t1: (u[0] - u[1]).exp(),
+            t2,
+        };
+        let exact = verify::verify(&RateSensor::new(spec.gyro.clone(), lp), None, &[20.0]);
+        assert_eq!(
+            m >= super::evaluator::UNSTABLE_MERIT,
+            !exact.stable,
+            "{lp:?}"
+        );
+        if exact.stable {
+            stable += 1;
+            assert_eq!(o.to_bits(), o1.to_bits());
+            assert_eq!(g.len(), g1.len());
+            for (a, b) in g.iter().zip(&g1) {
+                assert_eq!((a.0, a.1.to_bits()), (b.0, b.1.to_bits()));
+            }
+        } else {
+            unstable += 1;
+        }
+    }
+    assert!(
+        stable >= 5 && unstable >= 5,
+        "{stable} stable, {unstable} unstable"
+    );
+    assert_eq!(par.evaluations, seq.evaluations);
+}
+
+/// The complex loop's crossings are looked for only when a simultaneous margin is asked
+/// for; its peaks (disk margin, σ peaks) are the same bits either way.
+#[test]
+fn complex_peaks_do_not_depend_on_the_simultaneous_margins() {
+    let with = mg4_without_roots();
+    let mut without = with.clone();
+    without.requirements.simultaneous_gain_margin_db = None;
+    without.requirements.simultaneous_phase_margin_deg = None;
+    let lp = catalog::find("MG-4").unwrap().lp;
+    let (a, b) = (gridded(&with, lp), gridded(&without, lp));
+    assert!(a.sim_gm_db.is_finite() && a.sim_pm_deg.is_finite());
+    assert_eq!((b.sim_gm_db, b.sim_pm_deg), (f64::INFINITY, f64::INFINITY));
+    for (x, y) in [
+        (a.disk_gm_db, b.disk_gm_db),
+        (a.disk_pm_deg, b.disk_pm_deg),
+        (a.sensitivity_peak_db, b.sensitivity_peak_db),
+        (a.complementary_peak_db, b.complementary_peak_db),
+        (a.pm_deg, b.pm_deg),
+        (a.cross_pct, b.cross_pct),
+    ] {
+        assert_eq!(x.to_bits(), y.to_bits());
+    }
+}
