@@ -10,11 +10,18 @@ use super::warm_roots::WarmRoots;
 use rayon::prelude::*;
 use std::borrow::Cow;
 
+/// Smallest batch evaluated in parallel from a thread outside rayon's pool.
+const MIN_BATCH_OUTSIDE_POOL: usize = 16;
+
 impl Evaluator<'_> {
     /// The merits of `points` (u = (ln kp, ln ki), T2), in order, each counted as one
     /// evaluation: in parallel without warm state, else by `merit` one after the other.
     pub(super) fn merits(&mut self, points: &[([f64; 2], f64)]) -> Vec<Merit> {
-        if self.carries_warm_state() || points.len() < 2 {
+        // From outside the thread pool every parallel call is a round trip to its threads
+        // (tens of µs): worth it for the scan's hundreds of points, not for a pair.
+        let handoff_pays = points.len() >= MIN_BATCH_OUTSIDE_POOL;
+        let in_pool = rayon::current_thread_index().is_some();
+        if self.carries_warm_state() || points.len() < 2 || !(in_pool || handoff_pays) {
             return points.iter().map(|&(u, t2)| self.merit(u, t2)).collect();
         }
         super::cancel::point();
