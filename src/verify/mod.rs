@@ -38,4 +38,4 @@ pub use margins::{
 pub use metrics::{verify, ChannelMetrics, Metrics};
 pub use poles::{closed_loop_poles, Pole};
 pub use robustness::{robustness, DiskMargin, Robustness, SigmaPeak};
-pub use step::{simulate_step, simulate_step_samples, StepMetrics};
+pub use step::{simulate_step, simulate_step_samples, simulate_step_uniform, StepMetrics};

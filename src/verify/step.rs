@@ -320,6 +320,45 @@ pub fn simulate_step_samples(
     comp: Option<&Compensator>,
     horizon_s: Option<f64>,
 ) -> (Vec<f64>, Vec<f64>) {
+    let sys = step_system(rs, comp);
+    let poles = closed_loop_poles(rs);
+    let sigma_min = poles.iter().map(|p| -p.re).fold(f64::INFINITY, f64::min);
+    let w_max = poles.iter().map(|p| p.freq_hz * TAU).fold(0.0, f64::max);
+    // 40 samples a period of the fastest pole; when ten time constants of the slowest pole
+    // would need more than 2·10⁶ steps (a nearly undamped mode), the horizon is cut
+    // rather than the step widened, and the step metrics say "not settled".
+    let t_end = horizon_s.unwrap_or(10.0 / sigma_min.max(1e-9));
+    let dt_max = TAU / (40.0 * w_max.max(1e-300));
+    let steps = ((t_end / dt_max).ceil() as usize).clamp(2000, 2_000_000);
+    let dt = (t_end / steps as f64).min(dt_max);
+    step_samples(&sys, dt, steps)
+}
+
+/// The samples t_i = i·`t_end_s`/`steps`, i = 0..=`steps`, of the same simulation as
+/// [`simulate_step_samples`] with that step: the exact discretization is exact at any
+/// step length, so a figure asks for the samples it draws (a few per pixel) rather than
+/// the 40 a period of the fastest pole that the step metrics use.
+pub fn simulate_step_uniform(
+    rs: &RateSensor,
+    comp: Option<&Compensator>,
+    t_end_s: f64,
+    steps: usize,
+) -> (Vec<f64>, Vec<f64>) {
+    let steps = steps.max(1);
+    step_samples(&step_system(rs, comp), t_end_s / steps as f64, steps)
+}
+
+/// The state-space model of [`simulate_step_samples`]: x' = F x with the constant input
+/// w_x = 1 as the last state, and the main output's compensator term.
+struct StepSystem {
+    f: nalgebra::DMatrix<f64>,
+    n: usize,
+    h: f64,
+    /// The compensator's output row over its states and its direct term.
+    c_out: Option<(Vec<f64>, f64)>,
+}
+
+fn step_system(rs: &RateSensor, comp: Option<&Compensator>) -> StepSystem {
     use nalgebra::DMatrix;
     let (a, h) = (rs.gyro.a, rs.gyro.h);
     let (k, t1, t2) = (rs.lp.k, rs.lp.t1, rs.lp.t2);
@@ -350,9 +389,6 @@ pub fn simulate_step_samples(
         f[(base + 2, base + 1)] = 1.0 / t2;
         f[(base + 2, base + 2)] = -1.0 / t2;
     }
-    // Outputs: main x = -uα/H, cross y = -uβ/H.
-    let out_main = |x: &nalgebra::DVector<f64>| -x[6] / h;
-    let out_cross = |x: &nalgebra::DVector<f64>| -x[9] / h;
     // Compensator C = num/den in controllable canonical form, one copy on y (for x_c).
     let mut c_out: Option<(Vec<f64>, f64)> = None;
     if let Some(c) = comp {
@@ -379,17 +415,16 @@ pub fn simulate_step_samples(
         let cvec: Vec<f64> = (0..cdeg).map(|i| nasc[i] - nasc[cdeg] * dn[i]).collect();
         c_out = Some((cvec, nasc[cdeg]));
     }
-    let poles = closed_loop_poles(rs);
-    let sigma_min = poles.iter().map(|p| -p.re).fold(f64::INFINITY, f64::min);
-    let w_max = poles.iter().map(|p| p.freq_hz * TAU).fold(0.0, f64::max);
-    // 40 samples a period of the fastest pole; when ten time constants of the slowest pole
-    // would need more than 2·10⁶ steps (a nearly undamped mode), the horizon is cut
-    // rather than the step widened, and the step metrics say "not settled".
-    let t_end = horizon_s.unwrap_or(10.0 / sigma_min.max(1e-9));
-    let dt_max = TAU / (40.0 * w_max.max(1e-300));
-    let steps = ((t_end / dt_max).ceil() as usize).clamp(2000, 2_000_000);
-    let dt = (t_end / steps as f64).min(dt_max);
-    let phi = (&f * dt).exp();
+    StepSystem { f, n, h, c_out }
+}
+
+/// Samples (i·dt, y_i), i = 0..=steps, of [`StepSystem`] from rest.
+fn step_samples(sys: &StepSystem, dt: f64, steps: usize) -> (Vec<f64>, Vec<f64>) {
+    let (n, h, c_out) = (sys.n, sys.h, &sys.c_out);
+    // Outputs: main x = -uα/H, cross y = -uβ/H.
+    let out_main = |x: &nalgebra::DVector<f64>| -x[6] / h;
+    let out_cross = |x: &nalgebra::DVector<f64>| -x[9] / h;
+    let phi = (&sys.f * dt).exp();
     let mut x = nalgebra::DVector::<f64>::zeros(n + 1);
     x[n] = 1.0;
     let mut next = x.clone();
@@ -397,7 +432,7 @@ pub fn simulate_step_samples(
     let mut y = Vec::with_capacity(steps + 1);
     for i in 0..=steps {
         let mut v = out_main(&x);
-        if let Some((cv, d)) = &c_out {
+        if let Some((cv, d)) = c_out {
             let mut cy = d * out_cross(&x);
             for (j, cj) in cv.iter().enumerate() {
                 cy += cj * x[10 + j];

@@ -24,7 +24,10 @@ where
     for run in super::style::finite_runs(pts) {
         let ann = match dash {
             Dash::Solid => chart
-                .draw_series(LineSeries::new(run, style))
+                .draw_series(LineSeries::new(
+                    super::style::canvas_simplified(chart, run),
+                    style,
+                ))
                 .map_err(perr)?,
             Dash::Dashed => chart
                 .draw_series(DashedLineSeries::new(run, px(7), px(5), style))

@@ -92,6 +92,47 @@ fn up_to(sims: &[(Vec<f64>, Vec<f64>)], t_end: f64) -> Vec<(Vec<f64>, Vec<f64>)>
         .collect()
 }
 
+/// Samples a panel of `span_s` s draws: about two per displayed pixel of its width
+/// (2000, the panel is ~870 px wide), more when a closed-loop mode that lasts at least 1 %
+/// of the span (time constant 1/σ, so that its oscillation is seen) needs 8 samples a
+/// period (its frequency |p|/2π), at most 3000 (a faster oscillation has less than three
+/// pixels a period: not resolved on screen whatever the sampling).
+fn panel_steps(poles: &[verify::Pole], span_s: f64) -> usize {
+    let f_hz = poles
+        .iter()
+        .filter(|p| -p.re > 0.0 && 1.0 / -p.re >= 0.01 * span_s)
+        .map(|p| p.freq_hz)
+        .fold(0.0, f64::max);
+    ((8.0 * f_hz * span_s).ceil() as usize).clamp(2000, 3000)
+}
+
+/// The step responses of a panel over [0, `span_s`] s, one per trace, each on the grid
+/// of [`panel_steps`] ([`verify::simulate_step_uniform`]: the exact discretization,
+/// exact at any step), in parallel.
+fn panel_sims(traces: &[Trace], span_s: f64) -> Vec<(Vec<f64>, Vec<f64>)> {
+    traces
+        .par_iter()
+        .map(|t| {
+            let n = panel_steps(&verify::closed_loop_poles(t.rs), span_s);
+            verify::simulate_step_uniform(t.rs, t.comp, span_s, n)
+        })
+        .collect()
+}
+
+/// Every `len / 1500`-th sample of each of `sims` (at most ~3000 points a curve), for
+/// the simulator's own fine grid.
+fn thinned(sims: Vec<(Vec<f64>, Vec<f64>)>) -> Vec<(Vec<f64>, Vec<f64>)> {
+    sims.into_iter()
+        .map(|(t, y)| {
+            let stride = (t.len() / 1500).max(1);
+            (
+                t.into_iter().step_by(stride).collect(),
+                y.into_iter().step_by(stride).collect(),
+            )
+        })
+        .collect()
+}
+
 /// Main-channel unit step response of every trace (w_x steps from 0 to 1) by the
 /// verifier's exact-discretization simulation over [`step_horizon_s`], in two panels:
 /// above, the transient over [`transient_horizon_s`] (3 settling times) with the ±2 %
@@ -103,18 +144,37 @@ pub fn step_svg(
     decay_per_s: &[f64],
 ) -> PlotResult<String> {
     let long_s = step_horizon_s(settling, decay_per_s);
-    // One simulation per trace, in parallel (each a pure function of its trace).
-    let sims: Vec<(Vec<f64>, Vec<f64>)> = traces
-        .par_iter()
-        .map(|t| verify::simulate_step_samples(t.rs, t.comp, long_s))
-        .collect();
+    // Settled: each panel simulated on its own grid (a few samples a pixel), one
+    // simulation per trace and panel, in parallel (each a pure function of its trace);
+    // not settled: the simulator's default horizon, thinned.
+    let (sims, top) = match (long_s, transient_horizon_s(settling)) {
+        (Some(long), Some(h)) => {
+            let (top, sims) = rayon::join(
+                || panel_sims(traces, h.min(long)),
+                || panel_sims(traces, long),
+            );
+            (sims, top)
+        }
+        _ => {
+            let sims: Vec<(Vec<f64>, Vec<f64>)> = traces
+                .par_iter()
+                .map(|t| verify::simulate_step_samples(t.rs, t.comp, long_s))
+                .collect();
+            let sims = thinned(sims);
+            let t_end = sims
+                .iter()
+                .filter_map(|(t, _)| t.last().copied())
+                .fold(0.0, f64::max);
+            let top = up_to(&sims, t_end);
+            (sims, top)
+        }
+    };
     let t_end = sims
         .iter()
         .filter_map(|(t, _)| t.last().copied())
         .fold(0.0, f64::max)
         .max(1e-6);
     let t_top = transient_horizon_s(settling).map_or(t_end, |h| h.min(t_end));
-    let top = up_to(&sims, t_top);
     let zoom = creep_zoom(&sims, t_top);
     let bottom_y = zoom.map_or_else(|| output_range(&sims), |z| (1.0 - z, 1.0 + z));
     let zoom_text = zoom.map_or("output not zoomed".to_string(), |z| {
@@ -192,12 +252,9 @@ fn panel(
         .map_err(perr)?;
     settling_band(&mut ch, t_end * scale)?;
     for (t, (ts, ys)) in traces.iter().zip(sims) {
-        // at most ~1500 points per curve
-        let stride = (ts.len() / 1500).max(1);
         let pts: Vec<(f64, f64)> = ts
             .iter()
             .zip(ys)
-            .step_by(stride)
             .map(|(&a, &b)| {
                 let inside = (ymin..=ymax).contains(&b);
                 (a * scale, if inside { b } else { f64::NAN })
