@@ -252,17 +252,35 @@ fn panel(
         .map_err(perr)?;
     settling_band(&mut ch, t_end * scale)?;
     for (t, (ts, ys)) in traces.iter().zip(sims) {
-        let pts: Vec<(f64, f64)> = ts
-            .iter()
-            .zip(ys)
-            .map(|(&a, &b)| {
-                let inside = (ymin..=ymax).contains(&b);
-                (a * scale, if inside { b } else { f64::NAN })
-            })
-            .collect();
+        let pts = clipped(ts, ys, (ymin, ymax), scale);
         curve(&mut ch, pts, t.role.color(), dash_of(t))?;
     }
     Ok(())
+}
+
+/// The points (t·`scale`, y) of a curve inside the output range [ymin, ymax], a NaN
+/// point (a break) for each sample outside it, and where the curve crosses the range's
+/// edge between two samples the crossing on that edge (linear interpolation): a steep
+/// passage through a zoomed range is drawn from the edge, not from whichever sample
+/// happens to fall inside.
+fn clipped(ts: &[f64], ys: &[f64], (ymin, ymax): (f64, f64), scale: f64) -> Vec<(f64, f64)> {
+    let inside = |y: f64| (ymin..=ymax).contains(&y);
+    let mut pts = Vec::with_capacity(ts.len() + 8);
+    for i in 0..ts.len() {
+        let (t, y) = (ts[i], ys[i]);
+        if i > 0 {
+            let (t0, y0) = (ts[i - 1], ys[i - 1]);
+            if y0.is_finite() && y.is_finite() && inside(y0) != inside(y) {
+                // the edge crossed: the one beyond the outside sample
+                let out = if inside(y0) { y } else { y0 };
+                let edge = if out > ymax { ymax } else { ymin };
+                let tc = t0 + (t - t0) * (edge - y0) / (y - y0);
+                pts.push((tc * scale, edge));
+            }
+        }
+        pts.push((t * scale, if inside(y) { y } else { f64::NAN }));
+    }
+    pts
 }
 
 /// Dashed levels 0.98 and 1.02 from 0 to `x_end`.
@@ -345,6 +363,28 @@ mod tests {
         let top2 = transient_horizon_s(&[Some(0.02), Some(0.05)]).unwrap();
         assert!((top2 - 0.15).abs() < 1e-12);
         assert_eq!(transient_horizon_s(&[Some(0.02), None]), None);
+    }
+
+    /// A ramp y = t through the range [0.5, 1.5], sampled every 0.3: the drawn points
+    /// are the samples inside, a break for each outside, and the two crossings of the
+    /// edges at t = 0.5 and 1.5 (scaled by 1000).
+    #[test]
+    fn clipping_draws_to_the_range_edge() {
+        let ts: Vec<f64> = (0..8).map(|i| 0.3 * i as f64).collect();
+        let pts = clipped(&ts, &ts, (0.5, 1.5), 1e3);
+        let finite: Vec<(f64, f64)> = pts.iter().copied().filter(|p| p.1.is_finite()).collect();
+        assert_eq!(finite.len(), 6, "{pts:?}");
+        let (first, last) = (finite[0], finite[5]);
+        assert!(
+            (first.0 - 500.0).abs() < 1e-9 && first.1 == 0.5,
+            "{first:?}"
+        );
+        assert!((last.0 - 1500.0).abs() < 1e-9 && last.1 == 1.5, "{last:?}");
+        for (&(t, y), &s) in finite[1..5].iter().zip(&ts[2..6]) {
+            assert!((t - 1e3 * s).abs() < 1e-9 && y == s);
+        }
+        // samples 0, 0.3 and 1.8, 2.1 outside: breaks
+        assert_eq!(pts.len() - finite.len(), 4, "{pts:?}");
     }
 
     /// The bottom panel's zoom: the largest |y - 1| after the top panel's end, in whole
