@@ -6,6 +6,7 @@ use super::style::{
     curve, curve_entry, font, legend_box, legend_width, px, solid, std_mesh, svg_of, Chart, Dash,
     Entry, Sample, LEGEND_GAP,
 };
+use super::svg_canvas::SvgCanvas;
 use super::{perr, PlotResult, Role, Trace, WIDTH};
 use crate::spec::Requirements;
 use crate::util::fmt::{fixed, hz_key};
@@ -162,7 +163,7 @@ where
 /// Upper panel: magnitudes in dB (clipped below the axis), with the -3 dB line.
 /// Both panels leave a right margin of `legend_w` px for the figure's legend.
 fn magnitude_panel(
-    area: &DrawingArea<SVGBackend, Shift>,
+    area: &DrawingArea<SvgCanvas, Shift>,
     d: &BodeData,
     legend_w: u32,
 ) -> PlotResult<()> {
@@ -220,7 +221,7 @@ fn magnitude_panel(
 /// ±180° references; drawn in quarter turns (deg / 90) so that the ticks fall on
 /// multiples of 90°.
 fn phase_panel(
-    area: &DrawingArea<SVGBackend, Shift>,
+    area: &DrawingArea<SvgCanvas, Shift>,
     d: &BodeData,
     legend_w: u32,
 ) -> PlotResult<()> {

@@ -10,6 +10,7 @@ use super::style::{
     curve, curve_entry, finite_runs, font, legend_box, legend_height, legend_width, px, pxi, solid,
     std_mesh, svg_of, Chart, Dash, Entry, Sample, FONT,
 };
+use super::svg_canvas::SvgCanvas;
 use super::{loop_label, perr, PlotResult, Role, Trace};
 use crate::model::RateSensor;
 use crate::spec::Requirements;
@@ -196,7 +197,7 @@ struct Panels<'p, 'a> {
 }
 
 fn panel_chart<'a, 'b>(
-    area: &'a DrawingArea<SVGBackend<'b>, Shift>,
+    area: &'a DrawingArea<SvgCanvas<'b>, Shift>,
     range: (f64, f64),
     y: (f64, f64),
     y_desc: &str,
@@ -234,7 +235,7 @@ fn level(ch: &mut BodeChart, range: (f64, f64), y: f64) -> PlotResult<()> {
 }
 
 /// Upper panel: |L_x| in dB, the 0 dB line, gain margins as segments from 0 dB.
-fn gain_panel(area: &DrawingArea<SVGBackend, Shift>, p: &Panels) -> PlotResult<()> {
+fn gain_panel(area: &DrawingArea<SvgCanvas, Shift>, p: &Panels) -> PlotResult<()> {
     let (gmin, gmax) = finite_extent(p.resp.iter().flat_map(|r| r.0.iter().copied()));
     let ymin = floor_to(gmin.max(-120.0), 20.0).min(-40.0);
     let ymax = ceil_to(gmax.min(120.0), 20.0).max(40.0);
@@ -290,7 +291,7 @@ fn gain_panel(area: &DrawingArea<SVGBackend, Shift>, p: &Panels) -> PlotResult<(
 
 /// Lower panel: arg L_x wrapped into (-360°, 0] (no jumps drawn at the wraps), the
 /// -180° line, phase margins as segments from -180°.
-fn phase_panel(area: &DrawingArea<SVGBackend, Shift>, p: &Panels) -> PlotResult<()> {
+fn phase_panel(area: &DrawingArea<SvgCanvas, Shift>, p: &Panels) -> PlotResult<()> {
     // drawn in quarter turns (deg / 90), so that the ticks fall on multiples of 90°
     let q = |d: f64| d / 90.0;
     let mut ch = panel_chart(
@@ -457,7 +458,7 @@ fn polyline_hits(pts: &[(i32, i32)], b: &PixBox) -> bool {
 
 /// The list of crossings beside the plots, from `y` px down.
 fn side_list(
-    side: &DrawingArea<SVGBackend, Shift>,
+    side: &DrawingArea<SvgCanvas, Shift>,
     mut y: i32,
     traces: &[Trace],
     marks: &[MarginMark],

@@ -22,6 +22,7 @@ mod paper_fig4;
 mod sensitivity;
 mod step;
 mod style;
+mod svg_canvas;
 
 pub use bode::bode_svg;
 pub use calibration::{

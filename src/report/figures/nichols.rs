@@ -7,6 +7,7 @@ use super::axes::{ceil_to, finite_extent, floor_to};
 use super::grid::{db, grid_hz};
 use super::inner_legend::{labelled_curve, legend};
 use super::style::{px, solid, svg_of, Chart, Dash, FONT};
+use super::svg_canvas::SvgCanvas;
 use super::{perr, Marks, PlotResult, Trace};
 use crate::model::RateSensor;
 use crate::util::fmt::{fixed, sig};
@@ -317,7 +318,7 @@ fn marker(
 
 /// Side panel: the key to the marks and contours and the crossing list.
 fn side_panel(
-    side: &DrawingArea<SVGBackend, Shift>,
+    side: &DrawingArea<SvgCanvas, Shift>,
     lines: &[(RGBColor, String)],
 ) -> PlotResult<()> {
     let step = px(18) as i32;

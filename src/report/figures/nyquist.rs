@@ -7,6 +7,7 @@ use super::style::{
     curve, curve_entry, finite_runs, font, legend_box, legend_height, legend_width, px, pxi, solid,
     std_mesh, svg_of, Chart, Dash, Entry, Sample,
 };
+use super::svg_canvas::SvgCanvas;
 use super::{loop_label, perr, PlotResult, Role, Trace};
 use crate::model::RateSensor;
 use crate::verify::{self, GainCrossing, Margins, PhaseCrossing};
@@ -305,7 +306,7 @@ fn mark_phase_crossing(
 /// Side panel below the legend, from `y` px down: the key to the marks, the crossing
 /// list and the scale of the view.
 fn side_panel(
-    side: &DrawingArea<SVGBackend, Shift>,
+    side: &DrawingArea<SvgCanvas, Shift>,
     mut y: i32,
     lines: &[(RGBColor, String)],
 ) -> PlotResult<()> {

@@ -7,6 +7,7 @@ use super::style::{
     curve, curve_entry, dash_of, font, legend_box, legend_width, px, solid, std_mesh, svg_of,
     Chart, Dash, Entry, Sample, LEGEND_GAP,
 };
+use super::svg_canvas::SvgCanvas;
 use super::{perr, PlotResult, Role, Trace, WIDTH};
 use crate::util::fmt::{short, sig};
 use crate::verify;
@@ -219,7 +220,7 @@ pub fn step_svg(
 /// their time axes line up.
 #[allow(clippy::too_many_arguments)]
 fn panel(
-    area: &DrawingArea<SVGBackend, Shift>,
+    area: &DrawingArea<SvgCanvas, Shift>,
     traces: &[Trace],
     sims: &[(Vec<f64>, Vec<f64>)],
     t_end: f64,

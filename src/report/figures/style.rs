@@ -1,6 +1,7 @@
 //! Look of the figures: font, palette, line styles, curves with their legend entries,
 //! the legend box and the SVG canvas.
 
+use super::svg_canvas::SvgCanvas;
 use super::{perr, PlotResult, Trace};
 use plotters::chart::MeshStyle;
 use plotters::coord::Shift;
@@ -31,8 +32,8 @@ pub(super) fn font(size: u32) -> (&'static str, u32) {
 
 /// The grid, axes, ticks and label fonts shared by every Cartesian chart, in display px.
 pub(super) fn std_mesh<'m, 'a, 'b, 'c, X, Y>(
-    m: &'m mut MeshStyle<'a, 'b, X, Y, SVGBackend<'c>>,
-) -> &'m mut MeshStyle<'a, 'b, X, Y, SVGBackend<'c>>
+    m: &'m mut MeshStyle<'a, 'b, X, Y, SvgCanvas<'c>>,
+) -> &'m mut MeshStyle<'a, 'b, X, Y, SvgCanvas<'c>>
 where
     X: Ranged,
     Y: Ranged,
@@ -211,7 +212,7 @@ pub(super) fn dash_of(t: &Trace) -> Dash {
     }
 }
 
-pub(super) type Chart<'a, 'b, X, Y> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<X, Y>>;
+pub(super) type Chart<'a, 'b, X, Y> = ChartContext<'a, SvgCanvas<'b>, Cartesian2d<X, Y>>;
 
 /// Draw one curve (split at non-finite points); its legend entry is [`curve_entry`].
 pub(super) fn curve<'a, 'b: 'a, X, Y>(
@@ -280,7 +281,7 @@ pub(super) fn legend_height(n: usize) -> u32 {
 /// A legend box of `entries` with its top-left corner at `at` (displayed px) of `area`:
 /// drawn in its own area beside the plots, so it cannot cover data.
 pub(super) fn legend_box(
-    area: &DrawingArea<SVGBackend, Shift>,
+    area: &DrawingArea<SvgCanvas, Shift>,
     at: (i32, i32),
     entries: &[Entry],
 ) -> PlotResult<()> {
@@ -354,12 +355,12 @@ pub(super) const LEGEND_GAP: u32 = 14;
 /// root element keeps the displayed width and height with the canvas as its viewBox.
 pub(super) fn svg_of(
     size: (u32, u32),
-    draw: impl FnOnce(&DrawingArea<SVGBackend, Shift>) -> PlotResult<()>,
+    draw: impl FnOnce(&DrawingArea<SvgCanvas, Shift>) -> PlotResult<()>,
 ) -> PlotResult<String> {
     let canvas = (px(size.0), px(size.1));
     let mut buf = String::new();
     {
-        let root = SVGBackend::with_string(&mut buf, canvas).into_drawing_area();
+        let root = SvgCanvas::with_string(&mut buf, canvas).into_drawing_area();
         root.fill(&WHITE).map_err(perr)?;
         draw(&root)?;
         root.present().map_err(perr)?;

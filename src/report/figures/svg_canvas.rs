@@ -1,0 +1,484 @@
+//! The figures' SVG drawing backend: the same bytes as plotters' `SVGBackend` writing into
+//! a string (elements, attributes and their order, number formats), written directly
+//! instead of through `format!` and a character-by-character escape of every attribute
+//! (the numbers of the polylines were most of a figure's time). Only text and font names
+//! are escaped, as there; numbers and colours need no escaping.
+
+use plotters_backend::{
+    text_anchor::{HPos, VPos},
+    BackendColor, BackendCoord, BackendStyle, BackendTextStyle, DrawingBackend, DrawingErrorKind,
+    FontStyle, FontTransform,
+};
+use std::fmt::Write as _;
+
+type DrawResult = Result<(), DrawingErrorKind<std::io::Error>>;
+
+/// An SVG document of `size` canvas units drawn into a string (`SVGBackend::with_string`).
+pub(crate) struct SvgCanvas<'a> {
+    buf: &'a mut String,
+    size: (u32, u32),
+    /// Tags opened and not yet closed (only the root here).
+    open: Vec<&'static str>,
+    saved: bool,
+}
+
+impl<'a> SvgCanvas<'a> {
+    /// The document's root element opened, as `SVGBackend::with_string` writes it.
+    pub(crate) fn with_string(buf: &'a mut String, size: (u32, u32)) -> Self {
+        buf.push_str("<svg width=\"");
+        push_u32(buf, size.0);
+        buf.push_str("\" height=\"");
+        push_u32(buf, size.1);
+        buf.push_str("\" viewBox=\"0 0 ");
+        push_u32(buf, size.0);
+        buf.push(' ');
+        push_u32(buf, size.1);
+        buf.push_str("\" xmlns=\"http://www.w3.org/2000/svg\">\n");
+        SvgCanvas {
+            buf,
+            size,
+            open: vec!["svg"],
+            saved: false,
+        }
+    }
+
+    /// `<tag` and ` opacity=".." ` etc. are written by the callers; this ends the element.
+    fn end_empty(&mut self) {
+        self.buf.push_str("/>\n");
+    }
+
+    /// ` name="` value `"` for a value that needs no escaping.
+    fn attr(&mut self, name: &str, value: &str) {
+        self.buf.push(' ');
+        self.buf.push_str(name);
+        self.buf.push_str("=\"");
+        self.buf.push_str(value);
+        self.buf.push('"');
+    }
+
+    fn attr_i32(&mut self, name: &str, v: i32) {
+        self.buf.push(' ');
+        self.buf.push_str(name);
+        self.buf.push_str("=\"");
+        push_i32(self.buf, v);
+        self.buf.push('"');
+    }
+
+    fn attr_u32(&mut self, name: &str, v: u32) {
+        self.buf.push(' ');
+        self.buf.push_str(name);
+        self.buf.push_str("=\"");
+        push_u32(self.buf, v);
+        self.buf.push('"');
+    }
+
+    /// ` opacity="α"` as plotters formats it (`{}` of the f64 alpha).
+    fn attr_opacity(&mut self, c: BackendColor) {
+        self.buf.push_str(" opacity=\"");
+        if c.alpha == 1.0 {
+            self.buf.push('1');
+        } else {
+            let _ = write!(self.buf, "{}", c.alpha);
+        }
+        self.buf.push('"');
+    }
+
+    /// ` name="#RRGGBB"` (upper-case hex).
+    fn attr_color(&mut self, name: &str, c: BackendColor) {
+        self.buf.push(' ');
+        self.buf.push_str(name);
+        self.buf.push_str("=\"");
+        push_color(self.buf, c);
+        self.buf.push('"');
+    }
+
+    /// ` points="x,y x,y "`.
+    fn attr_points<I: IntoIterator<Item = BackendCoord>>(&mut self, path: I) {
+        self.buf.push_str(" points=\"");
+        for (x, y) in path {
+            push_i32(self.buf, x);
+            self.buf.push(',');
+            push_i32(self.buf, y);
+            self.buf.push(' ');
+        }
+        self.buf.push('"');
+    }
+}
+
+/// `v` in decimal, as `{}` writes it.
+fn push_u32(buf: &mut String, mut v: u32) {
+    let mut d = [0u8; 10];
+    let mut i = d.len();
+    loop {
+        i -= 1;
+        d[i] = b'0' + (v % 10) as u8;
+        v /= 10;
+        if v == 0 {
+            break;
+        }
+    }
+    // only ASCII digits
+    buf.push_str(std::str::from_utf8(&d[i..]).unwrap_or_default());
+}
+
+/// `v` in decimal with a leading '-' when negative, as `{}` writes it.
+fn push_i32(buf: &mut String, v: i32) {
+    if v < 0 {
+        buf.push('-');
+    }
+    push_u32(buf, v.unsigned_abs());
+}
+
+fn push_color(buf: &mut String, c: BackendColor) {
+    const HEX: &[u8; 16] = b"0123456789ABCDEF";
+    let (r, g, b) = c.rgb;
+    let mut s = [b'#'; 7];
+    for (k, v) in [r, g, b].into_iter().enumerate() {
+        s[1 + 2 * k] = HEX[(v >> 4) as usize];
+        s[2 + 2 * k] = HEX[(v & 15) as usize];
+    }
+    buf.push_str(std::str::from_utf8(&s).unwrap_or_default());
+}
+
+/// `value` with the five XML specials escaped, as plotters' `escape_and_push`.
+fn push_escaped(buf: &mut String, value: &str) {
+    let mut rest = value;
+    while let Some(i) = rest.find(['<', '>', '&', '"', '\'']) {
+        buf.push_str(&rest[..i]);
+        buf.push_str(match rest.as_bytes()[i] {
+            b'<' => "&lt;",
+            b'>' => "&gt;",
+            b'&' => "&amp;",
+            b'"' => "&quot;",
+            _ => "&apos;",
+        });
+        rest = &rest[i + 1..];
+    }
+    buf.push_str(rest);
+}
+
+impl DrawingBackend for SvgCanvas<'_> {
+    type ErrorType = std::io::Error;
+
+    fn get_size(&self) -> (u32, u32) {
+        self.size
+    }
+
+    fn ensure_prepared(&mut self) -> DrawResult {
+        Ok(())
+    }
+
+    fn present(&mut self) -> DrawResult {
+        if !self.saved {
+            while let Some(tag) = self.open.pop() {
+                self.buf.push_str("</");
+                self.buf.push_str(tag);
+                self.buf.push_str(">\n");
+            }
+            self.saved = true;
+        }
+        Ok(())
+    }
+
+    fn draw_pixel(&mut self, point: BackendCoord, color: BackendColor) -> DrawResult {
+        if color.alpha == 0.0 {
+            return Ok(());
+        }
+        self.buf.push_str("<rect");
+        self.attr_i32("x", point.0);
+        self.attr_i32("y", point.1);
+        self.attr("width", "1");
+        self.attr("height", "1");
+        self.attr("stroke", "none");
+        self.attr_opacity(color);
+        self.attr_color("fill", color);
+        self.end_empty();
+        Ok(())
+    }
+
+    fn draw_line<S: BackendStyle>(
+        &mut self,
+        from: BackendCoord,
+        to: BackendCoord,
+        style: &S,
+    ) -> DrawResult {
+        let c = style.color();
+        if c.alpha == 0.0 {
+            return Ok(());
+        }
+        self.buf.push_str("<line");
+        self.attr_opacity(c);
+        self.attr_color("stroke", c);
+        self.attr_u32("stroke-width", style.stroke_width());
+        self.attr_i32("x1", from.0);
+        self.attr_i32("y1", from.1);
+        self.attr_i32("x2", to.0);
+        self.attr_i32("y2", to.1);
+        self.end_empty();
+        Ok(())
+    }
+
+    fn draw_rect<S: BackendStyle>(
+        &mut self,
+        upper_left: BackendCoord,
+        bottom_right: BackendCoord,
+        style: &S,
+        fill: bool,
+    ) -> DrawResult {
+        let c = style.color();
+        if c.alpha == 0.0 {
+            return Ok(());
+        }
+        self.buf.push_str("<rect");
+        self.attr_i32("x", upper_left.0);
+        self.attr_i32("y", upper_left.1);
+        self.attr_i32("width", bottom_right.0 - upper_left.0);
+        self.attr_i32("height", bottom_right.1 - upper_left.1);
+        self.attr_opacity(c);
+        if fill {
+            self.attr_color("fill", c);
+            self.attr("stroke", "none");
+        } else {
+            self.attr("fill", "none");
+            self.attr_color("stroke", c);
+        }
+        self.end_empty();
+        Ok(())
+    }
+
+    fn draw_path<S: BackendStyle, I: IntoIterator<Item = BackendCoord>>(
+        &mut self,
+        path: I,
+        style: &S,
+    ) -> DrawResult {
+        let c = style.color();
+        if c.alpha == 0.0 {
+            return Ok(());
+        }
+        self.buf.push_str("<polyline");
+        self.attr("fill", "none");
+        self.attr_opacity(c);
+        self.attr_color("stroke", c);
+        self.attr_u32("stroke-width", style.stroke_width());
+        self.attr_points(path);
+        self.end_empty();
+        Ok(())
+    }
+
+    fn fill_polygon<S: BackendStyle, I: IntoIterator<Item = BackendCoord>>(
+        &mut self,
+        path: I,
+        style: &S,
+    ) -> DrawResult {
+        let c = style.color();
+        if c.alpha == 0.0 {
+            return Ok(());
+        }
+        self.buf.push_str("<polygon");
+        self.attr_opacity(c);
+        self.attr_color("fill", c);
+        self.attr_points(path);
+        self.end_empty();
+        Ok(())
+    }
+
+    fn draw_circle<S: BackendStyle>(
+        &mut self,
+        center: BackendCoord,
+        radius: u32,
+        style: &S,
+        fill: bool,
+    ) -> DrawResult {
+        let c = style.color();
+        if c.alpha == 0.0 {
+            return Ok(());
+        }
+        self.buf.push_str("<circle");
+        self.attr_i32("cx", center.0);
+        self.attr_i32("cy", center.1);
+        self.attr_u32("r", radius);
+        self.attr_opacity(c);
+        if fill {
+            self.attr_color("fill", c);
+            self.attr("stroke", "none");
+        } else {
+            self.attr("fill", "none");
+            self.attr_color("stroke", c);
+        }
+        self.attr_u32("stroke-width", style.stroke_width());
+        self.end_empty();
+        Ok(())
+    }
+
+    fn draw_text<S: BackendTextStyle>(
+        &mut self,
+        text: &str,
+        style: &S,
+        pos: BackendCoord,
+    ) -> DrawResult {
+        let c = style.color();
+        if c.alpha == 0.0 {
+            return Ok(());
+        }
+        let (x0, y0) = pos;
+        let anchor = match style.anchor().h_pos {
+            HPos::Left => "start",
+            HPos::Right => "end",
+            HPos::Center => "middle",
+        };
+        let dy = match style.anchor().v_pos {
+            VPos::Top => "0.76em",
+            VPos::Center => "0.5ex",
+            VPos::Bottom => "-0.5ex",
+        };
+        self.buf.push_str("<text");
+        self.attr_i32("x", x0);
+        self.attr_i32("y", y0);
+        self.attr("dy", dy);
+        self.attr("text-anchor", anchor);
+        self.buf.push_str(" font-family=\"");
+        push_escaped(self.buf, style.family().as_str());
+        self.buf.push('"');
+        self.buf.push_str(" font-size=\"");
+        let _ = write!(self.buf, "{}", style.size() / 1.24);
+        self.buf.push('"');
+        self.attr_opacity(c);
+        self.attr_color("fill", c);
+        match style.style() {
+            FontStyle::Normal => {}
+            FontStyle::Bold => self.attr("font-weight", "bold"),
+            other => self.attr("font-style", other.as_str()),
+        }
+        let rot = match style.transform() {
+            FontTransform::Rotate90 => Some(90),
+            FontTransform::Rotate180 => Some(180),
+            FontTransform::Rotate270 => Some(270),
+            _ => None,
+        };
+        if let Some(deg) = rot {
+            self.buf.push_str(" transform=\"rotate(");
+            push_i32(self.buf, deg);
+            self.buf.push_str(", ");
+            push_i32(self.buf, x0);
+            self.buf.push_str(", ");
+            push_i32(self.buf, y0);
+            self.buf.push_str(")\"");
+        }
+        self.buf.push_str(">\n");
+        push_escaped(self.buf, text);
+        self.buf.push_str("\n</text>\n");
+        Ok(())
+    }
+}
+
+impl Drop for SvgCanvas<'_> {
+    fn drop(&mut self) {
+        let _ = self.present();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::SvgCanvas;
+    use plotters::coord::Shift;
+    use plotters::prelude::*;
+    use plotters::style::text_anchor::{HPos as H, Pos, VPos as V};
+
+    /// Every element kind the figures draw (and the rest of the backend's calls: pixels,
+    /// filled and outlined circles and rectangles, polygons, alpha below 1, text in every
+    /// anchor, rotation, weight, with XML specials and a negative coordinate), on one
+    /// drawing area of either backend.
+    fn scene<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>) {
+        root.fill(&WHITE).unwrap();
+        let c = RGBColor(0, 114, 178);
+        root.draw(&Circle::new((50, 60), 7, c.filled())).unwrap();
+        root.draw(&Circle::new((-5, 60), 9, c.stroke_width(3)))
+            .unwrap();
+        root.draw(&Rectangle::new([(10, 10), (90, 40)], c.mix(0.4).filled()))
+            .unwrap();
+        root.draw(&Rectangle::new([(12, 12), (80, 33)], BLACK))
+            .unwrap();
+        root.draw(&Polygon::new(
+            vec![(1, 2), (30, -4), (17, 25)],
+            RED.mix(0.25),
+        ))
+        .unwrap();
+        root.draw(&PathElement::new(
+            vec![(0, 0), (-12, 345), (678, 9), (1_000_000, -2_147_483_647)],
+            ShapeStyle::from(&c).stroke_width(20),
+        ))
+        .unwrap();
+        root.draw_pixel((3, 4), &RGBColor(255, 1, 16)).unwrap();
+        let mut i = 0;
+        for h in [H::Left, H::Center, H::Right] {
+            for v in [V::Top, V::Center, V::Bottom] {
+                for t in [
+                    FontTransform::None,
+                    FontTransform::Rotate90,
+                    FontTransform::Rotate180,
+                    FontTransform::Rotate270,
+                ] {
+                    let st = ("DejaVu Sans", 140 + i)
+                        .into_font()
+                        .style(if i % 3 == 0 {
+                            FontStyle::Bold
+                        } else if i % 3 == 1 {
+                            FontStyle::Italic
+                        } else {
+                            FontStyle::Normal
+                        })
+                        .transform(t)
+                        .color(&c.mix(if i % 2 == 0 { 1.0 } else { 0.6 }))
+                        .pos(Pos::new(h, v));
+                    root.draw(&Text::new(
+                        format!("a<b & \"c\" 'd' > ±{i}"),
+                        (10 * i as i32, -3 * i as i32),
+                        st,
+                    ))
+                    .unwrap();
+                    i += 1;
+                }
+            }
+        }
+        let mut ch = ChartBuilder::on(root)
+            .caption("caption", ("sans-serif", 160))
+            .margin(120)
+            .x_label_area_size(440)
+            .y_label_area_size(700)
+            .build_cartesian_2d(0.0..10.0, -1.0..1.0)
+            .unwrap();
+        ch.configure_mesh()
+            .x_desc("time, s")
+            .y_desc("y")
+            .draw()
+            .unwrap();
+        ch.draw_series(LineSeries::new(
+            (0..200).map(|k| (k as f64 / 20.0, (k as f64 / 7.0).sin())),
+            c.stroke_width(20),
+        ))
+        .unwrap();
+        ch.draw_series(DashedLineSeries::new(
+            vec![(0.0, 0.5), (10.0, -0.5)],
+            70,
+            50,
+            BLACK.stroke_width(10),
+        ))
+        .unwrap();
+        root.present().unwrap();
+    }
+
+    /// The same bytes as plotters' SVG backend, element for element.
+    #[test]
+    fn writes_what_plotters_svg_backend_writes() {
+        let size = (9600, 4700);
+        let mut theirs = String::new();
+        scene(&SVGBackend::with_string(&mut theirs, size).into_drawing_area());
+        let mut ours = String::new();
+        scene(&SvgCanvas::with_string(&mut ours, size).into_drawing_area());
+        assert!(theirs.len() > 5000 && theirs.contains("rotate(270"));
+        for (a, b) in theirs.lines().zip(ours.lines()) {
+            assert_eq!(a, b);
+        }
+        assert_eq!(theirs, ours);
+    }
+}
