@@ -401,8 +401,13 @@ pub fn report_files_of_text_known(
     opts: &report::ReportOptions,
     known: &[report::KnownMetrics],
 ) -> Result<report::ReportFiles, RunError> {
-    let design = crate::format::yaml::parse_design(file, text).map_err(RunError::Input)?;
-    let doc = crate::format::yaml::parse_value(file, text).map_err(RunError::Input)?;
+    // the typed design and the generic value: two parses of the same text, in parallel
+    let (design, doc) = rayon::join(
+        || crate::format::yaml::parse_design(file, text),
+        || crate::format::yaml::parse_value(file, text),
+    );
+    let design = design.map_err(RunError::Input)?;
+    let doc = doc.map_err(RunError::Input)?;
     let source = std::path::Path::new(file)
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())

@@ -358,39 +358,18 @@ pub(super) fn svg_of(
     draw: impl FnOnce(&DrawingArea<SvgCanvas, Shift>) -> PlotResult<()>,
 ) -> PlotResult<String> {
     let canvas = (px(size.0), px(size.1));
-    let mut buf = String::new();
+    // the figures are 30-150 kB: one allocation for most
+    let mut buf = String::with_capacity(1 << 18);
     {
-        let root = SvgCanvas::with_string(&mut buf, canvas).into_drawing_area();
+        // the root element with the displayed size; the backend writes rectangle
+        // outlines (legend border) without a stroke width, i.e. one canvas unit: given
+        // one displayed pixel
+        let root = SvgCanvas::for_figure(&mut buf, canvas, size, Some(px(1))).into_drawing_area();
         root.fill(&WHITE).map_err(perr)?;
         draw(&root)?;
         root.present().map_err(perr)?;
     }
-    let head = format!(
-        "<svg width=\"{}\" height=\"{}\" viewBox=\"0 0 {} {}\"",
-        canvas.0, canvas.1, canvas.0, canvas.1
-    );
-    let shown = format!(
-        "<svg width=\"{}\" height=\"{}\" viewBox=\"0 0 {} {}\"",
-        size.0, size.1, canvas.0, canvas.1
-    );
-    if !buf.starts_with(&head) {
-        return Err(format!(
-            "plot: unexpected SVG root {:?}",
-            &buf[..buf.len().min(80)]
-        ));
-    }
-    // the backend writes rectangle outlines (legend border) without a stroke width,
-    // i.e. one canvas unit: give them one displayed pixel
-    let outline = format!("fill=\"none\" stroke-width=\"{}\" stroke=", px(1));
-    let mut out = String::with_capacity(buf.len() + 64);
-    for line in buf.replacen(&head, &shown, 1).split_inclusive('\n') {
-        if line.starts_with("<rect ") && !line.contains("stroke-width") {
-            out.push_str(&line.replace("fill=\"none\" stroke=", &outline));
-        } else {
-            out.push_str(line);
-        }
-    }
-    Ok(out)
+    Ok(buf)
 }
 
 #[cfg(test)]

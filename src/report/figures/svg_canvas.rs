@@ -20,15 +20,30 @@ pub(crate) struct SvgCanvas<'a> {
     /// Tags opened and not yet closed (only the root here).
     open: Vec<&'static str>,
     saved: bool,
+    /// The stroke width of rectangle outlines (plotters writes none: one canvas unit).
+    outline_width: Option<u32>,
 }
 
 impl<'a> SvgCanvas<'a> {
     /// The document's root element opened, as `SVGBackend::with_string` writes it.
+    #[cfg(test)]
     pub(crate) fn with_string(buf: &'a mut String, size: (u32, u32)) -> Self {
+        Self::for_figure(buf, size, size, None)
+    }
+
+    /// A document of `size` canvas units shown at `shown` (the root's width and height;
+    /// its viewBox is the canvas), rectangle outlines `outline_width` wide when given;
+    /// otherwise the bytes of `SVGBackend::with_string`.
+    pub(crate) fn for_figure(
+        buf: &'a mut String,
+        size: (u32, u32),
+        shown: (u32, u32),
+        outline_width: Option<u32>,
+    ) -> Self {
         buf.push_str("<svg width=\"");
-        push_u32(buf, size.0);
+        push_u32(buf, shown.0);
         buf.push_str("\" height=\"");
-        push_u32(buf, size.1);
+        push_u32(buf, shown.1);
         buf.push_str("\" viewBox=\"0 0 ");
         push_u32(buf, size.0);
         buf.push(' ');
@@ -39,6 +54,7 @@ impl<'a> SvgCanvas<'a> {
             size,
             open: vec!["svg"],
             saved: false,
+            outline_width,
         }
     }
 
@@ -240,6 +256,9 @@ impl DrawingBackend for SvgCanvas<'_> {
             self.attr("stroke", "none");
         } else {
             self.attr("fill", "none");
+            if let Some(w) = self.outline_width {
+                self.attr_u32("stroke-width", w);
+            }
             self.attr_color("stroke", c);
         }
         self.end_empty();
