@@ -133,8 +133,7 @@ fn push_u32(buf: &mut String, mut v: u32) {
             break;
         }
     }
-    // only ASCII digits
-    buf.push_str(std::str::from_utf8(&d[i..]).unwrap_or_default());
+    buf.extend(d[i..].iter().map(|&b| b as char));
 }
 
 /// `v` in decimal with a leading '-' when negative, as `{}` writes it.
@@ -148,12 +147,11 @@ fn push_i32(buf: &mut String, v: i32) {
 fn push_color(buf: &mut String, c: BackendColor) {
     const HEX: &[u8; 16] = b"0123456789ABCDEF";
     let (r, g, b) = c.rgb;
-    let mut s = [b'#'; 7];
-    for (k, v) in [r, g, b].into_iter().enumerate() {
-        s[1 + 2 * k] = HEX[(v >> 4) as usize];
-        s[2 + 2 * k] = HEX[(v & 15) as usize];
+    buf.push('#');
+    for v in [r, g, b] {
+        buf.push(HEX[(v >> 4) as usize] as char);
+        buf.push(HEX[(v & 15) as usize] as char);
     }
-    buf.push_str(std::str::from_utf8(&s).unwrap_or_default());
 }
 
 /// `value` with the five XML specials escaped, as plotters' `escape_and_push`.
