@@ -449,7 +449,7 @@ mod tests {
                         .pos(Pos::new(h, v));
                     root.draw(&Text::new(
                         format!("a<b & \"c\" 'd' > ±{i}"),
-                        (10 * i as i32, -3 * i as i32),
+                        (10 * i, -3 * i),
                         st,
                     ))
                     .unwrap();
