@@ -7,7 +7,8 @@ use super::style::{font, px, pxi, solid, Chart, Dash};
 use super::{perr, PlotResult};
 use plotters::prelude::*;
 
-/// Draw one curve (split at non-finite points) with a legend entry `label`.
+/// Draw one curve (split at non-finite points) with a legend entry `label`, through
+/// every one of its points (data: measured or printed values).
 pub(super) fn labelled_curve<'a, 'b: 'a, X, Y>(
     chart: &mut Chart<'a, 'b, X, Y>,
     pts: Vec<(f64, f64)>,
@@ -19,13 +20,48 @@ where
     X: Ranged<ValueType = f64>,
     Y: Ranged<ValueType = f64>,
 {
+    labelled_curve_with(chart, pts, c, dash, label, false)
+}
+
+/// [`labelled_curve`] for a sampled function: a solid line is written with the points
+/// the canvas needs (`style::canvas_simplified`).
+pub(super) fn labelled_sampled_curve<'a, 'b: 'a, X, Y>(
+    chart: &mut Chart<'a, 'b, X, Y>,
+    pts: Vec<(f64, f64)>,
+    c: RGBColor,
+    dash: Dash,
+    label: &str,
+) -> PlotResult<()>
+where
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    labelled_curve_with(chart, pts, c, dash, label, true)
+}
+
+fn labelled_curve_with<'a, 'b: 'a, X, Y>(
+    chart: &mut Chart<'a, 'b, X, Y>,
+    pts: Vec<(f64, f64)>,
+    c: RGBColor,
+    dash: Dash,
+    label: &str,
+    simplify: bool,
+) -> PlotResult<()>
+where
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
     let style = solid(c, px(2));
     let mut first = true;
     for run in super::style::finite_runs(pts) {
         let ann = match dash {
             Dash::Solid => chart
                 .draw_series(LineSeries::new(
-                    super::style::canvas_simplified(chart, run),
+                    if simplify {
+                        super::style::canvas_simplified(chart, run)
+                    } else {
+                        run
+                    },
                     style,
                 ))
                 .map_err(perr)?,

@@ -5,7 +5,7 @@
 
 use super::axes::{ceil_to, finite_extent, floor_to};
 use super::grid::{db, grid_hz};
-use super::inner_legend::{labelled_curve, legend};
+use super::inner_legend::{labelled_sampled_curve, legend};
 use super::style::{px, solid, svg_of, Chart, Dash, FONT};
 use super::svg_canvas::SvgCanvas;
 use super::{perr, Marks, PlotResult, Trace};
@@ -157,7 +157,7 @@ pub fn nichols_svg(traces: &[Trace], marks: &[Marks]) -> PlotResult<String> {
         m_circles(&mut ch, g)?;
         for (k, &(i, rs)) in loops.iter().enumerate() {
             let run = nichols_runs(&curves[k], g);
-            labelled_curve(
+            labelled_sampled_curve(
                 &mut ch,
                 run,
                 traces[i].role.color(),

@@ -10,7 +10,7 @@
 
 use super::axes::decade_label;
 use super::grid::{db, grid_hz};
-use super::inner_legend::{labelled_curve, legend};
+use super::inner_legend::{labelled_sampled_curve, legend};
 use super::style::{px, solid, svg_of, Chart, Dash, FONT};
 use super::{perr, PlotResult, Trace, WIDTH};
 use crate::model::RateSensor;
@@ -168,8 +168,8 @@ pub fn sensitivity_svg_known(
             let c = traces[i].role.color();
             let [s, t, d] = sigma_curves(rs, &f);
             let label = &traces[i].label;
-            labelled_curve(&mut ch, s, c, Dash::Solid, &format!("S, {label}"))?;
-            labelled_curve(&mut ch, t, c, Dash::Dashed, &format!("T, {label}"))?;
+            labelled_sampled_curve(&mut ch, s, c, Dash::Solid, &format!("S, {label}"))?;
+            labelled_sampled_curve(&mut ch, t, c, Dash::Dashed, &format!("T, {label}"))?;
             for run in super::style::finite_runs(d) {
                 ch.draw_series(LineSeries::new(run, solid(c.mix(0.6), px(1))))
                     .map_err(perr)?;
