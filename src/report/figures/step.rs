@@ -7,6 +7,7 @@ use super::style::{
     curve, curve_entry, dash_of, font, legend_box, legend_width, px, solid, std_mesh, svg_of,
     Chart, Dash, Entry, Sample, LEGEND_GAP,
 };
+use super::svg_canvas::SvgCanvas;
 use super::{perr, PlotResult, Role, Trace, WIDTH};
 use crate::util::fmt::{short, sig};
 use crate::verify;
@@ -92,6 +93,47 @@ fn up_to(sims: &[(Vec<f64>, Vec<f64>)], t_end: f64) -> Vec<(Vec<f64>, Vec<f64>)>
         .collect()
 }
 
+/// Samples a panel of `span_s` s draws: about two per displayed pixel of its width
+/// (2000, the panel is ~870 px wide), more when a closed-loop mode that lasts at least 1 %
+/// of the span (time constant 1/σ, so that its oscillation is seen) needs 8 samples a
+/// period (its frequency |p|/2π), at most 3000 (a faster oscillation has less than three
+/// pixels a period: not resolved on screen whatever the sampling).
+fn panel_steps(poles: &[verify::Pole], span_s: f64) -> usize {
+    let f_hz = poles
+        .iter()
+        .filter(|p| -p.re > 0.0 && 1.0 / -p.re >= 0.01 * span_s)
+        .map(|p| p.freq_hz)
+        .fold(0.0, f64::max);
+    ((8.0 * f_hz * span_s).ceil() as usize).clamp(2000, 3000)
+}
+
+/// The step responses of a panel over [0, `span_s`] s, one per trace, each on the grid
+/// of [`panel_steps`] ([`verify::simulate_step_uniform`]: the exact discretization,
+/// exact at any step), in parallel.
+fn panel_sims(traces: &[Trace], span_s: f64) -> Vec<(Vec<f64>, Vec<f64>)> {
+    traces
+        .par_iter()
+        .map(|t| {
+            let n = panel_steps(&verify::closed_loop_poles(t.rs), span_s);
+            verify::simulate_step_uniform(t.rs, t.comp, span_s, n)
+        })
+        .collect()
+}
+
+/// Every `len / 1500`-th sample of each of `sims` (at most ~3000 points a curve), for
+/// the simulator's own fine grid.
+fn thinned(sims: Vec<(Vec<f64>, Vec<f64>)>) -> Vec<(Vec<f64>, Vec<f64>)> {
+    sims.into_iter()
+        .map(|(t, y)| {
+            let stride = (t.len() / 1500).max(1);
+            (
+                t.into_iter().step_by(stride).collect(),
+                y.into_iter().step_by(stride).collect(),
+            )
+        })
+        .collect()
+}
+
 /// Main-channel unit step response of every trace (w_x steps from 0 to 1) by the
 /// verifier's exact-discretization simulation over [`step_horizon_s`], in two panels:
 /// above, the transient over [`transient_horizon_s`] (3 settling times) with the ±2 %
@@ -103,18 +145,37 @@ pub fn step_svg(
     decay_per_s: &[f64],
 ) -> PlotResult<String> {
     let long_s = step_horizon_s(settling, decay_per_s);
-    // One simulation per trace, in parallel (each a pure function of its trace).
-    let sims: Vec<(Vec<f64>, Vec<f64>)> = traces
-        .par_iter()
-        .map(|t| verify::simulate_step_samples(t.rs, t.comp, long_s))
-        .collect();
+    // Settled: each panel simulated on its own grid (a few samples a pixel), one
+    // simulation per trace and panel, in parallel (each a pure function of its trace);
+    // not settled: the simulator's default horizon, thinned.
+    let (sims, top) = match (long_s, transient_horizon_s(settling)) {
+        (Some(long), Some(h)) => {
+            let (top, sims) = rayon::join(
+                || panel_sims(traces, h.min(long)),
+                || panel_sims(traces, long),
+            );
+            (sims, top)
+        }
+        _ => {
+            let sims: Vec<(Vec<f64>, Vec<f64>)> = traces
+                .par_iter()
+                .map(|t| verify::simulate_step_samples(t.rs, t.comp, long_s))
+                .collect();
+            let sims = thinned(sims);
+            let t_end = sims
+                .iter()
+                .filter_map(|(t, _)| t.last().copied())
+                .fold(0.0, f64::max);
+            let top = up_to(&sims, t_end);
+            (sims, top)
+        }
+    };
     let t_end = sims
         .iter()
         .filter_map(|(t, _)| t.last().copied())
         .fold(0.0, f64::max)
         .max(1e-6);
     let t_top = transient_horizon_s(settling).map_or(t_end, |h| h.min(t_end));
-    let top = up_to(&sims, t_top);
     let zoom = creep_zoom(&sims, t_top);
     let bottom_y = zoom.map_or_else(|| output_range(&sims), |z| (1.0 - z, 1.0 + z));
     let zoom_text = zoom.map_or("output not zoomed".to_string(), |z| {
@@ -159,7 +220,7 @@ pub fn step_svg(
 /// their time axes line up.
 #[allow(clippy::too_many_arguments)]
 fn panel(
-    area: &DrawingArea<SVGBackend, Shift>,
+    area: &DrawingArea<SvgCanvas, Shift>,
     traces: &[Trace],
     sims: &[(Vec<f64>, Vec<f64>)],
     t_end: f64,
@@ -192,20 +253,35 @@ fn panel(
         .map_err(perr)?;
     settling_band(&mut ch, t_end * scale)?;
     for (t, (ts, ys)) in traces.iter().zip(sims) {
-        // at most ~1500 points per curve
-        let stride = (ts.len() / 1500).max(1);
-        let pts: Vec<(f64, f64)> = ts
-            .iter()
-            .zip(ys)
-            .step_by(stride)
-            .map(|(&a, &b)| {
-                let inside = (ymin..=ymax).contains(&b);
-                (a * scale, if inside { b } else { f64::NAN })
-            })
-            .collect();
+        let pts = clipped(ts, ys, (ymin, ymax), scale);
         curve(&mut ch, pts, t.role.color(), dash_of(t))?;
     }
     Ok(())
+}
+
+/// The points (t·`scale`, y) of a curve inside the output range [ymin, ymax], a NaN
+/// point (a break) for each sample outside it, and where the curve crosses the range's
+/// edge between two samples the crossing on that edge (linear interpolation): a steep
+/// passage through a zoomed range is drawn from the edge, not from whichever sample
+/// happens to fall inside.
+fn clipped(ts: &[f64], ys: &[f64], (ymin, ymax): (f64, f64), scale: f64) -> Vec<(f64, f64)> {
+    let inside = |y: f64| (ymin..=ymax).contains(&y);
+    let mut pts = Vec::with_capacity(ts.len() + 8);
+    for i in 0..ts.len() {
+        let (t, y) = (ts[i], ys[i]);
+        if i > 0 {
+            let (t0, y0) = (ts[i - 1], ys[i - 1]);
+            if y0.is_finite() && y.is_finite() && inside(y0) != inside(y) {
+                // the edge crossed: the one beyond the outside sample
+                let out = if inside(y0) { y } else { y0 };
+                let edge = if out > ymax { ymax } else { ymin };
+                let tc = t0 + (t - t0) * (edge - y0) / (y - y0);
+                pts.push((tc * scale, edge));
+            }
+        }
+        pts.push((t * scale, if inside(y) { y } else { f64::NAN }));
+    }
+    pts
 }
 
 /// Dashed levels 0.98 and 1.02 from 0 to `x_end`.
@@ -288,6 +364,28 @@ mod tests {
         let top2 = transient_horizon_s(&[Some(0.02), Some(0.05)]).unwrap();
         assert!((top2 - 0.15).abs() < 1e-12);
         assert_eq!(transient_horizon_s(&[Some(0.02), None]), None);
+    }
+
+    /// A ramp y = t through the range [0.5, 1.5], sampled every 0.3: the drawn points
+    /// are the samples inside, a break for each outside, and the two crossings of the
+    /// edges at t = 0.5 and 1.5 (scaled by 1000).
+    #[test]
+    fn clipping_draws_to_the_range_edge() {
+        let ts: Vec<f64> = (0..8).map(|i| 0.3 * i as f64).collect();
+        let pts = clipped(&ts, &ts, (0.5, 1.5), 1e3);
+        let finite: Vec<(f64, f64)> = pts.iter().copied().filter(|p| p.1.is_finite()).collect();
+        assert_eq!(finite.len(), 6, "{pts:?}");
+        let (first, last) = (finite[0], finite[5]);
+        assert!(
+            (first.0 - 500.0).abs() < 1e-9 && first.1 == 0.5,
+            "{first:?}"
+        );
+        assert!((last.0 - 1500.0).abs() < 1e-9 && last.1 == 1.5, "{last:?}");
+        for (&(t, y), &s) in finite[1..5].iter().zip(&ts[2..6]) {
+            assert!((t - 1e3 * s).abs() < 1e-9 && y == s);
+        }
+        // samples 0, 0.3 and 1.8, 2.1 outside: breaks
+        assert_eq!(pts.len() - finite.len(), 4, "{pts:?}");
     }
 
     /// The bottom panel's zoom: the largest |y - 1| after the top panel's end, in whole
