@@ -57,7 +57,7 @@ checks:
 - requirement: peak_db
   kind: max
   limit: 3.5
-  value: 0.7527955594008628
+  value: 0.7527955594008645
   unit: dB
   met: true
   note: max |main| (loop outputs), at 40.30 Hz
@@ -93,72 +93,72 @@ metrics:
   stable: true
   bandwidth_hz: 93.04723008835752
   bandwidth_above_range: false
-  peak_db: 0.7527955594008628
-  peak_hz: 40.30324357652172
+  peak_db: 0.7527955594008645
+  peak_hz: 40.30324350911214
   gain_margin_db: 8.257578339043864
   gain_margin_hz: 143.93598102001323
   phase_margin_deg: 40.07731729305317
   phase_margin_hz: 205.9039400573895
-  simultaneous_gain_margin_db: 5.50905821709433
+  simultaneous_gain_margin_db: 5.509058217094331
   simultaneous_phase_margin_deg: 19.601135173304954
   disk_margin_db: 3.0063204443644675
   disk_margin_deg: 19.44646950271216
-  sensitivity_peak_db: 9.743252547026156
-  complementary_peak_db: 9.37289949153585
-  min_damping: 0.043075181496495876
+  sensitivity_peak_db: 9.743252547026158
+  complementary_peak_db: 9.372899491535849
+  min_damping: 0.04307518149649608
   min_decay_rate_per_s: 3.3662168698763355
-  simultaneous_gain_margin_hz: 143.9359810200132
-  simultaneous_phase_margin_hz: 204.23634216026085
+  simultaneous_gain_margin_hz: 143.93598102001323
+  simultaneous_phase_margin_hz: 204.23634216026088
   disk_margin_alpha: 0.3427010616759109
-  disk_margin_hz: 203.020090015516
-  sensitivity_peak_hz: 201.23276452804726
-  complementary_peak_hz: 204.75169326079924
+  disk_margin_hz: 203.02008993628806
+  sensitivity_peak_hz: 201.23276453113195
+  complementary_peak_hz: 204.75169326077625
   cross_error_pct:
     '20': 9.710670474262399
-  overshoot_pct: 11.647772088967026
-  settling_time_s: 0.015893202940389397
-  peak_time_s: 0.008918999015516115
+  overshoot_pct: 11.64777208896707
+  settling_time_s: 0.01589320294038943
+  peak_time_s: 0.008918998984161987
   poles:
   - re: -3.3662168698763355
-    im: -0.00008015226207306922
-    freq_hz: 0.535750054512019
-    damping: 0.9999999997165232
+    im: -0.000080152257733295
+    freq_hz: 0.5357500545120188
+    damping: 0.9999999997165234
   - re: -3.3662168698763355
-    im: 0.00008015226207306922
-    freq_hz: 0.535750054512019
-    damping: 0.9999999997165232
-  - re: -210.10716407312208
-    im: -321.60713946005825
-    freq_hz: 61.140396792587985
+    im: 0.000080152257733295
+    freq_hz: 0.5357500545120188
+    damping: 0.9999999997165234
+  - re: -210.10716407312188
+    im: -321.60713946005797
+    freq_hz: 61.14039679258793
     damping: 0.546931251602723
-  - re: -210.10716407312208
-    im: 321.60713946005825
-    freq_hz: 61.140396792587985
+  - re: -210.10716407312188
+    im: 321.60713946005797
+    freq_hz: 61.14039679258793
     damping: 0.546931251602723
-  - re: -263.74508041378795
-    im: -554.1024597845986
-    freq_hz: 97.66863136609093
-    damping: 0.4297831624842173
-  - re: -263.74508041378795
-    im: 554.1024597845986
-    freq_hz: 97.66863136609093
-    damping: 0.4297831624842173
-  - re: -1282.4452229285816
-    im: -117.51314969928399
-    freq_hz: 204.96259364626064
-    damping: 0.995828033021162
-  - re: -1282.4452229285816
-    im: 117.51314969928399
-    freq_hz: 204.96259364626064
-    damping: 0.995828033021162
-  - re: -55.768150514466434
+  - re: -263.7450804137881
+    im: -554.1024597845989
+    freq_hz: 97.66863136609099
+    damping: 0.42978316248421733
+  - re: -263.7450804137881
+    im: 554.1024597845989
+    freq_hz: 97.66863136609099
+    damping: 0.42978316248421733
+  - re: -1282.4452229285812
+    im: -117.51314969928617
+    freq_hz: 204.96259364626061
+    damping: 0.9958280330211617
+  - re: -1282.4452229285812
+    im: 117.51314969928617
+    freq_hz: 204.96259364626061
+    damping: 0.9958280330211617
+  - re: -55.76815051446669
     im: -1293.468453447841
     freq_hz: 206.0531497050615
-    damping: 0.043075181496495876
-  - re: -55.768150514466434
+    damping: 0.04307518149649608
+  - re: -55.76815051446669
     im: 1293.468453447841
     freq_hz: 206.0531497050615
-    damping: 0.043075181496495876
+    damping: 0.04307518149649608
   loop_at_a_time:
     gain_margin_db: 8.257578339043864
     gain_margin_hz: 143.93598102001323
@@ -175,24 +175,24 @@ metrics:
     - freq_hz: 143.93598102001323
       gain_margin_db: 8.257578339043864
   simultaneous:
-    gain_margin_db: 5.50905821709433
-    gain_margin_hz: 143.9359810200132
+    gain_margin_db: 5.509058217094331
+    gain_margin_hz: 143.93598102001323
     phase_margin_deg: 19.601135173304954
-    phase_margin_hz: 204.23634216026085
+    phase_margin_hz: 204.23634216026088
     gain_crossings:
     - freq_hz: -42.21105621594482
       phase_margin_deg: -56.70491852917132
     - freq_hz: 63.66959013033283
       phase_margin_deg: 41.95458581218935
-    - freq_hz: 204.23634216026085
+    - freq_hz: 204.23634216026088
       phase_margin_deg: -19.601135173304954
     - freq_hz: 237.97112237123116
       phase_margin_deg: 152.39445740608411
     phase_crossings:
     - freq_hz: -143.93598102001323
       gain_margin_db: 18.742031257911616
-    - freq_hz: 143.9359810200132
-      gain_margin_db: 5.50905821709433
+    - freq_hz: 143.93598102001323
+      gain_margin_db: 5.509058217094331
   freq_range_hz:
   - 0.0005305164769729847
   - 224161.89167872586
@@ -214,54 +214,54 @@ catalog_metrics:
     phase_margin_hz: 50.05127027550573
     simultaneous_gain_margin_db: 4.979561305299506
     simultaneous_phase_margin_deg: 24.933105627148507
-    disk_margin_db: 3.1127040688088043
-    disk_margin_deg: 20.10682585580663
-    sensitivity_peak_db: 10.036878973298247
-    complementary_peak_db: 8.233213445458611
+    disk_margin_db: 3.1127040688088026
+    disk_margin_deg: 20.106825855806623
+    sensitivity_peak_db: 10.036878973298249
+    complementary_peak_db: 8.233213445458613
     min_damping: 0.04082939121232029
     min_decay_rate_per_s: 36.53213898490879
     simultaneous_gain_margin_hz: 100.65842420897408
     simultaneous_phase_margin_hz: 61.41958729613032
-    disk_margin_alpha: 0.35457670933753777
-    disk_margin_hz: 74.14890502598952
-    sensitivity_peak_hz: 76.29534747606534
-    complementary_peak_hz: 70.8922971382505
+    disk_margin_alpha: 0.35457670933753765
+    disk_margin_hz: 74.14890487557702
+    sensitivity_peak_hz: 76.29534754393153
+    complementary_peak_hz: 70.89229724065687
     cross_error_pct:
       '20': 12.462215638852452
     overshoot_pct: 39.44375520868206
-    settling_time_s: 0.03991670846510675
-    peak_time_s: 0.00930793253369549
+    settling_time_s: 0.03991670846510676
+    peak_time_s: 0.009307932522041464
     poles:
     - re: -36.53213898490879
-      im: -0.09938471135383684
+      im: -0.09938471135313891
       freq_hz: 5.814292016764951
       damping: 0.9999962995328547
     - re: -36.53213898490879
-      im: 0.09938471135383684
+      im: 0.09938471135313891
       freq_hz: 5.814292016764951
       damping: 0.9999962995328547
-    - re: -120.70565102609298
-      im: -309.96018528669225
-      freq_hz: 52.940295746315094
+    - re: -120.70565102609297
+      im: -309.9601852866922
+      freq_hz: 52.94029574631509
       damping: 0.36287861163422347
-    - re: -120.70565102609298
-      im: 309.96018528669225
-      freq_hz: 52.940295746315094
+    - re: -120.70565102609297
+      im: 309.9601852866922
+      freq_hz: 52.94029574631509
       damping: 0.36287861163422347
-    - re: -113.68211604331773
-      im: -453.2516664732685
+    - re: -113.68211604331775
+      im: -453.25166647326853
       freq_hz: 74.37164151653597
       damping: 0.24327916313932132
-    - re: -113.68211604331773
-      im: 453.2516664732685
+    - re: -113.68211604331775
+      im: 453.25166647326853
       freq_hz: 74.37164151653597
       damping: 0.24327916313932132
-    - re: -1007.1089313280521
-      im: -88.33725385711334
+    - re: -1007.1089313280522
+      im: -88.33725385711367
       freq_hz: 160.9017803147976
       damping: 0.9961752091198873
-    - re: -1007.1089313280521
-      im: 88.33725385711334
+    - re: -1007.1089313280522
+      im: 88.33725385711367
       freq_hz: 160.9017803147976
       damping: 0.9961752091198873
     - re: -55.304495950961595
@@ -280,7 +280,7 @@ catalog_metrics:
       gain_crossings:
       - freq_hz: 50.05127027550573
         phase_margin_deg: 38.31474549719471
-      - freq_hz: 214.84386286167748
+      - freq_hz: 214.84386286167745
         phase_margin_deg: -77.69691990182656
       - freq_hz: 223.8970611507461
         phase_margin_deg: -176.2352702099946
@@ -299,7 +299,7 @@ catalog_metrics:
         phase_margin_deg: 24.933105627148507
       - freq_hz: 211.5215182359146
         phase_margin_deg: -38.158271390133564
-      - freq_hz: 233.86854391366046
+      - freq_hz: 233.8685439136605
         phase_margin_deg: 137.50693124607005
       phase_crossings:
       - freq_hz: -100.65842420897408

@@ -22,14 +22,14 @@ checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -3.3644395412255474
+  value: -3.3644395412255492
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 97.0
-  value: 97.04948190907915
+  value: 97.0494819090791
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
@@ -43,7 +43,7 @@ checks:
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 45.09076040638013
+  value: 45.090760406380184
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 246.2 Hz
@@ -65,7 +65,7 @@ active_constraints:
 - constraint: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 45.09076040638013
+  value: 45.090760406380184
   unit: deg
   sensitivity: 0.01096180353731816
   sensitivity_unit: '% per deg'
@@ -74,7 +74,7 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 97.0
-  value: 97.04948190907915
+  value: 97.0494819090791
   unit: Hz
   sensitivity: 0.006024567291710546
   sensitivity_unit: '% per Hz'
@@ -91,84 +91,84 @@ active_constraints:
   objective_change: -0.014337170412723138
 metrics:
   stable: true
-  bandwidth_hz: 97.04948190907915
+  bandwidth_hz: 97.0494819090791
   bandwidth_above_range: false
   peak_db: 0.5601598912536503
   peak_hz: 41.403475020767914
   gain_margin_db: 9.578227638435447
   gain_margin_hz: 164.2120718970017
-  phase_margin_deg: 45.09076040638013
-  phase_margin_hz: 246.19265700012727
+  phase_margin_deg: 45.090760406380184
+  phase_margin_hz: 246.1926570001273
   simultaneous_gain_margin_db: 6.633815250311654
   simultaneous_phase_margin_deg: 22.130135433569535
-  disk_margin_db: 3.4249476129854513
-  disk_margin_deg: 22.028720522281724
+  disk_margin_db: 3.4249476129854486
+  disk_margin_deg: 22.028720522281716
   sensitivity_peak_db: 8.680566680301617
   complementary_peak_db: 8.367303001200225
-  min_damping: 0.037120174140928525
-  min_decay_rate_per_s: 3.3644395412255474
+  min_damping: 0.03712017414092853
+  min_decay_rate_per_s: 3.3644395412255492
   simultaneous_gain_margin_hz: 164.21207189700172
-  simultaneous_phase_margin_hz: 244.2683977013429
-  disk_margin_alpha: 0.38928085105769905
-  disk_margin_hz: 243.30626188294272
-  sensitivity_peak_hz: 241.2070458579229
-  complementary_peak_hz: 245.28759290747595
+  simultaneous_phase_margin_hz: 244.26839770134288
+  disk_margin_alpha: 0.38928085105769894
+  disk_margin_hz: 243.3062618804521
+  sensitivity_peak_hz: 241.2070458387558
+  complementary_peak_hz: 245.2875928951617
   cross_error_pct:
     '20': 8.08437088828753
-  overshoot_pct: 10.893151729523453
+  overshoot_pct: 10.89315172952341
   settling_time_s: 0.013828928014942843
-  peak_time_s: 0.008227536337958223
+  peak_time_s: 0.008227536301944418
   poles:
-  - re: -3.3644395412255474
-    im: -0.00006435282629268244
-    freq_hz: 0.5354671838178263
-    damping: 0.9999999998170722
-  - re: -3.3644395412255474
-    im: 0.00006435282629268244
-    freq_hz: 0.5354671838178263
-    damping: 0.9999999998170722
-  - re: -245.0499114278335
-    im: -347.16633686755733
-    freq_hz: 67.6312867130001
-    damping: 0.5766695652779008
-  - re: -245.0499114278335
-    im: 347.16633686755733
-    freq_hz: 67.6312867130001
-    damping: 0.5766695652779008
-  - re: -311.6392388232233
-    im: -584.8675611727792
-    freq_hz: 105.47411691512046
-    damping: 0.4702473627726702
-  - re: -311.6392388232233
-    im: 584.8675611727792
-    freq_hz: 105.47411691512046
-    damping: 0.4702473627726702
-  - re: -1452.7008467125254
-    im: -128.11839557189705
-    freq_hz: 232.10193882498612
+  - re: -3.3644395412255492
+    im: -0.00006435283393290755
+    freq_hz: 0.5354671838178267
+    damping: 0.9999999998170721
+  - re: -3.3644395412255492
+    im: 0.00006435283393290755
+    freq_hz: 0.5354671838178267
+    damping: 0.9999999998170721
+  - re: -245.04991142783362
+    im: -347.1663368675574
+    freq_hz: 67.63128671300012
+    damping: 0.5766695652779009
+  - re: -245.04991142783362
+    im: 347.1663368675574
+    freq_hz: 67.63128671300012
+    damping: 0.5766695652779009
+  - re: -311.6392388232237
+    im: -584.8675611727796
+    freq_hz: 105.47411691512053
+    damping: 0.4702473627726705
+  - re: -311.6392388232237
+    im: 584.8675611727796
+    freq_hz: 105.47411691512053
+    damping: 0.4702473627726705
+  - re: -1452.700846712525
+    im: -128.11839557189782
+    freq_hz: 232.10193882498604
     damping: 0.9961335168441542
-  - re: -1452.7008467125254
-    im: 128.11839557189705
-    freq_hz: 232.10193882498612
+  - re: -1452.700846712525
+    im: 128.11839557189782
+    freq_hz: 232.10193882498604
     damping: 0.9961335168441542
-  - re: -57.47275387296678
+  - re: -57.47275387296679
     im: -1547.2218406416596
     freq_hz: 246.4178329891243
-    damping: 0.037120174140928525
-  - re: -57.47275387296678
+    damping: 0.03712017414092853
+  - re: -57.47275387296679
     im: 1547.2218406416596
     freq_hz: 246.4178329891243
-    damping: 0.037120174140928525
+    damping: 0.03712017414092853
   loop_at_a_time:
     gain_margin_db: 9.578227638435447
     gain_margin_hz: 164.2120718970017
-    phase_margin_deg: 45.09076040638013
-    phase_margin_hz: 246.19265700012727
+    phase_margin_deg: 45.090760406380184
+    phase_margin_hz: 246.1926570001273
     gain_crossings:
-    - freq_hz: 53.20263162621064
+    - freq_hz: 53.202631626210646
       phase_margin_deg: 55.9886241059577
-    - freq_hz: 246.19265700012727
-      phase_margin_deg: -45.09076040638013
+    - freq_hz: 246.1926570001273
+      phase_margin_deg: -45.090760406380184
     - freq_hz: 263.18876483999287
       phase_margin_deg: -176.72509940062514
     phase_crossings:
@@ -178,13 +178,13 @@ metrics:
     gain_margin_db: 6.633815250311654
     gain_margin_hz: 164.21207189700172
     phase_margin_deg: 22.130135433569535
-    phase_margin_hz: 244.2683977013429
+    phase_margin_hz: 244.26839770134288
     gain_crossings:
     - freq_hz: -45.57577109361161
       phase_margin_deg: -58.40520329793674
     - freq_hz: 66.14616262587076
       phase_margin_deg: 45.78855572396293
-    - freq_hz: 244.2683977013429
+    - freq_hz: 244.26839770134288
       phase_margin_deg: -22.130135433569535
     - freq_hz: 277.8879529597618
       phase_margin_deg: 151.21303993929052
@@ -207,71 +207,71 @@ catalog_metrics:
     bandwidth_hz: 97.54377197484452
     bandwidth_above_range: false
     peak_db: 1.935127726986547
-    peak_hz: 39.11891858607363
+    peak_hz: 39.118918790804116
     gain_margin_db: 9.81482797336151
     gain_margin_hz: 150.9876363134611
     phase_margin_deg: 48.06155708352367
     phase_margin_hz: 51.38162086628496
     simultaneous_gain_margin_db: 6.952319544434865
     simultaneous_phase_margin_deg: 26.11993645728421
-    disk_margin_db: 4.090515627090946
-    disk_margin_deg: 26.037346312969447
-    sensitivity_peak_db: 7.311468578170014
+    disk_margin_db: 4.090515627090947
+    disk_margin_deg: 26.037346312969454
+    sensitivity_peak_db: 7.311468578170015
     complementary_peak_db: 7.010565319484127
-    min_damping: 0.03695943152032052
-    min_decay_rate_per_s: 57.82759064123289
-    simultaneous_gain_margin_hz: 150.9876363134611
-    simultaneous_phase_margin_hz: 246.34467938853368
-    disk_margin_alpha: 0.46242299194074576
-    disk_margin_hz: 245.5143664388447
-    sensitivity_peak_hz: 242.879971109259
-    complementary_peak_hz: 247.88775139372888
+    min_damping: 0.036959431520320635
+    min_decay_rate_per_s: 57.82759064123309
+    simultaneous_gain_margin_hz: 150.98763631346114
+    simultaneous_phase_margin_hz: 246.3446793885337
+    disk_margin_alpha: 0.4624229919407459
+    disk_margin_hz: 245.51436670453614
+    sensitivity_peak_hz: 242.87997094672633
+    complementary_peak_hz: 247.88775138140107
     cross_error_pct:
       '20': 10.613040407427174
-    overshoot_pct: 25.58104809547972
-    settling_time_s: 0.039465020569158696
-    peak_time_s: 0.008611682871393817
+    overshoot_pct: 25.58104809547974
+    settling_time_s: 0.03946502056915859
+    peak_time_s: 0.008611682944273393
     poles:
-    - re: -58.879127924260835
-      im: -0.44035864302349936
-      freq_hz: 9.371166335210699
-      damping: 0.9999720332437645
-    - re: -58.879127924260835
-      im: 0.44035864302349936
-      freq_hz: 9.371166335210699
-      damping: 0.9999720332437645
+    - re: -58.87912792426084
+      im: -0.440358643022192
+      freq_hz: 9.371166335210697
+      damping: 0.9999720332437647
+    - re: -58.87912792426084
+      im: 0.440358643022192
+      freq_hz: 9.371166335210697
+      damping: 0.9999720332437647
     - re: -210.664877990255
-      im: -310.08422211832294
-      freq_hz: 59.66334727177165
-      damping: 0.5619590284681075
+      im: -310.0842221183231
+      freq_hz: 59.66334727177166
+      damping: 0.5619590284681074
     - re: -210.664877990255
-      im: 310.08422211832294
-      freq_hz: 59.66334727177165
-      damping: 0.5619590284681075
-    - re: -273.37060470915424
-      im: -523.0288956655016
-      freq_hz: 93.92713574241587
-      damping: 0.4632131352839164
-    - re: -273.37060470915424
-      im: 523.0288956655016
-      freq_hz: 93.92713574241587
-      damping: 0.4632131352839164
-    - re: -1399.2577987350976
-      im: -120.1346751055008
-      freq_hz: 223.51807284379072
-      damping: 0.9963346251835838
-    - re: -1399.2577987350976
-      im: 120.1346751055008
-      freq_hz: 223.51807284379072
-      damping: 0.9963346251835838
-    - re: -57.82759064123289
-      im: -1563.5543766431094
-      freq_hz: 249.01754488801254
-      damping: 0.03695943152032052
-    - re: -57.82759064123289
-      im: 1563.5543766431094
-      freq_hz: 249.01754488801254
-      damping: 0.03695943152032052
+      im: 310.0842221183231
+      freq_hz: 59.66334727177166
+      damping: 0.5619590284681074
+    - re: -273.37060470915407
+      im: -523.0288956655011
+      freq_hz: 93.92713574241579
+      damping: 0.46321313528391656
+    - re: -273.37060470915407
+      im: 523.0288956655011
+      freq_hz: 93.92713574241579
+      damping: 0.46321313528391656
+    - re: -1399.2577987350974
+      im: -120.1346751055042
+      freq_hz: 223.51807284379075
+      damping: 0.9963346251835835
+    - re: -1399.2577987350974
+      im: 120.1346751055042
+      freq_hz: 223.51807284379075
+      damping: 0.9963346251835835
+    - re: -57.82759064123309
+      im: -1563.5543766431097
+      freq_hz: 249.0175448880126
+      damping: 0.036959431520320635
+    - re: -57.82759064123309
+      im: 1563.5543766431097
+      freq_hz: 249.0175448880126
+      damping: 0.036959431520320635
     loop_at_a_time:
       gain_margin_db: 9.81482797336151
       gain_margin_hz: 150.9876363134611
@@ -280,31 +280,31 @@ catalog_metrics:
       gain_crossings:
       - freq_hz: 51.38162086628496
         phase_margin_deg: 48.06155708352367
-      - freq_hz: 248.6377667611409
-        phase_margin_deg: -53.17181710698242
-      - freq_hz: 263.27590866289034
-        phase_margin_deg: -176.69109662651584
+      - freq_hz: 248.63776676114094
+        phase_margin_deg: -53.17181710698253
+      - freq_hz: 263.2759086628904
+        phase_margin_deg: -176.69109662651593
       phase_crossings:
       - freq_hz: 150.9876363134611
         gain_margin_db: 9.81482797336151
     simultaneous:
       gain_margin_db: 6.952319544434865
-      gain_margin_hz: 150.9876363134611
+      gain_margin_hz: 150.98763631346114
       phase_margin_deg: 26.11993645728421
-      phase_margin_hz: 246.34467938853368
+      phase_margin_hz: 246.3446793885337
       gain_crossings:
-      - freq_hz: -44.37388402117472
+      - freq_hz: -44.37388402117473
         phase_margin_deg: -48.675057667342685
       - freq_hz: 62.96443831389139
         phase_margin_deg: 39.627664654065825
-      - freq_hz: 246.34467938853368
+      - freq_hz: 246.3446793885337
         phase_margin_deg: -26.11993645728421
       - freq_hz: 276.72006610437296
         phase_margin_deg: 148.16330985542848
       phase_crossings:
-      - freq_hz: -150.98763631346108
-        gain_margin_db: 18.267946372325817
-      - freq_hz: 150.9876363134611
+      - freq_hz: -150.9876363134611
+        gain_margin_db: 18.26794637232582
+      - freq_hz: 150.98763631346114
         gain_margin_db: 6.952319544434865
     freq_range_hz:
     - 0.007957747154594767

@@ -25,14 +25,14 @@ checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -10.004999999999994
+  value: -10.004999999999992
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 52.0
-  value: 52.02622950053893
+  value: 52.02622950053898
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
@@ -81,7 +81,7 @@ checks:
 - requirement: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.004999999999994
+  value: 10.004999999999992
   unit: 1/s
   met: true
   note: -max Re p over the closed-loop poles (slowest mode)
@@ -89,7 +89,7 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 52.0
-  value: 52.02622950053893
+  value: 52.02622950053898
   unit: Hz
   sensitivity: 0.03348505356396255
   sensitivity_unit: '% per Hz'
@@ -98,7 +98,7 @@ active_constraints:
 - constraint: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.004999999999994
+  value: 10.004999999999992
   unit: 1/s
   sensitivity: 0.043639057047377326
   sensitivity_unit: '% per 1/s'
@@ -106,10 +106,10 @@ active_constraints:
   objective_change: -0.043639057047377326
 metrics:
   stable: true
-  bandwidth_hz: 52.02622950053893
+  bandwidth_hz: 52.02622950053898
   bandwidth_above_range: false
   peak_db: 0.34548418756722427
-  peak_hz: 5.174098243673988
+  peak_hz: 5.17409824355828
   gain_margin_db: 17.133973104645833
   gain_margin_hz: 185.87652893965728
   phase_margin_deg: 61.49117494259531
@@ -120,60 +120,60 @@ metrics:
   disk_margin_deg: 30.537644567750423
   sensitivity_peak_db: 5.93983979708465
   complementary_peak_db: 5.830763050441763
-  min_damping: 0.014282042613728504
-  min_decay_rate_per_s: 10.004999999999994
+  min_damping: 0.014282042613728441
+  min_decay_rate_per_s: 10.004999999999992
   simultaneous_gain_margin_hz: 185.87652893965728
   simultaneous_phase_margin_hz: 326.4365040279569
   disk_margin_alpha: 0.5459685035941425
-  disk_margin_hz: 326.3006278652718
-  sensitivity_peak_hz: 324.764512381766
+  disk_margin_hz: 326.300627934306
+  sensitivity_peak_hz: 324.7645122900828
   complementary_peak_hz: 327.62456972346
   cross_error_pct:
     '20': 5.872274249229101
   overshoot_pct: 4.635681492588417
-  settling_time_s: 0.09309770497148874
-  peak_time_s: 0.016206376652710394
+  settling_time_s: 0.09309770497148907
+  peak_time_s: 0.016206376615427356
   poles:
-  - re: -10.004999999999994
-    im: -0.00241648932832446
-    freq_hz: 1.5923452520798218
+  - re: -10.004999999999992
+    im: -0.002416489327436944
+    freq_hz: 1.5923452520798216
     damping: 0.9999999708320731
-  - re: -10.004999999999994
-    im: 0.00241648932832446
-    freq_hz: 1.5923452520798218
+  - re: -10.004999999999992
+    im: 0.002416489327436944
+    freq_hz: 1.5923452520798216
     damping: 0.9999999708320731
-  - re: -291.11198041328277
-    im: -153.04725632222068
-    freq_hz: 52.34471499127572
-    damping: 0.8851306322666403
-  - re: -291.11198041328277
-    im: 153.04725632222068
-    freq_hz: 52.34471499127572
-    damping: 0.8851306322666403
-  - re: -476.76305799592706
-    im: -302.09761225968043
-    freq_hz: 89.82967527925351
-    damping: 0.8447007865471418
-  - re: -476.76305799592706
-    im: 302.09761225968043
-    freq_hz: 89.82967527925351
-    damping: 0.8447007865471418
-  - re: -1547.6586270556616
-    im: -103.42535296276527
-    freq_hz: 246.86691599408937
-    damping: 0.997774528526221
-  - re: -1547.6586270556616
-    im: 103.42535296276527
-    freq_hz: 246.86691599408937
-    damping: 0.997774528526221
-  - re: -29.418805914123247
+  - re: -291.1119804132833
+    im: -153.04725632222045
+    freq_hz: 52.34471499127579
+    damping: 0.8851306322666408
+  - re: -291.1119804132833
+    im: 153.04725632222045
+    freq_hz: 52.34471499127579
+    damping: 0.8851306322666408
+  - re: -476.7630579959262
+    im: -302.09761225968
+    freq_hz: 89.82967527925337
+    damping: 0.8447007865471415
+  - re: -476.7630579959262
+    im: 302.09761225968
+    freq_hz: 89.82967527925337
+    damping: 0.8447007865471415
+  - re: -1547.658627055661
+    im: -103.42535296276016
+    freq_hz: 246.8669159940892
+    damping: 0.9977745285262212
+  - re: -1547.658627055661
+    im: 103.42535296276016
+    freq_hz: 246.8669159940892
+    damping: 0.9977745285262212
+  - re: -29.41880591412312
     im: -2059.6357384307
     freq_hz: 327.834645766504
-    damping: 0.014282042613728504
-  - re: -29.418805914123247
+    damping: 0.014282042613728441
+  - re: -29.41880591412312
     im: 2059.6357384307
     freq_hz: 327.834645766504
-    damping: 0.014282042613728504
+    damping: 0.014282042613728441
   loop_at_a_time:
     gain_margin_db: 17.133973104645833
     gain_margin_hz: 185.87652893965728
@@ -197,12 +197,12 @@ metrics:
     gain_crossings:
     - freq_hz: -30.334590758820188
       phase_margin_deg: -68.74427237399465
-    - freq_hz: 36.70078994738682
+    - freq_hz: 36.700789947386816
       phase_margin_deg: 65.4690469343641
     - freq_hz: 326.4365040279569
       phase_margin_deg: -30.54780211812431
-    - freq_hz: 342.6943547139354
-      phase_margin_deg: 147.089935570366
+    - freq_hz: 342.6943547139355
+      phase_margin_deg: 147.08993557036598
     phase_crossings:
     - freq_hz: -185.87652893965722
       gain_margin_db: 24.562006558611333
@@ -229,64 +229,64 @@ catalog_metrics:
     phase_margin_hz: 326.7475282154163
     simultaneous_gain_margin_db: 13.45035036010038
     simultaneous_phase_margin_deg: 27.69957674635623
-    disk_margin_db: 4.370997351900077
-    disk_margin_deg: 27.687788322059273
+    disk_margin_db: 4.370997351900079
+    disk_margin_deg: 27.687788322059276
     sensitivity_peak_db: 6.718037600938651
     complementary_peak_db: 6.6041030699909244
-    min_damping: 0.014607049452168086
-    min_decay_rate_per_s: 22.228457496551194
+    min_damping: 0.014607049452167993
+    min_decay_rate_per_s: 22.22845749655119
     simultaneous_gain_margin_hz: 195.7346994397237
     simultaneous_phase_margin_hz: 325.53452105750637
-    disk_margin_alpha: 0.49287205704895976
-    disk_margin_hz: 325.38102437122666
-    sensitivity_peak_hz: 324.01149897562703
+    disk_margin_alpha: 0.49287205704895987
+    disk_margin_hz: 325.38102433716483
+    sensitivity_peak_hz: 324.0114990000877
     complementary_peak_hz: 326.5991274597268
     cross_error_pct:
       '20': 6.393657152969541
-    overshoot_pct: 8.48968301977737
-    settling_time_s: 0.08236780470006923
-    peak_time_s: 0.016214929449513055
+    overshoot_pct: 8.489683019777326
+    settling_time_s: 0.08236780470006902
+    peak_time_s: 0.016214929332957508
     poles:
-    - re: -22.228457496551194
-      im: -0.02929847751570083
-      freq_hz: 3.5377719609420044
-      damping: 0.9999991313578662
-    - re: -22.228457496551194
-      im: 0.02929847751570083
-      freq_hz: 3.5377719609420044
-      damping: 0.9999991313578662
-    - re: -285.51574530693296
-      im: -124.71090314270671
-      freq_hz: 49.58693129976743
+    - re: -22.22845749655119
+      im: -0.02929847751384883
+      freq_hz: 3.5377719609420035
+      damping: 0.9999991313578664
+    - re: -22.22845749655119
+      im: 0.02929847751384883
+      freq_hz: 3.5377719609420035
+      damping: 0.9999991313578664
+    - re: -285.5157453069328
+      im: -124.71090314270668
+      freq_hz: 49.5869312997674
       damping: 0.9163955301339272
-    - re: -285.51574530693296
-      im: 124.71090314270671
-      freq_hz: 49.58693129976743
+    - re: -285.5157453069328
+      im: 124.71090314270668
+      freq_hz: 49.5869312997674
       damping: 0.9163955301339272
-    - re: -534.3484758627468
+    - re: -534.348475862747
       im: -286.8298167328665
-      freq_hz: 96.52188172508758
+      freq_hz: 96.52188172508761
       damping: 0.8810872700285549
-    - re: -534.3484758627468
+    - re: -534.348475862747
       im: 286.8298167328665
-      freq_hz: 96.52188172508758
+      freq_hz: 96.52188172508761
       damping: 0.8810872700285549
-    - re: -1627.9125877775607
-      im: -110.10829800094538
-      freq_hz: 259.6823101686108
-      damping: 0.9977203880314038
-    - re: -1627.9125877775607
-      im: 110.10829800094538
-      freq_hz: 259.6823101686108
-      damping: 0.9977203880314038
-    - re: -29.994733556209418
+    - re: -1627.9125877775575
+      im: -110.10829800093025
+      freq_hz: 259.6823101686102
+      damping: 0.9977203880314044
+    - re: -1627.9125877775575
+      im: 110.10829800093025
+      freq_hz: 259.6823101686102
+      damping: 0.9977203880314044
+    - re: -29.994733556209226
       im: -2053.2232438280075
       freq_hz: 326.81549602657844
-      damping: 0.014607049452168086
-    - re: -29.994733556209418
+      damping: 0.014607049452167993
+    - re: -29.994733556209226
       im: 2053.2232438280075
       freq_hz: 326.81549602657844
-      damping: 0.014607049452168086
+      damping: 0.014607049452167993
     loop_at_a_time:
       gain_margin_db: 16.998781199711182
       gain_margin_hz: 195.7346994397237
@@ -297,8 +297,8 @@ catalog_metrics:
         phase_margin_deg: 65.93092046037911
       - freq_hz: 326.7475282154163
         phase_margin_deg: -55.773945173184075
-      - freq_hz: 334.9453066954522
-        phase_margin_deg: -178.48654457182334
+      - freq_hz: 334.94530669545225
+        phase_margin_deg: -178.4865445718238
       phase_crossings:
       - freq_hz: 195.7346994397237
         gain_margin_db: 16.998781199711182

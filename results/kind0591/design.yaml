@@ -25,7 +25,7 @@ checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -104.08385156070068
+  value: -104.08385156070038
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
@@ -46,7 +46,7 @@ checks:
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 45.01045434367413
+  value: 45.010454343674155
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 110.9 Hz
@@ -67,21 +67,21 @@ checks:
 - requirement: disk_margin_deg
   kind: min
   limit: 30.0
-  value: 36.02115198295059
+  value: 36.02115198295061
   unit: deg
   met: true
   note: balanced disk margin of the 2×2 loop, alpha = 0.6502, at 766.3 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 6.0
-  value: 5.241144078460758
+  value: 5.241144078460756
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 205.6 Hz
 - requirement: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 104.08385156070068
+  value: 104.08385156070038
   unit: 1/s
   met: true
   note: -max Re p over the closed-loop poles (slowest mode)
@@ -89,7 +89,7 @@ active_constraints:
 - constraint: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 45.01045434367413
+  value: 45.010454343674155
   unit: deg
   sensitivity: 2.0428777590952188e-10
   sensitivity_unit: N·m/rad per deg
@@ -112,80 +112,80 @@ metrics:
   peak_hz: 79.70259900290291
   gain_margin_db: 13.005555183130708
   gain_margin_hz: 377.3405359214833
-  phase_margin_deg: 45.01045434367413
-  phase_margin_hz: 110.87112583115385
+  phase_margin_deg: 45.010454343674155
+  phase_margin_hz: 110.87112583115383
   simultaneous_gain_margin_db: 10.13539590343198
   simultaneous_phase_margin_deg: 36.039758196417324
-  disk_margin_db: 5.860646473142939
-  disk_margin_deg: 36.02115198295059
-  sensitivity_peak_db: 5.241144078460758
+  disk_margin_db: 5.860646473142943
+  disk_margin_deg: 36.02115198295061
+  sensitivity_peak_db: 5.241144078460756
   complementary_peak_db: 4.543181864910552
-  min_damping: 0.02142543670030529
-  min_decay_rate_per_s: 104.08385156070068
+  min_damping: 0.02142543670030523
+  min_decay_rate_per_s: 104.08385156070038
   simultaneous_gain_margin_hz: 377.3405359214833
   simultaneous_phase_margin_hz: 766.9380435538184
-  disk_margin_alpha: 0.6502475631947494
-  disk_margin_hz: 766.2996908599483
+  disk_margin_alpha: 0.6502475631947497
+  disk_margin_hz: 766.2996900970056
   sensitivity_peak_hz: 205.58413564269551
   complementary_peak_hz: 772.016349777812
   cross_error_pct:
     '20': 2.998499999999992
-  overshoot_pct: 32.05964235751318
-  settling_time_s: 0.011209845642600566
-  peak_time_s: 0.004051115063151522
+  overshoot_pct: 32.05964235751297
+  settling_time_s: 0.011209845642600599
+  peak_time_s: 0.0040511150464665425
   poles:
-  - re: -301.2103110504111
-    im: -14.078722809044821
-    freq_hz: 47.99144703312979
-    damping: 0.9989094490280033
-  - re: -301.2103110504111
-    im: 14.078722809044821
-    freq_hz: 47.99144703312979
-    damping: 0.9989094490280033
-  - re: -490.22103413274107
-    im: -586.7258009539361
-    freq_hz: 121.68473502079844
-    damping: 0.6411741027049207
-  - re: -490.22103413274107
-    im: 586.7258009539361
-    freq_hz: 121.68473502079844
-    damping: 0.6411741027049207
-  - re: -725.4101644290927
-    im: -957.3718262794865
-    freq_hz: 191.17024502283513
-    damping: 0.6039256445175554
-  - re: -725.4101644290927
-    im: 957.3718262794865
-    freq_hz: 191.17024502283513
-    damping: 0.6039256445175554
-  - re: -3543.0524337702795
-    im: -258.7095199802055
-    freq_hz: 565.3955813630236
-    damping: 0.9973447388975091
-  - re: -3543.0524337702795
-    im: 258.7095199802055
-    freq_hz: 565.3955813630236
-    damping: 0.9973447388975091
-  - re: -104.08385156070068
+  - re: -301.21031105041084
+    im: -14.078722809047747
+    freq_hz: 47.99144703312976
+    damping: 0.9989094490280029
+  - re: -301.21031105041084
+    im: 14.078722809047747
+    freq_hz: 47.99144703312976
+    damping: 0.9989094490280029
+  - re: -490.2210341327419
+    im: -586.7258009539362
+    freq_hz: 121.68473502079853
+    damping: 0.6411741027049214
+  - re: -490.2210341327419
+    im: 586.7258009539362
+    freq_hz: 121.68473502079853
+    damping: 0.6411741027049214
+  - re: -725.4101644290932
+    im: -957.3718262794869
+    freq_hz: 191.17024502283525
+    damping: 0.6039256445175555
+  - re: -725.4101644290932
+    im: 957.3718262794869
+    freq_hz: 191.17024502283525
+    damping: 0.6039256445175555
+  - re: -3543.052433770279
+    im: -258.7095199802174
+    freq_hz: 565.3955813630237
+    damping: 0.9973447388975089
+  - re: -3543.052433770279
+    im: 258.7095199802174
+    freq_hz: 565.3955813630237
+    damping: 0.9973447388975089
+  - re: -104.08385156070038
     im: -4856.841914702756
     freq_hz: 773.1678800130388
-    damping: 0.02142543670030529
-  - re: -104.08385156070068
+    damping: 0.02142543670030523
+  - re: -104.08385156070038
     im: 4856.841914702756
     freq_hz: 773.1678800130388
-    damping: 0.02142543670030529
+    damping: 0.02142543670030523
   loop_at_a_time:
     gain_margin_db: 13.005555183130708
     gain_margin_hz: 377.3405359214833
-    phase_margin_deg: 45.01045434367413
-    phase_margin_hz: 110.87112583115385
+    phase_margin_deg: 45.010454343674155
+    phase_margin_hz: 110.87112583115383
     gain_crossings:
-    - freq_hz: 110.87112583115385
-      phase_margin_deg: 45.01045434367413
+    - freq_hz: 110.87112583115383
+      phase_margin_deg: 45.010454343674155
     - freq_hz: 772.5626312889102
       phase_margin_deg: -72.74026633623077
-    - freq_hz: 792.6835077649573
-      phase_margin_deg: -177.83735380318112
+    - freq_hz: 792.6835077649575
+      phase_margin_deg: -177.83735380318157
     phase_crossings:
     - freq_hz: 377.3405359214833
       gain_margin_db: 13.005555183130708
@@ -219,76 +219,76 @@ catalog_metrics:
   met: false
   metrics:
     stable: true
-    bandwidth_hz: 198.75342443098157
+    bandwidth_hz: 198.75342443098165
     bandwidth_above_range: false
-    peak_db: 2.140271488859329
-    peak_hz: 113.10965948414177
-    gain_margin_db: 10.925326268445318
+    peak_db: 2.14027148885933
+    peak_hz: 113.1096594202115
+    gain_margin_db: 10.925326268445314
     gain_margin_hz: 263.66188554271037
     phase_margin_deg: 45.58650419317743
     phase_margin_hz: 109.72518013194377
-    simultaneous_gain_margin_db: 8.785348330774703
+    simultaneous_gain_margin_db: 8.785348330774706
     simultaneous_phase_margin_deg: 39.2162467404481
     disk_margin_db: 5.131443971107595
     disk_margin_deg: 32.036261373302764
     sensitivity_peak_db: 6.523304328748183
     complementary_peak_db: 3.847690863860892
-    min_damping: 0.013831491812416667
-    min_decay_rate_per_s: 10.126707374599526
+    min_damping: 0.013831491812416741
+    min_decay_rate_per_s: 10.126707374599524
     simultaneous_gain_margin_hz: 263.66188554271037
     simultaneous_phase_margin_hz: 123.82544561963297
     disk_margin_alpha: 0.5741757513179035
-    disk_margin_hz: 164.10702057997548
-    sensitivity_peak_hz: 174.22593184788553
+    disk_margin_hz: 164.1070196342002
+    sensitivity_peak_hz: 174.22593182750836
     complementary_peak_hz: 144.4813886805599
     cross_error_pct:
       '20': 2.6462306331988135
-    overshoot_pct: 24.082720345755064
-    settling_time_s: 0.008741915365885379
-    peak_time_s: 0.004089369320169153
+    overshoot_pct: 24.082720345754975
+    settling_time_s: 0.008741915365885401
+    peak_time_s: 0.004089369352628982
     poles:
-    - re: -10.126707374599526
-      im: -0.00026407660759869333
+    - re: -10.126707374599524
+      im: -0.00026407662139177123
       freq_hz: 1.611715536460666
-      damping: 0.9999999996599888
-    - re: -10.126707374599526
-      im: 0.00026407660759869333
+      damping: 0.9999999996599886
+    - re: -10.126707374599524
+      im: 0.00026407662139177123
       freq_hz: 1.611715536460666
-      damping: 0.9999999996599888
-    - re: -361.3090048857772
-      im: -758.235575959151
+      damping: 0.9999999996599886
+    - re: -361.30900488577737
+      im: -758.2355759591509
       freq_hz: 133.6773988880855
-      damping: 0.4301708036623869
-    - re: -361.3090048857772
-      im: 758.235575959151
+      damping: 0.4301708036623871
+    - re: -361.30900488577737
+      im: 758.2355759591509
       freq_hz: 133.6773988880855
-      damping: 0.4301708036623869
-    - re: -371.4535446734073
-      im: -974.479274233566
-      freq_hz: 165.9786598571983
-      damping: 0.3561823418422729
-    - re: -371.4535446734073
-      im: 974.479274233566
-      freq_hz: 165.9786598571983
-      damping: 0.3561823418422729
-    - re: -2522.1779604768058
-      im: -168.47166320870406
+      damping: 0.4301708036623871
+    - re: -371.45354467340763
+      im: -974.4792742335662
+      freq_hz: 165.97865985719835
+      damping: 0.35618234184227315
+    - re: -371.45354467340763
+      im: 974.4792742335662
+      freq_hz: 165.97865985719835
+      damping: 0.35618234184227315
+    - re: -2522.177960476806
+      im: -168.47166320869653
       freq_hz: 402.31159836629547
-      damping: 0.9977765776512306
-    - re: -2522.1779604768058
-      im: 168.47166320870406
+      damping: 0.9977765776512307
+    - re: -2522.177960476806
+      im: 168.47166320869653
       freq_hz: 402.31159836629547
-      damping: 0.9977765776512306
-    - re: -68.26611592274362
-      im: -4935.084843714846
-      freq_hz: 785.5182898662799
-      damping: 0.013831491812416667
-    - re: -68.26611592274362
-      im: 4935.084843714846
-      freq_hz: 785.5182898662799
-      damping: 0.013831491812416667
+      damping: 0.9977765776512307
+    - re: -68.266115922744
+      im: -4935.084843714847
+      freq_hz: 785.51828986628
+      damping: 0.013831491812416741
+    - re: -68.266115922744
+      im: 4935.084843714847
+      freq_hz: 785.51828986628
+      damping: 0.013831491812416741
     loop_at_a_time:
-      gain_margin_db: 10.925326268445318
+      gain_margin_db: 10.925326268445314
       gain_margin_hz: 263.66188554271037
       phase_margin_deg: 45.58650419317743
       phase_margin_hz: 109.72518013194377
@@ -297,13 +297,13 @@ catalog_metrics:
         phase_margin_deg: 45.58650419317743
       - freq_hz: 785.1520687082162
         phase_margin_deg: -105.5635362033664
-      - freq_hz: 792.942900252074
-        phase_margin_deg: -178.50510820534566
+      - freq_hz: 792.9429002520737
+        phase_margin_deg: -178.50510820534532
       phase_crossings:
       - freq_hz: 263.66188554271037
-        gain_margin_db: 10.925326268445318
+        gain_margin_db: 10.925326268445314
     simultaneous:
-      gain_margin_db: 8.785348330774703
+      gain_margin_db: 8.785348330774706
       gain_margin_hz: 263.66188554271037
       phase_margin_deg: 39.2162467404481
       phase_margin_hz: 123.82544561963297
@@ -317,10 +317,10 @@ catalog_metrics:
       - freq_hz: 805.3114918334544
         phase_margin_deg: 126.34907247414102
       phase_crossings:
-      - freq_hz: -263.6618855427104
-        gain_margin_db: 14.789026371370987
+      - freq_hz: -263.66188554271037
+        gain_margin_db: 14.789026371370984
       - freq_hz: 263.66188554271037
-        gain_margin_db: 8.785348330774703
+        gain_margin_db: 8.785348330774706
     freq_range_hz:
     - 0.0015915494309189536
     - 793046.3450064728

@@ -22,7 +22,7 @@ checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -104.9676828727624
+  value: -104.9676828727622
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
@@ -36,7 +36,7 @@ checks:
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 13.779614803543346
+  value: 13.779614803543348
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 450.5 Hz
@@ -86,73 +86,73 @@ metrics:
   bandwidth_above_range: false
   peak_db: 2.9931601045026346
   peak_hz: 73.42922704926026
-  gain_margin_db: 13.779614803543346
-  gain_margin_hz: 450.48729573388647
+  gain_margin_db: 13.779614803543348
+  gain_margin_hz: 450.48729573388664
   phase_margin_deg: 46.079898506411325
   phase_margin_hz: 108.95245108112545
   simultaneous_gain_margin_db: 10.50710098232691
   simultaneous_phase_margin_deg: 27.153789385648565
   disk_margin_db: 4.275391505317028
   disk_margin_deg: 27.127925134763355
-  sensitivity_peak_db: 6.91063559751944
+  sensitivity_peak_db: 6.910635597519438
   complementary_peak_db: 6.742234145912532
-  min_damping: 0.021842544612584225
-  min_decay_rate_per_s: 104.9676828727624
-  simultaneous_gain_margin_hz: 450.48729573388647
+  min_damping: 0.021842544612584183
+  min_decay_rate_per_s: 104.9676828727622
+  simultaneous_gain_margin_hz: 450.4872957338865
   simultaneous_phase_margin_hz: 760.2545929324322
   disk_margin_alpha: 0.48251955579013167
-  disk_margin_hz: 759.445590068311
+  disk_margin_hz: 759.4455898393363
   sensitivity_peak_hz: 754.6883538022004
   complementary_peak_hz: 763.7009565558352
   cross_error_pct:
     '20': 2.9627109082680074
-  overshoot_pct: 31.549737295251077
-  settling_time_s: 0.009915833288737722
-  peak_time_s: 0.004191977333958236
+  overshoot_pct: 31.549737295250992
+  settling_time_s: 0.009915833288737713
+  peak_time_s: 0.004191977265323391
   poles:
-  - re: -471.8477087146918
-    im: -125.30644169508425
-    freq_hz: 77.69988732264093
+  - re: -471.8477087146922
+    im: -125.30644169508453
+    freq_hz: 77.699887322641
     damping: 0.96649940966704
-  - re: -471.8477087146918
-    im: 125.30644169508425
-    freq_hz: 77.69988732264093
+  - re: -471.8477087146922
+    im: 125.30644169508453
+    freq_hz: 77.699887322641
     damping: 0.96649940966704
-  - re: -432.73855452324256
-    im: -444.3092454146088
-    freq_hz: 98.71114471890701
-    damping: 0.6977173673240158
-  - re: -432.73855452324256
-    im: 444.3092454146088
-    freq_hz: 98.71114471890701
-    damping: 0.6977173673240158
-  - re: -1087.0713785620874
-    im: -800.648600848116
-    freq_hz: 214.8746380056569
-    damping: 0.8051801040722285
-  - re: -1087.0713785620874
-    im: 800.648600848116
-    freq_hz: 214.8746380056569
-    damping: 0.8051801040722285
-  - re: -4093.495301080868
-    im: -303.294808491749
+  - re: -432.7385545232426
+    im: -444.3092454146092
+    freq_hz: 98.71114471890705
+    damping: 0.6977173673240155
+  - re: -432.7385545232426
+    im: 444.3092454146092
+    freq_hz: 98.71114471890705
+    damping: 0.6977173673240155
+  - re: -1087.0713785620885
+    im: -800.6486008481155
+    freq_hz: 214.87463800565698
+    damping: 0.805180104072229
+  - re: -1087.0713785620885
+    im: 800.6486008481155
+    freq_hz: 214.87463800565698
+    damping: 0.805180104072229
+  - re: -4093.4953010808686
+    im: -303.2948084917521
     freq_hz: 653.2858041690165
-    damping: 0.997266445302877
-  - re: -4093.495301080868
-    im: 303.294808491749
+    damping: 0.9972664453028771
+  - re: -4093.4953010808686
+    im: 303.2948084917521
     freq_hz: 653.2858041690165
-    damping: 0.997266445302877
-  - re: -104.9676828727624
+    damping: 0.9972664453028771
+  - re: -104.9676828727622
     im: -4804.506154220295
     freq_hz: 764.8433774734128
-    damping: 0.021842544612584225
-  - re: -104.9676828727624
+    damping: 0.021842544612584183
+  - re: -104.9676828727622
     im: 4804.506154220295
     freq_hz: 764.8433774734128
-    damping: 0.021842544612584225
+    damping: 0.021842544612584183
   loop_at_a_time:
-    gain_margin_db: 13.779614803543346
-    gain_margin_hz: 450.48729573388647
+    gain_margin_db: 13.779614803543348
+    gain_margin_hz: 450.48729573388664
     phase_margin_deg: 46.079898506411325
     phase_margin_hz: 108.95245108112545
     gain_crossings:
@@ -163,11 +163,11 @@ metrics:
     - freq_hz: 792.4920318370032
       phase_margin_deg: -177.84101599022188
     phase_crossings:
-    - freq_hz: 450.48729573388647
-      gain_margin_db: 13.779614803543346
+    - freq_hz: 450.48729573388664
+      gain_margin_db: 13.779614803543348
   simultaneous:
     gain_margin_db: 10.50710098232691
-    gain_margin_hz: 450.48729573388647
+    gain_margin_hz: 450.4872957338865
     phase_margin_deg: 27.153789385648565
     phase_margin_hz: 760.2545929324322
     gain_crossings:
@@ -180,9 +180,9 @@ metrics:
     - freq_hz: 820.2833668420664
       phase_margin_deg: 149.15792296033476
     phase_crossings:
-    - freq_hz: -450.48729573388664
-      gain_margin_db: 21.705542860478133
-    - freq_hz: 450.48729573388647
+    - freq_hz: -450.4872957338865
+      gain_margin_db: 21.705542860478126
+    - freq_hz: 450.4872957338865
       gain_margin_db: 10.50710098232691
   freq_range_hz:
   - 0.04030720944714382
@@ -195,76 +195,76 @@ catalog_metrics:
   met: true
   metrics:
     stable: true
-    bandwidth_hz: 198.75342443098157
+    bandwidth_hz: 198.75342443098165
     bandwidth_above_range: false
-    peak_db: 2.140271488859329
-    peak_hz: 113.10965948414177
-    gain_margin_db: 10.925326268445318
+    peak_db: 2.14027148885933
+    peak_hz: 113.1096594202115
+    gain_margin_db: 10.925326268445314
     gain_margin_hz: 263.66188554271037
     phase_margin_deg: 45.58650419317743
     phase_margin_hz: 109.72518013194377
-    simultaneous_gain_margin_db: 8.785348330774703
+    simultaneous_gain_margin_db: 8.785348330774706
     simultaneous_phase_margin_deg: 39.2162467404481
     disk_margin_db: 5.131443971107595
     disk_margin_deg: 32.036261373302764
     sensitivity_peak_db: 6.523304328748183
     complementary_peak_db: 3.847690863860892
-    min_damping: 0.013831491812416667
-    min_decay_rate_per_s: 10.126707374599526
+    min_damping: 0.013831491812416741
+    min_decay_rate_per_s: 10.126707374599524
     simultaneous_gain_margin_hz: 263.66188554271037
     simultaneous_phase_margin_hz: 123.82544561963297
     disk_margin_alpha: 0.5741757513179035
-    disk_margin_hz: 164.10702057997548
-    sensitivity_peak_hz: 174.22593184788553
+    disk_margin_hz: 164.1070196342002
+    sensitivity_peak_hz: 174.22593182750836
     complementary_peak_hz: 144.4813886805599
     cross_error_pct:
       '20': 2.6462306331988135
-    overshoot_pct: 24.082720345755064
-    settling_time_s: 0.008741915365885379
-    peak_time_s: 0.004089369320169153
+    overshoot_pct: 24.082720345754975
+    settling_time_s: 0.008741915365885401
+    peak_time_s: 0.004089369352628982
     poles:
-    - re: -10.126707374599526
-      im: -0.00026407660759869333
+    - re: -10.126707374599524
+      im: -0.00026407662139177123
       freq_hz: 1.611715536460666
-      damping: 0.9999999996599888
-    - re: -10.126707374599526
-      im: 0.00026407660759869333
+      damping: 0.9999999996599886
+    - re: -10.126707374599524
+      im: 0.00026407662139177123
       freq_hz: 1.611715536460666
-      damping: 0.9999999996599888
-    - re: -361.3090048857772
-      im: -758.235575959151
+      damping: 0.9999999996599886
+    - re: -361.30900488577737
+      im: -758.2355759591509
       freq_hz: 133.6773988880855
-      damping: 0.4301708036623869
-    - re: -361.3090048857772
-      im: 758.235575959151
+      damping: 0.4301708036623871
+    - re: -361.30900488577737
+      im: 758.2355759591509
       freq_hz: 133.6773988880855
-      damping: 0.4301708036623869
-    - re: -371.4535446734073
-      im: -974.479274233566
-      freq_hz: 165.9786598571983
-      damping: 0.3561823418422729
-    - re: -371.4535446734073
-      im: 974.479274233566
-      freq_hz: 165.9786598571983
-      damping: 0.3561823418422729
-    - re: -2522.1779604768058
-      im: -168.47166320870406
+      damping: 0.4301708036623871
+    - re: -371.45354467340763
+      im: -974.4792742335662
+      freq_hz: 165.97865985719835
+      damping: 0.35618234184227315
+    - re: -371.45354467340763
+      im: 974.4792742335662
+      freq_hz: 165.97865985719835
+      damping: 0.35618234184227315
+    - re: -2522.177960476806
+      im: -168.47166320869653
       freq_hz: 402.31159836629547
-      damping: 0.9977765776512306
-    - re: -2522.1779604768058
-      im: 168.47166320870406
+      damping: 0.9977765776512307
+    - re: -2522.177960476806
+      im: 168.47166320869653
       freq_hz: 402.31159836629547
-      damping: 0.9977765776512306
-    - re: -68.26611592274362
-      im: -4935.084843714846
-      freq_hz: 785.5182898662799
-      damping: 0.013831491812416667
-    - re: -68.26611592274362
-      im: 4935.084843714846
-      freq_hz: 785.5182898662799
-      damping: 0.013831491812416667
+      damping: 0.9977765776512307
+    - re: -68.266115922744
+      im: -4935.084843714847
+      freq_hz: 785.51828986628
+      damping: 0.013831491812416741
+    - re: -68.266115922744
+      im: 4935.084843714847
+      freq_hz: 785.51828986628
+      damping: 0.013831491812416741
     loop_at_a_time:
-      gain_margin_db: 10.925326268445318
+      gain_margin_db: 10.925326268445314
       gain_margin_hz: 263.66188554271037
       phase_margin_deg: 45.58650419317743
       phase_margin_hz: 109.72518013194377
@@ -273,13 +273,13 @@ catalog_metrics:
         phase_margin_deg: 45.58650419317743
       - freq_hz: 785.1520687082162
         phase_margin_deg: -105.5635362033664
-      - freq_hz: 792.942900252074
-        phase_margin_deg: -178.50510820534566
+      - freq_hz: 792.9429002520737
+        phase_margin_deg: -178.50510820534532
       phase_crossings:
       - freq_hz: 263.66188554271037
-        gain_margin_db: 10.925326268445318
+        gain_margin_db: 10.925326268445314
     simultaneous:
-      gain_margin_db: 8.785348330774703
+      gain_margin_db: 8.785348330774706
       gain_margin_hz: 263.66188554271037
       phase_margin_deg: 39.2162467404481
       phase_margin_hz: 123.82544561963297
@@ -293,10 +293,10 @@ catalog_metrics:
       - freq_hz: 805.3114918334544
         phase_margin_deg: 126.34907247414102
       phase_crossings:
-      - freq_hz: -263.6618855427104
-        gain_margin_db: 14.789026371370987
+      - freq_hz: -263.66188554271037
+        gain_margin_db: 14.789026371370984
       - freq_hz: 263.66188554271037
-        gain_margin_db: 8.785348330774703
+        gain_margin_db: 8.785348330774706
     freq_range_hz:
     - 0.0015915494309189536
     - 793046.3450064728

@@ -49,14 +49,14 @@ checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -3.37880386859853
+  value: -3.3788038685985304
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 62.366587487160366
+  value: 62.36658748716033
   unit: Hz
   met: true
   note: -3 dB of the main channel (compensated outputs)
@@ -91,7 +91,7 @@ checks:
 - requirement: disk_margin_deg
   kind: min
   limit: 40.0
-  value: 43.28641627597308
+  value: 43.286416275973096
   unit: deg
   met: true
   note: balanced disk margin of the 2×2 loop, alpha = 0.7936, at 471.1 Hz
@@ -113,7 +113,7 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 62.366587487160366
+  value: 62.36658748716033
   unit: Hz
   sensitivity: 0.015666388317755714
   sensitivity_unit: '% per Hz'
@@ -122,7 +122,7 @@ active_constraints:
 - constraint: disk_margin_deg
   kind: min
   limit: 40.0
-  value: 43.28641627597308
+  value: 43.286416275973096
   unit: deg
   sensitivity: 0.010626957748491473
   sensitivity_unit: '% per deg'
@@ -139,7 +139,7 @@ active_constraints:
   objective_change: -0.009641525796425113
 metrics:
   stable: true
-  bandwidth_hz: 62.366587487160366
+  bandwidth_hz: 62.36658748716033
   bandwidth_above_range: false
   peak_db: 0.10843908905714962
   peak_hz: 2.613286934708977
@@ -149,71 +149,71 @@ metrics:
   phase_margin_hz: 38.50680219185777
   simultaneous_gain_margin_db: 15.354771326435408
   simultaneous_phase_margin_deg: 43.28923713443538
-  disk_margin_db: 7.29347043740596
-  disk_margin_deg: 43.28641627597308
+  disk_margin_db: 7.293470437405965
+  disk_margin_deg: 43.286416275973096
   sensitivity_peak_db: 3.3138465388188667
   complementary_peak_db: 3.2524998581917375
-  min_damping: 0.009437379410981949
-  min_decay_rate_per_s: 3.37880386859853
+  min_damping: 0.009437379410981953
+  min_decay_rate_per_s: 3.3788038685985304
   simultaneous_gain_margin_hz: 203.21881405320684
   simultaneous_phase_margin_hz: 471.1173020003123
-  disk_margin_alpha: 0.7936012190651779
-  disk_margin_hz: 471.05320800338484
+  disk_margin_alpha: 0.7936012190651781
+  disk_margin_hz: 471.0532079574118
   sensitivity_peak_hz: 468.5251024307115
   complementary_peak_hz: 472.87068793406957
   cross_error_pct:
     '20': 0.007607754563918764
-  overshoot_pct: 2.010433112740717
-  settling_time_s: 0.013214593107909687
-  peak_time_s: 0.012901815533398558
+  overshoot_pct: 2.0104331127407615
+  settling_time_s: 0.013214593107910292
+  peak_time_s: 0.0129018155333998
   loop_cross_error_pct:
     '20': 4.049351843511309
   loop_bandwidth_hz: 61.625369094800014
   loop_peak_db: 0.10871102746802686
   loop_peak_hz: 2.654583949493562
-  loop_overshoot_pct: 2.13612140632311
-  loop_settling_time_s: 0.014528187758067664
+  loop_overshoot_pct: 2.136121406323088
+  loop_settling_time_s: 0.014528187758067431
   poles:
-  - re: -3.37880386859853
-    im: -0.000052624640538239125
+  - re: -3.3788038685985304
+    im: -0.0000526246230217449
     freq_hz: 0.5377533374906985
-    damping: 0.9999999998787107
-  - re: -3.37880386859853
-    im: 0.000052624640538239125
+    damping: 0.9999999998787109
+  - re: -3.3788038685985304
+    im: 0.0000526246230217449
     freq_hz: 0.5377533374906985
-    damping: 0.9999999998787107
-  - re: -342.2852647344999
-    im: -218.69774201154956
-    freq_hz: 64.64667393330703
-    damping: 0.8426789580267412
-  - re: -342.2852647344999
-    im: 218.69774201154956
-    freq_hz: 64.64667393330703
-    damping: 0.8426789580267412
-  - re: -469.3126538194277
-    im: -346.4598133200953
-    freq_hz: 92.84188290277187
-    damping: 0.8045229844073677
-  - re: -469.3126538194277
-    im: 346.4598133200953
-    freq_hz: 92.84188290277187
-    damping: 0.8045229844073677
-  - re: -1717.3737216315205
-    im: -99.6261780451382
-    freq_hz: 273.78804003080023
-    damping: 0.9983216100419602
-  - re: -1717.3737216315205
-    im: 99.6261780451382
-    freq_hz: 273.78804003080023
-    damping: 0.9983216100419602
-  - re: -28.047857693349354
+    damping: 0.9999999998787109
+  - re: -342.28526473449904
+    im: -218.6977420115496
+    freq_hz: 64.64667393330691
+    damping: 0.8426789580267405
+  - re: -342.28526473449904
+    im: 218.6977420115496
+    freq_hz: 64.64667393330691
+    damping: 0.8426789580267405
+  - re: -469.3126538194272
+    im: -346.4598133200956
+    freq_hz: 92.84188290277183
+    damping: 0.8045229844073672
+  - re: -469.3126538194272
+    im: 346.4598133200956
+    freq_hz: 92.84188290277183
+    damping: 0.8045229844073672
+  - re: -1717.37372163152
+    im: -99.62617804512614
+    freq_hz: 273.78804003080006
+    damping: 0.9983216100419606
+  - re: -1717.37372163152
+    im: 99.62617804512614
+    freq_hz: 273.78804003080006
+    damping: 0.9983216100419606
+  - re: -28.047857693349364
     im: -2971.864054111925
     freq_hz: 473.0079188974904
-    damping: 0.009437379410981949
-  - re: -28.047857693349354
+    damping: 0.009437379410981953
+  - re: -28.047857693349364
     im: 2971.864054111925
     freq_hz: 473.0079188974904
-    damping: 0.009437379410981949
+    damping: 0.009437379410981953
   loop_at_a_time:
     gain_margin_db: 18.223398106227528
     gain_margin_hz: 203.21881405320684
@@ -222,10 +222,10 @@ metrics:
     gain_crossings:
     - freq_hz: 38.50680219185777
       phase_margin_deg: 68.0845795632479
-    - freq_hz: 472.9234265196269
-      phase_margin_deg: -86.89706430425537
-    - freq_hz: 477.4255470281545
-      phase_margin_deg: -178.97238036136534
+    - freq_hz: 472.923426519627
+      phase_margin_deg: -86.89706430425645
+    - freq_hz: 477.4255470281544
+      phase_margin_deg: -178.9723803613637
     phase_crossings:
     - freq_hz: 203.21881405320684
       gain_margin_db: 18.223398106227528
@@ -272,14 +272,14 @@ robust:
   - requirement: stable
     kind: max
     limit: 0.0
-    value: -3.37786989075782
+    value: -3.3778698907578204
     unit: 1/s
     met: true
     note: worst over the box at A×1.0500, H×0.9800, K×1.0000
   - requirement: bandwidth_hz
     kind: min
     limit: 60.0
-    value: 60.753378561825436
+    value: 60.75337856182539
     unit: Hz
     met: true
     note: worst over the box at A×1.0500, H×1.0200, K×1.0000
@@ -314,7 +314,7 @@ robust:
   - requirement: disk_margin_deg
     kind: min
     limit: 40.0
-    value: 40.20152069804276
+    value: 40.20152069804279
     unit: deg
     met: true
     note: worst over the box at A×1.0500, H×0.9800, K×1.0000
@@ -352,86 +352,86 @@ catalog_metrics:
     peak_hz: 20.985891450024322
     gain_margin_db: 17.409759620127346
     gain_margin_hz: 148.16518863250744
-    phase_margin_deg: 48.990258354404716
+    phase_margin_deg: 48.99025835440469
     phase_margin_hz: 33.358138864812624
-    simultaneous_gain_margin_db: 15.189372487356273
+    simultaneous_gain_margin_db: 15.189372487356279
     simultaneous_phase_margin_deg: 48.19843323505296
     disk_margin_db: 8.08032226961098
     disk_margin_deg: 46.9472165979365
-    sensitivity_peak_db: 3.598347963577071
+    sensitivity_peak_db: 3.5983479635770683
     complementary_peak_db: 2.525966548509307
-    min_damping: 0.005801673807188249
-    min_decay_rate_per_s: 17.335415116096495
-    simultaneous_gain_margin_hz: 148.16518863250744
+    min_damping: 0.00580167380718825
+    min_decay_rate_per_s: 17.3354151160965
+    simultaneous_gain_margin_hz: 148.16518863250747
     simultaneous_phase_margin_hz: 35.5523509244601
     disk_margin_alpha: 0.8685295529588655
     disk_margin_hz: 46.68720895494831
-    sensitivity_peak_hz: 63.73219662583137
-    complementary_peak_hz: -20.405279455341525
+    sensitivity_peak_hz: 63.73219621660023
+    complementary_peak_hz: -20.40527945570097
     cross_error_pct:
       '20': 7.41290218562352
-    overshoot_pct: 27.770969174338546
-    settling_time_s: 0.03789509263500419
-    peak_time_s: 0.013652032010005602
+    overshoot_pct: 27.770969174338724
+    settling_time_s: 0.037895092635004284
+    peak_time_s: 0.013652031954043745
     poles:
-    - re: -118.75715409605628
-      im: -8.868327042752908
-      freq_hz: 18.953415215825903
-      damping: 0.9972233440088056
-    - re: -118.75715409605628
-      im: 8.868327042752908
-      freq_hz: 18.953415215825903
-      damping: 0.9972233440088056
-    - re: -194.51514517090556
-      im: -127.1462342055847
-      freq_hz: 36.98505651423771
-      damping: 0.8370420320506924
-    - re: -194.51514517090556
-      im: 127.1462342055847
-      freq_hz: 36.98505651423771
-      damping: 0.8370420320506924
-    - re: -314.3458006270741
-      im: -196.71001054219377
-      freq_hz: 59.01797295819665
-      damping: 0.8477025811343107
-    - re: -314.3458006270741
-      im: 196.71001054219377
-      freq_hz: 59.01797295819665
-      damping: 0.8477025811343107
-    - re: -1355.0464849898663
-      im: -66.38419095847401
-      freq_hz: 215.92099170568613
+    - re: -118.75715409605624
+      im: -8.868327042753462
+      freq_hz: 18.9534152158259
+      damping: 0.9972233440088054
+    - re: -118.75715409605624
+      im: 8.868327042753462
+      freq_hz: 18.9534152158259
+      damping: 0.9972233440088054
+    - re: -194.5151451709062
+      im: -127.14623420558385
+      freq_hz: 36.985056514237726
+      damping: 0.8370420320506949
+    - re: -194.5151451709062
+      im: 127.14623420558385
+      freq_hz: 36.985056514237726
+      damping: 0.8370420320506949
+    - re: -314.3458006270748
+      im: -196.71001054219607
+      freq_hz: 59.01797295819695
+      damping: 0.8477025811343084
+    - re: -314.3458006270748
+      im: 196.71001054219607
+      freq_hz: 59.01797295819695
+      damping: 0.8477025811343084
+    - re: -1355.0464849898658
+      im: -66.38419095847478
+      freq_hz: 215.92099170568605
       damping: 0.9988021289722322
-    - re: -1355.0464849898663
-      im: 66.38419095847401
-      freq_hz: 215.92099170568613
+    - re: -1355.0464849898658
+      im: 66.38419095847478
+      freq_hz: 215.92099170568605
       damping: 0.9988021289722322
-    - re: -17.335415116096495
+    - re: -17.3354151160965
       im: -2987.952087579125
       freq_hz: 475.55534798566407
-      damping: 0.005801673807188249
-    - re: -17.335415116096495
+      damping: 0.00580167380718825
+    - re: -17.3354151160965
       im: 2987.952087579125
       freq_hz: 475.55534798566407
-      damping: 0.005801673807188249
+      damping: 0.00580167380718825
     loop_at_a_time:
       gain_margin_db: 17.409759620127346
       gain_margin_hz: 148.16518863250744
-      phase_margin_deg: 48.990258354404716
+      phase_margin_deg: 48.99025835440469
       phase_margin_hz: 33.358138864812624
       gain_crossings:
       - freq_hz: 33.358138864812624
-        phase_margin_deg: 48.990258354404716
+        phase_margin_deg: 48.99025835440469
       - freq_hz: 475.5165705273608
         phase_margin_deg: -108.53510966371346
-      - freq_hz: 477.45334579111284
-        phase_margin_deg: -179.35115583227537
+      - freq_hz: 477.4533457911128
+        phase_margin_deg: -179.3511558322718
       phase_crossings:
       - freq_hz: 148.16518863250744
         gain_margin_db: 17.409759620127346
     simultaneous:
-      gain_margin_db: 15.189372487356273
-      gain_margin_hz: 148.16518863250744
+      gain_margin_db: 15.189372487356279
+      gain_margin_hz: 148.16518863250747
       phase_margin_deg: 48.19843323505296
       phase_margin_hz: 35.5523509244601
       gain_crossings:
@@ -441,13 +441,13 @@ catalog_metrics:
         phase_margin_deg: 48.19843323505296
       - freq_hz: 474.08712771362644
         phase_margin_deg: -54.16744680531053
-      - freq_hz: 480.71375066085227
+      - freq_hz: 480.7137506608522
         phase_margin_deg: 125.3729704598205
       phase_crossings:
       - freq_hz: -148.16518863250747
         gain_margin_db: 20.763898914333573
-      - freq_hz: 148.16518863250744
-        gain_margin_db: 15.189372487356273
+      - freq_hz: 148.16518863250747
+        gain_margin_db: 15.189372487356279
     freq_range_hz:
     - 0.010610329539459692
     - 477464.829275686
