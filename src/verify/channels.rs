@@ -90,11 +90,22 @@ pub(super) fn band_max_on<F: Fn(f64) -> f64 + ?Sized>(
     pts: &[f64],
     vals: &[f64],
 ) -> (f64, f64) {
+    band_max_refining(f, pts, vals, true)
+}
+
+/// [`band_max_on`], with (`skip_plateaus`) or without the plateau rule: without it every
+/// local maximum is refined (the tests' reference).
+fn band_max_refining<F: Fn(f64) -> f64 + ?Sized>(
+    f: &F,
+    pts: &[f64],
+    vals: &[f64],
+    skip_plateaus: bool,
+) -> (f64, f64) {
     let mut best = (pts[0], vals[0]);
     for i in 0..pts.len() {
         let plateau =
             i > 0 && i + 1 < pts.len() && vals[i - 1] == vals[i] && vals[i + 1] == vals[i];
-        if plateau && vals[i] <= best.1 {
+        if skip_plateaus && plateau && vals[i] <= best.1 {
             continue;
         }
         let left = if i > 0 {
@@ -229,37 +240,7 @@ mod tests {
         pts: &[f64],
         vals: &[f64],
     ) -> (f64, f64) {
-        let mut best = (pts[0], vals[0]);
-        for i in 0..pts.len() {
-            let left = if i > 0 {
-                vals[i - 1]
-            } else {
-                f64::NEG_INFINITY
-            };
-            let right = if i + 1 < pts.len() {
-                vals[i + 1]
-            } else {
-                f64::NEG_INFINITY
-            };
-            if vals[i] >= left && vals[i] >= right {
-                let a = pts[i.saturating_sub(1)];
-                let b = pts[(i + 1).min(pts.len() - 1)];
-                let (x, v) = if a < b {
-                    golden_max(f, a, b)
-                } else {
-                    (pts[i], vals[i])
-                };
-                let (x, v) = if v >= vals[i] {
-                    (x, v)
-                } else {
-                    (pts[i], vals[i])
-                };
-                if v > best.1 {
-                    best = (x, v);
-                }
-            }
-        }
-        best
+        band_max_refining(f, pts, vals, false)
     }
 
     /// The search that skips plateaus finds the peaks of the reference, bit for bit, on
