@@ -151,6 +151,32 @@ fn metrics_from_samples(
     }
 }
 
+/// The horizon of the modal step samples, 10 time constants of the slowest pole, and per
+/// mode (time it stays visible above 1e-7 of the final value, the step it needs: 20
+/// samples a period or a time constant, whichever is shorter).
+fn sampling_horizon(
+    final_value: f64,
+    poles: &[Complex64],
+    residues: &[Complex64],
+) -> (f64, Vec<(f64, f64)>) {
+    let sigma_min = poles.iter().map(|p| -p.re).fold(f64::INFINITY, f64::min);
+    let t_end = 10.0 / sigma_min;
+    let floor = 1e-7 * final_value.abs().max(1e-300);
+    let modes: Vec<(f64, f64)> = poles
+        .iter()
+        .zip(residues)
+        .map(|(p, r)| {
+            let visible = if r.norm() > floor {
+                (r.norm() / floor).ln() / (-p.re)
+            } else {
+                0.0
+            };
+            (visible, 1.0 / (20.0 * p.norm() / TAU).max(1e-300))
+        })
+        .collect();
+    (t_end, modes)
+}
+
 /// Samples (t, y) of a sum of modes on the time grid of [`step_from_modes`].
 ///
 /// With `stop_when_settled`, the samples end at the first (checked every 32 samples)
@@ -166,23 +192,7 @@ fn sample_modes(
     residues: &[Complex64],
     stop_when_settled: bool,
 ) -> (Vec<f64>, Vec<f64>) {
-    let sigma_min = poles.iter().map(|p| -p.re).fold(f64::INFINITY, f64::min);
-    let t_end = 10.0 / sigma_min;
-    let floor = 1e-7 * final_value.abs().max(1e-300);
-    // Time each mode stays visible, and the step it needs (20 samples a period or a time
-    // constant, whichever is shorter).
-    let modes: Vec<(f64, f64)> = poles
-        .iter()
-        .zip(residues)
-        .map(|(p, r)| {
-            let visible = if r.norm() > floor {
-                (r.norm() / floor).ln() / (-p.re)
-            } else {
-                0.0
-            };
-            (visible, 1.0 / (20.0 * p.norm() / TAU).max(1e-300))
-        })
-        .collect();
+    let (t_end, modes) = sampling_horizon(final_value, poles, residues);
     let mut ts = vec![0.0];
     let mut t = 0.0;
     // The step changes only when a mode stops being visible: recomputed then (`until`).
@@ -512,21 +522,7 @@ fn sample_modes_reference(
     poles: &[Complex64],
     residues: &[Complex64],
 ) -> (Vec<f64>, Vec<f64>) {
-    let sigma_min = poles.iter().map(|p| -p.re).fold(f64::INFINITY, f64::min);
-    let t_end = 10.0 / sigma_min;
-    let floor = 1e-7 * final_value.abs().max(1e-300);
-    let modes: Vec<(f64, f64)> = poles
-        .iter()
-        .zip(residues)
-        .map(|(p, r)| {
-            let visible = if r.norm() > floor {
-                (r.norm() / floor).ln() / (-p.re)
-            } else {
-                0.0
-            };
-            (visible, 1.0 / (20.0 * p.norm() / TAU).max(1e-300))
-        })
-        .collect();
+    let (t_end, modes) = sampling_horizon(final_value, poles, residues);
     let mut ts = vec![0.0];
     let mut t = 0.0;
     while t < t_end && ts.len() < 400_000 {

@@ -108,6 +108,21 @@ impl<'a> SvgCanvas<'a> {
         self.buf.push('"');
     }
 
+    /// A filled shape's ` fill="#.." stroke="none"`, or an outline's ` fill="none"`, its
+    /// ` stroke-width` if given, and ` stroke="#.."`, in plotters' attribute order.
+    fn attr_paint(&mut self, fill: bool, c: BackendColor, outline_width: Option<u32>) {
+        if fill {
+            self.attr_color("fill", c);
+            self.attr("stroke", "none");
+        } else {
+            self.attr("fill", "none");
+            if let Some(w) = outline_width {
+                self.attr_u32("stroke-width", w);
+            }
+            self.attr_color("stroke", c);
+        }
+    }
+
     /// ` points="x,y x,y "`.
     fn attr_points<I: IntoIterator<Item = BackendCoord>>(&mut self, path: I) {
         self.buf.push_str(" points=\"");
@@ -249,16 +264,7 @@ impl DrawingBackend for SvgCanvas<'_> {
         self.attr_i32("width", bottom_right.0 - upper_left.0);
         self.attr_i32("height", bottom_right.1 - upper_left.1);
         self.attr_opacity(c);
-        if fill {
-            self.attr_color("fill", c);
-            self.attr("stroke", "none");
-        } else {
-            self.attr("fill", "none");
-            if let Some(w) = self.outline_width {
-                self.attr_u32("stroke-width", w);
-            }
-            self.attr_color("stroke", c);
-        }
+        self.attr_paint(fill, c, self.outline_width);
         self.end_empty();
         Ok(())
     }
@@ -315,13 +321,7 @@ impl DrawingBackend for SvgCanvas<'_> {
         self.attr_i32("cy", center.1);
         self.attr_u32("r", radius);
         self.attr_opacity(c);
-        if fill {
-            self.attr_color("fill", c);
-            self.attr("stroke", "none");
-        } else {
-            self.attr("fill", "none");
-            self.attr_color("stroke", c);
-        }
+        self.attr_paint(fill, c, None);
         self.attr_u32("stroke-width", style.stroke_width());
         self.end_empty();
         Ok(())
