@@ -10,6 +10,11 @@
 //! of the spec's canonical JSON (`inputs` in the result line): the same file gives the same
 //! ids on every run and machine, and an edited file cannot be mistaken for the old one.
 //!
+//! Specs whose loop search is the same (`synthesis::search_key`: with a compensator, specs
+//! that differ only in the cross-error limit, which the loop is not held to) share one
+//! search (`synthesis::SharedSearches`), each finished on its own: their lines are what
+//! each gives alone, byte for byte; only their `wall_ms` in `timings.jsonl` is shorter.
+//!
 //! Output directory:
 //! - `sweep.json`: the manifest (sweep name, hash of all ids, number of specs, shard, the
 //!   axes and the feasibility-map layout). A resumed run or a merge checks it.
@@ -61,7 +66,7 @@ pub use names::{figure_stems, MAX_FIGURE_STEM};
 pub use plan::{
     default_out, fnv1a64, inputs_json, items, manifest, plan_items, Item, Manifest, Shard,
 };
-pub use record::{result_record, run_item, run_item_cancellable};
+pub use record::{result_record, run_item, run_item_cancellable, run_item_shared};
 pub use run::{run, ProgressEvent, RunOptions, RunReport, RunStart, Tally};
 pub use sink::{request_stop, stop_requested, CANCEL_AFTER};
 pub use status::{shard_size, status, JobsStatus, ShardState, ShardStatus};

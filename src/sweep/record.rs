@@ -143,12 +143,30 @@ pub fn run_item(item: &Item) -> Value {
 /// As [`run_item`], but None (no line: the spec is not done) as soon as `cancelled()`
 /// returns true: a sweep stopped by a signal does not wait for a slow spec.
 pub fn run_item_cancellable(item: &Item, cancelled: fn() -> bool) -> Option<Value> {
-    let spec = item.point.spec.clone();
     let settings = synthesis::Settings::default();
-    let run = std::panic::AssertUnwindSafe(move || {
-        synthesis::synthesize_cancellable(&spec, &settings, cancelled)
-            .map(|r| result_record(item, &r))
-    });
+    run_guarded(item, || {
+        synthesis::synthesize_cancellable(&item.point.spec, &settings, cancelled)
+    })
+}
+
+/// As [`run_item_cancellable`], the loop search shared with the sweep's other specs of the
+/// same key (`synthesis::SharedSearches`, built over the items of the run): the same line.
+pub fn run_item_shared<'a>(
+    item: &'a Item,
+    shared: &synthesis::SharedSearches<'a>,
+    cancelled: fn() -> bool,
+) -> Option<Value> {
+    run_guarded(item, || {
+        crate::util::cancel::run_cancellable(cancelled, || shared.synthesize(&item.point.spec))
+    })
+}
+
+/// The result line of `synthesize()` (None: cancelled), or an `error` line if it panics.
+fn run_guarded(
+    item: &Item,
+    synthesize: impl FnOnce() -> Option<synthesis::Synthesis>,
+) -> Option<Value> {
+    let run = std::panic::AssertUnwindSafe(move || synthesize().map(|r| result_record(item, &r)));
     match std::panic::catch_unwind(run) {
         Ok(v) => v,
         Err(p) => {

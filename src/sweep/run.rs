@@ -7,11 +7,12 @@ use super::jsonl::{
     truncate, write_json, write_lines,
 };
 use super::plan::{plan_items, Item, Manifest, Shard};
-use super::record::run_item_cancellable;
+use super::record::run_item_shared;
 use super::sink::{cancel_requested, clear_stop, stop_requested, Counts, Sink};
 use super::summary::write_summaries;
 use super::{io_err, SweepError};
 use crate::spec::sweep::SweepPlan;
+use crate::synthesis;
 use rayon::prelude::*;
 use serde_json::json;
 use std::collections::{HashMap, HashSet};
@@ -175,6 +176,9 @@ pub fn run(def: &SweepPlan, opts: &RunOptions) -> Result<RunReport, SweepError> 
         truncated: truncated.then_some(results_path.as_path()),
     }));
 
+    // Specs that differ only in what the loop search does not read share one search.
+    let settings = synthesis::Settings::default();
+    let shared = synthesis::SharedSearches::new(&settings, pending.iter().map(|it| &it.point.spec));
     let counts = Counts::default();
     let t_run = Instant::now();
     let tally = |c: &Counts| {
@@ -199,7 +203,7 @@ pub fn run(def: &SweepPlan, opts: &RunOptions) -> Result<RunReport, SweepError> 
                 return;
             }
             // None: cancelled after a stop request (not written; it runs on resume).
-            if let Some(status) = run_one(it, &sink) {
+            if let Some(status) = run_one(it, &sink, &shared) {
                 counts.add(&status);
                 (opts.progress)(ProgressEvent::SpecDone(tally(&counts)));
             }
@@ -237,9 +241,13 @@ pub fn run(def: &SweepPlan, opts: &RunOptions) -> Result<RunReport, SweepError> 
 
 /// Synthesize one spec and append its result and timing lines. Returns its status, or None
 /// if it was cancelled (nothing written).
-fn run_one(it: &Item, sink: &Mutex<Sink>) -> Option<String> {
+fn run_one<'a>(
+    it: &'a Item,
+    sink: &Mutex<Sink>,
+    shared: &synthesis::SharedSearches<'a>,
+) -> Option<String> {
     let t = Instant::now();
-    let rec = run_item_cancellable(it, cancel_requested)?;
+    let rec = run_item_shared(it, shared, cancel_requested)?;
     let ms = t.elapsed().as_secs_f64() * 1e3;
     let status = rec
         .get("status")

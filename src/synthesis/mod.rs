@@ -22,6 +22,11 @@
 //!   Where the verifier finds a violation the grid missed, the grid is refined, the
 //!   violated limit tightened by the miss, and the inner problem solved again.
 //!
+//! * **Two parts** (`search`): what reads only the spec's [`search_key`] (the steps above and
+//!   the compensator's design) and what reads the rest (the requirement checks, the
+//!   tolerance box, the active constraints). A sweep's specs with one key share the first
+//!   ([`SharedSearches`]): with a compensator, the cross-error limits of a sweep axis.
+//!
 //! Every tunable of these steps (grid density, constraint scalings, the merit's weight MU,
 //! trust-region factors, iteration limits, scan sizes) is a documented field of
 //! [`Settings`]; `synthesize` uses `Settings::default()`.
@@ -37,8 +42,10 @@ mod lp2;
 mod objective;
 mod outer;
 mod refine;
+mod search;
 pub mod sensitivity;
 pub mod settings;
+mod shared;
 mod slp;
 mod step_fast;
 #[cfg(test)]
@@ -47,16 +54,15 @@ mod warm_roots;
 
 pub use cancel::synthesize_cancellable;
 pub use objective::{bounds_hit, objective_value};
+pub use search::search_key;
 pub use sensitivity::{ActiveConstraint, ActiveKind, BoundSide, LoopParam};
 pub use settings::Settings;
+pub use shared::SharedSearches;
 
-use crate::model::{LoopParams, RateSensor};
-use crate::spec::{cross_report_freqs, Spec};
+use crate::model::LoopParams;
+use crate::spec::Spec;
 use crate::verify;
-use crate::verify::checks::{self, Check};
-use crate::verify::robust::plant_set;
-use evaluator::Evaluator;
-use slp::Box2;
+use crate::verify::checks::Check;
 
 /// Deterministic account of the work done (no wall time here: outputs must be byte for
 /// byte reproducible; the CLI prints the wall time).
@@ -122,84 +128,5 @@ pub fn synthesize(spec: &Spec) -> Synthesis {
 
 /// Synthesize the loop for a spec and verify it, with the given optimizer settings.
 pub fn synthesize_with(spec: &Spec, settings: &Settings) -> Synthesis {
-    let b = &spec.search;
-    let bx = Box2 {
-        lnk: [b.k[0].ln(), b.k[1].ln()],
-        lnt1: [b.t1[0].ln(), b.t1[1].ln()],
-    };
-    let mut rec = SearchRecord::default();
-    let mut ev = Evaluator::new(spec, settings, settings.grid.points_per_decade);
-    let cross_hz = cross_report_freqs(&spec.requirements);
-    let scan_ppd = settings.grid.points_per_decade * settings.basins.scan_grid_factor;
-    let mut scan_ev = Evaluator::new(spec, settings, scan_ppd);
-    let (best_lt2, best_u) = basins::search(&mut ev, &mut scan_ev, &bx, &mut rec, b);
-    let mut result =
-        refine::verify_and_refine(spec, &mut ev, &bx, &mut rec, best_lt2, best_u, &cross_hz);
-    cancel::point();
-    if let Some(cs) = &spec.compensator {
-        add_compensator(spec, cs, settings, &mut result, &cross_hz);
-    }
-    cancel::point();
-    if let Some(tol) = &spec.tolerances {
-        let bw = crate::verify::robust::box_worst(
-            &spec.gyro,
-            result.lp,
-            result.compensator.as_ref().map(|d| &d.c),
-            &spec.requirements,
-            tol,
-            BOX_SAMPLES_PER_AXIS,
-            spec.compensator.as_ref().map(|c| c.band_hz),
-        );
-        result.met &= checks::all_met(&bw.checks);
-        result.robust = Some(bw);
-    }
-    if result.met {
-        result.active_constraints =
-            sensitivity::active_constraints(spec, &mut ev, result.lp, &result.checks);
-    }
-    result
-}
-
-/// The compensator for the loop found, over the same plant set; then the verifier on the
-/// compensated outputs, against every requirement.
-fn add_compensator(
-    spec: &Spec,
-    cs: &crate::spec::CompensatorSpec,
-    settings: &Settings,
-    result: &mut Synthesis,
-    cross_hz: &[f64],
-) {
-    let plants: Vec<RateSensor> = plant_set(&spec.gyro, spec.tolerances.as_ref())
-        .into_iter()
-        .map(|(g, kf)| {
-            RateSensor::new(
-                g,
-                LoopParams {
-                    k: result.lp.k * kf,
-                    ..result.lp
-                },
-            )
-        })
-        .collect();
-    let rs = RateSensor::new(spec.gyro.clone(), result.lp);
-    let designed =
-        crate::synthesis::compensator::design_or_reason(&plants, cs, &settings.compensator);
-    if let Ok(d) = designed {
-        result.record.convex_solves += d.convex_solves;
-        let metrics = verify::verify(&rs, Some(&d.c), cross_hz);
-        result.checks = checks::check(&spec.requirements, &rs, Some(&d.c), &metrics);
-        result.met = checks::all_met(&result.checks);
-        result.band_cross = Some(BandCross {
-            band_hz: cs.band_hz,
-            loop_only: verify::worst_cross_error_pct(&rs, None, cs.band_hz),
-            compensated: verify::worst_cross_error_pct(&rs, Some(&d.c), cs.band_hz),
-        });
-        result.metrics = metrics;
-        result.compensator = Some(d);
-    } else if let Err(why) = designed {
-        // No compensator could be designed: report the loop alone on every requirement.
-        result.checks = checks::check(&spec.requirements, &rs, None, &result.metrics);
-        result.met = false;
-        result.compensator_failure = Some(why);
-    }
+    search::LoopSearch::run(spec, settings).finish(spec)
 }

@@ -314,15 +314,15 @@ fn linear_rows(
     Some(rows)
 }
 
-/// The active constraints of the loop `lp` of `spec` and their sensitivities, from the
-/// optimizer's evaluator `ev` (the one the final inner solve used) and the verifier's
-/// `checks`. Empty when the loop or a neighbour is unstable or the LP fails.
-pub(super) fn active_constraints(
+/// The active constraints of the loop `lp` of `spec` with the objective's derivative dφ/dδ
+/// with respect to each, from the optimizer's evaluator `ev` (the one the final inner solve
+/// used): what [`describe_all`] turns into the report's rows with the spec's limits and
+/// the verifier's checks. Empty when the loop or a neighbour is unstable or the LP fails.
+pub(super) fn multipliers_at(
     spec: &Spec,
     ev: &mut Evaluator,
     lp: LoopParams,
-    checks: &[Check],
-) -> Vec<ActiveConstraint> {
+) -> Vec<(ActiveKind, f64)> {
     let o = spec.objective;
     let x0 = [lp.k.ln(), lp.t1.ln(), lp.t2.ln()];
     let (k0, t10) = (lp.k, lp.t1);
@@ -371,7 +371,20 @@ pub(super) fn active_constraints(
     }
     // dφ/dδ_i = -σ z_i.
     out.into_iter()
-        .map(|(kind, zi)| describe(spec, &lp, checks, kind, -sigma * zi))
+        .map(|(kind, zi)| (kind, -sigma * zi))
+        .collect()
+}
+
+/// The report's rows of [`multipliers_at`]'s constraints: limits from `spec`, values from
+/// the verifier's `checks`.
+pub(super) fn describe_all(
+    spec: &Spec,
+    lp: &LoopParams,
+    checks: &[Check],
+    dphi: &[(ActiveKind, f64)],
+) -> Vec<ActiveConstraint> {
+    dphi.iter()
+        .map(|&(kind, d)| describe(spec, lp, checks, kind, d))
         .collect()
 }
 
