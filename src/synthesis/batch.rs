@@ -1,6 +1,6 @@
 //! Independent evaluations in parallel (rayon): the basin scan's points, the two forward
 //! differences of a linearization. Only when the evaluations carry no warm state (no
-//! roots asked for): each merit is then a pure function of its point and of the
+//! roots asked for, or cold root starts as in the basin scan): each merit is then a pure function of its point and of the
 //! evaluator's grids, so the results, in order, are bit for bit those of `merit` called
 //! one after the other, whatever the number of threads or their timing. With warm root
 //! starts the sequence of evaluations is part of the result, and they stay sequential.
@@ -56,7 +56,7 @@ impl Evaluator<'_> {
                     .find(|t| t.0 == t2.to_bits())
                     .expect("a table per T2");
                 let kp = u[0].exp();
-                // no roots asked for: the warm roots are never touched
+                // no warm state: each point's roots, if asked for, start cold
                 let mut warm = vec![WarmRoots::default(); this.plant_grids.len()];
                 let f = this.worst_case([kp, u[1].exp(), t2], [&t.1, &t.2], &mut warm);
                 this.merit_of(kp, &f)

@@ -79,6 +79,10 @@ pub(super) struct Evaluator<'a> {
     pub(super) lag_store: Vec<(u64, LagFactors, LagFactors)>,
     /// The last characteristic roots per plant: warm starts of the next evaluation's.
     warm: Vec<super::warm_roots::WarmRoots>,
+    /// Whether evaluations start from the last ones' roots (`warm`). Off for the basin
+    /// scan: its points are far apart (warm starts rarely converge), three quarters are
+    /// unstable (no roots needed then), and without state its points are independent.
+    warm_starts: bool,
 }
 
 /// Gridded figures of one candidate (worst case over the plant set in `eval`).
@@ -307,13 +311,22 @@ impl<'a> Evaluator<'a> {
             cross_lag: Vec::new(),
             lag_store: Vec::new(),
             warm: Vec::new(),
+            warm_starts: true,
+        }
+    }
+
+    /// This evaluator with cold root starts at every evaluation (see `warm_starts`).
+    pub(super) fn without_warm_starts(self) -> Self {
+        Self {
+            warm_starts: false,
+            ..self
         }
     }
 
     /// The evaluations carry warm root starts from one to the next (damping, decay or
     /// overshoot asked for): then the sequence of evaluations reaches the last digits.
     pub(super) fn carries_warm_state(&self) -> bool {
-        self.needs.roots
+        self.needs.roots && self.warm_starts
     }
 
     /// Make the lag factors those of `t2`: from the store when it holds them (the same
@@ -352,6 +365,9 @@ impl<'a> Evaluator<'a> {
             self.switch_lag(t2);
         }
         let mut warm = std::mem::take(&mut self.warm);
+        if !self.warm_starts {
+            warm.clear();
+        }
         warm.resize_with(self.plant_grids.len(), Default::default);
         let f = self.worst_case([kp, ki, t2], [&self.lag, &self.cross_lag], &mut warm);
         self.warm = warm;
@@ -400,7 +416,7 @@ impl<'a> Evaluator<'a> {
         g: &Gains,
         warm: &mut super::warm_roots::WarmRoots,
     ) -> Fast {
-        if self.needs.roots {
+        if self.carries_warm_state() {
             let cp = frequency::char_poly((pg.a, pg.h), g);
             let n = cp.iter().rposition(|&x| x != 0.0).map_or(0, |i| i + 1);
             warm.roots(&cp[..n]);

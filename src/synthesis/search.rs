@@ -65,7 +65,7 @@ impl<'a> LoopSearch<'a> {
         let mut ev = Evaluator::new(spec, settings, settings.grid.points_per_decade);
         let cross_hz = cross_report_freqs(&spec.requirements);
         let scan_ppd = settings.grid.points_per_decade * settings.basins.scan_grid_factor;
-        let mut scan_ev = Evaluator::new(spec, settings, scan_ppd);
+        let mut scan_ev = Evaluator::new(spec, settings, scan_ppd).without_warm_starts();
         let (best_lt2, best_u) = basins::search(&mut ev, &mut scan_ev, &bx, &mut rec, b);
         let mut partial =
             refine::verify_and_refine(spec, &mut ev, &bx, &mut rec, best_lt2, best_u, &cross_hz);

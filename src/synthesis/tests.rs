@@ -166,11 +166,42 @@ fn box_points(spec: &Spec) -> Vec<([f64; 2], f64)> {
 /// stability test (the roots of the characteristic polynomial) says unstable.
 #[test]
 fn batch_merits_equal_sequential_merits_and_unstable_points_are_the_verifiers() {
-    let spec = mg4_without_roots();
+    batch_equals_sequential(&mg4_without_roots(), false);
+}
+
+/// The same with roots asked for (decay rate, damping, overshoot) and cold root starts,
+/// as in the basin scan: each point's merit is that of a fresh evaluator's first
+/// evaluation, in parallel or not.
+#[test]
+fn cold_started_batch_merits_equal_fresh_evaluators() {
+    let spec = mg4_spec(|_| {});
+    assert!(spec.requirements.min_decay_rate_per_s.is_some());
+    let s = Settings::default();
+    assert!(Evaluator::new(&spec, &s, s.grid.points_per_decade).carries_warm_state());
+    batch_equals_sequential(&spec, true);
+    let points = box_points(&spec);
+    let got = Evaluator::new(&spec, &s, s.grid.points_per_decade)
+        .without_warm_starts()
+        .merits(&points);
+    for (&(u, t2), (m, _, _)) in points.iter().zip(got) {
+        let fresh = Evaluator::new(&spec, &s, s.grid.points_per_decade).merit(u, t2);
+        assert_eq!(m.to_bits(), fresh.0.to_bits(), "merit at {u:?}, {t2}");
+    }
+}
+
+fn batch_equals_sequential(spec: &Spec, cold: bool) {
+    let spec = spec.clone();
     let s = Settings::default();
     let points = box_points(&spec);
-    let mut par = Evaluator::new(&spec, &s, s.grid.points_per_decade);
-    let mut seq = Evaluator::new(&spec, &s, s.grid.points_per_decade);
+    let new = || {
+        let ev = Evaluator::new(&spec, &s, s.grid.points_per_decade);
+        if cold {
+            ev.without_warm_starts()
+        } else {
+            ev
+        }
+    };
+    let (mut par, mut seq) = (new(), new());
     assert!(!par.carries_warm_state());
     // a current lag table for one T2 first, as in a linearization
     par.merit(points[1].0, points[1].1);
