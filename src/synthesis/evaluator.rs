@@ -475,7 +475,13 @@ impl<'a> Evaluator<'a> {
         };
         if self.needs.roots {
             let n = cp.iter().rposition(|&x| x != 0.0).map_or(0, |i| i + 1);
-            let roots = warm.roots(&cp[..n]);
+            // Cold starts (the basin scan) take the small dense QR, a fraction of the
+            // general eigensolver's cost; the scan only ranks its points by the merit.
+            let roots = if self.warm_starts {
+                warm.roots(&cp[..n])
+            } else {
+                crate::util::poly::Poly::from_ascending(&cp[..n]).roots_qr()
+            };
             f.min_damping = roots
                 .iter()
                 .map(|p| -p.re / p.norm())
