@@ -382,7 +382,8 @@ pub fn refuse_overwriting_inputs(
 }
 
 /// The report files of a design file's text: parsed ([`crate::format::yaml::parse_design`]) and
-/// read as a generic value for its output-only keys, then [`report::design_report`].
+/// read as a generic value for its output-only keys (both from one load,
+/// [`crate::format::yaml::parse_design_and_value`]), then [`report::design_report`].
 /// `file` names the design file in error messages; the report itself names only
 /// `design.yaml`'s bare file name, so its bytes do not depend on where it lies.
 pub fn report_files_of_text(
@@ -401,13 +402,9 @@ pub fn report_files_of_text_known(
     opts: &report::ReportOptions,
     known: &[report::KnownMetrics],
 ) -> Result<report::ReportFiles, RunError> {
-    // the typed design and the generic value: two parses of the same text, in parallel
-    let (design, doc) = rayon::join(
-        || crate::format::yaml::parse_design(file, text),
-        || crate::format::yaml::parse_value(file, text),
-    );
-    let design = design.map_err(RunError::Input)?;
-    let doc = doc.map_err(RunError::Input)?;
+    // the typed design and the generic value, from one load of the text
+    let (design, doc) =
+        crate::format::yaml::parse_design_and_value(file, text).map_err(RunError::Input)?;
     let source = std::path::Path::new(file)
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())

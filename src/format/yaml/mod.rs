@@ -200,24 +200,98 @@ fn parse_design_fields(file: &str, text: &str) -> Result<DesignFile, InputError>
     let text = limits::strip_bom(text);
     let ctx = Ctx::new(file, text);
     let root = ctx.load(text, DESIGN_KEYS)?;
-    let top = ctx.table(&root, Vec::new(), DESIGN_KEYS, DESIGN_OUTPUT_KEYS)?;
+    design_of_root(file, &ctx, &root)
+}
+
+/// [`parse_design`] and [`parse_value`] of the same text from one YAML load: the typed
+/// design read from the loaded tree, the generic value converted from it
+/// ([`json_of_yaml`]). When the design is not valid, or the tree holds what the
+/// conversion does not reproduce exactly, the two parses are made as such, so the result
+/// and the errors (the design's first) are theirs.
+pub fn parse_design_and_value(
+    file: &str,
+    text: &str,
+) -> Result<(DesignFile, serde_json::Value), InputError> {
+    let plain = limits::strip_bom(text);
+    let ctx = Ctx::new(file, plain);
+    let one_load = ctx
+        .load(plain, DESIGN_KEYS)
+        .ok()
+        .and_then(|root| Some((design_of_root(file, &ctx, &root).ok()?, root)));
+    match one_load {
+        Some((design, root)) => {
+            let value = match json_of_yaml(&root) {
+                Some(v) => v,
+                None => parse_value(file, text)?,
+            };
+            Ok((design, value))
+        }
+        None => {
+            let design = parse_design(file, text)?;
+            Ok((design, parse_value(file, text)?))
+        }
+    }
+}
+
+/// The serde_json value that deserializing the YAML text of `v` into one gives, for the
+/// trees where that is sure: null, booleans, strings, integers within u64 or i64,
+/// floats (non-finite ones null, as serde_json's own visitor makes them), sequences and
+/// mappings with string keys. None for anything else (tags, non-string keys, floats that
+/// may stand for integers beyond 64 bits).
+fn json_of_yaml(v: &Value) -> Option<serde_json::Value> {
+    use serde_json::Value as J;
+    Some(match v {
+        Value::Null => J::Null,
+        Value::Bool(b) => J::Bool(*b),
+        Value::Number(n) => {
+            if let Some(u) = n.as_u64() {
+                J::from(u)
+            } else if let Some(i) = n.as_i64() {
+                J::from(i)
+            } else {
+                let f = n.as_f64()?;
+                if f.is_finite() && f.fract() == 0.0 && f.abs() >= 9.2e18 {
+                    return None;
+                }
+                serde_json::Number::from_f64(f).map_or(J::Null, J::Number)
+            }
+        }
+        Value::String(s) => J::String(s.clone()),
+        Value::Sequence(items) => J::Array(items.iter().map(json_of_yaml).collect::<Option<_>>()?),
+        Value::Mapping(m) => {
+            let mut o = serde_json::Map::with_capacity(m.len());
+            for (k, x) in m {
+                let Value::String(k) = k else {
+                    return None;
+                };
+                o.insert(k.clone(), json_of_yaml(x)?);
+            }
+            J::Object(o)
+        }
+        Value::Tagged(_) => return None,
+    })
+}
+
+/// The design of a loaded design file's tree `root` (after [`Ctx::load`]).
+fn design_of_root(file: &str, ctx: &Ctx, root: &Value) -> Result<DesignFile, InputError> {
+    let top = ctx.table(root, Vec::new(), DESIGN_KEYS, DESIGN_OUTPUT_KEYS)?;
 
     let name = match top.get("name") {
-        Some(v) => nonempty_string(&ctx, v, top.path_of("name"))?,
+        Some(v) => nonempty_string(ctx, v, top.path_of("name"))?,
         None => Path::new(file)
             .file_stem()
             .map(|s| s.to_string_lossy().into_owned())
             .filter(|s| !s.is_empty())
             .unwrap_or_else(|| "design".to_string()),
     };
-    let gyro = gyro(&ctx, ctx.require(&top, "gyro")?, top.path_of("gyro"))?;
-    let lp = loop_params(&ctx, ctx.require(&top, "loop")?, top.path_of("loop"))?;
+    let gyro = gyro(ctx, ctx.require(&top, "gyro")?, top.path_of("gyro"))?;
+    let lp = loop_params(ctx, ctx.require(&top, "loop")?, top.path_of("loop"))?;
     let compensator = match top.get("compensator") {
-        Some(v) => compensator(&ctx, v, top.path_of("compensator"))?,
+        Some(v) => compensator(ctx, v, top.path_of("compensator"))?,
         None => None,
     };
     let requirements = match top.get("requirements") {
-        Some(v) => Some(requirements(&ctx, v, top.path_of("requirements"))?),
+        Some(v) => Some(requirements(ctx, v, top.path_of("requirements"))?),
         None => None,
     };
     let design = DesignFile {

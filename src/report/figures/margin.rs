@@ -259,6 +259,7 @@ fn gain_panel(area: &DrawingArea<SvgCanvas, Shift>, p: &Panels) -> PlotResult<()
         curves.extend(finite_runs(pts.clone()));
         curve(&mut ch, pts, t.role.color(), Dash::Solid)?;
     }
+    let pix = to_pixels(&ch, &curves);
     for m in p.marks {
         let c = p.traces[m.trace].role.color();
         let w = if m.minimum { px(3) } else { px(1) };
@@ -278,7 +279,7 @@ fn gain_panel(area: &DrawingArea<SvgCanvas, Shift>, p: &Panels) -> PlotResult<()
                 mark_label(
                     &mut ch,
                     (m.freq_hz, g),
-                    &curves,
+                    &pix,
                     &mut placed,
                     format!("GM {} dB", fixed(m.value, 1)),
                     c,
@@ -320,6 +321,7 @@ fn phase_panel(area: &DrawingArea<SvgCanvas, Shift>, p: &Panels) -> PlotResult<(
                 .map_err(perr)?;
         }
     }
+    let pix = to_pixels(&ch, &curves);
     for m in p.marks {
         let c = p.traces[m.trace].role.color();
         let w = if m.minimum { px(3) } else { px(1) };
@@ -336,7 +338,7 @@ fn phase_panel(area: &DrawingArea<SvgCanvas, Shift>, p: &Panels) -> PlotResult<(
                 mark_label(
                     &mut ch,
                     (m.freq_hz, ph),
-                    &curves,
+                    &pix,
                     &mut placed,
                     format!("PM {} deg", fixed(m.value, 1)),
                     c,
@@ -378,14 +380,24 @@ fn dot(ch: &mut BodeChart, p: (f64, f64), c: RGBColor, minimum: bool) -> PlotRes
 /// A pixel box (x0, y0, x1, y1), backend coordinates.
 type PixBox = (i32, i32, i32, i32);
 
+/// `curves` (data coordinates) in the backend coordinates of `ch`, for [`mark_label`]
+/// (mapped once for all the labels of a panel).
+fn to_pixels(ch: &BodeChart, curves: &[Vec<(f64, f64)>]) -> Vec<Vec<(i32, i32)>> {
+    curves
+        .iter()
+        .map(|cv| cv.iter().map(|q| ch.backend_coord(q)).collect())
+        .collect()
+}
+
 /// A label in a white box beside the mark at `p`: at the first of a few places around
 /// it (right or left, above or below, nearer first) where the box stays inside the
-/// plotting area, crosses none of `curves` (data coordinates) and none of the labels
-/// already `placed`; the nearest place if none is free.
+/// plotting area, crosses none of the curves `pix` (backend coordinates,
+/// [`to_pixels`]) and none of the labels already `placed`; the nearest place if none is
+/// free.
 fn mark_label(
     ch: &mut BodeChart,
     p: (f64, f64),
-    curves: &[Vec<(f64, f64)>],
+    pix: &[Vec<(i32, i32)>],
     placed: &mut Vec<PixBox>,
     s: String,
     c: RGBColor,
@@ -399,10 +411,6 @@ fn mark_label(
     let (bw, bh) = (w + 2 * pad, h + 2 * pad);
     let a = ch.backend_coord(&p);
     let (rx, ry) = ch.plotting_area().get_pixel_range();
-    let pix: Vec<Vec<(i32, i32)>> = curves
-        .iter()
-        .map(|cv| cv.iter().map(|q| ch.backend_coord(q)).collect())
-        .collect();
     let g = pxi(8);
     let mut cands: Vec<(i32, i32)> = Vec::new();
     for d in [g, pxi(30), pxi(56)] {
@@ -445,6 +453,15 @@ fn polyline_hits(pts: &[(i32, i32)], b: &PixBox) -> bool {
     let inb =
         |x: f64, y: f64| b.0 as f64 <= x && x <= b.2 as f64 && b.1 as f64 <= y && y <= b.3 as f64;
     pts.windows(2).any(|w| {
+        // the points tested lie on the segment (exactly: small integers and eighths), so
+        // a segment whose bounding box misses the box has none inside
+        if w[0].0.max(w[1].0) < b.0
+            || w[0].0.min(w[1].0) > b.2
+            || w[0].1.max(w[1].1) < b.1
+            || w[0].1.min(w[1].1) > b.3
+        {
+            return false;
+        }
         let (p, q) = (
             (w[0].0 as f64, w[0].1 as f64),
             (w[1].0 as f64, w[1].1 as f64),

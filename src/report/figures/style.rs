@@ -130,18 +130,59 @@ where
     if run.len() < 3 {
         return run;
     }
-    let xy: Vec<(f64, f64)> = run
-        .iter()
-        .map(|p| {
-            let (x, y) = chart.backend_coord(p);
-            (x as f64, y as f64)
-        })
-        .collect();
-    let keep = douglas_peucker(&xy, SIMPLIFY_TOL);
+    let keep = simplified_keep(chart, &run).1;
     run.into_iter()
         .zip(keep)
         .filter_map(|(p, k)| k.then_some(p))
         .collect()
+}
+
+/// The backend coordinates of `run` on `chart` and which of them [`canvas_simplified`]
+/// keeps.
+fn simplified_keep<X, Y>(
+    chart: &Chart<'_, '_, X, Y>,
+    run: &[(f64, f64)],
+) -> (Vec<(i32, i32)>, Vec<bool>)
+where
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    let pix: Vec<(i32, i32)> = run.iter().map(|p| chart.backend_coord(p)).collect();
+    let xy: Vec<(f64, f64)> = pix.iter().map(|&(x, y)| (x as f64, y as f64)).collect();
+    (pix, douglas_peucker(&xy, SIMPLIFY_TOL))
+}
+
+/// Draw the solid polyline of `run` that [`canvas_simplified`] keeps, in `style`: the
+/// same element as `chart.draw_series(LineSeries::new(canvas_simplified(chart, run),
+/// style))` (the kept points clamped into the plotting area, as plotters' coordinate
+/// mapping does), from the backend coordinates computed once for the simplification
+/// instead of mapping the kept points again. No series annotation is made (none is
+/// labelled here).
+fn draw_simplified<X, Y>(
+    chart: &Chart<'_, '_, X, Y>,
+    run: &[(f64, f64)],
+    style: ShapeStyle,
+) -> PlotResult<()>
+where
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    let (pix, keep) = if run.len() < 3 {
+        let pix: Vec<(i32, i32)> = run.iter().map(|p| chart.backend_coord(p)).collect();
+        let n = pix.len();
+        (pix, vec![true; n])
+    } else {
+        simplified_keep(chart, run)
+    };
+    let area = chart.plotting_area().strip_coord_spec();
+    let (rx, ry) = area.get_pixel_range();
+    // the stripped area adds its offset back, then clamps into its rectangle
+    let shifted: Vec<(i32, i32)> = pix
+        .into_iter()
+        .zip(keep)
+        .filter_map(|(p, k)| k.then_some((p.0 - rx.start, p.1 - ry.start)))
+        .collect();
+    area.draw(&PathElement::new(shifted, style)).map_err(perr)
 }
 
 /// Which points of the polyline `xy` to keep so that every dropped one lies within
@@ -228,10 +269,13 @@ where
     let style = solid(c, px(2));
     for run in finite_runs(pts) {
         match dash {
-            Dash::Solid => chart.draw_series(LineSeries::new(canvas_simplified(chart, run), style)),
-            Dash::Dashed => chart.draw_series(DashedLineSeries::new(run, px(7), px(5), style)),
+            Dash::Solid => draw_simplified(chart, &run, style)?,
+            Dash::Dashed => {
+                chart
+                    .draw_series(DashedLineSeries::new(run, px(7), px(5), style))
+                    .map_err(perr)?;
+            }
         }
-        .map_err(perr)?;
     }
     Ok(())
 }

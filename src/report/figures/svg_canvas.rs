@@ -22,6 +22,8 @@ pub(crate) struct SvgCanvas<'a> {
     saved: bool,
     /// The stroke width of rectangle outlines (plotters writes none: one canvas unit).
     outline_width: Option<u32>,
+    /// Reused buffer of [`SvgCanvas::attr_points`].
+    scratch: Vec<u8>,
 }
 
 impl<'a> SvgCanvas<'a> {
@@ -55,6 +57,7 @@ impl<'a> SvgCanvas<'a> {
             open: vec!["svg"],
             saved: false,
             outline_width,
+            scratch: Vec::new(),
         }
     }
 
@@ -126,14 +129,51 @@ impl<'a> SvgCanvas<'a> {
     /// ` points="x,y x,y "`.
     fn attr_points<I: IntoIterator<Item = BackendCoord>>(&mut self, path: I) {
         self.buf.push_str(" points=\"");
+        // the pairs formatted as bytes into one scratch buffer, checked as text and
+        // pushed at once (the points are most of a figure's bytes)
+        let mut out = std::mem::take(&mut self.scratch);
+        out.clear();
+        let mut d = [0u8; 24];
         for (x, y) in path {
-            push_i32(self.buf, x);
-            self.buf.push(',');
-            push_i32(self.buf, y);
-            self.buf.push(' ');
+            let mut i = d.len() - 1;
+            d[i] = b' ';
+            i = digits_before(&mut d, i, y);
+            i -= 1;
+            d[i] = b',';
+            i = digits_before(&mut d, i, x);
+            out.extend_from_slice(&d[i..]);
         }
+        push_ascii(self.buf, &out);
+        self.scratch = out;
         self.buf.push('"');
     }
+}
+
+/// Writes `v` in decimal (a leading '-' when negative, as `{}` writes it) into `d` so
+/// that it ends just before index `end`; returns the index of its first byte. `d` must
+/// have room for 11 bytes before `end`.
+fn digits_before(d: &mut [u8], end: usize, v: i32) -> usize {
+    let mut u = v.unsigned_abs();
+    let mut i = end;
+    loop {
+        i -= 1;
+        d[i] = b'0' + (u % 10) as u8;
+        u /= 10;
+        if u == 0 {
+            break;
+        }
+    }
+    if v < 0 {
+        i -= 1;
+        d[i] = b'-';
+    }
+    i
+}
+
+/// Push ASCII bytes (digits and separators written here) onto the string.
+fn push_ascii(buf: &mut String, bytes: &[u8]) {
+    // always ASCII: the empty fallback is never taken
+    buf.push_str(std::str::from_utf8(bytes).unwrap_or_default());
 }
 
 /// `v` in decimal, as `{}` writes it.
@@ -148,15 +188,14 @@ fn push_u32(buf: &mut String, mut v: u32) {
             break;
         }
     }
-    buf.extend(d[i..].iter().map(|&b| b as char));
+    push_ascii(buf, &d[i..]);
 }
 
 /// `v` in decimal with a leading '-' when negative, as `{}` writes it.
 fn push_i32(buf: &mut String, v: i32) {
-    if v < 0 {
-        buf.push('-');
-    }
-    push_u32(buf, v.unsigned_abs());
+    let mut d = [0u8; 11];
+    let i = digits_before(&mut d, 11, v);
+    push_ascii(buf, &d[i..]);
 }
 
 fn push_color(buf: &mut String, c: BackendColor) {
@@ -482,6 +521,56 @@ mod tests {
         ))
         .unwrap();
         root.present().unwrap();
+    }
+
+    /// Integers as `{}` writes them, at the ends of the ranges and across digit counts.
+    #[test]
+    fn integers_are_written_as_display_writes_them() {
+        let mut v: Vec<i32> = vec![
+            0,
+            1,
+            -1,
+            9,
+            10,
+            -10,
+            99,
+            100,
+            i32::MAX,
+            i32::MIN,
+            i32::MIN + 1,
+        ];
+        let mut x: i64 = 1;
+        while x < i32::MAX as i64 {
+            for d in [-1, 0, 1] {
+                for s in [1, -1] {
+                    v.push(((x + d) * s).clamp(i32::MIN as i64, i32::MAX as i64) as i32);
+                }
+            }
+            x *= 10;
+        }
+        for &a in &v {
+            let mut s = String::new();
+            super::push_i32(&mut s, a);
+            assert_eq!(s, a.to_string());
+            if a >= 0 {
+                let mut s = String::new();
+                super::push_u32(&mut s, a as u32);
+                assert_eq!(s, a.to_string());
+            }
+        }
+        let mut s = String::new();
+        super::push_u32(&mut s, u32::MAX);
+        assert_eq!(s, u32::MAX.to_string());
+        let mut buf = String::new();
+        let mut c = SvgCanvas::with_string(&mut buf, (10, 10));
+        c.attr_points(v.iter().zip(v.iter().rev()).map(|(&a, &b)| (a, b)));
+        drop(c);
+        let want: String = v
+            .iter()
+            .zip(v.iter().rev())
+            .map(|(a, b)| format!("{a},{b} "))
+            .collect();
+        assert!(buf.contains(&format!(" points=\"{want}\"")), "{buf}");
     }
 
     /// The same bytes as plotters' SVG backend, element for element.
