@@ -158,7 +158,16 @@ impl Doc {
     /// One HTML file, readable offline: no external style, script, font or image; the
     /// figures are inline SVG.
     pub fn html(&self) -> String {
-        let mut o = String::new();
+        // the inline SVGs are most of it: room for them and the text at once
+        let svg_bytes: usize = self
+            .blocks
+            .iter()
+            .map(|b| match b {
+                Block::Figure { svg, .. } => svg.len(),
+                _ => 0,
+            })
+            .sum();
+        let mut o = String::with_capacity(svg_bytes + (1 << 16));
         o += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
         let _ = writeln!(o, "<title>{}</title>", html_escape(&self.title));
         let _ = writeln!(o, "<style>{HTML_STYLE}</style>\n</head>\n<body>");

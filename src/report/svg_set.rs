@@ -75,5 +75,31 @@ pub(crate) fn figure_blocks(figs: &[(String, String)], captions: &[String]) -> V
         .collect()
 }
 
+/// [`figure_blocks`] taking the figures: each SVG moved into its block, not copied (the
+/// report's SVGs are most of its bytes); [`take_figures`] gives them back as files once
+/// the document is rendered.
+pub(crate) fn figure_blocks_owned(figs: SvgFiles, captions: &[String]) -> Vec<Block> {
+    figs.into_iter()
+        .enumerate()
+        .map(|(i, (file, svg))| Block::Figure {
+            caption: captions.get(i).cloned().unwrap_or_else(|| file.clone()),
+            file,
+            svg,
+        })
+        .collect()
+}
+
+/// The figures of `blocks` as files (file name, SVG), in their order, moved out of the
+/// blocks (left without their SVG).
+pub(crate) fn take_figures(blocks: &mut [Block]) -> SvgFiles {
+    blocks
+        .iter_mut()
+        .filter_map(|b| match b {
+            Block::Figure { file, svg, .. } => Some((file.clone(), std::mem::take(svg))),
+            _ => None,
+        })
+        .collect()
+}
+
 /// The SVG files of a report: (file name, contents), in the order of [`FIGURE_FILES`].
 pub(crate) type SvgFiles = Vec<(String, String)>;

@@ -12,7 +12,11 @@ pub(super) type R<T> = Result<T, InputError>;
 
 pub(super) struct Ctx<'a> {
     pub(super) file: &'a str,
-    pub(super) loc: Locator<'a>,
+    /// The text, for the locator.
+    text: &'a str,
+    /// The lines of the text, split when an error first needs a line ([`Ctx::loc`]):
+    /// a valid file never does.
+    loc: std::cell::OnceCell<Locator<'a>>,
 }
 
 /// A validated mapping: its dotted path and its entries with string keys.
@@ -71,8 +75,14 @@ impl<'a> Ctx<'a> {
     pub(super) fn new(file: &'a str, text: &'a str) -> Self {
         Self {
             file,
-            loc: Locator::new(text),
+            text,
+            loc: std::cell::OnceCell::new(),
         }
+    }
+
+    /// The locator of the text (built on first use).
+    pub(super) fn loc(&self) -> &Locator<'a> {
+        self.loc.get_or_init(|| Locator::new(self.text))
     }
 
     pub(super) fn error(
@@ -91,7 +101,7 @@ impl<'a> Ctx<'a> {
 
     /// An error about the field at `path`, with the line where that field is.
     pub(super) fn at(&self, path: &[String], message: impl Into<String>) -> InputError {
-        self.error(Some(path.join(".")), self.loc.line(path), message.into())
+        self.error(Some(path.join(".")), self.loc().line(path), message.into())
     }
 
     /// Parse YAML text (a leading byte order mark dropped) into `T`, once the text has
@@ -117,7 +127,7 @@ impl<'a> Ctx<'a> {
             )),
             other => Err(self.error(
                 None,
-                self.loc.first_content_line(),
+                self.loc().first_content_line(),
                 format!(
                     "the top level must be a mapping with keys such as {}, found {}",
                     keys.join(", "),
@@ -137,7 +147,7 @@ impl<'a> Ctx<'a> {
         }
         // A tab in the indentation: say so (YAML indents with spaces only).
         let tab_indent = line
-            .and_then(|l| self.loc.lines.get(l.wrapping_sub(1)))
+            .and_then(|l| self.loc().lines.get(l.wrapping_sub(1)))
             .is_some_and(|t| {
                 t.starts_with([' ', '\t']) && t.trim_start_matches(' ').starts_with('\t')
             });
@@ -145,7 +155,7 @@ impl<'a> Ctx<'a> {
             message.push_str(" (a tab in the indentation: YAML indents with spaces only)");
         }
         if let Some((parent, key)) = duplicate_key(&message) {
-            if let Some(l) = self.loc.second_occurrence(&parent, &key) {
+            if let Some(l) = self.loc().second_occurrence(&parent, &key) {
                 if line != Some(l) {
                     message.push_str(&format!(" (repeated at line {l})"));
                 }
@@ -162,7 +172,7 @@ impl<'a> Ctx<'a> {
             Some(v) => Ok(v),
             None => Err(self.error(
                 Some(t.path_of(key).join(".")),
-                self.loc.line(&t.path),
+                self.loc().line(&t.path),
                 format!("missing required key `{key}`"),
             )),
         }

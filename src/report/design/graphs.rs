@@ -3,7 +3,7 @@
 
 use super::Ctx;
 use crate::report::doc::Block;
-use crate::report::svg_set::{figure_blocks, figures, SvgFiles};
+use crate::report::svg_set::{figure_blocks_owned, figures};
 use crate::report::verified::Verified;
 
 pub(crate) fn traces_of<'a>(
@@ -46,8 +46,9 @@ pub(crate) fn traces_of<'a>(
     t
 }
 
-/// The figures section and the SVG files.
-pub(crate) fn figure_section(x: &Ctx) -> Result<(Vec<Block>, SvgFiles), String> {
+/// The figures section, its blocks holding the SVGs
+/// ([`crate::report::svg_set::take_figures`] gives the files).
+pub(crate) fn figure_section(x: &Ctx) -> Result<Vec<Block>, String> {
     let design = x.design;
     let v = &x.v;
     let cat = &x.cat;
@@ -141,7 +142,7 @@ pub(crate) fn figure_section(x: &Ctx) -> Result<(Vec<Block>, SvgFiles), String> 
              listed under the chart."
         ),
     ];
-    b.extend(figure_blocks(&figs, &captions));
+    b.extend(figure_blocks_owned(figs, &captions));
 
-    Ok((b, figs))
+    Ok(b)
 }

@@ -131,15 +131,14 @@ pub fn design_report_known(
     b.extend(requirement_table(&x));
     b.extend(why_not_met(&x));
     b.extend(active_blocks(&x));
-    let (figure_blocks, figs) = figure_section(&x)?;
-    b.extend(figure_blocks);
+    b.extend(figure_section(&x)?);
     b.extend(channel_section(&x));
     b.extend(stability_section(&x));
     b.extend(robust_blocks(&x.rec));
     b.extend(bench_blocks(&x.v, opts));
     b.extend(search_blocks(&x.rec));
 
-    let d = Doc {
+    let mut d = Doc {
         title: format!("Design report: {}", design.name),
         blocks: b,
     };
@@ -147,6 +146,7 @@ pub fn design_report_known(
         ("report.md".to_string(), d.markdown()),
         ("report.html".to_string(), d.html()),
     ];
-    files.extend(figs);
+    // the SVGs, held by the figure blocks for the HTML, moved out as the figure files
+    files.extend(crate::report::svg_set::take_figures(&mut d.blocks));
     Ok(ReportFiles { files, met })
 }

@@ -149,19 +149,37 @@ impl<'a> SvgCanvas<'a> {
     }
 }
 
+/// "00" to "99": two digits at a time.
+const DIGIT_PAIRS: [u8; 200] = {
+    let mut t = [0u8; 200];
+    let mut k = 0;
+    while k < 100 {
+        t[2 * k] = b'0' + (k / 10) as u8;
+        t[2 * k + 1] = b'0' + (k % 10) as u8;
+        k += 1;
+    }
+    t
+};
+
 /// Writes `v` in decimal (a leading '-' when negative, as `{}` writes it) into `d` so
 /// that it ends just before index `end`; returns the index of its first byte. `d` must
 /// have room for 11 bytes before `end`.
 fn digits_before(d: &mut [u8], end: usize, v: i32) -> usize {
     let mut u = v.unsigned_abs();
     let mut i = end;
-    loop {
+    while u >= 100 {
+        let r = 2 * (u % 100) as usize;
+        u /= 100;
+        i -= 2;
+        d[i..i + 2].copy_from_slice(&DIGIT_PAIRS[r..r + 2]);
+    }
+    if u >= 10 {
+        let r = 2 * u as usize;
+        i -= 2;
+        d[i..i + 2].copy_from_slice(&DIGIT_PAIRS[r..r + 2]);
+    } else {
         i -= 1;
-        d[i] = b'0' + (u % 10) as u8;
-        u /= 10;
-        if u == 0 {
-            break;
-        }
+        d[i] = b'0' + u as u8;
     }
     if v < 0 {
         i -= 1;
