@@ -91,6 +91,10 @@ pub(super) fn solid<C: Color>(c: C, w: u32) -> ShapeStyle {
 
 /// Split a polyline where a value is not finite (so a clipped curve is not joined across).
 pub(super) fn finite_runs(pts: Vec<(f64, f64)>) -> Vec<Vec<(f64, f64)>> {
+    // most curves are finite throughout: one run, the points themselves (not copied)
+    if !pts.is_empty() && pts.iter().all(|p| p.0.is_finite() && p.1.is_finite()) {
+        return vec![pts];
+    }
     let mut runs = Vec::new();
     let mut cur = Vec::new();
     for p in pts {
@@ -456,6 +460,34 @@ mod tests {
                 assert!(d <= 0.5, "{d}");
             }
         }
+    }
+
+    /// Runs split at every non-finite point (no empty run); a finite curve is one run.
+    #[test]
+    fn finite_runs_split_at_non_finite_points() {
+        let n = f64::NAN;
+        let p = |x: f64, y: f64| (x, y);
+        assert_eq!(finite_runs(vec![]), Vec::<Vec<(f64, f64)>>::new());
+        assert_eq!(
+            finite_runs(vec![p(n, 1.0), p(2.0, n)]),
+            Vec::<Vec<(f64, f64)>>::new()
+        );
+        assert_eq!(
+            finite_runs(vec![p(1.0, 2.0), p(3.0, 4.0)]),
+            vec![vec![p(1.0, 2.0), p(3.0, 4.0)]]
+        );
+        assert_eq!(
+            finite_runs(vec![
+                p(n, 0.0),
+                p(1.0, 1.0),
+                p(2.0, f64::INFINITY),
+                p(n, n),
+                p(3.0, 3.0),
+                p(4.0, 4.0),
+                p(5.0, n)
+            ]),
+            vec![vec![p(1.0, 1.0)], vec![p(3.0, 3.0), p(4.0, 4.0)]]
+        );
     }
 
     #[test]
