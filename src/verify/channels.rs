@@ -1,7 +1,7 @@
 //! The outputs (main and cross, with the compensator if any) over frequency: bandwidth,
 //! peak, cross errors and band maxima.
 
-use super::grid::{fast_norm, grid, search_range_rad_s};
+use super::grid::{fast_norm, grid, grid_on, merge_sorted, search_range_rad_s};
 use super::metrics::ChannelMetrics;
 use super::poles::closed_loop_roots_and_comp;
 use super::step::step_metrics;
@@ -70,12 +70,8 @@ pub(super) fn band_max(
 }
 
 /// The points [`band_max`] searches: a grid with both ends of the band added, sorted.
-pub(super) fn with_ends(mut pts: Vec<f64>, lo: f64, hi: f64) -> Vec<f64> {
-    pts.insert(0, lo);
-    pts.push(hi);
-    pts.sort_by(f64::total_cmp);
-    pts.dedup();
-    pts
+pub(super) fn with_ends(pts: Vec<f64>, lo: f64, hi: f64) -> Vec<f64> {
+    merge_sorted(&pts, vec![lo, hi])
 }
 
 /// [`band_max`] on given points `pts` (sorted, not empty) with `vals[i] = f(pts[i])`:
@@ -139,19 +135,23 @@ fn band_max_refining<F: Fn(f64) -> f64 + ?Sized>(
     best
 }
 
-/// Bandwidth, peak, cross errors and step response of one pair of outputs.
+/// Bandwidth, peak, cross errors and step response of one pair of outputs, from the
+/// log-spaced grid `log` over the search range ([`super::grid::log_grid`]), which the caller
+/// may share.
 pub(crate) fn channel_metrics(
     rs: &RateSensor,
     comp: Option<&Compensator>,
     cross_at_hz: &[f64],
     cl_roots: &[Complex64],
+    log: &[f64],
 ) -> ChannelMetrics {
     let (lo, hi) = search_range_rad_s(rs);
     let mut roots: Vec<Complex64> = cl_roots.to_vec();
     if let Some(c) = comp {
         roots.extend(Poly::from_descending(&c.den).roots_qr());
     }
-    channel_metrics_on(rs, comp, cross_at_hz, cl_roots, &grid(lo, hi, &roots))
+    let base = grid_on(log, lo, hi, &roots);
+    channel_metrics_on(rs, comp, cross_at_hz, cl_roots, &base)
 }
 
 /// [`channel_metrics`] on the search grid `base` (`grid` over the search range with the

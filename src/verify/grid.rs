@@ -22,17 +22,34 @@ pub fn search_range_rad_s(rs: &RateSensor) -> (f64, f64) {
 /// A frequency grid in rad/s: log-spaced (50 points a decade) plus dense clusters around
 /// each given lightly damped root (|ζ| < 0.3), sorted, positive.
 pub(crate) fn grid(lo: f64, hi: f64, roots: &[Complex64]) -> Vec<f64> {
-    // Degenerate ranges (parameters spanning hundreds of decades) still get a finite grid.
-    let (lo, hi) = if lo > 0.0 && hi > lo && lo.is_finite() && hi.is_finite() {
+    grid_on(&log_grid(lo, hi), lo, hi, roots)
+}
+
+/// Degenerate ranges (parameters spanning hundreds of decades) still get a finite grid.
+fn grid_range(lo: f64, hi: f64) -> (f64, f64) {
+    if lo > 0.0 && hi > lo && lo.is_finite() && hi.is_finite() {
         (lo, hi)
     } else {
         (1e-3, 1e9)
-    };
+    }
+}
+
+/// The log-spaced part of [`grid`] over (lo, hi), sorted: computed once by a caller that
+/// builds several grids over one range (it is most of their cost, a `powf` a point).
+pub(crate) fn log_grid(lo: f64, hi: f64) -> Vec<f64> {
+    let (lo, hi) = grid_range(lo, hi);
     let decades = (hi / lo).log10().min(60.0);
     let n = ((decades * 50.0).ceil() as usize).max(2) + 1;
-    let mut w: Vec<f64> = (0..n)
+    (0..n)
         .map(|i| lo * 10f64.powf(decades * i as f64 / (n - 1) as f64))
-        .collect();
+        .collect()
+}
+
+/// [`grid`] from its log-spaced part `log` ([`log_grid`] of the same lo, hi): the clusters
+/// sorted and merged into it, the same points as sorting them all together.
+pub(crate) fn grid_on(log: &[f64], lo: f64, hi: f64, roots: &[Complex64]) -> Vec<f64> {
+    let (lo, hi) = grid_range(lo, hi);
+    let mut extra: Vec<f64> = Vec::new();
     for r in roots {
         let wn = r.norm();
         if wn <= 0.0 || !wn.is_finite() {
@@ -45,14 +62,35 @@ pub(crate) fn grid(lo: f64, hi: f64, roots: &[Complex64]) -> Vec<f64> {
             for k in -40..=40 {
                 let x = wd + half * k as f64 * 0.25;
                 if x > lo && x < hi {
-                    w.push(x);
+                    extra.push(x);
                 }
             }
         }
     }
-    w.sort_by(f64::total_cmp);
-    w.dedup();
-    w
+    merge_sorted(log, extra)
+}
+
+/// The sorted, deduplicated union of `sorted` (sorted by `total_cmp`) and `extra` (any
+/// order): what appending, sorting and `dedup` give, by a merge.
+pub(crate) fn merge_sorted(sorted: &[f64], mut extra: Vec<f64>) -> Vec<f64> {
+    extra.sort_by(f64::total_cmp);
+    let mut out = Vec::with_capacity(sorted.len() + extra.len());
+    let (mut i, mut j) = (0, 0);
+    while i < sorted.len() || j < extra.len() {
+        let take_sorted =
+            j == extra.len() || (i < sorted.len() && sorted[i].total_cmp(&extra[j]).is_le());
+        let x = if take_sorted {
+            i += 1;
+            sorted[i - 1]
+        } else {
+            j += 1;
+            extra[j - 1]
+        };
+        if out.last() != Some(&x) {
+            out.push(x);
+        }
+    }
+    out
 }
 
 /// Sample a complex frequency function on a grid, subdividing any interval over which its
@@ -186,6 +224,59 @@ mod tests {
             let (fast, exact) = (fast_norm(x), x.norm());
             assert!(fast.to_bits() == exact.to_bits() || (fast.is_nan() && exact.is_nan()));
         }
+    }
+
+    /// The merged grid equals all its points sorted together and deduplicated, and so does
+    /// [`merge_sorted`] on points with repeats, both signs of zero and infinities.
+    #[test]
+    fn merged_grid_equals_the_sorted_one() {
+        let sorted_all = |mut w: Vec<f64>| {
+            w.sort_by(f64::total_cmp);
+            w.dedup();
+            w
+        };
+        let mut rng = SplitMix64::new(11);
+        for case in 0..300 {
+            let mut u = || rng.uniform_open0();
+            let lo = 10f64.powf(8.0 * u() - 6.0);
+            let hi = if case % 50 == 0 {
+                lo
+            } else {
+                lo * 10f64.powf(12.0 * u())
+            };
+            let roots: Vec<Complex64> = (0..(case % 6))
+                .map(|_| {
+                    let w = lo * (hi / lo).powf(1.2 * u() - 0.1);
+                    Complex64::from_polar(w, std::f64::consts::FRAC_PI_2 + 0.4 * u() - 0.02)
+                })
+                .collect();
+            let (l, h) = grid_range(lo, hi);
+            let mut all = log_grid(lo, hi);
+            for r in &roots {
+                let (wn, wd) = (r.norm(), r.im.abs());
+                let zeta = (-r.re / wn).abs();
+                if zeta < 0.3 && wd > l && wd < h {
+                    let half = (zeta * wn).max(1e-9 * wn);
+                    let xs = (-40..=40).map(|k| wd + half * k as f64 * 0.25);
+                    all.extend(xs.filter(|&x| x > l && x < h));
+                }
+            }
+            assert_eq!(grid(lo, hi, &roots), sorted_all(all));
+        }
+        let a = [
+            -f64::INFINITY,
+            -1.0,
+            -0.0,
+            0.0,
+            0.0,
+            2.0,
+            3.0,
+            f64::INFINITY,
+        ];
+        let b = vec![3.0, -0.0, 0.0, 7.0, -1.0, -5.0, 3.0, f64::INFINITY, 2.5];
+        let mut both = a.to_vec();
+        both.extend(&b);
+        assert_eq!(merge_sorted(&a, b), sorted_all(both));
     }
 
     /// The fast subdivision test decides as the exact one, on random pairs spread over

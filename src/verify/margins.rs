@@ -2,7 +2,7 @@
 //! from the adaptive grid plus seeds from the crossing polynomials, each refined by Brent's
 //! method on the loop itself.
 
-use super::grid::{grid, sample, search_range_rad_s};
+use super::grid::{grid_on, log_grid, merge_sorted, sample, search_range_rad_s};
 use crate::model::RateSensor;
 use crate::util::poly::Poly;
 use crate::util::roots::brent;
@@ -68,17 +68,17 @@ pub(super) fn crossings_on(
         let v = l(w);
         v.im / v.norm()
     };
-    // |L| at every sample, once.
-    let norms: Vec<f64> = samples.iter().map(|(_, v)| v.norm()).collect();
+    // What the brackets read of |L| at every sample, once.
+    let signs: Vec<SampleSigns> = samples.iter().map(|&(_, v)| SampleSigns::of(v)).collect();
     for (i, pair) in samples.windows(2).enumerate() {
         let ((w0, v0), (w1, v1)) = (pair[0], pair[1]);
-        let (n0, n1) = (norms[i], norms[i + 1]);
-        if !(n0.is_finite() && n1.is_finite()) {
+        let (a, b) = (signs[i], signs[i + 1]);
+        if !(a.finite && b.finite) {
             continue;
         }
         // A sign change of ln |L| (taken with signum, ln 1 = +0 counting as positive),
         // read off |L| itself: ln n >= +0 exactly when n >= 1.
-        if n0 == 1.0 || (n0 >= 1.0) != (n1 >= 1.0) {
+        if a.is_one || a.at_least_one != b.at_least_one {
             let w = brent(&logmag, w0, w1);
             let v = l(w);
             if (v.norm() - 1.0).abs() < 1e-6 {
@@ -88,7 +88,7 @@ pub(super) fn crossings_on(
                 });
             }
         }
-        let (s0, s1) = (v0.im / n0, v1.im / n1);
+        let (s0, s1) = (a.sin_sign, b.sin_sign);
         if (s0 == 0.0 || s0.signum() != s1.signum()) && (v0.re < 0.0 || v1.re < 0.0) {
             let w = brent(&sin_arg, w0, w1);
             let v = l(w);
@@ -99,6 +99,49 @@ pub(super) fn crossings_on(
                     gain_margin_db: -20.0 * v.norm().log10(),
                 });
             }
+        }
+    }
+}
+
+/// What [`crossings_on`] reads of n = |v| = `v.norm()` at a sample: n finite, n = 1,
+/// n >= 1, and a number with the zero test and `signum` of sin arg v = Im v / n. Decided
+/// from |v|² without the hypotenuse wherever that is exact: |v|² normal, at most 1e200 and
+/// farther than 1e-9 from 1 (n is within ulps of √|v|², so n >= 1 exactly when |v|² > 1,
+/// and n ≠ 1), Im v zero or at least 1e-200 in magnitude (then Im v / n, n positive and at
+/// most 1e100, is zero exactly when Im v is, with its sign: Im v itself serves); else from
+/// n itself.
+#[derive(Clone, Copy)]
+struct SampleSigns {
+    finite: bool,
+    is_one: bool,
+    at_least_one: bool,
+    sin_sign: f64,
+}
+
+impl SampleSigns {
+    fn of(v: Complex64) -> Self {
+        let q = v.norm_sqr();
+        let im_clear = v.im == 0.0 || v.im.abs() >= 1e-200;
+        if q.is_normal() && q <= 1e200 && (q - 1.0).abs() > 1e-9 && im_clear {
+            SampleSigns {
+                finite: true,
+                is_one: false,
+                at_least_one: q > 1.0,
+                sin_sign: v.im,
+            }
+        } else {
+            Self::exact(v)
+        }
+    }
+
+    /// From n = `v.norm()` itself.
+    fn exact(v: Complex64) -> Self {
+        let n = v.norm();
+        SampleSigns {
+            finite: n.is_finite(),
+            is_one: n == 1.0,
+            at_least_one: n >= 1.0,
+            sin_sign: v.im / n,
         }
     }
 }
@@ -219,12 +262,10 @@ fn crossing_polys(num: (Poly, Poly), den: (Poly, Poly)) -> [Poly; 2] {
     [gain, phase]
 }
 
-/// Merge seeds inside (lo, hi) into a sorted grid.
-pub(super) fn with_seeds(mut base: Vec<f64>, seeds: &[f64], lo: f64, hi: f64) -> Vec<f64> {
-    base.extend(seeds.iter().copied().filter(|&w| w > lo && w < hi));
-    base.sort_by(f64::total_cmp);
-    base.dedup();
-    base
+/// Merge seeds inside (lo, hi) into a sorted grid (deduplicated).
+pub(super) fn with_seeds(base: Vec<f64>, seeds: &[f64], lo: f64, hi: f64) -> Vec<f64> {
+    let inside = seeds.iter().copied().filter(|&w| w > lo && w < hi);
+    merge_sorted(&base, inside.collect())
 }
 
 /// Drop repeated crossings (the same root reached from two brackets).
@@ -238,12 +279,19 @@ pub(super) fn dedup_crossings(g: &mut Vec<GainCrossing>, p: &mut Vec<PhaseCrossi
 /// Loop-at-a-time margins: L_x = Q (Q + Hs)/(A²s⁴ + Hs(Q + Hs)) over ω > 0.
 pub fn loop_at_a_time_margins(rs: &RateSensor) -> Margins {
     let (lo, hi) = search_range_rad_s(rs);
+    loop_at_a_time_margins_on(rs, &log_grid(lo, hi))
+}
+
+/// [`loop_at_a_time_margins`] from the log-spaced grid `log` over the search range
+/// ([`log_grid`]), which the caller may share.
+pub(crate) fn loop_at_a_time_margins_on(rs: &RateSensor, log: &[f64]) -> Margins {
+    let (lo, hi) = search_range_rad_s(rs);
     let (num, den) = rs.loop_at_a_time_tf();
     // The seeds bracket every crossing; the adaptive sampling between them is the check
     // that no crossing is lost where the seeds are ill-conditioned.
     let seeds = crossing_seeds(on_axis(&num), on_axis(&den), 1.0);
     let l = |w: f64| rs.loop_at_a_time(Complex64::new(0.0, w));
-    let samples = sample(&l, &with_seeds(grid(lo, hi, &[]), &seeds, lo, hi));
+    let samples = sample(&l, &with_seeds(grid_on(log, lo, hi, &[]), &seeds, lo, hi));
     let (mut g, mut p) = (Vec::new(), Vec::new());
     crossings_on(&l, &samples, 1.0, &mut g, &mut p);
     dedup_crossings(&mut g, &mut p);
@@ -253,13 +301,20 @@ pub fn loop_at_a_time_margins(rs: &RateSensor) -> Margins {
 /// Simultaneous margins from the complex loop L(s) = Q/(s(H + jAs)) over ω < 0 and ω > 0.
 pub fn simultaneous_margins(rs: &RateSensor) -> Margins {
     let (lo, hi) = search_range_rad_s(rs);
+    simultaneous_margins_on(rs, &log_grid(lo, hi))
+}
+
+/// [`simultaneous_margins`] from the log-spaced grid `log` over the search range
+/// ([`log_grid`]), which the caller may share.
+pub(crate) fn simultaneous_margins_on(rs: &RateSensor, log: &[f64]) -> Margins {
+    let (lo, hi) = search_range_rad_s(rs);
     let nut = rs.gyro.h / rs.gyro.a;
     // The open loop has an undamped pole at s = jH/A; cluster the grid there too.
     let special = [
         Complex64::new(-1e-6 * nut, nut),
         Complex64::new(-1.0 / rs.lp.t2, 0.0),
     ];
-    let base = grid(lo, hi, &special);
+    let base = grid_on(log, lo, hi, &special);
     // On the axis, s D(s) (H + jAs) at s = jω is (jω D(jω)) · (H - Aω): a real factor.
     let (n, d) = (rs.q_num(), rs.q_den());
     let (sdr, sdi) = on_axis(&d.mul(&Poly::from_descending(&[1.0, 0.0])));
@@ -282,6 +337,48 @@ mod tests {
     use super::*;
     use crate::model::{catalog, LoopParams};
     use crate::util::rng::SplitMix64;
+
+    /// The signs read off |v|² are those read off `v.norm()`: on values spread over 600
+    /// decades, near |v| = 1, with tiny or zero imaginary parts, zeros, infinities, NaN.
+    #[test]
+    fn sample_signs_equal_the_exact_ones() {
+        let mut rng = SplitMix64::new(13);
+        let mut u = || rng.uniform_open0();
+        let same = |a: SampleSigns, b: SampleSigns| {
+            a.finite == b.finite
+                && a.is_one == b.is_one
+                && a.at_least_one == b.at_least_one
+                && (a.sin_sign == 0.0) == (b.sin_sign == 0.0)
+                && a.sin_sign.signum().to_bits() == b.sin_sign.signum().to_bits()
+        };
+        let mut fast = 0;
+        for i in 0..300_000 {
+            let mag = match i % 3 {
+                0 => 10f64.powf(600.0 * u() - 300.0),
+                1 => 1.0 + 1e-8 * (u() - 0.5),
+                _ => 10f64.powf(4.0 * u() - 2.0),
+            };
+            let mut v = Complex64::from_polar(mag, 7.0 * u() - 3.5);
+            if i % 7 == 0 {
+                v.im = [0.0, -0.0, 1e-201, -3e-199, 5e-324][i / 7 % 5];
+            }
+            let (a, b) = (SampleSigns::of(v), SampleSigns::exact(v));
+            assert!(same(a, b), "{v}");
+            fast += usize::from(!a.sin_sign.is_nan() && a.sin_sign == v.im);
+        }
+        assert!(fast > 100_000, "{fast}");
+        for v in [
+            Complex64::new(0.0, 0.0),
+            Complex64::new(1.0, 0.0),
+            Complex64::new(-1.0, -0.0),
+            Complex64::new(f64::INFINITY, 1.0),
+            Complex64::new(f64::NAN, 1.0),
+            Complex64::new(1.0, f64::NAN),
+            Complex64::new(1e200, -1e200),
+        ] {
+            assert!(same(SampleSigns::of(v), SampleSigns::exact(v)), "{v}");
+        }
+    }
 
     /// Each root of `a` paired with the nearest unused one of `b`: the largest distance
     /// relative to the root's magnitude.

@@ -1,8 +1,8 @@
 //! What the verifier reports about one design, and the `verify` entry point.
 
 use super::channels::{channel_metrics, channel_metrics_on, with_ends};
-use super::grid::{grid, search_range_rad_s};
-use super::margins::{loop_at_a_time_margins, simultaneous_margins, Margins};
+use super::grid::{grid_on, log_grid, search_range_rad_s};
+use super::margins::{loop_at_a_time_margins_on, simultaneous_margins_on, Margins};
 use super::poles::{closed_loop_poles, Pole};
 use super::robustness::{robustness_on, Robustness};
 use super::step::StepMetrics;
@@ -94,9 +94,11 @@ pub fn verify(rs: &RateSensor, comp: Option<&Compensator>, cross_at_hz: &[f64]) 
     let (lo, hi) = search_range_rad_s(rs);
     // One search grid (clustered at the closed-loop poles) for the loop's outputs and the
     // robustness peaks.
-    let base = grid(lo, hi, &cl_roots);
+    // The log-spaced part of every search grid, computed once.
+    let log = log_grid(lo, hi);
+    let base = grid_on(&log, lo, hi, &cl_roots);
     let loop_channels = channel_metrics_on(rs, None, cross_at_hz, &cl_roots, &base);
-    let compensated = comp.map(|c| channel_metrics(rs, Some(c), cross_at_hz, &cl_roots));
+    let compensated = comp.map(|c| channel_metrics(rs, Some(c), cross_at_hz, &cl_roots, &log));
     let pts = if hi > lo {
         with_ends(base, lo, hi)
     } else {
@@ -106,8 +108,8 @@ pub fn verify(rs: &RateSensor, comp: Option<&Compensator>, cross_at_hz: &[f64]) 
         stable,
         robustness: robustness_on(rs, &poles, &pts),
         poles,
-        loop_at_a_time: loop_at_a_time_margins(rs),
-        simultaneous: simultaneous_margins(rs),
+        loop_at_a_time: loop_at_a_time_margins_on(rs, &log),
+        simultaneous: simultaneous_margins_on(rs, &log),
         loop_channels,
         compensated,
         freq_range_hz: [lo / TAU, hi / TAU],

@@ -83,14 +83,8 @@ fn metrics_from_samples(
     residues: &[Complex64],
     (ts, ys): (Vec<f64>, Vec<f64>),
 ) -> StepMetrics {
-    let y = |t: f64| -> f64 {
-        final_value
-            + poles
-                .iter()
-                .zip(residues)
-                .map(|(p, r)| (r * (p * t).exp()).re)
-                .sum::<f64>()
-    };
+    let order = carried_modes(&mirrors(poles, residues));
+    let y = |t: f64| mode_sum(final_value, poles, residues, &order, t);
     let n = ts.len() - 1;
     let (imax, _) =
         ys.iter().enumerate().fold(
@@ -151,6 +145,49 @@ fn metrics_from_samples(
     }
 }
 
+/// y(t) = y_final + Σ Re(r_i e^{p_i t}), each mode of `order` ([`carried_modes`]) evaluated
+/// once and a mirror's term (the exact conjugate mode: the same real part, bit for bit)
+/// added again: the terms, and their order of addition, of the sum over all modes.
+fn mode_sum(
+    final_value: f64,
+    poles: &[Complex64],
+    residues: &[Complex64],
+    order: &[(usize, bool)],
+    t: f64,
+) -> f64 {
+    final_value
+        + order
+            .iter()
+            .flat_map(|&(k, twice)| {
+                let v = (residues[k] * (poles[k] * t).exp()).re;
+                [Some(v), twice.then_some(v)]
+            })
+            .flatten()
+            .sum::<f64>()
+}
+
+/// Which modes are mirrors: the exact conjugate (pole and residue) of the mode before,
+/// which is not a mirror itself.
+fn mirrors(poles: &[Complex64], residues: &[Complex64]) -> Vec<bool> {
+    let mut mirror = vec![false; poles.len()];
+    for k in 1..poles.len() {
+        mirror[k] = !mirror[k - 1]
+            && poles[k - 1].im != 0.0
+            && poles[k] == poles[k - 1].conj()
+            && residues[k] == residues[k - 1].conj();
+    }
+    mirror
+}
+
+/// The modes carried, in order, each with whether a mirror follows it (its real part then
+/// counts twice, in the same order of additions).
+fn carried_modes(mirror: &[bool]) -> Vec<(usize, bool)> {
+    (0..mirror.len())
+        .filter(|&k| !mirror[k])
+        .map(|k| (k, mirror.get(k + 1) == Some(&true)))
+        .collect()
+}
+
 /// The horizon of the modal step samples, 10 time constants of the slowest pole, and per
 /// mode (time it stays visible above 1e-7 of the final value, the step it needs: 20
 /// samples a period or a time constant, whichever is shorter).
@@ -193,11 +230,30 @@ fn sample_modes(
     stop_when_settled: bool,
 ) -> (Vec<f64>, Vec<f64>) {
     let (t_end, modes) = sampling_horizon(final_value, poles, residues);
+    // The times t_0 = 0, t_{i+1} = min(t_i + dt, t_end) (at most 400 000), generated as the
+    // samples go (the samples may stop long before the horizon). The step changes only when
+    // a mode stops being visible: recomputed then (`until`).
     let mut ts = vec![0.0];
     let mut t = 0.0;
-    // The step changes only when a mode stops being visible: recomputed then (`until`).
     let (mut dt, mut until) = (0.0, f64::NEG_INFINITY);
+    // Samples by the recurrence z_i(t + dt) = z_i(t) e^{p_i dt} (one complex product a mode
+    // and step; e^{p_i dt} recomputed only where the step changes); y(t) itself, exact, is
+    // what the refinements evaluate.
+    // A mode that is the exact conjugate of the one before it (pole, residue and step
+    // factor) stays the exact conjugate, z̄ · f̄ = conj(z · f) in floating point: its real
+    // part is the previous mode's, read instead of multiplied (`mirrors`).
+    let mut z: Vec<Complex64> = residues.to_vec();
+    let mut step_factor: Vec<Complex64> = vec![Complex64::new(1.0, 0.0); poles.len()];
+    let mut mirror = mirrors(poles, residues);
+    let mut order = carried_modes(&mirror);
+    let mut last_dt = f64::NAN;
+    let mut ys: Vec<f64> = vec![final_value + z.iter().map(|v| v.re).sum::<f64>()];
+    let stable = poles.iter().all(|p| p.re < 0.0);
+    let amplitudes: Vec<f64> = residues.iter().map(|r| r.norm()).collect();
+    let limit = 0.8 * (0.02 * final_value.abs());
+    let mut y_max = ys[0];
     while t < t_end && ts.len() < 400_000 {
+        let (i, t0) = (ts.len() - 1, t);
         if !(t < until) {
             dt = modes
                 .iter()
@@ -211,56 +267,19 @@ fn sample_modes(
                 .fold(f64::INFINITY, f64::min);
         }
         t = (t + dt).min(t_end);
-        ts.push(t);
-    }
-    // Samples by the recurrence z_i(t + dt) = z_i(t) e^{p_i dt} (one complex product a mode
-    // and step; e^{p_i dt} recomputed only where the step changes); y(t) itself, exact, is
-    // what the refinements below evaluate.
-    // A mode that is the exact conjugate of the one before it (pole, residue and step
-    // factor) stays the exact conjugate, z̄ · f̄ = conj(z · f) in floating point: its real
-    // part is the previous mode's, read instead of multiplied (`mirror`).
-    let mut z: Vec<Complex64> = residues.to_vec();
-    let mut step_factor: Vec<Complex64> = vec![Complex64::new(1.0, 0.0); poles.len()];
-    let conj_pair = |k: usize| {
-        k > 0
-            && poles[k - 1].im != 0.0
-            && poles[k] == poles[k - 1].conj()
-            && residues[k] == residues[k - 1].conj()
-    };
-    // A mirror's partner is never a mirror itself.
-    let mut mirror = vec![false; poles.len()];
-    for k in 1..poles.len() {
-        mirror[k] = !mirror[k - 1] && conj_pair(k);
-    }
-    // The modes carried, in order, each with whether a mirror follows it (its real part
-    // then counts twice, in the same order of additions).
-    let plan = |mirror: &[bool]| -> Vec<(usize, bool)> {
-        (0..mirror.len())
-            .filter(|&k| !mirror[k])
-            .map(|k| (k, mirror.get(k + 1) == Some(&true)))
-            .collect()
-    };
-    let mut order = plan(&mirror);
-    let mut last_dt = f64::NAN;
-    let mut ys: Vec<f64> = Vec::with_capacity(ts.len());
-    ys.push(final_value + z.iter().map(|v| v.re).sum::<f64>());
-    let stable = poles.iter().all(|p| p.re < 0.0);
-    let amplitudes: Vec<f64> = residues.iter().map(|r| r.norm()).collect();
-    let limit = 0.8 * (0.02 * final_value.abs());
-    let mut y_max = ys[0];
-    for (i, w) in ts.windows(2).enumerate() {
         if stop_when_settled && stable && i > 0 && i % 32 == 0 {
             let e: f64 = poles
                 .iter()
                 .zip(&amplitudes)
-                .map(|(p, a)| a * (p.re * w[0]).exp())
+                .map(|(p, a)| a * (p.re * t0).exp())
                 .sum();
             let bound = (1.0 + 1e-6) * e + 1e-13 * (final_value.abs() + e);
             if bound < limit && final_value + bound < y_max {
                 break;
             }
         }
-        let dt = w[1] - w[0];
+        ts.push(t);
+        let dt = t - t0;
         if dt != last_dt {
             for (f, p) in step_factor.iter_mut().zip(poles) {
                 *f = (p * dt).exp();
@@ -270,7 +289,7 @@ fn sample_modes(
                     // No longer provably conjugate: carry the mode itself from here.
                     z[k] = z[k - 1].conj();
                     mirror[k] = false;
-                    order = plan(&mirror);
+                    order = carried_modes(&mirror);
                 }
             }
             last_dt = dt;
@@ -287,7 +306,6 @@ fn sample_modes(
         y_max = y_max.max(acc);
         ys.push(acc);
     }
-    ts.truncate(ys.len());
     (ts, ys)
 }
 
@@ -608,6 +626,14 @@ mod tests {
                 shortened += usize::from(ts.len() < full.0.len());
                 let fast = step_from_modes(fv, &roots, &res);
                 assert_eq!(fast, metrics_from_samples(fv, &roots, &res, full));
+                // y(t) with the mirrors' terms read twice is the sum over all modes.
+                let order = carried_modes(&mirrors(&roots, &res));
+                assert!(order.len() < roots.len());
+                for t in [0.0, 1e-4, 3.7e-3, 0.02, 0.5] {
+                    let direct = roots.iter().zip(&res).map(|(p, r)| (r * (p * t).exp()).re);
+                    let y = mode_sum(fv, &roots, &res, &order, t);
+                    assert_eq!(y.to_bits(), (fv + direct.sum::<f64>()).to_bits());
+                }
                 cases += 1;
             }
         }
