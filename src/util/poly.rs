@@ -24,15 +24,24 @@ impl Poly {
     }
     /// From coefficients in ascending powers.
     pub fn from_ascending(asc: &[f64]) -> Self {
-        let mut d: Vec<f64> = asc.to_vec();
-        d.reverse();
-        Self::from_descending(&d)
+        Self::trimmed(asc.to_vec())
+    }
+    /// From ascending coefficients, the highest zero ones dropped (as [`Poly::from_descending`]
+    /// drops leading zeros), in place: one allocation a result of the algebra below.
+    fn trimmed(mut c: Vec<f64>) -> Self {
+        while c.len() > 1 && *c.last().unwrap() == 0.0 {
+            c.pop();
+        }
+        if c.is_empty() {
+            c.push(0.0);
+        }
+        Self { c }
     }
     /// c · s^n.
     pub fn monomial(n: usize, c: f64) -> Self {
         let mut v = vec![0.0; n + 1];
         v[n] = c;
-        Self::from_ascending(&v)
+        Self::trimmed(v)
     }
     pub fn degree(&self) -> usize {
         self.c.len() - 1
@@ -53,7 +62,7 @@ impl Poly {
         let v: Vec<f64> = (0..n)
             .map(|i| self.c.get(i).copied().unwrap_or(0.0) + o.c.get(i).copied().unwrap_or(0.0))
             .collect();
-        Poly::from_ascending(&v)
+        Poly::trimmed(v)
     }
     pub fn mul(&self, o: &Poly) -> Poly {
         let mut v = vec![0.0; self.c.len() + o.c.len() - 1];
@@ -62,10 +71,10 @@ impl Poly {
                 v[i + j] += a * b;
             }
         }
-        Poly::from_ascending(&v)
+        Poly::trimmed(v)
     }
     pub fn scale(&self, k: f64) -> Poly {
-        Poly::from_ascending(&self.c.iter().map(|x| x * k).collect::<Vec<_>>())
+        Poly::trimmed(self.c.iter().map(|x| x * k).collect())
     }
     /// Horner evaluation at a complex point.
     pub fn eval(&self, s: Complex64) -> Complex64 {
@@ -86,7 +95,7 @@ impl Poly {
             .skip(1)
             .map(|(i, a)| i as f64 * a)
             .collect();
-        Poly::from_ascending(&v)
+        Poly::trimmed(v)
     }
     /// Value and first derivative at s (Horner).
     pub fn eval_with_derivative(&self, s: Complex64) -> (Complex64, Complex64) {
@@ -161,23 +170,48 @@ impl Poly {
         let eig = eig(n, &b);
         let p = Poly::from_ascending(c);
         for z in eig {
-            let mut r = Complex64::new(z.re, z.im) * scale;
-            // Newton polish on the unscaled polynomial; keep a step only if it helps.
-            for _ in 0..4 {
-                let (v, dv) = p.eval_with_derivative(r);
-                if dv.norm() == 0.0 {
-                    break;
-                }
-                let next = r - v / dv;
-                if !next.re.is_finite() || !next.im.is_finite() || p.eval(next).norm() >= v.norm() {
-                    break;
-                }
-                r = next;
-            }
-            roots.push(r);
+            roots.push(polish(&p, Complex64::new(z.re, z.im) * scale));
         }
         roots
     }
+}
+
+/// Newton polish of a root r of p (up to 4 steps), a step kept only if it lowers |p|. The
+/// value at a kept step is the next step's (`eval_with_derivative`'s value is `eval`'s, bit
+/// for bit: the same Horner recurrence); |dv| = 0 exactly when dv is.
+fn polish(p: &Poly, mut r: Complex64) -> Complex64 {
+    let (mut v, mut dv) = p.eval_with_derivative(r);
+    for _ in 0..4 {
+        if dv.re == 0.0 && dv.im == 0.0 {
+            break;
+        }
+        let next = r - v / dv;
+        if !next.re.is_finite() || !next.im.is_finite() {
+            break;
+        }
+        let (v_next, dv_next) = p.eval_with_derivative(next);
+        if norm_at_least(v_next, v) {
+            break;
+        }
+        (r, v, dv) = (next, v_next, dv_next);
+    }
+    r
+}
+
+/// `a.norm() >= b.norm()`, decided from the squared magnitudes where they are normal and
+/// differ by more than 1e-10 relative (the hypotenuses are within ulps of their square
+/// roots), else by the hypotenuses themselves.
+fn norm_at_least(a: Complex64, b: Complex64) -> bool {
+    let (qa, qb) = (a.norm_sqr(), b.norm_sqr());
+    if qa.is_normal() && qb.is_normal() {
+        if qa > qb * (1.0 + 1e-10) {
+            return true;
+        }
+        if qa < qb * (1.0 - 1e-10) {
+            return false;
+        }
+    }
+    a.norm() >= b.norm()
 }
 
 /// Balance a real n×n matrix (row-major) in place by powers of 2 (EISPACK `balanc`): a
@@ -466,6 +500,64 @@ mod tests {
             worst = worst.max(d / x.norm().max(1e-300));
         }
         worst
+    }
+
+    /// The polish as it was (every step's value evaluated again, magnitudes by `hypot`):
+    /// the reference of the test that the two agree bit for bit.
+    fn polish_reference(p: &Poly, mut r: Complex64) -> Complex64 {
+        for _ in 0..4 {
+            let (v, dv) = p.eval_with_derivative(r);
+            if dv.norm() == 0.0 {
+                break;
+            }
+            let next = r - v / dv;
+            if !next.re.is_finite() || !next.im.is_finite() || p.eval(next).norm() >= v.norm() {
+                break;
+            }
+            r = next;
+        }
+        r
+    }
+
+    /// The polish equals the reference bit for bit on random polynomials and starting
+    /// points near and far from their roots, and at zero and a double root; the magnitude
+    /// comparison equals the hypotenuses' one on values spread over 600 decades and close
+    /// pairs.
+    #[test]
+    fn polish_equals_the_reference() {
+        let mut rng = crate::util::rng::SplitMix64::new(17);
+        let mut u = || rng.uniform_open0();
+        for case in 0..4000 {
+            let c: Vec<f64> = (0..2 + case % 9)
+                .map(|_| 10f64.powf(6.0 * u() - 3.0) * (u() - 0.5))
+                .collect();
+            let p = Poly::from_ascending(&c);
+            let z = Complex64::from_polar(10f64.powf(4.0 * u() - 2.0), 7.0 * u() - 3.5);
+            let same = |p: &Poly, r: Complex64| {
+                let (a, b) = (polish(p, r), polish_reference(p, r));
+                assert_eq!(
+                    (a.re.to_bits(), a.im.to_bits()),
+                    (b.re.to_bits(), b.im.to_bits())
+                );
+            };
+            same(&p, z);
+            same(&p, z * (1.0 + 1e-9 * u()));
+            for root in p.roots_qr() {
+                same(&p, root * (1.0 + 1e-7 * (u() - 0.5)));
+            }
+            let double = Poly::from_descending(&[1.0, -2.0, 1.0]);
+            same(&double, Complex64::new(case as f64 * 1e-3, 0.0));
+            same(&double, Complex64::new(1.0, 0.0));
+        }
+        for i in 0..200_000 {
+            let a = Complex64::from_polar(10f64.powf(600.0 * u() - 300.0), 7.0 * u());
+            let b = if i % 2 == 0 {
+                Complex64::from_polar(a.norm() * (1.0 + 1e-9 * (u() - 0.5)), 7.0 * u())
+            } else {
+                Complex64::from_polar(10f64.powf(600.0 * u() - 300.0), 7.0 * u())
+            };
+            assert_eq!(norm_at_least(a, b), a.norm() >= b.norm(), "{a} {b}");
+        }
     }
 
     /// The small dense QR solver finds the roots faer's eigensolver finds, and both the

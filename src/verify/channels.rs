@@ -86,16 +86,29 @@ pub(super) fn band_max_on<F: Fn(f64) -> f64 + ?Sized>(
     pts: &[f64],
     vals: &[f64],
 ) -> (f64, f64) {
-    band_max_refining(f, pts, vals, true)
+    band_max_refining(f, pts, vals, true, |_, _| f64::INFINITY)
 }
 
-/// [`band_max_on`], with (`skip_plateaus`) or without the plateau rule: without it every
-/// local maximum is refined (the tests' reference).
-fn band_max_refining<F: Fn(f64) -> f64 + ?Sized>(
+/// [`band_max_on`] given `bound(a, b)`, an upper bound of every value f (as computed) takes
+/// on [a, b]: a local maximum not above the best so far whose bracket's bound is below it
+/// is not refined either (the refinement could only return a value that replaces no best).
+pub(super) fn band_max_bounded<F: Fn(f64) -> f64 + ?Sized, B: Fn(f64, f64) -> f64>(
+    f: &F,
+    pts: &[f64],
+    vals: &[f64],
+    bound: B,
+) -> (f64, f64) {
+    band_max_refining(f, pts, vals, true, bound)
+}
+
+/// [`band_max_bounded`], with (`skip_plateaus`) or without the plateau rule: without it and
+/// with an infinite bound every local maximum is refined (the tests' reference).
+fn band_max_refining<F: Fn(f64) -> f64 + ?Sized, B: Fn(f64, f64) -> f64>(
     f: &F,
     pts: &[f64],
     vals: &[f64],
     skip_plateaus: bool,
+    bound: B,
 ) -> (f64, f64) {
     let mut best = (pts[0], vals[0]);
     for i in 0..pts.len() {
@@ -117,6 +130,9 @@ fn band_max_refining<F: Fn(f64) -> f64 + ?Sized>(
         if vals[i] >= left && vals[i] >= right {
             let a = pts[i.saturating_sub(1)];
             let b = pts[(i + 1).min(pts.len() - 1)];
+            if vals[i] <= best.1 && bound(a, b) < best.1 {
+                continue;
+            }
             let (x, v) = if a < b {
                 golden_max(f, a, b)
             } else {
@@ -240,7 +256,7 @@ mod tests {
         pts: &[f64],
         vals: &[f64],
     ) -> (f64, f64) {
-        band_max_refining(f, pts, vals, false)
+        band_max_refining(f, pts, vals, false, |_, _| f64::INFINITY)
     }
 
     /// The search that skips plateaus finds the peaks of the reference, bit for bit, on

@@ -49,7 +49,7 @@ pub(crate) fn log_grid(lo: f64, hi: f64) -> Vec<f64> {
 /// sorted and merged into it, the same points as sorting them all together.
 pub(crate) fn grid_on(log: &[f64], lo: f64, hi: f64, roots: &[Complex64]) -> Vec<f64> {
     let (lo, hi) = grid_range(lo, hi);
-    let mut extra: Vec<f64> = Vec::new();
+    let mut extra: Vec<f64> = Vec::with_capacity(81 * roots.len());
     for r in roots {
         let wn = r.norm();
         if wn <= 0.0 || !wn.is_finite() {
@@ -75,21 +75,23 @@ pub(crate) fn grid_on(log: &[f64], lo: f64, hi: f64, roots: &[Complex64]) -> Vec
 pub(crate) fn merge_sorted(sorted: &[f64], mut extra: Vec<f64>) -> Vec<f64> {
     extra.sort_by(f64::total_cmp);
     let mut out = Vec::with_capacity(sorted.len() + extra.len());
-    let (mut i, mut j) = (0, 0);
-    while i < sorted.len() || j < extra.len() {
-        let take_sorted =
-            j == extra.len() || (i < sorted.len() && sorted[i].total_cmp(&extra[j]).is_le());
-        let x = if take_sorted {
-            i += 1;
-            sorted[i - 1]
-        } else {
-            j += 1;
-            extra[j - 1]
-        };
-        if out.last() != Some(&x) {
-            out.push(x);
+    let mut i = 0;
+    for x in extra {
+        // The run of `sorted` up to x, found by galloping (x is usually near i: clusters
+        // and seeds are close together) and copied whole.
+        let rest = &sorted[i..];
+        let mut end = 1;
+        while end < rest.len() && rest[end - 1].total_cmp(&x).is_le() {
+            end *= 2;
         }
+        let (from, end) = (end / 2, end.min(rest.len()));
+        let k = i + from + rest[from..end].partition_point(|y| y.total_cmp(&x).is_le());
+        out.extend_from_slice(&sorted[i..k]);
+        out.push(x);
+        i = k;
     }
+    out.extend_from_slice(&sorted[i..]);
+    out.dedup();
     out
 }
 
@@ -99,6 +101,16 @@ pub(crate) fn merge_sorted(sorted: &[f64], mut extra: Vec<f64>) -> Vec<f64> {
 pub(crate) fn sample<F: Fn(f64) -> Complex64 + ?Sized>(
     f: &F,
     base: &[f64],
+) -> Vec<(f64, Complex64)> {
+    sample_with(f, base, |_, w| f(w))
+}
+
+/// [`sample`] given the function's values on the grid, `base_value(i, base[i])` (the same
+/// as `f(base[i])`: a caller that has some of them already).
+pub(crate) fn sample_with<F: Fn(f64) -> Complex64 + ?Sized, V: Fn(usize, f64) -> Complex64>(
+    f: &F,
+    base: &[f64],
+    base_value: V,
 ) -> Vec<(f64, Complex64)> {
     let mut out: Vec<(f64, Complex64)> = Vec::with_capacity(base.len() * 2);
     fn push_refined<F: Fn(f64) -> Complex64 + ?Sized>(
@@ -117,14 +129,37 @@ pub(crate) fn sample<F: Fn(f64) -> Complex64 + ?Sized>(
             out.push((w1, v1));
         }
     }
-    let mut prev = (base[0], f(base[0]));
+    let mut prev = (base[0], base_value(0, base[0]));
     out.push(prev);
-    for &w in &base[1..] {
-        let cur = (w, f(w));
+    for (i, &w) in base.iter().enumerate().skip(1) {
+        let cur = (w, base_value(i, w));
         push_refined(f, &mut out, prev, cur, 0);
         prev = cur;
     }
     out
+}
+
+/// `f` on the sorted points `pts`, read from `known` (`f` on the sorted points `known_pts`)
+/// where a point is one of those (the same bits), else evaluated.
+pub(crate) fn values_reusing<F: Fn(f64) -> Complex64>(
+    pts: &[f64],
+    known_pts: &[f64],
+    known: &[Complex64],
+    f: F,
+) -> Vec<Complex64> {
+    let mut j = 0;
+    pts.iter()
+        .map(|&w| {
+            while j < known_pts.len() && known_pts[j] < w {
+                j += 1;
+            }
+            if j < known_pts.len() && known_pts[j].to_bits() == w.to_bits() {
+                known[j]
+            } else {
+                f(w)
+            }
+        })
+        .collect()
 }
 
 /// Whether the response turns by more than 30° or changes by more than 3 dB from v0 to v1
@@ -132,9 +167,11 @@ pub(crate) fn sample<F: Fn(f64) -> Complex64 + ?Sized>(
 /// hypotenuses and the logarithm wherever the ratio is clearly on one side of both limits
 /// (a margin of 1e-3 relative against rounding errors of order 1e-16), else by it.
 fn turns_quickly(v0: Complex64, v1: Complex64) -> bool {
-    let r = v1 / v0;
     let (n0, n1) = (v0.norm_sqr(), v1.norm_sqr());
-    if !(r.re.is_finite() && r.im.is_finite() && n0.is_normal() && n1.is_normal()) {
+    // v1 · conj v0, the numerator of v1 / v0 (its argument, without the division; finite
+    // and of a normal magnitude √(|v0|²|v1|²) where that product is normal).
+    let r = Complex64::new(v1.re * v0.re + v1.im * v0.im, v1.im * v0.re - v1.re * v0.im);
+    if !(n0.is_normal() && n1.is_normal() && (n0 * n1).is_normal()) {
         return turns_quickly_exact(v0, v1);
     }
     // tan 30° = 0.57735…: |arg r| < 30° well inside, > 30° well outside.
@@ -157,6 +194,7 @@ fn turns_quickly(v0: Complex64, v1: Complex64) -> bool {
 
 /// The subdivision test itself: |arg(v1/v0)| > 30°, |20 log10(|v1|/|v0|)| > 3 dB, or a
 /// phase that is not finite.
+#[cold]
 fn turns_quickly_exact(v0: Complex64, v1: Complex64) -> bool {
     let turn = (v1 / v0).arg().abs();
     let dmag = (v1.norm() / v0.norm()).ln().abs() * (20.0 / std::f64::consts::LN_10);

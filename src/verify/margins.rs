@@ -2,7 +2,9 @@
 //! from the adaptive grid plus seeds from the crossing polynomials, each refined by Brent's
 //! method on the loop itself.
 
-use super::grid::{grid_on, log_grid, merge_sorted, sample, search_range_rad_s};
+use super::grid::{
+    grid_on, log_grid, merge_sorted, sample, sample_with, search_range_rad_s, values_reusing,
+};
 use crate::model::RateSensor;
 use crate::util::poly::Poly;
 use crate::util::roots::brent;
@@ -301,12 +303,17 @@ pub(crate) fn loop_at_a_time_margins_on(rs: &RateSensor, log: &[f64]) -> Margins
 /// Simultaneous margins from the complex loop L(s) = Q/(s(H + jAs)) over ω < 0 and ω > 0.
 pub fn simultaneous_margins(rs: &RateSensor) -> Margins {
     let (lo, hi) = search_range_rad_s(rs);
-    simultaneous_margins_on(rs, &log_grid(lo, hi))
+    simultaneous_margins_on(rs, &log_grid(lo, hi), None)
 }
 
 /// [`simultaneous_margins`] from the log-spaced grid `log` over the search range
-/// ([`log_grid`]), which the caller may share.
-pub(crate) fn simultaneous_margins_on(rs: &RateSensor, log: &[f64]) -> Margins {
+/// ([`log_grid`]), which the caller may share, as it may the loop L_c(j·sign·ω) on it
+/// (`log_loop`: the negative and the positive half).
+pub(crate) fn simultaneous_margins_on(
+    rs: &RateSensor,
+    log: &[f64],
+    log_loop: Option<&[Vec<Complex64>; 2]>,
+) -> Margins {
     let (lo, hi) = search_range_rad_s(rs);
     let nut = rs.gyro.h / rs.gyro.a;
     // The open loop has an undamped pole at s = jH/A; cluster the grid there too.
@@ -322,10 +329,17 @@ pub(crate) fn simultaneous_margins_on(rs: &RateSensor, log: &[f64]) -> Margins {
     let den = (sdr.mul(&f), sdi.mul(&f));
     let (mut g, mut p) = (Vec::new(), Vec::new());
     let roots = crossing_seed_roots(on_axis(&n), den);
-    for sign in [-1.0, 1.0] {
+    for (half, sign) in [-1.0, 1.0].into_iter().enumerate() {
         let seeds = bracket_points(&roots, sign);
         let l = move |w: f64| rs.complex_loop(Complex64::new(0.0, sign * w));
-        let samples = sample(&l, &with_seeds(base.clone(), &seeds, lo, hi));
+        let pts = with_seeds(base.clone(), &seeds, lo, hi);
+        let samples = match log_loop {
+            Some(known) => {
+                let vals = values_reusing(&pts, log, &known[half], l);
+                sample_with(&l, &pts, |i, _| vals[i])
+            }
+            None => sample(&l, &pts),
+        };
         crossings_on(&l, &samples, sign, &mut g, &mut p);
     }
     dedup_crossings(&mut g, &mut p);

@@ -94,8 +94,14 @@ pub fn verify(rs: &RateSensor, comp: Option<&Compensator>, cross_at_hz: &[f64]) 
     let (lo, hi) = search_range_rad_s(rs);
     // One search grid (clustered at the closed-loop poles) for the loop's outputs and the
     // robustness peaks.
-    // The log-spaced part of every search grid, computed once.
+    // The log-spaced part of every search grid, computed once, and the complex loop on it
+    // (both halves), which the robustness peaks and the simultaneous margins both search.
     let log = log_grid(lo, hi);
+    let log_loop = [-1.0, 1.0].map(|sign: f64| {
+        log.iter()
+            .map(|&w| rs.complex_loop(Complex64::new(0.0, sign * w)))
+            .collect::<Vec<_>>()
+    });
     let base = grid_on(&log, lo, hi, &cl_roots);
     let loop_channels = channel_metrics_on(rs, None, cross_at_hz, &cl_roots, &base);
     let compensated = comp.map(|c| channel_metrics(rs, Some(c), cross_at_hz, &cl_roots, &log));
@@ -106,10 +112,10 @@ pub fn verify(rs: &RateSensor, comp: Option<&Compensator>, cross_at_hz: &[f64]) 
     };
     Metrics {
         stable,
-        robustness: robustness_on(rs, &poles, &pts),
+        robustness: robustness_on(rs, &poles, &pts, Some((&log, &log_loop))),
         poles,
         loop_at_a_time: loop_at_a_time_margins_on(rs, &log),
-        simultaneous: simultaneous_margins_on(rs, &log),
+        simultaneous: simultaneous_margins_on(rs, &log, Some(&log_loop)),
         loop_channels,
         compensated,
         freq_range_hz: [lo / TAU, hi / TAU],

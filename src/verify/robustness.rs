@@ -12,8 +12,8 @@
 //! Each half is searched on the verifier's grid (clustered at the lightly damped closed-loop
 //! poles) and every local maximum refined by golden section, as the main-channel peak.
 
-use super::channels::{band_max_on, with_ends};
-use super::grid::{grid, ratio_norm, search_range_rad_s};
+use super::channels::{band_max_bounded, with_ends};
+use super::grid::{grid, ratio_norm, search_range_rad_s, values_reusing};
 use super::poles::Pole;
 use crate::model::RateSensor;
 use num_complex::Complex64;
@@ -70,21 +70,31 @@ pub struct Robustness {
 }
 
 /// The loop L_c(jω) on the search points `pts` of both halves (ω < 0, ω > 0), once for
-/// every function of it that is searched.
-fn loop_on_both_halves(rs: &RateSensor, pts: &[f64]) -> [Vec<Complex64>; 2] {
-    [-1.0, 1.0].map(|sign: f64| {
-        pts.iter()
-            .map(|&w| rs.complex_loop(Complex64::new(0.0, sign * w)))
-            .collect()
+/// every function of it that is searched; read from `known` (the loop on both halves at
+/// other sorted points) where a point is one of those.
+fn loop_on_both_halves(rs: &RateSensor, pts: &[f64], known: KnownLoop) -> [Vec<Complex64>; 2] {
+    [(-1.0, 0), (1.0, 1)].map(|(sign, half): (f64, usize)| {
+        let l = |w: f64| rs.complex_loop(Complex64::new(0.0, sign * w));
+        match known {
+            Some((known_pts, known_ls)) => values_reusing(pts, known_pts, &known_ls[half], l),
+            None => pts.iter().map(|&w| l(w)).collect(),
+        }
     })
 }
 
+/// The complex loop L_c(j·sign·ω) already evaluated at sorted points ω: (points, values on
+/// the negative and the positive half).
+pub(crate) type KnownLoop<'a> = Option<(&'a [f64], &'a [Vec<Complex64>; 2])>;
+
 /// Peak of |f(L_c(jω))| over ω in ±[lo, hi] (rad/s): (value, signed frequency rad/s), from
 /// the loop `ls` on the search points `pts` of each half (empty: no range, -∞). Generic
-/// over f so that it is inlined into the refinement.
-fn peak_both_halves<F: Fn(Complex64) -> f64>(
+/// over f so that it is inlined into the refinement. `f_bound(m)` bounds f(l) (as
+/// computed) over |l| <= m: brackets where [`loop_magnitude_bound`] makes it lower than the
+/// peak so far (the tails, where f is at its asymptote to rounding) are not refined.
+fn peak_both_halves<F: Fn(Complex64) -> f64, G: Fn(f64) -> f64>(
     rs: &RateSensor,
     f: F,
+    f_bound: G,
     pts: &[f64],
     ls: &[Vec<Complex64>; 2],
 ) -> (f64, f64) {
@@ -95,13 +105,55 @@ fn peak_both_halves<F: Fn(Complex64) -> f64>(
     for (sign, l) in [-1.0, 1.0].into_iter().zip(ls) {
         let g = |w: f64| f(rs.complex_loop(Complex64::new(0.0, sign * w)));
         let vals: Vec<f64> = l.iter().map(|&l| f(l)).collect();
-        let (w, v) = band_max_on(&g, pts, &vals);
+        let bound = |a: f64, b: f64| f_bound(loop_magnitude_bound(rs, sign, a, b));
+        let (w, v) = band_max_bounded(&g, pts, &vals, bound);
         if v > best.0 {
             best = (v, sign * w);
         }
     }
     best
 }
+
+/// An upper bound of |L_c(j·sign·ω)| over ω in [a, b] (rad/s), ∞ where none is proved:
+/// |L_c| = |Q(jω)| / (ω |H − sign·Aω|), where |Q(jω)|² = K²(1 + T1²ω²)/(T1²ω²(1 + T2²ω²)²)
+/// decreases with ω (whatever the signs of K, T1, T2), and ω |H − sign·Aω| (A, H > 0) over
+/// an interval without its root H/A is least at an end (concave on (0, H/A), increasing
+/// beyond it and on the negative half). The ends are widened by 1e-12 (the search's points
+/// round), the bound by 1e-9 (the loop's evaluation rounds).
+fn loop_magnitude_bound(rs: &RateSensor, sign: f64, a: f64, b: f64) -> f64 {
+    let (aa, h) = (rs.gyro.a, rs.gyro.h);
+    let (k, t1, t2) = (rs.lp.k, rs.lp.t1, rs.lp.t2);
+    let (a, b) = (a * (1.0 - 1e-12), b * (1.0 + 1e-12));
+    let nut = h / aa;
+    let crosses_pole = sign > 0.0 && a <= nut && nut <= b;
+    if !(a > 0.0 && b >= a && aa > 0.0 && h > 0.0 && nut.is_finite()) || crosses_pole {
+        return f64::INFINITY;
+    }
+    let lag = 1.0 + t2 * t2 * a * a;
+    let q_sqr = k * k * (1.0 + t1 * t1 * a * a) / (t1 * t1 * a * a * lag * lag);
+    let g = |w: f64| (w * (h - sign * aa * w)).abs();
+    let m = q_sqr.sqrt() / g(a).min(g(b)) * (1.0 + 1e-9);
+    if m.is_nan() {
+        f64::INFINITY
+    } else {
+        m
+    }
+}
+
+/// Bounds of |S|, |T| and |(S − T)/2| over |l| <= m < 1/2: 1/(1 − m), m/(1 − m),
+/// (1 + m)/(2 (1 − m)), with 1e-9 for rounding; ∞ for larger m.
+fn sigma_bound(m: f64, f: fn(f64) -> f64) -> f64 {
+    if m < 0.5 {
+        f(m) * (1.0 + 1e-9)
+    } else {
+        f64::INFINITY
+    }
+}
+const SIGMA_BOUNDS: [fn(f64) -> f64; 3] = [
+    |m| 1.0 / (1.0 - m),
+    |m| m / (1.0 - m),
+    |m| (1.0 + m) / (2.0 * (1.0 - m)),
+];
 
 /// |S|, |T| and |(S − T)/2| as functions of the complex loop l: |1/(1 + l)|, |l/(1 + l)|,
 /// |(1 − l)/(2 (1 + l))|, each from squared magnitudes (`ratio_norm`: a few ulps from the
@@ -134,19 +186,25 @@ pub fn robustness(rs: &RateSensor, poles: &[Pole]) -> Robustness {
     } else {
         Vec::new()
     };
-    robustness_on(rs, poles, &pts)
+    robustness_on(rs, poles, &pts, None)
 }
 
 /// [`robustness`] on the search points `pts` (the search grid over the range with the
 /// closed-loop poles, both ends added; empty when the range is empty), which the caller
-/// may share.
-pub(crate) fn robustness_on(rs: &RateSensor, poles: &[Pole], pts: &[f64]) -> Robustness {
-    let ls = loop_on_both_halves(rs, pts);
+/// may share, with the loop `known` at some points ([`KnownLoop`]).
+pub(crate) fn robustness_on(
+    rs: &RateSensor,
+    poles: &[Pole],
+    pts: &[f64],
+    known: KnownLoop,
+) -> Robustness {
+    let ls = loop_on_both_halves(rs, pts, known);
     // Each function passed as itself (not through the array of pointers), so that it is
     // inlined into the search.
-    let s = peak_both_halves(rs, sens_mag, pts, &ls);
-    let t = peak_both_halves(rs, comp_mag, pts, &ls);
-    let d = peak_both_halves(rs, disk_mag, pts, &ls);
+    let [bs, bt, bd] = SIGMA_BOUNDS;
+    let s = peak_both_halves(rs, sens_mag, |m| sigma_bound(m, bs), pts, &ls);
+    let t = peak_both_halves(rs, comp_mag, |m| sigma_bound(m, bt), pts, &ls);
+    let d = peak_both_halves(rs, disk_mag, |m| sigma_bound(m, bd), pts, &ls);
     Robustness::from_peaks(s, t, d, poles)
 }
 
@@ -271,6 +329,88 @@ mod tests {
                 }
                 let s_hypot = reference(&|l| hypot(l)[0]);
                 assert!((s.0 - s_hypot.0).abs() <= 1e-12 * s.0.abs().max(1.0));
+            }
+        }
+    }
+
+    /// The bounds of the loop's magnitude and of |S|, |T|, |(S − T)/2| hold at random points
+    /// of random grid brackets of catalog loops with scaled gain and time constants, both
+    /// halves; and they are tight enough to skip the tails (|S| within 1e-6 of 1 over the
+    /// last decade of the MG-4 range).
+    #[test]
+    fn loop_and_sigma_bounds_hold() {
+        let mut rng = crate::util::rng::SplitMix64::new(21);
+        let mut u = || rng.uniform_open0();
+        let mut finite = 0;
+        for e in catalog::all() {
+            for _ in 0..20 {
+                let mut f = |s: f64| (s * (2.0 * u() - 1.0)).exp();
+                let lp = crate::model::LoopParams {
+                    k: e.lp.k * f(1.5),
+                    t1: e.lp.t1 * f(1.5),
+                    t2: e.lp.t2 * f(1.5),
+                };
+                let rs = RateSensor::new(e.gyro.clone(), lp);
+                let (lo, hi) = search_range_rad_s(&rs);
+                let pts = with_ends(grid(lo, hi, &[]), lo, hi);
+                for i in (1..pts.len() - 1).step_by(3) {
+                    let (a, b) = (pts[i - 1], pts[i + 1]);
+                    for sign in [-1.0, 1.0] {
+                        let m = loop_magnitude_bound(&rs, sign, a, b);
+                        finite += usize::from(m.is_finite());
+                        for x in [a, b, a + (b - a) * u(), a + (b - a) * u()] {
+                            let l = rs.complex_loop(Complex64::new(0.0, sign * x));
+                            assert!(l.norm() <= m, "{x} {l} {m}");
+                            for (g, bound) in SIGMA_FUNCTIONS.iter().zip(SIGMA_BOUNDS) {
+                                assert!(g(l) <= sigma_bound(m, bound));
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        assert!(finite > 10_000, "{finite}");
+        let e = catalog::find("MG-4").unwrap();
+        let rs = RateSensor::new(e.gyro.clone(), e.lp);
+        let (_, hi) = search_range_rad_s(&rs);
+        for sign in [-1.0, 1.0] {
+            let m = loop_magnitude_bound(&rs, sign, 0.1 * hi, hi);
+            assert!(sigma_bound(m, SIGMA_BOUNDS[0]) < 1.0 + 1e-6, "{m}");
+        }
+    }
+
+    /// With the loop shared on the log-spaced grid (as `verify` shares it), the robustness
+    /// peaks and the simultaneous margins are those computed alone, bit for bit.
+    #[test]
+    fn shared_loop_values_change_nothing() {
+        use super::super::grid::log_grid;
+        use super::super::margins::{simultaneous_margins, simultaneous_margins_on};
+        for e in catalog::all() {
+            for (fk, f1, f2) in [(1.0, 1.0, 1.0), (2.5, 0.3, 1.7), (0.4, 3.0, 0.5)] {
+                let lp = crate::model::LoopParams {
+                    k: e.lp.k * fk,
+                    t1: e.lp.t1 * f1,
+                    t2: e.lp.t2 * f2,
+                };
+                let rs = RateSensor::new(e.gyro.clone(), lp);
+                let poles = super::super::poles::closed_loop_poles(&rs);
+                let roots: Vec<Complex64> =
+                    poles.iter().map(|p| Complex64::new(p.re, p.im)).collect();
+                let (lo, hi) = search_range_rad_s(&rs);
+                let log = log_grid(lo, hi);
+                let known = [-1.0, 1.0].map(|sign: f64| {
+                    let l = |w: f64| rs.complex_loop(Complex64::new(0.0, sign * w));
+                    log.iter().map(|&w| l(w)).collect::<Vec<_>>()
+                });
+                let pts = with_ends(grid(lo, hi, &roots), lo, hi);
+                assert_eq!(
+                    robustness_on(&rs, &poles, &pts, Some((&log, &known))),
+                    robustness(&rs, &poles)
+                );
+                assert_eq!(
+                    simultaneous_margins_on(&rs, &log, Some(&known)),
+                    simultaneous_margins(&rs)
+                );
             }
         }
     }

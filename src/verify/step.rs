@@ -233,7 +233,8 @@ fn sample_modes(
     // The times t_0 = 0, t_{i+1} = min(t_i + dt, t_end) (at most 400 000), generated as the
     // samples go (the samples may stop long before the horizon). The step changes only when
     // a mode stops being visible: recomputed then (`until`).
-    let mut ts = vec![0.0];
+    let mut ts = Vec::with_capacity(2048);
+    ts.push(0.0);
     let mut t = 0.0;
     let (mut dt, mut until) = (0.0, f64::NEG_INFINITY);
     // Samples by the recurrence z_i(t + dt) = z_i(t) e^{p_i dt} (one complex product a mode
@@ -247,7 +248,8 @@ fn sample_modes(
     let mut mirror = mirrors(poles, residues);
     let mut order = carried_modes(&mirror);
     let mut last_dt = f64::NAN;
-    let mut ys: Vec<f64> = vec![final_value + z.iter().map(|v| v.re).sum::<f64>()];
+    let mut ys: Vec<f64> = Vec::with_capacity(2048);
+    ys.push(final_value + z.iter().map(|v| v.re).sum::<f64>());
     let stable = poles.iter().all(|p| p.re < 0.0);
     let amplitudes: Vec<f64> = residues.iter().map(|r| r.norm()).collect();
     let limit = 0.8 * (0.02 * final_value.abs());
