@@ -1,7 +1,7 @@
 //! The outputs (main and cross, with the compensator if any) over frequency: bandwidth,
 //! peak, cross errors and band maxima.
 
-use super::grid::{fast_norm, grid, search_range_rad_s};
+use super::grid::{fast_norm, grid, grid_on, merge_sorted, search_range_rad_s};
 use super::metrics::ChannelMetrics;
 use super::poles::closed_loop_roots_and_comp;
 use super::step::step_metrics;
@@ -70,12 +70,8 @@ pub(super) fn band_max(
 }
 
 /// The points [`band_max`] searches: a grid with both ends of the band added, sorted.
-pub(super) fn with_ends(mut pts: Vec<f64>, lo: f64, hi: f64) -> Vec<f64> {
-    pts.insert(0, lo);
-    pts.push(hi);
-    pts.sort_by(f64::total_cmp);
-    pts.dedup();
-    pts
+pub(super) fn with_ends(pts: Vec<f64>, lo: f64, hi: f64) -> Vec<f64> {
+    merge_sorted(&pts, vec![lo, hi])
 }
 
 /// [`band_max`] on given points `pts` (sorted, not empty) with `vals[i] = f(pts[i])`:
@@ -90,16 +86,29 @@ pub(super) fn band_max_on<F: Fn(f64) -> f64 + ?Sized>(
     pts: &[f64],
     vals: &[f64],
 ) -> (f64, f64) {
-    band_max_refining(f, pts, vals, true)
+    band_max_refining(f, pts, vals, true, |_, _| f64::INFINITY)
 }
 
-/// [`band_max_on`], with (`skip_plateaus`) or without the plateau rule: without it every
-/// local maximum is refined (the tests' reference).
-fn band_max_refining<F: Fn(f64) -> f64 + ?Sized>(
+/// [`band_max_on`] given `bound(a, b)`, an upper bound of every value f (as computed) takes
+/// on [a, b]: a local maximum not above the best so far whose bracket's bound is below it
+/// is not refined either (the refinement could only return a value that replaces no best).
+pub(super) fn band_max_bounded<F: Fn(f64) -> f64 + ?Sized, B: Fn(f64, f64) -> f64>(
+    f: &F,
+    pts: &[f64],
+    vals: &[f64],
+    bound: B,
+) -> (f64, f64) {
+    band_max_refining(f, pts, vals, true, bound)
+}
+
+/// [`band_max_bounded`], with (`skip_plateaus`) or without the plateau rule: without it and
+/// with an infinite bound every local maximum is refined (the tests' reference).
+fn band_max_refining<F: Fn(f64) -> f64 + ?Sized, B: Fn(f64, f64) -> f64>(
     f: &F,
     pts: &[f64],
     vals: &[f64],
     skip_plateaus: bool,
+    bound: B,
 ) -> (f64, f64) {
     let mut best = (pts[0], vals[0]);
     for i in 0..pts.len() {
@@ -121,6 +130,9 @@ fn band_max_refining<F: Fn(f64) -> f64 + ?Sized>(
         if vals[i] >= left && vals[i] >= right {
             let a = pts[i.saturating_sub(1)];
             let b = pts[(i + 1).min(pts.len() - 1)];
+            if vals[i] <= best.1 && bound(a, b) < best.1 {
+                continue;
+            }
             let (x, v) = if a < b {
                 golden_max(f, a, b)
             } else {
@@ -139,19 +151,23 @@ fn band_max_refining<F: Fn(f64) -> f64 + ?Sized>(
     best
 }
 
-/// Bandwidth, peak, cross errors and step response of one pair of outputs.
+/// Bandwidth, peak, cross errors and step response of one pair of outputs, from the
+/// log-spaced grid `log` over the search range ([`super::grid::log_grid`]), which the caller
+/// may share.
 pub(crate) fn channel_metrics(
     rs: &RateSensor,
     comp: Option<&Compensator>,
     cross_at_hz: &[f64],
     cl_roots: &[Complex64],
+    log: &[f64],
 ) -> ChannelMetrics {
     let (lo, hi) = search_range_rad_s(rs);
     let mut roots: Vec<Complex64> = cl_roots.to_vec();
     if let Some(c) = comp {
         roots.extend(Poly::from_descending(&c.den).roots_qr());
     }
-    channel_metrics_on(rs, comp, cross_at_hz, cl_roots, &grid(lo, hi, &roots))
+    let base = grid_on(log, lo, hi, &roots);
+    channel_metrics_on(rs, comp, cross_at_hz, cl_roots, &base)
 }
 
 /// [`channel_metrics`] on the search grid `base` (`grid` over the search range with the
@@ -240,7 +256,7 @@ mod tests {
         pts: &[f64],
         vals: &[f64],
     ) -> (f64, f64) {
-        band_max_refining(f, pts, vals, false)
+        band_max_refining(f, pts, vals, false, |_, _| f64::INFINITY)
     }
 
     /// The search that skips plateaus finds the peaks of the reference, bit for bit, on

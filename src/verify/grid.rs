@@ -22,17 +22,34 @@ pub fn search_range_rad_s(rs: &RateSensor) -> (f64, f64) {
 /// A frequency grid in rad/s: log-spaced (50 points a decade) plus dense clusters around
 /// each given lightly damped root (|ζ| < 0.3), sorted, positive.
 pub(crate) fn grid(lo: f64, hi: f64, roots: &[Complex64]) -> Vec<f64> {
-    // Degenerate ranges (parameters spanning hundreds of decades) still get a finite grid.
-    let (lo, hi) = if lo > 0.0 && hi > lo && lo.is_finite() && hi.is_finite() {
+    grid_on(&log_grid(lo, hi), lo, hi, roots)
+}
+
+/// Degenerate ranges (parameters spanning hundreds of decades) still get a finite grid.
+fn grid_range(lo: f64, hi: f64) -> (f64, f64) {
+    if lo > 0.0 && hi > lo && lo.is_finite() && hi.is_finite() {
         (lo, hi)
     } else {
         (1e-3, 1e9)
-    };
+    }
+}
+
+/// The log-spaced part of [`grid`] over (lo, hi), sorted: computed once by a caller that
+/// builds several grids over one range (it is most of their cost, a `powf` a point).
+pub(crate) fn log_grid(lo: f64, hi: f64) -> Vec<f64> {
+    let (lo, hi) = grid_range(lo, hi);
     let decades = (hi / lo).log10().min(60.0);
     let n = ((decades * 50.0).ceil() as usize).max(2) + 1;
-    let mut w: Vec<f64> = (0..n)
+    (0..n)
         .map(|i| lo * 10f64.powf(decades * i as f64 / (n - 1) as f64))
-        .collect();
+        .collect()
+}
+
+/// [`grid`] from its log-spaced part `log` ([`log_grid`] of the same lo, hi): the clusters
+/// sorted and merged into it, the same points as sorting them all together.
+pub(crate) fn grid_on(log: &[f64], lo: f64, hi: f64, roots: &[Complex64]) -> Vec<f64> {
+    let (lo, hi) = grid_range(lo, hi);
+    let mut extra: Vec<f64> = Vec::with_capacity(81 * roots.len());
     for r in roots {
         let wn = r.norm();
         if wn <= 0.0 || !wn.is_finite() {
@@ -45,14 +62,37 @@ pub(crate) fn grid(lo: f64, hi: f64, roots: &[Complex64]) -> Vec<f64> {
             for k in -40..=40 {
                 let x = wd + half * k as f64 * 0.25;
                 if x > lo && x < hi {
-                    w.push(x);
+                    extra.push(x);
                 }
             }
         }
     }
-    w.sort_by(f64::total_cmp);
-    w.dedup();
-    w
+    merge_sorted(log, extra)
+}
+
+/// The sorted, deduplicated union of `sorted` (sorted by `total_cmp`) and `extra` (any
+/// order): what appending, sorting and `dedup` give, by a merge.
+pub(crate) fn merge_sorted(sorted: &[f64], mut extra: Vec<f64>) -> Vec<f64> {
+    extra.sort_by(f64::total_cmp);
+    let mut out = Vec::with_capacity(sorted.len() + extra.len());
+    let mut i = 0;
+    for x in extra {
+        // The run of `sorted` up to x, found by galloping (x is usually near i: clusters
+        // and seeds are close together) and copied whole.
+        let rest = &sorted[i..];
+        let mut end = 1;
+        while end < rest.len() && rest[end - 1].total_cmp(&x).is_le() {
+            end *= 2;
+        }
+        let (from, end) = (end / 2, end.min(rest.len()));
+        let k = i + from + rest[from..end].partition_point(|y| y.total_cmp(&x).is_le());
+        out.extend_from_slice(&sorted[i..k]);
+        out.push(x);
+        i = k;
+    }
+    out.extend_from_slice(&sorted[i..]);
+    out.dedup();
+    out
 }
 
 /// Sample a complex frequency function on a grid, subdividing any interval over which its
@@ -61,6 +101,16 @@ pub(crate) fn grid(lo: f64, hi: f64, roots: &[Complex64]) -> Vec<f64> {
 pub(crate) fn sample<F: Fn(f64) -> Complex64 + ?Sized>(
     f: &F,
     base: &[f64],
+) -> Vec<(f64, Complex64)> {
+    sample_with(f, base, |_, w| f(w))
+}
+
+/// [`sample`] given the function's values on the grid, `base_value(i, base[i])` (the same
+/// as `f(base[i])`: a caller that has some of them already).
+pub(crate) fn sample_with<F: Fn(f64) -> Complex64 + ?Sized, V: Fn(usize, f64) -> Complex64>(
+    f: &F,
+    base: &[f64],
+    base_value: V,
 ) -> Vec<(f64, Complex64)> {
     let mut out: Vec<(f64, Complex64)> = Vec::with_capacity(base.len() * 2);
     fn push_refined<F: Fn(f64) -> Complex64 + ?Sized>(
@@ -79,14 +129,37 @@ pub(crate) fn sample<F: Fn(f64) -> Complex64 + ?Sized>(
             out.push((w1, v1));
         }
     }
-    let mut prev = (base[0], f(base[0]));
+    let mut prev = (base[0], base_value(0, base[0]));
     out.push(prev);
-    for &w in &base[1..] {
-        let cur = (w, f(w));
+    for (i, &w) in base.iter().enumerate().skip(1) {
+        let cur = (w, base_value(i, w));
         push_refined(f, &mut out, prev, cur, 0);
         prev = cur;
     }
     out
+}
+
+/// `f` on the sorted points `pts`, read from `known` (`f` on the sorted points `known_pts`)
+/// where a point is one of those (the same bits), else evaluated.
+pub(crate) fn values_reusing<F: Fn(f64) -> Complex64>(
+    pts: &[f64],
+    known_pts: &[f64],
+    known: &[Complex64],
+    f: F,
+) -> Vec<Complex64> {
+    let mut j = 0;
+    pts.iter()
+        .map(|&w| {
+            while j < known_pts.len() && known_pts[j] < w {
+                j += 1;
+            }
+            if j < known_pts.len() && known_pts[j].to_bits() == w.to_bits() {
+                known[j]
+            } else {
+                f(w)
+            }
+        })
+        .collect()
 }
 
 /// Whether the response turns by more than 30° or changes by more than 3 dB from v0 to v1
@@ -94,9 +167,11 @@ pub(crate) fn sample<F: Fn(f64) -> Complex64 + ?Sized>(
 /// hypotenuses and the logarithm wherever the ratio is clearly on one side of both limits
 /// (a margin of 1e-3 relative against rounding errors of order 1e-16), else by it.
 fn turns_quickly(v0: Complex64, v1: Complex64) -> bool {
-    let r = v1 / v0;
     let (n0, n1) = (v0.norm_sqr(), v1.norm_sqr());
-    if !(r.re.is_finite() && r.im.is_finite() && n0.is_normal() && n1.is_normal()) {
+    // v1 · conj v0, the numerator of v1 / v0 (its argument, without the division; finite
+    // and of a normal magnitude √(|v0|²|v1|²) where that product is normal).
+    let r = Complex64::new(v1.re * v0.re + v1.im * v0.im, v1.im * v0.re - v1.re * v0.im);
+    if !(n0.is_normal() && n1.is_normal() && (n0 * n1).is_normal()) {
         return turns_quickly_exact(v0, v1);
     }
     // tan 30° = 0.57735…: |arg r| < 30° well inside, > 30° well outside.
@@ -119,6 +194,7 @@ fn turns_quickly(v0: Complex64, v1: Complex64) -> bool {
 
 /// The subdivision test itself: |arg(v1/v0)| > 30°, |20 log10(|v1|/|v0|)| > 3 dB, or a
 /// phase that is not finite.
+#[cold]
 fn turns_quickly_exact(v0: Complex64, v1: Complex64) -> bool {
     let turn = (v1 / v0).arg().abs();
     let dmag = (v1.norm() / v0.norm()).ln().abs() * (20.0 / std::f64::consts::LN_10);
@@ -186,6 +262,59 @@ mod tests {
             let (fast, exact) = (fast_norm(x), x.norm());
             assert!(fast.to_bits() == exact.to_bits() || (fast.is_nan() && exact.is_nan()));
         }
+    }
+
+    /// The merged grid equals all its points sorted together and deduplicated, and so does
+    /// [`merge_sorted`] on points with repeats, both signs of zero and infinities.
+    #[test]
+    fn merged_grid_equals_the_sorted_one() {
+        let sorted_all = |mut w: Vec<f64>| {
+            w.sort_by(f64::total_cmp);
+            w.dedup();
+            w
+        };
+        let mut rng = SplitMix64::new(11);
+        for case in 0..300 {
+            let mut u = || rng.uniform_open0();
+            let lo = 10f64.powf(8.0 * u() - 6.0);
+            let hi = if case % 50 == 0 {
+                lo
+            } else {
+                lo * 10f64.powf(12.0 * u())
+            };
+            let roots: Vec<Complex64> = (0..(case % 6))
+                .map(|_| {
+                    let w = lo * (hi / lo).powf(1.2 * u() - 0.1);
+                    Complex64::from_polar(w, std::f64::consts::FRAC_PI_2 + 0.4 * u() - 0.02)
+                })
+                .collect();
+            let (l, h) = grid_range(lo, hi);
+            let mut all = log_grid(lo, hi);
+            for r in &roots {
+                let (wn, wd) = (r.norm(), r.im.abs());
+                let zeta = (-r.re / wn).abs();
+                if zeta < 0.3 && wd > l && wd < h {
+                    let half = (zeta * wn).max(1e-9 * wn);
+                    let xs = (-40..=40).map(|k| wd + half * k as f64 * 0.25);
+                    all.extend(xs.filter(|&x| x > l && x < h));
+                }
+            }
+            assert_eq!(grid(lo, hi, &roots), sorted_all(all));
+        }
+        let a = [
+            -f64::INFINITY,
+            -1.0,
+            -0.0,
+            0.0,
+            0.0,
+            2.0,
+            3.0,
+            f64::INFINITY,
+        ];
+        let b = vec![3.0, -0.0, 0.0, 7.0, -1.0, -5.0, 3.0, f64::INFINITY, 2.5];
+        let mut both = a.to_vec();
+        both.extend(&b);
+        assert_eq!(merge_sorted(&a, b), sorted_all(both));
     }
 
     /// The fast subdivision test decides as the exact one, on random pairs spread over
