@@ -19,5 +19,6 @@ pub fn synthesize_cancellable(
     settings: &Settings,
     cancelled: fn() -> bool,
 ) -> Option<Synthesis> {
-    run_cancellable(cancelled, || synthesize_with(spec, settings))
+    // The check is installed on the thread that runs the synthesis.
+    super::on_pool(|| run_cancellable(cancelled, || synthesize_with(spec, settings)))
 }

@@ -128,5 +128,17 @@ pub fn synthesize(spec: &Spec) -> Synthesis {
 
 /// Synthesize the loop for a spec and verify it, with the given optimizer settings.
 pub fn synthesize_with(spec: &Spec, settings: &Settings) -> Synthesis {
-    search::LoopSearch::run(spec, settings).finish(spec)
+    on_pool(|| search::LoopSearch::run(spec, settings).finish(spec))
+}
+
+/// `f()` on a thread of rayon's pool: there a pair of independent evaluations (the two
+/// forward differences of a linearization, `batch`) is split between the threads at the
+/// cost of a join, where from outside the pool each split is a round trip to its threads.
+/// Results are the same bits on any thread (`batch`).
+pub(crate) fn on_pool<T: Send>(f: impl FnOnce() -> T + Send) -> T {
+    if rayon::current_thread_index().is_some() {
+        f()
+    } else {
+        rayon::scope(|_| f())
+    }
 }
