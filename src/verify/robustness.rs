@@ -269,12 +269,10 @@ mod tests {
         assert!((pm - 53.130_102_354).abs() < 1e-9);
     }
 
-    /// The shared-evaluation peaks equal one [`band_max`] per function and half, bit for
-    /// bit (the search before the loop was evaluated once for the three functions), on
-    /// catalog loops with the gain and time constants scaled.
-    #[test]
-    fn shared_peaks_equal_one_search_per_function() {
-        use super::super::channels::band_max;
+    /// Catalog loops with the gain and time constants scaled, with their closed-loop poles
+    /// (and as complex numbers).
+    fn scaled_catalog_loops() -> Vec<(RateSensor, Vec<Pole>, Vec<Complex64>)> {
+        let mut v = Vec::new();
         for e in catalog::all() {
             for (fk, f1, f2) in [(1.0, 1.0, 1.0), (2.5, 0.3, 1.7), (0.4, 3.0, 0.5)] {
                 let lp = crate::model::LoopParams {
@@ -284,52 +282,63 @@ mod tests {
                 };
                 let rs = RateSensor::new(e.gyro.clone(), lp);
                 let poles = super::super::poles::closed_loop_poles(&rs);
-                let roots: Vec<Complex64> =
-                    poles.iter().map(|p| Complex64::new(p.re, p.im)).collect();
-                let (lo, hi) = search_range_rad_s(&rs);
-                let reference = |f: &dyn Fn(Complex64) -> f64| {
-                    let mut best = (f64::NEG_INFINITY, 0.0);
-                    for sign in [-1.0, 1.0] {
-                        let g = |w: f64| f(rs.complex_loop(Complex64::new(0.0, sign * w)));
-                        let (w, v) = band_max(&g, lo, hi, &roots).unwrap();
-                        if v > best.0 {
-                            best = (v, sign * w);
-                        }
-                    }
-                    (20.0 * best.0.log10(), best.1 / TAU)
-                };
-                let r = robustness(&rs, &poles);
-                let [fs, ft, fd] = SIGMA_FUNCTIONS;
-                let s = reference(&fs);
-                assert_eq!((r.sensitivity.peak_db, r.sensitivity.freq_hz), s);
-                let t = reference(&ft);
-                assert_eq!((r.complementary.peak_db, r.complementary.freq_hz), t);
-                let d = reference(&fd);
-                assert_eq!(r.disk.freq_hz, d.1);
-                let sd = 10f64.powf(d.0 / 20.0);
-                assert!((r.disk.alpha * sd - 1.0).abs() < 1e-12 || r.disk.alpha == 0.0);
-                // The functions themselves against the complex quotients' magnitudes (the
-                // peaks then agree to rounding: the same search on values a few ulps apart).
-                let hypot = |l: Complex64| {
-                    [
-                        (1.0 + l).inv().norm(),
-                        (l / (1.0 + l)).norm(),
-                        ((1.0 - l) / (2.0 * (1.0 + l))).norm(),
-                    ]
-                };
-                let (lo, _) = search_range_rad_s(&rs);
-                for k in 0..400 {
-                    let w = lo * 10f64.powf(k as f64 * 0.02);
-                    for sign in [-1.0, 1.0] {
-                        let l = rs.complex_loop(Complex64::new(0.0, sign * w));
-                        for (f, exact) in SIGMA_FUNCTIONS.iter().zip(hypot(l)) {
-                            assert!((f(l) - exact).abs() <= 8.0 * f64::EPSILON * exact);
-                        }
+                let roots = poles.iter().map(|p| Complex64::new(p.re, p.im)).collect();
+                v.push((rs, poles, roots));
+            }
+        }
+        v
+    }
+
+    /// The shared-evaluation peaks equal one [`band_max`] per function and half, bit for
+    /// bit (the search before the loop was evaluated once for the three functions), on
+    /// catalog loops with the gain and time constants scaled.
+    #[test]
+    fn shared_peaks_equal_one_search_per_function() {
+        use super::super::channels::band_max;
+        for (rs, poles, roots) in scaled_catalog_loops() {
+            let (lo, hi) = search_range_rad_s(&rs);
+            let reference = |f: &dyn Fn(Complex64) -> f64| {
+                let mut best = (f64::NEG_INFINITY, 0.0);
+                for sign in [-1.0, 1.0] {
+                    let g = |w: f64| f(rs.complex_loop(Complex64::new(0.0, sign * w)));
+                    let (w, v) = band_max(&g, lo, hi, &roots).unwrap();
+                    if v > best.0 {
+                        best = (v, sign * w);
                     }
                 }
-                let s_hypot = reference(&|l| hypot(l)[0]);
-                assert!((s.0 - s_hypot.0).abs() <= 1e-12 * s.0.abs().max(1.0));
+                (20.0 * best.0.log10(), best.1 / TAU)
+            };
+            let r = robustness(&rs, &poles);
+            let [fs, ft, fd] = SIGMA_FUNCTIONS;
+            let s = reference(&fs);
+            assert_eq!((r.sensitivity.peak_db, r.sensitivity.freq_hz), s);
+            let t = reference(&ft);
+            assert_eq!((r.complementary.peak_db, r.complementary.freq_hz), t);
+            let d = reference(&fd);
+            assert_eq!(r.disk.freq_hz, d.1);
+            let sd = 10f64.powf(d.0 / 20.0);
+            assert!((r.disk.alpha * sd - 1.0).abs() < 1e-12 || r.disk.alpha == 0.0);
+            // The functions themselves against the complex quotients' magnitudes (the
+            // peaks then agree to rounding: the same search on values a few ulps apart).
+            let hypot = |l: Complex64| {
+                [
+                    (1.0 + l).inv().norm(),
+                    (l / (1.0 + l)).norm(),
+                    ((1.0 - l) / (2.0 * (1.0 + l))).norm(),
+                ]
+            };
+            let (lo, _) = search_range_rad_s(&rs);
+            for k in 0..400 {
+                let w = lo * 10f64.powf(k as f64 * 0.02);
+                for sign in [-1.0, 1.0] {
+                    let l = rs.complex_loop(Complex64::new(0.0, sign * w));
+                    for (f, exact) in SIGMA_FUNCTIONS.iter().zip(hypot(l)) {
+                        assert!((f(l) - exact).abs() <= 8.0 * f64::EPSILON * exact);
+                    }
+                }
             }
+            let s_hypot = reference(&|l| hypot(l)[0]);
+            assert!((s.0 - s_hypot.0).abs() <= 1e-12 * s.0.abs().max(1.0));
         }
     }
 
@@ -385,33 +394,22 @@ mod tests {
     fn shared_loop_values_change_nothing() {
         use super::super::grid::log_grid;
         use super::super::margins::{simultaneous_margins, simultaneous_margins_on};
-        for e in catalog::all() {
-            for (fk, f1, f2) in [(1.0, 1.0, 1.0), (2.5, 0.3, 1.7), (0.4, 3.0, 0.5)] {
-                let lp = crate::model::LoopParams {
-                    k: e.lp.k * fk,
-                    t1: e.lp.t1 * f1,
-                    t2: e.lp.t2 * f2,
-                };
-                let rs = RateSensor::new(e.gyro.clone(), lp);
-                let poles = super::super::poles::closed_loop_poles(&rs);
-                let roots: Vec<Complex64> =
-                    poles.iter().map(|p| Complex64::new(p.re, p.im)).collect();
-                let (lo, hi) = search_range_rad_s(&rs);
-                let log = log_grid(lo, hi);
-                let known = [-1.0, 1.0].map(|sign: f64| {
-                    let l = |w: f64| rs.complex_loop(Complex64::new(0.0, sign * w));
-                    log.iter().map(|&w| l(w)).collect::<Vec<_>>()
-                });
-                let pts = with_ends(grid(lo, hi, &roots), lo, hi);
-                assert_eq!(
-                    robustness_on(&rs, &poles, &pts, Some((&log, &known))),
-                    robustness(&rs, &poles)
-                );
-                assert_eq!(
-                    simultaneous_margins_on(&rs, &log, Some(&known)),
-                    simultaneous_margins(&rs)
-                );
-            }
+        for (rs, poles, roots) in scaled_catalog_loops() {
+            let (lo, hi) = search_range_rad_s(&rs);
+            let log = log_grid(lo, hi);
+            let known = [-1.0, 1.0].map(|sign: f64| {
+                let l = |w: f64| rs.complex_loop(Complex64::new(0.0, sign * w));
+                log.iter().map(|&w| l(w)).collect::<Vec<_>>()
+            });
+            let pts = with_ends(grid(lo, hi, &roots), lo, hi);
+            assert_eq!(
+                robustness_on(&rs, &poles, &pts, Some((&log, &known))),
+                robustness(&rs, &poles)
+            );
+            assert_eq!(
+                simultaneous_margins_on(&rs, &log, Some(&known)),
+                simultaneous_margins(&rs)
+            );
         }
     }
 
