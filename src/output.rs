@@ -292,7 +292,7 @@ pub fn run_spec_as(
     );
     refuse_overwriting_inputs(&[spec_path], &planned)?;
     // The catalog loop's verification does not depend on the synthesis: on another
-    // thread meanwhile (the synthesis stays on this one, with its cancellation check).
+    // thread meanwhile (the synthesis itself runs on rayon's pool).
     let (r, cat) = std::thread::scope(|sc| {
         let cat = sc.spawn(|| compare_catalog(&spec));
         let r = synthesis::synthesize(&spec);

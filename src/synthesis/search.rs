@@ -14,7 +14,7 @@ use crate::spec::{cross_report_freqs, Spec};
 use crate::verify;
 use crate::verify::checks;
 use crate::verify::robust::plant_set;
-use std::sync::Mutex;
+use std::sync::OnceLock;
 
 /// What [`LoopSearch::run`] reads of a spec, as exact text (`{:?}` of f64 is its shortest
 /// round-trip form): the spec without its name and, when a compensator is designed, without
@@ -50,7 +50,8 @@ pub(super) struct LoopSearch<'a> {
     ev: Evaluator<'a>,
     /// The active constraints' dφ/dδ (`sensitivity::multipliers_at`), computed at the
     /// first `finish` whose design meets its spec, from a copy of `ev`.
-    multipliers: Mutex<Option<Vec<(ActiveKind, f64)>>>,
+    /// Set without blocking: a spec that finds it unset computes it (the same values).
+    multipliers: OnceLock<Vec<(ActiveKind, f64)>>,
 }
 
 impl<'a> LoopSearch<'a> {
@@ -76,7 +77,7 @@ impl<'a> LoopSearch<'a> {
         LoopSearch {
             partial,
             ev,
-            multipliers: Mutex::new(None),
+            multipliers: OnceLock::new(),
         }
     }
 
@@ -115,12 +116,13 @@ impl<'a> LoopSearch<'a> {
     /// The active constraints' dφ/dδ at `lp`: once, from a copy of the final evaluator
     /// (its warm root starts are part of the result: every spec sees the same ones).
     fn multipliers(&self, spec: &Spec, lp: LoopParams) -> Vec<(ActiveKind, f64)> {
-        let done = |m: &Mutex<Option<_>>| m.lock().unwrap_or_else(|p| p.into_inner()).clone();
-        if let Some(v) = done(&self.multipliers) {
-            return v;
+        if let Some(v) = self.multipliers.get() {
+            return v.clone();
         }
+        // Not `get_or_init`: it would block, and this thread may be inside rayon's pool,
+        // where it can pick up another spec of the same key while it waits.
         let v = sensitivity::multipliers_at(spec, &mut self.ev.clone(), lp);
-        *self.multipliers.lock().unwrap_or_else(|p| p.into_inner()) = Some(v.clone());
+        let _ = self.multipliers.set(v.clone());
         v
     }
 }

@@ -71,26 +71,23 @@ impl<'a> SharedSearches<'a> {
     /// The synthesis of `spec` (as `synthesize_with(spec, settings)`), its search shared.
     pub fn synthesize(&self, spec: &'a Spec) -> Synthesis {
         let key = search_key(spec);
-        let take = {
-            let mut slots = self.lock();
-            match slots.get_mut(&key) {
-                None => Take::Alone,
-                Some(slot) => match &slot.search {
-                    State::Done(s) => Take::Shared(s.clone()),
-                    State::Running => Take::Alone,
-                    State::Absent => {
-                        slot.search = State::Running;
-                        Take::Search
-                    }
-                },
-            }
+        let take = match self.lock().get_mut(&key) {
+            None => return LoopSearch::run(spec, self.settings).finish(spec),
+            Some(slot) => match &slot.search {
+                State::Done(s) => Take::Shared(s.clone()),
+                State::Running => Take::Alone,
+                State::Absent => {
+                    slot.search = State::Running;
+                    Take::Search
+                }
+            },
         };
-        let search = match take {
-            Take::Alone => return LoopSearch::run(spec, self.settings).finish(spec),
-            Take::Shared(s) => s,
-            Take::Search => self.search(&key, spec),
+        let result = match take {
+            Take::Alone => LoopSearch::run(spec, self.settings).finish(spec),
+            Take::Shared(s) => s.finish(spec),
+            Take::Search => self.search(&key, spec).finish(spec),
         };
-        let result = search.finish(spec);
+        // This spec of the key is done (whichever search it used).
         let mut slots = self.lock();
         if let Some(slot) = slots.get_mut(&key) {
             slot.remaining -= 1;
@@ -124,9 +121,9 @@ impl<'a> SharedSearches<'a> {
     }
 }
 
-/// What a spec does with its key's slot.
+/// What a spec of a shared key does with the key's slot.
 enum Take<'a> {
-    /// No slot (a key of one spec), or another thread is searching it: search alone.
+    /// Another thread is searching the key: search alone.
     Alone,
     /// Search and keep the result for the key's other specs.
     Search,
