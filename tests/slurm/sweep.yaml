@@ -1,5 +1,8 @@
 # Sweep of tests/slurm/run.sh (a one-node Slurm cluster): 2 gyros x 5 bandwidths x 5 cross
-# errors x compensator off/on = 100 specs, about 10 s of CPU; in 4 shards of 25.
+# errors x compensator off/on = 100 specs, in 4 shards of 25. The tolerance box makes each
+# spec slow enough (its 81 plants verified) that task 1 is still running when the test
+# cancels it after its first results: without it the shard's 25 specs took 0.1 s, and the
+# cancellation came after 17-22 of them.
 name: slurm-ci
 gyros: [MG-4, GVK-16]
 requirements:
@@ -9,3 +12,4 @@ requirements:
   phase_margin_deg: 40
   peak_db: 3.5
 compensator: [none, {order: 2, band_hz: [0.1, 20]}]
+tolerances: {A_pct: 5, H_pct: 2}
