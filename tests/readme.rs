@@ -147,10 +147,16 @@ fn workspace() -> (tempfile::TempDir, String) {
     std::fs::create_dir_all(&rel).unwrap();
     std::os::unix::fs::symlink(BIN, rel.join("dtg-synth")).unwrap();
     std::fs::create_dir_all(d.path().join("tmp")).unwrap();
-    // `python3` of the examples: the checkout's .venv (python-control), as in tests/common
+    // `python3` of the examples: the checkout's .venv (python-control), as in tests/common;
+    // run by its path in the venv (a symlink to it elsewhere would start the base Python
+    // outside the venv, which finds the venv by the path it was started as)
     let venv = root().join(".venv/bin/python3");
     if venv.is_file() {
-        std::os::unix::fs::symlink(venv, bin.join("python3")).unwrap();
+        use std::os::unix::fs::PermissionsExt;
+        let shim = bin.join("python3");
+        let quoted = venv.display().to_string().replace('\'', "'\\''");
+        std::fs::write(&shim, format!("#!/bin/sh\nexec '{quoted}' \"$@\"\n")).unwrap();
+        std::fs::set_permissions(&shim, std::fs::Permissions::from_mode(0o755)).unwrap();
     }
     let path = format!(
         "{}:{}",
