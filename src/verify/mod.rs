@@ -14,7 +14,7 @@
 //! * `channels`: the outputs over frequency (bandwidth, peak, cross errors, band maxima).
 //! * `robustness`: σ_max peaks of S, T and (S − T)/2 of the 2×2 loop (disk margin),
 //!   damping and decay rate of the closed-loop poles.
-//! * `step`: the step response, by partial fractions and by simulation.
+//! * `step`: the step response by partial fractions; `step_sim`: by simulation.
 //! * `metrics`: the `verify` entry point and what it reports.
 //! * `checks`, `robust`, `catalog`: requirements against metrics, tolerance boxes, Table 1.
 
@@ -28,6 +28,7 @@ mod poles;
 pub mod robust;
 mod robustness;
 mod step;
+mod step_sim;
 pub mod unit;
 
 pub use channels::{outputs_at, outputs_hz, worst_cross_error_pct};
@@ -38,4 +39,5 @@ pub use margins::{
 pub use metrics::{verify, ChannelMetrics, Metrics};
 pub use poles::{closed_loop_poles, Pole};
 pub use robustness::{robustness, DiskMargin, Robustness, SigmaPeak};
-pub use step::{simulate_step, simulate_step_samples, simulate_step_uniform, StepMetrics};
+pub use step::StepMetrics;
+pub use step_sim::{simulate_step, simulate_step_samples, simulate_step_uniform};

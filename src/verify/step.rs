@@ -1,7 +1,7 @@
 //! Step response of the main output: partial fractions over the closed-loop poles, and by
 //! exact-discretization simulation as the second, independent method.
 
-use super::poles::closed_loop_poles;
+use super::step_sim::simulate_step;
 use crate::model::{Compensator, RateSensor};
 use crate::util::poly::Poly;
 use crate::util::roots::{brent, golden_max};
@@ -313,7 +313,7 @@ fn sample_modes(
 
 /// Overshoot and settling of uniformly sampled data (the simulation), linear interpolation
 /// between samples.
-pub(crate) fn step_from_uniform_samples(dt: f64, ys: &[f64], final_value: f64) -> StepMetrics {
+pub(super) fn step_from_uniform_samples(dt: f64, ys: &[f64], final_value: f64) -> StepMetrics {
     let n = ys.len() - 1;
     let (imax, ymax) =
         ys.iter().enumerate().fold(
@@ -366,170 +366,6 @@ fn main_output_tf(
             let mut roots = cl_roots.to_vec();
             roots.extend(cd.roots_qr());
             (nm.mul(&cd).add(&cn.mul(&nc)), den.mul(&cd), roots)
-        }
-    }
-}
-
-/// Step response by direct simulation of eq. (1) in state space (states: absolute rotor
-/// rates p = α' + w_x, q = β' + w_y, angles α, β, and per channel the integrator and two
-/// lags of Q), discretized exactly with the matrix exponential (nalgebra). A second,
-/// independent method for the step response; used where partial fractions are unreliable.
-pub fn simulate_step(rs: &RateSensor, comp: Option<&Compensator>) -> StepMetrics {
-    let (t, y) = simulate_step_samples(rs, comp, None);
-    step_from_uniform_samples(t[1] - t[0], &y, 1.0)
-}
-
-/// Samples (t, y) of the main-output step response by exact-discretization simulation.
-/// `horizon_s` defaults to 10 time constants of the slowest closed-loop pole.
-pub fn simulate_step_samples(
-    rs: &RateSensor,
-    comp: Option<&Compensator>,
-    horizon_s: Option<f64>,
-) -> (Vec<f64>, Vec<f64>) {
-    let sys = step_system(rs, comp);
-    let poles = closed_loop_poles(rs);
-    let sigma_min = poles.iter().map(|p| -p.re).fold(f64::INFINITY, f64::min);
-    let w_max = poles.iter().map(|p| p.freq_hz * TAU).fold(0.0, f64::max);
-    // 40 samples a period of the fastest pole; when ten time constants of the slowest pole
-    // would need more than 2·10⁶ steps (a nearly undamped mode), the horizon is cut
-    // rather than the step widened, and the step metrics say "not settled".
-    let t_end = horizon_s.unwrap_or(10.0 / sigma_min.max(1e-9));
-    let dt_max = TAU / (40.0 * w_max.max(1e-300));
-    let steps = ((t_end / dt_max).ceil() as usize).clamp(2000, 2_000_000);
-    let dt = (t_end / steps as f64).min(dt_max);
-    step_samples(&sys, dt, steps)
-}
-
-/// The samples t_i = i·`t_end_s`/`steps`, i = 0..=`steps`, of the same simulation as
-/// [`simulate_step_samples`] with that step: the exact discretization is exact at any
-/// step length, so a figure asks for the samples it draws (a few per pixel) rather than
-/// the 40 a period of the fastest pole that the step metrics use.
-pub fn simulate_step_uniform(
-    rs: &RateSensor,
-    comp: Option<&Compensator>,
-    t_end_s: f64,
-    steps: usize,
-) -> (Vec<f64>, Vec<f64>) {
-    let steps = steps.max(1);
-    step_samples(&step_system(rs, comp), t_end_s / steps as f64, steps)
-}
-
-/// The state-space model of [`simulate_step_samples`]: x' = F x with the constant input
-/// w_x = 1 as the last state, and the main output's compensator term.
-struct StepSystem {
-    f: nalgebra::DMatrix<f64>,
-    n: usize,
-    h: f64,
-    /// The compensator's output row over its states and its direct term.
-    c_out: Option<(Vec<f64>, f64)>,
-}
-
-fn step_system(rs: &RateSensor, comp: Option<&Compensator>) -> StepSystem {
-    use nalgebra::DMatrix;
-    let (a, h) = (rs.gyro.a, rs.gyro.h);
-    let (k, t1, t2) = (rs.lp.k, rs.lp.t1, rs.lp.t2);
-    // Controller realization of Q = K (T1 s + 1)/(T1 s) · 1/(T2 s + 1)^2 per channel:
-    // i' = e; v = K e + (K/T1) i; T2 l' = v - l; T2 u' = l - u.
-    // State order: 0 p, 1 q, 2 α, 3 β, 4 iα, 5 lα, 6 uα, 7 iβ, 8 lβ, 9 uβ, then the
-    // compensator's states (controllable form, driven by the loop's outputs).
-    let cdeg = comp
-        .map(|c| Poly::from_descending(&c.den).degree())
-        .unwrap_or(0);
-    let n = 10 + 2 * cdeg;
-    let mut f = DMatrix::<f64>::zeros(n + 1, n + 1); // last column: input w_x (constant 1)
-                                                     // A p' = -H q - uβ;  A q' = H p + uα
-    f[(0, 1)] = -h / a;
-    f[(0, 9)] = -1.0 / a;
-    f[(1, 0)] = h / a;
-    f[(1, 6)] = 1.0 / a;
-    // α' = p - w_x; β' = q - w_y (w_y = 0)
-    f[(2, 0)] = 1.0;
-    f[(2, n)] = -1.0;
-    f[(3, 1)] = 1.0;
-    for (e, base) in [(2usize, 4usize), (3, 7)] {
-        f[(base, e)] = 1.0;
-        // l' = (K e + K/T1 i - l)/T2
-        f[(base + 1, e)] = k / t2;
-        f[(base + 1, base)] = k / (t1 * t2);
-        f[(base + 1, base + 1)] = -1.0 / t2;
-        f[(base + 2, base + 1)] = 1.0 / t2;
-        f[(base + 2, base + 2)] = -1.0 / t2;
-    }
-    // Compensator C = num/den in controllable canonical form, one copy on y (for x_c).
-    let mut c_out: Option<(Vec<f64>, f64)> = None;
-    if let Some(c) = comp {
-        let den = Poly::from_descending(&c.den);
-        let num = Poly::from_descending(&c.num);
-        let d = den.ascending();
-        let lead = d[cdeg];
-        let nasc: Vec<f64> = (0..=cdeg)
-            .map(|i| num.ascending().get(i).copied().unwrap_or(0.0) / lead)
-            .collect();
-        let dn: Vec<f64> = d.iter().map(|x| x / lead).collect();
-        if cdeg > 0 {
-            let s0 = 10;
-            for i in 0..cdeg - 1 {
-                f[(s0 + i, s0 + i + 1)] = 1.0;
-            }
-            for i in 0..cdeg {
-                f[(s0 + cdeg - 1, s0 + i)] = -dn[i];
-            }
-            // input: cross output y = -uβ/H into the last state
-            f[(s0 + cdeg - 1, 9)] = -1.0 / h;
-        }
-        // y_C = Σ (b_i - b_n a_i) x_i + b_n u
-        let cvec: Vec<f64> = (0..cdeg).map(|i| nasc[i] - nasc[cdeg] * dn[i]).collect();
-        c_out = Some((cvec, nasc[cdeg]));
-    }
-    StepSystem { f, n, h, c_out }
-}
-
-/// Samples (i·dt, y_i), i = 0..=steps, of [`StepSystem`] from rest.
-fn step_samples(sys: &StepSystem, dt: f64, steps: usize) -> (Vec<f64>, Vec<f64>) {
-    let (n, h, c_out) = (sys.n, sys.h, &sys.c_out);
-    // Outputs: main x = -uα/H, cross y = -uβ/H.
-    let out_main = |x: &nalgebra::DVector<f64>| -x[6] / h;
-    let out_cross = |x: &nalgebra::DVector<f64>| -x[9] / h;
-    let phi = (&sys.f * dt).exp();
-    let mut x = nalgebra::DVector::<f64>::zeros(n + 1);
-    x[n] = 1.0;
-    let mut next = x.clone();
-    let mut t = Vec::with_capacity(steps + 1);
-    let mut y = Vec::with_capacity(steps + 1);
-    for i in 0..=steps {
-        let mut v = out_main(&x);
-        if let Some((cv, d)) = c_out {
-            let mut cy = d * out_cross(&x);
-            for (j, cj) in cv.iter().enumerate() {
-                cy += cj * x[10 + j];
-            }
-            v += cy;
-        }
-        t.push(i as f64 * dt);
-        y.push(v);
-        mat_vec_into(&phi, &x, &mut next);
-        std::mem::swap(&mut x, &mut next);
-    }
-    (t, y)
-}
-
-/// out = m·x, column by column (out = m[:,0]·x_0, then out += m[:,j]·x_j), the order of
-/// nalgebra's product for a column right-hand side, so the samples are the same bits;
-/// without its allocation and dispatch per step (a step simulation takes 10⁴-10⁶ steps).
-fn mat_vec_into(
-    m: &nalgebra::DMatrix<f64>,
-    x: &nalgebra::DVector<f64>,
-    out: &mut nalgebra::DVector<f64>,
-) {
-    let (rows, cols) = m.shape();
-    let (mv, xv, ov) = (m.as_slice(), x.as_slice(), out.as_mut_slice());
-    for (o, &a) in ov.iter_mut().zip(&mv[..rows]) {
-        *o = a * xv[0];
-    }
-    for j in 1..cols {
-        let xj = xv[j];
-        for (o, &a) in ov.iter_mut().zip(&mv[j * rows..(j + 1) * rows]) {
-            *o += a * xj;
         }
     }
 }
@@ -652,33 +488,6 @@ mod tests {
                 step_from_modes(1.0, &p, &r),
                 metrics_from_samples(1.0, &p, &r, full)
             );
-        }
-    }
-
-    #[test]
-    fn mat_vec_is_nalgebras_product_bit_for_bit() {
-        // Wide-ranging entries (10^-6..10^6, both signs) so rounding differs with any other
-        // summation order.
-        let mut state = 0x2545_f491_4f6c_dd1d_u64;
-        let mut next = || {
-            state = state
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            let u = (state >> 11) as f64 / (1u64 << 53) as f64;
-            let e = ((state >> 3) % 13) as i32 - 6;
-            (u - 0.5) * 10f64.powi(e)
-        };
-        for n in [1, 2, 11, 15] {
-            for _ in 0..200 {
-                let m = nalgebra::DMatrix::<f64>::from_fn(n, n, |_, _| next());
-                let x = nalgebra::DVector::<f64>::from_fn(n, |_, _| next());
-                let mut out = nalgebra::DVector::<f64>::zeros(n);
-                super::mat_vec_into(&m, &x, &mut out);
-                let reference = &m * &x;
-                for i in 0..n {
-                    assert_eq!(out[i].to_bits(), reference[i].to_bits(), "n = {n}, row {i}");
-                }
-            }
         }
     }
 }
