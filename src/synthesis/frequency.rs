@@ -158,6 +158,13 @@ impl Half {
         }
     }
 
+    /// The previous point of a run that starts after it ([`sweep_run`]): only kept.
+    fn seed(&mut self, lw: f64, n: Complex64, d: f64, nn: f64) {
+        if self.margins {
+            self.prev = Some((lw, n, d, nn - d * d));
+        }
+    }
+
     /// One grid point: L = n/d, n = (Im Q, ∓Re Q); `nn` = |n|² = |Q|² and `im_sq` =
     /// (Im n)² = (Re Q)², shared by the two halves (the same roundings as from n).
     #[allow(clippy::too_many_arguments)]
@@ -257,10 +264,30 @@ impl RatioMax {
     fn value(&self) -> f64 {
         self.a / self.b
     }
+
+    /// The running maximum after `self` then a run whose own maximum (from the same
+    /// start) is `next`: `next` if larger, as `push` takes it. None when the two are
+    /// within [`NEAR_TIE`] and not the same pair: a pass through both runs might then
+    /// have kept another point of the tie.
+    fn then(self, next: RatioMax) -> Option<RatioMax> {
+        if self.a.to_bits() == next.a.to_bits() && self.b.to_bits() == next.b.to_bits() {
+            return Some(self);
+        }
+        let (x, y) = (next.a * self.b, self.a * next.b);
+        let tie = (x - y).abs() <= NEAR_TIE * x.abs().max(y.abs());
+        (x.is_finite() && y.is_finite() && !tie).then_some(if x > y { next } else { self })
+    }
 }
 
+/// Smallest grid whose sweep is split in two halves run on two threads.
+const SPLIT_MIN_POINTS: usize = 256;
+
+/// Half-maxima this close (relative) are redone in one pass: see [`Part::joined`].
+const NEAR_TIE: f64 = 1e-12;
+
 /// The sweep of one plant (A = a, H = h) over its points, with the lag factors of the
-/// current T2.
+/// current T2: on a large grid and inside rayon's pool, its two halves on two threads
+/// ([`Part::joined`]: the same bits as one pass), else in one pass.
 pub(super) fn sweep(
     pl: (f64, f64),
     pts: &[PlantPoint],
@@ -268,6 +295,88 @@ pub(super) fn sweep(
     g: &Gains,
     needs: Needs,
 ) -> Sweep {
+    if pts.len() >= SPLIT_MIN_POINTS && rayon::current_thread_index().is_some() {
+        // the second half starts after a point outside the nutation cluster, which it
+        // reads first (as both halves of the complex loop's previous point)
+        let m = (1..pts.len() / 2).rev().find(|&i| !pts[i - 1].cluster);
+        if let Some(m) = m {
+            let (lo, hi) = rayon::join(
+                || sweep_run(pl, &pts[..m], &lag[..m], g, needs, false),
+                || sweep_run(pl, &pts[m - 1..], &lag[m - 1..], g, needs, true),
+            );
+            if let Some(p) = lo.joined(&hi) {
+                return p.sweep();
+            }
+        }
+    }
+    sweep_run(pl, pts, lag, g, needs, false).sweep()
+}
+
+/// The running figures of a sweep over a run of points.
+#[derive(Debug, Clone, Copy)]
+struct Part {
+    gm: f64,
+    pm: f64,
+    bw: f64,
+    peak: RatioMax,
+    pos: Half,
+    neg: Half,
+}
+
+impl Part {
+    /// The figures of two consecutive runs, the second seeded with the first's last point:
+    /// minima and the first bandwidth crossing as one pass finds them; a maximum the
+    /// second run's unless it is not larger, as one pass takes it. Where one pass's
+    /// running maximum may have gone another way (a comparison of two ratios by
+    /// cross-multiplication is exact except within a few roundings, so the two halves'
+    /// maxima would then be within [`NEAR_TIE`] of each other), None: one pass decides.
+    fn joined(&self, next: &Part) -> Option<Part> {
+        let half = |a: &Half, b: &Half| {
+            Some(Half {
+                gm: a.gm.min(b.gm),
+                pm: a.pm.min(b.pm),
+                s_sq: a.s_sq.then(b.s_sq)?,
+                t_sq: a.t_sq.then(b.t_sq)?,
+                k_sq: a.k_sq.then(b.k_sq)?,
+                ..*b
+            })
+        };
+        Some(Part {
+            gm: self.gm.min(next.gm),
+            pm: self.pm.min(next.pm),
+            bw: if self.bw.is_nan() { next.bw } else { self.bw },
+            peak: self.peak.then(next.peak)?,
+            pos: half(&self.pos, &next.pos)?,
+            neg: half(&self.neg, &next.neg)?,
+        })
+    }
+
+    fn sweep(&self) -> Sweep {
+        let (pos, neg) = (&self.pos, &self.neg);
+        Sweep {
+            gm_db: self.gm,
+            pm_deg: self.pm,
+            bw_rad_s: self.bw,
+            peak_sq: self.peak.value(),
+            sim_gm_db: pos.gm.min(neg.gm),
+            sim_pm_deg: pos.pm.min(neg.pm),
+            s_peak_sq: pos.s_sq.value().max(neg.s_sq.value()),
+            t_peak_sq: pos.t_sq.value().max(neg.t_sq.value()),
+            disk_peak_sq: pos.k_sq.value().max(neg.k_sq.value()),
+        }
+    }
+}
+
+/// One pass over `pts`; with `seeded`, the first point is only the previous point of the
+/// second (its crossings with the point before and its maxima belong to the run before).
+fn sweep_run(
+    pl: (f64, f64),
+    pts: &[PlantPoint],
+    lag: &[[Complex64; 2]],
+    g: &Gains,
+    needs: Needs,
+    seeded: bool,
+) -> Part {
     let complex = needs.complex;
     let (a, h) = pl;
     let (mut gm, mut pm) = (f64::INFINITY, f64::INFINITY);
@@ -280,7 +389,8 @@ pub(super) fn sweep(
     );
     let mut prev: Option<Point> = None;
     let hh = 1.0 / (h * h);
-    for (pt, &[c, d]) in pts.iter().zip(lag) {
+    for (i, (pt, &[c, d])) in pts.iter().zip(lag).enumerate() {
+        let seed = seeded && i == 0;
         let q = g.kpk * c + g.kik * d;
         let qh = Complex64::new(q.re, q.im + pt.hw);
         let num = q * qh;
@@ -291,7 +401,9 @@ pub(super) fn sweep(
         let q_sq = q.norm_sqr();
         let m_num = q_sq * inner.norm_sqr() * hh;
         let m_den = delta.norm_sqr();
-        peak.push(m_num, m_den);
+        if !seed {
+            peak.push(m_num, m_den);
+        }
         let cur = Point {
             lw: pt.lw,
             num,
@@ -336,22 +448,25 @@ pub(super) fn sweep(
         if complex {
             // |n|² = Im Q² + Re Q², the same sum as |Q|² (addition commutes exactly)
             let (nn, im_sq) = (q_sq, q.re * q.re);
-            pos.point(pl, g, lw, Complex64::new(q.im, -q.re), pt.d_pos, nn, im_sq);
-            if !pt.cluster {
-                neg.point(pl, g, lw, Complex64::new(q.im, q.re), pt.d_neg, nn, im_sq);
+            let (np, nm) = (Complex64::new(q.im, -q.re), Complex64::new(q.im, q.re));
+            if seed {
+                pos.seed(lw, np, pt.d_pos, nn);
+                neg.seed(lw, nm, pt.d_neg, nn);
+            } else {
+                pos.point(pl, g, lw, np, pt.d_pos, nn, im_sq);
+                if !pt.cluster {
+                    neg.point(pl, g, lw, nm, pt.d_neg, nn, im_sq);
+                }
             }
         }
     }
-    Sweep {
-        gm_db: gm,
-        pm_deg: pm,
-        bw_rad_s: bw,
-        peak_sq: peak.value(),
-        sim_gm_db: pos.gm.min(neg.gm),
-        sim_pm_deg: pos.pm.min(neg.pm),
-        s_peak_sq: pos.s_sq.value().max(neg.s_sq.value()),
-        t_peak_sq: pos.t_sq.value().max(neg.t_sq.value()),
-        disk_peak_sq: pos.k_sq.value().max(neg.k_sq.value()),
+    Part {
+        gm,
+        pm,
+        bw,
+        peak,
+        pos,
+        neg,
     }
 }
 
@@ -412,6 +527,65 @@ pub(super) fn main_num(pl: (f64, f64), g: &Gains) -> [f64; 11] {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Two runs joined give the bits of one pass, at every split point where they join
+    /// (all but near ties), with and without the complex loop's figures, for the catalog
+    /// gyros and gains around their catalog loops.
+    #[test]
+    fn joined_runs_are_one_pass() {
+        let mut rng = crate::util::rng::SplitMix64::new(7);
+        let (mut joined, mut cases) = (0, 0);
+        for e in crate::model::catalog::all() {
+            let (a, h) = (e.gyro.a, e.gyro.h);
+            let nut = h / a;
+            // a log grid over five decades around the nutation, with a cluster at it
+            let mut w: Vec<(f64, bool)> = (0..300)
+                .map(|i| (nut * 10f64.powf(-4.0 + 5.0 * i as f64 / 299.0), false))
+                .collect();
+            w.extend((-20..=20).map(|k| (nut * (1.0 + 0.005 * k as f64), true)));
+            w.sort_by(|x, y| x.0.total_cmp(&y.0));
+            let pts: Vec<PlantPoint> = w
+                .iter()
+                .map(|&(w, c)| PlantPoint::new(a, h, w, c))
+                .collect();
+            for _ in 0..6 {
+                let mut f = |s: f64| (s * (2.0 * rng.uniform_open0() - 1.0)).exp();
+                let (k, t1, t2) = (e.lp.k * f(1.0), e.lp.t1 * f(1.0), e.lp.t2 * f(1.0));
+                let g = Gains {
+                    kpk: k,
+                    kik: k / t1,
+                    t2,
+                };
+                let lag: Vec<[Complex64; 2]> = pts.iter().map(|p| lag_factors(t2, p.w)).collect();
+                for complex in [false, true] {
+                    let needs = Needs {
+                        complex,
+                        simultaneous: complex,
+                        ..Needs::default()
+                    };
+                    let one = format!(
+                        "{:?}",
+                        sweep_run((a, h), &pts, &lag, &g, needs, false).sweep()
+                    );
+                    for m in (1..pts.len()).step_by(7).filter(|&m| !pts[m - 1].cluster) {
+                        let lo = sweep_run((a, h), &pts[..m], &lag[..m], &g, needs, false);
+                        let hi = sweep_run((a, h), &pts[m - 1..], &lag[m - 1..], &g, needs, true);
+                        cases += 1;
+                        if let Some(p) = lo.joined(&hi) {
+                            joined += 1;
+                            assert_eq!(
+                                format!("{:?}", p.sweep()),
+                                one,
+                                "{} split at {m}",
+                                e.gyro.name
+                            );
+                        }
+                    }
+                }
+            }
+        }
+        assert!(joined * 10 > cases * 9, "{joined} of {cases} splits joined");
+    }
 
     #[test]
     fn sign_change_is_signum_inequality() {
