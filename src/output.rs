@@ -300,11 +300,10 @@ pub fn run_spec_as(
     });
     let cat = cat.unwrap_or_else(|p| std::panic::resume_unwind(p));
     let design_v = design_value_with(&spec, &spec_file, &r, cat.as_ref());
-    let design = crate::format::yaml::to_yaml(&design_v);
     let known = known_metrics(&spec, &r, cat.as_ref());
-    let rep = report_files_of_text_known(
+    let (design, rep) = emitted_report(
         &design_path.display().to_string(),
-        &design,
+        &design_v,
         &report::ReportOptions::default(),
         &known,
     )?;
@@ -312,18 +311,20 @@ pub fn run_spec_as(
         path: dir.display().to_string(),
         error: e,
     })?;
-    let mut files = vec![(design_path, design.into_bytes())];
+    let pieces = rep.file_pieces();
+    let mut files: Vec<(std::path::PathBuf, Vec<&[u8]>)> =
+        vec![(design_path, vec![design.as_bytes()])];
     files.extend(
-        rep.files
-            .into_iter()
-            .map(|(name, text)| (dir.join(name), text.into_bytes())),
+        pieces
+            .iter()
+            .map(|(name, p)| (dir.join(name), p.iter().map(|x| x.as_bytes()).collect())),
     );
     let names: Vec<String> = files
         .iter()
         .filter_map(|(p, _)| p.file_name())
         .map(|n| n.to_string_lossy().into_owned())
         .collect();
-    write_files(&[spec_path], files)?;
+    write_file_pieces(&[spec_path], &files)?;
     let dir_s = dir.display().to_string();
     let summary = match format {
         SummaryFormat::Text => summary_text_with(&spec, &r, &dir_s, cat.as_ref()),
@@ -333,6 +334,44 @@ pub fn run_spec_as(
         }
     };
     Ok((r, summary))
+}
+
+/// `design.yaml`'s text (`design_v` emitted, [`crate::format::yaml::to_yaml`]) and the
+/// report of that text ([`report_files_of_text_known`], `file` its path). The report is
+/// drawn from the design read off `design_v`'s tree while the text is emitted and parsed
+/// on another thread, and kept only when the text's reading is that same design and
+/// value, bit for bit (their `Debug` texts: every f64 spelled exactly): the report is a
+/// pure function of them, so its bytes are those of the text's report. Otherwise (never
+/// seen) the report is drawn again from the text.
+fn emitted_report(
+    file: &str,
+    design_v: &Value,
+    opts: &report::ReportOptions,
+    known: &[report::KnownMetrics],
+) -> Result<(String, report::ReportDoc), RunError> {
+    let early = crate::format::yaml::design_and_value_of_json(file, design_v);
+    let (text, parsed, early_rep) = std::thread::scope(|sc| {
+        let emit = sc.spawn(|| {
+            let text = crate::format::yaml::to_yaml(design_v);
+            let parsed = crate::format::yaml::parse_design_and_value(file, &text);
+            (text, parsed)
+        });
+        let early_rep = early
+            .as_ref()
+            .map(|(design, doc)| design_report_doc_of(file, design, doc, opts, known));
+        let (text, parsed) = emit.join().unwrap_or_else(|p| std::panic::resume_unwind(p));
+        (text, parsed, early_rep)
+    });
+    let (design, doc) = parsed.map_err(RunError::Input)?;
+    match (early, early_rep) {
+        (Some(e), Some(rep)) if format!("{e:?}") == format!("{:?}", (&design, &doc)) => {
+            Ok((text, rep?))
+        }
+        _ => {
+            let rep = design_report_doc_of(file, &design, &doc, opts, known)?;
+            Ok((text, rep))
+        }
+    }
 }
 
 /// The metrics a run already has, for its report ([`report::KnownMetrics`]: used only
@@ -405,34 +444,41 @@ pub fn report_files_of_text_known(
     // the typed design and the generic value, from one load of the text
     let (design, doc) =
         crate::format::yaml::parse_design_and_value(file, text).map_err(RunError::Input)?;
+    design_report_doc_of(file, &design, &doc, opts, known).map(report::ReportDoc::into_files)
+}
+
+/// [`report::design_report_doc`] of the design file `file` read as `design` and `doc`.
+fn design_report_doc_of(
+    file: &str,
+    design: &crate::spec::DesignFile,
+    doc: &Value,
+    opts: &report::ReportOptions,
+    known: &[report::KnownMetrics],
+) -> Result<report::ReportDoc, RunError> {
     let source = std::path::Path::new(file)
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_else(|| "design.yaml".into());
-    report::design_report_known(&design, &doc, &source, opts, known).map_err(|m| RunError::Output {
+    report::design_report_doc(design, doc, &source, opts, known).map_err(|m| RunError::Output {
         path: file.to_string(),
         error: std::io::Error::other(m),
     })
 }
 
-/// Write the files of one run as one ([`crate::util::io::write_all_atomic_with`]): nothing
-/// is replaced unless every file could be written, and no output may be an input. Without
-/// fsync ([`Durability::Unsynced`]): the files are a pure function of the spec or design
-/// file, which a rerun regenerates byte for byte, and the ten device flushes would be most
-/// of a run's time (about 4 ms each here); the renames keep every file whole for readers
-/// and against an interrupted run, but a power loss within seconds of a run can leave a
-/// file old or empty.
-fn write_files(
+/// Write the files of one run as one ([`crate::util::io::write_pieces_atomic_with`], each
+/// file given as its pieces): nothing is replaced unless every file could be written, and
+/// no output may be an input. Without fsync ([`Durability::Unsynced`]): the files are a
+/// pure function of the spec or design file, which a rerun regenerates byte for byte, and
+/// the ten device flushes would be most of a run's time (about 4 ms each here); the
+/// renames keep every file whole for readers and against an interrupted run, but a power
+/// loss within seconds of a run can leave a file old or empty.
+fn write_file_pieces(
     inputs: &[&std::path::Path],
-    files: Vec<(std::path::PathBuf, Vec<u8>)>,
+    files: &[(std::path::PathBuf, Vec<&[u8]>)],
 ) -> Result<Vec<std::path::PathBuf>, RunError> {
     let paths: Vec<std::path::PathBuf> = files.iter().map(|(p, _)| p.clone()).collect();
     refuse_overwriting_inputs(inputs, &paths)?;
-    let refs: Vec<(std::path::PathBuf, &[u8])> = files
-        .iter()
-        .map(|(p, b)| (p.clone(), b.as_slice()))
-        .collect();
-    crate::util::io::write_all_atomic_with(&refs, Durability::Unsynced).map_err(|e| {
+    crate::util::io::write_pieces_atomic_with(files, Durability::Unsynced).map_err(|e| {
         RunError::Output {
             path: e.path.display().to_string(),
             error: std::io::Error::new(e.error.kind(), e.to_string()),
@@ -443,7 +489,7 @@ fn write_files(
 
 /// `dtg-synth report DESIGN.yaml [--out DIR]`: regenerate `report.md`, `report.html` and
 /// the figures of a design file into `out` (default: the design's folder), each written
-/// as one run ([`write_files`]); none of them may be the design or one of `extra_inputs`
+/// as one run ([`write_file_pieces`]); none of them may be the design or one of `extra_inputs`
 /// (an ADC file). Returns the files written and whether every requirement is met.
 pub fn write_design_report(
     design_path: &std::path::Path,
@@ -454,7 +500,9 @@ pub fn write_design_report(
     let file = design_path.display().to_string();
     // read_text gives the same messages as `verify` (missing file, directory, size, UTF-8).
     let text = crate::format::yaml::read_text(design_path).map_err(RunError::Input)?;
-    let rep = report_files_of_text(&file, &text, opts)?;
+    let (design, doc) =
+        crate::format::yaml::parse_design_and_value(&file, &text).map_err(RunError::Input)?;
+    let rep = design_report_doc_of(&file, &design, &doc, opts, &[])?;
     let dir = match out {
         Some(d) => d.to_path_buf(),
         None => match design_path.parent() {
@@ -466,13 +514,13 @@ pub fn write_design_report(
         path: dir.display().to_string(),
         error: e,
     })?;
-    let files = rep
-        .files
-        .into_iter()
-        .map(|(name, text)| (dir.join(name), text.into_bytes()))
+    let pieces = rep.file_pieces();
+    let files: Vec<(std::path::PathBuf, Vec<&[u8]>)> = pieces
+        .iter()
+        .map(|(name, p)| (dir.join(name), p.iter().map(|x| x.as_bytes()).collect()))
         .collect();
     let mut inputs = vec![design_path];
     inputs.extend(extra_inputs);
-    let written = write_files(&inputs, files)?;
+    let written = write_file_pieces(&inputs, &files)?;
     Ok((written, rep.met))
 }

@@ -15,6 +15,19 @@ fn root() -> PathBuf {
 
 /// design.yaml of a spec's synthesis, with the synthesis and its known metrics.
 fn run(name: &str) -> (String, Vec<KnownMetrics>, synthesis::Synthesis) {
+    let (text, known, r, _) = run_value(name);
+    (text, known, r)
+}
+
+/// [`run`] and the design file's value that design.yaml is the YAML of.
+fn run_value(
+    name: &str,
+) -> (
+    String,
+    Vec<KnownMetrics>,
+    synthesis::Synthesis,
+    serde_json::Value,
+) {
     let path = root().join("specs").join(name);
     let s = yaml::read_spec(&path).unwrap();
     let r = synthesis::synthesize(&s);
@@ -26,7 +39,7 @@ fn run(name: &str) -> (String, Vec<KnownMetrics>, synthesis::Synthesis) {
         "{name}: the catalog comparison given or computed"
     );
     let known = output::known_metrics(&s, &r, cat.as_ref());
-    (yaml::to_yaml(&v), known, r)
+    (yaml::to_yaml(&v), known, r, v)
 }
 
 /// With or without the known metrics, the same bytes: for a catalog gyro without and with
@@ -51,6 +64,55 @@ fn known_metrics_give_the_report_of_the_design_file_alone() {
             assert!(a == b, "{name}: {na} differs with the known metrics");
         }
     }
+}
+
+/// A run draws its report from the design read off design.yaml's value while the text is
+/// emitted and parsed, and keeps it only when the text reads as the same design and value
+/// (else draws it again): they are the same here, bit for bit, so that the report is not
+/// drawn twice; and the report of that reading is the text's.
+#[test]
+fn a_design_value_reads_as_its_text() {
+    for name in ["mg4.yaml", "mg4_comp.yaml", "gvk3_10db.yaml"] {
+        let (text, known, _, v) = run_value(name);
+        let file = "x/design.yaml";
+        let from_value = yaml::design_and_value_of_json(file, &v).expect(name);
+        let from_text = yaml::parse_design_and_value(file, &text).unwrap();
+        assert_eq!(
+            format!("{from_value:?}"),
+            format!("{from_text:?}"),
+            "{name}"
+        );
+        let o = ReportOptions::default();
+        let (d, doc) = &from_value;
+        let rep = dtg_synth::report::design_report_doc(d, doc, "design.yaml", &o, &known)
+            .unwrap()
+            .into_files();
+        let of_text = output::report_files_of_text_known(file, &text, &o, &known).unwrap();
+        assert!(rep.files == of_text.files, "{name}");
+    }
+    // a value that is not a design reads as none
+    assert!(yaml::design_and_value_of_json("x.yaml", &serde_json::json!({"name": "x"})).is_none());
+}
+
+/// A report's files in pieces (the HTML's text between its SVGs, the SVGs borrowed), as
+/// a run writes them, join into the report's whole files.
+#[test]
+fn report_pieces_join_into_the_report_files() {
+    let (text, known, _) = run("mg4.yaml");
+    let (d, doc) = yaml::parse_design_and_value("x/design.yaml", &text).unwrap();
+    let o = ReportOptions::default();
+    let rd = dtg_synth::report::design_report_doc(&d, &doc, "design.yaml", &o, &known).unwrap();
+    let pieces: Vec<(String, String)> = rd
+        .file_pieces()
+        .into_iter()
+        .map(|(n, p)| (n, p.concat()))
+        .collect();
+    let html_parts = rd.file_pieces()[1].1.len();
+    assert!(
+        html_parts > 7,
+        "the HTML around its seven figures: {html_parts} pieces"
+    );
+    assert!(pieces == rd.into_files().files);
 }
 
 /// The known metrics are used (not recomputed): given wrong metrics under the design's

@@ -158,16 +158,22 @@ impl Doc {
     /// One HTML file, readable offline: no external style, script, font or image; the
     /// figures are inline SVG.
     pub fn html(&self) -> String {
-        // the inline SVGs are most of it: room for them and the text at once
-        let svg_bytes: usize = self
-            .blocks
-            .iter()
-            .map(|b| match b {
-                Block::Figure { svg, .. } => svg.len(),
-                _ => 0,
-            })
-            .sum();
-        let mut o = String::with_capacity(svg_bytes + (1 << 16));
+        let pieces = self.html_pieces();
+        // the inline SVGs are most of it: room for all at once
+        let mut o = String::with_capacity(pieces.iter().map(|p| p.len()).sum());
+        for p in &pieces {
+            o += p;
+        }
+        o
+    }
+
+    /// [`Doc::html`] in pieces, one after the other: the text between the figures, and
+    /// the figures' SVGs borrowed from their blocks (a report's file writer writes them
+    /// as they are, without joining most of a report's bytes into one more buffer).
+    pub fn html_pieces(&self) -> Vec<std::borrow::Cow<'_, str>> {
+        use std::borrow::Cow;
+        let mut pieces: Vec<Cow<'_, str>> = Vec::new();
+        let mut o = String::with_capacity(1 << 16);
         o += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
         let _ = writeln!(o, "<title>{}</title>", html_escape(&self.title));
         let _ = writeln!(o, "<style>{HTML_STYLE}</style>\n</head>\n<body>");
@@ -211,7 +217,8 @@ impl Doc {
                 Block::Figure { file, caption, svg } => {
                     let id = file.trim_end_matches(".svg");
                     let _ = writeln!(o, "<figure id=\"{}\">", html_escape(id));
-                    o += svg.trim_end();
+                    pieces.push(Cow::Owned(std::mem::take(&mut o)));
+                    pieces.push(Cow::Borrowed(svg.trim_end()));
                     let _ = writeln!(
                         o,
                         "\n<figcaption>{} (<code>{}</code>)</figcaption>\n</figure>",
@@ -222,6 +229,7 @@ impl Doc {
             }
         }
         o += "</body>\n</html>\n";
-        o
+        pieces.push(Cow::Owned(o));
+        pieces
     }
 }

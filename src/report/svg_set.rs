@@ -101,5 +101,13 @@ pub(crate) fn take_figures(blocks: &mut [Block]) -> SvgFiles {
         .collect()
 }
 
+/// The figures of `blocks` as (file name, SVG), in their order, borrowed.
+pub(crate) fn figures_of(blocks: &[Block]) -> impl Iterator<Item = (&str, &str)> {
+    blocks.iter().filter_map(|b| match b {
+        Block::Figure { file, svg, .. } => Some((file.as_str(), svg.as_str())),
+        _ => None,
+    })
+}
+
 /// The SVG files of a report: (file name, contents), in the order of [`FIGURE_FILES`].
 pub(crate) type SvgFiles = Vec<(String, String)>;

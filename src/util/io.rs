@@ -162,6 +162,17 @@ pub fn write_all_atomic_with(
     files: &[(PathBuf, &[u8])],
     durability: Durability,
 ) -> Result<(), WriteAllError> {
+    let pieces: Vec<(PathBuf, Vec<&[u8]>)> =
+        files.iter().map(|(p, b)| (p.clone(), vec![*b])).collect();
+    write_pieces_atomic_with(&pieces, durability)
+}
+
+/// [`write_all_atomic_with`] of files each given as pieces written one after the other
+/// (a file's bytes are their concatenation, never joined in memory).
+pub fn write_pieces_atomic_with(
+    files: &[(PathBuf, Vec<&[u8]>)],
+    durability: Durability,
+) -> Result<(), WriteAllError> {
     let synced = durability == Durability::Synced;
     let fail = |path: &Path, error: std::io::Error| WriteAllError {
         path: path.to_path_buf(),
@@ -189,10 +200,10 @@ pub fn write_all_atomic_with(
         use rayon::prelude::*;
         files
             .par_iter()
-            .map(|(path, bytes)| {
+            .map(|(path, pieces)| {
                 let (tmp, _) = temp_path(path)?;
                 let mut f = create_exclusive(&tmp)?;
-                let w = f.write_all(bytes);
+                let w = pieces.iter().try_for_each(|b| f.write_all(b));
                 let w = if synced {
                     w.and_then(|_| f.sync_all())
                 } else {
@@ -404,6 +415,20 @@ mod tests {
             assert_eq!(fs::read_to_string(&a).unwrap(), "333");
             assert_eq!(fs::read_dir(dir.path()).unwrap().count(), 3, "{d:?}");
         }
+    }
+
+    #[test]
+    fn pieces_are_written_one_after_the_other() {
+        let dir = tempfile::tempdir().unwrap();
+        let (a, b) = (dir.path().join("a"), dir.path().join("b"));
+        let pieces: Vec<(PathBuf, Vec<&[u8]>)> = vec![
+            (a.clone(), vec![b"ab", b"", b"cde"]),
+            (b.clone(), Vec::new()),
+        ];
+        write_pieces_atomic_with(&pieces, Durability::Unsynced).unwrap();
+        assert_eq!(fs::read_to_string(&a).unwrap(), "abcde");
+        assert_eq!(fs::read_to_string(&b).unwrap(), "");
+        assert_eq!(fs::read_dir(dir.path()).unwrap().count(), 2);
     }
 
     #[test]

@@ -100,6 +100,61 @@ pub fn design_report_known(
     opts: &ReportOptions,
     known: &[KnownMetrics],
 ) -> Result<ReportFiles, String> {
+    design_report_doc(design, doc, source, opts, known).map(ReportDoc::into_files)
+}
+
+/// A design report before its files are made: the document (its figure blocks holding
+/// the SVGs), its Markdown, and whether every requirement is met.
+#[derive(Debug, Clone)]
+pub struct ReportDoc {
+    pub doc: Doc,
+    pub markdown: String,
+    pub met: bool,
+}
+
+impl ReportDoc {
+    /// The files (`report.md`, `report.html`, the figures), each as its pieces in order
+    /// (the HTML's text between its figures and the figures' SVGs borrowed:
+    /// [`Doc::html_pieces`]); [`ReportDoc::into_files`] joins them, the same bytes.
+    pub fn file_pieces(&self) -> Vec<(String, Vec<std::borrow::Cow<'_, str>>)> {
+        use std::borrow::Cow;
+        let mut files = vec![
+            (
+                "report.md".to_string(),
+                vec![Cow::Borrowed(&self.markdown[..])],
+            ),
+            ("report.html".to_string(), self.doc.html_pieces()),
+        ];
+        files.extend(
+            crate::report::svg_set::figures_of(&self.doc.blocks)
+                .map(|(file, svg)| (file.to_string(), vec![Cow::Borrowed(svg)])),
+        );
+        files
+    }
+
+    /// The files: `report.md`, `report.html` and the figures, each whole.
+    pub fn into_files(mut self) -> ReportFiles {
+        let mut files = vec![
+            ("report.md".to_string(), self.markdown),
+            ("report.html".to_string(), self.doc.html()),
+        ];
+        // the SVGs, held by the figure blocks for the HTML, moved out as the figure files
+        files.extend(crate::report::svg_set::take_figures(&mut self.doc.blocks));
+        ReportFiles {
+            files,
+            met: self.met,
+        }
+    }
+}
+
+/// [`design_report_known`] before its files are made.
+pub fn design_report_doc(
+    design: &DesignFile,
+    doc: &Value,
+    source: &str,
+    opts: &ReportOptions,
+    known: &[KnownMetrics],
+) -> Result<ReportDoc, String> {
     let req = requirements_or_default(design);
     let (v, cat) = rayon::join(
         || {
@@ -138,15 +193,13 @@ pub fn design_report_known(
     b.extend(bench_blocks(&x.v, opts));
     b.extend(search_blocks(&x.rec));
 
-    let mut d = Doc {
+    let d = Doc {
         title: format!("Design report: {}", design.name),
         blocks: b,
     };
-    let mut files = vec![
-        ("report.md".to_string(), d.markdown()),
-        ("report.html".to_string(), d.html()),
-    ];
-    // the SVGs, held by the figure blocks for the HTML, moved out as the figure files
-    files.extend(crate::report::svg_set::take_figures(&mut d.blocks));
-    Ok(ReportFiles { files, met })
+    Ok(ReportDoc {
+        markdown: d.markdown(),
+        doc: d,
+        met,
+    })
 }
