@@ -340,8 +340,9 @@ pub fn run_spec_as(
 /// report of that text ([`report_files_of_text_known`], `file` its path). The report is
 /// drawn from the design read off `design_v`'s tree while the text is emitted and parsed
 /// on another thread, and kept only when the text's reading is that same design and
-/// value, bit for bit (their `Debug` texts: every f64 spelled exactly): the report is a
-/// pure function of them, so its bytes are those of the text's report. Otherwise (never
+/// value, bit for bit ([`same_json`]; the designs' `Debug` texts, which spell every f64
+/// exactly): the report is a pure function of them, so its bytes are those of the text's
+/// report. Otherwise (never
 /// seen) the report is drawn again from the text.
 fn emitted_report(
     file: &str,
@@ -364,13 +365,41 @@ fn emitted_report(
     });
     let (design, doc) = parsed.map_err(RunError::Input)?;
     match (early, early_rep) {
-        (Some(e), Some(rep)) if format!("{e:?}") == format!("{:?}", (&design, &doc)) => {
+        (Some((d0, v0)), Some(rep))
+            if same_json(&v0, &doc) && format!("{d0:?}") == format!("{design:?}") =>
+        {
             Ok((text, rep?))
         }
         _ => {
             let rep = design_report_doc_of(file, &design, &doc, opts, known)?;
             Ok((text, rep))
         }
+    }
+}
+
+/// The two values are the same tree, every number the same kind and bits (so -0 is not
+/// 0), every mapping's keys in the same order.
+fn same_json(a: &Value, b: &Value) -> bool {
+    match (a, b) {
+        (Value::Null, Value::Null) => true,
+        (Value::Bool(x), Value::Bool(y)) => x == y,
+        (Value::Number(x), Value::Number(y)) => {
+            x.is_f64() == y.is_f64()
+                && x.as_u64() == y.as_u64()
+                && x.as_i64() == y.as_i64()
+                && x.as_f64().map(f64::to_bits) == y.as_f64().map(f64::to_bits)
+        }
+        (Value::String(x), Value::String(y)) => x == y,
+        (Value::Array(x), Value::Array(y)) => {
+            x.len() == y.len() && x.iter().zip(y).all(|(p, q)| same_json(p, q))
+        }
+        (Value::Object(x), Value::Object(y)) => {
+            x.len() == y.len()
+                && x.iter()
+                    .zip(y)
+                    .all(|((kp, p), (kq, q))| kp == kq && same_json(p, q))
+        }
+        _ => false,
     }
 }
 
@@ -523,4 +552,27 @@ pub fn write_design_report(
     inputs.extend(extra_inputs);
     let written = write_file_pieces(&inputs, &files)?;
     Ok((written, rep.met))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::same_json;
+    use serde_json::json;
+
+    #[test]
+    fn same_json_is_the_same_tree_bit_for_bit() {
+        let a = json!({"k": 1.5, "n": [1, -2, null, true, "s"], "z": 0.0});
+        assert!(same_json(&a, &a.clone()));
+        for b in [
+            json!({"k": 1.5, "n": [1, -2, null, true, "s"], "z": -0.0}),
+            json!({"k": 1.5, "n": [1.0, -2, null, true, "s"], "z": 0.0}),
+            json!({"k": 1.5000000000000002, "n": [1, -2, null, true, "s"], "z": 0.0}),
+            json!({"k": 1.5, "n": [1, -2, null, true], "z": 0.0}),
+            json!({"z": 0.0, "k": 1.5, "n": [1, -2, null, true, "s"]}),
+            json!({"k": 1.5, "n": [1, -2, null, false, "s"], "z": 0.0}),
+            json!({"k": 1.5, "n": [1, -2, null, true, "t"], "z": 0.0}),
+        ] {
+            assert!(!same_json(&a, &b), "{b}");
+        }
+    }
 }

@@ -367,6 +367,31 @@ impl Part {
     }
 }
 
+/// Q at one grid point and what the loop-at-a-time sweep keeps of it.
+#[inline(always)]
+fn point_of(pt: PlantPoint, lag: [Complex64; 2], g: &Gains, h: f64, hh: f64) -> (Complex64, Point) {
+    let [c, d] = lag;
+    let q = g.kpk * c + g.kik * d;
+    let qh = Complex64::new(q.re, q.im + pt.hw);
+    let num = q * qh;
+    let den = Complex64::new(pt.p - pt.hw * qh.im, pt.hw * qh.re);
+    let delta = Complex64::new(pt.p, 0.0) + qh * qh;
+    let inner = Complex64::new(h * q.re, h * q.im + pt.m);
+    // |main|² = m_num / m_den; no division per point (maxima by cross-multiplication)
+    let m_num = q.norm_sqr() * inner.norm_sqr() * hh;
+    let cur = Point {
+        lw: pt.lw,
+        num,
+        den,
+        gain: num.norm_sqr() - den.norm_sqr(),
+        // sign of Im L: that of Im (num · conj(den)), as in `Complex64` multiplication
+        nd_im: num.im * den.re - num.re * den.im,
+        m_num,
+        m_den: delta.norm_sqr(),
+    };
+    (q, cur)
+}
+
 /// One pass over `pts`; with `seeded`, the first point is only the previous point of the
 /// second (its crossings with the point before and its maxima belong to the run before).
 fn sweep_run(
@@ -389,31 +414,20 @@ fn sweep_run(
     );
     let mut prev: Option<Point> = None;
     let hh = 1.0 / (h * h);
-    for (i, (pt, &[c, d])) in pts.iter().zip(lag).enumerate() {
-        let seed = seeded && i == 0;
-        let q = g.kpk * c + g.kik * d;
-        let qh = Complex64::new(q.re, q.im + pt.hw);
-        let num = q * qh;
-        let den = Complex64::new(pt.p - pt.hw * qh.im, pt.hw * qh.re);
-        let delta = Complex64::new(pt.p, 0.0) + qh * qh;
-        let inner = Complex64::new(h * q.re, h * q.im + pt.m);
-        // |main|² = m_num / m_den; no division per point (maxima by cross-multiplication)
-        let q_sq = q.norm_sqr();
-        let m_num = q_sq * inner.norm_sqr() * hh;
-        let m_den = delta.norm_sqr();
-        if !seed {
-            peak.push(m_num, m_den);
+    let first = usize::from(seeded && !pts.is_empty());
+    if first == 1 {
+        let (q, cur) = point_of(pts[0], lag[0], g, h, hh);
+        if complex {
+            let nn = q.norm_sqr();
+            pos.seed(cur.lw, Complex64::new(q.im, -q.re), pts[0].d_pos, nn);
+            neg.seed(cur.lw, Complex64::new(q.im, q.re), pts[0].d_neg, nn);
         }
-        let cur = Point {
-            lw: pt.lw,
-            num,
-            den,
-            gain: num.norm_sqr() - den.norm_sqr(),
-            // sign of Im L: that of Im (num · conj(den)), as in `Complex64` multiplication
-            nd_im: num.im * den.re - num.re * den.im,
-            m_num,
-            m_den,
-        };
+        prev = Some(cur);
+    }
+    for (pt, &lag) in pts[first..].iter().zip(&lag[first..]) {
+        let (q, cur) = point_of(*pt, lag, g, h, hh);
+        let (num, den, m_num, m_den) = (cur.num, cur.den, cur.m_num, cur.m_den);
+        peak.push(m_num, m_den);
         if let Some(p0) = prev {
             let lw = cur.lw;
             let lw0 = p0.lw;
@@ -447,16 +461,10 @@ fn sweep_run(
         prev = Some(cur);
         if complex {
             // |n|² = Im Q² + Re Q², the same sum as |Q|² (addition commutes exactly)
-            let (nn, im_sq) = (q_sq, q.re * q.re);
-            let (np, nm) = (Complex64::new(q.im, -q.re), Complex64::new(q.im, q.re));
-            if seed {
-                pos.seed(lw, np, pt.d_pos, nn);
-                neg.seed(lw, nm, pt.d_neg, nn);
-            } else {
-                pos.point(pl, g, lw, np, pt.d_pos, nn, im_sq);
-                if !pt.cluster {
-                    neg.point(pl, g, lw, nm, pt.d_neg, nn, im_sq);
-                }
+            let (nn, im_sq) = (q.norm_sqr(), q.re * q.re);
+            pos.point(pl, g, lw, Complex64::new(q.im, -q.re), pt.d_pos, nn, im_sq);
+            if !pt.cluster {
+                neg.point(pl, g, lw, Complex64::new(q.im, q.re), pt.d_neg, nn, im_sq);
             }
         }
     }

@@ -181,17 +181,26 @@ pub fn design_report_doc(
         cat_same,
         met,
     };
-    let mut b = header(&x, source);
-    b.extend(loop_section(&x));
-    b.extend(requirement_table(&x));
-    b.extend(why_not_met(&x));
-    b.extend(active_blocks(&x));
-    b.extend(figure_section(&x)?);
-    b.extend(channel_section(&x));
-    b.extend(stability_section(&x));
-    b.extend(robust_blocks(&x.rec));
-    b.extend(bench_blocks(&x.v, opts));
-    b.extend(search_blocks(&x.rec));
+    // The figures (most of the time, drawn in parallel) beside the other sections, each a
+    // pure function of the context: the blocks in the same order whatever the timing.
+    let (figures, (mut b, after)) = rayon::join(
+        || figure_section(&x),
+        || {
+            let mut b = header(&x, source);
+            b.extend(loop_section(&x));
+            b.extend(requirement_table(&x));
+            b.extend(why_not_met(&x));
+            b.extend(active_blocks(&x));
+            let mut after = channel_section(&x);
+            after.extend(stability_section(&x));
+            after.extend(robust_blocks(&x.rec));
+            after.extend(bench_blocks(&x.v, opts));
+            after.extend(search_blocks(&x.rec));
+            (b, after)
+        },
+    );
+    b.extend(figures?);
+    b.extend(after);
 
     let d = Doc {
         title: format!("Design report: {}", design.name),
