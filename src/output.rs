@@ -303,6 +303,7 @@ pub fn run_spec_as(
     let known = known_metrics(&spec, &r, cat.as_ref());
     let (design, rep) = emitted_report(
         &design_path.display().to_string(),
+        &design_file_of(&spec, &r),
         &design_v,
         &report::ReportOptions::default(),
         &known,
@@ -336,45 +337,49 @@ pub fn run_spec_as(
     Ok((r, summary))
 }
 
+/// The design file a synthesis writes, as reading its `design.yaml` gives it: the spec's
+/// name, gyro and requirements, the loop and compensator found (a run checks that the
+/// text reads back as exactly this: [`emitted_report`]).
+pub fn design_file_of(spec: &Spec, r: &Synthesis) -> crate::spec::DesignFile {
+    crate::spec::DesignFile {
+        name: spec.name.clone(),
+        gyro: spec.gyro.clone(),
+        lp: r.lp,
+        compensator: r.compensator.as_ref().map(|d| d.c.clone()),
+        requirements: Some(spec.requirements.clone()),
+    }
+}
+
 /// `design.yaml`'s text (`design_v` emitted, [`crate::format::yaml::to_yaml`]) and the
 /// report of that text ([`report_files_of_text_known`], `file` its path). The report is
-/// drawn from the design read off `design_v`'s tree while the text is emitted and parsed
-/// on another thread, and kept only when the text's reading is that same design and
+/// drawn from `design` ([`design_file_of`]) and `design_v` while the text is emitted and
+/// parsed on another thread, and kept only when the text reads as that same design and
 /// value, bit for bit ([`same_json`]; the designs' `Debug` texts, which spell every f64
 /// exactly): the report is a pure function of them, so its bytes are those of the text's
-/// report. Otherwise (never
-/// seen) the report is drawn again from the text.
+/// report. Otherwise (never seen) the report is drawn again from the text.
 fn emitted_report(
     file: &str,
+    design: &crate::spec::DesignFile,
     design_v: &Value,
     opts: &report::ReportOptions,
     known: &[report::KnownMetrics],
 ) -> Result<(String, report::ReportDoc), RunError> {
-    let early = crate::format::yaml::design_and_value_of_json(file, design_v);
-    let (text, parsed, early_rep) = std::thread::scope(|sc| {
+    let (text, parsed, early) = std::thread::scope(|sc| {
         let emit = sc.spawn(|| {
             let text = crate::format::yaml::to_yaml(design_v);
             let parsed = crate::format::yaml::parse_design_and_value(file, &text);
             (text, parsed)
         });
-        let early_rep = early
-            .as_ref()
-            .map(|(design, doc)| design_report_doc_of(file, design, doc, opts, known));
+        let early = design_report_doc_of(file, design, design_v, opts, known);
         let (text, parsed) = emit.join().unwrap_or_else(|p| std::panic::resume_unwind(p));
-        (text, parsed, early_rep)
+        (text, parsed, early)
     });
-    let (design, doc) = parsed.map_err(RunError::Input)?;
-    match (early, early_rep) {
-        (Some((d0, v0)), Some(rep))
-            if same_json(&v0, &doc) && format!("{d0:?}") == format!("{design:?}") =>
-        {
-            Ok((text, rep?))
-        }
-        _ => {
-            let rep = design_report_doc_of(file, &design, &doc, opts, known)?;
-            Ok((text, rep))
-        }
+    let (read, doc) = parsed.map_err(RunError::Input)?;
+    if same_json(design_v, &doc) && format!("{design:?}") == format!("{read:?}") {
+        return Ok((text, early?));
     }
+    let rep = design_report_doc_of(file, &read, &doc, opts, known)?;
+    Ok((text, rep))
 }
 
 /// The two values are the same tree, every number the same kind and bits (so -0 is not

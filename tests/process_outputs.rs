@@ -15,19 +15,6 @@ fn root() -> PathBuf {
 
 /// design.yaml of a spec's synthesis, with the synthesis and its known metrics.
 fn run(name: &str) -> (String, Vec<KnownMetrics>, synthesis::Synthesis) {
-    let (text, known, r, _) = run_value(name);
-    (text, known, r)
-}
-
-/// [`run`] and the design file's value that design.yaml is the YAML of.
-fn run_value(
-    name: &str,
-) -> (
-    String,
-    Vec<KnownMetrics>,
-    synthesis::Synthesis,
-    serde_json::Value,
-) {
     let path = root().join("specs").join(name);
     let s = yaml::read_spec(&path).unwrap();
     let r = synthesis::synthesize(&s);
@@ -39,7 +26,7 @@ fn run_value(
         "{name}: the catalog comparison given or computed"
     );
     let known = output::known_metrics(&s, &r, cat.as_ref());
-    (yaml::to_yaml(&v), known, r, v)
+    (yaml::to_yaml(&v), known, r)
 }
 
 /// With or without the known metrics, the same bytes: for a catalog gyro without and with
@@ -66,32 +53,48 @@ fn known_metrics_give_the_report_of_the_design_file_alone() {
     }
 }
 
-/// A run draws its report from the design read off design.yaml's value while the text is
-/// emitted and parsed, and keeps it only when the text reads as the same design and value
-/// (else draws it again): they are the same here, bit for bit, so that the report is not
-/// drawn twice; and the report of that reading is the text's.
+/// A run draws its report from the design it synthesized (`output::design_file_of`) and
+/// design.yaml's value while the text is emitted and parsed, and keeps it only when the
+/// text reads as the same design and value (else draws it again): they are the same here,
+/// bit for bit, so that the report is not drawn twice (catalog gyros, with and without a
+/// compensator, an infeasible spec, an inline gyro with and without its optional keys);
+/// and the report of the design is that of the text.
 #[test]
-fn a_design_value_reads_as_its_text() {
-    for name in ["mg4.yaml", "mg4_comp.yaml", "gvk3_10db.yaml"] {
-        let (text, known, _, v) = run_value(name);
+fn a_synthesized_design_reads_back_as_itself() {
+    let inline = "name: inline\ngyro:\n  A: 1.8e-5\n  H: 0.03\n  angle_sensor_gain: 8.0\n  \
+                  torquer_gain: 0.3\n  amplifier_gain: 4.0\nrequirements:\n  bandwidth_hz: 80\n  \
+                  phase_margin_deg: 40\n";
+    let named = inline.replace("gyro:\n", "gyro:\n  name: my-gyro\n  rate_range_dps: 120\n");
+    let mut specs: Vec<(String, spec::Spec)> = ["mg4.yaml", "mg4_comp.yaml", "gvk3_10db.yaml"]
+        .iter()
+        .map(|n| {
+            (
+                n.to_string(),
+                yaml::read_spec(&root().join("specs").join(n)).unwrap(),
+            )
+        })
+        .collect();
+    for (n, t) in [("inline.yaml", inline.to_string()), ("named.yaml", named)] {
+        specs.push((n.to_string(), yaml::parse_spec(n, &t).unwrap()));
+    }
+    for (name, s) in specs {
+        let r = synthesis::synthesize(&s);
+        let cat = compare_catalog(&s);
+        let v = output::design_value_with(&s, &name, &r, cat.as_ref());
+        let text = yaml::to_yaml(&v);
         let file = "x/design.yaml";
-        let from_value = yaml::design_and_value_of_json(file, &v).expect(name);
-        let from_text = yaml::parse_design_and_value(file, &text).unwrap();
-        assert_eq!(
-            format!("{from_value:?}"),
-            format!("{from_text:?}"),
-            "{name}"
-        );
+        let (read, doc) = yaml::parse_design_and_value(file, &text).unwrap();
+        let design = output::design_file_of(&s, &r);
+        assert_eq!(format!("{design:?}"), format!("{read:?}"), "{name}");
+        assert_eq!(format!("{v:?}"), format!("{doc:?}"), "{name}: the value");
+        let known = output::known_metrics(&s, &r, cat.as_ref());
         let o = ReportOptions::default();
-        let (d, doc) = &from_value;
-        let rep = dtg_synth::report::design_report_doc(d, doc, "design.yaml", &o, &known)
+        let rep = dtg_synth::report::design_report_doc(&design, &v, "design.yaml", &o, &known)
             .unwrap()
             .into_files();
         let of_text = output::report_files_of_text_known(file, &text, &o, &known).unwrap();
         assert!(rep.files == of_text.files, "{name}");
     }
-    // a value that is not a design reads as none
-    assert!(yaml::design_and_value_of_json("x.yaml", &serde_json::json!({"name": "x"})).is_none());
 }
 
 /// A report's files in pieces (the HTML's text between its SVGs, the SVGs borrowed), as

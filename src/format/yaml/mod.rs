@@ -233,20 +233,6 @@ pub fn parse_design_and_value(
     }
 }
 
-/// The design and generic value read from the tree of `v` itself, without its text:
-/// what [`parse_design_and_value`] of the YAML text of `v` ([`to_yaml`]) gives when that
-/// text loads back to the same tree (a caller that needs the file's own reading compares
-/// the two). None where the tree is not a valid design or [`json_of_yaml`] does not
-/// reproduce it. `file` names the design in the defaults (the name from its stem).
-pub fn design_and_value_of_json(
-    file: &str,
-    v: &serde_json::Value,
-) -> Option<(DesignFile, serde_json::Value)> {
-    let root = serde_yaml::to_value(v).ok()?;
-    let design = design_of_root(file, &Ctx::new(file, ""), &root).ok()?;
-    Some((design, json_of_yaml(&root)?))
-}
-
 /// The serde_json value that deserializing the YAML text of `v` into one gives, for the
 /// trees where that is sure: null, booleans, strings, integers within u64 or i64,
 /// floats (non-finite ones null, as serde_json's own visitor makes them), sequences and
