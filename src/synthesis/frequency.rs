@@ -326,10 +326,14 @@ struct Part {
 impl Part {
     /// The figures of two consecutive runs, the second seeded with the first's last point:
     /// minima and the first bandwidth crossing as one pass finds them; a maximum the
-    /// second run's unless it is not larger, as one pass takes it. Where one pass's
-    /// running maximum may have gone another way (a comparison of two ratios by
-    /// cross-multiplication is exact except within a few roundings, so the two halves'
-    /// maxima would then be within [`NEAR_TIE`] of each other), None: one pass decides.
+    /// second run's unless it is not larger, as one pass takes it. Why a maximum joins
+    /// exactly: one pass enters the second run holding the first's maximum m1 and takes
+    /// a point only when larger than what it holds; the second run alone ends at m2. The
+    /// two end apart only if a comparison on the way goes against the exact order of the
+    /// ratios, which takes two ratios within a few roundings (about 1e-16 relative) of
+    /// each other, one of them m1, and m2 then within such a chain of near ties of m1
+    /// (a chain of a thousand grid points spans under 1e-12). So where the two maxima are
+    /// within [`NEAR_TIE`] of each other: None, one pass decides.
     fn joined(&self, next: &Part) -> Option<Part> {
         let half = |a: &Half, b: &Half| {
             Some(Half {
