@@ -315,11 +315,7 @@ pub fn run_spec_as(
     let pieces = rep.file_pieces();
     let mut files: Vec<(std::path::PathBuf, Vec<&[u8]>)> =
         vec![(design_path, vec![design.as_bytes()])];
-    files.extend(
-        pieces
-            .iter()
-            .map(|(name, p)| (dir.join(name), p.iter().map(|x| x.as_bytes()).collect())),
-    );
+    files.extend(pieces_in(&dir, &pieces));
     let names: Vec<String> = files
         .iter()
         .filter_map(|(p, _)| p.file_name())
@@ -475,10 +471,21 @@ pub fn report_files_of_text_known(
     opts: &report::ReportOptions,
     known: &[report::KnownMetrics],
 ) -> Result<report::ReportFiles, RunError> {
+    report_doc_of_text(file, text, opts, known).map(report::ReportDoc::into_files)
+}
+
+/// The report document of a design file's text, before its files are made: the text
+/// parsed ([`crate::format::yaml::parse_design_and_value`]), then [`design_report_doc_of`].
+fn report_doc_of_text(
+    file: &str,
+    text: &str,
+    opts: &report::ReportOptions,
+    known: &[report::KnownMetrics],
+) -> Result<report::ReportDoc, RunError> {
     // the typed design and the generic value, from one load of the text
     let (design, doc) =
         crate::format::yaml::parse_design_and_value(file, text).map_err(RunError::Input)?;
-    design_report_doc_of(file, &design, &doc, opts, known).map(report::ReportDoc::into_files)
+    design_report_doc_of(file, &design, &doc, opts, known)
 }
 
 /// [`report::design_report_doc`] of the design file `file` read as `design` and `doc`.
@@ -497,6 +504,17 @@ fn design_report_doc_of(
         path: file.to_string(),
         error: std::io::Error::other(m),
     })
+}
+
+/// A report's files ([`report::ReportDoc::file_pieces`]) as paths in `dir`, each with its
+/// pieces' bytes, for [`write_file_pieces`].
+fn pieces_in<'a>(
+    dir: &'a std::path::Path,
+    pieces: &'a [(String, Vec<std::borrow::Cow<'a, str>>)],
+) -> impl Iterator<Item = (std::path::PathBuf, Vec<&'a [u8]>)> + 'a {
+    pieces
+        .iter()
+        .map(move |(name, p)| (dir.join(name), p.iter().map(|x| x.as_bytes()).collect()))
 }
 
 /// Write the files of one run as one ([`crate::util::io::write_pieces_atomic_with`], each
@@ -523,8 +541,9 @@ fn write_file_pieces(
 
 /// `dtg-synth report DESIGN.yaml [--out DIR]`: regenerate `report.md`, `report.html` and
 /// the figures of a design file into `out` (default: the design's folder), each written
-/// as one run ([`write_file_pieces`]); none of them may be the design or one of `extra_inputs`
-/// (an ADC file). Returns the files written and whether every requirement is met.
+/// as one run ([`write_file_pieces`]); none of them may be the design or one of
+/// `extra_inputs` (an ADC file). Returns the files written and whether every requirement
+/// is met.
 pub fn write_design_report(
     design_path: &std::path::Path,
     out: Option<&std::path::Path>,
@@ -534,9 +553,7 @@ pub fn write_design_report(
     let file = design_path.display().to_string();
     // read_text gives the same messages as `verify` (missing file, directory, size, UTF-8).
     let text = crate::format::yaml::read_text(design_path).map_err(RunError::Input)?;
-    let (design, doc) =
-        crate::format::yaml::parse_design_and_value(&file, &text).map_err(RunError::Input)?;
-    let rep = design_report_doc_of(&file, &design, &doc, opts, &[])?;
+    let rep = report_doc_of_text(&file, &text, opts, &[])?;
     let dir = match out {
         Some(d) => d.to_path_buf(),
         None => match design_path.parent() {
@@ -549,10 +566,7 @@ pub fn write_design_report(
         error: e,
     })?;
     let pieces = rep.file_pieces();
-    let files: Vec<(std::path::PathBuf, Vec<&[u8]>)> = pieces
-        .iter()
-        .map(|(name, p)| (dir.join(name), p.iter().map(|x| x.as_bytes()).collect()))
-        .collect();
+    let files: Vec<(std::path::PathBuf, Vec<&[u8]>)> = pieces_in(&dir, &pieces).collect();
     let mut inputs = vec![design_path];
     inputs.extend(extra_inputs);
     let written = write_file_pieces(&inputs, &files)?;

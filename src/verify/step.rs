@@ -1,5 +1,5 @@
-//! Step response of the main output: partial fractions over the closed-loop poles, and by
-//! exact-discretization simulation as the second, independent method.
+//! Step response of the main output: partial fractions over the closed-loop poles (the
+//! exact-discretization simulation, the second, independent method, is `step_sim`).
 
 use super::step_sim::simulate_step;
 use crate::model::{Compensator, RateSensor};
