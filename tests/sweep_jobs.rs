@@ -122,7 +122,10 @@ fn slurm_scripts() {
     );
     assert!(!submit.contains("afterok") && !merge.contains("afterok"));
     assert!(merge.contains("if ! \"$DTG\" sweep status \"$DIR\"; then"));
-    assert!(submit.contains("sbatch --parsable --array=\"$tasks\" \"$DIR/sweep.sbatch\""));
+    assert!(submit.contains(&format!("\nLOG_PATTERN={}/logs\n", dir.display())), "{submit}");
+    assert!(submit.contains(
+        "sbatch --parsable --array=\"$tasks\" --output=\"$LOG_PATTERN/shard-%a.%A.out\" \"$DIR/sweep.sbatch\""
+    ));
     assert!(submit.contains("echo \"array job $array"));
     assert!(submit.contains("echo \"merge job $merge"));
     // submit.sh is executable; the shard folders are not made yet.
@@ -217,13 +220,25 @@ fn k8s_manifests() {
     let merge = fs::read_to_string(dir.join("k8s-merge.yaml")).unwrap();
     assert_eq!(fs::read_to_string(dir.join("sweep.yaml")).unwrap(), SWEEP);
     assert!(job.contains("UNTESTED"), "{job}");
-    assert!(job.contains("completionMode: Indexed"));
+    let yaml = |t: &str| serde_yaml::from_str::<serde_yaml::Value>(t).unwrap();
+    let (job_v, merge_v) = (yaml(&job), yaml(&merge));
+    assert_eq!(job_v["spec"]["completionMode"].as_str(), Some("Indexed"));
     assert!(job.contains("  completions: 4\n"));
-    assert!(job.contains("i=$((JOB_COMPLETION_INDEX + 1));"));
-    assert!(job.contains("exec \"$DTG\" sweep \"$DIR/sweep.yaml\" --shard \"$i/4\""));
-    assert!(job.contains("claimName: \"dtg-results\""));
-    assert!(merge.contains("exec \"$DTG\" sweep merge"));
-    assert!(merge.contains("\"$DTG\" sweep status \"$DIR\" &&"));
+    let script = |v: &serde_yaml::Value| {
+        let c = &v["spec"]["template"]["spec"]["containers"][0];
+        assert_eq!(c["volumeMounts"][0]["name"].as_str(), Some("sweep"));
+        c["args"][0].as_str().unwrap().to_string()
+    };
+    let (js, ms) = (script(&job_v), script(&merge_v));
+    assert!(js.contains("i=$((JOB_COMPLETION_INDEX + 1))\n"), "{js}");
+    assert!(js.contains("exec \"$DTG\" sweep \"$DIR/sweep.yaml\" --shard \"$i/4\""), "{js}");
+    assert_eq!(
+        job_v["spec"]["template"]["spec"]["volumes"][0]["persistentVolumeClaim"]["claimName"]
+            .as_str(),
+        Some("dtg-results")
+    );
+    assert!(ms.contains("exec \"$DTG\" sweep merge \"$@\""), "{ms}");
+    assert!(ms.starts_with("\"$DTG\" sweep status \"$DIR\" || exit 1\n"), "{ms}");
     // `sweep status` finds the shard count in k8s-sweep.yaml.
     let o = run(&["sweep", "status", "jobs"], d.path());
     assert_eq!(o.status.code(), Some(2), "{}", text(&o));

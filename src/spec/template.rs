@@ -137,15 +137,6 @@ fn sub_line(key: &str, value: &str, comment: &str) -> String {
     format!("{:<36} # {comment}\n", format!("#   {key}: {value}"))
 }
 
-/// The gyro's name as a shell word (quoted where it has a space).
-fn shell_word(name: &str) -> String {
-    if name.contains(' ') {
-        format!("{name:?}")
-    } else {
-        name.to_string()
-    }
-}
-
 /// The `requirements:` section: every key, the template's requirements active.
 fn requirements_section(active: &[Requirement]) -> String {
     let mut s = String::from(
@@ -257,7 +248,7 @@ pub fn spec_template(gyro_name: &str) -> Result<String, String> {
          # Uncomment a line to state that requirement; `min` keys are lower bounds, `max`\n\
          # keys upper bounds.\n",
         g = gyro.name,
-        w = shell_word(&gyro.name),
+        w = crate::util::shell::quote(&gyro.name),
     );
     s += &line(
         0,
@@ -298,7 +289,7 @@ pub fn sweep_template(gyro_name: &str) -> Result<String, String> {
          #   a geometric range:   cross_error_pct: {{from: 1, to: 16, steps: 5, log: true}}\n\
          #   pairs [min, max]:    search: {{T2: [[3.0e-5, 5.0e-3], [1.0e-4, 2.0e-3]]}}\n",
         g = gyro.name,
-        w = shell_word(&gyro.name),
+        w = crate::util::shell::quote(&gyro.name),
     );
     s += &line(0, true, "name", &name, "names the output folder");
     s += &line(

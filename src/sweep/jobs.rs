@@ -11,6 +11,7 @@
 //! flight, writes the summaries and exits 130; the shard resumes when run again).
 
 use super::plan::fnv1a64;
+use crate::util::shell;
 use std::path::Path;
 
 /// File names in the jobs directory.
@@ -65,11 +66,24 @@ pub struct SlurmScripts {
     pub submit_sh: String,
 }
 
-/// The job name of a sweep's array (the merge's is this + `-merge`): the sweep name and a
-/// hash of the jobs directory, so that two directories of one sweep do not meet.
+/// The job name of a sweep's array (the merge's is this + `-merge`): `dtg-`, the sweep name
+/// (characters outside `[A-Za-z0-9_.-]` as `-`, at most 40 of them) and a hash of the jobs
+/// directory, so that two directories of one sweep do not meet. Safe in `#SBATCH` lines
+/// and, lower-cased, a Kubernetes name of at most 57 characters (63 with `-merge`).
 pub fn job_name(sweep_name: &str, out: &Path) -> String {
-    let h = fnv1a64(out.to_string_lossy().as_bytes());
-    format!("dtg-{sweep_name}-{:08x}", (h >> 32) as u32)
+    let h = fnv1a64(out.as_os_str().as_encoded_bytes());
+    let safe: String = sweep_name
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || "_.-".contains(c) {
+                c
+            } else {
+                '-'
+            }
+        })
+        .take(40)
+        .collect();
+    format!("dtg-{safe}-{:08x}", (h >> 32) as u32)
 }
 
 /// The shard count of a jobs directory's script: the `SHARDS=N` line (`sweep.sbatch`) or
@@ -103,17 +117,15 @@ pub fn task_list(ids: &[usize]) -> String {
     parts.join(",")
 }
 
-/// A path as one word of a shell command (single-quoted unless plain).
-fn sh_word(p: &Path) -> String {
-    let s = p.to_string_lossy();
-    if !s.is_empty()
-        && s.chars()
-            .all(|c| c.is_ascii_alphanumeric() || "/._-+:=@,".contains(c))
-    {
-        s.into_owned()
-    } else {
-        format!("'{}'", s.replace('\'', r"'\''"))
-    }
+/// A path as text for a script or manifest: refused unless UTF-8 (a lossy conversion
+/// would name another file).
+fn path_text<'p>(what: &str, p: &'p Path) -> Result<&'p str, String> {
+    p.to_str().ok_or_else(|| {
+        format!(
+            "{}: the {what} is not valid UTF-8: it cannot be written into a job script",
+            p.display()
+        )
+    })
 }
 
 /// Values that go into `#SBATCH` lines or YAML unquoted: checked here.
@@ -137,21 +149,16 @@ fn check_spec(j: &JobSpec) -> Result<(), String> {
     if j.cpus_per_task == 0 {
         return Err("--cpus-per-task must be at least 1".into());
     }
-    let dir = j.out.to_string_lossy();
-    if dir
-        .chars()
-        .any(|c| c.is_whitespace() || c.is_control() || "'\"\\$%`".contains(c))
-    {
-        return Err(format!(
-            "{dir}: the jobs directory's path goes into #SBATCH and YAML lines: it may not \
-             hold spaces, quotes, `$`, `%`, backquotes or backslashes"
-        ));
-    }
+    path_text("jobs directory", j.out)?;
+    path_text("sweep file", j.sweep_file)?;
+    path_text("program (--bin)", j.bin)?;
     Ok(())
 }
 
-/// The `#SBATCH` lines common to the array and the merge.
-fn sbatch_head(name: &str, cpus: usize, o: &SlurmOptions, output: &str) -> Result<String, String> {
+/// The `#SBATCH` lines common to the array and the merge. Every value here is checked to
+/// a small character set (`#SBATCH` lines are not shell: nothing could quote them); the
+/// paths of the log files go on `sbatch`'s command line in `submit.sh` instead.
+fn sbatch_head(name: &str, cpus: usize, o: &SlurmOptions) -> Result<String, String> {
     let mut s = format!("#!/bin/bash\n#SBATCH --job-name={name}\n#SBATCH --cpus-per-task={cpus}\n");
     if let Some(t) = o.time {
         check_value("--time", t, |c| c.is_ascii_digit() || c == ':' || c == '-')?;
@@ -167,7 +174,6 @@ fn sbatch_head(name: &str, cpus: usize, o: &SlurmOptions, output: &str) -> Resul
         check_value("--mem", m, |c| c.is_ascii_alphanumeric())?;
         s += &format!("#SBATCH --mem={m}\n");
     }
-    s += &format!("#SBATCH --output={output}\n");
     Ok(s)
 }
 
@@ -176,27 +182,34 @@ const READ_SHARDS: &str =
     "SHARDS=$(sed -n 's/^SHARDS=\\([0-9][0-9]*\\)$/\\1/p' \"$DIR/sweep.sbatch\")\n\
 [ -n \"$SHARDS\" ] || { echo \"no SHARDS=N line in $DIR/sweep.sbatch\" >&2; exit 1; }\n";
 
-/// `sweep.sbatch`, `merge.sbatch` and `submit.sh` of a sweep.
+/// `sweep.sbatch`, `merge.sbatch` and `submit.sh` of a sweep. Every path and name is
+/// pasted through [`shell::quote`] (values) or [`shell::comment_text`] (comments), so any
+/// jobs directory, sweep file or program path works and none can add a command.
 pub fn slurm_scripts(j: &JobSpec, o: &SlurmOptions) -> Result<SlurmScripts, String> {
     check_spec(j)?;
     let name = job_name(j.sweep_name, j.out);
-    let dir = j.out.to_string_lossy();
-    let (bin, sweep, n) = (sh_word(j.bin), sh_word(j.sweep_file), j.shards);
-    let mut sweep_sbatch = sbatch_head(
-        &name,
-        j.cpus_per_task,
-        o,
-        &format!("{dir}/{LOGS}/shard-%a.%A.out"),
-    )?;
+    let out = path_text("jobs directory", j.out)?;
+    if out.contains('\\') {
+        return Err(format!(
+            "{out}: the jobs directory holds a backslash: sbatch then ignores its file-name \
+             patterns (%a, %A, %j), so the tasks' logs would overwrite each other"
+        ));
+    }
+    let dir = shell::quote(out);
+    let bin = shell::quote(path_text("program (--bin)", j.bin)?);
+    let sweep = shell::quote(path_text("sweep file", j.sweep_file)?);
+    let sn = shell::comment_text(j.sweep_name);
+    let n = j.shards;
+    let mut sweep_sbatch = sbatch_head(&name, j.cpus_per_task, o)?;
     sweep_sbatch += &format!(
         "#
 # Sweep `{sn}` ({specs} specs) in shards, one per task of a Slurm job array: task i runs
 # shard i/$SHARDS into $DIR/shard-i-of-$SHARDS. Written by `dtg-synth sweep slurm`.
-# Submit with $DIR/submit.sh (it adds --array=1-$SHARDS and the merge job); resubmit tasks
-# with $DIR/submit.sh 2,5 (what `dtg-synth sweep status $DIR` says). A task resumes: the
-# specs done are skipped. dtg-synth is exec'd, so it is the task's process and gets the
-# SIGTERM of scancel or of the time limit: it finishes the specs in flight and exits 130.
-# Needs a filesystem shared by all nodes (binary, sweep file, $DIR).
+# Submit with $DIR/submit.sh (it adds --array=1-$SHARDS, the log files and the merge job);
+# resubmit tasks with $DIR/submit.sh 2,5 (what `dtg-synth sweep status $DIR` says). A task
+# resumes: the specs done are skipped. dtg-synth is exec'd, so it is the task's process and
+# gets the SIGTERM of scancel or of the time limit: it finishes the specs in flight and
+# exits 130. Needs a filesystem shared by all nodes (binary, sweep file, $DIR).
 set -euo pipefail
 SHARDS={n}
 DTG={bin}
@@ -215,15 +228,9 @@ fi
 exec \"$DTG\" sweep \"$SWEEP\" --shard \"$task/$SHARDS\" --out \"$DIR/shard-$task-of-$SHARDS\" \\
   --jobs \"${{SLURM_CPUS_PER_TASK:-1}}\"
 ",
-        sn = j.sweep_name,
         specs = j.specs,
     );
-    let mut merge_sbatch = sbatch_head(
-        &format!("{name}-merge"),
-        1,
-        o,
-        &format!("{dir}/{LOGS}/merge.%j.out"),
-    )?;
+    let mut merge_sbatch = sbatch_head(&format!("{name}-merge"), 1, o)?;
     merge_sbatch += &format!(
         "#
 # Merge of the shards of sweep `{sn}` into $DIR/{MERGED}. Written by `dtg-synth sweep slurm`;
@@ -242,32 +249,35 @@ dirs=()
 for ((i = 1; i <= SHARDS; i++)); do dirs+=(\"$DIR/shard-$i-of-$SHARDS\"); done
 exec \"$DTG\" sweep merge \"${{dirs[@]}}\" --out \"$DIR/{MERGED}\"
 ",
-        sn = j.sweep_name,
     );
     let submit_sh = format!(
         "#!/bin/bash
 # Submit sweep `{sn}` to Slurm: the job array of $DIR/sweep.sbatch (every task, or the
 # tasks given, e.g. `submit.sh 2,5` as `dtg-synth sweep status $DIR` prints them) and
 # $DIR/merge.sbatch with --dependency=afterany on it; prints both job ids. Written by
-# `dtg-synth sweep slurm`. Run it from any directory where sbatch works (paths are absolute).
+# `dtg-synth sweep slurm`. Run it from any directory where sbatch works (paths are
+# absolute). The logs go to $DIR/{LOGS}; LOG_PATTERN is that folder as an sbatch file-name
+# pattern (a `%` of the path doubled, so that sbatch does not take it for one of its own).
 set -euo pipefail
 DIR={dir}
-NAME={name}
+LOG_PATTERN={logs}
+NAME={qname}
 {READ_SHARDS}tasks=${{1:-1-$SHARDS}}
-mkdir -p \"$DIR/{LOGS}\"
+mkdir -p -- \"$DIR/{LOGS}\"
 # A merge of an earlier submission that is still waiting would run before the tasks
 # submitted now: cancel it, the merge submitted below replaces it.
 scancel --name=\"$NAME-merge\" --state=PENDING || true
-array=$(sbatch --parsable --array=\"$tasks\" \"$DIR/sweep.sbatch\")
+array=$(sbatch --parsable --array=\"$tasks\" --output=\"$LOG_PATTERN/shard-%a.%A.out\" \"$DIR/sweep.sbatch\")
 array=${{array%%;*}}
 # The merge waits for this array and for any earlier array of this sweep still queued.
 deps=$({{ echo \"$array\"; squeue -h --name=\"$NAME\" -o %F || true; }} | sort -un | paste -sd: -)
-merge=$(sbatch --parsable --dependency=\"afterany:$deps\" \"$DIR/merge.sbatch\")
+merge=$(sbatch --parsable --dependency=\"afterany:$deps\" --output=\"$LOG_PATTERN/merge.%j.out\" \"$DIR/merge.sbatch\")
 merge=${{merge%%;*}}
 echo \"array job $array: tasks $tasks of 1-$SHARDS -> $DIR/shard-<task>-of-$SHARDS (logs in $DIR/{LOGS})\"
 echo \"merge job $merge: after job(s) $deps end -> $DIR/{MERGED}\"
 ",
-        sn = j.sweep_name,
+        qname = shell::quote(&name),
+        logs = shell::quote(&format!("{}/{LOGS}", out.replace('%', "%%"))),
     );
     Ok(SlurmScripts {
         sweep_sbatch,
@@ -293,9 +303,10 @@ pub struct K8sManifests {
     pub merge_job: String,
 }
 
-/// A Kubernetes name: lower-case letters, digits and `-`, at most 63 characters.
+/// A Kubernetes object name (RFC 1123 label: lower-case letters, digits and `-`, starting
+/// and ending alphanumeric, at most 63 characters) from a [`job_name`].
 fn k8s_name(s: &str) -> String {
-    let mut n: String = s
+    let n: String = s
         .chars()
         .map(|c| {
             if c.is_ascii_alphanumeric() {
@@ -304,14 +315,47 @@ fn k8s_name(s: &str) -> String {
                 '-'
             }
         })
+        .take(63)
         .collect();
-    n.truncate(63);
     n.trim_matches('-').to_string()
+}
+
+/// Whether `s` is a valid Kubernetes object name (RFC 1123 label).
+pub fn is_k8s_name(s: &str) -> bool {
+    (1..=63).contains(&s.len())
+        && s
+            .bytes()
+            .all(|b| b.is_ascii_lowercase() || b.is_ascii_digit() || b == b'-')
+        && !s.starts_with('-')
+        && !s.ends_with('-')
+}
+
+/// The shell script of the shards' pods: shard `JOB_COMPLETION_INDEX + 1` of `n`. The
+/// paths come from the environment (`DIR`, `DTG`), always double-quoted.
+fn k8s_shard_script(n: usize, cpus: usize) -> String {
+    format!(
+        "i=$((JOB_COMPLETION_INDEX + 1))\n\
+         exec \"$DTG\" sweep \"$DIR/{K8S_SWEEP_COPY}\" --shard \"$i/{n}\" \\\n  \
+         --out \"$DIR/shard-$i-of-{n}\" --jobs {cpus}\n"
+    )
+}
+
+/// The shell script of the merge pod: every shard's folder as one quoted word each.
+fn k8s_merge_script(n: usize) -> String {
+    format!(
+        "\"$DTG\" sweep status \"$DIR\" || exit 1\n\
+         set --\n\
+         i=1\n\
+         while [ \"$i\" -le {n} ]; do set -- \"$@\" \"$DIR/shard-$i-of-{n}\"; i=$((i + 1)); done\n\
+         exec \"$DTG\" sweep merge \"$@\" --out \"$DIR/{MERGED}\"\n"
+    )
 }
 
 /// The indexed Job of the shards and the Job of the merge. The pods read the sweep file
 /// at `DIR/sweep.yaml` (the binary copies it there) and write under DIR, a volume
-/// (`claim`) mounted at DIR's path. Untested on a real cluster.
+/// (`claim`) mounted at DIR's path. The manifests are built as values and emitted by the
+/// YAML serializer ([`crate::format::yaml::to_yaml`]), so no value can add a key; only the
+/// comments above them are text. Untested on a real cluster.
 pub fn k8s_manifests(j: &JobSpec, o: &K8sOptions) -> Result<K8sManifests, String> {
     check_spec(j)?;
     check_value("--image", o.image, |c| {
@@ -320,99 +364,95 @@ pub fn k8s_manifests(j: &JobSpec, o: &K8sOptions) -> Result<K8sManifests, String
     check_value("--claim", o.claim, |c| {
         c.is_ascii_alphanumeric() || "._-".contains(c)
     })?;
-    let mem = match o.memory {
-        Some(m) => {
-            check_value("--memory", m, |c| c.is_ascii_alphanumeric())?;
-            format!(", memory: \"{m}\"")
-        }
-        None => String::new(),
-    };
+    if let Some(m) = o.memory {
+        check_value("--memory", m, |c| c.is_ascii_alphanumeric())?;
+    }
+    let dir = path_text("jobs directory", j.out)?;
+    let bin = path_text("program (--bin)", j.bin)?;
+    if !dir.starts_with('/') || dir.contains(':') {
+        return Err(format!(
+            "{dir}: the jobs directory is a volume's mount path in the pods: it must be \
+             absolute and hold no `:`"
+        ));
+    }
     let name = k8s_name(&job_name(j.sweep_name, j.out));
-    let dir = j.out.to_string_lossy();
-    let bin = j.bin.to_string_lossy();
+    let merge_name = format!("{name}-merge");
+    debug_assert!(is_k8s_name(&name) && is_k8s_name(&merge_name));
     let (n, cpus) = (j.shards, j.cpus_per_task);
-    let pod = |container: &str, cpus: usize, script: &str| {
-        format!(
-            "  template:
-    spec:
-      restartPolicy: Never
-      terminationGracePeriodSeconds: 60
-      containers:
-        - name: {container}
-          image: \"{img}\"
-          resources: {{requests: {{cpu: \"{cpus}\"{mem}}}}}
-          env: [{{name: DIR, value: \"{dir}\"}}, {{name: DTG, value: \"{bin}\"}}]
-          command: [\"/bin/sh\", \"-c\"]
-          args:
-            - >-
-{script}
-          volumeMounts: [{{name: sweep, mountPath: \"{dir}\"}}]
-      volumes:
-        - name: sweep
-          persistentVolumeClaim: {{claimName: \"{claim}\"}}
-",
-            img = o.image,
-            claim = o.claim,
-        )
+    let pod = |container: &str, cpus: usize, script: String| {
+        let mut requests = serde_json::Map::new();
+        requests.insert("cpu".into(), cpus.to_string().into());
+        if let Some(m) = o.memory {
+            requests.insert("memory".into(), m.into());
+        }
+        serde_json::json!({
+            "spec": {
+                "restartPolicy": "Never",
+                "terminationGracePeriodSeconds": 60,
+                "containers": [{
+                    "name": container,
+                    "image": o.image,
+                    "resources": {"requests": requests},
+                    "env": [{"name": "DIR", "value": dir}, {"name": "DTG", "value": bin}],
+                    "command": ["/bin/sh", "-c"],
+                    "args": [script],
+                    "volumeMounts": [{"name": "sweep", "mountPath": dir}],
+                }],
+                "volumes": [{"name": "sweep", "persistentVolumeClaim": {"claimName": o.claim}}],
+            }
+        })
     };
     let head = |what: &str| {
         format!(
             "# {what} of sweep `{sn}` ({specs} specs), written by `dtg-synth sweep k8s`.
 # UNTESTED: no Kubernetes cluster in this project's CI (the Slurm scripts are tested).
-# The volume of claim `{claim}` is mounted at {dir} in every pod: it holds the sweep file
-# ({dir}/{K8S_SWEEP_COPY}), the shards ({dir}/shard-i-of-N) and the merge ({dir}/{MERGED}).
+# The volume of claim `{claim}` is mounted in every pod at DIR = {d}
+# It holds the sweep file (DIR/{K8S_SWEEP_COPY}), the shards (DIR/shard-i-of-N) and the
+# merge (DIR/{MERGED}).
 ",
-            sn = j.sweep_name,
+            sn = shell::comment_text(j.sweep_name),
             specs = j.specs,
             claim = o.claim,
+            d = shell::comment_text(dir),
         )
     };
-    let sweep_job = format!(
-        "{h}# kubectl apply -f {K8S_SWEEP}; kubectl wait --for=condition=complete --timeout=-1s \\
-#   job/{name}; then kubectl apply -f {K8S_MERGE}. backoffLimitPerIndex needs Kubernetes
-# 1.29+. A shard is resumable: delete the Job and apply it again to rerun failed indexes
-# (the shards done finish at once). JOB_COMPLETION_INDEX is 0-based, shards 1-based.
-apiVersion: batch/v1
-kind: Job
-metadata: {{name: {name}}}
-spec:
-  completions: {n}
-  parallelism: {n}
-  completionMode: Indexed
-  backoffLimitPerIndex: 3
-{pod}",
-        h = head("Indexed Job of the shards"),
-        pod = pod(
-            "sweep",
-            cpus,
-            &format!(
-                "              i=$((JOB_COMPLETION_INDEX + 1));
-              exec \"$DTG\" sweep \"$DIR/{K8S_SWEEP_COPY}\" --shard \"$i/{n}\"
-              --out \"$DIR/shard-$i-of-{n}\" --jobs {cpus}"
-            )
-        ),
-    );
-    let merge_job = format!(
-        "{h}# Apply once the shards' Job is complete (`dtg-synth sweep status` checks first).
-apiVersion: batch/v1
-kind: Job
-metadata: {{name: {name}-merge}}
-spec:
-  backoffLimit: 0
-{pod}",
-        h = head("Merge Job"),
-        pod = pod(
-            "merge",
-            1,
-            &format!(
-                "              \"$DTG\" sweep status \"$DIR\" &&
-              exec \"$DTG\" sweep merge $(seq -f \"$DIR/shard-%g-of-{n}\" 1 {n})
-              --out \"$DIR/{MERGED}\""
-            )
-        ),
-    );
+    let sweep_job = serde_json::json!({
+        "apiVersion": "batch/v1",
+        "kind": "Job",
+        "metadata": {"name": name},
+        "spec": {
+            "completions": n,
+            "parallelism": n,
+            "completionMode": "Indexed",
+            "backoffLimitPerIndex": 3,
+            "template": pod("sweep", cpus, k8s_shard_script(n, cpus)),
+        }
+    });
+    let merge_job = serde_json::json!({
+        "apiVersion": "batch/v1",
+        "kind": "Job",
+        "metadata": {"name": merge_name},
+        "spec": {
+            "backoffLimit": 0,
+            "template": pod("merge", 1, k8s_merge_script(n)),
+        }
+    });
     Ok(K8sManifests {
-        sweep_job,
-        merge_job,
+        sweep_job: format!(
+            "{h}# kubectl apply -f {K8S_SWEEP}
+# kubectl wait --for=condition=complete --timeout=-1s job/{name}
+# kubectl apply -f {K8S_MERGE}
+# backoffLimitPerIndex needs Kubernetes 1.29+. A shard is resumable: delete the Job and
+# apply it again to rerun failed indexes (the shards done finish at once). JOB_COMPLETION_INDEX is 0-based, shards 1-based.
+{y}",
+            h = head("Indexed Job of the shards"),
+            y = crate::format::yaml::to_yaml(&sweep_job),
+        ),
+        merge_job: format!(
+            "{h}# Apply once the shards' Job is complete (the merge runs `dtg-synth sweep status` first).
+{y}",
+            h = head("Merge Job"),
+            y = crate::format::yaml::to_yaml(&merge_job),
+        ),
     })
 }

@@ -7,4 +7,5 @@ pub mod fmt;
 pub mod io;
 pub mod poly;
 pub mod rng;
+pub mod shell;
 pub mod roots;

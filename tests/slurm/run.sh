@@ -130,7 +130,9 @@ wait_ended() { # job id; waits until no task of it is pending or running, prints
   done
   fail "job $1 still $(state "$1") after 180 s"
 }
-jobs=$tmp/jobs
+# A jobs directory whose name holds shell metacharacters, quotes, a space and sbatch's
+# %-pattern: the scripts quote it, so it names the folder and runs nothing.
+jobs="$tmp/jobs dir;touch PWNED&(x)'q'%a"
 "$BIN" sweep slurm "$SWEEP" --shards 4 --out "$jobs" --cpus-per-task 1 --time 00:10:00 >/dev/null
 cd "$tmp" # submit from elsewhere than the jobs directory: the scripts use absolute paths
 out=$("$jobs/submit.sh")
@@ -187,4 +189,7 @@ diff -r -x timings.jsonl -x .sweep.lock "$tmp/reference" "$jobs/merged" ||
 n=$(wc -l <"$jobs/merged/results.jsonl")
 [ "$n" = 100 ] || fail "merged results.jsonl has $n lines, not 100"
 say "merged results ($n specs) and summaries byte-identical to a one-process run"
+pwned=$(find "$tmp" / -maxdepth 1 -name PWNED 2>/dev/null; find "$tmp" -name PWNED)
+[ -z "$pwned" ] || fail "a command in the jobs directory's name ran: $pwned"
+say "the jobs directory's metacharacters ran nothing"
 say "passed in $((SECONDS - t0)) s"
