@@ -110,7 +110,7 @@ pub fn summary_text_with(
     let mut s = String::new();
     s += &format!(
         "{}: {} — K = {} N·m/rad, T1 = {} s, T2 = {} s (amplifier gain {} A/V)\n",
-        spec.name,
+        crate::util::quote::terminal(&spec.name),
         if r.met { "met" } else { "INFEASIBLE" },
         report::sig(r.lp.k, 5),
         report::sig(r.lp.t1, 5),

@@ -1,6 +1,7 @@
 //! The document model of the reports: a title and [`Block`]s, rendered as Markdown or as
 //! one self-contained HTML file (inline marks `code` and **bold**, escaping).
 
+use crate::util::quote::md_cell;
 use std::fmt::Write as _;
 
 /// A block of a report. Text may use two inline marks: `code` and **bold**.
@@ -30,10 +31,6 @@ pub enum Block {
 pub struct Doc {
     pub title: String,
     pub blocks: Vec<Block>,
-}
-
-fn md_cell(s: &str) -> String {
-    s.replace('|', "\\|").replace('\n', " ")
 }
 
 fn html_escape(s: &str) -> String {
@@ -114,11 +111,12 @@ border:1px solid #ddd}figcaption{font-size:0.9em;color:#333;margin-top:4px}\
 impl Doc {
     /// Markdown: figures as images referring to the SVG files beside the report.
     pub fn markdown(&self) -> String {
-        let mut o = format!("# {}\n", self.title);
+        let mut o = format!("# {}\n", md_cell(&self.title));
         for b in &self.blocks {
             o.push('\n');
             match b {
                 Block::Heading(l, t) => {
+                    let t = md_cell(t);
                     let _ = writeln!(o, "{} {t}", "#".repeat((*l).clamp(2, 6) as usize));
                 }
                 Block::Para(t) => {

@@ -66,12 +66,13 @@ fn example_limit(r: Requirement) -> f64 {
     }
 }
 
-/// A number as YAML reads it back as a float (`5.0e-4`, not `5e-4`).
+/// A number as YAML 1.1 and 1.2 readers read it back as a float (`5.0e-4`, not `5e-4`).
 fn yaml_num(x: f64) -> String {
     let s = fmt_num(x);
-    match s.find('e') {
-        Some(i) if !s[..i].contains('.') => format!("{}.0{}", &s[..i], &s[i..]),
-        _ => s,
+    if s.contains('e') {
+        crate::util::fmt::yaml_float_text(&s)
+    } else {
+        s
     }
 }
 

@@ -45,7 +45,76 @@ fn at<T>(prefix: &str, key: &str, r: Result<T, String>) -> Result<T, SpecError> 
 // Cross-field rules, shared with the parser
 // ---------------------------------------------------------------------------------------
 
-/// A spec name names the output folder: letters, digits, '.', '_' and '-', not "." or "..".
+/// Longest name (of a spec, design, gyro, unit or ADC module), in characters.
+pub const MAX_NAME_LEN: usize = 255;
+
+/// The characters a name may hold besides ASCII letters and digits.
+pub const NAME_PUNCTUATION: &str = " -_.#+()";
+
+/// A name pasted into reports, scripts, tables and file names: ASCII letters, digits and
+/// [`NAME_PUNCTUATION`], starting with a letter or digit, not ending with a space, at most
+/// [`MAX_NAME_LEN`] characters.
+pub fn check_name(name: &str) -> Result<(), String> {
+    if name.trim().is_empty() {
+        return Err("must not be empty".to_string());
+    }
+    let shown = |name: &str| -> String {
+        match name.char_indices().nth(40) {
+            Some((i, _)) => format!("{:?}...", &name[..i]),
+            None => format!("{name:?}"),
+        }
+    };
+    let rule = "a name may hold only ASCII letters, digits, spaces and - _ . # + ( ), start \
+                with a letter or digit and not end with a space";
+    let bad = name
+        .char_indices()
+        .find(|&(_, c)| !(c.is_ascii_alphanumeric() || NAME_PUNCTUATION.contains(c)));
+    if let Some((i, c)) = bad {
+        let n = name[..i].chars().count() + 1;
+        return Err(format!(
+            "invalid name {}: {rule} (found {c:?} at character {n})",
+            shown(name)
+        ));
+    }
+    if !name.starts_with(|c: char| c.is_ascii_alphanumeric()) || name.ends_with(' ') {
+        return Err(format!("invalid name {}: {rule}", shown(name)));
+    }
+    let n = name.chars().count();
+    if n > MAX_NAME_LEN {
+        return Err(format!(
+            "invalid name {}: {n} characters, at most {MAX_NAME_LEN} allowed",
+            shown(name)
+        ));
+    }
+    Ok(())
+}
+
+/// A valid name made of any text (a file's stem, when a file names no `name`): characters
+/// outside the safe set as `_`, leading characters other than letters and digits and
+/// trailing spaces dropped, cut to [`MAX_NAME_LEN`]; `fallback` if nothing is left.
+pub fn name_from(text: &str, fallback: &str) -> String {
+    let s: String = text
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || NAME_PUNCTUATION.contains(c) {
+                c
+            } else {
+                '_'
+            }
+        })
+        .skip_while(|c| !c.is_ascii_alphanumeric())
+        .take(MAX_NAME_LEN)
+        .collect();
+    let s = s.trim_end();
+    if s.is_empty() {
+        fallback.to_string()
+    } else {
+        s.to_string()
+    }
+}
+
+/// A spec name names the output folder: a name ([`check_name`]) of letters, digits, '.',
+/// '_' and '-' only.
 pub fn check_spec_name(name: &str) -> Result<(), String> {
     if name.trim().is_empty() {
         return Err("must not be empty".to_string());
@@ -59,7 +128,7 @@ pub fn check_spec_name(name: &str) -> Result<(), String> {
              '.', '_' and '-' are allowed (and not \".\" or \"..\")"
         ));
     }
-    Ok(())
+    check_name(name)
 }
 
 /// The catalog loop gain K_as·K_amp·K_tq in its plausible range.
@@ -156,13 +225,7 @@ pub fn check_sample_rate(fs: f64, band_hi: f64) -> Result<(), String> {
 
 /// A gyro's parameters in their plausible ranges (fields under `prefix`, e.g. `gyro`).
 pub fn validate_gyro(g: &Gyro, prefix: &str) -> Result<(), SpecError> {
-    if g.name.trim().is_empty() {
-        at(
-            prefix,
-            "name",
-            Err::<(), _>("must not be empty".to_string()),
-        )?;
-    }
+    at(prefix, "name", check_name(&g.name))?;
     at(prefix, "A", ranges::INERTIA.check(g.a))?;
     at(prefix, "H", ranges::MOMENTUM.check(g.h))?;
     let asg = at(
@@ -288,10 +351,10 @@ impl DesignFile {
     /// Check the gyro, the loop and the requirements (the compensator's stability is the
     /// parser's check).
     pub fn validate(&self) -> Result<(), SpecError> {
-        if self.name.trim().is_empty() {
+        if let Err(message) = check_name(&self.name) {
             return Err(SpecError {
                 field: "name".to_string(),
-                message: "must not be empty".to_string(),
+                message,
             });
         }
         validate_gyro(&self.gyro, "gyro")?;

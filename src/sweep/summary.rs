@@ -9,6 +9,7 @@ use super::plan::Manifest;
 use super::SweepError;
 use crate::spec::Requirement;
 use crate::util::fmt::sig_trimmed as sig;
+use crate::util::quote::{csv_cell, md_code, md_text};
 use serde_json::Value;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -131,6 +132,7 @@ pub(super) fn summary_csv(rows: &[Row]) -> String {
                 .join(";"),
             _ => String::new(),
         });
+        let status_at = f.len();
         f.push(r.status.clone());
         for k in ["K", "T1", "T2"] {
             f.push(cell(v.get("loop").and_then(|l| l.get(k))));
@@ -156,7 +158,15 @@ pub(super) fn summary_csv(rows: &[Row]) -> String {
             failed.join(";")
         };
         f.push(failed);
-        s.push_str(&f.iter().map(|x| csv_field(x)).collect::<Vec<_>>().join(","));
+        // Text cells (names, labels, status, messages) guarded against formulas; the
+        // others are numbers.
+        let text = |i: usize| i < 4 || i == status_at || i == f.len() - 1;
+        let cells: Vec<String> = f
+            .iter()
+            .enumerate()
+            .map(|(i, x)| if text(i) { csv_cell(x) } else { csv_field(x) })
+            .collect();
+        s.push_str(&cells.join(","));
         s.push('\n');
     }
     s
@@ -209,7 +219,7 @@ pub(super) fn write_summaries(
             .filter(|c| rs.iter().any(|r| &r.compensator == *c))
             .collect();
         let sec = Section { g, stem, rs, comps };
-        md += &format!("## {g}\n\n");
+        md += &format!("## {}\n\n", md_text(g));
         md += &md_feasibility(out, man, &sec, &mut files)?;
         md += &md_pareto(out, &sec, &mut files)?;
     }
@@ -254,7 +264,7 @@ fn md_overview(man: &Manifest, rows: &[Row], by_gyro: &HashMap<&str, Vec<&Row>>)
     let mut md = String::new();
     let count = |rs: &[&Row], s: &str| rs.iter().filter(|r| r.status == s).count();
     let all: Vec<&Row> = rows.iter().collect();
-    md += &format!("# Sweep `{}`\n\n", man.sweep);
+    md += &format!("# Sweep {}\n\n", md_code(&man.sweep));
     let shape: Vec<String> = man
         .axes
         .iter()
@@ -295,7 +305,8 @@ fn md_overview(man: &Manifest, rows: &[Row], by_gyro: &HashMap<&str, Vec<&Row>>)
             continue;
         };
         md += &format!(
-            "| {g} | {} | {} | {} | {} |\n",
+            "| {} | {} | {} | {} | {} |\n",
+            md_text(g),
             rs.len(),
             count(rs, "met"),
             count(rs, "infeasible"),
@@ -353,7 +364,7 @@ fn md_feasibility(
         }
     );
     for (c, m) in &maps {
-        md += &format!("Compensator: {c}\n\n");
+        md += &format!("Compensator: {}\n\n", md_text(c));
         md += &format!(
             "| {} ↓ \\ {} → |",
             yk.as_deref().unwrap_or(""),
@@ -386,7 +397,7 @@ fn md_feasibility(
         &out.join(&fname),
         &svg_feasibility(g, xk.as_deref(), yk.as_deref(), &maps),
     )?);
-    md += &format!("![feasibility map of {g}]({fname})\n\n");
+    md += &format!("![feasibility map of {}]({fname})\n\n", md_text(g));
     Ok(md)
 }
 
@@ -407,7 +418,8 @@ fn md_pareto(
         let pts = met_points(rs, c);
         let front = pareto(&pts);
         md += &format!(
-            "Compensator: {c} ({} met designs, {} on the front)\n\n",
+            "Compensator: {} ({} met designs, {} on the front)\n\n",
+            md_text(c),
             pts.len(),
             front.len()
         );
@@ -432,6 +444,6 @@ fn md_pareto(
     }
     let fname = format!("{}-pareto.svg", sec.stem);
     files.push(write_text(&out.join(&fname), &svg_pareto(g, &series))?);
-    md += &format!("![Pareto front of {g}]({fname})\n\n");
+    md += &format!("![Pareto front of {}]({fname})\n\n", md_text(g));
     Ok(md)
 }

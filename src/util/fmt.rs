@@ -114,3 +114,72 @@ pub fn sig_trimmed(x: f64, n: usize) -> String {
         s
     }
 }
+
+/// The text of a finite float (`1e-7`, `2.57e2`, `257`, `0.5`) in the form that YAML 1.1
+/// readers (PyYAML) as well as YAML 1.2 ones read as a float: a `.` in the mantissa and a
+/// signed exponent (`1.0e-7`, `2.57e+2`), or a plain decimal with a `.` (`257.0`). The
+/// digits are kept, so the value parses back to the same f64. Other text is returned as is.
+pub fn yaml_float_text(text: &str) -> String {
+    let (mantissa, exponent) = match text.find(['e', 'E']) {
+        Some(i) => (&text[..i], Some(&text[i + 1..])),
+        None => (text, None),
+    };
+    let digits = mantissa.strip_prefix(['-', '+']).unwrap_or(mantissa);
+    if digits.is_empty() || !digits.chars().all(|c| c.is_ascii_digit() || c == '.') {
+        return text.to_string();
+    }
+    let mut o = mantissa.to_string();
+    if !mantissa.contains('.') {
+        o.push_str(".0");
+    } else if mantissa.ends_with('.') {
+        o.push('0');
+    }
+    if let Some(e) = exponent {
+        o.push('e');
+        if !e.starts_with(['-', '+']) {
+            o.push('+');
+        }
+        o.push_str(e);
+    }
+    o
+}
+
+/// A float for hand-written YAML: scientific notation in the form of [`yaml_float_text`]
+/// (`5.0e-1`, `1.5e+2`), shortest round-trip digits; `.inf`, `-.inf`, `.nan` if not finite.
+pub fn yaml_sci(x: f64) -> String {
+    if x.is_nan() {
+        ".nan".into()
+    } else if x.is_infinite() {
+        if x > 0.0 { ".inf" } else { "-.inf" }.into()
+    } else {
+        yaml_float_text(&format!("{x:e}"))
+    }
+}
+
+#[cfg(test)]
+mod yaml_tests {
+    use super::*;
+
+    #[test]
+    fn yaml_floats_have_a_dot_and_a_signed_exponent() {
+        for (t, want) in [
+            ("1e0", "1.0e+0"),
+            ("2.57e2", "2.57e+2"),
+            ("-1e-7", "-1.0e-7"),
+            ("1.5e16", "1.5e+16"),
+            ("257", "257.0"),
+            ("0.5", "0.5"),
+            ("-3.0", "-3.0"),
+            ("1.", "1.0"),
+            ("nan", "nan"),
+        ] {
+            assert_eq!(yaml_float_text(t), want, "{t}");
+        }
+        for x in [1.0, 257.0, 0.1, -2.661082623326383e-7, 1e300, 5e-324, f64::MAX] {
+            let s = yaml_sci(x);
+            assert_eq!(s.parse::<f64>().unwrap().to_bits(), x.to_bits(), "{s}");
+            assert!(s.contains('.') && (s.contains("e+") || s.contains("e-")), "{s}");
+        }
+        assert_eq!(yaml_sci(f64::NEG_INFINITY), "-.inf");
+    }
+}

@@ -14,6 +14,7 @@ use dtg_synth::model::RateSensor;
 use dtg_synth::report::design::bench::bench_freqs;
 use dtg_synth::spec::{Requirements, DEFAULT_CROSS_ERROR_AT_HZ};
 use dtg_synth::util::io::write_atomic;
+use dtg_synth::util::quote::terminal;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -240,11 +241,11 @@ pub(crate) fn run_bench_record(path: &std::path::Path) -> ExitCode {
     };
     outln!(
         "{}: {what}; gyro {}, design {}, R = {} Ω, ADC {} at {} Hz",
-        path.display(),
-        header.gyro.name,
-        header.design.name,
+        terminal(&path.display().to_string()),
+        terminal(&header.gyro.name),
+        terminal(&header.design.name),
         header.resistor_ohm,
-        header.adc.name,
+        terminal(&header.adc.name),
         header.adc.sample_rate_hz
     );
     outln!("axis  f (Hz)  w0 (°/s)  main (V)  main (°)  cross (V)  cross (°)");

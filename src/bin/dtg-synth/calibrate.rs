@@ -13,7 +13,9 @@ use dtg_synth::synthesis::calibrate::{
     PARAM_UNITS, UNIT_BAND_HZ,
 };
 use dtg_synth::synthesis::compensator::CompensatorDesign;
+use dtg_synth::util::fmt::yaml_sci;
 use dtg_synth::util::io::write_all_atomic;
+use dtg_synth::util::quote::terminal;
 use num_complex::Complex64;
 use std::path::Path;
 use std::process::ExitCode;
@@ -160,8 +162,11 @@ fn unit_yaml(rows: &[Row], f: &CalibrationFit, rf: &str, df: &str, ktq_x: f64) -
          # (docs/calibration.md)\n",
     );
     s += &format!("record: {}\ndesign: {}\n", q(rf), q(df));
-    s += &format!("chi2_per_dof: {:e}\ndof: {}\n", f.chi2_per_dof(), f.dof);
-    s += &format!("torquer_gain_x_assumed: {ktq_x:e}   # N·m/A, the design's (see below)\n");
+    s += &format!("chi2_per_dof: {}\ndof: {}\n", yaml_sci(f.chi2_per_dof()), f.dof);
+    s += &format!(
+        "torquer_gain_x_assumed: {}   # N·m/A, the design's (see below)\n",
+        yaml_sci(ktq_x)
+    );
     s += "fitted:\n  # identified by the voltages alone\n";
     for (i, r) in rows.iter().enumerate() {
         if i == 7 {
@@ -170,8 +175,12 @@ fn unit_yaml(rows: &[Row], f: &CalibrationFit, rf: &str, df: &str, ktq_x: f64) -
                   # only up to the common factor K_tq,x(true)/torquer_gain_x_assumed\n";
         }
         s += &format!(
-            "  {}: {{value: {:e}, ci95: [{:e}, {:e}]}}   # {}\n",
-            r.name, r.value, r.ci95[0], r.ci95[1], r.unit
+            "  {}: {{value: {}, ci95: [{}, {}]}}   # {}\n",
+            r.name,
+            yaml_sci(r.value),
+            yaml_sci(r.ci95[0]),
+            yaml_sci(r.ci95[1]),
+            r.unit
         );
     }
     s
@@ -196,16 +205,17 @@ fn comp_yaml(comp: &Result<(CompensatorDesign, f64), String>) -> String {
         Ok((d, worst)) => {
             let list = |v: &[f64]| {
                 v.iter()
-                    .map(|x| format!("{x:e}"))
+                    .map(|&x| yaml_sci(x))
                     .collect::<Vec<_>>()
                     .join(", ")
             };
             format!(
                 "compensator:   # unit-specific, on the fitted model; x_c = x + C·y, y_c = y − C·x\n  \
                  num: [{}]\n  den: [{}]\n\
-                 predicted_worst_cross_error_pct: {worst:e}   # {}-{} Hz, both axes, fitted model\n",
+                 predicted_worst_cross_error_pct: {}   # {}-{} Hz, both axes, fitted model\n",
                 list(&d.c.num),
                 list(&d.c.den),
+                yaml_sci(*worst),
                 UNIT_BAND_HZ[0],
                 UNIT_BAND_HZ[1]
             )
@@ -315,8 +325,8 @@ pub(crate) fn run_calibrate(
     outln!(
         "{rf}: {} tests; design {} ({df}), gyro {}",
         obs.len(),
-        design.name,
-        design.gyro.name
+        terminal(&design.name),
+        terminal(&design.gyro.name)
     );
     if matches!(rec, Record::FrequencyResponse { .. }) {
         outln!("(frequency-response record: no uncertainties in it; σ from the fit's residuals)");

@@ -194,7 +194,7 @@ fn cli_run(file: &Path, out: Option<&Path>, shard: Option<&str>, jobs: Option<us
             println!(
                 "sweep {}: {} of {} specs done ({} resumed, {} run now: {} met, {} infeasible, \
                  {} errors) in {:.1} s, {:.1} syntheses/s on {} threads",
-                def.name,
+                dtg_synth::util::quote::terminal(&def.name),
                 r.resumed + r.ran,
                 r.specs,
                 r.resumed,

@@ -8,7 +8,8 @@ use dtg_synth::model::unit::{Axis, Unit, UnitLoop};
 use dtg_synth::model::Compensator;
 use dtg_synth::spec::{DesignFile, InputError, Requirements, DEFAULT_CROSS_ERROR_AT_HZ};
 use dtg_synth::synthesis::calibrate::{Identifiable, PARAM_NAMES, UNIT_BAND_HZ};
-use dtg_synth::util::fmt::{sci, sig};
+use dtg_synth::util::fmt::{sci, sig, yaml_sci};
+use dtg_synth::util::quote::terminal;
 use dtg_synth::verify::unit::checks::{check_unit, Scope, UnitChecks};
 use dtg_synth::verify::unit::{verify_unit, worst_cross_error_pct, Outputs, UnitMetrics};
 use dtg_synth::verify::Margins;
@@ -129,7 +130,7 @@ fn load_unit(
 /// model closed by the design's loop, with the unit compensator if any.
 pub(crate) fn verified_yaml(ul: &UnitLoop) -> String {
     let m = verify_unit(ul, &[DEFAULT_CROSS_ERROR_AT_HZ]);
-    let o = |x: Option<f64>| x.map(|v| format!("{v:e}")).unwrap_or_else(|| "null".into());
+    let o = |x: Option<f64>| x.map(yaml_sci).unwrap_or_else(|| "null".into());
     let max_re = m
         .poles
         .iter()
@@ -140,8 +141,9 @@ pub(crate) fn verified_yaml(ul: &UnitLoop) -> String {
          unit compensator above if any\n",
     );
     s += &format!(
-        "  stable: {}\n  max_real_pole_per_s: {max_re:e}\n",
-        m.stable
+        "  stable: {}\n  max_real_pole_per_s: {}\n",
+        m.stable,
+        yaml_sci(max_re)
     );
     s += "  loop_at_a_time:   # one channel broken at its torquer, the other closed\n";
     for ch in [Axis::X, Axis::Y] {
@@ -157,8 +159,10 @@ pub(crate) fn verified_yaml(ul: &UnitLoop) -> String {
     }
     let r = &m.robustness;
     s += &format!(
-        "  disk_margin_deg: {:e}\n  sensitivity_peak_db: {:e}\n  complementary_peak_db: {:e}\n",
-        r.disk.phase_margin_deg, r.sensitivity.peak_db, r.complementary.peak_db
+        "  disk_margin_deg: {}\n  sensitivity_peak_db: {}\n  complementary_peak_db: {}\n",
+        yaml_sci(r.disk.phase_margin_deg),
+        yaml_sci(r.sensitivity.peak_db),
+        yaml_sci(r.complementary.peak_db)
     );
     let roots: Vec<Complex64> = m.poles.iter().map(|p| Complex64::new(p.re, p.im)).collect();
     let which = if ul.compensator.is_some() {
@@ -168,9 +172,9 @@ pub(crate) fn verified_yaml(ul: &UnitLoop) -> String {
     };
     let w = [Axis::X, Axis::Y].map(|a| worst_cross_error_pct(ul, which, a, UNIT_BAND_HZ, &roots).1);
     s += &format!(
-        "  worst_cross_error_pct: {{x: {:e}, y: {:e}}}   # {}-{} Hz, {} outputs\n",
-        w[0],
-        w[1],
+        "  worst_cross_error_pct: {{x: {}, y: {}}}   # {}-{} Hz, {} outputs\n",
+        yaml_sci(w[0]),
+        yaml_sci(w[1]),
         UNIT_BAND_HZ[0],
         UNIT_BAND_HZ[1],
         if ul.compensator.is_some() {
@@ -227,8 +231,13 @@ fn text_report(
     let mut o = String::new();
     let u = &ul.unit;
     let k = u.loop_gains();
-    let _ = writeln!(o, "design: {} ({})", d.name, files.0);
-    let _ = writeln!(o, "unit: {} ({}), real 2×2 model", u.name, files.1);
+    let _ = writeln!(o, "design: {} ({})", terminal(&d.name), terminal(&files.0));
+    let _ = writeln!(
+        o,
+        "unit: {} ({}), real 2×2 model",
+        terminal(&u.name),
+        terminal(&files.1)
+    );
     let _ = writeln!(
         o,
         "  A = {} N·m·s², H = {} N·m·s, K_x = {} N·m/rad, K_y = {} N·m/rad \

@@ -5,6 +5,7 @@
 
 use super::ss::StateSpace;
 use super::{header_lines, num, nums, params, Model};
+use crate::util::quote::{matlab_comment, matlab_str};
 use std::fmt::Write as _;
 
 fn row(v: &[f64]) -> String {
@@ -12,7 +13,7 @@ fn row(v: &[f64]) -> String {
 }
 
 fn cells(v: &[String]) -> String {
-    let q: Vec<String> = v.iter().map(|s| format!("'{s}'")).collect();
+    let q: Vec<String> = v.iter().map(|s| matlab_str(s)).collect();
     format!("{{{}}}", q.join(", "))
 }
 
@@ -44,7 +45,7 @@ fn ss_lines(s: &mut String, var: &str, x: &StateSpace) {
 /// The whole script.
 pub fn script(m: &Model) -> String {
     let mut s = String::new();
-    for l in header_lines(m, "%") {
+    for l in header_lines(m, matlab_comment) {
         let _ = writeln!(s, "{l}");
     }
     s.push_str(

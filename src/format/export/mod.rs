@@ -117,30 +117,27 @@ pub(crate) fn nums(v: &[f64], sep: &str) -> String {
     v.iter().map(|&x| num(x)).collect::<Vec<_>>().join(sep)
 }
 
-/// The lines of the parameter comment block shared by the scripts (prefix: `#` or `%`).
-pub(crate) fn header_lines(m: &Model, c: &str) -> Vec<String> {
+/// The lines of the parameter comment block shared by the scripts, each made a comment
+/// line by `comment` (which quotes the names in them).
+pub(crate) fn header_lines(m: &Model, comment: fn(&str) -> String) -> Vec<String> {
     let g = &m.rs.gyro;
     let mut v = vec![
         format!(
-            "{c} dtg-synth export of design `{}` (gyro {}).",
+            "dtg-synth export of design `{}` (gyro {}).",
             m.design.name, g.name
         ),
-        format!("{c} Model: paper eqs. 1-4 (Podchezertsev & Nguyen 2021); see docs/model.md."),
-        format!("{c} Feedback u = -C y with C(s) = Q(s) [[0, 1], [-1, 0]] (M_x_tq = -Q beta,"),
-        format!(
-            "{c} M_y_tq = +Q alpha); measured rates w_x_meas = -Q alpha/H, w_y_meas = -Q beta/H;"
-        ),
-        format!("{c} compensator: x_c = x + Cc y, y_c = y - Cc x. Main = w_x_meas/w_x,"),
-        format!("{c} cross = w_y_meas/w_x. L_x: loop-at-a-time loop (channel x broken at the"),
-        format!("{c} torquer, channel y closed). Polynomials in descending powers of s."),
+        "Model: paper eqs. 1-4 (Podchezertsev & Nguyen 2021); see docs/model.md.".to_string(),
+        "Feedback u = -C y with C(s) = Q(s) [[0, 1], [-1, 0]] (M_x_tq = -Q beta,".to_string(),
+        "M_y_tq = +Q alpha); measured rates w_x_meas = -Q alpha/H, w_y_meas = -Q beta/H;"
+            .to_string(),
+        "compensator: x_c = x + Cc y, y_c = y - Cc x. Main = w_x_meas/w_x,".to_string(),
+        "cross = w_y_meas/w_x. L_x: loop-at-a-time loop (channel x broken at the".to_string(),
+        "torquer, channel y closed). Polynomials in descending powers of s.".to_string(),
     ];
     if let Some(r) = g.rate_range_dps {
-        v.push(format!(
-            "{c} Measuring range of the gyro: +-{} deg/s.",
-            num(r)
-        ));
+        v.push(format!("Measuring range of the gyro: +-{} deg/s.", num(r)));
     }
-    v
+    v.iter().map(|l| comment(l)).collect()
 }
 
 /// The scalar parameters of the scripts: (name, value, comment with the unit), ASCII.

@@ -5,6 +5,7 @@
 
 use super::ss::StateSpace;
 use super::{header_lines, num, nums, params, Model};
+use crate::util::quote::{python_comment, python_str};
 use std::fmt::Write as _;
 
 /// A Python list literal of numbers.
@@ -13,7 +14,7 @@ fn list(v: &[f64]) -> String {
 }
 
 fn strings(v: &[String]) -> String {
-    let q: Vec<String> = v.iter().map(|s| format!("\"{s}\"")).collect();
+    let q: Vec<String> = v.iter().map(|s| python_str(s)).collect();
     format!("[{}]", q.join(", "))
 }
 
@@ -48,8 +49,8 @@ fn data(m: &Model) -> String {
     for (name, v, comment) in params(m) {
         let _ = writeln!(s, "{name} = {}  # {comment}", num(v));
     }
-    let _ = writeln!(s, "NAME = \"{}\"", m.design.name.replace('"', "'"));
-    let _ = writeln!(s, "GYRO = \"{}\"", m.rs.gyro.name.replace('"', "'"));
+    let _ = writeln!(s, "NAME = {}", python_str(&m.design.name));
+    let _ = writeln!(s, "GYRO = {}", python_str(&m.rs.gyro.name));
     let _ = writeln!(s, "\n# Q(s) = K (T1 s + 1)/(T1 s (T2 s + 1)^2), N*m/rad");
     let _ = writeln!(s, "Q_NUM = {}\nQ_DEN = {}", list(&m.q_num), list(&m.q_den));
     let _ = writeln!(
@@ -124,7 +125,7 @@ const CODE: &str = include_str!("python_control_code.py");
 /// The whole script.
 pub fn script(m: &Model) -> String {
     let mut s = String::from("#!/usr/bin/env python3\n");
-    for l in header_lines(m, "#") {
+    for l in header_lines(m, python_comment) {
         let _ = writeln!(s, "{l}");
     }
     s.push_str(

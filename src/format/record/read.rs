@@ -6,6 +6,7 @@ use super::{
     FORMAT_VERSION, RESPONSE_COLUMNS, SERIES_COLUMNS,
 };
 use crate::model::unit::Axis;
+use crate::spec::validate::check_name;
 use std::path::Path;
 
 type R<T> = Result<T, RecordError>;
@@ -170,6 +171,17 @@ fn check_header(ctx: &Ctx, lines: &[&str], h: &RecordHeader) -> R<()> {
                 h.version
             ),
         ));
+    }
+    let names = [
+        ("gyro", Some(&h.gyro.name)),
+        ("design", Some(&h.design.name)),
+        ("adc", Some(&h.adc.name)),
+        ("simulated_unit", h.simulated_unit.as_ref().map(|u| &u.name)),
+    ];
+    for (k, name) in names {
+        if let Some(Err(m)) = name.map(|n| check_name(n)) {
+            return Err(err(k, 0, format!("header: field `{k}.name`: {m}")));
+        }
     }
     let positive = [
         ("A", h.gyro.a),

@@ -1,7 +1,7 @@
 //! Extra ADC modules for the test-bench plan (`--adc-file`).
 
 use super::compensator::coefficients;
-use super::ctx::{describe, fmt_num, nonempty_string, Ctx, Rule, R};
+use super::ctx::{describe, fmt_num, name_string, nonempty_string, Ctx, Rule, R};
 use super::locator::{block_items, key_line_in};
 use super::read_text;
 use crate::model::testbench::AdcModule;
@@ -60,7 +60,7 @@ pub(super) fn adc_module(ctx: &Ctx, item: &Value, list_path: &[String], i: usize
     let mut path = list_path.to_vec();
     path.push(format!("{}", i + 1));
     let t = ctx.table(item, path.clone(), ADC_KEYS, &[])?;
-    let name = nonempty_string(ctx, ctx.require(&t, "name")?, t.path_of("name"))?;
+    let name = name_string(ctx, ctx.require(&t, "name")?, t.path_of("name"))?;
     let bits_path = t.path_of("bits");
     let bits = ctx.number(ctx.require(&t, "bits")?, &bits_path, Rule::Positive)?;
     if bits.fract() != 0.0 || bits > 32.0 {

@@ -363,3 +363,10 @@ pub(super) fn nonempty_string(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Stri
         )),
     }
 }
+
+/// A name ([`crate::spec::validate::check_name`]): a non-empty string of the safe set.
+pub(super) fn name_string(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<String> {
+    let s = nonempty_string(ctx, v, path.clone())?;
+    crate::spec::validate::check_name(&s).map_err(|m| ctx.at(&path, m))?;
+    Ok(s)
+}

@@ -33,11 +33,13 @@ pub use limits::{MAX_INPUT_BYTES, MAX_NESTING_DEPTH};
 pub use sweep::{parse_sweep, plan_sweep, read_sweep, read_sweep_plan};
 pub use unit::{parse_unit, read_unit};
 
+use crate::spec::validate::name_from;
+use crate::util::fmt::yaml_float_text;
 use crate::spec::{
     DesignFile, InputError, Objective, Requirements, SearchBounds, Spec, DEFAULT_CROSS_ERROR_AT_HZ,
 };
 use compensator::compensator;
-use ctx::{nonempty_string, Ctx, R};
+use ctx::{name_string, Ctx, R};
 use serde_yaml::Value;
 use spec::{
     compensator_spec, gyro, loop_params, objective, requirements, search, spec_name, tolerances,
@@ -277,12 +279,14 @@ fn design_of_root(file: &str, ctx: &Ctx, root: &Value) -> Result<DesignFile, Inp
     let top = ctx.table(root, Vec::new(), DESIGN_KEYS, DESIGN_OUTPUT_KEYS)?;
 
     let name = match top.get("name") {
-        Some(v) => nonempty_string(ctx, v, top.path_of("name"))?,
-        None => Path::new(file)
-            .file_stem()
-            .map(|s| s.to_string_lossy().into_owned())
-            .filter(|s| !s.is_empty())
-            .unwrap_or_else(|| "design".to_string()),
+        Some(v) => name_string(ctx, v, top.path_of("name"))?,
+        None => name_from(
+            &Path::new(file)
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_default(),
+            "design",
+        ),
     };
     let gyro = gyro(ctx, ctx.require(&top, "gyro")?, top.path_of("gyro"))?;
     let lp = loop_params(ctx, ctx.require(&top, "loop")?, top.path_of("loop"))?;
@@ -468,7 +472,103 @@ fn file_kind(meta: &std::fs::Metadata) -> &'static str {
 
 /// Emit a JSON value as YAML (the format of `design.yaml`). Key order is the value's own
 /// (serde_json with `preserve_order`), numbers in shortest round-trip form: deterministic,
-/// and read back exactly by `parse_design`.
+/// and read back exactly by `parse_design`. The file reads alike in YAML 1.1 readers
+/// (PyYAML): floats have a `.` and a signed exponent (`1.0e-7`, not `1e-7`, which YAML 1.1
+/// reads as a string), and strings that YAML 1.1 reads as booleans, numbers or dates
+/// (`no`, `on`, `1_000`, `2024-01-02`) are quoted.
+///
+/// serde_yaml chooses the scalars' forms itself; each float and each such string is
+/// emitted as a placeholder (a plain word that no string of the value contains) and then
+/// replaced by its text.
 pub fn to_yaml(v: &serde_json::Value) -> String {
-    serde_yaml::to_string(v).unwrap_or_else(|e| format!("# could not emit YAML: {e}\n"))
+    let tag = unused_tag(v);
+    let mut texts = Vec::new();
+    let marked = mark_scalars(v, &tag, &mut texts);
+    let emitted = match serde_yaml::to_string(&marked) {
+        Ok(t) => t,
+        Err(e) => return format!("# could not emit YAML: {e}\n"),
+    };
+    let mut out = String::with_capacity(emitted.len() + 4 * texts.len());
+    let mut rest = emitted.as_str();
+    while let Some(at) = rest.find(&tag) {
+        out.push_str(&rest[..at]);
+        let after = &rest[at + tag.len()..];
+        let n = after.bytes().take_while(u8::is_ascii_digit).count();
+        match after[..n].parse::<usize>().ok().and_then(|i| texts.get(i)) {
+            Some(t) => out.push_str(t),
+            None => out.push_str(&tag),
+        }
+        rest = &after[n..];
+    }
+    out.push_str(rest);
+    out
+}
+
+/// A placeholder prefix found in no string (key or value) of `v`.
+fn unused_tag(v: &serde_json::Value) -> String {
+    fn any_contains(v: &serde_json::Value, tag: &str) -> bool {
+        use serde_json::Value as J;
+        match v {
+            J::String(s) => s.contains(tag),
+            J::Array(a) => a.iter().any(|x| any_contains(x, tag)),
+            J::Object(o) => o.iter().any(|(k, x)| k.contains(tag) || any_contains(x, tag)),
+            _ => false,
+        }
+    }
+    let mut tag = String::from("dtgsynthscalar");
+    while any_contains(v, &tag) {
+        tag.push('z');
+    }
+    tag
+}
+
+/// `v` with each float and each string that YAML 1.1 misreads replaced by `tag` and the
+/// index of its text in `texts`.
+fn mark_scalars(
+    v: &serde_json::Value,
+    tag: &str,
+    texts: &mut Vec<String>,
+) -> serde_json::Value {
+    use serde_json::Value as J;
+    let mut place = |text: String| {
+        texts.push(text);
+        J::String(format!("{tag}{}", texts.len() - 1))
+    };
+    match v {
+        J::Number(n) if n.is_f64() => match n.as_f64() {
+            Some(x) => place(yaml_float_text(ryu::Buffer::new().format(x))),
+            None => v.clone(),
+        },
+        J::String(s) if yaml11_reads_as_non_string(s) => {
+            place(format!("'{}'", s.replace('\'', "''")))
+        }
+        J::Array(a) => J::Array(a.iter().map(|x| mark_scalars(x, tag, texts)).collect()),
+        J::Object(o) => J::Object(
+            o.iter()
+                .map(|(k, x)| (k.clone(), mark_scalars(x, tag, texts)))
+                .collect(),
+        ),
+        _ => v.clone(),
+    }
+}
+
+/// Whether a plain scalar `s` may be read by a YAML 1.1 reader as something other than a
+/// string, where YAML 1.2 (serde_yaml) reads a string: the booleans `yes`, `no`, `on`,
+/// `off`, `y`, `n` (any case), `=` and `<<`, and text starting like a number (a digit,
+/// or a sign or `.` and a digit) with `_` or `:` in it (1.1 ints and floats: `1_000`,
+/// `1:30`), a `0b` prefix or the shape of a date (`2024-01-02`). Erring on the side of
+/// quoting: a quoted string reads as a string everywhere.
+fn yaml11_reads_as_non_string(s: &str) -> bool {
+    const WORDS: &[&str] = &["y", "n", "yes", "no", "on", "off", "true", "false", "=", "<<"];
+    if WORDS.iter().any(|w| w.eq_ignore_ascii_case(s)) {
+        return true;
+    }
+    let body = s.strip_prefix(['-', '+']).unwrap_or(s);
+    let body = body.strip_prefix('.').unwrap_or(body);
+    if !body.starts_with(|c: char| c.is_ascii_digit()) {
+        return false;
+    }
+    let b = s.as_bytes();
+    let date = b.len() >= 8 && b[..4].iter().all(u8::is_ascii_digit) && b[4] == b'-';
+    s.contains(['_', ':']) || body.starts_with("0b") || date
 }

@@ -1,7 +1,9 @@
 //! The sections of a spec: name, gyro, loop, requirements, search, objective, compensator
 //! design and tolerances.
 
-use super::ctx::{describe, fmt_num, is_none, nonempty_string, ranges, Ctx, Range, Rule, Table, R};
+use super::ctx::{
+    describe, fmt_num, is_none, name_string, nonempty_string, ranges, Ctx, Range, Rule, Table, R,
+};
 use crate::model::catalog;
 use crate::model::{Gyro, LoopParams};
 use crate::spec::ranges::check_tolerance_pct;
@@ -59,7 +61,7 @@ pub(super) fn gyro(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Gyro> {
         Value::Mapping(_) => {
             let t = ctx.table(v, path, GYRO_KEYS, &[])?;
             let name = match t.get("name") {
-                Some(n) => nonempty_string(ctx, n, t.path_of("name"))?,
+                Some(n) => name_string(ctx, n, t.path_of("name"))?,
                 None => "inline".to_string(),
             };
             let req = |key: &str, range: Range| -> R<f64> {

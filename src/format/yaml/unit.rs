@@ -1,9 +1,10 @@
 //! A unit file (`bench-sim --unit`): the true parameters of one unit, as an inline gyro
 //! table whose gains may be per-channel pairs `[x, y]`.
 
-use super::ctx::{describe, nonempty_string, ranges, Ctx, Range, Rule, Table, R};
+use super::ctx::{describe, name_string, ranges, Ctx, Range, Rule, Table, R};
 use super::read_text;
 use crate::model::unit::UnitParams;
+use crate::spec::validate::name_from;
 use crate::spec::InputError;
 use serde_yaml::Value;
 use std::path::Path;
@@ -36,12 +37,14 @@ pub fn parse_unit(file: &str, text: &str) -> Result<UnitParams, InputError> {
     let root = ctx.load(text, UNIT_KEYS)?;
     let t = ctx.table(&root, Vec::new(), UNIT_KEYS, &[])?;
     let name = match t.get("name") {
-        Some(v) => nonempty_string(&ctx, v, t.path_of("name"))?,
-        None => Path::new(file)
-            .file_stem()
-            .map(|s| s.to_string_lossy().into_owned())
-            .filter(|s| !s.is_empty())
-            .unwrap_or_else(|| "unit".to_string()),
+        Some(v) => name_string(&ctx, v, t.path_of("name"))?,
+        None => name_from(
+            &Path::new(file)
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_default(),
+            "unit",
+        ),
     };
     let num = |key: &str, range: Range| -> R<f64> {
         ctx.number(ctx.require(&t, key)?, &t.path_of(key), Rule::In(range))
