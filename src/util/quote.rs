@@ -104,8 +104,8 @@ pub fn matlab_str(s: &str) -> String {
     format!("[{}]", parts.join(" "))
 }
 
-/// A MATLAB comment line `% TEXT` (no newline): see [`comment_text`]. The text after `% `
-/// is never a lone `{` or `}`, so the line cannot open or close a block comment.
+/// A MATLAB comment line `% TEXT` (no newline): see [`comment_text`]. The space after `%`
+/// keeps the line from being `%{` or `%}`, which open and close a block comment.
 pub fn matlab_comment(s: &str) -> String {
     format!("% {}", comment_text(s))
 }
@@ -318,8 +318,8 @@ mod tests {
                 assert!(c.is_ascii(), "{c}");
                 assert!(!c.contains(['\n', '\r', '\0', '\u{1b}']), "{c}");
                 assert!(c.starts_with("# ") || c.starts_with("% "), "{c}");
-                let rest = c[2..].trim();
-                assert!(rest != "{" && rest != "}", "{c}");
+                let t = c.trim();
+                assert!(t != "%{" && t != "%}", "{c}");
             }
         }
         assert_eq!(python_comment("a\nb"), "# a\\u{000A}b");
