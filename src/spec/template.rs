@@ -249,7 +249,7 @@ pub fn spec_template(gyro_name: &str) -> Result<String, String> {
          # Uncomment a line to state that requirement; `min` keys are lower bounds, `max`\n\
          # keys upper bounds.\n",
         g = gyro.name,
-        w = crate::util::shell::quote(&gyro.name),
+        w = crate::util::quote::shell_word(&gyro.name),
     );
     s += &line(
         0,
@@ -290,7 +290,7 @@ pub fn sweep_template(gyro_name: &str) -> Result<String, String> {
          #   a geometric range:   cross_error_pct: {{from: 1, to: 16, steps: 5, log: true}}\n\
          #   pairs [min, max]:    search: {{T2: [[3.0e-5, 5.0e-3], [1.0e-4, 2.0e-3]]}}\n",
         g = gyro.name,
-        w = crate::util::shell::quote(&gyro.name),
+        w = crate::util::quote::shell_word(&gyro.name),
     );
     s += &line(0, true, "name", &name, "names the output folder");
     s += &line(

@@ -11,7 +11,7 @@
 //! flight, writes the summaries and exits 130; the shard resumes when run again).
 
 use super::plan::fnv1a64;
-use crate::util::shell;
+use crate::util::quote;
 use std::path::Path;
 
 /// File names in the jobs directory.
@@ -183,7 +183,7 @@ const READ_SHARDS: &str =
 [ -n \"$SHARDS\" ] || { echo \"no SHARDS=N line in $DIR/sweep.sbatch\" >&2; exit 1; }\n";
 
 /// `sweep.sbatch`, `merge.sbatch` and `submit.sh` of a sweep. Every path and name is
-/// pasted through [`shell::quote`] (values) or [`shell::comment_text`] (comments), so any
+/// pasted through [`quote::shell_word`] (values) or [`quote::shell_comment`] (comments), so any
 /// jobs directory, sweep file or program path works and none can add a command.
 pub fn slurm_scripts(j: &JobSpec, o: &SlurmOptions) -> Result<SlurmScripts, String> {
     check_spec(j)?;
@@ -195,10 +195,10 @@ pub fn slurm_scripts(j: &JobSpec, o: &SlurmOptions) -> Result<SlurmScripts, Stri
              patterns (%a, %A, %j), so the tasks' logs would overwrite each other"
         ));
     }
-    let dir = shell::quote(out);
-    let bin = shell::quote(path_text("program (--bin)", j.bin)?);
-    let sweep = shell::quote(path_text("sweep file", j.sweep_file)?);
-    let sn = shell::comment_text(j.sweep_name);
+    let dir = quote::shell_word(out);
+    let bin = quote::shell_word(path_text("program (--bin)", j.bin)?);
+    let sweep = quote::shell_word(path_text("sweep file", j.sweep_file)?);
+    let sn = quote::shell_comment(j.sweep_name);
     let n = j.shards;
     let mut sweep_sbatch = sbatch_head(&name, j.cpus_per_task, o)?;
     sweep_sbatch += &format!(
@@ -276,8 +276,8 @@ merge=${{merge%%;*}}
 echo \"array job $array: tasks $tasks of 1-$SHARDS -> $DIR/shard-<task>-of-$SHARDS (logs in $DIR/{LOGS})\"
 echo \"merge job $merge: after job(s) $deps end -> $DIR/{MERGED}\"
 ",
-        qname = shell::quote(&name),
-        logs = shell::quote(&format!("{}/{LOGS}", out.replace('%', "%%"))),
+        qname = quote::shell_word(&name),
+        logs = quote::shell_word(&format!("{}/{LOGS}", out.replace('%', "%%"))),
     );
     Ok(SlurmScripts {
         sweep_sbatch,
@@ -410,10 +410,10 @@ pub fn k8s_manifests(j: &JobSpec, o: &K8sOptions) -> Result<K8sManifests, String
 # It holds the sweep file (DIR/{K8S_SWEEP_COPY}), the shards (DIR/shard-i-of-N) and the
 # merge (DIR/{MERGED}).
 ",
-            sn = shell::comment_text(j.sweep_name),
+            sn = quote::shell_comment(j.sweep_name),
             specs = j.specs,
             claim = o.claim,
-            d = shell::comment_text(dir),
+            d = quote::shell_comment(dir),
         )
     };
     let sweep_job = serde_json::json!({

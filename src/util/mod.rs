@@ -8,5 +8,4 @@ pub mod io;
 pub mod poly;
 pub mod quote;
 pub mod rng;
-pub mod shell;
 pub mod roots;

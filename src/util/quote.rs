@@ -190,6 +190,31 @@ pub fn terminal(s: &str) -> String {
     o
 }
 
+/// `s` as one word of a POSIX shell command line, standing for exactly the bytes of `s`.
+///
+/// Words of only `[A-Za-z0-9/._+:=@,-]` that do not start with `-` or `=` are left bare;
+/// everything else is single-quoted, a `'` inside written `'\''`. Inside single quotes the
+/// shell interprets nothing (no `$`, backquote, backslash, glob or newline is special), so
+/// the word cannot end early or run anything. The empty string is `''`.
+pub fn shell_word(s: &str) -> String {
+    let bare = !s.is_empty()
+        && !s.starts_with(['-', '='])
+        && s
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || "/._+:=@,-".contains(c));
+    if bare {
+        s.to_string()
+    } else {
+        format!("'{}'", s.replace('\'', r"'\''"))
+    }
+}
+
+/// A text inside a `#` comment of a shell script or YAML file: as [`terminal`], so no
+/// character of it can end the comment's line and start a command or a key.
+pub fn shell_comment(s: &str) -> String {
+    terminal(s)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -370,5 +395,25 @@ mod tests {
         assert_eq!(terminal("\u{1b}[31mred"), "\\u{001B}[31mred");
         assert_eq!(terminal("a\nb\\"), "a\\u{000A}b\\\\");
         assert_eq!(terminal("МГ-4 🙂"), "МГ-4 🙂");
+    }
+
+    #[test]
+    fn shell_words_stay_bare_or_are_single_quoted() {
+        assert_eq!(shell_word("/usr/bin/dtg-synth"), "/usr/bin/dtg-synth");
+        assert_eq!(shell_word("a,b:c@d+e=f"), "a,b:c@d+e=f");
+        assert_eq!(shell_word(""), "''");
+        assert_eq!(shell_word("a b"), "'a b'");
+        assert_eq!(shell_word("-rf"), "'-rf'");
+        assert_eq!(shell_word("it's"), r"'it'\''s'");
+        assert_eq!(shell_word("x;rm -rf /"), "'x;rm -rf /'");
+        assert_eq!(shell_word("a\nb"), "'a\nb'");
+        assert_eq!(shell_word("$(id)`id`\\"), "'$(id)`id`\\'");
+        assert_eq!(shell_word("Kreisel-ü"), "'Kreisel-ü'");
+    }
+
+    #[test]
+    fn shell_comments_hold_no_line_break() {
+        assert_eq!(shell_comment("a\nb\r\\"), "a\\u{000A}b\\u{000D}\\\\");
+        assert_eq!(shell_comment("MG-4 #1 (ü)"), "MG-4 #1 (ü)");
     }
 }
