@@ -308,7 +308,7 @@ pub fn run_spec_as(
         &report::ReportOptions::default(),
         &known,
     )?;
-    std::fs::create_dir_all(&dir).map_err(|e| RunError::Output {
+    crate::util::io::create_dir_all(&dir).map_err(|e| RunError::Output {
         path: dir.display().to_string(),
         error: e,
     })?;
@@ -429,25 +429,22 @@ pub fn known_metrics(
     known
 }
 
-/// Exit-1 refusal when an output path is an input file ([`crate::util::io::same_file`]:
-/// the same inode, through links, or the same canonical path).
+/// Exit-1 refusal when an output path is an input file
+/// ([`crate::util::io::refuse_overwriting_inputs`], the check of every command).
 pub fn refuse_overwriting_inputs(
     inputs: &[&std::path::Path],
     outputs: &[std::path::PathBuf],
 ) -> Result<(), RunError> {
-    match crate::util::io::output_overwriting_input(inputs, outputs) {
-        Some((o, i)) => Err(RunError::Input(crate::spec::InputError {
-            file: o.display().to_string(),
+    crate::util::io::refuse_overwriting_inputs(inputs, outputs).map_err(|e| {
+        let text = e.to_string();
+        let prefix = format!("{}: ", e.output.display());
+        RunError::Input(crate::spec::InputError {
+            file: e.output.display().to_string(),
             field: None,
             line: None,
-            message: format!(
-                "refusing to write this output: it is the input file {} (choose another \
-                 output folder)",
-                i.display()
-            ),
-        })),
-        None => Ok(()),
-    }
+            message: text.strip_prefix(&prefix).unwrap_or(&text).to_string(),
+        })
+    })
 }
 
 /// The report files of a design file's text: parsed ([`crate::format::yaml::parse_design`]) and
@@ -561,7 +558,7 @@ pub fn write_design_report(
             _ => std::path::PathBuf::from("."),
         },
     };
-    std::fs::create_dir_all(&dir).map_err(|e| RunError::Output {
+    crate::util::io::create_dir_all(&dir).map_err(|e| RunError::Output {
         path: dir.display().to_string(),
         error: e,
     })?;

@@ -121,6 +121,8 @@ pub enum BenchSimError {
     Unstable { max_re_per_s: f64 },
     /// A test would need more samples than `MAX_SAMPLES_PER_TEST`.
     TooManySamples { freq_hz: f64, samples: f64 },
+    /// The tests together would need more samples than `MAX_SAMPLES_PER_RECORD`.
+    TooManySamplesInAll { samples: f64 },
 }
 
 impl std::fmt::Display for BenchSimError {
@@ -136,12 +138,22 @@ impl std::fmt::Display for BenchSimError {
                 "the {freq_hz} Hz test would record {samples:.3e} samples (more than \
                  {MAX_SAMPLES_PER_TEST}): lower the sample rate or the periods"
             ),
+            Self::TooManySamplesInAll { samples } => write!(
+                f,
+                "the tests would record {samples:.3e} samples in all (more than \
+                 {MAX_SAMPLES_PER_RECORD}, a record of about 1 GB): lower the sample rate or \
+                 the periods"
+            ),
         }
     }
 }
 
 /// Largest number of samples of one test (memory guard: 4 columns of 8 bytes).
 pub const MAX_SAMPLES_PER_TEST: usize = 20_000_000;
+
+/// Largest number of samples of all the tests of one record together, checked before any
+/// is simulated (memory guard: the samples, then the record's text, about 1 GB).
+pub const MAX_SAMPLES_PER_RECORD: usize = 20_000_000;
 
 /// Simulate every test in order with one noise generator seeded by `opts.seed`.
 pub fn simulate_bench(
@@ -156,6 +168,13 @@ pub fn simulate_bench(
         return Err(BenchSimError::Unstable {
             max_re_per_s: max_re,
         });
+    }
+    let all: f64 = tests
+        .iter()
+        .map(|t| (opts.record_periods.max(1) as f64 / t.freq_hz * adc.sample_rate_hz).round())
+        .sum();
+    if !(all <= MAX_SAMPLES_PER_RECORD as f64) {
+        return Err(BenchSimError::TooManySamplesInAll { samples: all });
     }
     let mut rng = SplitMix64::new(opts.seed);
     let mut out = Vec::with_capacity(tests.len());

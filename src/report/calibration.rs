@@ -54,7 +54,7 @@ pub fn files(s: &Study, command: &str) -> Result<Vec<(String, String)>, String> 
 /// Write the files into `out` (created if missing), all or none.
 pub fn write(s: &Study, out: &Path, command: &str) -> std::io::Result<Vec<PathBuf>> {
     let f = files(s, command).map_err(std::io::Error::other)?;
-    std::fs::create_dir_all(out)?;
+    crate::util::io::create_dir_all(out)?;
     let list: Vec<(PathBuf, &[u8])> = f.iter().map(|(n, t)| (out.join(n), t.as_bytes())).collect();
     crate::util::io::write_all_atomic(&list)
         .map_err(|e| std::io::Error::new(e.error.kind(), format!("{}: {e}", e.path.display())))?;

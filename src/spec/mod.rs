@@ -254,7 +254,7 @@ impl std::fmt::Display for InputError {
         if let Some(field) = &self.field {
             write!(f, "field `{field}`: ")?;
         }
-        write!(f, "{}", self.message)
+        write!(f, "{}", crate::util::fmt::bounded(&self.message))
     }
 }
 

@@ -72,15 +72,31 @@ pub fn job_name(sweep_name: &str, out: &Path) -> String {
     format!("dtg-{sweep_name}-{:08x}", (h >> 32) as u32)
 }
 
-/// The shard count of a jobs directory's script: the `SHARDS=N` line (`sweep.sbatch`) or
-/// the `completions: N` line (`k8s-sweep.yaml`).
-pub fn shards_in_script(text: &str) -> Option<usize> {
-    text.lines().find_map(|l| {
+/// The shard count of a jobs directory's script: the first `SHARDS=N` line (`sweep.sbatch`)
+/// or `completions: N` line (`k8s-sweep.yaml`); None without one. A count that is not a
+/// whole number from 1 to [`crate::spec::sweep::MAX_SWEEP_SPECS`] (a shard holds at least
+/// one spec) is an error naming the line, before anything is sized by it.
+pub fn shards_in_script(text: &str) -> Option<Result<usize, String>> {
+    use crate::spec::sweep::MAX_SWEEP_SPECS;
+    text.lines().enumerate().find_map(|(i, l)| {
         let l = l.trim();
-        l.strip_prefix("SHARDS=")
-            .or_else(|| l.strip_prefix("completions: "))
-            .and_then(|n| n.trim().parse().ok())
-            .filter(|&n| n > 0)
+        let n = l
+            .strip_prefix("SHARDS=")
+            .or_else(|| l.strip_prefix("completions: "))?;
+        Some(match n.trim().parse::<usize>() {
+            Ok(k) if (1..=MAX_SWEEP_SPECS).contains(&k) => Ok(k),
+            _ => {
+                let shown: String = l.chars().take(40).collect();
+                let cut = if shown.len() < l.len() { "..." } else { "" };
+                Err(format!(
+                    "line {}: `{shown}{cut}`: the shard count must be a whole number from 1 to \
+                     {MAX_SWEEP_SPECS} (the largest sweep; a shard holds at least one spec); \
+                     was the file edited? Write the jobs directory again with `dtg-synth \
+                     sweep slurm` (or `sweep k8s`)",
+                    i + 1
+                ))
+            }
+        })
     })
 }
 

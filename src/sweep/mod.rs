@@ -67,7 +67,7 @@ pub use plan::{
     default_out, fnv1a64, inputs_json, items, manifest, plan_items, Item, Manifest, Shard,
 };
 pub use record::{result_record, run_item, run_item_cancellable, run_item_shared};
-pub use run::{run, ProgressEvent, RunOptions, RunReport, RunStart, Tally};
+pub use run::{output_files, run, ProgressEvent, RunOptions, RunReport, RunStart, Tally};
 pub use sink::{request_stop, stop_requested, CANCEL_AFTER};
 pub use status::{shard_size, status, JobsStatus, ShardState, ShardStatus};
 pub use summary::slug;

@@ -267,11 +267,33 @@ fn run_one<'a>(
     Some(status)
 }
 
+/// Every file a run (or a merge) of the sweep `plan` may write into `out`: the lock, the
+/// manifest, the results and timings, the summaries and each gyro's figures.
+pub fn output_files(plan: &SweepPlan, out: &Path) -> Vec<std::path::PathBuf> {
+    let mut v: Vec<std::path::PathBuf> = [
+        ".sweep.lock",
+        "sweep.json",
+        "results.jsonl",
+        "timings.jsonl",
+        "summary.md",
+        "summary.csv",
+    ]
+    .iter()
+    .map(|n| out.join(n))
+    .collect();
+    for stem in super::names::figure_stems(&plan.gyros) {
+        v.push(out.join(format!("{stem}-feasibility.svg")));
+        v.push(out.join(format!("{stem}-pareto.svg")));
+    }
+    v
+}
+
 /// Create the output directory and take its lock (one run per directory at a time; the
 /// lock goes with the process, even on SIGKILL); remove temporary files of an atomic write
 /// a SIGKILL interrupted.
 pub(super) fn lock_dir(out: &Path) -> Result<File, SweepError> {
-    fs::create_dir_all(out).map_err(|e| io_err(out, "cannot create the output directory", e))?;
+    crate::util::io::create_dir_all(out)
+        .map_err(|e| io_err(out, "cannot create the output directory", e))?;
 
     let lock_path = out.join(".sweep.lock");
     let lock = open_lock(&lock_path)?;
@@ -301,11 +323,13 @@ pub(super) fn check_manifest(out: &Path, man: &Manifest) -> Result<bool, SweepEr
             if old.sweep_hash != man.sweep_hash || old.shard != man.shard {
                 return Err(SweepError::Output(format!(
                     "{} holds the results of another sweep (`{}`, {} specs{}); this one is `{}`, \
-                     {} specs{}. Use another --out directory, or remove that one to start over",
+                     {} specs{}; {}. Use another --out directory, or remove that one to start \
+                     over",
                     out.display(),
                     old.sweep,
                     old.specs,
                     old.shard
+                        .as_ref()
                         .map(|s| format!(", shard {s}"))
                         .unwrap_or_default(),
                     man.sweep,
@@ -314,6 +338,7 @@ pub(super) fn check_manifest(out: &Path, man: &Manifest) -> Result<bool, SweepEr
                         .as_ref()
                         .map(|s| format!(", shard {s}"))
                         .unwrap_or_default(),
+                    manifest_differences(&old, man),
                 )));
             }
         }
@@ -321,6 +346,56 @@ pub(super) fn check_manifest(out: &Path, man: &Manifest) -> Result<bool, SweepEr
         Err(e) => return Err(io_err(&man_path, "cannot read", e)),
     }
     Ok(false)
+}
+
+/// What differs between the manifest of a directory (`old`) and this run's, in words:
+/// `what differs: ...`, as far as the manifests tell.
+fn manifest_differences(old: &Manifest, new: &Manifest) -> String {
+    let list = |v: &[String]| format!("[{}]", v.join(", "));
+    let values = |v: &[Option<f64>]| {
+        let s: Vec<String> = v
+            .iter()
+            .map(|x| x.map_or("none".to_string(), |x| x.to_string()))
+            .collect();
+        format!("[{}]", s.join(", "))
+    };
+    let mut d: Vec<String> = Vec::new();
+    let mut was_now = |what: &str, a: String, b: String| {
+        if a != b {
+            d.push(format!("{what} {a} there, {b} here"));
+        }
+    };
+    was_now("the name", format!("`{}`", old.sweep), format!("`{}`", new.sweep));
+    let shard = |s: &Option<String>| s.clone().unwrap_or_else(|| "none (whole sweep)".into());
+    was_now("the shard", shard(&old.shard), shard(&new.shard));
+    was_now("the gyros", list(&old.gyros), list(&new.gyros));
+    was_now("the compensators", list(&old.compensators), list(&new.compensators));
+    was_now("the map axes", list(&old.map), list(&new.map));
+    for (name, n) in &new.axes {
+        match old.axes.iter().find(|(k, _)| k == name) {
+            Some((_, m)) if m != n => d.push(format!("{name}: {m} values there, {n} here")),
+            None => d.push(format!("{name}: not an axis there, {n} values here")),
+            _ => {}
+        }
+    }
+    for (name, _) in old.axes.iter().filter(|(k, _)| !new.axes.iter().any(|(j, _)| j == k)) {
+        d.push(format!("{name}: an axis there, not here"));
+    }
+    if old.map == new.map {
+        for ((name, a), b) in new.map.iter().zip(&old.map_values).zip(&new.map_values) {
+            if a != b && a.len() == b.len() {
+                d.push(format!("the values of {name}: {} there, {} here", values(a), values(b)));
+            }
+        }
+    }
+    if d.is_empty() {
+        "what differs: the specs themselves, though the name, size, gyros, compensators and \
+         axes are the same (a value was edited: a requirement, a range's bounds, a gyro's \
+         parameters, a search bound, an option)"
+            .to_string()
+    } else {
+        format!("what differs: {}", d.join("; "))
+    }
 }
 
 /// The ids done already in results.jsonl (each must be a spec of this run), after cutting

@@ -84,7 +84,7 @@ fn shard_count(dir: &Path) -> Result<usize, SweepError> {
     for f in [SWEEP_SBATCH, K8S_SWEEP] {
         if let Ok(text) = fs::read_to_string(dir.join(f)) {
             if let Some(n) = shards_in_script(&text) {
-                return Ok(n);
+                return n.map_err(|m| SweepError::Output(format!("{}: {m}", dir.join(f).display())));
             }
         }
     }
@@ -96,6 +96,7 @@ fn shard_count(dir: &Path) -> Result<usize, SweepError> {
             let (_, n) = name.strip_prefix("shard-")?.split_once("-of-")?;
             n.parse().ok()
         })
+        .filter(|n| (1..=crate::spec::sweep::MAX_SWEEP_SPECS).contains(n))
         .collect();
     ns.sort_unstable();
     ns.dedup();

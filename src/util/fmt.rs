@@ -114,3 +114,53 @@ pub fn sig_trimmed(x: f64, n: usize) -> String {
         s
     }
 }
+
+/// Longest text quoted from an input in a message, in characters ([`quoted`]).
+pub const MAX_QUOTED_CHARS: usize = 60;
+
+/// Longest message of an input error, in characters ([`bounded`]).
+pub const MAX_MESSAGE_CHARS: usize = 2000;
+
+/// `s` quoted (Rust string syntax: control characters escaped), cut to its first
+/// [`MAX_QUOTED_CHARS`] characters with the total count when longer:
+/// `"aaaa..." (470000 characters)`.
+pub fn quoted(s: &str) -> String {
+    let n = s.chars().count();
+    if n <= MAX_QUOTED_CHARS {
+        return format!("{s:?}");
+    }
+    let head: String = s.chars().take(MAX_QUOTED_CHARS).collect();
+    format!("{head:?}... ({n} characters)")
+}
+
+/// `m` cut to [`MAX_MESSAGE_CHARS`] characters (its head and tail, with what was left out
+/// counted): a message never repeats a whole large file.
+pub fn bounded(m: &str) -> std::borrow::Cow<'_, str> {
+    let n = m.chars().count();
+    if n <= MAX_MESSAGE_CHARS {
+        return std::borrow::Cow::Borrowed(m);
+    }
+    let tail = MAX_MESSAGE_CHARS / 4;
+    let head: String = m.chars().take(MAX_MESSAGE_CHARS - tail).collect();
+    let end: String = m.chars().skip(n - tail).collect();
+    let left_out = n - MAX_MESSAGE_CHARS;
+    std::borrow::Cow::Owned(format!("{head} [... {left_out} characters left out ...] {end}"))
+}
+
+#[cfg(test)]
+mod bound_tests {
+    use super::*;
+
+    #[test]
+    fn quoted_and_bounded_texts_stay_short() {
+        assert_eq!(quoted("ab"), "\"ab\"");
+        assert_eq!(quoted("a\0b"), "\"a\\0b\"");
+        let long = "x".repeat(470_000);
+        let q = quoted(&long);
+        assert!(q.len() < 100 && q.ends_with("(470000 characters)"), "{q}");
+        assert_eq!(bounded("short"), "short");
+        let b = bounded(&long);
+        assert!(b.chars().count() < MAX_MESSAGE_CHARS + 60, "{}", b.len());
+        assert!(b.contains("[... 468000 characters left out ...]"));
+    }
+}

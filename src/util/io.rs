@@ -99,6 +99,61 @@ pub fn output_overwriting_input<'a>(
     })
 }
 
+/// An output file that is one of the command's input files ([`refuse_overwriting_inputs`]).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct OverwriteError {
+    pub output: PathBuf,
+    pub input: PathBuf,
+}
+
+impl std::fmt::Display for OverwriteError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{}: refusing to write this output: it is the input file {} (choose another \
+             --out)",
+            self.output.display(),
+            self.input.display()
+        )
+    }
+}
+
+impl std::error::Error for OverwriteError {}
+
+/// The check every command makes before writing anything: no output file may be one of
+/// its input files ([`same_file`]: the same inode, through links, or the same canonical
+/// path). Outputs that do not exist yet are never inputs.
+pub fn refuse_overwriting_inputs(
+    inputs: &[&Path],
+    outputs: &[PathBuf],
+) -> Result<(), OverwriteError> {
+    match output_overwriting_input(inputs, outputs) {
+        Some((o, i)) => Err(OverwriteError {
+            output: o.to_path_buf(),
+            input: i.to_path_buf(),
+        }),
+        None => Ok(()),
+    }
+}
+
+/// `create_dir_all`, with an error that names what is in the way when a path component
+/// exists and is not a folder (the bare "File exists" / "Not a directory" name neither).
+pub fn create_dir_all(dir: &Path) -> std::io::Result<()> {
+    fs::create_dir_all(dir).map_err(|e| {
+        let blocker = dir
+            .ancestors()
+            .filter(|a| !a.as_os_str().is_empty())
+            .find(|a| fs::metadata(a).is_ok_and(|m| !m.is_dir()));
+        match blocker {
+            Some(b) => std::io::Error::new(
+                e.kind(),
+                format!("{} exists and is not a folder ({e})", b.display()),
+            ),
+            None => e,
+        }
+    })
+}
+
 /// Why [`write_all_atomic`] failed: the file, the error, and the files already replaced
 /// by new versions (empty unless a rename failed after others succeeded: then those are
 /// new and the rest are as before).

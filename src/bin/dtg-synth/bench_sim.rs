@@ -13,7 +13,7 @@ use dtg_synth::model::unit::UnitLoop;
 use dtg_synth::model::RateSensor;
 use dtg_synth::report::design::bench::bench_freqs;
 use dtg_synth::spec::{Requirements, DEFAULT_CROSS_ERROR_AT_HZ};
-use dtg_synth::util::io::write_atomic;
+use dtg_synth::util::io::{refuse_overwriting_inputs, write_atomic};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -108,6 +108,9 @@ fn check_options(a: &BenchSimArgs) -> Result<(), String> {
 pub(crate) fn run_bench_sim(a: &BenchSimArgs) -> ExitCode {
     if let Err(m) = check_options(a) {
         return fail(m);
+    }
+    if let Err(e) = refuse_overwriting_inputs(&[&a.design, &a.unit], &[a.out.clone()]) {
+        return fail(e);
     }
     let Some(module) = find_adc(&a.adc) else {
         let names: Vec<String> = table2().into_iter().map(|m| m.name).collect();

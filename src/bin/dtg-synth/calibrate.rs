@@ -13,7 +13,7 @@ use dtg_synth::synthesis::calibrate::{
     PARAM_UNITS, UNIT_BAND_HZ,
 };
 use dtg_synth::synthesis::compensator::CompensatorDesign;
-use dtg_synth::util::io::write_all_atomic;
+use dtg_synth::util::io::{create_dir_all, refuse_overwriting_inputs, write_all_atomic};
 use num_complex::Complex64;
 use std::path::Path;
 use std::process::ExitCode;
@@ -364,9 +364,15 @@ pub(crate) fn run_calibrate(
             .iter()
             .map(|(p, b)| (p.clone(), b.as_slice()))
             .collect();
-        if let Err(e) = std::fs::create_dir_all(dir)
-            .map_err(|e| format!("{}: cannot create: {e}", dir.display()))
-            .and_then(|_| write_all_atomic(&refs).map_err(|e| e.to_string()))
+        let paths: Vec<std::path::PathBuf> = files.iter().map(|(p, _)| p.clone()).collect();
+        if let Err(e) = refuse_overwriting_inputs(&[record_path, design_path], &paths)
+            .map_err(|e| e.to_string())
+            .and_then(|_| {
+                create_dir_all(dir).map_err(|e| format!("{}: cannot create: {e}", dir.display()))
+            })
+            .and_then(|_| {
+                write_all_atomic(&refs).map_err(|e| format!("{}: cannot write: {e}", e.path.display()))
+            })
         {
             return fail(e);
         }

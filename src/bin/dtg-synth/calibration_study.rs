@@ -65,6 +65,12 @@ pub(crate) fn run_calibration_study(a: &CalibrationStudyArgs) -> ExitCode {
             return ExitCode::from(EXIT_INPUT);
         }
     }
+    let outputs: Vec<PathBuf> = calibration::FILES.iter().map(|n| a.out.join(n)).collect();
+    let inputs = [a.nominal_design.as_path(), a.robust_design.as_path()];
+    if let Err(e) = dtg_synth::util::io::refuse_overwriting_inputs(&inputs, &outputs) {
+        eprintln!("error: {e}");
+        return ExitCode::from(EXIT_INPUT);
+    }
     let points = plan_points(&nominal);
     let study = run_study(&nominal, &robust, &points, &StudyConfig::default());
     let mut command = String::from("dtg-synth calibration-study");

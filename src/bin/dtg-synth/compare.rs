@@ -52,7 +52,7 @@ pub(crate) fn run_compare(a: &Path, b: &Path, out: Option<&Path>, json: bool) ->
         None => out!("{}", c.text()),
     }
     if let Some(dir) = out {
-        if let Err(e) = std::fs::create_dir_all(dir) {
+        if let Err(e) = dtg_synth::util::io::create_dir_all(dir) {
             eprintln!("error: {}: cannot write output: {e}", dir.display());
             return ExitCode::from(EXIT_INPUT);
         }

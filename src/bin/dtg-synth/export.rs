@@ -2,7 +2,7 @@
 //! design as a python-control script, a MATLAB script or a JSON state-space file.
 use crate::{guarded, input_error, EXIT_INPUT, EXIT_OK};
 use dtg_synth::format::{export, yaml};
-use dtg_synth::util::io::{same_file, write_atomic};
+use dtg_synth::util::io::{refuse_overwriting_inputs, write_atomic};
 use std::path::Path;
 use std::process::ExitCode;
 
@@ -28,12 +28,9 @@ impl From<ExportTo> for export::Target {
 }
 
 pub(crate) fn run_export(file: &Path, to: ExportTo, out: Option<&Path>) -> ExitCode {
-    if let Some(o) = out.filter(|o| same_file(o, file)) {
-        eprintln!(
-            "error: {}: --out {} is the design file itself; choose another file",
-            file.display(),
-            o.display()
-        );
+    let outs: Vec<std::path::PathBuf> = out.into_iter().map(Path::to_path_buf).collect();
+    if let Err(e) = refuse_overwriting_inputs(&[file], &outs) {
+        eprintln!("error: {e}");
         return ExitCode::from(EXIT_INPUT);
     }
     let design = match yaml::read_design(file) {

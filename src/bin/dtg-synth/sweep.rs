@@ -181,6 +181,11 @@ fn cli_run(file: &Path, out: Option<&Path>, shard: Option<&str>, jobs: Option<us
     let out = out
         .map(Path::to_path_buf)
         .unwrap_or_else(|| sweep::default_out(&def.name, shard));
+    let outputs = sweep::output_files(&def, &out);
+    if let Err(e) = dtg_synth::util::io::refuse_overwriting_inputs(&[file], &outputs) {
+        eprintln!("error: {e}");
+        return EXIT_INPUT;
+    }
     let display = Display::new();
     let progress = |e: ProgressEvent<'_>| display.event(e);
     let opts = RunOptions {

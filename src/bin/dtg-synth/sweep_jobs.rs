@@ -5,7 +5,7 @@ use crate::args::JobsArgs;
 use crate::{EXIT_INPUT, EXIT_NOT_MET, EXIT_OK};
 use dtg_synth::sweep::jobs::{self, JobSpec, K8sOptions, SlurmOptions};
 use dtg_synth::sweep::{self, ShardState};
-use dtg_synth::util::io::write_atomic;
+use dtg_synth::util::io::{create_dir_all, refuse_overwriting_inputs, write_atomic};
 use std::path::{Path, PathBuf};
 
 /// What every jobs directory needs: the sweep read (name, size), its absolute path, and the
@@ -29,12 +29,18 @@ fn prepare(a: &JobsArgs) -> Result<Prepared, String> {
     })
 }
 
-/// Create the jobs directory (and its logs folder) and write the files atomically;
-/// `executable`: the names to mark executable.
-fn write_files(out: &Path, files: &[(&str, &str)], executable: &[&str]) -> Result<(), String> {
+/// Create the jobs directory (and its logs folder) and write the files atomically, none
+/// of them over the sweep file `input`; `executable`: the names to mark executable.
+fn write_files(
+    out: &Path,
+    input: &Path,
+    files: &[(&str, &str)],
+    executable: &[&str],
+) -> Result<(), String> {
+    let paths: Vec<PathBuf> = files.iter().map(|(name, _)| out.join(name)).collect();
+    refuse_overwriting_inputs(&[input], &paths).map_err(|e| e.to_string())?;
     let logs = out.join(jobs::LOGS);
-    std::fs::create_dir_all(&logs)
-        .map_err(|e| format!("{}: cannot create: {e}", logs.display()))?;
+    create_dir_all(&logs).map_err(|e| format!("{}: cannot create: {e}", logs.display()))?;
     for (name, text) in files {
         let p = out.join(name);
         write_atomic(&p, text.as_bytes())
@@ -88,6 +94,7 @@ pub(crate) fn cli_slurm(a: &JobsArgs) -> u8 {
         let s = jobs::slurm_scripts(&spec, &o)?;
         write_files(
             &p.out,
+            &p.file,
             &[
                 (jobs::SWEEP_SBATCH, &s.sweep_sbatch),
                 (jobs::MERGE_SBATCH, &s.merge_sbatch),
@@ -134,6 +141,7 @@ pub(crate) fn cli_k8s(a: &JobsArgs, image: &str, claim: &str) -> u8 {
             .map_err(|e| format!("{}: cannot read: {e}", p.file.display()))?;
         write_files(
             &p.out,
+            &p.file,
             &[
                 (jobs::K8S_SWEEP_COPY, &text),
                 (jobs::K8S_SWEEP, &m.sweep_job),

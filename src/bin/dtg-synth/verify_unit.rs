@@ -7,7 +7,7 @@ use dtg_synth::format::yaml;
 use dtg_synth::model::unit::{Axis, Unit, UnitLoop};
 use dtg_synth::model::Compensator;
 use dtg_synth::spec::{DesignFile, InputError, Requirements, DEFAULT_CROSS_ERROR_AT_HZ};
-use dtg_synth::synthesis::calibrate::{Identifiable, PARAM_NAMES, UNIT_BAND_HZ};
+use dtg_synth::synthesis::calibrate::{Identifiable, UNIT_BAND_HZ};
 use dtg_synth::util::fmt::{sci, sig};
 use dtg_synth::verify::unit::checks::{check_unit, Scope, UnitChecks};
 use dtg_synth::verify::unit::{verify_unit, worst_cross_error_pct, Outputs, UnitMetrics};
@@ -74,53 +74,21 @@ fn load_unit(
     design: &DesignFile,
 ) -> Result<(Unit, Option<Compensator>, CompFrom), InputError> {
     let file = path.display().to_string();
-    let v = yaml::read_value(path)?;
-    if v.get("fitted").is_none() {
-        let u = yaml::read_unit(path)?;
-        let u = u.into_unit(design.gyro.implied_amplifier_gain(design.lp.k));
-        return Ok((u, design.compensator.clone(), CompFrom::Design));
-    }
-    let err = |field: String, message: String| InputError {
-        file: file.clone(),
-        field: Some(field),
-        line: None,
-        message,
-    };
-    let mut logp = [0.0; 5];
-    for (i, name) in PARAM_NAMES.iter().enumerate() {
-        let x = v["fitted"][*name]["value"]
-            .as_f64()
-            .filter(|x| *x > 0.0 && x.is_finite());
-        let x = x.ok_or_else(|| {
-            err(
-                format!("fitted.{name}.value"),
-                "a positive number is required".into(),
-            )
-        })?;
-        logp[i] = x.ln();
-    }
-    let mut ul = Identifiable::from_log(&logp).representative(design.lp.t1, design.lp.t2);
-    ul.unit.name = format!("fitted model of {file}");
-    let (comp, from) = match v.get("compensator") {
-        None => (design.compensator.clone(), CompFrom::Design),
-        Some(c) => {
-            let list = |k: &str| -> Result<Vec<f64>, InputError> {
-                c[k].as_array()
-                    .and_then(|a| a.iter().map(|x| x.as_f64()).collect::<Option<Vec<f64>>>())
-                    .filter(|a| !a.is_empty() && a.iter().all(|x| x.is_finite()))
-                    .ok_or_else(|| {
-                        err(
-                            format!("compensator.{k}"),
-                            "a list of numbers is required".into(),
-                        )
-                    })
-            };
-            let c = Compensator {
-                num: list("num")?,
-                den: list("den")?,
-            };
-            (Some(c), CompFrom::UnitFile)
+    let (log_params, compensator) = match yaml::read_unit_file(path)? {
+        yaml::UnitFile::True(u) => {
+            let u = u.into_unit(design.gyro.implied_amplifier_gain(design.lp.k));
+            return Ok((u, design.compensator.clone(), CompFrom::Design));
         }
+        yaml::UnitFile::Fitted {
+            log_params,
+            compensator,
+        } => (log_params, compensator),
+    };
+    let mut ul = Identifiable::from_log(&log_params).representative(design.lp.t1, design.lp.t2);
+    ul.unit.name = format!("fitted model of {file}");
+    let (comp, from) = match compensator {
+        None => (design.compensator.clone(), CompFrom::Design),
+        Some(c) => (c, CompFrom::UnitFile),
     };
     Ok((ul.unit, comp, from))
 }

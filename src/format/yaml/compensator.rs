@@ -8,6 +8,17 @@ use serde_yaml::Value;
 const COMPENSATOR_KEYS: &[&str] = &["num", "den"];
 
 pub(super) fn compensator(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Option<Compensator>> {
+    compensator_with(ctx, v, path, &[])
+}
+
+/// [`compensator`] of a mapping that may hold the keys `ignored` beside `num` and `den`
+/// (a unit file's notes); the same checks and limits.
+pub(super) fn compensator_with(
+    ctx: &Ctx,
+    v: &Value,
+    path: Vec<String>,
+    ignored: &[&str],
+) -> R<Option<Compensator>> {
     if is_none(v) {
         return Ok(None);
     }
@@ -20,7 +31,7 @@ pub(super) fn compensator(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Option<C
             ),
         ));
     }
-    let t = ctx.table(v, path, COMPENSATOR_KEYS, &[])?;
+    let t = ctx.table(v, path, COMPENSATOR_KEYS, ignored)?;
     let num_path = t.path_of("num");
     let den_path = t.path_of("den");
     let num = coefficients(ctx, ctx.require(&t, "num")?, &num_path)?;

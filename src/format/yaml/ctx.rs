@@ -4,6 +4,7 @@ use super::limits::{self, strip_bom};
 use super::locator::{duplicate_key, Locator};
 use crate::spec::validate::check_band;
 use crate::spec::{InputError, Requirement};
+use crate::util::fmt::quoted;
 use serde_yaml::Value;
 
 pub(super) use crate::spec::ranges::{self, fmt_num, Range};
@@ -318,11 +319,12 @@ pub(super) fn as_number(v: &Value) -> Result<f64, String> {
             .as_f64()
             .ok_or_else(|| format!("expected a number, found {n}")),
         Value::String(s) => match s.trim().parse::<f64>() {
-            Ok(x) if !x.is_finite() => Err(format!("must be a finite number, found {s:?}")),
+            Ok(x) if !x.is_finite() => Err(format!("must be a finite number, found {}", quoted(s))),
             Ok(_) => Err(format!(
-                "expected a number, found the string {s:?} (remove the quotes)"
+                "expected a number, found the string {} (remove the quotes)",
+                quoted(s)
             )),
-            Err(_) => Err(format!("expected a number, found the string {s:?}")),
+            Err(_) => Err(format!("expected a number, found the string {}", quoted(s))),
         },
         other => Err(format!("expected a number, found {}", describe(other))),
     }
@@ -333,14 +335,14 @@ pub(super) fn describe(v: &Value) -> String {
         Value::Null => "nothing (null)".to_string(),
         Value::Bool(b) => format!("a boolean ({b})"),
         Value::Number(n) => format!("a number ({n})"),
-        Value::String(s) => format!("the string {s:?}"),
+        Value::String(s) => format!("the string {}", quoted(s)),
         Value::Sequence(s) => format!(
             "a list of {} item{}",
             s.len(),
             if s.len() == 1 { "" } else { "s" }
         ),
         Value::Mapping(_) => "a mapping".to_string(),
-        Value::Tagged(t) => format!("a tagged value ({})", t.tag),
+        Value::Tagged(t) => format!("a tagged value ({})", quoted(&t.tag.to_string())),
     }
 }
 

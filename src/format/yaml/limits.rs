@@ -32,6 +32,17 @@ pub(super) fn check(text: &str) -> Result<(), (Option<usize>, String)> {
     if text.len() > MAX_INPUT_BYTES {
         return Err((None, too_large(Some(text.len() as u64))));
     }
+    if let Some((line, column, c)) = forbidden_char(text) {
+        let what = if c == '\0' {
+            "a NUL byte (U+0000)".to_string()
+        } else {
+            format!("the control character U+{:04X}", c as u32)
+        };
+        return Err((
+            Some(line),
+            format!("column {column}: {what}: YAML text may not hold control characters"),
+        ));
+    }
     match nesting_exceeded(text) {
         Some(line) => Err((
             Some(line),
@@ -42,6 +53,23 @@ pub(super) fn check(text: &str) -> Result<(), (Option<usize>, String)> {
         )),
         None => Ok(()),
     }
+}
+
+/// The first character YAML does not allow in a text (libyaml's reader refuses it: the C0
+/// controls but tab, line feed and carriage return; DEL; the C1 controls but U+0085;
+/// U+FFFE and U+FFFF), with its 1-based line and column (in characters).
+pub(super) fn forbidden_char(text: &str) -> Option<(usize, usize, char)> {
+    let allowed = |c: char| {
+        matches!(c, '\t' | '\n' | '\r' | '\u{20}'..='\u{7e}' | '\u{85}')
+            || ('\u{a0}'..='\u{fffd}').contains(&c)
+            || c >= '\u{10000}'
+    };
+    let at = text.find(|c: char| !allowed(c))?;
+    let before = &text[..at];
+    let line = before.matches('\n').count() + 1;
+    let line_start = before.rfind('\n').map_or(0, |i| i + 1);
+    let column = text[line_start..at].chars().count() + 1;
+    Some((line, column, text[at..].chars().next()?))
 }
 
 /// Scanner state carried from one line to the next.
@@ -238,6 +266,18 @@ mod tests {
 
     fn deep(text: &str) -> Option<usize> {
         nesting_exceeded(text)
+    }
+
+    #[test]
+    fn control_characters_are_found_with_line_and_column() {
+        assert_eq!(forbidden_char("a: 1\tb\r\n# é\u{85}\u{feff}\n"), None);
+        assert_eq!(forbidden_char("a: 1\nb: {K: 2,\0 T: 3}"), Some((2, 9, '\0')));
+        assert_eq!(forbidden_char("é\u{1b}"), Some((1, 2, '\u{1b}')));
+        assert_eq!(forbidden_char("x\u{7f}"), Some((1, 2, '\u{7f}')));
+        assert_eq!(forbidden_char("\u{ffff}"), Some((1, 1, '\u{ffff}')));
+        let (line, m) = check("a: 1\nb: \"x\0\"\n").unwrap_err();
+        assert_eq!(line, Some(2));
+        assert!(m.starts_with("column 6: a NUL byte (U+0000)"), "{m}");
     }
 
     #[test]

@@ -31,7 +31,7 @@ mod unit;
 pub use adc::{parse_adcs, read_adcs};
 pub use limits::{MAX_INPUT_BYTES, MAX_NESTING_DEPTH};
 pub use sweep::{parse_sweep, plan_sweep, read_sweep, read_sweep_plan};
-pub use unit::{parse_unit, read_unit};
+pub use unit::{parse_unit, parse_unit_file, read_unit, read_unit_file, UnitFile};
 
 use crate::spec::{
     DesignFile, InputError, Objective, Requirements, SearchBounds, Spec, DEFAULT_CROSS_ERROR_AT_HZ,

@@ -509,17 +509,46 @@ fn compensator_label(v: &Value, c: Option<&CompensatorSpec>) -> String {
     }
 }
 
-/// Labels made unique by a `#k` suffix (k: 1-based position) where they repeat.
+/// Labels made unique by a `#k` suffix where they repeat (k: the 1-based position, or the
+/// next number free when another label already reads `<label> #k`).
 fn unique_labels(labels: Vec<String>) -> Vec<String> {
+    let once = |l: &String| labels.iter().filter(|x| *x == l).count() == 1;
+    let mut taken: std::collections::HashSet<String> =
+        labels.iter().filter(|l| once(l)).cloned().collect();
     labels
         .iter()
         .enumerate()
         .map(|(i, l)| {
-            if labels.iter().filter(|x| *x == l).count() > 1 {
-                format!("{l} #{}", i + 1)
-            } else {
-                l.clone()
+            if once(l) {
+                return l.clone();
             }
+            let mut k = i + 1;
+            while taken.contains(&format!("{l} #{k}")) {
+                k += 1;
+            }
+            let label = format!("{l} #{k}");
+            taken.insert(label.clone());
+            label
         })
         .collect()
+}
+
+#[cfg(test)]
+mod label_tests {
+    use super::unique_labels;
+
+    #[test]
+    fn suffixed_labels_never_meet_a_given_one() {
+        let v = |x: &[&str]| x.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+        assert_eq!(unique_labels(v(&["a", "b"])), v(&["a", "b"]));
+        assert_eq!(unique_labels(v(&["a", "a"])), v(&["a #1", "a #2"]));
+        assert_eq!(
+            unique_labels(v(&["MG-4", "MG-4", "MG-4 #1"])),
+            v(&["MG-4 #2", "MG-4 #3", "MG-4 #1"])
+        );
+        assert_eq!(
+            unique_labels(v(&["MG-4 #1", "MG-4", "MG-4"])),
+            v(&["MG-4 #1", "MG-4 #2", "MG-4 #3"])
+        );
+    }
 }

@@ -1,9 +1,11 @@
 //! A unit file (`bench-sim --unit`): the true parameters of one unit, as an inline gyro
 //! table whose gains may be per-channel pairs `[x, y]`.
 
-use super::ctx::{describe, nonempty_string, ranges, Ctx, Range, Rule, Table, R};
+use super::ctx::{as_number, describe, nonempty_string, ranges, Ctx, Range, Rule, Table, R};
 use super::read_text;
 use crate::model::unit::UnitParams;
+use crate::model::Compensator;
+use crate::synthesis::calibrate::PARAM_NAMES;
 use crate::spec::InputError;
 use serde_yaml::Value;
 use std::path::Path;
@@ -109,4 +111,64 @@ fn gain(ctx: &Ctx, t: &Table, key: &str, range: Range) -> R<Option<[f64; 2]>> {
 pub fn read_unit(path: &Path) -> Result<UnitParams, InputError> {
     let text = read_text(path)?;
     parse_unit(&path.display().to_string(), &text)
+}
+
+/// What a unit file (`verify --unit`) holds.
+#[derive(Debug, Clone, PartialEq)]
+pub enum UnitFile {
+    /// A true unit's parameters ([`parse_unit`]).
+    True(UnitParams),
+    /// The `unit.yaml` written by `calibrate` (it has a `fitted:` table).
+    Fitted {
+        /// Natural logarithms of the fitted `fitted.<name>.value`, in the order of
+        /// [`PARAM_NAMES`].
+        log_params: [f64; 5],
+        /// `compensator:`: None when absent, `Some(None)` for `none`; else checked as a
+        /// design file's is (at most 33 coefficients, nonzero magnitudes within
+        /// 1e-100..1e100, proper, strictly Hurwitz denominator).
+        compensator: Option<Option<Compensator>>,
+    },
+}
+
+/// Keys of a fitted unit file's compensator besides `num` and `den`.
+const FITTED_COMPENSATOR_NOTES: &[&str] = &["predicted_worst_cross_error_pct"];
+
+/// Parse a unit file of either kind ([`UnitFile`]); errors name the file, field and line.
+pub fn parse_unit_file(file: &str, text: &str) -> Result<UnitFile, InputError> {
+    let text = super::limits::strip_bom(text);
+    let ctx = Ctx::new(file, text);
+    let root = ctx.load(text, UNIT_KEYS)?;
+    let Some(fitted) = root.get("fitted") else {
+        return parse_unit(file, text).map(UnitFile::True);
+    };
+    let mut log_params = [0.0; 5];
+    for (slot, name) in log_params.iter_mut().zip(PARAM_NAMES) {
+        let path = vec!["fitted".to_string(), name.to_string(), "value".to_string()];
+        let x = fitted
+            .get(name)
+            .and_then(|t| t.get("value"))
+            .and_then(|v| as_number(v).ok())
+            .filter(|x| *x > 0.0 && x.is_finite())
+            .ok_or_else(|| ctx.at(&path, "a positive number is required"))?;
+        *slot = x.ln();
+    }
+    let compensator = match root.get("compensator") {
+        None => None,
+        Some(v) => Some(super::compensator::compensator_with(
+            &ctx,
+            v,
+            vec!["compensator".to_string()],
+            FITTED_COMPENSATOR_NOTES,
+        )?),
+    };
+    Ok(UnitFile::Fitted {
+        log_params,
+        compensator,
+    })
+}
+
+/// Read and parse a unit file of either kind ([`parse_unit_file`]).
+pub fn read_unit_file(path: &Path) -> Result<UnitFile, InputError> {
+    let text = read_text(path)?;
+    parse_unit_file(&path.display().to_string(), &text)
 }

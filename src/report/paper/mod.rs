@@ -425,7 +425,7 @@ impl Paper {
             ("fig4_cross_error.svg", svg),
             ("README.md", self.readme()),
         ];
-        std::fs::create_dir_all(out)?;
+        crate::util::io::create_dir_all(out)?;
         // All or none: each file to a temporary file, renamed once both are written.
         let files: Vec<(PathBuf, &[u8])> = files
             .iter()
