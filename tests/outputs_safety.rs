@@ -365,3 +365,154 @@ fn links_at_output_names_are_replaced_not_followed() {
         assert!(m.file_type().is_file(), "{n} is now a regular file");
     }
 }
+
+// ---- every command: no output over one of its inputs ---------------------------------
+
+const UNIT: &str = "\
+name: u
+A: 5.15e-7
+H: 1.485e-3
+angle_sensor_gain: 6.0
+torquer_gain: [0.01326, 0.01274]
+";
+
+const SWEEP: &str = "\
+name: tiny
+gyros: [MG-4]
+requirements: {bandwidth_hz: [20, 30], cross_error_pct: 10}
+search: {K: [0.312, 0.312], T1: [0.015, 0.015], T2: [0.001, 0.001]}
+";
+
+#[test]
+fn bench_sim_refuses_its_design_or_unit_as_out() {
+    let t = tempfile::tempdir().unwrap();
+    let (d, u) = (t.path().join("d.yaml"), t.path().join("u.yaml"));
+    fs::write(&d, DESIGN).unwrap();
+    fs::write(&u, UNIT).unwrap();
+    for (out, shown) in [
+        (d.clone(), d.clone()),
+        (t.path().join(".").join("u.yaml"), u.clone()),
+    ] {
+        let o = run(&[
+            "bench-sim",
+            "--design",
+            s(&d),
+            "--unit",
+            s(&u),
+            "--out",
+            s(&out),
+        ]);
+        assert_refused(&o, &out);
+        assert!(stderr(&o).contains(&format!("input file {}", shown.display())));
+    }
+    assert_eq!(fs::read_to_string(&d).unwrap(), DESIGN);
+    assert_eq!(fs::read_to_string(&u).unwrap(), UNIT);
+}
+
+#[test]
+fn calibrate_refuses_a_record_named_like_its_output() {
+    let t = tempfile::tempdir().unwrap();
+    let (d, u) = (t.path().join("d.yaml"), t.path().join("u.yaml"));
+    fs::write(&d, DESIGN).unwrap();
+    fs::write(&u, UNIT).unwrap();
+    let dir = t.path().join("cal");
+    fs::create_dir(&dir).unwrap();
+    let rec = dir.join("unit.yaml");
+    let o = run(&[
+        "bench-sim",
+        "--design",
+        s(&d),
+        "--unit",
+        s(&u),
+        "--out",
+        s(&rec),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let before = snapshot(&dir);
+    let o = run(&["calibrate", s(&rec), "--design", s(&d), "--out", s(&dir)]);
+    assert_refused(&o, &rec);
+    assert_eq!(snapshot(&dir), before, "nothing written");
+    // the design as an output of the report
+    let d2 = dir.join("calibration.md");
+    fs::write(&d2, DESIGN).unwrap();
+    let r2 = t.path().join("rec.txt");
+    fs::rename(&rec, &r2).unwrap();
+    let o = run(&["calibrate", s(&r2), "--design", s(&d2), "--out", s(&dir)]);
+    assert_refused(&o, &d2);
+    assert_eq!(fs::read_to_string(&d2).unwrap(), DESIGN);
+}
+
+#[test]
+fn sweep_commands_refuse_to_write_over_the_sweep_file() {
+    let t = tempfile::tempdir().unwrap();
+    // slurm: the sweep file is the jobs directory's sweep.sbatch
+    let j = t.path().join("jobs");
+    fs::create_dir(&j).unwrap();
+    let f = j.join("sweep.sbatch");
+    fs::write(&f, SWEEP).unwrap();
+    let o = run(&["sweep", "slurm", s(&f), "--shards", "2", "--out", s(&j)]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stderr(&o).contains("refusing to write") && stderr(&o).contains("sweep.sbatch"));
+    assert_eq!(fs::read_to_string(&f).unwrap(), SWEEP);
+    assert_eq!(fs::read_dir(&j).unwrap().count(), 1, "nothing written");
+    // k8s: the sweep file is the copy's name, sweep.yaml
+    let k = t.path().join("k8s");
+    fs::create_dir(&k).unwrap();
+    let f = k.join("sweep.yaml");
+    fs::write(&f, SWEEP).unwrap();
+    let o = run(&[
+        "sweep",
+        "k8s",
+        s(&f),
+        "--shards",
+        "2",
+        "--out",
+        s(&k),
+        "--image",
+        "i",
+        "--claim",
+        "c",
+    ]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stderr(&o).contains("refusing to write"), "{}", stderr(&o));
+    assert_eq!(fs::read_dir(&k).unwrap().count(), 1, "nothing written");
+    // a run: the sweep file named like a summary in its output folder
+    let r = t.path().join("run");
+    fs::create_dir(&r).unwrap();
+    let f = r.join("summary.md");
+    fs::write(&f, SWEEP).unwrap();
+    let o = run(&["sweep", s(&f), "--out", s(&r)]);
+    assert_refused(&o, &f);
+    assert_eq!(fs::read_to_string(&f).unwrap(), SWEEP);
+    assert_eq!(fs::read_dir(&r).unwrap().count(), 1, "nothing written");
+}
+
+#[test]
+fn export_refuses_its_design_through_a_link() {
+    let t = tempfile::tempdir().unwrap();
+    let d = t.path().join("d.yaml");
+    fs::write(&d, DESIGN).unwrap();
+    let link = t.path().join("d.m");
+    fs::hard_link(&d, &link).unwrap();
+    let o = run(&["export", s(&d), "--to", "matlab", "--out", s(&link)]);
+    assert_refused(&o, &link);
+    assert_eq!(fs::read_to_string(&d).unwrap(), DESIGN);
+}
+
+#[test]
+fn a_file_in_the_way_of_an_output_folder_is_named() {
+    let t = tempfile::tempdir().unwrap();
+    let spec = t.path().join("quick.yaml");
+    fs::write(&spec, QUICK_SPEC).unwrap();
+    let blocker = t.path().join("f");
+    fs::write(&blocker, "x").unwrap();
+    for out in [blocker.clone(), blocker.join("sub")] {
+        let o = run(&[s(&spec), "--out", s(&out)]);
+        assert_eq!(o.status.code(), Some(1));
+        let e = stderr(&o);
+        assert!(
+            e.contains(&format!("{} exists and is not a folder", blocker.display())),
+            "{e}"
+        );
+    }
+}

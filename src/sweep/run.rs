@@ -365,11 +365,19 @@ fn manifest_differences(old: &Manifest, new: &Manifest) -> String {
             d.push(format!("{what} {a} there, {b} here"));
         }
     };
-    was_now("the name", format!("`{}`", old.sweep), format!("`{}`", new.sweep));
+    was_now(
+        "the name",
+        format!("`{}`", old.sweep),
+        format!("`{}`", new.sweep),
+    );
     let shard = |s: &Option<String>| s.clone().unwrap_or_else(|| "none (whole sweep)".into());
     was_now("the shard", shard(&old.shard), shard(&new.shard));
     was_now("the gyros", list(&old.gyros), list(&new.gyros));
-    was_now("the compensators", list(&old.compensators), list(&new.compensators));
+    was_now(
+        "the compensators",
+        list(&old.compensators),
+        list(&new.compensators),
+    );
     was_now("the map axes", list(&old.map), list(&new.map));
     for (name, n) in &new.axes {
         match old.axes.iter().find(|(k, _)| k == name) {
@@ -378,13 +386,21 @@ fn manifest_differences(old: &Manifest, new: &Manifest) -> String {
             _ => {}
         }
     }
-    for (name, _) in old.axes.iter().filter(|(k, _)| !new.axes.iter().any(|(j, _)| j == k)) {
+    for (name, _) in old
+        .axes
+        .iter()
+        .filter(|(k, _)| !new.axes.iter().any(|(j, _)| j == k))
+    {
         d.push(format!("{name}: an axis there, not here"));
     }
     if old.map == new.map {
         for ((name, a), b) in new.map.iter().zip(&old.map_values).zip(&new.map_values) {
             if a != b && a.len() == b.len() {
-                d.push(format!("the values of {name}: {} there, {} here", values(a), values(b)));
+                d.push(format!(
+                    "the values of {name}: {} there, {} here",
+                    values(a),
+                    values(b)
+                ));
             }
         }
     }

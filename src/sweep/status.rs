@@ -84,7 +84,8 @@ fn shard_count(dir: &Path) -> Result<usize, SweepError> {
     for f in [SWEEP_SBATCH, K8S_SWEEP] {
         if let Ok(text) = fs::read_to_string(dir.join(f)) {
             if let Some(n) = shards_in_script(&text) {
-                return n.map_err(|m| SweepError::Output(format!("{}: {m}", dir.join(f).display())));
+                return n
+                    .map_err(|m| SweepError::Output(format!("{}: {m}", dir.join(f).display())));
             }
         }
     }

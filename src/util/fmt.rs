@@ -144,7 +144,9 @@ pub fn bounded(m: &str) -> std::borrow::Cow<'_, str> {
     let head: String = m.chars().take(MAX_MESSAGE_CHARS - tail).collect();
     let end: String = m.chars().skip(n - tail).collect();
     let left_out = n - MAX_MESSAGE_CHARS;
-    std::borrow::Cow::Owned(format!("{head} [... {left_out} characters left out ...] {end}"))
+    std::borrow::Cow::Owned(format!(
+        "{head} [... {left_out} characters left out ...] {end}"
+    ))
 }
 
 #[cfg(test)]

@@ -371,7 +371,8 @@ pub(crate) fn run_calibrate(
                 create_dir_all(dir).map_err(|e| format!("{}: cannot create: {e}", dir.display()))
             })
             .and_then(|_| {
-                write_all_atomic(&refs).map_err(|e| format!("{}: cannot write: {e}", e.path.display()))
+                write_all_atomic(&refs)
+                    .map_err(|e| format!("{}: cannot write: {e}", e.path.display()))
             })
         {
             return fail(e);

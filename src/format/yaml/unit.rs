@@ -5,8 +5,8 @@ use super::ctx::{as_number, describe, nonempty_string, ranges, Ctx, Range, Rule,
 use super::read_text;
 use crate::model::unit::UnitParams;
 use crate::model::Compensator;
-use crate::synthesis::calibrate::PARAM_NAMES;
 use crate::spec::InputError;
+use crate::synthesis::calibrate::PARAM_NAMES;
 use serde_yaml::Value;
 use std::path::Path;
 
