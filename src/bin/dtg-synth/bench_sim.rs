@@ -109,7 +109,7 @@ pub(crate) fn run_bench_sim(a: &BenchSimArgs) -> ExitCode {
     if let Err(m) = check_options(a) {
         return fail(m);
     }
-    if let Err(e) = refuse_overwriting_inputs(&[&a.design, &a.unit], &[a.out.clone()]) {
+    if let Err(e) = refuse_overwriting_inputs(&[&a.design, &a.unit], std::slice::from_ref(&a.out)) {
         return fail(e);
     }
     let Some(module) = find_adc(&a.adc) else {

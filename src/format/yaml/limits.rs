@@ -273,7 +273,7 @@ mod tests {
         assert_eq!(forbidden_char("a: 1\tb\r\n# é\u{85}\u{feff}\n"), None);
         assert_eq!(
             forbidden_char("a: 1\nb: {K: 2,\0 T: 3}"),
-            Some((2, 9, '\0'))
+            Some((2, 10, '\0'))
         );
         assert_eq!(forbidden_char("é\u{1b}"), Some((1, 2, '\u{1b}')));
         assert_eq!(forbidden_char("x\u{7f}"), Some((1, 2, '\u{7f}')));
