@@ -319,7 +319,9 @@ fn binary_bad_input_exits_1_naming_the_file() {
 }
 
 #[test]
-fn frequency_response_record_calibrates_with_sigma_from_the_residuals() {
+fn frequency_response_record_calibrates_with_its_stated_sigma() {
+    // bench-sim's form (b) states the standard errors of form (a)'s demodulation: the fit
+    // is judged against them (χ²/dof is form (a)'s, not 1 by construction)
     let dir = tempfile::tempdir().unwrap();
     let rec = dir.path().join("rec_b.csv");
     let design = "results/mg4/design.yaml";
@@ -375,7 +377,32 @@ fn frequency_response_record_calibrates_with_sigma_from_the_residuals() {
             want[i]
         );
     }
-    assert!((y["chi2_per_dof"].as_f64().unwrap() - 1.0).abs() < 1e-6);
+    // the same record in form (a) (same seed) gives the same χ²/dof
+    let rec_a = dir.path().join("rec_a.csv");
+    let cal_a = dir.path().join("cal_a");
+    assert!(bin()
+        .args(["bench-sim", "--design", design, "--unit", "examples/unit_mg4.yaml"])
+        .args(["--sample-rate-hz", "2000", "--out"])
+        .arg(&rec_a)
+        .status()
+        .unwrap()
+        .success());
+    let out = bin()
+        .arg("calibrate")
+        .arg(&rec_a)
+        .args(["--design", design, "--out"])
+        .arg(&cal_a)
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let ya: serde_yaml::Value =
+        serde_yaml::from_str(&std::fs::read_to_string(cal_a.join("unit.yaml")).unwrap()).unwrap();
+    let (cb, ca) = (
+        y["chi2_per_dof"].as_f64().unwrap(),
+        ya["chi2_per_dof"].as_f64().unwrap(),
+    );
+    assert!((cb / ca - 1.0).abs() < 1e-6, "{cb} vs {ca}");
+    assert!((cb - 1.0).abs() > 1e-3, "{cb}");
 }
 
 /// calibration.md: a row per test whose fitted main and cross errors lie within 5 standard
@@ -405,4 +432,200 @@ fn check_fit_report(cal: &std::path::Path) {
         roxmltree::Document::parse(&svg).unwrap();
         assert!(md.contains(name));
     }
+}
+
+// ---------------------------------------------------------------------------------------
+// Hostile records: calibrate refuses (exit 1), says which test or parameter and why, and
+// writes nothing.
+// ---------------------------------------------------------------------------------------
+
+const DESIGN: &str = "results/mg4/design.yaml";
+
+/// A bench-sim record of examples/unit_mg4.yaml (2000 Hz, seed 3), as text.
+fn sim_text(dir: &std::path::Path, form: &str) -> String {
+    let p = dir.join(format!("sim-{form}.csv"));
+    let out = bin()
+        .args(["bench-sim", "--design", DESIGN, "--unit", "examples/unit_mg4.yaml"])
+        .args(["--sample-rate-hz", "2000", "--seed", "3", "--form", form, "--out"])
+        .arg(&p)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    std::fs::read_to_string(p).unwrap()
+}
+
+/// The text with every data row (after the column line) passed through `row`.
+fn map_rows(text: &str, row: impl Fn(&str) -> String) -> String {
+    let mut out = String::new();
+    let mut body = false;
+    for l in text.lines() {
+        if body && !l.is_empty() {
+            out += &row(l);
+        } else {
+            out += l;
+        }
+        out.push('\n');
+        if !l.starts_with('#') {
+            body = true;
+        }
+    }
+    out
+}
+
+/// calibrate on `text`: exit code and stderr; asserts that nothing was written.
+fn refused(dir: &std::path::Path, name: &str, text: &str) -> String {
+    let rec = dir.join(name);
+    std::fs::write(&rec, text).unwrap();
+    let cal = dir.join(format!("cal-{name}"));
+    let out = bin()
+        .arg("calibrate")
+        .arg(&rec)
+        .args(["--design", DESIGN, "--out"])
+        .arg(&cal)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr).to_string();
+    assert_eq!(out.status.code(), Some(1), "{name}: {err}");
+    assert!(!cal.exists(), "{name}: wrote {}", cal.display());
+    assert!(err.contains(&format!("error: {}: ", rec.display())), "{err}");
+    eprintln!("{name}: {err}");
+    err
+}
+
+fn scale_voltages(row: &str, k: f64) -> String {
+    let f: Vec<&str> = row.split(',').collect();
+    let v = |s: &str| (s.parse::<f64>().unwrap() * k).to_string();
+    format!("{},{},{},{},{}", f[0], f[1], f[2], v(f[3]), v(f[4]))
+}
+
+#[test]
+fn hostile_time_series_records_are_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let good = sim_text(dir.path(), "time-series");
+    // all-zero voltages
+    let err = refused(dir.path(), "zero.csv", &map_rows(&good, |r| scale_voltages(r, 0.0)));
+    assert!(
+        err.contains("test 1 (about x, 1 Hz): no signal: the main voltage U_y"),
+        "{err}"
+    );
+    // voltages in mV
+    let err = refused(dir.path(), "mv.csv", &map_rows(&good, |r| scale_voltages(r, 1e3)));
+    assert!(err.contains("is not a sine") && err.contains("mV?"), "{err}");
+    // the record's test frequencies are not the bench's: every freq_hz × 1.5
+    let wrong = good
+        .lines()
+        .map(|l| match l.split_once("\"freq_hz\": ") {
+            Some((a, b)) => {
+                let f: f64 = b.trim_end_matches(',').parse().unwrap();
+                format!("{a}\"freq_hz\": {},\n", f * 1.5)
+            }
+            None => format!("{l}\n"),
+        })
+        .collect::<String>();
+    let err = refused(dir.path(), "wrongf.csv", &wrong);
+    assert!(
+        err.contains("test 1 (about x, 1.5 Hz): U_x is not a sine at the test frequency"),
+        "{err}"
+    );
+    // the resistor stated 10 Ω, the voltages of 100 Ω
+    let r10 = good.replace("\"resistor_ohm\": 100.0", "\"resistor_ohm\": 10.0");
+    assert_ne!(r10, good);
+    let err = refused(dir.path(), "r10.csv", &r10);
+    assert!(err.contains("warning: ") && err.contains("`resistor_ohm`: 10 Ω"), "{err}");
+    assert!(err.contains("times the") && err.contains("resistor_ohm"), "{err}");
+    // another gyro's record
+    let h = good.replacen("\"H\": 0.0015", "\"H\": 0.0016", 1);
+    assert_ne!(h, good);
+    let err = refused(dir.path(), "gyro.csv", &h);
+    assert!(err.contains("field `gyro.H`"), "{err}");
+}
+
+/// A form (b) record of the design's nominal unit at `freqs_hz` about both axes (10 °/s, R = 100 Ω) straight
+/// from the model, with standard error `sigma_v` on every amplitude.
+fn model_record(freqs_hz: &[f64], sigma_v: f64) -> String {
+    use dtg_synth::format::record::{self, HeaderAdc, Record, ResponseRow, Setup};
+    use dtg_synth::model::unit::Axis;
+    let d = dtg_synth::format::yaml::read_design(std::path::Path::new(DESIGN)).unwrap();
+    let unit = Unit::nominal(&d.gyro, d.gyro.implied_amplifier_gain(d.lp.k));
+    let ul = UnitLoop::new(unit, &d.lp, None);
+    let setup = Setup {
+        gyro: &d.gyro,
+        design_name: &d.name,
+        lp: &d.lp,
+        compensator: None,
+        resistor_ohm: RESISTOR_OHM,
+        adc: HeaderAdc {
+            name: "ideal".into(),
+            bits: 24,
+            sample_rate_hz: 1e4,
+            quantised: false,
+            noise_rms_lsb: 0.0,
+        },
+        seed: None,
+        unit: None,
+    };
+    let mut rows = Vec::new();
+    for axis in [Axis::X, Axis::Y] {
+        for &f in freqs_hz {
+            let j = ul.current_response(num_complex::Complex64::new(0.0, std::f64::consts::TAU * f));
+            let i = axis.index();
+            let scale = RESISTOR_OHM * 10f64.to_radians();
+            let (main, cross) = (j[1 - i][i] * scale, j[i][i] * scale);
+            rows.push(ResponseRow {
+                axis,
+                freq_hz: f,
+                rate_amplitude_dps: 10.0,
+                main_amplitude_v: main.norm(),
+                main_phase_deg: main.arg().to_degrees(),
+                cross_amplitude_v: cross.norm(),
+                cross_phase_deg: cross.arg().to_degrees(),
+                sigma_v: Some([sigma_v; 2]),
+            });
+        }
+    }
+    let header = record::header(&setup, record::Form::FrequencyResponse);
+    record::write_record(&Record::FrequencyResponse { header, rows })
+}
+
+#[test]
+fn hostile_frequency_response_records_are_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let good = sim_text(dir.path(), "frequency-response");
+    // no stated uncertainty
+    let nosig = map_rows(&good, |r| r.split(',').take(7).collect::<Vec<_>>().join(","));
+    let nosig = nosig.replace(",main_sigma_v,cross_sigma_v", "");
+    let err = refused(dir.path(), "nosig.csv", &nosig);
+    assert!(err.contains("states no uncertainty"), "{err}");
+    // frequencies 30 % off: the model does not fit within the stated noise
+    let wrong = map_rows(&good, |r| {
+        let mut f: Vec<String> = r.split(',').map(String::from).collect();
+        f[1] = (f[1].parse::<f64>().unwrap() * 1.3).to_string();
+        f.join(",")
+    });
+    let err = refused(dir.path(), "wrongf.csv", &wrong);
+    assert!(err.contains("the model does not fit the record within the noise it states"), "{err}");
+    // one test twice: rank deficient
+    let mut lines: Vec<&str> = good.lines().collect();
+    let first = lines.iter().position(|l| l.starts_with("x,")).unwrap();
+    lines.truncate(first + 1);
+    lines.push(lines[first]);
+    let err = refused(dir.path(), "dup.csv", &(lines.join("\n") + "\n"));
+    assert!(err.contains("cannot be identified"), "{err}");
+    // the model's own response at frequencies far below the loop's dynamics
+    let low = model_record(&[1e-3, 2e-3, 5e-3], 1e-4);
+    let err = refused(dir.path(), "low.csv", &low);
+    assert!(
+        err.contains("cannot be identified") || err.contains("is not determined well enough"),
+        "{err}"
+    );
+    // the plan's frequencies, but noise of 0.2 V on 2 V: intervals too wide to use
+    let noisy = model_record(&[1.0, 2.0, 5.0, 10.0, 20.0], 0.2);
+    let err = refused(dir.path(), "noisy.csv", &noisy);
+    assert!(err.contains("is not determined well enough"), "{err}");
+    // and with 1e-5 V the same model record calibrates
+    let ok = model_record(&[1.0, 2.0, 5.0, 10.0, 20.0], 1e-5);
+    let p = dir.path().join("ok.csv");
+    std::fs::write(&p, ok).unwrap();
+    let out = bin().arg("calibrate").arg(&p).args(["--design", DESIGN]).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
 }

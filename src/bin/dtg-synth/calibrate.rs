@@ -1,20 +1,21 @@
 //! `dtg-synth calibrate RECORD --design DESIGN.yaml [--out DIR]`: fit one unit's
 //! identifiable parameters to its bench record (issue 15; docs/calibration.md) and print
-//! them beside the design's nominal ones, with each test's measured errors and residuals.
+//! them beside the design's nominal ones, with each test's measured errors and residuals;
+//! a fit the library's judgement (`synthesis::calibrate::judge`) refuses exits 1 and writes
+//! nothing.
 use crate::{input_error, EXIT_INPUT, EXIT_OK};
-use dtg_synth::format::record::{self, Record, RecordHeader};
+use dtg_synth::format::record::{self, Record};
 use dtg_synth::format::yaml;
-use dtg_synth::model::unit::{Axis, Unit, UnitLoop};
+use dtg_synth::model::unit::{Unit, UnitLoop};
 use dtg_synth::report::calibration::fit_report::{fit_report, FitLoops};
 use dtg_synth::spec::DesignFile;
 use dtg_synth::synthesis::calibrate::{
-    default_unit_spec, demodulate, fit, pool_sigma, test_errors, unit_compensator,
-    worst_cross_error_pct, CalibrationFit, Demodulated, Identifiable, Observation, PARAM_NAMES,
-    PARAM_UNITS, UNIT_BAND_HZ,
+    check_fit, check_signal, default_unit_spec, fit, test_errors, unit_compensator,
+    worst_cross_error_pct, CalibrationFit, Identifiable, Observation, PARAM_NAMES, PARAM_UNITS,
+    UNIT_BAND_HZ,
 };
 use dtg_synth::synthesis::compensator::CompensatorDesign;
 use dtg_synth::util::io::write_all_atomic;
-use num_complex::Complex64;
 use std::path::Path;
 use std::process::ExitCode;
 
@@ -30,82 +31,6 @@ struct Row {
     ci95: [f64; 2],
     nominal: f64,
     unit: &'static str,
-}
-
-/// The observations of a record: per test, the currents per unit bench rate
-/// U/(R·w0) with standard errors. Form (a): sine fit of each voltage, the residual variance
-/// pooled over the record in LSB (in V when not quantised); form (b): no uncertainty in the
-/// record, so every voltage gets σ = 1 V and the covariance scaling by χ²/dof sets the level.
-fn observations(file: &str, rec: &Record) -> Result<Vec<Observation>, String> {
-    match rec {
-        Record::TimeSeries { header, data, .. } => {
-            let mut d: Vec<Demodulated> = Vec::new();
-            let mut unit = Vec::new();
-            for (t, s) in header.tests.iter().zip(data) {
-                let omega = std::f64::consts::TAU * t.freq_hz;
-                for u in [&s.u_x_v, &s.u_y_v] {
-                    let x = demodulate(&s.t_s, u, omega).ok_or_else(|| {
-                        format!("{file}: test {}: too few samples for a sine fit", t.id)
-                    })?;
-                    d.push(x);
-                    unit.push(t.lsb_v.unwrap_or(1.0));
-                }
-            }
-            pool_sigma(&mut d, &unit);
-            let obs = header.tests.iter().enumerate().map(|(k, t)| {
-                let scale = header.resistor_ohm * t.rate_amplitude_dps.to_radians();
-                let pair = [d[2 * k], d[2 * k + 1]];
-                let peak = pair.iter().map(|x| x.amplitude.norm()).fold(0.0, f64::max);
-                Observation {
-                    axis: t.axis,
-                    freq_hz: t.freq_hz,
-                    response: pair.map(|x| x.amplitude / scale),
-                    // floor for exact records: 1e-12 of the test's larger amplitude
-                    sigma: pair.map(|x| x.sigma.max(1e-12 * peak).max(1e-300) / scale),
-                }
-            });
-            Ok(obs.collect())
-        }
-        Record::FrequencyResponse { header, rows } => Ok(rows
-            .iter()
-            .map(|r| {
-                let scale = header.resistor_ohm * r.rate_amplitude_dps.to_radians();
-                let main = Complex64::from_polar(r.main_amplitude_v, r.main_phase_deg.to_radians());
-                let cross =
-                    Complex64::from_polar(r.cross_amplitude_v, r.cross_phase_deg.to_radians());
-                let response = match r.axis {
-                    Axis::X => [cross, main],
-                    Axis::Y => [main, cross],
-                };
-                Observation {
-                    axis: r.axis,
-                    freq_hz: r.freq_hz,
-                    response: response.map(|v| v / scale),
-                    sigma: [1.0 / scale; 2],
-                }
-            })
-            .collect()),
-    }
-}
-
-/// The record must have been made with the design's loop (its T1, T2 enter the fit).
-fn check_loop(
-    header: &RecordHeader,
-    design: &DesignFile,
-    rf: &str,
-    df: &str,
-) -> Result<(), String> {
-    let (a, b) = (&header.design.lp, &design.lp);
-    let close = |x: f64, y: f64| (x - y).abs() <= 1e-9 * x.abs().max(y.abs());
-    if close(a.k, b.k) && close(a.t1, b.t1) && close(a.t2, b.t2) {
-        Ok(())
-    } else {
-        Err(format!(
-            "{rf}: recorded with the loop K = {}, T1 = {}, T2 = {}; {df} has K = {}, T1 = {}, \
-             T2 = {}",
-            a.k, a.t1, a.t2, b.k, b.t1, b.t2
-        ))
-    }
 }
 
 /// The identified parameters, then those fixed by taking K_tq,x as the design's (module
@@ -284,32 +209,34 @@ pub(crate) fn run_calibrate(
     let header = match &rec {
         Record::TimeSeries { header, .. } | Record::FrequencyResponse { header, .. } => header,
     };
-    if let Err(m) = check_loop(header, &design, &rf, &df) {
-        return fail(m);
+    match record::check_setup(header, &design) {
+        Ok(warnings) => {
+            for w in warnings {
+                eprintln!("warning: {rf}: {w}");
+            }
+        }
+        Err(e) => return fail(format!("{rf}: {e} ({df})")),
     }
-    let obs = match observations(&rf, &rec) {
+    let observed = match record::observations(&rec) {
         Ok(o) => o,
-        Err(m) => return fail(m),
+        Err(e) => return fail(format!("{rf}: {e}")),
     };
+    let obs = observed.obs;
     let nominal = Unit::nominal(
         &design.gyro,
         design.gyro.implied_amplifier_gain(design.lp.k),
     );
-    let mut obs = obs;
+    let nominal_loop = UnitLoop::new(nominal.clone(), &design.lp, None);
+    if let Err(e) = check_signal(&obs, &observed.volts_per_response, &nominal_loop) {
+        return fail(format!("{rf}: {e}; nothing written"));
+    }
     let start = Identifiable::of_unit(&nominal);
-    let mut f = match fit(&obs, &start, design.lp.t1, design.lp.t2) {
+    let f = match fit(&obs, &start, design.lp.t1, design.lp.t2) {
         Ok(f) => f,
-        Err(e) => return fail(format!("{rf}: {e}")),
+        Err(e) => return fail(format!("{rf}: {e}; nothing written")),
     };
-    if matches!(rec, Record::FrequencyResponse { .. }) {
-        // no uncertainty in form (b): σ from the fit's residuals (χ²/dof = 1 by construction)
-        let k = f.chi2_per_dof().sqrt();
-        obs.iter_mut()
-            .for_each(|o| o.sigma = o.sigma.map(|s| s * k));
-        f = match fit(&obs, &f.params, design.lp.t1, design.lp.t2) {
-            Ok(f) => f,
-            Err(e) => return fail(format!("{rf}: {e}")),
-        };
+    if let Err(e) = check_fit(&obs, &f) {
+        return fail(format!("{rf}: {e}; nothing written"));
     }
     let rows = rows(&f, &nominal, nominal.torquer_gain[0]);
     outln!(
@@ -318,9 +245,6 @@ pub(crate) fn run_calibrate(
         design.name,
         design.gyro.name
     );
-    if matches!(rec, Record::FrequencyResponse { .. }) {
-        outln!("(frequency-response record: no uncertainties in it; σ from the fit's residuals)");
-    }
     print_report(&rows, &f, &obs, &nominal);
     let comp = unit_comp(&f, &design);
     match &comp {
@@ -342,7 +266,6 @@ pub(crate) fn run_calibrate(
         let mut ul = f.params.representative(design.lp.t1, design.lp.t2);
         ul.compensator = comp.as_ref().ok().map(|(d, _)| d.c.clone());
         text += &crate::verify_unit::verified_yaml(&ul);
-        let nominal_loop = UnitLoop::new(nominal.clone(), &design.lp, None);
         let fitted_loop = f.params.representative(design.lp.t1, design.lp.t2);
         let loops = FitLoops {
             fitted: &fitted_loop,

@@ -5,9 +5,14 @@
 //! cross voltage amplitude and phase). Writers give the same bytes for the same record;
 //! readers name file, line and column of every error.
 
+mod observe;
 mod read;
 
-pub use read::{parse_record, read_record};
+pub use observe::{
+    check_setup, demodulate_series, observations, ObservationError, RecordObservations,
+    SetupError, SetupWarning, MAX_RESIDUAL_OVER_STATED_NOISE,
+};
+pub use read::{parse_record, read_record, MAX_RECORD_BYTES};
 
 use crate::model::bench_sim::{sine_fit, SimTest};
 use crate::model::unit::{Axis, Unit};
@@ -31,6 +36,10 @@ pub const RESPONSE_COLUMNS: [&str; 7] = [
     "cross_amplitude_v",
     "cross_phase_deg",
 ];
+
+/// Optional columns of form (b) after [`RESPONSE_COLUMNS`]: the standard error of the real
+/// and of the imaginary part of the main and of the cross complex amplitude, V.
+pub const RESPONSE_SIGMA_COLUMNS: [&str; 2] = ["main_sigma_v", "cross_sigma_v"];
 
 /// The two forms of a record.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -193,6 +202,9 @@ pub struct ResponseRow {
     pub main_phase_deg: f64,
     pub cross_amplitude_v: f64,
     pub cross_phase_deg: f64,
+    /// [main, cross]: standard error of the real and of the imaginary part of each complex
+    /// amplitude, V ([`RESPONSE_SIGMA_COLUMNS`]; None: the record states none).
+    pub sigma_v: Option<[f64; 2]>,
 }
 
 /// A record read or to be written.
@@ -325,13 +337,17 @@ pub fn time_series_record(setup: &Setup, tests: &[SimTest]) -> Record {
 }
 
 /// Form (b) from form (a): per test, a least-squares sine fit at the test frequency of
-/// each voltage ([`sine_fit`]); phases relative to the bench rate w0·cos ωt.
+/// each voltage ([`sine_fit`]); phases relative to the bench rate w0·cos ωt. The standard
+/// errors are those the calibration takes from form (a) ([`demodulate_series`]); none
+/// when it refuses the record (then the rows state no uncertainty).
 pub fn response_rows(header: &RecordHeader, data: &[SeriesData]) -> Vec<ResponseRow> {
+    let sigma = observe::series_sigma_v(header, data);
     header
         .tests
         .iter()
         .zip(data)
-        .map(|(t, d)| {
+        .enumerate()
+        .map(|(k, (t, d))| {
             let omega = std::f64::consts::TAU * t.freq_hz;
             let (px, _) = sine_fit(&d.t_s, &d.u_x_v, omega);
             let (py, _) = sine_fit(&d.t_s, &d.u_y_v, omega);
@@ -348,6 +364,7 @@ pub fn response_rows(header: &RecordHeader, data: &[SeriesData]) -> Vec<Response
                 main_phase_deg: deg(main),
                 cross_amplitude_v: cross.norm(),
                 cross_phase_deg: deg(cross),
+                sigma_v: sigma.as_ref().map(|s| s[k]),
             }
         })
         .collect()
@@ -397,12 +414,18 @@ fn series_body(h: &RecordHeader, col: BenchColumn, data: &[SeriesData]) -> Strin
     s
 }
 
+/// Form (b)'s rows; with [`RESPONSE_SIGMA_COLUMNS`] when every row has its standard errors.
 fn response_body(rows: &[ResponseRow]) -> String {
     use std::fmt::Write;
-    let mut s = RESPONSE_COLUMNS.join(",");
+    let with_sigma = rows.iter().all(|r| r.sigma_v.is_some());
+    let mut cols = RESPONSE_COLUMNS.to_vec();
+    if with_sigma {
+        cols.extend(RESPONSE_SIGMA_COLUMNS);
+    }
+    let mut s = cols.join(",");
     s.push('\n');
     for r in rows {
-        let _ = writeln!(
+        let _ = write!(
             s,
             "{},{},{},{},{},{},{}",
             r.axis.name(),
@@ -413,6 +436,10 @@ fn response_body(rows: &[ResponseRow]) -> String {
             r.cross_amplitude_v,
             r.cross_phase_deg
         );
+        if let (true, Some([m, c])) = (with_sigma, r.sigma_v) {
+            let _ = write!(s, ",{m},{c}");
+        }
+        s.push('\n');
     }
     s
 }

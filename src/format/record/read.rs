@@ -3,7 +3,7 @@
 
 use super::{
     BenchColumn, Form, Record, RecordError, RecordHeader, ResponseRow, SeriesData, FORMAT_NAME,
-    FORMAT_VERSION, RESPONSE_COLUMNS, SERIES_COLUMNS,
+    FORMAT_VERSION, RESPONSE_COLUMNS, RESPONSE_SIGMA_COLUMNS, SERIES_COLUMNS,
 };
 use crate::model::unit::Axis;
 use std::path::Path;
@@ -13,26 +13,19 @@ type R<T> = Result<T, RecordError>;
 /// Largest record read, bytes (a record of 20 million rows is about 1 GB).
 pub const MAX_RECORD_BYTES: u64 = 2 << 30;
 
-/// Read and parse a record file. An unreadable file is an error without a line.
+/// Read and parse a record file: a regular file of at most [`MAX_RECORD_BYTES`] (the
+/// checks of every input file, `format::yaml::read_regular_file`: a FIFO or device is
+/// refused before it is opened for reading), UTF-8. An unreadable file is an error
+/// without a line.
 pub fn read_record(path: &Path) -> R<Record> {
     let file = path.display().to_string();
-    let err = |m: String| RecordError {
-        file: file.clone(),
-        line: None,
-        column: None,
-        message: m,
-    };
-    let meta = std::fs::metadata(path).map_err(|e| err(format!("cannot read: {e}")))?;
-    if meta.is_dir() {
-        return Err(err("is a directory, not a record file".into()));
-    }
-    if meta.len() > MAX_RECORD_BYTES {
-        return Err(err(format!(
-            "{} bytes: larger than the {MAX_RECORD_BYTES}-byte limit",
-            meta.len()
-        )));
-    }
-    let bytes = std::fs::read(path).map_err(|e| err(format!("cannot read: {e}")))?;
+    let bytes = crate::format::yaml::read_regular_file(path, MAX_RECORD_BYTES, "a bench record")
+        .map_err(|e| RecordError {
+            file: file.clone(),
+            line: None,
+            column: None,
+            message: e.message,
+        })?;
     let text = String::from_utf8(bytes).map_err(|e| {
         let upto = &e.as_bytes()[..e.utf8_error().valid_up_to()];
         let line = upto.iter().filter(|&&b| b == b'\n').count() + 1;
@@ -103,8 +96,9 @@ pub fn parse_record(file: &str, text: &str) -> R<Record> {
             })
         }
         Form::FrequencyResponse => {
-            expect_columns(&ctx, n_header + 1, col_line, &RESPONSE_COLUMNS)?;
-            let rows = response_rows(&ctx, &rows)?;
+            let cols = response_columns(col_line);
+            expect_columns(&ctx, n_header + 1, col_line, &cols)?;
+            let rows = response_rows(&ctx, &rows, &cols)?;
             Ok(Record::FrequencyResponse { header, rows })
         }
     }
@@ -439,10 +433,20 @@ fn series_rows(
     Ok(data)
 }
 
-fn response_rows(ctx: &Ctx, rows: &[(usize, &str)]) -> R<Vec<ResponseRow>> {
+/// Form (b)'s columns: [`RESPONSE_COLUMNS`], then [`RESPONSE_SIGMA_COLUMNS`] when the
+/// column line goes on after them.
+fn response_columns(text: &str) -> Vec<&'static str> {
+    let mut cols = RESPONSE_COLUMNS.to_vec();
+    if fields(text).len() > RESPONSE_COLUMNS.len() {
+        cols.extend(RESPONSE_SIGMA_COLUMNS);
+    }
+    cols
+}
+
+fn response_rows(ctx: &Ctx, rows: &[(usize, &str)], cols: &[&str]) -> R<Vec<ResponseRow>> {
     let mut out = Vec::with_capacity(rows.len());
     for &(line, text) in rows {
-        let f = row_fields(ctx, line, text, &RESPONSE_COLUMNS)?;
+        let f = row_fields(ctx, line, text, cols)?;
         let axis = match f[0].1 {
             "x" => Axis::X,
             "y" => Axis::Y,
@@ -476,7 +480,24 @@ fn response_rows(ctx: &Ctx, rows: &[(usize, &str)]) -> R<Vec<ResponseRow>> {
                 ));
             }
         }
+        let mut sigma_v = None;
+        if cols.len() > RESPONSE_COLUMNS.len() {
+            let mut sv = [0.0; 2];
+            for (k, slot) in sv.iter_mut().enumerate() {
+                let i = RESPONSE_COLUMNS.len() + k;
+                *slot = number(ctx, line, f[i], cols[i])?;
+                if !(*slot > 0.0) {
+                    return Err(ctx.at(
+                        line,
+                        Some(f[i].0),
+                        format!("column `{}`: must be > 0", cols[i]),
+                    ));
+                }
+            }
+            sigma_v = Some(sv);
+        }
         out.push(ResponseRow {
+            sigma_v,
             axis,
             freq_hz: v[0],
             rate_amplitude_dps: v[1],

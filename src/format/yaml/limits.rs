@@ -17,20 +17,28 @@ pub(super) fn strip_bom(text: &str) -> &str {
     text.strip_prefix('\u{feff}').unwrap_or(text)
 }
 
-/// The message of a file over [`MAX_INPUT_BYTES`]; `size` None: more than that was read.
-pub(super) fn too_large(size: Option<u64>) -> String {
+/// The message of a file over `limit` bytes; `size` None: more than that was read.
+pub(super) fn too_large(size: Option<u64>, limit: u64) -> String {
     let found = match size {
         Some(n) => format!("{n} bytes"),
-        None => format!("more than {MAX_INPUT_BYTES} bytes"),
+        None => format!("more than {limit} bytes"),
     };
-    format!("file too large: {found} (the limit is 4 MiB = {MAX_INPUT_BYTES} bytes)")
+    let mib = 1u64 << 20;
+    let named = if limit >= 1 << 30 && limit % (1 << 30) == 0 {
+        format!("{} GiB = ", limit >> 30)
+    } else if limit % mib == 0 {
+        format!("{} MiB = ", limit / mib)
+    } else {
+        String::new()
+    };
+    format!("file too large: {found} (the limit is {named}{limit} bytes)")
 }
 
 /// Ok if the text is within [`MAX_INPUT_BYTES`] and [`MAX_NESTING_DEPTH`]; else the line
 /// (1-based, where known) and the message.
 pub(super) fn check(text: &str) -> Result<(), (Option<usize>, String)> {
     if text.len() > MAX_INPUT_BYTES {
-        return Err((None, too_large(Some(text.len() as u64))));
+        return Err((None, too_large(Some(text.len() as u64), MAX_INPUT_BYTES as u64)));
     }
     match nesting_exceeded(text) {
         Some(line) => Err((

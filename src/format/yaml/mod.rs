@@ -386,13 +386,34 @@ const DESIGN_OUTPUT_KEYS: &[&str] = &[
 ];
 
 /// The text of an input file: every reader of the tool's input files (spec, design, sweep,
-/// ADC files; `verify`, `report`, `compare`) goes through here. Refused before parsing:
-/// a missing or unreadable file, anything but a regular file (a symlink to one is fine; a
-/// directory, FIFO or device such as `/dev/zero` is not: checked on the path and again on
-/// the opened file), a file over [`MAX_INPUT_BYTES`] (from its size, and by reading at
-/// most one byte more, so a file growing meanwhile cannot exceed it) and text that is not
-/// UTF-8. A leading byte order mark is dropped. Errors are `InputError`s with `field` None.
+/// ADC files; `verify`, `report`, `compare`) goes through here: [`read_regular_file`]
+/// within [`MAX_INPUT_BYTES`], then text that is not UTF-8 is refused and a leading byte
+/// order mark dropped. Errors are `InputError`s with `field` None.
 pub fn read_text(path: &Path) -> R<String> {
+    let bytes = read_regular_file(path, MAX_INPUT_BYTES as u64, "a YAML file")?;
+    let text = String::from_utf8(bytes).map_err(|e| InputError {
+        file: path.display().to_string(),
+        field: None,
+        line: None,
+        message: format!(
+            "not UTF-8 text (invalid byte at offset {})",
+            e.utf8_error().valid_up_to()
+        ),
+    })?;
+    Ok(match limits::strip_bom(&text).len() {
+        n if n == text.len() => text,
+        _ => text[3..].to_string(),
+    })
+}
+
+/// The bytes of an input file of at most `max_bytes` (every input the tool reads: the YAML
+/// files through [`read_text`], bench records). Refused before reading: a missing or
+/// unreadable file, anything but a regular file (a symlink to one is fine; a directory,
+/// FIFO or device such as `/dev/zero` is not: checked on the path and again on the opened
+/// file), a file over `max_bytes` (from its size, and by reading at most one byte more, so
+/// a file growing meanwhile cannot exceed it). `expected` names the kind of file in
+/// messages ("a YAML file"). Errors are `InputError`s with `field` and `line` None.
+pub fn read_regular_file(path: &Path, max_bytes: u64, expected: &str) -> R<Vec<u8>> {
     use std::io::Read;
     let file = path.display().to_string();
     let err = |message: String| InputError {
@@ -410,14 +431,14 @@ pub fn read_text(path: &Path) -> R<String> {
     };
     let regular = |meta: &std::fs::Metadata| {
         if meta.is_dir() {
-            Err(err("is a directory, expected a YAML file".to_string()))
+            Err(err(format!("is a directory, expected {expected}")))
         } else if !meta.is_file() {
             Err(err(format!(
-                "not a regular file ({}), expected a YAML file",
+                "not a regular file ({}), expected {expected}",
                 file_kind(meta)
             )))
-        } else if meta.len() > MAX_INPUT_BYTES as u64 {
-            Err(err(limits::too_large(Some(meta.len()))))
+        } else if meta.len() > max_bytes {
+            Err(err(limits::too_large(Some(meta.len()), max_bytes)))
         } else {
             Ok(())
         }
@@ -428,22 +449,13 @@ pub fn read_text(path: &Path) -> R<String> {
     regular(&f.metadata().map_err(io_err)?)?;
     let mut bytes = Vec::new();
     (&mut f)
-        .take(MAX_INPUT_BYTES as u64 + 1)
+        .take(max_bytes + 1)
         .read_to_end(&mut bytes)
         .map_err(io_err)?;
-    if bytes.len() > MAX_INPUT_BYTES {
-        return Err(err(limits::too_large(None)));
+    if bytes.len() as u64 > max_bytes {
+        return Err(err(limits::too_large(None, max_bytes)));
     }
-    let text = String::from_utf8(bytes).map_err(|e| {
-        err(format!(
-            "not UTF-8 text (invalid byte at offset {})",
-            e.utf8_error().valid_up_to()
-        ))
-    })?;
-    Ok(match limits::strip_bom(&text).len() {
-        n if n == text.len() => text,
-        _ => text[3..].to_string(),
-    })
+    Ok(bytes)
 }
 
 /// What a file that is not a regular file or a directory is, for messages.

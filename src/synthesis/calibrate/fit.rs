@@ -6,7 +6,7 @@
 //! residuals make a small LM (Marquardt's diagonal scaling) shorter than the adapter, and
 //! the covariance needs the Jacobian at the optimum anyway.
 
-use super::{t95, Identifiable, Observation};
+use super::{t95, Identifiable, Observation, PARAM_NAMES};
 use nalgebra::{DMatrix, DVector, SMatrix};
 use num_complex::Complex64;
 
@@ -26,6 +26,15 @@ pub struct CalibrationFit {
     /// Per observation and channel, (measured − model)/σ (real and imaginary parts).
     pub normalized_residuals: Vec<[Complex64; 2]>,
     pub iterations: usize,
+    /// Singular values of the weighted Jacobian ∂r/∂ln p at the optimum, descending.
+    pub singular_values: [f64; 5],
+    /// Unit right singular vector of the smallest one: the combination of `log_params` the
+    /// tests determine least (order of `PARAM_NAMES`).
+    pub weakest_direction: [f64; 5],
+    /// The Gauss-Newton step still left at the optimum, the largest over the parameters of
+    /// |δ ln p_i| in standard errors at the stated σ (sqrt((JᵀWJ)⁻¹_ii)): ≈ 0 when the fit
+    /// has converged.
+    pub step_in_sigma: f64,
 }
 
 impl CalibrationFit {
@@ -67,8 +76,35 @@ pub enum FitError {
     TooFewTests { residuals: usize },
     /// A response or sigma is not finite, or a sigma is not positive.
     BadData { index: usize },
-    /// JᵀWJ is singular at the optimum: the tests do not determine the parameters.
-    Singular,
+    /// The Jacobian has a zero singular value at the optimum: the tests do not determine
+    /// the combination `direction` of the log parameters (order of `PARAM_NAMES`).
+    Singular { direction: [f64; 5] },
+}
+
+/// The largest component of a direction in log-parameter space and the direction as text,
+/// e.g. `0.71·ln A_over_H − 0.70·ln K_x_over_H` (components below 0.1 left out).
+pub fn direction_text(d: &[f64; 5]) -> (usize, String) {
+    let mut main = 0;
+    for i in 1..5 {
+        if d[i].abs() > d[main].abs() {
+            main = i;
+        }
+    }
+    let sign = if d[main] < 0.0 { -1.0 } else { 1.0 };
+    let mut s = String::new();
+    for i in 0..5 {
+        let c = sign * d[i];
+        if c.abs() < 0.1 {
+            continue;
+        }
+        if s.is_empty() {
+            s += &format!("{c:.2}·ln {}", PARAM_NAMES[i]);
+        } else {
+            let op = if c < 0.0 { '−' } else { '+' };
+            s += &format!(" {op} {:.2}·ln {}", c.abs(), PARAM_NAMES[i]);
+        }
+    }
+    (main, s)
 }
 
 impl std::fmt::Display for FitError {
@@ -85,10 +121,15 @@ impl std::fmt::Display for FitError {
                     index + 1
                 )
             }
-            Self::Singular => write!(
-                f,
-                "the tests do not determine the parameters (JᵀWJ singular)"
-            ),
+            Self::Singular { direction } => {
+                let (i, text) = direction_text(direction);
+                write!(
+                    f,
+                    "{} cannot be identified: the tests do not determine it (the Jacobian of \
+                     the fit is singular; undetermined combination {text})",
+                    PARAM_NAMES[i]
+                )
+            }
         }
     }
 }
@@ -124,15 +165,31 @@ fn jacobian(obs: &[Observation], p: &[f64; 5], t1: f64, t2: f64) -> DMatrix<f64>
     jac
 }
 
+/// Iterations of [`fit`] at most.
+pub const MAX_ITERATIONS: usize = 200;
+
 /// Fit the identifiable parameters to `obs` from `initial` (e.g. the nominal unit), the
 /// loop's T1, T2 known (the design's). Levenberg-Marquardt: (JᵀJ + λ·diag JᵀJ) δ = −Jᵀr,
 /// λ ÷ 10 on a decrease of χ², × 10 otherwise; stops when the relative decrease of χ² is
-/// below 1e-14 and the step below 1e-12 in log scale, or after 200 iterations.
+/// below 1e-14 and the step below 1e-12 in log scale, or after [`MAX_ITERATIONS`]. The
+/// covariance and the diagnostics (singular values, step left) come from the SVD of the
+/// Jacobian at the optimum; whether they allow a report is `judge`'s.
 pub fn fit(
     obs: &[Observation],
     initial: &Identifiable,
     t1: f64,
     t2: f64,
+) -> Result<CalibrationFit, FitError> {
+    fit_with(obs, initial, t1, t2, MAX_ITERATIONS)
+}
+
+/// [`fit`] with at most `max_iterations` iterations.
+pub fn fit_with(
+    obs: &[Observation],
+    initial: &Identifiable,
+    t1: f64,
+    t2: f64,
+    max_iterations: usize,
 ) -> Result<CalibrationFit, FitError> {
     let m = 4 * obs.len();
     if m < 6 {
@@ -154,7 +211,7 @@ pub fn fit(
     let mut chi2 = r.norm_squared();
     let mut lambda = 1e-3;
     let mut iterations = 0;
-    while iterations < 200 {
+    while iterations < max_iterations {
         iterations += 1;
         let jac = jacobian(obs, &p, t1, t2);
         let jtj = jac.transpose() * &jac;
@@ -193,11 +250,40 @@ pub fn fit(
         }
     }
     let jac = jacobian(obs, &p, t1, t2);
-    let jtj = jac.transpose() * &jac;
     let dof = m - 5;
     let s2 = chi2 / dof as f64;
-    let inv = jtj.try_inverse().ok_or(FitError::Singular)?;
-    let cov_log = SMatrix::<f64, 5, 5>::from_fn(|i, j| inv[(i, j)] * s2);
+    let svd = jac.svd(true, true);
+    let (Some(u), Some(v_t)) = (svd.u.as_ref(), svd.v_t.as_ref()) else {
+        return Err(FitError::Singular {
+            direction: [0.0; 5],
+        });
+    };
+    let mut order: Vec<usize> = (0..5).collect();
+    order.sort_by(|&a, &b| svd.singular_values[b].total_cmp(&svd.singular_values[a]));
+    let singular_values = [0, 1, 2, 3, 4].map(|k| svd.singular_values[order[k]]);
+    let weakest = order[4];
+    let weakest_direction = [0, 1, 2, 3, 4].map(|i| v_t[(weakest, i)]);
+    if !(singular_values[4] > 0.0 && singular_values.iter().all(|x| x.is_finite())) {
+        return Err(FitError::Singular {
+            direction: weakest_direction,
+        });
+    }
+    // (JᵀJ)⁻¹ = V diag(1/s²) Vᵀ; the Gauss-Newton step −V diag(1/s) Uᵀ r
+    let inv = SMatrix::<f64, 5, 5>::from_fn(|i, j| {
+        (0..5)
+            .map(|k| v_t[(k, i)] * v_t[(k, j)] / svd.singular_values[k].powi(2))
+            .sum::<f64>()
+    });
+    let utr = u.transpose() * &r;
+    let step = [0, 1, 2, 3, 4].map(|i| {
+        -(0..5)
+            .map(|k| v_t[(k, i)] * utr[k] / svd.singular_values[k])
+            .sum::<f64>()
+    });
+    let step_in_sigma = (0..5)
+        .map(|i| step[i].abs() / inv[(i, i)].sqrt())
+        .fold(0.0, f64::max);
+    let cov_log = inv * s2;
     let normalized_residuals = (0..obs.len())
         .map(|k| [0, 1].map(|c| Complex64::new(r[4 * k + 2 * c], r[4 * k + 2 * c + 1])))
         .collect();
@@ -209,5 +295,8 @@ pub fn fit(
         dof,
         normalized_residuals,
         iterations,
+        singular_values,
+        weakest_direction,
+        step_in_sigma,
     })
 }

@@ -12,11 +12,13 @@
 
 mod compensate;
 mod fit;
+pub mod judge;
 pub mod resolution;
 pub mod study;
 
 pub use compensate::{default_unit_spec, unit_compensator, worst_cross_error_pct, UNIT_BAND_HZ};
-pub use fit::{fit, CalibrationFit, FitError};
+pub use fit::{direction_text, fit, fit_with, CalibrationFit, FitError, MAX_ITERATIONS};
+pub use judge::{check_fit, check_signal, Refusal};
 
 use crate::model::bench_sim::sine_normal_equations;
 use crate::model::unit::{Axis, Unit, UnitLoop};
