@@ -541,8 +541,10 @@ fn hostile_time_series_records_are_refused() {
 }
 
 /// A form (b) record of the design's nominal unit at `freqs_hz` about both axes (10 °/s, R = 100 Ω) straight
-/// from the model, with standard error `sigma_v` on every amplitude.
+/// from the model, with standard error `sigma_v` on every amplitude and Gaussian noise of
+/// that σ added to the real and imaginary parts (seeded).
 fn model_record(freqs_hz: &[f64], sigma_v: f64) -> String {
+    let mut rng = SplitMix64::new(11);
     use dtg_synth::format::record::{self, HeaderAdc, Record, ResponseRow, Setup};
     use dtg_synth::model::unit::Axis;
     let d = dtg_synth::format::yaml::read_design(std::path::Path::new(DESIGN)).unwrap();
@@ -570,7 +572,8 @@ fn model_record(freqs_hz: &[f64], sigma_v: f64) -> String {
             let j = ul.current_response(num_complex::Complex64::new(0.0, std::f64::consts::TAU * f));
             let i = axis.index();
             let scale = RESISTOR_OHM * 10f64.to_radians();
-            let (main, cross) = (j[1 - i][i] * scale, j[i][i] * scale);
+            let mut noise = || num_complex::Complex64::new(rng.normal(), rng.normal()) * sigma_v;
+            let (main, cross) = (j[1 - i][i] * scale + noise(), j[i][i] * scale + noise());
             rows.push(ResponseRow {
                 axis,
                 freq_hz: f,
@@ -612,14 +615,14 @@ fn hostile_frequency_response_records_are_refused() {
     let err = refused(dir.path(), "dup.csv", &(lines.join("\n") + "\n"));
     assert!(err.contains("cannot be identified"), "{err}");
     // the model's own response at frequencies far below the loop's dynamics
-    let low = model_record(&[1e-3, 2e-3, 5e-3], 1e-4);
+    let low = model_record(&[1e-4, 2e-4, 5e-4], 1e-3);
     let err = refused(dir.path(), "low.csv", &low);
     assert!(
         err.contains("cannot be identified") || err.contains("is not determined well enough"),
         "{err}"
     );
-    // the plan's frequencies, but noise of 0.2 V on 2 V: intervals too wide to use
-    let noisy = model_record(&[1.0, 2.0, 5.0, 10.0, 20.0], 0.2);
+    // the plan's frequencies, but noise of 0.05 V on 2 V: intervals too wide to use
+    let noisy = model_record(&[1.0, 2.0, 5.0, 10.0, 20.0], 0.05);
     let err = refused(dir.path(), "noisy.csv", &noisy);
     assert!(err.contains("is not determined well enough"), "{err}");
     // and with 1e-5 V the same model record calibrates
@@ -629,3 +632,4 @@ fn hostile_frequency_response_records_are_refused() {
     let out = bin().arg("calibrate").arg(&p).args(["--design", DESIGN]).output().unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
 }
+

@@ -252,6 +252,7 @@ pub fn fit_with(
     let jac = jacobian(obs, &p, t1, t2);
     let dof = m - 5;
     let s2 = chi2 / dof as f64;
+    let jtj = jac.transpose() * &jac;
     let svd = jac.svd(true, true);
     let (Some(u), Some(v_t)) = (svd.u.as_ref(), svd.v_t.as_ref()) else {
         return Err(FitError::Singular {
@@ -268,12 +269,14 @@ pub fn fit_with(
             direction: weakest_direction,
         });
     }
-    // (JᵀJ)⁻¹ = V diag(1/s²) Vᵀ; the Gauss-Newton step −V diag(1/s) Uᵀ r
-    let inv = SMatrix::<f64, 5, 5>::from_fn(|i, j| {
-        (0..5)
-            .map(|k| v_t[(k, i)] * v_t[(k, j)] / svd.singular_values[k].powi(2))
-            .sum::<f64>()
-    });
+    // the covariance from JᵀJ by LU (the SVD's V diag(1/s²) Vᵀ differs in the last bits)
+    let Some(inv) = jtj.try_inverse() else {
+        return Err(FitError::Singular {
+            direction: weakest_direction,
+        });
+    };
+    let inv = SMatrix::<f64, 5, 5>::from_fn(|i, j| inv[(i, j)]);
+    // the Gauss-Newton step −V diag(1/s) Uᵀ r
     let utr = u.transpose() * &r;
     let step = [0, 1, 2, 3, 4].map(|i| {
         -(0..5)

@@ -62,6 +62,12 @@ pub enum Refusal {
         worst_freq_hz: f64,
         worst_residual_sigma: f64,
     },
+    /// χ² far below its degrees of freedom: the stated noise is not the record's.
+    TooGoodFit {
+        chi2_per_dof: f64,
+        dof: usize,
+        limit: f64,
+    },
     /// An identified parameter's interval is too wide (or not positive and finite).
     WideInterval {
         param: usize,
@@ -137,8 +143,8 @@ impl std::fmt::Display for Refusal {
                 direction,
             } => write!(
                 f,
-                "{} cannot be identified: the tests determine it only in the combination \
-                 {direction} (Jacobian of the fit of rank {rank} of 5, condition number \
+                "{} cannot be identified: the tests hardly determine {direction} (the \
+                 Jacobian of the fit has rank {rank} of 5 and condition number \
                  {condition:.3e}, at most {MAX_CONDITION:e}); test frequencies that span the \
                  loop's dynamics, about both axes, are needed",
                 PARAM_NAMES[*param]
@@ -159,6 +165,17 @@ impl std::fmt::Display for Refusal {
                  the test frequencies and that the record is of this design's loop",
                 worst_test + 1,
                 worst_axis.name()
+            ),
+            Self::TooGoodFit {
+                chi2_per_dof,
+                dof,
+                limit,
+            } => write!(
+                f,
+                "the fit is far closer than the noise the record states allows: χ²/dof = \
+                 {chi2_per_dof:.4e} with {dof} dof (below {limit:.4}, P < 0.001): the stated \
+                 uncertainties are not the record's (overstated, or the values not measured), \
+                 and intervals scaled by χ²/dof would be too narrow"
             ),
             Self::WideInterval {
                 param,
@@ -225,9 +242,15 @@ pub fn chi2_per_dof_limit(dof: usize) -> f64 {
     (1.0 - v + CHI2_Z * v.sqrt()).powi(3)
 }
 
-/// After the fit: convergence ([`MAX_STEP_IN_SIGMA`]), identifiability (rank and
-/// [`MAX_CONDITION`] of the Jacobian), χ² against the stated noise ([`chi2_per_dof_limit`])
-/// and interval widths ([`MAX_REL_HALF_WIDTH`]), in that order.
+/// The χ²/dof below which a fit is refused (the lower 0.001 tail, as above).
+pub fn chi2_per_dof_lower_limit(dof: usize) -> f64 {
+    let v = 2.0 / (9.0 * dof.max(1) as f64);
+    (1.0 - v - CHI2_Z * v.sqrt()).max(0.0).powi(3)
+}
+
+/// After the fit: identifiability (rank and [`MAX_CONDITION`] of the Jacobian),
+/// convergence ([`MAX_STEP_IN_SIGMA`]), χ² against the stated noise, both tails
+/// ([`chi2_per_dof_limit`], [`chi2_per_dof_lower_limit`]), and interval widths ([`MAX_REL_HALF_WIDTH`]), in that order.
 pub fn check_fit(obs: &[Observation], f: &CalibrationFit) -> Result<(), Refusal> {
     let sv = &f.singular_values;
     let condition = sv[0] / sv[4];
@@ -265,6 +288,14 @@ pub fn check_fit(obs: &[Observation], f: &CalibrationFit) -> Result<(), Refusal>
             worst_axis: o.axis,
             worst_freq_hz: o.freq_hz,
             worst_residual_sigma: worst.1,
+        });
+    }
+    let lower = chi2_per_dof_lower_limit(f.dof);
+    if !(f.chi2_per_dof() >= lower) {
+        return Err(Refusal::TooGoodFit {
+            chi2_per_dof: f.chi2_per_dof(),
+            dof: f.dof,
+            limit: lower,
         });
     }
     let t = t95(f.dof as f64);
@@ -309,6 +340,19 @@ mod tests {
         (obs, e.lp.t1, e.lp.t2)
     }
 
+    /// Gaussian noise of `k` stated σ on every part.
+    fn with_noise(obs: &[Observation], k: f64) -> Vec<Observation> {
+        let mut rng = crate::util::rng::SplitMix64::new(5);
+        let mut obs = obs.to_vec();
+        for o in obs.iter_mut() {
+            for c in 0..2 {
+                let s = o.sigma[c];
+                o.response[c] += Complex64::new(rng.normal(), rng.normal()) * (k * s);
+            }
+        }
+        obs
+    }
+
     fn units() -> (Unit, Unit) {
         let e = catalog::find("MG-4").unwrap();
         let nom = Unit::nominal(&e.gyro, e.gyro.amplifier_gain);
@@ -333,21 +377,21 @@ mod tests {
         }
         let f = fit(&obs, &start, t1, t2).unwrap();
         assert!(f.step_in_sigma < MAX_STEP_IN_SIGMA, "{}", f.step_in_sigma);
-        assert_eq!(check_fit(&obs, &f), Ok(()));
+        // exact values with a stated σ: χ² ≈ 0, refused as not the record's noise
+        let err = check_fit(&obs, &f).unwrap_err();
+        assert!(matches!(err, Refusal::TooGoodFit { dof: 35, .. }), "{err:?}");
+        // with noise of the stated σ added, accepted
+        let noisy = with_noise(&obs, 1.0);
+        let f = fit(&noisy, &start, t1, t2).unwrap();
+        assert_eq!(check_fit(&noisy, &f), Ok(()));
     }
 
     #[test]
     fn residuals_far_above_the_stated_noise_are_refused() {
         // the record's σ understated 100 times: χ²/dof ≈ 1e4 for a noisy record
         let (nom, u) = units();
-        let (mut obs, t1, t2) = exact_obs(&u);
-        let mut rng = crate::util::rng::SplitMix64::new(5);
-        for o in obs.iter_mut() {
-            for c in 0..2 {
-                let s = o.sigma[c];
-                o.response[c] += Complex64::new(rng.normal(), rng.normal()) * (100.0 * s);
-            }
-        }
+        let (obs, t1, t2) = exact_obs(&u);
+        let obs = with_noise(&obs, 100.0);
         let f = fit(&obs, &Identifiable::of_unit(&nom), t1, t2).unwrap();
         let err = check_fit(&obs, &f).unwrap_err();
         assert!(matches!(err, Refusal::PoorFit { dof: 35, .. }), "{err:?}");
@@ -359,6 +403,8 @@ mod tests {
         // χ² 0.999 quantiles (tables): 35 dof 66.619, 15 dof 37.697
         assert!((chi2_per_dof_limit(35) * 35.0 - 66.619).abs() < 0.3);
         assert!((chi2_per_dof_limit(15) * 15.0 - 37.697).abs() < 0.3);
+        // lower 0.001 quantile, 35 dof: 14.401
+        assert!((chi2_per_dof_lower_limit(35) * 35.0 - 14.401).abs() < 0.3);
     }
 
     #[test]
