@@ -329,15 +329,28 @@ fn special_and_oversized_files_are_refused_as_records() {
     // reading, as for every input file
     let dir = tempfile::tempdir().unwrap();
     let fifo = dir.path().join("rec.fifo");
-    assert!(Command::new("mkfifo").arg(&fifo).status().unwrap().success());
+    assert!(Command::new("mkfifo")
+        .arg(&fifo)
+        .status()
+        .unwrap()
+        .success());
     let big = dir.path().join("big.csv");
     let f = std::fs::File::create(&big).unwrap();
     f.set_len(record::MAX_RECORD_BYTES + 1).unwrap(); // sparse: no disk used
     drop(f);
     let cases = [
-        (fifo.clone(), "not a regular file (a FIFO), expected a bench record"),
-        ("/dev/zero".into(), "not a regular file (a device), expected a bench record"),
-        (dir.path().to_path_buf(), "is a directory, expected a bench record"),
+        (
+            fifo.clone(),
+            "not a regular file (a FIFO), expected a bench record",
+        ),
+        (
+            "/dev/zero".into(),
+            "not a regular file (a device), expected a bench record",
+        ),
+        (
+            dir.path().to_path_buf(),
+            "is a directory, expected a bench record",
+        ),
         (
             big.clone(),
             "file too large: 2147483649 bytes (the limit is 2 GiB = 2147483648 bytes)",
@@ -353,7 +366,11 @@ fn special_and_oversized_files_are_refused_as_records() {
             let o = c.output().unwrap();
             let err = String::from_utf8_lossy(&o.stderr);
             assert_eq!(o.status.code(), Some(1), "{err}");
-            assert_eq!(err.trim_end(), format!("error: {}: {want}", p.display()), "{cmd:?}");
+            assert_eq!(
+                err.trim_end(),
+                format!("error: {}: {want}", p.display()),
+                "{cmd:?}"
+            );
         }
     }
 }

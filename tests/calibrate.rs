@@ -381,7 +381,13 @@ fn frequency_response_record_calibrates_with_its_stated_sigma() {
     let rec_a = dir.path().join("rec_a.csv");
     let cal_a = dir.path().join("cal_a");
     assert!(bin()
-        .args(["bench-sim", "--design", design, "--unit", "examples/unit_mg4.yaml"])
+        .args([
+            "bench-sim",
+            "--design",
+            design,
+            "--unit",
+            "examples/unit_mg4.yaml"
+        ])
         .args(["--sample-rate-hz", "2000", "--out"])
         .arg(&rec_a)
         .status()
@@ -445,12 +451,30 @@ const DESIGN: &str = "results/mg4/design.yaml";
 fn sim_text(dir: &std::path::Path, form: &str) -> String {
     let p = dir.join(format!("sim-{form}.csv"));
     let out = bin()
-        .args(["bench-sim", "--design", DESIGN, "--unit", "examples/unit_mg4.yaml"])
-        .args(["--sample-rate-hz", "2000", "--seed", "3", "--form", form, "--out"])
+        .args([
+            "bench-sim",
+            "--design",
+            DESIGN,
+            "--unit",
+            "examples/unit_mg4.yaml",
+        ])
+        .args([
+            "--sample-rate-hz",
+            "2000",
+            "--seed",
+            "3",
+            "--form",
+            form,
+            "--out",
+        ])
         .arg(&p)
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     std::fs::read_to_string(p).unwrap()
 }
 
@@ -487,7 +511,10 @@ fn refused(dir: &std::path::Path, name: &str, text: &str) -> String {
     let err = String::from_utf8_lossy(&out.stderr).to_string();
     assert_eq!(out.status.code(), Some(1), "{name}: {err}");
     assert!(!cal.exists(), "{name}: wrote {}", cal.display());
-    assert!(err.contains(&format!("error: {}: ", rec.display())), "{err}");
+    assert!(
+        err.contains(&format!("error: {}: ", rec.display())),
+        "{err}"
+    );
     eprintln!("{name}: {err}");
     err
 }
@@ -503,14 +530,25 @@ fn hostile_time_series_records_are_refused() {
     let dir = tempfile::tempdir().unwrap();
     let good = sim_text(dir.path(), "time-series");
     // all-zero voltages
-    let err = refused(dir.path(), "zero.csv", &map_rows(&good, |r| scale_voltages(r, 0.0)));
+    let err = refused(
+        dir.path(),
+        "zero.csv",
+        &map_rows(&good, |r| scale_voltages(r, 0.0)),
+    );
     assert!(
         err.contains("test 1 (about x, 1 Hz): no signal: the main voltage U_y"),
         "{err}"
     );
     // voltages in mV
-    let err = refused(dir.path(), "mv.csv", &map_rows(&good, |r| scale_voltages(r, 1e3)));
-    assert!(err.contains("is not a sine") && err.contains("mV?"), "{err}");
+    let err = refused(
+        dir.path(),
+        "mv.csv",
+        &map_rows(&good, |r| scale_voltages(r, 1e3)),
+    );
+    assert!(
+        err.contains("is not a sine") && err.contains("mV?"),
+        "{err}"
+    );
     // the record's test frequencies are not the bench's: every freq_hz × 1.5
     let wrong = good
         .lines()
@@ -531,8 +569,14 @@ fn hostile_time_series_records_are_refused() {
     let r10 = good.replace("\"resistor_ohm\": 100.0", "\"resistor_ohm\": 10.0");
     assert_ne!(r10, good);
     let err = refused(dir.path(), "r10.csv", &r10);
-    assert!(err.contains("warning: ") && err.contains("`resistor_ohm`: 10 Ω"), "{err}");
-    assert!(err.contains("times the") && err.contains("resistor_ohm"), "{err}");
+    assert!(
+        err.contains("warning: ") && err.contains("`resistor_ohm`: 10 Ω"),
+        "{err}"
+    );
+    assert!(
+        err.contains("times the") && err.contains("resistor_ohm"),
+        "{err}"
+    );
     // another gyro's record
     let h = good.replacen("\"H\": 0.0015", "\"H\": 0.0016", 1);
     assert_ne!(h, good);
@@ -569,7 +613,8 @@ fn model_record(freqs_hz: &[f64], sigma_v: f64) -> String {
     let mut rows = Vec::new();
     for axis in [Axis::X, Axis::Y] {
         for &f in freqs_hz {
-            let j = ul.current_response(num_complex::Complex64::new(0.0, std::f64::consts::TAU * f));
+            let j =
+                ul.current_response(num_complex::Complex64::new(0.0, std::f64::consts::TAU * f));
             let i = axis.index();
             let scale = RESISTOR_OHM * 10f64.to_radians();
             let mut noise = || num_complex::Complex64::new(rng.normal(), rng.normal()) * sigma_v;
@@ -595,7 +640,9 @@ fn hostile_frequency_response_records_are_refused() {
     let dir = tempfile::tempdir().unwrap();
     let good = sim_text(dir.path(), "frequency-response");
     // no stated uncertainty
-    let nosig = map_rows(&good, |r| r.split(',').take(7).collect::<Vec<_>>().join(","));
+    let nosig = map_rows(&good, |r| {
+        r.split(',').take(7).collect::<Vec<_>>().join(",")
+    });
     let nosig = nosig.replace(",main_sigma_v,cross_sigma_v", "");
     let err = refused(dir.path(), "nosig.csv", &nosig);
     assert!(err.contains("states no uncertainty"), "{err}");
@@ -606,7 +653,10 @@ fn hostile_frequency_response_records_are_refused() {
         f.join(",")
     });
     let err = refused(dir.path(), "wrongf.csv", &wrong);
-    assert!(err.contains("the model does not fit the record within the noise it states"), "{err}");
+    assert!(
+        err.contains("the model does not fit the record within the noise it states"),
+        "{err}"
+    );
     // one test twice: rank deficient
     let mut lines: Vec<&str> = good.lines().collect();
     let first = lines.iter().position(|l| l.starts_with("x,")).unwrap();
@@ -629,7 +679,15 @@ fn hostile_frequency_response_records_are_refused() {
     let ok = model_record(&[1.0, 2.0, 5.0, 10.0, 20.0], 1e-5);
     let p = dir.path().join("ok.csv");
     std::fs::write(&p, ok).unwrap();
-    let out = bin().arg("calibrate").arg(&p).args(["--design", DESIGN]).output().unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = bin()
+        .arg("calibrate")
+        .arg(&p)
+        .args(["--design", DESIGN])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
 }
-

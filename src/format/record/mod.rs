@@ -9,8 +9,8 @@ mod observe;
 mod read;
 
 pub use observe::{
-    check_setup, demodulate_series, observations, ObservationError, RecordObservations,
-    SetupError, SetupWarning, MAX_RESIDUAL_OVER_STATED_NOISE,
+    check_setup, demodulate_series, observations, ObservationError, RecordObservations, SetupError,
+    SetupWarning, MAX_RESIDUAL_OVER_STATED_NOISE,
 };
 pub use read::{parse_record, read_record, MAX_RECORD_BYTES};
 

@@ -97,7 +97,11 @@ fn stated_noise_rms_v(header: &RecordHeader, test: usize) -> Option<f64> {
     if !(n > 0.0) {
         return None;
     }
-    let q = if header.adc.quantised { 1.0 / 12.0 } else { 0.0 };
+    let q = if header.adc.quantised {
+        1.0 / 12.0
+    } else {
+        0.0
+    };
     Some(lsb * (n * n + q).sqrt())
 }
 
@@ -226,10 +230,7 @@ fn row_channels(r: &ResponseRow, sigma_v: [f64; 2]) -> ([Complex64; 2], [f64; 2]
 #[derive(Debug, Clone, PartialEq)]
 pub enum SetupError {
     /// The loop K, T1, T2 differ (T1, T2 enter the fit).
-    Loop {
-        record: [f64; 3],
-        design: [f64; 3],
-    },
+    Loop { record: [f64; 3], design: [f64; 3] },
     /// A value of the nominal gyro differs.
     Gyro {
         field: &'static str,
@@ -243,7 +244,10 @@ pub enum SetupError {
 impl std::fmt::Display for SetupError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            Self::Loop { record: a, design: b } => write!(
+            Self::Loop {
+                record: a,
+                design: b,
+            } => write!(
                 f,
                 "recorded with the loop K = {}, T1 = {}, T2 = {}; the design has K = {}, \
                  T1 = {}, T2 = {}",
@@ -313,7 +317,11 @@ pub fn check_setup(
     for (field, x, y) in [
         ("A", g.a, d.a),
         ("H", g.h, d.h),
-        ("angle_sensor_gain", g.angle_sensor_gain, d.angle_sensor_gain),
+        (
+            "angle_sensor_gain",
+            g.angle_sensor_gain,
+            d.angle_sensor_gain,
+        ),
         ("torquer_gain", g.torquer_gain, d.torquer_gain),
         ("amplifier_gain", g.amplifier_gain, d.amplifier_gain),
     ] {

@@ -24,9 +24,9 @@ pub(super) fn too_large(size: Option<u64>, limit: u64) -> String {
         None => format!("more than {limit} bytes"),
     };
     let mib = 1u64 << 20;
-    let named = if limit >= 1 << 30 && limit % (1 << 30) == 0 {
+    let named = if limit >= 1 << 30 && limit.is_multiple_of(1 << 30) {
         format!("{} GiB = ", limit >> 30)
-    } else if limit % mib == 0 {
+    } else if limit.is_multiple_of(mib) {
         format!("{} MiB = ", limit / mib)
     } else {
         String::new()
@@ -38,7 +38,10 @@ pub(super) fn too_large(size: Option<u64>, limit: u64) -> String {
 /// (1-based, where known) and the message.
 pub(super) fn check(text: &str) -> Result<(), (Option<usize>, String)> {
     if text.len() > MAX_INPUT_BYTES {
-        return Err((None, too_large(Some(text.len() as u64), MAX_INPUT_BYTES as u64)));
+        return Err((
+            None,
+            too_large(Some(text.len() as u64), MAX_INPUT_BYTES as u64),
+        ));
     }
     match nesting_exceeded(text) {
         Some(line) => Err((

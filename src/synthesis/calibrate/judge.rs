@@ -44,7 +44,10 @@ pub enum Refusal {
         nominal_v: f64,
     },
     /// The iterations stopped with a step of more than [`MAX_STEP_IN_SIGMA`] left.
-    NotConverged { iterations: usize, step_in_sigma: f64 },
+    NotConverged {
+        iterations: usize,
+        step_in_sigma: f64,
+    },
     /// The weighted Jacobian is (numerically) rank deficient.
     NotIdentifiable {
         param: usize,
@@ -198,11 +201,7 @@ impl std::error::Error for Refusal {}
 /// Before the fit: each test's main voltage is at least [`MIN_SIGNAL_IN_SIGMA`] standard
 /// errors and within [`MAX_SCALE_FACTOR`] of the design's `nominal` loop's. `volts[k]`
 /// converts test k's responses to volts (R·w0).
-pub fn check_signal(
-    obs: &[Observation],
-    volts: &[f64],
-    nominal: &UnitLoop,
-) -> Result<(), Refusal> {
+pub fn check_signal(obs: &[Observation], volts: &[f64], nominal: &UnitLoop) -> Result<(), Refusal> {
     for (k, (o, &v)) in obs.iter().zip(volts).enumerate() {
         let (m, _) = o.main_cross();
         let s = Complex64::new(0.0, std::f64::consts::TAU * o.freq_hz);
@@ -221,7 +220,7 @@ pub fn check_signal(
             });
         }
         let r = amplitude_v / nominal_v;
-        if !(r <= MAX_SCALE_FACTOR && r >= 1.0 / MAX_SCALE_FACTOR) {
+        if !(1.0 / MAX_SCALE_FACTOR..=MAX_SCALE_FACTOR).contains(&r) {
             return Err(Refusal::Scale {
                 test: k,
                 axis: o.axis,
@@ -274,7 +273,10 @@ pub fn check_fit(obs: &[Observation], f: &CalibrationFit) -> Result<(), Refusal>
     if !(f.chi2_per_dof() <= limit) {
         let mut worst = (0, 0.0);
         for (k, r) in f.normalized_residuals.iter().enumerate() {
-            let x = r.iter().map(|c| c.re.abs().max(c.im.abs())).fold(0.0, f64::max);
+            let x = r
+                .iter()
+                .map(|c| c.re.abs().max(c.im.abs()))
+                .fold(0.0, f64::max);
             if x > worst.1 {
                 worst = (k, x);
             }
@@ -379,7 +381,10 @@ mod tests {
         assert!(f.step_in_sigma < MAX_STEP_IN_SIGMA, "{}", f.step_in_sigma);
         // exact values with a stated σ: χ² ≈ 0, refused as not the record's noise
         let err = check_fit(&obs, &f).unwrap_err();
-        assert!(matches!(err, Refusal::TooGoodFit { dof: 35, .. }), "{err:?}");
+        assert!(
+            matches!(err, Refusal::TooGoodFit { dof: 35, .. }),
+            "{err:?}"
+        );
         // with noise of the stated σ added, accepted
         let noisy = with_noise(&obs, 1.0);
         let f = fit(&noisy, &start, t1, t2).unwrap();
