@@ -1,7 +1,7 @@
 //! Property test of the synthesis on valid-but-extreme specs (issue 7).
 //!
-//! Specs are generated inside the plausible ranges that `yaml.rs` accepts (README,
-//! "Robustness and fuzzing"): tiny and huge A, H and loop gains, time-constant bounds
+//! Specs are generated inside the plausible ranges that `yaml.rs` accepts
+//! (docs/hostile-input.md): tiny and huge A, H and loop gains, time-constant bounds
 //! spanning decades or touching (min == max), requirement values at the ends of their
 //! ranges, with and without a decoupling compensator and tolerances. Each spec is written
 //! as YAML, parsed by `yaml::parse_spec` and run through `output::run_spec` (the code

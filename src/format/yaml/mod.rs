@@ -12,7 +12,7 @@
 //! - an optional key whose value is null (`key:` or `key: ~`) counts as absent;
 //! - numbers must be YAML numbers (a quoted `"0.3"` is a string), finite (no `.nan`,
 //!   `.inf`), and in range: every physical parameter has a documented plausible range
-//!   (`crate::spec::ranges`, README "Robustness and fuzzing"), wide enough for any real gyro and
+//!   (`crate::spec::ranges`, docs/hostile-input.md), wide enough for any real gyro and
 //!   narrow enough that the numerics (polynomial coefficients up to A²T1²T2⁴, frequency
 //!   ranges from the time constants, H/A and K/H) stay far from overflow and underflow;
 //! - unknown keys are errors, naming the key (design files: except the output-only keys
