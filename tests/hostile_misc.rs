@@ -3,31 +3,10 @@
 //! files, bench records too large to hold, a sweep resumed after its file was edited.
 
 use std::fs;
-use std::path::Path;
-use std::process::{Command, Output};
 
-const BIN: &str = env!("CARGO_BIN_EXE_dtg-synth");
+mod common;
 
-const DESIGN: &str = "\
-name: d
-gyro: MG-4
-loop: {K: 0.312, T1: 0.015, T2: 0.001}
-";
-
-fn run(args: &[&str]) -> Output {
-    Command::new(BIN)
-        .args(args)
-        .output()
-        .expect("run dtg-synth")
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
+use common::cli::{run, s, stderr, MG4_DESIGN as DESIGN};
 
 /// A calibrated unit file (`fitted:` table) with the given compensator lines.
 fn fitted_unit(comp: &str) -> String {

@@ -104,7 +104,12 @@ fn names_with_code_in_them_are_refused_with_file_field_and_line() {
         &format!("name: w\ngyros: [MG-4, {{name: \"\\e[31mred\", {INLINE}}}]\n"),
     );
     refused(
-        &run(&["sweep", f.to_str().unwrap(), "--out", d.join("wo").to_str().unwrap()]),
+        &run(&[
+            "sweep",
+            f.to_str().unwrap(),
+            "--out",
+            d.join("wo").to_str().unwrap(),
+        ]),
         d,
         "w.yaml:2: field `gyros.name`: value 2 of 2: invalid name \"\\u{1b}[31mred\": ",
     );
@@ -134,7 +139,12 @@ fn names_with_code_in_them_are_refused_with_file_field_and_line() {
         "name: МГ-4\nA: 5.0e-7\nH: 1.5e-3\nangle_sensor_gain: 6\ntorquer_gain: 1.3e-2\n",
     );
     refused(
-        &run(&["verify", "results/mg4/design.yaml", "--unit", f.to_str().unwrap()]),
+        &run(&[
+            "verify",
+            "results/mg4/design.yaml",
+            "--unit",
+            f.to_str().unwrap(),
+        ]),
         d,
         "u.yaml:1: field `name`: invalid name \"МГ-4\": ",
     );
@@ -160,7 +170,13 @@ fn every_shipped_name_still_parses() {
     for e in catalog::all() {
         dtg_synth::spec::validate::check_name(&e.gyro.name).unwrap();
     }
-    for n in ["MG-4 #1", "MG-4 unit 0127", "NI USB-6211", "KIND 05-91", "x (v2.1)+"] {
+    for n in [
+        "MG-4 #1",
+        "MG-4 unit 0127",
+        "NI USB-6211",
+        "KIND 05-91",
+        "x (v2.1)+",
+    ] {
         dtg_synth::spec::validate::check_name(n).unwrap();
     }
     for dir in ["specs", "examples", "specs/sweeps"] {
@@ -363,8 +379,14 @@ fn yaml_emission_reads_back_bit_for_bit_and_quotes_yaml11_words() {
                     "plain", "it's"],
     });
     let text = yaml::to_yaml(&v);
-    assert!(text.contains("- 1.0e-7\n") && text.contains("- 1.0e+16\n"), "{text}");
-    assert!(text.contains("- 'no'\n") && text.contains("- 'On'\n"), "{text}");
+    assert!(
+        text.contains("- 1.0e-7\n") && text.contains("- 1.0e+16\n"),
+        "{text}"
+    );
+    assert!(
+        text.contains("- 'no'\n") && text.contains("- 'On'\n"),
+        "{text}"
+    );
     let back = yaml::parse_value("t.yaml", &text).unwrap();
     assert_eq!(back, v, "{text}");
     for (a, b) in back["floats"]

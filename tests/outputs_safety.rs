@@ -7,7 +7,9 @@ use std::fs;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-const BIN: &str = env!("CARGO_BIN_EXE_dtg-synth");
+mod common;
+
+use common::cli::{run, s, stderr, BIN, MG4_DESIGN as DESIGN};
 
 /// A spec that synthesizes in a fraction of a second (every search bound touches).
 const QUICK_SPEC: &str = "\
@@ -16,27 +18,6 @@ gyro: MG-4
 requirements: {bandwidth_hz: 20, cross_error_pct: 10}
 search: {K: [0.312, 0.312], T1: [0.015, 0.015], T2: [0.001, 0.001]}
 ";
-
-const DESIGN: &str = "\
-name: d
-gyro: MG-4
-loop: {K: 0.312, T1: 0.015, T2: 0.001}
-";
-
-fn run(args: &[&str]) -> Output {
-    Command::new(BIN)
-        .args(args)
-        .output()
-        .expect("run dtg-synth")
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
 
 /// Every entry of a folder with its bytes (sorted).
 fn snapshot(dir: &Path) -> Vec<(String, Vec<u8>)> {

@@ -122,7 +122,10 @@ fn slurm_scripts() {
     );
     assert!(!submit.contains("afterok") && !merge.contains("afterok"));
     assert!(merge.contains("if ! \"$DTG\" sweep status \"$DIR\"; then"));
-    assert!(submit.contains(&format!("\nLOG_PATTERN={}/logs\n", dir.display())), "{submit}");
+    assert!(
+        submit.contains(&format!("\nLOG_PATTERN={}/logs\n", dir.display())),
+        "{submit}"
+    );
     assert!(submit.contains(
         "sbatch --parsable --array=\"$tasks\" --output=\"$LOG_PATTERN/shard-%a.%A.out\" \"$DIR/sweep.sbatch\""
     ));
@@ -231,14 +234,20 @@ fn k8s_manifests() {
     };
     let (js, ms) = (script(&job_v), script(&merge_v));
     assert!(js.contains("i=$((JOB_COMPLETION_INDEX + 1))\n"), "{js}");
-    assert!(js.contains("exec \"$DTG\" sweep \"$DIR/sweep.yaml\" --shard \"$i/4\""), "{js}");
+    assert!(
+        js.contains("exec \"$DTG\" sweep \"$DIR/sweep.yaml\" --shard \"$i/4\""),
+        "{js}"
+    );
     assert_eq!(
         job_v["spec"]["template"]["spec"]["volumes"][0]["persistentVolumeClaim"]["claimName"]
             .as_str(),
         Some("dtg-results")
     );
     assert!(ms.contains("exec \"$DTG\" sweep merge \"$@\""), "{ms}");
-    assert!(ms.starts_with("\"$DTG\" sweep status \"$DIR\" || exit 1\n"), "{ms}");
+    assert!(
+        ms.starts_with("\"$DTG\" sweep status \"$DIR\" || exit 1\n"),
+        "{ms}"
+    );
     // `sweep status` finds the shard count in k8s-sweep.yaml.
     let o = run(&["sweep", "status", "jobs"], d.path());
     assert_eq!(o.status.code(), Some(2), "{}", text(&o));

@@ -117,17 +117,15 @@ fn slurm_scripts_under_hostile_paths_run_only_what_they_should() {
     fs::create_dir(&logs).unwrap();
     let sbatch_log = logs.join("sbatch");
     let dtg_log = logs.join("dtg");
-    // sbatch: record the arguments and the directory, then run the script as Slurm
-    // would (task 1 of the array, or the merge), printing a job id.
+    // sbatch: record the arguments, then run the script as Slurm would (task 1 of the
+    // array, or the merge), printing a job id.
     write_exec(
         &tools.join("sbatch"),
         &recorder(
             &sbatch_log,
-            &format!(
-                "script=${{@: -1}}\n\
-                 case \"$*\" in *--array=*) SLURM_ARRAY_TASK_ID=1 bash \"$script\" ;; \
-                 *) bash \"$script\" ;; esac >&2\necho 4242"
-            ),
+            "script=${@: -1}\n\
+             case \"$*\" in *--array=*) SLURM_ARRAY_TASK_ID=1 bash \"$script\" ;; \
+             *) bash \"$script\" ;; esac >&2\necho 4242",
         ),
     );
     write_exec(&tools.join("scancel"), "#!/bin/bash\nexit 0\n");
@@ -172,7 +170,10 @@ fn slurm_scripts_under_hostile_paths_run_only_what_they_should() {
         assert!(o.status.success(), "{name:?}: submit.sh: {}", text(&o));
         let mut pwned = Vec::new();
         pwned_files(&root, &mut pwned);
-        assert!(pwned.is_empty(), "{name:?}: ran an injected command: {pwned:?}");
+        assert!(
+            pwned.is_empty(),
+            "{name:?}: ran an injected command: {pwned:?}"
+        );
 
         let j = jobs.to_str().unwrap();
         // sbatch's file-name pattern of the logs folder: `%` doubled.
@@ -200,13 +201,29 @@ fn slurm_scripts_under_hostile_paths_run_only_what_they_should() {
         let shard1 = format!("{j}/shard-1-of-2");
         let shard2 = format!("{j}/shard-2-of-2");
         let want: Vec<Vec<String>> = vec![
-            ["sweep", sweep.to_str().unwrap(), "--shard", "1/2", "--out", &shard1, "--jobs", "1"]
-                .map(String::from)
-                .to_vec(),
+            [
+                "sweep",
+                sweep.to_str().unwrap(),
+                "--shard",
+                "1/2",
+                "--out",
+                &shard1,
+                "--jobs",
+                "1",
+            ]
+            .map(String::from)
+            .to_vec(),
             ["sweep", "status", j].map(String::from).to_vec(),
-            ["sweep", "merge", &shard1, &shard2, "--out", &format!("{j}/merged")]
-                .map(String::from)
-                .to_vec(),
+            [
+                "sweep",
+                "merge",
+                &shard1,
+                &shard2,
+                "--out",
+                &format!("{j}/merged"),
+            ]
+            .map(String::from)
+            .to_vec(),
         ];
         assert_eq!(dtg, want, "{name:?}");
         assert!(jobs.join("logs").is_dir(), "{name:?}");
@@ -218,7 +235,9 @@ fn slurm_refuses_a_jobs_directory_with_a_backslash() {
     let root = tempfile::tempdir().unwrap();
     fs::write(root.path().join("sw.yaml"), SWEEP).unwrap();
     let o = Command::new(BIN)
-        .args(["sweep", "slurm", "sw.yaml", "--shards", "2", "--out", "jobs\\x"])
+        .args([
+            "sweep", "slurm", "sw.yaml", "--shards", "2", "--out", "jobs\\x",
+        ])
         .current_dir(root.path())
         .output()
         .unwrap();
@@ -256,7 +275,14 @@ fn run_k8s(dir: &Path, out: &Path, bin: &str, sweep_name_dir: &Path) -> Output {
         .arg(sweep_name_dir)
         .args(["--shards", "2", "--out"])
         .arg(out)
-        .args(["--bin", bin, "--image", "reg.example/dtg:1", "--claim", "pvc-1"])
+        .args([
+            "--bin",
+            bin,
+            "--image",
+            "reg.example/dtg:1",
+            "--claim",
+            "pvc-1",
+        ])
         .current_dir(dir)
         .output()
         .unwrap()
@@ -283,16 +309,36 @@ fn k8s_manifests_under_hostile_values_hold_exactly_their_keys() {
         let o = run_k8s(&root, &out, bin, &sweep);
         assert!(o.status.success(), "{name:?}: {}", text(&o));
         let j = out.to_str().unwrap();
-        for (f, container_name, cpu) in [("k8s-sweep.yaml", "sweep", "1"), ("k8s-merge.yaml", "merge", "1")] {
+        for (f, container_name, cpu) in [
+            ("k8s-sweep.yaml", "sweep", "1"),
+            ("k8s-merge.yaml", "merge", "1"),
+        ] {
             let t = fs::read_to_string(out.join(f)).unwrap();
             let doc: serde_yaml::Value = serde_yaml::from_str(&t).unwrap();
-            let keys: Vec<&str> = doc.as_mapping().unwrap().keys().map(|k| k.as_str().unwrap()).collect();
-            assert_eq!(keys, ["apiVersion", "kind", "metadata", "spec"], "{name:?}: {f}");
+            let keys: Vec<&str> = doc
+                .as_mapping()
+                .unwrap()
+                .keys()
+                .map(|k| k.as_str().unwrap())
+                .collect();
+            assert_eq!(
+                keys,
+                ["apiVersion", "kind", "metadata", "spec"],
+                "{name:?}: {f}"
+            );
             let c = container(&doc);
             let ckeys: Vec<&str> = c.keys().map(|k| k.as_str().unwrap()).collect();
             assert_eq!(
                 ckeys,
-                ["name", "image", "resources", "env", "command", "args", "volumeMounts"],
+                [
+                    "name",
+                    "image",
+                    "resources",
+                    "env",
+                    "command",
+                    "args",
+                    "volumeMounts"
+                ],
                 "{name:?}: {f}"
             );
             assert_eq!(c["name"].as_str(), Some(container_name));
@@ -302,7 +348,12 @@ fn k8s_manifests_under_hostile_values_hold_exactly_their_keys() {
             assert_eq!(c["env"][1]["name"].as_str(), Some("DTG"));
             assert_eq!(c["env"][1]["value"].as_str(), Some(bin), "{name:?}: {f}");
             assert_eq!(c["volumeMounts"][0]["mountPath"].as_str(), Some(j));
-            assert!(!t.contains("\nsecurityContext") && doc["spec"]["template"]["spec"].get("securityContext").is_none());
+            assert!(
+                !t.contains("\nsecurityContext")
+                    && doc["spec"]["template"]["spec"]
+                        .get("securityContext")
+                        .is_none()
+            );
             let job = doc["metadata"]["name"].as_str().unwrap();
             assert!(
                 dtg_synth::sweep::jobs::is_k8s_name(job),
@@ -324,9 +375,18 @@ fn k8s_manifests_under_hostile_values_hold_exactly_their_keys() {
             let s1 = format!("{j}/shard-1-of-2");
             let s2 = format!("{j}/shard-2-of-2");
             let want: Vec<Vec<String>> = if f == "k8s-sweep.yaml" {
-                vec![["sweep", &format!("{j}/sweep.yaml"), "--shard", "2/2", "--out", &s2, "--jobs", "1"]
-                    .map(String::from)
-                    .to_vec()]
+                vec![[
+                    "sweep",
+                    &format!("{j}/sweep.yaml"),
+                    "--shard",
+                    "2/2",
+                    "--out",
+                    &s2,
+                    "--jobs",
+                    "1",
+                ]
+                .map(String::from)
+                .to_vec()]
             } else {
                 vec![
                     ["sweep", "status", j].map(String::from).to_vec(),
@@ -346,11 +406,19 @@ fn k8s_manifests_under_hostile_values_hold_exactly_their_keys() {
 #[test]
 fn k8s_job_names_are_valid_and_distinct_per_jobs_directory() {
     let root = tempfile::tempdir().unwrap();
-    let long = format!("name: {}\ngyros: [MG-4]\nrequirements:\n  bandwidth_hz: [30, 45]\n", "Very_Long.Sweep-Name".repeat(3));
+    let long = format!(
+        "name: {}\ngyros: [MG-4]\nrequirements:\n  bandwidth_hz: [30, 45]\n",
+        "Very_Long.Sweep-Name".repeat(3)
+    );
     fs::write(root.path().join("long.yaml"), long).unwrap();
     let mut names = Vec::new();
     for out in ["a/jobs", "b/jobs"] {
-        let o = run_k8s(root.path(), Path::new(out), "dtg-synth", Path::new("long.yaml"));
+        let o = run_k8s(
+            root.path(),
+            Path::new(out),
+            "dtg-synth",
+            Path::new("long.yaml"),
+        );
         assert!(o.status.success(), "{}", text(&o));
         for f in ["k8s-sweep.yaml", "k8s-merge.yaml"] {
             let t = fs::read_to_string(root.path().join(out).join(f)).unwrap();

@@ -339,8 +339,7 @@ fn k8s_name(s: &str) -> String {
 /// Whether `s` is a valid Kubernetes object name (RFC 1123 label).
 pub fn is_k8s_name(s: &str) -> bool {
     (1..=63).contains(&s.len())
-        && s
-            .bytes()
+        && s.bytes()
             .all(|b| b.is_ascii_lowercase() || b.is_ascii_digit() || b == b'-')
         && !s.starts_with('-')
         && !s.ends_with('-')

@@ -175,10 +175,21 @@ mod yaml_tests {
         ] {
             assert_eq!(yaml_float_text(t), want, "{t}");
         }
-        for x in [1.0, 257.0, 0.1, -2.661082623326383e-7, 1e300, 5e-324, f64::MAX] {
+        for x in [
+            1.0,
+            257.0,
+            0.1,
+            -2.661082623326383e-7,
+            1e300,
+            5e-324,
+            f64::MAX,
+        ] {
             let s = yaml_sci(x);
             assert_eq!(s.parse::<f64>().unwrap().to_bits(), x.to_bits(), "{s}");
-            assert!(s.contains('.') && (s.contains("e+") || s.contains("e-")), "{s}");
+            assert!(
+                s.contains('.') && (s.contains("e+") || s.contains("e-")),
+                "{s}"
+            );
         }
         assert_eq!(yaml_sci(f64::NEG_INFINITY), "-.inf");
     }

@@ -199,8 +199,7 @@ pub fn terminal(s: &str) -> String {
 pub fn shell_word(s: &str) -> String {
     let bare = !s.is_empty()
         && !s.starts_with(['-', '='])
-        && s
-            .chars()
+        && s.chars()
             .all(|c| c.is_ascii_alphanumeric() || "/._+:=@,-".contains(c));
     if bare {
         s.to_string()

@@ -3,6 +3,8 @@
 //! (Aberth), independent of src/poly.rs.
 #![allow(dead_code)]
 
+pub mod cli;
+
 use dtg_synth::model::catalog;
 use dtg_synth::model::{Gyro, LoopParams, RateSensor};
 use num_complex::Complex64 as C;

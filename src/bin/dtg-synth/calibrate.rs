@@ -87,7 +87,11 @@ fn unit_yaml(rows: &[Row], f: &CalibrationFit, rf: &str, df: &str, ktq_x: f64) -
          # (docs/calibration.md)\n",
     );
     s += &format!("record: {}\ndesign: {}\n", q(rf), q(df));
-    s += &format!("chi2_per_dof: {}\ndof: {}\n", yaml_sci(f.chi2_per_dof()), f.dof);
+    s += &format!(
+        "chi2_per_dof: {}\ndof: {}\n",
+        yaml_sci(f.chi2_per_dof()),
+        f.dof
+    );
     s += &format!(
         "torquer_gain_x_assumed: {}   # N·m/A, the design's (see below)\n",
         yaml_sci(ktq_x)

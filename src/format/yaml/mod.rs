@@ -34,10 +34,10 @@ pub use sweep::{parse_sweep, plan_sweep, read_sweep, read_sweep_plan};
 pub use unit::{parse_unit, parse_unit_file, read_unit, read_unit_file, UnitFile};
 
 use crate::spec::validate::name_from;
-use crate::util::fmt::yaml_float_text;
 use crate::spec::{
     DesignFile, InputError, Objective, Requirements, SearchBounds, Spec, DEFAULT_CROSS_ERROR_AT_HZ,
 };
+use crate::util::fmt::yaml_float_text;
 use compensator::compensator;
 use ctx::{name_string, Ctx, R};
 use serde_yaml::Value;
@@ -523,7 +523,9 @@ fn unused_tag(v: &serde_json::Value) -> String {
         match v {
             J::String(s) => s.contains(tag),
             J::Array(a) => a.iter().any(|x| any_contains(x, tag)),
-            J::Object(o) => o.iter().any(|(k, x)| k.contains(tag) || any_contains(x, tag)),
+            J::Object(o) => o
+                .iter()
+                .any(|(k, x)| k.contains(tag) || any_contains(x, tag)),
             _ => false,
         }
     }
@@ -536,11 +538,7 @@ fn unused_tag(v: &serde_json::Value) -> String {
 
 /// `v` with each float and each string that YAML 1.1 misreads replaced by `tag` and the
 /// index of its text in `texts`.
-fn mark_scalars(
-    v: &serde_json::Value,
-    tag: &str,
-    texts: &mut Vec<String>,
-) -> serde_json::Value {
+fn mark_scalars(v: &serde_json::Value, tag: &str, texts: &mut Vec<String>) -> serde_json::Value {
     use serde_json::Value as J;
     let mut place = |text: String| {
         texts.push(text);
@@ -571,7 +569,9 @@ fn mark_scalars(
 /// `1:30`), a `0b` prefix or the shape of a date (`2024-01-02`). Erring on the side of
 /// quoting: a quoted string reads as a string everywhere.
 fn yaml11_reads_as_non_string(s: &str) -> bool {
-    const WORDS: &[&str] = &["y", "n", "yes", "no", "on", "off", "true", "false", "=", "<<"];
+    const WORDS: &[&str] = &[
+        "y", "n", "yes", "no", "on", "off", "true", "false", "=", "<<",
+    ];
     if WORDS.iter().any(|w| w.eq_ignore_ascii_case(s)) {
         return true;
     }
