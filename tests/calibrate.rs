@@ -536,7 +536,10 @@ fn hostile_time_series_records_are_refused() {
         &map_rows(&good, |r| scale_voltages(r, 0.0)),
     );
     assert!(
-        err.contains("test 1 (about x, 1 Hz): no signal: the main voltage U_y"),
+        err.contains(
+            "test 1 (about x, 1 Hz): no signal: the main voltage U_y at the test frequency is \
+             exactly 0 V (a record of all-zero voltages?)"
+        ),
         "{err}"
     );
     // voltages in mV

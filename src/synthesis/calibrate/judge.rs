@@ -95,15 +95,25 @@ impl std::fmt::Display for Refusal {
                 amplitude_v,
                 sigma_v,
                 nominal_v,
-            } => write!(
-                f,
-                "test {} (about {}, {freq_hz} Hz): no signal: the main voltage {channel} at the \
-                 test frequency is {amplitude_v:.3e} V (standard error {sigma_v:.3e} V, fewer \
-                 than {MIN_SIGNAL_IN_SIGMA} σ); the design's nominal gyro gives \
-                 {nominal_v:.3e} V",
-                test + 1,
-                axis.name()
-            ),
+            } => {
+                write!(
+                    f,
+                    "test {} (about {}, {freq_hz} Hz): no signal: the main voltage {channel} at \
+                     the test frequency is ",
+                    test + 1,
+                    axis.name()
+                )?;
+                if *amplitude_v == 0.0 {
+                    write!(f, "exactly 0 V (a record of all-zero voltages?)")?;
+                } else {
+                    write!(
+                        f,
+                        "{amplitude_v:.3e} V (standard error {sigma_v:.3e} V, fewer than \
+                         {MIN_SIGNAL_IN_SIGMA} σ)"
+                    )?;
+                }
+                write!(f, "; the design's nominal gyro gives {nominal_v:.3e} V")
+            }
             Self::Scale {
                 test,
                 axis,
