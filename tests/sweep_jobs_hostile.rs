@@ -154,6 +154,28 @@ fn slurm_scripts_under_hostile_paths_run_only_what_they_should() {
             .output()
             .unwrap();
         assert!(o.status.success(), "{name:?}: {}", text(&o));
+        // The command it prints to paste names submit.sh as one shell word (exactly,
+        // unless the path holds a control character, shown escaped), and runs nothing.
+        let out = String::from_utf8_lossy(&o.stdout);
+        let hint = out
+            .lines()
+            .last()
+            .unwrap()
+            .split("; submit with ")
+            .nth(1)
+            .unwrap();
+        let echoed = Command::new("bash")
+            .args(["-c", &format!("printf %s {hint}")])
+            .current_dir(&base)
+            .output()
+            .unwrap();
+        if !name.chars().any(char::is_control) {
+            assert_eq!(
+                String::from_utf8_lossy(&echoed.stdout),
+                jobs.join("submit.sh").to_str().unwrap(),
+                "{name:?}: {out}"
+            );
+        }
         for f in ["sweep.sbatch", "merge.sbatch", "submit.sh"] {
             let o = Command::new("bash")
                 .arg("-n")

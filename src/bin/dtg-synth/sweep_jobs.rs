@@ -6,6 +6,7 @@ use crate::{EXIT_INPUT, EXIT_NOT_MET, EXIT_OK};
 use dtg_synth::sweep::jobs::{self, JobSpec, K8sOptions, SlurmOptions};
 use dtg_synth::sweep::{self, ShardState};
 use dtg_synth::util::io::{create_dir_all, refuse_overwriting_inputs, write_atomic};
+use dtg_synth::util::quote::{shell_word, terminal};
 use std::path::{Path, PathBuf};
 
 /// What every jobs directory needs: the sweep read (name, size), its absolute path, and the
@@ -102,12 +103,19 @@ pub(crate) fn cli_slurm(a: &JobsArgs) -> u8 {
             ],
             &[jobs::SUBMIT_SH],
         )?;
+        // The command to paste: the path as one shell word; one holding a control
+        // character (which no terminal line can show as is) shown escaped instead.
+        let submit = p.out.join(jobs::SUBMIT_SH).to_string_lossy().into_owned();
+        let submit = if submit.chars().any(char::is_control) {
+            terminal(&submit)
+        } else {
+            shell_word(&submit)
+        };
         println!(
-            "sweep {}: {} specs in {} shards; submit with {}",
-            p.name,
+            "sweep {}: {} specs in {} shards; submit with {submit}",
+            terminal(&p.name),
             p.specs,
             a.shards,
-            p.out.join(jobs::SUBMIT_SH).display()
         );
         Ok(())
     })())
