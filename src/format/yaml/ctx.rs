@@ -372,3 +372,18 @@ pub(super) fn name_string(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<String> 
     crate::spec::validate::check_name(&s).map_err(|m| ctx.at(&path, m))?;
     Ok(s)
 }
+
+/// The `name` of a file's top table, or, where it names none, the file's stem made a
+/// valid name ([`crate::spec::validate::name_from`]; `fallback` if nothing is left).
+pub(super) fn name_or_file_stem(ctx: &Ctx, t: &Table, file: &str, fallback: &str) -> R<String> {
+    match t.get("name") {
+        Some(v) => name_string(ctx, v, t.path_of("name")),
+        None => Ok(crate::spec::validate::name_from(
+            &std::path::Path::new(file)
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_default(),
+            fallback,
+        )),
+    }
+}

@@ -33,13 +33,12 @@ pub use limits::{MAX_INPUT_BYTES, MAX_NESTING_DEPTH};
 pub use sweep::{parse_sweep, plan_sweep, read_sweep, read_sweep_plan};
 pub use unit::{parse_unit, parse_unit_file, read_unit, read_unit_file, UnitFile};
 
-use crate::spec::validate::name_from;
 use crate::spec::{
     DesignFile, InputError, Objective, Requirements, SearchBounds, Spec, DEFAULT_CROSS_ERROR_AT_HZ,
 };
 use crate::util::fmt::yaml_float_text;
 use compensator::compensator;
-use ctx::{name_string, Ctx, R};
+use ctx::{name_or_file_stem, Ctx, R};
 use serde_yaml::Value;
 use spec::{
     compensator_spec, gyro, loop_params, objective, requirements, search, spec_name, tolerances,
@@ -278,16 +277,7 @@ fn json_of_yaml(v: &Value) -> Option<serde_json::Value> {
 fn design_of_root(file: &str, ctx: &Ctx, root: &Value) -> Result<DesignFile, InputError> {
     let top = ctx.table(root, Vec::new(), DESIGN_KEYS, DESIGN_OUTPUT_KEYS)?;
 
-    let name = match top.get("name") {
-        Some(v) => name_string(ctx, v, top.path_of("name"))?,
-        None => name_from(
-            &Path::new(file)
-                .file_stem()
-                .map(|s| s.to_string_lossy().into_owned())
-                .unwrap_or_default(),
-            "design",
-        ),
-    };
+    let name = name_or_file_stem(ctx, &top, file, "design")?;
     let gyro = gyro(ctx, ctx.require(&top, "gyro")?, top.path_of("gyro"))?;
     let lp = loop_params(ctx, ctx.require(&top, "loop")?, top.path_of("loop"))?;
     let compensator = match top.get("compensator") {

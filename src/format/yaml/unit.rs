@@ -1,11 +1,10 @@
 //! A unit file (`bench-sim --unit`): the true parameters of one unit, as an inline gyro
 //! table whose gains may be per-channel pairs `[x, y]`.
 
-use super::ctx::{as_number, describe, name_string, ranges, Ctx, Range, Rule, Table, R};
+use super::ctx::{as_number, describe, name_or_file_stem, ranges, Ctx, Range, Rule, Table, R};
 use super::read_text;
 use crate::model::unit::UnitParams;
 use crate::model::Compensator;
-use crate::spec::validate::name_from;
 use crate::spec::InputError;
 use crate::synthesis::calibrate::PARAM_NAMES;
 use serde_yaml::Value;
@@ -37,26 +36,22 @@ pub fn parse_unit(file: &str, text: &str) -> Result<UnitParams, InputError> {
     let text = super::limits::strip_bom(text);
     let ctx = Ctx::new(file, text);
     let root = ctx.load(text, UNIT_KEYS)?;
-    let t = ctx.table(&root, Vec::new(), UNIT_KEYS, &[])?;
-    let name = match t.get("name") {
-        Some(v) => name_string(&ctx, v, t.path_of("name"))?,
-        None => name_from(
-            &Path::new(file)
-                .file_stem()
-                .map(|s| s.to_string_lossy().into_owned())
-                .unwrap_or_default(),
-            "unit",
-        ),
-    };
+    unit_of_root(file, &ctx, &root)
+}
+
+/// The unit of a loaded unit file's tree `root` (after [`Ctx::load`]).
+fn unit_of_root(file: &str, ctx: &Ctx, root: &Value) -> Result<UnitParams, InputError> {
+    let t = ctx.table(root, Vec::new(), UNIT_KEYS, &[])?;
+    let name = name_or_file_stem(ctx, &t, file, "unit")?;
     let num = |key: &str, range: Range| -> R<f64> {
         ctx.number(ctx.require(&t, key)?, &t.path_of(key), Rule::In(range))
     };
     let a = num("A", ranges::INERTIA)?;
     let h = num("H", ranges::MOMENTUM)?;
     let angle_sensor_gain =
-        gain(&ctx, &t, "angle_sensor_gain", ranges::ANGLE_SENSOR_GAIN)?.expect("required");
-    let torquer_gain = gain(&ctx, &t, "torquer_gain", ranges::TORQUER_GAIN)?.expect("required");
-    let amplifier_gain = gain(&ctx, &t, "amplifier_gain", ranges::AMPLIFIER_GAIN)?;
+        gain(ctx, &t, "angle_sensor_gain", ranges::ANGLE_SENSOR_GAIN)?.expect("required");
+    let torquer_gain = gain(ctx, &t, "torquer_gain", ranges::TORQUER_GAIN)?.expect("required");
+    let amplifier_gain = gain(ctx, &t, "amplifier_gain", ranges::AMPLIFIER_GAIN)?;
     Ok(UnitParams {
         name,
         a,
@@ -142,7 +137,7 @@ pub fn parse_unit_file(file: &str, text: &str) -> Result<UnitFile, InputError> {
     let ctx = Ctx::new(file, text);
     let root = ctx.load(text, UNIT_KEYS)?;
     let Some(fitted) = root.get("fitted") else {
-        return parse_unit(file, text).map(UnitFile::True);
+        return unit_of_root(file, &ctx, &root).map(UnitFile::True);
     };
     let mut log_params = [0.0; 5];
     for (slot, name) in log_params.iter_mut().zip(PARAM_NAMES) {
