@@ -186,25 +186,8 @@ fn bin() -> std::process::Command {
 #[test]
 fn binary_end_to_end_on_a_bench_sim_record() {
     let dir = tempfile::tempdir().unwrap();
-    let rec = dir.path().join("rec.csv");
-    let design = "results/mg4/design.yaml";
-    let out = bin()
-        .args([
-            "bench-sim",
-            "--design",
-            design,
-            "--unit",
-            "examples/unit_mg4.yaml",
-        ])
-        .args(["--sample-rate-hz", "2000", "--seed", "3", "--out"])
-        .arg(&rec)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let rec = sim_record(dir.path(), "time-series", 3);
+    let design = DESIGN;
     let cal = dir.path().join("cal");
     let out = bin()
         .arg("calibrate")
@@ -323,31 +306,8 @@ fn frequency_response_record_calibrates_with_its_stated_sigma() {
     // bench-sim's form (b) states the standard errors of form (a)'s demodulation: the fit
     // is judged against them (χ²/dof is form (a)'s, not 1 by construction)
     let dir = tempfile::tempdir().unwrap();
-    let rec = dir.path().join("rec_b.csv");
-    let design = "results/mg4/design.yaml";
-    let out = bin()
-        .args([
-            "bench-sim",
-            "--design",
-            design,
-            "--unit",
-            "examples/unit_mg4.yaml",
-        ])
-        .args([
-            "--sample-rate-hz",
-            "2000",
-            "--form",
-            "frequency-response",
-            "--out",
-        ])
-        .arg(&rec)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let rec = sim_record(dir.path(), "frequency-response", 1);
+    let design = DESIGN;
     let cal = dir.path().join("cal");
     let out = bin()
         .arg("calibrate")
@@ -378,21 +338,8 @@ fn frequency_response_record_calibrates_with_its_stated_sigma() {
         );
     }
     // the same record in form (a) (same seed) gives the same χ²/dof
-    let rec_a = dir.path().join("rec_a.csv");
+    let rec_a = sim_record(dir.path(), "time-series", 1);
     let cal_a = dir.path().join("cal_a");
-    assert!(bin()
-        .args([
-            "bench-sim",
-            "--design",
-            design,
-            "--unit",
-            "examples/unit_mg4.yaml"
-        ])
-        .args(["--sample-rate-hz", "2000", "--out"])
-        .arg(&rec_a)
-        .status()
-        .unwrap()
-        .success());
     let out = bin()
         .arg("calibrate")
         .arg(&rec_a)
@@ -447,9 +394,11 @@ fn check_fit_report(cal: &std::path::Path) {
 
 const DESIGN: &str = "results/mg4/design.yaml";
 
-/// A bench-sim record of examples/unit_mg4.yaml (2000 Hz, seed 3), as text.
-fn sim_text(dir: &std::path::Path, form: &str) -> String {
-    let p = dir.join(format!("sim-{form}.csv"));
+/// A bench-sim record of examples/unit_mg4.yaml (2000 Hz, ADC noise seed `seed`) in
+/// `dir`, in `form`; its path.
+fn sim_record(dir: &std::path::Path, form: &str, seed: u64) -> std::path::PathBuf {
+    let p = dir.join(format!("sim-{form}-{seed}.csv"));
+    let seed = seed.to_string();
     let out = bin()
         .args([
             "bench-sim",
@@ -462,7 +411,7 @@ fn sim_text(dir: &std::path::Path, form: &str) -> String {
             "--sample-rate-hz",
             "2000",
             "--seed",
-            "3",
+            &seed,
             "--form",
             form,
             "--out",
@@ -475,7 +424,12 @@ fn sim_text(dir: &std::path::Path, form: &str) -> String {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    std::fs::read_to_string(p).unwrap()
+    p
+}
+
+/// [`sim_record`] with seed 3, as text.
+fn sim_text(dir: &std::path::Path, form: &str) -> String {
+    std::fs::read_to_string(sim_record(dir, form, 3)).unwrap()
 }
 
 /// The text with every data row (after the column line) passed through `row`.
