@@ -37,11 +37,7 @@ pub fn design_value_with(
     rec.catalog_metrics = cat.map(|c| {
         let crs = RateSensor::new(spec.gyro.clone(), c.lp);
         CatalogMetrics {
-            lp: LoopRecord {
-                k: Num(c.lp.k),
-                t1: Num(c.lp.t1),
-                t2: Num(c.lp.t2),
-            },
+            lp: LoopRecord::of(&c.lp.into()).unwrap_or_default(),
             met: checks::all_met(&c.checks),
             metrics: report::metrics_json(&crs, None, &c.metrics, &[]),
         }
@@ -109,13 +105,10 @@ pub fn summary_text_with(
 ) -> String {
     let mut s = String::new();
     s += &format!(
-        "{}: {} — K = {} N·m/rad, T1 = {} s, T2 = {} s (amplifier gain {} A/V)\n",
+        "{}: {} — {}\n",
         crate::util::quote::terminal(&spec.name),
         if r.met { "met" } else { "INFEASIBLE" },
-        report::sig(r.lp.k, 5),
-        report::sig(r.lp.t1, 5),
-        report::sig(r.lp.t2, 5),
-        report::sig(spec.gyro.implied_amplifier_gain(r.lp.k), 4)
+        report::controller_params_text(&r.lp.into(), &spec.gyro)
     );
     let table = rows(r, cat);
     let head = ["requirement", "limit", "achieved", "", "catalog loop"];
@@ -340,7 +333,7 @@ pub fn design_file_of(spec: &Spec, r: &Synthesis) -> crate::spec::DesignFile {
     crate::spec::DesignFile {
         name: spec.name.clone(),
         gyro: spec.gyro.clone(),
-        lp: r.lp,
+        controller: r.lp.into(),
         compensator: r.compensator.as_ref().map(|d| d.c.clone()),
         requirements: Some(spec.requirements.clone()),
     }

@@ -100,9 +100,9 @@ fn fitted_voltages_match_the_unit_model() {
     let design = yaml::read_design(&example("mg4_catalog.yaml")).unwrap();
     let unit = yaml::read_unit(&example("unit_mg4.yaml"))
         .unwrap()
-        .into_unit(design.gyro.implied_amplifier_gain(design.lp.k));
+        .into_unit(design.gyro.implied_amplifier_gain(design.controller.gain()));
     assert_eq!(unit.torquer_gain, [0.01326, 0.01274]);
-    let ul = UnitLoop::new(unit, &design.lp, None);
+    let ul = UnitLoop::new(unit, &design.controller, None);
     let sim_unit = header.simulated_unit.as_ref().unwrap();
     assert_eq!(sim_unit.torquer_gain, ul.unit.torquer_gain);
     for r in &rows {

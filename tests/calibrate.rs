@@ -83,7 +83,7 @@ fn noise_free_record_returns_the_units_parameters() {
     u.angle_sensor_gain = [u.angle_sensor_gain[0] * 1.02, u.angle_sensor_gain[1] * 0.99];
     u.amplifier_gain[1] *= 1.025;
     u.torquer_gain = [u.torquer_gain[0] * 0.975, u.torquer_gain[1] * 1.03];
-    let ul = UnitLoop::new(u.clone(), &e.lp, None);
+    let ul = UnitLoop::new(u.clone(), &e.lp.into(), None);
     let adc = AdcModel {
         module: module("L-Card E14-440"),
         sample_rate_hz: 2000.0,
@@ -91,7 +91,7 @@ fn noise_free_record_returns_the_units_parameters() {
         noise_rms_lsb: 0.0,
     };
     let obs = observations(&ul, &adc, 1, 1, false);
-    let f = fit(&obs, &Identifiable::of_unit(&nom), e.lp.t1, e.lp.t2).unwrap();
+    let f = fit(&obs, &Identifiable::of_unit(&nom), &e.lp.into()).unwrap();
     let want = Identifiable::of_unit(&u).values();
     let got = f.params.values();
     let start = Identifiable::of_unit(&nom).values();
@@ -147,9 +147,9 @@ fn intervals_cover_the_true_parameters() {
     let mut box_rng = SplitMix64::new(2026);
     for seed in 1..=n {
         let u = unit_in_box(&nom, &mut box_rng);
-        let ul = UnitLoop::new(u.clone(), &e.lp, None);
+        let ul = UnitLoop::new(u.clone(), &e.lp.into(), None);
         let obs = observations(&ul, &adc, 1, seed, true);
-        let f = fit(&obs, &Identifiable::of_unit(&nom), e.lp.t1, e.lp.t2).unwrap();
+        let f = fit(&obs, &Identifiable::of_unit(&nom), &e.lp.into()).unwrap();
         chi2_sum += f.chi2_per_dof();
         let want = Identifiable::of_unit(&u).values();
         for i in 0..5 {
@@ -213,7 +213,7 @@ fn binary_end_to_end_on_a_bench_sim_record() {
     let d = dtg_synth::format::yaml::read_design(std::path::Path::new(design)).unwrap();
     let u = dtg_synth::format::yaml::read_unit(std::path::Path::new("examples/unit_mg4.yaml"))
         .unwrap()
-        .into_unit(d.gyro.implied_amplifier_gain(d.lp.k));
+        .into_unit(d.gyro.implied_amplifier_gain(d.controller.gain()));
     let id = Identifiable::of_unit(&u).values();
     let k_amp = [0, 1].map(|i| u.angle_sensor_gain[i] * u.amplifier_gain[i]);
     // what K_tq,x = the design's makes of A: the true A times K_tq,x(design)/K_tq,x(true)
@@ -264,7 +264,7 @@ fn binary_end_to_end_on_a_bench_sim_record() {
     assert_eq!((c.num.len(), c.den.len(), c.den[2]), (3, 3, 1.0));
     let v = |n: &str| y["fitted"][n]["value"].as_f64().unwrap();
     let logp = PARAM_NAMES.map(|n| v(n).ln());
-    let fitted = Identifiable::from_log(&logp).representative(d.lp.t1, d.lp.t2);
+    let fitted = Identifiable::from_log(&logp).representative(&d.controller);
     let want =
         dtg_synth::synthesis::calibrate::worst_cross_error_pct(&fitted, Some(&c), [0.1, 20.0], 400);
     let got = y["predicted_worst_cross_error_pct"].as_f64().unwrap();
@@ -326,7 +326,7 @@ fn frequency_response_record_calibrates_with_its_stated_sigma() {
     let d = dtg_synth::format::yaml::read_design(std::path::Path::new(design)).unwrap();
     let u = dtg_synth::format::yaml::read_unit(std::path::Path::new("examples/unit_mg4.yaml"))
         .unwrap()
-        .into_unit(d.gyro.implied_amplifier_gain(d.lp.k));
+        .into_unit(d.gyro.implied_amplifier_gain(d.controller.gain()));
     let want = Identifiable::of_unit(&u).values();
     for (i, name) in PARAM_NAMES.iter().enumerate() {
         let c = &y["fitted"][*name]["ci95"];
@@ -549,12 +549,12 @@ fn model_record(freqs_hz: &[f64], sigma_v: f64) -> String {
     use dtg_synth::format::record::{self, HeaderAdc, Record, ResponseRow, Setup};
     use dtg_synth::model::unit::Axis;
     let d = dtg_synth::format::yaml::read_design(std::path::Path::new(DESIGN)).unwrap();
-    let unit = Unit::nominal(&d.gyro, d.gyro.implied_amplifier_gain(d.lp.k));
-    let ul = UnitLoop::new(unit, &d.lp, None);
+    let unit = Unit::nominal(&d.gyro, d.gyro.implied_amplifier_gain(d.controller.gain()));
+    let ul = UnitLoop::new(unit, &d.controller, None);
     let setup = Setup {
         gyro: &d.gyro,
         design_name: &d.name,
-        lp: &d.lp,
+        lp: &d.paper_loop().unwrap(),
         compensator: None,
         resistor_ohm: RESISTOR_OHM,
         adc: HeaderAdc {

@@ -158,7 +158,7 @@ fn resolution_threshold_follows_the_closed_form() {
     // independent path from the study's UnitLoop currents
     let d = design("mg4_comp");
     let plan = bench_plan(
-        &RateSensor::new(d.gyro.clone(), d.lp),
+        &RateSensor::new(d.gyro.clone(), d.controller.clone()),
         &[1.0, 2.0, 5.0, 10.0, 20.0],
         &BenchOptions {
             target_rate_dps: Some(10.0),
@@ -195,7 +195,7 @@ fn resolution_threshold_follows_the_closed_form() {
     // the paper's 0.3 mV corresponds to the 30 mV cross voltage at about 7 Hz
     let f30 = r.freq_of_30_mv_hz.unwrap();
     let at = bench_plan(
-        &RateSensor::new(d.gyro.clone(), d.lp),
+        &RateSensor::new(d.gyro.clone(), d.controller.clone()),
         &[f30],
         &BenchOptions {
             target_rate_dps: Some(10.0),

@@ -136,8 +136,8 @@ fn overshoot_is_checked_per_axis() {
     let d = yaml::read_design(&design).unwrap();
     let u = yaml::read_unit(Path::new("examples/unit_mg4.yaml"))
         .unwrap()
-        .into_unit(d.gyro.implied_amplifier_gain(d.lp.k));
-    let m = verify_unit(&UnitLoop::new(u, &d.lp, None), &[20.0]);
+        .into_unit(d.gyro.implied_amplifier_gain(d.controller.gain()));
+    let m = verify_unit(&UnitLoop::new(u, &d.controller, None), &[20.0]);
     let os: Vec<&Value> = j["checks"]
         .as_array()
         .unwrap()
@@ -180,8 +180,8 @@ fn asymmetric_unit_misses_what_the_library_says() {
     let d = yaml::read_design(Path::new("results/mg4/design.yaml")).unwrap();
     let u = yaml::read_unit(Path::new("examples/unit_mg4.yaml"))
         .unwrap()
-        .into_unit(d.gyro.implied_amplifier_gain(d.lp.k));
-    let m = verify_unit(&UnitLoop::new(u, &d.lp, None), &[20.0]);
+        .into_unit(d.gyro.implied_amplifier_gain(d.controller.gain()));
+    let m = verify_unit(&UnitLoop::new(u, &d.controller, None), &[20.0]);
     let gm = dtg_synth::util::fmt::sig(m.loop_at_a_time[0].gain_margin_db.unwrap(), 5);
     assert!(
         text.contains(&format!("channel x: gain margin {gm} dB")),

@@ -40,7 +40,7 @@ fn mg4_order2_compensator_below_0_2_pct_verified_from_num_den() {
     assert_eq!(band["band_hz"], serde_json::json!([0.1, 20.0]));
     // The same loop without the compensator, by the verifier.
     let d = yaml::read_design(&design).unwrap();
-    let rs = RateSensor::new(d.gyro.clone(), d.lp);
+    let rs = RateSensor::new(d.gyro.clone(), d.controller.clone());
     let (f0, without) = verify::worst_cross_error_pct(&rs, None, [0.1, 20.0]);
     eprintln!(
         "MG-4 order-2 compensator: worst cross error over 0.1-20 Hz {worst:.6} % \

@@ -78,6 +78,11 @@ fn compare(id: &str, py: &Value, vj: &Value, comp: bool) {
         ("gain_margin_hz", 1e-6),
         ("phase_margin_hz", 1e-6),
     ] {
+        if vl[k].is_null() {
+            // No phase crossing: no gain margin on either side.
+            assert!(pl[k].is_null(), "{id}: {k}: python {} verify none", pl[k]);
+            continue;
+        }
         let d = rel(f(pl, k), f(vl, k));
         assert!(
             d < tol,
@@ -196,7 +201,12 @@ fn assert_poles_match(id: &str, want: &[Complex64], got: &[Complex64], tol: f64)
 #[test]
 fn python_control_export_agrees_with_verify() {
     let dir = tempfile::tempdir().unwrap();
-    for design in designs(dir.path()) {
+    // Every controller structure: the scripts rebuild Q from its num/den.
+    let structures = [
+        root("examples/mg4_lead_lag.yaml"),
+        root("examples/mg4_catalog_fixed.yaml"),
+    ];
+    for design in designs(dir.path()).into_iter().chain(structures) {
         let d = design.to_str().unwrap();
         let script = dir.path().join("out.py");
         let o = run(&[
@@ -309,7 +319,7 @@ fn json_ss_matches_the_verifier() {
         let v: Value = serde_json::from_str(&text).unwrap();
         assert_eq!(v["format"], "dtg-synth-ss");
         assert_eq!(v["version"], 1);
-        let rs = RateSensor::new(df.gyro.clone(), df.lp);
+        let rs = RateSensor::new(df.gyro.clone(), df.controller.clone());
         let comp: Option<&Compensator> = df.compensator.as_ref();
         let ss = &v["ss"];
         let (a, h) = (rs.gyro.a, rs.gyro.h);
@@ -447,11 +457,15 @@ fn matlab_script_has_every_coefficient_to_full_precision() {
         let scalar = |n: &str| matlab_values(&text, n)[0].to_bits();
         assert_eq!(scalar("A"), df.gyro.a.to_bits());
         assert_eq!(scalar("H"), df.gyro.h.to_bits());
-        assert_eq!(scalar("K"), df.lp.k.to_bits());
-        assert_eq!(scalar("T1"), df.lp.t1.to_bits());
-        assert_eq!(scalar("T2"), df.lp.t2.to_bits());
+        assert_eq!(scalar("K"), df.paper_loop().unwrap().k.to_bits());
+        assert_eq!(scalar("T1"), df.paper_loop().unwrap().t1.to_bits());
+        assert_eq!(scalar("T2"), df.paper_loop().unwrap().t2.to_bits());
         // Q's coefficients: K T1, K and T1 T2², 2 T1 T2, T1, 0 (hand expansion).
-        let (k, t1, t2) = (df.lp.k, df.lp.t1, df.lp.t2);
+        let (k, t1, t2) = (
+            df.paper_loop().unwrap().k,
+            df.paper_loop().unwrap().t1,
+            df.paper_loop().unwrap().t2,
+        );
         let q_num = matlab_values(&text, "Q_NUM");
         let q_den = matlab_values(&text, "Q_DEN");
         assert_eq!(bits(&q_num), bits(&[k * t1, k]));

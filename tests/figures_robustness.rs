@@ -36,7 +36,8 @@ fn inv(a: &M2) -> M2 {
 /// [−1, 0]], Q = K (T1 s + 1)/(T1 s (T2 s + 1)²), all from the gyro's and loop's numbers.
 fn loop_2x2(rs: &RateSensor, s: Complex64) -> M2 {
     let (a, h) = (rs.gyro.a, rs.gyro.h);
-    let (k, t1, t2) = (rs.lp.k, rs.lp.t1, rs.lp.t2);
+    let lp = rs.controller.as_pi_double_lag().expect("the paper's loop");
+    let (k, t1, t2) = (lp.k, lp.t1, lp.t2);
     let q = k * (t1 * s + 1.0) / (t1 * s * (t2 * s + 1.0) * (t2 * s + 1.0));
     let z = Complex64::new(0.0, 0.0);
     let p = inv(&[[a * s * s, h * s], [-h * s, a * s * s]]);

@@ -192,7 +192,7 @@ fn every_shipped_name_still_parses() {
                 yaml::parse_adcs(&f, &text).map(|_| ())
             } else if text.contains("gyros:") {
                 yaml::parse_sweep(&f, &text).map(|_| ())
-            } else if text.contains("\nloop:") {
+            } else if text.contains("\nloop:") || text.contains("\ncontroller:\n") {
                 yaml::parse_design(&f, &text).map(|_| ())
             } else if text.contains("torquer_gain: [") {
                 yaml::parse_unit(&f, &text).map(|_| ())
@@ -212,7 +212,7 @@ fn hostile_design(name: &str) -> DesignFile {
     DesignFile {
         name: name.to_string(),
         gyro,
-        lp: e.lp,
+        controller: e.lp.into(),
         compensator: None,
         requirements: None,
     }

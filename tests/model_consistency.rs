@@ -20,7 +20,7 @@ use std::f64::consts::PI;
 
 /// Q(s) = K (T1 s + 1) / (T1 s (T2 s + 1)²), written out here (not RateSensor::q).
 fn q_by_hand(rs: &RateSensor, s: C) -> C {
-    let LoopParams { k, t1, t2 } = rs.lp;
+    let LoopParams { k, t1, t2 } = lp_of(rs);
     let lag = C::new(1.0, 0.0) + s * t2;
     (C::new(1.0, 0.0) + s * t1) * k / (s * t1 * lag * lag)
 }
@@ -220,7 +220,7 @@ fn characteristic_poly_factors_into_complex_quintics() {
     }
     for rs in &loops {
         let (a, h) = (rs.gyro.a, rs.gyro.h);
-        let LoopParams { k, t1, t2 } = rs.lp;
+        let LoopParams { k, t1, t2 } = lp_of(rs);
         let re = |x: f64| C::new(x, 0.0);
         // By hand, ascending powers: N_Q = K + K T1 s; D_Q = T1 s + 2 T1 T2 s² + T1 T2² s³.
         let nq = vec![re(k), re(k * t1)];
@@ -339,7 +339,7 @@ fn low_frequency_limits_by_hand() {
         // cross(0) = 0 exactly (the s factor).
         assert_eq!(rs.cross_tf().0.ascending()[0], 0.0);
 
-        let w = 1e-3 * (1.0 / rs.lp.t1).min(rs.lp.k / h);
+        let w = 1e-3 * (1.0 / lp_of(&rs).t1).min(lp_of(&rs).k / h);
         let s = C::new(0.0, w);
         let cross = rs.channels(s).cross;
         let e_mag = (cross.norm() / (a * w / h) - 1.0).abs();
@@ -396,4 +396,11 @@ fn catalog_table1_and_gains_by_hand() {
         assert!(close(e.gyro.catalog_gain(), k));
         assert!(close(e.gyro.implied_amplifier_gain(k), kamp));
     }
+}
+
+/// The paper's K, T1, T2 of a loop built from them: the closed forms here use them.
+fn lp_of(rs: &RateSensor) -> LoopParams {
+    rs.controller
+        .as_pi_double_lag()
+        .expect("the loops of these tests are the paper's")
 }

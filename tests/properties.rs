@@ -324,7 +324,7 @@ fn check_spec(g: &GenSpec) -> Result<(), TestCaseError> {
     prop_assert!(design.contains(status), "design.yaml lacks {status:?}");
     let back = yaml::parse_design("design.yaml", &design)
         .map_err(|e| TestCaseError::fail(format!("design.yaml does not read back: {e}")))?;
-    prop_assert_eq!(back.lp, r.lp);
+    prop_assert_eq!(back.controller, r.lp.into());
     Ok(())
 }
 

@@ -360,7 +360,7 @@ fn compare_with_python(loops: &[(String, RateSensor)]) -> (Stats, usize, usize) 
             "num": num.descending(),
             "den": den.descending(),
             // Not read by the script; for reproducing a loop by hand (DTG_PY_DUMP).
-            "params": {"A": rs.gyro.a, "H": rs.gyro.h, "K": rs.lp.k, "T1": rs.lp.t1, "T2": rs.lp.t2},
+            "params": {"A": rs.gyro.a, "H": rs.gyro.h, "K": lp_of(rs).k, "T1": lp_of(rs).t1, "T2": lp_of(rs).t2},
         }));
     }
     let input = Value::Array(input);
@@ -413,9 +413,9 @@ fn compare_with_python(loops: &[(String, RateSensor)]) -> (Stats, usize, usize) 
         eprintln!(
             "{id:<18} K={:<10.4e} T1={:<10.4e} T2={:<10.4e} stable={ours_stable:<5} \
              gm={:?} dB pm={:?} deg, {} gain / {} phase crossings (python {} / {})",
-            rs.lp.k,
-            rs.lp.t1,
-            rs.lp.t2,
+            lp_of(rs).k,
+            lp_of(rs).t1,
+            lp_of(rs).t2,
             m.gain_margin_db.map(|x| (x * 1e3).round() / 1e3),
             m.phase_margin_deg.map(|x| (x * 1e3).round() / 1e3),
             m.gain_crossings.len(),
@@ -892,8 +892,8 @@ fn robustness_agrees_with_python_control() {
                 .iter()
                 .map(|f| f.abs() * 2.0 * PI)
                 .collect();
-                json!({"id": id, "A": rs.gyro.a, "H": rs.gyro.h, "K": rs.lp.k, "T1": rs.lp.t1,
-                       "T2": rs.lp.t2, "hints_rad_s": hints})
+                json!({"id": id, "A": rs.gyro.a, "H": rs.gyro.h, "K": lp_of(rs).k, "T1": lp_of(rs).t1,
+                       "T2": lp_of(rs).t2, "hints_rad_s": hints})
             })
             .collect(),
     );
@@ -957,4 +957,11 @@ fn robustness_agrees_with_python_control() {
         Value::Bool(true),
         "slycot missing: python-control's disk_margins was not checked; run .ci/run"
     );
+}
+
+/// The paper's K, T1, T2 of a loop built from them (every loop of this file).
+fn lp_of(rs: &RateSensor) -> dtg_synth::model::LoopParams {
+    rs.controller
+        .as_pi_double_lag()
+        .expect("the loops of these tests are the paper's")
 }

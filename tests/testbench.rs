@@ -198,7 +198,7 @@ fn mg4_at_20_hz_by_hand() {
     assert_eq!(rec, [true, true, true, false]);
     // paper's closed form, independent of channels_hz
     let e = catalog::find("MG-4").unwrap();
-    let u = paper_cross_voltage_v(&e.gyro, &e.lp, 20.0, 10f64.to_radians(), 100.0);
+    let u = paper_cross_voltage_v(&e.gyro, &e.lp.into(), 20.0, 10f64.to_radians(), 100.0);
     close(u, 0.1492840965, 1e-9);
     assert!(rel(u, p.cross_voltage_v) < 1e-12);
 }
@@ -282,7 +282,7 @@ fn closed_form_matches_channels_all_catalog() {
         for p in bench_plan(&rs, &freqs, &opts).points {
             let u = paper_cross_voltage_v(
                 &e.gyro,
-                &e.lp,
+                &e.lp.into(),
                 p.freq_hz,
                 p.rate_amplitude_dps.to_radians(),
                 100.0,

@@ -6,7 +6,6 @@
 use dtg_synth::model::adc::table2;
 use dtg_synth::model::bench_sim::{simulate_bench, tests_of_plan, AdcModel, BenchSimOptions};
 use dtg_synth::model::unit::{Unit, UnitLoop};
-use dtg_synth::model::LoopParams;
 use dtg_synth::synthesis::calibrate::{
     default_unit_spec, demodulate, fit, pool_sigma, unit_compensator, worst_cross_error_pct,
     Demodulated, Identifiable, Observation, UNIT_BAND_HZ,
@@ -77,11 +76,11 @@ fn unit_in_box(nom: &Unit, rng: &mut SplitMix64) -> Unit {
     u
 }
 
-fn mg4_comp() -> (dtg_synth::spec::DesignFile, LoopParams) {
+fn mg4_comp() -> (dtg_synth::spec::DesignFile, dtg_synth::model::Controller) {
     let d =
         dtg_synth::format::yaml::read_design(std::path::Path::new("results/mg4_comp/design.yaml"))
             .unwrap();
-    let lp = d.lp;
+    let lp = d.controller.clone();
     (d, lp)
 }
 
@@ -89,7 +88,7 @@ fn mg4_comp() -> (dtg_synth::spec::DesignFile, LoopParams) {
 fn unit_compensator_beats_the_nominal_one_on_every_unit() {
     let (d, lp) = mg4_comp();
     let nominal_c = d.compensator.clone().expect("mg4_comp has a compensator");
-    let nom = Unit::nominal(&d.gyro, d.gyro.implied_amplifier_gain(lp.k));
+    let nom = Unit::nominal(&d.gyro, d.gyro.implied_amplifier_gain(lp.gain()));
     let spec = default_unit_spec();
     let mut rng = SplitMix64::new(15);
     eprintln!("unit  uncompensated %  nominal-comp %  unit-comp %  predicted %");
@@ -97,12 +96,12 @@ fn unit_compensator_beats_the_nominal_one_on_every_unit() {
         let u = unit_in_box(&nom, &mut rng);
         let truth = UnitLoop::new(u.clone(), &lp, None);
         let obs = observations(&truth, seed);
-        let f = fit(&obs, &Identifiable::of_unit(&nom), lp.t1, lp.t2).unwrap();
-        let des = unit_compensator(&f.params, lp.t1, lp.t2, &spec).unwrap();
+        let f = fit(&obs, &Identifiable::of_unit(&nom), &lp).unwrap();
+        let des = unit_compensator(&f.params, &lp, &spec).unwrap();
         // the SOCP's own worst (its 60-point band grid, response sets of both axes) against
         // the compensated 2×2 response of the fitted model on the same grid: this checks
         // the sign convention of the y set (x_c = x + C·y, y_c = y − C·x)
-        let fitted = f.params.representative(lp.t1, lp.t2);
+        let fitted = f.params.representative(&lp);
         let on_grid = worst_cross_error_pct(&fitted, Some(&des.c), spec.band_hz, 60);
         assert!(
             (on_grid - des.design_worst_pct).abs() < 1e-3 * des.design_worst_pct + 1e-6,
@@ -130,10 +129,10 @@ fn symmetric_unit_as_plant_matches_the_symmetric_design() {
     // with the symmetric model's one (cross_y = −cross_x), so the unit design equals the
     // design for the RateSensor plant.
     let (d, lp) = mg4_comp();
-    let nom = Unit::nominal(&d.gyro, d.gyro.implied_amplifier_gain(lp.k));
+    let nom = Unit::nominal(&d.gyro, d.gyro.implied_amplifier_gain(lp.gain()));
     let spec = default_unit_spec();
-    let unit = unit_compensator(&Identifiable::of_unit(&nom), lp.t1, lp.t2, &spec).unwrap();
-    let rs = dtg_synth::model::RateSensor::new(d.gyro.clone(), lp);
+    let unit = unit_compensator(&Identifiable::of_unit(&nom), &lp, &spec).unwrap();
+    let rs = dtg_synth::model::RateSensor::new(d.gyro.clone(), lp.clone());
     let sym = dtg_synth::synthesis::compensator::design(&[rs], &spec).unwrap();
     let rel = (unit.design_worst_pct / sym.design_worst_pct - 1.0).abs();
     assert!(

@@ -33,8 +33,8 @@ fn symmetric_cases() -> Vec<(RateSensor, UnitLoop)> {
     rs.extend(common::random_loops(25, 77));
     rs.into_iter()
         .map(|r| {
-            let amp = r.gyro.implied_amplifier_gain(r.lp.k);
-            let ul = UnitLoop::new(Unit::nominal(&r.gyro, amp), &r.lp, None);
+            let amp = r.gyro.implied_amplifier_gain(r.controller.gain());
+            let ul = UnitLoop::new(Unit::nominal(&r.gyro, amp), &r.controller, None);
             (r, ul)
         })
         .collect()
@@ -97,7 +97,7 @@ fn asymmetric_units() -> Vec<UnitLoop> {
     rs.into_iter()
         .filter(|r| closed_loop_poles(r).iter().all(|p| p.re < 0.0))
         .map(|r| {
-            let mut u = Unit::nominal(&r.gyro, r.gyro.implied_amplifier_gain(r.lp.k));
+            let mut u = Unit::nominal(&r.gyro, r.gyro.implied_amplifier_gain(r.controller.gain()));
             for g in [
                 &mut u.angle_sensor_gain,
                 &mut u.amplifier_gain,
@@ -107,7 +107,7 @@ fn asymmetric_units() -> Vec<UnitLoop> {
                     *v *= 0.85 + 0.3 * rng.unif();
                 }
             }
-            UnitLoop::new(u, &r.lp, None)
+            UnitLoop::new(u, &r.controller, None)
         })
         .collect()
 }
@@ -125,7 +125,7 @@ fn asymmetric_unit_agrees_with_python_control() {
                 let k = ul.unit.loop_gains();
                 json!({"id": i.to_string(), "A": ul.unit.a, "H": ul.unit.h, "Kx": k[0],
                        "Ky": k[1], "ktq_x": ul.unit.torquer_gain[0],
-                       "ktq_y": ul.unit.torquer_gain[1], "T1": ul.t1, "T2": ul.t2,
+                       "ktq_y": ul.unit.torquer_gain[1], "T1": paper(ul).t1, "T2": paper(ul).t2,
                        "f_hz": f})
             })
             .collect(),
@@ -192,7 +192,7 @@ fn equal_channels_compensated_outputs_equal_the_verifiers() {
         den: vec![1e-3, 1.0],
     };
     for (rs, ul) in symmetric_cases().into_iter().take(5) {
-        let ul = UnitLoop::new(ul.unit, &rs.lp, Some(comp.clone()));
+        let ul = UnitLoop::new(ul.unit, &rs.controller, Some(comp.clone()));
         for f in freqs_hz() {
             let s = C::new(0.0, std::f64::consts::TAU * f);
             let g = ul.compensated_rate_response(s);
@@ -210,10 +210,13 @@ fn an_unstable_unit_is_refused_by_the_bench_simulation() {
     use dtg_synth::model::adc::table2;
     use dtg_synth::model::bench_sim::{simulate_bench, tests_of_plan, AdcModel, BenchSimError};
     let rs = &common::catalog_loops()[1];
-    let mut u = Unit::nominal(&rs.gyro, rs.gyro.implied_amplifier_gain(rs.lp.k));
+    let mut u = Unit::nominal(
+        &rs.gyro,
+        rs.gyro.implied_amplifier_gain(rs.controller.gain()),
+    );
     // a loop gain 1000 times the design's in one channel
     u.amplifier_gain[0] *= 1000.0;
-    let ul = UnitLoop::new(u, &rs.lp, None);
+    let ul = UnitLoop::new(u, &rs.controller, None);
     let max_re = ul
         .poles()
         .iter()
@@ -233,4 +236,9 @@ fn an_unstable_unit_is_refused_by_the_bench_simulation() {
         &Default::default(),
     );
     assert!(matches!(r, Err(BenchSimError::Unstable { .. })), "{r:?}");
+}
+
+/// The paper's W(s) of a unit loop: the python reference rebuilds it from T1, T2.
+fn paper(ul: &UnitLoop) -> dtg_synth::model::LoopParams {
+    ul.shape.as_pi_double_lag().expect("the paper's loop")
 }

@@ -117,8 +117,8 @@ fn equal_channels_every_metric_equals_the_symmetric_verifiers() {
     let (mut worst_step, mut n_steps): (f64, usize) = (0.0, 0);
     for (rs, comp) in cases() {
         let name = rs.gyro.name.clone();
-        let amp = rs.gyro.implied_amplifier_gain(rs.lp.k);
-        let ul = UnitLoop::new(Unit::nominal(&rs.gyro, amp), &rs.lp, comp.clone());
+        let amp = rs.gyro.implied_amplifier_gain(rs.controller.gain());
+        let ul = UnitLoop::new(Unit::nominal(&rs.gyro, amp), &rs.controller, comp.clone());
         let sym = verify::verify(&rs, comp.as_ref(), &freqs);
         let m = verify_unit(&ul, &freqs);
         assert_eq!(m.stable, sym.stable, "{name}");

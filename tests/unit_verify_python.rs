@@ -33,9 +33,9 @@ fn unit_loop(unit: &str, design: &str, scale_y: f64) -> UnitLoop {
     let d = yaml::read_design(&repo(design)).unwrap();
     let mut u = yaml::read_unit(&repo(unit))
         .unwrap()
-        .into_unit(d.gyro.implied_amplifier_gain(d.lp.k));
+        .into_unit(d.gyro.implied_amplifier_gain(d.controller.gain()));
     u.amplifier_gain[1] *= scale_y;
-    UnitLoop::new(u, &d.lp, d.compensator.clone())
+    UnitLoop::new(u, &d.controller, d.compensator.clone())
 }
 
 fn cases() -> Vec<(&'static str, UnitLoop)> {
@@ -66,8 +66,10 @@ fn input_of(id: &str, ul: &UnitLoop, m: &UnitMetrics) -> Value {
         .as_ref()
         .map(|c| json!({"num": c.num, "den": c.den}));
     let tau = std::f64::consts::TAU;
-    json!({"id": id, "A": ul.unit.a, "H": ul.unit.h, "Kx": k[0], "Ky": k[1], "T1": ul.t1,
-           "T2": ul.t2, "comp": comp, "cross_at_hz": CROSS_AT_HZ, "band_hz": BAND_HZ,
+    // The python side rebuilds the paper's W(s) from T1, T2 on its own.
+    let w = ul.shape.as_pi_double_lag().expect("the paper's loop");
+    json!({"id": id, "A": ul.unit.a, "H": ul.unit.h, "Kx": k[0], "Ky": k[1], "T1": w.t1,
+           "T2": w.t2, "comp": comp, "cross_at_hz": CROSS_AT_HZ, "band_hz": BAND_HZ,
            "range_rad_s": [m.freq_range_hz[0] * tau, m.freq_range_hz[1] * tau]})
 }
 

@@ -167,7 +167,7 @@ fn wrap_deg(x: f64) -> f64 {
 /// left half-plane.
 fn quintic_roots(rs: &RateSensor) -> Vec<C> {
     let (a, h) = (rs.gyro.a, rs.gyro.h);
-    let LoopParams { k, t1, t2 } = rs.lp;
+    let LoopParams { k, t1, t2 } = lp_of(rs);
     let re = |x: f64| C::new(x, 0.0);
     let nq = vec![re(k), re(k * t1)];
     let dq = vec![re(0.0), re(t1), re(2.0 * t1 * t2), re(t1 * t2 * t2)];
@@ -433,7 +433,7 @@ fn loop_at_a_time_crossings_by_polynomial_roots() {
 /// Im(num·conj den) are real polynomials in ω with odd and even powers: roots over ℝ \ {0}.
 fn simultaneous_crossings(rs: &RateSensor) -> (Vec<Crossing>, Vec<Crossing>, usize) {
     let (a, h) = (rs.gyro.a, rs.gyro.h);
-    let LoopParams { k, t1, t2 } = rs.lp;
+    let LoopParams { k, t1, t2 } = lp_of(rs);
     let re = |x: f64| C::new(x, 0.0);
     let num_s = vec![re(k), re(k * t1)];
     let dq = vec![re(0.0), re(t1), re(2.0 * t1 * t2), re(t1 * t2 * t2)];
@@ -557,7 +557,7 @@ fn simultaneous_margins_by_polynomial_roots() {
 /// w_y_meas(ω) = |K W(jω)/H · j K W(jω) A ω / (A²ω⁴ + (jHω + K W(jω))²)| · w_x0.
 fn paper_cross_error(rs: &RateSensor, f_hz: f64) -> f64 {
     let (a, h) = (rs.gyro.a, rs.gyro.h);
-    let LoopParams { k, t1, t2 } = rs.lp;
+    let LoopParams { k, t1, t2 } = lp_of(rs);
     let w = TWO_PI * f_hz;
     let jw = C::new(0.0, w);
     let one = C::new(1.0, 0.0);
@@ -974,7 +974,7 @@ fn sigma_max2(m: &M2) -> f64 {
 /// frequency H/A (det M = s²(A² s² + H²)), and inverting it there loses every digit.
 fn sens_2x2(rs: &RateSensor, w: f64) -> (M2, M2, M2) {
     let (a, h) = (rs.gyro.a, rs.gyro.h);
-    let LoopParams { k, t1, t2 } = rs.lp;
+    let LoopParams { k, t1, t2 } = lp_of(rs);
     let s = C::new(0.0, w);
     let one = C::new(1.0, 0.0);
     let q = k * (t1 * s + one) / (t1 * s * (t2 * s + one) * (t2 * s + one));
@@ -992,7 +992,7 @@ fn sens_2x2(rs: &RateSensor, w: f64) -> (M2, M2, M2) {
 /// realization of Q per channel (input β for M_x = −Q β, α for M_y = +Q α).
 fn closed_loop_matrix(rs: &RateSensor) -> nalgebra::DMatrix<f64> {
     let (a, h) = (rs.gyro.a, rs.gyro.h);
-    let LoopParams { k, t1, t2 } = rs.lp;
+    let LoopParams { k, t1, t2 } = lp_of(rs);
     // Q = (b1 s + b0)/(s³ + a2 s² + a1 s): b1 = K/T2², b0 = K/(T1 T2²), a2 = 2/T2, a1 = 1/T2².
     let (b1, b0, a2, a1) = (k / (t2 * t2), k / (t1 * t2 * t2), 2.0 / t2, 1.0 / (t2 * t2));
     let mut m = nalgebra::DMatrix::<f64>::zeros(10, 10);
@@ -1135,9 +1135,9 @@ fn robustness_peaks_and_poles_from_real_2x2() {
                 argmax[k],
                 rs.gyro.a,
                 rs.gyro.h,
-                rs.lp.k,
-                rs.lp.t1,
-                rs.lp.t2
+                lp_of(&rs).k,
+                lp_of(&rs).t1,
+                lp_of(&rs).t2
             );
             assert!(
                 below_db <= 0.05,
@@ -1216,4 +1216,12 @@ fn robustness_peaks_and_poles_from_real_2x2() {
          {e_at:.2e} (relative); α·grid max − 1: {e_alpha:.2e}; poles vs \
          state-space eigenvalues {e_pole:.2e} (relative; pair means {e_pole_mean:.2e})"
     );
+}
+
+/// The paper's K, T1, T2 of a loop built from them (every loop of this file): the second
+/// methods here rebuild Q from them on their own.
+fn lp_of(rs: &RateSensor) -> LoopParams {
+    rs.controller
+        .as_pi_double_lag()
+        .expect("the loops of these tests are the paper's")
 }

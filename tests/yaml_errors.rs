@@ -47,7 +47,7 @@ fn valid_design_with_catalog_gyro() {
     assert_eq!(d.name, "mg4-catalog");
     assert_eq!(d.gyro.name, "MG-4");
     assert_eq!(d.gyro.a, 5e-7);
-    assert_eq!((d.lp.k, d.lp.t1, d.lp.t2), (0.312, 0.015, 0.001));
+    assert_eq!(d.controller.params(), vec![0.312, 0.015, 0.001]);
     assert!(d.compensator.is_none() && d.requirements.is_none());
     // Case-insensitive catalog names.
     let d = parse_design("d.yaml", &DESIGN.replace("MG-4", "gvk-16")).unwrap();

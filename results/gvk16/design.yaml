@@ -1,6 +1,21 @@
 generated_by: dtg-synth 0.1.0 from specs/gvk16.yaml; regenerate with `dtg-synth specs/gvk16.yaml`
 name: gvk16
 gyro: GVK-16
+controller:
+  structure: pi_double_lag
+  params:
+    K: 0.5323696241934994
+    T1: 0.10277791370749391
+    T2: 0.0012044545438432462
+  num:
+  - 0.054715839295850444
+  - 0.5323696241934994
+  den:
+  - 1.4910102409145511e-7
+  - 0.0002475826503434402
+  - 0.10277791370749391
+  - 0.0
+  implied_amplifier_gain_a_per_v: 4.761803436435594
 loop:
   K: 0.5323696241934994
   T1: 0.10277791370749391

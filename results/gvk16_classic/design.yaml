@@ -1,6 +1,21 @@
 generated_by: dtg-synth 0.1.0 from specs/gvk16_classic.yaml; regenerate with `dtg-synth specs/gvk16_classic.yaml`
 name: gvk16_classic
 gyro: GVK-16
+controller:
+  structure: pi_double_lag
+  params:
+    K: 0.5130618778297394
+    T1: 0.2999999999999999
+    T2: 0.0011016662601493468
+  num:
+  - 0.15391856334892176
+  - 0.5130618778297394
+  den:
+  - 3.641005646254343e-7
+  - 0.0006609997560896078
+  - 0.2999999999999999
+  - 0.0
+  implied_amplifier_gain_a_per_v: 4.589104452859924
 loop:
   K: 0.5130618778297394
   T1: 0.2999999999999999

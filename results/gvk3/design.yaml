@@ -1,6 +1,21 @@
 generated_by: dtg-synth 0.1.0 from specs/gvk3.yaml; regenerate with `dtg-synth specs/gvk3.yaml`
 name: gvk3
 gyro: GVK-3
+controller:
+  structure: pi_double_lag
+  params:
+    K: 10.056442025225234
+    T1: 0.10143168304587095
+    T2: 0.001064827731281913
+  num:
+  - 1.0200418400718225
+  - 10.056442025225234
+  den:
+  - 1.150091351450365e-7
+  - 0.0002160145378756817
+  - 0.10143168304587095
+  - 0.0
+  implied_amplifier_gain_a_per_v: 4.677414895453597
 loop:
   K: 10.056442025225234
   T1: 0.10143168304587095

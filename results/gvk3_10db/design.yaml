@@ -1,6 +1,21 @@
 generated_by: dtg-synth 0.1.0 from specs/gvk3_10db.yaml; regenerate with `dtg-synth specs/gvk3_10db.yaml`
 name: gvk3_10db
 gyro: GVK-3
+controller:
+  structure: pi_double_lag
+  params:
+    K: 10.132373688694784
+    T1: 0.2999999999999999
+    T2: 0.0010816986955165936
+  num:
+  - 3.039712106608434
+  - 10.132373688694784
+  den:
+  - 3.510216203646899e-7
+  - 0.0006490192173099559
+  - 0.2999999999999999
+  - 0.0
+  implied_amplifier_gain_a_per_v: 4.712731948230132
 loop:
   K: 10.132373688694784
   T1: 0.2999999999999999

@@ -1,6 +1,21 @@
 generated_by: dtg-synth 0.1.0 from specs/gvk3_classic.yaml; regenerate with `dtg-synth specs/gvk3_classic.yaml`
 name: gvk3_classic
 gyro: GVK-3
+controller:
+  structure: pi_double_lag
+  params:
+    K: 10.122984838555254
+    T1: 0.3
+    T2: 0.0009660775441921617
+  num:
+  - 3.036895451566576
+  - 10.122984838555254
+  den:
+  - 2.7999174641770746e-7
+  - 0.000579646526515297
+  - 0.3
+  - 0.0
+  implied_amplifier_gain_a_per_v: 4.7083650411884905
 loop:
   K: 10.122984838555254
   T1: 0.3

@@ -1,6 +1,21 @@
 generated_by: dtg-synth 0.1.0 from specs/gvk6.yaml; regenerate with `dtg-synth specs/gvk6.yaml`
 name: gvk6
 gyro: GVK-6
+controller:
+  structure: pi_double_lag
+  params:
+    K: 4.260653905173479
+    T1: 0.10478806239654115
+    T2: 0.0008492722371028033
+  num:
+  - 0.4464656672653852
+  - 4.260653905173479
+  den:
+  - 7.557978711272995e-8
+  - 0.00017798718434635727
+  - 0.10478806239654115
+  - 0.0
+  implied_amplifier_gain_a_per_v: 29.878358381300693
 loop:
   K: 4.260653905173479
   T1: 0.10478806239654115

@@ -1,6 +1,21 @@
 generated_by: dtg-synth 0.1.0 from specs/gvk6_classic.yaml; regenerate with `dtg-synth specs/gvk6_classic.yaml`
 name: gvk6_classic
 gyro: GVK-6
+controller:
+  structure: pi_double_lag
+  params:
+    K: 4.48419230821549
+    T1: 0.3
+    T2: 0.0007429094185875874
+  num:
+  - 1.3452576924646469
+  - 4.48419230821549
+  den:
+  - 1.6557432126784412e-7
+  - 0.0004457456511525524
+  - 0.3
+  - 0.0
+  implied_amplifier_gain_a_per_v: 31.445948865466267
 loop:
   K: 4.48419230821549
   T1: 0.3

@@ -1,6 +1,21 @@
 generated_by: dtg-synth 0.1.0 from specs/kind0591.yaml; regenerate with `dtg-synth specs/kind0591.yaml`
 name: kind0591
 gyro: KIND 05-91
+controller:
+  structure: pi_double_lag
+  params:
+    K: 3.0981789961815296
+    T1: 0.0049392543983504565
+    T2: 0.00038729833462074144
+  num:
+  - 0.015302694233766623
+  - 3.0981789961815296
+  den:
+  - 7.408881597525675e-10
+  - 3.825930005498608e-6
+  - 0.0049392543983504565
+  - 0.0
+  implied_amplifier_gain_a_per_v: 31.10621482109969
 loop:
   K: 3.0981789961815296
   T1: 0.0049392543983504565

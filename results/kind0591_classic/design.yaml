@@ -1,6 +1,21 @@
 generated_by: dtg-synth 0.1.0 from specs/kind0591_classic.yaml; regenerate with `dtg-synth specs/kind0591_classic.yaml`
 name: kind0591_classic
 gyro: KIND 05-91
+controller:
+  structure: pi_double_lag
+  params:
+    K: 2.9083992807404444
+    T1: 0.003948547797648966
+    T2: 0.0003230954808342688
+  num:
+  - 0.011483953574651519
+  - 2.9083992807404444
+  den:
+  - 4.121916280502731e-10
+  - 2.5515158985569715e-6
+  - 0.003948547797648966
+  - 0.0
+  implied_amplifier_gain_a_per_v: 29.200795991369922
 loop:
   K: 2.9083992807404444
   T1: 0.003948547797648966

@@ -1,6 +1,21 @@
 generated_by: dtg-synth 0.1.0 from specs/mg4.yaml; regenerate with `dtg-synth specs/mg4.yaml`
 name: mg4
 gyro: MG-4
+controller:
+  structure: pi_double_lag
+  params:
+    K: 0.37392885935590214
+    T1: 0.2999999999999999
+    T2: 0.0007264280412262578
+  num:
+  - 0.1121786578067706
+  - 0.37392885935590214
+  den:
+  - 1.5830930972394524e-7
+  - 0.0004358568247357545
+  - 0.2999999999999999
+  - 0.0
+  implied_amplifier_gain_a_per_v: 4.793959735332079
 loop:
   K: 0.37392885935590214
   T1: 0.2999999999999999

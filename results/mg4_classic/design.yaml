@@ -1,6 +1,21 @@
 generated_by: dtg-synth 0.1.0 from specs/mg4_classic.yaml; regenerate with `dtg-synth specs/mg4_classic.yaml`
 name: mg4_classic
 gyro: MG-4
+controller:
+  structure: pi_double_lag
+  params:
+    K: 0.4098653439717757
+    T1: 0.3
+    T2: 0.0005124616672162839
+  num:
+  - 0.12295960319153271
+  - 0.4098653439717757
+  den:
+  - 7.8785088109828e-8
+  - 0.00030747700032977035
+  - 0.3
+  - 0.0
+  implied_amplifier_gain_a_per_v: 5.254683897074048
 loop:
   K: 0.4098653439717757
   T1: 0.3

@@ -1,6 +1,21 @@
 generated_by: dtg-synth 0.1.0 from specs/mg4_robust.yaml; regenerate with `dtg-synth specs/mg4_robust.yaml`
 name: mg4_robust
 gyro: MG-4
+controller:
+  structure: pi_double_lag
+  params:
+    K: 0.3746206000167247
+    T1: 0.3
+    T2: 0.0007811284668619958
+  num:
+  - 0.1123861800050174
+  - 0.3746206000167247
+  den:
+  - 1.8304850452265158e-7
+  - 0.0004686770801171974
+  - 0.3
+  - 0.0
+  implied_amplifier_gain_a_per_v: 4.802828205342625
 loop:
   K: 0.3746206000167247
   T1: 0.3

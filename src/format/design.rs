@@ -14,6 +14,8 @@ use serde::de::{DeserializeOwned, Deserializer};
 use serde::{Deserialize, Serialize, Serializer};
 use serde_json::{Map, Value};
 
+pub use super::controller::{ControllerRecord, LoopRecord};
+
 /// A number of the file: non-finite -> null, -0.0 -> 0.0 (as `util::fmt::num`); null reads
 /// back as NaN.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -79,17 +81,6 @@ pub struct GyroParams {
     pub amplifier_gain: Num,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub rate_range_dps: Option<Num>,
-}
-
-/// The loop W(s) = K (T1 s + 1)/(T1 s (T2 s + 1)²).
-#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
-pub struct LoopRecord {
-    #[serde(rename = "K")]
-    pub k: Num,
-    #[serde(rename = "T1")]
-    pub t1: Num,
-    #[serde(rename = "T2")]
-    pub t2: Num,
 }
 
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
@@ -396,8 +387,19 @@ pub struct DesignRecord {
     pub name: String,
     #[serde(default, deserialize_with = "lenient")]
     pub gyro: GyroRecord,
-    #[serde(rename = "loop", default, deserialize_with = "lenient")]
-    pub lp: LoopRecord,
+    #[serde(
+        default,
+        deserialize_with = "lenient",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub controller: Option<ControllerRecord>,
+    #[serde(
+        rename = "loop",
+        default,
+        deserialize_with = "lenient",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub lp: Option<LoopRecord>,
     #[serde(
         default,
         deserialize_with = "lenient",
@@ -482,11 +484,7 @@ impl DesignRecord {
     /// The record of a synthesis of `spec` (read from `spec_file`). `metrics` and
     /// `catalog_metrics` are the report's JSON and filled in by the output.
     pub fn new(spec: &Spec, spec_file: &str, r: &Synthesis) -> Self {
-        let lp = |l: &crate::model::LoopParams| LoopRecord {
-            k: Num(l.k),
-            t1: Num(l.t1),
-            t2: Num(l.t2),
-        };
+        let controller = crate::model::Controller::from(r.lp);
         Self {
             generated_by: Some(format!(
                 "dtg-synth {} from {}; regenerate with `dtg-synth {}`",
@@ -496,7 +494,8 @@ impl DesignRecord {
             )),
             name: spec.name.clone(),
             gyro: gyro_record(spec),
-            lp: lp(&r.lp),
+            controller: Some(ControllerRecord::new(&spec.gyro, &controller)),
+            lp: LoopRecord::of(&controller),
             compensator: r.compensator.as_ref().map(|d| CompensatorRecord {
                 num: nums(&d.c.num),
                 den: nums(&d.c.den),
@@ -509,7 +508,9 @@ impl DesignRecord {
                 value: Num(r.objective_value),
                 unit: objective_unit(spec.objective).to_string(),
             }),
-            implied_amplifier_gain_a_per_v: Some(Num(spec.gyro.implied_amplifier_gain(r.lp.k))),
+            implied_amplifier_gain_a_per_v: controller
+                .loop_gain()
+                .map(|k| Num(spec.gyro.implied_amplifier_gain(k))),
             checks: CheckRecord::list(&r.checks),
             infeasibility: (!r.met).then(|| infeasibility(spec, r)),
             active_constraints: ActiveConstraintRecord::list(r, spec.objective),

@@ -3,6 +3,7 @@
 //! (`record`, CSV under a JSON header), and the exports of a design to python-control,
 //! MATLAB and JSON state space (`export`).
 
+pub mod controller;
 pub mod design;
 pub mod export;
 pub mod record;

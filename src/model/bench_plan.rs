@@ -5,7 +5,7 @@
 //! form of the cross voltage, written independently of [`RateSensor::channels_hz`].
 
 use super::adc::{lsb_mv, table2, AdcModule};
-use crate::model::{Gyro, LoopParams, RateSensor};
+use crate::model::{Controller, Gyro, RateSensor};
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -339,21 +339,20 @@ fn summarize(points: &[BenchPoint], opts: &BenchOptions) -> BenchSummary {
 
 /// The paper's closed form of the cross-channel voltage (after eq. 6):
 /// U = |K_as·K_amp·W(s) · K·W(s)·A·s / (A²s⁴ + (H·s + K·W(s))²)| · w_x0 · R, s = j·2πf,
-/// with W(s) = (T1 s + 1)/(T1 s (T2 s + 1)²) (the K-free part of the loop) and
-/// K = `lp.k`. Uses the gyro's printed K_as and K_amp, so it equals
+/// with K·W(s) = Q(s) the controller's (W = (T1 s + 1)/(T1 s (T2 s + 1)²) for the
+/// paper's loop) and K its gain. Uses the gyro's printed K_as and K_amp, so it equals
 /// R·H·|cross|·w_x0/K_tq only when K = K_as·K_amp·K_tq (the catalog loops).
 /// Written independently of [`RateSensor::channels_hz`] as a cross-check.
 pub fn paper_cross_voltage_v(
     gyro: &Gyro,
-    lp: &LoopParams,
+    controller: &Controller,
     f_hz: f64,
     rate_amplitude_rad_s: f64,
     resistor_ohm: f64,
 ) -> f64 {
     let s = Complex64::new(0.0, 2.0 * PI * f_hz);
-    let lag = Complex64::new(1.0, 0.0) + s * lp.t2;
-    let w = (s * lp.t1 + 1.0) / (s * lp.t1 * lag * lag);
-    let kw = w * lp.k;
+    let kw = controller.q(s);
+    let w = kw / controller.gain();
     let hs_kw = s * gyro.h + kw;
     let a2s4 = s.powi(4) * (gyro.a * gyro.a);
     let expr = w * (gyro.angle_sensor_gain * gyro.amplifier_gain) * kw * gyro.a * s
@@ -383,7 +382,7 @@ mod tests {
             for p in &plan.points {
                 let u = paper_cross_voltage_v(
                     &e.gyro,
-                    &e.lp,
+                    &e.lp.into(),
                     p.freq_hz,
                     p.rate_amplitude_dps.to_radians(),
                     100.0,

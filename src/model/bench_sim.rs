@@ -366,7 +366,7 @@ mod tests {
         u.h *= 0.99;
         u.torquer_gain = [u.torquer_gain[0] * 1.02, u.torquer_gain[1] * 0.98];
         u.amplifier_gain[1] *= 1.01;
-        UnitLoop::new(u, &e.lp, None)
+        UnitLoop::new(u, &e.lp.into(), None)
     }
 
     fn exact_adc(rate_hz: f64) -> AdcModel {

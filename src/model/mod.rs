@@ -1,7 +1,10 @@
 //! The gyro and its loop (paper, eqs. 1-4), the catalog (Table 1), and the test bench
 //! and ADC physics (eqs. 6-7, Table 2).
 
+pub mod controller;
+pub mod lti;
 mod rate_sensor;
+pub use controller::{Controller, LoopParams, Structure};
 pub use rate_sensor::*;
 
 pub mod adc;

@@ -1,10 +1,12 @@
 //! The DTG rate-mode model of the paper (Podchezertsev & Nguyen 2021, eqs. 1-4).
 //!
-//! Two identical channels; the torquer feedback of each is
-//! `Q(s) = K (T1 s + 1) / (T1 s (T2 s + 1)^2)` with `K = K_as · K_amp · K_tq`.
+//! Two identical channels; the torquer feedback Q(s) of each comes from its controller
+//! (`model::controller`; the paper's is `K (T1 s + 1) / (T1 s (T2 s + 1)^2)` with
+//! `K = K_as · K_amp · K_tq`).
 //! Everything here is an exact evaluation of the paper's closed forms or of the
 //! equivalent complex-loop form (DESIGN.md); nothing is gridded.
 
+use super::Controller;
 use crate::util::poly::Poly;
 use num_complex::Complex64;
 
@@ -43,20 +45,6 @@ impl Gyro {
     }
 }
 
-/// Parameters of the rebalance loop W(s) = K (T1 s + 1)/(T1 s (T2 s + 1)^2).
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
-pub struct LoopParams {
-    /// Loop gain K = K_as · K_amp · K_tq, N·m/rad.
-    #[serde(rename = "K")]
-    pub k: f64,
-    /// Integrator / lead time constant T1, s.
-    #[serde(rename = "T1")]
-    pub t1: f64,
-    /// Double-lag time constant T2, s.
-    #[serde(rename = "T2")]
-    pub t2: f64,
-}
-
 /// Decoupling compensator C(s) = num/den on the measured rates:
 /// `x_c = x + C·y`, `y_c = y - C·x`, i.e. `W_c = (1 - j C) W_meas` (DESIGN.md).
 /// Coefficients in descending powers of s.
@@ -76,7 +64,7 @@ impl Compensator {
 #[derive(Debug, Clone, PartialEq)]
 pub struct RateSensor {
     pub gyro: Gyro,
-    pub lp: LoopParams,
+    pub controller: Controller,
 }
 
 /// Main and cross channel responses at one complex frequency.
@@ -89,25 +77,25 @@ pub struct Channels {
 }
 
 impl RateSensor {
-    pub fn new(gyro: Gyro, lp: LoopParams) -> Self {
-        Self { gyro, lp }
+    pub fn new(gyro: Gyro, controller: impl Into<Controller>) -> Self {
+        Self {
+            gyro,
+            controller: controller.into(),
+        }
     }
 
-    /// Numerator of Q: N_Q(s) = K (T1 s + 1).
+    /// Numerator N_Q of Q = N_Q/D_Q (the controller's).
     pub fn q_num(&self) -> Poly {
-        Poly::from_descending(&[self.lp.k * self.lp.t1, self.lp.k])
+        self.controller.num_den().0
     }
-    /// Denominator of Q: D_Q(s) = T1 s (T2 s + 1)^2.
+    /// Denominator D_Q of Q.
     pub fn q_den(&self) -> Poly {
-        let t2 = self.lp.t2;
-        Poly::from_descending(&[self.lp.t1 * t2 * t2, 2.0 * self.lp.t1 * t2, self.lp.t1, 0.0])
+        self.controller.num_den().1
     }
 
-    /// Q(s) = K W(s), evaluated directly.
+    /// Q(s), the controller's value at s.
     pub fn q(&self, s: Complex64) -> Complex64 {
-        let LoopParams { k, t1, t2 } = self.lp;
-        let lag = t2 * s + 1.0;
-        k * (t1 * s + 1.0) / (t1 * s * lag * lag)
+        self.controller.q(s)
     }
 
     /// Main and cross channels from the paper's closed forms (eqs. 3-4, identical channels):

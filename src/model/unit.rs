@@ -17,7 +17,7 @@
 //! Nothing here uses the complex loop of [`RateSensor`]: with K_x ≠ K_y the two channels
 //! are no longer one complex-coefficient loop.
 
-use super::{Channels, Compensator, Gyro, LoopParams, RateSensor};
+use super::{Channels, Compensator, Controller, Gyro, RateSensor};
 use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
@@ -121,10 +121,9 @@ impl UnitParams {
 #[derive(Debug, Clone, PartialEq)]
 pub struct UnitLoop {
     pub unit: Unit,
-    /// T1, s.
-    pub t1: f64,
-    /// T2, s.
-    pub t2: f64,
+    /// The design's controller with its gain set to 1: W(s) = Q(s)/K; channel i closes
+    /// Q_i = K_i W with the unit's own loop gain K_i.
+    pub shape: Controller,
     pub compensator: Option<Compensator>,
 }
 
@@ -134,8 +133,7 @@ pub type Matrix2 = [[Complex64; 2]; 2];
 /// Real state-space model x' = F x + B w, y = C x (no feedthrough) of the closed loop.
 ///
 /// States: 0 p = α' + w_x, 1 q = β' + w_y (absolute rotor rates), 2 α, 3 β, then per channel
-/// the integrator, first and second lag of Q (4-6 channel x, fed by β; 7-9 channel y, fed by
-/// α). Inputs: w_x, w_y (rad/s). Outputs: 0 w_x_meas, 1 w_y_meas (rad/s, the loop's own
+/// the n states of W's realization (channel x, fed by β; then channel y, fed by α). Inputs: w_x, w_y (rad/s). Outputs: 0 w_x_meas, 1 w_y_meas (rad/s, the loop's own
 /// outputs, eq. 4), 2 J_x, 3 J_y (torquer currents, A).
 #[derive(Debug, Clone, PartialEq)]
 pub struct StateSpace {
@@ -145,21 +143,18 @@ pub struct StateSpace {
 }
 
 impl UnitLoop {
-    /// The unit with the design's time constants (its K is the unit's own, per channel).
-    pub fn new(unit: Unit, lp: &LoopParams, compensator: Option<Compensator>) -> Self {
+    /// The unit closed by the design's controller (its K is the unit's own, per channel).
+    pub fn new(unit: Unit, controller: &Controller, compensator: Option<Compensator>) -> Self {
         Self {
             unit,
-            t1: lp.t1,
-            t2: lp.t2,
+            shape: controller.with_gain(1.0),
             compensator,
         }
     }
 
-    /// Q_i(s) of channel `ch` (0 x, 1 y).
+    /// Q_i(s) = K_i W(s) of channel `ch` (0 x, 1 y).
     pub fn q(&self, ch: usize, s: Complex64) -> Complex64 {
-        let k = self.unit.loop_gains()[ch];
-        let lag = self.t2 * s + 1.0;
-        k * (self.t1 * s + 1.0) / (self.t1 * s * lag * lag)
+        self.unit.loop_gains()[ch] * self.shape.q(s)
     }
 
     /// Rotor angles (α, β) per unit input, `[angle][input]`, by solving eq. 2 at s:
@@ -242,37 +237,51 @@ impl UnitLoop {
 
     /// The real state-space model of the closed loop (see [`StateSpace`]), from eq. 1:
     /// A p' = −H q + M_x, A q' = H p + M_y, α' = p − w_x, β' = q − w_y, M_x = −u_x, M_y = u_y
-    /// with u_i = Q_i·e_i realised as i' = e; l' = (K e + (K/T1) i − l)/T2; u' = (l − u)/T2.
+    /// with u_i = K_i W e_i, W realized as x_w' = A_w x_w + B_w e, W = C_w x_w (strictly proper).
     pub fn state_space(&self) -> StateSpace {
         let (a, h) = (self.unit.a, self.unit.h);
         let k = self.unit.loop_gains();
-        let (t1, t2) = (self.t1, self.t2);
-        let mut f = DMatrix::<f64>::zeros(10, 10);
-        let mut b = DMatrix::<f64>::zeros(10, 2);
-        let mut c = DMatrix::<f64>::zeros(4, 10);
-        // A p' = −H q − u_x;  A q' = H p + u_y
+        let w = self
+            .shape
+            .state_space()
+            .expect("a controller's Q is proper (checked when it is read)");
+        let nw = w.order();
+        let n = 4 + 2 * nw;
+        let mut f = DMatrix::<f64>::zeros(n, n);
+        let mut b = DMatrix::<f64>::zeros(n, 2);
+        let mut c = DMatrix::<f64>::zeros(4, n);
         f[(0, 1)] = -h / a;
-        f[(0, 6)] = -1.0 / a;
         f[(1, 0)] = h / a;
-        f[(1, 9)] = 1.0 / a;
         f[(2, 0)] = 1.0;
         f[(3, 1)] = 1.0;
         b[(2, 0)] = -1.0;
         b[(3, 1)] = -1.0;
-        // channel x fed by β (state 3), channel y fed by α (state 2)
-        for (ch, e, base) in [(0usize, 3usize, 4usize), (1, 2, 7)] {
-            f[(base, e)] = 1.0;
-            f[(base + 1, e)] = k[ch] / t2;
-            f[(base + 1, base)] = k[ch] / (t1 * t2);
-            f[(base + 1, base + 1)] = -1.0 / t2;
-            f[(base + 2, base + 1)] = 1.0 / t2;
-            f[(base + 2, base + 2)] = -1.0 / t2;
+        // channel x fed by β (state 3), channel y fed by α (state 2); u_i = K_i (C_w x + D_w e)
+        let (bx, by) = (4, 4 + nw);
+        let dw = w.d[(0, 0)];
+        for (ch, e, base) in [(0usize, 3usize, bx), (1, 2, by)] {
+            for i in 0..nw {
+                f[(base + i, e)] = w.b[(i, 0)];
+                for j in 0..nw {
+                    f[(base + i, base + j)] = w.a[(i, j)];
+                }
+            }
+            // A p' = −H q − u_x;  A q' = H p + u_y
+            let (row, sign) = if ch == 0 { (0, -1.0) } else { (1, 1.0) };
+            f[(row, e)] += sign * k[ch] * dw / a;
+            for j in 0..nw {
+                f[(row, base + j)] += sign * k[ch] * w.c[(0, j)] / a;
+            }
+            // w_x_meas = −u_y/H; w_y_meas = −u_x/H; J_x = −u_x/K_tq,x; J_y = u_y/K_tq,y
+            let (meas_row, cur_row, cur_sign) = if ch == 0 { (1, 2, -1.0) } else { (0, 3, 1.0) };
+            let tq = self.unit.torquer_gain[ch];
+            c[(meas_row, e)] += -k[ch] * dw / h;
+            c[(cur_row, e)] += cur_sign * k[ch] * dw / tq;
+            for j in 0..nw {
+                c[(meas_row, base + j)] += -k[ch] * w.c[(0, j)] / h;
+                c[(cur_row, base + j)] += cur_sign * k[ch] * w.c[(0, j)] / tq;
+            }
         }
-        // w_x_meas = −M_y/H = −u_y/H; w_y_meas = M_x/H = −u_x/H; J_x = −u_x/K_tq,x; J_y = u_y/K_tq,y
-        c[(0, 9)] = -1.0 / h;
-        c[(1, 6)] = -1.0 / h;
-        c[(2, 6)] = -1.0 / self.unit.torquer_gain[0];
-        c[(3, 9)] = 1.0 / self.unit.torquer_gain[1];
         StateSpace { f, b, c }
     }
 
@@ -325,12 +334,7 @@ pub fn symmetric_equivalent(ul: &UnitLoop) -> RateSensor {
         amplifier_gain: u.amplifier_gain[0],
         rate_range_dps: None,
     };
-    let lp = LoopParams {
-        k: u.loop_gains()[0],
-        t1: ul.t1,
-        t2: ul.t2,
-    };
-    RateSensor::new(gyro, lp)
+    RateSensor::new(gyro, ul.shape.with_gain(u.loop_gains()[0]))
 }
 
 #[cfg(test)]
@@ -346,7 +350,7 @@ mod tests {
         let e = catalog::find("MG-4").unwrap();
         let mut u = Unit::nominal(&e.gyro, e.gyro.amplifier_gain);
         u.torquer_gain = [u.torquer_gain[0] * scale_x, u.torquer_gain[1] * scale_y];
-        UnitLoop::new(u, &e.lp, None)
+        UnitLoop::new(u, &e.lp.into(), None)
     }
 
     #[test]
@@ -365,6 +369,31 @@ mod tests {
                         "{f_hz} {out} {inp}"
                     );
                 }
+            }
+        }
+    }
+
+    /// With equal channels the 2×2 loop's poles are the symmetric model's: the roots of
+    /// A² s⁴ D_Q² + (H s D_Q + N_Q)² (a second method, by polynomial roots), for every
+    /// catalog gyro.
+    #[test]
+    fn equal_channels_have_the_symmetric_models_poles() {
+        for e in catalog::all() {
+            let u = Unit::nominal(&e.gyro, e.gyro.amplifier_gain);
+            let ul = UnitLoop::new(u, &e.lp.into(), None);
+            let ours = ul.poles();
+            let theirs = symmetric_equivalent(&ul).characteristic_poly().roots();
+            assert_eq!(ours.len(), theirs.len(), "{}", e.gyro.name);
+            for p in &theirs {
+                let d = ours
+                    .iter()
+                    .map(|q| (q - p).norm())
+                    .fold(f64::INFINITY, f64::min);
+                assert!(
+                    d <= 1e-6 * p.norm(),
+                    "{}: root {p} not among {ours:?}",
+                    e.gyro.name
+                );
             }
         }
     }

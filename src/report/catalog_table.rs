@@ -2,7 +2,7 @@
 
 use super::cells::{bw_text, opt_sig};
 use super::verify_json::{gyro_json, loop_json, metrics_json};
-use crate::model::{catalog, RateSensor};
+use crate::model::{catalog, LoopParams, RateSensor};
 use crate::util::fmt::{fixed, sci, sig};
 use crate::verify::{self, checks, Metrics};
 use serde_json::{json, Value};
@@ -16,6 +16,8 @@ pub const CATALOG_CROSS_HZ: [f64; 2] = [20.0, 70.0];
 #[derive(Debug, Clone)]
 pub struct CatalogRow {
     pub rs: RateSensor,
+    /// The Table 1 loop's parameters (the paper's form).
+    pub lp: LoopParams,
     pub metrics: Metrics,
 }
 
@@ -33,7 +35,11 @@ pub fn catalog_table() -> CatalogTable {
             .map(|e| {
                 let rs = RateSensor::new(e.gyro, e.lp);
                 let metrics = verify::verify(&rs, None, &CATALOG_CROSS_HZ);
-                CatalogRow { rs, metrics }
+                CatalogRow {
+                    rs,
+                    lp: e.lp,
+                    metrics,
+                }
             })
             .collect(),
     }
@@ -78,9 +84,9 @@ impl CatalogTable {
                 };
                 vec![
                     r.rs.gyro.name.clone(),
-                    sig(r.rs.lp.k, 4),
-                    sci(r.rs.lp.t1, 3),
-                    sci(r.rs.lp.t2, 3),
+                    sig(r.lp.k, 4),
+                    sci(r.lp.t1, 3),
+                    sci(r.lp.t2, 3),
                     if m.stable { "yes".into() } else { "NO".into() },
                     bw_text(ch.bandwidth_hz, above, m.freq_range_hz[1]),
                     fixed(ch.peak_db, 2),
@@ -161,7 +167,7 @@ impl CatalogTable {
                 .map(|r| {
                     json!({
                         "gyro": gyro_json(&r.rs.gyro),
-                        "loop": loop_json(&r.rs.gyro, &r.rs.lp),
+                        "loop": loop_json(&r.rs.gyro, &r.rs.controller),
                         "metrics": metrics_json(&r.rs, None, &r.metrics, &[]),
                     })
                 })

@@ -146,3 +146,24 @@ pub(crate) fn robustness_rows(m: &crate::verify::Metrics) -> Vec<(String, String
         })
         .collect()
 }
+
+/// A controller's parameters in one line, `K = 0.37393 N·m/rad, T1 = 0.3 s, ...`, and the
+/// amplifier gain its loop gain implies where it has one.
+pub fn controller_params_text(c: &crate::model::Controller, g: &crate::model::Gyro) -> String {
+    let parts: Vec<String> = c
+        .named_params()
+        .into_iter()
+        .map(|(p, x)| match p.unit {
+            "1" | "" => format!("{} = {}", p.name, sig(x, 5)),
+            u => format!("{} = {} {u}", p.name, sig(x, 5)),
+        })
+        .collect();
+    let mut s = parts.join(", ");
+    if let Some(k) = c.loop_gain() {
+        s += &format!(
+            " (amplifier gain {} A/V)",
+            sig(g.implied_amplifier_gain(k), 4)
+        );
+    }
+    s
+}

@@ -56,13 +56,13 @@ impl Comparison {
 pub fn compare(a: &DesignFile, b: &DesignFile, names: [&str; 2]) -> Result<Comparison, String> {
     let va = verified(
         &a.gyro,
-        a.lp,
+        a.controller.clone(),
         a.compensator.as_ref(),
         &requirements_or_default(a),
     );
     let vb = verified(
         &b.gyro,
-        b.lp,
+        b.controller.clone(),
         b.compensator.as_ref(),
         &requirements_or_default(b),
     );
@@ -108,7 +108,7 @@ pub fn compare_json(a: &DesignFile, b: &DesignFile, names: [&str; 2]) -> serde_j
     let one = |d: &DesignFile, name: &str| {
         let v = verified(
             &d.gyro,
-            d.lp,
+            d.controller.clone(),
             d.compensator.as_ref(),
             &requirements_or_default(d),
         );
@@ -141,11 +141,38 @@ fn metric_rows(va: &Verified, vb: &Verified, names: [&str; 2]) -> Vec<Vec<String
         }
     });
     row("gyro", &|v| v.rs.gyro.name.clone());
-    row("K, N·m/rad", &|v| sig(v.rs.lp.k, 5));
-    row("T1, s", &|v| sig(v.rs.lp.t1, 5));
-    row("T2, s", &|v| sig(v.rs.lp.t2, 5));
+    row("controller", &|v| {
+        v.rs.controller.structure().name().to_string()
+    });
+    // Every parameter either design has, "-" where the other's structure has none.
+    let mut names: Vec<(&str, &str)> = Vec::new();
+    for v in [va, vb] {
+        for p in v.rs.controller.structure().params() {
+            if !names.iter().any(|(n, _)| *n == p.name) {
+                names.push((p.name, p.unit));
+            }
+        }
+    }
+    for (name, unit) in names {
+        let label = if unit == "1" {
+            name.to_string()
+        } else {
+            format!("{name}, {unit}")
+        };
+        row(&label, &|v| {
+            v.rs.controller
+                .named_params()
+                .into_iter()
+                .find(|(p, _)| p.name == name)
+                .map(|(_, x)| sig(x, 5))
+                .unwrap_or_else(|| "-".into())
+        });
+    }
     row("amplifier gain, A/V", &|v| {
-        sig(v.rs.gyro.implied_amplifier_gain(v.rs.lp.k), 5)
+        v.rs.controller
+            .loop_gain()
+            .map(|k| sig(v.rs.gyro.implied_amplifier_gain(k), 5))
+            .unwrap_or_else(|| "-".into())
     });
     row("compensator", &|v| {
         v.comp

@@ -35,6 +35,7 @@ pub mod verify_text;
 pub use crate::util::fmt::{fixed, hz_key, num, opt, sci, short, sig};
 pub use bench_text::bench_text;
 pub use catalog_table::{catalog_table, CatalogRow, CatalogTable, CATALOG_CROSS_HZ};
+pub use cells::controller_params_text;
 pub use compare::{compare, compare_json, Comparison};
 pub use design::bench::bench_freqs;
 pub use design::{

@@ -37,14 +37,14 @@ pub fn index_markdown(spec_files: &[PathBuf], results: &Path) -> Result<String, 
     s += "Each design is re-verified here from its `design.yaml` (loop, and compensator where \
           there is one); the catalog loop of the same gyro (paper, Table 1) is verified against \
           the same requirements. ✓ met, ✗ not met. Margins are loop-at-a-time.\n\n";
-    s += "| spec | gyro | status | K, N·m/rad | T1, s | T2, s | catalog K | catalog T1 | catalog T2 | catalog meets spec |\n";
-    s += "|---|---|---|---|---|---|---|---|---|---|\n";
+    s += "| spec | gyro | status | controller | catalog K | catalog T1 | catalog T2 | catalog meets spec |\n";
+    s += "|---|---|---|---|---|---|---|---|\n";
     let mut details = String::new();
     let mut robust_rows: Vec<(String, String, Metrics, Option<Metrics>)> = Vec::new();
     for (file, spec) in &specs {
         let design_path = results.join(&spec.name).join("design.yaml");
         let d = crate::format::yaml::read_design(&design_path)?;
-        let rs = RateSensor::new(d.gyro.clone(), d.lp);
+        let rs = RateSensor::new(d.gyro.clone(), d.controller.clone());
         let cross_hz = crate::spec::cross_report_freqs(&spec.requirements);
         let m = verify::verify(&rs, d.compensator.as_ref(), &cross_hz);
         let chk = checks::check(&spec.requirements, &rs, d.compensator.as_ref(), &m);
@@ -58,14 +58,13 @@ pub fn index_markdown(spec_files: &[PathBuf], results: &Path) -> Result<String, 
             cat.as_ref().map(|c| c.metrics.clone()),
         ));
         s += &format!(
-            "| [{}]({}/report.md) | {} | {} | {} | {} | {} |",
+            "| [{}]({}/report.md) | {} | {} | {}: {} |",
             spec.name,
             spec.name,
             spec.gyro.name,
             if met { "met" } else { "infeasible" },
-            report::sig(d.lp.k, 5),
-            report::sig(d.lp.t1, 5),
-            report::sig(d.lp.t2, 5)
+            d.controller.structure().name(),
+            report::controller_params_text(&d.controller, &d.gyro)
         );
         match &cat {
             Some(c) => {

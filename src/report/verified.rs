@@ -1,7 +1,7 @@
 //! One design re-verified from its file: the loop, compensator, requirements, metrics
 //! and checks every report section reads.
 
-use crate::model::{catalog, Compensator, Gyro, LoopParams, RateSensor};
+use crate::model::{catalog, Compensator, Controller, Gyro, RateSensor};
 use crate::spec::{DesignFile, Requirements};
 use crate::verify::checks::{self, Check};
 use crate::verify::{self, Metrics};
@@ -48,22 +48,22 @@ fn known_key(rs: &RateSensor, comp: Option<&Compensator>, cross_hz: &[f64]) -> S
 
 pub(crate) fn verified(
     gyro: &Gyro,
-    lp: LoopParams,
+    controller: Controller,
     comp: Option<&Compensator>,
     req: &Requirements,
 ) -> Verified {
-    verified_known(gyro, lp, comp, req, &[])
+    verified_known(gyro, controller, comp, req, &[])
 }
 
 /// [`verified`], taking the metrics from `known` when they are there for this loop.
 pub(crate) fn verified_known(
     gyro: &Gyro,
-    lp: LoopParams,
+    controller: Controller,
     comp: Option<&Compensator>,
     req: &Requirements,
     known: &[KnownMetrics],
 ) -> Verified {
-    let rs = RateSensor::new(gyro.clone(), lp);
+    let rs = RateSensor::new(gyro.clone(), controller);
     let cross_hz = crate::spec::cross_report_freqs(req);
     let key = known_key(&rs, comp, &cross_hz);
     let m = match known.iter().find(|k| k.key == key) {
@@ -89,5 +89,8 @@ pub(crate) fn requirements_or_default(design: &DesignFile) -> Requirements {
 pub(crate) fn catalog_of(design: &DesignFile, known: &[KnownMetrics]) -> Option<Verified> {
     catalog::find(&design.gyro.name)
         .filter(|e| e.gyro == design.gyro)
-        .map(|e| verified_known(&e.gyro, e.lp, None, &requirements_or_default(design), known))
+        .map(|e| {
+            let req = requirements_or_default(design);
+            verified_known(&e.gyro, e.lp.into(), None, &req, known)
+        })
 }

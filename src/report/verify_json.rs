@@ -1,6 +1,6 @@
 //! The JSON of a verification: metrics, checks, and the whole `dtg-synth verify --json`.
 
-use crate::model::{Compensator, Gyro, LoopParams, RateSensor};
+use crate::model::{Compensator, Controller, Gyro, RateSensor};
 use crate::spec::{DesignFile, Requirements, DEFAULT_CROSS_ERROR_AT_HZ};
 use crate::util::fmt::{hz_key, num, opt};
 use crate::verify::checks::{self, Check};
@@ -162,13 +162,23 @@ pub(crate) fn gyro_json(g: &Gyro) -> Value {
     })
 }
 
-pub(crate) fn loop_json(g: &Gyro, lp: &LoopParams) -> Value {
-    json!({
-        "K": num(lp.k),
-        "T1": num(lp.t1),
-        "T2": num(lp.t2),
-        "implied_amplifier_gain_a_per_v": num(g.implied_amplifier_gain(lp.k)),
-    })
+/// The paper's `loop: {K, T1, T2}` of a `pi_double_lag` controller (null for another
+/// structure: its `controller` says it all).
+pub(crate) fn loop_json(g: &Gyro, c: &Controller) -> Value {
+    match c.as_pi_double_lag() {
+        Some(lp) => json!({
+            "K": num(lp.k),
+            "T1": num(lp.t1),
+            "T2": num(lp.t2),
+            "implied_amplifier_gain_a_per_v": num(g.implied_amplifier_gain(lp.k)),
+        }),
+        None => Value::Null,
+    }
+}
+
+/// The controller as design files write it (`format::design::ControllerRecord`).
+pub(crate) fn controller_json(g: &Gyro, c: &Controller) -> Value {
+    serde_json::to_value(crate::format::design::ControllerRecord::new(g, c)).unwrap_or(Value::Null)
 }
 
 pub(crate) fn comp_json(c: Option<&Compensator>) -> Value {
@@ -212,7 +222,7 @@ pub fn status(checks: &[Check]) -> &'static str {
 
 /// The full verification report of a design file as JSON.
 pub fn verify_json(design: &DesignFile, m: &Metrics, checks: &[Check]) -> Value {
-    let rs = RateSensor::new(design.gyro.clone(), design.lp);
+    let rs = RateSensor::new(design.gyro.clone(), design.controller.clone());
     let comp = design.compensator.as_ref();
     let freqs = report_freqs(design.requirements.as_ref());
     let mut metrics = metrics_json(&rs, comp, m, &freqs);
@@ -231,7 +241,8 @@ pub fn verify_json(design: &DesignFile, m: &Metrics, checks: &[Check]) -> Value 
     json!({
         "name": design.name,
         "gyro": gyro_json(&design.gyro),
-        "loop": loop_json(&design.gyro, &design.lp),
+        "controller": controller_json(&design.gyro, &design.controller),
+        "loop": loop_json(&design.gyro, &design.controller),
         "compensator": comp_json(comp),
         "metrics": metrics,
         "checks": checks_json(checks),

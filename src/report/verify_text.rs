@@ -110,7 +110,7 @@ pub fn verify_text(design: &DesignFile, m: &Metrics, checks: &[Check]) -> String
 fn loop_text(o: &mut String, design: &DesignFile) {
     let comp = design.compensator.as_ref();
     let g = &design.gyro;
-    let lp = &design.lp;
+    let c = &design.controller;
     let _ = writeln!(o, "design: {}", design.name);
     let _ = writeln!(
         o,
@@ -125,12 +125,10 @@ fn loop_text(o: &mut String, design: &DesignFile) {
     );
     let _ = writeln!(
         o,
-        "loop: W(s) = K (T1 s + 1)/(T1 s (T2 s + 1)²), K = {} N·m/rad, T1 = {} s, T2 = {} s \
-         (implied amplifier gain {} A/V)",
-        sig(lp.k, 5),
-        sci(lp.t1, 4),
-        sci(lp.t2, 4),
-        sig(g.implied_amplifier_gain(lp.k), 5)
+        "controller: {} Q(s) = {}, {}",
+        c.structure().name(),
+        c.structure().formula(),
+        super::controller_params_text(c, g)
     );
     match comp {
         None => {
@@ -227,7 +225,7 @@ fn margins_sections_text(o: &mut String, m: &Metrics) {
 
 /// The channel figures of the outputs (and of the loop alone with a compensator).
 fn channels_text(o: &mut String, design: &DesignFile, m: &Metrics) {
-    let rs = RateSensor::new(design.gyro.clone(), design.lp);
+    let rs = RateSensor::new(design.gyro.clone(), design.controller.clone());
     let comp = design.compensator.as_ref();
     let freqs = report_freqs(design.requirements.as_ref());
     let top = m.freq_range_hz[1];

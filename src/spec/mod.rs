@@ -10,7 +10,7 @@ pub mod validate;
 pub use requirement::{requirement_keys, Kind, Requirement};
 pub use validate::SpecError;
 
-use crate::model::{Compensator, Gyro, LoopParams};
+use crate::model::{Compensator, Controller, Gyro, LoopParams};
 
 /// Requirements on a closed loop. Every one is optional.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
@@ -230,10 +230,42 @@ pub struct Spec {
 pub struct DesignFile {
     pub name: String,
     pub gyro: Gyro,
-    pub lp: LoopParams,
+    pub controller: Controller,
     pub compensator: Option<Compensator>,
     pub requirements: Option<Requirements>,
 }
+
+impl DesignFile {
+    /// The paper's loop K, T1, T2 of the design: what bench records carry and what the
+    /// unit, bench and calibration models close each channel with.
+    pub fn paper_loop(&self) -> Result<LoopParams, NotPaperLoop> {
+        self.controller.as_pi_double_lag().ok_or(NotPaperLoop {
+            design: self.name.clone(),
+            structure: self.controller.structure().name(),
+        })
+    }
+}
+
+/// A design whose controller is not the paper's `pi_double_lag`, given to a command that
+/// needs K, T1, T2.
+#[derive(Debug, Clone, PartialEq)]
+pub struct NotPaperLoop {
+    pub design: String,
+    pub structure: &'static str,
+}
+
+impl std::fmt::Display for NotPaperLoop {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "design `{}`: its controller is `{}`; bench records, unit verification and \
+             calibration take the paper's loop K, T1, T2 (`pi_double_lag`) in this version",
+            self.design, self.structure
+        )
+    }
+}
+
+impl std::error::Error for NotPaperLoop {}
 
 /// An input error: which file, which field, which line (1-based) where known, and what.
 #[derive(Debug, Clone, PartialEq)]

@@ -40,6 +40,21 @@ pub const RATE_RANGE: Range = range(1e-6, 1e6, "°/s");
 pub const LOOP_GAIN: Range = range(1e-9, 1e9, "N·m/rad");
 /// Time constants T1, T2, s (design files and search bounds).
 pub const TIME_CONSTANT: Range = range(1e-9, 1e3, "s");
+/// A time constant that may be 0 (a lead-lag without its zero), s.
+pub const TIME_CONSTANT_OR_ZERO: Range = range(0.0, 1e3, "s");
+/// The gain factor on a fixed loop's num/den (1: the loop as given).
+pub const GAIN_FACTOR: Range = range(1e-9, 1e9, "");
+
+/// The range of parameter `name` of a controller structure.
+pub fn controller_param(structure: crate::model::Structure, name: &str) -> Range {
+    use crate::model::Structure;
+    match (structure, name) {
+        (Structure::Fixed, _) => GAIN_FACTOR,
+        (_, "K") => LOOP_GAIN,
+        (Structure::PiLeadLag, "T3") => TIME_CONSTANT_OR_ZERO,
+        _ => TIME_CONSTANT,
+    }
+}
 /// Frequencies of requirements and bands, Hz.
 pub const FREQUENCY: Range = range(1e-6, 1e7, "Hz");
 /// Lower edges of bands, Hz (0 allowed).

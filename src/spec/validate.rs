@@ -8,7 +8,7 @@ use super::DEFAULT_CROSS_ERROR_AT_HZ;
 use super::{
     CompensatorSpec, DesignFile, Requirement, Requirements, SearchBounds, Spec, Tolerances,
 };
-use crate::model::{Gyro, LoopParams};
+use crate::model::{Controller, Gyro};
 
 /// A value out of its range or inconsistent with another: which field (dotted path such as
 /// `gyro.A`), and the same message the parser gives for it.
@@ -249,11 +249,27 @@ pub fn validate_gyro(g: &Gyro, prefix: &str) -> Result<(), SpecError> {
     at(prefix, "amplifier_gain", check_catalog_gain(asg, amp, tq))
 }
 
-/// Loop parameters K, T1, T2 in their plausible ranges.
-pub fn validate_loop(lp: &LoopParams, prefix: &str) -> Result<(), SpecError> {
-    at(prefix, "K", ranges::LOOP_GAIN.check(lp.k))?;
-    at(prefix, "T1", ranges::TIME_CONSTANT.check(lp.t1))?;
-    at(prefix, "T2", ranges::TIME_CONSTANT.check(lp.t2))?;
+/// Every parameter of a controller in its plausible range (`ranges::controller_param`);
+/// a fixed loop strictly proper.
+pub fn validate_controller(c: &Controller, prefix: &str) -> Result<(), SpecError> {
+    let s = c.structure();
+    for (p, x) in c.named_params() {
+        at(
+            prefix,
+            &format!("params.{}", p.name),
+            ranges::controller_param(s, p.name).check(x),
+        )?;
+    }
+    if let Controller::Fixed(f) = c {
+        let (n, d) = c.num_den();
+        let zero = |v: &[f64]| v.iter().all(|&x| x == 0.0);
+        if zero(&f.den) || zero(&f.num) || n.degree() >= d.degree() {
+            return Err(SpecError {
+                field: format!("{prefix}.num"),
+                message: "Q(s) must be strictly proper with nonzero num and den".to_string(),
+            });
+        }
+    }
     Ok(())
 }
 
@@ -358,7 +374,7 @@ impl DesignFile {
             });
         }
         validate_gyro(&self.gyro, "gyro")?;
-        validate_loop(&self.lp, "loop")?;
+        validate_controller(&self.controller, "controller")?;
         if let Some(r) = &self.requirements {
             r.validate("requirements")?;
         }

@@ -2,6 +2,7 @@
 //! error that stopped it (no wall time: the line is deterministic).
 
 use super::plan::Item;
+use crate::format::design::LoopRecord;
 use crate::model::RateSensor;
 use crate::spec::Requirement;
 use crate::synthesis::{self, Synthesis};
@@ -103,7 +104,7 @@ pub fn result_record(item: &Item, r: &Synthesis) -> Value {
     );
     o.insert(
         "loop".into(),
-        json!({"K": num(r.lp.k), "T1": num(r.lp.t1), "T2": num(r.lp.t2)}),
+        serde_json::to_value(LoopRecord::of(&r.lp.into())).unwrap_or(Value::Null),
     );
     o.insert(
         "compensator_designed".into(),

@@ -18,7 +18,7 @@ pub fn objective_value(spec: &Spec, m: &verify::Metrics, rs: &RateSensor) -> f64
                 .unwrap_or(f64::NAN),
         },
         Objective::MaxPhaseMargin => m.loop_at_a_time.phase_margin_deg.unwrap_or(f64::INFINITY),
-        Objective::MinGain => rs.lp.k,
+        Objective::MinGain => rs.controller.gain(),
     }
 }
 

@@ -273,11 +273,7 @@ mod tests {
                 (0.4, 3.0, 0.5),
                 (6.0, 1.0, 3.0),
             ] {
-                let lp = crate::model::LoopParams {
-                    k: e.lp.k * fk,
-                    t1: e.lp.t1 * f1,
-                    t2: e.lp.t2 * f2,
-                };
+                let lp = crate::model::Controller::from(e.lp).scaled(&[fk, f1, f2]);
                 let rs = RateSensor::new(e.gyro.clone(), lp);
                 let roots = closed_loop_roots_and_comp(&rs, None);
                 let (lo, hi) = search_range_rad_s(&rs);

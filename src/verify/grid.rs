@@ -6,17 +6,38 @@ use crate::model::RateSensor;
 use num_complex::Complex64;
 
 /// Frequency range for every search, rad/s: three decades beyond the loop's characteristic
-/// frequencies 1/T1, 1/T2, H/A (nutation) and K/H (rate-loop crossover) on each side.
+/// frequencies on each side: the controller's corners (1/T1, 1/T2 of the paper's loop),
+/// H/A (nutation) and the rate-loop crossover (K/H of the paper's loop).
 pub fn search_range_rad_s(rs: &RateSensor) -> (f64, f64) {
-    let chars = [
-        1.0 / rs.lp.t1,
-        1.0 / rs.lp.t2,
-        rs.gyro.h / rs.gyro.a,
-        rs.lp.k / rs.gyro.h,
-    ];
+    let mut chars = rs.controller.corner_frequencies_rad_s();
+    chars.push(rs.gyro.h / rs.gyro.a);
+    chars.extend(rate_crossover_rad_s(|s| rs.q(s), rs.gyro.h));
     let lo = chars.iter().copied().fold(f64::INFINITY, f64::min);
     let hi = chars.iter().copied().fold(0.0, f64::max);
     (lo * 1e-3, hi * 1e3)
+}
+
+/// The rate loop's crossover, where |Q(jω)| = H ω (|L| ≈ 1 below nutation; about K/H for
+/// the paper's loop): bisection in ln ω over 1e-6..1e12 rad/s, None without a sign change.
+pub(crate) fn rate_crossover_rad_s(q: impl Fn(Complex64) -> Complex64, h: f64) -> Option<f64> {
+    let g = |lw: f64| {
+        let w = lw.exp();
+        q(Complex64::new(0.0, w)).norm().ln() - (h * w).ln()
+    };
+    let (mut lo, mut hi) = (1e-6f64.ln(), 1e12f64.ln());
+    let (glo, ghi) = (g(lo), g(hi));
+    if !(glo > 0.0 && ghi < 0.0) {
+        return None;
+    }
+    for _ in 0..80 {
+        let mid = 0.5 * (lo + hi);
+        if g(mid) > 0.0 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Some((0.5 * (lo + hi)).exp())
 }
 
 /// A frequency grid in rad/s: log-spaced (50 points a decade) plus dense clusters around

@@ -316,11 +316,16 @@ pub(crate) fn simultaneous_margins_on(
 ) -> Margins {
     let (lo, hi) = search_range_rad_s(rs);
     let nut = rs.gyro.h / rs.gyro.a;
-    // The open loop has an undamped pole at s = jH/A; cluster the grid there too.
-    let special = [
-        Complex64::new(-1e-6 * nut, nut),
-        Complex64::new(-1.0 / rs.lp.t2, 0.0),
-    ];
+    // The open loop has an undamped pole at s = jH/A; cluster the grid there too, and at
+    // the controller's poles.
+    let mut special = vec![Complex64::new(-1e-6 * nut, nut)];
+    special.extend(
+        rs.controller
+            .zpk()
+            .poles
+            .into_iter()
+            .filter(|p| p.norm() > 0.0),
+    );
     let base = grid_on(log, lo, hi, &special);
     // On the axis, s D(s) (H + jAs) at s = jω is (jω D(jω)) · (H - Aω): a real factor.
     let (n, d) = (rs.q_num(), rs.q_den());
@@ -349,7 +354,7 @@ pub(crate) fn simultaneous_margins_on(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::{catalog, LoopParams};
+    use crate::model::catalog;
     use crate::util::rng::SplitMix64;
 
     /// The signs read off |v|² are those read off `v.norm()`: on values spread over 600
@@ -426,11 +431,7 @@ mod tests {
         for e in catalog::all() {
             for _ in 0..40 {
                 let mut f = |s: f64| (s * (2.0 * rng.uniform_open0() - 1.0)).exp();
-                let lp = LoopParams {
-                    k: e.lp.k * f(1.5),
-                    t1: e.lp.t1 * f(1.5),
-                    t2: e.lp.t2 * f(1.5),
-                };
+                let lp = crate::model::Controller::from(e.lp).scaled(&[f(1.5), f(1.5), f(1.5)]);
                 let rs = RateSensor::new(e.gyro.clone(), lp);
                 let (num, den) = rs.loop_at_a_time_tf();
                 let (n, d) = (rs.q_num(), rs.q_den());

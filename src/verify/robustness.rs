@@ -15,6 +15,7 @@
 use super::channels::{band_max_bounded, with_ends};
 use super::grid::{grid, ratio_norm, search_range_rad_s, values_reusing};
 use super::poles::Pole;
+use crate::model::controller::Zpk;
 use crate::model::RateSensor;
 use num_complex::Complex64;
 use std::f64::consts::TAU;
@@ -102,10 +103,11 @@ fn peak_both_halves<F: Fn(Complex64) -> f64, G: Fn(f64) -> f64>(
     if pts.is_empty() {
         return best;
     }
+    let zpk = rs.controller.zpk();
     for (sign, l) in [-1.0, 1.0].into_iter().zip(ls) {
         let g = |w: f64| f(rs.complex_loop(Complex64::new(0.0, sign * w)));
         let vals: Vec<f64> = l.iter().map(|&l| f(l)).collect();
-        let bound = |a: f64, b: f64| f_bound(loop_magnitude_bound(rs, sign, a, b));
+        let bound = |a: f64, b: f64| f_bound(loop_magnitude_bound(rs, &zpk, sign, a, b));
         let (w, v) = band_max_bounded(&g, pts, &vals, bound);
         if v > best.0 {
             best = (v, sign * w);
@@ -115,24 +117,21 @@ fn peak_both_halves<F: Fn(Complex64) -> f64, G: Fn(f64) -> f64>(
 }
 
 /// An upper bound of |L_c(j·sign·ω)| over ω in [a, b] (rad/s), ∞ where none is proved:
-/// |L_c| = |Q(jω)| / (ω |H − sign·Aω|), where |Q(jω)|² = K²(1 + T1²ω²)/(T1²ω²(1 + T2²ω²)²)
-/// decreases with ω (whatever the signs of K, T1, T2), and ω |H − sign·Aω| (A, H > 0) over
-/// an interval without its root H/A is least at an end (concave on (0, H/A), increasing
-/// beyond it and on the negative half). The ends are widened by 1e-12 (the search's points
-/// round), the bound by 1e-9 (the loop's evaluation rounds).
-fn loop_magnitude_bound(rs: &RateSensor, sign: f64, a: f64, b: f64) -> f64 {
+/// |L_c| = |Q(jω)| / (ω |H − sign·Aω|), |Q| bounded by the controller's zero-pole-gain
+/// form (`Zpk::magnitude_bound`), and ω |H − sign·Aω| (A, H > 0) over an interval without
+/// its root H/A least at an end (concave on (0, H/A), increasing beyond it and on the
+/// negative half). The ends are widened by 1e-12 (the search's points round), the bound by
+/// 1e-9 (the loop's evaluation rounds).
+fn loop_magnitude_bound(rs: &RateSensor, zpk: &Zpk, sign: f64, a: f64, b: f64) -> f64 {
     let (aa, h) = (rs.gyro.a, rs.gyro.h);
-    let (k, t1, t2) = (rs.lp.k, rs.lp.t1, rs.lp.t2);
     let (a, b) = (a * (1.0 - 1e-12), b * (1.0 + 1e-12));
     let nut = h / aa;
     let crosses_pole = sign > 0.0 && a <= nut && nut <= b;
     if !(a > 0.0 && b >= a && aa > 0.0 && h > 0.0 && nut.is_finite()) || crosses_pole {
         return f64::INFINITY;
     }
-    let lag = 1.0 + t2 * t2 * a * a;
-    let q_sqr = k * k * (1.0 + t1 * t1 * a * a) / (t1 * t1 * a * a * lag * lag);
     let g = |w: f64| (w * (h - sign * aa * w)).abs();
-    let m = q_sqr.sqrt() / g(a).min(g(b)) * (1.0 + 1e-9);
+    let m = zpk.magnitude_bound(a, b) / g(a).min(g(b)) * (1.0 + 1e-9);
     if m.is_nan() {
         f64::INFINITY
     } else {
@@ -275,11 +274,7 @@ mod tests {
         let mut v = Vec::new();
         for e in catalog::all() {
             for (fk, f1, f2) in [(1.0, 1.0, 1.0), (2.5, 0.3, 1.7), (0.4, 3.0, 0.5)] {
-                let lp = crate::model::LoopParams {
-                    k: e.lp.k * fk,
-                    t1: e.lp.t1 * f1,
-                    t2: e.lp.t2 * f2,
-                };
+                let lp = crate::model::Controller::from(e.lp).scaled(&[fk, f1, f2]);
                 let rs = RateSensor::new(e.gyro.clone(), lp);
                 let poles = super::super::poles::closed_loop_poles(&rs);
                 let roots = poles.iter().map(|p| Complex64::new(p.re, p.im)).collect();
@@ -354,18 +349,14 @@ mod tests {
         for e in catalog::all() {
             for _ in 0..20 {
                 let mut f = |s: f64| (s * (2.0 * u() - 1.0)).exp();
-                let lp = crate::model::LoopParams {
-                    k: e.lp.k * f(1.5),
-                    t1: e.lp.t1 * f(1.5),
-                    t2: e.lp.t2 * f(1.5),
-                };
+                let lp = crate::model::Controller::from(e.lp).scaled(&[f(1.5), f(1.5), f(1.5)]);
                 let rs = RateSensor::new(e.gyro.clone(), lp);
                 let (lo, hi) = search_range_rad_s(&rs);
                 let pts = with_ends(grid(lo, hi, &[]), lo, hi);
                 for i in (1..pts.len() - 1).step_by(3) {
                     let (a, b) = (pts[i - 1], pts[i + 1]);
                     for sign in [-1.0, 1.0] {
-                        let m = loop_magnitude_bound(&rs, sign, a, b);
+                        let m = loop_magnitude_bound(&rs, &rs.controller.zpk(), sign, a, b);
                         finite += usize::from(m.is_finite());
                         for x in [a, b, a + (b - a) * u(), a + (b - a) * u()] {
                             let l = rs.complex_loop(Complex64::new(0.0, sign * x));
@@ -383,7 +374,7 @@ mod tests {
         let rs = RateSensor::new(e.gyro.clone(), e.lp);
         let (_, hi) = search_range_rad_s(&rs);
         for sign in [-1.0, 1.0] {
-            let m = loop_magnitude_bound(&rs, sign, 0.1 * hi, hi);
+            let m = loop_magnitude_bound(&rs, &rs.controller.zpk(), sign, 0.1 * hi, hi);
             assert!(sigma_bound(m, SIGMA_BOUNDS[0]) < 1.0 + 1e-6, "{m}");
         }
     }

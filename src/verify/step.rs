@@ -416,7 +416,7 @@ fn sample_modes_reference(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::{catalog, LoopParams};
+    use crate::model::catalog;
     use crate::util::rng::SplitMix64;
 
     /// The samples of the step response equal those of the method before (step recomputed
@@ -434,11 +434,7 @@ mod tests {
         for e in catalog::all() {
             for i in 0..16 {
                 let mut f = |s: f64| (s * (2.0 * rng.uniform_open0() - 1.0)).exp();
-                let lp = LoopParams {
-                    k: e.lp.k * f(1.0),
-                    t1: e.lp.t1 * f(1.5),
-                    t2: e.lp.t2 * f(1.5),
-                };
+                let lp = crate::model::Controller::from(e.lp).scaled(&[f(1.0), f(1.5), f(1.5)]);
                 let rs = RateSensor::new(e.gyro.clone(), lp);
                 let c = (i % 2 == 1).then_some(&comp);
                 let cl: Vec<Complex64> = rs.characteristic_poly().roots_qr();

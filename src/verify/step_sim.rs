@@ -57,7 +57,11 @@ pub fn simulate_step_uniform(
 struct StepSystem {
     f: nalgebra::DMatrix<f64>,
     n: usize,
-    h: f64,
+    /// First compensator state.
+    s0: usize,
+    /// The main and cross outputs as rows over the states.
+    out_main: Vec<f64>,
+    out_cross: Vec<f64>,
     /// The compensator's output row over its states and its direct term.
     c_out: Option<(Vec<f64>, f64)>,
 }
@@ -65,34 +69,52 @@ struct StepSystem {
 fn step_system(rs: &RateSensor, comp: Option<&Compensator>) -> StepSystem {
     use nalgebra::DMatrix;
     let (a, h) = (rs.gyro.a, rs.gyro.h);
-    let (k, t1, t2) = (rs.lp.k, rs.lp.t1, rs.lp.t2);
-    // Controller realization of Q = K (T1 s + 1)/(T1 s) · 1/(T2 s + 1)^2 per channel:
-    // i' = e; v = K e + (K/T1) i; T2 l' = v - l; T2 u' = l - u.
-    // State order: 0 p, 1 q, 2 α, 3 β, 4 iα, 5 lα, 6 uα, 7 iβ, 8 lβ, 9 uβ, then the
+    // Q per channel, realized from the controller: x_q' = A_q x_q + B_q e, u = C_q x_q + D_q e.
+    let q = rs
+        .controller
+        .state_space()
+        .expect("a controller's Q is proper (checked when it is read)");
+    let nq = q.order();
+    let dq = q.d[(0, 0)];
+    // State order: 0 p, 1 q, 2 α, 3 β, the states of Q on α, of Q on β, then the
     // compensator's states (controllable form, driven by the loop's outputs).
     let cdeg = comp
         .map(|c| Poly::from_descending(&c.den).degree())
         .unwrap_or(0);
-    let n = 10 + 2 * cdeg;
+    let (qa, qb, s0) = (4, 4 + nq, 4 + 2 * nq);
+    let n = s0 + cdeg;
     let mut f = DMatrix::<f64>::zeros(n + 1, n + 1); // last column: input w_x (constant 1)
-                                                     // A p' = -H q - uβ;  A q' = H p + uα
+                                                     // Torque rows: A p' = −H q − u_β, A q' = H p + u_α, u = C_q x_q + D_q e.
     f[(0, 1)] = -h / a;
-    f[(0, 9)] = -1.0 / a;
     f[(1, 0)] = h / a;
-    f[(1, 6)] = 1.0 / a;
-    // α' = p - w_x; β' = q - w_y (w_y = 0)
+    f[(0, 3)] = -dq / a;
+    f[(1, 2)] = dq / a;
+    for j in 0..nq {
+        f[(0, qb + j)] = -q.c[(0, j)] / a;
+        f[(1, qa + j)] = q.c[(0, j)] / a;
+    }
+    // α' = p − w_x; β' = q − w_y (w_y = 0)
     f[(2, 0)] = 1.0;
     f[(2, n)] = -1.0;
     f[(3, 1)] = 1.0;
-    for (e, base) in [(2usize, 4usize), (3, 7)] {
-        f[(base, e)] = 1.0;
-        // l' = (K e + K/T1 i - l)/T2
-        f[(base + 1, e)] = k / t2;
-        f[(base + 1, base)] = k / (t1 * t2);
-        f[(base + 1, base + 1)] = -1.0 / t2;
-        f[(base + 2, base + 1)] = 1.0 / t2;
-        f[(base + 2, base + 2)] = -1.0 / t2;
+    for (e, base) in [(2usize, qa), (3, qb)] {
+        for i in 0..nq {
+            f[(base + i, e)] = q.b[(i, 0)];
+            for j in 0..nq {
+                f[(base + i, base + j)] = q.a[(i, j)];
+            }
+        }
     }
+    // Outputs: main x = −u_α/H, cross y = −u_β/H, as rows over the states.
+    let out = |e: usize, base: usize| {
+        let mut r = vec![0.0; n + 1];
+        r[e] = -dq / h;
+        for j in 0..nq {
+            r[base + j] = -q.c[(0, j)] / h;
+        }
+        r
+    };
+    let (out_main, out_cross) = (out(2, qa), out(3, qb));
     // Compensator C = num/den in controllable canonical form, one copy on y (for x_c).
     let mut c_out: Option<(Vec<f64>, f64)> = None;
     if let Some(c) = comp {
@@ -105,29 +127,39 @@ fn step_system(rs: &RateSensor, comp: Option<&Compensator>) -> StepSystem {
             .collect();
         let dn: Vec<f64> = d.iter().map(|x| x / lead).collect();
         if cdeg > 0 {
-            let s0 = 10;
             for i in 0..cdeg - 1 {
                 f[(s0 + i, s0 + i + 1)] = 1.0;
             }
             for i in 0..cdeg {
                 f[(s0 + cdeg - 1, s0 + i)] = -dn[i];
             }
-            // input: cross output y = -uβ/H into the last state
-            f[(s0 + cdeg - 1, 9)] = -1.0 / h;
+            // input: the cross output y into the last state
+            for (j, v) in out_cross.iter().enumerate() {
+                f[(s0 + cdeg - 1, j)] += v;
+            }
         }
-        // y_C = Σ (b_i - b_n a_i) x_i + b_n u
+        // y_C = Σ (b_i − b_n a_i) x_i + b_n u
         let cvec: Vec<f64> = (0..cdeg).map(|i| nasc[i] - nasc[cdeg] * dn[i]).collect();
         c_out = Some((cvec, nasc[cdeg]));
     }
-    StepSystem { f, n, h, c_out }
+    StepSystem {
+        f,
+        n,
+        s0,
+        out_main,
+        out_cross,
+        c_out,
+    }
 }
 
 /// Samples (i·dt, y_i), i = 0..=steps, of [`StepSystem`] from rest.
 fn step_samples(sys: &StepSystem, dt: f64, steps: usize) -> (Vec<f64>, Vec<f64>) {
-    let (n, h, c_out) = (sys.n, sys.h, &sys.c_out);
-    // Outputs: main x = -uα/H, cross y = -uβ/H.
-    let out_main = |x: &nalgebra::DVector<f64>| -x[6] / h;
-    let out_cross = |x: &nalgebra::DVector<f64>| -x[9] / h;
+    let (n, c_out) = (sys.n, &sys.c_out);
+    let row = |r: &[f64], x: &nalgebra::DVector<f64>| {
+        r.iter().zip(x.iter()).map(|(a, b)| a * b).sum::<f64>()
+    };
+    let out_main = |x: &nalgebra::DVector<f64>| row(&sys.out_main, x);
+    let out_cross = |x: &nalgebra::DVector<f64>| row(&sys.out_cross, x);
     let phi = RowBlocks::new(&(&sys.f * dt).exp());
     let mut x = nalgebra::DVector::<f64>::zeros(n + 1);
     x[n] = 1.0;
@@ -139,7 +171,7 @@ fn step_samples(sys: &StepSystem, dt: f64, steps: usize) -> (Vec<f64>, Vec<f64>)
         if let Some((cv, d)) = c_out {
             let mut cy = d * out_cross(&x);
             for (j, cj) in cv.iter().enumerate() {
-                cy += cj * x[10 + j];
+                cy += cj * x[sys.s0 + j];
             }
             v += cy;
         }

@@ -125,8 +125,12 @@ pub(crate) fn run_bench_sim(a: &BenchSimArgs) -> ExitCode {
         Ok(d) => d,
         Err(e) => return input_error(&e),
     };
+    let lp = match design.paper_loop() {
+        Ok(lp) => lp,
+        Err(e) => return fail(format!("{}: {e}", a.design.display())),
+    };
     let unit = match yaml::read_unit(&a.unit) {
-        Ok(u) => u.into_unit(design.gyro.implied_amplifier_gain(design.lp.k)),
+        Ok(u) => u.into_unit(design.gyro.implied_amplifier_gain(lp.k)),
         Err(e) => return input_error(&e),
     };
     let req = design.requirements.clone().unwrap_or(Requirements {
@@ -139,7 +143,7 @@ pub(crate) fn run_bench_sim(a: &BenchSimArgs) -> ExitCode {
         adcs: vec![module.clone()],
         ..BenchOptions::default()
     };
-    let rs = RateSensor::new(design.gyro.clone(), design.lp);
+    let rs = RateSensor::new(design.gyro.clone(), design.controller.clone());
     let plan = bench_plan(&rs, &bench_freqs(&req), &bo);
     let points: Vec<(f64, f64)> = plan
         .points
@@ -159,7 +163,7 @@ pub(crate) fn run_bench_sim(a: &BenchSimArgs) -> ExitCode {
             module.effective_sample_rate_hz()
         ));
     }
-    let ul = UnitLoop::new(unit.clone(), &design.lp, design.compensator.clone());
+    let ul = UnitLoop::new(unit.clone(), &design.controller, design.compensator.clone());
     let adc = AdcModel {
         module: module.clone(),
         sample_rate_hz: rate,
@@ -179,7 +183,7 @@ pub(crate) fn run_bench_sim(a: &BenchSimArgs) -> ExitCode {
     let setup = Setup {
         gyro: &design.gyro,
         design_name: &design.name,
-        lp: &design.lp,
+        lp: &lp,
         compensator: design.compensator.as_ref(),
         resistor_ohm: a.resistor_ohm,
         adc: HeaderAdc {

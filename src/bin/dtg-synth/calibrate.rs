@@ -121,8 +121,8 @@ const PREDICTED_POINTS: usize = 400;
 /// The unit-specific compensator (default spec, docs/calibration.md) on the fitted model and
 /// its predicted worst cross error over [`UNIT_BAND_HZ`], both axes, percent.
 fn unit_comp(f: &CalibrationFit, d: &DesignFile) -> Result<(CompensatorDesign, f64), String> {
-    let c = unit_compensator(&f.params, d.lp.t1, d.lp.t2, &default_unit_spec())?;
-    let ul = f.params.representative(d.lp.t1, d.lp.t2);
+    let c = unit_compensator(&f.params, &d.controller, &default_unit_spec())?;
+    let ul = f.params.representative(&d.controller);
     let worst = worst_cross_error_pct(&ul, Some(&c.c), UNIT_BAND_HZ, PREDICTED_POINTS);
     Ok((c, worst))
 }
@@ -238,14 +238,14 @@ pub(crate) fn run_calibrate(
     let obs = observed.obs;
     let nominal = Unit::nominal(
         &design.gyro,
-        design.gyro.implied_amplifier_gain(design.lp.k),
+        design.gyro.implied_amplifier_gain(design.controller.gain()),
     );
-    let nominal_loop = UnitLoop::new(nominal.clone(), &design.lp, None);
+    let nominal_loop = UnitLoop::new(nominal.clone(), &design.controller, None);
     if let Err(e) = check_signal(&obs, &observed.volts_per_response, &nominal_loop) {
         return fail(format!("{rf}: {e}; nothing written"));
     }
     let start = Identifiable::of_unit(&nominal);
-    let f = match fit(&obs, &start, design.lp.t1, design.lp.t2) {
+    let f = match fit(&obs, &start, &design.controller) {
         Ok(f) => f,
         Err(e) => return fail(format!("{rf}: {e}; nothing written")),
     };
@@ -277,10 +277,10 @@ pub(crate) fn run_calibrate(
         let path = dir.join("unit.yaml");
         let mut text = unit_yaml(&rows, &f, &rf, &df, nominal.torquer_gain[0]);
         text += &comp_yaml(&comp);
-        let mut ul = f.params.representative(design.lp.t1, design.lp.t2);
+        let mut ul = f.params.representative(&design.controller);
         ul.compensator = comp.as_ref().ok().map(|(d, _)| d.c.clone());
         text += &crate::verify_unit::verified_yaml(&ul);
-        let fitted_loop = f.params.representative(design.lp.t1, design.lp.t2);
+        let fitted_loop = f.params.representative(&design.controller);
         let loops = FitLoops {
             fitted: &fitted_loop,
             nominal: &nominal_loop,

@@ -41,7 +41,7 @@ fn plan_points(d: &DesignFile) -> Vec<(f64, f64)> {
         target_rate_dps: Some(10.0),
         ..BenchOptions::default()
     };
-    let rs = RateSensor::new(d.gyro.clone(), d.lp);
+    let rs = RateSensor::new(d.gyro.clone(), d.controller.clone());
     bench_plan(&rs, &bench_freqs(&req), &bo)
         .points
         .iter()
@@ -57,6 +57,10 @@ pub(crate) fn run_calibration_study(a: &CalibrationStudyArgs) -> ExitCode {
         (Err(e), _) | (_, Err(e)) => return input_error(&e),
     };
     for (d, p) in [(&nominal, &a.nominal_design), (&robust, &a.robust_design)] {
+        if let Err(e) = d.paper_loop() {
+            eprintln!("error: {}: {e}", p.display());
+            return ExitCode::from(EXIT_INPUT);
+        }
         if d.compensator.is_none() {
             eprintln!(
                 "error: {}: the design has no compensator to compare with",

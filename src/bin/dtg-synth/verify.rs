@@ -22,7 +22,7 @@ pub(crate) fn run_verify(file: &Path, json: bool) -> ExitCode {
     let name = file.display().to_string();
     let d2 = design.clone();
     let result = guarded(&name, move || {
-        let rs = dtg_synth::model::RateSensor::new(d2.gyro.clone(), d2.lp);
+        let rs = dtg_synth::model::RateSensor::new(d2.gyro.clone(), d2.controller.clone());
         let comp = d2.compensator.as_ref();
         let mut freqs = vec![DEFAULT_CROSS_ERROR_AT_HZ];
         if req.cross_error_at_hz != DEFAULT_CROSS_ERROR_AT_HZ {

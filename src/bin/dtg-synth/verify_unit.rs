@@ -2,7 +2,7 @@
 //! real 2×2 model (`verify::unit`): per-channel loop-at-a-time margins, per-axis outputs,
 //! σ_max peaks and disk margin of the 2×2 loop, and the design's requirements on each.
 //! UNIT is a true-unit file or the unit.yaml written by `calibrate` (see [`load_unit`]).
-use crate::{guarded, input_error, EXIT_NOT_MET, EXIT_OK};
+use crate::{guarded, input_error, EXIT_INPUT, EXIT_NOT_MET, EXIT_OK};
 use dtg_synth::format::yaml;
 use dtg_synth::model::unit::{Axis, Unit, UnitLoop};
 use dtg_synth::model::Compensator;
@@ -23,6 +23,10 @@ pub(crate) fn run_verify_unit(file: &Path, unit_file: &Path, json: bool) -> Exit
         Ok(d) => d,
         Err(e) => return input_error(&e),
     };
+    if let Err(e) = design.paper_loop() {
+        eprintln!("error: {}: {e}", file.display());
+        return ExitCode::from(EXIT_INPUT);
+    }
     let (unit, comp, from) = match load_unit(unit_file, &design) {
         Ok(u) => u,
         Err(e) => return input_error(&e),
@@ -34,7 +38,7 @@ pub(crate) fn run_verify_unit(file: &Path, unit_file: &Path, json: bool) -> Exit
     let files = (file.display().to_string(), unit_file.display().to_string());
     let d2 = design.clone();
     let result = guarded(&files.0.clone(), move || {
-        let ul = UnitLoop::new(unit, &d2.lp, comp);
+        let ul = UnitLoop::new(unit, &d2.controller, comp);
         let mut freqs = vec![DEFAULT_CROSS_ERROR_AT_HZ];
         if req.cross_error_at_hz != DEFAULT_CROSS_ERROR_AT_HZ {
             freqs.push(req.cross_error_at_hz);
@@ -77,7 +81,7 @@ fn load_unit(
     let file = path.display().to_string();
     let (log_params, compensator) = match yaml::read_unit_file(path)? {
         yaml::UnitFile::True(u) => {
-            let u = u.into_unit(design.gyro.implied_amplifier_gain(design.lp.k));
+            let u = u.into_unit(design.gyro.implied_amplifier_gain(design.controller.gain()));
             return Ok((u, design.compensator.clone(), CompFrom::Design));
         }
         yaml::UnitFile::Fitted {
@@ -85,7 +89,7 @@ fn load_unit(
             compensator,
         } => (log_params, compensator),
     };
-    let mut ul = Identifiable::from_log(&log_params).representative(design.lp.t1, design.lp.t2);
+    let mut ul = Identifiable::from_log(&log_params).representative(&design.controller);
     ul.unit.name = format!("fitted model of {file}");
     let (comp, from) = match compensator {
         None => (design.compensator.clone(), CompFrom::Design),
@@ -209,14 +213,19 @@ fn text_report(
     let _ = writeln!(
         o,
         "  A = {} N·m·s², H = {} N·m·s, K_x = {} N·m/rad, K_y = {} N·m/rad \
-         (K_y/K_x − 1 = {} %), T1 = {} s, T2 = {} s",
+         (K_y/K_x − 1 = {} %), {}",
         sci(u.a, 4),
         sci(u.h, 4),
         sig(k[0], 5),
         sig(k[1], 5),
         sig(100.0 * (k[1] / k[0] - 1.0), 3),
-        sci(ul.t1, 4),
-        sci(ul.t2, 4)
+        ul.shape
+            .named_params()
+            .into_iter()
+            .skip(1)
+            .map(|(p, x)| format!("{} = {} {}", p.name, sci(x, 4), p.unit))
+            .collect::<Vec<_>>()
+            .join(", ")
     );
     let _ = writeln!(
         o,

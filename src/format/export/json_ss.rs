@@ -17,8 +17,9 @@ fn unit(name: &str) -> &'static str {
         "p" | "q" => "rad/s",
         "M_x" | "M_y" | "neg_M_x_tq" | "neg_M_y_tq" => "N*m",
         "w_x" | "w_y" | "w_x_meas" | "w_y_meas" | "w_x_c" | "w_y_c" => "rad/s",
-        n if n.starts_with('q') && n.contains("_int") => "rad*s",
-        n if n.starts_with('q') && n.contains("_lag") => "N*m",
+        n if n.starts_with("qx_") || n.starts_with("qy_") => {
+            "state of Q's realization (input rad, output N*m; see the note)"
+        }
         _ => "controllable canonical form of C_c (input rad/s)",
     }
 }

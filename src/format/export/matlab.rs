@@ -54,7 +54,12 @@ pub fn script(m: &Model) -> String {
     for (name, v, comment) in params(m) {
         let _ = writeln!(s, "{name} = {};  % {comment}", num(v));
     }
-    let _ = writeln!(s, "\n% Q(s) = K (T1 s + 1)/(T1 s (T2 s + 1)^2), N*m/rad");
+    let _ = writeln!(
+        s,
+        "\n% Q(s) = {} ({}), N*m/rad",
+        m.rs.controller.structure().formula(),
+        m.rs.controller.structure().name()
+    );
     let _ = writeln!(s, "Q_NUM = {};\nQ_DEN = {};", row(&m.q_num), row(&m.q_den));
     let _ = writeln!(s, "Q = tf(Q_NUM, Q_DEN);");
     let _ = writeln!(

@@ -58,7 +58,7 @@ pub struct Model {
 
 /// Build every transfer function and realization of a design.
 pub fn model(design: &DesignFile) -> Model {
-    let rs = RateSensor::new(design.gyro.clone(), design.lp);
+    let rs = RateSensor::new(design.gyro.clone(), design.controller.clone());
     let comp = design.compensator.as_ref().map(|c| Compensator {
         num: ss::trim(&c.num),
         den: ss::trim(&c.den),
@@ -140,11 +140,12 @@ pub(crate) fn header_lines(m: &Model, comment: fn(&str) -> String) -> Vec<String
     v.iter().map(|l| comment(l)).collect()
 }
 
-/// The scalar parameters of the scripts: (name, value, comment with the unit), ASCII.
-pub(crate) fn params(m: &Model) -> Vec<(&'static str, f64, &'static str)> {
+/// The scalar parameters of the scripts: (name, value, comment with the unit), ASCII: the
+/// gyro's, then the controller's (`model::controller`), then the amplifier gain its loop
+/// gain implies.
+pub(crate) fn params(m: &Model) -> Vec<(String, f64, String)> {
     let g = &m.rs.gyro;
-    let lp = &m.rs.lp;
-    vec![
+    let mut v: Vec<(String, f64, String)> = [
         (
             "A",
             g.a,
@@ -158,15 +159,23 @@ pub(crate) fn params(m: &Model) -> Vec<(&'static str, f64, &'static str)> {
             g.amplifier_gain,
             "amplifier gain of the catalog loop (Table 1), A/V",
         ),
-        ("K", lp.k, "loop gain K = K_as*K_amp*K_tq, N*m/rad"),
-        ("T1", lp.t1, "integrator / lead time constant, s"),
-        ("T2", lp.t2, "double-lag time constant, s"),
-        (
-            "K_AMP",
-            g.implied_amplifier_gain(lp.k),
-            "amplifier gain this K implies, K/(K_as*K_tq), A/V",
-        ),
     ]
+    .into_iter()
+    .map(|(n, x, c)| (n.to_string(), x, c.to_string()))
+    .collect();
+    for (p, x) in m.rs.controller.named_params() {
+        let unit = p.unit.replace('·', "*");
+        let meaning = p.meaning.replace('·', "*");
+        v.push((p.name.to_string(), x, format!("{meaning}, {unit}")));
+    }
+    if let Some(k) = m.rs.controller.loop_gain() {
+        v.push((
+            "K_AMP".to_string(),
+            g.implied_amplifier_gain(k),
+            "amplifier gain this K implies, K/(K_as*K_tq), A/V".to_string(),
+        ));
+    }
+    v
 }
 
 #[cfg(test)]
@@ -230,7 +239,7 @@ mod tests {
             let d = DesignFile {
                 name: "t".into(),
                 gyro: e.gyro.clone(),
-                lp: e.lp,
+                controller: e.lp.into(),
                 compensator: Some(c.clone()),
                 requirements: None,
             };

@@ -51,7 +51,12 @@ fn data(m: &Model) -> String {
     }
     let _ = writeln!(s, "NAME = {}", python_str(&m.design.name));
     let _ = writeln!(s, "GYRO = {}", python_str(&m.rs.gyro.name));
-    let _ = writeln!(s, "\n# Q(s) = K (T1 s + 1)/(T1 s (T2 s + 1)^2), N*m/rad");
+    let _ = writeln!(
+        s,
+        "\n# Q(s) = {} ({}), N*m/rad",
+        m.rs.controller.structure().formula(),
+        m.rs.controller.structure().name()
+    );
     let _ = writeln!(s, "Q_NUM = {}\nQ_DEN = {}", list(&m.q_num), list(&m.q_den));
     let _ = writeln!(
         s,

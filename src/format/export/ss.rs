@@ -107,26 +107,26 @@ pub fn ccf(num: &[f64], den: &[f64], prefix: &str) -> StateSpace {
     }
 }
 
-/// Q(s) = K (T1 s + 1)/(T1 s (T2 s + 1)²) as the series of its physical blocks, which keeps
-/// the states well scaled: the PI part (T1 s + 1)/(T1 s) = 1 + 1/(T1 s) with integrator
-/// state `int` (rad·s), then K/(T2 s + 1) (`lag1`, N·m) and 1/(T2 s + 1) (`lag2`, N·m, the
-/// output). Input: an angle (rad); output: a torque (N·m).
+/// Q(s), the controller's realization (`Controller::state_space`: for the paper's loop
+/// the PI 1 + 1/(T1 s), then K/(T2 s + 1) and 1/(T2 s + 1)), states `q{tag}_1..n`. Input:
+/// an angle (rad); output: a torque (N·m). Q is strictly proper (checked when it is read).
 pub fn q_block(rs: &RateSensor, tag: &str) -> StateSpace {
-    let (k, t1, t2) = (rs.lp.k, rs.lp.t1, rs.lp.t2);
+    let q = rs
+        .controller
+        .state_space()
+        .expect("a controller's Q is proper (checked when it is read)");
+    let n = q.order();
+    let rows = |m: &nalgebra::DMatrix<f64>| -> Mat {
+        (0..m.nrows())
+            .map(|i| (0..m.ncols()).map(|j| m[(i, j)]).collect())
+            .collect()
+    };
     StateSpace {
-        a: vec![
-            vec![0.0, 0.0, 0.0],
-            vec![k / (t1 * t2), -1.0 / t2, 0.0],
-            vec![0.0, 1.0 / t2, -1.0 / t2],
-        ],
-        b: vec![vec![1.0], vec![k / t2], vec![0.0]],
-        c: vec![vec![0.0, 0.0, 1.0]],
-        d: vec![vec![0.0]],
-        states: vec![
-            format!("q{tag}_int"),
-            format!("q{tag}_lag1"),
-            format!("q{tag}_lag2"),
-        ],
+        a: rows(&q.a),
+        b: rows(&q.b),
+        c: rows(&q.c),
+        d: rows(&q.d),
+        states: (1..=n).map(|i| format!("q{tag}_{i}")).collect(),
         inputs: names(&["e"]),
         outputs: names(&["u"]),
     }

@@ -231,6 +231,8 @@ fn row_channels(r: &ResponseRow, sigma_v: [f64; 2]) -> ([Complex64; 2], [f64; 2]
 pub enum SetupError {
     /// The loop K, T1, T2 differ (T1, T2 enter the fit).
     Loop { record: [f64; 3], design: [f64; 3] },
+    /// The design's controller is not the paper's loop that records carry.
+    Structure { design: &'static str },
     /// A value of the nominal gyro differs.
     Gyro {
         field: &'static str,
@@ -252,6 +254,11 @@ impl std::fmt::Display for SetupError {
                 "recorded with the loop K = {}, T1 = {}, T2 = {}; the design has K = {}, \
                  T1 = {}, T2 = {}",
                 a[0], a[1], a[2], b[0], b[1], b[2]
+            ),
+            Self::Structure { design } => write!(
+                f,
+                "bench records carry the paper's loop K, T1, T2 (pi_double_lag); the design's \
+                 controller is {design}"
             ),
             Self::Gyro {
                 field,
@@ -306,7 +313,12 @@ pub fn check_setup(
     design: &crate::spec::DesignFile,
 ) -> Result<Vec<SetupWarning>, SetupError> {
     let close = |x: f64, y: f64| (x - y).abs() <= 1e-9 * x.abs().max(y.abs());
-    let (a, b) = (&header.design.lp, &design.lp);
+    let Some(b) = design.controller.as_pi_double_lag() else {
+        return Err(SetupError::Structure {
+            design: design.controller.structure().name(),
+        });
+    };
+    let a = &header.design.lp;
     if !(close(a.k, b.k) && close(a.t1, b.t1) && close(a.t2, b.t2)) {
         return Err(SetupError::Loop {
             record: [a.k, a.t1, a.t2],

@@ -20,6 +20,7 @@
 
 mod adc;
 mod compensator;
+mod controller;
 mod ctx;
 mod limits;
 mod locator;
@@ -33,6 +34,7 @@ pub use limits::{MAX_INPUT_BYTES, MAX_NESTING_DEPTH};
 pub use sweep::{parse_sweep, plan_sweep, read_sweep, read_sweep_plan};
 pub use unit::{parse_unit, parse_unit_file, read_unit, read_unit_file, UnitFile};
 
+use crate::model::Structure;
 use crate::spec::{
     DesignFile, InputError, Objective, Requirements, SearchBounds, Spec, DEFAULT_CROSS_ERROR_AT_HZ,
 };
@@ -40,9 +42,7 @@ use crate::util::fmt::yaml_float_text;
 use compensator::compensator;
 use ctx::{name_or_file_stem, Ctx, R};
 use serde_yaml::Value;
-use spec::{
-    compensator_spec, gyro, loop_params, objective, requirements, search, spec_name, tolerances,
-};
+use spec::{compensator_spec, gyro, objective, requirements, search, spec_name, tolerances};
 use std::path::Path;
 
 // ---------------------------------------------------------------------------------------
@@ -60,6 +60,23 @@ pub fn parse_spec(file: &str, text: &str) -> Result<Spec, InputError> {
 
     let name = spec_name(&ctx, &top)?;
     let gyro = gyro(&ctx, ctx.require(&top, "gyro")?, top.path_of("gyro"))?;
+    if let Some(v) = top.get("controller") {
+        let path = top.path_of("controller");
+        let s = controller::spec_structure(&ctx, v, path.clone())?;
+        if s != Structure::PiDoubleLag {
+            let mut p = path;
+            p.push("structure".into());
+            return Err(ctx.at(
+                &p,
+                format!(
+                    "synthesis of the `{}` structure is not available in this version (only \
+                     `pi_double_lag`); `dtg-synth verify`, `report`, `compare` and `export` \
+                     take a design file with it",
+                    s.name()
+                ),
+            ));
+        }
+    }
     let requirements = match top.get("requirements") {
         Some(v) => requirements(&ctx, v, top.path_of("requirements"))?,
         None => Requirements {
@@ -279,7 +296,7 @@ fn design_of_root(file: &str, ctx: &Ctx, root: &Value) -> Result<DesignFile, Inp
 
     let name = name_or_file_stem(ctx, &top, file, "design")?;
     let gyro = gyro(ctx, ctx.require(&top, "gyro")?, top.path_of("gyro"))?;
-    let lp = loop_params(ctx, ctx.require(&top, "loop")?, top.path_of("loop"))?;
+    let controller = controller::design_controller(ctx, &top)?;
     let compensator = match top.get("compensator") {
         Some(v) => compensator(ctx, v, top.path_of("compensator"))?,
         None => None,
@@ -291,7 +308,7 @@ fn design_of_root(file: &str, ctx: &Ctx, root: &Value) -> Result<DesignFile, Inp
     let design = DesignFile {
         name,
         gyro,
-        lp,
+        controller,
         compensator,
         requirements,
     };
@@ -358,8 +375,16 @@ const SPEC_KEYS: &[&str] = &[
     "objective",
     "compensator",
     "tolerances",
+    "controller",
 ];
-const DESIGN_KEYS: &[&str] = &["name", "gyro", "loop", "compensator", "requirements"];
+const DESIGN_KEYS: &[&str] = &[
+    "name",
+    "gyro",
+    "loop",
+    "controller",
+    "compensator",
+    "requirements",
+];
 /// Keys that the synthesis writes into design files; accepted and ignored on input.
 const DESIGN_OUTPUT_KEYS: &[&str] = &[
     "status",

@@ -186,7 +186,7 @@ mod tests {
         let e = catalog::find("MG-4").unwrap();
         let u = Unit::nominal(&e.gyro, e.gyro.amplifier_gain);
         let scale = [0, 1].map(|i| u.h / u.torquer_gain[i]);
-        let ul = UnitLoop::new(u, &e.lp, None);
+        let ul = UnitLoop::new(u, &e.lp.into(), None);
         for axis in [Axis::X, Axis::Y] {
             for f_hz in [0.3, 1.0, 7.0, 20.0, 150.0] {
                 let got = model_errors_pct(&ul, axis, f_hz, scale);

@@ -160,7 +160,7 @@ pub fn design_report_doc(
         || {
             verified_known(
                 &design.gyro,
-                design.lp,
+                design.controller.clone(),
                 design.compensator.as_ref(),
                 &req,
                 known,
@@ -170,7 +170,7 @@ pub fn design_report_doc(
     );
     let cat_same = cat
         .as_ref()
-        .is_some_and(|c| c.rs.lp == design.lp && design.compensator.is_none());
+        .is_some_and(|c| c.rs.controller == design.controller && design.compensator.is_none());
     let met = checks::all_met(&v.chk);
     let x = Ctx {
         design,

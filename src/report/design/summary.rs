@@ -69,33 +69,57 @@ pub(crate) fn loop_section(x: &Ctx) -> Vec<Block> {
     let g = &design.gyro;
     let mut b: Vec<Block> = Vec::new();
     b.push(Block::Heading(2, "Loop".into()));
-    b.push(Block::Para(
-        "Torquer feedback of each channel Q(s) = K (T1 s + 1)/(T1 s (T2 s + 1)²), \
-         K = K_as·K_amp·K_tq."
-            .into(),
-    ));
+    let c = &design.controller;
+    b.push(Block::Para(format!(
+        "Torquer feedback of each channel Q(s) = {} (`{}`), K = K_as·K_amp·K_tq.",
+        c.structure().formula(),
+        c.structure().name()
+    )));
     let amp = |k: f64| g.implied_amplifier_gain(k);
     let mut head = vec!["parameter".to_string(), "this design".to_string()];
     if cat.is_some() {
         head.push("catalog loop (Table 1)".into());
     }
+    // The design's parameters, then the catalog loop's that the design has not.
+    let cat_c = cat.as_ref().map(|x| &x.rs.controller);
+    let mut params = c.named_params();
+    for (p, _) in cat_c.map(|x| x.named_params()).unwrap_or_default() {
+        if !params.iter().any(|(q, _)| q.name == p.name) {
+            params.push((p, f64::NAN));
+        }
+    }
+    let value_of = |x: &crate::model::Controller, name: &str| {
+        x.named_params()
+            .into_iter()
+            .find(|(p, _)| p.name == name)
+            .map(|(_, v)| v)
+    };
     let mut rows = Vec::new();
-    for (name, a, c) in [
-        ("K, N·m/rad", design.lp.k, cat.as_ref().map(|c| c.rs.lp.k)),
-        ("T1, s", design.lp.t1, cat.as_ref().map(|c| c.rs.lp.t1)),
-        ("T2, s", design.lp.t2, cat.as_ref().map(|c| c.rs.lp.t2)),
-        (
-            "amplifier gain K/(K_as·K_tq), A/V",
-            amp(design.lp.k),
-            cat.as_ref().map(|c| amp(c.rs.lp.k)),
-        ),
-    ] {
-        let mut r = vec![name.to_string(), sig(a, 5)];
-        if let Some(c) = c {
-            r.push(sig(c, 5));
+    let mut row = |name: String, a: Option<f64>, cv: Option<Option<f64>>| {
+        let cell = |v: Option<f64>| v.map(|x| sig(x, 5)).unwrap_or_else(|| "-".into());
+        let mut r = vec![name, cell(a)];
+        if let Some(cv) = cv {
+            r.push(cell(cv));
         }
         rows.push(r);
+    };
+    for (p, _) in &params {
+        let unit = if p.unit == "1" {
+            String::new()
+        } else {
+            format!(", {}", p.unit)
+        };
+        row(
+            format!("{}{unit}", p.name),
+            value_of(c, p.name),
+            cat_c.map(|x| value_of(x, p.name)),
+        );
     }
+    row(
+        "amplifier gain K/(K_as·K_tq), A/V".into(),
+        c.loop_gain().map(amp),
+        cat_c.map(|x| x.loop_gain().map(amp)),
+    );
     let n = head.len();
     b.push(Block::Table {
         head,

@@ -9,7 +9,8 @@
 //! values, deterministically, and written with [`crate::util::io::write_atomic`].
 
 use crate::model::catalog;
-use crate::model::{Gyro, LoopParams, RateSensor};
+use crate::model::controller::PiLeadLag;
+use crate::model::{Controller, Gyro, LoopParams, RateSensor};
 use crate::report::{self, fixed, sig, CatalogTable};
 use crate::verify;
 use num_complex::Complex64;
@@ -103,23 +104,26 @@ fn sensor(name: &str) -> RateSensor {
     RateSensor::new(e.gyro, e.lp)
 }
 
-fn with(gyro: &Gyro, lp: LoopParams) -> RateSensor {
-    RateSensor::new(gyro.clone(), lp)
-}
-
 /// |cross| at f, percent of the input rate.
 pub fn cross_pct(rs: &RateSensor, f_hz: f64) -> f64 {
     100.0 * rs.channels_hz(f_hz).cross.norm()
 }
 
-/// Q with a single lag: K (T1 s + 1)/(T1 s (T2 s + 1)).
-fn single_lag_cross(rs: &RateSensor, f_hz: f64) -> f64 {
-    let (a, h) = (rs.gyro.a, rs.gyro.h);
-    let LoopParams { k, t1, t2 } = rs.lp;
-    let s = Complex64::new(0.0, 2.0 * PI * f_hz);
-    let q = k * (t1 * s + 1.0) / (t1 * s * (t2 * s + 1.0));
-    let d = a * a * s * s * s * s + (h * s + q) * (h * s + q);
-    100.0 * (q * q * a * s / (h * d)).norm()
+/// The paper's loop with a single lag, K (T1 s + 1)/(T1 s (T2 s + 1)): the lead-lag
+/// structure with its zero on its pole (T3 = T4 = T2).
+fn single_lag_cross(lp: LoopParams, gyro: &Gyro, f_hz: f64) -> f64 {
+    let (k, t1, t2) = (lp.k, lp.t1, lp.t2);
+    let single = PiLeadLag {
+        k,
+        t1,
+        t2,
+        t3: t2,
+        t4: t2,
+    };
+    cross_pct(
+        &RateSensor::new(gyro.clone(), Controller::PiLeadLag(single)),
+        f_hz,
+    )
 }
 
 /// Response of num/den to u = cos(ωt) from rest: max |y(t)| over [0, horizon].
@@ -303,7 +307,11 @@ fn hypotheses(targets: &[Target]) -> Vec<Hypothesis> {
         Hypothesis {
             id: "H8",
             description: "single lag in W: K(T1 s + 1)/(T1 s (T2 s + 1)) instead of (T2 s + 1)²",
-            values: each(&|rs, f| Some(single_lag_cross(rs, f))),
+            values: each(&|rs, f| {
+                rs.controller
+                    .as_pi_double_lag()
+                    .map(|lp| single_lag_cross(lp, &rs.gyro, f))
+            }),
         },
         Hypothesis {
             id: "H9",
@@ -330,15 +338,13 @@ fn misprints(targets: &[Target]) -> Vec<Misprint> {
                 .iter()
                 .map(|(rs, f)| {
                     let mut g = rs.gyro.clone();
-                    let mut lp = rs.lp;
+                    let mut c = rs.controller.clone();
                     match parameter {
                         "A" => g.a *= factor,
                         "H" => g.h *= factor,
-                        "K" => lp.k *= factor,
-                        "T1" => lp.t1 *= factor,
-                        _ => lp.t2 *= factor,
+                        p => c = c.with_param_scaled(p, factor).unwrap_or(c),
                     }
-                    cross_pct(&with(&g, lp), *f)
+                    cross_pct(&RateSensor::new(g, c), *f)
                 })
                 .collect();
             misprints.push(Misprint {

@@ -4,7 +4,7 @@
 
 use super::Identifiable;
 use crate::model::unit::UnitLoop;
-use crate::model::Compensator;
+use crate::model::{Compensator, Controller};
 use crate::spec::CompensatorSpec;
 use crate::synthesis::compensator::{
     design_plants_or_reason, CompensatorDesign, CompensatorSettings, Plant,
@@ -30,11 +30,10 @@ pub fn default_unit_spec() -> CompensatorSpec {
 /// identifiable ratios, so the representative unit (H = 1) stands for the unit.
 pub fn unit_compensator(
     params: &Identifiable,
-    t1: f64,
-    t2: f64,
+    controller: &Controller,
     spec: &CompensatorSpec,
 ) -> Result<CompensatorDesign, String> {
-    let ul = params.representative(t1, t2);
+    let ul = params.representative(controller);
     design_plants_or_reason(&[Plant::Unit(&ul)], spec, &CompensatorSettings::default())
 }
 

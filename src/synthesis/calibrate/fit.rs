@@ -7,6 +7,7 @@
 //! the covariance needs the Jacobian at the optimum anyway.
 
 use super::{t95, Identifiable, Observation, PARAM_NAMES};
+use crate::model::Controller;
 use nalgebra::{DMatrix, DVector, SMatrix};
 use num_complex::Complex64;
 
@@ -135,8 +136,8 @@ impl std::fmt::Display for FitError {
 }
 
 /// Weighted residuals r = (measured − model)/σ, real and imaginary parts of each channel.
-fn residuals(obs: &[Observation], p: &[f64; 5], t1: f64, t2: f64) -> DVector<f64> {
-    let ul = Identifiable::from_log(p).representative(t1, t2);
+fn residuals(obs: &[Observation], p: &[f64; 5], shape: &Controller) -> DVector<f64> {
+    let ul = Identifiable::from_log(p).representative(shape);
     let mut r = DVector::zeros(4 * obs.len());
     for (k, o) in obs.iter().enumerate() {
         let s = Complex64::new(0.0, std::f64::consts::TAU * o.freq_hz);
@@ -152,14 +153,14 @@ fn residuals(obs: &[Observation], p: &[f64; 5], t1: f64, t2: f64) -> DVector<f64
 
 /// Central-difference Jacobian of [`residuals`] in the log parameters (step 1e-6: the
 /// truncation error of a relative step h is O(h²) = 1e-12).
-fn jacobian(obs: &[Observation], p: &[f64; 5], t1: f64, t2: f64) -> DMatrix<f64> {
+fn jacobian(obs: &[Observation], p: &[f64; 5], shape: &Controller) -> DMatrix<f64> {
     let h = 1e-6;
     let mut jac = DMatrix::zeros(4 * obs.len(), 5);
     for i in 0..5 {
         let (mut a, mut b) = (*p, *p);
         a[i] += h;
         b[i] -= h;
-        let d = (residuals(obs, &a, t1, t2) - residuals(obs, &b, t1, t2)) / (2.0 * h);
+        let d = (residuals(obs, &a, shape) - residuals(obs, &b, shape)) / (2.0 * h);
         jac.set_column(i, &d);
     }
     jac
@@ -177,18 +178,16 @@ pub const MAX_ITERATIONS: usize = 200;
 pub fn fit(
     obs: &[Observation],
     initial: &Identifiable,
-    t1: f64,
-    t2: f64,
+    shape: &Controller,
 ) -> Result<CalibrationFit, FitError> {
-    fit_with(obs, initial, t1, t2, MAX_ITERATIONS)
+    fit_with(obs, initial, shape, MAX_ITERATIONS)
 }
 
 /// [`fit`] with at most `max_iterations` iterations.
 pub fn fit_with(
     obs: &[Observation],
     initial: &Identifiable,
-    t1: f64,
-    t2: f64,
+    shape: &Controller,
     max_iterations: usize,
 ) -> Result<CalibrationFit, FitError> {
     let m = 4 * obs.len();
@@ -207,13 +206,13 @@ pub fn fit_with(
         }
     }
     let mut p = initial.to_log();
-    let mut r = residuals(obs, &p, t1, t2);
+    let mut r = residuals(obs, &p, shape);
     let mut chi2 = r.norm_squared();
     let mut lambda = 1e-3;
     let mut iterations = 0;
     while iterations < max_iterations {
         iterations += 1;
-        let jac = jacobian(obs, &p, t1, t2);
+        let jac = jacobian(obs, &p, shape);
         let jtj = jac.transpose() * &jac;
         let g = jac.transpose() * &r;
         let mut improved = false;
@@ -231,7 +230,7 @@ pub fn fit_with(
             for i in 0..5 {
                 q[i] += delta[i];
             }
-            let rq = residuals(obs, &q, t1, t2);
+            let rq = residuals(obs, &q, shape);
             let chi2_q = rq.norm_squared();
             if chi2_q.is_finite() && chi2_q <= chi2 {
                 let rel = (chi2 - chi2_q) / chi2.max(1e-300);
@@ -249,7 +248,7 @@ pub fn fit_with(
             break;
         }
     }
-    let jac = jacobian(obs, &p, t1, t2);
+    let jac = jacobian(obs, &p, shape);
     let dof = m - 5;
     let s2 = chi2 / dof as f64;
     let jtj = jac.transpose() * &jac;

@@ -330,12 +330,13 @@ mod tests {
     use super::*;
     use crate::model::catalog;
     use crate::model::unit::Unit;
+    use crate::model::Controller;
     use crate::synthesis::calibrate::{fit, fit_with, Identifiable};
 
     /// Exact observations of `u` at the plan's frequencies, σ = 1e-6 of each amplitude.
-    fn exact_obs(u: &Unit) -> (Vec<Observation>, f64, f64) {
+    fn exact_obs(u: &Unit) -> (Vec<Observation>, Controller) {
         let e = catalog::find("MG-4").unwrap();
-        let ul = UnitLoop::new(u.clone(), &e.lp, None);
+        let ul = UnitLoop::new(u.clone(), &e.lp.into(), None);
         let mut obs = Vec::new();
         for axis in [Axis::X, Axis::Y] {
             for f in [1.0, 2.0, 5.0, 10.0, 20.0] {
@@ -349,7 +350,7 @@ mod tests {
                 });
             }
         }
-        (obs, e.lp.t1, e.lp.t2)
+        (obs, Controller::from(e.lp))
     }
 
     /// Gaussian noise of `k` stated σ on every part.
@@ -377,9 +378,9 @@ mod tests {
     #[test]
     fn a_fit_stopped_early_is_refused_as_not_converged() {
         let (nom, u) = units();
-        let (obs, t1, t2) = exact_obs(&u);
+        let (obs, shape) = exact_obs(&u);
         let start = Identifiable::of_unit(&nom);
-        let f = fit_with(&obs, &start, t1, t2, 1).unwrap();
+        let f = fit_with(&obs, &start, &shape, 1).unwrap();
         match check_fit(&obs, &f) {
             Err(Refusal::NotConverged {
                 iterations: 1,
@@ -387,7 +388,7 @@ mod tests {
             }) => assert!(step_in_sigma > 1.0, "{step_in_sigma}"),
             other => panic!("{other:?}"),
         }
-        let f = fit(&obs, &start, t1, t2).unwrap();
+        let f = fit(&obs, &start, &shape).unwrap();
         assert!(f.step_in_sigma < MAX_STEP_IN_SIGMA, "{}", f.step_in_sigma);
         // exact values with a stated σ: χ² ≈ 0, refused as not the record's noise
         let err = check_fit(&obs, &f).unwrap_err();
@@ -397,7 +398,7 @@ mod tests {
         );
         // with noise of the stated σ added, accepted
         let noisy = with_noise(&obs, 1.0);
-        let f = fit(&noisy, &start, t1, t2).unwrap();
+        let f = fit(&noisy, &start, &shape).unwrap();
         assert_eq!(check_fit(&noisy, &f), Ok(()));
     }
 
@@ -405,9 +406,9 @@ mod tests {
     fn residuals_far_above_the_stated_noise_are_refused() {
         // the record's σ understated 100 times: χ²/dof ≈ 1e4 for a noisy record
         let (nom, u) = units();
-        let (obs, t1, t2) = exact_obs(&u);
+        let (obs, shape) = exact_obs(&u);
         let obs = with_noise(&obs, 100.0);
-        let f = fit(&obs, &Identifiable::of_unit(&nom), t1, t2).unwrap();
+        let f = fit(&obs, &Identifiable::of_unit(&nom), &shape).unwrap();
         let err = check_fit(&obs, &f).unwrap_err();
         assert!(matches!(err, Refusal::PoorFit { dof: 35, .. }), "{err:?}");
         assert!(err.to_string().contains("χ²/dof = "), "{err}");
@@ -425,9 +426,9 @@ mod tests {
     #[test]
     fn a_main_voltage_of_zero_or_far_off_is_refused() {
         let (nom, u) = units();
-        let (mut obs, _, _) = exact_obs(&u);
+        let (mut obs, _) = exact_obs(&u);
         let e = catalog::find("MG-4").unwrap();
-        let nominal = UnitLoop::new(nom, &e.lp, None);
+        let nominal = UnitLoop::new(nom, &e.lp.into(), None);
         let volts = vec![2.0; obs.len()];
         assert_eq!(check_signal(&obs, &volts, &nominal), Ok(()));
         let mut big = obs.clone();

@@ -22,7 +22,7 @@ pub use judge::{check_fit, check_signal, Refusal};
 
 use crate::model::bench_sim::sine_normal_equations;
 use crate::model::unit::{Axis, Unit, UnitLoop};
-use crate::model::Compensator;
+use crate::model::{Compensator, Controller};
 use num_complex::Complex64;
 
 /// Names of the five identifiable parameters, in the order of [`Identifiable::to_log`].
@@ -81,7 +81,7 @@ impl Identifiable {
     }
     /// A representative unit with H = 1 (every unit with these combinations has the same
     /// currents): A = A/H, K_tq,i = K_tq,i/H, K_amp = 1, K_as,i = K_i/K_tq,i.
-    pub fn representative(&self, t1: f64, t2: f64) -> UnitLoop {
+    pub fn representative(&self, controller: &Controller) -> UnitLoop {
         let ktq = self.h_over_ktq_a_s.map(|s| 1.0 / s);
         let unit = Unit {
             name: "fit".into(),
@@ -91,12 +91,7 @@ impl Identifiable {
             amplifier_gain: [1.0; 2],
             torquer_gain: ktq,
         };
-        UnitLoop {
-            unit,
-            t1,
-            t2,
-            compensator: None::<Compensator>,
-        }
+        UnitLoop::new(unit, controller, None::<Compensator>)
     }
 }
 
@@ -265,8 +260,8 @@ mod tests {
         u.a *= 1.04;
         u.torquer_gain = [u.torquer_gain[0] * 1.02, u.torquer_gain[1] * 0.97];
         u.amplifier_gain[1] *= 1.01;
-        let ul = UnitLoop::new(u.clone(), &e.lp, None);
-        let rep = Identifiable::of_unit(&u).representative(e.lp.t1, e.lp.t2);
+        let ul = UnitLoop::new(u.clone(), &e.lp.into(), None);
+        let rep = Identifiable::of_unit(&u).representative(&e.lp.into());
         for f_hz in [0.5, 3.0, 20.0, 200.0] {
             let s = Complex64::new(0.0, std::f64::consts::TAU * f_hz);
             let (a, b) = (ul.current_response(s), rep.current_response(s));

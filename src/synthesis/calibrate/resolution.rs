@@ -195,8 +195,8 @@ fn sweep_unit(
     comp: bool,
 ) -> (Option<SweepUnit>, Option<Option<f64>>) {
     let nominal = nominal_unit(design);
-    let lp = design.lp;
-    let truth = UnitLoop::new(dev.apply(&nominal), &lp, None);
+    let lp = &design.controller;
+    let truth = UnitLoop::new(dev.apply(&nominal), lp, None);
     let Some(c) = calibrate(&truth, &nominal, setup, seed) else {
         return (None, comp.then_some(None));
     };
@@ -211,7 +211,7 @@ fn sweep_unit(
         a_over_h_u95_pct: (c.fit.ci95(0)[1] / c.fit.ci95(0)[0]).ln() / 2.0 * 100.0,
     };
     let worst = comp.then(|| {
-        let des = unit_compensator(&c.fit.params, lp.t1, lp.t2, &default_unit_spec()).ok()?;
+        let des = unit_compensator(&c.fit.params, lp, &default_unit_spec()).ok()?;
         Some(worst_cross_error_pct(
             &truth,
             Some(&des.c),
@@ -231,7 +231,7 @@ pub fn resolution_study(
     cfg: &StudyConfig,
 ) -> ResolutionStudy {
     let nominal = nominal_unit(design);
-    let nominal_loop = UnitLoop::new(nominal.clone(), &design.lp, None);
+    let nominal_loop = UnitLoop::new(nominal.clone(), &design.controller, None);
     let probe = BenchSetup::new(points, ideal_adc(1e-3), 2000.0, cfg);
     let (min_cross_test, min_cross_voltage_v) = (0..probe.plan.len())
         .map(|k| (k, cross_voltage(&nominal_loop, &probe, k).0))
@@ -244,7 +244,7 @@ pub fn resolution_study(
     let design_worst: Vec<f64> = units[..cfg.sweep_comp_units.min(units.len())]
         .iter()
         .map(|d| {
-            let truth = UnitLoop::new(d.apply(&nominal), &design.lp, None);
+            let truth = UnitLoop::new(d.apply(&nominal), &design.controller, None);
             worst_cross_error_pct(
                 &truth,
                 design.compensator.as_ref(),

@@ -135,7 +135,7 @@ pub fn draw_units(n: usize, seed: u64) -> Vec<UnitDeviation> {
 
 /// The design's nominal unit: the catalog gyro with the amplifier built for its K.
 pub fn nominal_unit(d: &DesignFile) -> Unit {
-    Unit::nominal(&d.gyro, d.gyro.implied_amplifier_gain(d.lp.k))
+    Unit::nominal(&d.gyro, d.gyro.implied_amplifier_gain(d.controller.gain()))
 }
 
 /// The Table 2 module called `name`.
@@ -242,7 +242,7 @@ pub fn calibrate(
         }
     }
     let obs = observations(&recs, setup.resistor_ohm)?;
-    let f = fit(&obs, &Identifiable::of_unit(nominal), truth.t1, truth.t2).ok()?;
+    let f = fit(&obs, &Identifiable::of_unit(nominal), &truth.shape).ok()?;
     Some(Calibrated {
         obs,
         fit: f,
@@ -321,7 +321,7 @@ pub fn coverage_run(
         .enumerate()
         .map(|(k, dev)| {
             let u = dev.apply(&nominal);
-            let truth = UnitLoop::new(u.clone(), &design.lp, None);
+            let truth = UnitLoop::new(u.clone(), &design.controller, None);
             let c = calibrate(&truth, &nominal, &setup, seed_base + k as u64 + 1)?;
             let rec = CoverageRecord {
                 unit: k + 1,
@@ -422,16 +422,16 @@ pub fn compare_compensators(
     let module = module(&cfg.comp_adc.0).unwrap_or_else(|| table2()[0].clone());
     let setup = BenchSetup::new(points, module, cfg.comp_adc.1, cfg);
     let spec = default_unit_spec();
-    let lp = design.lp;
+    let lp = &design.controller;
     let out: Vec<Result<CompRecord, usize>> = units
         .par_iter()
         .enumerate()
         .map(|(k, dev)| {
-            let truth = UnitLoop::new(dev.apply(&nominal), &lp, None);
+            let truth = UnitLoop::new(dev.apply(&nominal), lp, None);
             let seed = seed_base + k as u64 + 1;
             let c = calibrate(&truth, &nominal, &setup, seed).ok_or(k + 1)?;
-            let des = unit_compensator(&c.fit.params, lp.t1, lp.t2, &spec).map_err(|_| k + 1)?;
-            let fitted = c.fit.params.representative(lp.t1, lp.t2);
+            let des = unit_compensator(&c.fit.params, lp, &spec).map_err(|_| k + 1)?;
+            let fitted = c.fit.params.representative(lp);
             let w =
                 |ul: &UnitLoop, comp| worst_cross_error_pct(ul, comp, UNIT_BAND_HZ, WORST_POINTS);
             Ok(CompRecord {

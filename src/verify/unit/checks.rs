@@ -290,7 +290,7 @@ mod tests {
         let e = catalog::find("MG-4").unwrap();
         let mut u = Unit::nominal(&e.gyro, e.gyro.amplifier_gain);
         u.torquer_gain = [u.torquer_gain[0] * 1.02, u.torquer_gain[1] * 0.98];
-        UnitLoop::new(u, &e.lp, None)
+        UnitLoop::new(u, &e.lp.into(), None)
     }
 
     #[test]

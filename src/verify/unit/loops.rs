@@ -7,6 +7,7 @@
 //! Output loop L = P K, input loop L_u = K P. Nothing here uses the complex loop.
 
 use super::super::channels::band_max;
+use super::super::grid::rate_crossover_rad_s;
 use super::super::grid::{grid, sample};
 use super::super::margins::{
     crossing_seeds, crossings_on, dedup_crossings, on_axis, summarize, with_seeds, Margins,
@@ -20,12 +21,16 @@ use num_complex::Complex64;
 const ZERO: Complex64 = Complex64::new(0.0, 0.0);
 const ONE: Complex64 = Complex64::new(1.0, 0.0);
 
-/// Frequency range of every search, rad/s: three decades beyond 1/T1, 1/T2, H/A and both
-/// channels' K_i/H (the symmetric verifier's range when K_x = K_y).
+/// Frequency range of every search, rad/s: three decades beyond the controller's corners
+/// (1/T1, 1/T2 of the paper's loop), H/A and both channels' rate-loop crossovers
+/// |Q_i(jω)| = H ω (the symmetric verifier's range when K_x = K_y).
 pub fn search_range_rad_s(ul: &UnitLoop) -> (f64, f64) {
-    let k = ul.unit.loop_gains();
     let (a, h) = (ul.unit.a, ul.unit.h);
-    let chars = [1.0 / ul.t1, 1.0 / ul.t2, h / a, k[0] / h, k[1] / h];
+    let mut chars = ul.shape.corner_frequencies_rad_s();
+    chars.push(h / a);
+    for ch in 0..2 {
+        chars.extend(rate_crossover_rad_s(|s| ul.q(ch, s), h));
+    }
     let lo = chars.iter().copied().fold(f64::INFINITY, f64::min);
     let hi = chars.iter().copied().fold(0.0, f64::max);
     (lo * 1e-3, hi * 1e3)
@@ -100,9 +105,8 @@ pub fn broken_loop(ul: &UnitLoop, ch: Axis, s: Complex64) -> Complex64 {
 /// with Q_i = N_i/D, l_i = N_i (H s D + N_j) / (A² s⁴ D² + H s D (H s D + N_j)).
 pub fn broken_loop_tf(ul: &UnitLoop, ch: Axis) -> (Poly, Poly) {
     let k = ul.unit.loop_gains();
-    let (t1, t2) = (ul.t1, ul.t2);
-    let d = Poly::from_descending(&[t1 * t2 * t2, 2.0 * t1 * t2, t1, 0.0]);
-    let n = |i: usize| Poly::from_descending(&[k[i] * t1, k[i]]);
+    let (w, d) = ul.shape.num_den();
+    let n = |i: usize| w.scale(k[i]);
     let (ni, nj) = (n(ch.index()), n(ch.other().index()));
     let hsd = d.mul(&Poly::from_descending(&[ul.unit.h, 0.0]));
     let inner = hsd.add(&nj);
@@ -171,7 +175,7 @@ mod tests {
         let e = catalog::find("MG-4").unwrap();
         let mut u = Unit::nominal(&e.gyro, e.gyro.amplifier_gain);
         u.torquer_gain = [u.torquer_gain[0] * sx, u.torquer_gain[1] * sy];
-        UnitLoop::new(u, &e.lp, None)
+        UnitLoop::new(u, &e.lp.into(), None)
     }
 
     /// The broken loop from the 2×2 matrices equals its closed form (derived by hand from

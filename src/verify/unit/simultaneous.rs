@@ -39,10 +39,8 @@ pub fn eigenvalues(l: &Matrix2) -> [Complex64; 2] {
 pub fn simultaneous_margins(ul: &UnitLoop) -> Margins {
     let (lo, hi) = search_range_rad_s(ul);
     let nut = ul.unit.h / ul.unit.a;
-    let special = [
-        Complex64::new(-1e-6 * nut, nut),
-        Complex64::new(-1.0 / ul.t2, 0.0),
-    ];
+    let mut special = vec![Complex64::new(-1e-6 * nut, nut)];
+    special.extend(ul.shape.zpk().poles.into_iter().filter(|p| p.norm() > 0.0));
     let base = grid(lo, hi, &special);
     let (mut g, mut p) = (Vec::new(), Vec::new());
     for branch in 0..2 {

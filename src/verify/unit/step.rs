@@ -192,7 +192,7 @@ mod tests {
             num: vec![0.02],
             den: vec![0.01, 1.0],
         });
-        UnitLoop::new(u, &e.lp, c)
+        UnitLoop::new(u, &e.lp.into(), c)
     }
 
     #[test]

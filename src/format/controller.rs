@@ -1,0 +1,66 @@
+//! The controller as design files write it: `controller: {structure, params, num, den}`
+//! and, for the paper's structure, `loop: {K, T1, T2}`.
+
+use super::design::Num;
+use serde::{Deserialize, Serialize};
+use serde_json::{Map, Value};
+
+/// The loop W(s) = K (T1 s + 1)/(T1 s (T2 s + 1)²).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct LoopRecord {
+    #[serde(rename = "K")]
+    pub k: Num,
+    #[serde(rename = "T1")]
+    pub t1: Num,
+    #[serde(rename = "T2")]
+    pub t2: Num,
+}
+
+/// The controller as written: its structure, named parameters (in the structure's
+/// order), Q(s) = num/den in descending powers of s, and the amplifier gain its loop gain
+/// implies (where it has one).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(default)]
+pub struct ControllerRecord {
+    pub structure: String,
+    pub params: Map<String, Value>,
+    pub num: Vec<Num>,
+    pub den: Vec<Num>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub implied_amplifier_gain_a_per_v: Option<Num>,
+}
+
+impl ControllerRecord {
+    pub fn new(gyro: &crate::model::Gyro, c: &crate::model::Controller) -> Self {
+        let (n, d) = c.num_den();
+        Self {
+            structure: c.structure().name().to_string(),
+            params: c
+                .named_params()
+                .into_iter()
+                .map(|(p, x)| {
+                    (
+                        p.name.to_string(),
+                        serde_json::to_value(Num(x)).unwrap_or(Value::Null),
+                    )
+                })
+                .collect(),
+            num: n.descending().into_iter().map(Num).collect(),
+            den: d.descending().into_iter().map(Num).collect(),
+            implied_amplifier_gain_a_per_v: c
+                .loop_gain()
+                .map(|k| Num(gyro.implied_amplifier_gain(k))),
+        }
+    }
+}
+
+impl LoopRecord {
+    /// The paper's `loop: {K, T1, T2}` of a `pi_double_lag` controller.
+    pub fn of(c: &crate::model::Controller) -> Option<Self> {
+        c.as_pi_double_lag().map(|l| LoopRecord {
+            k: Num(l.k),
+            t1: Num(l.t1),
+            t2: Num(l.t2),
+        })
+    }
+}
