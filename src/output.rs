@@ -17,6 +17,8 @@ use crate::verify::catalog::{compare_catalog, CatalogComparison};
 use crate::verify::checks::{self, Check, Kind};
 use serde_json::Value;
 
+pub mod guard;
+
 /// `design.yaml` as a JSON value (emitted as YAML by `crate::format::yaml`): the typed
 /// [`DesignRecord`] with the report's metrics filled in.
 pub fn design_value(spec: &Spec, spec_file: &str, r: &Synthesis) -> Value {
@@ -160,11 +162,21 @@ pub fn summary_text_with(
     s
 }
 
-/// "What sets the design": one line per active constraint (the report's words), or
-/// nothing for an infeasible design.
+/// "What sets the design": one line per active constraint (the report's words); for an
+/// infeasible design, what binds and why it is not met (the report's list).
 fn active_summary(spec: &Spec, r: &Synthesis) -> String {
     let Some(list) = ActiveConstraintRecord::list(r, spec.objective) else {
-        return String::new();
+        // the compensator's failure has its own line above
+        let inf = crate::format::design::Infeasibility {
+            compensator: None,
+            ..crate::format::design::infeasibility(spec, r)
+        };
+        let lines = report::why_not_met_lines(&r.checks, Some(&inf), |k| k.to_string(), "");
+        let mut s = String::from("why the requirements are not met:\n");
+        for l in lines {
+            s += &format!("  {}\n", crate::util::quote::terminal(&l));
+        }
+        return s;
     };
     let obj = ObjectiveRecord {
         name: spec.objective.name().to_string(),
@@ -241,6 +253,9 @@ pub enum RunError {
         path: String,
         error: std::io::Error,
     },
+    /// The default output folder holds another design or committed results
+    /// ([`guard::check_default_dir`]); nothing was written.
+    Overwrite(guard::OverwriteRefused),
 }
 
 impl std::fmt::Display for RunError {
@@ -248,6 +263,7 @@ impl std::fmt::Display for RunError {
         match self {
             RunError::Input(e) => write!(f, "{e}"),
             RunError::Output { path, error } => write!(f, "{path}: cannot write output: {error}"),
+            RunError::Overwrite(e) => write!(f, "{e}"),
         }
     }
 }
@@ -272,11 +288,31 @@ pub fn run_spec(
     run_spec_as(spec_path, out, SummaryFormat::Text)
 }
 
+/// Whether a run may change files of its default output folder that are not its own.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Overwrite {
+    /// Refuse another spec's design or committed results ([`guard::check_default_dir`]).
+    Guarded,
+    /// `--force`: overwrite them.
+    Forced,
+}
+
 /// [`run_spec`] with the summary in the given form.
 pub fn run_spec_as(
     spec_path: &std::path::Path,
     out: Option<&std::path::Path>,
     format: SummaryFormat,
+) -> Result<(Synthesis, String), RunError> {
+    run_spec_with(spec_path, out, format, Overwrite::Guarded)
+}
+
+/// [`run_spec_as`], the default output folder guarded or not (`overwrite`). An explicit
+/// `out` is never guarded: the folder was named.
+pub fn run_spec_with(
+    spec_path: &std::path::Path,
+    out: Option<&std::path::Path>,
+    format: SummaryFormat,
+    overwrite: Overwrite,
 ) -> Result<(Synthesis, String), RunError> {
     let spec = crate::format::yaml::read_spec(spec_path).map_err(RunError::Input)?;
     let spec_file = spec_path.display().to_string();
@@ -308,14 +344,17 @@ pub fn run_spec_as(
         &report::ReportOptions::default(),
         &known,
     )?;
-    crate::util::io::create_dir_all(&dir).map_err(|e| RunError::Output {
-        path: dir.display().to_string(),
-        error: e,
-    })?;
     let pieces = rep.file_pieces();
     let mut files: Vec<(std::path::PathBuf, Vec<&[u8]>)> =
         vec![(design_path, vec![design.as_bytes()])];
     files.extend(pieces_in(&dir, &pieces));
+    if out.is_none() && overwrite == Overwrite::Guarded {
+        guard::check_default_dir(&dir, spec_path, &files).map_err(RunError::Overwrite)?;
+    }
+    crate::util::io::create_dir_all(&dir).map_err(|e| RunError::Output {
+        path: dir.display().to_string(),
+        error: e,
+    })?;
     let names: Vec<String> = files
         .iter()
         .filter_map(|(p, _)| p.file_name())

@@ -56,12 +56,24 @@ fn init_spec_synthesizes_as_is_for_every_catalog_gyro() {
         let o = bin(&["init", "--gyro", name, "--out", spec.to_str().unwrap()]);
         assert!(o.status.success(), "{name}: {}", text(&o.stderr));
         let written = fs::read_to_string(&spec).unwrap();
-        // The same text is printed without --out.
-        let printed = bin(&["init", "--gyro", name]);
-        assert_eq!(text(&printed.stdout), written, "{name}");
+        // The same text is printed without --out, but for the name (the file's stem, so
+        // the output folder is the file's own) and the header line naming the file.
+        let printed = text(&bin(&["init", "--gyro", name]).stdout);
+        let body = |t: &str| {
+            t.lines()
+                .filter(|l| !l.starts_with("name:") && !l.starts_with("# Synthesize:"))
+                .collect::<Vec<_>>()
+                .join("\n")
+        };
+        assert_eq!(body(&printed), body(&written), "{name}");
 
         // The stated requirements are the uncommented lines, with the values written.
         let s = parse_spec("t.yaml", &written).unwrap();
+        assert_eq!(s.name, name.replace(' ', "_"), "{name}");
+        assert_eq!(
+            parse_spec("t.yaml", &printed).unwrap().name,
+            dtg_synth::spec::template::spec_name_of(name)
+        );
         assert_eq!(s.gyro, e.gyro, "{name}");
         let expected = [
             (Requirement::BandwidthHz, 50.0),
@@ -206,4 +218,176 @@ fn init_refuses_to_replace_a_file_and_unknown_gyros() {
     for n in catalog::names() {
         assert!(e.contains(n), "{e}");
     }
+}
+
+#[test]
+fn init_out_names_the_spec_after_its_file() {
+    let dir = tempfile::tempdir().unwrap();
+    for (file, want) in [
+        ("my.yaml", "my"),
+        ("my spec.yml", "my_spec"),
+        ("x.y.yaml", "x.y"),
+        ("ünï.yaml", "n_"),
+        ("---.yaml", "mg4"),
+    ] {
+        let f = dir.path().join(file);
+        let o = bin(&["init", "--gyro", "MG-4", "--out", f.to_str().unwrap()]);
+        assert!(o.status.success(), "{file}: {}", text(&o.stderr));
+        let s = parse_spec(file, &fs::read_to_string(&f).unwrap()).unwrap();
+        assert_eq!(s.name, want, "{file}");
+        assert!(
+            text(&o.stdout).contains(&format!("results/{want}/")),
+            "{}",
+            text(&o.stdout)
+        );
+    }
+    let f = dir.path().join("grid.yaml");
+    let o = bin(&["init", "--sweep", "--out", f.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert!(fs::read_to_string(&f).unwrap().contains("\nname: grid "));
+}
+
+/// The inline gyro of `init --gyro-a ...`: every parameter exactly as given.
+fn inline_args(extra: &[&str]) -> Vec<String> {
+    let mut v: Vec<String> = [
+        "init",
+        "--gyro-name",
+        "my-dtg",
+        "--gyro-a",
+        "5.123456789e-7",
+        "--gyro-h",
+        "1.5e-3",
+        "--gyro-angle-sensor-gain",
+        "6",
+        "--gyro-torquer-gain",
+        "0.013",
+        "--gyro-amplifier-gain",
+        "4",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    v.extend(extra.iter().map(|s| s.to_string()));
+    v
+}
+
+#[test]
+fn init_writes_an_inline_gyro_from_flags_or_a_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = dir.path().join("own.yaml");
+    let args = inline_args(&["--gyro-rate-range-dps", "150", "--out", f.to_str().unwrap()]);
+    let o = Command::new(BIN).args(&args).output().unwrap();
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let written = fs::read_to_string(&f).unwrap();
+    let s = parse_spec("own.yaml", &written).unwrap_or_else(|e| panic!("{e}\n{written}"));
+    let want = dtg_synth::model::Gyro {
+        name: "my-dtg".into(),
+        a: 5.123456789e-7,
+        h: 1.5e-3,
+        angle_sensor_gain: 6.0,
+        torquer_gain: 0.013,
+        amplifier_gain: 4.0,
+        rate_range_dps: Some(150.0),
+    };
+    assert_eq!(s.gyro, want);
+    assert_eq!(s.name, "own");
+    assert_eq!(s.search, SearchBounds::default_for(&want));
+    // It synthesizes: exit 0 or 2, never 1.
+    let o = Command::new(BIN)
+        .arg(&f)
+        .arg("--out")
+        .arg(dir.path().join("out"))
+        .output()
+        .unwrap();
+    assert!(
+        matches!(o.status.code(), Some(0 | 2)),
+        "{:?} {}",
+        o.status,
+        text(&o.stderr)
+    );
+    // --gyro-file reads that spec's gyro (or a bare gyro table) into a sweep that runs.
+    let table = dir.path().join("gyro.yaml");
+    fs::write(
+        &table,
+        "name: my-dtg\nA: 5.123456789e-7\nH: 1.5e-3\nangle_sensor_gain: 6\n\
+         torquer_gain: 0.013\namplifier_gain: 4\nrate_range_dps: 150\n",
+    )
+    .unwrap();
+    for src in [&f, &table] {
+        let again = dir.path().join("again.yaml");
+        let _ = fs::remove_file(&again);
+        let o = bin(&[
+            "init",
+            "--gyro-file",
+            src.to_str().unwrap(),
+            "--out",
+            again.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", text(&o.stderr));
+        let g = parse_spec("again.yaml", &fs::read_to_string(&again).unwrap())
+            .unwrap()
+            .gyro;
+        assert_eq!(g, want);
+    }
+    let sw = dir.path().join("own_sweep.yaml");
+    let o = bin(&[
+        "init",
+        "--sweep",
+        "--gyro-file",
+        table.to_str().unwrap(),
+        "--out",
+        sw.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let o = Command::new(BIN)
+        .arg("sweep")
+        .arg(&sw)
+        .arg("--out")
+        .arg(dir.path().join("sw"))
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    let lines = fs::read_to_string(dir.path().join("sw/results.jsonl")).unwrap();
+    assert_eq!(lines.lines().count(), 2);
+    assert!(lines.contains("\"my-dtg\""), "{lines}");
+}
+
+#[test]
+fn init_refuses_bad_inline_gyros_naming_the_flag() {
+    let dir = tempfile::tempdir().unwrap();
+    for (flag, value) in [
+        ("--gyro-a", "-5e-7"),
+        ("--gyro-h", "inf"),
+        ("--gyro-torquer-gain", "0"),
+        ("--gyro-amplifier-gain", "1e30"),
+        ("--gyro-rate-range-dps", "NaN"),
+        ("--gyro-name", "a\nb"),
+    ] {
+        let mut args = inline_args(&[]);
+        match args.iter().position(|a| a == flag) {
+            Some(i) => args[i + 1] = value.to_string(),
+            None => args.extend([flag.to_string(), value.to_string()]),
+        }
+        let out = dir.path().join("x.yaml");
+        args.extend(["--out".to_string(), out.to_str().unwrap().to_string()]);
+        let o = Command::new(BIN).args(&args).output().unwrap();
+        let e = text(&o.stderr);
+        assert_eq!(o.status.code(), Some(1), "{flag} {value}: {e}");
+        assert!(e.starts_with(&format!("error: {flag}: ")), "{flag}: {e}");
+        assert!(!out.exists(), "{flag}: a file was written");
+    }
+    // An incomplete inline gyro, or one beside --gyro: usage errors.
+    for args in [
+        vec!["init", "--gyro-a", "5e-7", "--gyro-h", "1e-3"],
+        vec!["init", "--gyro", "MG-4", "--gyro-a", "5e-7"],
+    ] {
+        let o = bin(&args);
+        assert_eq!(o.status.code(), Some(1), "{args:?}");
+        assert!(o.stdout.is_empty());
+    }
+    let bad = dir.path().join("bad.yaml");
+    fs::write(&bad, "name: g\nA: 1.0e-6\nH: -1\n").unwrap();
+    let o = bin(&["init", "--gyro-file", bad.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(text(&o.stderr).contains("bad.yaml:3: field `H`"), "{}", text(&o.stderr));
 }

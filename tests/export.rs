@@ -1,6 +1,6 @@
-//! `dtg-synth export` (issue part 4): the python-control script's `--check` figures against
-//! `dtg-synth verify --json`; the JSON state space against the verifier's channels and
-//! poles; the MATLAB script's numbers parsed back; determinism; bad inputs.
+//! `dtg-synth export`: the python-control script's `--check` figures (every metric the design
+//! file reports) against `dtg-synth verify --json`; the JSON state space against the
+//! verifier's channels and poles; the MATLAB script's numbers parsed back; determinism; bad inputs.
 //!
 //! Python policy as tests/python_reference.rs: python3 with python-control 0.10.2, numpy and
 //! scipy is required (`.ci/run` installs them); missing, the test FAILS and says so.
@@ -66,8 +66,9 @@ fn f(v: &Value, key: &str) -> f64 {
         .unwrap_or_else(|| panic!("no number {key} in {v}"))
 }
 
-/// Python --check figures against verify --json: margins, crossings, poles, bandwidth,
-/// cross error (tolerances 1e-6 relative, 1e-3°).
+/// Python --check figures against verify --json: every metric the design file reports
+/// (margins, crossings, poles, bandwidth, cross error; tolerances 1e-6 relative, 1e-3° for
+/// the loop-at-a-time phase margins; the rest in [`robustness_and_step`]).
 fn compare(id: &str, py: &Value, vj: &Value, comp: bool) {
     let m = &vj["metrics"];
     let (pl, vl) = (&py["loop_at_a_time"], &m["loop_at_a_time"]);
@@ -164,11 +165,92 @@ fn compare(id: &str, py: &Value, vj: &Value, comp: bool) {
     assert_poles_match(id, &ours, &theirs, 1e-6);
     let d = rel(f(py, "max_pole_re_per_s"), -f(m, "min_decay_rate_per_s"));
     assert!(d < 1e-6, "{id}: max Re p ({d:e})");
+    robustness_and_step(id, py, m, comp);
     for (k, v) in py["deviations_rel"].as_object().unwrap() {
         assert!(
             v.as_f64().unwrap() < 1e-9,
             "{id}: python's {k} deviates by {v}"
         );
+    }
+}
+
+/// The rest of what the design file reports, python's figures against the verifier's:
+/// main-channel peak, simultaneous margins and every crossing, balanced disk margin
+/// (python-control's `disk_margins`), the sigma_max peaks of S and T, damping, decay,
+/// step overshoot, peak and settling time, with and without the compensator. Values within
+/// 1e-6 relative (1e-6 deg for angles); frequencies of sharp peaks and crossings 1e-6
+/// relative. The location of a flat maximum is defined only to about the square root of
+/// the machine epsilon of its value: the main-channel peak frequency (a maximum of 0.1 dB
+/// over decades) within 1e-3, the step's peak time within 1e-4.
+fn robustness_and_step(id: &str, py: &Value, m: &Value, comp: bool) {
+    let close = |what: &str, a: f64, b: f64, tol: f64| {
+        let d = rel(a, b);
+        assert!(d < tol, "{id}: {what}: python {a} verify {b} ({d:e})");
+    };
+    let loop_of = |k: &str| {
+        if comp {
+            format!("loop_{k}")
+        } else {
+            k.to_string()
+        }
+    };
+    for (pk, vk, tol) in [
+        ("peak_db", "peak_db".to_string(), 1e-6),
+        ("peak_hz", "peak_hz".to_string(), 1e-3),
+        ("loop_peak_db", loop_of("peak_db"), 1e-6),
+        ("loop_peak_hz", loop_of("peak_hz"), 1e-3),
+        ("disk_margin_alpha", "disk_margin_alpha".into(), 1e-6),
+        ("disk_margin_db", "disk_margin_db".into(), 1e-6),
+        ("disk_margin_deg", "disk_margin_deg".into(), 1e-6),
+        ("sensitivity_peak_db", "sensitivity_peak_db".into(), 1e-6),
+        ("complementary_peak_db", "complementary_peak_db".into(), 1e-6),
+        ("min_damping", "min_damping".into(), 1e-6),
+        ("min_decay_rate_per_s", "min_decay_rate_per_s".into(), 1e-6),
+        ("overshoot_pct", "overshoot_pct".into(), 1e-6),
+        ("settling_time_s", "settling_time_s".into(), 1e-6),
+        ("peak_time_s", "peak_time_s".into(), 1e-4),
+        ("loop_overshoot_pct", loop_of("overshoot_pct"), 1e-6),
+        ("loop_settling_time_s", loop_of("settling_time_s"), 1e-6),
+    ] {
+        close(pk, f(py, pk), f(m, &vk), tol);
+    }
+    for (pk, vk) in [
+        ("disk_margin_hz", "disk_margin_hz"),
+        ("sensitivity_peak_hz", "sensitivity_peak_hz"),
+        ("complementary_peak_hz", "complementary_peak_hz"),
+    ] {
+        close(pk, f(py, pk), f(m, vk).abs(), 1e-6);
+    }
+    // Simultaneous margins: python's eigenvalue loci of the 2×2 loop (|Hz|) against the
+    // verifier's complex loop over ±ω (signed Hz).
+    let (ps, vs) = (&py["simultaneous"], &m["simultaneous"]);
+    close("simultaneous gain margin", f(ps, "gain_margin_db"), f(vs, "gain_margin_db"), 1e-6);
+    close("simultaneous gain margin hz", f(ps, "gain_margin_hz"), f(vs, "gain_margin_hz").abs(), 1e-6);
+    close("simultaneous phase margin hz", f(ps, "phase_margin_hz"), f(vs, "phase_margin_hz").abs(), 1e-6);
+    let dpm = (f(ps, "phase_margin_deg") - f(vs, "phase_margin_deg")).abs();
+    assert!(dpm < 1e-6, "{id}: simultaneous phase margin ({dpm:e} deg)");
+    for (key, what) in [
+        ("phase_crossings", "gain_margin_db"),
+        ("gain_crossings", "phase_margin_deg"),
+    ] {
+        let sorted = |v: &Value| {
+            let mut c: Vec<(f64, f64)> = v[key]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|x| (f(x, what), f(x, "freq_hz").abs()))
+                .collect();
+            c.sort_by(|a, b| a.0.total_cmp(&b.0));
+            c
+        };
+        let (a, b) = (sorted(ps), sorted(vs));
+        assert_eq!(a.len(), b.len(), "{id}: simultaneous {key}: python {a:?} verify {b:?}");
+        for (x, y) in a.iter().zip(&b) {
+            assert!(
+                (x.0 - y.0).abs() < 1e-6 && rel(x.1, y.1) < 1e-6,
+                "{id}: simultaneous {key}: python {x:?} verify {y:?}"
+            );
+        }
     }
 }
 

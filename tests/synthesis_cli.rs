@@ -116,6 +116,27 @@ fn committed_infeasible_spec_names_the_gain_margin() {
     assert_eq!(code, Some(2), "{stdout}");
     let r = std::fs::read_to_string(t.path().join("report.md")).unwrap();
     assert!(r.contains("`gain_margin_db` is not met"), "{r}");
+    // The terminal names what binds as the report's list does, item for item.
+    let items: Vec<String> = r
+        .split("### Why the requirements are not met")
+        .nth(1)
+        .expect("report section")
+        .lines()
+        .skip_while(|l| !l.starts_with("- "))
+        .take_while(|l| l.starts_with("- "))
+        .map(|l| l[2..].replace('`', "").replace(" (recorded in the file)", ""))
+        .collect();
+    assert!(items.len() >= 3, "{items:?}");
+    let shown: Vec<&str> = stdout
+        .split("why the requirements are not met:\n")
+        .nth(1)
+        .unwrap_or_else(|| panic!("no reasons in the summary:\n{stdout}"))
+        .lines()
+        .take_while(|l| l.starts_with("  "))
+        .map(str::trim)
+        .collect();
+    assert_eq!(shown, items, "{stdout}");
+    assert!(stdout.contains("  bandwidth_hz binds: achieved 97.05 at the limit 97.00 Hz\n"));
 }
 
 #[test]

@@ -567,7 +567,9 @@ fn discrete_record(spec: &Spec, r: &Synthesis) -> Option<DiscreteRecord> {
     })
 }
 
-fn infeasibility(spec: &Spec, r: &Synthesis) -> Infeasibility {
+/// Why a synthesis is infeasible, as `design.yaml` records it: the binding requirements,
+/// the search bounds the loop ended on, the compensator that could not be designed.
+pub fn infeasibility(spec: &Spec, r: &Synthesis) -> Infeasibility {
     Infeasibility {
         binding: shortfalls(&r.checks)
             .iter()

@@ -237,50 +237,207 @@ fn other_sections(gyro: &Gyro) -> String {
     s
 }
 
+/// The gyro of a template: a catalog gyro (written by its name) or an inline one
+/// (written as a table of its parameters).
+#[derive(Debug, Clone, PartialEq)]
+pub enum TemplateGyro {
+    Catalog(Gyro),
+    Inline(Gyro),
+}
+
+impl TemplateGyro {
+    pub fn gyro(&self) -> &Gyro {
+        match self {
+            TemplateGyro::Catalog(g) | TemplateGyro::Inline(g) => g,
+        }
+    }
+
+    /// The spec name when no file names it: the gyro's name as [`spec_name_of`] makes it
+    /// ("MG-4" -> "mg4"), other characters than a spec name's as `_`.
+    pub fn default_name(&self) -> String {
+        spec_name_from(&spec_name_of(&self.gyro().name), "my_gyro")
+    }
+}
+
+/// A spec name made of any text (`init --out FILE`: the file's stem): other characters
+/// than letters, digits, '.', '_' and '-' as `_` ([`crate::spec::validate::name_from`]),
+/// `fallback` where that is no valid spec name.
+pub fn spec_name_from(text: &str, fallback: &str) -> String {
+    let n: String = crate::spec::validate::name_from(text, fallback)
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || matches!(c, '.' | '_' | '-') {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    if crate::spec::validate::check_spec_name(&n).is_ok() {
+        n
+    } else {
+        fallback.to_string()
+    }
+}
+
+/// The spec name `init --out FILE` writes: FILE's stem ([`spec_name_from`]), so the
+/// output folder `results/<name>/` is the file's own and no other spec's.
+pub fn spec_name_of_file(file: &std::path::Path, fallback: &str) -> String {
+    let stem = file
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    spec_name_from(&stem, fallback)
+}
+
+/// A number as a template writes a gyro parameter: the shortest text that reads back
+/// as the same f64, as a YAML float.
+fn exact_num(x: f64) -> String {
+    let s = format!("{x:?}");
+    if s.contains('e') {
+        crate::util::fmt::yaml_float_text(&s)
+    } else {
+        s
+    }
+}
+
+/// A gyro name as a YAML double-quoted string (JSON's quoting, which YAML reads alike).
+fn yaml_str(s: &str) -> String {
+    serde_json::to_string(s).unwrap_or_else(|_| "\"inline\"".into())
+}
+
+/// The `gyro:` lines of a spec template.
+fn gyro_lines(g: &TemplateGyro) -> String {
+    match g {
+        TemplateGyro::Catalog(gyro) => line(
+            0,
+            true,
+            "gyro",
+            &format!("{:?}", gyro.name),
+            &format!(
+                "catalog: {}; or an inline table (see `dtg-synth --help`)",
+                catalog::names().join(", ")
+            ),
+        ),
+        TemplateGyro::Inline(gyro) => {
+            let mut s = line(
+                0,
+                true,
+                "gyro",
+                "",
+                &format!("inline; or a catalog name ({})", catalog::names().join(", ")),
+            );
+            s += &line(2, true, "name", &yaml_str(&gyro.name), "names the gyro in reports");
+            for (key, x, r, what) in [
+                ("A", gyro.a, ranges::INERTIA, "equatorial moment of inertia of the rotor"),
+                ("H", gyro.h, ranges::MOMENTUM, "angular momentum of the rotor"),
+                (
+                    "angle_sensor_gain",
+                    gyro.angle_sensor_gain,
+                    ranges::ANGLE_SENSOR_GAIN,
+                    "angle-sensor gain K_as",
+                ),
+                ("torquer_gain", gyro.torquer_gain, ranges::TORQUER_GAIN, "torquer gain K_tq"),
+                (
+                    "amplifier_gain",
+                    gyro.amplifier_gain,
+                    ranges::AMPLIFIER_GAIN,
+                    "amplifier gain K_amp of a reference loop (sets the default K search)",
+                ),
+            ] {
+                s += &line(2, true, key, &exact_num(x), &format!("{}, {what}", r.unit));
+            }
+            match gyro.rate_range_dps {
+                Some(w) => {
+                    s += &line(
+                        2,
+                        true,
+                        "rate_range_dps",
+                        &exact_num(w),
+                        &format!("{}, measuring range (optional)", ranges::RATE_RANGE.unit),
+                    )
+                }
+                None => {
+                    s += &line(
+                        2,
+                        false,
+                        "rate_range_dps",
+                        "150",
+                        &format!("{}, measuring range (optional)", ranges::RATE_RANGE.unit),
+                    )
+                }
+            }
+            s
+        }
+    }
+}
+
 /// A commented synthesis spec for a catalog gyro: every key, with its unit, range and
 /// default; it synthesizes as it is (`dtg-synth FILE`).
 pub fn spec_template(gyro_name: &str) -> Result<String, String> {
-    let gyro = catalog_gyro(gyro_name)?;
-    let name = spec_name_of(&gyro.name);
+    let g = TemplateGyro::Catalog(catalog_gyro(gyro_name)?);
+    Ok(spec_template_for(&g, &g.default_name(), None))
+}
+
+/// [`spec_template`] for any gyro, naming the spec `name` (a valid spec name); `file`:
+/// the path it is written to, for its header.
+pub fn spec_template_for(g: &TemplateGyro, name: &str, file: Option<&str>) -> String {
+    let gyro = g.gyro();
+    let run = file
+        .map(|f| crate::util::quote::shell_comment(&crate::util::quote::shell_word(f)))
+        .unwrap_or_else(|| format!("{name}.yaml"));
+    let written_by = match g {
+        TemplateGyro::Catalog(_) => format!(
+            "`dtg-synth init --gyro {}`",
+            crate::util::quote::shell_comment(&crate::util::quote::shell_word(&gyro.name))
+        ),
+        TemplateGyro::Inline(_) => "`dtg-synth init` with an inline gyro".to_string(),
+    };
+    let limits_note = match g {
+        TemplateGyro::Catalog(_) => "",
+        TemplateGyro::Inline(_) => {
+            "# The requirements below are levels every catalog gyro meets; a gyro of your own\n\
+             # may miss some (exit 2): the summary then says which bind.\n"
+        }
+    };
     let mut s = format!(
-        "# dtg-synth synthesis spec for {g} (written by `dtg-synth init --gyro {w}`).\n\
-         # Synthesize: dtg-synth {name}.yaml [--out DIR]   (default output: results/{name}/)\n\
+        "# dtg-synth synthesis spec for {g} (written by {written_by}).\n\
+         # Synthesize: dtg-synth {run} [--out DIR]   (default output: results/{name}/)\n\
          # Exit codes: 0 every requirement met, 1 input error, 2 some requirement not met.\n\
          # Uncomment a line to state that requirement; `min` keys are lower bounds, `max`\n\
-         # keys upper bounds.\n",
-        g = gyro.name,
-        w = crate::util::quote::shell_word(&gyro.name),
+         # keys upper bounds.\n{limits_note}",
+        g = crate::util::quote::shell_comment(&gyro.name),
     );
     s += &line(
         0,
         true,
         "name",
-        &name,
+        name,
         "names the output folder (letters, digits, '.', '_', '-')",
     );
-    s += &line(
-        0,
-        true,
-        "gyro",
-        &format!("{:?}", gyro.name),
-        &format!(
-            "catalog: {}; or an inline table (see `dtg-synth --help`)",
-            catalog::names().join(", ")
-        ),
-    );
+    s += &gyro_lines(g);
     s += &requirements_section(&TEMPLATE_ACTIVE);
-    s += &other_sections(&gyro);
-    Ok(s)
+    s += &other_sections(gyro);
+    s
 }
 
 /// A small sweep file for a catalog gyro (two specs: two gain-margin levels), with the
 /// sweep format in comments; `dtg-synth sweep FILE` runs it.
 pub fn sweep_template(gyro_name: &str) -> Result<String, String> {
-    let gyro = catalog_gyro(gyro_name)?;
-    let name = format!("{}_sweep", spec_name_of(&gyro.name));
+    let g = TemplateGyro::Catalog(catalog_gyro(gyro_name)?);
+    let name = format!("{}_sweep", g.default_name());
+    Ok(sweep_template_for(&g, &name, None))
+}
+
+/// [`sweep_template`] for any gyro, naming the sweep `name`; `file`: where it is written.
+pub fn sweep_template_for(g: &TemplateGyro, name: &str, file: Option<&str>) -> String {
+    let gyro = g.gyro();
+    let run = file
+        .map(|f| crate::util::quote::shell_comment(&crate::util::quote::shell_word(f)))
+        .unwrap_or_else(|| format!("{name}.yaml"));
     let mut s = format!(
-        "# dtg-synth sweep file for {g} (written by `dtg-synth init --sweep --gyro {w}`).\n\
-         # Run: dtg-synth sweep {name}.yaml [--out DIR] [--jobs N]   (default output:\n\
+        "# dtg-synth sweep file for {g} (written by `dtg-synth init --sweep`).\n\
+         # Run: dtg-synth sweep {run} [--out DIR] [--jobs N]   (default output:\n\
          # results/sweeps/{name}/). The keys of a spec (`dtg-synth init` prints one), with\n\
          # `gyros` (a list, or `all`) instead of `gyro`; any requirement, search, objective,\n\
          # compensator or tolerances key may give a list of values, and the specs are the\n\
@@ -289,15 +446,33 @@ pub fn sweep_template(gyro_name: &str) -> Result<String, String> {
          #   a linear range:      bandwidth_hz: {{from: 20, to: 100, steps: 5}}\n\
          #   a geometric range:   cross_error_pct: {{from: 1, to: 16, steps: 5, log: true}}\n\
          #   pairs [min, max]:    search: {{T2: [[3.0e-5, 5.0e-3], [1.0e-4, 2.0e-3]]}}\n",
-        g = gyro.name,
-        w = crate::util::quote::shell_word(&gyro.name),
+        g = crate::util::quote::shell_comment(&gyro.name),
     );
-    s += &line(0, true, "name", &name, "names the output folder");
+    s += &line(0, true, "name", name, "names the output folder");
+    let gyros = match g {
+        TemplateGyro::Catalog(_) => format!("[{:?}]", gyro.name),
+        TemplateGyro::Inline(_) => {
+            let mut t = format!(
+                "[{{name: {}, A: {}, H: {}, angle_sensor_gain: {}, torquer_gain: {}, \
+                 amplifier_gain: {}",
+                yaml_str(&gyro.name),
+                exact_num(gyro.a),
+                exact_num(gyro.h),
+                exact_num(gyro.angle_sensor_gain),
+                exact_num(gyro.torquer_gain),
+                exact_num(gyro.amplifier_gain)
+            );
+            if let Some(w) = gyro.rate_range_dps {
+                t += &format!(", rate_range_dps: {}", exact_num(w));
+            }
+            t + "}]"
+        }
+    };
     s += &line(
         0,
         true,
         "gyros",
-        &format!("[{:?}]", gyro.name),
+        &gyros,
         &format!("a list, or `all` ({})", catalog::names().join(", ")),
     );
     s += "requirements:\n";
@@ -316,7 +491,7 @@ pub fn sweep_template(gyro_name: &str) -> Result<String, String> {
         Objective::DEFAULT.name(),
         "one value or a list",
     );
-    Ok(s)
+    s
 }
 
 /// The spec-key reference of `dtg-synth --help`: every key with its unit, range and

@@ -30,6 +30,11 @@ pub(crate) struct Cli {
     #[arg(long, value_name = "DIR", requires = "spec")]
     pub(crate) out: Option<PathBuf>,
 
+    /// Overwrite results/<name>/ even when it holds another spec's design or committed
+    /// results (without it such a run is refused, exit 1, nothing written).
+    #[arg(long, requires = "spec")]
+    pub(crate) force: bool,
+
     /// Print the synthesis summary as JSON instead of text (the files are written alike).
     #[arg(long, requires = "spec")]
     pub(crate) json: bool,
@@ -172,18 +177,11 @@ pub(crate) enum Command {
     /// Print (or write) a commented spec, or a small sweep file, to start from.
     ///
     /// Every spec key with its unit, range and default; the file synthesizes as it is:
-    /// `dtg-synth init --gyro MG-4 --out mg4.yaml && dtg-synth mg4.yaml`.
-    Init {
-        /// Catalog gyro of the spec (its name as `dtg-synth catalog` prints it).
-        #[arg(long, value_name = "NAME", default_value = "MG-4")]
-        gyro: String,
-        /// A sweep file (two specs) instead of a spec: run it with `dtg-synth sweep FILE`.
-        #[arg(long)]
-        sweep: bool,
-        /// Write the file here instead of printing it (an existing file is not replaced).
-        #[arg(long, value_name = "FILE")]
-        out: Option<PathBuf>,
-    },
+    /// `dtg-synth init --gyro MG-4 --out my.yaml && dtg-synth my.yaml` (the spec is named
+    /// after its file: results/my/). The gyro is a catalog one (--gyro), or your own:
+    /// all of --gyro-a, --gyro-h, --gyro-angle-sensor-gain, --gyro-torquer-gain,
+    /// --gyro-amplifier-gain, or --gyro-file.
+    Init(InitArgs),
     /// Print a shell completion script (bash, zsh, fish, powershell, elvish).
     ///
     /// E.g. `dtg-synth completions bash > ~/.local/share/bash-completion/completions/dtg-synth`.
@@ -373,4 +371,46 @@ pub(crate) fn check_option(ranges: &[(&str, Range)], flag: &str, x: f64) -> Resu
         Some((_, r)) => r.check(x).map_err(|m| format!("{flag}: {m}")),
         None => Ok(x),
     }
+}
+
+/// `dtg-synth init`: the file to write and its gyro.
+#[derive(clap::Args, Debug)]
+pub(crate) struct InitArgs {
+    /// Catalog gyro of the spec (its name as `dtg-synth catalog` prints it); default MG-4.
+    #[arg(long, value_name = "NAME", conflicts_with_all = ["gyro_file", "gyro_a"])]
+    pub(crate) gyro: Option<String>,
+    /// A gyro of your own from a YAML file: the inline gyro table (name, A, H,
+    /// angle_sensor_gain, torquer_gain, amplifier_gain, rate_range_dps), or a spec or
+    /// design file whose `gyro:` is read.
+    #[arg(long, value_name = "FILE", conflicts_with = "gyro_a")]
+    pub(crate) gyro_file: Option<PathBuf>,
+    /// Inline gyro: name (default "inline").
+    #[arg(long, value_name = "NAME", requires = "gyro_a")]
+    pub(crate) gyro_name: Option<String>,
+    /// Inline gyro: equatorial moment of inertia of the rotor A, N·m·s².
+    #[arg(long, value_name = "A", allow_hyphen_values = true, requires_all = ["gyro_h", "gyro_angle_sensor_gain", "gyro_torquer_gain", "gyro_amplifier_gain"])]
+    pub(crate) gyro_a: Option<f64>,
+    /// Inline gyro: angular momentum of the rotor H, N·m·s.
+    #[arg(long, value_name = "H", allow_hyphen_values = true, requires = "gyro_a")]
+    pub(crate) gyro_h: Option<f64>,
+    /// Inline gyro: angle-sensor gain K_as, V/rad.
+    #[arg(long, value_name = "V_PER_RAD", allow_hyphen_values = true, requires = "gyro_a")]
+    pub(crate) gyro_angle_sensor_gain: Option<f64>,
+    /// Inline gyro: torquer gain K_tq, N·m/A.
+    #[arg(long, value_name = "NM_PER_A", allow_hyphen_values = true, requires = "gyro_a")]
+    pub(crate) gyro_torquer_gain: Option<f64>,
+    /// Inline gyro: amplifier gain K_amp of a reference loop, A/V (sets the default K
+    /// search range, 0.1 to 10 times K_as·K_amp·K_tq).
+    #[arg(long, value_name = "A_PER_V", allow_hyphen_values = true, requires = "gyro_a")]
+    pub(crate) gyro_amplifier_gain: Option<f64>,
+    /// Inline gyro: measuring range, °/s (optional).
+    #[arg(long, value_name = "DPS", allow_hyphen_values = true, requires = "gyro_a")]
+    pub(crate) gyro_rate_range_dps: Option<f64>,
+    /// A sweep file (two specs) instead of a spec: run it with `dtg-synth sweep FILE`.
+    #[arg(long)]
+    pub(crate) sweep: bool,
+    /// Write the file here instead of printing it (an existing file is not replaced); the
+    /// spec (or sweep) is named after the file, so its output folder is its own.
+    #[arg(long, value_name = "FILE")]
+    pub(crate) out: Option<PathBuf>,
 }

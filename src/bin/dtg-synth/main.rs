@@ -99,7 +99,7 @@ fn main() -> ExitCode {
             compare::run_compare(&a, &b, out.as_deref(), json)
         }
         Some(Command::Bench(args)) => bench::run_bench(&args),
-        Some(Command::Init { gyro, sweep, out }) => init::run_init(&gyro, sweep, out.as_deref()),
+        Some(Command::Init(a)) => init::run_init(&a),
         Some(Command::Completions { shell }) => completions::run_completions(shell),
         Some(Command::Export { design, to, out }) => {
             export::run_export(&design, to, out.as_deref())
@@ -112,7 +112,7 @@ fn main() -> ExitCode {
             out,
         }) => calibrate::run_calibrate(&record, &design, out.as_deref()),
         None => match cli.spec {
-            Some(spec) => synthesize::run_synthesis(&spec, cli.out.as_deref(), cli.json),
+            Some(spec) => synthesize::run_synthesis(&spec, cli.out.as_deref(), cli.json, cli.force),
             None => {
                 // The short help: every subcommand, one line each.
                 eprintln!(

@@ -1,4 +1,4 @@
-//! `dtg-synth SPEC [--out DIR] [--json]`: synthesize a loop for a spec, verify it, write its
+//! `dtg-synth SPEC [--out DIR] [--json] [--force]`: synthesize a loop for a spec, verify it, write its
 //! outputs, print the summary (text, or JSON: `dtg_synth::output::summary_json`).
 //! A run that lasts (an overshoot requirement on an extreme gyro, a robust box) shows a
 //! spinner on stderr when stderr is a terminal: elapsed time and the optimizer's
@@ -43,8 +43,18 @@ fn spinner(spec_path: &Path) -> Option<(indicatif::ProgressBar, std::thread::Joi
     Some((pb, updater))
 }
 
-pub(crate) fn run_synthesis(spec_path: &Path, out: Option<&Path>, json: bool) -> ExitCode {
-    use dtg_synth::output::SummaryFormat;
+pub(crate) fn run_synthesis(
+    spec_path: &Path,
+    out: Option<&Path>,
+    json: bool,
+    force: bool,
+) -> ExitCode {
+    use dtg_synth::output::{Overwrite, SummaryFormat};
+    let overwrite = if force {
+        Overwrite::Forced
+    } else {
+        Overwrite::Guarded
+    };
     let format = if json {
         SummaryFormat::Json
     } else {
@@ -53,7 +63,7 @@ pub(crate) fn run_synthesis(spec_path: &Path, out: Option<&Path>, json: bool) ->
     let t0 = std::time::Instant::now();
     let progress = spinner(spec_path);
     let result = dtg_synth::util::cancel::run_cancellable(count_point, || {
-        dtg_synth::output::run_spec_as(spec_path, out, format)
+        dtg_synth::output::run_spec_with(spec_path, out, format, overwrite)
     })
     .expect("count_point never cancels");
     if let Some((pb, updater)) = progress {

@@ -1,7 +1,10 @@
-//! `--to python-control`: a runnable script (python-control + numpy). Without arguments it
-//! builds the objects; with `--check` it prints JSON: closed-loop poles, loop-at-a-time
-//! margins of L_x, the main channel's -3 dB bandwidth and the cross error, computed by
-//! python-control from its own interconnection of the plant and the controller.
+//! `--to python-control`: a runnable script (python-control, numpy, scipy; slycot for the
+//! disk margin). Without arguments it builds the objects; with `--check` it prints JSON:
+//! every metric the design file reports (closed-loop poles, damping and decay,
+//! loop-at-a-time margins of L_x, simultaneous margins, balanced disk margin, the sigma
+//! peaks of S and T, the main channel's bandwidth and peak, cross error, step overshoot,
+//! peak and settling time), computed by python-control from its own interconnection of the
+//! plant and the controller.
 
 use super::ss::StateSpace;
 use super::{header_lines, num, nums, params, Model};
@@ -131,7 +134,12 @@ pub fn script(m: &Model) -> String {
     s.push_str(
         "\"\"\"python-control model of a dtg-synth design.\n\n\
          python3 FILE          builds the objects (import it to use them: build())\n\
-         python3 FILE --check  prints JSON: poles, loop-at-a-time margins, bandwidth, cross error\n\
+         python3 FILE --check  prints JSON: every metric of the design file (poles, damping,\n\
+         \x20                     decay, loop-at-a-time and simultaneous margins, disk margin,\n\
+         \x20                     S and T peaks, bandwidth, peak, cross error, step response)\n\n\
+         Needs python-control 0.10.2 with numpy, scipy and slycot (the disk margin):\n\
+         \x20   python3 -m venv .venv && .venv/bin/pip install -r requirements-test.txt\n\
+         (requirements-test.txt of the dtg-synth repository), then run .venv/bin/python3 FILE.\n\
          \"\"\"\n\nimport json\nimport math\nimport sys\n\nimport numpy as np\nimport control\n\n",
     );
     s.push_str(&data(m));

@@ -45,6 +45,7 @@ def build():
     # Loop-at-a-time: the loop at the plant's torque input is C P; break channel x there
     # and keep channel y closed: L_x = Li11 - Li12 (1 + Li22)^-1 Li21.
     Li = C * P[:, 0:2]
+    objs["Li"] = Li
     one = control.ss([], [], [], [[1.0]])
     objs["Lx"] = Li[0, 0] - Li[0, 1] * control.feedback(one, Li[1, 1]) * Li[1, 0]
     objs["Lx_tf"] = control.tf(LX_NUM, LX_DEN, name="Lx_tf")
@@ -145,6 +146,151 @@ def cross_pct(sys_):
     return {f"{f:g}": 100 * abs(resp(sys_, 2 * math.pi * f)[1, 0]) for f in CROSS_ERROR_AT_HZ}
 
 
+def local_extrema(vals, k=3, largest=True):
+    """Indices of the k most extreme interior local maxima (minima) of a sampled curve,
+    the grid's ends included as candidates."""
+    v = np.asarray(vals) if largest else -np.asarray(vals)
+    idx = [i for i in range(len(v))
+           if (i == 0 or v[i] >= v[i - 1]) and (i == len(v) - 1 or v[i] >= v[i + 1])]
+    return sorted(idx, key=lambda i: -v[i])[:k]
+
+
+def refine_max(f, ws, vals, k=3):
+    """max of f over w: the k best local maxima of the samples vals = f(ws), each refined
+    by scipy's bounded Brent between its neighbours. Returns (w, f(w))."""
+    from scipy.optimize import minimize_scalar
+    best = None
+    for i in local_extrema(vals, k):
+        lo, hi = ws[max(i - 1, 0)], ws[min(i + 1, len(ws) - 1)]
+        r = minimize_scalar(lambda x: -f(x), bounds=(lo, hi), method="bounded",
+                            options={"xatol": 1e-13 * ws[i], "maxiter": 500})
+        cand = (float(r.x), float(-r.fun)) if -r.fun >= vals[i] else (float(ws[i]), float(vals[i]))
+        if best is None or cand[1] > best[1]:
+            best = cand
+    return best
+
+
+def grid_w():
+    """The frequency grid of the peak searches, rad/s (1e-4 Hz to 1e6 Hz)."""
+    return 2 * math.pi * np.geomspace(1e-4, 1e6, 40001)
+
+
+def main_peak(sys_):
+    """Peak of |main| (output 1 from w_x) over frequency: (dB, Hz)."""
+    ws = grid_w()
+    mag = lambda w: abs(resp(sys_, w)[0, 0])
+    fr = sys_[0, 0].frequency_response(ws)
+    w, m = refine_max(mag, ws, np.abs(np.squeeze(fr.complex)))
+    return 20 * math.log10(m), w / (2 * math.pi)
+
+
+def sigma_peaks(objs):
+    """Peaks of sigma_max of S = (I + L)^-1 and T = L (I + L)^-1 of the 2x2 loop L = C P
+    (python-control's feedback), dB and Hz: {'S': (db, hz), 'T': (db, hz)}."""
+    Li = objs["Li"]
+    I2 = control.ss([], [], [], np.eye(2))
+    out = {}
+    ws = grid_w()
+    for key, sys_ in (("S", control.feedback(I2, Li)), ("T", control.feedback(Li, I2))):
+        fr = np.asarray(sys_.frequency_response(ws).complex)  # (2, 2, n)
+        sig = np.linalg.svd(np.moveaxis(fr, 2, 0), compute_uv=False)[:, 0]
+        f = lambda w, s=sys_: float(np.linalg.svd(resp(s, w), compute_uv=False)[0])
+        w, m = refine_max(f, ws, sig)
+        out[key] = (20 * math.log10(m), w / (2 * math.pi))
+    return out
+
+
+def disk_margin(objs):
+    """Balanced (skew 0) disk margin of the 2x2 loop L = C P by python-control's
+    disk_margins (slycot's mu upper bound per frequency): its minimum over a grid, each
+    of the three smallest local minima refined by bounded Brent. alpha, gain margin
+    (dB), phase margin (deg) as disk_margins gives them, and the frequency (Hz)."""
+    Li = objs["Li"]
+    ws = 2 * math.pi * np.geomspace(1e-4, 1e6, 4001)
+    dm, _, _ = control.disk_margins(Li, ws, skew=0.0, returnall=True)
+    one = lambda w: control.disk_margins(Li, np.array([w]), skew=0.0, returnall=True)
+    w, neg = refine_max(lambda w: -float(one(w)[0][0]), ws, -np.asarray(dm))
+    a, g, p = (float(x[0]) for x in one(w))
+    return {"alpha": a, "gain_margin_db": g, "phase_margin_deg": p, "hz": w / (2 * math.pi)}
+
+
+def simultaneous_margins(objs):
+    """Margins for the same gain (phase) change in both channels: classical margins of the
+    eigenvalue loci of the 2x2 loop L = C P (python-control's responses). With identical
+    channels L(jw) = [[a, b], [-b, a]] (checked in deviations_rel), so its eigenvalues are
+    a + j b and a - j b, each continuous in w. Crossings found on a grid and refined by
+    brentq; frequencies as |Hz|."""
+    Li = objs["Li"]
+    ws = grid_w()
+    fr = np.asarray(Li.frequency_response(ws).complex)
+    lam = [fr[0, 0] + 1j * fr[0, 1], fr[0, 0] - 1j * fr[0, 1]]
+    at = lambda w, k: (lambda M: M[0, 0] + (1j if k == 0 else -1j) * M[0, 1])(resp(Li, w))
+    from scipy.optimize import brentq
+    pcs, gcs = [], []
+    for k in (0, 1):
+        lg, im = np.log(np.abs(lam[k])), lam[k].imag
+        for i in range(len(ws) - 1):
+            if lg[i] * lg[i + 1] < 0:
+                w = brentq(lambda x: math.log(abs(at(x, k))), ws[i], ws[i + 1],
+                           xtol=1e-15 * ws[i], rtol=1e-15)
+                pm = wrap_deg(math.degrees(np.angle(at(w, k))) + 180.0)
+                gcs.append({"freq_hz": w / (2 * math.pi), "phase_margin_deg": pm})
+            if im[i] * im[i + 1] < 0:
+                w = brentq(lambda x: at(x, k).imag, ws[i], ws[i + 1],
+                           xtol=1e-15 * ws[i], rtol=1e-15)
+                z = at(w, k)
+                # a real negative value, not a sign change of Im through a pole
+                if z.real < 0 and abs(z.imag) <= 1e-6 * abs(z):
+                    pcs.append({"freq_hz": w / (2 * math.pi),
+                                "gain_margin_db": -20 * math.log10(abs(z))})
+    bg = min(pcs, key=lambda c: abs(c["gain_margin_db"]), default=None)
+    bp = min(gcs, key=lambda c: abs(c["phase_margin_deg"]), default=None)
+    return {
+        "gain_margin_db": None if bg is None else abs(bg["gain_margin_db"]),
+        "gain_margin_hz": None if bg is None else bg["freq_hz"],
+        "phase_margin_deg": None if bp is None else abs(bp["phase_margin_deg"]),
+        "phase_margin_hz": None if bp is None else bp["freq_hz"],
+        "phase_crossings": sorted(pcs, key=lambda c: c["freq_hz"]),
+        "gain_crossings": sorted(gcs, key=lambda c: c["freq_hz"]),
+    }
+
+
+def step_figures(sys_):
+    """Unit step of w_x, main channel: overshoot (%), peak time (s) and settling time (s,
+    the last time outside +-2 % of the final value). python-control's step_response on a
+    grid to five time constants of the slowest pole, then the peak (bounded Brent) and the
+    last band crossing (brentq) refined on the exact response C A^-1 (e^(A t) - I) B + D
+    (scipy's expm)."""
+    from scipy.linalg import expm
+    from scipy.optimize import brentq, minimize_scalar
+    s = control.ss(sys_[0, 0])
+    A, B, C, D = s.A, s.B[:, 0], s.C[0, :], float(s.D[0, 0])
+    Ainv_B = np.linalg.solve(A, B)
+    y = lambda t: float(C @ (expm(A * t) @ Ainv_B - Ainv_B)) + D
+    yf = D - float(C @ Ainv_B)
+    p = np.linalg.eigvals(A)
+    t_end = 5.0 / float(-p.real.max())
+    dt = min(t_end / 20000, 1.0 / (8 * float(np.abs(p).max())))
+    T = np.arange(0.0, t_end + dt / 2, dt)
+    ys = np.asarray(control.step_response(s, T).outputs).reshape(-1)
+    i = int(np.argmax(ys))
+    lo, hi = T[max(i - 1, 0)], T[min(i + 1, len(T) - 1)]
+    r = minimize_scalar(lambda t: -y(t), bounds=(lo, hi), method="bounded",
+                        options={"xatol": 1e-14, "maxiter": 500})
+    t_pk, y_pk = (float(r.x), -float(r.fun)) if -r.fun >= ys[i] else (float(T[i]), float(ys[i]))
+    band = 0.02 * abs(yf)
+    out = np.abs(ys - yf) > band
+    last = int(np.nonzero(out)[0].max()) if out.any() else None
+    if last is None:
+        t_s = 0.0
+    elif last + 1 < len(T):
+        t_s = brentq(lambda t: abs(y(t) - yf) - band, T[last], T[last + 1], xtol=1e-15)
+    else:
+        t_s = float(T[last])
+    return {"overshoot_pct": 100 * (y_pk - yf) / yf, "peak_time_s": t_pk,
+            "settling_time_s": t_s}
+
+
 def check(objs):
     """The figures `dtg-synth verify --json` reports, from python-control's objects."""
     CL = objs["CL"]
@@ -162,6 +308,18 @@ def check(objs):
     }
     if objs["CLc"] is not None:
         dev["closed_loop_comp_vs_rust"] = rel_dev(objs["CLc_rust"], objs["CLc"], ws)
+    # L = C P has the structure [[a, b], [-b, a]] of identical channels.
+    Mw = [resp(objs["Li"], w) for w in ws]
+    dev["loop_2x2_structure"] = max(
+        float(max(abs(M[0, 0] - M[1, 1]), abs(M[0, 1] + M[1, 0])) / np.abs(M).max())
+        for M in Mw)
+    wn, zeta, _ = CL.damp()
+    peak_db, peak_hz = main_peak(out_sys)
+    loop_peak_db, loop_peak_hz = main_peak(CL)
+    sig = sigma_peaks(objs)
+    dm = disk_margin(objs)
+    step = step_figures(out_sys)
+    loop_step = step_figures(CL)
     return {
         "design": NAME,
         "versions": {"python-control": control.__version__, "numpy": np.__version__},
@@ -174,6 +332,27 @@ def check(objs):
         "loop_bandwidth_hz": bandwidth_hz(CL),
         "cross_error_pct": cross_pct(out_sys),
         "loop_cross_error_pct": cross_pct(CL),
+        "peak_db": peak_db,
+        "peak_hz": peak_hz,
+        "loop_peak_db": loop_peak_db,
+        "loop_peak_hz": loop_peak_hz,
+        "simultaneous": simultaneous_margins(objs),
+        "disk_margin_alpha": dm["alpha"],
+        "disk_margin_db": dm["gain_margin_db"],
+        "disk_margin_deg": dm["phase_margin_deg"],
+        "disk_margin_hz": dm["hz"],
+        "sensitivity_peak_db": sig["S"][0],
+        "sensitivity_peak_hz": sig["S"][1],
+        "complementary_peak_db": sig["T"][0],
+        "complementary_peak_hz": sig["T"][1],
+        "min_damping": float(np.min(zeta)),
+        "min_decay_rate_per_s": float(-poles.real.max()),
+        "overshoot_pct": step["overshoot_pct"],
+        "peak_time_s": step["peak_time_s"],
+        "settling_time_s": step["settling_time_s"],
+        "loop_overshoot_pct": loop_step["overshoot_pct"],
+        "loop_peak_time_s": loop_step["peak_time_s"],
+        "loop_settling_time_s": loop_step["settling_time_s"],
         "deviations_rel": dev,
     }
 

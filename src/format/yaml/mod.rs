@@ -308,6 +308,26 @@ pub fn read_spec(path: &Path) -> Result<Spec, InputError> {
     parse_spec(&path.display().to_string(), &text)
 }
 
+/// Read a gyro from a YAML file (`dtg-synth init --gyro-file`): the inline gyro table
+/// itself (`name`, `A`, `H`, `angle_sensor_gain`, `torquer_gain`, `amplifier_gain`,
+/// `rate_range_dps`), or any file with a top-level `gyro:` (a spec or design file), whose
+/// gyro is read and whose other keys are ignored. Errors name the file, field and line.
+pub fn read_gyro(path: &Path) -> Result<crate::model::Gyro, InputError> {
+    let text = read_text(path)?;
+    let file = path.display().to_string();
+    let text = limits::strip_bom(&text);
+    let ctx = Ctx::new(&file, text);
+    let root = ctx.load(text, spec::GYRO_KEYS)?;
+    let inner = match &root {
+        Value::Mapping(m) => m.get(Value::String("gyro".into())),
+        _ => None,
+    };
+    match inner {
+        Some(g) => spec::gyro(&ctx, g, vec!["gyro".to_string()]),
+        None => spec::gyro(&ctx, &root, Vec::new()),
+    }
+}
+
 /// Read and parse a design file (errors as [`read_spec`]).
 pub fn read_design(path: &Path) -> Result<DesignFile, InputError> {
     let text = read_text(path)?;

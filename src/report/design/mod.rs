@@ -22,6 +22,7 @@ pub use active::active_lines;
 use bench::bench_blocks;
 use channels::channel_section;
 use graphs::figure_section;
+pub use requirements::why_not_met_lines;
 use requirements::{requirement_table, why_not_met};
 use robust::robust_blocks;
 use search::search_blocks;

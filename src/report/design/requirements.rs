@@ -83,70 +83,84 @@ pub(crate) fn requirement_table(x: &Ctx) -> Vec<Block> {
 
 /// Why the requirements are not met: the binding shortfalls, search bounds hit, instability.
 pub(crate) fn why_not_met(x: &Ctx) -> Vec<Block> {
-    let v = &x.v;
-    let met = x.met;
     let mut b: Vec<Block> = Vec::new();
-    if !met {
+    if !x.met {
         b.push(Block::Heading(3, "Why the requirements are not met".into()));
-        let mut items = Vec::new();
-        for s in crate::verify::checks::shortfalls(&v.chk)
-            .iter()
-            .filter(|s| s.binding)
-        {
-            items.push(if s.met {
-                format!(
-                    "`{}` binds: achieved {} at the limit {} {}",
-                    s.requirement,
-                    value_or_none(s.achieved),
+        b.push(Block::List(why_not_met_lines(
+            &x.v.chk,
+            x.rec.infeasibility.as_ref(),
+            |k| format!("`{k}`"),
+            " (recorded in the file)",
+        )));
+    }
+    b
+}
+
+/// Why a design is not met, one sentence per reason (the report's list; the terminal
+/// summary of an infeasible synthesis prints the same): every binding requirement (met
+/// within tolerance of its limit, or missed, and by how much) of `checks`, the spec's
+/// compensator that could not be designed and the search bounds the synthesis ended on
+/// (from `inf`, each followed by `recorded`), and instability. Requirement keys are
+/// written by `key`.
+pub fn why_not_met_lines(
+    checks: &[crate::verify::checks::Check],
+    inf: Option<&crate::format::design::Infeasibility>,
+    key: fn(&str) -> String,
+    recorded: &str,
+) -> Vec<String> {
+    let mut items = Vec::new();
+    for s in crate::verify::checks::shortfalls(checks)
+        .iter()
+        .filter(|s| s.binding)
+    {
+        let k = key(s.requirement.key());
+        items.push(if s.met {
+            format!(
+                "{k} binds: achieved {} at the limit {} {}",
+                value_or_none(s.achieved),
+                sig(s.limit, 4),
+                s.unit()
+            )
+        } else {
+            match s.achieved.filter(|x| x.is_finite()) {
+                Some(a) if s.shortfall.is_finite() => format!(
+                    "{k} is not met: achieved {} against {} {}, short by {} {}",
+                    sig(a, 4),
+                    sig(s.limit, 4),
+                    s.unit(),
+                    sig(s.shortfall, 3),
+                    s.unit()
+                ),
+                _ => format!(
+                    "{k} is not met: the metric has no finite value for this loop \
+                     (limit {} {})",
                     sig(s.limit, 4),
                     s.unit()
-                )
-            } else {
-                match s.achieved.filter(|x| x.is_finite()) {
-                    Some(a) if s.shortfall.is_finite() => format!(
-                        "`{}` is not met: achieved {} against {} {}, short by {} {}",
-                        s.requirement,
-                        sig(a, 4),
-                        sig(s.limit, 4),
-                        s.unit(),
-                        sig(s.shortfall, 3),
-                        s.unit()
-                    ),
-                    _ => format!(
-                        "`{}` is not met: the metric has no finite value for this loop \
-                         (limit {} {})",
-                        s.requirement,
-                        sig(s.limit, 4),
-                        s.unit()
-                    ),
-                }
-            });
-        }
-        if let Some(inf) = &x.rec.infeasibility {
-            if let Some(why) = &inf.compensator {
-                items.push(format!(
-                    "the spec's decoupling compensator could not be designed (recorded in \
-                     the file): {why}"
-                ));
+                ),
             }
-            for h in &inf.search_bounds_hit {
-                items.push(format!(
-                    "the synthesis ended on the search bound {h} (recorded in the file)"
-                ));
-            }
-        }
-        if v.chk
-            .iter()
-            .any(|c| c.requirement == crate::spec::Requirement::Stable && !c.met)
-        {
-            items.push(
-                "the loop is unstable: the frequency-domain figures describe no steady \
-                 state and the step response diverges"
-                    .into(),
-            );
-        }
-        b.push(Block::List(items));
+        });
     }
-
-    b
+    if let Some(inf) = inf {
+        if let Some(why) = &inf.compensator {
+            items.push(format!(
+                "the spec's decoupling compensator could not be designed{recorded}: {why}"
+            ));
+        }
+        for h in &inf.search_bounds_hit {
+            items.push(format!(
+                "the synthesis ended on the search bound {h}{recorded}"
+            ));
+        }
+    }
+    if checks
+        .iter()
+        .any(|c| c.requirement == crate::spec::Requirement::Stable && !c.met)
+    {
+        items.push(
+            "the loop is unstable: the frequency-domain figures describe no steady \
+             state and the step response diverges"
+                .into(),
+        );
+    }
+    items
 }
