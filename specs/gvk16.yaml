@@ -9,7 +9,7 @@ requirements:
   cross_error_pct: 11
   cross_error_at_hz: 20
   peak_db: 3.5
-  # Robustness of the coupled two-axis loop (README, "Metric definitions"); the catalog
+  # Robustness of the coupled two-axis loop (docs/specs-and-requirements.md, "Metric definitions"); the catalog
   # loop has 20.1° and 10.0 dB; with 30° and 6 dB the synthesis reports the spec
   # infeasible (29.3°, 7.3 dB reached, bandwidth 88 Hz).
   disk_margin_deg: 25         # min, balanced disk margin of the 2×2 loop

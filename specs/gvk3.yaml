@@ -10,7 +10,7 @@ requirements:
   cross_error_pct: 9
   cross_error_at_hz: 20
   peak_db: 3
-  # Robustness of the coupled two-axis loop (README, "Metric definitions"); the catalog
+  # Robustness of the coupled two-axis loop (docs/specs-and-requirements.md, "Metric definitions"); the catalog
   # loop has 26.0° and 7.3 dB; with 30° and 6 dB the synthesis reports the spec
   # infeasible (29.95°, 6.7 dB reached within the cross error asked).
   disk_margin_deg: 28         # min, balanced disk margin of the 2×2 loop

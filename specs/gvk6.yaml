@@ -8,7 +8,7 @@ requirements:
   cross_error_pct: 6
   cross_error_at_hz: 20
   peak_db: 3
-  # Robustness of the coupled two-axis loop (README, "Metric definitions"); the catalog
+  # Robustness of the coupled two-axis loop (docs/specs-and-requirements.md, "Metric definitions"); the catalog
   # loop has 27.7° and 6.7 dB.
   disk_margin_deg: 30         # min, balanced disk margin of the 2×2 loop
   sensitivity_peak_db: 6      # max, peak of sigma_max of S = (I + L)^-1

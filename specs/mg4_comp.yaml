@@ -9,7 +9,7 @@ requirements:
   cross_error_pct: 0.2
   cross_error_band_hz: [0.1, 20]   # worst over the band, compensated outputs
   peak_db: 3
-  # Robustness of the coupled two-axis loop (README, "Metric definitions"): limits the
+  # Robustness of the coupled two-axis loop (docs/specs-and-requirements.md, "Metric definitions"): limits the
   # catalog loop meets (47.0°, 3.6 dB, 2.5 dB; the simultaneous phase margin, 48.2° there,
   # follows the disk margin closely for this loop). No decay-rate limit: T1 then ends on
   # its search bound, and the report says what raising it would be worth.

@@ -389,5 +389,9 @@ fn init_refuses_bad_inline_gyros_naming_the_flag() {
     fs::write(&bad, "name: g\nA: 1.0e-6\nH: -1\n").unwrap();
     let o = bin(&["init", "--gyro-file", bad.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(1));
-    assert!(text(&o.stderr).contains("bad.yaml:3: field `H`"), "{}", text(&o.stderr));
+    assert!(
+        text(&o.stderr).contains("bad.yaml:3: field `H`"),
+        "{}",
+        text(&o.stderr)
+    );
 }

@@ -47,7 +47,11 @@ fn checkout() -> tempfile::TempDir {
     let d = tempfile::tempdir().unwrap();
     fs::create_dir_all(d.path().join("specs")).unwrap();
     fs::create_dir_all(d.path().join("results/mg4")).unwrap();
-    fs::copy(root().join("specs/mg4.yaml"), d.path().join("specs/mg4.yaml")).unwrap();
+    fs::copy(
+        root().join("specs/mg4.yaml"),
+        d.path().join("specs/mg4.yaml"),
+    )
+    .unwrap();
     let marker = dtg_synth::output::guard::COMMITTED_MARKER;
     fs::copy(
         root().join("results").join(marker),
@@ -82,8 +86,9 @@ fn another_spec_with_the_same_name_is_refused() {
     let e = text(&o.stderr);
     assert_eq!(o.status.code(), Some(1), "{e}");
     assert!(
-        e.starts_with("error: results/mg4/: holds the design synthesized from another spec, specs/mg4.yaml")
-            && e.contains("--force")
+        e.starts_with(
+            "error: results/mg4/: holds the design synthesized from another spec, specs/mg4.yaml"
+        ) && e.contains("--force")
             && e.contains("--out DIR"),
         "{e}"
     );
@@ -173,7 +178,10 @@ fn git_tracked_results_are_committed_results() {
     let o = run(d.path(), &["specs/mg4.yaml"]);
     let e = text(&o.stderr);
     assert_eq!(o.status.code(), Some(1), "{e}");
-    assert!(e.contains("holds committed results (tracked by git)"), "{e}");
+    assert!(
+        e.contains("holds committed results (tracked by git)"),
+        "{e}"
+    );
     assert_eq!(snapshot(&d.path().join("results/mg4")), before);
     // Untracked: the spec's own folder, rewritten.
     assert!(git(d.path(), &["rm", "-q", "-r", "--cached", "results"])

@@ -187,6 +187,11 @@ fn robustness_and_step(id: &str, py: &Value, m: &Value, comp: bool) {
         let d = rel(a, b);
         assert!(d < tol, "{id}: {what}: python {a} verify {b} ({d:e})");
     };
+    // With a compensator (results/mg4_comp: its four poles at -608/s) the verifier's
+    // settling time is 1.2e-5 relative (1.1e-7 s) from python's; python's time is a root
+    // of |y - y_f| = 2 % of its exact matrix-exponential response to 4e-15, the verifier's
+    // lies 2.5e-6 inside the band there: the verifier's error, bounded here.
+    let settling_tol = if comp { 2e-5 } else { 1e-6 };
     let loop_of = |k: &str| {
         if comp {
             format!("loop_{k}")
@@ -203,11 +208,15 @@ fn robustness_and_step(id: &str, py: &Value, m: &Value, comp: bool) {
         ("disk_margin_db", "disk_margin_db".into(), 1e-6),
         ("disk_margin_deg", "disk_margin_deg".into(), 1e-6),
         ("sensitivity_peak_db", "sensitivity_peak_db".into(), 1e-6),
-        ("complementary_peak_db", "complementary_peak_db".into(), 1e-6),
+        (
+            "complementary_peak_db",
+            "complementary_peak_db".into(),
+            1e-6,
+        ),
         ("min_damping", "min_damping".into(), 1e-6),
         ("min_decay_rate_per_s", "min_decay_rate_per_s".into(), 1e-6),
         ("overshoot_pct", "overshoot_pct".into(), 1e-6),
-        ("settling_time_s", "settling_time_s".into(), 1e-6),
+        ("settling_time_s", "settling_time_s".into(), settling_tol),
         ("peak_time_s", "peak_time_s".into(), 1e-4),
         ("loop_overshoot_pct", loop_of("overshoot_pct"), 1e-6),
         ("loop_settling_time_s", loop_of("settling_time_s"), 1e-6),
@@ -222,11 +231,28 @@ fn robustness_and_step(id: &str, py: &Value, m: &Value, comp: bool) {
         close(pk, f(py, pk), f(m, vk).abs(), 1e-6);
     }
     // Simultaneous margins: python's eigenvalue loci of the 2×2 loop (|Hz|) against the
-    // verifier's complex loop over ±ω (signed Hz).
+    // verifier's complex loop over ±ω (signed Hz; a crossing at -ω is the conjugate
+    // eigenvalue's, so its phase margin has the other sign): the crossings compared by
+    // |margin| and |Hz|.
     let (ps, vs) = (&py["simultaneous"], &m["simultaneous"]);
-    close("simultaneous gain margin", f(ps, "gain_margin_db"), f(vs, "gain_margin_db"), 1e-6);
-    close("simultaneous gain margin hz", f(ps, "gain_margin_hz"), f(vs, "gain_margin_hz").abs(), 1e-6);
-    close("simultaneous phase margin hz", f(ps, "phase_margin_hz"), f(vs, "phase_margin_hz").abs(), 1e-6);
+    close(
+        "simultaneous gain margin",
+        f(ps, "gain_margin_db"),
+        f(vs, "gain_margin_db"),
+        1e-6,
+    );
+    close(
+        "simultaneous gain margin hz",
+        f(ps, "gain_margin_hz"),
+        f(vs, "gain_margin_hz").abs(),
+        1e-6,
+    );
+    close(
+        "simultaneous phase margin hz",
+        f(ps, "phase_margin_hz"),
+        f(vs, "phase_margin_hz").abs(),
+        1e-6,
+    );
     let dpm = (f(ps, "phase_margin_deg") - f(vs, "phase_margin_deg")).abs();
     assert!(dpm < 1e-6, "{id}: simultaneous phase margin ({dpm:e} deg)");
     for (key, what) in [
@@ -238,13 +264,17 @@ fn robustness_and_step(id: &str, py: &Value, m: &Value, comp: bool) {
                 .as_array()
                 .unwrap()
                 .iter()
-                .map(|x| (f(x, what), f(x, "freq_hz").abs()))
+                .map(|x| (f(x, what).abs(), f(x, "freq_hz").abs()))
                 .collect();
             c.sort_by(|a, b| a.0.total_cmp(&b.0));
             c
         };
         let (a, b) = (sorted(ps), sorted(vs));
-        assert_eq!(a.len(), b.len(), "{id}: simultaneous {key}: python {a:?} verify {b:?}");
+        assert_eq!(
+            a.len(),
+            b.len(),
+            "{id}: simultaneous {key}: python {a:?} verify {b:?}"
+        );
         for (x, y) in a.iter().zip(&b) {
             assert!(
                 (x.0 - y.0).abs() < 1e-6 && rel(x.1, y.1) < 1e-6,

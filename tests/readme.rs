@@ -1,4 +1,5 @@
-//! The README cannot drift from the tool: every example of it is run here.
+//! The README and the guide in docs/ cannot drift from the tool: every example of them is
+//! run here, and every relative link of them resolves.
 //!
 //! - A ```` ```console ```` block is a session: each `$ command` line is run by `sh` in a
 //!   fresh copy of `specs/`, `examples/` and `results/` (one copy per block, shared by the
@@ -7,13 +8,16 @@
 //!   next `$`, are its expected output: each must equal an output line (trailing blanks
 //!   aside), in order; a line `...` stands for any number of lines, `[..]` in a line for
 //!   any text. A command expects exit
-//!   status 0 unless its line ends in `# exit N`. Lines `$ cargo ...` and `$ bash .ci/run`
-//!   are the set-up, which CI runs itself: they are checked to be one of the documented
-//!   set-up commands, not run.
+//!   status 0 unless its line ends in `# exit N`. `.venv/` of the checkout (the Python
+//!   reference) is linked into the copy, and `python3` is its python3. Lines `$ cargo
+//!   ...`, `$ bash .ci/run` and the `.venv` set-up are the set-up, which CI and the fresh
+//!   clone of the set-up measurement run: they are checked to be one of the documented
+//!   set-up commands ([`SETUP`]), not run.
 //! - A ```` ```sh ```` block is a synopsis (placeholders such as DIR): every `dtg-synth`
 //!   command in it must name a real subcommand, and each of its `--flags` must appear in
 //!   that subcommand's `--help`.
 //! - A ```` ```yaml ```` block whose first line is `# examples/NAME` must equal that file.
+//! - A table row of the README's commands (`| `dtg-synth ...` | ...`) is a synopsis too.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -31,7 +35,7 @@ struct Block {
     lines: Vec<String>,
 }
 
-fn blocks(text: &str) -> Vec<Block> {
+fn blocks(doc: &str, text: &str) -> Vec<Block> {
     let mut out = Vec::new();
     let mut cur: Option<Block> = None;
     for (i, l) in text.lines().enumerate() {
@@ -50,7 +54,7 @@ fn blocks(text: &str) -> Vec<Block> {
             b.lines.push(l.to_string());
         }
     }
-    assert!(cur.is_none(), "README.md: unclosed code block");
+    assert!(cur.is_none(), "{doc}: unclosed code block");
     out
 }
 
@@ -62,7 +66,7 @@ struct Step {
     expected: Vec<String>,
 }
 
-fn steps(b: &Block) -> Vec<Step> {
+fn steps(doc: &str, b: &Block) -> Vec<Step> {
     let mut out: Vec<Step> = Vec::new();
     for (k, l) in b.lines.iter().enumerate() {
         if let Some(cmd) = l.strip_prefix("$ ") {
@@ -78,10 +82,7 @@ fn steps(b: &Block) -> Vec<Step> {
             });
         } else {
             let s = out.last_mut().unwrap_or_else(|| {
-                panic!(
-                    "README.md:{}: console block does not start with `$ `",
-                    b.line
-                )
+                panic!("{doc}:{}: console block does not start with `$ `", b.line)
             });
             s.expected.push(l.trim_end().to_string());
         }
@@ -147,6 +148,12 @@ fn workspace() -> (tempfile::TempDir, String) {
     std::fs::create_dir_all(&rel).unwrap();
     std::os::unix::fs::symlink(BIN, rel.join("dtg-synth")).unwrap();
     std::fs::create_dir_all(d.path().join("tmp")).unwrap();
+    // `.venv/bin/python3` of the examples: the checkout's venv, through a link to its
+    // folder (the interpreter then finds the venv's pyvenv.cfg beside the path it was
+    // started by)
+    if root().join(".venv").exists() {
+        std::os::unix::fs::symlink(root().join(".venv"), d.path().join(".venv")).unwrap();
+    }
     // `python3` of the examples: the checkout's .venv (python-control), as in tests/common;
     // run by its path in the venv (a symlink to it elsewhere would start the base Python
     // outside the venv, which finds the venv by the path it was started as)
@@ -166,22 +173,25 @@ fn workspace() -> (tempfile::TempDir, String) {
     (d, path)
 }
 
-/// The set-up lines, which are not run here (CI runs them).
-const SETUP: [&str; 4] = [
-    "cargo install --path .",
-    "cargo run --release -- specs/mg4.yaml",
+/// The set-up lines, which are not run here (CI and the fresh-clone measurement of the
+/// set-up run them).
+const SETUP: [&str; 5] = [
+    "cargo install --locked --path .",
+    "python3 -m venv .venv && .venv/bin/pip install -r requirements-test.txt",
+    "cargo test --release",
     "bash .ci/run",
     "cargo build --release",
 ];
 
-fn run_console(b: &Block, failures: &mut Vec<String>) -> usize {
+fn run_console(doc: &str, b: &Block, failures: &mut Vec<String>) -> usize {
     let (dir, path) = workspace();
     let mut n = 0;
-    for s in steps(b) {
-        if s.command.starts_with("cargo ") || s.command.starts_with("bash .ci/run") {
-            if !SETUP.contains(&s.command.as_str()) {
+    for s in steps(doc, b) {
+        let setup = SETUP.contains(&s.command.as_str());
+        if setup || s.command.starts_with("cargo ") || s.command.starts_with("bash .ci/run") {
+            if !setup {
                 failures.push(format!(
-                    "README.md:{}: `{}` is neither run here nor a known set-up command",
+                    "{doc}:{}: `{}` is neither run here nor a known set-up command",
                     s.line, s.command
                 ));
             }
@@ -206,7 +216,7 @@ fn run_console(b: &Block, failures: &mut Vec<String>) -> usize {
         let code = out.status.code().unwrap_or(-1);
         if code != s.exit || !matches(&s.expected, &got) {
             failures.push(format!(
-                "README.md:{}: `{}`: exit {code} (README: {})\n--- README shows:\n{}\n--- \
+                "{doc}:{}: `{}`: exit {code} ({doc}: {})\n--- {doc} shows:\n{}\n--- \
                  the tool prints:\n{}",
                 s.line,
                 s.command,
@@ -225,52 +235,68 @@ fn help_of(args: &[&str]) -> String {
     String::from_utf8_lossy(&out.stdout).into_owned()
 }
 
-fn check_synopsis(b: &Block, failures: &mut Vec<String>) -> usize {
+fn check_synopsis(doc: &str, b: &Block, failures: &mut Vec<String>) -> usize {
     let mut n = 0;
     for (k, l) in b.lines.iter().enumerate() {
         let l = l.split('#').next().unwrap_or("");
-        let Some(i) = l.find("dtg-synth ") else {
-            continue;
-        };
-        let words: Vec<&str> = l[i + "dtg-synth ".len()..].split_whitespace().collect();
-        // the subcommand path: leading lower-case words that are subcommands
-        let mut sub: Vec<&str> = Vec::new();
-        for w in &words {
-            let mut probe = sub.clone();
-            probe.push(w);
-            let ok = w
-                .chars()
-                .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '-')
-                && Command::new(BIN)
-                    .args(&probe)
-                    .arg("--help")
-                    .output()
-                    .map(|o| o.status.success())
-                    .unwrap_or(false)
-                && help_of(&probe) != help_of(&sub);
-            if ok {
-                sub.push(w);
-            } else {
-                break;
-            }
-        }
-        let help = help_of(&sub);
-        for w in &words {
-            let flag = w.trim_start_matches('[').split(['=', ']']).next().unwrap();
-            if flag.starts_with("--") && !help.contains(flag) {
-                failures.push(format!(
-                    "README.md:{}: `dtg-synth {}`: no option {flag} in its --help",
-                    b.line + 1 + k,
-                    sub.join(" ")
-                ));
-            }
-        }
-        n += 1;
+        n += check_synopsis_line(doc, b.line + 1 + k, l, failures);
     }
     n
 }
 
-fn check_yaml(b: &Block, failures: &mut Vec<String>) -> usize {
+/// One synopsis line (see the module doc); 1 if it names `dtg-synth`, else 0.
+fn check_synopsis_line(doc: &str, line: usize, l: &str, failures: &mut Vec<String>) -> usize {
+    let Some(i) = l.find("dtg-synth ") else {
+        return 0;
+    };
+    let words: Vec<&str> = l[i + "dtg-synth ".len()..].split_whitespace().collect();
+    // the subcommand path: leading lower-case words that are subcommands
+    let mut sub: Vec<&str> = Vec::new();
+    for w in &words {
+        let mut probe = sub.clone();
+        probe.push(w);
+        let ok = w
+            .chars()
+            .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '-')
+            && Command::new(BIN)
+                .args(&probe)
+                .arg("--help")
+                .output()
+                .map(|o| o.status.success())
+                .unwrap_or(false)
+            && help_of(&probe) != help_of(&sub);
+        if ok {
+            sub.push(w);
+        } else {
+            break;
+        }
+    }
+    let help = help_of(&sub);
+    for w in &words {
+        let flag = w.trim_start_matches('[').split(['=', ']']).next().unwrap();
+        if flag.starts_with("--") && !help.contains(flag) {
+            failures.push(format!(
+                "{doc}:{line}: `dtg-synth {}`: no option {flag} in its --help",
+                sub.join(" ")
+            ));
+        }
+    }
+    1
+}
+
+/// The README's table of commands: each row's command a synopsis line.
+fn check_command_table(doc: &str, text: &str, failures: &mut Vec<String>) -> usize {
+    let mut n = 0;
+    for (k, l) in text.lines().enumerate() {
+        if let Some(rest) = l.strip_prefix("| `dtg-synth ") {
+            let cmd = rest.split("` |").next().unwrap_or("").replace("\\|", "|");
+            n += check_synopsis_line(doc, k + 1, &format!("dtg-synth {cmd}"), failures);
+        }
+    }
+    n
+}
+
+fn check_yaml(doc: &str, b: &Block, failures: &mut Vec<String>) -> usize {
     let Some(name) = b.lines.first().and_then(|l| l.strip_prefix("# examples/")) else {
         return 0;
     };
@@ -280,42 +306,159 @@ fn check_yaml(b: &Block, failures: &mut Vec<String>) -> usize {
     let shown = b.lines.join("\n") + "\n";
     if on_disk != shown {
         failures.push(format!(
-            "README.md:{}: the block differs from examples/{name}",
+            "{doc}:{}: the block differs from examples/{name}",
             b.line
         ));
     }
     1
 }
 
-#[test]
-fn every_readme_example_runs_as_shown() {
-    let text = std::fs::read_to_string(root().join("README.md")).unwrap();
-    let mut failures = Vec::new();
+/// Examples run or checked in one Markdown file of the repository (`doc`, relative to the
+/// root): (commands run, synopsis lines, example files shown).
+fn check_doc(doc: &str, failures: &mut Vec<String>) -> (usize, usize, usize) {
+    let text = std::fs::read_to_string(root().join(doc)).unwrap();
     let (mut run, mut synopses, mut files) = (0, 0, 0);
-    for b in blocks(&text) {
+    for b in blocks(doc, &text) {
         match b.lang.as_str() {
-            "console" => run += run_console(&b, &mut failures),
-            "sh" => synopses += check_synopsis(&b, &mut failures),
-            "yaml" => files += check_yaml(&b, &mut failures),
+            "console" => run += run_console(doc, &b, failures),
+            "sh" => synopses += check_synopsis(doc, &b, failures),
+            "yaml" => files += check_yaml(doc, &b, failures),
             _ => {}
         }
     }
+    (run, synopses, files)
+}
+
+/// The Markdown files of docs/, relative to the root.
+fn docs() -> Vec<String> {
+    let mut v: Vec<String> = std::fs::read_dir(root().join("docs"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.ends_with(".md"))
+        .map(|n| format!("docs/{n}"))
+        .collect();
+    v.sort();
+    v
+}
+
+#[test]
+fn every_readme_example_runs_as_shown() {
+    let mut failures = Vec::new();
+    let (run, _, _) = check_doc("README.md", &mut failures);
+    let text = std::fs::read_to_string(root().join("README.md")).unwrap();
+    let commands = check_command_table("README.md", &text, &mut failures);
     assert!(failures.is_empty(), "{}", failures.join("\n\n"));
-    // the README has examples of every kind (so this test cannot pass by finding none)
-    assert!(run >= 10, "only {run} commands run");
+    // the README has examples and a table of commands (so this cannot pass by finding none)
+    assert!(run >= 3, "only {run} commands run");
+    assert!(commands >= 10, "only {commands} commands in the table");
+    // a newcomer's page, the rest in docs/
+    let lines = text.lines().count();
+    assert!(
+        lines <= 200,
+        "README.md has {lines} lines: move detail into docs/"
+    );
+}
+
+#[test]
+fn every_docs_example_runs_as_shown() {
+    let mut failures = Vec::new();
+    let (mut run, mut synopses, mut files) = (0, 0, 0);
+    for doc in docs() {
+        let (r, s, f) = check_doc(&doc, &mut failures);
+        (run, synopses, files) = (run + r, synopses + s, files + f);
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n\n"));
+    assert!(run >= 30, "only {run} commands run");
     assert!(synopses >= 5, "only {synopses} synopsis lines");
     assert!(files >= 2, "only {files} example files shown");
 }
 
 #[test]
-fn every_example_file_is_used_by_the_readme() {
-    let text = std::fs::read_to_string(root().join("README.md")).unwrap();
+fn every_example_file_is_used_by_the_docs() {
+    let mut text = std::fs::read_to_string(root().join("README.md")).unwrap();
+    for doc in docs() {
+        text += &std::fs::read_to_string(root().join(doc)).unwrap();
+    }
     for e in std::fs::read_dir(root().join("examples")).unwrap() {
         let name = e.unwrap().file_name().into_string().unwrap();
         assert!(
             text.contains(&format!("examples/{name}")),
-            "examples/{name} is not used by README.md"
+            "examples/{name} is not used by README.md or docs/"
         );
+    }
+}
+
+/// GitHub's anchor of a heading: lower case, spaces as '-', other punctuation than '-'
+/// and '_' dropped.
+fn anchor(heading: &str) -> String {
+    heading
+        .trim()
+        .to_lowercase()
+        .chars()
+        .filter_map(|c| match c {
+            ' ' => Some('-'),
+            c if c.is_alphanumeric() || c == '-' || c == '_' => Some(c),
+            _ => None,
+        })
+        .collect()
+}
+
+/// The anchors of a Markdown file's headings (outside code blocks).
+fn anchors(text: &str) -> Vec<String> {
+    let mut fenced = false;
+    let mut v = Vec::new();
+    for l in text.lines() {
+        if l.starts_with("```") {
+            fenced = !fenced;
+        } else if !fenced && l.starts_with('#') {
+            v.push(anchor(l.trim_start_matches('#')));
+        }
+    }
+    v
+}
+
+#[test]
+fn every_relative_link_resolves() {
+    let mut failures = Vec::new();
+    let mut all = vec!["README.md".to_string()];
+    all.extend(docs());
+    let mut linked = Vec::new();
+    for doc in &all {
+        let text = std::fs::read_to_string(root().join(doc)).unwrap();
+        let base = root().join(doc).parent().unwrap().to_path_buf();
+        for (i, _) in text.match_indices("](") {
+            let target = &text[i + 2..];
+            let Some(end) = target.find(')') else {
+                continue;
+            };
+            let target = &target[..end];
+            if target.contains("://") || target.starts_with("mailto:") {
+                continue;
+            }
+            let (path, frag) = target.split_once('#').unwrap_or((target, ""));
+            let file = if path.is_empty() {
+                root().join(doc)
+            } else {
+                base.join(path)
+            };
+            if !file.exists() {
+                failures.push(format!("{doc}: link to {target}: no such file"));
+                continue;
+            }
+            linked.push(file.canonicalize().unwrap());
+            if !frag.is_empty() {
+                let t = std::fs::read_to_string(&file).unwrap_or_default();
+                if !anchors(&t).iter().any(|a| a == frag) {
+                    failures.push(format!("{doc}: link to {target}: no such heading"));
+                }
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+    // every page of the guide is reachable from the README or another page
+    for doc in docs() {
+        let p = root().join(&doc).canonicalize().unwrap();
+        assert!(linked.contains(&p), "{doc} is linked from nowhere");
     }
 }
 
@@ -334,4 +477,9 @@ fn matcher() {
     assert!(!matches(&e(&["in [..] s"]), &["in 0.2 ms"]));
     assert!(matches(&e(&["[..]"]), &[""]));
     assert!(!matches(&e(&[]), &["x"]));
+    assert_eq!(anchor(" Design reports"), "design-reports");
+    assert_eq!(
+        anchor(" Outputs (`--out DIR`, default `results/sweeps/<name>`; a shard: `.../shard-<i>-of-<N>`)"),
+        "outputs---out-dir-default-resultssweepsname-a-shard-shard-i-of-n"
+    );
 }

@@ -39,7 +39,7 @@ fn committed_results_regenerate_byte_for_byte() {
     designs.sort();
     assert!(
         !designs.is_empty(),
-        "no results/*/design.yaml: regenerate results (README, \"Regenerating results\")"
+        "no results/*/design.yaml: regenerate results (docs/development.md, \"Regenerating results\")"
     );
     for d in &designs {
         let text = std::fs::read_to_string(d).unwrap();
@@ -56,7 +56,7 @@ fn committed_results_regenerate_byte_for_byte() {
             assert!(
                 committed == content.as_bytes(),
                 "{}/{name} differs from what its design.yaml gives now: regenerate results \
-                 (README, \"Regenerating results\")",
+                 (docs/development.md, \"Regenerating results\")",
                 dir.display()
             );
         }

@@ -124,7 +124,11 @@ fn committed_infeasible_spec_names_the_gain_margin() {
         .lines()
         .skip_while(|l| !l.starts_with("- "))
         .take_while(|l| l.starts_with("- "))
-        .map(|l| l[2..].replace('`', "").replace(" (recorded in the file)", ""))
+        .map(|l| {
+            l[2..]
+                .replace('`', "")
+                .replace(" (recorded in the file)", "")
+        })
         .collect();
     assert!(items.len() >= 3, "{items:?}");
     let shown: Vec<&str> = stdout

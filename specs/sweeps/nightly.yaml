@@ -27,7 +27,7 @@ requirements:
   gain_margin_db: [6, 10]        # min, loop-at-a-time
   phase_margin_deg: [35, 45]     # min, loop-at-a-time
   peak_db: 3.5                   # max main-channel peak
-  # Robustness of the coupled 2×2 loop (README, "Metric definitions"): without these the
+  # Robustness of the coupled 2×2 loop (docs/specs-and-requirements.md, "Metric definitions"): without these the
   # optimizer drives every design to a fragile corner (disk margin ~20°, |S| peaks ~9 dB).
   disk_margin_deg: 30            # min, balanced disk margin (both channels at once)
   sensitivity_peak_db: 6         # max, peak of sigma_max of (I + L)^-1

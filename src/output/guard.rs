@@ -116,8 +116,7 @@ fn would_change(path: &Path, pieces: &[&[u8]]) -> bool {
         Ok(m) if !m.is_file() => true,
         Ok(_) => match std::fs::read(path) {
             Ok(old) => {
-                old.len() != pieces.iter().map(|p| p.len()).sum::<usize>()
-                    || old != pieces.concat()
+                old.len() != pieces.iter().map(|p| p.len()).sum::<usize>() || old != pieces.concat()
             }
             Err(_) => true,
         },

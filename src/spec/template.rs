@@ -325,19 +325,43 @@ fn gyro_lines(g: &TemplateGyro) -> String {
                 true,
                 "gyro",
                 "",
-                &format!("inline; or a catalog name ({})", catalog::names().join(", ")),
+                &format!(
+                    "inline; or a catalog name ({})",
+                    catalog::names().join(", ")
+                ),
             );
-            s += &line(2, true, "name", &yaml_str(&gyro.name), "names the gyro in reports");
+            s += &line(
+                2,
+                true,
+                "name",
+                &yaml_str(&gyro.name),
+                "names the gyro in reports",
+            );
             for (key, x, r, what) in [
-                ("A", gyro.a, ranges::INERTIA, "equatorial moment of inertia of the rotor"),
-                ("H", gyro.h, ranges::MOMENTUM, "angular momentum of the rotor"),
+                (
+                    "A",
+                    gyro.a,
+                    ranges::INERTIA,
+                    "equatorial moment of inertia of the rotor",
+                ),
+                (
+                    "H",
+                    gyro.h,
+                    ranges::MOMENTUM,
+                    "angular momentum of the rotor",
+                ),
                 (
                     "angle_sensor_gain",
                     gyro.angle_sensor_gain,
                     ranges::ANGLE_SENSOR_GAIN,
                     "angle-sensor gain K_as",
                 ),
-                ("torquer_gain", gyro.torquer_gain, ranges::TORQUER_GAIN, "torquer gain K_tq"),
+                (
+                    "torquer_gain",
+                    gyro.torquer_gain,
+                    ranges::TORQUER_GAIN,
+                    "torquer gain K_tq",
+                ),
                 (
                     "amplifier_gain",
                     gyro.amplifier_gain,

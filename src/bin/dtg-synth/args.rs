@@ -391,20 +391,45 @@ pub(crate) struct InitArgs {
     #[arg(long, value_name = "A", allow_hyphen_values = true, requires_all = ["gyro_h", "gyro_angle_sensor_gain", "gyro_torquer_gain", "gyro_amplifier_gain"])]
     pub(crate) gyro_a: Option<f64>,
     /// Inline gyro: angular momentum of the rotor H, N·m·s.
-    #[arg(long, value_name = "H", allow_hyphen_values = true, requires = "gyro_a")]
+    #[arg(
+        long,
+        value_name = "H",
+        allow_hyphen_values = true,
+        requires = "gyro_a"
+    )]
     pub(crate) gyro_h: Option<f64>,
     /// Inline gyro: angle-sensor gain K_as, V/rad.
-    #[arg(long, value_name = "V_PER_RAD", allow_hyphen_values = true, requires = "gyro_a")]
+    #[arg(
+        long,
+        value_name = "V_PER_RAD",
+        allow_hyphen_values = true,
+        requires = "gyro_a"
+    )]
     pub(crate) gyro_angle_sensor_gain: Option<f64>,
     /// Inline gyro: torquer gain K_tq, N·m/A.
-    #[arg(long, value_name = "NM_PER_A", allow_hyphen_values = true, requires = "gyro_a")]
+    #[arg(
+        long,
+        value_name = "NM_PER_A",
+        allow_hyphen_values = true,
+        requires = "gyro_a"
+    )]
     pub(crate) gyro_torquer_gain: Option<f64>,
     /// Inline gyro: amplifier gain K_amp of a reference loop, A/V (sets the default K
     /// search range, 0.1 to 10 times K_as·K_amp·K_tq).
-    #[arg(long, value_name = "A_PER_V", allow_hyphen_values = true, requires = "gyro_a")]
+    #[arg(
+        long,
+        value_name = "A_PER_V",
+        allow_hyphen_values = true,
+        requires = "gyro_a"
+    )]
     pub(crate) gyro_amplifier_gain: Option<f64>,
     /// Inline gyro: measuring range, °/s (optional).
-    #[arg(long, value_name = "DPS", allow_hyphen_values = true, requires = "gyro_a")]
+    #[arg(
+        long,
+        value_name = "DPS",
+        allow_hyphen_values = true,
+        requires = "gyro_a"
+    )]
     pub(crate) gyro_rate_range_dps: Option<f64>,
     /// A sweep file (two specs) instead of a spec: run it with `dtg-synth sweep FILE`.
     #[arg(long)]

@@ -226,18 +226,27 @@ def simultaneous_margins(objs):
     lam = [fr[0, 0] + 1j * fr[0, 1], fr[0, 0] - 1j * fr[0, 1]]
     at = lambda w, k: (lambda M: M[0, 0] + (1j if k == 0 else -1j) * M[0, 1])(resp(Li, w))
     from scipy.optimize import brentq
+    def root(f, i):
+        """The root of f in the grid step i (or, where the per-point response does not
+        change sign there, the steps beside it), or None."""
+        for lo, hi in ((i, i + 1), (max(i - 1, 0), min(i + 2, len(ws) - 1))):
+            if f(ws[lo]) * f(ws[hi]) < 0:
+                return brentq(f, ws[lo], ws[hi], xtol=1e-15 * ws[lo], rtol=1e-15)
+        return None
+
     pcs, gcs = [], []
     for k in (0, 1):
         lg, im = np.log(np.abs(lam[k])), lam[k].imag
         for i in range(len(ws) - 1):
             if lg[i] * lg[i + 1] < 0:
-                w = brentq(lambda x: math.log(abs(at(x, k))), ws[i], ws[i + 1],
-                           xtol=1e-15 * ws[i], rtol=1e-15)
-                pm = wrap_deg(math.degrees(np.angle(at(w, k))) + 180.0)
-                gcs.append({"freq_hz": w / (2 * math.pi), "phase_margin_deg": pm})
+                w = root(lambda x: math.log(abs(at(x, k))), i)
+                if w is not None:
+                    pm = wrap_deg(math.degrees(np.angle(at(w, k))) + 180.0)
+                    gcs.append({"freq_hz": w / (2 * math.pi), "phase_margin_deg": pm})
             if im[i] * im[i + 1] < 0:
-                w = brentq(lambda x: at(x, k).imag, ws[i], ws[i + 1],
-                           xtol=1e-15 * ws[i], rtol=1e-15)
+                w = root(lambda x: at(x, k).imag, i)
+                if w is None:
+                    continue
                 z = at(w, k)
                 # a real negative value, not a sign change of Im through a pole
                 if z.real < 0 and abs(z.imag) <= 1e-6 * abs(z):

@@ -2,8 +2,8 @@
 //! `parse_design`, `is_design`) and the validation behind them.
 //!
 //! Properties: never a panic (libFuzzer reports one as a crash), and whatever passes
-//! validation lies inside the documented plausible ranges (README, "Robustness and
-//! fuzzing"), so no NaN, infinity or absurd magnitude reaches the numerics.
+//! validation lies inside the documented plausible ranges (docs/hostile-input.md, "Plausible
+//! ranges"), so no NaN, infinity or absurd magnitude reaches the numerics.
 #![no_main]
 
 use dtg_synth::model::{Gyro, LoopParams};
