@@ -124,15 +124,18 @@ fn would_change(path: &Path, pieces: &[&[u8]]) -> bool {
 }
 
 /// The spec file a `design.yaml` records in its `generated_by` line
-/// (`dtg-synth VERSION from SPEC; regenerate with ...`), or None.
+/// (`dtg-synth VERSION from SPEC; regenerate with `dtg-synth SPEC``, SPEC twice), or None.
 pub fn recorded_spec(design: &Path) -> Option<String> {
     let text = std::fs::read_to_string(design).ok()?;
     let line = text.lines().find(|l| l.starts_with("generated_by:"))?;
     let map: serde_yaml::Mapping = serde_yaml::from_str(line).ok()?;
     let v = map.get("generated_by")?.as_str()?;
     let (_, rest) = v.split_once(" from ")?;
-    let (spec, _) = rest.rsplit_once("; regenerate with `")?;
-    Some(spec.to_string())
+    // rest = SPEC + SEP + SPEC + "`": SPEC's length follows from the whole, whatever it holds
+    const SEP: &str = "; regenerate with `dtg-synth ";
+    let n = rest.len().checked_sub(SEP.len() + 1)?;
+    let spec = rest.get(..n / 2)?;
+    (n % 2 == 0 && rest == format!("{spec}{SEP}{spec}`")).then(|| spec.to_string())
 }
 
 /// Whether the recorded spec path (relative to the working folder, as the run that wrote
