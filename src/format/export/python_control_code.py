@@ -228,10 +228,16 @@ def simultaneous_margins(objs):
     from scipy.optimize import brentq
     def root(f, i):
         """The root of f in the grid step i (or, where the per-point response does not
-        change sign there, the steps beside it), or None."""
+        change sign there, the steps beside it), or None. A sign change across a pole of
+        the loop (the nutation pole at +jH/A) is no crossing: None."""
         for lo, hi in ((i, i + 1), (max(i - 1, 0), min(i + 2, len(ws) - 1))):
             if f(ws[lo]) * f(ws[hi]) < 0:
-                return brentq(f, ws[lo], ws[hi], xtol=1e-15 * ws[lo], rtol=1e-15)
+                try:
+                    w = brentq(f, ws[lo], ws[hi], xtol=1e-15 * ws[lo], rtol=1e-15)
+                    v = f(w)
+                except (np.linalg.LinAlgError, ZeroDivisionError, ValueError):
+                    return None
+                return w if math.isfinite(v) and abs(v) < 1e-6 else None
         return None
 
     pcs, gcs = [], []
