@@ -30,6 +30,7 @@ const DETERMINISTIC: &[&str] = &[
     "results.jsonl",
     "summary.csv",
     "summary.md",
+    "explorer.html",
     "mg-4-feasibility.svg",
     "mg-4-pareto.svg",
     "gvk-16-feasibility.svg",
@@ -239,10 +240,21 @@ fn three_shards_merged_equal_the_unsharded_run() {
             "shard {i}: {}",
             String::from_utf8_lossy(&r.stderr)
         );
-        // index mod 3 == i - 1
-        for id in ids(&d.join("results.jsonl")) {
-            let index: usize = id[..6].parse().unwrap();
-            assert_eq!(index % 3, i - 1, "{id} in shard {i}");
+        // Whole groups of specs that share a search: a compensated spec (odd index) and
+        // the one of the other cross-error limit (2 indices apart) go to the same shard.
+        let mine: BTreeSet<usize> = ids(&d.join("results.jsonl"))
+            .iter()
+            .map(|id| id[..6].parse().unwrap())
+            .collect();
+        for &index in &mine {
+            if index % 2 == 1 {
+                let partner = if (index / 2) % 2 == 0 {
+                    index + 2
+                } else {
+                    index - 2
+                };
+                assert!(mine.contains(&partner), "{index} and {partner} split");
+            }
         }
         shard_dirs.push(d);
     }
@@ -281,7 +293,9 @@ fn three_shards_merged_equal_the_unsharded_run() {
         .output()
         .unwrap();
     assert_eq!(r.status.code(), Some(1));
-    assert!(String::from_utf8_lossy(&r.stderr).contains("8 of 24 specs missing"));
+    let third = complete_lines(&shard_dirs[2].join("results.jsonl"));
+    assert!(third > 0);
+    assert!(String::from_utf8_lossy(&r.stderr).contains(&format!("{third} of 24 specs missing")));
     let r = Command::new(BIN)
         .args(["sweep", "merge", "--partial"])
         .args(&shard_dirs[..2])
@@ -292,7 +306,7 @@ fn three_shards_merged_equal_the_unsharded_run() {
     assert!(r.status.success());
     assert_eq!(
         complete_lines(&dir.path().join("partial/results.jsonl")),
-        16
+        SPECS - third
     );
 
     // A shard directory cannot be resumed as another shard or as the whole sweep.

@@ -201,6 +201,5 @@ fn shard_parsing() {
     for bad in ["0/8", "9/8", "1/0", "8", "a/b", ""] {
         assert!(Shard::parse(bad).is_err(), "{bad}");
     }
-    let s = Shard { i: 2, n: 3 };
-    assert!(s.contains(1) && s.contains(4) && !s.contains(0) && !s.contains(2));
+    assert_eq!(Shard { i: 2, n: 3 }.label(), "2/3");
 }

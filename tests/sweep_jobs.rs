@@ -304,11 +304,55 @@ fn status_of_a_jobs_directory() {
         t.contains("shard 1/2 (task 1): 1/2 specs: unfinished"),
         "{t}"
     );
+    // Without the jobs directory's shards.json (written by `sweep slurm`), the size of
+    // a shard not started is not known.
     assert!(
-        t.contains("shard 2/2 (task 2): 0/1 specs: not started"),
+        t.contains("shard 2/2 (task 2): not started (pending"),
         "{t}"
     );
     assert!(t.contains("resubmit: 1-2\n"), "{t}");
+    // A shard running now (its progress.json fresh): its rate and time left, and the
+    // whole directory's.
+    let now = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .unwrap()
+        .as_secs_f64();
+    let progress = jobs.join("shard-1-of-2/progress.json");
+    fs::write(
+        &progress,
+        format!(
+            "{{\"specs\": 2, \"done\": 1, \"specs_per_s\": 0.5, \"eta_s\": 2.0, \
+             \"updated_unix_s\": {now}, \"running\": true}}"
+        ),
+    )
+    .unwrap();
+    fs::write(
+        jobs.join("shards.json"),
+        "{\"shards\": [{\"specs\": 2}, {\"specs\": 1}]}",
+    )
+    .unwrap();
+    let t = text(&run(&["sweep", "status", jobs.to_str().unwrap()], d.path()));
+    assert!(
+        t.contains("shard 1/2 (task 1): 1/2 specs: running, 0.5 specs/s, about 2 s left"),
+        "{t}"
+    );
+    assert!(t.contains("shard 2/2 (task 2): 0/1 specs: not started"), "{t}");
+    // The directory: the running shards' rate; time left the longest of the shards' (the
+    // one not started: 1 spec at the mean rate of the running shards, 2 s).
+    assert!(t.contains("1 done, 0.5 specs/s in all, about 2 s left"), "{t}");
+    // Stale (not rewritten for over a minute): not running.
+    fs::write(
+        &progress,
+        format!(
+            "{{\"specs\": 2, \"done\": 1, \"specs_per_s\": 0.5, \"eta_s\": 2.0, \
+             \"updated_unix_s\": {}, \"running\": true}}",
+            now - 120.0
+        ),
+    )
+    .unwrap();
+    let t = text(&run(&["sweep", "status", jobs.to_str().unwrap()], d.path()));
+    assert!(t.contains("1/2 specs: unfinished"), "{t}");
+    fs::remove_file(jobs.join("shards.json")).unwrap();
     fake_shard(&jobs, &sweep, 2, 2, 1);
     let o = run(&["sweep", "status", jobs.to_str().unwrap()], d.path());
     let t = text(&o);

@@ -164,22 +164,45 @@ fn planned_shards_equal_the_expanded_sweep() {
     let plan = plan_sweep("nightly.yaml", &text).unwrap();
     assert_eq!(plan.specs, def.points.len());
     let all = sweep::items(&def);
-    for shard in [None, Some(Shard { i: 3, n: 7 })] {
+    // The whole sweep: every spec, as the expansion has it.
+    let (man, mine) = sweep::plan_items(&plan, None).unwrap();
+    assert_eq!(man, sweep::manifest(&def, &all, None));
+    assert_eq!(mine.len(), all.len());
+    // 7 shards: every spec in exactly one, as the expansion has it; the specs of one loop
+    // search in one shard; the estimated costs within 10 % of a seventh of the whole.
+    let mut shard_of_index = vec![0usize; all.len()];
+    let mut shard_of_key: std::collections::HashMap<String, usize> = Default::default();
+    for i in 1..=7 {
+        let shard = Some(Shard { i, n: 7 });
         let (man, mine) = sweep::plan_items(&plan, shard).unwrap();
-        let want: Vec<&sweep::Item> = all
-            .iter()
-            .filter(|it| shard.is_none_or(|s| s.contains(it.index)))
-            .collect();
-        assert_eq!(man, sweep::manifest(&def, &all, shard));
-        assert_eq!(mine.len(), want.len());
-        for (a, b) in mine.iter().zip(want) {
+        assert_eq!(man.shard_specs, Some(mine.len()));
+        assert_eq!(man.sweep_hash, sweep::manifest(&def, &all, None).sweep_hash);
+        for a in &mine {
+            let b = &all[a.index];
+            assert_eq!(shard_of_index[a.index], 0, "spec {} in two shards", a.index);
+            shard_of_index[a.index] = i;
             assert_eq!((a.index, &a.id, &a.inputs), (b.index, &b.id, &b.inputs));
             assert_eq!(a.point.spec, b.point.spec);
             assert_eq!(
                 (a.gyro_label, a.compensator_label),
                 (b.gyro_label, b.compensator_label)
             );
+            let key = dtg_synth::synthesis::search_key(&a.point.spec);
+            let s = *shard_of_key.entry(key).or_insert(i);
+            assert_eq!(s, i, "spec {}: its search is split between shards", a.index);
         }
+    }
+    assert!(shard_of_index.iter().all(|&s| s > 0), "a spec in no shard");
+    let layout = sweep::shard_layout(&plan, 7).unwrap();
+    assert_eq!(layout.specs.iter().sum::<usize>(), all.len());
+    assert_eq!(layout.searches, shard_of_key.len());
+    let spent: f64 = layout.cost.iter().sum();
+    assert!(
+        (spent - layout.whole_cost).abs() < 1e-6,
+        "no search done twice"
+    );
+    for c in &layout.cost {
+        assert!(*c <= 1.1 * layout.whole_cost / 7.0, "{:?}", layout.cost);
     }
 }
 

@@ -134,7 +134,7 @@ fn a_shard_writes_figures_only_for_the_gyros_it_holds() {
         .collect();
     assert_eq!(names, want);
     let files = fs::read_dir(&out).unwrap().count();
-    assert!(files < 10, "{files} files for a one-spec shard");
+    assert!(files <= 12, "{files} files for a one-spec shard");
     let md = fs::read_to_string(out.join("summary.md")).unwrap();
     assert!(md.contains("## g1\n"));
     assert!(!md.contains("## g0\n") && !md.contains("| g0 |"));

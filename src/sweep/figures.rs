@@ -451,13 +451,8 @@ mod tests {
             bw,
             above: false,
             cross,
-            row: crate::sweep::summary::Row {
-                id: format!("{i}-x"),
-                gyro: "MG-4".into(),
-                compensator: "none".into(),
-                status: "met".into(),
-                v: serde_json::Value::Null,
-            },
+            id: format!("{i}-x"),
+            ..ParetoPoint::default()
         };
         let all = vec![pt(0, 30.0, 2.0), pt(1, 60.0, 3.0), pt(2, 50.0, 5.0)];
         let front = vec![all[0].clone(), all[1].clone()];

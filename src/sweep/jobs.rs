@@ -26,6 +26,34 @@ pub const K8S_SWEEP_COPY: &str = "sweep.yaml";
 pub const MERGED: &str = "merged";
 /// Slurm's output files (one per task and submission, one per merge).
 pub const LOGS: &str = "logs";
+/// What each shard holds (its number of specs and estimated cost), for `sweep status`.
+pub const SHARDS_JSON: &str = "shards.json";
+
+/// The text of `shards.json`: the sweep, its searches and estimated cost, and per shard
+/// its number of specs and estimated cost (in loop searches without compensator).
+pub fn shards_json(sweep_name: &str, specs: usize, layout: &super::ShardLayout) -> String {
+    let n = layout.specs.len();
+    let shards: Vec<serde_json::Value> = layout
+        .specs
+        .iter()
+        .zip(&layout.cost)
+        .enumerate()
+        .map(|(i, (s, c))| {
+            serde_json::json!({"shard": format!("{}/{n}", i + 1), "specs": s,
+                               "estimated_cost": (c * 1000.0).round() / 1000.0})
+        })
+        .collect();
+    let v = serde_json::json!({
+        "sweep": sweep_name,
+        "specs": specs,
+        "searches": layout.searches,
+        "estimated_cost": (layout.whole_cost * 1000.0).round() / 1000.0,
+        "shards": shards,
+    });
+    let mut t = serde_json::to_string_pretty(&v).unwrap_or_default();
+    t.push('\n');
+    t
+}
 
 /// `shard-i-of-N`.
 pub fn shard_dir_name(i: usize, n: usize) -> String {

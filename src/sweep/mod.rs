@@ -45,13 +45,16 @@
 //! sweep: its id is that of its index and inputs, one line per index, and, when every spec
 //! is present, the ids hash to the manifest's `sweep_hash`.
 
+mod explorer;
 mod figures;
+mod groups;
 pub mod jobs;
 mod jsonl;
 mod maps;
 mod merge;
 mod names;
 mod plan;
+mod progress;
 mod record;
 mod run;
 mod sink;
@@ -61,15 +64,18 @@ mod summary;
 pub use crate::spec::sweep::{
     PointSource, SweepDef, SweepPlan, SweepPoint, MAX_RANGE_STEPS, MAX_SWEEP_SPECS,
 };
+pub use groups::{COMPENSATED_SEARCH_COST, FINISH_COST, LOOP_SEARCH_COST, TOLERANCE_FINISH_COST};
 pub use merge::{merge, MergeReport};
 pub use names::{figure_stems, MAX_FIGURE_STEM};
 pub use plan::{
-    default_out, fnv1a64, inputs_json, items, manifest, plan_items, Item, Manifest, Shard,
+    default_out, fnv1a64, inputs_json, items, manifest, plan_items, shard_layout, Item, Manifest,
+    Shard, ShardLayout,
 };
+pub use progress::{Progress, PROGRESS_JSON, STALE_AFTER_S};
 pub use record::{result_record, run_item, run_item_cancellable, run_item_shared};
 pub use run::{output_files, run, ProgressEvent, RunOptions, RunReport, RunStart, Tally};
 pub use sink::{request_stop, stop_requested, CANCEL_AFTER};
-pub use status::{shard_size, status, JobsStatus, ShardState, ShardStatus};
+pub use status::{status, JobsStatus, ShardState, ShardStatus};
 pub use summary::slug;
 
 use crate::spec::InputError;

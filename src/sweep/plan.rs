@@ -1,6 +1,7 @@
 //! What a sweep is made of: its specs with their ids ([`items`]), the manifest
 //! (`sweep.json`) that identifies its outputs, shards, and the default output directory.
 
+use super::groups::{self, Grouping};
 use super::FORMAT;
 use crate::spec::sweep::{SweepDef, SweepPlan, SweepPoint};
 use crate::spec::{InputError, Spec};
@@ -23,9 +24,18 @@ pub struct Manifest {
     pub map: Vec<String>,
     pub map_values: Vec<Vec<Option<f64>>>,
     pub axes: Vec<(String, usize)>,
+    /// A shard's number of specs (`super::groups`: whole groups of specs that share a
+    /// search); None for a whole sweep.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shard_specs: Option<usize>,
+    /// FNV-1a (64-bit, hex) of a shard's ids, one per line, in order; None for a whole
+    /// sweep. A resumed shard must hold the same specs.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shard_hash: Option<String>,
 }
 
-/// A shard `i/N`: the specs whose index mod N is i - 1 (i in 1..=N).
+/// A shard `i/N` (i in 1..=N): the i-th of N contiguous runs of the groups of specs that
+/// share a loop search, cut to about equal estimated cost (`super::groups`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Shard {
     pub i: usize,
@@ -53,9 +63,6 @@ impl Shard {
             ));
         }
         Ok(Shard { i, n })
-    }
-    pub fn contains(&self, index: usize) -> bool {
-        index % self.n == self.i - 1
     }
     pub fn label(&self) -> String {
         format!("{}/{}", self.i, self.n)
@@ -162,28 +169,47 @@ pub fn manifest(def: &SweepDef, items: &[Item], shard: Option<Shard>) -> Manifes
         map: def.map.clone(),
         map_values: def.map_values.clone(),
         axes: def.axes.clone(),
+        shard_specs: None,
+        shard_hash: None,
     }
 }
 
 /// The manifest of a planned sweep (or of one shard of it), and the specs of the shard
-/// (all without one) with their ids. Every spec of the sweep is built once, validated and
-/// its id hashed into the manifest, but only the shard's are kept: the memory is that of
-/// the shard, whatever the size of the sweep.
+/// (all without one) with their ids. Every spec of the sweep is built, validated and its
+/// id hashed into the manifest, and for a shard its group noted (`super::groups`: one
+/// entry per group of specs that share a search), then built again if it is the shard's;
+/// only the shard's are kept: the memory is that of the shard and of the groups.
 pub fn plan_items(
     plan: &SweepPlan,
     shard: Option<Shard>,
 ) -> Result<(Manifest, Vec<Item<'_>>), InputError> {
     let mut hash = IdHash::default();
     let mut mine = Vec::new();
+    let mut grouping = Grouping::default();
     plan.each(0, 1, |index, point| {
-        if shard.is_none_or(|s| s.contains(index)) {
+        if shard.is_none() {
             let it = item(&plan.gyros, &plan.compensators, index, point);
             hash.add(&it.id);
             mine.push(it);
         } else {
             hash.add(&id_of(index, &point.spec));
+            grouping.add(&point.spec);
         }
     })?;
+    let (mut shard_specs, mut shard_hash) = (None, None);
+    if let Some(s) = shard {
+        let mut cut = grouping.assign(s.n);
+        let mut h = IdHash::default();
+        plan.each(0, 1, |index, point| {
+            if cut.shard_of(&point.spec) == s.i {
+                let it = item(&plan.gyros, &plan.compensators, index, point);
+                h.add(&it.id);
+                mine.push(it);
+            }
+        })?;
+        shard_specs = Some(mine.len());
+        shard_hash = Some(h.hex());
+    }
     let man = Manifest {
         format: FORMAT,
         sweep: plan.name.clone(),
@@ -195,12 +221,51 @@ pub fn plan_items(
         map: plan.map.clone(),
         map_values: plan.map_values.clone(),
         axes: plan.axes.clone(),
+        shard_specs,
+        shard_hash,
     };
     Ok((man, mine))
 }
 
+/// What `n` shards of a sweep hold: the number of specs of each (shard 1 first), the
+/// number of loop searches of the whole run (groups) and the estimated cost of each
+/// shard and of the whole run (`super::groups`, in loop searches without compensator).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ShardLayout {
+    pub specs: Vec<usize>,
+    pub searches: usize,
+    pub cost: Vec<f64>,
+    pub whole_cost: f64,
+}
+
+/// The [`ShardLayout`] of `n` shards of `plan` (every spec built once, nothing kept).
+pub fn shard_layout(plan: &SweepPlan, n: usize) -> Result<ShardLayout, InputError> {
+    let mut grouping = Grouping::default();
+    plan.each(0, 1, |_, point| grouping.add(&point.spec))?;
+    let searches = grouping.groups();
+    let mut cut = grouping.assign(n);
+    let shards = cut.shards();
+    let mut cost = vec![0.0; shards];
+    let mut keys: Vec<std::collections::HashSet<u64>> = vec![Default::default(); shards];
+    let mut whole_keys = std::collections::HashSet::new();
+    let mut whole_cost = 0.0;
+    plan.each(0, 1, |_, point| {
+        let s = cut.shard_of(&point.spec) - 1;
+        let (search, finish) = groups::estimated_cost(&point.spec);
+        let k = groups::group_key(&point.spec);
+        cost[s] += finish + if keys[s].insert(k) { search } else { 0.0 };
+        whole_cost += finish + if whole_keys.insert(k) { search } else { 0.0 };
+    })?;
+    Ok(ShardLayout {
+        specs: (1..=shards).map(|i| cut.shard_specs(i)).collect(),
+        searches,
+        cost,
+        whole_cost,
+    })
+}
+
 /// [`fnv1a64`] of the ids joined by newlines, fed one id at a time.
-struct IdHash {
+pub(super) struct IdHash {
     h: u64,
     first: bool,
 }
@@ -221,14 +286,14 @@ impl IdHash {
             self.h = self.h.wrapping_mul(0x0000_0100_0000_01b3);
         }
     }
-    fn add(&mut self, id: &str) {
+    pub(super) fn add(&mut self, id: &str) {
         if !self.first {
             self.feed(b"\n");
         }
         self.first = false;
         self.feed(id.as_bytes());
     }
-    fn hex(&self) -> String {
+    pub(super) fn hex(&self) -> String {
         format!("{:016x}", self.h)
     }
 }

@@ -3,10 +3,10 @@
 //! callback ([`ProgressEvent`]); the library prints nothing.
 
 use super::jsonl::{
-    check_regular, dedup_sorted, dedup_sorted_lenient, open_append, open_lock, read_jsonl,
-    truncate, write_json, write_lines,
+    check_regular, open_append, open_lock, scan_jsonl, sort_jsonl, truncate, write_json,
 };
 use super::plan::{plan_items, Item, Manifest, Shard};
+use super::progress::{ProgressFile, PROGRESS_JSON};
 use super::record::run_item_shared;
 use super::sink::{cancel_requested, clear_stop, stop_requested, Counts, Sink};
 use super::summary::write_summaries;
@@ -72,6 +72,28 @@ pub struct Tally {
     pub pending: usize,
     /// Since the workers started, s.
     pub elapsed_s: f64,
+}
+
+impl Tally {
+    /// Specs per second of this run so far (0 before the first).
+    pub fn rate(&self) -> f64 {
+        if self.done > 0 && self.elapsed_s > 0.0 {
+            self.done as f64 / self.elapsed_s
+        } else {
+            0.0
+        }
+    }
+    /// Estimated time left at [`Tally::rate`], s (infinite before the first spec).
+    pub fn eta_s(&self) -> f64 {
+        let left = self.pending.saturating_sub(self.done) as f64;
+        if left == 0.0 {
+            0.0
+        } else if self.rate() > 0.0 {
+            left / self.rate()
+        } else {
+            f64::INFINITY
+        }
+    }
 }
 
 /// Where and how to run, and who hears of the progress.
@@ -180,6 +202,7 @@ pub fn run(def: &SweepPlan, opts: &RunOptions) -> Result<RunReport, SweepError> 
     let settings = synthesis::Settings::default();
     let shared = synthesis::SharedSearches::new(&settings, pending.iter().map(|it| &it.point.spec));
     let counts = Counts::default();
+    let progress_file = ProgressFile::new(out);
     let t_run = Instant::now();
     let tally = |c: &Counts| {
         let (done, met, infeasible, errors) = c.get();
@@ -194,6 +217,7 @@ pub fn run(def: &SweepPlan, opts: &RunOptions) -> Result<RunReport, SweepError> 
             elapsed_s: t_run.elapsed().as_secs_f64(),
         }
     };
+    progress_file.update(&tally(&counts), true, true);
     // Quiet panics inside syntheses: they become `error` lines.
     let prev_hook = std::panic::take_hook();
     std::panic::set_hook(Box::new(|_| {}));
@@ -205,12 +229,15 @@ pub fn run(def: &SweepPlan, opts: &RunOptions) -> Result<RunReport, SweepError> 
             // None: cancelled after a stop request (not written; it runs on resume).
             if let Some(status) = run_one(it, &sink, &shared) {
                 counts.add(&status);
-                (opts.progress)(ProgressEvent::SpecDone(tally(&counts)));
+                let t = tally(&counts);
+                progress_file.update(&t, true, false);
+                (opts.progress)(ProgressEvent::SpecDone(t));
             }
         });
     });
     std::panic::set_hook(prev_hook);
     (opts.progress)(ProgressEvent::Finished);
+    progress_file.update(&tally(&counts), false, true);
     let wall_run = t_run.elapsed().as_secs_f64();
     let mut sink = sink.into_inner().unwrap_or_else(|p| p.into_inner());
     sink.sync();
@@ -277,6 +304,8 @@ pub fn output_files(plan: &SweepPlan, out: &Path) -> Vec<std::path::PathBuf> {
         "timings.jsonl",
         "summary.md",
         "summary.csv",
+        super::summary::EXPLORER_HTML,
+        PROGRESS_JSON,
     ]
     .iter()
     .map(|n| out.join(n))
@@ -320,7 +349,10 @@ pub(super) fn check_manifest(out: &Path, man: &Manifest) -> Result<bool, SweepEr
             let old: Manifest = serde_json::from_str(&text).map_err(|e| {
                 SweepError::Output(format!("{}: not a sweep manifest: {e}", man_path.display()))
             })?;
-            if old.sweep_hash != man.sweep_hash || old.shard != man.shard {
+            if old.sweep_hash != man.sweep_hash
+                || old.shard != man.shard
+                || old.shard_hash != man.shard_hash
+            {
                 return Err(SweepError::Output(format!(
                     "{} holds the results of another sweep (`{}`, {} specs{}); this one is `{}`, \
                      {} specs{}; {}. Use another --out directory, or remove that one to start \
@@ -404,6 +436,13 @@ fn manifest_differences(old: &Manifest, new: &Manifest) -> String {
             }
         }
     }
+    if d.is_empty() && old.sweep_hash == new.sweep_hash {
+        return "what differs: the specs of the shard (shards hold whole groups of specs \
+                that share a loop search, cut by estimated cost: a shard folder written \
+                with another assignment of specs to shards cannot be resumed as this one; \
+                run the shard into a new folder)"
+            .to_string();
+    }
     if d.is_empty() {
         "what differs: the specs themselves, though the name, size, gyros, compensators and \
          axes are the same (a value was edited: a requirement, a range's bounds, a gyro's \
@@ -423,38 +462,39 @@ fn resume(
     man: &Manifest,
 ) -> Result<(HashSet<String>, bool), SweepError> {
     // Every complete line is checked before anything is cut.
-    let existing = read_jsonl(results_path, "result")?;
-    let timings = read_jsonl(timings_path, "timing")?;
     let wanted: HashMap<&str, usize> = mine.iter().map(|it| (it.id.as_str(), it.index)).collect();
     let mut done: HashSet<String> = HashSet::new();
-    for (n, (id, _, v)) in existing.lines.iter().enumerate() {
-        let Some(&index) = wanted.get(id.as_str()) else {
+    let torn_results = scan_jsonl(results_path, "result", |l| {
+        let Some(&index) = wanted.get(l.id) else {
             return Err(SweepError::Output(format!(
-                "{}:{}: id {id} is not a spec of this sweep{}: the directory holds another \
+                "{}:{}: id {} is not a spec of this sweep{}: the directory holds another \
                  sweep's results (use another --out directory)",
                 results_path.display(),
-                n + 1,
+                l.lineno,
+                l.id,
                 man.shard
                     .as_ref()
                     .map(|s| format!(" (shard {s})"))
                     .unwrap_or_default()
             )));
         };
-        if let Some(what) = bad_result_line(v, index) {
+        if let Some(what) = bad_result_line(&l.value, index) {
             return Err(SweepError::Output(format!(
                 "{}:{}: not a result line of this sweep ({what}); the file is left as it is \
                  (move it away, or use another --out directory)",
                 results_path.display(),
-                n + 1,
+                l.lineno,
             )));
         }
-        done.insert(id.clone());
-    }
-    let truncated = existing.torn_at.is_some();
-    if let Some(len) = existing.torn_at {
+        done.insert(l.id.to_string());
+        Ok(())
+    })?;
+    let torn_timings = scan_jsonl(timings_path, "timing", |_| Ok(()))?;
+    let truncated = torn_results.is_some();
+    if let Some(len) = torn_results {
         truncate(results_path, len)?;
     }
-    if let Some(len) = timings.torn_at {
+    if let Some(len) = torn_timings {
         truncate(timings_path, len)?;
     }
     Ok((done, truncated))
@@ -480,13 +520,9 @@ fn bad_result_line(v: &serde_json::Value, index: usize) -> Option<&'static str> 
 fn finish(out: &Path, man: &Manifest) -> Result<Vec<PathBuf>, SweepError> {
     let results_path = out.join("results.jsonl");
     let timings_path = out.join("timings.jsonl");
-    let results = read_jsonl(&results_path, "result")?;
-    let timings = read_jsonl(&timings_path, "timing")?;
-    let lines = dedup_sorted(results.lines, &results_path)?;
-    write_lines(&results_path, &lines)?;
-    let tl = dedup_sorted_lenient(timings.lines);
-    write_lines(&timings_path, &tl)?;
+    sort_jsonl(&results_path, "result", true)?;
+    sort_jsonl(&timings_path, "timing", false)?;
     let mut files = vec![results_path, timings_path];
-    files.extend(write_summaries(out, man, &lines)?);
+    files.extend(write_summaries(out, man)?);
     Ok(files)
 }

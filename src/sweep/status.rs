@@ -2,9 +2,10 @@
 //! `sweep k8s`) has done, from the files alone (each shard's `sweep.json` and
 //! `results.jsonl`), and which tasks to resubmit. Reads only; takes no lock.
 
-use super::jobs::{shard_dir_name, shards_in_script, K8S_SWEEP, SWEEP_SBATCH};
-use super::jsonl::read_jsonl;
+use super::jobs::{shard_dir_name, shards_in_script, K8S_SWEEP, SHARDS_JSON, SWEEP_SBATCH};
+use super::jsonl::scan_jsonl;
 use super::plan::{Manifest, Shard};
+use super::progress::{Progress, PROGRESS_JSON, STALE_AFTER_S};
 use super::SweepError;
 use std::collections::HashSet;
 use std::fs;
@@ -32,6 +33,12 @@ pub struct ShardStatus {
     pub shard: Shard,
     pub dir: PathBuf,
     pub state: ShardState,
+    /// Its number of specs, where known (its manifest, or the jobs directory's
+    /// `shards.json` for a shard not started).
+    pub specs: Option<usize>,
+    /// Running now (its `progress.json` updated within [`STALE_AFTER_S`]): specs/s of its
+    /// run and the estimated time left, s.
+    pub rate: Option<(f64, f64)>,
 }
 
 /// The status of a jobs directory.
@@ -56,6 +63,44 @@ impl JobsStatus {
     pub fn complete(&self) -> bool {
         self.resubmit().is_empty()
     }
+    /// Specs per second of the shards running now (None: none is).
+    pub fn rate(&self) -> Option<f64> {
+        let r: Vec<f64> = self
+            .shards
+            .iter()
+            .filter_map(|s| s.rate.map(|r| r.0))
+            .collect();
+        (!r.is_empty()).then(|| r.iter().sum())
+    }
+    /// Estimated time left of the whole jobs directory, s: the longest of the shards' times
+    /// left, a running shard's from its own rate, a shard not running (not started,
+    /// stopped or pending) from its specs left at the mean rate of the running shards
+    /// (each shard assumed to get a task slot of its own). None without a running shard or
+    /// with a shard of unknown size.
+    pub fn eta_s(&self) -> Option<f64> {
+        let running: Vec<f64> = self
+            .shards
+            .iter()
+            .filter_map(|s| s.rate.map(|r| r.0))
+            .collect();
+        if running.is_empty() {
+            return None;
+        }
+        let mean = running.iter().sum::<f64>() / running.len() as f64;
+        let mut worst: f64 = 0.0;
+        for s in &self.shards {
+            let left = match (&s.state, s.rate) {
+                (ShardState::Done { .. }, _) => 0.0,
+                (_, Some((_, eta))) => eta,
+                (ShardState::Partial { done, total }, None) => {
+                    total.saturating_sub(*done) as f64 / mean.max(1e-9)
+                }
+                (_, None) => s.specs? as f64 / mean.max(1e-9),
+            };
+            worst = worst.max(left);
+        }
+        Some(worst)
+    }
     /// Specs done in all shards.
     pub fn done(&self) -> usize {
         self.shards
@@ -69,13 +114,18 @@ impl JobsStatus {
     }
 }
 
-/// Specs of shard `s` in a sweep of `specs` specs (indices `i - 1`, `i - 1 + N`, ...).
-pub fn shard_size(s: Shard, specs: usize) -> usize {
-    if specs >= s.i {
-        (specs - s.i) / s.n + 1
-    } else {
-        0
-    }
+/// The number of specs of each shard from the jobs directory's `shards.json` (written by
+/// `sweep slurm` / `sweep k8s`), if it is there and has `n` of them.
+fn shard_sizes(dir: &Path, n: usize) -> Option<Vec<usize>> {
+    let text = fs::read_to_string(dir.join(SHARDS_JSON)).ok()?;
+    let v: serde_json::Value = serde_json::from_str(&text).ok()?;
+    let sizes: Vec<usize> = v
+        .get("shards")?
+        .as_array()?
+        .iter()
+        .map(|s| s.get("specs").and_then(|x| x.as_u64()).map(|x| x as usize))
+        .collect::<Option<_>>()?;
+    (sizes.len() == n).then_some(sizes)
 }
 
 /// The shard count of a jobs directory: from sweep.sbatch or k8s-sweep.yaml, else from
@@ -140,14 +190,20 @@ fn read_shard(d: &Path, s: Shard) -> Result<Option<(Manifest, usize)>, String> {
             s.label()
         ));
     }
-    let r = read_jsonl(&d.join("results.jsonl"), "result").map_err(|e| e.to_string())?;
-    let ids: HashSet<&str> = r.lines.iter().map(|(id, _, _)| id.as_str()).collect();
+    let mut ids: HashSet<String> = HashSet::new();
+    scan_jsonl(&d.join("results.jsonl"), "result", |l| {
+        ids.insert(l.id.to_string());
+        Ok(())
+    })
+    .map_err(|e| e.to_string())?;
     Ok(Some((m, ids.len())))
 }
 
 /// The status of every shard of the jobs directory `dir`.
 pub fn status(dir: &Path) -> Result<JobsStatus, SweepError> {
     let n = shard_count(dir)?;
+    let sizes = shard_sizes(dir, n);
+    let now = super::progress::unix_now_s();
     let mut read = Vec::with_capacity(n);
     for i in 1..=n {
         let s = Shard { i, n };
@@ -172,16 +228,34 @@ pub fn status(dir: &Path) -> Result<JobsStatus, SweepError> {
                         f.sweep
                     ))
                 }
-                (Ok(Some((m, done))), _) => {
-                    let total = shard_size(shard, m.specs);
-                    if done >= total {
-                        ShardState::Done { total }
-                    } else {
-                        ShardState::Partial { done, total }
-                    }
-                }
+                (Ok(Some((m, done))), _) => match m.shard_specs {
+                    Some(total) if done >= total => ShardState::Done { total },
+                    Some(total) => ShardState::Partial { done, total },
+                    None => ShardState::Broken(format!(
+                        "{}: a shard folder without its number of specs in sweep.json \
+                         (written by another version, with another assignment of specs to \
+                         shards): run the shard into a new folder",
+                        dir.display()
+                    )),
+                },
             };
-            ShardStatus { shard, dir, state }
+            let specs = match &state {
+                ShardState::Done { total } | ShardState::Partial { total, .. } => Some(*total),
+                _ => sizes.as_ref().map(|v| v[shard.i - 1]),
+            };
+            let rate = match state {
+                ShardState::Partial { .. } => Progress::read(&dir.join(PROGRESS_JSON))
+                    .filter(|p| p.running && now - p.updated_unix_s <= STALE_AFTER_S)
+                    .map(|p| (p.specs_per_s, p.eta_s)),
+                _ => None,
+            };
+            ShardStatus {
+                shard,
+                dir,
+                state,
+                specs,
+                rate,
+            }
         })
         .collect();
     Ok(JobsStatus {

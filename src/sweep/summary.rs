@@ -1,18 +1,27 @@
-//! The summaries of a sweep, from `results.jsonl` alone: `summary.csv` (one row per spec)
-//! and `summary.md` (counts, feasibility maps and Pareto fronts per gyro, with the SVGs).
+//! The summaries of a sweep, from `results.jsonl` alone: `summary.csv` (one row per spec),
+//! `summary.md` (counts, feasibility maps and Pareto fronts per gyro, with the SVGs) and
+//! `explorer.html`. One pass over `results.jsonl`, a line at a time: what is kept is the
+//! maps' cells, the fronts and the figures' dots (one per distinct design at 3
+//! significant digits), not the rows.
 
+use super::explorer::Explorer;
 use super::figures::{svg_feasibility, svg_pareto};
-use super::jsonl::{write_text, Line};
-use super::maps::{feasibility, met_points, pareto, FeasMap};
+use super::jsonl::{scan_jsonl, write_text};
+use super::maps::{FeasMap, Series};
 use super::names::figure_stems;
 use super::plan::Manifest;
-use super::SweepError;
+use super::{io_err, SweepError};
 use crate::spec::Requirement;
 use crate::util::fmt::sig_trimmed as sig;
+use crate::util::io::AtomicFile;
 use crate::util::quote::{csv_cell, md_code, md_text};
 use serde_json::Value;
 use std::collections::HashMap;
+use std::io::Write;
 use std::path::{Path, PathBuf};
+
+/// The explorer page of a sweep, beside summary.md.
+pub const EXPLORER_HTML: &str = "explorer.html";
 
 /// The fields of a result line the summaries use.
 #[derive(Debug, Clone)]
@@ -81,7 +90,8 @@ const METRIC_COLUMNS: [&str; 17] = [
     Requirement::MinDecayRatePerS.key(),
 ];
 
-pub(super) fn summary_csv(rows: &[Row]) -> String {
+/// The header line of summary.csv.
+pub(super) fn csv_header() -> String {
     let mut head: Vec<String> = ["id", "gyro", "compensator", "objective"]
         .iter()
         .map(|s| s.to_string())
@@ -109,66 +119,70 @@ pub(super) fn summary_csv(rows: &[Row]) -> String {
     );
     let mut s = head.join(",");
     s.push('\n');
-    for r in rows {
-        let v = &r.v;
-        let inp = &v["inputs"];
-        let mut f: Vec<String> = vec![
-            r.id.clone(),
-            r.gyro.clone(),
-            r.compensator.clone(),
-            cell(inp.get("objective")),
-        ];
-        for k in crate::spec::requirement_keys() {
-            f.push(cell(inp["requirements"].get(k)));
-        }
-        for k in ["K", "T1", "T2"] {
-            f.push(cell(inp["search"].get(k)));
-        }
-        f.push(match inp.get("tolerances") {
-            Some(Value::Object(t)) => ["A_pct", "H_pct", "K_pct"]
-                .iter()
-                .map(|k| cell(t.get(*k)))
-                .collect::<Vec<_>>()
-                .join(";"),
-            _ => String::new(),
-        });
-        let status_at = f.len();
-        f.push(r.status.clone());
-        for k in ["K", "T1", "T2"] {
-            f.push(cell(v.get("loop").and_then(|l| l.get(k))));
-        }
-        let m = v.get("metrics");
-        for k in METRIC_COLUMNS {
-            f.push(cell(m.and_then(|m| m.get(k))));
-        }
-        f.push(cell(v.get("objective").and_then(|o| o.get("value"))));
-        let failed: Vec<String> = v
-            .get("failed")
-            .and_then(|x| x.as_array())
-            .map(|a| {
-                a.iter()
-                    .filter_map(|c| c.get("requirement").and_then(|r| r.as_str()))
-                    .map(|s| s.to_string())
-                    .collect()
-            })
-            .unwrap_or_default();
-        let failed = if r.status == "error" {
-            cell(v.get("error"))
-        } else {
-            failed.join(";")
-        };
-        f.push(failed);
-        // Text cells (names, labels, status, messages) guarded against formulas; the
-        // others are numbers.
-        let text = |i: usize| i < 4 || i == status_at || i == f.len() - 1;
-        let cells: Vec<String> = f
-            .iter()
-            .enumerate()
-            .map(|(i, x)| if text(i) { csv_cell(x) } else { csv_field(x) })
-            .collect();
-        s.push_str(&cells.join(","));
-        s.push('\n');
+    s
+}
+
+/// One row of summary.csv, with its newline.
+pub(super) fn csv_row(r: &Row) -> String {
+    let mut s = String::new();
+    let v = &r.v;
+    let inp = &v["inputs"];
+    let mut f: Vec<String> = vec![
+        r.id.clone(),
+        r.gyro.clone(),
+        r.compensator.clone(),
+        cell(inp.get("objective")),
+    ];
+    for k in crate::spec::requirement_keys() {
+        f.push(cell(inp["requirements"].get(k)));
     }
+    for k in ["K", "T1", "T2"] {
+        f.push(cell(inp["search"].get(k)));
+    }
+    f.push(match inp.get("tolerances") {
+        Some(Value::Object(t)) => ["A_pct", "H_pct", "K_pct"]
+            .iter()
+            .map(|k| cell(t.get(*k)))
+            .collect::<Vec<_>>()
+            .join(";"),
+        _ => String::new(),
+    });
+    let status_at = f.len();
+    f.push(r.status.clone());
+    for k in ["K", "T1", "T2"] {
+        f.push(cell(v.get("loop").and_then(|l| l.get(k))));
+    }
+    let m = v.get("metrics");
+    for k in METRIC_COLUMNS {
+        f.push(cell(m.and_then(|m| m.get(k))));
+    }
+    f.push(cell(v.get("objective").and_then(|o| o.get("value"))));
+    let failed: Vec<String> = v
+        .get("failed")
+        .and_then(|x| x.as_array())
+        .map(|a| {
+            a.iter()
+                .filter_map(|c| c.get("requirement").and_then(|r| r.as_str()))
+                .map(|s| s.to_string())
+                .collect()
+        })
+        .unwrap_or_default();
+    let failed = if r.status == "error" {
+        cell(v.get("error"))
+    } else {
+        failed.join(";")
+    };
+    f.push(failed);
+    // Text cells (names, labels, status, messages) guarded against formulas; the
+    // others are numbers.
+    let text = |i: usize| i < 4 || i == status_at || i == f.len() - 1;
+    let cells: Vec<String> = f
+        .iter()
+        .enumerate()
+        .map(|(i, x)| if text(i) { csv_cell(x) } else { csv_field(x) })
+        .collect();
+    s.push_str(&cells.join(","));
+    s.push('\n');
     s
 }
 
@@ -194,76 +208,110 @@ pub fn slug(label: &str) -> String {
     }
 }
 
-/// The summaries of `lines` (sorted by id) into `out`: summary.csv, summary.md and two
-/// SVGs per gyro that has results here (named by [`figure_stems`]). Returns the files
-/// written. What is written grows with the results present, not with the sweep: a gyro or
-/// compensator option without results in this directory (a shard's, or a run not
-/// finished) gets no figure and no section.
-pub(super) fn write_summaries(
-    out: &Path,
-    man: &Manifest,
-    lines: &[Line],
-) -> Result<Vec<PathBuf>, SweepError> {
-    let rows = rows_of(lines);
-    let mut files = vec![write_text(&out.join("summary.csv"), &summary_csv(&rows))?];
-    let by_gyro = rows_by_gyro(&rows);
-    let mut md = md_overview(man, &rows, &by_gyro);
+/// What the summaries keep of one gyro's rows: counts, and per compensator option (in
+/// the manifest's order) its feasibility map and Pareto series.
+struct GyroAcc {
+    count: [usize; 3],
+    maps: Vec<FeasMap>,
+    series: Vec<Series>,
+}
+
+/// Counts of met, infeasible, error.
+fn status_slot(status: &str) -> usize {
+    match status {
+        "met" => 0,
+        "infeasible" => 1,
+        _ => 2,
+    }
+}
+
+/// The summaries of `out/results.jsonl` (sorted by id) into `out`: summary.csv,
+/// summary.md, explorer.html and two SVGs per gyro that has results here (named by
+/// [`figure_stems`]). Returns the files written. What is written grows with the results
+/// present, not with the sweep: a gyro or compensator option without results in this
+/// directory (a shard's, or a run not finished) gets no figure and no section.
+pub(super) fn write_summaries(out: &Path, man: &Manifest) -> Result<Vec<PathBuf>, SweepError> {
+    let csv_path = out.join("summary.csv");
+    let mut csv =
+        AtomicFile::create(&csv_path).map_err(|e| io_err(&csv_path, "cannot write", e))?;
+    csv.write_all(csv_header().as_bytes())
+        .map_err(|e| io_err(&csv_path, "cannot write", e))?;
+    let mut explorer = Explorer::create(out, man)?;
+    let mut acc: HashMap<String, GyroAcc> = HashMap::new();
+    let mut total = [0usize; 3];
+    let mut rows = 0usize;
+    scan_jsonl(&out.join("results.jsonl"), "result", |l| {
+        let r = Row::of(l.id, l.value);
+        csv.write_all(csv_row(&r).as_bytes())
+            .map_err(|e| io_err(&csv_path, "cannot write", e))?;
+        explorer.add(&r)?;
+        rows += 1;
+        total[status_slot(&r.status)] += 1;
+        let g = acc.entry(r.gyro.clone()).or_insert_with(|| GyroAcc {
+            count: [0; 3],
+            maps: man
+                .compensators
+                .iter()
+                .map(|_| FeasMap::empty(man))
+                .collect(),
+            series: man.compensators.iter().map(|c| Series::new(c)).collect(),
+        });
+        g.count[status_slot(&r.status)] += 1;
+        if let Some(c) = man.compensators.iter().position(|c| *c == r.compensator) {
+            g.maps[c].add(man, &r);
+            g.series[c].add(&r);
+        }
+        Ok(())
+    })?;
+    csv.commit()
+        .map_err(|e| io_err(&csv_path, "cannot write", e))?;
+    let mut files = vec![csv_path, explorer.finish()?];
+    let mut md = md_overview(man, rows, total, &acc);
     let stems = figure_stems(&man.gyros);
     for (g, stem) in man.gyros.iter().zip(&stems) {
-        let Some(rs) = by_gyro.get(g.as_str()) else {
+        let Some(a) = acc.get_mut(g.as_str()) else {
             continue;
         };
-        let comps: Vec<&String> = man
-            .compensators
-            .iter()
-            .filter(|c| rs.iter().any(|r| &r.compensator == *c))
+        let present: Vec<usize> = (0..man.compensators.len())
+            .filter(|&c| a.series[c].rows > 0)
             .collect();
-        let sec = Section { g, stem, rs, comps };
+        let maps: Vec<(String, FeasMap)> = present
+            .iter()
+            .map(|&c| (man.compensators[c].clone(), a.maps[c].clone()))
+            .collect();
+        let series: Vec<Series> = present
+            .iter()
+            .map(|&c| std::mem::replace(&mut a.series[c], Series::new("")))
+            .collect();
         md += &format!("## {}\n\n", md_text(g));
-        md += &md_feasibility(out, man, &sec, &mut files)?;
-        md += &md_pareto(out, &sec, &mut files)?;
+        md += &md_feasibility(out, man, g, stem, &maps, &mut files)?;
+        md += &md_pareto(out, g, stem, series, &mut files)?;
     }
     files.push(write_text(&out.join("summary.md"), &md)?);
     Ok(files)
 }
 
-/// The results of one gyro, for its sections: its label, the stem of its figures, its rows
-/// and the compensator options (in the manifest's order) that have rows.
-struct Section<'a> {
-    g: &'a str,
-    stem: &'a str,
-    rs: &'a [&'a Row],
-    comps: Vec<&'a String>,
-}
-
-/// The rows of each gyro label.
-fn rows_by_gyro(rows: &[Row]) -> HashMap<&str, Vec<&Row>> {
-    let mut m: HashMap<&str, Vec<&Row>> = HashMap::new();
-    for r in rows {
-        m.entry(r.gyro.as_str()).or_default().push(r);
-    }
-    m
-}
-
-/// The summaries' view of result lines.
-fn rows_of(lines: &[Line]) -> Vec<Row> {
-    lines
-        .iter()
-        .map(|(id, _, v)| Row {
-            id: id.clone(),
+impl Row {
+    /// The summaries' view of a result line.
+    pub(super) fn of(id: &str, v: Value) -> Row {
+        Row {
+            id: id.to_string(),
             gyro: v["gyro"].as_str().unwrap_or("").to_string(),
             compensator: v["compensator"].as_str().unwrap_or("").to_string(),
             status: v["status"].as_str().unwrap_or("error").to_string(),
-            v: v.clone(),
-        })
-        .collect()
+            v,
+        }
+    }
 }
 
 /// Head of summary.md: the sweep's shape, the counts, and one row of counts per gyro.
-fn md_overview(man: &Manifest, rows: &[Row], by_gyro: &HashMap<&str, Vec<&Row>>) -> String {
+fn md_overview(
+    man: &Manifest,
+    rows: usize,
+    total: [usize; 3],
+    by_gyro: &HashMap<String, GyroAcc>,
+) -> String {
     let mut md = String::new();
-    let count = |rs: &[&Row], s: &str| rs.iter().filter(|r| r.status == s).count();
-    let all: Vec<&Row> = rows.iter().collect();
     md += &format!("# Sweep {}\n\n", md_code(&man.sweep));
     let shape: Vec<String> = man
         .axes
@@ -283,11 +331,11 @@ fn md_overview(man: &Manifest, rows: &[Row], by_gyro: &HashMap<&str, Vec<&Row>>)
             .as_ref()
             .map(|s| format!(", shard {s} of them"))
             .unwrap_or_default(),
-        rows.len(),
-        count(&all, "met"),
-        count(&all, "infeasible"),
-        count(&all, "error"),
-        if man.shard.is_none() && rows.len() < man.specs {
+        rows,
+        total[0],
+        total[1],
+        total[2],
+        if man.shard.is_none() && rows < man.specs {
             " **Partial: the sweep is not finished (run it again to resume).**"
         } else {
             ""
@@ -300,17 +348,17 @@ fn md_overview(man: &Manifest, rows: &[Row], by_gyro: &HashMap<&str, Vec<&Row>>)
     md += "| gyro | specs | met | infeasible | errors |\n|---|---|---|---|---|\n";
     let mut absent = 0;
     for g in &man.gyros {
-        let Some(rs) = by_gyro.get(g.as_str()) else {
+        let Some(a) = by_gyro.get(g.as_str()) else {
             absent += 1;
             continue;
         };
         md += &format!(
             "| {} | {} | {} | {} | {} |\n",
             md_text(g),
-            rs.len(),
-            count(rs, "met"),
-            count(rs, "infeasible"),
-            count(rs, "error")
+            a.count.iter().sum::<usize>(),
+            a.count[0],
+            a.count[1],
+            a.count[2]
         );
     }
     md += "\n";
@@ -334,18 +382,14 @@ fn md_overview(man: &Manifest, rows: &[Row], by_gyro: &HashMap<&str, Vec<&Row>>)
 fn md_feasibility(
     out: &Path,
     man: &Manifest,
-    sec: &Section<'_>,
+    g: &str,
+    stem: &str,
+    maps: &[(String, FeasMap)],
     files: &mut Vec<PathBuf>,
 ) -> Result<String, SweepError> {
-    let (g, rs) = (sec.g, sec.rs);
     let mut md = String::new();
     let xk = man.map.first().cloned();
     let yk = man.map.get(1).cloned();
-    let maps: Vec<(String, FeasMap)> = sec
-        .comps
-        .iter()
-        .map(|c| (c.to_string(), feasibility(man, rs, c)))
-        .collect();
     let expected = maps
         .first()
         .and_then(|(_, m)| m.cells.first()?.first().map(|c| c.expected))
@@ -363,7 +407,7 @@ fn md_feasibility(
             String::new()
         }
     );
-    for (c, m) in &maps {
+    for (c, m) in maps {
         md += &format!("Compensator: {}\n\n", md_text(c));
         md += &format!(
             "| {} ↓ \\ {} → |",
@@ -392,10 +436,10 @@ fn md_feasibility(
         }
         md += "\n";
     }
-    let fname = format!("{}-feasibility.svg", sec.stem);
+    let fname = format!("{stem}-feasibility.svg");
     files.push(write_text(
         &out.join(&fname),
-        &svg_feasibility(g, xk.as_deref(), yk.as_deref(), &maps),
+        &svg_feasibility(g, xk.as_deref(), yk.as_deref(), maps),
     )?);
     md += &format!("![feasibility map of {}]({fname})\n\n", md_text(g));
     Ok(md)
@@ -404,23 +448,23 @@ fn md_feasibility(
 /// The Pareto section of one gyro (a table of the front per compensator option, and its SVG).
 fn md_pareto(
     out: &Path,
-    sec: &Section<'_>,
+    g: &str,
+    stem: &str,
+    series: Vec<Series>,
     files: &mut Vec<PathBuf>,
 ) -> Result<String, SweepError> {
-    let (g, rs) = (sec.g, sec.rs);
     let mut md = String::new();
     md += "### Pareto front: bandwidth vs cross error at 20 Hz (met designs)\n\n";
     md += "Non-dominated met designs: no other met design has both a higher bandwidth \
            and a lower cross error (main and cross channel of the outputs: compensated \
            where there is a compensator). ≥: bandwidth above the analysed range.\n\n";
-    let mut series = Vec::new();
-    for &c in &sec.comps {
-        let pts = met_points(rs, c);
-        let front = pareto(&pts);
+    let mut drawn = Vec::new();
+    for s in series {
+        let front = s.front();
         md += &format!(
             "Compensator: {} ({} met designs, {} on the front)\n\n",
-            md_text(c),
-            pts.len(),
+            md_text(&s.label),
+            s.met,
             front.len()
         );
         if !front.is_empty() {
@@ -432,18 +476,18 @@ fn md_pareto(
                     if p.above { "≥ " } else { "" },
                     sig(p.bw, 4),
                     sig(p.cross, 4),
-                    sig(p.row.f(&["loop", "K"]).unwrap_or(f64::NAN), 4),
-                    sig(p.row.f(&["loop", "T1"]).unwrap_or(f64::NAN), 4),
-                    sig(p.row.f(&["loop", "T2"]).unwrap_or(f64::NAN), 4),
-                    p.row.id
+                    sig(p.k, 4),
+                    sig(p.t1, 4),
+                    sig(p.t2, 4),
+                    p.id
                 );
             }
             md += "\n";
         }
-        series.push((c.clone(), pts, front));
+        drawn.push((s.label.clone(), s.dots, front));
     }
-    let fname = format!("{}-pareto.svg", sec.stem);
-    files.push(write_text(&out.join(&fname), &svg_pareto(g, &series))?);
+    let fname = format!("{stem}-pareto.svg");
+    files.push(write_text(&out.join(&fname), &svg_pareto(g, &drawn))?);
     md += &format!("![Pareto front of {}]({fname})\n\n", md_text(g));
     Ok(md)
 }

@@ -375,6 +375,75 @@ pub fn stale_temp_files(dir: &Path) -> Vec<PathBuf> {
     v
 }
 
+/// A file written piece by piece and put in place atomically, as [`write_atomic`]: the
+/// pieces go to an exclusive temporary file beside `path` (buffered), and
+/// [`AtomicFile::commit`] flushes it, fsyncs it and renames it over `path`. Dropped
+/// without a commit (an error on the way), the temporary file is removed and `path` is
+/// untouched. For outputs too large to build in memory.
+pub struct AtomicFile {
+    tmp: PathBuf,
+    path: PathBuf,
+    dir: PathBuf,
+    out: Option<std::io::BufWriter<File>>,
+}
+
+impl AtomicFile {
+    pub fn create(path: &Path) -> std::io::Result<AtomicFile> {
+        let (tmp, dir) = temp_path(path)?;
+        let f = create_exclusive(&tmp)?;
+        Ok(AtomicFile {
+            tmp,
+            path: path.to_path_buf(),
+            dir,
+            out: Some(std::io::BufWriter::with_capacity(1 << 16, f)),
+        })
+    }
+
+    /// Flush, fsync, rename into place.
+    pub fn commit(mut self) -> std::io::Result<()> {
+        let Some(w) = self.out.take() else {
+            return Ok(());
+        };
+        let f = w.into_inner().map_err(|e| e.into_error())?;
+        f.sync_all()?;
+        drop(f);
+        fs::rename(&self.tmp, &self.path)?;
+        if let Ok(d) = File::open(&self.dir) {
+            let _ = d.sync_all();
+        }
+        Ok(())
+    }
+}
+
+impl Write for AtomicFile {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        match &mut self.out {
+            Some(w) => w.write(buf),
+            None => Err(std::io::Error::other("already committed")),
+        }
+    }
+    fn write_all(&mut self, buf: &[u8]) -> std::io::Result<()> {
+        match &mut self.out {
+            Some(w) => w.write_all(buf),
+            None => Err(std::io::Error::other("already committed")),
+        }
+    }
+    fn flush(&mut self) -> std::io::Result<()> {
+        match &mut self.out {
+            Some(w) => w.flush(),
+            None => Ok(()),
+        }
+    }
+}
+
+impl Drop for AtomicFile {
+    fn drop(&mut self) {
+        if self.out.take().is_some() {
+            let _ = fs::remove_file(&self.tmp);
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -1,6 +1,6 @@
 //! Quoting of text pasted into generated files and terminal output, one function per
 //! target: Python and MATLAB string literals and comments, Markdown text and table cells,
-//! CSV cells, and terminal lines. Each takes any string (the parsers already restrict
+//! CSV cells, HTML text, JSON inside an HTML script element, and terminal lines. Each takes any string (the parsers already restrict
 //! names to a safe set; this is the second line of defence) and returns text that the
 //! target reads back as the same characters, never as code, markup or a new line.
 
@@ -214,6 +214,47 @@ pub fn shell_comment(s: &str) -> String {
     terminal(s)
 }
 
+/// Text for HTML element content or a double- or single-quoted attribute value: `&`, `<`,
+/// `>`, `"` and `'` as character references; hidden characters (controls, line and
+/// paragraph separators, bidirectional overrides) as `\u{XXXX}`. The text shows as
+/// itself and can open no element, end no attribute.
+pub fn html_text(s: &str) -> String {
+    let mut o = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => o.push_str("&amp;"),
+            '<' => o.push_str("&lt;"),
+            '>' => o.push_str("&gt;"),
+            '"' => o.push_str("&quot;"),
+            '\'' => o.push_str("&#39;"),
+            c if hidden(c) => o.push_str(&braced(c)),
+            c => o.push(c),
+        }
+    }
+    o
+}
+
+/// JSON text (as serde_json writes it) made safe inside an HTML `<script>` element: `<`,
+/// `>` and `&` as `\u003c`, `\u003e`, `\u0026`, and U+2028, U+2029 as `\u2028`,
+/// `\u2029`. Inside a JSON string these escapes read back as the same characters, and
+/// JSON has none of them outside strings, so `JSON.parse` of the element's text gives the
+/// same value; no `</script`, `<!--` or `]]>` can appear, so nothing ends the element or
+/// starts markup, and a JavaScript parser sees no line terminator inside a string.
+pub fn json_in_script(json: &str) -> String {
+    let mut o = String::with_capacity(json.len());
+    for c in json.chars() {
+        match c {
+            '<' => o.push_str("\\u003c"),
+            '>' => o.push_str("\\u003e"),
+            '&' => o.push_str("\\u0026"),
+            '\u{2028}' => o.push_str("\\u2028"),
+            '\u{2029}' => o.push_str("\\u2029"),
+            c => o.push(c),
+        }
+    }
+    o
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -414,5 +455,26 @@ mod tests {
     fn shell_comments_hold_no_line_break() {
         assert_eq!(shell_comment("a\nb\r\\"), "a\\u{000A}b\\u{000D}\\\\");
         assert_eq!(shell_comment("MG-4 #1 (ü)"), "MG-4 #1 (ü)");
+    }
+
+    #[test]
+    fn html_text_escapes_markup() {
+        assert_eq!(
+            html_text("a<b>&\"c'\u{202E}"),
+            "a&lt;b&gt;&amp;&quot;c&#39;\\u{202E}"
+        );
+    }
+
+    #[test]
+    fn json_in_script_cannot_end_the_element() {
+        let v = serde_json::json!({"name": "</script><script>alert(1)</script>\u{2028}<!--&"});
+        let e = json_in_script(&serde_json::to_string(&v).unwrap());
+        assert!(
+            !e.contains('<') && !e.contains('>') && !e.contains('&'),
+            "{e}"
+        );
+        assert!(!e.contains('\u{2028}'));
+        let back: serde_json::Value = serde_json::from_str(&e).unwrap();
+        assert_eq!(back, v);
     }
 }

@@ -118,7 +118,7 @@ impl Display {
             let pb = indicatif::ProgressBar::new(s.pending as u64);
             pb.set_style(
                 indicatif::ProgressStyle::with_template(
-                    "{elapsed_precise} [{bar:25}] {pos}/{len} eta {eta} {msg}",
+                    "{elapsed_precise} [{bar:25}] {pos}/{len} {msg}",
                 )
                 .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
                 .progress_chars("=> "),
@@ -131,7 +131,12 @@ impl Display {
     fn spec_done(&self, t: &Tally) {
         if let Some(pb) = self.bar.get() {
             pb.inc(1);
-            pb.set_message(counts_text(t));
+            pb.set_message(format!(
+                "{:.1} specs/s, about {} left; {}",
+                t.rate(),
+                crate::sweep_jobs::duration(t.eta_s()),
+                counts_text(t)
+            ));
             return;
         }
         if self.terminal {
@@ -142,16 +147,14 @@ impl Display {
         if now.duration_since(last.unwrap_or(now)) >= sweep::PLAIN_PROGRESS_EVERY {
             *last = Some(now);
             let d = t.done;
-            let rate = d as f64 / t.elapsed_s.max(1e-9);
-            let left = t.pending.saturating_sub(d);
             eprintln!(
-                "sweep: {}/{} ({:.0} %), {}, {:.1} specs/s, eta {:.0} s",
+                "sweep: {}/{} ({:.0} %), {}, {:.1} specs/s, about {} left",
                 d + t.resumed,
                 t.specs,
                 100.0 * (d + t.resumed) as f64 / t.specs.max(1) as f64,
                 counts_text(t),
-                rate,
-                left as f64 / rate.max(1e-9)
+                t.rate(),
+                crate::sweep_jobs::duration(t.eta_s())
             );
         }
     }

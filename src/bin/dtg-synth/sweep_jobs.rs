@@ -16,17 +16,25 @@ struct Prepared {
     specs: usize,
     file: PathBuf,
     out: PathBuf,
+    plan: dtg_synth::sweep::SweepPlan,
+}
+
+/// `shards.json` of `n` shards of the sweep (what each holds, for `sweep status`).
+fn shards_file(p: &Prepared, n: usize) -> Result<(String, sweep::ShardLayout), String> {
+    let layout = sweep::shard_layout(&p.plan, n).map_err(|e| e.to_string())?;
+    Ok((jobs::shards_json(&p.name, p.specs, &layout), layout))
 }
 
 fn prepare(a: &JobsArgs) -> Result<Prepared, String> {
-    let def = dtg_synth::format::yaml::read_sweep(&a.file).map_err(|e| e.to_string())?;
+    let def = dtg_synth::format::yaml::read_sweep_plan(&a.file).map_err(|e| e.to_string())?;
     let file = std::fs::canonicalize(&a.file).map_err(|e| format!("{}: {e}", a.file.display()))?;
     let out = std::path::absolute(&a.out).map_err(|e| format!("{}: {e}", a.out.display()))?;
     Ok(Prepared {
         name: def.name.clone(),
-        specs: def.points.len(),
+        specs: def.specs,
         file,
         out,
+        plan: def,
     })
 }
 
@@ -93,6 +101,7 @@ pub(crate) fn cli_slurm(a: &JobsArgs) -> u8 {
             mem: a.mem.as_deref(),
         };
         let s = jobs::slurm_scripts(&spec, &o)?;
+        let (shards, layout) = shards_file(&p, a.shards)?;
         write_files(
             &p.out,
             &p.file,
@@ -100,6 +109,7 @@ pub(crate) fn cli_slurm(a: &JobsArgs) -> u8 {
                 (jobs::SWEEP_SBATCH, &s.sweep_sbatch),
                 (jobs::MERGE_SBATCH, &s.merge_sbatch),
                 (jobs::SUBMIT_SH, &s.submit_sh),
+                (jobs::SHARDS_JSON, &shards),
             ],
             &[jobs::SUBMIT_SH],
         )?;
@@ -112,10 +122,12 @@ pub(crate) fn cli_slurm(a: &JobsArgs) -> u8 {
             shell_word(&submit)
         };
         println!(
-            "sweep {}: {} specs in {} shards; submit with {submit}",
+            "sweep {}: {} specs in {} shards ({}; {} loop searches); submit with {submit}",
             terminal(&p.name),
             p.specs,
             a.shards,
+            layout_text(&layout),
+            layout.searches,
         );
         Ok(())
     })())
@@ -145,6 +157,7 @@ pub(crate) fn cli_k8s(a: &JobsArgs, image: &str, claim: &str) -> u8 {
             memory: a.mem.as_deref(),
         };
         let m = jobs::k8s_manifests(&spec, &o)?;
+        let (shards, _) = shards_file(&p, a.shards)?;
         let text = std::fs::read_to_string(&p.file)
             .map_err(|e| format!("{}: cannot read: {e}", p.file.display()))?;
         write_files(
@@ -154,6 +167,7 @@ pub(crate) fn cli_k8s(a: &JobsArgs, image: &str, claim: &str) -> u8 {
                 (jobs::K8S_SWEEP_COPY, &text),
                 (jobs::K8S_SWEEP, &m.sweep_job),
                 (jobs::K8S_MERGE, &m.merge_job),
+                (jobs::SHARDS_JSON, &shards),
             ],
             &[],
         )?;
@@ -175,23 +189,35 @@ pub(crate) fn cli_status(dirs: &[PathBuf]) -> u8 {
         };
         let n = st.shards.len();
         println!(
-            "{}: sweep {}, {} specs in {n} shards: {} done",
+            "{}: sweep {}, {} specs in {n} shards: {} done{}",
             d.display(),
             st.sweep.as_deref().unwrap_or("(not started)"),
             st.specs.map_or("?".into(), |s| s.to_string()),
-            st.done()
+            st.done(),
+            match (st.rate(), st.eta_s()) {
+                (Some(r), Some(e)) =>
+                    format!(", {r:.1} specs/s in all, about {} left", duration(e)),
+                (Some(r), None) => format!(", {r:.1} specs/s in all"),
+                _ => String::new(),
+            }
         );
         for s in &st.shards {
+            let rate = s
+                .rate
+                .map(|(r, e)| format!(", {r:.1} specs/s, about {} left", duration(e)))
+                .unwrap_or_default();
             let what = match &s.state {
                 ShardState::Done { total } => format!("done ({total}/{total} specs)"),
-                ShardState::Partial { done, total } => {
-                    format!("{done}/{total} specs: unfinished (running, or stopped)")
+                ShardState::Partial { done, total } if s.rate.is_some() => {
+                    format!("{done}/{total} specs: running{rate}")
                 }
-                ShardState::NotStarted => match st.specs {
-                    Some(specs) => format!(
-                        "0/{} specs: not started (pending, or never ran)",
-                        sweep::shard_size(s.shard, specs)
-                    ),
+                ShardState::Partial { done, total } => {
+                    format!(
+                        "{done}/{total} specs: unfinished (stopped, or not heard of for a minute)"
+                    )
+                }
+                ShardState::NotStarted => match s.specs {
+                    Some(k) => format!("0/{k} specs: not started (pending, or never ran)"),
                     None => "not started (pending, or never ran)".into(),
                 },
                 ShardState::Broken(m) => format!("broken: {m}"),
@@ -209,4 +235,31 @@ pub(crate) fn cli_status(dirs: &[PathBuf]) -> u8 {
         }
     }
     code
+}
+
+/// `1 h 02 min`, `3 min 20 s`, `12 s`; `?` if not finite.
+pub(crate) fn duration(s: f64) -> String {
+    if !s.is_finite() {
+        return "?".into();
+    }
+    let t = s.round() as u64;
+    if t >= 3600 {
+        format!("{} h {:02} min", t / 3600, (t % 3600) / 60)
+    } else if t >= 60 {
+        format!("{} min {:02} s", t / 60, t % 60)
+    } else {
+        format!("{t} s")
+    }
+}
+
+/// The spread of the shards' estimated costs: `slowest shard 1.02 x the mean`.
+fn layout_text(l: &sweep::ShardLayout) -> String {
+    let n = l.cost.len().max(1) as f64;
+    let max = l.cost.iter().cloned().fold(0.0, f64::max);
+    let mean = l.whole_cost / n;
+    format!(
+        "estimated cost of the slowest shard {:.2} x (whole run)/{}",
+        if mean > 0.0 { max / mean } else { 1.0 },
+        l.cost.len()
+    )
 }
