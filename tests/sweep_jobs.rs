@@ -336,10 +336,16 @@ fn status_of_a_jobs_directory() {
         t.contains("shard 1/2 (task 1): 1/2 specs: running, 0.5 specs/s, about 2 s left"),
         "{t}"
     );
-    assert!(t.contains("shard 2/2 (task 2): 0/1 specs: not started"), "{t}");
+    assert!(
+        t.contains("shard 2/2 (task 2): 0/1 specs: not started"),
+        "{t}"
+    );
     // The directory: the running shards' rate; time left the longest of the shards' (the
     // one not started: 1 spec at the mean rate of the running shards, 2 s).
-    assert!(t.contains("1 done, 0.5 specs/s in all, about 2 s left"), "{t}");
+    assert!(
+        t.contains("1 done, 0.5 specs/s in all, about 2 s left"),
+        "{t}"
+    );
     // Stale (not rewritten for over a minute): not running.
     fs::write(
         &progress,
@@ -356,7 +362,8 @@ fn status_of_a_jobs_directory() {
     fake_shard(&jobs, &sweep, 2, 2, 1);
     let o = run(&["sweep", "status", jobs.to_str().unwrap()], d.path());
     let t = text(&o);
-    assert!(t.contains("shard 2/2 (task 2): done (1/1 specs)"), "{t}");
+    assert!(t.contains("shard 2/2 (task 2): done (1/1 specs"), "{t}");
+    assert!(t.contains("specs, peak memory "), "{t}");
     assert!(t.contains("resubmit: 1\n"), "{t}");
     fake_shard(&jobs, &sweep, 1, 2, 2);
     let o = run(&["sweep", "status", jobs.to_str().unwrap()], d.path());

@@ -181,7 +181,7 @@ fn planned_shards_equal_the_expanded_sweep() {
             let b = &all[a.index];
             assert_eq!(shard_of_index[a.index], 0, "spec {} in two shards", a.index);
             shard_of_index[a.index] = i;
-            assert_eq!((a.index, &a.id, &a.inputs), (b.index, &b.id, &b.inputs));
+            assert_eq!((a.index, &a.id, a.inputs()), (b.index, &b.id, b.inputs()));
             assert_eq!(a.point.spec, b.point.spec);
             assert_eq!(
                 (a.gyro_label, a.compensator_label),

@@ -71,7 +71,7 @@ pub use plan::{
     default_out, fnv1a64, inputs_json, items, manifest, plan_items, shard_layout, Item, Manifest,
     Shard, ShardLayout,
 };
-pub use progress::{Progress, PROGRESS_JSON, STALE_AFTER_S};
+pub use progress::{peak_rss_kb, Progress, PROGRESS_JSON, STALE_AFTER_S};
 pub use record::{result_record, run_item, run_item_cancellable, run_item_shared};
 pub use run::{output_files, run, ProgressEvent, RunOptions, RunReport, RunStart, Tally};
 pub use sink::{request_stop, stop_requested, CANCEL_AFTER};

@@ -96,7 +96,6 @@ pub fn inputs_json(spec: &Spec) -> Value {
 pub struct Item<'a> {
     pub index: usize,
     pub id: String,
-    pub inputs: Value,
     pub point: SweepPoint,
     pub gyro_label: &'a str,
     pub compensator_label: &'a str,
@@ -131,12 +130,19 @@ fn id_of(index: usize, spec: &Spec) -> String {
     format!("{index:06}-{:08x}", (h >> 32) as u32)
 }
 
+impl Item<'_> {
+    /// The canonical JSON of its spec ([`inputs_json`]): built when its line is written,
+    /// not kept (a shard holds many items).
+    pub fn inputs(&self) -> Value {
+        inputs_json(&self.point.spec)
+    }
+}
+
 /// Spec number `index` with its id (labels from the sweep's lists).
 fn item<'a>(gyros: &'a [String], comps: &'a [String], index: usize, point: SweepPoint) -> Item<'a> {
     Item {
         index,
         id: id_of(index, &point.spec),
-        inputs: inputs_json(&point.spec),
         gyro_label: gyros.get(point.gyro).map_or("", |s| s.as_str()),
         compensator_label: comps.get(point.compensator).map_or("", |s| s.as_str()),
         point,

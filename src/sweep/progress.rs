@@ -31,6 +31,10 @@ pub struct Progress {
     pub updated_unix_s: f64,
     /// False once the run has ended (finished or stopped).
     pub running: bool,
+    /// Peak resident memory of the process so far, kB (`VmHWM`), where known: what a
+    /// task's memory limit (`--mem`) must allow.
+    #[serde(default)]
+    pub peak_rss_kb: Option<u64>,
 }
 
 impl Progress {
@@ -43,12 +47,21 @@ impl Progress {
             eta_s: t.eta_s(),
             updated_unix_s: unix_now_s(),
             running,
+            peak_rss_kb: peak_rss_kb(),
         }
     }
     /// None if absent or not a progress file.
     pub fn read(path: &Path) -> Option<Progress> {
         serde_json::from_str(&std::fs::read_to_string(path).ok()?).ok()
     }
+}
+
+/// Peak resident memory of this process, kB: `VmHWM` of `/proc/self/status` (Linux;
+/// None elsewhere).
+pub fn peak_rss_kb() -> Option<u64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    line.split_whitespace().nth(1)?.parse().ok()
 }
 
 /// Seconds since the Unix epoch.

@@ -96,7 +96,7 @@ pub fn result_record(item: &Item, r: &Synthesis) -> Value {
     o.insert("index".into(), json!(item.index));
     o.insert("gyro".into(), json!(item.gyro_label));
     o.insert("compensator".into(), json!(item.compensator_label));
-    o.insert("inputs".into(), item.inputs.clone());
+    o.insert("inputs".into(), item.inputs());
     o.insert(
         "status".into(),
         json!(if r.met { "met" } else { "infeasible" }),
@@ -128,7 +128,7 @@ fn error_record(item: &Item, message: &str) -> Value {
     o.insert("index".into(), json!(item.index));
     o.insert("gyro".into(), json!(item.gyro_label));
     o.insert("compensator".into(), json!(item.compensator_label));
-    o.insert("inputs".into(), item.inputs.clone());
+    o.insert("inputs".into(), item.inputs());
     o.insert("status".into(), json!("error"));
     o.insert("error".into(), json!(message));
     Value::Object(o)

@@ -39,6 +39,8 @@ pub struct ShardStatus {
     /// Running now (its `progress.json` updated within [`STALE_AFTER_S`]): specs/s of its
     /// run and the estimated time left, s.
     pub rate: Option<(f64, f64)>,
+    /// Peak resident memory of its last run, kB (its `progress.json`), where known.
+    pub peak_rss_kb: Option<u64>,
 }
 
 /// The status of a jobs directory.
@@ -243,18 +245,27 @@ pub fn status(dir: &Path) -> Result<JobsStatus, SweepError> {
                 ShardState::Done { total } | ShardState::Partial { total, .. } => Some(*total),
                 _ => sizes.as_ref().map(|v| v[shard.i - 1]),
             };
+            let progress = match state {
+                ShardState::Partial { .. } | ShardState::Done { .. } => {
+                    Progress::read(&dir.join(PROGRESS_JSON))
+                }
+                _ => None,
+            };
             let rate = match state {
-                ShardState::Partial { .. } => Progress::read(&dir.join(PROGRESS_JSON))
+                ShardState::Partial { .. } => progress
+                    .as_ref()
                     .filter(|p| p.running && now - p.updated_unix_s <= STALE_AFTER_S)
                     .map(|p| (p.specs_per_s, p.eta_s)),
                 _ => None,
             };
+            let peak_rss_kb = progress.and_then(|p| p.peak_rss_kb);
             ShardStatus {
                 shard,
                 dir,
                 state,
                 specs,
                 rate,
+                peak_rss_kb,
             }
         })
         .collect();

@@ -206,8 +206,12 @@ pub(crate) fn cli_status(dirs: &[PathBuf]) -> u8 {
                 .rate
                 .map(|(r, e)| format!(", {r:.1} specs/s, about {} left", duration(e)))
                 .unwrap_or_default();
+            let peak = s
+                .peak_rss_kb
+                .map(|k| format!(", peak memory {:.0} MB", k as f64 / 1024.0))
+                .unwrap_or_default();
             let what = match &s.state {
-                ShardState::Done { total } => format!("done ({total}/{total} specs)"),
+                ShardState::Done { total } => format!("done ({total}/{total} specs{peak})"),
                 ShardState::Partial { done, total } if s.rate.is_some() => {
                     format!("{done}/{total} specs: running{rate}")
                 }
