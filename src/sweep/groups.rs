@@ -26,9 +26,12 @@ pub const COMPENSATED_SEARCH_COST: f64 = 12.0;
 /// Estimated cost of finishing one spec from its group's search (the checks against its
 /// own limits: about 0.04 ms).
 pub const FINISH_COST: f64 = 0.01;
-/// Extra cost of a spec with tolerances (the worst case over the tolerance box, verified
-/// per spec in its finish).
-pub const TOLERANCE_FINISH_COST: f64 = 4.0;
+/// Extra cost of a spec with tolerances, without compensator: the worst case over the
+/// tolerance box, verified per spec in its finish (about 130 ms on one core,
+/// tests/slurm/sweep.yaml).
+pub const TOLERANCE_FINISH_COST: f64 = 18.0;
+/// The same with a compensator (every plant of the box verified with it: about 0.9 s).
+pub const COMPENSATED_TOLERANCE_FINISH_COST: f64 = 130.0;
 
 /// The estimated cost of the search of `spec`'s group, and of finishing `spec` from it.
 pub fn estimated_cost(spec: &Spec) -> (f64, f64) {
@@ -38,10 +41,10 @@ pub fn estimated_cost(spec: &Spec) -> (f64, f64) {
         LOOP_SEARCH_COST
     };
     let finish = FINISH_COST
-        + if spec.tolerances.is_some() {
-            TOLERANCE_FINISH_COST
-        } else {
-            0.0
+        + match (&spec.tolerances, &spec.compensator) {
+            (None, _) => 0.0,
+            (Some(_), None) => TOLERANCE_FINISH_COST,
+            (Some(_), Some(_)) => COMPENSATED_TOLERANCE_FINISH_COST,
         };
     (search, finish)
 }

@@ -2,6 +2,7 @@
 //! resumption from `results.jsonl`, the worker pool. Progress goes to the caller's
 //! callback ([`ProgressEvent`]); the library prints nothing.
 
+use super::groups;
 use super::jsonl::{
     check_regular, open_append, open_lock, scan_jsonl, sort_jsonl, truncate, write_json,
 };
@@ -18,6 +19,7 @@ use serde_json::json;
 use std::collections::{HashMap, HashSet};
 use std::fs::{self, File};
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 use std::time::Instant;
 
@@ -221,17 +223,33 @@ pub fn run(def: &SweepPlan, opts: &RunOptions) -> Result<RunReport, SweepError> 
     // Quiet panics inside syntheses: they become `error` lines.
     let prev_hook = std::panic::take_hook();
     std::panic::set_hook(Box::new(|_| {}));
+    let one = |it| {
+        if stop_requested() {
+            return;
+        }
+        // None: cancelled after a stop request (not written; it runs on resume).
+        if let Some(status) = run_one(it, &sink, &shared) {
+            counts.add(&status);
+            let t = tally(&counts);
+            progress_file.update(&t, true, false);
+            (opts.progress)(ProgressEvent::SpecDone(t));
+        }
+    };
+    // The groups of specs that share a search, costliest first, taken from one queue by
+    // every worker (the longest last task is then short); a group's first spec searches,
+    // its others then share the search, in parallel.
+    let units = units_of(&pending);
+    let next = AtomicUsize::new(0);
     pool.install(|| {
-        pending.par_iter().with_max_len(1).for_each(|it| {
-            if stop_requested() {
-                return;
-            }
-            // None: cancelled after a stop request (not written; it runs on resume).
-            if let Some(status) = run_one(it, &sink, &shared) {
-                counts.add(&status);
-                let t = tally(&counts);
-                progress_file.update(&t, true, false);
-                (opts.progress)(ProgressEvent::SpecDone(t));
+        (0..threads).into_par_iter().for_each(|_| {
+            while let Some(unit) = units.get(next.fetch_add(1, Ordering::Relaxed)) {
+                if stop_requested() {
+                    break;
+                }
+                if let Some((first, rest)) = unit.split_first() {
+                    one(*first);
+                    rest.par_iter().with_max_len(1).for_each(|it| one(*it));
+                }
             }
         });
     });
@@ -264,6 +282,26 @@ pub fn run(def: &SweepPlan, opts: &RunOptions) -> Result<RunReport, SweepError> 
         threads,
         files,
     })
+}
+
+/// The pending specs by group of shared search (`groups::group_key`), each group in index
+/// order, the groups by estimated cost, highest first (ties: by first index).
+fn units_of<'i, 'a>(pending: &[&'i Item<'a>]) -> Vec<Vec<&'i Item<'a>>> {
+    let mut at: HashMap<u64, usize> = HashMap::new();
+    let mut units: Vec<(f64, Vec<&Item>)> = Vec::new();
+    for &it in pending {
+        let spec = &it.point.spec;
+        let (search, finish) = groups::estimated_cost(spec);
+        let k = *at.entry(groups::group_key(spec)).or_insert_with(|| {
+            units.push((search, Vec::new()));
+            units.len() - 1
+        });
+        units[k].0 += finish;
+        units[k].1.push(it);
+    }
+    // A stable sort: equal costs stay in index order.
+    units.sort_by(|a, b| b.0.total_cmp(&a.0));
+    units.into_iter().map(|(_, u)| u).collect()
 }
 
 /// Synthesize one spec and append its result and timing lines. Returns its status, or None

@@ -7,14 +7,21 @@
 #    where they cannot be installed: not root, no apt-get, or the install fails);
 # 2. starts munged, slurmctld and slurmd by hand (no systemd) with a private slurm.conf in
 #    a temporary directory (SLURM_CONF points the clients at it);
-# 3. writes the job scripts of tests/slurm/sweep.yaml (100 specs) in 4 shards, submits
+# 3. writes the job scripts of tests/slurm/sweep.yaml (100 specs) in 4 shards (whole groups
+#    of specs that share a loop search, of about equal estimated cost), submits
 #    them with submit.sh, cancels task 1 in the middle of its run (scancel of one array
 #    task: it must stop cleanly, exit 130, summaries written), waits for the array and for
 #    the merge (afterany: it runs, finds shard 1 unfinished and fails saying so), asks
 #    `dtg-synth sweep status` what to resubmit, resubmits that with submit.sh, waits for
 #    the new merge;
-# 4. compares the merge with a one-process run byte for byte (every file but timings.jsonl);
-# 5. stops the daemons by pid (also on failure).
+# 4. compares the merge with a one-process run byte for byte (every file but timings.jsonl
+#    and progress.json);
+# 5. runs tests/slurm/sweep-1e5.yaml (10^5 specs, 100 loop searches) in 10 shards and a
+#    2x10^4-spec version of it in 2 (10^4 specs per task both), each through submit.sh,
+#    the array and the merge job; checks the 10^5 merge against a one-process run byte for
+#    byte, and that the peak memory of a task (each shard's progress.json) and of the merge
+#    (what `sweep merge` prints) do not grow from the small sweep to the large one;
+# 6. stops the daemons by pid (also on failure).
 set -euo pipefail
 repo=$(cd "$(dirname "$0")/../.." && pwd)
 BIN=${DTG_SYNTH:-$repo/target/release/dtg-synth}
@@ -123,17 +130,21 @@ say "cluster up: $node ($((SECONDS - t0)) s)"
 
 # --- 3. the sweep through the generated scripts -----------------------------------------
 state() { scontrol -o show job "$1" | sed -n 's/.*JobState=\([A-Z_]*\).*/\1/p' | sort -u | paste -sd, -; }
-wait_ended() { # job id; waits until no task of it is pending or running, prints its states
-  for _ in $(seq 1 900); do
+wait_ended() { # job id [seconds]; waits until no task of it is pending or running, prints its states
+  local limit=${2:-180}
+  for _ in $(seq 1 $((limit * 5))); do
     s=$(state "$1")
     case $s in *PENDING* | *RUNNING* | *CONFIGURING* | *COMPLETING* | "") sleep 0.2 ;; *) echo "$s"; return 0 ;; esac
   done
-  fail "job $1 still $(state "$1") after 180 s"
+  fail "job $1 still $(state "$1") after $limit s"
 }
 # A jobs directory whose name holds shell metacharacters, quotes, a space and sbatch's
 # %-pattern: the scripts quote it, so it names the folder and runs nothing.
 jobs="$tmp/jobs dir;touch PWNED&(x)'q'%a"
 "$BIN" sweep slurm "$SWEEP" --shards 4 --out "$jobs" --cpus-per-task 1 --time 00:10:00 >/dev/null
+# shard 1's number of specs (the shards hold whole search groups: not 25 each)
+size1=$("$BIN" sweep status "$jobs" | sed -n 's|^  shard 1/4 (task 1): 0/\([0-9]*\) specs.*|\1|p') || true
+[ -n "$size1" ] || fail "sweep status gives no size for shard 1: $("$BIN" sweep status "$jobs")"
 cd "$tmp" # submit from elsewhere than the jobs directory: the scripts use absolute paths
 out=$("$jobs/submit.sh")
 echo "$out"
@@ -155,8 +166,8 @@ log1=$(ls "$jobs"/logs/shard-1."$array".out)
 grep -q "interrupted" "$log1" || fail "task 1 did not stop cleanly on SIGTERM (exec?): $(cat "$log1")"
 [ -f "$jobs/shard-1-of-4/summary.md" ] || fail "task 1 wrote no summary when cancelled"
 done1=$(wc -l <"$r1")
-[ "$done1" -lt 25 ] || fail "task 1 finished all its specs before being cancelled"
-say "task 1 cancelled after $done1 of 25 specs: stopped cleanly (SIGTERM reached dtg-synth)"
+[ "$done1" -lt "$size1" ] || fail "task 1 finished all its specs before being cancelled"
+say "task 1 cancelled after $done1 of $size1 specs: stopped cleanly (SIGTERM reached dtg-synth)"
 
 # the rest of the array, and the first merge: it runs (afterany) and finds shard 1 missing
 all=$(wait_ended "$array")
@@ -184,7 +195,7 @@ say "resubmitted task 1 resumed and completed; merge completed ($((SECONDS - t0)
 
 # --- 4. the merge equals a one-process run ---------------------------------------------
 "$BIN" sweep "$SWEEP" --out "$tmp/reference" >/dev/null 2>&1
-diff -r -x timings.jsonl -x .sweep.lock "$tmp/reference" "$jobs/merged" ||
+diff -r -x timings.jsonl -x progress.json -x .sweep.lock "$tmp/reference" "$jobs/merged" ||
   fail "the merge differs from a one-process run"
 n=$(wc -l <"$jobs/merged/results.jsonl")
 [ "$n" = 100 ] || fail "merged results.jsonl has $n lines, not 100"
@@ -192,4 +203,51 @@ say "merged results ($n specs) and summaries byte-identical to a one-process run
 pwned=$(find "$tmp" / -maxdepth 1 -name PWNED 2>/dev/null; find "$tmp" -name PWNED)
 [ -z "$pwned" ] || fail "a command in the jobs directory's name ran: $pwned"
 say "the jobs directory's metacharacters ran nothing"
+
+# --- 5. 10^5 specs through the array; memory per task flat in the sweep size ------------
+BIG=$repo/tests/slurm/sweep-1e5.yaml
+sed 's/steps: 1000,/steps: 200,/; s/^name: .*/name: slurm-2e4/' "$BIG" >"$tmp/sweep-2e4.yaml"
+grep -q "steps: 200," "$tmp/sweep-2e4.yaml" || fail "could not derive the 2x10^4 sweep from $BIG"
+peak_task() { # jobs directory, shards: the largest peak_rss_kb of the shards' progress.json
+  local m=0 k
+  for ((i = 1; i <= $2; i++)); do
+    k=$(sed -n 's/.*"peak_rss_kb": \([0-9]*\).*/\1/p' "$1/shard-$i-of-$2/progress.json")
+    [ -n "$k" ] || fail "no peak_rss_kb in $1/shard-$i-of-$2/progress.json"
+    [ "$k" -gt "$m" ] && m=$k
+  done
+  echo "$m"
+}
+for run in "2e4 $tmp/sweep-2e4.yaml 2 20000" "1e5 $BIG 10 100000"; do
+  read -r tag file shards specs <<<"$run"
+  j=$tmp/jobs-$tag
+  t1=$SECONDS
+  "$BIN" sweep slurm "$file" --shards "$shards" --out "$j" --cpus-per-task 1 --time 00:30:00 >/dev/null
+  out=$("$j/submit.sh")
+  a=$(echo "$out" | sed -n 's/^array job \([0-9]*\):.*/\1/p')
+  m=$(echo "$out" | sed -n 's/^merge job \([0-9]*\):.*/\1/p')
+  s=$(wait_ended "$a" 1200)
+  [ "$s" = COMPLETED ] || fail "the $tag array ended $s: $(tail -3 "$j"/logs/shard-*.out)"
+  s=$(wait_ended "$m" 600)
+  [ "$s" = COMPLETED ] || fail "the $tag merge ended $s: $(cat "$j"/logs/merge.*.out)"
+  n=$(wc -l <"$j/merged/results.jsonl")
+  [ "$n" = "$specs" ] || fail "the $tag merge has $n results, not $specs"
+  [ -s "$j/merged/explorer.html" ] || fail "the $tag merge wrote no explorer.html"
+  task_kb=$(peak_task "$j" "$shards")
+  merge_mb=$(sed -n 's/^merged .* (peak memory \([0-9]*\) MB)$/\1/p' "$j"/logs/merge.*.out)
+  [ -n "$merge_mb" ] || fail "the $tag merge printed no peak memory: $(cat "$j"/logs/merge.*.out)"
+  eval "task_kb_$tag=$task_kb merge_mb_$tag=$merge_mb"
+  say "$specs specs in $shards tasks of $((specs / shards)): array and merge COMPLETED in $((SECONDS - t1)) s; peak memory: task $((task_kb / 1024)) MB, merge $merge_mb MB"
+done
+# Flat: the larger sweep's tasks (as many specs each) and merge within 20 % (+ 4 MB) of
+# the smaller's.
+[ "$task_kb_1e5" -le $((task_kb_2e4 * 12 / 10 + 4096)) ] ||
+  fail "a task's peak memory grows with the sweep: $task_kb_2e4 kB at 2x10^4 specs, $task_kb_1e5 kB at 10^5"
+[ "$merge_mb_1e5" -le $((merge_mb_2e4 * 12 / 10 + 4)) ] ||
+  fail "the merge's peak memory grows with the sweep: $merge_mb_2e4 MB at 2x10^4 specs, $merge_mb_1e5 MB at 10^5"
+t1=$SECONDS
+"$BIN" sweep "$BIG" --out "$tmp/reference-1e5" >/dev/null 2>&1
+diff -r -x timings.jsonl -x progress.json -x .sweep.lock "$tmp/reference-1e5" "$tmp/jobs-1e5/merged" ||
+  fail "the 10^5 merge differs from a one-process run"
+say "10^5 merge byte-identical to a one-process run ($((SECONDS - t1)) s); memory flat in the sweep size"
+rm -rf "$tmp/jobs-2e4" "$tmp/jobs-1e5" "$tmp/reference-1e5"
 say "passed in $((SECONDS - t0)) s"

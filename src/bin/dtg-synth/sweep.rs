@@ -237,10 +237,13 @@ fn cli_merge(dirs: &[PathBuf], out: &Path, partial: bool) -> u8 {
     match sweep::merge(dirs, out, partial, &mut warn) {
         Ok(r) => {
             println!(
-                "merged {} directories: {} of {} specs",
+                "merged {} directories: {} of {} specs{}",
                 dirs.len(),
                 r.present,
-                r.specs
+                r.specs,
+                sweep::peak_rss_kb()
+                    .map(|k| format!(" (peak memory {:.0} MB)", k as f64 / 1024.0))
+                    .unwrap_or_default()
             );
             for f in &r.files {
                 println!("wrote {}", f.display());
