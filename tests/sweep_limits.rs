@@ -116,8 +116,9 @@ fn a_shard_of_a_million_spec_sweep_holds_only_its_own_specs() {
         })
         .collect();
     assert_eq!(ids.len(), 10);
+    // Every spec its own loop search, all of one cost: shard 1 is the first ten.
     for (k, id) in ids.iter().enumerate() {
-        assert!(id.starts_with(&format!("{:06}-", k * 100_000)), "{id}");
+        assert!(id.starts_with(&format!("{k:06}-")), "{id}");
     }
     let man: serde_json::Value =
         serde_json::from_str(&fs::read_to_string(tmp.path().join("out/sweep.json")).unwrap())

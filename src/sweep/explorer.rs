@@ -105,8 +105,7 @@ impl Explorer {
         )
         .map_err(werr(&path))?;
         let designs = list_designs(&out.join(DESIGNS_DIR));
-        // The rest of the page after the data, kept for finish().
-        let _ = rest;
+        debug_assert!(!rest.is_empty(), "the page has its data mark");
         Ok(Explorer {
             path,
             file,
@@ -118,8 +117,8 @@ impl Explorer {
     }
 
     /// One spec: `[id, gyro, compensator, status, objective name, axis values..., links]`
-    /// (gyro and compensator as indices into the meta's lists, status into `statuses`;
-    /// links: 1 design, 2 report).
+    /// (gyro and compensator labels; status an index into the meta's `statuses`; links:
+    /// 1 design, 2 report, 3 both).
     pub(super) fn add(&mut self, r: &Row) -> Result<(), SweepError> {
         let gyro = r.v["gyro"].as_str().unwrap_or("");
         let status = match r.status.as_str() {

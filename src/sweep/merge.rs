@@ -186,6 +186,41 @@ pub fn merge(
             "sweep merge: name at least one directory".into(),
         ));
     }
+    let (mut man, results, timings) = read_inputs(dirs, out, warn)?;
+    man.shard = None;
+    man.shard_specs = None;
+    man.shard_hash = None;
+
+    let present = check_merged(&results, &man, partial)?;
+    // The output directory as a run takes it: its lock (no sweep running there), no link
+    // for a result file, and no other sweep's results in it.
+    let lock = lock_dir(out)?;
+    let rp = out.join("results.jsonl");
+    let tp = out.join("timings.jsonl");
+    check_regular(&rp)?;
+    check_regular(&tp)?;
+    check_manifest(out, &man)?;
+    write_json(&out.join("sweep.json"), &man)?;
+    write_merged(&results, &rp)?;
+    write_merged(&timings, &tp)?;
+    let mut files = vec![out.join("sweep.json"), rp, tp];
+    files.extend(write_summaries(out, &man)?);
+    drop(lock);
+    Ok(MergeReport {
+        specs: man.specs,
+        present,
+        files,
+    })
+}
+
+/// The inputs of a merge: the manifest of the first directory (every other one of the same
+/// sweep), and each directory's results.jsonl (every line checked) and timings.jsonl.
+#[allow(clippy::type_complexity)]
+fn read_inputs(
+    dirs: &[PathBuf],
+    out: &Path,
+    warn: &mut dyn FnMut(&str),
+) -> Result<(Manifest, Vec<Input>, Vec<Input>), SweepError> {
     let out_real = fs::canonicalize(out).ok();
     let mut man: Option<(Manifest, PathBuf)> = None;
     let mut results: Vec<Input> = Vec::new();
@@ -279,19 +314,21 @@ pub fn merge(
         results.push(inp);
         timings.push(input(&d.join("timings.jsonl"), "timing", |_| Ok(()))?.0);
     }
-    let (mut man, _) = man.expect("at least one directory");
-    man.shard = None;
-    man.shard_specs = None;
-    man.shard_hash = None;
+    let (man, _) = man.expect("at least one directory");
+    Ok((man, results, timings))
+}
 
-    // First pass: one line per spec, the same for every input that has it.
+/// First pass over the merged inputs: one line per spec, the same for every input that has
+/// it; every spec present unless `partial`, and then the ids those of the sweep. Returns
+/// the number of specs present.
+fn check_merged(results: &[Input], man: &Manifest, partial: bool) -> Result<usize, SweepError> {
     let mut last: Option<(u64, Vec<u8>)> = None;
     let mut present = 0usize;
     let mut ids = IdHash::default();
     let mut missing: Vec<u64> = Vec::new();
     let mut missing_count = 0usize;
     let mut expect = 0u64; // next index
-    merge_sorted(&results, |k, line, _| {
+    merge_sorted(results, |k, line, _| {
         if let Some((lk, lt)) = &last {
             if *lk == k {
                 if lt.as_slice() != line {
@@ -349,25 +386,7 @@ pub fn merge(
             if missing_count > 5 { ", ..." } else { "" }
         )));
     }
-    // The output directory as a run takes it: its lock (no sweep running there), no link
-    // for a result file, and no other sweep's results in it.
-    let lock = lock_dir(out)?;
-    let rp = out.join("results.jsonl");
-    let tp = out.join("timings.jsonl");
-    check_regular(&rp)?;
-    check_regular(&tp)?;
-    check_manifest(out, &man)?;
-    write_json(&out.join("sweep.json"), &man)?;
-    write_merged(&results, &rp)?;
-    write_merged(&timings, &tp)?;
-    let mut files = vec![out.join("sweep.json"), rp, tp];
-    files.extend(write_summaries(out, &man)?);
-    drop(lock);
-    Ok(MergeReport {
-        specs: man.specs,
-        present,
-        files,
-    })
+    Ok(present)
 }
 
 /// Second pass: the inputs merged into `path`, one line per id (the first).

@@ -180,13 +180,7 @@ pub fn run(def: &SweepPlan, opts: &RunOptions) -> Result<RunReport, SweepError> 
     clear_stop();
     (opts.progress)(ProgressEvent::Armed);
 
-    let mut builder = rayon::ThreadPoolBuilder::new();
-    if let Some(j) = opts.jobs {
-        builder = builder.num_threads(j.max(1));
-    }
-    let pool = builder
-        .build()
-        .map_err(|e| SweepError::Output(format!("cannot start worker threads: {e}")))?;
+    let pool = worker_pool(opts.jobs)?;
     let threads = pool.current_num_threads();
     (opts.progress)(ProgressEvent::Started(&RunStart {
         sweep: &def.name,
@@ -235,24 +229,7 @@ pub fn run(def: &SweepPlan, opts: &RunOptions) -> Result<RunReport, SweepError> 
             (opts.progress)(ProgressEvent::SpecDone(t));
         }
     };
-    // The groups of specs that share a search, costliest first, taken from one queue by
-    // every worker (the longest last task is then short); a group's first spec searches,
-    // its others then share the search, in parallel.
-    let units = units_of(&pending);
-    let next = AtomicUsize::new(0);
-    pool.install(|| {
-        (0..threads).into_par_iter().for_each(|_| {
-            while let Some(unit) = units.get(next.fetch_add(1, Ordering::Relaxed)) {
-                if stop_requested() {
-                    break;
-                }
-                if let Some((first, rest)) = unit.split_first() {
-                    one(*first);
-                    rest.par_iter().with_max_len(1).for_each(|it| one(*it));
-                }
-            }
-        });
-    });
+    run_units(&pool, threads, &units_of(&pending), one);
     std::panic::set_hook(prev_hook);
     (opts.progress)(ProgressEvent::Finished);
     progress_file.update(&tally(&counts), false, true);
@@ -282,6 +259,42 @@ pub fn run(def: &SweepPlan, opts: &RunOptions) -> Result<RunReport, SweepError> 
         threads,
         files,
     })
+}
+
+/// Run `one` on every spec of `units` on `pool`: the groups of specs that share a search,
+/// costliest first, taken from one queue by every worker (the last one to end is then
+/// short); a group's first spec searches, its others then share the search, in parallel.
+fn run_units<'i, 'a: 'i>(
+    pool: &rayon::ThreadPool,
+    threads: usize,
+    units: &[Vec<&'i Item<'a>>],
+    one: impl Fn(&'i Item<'a>) + Sync,
+) {
+    let next = AtomicUsize::new(0);
+    pool.install(|| {
+        (0..threads).into_par_iter().for_each(|_| {
+            while let Some(unit) = units.get(next.fetch_add(1, Ordering::Relaxed)) {
+                if stop_requested() {
+                    break;
+                }
+                if let Some((first, rest)) = unit.split_first() {
+                    one(first);
+                    rest.par_iter().with_max_len(1).for_each(|it| one(it));
+                }
+            }
+        });
+    });
+}
+
+/// The worker threads (`jobs`, or one per core).
+fn worker_pool(jobs: Option<usize>) -> Result<rayon::ThreadPool, SweepError> {
+    let mut builder = rayon::ThreadPoolBuilder::new();
+    if let Some(j) = jobs {
+        builder = builder.num_threads(j.max(1));
+    }
+    builder
+        .build()
+        .map_err(|e| SweepError::Output(format!("cannot start worker threads: {e}")))
 }
 
 /// The pending specs by group of shared search (`groups::group_key`), each group in index
