@@ -224,6 +224,12 @@ fn explorer_page_in_headless_chromium() {
     let body: String = lines.iter().map(|v| format!("{v}\n")).collect();
     fs::write(edited.join("results.jsonl"), body).unwrap();
     let merged = dir.path().join("merged");
+    // A design and report written for the first spec: the page links them.
+    let id0 = lines[0]["id"].as_str().unwrap().to_string();
+    let design_dir = merged.join("designs").join(&id0);
+    fs::create_dir_all(&design_dir).unwrap();
+    fs::write(design_dir.join("design.yaml"), "# a design\n").unwrap();
+    fs::write(design_dir.join("report.html"), "<p>a report</p>\n").unwrap();
     let o = Command::new(BIN)
         .args(["sweep", "merge"])
         .arg(&edited)
@@ -245,6 +251,11 @@ fn explorer_page_in_headless_chromium() {
     assert!(!dom.contains("data-pwned"), "a script of the data ran");
     assert_eq!(dom.matches("<script").count(), 3);
     assert_eq!(attr(&dom, "pc", "data-lines").as_deref(), Some("12"));
+    assert!(dom.contains(&format!("href=\"designs/{id0}/design.yaml\"")));
+    assert!(dom.contains(&format!("href=\"designs/{id0}/report.html\"")));
+    // Links only where written: every one is to the first spec's folder.
+    let links: Vec<&str> = dom.split("href=\"designs/").skip(1).collect();
+    assert!(!links.is_empty() && links.iter().all(|l| l.starts_with(&format!("{id0}/"))));
     // The label is in the list of selected specs, as text.
     assert!(dom.contains("&lt;/script&gt;&lt;script&gt;document.body.dataset.pwned=1"));
 }
