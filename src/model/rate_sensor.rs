@@ -84,15 +84,6 @@ impl RateSensor {
         }
     }
 
-    /// Numerator N_Q of Q = N_Q/D_Q (the controller's).
-    pub fn q_num(&self) -> Poly {
-        self.controller.num_den().0
-    }
-    /// Denominator D_Q of Q.
-    pub fn q_den(&self) -> Poly {
-        self.controller.num_den().1
-    }
-
     /// Q(s), the controller's value at s.
     pub fn q(&self, s: Complex64) -> Complex64 {
         self.controller.q(s)
@@ -143,7 +134,7 @@ impl RateSensor {
     /// L_x as a ratio of real polynomials (num, den), multiplied through by D_Q².
     pub fn loop_at_a_time_tf(&self) -> (Poly, Poly) {
         let (a, h) = (self.gyro.a, self.gyro.h);
-        let (n, d) = (self.q_num(), self.q_den());
+        let (n, d) = self.controller.num_den();
         let hsd = d.mul(&Poly::from_descending(&[h, 0.0]));
         let n_plus_hsd = n.add(&hsd);
         let num = n.mul(&n_plus_hsd);
@@ -155,7 +146,7 @@ impl RateSensor {
     /// Closed-loop characteristic polynomial A² s⁴ D_Q² + (H s D_Q + N_Q)² (eq. 3's Δ0 · D_Q²).
     pub fn characteristic_poly(&self) -> Poly {
         let (a, h) = (self.gyro.a, self.gyro.h);
-        let (n, d) = (self.q_num(), self.q_den());
+        let (n, d) = self.controller.num_den();
         let hsd_n = d.mul(&Poly::from_descending(&[h, 0.0])).add(&n);
         Poly::monomial(4, a * a)
             .mul(&d)
@@ -166,7 +157,7 @@ impl RateSensor {
     /// Main channel w_x_meas/w_x as real polynomials: N_Q (A²s³ D_Q + H² s D_Q + H N_Q) / (H · char).
     pub fn main_tf(&self) -> (Poly, Poly) {
         let (a, h) = (self.gyro.a, self.gyro.h);
-        let (n, d) = (self.q_num(), self.q_den());
+        let (n, d) = self.controller.num_den();
         let inner = Poly::from_descending(&[a * a, 0.0, h * h, 0.0])
             .mul(&d)
             .add(&n.scale(h));
@@ -176,7 +167,7 @@ impl RateSensor {
     /// Cross channel w_y_meas/w_x as real polynomials: N_Q² A s / (H · char).
     pub fn cross_tf(&self) -> (Poly, Poly) {
         let (a, h) = (self.gyro.a, self.gyro.h);
-        let n = self.q_num();
+        let (n, _) = self.controller.num_den();
         (
             n.mul(&n).mul(&Poly::from_descending(&[a, 0.0])),
             self.characteristic_poly().scale(h),

@@ -328,7 +328,7 @@ pub(crate) fn simultaneous_margins_on(
     );
     let base = grid_on(log, lo, hi, &special);
     // On the axis, s D(s) (H + jAs) at s = jω is (jω D(jω)) · (H - Aω): a real factor.
-    let (n, d) = (rs.q_num(), rs.q_den());
+    let (n, d) = rs.controller.num_den();
     let (sdr, sdi) = on_axis(&d.mul(&Poly::from_descending(&[1.0, 0.0])));
     let f = Poly::from_descending(&[-rs.gyro.a, rs.gyro.h]);
     let den = (sdr.mul(&f), sdi.mul(&f));
@@ -434,7 +434,7 @@ mod tests {
                 let lp = crate::model::Controller::from(e.lp).scaled(&[f(1.5), f(1.5), f(1.5)]);
                 let rs = RateSensor::new(e.gyro.clone(), lp);
                 let (num, den) = rs.loop_at_a_time_tf();
-                let (n, d) = (rs.q_num(), rs.q_den());
+                let (n, d) = rs.controller.num_den();
                 let (sdr, sdi) = on_axis(&d.mul(&Poly::from_descending(&[1.0, 0.0])));
                 let fac = Poly::from_descending(&[-rs.gyro.a, rs.gyro.h]);
                 let mut polys = vec![rs.characteristic_poly()];

@@ -76,9 +76,10 @@ pub fn model(design: &DesignFile) -> Model {
             ..Requirements::default()
         }),
     };
+    let (q_num, q_den) = rs.controller.num_den();
     Model {
-        q_num: rs.q_num().descending(),
-        q_den: rs.q_den().descending(),
+        q_num: q_num.descending(),
+        q_den: q_den.descending(),
         lx_num: lx_n.descending(),
         lx_den: lx_d.descending(),
         main_num: mn.descending(),

@@ -37,24 +37,7 @@ pub(super) fn compensator_with(
     let num = coefficients(ctx, ctx.require(&t, "num")?, &num_path)?;
     let den = coefficients(ctx, ctx.require(&t, "den")?, &den_path)?;
     for (c, p) in [(&num, &num_path), (&den, &den_path)] {
-        let r = ranges::COEFFICIENT;
-        if let Some((i, &x)) = c
-            .iter()
-            .enumerate()
-            .find(|(_, x)| **x != 0.0 && !(r.lo..=r.hi).contains(&x.abs()))
-        {
-            return Err(ctx.at(
-                p,
-                format!(
-                    "element {}: a nonzero coefficient must be in [{}, {}] in magnitude, found \
-                     {} (rescale C(s): num and den may be multiplied by one factor)",
-                    i + 1,
-                    fmt_num(r.lo),
-                    fmt_num(r.hi),
-                    fmt_num(x)
-                ),
-            ));
-        }
+        check_coefficient_range(ctx, c, p, "C(s)")?;
     }
 
     let den_trim = strip_leading_zeros(&den);
@@ -86,6 +69,30 @@ pub(super) fn compensator_with(
         return Err(ctx.at(&den_path, msg));
     }
     Ok(Some(Compensator { num, den }))
+}
+
+/// Every nonzero coefficient of a list of `tf` (`C(s)`, `Q(s)`) in
+/// [`ranges::COEFFICIENT`] in magnitude.
+pub(super) fn check_coefficient_range(ctx: &Ctx, c: &[f64], path: &[String], tf: &str) -> R<()> {
+    let r = ranges::COEFFICIENT;
+    match c
+        .iter()
+        .enumerate()
+        .find(|(_, x)| **x != 0.0 && !(r.lo..=r.hi).contains(&x.abs()))
+    {
+        Some((i, &x)) => Err(ctx.at(
+            path,
+            format!(
+                "element {}: a nonzero coefficient must be in [{}, {}] in magnitude, found \
+                 {} (rescale {tf}: num and den may be multiplied by one factor)",
+                i + 1,
+                fmt_num(r.lo),
+                fmt_num(r.hi),
+                fmt_num(x)
+            ),
+        )),
+        None => Ok(()),
+    }
 }
 
 /// Highest degree of a design file's compensator (the synthesis designs up to 4); its

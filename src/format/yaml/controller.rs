@@ -1,7 +1,7 @@
 //! A design file's loop: `controller: {structure, params, num, den}` and/or the paper's
 //! `loop: {K, T1, T2}`; a spec's `controller: {structure}`.
 
-use super::compensator::{coefficients, strip_leading_zeros};
+use super::compensator::{check_coefficient_range, coefficients, strip_leading_zeros};
 use super::ctx::{describe, ranges, Ctx, Rule, Table, R};
 use super::spec::loop_params;
 use crate::model::controller::{FixedLoop, PiLeadLag};
@@ -152,22 +152,7 @@ fn fixed(ctx: &Ctx, t: &Table, k: f64) -> R<Controller> {
     let num = coefficients(ctx, ctx.require(t, "num")?, &num_path)?;
     let den = coefficients(ctx, ctx.require(t, "den")?, &den_path)?;
     for (c, p) in [(&num, &num_path), (&den, &den_path)] {
-        let r = ranges::COEFFICIENT;
-        if let Some((i, x)) = c
-            .iter()
-            .enumerate()
-            .find(|(_, x)| **x != 0.0 && !(r.lo..=r.hi).contains(&x.abs()))
-        {
-            return Err(ctx.at(
-                p,
-                format!(
-                    "element {}: a nonzero coefficient must be in [{}, {}] in magnitude, found {x}",
-                    i + 1,
-                    r.lo,
-                    r.hi
-                ),
-            ));
-        }
+        check_coefficient_range(ctx, c, p, "Q(s)")?;
     }
     let (n, d) = (strip_leading_zeros(&num), strip_leading_zeros(&den));
     if d.is_empty() {
