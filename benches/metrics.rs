@@ -13,16 +13,17 @@ fn mg4() -> RateSensor {
 }
 
 fn requirements() -> Requirements {
-    Requirements {
-        bandwidth_hz: Some(20.0),
-        gain_margin_db: Some(6.0),
-        phase_margin_deg: Some(30.0),
-        cross_error_pct: Some(10.0),
-        cross_error_at_hz: 20.0,
-        cross_error_band_hz: None,
-        peak_db: Some(6.0),
-        overshoot_pct: Some(50.0),
-        ..Default::default()
+    {
+        let mut r = Requirements::default();
+        r.set_limit(dtg_synth::spec::Requirement::BandwidthHz, Some(20.0));
+        r.set_limit(dtg_synth::spec::Requirement::GainMarginDb, Some(6.0));
+        r.set_limit(dtg_synth::spec::Requirement::PhaseMarginDeg, Some(30.0));
+        r.set_limit(dtg_synth::spec::Requirement::CrossErrorPct, Some(10.0));
+        r.set_limit(dtg_synth::spec::Requirement::PeakDb, Some(6.0));
+        r.set_limit(dtg_synth::spec::Requirement::OvershootPct, Some(50.0));
+        r.cross_error_at_hz = 20.0;
+        r.cross_error_band_hz = None;
+        r
     }
 }
 
@@ -36,10 +37,8 @@ fn bench_verify(c: &mut Criterion) {
     c.bench_function("checks MG-4 (point requirements)", |b| {
         b.iter(|| checks::check(black_box(&req), black_box(&rs), None, black_box(&m)))
     });
-    let band = Requirements {
-        cross_error_band_hz: Some([0.0, 20.0]),
-        ..requirements()
-    };
+    let mut band = requirements();
+    band.cross_error_band_hz = Some([0.0, 20.0]);
     c.bench_function("checks MG-4 (cross error over a band)", |b| {
         b.iter(|| checks::check(black_box(&band), black_box(&rs), None, black_box(&m)))
     });

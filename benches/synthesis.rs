@@ -34,16 +34,24 @@ fn bench_synthesis(c: &mut Criterion) {
     // The same spec with a step requirement: the optimizer's own step overshoot
     // (partial fractions over the closed-loop poles) at every evaluation.
     let mut with_os = spec.clone();
-    with_os.requirements.overshoot_pct = Some(20.0);
+    with_os
+        .requirements
+        .set_limit(dtg_synth::spec::Requirement::OvershootPct, Some(20.0));
     assert!(synthesis::synthesize(&with_os).met);
     g.bench_function("MG-4 with overshoot", |b| {
         b.iter(|| synthesis::synthesize(black_box(&with_os)))
     });
     // With the robustness requirements of issue 10 (complex loop at ±ω, poles' damping).
     let mut robust = spec.clone();
-    robust.requirements.disk_margin_deg = Some(45.0);
-    robust.requirements.sensitivity_peak_db = Some(6.0);
-    robust.requirements.min_damping = Some(0.01);
+    robust
+        .requirements
+        .set_limit(dtg_synth::spec::Requirement::DiskMarginDeg, Some(45.0));
+    robust
+        .requirements
+        .set_limit(dtg_synth::spec::Requirement::SensitivityPeakDb, Some(6.0));
+    robust
+        .requirements
+        .set_limit(dtg_synth::spec::Requirement::MinDamping, Some(0.01));
     assert!(synthesis::synthesize(&robust).met);
     g.bench_function("MG-4 with disk margin, S peak, damping", |b| {
         b.iter(|| synthesis::synthesize(black_box(&robust)))

@@ -32,7 +32,7 @@ pub fn design_value_with(
     r: &Synthesis,
     cat: Option<&CatalogComparison>,
 ) -> Value {
-    let rs = RateSensor::new(spec.gyro.clone(), r.lp);
+    let rs = RateSensor::new(spec.gyro.clone(), r.controller.clone());
     let mut rec = DesignRecord::new(spec, spec_file, r);
     let comp = r.compensator.as_ref().map(|d| &d.c);
     rec.metrics = report::metrics_json(&rs, comp, &r.metrics, &[]);
@@ -110,7 +110,7 @@ pub fn summary_text_with(
         "{}: {} — {}\n",
         crate::util::quote::terminal(&spec.name),
         if r.met { "met" } else { "INFEASIBLE" },
-        report::controller_params_text(&r.lp.into(), &spec.gyro)
+        report::controller_params_text(&r.controller, &spec.gyro)
     );
     let table = rows(r, cat);
     let head = ["requirement", "limit", "achieved", "", "catalog loop"];
@@ -372,7 +372,7 @@ pub fn design_file_of(spec: &Spec, r: &Synthesis) -> crate::spec::DesignFile {
     crate::spec::DesignFile {
         name: spec.name.clone(),
         gyro: spec.gyro.clone(),
-        controller: r.lp.into(),
+        controller: r.controller.clone(),
         compensator: r.compensator.as_ref().map(|d| d.c.clone()),
         requirements: Some(spec.requirements.clone()),
     }
@@ -446,7 +446,7 @@ pub fn known_metrics(
     cat: Option<&CatalogComparison>,
 ) -> Vec<report::KnownMetrics> {
     let cross_hz = crate::spec::cross_report_freqs(&spec.requirements);
-    let rs = RateSensor::new(spec.gyro.clone(), r.lp);
+    let rs = RateSensor::new(spec.gyro.clone(), r.controller.clone());
     let comp = r.compensator.as_ref().map(|d| &d.c);
     let mut known = vec![report::KnownMetrics::new(
         &rs,

@@ -194,10 +194,10 @@ fn inactive_constraints_do_not_move_the_optimum() {
             let inside =
                 |x: f64, [lo, hi]: [f64; 2]| x >= lo * (1.0 - 1e-9) && x <= hi * (1.0 + 1e-9);
             assert!(
-                meets(&s, r2.lp)
-                    && inside(r2.lp.k, b.k)
-                    && inside(r2.lp.t1, b.t1)
-                    && inside(r2.lp.t2, b.t2),
+                meets(&s, r2.paper_loop().expect("paper loop"))
+                    && inside(r2.paper_loop().expect("paper loop").k, b.k)
+                    && inside(r2.paper_loop().expect("paper loop").t1, b.t1)
+                    && inside(r2.paper_loop().expect("paper loop").t2, b.t2),
                 "{name} {k:?} reported inactive, yet relaxing it changes the objective by {d:e}"
             );
             elsewhere.push(format!("{name} {k:?}"));
@@ -255,9 +255,10 @@ fn design_file_keeps_them() {
         ActiveConstraintRecord::list(&r, s.objective)
     );
     let names: Vec<&str> = back.iter().map(|a| a.constraint.as_str()).collect();
-    assert_eq!(names, ["phase_margin_deg", "bandwidth_hz", "search.T1"]);
+    // the requirements in the order of their rows, then the search bounds
+    assert_eq!(names, ["bandwidth_hz", "phase_margin_deg", "search.T1"]);
     assert_eq!(back[2].kind, "max");
-    assert_eq!(back[0].sensitivity_unit, "% per deg");
+    assert_eq!(back[1].sensitivity_unit, "% per deg");
 
     let bad = spec("gvk3_10db");
     let r = synthesis::synthesize(&bad);

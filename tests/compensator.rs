@@ -113,7 +113,7 @@ fn robust_design_not_worse_than_nominal_on_the_same_box() {
     // The nominal design on the same 9×9 box.
     let nb = robust::box_worst(
         &nspec.gyro,
-        nominal_design.lp,
+        &nominal_design.controller,
         nominal_design.compensator.as_ref().map(|d| &d.c),
         &nspec.requirements,
         &tol,

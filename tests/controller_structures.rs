@@ -237,21 +237,84 @@ fn controller_tables_with_mistakes_are_refused_with_field_and_line() {
     assert!(e.contains("loop"), "{e}");
 }
 
+/// `dtg-synth SPEC` with `controller: {structure: pi_lead_lag}` and with a fixed loop:
+/// the design file names the structure, its parameters and Q, and reads back as that
+/// controller; the report and summary name the parameters.
 #[test]
-fn a_spec_asking_another_structure_says_what_is_available() {
+fn specs_of_every_structure_synthesize_from_the_cli() {
+    let dir = tempfile::tempdir().unwrap();
+    let req = "requirements: {bandwidth_hz: 50, gain_margin_db: 10, phase_margin_deg: 45}\n";
+    for (name, controller, structure, params) in [
+        (
+            "ll",
+            "controller: {structure: pi_lead_lag}\n",
+            "pi_lead_lag",
+            &["K", "T1", "T2", "T3", "T4"][..],
+        ),
+        (
+            "fx",
+            "controller:\n  structure: fixed\n  num: [0.00468, 0.312]\n  den: [1.5e-8, 3.0e-5, 0.015, 0]\n",
+            "fixed",
+            &["K"][..],
+        ),
+    ] {
+        let f = dir.path().join(format!("{name}.yaml"));
+        std::fs::write(&f, format!("name: {name}\ngyro: MG-4\n{controller}{req}")).unwrap();
+        let out = dir.path().join(name);
+        let o = run(&[s(&f), "--out", s(&out)]);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        let summary = String::from_utf8_lossy(&o.stdout).to_string();
+        assert!(summary.contains(": met"), "{summary}");
+        let d = dtg_synth::format::yaml::read_design(&out.join("design.yaml")).unwrap();
+        assert_eq!(d.controller.structure().name(), structure);
+        let text = std::fs::read_to_string(out.join("design.yaml")).unwrap();
+        assert!(text.contains(&format!("structure: {structure}")), "{text}");
+        let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+        for p in params {
+            assert!(summary.contains(&format!("{p} = ")), "{p}: {summary}");
+            assert!(report.contains(p), "{p} not in the report");
+        }
+        // The written design verifies as met, the same loop.
+        let o = run(&["verify", s(&out.join("design.yaml"))]);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    }
+}
+
+#[test]
+fn a_spec_controller_names_only_what_its_structure_has() {
     let dir = tempfile::tempdir().unwrap();
     let f = dir.path().join("s.yaml");
-    std::fs::write(
-        &f,
-        "name: s\ngyro: MG-4\ncontroller: {structure: pi_lead_lag}\nrequirements: {bandwidth_hz: 50}\n",
-    )
-    .unwrap();
-    let o = run(&[s(&f), "--out", s(&dir.path().join("out"))]);
-    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
-    let e = stderr(&o);
+    for (body, want) in [
+        (
+            "controller: {structure: pi_lead_lag, num: [1, 2]}\n",
+            "s.yaml:3: field `controller.num`",
+        ),
+        (
+            "search: {T3: [0, 0.001]}\n",
+            "field `search.T3`: `pi_double_lag` has no parameter T3",
+        ),
+        (
+            "controller: {structure: fixed, num: [1], den: [1, 0]}\nsearch: {T1: [0.001, 0.1]}\n",
+            "`fixed` has no parameter T1",
+        ),
+        (
+            "controller: {structure: fixed, den: [1, 0]}\n",
+            "controller.num",
+        ),
+    ] {
+        std::fs::write(
+            &f,
+            format!("name: s\ngyro: MG-4\n{body}requirements: {{bandwidth_hz: 50}}\n"),
+        )
+        .unwrap();
+        let o = run(&[s(&f), "--out", s(&dir.path().join("out"))]);
+        assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+        let e = stderr(&o);
+        assert!(e.contains(want), "{want}: {e}");
+    }
     assert!(
-        e.contains("s.yaml:3: field `controller.structure`") && e.contains("only `pi_double_lag`"),
-        "{e}"
+        !dir.path().join("out").exists(),
+        "nothing written on bad input"
     );
     // The default is written out as it is understood.
     std::fs::write(

@@ -192,7 +192,9 @@ fn every_shipped_name_still_parses() {
                 yaml::parse_adcs(&f, &text).map(|_| ())
             } else if text.contains("gyros:") {
                 yaml::parse_sweep(&f, &text).map(|_| ())
-            } else if text.contains("\nloop:") || text.contains("\ncontroller:\n") {
+            } else if text.contains("\nloop:")
+                || (text.contains("\ncontroller:\n") && !text.contains("\nobjective:"))
+            {
                 yaml::parse_design(&f, &text).map(|_| ())
             } else if text.contains("torquer_gain: [") {
                 yaml::parse_unit(&f, &text).map(|_| ())

@@ -125,7 +125,7 @@ fn known_metrics_are_used_for_their_loop_only() {
     let (text, _, r) = run("mg4.yaml");
     let s = yaml::read_spec(&root().join("specs/mg4.yaml")).unwrap();
     let cross_hz = spec::cross_report_freqs(&s.requirements);
-    let rs = RateSensor::new(s.gyro.clone(), r.lp);
+    let rs = RateSensor::new(s.gyro.clone(), r.controller.clone());
     let mut wrong = r.metrics.clone();
     wrong.loop_at_a_time.phase_margin_deg = Some(12.345);
     let o = ReportOptions::default();
@@ -136,7 +136,7 @@ fn known_metrics_are_used_for_their_loop_only() {
     assert!(md(&with_bad).contains("12.3"), "the known metrics are used");
     assert_ne!(md(&plain), md(&with_bad));
     // the same wrong metrics under another loop (K one ulp larger) are not used
-    let mut lp = r.lp;
+    let mut lp = r.paper_loop().expect("paper loop");
     lp.k = f64::from_bits(lp.k.to_bits() + 1);
     let other = [KnownMetrics::new(
         &RateSensor::new(s.gyro.clone(), lp),

@@ -245,7 +245,7 @@ fn check_spec(g: &GenSpec) -> Result<(), TestCaseError> {
 
     // Met: the verifier, run again on the returned loop, agrees.
     if r.met {
-        let rs = RateSensor::new(spec.gyro.clone(), r.lp);
+        let rs = RateSensor::new(spec.gyro.clone(), r.controller.clone());
         let comp = r.compensator.as_ref().map(|d| &d.c);
         let m = verify::verify(
             &rs,
@@ -324,7 +324,7 @@ fn check_spec(g: &GenSpec) -> Result<(), TestCaseError> {
     prop_assert!(design.contains(status), "design.yaml lacks {status:?}");
     let back = yaml::parse_design("design.yaml", &design)
         .map_err(|e| TestCaseError::fail(format!("design.yaml does not read back: {e}")))?;
-    prop_assert_eq!(back.controller, r.lp.into());
+    prop_assert_eq!(back.controller, r.controller.clone());
     Ok(())
 }
 

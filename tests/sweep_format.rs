@@ -33,12 +33,42 @@ fn nightly_expands_to_the_documented_grid() {
     assert!(d.points[0].spec.compensator.is_none());
     assert!(d.points[1].spec.compensator.is_some());
     assert_eq!(d.points[280].spec.gyro.name, "GVK-6");
-    assert_eq!(d.points[0].spec.requirements.bandwidth_hz, Some(25.0));
-    assert_eq!(d.points[0].spec.requirements.gain_margin_db, Some(6.0));
+    assert_eq!(
+        d.points[0]
+            .spec
+            .requirements
+            .limit(dtg_synth::spec::Requirement::BandwidthHz),
+        Some(25.0)
+    );
+    assert_eq!(
+        d.points[0]
+            .spec
+            .requirements
+            .limit(dtg_synth::spec::Requirement::GainMarginDb),
+        Some(6.0)
+    );
     // Requirement keys in their canonical order: ..., phase_margin_deg, cross_error_pct.
-    assert_eq!(d.points[2].spec.requirements.cross_error_pct, Some(2.0));
-    assert_eq!(d.points[2].spec.requirements.phase_margin_deg, Some(35.0));
-    assert_eq!(d.points[10].spec.requirements.phase_margin_deg, Some(45.0));
+    assert_eq!(
+        d.points[2]
+            .spec
+            .requirements
+            .limit(dtg_synth::spec::Requirement::CrossErrorPct),
+        Some(2.0)
+    );
+    assert_eq!(
+        d.points[2]
+            .spec
+            .requirements
+            .limit(dtg_synth::spec::Requirement::PhaseMarginDeg),
+        Some(35.0)
+    );
+    assert_eq!(
+        d.points[10]
+            .spec
+            .requirements
+            .limit(dtg_synth::spec::Requirement::PhaseMarginDeg),
+        Some(45.0)
+    );
 }
 
 #[test]
@@ -79,13 +109,18 @@ fn ranges_lists_none_and_pairs() {
     let bws: Vec<f64> = d
         .points
         .iter()
-        .filter_map(|p| p.spec.requirements.bandwidth_hz)
+        .filter_map(|p| {
+            p.spec
+                .requirements
+                .limit(dtg_synth::spec::Requirement::BandwidthHz)
+        })
         .collect();
     assert!(bws.contains(&20.0) && bws.contains(&40.0) && bws.contains(&60.0));
-    assert!(d
-        .points
-        .iter()
-        .any(|p| p.spec.requirements.gain_margin_db.is_none()));
+    assert!(d.points.iter().any(|p| p
+        .spec
+        .requirements
+        .limit(dtg_synth::spec::Requirement::GainMarginDb)
+        .is_none()));
     assert!(d
         .points
         .iter()

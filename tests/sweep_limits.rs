@@ -141,15 +141,32 @@ fn shard_enumeration_builds_only_the_shards_points() {
     // Index 100 000 = (10, 0, 0) in the 100 × 100 × 100 grid (the last varies fastest).
     let r = &pts[1].1.spec.requirements;
     let bw = 20.0 + 80.0 * 10.0 / 99.0;
-    assert!((r.bandwidth_hz.unwrap() - bw).abs() < 1e-9, "{r:?}");
-    assert_eq!(pts[0].1.spec.requirements.bandwidth_hz, Some(20.0));
-    assert_eq!(r.cross_error_pct, Some(1.0));
-    assert_eq!(r.peak_db, Some(2.0));
+    assert!(
+        (r.limit(dtg_synth::spec::Requirement::BandwidthHz).unwrap() - bw).abs() < 1e-9,
+        "{r:?}"
+    );
+    assert_eq!(
+        pts[0]
+            .1
+            .spec
+            .requirements
+            .limit(dtg_synth::spec::Requirement::BandwidthHz),
+        Some(20.0)
+    );
+    assert_eq!(
+        r.limit(dtg_synth::spec::Requirement::CrossErrorPct),
+        Some(1.0)
+    );
+    assert_eq!(r.limit(dtg_synth::spec::Requirement::PeakDb), Some(2.0));
     let last = plan.points(999_999, 1).unwrap();
     assert_eq!(last.len(), 1);
     let r = &last[0].1.spec.requirements;
     assert_eq!(
-        (r.bandwidth_hz, r.cross_error_pct, r.peak_db),
+        (
+            r.limit(dtg_synth::spec::Requirement::BandwidthHz),
+            r.limit(dtg_synth::spec::Requirement::CrossErrorPct),
+            r.limit(dtg_synth::spec::Requirement::PeakDb)
+        ),
         (Some(100.0), Some(16.0), Some(6.0))
     );
 }

@@ -48,9 +48,12 @@ fn keys_group_only_compensated_specs_differing_in_the_cross_limit() {
     for members in groups.values().filter(|m| m.len() == 3) {
         let specs: Vec<_> = members.iter().map(|&i| &items[i].point.spec).collect();
         assert!(specs.iter().all(|s| s.compensator.is_some()));
-        assert!(specs
-            .iter()
-            .all(|s| s.requirements.bandwidth_hz == specs[0].requirements.bandwidth_hz));
+        assert!(specs.iter().all(|s| s
+            .requirements
+            .limit(dtg_synth::spec::Requirement::BandwidthHz)
+            == specs[0]
+                .requirements
+                .limit(dtg_synth::spec::Requirement::BandwidthHz)));
     }
     let settings = Settings::default();
     let shared = SharedSearches::new(&settings, items.iter().map(|it| &it.point.spec));
@@ -69,7 +72,12 @@ fn shared_lines_equal_the_specs_own_byte_for_byte() {
         .zip(&own)
         .filter(|(it, _)| {
             it.point.spec.compensator.is_some()
-                && it.point.spec.requirements.bandwidth_hz == Some(40.0)
+                && it
+                    .point
+                    .spec
+                    .requirements
+                    .limit(dtg_synth::spec::Requirement::BandwidthHz)
+                    == Some(40.0)
         })
         .map(|(_, l)| l)
         .collect();

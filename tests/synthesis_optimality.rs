@@ -34,6 +34,7 @@ struct Case {
 fn spec(gyro: &str, req: Requirements, objective: Objective) -> Spec {
     let g = catalog::find(gyro).unwrap().gyro;
     Spec {
+        controller: Default::default(),
         name: "t".into(),
         search: SearchBounds::default_for(&g),
         gyro: g,
@@ -172,15 +173,25 @@ fn run_case(c: &Case) -> Row {
         1.0
     };
     // The verifier, called afresh on the returned loop, judges it.
-    let fresh = judged(s, [r.lp.k.ln(), r.lp.t1.ln(), r.lp.t2.ln()]);
+    let fresh = judged(
+        s,
+        [
+            r.paper_loop().expect("paper loop").k.ln(),
+            r.paper_loop().expect("paper loop").t1.ln(),
+            r.paper_loop().expect("paper loop").t2.ln(),
+        ],
+    );
     let failure = match (bf, fresh) {
         (None, _) => Some("brute force found no feasible point: case too hard".to_string()),
-        (Some(_), None) => Some(format!("optimizer's design {:?} is infeasible", r.lp)),
+        (Some(_), None) => Some(format!(
+            "optimizer's design {:?} is infeasible",
+            r.paper_loop().expect("paper loop")
+        )),
         (Some((b, _)), Some(v)) if v > b + TOLERANCE * b.abs() => Some(format!(
             "objective {} worse than brute force {} by more than 1 % ({:?})",
             sign * v,
             sign * b,
-            r.lp
+            r.paper_loop().expect("paper loop")
         )),
         _ if !r.met => Some("verified feasible but reported unmet".into()),
         _ => None,
@@ -244,24 +255,26 @@ fn run_all(cases: &[Case]) {
 }
 
 fn mg4_req() -> Requirements {
-    Requirements {
-        bandwidth_hz: Some(60.0),
-        gain_margin_db: Some(10.0),
-        phase_margin_deg: Some(45.0),
-        cross_error_pct: Some(5.0),
-        peak_db: Some(3.0),
-        cross_error_at_hz: 20.0,
-        ..Default::default()
+    {
+        let mut r = Requirements::default();
+        r.set_limit(dtg_synth::spec::Requirement::BandwidthHz, Some(60.0));
+        r.set_limit(dtg_synth::spec::Requirement::GainMarginDb, Some(10.0));
+        r.set_limit(dtg_synth::spec::Requirement::PhaseMarginDeg, Some(45.0));
+        r.set_limit(dtg_synth::spec::Requirement::CrossErrorPct, Some(5.0));
+        r.set_limit(dtg_synth::spec::Requirement::PeakDb, Some(3.0));
+        r.cross_error_at_hz = 20.0;
+        r
     }
 }
 
 /// Classical margins and a bandwidth (the family when T1's upper bound binds).
 fn margins_bw(bw_hz: f64, gm_db: f64, pm_deg: f64) -> Requirements {
-    Requirements {
-        bandwidth_hz: Some(bw_hz),
-        gain_margin_db: Some(gm_db),
-        phase_margin_deg: Some(pm_deg),
-        ..Default::default()
+    {
+        let mut r = Requirements::default();
+        r.set_limit(dtg_synth::spec::Requirement::BandwidthHz, Some(bw_hz));
+        r.set_limit(dtg_synth::spec::Requirement::GainMarginDb, Some(gm_db));
+        r.set_limit(dtg_synth::spec::Requirement::PhaseMarginDeg, Some(pm_deg));
+        r
     }
 }
 
@@ -271,7 +284,12 @@ fn with_t1_max(mut s: Spec, t1_max: f64) -> Spec {
 }
 
 fn with_bounds(mut s: Spec, k: [f64; 2], t1: [f64; 2], t2: [f64; 2]) -> Spec {
-    s.search = SearchBounds { k, t1, t2 };
+    s.search = SearchBounds {
+        k,
+        t1,
+        t2,
+        ..s.search
+    };
     s
 }
 
@@ -316,12 +334,13 @@ fn classical() -> Vec<Case> {
         Objective::MinGain,
         Objective::MaxPhaseMargin,
     );
-    let gvk6 = Requirements {
-        bandwidth_hz: Some(53.0),
-        gain_margin_db: Some(10.0),
-        phase_margin_deg: Some(45.0),
-        cross_error_pct: Some(6.0),
-        ..Default::default()
+    let gvk6 = {
+        let mut r = Requirements::default();
+        r.set_limit(dtg_synth::spec::Requirement::BandwidthHz, Some(53.0));
+        r.set_limit(dtg_synth::spec::Requirement::GainMarginDb, Some(10.0));
+        r.set_limit(dtg_synth::spec::Requirement::PhaseMarginDeg, Some(45.0));
+        r.set_limit(dtg_synth::spec::Requirement::CrossErrorPct, Some(6.0));
+        r
     };
     let kind = margins_bw(198.0, 10.0, 45.0);
     vec![
@@ -387,9 +406,10 @@ fn classical() -> Vec<Case> {
             "GVK-3 band cross 5-20 Hz gm10 pm45 bw30",
             spec(
                 "GVK-3",
-                Requirements {
-                    cross_error_band_hz: Some([5.0, 20.0]),
-                    ..margins_bw(30.0, 10.0, 45.0)
+                {
+                    let mut r = margins_bw(30.0, 10.0, 45.0);
+                    r.cross_error_band_hz = Some([5.0, 20.0]);
+                    r
                 },
                 cross,
             ),
@@ -398,9 +418,10 @@ fn classical() -> Vec<Case> {
             "MG-4 overshoot20 gm10 pm45 bw60",
             spec(
                 "MG-4",
-                Requirements {
-                    overshoot_pct: Some(20.0),
-                    ..margins_bw(60.0, 10.0, 45.0)
+                {
+                    let mut r = margins_bw(60.0, 10.0, 45.0);
+                    r.set_limit(dtg_synth::spec::Requirement::OvershootPct, Some(20.0));
+                    r
                 },
                 gain,
             ),
@@ -430,10 +451,11 @@ fn robust_requirements() -> Vec<Case> {
             "MG-4 wide mg4.yaml + disk40 + S6",
             spec(
                 "MG-4",
-                Requirements {
-                    disk_margin_deg: Some(40.0),
-                    sensitivity_peak_db: Some(6.0),
-                    ..mg4_req()
+                {
+                    let mut r = mg4_req();
+                    r.set_limit(dtg_synth::spec::Requirement::DiskMarginDeg, Some(40.0));
+                    r.set_limit(dtg_synth::spec::Requirement::SensitivityPeakDb, Some(6.0));
+                    r
                 },
                 cross,
             ),
@@ -442,9 +464,13 @@ fn robust_requirements() -> Vec<Case> {
             "KIND wide bw198 + simultaneous pm40",
             spec(
                 "KIND 05-91",
-                Requirements {
-                    simultaneous_phase_margin_deg: Some(40.0),
-                    ..margins_bw(198.0, 10.0, 45.0)
+                {
+                    let mut r = margins_bw(198.0, 10.0, 45.0);
+                    r.set_limit(
+                        dtg_synth::spec::Requirement::SimultaneousPhaseMarginDeg,
+                        Some(40.0),
+                    );
+                    r
                 },
                 gain,
             ),
@@ -453,9 +479,10 @@ fn robust_requirements() -> Vec<Case> {
             "GVK-16 wide bw60 + decay 20/s",
             spec(
                 "GVK-16",
-                Requirements {
-                    min_decay_rate_per_s: Some(20.0),
-                    ..margins_bw(60.0, 10.0, 45.0)
+                {
+                    let mut r = margins_bw(60.0, 10.0, 45.0);
+                    r.set_limit(dtg_synth::spec::Requirement::MinDecayRatePerS, Some(20.0));
+                    r
                 },
                 phase,
             ),
@@ -465,9 +492,13 @@ fn robust_requirements() -> Vec<Case> {
             with_bounds(
                 spec(
                     "GVK-6",
-                    Requirements {
-                        simultaneous_gain_margin_db: Some(6.0),
-                        ..margins_bw(53.0, 10.0, 45.0)
+                    {
+                        let mut r = margins_bw(53.0, 10.0, 45.0);
+                        r.set_limit(
+                            dtg_synth::spec::Requirement::SimultaneousGainMarginDb,
+                            Some(6.0),
+                        );
+                        r
                     },
                     cross,
                 ),

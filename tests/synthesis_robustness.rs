@@ -44,7 +44,7 @@ fn each_robustness_requirement_binds_and_is_met_as_verified() {
     for (r, limit, window) in CASES {
         let spec = mg4_with(&format!("  {}: {limit}", r.key()));
         // The plain design, checked against the new requirement, fails it.
-        let rs = dtg_synth::model::RateSensor::new(spec.gyro.clone(), plain.lp);
+        let rs = dtg_synth::model::RateSensor::new(spec.gyro.clone(), plain.controller.clone());
         let chk0 = checks::check(&spec.requirements, &rs, None, &plain.metrics);
         let c0 = check_of(&chk0, r);
         assert!(
@@ -54,7 +54,7 @@ fn each_robustness_requirement_binds_and_is_met_as_verified() {
         let s = synthesis::synthesize(&spec);
         assert!(s.met, "{r} {limit}: {:?}", s.checks);
         // The verifier, run again on the returned loop, agrees, and the limit binds.
-        let rs = dtg_synth::model::RateSensor::new(spec.gyro.clone(), s.lp);
+        let rs = dtg_synth::model::RateSensor::new(spec.gyro.clone(), s.controller.clone());
         let m = dtg_synth::verify::verify(&rs, None, &[20.0]);
         let chk = checks::check(&spec.requirements, &rs, None, &m);
         assert!(checks::all_met(&chk), "{r}: {chk:?}");

@@ -383,16 +383,15 @@ fn mg4_plan_as_in_the_design_report() {
 fn bench_frequencies_follow_the_requirement() {
     use dtg_synth::report::bench_freqs;
     use dtg_synth::spec::Requirements;
-    let at = |f: f64| Requirements {
-        cross_error_at_hz: f,
-        ..Default::default()
+    let at = |f: f64| {
+        let mut r = Requirements::default();
+        r.cross_error_at_hz = f;
+        r
     };
     assert_eq!(bench_freqs(&at(12.5)), [1.0, 2.0, 5.0, 10.0, 12.5]);
     assert_eq!(bench_freqs(&at(0.5)), [0.5]);
     assert_eq!(bench_freqs(&at(50.0)), [1.0, 2.0, 5.0, 10.0, 20.0, 50.0]);
-    let band = Requirements {
-        cross_error_band_hz: Some([0.1, 20.0]),
-        ..Default::default()
-    };
+    let mut band = Requirements::default();
+    band.cross_error_band_hz = Some([0.1, 20.0]);
     assert_eq!(bench_freqs(&band), [1.0, 2.0, 5.0, 10.0, 20.0]);
 }

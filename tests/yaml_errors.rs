@@ -90,7 +90,10 @@ infeasibility: none
     let c = d.compensator.unwrap();
     assert_eq!((c.num, c.den), (vec![4.0e-4, 0.0], vec![5.3e-4, 1.0]));
     let r = d.requirements.unwrap();
-    assert_eq!(r.bandwidth_hz, Some(60.0));
+    assert_eq!(
+        r.limit(dtg_synth::spec::Requirement::BandwidthHz),
+        Some(60.0)
+    );
     assert_eq!(r.cross_error_at_hz, DEFAULT_CROSS_ERROR_AT_HZ);
     assert_eq!(is_design("d.yaml", text), Ok(true));
 
@@ -140,14 +143,29 @@ tolerances: {A_pct: 5, H_pct: 2, K_pct: 10}
     assert_eq!(s.name, "mg4_full-1.0");
     assert_eq!(s.gyro.name, "MG-4");
     let r = &s.requirements;
-    assert_eq!(r.bandwidth_hz, Some(60.0));
-    assert_eq!(r.gain_margin_db, Some(10.0));
-    assert_eq!(r.phase_margin_deg, Some(45.0));
-    assert_eq!(r.cross_error_pct, Some(5.0));
+    assert_eq!(
+        r.limit(dtg_synth::spec::Requirement::BandwidthHz),
+        Some(60.0)
+    );
+    assert_eq!(
+        r.limit(dtg_synth::spec::Requirement::GainMarginDb),
+        Some(10.0)
+    );
+    assert_eq!(
+        r.limit(dtg_synth::spec::Requirement::PhaseMarginDeg),
+        Some(45.0)
+    );
+    assert_eq!(
+        r.limit(dtg_synth::spec::Requirement::CrossErrorPct),
+        Some(5.0)
+    );
     assert_eq!(r.cross_error_at_hz, 10.0);
     assert_eq!(r.cross_error_band_hz, Some([0.1, 20.0]));
-    assert_eq!(r.peak_db, Some(3.0));
-    assert_eq!(r.overshoot_pct, Some(25.0));
+    assert_eq!(r.limit(dtg_synth::spec::Requirement::PeakDb), Some(3.0));
+    assert_eq!(
+        r.limit(dtg_synth::spec::Requirement::OvershootPct),
+        Some(25.0)
+    );
     assert_eq!(s.search.k, [0.03, 6.0]);
     assert_eq!(s.search.t1, [5.0e-4, 0.3]);
     assert_eq!(s.search.t2, [3.0e-5, 5.0e-3]);
@@ -171,7 +189,11 @@ fn spec_defaults() {
     assert_eq!(s.search.t1, [5e-4, 0.3]);
     assert_eq!(s.search.t2, [3e-5, 5e-3]);
     assert_eq!(s.requirements.cross_error_at_hz, 20.0);
-    assert_eq!(s.requirements.bandwidth_hz, None);
+    assert_eq!(
+        s.requirements
+            .limit(dtg_synth::spec::Requirement::BandwidthHz),
+        None
+    );
     assert_eq!(s.objective, Objective::MinCrossError);
     assert!(s.compensator.is_none() && s.tolerances.is_none());
 

@@ -17,8 +17,9 @@ pub struct LoopRecord {
 }
 
 /// The controller as written: its structure, named parameters (in the structure's
-/// order), Q(s) = num/den in descending powers of s, and the amplifier gain its loop gain
-/// implies (where it has one).
+/// order), num/den in descending powers of s — Q(s) = num/den itself, or for a `fixed`
+/// loop the num/den that its gain factor K multiplies (Q = K·num/den, as it is read) —
+/// and the amplifier gain its loop gain implies (where it has one).
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 #[serde(default)]
 pub struct ControllerRecord {
@@ -32,7 +33,13 @@ pub struct ControllerRecord {
 
 impl ControllerRecord {
     pub fn new(gyro: &crate::model::Gyro, c: &crate::model::Controller) -> Self {
-        let (n, d) = c.num_den();
+        let (n, d) = match c {
+            crate::model::Controller::Fixed(f) => (f.num.clone(), f.den.clone()),
+            _ => {
+                let (n, d) = c.num_den();
+                (n.descending(), d.descending())
+            }
+        };
         Self {
             structure: c.structure().name().to_string(),
             params: c
@@ -45,8 +52,8 @@ impl ControllerRecord {
                     )
                 })
                 .collect(),
-            num: n.descending().into_iter().map(Num).collect(),
-            den: d.descending().into_iter().map(Num).collect(),
+            num: n.into_iter().map(Num).collect(),
+            den: d.into_iter().map(Num).collect(),
             implied_amplifier_gain_a_per_v: c
                 .loop_gain()
                 .map(|k| Num(gyro.implied_amplifier_gain(k))),

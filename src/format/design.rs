@@ -484,7 +484,7 @@ impl DesignRecord {
     /// The record of a synthesis of `spec` (read from `spec_file`). `metrics` and
     /// `catalog_metrics` are the report's JSON and filled in by the output.
     pub fn new(spec: &Spec, spec_file: &str, r: &Synthesis) -> Self {
-        let controller = crate::model::Controller::from(r.lp);
+        let controller = r.controller.clone();
         Self {
             generated_by: Some(format!(
                 "dtg-synth {} from {}; regenerate with `dtg-synth {}`",
@@ -584,7 +584,7 @@ pub fn infeasibility(spec: &Spec, r: &Synthesis) -> Infeasibility {
                 met: s.met,
             })
             .collect(),
-        search_bounds_hit: bounds_hit(spec, &r.lp),
+        search_bounds_hit: bounds_hit(spec, &r.controller),
         compensator: r.compensator_failure.clone(),
     }
 }

@@ -10,44 +10,19 @@ pub mod validate;
 pub use requirement::{requirement_keys, Kind, Requirement};
 pub use validate::SpecError;
 
-use crate::model::{Compensator, Controller, Gyro, LoopParams};
+use crate::model::controller::FixedLoop;
+use crate::model::{Compensator, Controller, Gyro, LoopParams, Structure};
 
-/// Requirements on a closed loop. Every one is optional.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+/// Requirements on a closed loop: a limit per stated requirement (every one optional, in
+/// the order of `Requirement::STATED`), and where the cross error is taken.
+#[derive(Debug, Clone, PartialEq)]
 pub struct Requirements {
-    /// Minimum -3 dB bandwidth of the main channel, Hz.
-    pub bandwidth_hz: Option<f64>,
-    /// Minimum loop-at-a-time gain margin, dB.
-    pub gain_margin_db: Option<f64>,
-    /// Minimum loop-at-a-time phase margin, degrees.
-    pub phase_margin_deg: Option<f64>,
-    /// Maximum cross-channel error at `cross_error_at_hz`, percent of the input rate.
-    pub cross_error_pct: Option<f64>,
+    limits: [Option<f64>; Requirement::STATED.len()],
     /// Frequency of the cross-error requirement, Hz (default 20, as in the paper).
     pub cross_error_at_hz: f64,
     /// Optional band [lo, hi] in Hz over which `cross_error_pct` must hold everywhere
     /// (instead of at the single frequency `cross_error_at_hz`).
     pub cross_error_band_hz: Option<[f64; 2]>,
-    /// Maximum main-channel peak, dB.
-    pub peak_db: Option<f64>,
-    /// Maximum overshoot of the main-channel step response, percent.
-    pub overshoot_pct: Option<f64>,
-    /// Minimum simultaneous gain margin (both channels at once, complex loop), dB.
-    pub simultaneous_gain_margin_db: Option<f64>,
-    /// Minimum simultaneous phase margin (both channels at once, complex loop), degrees.
-    pub simultaneous_phase_margin_deg: Option<f64>,
-    /// Minimum balanced disk margin of the 2×2 loop as a gain margin, dB.
-    pub disk_margin_db: Option<f64>,
-    /// Minimum balanced disk margin of the 2×2 loop as a phase margin, degrees.
-    pub disk_margin_deg: Option<f64>,
-    /// Maximum peak of σ_max of the 2×2 output sensitivity, dB.
-    pub sensitivity_peak_db: Option<f64>,
-    /// Maximum peak of σ_max of the 2×2 complementary sensitivity, dB.
-    pub complementary_peak_db: Option<f64>,
-    /// Minimum damping ratio of the closed-loop poles.
-    pub min_damping: Option<f64>,
-    /// Minimum decay rate −max Re p of the closed-loop poles, 1/s.
-    pub min_decay_rate_per_s: Option<f64>,
 }
 
 pub const DEFAULT_CROSS_ERROR_AT_HZ: f64 = 20.0;
@@ -57,43 +32,44 @@ impl Requirements {
     pub fn limit(&self, r: Requirement) -> Option<f64> {
         match r {
             Requirement::Stable => Some(0.0),
-            Requirement::BandwidthHz => self.bandwidth_hz,
-            Requirement::GainMarginDb => self.gain_margin_db,
-            Requirement::PhaseMarginDeg => self.phase_margin_deg,
-            Requirement::CrossErrorPct => self.cross_error_pct,
-            Requirement::PeakDb => self.peak_db,
-            Requirement::OvershootPct => self.overshoot_pct,
-            Requirement::SimultaneousGainMarginDb => self.simultaneous_gain_margin_db,
-            Requirement::SimultaneousPhaseMarginDeg => self.simultaneous_phase_margin_deg,
-            Requirement::DiskMarginDb => self.disk_margin_db,
-            Requirement::DiskMarginDeg => self.disk_margin_deg,
-            Requirement::SensitivityPeakDb => self.sensitivity_peak_db,
-            Requirement::ComplementaryPeakDb => self.complementary_peak_db,
-            Requirement::MinDamping => self.min_damping,
-            Requirement::MinDecayRatePerS => self.min_decay_rate_per_s,
+            _ => self.limits[r as usize - 1],
         }
     }
 
     /// Set the limit of `r` (None: not required; `Stable` has no limit to set).
     pub fn set_limit(&mut self, r: Requirement, limit: Option<f64>) {
-        let slot = match r {
-            Requirement::Stable => return,
-            Requirement::BandwidthHz => &mut self.bandwidth_hz,
-            Requirement::GainMarginDb => &mut self.gain_margin_db,
-            Requirement::PhaseMarginDeg => &mut self.phase_margin_deg,
-            Requirement::CrossErrorPct => &mut self.cross_error_pct,
-            Requirement::PeakDb => &mut self.peak_db,
-            Requirement::OvershootPct => &mut self.overshoot_pct,
-            Requirement::SimultaneousGainMarginDb => &mut self.simultaneous_gain_margin_db,
-            Requirement::SimultaneousPhaseMarginDeg => &mut self.simultaneous_phase_margin_deg,
-            Requirement::DiskMarginDb => &mut self.disk_margin_db,
-            Requirement::DiskMarginDeg => &mut self.disk_margin_deg,
-            Requirement::SensitivityPeakDb => &mut self.sensitivity_peak_db,
-            Requirement::ComplementaryPeakDb => &mut self.complementary_peak_db,
-            Requirement::MinDamping => &mut self.min_damping,
-            Requirement::MinDecayRatePerS => &mut self.min_decay_rate_per_s,
-        };
-        *slot = limit;
+        if r != Requirement::Stable {
+            self.limits[r as usize - 1] = limit;
+        }
+    }
+
+    /// These requirements with the limit of `r` set to `limit`.
+    pub fn with(mut self, r: Requirement, limit: f64) -> Self {
+        self.set_limit(r, Some(limit));
+        self
+    }
+
+    /// The stated requirements with their limits, in the order of `Requirement::STATED`.
+    pub fn stated(&self) -> impl Iterator<Item = (Requirement, f64)> + '_ {
+        Requirement::STATED
+            .into_iter()
+            .filter_map(|r| self.limit(r).map(|v| (r, v)))
+    }
+}
+
+impl serde::Serialize for Requirements {
+    /// The stated limits by key, then the cross-error frequency and band.
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut m = s.serialize_map(None)?;
+        for r in Requirement::STATED {
+            m.serialize_entry(r.key(), &self.limit(r))?;
+            if r == Requirement::CrossErrorPct {
+                m.serialize_entry("cross_error_at_hz", &self.cross_error_at_hz)?;
+                m.serialize_entry("cross_error_band_hz", &self.cross_error_band_hz)?;
+            }
+        }
+        m.end()
     }
 }
 
@@ -101,46 +77,105 @@ impl Default for Requirements {
     /// No requirement; the cross-error frequency at its default, 20 Hz.
     fn default() -> Self {
         Self {
-            bandwidth_hz: None,
-            gain_margin_db: None,
-            phase_margin_deg: None,
-            cross_error_pct: None,
+            limits: [None; Requirement::STATED.len()],
             cross_error_at_hz: DEFAULT_CROSS_ERROR_AT_HZ,
             cross_error_band_hz: None,
-            peak_db: None,
-            overshoot_pct: None,
-            simultaneous_gain_margin_db: None,
-            simultaneous_phase_margin_deg: None,
-            disk_margin_db: None,
-            disk_margin_deg: None,
-            sensitivity_peak_db: None,
-            complementary_peak_db: None,
-            min_damping: None,
-            min_decay_rate_per_s: None,
         }
     }
 }
 
-/// Search bounds [min, max] for the loop parameters.
+/// Search bounds [min, max] of the controller's parameters (those of its structure; the
+/// others keep their defaults and are not read).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct SearchBounds {
+    /// The loop gain, N·m/rad (for `fixed`: the factor on its num/den, 1).
     #[serde(rename = "K")]
     pub k: [f64; 2],
     #[serde(rename = "T1")]
     pub t1: [f64; 2],
     #[serde(rename = "T2")]
     pub t2: [f64; 2],
+    /// `pi_lead_lag`'s zero time constant, s (0: no zero).
+    #[serde(rename = "T3")]
+    pub t3: [f64; 2],
+    /// `pi_lead_lag`'s pole time constant, s.
+    #[serde(rename = "T4")]
+    pub t4: [f64; 2],
 }
 
 impl SearchBounds {
-    /// Defaults: K within [0.1, 10] times the gyro's catalog gain K_as·K_amp·K_tq,
-    /// T1 in [5e-4, 0.3] s, T2 in [3e-5, 5e-3] s (covers every Table 1 loop by a decade).
+    /// The defaults of the paper's loop (`Param::default_search`): K within [0.1, 10]
+    /// times the gyro's catalog gain, T1 in [5e-4, 0.3] s, T2 in [3e-5, 5e-3] s; the
+    /// lead-lag's T3 in [0, 5e-3] s and T4 as T2.
     pub fn default_for(gyro: &Gyro) -> Self {
-        let k = gyro.catalog_gain();
-        Self {
-            k: [0.1 * k, 10.0 * k],
-            t1: [5e-4, 0.3],
-            t2: [3e-5, 5e-3],
+        Self::default_for_structure(gyro, Structure::PiDoubleLag)
+    }
+
+    /// The defaults of a structure's parameters (`Param::default_search`); the others
+    /// as the paper's and the lead-lag's.
+    pub fn default_for_structure(gyro: &Gyro, structure: Structure) -> Self {
+        let mut b = Self {
+            k: [0.0; 2],
+            t1: [0.0; 2],
+            t2: [0.0; 2],
+            t3: [0.0; 2],
+            t4: [0.0; 2],
+        };
+        for s in [Structure::PiLeadLag, structure] {
+            for p in s.params() {
+                let scale = if p.per_catalog_gain {
+                    gyro.catalog_gain()
+                } else {
+                    1.0
+                };
+                *b.range_mut(p.name).expect("a structure's parameter") =
+                    p.default_search.map(|x| x * scale);
+            }
+        }
+        b
+    }
+
+    /// The bounds of the parameter `name` (`K`, `T1`, ...).
+    pub fn range(&self, name: &str) -> Option<[f64; 2]> {
+        match name {
+            "K" => Some(self.k),
+            "T1" => Some(self.t1),
+            "T2" => Some(self.t2),
+            "T3" => Some(self.t3),
+            "T4" => Some(self.t4),
+            _ => None,
+        }
+    }
+
+    /// The slot of the parameter `name`.
+    pub fn range_mut(&mut self, name: &str) -> Option<&mut [f64; 2]> {
+        match name {
+            "K" => Some(&mut self.k),
+            "T1" => Some(&mut self.t1),
+            "T2" => Some(&mut self.t2),
+            "T3" => Some(&mut self.t3),
+            "T4" => Some(&mut self.t4),
+            _ => None,
+        }
+    }
+}
+
+/// What a spec's `controller:` asks the synthesis to search: a structure, and for `fixed`
+/// the loop whose gain factor K is searched.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub enum SearchedController {
+    #[default]
+    PiDoubleLag,
+    PiLeadLag,
+    Fixed(FixedLoop),
+}
+
+impl SearchedController {
+    pub fn structure(&self) -> Structure {
+        match self {
+            SearchedController::PiDoubleLag => Structure::PiDoubleLag,
+            SearchedController::PiLeadLag => Structure::PiLeadLag,
+            SearchedController::Fixed(_) => Structure::Fixed,
         }
     }
 }
@@ -218,6 +253,8 @@ pub struct Tolerances {
 pub struct Spec {
     pub name: String,
     pub gyro: Gyro,
+    /// The structure searched (`controller:`; default `pi_double_lag`).
+    pub controller: SearchedController,
     pub requirements: Requirements,
     pub search: SearchBounds,
     pub objective: Objective,

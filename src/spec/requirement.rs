@@ -1,7 +1,9 @@
-//! The closed set of requirements a spec can state, with what every layer needs to know of
-//! each: its key in files, its unit, and whether it is a lower or an upper bound. Parsing,
-//! checks, synthesis constraints, report rows and sweep columns all iterate this enum, so
-//! a new requirement is a new variant here (plus its check in `verify::checks`).
+//! The closed set of requirements a spec can state, one row each in [`ROWS`]: its key in
+//! files, its unit, whether it is a lower or an upper bound, its report label, and how the
+//! optimizer grids it. Parsing, checks, synthesis constraints, report rows and sweep
+//! columns all iterate the rows, so a new requirement is a new variant and row here, its
+//! limit in `spec::Requirements`, its check in `verify::checks` and its gridded figure in
+//! the synthesis evaluator (docs/development.md, "A new requirement").
 
 use serde::Serialize;
 
@@ -59,6 +61,113 @@ pub enum Requirement {
     MinDecayRatePerS,
 }
 
+/// How the optimizer grids a requirement: its constraint g >= 0 from the gridded figure x
+/// of a candidate, the limit v, the tightening t learnt from the verifier's misses and the
+/// settings' absolute back-off b, per unit `Row::scale` (about one unit per meaningful
+/// miss, so that one weight fits all in the merit).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Gridded {
+    /// (min(x, v + cap) − v − b − t)/scale: a margin past `cap` above its limit is no
+    /// better than enough (an infinite margin must not dominate).
+    LowerCapped { cap: f64 },
+    /// (x − v − back_off − t)/scale, with its own back-off.
+    Lower { back_off: f64 },
+    /// ln(x/(v (factor + t)))/scale: a ratio above its limit.
+    LowerRatio { factor: f64 },
+    /// (v − b − t − x)/scale.
+    Upper,
+    /// ln(v (factor − t)/x)/scale: a ratio below its limit.
+    UpperRatio { factor: f64 },
+    /// No gridded constraint (stability is the merit's own test).
+    None,
+}
+
+impl Gridded {
+    /// The normalized constraint g of figure x against limit v (see the variants).
+    pub fn constraint(self, x: f64, v: f64, t: f64, back_off: f64, scale: f64) -> Option<f64> {
+        Some(match self {
+            Gridded::LowerCapped { cap } => (x.min(v + cap) - v - back_off - t) / scale,
+            Gridded::Lower { back_off } => (x - v - back_off - t) / scale,
+            Gridded::LowerRatio { factor } => {
+                (x.max(f64::MIN_POSITIVE) / (v * (factor + t))).ln() / scale
+            }
+            Gridded::Upper => (v - back_off - t - x) / scale,
+            Gridded::UpperRatio { factor } => (v * (factor - t) / x).ln() / scale,
+            Gridded::None => return None,
+        })
+    }
+}
+
+/// A requirement's row: everything every layer needs to know of it. The metric that
+/// measures it is `verify::checks`' check of it, its gridded figure the synthesis
+/// evaluator's `Fast::figure`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Row {
+    pub requirement: Requirement,
+    /// Key in specs, design files, sweep files, JSON and reports.
+    pub key: &'static str,
+    /// Unit of the limit and of the metric ("" for the damping ratio).
+    pub unit: &'static str,
+    pub kind: Kind,
+    /// What it bounds, in words (reports print it with the unit).
+    pub label: &'static str,
+    pub gridded: Gridded,
+    /// Figure units (or ln of the ratio) per unit of the gridded constraint.
+    pub scale: f64,
+}
+
+/// Gain and phase margins count up to this much above their limits (dB, degrees).
+const GAIN_CAP_DB: f64 = 30.0;
+const PHASE_CAP_DEG: f64 = 90.0;
+
+const fn row(
+    requirement: Requirement,
+    key: &'static str,
+    unit: &'static str,
+    kind: Kind,
+    label: &'static str,
+    gridded: Gridded,
+    scale: f64,
+) -> Row {
+    Row {
+        requirement,
+        key,
+        unit,
+        kind,
+        label,
+        gridded,
+        scale,
+    }
+}
+
+/// The requirements, one row each, in the order of [`Requirement`]: key, unit, kind,
+/// report label, gridded constraint, scale.
+#[rustfmt::skip]
+pub const ROWS: [Row; 15] = {
+    use Gridded::*;
+    use Kind::{Max, Min};
+    use Requirement as R;
+    const GM: Gridded = LowerCapped { cap: GAIN_CAP_DB };
+    const PM: Gridded = LowerCapped { cap: PHASE_CAP_DEG };
+    [
+        row(R::Stable, "stable", "1/s", Max, "max Re of the poles", None, 1.0),
+        row(R::BandwidthHz, "bandwidth_hz", "Hz", Min, "bandwidth", LowerRatio { factor: 1.0005 }, 0.1),
+        row(R::GainMarginDb, "gain_margin_db", "dB", Min, "gain margin (loop-at-a-time)", GM, 3.0),
+        row(R::PhaseMarginDeg, "phase_margin_deg", "deg", Min, "phase margin (loop-at-a-time)", PM, 10.0),
+        row(R::CrossErrorPct, "cross_error_pct", "%", Max, "cross error", UpperRatio { factor: 0.9995 }, 0.1),
+        row(R::PeakDb, "peak_db", "dB", Max, "peak of main", Upper, 1.0),
+        row(R::OvershootPct, "overshoot_pct", "%", Max, "step overshoot", Upper, 5.0),
+        row(R::SimultaneousGainMarginDb, "simultaneous_gain_margin_db", "dB", Min, "gain margin (simultaneous)", GM, 3.0),
+        row(R::SimultaneousPhaseMarginDeg, "simultaneous_phase_margin_deg", "deg", Min, "phase margin (simultaneous)", PM, 10.0),
+        row(R::DiskMarginDb, "disk_margin_db", "dB", Min, "disk margin (balanced), gain", GM, 3.0),
+        row(R::DiskMarginDeg, "disk_margin_deg", "deg", Min, "disk margin (balanced), phase", PM, 10.0),
+        row(R::SensitivityPeakDb, "sensitivity_peak_db", "dB", Max, "sensitivity peak σ_max(S)", Upper, 1.0),
+        row(R::ComplementaryPeakDb, "complementary_peak_db", "dB", Max, "complementary peak σ_max(T)", Upper, 1.0),
+        row(R::MinDamping, "min_damping", "", Min, "least damping ratio of the poles", Lower { back_off: 0.002 }, 0.05),
+        row(R::MinDecayRatePerS, "min_decay_rate_per_s", "1/s", Min, "decay rate of the slowest mode", LowerRatio { factor: 1.0005 }, 0.1),
+    ]
+};
+
 /// Spec keys that qualify a requirement rather than bound a metric: where the cross error
 /// is taken (`cross_error_at_hz`, `cross_error_band_hz`). Listed after `cross_error_pct`.
 pub const CROSS_ERROR_PARAMETER_KEYS: [&str; 2] = ["cross_error_at_hz", "cross_error_band_hz"];
@@ -82,46 +191,19 @@ impl Requirement {
         Requirement::MinDecayRatePerS,
     ];
 
+    /// Its row of [`ROWS`].
+    pub fn row(self) -> &'static Row {
+        &ROWS[self as usize]
+    }
+
     /// Key in specs, design files, sweep files, JSON and reports.
     pub const fn key(self) -> &'static str {
-        match self {
-            Requirement::Stable => "stable",
-            Requirement::BandwidthHz => "bandwidth_hz",
-            Requirement::GainMarginDb => "gain_margin_db",
-            Requirement::PhaseMarginDeg => "phase_margin_deg",
-            Requirement::CrossErrorPct => "cross_error_pct",
-            Requirement::PeakDb => "peak_db",
-            Requirement::OvershootPct => "overshoot_pct",
-            Requirement::SimultaneousGainMarginDb => "simultaneous_gain_margin_db",
-            Requirement::SimultaneousPhaseMarginDeg => "simultaneous_phase_margin_deg",
-            Requirement::DiskMarginDb => "disk_margin_db",
-            Requirement::DiskMarginDeg => "disk_margin_deg",
-            Requirement::SensitivityPeakDb => "sensitivity_peak_db",
-            Requirement::ComplementaryPeakDb => "complementary_peak_db",
-            Requirement::MinDamping => "min_damping",
-            Requirement::MinDecayRatePerS => "min_decay_rate_per_s",
-        }
+        ROWS[self as usize].key
     }
 
     /// What the requirement bounds, in words (reports print it with the unit).
     pub fn label(self) -> &'static str {
-        match self {
-            Requirement::Stable => "max Re of the poles",
-            Requirement::BandwidthHz => "bandwidth",
-            Requirement::GainMarginDb => "gain margin (loop-at-a-time)",
-            Requirement::PhaseMarginDeg => "phase margin (loop-at-a-time)",
-            Requirement::CrossErrorPct => "cross error",
-            Requirement::PeakDb => "peak of main",
-            Requirement::OvershootPct => "step overshoot",
-            Requirement::SimultaneousGainMarginDb => "gain margin (simultaneous)",
-            Requirement::SimultaneousPhaseMarginDeg => "phase margin (simultaneous)",
-            Requirement::DiskMarginDb => "disk margin (balanced), gain",
-            Requirement::DiskMarginDeg => "disk margin (balanced), phase",
-            Requirement::SensitivityPeakDb => "sensitivity peak σ_max(S)",
-            Requirement::ComplementaryPeakDb => "complementary peak σ_max(T)",
-            Requirement::MinDamping => "least damping ratio of the poles",
-            Requirement::MinDecayRatePerS => "decay rate of the slowest mode",
-        }
+        self.row().label
     }
 
     /// The label with the unit, e.g. "bandwidth, Hz" (no unit: the label alone).
@@ -139,42 +221,12 @@ impl Requirement {
 
     /// Unit of the limit and of the metric, as reports print it ("" for the damping ratio).
     pub fn unit(self) -> &'static str {
-        match self {
-            Requirement::Stable | Requirement::MinDecayRatePerS => "1/s",
-            Requirement::BandwidthHz => "Hz",
-            Requirement::GainMarginDb
-            | Requirement::PeakDb
-            | Requirement::SimultaneousGainMarginDb
-            | Requirement::DiskMarginDb
-            | Requirement::SensitivityPeakDb
-            | Requirement::ComplementaryPeakDb => "dB",
-            Requirement::PhaseMarginDeg
-            | Requirement::SimultaneousPhaseMarginDeg
-            | Requirement::DiskMarginDeg => "deg",
-            Requirement::CrossErrorPct | Requirement::OvershootPct => "%",
-            Requirement::MinDamping => "",
-        }
+        self.row().unit
     }
 
     /// Lower or upper bound.
     pub fn kind(self) -> Kind {
-        match self {
-            Requirement::BandwidthHz
-            | Requirement::GainMarginDb
-            | Requirement::PhaseMarginDeg
-            | Requirement::SimultaneousGainMarginDb
-            | Requirement::SimultaneousPhaseMarginDeg
-            | Requirement::DiskMarginDb
-            | Requirement::DiskMarginDeg
-            | Requirement::MinDamping
-            | Requirement::MinDecayRatePerS => Kind::Min,
-            Requirement::Stable
-            | Requirement::CrossErrorPct
-            | Requirement::PeakDb
-            | Requirement::OvershootPct
-            | Requirement::SensitivityPeakDb
-            | Requirement::ComplementaryPeakDb => Kind::Max,
-        }
+        self.row().kind
     }
 
     /// The requirement of a spec key, if the key names one.
@@ -207,6 +259,14 @@ pub fn requirement_keys() -> Vec<&'static str> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn rows_are_in_the_order_of_the_enum() {
+        for (i, row) in ROWS.iter().enumerate() {
+            assert_eq!(row.requirement as usize, i, "{}", row.key);
+        }
+        assert_eq!(Requirement::STATED.len() + 1, ROWS.len());
+    }
 
     #[test]
     fn keys_round_trip_and_serialize_as_keys() {

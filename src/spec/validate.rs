@@ -8,7 +8,7 @@ use super::DEFAULT_CROSS_ERROR_AT_HZ;
 use super::{
     CompensatorSpec, DesignFile, Requirement, Requirements, SearchBounds, Spec, Tolerances,
 };
-use crate::model::{Controller, Gyro};
+use crate::model::{Controller, Gyro, Structure};
 
 /// A value out of its range or inconsistent with another: which field (dotted path such as
 /// `gyro.A`), and the same message the parser gives for it.
@@ -297,11 +297,15 @@ impl Requirements {
 }
 
 impl SearchBounds {
-    /// Every [min, max] in the range of its parameter, min <= max.
-    pub fn validate(&self, prefix: &str) -> Result<(), SpecError> {
-        at(prefix, "K", check_bounds(ranges::LOOP_GAIN, self.k))?;
-        at(prefix, "T1", check_bounds(ranges::TIME_CONSTANT, self.t1))?;
-        at(prefix, "T2", check_bounds(ranges::TIME_CONSTANT, self.t2))
+    /// Every [min, max] of the structure's parameters in the range of its parameter,
+    /// min <= max.
+    pub fn validate(&self, prefix: &str, structure: Structure) -> Result<(), SpecError> {
+        for p in structure.params() {
+            let b = self.range(p.name).expect("every parameter has bounds");
+            let range = ranges::controller_param(structure, p.name);
+            at(prefix, p.name, check_bounds(range, b))?;
+        }
+        Ok(())
     }
 }
 
@@ -352,7 +356,8 @@ impl Spec {
         }
         validate_gyro(&self.gyro, "gyro")?;
         self.requirements.validate("requirements")?;
-        self.search.validate("search")?;
+        self.search
+            .validate("search", self.controller.structure())?;
         if let Some(c) = &self.compensator {
             c.validate("compensator")?;
         }
@@ -390,15 +395,17 @@ mod tests {
 
     fn catalog_spec(gyro: Gyro) -> Spec {
         Spec {
+            controller: Default::default(),
             name: "mg4".to_string(),
             search: SearchBounds::default_for(&gyro),
             gyro,
-            requirements: Requirements {
-                bandwidth_hz: Some(50.0),
-                phase_margin_deg: Some(45.0),
-                cross_error_pct: Some(1.0),
-                cross_error_band_hz: Some([0.1, 20.0]),
-                ..Requirements::default()
+            requirements: {
+                let mut r = Requirements::default();
+                r.set_limit(crate::spec::Requirement::BandwidthHz, Some(50.0));
+                r.set_limit(crate::spec::Requirement::PhaseMarginDeg, Some(45.0));
+                r.set_limit(crate::spec::Requirement::CrossErrorPct, Some(1.0));
+                r.cross_error_band_hz = Some([0.1, 20.0]);
+                r
             },
             objective: Objective::MinCrossError,
             compensator: Some(CompensatorSpec {
@@ -439,7 +446,8 @@ mod tests {
     #[test]
     fn nan_names_the_field() {
         let mut s = mg4();
-        s.requirements.bandwidth_hz = Some(f64::NAN);
+        s.requirements
+            .set_limit(crate::spec::Requirement::BandwidthHz, Some(f64::NAN));
         let e = s.validate().unwrap_err();
         assert_eq!(e.field, "requirements.bandwidth_hz");
         assert_eq!(e.message, "must be a finite number, found NaN");

@@ -323,10 +323,11 @@ mod tests {
     #[test]
     fn inputs_text_is_the_text_of_inputs_json() {
         let gyro = crate::model::catalog::all()[0].gyro.clone();
-        let requirements = Requirements {
-            bandwidth_hz: Some(40.0),
-            cross_error_band_hz: Some([0.1, 20.0]),
-            ..Requirements::default()
+        let requirements = {
+            let mut r = Requirements::default();
+            r.set_limit(crate::spec::Requirement::BandwidthHz, Some(40.0));
+            r.cross_error_band_hz = Some([0.1, 20.0]);
+            r
         };
         let search = SearchBounds::default_for(&gyro);
         for (compensator, tolerances) in [
@@ -347,6 +348,7 @@ mod tests {
             ),
         ] {
             let spec = Spec {
+                controller: Default::default(),
                 name: "s".into(),
                 gyro: gyro.clone(),
                 requirements: requirements.clone(),

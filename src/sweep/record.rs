@@ -28,7 +28,7 @@ fn check_json(c: &Check) -> Value {
 /// The result line of a synthesis (without wall time).
 pub fn result_record(item: &Item, r: &Synthesis) -> Value {
     let spec = &item.point.spec;
-    let rs = RateSensor::new(spec.gyro.clone(), r.lp);
+    let rs = RateSensor::new(spec.gyro.clone(), r.controller.clone());
     let comp = r.compensator.as_ref().map(|d| &d.c);
     let m = &r.metrics;
     let out = m.outputs();
@@ -104,7 +104,7 @@ pub fn result_record(item: &Item, r: &Synthesis) -> Value {
     );
     o.insert(
         "loop".into(),
-        serde_json::to_value(LoopRecord::of(&r.lp.into())).unwrap_or(Value::Null),
+        serde_json::to_value(LoopRecord::of(&r.controller)).unwrap_or(Value::Null),
     );
     o.insert(
         "compensator_designed".into(),

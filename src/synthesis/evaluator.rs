@@ -5,8 +5,8 @@
 //! from it, lag factors kept per T2), the step overshoot in `step_fast`, the constraints in
 //! `constraints`. Only the figures the spec asks for are computed.
 
-use super::frequency::{self, Gains, Needs, PlantPoint};
-use super::settings::{ConstraintSettings, Settings};
+use super::frequency::{self, Gains, Needs, PlantPoint, Shape};
+use super::settings::Settings;
 use crate::spec::{Objective, Requirement, Requirements, Spec};
 use crate::verify::robust::plant_set;
 use num_complex::Complex64;
@@ -69,6 +69,8 @@ pub(super) struct Evaluator<'a> {
     pub(super) compensated: bool,
     /// The figures the spec asks for beyond the loop-at-a-time ones.
     needs: Needs,
+    /// What the structure fixes of Q besides K, T1 and T2.
+    pub(super) shape: Shape,
     /// T2 of the lag factors below (NaN: none yet).
     pub(super) lag_t2: f64,
     /// 1/(1 + jT2ω)² and that over jω on the grid, and at the cross frequencies.
@@ -129,6 +131,26 @@ impl Fast {
             complementary_peak_db: x,
             min_damping: x,
             decay_per_s: x,
+        }
+    }
+
+    /// The gridded figure of a requirement (`Stable`: the decay rate, > 0 when stable).
+    pub(super) fn figure(&self, r: Requirement) -> f64 {
+        match r {
+            Requirement::Stable | Requirement::MinDecayRatePerS => self.decay_per_s,
+            Requirement::BandwidthHz => self.bw_hz,
+            Requirement::GainMarginDb => self.gm_db,
+            Requirement::PhaseMarginDeg => self.pm_deg,
+            Requirement::CrossErrorPct => self.cross_pct,
+            Requirement::PeakDb => self.peak_db,
+            Requirement::OvershootPct => self.overshoot_pct,
+            Requirement::SimultaneousGainMarginDb => self.sim_gm_db,
+            Requirement::SimultaneousPhaseMarginDeg => self.sim_pm_deg,
+            Requirement::DiskMarginDb => self.disk_gm_db,
+            Requirement::DiskMarginDeg => self.disk_pm_deg,
+            Requirement::SensitivityPeakDb => self.sensitivity_peak_db,
+            Requirement::ComplementaryPeakDb => self.complementary_peak_db,
+            Requirement::MinDamping => self.min_damping,
         }
     }
 
@@ -213,14 +235,23 @@ pub(super) fn hurwitz_ascending(c: &[f64]) -> bool {
 }
 
 impl<'a> Evaluator<'a> {
-    pub(super) fn new(spec: &'a Spec, settings: &'a Settings, points_per_decade: f64) -> Self {
+    pub(super) fn new(
+        spec: &'a Spec,
+        settings: &'a Settings,
+        points_per_decade: f64,
+        shape: Shape,
+    ) -> Self {
         let gs = &settings.grid;
         let g = &spec.gyro;
         let b = &spec.search;
         let plants = plant_set(g, spec.tolerances.as_ref());
         let nut = g.h / g.a;
         let lo = gs.low_factor * (1.0 / b.t1[1]).min(b.k[0] / g.h).min(1.0);
-        let hi = gs.high_factor * (1.0 / b.t2[0]).max(nut).max(b.k[1] / g.h);
+        let shape_corner = match shape {
+            Shape::DoubleLag => 0.0,
+            Shape::LeadLag { t3, t4 } => (1.0 / t4).max(if t3 > 0.0 { 1.0 / t3 } else { 0.0 }),
+        };
+        let hi = gs.high_factor * (1.0 / b.t2[0]).max(nut).max(b.k[1] / g.h).max(shape_corner);
         let dec = (hi / lo).log10();
         let n = (dec * points_per_decade).ceil() as usize + 1;
         // (ω, in the nutation cluster)
@@ -240,7 +271,8 @@ impl<'a> Evaluator<'a> {
             }
         }
         for f in [
-            spec.requirements.bandwidth_hz,
+            spec.requirements
+                .limit(crate::spec::Requirement::BandwidthHz),
             Some(spec.requirements.cross_error_at_hz),
         ]
         .into_iter()
@@ -279,21 +311,25 @@ impl<'a> Evaluator<'a> {
             .collect();
         let needs = Needs {
             complex: [
-                r.simultaneous_gain_margin_db,
-                r.simultaneous_phase_margin_deg,
-                r.disk_margin_db,
-                r.disk_margin_deg,
-                r.sensitivity_peak_db,
-                r.complementary_peak_db,
+                r.limit(crate::spec::Requirement::SimultaneousGainMarginDb),
+                r.limit(crate::spec::Requirement::SimultaneousPhaseMarginDeg),
+                r.limit(crate::spec::Requirement::DiskMarginDb),
+                r.limit(crate::spec::Requirement::DiskMarginDeg),
+                r.limit(crate::spec::Requirement::SensitivityPeakDb),
+                r.limit(crate::spec::Requirement::ComplementaryPeakDb),
             ]
             .iter()
             .any(Option::is_some),
-            simultaneous: r.simultaneous_gain_margin_db.is_some()
-                || r.simultaneous_phase_margin_deg.is_some(),
-            roots: r.min_damping.is_some()
-                || r.min_decay_rate_per_s.is_some()
-                || r.overshoot_pct.is_some(),
-            overshoot: r.overshoot_pct.is_some(),
+            simultaneous: r
+                .limit(crate::spec::Requirement::SimultaneousGainMarginDb)
+                .is_some()
+                || r.limit(crate::spec::Requirement::SimultaneousPhaseMarginDeg)
+                    .is_some(),
+            roots: r.limit(crate::spec::Requirement::MinDamping).is_some()
+                || r.limit(crate::spec::Requirement::MinDecayRatePerS)
+                    .is_some()
+                || r.limit(crate::spec::Requirement::OvershootPct).is_some(),
+            overshoot: r.limit(crate::spec::Requirement::OvershootPct).is_some(),
         };
         Self {
             plant_grids,
@@ -306,6 +342,7 @@ impl<'a> Evaluator<'a> {
             evaluations: 0,
             compensated: spec.compensator.is_some(),
             needs,
+            shape,
             lag_t2: f64::NAN,
             lag: Vec::new(),
             cross_lag: Vec::new(),
@@ -353,7 +390,7 @@ impl<'a> Evaluator<'a> {
 
     /// The lag factors of `t2` on the grid and at the cross frequencies.
     pub(super) fn lag_tables(&self, t2: f64) -> (LagFactors, LagFactors) {
-        let table = |ws: &[f64]| ws.iter().map(|&w| frequency::lag_factors(t2, w)).collect();
+        let table = |ws: &[f64]| ws.iter().map(|&w| self.shape.factors(t2, w)).collect();
         (table(&self.grid), table(&self.cross_w))
     }
 
@@ -389,6 +426,7 @@ impl<'a> Evaluator<'a> {
                 kpk: kp * pg.kf,
                 kik: ki * pg.kf,
                 t2,
+                shape: self.shape,
             };
             // Once a plant is unstable the worst case is unstable, whose figures no one
             // reads: the later plants only keep their warm roots in step.
@@ -499,65 +537,34 @@ impl<'a> Evaluator<'a> {
         f
     }
 
-    /// Normalized constraint values g_i >= 0 when met, with the optimizer's back-off.
+    /// Normalized constraint values g_i >= 0 when met, with the optimizer's back-off: each
+    /// stated requirement's row (`Row::gridded`, `Row::scale`) on its gridded figure.
     pub(super) fn constraints(&self, f: &Fast) -> Vec<(Requirement, f64)> {
         let r = self.req;
-        let t = &self.tighten;
-        let c = &self.settings.constraints;
-        let mut g = Vec::new();
-        if let Some(v) = r.gain_margin_db {
-            g.push((
-                Requirement::GainMarginDb,
-                ((f.gm_db.min(v + c.gain_margin_cap_db))
-                    - v
-                    - c.back_off
-                    - t.get(Requirement::GainMarginDb))
-                    / c.gain_margin_scale_db,
-            ));
-        }
-        if let Some(v) = r.phase_margin_deg {
-            g.push((
-                Requirement::PhaseMarginDeg,
-                ((f.pm_deg.min(v + c.phase_margin_cap_deg))
-                    - v
-                    - c.back_off
-                    - t.get(Requirement::PhaseMarginDeg))
-                    / c.phase_margin_scale_deg,
-            ));
-        }
-        if let Some(v) = r.bandwidth_hz {
-            g.push((
-                Requirement::BandwidthHz,
-                (f.bw_hz / (v * (c.bandwidth_back_off_factor + t.get(Requirement::BandwidthHz))))
-                    .ln()
-                    / c.bandwidth_scale_ln,
-            ));
-        }
-        if let Some(v) = r.peak_db {
-            g.push((
-                Requirement::PeakDb,
-                (v - c.back_off - t.get(Requirement::PeakDb) - f.peak_db) / c.peak_scale_db,
-            ));
-        }
-        // With a compensator the cross-error requirement is on the compensated outputs,
-        // designed after the loop; the loop itself is not held to it.
-        if let (Some(v), false) = (r.cross_error_pct, self.compensated) {
-            g.push((
-                Requirement::CrossErrorPct,
-                (v * (c.cross_back_off_factor - t.get(Requirement::CrossErrorPct)) / f.cross_pct)
-                    .ln()
-                    / c.cross_scale_ln,
-            ));
-        }
-        if let Some(v) = r.overshoot_pct {
-            g.push((
-                Requirement::OvershootPct,
-                (v - c.back_off - t.get(Requirement::OvershootPct) - f.overshoot_pct)
-                    / c.overshoot_scale_pct,
-            ));
-        }
-        robustness_constraints(r, t, c, f, &mut g);
-        g
+        let back_off = self.settings.constraints.back_off;
+        Requirement::STATED
+            .into_iter()
+            .filter_map(|req| {
+                let v = r.limit(req)?;
+                // With a compensator the cross-error requirement is on the compensated
+                // outputs, designed after the loop; the loop itself is not held to it.
+                // A decay-rate limit of 0 is stability itself: no constraint beyond it.
+                let skip = (req == Requirement::CrossErrorPct && self.compensated)
+                    || (req == Requirement::MinDecayRatePerS && v <= 0.0);
+                if skip {
+                    return None;
+                }
+                let row = req.row();
+                let g = row.gridded.constraint(
+                    f.figure(req),
+                    v,
+                    self.tighten.get(req),
+                    back_off,
+                    row.scale,
+                )?;
+                Some((req, g))
+            })
+            .collect()
     }
 
     fn objective(&self, kp: f64, f: &Fast) -> f64 {
@@ -565,7 +572,8 @@ impl<'a> Evaluator<'a> {
         match self.objective {
             Objective::MinCrossError => f.cross_pct.ln(),
             Objective::MaxPhaseMargin => {
-                -f.pm_deg.min(c.phase_objective_cap_deg) / c.phase_margin_scale_deg
+                let scale = Requirement::PhaseMarginDeg.row().scale;
+                -f.pm_deg.min(c.phase_objective_cap_deg) / scale
             }
             Objective::MinGain => kp.ln(),
         }
@@ -592,76 +600,6 @@ impl<'a> Evaluator<'a> {
             obj,
             g,
         )
-    }
-}
-
-/// The constraints of the robustness requirements (simultaneous and disk margins, σ peaks,
-/// damping, decay), appended to `g` in the order of `Requirement::STATED`.
-fn robustness_constraints(
-    r: &Requirements,
-    t: &Tightening,
-    c: &ConstraintSettings,
-    f: &Fast,
-    g: &mut Vec<(Requirement, f64)>,
-) {
-    use Requirement as R;
-    // A lower bound in dB or degrees: the figure (capped) above limit + back-off, scaled.
-    let lower = |req: R, v: f64, x: f64, cap: f64, scale: f64| {
-        (req, (x.min(v + cap) - v - c.back_off - t.get(req)) / scale)
-    };
-    let upper =
-        |req: R, v: f64, x: f64, scale: f64| (req, (v - c.back_off - t.get(req) - x) / scale);
-    if let Some(v) = r.simultaneous_gain_margin_db {
-        let (cap, sc) = (c.gain_margin_cap_db, c.simultaneous_gain_margin_scale_db);
-        g.push(lower(R::SimultaneousGainMarginDb, v, f.sim_gm_db, cap, sc));
-    }
-    if let Some(v) = r.simultaneous_phase_margin_deg {
-        let (cap, sc) = (
-            c.phase_margin_cap_deg,
-            c.simultaneous_phase_margin_scale_deg,
-        );
-        g.push(lower(
-            R::SimultaneousPhaseMarginDeg,
-            v,
-            f.sim_pm_deg,
-            cap,
-            sc,
-        ));
-    }
-    if let Some(v) = r.disk_margin_db {
-        let (cap, sc) = (c.gain_margin_cap_db, c.disk_margin_scale_db);
-        g.push(lower(R::DiskMarginDb, v, f.disk_gm_db, cap, sc));
-    }
-    if let Some(v) = r.disk_margin_deg {
-        let (cap, sc) = (c.phase_margin_cap_deg, c.disk_margin_scale_deg);
-        g.push(lower(R::DiskMarginDeg, v, f.disk_pm_deg, cap, sc));
-    }
-    if let Some(v) = r.sensitivity_peak_db {
-        g.push(upper(
-            R::SensitivityPeakDb,
-            v,
-            f.sensitivity_peak_db,
-            c.sigma_peak_scale_db,
-        ));
-    }
-    if let Some(v) = r.complementary_peak_db {
-        let x = f.complementary_peak_db;
-        g.push(upper(R::ComplementaryPeakDb, v, x, c.sigma_peak_scale_db));
-    }
-    if let Some(v) = r.min_damping {
-        let d = t.get(R::MinDamping);
-        g.push((
-            R::MinDamping,
-            (f.min_damping - v - c.damping_back_off - d) / c.damping_scale,
-        ));
-    }
-    // A decay-rate limit of 0 is stability itself: no constraint beyond it.
-    if let Some(v) = r.min_decay_rate_per_s.filter(|&v| v > 0.0) {
-        let lim = v * (c.decay_back_off_factor + t.get(R::MinDecayRatePerS));
-        g.push((
-            R::MinDecayRatePerS,
-            (f.decay_per_s.max(f64::MIN_POSITIVE) / lim).ln() / c.decay_scale_ln,
-        ));
     }
 }
 

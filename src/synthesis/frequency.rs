@@ -56,25 +56,69 @@ impl PlantPoint {
     }
 }
 
-/// The T2-dependent factors at ω: c = 1/(1 + jT2ω)² and c/(jω).
-pub(super) fn lag_factors(t2: f64, w: f64) -> [Complex64; 2] {
-    let lag = Complex64::new(1.0, t2 * w);
-    let c = (lag * lag).inv();
-    [c, Complex64::new(c.im / w, -c.re / w)]
+/// The part of Q that the structure fixes besides (kp + ki/s) and the lag 1/(T2 s + 1):
+/// Q(s) = (kp + ki/s) E(s)/(T2 s + 1), with E = 1/(T2 s + 1) (`pi_double_lag`, eq. 2) or
+/// the lead-lag (T3 s + 1)/(T4 s + 1) held fixed (`pi_lead_lag`, searched outside). At
+/// fixed shape and T2, Q is affine in (kp, ki) = (K, K/T1) for both.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum Shape {
+    DoubleLag,
+    LeadLag { t3: f64, t4: f64 },
 }
 
-/// Q(jω) exactly (away from the grid): kf (kp + ki/(jω))/(1 + jT2ω)².
-pub(super) fn q_at(kpk: f64, kik: f64, t2: f64, w: f64) -> Complex64 {
-    let [c, d] = lag_factors(t2, w);
-    kpk * c + kik * d
+impl Shape {
+    /// F(jω) = E(jω)/(1 + jT2ω) and F/(jω): the factors of kp and ki in Q(jω).
+    pub(super) fn factors(self, t2: f64, w: f64) -> [Complex64; 2] {
+        let lag = Complex64::new(1.0, t2 * w);
+        let c = match self {
+            Shape::DoubleLag => (lag * lag).inv(),
+            Shape::LeadLag { t3, t4 } => {
+                Complex64::new(1.0, t3 * w) / (Complex64::new(1.0, t4 * w) * lag)
+            }
+        };
+        [c, Complex64::new(c.im / w, -c.re / w)]
+    }
+
+    /// D_Q = s (T2 s + 1) E_d(s), ascending.
+    fn den(self, t2: f64) -> [f64; 4] {
+        match self {
+            Shape::DoubleLag => [0.0, 1.0, 2.0 * t2, t2 * t2],
+            Shape::LeadLag { t4, .. } => [0.0, 1.0, t2 + t4, t2 * t4],
+        }
+    }
+
+    /// N_Q = (kp s + ki) E_n(s) over kf, ascending.
+    fn num(self, kpk: f64, kik: f64) -> [f64; 3] {
+        match self {
+            Shape::DoubleLag => [kik, kpk, 0.0],
+            Shape::LeadLag { t3, .. } => [kik, kpk + kik * t3, kpk * t3],
+        }
+    }
+
+    /// The controller of this shape with gain K, integrator T1 and lag T2.
+    pub(crate) fn controller(self, k: f64, t1: f64, t2: f64) -> crate::model::Controller {
+        use crate::model::controller::PiLeadLag;
+        use crate::model::{Controller, LoopParams};
+        match self {
+            Shape::DoubleLag => Controller::PiDoubleLag(LoopParams { k, t1, t2 }),
+            Shape::LeadLag { t3, t4 } => Controller::PiLeadLag(PiLeadLag { k, t1, t2, t3, t4 }),
+        }
+    }
 }
 
-/// The loop gains of one evaluation: kf·kp, kf·ki and T2.
+/// Q(jω) exactly (away from the grid): kf (kp + ki/(jω)) F(jω).
+pub(super) fn q_at(g: &Gains, w: f64) -> Complex64 {
+    let [c, d] = g.shape.factors(g.t2, w);
+    g.kpk * c + g.kik * d
+}
+
+/// The loop gains of one evaluation: kf·kp, kf·ki, T2 and the shape.
 #[derive(Debug, Clone, Copy)]
 pub(super) struct Gains {
     pub(super) kpk: f64,
     pub(super) kik: f64,
     pub(super) t2: f64,
+    pub(super) shape: Shape,
 }
 
 /// Which figures the spec asks for beyond the loop-at-a-time ones.
@@ -158,13 +202,6 @@ impl Half {
         }
     }
 
-    /// The previous point of a run that starts after it ([`sweep_run`]): only kept.
-    fn seed(&mut self, lw: f64, n: Complex64, d: f64, nn: f64) {
-        if self.margins {
-            self.prev = Some((lw, n, d, nn - d * d));
-        }
-    }
-
     /// One grid point: L = n/d, n = (Im Q, ∓Re Q); `nn` = |n|² = |Q|² and `im_sq` =
     /// (Im n)² = (Re Q)², shared by the two halves (the same roundings as from n).
     #[allow(clippy::too_many_arguments)]
@@ -196,14 +233,14 @@ impl Half {
                 let (a0, a1) = ((n0.norm_sqr() / (d0 * d0)).ln(), (nn / dd).ln());
                 let x = lw0 + (lw - lw0) * a0 / (a0 - a1);
                 let w = x.exp();
-                let v = lc_of(a, h, q_at(g.kpk, g.kik, g.t2, w), w, self.positive);
+                let v = lc_of(a, h, q_at(g, w), w, self.positive);
                 self.pm = self.pm.min(pm_of(v));
             }
             // Im L = Im n / d, Re L = Re n / d (d real, nonzero off the pole).
             if sign_change(n0.im, n.im) && (n0.re * d0 < 0.0 || n.re * d < 0.0) {
                 let x = lw0 + (lw - lw0) * n0.im / (n0.im - n.im);
                 let w = x.exp();
-                let v = lc_of(a, h, q_at(g.kpk, g.kik, g.t2, w), w, self.positive);
+                let v = lc_of(a, h, q_at(g, w), w, self.positive);
                 if v.re < 0.0 {
                     self.gm = self.gm.min((10.0 * v.norm_sqr().log10()).abs());
                 }
@@ -264,30 +301,10 @@ impl RatioMax {
     fn value(&self) -> f64 {
         self.a / self.b
     }
-
-    /// The running maximum after `self` then a run whose own maximum (from the same
-    /// start) is `next`: `next` if larger, as `push` takes it. None when the two are
-    /// within [`NEAR_TIE`] and not the same pair: a pass through both runs might then
-    /// have kept another point of the tie.
-    fn then(self, next: RatioMax) -> Option<RatioMax> {
-        if self.a.to_bits() == next.a.to_bits() && self.b.to_bits() == next.b.to_bits() {
-            return Some(self);
-        }
-        let (x, y) = (next.a * self.b, self.a * next.b);
-        let tie = (x - y).abs() <= NEAR_TIE * x.abs().max(y.abs());
-        (x.is_finite() && y.is_finite() && !tie).then_some(if x > y { next } else { self })
-    }
 }
 
-/// Smallest grid whose sweep is split in two halves run on two threads.
-const SPLIT_MIN_POINTS: usize = 256;
-
-/// Half-maxima this close (relative) are redone in one pass: see [`Part::joined`].
-const NEAR_TIE: f64 = 1e-12;
-
-/// The sweep of one plant (A = a, H = h) over its points, with the lag factors of the
-/// current T2: on a large grid and inside rayon's pool, its two halves on two threads
-/// ([`Part::joined`]: the same bits as one pass), else in one pass.
+/// The sweep of one plant (A = a, H = h) over its points, with the factors of Q's
+/// affine coefficients there (`Shape::factors`).
 pub(super) fn sweep(
     pl: (f64, f64),
     pts: &[PlantPoint],
@@ -295,24 +312,10 @@ pub(super) fn sweep(
     g: &Gains,
     needs: Needs,
 ) -> Sweep {
-    if pts.len() >= SPLIT_MIN_POINTS && rayon::current_thread_index().is_some() {
-        // the second half starts after a point outside the nutation cluster, which it
-        // reads first (as both halves of the complex loop's previous point)
-        let m = (1..pts.len() / 2).rev().find(|&i| !pts[i - 1].cluster);
-        if let Some(m) = m {
-            let (lo, hi) = rayon::join(
-                || sweep_run(pl, &pts[..m], &lag[..m], g, needs, false),
-                || sweep_run(pl, &pts[m - 1..], &lag[m - 1..], g, needs, true),
-            );
-            if let Some(p) = lo.joined(&hi) {
-                return p.sweep();
-            }
-        }
-    }
-    sweep_run(pl, pts, lag, g, needs, false).sweep()
+    sweep_run(pl, pts, lag, g, needs).sweep()
 }
 
-/// The running figures of a sweep over a run of points.
+/// The running figures of a sweep.
 #[derive(Debug, Clone, Copy)]
 struct Part {
     gm: f64,
@@ -324,37 +327,6 @@ struct Part {
 }
 
 impl Part {
-    /// The figures of two consecutive runs, the second seeded with the first's last point:
-    /// minima and the first bandwidth crossing as one pass finds them; a maximum the
-    /// second run's unless it is not larger, as one pass takes it. Why a maximum joins
-    /// exactly: one pass enters the second run holding the first's maximum m1 and takes
-    /// a point only when larger than what it holds; the second run alone ends at m2. The
-    /// two end apart only if a comparison on the way goes against the exact order of the
-    /// ratios, which takes two ratios within a few roundings (about 1e-16 relative) of
-    /// each other, one of them m1, and m2 then within such a chain of near ties of m1
-    /// (a chain of a thousand grid points spans under 1e-12). So where the two maxima are
-    /// within [`NEAR_TIE`] of each other: None, one pass decides.
-    fn joined(&self, next: &Part) -> Option<Part> {
-        let half = |a: &Half, b: &Half| {
-            Some(Half {
-                gm: a.gm.min(b.gm),
-                pm: a.pm.min(b.pm),
-                s_sq: a.s_sq.then(b.s_sq)?,
-                t_sq: a.t_sq.then(b.t_sq)?,
-                k_sq: a.k_sq.then(b.k_sq)?,
-                ..*b
-            })
-        };
-        Some(Part {
-            gm: self.gm.min(next.gm),
-            pm: self.pm.min(next.pm),
-            bw: if self.bw.is_nan() { next.bw } else { self.bw },
-            peak: self.peak.then(next.peak)?,
-            pos: half(&self.pos, &next.pos)?,
-            neg: half(&self.neg, &next.neg)?,
-        })
-    }
-
     fn sweep(&self) -> Sweep {
         let (pos, neg) = (&self.pos, &self.neg);
         Sweep {
@@ -396,15 +368,13 @@ fn point_of(pt: PlantPoint, lag: [Complex64; 2], g: &Gains, h: f64, hh: f64) -> 
     (q, cur)
 }
 
-/// One pass over `pts`; with `seeded`, the first point is only the previous point of the
-/// second (its crossings with the point before and its maxima belong to the run before).
+/// One pass over `pts`.
 fn sweep_run(
     pl: (f64, f64),
     pts: &[PlantPoint],
     lag: &[[Complex64; 2]],
     g: &Gains,
     needs: Needs,
-    seeded: bool,
 ) -> Part {
     let complex = needs.complex;
     let (a, h) = pl;
@@ -418,17 +388,7 @@ fn sweep_run(
     );
     let mut prev: Option<Point> = None;
     let hh = 1.0 / (h * h);
-    let first = usize::from(seeded && !pts.is_empty());
-    if first == 1 {
-        let (q, cur) = point_of(pts[0], lag[0], g, h, hh);
-        if complex {
-            let nn = q.norm_sqr();
-            pos.seed(cur.lw, Complex64::new(q.im, -q.re), pts[0].d_pos, nn);
-            neg.seed(cur.lw, Complex64::new(q.im, q.re), pts[0].d_neg, nn);
-        }
-        prev = Some(cur);
-    }
-    for (pt, &lag) in pts[first..].iter().zip(&lag[first..]) {
+    for (pt, &lag) in pts.iter().zip(lag) {
         let (q, cur) = point_of(*pt, lag, g, h, hh);
         let (num, den, m_num, m_den) = (cur.num, cur.den, cur.m_num, cur.m_den);
         peak.push(m_num, m_den);
@@ -441,7 +401,7 @@ fn sweep_run(
                 let a1 = (num.norm_sqr() / den.norm_sqr()).ln();
                 let x = lw0 + (lw - lw0) * a0 / (a0 - a1);
                 let w = x.exp();
-                pm = pm.min(pm_of(lx_of(a, h, q_at(g.kpk, g.kik, g.t2, w), w)));
+                pm = pm.min(pm_of(lx_of(a, h, q_at(g, w), w)));
             }
             if sign_change(p0.nd_im, cur.nd_im)
                 && (nd_re(p0.num, p0.den) < 0.0 || nd_re(num, den) < 0.0)
@@ -449,7 +409,7 @@ fn sweep_run(
                 let (l0, l1) = (p0.num / p0.den, num / den);
                 let x = lw0 + (lw - lw0) * l0.im / (l0.im - l1.im);
                 let w = x.exp();
-                let v = lx_of(a, h, q_at(g.kpk, g.kik, g.t2, w), w);
+                let v = lx_of(a, h, q_at(g, w), w);
                 if v.re < 0.0 {
                     gm = gm.min((10.0 * v.norm_sqr().log10()).abs());
                 }
@@ -492,12 +452,18 @@ pub(super) fn cross_abs(pl: (f64, f64), pt: &PlantPoint, lag: &[Complex64; 2], g
 }
 
 /// Characteristic polynomial divided by T1², ascending: A² s⁴ D² + (H s D + N)², with
-/// D = s (T2 s + 1)², N = kf (kp s + ki). Degree 10, no allocation.
+/// D = D_Q and N = kf N_Q of [`Shape`]. Degree 10, no allocation.
 pub(super) fn char_poly(pl: (f64, f64), g: &Gains) -> [f64; 11] {
     let (a, h) = pl;
-    let t2 = g.t2;
-    let d = [0.0, 1.0, 2.0 * t2, t2 * t2];
-    let e = [g.kik, g.kpk, h, 2.0 * h * t2, h * t2 * t2];
+    let d = g.shape.den(g.t2);
+    let n = g.shape.num(g.kpk, g.kik);
+    let mut e = [0.0; 5];
+    for (i, &di) in d.iter().enumerate() {
+        e[i + 1] += h * di;
+    }
+    for (i, &ni) in n.iter().enumerate() {
+        e[i] += ni;
+    }
     let mut c = [0.0; 11];
     for i in 0..4 {
         for j in 0..4 {
@@ -516,21 +482,23 @@ pub(super) fn char_poly(pl: (f64, f64), g: &Gains) -> [f64; 11] {
 /// in [`char_poly`]; the denominator is H times the characteristic polynomial.
 pub(super) fn main_num(pl: (f64, f64), g: &Gains) -> [f64; 11] {
     let (a, h) = pl;
-    let t2 = g.t2;
-    let d = [0.0, 1.0, 2.0 * t2, t2 * t2];
-    let n = [g.kik, g.kpk];
+    let d = g.shape.den(g.t2);
+    let n = g.shape.num(g.kpk, g.kik);
     // inner = A² s³ D + H² s D + H N
     let mut inner = [0.0; 7];
     for (i, &di) in d.iter().enumerate() {
         inner[i + 3] += a * a * di;
         inner[i + 1] += h * h * di;
     }
-    inner[0] += h * n[0];
-    inner[1] += h * n[1];
+    for (i, &ni) in n.iter().enumerate() {
+        inner[i] += h * ni;
+    }
     let mut c = [0.0; 11];
     for (i, &ni) in n.iter().enumerate() {
         for (j, &ij) in inner.iter().enumerate() {
-            c[i + j] += ni * ij;
+            if i + j < 11 {
+                c[i + j] += ni * ij;
+            }
         }
     }
     c
@@ -539,64 +507,49 @@ pub(super) fn main_num(pl: (f64, f64), g: &Gains) -> [f64; 11] {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::{catalog, RateSensor};
 
-    /// Two runs joined give the bits of one pass, at every split point where they join
-    /// (all but near ties), with and without the complex loop's figures, for the catalog
-    /// gyros and gains around their catalog loops.
+    /// Q and the characteristic and main-channel polynomials of each shape are those of
+    /// its controller (`Controller::q`, `RateSensor`), up to the factor T1² of both.
     #[test]
-    fn joined_runs_are_one_pass() {
-        let mut rng = crate::util::rng::SplitMix64::new(7);
-        let (mut joined, mut cases) = (0, 0);
-        for e in crate::model::catalog::all() {
-            let (a, h) = (e.gyro.a, e.gyro.h);
-            let nut = h / a;
-            // a log grid over five decades around the nutation, with a cluster at it
-            let mut w: Vec<(f64, bool)> = (0..300)
-                .map(|i| (nut * 10f64.powf(-4.0 + 5.0 * i as f64 / 299.0), false))
-                .collect();
-            w.extend((-20..=20).map(|k| (nut * (1.0 + 0.005 * k as f64), true)));
-            w.sort_by(|x, y| x.0.total_cmp(&y.0));
-            let pts: Vec<PlantPoint> = w
-                .iter()
-                .map(|&(w, c)| PlantPoint::new(a, h, w, c))
-                .collect();
-            for _ in 0..6 {
-                let mut f = |s: f64| (s * (2.0 * rng.uniform_open0() - 1.0)).exp();
-                let (k, t1, t2) = (e.lp.k * f(1.0), e.lp.t1 * f(1.0), e.lp.t2 * f(1.0));
-                let g = Gains {
-                    kpk: k,
-                    kik: k / t1,
-                    t2,
-                };
-                let lag: Vec<[Complex64; 2]> = pts.iter().map(|p| lag_factors(t2, p.w)).collect();
-                for complex in [false, true] {
-                    let needs = Needs {
-                        complex,
-                        simultaneous: complex,
-                        ..Needs::default()
-                    };
-                    let one = format!(
-                        "{:?}",
-                        sweep_run((a, h), &pts, &lag, &g, needs, false).sweep()
-                    );
-                    for m in (1..pts.len()).step_by(7).filter(|&m| !pts[m - 1].cluster) {
-                        let lo = sweep_run((a, h), &pts[..m], &lag[..m], &g, needs, false);
-                        let hi = sweep_run((a, h), &pts[m - 1..], &lag[m - 1..], &g, needs, true);
-                        cases += 1;
-                        if let Some(p) = lo.joined(&hi) {
-                            joined += 1;
-                            assert_eq!(
-                                format!("{:?}", p.sweep()),
-                                one,
-                                "{} split at {m}",
-                                e.gyro.name
-                            );
-                        }
-                    }
+    fn shapes_are_their_controllers() {
+        let e = catalog::find("MG-4").expect("MG-4 in the catalog");
+        let (k, t1, t2) = (e.lp.k, e.lp.t1, e.lp.t2);
+        for shape in [
+            Shape::DoubleLag,
+            Shape::LeadLag { t3: 0.0, t4: t2 },
+            Shape::LeadLag {
+                t3: 3.0 * t2,
+                t4: 0.7 * t2,
+            },
+        ] {
+            let c = shape.controller(k, t1, t2);
+            let g = Gains {
+                kpk: k,
+                kik: k / t1,
+                t2,
+                shape,
+            };
+            for w in [0.3, 40.0, 2.0e3, 9.0e4] {
+                let (q, want) = (q_at(&g, w), c.q(Complex64::new(0.0, w)));
+                assert!((q - want).norm() <= 1e-12 * want.norm(), "{shape:?} at {w}");
+            }
+            let rs = RateSensor::new(e.gyro.clone(), c);
+            let pl = (e.gyro.a, e.gyro.h);
+            let (main_n, main_d) = rs.main_tf();
+            for (got, want) in [
+                (char_poly(pl, &g).to_vec(), rs.characteristic_poly()),
+                (main_num(pl, &g).to_vec(), main_n),
+                (char_poly(pl, &g).map(|x| x * e.gyro.h).to_vec(), main_d),
+            ] {
+                let want: Vec<f64> = want.ascending().iter().map(|x| x / (t1 * t1)).collect();
+                let scale = want.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+                for (i, x) in got.iter().enumerate() {
+                    let y = want.get(i).copied().unwrap_or(0.0);
+                    assert!((x - y).abs() <= 1e-12 * scale, "{shape:?} coefficient {i}");
                 }
             }
         }
-        assert!(joined * 10 > cases * 9, "{joined} of {cases} splits joined");
     }
 
     #[test]

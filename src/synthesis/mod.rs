@@ -38,6 +38,8 @@ mod cancel;
 pub mod compensator;
 mod evaluator;
 mod frequency;
+mod gain;
+mod lead_lag;
 mod lp2;
 mod objective;
 mod outer;
@@ -59,7 +61,7 @@ pub use sensitivity::{ActiveConstraint, ActiveKind, BoundSide, LoopParam};
 pub use settings::Settings;
 pub use shared::SharedSearches;
 
-use crate::model::LoopParams;
+use crate::model::Controller;
 use crate::spec::Spec;
 use crate::verify;
 use crate::verify::checks::Check;
@@ -86,7 +88,8 @@ pub struct SearchRecord {
 /// Outcome of a synthesis.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Synthesis {
-    pub lp: LoopParams,
+    /// The loop found, in the spec's structure.
+    pub controller: Controller,
     /// All requirements met, as the verifier says.
     pub met: bool,
     pub metrics: verify::Metrics,
@@ -108,6 +111,13 @@ pub struct Synthesis {
     /// (`sensitivity`). Empty when the design is infeasible. With a compensator the
     /// objective is the loop's alone (the compensator is designed after it).
     pub active_constraints: Vec<ActiveConstraint>,
+}
+
+impl Synthesis {
+    /// The paper's K, T1, T2, when the design is a `pi_double_lag` loop.
+    pub fn paper_loop(&self) -> Option<crate::model::LoopParams> {
+        self.controller.as_pi_double_lag()
+    }
 }
 
 /// Worst cross error over a band, loop alone and compensated: (frequency Hz, percent).

@@ -1,6 +1,6 @@
 //! The spec's objective by the verifier, and the search bounds a design sits on.
 
-use crate::model::{LoopParams, RateSensor};
+use crate::model::{Controller, RateSensor};
 use crate::spec::{Objective, Spec};
 use crate::verify;
 
@@ -23,16 +23,26 @@ pub fn objective_value(spec: &Spec, m: &verify::Metrics, rs: &RateSensor) -> f64
 }
 
 /// Search bounds the design sits on (within 0.1 %): a binding bound is a reason too.
-pub fn bounds_hit(spec: &Spec, lp: &LoopParams) -> Vec<String> {
-    let b = &spec.search;
+pub fn bounds_hit(spec: &Spec, c: &Controller) -> Vec<String> {
     let mut v = Vec::new();
-    for (name, x, [lo, hi]) in [("K", lp.k, b.k), ("T1", lp.t1, b.t1), ("T2", lp.t2, b.t2)] {
-        if (x / lo).ln().abs() < 1e-3 {
+    for (p, x) in c.named_params() {
+        let Some([lo, hi]) = spec.search.range(p.name) else {
+            continue;
+        };
+        let name = p.name;
+        let near = |b: f64| {
+            if b == 0.0 {
+                x.abs() <= 1e-3 * hi.abs()
+            } else {
+                (x / b).ln().abs() < 1e-3
+            }
+        };
+        if near(lo) {
             v.push(format!(
                 "search.{name} min {}",
                 crate::util::fmt::sig(lo, 4)
             ));
-        } else if (x / hi).ln().abs() < 1e-3 {
+        } else if near(hi) {
             v.push(format!(
                 "search.{name} max {}",
                 crate::util::fmt::sig(hi, 4)

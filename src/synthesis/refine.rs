@@ -27,16 +27,7 @@ pub(super) fn verify_and_refine<'a>(
     let b = &spec.search;
     let settings = ev.settings;
     let refine = &settings.refinement;
-    // With a compensator the cross-error requirement is the compensated outputs', checked
-    // after its design: the loop alone is verified against the others.
-    let loop_req = Requirements {
-        cross_error_pct: if spec.compensator.is_some() {
-            None
-        } else {
-            spec.requirements.cross_error_pct
-        },
-        ..spec.requirements.clone()
-    };
+    let loop_req = loop_requirements(spec);
     let mut ppd = settings.grid.points_per_decade;
     let mut result;
     loop {
@@ -49,7 +40,8 @@ pub(super) fn verify_and_refine<'a>(
             t1: (best_u[0] - best_u[1]).exp().clamp(b.t1[0], b.t1[1]),
             t2: t2.clamp(b.t2[0], b.t2[1]),
         };
-        let rs = RateSensor::new(spec.gyro.clone(), lp);
+        let controller = ev.shape.controller(lp.k, lp.t1, lp.t2);
+        let rs = RateSensor::new(spec.gyro.clone(), controller.clone());
         let metrics = verify::verify(&rs, None, cross_hz);
         let chk = checks::check(&loop_req, &rs, None, &metrics);
         let met = checks::all_met(&chk);
@@ -61,7 +53,7 @@ pub(super) fn verify_and_refine<'a>(
                 .iter()
                 .all(|(_, v)| *v >= -refine.believed_tolerance);
         result = Synthesis {
-            lp,
+            controller,
             met,
             objective_value: objective_value(spec, &metrics, &rs),
             metrics,
@@ -82,7 +74,7 @@ pub(super) fn verify_and_refine<'a>(
         ppd *= refine.density_factor;
         let tighten = ev.tighten;
         let evals = ev.evaluations;
-        *ev = Evaluator::new(spec, settings, ppd);
+        *ev = Evaluator::new(spec, settings, ppd, ev.shape);
         ev.tighten = tighten;
         ev.evaluations = evals;
         best_u = solve_inner(ev, best_lt2.exp(), best_u, bx, rec).0;
@@ -93,6 +85,16 @@ pub(super) fn verify_and_refine<'a>(
         ..rec.clone()
     };
     result
+}
+
+/// The requirements of the loop alone: with a compensator the cross-error requirement is
+/// the compensated outputs', checked after its design.
+pub(super) fn loop_requirements(spec: &Spec) -> Requirements {
+    let mut r = spec.requirements.clone();
+    if spec.compensator.is_some() {
+        r.set_limit(Requirement::CrossErrorPct, None);
+    }
+    r
 }
 
 /// Tighten every violated limit by twice the verifier's miss (relative for the bandwidth,

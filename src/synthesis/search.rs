@@ -6,11 +6,12 @@
 //! specs with the same key (`shared`).
 
 use super::evaluator::Evaluator;
+use super::frequency::Shape;
 use super::sensitivity::{self, ActiveKind};
 use super::slp::Box2;
 use super::{basins, cancel, refine, BandCross, Settings, Synthesis, BOX_SAMPLES_PER_AXIS};
-use crate::model::{LoopParams, RateSensor};
-use crate::spec::{cross_report_freqs, Spec};
+use crate::model::{Controller, LoopParams, RateSensor};
+use crate::spec::{cross_report_freqs, SearchedController, Spec};
 use crate::verify;
 use crate::verify::checks;
 use crate::verify::robust::plant_set;
@@ -25,12 +26,14 @@ use std::sync::OnceLock;
 pub fn search_key(spec: &Spec) -> String {
     let mut req = spec.requirements.clone();
     if spec.compensator.is_some() {
-        req.cross_error_pct = req.cross_error_pct.map(|_| 0.0);
+        let r = crate::spec::Requirement::CrossErrorPct;
+        req.set_limit(r, req.limit(r).map(|_| 0.0));
     }
     format!(
         "{:?}",
         (
             &spec.gyro,
+            &spec.controller,
             &req,
             &spec.search,
             spec.objective,
@@ -46,8 +49,9 @@ pub(super) struct LoopSearch<'a> {
     /// compensator. `checks` and `met` are those of the loop alone without the
     /// cross-error limit when a compensator is designed (`finish` sets them).
     partial: Synthesis,
-    /// The evaluator of the final inner solve, for the active constraints.
-    ev: Evaluator<'a>,
+    /// The evaluator of the final inner solve, for the active constraints (none for a
+    /// fixed loop: its one parameter is searched without the gridded problem).
+    ev: Option<Evaluator<'a>>,
     /// The active constraints' dφ/dδ (`sensitivity::multipliers_at`), computed at the
     /// first `finish` whose design meets its spec, from a copy of `ev`.
     /// Set without blocking: a spec that finds it unset computes it (the same values).
@@ -55,30 +59,60 @@ pub(super) struct LoopSearch<'a> {
 }
 
 impl<'a> LoopSearch<'a> {
-    /// Search the loop for `spec`, verify it, design its compensator.
+    /// Search the loop for `spec` in its structure, verify it, design its compensator.
     pub(super) fn run(spec: &'a Spec, settings: &'a Settings) -> LoopSearch<'a> {
+        let mut found = match &spec.controller {
+            SearchedController::PiDoubleLag => Self::run_shape(spec, settings, Shape::DoubleLag),
+            SearchedController::PiLeadLag => super::lead_lag::search(spec, settings),
+            SearchedController::Fixed(f) => LoopSearch {
+                partial: super::gain::search(spec, f),
+                ev: None,
+                multipliers: OnceLock::new(),
+            },
+        };
+        cancel::point();
+        if let Some(cs) = &spec.compensator {
+            let cross_hz = cross_report_freqs(&spec.requirements);
+            add_compensator(spec, cs, settings, &mut found.partial, &cross_hz);
+        }
+        found
+    }
+
+    /// The loop alone (no compensator yet): K, T1 and T2 searched at a fixed shape.
+    pub(super) fn run_shape(spec: &'a Spec, settings: &'a Settings, shape: Shape) -> Self {
         let b = &spec.search;
         let bx = Box2 {
             lnk: [b.k[0].ln(), b.k[1].ln()],
             lnt1: [b.t1[0].ln(), b.t1[1].ln()],
         };
         let mut rec = super::SearchRecord::default();
-        let mut ev = Evaluator::new(spec, settings, settings.grid.points_per_decade);
+        let mut ev = Evaluator::new(spec, settings, settings.grid.points_per_decade, shape);
         let cross_hz = cross_report_freqs(&spec.requirements);
         let scan_ppd = settings.grid.points_per_decade * settings.basins.scan_grid_factor;
-        let mut scan_ev = Evaluator::new(spec, settings, scan_ppd).without_warm_starts();
+        let mut scan_ev = Evaluator::new(spec, settings, scan_ppd, shape).without_warm_starts();
         let (best_lt2, best_u) = basins::search(&mut ev, &mut scan_ev, &bx, &mut rec, b);
-        let mut partial =
+        let partial =
             refine::verify_and_refine(spec, &mut ev, &bx, &mut rec, best_lt2, best_u, &cross_hz);
-        cancel::point();
-        if let Some(cs) = &spec.compensator {
-            add_compensator(spec, cs, settings, &mut partial, &cross_hz);
-        }
         LoopSearch {
             partial,
-            ev,
+            ev: Some(ev),
             multipliers: OnceLock::new(),
         }
+    }
+
+    /// The design of the loop alone (before any compensator).
+    pub(super) fn partial(&self) -> &Synthesis {
+        &self.partial
+    }
+
+    /// The same loop written in another structure (the same Q).
+    pub(super) fn set_controller(&mut self, c: Controller) {
+        self.partial.controller = c;
+    }
+
+    /// Count `n` more outer iterations (the searches of an outer level above this one).
+    pub(super) fn add_outer_iterations(&mut self, n: usize) {
+        self.partial.record.outer_iterations += n;
     }
 
     /// The synthesis of `spec`, a spec with the same [`search_key`] as the one searched.
@@ -86,7 +120,7 @@ impl<'a> LoopSearch<'a> {
         let mut result = self.partial.clone();
         cancel::point();
         if spec.compensator.is_some() {
-            let rs = RateSensor::new(spec.gyro.clone(), result.lp);
+            let rs = RateSensor::new(spec.gyro.clone(), result.controller.clone());
             let c = result.compensator.as_ref().map(|d| &d.c);
             result.checks = checks::check(&spec.requirements, &rs, c, &result.metrics);
             // No compensator could be designed: the loop alone on every requirement, unmet.
@@ -95,7 +129,7 @@ impl<'a> LoopSearch<'a> {
         if let Some(tol) = &spec.tolerances {
             let bw = verify::robust::box_worst(
                 &spec.gyro,
-                result.lp,
+                &result.controller,
                 result.compensator.as_ref().map(|d| &d.c),
                 &spec.requirements,
                 tol,
@@ -105,10 +139,9 @@ impl<'a> LoopSearch<'a> {
             result.met &= checks::all_met(&bw.checks);
             result.robust = Some(bw);
         }
-        if result.met {
-            let dphi = self.multipliers(spec, result.lp);
-            result.active_constraints =
-                sensitivity::describe_all(spec, &result.lp, &result.checks, &dphi);
+        if let (true, Some(lp)) = (result.met, searched_triple(&result.controller)) {
+            let dphi = self.multipliers(spec, lp);
+            result.active_constraints = sensitivity::describe_all(spec, &lp, &result.checks, &dphi);
         }
         result
     }
@@ -119,9 +152,12 @@ impl<'a> LoopSearch<'a> {
         if let Some(v) = self.multipliers.get() {
             return v.clone();
         }
+        let Some(ev) = &self.ev else {
+            return Vec::new();
+        };
         // Not `get_or_init`: it would block, and this thread may be inside rayon's pool,
         // where it can pick up another spec of the same key while it waits.
-        let v = sensitivity::multipliers_at(spec, &mut self.ev.clone(), lp);
+        let v = sensitivity::multipliers_at(spec, &mut ev.clone(), lp);
         let _ = self.multipliers.set(v.clone());
         v
     }
@@ -136,19 +172,12 @@ fn add_compensator(
     result: &mut Synthesis,
     cross_hz: &[f64],
 ) {
+    let c = &result.controller;
     let plants: Vec<RateSensor> = plant_set(&spec.gyro, spec.tolerances.as_ref())
         .into_iter()
-        .map(|(g, kf)| {
-            RateSensor::new(
-                g,
-                LoopParams {
-                    k: result.lp.k * kf,
-                    ..result.lp
-                },
-            )
-        })
+        .map(|(g, kf)| RateSensor::new(g, c.with_gain(c.gain() * kf)))
         .collect();
-    let rs = RateSensor::new(spec.gyro.clone(), result.lp);
+    let rs = RateSensor::new(spec.gyro.clone(), c.clone());
     match super::compensator::design_or_reason(&plants, cs, &settings.compensator) {
         Ok(d) => {
             result.record.convex_solves += d.convex_solves;
@@ -161,5 +190,19 @@ fn add_compensator(
             result.compensator = Some(d);
         }
         Err(why) => result.compensator_failure = Some(why),
+    }
+}
+
+/// The K, T1, T2 the gridded search varies (the shape held fixed), where the structure
+/// has them.
+pub(super) fn searched_triple(c: &Controller) -> Option<LoopParams> {
+    match c {
+        Controller::PiDoubleLag(p) => Some(*p),
+        Controller::PiLeadLag(p) => Some(LoopParams {
+            k: p.k,
+            t1: p.t1,
+            t2: p.t2,
+        }),
+        Controller::Fixed(_) => None,
     }
 }

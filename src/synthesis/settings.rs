@@ -48,52 +48,13 @@ pub struct GridSettings {
 pub struct ConstraintSettings {
     /// Weight MU of the summed violation in the merit (100: feasibility first).
     pub violation_weight: f64,
-    /// Absolute back-off from the gain-margin, phase-margin, peak and overshoot limits,
-    /// in each one's unit (0.01).
+    /// Absolute back-off from the limits of the requirements gridded with it (margins,
+    /// peaks, overshoot: `spec::requirement::Gridded`), in each one's unit (0.01). The
+    /// other back-off factors and every constraint's scale are in the requirement's row.
     pub back_off: f64,
-    /// Bandwidth must exceed its limit times this factor (1.0005: 0.05 % margin).
-    pub bandwidth_back_off_factor: f64,
-    /// Cross error must stay below its limit times this factor (0.9995).
-    pub cross_back_off_factor: f64,
-    /// Gain margin counts up to this much above its limit, dB (30: a huge or infinite
-    /// margin is no better than enough).
-    pub gain_margin_cap_db: f64,
-    /// Phase margin counts up to this much above its limit, degrees (90).
-    pub phase_margin_cap_deg: f64,
-    /// dB of gain margin per unit of g (3).
-    pub gain_margin_scale_db: f64,
-    /// Degrees of phase margin per unit of g (10); also the phase-margin objective's scale.
-    pub phase_margin_scale_deg: f64,
-    /// ln of the bandwidth ratio per unit of g (0.1: 10 %).
-    pub bandwidth_scale_ln: f64,
-    /// dB of peak per unit of g (1).
-    pub peak_scale_db: f64,
-    /// ln of the cross-error ratio per unit of g (0.1).
-    pub cross_scale_ln: f64,
-    /// Percent overshoot per unit of g (5).
-    pub overshoot_scale_pct: f64,
-    /// The phase-margin objective counts phase up to this, degrees (180).
+    /// The phase-margin objective counts phase up to this, degrees (180), in units of
+    /// the phase margin's constraint scale.
     pub phase_objective_cap_deg: f64,
-    /// dB of simultaneous gain margin per unit of g (3). The simultaneous margins use the
-    /// loop-at-a-time caps (`gain_margin_cap_db`, `phase_margin_cap_deg`) and `back_off`.
-    pub simultaneous_gain_margin_scale_db: f64,
-    /// Degrees of simultaneous phase margin per unit of g (10).
-    pub simultaneous_phase_margin_scale_deg: f64,
-    /// dB of disk gain margin per unit of g (3); back-off `back_off`.
-    pub disk_margin_scale_db: f64,
-    /// Degrees of disk phase margin per unit of g (10); back-off `back_off`.
-    pub disk_margin_scale_deg: f64,
-    /// dB of sensitivity or complementary-sensitivity peak per unit of g (1); back-off
-    /// `back_off`.
-    pub sigma_peak_scale_db: f64,
-    /// Absolute back-off from the least-damping limit (0.002).
-    pub damping_back_off: f64,
-    /// Damping ratio per unit of g (0.05).
-    pub damping_scale: f64,
-    /// The decay rate must exceed its limit times this factor (1.0005).
-    pub decay_back_off_factor: f64,
-    /// ln of the decay-rate ratio per unit of g (0.1: 10 %).
-    pub decay_scale_ln: f64,
 }
 
 /// The optimizer's own step overshoot (`step_fast`): partial fractions over the
@@ -222,26 +183,7 @@ impl Default for ConstraintSettings {
         Self {
             violation_weight: 100.0,
             back_off: 0.01,
-            bandwidth_back_off_factor: 1.0005,
-            cross_back_off_factor: 0.9995,
-            gain_margin_cap_db: 30.0,
-            phase_margin_cap_deg: 90.0,
-            gain_margin_scale_db: 3.0,
-            phase_margin_scale_deg: 10.0,
-            bandwidth_scale_ln: 0.1,
-            peak_scale_db: 1.0,
-            cross_scale_ln: 0.1,
-            overshoot_scale_pct: 5.0,
             phase_objective_cap_deg: 180.0,
-            simultaneous_gain_margin_scale_db: 3.0,
-            simultaneous_phase_margin_scale_deg: 10.0,
-            disk_margin_scale_db: 3.0,
-            disk_margin_scale_deg: 10.0,
-            sigma_peak_scale_db: 1.0,
-            damping_back_off: 0.002,
-            damping_scale: 0.05,
-            decay_back_off_factor: 1.0005,
-            decay_scale_ln: 0.1,
         }
     }
 }

@@ -3,6 +3,7 @@
 //! back-offs and what one refinement absorbs), figure by figure.
 
 use super::evaluator::{Evaluator, Fast};
+use super::frequency::Shape;
 use super::{synthesize, Settings};
 use crate::model::{catalog, LoopParams, RateSensor};
 use crate::spec::{Objective, Requirements, SearchBounds, Spec};
@@ -12,25 +13,33 @@ use crate::verify;
 /// figures are computed) and an overshoot limit.
 fn mg4_spec(extra: impl Fn(&mut Requirements)) -> Spec {
     let gyro = catalog::find("MG-4").unwrap().gyro;
-    let mut r = Requirements {
-        bandwidth_hz: Some(60.0),
-        gain_margin_db: Some(10.0),
-        phase_margin_deg: Some(45.0),
-        cross_error_pct: Some(5.0),
-        peak_db: Some(3.0),
-        overshoot_pct: Some(100.0),
-        simultaneous_gain_margin_db: Some(0.0),
-        simultaneous_phase_margin_deg: Some(0.0),
-        disk_margin_db: Some(0.0),
-        disk_margin_deg: Some(0.0),
-        sensitivity_peak_db: Some(100.0),
-        complementary_peak_db: Some(100.0),
-        min_damping: Some(0.0),
-        min_decay_rate_per_s: Some(0.0),
-        ..Requirements::default()
+    let mut r = {
+        let mut r = Requirements::default();
+        r.set_limit(crate::spec::Requirement::BandwidthHz, Some(60.0));
+        r.set_limit(crate::spec::Requirement::GainMarginDb, Some(10.0));
+        r.set_limit(crate::spec::Requirement::PhaseMarginDeg, Some(45.0));
+        r.set_limit(crate::spec::Requirement::CrossErrorPct, Some(5.0));
+        r.set_limit(crate::spec::Requirement::PeakDb, Some(3.0));
+        r.set_limit(crate::spec::Requirement::OvershootPct, Some(100.0));
+        r.set_limit(
+            crate::spec::Requirement::SimultaneousGainMarginDb,
+            Some(0.0),
+        );
+        r.set_limit(
+            crate::spec::Requirement::SimultaneousPhaseMarginDeg,
+            Some(0.0),
+        );
+        r.set_limit(crate::spec::Requirement::DiskMarginDb, Some(0.0));
+        r.set_limit(crate::spec::Requirement::DiskMarginDeg, Some(0.0));
+        r.set_limit(crate::spec::Requirement::SensitivityPeakDb, Some(100.0));
+        r.set_limit(crate::spec::Requirement::ComplementaryPeakDb, Some(100.0));
+        r.set_limit(crate::spec::Requirement::MinDamping, Some(0.0));
+        r.set_limit(crate::spec::Requirement::MinDecayRatePerS, Some(0.0));
+        r
     };
     extra(&mut r);
     Spec {
+        controller: Default::default(),
         name: "mg4_all".into(),
         search: SearchBounds {
             k: [0.03, 6.0],
@@ -46,7 +55,7 @@ fn mg4_spec(extra: impl Fn(&mut Requirements)) -> Spec {
 
 fn gridded(spec: &Spec, lp: LoopParams) -> Fast {
     let s = Settings::default();
-    let mut ev = Evaluator::new(spec, &s, s.grid.points_per_decade);
+    let mut ev = Evaluator::new(spec, &s, s.grid.points_per_decade, Shape::DoubleLag);
     ev.eval(lp.k, lp.k / lp.t1, lp.t2)
 }
 
@@ -126,23 +135,23 @@ fn gridded_figures_close_to_the_verifier() {
     compare(&spec, catalog::find("MG-4").unwrap().lp);
     let r = synthesize(&spec);
     assert!(r.met, "{:?}", r.checks);
-    compare(&spec, r.lp);
+    compare(&spec, r.paper_loop().unwrap());
     let spec = mg4_spec(|r| {
-        r.disk_margin_deg = Some(30.0);
-        r.overshoot_pct = Some(20.0);
+        r.set_limit(crate::spec::Requirement::DiskMarginDeg, Some(30.0));
+        r.set_limit(crate::spec::Requirement::OvershootPct, Some(20.0));
     });
     let r = synthesize(&spec);
     assert!(r.met, "{:?}", r.checks);
-    compare(&spec, r.lp);
+    compare(&spec, r.paper_loop().unwrap());
 }
 
 /// MG-4 without the requirements that need roots: no warm state, so `merits` runs in
 /// parallel.
 fn mg4_without_roots() -> Spec {
     mg4_spec(|r| {
-        r.overshoot_pct = None;
-        r.min_damping = None;
-        r.min_decay_rate_per_s = None;
+        r.set_limit(crate::spec::Requirement::OvershootPct, None);
+        r.set_limit(crate::spec::Requirement::MinDamping, None);
+        r.set_limit(crate::spec::Requirement::MinDecayRatePerS, None);
     })
 }
 
@@ -175,16 +184,22 @@ fn batch_merits_equal_sequential_merits_and_unstable_points_are_the_verifiers() 
 #[test]
 fn cold_started_batch_merits_equal_fresh_evaluators() {
     let spec = mg4_spec(|_| {});
-    assert!(spec.requirements.min_decay_rate_per_s.is_some());
+    assert!(spec
+        .requirements
+        .limit(crate::spec::Requirement::MinDecayRatePerS)
+        .is_some());
     let s = Settings::default();
-    assert!(Evaluator::new(&spec, &s, s.grid.points_per_decade).carries_warm_state());
+    assert!(
+        Evaluator::new(&spec, &s, s.grid.points_per_decade, Shape::DoubleLag).carries_warm_state()
+    );
     batch_equals_sequential(&spec, true);
     let points = box_points(&spec);
-    let got = Evaluator::new(&spec, &s, s.grid.points_per_decade)
+    let got = Evaluator::new(&spec, &s, s.grid.points_per_decade, Shape::DoubleLag)
         .without_warm_starts()
         .merits(&points);
     for (&(u, t2), (m, _, _)) in points.iter().zip(got) {
-        let fresh = Evaluator::new(&spec, &s, s.grid.points_per_decade).merit(u, t2);
+        let fresh =
+            Evaluator::new(&spec, &s, s.grid.points_per_decade, Shape::DoubleLag).merit(u, t2);
         assert_eq!(m.to_bits(), fresh.0.to_bits(), "merit at {u:?}, {t2}");
     }
 }
@@ -194,7 +209,7 @@ fn batch_equals_sequential(spec: &Spec, cold: bool) {
     let s = Settings::default();
     let points = box_points(&spec);
     let new = || {
-        let ev = Evaluator::new(&spec, &s, s.grid.points_per_decade);
+        let ev = Evaluator::new(&spec, &s, s.grid.points_per_decade, Shape::DoubleLag);
         if cold {
             ev.without_warm_starts()
         } else {
@@ -247,8 +262,12 @@ fn batch_equals_sequential(spec: &Spec, cold: bool) {
 fn complex_peaks_do_not_depend_on_the_simultaneous_margins() {
     let with = mg4_without_roots();
     let mut without = with.clone();
-    without.requirements.simultaneous_gain_margin_db = None;
-    without.requirements.simultaneous_phase_margin_deg = None;
+    without
+        .requirements
+        .set_limit(crate::spec::Requirement::SimultaneousGainMarginDb, None);
+    without
+        .requirements
+        .set_limit(crate::spec::Requirement::SimultaneousPhaseMarginDeg, None);
     let lp = catalog::find("MG-4").unwrap().lp;
     let (a, b) = (gridded(&with, lp), gridded(&without, lp));
     assert!(a.sim_gm_db.is_finite() && a.sim_pm_deg.is_finite());

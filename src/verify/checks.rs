@@ -501,7 +501,6 @@ pub fn shortfalls(checks: &[Check]) -> Vec<Shortfall> {
 mod tests {
     use super::*;
     use crate::model::catalog;
-    use crate::spec::DEFAULT_CROSS_ERROR_AT_HZ;
 
     fn mg4() -> RateSensor {
         let e = catalog::find("MG-4").unwrap();
@@ -512,24 +511,22 @@ mod tests {
     fn stable_check_always_present_and_requirements_in_order() {
         let rs = mg4();
         let m = verify::verify(&rs, None, &[20.0]);
-        let req = Requirements {
-            cross_error_at_hz: DEFAULT_CROSS_ERROR_AT_HZ,
-            ..Requirements::default()
-        };
+        let req = Requirements::default();
         let c = check(&req, &rs, None, &m);
         assert_eq!(c.len(), 1);
         assert_eq!(c[0].requirement, Requirement::Stable);
         assert!(c[0].met);
-        let req = Requirements {
-            bandwidth_hz: Some(1.0),
-            gain_margin_db: Some(1.0),
-            phase_margin_deg: Some(1.0),
-            cross_error_pct: Some(50.0),
-            cross_error_at_hz: 20.0,
-            cross_error_band_hz: None,
-            peak_db: Some(20.0),
-            overshoot_pct: Some(500.0),
-            ..Requirements::default()
+        let req = {
+            let mut r = Requirements::default();
+            r.set_limit(crate::spec::Requirement::BandwidthHz, Some(1.0));
+            r.set_limit(crate::spec::Requirement::GainMarginDb, Some(1.0));
+            r.set_limit(crate::spec::Requirement::PhaseMarginDeg, Some(1.0));
+            r.set_limit(crate::spec::Requirement::CrossErrorPct, Some(50.0));
+            r.set_limit(crate::spec::Requirement::PeakDb, Some(20.0));
+            r.set_limit(crate::spec::Requirement::OvershootPct, Some(500.0));
+            r.cross_error_at_hz = 20.0;
+            r.cross_error_band_hz = None;
+            r
         };
         let c = check(&req, &rs, None, &m);
         let names: Vec<_> = c.iter().map(|c| c.requirement.as_str()).collect();
@@ -554,12 +551,13 @@ mod tests {
     fn tight_requirements_fail_and_band_is_worse_than_point() {
         let rs = mg4();
         let m = verify::verify(&rs, None, &[20.0]);
-        let req = Requirements {
-            cross_error_pct: Some(1.0),
-            cross_error_at_hz: 20.0,
-            cross_error_band_hz: Some([0.0, 20.0]),
-            peak_db: Some(0.1),
-            ..Requirements::default()
+        let req = {
+            let mut r = Requirements::default();
+            r.set_limit(crate::spec::Requirement::CrossErrorPct, Some(1.0));
+            r.set_limit(crate::spec::Requirement::PeakDb, Some(0.1));
+            r.cross_error_at_hz = 20.0;
+            r.cross_error_band_hz = Some([0.0, 20.0]);
+            r
         };
         let c = check(&req, &rs, None, &m);
         assert!(!all_met(&c));

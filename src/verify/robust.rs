@@ -1,7 +1,7 @@
 //! Worst case of a design over the parameter-tolerance box (issue 4), by the verifier on
 //! a sample of the box denser than the corner set the design used.
 
-use crate::model::{Compensator, Gyro, LoopParams, RateSensor};
+use crate::model::{Compensator, Controller, Gyro, RateSensor};
 use crate::spec::{Requirements, Tolerances};
 use crate::verify;
 use crate::verify::checks::{self, Check, Kind};
@@ -38,7 +38,7 @@ fn levels(pct: f64, n: usize) -> Vec<f64> {
 /// parameters with a tolerance, and keep the worst of every requirement.
 pub fn box_worst(
     gyro: &Gyro,
-    lp: LoopParams,
+    controller: &Controller,
     comp: Option<&Compensator>,
     req: &Requirements,
     tol: &Tolerances,
@@ -59,7 +59,7 @@ pub fn box_worst(
                 let mut g = gyro.clone();
                 g.a *= fa;
                 g.h *= fh;
-                let rs = RateSensor::new(g, LoopParams { k: lp.k * fk, ..lp });
+                let rs = RateSensor::new(g, controller.with_gain(controller.gain() * fk));
                 let m = verify::verify(&rs, comp, &cross_hz);
                 samples += 1;
                 all_stable &= m.stable;

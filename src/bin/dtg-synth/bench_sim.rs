@@ -12,7 +12,6 @@ use dtg_synth::model::testbench::{bench_plan, BenchOptions};
 use dtg_synth::model::unit::UnitLoop;
 use dtg_synth::model::RateSensor;
 use dtg_synth::report::design::bench::bench_freqs;
-use dtg_synth::spec::{Requirements, DEFAULT_CROSS_ERROR_AT_HZ};
 use dtg_synth::util::io::{refuse_overwriting_inputs, write_atomic};
 use dtg_synth::util::quote::terminal;
 use std::path::PathBuf;
@@ -133,10 +132,7 @@ pub(crate) fn run_bench_sim(a: &BenchSimArgs) -> ExitCode {
         Ok(u) => u.into_unit(design.gyro.implied_amplifier_gain(lp.k)),
         Err(e) => return input_error(&e),
     };
-    let req = design.requirements.clone().unwrap_or(Requirements {
-        cross_error_at_hz: DEFAULT_CROSS_ERROR_AT_HZ,
-        ..Requirements::default()
-    });
+    let req = design.requirements.clone().unwrap_or_default();
     let bo = BenchOptions {
         resistor_ohm: a.resistor_ohm,
         target_rate_dps: Some(a.rate_dps),

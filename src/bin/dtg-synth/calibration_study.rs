@@ -6,7 +6,7 @@ use dtg_synth::format::yaml;
 use dtg_synth::model::testbench::{bench_plan, BenchOptions};
 use dtg_synth::model::RateSensor;
 use dtg_synth::report::{bench_freqs, calibration};
-use dtg_synth::spec::{DesignFile, Requirements, DEFAULT_CROSS_ERROR_AT_HZ};
+use dtg_synth::spec::DesignFile;
 use dtg_synth::synthesis::calibrate::study::{run_study, StudyConfig};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -33,10 +33,7 @@ pub(crate) struct CalibrationStudyArgs {
 /// The design's bench plan as bench-sim runs it: (f Hz, γ °) within the bench's range, at
 /// the default 10 °/s.
 fn plan_points(d: &DesignFile) -> Vec<(f64, f64)> {
-    let req = d.requirements.clone().unwrap_or(Requirements {
-        cross_error_at_hz: DEFAULT_CROSS_ERROR_AT_HZ,
-        ..Requirements::default()
-    });
+    let req = d.requirements.clone().unwrap_or_default();
     let bo = BenchOptions {
         target_rate_dps: Some(10.0),
         ..BenchOptions::default()

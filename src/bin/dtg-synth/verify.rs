@@ -6,10 +6,7 @@ use std::path::Path;
 use std::process::ExitCode;
 
 fn requirements_of(design: &DesignFile) -> Requirements {
-    design.requirements.clone().unwrap_or(Requirements {
-        cross_error_at_hz: DEFAULT_CROSS_ERROR_AT_HZ,
-        ..Requirements::default()
-    })
+    design.requirements.clone().unwrap_or_default()
 }
 
 pub(crate) fn run_verify(file: &Path, json: bool) -> ExitCode {

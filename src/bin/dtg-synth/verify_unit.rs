@@ -6,7 +6,7 @@ use crate::{guarded, input_error, EXIT_INPUT, EXIT_NOT_MET, EXIT_OK};
 use dtg_synth::format::yaml;
 use dtg_synth::model::unit::{Axis, Unit, UnitLoop};
 use dtg_synth::model::Compensator;
-use dtg_synth::spec::{DesignFile, InputError, Requirements, DEFAULT_CROSS_ERROR_AT_HZ};
+use dtg_synth::spec::{DesignFile, InputError, DEFAULT_CROSS_ERROR_AT_HZ};
 use dtg_synth::synthesis::calibrate::{Identifiable, UNIT_BAND_HZ};
 use dtg_synth::util::fmt::{sci, sig, yaml_sci};
 use dtg_synth::util::quote::terminal;
@@ -31,10 +31,7 @@ pub(crate) fn run_verify_unit(file: &Path, unit_file: &Path, json: bool) -> Exit
         Ok(u) => u,
         Err(e) => return input_error(&e),
     };
-    let req = design.requirements.clone().unwrap_or(Requirements {
-        cross_error_at_hz: DEFAULT_CROSS_ERROR_AT_HZ,
-        ..Requirements::default()
-    });
+    let req = design.requirements.clone().unwrap_or_default();
     let files = (file.display().to_string(), unit_file.display().to_string());
     let d2 = design.clone();
     let result = guarded(&files.0.clone(), move || {

@@ -14,7 +14,7 @@ mod python_control;
 pub mod ss;
 
 use crate::model::{Compensator, RateSensor};
-use crate::spec::{cross_report_freqs, DesignFile, Requirements, DEFAULT_CROSS_ERROR_AT_HZ};
+use crate::spec::{cross_report_freqs, DesignFile, Requirements};
 use ss::StateSpace;
 
 /// What `dtg-synth export --to` writes.
@@ -71,10 +71,7 @@ pub fn model(design: &DesignFile) -> Model {
     let closed_loop_comp = compensator.as_ref().map(|c| ss::series(&closed_loop, c));
     let cross_at_hz = match &design.requirements {
         Some(r) => cross_report_freqs(r),
-        None => cross_report_freqs(&Requirements {
-            cross_error_at_hz: DEFAULT_CROSS_ERROR_AT_HZ,
-            ..Requirements::default()
-        }),
+        None => cross_report_freqs(&Requirements::default()),
     };
     let (q_num, q_den) = rs.controller.num_den();
     Model {

@@ -6,11 +6,11 @@ use super::ctx::{describe, ranges, Ctx, Rule, Table, R};
 use super::spec::loop_params;
 use crate::model::controller::{FixedLoop, PiLeadLag};
 use crate::model::{Controller, LoopParams, Structure};
-use crate::spec::InputError;
+use crate::spec::{InputError, SearchedController};
 use serde_yaml::Value;
 
 const CONTROLLER_KEYS: &[&str] = &["structure", "params", "num", "den"];
-const SPEC_CONTROLLER_KEYS: &[&str] = &["structure"];
+const SPEC_CONTROLLER_KEYS: &[&str] = &["structure", "num", "den"];
 /// Written by the tool beside the controller; accepted and ignored on input.
 const CONTROLLER_OUTPUT_KEYS: &[&str] = &["implied_amplifier_gain_a_per_v"];
 
@@ -34,10 +34,30 @@ fn structure(ctx: &Ctx, t: &Table) -> R<Structure> {
     }
 }
 
-/// The `controller:` of a spec: the structure to synthesize.
-pub(super) fn spec_structure(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Structure> {
+/// The `controller:` of a spec: the structure to synthesize, and a fixed loop's num/den
+/// (only a fixed loop gives them).
+pub(super) fn spec_controller(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<SearchedController> {
     let t = ctx.table(v, path, SPEC_CONTROLLER_KEYS, &[])?;
-    structure(ctx, &t)
+    let s = structure(ctx, &t)?;
+    if s != Structure::Fixed {
+        if let Some(key) = ["num", "den"].into_iter().find(|k| t.get(k).is_some()) {
+            return Err(ctx.at(
+                &t.path_of(key),
+                format!(
+                    "a `{}` spec searches its parameters: `{key}` belongs to `structure: fixed`",
+                    s.name()
+                ),
+            ));
+        }
+    }
+    Ok(match s {
+        Structure::PiDoubleLag => SearchedController::PiDoubleLag,
+        Structure::PiLeadLag => SearchedController::PiLeadLag,
+        Structure::Fixed => match fixed(ctx, &t, 1.0)? {
+            Controller::Fixed(f) => SearchedController::Fixed(f),
+            _ => unreachable!("`fixed` builds a fixed loop"),
+        },
+    })
 }
 
 /// The design's controller from `controller:` and `loop:` (at least one; where both are

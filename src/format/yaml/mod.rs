@@ -34,9 +34,8 @@ pub use limits::{MAX_INPUT_BYTES, MAX_NESTING_DEPTH};
 pub use sweep::{parse_sweep, plan_sweep, read_sweep, read_sweep_plan};
 pub use unit::{parse_unit, parse_unit_file, read_unit, read_unit_file, UnitFile};
 
-use crate::model::Structure;
 use crate::spec::{
-    DesignFile, InputError, Objective, Requirements, SearchBounds, Spec, DEFAULT_CROSS_ERROR_AT_HZ,
+    DesignFile, InputError, Objective, Requirements, SearchBounds, SearchedController, Spec,
 };
 use crate::util::fmt::yaml_float_text;
 use compensator::compensator;
@@ -60,33 +59,23 @@ pub fn parse_spec(file: &str, text: &str) -> Result<Spec, InputError> {
 
     let name = spec_name(&ctx, &top)?;
     let gyro = gyro(&ctx, ctx.require(&top, "gyro")?, top.path_of("gyro"))?;
-    if let Some(v) = top.get("controller") {
-        let path = top.path_of("controller");
-        let s = controller::spec_structure(&ctx, v, path.clone())?;
-        if s != Structure::PiDoubleLag {
-            let mut p = path;
-            p.push("structure".into());
-            return Err(ctx.at(
-                &p,
-                format!(
-                    "synthesis of the `{}` structure is not available in this version (only \
-                     `pi_double_lag`); `dtg-synth verify`, `report`, `compare` and `export` \
-                     take a design file with it",
-                    s.name()
-                ),
-            ));
-        }
-    }
+    let controller = match top.get("controller") {
+        Some(v) => controller::spec_controller(&ctx, v, top.path_of("controller"))?,
+        None => SearchedController::PiDoubleLag,
+    };
     let requirements = match top.get("requirements") {
         Some(v) => requirements(&ctx, v, top.path_of("requirements"))?,
-        None => Requirements {
-            cross_error_at_hz: DEFAULT_CROSS_ERROR_AT_HZ,
-            ..Requirements::default()
-        },
+        None => Requirements::default(),
     };
     let search = match top.get("search") {
-        Some(v) => search(&ctx, v, top.path_of("search"), &gyro)?,
-        None => SearchBounds::default_for(&gyro),
+        Some(v) => search(
+            &ctx,
+            v,
+            top.path_of("search"),
+            &gyro,
+            controller.structure(),
+        )?,
+        None => SearchBounds::default_for_structure(&gyro, controller.structure()),
     };
     let objective = match top.get("objective") {
         Some(v) => objective(&ctx, v, top.path_of("objective"))?,
@@ -106,6 +95,7 @@ pub fn parse_spec(file: &str, text: &str) -> Result<Spec, InputError> {
         None => None,
     };
     let spec = Spec {
+        controller,
         name,
         gyro,
         requirements,

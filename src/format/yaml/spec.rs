@@ -5,7 +5,7 @@ use super::ctx::{
     describe, fmt_num, is_none, name_string, nonempty_string, ranges, Ctx, Range, Rule, Table, R,
 };
 use crate::model::catalog;
-use crate::model::{Gyro, LoopParams};
+use crate::model::{Gyro, LoopParams, Structure};
 use crate::spec::ranges::check_tolerance_pct;
 use crate::spec::validate::{
     check_at_in_band, check_bounds, check_catalog_gain, check_order, check_sample_rate,
@@ -28,7 +28,7 @@ pub(super) const GYRO_KEYS: &[&str] = &[
 ];
 pub(super) const LOOP_KEYS: &[&str] = &["K", "T1", "T2"];
 use crate::spec::requirement_keys;
-pub(super) const SEARCH_KEYS: &[&str] = &["K", "T1", "T2"];
+pub(super) const SEARCH_KEYS: &[&str] = &["K", "T1", "T2", "T3", "T4"];
 pub(super) const COMPENSATOR_SPEC_KEYS: &[&str] = &[
     "order",
     "band_hz",
@@ -145,20 +145,34 @@ pub(super) fn requirements(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Require
     Ok(req)
 }
 
-pub(super) fn search(ctx: &Ctx, v: &Value, path: Vec<String>, gyro: &Gyro) -> R<SearchBounds> {
+pub(super) fn search(
+    ctx: &Ctx,
+    v: &Value,
+    path: Vec<String>,
+    gyro: &Gyro,
+    structure: Structure,
+) -> R<SearchBounds> {
     let t = ctx.table(v, path, SEARCH_KEYS, &[])?;
-    let mut b = SearchBounds::default_for(gyro);
-    for (key, slot, range) in [
-        ("K", &mut b.k, ranges::LOOP_GAIN),
-        ("T1", &mut b.t1, ranges::TIME_CONSTANT),
-        ("T2", &mut b.t2, ranges::TIME_CONSTANT),
-    ] {
-        if let Some(x) = t.get(key) {
-            let p = t.path_of(key);
-            let [lo, hi] = ctx.pair(x, &p)?;
-            check_bounds(range, [lo, hi]).map_err(|m| ctx.at(&p, m))?;
-            *slot = [lo, hi];
+    let mut b = SearchBounds::default_for_structure(gyro, structure);
+    let params = structure.params();
+    for key in SEARCH_KEYS {
+        let Some(x) = t.get(key) else { continue };
+        let p = t.path_of(key);
+        if !params.iter().any(|q| q.name == *key) {
+            let names: Vec<&str> = params.iter().map(|q| q.name).collect();
+            return Err(ctx.at(
+                &p,
+                format!(
+                    "`{}` has no parameter {key} (its parameters: {})",
+                    structure.name(),
+                    names.join(", ")
+                ),
+            ));
         }
+        let [lo, hi] = ctx.pair(x, &p)?;
+        check_bounds(ranges::controller_param(structure, key), [lo, hi])
+            .map_err(|m| ctx.at(&p, m))?;
+        *b.range_mut(key).expect("a search key is a parameter") = [lo, hi];
     }
     Ok(b)
 }

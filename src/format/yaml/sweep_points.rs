@@ -130,7 +130,8 @@ impl Expansion {
     /// The search bounds of search combination `b` for gyro `g`.
     pub(super) fn bounds_at(&self, ctx: &Ctx, g: &Gyro, b: usize) -> R<SearchBounds> {
         let combo = combo_at(&self.search_axes, b);
-        search(ctx, &mapping_of(&combo), self.search_path.clone(), g).map_err(|mut e| {
+        let s = crate::model::Structure::PiDoubleLag;
+        search(ctx, &mapping_of(&combo), self.search_path.clone(), g, s).map_err(|mut e| {
             if combos(&self.search_axes) > 1 {
                 e.message = format!("with {}: {}", describe_combo(&combo), e.message);
             }
@@ -184,6 +185,7 @@ impl PointSource for Expansion {
                 _ => self.bounds_at(&ctx, &self.gyros[g], b)?,
             };
             let spec = Spec {
+                controller: Default::default(),
                 name: self.name.clone(),
                 gyro: self.gyros[g].clone(),
                 requirements: req.clone(),

@@ -33,22 +33,32 @@ pub struct Param {
     pub name: &'static str,
     pub unit: &'static str,
     pub meaning: &'static str,
+    /// Default search bounds [min, max] in `unit` (times the gyro's catalog gain
+    /// K_as·K_amp·K_tq where `per_catalog_gain`): every Table 1 loop by a decade.
+    pub default_search: [f64; 2],
+    pub per_catalog_gain: bool,
 }
 
 const K_LOOP: Param = Param {
     name: "K",
     unit: "N·m/rad",
     meaning: "loop gain K = K_as·K_amp·K_tq",
+    default_search: [0.1, 10.0],
+    per_catalog_gain: true,
 };
 const T1: Param = Param {
     name: "T1",
     unit: "s",
     meaning: "integrator / lead time constant",
+    default_search: [5e-4, 0.3],
+    per_catalog_gain: false,
 };
 const T2: Param = Param {
     name: "T2",
     unit: "s",
     meaning: "lag time constant",
+    default_search: [3e-5, 5e-3],
+    per_catalog_gain: false,
 };
 
 impl Structure {
@@ -79,21 +89,27 @@ impl Structure {
                 K_LOOP,
                 T1,
                 T2,
+                // T3 from 0 and T4 as T2: the box holds the paper's loop (T3 = 0, T4 = T2)
                 Param {
                     name: "T3",
                     unit: "s",
                     meaning: "lead-lag zero time constant (0: none)",
+                    default_search: [0.0, 5e-3],
+                    per_catalog_gain: false,
                 },
                 Param {
                     name: "T4",
                     unit: "s",
                     meaning: "lead-lag pole time constant",
+                    ..T2
                 },
             ],
             Structure::Fixed => &[Param {
                 name: "K",
                 unit: "1",
                 meaning: "gain factor on num/den (1: the loop as given)",
+                default_search: [0.1, 10.0],
+                per_catalog_gain: false,
             }],
         }
     }

@@ -109,7 +109,7 @@ fn requirement_entries(r: &Requirements) -> Vec<Entry> {
     let red = Role::Requirement.color();
     let short = crate::util::fmt::short;
     let mut v = Vec::new();
-    if let Some(bw) = r.bandwidth_hz {
+    if let Some(bw) = r.limit(crate::spec::Requirement::BandwidthHz) {
         v.push((
             format!(
                 "min bandwidth {} Hz (main stays out of the shade)",
@@ -118,13 +118,13 @@ fn requirement_entries(r: &Requirements) -> Vec<Entry> {
             Sample::Line(solid(red, px(2)), Dash::Solid),
         ));
     }
-    if let Some(pk) = r.peak_db {
+    if let Some(pk) = r.limit(crate::spec::Requirement::PeakDb) {
         v.push((
             format!("peak limit {} dB (main)", short(pk)),
             Sample::Line(solid(red, px(2)), Dash::Dashed),
         ));
     }
-    if let Some(pct) = r.cross_error_pct {
+    if let Some(pct) = r.limit(crate::spec::Requirement::CrossErrorPct) {
         let what = format!(
             "cross limit {} % = {} dB",
             short(pct),
@@ -268,8 +268,11 @@ fn phase_panel(
 fn requirement_levels_db(req: Option<&Requirements>) -> Vec<f64> {
     let mut v = Vec::new();
     if let Some(r) = req {
-        v.extend(r.peak_db);
-        v.extend(r.cross_error_pct.map(|p| db(p / 100.0)));
+        v.extend(r.limit(crate::spec::Requirement::PeakDb));
+        v.extend(
+            r.limit(crate::spec::Requirement::CrossErrorPct)
+                .map(|p| db(p / 100.0)),
+        );
     }
     v
 }
@@ -283,7 +286,7 @@ fn requirements<'a, 'b: 'a>(
     ymin: f64,
 ) -> PlotResult<()> {
     let red = Role::Requirement.color();
-    if let Some(bw) = r.bandwidth_hz {
+    if let Some(bw) = r.limit(crate::spec::Requirement::BandwidthHz) {
         ch.draw_series(std::iter::once(Rectangle::new(
             [(lo, -3.0), (bw, ymin)],
             red.mix(0.10).filled(),
@@ -295,7 +298,7 @@ fn requirements<'a, 'b: 'a>(
         ))
         .map_err(perr)?;
     }
-    if let Some(pk) = r.peak_db {
+    if let Some(pk) = r.limit(crate::spec::Requirement::PeakDb) {
         let st = solid(red, px(2));
         ch.draw_series(DashedLineSeries::new(
             vec![(lo, pk), (hi, pk)],
@@ -305,7 +308,7 @@ fn requirements<'a, 'b: 'a>(
         ))
         .map_err(perr)?;
     }
-    if let Some(pct) = r.cross_error_pct {
+    if let Some(pct) = r.limit(crate::spec::Requirement::CrossErrorPct) {
         let l = db(pct / 100.0);
         match r.cross_error_band_hz {
             Some([a, b]) => {

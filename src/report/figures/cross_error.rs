@@ -74,7 +74,7 @@ pub fn cross_error_svg(traces: &[Trace], req: Option<&Requirements>) -> PlotResu
                 .collect()
         })
         .collect();
-    let limit = req.and_then(|r| r.cross_error_pct);
+    let limit = req.and_then(|r| r.limit(crate::spec::Requirement::CrossErrorPct));
     // at most 6 decades below the largest value, so the fall past the nutation does not
     // squash the band
     let top = curves.iter().flatten().fold(0.0f64, |a, &b| a.max(b));

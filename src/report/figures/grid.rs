@@ -71,13 +71,13 @@ pub(super) fn freq_range_hz(traces: &[Trace], req: Option<&Requirements>) -> (f6
 pub(super) fn requirement_freqs_hz(req: Option<&Requirements>) -> Vec<f64> {
     let mut v = Vec::new();
     if let Some(r) = req {
-        if r.cross_error_pct.is_some() {
+        if r.limit(crate::spec::Requirement::CrossErrorPct).is_some() {
             match r.cross_error_band_hz {
                 Some([a, b]) => v.extend([a, b]),
                 None => v.push(r.cross_error_at_hz),
             }
         }
-        v.extend(r.bandwidth_hz);
+        v.extend(r.limit(crate::spec::Requirement::BandwidthHz));
     }
     v.retain(|f| f.is_finite() && *f > 0.0);
     v
@@ -167,11 +167,12 @@ mod tests {
         }];
         // nutation H/A of MG-4 by hand, Hz
         let nut_hz = rs.gyro.h / rs.gyro.a / TAU;
-        let mut req = Requirements {
-            cross_error_pct: Some(5.0),
-            cross_error_band_hz: Some([0.05, 20.0]),
-            bandwidth_hz: Some(60.0),
-            ..Requirements::default()
+        let mut req = {
+            let mut r = Requirements::default();
+            r.set_limit(crate::spec::Requirement::CrossErrorPct, Some(5.0));
+            r.set_limit(crate::spec::Requirement::BandwidthHz, Some(60.0));
+            r.cross_error_band_hz = Some([0.05, 20.0]);
+            r
         };
         let (lo, hi) = freq_range_hz(&t, Some(&req));
         assert!(lo <= 0.05 / 1.5 && hi >= 2.0 * nut_hz, "{lo} {hi} {nut_hz}");

@@ -132,8 +132,8 @@ pub fn sensitivity_svg_known(
     let top = rob
         .iter()
         .flat_map(|r| [r.sensitivity.peak_db, r.complementary.peak_db])
-        .chain(req.and_then(|r| r.sensitivity_peak_db))
-        .chain(req.and_then(|r| r.complementary_peak_db))
+        .chain(req.and_then(|r| r.limit(crate::spec::Requirement::SensitivityPeakDb)))
+        .chain(req.and_then(|r| r.limit(crate::spec::Requirement::ComplementaryPeakDb)))
         .filter(|v| v.is_finite())
         .fold(0.0f64, f64::max);
     let ytop = (top / 5.0).ceil() * 5.0 + 10.0;
@@ -271,7 +271,7 @@ fn requirement_lines(
 ) -> PlotResult<()> {
     let red = RGBColor(200, 0, 0);
     let Some(r) = req else { return Ok(()) };
-    if let Some(l) = r.sensitivity_peak_db {
+    if let Some(l) = r.limit(crate::spec::Requirement::SensitivityPeakDb) {
         ch.draw_series(LineSeries::new(vec![(f.0, l), (f.1, l)], solid(red, px(2))))
             .map_err(perr)?
             .label(format!("requirement: peak S <= {} dB", fixed(l, 1)))
@@ -279,7 +279,7 @@ fn requirement_lines(
                 PathElement::new(vec![(x, y), (x + px(24) as i32, y)], solid(red, px(2)))
             });
     }
-    if let Some(l) = r.complementary_peak_db {
+    if let Some(l) = r.limit(crate::spec::Requirement::ComplementaryPeakDb) {
         ch.draw_series(DashedLineSeries::new(
             vec![(f.0, l), (f.1, l)],
             px(7),

@@ -297,14 +297,18 @@ mod tests {
     fn scopes_and_values() {
         let ul = unit();
         let m = verify_unit(&ul, &[20.0]);
-        let req = Requirements {
-            gain_margin_db: Some(1000.0),
-            cross_error_pct: Some(100.0),
-            cross_error_band_hz: Some([0.0, 20.0]),
-            overshoot_pct: Some(50.0),
-            simultaneous_gain_margin_db: Some(1.0),
-            min_damping: Some(0.0),
-            ..Requirements::default()
+        let req = {
+            let mut r = Requirements::default();
+            r.set_limit(crate::spec::Requirement::GainMarginDb, Some(1000.0));
+            r.set_limit(crate::spec::Requirement::CrossErrorPct, Some(100.0));
+            r.set_limit(crate::spec::Requirement::OvershootPct, Some(50.0));
+            r.cross_error_band_hz = Some([0.0, 20.0]);
+            r.set_limit(
+                crate::spec::Requirement::SimultaneousGainMarginDb,
+                Some(1.0),
+            );
+            r.set_limit(crate::spec::Requirement::MinDamping, Some(0.0));
+            r
         };
         let c = check_unit(&req, &ul, &m);
         let scopes: Vec<(Requirement, Scope)> = c

@@ -7,7 +7,7 @@
 #![no_main]
 
 use dtg_synth::model::{Gyro, LoopParams};
-use dtg_synth::spec::Requirements;
+use dtg_synth::spec::{Requirement, Requirements};
 use dtg_synth::format::yaml::{is_design, parse_design, parse_spec};
 use libfuzzer_sys::fuzz_target;
 
@@ -44,13 +44,13 @@ fn check_requirements(r: &Requirements) {
             within(x, lo, hi, what);
         }
     };
-    opt(r.bandwidth_hz, 1e-6, 1e7, "bandwidth_hz");
-    opt(r.gain_margin_db, 0.0, 200.0, "gain_margin_db");
-    opt(r.phase_margin_deg, 0.0, 180.0, "phase_margin_deg");
-    assert!(r.phase_margin_deg.is_none_or(|x| x < 180.0));
-    opt(r.cross_error_pct, 1e-9, 1e4, "cross_error_pct");
-    opt(r.peak_db, 0.0, 200.0, "peak_db");
-    opt(r.overshoot_pct, 0.0, 1e4, "overshoot_pct");
+    opt(r.limit(Requirement::BandwidthHz), 1e-6, 1e7, "bandwidth_hz");
+    opt(r.limit(Requirement::GainMarginDb), 0.0, 200.0, "gain_margin_db");
+    opt(r.limit(Requirement::PhaseMarginDeg), 0.0, 180.0, "phase_margin_deg");
+    assert!(r.limit(Requirement::PhaseMarginDeg).is_none_or(|x| x < 180.0));
+    opt(r.limit(Requirement::CrossErrorPct), 1e-9, 1e4, "cross_error_pct");
+    opt(r.limit(Requirement::PeakDb), 0.0, 200.0, "peak_db");
+    opt(r.limit(Requirement::OvershootPct), 0.0, 1e4, "overshoot_pct");
     within(r.cross_error_at_hz, 1e-6, 1e7, "cross_error_at_hz");
     if let Some([lo, hi]) = r.cross_error_band_hz {
         within(lo, 0.0, 1e7, "cross_error_band_hz lo");

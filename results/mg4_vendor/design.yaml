@@ -1,0 +1,290 @@
+generated_by: dtg-synth 0.1.0 from specs/mg4_vendor.yaml; regenerate with `dtg-synth specs/mg4_vendor.yaml`
+name: mg4_vendor
+gyro: MG-4
+controller:
+  structure: fixed
+  params:
+    K: 1.5044322705654876
+  num:
+  - 0.00468
+  - 0.312
+  den:
+  - 1.5e-8
+  - 0.00003
+  - 0.015
+  - 0.0
+requirements:
+  bandwidth_hz: 60.0
+  gain_margin_db: 10.0
+  phase_margin_deg: 45.0
+  cross_error_at_hz: 20.0
+  peak_db: 3.0
+status: met
+objective:
+  name: min_cross_error
+  value: 6.4918983651257385
+  unit: '%'
+checks:
+- requirement: stable
+  kind: max
+  limit: 0.0
+  value: -26.407050667786304
+  unit: 1/s
+  met: true
+  note: max real part of the closed-loop poles; stable if < 0
+- requirement: bandwidth_hz
+  kind: min
+  limit: 60.0
+  value: 87.69230442453889
+  unit: Hz
+  met: true
+  note: -3 dB of the main channel (loop outputs)
+- requirement: gain_margin_db
+  kind: min
+  limit: 10.0
+  value: 13.783110957807256
+  unit: dB
+  met: true
+  note: loop-at-a-time, minimum over phase crossovers, at 148.2 Hz
+- requirement: phase_margin_deg
+  kind: min
+  limit: 45.0
+  value: 45.00000000086271
+  unit: deg
+  met: true
+  note: loop-at-a-time, minimum over gain crossovers, at 47.16 Hz
+- requirement: peak_db
+  kind: max
+  limit: 3.0
+  value: 2.4947217232255956
+  unit: dB
+  met: true
+  note: max |main| (loop outputs), at 37.80 Hz
+active_constraints: []
+metrics:
+  stable: true
+  bandwidth_hz: 87.69230442453889
+  bandwidth_above_range: false
+  peak_db: 2.4947217232255956
+  peak_hz: 37.79847871715786
+  gain_margin_db: 13.783110957807256
+  gain_margin_hz: 148.16518863250747
+  phase_margin_deg: 45.00000000086271
+  phase_margin_hz: 47.15851756594422
+  simultaneous_gain_margin_db: 11.641919675170032
+  simultaneous_phase_margin_deg: 42.46015769008508
+  disk_margin_db: 6.337519355077481
+  disk_margin_deg: 38.52392015315354
+  sensitivity_peak_db: 5.086938209480269
+  complementary_peak_db: 2.81309718511463
+  min_damping: 0.008855327318539476
+  min_decay_rate_per_s: 26.407050667786304
+  simultaneous_gain_margin_hz: 148.16518863250747
+  simultaneous_phase_margin_hz: 51.58519860503408
+  disk_margin_alpha: 0.6988996994258643
+  disk_margin_hz: 70.16303520228968
+  sensitivity_peak_hz: 79.74379977424873
+  complementary_peak_hz: 49.20015304828444
+  cross_error_pct:
+    '20': 6.4918983651257385
+  overshoot_pct: 31.3881381169349
+  settling_time_s: 0.03475315693125102
+  peak_time_s: 0.009419709256529041
+  poles:
+  - re: -86.67111456313044
+    im: -0.9941178994606661
+    freq_hz: 13.79504366105085
+    damping: 0.9999342260113867
+  - re: -86.67111456313044
+    im: 0.9941178994606661
+    freq_hz: 13.79504366105085
+    damping: 0.9999342260113867
+  - re: -212.52228053405688
+    im: -295.3219173882313
+    freq_hz: 57.90719892397045
+    damping: 0.5841065030371612
+  - re: -212.52228053405688
+    im: 295.3219173882313
+    freq_hz: 57.90719892397045
+    damping: 0.5841065030371612
+  - re: -251.86602527156995
+    im: -393.3279565786069
+    freq_hz: 74.33462361417492
+    damping: 0.5392604545485937
+  - re: -251.86602527156995
+    im: 393.3279565786069
+    freq_hz: 74.33462361417492
+    damping: 0.5392604545485937
+  - re: -1422.533528963458
+    im: -80.93569929270559
+    freq_hz: 226.76939099016442
+    damping: 0.9983853722935292
+  - re: -1422.533528963458
+    im: 80.93569929270559
+    freq_hz: 226.76939099016442
+    damping: 0.9983853722935292
+  - re: -26.407050667786304
+    im: -2981.935542202874
+    freq_hz: 474.60839052864094
+    damping: 0.008855327318539476
+  - re: -26.407050667786304
+    im: 2981.935542202874
+    freq_hz: 474.60839052864094
+    damping: 0.008855327318539476
+  loop_at_a_time:
+    gain_margin_db: 13.783110957807256
+    gain_margin_hz: 148.16518863250747
+    phase_margin_deg: 45.00000000086271
+    phase_margin_hz: 47.15851756594422
+    gain_crossings:
+    - freq_hz: 47.15851756594422
+      phase_margin_deg: 45.00000000086271
+    - freq_hz: 474.51752929270015
+      phase_margin_deg: -108.39529175361565
+    - freq_hz: 477.4388336959002
+      phase_margin_deg: -179.0217995807305
+    phase_crossings:
+    - freq_hz: 148.16518863250747
+      gain_margin_db: 13.783110957807256
+  simultaneous:
+    gain_margin_db: 11.641919675170032
+    gain_margin_hz: 148.16518863250747
+    phase_margin_deg: 42.46015769008508
+    phase_margin_hz: 51.58519860503408
+    gain_crossings:
+    - freq_hz: -43.66953061290695
+      phase_margin_deg: -45.65670430310183
+    - freq_hz: 51.58519860503408
+      phase_margin_deg: 42.46015769008508
+    - freq_hz: 472.3302578727357
+      phase_margin_deg: -54.043665700102395
+    - freq_hz: 482.30746695214896
+      phase_margin_deg: 125.26413047712296
+    phase_crossings:
+    - freq_hz: -148.16518863250744
+      gain_margin_db: 17.216446102147323
+    - freq_hz: 148.16518863250747
+      gain_margin_db: 11.641919675170032
+  freq_range_hz:
+  - 0.010610329539459692
+  - 477464.829275686
+catalog_metrics:
+  loop:
+    K: 0.312
+    T1: 0.015
+    T2: 0.001
+  met: true
+  metrics:
+    stable: true
+    bandwidth_hz: 60.29307754702355
+    bandwidth_above_range: false
+    peak_db: 2.4842353338988357
+    peak_hz: 20.985891450024322
+    gain_margin_db: 17.409759620127346
+    gain_margin_hz: 148.16518863250744
+    phase_margin_deg: 48.99025835440469
+    phase_margin_hz: 33.358138864812624
+    simultaneous_gain_margin_db: 15.189372487356279
+    simultaneous_phase_margin_deg: 48.19843323505296
+    disk_margin_db: 8.08032226961098
+    disk_margin_deg: 46.9472165979365
+    sensitivity_peak_db: 3.5983479635770683
+    complementary_peak_db: 2.525966548509307
+    min_damping: 0.00580167380718825
+    min_decay_rate_per_s: 17.3354151160965
+    simultaneous_gain_margin_hz: 148.16518863250747
+    simultaneous_phase_margin_hz: 35.5523509244601
+    disk_margin_alpha: 0.8685295529588655
+    disk_margin_hz: 46.68720895494831
+    sensitivity_peak_hz: 63.73219621660023
+    complementary_peak_hz: -20.40527945570097
+    cross_error_pct:
+      '20': 7.41290218562352
+    overshoot_pct: 27.770969174338724
+    settling_time_s: 0.037895092635004284
+    peak_time_s: 0.013652031954043745
+    poles:
+    - re: -118.75715409605624
+      im: -8.868327042753462
+      freq_hz: 18.9534152158259
+      damping: 0.9972233440088054
+    - re: -118.75715409605624
+      im: 8.868327042753462
+      freq_hz: 18.9534152158259
+      damping: 0.9972233440088054
+    - re: -194.5151451709062
+      im: -127.14623420558385
+      freq_hz: 36.985056514237726
+      damping: 0.8370420320506949
+    - re: -194.5151451709062
+      im: 127.14623420558385
+      freq_hz: 36.985056514237726
+      damping: 0.8370420320506949
+    - re: -314.3458006270748
+      im: -196.71001054219607
+      freq_hz: 59.01797295819695
+      damping: 0.8477025811343084
+    - re: -314.3458006270748
+      im: 196.71001054219607
+      freq_hz: 59.01797295819695
+      damping: 0.8477025811343084
+    - re: -1355.0464849898658
+      im: -66.38419095847478
+      freq_hz: 215.92099170568605
+      damping: 0.9988021289722322
+    - re: -1355.0464849898658
+      im: 66.38419095847478
+      freq_hz: 215.92099170568605
+      damping: 0.9988021289722322
+    - re: -17.3354151160965
+      im: -2987.952087579125
+      freq_hz: 475.55534798566407
+      damping: 0.00580167380718825
+    - re: -17.3354151160965
+      im: 2987.952087579125
+      freq_hz: 475.55534798566407
+      damping: 0.00580167380718825
+    loop_at_a_time:
+      gain_margin_db: 17.409759620127346
+      gain_margin_hz: 148.16518863250744
+      phase_margin_deg: 48.99025835440469
+      phase_margin_hz: 33.358138864812624
+      gain_crossings:
+      - freq_hz: 33.358138864812624
+        phase_margin_deg: 48.99025835440469
+      - freq_hz: 475.5165705273608
+        phase_margin_deg: -108.53510966371346
+      - freq_hz: 477.4533457911128
+        phase_margin_deg: -179.3511558322718
+      phase_crossings:
+      - freq_hz: 148.16518863250744
+        gain_margin_db: 17.409759620127346
+    simultaneous:
+      gain_margin_db: 15.189372487356279
+      gain_margin_hz: 148.16518863250747
+      phase_margin_deg: 48.19843323505296
+      phase_margin_hz: 35.5523509244601
+      gain_crossings:
+      - freq_hz: -31.527867133181097
+        phase_margin_deg: -48.99001607041566
+      - freq_hz: 35.5523509244601
+        phase_margin_deg: 48.19843323505296
+      - freq_hz: 474.08712771362644
+        phase_margin_deg: -54.16744680531053
+      - freq_hz: 480.7137506608522
+        phase_margin_deg: 125.3729704598205
+      phase_crossings:
+      - freq_hz: -148.16518863250747
+        gain_margin_db: 20.763898914333573
+      - freq_hz: 148.16518863250747
+        gain_margin_db: 15.189372487356279
+    freq_range_hz:
+    - 0.010610329539459692
+    - 477464.829275686
+search_record:
+  convex_solves: 0
+  clarabel_iterations: 0
+  outer_iterations: 0
+  evaluations: 164
+  grid_refinements: 0
+  grid_points: 0
