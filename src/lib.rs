@@ -2,9 +2,9 @@
 //! gyroscopes working as two-axis rate sensors.
 //!
 //! Layers, lowest first; a module imports only from layers below it (`tests/layering.rs`):
-//! `util` -> `model` -> `spec` -> `verify` -> `synthesis` -> `format` -> `report`, `sweep`
-//! -> `output`; the `dtg-synth` binary sits on top. docs/development.md ("Architecture") says what
-//! each layer owns.
+//! `util` -> `model` -> `spec` -> `verify` -> `synthesis` -> `calibrate` -> `format` ->
+//! `report`, `sweep` -> `output`; the `dtg-synth` binary sits on top. docs/development.md
+//! ("Architecture") says what each layer owns.
 //!
 //! The common path, re-exported here: read a spec ([`read_spec`]), [`synthesize`] it,
 //! [`verify`] a loop and [`check`] it against the spec's [`Requirements`], or run the
@@ -12,6 +12,7 @@
 
 // `!(x > 0.0)` is how this crate says "not positive, or NaN": deliberate, not a slip.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
+pub mod calibrate;
 pub mod format;
 pub mod model;
 pub mod output;

@@ -2,13 +2,13 @@
 //! intervals cover the true parameters at about the stated rate over many noisy simulated
 //! units, and `dtg-synth calibrate` end to end on a bench-sim record.
 
+use dtg_synth::calibrate::{
+    demodulate, fit, pool_sigma, Demodulated, Identifiable, Observation, PARAM_NAMES,
+};
 use dtg_synth::model::adc::{table2, AdcModule};
 use dtg_synth::model::bench_sim::{simulate_bench, tests_of_plan, AdcModel, BenchSimOptions};
 use dtg_synth::model::catalog;
 use dtg_synth::model::unit::{Unit, UnitLoop};
-use dtg_synth::synthesis::calibrate::{
-    demodulate, fit, pool_sigma, Demodulated, Identifiable, Observation, PARAM_NAMES,
-};
 use dtg_synth::util::rng::SplitMix64;
 use std::time::Instant;
 
@@ -265,12 +265,10 @@ fn binary_end_to_end_on_a_bench_sim_record() {
     let v = |n: &str| y["fitted"][n]["value"].as_f64().unwrap();
     let logp = PARAM_NAMES.map(|n| v(n).ln());
     let fitted = Identifiable::from_log(&logp).representative(&d.controller);
-    let want =
-        dtg_synth::synthesis::calibrate::worst_cross_error_pct(&fitted, Some(&c), [0.1, 20.0], 400);
+    let want = dtg_synth::calibrate::worst_cross_error_pct(&fitted, Some(&c), [0.1, 20.0], 400);
     let got = y["predicted_worst_cross_error_pct"].as_f64().unwrap();
     assert!((got / want - 1.0).abs() < 1e-6, "{got} vs {want}");
-    let none =
-        dtg_synth::synthesis::calibrate::worst_cross_error_pct(&fitted, None, [0.1, 20.0], 400);
+    let none = dtg_synth::calibrate::worst_cross_error_pct(&fitted, None, [0.1, 20.0], 400);
     assert!(got < 0.1 * none, "{got} vs uncompensated {none}");
     assert!(stdout.contains("predicted worst cross"), "{stdout}");
 }

@@ -5,13 +5,13 @@
 //! the cross voltage of `model::bench_plan`), determinism, the README naming every file,
 //! and the committed results/calibration/ equal to what the command writes.
 
+use dtg_synth::calibrate::study::{run_study, Study, StudyConfig};
+use dtg_synth::calibrate::PARAM_NAMES;
 use dtg_synth::format::yaml::read_design;
 use dtg_synth::model::testbench::{bench_plan, BenchOptions};
 use dtg_synth::model::RateSensor;
 use dtg_synth::report::calibration;
 use dtg_synth::spec::DesignFile;
-use dtg_synth::synthesis::calibrate::study::{run_study, Study, StudyConfig};
-use dtg_synth::synthesis::calibrate::PARAM_NAMES;
 use std::path::Path;
 use std::sync::OnceLock;
 

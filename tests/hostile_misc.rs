@@ -28,7 +28,7 @@ fn a_unit_files_compensator_is_checked_like_a_designs() {
     let t = tempfile::tempdir().unwrap();
     let d = t.path().join("d.yaml");
     fs::write(&d, DESIGN).unwrap();
-    let names = dtg_synth::synthesis::calibrate::PARAM_NAMES;
+    let names = dtg_synth::calibrate::PARAM_NAMES;
     let many = vec!["1"; 1000].join(", ");
     for (comp, line, msg) in [
         (

@@ -13,10 +13,11 @@ const LAYERS: &[(&str, u32)] = &[
     ("spec", 2),
     ("verify", 3),
     ("synthesis", 4),
-    ("format", 5),
-    ("report", 6),
-    ("sweep", 6),
-    ("output", 7),
+    ("calibrate", 5),
+    ("format", 6),
+    ("report", 7),
+    ("sweep", 7),
+    ("output", 8),
 ];
 
 fn rank(module: &str) -> Option<u32> {

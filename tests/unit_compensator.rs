@@ -3,13 +3,13 @@
 //! cross error over 0.1-20 Hz (true UnitLoop, both axes, 400 log points) below what the
 //! nominal design's compensator (results/mg4_comp/design.yaml) gives, for every unit.
 
-use dtg_synth::model::adc::table2;
-use dtg_synth::model::bench_sim::{simulate_bench, tests_of_plan, AdcModel, BenchSimOptions};
-use dtg_synth::model::unit::{Unit, UnitLoop};
-use dtg_synth::synthesis::calibrate::{
+use dtg_synth::calibrate::{
     default_unit_spec, demodulate, fit, pool_sigma, unit_compensator, worst_cross_error_pct,
     Demodulated, Identifiable, Observation, UNIT_BAND_HZ,
 };
+use dtg_synth::model::adc::table2;
+use dtg_synth::model::bench_sim::{simulate_bench, tests_of_plan, AdcModel, BenchSimOptions};
+use dtg_synth::model::unit::{Unit, UnitLoop};
 use dtg_synth::util::rng::SplitMix64;
 
 const RESISTOR_OHM: f64 = 100.0;

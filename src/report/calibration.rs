@@ -1,16 +1,16 @@
 //! results/calibration/ (issue 15, point 4): the README, CSV data and SVG figures of the
-//! closed-loop calibration study ([`crate::synthesis::calibrate::study`]), all generated
+//! closed-loop calibration study ([`crate::calibrate::study`]), all generated
 //! from the study's numbers, deterministically, and written all-or-none with
 //! [`crate::util::io::write_all_atomic`].
 
-use crate::report::figures::{coverage_svg, loglog_svg, LegendAt, LogLogChart, Mark, Series};
-use crate::synthesis::calibrate::resolution::{
+use crate::calibrate::resolution::{
     closed_form_threshold_v, ResolutionStudy, SweepSeries, DELTA, Z95,
 };
-use crate::synthesis::calibrate::study::{
+use crate::calibrate::study::{
     binomial_band, median, CompRecord, CoverageRun, LoopComparison, Study, BOX_PCT,
 };
-use crate::synthesis::calibrate::PARAM_NAMES;
+use crate::calibrate::PARAM_NAMES;
+use crate::report::figures::{coverage_svg, loglog_svg, LegendAt, LogLogChart, Mark, Series};
 use crate::util::fmt::{fixed, sig};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};

@@ -33,7 +33,6 @@
 
 mod basins;
 mod batch;
-pub mod calibrate;
 mod cancel;
 pub mod compensator;
 mod evaluator;

@@ -1,19 +1,19 @@
 //! `dtg-synth calibrate RECORD --design DESIGN.yaml [--out DIR]`: fit one unit's
 //! identifiable parameters to its bench record (issue 15; docs/calibration.md) and print
 //! them beside the design's nominal ones, with each test's measured errors and residuals;
-//! a fit the library's judgement (`synthesis::calibrate::judge`) refuses exits 1 and writes
+//! a fit the library's judgement (`calibrate::judge`) refuses exits 1 and writes
 //! nothing.
 use crate::{input_error, EXIT_INPUT, EXIT_OK};
+use dtg_synth::calibrate::{
+    check_fit, check_signal, default_unit_spec, fit, test_errors, unit_compensator,
+    worst_cross_error_pct, CalibrationFit, Identifiable, Observation, PARAM_NAMES, PARAM_UNITS,
+    UNIT_BAND_HZ,
+};
 use dtg_synth::format::record::{self, Record};
 use dtg_synth::format::yaml;
 use dtg_synth::model::unit::{Unit, UnitLoop};
 use dtg_synth::report::calibration::fit_report::{fit_report, FitLoops};
 use dtg_synth::spec::DesignFile;
-use dtg_synth::synthesis::calibrate::{
-    check_fit, check_signal, default_unit_spec, fit, test_errors, unit_compensator,
-    worst_cross_error_pct, CalibrationFit, Identifiable, Observation, PARAM_NAMES, PARAM_UNITS,
-    UNIT_BAND_HZ,
-};
 use dtg_synth::synthesis::compensator::CompensatorDesign;
 use dtg_synth::util::fmt::yaml_sci;
 use dtg_synth::util::io::{create_dir_all, refuse_overwriting_inputs, write_all_atomic};
@@ -36,7 +36,7 @@ struct Row {
 }
 
 /// The identified parameters, then those fixed by taking K_tq,x as the design's (module
-/// doc of `synthesis::calibrate`): ln q = c·ln p + offset.
+/// doc of `calibrate`): ln q = c·ln p + offset.
 fn rows(f: &CalibrationFit, nominal: &Unit, ktq_x: f64) -> Vec<Row> {
     let nom = Identifiable::of_unit(nominal).values();
     let mut out: Vec<Row> = (0..5)

@@ -2,12 +2,12 @@
 //! (coverage of the fitted intervals with the Table 2 modules, unit-specific against fixed
 //! compensators, ADC-resolution sweep), written as README.md, CSV and SVG into DIR.
 use crate::{input_error, EXIT_INPUT, EXIT_OK};
+use dtg_synth::calibrate::study::{run_study, StudyConfig};
 use dtg_synth::format::yaml;
 use dtg_synth::model::testbench::{bench_plan, BenchOptions};
 use dtg_synth::model::RateSensor;
 use dtg_synth::report::{bench_freqs, calibration};
 use dtg_synth::spec::{DesignFile, Requirements, DEFAULT_CROSS_ERROR_AT_HZ};
-use dtg_synth::synthesis::calibrate::study::{run_study, StudyConfig};
 use std::path::PathBuf;
 use std::process::ExitCode;
 

@@ -3,11 +3,11 @@
 //! σ_max peaks and disk margin of the 2×2 loop, and the design's requirements on each.
 //! UNIT is a true-unit file or the unit.yaml written by `calibrate` (see [`load_unit`]).
 use crate::{guarded, input_error, EXIT_INPUT, EXIT_NOT_MET, EXIT_OK};
+use dtg_synth::calibrate::{Identifiable, UNIT_BAND_HZ};
 use dtg_synth::format::yaml;
 use dtg_synth::model::unit::{Axis, Unit, UnitLoop};
 use dtg_synth::model::Compensator;
 use dtg_synth::spec::{DesignFile, InputError, Requirements, DEFAULT_CROSS_ERROR_AT_HZ};
-use dtg_synth::synthesis::calibrate::{Identifiable, UNIT_BAND_HZ};
 use dtg_synth::util::fmt::{sci, sig, yaml_sci};
 use dtg_synth::util::quote::terminal;
 use dtg_synth::verify::unit::checks::{check_unit, Scope, UnitChecks};

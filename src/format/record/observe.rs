@@ -3,8 +3,8 @@
 //! the stated test frequencies within the noise the record states (docs/calibration.md).
 
 use super::{Record, RecordHeader, ResponseRow, SeriesData, RESPONSE_SIGMA_COLUMNS};
+use crate::calibrate::{demodulate, pool_sigma, Demodulated, Observation};
 use crate::model::unit::Axis;
-use crate::synthesis::calibrate::{demodulate, pool_sigma, Demodulated, Observation};
 use num_complex::Complex64;
 
 /// A sine fit whose residual rms exceeds the noise the record states by more than this

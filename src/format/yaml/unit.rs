@@ -3,10 +3,10 @@
 
 use super::ctx::{as_number, describe, name_or_file_stem, ranges, Ctx, Range, Rule, Table, R};
 use super::read_text;
+use crate::calibrate::PARAM_NAMES;
 use crate::model::unit::UnitParams;
 use crate::model::Compensator;
 use crate::spec::InputError;
-use crate::synthesis::calibrate::PARAM_NAMES;
 use serde_yaml::Value;
 use std::path::Path;
 

@@ -7,9 +7,9 @@
 //! are (`calibrate::test_errors`): the fitted curve passes through the points as well as
 //! the fit does, and the nominal one shows what the unit changes.
 
+use crate::calibrate::{test_errors, CalibrationFit, Observation};
 use crate::model::unit::{Axis, UnitLoop};
 use crate::report::figures::{loglog_svg, LegendAt, LogLogChart, Mark, Series};
-use crate::synthesis::calibrate::{test_errors, CalibrationFit, Observation};
 use crate::util::fmt::sig;
 use num_complex::Complex64;
 use std::f64::consts::TAU;

@@ -328,10 +328,10 @@ pub fn check_fit(obs: &[Observation], f: &CalibrationFit) -> Result<(), Refusal>
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::calibrate::{fit, fit_with, Identifiable};
     use crate::model::catalog;
     use crate::model::unit::Unit;
     use crate::model::Controller;
-    use crate::synthesis::calibrate::{fit, fit_with, Identifiable};
 
     /// Exact observations of `u` at the plan's frequencies, σ = 1e-6 of each amplitude.
     fn exact_obs(u: &Unit) -> (Vec<Observation>, Controller) {
