@@ -135,6 +135,8 @@ impl std::fmt::Display for FitError {
     }
 }
 
+impl std::error::Error for FitError {}
+
 /// Weighted residuals r = (measured − model)/σ, real and imaginary parts of each channel.
 fn residuals(obs: &[Observation], p: &[f64; 5], shape: &Controller) -> DVector<f64> {
     let ul = Identifiable::from_log(p).representative(shape);

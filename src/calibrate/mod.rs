@@ -15,10 +15,15 @@ mod fit;
 pub mod judge;
 pub mod resolution;
 pub mod study;
+mod unit;
 
 pub use compensate::{default_unit_spec, unit_compensator, worst_cross_error_pct, UNIT_BAND_HZ};
 pub use fit::{direction_text, fit, fit_with, CalibrationFit, FitError, MAX_ITERATIONS};
 pub use judge::{check_fit, check_signal, Refusal};
+pub use unit::{
+    calibrate_unit, fitted_rows, predicted_unit_compensator, verified, CalibrationError, FittedRow,
+    UnitCalibration, UnitCompensator, Verified, FIRST_SCALED_ROW, PREDICTED_POINTS,
+};
 
 use crate::model::bench_sim::sine_normal_equations;
 use crate::model::unit::{Axis, Unit, UnitLoop};

@@ -16,6 +16,7 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 pub mod fit_report;
+pub mod fit_text;
 mod readme;
 
 /// The files of the directory, in the order written (README.md last).

@@ -26,11 +26,13 @@ pub mod design;
 pub mod doc;
 pub mod figures;
 pub mod paper;
+pub mod record_text;
 pub mod results_index;
 mod svg_set;
 mod verified;
 pub mod verify_json;
 pub mod verify_text;
+pub mod verify_unit_text;
 
 pub use crate::util::fmt::{fixed, hz_key, num, opt, sci, short, sig};
 pub use bench_text::bench_text;

@@ -59,6 +59,7 @@ mod record;
 mod run;
 mod sink;
 mod status;
+mod status_text;
 mod summary;
 
 pub use crate::spec::sweep::{
@@ -76,6 +77,7 @@ pub use record::{result_record, run_item, run_item_cancellable, run_item_shared}
 pub use run::{output_files, run, ProgressEvent, RunOptions, RunReport, RunStart, Tally};
 pub use sink::{request_stop, stop_requested, CANCEL_AFTER};
 pub use status::{status, JobsStatus, ShardState, ShardStatus};
+pub use status_text::status_text;
 pub use summary::slug;
 
 use crate::spec::InputError;

@@ -156,6 +156,21 @@ pub fn yaml_sci(x: f64) -> String {
     }
 }
 
+/// A duration in seconds as `1 h 02 min`, `3 min 20 s`, `12 s`; `?` if not finite.
+pub fn duration(s: f64) -> String {
+    if !s.is_finite() {
+        return "?".into();
+    }
+    let t = s.round() as u64;
+    if t >= 3600 {
+        format!("{} h {:02} min", t / 3600, (t % 3600) / 60)
+    } else if t >= 60 {
+        format!("{} min {:02} s", t / 60, t % 60)
+    } else {
+        format!("{t} s")
+    }
+}
+
 #[cfg(test)]
 mod yaml_tests {
     use super::*;

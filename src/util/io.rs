@@ -154,6 +154,53 @@ pub fn create_dir_all(dir: &Path) -> std::io::Result<()> {
     })
 }
 
+/// Why [`write_files_into`] wrote nothing (or, for a late rename, not everything).
+#[derive(Debug)]
+pub enum WriteFilesError {
+    /// An output is one of the inputs: nothing written.
+    Overwrite(OverwriteError),
+    /// The folder could not be created: nothing written.
+    CreateDir { dir: PathBuf, error: std::io::Error },
+    /// A file could not be written ([`write_all_atomic`]).
+    Write(WriteAllError),
+}
+
+impl std::fmt::Display for WriteFilesError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Overwrite(e) => e.fmt(f),
+            Self::CreateDir { dir, error } => {
+                write!(f, "{}: cannot create: {error}", dir.display())
+            }
+            Self::Write(e) => write!(f, "{}: cannot write: {e}", e.path.display()),
+        }
+    }
+}
+
+impl std::error::Error for WriteFilesError {}
+
+/// Write `files` (name in `dir`, bytes) into `dir`, created if missing, all or none
+/// ([`write_all_atomic`]), after checking that none of them is one of `inputs`
+/// ([`refuse_overwriting_inputs`]). The paths written, in order.
+pub fn write_files_into(
+    dir: &Path,
+    inputs: &[&Path],
+    files: &[(String, Vec<u8>)],
+) -> Result<Vec<PathBuf>, WriteFilesError> {
+    let list: Vec<(PathBuf, &[u8])> = files
+        .iter()
+        .map(|(n, b)| (dir.join(n), b.as_slice()))
+        .collect();
+    let paths: Vec<PathBuf> = list.iter().map(|(p, _)| p.clone()).collect();
+    refuse_overwriting_inputs(inputs, &paths).map_err(WriteFilesError::Overwrite)?;
+    create_dir_all(dir).map_err(|error| WriteFilesError::CreateDir {
+        dir: dir.to_path_buf(),
+        error,
+    })?;
+    write_all_atomic(&list).map_err(WriteFilesError::Write)?;
+    Ok(paths)
+}
+
 /// Why [`write_all_atomic`] failed: the file, the error, and the files already replaced
 /// by new versions (empty unless a rename failed after others succeeded: then those are
 /// new and the rest are as before).

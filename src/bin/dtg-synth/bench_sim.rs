@@ -12,9 +12,9 @@ use dtg_synth::model::testbench::{bench_plan, BenchOptions};
 use dtg_synth::model::unit::UnitLoop;
 use dtg_synth::model::RateSensor;
 use dtg_synth::report::design::bench::bench_freqs;
+use dtg_synth::report::record_text::record_text;
 use dtg_synth::spec::{Requirements, DEFAULT_CROSS_ERROR_AT_HZ};
 use dtg_synth::util::io::{refuse_overwriting_inputs, write_atomic};
-use dtg_synth::util::quote::terminal;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -231,42 +231,6 @@ pub(crate) fn run_bench_record(path: &std::path::Path) -> ExitCode {
         Ok(r) => r,
         Err(e) => return fail(e),
     };
-    let (header, rows, what) = match &rec {
-        Record::TimeSeries { header, data, .. } => {
-            let n: usize = data.iter().map(|d| d.t_s.len()).sum();
-            (
-                header,
-                record::response_rows(header, data),
-                format!("time series, {} tests, {n} samples", header.tests.len()),
-            )
-        }
-        Record::FrequencyResponse { header, rows } => (
-            header,
-            rows.clone(),
-            format!("frequency response, {} rows", rows.len()),
-        ),
-    };
-    outln!(
-        "{}: {what}; gyro {}, design {}, R = {} Ω, ADC {} at {} Hz",
-        terminal(&path.display().to_string()),
-        terminal(&header.gyro.name),
-        terminal(&header.design.name),
-        header.resistor_ohm,
-        terminal(&header.adc.name),
-        header.adc.sample_rate_hz
-    );
-    outln!("axis  f (Hz)  w0 (°/s)  main (V)  main (°)  cross (V)  cross (°)");
-    for r in rows {
-        outln!(
-            "{:<4} {:>7} {:>9.4} {:>9.5} {:>9.3} {:>10.4e} {:>10.3}",
-            r.axis.name(),
-            r.freq_hz,
-            r.rate_amplitude_dps,
-            r.main_amplitude_v,
-            r.main_phase_deg,
-            r.cross_amplitude_v,
-            r.cross_phase_deg
-        );
-    }
+    out!("{}", record_text(&path.display().to_string(), &rec));
     ExitCode::from(EXIT_OK)
 }

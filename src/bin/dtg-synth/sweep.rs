@@ -134,7 +134,7 @@ impl Display {
             pb.set_message(format!(
                 "{:.1} specs/s, about {} left; {}",
                 t.rate(),
-                crate::sweep_jobs::duration(t.eta_s()),
+                dtg_synth::util::fmt::duration(t.eta_s()),
                 counts_text(t)
             ));
             return;
@@ -154,7 +154,7 @@ impl Display {
                 100.0 * (d + t.resumed) as f64 / t.specs.max(1) as f64,
                 counts_text(t),
                 t.rate(),
-                crate::sweep_jobs::duration(t.eta_s())
+                dtg_synth::util::fmt::duration(t.eta_s())
             );
         }
     }

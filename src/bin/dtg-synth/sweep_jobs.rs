@@ -3,8 +3,8 @@
 
 use crate::args::JobsArgs;
 use crate::{EXIT_INPUT, EXIT_NOT_MET, EXIT_OK};
+use dtg_synth::sweep;
 use dtg_synth::sweep::jobs::{self, JobSpec, K8sOptions, SlurmOptions};
-use dtg_synth::sweep::{self, ShardState};
 use dtg_synth::util::io::{create_dir_all, refuse_overwriting_inputs, write_atomic};
 use dtg_synth::util::quote::{shell_word, terminal};
 use std::path::{Path, PathBuf};
@@ -187,73 +187,12 @@ pub(crate) fn cli_status(dirs: &[PathBuf]) -> u8 {
                 continue;
             }
         };
-        let n = st.shards.len();
-        println!(
-            "{}: sweep {}, {} specs in {n} shards: {} done{}",
-            d.display(),
-            st.sweep.as_deref().unwrap_or("(not started)"),
-            st.specs.map_or("?".into(), |s| s.to_string()),
-            st.done(),
-            match (st.rate(), st.eta_s()) {
-                (Some(r), Some(e)) =>
-                    format!(", {r:.1} specs/s in all, about {} left", duration(e)),
-                (Some(r), None) => format!(", {r:.1} specs/s in all"),
-                _ => String::new(),
-            }
-        );
-        for s in &st.shards {
-            let rate = s
-                .rate
-                .map(|(r, e)| format!(", {r:.1} specs/s, about {} left", duration(e)))
-                .unwrap_or_default();
-            let peak = s
-                .peak_rss_kb
-                .map(|k| format!(", peak memory {:.0} MB", k as f64 / 1024.0))
-                .unwrap_or_default();
-            let what = match &s.state {
-                ShardState::Done { total } => format!("done ({total}/{total} specs{peak})"),
-                ShardState::Partial { done, total } if s.rate.is_some() => {
-                    format!("{done}/{total} specs: running{rate}")
-                }
-                ShardState::Partial { done, total } => {
-                    format!(
-                        "{done}/{total} specs: unfinished (stopped, or not heard of for a minute)"
-                    )
-                }
-                ShardState::NotStarted => match s.specs {
-                    Some(k) => format!("0/{k} specs: not started (pending, or never ran)"),
-                    None => "not started (pending, or never ran)".into(),
-                },
-                ShardState::Broken(m) => format!("broken: {m}"),
-            };
-            println!("  shard {} (task {}): {what}", s.shard.label(), s.shard.i);
-        }
-        let again = st.resubmit();
-        if again.is_empty() {
-            println!("all shards done");
-        } else {
-            if code == EXIT_OK {
-                code = EXIT_NOT_MET;
-            }
-            println!("resubmit: {}", jobs::task_list(&again));
+        print!("{}", sweep::status_text(&d.display().to_string(), &st));
+        if !st.resubmit().is_empty() && code == EXIT_OK {
+            code = EXIT_NOT_MET;
         }
     }
     code
-}
-
-/// `1 h 02 min`, `3 min 20 s`, `12 s`; `?` if not finite.
-pub(crate) fn duration(s: f64) -> String {
-    if !s.is_finite() {
-        return "?".into();
-    }
-    let t = s.round() as u64;
-    if t >= 3600 {
-        format!("{} h {:02} min", t / 3600, (t % 3600) / 60)
-    } else if t >= 60 {
-        format!("{} min {:02} s", t / 60, t % 60)
-    } else {
-        format!("{t} s")
-    }
 }
 
 /// The spread of the shards' estimated costs: `slowest shard 1.02 x the mean`.
