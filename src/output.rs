@@ -5,8 +5,8 @@
 //! same input, same bytes.
 
 use crate::format::design::{
-    objective_unit, ActiveConstraintRecord, CatalogMetrics, DesignRecord, LoopRecord, Num,
-    ObjectiveRecord,
+    objective_unit, ActiveConstraintRecord, CatalogMetrics, DesignRecord, DiscreteRecord,
+    LoopRecord, Num, ObjectiveRecord,
 };
 use crate::model::RateSensor;
 use crate::report;
@@ -36,6 +36,11 @@ pub fn design_value_with(
     let mut rec = DesignRecord::new(spec, spec_file, r);
     let comp = r.compensator.as_ref().map(|d| &d.c);
     rec.metrics = report::metrics_json(&rs, comp, &r.metrics, &[]);
+    let fs = spec.compensator.as_ref().and_then(|c| c.sample_rate_hz);
+    rec.compensator_discrete = comp.zip(fs).map(|(c, fs)| {
+        let (b, a) = crate::model::tustin::tustin(c, fs);
+        DiscreteRecord::tustin(fs, &b, &a)
+    });
     rec.catalog_metrics = cat.map(|c| {
         let crs = RateSensor::new(spec.gyro.clone(), c.lp);
         CatalogMetrics {

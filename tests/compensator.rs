@@ -80,10 +80,10 @@ fn compensators_are_proper_stable_and_tustin_matches() {
     assert!(proper_and_stable(&d.c));
     // Tustin at 10 kHz: C(e^{jωT}) = C(j (2/T) tan(ωT/2)) exactly (frequency warping).
     let fs = 10_000.0;
-    let (b, a) = compensator::tustin(&d.c, fs);
+    let (b, a) = dtg_synth::model::tustin::tustin(&d.c, fs);
     assert!((a[0] - 1.0).abs() < 1e-15);
     for f in [0.1, 1.0, 20.0, 500.0, 3000.0] {
-        let zd = compensator::eval_discrete(&b, &a, fs, f);
+        let zd = dtg_synth::model::tustin::eval_discrete(&b, &a, fs, f);
         let warped = 2.0 * fs * (std::f64::consts::PI * f / fs).tan();
         let zc = d.c.eval(num_complex::Complex64::new(0.0, warped));
         assert!(

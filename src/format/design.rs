@@ -481,8 +481,8 @@ pub struct DesignRecord {
 }
 
 impl DesignRecord {
-    /// The record of a synthesis of `spec` (read from `spec_file`). `metrics` and
-    /// `catalog_metrics` are the report's JSON and filled in by the output.
+    /// The record of a synthesis of `spec` (read from `spec_file`). `metrics`,
+    /// `catalog_metrics` and `compensator_discrete` are filled in by the output.
     pub fn new(spec: &Spec, spec_file: &str, r: &Synthesis) -> Self {
         let controller = crate::model::Controller::from(r.lp);
         Self {
@@ -500,7 +500,7 @@ impl DesignRecord {
                 num: nums(&d.c.num),
                 den: nums(&d.c.den),
             }),
-            compensator_discrete: discrete_record(spec, r),
+            compensator_discrete: None,
             requirements: RequirementsRecord::new(&spec.requirements),
             status: Some(if r.met { "met" } else { "infeasible" }.to_string()),
             objective: Some(ObjectiveRecord {
@@ -553,19 +553,20 @@ fn gyro_record(spec: &Spec) -> GyroRecord {
     })
 }
 
-fn discrete_record(spec: &Spec, r: &Synthesis) -> Option<DiscreteRecord> {
-    let d = r.compensator.as_ref()?;
-    let fs = spec.compensator.as_ref().and_then(|c| c.sample_rate_hz)?;
-    let (bz, az) = crate::synthesis::compensator::tustin(&d.c, fs);
-    Some(DiscreteRecord {
-        method: "tustin".into(),
-        sample_rate_hz: Num(fs),
-        form: "C(z) = (b0 + b1 z^-1 + ...)/(1 + a1 z^-1 + ...); y[k] = sum b_i x[k-i] - \
-               sum_{i>=1} a_i y[k-i]"
-            .into(),
-        b: nums(&bz),
-        a: nums(&az),
-    })
+impl DiscreteRecord {
+    /// The record of a compensator's Tustin form at `sample_rate_hz`: coefficients `b`, `a`
+    /// of z⁻ᵏ ([`crate::model::tustin::tustin`]).
+    pub fn tustin(sample_rate_hz: f64, b: &[f64], a: &[f64]) -> Self {
+        Self {
+            method: "tustin".into(),
+            sample_rate_hz: Num(sample_rate_hz),
+            form: "C(z) = (b0 + b1 z^-1 + ...)/(1 + a1 z^-1 + ...); y[k] = sum b_i x[k-i] - \
+                   sum_{i>=1} a_i y[k-i]"
+                .into(),
+            b: nums(b),
+            a: nums(a),
+        }
+    }
 }
 
 /// Why a synthesis is infeasible, as `design.yaml` records it: the binding requirements,
@@ -598,9 +599,7 @@ fn robust_record(spec: &Spec, r: &Synthesis) -> Option<RobustRecord> {
             h_pct: Some(t.h_pct),
             k_pct: Some(t.k_pct),
         },
-        design_plants: Some(
-            crate::verify::robust::plant_set(&spec.gyro, spec.tolerances.as_ref()).len(),
-        ),
+        design_plants: Some(rb.design_plants),
         samples_per_axis: Some(rb.per_axis),
         samples: Some(rb.samples),
         all_stable: rb.all_stable,

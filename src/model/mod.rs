@@ -13,4 +13,5 @@ pub mod bench_plan;
 pub mod bench_sim;
 pub mod catalog;
 pub mod testbench;
+pub mod tustin;
 pub mod unit;

@@ -21,6 +21,8 @@ pub struct BoxWorst {
     /// (A factor, H factor, K factor, frequency Hz).
     pub worst_band_cross_pct: Option<(f64, [f64; 4])>,
     pub band_hz: Option<[f64; 2]>,
+    /// Plants the synthesis designs for ([`plant_set`]: the nominal and the box's corners).
+    pub design_plants: usize,
 }
 
 /// Levels of one axis: `n` points evenly from 1 - pct to 1 + pct (just 1 without tolerance).
@@ -102,6 +104,7 @@ pub fn box_worst(
         checks: worst,
         worst_band_cross_pct: band_worst,
         band_hz,
+        design_plants: plant_set(gyro, Some(tol)).len(),
     }
 }
 

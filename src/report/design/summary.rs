@@ -195,7 +195,7 @@ fn discrete(c: &crate::model::Compensator, d: &serde_json::Value) -> String {
             form
         );
     };
-    let (bz, az) = crate::synthesis::compensator::tustin(c, fs);
+    let (bz, az) = crate::model::tustin::tustin(c, fs);
     if d["method"].as_str() == Some("tustin")
         && same(recorded("b"), &bz)
         && same(recorded("a"), &az)
