@@ -12,6 +12,8 @@
 
 // `!(x > 0.0)` is how this crate says "not positive, or NaN": deliberate, not a slip.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
+// Functions stay short (default limit, 100 lines); `.ci/run` denies warnings.
+#![warn(clippy::too_many_lines)]
 pub mod calibrate;
 pub mod format;
 pub mod model;

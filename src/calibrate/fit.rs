@@ -185,13 +185,9 @@ pub fn fit(
     fit_with(obs, initial, shape, MAX_ITERATIONS)
 }
 
-/// [`fit`] with at most `max_iterations` iterations.
-pub fn fit_with(
-    obs: &[Observation],
-    initial: &Identifiable,
-    shape: &Controller,
-    max_iterations: usize,
-) -> Result<CalibrationFit, FitError> {
+/// Enough residuals for the five parameters, and every response, sigma and frequency
+/// usable.
+fn check_data(obs: &[Observation]) -> Result<(), FitError> {
     let m = 4 * obs.len();
     if m < 6 {
         return Err(FitError::TooFewTests { residuals: m });
@@ -207,7 +203,18 @@ pub fn fit_with(
             return Err(FitError::BadData { index: i });
         }
     }
-    let mut p = initial.to_log();
+    Ok(())
+}
+
+/// Levenberg-Marquardt from the log parameters `p0`: (log parameters, weighted residuals,
+/// χ², iterations) where no step lowers χ² or the step left is negligible.
+fn minimize(
+    obs: &[Observation],
+    p0: [f64; 5],
+    shape: &Controller,
+    max_iterations: usize,
+) -> ([f64; 5], DVector<f64>, f64, usize) {
+    let mut p = p0;
     let mut r = residuals(obs, &p, shape);
     let mut chi2 = r.norm_squared();
     let mut lambda = 1e-3;
@@ -250,6 +257,19 @@ pub fn fit_with(
             break;
         }
     }
+    (p, r, chi2, iterations)
+}
+
+/// [`fit`] with at most `max_iterations` iterations.
+pub fn fit_with(
+    obs: &[Observation],
+    initial: &Identifiable,
+    shape: &Controller,
+    max_iterations: usize,
+) -> Result<CalibrationFit, FitError> {
+    check_data(obs)?;
+    let m = 4 * obs.len();
+    let (p, r, chi2, iterations) = minimize(obs, initial.to_log(), shape, max_iterations);
     let jac = jacobian(obs, &p, shape);
     let dof = m - 5;
     let s2 = chi2 / dof as f64;

@@ -85,6 +85,8 @@ fn channel_name(c: usize) -> &'static str {
 }
 
 impl std::fmt::Display for Refusal {
+    // one arm per refusal: a table of messages
+    #[allow(clippy::too_many_lines)]
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             Self::NoSignal {

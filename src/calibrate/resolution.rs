@@ -222,6 +222,38 @@ fn sweep_unit(
     (Some(su), worst)
 }
 
+/// One sweep unit's outcome at LSB index p: (p, unit, its fit if measured and usable,
+/// whether it is measured, its unit compensator's worst cross error if compared).
+type UnitOutcome = (usize, usize, Option<SweepUnit>, bool, Option<Option<f64>>);
+
+/// The sweep points of one series from its units' outcomes (`design_worst`: the design
+/// compensator's worst cross error per unit).
+fn tally(lsb_mv: &[f64], out: Vec<UnitOutcome>, design_worst: &[f64]) -> Vec<SweepPoint> {
+    let mut pts: Vec<SweepPoint> = lsb_mv
+        .iter()
+        .map(|&lsb_mv| SweepPoint {
+            lsb_mv,
+            units: Vec::new(),
+            failures: 0,
+            comp: Vec::new(),
+            comp_failures: 0,
+        })
+        .collect();
+    for (p, u, su, meas, worst) in out {
+        match (su, meas) {
+            (Some(s), _) => pts[p].units.push(s),
+            (None, true) => pts[p].failures += 1,
+            _ => {}
+        }
+        match worst {
+            Some(Some(w)) => pts[p].comp.push((w, design_worst[u])),
+            Some(None) => pts[p].comp_failures += 1,
+            None => {}
+        }
+    }
+    pts
+}
+
 /// The resolution sweep on `design`'s loop (its compensator is the one the unit
 /// compensator must beat) with the first units of `units`.
 pub fn resolution_study(
@@ -281,29 +313,7 @@ pub fn resolution_study(
                     (p, u, su.filter(|_| meas), meas, worst)
                 })
                 .collect();
-            let mut pts: Vec<SweepPoint> = cfg
-                .sweep_lsb_mv
-                .iter()
-                .map(|&lsb_mv| SweepPoint {
-                    lsb_mv,
-                    units: Vec::new(),
-                    failures: 0,
-                    comp: Vec::new(),
-                    comp_failures: 0,
-                })
-                .collect();
-            for (p, u, su, meas, worst) in out {
-                match (su, meas) {
-                    (Some(s), _) => pts[p].units.push(s),
-                    (None, true) => pts[p].failures += 1,
-                    _ => {}
-                }
-                match worst {
-                    Some(Some(w)) => pts[p].comp.push((w, design_worst[u])),
-                    Some(None) => pts[p].comp_failures += 1,
-                    None => {}
-                }
-            }
+            let pts = tally(&cfg.sweep_lsb_mv, out, &design_worst);
             let samples =
                 (periods as f64 * rate / probe.plan[min_cross_test].freq_hz).round() as usize;
             let xy: Vec<(f64, f64)> = pts

@@ -120,6 +120,8 @@ pub fn compare_json(a: &DesignFile, b: &DesignFile, names: [&str; 2]) -> serde_j
 }
 
 /// The metrics table: one row per metric, A and B.
+// one row per metric: a table, read top to bottom
+#[allow(clippy::too_many_lines)]
 fn metric_rows(va: &Verified, vb: &Verified, names: [&str; 2]) -> Vec<Vec<String>> {
     let vs = [va, vb];
     let mut freqs = vec![DEFAULT_CROSS_ERROR_AT_HZ];

@@ -144,6 +144,18 @@ impl RunReport {
     }
 }
 
+/// The result and timing files of a run, opened for appending.
+fn open_sink(results_path: &Path, timings_path: &Path) -> Result<Sink, SweepError> {
+    Ok(Sink {
+        results: open_append(results_path)?,
+        timings: open_append(timings_path)?,
+        results_path: results_path.to_path_buf(),
+        unsynced: 0,
+        last_sync: Instant::now(),
+        error: None,
+    })
+}
+
 /// Run (or resume) a sweep into `opts.out`.
 pub fn run(def: &SweepPlan, opts: &RunOptions) -> Result<RunReport, SweepError> {
     // Only the shard's specs are kept (every spec is validated and its id hashed).
@@ -169,14 +181,7 @@ pub fn run(def: &SweepPlan, opts: &RunOptions) -> Result<RunReport, SweepError> 
         write_json(&out.join("sweep.json"), &man)?;
     }
 
-    let sink = Mutex::new(Sink {
-        results: open_append(&results_path)?,
-        timings: open_append(&timings_path)?,
-        results_path: results_path.clone(),
-        unsynced: 0,
-        last_sync: Instant::now(),
-        error: None,
-    });
+    let sink = Mutex::new(open_sink(&results_path, &timings_path)?);
     clear_stop();
     (opts.progress)(ProgressEvent::Armed);
 

@@ -106,6 +106,46 @@ fn check_options(a: &BenchSimArgs) -> Result<(), String> {
     Ok(())
 }
 
+/// The design's bench plan at the options' resistor, rate and module: (f Hz, γ °) of the
+/// points within the bench's range.
+fn plan_points(
+    design: &dtg_synth::spec::DesignFile,
+    a: &BenchSimArgs,
+    module: &AdcModule,
+) -> Vec<(f64, f64)> {
+    let req = design.requirements.clone().unwrap_or(Requirements {
+        cross_error_at_hz: DEFAULT_CROSS_ERROR_AT_HZ,
+        ..Requirements::default()
+    });
+    let bo = BenchOptions {
+        resistor_ohm: a.resistor_ohm,
+        target_rate_dps: Some(a.rate_dps),
+        adcs: vec![module.clone()],
+        ..BenchOptions::default()
+    };
+    let rs = RateSensor::new(design.gyro.clone(), design.controller.clone());
+    let plan = bench_plan(&rs, &bench_freqs(&req), &bo);
+    plan.points
+        .iter()
+        .filter(|p| p.within_bench_range)
+        .map(|p| (p.freq_hz, p.amplitude_deg))
+        .collect()
+}
+
+/// A time-series record as form b: its rows, the sine fit of each test.
+fn frequency_response_form(rec: Record) -> Record {
+    match &rec {
+        Record::TimeSeries { header, data, .. } => {
+            let rows = record::response_rows(header, data);
+            let mut h = header.clone();
+            h.form = record::Form::FrequencyResponse;
+            h.tests.clear();
+            Record::FrequencyResponse { header: h, rows }
+        }
+        Record::FrequencyResponse { .. } => rec,
+    }
+}
+
 pub(crate) fn run_bench_sim(a: &BenchSimArgs) -> ExitCode {
     if let Err(m) = check_options(a) {
         return fail(m);
@@ -133,24 +173,7 @@ pub(crate) fn run_bench_sim(a: &BenchSimArgs) -> ExitCode {
         Ok(u) => u.into_unit(design.gyro.implied_amplifier_gain(lp.k)),
         Err(e) => return input_error(&e),
     };
-    let req = design.requirements.clone().unwrap_or(Requirements {
-        cross_error_at_hz: DEFAULT_CROSS_ERROR_AT_HZ,
-        ..Requirements::default()
-    });
-    let bo = BenchOptions {
-        resistor_ohm: a.resistor_ohm,
-        target_rate_dps: Some(a.rate_dps),
-        adcs: vec![module.clone()],
-        ..BenchOptions::default()
-    };
-    let rs = RateSensor::new(design.gyro.clone(), design.controller.clone());
-    let plan = bench_plan(&rs, &bench_freqs(&req), &bo);
-    let points: Vec<(f64, f64)> = plan
-        .points
-        .iter()
-        .filter(|p| p.within_bench_range)
-        .map(|p| (p.freq_hz, p.amplitude_deg))
-        .collect();
+    let points = plan_points(&design, a, &module);
     let f_max = points.iter().map(|p| p.0).fold(0.0, f64::max);
     let rate = a
         .sample_rate_hz
@@ -198,13 +221,7 @@ pub(crate) fn run_bench_sim(a: &BenchSimArgs) -> ExitCode {
     };
     let mut rec = record::time_series_record(&setup, &tests);
     if a.form == FormArg::FrequencyResponse {
-        if let Record::TimeSeries { header, data, .. } = &rec {
-            let rows = record::response_rows(header, data);
-            let mut h = header.clone();
-            h.form = record::Form::FrequencyResponse;
-            h.tests.clear();
-            rec = Record::FrequencyResponse { header: h, rows };
-        }
+        rec = frequency_response_form(rec);
     }
     let text = record::write_record(&rec);
     if let Err(e) = write_atomic(&a.out, text.as_bytes()) {

@@ -4,6 +4,9 @@
 //! file; message `error: ...` on stderr); 2 some requirement not met (an unstable loop
 //! counts as not met).
 
+// Functions stay short (default limit, 100 lines); `.ci/run` denies warnings.
+#![warn(clippy::too_many_lines)]
+
 use dtg_synth::spec::InputError;
 use std::process::ExitCode;
 

@@ -43,6 +43,8 @@ fn ss_lines(s: &mut String, var: &str, x: &StateSpace) {
 }
 
 /// The whole script.
+// the script's lines in order: a template, read top to bottom
+#[allow(clippy::too_many_lines)]
 pub fn script(m: &Model) -> String {
     let mut s = String::new();
     for l in header_lines(m, matlab_comment) {

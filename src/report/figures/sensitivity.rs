@@ -86,6 +86,37 @@ pub fn sensitivity_svg(traces: &[Trace], req: Option<&Requirements>) -> PlotResu
     sensitivity_svg_known(traces, req, &[])
 }
 
+/// The grid and axes of the figure: decades from 0.1 Hz (or the grid's start) to a decade
+/// above the highest peak, and dB up to above the highest peak or limit. (grid, lowest and
+/// highest frequency, top of the dB axis).
+fn axes(f: Vec<f64>, rob: &[Robustness], req: Option<&Requirements>) -> (Vec<f64>, f64, f64, f64) {
+    let fpk = rob
+        .iter()
+        .flat_map(|r| {
+            [
+                r.sensitivity.freq_hz,
+                r.complementary.freq_hz,
+                r.disk.freq_hz,
+            ]
+        })
+        .map(f64::abs)
+        .fold(1.0f64, f64::max);
+    let flo = f[0].max(0.1);
+    let fhi = f[f.len() - 1]
+        .min(10f64.powf((10.0 * fpk).log10().ceil()))
+        .max(10.0 * flo);
+    let f: Vec<f64> = f.into_iter().filter(|&x| x >= flo && x <= fhi).collect();
+    let top = rob
+        .iter()
+        .flat_map(|r| [r.sensitivity.peak_db, r.complementary.peak_db])
+        .chain(req.and_then(|r| r.sensitivity_peak_db))
+        .chain(req.and_then(|r| r.complementary_peak_db))
+        .filter(|v| v.is_finite())
+        .fold(0.0f64, f64::max);
+    let ytop = (top / 5.0).ceil() * 5.0 + 10.0;
+    (f, flo, fhi, ytop)
+}
+
 /// [`sensitivity_svg`], with the verifier's robustness of some loops already known
 /// (`Metrics::robustness`, which is `verify::robustness` of the loop and its closed-loop
 /// poles): taken for a trace whose loop is the very `RateSensor` given (the same
@@ -112,31 +143,7 @@ pub fn sensitivity_svg_known(
         .collect();
     let rss: Vec<&RateSensor> = loops.iter().map(|l| l.1).collect();
     let f = sens_grid_hz(&rss);
-    // Decades from 0.1 Hz (or the grid's start) to a decade above the highest peak.
-    let fpk = rob
-        .iter()
-        .flat_map(|r| {
-            [
-                r.sensitivity.freq_hz,
-                r.complementary.freq_hz,
-                r.disk.freq_hz,
-            ]
-        })
-        .map(f64::abs)
-        .fold(1.0f64, f64::max);
-    let flo = f[0].max(0.1);
-    let fhi = f[f.len() - 1]
-        .min(10f64.powf((10.0 * fpk).log10().ceil()))
-        .max(10.0 * flo);
-    let f: Vec<f64> = f.into_iter().filter(|&x| x >= flo && x <= fhi).collect();
-    let top = rob
-        .iter()
-        .flat_map(|r| [r.sensitivity.peak_db, r.complementary.peak_db])
-        .chain(req.and_then(|r| r.sensitivity_peak_db))
-        .chain(req.and_then(|r| r.complementary_peak_db))
-        .filter(|v| v.is_finite())
-        .fold(0.0f64, f64::max);
-    let ytop = (top / 5.0).ceil() * 5.0 + 10.0;
+    let (f, flo, fhi, ytop) = axes(f, &rob, req);
     svg_of((WIDTH, FIG_H), |root| {
         let (upper, lower) = root.split_vertically(px(FIG_H - TEXT_H));
         let mut ch = ChartBuilder::on(&upper)
