@@ -7,7 +7,7 @@ use crate::model::unit::UnitLoop;
 use crate::model::{Compensator, Controller};
 use crate::spec::CompensatorSpec;
 use crate::synthesis::compensator::{
-    design_plants_or_reason, CompensatorDesign, CompensatorSettings, Plant,
+    design_plants_or_reason, CompensatorDesign, CompensatorError, CompensatorSettings, Plant,
 };
 use num_complex::Complex64;
 
@@ -32,7 +32,7 @@ pub fn unit_compensator(
     params: &Identifiable,
     controller: &Controller,
     spec: &CompensatorSpec,
-) -> Result<CompensatorDesign, String> {
+) -> Result<CompensatorDesign, CompensatorError> {
     let ul = params.representative(controller);
     design_plants_or_reason(&[Plant::Unit(&ul)], spec, &CompensatorSettings::default())
 }

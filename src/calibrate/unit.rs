@@ -11,7 +11,7 @@ use super::{
 };
 use crate::model::unit::{Axis, Unit, UnitLoop};
 use crate::spec::{DesignFile, DEFAULT_CROSS_ERROR_AT_HZ};
-use crate::synthesis::compensator::CompensatorDesign;
+use crate::synthesis::compensator::{CompensatorDesign, CompensatorError};
 use crate::verify::unit::{verify_unit, worst_cross_error_pct as unit_worst, Outputs, UnitMetrics};
 use num_complex::Complex64;
 
@@ -88,7 +88,7 @@ pub struct UnitCompensator {
 pub fn predicted_unit_compensator(
     f: &CalibrationFit,
     d: &DesignFile,
-) -> Result<UnitCompensator, String> {
+) -> Result<UnitCompensator, CompensatorError> {
     let c = unit_compensator(&f.params, &d.controller, &default_unit_spec())?;
     let ul = f.params.representative(&d.controller);
     let worst = worst_cross_error_pct(&ul, Some(&c.c), UNIT_BAND_HZ, PREDICTED_POINTS);
@@ -106,7 +106,7 @@ pub struct UnitCalibration {
     pub fit: CalibrationFit,
     /// [`fitted_rows`] with K_tq,x the design's.
     pub rows: Vec<FittedRow>,
-    pub compensator: Result<UnitCompensator, String>,
+    pub compensator: Result<UnitCompensator, CompensatorError>,
 }
 
 impl UnitCalibration {

@@ -586,7 +586,7 @@ pub fn infeasibility(spec: &Spec, r: &Synthesis) -> Infeasibility {
             })
             .collect(),
         search_bounds_hit: bounds_hit(spec, &r.lp),
-        compensator: r.compensator_failure.clone(),
+        compensator: r.compensator_failure.as_ref().map(ToString::to_string),
     }
 }
 

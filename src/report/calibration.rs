@@ -10,6 +10,7 @@ use crate::calibrate::study::{
     binomial_band, median, CompRecord, CoverageRun, LoopComparison, Study, BOX_PCT,
 };
 use crate::calibrate::PARAM_NAMES;
+use crate::report::figures::FigureError;
 use crate::report::figures::{coverage_svg, loglog_svg, LegendAt, LogLogChart, Mark, Series};
 use crate::util::fmt::{fixed, sig};
 use std::fmt::Write as _;
@@ -33,7 +34,7 @@ pub const FILES: [&str; 9] = [
 ];
 
 /// Every file of the study as (name, text), in the order of [`FILES`].
-pub fn files(s: &Study, command: &str) -> Result<Vec<(String, String)>, String> {
+pub fn files(s: &Study, command: &str) -> Result<Vec<(String, String)>, FigureError> {
     let texts = [
         coverage_csv(s),
         coverage_figure(s)?,
@@ -103,7 +104,7 @@ fn run_label(r: &CoverageRun) -> String {
     format!("{}, {} kHz", r.module.name, sig(r.sample_rate_hz / 1e3, 3))
 }
 
-fn coverage_figure(s: &Study) -> Result<String, String> {
+fn coverage_figure(s: &Study) -> Result<String, FigureError> {
     let groups: Vec<(String, Vec<(usize, usize)>)> = s
         .coverage
         .iter()
@@ -133,7 +134,7 @@ fn compensators_csv(s: &Study) -> String {
     t
 }
 
-fn compensators_figure(s: &Study) -> Result<String, String> {
+fn compensators_figure(s: &Study) -> Result<String, FigureError> {
     // each unit: x = the design's fixed compensator, y = the unit's own (below y = x: the
     // unit compensator wins)
     let pts = |c: &LoopComparison| -> Vec<(f64, f64)> {
@@ -232,7 +233,7 @@ fn series_label(s: &SweepSeries) -> String {
     )
 }
 
-fn resolution_figure(s: &Study) -> Result<String, String> {
+fn resolution_figure(s: &Study) -> Result<String, FigureError> {
     let r = &s.resolution;
     let n = s.config.noise_rms_lsb;
     let mut series = Vec::new();
@@ -290,10 +291,10 @@ fn resolution_figure(s: &Study) -> Result<String, String> {
     })
 }
 
-fn resolution_comp_figure(s: &Study) -> Result<String, String> {
+fn resolution_comp_figure(s: &Study) -> Result<String, FigureError> {
     let r = &s.resolution;
     let Some(se) = r.series.first() else {
-        return Err("no sweep series".into());
+        return Err(FigureError::NoData("no sweep series"));
     };
     let units = se.points.iter().map(|p| p.comp.len()).max().unwrap_or(0);
     let mut series = Vec::new();

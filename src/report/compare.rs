@@ -4,6 +4,7 @@ use super::cells::{bw_text, kind_sign, opt_sig, value_or_none};
 use super::doc::{Block, Doc};
 use super::svg_set::{figure_blocks, figures, SvgFiles};
 use super::verified::{requirements_or_default, verified, Verified};
+use crate::report::figures::FigureError;
 use crate::spec::{DesignFile, DEFAULT_CROSS_ERROR_AT_HZ};
 use crate::util::fmt::{fixed, hz_key, sig};
 use crate::verify;
@@ -53,7 +54,11 @@ impl Comparison {
 }
 
 /// Compare two design files (parsed; `names` as shown, e.g. the paths given).
-pub fn compare(a: &DesignFile, b: &DesignFile, names: [&str; 2]) -> Result<Comparison, String> {
+pub fn compare(
+    a: &DesignFile,
+    b: &DesignFile,
+    names: [&str; 2],
+) -> Result<Comparison, FigureError> {
     let va = verified(
         &a.gyro,
         a.controller.clone(),
@@ -321,7 +326,7 @@ fn comparison_figures(
     b: &DesignFile,
     va: &Verified,
     vb: &Verified,
-) -> Result<(Vec<Block>, SvgFiles), String> {
+) -> Result<(Vec<Block>, SvgFiles), FigureError> {
     let mut blocks = Vec::new();
     let la = format!("A: {}", a.name);
     let lb = format!("B: {}", b.name);

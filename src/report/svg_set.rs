@@ -3,6 +3,7 @@
 
 use super::doc::Block;
 use crate::model::RateSensor;
+use crate::report::figures::FigureError;
 use crate::spec::Requirements;
 use crate::verify::Robustness;
 
@@ -18,7 +19,7 @@ pub const FIGURE_FILES: [&str; 7] = [
 ];
 
 /// A figure's drawing: its SVG text, or the plotting error.
-type Draw<'a> = Box<dyn Fn() -> Result<String, String> + Send + Sync + 'a>;
+type Draw<'a> = Box<dyn Fn() -> Result<String, FigureError> + Send + Sync + 'a>;
 
 /// The seven figures for `traces`; crossings marked for the traces in `marks`; the step
 /// horizon from the traces' settling times and the decay rates -max Re p of their
@@ -33,7 +34,7 @@ pub(crate) fn figures(
     settling: &[Option<f64>],
     decay_per_s: &[f64],
     robustness: &[(&RateSensor, &Robustness)],
-) -> Result<Vec<(String, String)>, String> {
+) -> Result<Vec<(String, String)>, FigureError> {
     use crate::report::figures;
     use rayon::prelude::*;
     // The step response (the longest to draw: two simulations) first, so that it starts
@@ -53,7 +54,7 @@ pub(crate) fn figures(
             Box::new(|| figures::sensitivity_svg_known(traces, req, robustness)),
         ),
     ];
-    let mut drawn: Vec<(usize, Result<String, String>)> =
+    let mut drawn: Vec<(usize, Result<String, FigureError>)> =
         jobs.par_iter().map(|(i, draw)| (*i, draw())).collect();
     drawn.sort_by_key(|(i, _)| *i);
     drawn

@@ -124,27 +124,75 @@ pub fn from_basis(beta: &[f64], tau: f64) -> Compensator {
 /// or nonzero and outside [`crate::spec::ranges::COEFFICIENT`] in magnitude (the rule of
 /// the design-file reader). `None`: usable. Its denominator (τs + 1)^n is stable and
 /// deg num <= deg den by construction.
-pub fn unusable(c: &Compensator) -> Option<String> {
+pub fn unusable(c: &Compensator) -> Option<UnusableCoefficient> {
     let r = crate::spec::ranges::COEFFICIENT;
-    for (name, list) in [("num", &c.num), ("den", &c.den)] {
-        if let Some((i, &x)) = list
+    for (list, coefficients) in [("num", &c.num), ("den", &c.den)] {
+        if let Some((index, &value)) = coefficients
             .iter()
             .enumerate()
             .find(|(_, x)| !x.is_finite() || (**x != 0.0 && !(r.lo..=r.hi).contains(&x.abs())))
         {
-            return Some(format!(
-                "{name} coefficient {} is {}, outside the \
-                 range a design file can hold (nonzero coefficients {:e} to {:e} in \
-                 magnitude)",
-                i + 1,
-                crate::util::fmt::sig(x, 4),
-                r.lo,
-                r.hi
-            ));
+            return Some(UnusableCoefficient { list, index, value });
         }
     }
     None
 }
+
+/// A coefficient of a compensator that a design file cannot hold ([`unusable`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct UnusableCoefficient {
+    /// `num` or `den`.
+    pub list: &'static str,
+    /// Index in the list, from 0.
+    pub index: usize,
+    pub value: f64,
+}
+
+impl std::fmt::Display for UnusableCoefficient {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let r = crate::spec::ranges::COEFFICIENT;
+        write!(
+            f,
+            "{} coefficient {} is {}, outside the range a design file can hold (nonzero \
+             coefficients {:e} to {:e} in magnitude)",
+            self.list,
+            self.index + 1,
+            crate::util::fmt::sig(self.value, 4),
+            r.lo,
+            r.hi
+        )
+    }
+}
+
+/// Why no compensator was designed.
+#[derive(Debug, Clone, PartialEq)]
+pub enum CompensatorError {
+    /// The SOCP is infeasible or failed at every τ of the scan.
+    Infeasible,
+    /// At every τ searched the best compensator was unusable; the last one, at `tau_s`.
+    Unusable {
+        tau_s: f64,
+        why: UnusableCoefficient,
+    },
+}
+
+impl std::fmt::Display for CompensatorError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Infeasible => f.write_str(
+                "no compensator: the SOCP is infeasible or failed at every τ of the scan",
+            ),
+            Self::Unusable { tau_s, why } => write!(
+                f,
+                "no compensator a design file can hold: at every τ searched the best one was \
+                 unusable (last, at τ = {} s: {why})",
+                crate::util::fmt::sig(*tau_s, 4)
+            ),
+        }
+    }
+}
+
+impl std::error::Error for CompensatorError {}
 
 /// A plant as the SOCP sees it: one or more response sets (main, cross), each of which
 /// must satisfy the cross-error and main-tolerance constraints.
@@ -295,7 +343,7 @@ pub fn design_or_reason(
     plants: &[RateSensor],
     spec: &CompensatorSpec,
     settings: &CompensatorSettings,
-) -> Result<CompensatorDesign, String> {
+) -> Result<CompensatorDesign, CompensatorError> {
     let p: Vec<Plant> = plants.iter().map(Plant::Symmetric).collect();
     design_plants_or_reason(&p, spec, settings)
 }
@@ -305,7 +353,7 @@ pub fn design_plants_or_reason(
     plants: &[Plant],
     spec: &CompensatorSpec,
     settings: &CompensatorSettings,
-) -> Result<CompensatorDesign, String> {
+) -> Result<CompensatorDesign, CompensatorError> {
     let hi = spec.band_hz[1];
     let (lt_lo, lt_hi) = (
         (1.0 / (2.0 * PI * settings.tau_fast_factor * hi)).ln(),
@@ -314,7 +362,7 @@ pub fn design_plants_or_reason(
     let solves = std::cell::Cell::new(0usize);
     // Best (ln τ, β, worst) over every SOCP solved: no final re-solve needed.
     let best: std::cell::RefCell<Option<(f64, Vec<f64>, f64)>> = std::cell::RefCell::new(None);
-    let rejected: std::cell::RefCell<Option<String>> = std::cell::RefCell::new(None);
+    let rejected: std::cell::RefCell<Option<CompensatorError>> = std::cell::RefCell::new(None);
     let eval = |lt: f64| -> f64 {
         let mut c = solves.get();
         let r = solve_fixed_tau(plants, spec, lt.exp(), settings, &mut c);
@@ -322,12 +370,11 @@ pub fn design_plants_or_reason(
         let why = r
             .as_ref()
             .and_then(|(beta, _)| unusable(&from_basis(beta, lt.exp())));
-        if let Some(m) = why {
-            *rejected.borrow_mut() = Some(format!(
-                "no compensator a design file can hold: at every τ searched the best one was \
-                 unusable (last, at τ = {} s: {m})",
-                crate::util::fmt::sig(lt.exp(), 4)
-            ));
+        if let Some(why) = why {
+            *rejected.borrow_mut() = Some(CompensatorError::Unusable {
+                tau_s: lt.exp(),
+                why,
+            });
             return f64::INFINITY;
         }
         match r {
@@ -347,9 +394,10 @@ pub fn design_plants_or_reason(
         .collect();
     let vals: Vec<f64> = pts.iter().map(|&p| eval(p)).collect();
     let no_design = || {
-        rejected.borrow().clone().unwrap_or_else(|| {
-            "no compensator: the SOCP is infeasible or failed at every τ of the scan".to_string()
-        })
+        rejected
+            .borrow()
+            .clone()
+            .unwrap_or(CompensatorError::Infeasible)
     };
     let Some(ib) = (0..n_scan).min_by(|&i, &j| vals[i].total_cmp(&vals[j])) else {
         return Err(no_design());

@@ -96,7 +96,7 @@ pub struct Synthesis {
     /// The decoupling compensator, when the spec asks for one.
     pub compensator: Option<crate::synthesis::compensator::CompensatorDesign>,
     /// Why the spec's compensator could not be designed (then `met` is false).
-    pub compensator_failure: Option<String>,
+    pub compensator_failure: Option<crate::synthesis::compensator::CompensatorError>,
     /// Worst cross error over the compensator band (Hz, percent) by the verifier: of the
     /// loop alone, and of the compensated outputs.
     pub band_cross: Option<BandCross>,

@@ -9,6 +9,7 @@
 
 use crate::calibrate::{test_errors, CalibrationFit, Observation};
 use crate::model::unit::{Axis, UnitLoop};
+use crate::report::figures::FigureError;
 use crate::report::figures::{loglog_svg, LegendAt, LogLogChart, Mark, Series};
 use crate::util::fmt::sig;
 use num_complex::Complex64;
@@ -49,7 +50,7 @@ pub struct FitLoops<'a> {
 
 /// One figure: error `which` (0 main, 1 cross; the main error as |error| so that the log
 /// axis can hold it) against frequency, points and curves for both axes.
-fn figure(obs: &[Observation], loops: &FitLoops, which: usize) -> Result<String, String> {
+fn figure(obs: &[Observation], loops: &FitLoops, which: usize) -> Result<String, FigureError> {
     let grid = curve_grid(obs);
     let mut series = Vec::new();
     for (k, axis) in [Axis::X, Axis::Y].into_iter().enumerate() {
@@ -122,7 +123,7 @@ pub fn fit_report(
     obs: &[Observation],
     fit: &CalibrationFit,
     loops: &FitLoops,
-) -> Result<Vec<(String, String)>, String> {
+) -> Result<Vec<(String, String)>, FigureError> {
     let mut md = format!("# Calibration: {title}\n\n");
     let _ = writeln!(
         md,

@@ -3,6 +3,7 @@
 
 use super::Ctx;
 use crate::report::doc::Block;
+use crate::report::figures::FigureError;
 use crate::report::svg_set::{figure_blocks_owned, figures};
 use crate::report::verified::Verified;
 
@@ -48,7 +49,7 @@ pub(crate) fn traces_of<'a>(
 
 /// The figures section, its blocks holding the SVGs
 /// ([`crate::report::svg_set::take_figures`] gives the files).
-pub(crate) fn figure_section(x: &Ctx) -> Result<Vec<Block>, String> {
+pub(crate) fn figure_section(x: &Ctx) -> Result<Vec<Block>, FigureError> {
     let design = x.design;
     let v = &x.v;
     let cat = &x.cat;

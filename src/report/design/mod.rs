@@ -15,6 +15,7 @@ use super::doc::Doc;
 pub use super::verified::KnownMetrics;
 use super::verified::{catalog_of, requirements_or_default, verified_known, Verified};
 use crate::format::design::DesignRecord;
+use crate::report::figures::FigureError;
 use crate::spec::DesignFile;
 use crate::verify::checks;
 use active::active_blocks;
@@ -87,7 +88,7 @@ pub fn design_report(
     doc: &Value,
     source: &str,
     opts: &ReportOptions,
-) -> Result<ReportFiles, String> {
+) -> Result<ReportFiles, FigureError> {
     design_report_known(design, doc, source, opts, &[])
 }
 
@@ -100,7 +101,7 @@ pub fn design_report_known(
     source: &str,
     opts: &ReportOptions,
     known: &[KnownMetrics],
-) -> Result<ReportFiles, String> {
+) -> Result<ReportFiles, FigureError> {
     design_report_doc(design, doc, source, opts, known).map(ReportDoc::into_files)
 }
 
@@ -155,7 +156,7 @@ pub fn design_report_doc(
     source: &str,
     opts: &ReportOptions,
     known: &[KnownMetrics],
-) -> Result<ReportDoc, String> {
+) -> Result<ReportDoc, FigureError> {
     let req = requirements_or_default(design);
     let (v, cat) = rayon::join(
         || {

@@ -6,7 +6,7 @@
 use super::axes::decade_label;
 use super::inner_legend::{labelled_curve, legend};
 use super::style::{font, px, solid, std_mesh, svg_of, Dash, Role};
-use super::{perr, PlotResult, WIDTH};
+use super::{perr, FigureError, PlotResult, WIDTH};
 use plotters::prelude::*;
 
 /// Colour `i` of a figure: the report roles' Okabe-Ito colours, then three more of the set.
@@ -86,9 +86,9 @@ pub fn loglog_svg(c: &LogLogChart) -> PlotResult<String> {
     let xs = c.series.iter().flat_map(|s| s.points.iter().map(|p| p.0));
     let ys = c.series.iter().flat_map(|s| s.points.iter().map(|p| p.1));
     let (xlo, xhi) = decades(xs.chain(c.vlines.iter().map(|v| v.0)))
-        .ok_or_else(|| "plot: no positive x data".to_string())?;
+        .ok_or(FigureError::NoData("plot: no positive x data"))?;
     let (ylo, yhi) = decades(ys.chain(c.hlines.iter().map(|h| h.0)))
-        .ok_or_else(|| "plot: no positive y data".to_string())?;
+        .ok_or(FigureError::NoData("plot: no positive y data"))?;
     svg_of((WIDTH, 600), |root| {
         let mut ch = ChartBuilder::on(root)
             .caption(&c.title, font(18))

@@ -52,8 +52,28 @@ pub struct Trace<'a> {
     pub comp: Option<&'a Compensator>,
 }
 
-/// Result of drawing a figure: the SVG text, or the plotting backend's error as text.
-type PlotResult<T> = Result<T, String>;
+/// Why a figure could not be drawn.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum FigureError {
+    /// The plotting backend failed (its error as plotters describes it).
+    Plot(String),
+    /// The figure has nothing to draw (what is missing).
+    NoData(&'static str),
+}
+
+impl std::fmt::Display for FigureError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Plot(m) => write!(f, "plot: {m}"),
+            Self::NoData(what) => f.write_str(what),
+        }
+    }
+}
+
+impl std::error::Error for FigureError {}
+
+/// Result of drawing a figure: the SVG text, or why it could not be drawn.
+type PlotResult<T> = Result<T, FigureError>;
 
 /// The label of the loop of trace `i` (for the open-loop L_x figures): the leading
 /// comma-separated parts of its label that every trace with the same loop shares, so
@@ -77,8 +97,8 @@ fn loop_label(traces: &[Trace], i: usize) -> String {
     }
 }
 
-fn perr<E: std::fmt::Debug>(e: E) -> String {
-    format!("plot: {e:?}")
+fn perr<E: std::fmt::Debug>(e: E) -> FigureError {
+    FigureError::Plot(format!("{e:?}"))
 }
 
 #[cfg(test)]

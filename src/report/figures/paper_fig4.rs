@@ -4,7 +4,7 @@
 use super::axes::decade_label;
 use super::inner_legend::{labelled_curve, legend};
 use super::style::{px, solid, svg_of, Dash, Role, FONT};
-use super::{perr, PlotResult, WIDTH};
+use super::{perr, FigureError, PlotResult, WIDTH};
 use crate::util::fmt::{fixed, short};
 use plotters::prelude::*;
 
@@ -29,7 +29,7 @@ pub fn paper_fig4_svg(curves: &[Fig4Curve], points: &[Fig4Point]) -> PlotResult<
         .filter(|y| *y > 0.0)
         .fold((f64::INFINITY, 0.0f64), |a, y| (a.0.min(y), a.1.max(y)));
     if !(xlo > 0.0 && xhi > xlo && ylo > 0.0 && yhi >= ylo) {
-        return Err("plot: Fig. 4 has no positive data".into());
+        return Err(FigureError::NoData("plot: Fig. 4 has no positive data"));
     }
     let ylo = 10f64.powf(ylo.log10().floor()) * (1.0 - 1e-9);
     let yhi = 10f64.powf((yhi * 1.5).log10().ceil()) * (1.0 + 1e-9);

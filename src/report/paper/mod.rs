@@ -11,6 +11,7 @@
 use crate::model::catalog;
 use crate::model::controller::PiLeadLag;
 use crate::model::{Controller, Gyro, LoopParams, RateSensor};
+use crate::report::figures::FigureError;
 use crate::report::{self, fixed, sig, CatalogTable};
 use crate::verify;
 use num_complex::Complex64;
@@ -396,7 +397,7 @@ impl Paper {
 
     /// `fig4_cross_error.svg`: the data of [`Paper::fig4_csv`] drawn on log-log axes, with
     /// the paper's printed Fig. 4 values ([`PAPER_FIGURES`] from Fig. 4) marked.
-    pub fn fig4_svg(&self) -> Result<String, String> {
+    pub fn fig4_svg(&self) -> Result<String, FigureError> {
         let names = ["MG-4", "GVK-16"];
         let curves: Vec<report::figures::Fig4Curve> = names
             .iter()
