@@ -3,6 +3,7 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use dtg_synth::model::RateSensor;
+use dtg_synth::spec::Requirement;
 use dtg_synth::spec::Requirements;
 use dtg_synth::{model::catalog, report, verify, verify::checks};
 use std::hint::black_box;
@@ -15,12 +16,12 @@ fn mg4() -> RateSensor {
 fn requirements() -> Requirements {
     {
         let mut r = Requirements::default();
-        r.set_limit(dtg_synth::spec::Requirement::BandwidthHz, Some(20.0));
-        r.set_limit(dtg_synth::spec::Requirement::GainMarginDb, Some(6.0));
-        r.set_limit(dtg_synth::spec::Requirement::PhaseMarginDeg, Some(30.0));
-        r.set_limit(dtg_synth::spec::Requirement::CrossErrorPct, Some(10.0));
-        r.set_limit(dtg_synth::spec::Requirement::PeakDb, Some(6.0));
-        r.set_limit(dtg_synth::spec::Requirement::OvershootPct, Some(50.0));
+        r.set_limit(Requirement::BandwidthHz, Some(20.0));
+        r.set_limit(Requirement::GainMarginDb, Some(6.0));
+        r.set_limit(Requirement::PhaseMarginDeg, Some(30.0));
+        r.set_limit(Requirement::CrossErrorPct, Some(10.0));
+        r.set_limit(Requirement::PeakDb, Some(6.0));
+        r.set_limit(Requirement::OvershootPct, Some(50.0));
         r.cross_error_at_hz = 20.0;
         r.cross_error_band_hz = None;
         r

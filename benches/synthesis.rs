@@ -5,6 +5,7 @@
 //! `perf stat -e instructions:u` or `perf record`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
+use dtg_synth::spec::Requirement;
 use dtg_synth::{format::yaml, synthesis};
 use std::hint::black_box;
 use std::path::Path;
@@ -36,7 +37,7 @@ fn bench_synthesis(c: &mut Criterion) {
     let mut with_os = spec.clone();
     with_os
         .requirements
-        .set_limit(dtg_synth::spec::Requirement::OvershootPct, Some(20.0));
+        .set_limit(Requirement::OvershootPct, Some(20.0));
     assert!(synthesis::synthesize(&with_os).met);
     g.bench_function("MG-4 with overshoot", |b| {
         b.iter(|| synthesis::synthesize(black_box(&with_os)))
@@ -45,13 +46,13 @@ fn bench_synthesis(c: &mut Criterion) {
     let mut robust = spec.clone();
     robust
         .requirements
-        .set_limit(dtg_synth::spec::Requirement::DiskMarginDeg, Some(45.0));
+        .set_limit(Requirement::DiskMarginDeg, Some(45.0));
     robust
         .requirements
-        .set_limit(dtg_synth::spec::Requirement::SensitivityPeakDb, Some(6.0));
+        .set_limit(Requirement::SensitivityPeakDb, Some(6.0));
     robust
         .requirements
-        .set_limit(dtg_synth::spec::Requirement::MinDamping, Some(0.01));
+        .set_limit(Requirement::MinDamping, Some(0.01));
     assert!(synthesis::synthesize(&robust).met);
     g.bench_function("MG-4 with disk margin, S peak, damping", |b| {
         b.iter(|| synthesis::synthesize(black_box(&robust)))

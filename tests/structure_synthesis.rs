@@ -10,6 +10,7 @@
 
 use dtg_synth::model::controller::FixedLoop;
 use dtg_synth::model::{catalog, Controller, RateSensor, Structure};
+use dtg_synth::spec::Requirement;
 use dtg_synth::spec::{
     cross_report_freqs, Objective, Requirements, SearchBounds, SearchedController, Spec,
 };
@@ -178,17 +179,17 @@ fn mixes(gyro: &str) -> Vec<(String, Requirements, Objective)> {
     let cross = m.outputs().cross_error_pct[0].1;
     let classic = {
         let mut r = Requirements::default();
-        r.set_limit(dtg_synth::spec::Requirement::BandwidthHz, Some(0.9 * bw));
-        r.set_limit(dtg_synth::spec::Requirement::GainMarginDb, Some(10.0));
-        r.set_limit(dtg_synth::spec::Requirement::PhaseMarginDeg, Some(45.0));
-        r.set_limit(dtg_synth::spec::Requirement::PeakDb, Some(3.0));
+        r.set_limit(Requirement::BandwidthHz, Some(0.9 * bw));
+        r.set_limit(Requirement::GainMarginDb, Some(10.0));
+        r.set_limit(Requirement::PhaseMarginDeg, Some(45.0));
+        r.set_limit(Requirement::PeakDb, Some(3.0));
         r
     };
     let robust = {
         let mut r = classic.clone();
-        r.set_limit(dtg_synth::spec::Requirement::DiskMarginDeg, Some(35.0));
-        r.set_limit(dtg_synth::spec::Requirement::SensitivityPeakDb, Some(5.0));
-        r.set_limit(dtg_synth::spec::Requirement::ComplementaryPeakDb, Some(5.0));
+        r.set_limit(Requirement::DiskMarginDeg, Some(35.0));
+        r.set_limit(Requirement::SensitivityPeakDb, Some(5.0));
+        r.set_limit(Requirement::ComplementaryPeakDb, Some(5.0));
         r
     };
     vec![
@@ -202,10 +203,7 @@ fn mixes(gyro: &str) -> Vec<(String, Requirements, Objective)> {
             format!("{gyro} max PM"),
             {
                 let mut r = classic.clone();
-                r.set_limit(
-                    dtg_synth::spec::Requirement::CrossErrorPct,
-                    Some(1.2 * cross),
-                );
+                r.set_limit(Requirement::CrossErrorPct, Some(1.2 * cross));
                 r
             },
             Objective::MaxPhaseMargin,
@@ -214,7 +212,7 @@ fn mixes(gyro: &str) -> Vec<(String, Requirements, Objective)> {
             format!("{gyro} min K"),
             {
                 let mut r = classic;
-                r.set_limit(dtg_synth::spec::Requirement::CrossErrorPct, Some(cross));
+                r.set_limit(Requirement::CrossErrorPct, Some(cross));
                 r
             },
             Objective::MinGain,

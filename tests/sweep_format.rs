@@ -1,6 +1,7 @@
 //! The sweep file format (issue 6): expansion, ids, and errors that name file, field, line.
 
 use dtg_synth::format::yaml::parse_sweep;
+use dtg_synth::spec::Requirement;
 use dtg_synth::sweep::{self, Shard};
 
 fn err(text: &str) -> String {
@@ -37,14 +38,14 @@ fn nightly_expands_to_the_documented_grid() {
         d.points[0]
             .spec
             .requirements
-            .limit(dtg_synth::spec::Requirement::BandwidthHz),
+            .limit(Requirement::BandwidthHz),
         Some(25.0)
     );
     assert_eq!(
         d.points[0]
             .spec
             .requirements
-            .limit(dtg_synth::spec::Requirement::GainMarginDb),
+            .limit(Requirement::GainMarginDb),
         Some(6.0)
     );
     // Requirement keys in their canonical order: ..., phase_margin_deg, cross_error_pct.
@@ -52,21 +53,21 @@ fn nightly_expands_to_the_documented_grid() {
         d.points[2]
             .spec
             .requirements
-            .limit(dtg_synth::spec::Requirement::CrossErrorPct),
+            .limit(Requirement::CrossErrorPct),
         Some(2.0)
     );
     assert_eq!(
         d.points[2]
             .spec
             .requirements
-            .limit(dtg_synth::spec::Requirement::PhaseMarginDeg),
+            .limit(Requirement::PhaseMarginDeg),
         Some(35.0)
     );
     assert_eq!(
         d.points[10]
             .spec
             .requirements
-            .limit(dtg_synth::spec::Requirement::PhaseMarginDeg),
+            .limit(Requirement::PhaseMarginDeg),
         Some(45.0)
     );
 }
@@ -109,17 +110,13 @@ fn ranges_lists_none_and_pairs() {
     let bws: Vec<f64> = d
         .points
         .iter()
-        .filter_map(|p| {
-            p.spec
-                .requirements
-                .limit(dtg_synth::spec::Requirement::BandwidthHz)
-        })
+        .filter_map(|p| p.spec.requirements.limit(Requirement::BandwidthHz))
         .collect();
     assert!(bws.contains(&20.0) && bws.contains(&40.0) && bws.contains(&60.0));
     assert!(d.points.iter().any(|p| p
         .spec
         .requirements
-        .limit(dtg_synth::spec::Requirement::GainMarginDb)
+        .limit(Requirement::GainMarginDb)
         .is_none()));
     assert!(d
         .points

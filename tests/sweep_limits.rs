@@ -7,6 +7,7 @@
 //! taking the machine's memory.
 
 use dtg_synth::format::yaml::{parse_sweep, plan_sweep};
+use dtg_synth::spec::Requirement;
 use dtg_synth::sweep::{self, Shard};
 use std::fs;
 use std::path::Path;
@@ -142,30 +143,23 @@ fn shard_enumeration_builds_only_the_shards_points() {
     let r = &pts[1].1.spec.requirements;
     let bw = 20.0 + 80.0 * 10.0 / 99.0;
     assert!(
-        (r.limit(dtg_synth::spec::Requirement::BandwidthHz).unwrap() - bw).abs() < 1e-9,
+        (r.limit(Requirement::BandwidthHz).unwrap() - bw).abs() < 1e-9,
         "{r:?}"
     );
     assert_eq!(
-        pts[0]
-            .1
-            .spec
-            .requirements
-            .limit(dtg_synth::spec::Requirement::BandwidthHz),
+        pts[0].1.spec.requirements.limit(Requirement::BandwidthHz),
         Some(20.0)
     );
-    assert_eq!(
-        r.limit(dtg_synth::spec::Requirement::CrossErrorPct),
-        Some(1.0)
-    );
-    assert_eq!(r.limit(dtg_synth::spec::Requirement::PeakDb), Some(2.0));
+    assert_eq!(r.limit(Requirement::CrossErrorPct), Some(1.0));
+    assert_eq!(r.limit(Requirement::PeakDb), Some(2.0));
     let last = plan.points(999_999, 1).unwrap();
     assert_eq!(last.len(), 1);
     let r = &last[0].1.spec.requirements;
     assert_eq!(
         (
-            r.limit(dtg_synth::spec::Requirement::BandwidthHz),
-            r.limit(dtg_synth::spec::Requirement::CrossErrorPct),
-            r.limit(dtg_synth::spec::Requirement::PeakDb)
+            r.limit(Requirement::BandwidthHz),
+            r.limit(Requirement::CrossErrorPct),
+            r.limit(Requirement::PeakDb)
         ),
         (Some(100.0), Some(16.0), Some(6.0))
     );

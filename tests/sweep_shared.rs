@@ -4,6 +4,7 @@
 //! byte for byte, through the library and through `sweep::run` on two threads.
 
 use dtg_synth::format::yaml;
+use dtg_synth::spec::Requirement;
 use dtg_synth::sweep::{self, plan_items, run_item, run_item_shared, RunOptions};
 use dtg_synth::synthesis::{search_key, Settings, SharedSearches};
 use std::collections::BTreeMap;
@@ -48,12 +49,10 @@ fn keys_group_only_compensated_specs_differing_in_the_cross_limit() {
     for members in groups.values().filter(|m| m.len() == 3) {
         let specs: Vec<_> = members.iter().map(|&i| &items[i].point.spec).collect();
         assert!(specs.iter().all(|s| s.compensator.is_some()));
-        assert!(specs.iter().all(|s| s
-            .requirements
-            .limit(dtg_synth::spec::Requirement::BandwidthHz)
-            == specs[0]
-                .requirements
-                .limit(dtg_synth::spec::Requirement::BandwidthHz)));
+        assert!(specs
+            .iter()
+            .all(|s| s.requirements.limit(Requirement::BandwidthHz)
+                == specs[0].requirements.limit(Requirement::BandwidthHz)));
     }
     let settings = Settings::default();
     let shared = SharedSearches::new(&settings, items.iter().map(|it| &it.point.spec));
@@ -72,12 +71,7 @@ fn shared_lines_equal_the_specs_own_byte_for_byte() {
         .zip(&own)
         .filter(|(it, _)| {
             it.point.spec.compensator.is_some()
-                && it
-                    .point
-                    .spec
-                    .requirements
-                    .limit(dtg_synth::spec::Requirement::BandwidthHz)
-                    == Some(40.0)
+                && it.point.spec.requirements.limit(Requirement::BandwidthHz) == Some(40.0)
         })
         .map(|(_, l)| l)
         .collect();

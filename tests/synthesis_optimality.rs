@@ -11,6 +11,7 @@
 //! The cases run in parallel threads; `--nocapture` shows the table.
 
 use dtg_synth::model::{LoopParams, RateSensor};
+use dtg_synth::spec::Requirement;
 use dtg_synth::spec::{cross_report_freqs, Objective, Requirements, SearchBounds, Spec};
 use dtg_synth::{model::catalog, synthesis, verify, verify::checks};
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -257,11 +258,11 @@ fn run_all(cases: &[Case]) {
 fn mg4_req() -> Requirements {
     {
         let mut r = Requirements::default();
-        r.set_limit(dtg_synth::spec::Requirement::BandwidthHz, Some(60.0));
-        r.set_limit(dtg_synth::spec::Requirement::GainMarginDb, Some(10.0));
-        r.set_limit(dtg_synth::spec::Requirement::PhaseMarginDeg, Some(45.0));
-        r.set_limit(dtg_synth::spec::Requirement::CrossErrorPct, Some(5.0));
-        r.set_limit(dtg_synth::spec::Requirement::PeakDb, Some(3.0));
+        r.set_limit(Requirement::BandwidthHz, Some(60.0));
+        r.set_limit(Requirement::GainMarginDb, Some(10.0));
+        r.set_limit(Requirement::PhaseMarginDeg, Some(45.0));
+        r.set_limit(Requirement::CrossErrorPct, Some(5.0));
+        r.set_limit(Requirement::PeakDb, Some(3.0));
         r.cross_error_at_hz = 20.0;
         r
     }
@@ -271,9 +272,9 @@ fn mg4_req() -> Requirements {
 fn margins_bw(bw_hz: f64, gm_db: f64, pm_deg: f64) -> Requirements {
     {
         let mut r = Requirements::default();
-        r.set_limit(dtg_synth::spec::Requirement::BandwidthHz, Some(bw_hz));
-        r.set_limit(dtg_synth::spec::Requirement::GainMarginDb, Some(gm_db));
-        r.set_limit(dtg_synth::spec::Requirement::PhaseMarginDeg, Some(pm_deg));
+        r.set_limit(Requirement::BandwidthHz, Some(bw_hz));
+        r.set_limit(Requirement::GainMarginDb, Some(gm_db));
+        r.set_limit(Requirement::PhaseMarginDeg, Some(pm_deg));
         r
     }
 }
@@ -336,10 +337,10 @@ fn classical() -> Vec<Case> {
     );
     let gvk6 = {
         let mut r = Requirements::default();
-        r.set_limit(dtg_synth::spec::Requirement::BandwidthHz, Some(53.0));
-        r.set_limit(dtg_synth::spec::Requirement::GainMarginDb, Some(10.0));
-        r.set_limit(dtg_synth::spec::Requirement::PhaseMarginDeg, Some(45.0));
-        r.set_limit(dtg_synth::spec::Requirement::CrossErrorPct, Some(6.0));
+        r.set_limit(Requirement::BandwidthHz, Some(53.0));
+        r.set_limit(Requirement::GainMarginDb, Some(10.0));
+        r.set_limit(Requirement::PhaseMarginDeg, Some(45.0));
+        r.set_limit(Requirement::CrossErrorPct, Some(6.0));
         r
     };
     let kind = margins_bw(198.0, 10.0, 45.0);
@@ -420,7 +421,7 @@ fn classical() -> Vec<Case> {
                 "MG-4",
                 {
                     let mut r = margins_bw(60.0, 10.0, 45.0);
-                    r.set_limit(dtg_synth::spec::Requirement::OvershootPct, Some(20.0));
+                    r.set_limit(Requirement::OvershootPct, Some(20.0));
                     r
                 },
                 gain,
@@ -453,8 +454,8 @@ fn robust_requirements() -> Vec<Case> {
                 "MG-4",
                 {
                     let mut r = mg4_req();
-                    r.set_limit(dtg_synth::spec::Requirement::DiskMarginDeg, Some(40.0));
-                    r.set_limit(dtg_synth::spec::Requirement::SensitivityPeakDb, Some(6.0));
+                    r.set_limit(Requirement::DiskMarginDeg, Some(40.0));
+                    r.set_limit(Requirement::SensitivityPeakDb, Some(6.0));
                     r
                 },
                 cross,
@@ -466,10 +467,7 @@ fn robust_requirements() -> Vec<Case> {
                 "KIND 05-91",
                 {
                     let mut r = margins_bw(198.0, 10.0, 45.0);
-                    r.set_limit(
-                        dtg_synth::spec::Requirement::SimultaneousPhaseMarginDeg,
-                        Some(40.0),
-                    );
+                    r.set_limit(Requirement::SimultaneousPhaseMarginDeg, Some(40.0));
                     r
                 },
                 gain,
@@ -481,7 +479,7 @@ fn robust_requirements() -> Vec<Case> {
                 "GVK-16",
                 {
                     let mut r = margins_bw(60.0, 10.0, 45.0);
-                    r.set_limit(dtg_synth::spec::Requirement::MinDecayRatePerS, Some(20.0));
+                    r.set_limit(Requirement::MinDecayRatePerS, Some(20.0));
                     r
                 },
                 phase,
@@ -494,10 +492,7 @@ fn robust_requirements() -> Vec<Case> {
                     "GVK-6",
                     {
                         let mut r = margins_bw(53.0, 10.0, 45.0);
-                        r.set_limit(
-                            dtg_synth::spec::Requirement::SimultaneousGainMarginDb,
-                            Some(6.0),
-                        );
+                        r.set_limit(Requirement::SimultaneousGainMarginDb, Some(6.0));
                         r
                     },
                     cross,

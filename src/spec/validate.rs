@@ -401,9 +401,9 @@ mod tests {
             gyro,
             requirements: {
                 let mut r = Requirements::default();
-                r.set_limit(crate::spec::Requirement::BandwidthHz, Some(50.0));
-                r.set_limit(crate::spec::Requirement::PhaseMarginDeg, Some(45.0));
-                r.set_limit(crate::spec::Requirement::CrossErrorPct, Some(1.0));
+                r.set_limit(Requirement::BandwidthHz, Some(50.0));
+                r.set_limit(Requirement::PhaseMarginDeg, Some(45.0));
+                r.set_limit(Requirement::CrossErrorPct, Some(1.0));
                 r.cross_error_band_hz = Some([0.1, 20.0]);
                 r
             },
@@ -447,7 +447,7 @@ mod tests {
     fn nan_names_the_field() {
         let mut s = mg4();
         s.requirements
-            .set_limit(crate::spec::Requirement::BandwidthHz, Some(f64::NAN));
+            .set_limit(Requirement::BandwidthHz, Some(f64::NAN));
         let e = s.validate().unwrap_err();
         assert_eq!(e.field, "requirements.bandwidth_hz");
         assert_eq!(e.message, "must be a finite number, found NaN");

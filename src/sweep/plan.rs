@@ -317,7 +317,9 @@ pub fn default_out(name: &str, shard: Option<Shard>) -> PathBuf {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::spec::{CompensatorSpec, Objective, Requirements, SearchBounds, Tolerances};
+    use crate::spec::{
+        CompensatorSpec, Objective, Requirement, Requirements, SearchBounds, Tolerances,
+    };
 
     /// The id hashes the text of `inputs` (written without building it).
     #[test]
@@ -325,7 +327,7 @@ mod tests {
         let gyro = crate::model::catalog::all()[0].gyro.clone();
         let requirements = {
             let mut r = Requirements::default();
-            r.set_limit(crate::spec::Requirement::BandwidthHz, Some(40.0));
+            r.set_limit(Requirement::BandwidthHz, Some(40.0));
             r.cross_error_band_hz = Some([0.1, 20.0]);
             r
         };

@@ -37,7 +37,7 @@ pub fn result_record(item: &Item, r: &Synthesis) -> Value {
     let cross_req = r
         .checks
         .iter()
-        .find(|c| c.requirement == crate::spec::Requirement::CrossErrorPct)
+        .find(|c| c.requirement == Requirement::CrossErrorPct)
         .and_then(|c| c.value)
         .unwrap_or_else(|| checks::cross_error_at(&rs, comp, m, at));
     let loop20 = m

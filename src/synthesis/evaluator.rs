@@ -271,8 +271,7 @@ impl<'a> Evaluator<'a> {
             }
         }
         for f in [
-            spec.requirements
-                .limit(crate::spec::Requirement::BandwidthHz),
+            spec.requirements.limit(Requirement::BandwidthHz),
             Some(spec.requirements.cross_error_at_hz),
         ]
         .into_iter()
@@ -309,28 +308,7 @@ impl<'a> Evaluator<'a> {
                     .collect(),
             })
             .collect();
-        let needs = Needs {
-            complex: [
-                r.limit(crate::spec::Requirement::SimultaneousGainMarginDb),
-                r.limit(crate::spec::Requirement::SimultaneousPhaseMarginDeg),
-                r.limit(crate::spec::Requirement::DiskMarginDb),
-                r.limit(crate::spec::Requirement::DiskMarginDeg),
-                r.limit(crate::spec::Requirement::SensitivityPeakDb),
-                r.limit(crate::spec::Requirement::ComplementaryPeakDb),
-            ]
-            .iter()
-            .any(Option::is_some),
-            simultaneous: r
-                .limit(crate::spec::Requirement::SimultaneousGainMarginDb)
-                .is_some()
-                || r.limit(crate::spec::Requirement::SimultaneousPhaseMarginDeg)
-                    .is_some(),
-            roots: r.limit(crate::spec::Requirement::MinDamping).is_some()
-                || r.limit(crate::spec::Requirement::MinDecayRatePerS)
-                    .is_some()
-                || r.limit(crate::spec::Requirement::OvershootPct).is_some(),
-            overshoot: r.limit(crate::spec::Requirement::OvershootPct).is_some(),
-        };
+        let needs = needs_of(r);
         Self {
             plant_grids,
             req: &spec.requirements,
@@ -600,6 +578,27 @@ impl<'a> Evaluator<'a> {
             obj,
             g,
         )
+    }
+}
+
+/// The figures the requirements `r` need beyond the loop-at-a-time ones.
+fn needs_of(r: &Requirements) -> Needs {
+    use Requirement as R;
+    let has = |q: R| r.limit(q).is_some();
+    let simultaneous = has(R::SimultaneousGainMarginDb) || has(R::SimultaneousPhaseMarginDeg);
+    Needs {
+        complex: simultaneous
+            || [
+                R::DiskMarginDb,
+                R::DiskMarginDeg,
+                R::SensitivityPeakDb,
+                R::ComplementaryPeakDb,
+            ]
+            .into_iter()
+            .any(has),
+        simultaneous,
+        roots: has(R::MinDamping) || has(R::MinDecayRatePerS) || has(R::OvershootPct),
+        overshoot: has(R::OvershootPct),
     }
 }
 

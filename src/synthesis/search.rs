@@ -11,6 +11,7 @@ use super::sensitivity::{self, ActiveKind};
 use super::slp::Box2;
 use super::{basins, cancel, refine, BandCross, Settings, Synthesis, BOX_SAMPLES_PER_AXIS};
 use crate::model::{Controller, LoopParams, RateSensor};
+use crate::spec::Requirement;
 use crate::spec::{cross_report_freqs, SearchedController, Spec};
 use crate::verify;
 use crate::verify::checks;
@@ -26,7 +27,7 @@ use std::sync::OnceLock;
 pub fn search_key(spec: &Spec) -> String {
     let mut req = spec.requirements.clone();
     if spec.compensator.is_some() {
-        let r = crate::spec::Requirement::CrossErrorPct;
+        let r = Requirement::CrossErrorPct;
         req.set_limit(r, req.limit(r).map(|_| 0.0));
     }
     format!(

@@ -6,6 +6,7 @@ use super::evaluator::{Evaluator, Fast};
 use super::frequency::Shape;
 use super::{synthesize, Settings};
 use crate::model::{catalog, LoopParams, RateSensor};
+use crate::spec::Requirement;
 use crate::spec::{Objective, Requirements, SearchBounds, Spec};
 use crate::verify;
 
@@ -15,26 +16,20 @@ fn mg4_spec(extra: impl Fn(&mut Requirements)) -> Spec {
     let gyro = catalog::find("MG-4").unwrap().gyro;
     let mut r = {
         let mut r = Requirements::default();
-        r.set_limit(crate::spec::Requirement::BandwidthHz, Some(60.0));
-        r.set_limit(crate::spec::Requirement::GainMarginDb, Some(10.0));
-        r.set_limit(crate::spec::Requirement::PhaseMarginDeg, Some(45.0));
-        r.set_limit(crate::spec::Requirement::CrossErrorPct, Some(5.0));
-        r.set_limit(crate::spec::Requirement::PeakDb, Some(3.0));
-        r.set_limit(crate::spec::Requirement::OvershootPct, Some(100.0));
-        r.set_limit(
-            crate::spec::Requirement::SimultaneousGainMarginDb,
-            Some(0.0),
-        );
-        r.set_limit(
-            crate::spec::Requirement::SimultaneousPhaseMarginDeg,
-            Some(0.0),
-        );
-        r.set_limit(crate::spec::Requirement::DiskMarginDb, Some(0.0));
-        r.set_limit(crate::spec::Requirement::DiskMarginDeg, Some(0.0));
-        r.set_limit(crate::spec::Requirement::SensitivityPeakDb, Some(100.0));
-        r.set_limit(crate::spec::Requirement::ComplementaryPeakDb, Some(100.0));
-        r.set_limit(crate::spec::Requirement::MinDamping, Some(0.0));
-        r.set_limit(crate::spec::Requirement::MinDecayRatePerS, Some(0.0));
+        r.set_limit(Requirement::BandwidthHz, Some(60.0));
+        r.set_limit(Requirement::GainMarginDb, Some(10.0));
+        r.set_limit(Requirement::PhaseMarginDeg, Some(45.0));
+        r.set_limit(Requirement::CrossErrorPct, Some(5.0));
+        r.set_limit(Requirement::PeakDb, Some(3.0));
+        r.set_limit(Requirement::OvershootPct, Some(100.0));
+        r.set_limit(Requirement::SimultaneousGainMarginDb, Some(0.0));
+        r.set_limit(Requirement::SimultaneousPhaseMarginDeg, Some(0.0));
+        r.set_limit(Requirement::DiskMarginDb, Some(0.0));
+        r.set_limit(Requirement::DiskMarginDeg, Some(0.0));
+        r.set_limit(Requirement::SensitivityPeakDb, Some(100.0));
+        r.set_limit(Requirement::ComplementaryPeakDb, Some(100.0));
+        r.set_limit(Requirement::MinDamping, Some(0.0));
+        r.set_limit(Requirement::MinDecayRatePerS, Some(0.0));
         r
     };
     extra(&mut r);
@@ -137,8 +132,8 @@ fn gridded_figures_close_to_the_verifier() {
     assert!(r.met, "{:?}", r.checks);
     compare(&spec, r.paper_loop().unwrap());
     let spec = mg4_spec(|r| {
-        r.set_limit(crate::spec::Requirement::DiskMarginDeg, Some(30.0));
-        r.set_limit(crate::spec::Requirement::OvershootPct, Some(20.0));
+        r.set_limit(Requirement::DiskMarginDeg, Some(30.0));
+        r.set_limit(Requirement::OvershootPct, Some(20.0));
     });
     let r = synthesize(&spec);
     assert!(r.met, "{:?}", r.checks);
@@ -149,9 +144,9 @@ fn gridded_figures_close_to_the_verifier() {
 /// parallel.
 fn mg4_without_roots() -> Spec {
     mg4_spec(|r| {
-        r.set_limit(crate::spec::Requirement::OvershootPct, None);
-        r.set_limit(crate::spec::Requirement::MinDamping, None);
-        r.set_limit(crate::spec::Requirement::MinDecayRatePerS, None);
+        r.set_limit(Requirement::OvershootPct, None);
+        r.set_limit(Requirement::MinDamping, None);
+        r.set_limit(Requirement::MinDecayRatePerS, None);
     })
 }
 
@@ -186,7 +181,7 @@ fn cold_started_batch_merits_equal_fresh_evaluators() {
     let spec = mg4_spec(|_| {});
     assert!(spec
         .requirements
-        .limit(crate::spec::Requirement::MinDecayRatePerS)
+        .limit(Requirement::MinDecayRatePerS)
         .is_some());
     let s = Settings::default();
     assert!(
@@ -264,10 +259,10 @@ fn complex_peaks_do_not_depend_on_the_simultaneous_margins() {
     let mut without = with.clone();
     without
         .requirements
-        .set_limit(crate::spec::Requirement::SimultaneousGainMarginDb, None);
+        .set_limit(Requirement::SimultaneousGainMarginDb, None);
     without
         .requirements
-        .set_limit(crate::spec::Requirement::SimultaneousPhaseMarginDeg, None);
+        .set_limit(Requirement::SimultaneousPhaseMarginDeg, None);
     let lp = catalog::find("MG-4").unwrap().lp;
     let (a, b) = (gridded(&with, lp), gridded(&without, lp));
     assert!(a.sim_gm_db.is_finite() && a.sim_pm_deg.is_finite());

@@ -518,12 +518,12 @@ mod tests {
         assert!(c[0].met);
         let req = {
             let mut r = Requirements::default();
-            r.set_limit(crate::spec::Requirement::BandwidthHz, Some(1.0));
-            r.set_limit(crate::spec::Requirement::GainMarginDb, Some(1.0));
-            r.set_limit(crate::spec::Requirement::PhaseMarginDeg, Some(1.0));
-            r.set_limit(crate::spec::Requirement::CrossErrorPct, Some(50.0));
-            r.set_limit(crate::spec::Requirement::PeakDb, Some(20.0));
-            r.set_limit(crate::spec::Requirement::OvershootPct, Some(500.0));
+            r.set_limit(Requirement::BandwidthHz, Some(1.0));
+            r.set_limit(Requirement::GainMarginDb, Some(1.0));
+            r.set_limit(Requirement::PhaseMarginDeg, Some(1.0));
+            r.set_limit(Requirement::CrossErrorPct, Some(50.0));
+            r.set_limit(Requirement::PeakDb, Some(20.0));
+            r.set_limit(Requirement::OvershootPct, Some(500.0));
             r.cross_error_at_hz = 20.0;
             r.cross_error_band_hz = None;
             r
@@ -553,8 +553,8 @@ mod tests {
         let m = verify::verify(&rs, None, &[20.0]);
         let req = {
             let mut r = Requirements::default();
-            r.set_limit(crate::spec::Requirement::CrossErrorPct, Some(1.0));
-            r.set_limit(crate::spec::Requirement::PeakDb, Some(0.1));
+            r.set_limit(Requirement::CrossErrorPct, Some(1.0));
+            r.set_limit(Requirement::PeakDb, Some(0.1));
             r.cross_error_at_hz = 20.0;
             r.cross_error_band_hz = Some([0.0, 20.0]);
             r

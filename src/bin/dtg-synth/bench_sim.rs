@@ -12,8 +12,8 @@ use dtg_synth::model::testbench::{bench_plan, BenchOptions};
 use dtg_synth::model::unit::UnitLoop;
 use dtg_synth::model::RateSensor;
 use dtg_synth::report::design::bench::bench_freqs;
+use dtg_synth::report::record_text::record_text;
 use dtg_synth::util::io::{refuse_overwriting_inputs, write_atomic};
-use dtg_synth::util::quote::terminal;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -105,6 +105,43 @@ fn check_options(a: &BenchSimArgs) -> Result<(), String> {
     Ok(())
 }
 
+/// The design's bench plan at the options' resistor, rate and module: (f Hz, γ °) of the
+/// points within the bench's range.
+fn plan_points(
+    design: &dtg_synth::spec::DesignFile,
+    a: &BenchSimArgs,
+    module: &AdcModule,
+) -> Vec<(f64, f64)> {
+    let req = design.requirements.clone().unwrap_or_default();
+    let bo = BenchOptions {
+        resistor_ohm: a.resistor_ohm,
+        target_rate_dps: Some(a.rate_dps),
+        adcs: vec![module.clone()],
+        ..BenchOptions::default()
+    };
+    let rs = RateSensor::new(design.gyro.clone(), design.controller.clone());
+    let plan = bench_plan(&rs, &bench_freqs(&req), &bo);
+    plan.points
+        .iter()
+        .filter(|p| p.within_bench_range)
+        .map(|p| (p.freq_hz, p.amplitude_deg))
+        .collect()
+}
+
+/// A time-series record as form b: its rows, the sine fit of each test.
+fn frequency_response_form(rec: Record) -> Record {
+    match &rec {
+        Record::TimeSeries { header, data, .. } => {
+            let rows = record::response_rows(header, data);
+            let mut h = header.clone();
+            h.form = record::Form::FrequencyResponse;
+            h.tests.clear();
+            Record::FrequencyResponse { header: h, rows }
+        }
+        Record::FrequencyResponse { .. } => rec,
+    }
+}
+
 pub(crate) fn run_bench_sim(a: &BenchSimArgs) -> ExitCode {
     if let Err(m) = check_options(a) {
         return fail(m);
@@ -132,21 +169,7 @@ pub(crate) fn run_bench_sim(a: &BenchSimArgs) -> ExitCode {
         Ok(u) => u.into_unit(design.gyro.implied_amplifier_gain(lp.k)),
         Err(e) => return input_error(&e),
     };
-    let req = design.requirements.clone().unwrap_or_default();
-    let bo = BenchOptions {
-        resistor_ohm: a.resistor_ohm,
-        target_rate_dps: Some(a.rate_dps),
-        adcs: vec![module.clone()],
-        ..BenchOptions::default()
-    };
-    let rs = RateSensor::new(design.gyro.clone(), design.controller.clone());
-    let plan = bench_plan(&rs, &bench_freqs(&req), &bo);
-    let points: Vec<(f64, f64)> = plan
-        .points
-        .iter()
-        .filter(|p| p.within_bench_range)
-        .map(|p| (p.freq_hz, p.amplitude_deg))
-        .collect();
+    let points = plan_points(&design, a, &module);
     let f_max = points.iter().map(|p| p.0).fold(0.0, f64::max);
     let rate = a
         .sample_rate_hz
@@ -194,13 +217,7 @@ pub(crate) fn run_bench_sim(a: &BenchSimArgs) -> ExitCode {
     };
     let mut rec = record::time_series_record(&setup, &tests);
     if a.form == FormArg::FrequencyResponse {
-        if let Record::TimeSeries { header, data, .. } = &rec {
-            let rows = record::response_rows(header, data);
-            let mut h = header.clone();
-            h.form = record::Form::FrequencyResponse;
-            h.tests.clear();
-            rec = Record::FrequencyResponse { header: h, rows };
-        }
+        rec = frequency_response_form(rec);
     }
     let text = record::write_record(&rec);
     if let Err(e) = write_atomic(&a.out, text.as_bytes()) {
@@ -227,42 +244,6 @@ pub(crate) fn run_bench_record(path: &std::path::Path) -> ExitCode {
         Ok(r) => r,
         Err(e) => return fail(e),
     };
-    let (header, rows, what) = match &rec {
-        Record::TimeSeries { header, data, .. } => {
-            let n: usize = data.iter().map(|d| d.t_s.len()).sum();
-            (
-                header,
-                record::response_rows(header, data),
-                format!("time series, {} tests, {n} samples", header.tests.len()),
-            )
-        }
-        Record::FrequencyResponse { header, rows } => (
-            header,
-            rows.clone(),
-            format!("frequency response, {} rows", rows.len()),
-        ),
-    };
-    outln!(
-        "{}: {what}; gyro {}, design {}, R = {} Ω, ADC {} at {} Hz",
-        terminal(&path.display().to_string()),
-        terminal(&header.gyro.name),
-        terminal(&header.design.name),
-        header.resistor_ohm,
-        terminal(&header.adc.name),
-        header.adc.sample_rate_hz
-    );
-    outln!("axis  f (Hz)  w0 (°/s)  main (V)  main (°)  cross (V)  cross (°)");
-    for r in rows {
-        outln!(
-            "{:<4} {:>7} {:>9.4} {:>9.5} {:>9.3} {:>10.4e} {:>10.3}",
-            r.axis.name(),
-            r.freq_hz,
-            r.rate_amplitude_dps,
-            r.main_amplitude_v,
-            r.main_phase_deg,
-            r.cross_amplitude_v,
-            r.cross_phase_deg
-        );
-    }
+    out!("{}", record_text(&path.display().to_string(), &rec));
     ExitCode::from(EXIT_OK)
 }

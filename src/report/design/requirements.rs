@@ -4,6 +4,7 @@
 use super::Ctx;
 use crate::report::cells::{kind_sign, margin_to_limit, pass, value_or_none};
 use crate::report::doc::Block;
+use crate::spec::Requirement;
 use crate::util::fmt::sig;
 
 /// The requirements table: limit, achieved, margin to the limit, result, catalog loop.
@@ -154,7 +155,7 @@ pub fn why_not_met_lines(
     }
     if checks
         .iter()
-        .any(|c| c.requirement == crate::spec::Requirement::Stable && !c.met)
+        .any(|c| c.requirement == Requirement::Stable && !c.met)
     {
         items.push(
             "the loop is unstable: the frequency-domain figures describe no steady \

@@ -8,6 +8,7 @@ use super::style::{
 };
 use super::svg_canvas::SvgCanvas;
 use super::{perr, PlotResult, Role, Trace, WIDTH};
+use crate::spec::Requirement;
 use crate::spec::Requirements;
 use crate::util::fmt::{fixed, hz_key};
 use crate::verify;
@@ -109,7 +110,7 @@ fn requirement_entries(r: &Requirements) -> Vec<Entry> {
     let red = Role::Requirement.color();
     let short = crate::util::fmt::short;
     let mut v = Vec::new();
-    if let Some(bw) = r.limit(crate::spec::Requirement::BandwidthHz) {
+    if let Some(bw) = r.limit(Requirement::BandwidthHz) {
         v.push((
             format!(
                 "min bandwidth {} Hz (main stays out of the shade)",
@@ -118,13 +119,13 @@ fn requirement_entries(r: &Requirements) -> Vec<Entry> {
             Sample::Line(solid(red, px(2)), Dash::Solid),
         ));
     }
-    if let Some(pk) = r.limit(crate::spec::Requirement::PeakDb) {
+    if let Some(pk) = r.limit(Requirement::PeakDb) {
         v.push((
             format!("peak limit {} dB (main)", short(pk)),
             Sample::Line(solid(red, px(2)), Dash::Dashed),
         ));
     }
-    if let Some(pct) = r.limit(crate::spec::Requirement::CrossErrorPct) {
+    if let Some(pct) = r.limit(Requirement::CrossErrorPct) {
         let what = format!(
             "cross limit {} % = {} dB",
             short(pct),
@@ -268,11 +269,8 @@ fn phase_panel(
 fn requirement_levels_db(req: Option<&Requirements>) -> Vec<f64> {
     let mut v = Vec::new();
     if let Some(r) = req {
-        v.extend(r.limit(crate::spec::Requirement::PeakDb));
-        v.extend(
-            r.limit(crate::spec::Requirement::CrossErrorPct)
-                .map(|p| db(p / 100.0)),
-        );
+        v.extend(r.limit(Requirement::PeakDb));
+        v.extend(r.limit(Requirement::CrossErrorPct).map(|p| db(p / 100.0)));
     }
     v
 }
@@ -286,7 +284,7 @@ fn requirements<'a, 'b: 'a>(
     ymin: f64,
 ) -> PlotResult<()> {
     let red = Role::Requirement.color();
-    if let Some(bw) = r.limit(crate::spec::Requirement::BandwidthHz) {
+    if let Some(bw) = r.limit(Requirement::BandwidthHz) {
         ch.draw_series(std::iter::once(Rectangle::new(
             [(lo, -3.0), (bw, ymin)],
             red.mix(0.10).filled(),
@@ -298,7 +296,7 @@ fn requirements<'a, 'b: 'a>(
         ))
         .map_err(perr)?;
     }
-    if let Some(pk) = r.limit(crate::spec::Requirement::PeakDb) {
+    if let Some(pk) = r.limit(Requirement::PeakDb) {
         let st = solid(red, px(2));
         ch.draw_series(DashedLineSeries::new(
             vec![(lo, pk), (hi, pk)],
@@ -308,7 +306,7 @@ fn requirements<'a, 'b: 'a>(
         ))
         .map_err(perr)?;
     }
-    if let Some(pct) = r.limit(crate::spec::Requirement::CrossErrorPct) {
+    if let Some(pct) = r.limit(Requirement::CrossErrorPct) {
         let l = db(pct / 100.0);
         match r.cross_error_band_hz {
             Some([a, b]) => {

@@ -8,6 +8,7 @@ use super::style::{
     Chart, Dash, Entry, Sample, LEGEND_GAP,
 };
 use super::{perr, PlotResult, Role, Trace, WIDTH};
+use crate::spec::Requirement;
 use crate::spec::Requirements;
 use crate::verify;
 use plotters::prelude::*;
@@ -74,7 +75,7 @@ pub fn cross_error_svg(traces: &[Trace], req: Option<&Requirements>) -> PlotResu
                 .collect()
         })
         .collect();
-    let limit = req.and_then(|r| r.limit(crate::spec::Requirement::CrossErrorPct));
+    let limit = req.and_then(|r| r.limit(Requirement::CrossErrorPct));
     // at most 6 decades below the largest value, so the fall past the nutation does not
     // squash the band
     let top = curves.iter().flatten().fold(0.0f64, |a, &b| a.max(b));

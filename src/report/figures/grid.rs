@@ -1,6 +1,7 @@
 //! Frequency grids and the responses drawn on them.
 
 use super::Trace;
+use crate::spec::Requirement;
 use crate::spec::Requirements;
 use crate::util::poly::Poly;
 use num_complex::Complex64;
@@ -71,13 +72,13 @@ pub(super) fn freq_range_hz(traces: &[Trace], req: Option<&Requirements>) -> (f6
 pub(super) fn requirement_freqs_hz(req: Option<&Requirements>) -> Vec<f64> {
     let mut v = Vec::new();
     if let Some(r) = req {
-        if r.limit(crate::spec::Requirement::CrossErrorPct).is_some() {
+        if r.limit(Requirement::CrossErrorPct).is_some() {
             match r.cross_error_band_hz {
                 Some([a, b]) => v.extend([a, b]),
                 None => v.push(r.cross_error_at_hz),
             }
         }
-        v.extend(r.limit(crate::spec::Requirement::BandwidthHz));
+        v.extend(r.limit(Requirement::BandwidthHz));
     }
     v.retain(|f| f.is_finite() && *f > 0.0);
     v
@@ -169,8 +170,8 @@ mod tests {
         let nut_hz = rs.gyro.h / rs.gyro.a / TAU;
         let mut req = {
             let mut r = Requirements::default();
-            r.set_limit(crate::spec::Requirement::CrossErrorPct, Some(5.0));
-            r.set_limit(crate::spec::Requirement::BandwidthHz, Some(60.0));
+            r.set_limit(Requirement::CrossErrorPct, Some(5.0));
+            r.set_limit(Requirement::BandwidthHz, Some(60.0));
             r.cross_error_band_hz = Some([0.05, 20.0]);
             r
         };

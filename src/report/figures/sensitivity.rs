@@ -14,6 +14,7 @@ use super::inner_legend::{labelled_sampled_curve, legend};
 use super::style::{px, solid, svg_of, Chart, Dash, FONT};
 use super::{perr, PlotResult, Trace, WIDTH};
 use crate::model::RateSensor;
+use crate::spec::Requirement;
 use crate::spec::Requirements;
 use crate::util::fmt::{fixed, sig};
 use crate::verify::{self, Robustness};
@@ -86,6 +87,37 @@ pub fn sensitivity_svg(traces: &[Trace], req: Option<&Requirements>) -> PlotResu
     sensitivity_svg_known(traces, req, &[])
 }
 
+/// The grid and axes of the figure: decades from 0.1 Hz (or the grid's start) to a decade
+/// above the highest peak, and dB up to above the highest peak or limit. (grid, lowest and
+/// highest frequency, top of the dB axis).
+fn axes(f: Vec<f64>, rob: &[Robustness], req: Option<&Requirements>) -> (Vec<f64>, f64, f64, f64) {
+    let fpk = rob
+        .iter()
+        .flat_map(|r| {
+            [
+                r.sensitivity.freq_hz,
+                r.complementary.freq_hz,
+                r.disk.freq_hz,
+            ]
+        })
+        .map(f64::abs)
+        .fold(1.0f64, f64::max);
+    let flo = f[0].max(0.1);
+    let fhi = f[f.len() - 1]
+        .min(10f64.powf((10.0 * fpk).log10().ceil()))
+        .max(10.0 * flo);
+    let f: Vec<f64> = f.into_iter().filter(|&x| x >= flo && x <= fhi).collect();
+    let top = rob
+        .iter()
+        .flat_map(|r| [r.sensitivity.peak_db, r.complementary.peak_db])
+        .chain(req.and_then(|r| r.limit(Requirement::SensitivityPeakDb)))
+        .chain(req.and_then(|r| r.limit(Requirement::ComplementaryPeakDb)))
+        .filter(|v| v.is_finite())
+        .fold(0.0f64, f64::max);
+    let ytop = (top / 5.0).ceil() * 5.0 + 10.0;
+    (f, flo, fhi, ytop)
+}
+
 /// [`sensitivity_svg`], with the verifier's robustness of some loops already known
 /// (`Metrics::robustness`, which is `verify::robustness` of the loop and its closed-loop
 /// poles): taken for a trace whose loop is the very `RateSensor` given (the same
@@ -112,31 +144,7 @@ pub fn sensitivity_svg_known(
         .collect();
     let rss: Vec<&RateSensor> = loops.iter().map(|l| l.1).collect();
     let f = sens_grid_hz(&rss);
-    // Decades from 0.1 Hz (or the grid's start) to a decade above the highest peak.
-    let fpk = rob
-        .iter()
-        .flat_map(|r| {
-            [
-                r.sensitivity.freq_hz,
-                r.complementary.freq_hz,
-                r.disk.freq_hz,
-            ]
-        })
-        .map(f64::abs)
-        .fold(1.0f64, f64::max);
-    let flo = f[0].max(0.1);
-    let fhi = f[f.len() - 1]
-        .min(10f64.powf((10.0 * fpk).log10().ceil()))
-        .max(10.0 * flo);
-    let f: Vec<f64> = f.into_iter().filter(|&x| x >= flo && x <= fhi).collect();
-    let top = rob
-        .iter()
-        .flat_map(|r| [r.sensitivity.peak_db, r.complementary.peak_db])
-        .chain(req.and_then(|r| r.limit(crate::spec::Requirement::SensitivityPeakDb)))
-        .chain(req.and_then(|r| r.limit(crate::spec::Requirement::ComplementaryPeakDb)))
-        .filter(|v| v.is_finite())
-        .fold(0.0f64, f64::max);
-    let ytop = (top / 5.0).ceil() * 5.0 + 10.0;
+    let (f, flo, fhi, ytop) = axes(f, &rob, req);
     svg_of((WIDTH, FIG_H), |root| {
         let (upper, lower) = root.split_vertically(px(FIG_H - TEXT_H));
         let mut ch = ChartBuilder::on(&upper)
@@ -271,7 +279,7 @@ fn requirement_lines(
 ) -> PlotResult<()> {
     let red = RGBColor(200, 0, 0);
     let Some(r) = req else { return Ok(()) };
-    if let Some(l) = r.limit(crate::spec::Requirement::SensitivityPeakDb) {
+    if let Some(l) = r.limit(Requirement::SensitivityPeakDb) {
         ch.draw_series(LineSeries::new(vec![(f.0, l), (f.1, l)], solid(red, px(2))))
             .map_err(perr)?
             .label(format!("requirement: peak S <= {} dB", fixed(l, 1)))
@@ -279,7 +287,7 @@ fn requirement_lines(
                 PathElement::new(vec![(x, y), (x + px(24) as i32, y)], solid(red, px(2)))
             });
     }
-    if let Some(l) = r.limit(crate::spec::Requirement::ComplementaryPeakDb) {
+    if let Some(l) = r.limit(Requirement::ComplementaryPeakDb) {
         ch.draw_series(DashedLineSeries::new(
             vec![(f.0, l), (f.1, l)],
             px(7),

@@ -299,15 +299,12 @@ mod tests {
         let m = verify_unit(&ul, &[20.0]);
         let req = {
             let mut r = Requirements::default();
-            r.set_limit(crate::spec::Requirement::GainMarginDb, Some(1000.0));
-            r.set_limit(crate::spec::Requirement::CrossErrorPct, Some(100.0));
-            r.set_limit(crate::spec::Requirement::OvershootPct, Some(50.0));
+            r.set_limit(Requirement::GainMarginDb, Some(1000.0));
+            r.set_limit(Requirement::CrossErrorPct, Some(100.0));
+            r.set_limit(Requirement::OvershootPct, Some(50.0));
             r.cross_error_band_hz = Some([0.0, 20.0]);
-            r.set_limit(
-                crate::spec::Requirement::SimultaneousGainMarginDb,
-                Some(1.0),
-            );
-            r.set_limit(crate::spec::Requirement::MinDamping, Some(0.0));
+            r.set_limit(Requirement::SimultaneousGainMarginDb, Some(1.0));
+            r.set_limit(Requirement::MinDamping, Some(0.0));
             r
         };
         let c = check_unit(&req, &ul, &m);
