@@ -184,7 +184,8 @@ class ControlSystems:
         controller = ss(s["controller"], "controller")
         comp = ss(s.get("compensator"), "compensator")
         cl = ss(s.get("closed_loop_compensated") or s["closed_loop"], "closed_loop")
-        loop = control.ss(controller * plant[:, 0:2], name="loop")
+        loop = control.ss(controller * plant[:, 0:2], inputs=["M_x", "M_y"],
+                          outputs=["neg_M_x_tq", "neg_M_y_tq"], name="loop")
         return ControlSystems(
             plant=plant,
             Q=tf(t["Q"], "Q"),

@@ -461,6 +461,13 @@ fn run_sweep(
     .to_string())
 }
 
+/// A panic inside the guard, for the tests: what any panic of the library becomes in
+/// Python (`ValueError` naming `file`).
+#[pyfunction]
+fn _panic_in_guard(file: &str, message: &str) -> PyResult<()> {
+    guarded(file, || std::panic::panic_any(message.to_string()))
+}
+
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
@@ -471,5 +478,6 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(catalog_json, m)?)?;
     m.add_function(wrap_pyfunction!(max_jobs, m)?)?;
     m.add_function(wrap_pyfunction!(run_sweep, m)?)?;
+    m.add_function(wrap_pyfunction!(_panic_in_guard, m)?)?;
     Ok(())
 }
