@@ -10,7 +10,7 @@
 use dtg_synth::format::{export, yaml};
 use dtg_synth::model::RateSensor;
 use dtg_synth::output::{self, RunError};
-use dtg_synth::spec::{DesignFile, InputError, Requirements, Spec, DEFAULT_CROSS_ERROR_AT_HZ};
+use dtg_synth::spec::{DesignFile, InputError, Spec, DEFAULT_CROSS_ERROR_AT_HZ};
 use dtg_synth::synthesis::Synthesis;
 use dtg_synth::util::io::{self, Durability};
 use dtg_synth::verify::catalog::{compare_catalog, CatalogComparison};
@@ -196,10 +196,7 @@ impl NativeDesignFile {
 /// requirements it holds (or the defaults), verified at 20 Hz and the requirement's cross
 /// frequency.
 fn verify_value(design: &DesignFile) -> Value {
-    let req = design.requirements.clone().unwrap_or(Requirements {
-        cross_error_at_hz: DEFAULT_CROSS_ERROR_AT_HZ,
-        ..Requirements::default()
-    });
+    let req = design.requirements.clone().unwrap_or_default();
     let rs = RateSensor::new(design.gyro.clone(), design.controller.clone());
     let comp = design.compensator.as_ref();
     let mut freqs = vec![DEFAULT_CROSS_ERROR_AT_HZ];
