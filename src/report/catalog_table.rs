@@ -75,6 +75,8 @@ impl CatalogTable {
                 let m = &r.metrics;
                 let ch = &m.loop_channels;
                 let (_, above) = checks::bandwidth_value(&r.rs, None, m);
+                let p = r.rs.controller.params();
+                let (t1, t2) = (p[1], p[2]);
                 let cross = |f: f64| {
                     ch.cross_error_pct
                         .iter()
@@ -85,8 +87,8 @@ impl CatalogTable {
                 vec![
                     r.rs.gyro.name.clone(),
                     sig(r.lp.k, 4),
-                    sci(r.lp.t1, 3),
-                    sci(r.lp.t2, 3),
+                    sci(t1, 3),
+                    sci(t2, 3),
                     if m.stable { "yes".into() } else { "NO".into() },
                     bw_text(ch.bandwidth_hz, above, m.freq_range_hz[1]),
                     fixed(ch.peak_db, 2),

@@ -68,11 +68,16 @@ pub fn index_markdown(spec_files: &[PathBuf], results: &Path) -> Result<String, 
         );
         match &cat {
             Some(c) => {
+                let params: Vec<String> = crate::model::Controller::from(c.lp)
+                    .params()
+                    .iter()
+                    .map(|&x| report::sig(x, 4))
+                    .collect();
                 s += &format!(
                     " {} | {} | {} | {} |\n",
-                    report::sig(c.lp.k, 4),
-                    report::sig(c.lp.t1, 4),
-                    report::sig(c.lp.t2, 4),
+                    params[0],
+                    params[1],
+                    params[2],
                     if checks::all_met(&c.checks) {
                         "yes"
                     } else {

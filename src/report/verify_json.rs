@@ -165,14 +165,18 @@ pub(crate) fn gyro_json(g: &Gyro) -> Value {
 /// The paper's `loop: {K, T1, T2}` of a `pi_double_lag` controller (null for another
 /// structure: its `controller` says it all).
 pub(crate) fn loop_json(g: &Gyro, c: &Controller) -> Value {
-    match c.as_pi_double_lag() {
-        Some(lp) => json!({
-            "K": num(lp.k),
-            "T1": num(lp.t1),
-            "T2": num(lp.t2),
-            "implied_amplifier_gain_a_per_v": num(g.implied_amplifier_gain(lp.k)),
-        }),
-        None => Value::Null,
+    match c.structure() {
+        crate::model::Structure::PiDoubleLag => {
+            let mut o: serde_json::Map<String, Value> = c
+                .named_params()
+                .into_iter()
+                .map(|(p, x)| (p.name.to_string(), num(x)))
+                .collect();
+            let gain = num(g.implied_amplifier_gain(c.gain()));
+            o.insert("implied_amplifier_gain_a_per_v".into(), gain);
+            Value::Object(o)
+        }
+        _ => Value::Null,
     }
 }
 

@@ -147,6 +147,13 @@ impl SearchBounds {
         }
     }
 
+    /// ln of the bounds of the parameter `name` (a bound of 0 is -inf).
+    pub fn ln_range(&self, name: &str) -> [f64; 2] {
+        self.range(name)
+            .expect("a parameter of a structure")
+            .map(f64::ln)
+    }
+
     /// The slot of the parameter `name`.
     pub fn range_mut(&mut self, name: &str) -> Option<&mut [f64; 2]> {
         match name {

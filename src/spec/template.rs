@@ -179,8 +179,10 @@ fn other_sections(gyro: &Gyro) -> String {
             ranges::LOOP_GAIN.unit
         ),
     );
-    s += &sub_line("T1", &pair(b.t1), ranges::TIME_CONSTANT.unit);
-    s += &sub_line("T2", &pair(b.t2), ranges::TIME_CONSTANT.unit);
+    for name in ["T1", "T2"] {
+        let r = b.range(name).expect("a paper-loop parameter");
+        s += &sub_line(name, &pair(r), ranges::TIME_CONSTANT.unit);
+    }
     let names: Vec<&str> = Objective::ALL.iter().map(|o| o.name()).collect();
     s += &line(
         0,
@@ -549,6 +551,7 @@ pub fn keys_help() -> String {
     let names: Vec<&str> = Objective::ALL.iter().map(|o| o.name()).collect();
     // T1 and T2 bounds do not depend on the gyro.
     let b = SearchBounds::default_for(&catalog::all()[0].gyro);
+    let [t1, t2] = ["T1", "T2"].map(|n| b.range(n).expect("a paper-loop parameter"));
     s += &format!(
         "  search.K, .T1, .T2       [min, max] in {}, {}, {}; default K 0.1 to 10 times the \
          catalog gain, T1 [{}, {}], T2 [{}, {}]\n\
@@ -561,10 +564,10 @@ pub fn keys_help() -> String {
         ranges::LOOP_GAIN.unit,
         ranges::TIME_CONSTANT.unit,
         ranges::TIME_CONSTANT.unit,
-        fmt_num(b.t1[0]),
-        fmt_num(b.t1[1]),
-        fmt_num(b.t2[0]),
-        fmt_num(b.t2[1]),
+        fmt_num(t1[0]),
+        fmt_num(t1[1]),
+        fmt_num(t2[0]),
+        fmt_num(t2[1]),
         names.join(" | "),
         Objective::DEFAULT.name(),
         CompensatorSpec::DEFAULT_ORDER,

@@ -456,7 +456,7 @@ mod tests {
     #[test]
     fn inverted_search_bound_names_the_field() {
         let mut s = mg4();
-        s.search.t1 = [0.1, 0.01];
+        *s.search.range_mut("T1").unwrap() = [0.1, 0.01];
         let e = s.validate().unwrap_err();
         assert_eq!(e.field, "search.T1");
         assert_eq!(e.message, "min 0.1 > max 0.01");

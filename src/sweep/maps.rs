@@ -97,9 +97,8 @@ pub(super) struct ParetoPoint {
     pub(super) above: bool,
     pub(super) cross: f64,
     pub(super) id: String,
-    pub(super) k: f64,
-    pub(super) t1: f64,
-    pub(super) t2: f64,
+    /// The loop's K, T1, T2 as the result line gives them.
+    pub(super) params: [f64; 3],
 }
 
 /// The met design of a row, as a (bandwidth, cross error) point.
@@ -118,9 +117,7 @@ pub(super) fn met_point(r: &Row) -> Option<ParetoPoint> {
         above,
         cross,
         id: r.id.clone(),
-        k: l("K"),
-        t1: l("T1"),
-        t2: l("T2"),
+        params: ["K", "T1", "T2"].map(l),
     })
 }
 

@@ -476,9 +476,9 @@ fn md_pareto(
                     if p.above { "≥ " } else { "" },
                     sig(p.bw, 4),
                     sig(p.cross, 4),
-                    sig(p.k, 4),
-                    sig(p.t1, 4),
-                    sig(p.t2, 4),
+                    sig(p.params[0], 4),
+                    sig(p.params[1], 4),
+                    sig(p.params[2], 4),
                     p.id
                 );
             }

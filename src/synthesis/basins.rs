@@ -156,7 +156,7 @@ pub(super) fn search(
     rec: &mut SearchRecord,
     b: &SearchBounds,
 ) -> (f64, [f64; 2]) {
-    let lt2 = [b.t2[0].ln(), b.t2[1].ln()];
+    let lt2 = b.ln_range("T2");
     let bs = ev.settings.basins.clone();
     let sc = scan(scan_ev, bx, lt2);
     ev.evaluations += scan_ev.evaluations;

@@ -246,12 +246,19 @@ impl<'a> Evaluator<'a> {
         let b = &spec.search;
         let plants = plant_set(g, spec.tolerances.as_ref());
         let nut = g.h / g.a;
-        let lo = gs.low_factor * (1.0 / b.t1[1]).min(b.k[0] / g.h).min(1.0);
+        let lo = gs.low_factor
+            * (1.0 / b.range("T1").expect("T1")[1])
+                .min(b.k[0] / g.h)
+                .min(1.0);
         let shape_corner = match shape {
             Shape::DoubleLag => 0.0,
             Shape::LeadLag { t3, t4 } => (1.0 / t4).max(if t3 > 0.0 { 1.0 / t3 } else { 0.0 }),
         };
-        let hi = gs.high_factor * (1.0 / b.t2[0]).max(nut).max(b.k[1] / g.h).max(shape_corner);
+        let hi = gs.high_factor
+            * (1.0 / b.range("T2").expect("T2")[0])
+                .max(nut)
+                .max(b.k[1] / g.h)
+                .max(shape_corner);
         let dec = (hi / lo).log10();
         let n = (dec * points_per_decade).ceil() as usize + 1;
         // (ω, in the nutation cluster)

@@ -123,8 +123,9 @@ impl LoopSearch<'_> {
     /// The paper loop's design as a lead-lag: T3 = 0 and T4 = T2, the same Q (the
     /// verifier's figures are those of the paper loop).
     fn into_lead_lag(mut self) -> Self {
-        if let Controller::PiDoubleLag(p) = self.partial().controller {
-            let c = Shape::LeadLag { t3: 0.0, t4: p.t2 }.controller(p.k, p.t1, p.t2);
+        if let c @ Controller::PiDoubleLag(_) = &self.partial().controller {
+            let [k, t1, t2] = [0, 1, 2].map(|i| c.params()[i]);
+            let c = Shape::LeadLag { t3: 0.0, t4: t2 }.controller(k, t1, t2);
             self.set_controller(c);
         }
         self

@@ -7,7 +7,7 @@ use super::evaluator::Evaluator;
 use super::objective::objective_value;
 use super::slp::{solve_inner, Box2};
 use super::{SearchRecord, Synthesis};
-use crate::model::{LoopParams, RateSensor};
+use crate::model::RateSensor;
 use crate::spec::{Requirement, Requirements, Spec};
 use crate::verify;
 use crate::verify::checks::{self, Check};
@@ -35,18 +35,19 @@ pub(super) fn verify_and_refine<'a>(
         let t2 = best_lt2.exp();
         // exp(ln x) can land a rounding error outside the search bounds (a touching bound
         // min == max, or a design on a bound, read back as out of range): clamp.
-        let lp = LoopParams {
-            k: best_u[0].exp().clamp(b.k[0], b.k[1]),
-            t1: (best_u[0] - best_u[1]).exp().clamp(b.t1[0], b.t1[1]),
-            t2: t2.clamp(b.t2[0], b.t2[1]),
+        let clamp = |x: f64, name: &str| {
+            let [lo, hi] = b.range(name).expect("a searched parameter");
+            x.clamp(lo, hi)
         };
-        let controller = ev.shape.controller(lp.k, lp.t1, lp.t2);
+        let k = clamp(best_u[0].exp(), "K");
+        let t1 = clamp((best_u[0] - best_u[1]).exp(), "T1");
+        let controller = ev.shape.controller(k, t1, clamp(t2, "T2"));
         let rs = RateSensor::new(spec.gyro.clone(), controller.clone());
         let metrics = verify::verify(&rs, None, cross_hz);
         let chk = checks::check(&loop_req, &rs, None, &metrics);
         let met = checks::all_met(&chk);
         // Did the optimizer believe this point feasible?
-        let fast = ev.eval(lp.k, lp.k / lp.t1, t2);
+        let fast = ev.eval(k, k / t1, t2);
         let believed: bool = fast.stable
             && ev
                 .constraints(&fast)

@@ -10,7 +10,7 @@ use super::frequency::Shape;
 use super::sensitivity::{self, ActiveKind};
 use super::slp::Box2;
 use super::{basins, cancel, refine, BandCross, Settings, Synthesis, BOX_SAMPLES_PER_AXIS};
-use crate::model::{Controller, LoopParams, RateSensor};
+use crate::model::{Controller, RateSensor};
 use crate::spec::Requirement;
 use crate::spec::{cross_report_freqs, SearchedController, Spec};
 use crate::verify;
@@ -84,7 +84,7 @@ impl<'a> LoopSearch<'a> {
         let b = &spec.search;
         let bx = Box2 {
             lnk: [b.k[0].ln(), b.k[1].ln()],
-            lnt1: [b.t1[0].ln(), b.t1[1].ln()],
+            lnt1: b.ln_range("T1"),
         };
         let mut rec = super::SearchRecord::default();
         let mut ev = Evaluator::new(spec, settings, settings.grid.points_per_decade, shape);
@@ -149,7 +149,7 @@ impl<'a> LoopSearch<'a> {
 
     /// The active constraints' dφ/dδ at `lp`: once, from a copy of the final evaluator
     /// (its warm root starts are part of the result: every spec sees the same ones).
-    fn multipliers(&self, spec: &Spec, lp: LoopParams) -> Vec<(ActiveKind, f64)> {
+    fn multipliers(&self, spec: &Spec, lp: [f64; 3]) -> Vec<(ActiveKind, f64)> {
         if let Some(v) = self.multipliers.get() {
             return v.clone();
         }
@@ -195,15 +195,13 @@ fn add_compensator(
 }
 
 /// The K, T1, T2 the gridded search varies (the shape held fixed), where the structure
-/// has them.
-pub(super) fn searched_triple(c: &Controller) -> Option<LoopParams> {
+/// has them (its first three parameters).
+pub(super) fn searched_triple(c: &Controller) -> Option<[f64; 3]> {
     match c {
-        Controller::PiDoubleLag(p) => Some(*p),
-        Controller::PiLeadLag(p) => Some(LoopParams {
-            k: p.k,
-            t1: p.t1,
-            t2: p.t2,
-        }),
         Controller::Fixed(_) => None,
+        _ => {
+            let p = c.params();
+            Some([p[0], p[1], p[2]])
+        }
     }
 }

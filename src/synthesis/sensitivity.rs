@@ -20,7 +20,6 @@
 //! direction only to the outer search's tolerance.
 
 use super::evaluator::{Evaluator, Fast};
-use crate::model::LoopParams;
 use crate::spec::{Objective, Requirement, Spec};
 use crate::util::conic::{self, Cone, ConicLimits, Triplets};
 use crate::verify::checks::{Check, Kind};
@@ -68,20 +67,15 @@ impl LoopParam {
         }
     }
 
-    fn of(self, lp: &LoopParams) -> f64 {
-        match self {
-            LoopParam::K => lp.k,
-            LoopParam::T1 => lp.t1,
-            LoopParam::T2 => lp.t2,
-        }
+    /// Its value in (K, T1, T2).
+    fn of(self, x: &[f64; 3]) -> f64 {
+        x[self.index()]
     }
 
     fn bounds(self, spec: &Spec) -> [f64; 2] {
-        match self {
-            LoopParam::K => spec.search.k,
-            LoopParam::T1 => spec.search.t1,
-            LoopParam::T2 => spec.search.t2,
-        }
+        spec.search
+            .range(self.name())
+            .expect("a searched parameter")
     }
 
     fn index(self) -> usize {
@@ -321,12 +315,12 @@ fn linear_rows(
 pub(super) fn multipliers_at(
     spec: &Spec,
     ev: &mut Evaluator,
-    lp: LoopParams,
+    lp: [f64; 3],
 ) -> Vec<(ActiveKind, f64)> {
     let o = spec.objective;
-    let x0 = [lp.k.ln(), lp.t1.ln(), lp.t2.ln()];
-    let (k0, t10) = (lp.k, lp.t1);
-    let f0 = ev.eval(k0, k0 / t10, lp.t2);
+    let x0 = lp.map(f64::ln);
+    let [k0, t10, t20] = lp;
+    let f0 = ev.eval(k0, k0 / t10, t20);
     if !f0.stable {
         return Vec::new();
     }
@@ -379,7 +373,7 @@ pub(super) fn multipliers_at(
 /// the verifier's `checks`.
 pub(super) fn describe_all(
     spec: &Spec,
-    lp: &LoopParams,
+    lp: &[f64; 3],
     checks: &[Check],
     dphi: &[(ActiveKind, f64)],
 ) -> Vec<ActiveConstraint> {
@@ -431,7 +425,7 @@ fn multipliers(rows: &[Row]) -> Option<Vec<f64>> {
 /// requirement, in ln of the bound for a bound).
 fn describe(
     spec: &Spec,
-    lp: &LoopParams,
+    lp: &[f64; 3],
     checks: &[Check],
     kind: ActiveKind,
     dphi_ddelta: f64,

@@ -51,7 +51,8 @@ fn mg4_spec(extra: impl Fn(&mut Requirements)) -> Spec {
 fn gridded(spec: &Spec, lp: LoopParams) -> Fast {
     let s = Settings::default();
     let mut ev = Evaluator::new(spec, &s, s.grid.points_per_decade, Shape::DoubleLag);
-    ev.eval(lp.k, lp.k / lp.t1, lp.t2)
+    let [k, t1, t2] = [0, 1, 2].map(|i| crate::model::Controller::from(lp).params()[i]);
+    ev.eval(k, k / t1, t2)
 }
 
 /// Assert |a - b| <= tol with a message.
@@ -155,8 +156,10 @@ fn box_points(spec: &Spec) -> Vec<([f64; 2], f64)> {
     let b = &spec.search;
     let mut v = Vec::new();
     for &k in &[b.k[0], 0.06, 0.1, 0.2, 0.4, 1.5, b.k[1]] {
-        for &t1 in &[b.t1[0], 0.02, b.t1[1]] {
-            for &t2 in &[b.t2[0], 3e-4, b.t2[1]] {
+        let [t1_lo, t1_hi] = b.range("T1").unwrap();
+        let [t2_lo, t2_hi] = b.range("T2").unwrap();
+        for &t1 in &[t1_lo, 0.02, t1_hi] {
+            for &t2 in &[t2_lo, 3e-4, t2_hi] {
                 v.push(([k.ln(), (k / t1).ln()], t2));
             }
         }

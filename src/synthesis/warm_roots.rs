@@ -86,7 +86,7 @@ fn aberth(c: &[f64], mut z: Vec<Complex64>) -> Option<Vec<Complex64>> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::{catalog, LoopParams, RateSensor};
+    use crate::model::{catalog, RateSensor};
 
     /// Warm-started roots of perturbed catalog polynomials equal the eigenvalue roots.
     #[test]
@@ -95,12 +95,8 @@ mod tests {
             let mut w = WarmRoots::default();
             for step in 0..6 {
                 let f = 1.0 + 1e-5 * step as f64;
-                let lp = LoopParams {
-                    k: e.lp.k * f,
-                    t1: e.lp.t1 / f,
-                    t2: e.lp.t2 * f,
-                };
-                let p = RateSensor::new(e.gyro.clone(), lp).characteristic_poly();
+                let c = crate::model::Controller::from(e.lp).scaled(&[f, 1.0 / f, f]);
+                let p = RateSensor::new(e.gyro.clone(), c).characteristic_poly();
                 let warm = w.roots(p.ascending());
                 let cold = p.roots();
                 assert_eq!(warm.len(), cold.len());

@@ -77,6 +77,24 @@ pub struct HeaderLoop {
     pub t2: f64,
 }
 
+impl HeaderLoop {
+    /// The paper's loop as the header writes it.
+    pub fn of(lp: crate::model::LoopParams) -> Self {
+        let [k, t1, t2] = Self::values(crate::model::Controller::from(lp).params());
+        Self { k, t1, t2 }
+    }
+
+    /// K, T1, T2.
+    pub fn params(&self) -> [f64; 3] {
+        let Self { k, t1, t2 } = *self;
+        [k, t1, t2]
+    }
+
+    fn values(v: Vec<f64>) -> [f64; 3] {
+        [v[0], v[1], v[2]]
+    }
+}
+
 /// The design under test: name, loop and (software) compensator.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -276,11 +294,7 @@ pub fn header(setup: &Setup, form: Form) -> RecordHeader {
         },
         design: HeaderDesign {
             name: setup.design_name.to_string(),
-            lp: HeaderLoop {
-                k: setup.lp.k,
-                t1: setup.lp.t1,
-                t2: setup.lp.t2,
-            },
+            lp: HeaderLoop::of(*setup.lp),
             compensator: setup.compensator.map(|c| HeaderCompensator {
                 num: c.num.clone(),
                 den: c.den.clone(),

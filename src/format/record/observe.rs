@@ -318,11 +318,11 @@ pub fn check_setup(
             design: design.controller.structure().name(),
         });
     };
-    let a = &header.design.lp;
-    if !(close(a.k, b.k) && close(a.t1, b.t1) && close(a.t2, b.t2)) {
+    let (a, b) = (header.design.lp.params(), super::HeaderLoop::of(b).params());
+    if !a.iter().zip(&b).all(|(&x, &y)| close(x, y)) {
         return Err(SetupError::Loop {
-            record: [a.k, a.t1, a.t2],
-            design: [b.k, b.t1, b.t2],
+            record: a,
+            design: b,
         });
     }
     let (g, d) = (&header.gyro, &design.gyro);

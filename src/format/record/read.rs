@@ -183,8 +183,8 @@ fn check_header(ctx: &Ctx, lines: &[&str], h: &RecordHeader) -> R<()> {
         ("torquer_gain", h.gyro.torquer_gain),
         ("resistor_ohm", h.resistor_ohm),
         ("sample_rate_hz", h.adc.sample_rate_hz),
-        ("T1", h.design.lp.t1),
-        ("T2", h.design.lp.t2),
+        ("T1", h.design.lp.params()[1]),
+        ("T2", h.design.lp.params()[2]),
     ];
     for (k, v) in positive {
         if !(v.is_finite() && v > 0.0) {

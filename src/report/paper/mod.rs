@@ -113,7 +113,8 @@ pub fn cross_pct(rs: &RateSensor, f_hz: f64) -> f64 {
 /// The paper's loop with a single lag, K (T1 s + 1)/(T1 s (T2 s + 1)): the lead-lag
 /// structure with its zero on its pole (T3 = T4 = T2).
 fn single_lag_cross(lp: LoopParams, gyro: &Gyro, f_hz: f64) -> f64 {
-    let (k, t1, t2) = (lp.k, lp.t1, lp.t2);
+    let p = crate::model::Controller::from(lp).params();
+    let (k, t1, t2) = (p[0], p[1], p[2]);
     let single = PiLeadLag {
         k,
         t1,
