@@ -100,71 +100,38 @@ pub struct DiscreteRecord {
     pub a: Vec<Num>,
 }
 
-/// The stated requirements, in the order of the file; absent keys are not written.
+/// The stated requirements by key, in the order of the file (each stated limit, the
+/// cross-error frequency after `cross_error_pct`, the band last); absent keys are not
+/// written.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
-#[serde(default)]
-pub struct RequirementsRecord {
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub bandwidth_hz: Option<Num>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub gain_margin_db: Option<Num>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub phase_margin_deg: Option<Num>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub cross_error_pct: Option<Num>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub cross_error_at_hz: Option<Num>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub peak_db: Option<Num>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub overshoot_pct: Option<Num>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub simultaneous_gain_margin_db: Option<Num>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub simultaneous_phase_margin_deg: Option<Num>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub disk_margin_db: Option<Num>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub disk_margin_deg: Option<Num>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub sensitivity_peak_db: Option<Num>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub complementary_peak_db: Option<Num>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub min_damping: Option<Num>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub min_decay_rate_per_s: Option<Num>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub cross_error_band_hz: Option<[Num; 2]>,
-}
+#[serde(transparent)]
+pub struct RequirementsRecord(pub Map<String, Value>);
 
 impl RequirementsRecord {
     fn new(r: &Requirements) -> Self {
-        let n = |v: Option<f64>| v.map(Num);
+        let num = |x: f64| serde_json::to_value(Num(x)).unwrap_or(Value::Null);
         // With a band the frequency is written only where it lies in the band (the parser
         // rejects a frequency outside it as a contradiction).
         let at_in_band = r
             .cross_error_band_hz
             .map(|[a, b]| r.cross_error_at_hz >= a && r.cross_error_at_hz <= b)
             .unwrap_or(true);
-        Self {
-            bandwidth_hz: n(r.limit(Requirement::BandwidthHz)),
-            gain_margin_db: n(r.limit(Requirement::GainMarginDb)),
-            phase_margin_deg: n(r.limit(Requirement::PhaseMarginDeg)),
-            cross_error_pct: n(r.limit(Requirement::CrossErrorPct)),
-            cross_error_at_hz: n(Some(r.cross_error_at_hz).filter(|_| at_in_band)),
-            peak_db: n(r.limit(Requirement::PeakDb)),
-            overshoot_pct: n(r.limit(Requirement::OvershootPct)),
-            simultaneous_gain_margin_db: n(r.limit(Requirement::SimultaneousGainMarginDb)),
-            simultaneous_phase_margin_deg: n(r.limit(Requirement::SimultaneousPhaseMarginDeg)),
-            disk_margin_db: n(r.limit(Requirement::DiskMarginDb)),
-            disk_margin_deg: n(r.limit(Requirement::DiskMarginDeg)),
-            sensitivity_peak_db: n(r.limit(Requirement::SensitivityPeakDb)),
-            complementary_peak_db: n(r.limit(Requirement::ComplementaryPeakDb)),
-            min_damping: n(r.limit(Requirement::MinDamping)),
-            min_decay_rate_per_s: n(r.limit(Requirement::MinDecayRatePerS)),
-            cross_error_band_hz: r.cross_error_band_hz.map(|[a, b]| [Num(a), Num(b)]),
+        let mut m = Map::new();
+        for q in Requirement::STATED {
+            if let Some(v) = r.limit(q) {
+                m.insert(q.key().into(), num(v));
+            }
+            if q == Requirement::CrossErrorPct && at_in_band {
+                m.insert("cross_error_at_hz".into(), num(r.cross_error_at_hz));
+            }
         }
+        if let Some([a, b]) = r.cross_error_band_hz {
+            m.insert(
+                "cross_error_band_hz".into(),
+                Value::from(vec![num(a), num(b)]),
+            );
+        }
+        Self(m)
     }
 }
 
