@@ -1,7 +1,7 @@
 //! The outputs (main and cross, with the compensator if any) over frequency: bandwidth,
 //! peak, cross errors and band maxima.
 
-use super::grid::{fast_norm, grid, grid_on, merge_sorted, search_range_rad_s};
+use super::grid::{grid, merge_sorted, search_range_rad_s};
 use super::metrics::ChannelMetrics;
 use super::poles::closed_loop_roots_and_comp;
 use super::step::step_metrics;
@@ -151,37 +151,22 @@ fn band_max_refining<F: Fn(f64) -> f64 + ?Sized, B: Fn(f64, f64) -> f64>(
     best
 }
 
-/// Bandwidth, peak, cross errors and step response of one pair of outputs, from the
-/// log-spaced grid `log` over the search range ([`super::grid::log_grid`]), which the caller
-/// may share.
+/// Bandwidth, peak, cross errors and step response of one pair of outputs (`cl_roots`: the
+/// closed-loop roots, where the search grid is clustered with the compensator's poles).
 pub(crate) fn channel_metrics(
     rs: &RateSensor,
     comp: Option<&Compensator>,
     cross_at_hz: &[f64],
     cl_roots: &[Complex64],
-    log: &[f64],
 ) -> ChannelMetrics {
     let (lo, hi) = search_range_rad_s(rs);
     let mut roots: Vec<Complex64> = cl_roots.to_vec();
     if let Some(c) = comp {
-        roots.extend(Poly::from_descending(&c.den).roots_qr());
+        roots.extend(Poly::from_descending(&c.den).roots());
     }
-    let base = grid_on(log, lo, hi, &roots);
-    channel_metrics_on(rs, comp, cross_at_hz, cl_roots, &base)
-}
-
-/// [`channel_metrics`] on the search grid `base` (`grid` over the search range with the
-/// closed-loop roots and the compensator's poles), which the caller may share.
-pub(crate) fn channel_metrics_on(
-    rs: &RateSensor,
-    comp: Option<&Compensator>,
-    cross_at_hz: &[f64],
-    cl_roots: &[Complex64],
-    base: &[f64],
-) -> ChannelMetrics {
-    let (lo, hi) = search_range_rad_s(rs);
-    // |main| from its square (`fast_norm`, a few ulps from `norm`'s hypot).
-    let main_mag = |w: f64| fast_norm(outputs_at(rs, comp, w).0);
+    let base = &grid(lo, hi, &roots);
+    // |main| from its square (it neither overflows nor matters where it underflows)
+    let main_mag = |w: f64| outputs_at(rs, comp, w).0.norm_sqr().sqrt();
     // |main| on the grid, once: the bandwidth scan and the peak search both read it.
     let base_vals: Vec<f64> = base.iter().map(|&w| main_mag(w)).collect();
 

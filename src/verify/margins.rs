@@ -2,9 +2,7 @@
 //! from the adaptive grid plus seeds from the crossing polynomials, each refined by Brent's
 //! method on the loop itself.
 
-use super::grid::{
-    grid_on, log_grid, merge_sorted, sample, sample_with, search_range_rad_s, values_reusing,
-};
+use super::grid::{grid, merge_sorted, sample, search_range_rad_s};
 use crate::model::RateSensor;
 use crate::util::poly::Poly;
 use crate::util::roots::brent;
@@ -70,17 +68,14 @@ pub(super) fn crossings_on(
         let v = l(w);
         v.im / v.norm()
     };
-    // What the brackets read of |L| at every sample, once.
-    let signs: Vec<SampleSigns> = samples.iter().map(|&(_, v)| SampleSigns::of(v)).collect();
-    for (i, pair) in samples.windows(2).enumerate() {
+    for pair in samples.windows(2) {
         let ((w0, v0), (w1, v1)) = (pair[0], pair[1]);
-        let (a, b) = (signs[i], signs[i + 1]);
-        if !(a.finite && b.finite) {
+        let (n0, n1) = (v0.norm_sqr(), v1.norm_sqr());
+        if !(n0.is_finite() && n1.is_finite()) {
             continue;
         }
-        // A sign change of ln |L| (taken with signum, ln 1 = +0 counting as positive),
-        // read off |L| itself: ln n >= +0 exactly when n >= 1.
-        if a.is_one || a.at_least_one != b.at_least_one {
+        // A sign change of ln |L| (ln 1 = +0 counting as positive).
+        if n0 == 1.0 || (n0 >= 1.0) != (n1 >= 1.0) {
             let w = brent(&logmag, w0, w1);
             let v = l(w);
             if (v.norm() - 1.0).abs() < 1e-6 {
@@ -90,7 +85,8 @@ pub(super) fn crossings_on(
                 });
             }
         }
-        let (s0, s1) = (a.sin_sign, b.sin_sign);
+        // sin arg L has the sign of Im L.
+        let (s0, s1) = (v0.im, v1.im);
         if (s0 == 0.0 || s0.signum() != s1.signum()) && (v0.re < 0.0 || v1.re < 0.0) {
             let w = brent(&sin_arg, w0, w1);
             let v = l(w);
@@ -101,49 +97,6 @@ pub(super) fn crossings_on(
                     gain_margin_db: -20.0 * v.norm().log10(),
                 });
             }
-        }
-    }
-}
-
-/// What [`crossings_on`] reads of n = |v| = `v.norm()` at a sample: n finite, n = 1,
-/// n >= 1, and a number with the zero test and `signum` of sin arg v = Im v / n. Decided
-/// from |v|² without the hypotenuse wherever that is exact: |v|² normal, at most 1e200 and
-/// farther than 1e-9 from 1 (n is within ulps of √|v|², so n >= 1 exactly when |v|² > 1,
-/// and n ≠ 1), Im v zero or at least 1e-200 in magnitude (then Im v / n, n positive and at
-/// most 1e100, is zero exactly when Im v is, with its sign: Im v itself serves); else from
-/// n itself.
-#[derive(Clone, Copy)]
-struct SampleSigns {
-    finite: bool,
-    is_one: bool,
-    at_least_one: bool,
-    sin_sign: f64,
-}
-
-impl SampleSigns {
-    fn of(v: Complex64) -> Self {
-        let q = v.norm_sqr();
-        let im_clear = v.im == 0.0 || v.im.abs() >= 1e-200;
-        if q.is_normal() && q <= 1e200 && (q - 1.0).abs() > 1e-9 && im_clear {
-            SampleSigns {
-                finite: true,
-                is_one: false,
-                at_least_one: q > 1.0,
-                sin_sign: v.im,
-            }
-        } else {
-            Self::exact(v)
-        }
-    }
-
-    /// From n = `v.norm()` itself.
-    fn exact(v: Complex64) -> Self {
-        let n = v.norm();
-        SampleSigns {
-            finite: n.is_finite(),
-            is_one: n == 1.0,
-            at_least_one: n >= 1.0,
-            sin_sign: v.im / n,
         }
     }
 }
@@ -222,28 +175,22 @@ fn crossing_seed_roots(num: (Poly, Poly), den: (Poly, Poly)) -> Vec<f64> {
     seeds
 }
 
-/// All roots of p (as `Poly::roots_qr`), from the polynomial in ω² where p is even or odd
-/// (its coefficients of one parity exactly zero, as the loop-at-a-time crossing
-/// polynomials: |num(jω)|² - |den(jω)|² is even, Im(num · conj den) odd): a root x of
-/// q(ω²) = p(ω) (or p(ω)/ω) gives ω = ±√x. Half the degree, an eighth of the QR work.
+/// All roots of p, from the polynomial in ω² where p is even or odd (its coefficients of
+/// one parity exactly zero, as the loop-at-a-time crossing polynomials: |num(jω)|² -
+/// |den(jω)|² is even, Im(num · conj den) odd): a root x of q(ω²) = p(ω) (or p(ω)/ω)
+/// gives ω = ±√x. Half the degree, an eighth of the eigenvalue work.
 fn roots_by_parity(p: &Poly) -> Vec<Complex64> {
     let c = p.ascending();
     let zero_at = |parity: usize| c.iter().skip(parity).step_by(2).all(|&a| a == 0.0);
-    let parity = if c.len() < 3 {
-        None
-    } else if zero_at(1) {
-        Some(0)
-    } else if zero_at(0) {
-        Some(1)
-    } else {
-        None
-    };
-    let Some(parity) = parity else {
-        return p.roots_qr();
+    let parity = match c.len() {
+        0..3 => return p.roots(),
+        _ if zero_at(1) => 0,
+        _ if zero_at(0) => 1,
+        _ => return p.roots(),
     };
     let q: Vec<f64> = c.iter().skip(parity).step_by(2).copied().collect();
     let mut roots: Vec<Complex64> = vec![Complex64::new(0.0, 0.0); parity];
-    for x in Poly::from_ascending(&q).roots_qr() {
+    for x in Poly::from_ascending(&q).roots() {
         let w = x.sqrt();
         roots.extend([w, -w]);
     }
@@ -281,19 +228,12 @@ pub(super) fn dedup_crossings(g: &mut Vec<GainCrossing>, p: &mut Vec<PhaseCrossi
 /// Loop-at-a-time margins: L_x = Q (Q + Hs)/(A²s⁴ + Hs(Q + Hs)) over ω > 0.
 pub fn loop_at_a_time_margins(rs: &RateSensor) -> Margins {
     let (lo, hi) = search_range_rad_s(rs);
-    loop_at_a_time_margins_on(rs, &log_grid(lo, hi))
-}
-
-/// [`loop_at_a_time_margins`] from the log-spaced grid `log` over the search range
-/// ([`log_grid`]), which the caller may share.
-pub(crate) fn loop_at_a_time_margins_on(rs: &RateSensor, log: &[f64]) -> Margins {
-    let (lo, hi) = search_range_rad_s(rs);
     let (num, den) = rs.loop_at_a_time_tf();
     // The seeds bracket every crossing; the adaptive sampling between them is the check
     // that no crossing is lost where the seeds are ill-conditioned.
     let seeds = crossing_seeds(on_axis(&num), on_axis(&den), 1.0);
     let l = |w: f64| rs.loop_at_a_time(Complex64::new(0.0, w));
-    let samples = sample(&l, &with_seeds(grid_on(log, lo, hi, &[]), &seeds, lo, hi));
+    let samples = sample(&l, &with_seeds(grid(lo, hi, &[]), &seeds, lo, hi));
     let (mut g, mut p) = (Vec::new(), Vec::new());
     crossings_on(&l, &samples, 1.0, &mut g, &mut p);
     dedup_crossings(&mut g, &mut p);
@@ -302,18 +242,6 @@ pub(crate) fn loop_at_a_time_margins_on(rs: &RateSensor, log: &[f64]) -> Margins
 
 /// Simultaneous margins from the complex loop L(s) = Q/(s(H + jAs)) over ω < 0 and ω > 0.
 pub fn simultaneous_margins(rs: &RateSensor) -> Margins {
-    let (lo, hi) = search_range_rad_s(rs);
-    simultaneous_margins_on(rs, &log_grid(lo, hi), None)
-}
-
-/// [`simultaneous_margins`] from the log-spaced grid `log` over the search range
-/// ([`log_grid`]), which the caller may share, as it may the loop L_c(j·sign·ω) on it
-/// (`log_loop`: the negative and the positive half).
-pub(crate) fn simultaneous_margins_on(
-    rs: &RateSensor,
-    log: &[f64],
-    log_loop: Option<&[Vec<Complex64>; 2]>,
-) -> Margins {
     let (lo, hi) = search_range_rad_s(rs);
     let nut = rs.gyro.h / rs.gyro.a;
     // The open loop has an undamped pole at s = jH/A; cluster the grid there too, and at
@@ -326,7 +254,7 @@ pub(crate) fn simultaneous_margins_on(
             .into_iter()
             .filter(|p| p.norm() > 0.0),
     );
-    let base = grid_on(log, lo, hi, &special);
+    let base = grid(lo, hi, &special);
     // On the axis, s D(s) (H + jAs) at s = jω is (jω D(jω)) · (H - Aω): a real factor.
     let (n, d) = rs.controller.num_den();
     let (sdr, sdi) = on_axis(&d.mul(&Poly::from_descending(&[1.0, 0.0])));
@@ -334,137 +262,13 @@ pub(crate) fn simultaneous_margins_on(
     let den = (sdr.mul(&f), sdi.mul(&f));
     let (mut g, mut p) = (Vec::new(), Vec::new());
     let roots = crossing_seed_roots(on_axis(&n), den);
-    for (half, sign) in [-1.0, 1.0].into_iter().enumerate() {
+    // Both halves: the complex loop is not conjugate-symmetric.
+    for sign in [-1.0, 1.0] {
         let seeds = bracket_points(&roots, sign);
         let l = move |w: f64| rs.complex_loop(Complex64::new(0.0, sign * w));
-        let pts = with_seeds(base.clone(), &seeds, lo, hi);
-        let samples = match log_loop {
-            Some(known) => {
-                let vals = values_reusing(&pts, log, &known[half], l);
-                sample_with(&l, &pts, |i, _| vals[i])
-            }
-            None => sample(&l, &pts),
-        };
+        let samples = sample(&l, &with_seeds(base.clone(), &seeds, lo, hi));
         crossings_on(&l, &samples, sign, &mut g, &mut p);
     }
     dedup_crossings(&mut g, &mut p);
     summarize(g, p)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::model::catalog;
-    use crate::util::rng::SplitMix64;
-
-    /// The signs read off |v|² are those read off `v.norm()`: on values spread over 600
-    /// decades, near |v| = 1, with tiny or zero imaginary parts, zeros, infinities, NaN.
-    #[test]
-    fn sample_signs_equal_the_exact_ones() {
-        let mut rng = SplitMix64::new(13);
-        let mut u = || rng.uniform_open0();
-        let same = |a: SampleSigns, b: SampleSigns| {
-            a.finite == b.finite
-                && a.is_one == b.is_one
-                && a.at_least_one == b.at_least_one
-                && (a.sin_sign == 0.0) == (b.sin_sign == 0.0)
-                && a.sin_sign.signum().to_bits() == b.sin_sign.signum().to_bits()
-        };
-        let mut fast = 0;
-        for i in 0..300_000 {
-            let mag = match i % 3 {
-                0 => 10f64.powf(600.0 * u() - 300.0),
-                1 => 1.0 + 1e-8 * (u() - 0.5),
-                _ => 10f64.powf(4.0 * u() - 2.0),
-            };
-            let mut v = Complex64::from_polar(mag, 7.0 * u() - 3.5);
-            if i % 7 == 0 {
-                v.im = [0.0, -0.0, 1e-201, -3e-199, 5e-324][i / 7 % 5];
-            }
-            let (a, b) = (SampleSigns::of(v), SampleSigns::exact(v));
-            assert!(same(a, b), "{v}");
-            fast += usize::from(!a.sin_sign.is_nan() && a.sin_sign == v.im);
-        }
-        assert!(fast > 100_000, "{fast}");
-        for v in [
-            Complex64::new(0.0, 0.0),
-            Complex64::new(1.0, 0.0),
-            Complex64::new(-1.0, -0.0),
-            Complex64::new(f64::INFINITY, 1.0),
-            Complex64::new(f64::NAN, 1.0),
-            Complex64::new(1.0, f64::NAN),
-            Complex64::new(1e200, -1e200),
-        ] {
-            assert!(same(SampleSigns::of(v), SampleSigns::exact(v)), "{v}");
-        }
-    }
-
-    /// Each root of `a` paired with the nearest unused one of `b`: the largest distance
-    /// relative to the root's magnitude.
-    fn worst_relative_mismatch(a: &[Complex64], b: &[Complex64]) -> f64 {
-        assert_eq!(a.len(), b.len());
-        let mut used = vec![false; b.len()];
-        let mut worst: f64 = 0.0;
-        for x in a {
-            let (k, d) = (0..b.len())
-                .filter(|&k| !used[k])
-                .map(|k| (k, (x - b[k]).norm()))
-                .fold(
-                    (0, f64::INFINITY),
-                    |acc, v| if v.1 < acc.1 { v } else { acc },
-                );
-            used[k] = true;
-            worst = worst.max(d / x.norm().max(1e-300));
-        }
-        worst
-    }
-
-    /// The verifier's roots (`Poly::roots_qr`) equal faer's companion eigenvalues
-    /// (`Poly::roots`, the second method) on every polynomial it solves — the closed-loop
-    /// characteristic polynomial and the loop-at-a-time and simultaneous crossing
-    /// polynomials — of catalog loops with random gain and time constants; where the two
-    /// differ by more than 1e-9, the QR roots have the smaller residual.
-    #[test]
-    fn verifier_roots_equal_faer_roots_on_catalog_loops() {
-        let mut rng = SplitMix64::new(5);
-        let mut checked = 0;
-        for e in catalog::all() {
-            for _ in 0..40 {
-                let mut f = |s: f64| (s * (2.0 * rng.uniform_open0() - 1.0)).exp();
-                let lp = crate::model::Controller::from(e.lp).scaled(&[f(1.5), f(1.5), f(1.5)]);
-                let rs = RateSensor::new(e.gyro.clone(), lp);
-                let (num, den) = rs.loop_at_a_time_tf();
-                let (n, d) = rs.controller.num_den();
-                let (sdr, sdi) = on_axis(&d.mul(&Poly::from_descending(&[1.0, 0.0])));
-                let fac = Poly::from_descending(&[-rs.gyro.a, rs.gyro.h]);
-                let mut polys = vec![rs.characteristic_poly()];
-                polys.extend(crossing_polys(on_axis(&num), on_axis(&den)));
-                polys.extend(crossing_polys(on_axis(&n), (sdr.mul(&fac), sdi.mul(&fac))));
-                for p in polys {
-                    let (qr, fa) = (p.roots_qr(), p.roots());
-                    // Through ω², the same roots (where p has a parity; else the same call).
-                    let by_parity = roots_by_parity(&p);
-                    assert!(
-                        worst_relative_mismatch(&by_parity, &qr) < 1e-9
-                            || worst_relative_mismatch(&by_parity, &fa) < 1e-9,
-                        "{by_parity:?} {qr:?}"
-                    );
-                    let worst = worst_relative_mismatch(&qr, &fa);
-                    if worst > 1e-9 {
-                        let residual = |r: &[Complex64]| {
-                            r.iter()
-                                .map(|&z| {
-                                    p.eval(z).norm()
-                                        / p.eval(Complex64::new(z.norm(), 0.0)).norm().max(1e-300)
-                                })
-                                .fold(0.0, f64::max)
-                        };
-                        assert!(residual(&qr) <= residual(&fa), "{worst} {qr:?} {fa:?}");
-                    }
-                    checked += 1;
-                }
-            }
-        }
-        assert!(checked > 500, "{checked}");
-    }
 }

@@ -1,10 +1,10 @@
 //! What the verifier reports about one design, and the `verify` entry point.
 
-use super::channels::{channel_metrics, channel_metrics_on, with_ends};
-use super::grid::{grid_on, log_grid, search_range_rad_s};
-use super::margins::{loop_at_a_time_margins_on, simultaneous_margins_on, Margins};
+use super::channels::channel_metrics;
+use super::grid::search_range_rad_s;
+use super::margins::{loop_at_a_time_margins, simultaneous_margins, Margins};
 use super::poles::{closed_loop_poles, Pole};
-use super::robustness::{robustness_on, Robustness};
+use super::robustness::{robustness, Robustness};
 use super::step::StepMetrics;
 use crate::model::{Compensator, RateSensor};
 use crate::spec::Requirement;
@@ -92,30 +92,14 @@ pub fn verify(rs: &RateSensor, comp: Option<&Compensator>, cross_at_hz: &[f64]) 
     let stable = poles.iter().all(|p| p.re < 0.0);
     let cl_roots: Vec<Complex64> = poles.iter().map(|p| Complex64::new(p.re, p.im)).collect();
     let (lo, hi) = search_range_rad_s(rs);
-    // One search grid (clustered at the closed-loop poles) for the loop's outputs and the
-    // robustness peaks.
-    // The log-spaced part of every search grid, computed once, and the complex loop on it
-    // (both halves), which the robustness peaks and the simultaneous margins both search.
-    let log = log_grid(lo, hi);
-    let log_loop = [-1.0, 1.0].map(|sign: f64| {
-        log.iter()
-            .map(|&w| rs.complex_loop(Complex64::new(0.0, sign * w)))
-            .collect::<Vec<_>>()
-    });
-    let base = grid_on(&log, lo, hi, &cl_roots);
-    let loop_channels = channel_metrics_on(rs, None, cross_at_hz, &cl_roots, &base);
-    let compensated = comp.map(|c| channel_metrics(rs, Some(c), cross_at_hz, &cl_roots, &log));
-    let pts = if hi > lo {
-        with_ends(base, lo, hi)
-    } else {
-        Vec::new()
-    };
+    let loop_channels = channel_metrics(rs, None, cross_at_hz, &cl_roots);
+    let compensated = comp.map(|c| channel_metrics(rs, Some(c), cross_at_hz, &cl_roots));
     Metrics {
         stable,
-        robustness: robustness_on(rs, &poles, &pts, Some((&log, &log_loop))),
+        robustness: robustness(rs, &poles),
         poles,
-        loop_at_a_time: loop_at_a_time_margins_on(rs, &log),
-        simultaneous: simultaneous_margins_on(rs, &log, Some(&log_loop)),
+        loop_at_a_time: loop_at_a_time_margins(rs),
+        simultaneous: simultaneous_margins(rs),
         loop_channels,
         compensated,
         freq_range_hz: [lo / TAU, hi / TAU],

@@ -13,7 +13,7 @@
 //! poles) and every local maximum refined by golden section, as the main-channel peak.
 
 use super::channels::{band_max_bounded, with_ends};
-use super::grid::{grid, ratio_norm, search_range_rad_s, values_reusing};
+use super::grid::{grid, search_range_rad_s};
 use super::poles::Pole;
 use crate::model::controller::Zpk;
 use crate::model::RateSensor;
@@ -70,25 +70,8 @@ pub struct Robustness {
     pub min_decay_rate_per_s: f64,
 }
 
-/// The loop L_c(jω) on the search points `pts` of both halves (ω < 0, ω > 0), once for
-/// every function of it that is searched; read from `known` (the loop on both halves at
-/// other sorted points) where a point is one of those.
-fn loop_on_both_halves(rs: &RateSensor, pts: &[f64], known: KnownLoop) -> [Vec<Complex64>; 2] {
-    [(-1.0, 0), (1.0, 1)].map(|(sign, half): (f64, usize)| {
-        let l = |w: f64| rs.complex_loop(Complex64::new(0.0, sign * w));
-        match known {
-            Some((known_pts, known_ls)) => values_reusing(pts, known_pts, &known_ls[half], l),
-            None => pts.iter().map(|&w| l(w)).collect(),
-        }
-    })
-}
-
-/// The complex loop L_c(j·sign·ω) already evaluated at sorted points ω: (points, values on
-/// the negative and the positive half).
-pub(crate) type KnownLoop<'a> = Option<(&'a [f64], &'a [Vec<Complex64>; 2])>;
-
-/// Peak of |f(L_c(jω))| over ω in ±[lo, hi] (rad/s): (value, signed frequency rad/s), from
-/// the loop `ls` on the search points `pts` of each half (empty: no range, -∞). Generic
+/// Peak of |f(L_c(jω))| over ω in ±[lo, hi] (rad/s): (value, signed frequency rad/s), on
+/// the search points `pts` of each half and the loop `ls` there (empty: no range, -∞). Generic
 /// over f so that it is inlined into the refinement. `f_bound(m)` bounds f(l) (as
 /// computed) over |l| <= m: brackets where [`loop_magnitude_bound`] makes it lower than the
 /// peak so far (the tails, where f is at its asymptote to rounding) are not refined.
@@ -155,8 +138,7 @@ const SIGMA_BOUNDS: [fn(f64) -> f64; 3] = [
 ];
 
 /// |S|, |T| and |(S − T)/2| as functions of the complex loop l: |1/(1 + l)|, |l/(1 + l)|,
-/// |(1 − l)/(2 (1 + l))|, each from squared magnitudes (`ratio_norm`: a few ulps from the
-/// complex quotient's `norm`, without its `hypot`).
+/// |(1 − l)/(2 (1 + l))|, each as [`ratio_norm`].
 #[cfg(test)]
 const SIGMA_FUNCTIONS: [fn(Complex64) -> f64; 3] = [sens_mag, comp_mag, disk_mag];
 
@@ -175,6 +157,19 @@ fn disk_mag(l: Complex64) -> f64 {
     0.5 * ratio_norm(1.0 - l, 1.0 + l)
 }
 
+/// |a|/|b| as √(|a|²/|b|²), one square root in place of the complex quotient's `hypot`
+/// (within a few ulps of it); the quotient's magnitude itself where a square or their
+/// ratio is not a normal number (overflow, underflow, zero, infinity, NaN).
+fn ratio_norm(a: Complex64, b: Complex64) -> f64 {
+    let (na, nb) = (a.norm_sqr(), b.norm_sqr());
+    let q = na / nb;
+    if na.is_normal() && nb.is_normal() && q.is_normal() {
+        q.sqrt()
+    } else {
+        (a / b).norm()
+    }
+}
+
 /// Sensitivity and complementary peaks, disk margin, damping and decay of a loop whose
 /// closed-loop poles are `poles`.
 pub fn robustness(rs: &RateSensor, poles: &[Pole]) -> Robustness {
@@ -185,25 +180,18 @@ pub fn robustness(rs: &RateSensor, poles: &[Pole]) -> Robustness {
     } else {
         Vec::new()
     };
-    robustness_on(rs, poles, &pts, None)
-}
-
-/// [`robustness`] on the search points `pts` (the search grid over the range with the
-/// closed-loop poles, both ends added; empty when the range is empty), which the caller
-/// may share, with the loop `known` at some points ([`KnownLoop`]).
-pub(crate) fn robustness_on(
-    rs: &RateSensor,
-    poles: &[Pole],
-    pts: &[f64],
-    known: KnownLoop,
-) -> Robustness {
-    let ls = loop_on_both_halves(rs, pts, known);
+    // The loop on each half, once for the three functions searched.
+    let ls = [-1.0, 1.0].map(|sign: f64| {
+        pts.iter()
+            .map(|&w| rs.complex_loop(Complex64::new(0.0, sign * w)))
+            .collect::<Vec<_>>()
+    });
     // Each function passed as itself (not through the array of pointers), so that it is
     // inlined into the search.
     let [bs, bt, bd] = SIGMA_BOUNDS;
-    let s = peak_both_halves(rs, sens_mag, |m| sigma_bound(m, bs), pts, &ls);
-    let t = peak_both_halves(rs, comp_mag, |m| sigma_bound(m, bt), pts, &ls);
-    let d = peak_both_halves(rs, disk_mag, |m| sigma_bound(m, bd), pts, &ls);
+    let s = peak_both_halves(rs, sens_mag, |m| sigma_bound(m, bs), &pts, &ls);
+    let t = peak_both_halves(rs, comp_mag, |m| sigma_bound(m, bt), &pts, &ls);
+    let d = peak_both_halves(rs, disk_mag, |m| sigma_bound(m, bd), &pts, &ls);
     Robustness::from_peaks(s, t, d, poles)
 }
 
@@ -248,6 +236,35 @@ mod tests {
     use super::*;
     use crate::model::catalog;
 
+    /// [`ratio_norm`] is within 4 ulps of the complex quotient's magnitude on values spread
+    /// over 300 decades, and equal to it at zeros, infinities, NaN and underflow.
+    #[test]
+    fn ratio_norm_is_the_quotient_magnitude() {
+        let mut rng = crate::util::rng::SplitMix64::new(9);
+        let mut u = || rng.uniform_open0();
+        let mut z = || Complex64::from_polar(10f64.powf(300.0 * u() - 150.0), 7.0 * u() - 3.5);
+        for _ in 0..100_000 {
+            let (a, b) = (z(), z());
+            let (fast, exact) = (ratio_norm(a, b), (a / b).norm());
+            assert!(
+                (fast - exact).abs() <= 4.0 * f64::EPSILON * exact,
+                "{a} {b}"
+            );
+        }
+        let one = Complex64::new(1.0, 0.0);
+        for x in [
+            Complex64::new(0.0, 0.0),
+            Complex64::new(f64::INFINITY, 1.0),
+            Complex64::new(f64::NAN, 1.0),
+            Complex64::new(1e-200, 1e-200),
+        ] {
+            for (a, b) in [(x, one), (one, x), (x, x)] {
+                let (fast, exact) = (ratio_norm(a, b), (a / b).norm());
+                assert!(fast.to_bits() == exact.to_bits() || (fast.is_nan() && exact.is_nan()));
+            }
+        }
+    }
+
     /// The disk-margin conversion against the disk itself: a gain f is in the balanced disk
     /// of radius α when |δ| <= α, δ = 2 (f − 1)/(f + 1). The real gain 10^(gm/20) and the
     /// unit phase e^(j pm) that the conversion gives must lie on its boundary, |δ| = α.
@@ -284,11 +301,10 @@ mod tests {
         v
     }
 
-    /// The shared-evaluation peaks equal one [`band_max`] per function and half, bit for
-    /// bit (the search before the loop was evaluated once for the three functions), on
+    /// The bounded peak search equals one unbounded [`band_max`] per function and half, on
     /// catalog loops with the gain and time constants scaled.
     #[test]
-    fn shared_peaks_equal_one_search_per_function() {
+    fn bounded_peaks_equal_one_search_per_function() {
         use super::super::channels::band_max;
         for (rs, poles, roots) in scaled_catalog_loops() {
             let (lo, hi) = search_range_rad_s(&rs);
@@ -313,27 +329,6 @@ mod tests {
             assert_eq!(r.disk.freq_hz, d.1);
             let sd = 10f64.powf(d.0 / 20.0);
             assert!((r.disk.alpha * sd - 1.0).abs() < 1e-12 || r.disk.alpha == 0.0);
-            // The functions themselves against the complex quotients' magnitudes (the
-            // peaks then agree to rounding: the same search on values a few ulps apart).
-            let hypot = |l: Complex64| {
-                [
-                    (1.0 + l).inv().norm(),
-                    (l / (1.0 + l)).norm(),
-                    ((1.0 - l) / (2.0 * (1.0 + l))).norm(),
-                ]
-            };
-            let (lo, _) = search_range_rad_s(&rs);
-            for k in 0..400 {
-                let w = lo * 10f64.powf(k as f64 * 0.02);
-                for sign in [-1.0, 1.0] {
-                    let l = rs.complex_loop(Complex64::new(0.0, sign * w));
-                    for (f, exact) in SIGMA_FUNCTIONS.iter().zip(hypot(l)) {
-                        assert!((f(l) - exact).abs() <= 8.0 * f64::EPSILON * exact);
-                    }
-                }
-            }
-            let s_hypot = reference(&|l| hypot(l)[0]);
-            assert!((s.0 - s_hypot.0).abs() <= 1e-12 * s.0.abs().max(1.0));
         }
     }
 
@@ -376,31 +371,6 @@ mod tests {
         for sign in [-1.0, 1.0] {
             let m = loop_magnitude_bound(&rs, &rs.controller.zpk(), sign, 0.1 * hi, hi);
             assert!(sigma_bound(m, SIGMA_BOUNDS[0]) < 1.0 + 1e-6, "{m}");
-        }
-    }
-
-    /// With the loop shared on the log-spaced grid (as `verify` shares it), the robustness
-    /// peaks and the simultaneous margins are those computed alone, bit for bit.
-    #[test]
-    fn shared_loop_values_change_nothing() {
-        use super::super::grid::log_grid;
-        use super::super::margins::{simultaneous_margins, simultaneous_margins_on};
-        for (rs, poles, roots) in scaled_catalog_loops() {
-            let (lo, hi) = search_range_rad_s(&rs);
-            let log = log_grid(lo, hi);
-            let known = [-1.0, 1.0].map(|sign: f64| {
-                let l = |w: f64| rs.complex_loop(Complex64::new(0.0, sign * w));
-                log.iter().map(|&w| l(w)).collect::<Vec<_>>()
-            });
-            let pts = with_ends(grid(lo, hi, &roots), lo, hi);
-            assert_eq!(
-                robustness_on(&rs, &poles, &pts, Some((&log, &known))),
-                robustness(&rs, &poles)
-            );
-            assert_eq!(
-                simultaneous_margins_on(&rs, &log, Some(&known)),
-                simultaneous_margins(&rs)
-            );
         }
     }
 
