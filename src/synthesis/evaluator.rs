@@ -475,12 +475,11 @@ impl<'a> Evaluator<'a> {
         };
         if self.needs.roots {
             let n = cp.iter().rposition(|&x| x != 0.0).map_or(0, |i| i + 1);
-            // Cold starts (the basin scan) take the small dense QR, a fraction of the
-            // general eigensolver's cost; the scan only ranks its points by the merit.
+            // Cold starts (the basin scan) take the companion eigenvalues afresh.
             let roots = if self.warm_starts {
                 warm.roots(&cp[..n])
             } else {
-                crate::util::poly::Poly::from_ascending(&cp[..n]).roots_qr()
+                crate::util::poly::Poly::from_ascending(&cp[..n]).roots()
             };
             f.min_damping = roots
                 .iter()

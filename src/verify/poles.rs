@@ -18,7 +18,7 @@ pub struct Pole {
 
 /// Closed-loop poles, sorted by frequency then imaginary part.
 pub fn closed_loop_poles(rs: &RateSensor) -> Vec<Pole> {
-    sorted_poles(rs.characteristic_poly().roots_qr())
+    sorted_poles(rs.characteristic_poly().roots())
 }
 
 /// Poles from roots (frequency |p|/2π, damping −Re p/|p|, 1 at the origin), sorted by
@@ -45,10 +45,10 @@ pub(crate) fn closed_loop_roots_and_comp(
     rs: &RateSensor,
     comp: Option<&Compensator>,
 ) -> Vec<Complex64> {
-    let mut r = rs.characteristic_poly().roots_qr();
+    let mut r = rs.characteristic_poly().roots();
     if let Some(c) = comp {
-        r.extend(Poly::from_descending(&c.den).roots_qr());
-        r.extend(Poly::from_descending(&c.num).roots_qr());
+        r.extend(Poly::from_descending(&c.den).roots());
+        r.extend(Poly::from_descending(&c.num).roots());
     }
     r
 }

@@ -364,7 +364,7 @@ fn main_output_tf(
             let cn = Poly::from_descending(&c.num);
             let cd = Poly::from_descending(&c.den);
             let mut roots = cl_roots.to_vec();
-            roots.extend(cd.roots_qr());
+            roots.extend(cd.roots());
             (nm.mul(&cd).add(&cn.mul(&nc)), den.mul(&cd), roots)
         }
     }
@@ -437,7 +437,7 @@ mod tests {
                 let lp = crate::model::Controller::from(e.lp).scaled(&[f(1.0), f(1.5), f(1.5)]);
                 let rs = RateSensor::new(e.gyro.clone(), lp);
                 let c = (i % 2 == 1).then_some(&comp);
-                let cl: Vec<Complex64> = rs.characteristic_poly().roots_qr();
+                let cl: Vec<Complex64> = rs.characteristic_poly().roots();
                 let (num, den, roots) = main_output_tf(&rs, c, &cl);
                 let dden = den.derivative();
                 let fv = num.ascending()[0] / den.ascending()[0];
