@@ -329,13 +329,12 @@ pub fn run_spec_with(
     });
     let cat = cat.unwrap_or_else(|p| std::panic::resume_unwind(p));
     let design_v = design_value_with(&spec, &spec_file, &r, cat.as_ref());
-    let known = known_metrics(&spec, &r, cat.as_ref());
-    let (design, rep) = emitted_report(
+    // The report is drawn from design.yaml's text, as `dtg-synth report` draws it.
+    let design = crate::format::yaml::to_yaml(&design_v);
+    let rep = report_doc_of_text(
         &design_path.display().to_string(),
-        &design_file_of(&spec, &r),
-        &design_v,
+        &design,
         &report::ReportOptions::default(),
-        &known,
     )?;
     let pieces = rep.file_pieces();
     let mut files: Vec<(std::path::PathBuf, Vec<&[u8]>)> =
@@ -366,8 +365,7 @@ pub fn run_spec_with(
 }
 
 /// The design file a synthesis writes, as reading its `design.yaml` gives it: the spec's
-/// name, gyro and requirements, the loop and compensator found (a run checks that the
-/// text reads back as exactly this: [`emitted_report`]).
+/// name, gyro and requirements, the loop and compensator found.
 pub fn design_file_of(spec: &Spec, r: &Synthesis) -> crate::spec::DesignFile {
     crate::spec::DesignFile {
         name: spec.name.clone(),
@@ -376,89 +374,6 @@ pub fn design_file_of(spec: &Spec, r: &Synthesis) -> crate::spec::DesignFile {
         compensator: r.compensator.as_ref().map(|d| d.c.clone()),
         requirements: Some(spec.requirements.clone()),
     }
-}
-
-/// `design.yaml`'s text (`design_v` emitted, [`crate::format::yaml::to_yaml`]) and the
-/// report of that text ([`report_files_of_text_known`], `file` its path). The report is
-/// drawn from `design` ([`design_file_of`]) and `design_v` while the text is emitted and
-/// parsed on another thread, and kept only when the text reads as that same design and
-/// value, bit for bit ([`same_json`]; the designs' `Debug` texts, which spell every f64
-/// exactly): the report is a pure function of them, so its bytes are those of the text's
-/// report. Otherwise (never seen) the report is drawn again from the text.
-fn emitted_report(
-    file: &str,
-    design: &crate::spec::DesignFile,
-    design_v: &Value,
-    opts: &report::ReportOptions,
-    known: &[report::KnownMetrics],
-) -> Result<(String, report::ReportDoc), RunError> {
-    let (text, parsed, early) = std::thread::scope(|sc| {
-        let emit = sc.spawn(|| {
-            let text = crate::format::yaml::to_yaml(design_v);
-            let parsed = crate::format::yaml::parse_design_and_value(file, &text);
-            (text, parsed)
-        });
-        let early = design_report_doc_of(file, design, design_v, opts, known);
-        let (text, parsed) = emit.join().unwrap_or_else(|p| std::panic::resume_unwind(p));
-        (text, parsed, early)
-    });
-    let (read, doc) = parsed.map_err(RunError::Input)?;
-    if same_json(design_v, &doc) && format!("{design:?}") == format!("{read:?}") {
-        return Ok((text, early?));
-    }
-    let rep = design_report_doc_of(file, &read, &doc, opts, known)?;
-    Ok((text, rep))
-}
-
-/// The two values are the same tree, every number the same kind and bits (so -0 is not
-/// 0), every mapping's keys in the same order.
-fn same_json(a: &Value, b: &Value) -> bool {
-    match (a, b) {
-        (Value::Null, Value::Null) => true,
-        (Value::Bool(x), Value::Bool(y)) => x == y,
-        (Value::Number(x), Value::Number(y)) => {
-            x.is_f64() == y.is_f64()
-                && x.as_u64() == y.as_u64()
-                && x.as_i64() == y.as_i64()
-                && x.as_f64().map(f64::to_bits) == y.as_f64().map(f64::to_bits)
-        }
-        (Value::String(x), Value::String(y)) => x == y,
-        (Value::Array(x), Value::Array(y)) => {
-            x.len() == y.len() && x.iter().zip(y).all(|(p, q)| same_json(p, q))
-        }
-        (Value::Object(x), Value::Object(y)) => {
-            x.len() == y.len()
-                && x.iter()
-                    .zip(y)
-                    .all(|((kp, p), (kq, q))| kp == kq && same_json(p, q))
-        }
-        _ => false,
-    }
-}
-
-/// The metrics a run already has, for its report ([`report::KnownMetrics`]: used only
-/// for the very loops they are of): the synthesis's final verification (of the design
-/// with its compensator, or of the loop alone when there is none) and the catalog loop's
-/// (`cat` = `compare_catalog(spec)`).
-pub fn known_metrics(
-    spec: &Spec,
-    r: &Synthesis,
-    cat: Option<&CatalogComparison>,
-) -> Vec<report::KnownMetrics> {
-    let cross_hz = crate::spec::cross_report_freqs(&spec.requirements);
-    let rs = RateSensor::new(spec.gyro.clone(), r.lp);
-    let comp = r.compensator.as_ref().map(|d| &d.c);
-    let mut known = vec![report::KnownMetrics::new(
-        &rs,
-        comp,
-        &cross_hz,
-        r.metrics.clone(),
-    )];
-    known.extend(cat.map(|c| {
-        let crs = RateSensor::new(spec.gyro.clone(), c.lp);
-        report::KnownMetrics::new(&crs, None, &cross_hz, c.metrics.clone())
-    }));
-    known
 }
 
 /// Exit-1 refusal when an output path is an input file
@@ -489,18 +404,7 @@ pub fn report_files_of_text(
     text: &str,
     opts: &report::ReportOptions,
 ) -> Result<report::ReportFiles, RunError> {
-    report_files_of_text_known(file, text, opts, &[])
-}
-
-/// [`report_files_of_text`] with metrics the caller already has
-/// ([`report::design_report_known`]): the same bytes.
-pub fn report_files_of_text_known(
-    file: &str,
-    text: &str,
-    opts: &report::ReportOptions,
-    known: &[report::KnownMetrics],
-) -> Result<report::ReportFiles, RunError> {
-    report_doc_of_text(file, text, opts, known).map(report::ReportDoc::into_files)
+    report_doc_of_text(file, text, opts).map(report::ReportDoc::into_files)
 }
 
 /// The report document of a design file's text, before its files are made: the text
@@ -509,12 +413,11 @@ fn report_doc_of_text(
     file: &str,
     text: &str,
     opts: &report::ReportOptions,
-    known: &[report::KnownMetrics],
 ) -> Result<report::ReportDoc, RunError> {
     // the typed design and the generic value, from one load of the text
     let (design, doc) =
         crate::format::yaml::parse_design_and_value(file, text).map_err(RunError::Input)?;
-    design_report_doc_of(file, &design, &doc, opts, known)
+    design_report_doc_of(file, &design, &doc, opts)
 }
 
 /// [`report::design_report_doc`] of the design file `file` read as `design` and `doc`.
@@ -523,13 +426,12 @@ fn design_report_doc_of(
     design: &crate::spec::DesignFile,
     doc: &Value,
     opts: &report::ReportOptions,
-    known: &[report::KnownMetrics],
 ) -> Result<report::ReportDoc, RunError> {
     let source = std::path::Path::new(file)
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_else(|| "design.yaml".into());
-    report::design_report_doc(design, doc, &source, opts, known).map_err(|m| RunError::Output {
+    report::design_report_doc(design, doc, &source, opts).map_err(|m| RunError::Output {
         path: file.to_string(),
         error: std::io::Error::other(m),
     })
@@ -582,7 +484,7 @@ pub fn write_design_report(
     let file = design_path.display().to_string();
     // read_text gives the same messages as `verify` (missing file, directory, size, UTF-8).
     let text = crate::format::yaml::read_text(design_path).map_err(RunError::Input)?;
-    let rep = report_doc_of_text(&file, &text, opts, &[])?;
+    let rep = report_doc_of_text(&file, &text, opts)?;
     let dir = match out {
         Some(d) => d.to_path_buf(),
         None => match design_path.parent() {
@@ -600,27 +502,4 @@ pub fn write_design_report(
     inputs.extend(extra_inputs);
     let written = write_file_pieces(&inputs, &files)?;
     Ok((written, rep.met))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::same_json;
-    use serde_json::json;
-
-    #[test]
-    fn same_json_is_the_same_tree_bit_for_bit() {
-        let a = json!({"k": 1.5, "n": [1, -2, null, true, "s"], "z": 0.0});
-        assert!(same_json(&a, &a.clone()));
-        for b in [
-            json!({"k": 1.5, "n": [1, -2, null, true, "s"], "z": -0.0}),
-            json!({"k": 1.5, "n": [1.0, -2, null, true, "s"], "z": 0.0}),
-            json!({"k": 1.5000000000000002, "n": [1, -2, null, true, "s"], "z": 0.0}),
-            json!({"k": 1.5, "n": [1, -2, null, true], "z": 0.0}),
-            json!({"z": 0.0, "k": 1.5, "n": [1, -2, null, true, "s"]}),
-            json!({"k": 1.5, "n": [1, -2, null, false, "s"], "z": 0.0}),
-            json!({"k": 1.5, "n": [1, -2, null, true, "t"], "z": 0.0}),
-        ] {
-            assert!(!same_json(&a, &b), "{b}");
-        }
-    }
 }

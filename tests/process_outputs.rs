@@ -1,20 +1,18 @@
-//! The whole-process path of `dtg-synth SPEC` (issue 16): the report a run writes with
-//! the metrics it already has (the synthesis's final verification, the catalog
-//! comparison) is byte for byte the report of its design file alone, and those metrics
-//! are really the ones used; the files a run writes are the ones `dtg-synth report`
+//! The whole-process path of `dtg-synth SPEC`: a synthesized design reads back from its
+//! design.yaml as itself, and the files a run writes are the ones `dtg-synth report`
 //! regenerates from its design.yaml.
 
-use dtg_synth::report::{KnownMetrics, ReportOptions};
+use dtg_synth::report::ReportOptions;
 use dtg_synth::verify::catalog::compare_catalog;
-use dtg_synth::{format::yaml, model::RateSensor, output, spec, synthesis};
+use dtg_synth::{format::yaml, output, spec, synthesis};
 use std::path::PathBuf;
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// design.yaml of a spec's synthesis, with the synthesis and its known metrics.
-fn run(name: &str) -> (String, Vec<KnownMetrics>, synthesis::Synthesis) {
+/// design.yaml of a spec's synthesis.
+fn run(name: &str) -> String {
     let path = root().join("specs").join(name);
     let s = yaml::read_spec(&path).unwrap();
     let r = synthesis::synthesize(&s);
@@ -25,40 +23,12 @@ fn run(name: &str) -> (String, Vec<KnownMetrics>, synthesis::Synthesis) {
         output::design_value(&s, name, &r),
         "{name}: the catalog comparison given or computed"
     );
-    let known = output::known_metrics(&s, &r, cat.as_ref());
-    (yaml::to_yaml(&v), known, r)
+    yaml::to_yaml(&v)
 }
 
-/// With or without the known metrics, the same bytes: for a catalog gyro without and with
-/// a compensator, an infeasible spec, and a robust (tolerance box) spec.
-#[test]
-fn known_metrics_give_the_report_of_the_design_file_alone() {
-    for name in [
-        "mg4.yaml",
-        "mg4_comp.yaml",
-        "gvk3_10db.yaml",
-        "mg4_robust.yaml",
-    ] {
-        let (text, known, _) = run(name);
-        assert_eq!(known.len(), 2, "{name}: the design and the catalog loop");
-        let o = ReportOptions::default();
-        let plain = output::report_files_of_text("x/design.yaml", &text, &o).unwrap();
-        let with = output::report_files_of_text_known("x/design.yaml", &text, &o, &known).unwrap();
-        assert_eq!(plain.met, with.met, "{name}");
-        assert_eq!(plain.files.len(), with.files.len(), "{name}");
-        for ((na, a), (nb, b)) in plain.files.iter().zip(&with.files) {
-            assert_eq!(na, nb);
-            assert!(a == b, "{name}: {na} differs with the known metrics");
-        }
-    }
-}
-
-/// A run draws its report from the design it synthesized (`output::design_file_of`) and
-/// design.yaml's value while the text is emitted and parsed, and keeps it only when the
-/// text reads as the same design and value (else draws it again): they are the same here,
-/// bit for bit, so that the report is not drawn twice (catalog gyros, with and without a
-/// compensator, an infeasible spec, an inline gyro with and without its optional keys);
-/// and the report of the design is that of the text.
+/// design.yaml's text reads as the design synthesized (`output::design_file_of`) and as
+/// the value emitted (catalog gyros, with and without a compensator, an infeasible spec,
+/// an inline gyro with and without its optional keys).
 #[test]
 fn a_synthesized_design_reads_back_as_itself() {
     let inline = "name: inline\ngyro:\n  A: 1.8e-5\n  H: 0.03\n  angle_sensor_gain: 8.0\n  \
@@ -85,15 +55,8 @@ fn a_synthesized_design_reads_back_as_itself() {
         let file = "x/design.yaml";
         let (read, doc) = yaml::parse_design_and_value(file, &text).unwrap();
         let design = output::design_file_of(&s, &r);
-        assert_eq!(format!("{design:?}"), format!("{read:?}"), "{name}");
-        assert_eq!(format!("{v:?}"), format!("{doc:?}"), "{name}: the value");
-        let known = output::known_metrics(&s, &r, cat.as_ref());
-        let o = ReportOptions::default();
-        let rep = dtg_synth::report::design_report_doc(&design, &v, "design.yaml", &o, &known)
-            .unwrap()
-            .into_files();
-        let of_text = output::report_files_of_text_known(file, &text, &o, &known).unwrap();
-        assert!(rep.files == of_text.files, "{name}");
+        assert_eq!(design, read, "{name}");
+        assert_eq!(v, doc, "{name}: the value");
     }
 }
 
@@ -101,10 +64,10 @@ fn a_synthesized_design_reads_back_as_itself() {
 /// a run writes them, join into the report's whole files.
 #[test]
 fn report_pieces_join_into_the_report_files() {
-    let (text, known, _) = run("mg4.yaml");
+    let text = run("mg4.yaml");
     let (d, doc) = yaml::parse_design_and_value("x/design.yaml", &text).unwrap();
     let o = ReportOptions::default();
-    let rd = dtg_synth::report::design_report_doc(&d, &doc, "design.yaml", &o, &known).unwrap();
+    let rd = dtg_synth::report::design_report_doc(&d, &doc, "design.yaml", &o).unwrap();
     let pieces: Vec<(String, String)> = rd
         .file_pieces()
         .into_iter()
@@ -116,37 +79,6 @@ fn report_pieces_join_into_the_report_files() {
         "the HTML around its seven figures: {html_parts} pieces"
     );
     assert!(pieces == rd.into_files().files);
-}
-
-/// The known metrics are used (not recomputed): given wrong metrics under the design's
-/// own loop, the report changes.
-#[test]
-fn known_metrics_are_used_for_their_loop_only() {
-    let (text, _, r) = run("mg4.yaml");
-    let s = yaml::read_spec(&root().join("specs/mg4.yaml")).unwrap();
-    let cross_hz = spec::cross_report_freqs(&s.requirements);
-    let rs = RateSensor::new(s.gyro.clone(), r.lp);
-    let mut wrong = r.metrics.clone();
-    wrong.loop_at_a_time.phase_margin_deg = Some(12.345);
-    let o = ReportOptions::default();
-    let plain = output::report_files_of_text("x/design.yaml", &text, &o).unwrap();
-    let md = |f: &dtg_synth::report::ReportFiles| f.files[0].1.clone();
-    let bad = [KnownMetrics::new(&rs, None, &cross_hz, wrong.clone())];
-    let with_bad = output::report_files_of_text_known("x/design.yaml", &text, &o, &bad).unwrap();
-    assert!(md(&with_bad).contains("12.3"), "the known metrics are used");
-    assert_ne!(md(&plain), md(&with_bad));
-    // the same wrong metrics under another loop (K one ulp larger) are not used
-    let mut lp = r.lp;
-    lp.k = f64::from_bits(lp.k.to_bits() + 1);
-    let other = [KnownMetrics::new(
-        &RateSensor::new(s.gyro.clone(), lp),
-        None,
-        &cross_hz,
-        wrong,
-    )];
-    let with_other =
-        output::report_files_of_text_known("x/design.yaml", &text, &o, &other).unwrap();
-    assert_eq!(md(&plain), md(&with_other));
 }
 
 /// `run_spec` writes design.yaml and the report files that `dtg-synth report` gives for

@@ -12,8 +12,7 @@ mod stability;
 mod summary;
 
 use super::doc::Doc;
-pub use super::verified::KnownMetrics;
-use super::verified::{catalog_of, requirements_or_default, verified_known, Verified};
+use super::verified::{catalog_of, requirements_or_default, verified, Verified};
 use crate::format::design::DesignRecord;
 use crate::spec::DesignFile;
 use crate::verify::checks;
@@ -88,20 +87,7 @@ pub fn design_report(
     source: &str,
     opts: &ReportOptions,
 ) -> Result<ReportFiles, String> {
-    design_report_known(design, doc, source, opts, &[])
-}
-
-/// [`design_report`], with metrics the caller already has ([`KnownMetrics`]: used only
-/// for exactly the loops they were computed for, so the bytes are the same). The design
-/// and its catalog loop are verified in parallel when they are not known.
-pub fn design_report_known(
-    design: &DesignFile,
-    doc: &Value,
-    source: &str,
-    opts: &ReportOptions,
-    known: &[KnownMetrics],
-) -> Result<ReportFiles, String> {
-    design_report_doc(design, doc, source, opts, known).map(ReportDoc::into_files)
+    design_report_doc(design, doc, source, opts).map(ReportDoc::into_files)
 }
 
 /// A design report before its files are made: the document (its figure blocks holding
@@ -148,26 +134,25 @@ impl ReportDoc {
     }
 }
 
-/// [`design_report_known`] before its files are made.
+/// [`design_report`] before its files are made. The design and its catalog loop are
+/// verified in parallel.
 pub fn design_report_doc(
     design: &DesignFile,
     doc: &Value,
     source: &str,
     opts: &ReportOptions,
-    known: &[KnownMetrics],
 ) -> Result<ReportDoc, String> {
     let req = requirements_or_default(design);
     let (v, cat) = rayon::join(
         || {
-            verified_known(
+            verified(
                 &design.gyro,
                 design.controller.clone(),
                 design.compensator.as_ref(),
                 &req,
-                known,
             )
         },
-        || catalog_of(design, known),
+        || catalog_of(design),
     );
     let cat_same = cat
         .as_ref()
