@@ -129,17 +129,14 @@ fn metric_rows(va: &Verified, vb: &Verified, names: [&str; 2]) -> Vec<Vec<String
             freqs.push(f);
         }
     }
-    let mut rows: Vec<Vec<String>> = Vec::new();
+    let mut rows: Vec<Vec<String>> = vec![vec![
+        "file".into(),
+        names[0].to_string(),
+        names[1].to_string(),
+    ]];
     let mut row = |label: &str, f: &dyn Fn(&Verified) -> String| {
         rows.push(vec![label.to_string(), f(va), f(vb)]);
     };
-    row("file", &|v| {
-        if std::ptr::eq(v, va) {
-            names[0].to_string()
-        } else {
-            names[1].to_string()
-        }
-    });
     row("gyro", &|v| v.rs.gyro.name.clone());
     row("controller", &|v| {
         v.rs.controller.structure().name().to_string()
@@ -203,14 +200,9 @@ fn metric_rows(va: &Verified, vb: &Verified, names: [&str; 2]) -> Vec<Vec<String
     });
     // The robustness figures of the 2×2 loop, labelled without their frequencies (those
     // differ between the two designs).
-    let (ra, rb) = (
-        super::cells::robustness_rows(&va.m),
-        super::cells::robustness_rows(&vb.m),
-    );
     for (i, q) in verify::Metrics::ROBUSTNESS_REQUIREMENTS.iter().enumerate() {
         row(&q.label_with_unit(), &|v| {
-            let rows = if std::ptr::eq(v, va) { &ra } else { &rb };
-            rows[i].1.clone()
+            super::cells::robustness_rows(&v.m)[i].1.clone()
         });
     }
     for &f in &freqs {
@@ -352,7 +344,6 @@ fn comparison_figures(
         req,
         &settling,
         &decay,
-        &[(&va.rs, &va.m.robustness), (&vb.rs, &vb.m.robustness)],
     )?;
     blocks.push(Block::Heading(2, "Figures".into()));
     let which = if a.requirements.is_some() { "A" } else { "B" };

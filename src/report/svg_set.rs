@@ -2,9 +2,7 @@
 //! sensitivity) and their blocks.
 
 use super::doc::Block;
-use crate::model::RateSensor;
 use crate::spec::Requirements;
-use crate::verify::Robustness;
 
 /// Names of the figure files, in the order of the report.
 pub const FIGURE_FILES: [&str; 7] = [
@@ -32,7 +30,6 @@ pub(crate) fn figures(
     req: Option<&Requirements>,
     settling: &[Option<f64>],
     decay_per_s: &[f64],
-    robustness: &[(&RateSensor, &Robustness)],
 ) -> Result<Vec<(String, String)>, String> {
     use crate::report::figures;
     use rayon::prelude::*;
@@ -48,10 +45,7 @@ pub(crate) fn figures(
         (2, Box::new(|| figures::nyquist_svg(traces, marks))),
         (3, Box::new(|| figures::cross_error_svg(traces, req))),
         (5, Box::new(|| figures::nichols_svg(traces, marks))),
-        (
-            6,
-            Box::new(|| figures::sensitivity_svg_known(traces, req, robustness)),
-        ),
+        (6, Box::new(|| figures::sensitivity_svg(traces, req))),
     ];
     let mut drawn: Vec<(usize, Result<String, String>)> =
         jobs.par_iter().map(|(i, draw)| (*i, draw())).collect();

@@ -3,6 +3,7 @@
 
 use super::Ctx;
 use crate::report::doc::Block;
+use crate::report::figures::Role;
 use crate::report::svg_set::{figure_blocks_owned, figures};
 use crate::report::verified::Verified;
 
@@ -11,7 +12,7 @@ pub(crate) fn traces_of<'a>(
     label: &str,
     other: Option<(&'a Verified, &str)>,
 ) -> Vec<crate::report::figures::Trace<'a>> {
-    use crate::report::figures::{Role, Trace};
+    use crate::report::figures::Trace;
     let mut t = Vec::new();
     match &main.comp {
         Some(c) => {
@@ -66,15 +67,12 @@ pub(crate) fn figure_section(x: &Ctx) -> Result<Vec<Block>, String> {
     );
     let mut settling: Vec<Option<f64>> = traces
         .iter()
-        .map(|t| {
-            if t.comp.is_some() {
-                v.m.outputs().step.settling_time_s
-            } else if std::ptr::eq(t.rs, &v.rs) {
-                v.m.loop_channels.step.settling_time_s
-            } else {
-                cat.as_ref()
-                    .and_then(|c| c.m.loop_channels.step.settling_time_s)
-            }
+        .map(|t| match t.role {
+            Role::Catalog => cat
+                .as_ref()
+                .and_then(|c| c.m.outputs().step.settling_time_s),
+            Role::LoopAlone => v.m.loop_channels.step.settling_time_s,
+            _ => v.m.outputs().step.settling_time_s,
         })
         .collect();
     if !v.m.stable {
@@ -82,15 +80,12 @@ pub(crate) fn figure_section(x: &Ctx) -> Result<Vec<Block>, String> {
     }
     let mut decay: Vec<f64> = vec![v.m.robustness.min_decay_rate_per_s];
     decay.extend(cat.as_ref().map(|c| c.m.robustness.min_decay_rate_per_s));
-    let mut rob = vec![(&v.rs, &v.m.robustness)];
-    rob.extend(cat.as_ref().map(|c| (&c.rs, &c.m.robustness)));
     let figs = figures(
         &traces,
         &[(0, &v.m.loop_at_a_time)],
         Some(req),
         &settling,
         &decay,
-        &rob,
     )?;
     let beside = if traces.len() > 1 + usize::from(design.compensator.is_some()) {
         " beside the catalog loop of the same gyro"

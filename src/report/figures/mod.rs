@@ -33,7 +33,7 @@ pub use margin::{margin_marks, margin_svg, MarginMark, MarkKind};
 pub use nichols::{m_circle_point, nichols_curve, nichols_point, nichols_svg, wrap_phase_deg};
 pub use nyquist::{log_polar_radius, nyquist_svg, Marks};
 pub use paper_fig4::{paper_fig4_svg, Fig4Curve, Fig4Point};
-pub use sensitivity::{sensitivity_svg, sensitivity_svg_known, sigma_max_db};
+pub use sensitivity::{sensitivity_svg, sigma_max_db};
 pub use step::{step_horizon_s, step_svg};
 pub use style::Role;
 

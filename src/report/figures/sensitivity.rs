@@ -83,18 +83,6 @@ fn sigma_curves(rs: &RateSensor, f: &[f64]) -> [Vec<(f64, f64)>; 3] {
 /// circle), the requirements on the S and T peaks of `req` (red, when stated) and the
 /// disk margins listed under the chart.
 pub fn sensitivity_svg(traces: &[Trace], req: Option<&Requirements>) -> PlotResult<String> {
-    sensitivity_svg_known(traces, req, &[])
-}
-
-/// [`sensitivity_svg`], with the verifier's robustness of some loops already known
-/// (`Metrics::robustness`, which is `verify::robustness` of the loop and its closed-loop
-/// poles): taken for a trace whose loop is the very `RateSensor` given (the same
-/// reference), computed for the others. The same bytes.
-pub fn sensitivity_svg_known(
-    traces: &[Trace],
-    req: Option<&Requirements>,
-    known: &[(&RateSensor, &Robustness)],
-) -> PlotResult<String> {
     let mut loops: Vec<(usize, &RateSensor)> = Vec::new();
     for (i, t) in traces.iter().enumerate() {
         if !loops.iter().any(|(_, r)| *r == t.rs) {
@@ -103,12 +91,7 @@ pub fn sensitivity_svg_known(
     }
     let rob: Vec<Robustness> = loops
         .iter()
-        .map(
-            |(_, rs)| match known.iter().find(|(k, _)| std::ptr::eq(*k, *rs)) {
-                Some((_, r)) => **r,
-                None => verify::robustness(rs, &verify::closed_loop_poles(rs)),
-            },
-        )
+        .map(|(_, rs)| verify::robustness(rs, &verify::closed_loop_poles(rs)))
         .collect();
     let rss: Vec<&RateSensor> = loops.iter().map(|l| l.1).collect();
     let f = sens_grid_hz(&rss);
