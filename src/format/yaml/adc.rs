@@ -2,7 +2,6 @@
 
 use super::compensator::coefficients;
 use super::ctx::{describe, fmt_num, name_string, nonempty_string, Ctx, Rule, R};
-use super::locator::{block_items, key_line_in};
 use super::read_text;
 use crate::model::testbench::AdcModule;
 use crate::spec::InputError;
@@ -39,18 +38,9 @@ pub fn parse_adcs(file: &str, text: &str) -> Result<Vec<AdcModule>, InputError> 
             ))
         }
     };
-    let items = block_items(text, "adc_modules");
     let mut out = Vec::with_capacity(list.len());
     for (i, item) in list.iter().enumerate() {
-        let m = adc_module(&ctx, item, &list_path, i).map_err(|mut e| {
-            // The locator does not index into lists: give the line of the field within
-            // the i-th block item (or of the item), where the list is in block style.
-            if let Some(&(lo, hi)) = items.get(i) {
-                let key = e.field.as_deref().and_then(|f| f.split('.').nth(2));
-                e.line = key.and_then(|k| key_line_in(text, lo, hi, k)).or(Some(lo));
-            }
-            e
-        })?;
+        let m = adc_module(&ctx, item, &list_path, i)?;
         out.push(m);
     }
     Ok(out)

@@ -15,9 +15,9 @@ pub(super) struct Ctx<'a> {
     pub(super) file: &'a str,
     /// The text, for the locator.
     text: &'a str,
-    /// The lines of the text, split when an error first needs a line ([`Ctx::loc`]):
+    /// The text's tree of lines, parsed when an error first needs a line ([`Ctx::loc`]):
     /// a valid file never does.
-    loc: std::cell::OnceCell<Locator<'a>>,
+    loc: std::cell::OnceCell<Locator>,
 }
 
 /// A validated mapping: its dotted path and its entries with string keys.
@@ -82,7 +82,7 @@ impl<'a> Ctx<'a> {
     }
 
     /// The locator of the text (built on first use).
-    pub(super) fn loc(&self) -> &Locator<'a> {
+    pub(super) fn loc(&self) -> &Locator {
         self.loc.get_or_init(|| Locator::new(self.text))
     }
 
@@ -148,7 +148,11 @@ impl<'a> Ctx<'a> {
         }
         // A tab in the indentation: say so (YAML indents with spaces only).
         let tab_indent = line
-            .and_then(|l| self.loc().lines.get(l.wrapping_sub(1)))
+            .and_then(|l| {
+                limits::split_lines(self.text)
+                    .get(l.wrapping_sub(1))
+                    .copied()
+            })
             .is_some_and(|t| {
                 t.starts_with([' ', '\t']) && t.trim_start_matches(' ').starts_with('\t')
             });

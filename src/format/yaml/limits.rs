@@ -109,7 +109,7 @@ struct Scan {
 /// with `[`).
 pub(super) fn nesting_exceeded(text: &str) -> Option<usize> {
     let mut s = Scan::default();
-    for (i, line) in super::locator::split_lines(text).into_iter().enumerate() {
+    for (i, line) in split_lines(text).into_iter().enumerate() {
         if s.line(line) {
             return Some(i + 1);
         }
@@ -269,6 +269,31 @@ impl Scan {
         }
         false
     }
+}
+
+/// The lines of a text, split where libyaml (and so serde_yaml's error positions) counts a
+/// line break: LF, CRLF, a lone CR (old Mac files), NEL, LS and PS. Like `str::lines`, a
+/// final line break ends the last line rather than starting an empty one.
+pub(super) fn split_lines(text: &str) -> Vec<&str> {
+    let mut lines = Vec::new();
+    let mut start = 0;
+    let mut it = text.char_indices().peekable();
+    while let Some((i, c)) = it.next() {
+        let end = match c {
+            '\r' if it.peek().is_some_and(|&(_, n)| n == '\n') => {
+                it.next();
+                i + 2
+            }
+            '\n' | '\r' | '\u{85}' | '\u{2028}' | '\u{2029}' => i + c.len_utf8(),
+            _ => continue,
+        };
+        lines.push(&text[start..i]);
+        start = end;
+    }
+    if start < text.len() {
+        lines.push(&text[start..]);
+    }
+    lines
 }
 
 #[cfg(test)]

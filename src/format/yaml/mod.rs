@@ -3,10 +3,9 @@
 //! The text is parsed into a `serde_yaml::Value`, then validated by hand, field by field,
 //! so that every error names the field (a dotted path such as `loop.K`) and, where it can
 //! be found, the line of that field in the file. `serde_yaml::Value` carries no positions,
-//! so a small, forgiving locator ([`Locator`]) finds the line of a dotted key path in the
-//! text itself (block style `K: 0.3` under `loop:`, and flow style `loop: {K: 0.3}`).
-//! The locator never fails hard: where it cannot find a key, the line is the parent's, or
-//! none.
+//! so the locator reads the text again with a span-aware parser (saphyr-parser) when an
+//! error needs a line. It never fails hard: where it cannot find a key, the line is the
+//! parent's, or none.
 //!
 //! Rules common to both kinds of file:
 //! - an optional key whose value is null (`key:` or `key: ~`) counts as absent;
