@@ -409,13 +409,17 @@ pub(super) fn svg_of(
     // the figures are 30-150 kB: one allocation for most
     let mut buf = String::with_capacity(1 << 18);
     {
-        // the root element with the displayed size; the backend writes rectangle
-        // outlines (legend border) without a stroke width, i.e. one canvas unit: given
-        // one displayed pixel
-        let root = SvgCanvas::for_figure(&mut buf, canvas, size, Some(px(1))).into_drawing_area();
+        // rectangle outlines (legend border) one displayed pixel wide
+        let root = SvgCanvas::new(&mut buf, canvas, px(1)).into_drawing_area();
         root.fill(&WHITE).map_err(perr)?;
         draw(&root)?;
         root.present().map_err(perr)?;
+    }
+    // the root element with the displayed size (plotters writes the canvas size there)
+    let canvas_root = format!("<svg width=\"{}\" height=\"{}\" ", canvas.0, canvas.1);
+    if buf.starts_with(&canvas_root) {
+        let shown = format!("<svg width=\"{}\" height=\"{}\" ", size.0, size.1);
+        buf.replace_range(..canvas_root.len(), &shown);
     }
     Ok(buf)
 }
