@@ -58,7 +58,7 @@ checks:
 - requirement: phase_margin_deg
   kind: min
   limit: 40.0
-  value: 40.07731729305317
+  value: 40.077317293053284
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 205.9 Hz
@@ -72,7 +72,7 @@ checks:
 - requirement: peak_db
   kind: max
   limit: 3.5
-  value: 0.7527955594008645
+  value: 0.7527955594008628
   unit: dB
   met: true
   note: max |main| (loop outputs), at 40.30 Hz
@@ -80,7 +80,7 @@ active_constraints:
 - constraint: phase_margin_deg
   kind: min
   limit: 40.0
-  value: 40.07731729305317
+  value: 40.077317293053284
   unit: deg
   sensitivity: 0.01550421605470809
   sensitivity_unit: '% per deg'
@@ -108,22 +108,22 @@ metrics:
   stable: true
   bandwidth_hz: 93.04723008835752
   bandwidth_above_range: false
-  peak_db: 0.7527955594008645
-  peak_hz: 40.30324350911214
+  peak_db: 0.7527955594008628
+  peak_hz: 40.303243493278714
   gain_margin_db: 8.257578339043864
   gain_margin_hz: 143.93598102001323
-  phase_margin_deg: 40.07731729305317
-  phase_margin_hz: 205.9039400573895
-  simultaneous_gain_margin_db: 5.509058217094331
-  simultaneous_phase_margin_deg: 19.601135173304954
+  phase_margin_deg: 40.077317293053284
+  phase_margin_hz: 205.90394005738952
+  simultaneous_gain_margin_db: 5.50905821709433
+  simultaneous_phase_margin_deg: 19.60113517330501
   disk_margin_db: 3.0063204443644675
   disk_margin_deg: 19.44646950271216
   sensitivity_peak_db: 9.743252547026158
   complementary_peak_db: 9.372899491535849
-  min_damping: 0.04307518149649608
+  min_damping: 0.04307518149649592
   min_decay_rate_per_s: 3.3662168698763355
-  simultaneous_gain_margin_hz: 143.93598102001323
-  simultaneous_phase_margin_hz: 204.23634216026088
+  simultaneous_gain_margin_hz: 143.9359810200132
+  simultaneous_phase_margin_hz: 204.23634216026093
   disk_margin_alpha: 0.3427010616759109
   disk_margin_hz: 203.02008993628806
   sensitivity_peak_hz: 201.23276453113195
@@ -131,83 +131,83 @@ metrics:
   cross_error_pct:
     '20': 9.710670474262399
   overshoot_pct: 11.64777208896707
-  settling_time_s: 0.01589320294038943
-  peak_time_s: 0.008918998984161987
+  settling_time_s: 0.01589320294038944
+  peak_time_s: 0.008918998903401318
   poles:
   - re: -3.3662168698763355
-    im: -0.000080152257733295
-    freq_hz: 0.5357500545120188
-    damping: 0.9999999997165234
+    im: -0.00008015226798093254
+    freq_hz: 0.535750054512019
+    damping: 0.9999999997165232
   - re: -3.3662168698763355
-    im: 0.000080152257733295
-    freq_hz: 0.5357500545120188
-    damping: 0.9999999997165234
-  - re: -210.10716407312188
-    im: -321.60713946005797
-    freq_hz: 61.14039679258793
-    damping: 0.546931251602723
-  - re: -210.10716407312188
-    im: 321.60713946005797
-    freq_hz: 61.14039679258793
-    damping: 0.546931251602723
-  - re: -263.7450804137881
-    im: -554.1024597845989
-    freq_hz: 97.66863136609099
-    damping: 0.42978316248421733
-  - re: -263.7450804137881
-    im: 554.1024597845989
-    freq_hz: 97.66863136609099
-    damping: 0.42978316248421733
-  - re: -1282.4452229285812
-    im: -117.51314969928617
-    freq_hz: 204.96259364626061
+    im: 0.00008015226798093254
+    freq_hz: 0.535750054512019
+    damping: 0.9999999997165232
+  - re: -210.10716407312194
+    im: -321.6071394600582
+    freq_hz: 61.14039679258797
+    damping: 0.5469312516027228
+  - re: -210.10716407312194
+    im: 321.6071394600582
+    freq_hz: 61.14039679258797
+    damping: 0.5469312516027228
+  - re: -263.74508041378806
+    im: -554.1024597845986
+    freq_hz: 97.66863136609095
+    damping: 0.4297831624842174
+  - re: -263.74508041378806
+    im: 554.1024597845986
+    freq_hz: 97.66863136609095
+    damping: 0.4297831624842174
+  - re: -1282.4452229285819
+    im: -117.51314969928553
+    freq_hz: 204.96259364626073
     damping: 0.9958280330211617
-  - re: -1282.4452229285812
-    im: 117.51314969928617
-    freq_hz: 204.96259364626061
+  - re: -1282.4452229285819
+    im: 117.51314969928553
+    freq_hz: 204.96259364626073
     damping: 0.9958280330211617
-  - re: -55.76815051446669
+  - re: -55.768150514466484
     im: -1293.468453447841
     freq_hz: 206.0531497050615
-    damping: 0.04307518149649608
-  - re: -55.76815051446669
+    damping: 0.04307518149649592
+  - re: -55.768150514466484
     im: 1293.468453447841
     freq_hz: 206.0531497050615
-    damping: 0.04307518149649608
+    damping: 0.04307518149649592
   loop_at_a_time:
     gain_margin_db: 8.257578339043864
     gain_margin_hz: 143.93598102001323
-    phase_margin_deg: 40.07731729305317
-    phase_margin_hz: 205.9039400573895
+    phase_margin_deg: 40.077317293053284
+    phase_margin_hz: 205.90394005738952
     gain_crossings:
     - freq_hz: 49.89111217187466
       phase_margin_deg: 54.317613791156674
-    - freq_hz: 205.9039400573895
-      phase_margin_deg: -40.07731729305317
+    - freq_hz: 205.90394005738952
+      phase_margin_deg: -40.077317293053284
     - freq_hz: 223.5847634816921
       phase_margin_deg: -176.3693755559477
     phase_crossings:
     - freq_hz: 143.93598102001323
       gain_margin_db: 8.257578339043864
   simultaneous:
-    gain_margin_db: 5.509058217094331
-    gain_margin_hz: 143.93598102001323
-    phase_margin_deg: 19.601135173304954
-    phase_margin_hz: 204.23634216026088
+    gain_margin_db: 5.50905821709433
+    gain_margin_hz: 143.9359810200132
+    phase_margin_deg: 19.60113517330501
+    phase_margin_hz: 204.23634216026093
     gain_crossings:
     - freq_hz: -42.21105621594482
       phase_margin_deg: -56.70491852917132
     - freq_hz: 63.66959013033283
       phase_margin_deg: 41.95458581218935
-    - freq_hz: 204.23634216026088
-      phase_margin_deg: -19.601135173304954
+    - freq_hz: 204.23634216026093
+      phase_margin_deg: -19.60113517330501
     - freq_hz: 237.97112237123116
       phase_margin_deg: 152.39445740608411
     phase_crossings:
     - freq_hz: -143.93598102001323
       gain_margin_db: 18.742031257911616
-    - freq_hz: 143.93598102001323
-      gain_margin_db: 5.509058217094331
+    - freq_hz: 143.9359810200132
+      gain_margin_db: 5.50905821709433
   freq_range_hz:
   - 0.0005305164769729847
   - 224161.89167872586
@@ -222,71 +222,71 @@ catalog_metrics:
     bandwidth_hz: 93.0486470446698
     bandwidth_above_range: false
     peak_db: 3.518992635849024
-    peak_hz: 46.405975933946586
+    peak_hz: 46.40597573253007
     gain_margin_db: 7.152143474519873
     gain_margin_hz: 100.65842420897407
     phase_margin_deg: 38.31474549719471
     phase_margin_hz: 50.05127027550573
     simultaneous_gain_margin_db: 4.979561305299506
     simultaneous_phase_margin_deg: 24.933105627148507
-    disk_margin_db: 3.1127040688088026
-    disk_margin_deg: 20.106825855806623
-    sensitivity_peak_db: 10.036878973298249
-    complementary_peak_db: 8.233213445458613
-    min_damping: 0.04082939121232029
-    min_decay_rate_per_s: 36.53213898490879
+    disk_margin_db: 3.1127040688088043
+    disk_margin_deg: 20.106825855806626
+    sensitivity_peak_db: 10.036878973298247
+    complementary_peak_db: 8.233213445458606
+    min_damping: 0.04082939121232032
+    min_decay_rate_per_s: 36.532138984908784
     simultaneous_gain_margin_hz: 100.65842420897408
     simultaneous_phase_margin_hz: 61.41958729613032
-    disk_margin_alpha: 0.35457670933753765
-    disk_margin_hz: 74.14890487557702
-    sensitivity_peak_hz: 76.29534754393153
-    complementary_peak_hz: 70.89229724065687
+    disk_margin_alpha: 0.3545767093375377
+    disk_margin_hz: 74.14890461952548
+    sensitivity_peak_hz: 76.2953475157469
+    complementary_peak_hz: 70.8922980057694
     cross_error_pct:
       '20': 12.462215638852452
-    overshoot_pct: 39.44375520868206
-    settling_time_s: 0.03991670846510676
-    peak_time_s: 0.009307932522041464
+    overshoot_pct: 39.44375520868195
+    settling_time_s: 0.03991670846510677
+    peak_time_s: 0.009307932533696368
     poles:
-    - re: -36.53213898490879
-      im: -0.09938471135313891
-      freq_hz: 5.814292016764951
+    - re: -36.532138984908784
+      im: -0.099384711354569
+      freq_hz: 5.81429201676495
       damping: 0.9999962995328547
-    - re: -36.53213898490879
-      im: 0.09938471135313891
-      freq_hz: 5.814292016764951
+    - re: -36.532138984908784
+      im: 0.099384711354569
+      freq_hz: 5.81429201676495
       damping: 0.9999962995328547
-    - re: -120.70565102609297
-      im: -309.9601852866922
-      freq_hz: 52.94029574631509
-      damping: 0.36287861163422347
-    - re: -120.70565102609297
-      im: 309.9601852866922
-      freq_hz: 52.94029574631509
-      damping: 0.36287861163422347
+    - re: -120.70565102609316
+      im: -309.9601852866923
+      freq_hz: 52.94029574631511
+      damping: 0.3628786116342239
+    - re: -120.70565102609316
+      im: 309.9601852866923
+      freq_hz: 52.94029574631511
+      damping: 0.3628786116342239
     - re: -113.68211604331775
-      im: -453.25166647326853
-      freq_hz: 74.37164151653597
-      damping: 0.24327916313932132
+      im: -453.2516664732686
+      freq_hz: 74.37164151653599
+      damping: 0.2432791631393213
     - re: -113.68211604331775
-      im: 453.25166647326853
-      freq_hz: 74.37164151653597
-      damping: 0.24327916313932132
-    - re: -1007.1089313280522
-      im: -88.33725385711367
+      im: 453.2516664732686
+      freq_hz: 74.37164151653599
+      damping: 0.2432791631393213
+    - re: -1007.1089313280521
+      im: -88.33725385711325
       freq_hz: 160.9017803147976
       damping: 0.9961752091198873
-    - re: -1007.1089313280522
-      im: 88.33725385711367
+    - re: -1007.1089313280521
+      im: 88.33725385711325
       freq_hz: 160.9017803147976
       damping: 0.9961752091198873
-    - re: -55.304495950961595
+    - re: -55.30449595096164
       im: -1353.3970921845378
       freq_hz: 215.57960195951307
-      damping: 0.04082939121232029
-    - re: -55.304495950961595
+      damping: 0.04082939121232032
+    - re: -55.30449595096164
       im: 1353.3970921845378
       freq_hz: 215.57960195951307
-      damping: 0.04082939121232029
+      damping: 0.04082939121232032
     loop_at_a_time:
       gain_margin_db: 7.152143474519873
       gain_margin_hz: 100.65842420897407
@@ -297,8 +297,8 @@ catalog_metrics:
         phase_margin_deg: 38.31474549719471
       - freq_hz: 214.84386286167745
         phase_margin_deg: -77.69691990182656
-      - freq_hz: 223.8970611507461
-        phase_margin_deg: -176.2352702099946
+      - freq_hz: 223.89706115074617
+        phase_margin_deg: -176.23527020999478
       phase_crossings:
       - freq_hz: 100.65842420897407
         gain_margin_db: 7.152143474519873

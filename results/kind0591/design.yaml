@@ -40,7 +40,7 @@ checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -104.08385156070038
+  value: -104.08385156070057
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
@@ -75,28 +75,28 @@ checks:
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 2.7789477591188083
+  value: 2.778947759118809
   unit: dB
   met: true
   note: max |main| (loop outputs), at 79.70 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 30.0
-  value: 36.02115198295061
+  value: 36.02115198295059
   unit: deg
   met: true
   note: balanced disk margin of the 2×2 loop, alpha = 0.6502, at 766.3 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 6.0
-  value: 5.241144078460756
+  value: 5.241144078460758
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 205.6 Hz
 - requirement: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 104.08385156070038
+  value: 104.08385156070057
   unit: 1/s
   met: true
   note: -max Re p over the closed-loop poles (slowest mode)
@@ -123,72 +123,72 @@ metrics:
   stable: true
   bandwidth_hz: 206.82914355128952
   bandwidth_above_range: false
-  peak_db: 2.7789477591188083
-  peak_hz: 79.70259900290291
+  peak_db: 2.778947759118809
+  peak_hz: 79.70259994388444
   gain_margin_db: 13.005555183130708
   gain_margin_hz: 377.3405359214833
   phase_margin_deg: 45.010454343674155
   phase_margin_hz: 110.87112583115383
   simultaneous_gain_margin_db: 10.13539590343198
   simultaneous_phase_margin_deg: 36.039758196417324
-  disk_margin_db: 5.860646473142943
-  disk_margin_deg: 36.02115198295061
-  sensitivity_peak_db: 5.241144078460756
-  complementary_peak_db: 4.543181864910552
-  min_damping: 0.02142543670030523
-  min_decay_rate_per_s: 104.08385156070038
-  simultaneous_gain_margin_hz: 377.3405359214833
-  simultaneous_phase_margin_hz: 766.9380435538184
-  disk_margin_alpha: 0.6502475631947497
-  disk_margin_hz: 766.2996900970056
-  sensitivity_peak_hz: 205.58413564269551
-  complementary_peak_hz: 772.016349777812
+  disk_margin_db: 5.860646473142939
+  disk_margin_deg: 36.02115198295059
+  sensitivity_peak_db: 5.241144078460758
+  complementary_peak_db: 4.543181864910553
+  min_damping: 0.02142543670030527
+  min_decay_rate_per_s: 104.08385156070057
+  simultaneous_gain_margin_hz: 377.34053592148337
+  simultaneous_phase_margin_hz: 766.9380435538183
+  disk_margin_alpha: 0.6502475631947494
+  disk_margin_hz: 766.2996906237496
+  sensitivity_peak_hz: 205.58413775648472
+  complementary_peak_hz: 772.0163496777669
   cross_error_pct:
     '20': 2.998499999999992
-  overshoot_pct: 32.05964235751297
-  settling_time_s: 0.011209845642600599
-  peak_time_s: 0.0040511150464665425
+  overshoot_pct: 32.05964235751328
+  settling_time_s: 0.011209845642600604
+  peak_time_s: 0.004051115031265083
   poles:
-  - re: -301.21031105041084
-    im: -14.078722809047747
-    freq_hz: 47.99144703312976
-    damping: 0.9989094490280029
-  - re: -301.21031105041084
-    im: 14.078722809047747
-    freq_hz: 47.99144703312976
-    damping: 0.9989094490280029
-  - re: -490.2210341327419
-    im: -586.7258009539362
-    freq_hz: 121.68473502079853
-    damping: 0.6411741027049214
-  - re: -490.2210341327419
-    im: 586.7258009539362
-    freq_hz: 121.68473502079853
-    damping: 0.6411741027049214
+  - re: -301.2103110504109
+    im: -14.078722809045283
+    freq_hz: 47.99144703312975
+    damping: 0.9989094490280033
+  - re: -301.2103110504109
+    im: 14.078722809045283
+    freq_hz: 47.99144703312975
+    damping: 0.9989094490280033
+  - re: -490.221034132741
+    im: -586.7258009539361
+    freq_hz: 121.68473502079843
+    damping: 0.6411741027049208
+  - re: -490.221034132741
+    im: 586.7258009539361
+    freq_hz: 121.68473502079843
+    damping: 0.6411741027049208
   - re: -725.4101644290932
-    im: -957.3718262794869
-    freq_hz: 191.17024502283525
-    damping: 0.6039256445175555
+    im: -957.3718262794863
+    freq_hz: 191.17024502283516
+    damping: 0.6039256445175557
   - re: -725.4101644290932
-    im: 957.3718262794869
-    freq_hz: 191.17024502283525
-    damping: 0.6039256445175555
-  - re: -3543.052433770279
-    im: -258.7095199802174
-    freq_hz: 565.3955813630237
+    im: 957.3718262794863
+    freq_hz: 191.17024502283516
+    damping: 0.6039256445175557
+  - re: -3543.05243377028
+    im: -258.70951998022014
+    freq_hz: 565.3955813630238
     damping: 0.9973447388975089
-  - re: -3543.052433770279
-    im: 258.7095199802174
-    freq_hz: 565.3955813630237
+  - re: -3543.05243377028
+    im: 258.70951998022014
+    freq_hz: 565.3955813630238
     damping: 0.9973447388975089
-  - re: -104.08385156070038
-    im: -4856.841914702756
-    freq_hz: 773.1678800130388
-    damping: 0.02142543670030523
-  - re: -104.08385156070038
-    im: 4856.841914702756
-    freq_hz: 773.1678800130388
-    damping: 0.02142543670030523
+  - re: -104.08385156070057
+    im: -4856.841914702755
+    freq_hz: 773.1678800130387
+    damping: 0.02142543670030527
+  - re: -104.08385156070057
+    im: 4856.841914702755
+    freq_hz: 773.1678800130387
+    damping: 0.02142543670030527
   loop_at_a_time:
     gain_margin_db: 13.005555183130708
     gain_margin_hz: 377.3405359214833
@@ -199,29 +199,29 @@ metrics:
       phase_margin_deg: 45.010454343674155
     - freq_hz: 772.5626312889102
       phase_margin_deg: -72.74026633623077
-    - freq_hz: 792.6835077649575
-      phase_margin_deg: -177.83735380318157
+    - freq_hz: 792.6835077649573
+      phase_margin_deg: -177.83735380318112
     phase_crossings:
     - freq_hz: 377.3405359214833
       gain_margin_db: 13.005555183130708
   simultaneous:
     gain_margin_db: 10.13539590343198
-    gain_margin_hz: 377.3405359214833
+    gain_margin_hz: 377.34053592148337
     phase_margin_deg: 36.039758196417324
-    phase_margin_hz: 766.9380435538184
+    phase_margin_hz: 766.9380435538183
     gain_crossings:
     - freq_hz: -99.70865693414764
       phase_margin_deg: -44.813826901973755
     - freq_hz: 126.82102591448216
       phase_margin_deg: 41.44204646378236
-    - freq_hz: 766.9380435538184
+    - freq_hz: 766.9380435538183
       phase_margin_deg: -36.039758196417324
     - freq_hz: 815.3459389734602
       phase_margin_deg: 141.23327516997168
     phase_crossings:
     - freq_hz: -377.3405359214833
       gain_margin_db: 19.126262936815543
-    - freq_hz: 377.3405359214833
+    - freq_hz: 377.34053592148337
       gain_margin_db: 10.13539590343198
   freq_range_hz:
   - 0.03222246320113572
@@ -236,74 +236,74 @@ catalog_metrics:
     stable: true
     bandwidth_hz: 198.75342443098165
     bandwidth_above_range: false
-    peak_db: 2.14027148885933
-    peak_hz: 113.1096594202115
-    gain_margin_db: 10.925326268445314
+    peak_db: 2.140271488859329
+    peak_hz: 113.1096599964249
+    gain_margin_db: 10.925326268445318
     gain_margin_hz: 263.66188554271037
     phase_margin_deg: 45.58650419317743
     phase_margin_hz: 109.72518013194377
     simultaneous_gain_margin_db: 8.785348330774706
     simultaneous_phase_margin_deg: 39.2162467404481
-    disk_margin_db: 5.131443971107595
+    disk_margin_db: 5.131443971107598
     disk_margin_deg: 32.036261373302764
     sensitivity_peak_db: 6.523304328748183
-    complementary_peak_db: 3.847690863860892
-    min_damping: 0.013831491812416741
+    complementary_peak_db: 3.8476908638608895
+    min_damping: 0.013831491812416703
     min_decay_rate_per_s: 10.126707374599524
     simultaneous_gain_margin_hz: 263.66188554271037
     simultaneous_phase_margin_hz: 123.82544561963297
-    disk_margin_alpha: 0.5741757513179035
-    disk_margin_hz: 164.1070196342002
-    sensitivity_peak_hz: 174.22593182750836
-    complementary_peak_hz: 144.4813886805599
+    disk_margin_alpha: 0.5741757513179037
+    disk_margin_hz: 164.1070212862261
+    sensitivity_peak_hz: 174.22593228448912
+    complementary_peak_hz: 144.4813879490005
     cross_error_pct:
       '20': 2.6462306331988135
-    overshoot_pct: 24.082720345754975
-    settling_time_s: 0.008741915365885401
-    peak_time_s: 0.004089369352628982
+    overshoot_pct: 24.082720345755018
+    settling_time_s: 0.008741915365885396
+    peak_time_s: 0.004089369333838601
     poles:
     - re: -10.126707374599524
-      im: -0.00026407662139177123
+      im: -0.00026407662234759563
       freq_hz: 1.611715536460666
       damping: 0.9999999996599886
     - re: -10.126707374599524
-      im: 0.00026407662139177123
+      im: 0.00026407662234759563
       freq_hz: 1.611715536460666
       damping: 0.9999999996599886
     - re: -361.30900488577737
-      im: -758.2355759591509
-      freq_hz: 133.6773988880855
-      damping: 0.4301708036623871
+      im: -758.2355759591512
+      freq_hz: 133.67739888808555
+      damping: 0.43017080366238697
     - re: -361.30900488577737
-      im: 758.2355759591509
-      freq_hz: 133.6773988880855
-      damping: 0.4301708036623871
+      im: 758.2355759591512
+      freq_hz: 133.67739888808555
+      damping: 0.43017080366238697
     - re: -371.45354467340763
-      im: -974.4792742335662
-      freq_hz: 165.97865985719835
-      damping: 0.35618234184227315
+      im: -974.4792742335659
+      freq_hz: 165.9786598571983
+      damping: 0.3561823418422732
     - re: -371.45354467340763
-      im: 974.4792742335662
-      freq_hz: 165.97865985719835
-      damping: 0.35618234184227315
-    - re: -2522.177960476806
-      im: -168.47166320869653
-      freq_hz: 402.31159836629547
-      damping: 0.9977765776512307
-    - re: -2522.177960476806
-      im: 168.47166320869653
-      freq_hz: 402.31159836629547
-      damping: 0.9977765776512307
-    - re: -68.266115922744
-      im: -4935.084843714847
-      freq_hz: 785.51828986628
-      damping: 0.013831491812416741
-    - re: -68.266115922744
-      im: 4935.084843714847
-      freq_hz: 785.51828986628
-      damping: 0.013831491812416741
+      im: 974.4792742335659
+      freq_hz: 165.9786598571983
+      damping: 0.3561823418422732
+    - re: -2522.177960476816
+      im: -168.4716632086798
+      freq_hz: 402.31159836629683
+      damping: 0.9977765776512313
+    - re: -2522.177960476816
+      im: 168.4716632086798
+      freq_hz: 402.31159836629683
+      damping: 0.9977765776512313
+    - re: -68.26611592274381
+      im: -4935.084843714846
+      freq_hz: 785.5182898662799
+      damping: 0.013831491812416703
+    - re: -68.26611592274381
+      im: 4935.084843714846
+      freq_hz: 785.5182898662799
+      damping: 0.013831491812416703
     loop_at_a_time:
-      gain_margin_db: 10.925326268445314
+      gain_margin_db: 10.925326268445318
       gain_margin_hz: 263.66188554271037
       phase_margin_deg: 45.58650419317743
       phase_margin_hz: 109.72518013194377
@@ -316,7 +316,7 @@ catalog_metrics:
         phase_margin_deg: -178.50510820534532
       phase_crossings:
       - freq_hz: 263.66188554271037
-        gain_margin_db: 10.925326268445314
+        gain_margin_db: 10.925326268445318
     simultaneous:
       gain_margin_db: 8.785348330774706
       gain_margin_hz: 263.66188554271037
@@ -329,11 +329,11 @@ catalog_metrics:
         phase_margin_deg: 39.2162467404481
       - freq_hz: 779.6161224618651
         phase_margin_deg: -52.536032409819256
-      - freq_hz: 805.3114918334544
+      - freq_hz: 805.3114918334543
         phase_margin_deg: 126.34907247414102
       phase_crossings:
-      - freq_hz: -263.66188554271037
-        gain_margin_db: 14.789026371370984
+      - freq_hz: -263.6618855427104
+        gain_margin_db: 14.789026371370987
       - freq_hz: 263.66188554271037
         gain_margin_db: 8.785348330774706
     freq_range_hz:

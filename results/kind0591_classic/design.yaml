@@ -37,7 +37,7 @@ checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -104.9676828727622
+  value: -104.96768287276146
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
@@ -72,7 +72,7 @@ checks:
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 2.9931601045026346
+  value: 2.993160104502635
   unit: dB
   met: true
   note: max |main| (loop outputs), at 73.43 Hz
@@ -89,7 +89,7 @@ active_constraints:
 - constraint: peak_db
   kind: max
   limit: 3.0
-  value: 2.9931601045026346
+  value: 2.993160104502635
   unit: dB
   sensitivity: -0.13595643568188764
   sensitivity_unit: N·m/rad per dB
@@ -99,8 +99,8 @@ metrics:
   stable: true
   bandwidth_hz: 198.098771979018
   bandwidth_above_range: false
-  peak_db: 2.9931601045026346
-  peak_hz: 73.42922704926026
+  peak_db: 2.993160104502635
+  peak_hz: 73.4292268306173
   gain_margin_db: 13.779614803543348
   gain_margin_hz: 450.48729573388664
   phase_margin_deg: 46.079898506411325
@@ -111,9 +111,9 @@ metrics:
   disk_margin_deg: 27.127925134763355
   sensitivity_peak_db: 6.910635597519438
   complementary_peak_db: 6.742234145912532
-  min_damping: 0.021842544612584183
-  min_decay_rate_per_s: 104.9676828727622
-  simultaneous_gain_margin_hz: 450.4872957338865
+  min_damping: 0.021842544612584027
+  min_decay_rate_per_s: 104.96768287276146
+  simultaneous_gain_margin_hz: 450.48729573388647
   simultaneous_phase_margin_hz: 760.2545929324322
   disk_margin_alpha: 0.48251955579013167
   disk_margin_hz: 759.4455898393363
@@ -121,50 +121,50 @@ metrics:
   complementary_peak_hz: 763.7009565558352
   cross_error_pct:
     '20': 2.9627109082680074
-  overshoot_pct: 31.549737295250992
-  settling_time_s: 0.009915833288737713
-  peak_time_s: 0.004191977265323391
+  overshoot_pct: 31.549737295251745
+  settling_time_s: 0.009915833288737751
+  peak_time_s: 0.0041919773542344226
   poles:
-  - re: -471.8477087146922
-    im: -125.30644169508453
-    freq_hz: 77.699887322641
-    damping: 0.96649940966704
-  - re: -471.8477087146922
-    im: 125.30644169508453
-    freq_hz: 77.699887322641
-    damping: 0.96649940966704
-  - re: -432.7385545232426
-    im: -444.3092454146092
-    freq_hz: 98.71114471890705
-    damping: 0.6977173673240155
-  - re: -432.7385545232426
-    im: 444.3092454146092
-    freq_hz: 98.71114471890705
-    damping: 0.6977173673240155
-  - re: -1087.0713785620885
-    im: -800.6486008481155
-    freq_hz: 214.87463800565698
-    damping: 0.805180104072229
-  - re: -1087.0713785620885
-    im: 800.6486008481155
-    freq_hz: 214.87463800565698
-    damping: 0.805180104072229
-  - re: -4093.4953010808686
-    im: -303.2948084917521
-    freq_hz: 653.2858041690165
-    damping: 0.9972664453028771
-  - re: -4093.4953010808686
-    im: 303.2948084917521
-    freq_hz: 653.2858041690165
-    damping: 0.9972664453028771
-  - re: -104.9676828727622
+  - re: -471.8477087146899
+    im: -125.30644169508606
+    freq_hz: 77.6998873226407
+    damping: 0.9664994096670388
+  - re: -471.8477087146899
+    im: 125.30644169508606
+    freq_hz: 77.6998873226407
+    damping: 0.9664994096670388
+  - re: -432.7385545232428
+    im: -444.3092454146082
+    freq_hz: 98.71114471890697
+    damping: 0.6977173673240165
+  - re: -432.7385545232428
+    im: 444.3092454146082
+    freq_hz: 98.71114471890697
+    damping: 0.6977173673240165
+  - re: -1087.0713785620865
+    im: -800.6486008481157
+    freq_hz: 214.87463800565672
+    damping: 0.8051801040722284
+  - re: -1087.0713785620865
+    im: 800.6486008481157
+    freq_hz: 214.87463800565672
+    damping: 0.8051801040722284
+  - re: -4093.495301080867
+    im: -303.29480849171335
+    freq_hz: 653.2858041690159
+    damping: 0.9972664453028777
+  - re: -4093.495301080867
+    im: 303.29480849171335
+    freq_hz: 653.2858041690159
+    damping: 0.9972664453028777
+  - re: -104.96768287276146
     im: -4804.506154220295
     freq_hz: 764.8433774734128
-    damping: 0.021842544612584183
-  - re: -104.9676828727622
+    damping: 0.021842544612584027
+  - re: -104.96768287276146
     im: 4804.506154220295
     freq_hz: 764.8433774734128
-    damping: 0.021842544612584183
+    damping: 0.021842544612584027
   loop_at_a_time:
     gain_margin_db: 13.779614803543348
     gain_margin_hz: 450.48729573388664
@@ -173,8 +173,8 @@ metrics:
     gain_crossings:
     - freq_hz: 108.95245108112545
       phase_margin_deg: 46.079898506411325
-    - freq_hz: 764.4714840353022
-      phase_margin_deg: -54.85201539130617
+    - freq_hz: 764.4714840353023
+      phase_margin_deg: -54.852015391306054
     - freq_hz: 792.4920318370032
       phase_margin_deg: -177.84101599022188
     phase_crossings:
@@ -182,7 +182,7 @@ metrics:
       gain_margin_db: 13.779614803543348
   simultaneous:
     gain_margin_db: 10.50710098232691
-    gain_margin_hz: 450.4872957338865
+    gain_margin_hz: 450.48729573388647
     phase_margin_deg: 27.153789385648565
     phase_margin_hz: 760.2545929324322
     gain_crossings:
@@ -197,7 +197,7 @@ metrics:
     phase_crossings:
     - freq_hz: -450.4872957338865
       gain_margin_db: 21.705542860478126
-    - freq_hz: 450.4872957338865
+    - freq_hz: 450.48729573388647
       gain_margin_db: 10.50710098232691
   freq_range_hz:
   - 0.04030720944714382
@@ -212,74 +212,74 @@ catalog_metrics:
     stable: true
     bandwidth_hz: 198.75342443098165
     bandwidth_above_range: false
-    peak_db: 2.14027148885933
-    peak_hz: 113.1096594202115
-    gain_margin_db: 10.925326268445314
+    peak_db: 2.140271488859329
+    peak_hz: 113.1096599964249
+    gain_margin_db: 10.925326268445318
     gain_margin_hz: 263.66188554271037
     phase_margin_deg: 45.58650419317743
     phase_margin_hz: 109.72518013194377
     simultaneous_gain_margin_db: 8.785348330774706
     simultaneous_phase_margin_deg: 39.2162467404481
-    disk_margin_db: 5.131443971107595
+    disk_margin_db: 5.131443971107598
     disk_margin_deg: 32.036261373302764
     sensitivity_peak_db: 6.523304328748183
-    complementary_peak_db: 3.847690863860892
-    min_damping: 0.013831491812416741
+    complementary_peak_db: 3.8476908638608895
+    min_damping: 0.013831491812416703
     min_decay_rate_per_s: 10.126707374599524
     simultaneous_gain_margin_hz: 263.66188554271037
     simultaneous_phase_margin_hz: 123.82544561963297
-    disk_margin_alpha: 0.5741757513179035
-    disk_margin_hz: 164.1070196342002
-    sensitivity_peak_hz: 174.22593182750836
-    complementary_peak_hz: 144.4813886805599
+    disk_margin_alpha: 0.5741757513179037
+    disk_margin_hz: 164.1070212862261
+    sensitivity_peak_hz: 174.22593228448912
+    complementary_peak_hz: 144.4813879490005
     cross_error_pct:
       '20': 2.6462306331988135
-    overshoot_pct: 24.082720345754975
-    settling_time_s: 0.008741915365885401
-    peak_time_s: 0.004089369352628982
+    overshoot_pct: 24.082720345755018
+    settling_time_s: 0.008741915365885396
+    peak_time_s: 0.004089369333838601
     poles:
     - re: -10.126707374599524
-      im: -0.00026407662139177123
+      im: -0.00026407662234759563
       freq_hz: 1.611715536460666
       damping: 0.9999999996599886
     - re: -10.126707374599524
-      im: 0.00026407662139177123
+      im: 0.00026407662234759563
       freq_hz: 1.611715536460666
       damping: 0.9999999996599886
     - re: -361.30900488577737
-      im: -758.2355759591509
-      freq_hz: 133.6773988880855
-      damping: 0.4301708036623871
+      im: -758.2355759591512
+      freq_hz: 133.67739888808555
+      damping: 0.43017080366238697
     - re: -361.30900488577737
-      im: 758.2355759591509
-      freq_hz: 133.6773988880855
-      damping: 0.4301708036623871
+      im: 758.2355759591512
+      freq_hz: 133.67739888808555
+      damping: 0.43017080366238697
     - re: -371.45354467340763
-      im: -974.4792742335662
-      freq_hz: 165.97865985719835
-      damping: 0.35618234184227315
+      im: -974.4792742335659
+      freq_hz: 165.9786598571983
+      damping: 0.3561823418422732
     - re: -371.45354467340763
-      im: 974.4792742335662
-      freq_hz: 165.97865985719835
-      damping: 0.35618234184227315
-    - re: -2522.177960476806
-      im: -168.47166320869653
-      freq_hz: 402.31159836629547
-      damping: 0.9977765776512307
-    - re: -2522.177960476806
-      im: 168.47166320869653
-      freq_hz: 402.31159836629547
-      damping: 0.9977765776512307
-    - re: -68.266115922744
-      im: -4935.084843714847
-      freq_hz: 785.51828986628
-      damping: 0.013831491812416741
-    - re: -68.266115922744
-      im: 4935.084843714847
-      freq_hz: 785.51828986628
-      damping: 0.013831491812416741
+      im: 974.4792742335659
+      freq_hz: 165.9786598571983
+      damping: 0.3561823418422732
+    - re: -2522.177960476816
+      im: -168.4716632086798
+      freq_hz: 402.31159836629683
+      damping: 0.9977765776512313
+    - re: -2522.177960476816
+      im: 168.4716632086798
+      freq_hz: 402.31159836629683
+      damping: 0.9977765776512313
+    - re: -68.26611592274381
+      im: -4935.084843714846
+      freq_hz: 785.5182898662799
+      damping: 0.013831491812416703
+    - re: -68.26611592274381
+      im: 4935.084843714846
+      freq_hz: 785.5182898662799
+      damping: 0.013831491812416703
     loop_at_a_time:
-      gain_margin_db: 10.925326268445314
+      gain_margin_db: 10.925326268445318
       gain_margin_hz: 263.66188554271037
       phase_margin_deg: 45.58650419317743
       phase_margin_hz: 109.72518013194377
@@ -292,7 +292,7 @@ catalog_metrics:
         phase_margin_deg: -178.50510820534532
       phase_crossings:
       - freq_hz: 263.66188554271037
-        gain_margin_db: 10.925326268445314
+        gain_margin_db: 10.925326268445318
     simultaneous:
       gain_margin_db: 8.785348330774706
       gain_margin_hz: 263.66188554271037
@@ -305,11 +305,11 @@ catalog_metrics:
         phase_margin_deg: 39.2162467404481
       - freq_hz: 779.6161224618651
         phase_margin_deg: -52.536032409819256
-      - freq_hz: 805.3114918334544
+      - freq_hz: 805.3114918334543
         phase_margin_deg: 126.34907247414102
       phase_crossings:
-      - freq_hz: -263.66188554271037
-        gain_margin_db: 14.789026371370984
+      - freq_hz: -263.6618855427104
+        gain_margin_db: 14.789026371370987
       - freq_hz: 263.66188554271037
         gain_margin_db: 8.785348330774706
     freq_range_hz:

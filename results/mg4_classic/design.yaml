@@ -44,7 +44,7 @@ checks:
 - requirement: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.030543717228824
+  value: 60.03054371722882
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
@@ -89,7 +89,7 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.030543717228824
+  value: 60.03054371722882
   unit: Hz
   sensitivity: 0.01373247673471861
   sensitivity_unit: '% per Hz'
@@ -106,74 +106,74 @@ active_constraints:
   objective_change: -0.0076896955054331475
 metrics:
   stable: true
-  bandwidth_hz: 60.030543717228824
+  bandwidth_hz: 60.03054371722882
   bandwidth_above_range: false
   peak_db: 0.09659811032048334
-  peak_hz: 2.270544547037142
+  peak_hz: 2.2705445470231718
   gain_margin_db: 17.818342167968456
   gain_margin_hz: 310.03848930750866
   phase_margin_deg: 45.12139867556823
   phase_margin_hz: 464.7587494272968
-  simultaneous_gain_margin_db: 13.964295991590783
+  simultaneous_gain_margin_db: 13.964295991590781
   simultaneous_phase_margin_deg: 22.42754268094768
   disk_margin_db: 3.488519568169574
-  disk_margin_deg: 22.416917764954622
-  sensitivity_peak_db: 8.425610799351274
+  disk_margin_deg: 22.416917764954615
+  sensitivity_peak_db: 8.425610799351272
   complementary_peak_db: 8.325637481864165
-  min_damping: 0.012324918708227224
+  min_damping: 0.012324918708227182
   min_decay_rate_per_s: 3.374872841404451
-  simultaneous_gain_margin_hz: 310.03848930750866
+  simultaneous_gain_margin_hz: 310.03848930750877
   simultaneous_phase_margin_hz: 463.5902735571016
-  disk_margin_alpha: 0.39631752010516813
-  disk_margin_hz: 463.4028096451747
-  sensitivity_peak_hz: 462.15302977278026
-  complementary_peak_hz: 464.56907594729523
+  disk_margin_alpha: 0.396317520105168
+  disk_margin_hz: 463.40280975556993
+  sensitivity_peak_hz: 462.15302961301506
+  complementary_peak_hz: 464.5690758820222
   cross_error_pct:
     '20': 3.9119836869758133
-  overshoot_pct: 1.2377525236539677
-  settling_time_s: 0.009563001546450367
-  peak_time_s: 0.019657240292739204
+  overshoot_pct: 1.2377525236539455
+  settling_time_s: 0.009563001546450395
+  peak_time_s: 0.01965724012174481
   poles:
   - re: -3.374872841404451
-    im: -0.0000479074845191325
+    im: -0.00004790748993169801
     freq_hz: 0.5371276950702262
     damping: 0.9999999998992462
   - re: -3.374872841404451
-    im: 0.0000479074845191325
+    im: 0.00004790748993169801
     freq_hz: 0.5371276950702262
     damping: 0.9999999998992462
-  - re: -390.900519714362
-    im: -104.42191590409655
-    freq_hz: 64.39526864580596
-    damping: 0.9661229975128547
-  - re: -390.900519714362
-    im: 104.42191590409655
-    freq_hz: 64.39526864580596
-    damping: 0.9661229975128547
-  - re: -988.1258752611479
-    im: -349.03195688984204
-    freq_hz: 166.7877021194427
-    damping: 0.9429059543742262
-  - re: -988.1258752611479
-    im: 349.03195688984204
-    freq_hz: 166.7877021194427
-    damping: 0.9429059543742262
-  - re: -2484.33705808496
-    im: -164.70010566865264
-    freq_hz: 396.26246562881175
-    damping: 0.9978096776669576
-  - re: -2484.33705808496
-    im: 164.70010566865264
-    freq_hz: 396.26246562881175
-    damping: 0.9978096776669576
-  - re: -35.992605884870635
-    im: -2920.0900167754553
-    freq_hz: 464.78206282299755
-    damping: 0.012324918708227224
-  - re: -35.992605884870635
-    im: 2920.0900167754553
-    freq_hz: 464.78206282299755
-    damping: 0.012324918708227224
+  - re: -390.9005197143604
+    im: -104.4219159040971
+    freq_hz: 64.39526864580573
+    damping: 0.9661229975128541
+  - re: -390.9005197143604
+    im: 104.4219159040971
+    freq_hz: 64.39526864580573
+    damping: 0.9661229975128541
+  - re: -988.1258752611476
+    im: -349.03195688984385
+    freq_hz: 166.78770211944274
+    damping: 0.9429059543742256
+  - re: -988.1258752611476
+    im: 349.03195688984385
+    freq_hz: 166.78770211944274
+    damping: 0.9429059543742256
+  - re: -2484.3370580849664
+    im: -164.70010566864335
+    freq_hz: 396.26246562881266
+    damping: 0.9978096776669578
+  - re: -2484.3370580849664
+    im: 164.70010566864335
+    freq_hz: 396.26246562881266
+    damping: 0.9978096776669578
+  - re: -35.99260588487052
+    im: -2920.0900167754558
+    freq_hz: 464.78206282299766
+    damping: 0.012324918708227182
+  - re: -35.99260588487052
+    im: 2920.0900167754558
+    freq_hz: 464.78206282299766
+    damping: 0.012324918708227182
   loop_at_a_time:
     gain_margin_db: 17.818342167968456
     gain_margin_hz: 310.03848930750866
@@ -184,14 +184,14 @@ metrics:
       phase_margin_deg: 73.88859388421523
     - freq_hz: 464.7587494272968
       phase_margin_deg: -45.12139867556823
-    - freq_hz: 477.28943306502
-      phase_margin_deg: -178.7067784201776
+    - freq_hz: 477.2894330650199
+      phase_margin_deg: -178.70677842017778
     phase_crossings:
     - freq_hz: 310.03848930750866
       gain_margin_db: 17.818342167968456
   simultaneous:
-    gain_margin_db: 13.964295991590783
-    gain_margin_hz: 310.03848930750866
+    gain_margin_db: 13.964295991590781
+    gain_margin_hz: 310.03848930750877
     phase_margin_deg: 22.42754268094768
     phase_margin_hz: 463.5902735571016
     gain_crossings:
@@ -206,8 +206,8 @@ metrics:
     phase_crossings:
     - freq_hz: -310.03848930750866
       gain_margin_db: 27.412868175247326
-    - freq_hz: 310.03848930750866
-      gain_margin_db: 13.964295991590783
+    - freq_hz: 310.03848930750877
+      gain_margin_db: 13.964295991590781
   freq_range_hz:
   - 0.0005305164769729845
   - 477464.829275686
@@ -222,7 +222,7 @@ catalog_metrics:
     bandwidth_hz: 60.29307754702355
     bandwidth_above_range: false
     peak_db: 2.4842353338988357
-    peak_hz: 20.985891450024322
+    peak_hz: 20.985891426656814
     gain_margin_db: 17.409759620127346
     gain_margin_hz: 148.16518863250744
     phase_margin_deg: 48.99025835440469
@@ -231,62 +231,62 @@ catalog_metrics:
     simultaneous_phase_margin_deg: 48.19843323505296
     disk_margin_db: 8.08032226961098
     disk_margin_deg: 46.9472165979365
-    sensitivity_peak_db: 3.5983479635770683
+    sensitivity_peak_db: 3.59834796357707
     complementary_peak_db: 2.525966548509307
-    min_damping: 0.00580167380718825
-    min_decay_rate_per_s: 17.3354151160965
+    min_damping: 0.005801673807188284
+    min_decay_rate_per_s: 17.335415116096602
     simultaneous_gain_margin_hz: 148.16518863250747
     simultaneous_phase_margin_hz: 35.5523509244601
     disk_margin_alpha: 0.8685295529588655
-    disk_margin_hz: 46.68720895494831
-    sensitivity_peak_hz: 63.73219621660023
-    complementary_peak_hz: -20.40527945570097
+    disk_margin_hz: 46.6872091424409
+    sensitivity_peak_hz: 63.732196485962916
+    complementary_peak_hz: -20.405279339958437
     cross_error_pct:
       '20': 7.41290218562352
-    overshoot_pct: 27.770969174338724
-    settling_time_s: 0.037895092635004284
-    peak_time_s: 0.013652031954043745
+    overshoot_pct: 27.770969174340564
+    settling_time_s: 0.03789509263500436
+    peak_time_s: 0.013652031957403728
     poles:
-    - re: -118.75715409605624
-      im: -8.868327042753462
-      freq_hz: 18.9534152158259
-      damping: 0.9972233440088054
-    - re: -118.75715409605624
-      im: 8.868327042753462
-      freq_hz: 18.9534152158259
-      damping: 0.9972233440088054
-    - re: -194.5151451709062
-      im: -127.14623420558385
-      freq_hz: 36.985056514237726
-      damping: 0.8370420320506949
-    - re: -194.5151451709062
-      im: 127.14623420558385
-      freq_hz: 36.985056514237726
-      damping: 0.8370420320506949
-    - re: -314.3458006270748
-      im: -196.71001054219607
-      freq_hz: 59.01797295819695
-      damping: 0.8477025811343084
-    - re: -314.3458006270748
-      im: 196.71001054219607
-      freq_hz: 59.01797295819695
-      damping: 0.8477025811343084
+    - re: -118.75715409605601
+      im: -8.868327042753902
+      freq_hz: 18.95341521582587
+      damping: 0.997223344008805
+    - re: -118.75715409605601
+      im: 8.868327042753902
+      freq_hz: 18.95341521582587
+      damping: 0.997223344008805
+    - re: -194.51514517090595
+      im: -127.14623420558564
+      freq_hz: 36.985056514237854
+      damping: 0.837042032050691
+    - re: -194.51514517090595
+      im: 127.14623420558564
+      freq_hz: 36.985056514237854
+      damping: 0.837042032050691
+    - re: -314.34580062707425
+      im: -196.710010542195
+      freq_hz: 59.01797295819678
+      damping: 0.8477025811343094
+    - re: -314.34580062707425
+      im: 196.710010542195
+      freq_hz: 59.01797295819678
+      damping: 0.8477025811343094
     - re: -1355.0464849898658
-      im: -66.38419095847478
-      freq_hz: 215.92099170568605
-      damping: 0.9988021289722322
+      im: -66.38419095847216
+      freq_hz: 215.92099170568602
+      damping: 0.9988021289722323
     - re: -1355.0464849898658
-      im: 66.38419095847478
-      freq_hz: 215.92099170568605
-      damping: 0.9988021289722322
-    - re: -17.3354151160965
+      im: 66.38419095847216
+      freq_hz: 215.92099170568602
+      damping: 0.9988021289722323
+    - re: -17.335415116096602
       im: -2987.952087579125
       freq_hz: 475.55534798566407
-      damping: 0.00580167380718825
-    - re: -17.3354151160965
+      damping: 0.005801673807188284
+    - re: -17.335415116096602
       im: 2987.952087579125
       freq_hz: 475.55534798566407
-      damping: 0.00580167380718825
+      damping: 0.005801673807188284
     loop_at_a_time:
       gain_margin_db: 17.409759620127346
       gain_margin_hz: 148.16518863250744
@@ -295,8 +295,8 @@ catalog_metrics:
       gain_crossings:
       - freq_hz: 33.358138864812624
         phase_margin_deg: 48.99025835440469
-      - freq_hz: 475.5165705273608
-        phase_margin_deg: -108.53510966371346
+      - freq_hz: 475.51657052736084
+        phase_margin_deg: -108.53510966371584
       - freq_hz: 477.4533457911128
         phase_margin_deg: -179.3511558322718
       phase_crossings:
@@ -314,7 +314,7 @@ catalog_metrics:
         phase_margin_deg: 48.19843323505296
       - freq_hz: 474.08712771362644
         phase_margin_deg: -54.16744680531053
-      - freq_hz: 480.7137506608522
+      - freq_hz: 480.71375066085227
         phase_margin_deg: 125.3729704598205
       phase_crossings:
       - freq_hz: -148.16518863250747

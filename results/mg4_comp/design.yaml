@@ -57,7 +57,7 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 3.9964848709433536
+  value: 3.996484870943355
   unit: '%'
 implied_amplifier_gain_a_per_v: 4.793959735332079
 checks:
@@ -92,7 +92,7 @@ checks:
 - requirement: cross_error_pct
   kind: max
   limit: 0.2
-  value: 0.0024920896526951257
+  value: 0.0024920896526952185
   unit: '%'
   met: true
   note: worst over [0.1, 20] Hz, at 13.26 Hz (compensated outputs)
@@ -157,7 +157,7 @@ metrics:
   bandwidth_hz: 60.76608852176272
   bandwidth_above_range: false
   peak_db: 0.1076626727691869
-  peak_hz: 2.4717344488744564
+  peak_hz: 2.4717353237626667
   gain_margin_db: 18.544668215816568
   gain_margin_hz: 218.5613499421525
   phase_margin_deg: 69.49616713062203
@@ -168,10 +168,10 @@ metrics:
   disk_margin_deg: 40.10171160176597
   sensitivity_peak_db: 3.859706964355566
   complementary_peak_db: 3.790753689020019
-  min_damping: 0.010115869005366132
+  min_damping: 0.010115869005366084
   min_decay_rate_per_s: 3.378907663866396
   simultaneous_gain_margin_hz: 218.56134994215242
-  simultaneous_phase_margin_hz: 470.28132139090553
+  simultaneous_phase_margin_hz: 470.2813213909055
   disk_margin_alpha: 0.7299514898230917
   disk_margin_hz: 470.2032905611218
   sensitivity_peak_hz: 467.8405375703034
@@ -183,52 +183,52 @@ metrics:
   peak_time_s: 0.015036727767753439
   loop_cross_error_pct:
     '20': 3.9964848709433536
-  loop_bandwidth_hz: 60.03071265639755
-  loop_peak_db: 0.10790280575258147
-  loop_peak_hz: 2.502873955956002
+  loop_bandwidth_hz: 60.03071265639752
+  loop_peak_db: 0.10790280575257959
+  loop_peak_hz: 2.5028735986015533
   loop_overshoot_pct: 1.6774265860977193
-  loop_settling_time_s: 0.009063099013073709
+  loop_settling_time_s: 0.009063099013073728
   poles:
   - re: -3.378907663866396
-    im: -0.00005274994343366222
+    im: -0.000052749943871489464
     freq_hz: 0.5377698570209579
     damping: 0.99999999987814
   - re: -3.378907663866396
-    im: 0.00005274994343366222
+    im: 0.000052749943871489464
     freq_hz: 0.5377698570209579
     damping: 0.99999999987814
-  - re: -360.49382536344996
-    im: -193.58735927280708
-    freq_hz: 65.12371806644612
-    damping: 0.8810058142282374
-  - re: -360.49382536344996
-    im: 193.58735927280708
-    freq_hz: 65.12371806644612
-    damping: 0.8810058142282374
-  - re: -532.5215816054455
-    im: -335.4510121181018
-    freq_hz: 100.16734900016147
-    damping: 0.8461184493909703
-  - re: -532.5215816054455
-    im: 335.4510121181018
-    freq_hz: 100.16734900016147
-    damping: 0.8461184493909703
-  - re: -1826.7935931950303
-    im: -108.31569262355747
-    freq_hz: 291.25385553207894
+  - re: -360.49382536344876
+    im: -193.58735927280657
+    freq_hz: 65.12371806644592
+    damping: 0.8810058142282373
+  - re: -360.49382536344876
+    im: 193.58735927280657
+    freq_hz: 65.12371806644592
+    damping: 0.8810058142282373
+  - re: -532.5215816054443
+    im: -335.4510121181002
+    freq_hz: 100.16734900016118
+    damping: 0.8461184493909709
+  - re: -532.5215816054443
+    im: 335.4510121181002
+    freq_hz: 100.16734900016118
+    damping: 0.8461184493909709
+  - re: -1826.7935931950317
+    im: -108.31569262355953
+    freq_hz: 291.25385553207917
     damping: 0.9982468037528567
-  - re: -1826.7935931950303
-    im: 108.31569262355747
-    freq_hz: 291.25385553207894
+  - re: -1826.7935931950317
+    im: 108.31569262355953
+    freq_hz: 291.25385553207917
     damping: 0.9982468037528567
-  - re: -30.009775213008222
+  - re: -30.00977521300808
     im: -2966.451987028287
     freq_hz: 472.14965552571687
-    damping: 0.010115869005366132
-  - re: -30.009775213008222
+    damping: 0.010115869005366084
+  - re: -30.00977521300808
     im: 2966.451987028287
     freq_hz: 472.14965552571687
-    damping: 0.010115869005366132
+    damping: 0.010115869005366084
   loop_at_a_time:
     gain_margin_db: 18.544668215816568
     gain_margin_hz: 218.5613499421525
@@ -237,8 +237,8 @@ metrics:
     gain_crossings:
     - freq_hz: 38.610120730063734
       phase_margin_deg: 69.49616713062203
-    - freq_hz: 472.0606564715859
-      phase_margin_deg: -80.54106467663672
+    - freq_hz: 472.06065647158596
+      phase_margin_deg: -80.54106467663763
     - freq_hz: 477.4149291646407
       phase_margin_deg: -178.9063964033627
     phase_crossings:
@@ -248,13 +248,13 @@ metrics:
     gain_margin_db: 15.504556725654774
     gain_margin_hz: 218.56134994215242
     phase_margin_deg: 40.1053250118884
-    phase_margin_hz: 470.28132139090553
+    phase_margin_hz: 470.2813213909055
     gain_crossings:
     - freq_hz: -35.93531775661431
       phase_margin_deg: -70.52488893288296
     - freq_hz: 41.96210705599673
       phase_margin_deg: 67.59090314460794
-    - freq_hz: 470.28132139090553
+    - freq_hz: 470.2813213909055
       phase_margin_deg: -40.1053250118884
     - freq_hz: 484.1167202229387
       phase_margin_deg: 138.63655050590614
@@ -270,10 +270,10 @@ band_cross_error:
   band_hz:
   - 0.1
   - 20.0
-  loop_worst_pct: 3.9964848709433536
-  loop_worst_at_hz: 20.0
-  compensated_worst_pct: 0.0024920896526951257
-  compensated_worst_at_hz: 13.255299387008677
+  loop_worst_pct: 3.996484870943355
+  loop_worst_at_hz: 20.000000000000007
+  compensated_worst_pct: 0.0024920896526952185
+  compensated_worst_at_hz: 13.25529982500941
 catalog_metrics:
   loop:
     K: 0.312
@@ -285,7 +285,7 @@ catalog_metrics:
     bandwidth_hz: 60.29307754702355
     bandwidth_above_range: false
     peak_db: 2.4842353338988357
-    peak_hz: 20.985891450024322
+    peak_hz: 20.985891426656814
     gain_margin_db: 17.409759620127346
     gain_margin_hz: 148.16518863250744
     phase_margin_deg: 48.99025835440469
@@ -294,62 +294,62 @@ catalog_metrics:
     simultaneous_phase_margin_deg: 48.19843323505296
     disk_margin_db: 8.08032226961098
     disk_margin_deg: 46.9472165979365
-    sensitivity_peak_db: 3.5983479635770683
+    sensitivity_peak_db: 3.59834796357707
     complementary_peak_db: 2.525966548509307
-    min_damping: 0.00580167380718825
-    min_decay_rate_per_s: 17.3354151160965
+    min_damping: 0.005801673807188284
+    min_decay_rate_per_s: 17.335415116096602
     simultaneous_gain_margin_hz: 148.16518863250747
     simultaneous_phase_margin_hz: 35.5523509244601
     disk_margin_alpha: 0.8685295529588655
-    disk_margin_hz: 46.68720895494831
-    sensitivity_peak_hz: 63.73219621660023
-    complementary_peak_hz: -20.40527945570097
+    disk_margin_hz: 46.6872091424409
+    sensitivity_peak_hz: 63.732196485962916
+    complementary_peak_hz: -20.405279339958437
     cross_error_pct:
       '20': 7.41290218562352
-    overshoot_pct: 27.770969174338724
-    settling_time_s: 0.037895092635004284
-    peak_time_s: 0.013652031954043745
+    overshoot_pct: 27.770969174340564
+    settling_time_s: 0.03789509263500436
+    peak_time_s: 0.013652031957403728
     poles:
-    - re: -118.75715409605624
-      im: -8.868327042753462
-      freq_hz: 18.9534152158259
-      damping: 0.9972233440088054
-    - re: -118.75715409605624
-      im: 8.868327042753462
-      freq_hz: 18.9534152158259
-      damping: 0.9972233440088054
-    - re: -194.5151451709062
-      im: -127.14623420558385
-      freq_hz: 36.985056514237726
-      damping: 0.8370420320506949
-    - re: -194.5151451709062
-      im: 127.14623420558385
-      freq_hz: 36.985056514237726
-      damping: 0.8370420320506949
-    - re: -314.3458006270748
-      im: -196.71001054219607
-      freq_hz: 59.01797295819695
-      damping: 0.8477025811343084
-    - re: -314.3458006270748
-      im: 196.71001054219607
-      freq_hz: 59.01797295819695
-      damping: 0.8477025811343084
+    - re: -118.75715409605601
+      im: -8.868327042753902
+      freq_hz: 18.95341521582587
+      damping: 0.997223344008805
+    - re: -118.75715409605601
+      im: 8.868327042753902
+      freq_hz: 18.95341521582587
+      damping: 0.997223344008805
+    - re: -194.51514517090595
+      im: -127.14623420558564
+      freq_hz: 36.985056514237854
+      damping: 0.837042032050691
+    - re: -194.51514517090595
+      im: 127.14623420558564
+      freq_hz: 36.985056514237854
+      damping: 0.837042032050691
+    - re: -314.34580062707425
+      im: -196.710010542195
+      freq_hz: 59.01797295819678
+      damping: 0.8477025811343094
+    - re: -314.34580062707425
+      im: 196.710010542195
+      freq_hz: 59.01797295819678
+      damping: 0.8477025811343094
     - re: -1355.0464849898658
-      im: -66.38419095847478
-      freq_hz: 215.92099170568605
-      damping: 0.9988021289722322
+      im: -66.38419095847216
+      freq_hz: 215.92099170568602
+      damping: 0.9988021289722323
     - re: -1355.0464849898658
-      im: 66.38419095847478
-      freq_hz: 215.92099170568605
-      damping: 0.9988021289722322
-    - re: -17.3354151160965
+      im: 66.38419095847216
+      freq_hz: 215.92099170568602
+      damping: 0.9988021289722323
+    - re: -17.335415116096602
       im: -2987.952087579125
       freq_hz: 475.55534798566407
-      damping: 0.00580167380718825
-    - re: -17.3354151160965
+      damping: 0.005801673807188284
+    - re: -17.335415116096602
       im: 2987.952087579125
       freq_hz: 475.55534798566407
-      damping: 0.00580167380718825
+      damping: 0.005801673807188284
     loop_at_a_time:
       gain_margin_db: 17.409759620127346
       gain_margin_hz: 148.16518863250744
@@ -358,8 +358,8 @@ catalog_metrics:
       gain_crossings:
       - freq_hz: 33.358138864812624
         phase_margin_deg: 48.99025835440469
-      - freq_hz: 475.5165705273608
-        phase_margin_deg: -108.53510966371346
+      - freq_hz: 475.51657052736084
+        phase_margin_deg: -108.53510966371584
       - freq_hz: 477.4533457911128
         phase_margin_deg: -179.3511558322718
       phase_crossings:
@@ -377,7 +377,7 @@ catalog_metrics:
         phase_margin_deg: 48.19843323505296
       - freq_hz: 474.08712771362644
         phase_margin_deg: -54.16744680531053
-      - freq_hz: 480.7137506608522
+      - freq_hz: 480.71375066085227
         phase_margin_deg: 125.3729704598205
       phase_crossings:
       - freq_hz: -148.16518863250747

@@ -57,7 +57,7 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 4.049351843511309
+  value: 4.049351843511313
   unit: '%'
 implied_amplifier_gain_a_per_v: 4.802828205342625
 checks:
@@ -71,7 +71,7 @@ checks:
 - requirement: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 62.36658748716033
+  value: 62.366587487160366
   unit: Hz
   met: true
   note: -3 dB of the main channel (compensated outputs)
@@ -92,7 +92,7 @@ checks:
 - requirement: cross_error_pct
   kind: max
   limit: 0.35
-  value: 0.019888965455911838
+  value: 0.019888965455911893
   unit: '%'
   met: true
   note: worst over [0.1, 20] Hz, at 11.99 Hz (compensated outputs)
@@ -128,7 +128,7 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 62.36658748716033
+  value: 62.366587487160366
   unit: Hz
   sensitivity: 0.015666388317755714
   sensitivity_unit: '% per Hz'
@@ -154,10 +154,10 @@ active_constraints:
   objective_change: -0.009641525796425113
 metrics:
   stable: true
-  bandwidth_hz: 62.36658748716033
+  bandwidth_hz: 62.366587487160366
   bandwidth_above_range: false
   peak_db: 0.10843908905714962
-  peak_hz: 2.613286934708977
+  peak_hz: 2.6132877508233707
   gain_margin_db: 18.223398106227528
   gain_margin_hz: 203.21881405320684
   phase_margin_deg: 68.0845795632479
@@ -168,7 +168,7 @@ metrics:
   disk_margin_deg: 43.286416275973096
   sensitivity_peak_db: 3.3138465388188667
   complementary_peak_db: 3.2524998581917375
-  min_damping: 0.009437379410981953
+  min_damping: 0.009437379410981899
   min_decay_rate_per_s: 3.3788038685985304
   simultaneous_gain_margin_hz: 203.21881405320684
   simultaneous_phase_margin_hz: 471.1173020003123
@@ -185,50 +185,50 @@ metrics:
     '20': 4.049351843511309
   loop_bandwidth_hz: 61.625369094800014
   loop_peak_db: 0.10871102746802686
-  loop_peak_hz: 2.654583949493562
+  loop_peak_hz: 2.654584446335642
   loop_overshoot_pct: 2.136121406323088
-  loop_settling_time_s: 0.014528187758067431
+  loop_settling_time_s: 0.014528187758067418
   poles:
   - re: -3.3788038685985304
-    im: -0.0000526246230217449
-    freq_hz: 0.5377533374906985
-    damping: 0.9999999998787109
+    im: -0.00005262463369504901
+    freq_hz: 0.5377533374906986
+    damping: 0.9999999998787107
   - re: -3.3788038685985304
-    im: 0.0000526246230217449
-    freq_hz: 0.5377533374906985
-    damping: 0.9999999998787109
-  - re: -342.28526473449904
-    im: -218.6977420115496
-    freq_hz: 64.64667393330691
-    damping: 0.8426789580267405
-  - re: -342.28526473449904
-    im: 218.6977420115496
-    freq_hz: 64.64667393330691
-    damping: 0.8426789580267405
-  - re: -469.3126538194272
-    im: -346.4598133200956
-    freq_hz: 92.84188290277183
-    damping: 0.8045229844073672
-  - re: -469.3126538194272
-    im: 346.4598133200956
-    freq_hz: 92.84188290277183
-    damping: 0.8045229844073672
+    im: 0.00005262463369504901
+    freq_hz: 0.5377533374906986
+    damping: 0.9999999998787107
+  - re: -342.28526473449955
+    im: -218.69774201154962
+    freq_hz: 64.646673933307
+    damping: 0.8426789580267409
+  - re: -342.28526473449955
+    im: 218.69774201154962
+    freq_hz: 64.646673933307
+    damping: 0.8426789580267409
+  - re: -469.31265381942853
+    im: -346.4598133200963
+    freq_hz: 92.84188290277207
+    damping: 0.8045229844073675
+  - re: -469.31265381942853
+    im: 346.4598133200963
+    freq_hz: 92.84188290277207
+    damping: 0.8045229844073675
   - re: -1717.37372163152
-    im: -99.62617804512614
-    freq_hz: 273.78804003080006
-    damping: 0.9983216100419606
+    im: -99.62617804512175
+    freq_hz: 273.7880400308
+    damping: 0.9983216100419607
   - re: -1717.37372163152
-    im: 99.62617804512614
-    freq_hz: 273.78804003080006
-    damping: 0.9983216100419606
-  - re: -28.047857693349364
+    im: 99.62617804512175
+    freq_hz: 273.7880400308
+    damping: 0.9983216100419607
+  - re: -28.047857693349208
     im: -2971.864054111925
     freq_hz: 473.0079188974904
-    damping: 0.009437379410981953
-  - re: -28.047857693349364
+    damping: 0.009437379410981899
+  - re: -28.047857693349208
     im: 2971.864054111925
     freq_hz: 473.0079188974904
-    damping: 0.009437379410981953
+    damping: 0.009437379410981899
   loop_at_a_time:
     gain_margin_db: 18.223398106227528
     gain_margin_hz: 203.21881405320684
@@ -256,8 +256,8 @@ metrics:
       phase_margin_deg: 66.08248350245398
     - freq_hz: 471.1173020003123
       phase_margin_deg: -43.28923713443538
-    - freq_hz: 483.3879159711615
-      phase_margin_deg: 135.64837019396197
+    - freq_hz: 483.38791597116136
+      phase_margin_deg: 135.64837019396194
     phase_crossings:
     - freq_hz: -203.21881405320684
       gain_margin_db: 23.250871100692095
@@ -270,10 +270,10 @@ band_cross_error:
   band_hz:
   - 0.1
   - 20.0
-  loop_worst_pct: 4.049351843511309
-  loop_worst_at_hz: 20.0
-  compensated_worst_pct: 0.019888965455911838
-  compensated_worst_at_hz: 11.990476372497849
+  loop_worst_pct: 4.049351843511313
+  loop_worst_at_hz: 20.000000000000014
+  compensated_worst_pct: 0.019888965455911893
+  compensated_worst_at_hz: 11.99047719396768
 robust:
   tolerances:
     A_pct: 5.0
@@ -294,7 +294,7 @@ robust:
   - requirement: bandwidth_hz
     kind: min
     limit: 60.0
-    value: 60.75337856182539
+    value: 60.753378561825436
     unit: Hz
     met: true
     note: worst over the box at A×1.0500, H×1.0200, K×1.0000
@@ -364,7 +364,7 @@ catalog_metrics:
     bandwidth_hz: 60.29307754702355
     bandwidth_above_range: false
     peak_db: 2.4842353338988357
-    peak_hz: 20.985891450024322
+    peak_hz: 20.985891426656814
     gain_margin_db: 17.409759620127346
     gain_margin_hz: 148.16518863250744
     phase_margin_deg: 48.99025835440469
@@ -373,62 +373,62 @@ catalog_metrics:
     simultaneous_phase_margin_deg: 48.19843323505296
     disk_margin_db: 8.08032226961098
     disk_margin_deg: 46.9472165979365
-    sensitivity_peak_db: 3.5983479635770683
+    sensitivity_peak_db: 3.59834796357707
     complementary_peak_db: 2.525966548509307
-    min_damping: 0.00580167380718825
-    min_decay_rate_per_s: 17.3354151160965
+    min_damping: 0.005801673807188284
+    min_decay_rate_per_s: 17.335415116096602
     simultaneous_gain_margin_hz: 148.16518863250747
     simultaneous_phase_margin_hz: 35.5523509244601
     disk_margin_alpha: 0.8685295529588655
-    disk_margin_hz: 46.68720895494831
-    sensitivity_peak_hz: 63.73219621660023
-    complementary_peak_hz: -20.40527945570097
+    disk_margin_hz: 46.6872091424409
+    sensitivity_peak_hz: 63.732196485962916
+    complementary_peak_hz: -20.405279339958437
     cross_error_pct:
       '20': 7.41290218562352
-    overshoot_pct: 27.770969174338724
-    settling_time_s: 0.037895092635004284
-    peak_time_s: 0.013652031954043745
+    overshoot_pct: 27.770969174340564
+    settling_time_s: 0.03789509263500436
+    peak_time_s: 0.013652031957403728
     poles:
-    - re: -118.75715409605624
-      im: -8.868327042753462
-      freq_hz: 18.9534152158259
-      damping: 0.9972233440088054
-    - re: -118.75715409605624
-      im: 8.868327042753462
-      freq_hz: 18.9534152158259
-      damping: 0.9972233440088054
-    - re: -194.5151451709062
-      im: -127.14623420558385
-      freq_hz: 36.985056514237726
-      damping: 0.8370420320506949
-    - re: -194.5151451709062
-      im: 127.14623420558385
-      freq_hz: 36.985056514237726
-      damping: 0.8370420320506949
-    - re: -314.3458006270748
-      im: -196.71001054219607
-      freq_hz: 59.01797295819695
-      damping: 0.8477025811343084
-    - re: -314.3458006270748
-      im: 196.71001054219607
-      freq_hz: 59.01797295819695
-      damping: 0.8477025811343084
+    - re: -118.75715409605601
+      im: -8.868327042753902
+      freq_hz: 18.95341521582587
+      damping: 0.997223344008805
+    - re: -118.75715409605601
+      im: 8.868327042753902
+      freq_hz: 18.95341521582587
+      damping: 0.997223344008805
+    - re: -194.51514517090595
+      im: -127.14623420558564
+      freq_hz: 36.985056514237854
+      damping: 0.837042032050691
+    - re: -194.51514517090595
+      im: 127.14623420558564
+      freq_hz: 36.985056514237854
+      damping: 0.837042032050691
+    - re: -314.34580062707425
+      im: -196.710010542195
+      freq_hz: 59.01797295819678
+      damping: 0.8477025811343094
+    - re: -314.34580062707425
+      im: 196.710010542195
+      freq_hz: 59.01797295819678
+      damping: 0.8477025811343094
     - re: -1355.0464849898658
-      im: -66.38419095847478
-      freq_hz: 215.92099170568605
-      damping: 0.9988021289722322
+      im: -66.38419095847216
+      freq_hz: 215.92099170568602
+      damping: 0.9988021289722323
     - re: -1355.0464849898658
-      im: 66.38419095847478
-      freq_hz: 215.92099170568605
-      damping: 0.9988021289722322
-    - re: -17.3354151160965
+      im: 66.38419095847216
+      freq_hz: 215.92099170568602
+      damping: 0.9988021289722323
+    - re: -17.335415116096602
       im: -2987.952087579125
       freq_hz: 475.55534798566407
-      damping: 0.00580167380718825
-    - re: -17.3354151160965
+      damping: 0.005801673807188284
+    - re: -17.335415116096602
       im: 2987.952087579125
       freq_hz: 475.55534798566407
-      damping: 0.00580167380718825
+      damping: 0.005801673807188284
     loop_at_a_time:
       gain_margin_db: 17.409759620127346
       gain_margin_hz: 148.16518863250744
@@ -437,8 +437,8 @@ catalog_metrics:
       gain_crossings:
       - freq_hz: 33.358138864812624
         phase_margin_deg: 48.99025835440469
-      - freq_hz: 475.5165705273608
-        phase_margin_deg: -108.53510966371346
+      - freq_hz: 475.51657052736084
+        phase_margin_deg: -108.53510966371584
       - freq_hz: 477.4533457911128
         phase_margin_deg: -179.3511558322718
       phase_crossings:
@@ -456,7 +456,7 @@ catalog_metrics:
         phase_margin_deg: 48.19843323505296
       - freq_hz: 474.08712771362644
         phase_margin_deg: -54.16744680531053
-      - freq_hz: 480.7137506608522
+      - freq_hz: 480.71375066085227
         phase_margin_deg: 125.3729704598205
       phase_crossings:
       - freq_hz: -148.16518863250747
