@@ -296,12 +296,10 @@ impl Synthesized {
     fn write_files(&self, dir: &Path) -> PyResult<Vec<PathBuf>> {
         let design_path = dir.join("design.yaml");
         let text = yaml::to_yaml(self.design_value());
-        let known = output::known_metrics(&self.spec, &self.r, self.cat());
-        let rep = output::report_files_of_text_known(
+        let rep = output::report_files_of_text(
             &design_path.display().to_string(),
             &text,
             &report::ReportOptions::default(),
-            &known,
         )
         .map_err(run_error)?;
         let mut files: Vec<(PathBuf, &[u8])> = vec![(design_path, text.as_bytes())];

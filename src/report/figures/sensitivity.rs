@@ -79,14 +79,6 @@ fn sigma_curves(rs: &RateSensor, f: &[f64]) -> [Vec<(f64, f64)>; 3] {
     c
 }
 
-/// σ_max of S (solid), T (dashed) and (S − T)/2 (thin) of every distinct loop of
-/// `traces` vs frequency, with the verifier's peaks (S: triangle, T: diamond, disk:
-/// circle), the requirements on the S and T peaks of `req` (red, when stated) and the
-/// disk margins listed under the chart.
-pub fn sensitivity_svg(traces: &[Trace], req: Option<&Requirements>) -> PlotResult<String> {
-    sensitivity_svg_known(traces, req, &[])
-}
-
 /// The grid and axes of the figure: decades from 0.1 Hz (or the grid's start) to a decade
 /// above the highest peak, and dB up to above the highest peak or limit. (grid, lowest and
 /// highest frequency, top of the dB axis).
@@ -118,15 +110,11 @@ fn axes(f: Vec<f64>, rob: &[Robustness], req: Option<&Requirements>) -> (Vec<f64
     (f, flo, fhi, ytop)
 }
 
-/// [`sensitivity_svg`], with the verifier's robustness of some loops already known
-/// (`Metrics::robustness`, which is `verify::robustness` of the loop and its closed-loop
-/// poles): taken for a trace whose loop is the very `RateSensor` given (the same
-/// reference), computed for the others. The same bytes.
-pub fn sensitivity_svg_known(
-    traces: &[Trace],
-    req: Option<&Requirements>,
-    known: &[(&RateSensor, &Robustness)],
-) -> PlotResult<String> {
+/// σ_max of S (solid), T (dashed) and (S − T)/2 (thin) of every distinct loop of
+/// `traces` vs frequency, with the verifier's peaks (S: triangle, T: diamond, disk:
+/// circle), the requirements on the S and T peaks of `req` (red, when stated) and the
+/// disk margins listed under the chart.
+pub fn sensitivity_svg(traces: &[Trace], req: Option<&Requirements>) -> PlotResult<String> {
     let mut loops: Vec<(usize, &RateSensor)> = Vec::new();
     for (i, t) in traces.iter().enumerate() {
         if !loops.iter().any(|(_, r)| *r == t.rs) {
@@ -135,12 +123,7 @@ pub fn sensitivity_svg_known(
     }
     let rob: Vec<Robustness> = loops
         .iter()
-        .map(
-            |(_, rs)| match known.iter().find(|(k, _)| std::ptr::eq(*k, *rs)) {
-                Some((_, r)) => **r,
-                None => verify::robustness(rs, &verify::closed_loop_poles(rs)),
-            },
-        )
+        .map(|(_, rs)| verify::robustness(rs, &verify::closed_loop_poles(rs)))
         .collect();
     let rss: Vec<&RateSensor> = loops.iter().map(|l| l.1).collect();
     let f = sens_grid_hz(&rss);
