@@ -78,25 +78,68 @@ pub const MAIN_TOLERANCE_PCT: Range = range(1e-6, 100.0, "%");
 /// Nonzero coefficients of a design file's compensator C(s), in magnitude.
 pub const COEFFICIENT: Range = range(1e-100, 1e100, "");
 
+/// Why a number failed its range or rule; the Display text is the message the parser gives
+/// (after the field's name).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ValueError {
+    /// NaN or infinite.
+    NotFinite(f64),
+    /// <= 0 where the range starts above 0.
+    NotPositive(f64),
+    /// < 0 where the range starts at 0.
+    Negative(f64),
+    /// Outside the plausible range.
+    OutsideRange { range: Range, found: f64 },
+    /// At or above an excluded upper end (`[0, cap)`, in `unit`).
+    AtOrAboveCap {
+        cap: f64,
+        unit: &'static str,
+        found: f64,
+    },
+}
+
+impl std::fmt::Display for ValueError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match *self {
+            ValueError::NotFinite(x) => write!(f, "must be a finite number, found {}", fmt_num(x)),
+            ValueError::NotPositive(x) => write!(f, "must be > 0, found {}", fmt_num(x)),
+            ValueError::Negative(x) => write!(f, "must be >= 0, found {}", fmt_num(x)),
+            ValueError::OutsideRange { range, found } => write!(
+                f,
+                "must be in [{}, {}]{}{} (the plausible range), found {}",
+                fmt_num(range.lo),
+                fmt_num(range.hi),
+                if range.unit.is_empty() { "" } else { " " },
+                range.unit,
+                fmt_num(found)
+            ),
+            ValueError::AtOrAboveCap { cap, unit, found } => write!(
+                f,
+                "must be in [0, {}) {unit}, found {}",
+                fmt_num(cap),
+                fmt_num(found)
+            ),
+        }
+    }
+}
+
+impl std::error::Error for ValueError {}
+
 impl Range {
-    /// `x` if finite and in the range; else the message the parser gives (a range with
-    /// lo > 0 reports a value <= 0 as "must be > 0", one with lo = 0 a negative value as
-    /// "must be >= 0").
-    pub fn check(self, x: f64) -> Result<f64, String> {
+    /// `x` if finite and in the range (a range with lo > 0 reports a value <= 0 as
+    /// [`ValueError::NotPositive`], one with lo = 0 a negative value as
+    /// [`ValueError::Negative`]).
+    pub fn check(self, x: f64) -> Result<f64, ValueError> {
         check_finite(x)?;
         if self.lo > 0.0 && x <= 0.0 {
-            Err(format!("must be > 0, found {}", fmt_num(x)))
+            Err(ValueError::NotPositive(x))
         } else if self.lo == 0.0 && x < 0.0 {
-            Err(format!("must be >= 0, found {}", fmt_num(x)))
+            Err(ValueError::Negative(x))
         } else if x < self.lo || x > self.hi {
-            Err(format!(
-                "must be in [{}, {}]{}{} (the plausible range), found {}",
-                fmt_num(self.lo),
-                fmt_num(self.hi),
-                if self.unit.is_empty() { "" } else { " " },
-                self.unit,
-                fmt_num(x)
-            ))
+            Err(ValueError::OutsideRange {
+                range: self,
+                found: x,
+            })
         } else {
             Ok(x)
         }
@@ -104,55 +147,66 @@ impl Range {
 }
 
 /// `x` if finite.
-pub fn check_finite(x: f64) -> Result<f64, String> {
+pub fn check_finite(x: f64) -> Result<f64, ValueError> {
     if x.is_finite() {
         Ok(x)
     } else {
-        Err(format!("must be a finite number, found {}", fmt_num(x)))
+        Err(ValueError::NotFinite(x))
+    }
+}
+
+/// `x` if finite and > 0.
+pub fn check_positive(x: f64) -> Result<f64, ValueError> {
+    check_finite(x)?;
+    if x > 0.0 {
+        Ok(x)
+    } else {
+        Err(ValueError::NotPositive(x))
     }
 }
 
 /// `x` if finite and >= 0.
-pub fn check_non_negative(x: f64) -> Result<f64, String> {
+pub fn check_non_negative(x: f64) -> Result<f64, ValueError> {
     check_finite(x)?;
     if x >= 0.0 {
         Ok(x)
     } else {
-        Err(format!("must be >= 0, found {}", fmt_num(x)))
+        Err(ValueError::Negative(x))
     }
 }
 
-/// A phase-margin requirement, degrees: in [0, 180).
-pub fn check_phase_margin(x: f64) -> Result<f64, String> {
+/// `x` if finite and in [0, cap).
+fn check_below_cap(x: f64, cap: f64, unit: &'static str) -> Result<f64, ValueError> {
     check_non_negative(x)?;
-    if x >= 180.0 {
-        return Err(format!("must be in [0, 180) degrees, found {}", fmt_num(x)));
+    if x >= cap {
+        return Err(ValueError::AtOrAboveCap {
+            cap,
+            unit,
+            found: x,
+        });
     }
     Ok(x)
+}
+
+/// A phase-margin requirement, degrees: in [0, 180).
+pub fn check_phase_margin(x: f64) -> Result<f64, ValueError> {
+    check_below_cap(x, 180.0, "degrees")
 }
 
 /// A disk-margin phase requirement, degrees: in [0, 90) (2 atan(α/2) < 90° for every α
 /// a loop with a finite sensitivity peak can have).
-pub fn check_disk_phase_margin(x: f64) -> Result<f64, String> {
-    check_non_negative(x)?;
-    if x >= 90.0 {
-        return Err(format!("must be in [0, 90) degrees, found {}", fmt_num(x)));
-    }
-    Ok(x)
+pub fn check_disk_phase_margin(x: f64) -> Result<f64, ValueError> {
+    check_below_cap(x, 90.0, "degrees")
 }
 
 /// A parameter tolerance, percent: in [0, 50).
-pub fn check_tolerance_pct(x: f64) -> Result<f64, String> {
-    check_non_negative(x)?;
-    if x >= 50.0 {
-        return Err(format!("must be in [0, 50) percent, found {}", fmt_num(x)));
-    }
-    Ok(x)
+pub fn check_tolerance_pct(x: f64) -> Result<f64, ValueError> {
+    check_below_cap(x, 50.0, "percent")
 }
 
 /// The limit of a stated requirement: in its plausible range (phase margins: [0, 180),
 /// disk phase margin [0, 90)).
-pub fn check_limit(r: Requirement, x: f64) -> Result<f64, String> {
+pub fn check_limit(r: Requirement, x: f64) -> Result<f64, ValueError> {
     match r {
         Requirement::Stable => check_finite(x),
         Requirement::BandwidthHz => FREQUENCY.check(x),

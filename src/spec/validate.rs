@@ -3,7 +3,7 @@
 //! and line) and calls these checks on what it built, so a spec from a file and one from
 //! code obey one set of rules.
 
-use super::ranges::{self, check_limit, check_tolerance_pct, fmt_num, Range};
+use super::ranges::{self, check_limit, check_tolerance_pct, fmt_num, Range, ValueError};
 use super::DEFAULT_CROSS_ERROR_AT_HZ;
 use super::{
     CompensatorSpec, DesignFile, Requirement, Requirements, SearchBounds, Spec, Tolerances,
@@ -11,11 +11,11 @@ use super::{
 use crate::model::{Controller, Gyro, Structure};
 
 /// A value out of its range or inconsistent with another: which field (dotted path such as
-/// `gyro.A`), and the same message the parser gives for it.
+/// `gyro.A`), and the rule it breaks (its Display is the message the parser gives).
 #[derive(Debug, Clone, PartialEq)]
 pub struct SpecError {
     pub field: String,
-    pub message: String,
+    pub rule: RuleError,
 }
 
 impl SpecError {
@@ -23,23 +23,309 @@ impl SpecError {
     pub fn path(&self) -> Vec<String> {
         self.field.split('.').map(str::to_string).collect()
     }
+
+    /// The message for the field (the rule's Display).
+    pub fn message(&self) -> String {
+        self.rule.to_string()
+    }
 }
 
 impl std::fmt::Display for SpecError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "field `{}`: {}", self.field, self.message)
+        write!(f, "field `{}`: {}", self.field, self.rule)
     }
 }
 
-impl std::error::Error for SpecError {}
+impl std::error::Error for SpecError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        Some(&self.rule)
+    }
+}
 
-/// A check's message, put on `prefix.key`.
-fn at<T>(prefix: &str, key: &str, r: Result<T, String>) -> Result<T, SpecError> {
-    r.map_err(|message| SpecError {
+/// The rule a field of a spec breaks.
+#[derive(Debug, Clone, PartialEq)]
+pub enum RuleError {
+    Value(ValueError),
+    Name(NameError),
+    SpecName(SpecNameError),
+    CatalogGain(CatalogGainError),
+    Band(BandError),
+    Bounds(BoundsError),
+    AtOutsideBand(AtOutsideBandError),
+    Order(OrderError),
+    SampleRate(SampleRateError),
+    /// A fixed loop Q(s) with a zero num or den, or not strictly proper.
+    NotStrictlyProper,
+}
+
+impl std::fmt::Display for RuleError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            RuleError::Value(e) => e.fmt(f),
+            RuleError::Name(e) => e.fmt(f),
+            RuleError::SpecName(e) => e.fmt(f),
+            RuleError::CatalogGain(e) => e.fmt(f),
+            RuleError::Band(e) => e.fmt(f),
+            RuleError::Bounds(e) => e.fmt(f),
+            RuleError::AtOutsideBand(e) => e.fmt(f),
+            RuleError::Order(e) => e.fmt(f),
+            RuleError::SampleRate(e) => e.fmt(f),
+            RuleError::NotStrictlyProper => {
+                f.write_str("Q(s) must be strictly proper with nonzero num and den")
+            }
+        }
+    }
+}
+
+impl std::error::Error for RuleError {}
+
+macro_rules! rule_from {
+    ($($variant:ident($ty:ty)),*) => {$(
+        impl From<$ty> for RuleError {
+            fn from(e: $ty) -> Self {
+                RuleError::$variant(e)
+            }
+        }
+    )*};
+}
+rule_from!(
+    Value(ValueError),
+    Name(NameError),
+    SpecName(SpecNameError),
+    CatalogGain(CatalogGainError),
+    Band(BandError),
+    Bounds(BoundsError),
+    AtOutsideBand(AtOutsideBandError),
+    Order(OrderError),
+    SampleRate(SampleRateError)
+);
+
+/// A check's error, put on `prefix.key`.
+fn at<T, E: Into<RuleError>>(prefix: &str, key: &str, r: Result<T, E>) -> Result<T, SpecError> {
+    r.map_err(|e| SpecError {
         field: format!("{prefix}.{key}"),
-        message,
+        rule: e.into(),
     })
 }
+
+/// A name shown in a message: quoted, cut after 40 characters.
+fn shown_name(name: &str) -> String {
+    match name.char_indices().nth(40) {
+        Some((i, _)) => format!("{:?}...", &name[..i]),
+        None => format!("{name:?}"),
+    }
+}
+
+/// Why a text is not a valid name ([`check_name`]).
+#[derive(Debug, Clone, PartialEq)]
+pub enum NameError {
+    Empty,
+    /// A character outside the safe set, at 1-based character `position`.
+    BadCharacter {
+        name: String,
+        found: char,
+        position: usize,
+    },
+    /// Starts with other than a letter or digit, or ends with a space.
+    BadEnds {
+        name: String,
+    },
+    /// Longer than [`MAX_NAME_LEN`] characters.
+    TooLong {
+        name: String,
+        chars: usize,
+    },
+}
+
+const NAME_RULE: &str = "a name may hold only ASCII letters, digits, spaces and - _ . # + ( ), \
+                         start with a letter or digit and not end with a space";
+
+impl std::fmt::Display for NameError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            NameError::Empty => f.write_str("must not be empty"),
+            NameError::BadCharacter {
+                name,
+                found,
+                position,
+            } => write!(
+                f,
+                "invalid name {}: {NAME_RULE} (found {found:?} at character {position})",
+                shown_name(name)
+            ),
+            NameError::BadEnds { name } => {
+                write!(f, "invalid name {}: {NAME_RULE}", shown_name(name))
+            }
+            NameError::TooLong { name, chars } => write!(
+                f,
+                "invalid name {}: {chars} characters, at most {MAX_NAME_LEN} allowed",
+                shown_name(name)
+            ),
+        }
+    }
+}
+
+impl std::error::Error for NameError {}
+
+/// Why a text is not a valid spec name ([`check_spec_name`]).
+#[derive(Debug, Clone, PartialEq)]
+pub enum SpecNameError {
+    /// Characters other than letters, digits, '.', '_' and '-', or "." or "..".
+    NotFolderName(String),
+    Name(NameError),
+}
+
+impl std::fmt::Display for SpecNameError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            SpecNameError::NotFolderName(name) => write!(
+                f,
+                "invalid name {name:?}: it names the output folder, so only letters, digits, \
+                 '.', '_' and '-' are allowed (and not \".\" or \"..\")"
+            ),
+            SpecNameError::Name(e) => e.fmt(f),
+        }
+    }
+}
+
+impl std::error::Error for SpecNameError {}
+
+/// The catalog loop gain K_as·K_amp·K_tq outside [`ranges::CATALOG_GAIN`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CatalogGainError {
+    pub angle_sensor_gain: f64,
+    pub amplifier_gain: f64,
+    pub torquer_gain: f64,
+    pub error: ValueError,
+}
+
+impl std::fmt::Display for CatalogGainError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "the catalog loop gain K_as·K_amp·K_tq = {} · {} · {}: {}",
+            fmt_num(self.angle_sensor_gain),
+            fmt_num(self.amplifier_gain),
+            fmt_num(self.torquer_gain),
+            self.error
+        )
+    }
+}
+
+impl std::error::Error for CatalogGainError {}
+
+/// Why [lo, hi] is not a frequency band ([`check_band`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum BandError {
+    LowerEdge(ValueError),
+    UpperEdge(ValueError),
+    /// lo >= hi.
+    Empty {
+        lo: f64,
+        hi: f64,
+    },
+}
+
+impl std::fmt::Display for BandError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            BandError::LowerEdge(e) => write!(f, "lower edge {e}"),
+            BandError::UpperEdge(e) => write!(f, "upper edge {e}"),
+            BandError::Empty { lo, hi } => {
+                write!(f, "empty band: lo {} >= hi {}", fmt_num(*lo), fmt_num(*hi))
+            }
+        }
+    }
+}
+
+impl std::error::Error for BandError {}
+
+/// Why [min, max] are not search bounds ([`check_bounds`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum BoundsError {
+    Min(ValueError),
+    Max(ValueError),
+    /// min > max.
+    Inverted {
+        min: f64,
+        max: f64,
+    },
+}
+
+impl std::fmt::Display for BoundsError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            BoundsError::Min(e) => write!(f, "min {e}"),
+            BoundsError::Max(e) => write!(f, "max {e}"),
+            BoundsError::Inverted { min, max } => {
+                write!(f, "min {} > max {}", fmt_num(*min), fmt_num(*max))
+            }
+        }
+    }
+}
+
+impl std::error::Error for BoundsError {}
+
+/// A cross-error frequency outside the cross-error band.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AtOutsideBandError {
+    pub at_hz: f64,
+    pub band_hz: [f64; 2],
+}
+
+impl std::fmt::Display for AtOutsideBandError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{} Hz contradicts cross_error_band_hz [{}, {}]: it lies outside the band \
+             (drop one of the two, or move it into the band)",
+            fmt_num(self.at_hz),
+            fmt_num(self.band_hz[0]),
+            fmt_num(self.band_hz[1])
+        )
+    }
+}
+
+impl std::error::Error for AtOutsideBandError {}
+
+/// A compensator order other than an integer from 1 to 4.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OrderError {
+    pub found: f64,
+}
+
+impl std::fmt::Display for OrderError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "must be an integer from 1 to 4, found {}",
+            fmt_num(self.found)
+        )
+    }
+}
+
+impl std::error::Error for OrderError {}
+
+/// A sample rate at or below twice the band's upper edge.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SampleRateError {
+    pub sample_rate_hz: f64,
+    pub band_hi_hz: f64,
+}
+
+impl std::fmt::Display for SampleRateError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{} Hz must exceed twice the upper edge of band_hz (2 × {} = {} Hz)",
+            fmt_num(self.sample_rate_hz),
+            fmt_num(self.band_hi_hz),
+            fmt_num(2.0 * self.band_hi_hz)
+        )
+    }
+}
+
+impl std::error::Error for SampleRateError {}
 
 // ---------------------------------------------------------------------------------------
 // Cross-field rules, shared with the parser
@@ -54,37 +340,31 @@ pub const NAME_PUNCTUATION: &str = " -_.#+()";
 /// A name pasted into reports, scripts, tables and file names: ASCII letters, digits and
 /// [`NAME_PUNCTUATION`], starting with a letter or digit, not ending with a space, at most
 /// [`MAX_NAME_LEN`] characters.
-pub fn check_name(name: &str) -> Result<(), String> {
+pub fn check_name(name: &str) -> Result<(), NameError> {
     if name.trim().is_empty() {
-        return Err("must not be empty".to_string());
+        return Err(NameError::Empty);
     }
-    let shown = |name: &str| -> String {
-        match name.char_indices().nth(40) {
-            Some((i, _)) => format!("{:?}...", &name[..i]),
-            None => format!("{name:?}"),
-        }
-    };
-    let rule = "a name may hold only ASCII letters, digits, spaces and - _ . # + ( ), start \
-                with a letter or digit and not end with a space";
     let bad = name
         .char_indices()
         .find(|&(_, c)| !(c.is_ascii_alphanumeric() || NAME_PUNCTUATION.contains(c)));
     if let Some((i, c)) = bad {
-        let n = name[..i].chars().count() + 1;
-        return Err(format!(
-            "invalid name {}: {rule} (found {c:?} at character {n})",
-            shown(name)
-        ));
+        return Err(NameError::BadCharacter {
+            name: name.to_string(),
+            found: c,
+            position: name[..i].chars().count() + 1,
+        });
     }
     if !name.starts_with(|c: char| c.is_ascii_alphanumeric()) || name.ends_with(' ') {
-        return Err(format!("invalid name {}: {rule}", shown(name)));
+        return Err(NameError::BadEnds {
+            name: name.to_string(),
+        });
     }
     let n = name.chars().count();
     if n > MAX_NAME_LEN {
-        return Err(format!(
-            "invalid name {}: {n} characters, at most {MAX_NAME_LEN} allowed",
-            shown(name)
-        ));
+        return Err(NameError::TooLong {
+            name: name.to_string(),
+            chars: n,
+        });
     }
     Ok(())
 }
@@ -115,20 +395,17 @@ pub fn name_from(text: &str, fallback: &str) -> String {
 
 /// A spec name names the output folder: a name ([`check_name`]) of letters, digits, '.',
 /// '_' and '-' only.
-pub fn check_spec_name(name: &str) -> Result<(), String> {
+pub fn check_spec_name(name: &str) -> Result<(), SpecNameError> {
     if name.trim().is_empty() {
-        return Err("must not be empty".to_string());
+        return Err(SpecNameError::Name(NameError::Empty));
     }
     let ok_chars = name
         .chars()
         .all(|c| c.is_ascii_alphanumeric() || matches!(c, '.' | '_' | '-'));
     if !ok_chars || name == "." || name == ".." {
-        return Err(format!(
-            "invalid name {name:?}: it names the output folder, so only letters, digits, \
-             '.', '_' and '-' are allowed (and not \".\" or \"..\")"
-        ));
+        return Err(SpecNameError::NotFolderName(name.to_string()));
     }
-    check_name(name)
+    check_name(name).map_err(SpecNameError::Name)
 }
 
 /// The catalog loop gain K_as·K_amp·K_tq in its plausible range.
@@ -136,85 +413,67 @@ pub fn check_catalog_gain(
     angle_sensor_gain: f64,
     amplifier_gain: f64,
     torquer_gain: f64,
-) -> Result<(), String> {
+) -> Result<(), CatalogGainError> {
     let k = angle_sensor_gain * amplifier_gain * torquer_gain;
-    ranges::CATALOG_GAIN.check(k).map(|_| ()).map_err(|m| {
-        format!(
-            "the catalog loop gain K_as·K_amp·K_tq = {} · {} · {}: {m}",
-            fmt_num(angle_sensor_gain),
-            fmt_num(amplifier_gain),
-            fmt_num(torquer_gain)
-        )
-    })
+    ranges::CATALOG_GAIN
+        .check(k)
+        .map(|_| ())
+        .map_err(|error| CatalogGainError {
+            angle_sensor_gain,
+            amplifier_gain,
+            torquer_gain,
+            error,
+        })
 }
 
 /// A frequency band [lo, hi], Hz: 0 <= lo < hi, both in the plausible range.
-pub fn check_band([lo, hi]: [f64; 2]) -> Result<(), String> {
-    for (which, x, range) in [
-        ("lower", lo, ranges::BAND_LOWER_EDGE),
-        ("upper", hi, ranges::FREQUENCY),
-    ] {
-        if let Err(m) = range.check(x) {
-            return Err(format!("{which} edge {m}"));
-        }
-    }
+pub fn check_band([lo, hi]: [f64; 2]) -> Result<(), BandError> {
+    ranges::BAND_LOWER_EDGE
+        .check(lo)
+        .map_err(BandError::LowerEdge)?;
+    ranges::FREQUENCY.check(hi).map_err(BandError::UpperEdge)?;
     if lo >= hi {
-        return Err(format!(
-            "empty band: lo {} >= hi {}",
-            fmt_num(lo),
-            fmt_num(hi)
-        ));
+        return Err(BandError::Empty { lo, hi });
     }
     Ok(())
 }
 
 /// Search bounds [min, max]: both in `range`, min <= max.
-pub fn check_bounds(range: Range, [lo, hi]: [f64; 2]) -> Result<(), String> {
-    for (which, val) in [("min", lo), ("max", hi)] {
-        if let Err(m) = range.check(val) {
-            return Err(format!("{which} {m}"));
-        }
-    }
+pub fn check_bounds(range: Range, [lo, hi]: [f64; 2]) -> Result<(), BoundsError> {
+    range.check(lo).map_err(BoundsError::Min)?;
+    range.check(hi).map_err(BoundsError::Max)?;
     if lo > hi {
-        return Err(format!("min {} > max {}", fmt_num(lo), fmt_num(hi)));
+        return Err(BoundsError::Inverted { min: lo, max: hi });
     }
     Ok(())
 }
 
 /// A cross-error frequency given together with a band must lie in it.
-pub fn check_at_in_band(at: f64, [lo, hi]: [f64; 2]) -> Result<(), String> {
+pub fn check_at_in_band(at: f64, [lo, hi]: [f64; 2]) -> Result<(), AtOutsideBandError> {
     if at < lo || at > hi {
-        return Err(format!(
-            "{} Hz contradicts cross_error_band_hz [{}, {}]: it lies outside the band \
-             (drop one of the two, or move it into the band)",
-            fmt_num(at),
-            fmt_num(lo),
-            fmt_num(hi)
-        ));
+        return Err(AtOutsideBandError {
+            at_hz: at,
+            band_hz: [lo, hi],
+        });
     }
     Ok(())
 }
 
 /// The order of a compensator to design: an integer from 1 to 4.
-pub fn check_order(o: f64) -> Result<usize, String> {
+pub fn check_order(o: f64) -> Result<usize, OrderError> {
     if o.fract() != 0.0 || !(1.0..=4.0).contains(&o) {
-        return Err(format!(
-            "must be an integer from 1 to 4, found {}",
-            fmt_num(o)
-        ));
+        return Err(OrderError { found: o });
     }
     Ok(o as usize)
 }
 
 /// The discrete compensator's sample rate must exceed twice the band's upper edge.
-pub fn check_sample_rate(fs: f64, band_hi: f64) -> Result<(), String> {
+pub fn check_sample_rate(fs: f64, band_hi: f64) -> Result<(), SampleRateError> {
     if fs <= 2.0 * band_hi {
-        return Err(format!(
-            "{} Hz must exceed twice the upper edge of band_hz (2 × {} = {} Hz)",
-            fmt_num(fs),
-            fmt_num(band_hi),
-            fmt_num(2.0 * band_hi)
-        ));
+        return Err(SampleRateError {
+            sample_rate_hz: fs,
+            band_hi_hz: band_hi,
+        });
     }
     Ok(())
 }
@@ -266,7 +525,7 @@ pub fn validate_controller(c: &Controller, prefix: &str) -> Result<(), SpecError
         if zero(&f.den) || zero(&f.num) || n.degree() >= d.degree() {
             return Err(SpecError {
                 field: format!("{prefix}.num"),
-                message: "Q(s) must be strictly proper with nonzero num and den".to_string(),
+                rule: RuleError::NotStrictlyProper,
             });
         }
     }
@@ -348,12 +607,10 @@ impl Spec {
     /// Check a spec (from a file or built in code) against the plausible ranges and the
     /// cross-field rules; the error names the field.
     pub fn validate(&self) -> Result<(), SpecError> {
-        if let Err(message) = check_spec_name(&self.name) {
-            return Err(SpecError {
-                field: "name".to_string(),
-                message,
-            });
-        }
+        check_spec_name(&self.name).map_err(|e| SpecError {
+            field: "name".to_string(),
+            rule: e.into(),
+        })?;
         validate_gyro(&self.gyro, "gyro")?;
         self.requirements.validate("requirements")?;
         self.search
@@ -372,12 +629,10 @@ impl DesignFile {
     /// Check the gyro, the loop and the requirements (the compensator's stability is the
     /// parser's check).
     pub fn validate(&self) -> Result<(), SpecError> {
-        if let Err(message) = check_name(&self.name) {
-            return Err(SpecError {
-                field: "name".to_string(),
-                message,
-            });
-        }
+        check_name(&self.name).map_err(|e| SpecError {
+            field: "name".to_string(),
+            rule: e.into(),
+        })?;
         validate_gyro(&self.gyro, "gyro")?;
         validate_controller(&self.controller, "controller")?;
         if let Some(r) = &self.requirements {
@@ -440,7 +695,7 @@ mod tests {
         s.gyro.a = 10.0;
         let e = s.validate().unwrap_err();
         assert_eq!(e.field, "gyro.A");
-        assert!(e.message.contains("plausible range"), "{e}");
+        assert!(e.message().contains("plausible range"), "{e}");
     }
 
     #[test]
@@ -450,7 +705,8 @@ mod tests {
             .set_limit(Requirement::BandwidthHz, Some(f64::NAN));
         let e = s.validate().unwrap_err();
         assert_eq!(e.field, "requirements.bandwidth_hz");
-        assert_eq!(e.message, "must be a finite number, found NaN");
+        assert!(matches!(e.rule, RuleError::Value(ValueError::NotFinite(x)) if x.is_nan()));
+        assert_eq!(e.message(), "must be a finite number, found NaN");
     }
 
     #[test]
@@ -459,7 +715,13 @@ mod tests {
         s.search.t1 = [0.1, 0.01];
         let e = s.validate().unwrap_err();
         assert_eq!(e.field, "search.T1");
-        assert_eq!(e.message, "min 0.1 > max 0.01");
+        assert_eq!(
+            e.rule,
+            RuleError::Bounds(BoundsError::Inverted {
+                min: 0.1,
+                max: 0.01
+            })
+        );
         assert_eq!(e.to_string(), "field `search.T1`: min 0.1 > max 0.01");
     }
 

@@ -1,8 +1,9 @@
 //! A design file's compensator C(s): proper, with a strictly Hurwitz denominator.
 
-use super::ctx::{as_number, describe, fmt_num, is_none, ranges, Ctx, Rule, R};
+use super::ctx::{checked_number, describe, fmt_num, is_none, ranges, Ctx, Rule, R};
 use crate::model::Compensator;
 use crate::util::poly::Poly;
+use num_complex::Complex64;
 use serde_yaml::Value;
 
 const COMPENSATOR_KEYS: &[&str] = &["num", "den"];
@@ -65,8 +66,8 @@ pub(super) fn compensator_with(
             ),
         ));
     }
-    if let Err(msg) = check_hurwitz(den_trim) {
-        return Err(ctx.at(&den_path, msg));
+    if let Err(e) = check_hurwitz(den_trim) {
+        return Err(ctx.at(&den_path, e.to_string()));
     }
     Ok(Some(Compensator { num, den }))
 }
@@ -104,9 +105,60 @@ pub(super) fn strip_leading_zeros(c: &[f64]) -> &[f64] {
     &c[first..]
 }
 
+/// Why a compensator's denominator is not strictly Hurwitz.
+#[derive(Debug, Clone, PartialEq)]
+pub(super) enum HurwitzError {
+    /// A computed root with re >= 0, 1/s.
+    UnstableRoot(Complex64),
+    /// The coefficients (descending powers) change sign: some root has re >= 0, though the
+    /// nearest computed one does not show it.
+    SignChange {
+        coefficients: Vec<f64>,
+        nearest_root: Complex64,
+    },
+    /// The coefficients span too many decades for the root finder.
+    TooBadlyScaled,
+}
+
+/// A root as the messages print it: `re` or `re ± |im|j`.
+fn fmt_root(z: Complex64) -> String {
+    if z.im == 0.0 {
+        fmt_num(z.re)
+    } else {
+        format!("{} ± {}j", fmt_num(z.re), fmt_num(z.im.abs()))
+    }
+}
+
+impl std::fmt::Display for HurwitzError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            HurwitzError::UnstableRoot(z) => write!(
+                f,
+                "unstable compensator: denominator root at s = {} (1/s)",
+                fmt_root(*z)
+            ),
+            HurwitzError::SignChange {
+                coefficients,
+                nearest_root,
+            } => write!(
+                f,
+                "unstable compensator: denominator coefficients {coefficients:?} change sign, \
+                 so it has a root with re >= 0 (nearest computed root s = {} 1/s)",
+                fmt_root(*nearest_root)
+            ),
+            HurwitzError::TooBadlyScaled => f.write_str(
+                "denominator coefficients span too many decades to compute its roots; rescale \
+                 C(s)",
+            ),
+        }
+    }
+}
+
+impl std::error::Error for HurwitzError {}
+
 /// Strict Hurwitz test of a polynomial given in descending powers, with a nonzero leading
 /// coefficient. Degree 0 is fine.
-pub(super) fn check_hurwitz(desc: &[f64]) -> Result<(), String> {
+pub(super) fn check_hurwitz(desc: &[f64]) -> Result<(), HurwitzError> {
     let n = desc.len().saturating_sub(1);
     if n == 0 {
         return Ok(());
@@ -114,57 +166,40 @@ pub(super) fn check_hurwitz(desc: &[f64]) -> Result<(), String> {
     let lead = desc[0];
     // Monic form: the roots are unchanged; every coefficient must stay finite.
     let monic: Vec<f64> = desc.iter().map(|&c| c / lead).collect();
-    let unstable = |r: &str| format!("unstable compensator: denominator root at s = {r} (1/s)");
     if monic[n] == 0.0 {
-        return Err(unstable("0"));
+        return Err(HurwitzError::UnstableRoot(Complex64::new(0.0, 0.0)));
     }
-    let too_badly_scaled = || {
-        "denominator coefficients span too many decades to compute its roots; rescale C(s)"
-            .to_string()
-    };
     // Check that the root finder's rescaling (s = c·σ) stays finite.
     let scale = monic[n].abs().powf(1.0 / n as f64);
     if !monic.iter().all(|c| c.is_finite()) || !scale.is_finite() || scale == 0.0 {
-        return Err(too_badly_scaled());
+        return Err(HurwitzError::TooBadlyScaled);
     }
     for (i, &c) in monic.iter().enumerate() {
         // monic[i] multiplies s^(n-i); scaled coefficient c · scale^(-i).
         if !(c * scale.powi(-(i as i32))).is_finite() {
-            return Err(too_badly_scaled());
+            return Err(HurwitzError::TooBadlyScaled);
         }
     }
     let roots = Poly::from_descending(&monic).roots();
     if roots.len() != n || roots.iter().any(|z| !z.re.is_finite() || !z.im.is_finite()) {
-        return Err(too_badly_scaled());
+        return Err(HurwitzError::TooBadlyScaled);
     }
     // All coefficients of a Hurwitz polynomial have the leading coefficient's sign
     // (necessary condition, exact): catches marginal cases that rounding might hide.
     let coeffs_ok = monic.iter().all(|&c| c > 0.0);
-    let worst =
-        roots
-            .iter()
-            .copied()
-            .fold(None, |acc: Option<num_complex::Complex64>, z| match acc {
-                Some(w) if w.re >= z.re => Some(w),
-                _ => Some(z),
-            });
+    let worst = roots
+        .iter()
+        .copied()
+        .fold(None, |acc: Option<Complex64>, z| match acc {
+            Some(w) if w.re >= z.re => Some(w),
+            _ => Some(z),
+        });
     match worst {
-        Some(w) if w.re >= 0.0 || !coeffs_ok => {
-            let r = if w.im == 0.0 {
-                fmt_num(w.re)
-            } else {
-                format!("{} ± {}j", fmt_num(w.re), fmt_num(w.im.abs()))
-            };
-            if w.re >= 0.0 {
-                Err(unstable(&r))
-            } else {
-                Err(format!(
-                    "unstable compensator: denominator coefficients {:?} change sign, so it \
-                     has a root with re >= 0 (nearest computed root s = {r} 1/s)",
-                    desc
-                ))
-            }
-        }
+        Some(w) if w.re >= 0.0 => Err(HurwitzError::UnstableRoot(w)),
+        Some(w) if !coeffs_ok => Err(HurwitzError::SignChange {
+            coefficients: desc.to_vec(),
+            nearest_root: w,
+        }),
         _ => Ok(()),
     }
 }
@@ -200,8 +235,7 @@ pub(super) fn coefficients(ctx: &Ctx, v: &Value, path: &[String]) -> R<Vec<f64>>
     seq.iter()
         .enumerate()
         .map(|(i, x)| {
-            as_number(x)
-                .and_then(|x| Rule::Finite.check(x))
+            checked_number(x, Rule::Finite)
                 .map_err(|m| ctx.at(path, format!("element {}: {m}", i + 1)))
         })
         .collect()

@@ -7,7 +7,7 @@ use crate::spec::{InputError, Requirement};
 use crate::util::fmt::quoted;
 use serde_yaml::Value;
 
-pub(super) use crate::spec::ranges::{self, fmt_num, Range};
+pub(super) use crate::spec::ranges::{self, fmt_num, Range, ValueError};
 
 pub(super) type R<T> = Result<T, InputError>;
 
@@ -48,28 +48,64 @@ pub(super) enum Rule {
     /// In a plausible range; a range with lo > 0 reports a value <= 0 as "must be > 0".
     In(Range),
     /// A rule of `crate::spec::ranges` (it checks finiteness itself).
-    With(fn(f64) -> Result<f64, String>),
+    With(fn(f64) -> Result<f64, ValueError>),
     /// The limit of a stated requirement (`crate::spec::ranges::check_limit`).
     Limit(Requirement),
 }
 
 impl Rule {
-    pub(super) fn check(self, x: f64) -> Result<f64, String> {
+    pub(super) fn check(self, x: f64) -> Result<f64, ValueError> {
         match self {
             Rule::Finite => ranges::check_finite(x),
-            Rule::Positive => {
-                ranges::check_finite(x)?;
-                if x > 0.0 {
-                    Ok(x)
-                } else {
-                    Err(format!("must be > 0, found {}", fmt_num(x)))
-                }
-            }
+            Rule::Positive => ranges::check_positive(x),
             Rule::In(r) => r.check(x),
             Rule::With(f) => f(x),
             Rule::Limit(r) => ranges::check_limit(r, x),
         }
     }
+}
+
+/// Why a YAML value is not a number obeying its rule.
+#[derive(Debug, Clone, PartialEq)]
+pub(super) enum NumberError {
+    /// Not a number at all (`found` describes the value).
+    NotANumber { found: String },
+    /// A quoted number.
+    Quoted(String),
+    /// A quoted non-finite number (`"inf"`, `".nan"`).
+    QuotedNotFinite(String),
+    /// A number that fails its rule.
+    Value(ValueError),
+}
+
+impl std::fmt::Display for NumberError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            NumberError::NotANumber { found } => write!(f, "expected a number, found {found}"),
+            NumberError::Quoted(s) => write!(
+                f,
+                "expected a number, found the string {} (remove the quotes)",
+                quoted(s)
+            ),
+            NumberError::QuotedNotFinite(s) => {
+                write!(f, "must be a finite number, found {}", quoted(s))
+            }
+            NumberError::Value(e) => e.fmt(f),
+        }
+    }
+}
+
+impl std::error::Error for NumberError {}
+
+impl From<ValueError> for NumberError {
+    fn from(e: ValueError) -> Self {
+        NumberError::Value(e)
+    }
+}
+
+/// A YAML number obeying `rule`.
+pub(super) fn checked_number(v: &Value, rule: Rule) -> Result<f64, NumberError> {
+    Ok(rule.check(as_number(v)?)?)
 }
 
 impl<'a> Ctx<'a> {
@@ -237,15 +273,13 @@ impl<'a> Ctx<'a> {
     }
 
     pub(super) fn number(&self, v: &Value, path: &[String], rule: Rule) -> R<f64> {
-        as_number(v)
-            .and_then(|x| rule.check(x))
-            .map_err(|m| self.at(path, m))
+        checked_number(v, rule).map_err(|m| self.at(path, m.to_string()))
     }
 
     /// A frequency band [lo, hi], Hz: 0 <= lo < hi, both in the plausible range.
     pub(super) fn band(&self, v: &Value, path: &[String]) -> R<[f64; 2]> {
         let [lo, hi] = self.pair(v, path)?;
-        check_band([lo, hi]).map_err(|m| self.at(path, m))?;
+        check_band([lo, hi]).map_err(|m| self.at(path, m.to_string()))?;
         Ok([lo, hi])
     }
 
@@ -255,12 +289,10 @@ impl<'a> Ctx<'a> {
             Value::Sequence(s) if s.len() == 2 => {
                 let mut out = [0.0; 2];
                 for (i, (slot, x)) in out.iter_mut().zip(s).enumerate() {
-                    *slot = as_number(x)
-                        .and_then(|x| Rule::Finite.check(x))
-                        .map_err(|m| {
-                            let which = if i == 0 { "min" } else { "max" };
-                            self.at(path, format!("{which} (element {}): {m}", i + 1))
-                        })?;
+                    *slot = checked_number(x, Rule::Finite).map_err(|m| {
+                        let which = if i == 0 { "min" } else { "max" };
+                        self.at(path, format!("{which} (element {}): {m}", i + 1))
+                    })?;
                 }
                 Ok(out)
             }
@@ -313,20 +345,16 @@ fn integer_out_of_range(message: &str) -> Option<(Option<String>, String)> {
 }
 
 /// A YAML number as f64 (possibly non-finite: the caller checks).
-pub(super) fn as_number(v: &Value) -> Result<f64, String> {
+pub(super) fn as_number(v: &Value) -> Result<f64, NumberError> {
+    let not_a_number = |found: String| NumberError::NotANumber { found };
     match v {
-        Value::Number(n) => n
-            .as_f64()
-            .ok_or_else(|| format!("expected a number, found {n}")),
+        Value::Number(n) => n.as_f64().ok_or_else(|| not_a_number(n.to_string())),
         Value::String(s) => match s.trim().parse::<f64>() {
-            Ok(x) if !x.is_finite() => Err(format!("must be a finite number, found {}", quoted(s))),
-            Ok(_) => Err(format!(
-                "expected a number, found the string {} (remove the quotes)",
-                quoted(s)
-            )),
-            Err(_) => Err(format!("expected a number, found the string {}", quoted(s))),
+            Ok(x) if !x.is_finite() => Err(NumberError::QuotedNotFinite(s.clone())),
+            Ok(_) => Err(NumberError::Quoted(s.clone())),
+            Err(_) => Err(not_a_number(format!("the string {}", quoted(s)))),
         },
-        other => Err(format!("expected a number, found {}", describe(other))),
+        other => Err(not_a_number(describe(other))),
     }
 }
 
@@ -369,7 +397,7 @@ pub(super) fn nonempty_string(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Stri
 /// A name ([`crate::spec::validate::check_name`]): a non-empty string of the safe set.
 pub(super) fn name_string(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<String> {
     let s = nonempty_string(ctx, v, path.clone())?;
-    crate::spec::validate::check_name(&s).map_err(|m| ctx.at(&path, m))?;
+    crate::spec::validate::check_name(&s).map_err(|m| ctx.at(&path, m.to_string()))?;
     Ok(s)
 }
 

@@ -105,7 +105,8 @@ pub fn parse_spec(file: &str, text: &str) -> Result<Spec, InputError> {
         tolerances,
     };
     // The fields passed the same rules one by one; this keeps the two from drifting.
-    spec.validate().map_err(|e| ctx.at(&e.path(), e.message))?;
+    spec.validate()
+        .map_err(|e| ctx.at(&e.path(), e.message()))?;
     Ok(spec)
 }
 
@@ -304,7 +305,7 @@ fn design_of_root(file: &str, ctx: &Ctx, root: &Value) -> Result<DesignFile, Inp
     };
     design
         .validate()
-        .map_err(|e| ctx.at(&e.path(), e.message))?;
+        .map_err(|e| ctx.at(&e.path(), e.message()))?;
     Ok(design)
 }
 

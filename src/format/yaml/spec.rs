@@ -41,7 +41,7 @@ pub(super) const TOLERANCE_KEYS: &[&str] = &["A_pct", "H_pct", "K_pct"];
 pub(super) fn spec_name(ctx: &Ctx, top: &Table) -> R<String> {
     let path = top.path_of("name");
     let name = nonempty_string(ctx, ctx.require(top, "name")?, path.clone())?;
-    check_spec_name(&name).map_err(|m| ctx.at(&path, m))?;
+    check_spec_name(&name).map_err(|m| ctx.at(&path, m.to_string()))?;
     Ok(name)
 }
 
@@ -81,7 +81,7 @@ pub(super) fn gyro(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Gyro> {
                 None => None,
             };
             check_catalog_gain(angle_sensor_gain, amplifier_gain, torquer_gain)
-                .map_err(|m| ctx.at(&t.path_of("amplifier_gain"), m))?;
+                .map_err(|m| ctx.at(&t.path_of("amplifier_gain"), m.to_string()))?;
             Ok(Gyro {
                 name,
                 a,
@@ -137,7 +137,8 @@ pub(super) fn requirements(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Require
             None => None,
         };
         if let (Some(at), Some(band)) = (at_given, cross_error_band_hz) {
-            check_at_in_band(at, band).map_err(|m| ctx.at(&t.path_of("cross_error_at_hz"), m))?;
+            check_at_in_band(at, band)
+                .map_err(|m| ctx.at(&t.path_of("cross_error_at_hz"), m.to_string()))?;
         }
         req.cross_error_at_hz = at_given.unwrap_or(DEFAULT_CROSS_ERROR_AT_HZ);
         req.cross_error_band_hz = cross_error_band_hz;
@@ -171,7 +172,7 @@ pub(super) fn search(
         }
         let [lo, hi] = ctx.pair(x, &p)?;
         check_bounds(ranges::controller_param(structure, key), [lo, hi])
-            .map_err(|m| ctx.at(&p, m))?;
+            .map_err(|m| ctx.at(&p, m.to_string()))?;
         *b.range_mut(key).expect("a search key is a parameter") = [lo, hi];
     }
     Ok(b)
@@ -220,7 +221,7 @@ pub(super) fn compensator_spec(
         Some(x) => {
             let p = t.path_of("order");
             let o = ctx.number(x, &p, Rule::Finite)?;
-            check_order(o).map_err(|m| ctx.at(&p, m))?
+            check_order(o).map_err(|m| ctx.at(&p, m.to_string()))?
         }
         None => CompensatorSpec::DEFAULT_ORDER,
     };
@@ -261,7 +262,7 @@ pub(super) fn compensator_spec(
         Some(x) => {
             let p = t.path_of("sample_rate_hz");
             let fs = ctx.number(x, &p, Rule::In(ranges::SAMPLE_RATE))?;
-            check_sample_rate(fs, band_hz[1]).map_err(|m| ctx.at(&p, m))?;
+            check_sample_rate(fs, band_hz[1]).map_err(|m| ctx.at(&p, m.to_string()))?;
             Some(fs)
         }
         None => None,

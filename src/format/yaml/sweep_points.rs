@@ -196,7 +196,8 @@ impl PointSource for Expansion {
             };
             memo.req = Some((r, req, comps));
             memo.bounds = Some(((g, b), bounds));
-            spec.validate().map_err(|e| ctx.at(&e.path(), e.message))?;
+            spec.validate()
+                .map_err(|e| ctx.at(&e.path(), e.message()))?;
             f(
                 index,
                 SweepPoint {
