@@ -12,7 +12,7 @@
 
 use super::plan::fnv1a64;
 use crate::util::quote;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// File names in the jobs directory.
 pub const SWEEP_SBATCH: &str = "sweep.sbatch";
@@ -118,7 +118,7 @@ pub fn job_name(sweep_name: &str, out: &Path) -> String {
 /// or `completions: N` line (`k8s-sweep.yaml`); None without one. A count that is not a
 /// whole number from 1 to [`crate::spec::sweep::MAX_SWEEP_SPECS`] (a shard holds at least
 /// one spec) is an error naming the line, before anything is sized by it.
-pub fn shards_in_script(text: &str) -> Option<Result<usize, String>> {
+pub fn shards_in_script(text: &str) -> Option<Result<usize, ShardCountError>> {
     use crate::spec::sweep::MAX_SWEEP_SPECS;
     text.lines().enumerate().find_map(|(i, l)| {
         let l = l.trim();
@@ -127,20 +127,104 @@ pub fn shards_in_script(text: &str) -> Option<Result<usize, String>> {
             .or_else(|| l.strip_prefix("completions: "))?;
         Some(match n.trim().parse::<usize>() {
             Ok(k) if (1..=MAX_SWEEP_SPECS).contains(&k) => Ok(k),
-            _ => {
-                let shown: String = l.chars().take(40).collect();
-                let cut = if shown.len() < l.len() { "..." } else { "" };
-                Err(format!(
-                    "line {}: `{shown}{cut}`: the shard count must be a whole number from 1 to \
-                     {MAX_SWEEP_SPECS} (the largest sweep; a shard holds at least one spec); \
-                     was the file edited? Write the jobs directory again with `dtg-synth \
-                     sweep slurm` (or `sweep k8s`)",
-                    i + 1
-                ))
-            }
+            _ => Err(ShardCountError {
+                line: i + 1,
+                text: l.to_string(),
+            }),
         })
     })
 }
+
+/// A jobs script's shard-count line (1-based `line`, trimmed `text`) that holds no count
+/// from 1 to [`crate::spec::sweep::MAX_SWEEP_SPECS`].
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ShardCountError {
+    pub line: usize,
+    pub text: String,
+}
+
+impl std::fmt::Display for ShardCountError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        use crate::spec::sweep::MAX_SWEEP_SPECS;
+        let shown: String = self.text.chars().take(40).collect();
+        let cut = if shown.len() < self.text.len() {
+            "..."
+        } else {
+            ""
+        };
+        write!(
+            f,
+            "line {}: `{shown}{cut}`: the shard count must be a whole number from 1 to \
+             {MAX_SWEEP_SPECS} (the largest sweep; a shard holds at least one spec); \
+             was the file edited? Write the jobs directory again with `dtg-synth \
+             sweep slurm` (or `sweep k8s`)",
+            self.line
+        )
+    }
+}
+
+impl std::error::Error for ShardCountError {}
+
+/// Why the job scripts or manifests of a sweep cannot be written.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum JobsError {
+    /// `--shards 0`.
+    NoShards,
+    /// More shards than specs.
+    TooManyShards {
+        shards: usize,
+        sweep_name: String,
+        specs: usize,
+    },
+    /// `--cpus-per-task 0`.
+    NoCpus,
+    /// A path (`what`: the jobs directory, sweep file, program) that is not UTF-8.
+    NotUtf8 { what: &'static str, path: PathBuf },
+    /// A value for an `#SBATCH` line or a manifest (`what`: its option) with characters
+    /// outside its set.
+    UnexpectedCharacters { what: &'static str, value: String },
+    /// A Slurm jobs directory with a backslash.
+    BackslashInJobsDir(String),
+    /// A Kubernetes jobs directory that is not absolute or holds a `:`.
+    NotMountPath(String),
+}
+
+impl std::fmt::Display for JobsError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            JobsError::NoShards => f.write_str("--shards must be at least 1"),
+            JobsError::TooManyShards {
+                shards,
+                sweep_name,
+                specs,
+            } => write!(
+                f,
+                "--shards {shards}: the sweep `{sweep_name}` has only {specs} specs"
+            ),
+            JobsError::NoCpus => f.write_str("--cpus-per-task must be at least 1"),
+            JobsError::NotUtf8 { what, path } => write!(
+                f,
+                "{}: the {what} is not valid UTF-8: it cannot be written into a job script",
+                path.display()
+            ),
+            JobsError::UnexpectedCharacters { what, value } => {
+                write!(f, "{what} {value:?}: unexpected characters")
+            }
+            JobsError::BackslashInJobsDir(out) => write!(
+                f,
+                "{out}: the jobs directory holds a backslash: sbatch then ignores its \
+                 file-name patterns (%a, %A, %j), so the tasks' logs would overwrite each other"
+            ),
+            JobsError::NotMountPath(dir) => write!(
+                f,
+                "{dir}: the jobs directory is a volume's mount path in the pods: it must be \
+                 absolute and hold no `:`"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for JobsError {}
 
 /// `1-3,5,7-8` from sorted task ids.
 pub fn task_list(ids: &[usize]) -> String {
@@ -163,35 +247,37 @@ pub fn task_list(ids: &[usize]) -> String {
 
 /// A path as text for a script or manifest: refused unless UTF-8 (a lossy conversion
 /// would name another file).
-fn path_text<'p>(what: &str, p: &'p Path) -> Result<&'p str, String> {
-    p.to_str().ok_or_else(|| {
-        format!(
-            "{}: the {what} is not valid UTF-8: it cannot be written into a job script",
-            p.display()
-        )
+fn path_text<'p>(what: &'static str, p: &'p Path) -> Result<&'p str, JobsError> {
+    p.to_str().ok_or_else(|| JobsError::NotUtf8 {
+        what,
+        path: p.to_path_buf(),
     })
 }
 
 /// Values that go into `#SBATCH` lines or YAML unquoted: checked here.
-fn check_value(what: &str, v: &str, ok: impl Fn(char) -> bool) -> Result<(), String> {
+fn check_value(what: &'static str, v: &str, ok: impl Fn(char) -> bool) -> Result<(), JobsError> {
     if v.is_empty() || !v.chars().all(ok) {
-        return Err(format!("{what} {v:?}: unexpected characters"));
+        return Err(JobsError::UnexpectedCharacters {
+            what,
+            value: v.to_string(),
+        });
     }
     Ok(())
 }
 
-fn check_spec(j: &JobSpec) -> Result<(), String> {
+fn check_spec(j: &JobSpec) -> Result<(), JobsError> {
     if j.shards == 0 {
-        return Err("--shards must be at least 1".into());
+        return Err(JobsError::NoShards);
     }
     if j.shards > j.specs {
-        return Err(format!(
-            "--shards {}: the sweep `{}` has only {} specs",
-            j.shards, j.sweep_name, j.specs
-        ));
+        return Err(JobsError::TooManyShards {
+            shards: j.shards,
+            sweep_name: j.sweep_name.to_string(),
+            specs: j.specs,
+        });
     }
     if j.cpus_per_task == 0 {
-        return Err("--cpus-per-task must be at least 1".into());
+        return Err(JobsError::NoCpus);
     }
     path_text("jobs directory", j.out)?;
     path_text("sweep file", j.sweep_file)?;
@@ -202,7 +288,7 @@ fn check_spec(j: &JobSpec) -> Result<(), String> {
 /// The `#SBATCH` lines common to the array and the merge. Every value here is checked to
 /// a small character set (`#SBATCH` lines are not shell: nothing could quote them); the
 /// paths of the log files go on `sbatch`'s command line in `submit.sh` instead.
-fn sbatch_head(name: &str, cpus: usize, o: &SlurmOptions) -> Result<String, String> {
+fn sbatch_head(name: &str, cpus: usize, o: &SlurmOptions) -> Result<String, JobsError> {
     let mut s = format!("#!/bin/bash\n#SBATCH --job-name={name}\n#SBATCH --cpus-per-task={cpus}\n");
     if let Some(t) = o.time {
         check_value("--time", t, |c| c.is_ascii_digit() || c == ':' || c == '-')?;
@@ -229,15 +315,12 @@ const READ_SHARDS: &str =
 /// `sweep.sbatch`, `merge.sbatch` and `submit.sh` of a sweep. Every path and name is
 /// pasted through [`quote::shell_word`] (values) or [`quote::shell_comment`] (comments), so any
 /// jobs directory, sweep file or program path works and none can add a command.
-pub fn slurm_scripts(j: &JobSpec, o: &SlurmOptions) -> Result<SlurmScripts, String> {
+pub fn slurm_scripts(j: &JobSpec, o: &SlurmOptions) -> Result<SlurmScripts, JobsError> {
     check_spec(j)?;
     let name = job_name(j.sweep_name, j.out);
     let out = path_text("jobs directory", j.out)?;
     if out.contains('\\') {
-        return Err(format!(
-            "{out}: the jobs directory holds a backslash: sbatch then ignores its file-name \
-             patterns (%a, %A, %j), so the tasks' logs would overwrite each other"
-        ));
+        return Err(JobsError::BackslashInJobsDir(out.to_string()));
     }
     let dir = quote::shell_word(out);
     let bin = quote::shell_word(path_text("program (--bin)", j.bin)?);
@@ -399,7 +482,7 @@ fn k8s_merge_script(n: usize) -> String {
 /// (`claim`) mounted at DIR's path. The manifests are built as values and emitted by the
 /// YAML serializer ([`crate::format::yaml::to_yaml`]), so no value can add a key; only the
 /// comments above them are text. Untested on a real cluster.
-pub fn k8s_manifests(j: &JobSpec, o: &K8sOptions) -> Result<K8sManifests, String> {
+pub fn k8s_manifests(j: &JobSpec, o: &K8sOptions) -> Result<K8sManifests, JobsError> {
     check_spec(j)?;
     check_value("--image", o.image, |c| {
         c.is_ascii_alphanumeric() || "/._-:@".contains(c)
@@ -413,10 +496,7 @@ pub fn k8s_manifests(j: &JobSpec, o: &K8sOptions) -> Result<K8sManifests, String
     let dir = path_text("jobs directory", j.out)?;
     let bin = path_text("program (--bin)", j.bin)?;
     if !dir.starts_with('/') || dir.contains(':') {
-        return Err(format!(
-            "{dir}: the jobs directory is a volume's mount path in the pods: it must be \
-             absolute and hold no `:`"
-        ));
+        return Err(JobsError::NotMountPath(dir.to_string()));
     }
     let name = k8s_name(&job_name(j.sweep_name, j.out));
     let merge_name = format!("{name}-merge");

@@ -407,16 +407,40 @@ fn write_merged(inputs: &[Input], path: &Path) -> Result<(), SweepError> {
 /// A result line's id against the sweep: `{index:06}-{hash}` with `index` the line's own,
 /// below the number of specs, and `hash` that of its inputs (as `plan::items` computes
 /// it). That a complete shard holds its own specs is checked on the hash of its ids.
-fn check_line(id: &str, v: &serde_json::Value, specs: usize) -> Result<(), String> {
-    let index = v.get("index").and_then(|i| i.as_u64()).ok_or("no index")? as usize;
+fn check_line(id: &str, v: &serde_json::Value, specs: usize) -> Result<(), LineError> {
+    let index = v
+        .get("index")
+        .and_then(|i| i.as_u64())
+        .ok_or(LineError::NoIndex)? as usize;
     if index >= specs {
-        return Err(format!("index {index} out of range"));
+        return Err(LineError::IndexOutOfRange(index));
     }
-    let inputs = v.get("inputs").ok_or("no inputs")?;
+    let inputs = v.get("inputs").ok_or(LineError::NoInputs)?;
     let text = serde_json::to_string(inputs).unwrap_or_default();
     let h = fnv1a64(text.as_bytes());
     if id != format!("{index:06}-{:08x}", (h >> 32) as u32) {
-        return Err("the id is not that of its index and inputs".into());
+        return Err(LineError::IdMismatch);
     }
     Ok(())
+}
+
+/// Why a result line is not one of the sweep's specs ([`check_line`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum LineError {
+    NoIndex,
+    IndexOutOfRange(usize),
+    NoInputs,
+    /// The id is not that of the line's index and inputs.
+    IdMismatch,
+}
+
+impl std::fmt::Display for LineError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            LineError::NoIndex => f.write_str("no index"),
+            LineError::IndexOutOfRange(i) => write!(f, "index {i} out of range"),
+            LineError::NoInputs => f.write_str("no inputs"),
+            LineError::IdMismatch => f.write_str("the id is not that of its index and inputs"),
+        }
+    }
 }

@@ -70,13 +70,13 @@ pub use merge::{merge, MergeReport};
 pub use names::{figure_stems, MAX_FIGURE_STEM};
 pub use plan::{
     default_out, fnv1a64, inputs_json, items, manifest, plan_items, shard_layout, Item, Manifest,
-    Shard, ShardLayout,
+    Shard, ShardLayout, ShardParseError,
 };
 pub use progress::{peak_rss_kb, Progress, PROGRESS_JSON, STALE_AFTER_S};
 pub use record::{result_record, run_item, run_item_cancellable, run_item_shared};
 pub use run::{output_files, run, ProgressEvent, RunOptions, RunReport, RunStart, Tally};
 pub use sink::{request_stop, stop_requested, CANCEL_AFTER};
-pub use status::{status, JobsStatus, ShardState, ShardStatus};
+pub use status::{status, BrokenShard, JobsStatus, ShardState, ShardStatus};
 pub use status_text::status_text;
 pub use summary::slug;
 

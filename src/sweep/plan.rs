@@ -44,23 +44,22 @@ pub struct Shard {
 
 impl Shard {
     /// Parse `i/N`, 1 <= i <= N.
-    pub fn parse(s: &str) -> Result<Shard, String> {
+    pub fn parse(s: &str) -> Result<Shard, ShardParseError> {
         let (a, b) = s
             .split_once('/')
-            .ok_or_else(|| format!("--shard {s:?}: expected i/N, e.g. 2/8"))?;
-        let i: usize = a
-            .trim()
-            .parse()
-            .map_err(|_| format!("--shard {s:?}: {a:?} is not a whole number"))?;
-        let n: usize = b
-            .trim()
-            .parse()
-            .map_err(|_| format!("--shard {s:?}: {b:?} is not a whole number"))?;
+            .ok_or_else(|| ShardParseError::NotIOverN(s.to_string()))?;
+        let whole = |part: &str| {
+            part.trim()
+                .parse::<usize>()
+                .map_err(|_| ShardParseError::NotWholeNumber {
+                    shard: s.to_string(),
+                    part: part.to_string(),
+                })
+        };
+        let i = whole(a)?;
+        let n = whole(b)?;
         if n == 0 || i == 0 || i > n {
-            return Err(format!(
-                "--shard {s:?}: need 1 <= i <= N (shards are numbered from 1, as Slurm array \
-                 tasks 1-N; for a 0-based index use $((INDEX + 1))/N)"
-            ));
+            return Err(ShardParseError::OutOfRange(s.to_string()));
         }
         Ok(Shard { i, n })
     }
@@ -68,6 +67,35 @@ impl Shard {
         format!("{}/{}", self.i, self.n)
     }
 }
+
+/// Why a `--shard` argument (the text given) is not `i/N`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum ShardParseError {
+    /// No `/`.
+    NotIOverN(String),
+    /// `part` of `shard` is not a whole number.
+    NotWholeNumber { shard: String, part: String },
+    /// Not 1 <= i <= N.
+    OutOfRange(String),
+}
+
+impl std::fmt::Display for ShardParseError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ShardParseError::NotIOverN(s) => write!(f, "--shard {s:?}: expected i/N, e.g. 2/8"),
+            ShardParseError::NotWholeNumber { shard, part } => {
+                write!(f, "--shard {shard:?}: {part:?} is not a whole number")
+            }
+            ShardParseError::OutOfRange(s) => write!(
+                f,
+                "--shard {s:?}: need 1 <= i <= N (shards are numbered from 1, as Slurm array \
+                 tasks 1-N; for a 0-based index use $((INDEX + 1))/N)"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for ShardParseError {}
 
 /// 64-bit FNV-1a: small, stable across platforms and releases (unlike `std`'s hasher).
 pub fn fnv1a64(bytes: &[u8]) -> u64 {

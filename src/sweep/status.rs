@@ -25,8 +25,75 @@ pub enum ShardState {
         total: usize,
     },
     /// The directory holds something else (another sweep or shard, a damaged file).
-    Broken(String),
+    Broken(BrokenShard),
 }
+
+/// What is wrong with a shard's folder (`path`: the file or folder at fault).
+#[derive(Debug, Clone, PartialEq)]
+pub enum BrokenShard {
+    /// Its `sweep.json` cannot be read (`error`: the system's reason).
+    Unreadable { path: PathBuf, error: String },
+    /// Its `sweep.json` is not a sweep manifest (`error`: the parser's reason).
+    NotManifest { path: PathBuf, error: String },
+    /// Its manifest names another shard (`holds`), or none: a whole sweep.
+    WrongShard {
+        path: PathBuf,
+        holds: Option<String>,
+        shard: Shard,
+    },
+    /// Its results cannot be read (the reader's message, naming the file).
+    Results(String),
+    /// It holds another sweep than the other shards.
+    OtherSweep {
+        path: PathBuf,
+        sweep: String,
+        others: String,
+    },
+    /// Its manifest holds no number of specs.
+    NoShardSpecs { path: PathBuf },
+}
+
+impl std::fmt::Display for BrokenShard {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            BrokenShard::Unreadable { path, error } => {
+                write!(f, "{}: cannot read: {error}", path.display())
+            }
+            BrokenShard::NotManifest { path, error } => {
+                write!(f, "{}: not a sweep manifest: {error}", path.display())
+            }
+            BrokenShard::WrongShard { path, holds, shard } => write!(
+                f,
+                "{}: holds {} instead of shard {}",
+                path.display(),
+                holds
+                    .as_ref()
+                    .map(|x| format!("shard {x}"))
+                    .unwrap_or_else(|| "a whole sweep".into()),
+                shard.label()
+            ),
+            BrokenShard::Results(m) => f.write_str(m),
+            BrokenShard::OtherSweep {
+                path,
+                sweep,
+                others,
+            } => write!(
+                f,
+                "{}: holds sweep `{sweep}`, another sweep than the other shards' (`{others}`)",
+                path.display()
+            ),
+            BrokenShard::NoShardSpecs { path } => write!(
+                f,
+                "{}: a shard folder without its number of specs in sweep.json (written by \
+                 another version, with another assignment of specs to shards): run the shard \
+                 into a new folder",
+                path.display()
+            ),
+        }
+    }
+}
+
+impl std::error::Error for BrokenShard {}
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct ShardStatus {
@@ -137,7 +204,7 @@ fn shard_count(dir: &Path) -> Result<usize, SweepError> {
         if let Ok(text) = fs::read_to_string(dir.join(f)) {
             if let Some(n) = shards_in_script(&text) {
                 return n
-                    .map_err(|m| SweepError::Output(format!("{}: {m}", dir.join(f).display())));
+                    .map_err(|e| SweepError::Output(format!("{}: {e}", dir.join(f).display())));
             }
         }
     }
@@ -173,31 +240,40 @@ fn shard_count(dir: &Path) -> Result<usize, SweepError> {
 }
 
 /// Read one shard's folder: its manifest (None: not started) and its distinct ids.
-fn read_shard(d: &Path, s: Shard) -> Result<Option<(Manifest, usize)>, String> {
+fn read_shard(d: &Path, s: Shard) -> Result<Option<(Manifest, usize)>, BrokenShard> {
     let mp = d.join("sweep.json");
     let text = match fs::read_to_string(&mp) {
         Ok(t) => t,
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
-        Err(e) => return Err(format!("{}: cannot read: {e}", mp.display())),
+        Err(e) => {
+            return Err(BrokenShard::Unreadable {
+                path: mp,
+                error: e.to_string(),
+            })
+        }
     };
-    let m: Manifest = serde_json::from_str(&text)
-        .map_err(|e| format!("{}: not a sweep manifest: {e}", mp.display()))?;
+    let m: Manifest = match serde_json::from_str(&text) {
+        Ok(m) => m,
+        Err(e) => {
+            return Err(BrokenShard::NotManifest {
+                path: mp,
+                error: e.to_string(),
+            })
+        }
+    };
     if m.shard.as_deref() != Some(s.label().as_str()) {
-        return Err(format!(
-            "{}: holds {} instead of shard {}",
-            mp.display(),
-            m.shard
-                .map(|x| format!("shard {x}"))
-                .unwrap_or_else(|| "a whole sweep".into()),
-            s.label()
-        ));
+        return Err(BrokenShard::WrongShard {
+            path: mp,
+            holds: m.shard,
+            shard: s,
+        });
     }
     let mut ids: HashSet<String> = HashSet::new();
     scan_jsonl(&d.join("results.jsonl"), "result", |l| {
         ids.insert(l.id.to_string());
         Ok(())
     })
-    .map_err(|e| e.to_string())?;
+    .map_err(|e| BrokenShard::Results(e.to_string()))?;
     Ok(Some((m, ids.len())))
 }
 
@@ -223,22 +299,16 @@ pub fn status(dir: &Path) -> Result<JobsStatus, SweepError> {
                 (Err(m), _) => ShardState::Broken(m),
                 (Ok(None), _) => ShardState::NotStarted,
                 (Ok(Some((m, _))), Some(f)) if m.sweep_hash != f.sweep_hash => {
-                    ShardState::Broken(format!(
-                        "{}: holds sweep `{}`, another sweep than the other shards' (`{}`)",
-                        dir.display(),
-                        m.sweep,
-                        f.sweep
-                    ))
+                    ShardState::Broken(BrokenShard::OtherSweep {
+                        path: dir.clone(),
+                        sweep: m.sweep,
+                        others: f.sweep.clone(),
+                    })
                 }
                 (Ok(Some((m, done))), _) => match m.shard_specs {
                     Some(total) if done >= total => ShardState::Done { total },
                     Some(total) => ShardState::Partial { done, total },
-                    None => ShardState::Broken(format!(
-                        "{}: a shard folder without its number of specs in sweep.json \
-                         (written by another version, with another assignment of specs to \
-                         shards): run the shard into a new folder",
-                        dir.display()
-                    )),
+                    None => ShardState::Broken(BrokenShard::NoShardSpecs { path: dir.clone() }),
                 },
             };
             let specs = match &state {

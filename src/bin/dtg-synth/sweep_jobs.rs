@@ -9,6 +9,9 @@ use dtg_synth::util::io::{create_dir_all, refuse_overwriting_inputs, write_atomi
 use dtg_synth::util::quote::{shell_word, terminal};
 use std::path::{Path, PathBuf};
 
+/// An error of a jobs command: the library's typed errors, or a message naming a path.
+type JobsResult<T> = Result<T, Box<dyn std::error::Error>>;
+
 /// What every jobs directory needs: the sweep read (name, size), its absolute path, and the
 /// jobs directory created, absolute.
 struct Prepared {
@@ -20,13 +23,13 @@ struct Prepared {
 }
 
 /// `shards.json` of `n` shards of the sweep (what each holds, for `sweep status`).
-fn shards_file(p: &Prepared, n: usize) -> Result<(String, sweep::ShardLayout), String> {
-    let layout = sweep::shard_layout(&p.plan, n).map_err(|e| e.to_string())?;
+fn shards_file(p: &Prepared, n: usize) -> JobsResult<(String, sweep::ShardLayout)> {
+    let layout = sweep::shard_layout(&p.plan, n)?;
     Ok((jobs::shards_json(&p.name, p.specs, &layout), layout))
 }
 
-fn prepare(a: &JobsArgs) -> Result<Prepared, String> {
-    let def = dtg_synth::format::yaml::read_sweep_plan(&a.file).map_err(|e| e.to_string())?;
+fn prepare(a: &JobsArgs) -> JobsResult<Prepared> {
+    let def = dtg_synth::format::yaml::read_sweep_plan(&a.file)?;
     let file = std::fs::canonicalize(&a.file).map_err(|e| format!("{}: {e}", a.file.display()))?;
     let out = std::path::absolute(&a.out).map_err(|e| format!("{}: {e}", a.out.display()))?;
     Ok(Prepared {
@@ -45,9 +48,9 @@ fn write_files(
     input: &Path,
     files: &[(&str, &str)],
     executable: &[&str],
-) -> Result<(), String> {
+) -> JobsResult<()> {
     let paths: Vec<PathBuf> = files.iter().map(|(name, _)| out.join(name)).collect();
-    refuse_overwriting_inputs(&[input], &paths).map_err(|e| e.to_string())?;
+    refuse_overwriting_inputs(&[input], &paths)?;
     let logs = out.join(jobs::LOGS);
     create_dir_all(&logs).map_err(|e| format!("{}: cannot create: {e}", logs.display()))?;
     for (name, text) in files {
@@ -64,7 +67,7 @@ fn write_files(
     Ok(())
 }
 
-fn done(r: Result<(), String>) -> u8 {
+fn done(r: JobsResult<()>) -> u8 {
     match r {
         Ok(()) => EXIT_OK,
         Err(m) => {
