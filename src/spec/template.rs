@@ -116,14 +116,32 @@ pub fn spec_name_of(gyro: &str) -> String {
         .collect()
 }
 
-/// A catalog gyro by name, or the message listing the catalog.
-pub fn catalog_gyro(name: &str) -> Result<Gyro, String> {
-    catalog::find(name).map(|e| e.gyro).ok_or_else(|| {
-        format!(
-            "unknown gyro {name:?} (catalog: {})",
+/// A gyro name the catalog does not hold; its Display lists the catalog.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct UnknownGyro {
+    pub name: String,
+}
+
+impl std::fmt::Display for UnknownGyro {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "unknown gyro {:?} (catalog: {})",
+            self.name,
             catalog::names().join(", ")
         )
-    })
+    }
+}
+
+impl std::error::Error for UnknownGyro {}
+
+/// A catalog gyro by name.
+pub fn catalog_gyro(name: &str) -> Result<Gyro, UnknownGyro> {
+    catalog::find(name)
+        .map(|e| e.gyro)
+        .ok_or_else(|| UnknownGyro {
+            name: name.to_string(),
+        })
 }
 
 /// Aligned `key: value  # comment` line, commented out if `active` is false (a key of
@@ -398,7 +416,7 @@ fn gyro_lines(g: &TemplateGyro) -> String {
 
 /// A commented synthesis spec for a catalog gyro: every key, with its unit, range and
 /// default; it synthesizes as it is (`dtg-synth FILE`).
-pub fn spec_template(gyro_name: &str) -> Result<String, String> {
+pub fn spec_template(gyro_name: &str) -> Result<String, UnknownGyro> {
     let g = TemplateGyro::Catalog(catalog_gyro(gyro_name)?);
     Ok(spec_template_for(&g, &g.default_name(), None))
 }
@@ -447,7 +465,7 @@ pub fn spec_template_for(g: &TemplateGyro, name: &str, file: Option<&str>) -> St
 
 /// A small sweep file for a catalog gyro (two specs: two gain-margin levels), with the
 /// sweep format in comments; `dtg-synth sweep FILE` runs it.
-pub fn sweep_template(gyro_name: &str) -> Result<String, String> {
+pub fn sweep_template(gyro_name: &str) -> Result<String, UnknownGyro> {
     let g = TemplateGyro::Catalog(catalog_gyro(gyro_name)?);
     let name = format!("{}_sweep", g.default_name());
     Ok(sweep_template_for(&g, &name, None))
@@ -590,7 +608,10 @@ mod tests {
         for n in catalog::names() {
             assert!(crate::spec::validate::check_spec_name(&spec_name_of(n)).is_ok());
         }
-        assert!(catalog_gyro("nope").unwrap_err().contains("MG-4"));
+        assert!(catalog_gyro("nope")
+            .unwrap_err()
+            .to_string()
+            .contains("MG-4"));
     }
 
     #[test]

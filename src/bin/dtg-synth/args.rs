@@ -365,10 +365,14 @@ const fn range(lo: f64, hi: f64, unit: &'static str) -> Range {
     Range { lo, hi, unit }
 }
 
-/// `x` if it lies in the range of `flag` in `ranges`; else the message `FLAG: must be ...`.
-pub(crate) fn check_option(ranges: &[(&str, Range)], flag: &str, x: f64) -> Result<f64, String> {
+/// `x` if it lies in the range of `flag` in `ranges` (the caller names the flag).
+pub(crate) fn check_option(
+    ranges: &[(&str, Range)],
+    flag: &str,
+    x: f64,
+) -> Result<f64, dtg_synth::spec::ranges::ValueError> {
     match ranges.iter().find(|(f, _)| *f == flag) {
-        Some((_, r)) => r.check(x).map_err(|m| format!("{flag}: {m}")),
+        Some((_, r)) => r.check(x),
         None => Ok(x),
     }
 }

@@ -20,7 +20,7 @@ pub(crate) fn run_bench(a: &BenchArgs) -> ExitCode {
     }
     for (flag, x) in checks {
         if let Err(m) = check_option(BENCH_RANGES, flag, x) {
-            eprintln!("error: {m}");
+            eprintln!("error: {flag}: {m}");
             return ExitCode::from(EXIT_INPUT);
         }
     }

@@ -86,13 +86,39 @@ fn find_adc(name: &str) -> Option<AdcModule> {
     table2().into_iter().find(|m| key(&m.name) == key(name))
 }
 
+/// An option value outside [lo, hi] (or not finite).
+#[derive(Debug)]
+struct OptionOutOfRange {
+    flag: &'static str,
+    lo: f64,
+    hi: f64,
+    found: f64,
+}
+
+impl std::fmt::Display for OptionOutOfRange {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let Self {
+            flag,
+            lo,
+            hi,
+            found,
+        } = self;
+        write!(f, "{flag}: must be in [{lo}, {hi}], found {found}")
+    }
+}
+
 /// The option values' ranges (finite, positive where physical).
-fn check_options(a: &BenchSimArgs) -> Result<(), String> {
-    let in_range = |flag: &str, x: f64, lo: f64, hi: f64| {
+fn check_options(a: &BenchSimArgs) -> Result<(), OptionOutOfRange> {
+    let in_range = |flag: &'static str, x: f64, lo: f64, hi: f64| {
         if x.is_finite() && x >= lo && x <= hi {
             Ok(())
         } else {
-            Err(format!("{flag}: must be in [{lo}, {hi}], found {x}"))
+            Err(OptionOutOfRange {
+                flag,
+                lo,
+                hi,
+                found: x,
+            })
         }
     };
     in_range("--resistor-ohm", a.resistor_ohm, 1e-3, 1e9)?;

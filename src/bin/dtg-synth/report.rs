@@ -15,7 +15,7 @@ pub(crate) fn run_report(
 ) -> ExitCode {
     for (flag, x) in [("--resistor-ohm", resistor_ohm), ("--rate-dps", rate_dps)] {
         if let Err(m) = check_option(REPORT_RANGES, flag, x) {
-            eprintln!("error: {m}");
+            eprintln!("error: {flag}: {m}");
             return ExitCode::from(EXIT_INPUT);
         }
     }
