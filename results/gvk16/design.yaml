@@ -4,21 +4,21 @@ gyro: GVK-16
 controller:
   structure: pi_double_lag
   params:
-    K: 0.5323696241934815
-    T1: 0.10277791370749186
+    K: 0.5323696241934255
+    T1: 0.10277791370749076
     T2: 0.0012044545438432462
   num:
-  - 0.054715839295847515
-  - 0.5323696241934815
+  - 0.054715839295841166
+  - 0.5323696241934255
   den:
-  - 1.491010240914521e-7
-  - 0.00024758265034343523
-  - 0.10277791370749186
+  - 1.4910102409145053e-7
+  - 0.00024758265034343263
+  - 0.10277791370749076
   - 0.0
-  implied_amplifier_gain_a_per_v: 4.761803436435434
+  implied_amplifier_gain_a_per_v: 4.761803436434933
 loop:
-  K: 0.5323696241934815
-  T1: 0.10277791370749186
+  K: 0.5323696241934255
+  T1: 0.10277791370749076
   T2: 0.0012044545438432462
 requirements:
   bandwidth_hz: 93.0
@@ -33,70 +33,70 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 10.31349039488721
+  value: 10.31349039488722
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.761803436435434
+implied_amplifier_gain_a_per_v: 4.761803436434933
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -10.005000055959917
+  value: -10.005000055960057
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 93.0
-  value: 96.81406188464003
+  value: 96.81406188462961
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 8.0
-  value: 8.246205024121059
+  value: 8.246205024122172
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 130.6 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 40.0
-  value: 49.84340319993308
+  value: 49.84340319993535
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 50.59 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 11.0
-  value: 10.31349039488721
+  value: 10.31349039488722
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.5
-  value: 1.3776591564029308
+  value: 1.377659156402605
   unit: dB
   met: true
   note: max |main| (loop outputs), at 44.00 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 25.0
-  value: 25.009978839742377
+  value: 25.00997883974302
   unit: deg
   met: true
   note: balanced disk margin of the 2×2 loop, alpha = 0.4436, at 205.1 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 8.0
-  value: 7.802615332671455
+  value: 7.8026153326703955
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 96.56 Hz
 - requirement: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.005000055959917
+  value: 10.005000055960057
   unit: 1/s
   met: true
   note: -max Re p over the closed-loop poles (slowest mode)
@@ -104,127 +104,127 @@ active_constraints:
 - constraint: disk_margin_deg
   kind: min
   limit: 25.0
-  value: 25.009978839742377
+  value: 25.00997883974302
   unit: deg
-  sensitivity: 0.03910417304729036
+  sensitivity: 0.03910417304729877
   sensitivity_unit: '% per deg'
   relaxed_limit: 22.5
-  objective_change: -0.0977604326182259
+  objective_change: -0.09776043261824692
 - constraint: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.005000055959917
+  value: 10.005000055960057
   unit: 1/s
-  sensitivity: 0.05821408620784035
+  sensitivity: 0.058214086206858896
   sensitivity_unit: '% per 1/s'
   relaxed_limit: 9.0
-  objective_change: -0.05821408620784035
+  objective_change: -0.058214086206858896
 metrics:
   stable: true
-  bandwidth_hz: 96.81406188464003
+  bandwidth_hz: 96.81406188462961
   bandwidth_above_range: false
-  peak_db: 1.3776591564029308
-  peak_hz: 44.0019413193116
-  gain_margin_db: 8.246205024121059
-  gain_margin_hz: 130.58089082385456
-  phase_margin_deg: 49.84340319993308
-  phase_margin_hz: 50.59278978013293
-  simultaneous_gain_margin_db: 5.608865899707007
-  simultaneous_phase_margin_deg: 25.15152393261269
-  disk_margin_db: 3.917922576754303
-  disk_margin_deg: 25.009978839742377
-  sensitivity_peak_db: 7.802615332671455
-  complementary_peak_db: 7.2932867434852255
-  min_damping: 0.046003243546479826
-  min_decay_rate_per_s: 10.005000055959917
+  peak_db: 1.377659156402605
+  peak_hz: 44.001941214261336
+  gain_margin_db: 8.246205024122172
+  gain_margin_hz: 130.58089082385453
+  phase_margin_deg: 49.84340319993535
+  phase_margin_hz: 50.59278978012853
+  simultaneous_gain_margin_db: 5.608865899707924
+  simultaneous_phase_margin_deg: 25.151523932613316
+  disk_margin_db: 3.917922576754412
+  disk_margin_deg: 25.00997883974302
+  sensitivity_peak_db: 7.8026153326703955
+  complementary_peak_db: 7.293286743485048
+  min_damping: 0.04600324354647246
+  min_decay_rate_per_s: 10.005000055960057
   simultaneous_gain_margin_hz: 130.58089082385453
-  simultaneous_phase_margin_hz: 206.30776215875727
-  disk_margin_alpha: 0.4435720523072463
-  disk_margin_hz: 205.1300260249977
-  sensitivity_peak_hz: 96.56385241721647
-  complementary_peak_hz: 207.6181331228757
+  simultaneous_phase_margin_hz: 206.30776215875966
+  disk_margin_alpha: 0.44357205230725805
+  disk_margin_hz: 205.13002627188132
+  sensitivity_peak_hz: 96.56385297926586
+  complementary_peak_hz: 207.61813295561112
   cross_error_pct:
-    '20': 10.31349039488721
-  overshoot_pct: 18.327585461022146
-  settling_time_s: 0.03580910535648574
-  peak_time_s: 0.00866273133736459
+    '20': 10.31349039488722
+  overshoot_pct: 18.32758546101987
+  settling_time_s: 0.03580910535648741
+  peak_time_s: 0.008662731327915934
   poles:
-  - re: -10.005000055959917
-    im: -0.0020679037273911714
-    freq_hz: 1.5923452485528276
+  - re: -10.005000055960057
+    im: -0.00206790372654256
+    freq_hz: 1.5923452485528498
     damping: 0.9999999786402369
-  - re: -10.005000055959917
-    im: 0.0020679037273911714
-    freq_hz: 1.5923452485528276
+  - re: -10.005000055960057
+    im: 0.00206790372654256
+    freq_hz: 1.5923452485528498
     damping: 0.9999999786402369
-  - re: -182.92377081319393
-    im: -324.4198723360016
-    freq_hz: 59.27519819938716
-    damping: 0.49115352151162917
-  - re: -182.92377081319393
-    im: 324.4198723360016
-    freq_hz: 59.27519819938716
-    damping: 0.49115352151162917
-  - re: -209.3691580795692
-    im: -529.3437476902933
-    freq_hz: 90.59820835967008
-    damping: 0.36780127380736666
-  - re: -209.3691580795692
-    im: 529.3437476902933
-    freq_hz: 90.59820835967008
-    damping: 0.36780127380736666
-  - re: -1197.7490613947402
-    im: -109.2454188381754
-    freq_hz: 191.41896397666295
-    damping: 0.9958662388742816
-  - re: -1197.7490613947402
-    im: 109.2454188381754
-    freq_hz: 191.41896397666295
-    damping: 0.9958662388742816
-  - re: -60.455691325435524
-    im: -1312.770179805504
-    freq_hz: 209.155297990225
-    damping: 0.046003243546479826
-  - re: -60.455691325435524
-    im: 1312.770179805504
-    freq_hz: 209.155297990225
-    damping: 0.046003243546479826
+  - re: -182.92377081320012
+    im: -324.4198723359774
+    freq_hz: 59.2751981993843
+    damping: 0.4911535215116695
+  - re: -182.92377081320012
+    im: 324.4198723359774
+    freq_hz: 59.2751981993843
+    damping: 0.4911535215116695
+  - re: -209.36915807958712
+    im: -529.3437476902517
+    freq_hz: 90.59820835966498
+    damping: 0.3678012738074189
+  - re: -209.36915807958712
+    im: 529.3437476902517
+    freq_hz: 90.59820835966498
+    damping: 0.3678012738074189
+  - re: -1197.7490613947245
+    im: -109.24541883816995
+    freq_hz: 191.4189639766604
+    damping: 0.9958662388742819
+  - re: -1197.7490613947245
+    im: 109.24541883816995
+    freq_hz: 191.4189639766604
+    damping: 0.9958662388742819
+  - re: -60.4556913254264
+    im: -1312.7701798055166
+    freq_hz: 209.1552979902269
+    damping: 0.04600324354647246
+  - re: -60.4556913254264
+    im: 1312.7701798055166
+    freq_hz: 209.1552979902269
+    damping: 0.04600324354647246
   loop_at_a_time:
-    gain_margin_db: 8.246205024121059
-    gain_margin_hz: 130.58089082385456
-    phase_margin_deg: 49.84340319993308
-    phase_margin_hz: 50.59278978013293
-    gain_crossings:
-    - freq_hz: 50.59278978013293
-      phase_margin_deg: 49.84340319993308
-    - freq_hz: 208.6483830525734
-      phase_margin_deg: -51.46488904484386
-    - freq_hz: 223.68302524571652
-      phase_margin_deg: -176.12215892650215
-    phase_crossings:
-    - freq_hz: 130.58089082385456
-      gain_margin_db: 8.246205024121059
-  simultaneous:
-    gain_margin_db: 5.608865899707007
+    gain_margin_db: 8.246205024122172
     gain_margin_hz: 130.58089082385453
-    phase_margin_deg: 25.15152393261269
-    phase_margin_hz: 206.30776215875727
+    phase_margin_deg: 49.84340319993535
+    phase_margin_hz: 50.59278978012853
     gain_crossings:
-    - freq_hz: -42.914359609160364
-      phase_margin_deg: -51.949169385124435
-    - freq_hz: 64.05572367554517
-      phase_margin_deg: 36.89050374274285
-    - freq_hz: 206.30776215875727
-      phase_margin_deg: -25.15152393261269
-    - freq_hz: 236.85178377245185
-      phase_margin_deg: 147.93933140829148
+    - freq_hz: 50.59278978012853
+      phase_margin_deg: 49.84340319993535
+    - freq_hz: 208.64838305257547
+      phase_margin_deg: -51.46488904484477
+    - freq_hz: 223.68302524571658
+      phase_margin_deg: -176.12215892650235
+    phase_crossings:
+    - freq_hz: 130.58089082385453
+      gain_margin_db: 8.246205024122172
+  simultaneous:
+    gain_margin_db: 5.608865899707924
+    gain_margin_hz: 130.58089082385453
+    phase_margin_deg: 25.151523932613316
+    phase_margin_hz: 206.30776215875966
+    gain_crossings:
+    - freq_hz: -42.91435960915701
+      phase_margin_deg: -51.94916938512688
+    - freq_hz: 64.05572367553829
+      phase_margin_deg: 36.89050374274754
+    - freq_hz: 206.30776215875966
+      phase_margin_deg: -25.151523932613316
+    - freq_hz: 236.85178377245066
+      phase_margin_deg: 147.9393314082917
     phase_crossings:
     - freq_hz: -130.58089082385456
-      gain_margin_db: 17.183383549641317
+      gain_margin_db: 17.18338354964223
     - freq_hz: 130.58089082385453
-      gain_margin_db: 5.608865899707007
+      gain_margin_db: 5.608865899707924
   freq_range_hz:
-  - 0.0015485325334084299
+  - 0.0015485325334084461
   - 224161.89167872586
 catalog_metrics:
   loop:

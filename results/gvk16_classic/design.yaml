@@ -77,33 +77,33 @@ checks:
   met: true
   note: max |main| (loop outputs), at 40.30 Hz
 active_constraints:
-- constraint: phase_margin_deg
-  kind: min
-  limit: 40.0
-  value: 40.077317293053284
-  unit: deg
-  sensitivity: 0.01550421605470809
-  sensitivity_unit: '% per deg'
-  relaxed_limit: 36.0
-  objective_change: -0.06201686421883236
 - constraint: bandwidth_hz
   kind: min
   limit: 93.0
   value: 93.04723008835752
   unit: Hz
-  sensitivity: 0.007560711733030991
+  sensitivity: 0.007560711733030992
   sensitivity_unit: '% per Hz'
   relaxed_limit: 83.7
   objective_change: -0.07031461911718823
+- constraint: phase_margin_deg
+  kind: min
+  limit: 40.0
+  value: 40.077317293053284
+  unit: deg
+  sensitivity: 0.015504216054708087
+  sensitivity_unit: '% per deg'
+  relaxed_limit: 36.0
+  objective_change: -0.062016864218832346
 - constraint: search.T1
   kind: max
   limit: 0.3
   value: 0.2999999999999999
   unit: s
-  sensitivity: -0.19254506165678126
+  sensitivity: -0.1925450616567812
   sensitivity_unit: '% per unit relative change'
   relaxed_limit: 0.33
-  objective_change: -0.018351504446942654
+  objective_change: -0.018351504446942647
 metrics:
   stable: true
   bandwidth_hz: 93.04723008835752

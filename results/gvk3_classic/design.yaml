@@ -77,24 +77,24 @@ checks:
   met: true
   note: max |main| (loop outputs), at 41.40 Hz
 active_constraints:
-- constraint: phase_margin_deg
-  kind: min
-  limit: 45.0
-  value: 45.090760406380184
-  unit: deg
-  sensitivity: 0.01096180353731816
-  sensitivity_unit: '% per deg'
-  relaxed_limit: 40.5
-  objective_change: -0.049328115917931716
 - constraint: bandwidth_hz
   kind: min
   limit: 97.0
   value: 97.0494819090791
   unit: Hz
-  sensitivity: 0.006024567291710546
+  sensitivity: 0.006024567291710548
   sensitivity_unit: '% per Hz'
   relaxed_limit: 87.3
-  objective_change: -0.0584383027295923
+  objective_change: -0.05843830272959232
+- constraint: phase_margin_deg
+  kind: min
+  limit: 45.0
+  value: 45.090760406380184
+  unit: deg
+  sensitivity: 0.010961803537318158
+  sensitivity_unit: '% per deg'
+  relaxed_limit: 40.5
+  objective_change: -0.04932811591793171
 - constraint: search.T1
   kind: max
   limit: 0.3

@@ -4,20 +4,20 @@ gyro: GVK-6
 controller:
   structure: pi_double_lag
   params:
-    K: 4.260653905173554
+    K: 4.2606539051735535
     T1: 0.10478806239654105
     T2: 0.0008492722371027444
   num:
-  - 0.4464656672653927
-  - 4.260653905173554
+  - 0.4464656672653926
+  - 4.2606539051735535
   den:
   - 7.55797871127194e-8
   - 0.00017798718434634478
   - 0.10478806239654105
   - 0.0
-  implied_amplifier_gain_a_per_v: 29.878358381301222
+  implied_amplifier_gain_a_per_v: 29.878358381301215
 loop:
-  K: 4.260653905173554
+  K: 4.2606539051735535
   T1: 0.10478806239654105
   T2: 0.0008492722371027444
 requirements:
@@ -33,14 +33,14 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 5.872274249229046
+  value: 5.872274249229047
   unit: '%'
-implied_amplifier_gain_a_per_v: 29.878358381301222
+implied_amplifier_gain_a_per_v: 29.878358381301215
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -10.004999999999994
+  value: -10.004999999999995
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
@@ -54,35 +54,35 @@ checks:
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 17.133973104645687
+  value: 17.13397310464569
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 185.9 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 61.49117494258758
+  value: 61.49117494258826
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 327.8 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 6.0
-  value: 5.872274249229046
+  value: 5.872274249229047
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.345484187567215
+  value: 0.3454841875672168
   unit: dB
   met: true
   note: max |main| (loop outputs), at 5.174 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 30.0
-  value: 30.53764456774682
+  value: 30.537644567746813
   unit: deg
   met: true
   note: balanced disk margin of the 2×2 loop, alpha = 0.5460, at 326.3 Hz
@@ -96,7 +96,7 @@ checks:
 - requirement: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.004999999999994
+  value: 10.004999999999995
   unit: 1/s
   met: true
   note: -max Re p over the closed-loop poles (slowest mode)
@@ -106,114 +106,114 @@ active_constraints:
   limit: 52.0
   value: 52.026229500538946
   unit: Hz
-  sensitivity: 0.033485053564152906
+  sensitivity: 0.033485053564165174
   sensitivity_unit: '% per Hz'
   relaxed_limit: 46.8
-  objective_change: -0.1741222785335951
+  objective_change: -0.17412227853365891
 - constraint: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.004999999999994
+  value: 10.004999999999995
   unit: 1/s
-  sensitivity: 0.043639057047971386
+  sensitivity: 0.043639057048006503
   sensitivity_unit: '% per 1/s'
   relaxed_limit: 9.0
-  objective_change: -0.043639057047971386
+  objective_change: -0.043639057048006503
 metrics:
   stable: true
   bandwidth_hz: 52.026229500538946
   bandwidth_above_range: false
-  peak_db: 0.345484187567215
-  peak_hz: 5.174097060815321
-  gain_margin_db: 17.133973104645687
+  peak_db: 0.3454841875672168
+  peak_hz: 5.174097543895372
+  gain_margin_db: 17.13397310464569
   gain_margin_hz: 185.87652893967027
-  phase_margin_deg: 61.49117494258758
-  phase_margin_hz: 327.75244476700885
-  simultaneous_gain_margin_db: 13.70085070194554
+  phase_margin_deg: 61.49117494258826
+  phase_margin_hz: 327.7524447670089
+  simultaneous_gain_margin_db: 13.700850701945544
   simultaneous_phase_margin_deg: 30.547802118120785
-  disk_margin_db: 4.865584251778331
-  disk_margin_deg: 30.53764456774682
+  disk_margin_db: 4.865584251778328
+  disk_margin_deg: 30.537644567746813
   sensitivity_peak_db: 5.939839797085575
-  complementary_peak_db: 5.83076305044268
-  min_damping: 0.014282042613729052
-  min_decay_rate_per_s: 10.004999999999994
+  complementary_peak_db: 5.830763050442681
+  min_damping: 0.014282042613729024
+  min_decay_rate_per_s: 10.004999999999995
   simultaneous_gain_margin_hz: 185.87652893967027
   simultaneous_phase_margin_hz: 326.43650402795583
-  disk_margin_alpha: 0.545968503594075
-  disk_margin_hz: 326.30062782211803
-  sensitivity_peak_hz: 324.76451219822195
-  complementary_peak_hz: 327.6245696469297
+  disk_margin_alpha: 0.5459685035940749
+  disk_margin_hz: 326.3006278920232
+  sensitivity_peak_hz: 324.76451219828925
+  complementary_peak_hz: 327.62456968256737
   cross_error_pct:
-    '20': 5.872274249229046
-  overshoot_pct: 4.635681492588151
-  settling_time_s: 0.0930977049714887
-  peak_time_s: 0.016206376634308513
+    '20': 5.872274249229047
+  overshoot_pct: 4.635681492588083
+  settling_time_s: 0.09309770497148695
+  peak_time_s: 0.016206376742247796
   poles:
-  - re: -10.004999999999994
-    im: -0.002416489329623753
-    freq_hz: 1.5923452520798218
+  - re: -10.004999999999995
+    im: -0.0024164893253236907
+    freq_hz: 1.592345252079822
     damping: 0.9999999708320731
-  - re: -10.004999999999994
-    im: 0.002416489329623753
-    freq_hz: 1.5923452520798218
+  - re: -10.004999999999995
+    im: 0.0024164893253236907
+    freq_hz: 1.592345252079822
     damping: 0.9999999708320731
-  - re: -291.11198041329527
+  - re: -291.11198041329567
     im: -153.04725632220786
-    freq_hz: 52.34471499127654
-    damping: 0.8851306322666646
-  - re: -291.11198041329527
+    freq_hz: 52.3447149912766
+    damping: 0.8851306322666649
+  - re: -291.11198041329567
     im: 153.04725632220786
-    freq_hz: 52.34471499127654
-    damping: 0.8851306322666646
-  - re: -476.76305799598475
-    im: -302.09761225968305
-    freq_hz: 89.82967527926148
-    damping: 0.844700786547169
-  - re: -476.76305799598475
-    im: 302.09761225968305
-    freq_hz: 89.82967527926148
-    damping: 0.844700786547169
-  - re: -1547.6586270557557
-    im: -103.42535296276067
-    freq_hz: 246.86691599410423
-    damping: 0.9977745285262215
-  - re: -1547.6586270557557
-    im: 103.42535296276067
-    freq_hz: 246.86691599410423
-    damping: 0.9977745285262215
-  - re: -29.41880591412426
+    freq_hz: 52.3447149912766
+    damping: 0.8851306322666649
+  - re: -476.7630579959835
+    im: -302.09761225968134
+    freq_hz: 89.82967527926118
+    damping: 0.8447007865471696
+  - re: -476.7630579959835
+    im: 302.09761225968134
+    freq_hz: 89.82967527926118
+    damping: 0.8447007865471696
+  - re: -1547.658627055755
+    im: -103.42535296275445
+    freq_hz: 246.8669159941041
+    damping: 0.9977745285262216
+  - re: -1547.658627055755
+    im: 103.42535296275445
+    freq_hz: 246.8669159941041
+    damping: 0.9977745285262216
+  - re: -29.418805914124203
     im: -2059.6357384306916
     freq_hz: 327.8346457665027
-    damping: 0.014282042613729052
-  - re: -29.41880591412426
+    damping: 0.014282042613729024
+  - re: -29.418805914124203
     im: 2059.6357384306916
     freq_hz: 327.8346457665027
-    damping: 0.014282042613729052
+    damping: 0.014282042613729024
   loop_at_a_time:
-    gain_margin_db: 17.133973104645687
+    gain_margin_db: 17.13397310464569
     gain_margin_hz: 185.87652893967027
-    phase_margin_deg: 61.49117494258758
-    phase_margin_hz: 327.75244476700885
+    phase_margin_deg: 61.49117494258826
+    phase_margin_hz: 327.7524447670089
     gain_crossings:
     - freq_hz: 33.07706640934765
       phase_margin_deg: 67.7723707105692
-    - freq_hz: 327.75244476700885
-      phase_margin_deg: -61.49117494258758
+    - freq_hz: 327.7524447670089
+      phase_margin_deg: -61.49117494258826
     - freq_hz: 334.9654799319502
-      phase_margin_deg: -178.5121473468421
+      phase_margin_deg: -178.51214734684214
     phase_crossings:
     - freq_hz: 185.87652893967027
-      gain_margin_db: 17.133973104645687
+      gain_margin_db: 17.13397310464569
   simultaneous:
-    gain_margin_db: 13.70085070194554
+    gain_margin_db: 13.700850701945544
     gain_margin_hz: 185.87652893967027
     phase_margin_deg: 30.547802118120785
     phase_margin_hz: 326.43650402795583
     gain_crossings:
-    - freq_hz: -30.334590758820752
+    - freq_hz: -30.334590758820745
       phase_margin_deg: -68.74427237399561
-    - freq_hz: 36.7007899473877
-      phase_margin_deg: 65.46904693436512
+    - freq_hz: 36.70078994738769
+      phase_margin_deg: 65.46904693436514
     - freq_hz: 326.43650402795583
       phase_margin_deg: -30.547802118120785
     - freq_hz: 342.6943547139364
@@ -222,7 +222,7 @@ metrics:
     - freq_hz: -185.87652893967027
       gain_margin_db: 24.562006558612012
     - freq_hz: 185.87652893967027
-      gain_margin_db: 13.70085070194554
+      gain_margin_db: 13.700850701945544
   freq_range_hz:
   - 0.001518827044340395
   - 335063.0380882007

@@ -77,15 +77,6 @@ checks:
   met: true
   note: max |main| (loop outputs), at 2.271 Hz
 active_constraints:
-- constraint: phase_margin_deg
-  kind: min
-  limit: 45.0
-  value: 45.12139867556823
-  unit: deg
-  sensitivity: 0.001411936394668112
-  sensitivity_unit: '% per deg'
-  relaxed_limit: 40.5
-  objective_change: -0.006353713776006503
 - constraint: bandwidth_hz
   kind: min
   limit: 60.0
@@ -95,15 +86,24 @@ active_constraints:
   sensitivity_unit: '% per Hz'
   relaxed_limit: 54.0
   objective_change: -0.08239486040831165
+- constraint: phase_margin_deg
+  kind: min
+  limit: 45.0
+  value: 45.12139867556823
+  unit: deg
+  sensitivity: 0.0014119363946681128
+  sensitivity_unit: '% per deg'
+  relaxed_limit: 40.5
+  objective_change: -0.006353713776006508
 - constraint: search.T1
   kind: max
   limit: 0.3
   value: 0.3
   unit: s
-  sensitivity: -0.08068073653014143
+  sensitivity: -0.08068073653014142
   sensitivity_unit: '% per unit relative change'
   relaxed_limit: 0.33
-  objective_change: -0.0076896955054331475
+  objective_change: -0.007689695505433146
 metrics:
   stable: true
   bandwidth_hz: 60.03054371722882

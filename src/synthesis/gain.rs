@@ -6,14 +6,11 @@
 //! answer is the best verified point.
 
 use super::lead_lag::score;
-use super::objective::objective_value;
-use super::refine::loop_requirements;
+use super::refine::verified;
 use super::{SearchRecord, Synthesis};
 use crate::model::controller::FixedLoop;
-use crate::model::{Controller, RateSensor};
+use crate::model::Controller;
 use crate::spec::Spec;
-use crate::verify;
-use crate::verify::checks;
 use std::cell::RefCell;
 
 /// Points of the log scan of K over its bounds.
@@ -27,23 +24,8 @@ const BRENT_MAX_ITERS: u64 = 80;
 fn design(spec: &Spec, f: &FixedLoop, k: f64, rec: &SearchRecord) -> Synthesis {
     super::cancel::point();
     let controller = Controller::Fixed(FixedLoop { k, ..f.clone() });
-    let rs = RateSensor::new(spec.gyro.clone(), controller.clone());
     let cross_hz = crate::spec::cross_report_freqs(&spec.requirements);
-    let metrics = verify::verify(&rs, None, &cross_hz);
-    let chk = checks::check(&loop_requirements(spec), &rs, None, &metrics);
-    Synthesis {
-        controller,
-        met: checks::all_met(&chk),
-        objective_value: objective_value(spec, &metrics, &rs),
-        metrics,
-        checks: chk,
-        record: rec.clone(),
-        compensator: None,
-        compensator_failure: None,
-        band_cross: None,
-        robust: None,
-        active_constraints: Vec::new(),
-    }
+    verified(spec, controller, &cross_hz, rec)
 }
 
 /// The scan, then Brent; every evaluation kept if best.

@@ -7,7 +7,7 @@ use super::evaluator::Evaluator;
 use super::objective::objective_value;
 use super::slp::{solve_inner, Box2};
 use super::{SearchRecord, Synthesis};
-use crate::model::RateSensor;
+use crate::model::{Controller, RateSensor};
 use crate::spec::{Requirement, Requirements, Spec};
 use crate::verify;
 use crate::verify::checks::{self, Check};
@@ -27,7 +27,6 @@ pub(super) fn verify_and_refine<'a>(
     let b = &spec.search;
     let settings = ev.settings;
     let refine = &settings.refinement;
-    let loop_req = loop_requirements(spec);
     let mut ppd = settings.grid.points_per_decade;
     let mut result;
     loop {
@@ -42,10 +41,7 @@ pub(super) fn verify_and_refine<'a>(
         let k = clamp(best_u[0].exp(), "K");
         let t1 = clamp((best_u[0] - best_u[1]).exp(), "T1");
         let controller = ev.shape.controller(k, t1, clamp(t2, "T2"));
-        let rs = RateSensor::new(spec.gyro.clone(), controller.clone());
-        let metrics = verify::verify(&rs, None, cross_hz);
-        let chk = checks::check(&loop_req, &rs, None, &metrics);
-        let met = checks::all_met(&chk);
+        result = verified(spec, controller, cross_hz, rec);
         // Did the optimizer believe this point feasible?
         let fast = ev.eval(k, k / t1, t2);
         let believed: bool = fast.stable
@@ -53,20 +49,7 @@ pub(super) fn verify_and_refine<'a>(
                 .constraints(&fast)
                 .iter()
                 .all(|(_, v)| *v >= -refine.believed_tolerance);
-        result = Synthesis {
-            controller,
-            met,
-            objective_value: objective_value(spec, &metrics, &rs),
-            metrics,
-            checks: chk,
-            record: rec.clone(),
-            compensator: None,
-            compensator_failure: None,
-            band_cross: None,
-            robust: None,
-            active_constraints: Vec::new(),
-        };
-        if met || !believed || rec.grid_refinements >= refine.max_refinements {
+        if result.met || !believed || rec.grid_refinements >= refine.max_refinements {
             break;
         }
         // The grid missed a violation: tighten the violated limits by the miss, densify.
@@ -86,6 +69,32 @@ pub(super) fn verify_and_refine<'a>(
         ..rec.clone()
     };
     result
+}
+
+/// The design of `controller` for `spec` as the verifier judges it: the loop alone,
+/// against the loop's requirements ([`loop_requirements`]), with the search record `rec`.
+pub(super) fn verified(
+    spec: &Spec,
+    controller: Controller,
+    cross_hz: &[f64],
+    rec: &SearchRecord,
+) -> Synthesis {
+    let rs = RateSensor::new(spec.gyro.clone(), controller.clone());
+    let metrics = verify::verify(&rs, None, cross_hz);
+    let chk = checks::check(&loop_requirements(spec), &rs, None, &metrics);
+    Synthesis {
+        controller,
+        met: checks::all_met(&chk),
+        objective_value: objective_value(spec, &metrics, &rs),
+        metrics,
+        checks: chk,
+        record: rec.clone(),
+        compensator: None,
+        compensator_failure: None,
+        band_cross: None,
+        robust: None,
+        active_constraints: Vec::new(),
+    }
 }
 
 /// The requirements of the loop alone: with a compensator the cross-error requirement is
