@@ -43,12 +43,6 @@ impl Requirements {
         }
     }
 
-    /// These requirements with the limit of `r` set to `limit`.
-    pub fn with(mut self, r: Requirement, limit: f64) -> Self {
-        self.set_limit(r, Some(limit));
-        self
-    }
-
     /// The stated requirements with their limits, in the order of `Requirement::STATED`.
     pub fn stated(&self) -> impl Iterator<Item = (Requirement, f64)> + '_ {
         Requirement::STATED

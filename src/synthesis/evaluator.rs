@@ -250,15 +250,11 @@ impl<'a> Evaluator<'a> {
             * (1.0 / b.range("T1").expect("T1")[1])
                 .min(b.k[0] / g.h)
                 .min(1.0);
-        let shape_corner = match shape {
-            Shape::DoubleLag => 0.0,
-            Shape::LeadLag { t3, t4 } => (1.0 / t4).max(if t3 > 0.0 { 1.0 / t3 } else { 0.0 }),
-        };
         let hi = gs.high_factor
             * (1.0 / b.range("T2").expect("T2")[0])
                 .max(nut)
                 .max(b.k[1] / g.h)
-                .max(shape_corner);
+                .max(shape.corner_rad_s());
         let dec = (hi / lo).log10();
         let n = (dec * points_per_decade).ceil() as usize + 1;
         // (ω, in the nutation cluster)
@@ -526,10 +522,8 @@ impl<'a> Evaluator<'a> {
     pub(super) fn constraints(&self, f: &Fast) -> Vec<(Requirement, f64)> {
         let r = self.req;
         let back_off = self.settings.constraints.back_off;
-        Requirement::STATED
-            .into_iter()
-            .filter_map(|req| {
-                let v = r.limit(req)?;
+        r.stated()
+            .filter_map(|(req, v)| {
                 // With a compensator the cross-error requirement is on the compensated
                 // outputs, designed after the loop; the loop itself is not held to it.
                 // A decay-rate limit of 0 is stability itself: no constraint beyond it.

@@ -79,6 +79,15 @@ impl Shape {
         [c, Complex64::new(c.im / w, -c.re / w)]
     }
 
+    /// The highest corner frequency of E, rad/s (0: none besides T2's): the grid must
+    /// reach past it.
+    pub(super) fn corner_rad_s(self) -> f64 {
+        match self {
+            Shape::DoubleLag => 0.0,
+            Shape::LeadLag { t3, t4 } => (1.0 / t4).max(if t3 > 0.0 { 1.0 / t3 } else { 0.0 }),
+        }
+    }
+
     /// D_Q = s (T2 s + 1) E_d(s), ascending.
     fn den(self, t2: f64) -> [f64; 4] {
         match self {

@@ -5,7 +5,7 @@
 //! turns, and Brent's bracket closes on either). Every point is a full verification: the
 //! answer is the best verified point.
 
-use super::lead_lag::score;
+use super::objective::score;
 use super::refine::verified;
 use super::{SearchRecord, Synthesis};
 use crate::model::controller::FixedLoop;
@@ -20,18 +20,12 @@ const SCAN_POINTS: usize = 121;
 const BRENT_EPS: f64 = 1e-10;
 const BRENT_MAX_ITERS: u64 = 80;
 
-/// The verified design of `f` with gain factor `k`.
-fn design(spec: &Spec, f: &FixedLoop, k: f64, rec: &SearchRecord) -> Synthesis {
-    super::cancel::point();
-    let controller = Controller::Fixed(FixedLoop { k, ..f.clone() });
-    let cross_hz = crate::spec::cross_report_freqs(&spec.requirements);
-    verified(spec, controller, &cross_hz, rec)
-}
-
 /// The scan, then Brent; every evaluation kept if best.
 struct GainSearch<'a> {
     spec: &'a Spec,
     f: &'a FixedLoop,
+    /// The verifier's cross-error frequencies of the spec.
+    cross_hz: Vec<f64>,
     best: RefCell<Option<(f64, Synthesis)>>,
     evaluations: RefCell<usize>,
 }
@@ -41,7 +35,12 @@ impl GainSearch<'_> {
         let [lo, hi] = self.spec.search.k;
         let k = ln_k.exp().clamp(lo, hi);
         *self.evaluations.borrow_mut() += 1;
-        let d = design(self.spec, self.f, k, &SearchRecord::default());
+        super::cancel::point();
+        let c = Controller::Fixed(FixedLoop {
+            k,
+            ..self.f.clone()
+        });
+        let d = verified(self.spec, c, &self.cross_hz, &SearchRecord::default());
         let sc = score(self.spec, &d);
         let mut best = self.best.borrow_mut();
         if best.as_ref().is_none_or(|(b, _)| sc < *b) {
@@ -65,6 +64,7 @@ pub(super) fn search(spec: &Spec, f: &FixedLoop) -> Synthesis {
     let gs = GainSearch {
         spec,
         f,
+        cross_hz: crate::spec::cross_report_freqs(&spec.requirements),
         best: RefCell::new(None),
         evaluations: RefCell::new(0),
     };

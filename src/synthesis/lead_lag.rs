@@ -10,31 +10,12 @@
 //! the answer is never worse than `pi_double_lag`'s.
 
 use super::frequency::Shape;
-use super::search::LoopSearch;
-use super::sensitivity::objective_sign;
-use super::{Settings, Synthesis};
+use super::objective::{score, UNMET_SCORE};
+use super::search::{searched_triple, LoopSearch};
+use super::Settings;
 use crate::model::Controller;
 use crate::spec::Spec;
-use crate::verify::checks;
 use std::cell::RefCell;
-
-/// Score of a design for the outer search, lower is better: the objective (signed to be
-/// minimized) when the loop meets its requirements, else above every met design by the
-/// sum of the relative shortfalls.
-pub(super) fn score(spec: &Spec, s: &Synthesis) -> f64 {
-    if s.met {
-        return objective_sign(spec.objective) * s.objective_value;
-    }
-    let miss: f64 = checks::shortfalls(&s.checks)
-        .iter()
-        .filter(|m| !m.met)
-        .map(|m| (m.shortfall / m.limit.abs().max(1.0)).min(1e3))
-        .sum();
-    UNMET_SCORE + miss
-}
-
-/// Above the score of any design that meets its spec.
-const UNMET_SCORE: f64 = 1e9;
 
 /// Nelder–Mead iterations over the lead-lag section.
 const MAX_ITERS: u64 = 60;
@@ -123,8 +104,8 @@ impl LoopSearch<'_> {
     /// The paper loop's design as a lead-lag: T3 = 0 and T4 = T2, the same Q (the
     /// verifier's figures are those of the paper loop).
     fn into_lead_lag(mut self) -> Self {
-        if let c @ Controller::PiDoubleLag(_) = &self.partial().controller {
-            let [k, t1, t2] = [0, 1, 2].map(|i| c.params()[i]);
+        let c = &self.partial().controller;
+        if let (Controller::PiDoubleLag(_), Some([k, t1, t2])) = (c, searched_triple(c)) {
             let c = Shape::LeadLag { t3: 0.0, t4: t2 }.controller(k, t1, t2);
             self.set_controller(c);
         }

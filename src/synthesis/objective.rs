@@ -1,8 +1,12 @@
-//! The spec's objective by the verifier, and the search bounds a design sits on.
+//! The spec's objective by the verifier, the score outer searches rank designs by, and
+//! the search bounds a design sits on.
 
+use super::sensitivity::objective_sign;
+use super::Synthesis;
 use crate::model::{Controller, RateSensor};
 use crate::spec::{Objective, Spec};
 use crate::verify;
+use crate::verify::checks;
 
 /// The spec's objective evaluated by the verifier.
 pub fn objective_value(spec: &Spec, m: &verify::Metrics, rs: &RateSensor) -> f64 {
@@ -51,3 +55,21 @@ pub fn bounds_hit(spec: &Spec, c: &Controller) -> Vec<String> {
     }
     v
 }
+
+/// Score of a design for the outer search, lower is better: the objective (signed to be
+/// minimized) when the loop meets its requirements, else above every met design by the
+/// sum of the relative shortfalls.
+pub(super) fn score(spec: &Spec, s: &Synthesis) -> f64 {
+    if s.met {
+        return objective_sign(spec.objective) * s.objective_value;
+    }
+    let miss: f64 = checks::shortfalls(&s.checks)
+        .iter()
+        .filter(|m| !m.met)
+        .map(|m| (m.shortfall / m.limit.abs().max(1.0)).min(1e3))
+        .sum();
+    UNMET_SCORE + miss
+}
+
+/// Above the score of any design that meets its spec.
+pub(super) const UNMET_SCORE: f64 = 1e9;

@@ -51,7 +51,8 @@ fn mg4_spec(extra: impl Fn(&mut Requirements)) -> Spec {
 fn gridded(spec: &Spec, lp: LoopParams) -> Fast {
     let s = Settings::default();
     let mut ev = Evaluator::new(spec, &s, s.grid.points_per_decade, Shape::DoubleLag);
-    let [k, t1, t2] = [0, 1, 2].map(|i| crate::model::Controller::from(lp).params()[i]);
+    let p = crate::model::Controller::from(lp).params();
+    let (k, t1, t2) = (p[0], p[1], p[2]);
     ev.eval(k, k / t1, t2)
 }
 

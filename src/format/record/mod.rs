@@ -80,18 +80,18 @@ pub struct HeaderLoop {
 impl HeaderLoop {
     /// The paper's loop as the header writes it.
     pub fn of(lp: crate::model::LoopParams) -> Self {
-        let [k, t1, t2] = Self::values(crate::model::Controller::from(lp).params());
-        Self { k, t1, t2 }
+        let p = crate::model::Controller::from(lp).params();
+        Self {
+            k: p[0],
+            t1: p[1],
+            t2: p[2],
+        }
     }
 
     /// K, T1, T2.
     pub fn params(&self) -> [f64; 3] {
         let Self { k, t1, t2 } = *self;
         [k, t1, t2]
-    }
-
-    fn values(v: Vec<f64>) -> [f64; 3] {
-        [v[0], v[1], v[2]]
     }
 }
 
