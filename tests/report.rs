@@ -186,10 +186,10 @@ fn figures_are_well_formed_svg_with_units_and_the_html_is_self_contained() {
         [
             "report.md",
             "report.html",
+            "cross_error.svg",
             "bode.svg",
             "margin.svg",
             "nyquist.svg",
-            "cross_error.svg",
             "step.svg",
             "nichols.svg",
             "sensitivity.svg"
@@ -245,7 +245,7 @@ fn report_is_deterministic_and_path_independent() {
     let md = &a.files[0].1;
     // requirement table with limit, achieved, margin and the catalog loop beside
     assert!(md.contains(
-        "| requirement | unit | limit | achieved | margin to the limit | result | catalog loop |"
+        "| requirement | unit | limit | achieved | margin to the limit | result | binds | catalog loop |"
     ));
     assert!(
         md.contains("| `cross_error_pct` | % | <= 10.00 | 7.413 | +2.587 | pass |"),
@@ -380,7 +380,9 @@ fn report_cli_exit_codes_and_adc_file() {
     assert_eq!(o.status.code(), Some(2));
     let md = std::fs::read_to_string(out2.join("report.md")).unwrap();
     assert!(
-        md.contains("**Status: NOT MET**") && md.contains("short by 2.41 %"),
+        md.starts_with("# mg4-catalog: NOT MET\n")
+            && md.contains("**Verdict: NOT MET**")
+            && md.contains("short by 2.41 %"),
         "{md}"
     );
     // extra ADC modules
@@ -623,5 +625,96 @@ fn margin_figure_lists_the_verifiers_crossings() {
     assert!(
         texts.iter().any(|t| t.contains(&title)),
         "{title} not in {texts:?}"
+    );
+}
+
+/// The report reads verdict first: the title and first paragraph give the verdict, then
+/// the catalog line, the requirements (binding rows flagged), the cross-error figure;
+/// the search record, poles, bench plan and provenance sit in the appendix at the end.
+/// Phase margins are unsigned, nutation re-crossings named, the nutation frequency
+/// written H/(2πA).
+#[test]
+fn report_reads_verdict_first_with_one_margin_definition() {
+    let dir = root().join("results/mg4");
+    let text = std::fs::read_to_string(dir.join("design.yaml")).unwrap();
+    let rep =
+        output::report_files_of_text("design.yaml", &text, &ReportOptions::default()).unwrap();
+    let md = &rep.files[0].1;
+    assert!(md.starts_with("# mg4: met\n\n**Verdict: met**"), "{md}");
+    let at = |s: &str| md.find(s).unwrap_or_else(|| panic!("no {s:?}"));
+    assert!(at("**Verdict: met**") < at("Against the catalog loop (Table 1) of MG-4"));
+    assert!(at("Against the catalog loop") < at("## Requirements"));
+    assert!(at("## Requirements") < at("![cross_error.svg]"));
+    assert!(at("![cross_error.svg]") < at("## Loop"));
+    assert!(at("## Loop") < at("![bode.svg]"));
+    let appendix = at("## Appendix");
+    for s in [
+        "### Search record",
+        "### Closed-loop poles",
+        "### Test-bench plan",
+        "### Provenance",
+    ] {
+        assert!(at(s) > appendix, "{s} before the appendix");
+    }
+    // binding rows flagged: mg4's bandwidth and disk margin bind
+    assert!(md.contains("| `bandwidth_hz` | Hz | >= 60.00 | 60.03 | +0.03071 | pass | **binds** |"));
+    assert!(md.contains("| `phase_margin_deg` | deg | >= 45.00 | 69.50 | +24.50 | pass |  |"));
+    // one phase-margin definition: unsigned, nutation re-crossings named
+    assert!(
+        !md.contains("phase margin -") && !md.contains("H/A ="),
+        "{md}"
+    );
+    assert!(md.contains("nutation H/(2πA) = 477.46 Hz"));
+    assert!(
+        md.contains("| nutation re-crossing (\\|L_x\\| = 1) | 472.061 | phase margin 80.54 deg |")
+    );
+    let margin = &rep.files.iter().find(|f| f.0 == "margin.svg").unwrap().1;
+    assert!(
+        margin.contains("nutation re-crossing, 80.5 deg"),
+        "margin.svg"
+    );
+    assert!(!margin.contains("PM -"));
+}
+
+/// A design with tolerances leads with its worst case over the box; a compensated design
+/// without tolerances says how its fixed compensator holds over the default manufacturing
+/// box (MG-4's does not: the cross error exceeds 0.2 % at A +5 %, H -2 %).
+#[test]
+fn worst_case_comes_first() {
+    let rep_of = |d: &str| {
+        let text =
+            std::fs::read_to_string(root().join("results").join(d).join("design.yaml")).unwrap();
+        output::report_files_of_text("design.yaml", &text, &ReportOptions::default())
+            .unwrap()
+            .files[0]
+            .1
+            .clone()
+    };
+    let md = rep_of("mg4_robust");
+    let w = md
+        .find("**Worst case over the tolerance box** (A ±5 %, H ±2 %")
+        .unwrap();
+    assert!(w < md.find("## Requirements").unwrap());
+    assert!(
+        md[w..].starts_with(
+            "**Worst case over the tolerance box** (A ±5 %, H ±2 %, K ±0 %; 81 plants"
+        ),
+        "{}",
+        &md[w..w + 300]
+    );
+    assert!(md[w..].contains("`cross_error_pct` 0.2977 % against <= 0.35 %"));
+    let md = rep_of("mg4_comp");
+    let w = md
+        .find("**Over the default manufacturing tolerances**")
+        .unwrap();
+    assert!(w < md.find("## Requirements").unwrap());
+    let line = &md[w..md[w..].find('\n').unwrap() + w];
+    assert!(
+        line.contains("**the design does not hold on every unit"),
+        "{line}"
+    );
+    assert!(
+        line.contains("`cross_error_pct` 0.3009 % against <= 0.2000 %"),
+        "{line}"
     );
 }

@@ -22,6 +22,7 @@ pub mod calibration;
 pub mod catalog_table;
 mod cells;
 pub mod compare;
+mod crossing;
 pub mod design;
 pub mod doc;
 pub mod figures;

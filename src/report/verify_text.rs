@@ -114,7 +114,7 @@ fn loop_text(o: &mut String, design: &DesignFile) {
     let _ = writeln!(o, "design: {}", design.name);
     let _ = writeln!(
         o,
-        "gyro: {}  A = {} N·m·s², H = {} N·m·s, nutation H/A = {} Hz{}",
+        "gyro: {}  A = {} N·m·s², H = {} N·m·s, nutation H/(2πA) = {} Hz{}",
         g.name,
         sci(g.a, 4),
         sci(g.h, 4),

@@ -113,6 +113,29 @@ pub(crate) fn active_blocks(x: &Ctx) -> Vec<Block> {
                   and the cross-error requirement, on the compensated outputs, is not a \
                   constraint of the loop's synthesis.";
     }
+    // a compensated design's bandwidth constraint is the loop's own (the compensator is
+    // designed after the loop): its value re-verified on the loop alone
+    let mut list = list.clone();
+    if x.design.compensator.is_some() {
+        let own = x.v.m.loop_channels.bandwidth_hz;
+        let comp = x.v.m.compensated.as_ref().and_then(|c| c.bandwidth_hz);
+        let mut relabelled = false;
+        for a in list.iter_mut().filter(|a| a.constraint == "bandwidth_hz") {
+            if let Some(bw) = own {
+                a.value = crate::format::design::Num(bw);
+                relabelled = true;
+            }
+        }
+        if relabelled {
+            intro += &format!(
+                " The bandwidth values are the loop's own (re-verified on the loop alone); \
+                 the compensated outputs reach {} Hz.",
+                comp.map(|c| sig_trimmed(c, 5))
+                    .unwrap_or_else(|| "no finite".into())
+            );
+        }
+    }
+    let list = &list;
     if x.rec.robust.is_some() {
         intro += " Constraints bind for the worst plant of the design set (nominal and \
                    corners); the values shown are the nominal plant's.";

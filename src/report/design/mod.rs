@@ -10,8 +10,9 @@ mod robust;
 mod search;
 mod stability;
 mod summary;
+mod verdict;
 
-use super::doc::Doc;
+use super::doc::{Block, Doc};
 use super::verified::{catalog_of, requirements_or_default, verified, Verified};
 use crate::format::design::DesignRecord;
 use crate::report::figures::FigureError;
@@ -28,7 +29,8 @@ use robust::robust_blocks;
 use search::search_blocks;
 use serde_json::Value;
 use stability::stability_section;
-use summary::{header, loop_section};
+use summary::{gyro_para, loop_section, provenance};
+use verdict::{verdict_blocks, verdict_word};
 
 /// Settings of a design report that are not in the design file. The defaults are the
 /// ones the synthesis uses, so `dtg-synth report DESIGN.yaml` without options regenerates
@@ -62,6 +64,14 @@ impl Default for ReportOptions {
 pub struct ReportFiles {
     pub files: Vec<(String, String)>,
     pub met: bool,
+}
+
+/// A block one heading level lower (a section moved into the appendix).
+fn demoted(b: Block) -> Block {
+    match b {
+        Block::Heading(l, t) => Block::Heading(l + 1, t),
+        b => b,
+    }
 }
 
 /// What every section reads: the design file, the same file as a generic value, the
@@ -170,27 +180,51 @@ pub fn design_report_doc(
     };
     // The figures (most of the time, drawn in parallel) beside the other sections, each a
     // pure function of the context: the blocks in the same order whatever the timing.
-    let (figures, (mut b, after)) = rayon::join(
+    // Read first: the verdict, the worst case, the catalog line, the requirements, the
+    // cross-error figure; last, an appendix (search record, poles, bench plan,
+    // provenance).
+    let (figures, (mut b, middle, after, appendix)) = rayon::join(
         || figure_section(&x),
         || {
-            let mut b = header(&x, source);
-            b.extend(loop_section(&x));
+            let mut b = verdict_blocks(&x);
             b.extend(requirement_table(&x));
             b.extend(why_not_met(&x));
-            b.extend(active_blocks(&x));
+            let mut middle = loop_section(&x);
+            middle.insert(1, gyro_para(&x));
+            middle.extend(active_blocks(&x));
             let mut after = channel_section(&x);
-            after.extend(stability_section(&x));
+            let (stability, poles) = stability_section(&x);
+            after.extend(stability);
             after.extend(robust_blocks(&x.rec));
-            after.extend(bench_blocks(&x.v, opts));
-            after.extend(search_blocks(&x.rec));
-            (b, after)
+            let mut appendix = vec![
+                Block::Heading(2, "Appendix".into()),
+                Block::Para(
+                    "Search record, closed-loop poles, test-bench plan and provenance.".into(),
+                ),
+            ];
+            let mut sub = search_blocks(&x.rec);
+            sub.extend(poles);
+            sub.extend(bench_blocks(&x.v, opts));
+            sub.extend(provenance(&x, source));
+            appendix.extend(sub.into_iter().map(demoted));
+            (b, middle, after, appendix)
         },
     );
-    b.extend(figures?);
+    let mut figures = figures?;
+    // the cross-error figure right after the requirements, the others after the loop
+    if let Some(i) = figures
+        .iter()
+        .position(|f| matches!(f, Block::Figure { file, .. } if file == "cross_error.svg"))
+    {
+        b.push(figures.remove(i));
+    }
+    b.extend(middle);
+    b.extend(figures);
     b.extend(after);
+    b.extend(appendix);
 
     let d = Doc {
-        title: format!("Design report: {}", design.name),
+        title: format!("{}: {}", design.name, verdict_word(&x)),
         blocks: b,
     };
     Ok(ReportDoc {

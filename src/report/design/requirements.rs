@@ -21,6 +21,7 @@ pub(crate) fn requirement_table(x: &Ctx) -> Vec<Block> {
         "achieved",
         "margin to the limit",
         "result",
+        "binds",
     ]
     .map(String::from)
     .to_vec();
@@ -29,6 +30,18 @@ pub(crate) fn requirement_table(x: &Ctx) -> Vec<Block> {
         head.push("catalog result".into());
     }
     head.push("how".into());
+    // binding: within tolerance of its limit at the re-verified design, or recorded as
+    // an active constraint of the synthesis
+    let short = crate::verify::checks::shortfalls(&v.chk);
+    let binds = |r: Requirement| {
+        short
+            .iter()
+            .any(|s| s.requirement == r && s.binding && s.met)
+            || x.rec
+                .active_constraints
+                .as_ref()
+                .is_some_and(|l| l.iter().any(|a| a.constraint == r.key()))
+    };
     let rows: Vec<Vec<String>> = v
         .chk
         .iter()
@@ -40,6 +53,13 @@ pub(crate) fn requirement_table(x: &Ctx) -> Vec<Block> {
                 value_or_none(c.value),
                 margin_to_limit(c),
                 pass(c.met),
+                if !c.met {
+                    "**violated**".into()
+                } else if binds(c.requirement) {
+                    "**binds**".into()
+                } else {
+                    String::new()
+                },
             ];
             if let Some(cv) = &cat {
                 match cv.chk.iter().find(|x| x.requirement == c.requirement) {
@@ -63,12 +83,13 @@ pub(crate) fn requirement_table(x: &Ctx) -> Vec<Block> {
         right[i] = true;
     }
     if cat.is_some() {
-        right[6] = true;
+        right[7] = true;
     }
     b.push(Block::Table { head, right, rows });
     b.push(Block::Para(
         "Margin to the limit: achieved - limit for a minimum, limit - achieved for a maximum \
-         (negative: violated). Gain and phase margins are loop-at-a-time (classical: one \
+         (negative: violated). Binds: within 0.5 % (or 0.05 of its unit) of its limit, or \
+         an active constraint of the synthesis. Gain and phase margins are loop-at-a-time (classical: one \
          channel broken, the other closed); `stable` is max Re of the closed-loop poles."
             .into(),
     ));

@@ -41,14 +41,25 @@ pub(crate) fn poles_table(m: &Metrics) -> Block {
     }
 }
 
-pub(crate) fn crossings_table(mg: &Margins) -> Block {
+/// Every crossing of L_x with its margin, phase margins unsigned (distance to -180°)
+/// and the crossings the nutation resonance of `g` adds named as such.
+pub(crate) fn crossings_table(mg: &Margins, g: &crate::model::Gyro) -> Block {
+    use crate::report::crossing::{gain_crossing_name, pm_unsigned_deg};
     let mut rows = Vec::new();
+    let first = mg
+        .gain_crossings
+        .iter()
+        .map(|c| c.freq_hz)
+        .fold(f64::INFINITY, f64::min);
     for c in &mg.gain_crossings {
         let min = mg.phase_margin_hz == Some(c.freq_hz);
         rows.push(vec![
-            "gain crossover (|L_x| = 1)".into(),
+            format!("{} (|L_x| = 1)", gain_crossing_name(g, c.freq_hz, first)),
             sig(c.freq_hz, 6),
-            format!("phase margin {} deg", fixed(c.phase_margin_deg, 2)),
+            format!(
+                "phase margin {} deg",
+                fixed(pm_unsigned_deg(c.phase_margin_deg), 2)
+            ),
             if min { "minimum".into() } else { String::new() },
         ]);
     }
@@ -74,11 +85,13 @@ pub(crate) fn crossings_table(mg: &Margins) -> Block {
 }
 
 /// The closed-loop poles and the stability margins.
-pub(crate) fn stability_section(x: &Ctx) -> Vec<Block> {
+/// The stability margins and robustness sections, and the closed-loop poles section
+/// (for the appendix).
+pub(crate) fn stability_section(x: &Ctx) -> (Vec<Block>, Vec<Block>) {
     let v = &x.v;
     let cat = &x.cat;
-    let mut b: Vec<Block> = Vec::new();
-    b.push(Block::Heading(2, "Closed-loop poles".into()));
+    let mut poles: Vec<Block> = Vec::new();
+    poles.push(Block::Heading(2, "Closed-loop poles".into()));
     let max_re =
         v.m.poles
             .iter()
@@ -88,7 +101,7 @@ pub(crate) fn stability_section(x: &Ctx) -> Vec<Block> {
         v.m.poles
             .iter()
             .min_by(|a, b| a.damping.total_cmp(&b.damping));
-    b.push(Block::Para(format!(
+    poles.push(Block::Para(format!(
         "Roots of the characteristic polynomial A²s⁴D_Q² + (H s D_Q + N_Q)²: {} ({} poles, \
          max Re p = {} 1/s{}).",
         if v.m.stable {
@@ -106,15 +119,17 @@ pub(crate) fn stability_section(x: &Ctx) -> Vec<Block> {
             ))
             .unwrap_or_default()
     )));
-    b.push(poles_table(&v.m));
-    b.push(Block::Heading(2, "Stability margins".into()));
+    poles.push(poles_table(&v.m));
+    let mut b: Vec<Block> = vec![Block::Heading(2, "Stability margins".into())];
     b.push(Block::Para(
         "Loop-at-a-time (classical; what a bench measures by breaking one channel while the \
          other stays closed), L_x(s) = Q (Q + H s)/(A² s⁴ + H s (Q + H s)), ω > 0. Every \
-         crossing counts; the margin is the minimum."
+         crossing counts; the margin is the minimum. A phase margin is the distance of arg \
+         L_x to -180° (mod 360°), unsigned; a nutation re-crossing is a gain crossover the \
+         nutation resonance adds near H/(2πA)."
             .into(),
     ));
-    b.push(crossings_table(&v.m.loop_at_a_time));
+    b.push(crossings_table(&v.m.loop_at_a_time, &x.design.gyro));
     let mg = |m: &Margins| {
         format!(
             "gain {} dB, phase {} deg",
@@ -147,7 +162,7 @@ pub(crate) fn stability_section(x: &Ctx) -> Vec<Block> {
             .into(),
     ));
     b.push(robustness_table(&v.m, cat.as_ref().map(|c| &c.m)));
-    b
+    (b, poles)
 }
 
 /// This design's robustness figures, beside the catalog loop's where there is one.

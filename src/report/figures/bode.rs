@@ -2,6 +2,7 @@
 
 use super::axes::{ceil_to, decade_label, finite_extent, floor_to, tick_label};
 use super::grid::{closed_loop_roots, db, freq_range_hz, grid_hz, wrapped_runs};
+use super::style::dashed_line;
 use super::style::{
     curve, curve_entry, font, legend_box, legend_width, px, solid, std_mesh, svg_of, Chart, Dash,
     Entry, Sample, LEGEND_GAP,
@@ -205,13 +206,13 @@ fn magnitude_panel(
         channel_pair(&mut ch, t, main, cross)?;
     }
     // -3 dB line (bandwidth)
-    ch.draw_series(DashedLineSeries::new(
+    dashed_line(
+        &ch,
         vec![(lo, -3.0), (hi, -3.0)],
         px(3),
         px(4),
         solid(Role::Reference.color(), px(1)),
-    ))
-    .map_err(perr)?;
+    )?;
     if let Some(r) = d.req {
         requirements(&mut ch, r, (lo, hi), ymin)?;
     }
@@ -245,13 +246,13 @@ fn phase_panel(
         .draw()
         .map_err(perr)?;
     for level in [-2.0, 2.0] {
-        ch.draw_series(DashedLineSeries::new(
+        dashed_line(
+            &ch,
             vec![(d.lo, level), (d.hi, level)],
             px(6),
             px(4),
             solid(Role::Reference.color(), px(1)),
-        ))
-        .map_err(perr)?;
+        )?;
     }
     for (t, r) in d.traces.iter().zip(&d.resp).rev() {
         let c = t.role.color();
@@ -298,13 +299,7 @@ fn requirements<'a, 'b: 'a>(
     }
     if let Some(pk) = r.limit(Requirement::PeakDb) {
         let st = solid(red, px(2));
-        ch.draw_series(DashedLineSeries::new(
-            vec![(lo, pk), (hi, pk)],
-            px(8),
-            px(4),
-            st,
-        ))
-        .map_err(perr)?;
+        dashed_line(ch, vec![(lo, pk), (hi, pk)], px(8), px(4), st)?;
     }
     if let Some(pct) = r.limit(Requirement::CrossErrorPct) {
         let l = db(pct / 100.0);

@@ -3,6 +3,7 @@
 
 use super::axes::decade_label;
 use super::grid::{closed_loop_roots, freq_range_hz, grid_hz, requirement_freqs_hz};
+use super::style::dashed_line;
 use super::style::{
     curve, curve_entry, dash_of, font, legend_box, legend_width, px, solid, std_mesh, svg_of,
     Chart, Dash, Entry, Sample, LEGEND_GAP,
@@ -184,13 +185,13 @@ fn point_requirement(
 ) -> PlotResult<()> {
     let red = Role::Requirement.color();
     let (ylo, yhi) = y;
-    ch.draw_series(DashedLineSeries::new(
+    dashed_line(
+        ch,
         vec![(x.0, l), (x.1, l)],
         px(6),
         px(4),
         solid(red, px(1)),
-    ))
-    .map_err(perr)?;
+    )?;
     ch.draw_series(std::iter::once(TriangleMarker::new(
         (at, l),
         px(8),

@@ -65,9 +65,14 @@ where
                     style,
                 ))
                 .map_err(perr)?,
-            Dash::Dashed => chart
-                .draw_series(DashedLineSeries::new(run, px(7), px(5), style))
-                .map_err(perr)?,
+            Dash::Dashed => {
+                // drawn as the sampled solid line is, dashed; the legend entry from an
+                // empty series
+                super::style::draw_simplified(chart, &run, style, dash.pattern(), simplify)?;
+                chart
+                    .draw_series(std::iter::empty::<PathElement<(f64, f64)>>())
+                    .map_err(perr)?
+            }
         };
         if first && !label.is_empty() {
             ann.label(label).legend(move |(x, y)| match dash {

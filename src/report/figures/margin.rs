@@ -6,6 +6,7 @@
 use super::axes::{ceil_to, decade_label, finite_extent, floor_to, tick_label};
 use super::grid::{db, freq_range_hz, grid_hz, wrapped_runs};
 use super::nyquist::Marks;
+use super::style::dashed_line;
 use super::style::{
     curve, curve_entry, finite_runs, font, legend_box, legend_height, legend_width, px, pxi, solid,
     std_mesh, svg_of, Chart, Dash, Entry, Sample, FONT,
@@ -78,6 +79,23 @@ pub fn margin_marks(marks: &[Marks]) -> Vec<MarginMark> {
         }
     }
     v
+}
+
+/// The label of a gain-crossover mark: its phase margin unsigned (distance to -180°),
+/// a crossing the nutation resonance adds named as such.
+fn pm_label(traces: &[Trace], marks: &[MarginMark], m: &MarginMark) -> String {
+    use crate::report::crossing::{is_nutation_recrossing, pm_unsigned_deg};
+    let first = marks
+        .iter()
+        .filter(|o| o.trace == m.trace && o.kind == MarkKind::GainCrossover)
+        .map(|o| o.freq_hz)
+        .fold(f64::INFINITY, f64::min);
+    let pm = fixed(pm_unsigned_deg(m.value), 1);
+    if is_nutation_recrossing(&traces[m.trace].rs.gyro, m.freq_hz, first) {
+        format!("nutation re-crossing, {pm} deg")
+    } else {
+        format!("PM {pm} deg")
+    }
 }
 
 /// The title line of one trace: its minimum GM and PM with their frequencies.
@@ -224,13 +242,7 @@ fn panel_chart<'a, 'b>(
 /// A reference line at level `y` over the frequency range.
 fn level(ch: &mut BodeChart, range: (f64, f64), y: f64) -> PlotResult<()> {
     let st = solid(Role::Reference.color(), px(1));
-    ch.draw_series(DashedLineSeries::new(
-        vec![(range.0, y), (range.1, y)],
-        px(6),
-        px(4),
-        st,
-    ))
-    .map_err(perr)?;
+    dashed_line(ch, vec![(range.0, y), (range.1, y)], px(6), px(4), st)?;
     Ok(())
 }
 
@@ -340,7 +352,7 @@ fn phase_panel(area: &DrawingArea<SvgCanvas, Shift>, p: &Panels) -> PlotResult<(
                     (m.freq_hz, ph),
                     &pix,
                     &mut placed,
-                    format!("PM {} deg", fixed(m.value, 1)),
+                    pm_label(p.traces, p.marks, m),
                     c,
                 )?;
             }
@@ -355,13 +367,13 @@ fn phase_panel(area: &DrawingArea<SvgCanvas, Shift>, p: &Panels) -> PlotResult<(
 
 /// A thin dotted vertical at `f` between the levels `y`.
 fn drop_line(ch: &mut BodeChart, f: f64, y: (f64, f64), c: RGBColor) -> PlotResult<()> {
-    ch.draw_series(DashedLineSeries::new(
+    dashed_line(
+        ch,
         vec![(f, y.0), (f, y.1)],
         px(2),
         px(3),
         solid(c.mix(0.7), px(1)),
-    ))
-    .map_err(perr)?;
+    )?;
     Ok(())
 }
 

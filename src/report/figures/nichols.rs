@@ -6,6 +6,7 @@
 use super::axes::{ceil_to, finite_extent, floor_to};
 use super::grid::{db, grid_hz};
 use super::inner_legend::{labelled_sampled_curve, legend};
+use super::style::dashed_line;
 use super::style::{px, solid, svg_of, Chart, Dash, FONT};
 use super::svg_canvas::SvgCanvas;
 use super::{perr, Marks, PlotResult, Trace};
@@ -190,8 +191,7 @@ fn m_circles(ch: &mut NicholsChart, g: (f64, f64)) -> PlotResult<()> {
             .collect();
         let run = nichols_runs(&pts, g);
         for r in super::style::finite_runs(run) {
-            ch.draw_series(DashedLineSeries::new(r, px(5), px(4), solid(grey, px(1))))
-                .map_err(perr)?;
+            dashed_line(ch, r, px(5), px(4), solid(grey, px(1)))?;
         }
         // Label at the contour's highest point within the band (its top, near -180°).
         let top = pts.iter().filter(|p| p.1.is_finite() && p.1 <= g.1).fold(
@@ -258,6 +258,11 @@ fn mark_crossings(
         let Some(t) = traces.get(ti) else { continue };
         let c = t.role.color();
         lines.push((c, format!("crossings, {}:", t.label)));
+        let first_gc = mg
+            .gain_crossings
+            .iter()
+            .map(|c| c.freq_hz)
+            .fold(f64::INFINITY, f64::min);
         for gc in &mg.gain_crossings {
             n += 1;
             let p = nichols_point(t.rs.loop_at_a_time(Complex64::new(0.0, TAU * gc.freq_hz)));
@@ -265,9 +270,13 @@ fn mark_crossings(
             lines.push((
                 c,
                 format!(
-                    "{n} gain crossover {} Hz: PM {} deg",
+                    "{n} {} {} Hz: PM {} deg",
+                    crate::report::crossing::gain_crossing_name(&t.rs.gyro, gc.freq_hz, first_gc),
                     sig(gc.freq_hz, 4),
-                    fixed(gc.phase_margin_deg, 1)
+                    fixed(
+                        crate::report::crossing::pm_unsigned_deg(gc.phase_margin_deg),
+                        1
+                    )
                 ),
             ));
         }

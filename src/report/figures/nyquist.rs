@@ -3,6 +3,7 @@
 
 use super::axes::decade_label;
 use super::grid::{db, grid_hz};
+use super::style::dashed_line;
 use super::style::{
     curve, curve_entry, finite_runs, font, legend_box, legend_height, legend_width, px, pxi, solid,
     std_mesh, svg_of, Chart, Dash, Entry, Sample,
@@ -211,13 +212,7 @@ fn loop_curves<'a, 'b: 'a>(
         let pos: Vec<(f64, f64)> = z.iter().map(|&v| log_polar(v)).collect();
         let neg: Vec<(f64, f64)> = pos.iter().map(|&(x, y)| (x, -y)).collect();
         for run in finite_runs(neg) {
-            ch.draw_series(DashedLineSeries::new(
-                run,
-                px(4),
-                px(4),
-                solid(c.mix(0.45), px(1)),
-            ))
-            .map_err(perr)?;
+            dashed_line(ch, run, px(4), px(4), solid(c.mix(0.45), px(1)))?;
         }
         curve(ch, pos, c, Dash::Solid)?;
     }
@@ -237,9 +232,14 @@ fn mark_crossings(
         let Some(t) = traces.get(ti) else { continue };
         let c = t.role.color();
         lines.push((c, format!("crossings, {}:", loop_label(traces, ti))));
+        let first = mg
+            .gain_crossings
+            .iter()
+            .map(|c| c.freq_hz)
+            .fold(f64::INFINITY, f64::min);
         for g in &mg.gain_crossings {
             n += 1;
-            lines.push((c, mark_gain_crossing(ch, t.rs, c, n, g)?));
+            lines.push((c, mark_gain_crossing(ch, t.rs, c, n, g, first)?));
         }
         for pc in &mg.phase_crossings {
             n += 1;
@@ -256,6 +256,7 @@ fn mark_gain_crossing(
     c: RGBColor,
     n: usize,
     g: &GainCrossing,
+    first_hz: f64,
 ) -> PlotResult<String> {
     let p = log_polar(rs.loop_at_a_time(Complex64::new(0.0, TAU * g.freq_hz)));
     ch.draw_series(std::iter::once(Circle::new(p, px(6), solid(c, px(2)))))
@@ -267,9 +268,13 @@ fn mark_gain_crossing(
     )))
     .map_err(perr)?;
     Ok(format!(
-        "{n} gain crossover {} Hz: PM {} deg",
+        "{n} {} {} Hz: PM {} deg",
+        crate::report::crossing::gain_crossing_name(&rs.gyro, g.freq_hz, first_hz),
         crate::util::fmt::sig(g.freq_hz, 4),
-        crate::util::fmt::fixed(g.phase_margin_deg, 1)
+        crate::util::fmt::fixed(
+            crate::report::crossing::pm_unsigned_deg(g.phase_margin_deg),
+            1
+        )
     ))
 }
 

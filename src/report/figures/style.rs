@@ -1,7 +1,7 @@
 //! Look of the figures: font, palette, line styles, curves with their legend entries,
 //! the legend box and the SVG canvas.
 
-use super::svg_canvas::SvgCanvas;
+use super::svg_canvas::{DashedPolyline, SvgCanvas};
 use super::{perr, PlotResult, Trace};
 use plotters::chart::MeshStyle;
 use plotters::coord::Shift;
@@ -121,8 +121,7 @@ const SIMPLIFY_TOL: f64 = 0.05 * SCALE as f64;
 /// it is dropped (Douglas-Peucker); the kept points are drawn exactly where they were,
 /// so the line moves by at most 0.05 displayed px, while the SVG writes a fraction of
 /// the points (the curves are sampled for their sharpest bend and their formatting
-/// is most of a figure's time). A dashed line is not simplified: its dashes are laid
-/// along the drawn length, which dropping points would shorten.
+/// is most of a figure's time).
 pub(super) fn canvas_simplified<X, Y>(
     chart: &Chart<'_, '_, X, Y>,
     run: Vec<(f64, f64)>,
@@ -161,17 +160,22 @@ where
 /// style))` (the kept points clamped into the plotting area, as plotters' coordinate
 /// mapping does), from the backend coordinates computed once for the simplification
 /// instead of mapping the kept points again. No series annotation is made (none is
-/// labelled here).
-fn draw_simplified<X, Y>(
+/// labelled here). `simplify` false: every point kept. `dash`: (drawn, left out) canvas
+/// units along the line, none for solid. Dashed, it is one polyline with a dash pattern laid along its drawn
+/// length: the dropped points shorten that length by far less than a dash
+/// ([`SIMPLIFY_TOL`] is a hundredth of a dash), so the dashes fall where they would.
+pub(super) fn draw_simplified<X, Y>(
     chart: &Chart<'_, '_, X, Y>,
     run: &[(f64, f64)],
     style: ShapeStyle,
+    dash: Option<(u32, u32)>,
+    simplify: bool,
 ) -> PlotResult<()>
 where
     X: Ranged<ValueType = f64>,
     Y: Ranged<ValueType = f64>,
 {
-    let (pix, keep) = if run.len() < 3 {
+    let (pix, keep) = if run.len() < 3 || !simplify {
         let pix: Vec<(i32, i32)> = run.iter().map(|p| chart.backend_coord(p)).collect();
         let n = pix.len();
         (pix, vec![true; n])
@@ -186,7 +190,32 @@ where
         .zip(keep)
         .filter_map(|(p, k)| k.then_some((p.0 - rx.start, p.1 - ry.start)))
         .collect();
-    area.draw(&PathElement::new(shifted, style)).map_err(perr)
+    match dash {
+        None => area.draw(&PathElement::new(shifted, style)),
+        Some((on, off)) => area.draw(&DashedPolyline {
+            points: shifted,
+            on,
+            off,
+            style,
+        }),
+    }
+    .map_err(perr)
+}
+
+/// A dashed line through `pts` (finite; a sampled curve is simplified as
+/// [`draw_simplified`] does), `on` canvas units drawn and `off` left out along it.
+pub(super) fn dashed_line<X, Y>(
+    chart: &Chart<'_, '_, X, Y>,
+    pts: Vec<(f64, f64)>,
+    on: u32,
+    off: u32,
+    style: ShapeStyle,
+) -> PlotResult<()>
+where
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    draw_simplified(chart, &pts, style, Some((on, off)), true)
 }
 
 /// Which points of the polyline `xy` to keep so that every dropped one lies within
@@ -248,6 +277,16 @@ pub(super) enum Dash {
     Dashed,
 }
 
+impl Dash {
+    /// Canvas units drawn and left out along a line of this style (none: solid).
+    pub(super) fn pattern(self) -> Option<(u32, u32)> {
+        match self {
+            Dash::Solid => None,
+            Dash::Dashed => Some((px(7), px(5))),
+        }
+    }
+}
+
 /// Dashed for the "loop alone" trace (beside its compensated trace), else solid.
 pub(super) fn dash_of(t: &Trace) -> Dash {
     if t.role == Role::LoopAlone {
@@ -272,14 +311,7 @@ where
 {
     let style = solid(c, px(2));
     for run in finite_runs(pts) {
-        match dash {
-            Dash::Solid => draw_simplified(chart, &run, style)?,
-            Dash::Dashed => {
-                chart
-                    .draw_series(DashedLineSeries::new(run, px(7), px(5), style))
-                    .map_err(perr)?;
-            }
-        }
+        draw_simplified(chart, &run, style, dash.pattern(), true)?;
     }
     Ok(())
 }

@@ -1,0 +1,274 @@
+//! The opening lines of the design report: the verdict and by how much, the worst case
+//! over the tolerance box (or, for a compensated design without tolerances, over the
+//! default manufacturing box), and one line against the catalog loop.
+
+use super::Ctx;
+use crate::report::doc::Block;
+use crate::spec::{Requirement, Tolerances};
+use crate::util::fmt::{sig, sig_trimmed};
+use crate::verify::checks::{Check, Kind};
+
+/// The manufacturing tolerances a compensated design without a `tolerances:` section is
+/// checked over (docs/specs-and-requirements.md, "Default manufacturing box"): rotor
+/// inertia A ±5 %, angular momentum H ±2 %, loop gain K exact (set by the amplifier).
+pub(crate) const DEFAULT_BOX: Tolerances = Tolerances {
+    a_pct: 5.0,
+    h_pct: 2.0,
+    k_pct: 0.0,
+};
+
+/// Samples per axis of the default box (3: the corners, the mid-faces and the nominal).
+const DEFAULT_BOX_PER_AXIS: usize = 3;
+
+/// Signed distance of a check to its limit, in its unit (negative: violated), and
+/// relative to the limit where the limit is not zero.
+fn slack(c: &Check) -> Option<(f64, f64)> {
+    let v = c.value.filter(|v| v.is_finite())?;
+    let d = match c.kind() {
+        Kind::Min => v - c.limit,
+        Kind::Max => c.limit - v,
+    };
+    let rel = if c.limit != 0.0 {
+        d / c.limit.abs()
+    } else {
+        f64::INFINITY
+    };
+    Some((d, rel))
+}
+
+/// "cross_error_pct 0.2977 % against <= 0.35 % (0.05233 % to spare)".
+fn check_words(c: &Check) -> String {
+    let sign = match c.kind() {
+        Kind::Min => ">=",
+        Kind::Max => "<=",
+    };
+    let unit = c.unit();
+    let val = c
+        .value
+        .map(|v| format!("{} {unit}", sig(v, 4)))
+        .unwrap_or_else(|| "no value".into());
+    let tail = match slack(c) {
+        Some((d, _)) if d >= 0.0 => format!("{} {unit} to spare", sig(d, 3)),
+        Some((d, _)) => format!("**short by {} {unit}**", sig(-d, 3)),
+        None if c.met => "met".into(),
+        None => "**not met**".into(),
+    };
+    format!(
+        "`{}` {val} against {sign} {} {unit} ({tail})",
+        c.requirement,
+        sig(c.limit, 4)
+    )
+}
+
+/// The check closest to its limit (relative), stability aside when others exist.
+fn tightest(checks: &[Check]) -> Option<&Check> {
+    checks
+        .iter()
+        .filter(|c| c.requirement != Requirement::Stable)
+        .filter_map(|c| slack(c).map(|s| (c, s.1)))
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+        .map(|(c, _)| c)
+}
+
+/// The verdict in a few words, for the report's title: "met", "NOT MET", "infeasible".
+pub(crate) fn verdict_word(x: &Ctx) -> &'static str {
+    if x.rec.status.as_deref() == Some("infeasible") {
+        "infeasible"
+    } else if x.met {
+        "met"
+    } else {
+        "NOT MET"
+    }
+}
+
+/// The verdict paragraph: met, not met or infeasible, and by how much.
+fn verdict_para(x: &Ctx) -> Block {
+    let chk = &x.v.chk;
+    let failed: Vec<&Check> = chk.iter().filter(|c| !c.met).collect();
+    let head = match verdict_word(x) {
+        "infeasible" => format!(
+            "**Verdict: infeasible** — the synthesis found no loop meeting every \
+             requirement; the best loop found fails {} of {}",
+            failed.len(),
+            chk.len()
+        ),
+        "met" => format!(
+            "**Verdict: met** — all {} requirements pass (re-verified)",
+            chk.len()
+        ),
+        _ => format!(
+            "**Verdict: NOT MET** — {} of {} requirements fail",
+            failed.len(),
+            chk.len()
+        ),
+    };
+    let detail = if failed.is_empty() {
+        tightest(chk)
+            .map(|c| format!("; the tightest: {}", check_words(c)))
+            .unwrap_or_default()
+    } else {
+        format!(
+            ": {}",
+            failed
+                .iter()
+                .map(|c| check_words(c))
+                .collect::<Vec<_>>()
+                .join("; ")
+        )
+    };
+    Block::Para(format!("{head}{detail}."))
+}
+
+/// The worst case over the design's tolerance box, as the synthesis recorded it.
+fn recorded_worst_para(x: &Ctx) -> Option<Block> {
+    let r = x.rec.robust.as_ref()?;
+    let list = r.worst_checks.as_ref()?;
+    let t = &r.tolerances;
+    let pct = |v: Option<f64>| sig_trimmed(v.unwrap_or(0.0), 3);
+    let failing: Vec<_> = list.iter().filter(|c| !c.met).collect();
+    let cross = list.iter().find(|c| c.requirement == "cross_error_pct");
+    let words = |c: &crate::format::design::CheckRecord| {
+        let sign = if c.kind == "min" { ">=" } else { "<=" };
+        format!(
+            "`{}` {} {} against {sign} {} {} ({}){}",
+            c.requirement,
+            sig(c.value.0, 4),
+            c.unit,
+            sig(c.limit.0, 4),
+            c.unit,
+            c.note.trim_start_matches("worst over the box "),
+            if c.met { "" } else { " **FAIL**" }
+        )
+    };
+    let mut s = format!(
+        "**Worst case over the tolerance box** (A ±{} %, H ±{} %, K ±{} %; {} plants \
+         verified, recorded by the synthesis): {}",
+        pct(t.a_pct),
+        pct(t.h_pct),
+        pct(t.k_pct),
+        r.samples
+            .map(|n| n.to_string())
+            .unwrap_or_else(|| "-".into()),
+        if failing.is_empty() {
+            "every requirement holds".to_string()
+        } else {
+            format!("**{} requirement(s) fail**", failing.len())
+        }
+    );
+    let mut shown: Vec<String> = failing.iter().map(|c| words(c)).collect();
+    if let Some(c) = cross.filter(|c| c.met) {
+        shown.insert(0, words(c));
+    }
+    if !shown.is_empty() {
+        s += &format!("; {}", shown.join("; "));
+    }
+    if !r.all_stable {
+        s += "; **some plants of the box are unstable**";
+    }
+    s += ". Nominal values are in the table below.";
+    Some(Block::Para(s))
+}
+
+/// A compensated design without tolerances: its fixed compensator checked over the
+/// default manufacturing box.
+fn default_box_para(x: &Ctx) -> Option<Block> {
+    if x.rec.robust.is_some() || x.design.compensator.is_none() {
+        return None;
+    }
+    let bw = crate::verify::robust::box_worst(
+        &x.design.gyro,
+        &x.design.controller,
+        x.design.compensator.as_ref(),
+        &x.v.req,
+        &DEFAULT_BOX,
+        DEFAULT_BOX_PER_AXIS,
+        None,
+    );
+    let t = &DEFAULT_BOX;
+    let failing: Vec<&Check> = bw.checks.iter().filter(|c| !c.met).collect();
+    let cross = bw
+        .checks
+        .iter()
+        .find(|c| c.requirement == Requirement::CrossErrorPct);
+    let place = |c: &Check| c.note.replace("worst over the box ", "");
+    let mut shown: Vec<String> = failing
+        .iter()
+        .map(|c| format!("{} ({})", check_words(c), place(c)))
+        .collect();
+    if let Some(c) = cross.filter(|c| c.met) {
+        shown.insert(0, format!("{} ({})", check_words(c), place(c)));
+    }
+    let mut s = format!(
+        "**Over the default manufacturing tolerances** (the design file states none; A \
+         ±{} %, H ±{} %, K ±{} %, {} plants, the compensator fixed): {}",
+        sig_trimmed(t.a_pct, 3),
+        sig_trimmed(t.h_pct, 3),
+        sig_trimmed(t.k_pct, 3),
+        bw.samples,
+        if failing.is_empty() {
+            "every requirement still holds".to_string()
+        } else {
+            "**the design does not hold on every unit inside these tolerances**".to_string()
+        }
+    );
+    if !shown.is_empty() {
+        s += &format!(": {}", shown.join("; "));
+    }
+    if !bw.all_stable {
+        s += "; **some plants of the box are unstable**";
+    }
+    s += ". State `tolerances:` in the spec to design for them.";
+    Some(Block::Para(s))
+}
+
+/// One line against the catalog loop of the design's gyro.
+fn catalog_para(x: &Ctx) -> Block {
+    let Some(cat) = &x.cat else {
+        return Block::Para(format!(
+            "No catalog loop (Table 1) for the gyro {} to compare with.",
+            x.design.gyro.name
+        ));
+    };
+    if x.cat_same {
+        return Block::Para("This design is the catalog loop (Table 1) itself.".into());
+    }
+    let failing: Vec<String> = cat.chk.iter().filter(|c| !c.met).map(check_words).collect();
+    let cross = |v: &crate::report::verified::Verified| {
+        v.chk
+            .iter()
+            .find(|c| c.requirement == Requirement::CrossErrorPct)
+            .and_then(|c| c.value)
+    };
+    let mut s = format!(
+        "Against the catalog loop (Table 1) of {}: it {}",
+        x.design.gyro.name,
+        if failing.is_empty() {
+            format!("meets all {} requirements too", cat.chk.len())
+        } else {
+            format!(
+                "fails {} of {} ({})",
+                failing.len(),
+                cat.chk.len(),
+                failing.join("; ")
+            )
+        }
+    );
+    if let (Some(a), Some(b)) = (cross(&x.v), cross(cat)) {
+        s += &format!(
+            "; cross error {} % here against {} % there",
+            sig(a, 4),
+            sig(b, 4)
+        );
+    }
+    s += ".";
+    Block::Para(s)
+}
+
+/// The opening blocks: verdict, worst case, catalog line.
+pub(crate) fn verdict_blocks(x: &Ctx) -> Vec<Block> {
+    let mut b = vec![verdict_para(x)];
+    b.extend(recorded_worst_para(x));
+    b.extend(default_box_para(x));
+    b.push(catalog_para(x));
+    b
+}
