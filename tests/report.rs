@@ -596,13 +596,31 @@ fn margin_figure_lists_the_verifiers_crossings() {
     let rs = dtg_synth::model::RateSensor::new(e.gyro, e.lp);
     let m = dtg_synth::verify::loop_at_a_time_margins(&rs);
     let mut want: Vec<String> = Vec::new();
+    // phase margins unsigned (distance to -180° mod 360), the crossings within 10 % of
+    // the nutation frequency H/(2πA) above the first one named re-crossings
+    let nut_hz = rs.gyro.h / rs.gyro.a / std::f64::consts::TAU;
+    let first = m.gain_crossings[0].freq_hz;
     for g in m.gain_crossings.iter().filter(|g| g.freq_hz > 0.0) {
+        let near = g.freq_hz > first && (g.freq_hz / nut_hz - 1.0).abs() <= 0.1;
         want.push(format!(
-            "gain crossover {} Hz: PM {} deg",
+            "{} {} Hz: PM {} deg",
+            if near {
+                "nutation re-crossing"
+            } else {
+                "gain crossover"
+            },
             sig(g.freq_hz, 4),
-            fixed(g.phase_margin_deg, 1)
+            fixed(
+                ((g.phase_margin_deg + 180.0).rem_euclid(360.0) - 180.0).abs(),
+                1
+            )
         ));
     }
+    assert_eq!(
+        want.len(),
+        3,
+        "MG-4's catalog loop: crossover and two re-crossings"
+    );
     for p in m.phase_crossings.iter().filter(|p| p.freq_hz > 0.0) {
         want.push(format!(
             "phase crossover {} Hz: GM {} dB",
@@ -612,7 +630,15 @@ fn margin_figure_lists_the_verifiers_crossings() {
     }
     let listed: Vec<&String> = texts
         .iter()
-        .filter(|t| t.starts_with("gain crossover") || t.starts_with("phase crossover"))
+        .filter(|t| {
+            [
+                "gain crossover ",
+                "nutation re-crossing ",
+                "phase crossover ",
+            ]
+            .iter()
+            .any(|p| t.starts_with(p))
+        })
         .collect();
     assert_eq!(listed, want.iter().collect::<Vec<_>>());
     let title = format!(
@@ -702,7 +728,7 @@ fn worst_case_comes_first() {
         "{}",
         &md[w..w + 300]
     );
-    assert!(md[w..].contains("`cross_error_pct` 0.2977 % against <= 0.35 %"));
+    assert!(md[w..].contains("`cross_error_pct` 0.2977 % against <= 0.3500 %"));
     let md = rep_of("mg4_comp");
     let w = md
         .find("**Over the default manufacturing tolerances**")

@@ -502,7 +502,7 @@ fn side_list(
     };
     for s in [
         "filled: the minimum margin",
-        "PM = wrap(arg L_x + 180 deg)",
+        "PM = |wrap(arg L_x + 180 deg)|",
         "GM = -20 log10 |L_x| at arg L_x = 180 deg",
     ] {
         text(s, y, BLACK)?;
@@ -524,11 +524,19 @@ fn side_list(
             last = m.trace;
         }
         let s = match m.kind {
-            MarkKind::GainCrossover => format!(
-                "gain crossover {} Hz: PM {} deg",
-                sig(m.freq_hz, 4),
-                fixed(m.value, 1)
-            ),
+            MarkKind::GainCrossover => {
+                let first = marks
+                    .iter()
+                    .filter(|o| o.trace == m.trace && o.kind == MarkKind::GainCrossover)
+                    .map(|o| o.freq_hz)
+                    .fold(f64::INFINITY, f64::min);
+                format!(
+                    "{} {} Hz: PM {} deg",
+                    crate::report::crossing::gain_crossing_name(&t.rs.gyro, m.freq_hz, first),
+                    sig(m.freq_hz, 4),
+                    fixed(crate::report::crossing::pm_unsigned_deg(m.value), 1)
+                )
+            }
             MarkKind::PhaseCrossover => format!(
                 "phase crossover {} Hz: GM {} dB",
                 sig(m.freq_hz, 4),
