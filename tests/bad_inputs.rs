@@ -352,7 +352,7 @@ fn catalogue() -> Vec<Case> {
             Synth,
             "name: a\ngyro: MG-4\nrequirements: {phase_margin_deg: 180}\n",
             1,
-            &["t.yaml:3: field `requirements.phase_margin_deg`: must be in [0, 180) degrees, found 180"],
+            &["t.yaml:3: field `requirements.phase_margin_deg`: must be in [0, 180) deg, found 180"],
         ),
         case(
             "tolerance of 50 %",

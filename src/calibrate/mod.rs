@@ -13,6 +13,7 @@
 mod compensate;
 mod fit;
 pub mod judge;
+pub mod observe;
 pub mod resolution;
 pub mod study;
 mod unit;

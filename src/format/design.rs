@@ -8,8 +8,8 @@
 //! value here.
 
 use crate::spec::{Objective, Requirement, Requirements, Spec};
-use crate::synthesis::{bounds_hit, ActiveConstraint, ActiveKind, BoundSide, Synthesis};
-use crate::verify::checks::{shortfalls, Check};
+use crate::synthesis::{why_not_met, ActiveConstraint, ActiveKind, BoundSide, Synthesis};
+use crate::verify::checks::Check;
 use serde::de::{DeserializeOwned, Deserializer};
 use serde::{Deserialize, Serialize, Serializer};
 use serde_json::{Map, Value};
@@ -505,7 +505,7 @@ impl DesignRecord {
 }
 
 fn gyro_record(spec: &Spec) -> GyroRecord {
-    if crate::verify::catalog::catalog_loop(spec).is_some() {
+    if crate::model::catalog::loop_of(&spec.gyro).is_some() {
         return GyroRecord::Catalog(spec.gyro.name.clone());
     }
     let g = &spec.gyro;
@@ -536,13 +536,13 @@ impl DiscreteRecord {
     }
 }
 
-/// Why a synthesis is infeasible, as `design.yaml` records it: the binding requirements,
-/// the search bounds the loop ended on, the compensator that could not be designed.
+/// Why a synthesis is infeasible, as `design.yaml` records it ([`why_not_met`]).
 pub fn infeasibility(spec: &Spec, r: &Synthesis) -> Infeasibility {
+    let w = why_not_met(spec, r);
     Infeasibility {
-        binding: shortfalls(&r.checks)
+        binding: w
+            .binding
             .iter()
-            .filter(|s| s.binding)
             .map(|s| ShortfallRecord {
                 requirement: s.requirement.key().to_string(),
                 limit: Num(s.limit),
@@ -552,8 +552,8 @@ pub fn infeasibility(spec: &Spec, r: &Synthesis) -> Infeasibility {
                 met: s.met,
             })
             .collect(),
-        search_bounds_hit: bounds_hit(spec, &r.controller),
-        compensator: r.compensator_failure.as_ref().map(ToString::to_string),
+        search_bounds_hit: w.search_bounds_hit,
+        compensator: w.compensator.as_ref().map(ToString::to_string),
     }
 }
 

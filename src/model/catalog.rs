@@ -99,6 +99,11 @@ pub fn find(name: &str) -> Option<CatalogEntry> {
     all().into_iter().find(|e| key(&e.gyro.name) == key(name))
 }
 
+/// The catalog loop of `gyro` when it is a catalog gyro (its name and the same parameters).
+pub fn loop_of(gyro: &Gyro) -> Option<LoopParams> {
+    find(&gyro.name).filter(|e| e.gyro == *gyro).map(|e| e.lp)
+}
+
 /// The catalog names, for error messages.
 pub fn names() -> Vec<&'static str> {
     TABLE1.iter().map(|t| t.0).collect()

@@ -1,7 +1,7 @@
 //! The text of `dtg-synth bench-record RECORD`: a bench record's setup and one line per
 //! test (form a: the sine fit of each voltage at the test frequency; form b: its rows).
 
-use crate::format::record::{self, Record};
+use crate::format::record::Record;
 use crate::util::quote::terminal;
 use std::fmt::Write as _;
 
@@ -12,7 +12,7 @@ pub fn record_text(file: &str, rec: &Record) -> String {
             let n: usize = data.iter().map(|d| d.t_s.len()).sum();
             (
                 header,
-                record::response_rows(header, data),
+                crate::calibrate::observe::response_rows(header, data),
                 format!("time series, {} tests, {n} samples", header.tests.len()),
             )
         }

@@ -61,18 +61,8 @@ pub const FREQUENCY: Range = range(1e-6, 1e7, "Hz");
 pub const BAND_LOWER_EDGE: Range = range(0.0, 1e7, "Hz");
 /// Sample rate of the discrete compensator, Hz.
 pub const SAMPLE_RATE: Range = range(1e-6, 1e10, "Hz");
-/// Gain margin and peak requirements, dB.
-pub const DECIBELS: Range = range(0.0, 200.0, "dB");
 /// Bound on the compensator's high-frequency gain, dB.
 pub const COMPENSATOR_GAIN_DB: Range = range(-200.0, 200.0, "dB");
-/// Cross-channel error requirement, percent of the input rate.
-pub const CROSS_ERROR_PCT: Range = range(1e-9, 1e4, "%");
-/// Overshoot requirement, percent.
-pub const OVERSHOOT_PCT: Range = range(0.0, 1e4, "%");
-/// Minimum damping ratio of the closed-loop poles.
-pub const DAMPING: Range = range(0.0, 1.0, "");
-/// Minimum decay rate of the closed-loop poles, 1/s.
-pub const DECAY_RATE: Range = range(0.0, 1e9, "1/s");
 /// Main-channel tolerance of the compensator design, percent.
 pub const MAIN_TOLERANCE_PCT: Range = range(1e-6, 100.0, "%");
 /// Nonzero coefficients of a design file's compensator C(s), in magnitude.
@@ -188,67 +178,22 @@ fn check_below_cap(x: f64, cap: f64, unit: &'static str) -> Result<f64, ValueErr
     Ok(x)
 }
 
-/// A phase-margin requirement, degrees: in [0, 180).
-pub fn check_phase_margin(x: f64) -> Result<f64, ValueError> {
-    check_below_cap(x, 180.0, "degrees")
-}
-
-/// A disk-margin phase requirement, degrees: in [0, 90) (2 atan(α/2) < 90° for every α
-/// a loop with a finite sensitivity peak can have).
-pub fn check_disk_phase_margin(x: f64) -> Result<f64, ValueError> {
-    check_below_cap(x, 90.0, "degrees")
-}
-
 /// A parameter tolerance, percent: in [0, 50).
 pub fn check_tolerance_pct(x: f64) -> Result<f64, ValueError> {
     check_below_cap(x, 50.0, "percent")
 }
 
-/// The limit of a stated requirement: in its plausible range (phase margins: [0, 180),
-/// disk phase margin [0, 90)).
+/// The limit of a stated requirement: in its row's plausible range
+/// ([`super::requirement::Plausible`]).
 pub fn check_limit(r: Requirement, x: f64) -> Result<f64, ValueError> {
-    match r {
-        Requirement::Stable => check_finite(x),
-        Requirement::BandwidthHz => FREQUENCY.check(x),
-        Requirement::GainMarginDb
-        | Requirement::PeakDb
-        | Requirement::SimultaneousGainMarginDb
-        | Requirement::DiskMarginDb
-        | Requirement::SensitivityPeakDb
-        | Requirement::ComplementaryPeakDb => DECIBELS.check(x),
-        Requirement::PhaseMarginDeg | Requirement::SimultaneousPhaseMarginDeg => {
-            check_phase_margin(x)
-        }
-        Requirement::DiskMarginDeg => check_disk_phase_margin(x),
-        Requirement::CrossErrorPct => CROSS_ERROR_PCT.check(x),
-        Requirement::OvershootPct => OVERSHOOT_PCT.check(x),
-        Requirement::MinDamping => DAMPING.check(x),
-        Requirement::MinDecayRatePerS => DECAY_RATE.check(x),
-    }
+    r.row().check_limit(x)
 }
 
 /// The bounds [lo, hi] that [`check_limit`] accepts for a stated requirement, its unit, and
 /// whether hi itself is excluded (the phase margins): what `dtg-synth init` and `--help`
 /// print (a unit test holds the two together).
 pub fn limit_bounds(r: Requirement) -> (Range, bool) {
-    match r {
-        Requirement::Stable => (range(f64::NEG_INFINITY, f64::INFINITY, "1/s"), false),
-        Requirement::BandwidthHz => (FREQUENCY, false),
-        Requirement::GainMarginDb
-        | Requirement::PeakDb
-        | Requirement::SimultaneousGainMarginDb
-        | Requirement::DiskMarginDb
-        | Requirement::SensitivityPeakDb
-        | Requirement::ComplementaryPeakDb => (DECIBELS, false),
-        Requirement::PhaseMarginDeg | Requirement::SimultaneousPhaseMarginDeg => {
-            (range(0.0, 180.0, "deg"), true)
-        }
-        Requirement::DiskMarginDeg => (range(0.0, 90.0, "deg"), true),
-        Requirement::CrossErrorPct => (CROSS_ERROR_PCT, false),
-        Requirement::OvershootPct => (OVERSHOOT_PCT, false),
-        Requirement::MinDamping => (DAMPING, false),
-        Requirement::MinDecayRatePerS => (DECAY_RATE, false),
-    }
+    (r.row().range(), r.row().plausible.hi_excluded)
 }
 
 /// Numbers in messages: plain where readable, scientific otherwise.

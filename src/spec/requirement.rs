@@ -5,6 +5,7 @@
 //! limit in `spec::Requirements`, its check in `verify::checks` and its gridded figure in
 //! the synthesis evaluator (docs/development.md, "A new requirement").
 
+use super::ranges::{Range, ValueError};
 use serde::Serialize;
 
 /// Whether a requirement is a lower (`Min`) or an upper (`Max`) bound.
@@ -114,12 +115,74 @@ pub struct Row {
     pub gridded: Gridded,
     /// Figure units (or ln of the ratio) per unit of the gridded constraint.
     pub scale: f64,
+    /// The limits a spec may state (in the row's unit).
+    pub plausible: Plausible,
+}
+
+/// The limits a spec may state for a requirement: a plausible range, its upper end
+/// excluded for the phase margins ([0, 180) and the disk phase margin's [0, 90)).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Plausible {
+    pub lo: f64,
+    pub hi: f64,
+    pub hi_excluded: bool,
+}
+
+impl Plausible {
+    const fn closed(lo: f64, hi: f64) -> Self {
+        Self {
+            lo,
+            hi,
+            hi_excluded: false,
+        }
+    }
+
+    const fn below(hi: f64) -> Self {
+        Self {
+            lo: 0.0,
+            hi,
+            hi_excluded: true,
+        }
+    }
+}
+
+impl Row {
+    /// The plausible range of the limit, in the row's unit.
+    pub fn range(&self) -> Range {
+        Range {
+            lo: self.plausible.lo,
+            hi: self.plausible.hi,
+            unit: self.unit,
+        }
+    }
+
+    /// `x` if it is a limit a spec may state ([`Plausible`]).
+    pub fn check_limit(&self, x: f64) -> Result<f64, ValueError> {
+        if !x.is_finite() {
+            return Err(ValueError::NotFinite(x));
+        }
+        if self.plausible.hi_excluded {
+            if x < 0.0 {
+                return Err(ValueError::Negative(x));
+            }
+            if x >= self.plausible.hi {
+                return Err(ValueError::AtOrAboveCap {
+                    cap: self.plausible.hi,
+                    unit: self.unit,
+                    found: x,
+                });
+            }
+            return Ok(x);
+        }
+        self.range().check(x)
+    }
 }
 
 /// Gain and phase margins count up to this much above their limits (dB, degrees).
 const GAIN_CAP_DB: f64 = 30.0;
 const PHASE_CAP_DEG: f64 = 90.0;
 
+#[allow(clippy::too_many_arguments)] // one argument per column of the table
 const fn row(
     requirement: Requirement,
     key: &'static str,
@@ -128,6 +191,7 @@ const fn row(
     label: &'static str,
     gridded: Gridded,
     scale: f64,
+    plausible: Plausible,
 ) -> Row {
     Row {
         requirement,
@@ -137,11 +201,14 @@ const fn row(
         label,
         gridded,
         scale,
+        plausible,
     }
 }
 
 /// The requirements, one row each, in the order of [`Requirement`]: key, unit, kind,
-/// report label, gridded constraint, scale.
+/// report label, gridded constraint, scale, plausible limits. The plausible ranges are
+/// wide on purpose: a limit outside one is absurd (a bandwidth of 1e8 Hz, a gain margin of
+/// 300 dB), not merely hard.
 #[rustfmt::skip]
 pub const ROWS: [Row; 15] = {
     use Gridded::*;
@@ -149,22 +216,28 @@ pub const ROWS: [Row; 15] = {
     use Requirement as R;
     const GM: Gridded = LowerCapped { cap: GAIN_CAP_DB };
     const PM: Gridded = LowerCapped { cap: PHASE_CAP_DEG };
+    const ANY: Plausible = Plausible::closed(f64::NEG_INFINITY, f64::INFINITY);
+    const HZ: Plausible = Plausible::closed(1e-6, 1e7);
+    const DB: Plausible = Plausible::closed(0.0, 200.0);
+    const DEG: Plausible = Plausible::below(180.0);
+    const PCT: Plausible = Plausible::closed(0.0, 1e4);
     [
-        row(R::Stable, "stable", "1/s", Max, "max Re of the poles", None, 1.0),
-        row(R::BandwidthHz, "bandwidth_hz", "Hz", Min, "bandwidth", LowerRatio { factor: 1.0005 }, 0.1),
-        row(R::GainMarginDb, "gain_margin_db", "dB", Min, "gain margin (loop-at-a-time)", GM, 3.0),
-        row(R::PhaseMarginDeg, "phase_margin_deg", "deg", Min, "phase margin (loop-at-a-time)", PM, 10.0),
-        row(R::CrossErrorPct, "cross_error_pct", "%", Max, "cross error", UpperRatio { factor: 0.9995 }, 0.1),
-        row(R::PeakDb, "peak_db", "dB", Max, "peak of main", Upper, 1.0),
-        row(R::OvershootPct, "overshoot_pct", "%", Max, "step overshoot", Upper, 5.0),
-        row(R::SimultaneousGainMarginDb, "simultaneous_gain_margin_db", "dB", Min, "gain margin (simultaneous)", GM, 3.0),
-        row(R::SimultaneousPhaseMarginDeg, "simultaneous_phase_margin_deg", "deg", Min, "phase margin (simultaneous)", PM, 10.0),
-        row(R::DiskMarginDb, "disk_margin_db", "dB", Min, "disk margin (balanced), gain", GM, 3.0),
-        row(R::DiskMarginDeg, "disk_margin_deg", "deg", Min, "disk margin (balanced), phase", PM, 10.0),
-        row(R::SensitivityPeakDb, "sensitivity_peak_db", "dB", Max, "sensitivity peak σ_max(S)", Upper, 1.0),
-        row(R::ComplementaryPeakDb, "complementary_peak_db", "dB", Max, "complementary peak σ_max(T)", Upper, 1.0),
-        row(R::MinDamping, "min_damping", "", Min, "least damping ratio of the poles", Lower { back_off: 0.002 }, 0.05),
-        row(R::MinDecayRatePerS, "min_decay_rate_per_s", "1/s", Min, "decay rate of the slowest mode", LowerRatio { factor: 1.0005 }, 0.1),
+        row(R::Stable, "stable", "1/s", Max, "max Re of the poles", None, 1.0, ANY),
+        row(R::BandwidthHz, "bandwidth_hz", "Hz", Min, "bandwidth", LowerRatio { factor: 1.0005 }, 0.1, HZ),
+        row(R::GainMarginDb, "gain_margin_db", "dB", Min, "gain margin (loop-at-a-time)", GM, 3.0, DB),
+        row(R::PhaseMarginDeg, "phase_margin_deg", "deg", Min, "phase margin (loop-at-a-time)", PM, 10.0, DEG),
+        row(R::CrossErrorPct, "cross_error_pct", "%", Max, "cross error", UpperRatio { factor: 0.9995 }, 0.1, Plausible::closed(1e-9, 1e4)),
+        row(R::PeakDb, "peak_db", "dB", Max, "peak of main", Upper, 1.0, DB),
+        row(R::OvershootPct, "overshoot_pct", "%", Max, "step overshoot", Upper, 5.0, PCT),
+        row(R::SimultaneousGainMarginDb, "simultaneous_gain_margin_db", "dB", Min, "gain margin (simultaneous)", GM, 3.0, DB),
+        row(R::SimultaneousPhaseMarginDeg, "simultaneous_phase_margin_deg", "deg", Min, "phase margin (simultaneous)", PM, 10.0, DEG),
+        row(R::DiskMarginDb, "disk_margin_db", "dB", Min, "disk margin (balanced), gain", GM, 3.0, DB),
+        // 2 atan(α/2) < 90° for every α a loop with a finite sensitivity peak can have.
+        row(R::DiskMarginDeg, "disk_margin_deg", "deg", Min, "disk margin (balanced), phase", PM, 10.0, Plausible::below(90.0)),
+        row(R::SensitivityPeakDb, "sensitivity_peak_db", "dB", Max, "sensitivity peak σ_max(S)", Upper, 1.0, DB),
+        row(R::ComplementaryPeakDb, "complementary_peak_db", "dB", Max, "complementary peak σ_max(T)", Upper, 1.0, DB),
+        row(R::MinDamping, "min_damping", "", Min, "least damping ratio of the poles", Lower { back_off: 0.002 }, 0.05, Plausible::closed(0.0, 1.0)),
+        row(R::MinDecayRatePerS, "min_decay_rate_per_s", "1/s", Min, "decay rate of the slowest mode", LowerRatio { factor: 1.0005 }, 0.1, Plausible::closed(0.0, 1e9)),
     ]
 };
 

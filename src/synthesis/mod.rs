@@ -51,6 +51,7 @@ mod slp;
 mod step_fast;
 #[cfg(test)]
 mod tests;
+mod verdict;
 mod warm_roots;
 
 pub use cancel::synthesize_cancellable;
@@ -59,6 +60,7 @@ pub use search::search_key;
 pub use sensitivity::{ActiveConstraint, ActiveKind, BoundSide, LoopParam};
 pub use settings::Settings;
 pub use shared::SharedSearches;
+pub use verdict::{why_not_met, WhyNotMet};
 
 use crate::model::Controller;
 use crate::spec::Spec;

@@ -9,9 +9,7 @@ use crate::verify::{self, Metrics};
 
 /// The catalog loop of the spec's gyro, when the gyro is a catalog one (same parameters).
 pub fn catalog_loop(spec: &Spec) -> Option<LoopParams> {
-    catalog::find(&spec.gyro.name)
-        .filter(|e| e.gyro == spec.gyro)
-        .map(|e| e.lp)
+    catalog::loop_of(&spec.gyro)
 }
 
 /// The catalog loop verified against the same requirements.

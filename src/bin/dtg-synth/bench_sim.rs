@@ -158,7 +158,7 @@ fn plan_points(
 fn frequency_response_form(rec: Record) -> Record {
     match &rec {
         Record::TimeSeries { header, data, .. } => {
-            let rows = record::response_rows(header, data);
+            let rows = dtg_synth::calibrate::observe::response_rows(header, data);
             let mut h = header.clone();
             h.form = record::Form::FrequencyResponse;
             h.tests.clear();

@@ -38,7 +38,7 @@ pub(crate) fn run_calibrate(
     let header = match &rec {
         Record::TimeSeries { header, .. } | Record::FrequencyResponse { header, .. } => header,
     };
-    match record::check_setup(header, &design) {
+    match dtg_synth::calibrate::observe::check_setup(header, &design) {
         Ok(warnings) => {
             for w in warnings {
                 eprintln!("warning: {rf}: {w}");
@@ -46,7 +46,7 @@ pub(crate) fn run_calibrate(
         }
         Err(e) => return fail(format!("{rf}: {e} ({df})")),
     }
-    let observed = match record::observations(&rec) {
+    let observed = match dtg_synth::calibrate::observe::observations(&rec) {
         Ok(o) => o,
         Err(e) => return fail(format!("{rf}: {e}")),
     };

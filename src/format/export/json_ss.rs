@@ -2,8 +2,8 @@
 //! (format `dtg-synth-ss`, version 1). Matrices are arrays of rows; numbers are serde_json's
 //! shortest round-trip form.
 
-use super::ss::StateSpace;
 use super::{params, Model};
+use crate::model::realization::StateSpace;
 use serde_json::{json, Value};
 
 /// Format name and version of the document.

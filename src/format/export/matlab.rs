@@ -3,8 +3,8 @@
 //! `connect` with an analysis point at the x torquer (`getLoopTransfer` gives L_x), and the
 //! dtg-synth realizations for comparison. It prints margins, bandwidth and cross error.
 
-use super::ss::StateSpace;
 use super::{header_lines, num, nums, params, Model};
+use crate::model::realization::StateSpace;
 use crate::util::quote::{matlab_comment, matlab_str};
 use std::fmt::Write as _;
 

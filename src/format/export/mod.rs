@@ -2,7 +2,7 @@
 //! of state-space matrices, each rebuilding the real 2×2 plant (eqs. 1-2), the loop Q(s),
 //! the compensator, the closed loop and the loop-at-a-time L_x.
 //!
-//! The realizations are built here (`ss`), not by the target tool, so that every export
+//! The realizations are the model's (`model::realization`), not the target tool's, so that every export
 //! carries the same matrices; the scripts rebuild the interconnection themselves with the
 //! tool's own `feedback`/`connect` and can compare. Numbers are written with Rust's shortest
 //! round-trip formatting (`{:e}`): parsing them back gives the same f64. The output is a
@@ -11,11 +11,10 @@
 mod json_ss;
 mod matlab;
 mod python_control;
-pub mod ss;
 
+use crate::model::realization::{self as ss, StateSpace};
 use crate::model::{Compensator, RateSensor};
 use crate::spec::{cross_report_freqs, DesignFile, Requirements};
-use ss::StateSpace;
 
 /// What `dtg-synth export --to` writes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -192,19 +191,6 @@ mod tests {
         ] {
             assert_eq!(num(x).parse::<f64>().unwrap().to_bits(), x.to_bits());
         }
-    }
-
-    #[test]
-    fn ccf_matches_the_transfer_function() {
-        // C(s) = (2 s² + 3 s + 4)/(5 s² + 6 s + 7): D = 2/5, at s = j: hand value.
-        let g = ss::ccf(&[2.0, 3.0, 4.0], &[5.0, 6.0, 7.0], "c");
-        let s = num_complex::Complex64::new(0.0, 1.0);
-        let want = (2.0 * s * s + 3.0 * s + 4.0) / (5.0 * s * s + 6.0 * s + 7.0);
-        // (sI − A)^-1 B for the 2-state companion: [1, s]ᵀ / (s² + a1 s + a0).
-        let (a0, a1) = (-g.a[1][0], -g.a[1][1]);
-        let den = s * s + a1 * s + a0;
-        let got = (g.c[0][0] + g.c[0][1] * s) / den + g.d[0][0];
-        assert!((got - want).norm() < 1e-15 * want.norm(), "{got} vs {want}");
     }
 
     /// C (sI − A)^-1 B + D, entry (i, j), by nalgebra's LU.

@@ -6,8 +6,8 @@
 //! peak and settling time), computed by python-control from its own interconnection of the
 //! plant and the controller.
 
-use super::ss::StateSpace;
 use super::{header_lines, num, nums, params, Model};
+use crate::model::realization::StateSpace;
 use crate::util::quote::{python_comment, python_str};
 use std::fmt::Write as _;
 

@@ -305,3 +305,21 @@ pub fn series(first: &StateSpace, second: &StateSpace) -> StateSpace {
         outputs: second.outputs.clone(),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ccf_matches_the_transfer_function() {
+        // C(s) = (2 s² + 3 s + 4)/(5 s² + 6 s + 7): D = 2/5, at s = j: hand value.
+        let g = ccf(&[2.0, 3.0, 4.0], &[5.0, 6.0, 7.0], "c");
+        let s = num_complex::Complex64::new(0.0, 1.0);
+        let want = (2.0 * s * s + 3.0 * s + 4.0) / (5.0 * s * s + 6.0 * s + 7.0);
+        // (sI − A)^-1 B for the 2-state companion: [1, s]ᵀ / (s² + a1 s + a0).
+        let (a0, a1) = (-g.a[1][0], -g.a[1][1]);
+        let den = s * s + a1 * s + a0;
+        let got = (g.c[0][0] + g.c[0][1] * s) / den + g.d[0][0];
+        assert!((got - want).norm() < 1e-15 * want.norm(), "{got} vs {want}");
+    }
+}

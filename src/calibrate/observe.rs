@@ -2,8 +2,11 @@
 //! rate U/(R·w0) with their standard errors, and the checks that the voltages are sines at
 //! the stated test frequencies within the noise the record states (docs/calibration.md).
 
-use super::{Record, RecordHeader, ResponseRow, SeriesData, RESPONSE_SIGMA_COLUMNS};
-use crate::calibrate::{demodulate, pool_sigma, Demodulated, Observation};
+use super::{demodulate, pool_sigma, Demodulated, Observation};
+use crate::model::bench_record::{
+    HeaderLoop, Record, RecordHeader, ResponseRow, SeriesData, RESPONSE_SIGMA_COLUMNS,
+};
+use crate::model::bench_sim::sine_fit;
 use crate::model::unit::Axis;
 use num_complex::Complex64;
 
@@ -148,8 +151,8 @@ fn floored_sigma(pair: &[Demodulated; 2]) -> [f64; 2] {
     pair.map(|x| x.sigma.max(1e-12 * peak).max(1e-300))
 }
 
-/// [`super::response_rows`]'s standard errors: per test [main, cross], V.
-pub(super) fn series_sigma_v(header: &RecordHeader, data: &[SeriesData]) -> Option<Vec<[f64; 2]>> {
+/// [`response_rows`]'s standard errors: per test [main, cross], V.
+fn series_sigma_v(header: &RecordHeader, data: &[SeriesData]) -> Option<Vec<[f64; 2]>> {
     let d = demodulate_series(header, data).ok()?;
     Some(
         header
@@ -318,7 +321,7 @@ pub fn check_setup(
             design: design.controller.structure().name(),
         });
     };
-    let (a, b) = (header.design.lp.params(), super::HeaderLoop::of(b).params());
+    let (a, b) = (header.design.lp.params(), HeaderLoop::of(b).params());
     if !a.iter().zip(&b).all(|(&x, &y)| close(x, y)) {
         return Err(SetupError::Loop {
             record: a,
@@ -362,4 +365,38 @@ pub fn check_setup(
         });
     }
     Ok(w)
+}
+
+/// Form (b) from form (a): per test, a least-squares sine fit at the test frequency of
+/// each voltage ([`sine_fit`]); phases relative to the bench rate w0·cos ωt. The standard
+/// errors are those the calibration takes from form (a) ([`demodulate_series`]); none
+/// when it refuses the record (then the rows state no uncertainty).
+pub fn response_rows(header: &RecordHeader, data: &[SeriesData]) -> Vec<ResponseRow> {
+    let sigma = series_sigma_v(header, data);
+    header
+        .tests
+        .iter()
+        .zip(data)
+        .enumerate()
+        .map(|(k, (t, d))| {
+            let omega = std::f64::consts::TAU * t.freq_hz;
+            let (px, _) = sine_fit(&d.t_s, &d.u_x_v, omega);
+            let (py, _) = sine_fit(&d.t_s, &d.u_y_v, omega);
+            let (main, cross) = match t.axis {
+                Axis::X => (py, px),
+                Axis::Y => (px, py),
+            };
+            let deg = |p: Complex64| p.arg().to_degrees();
+            ResponseRow {
+                axis: t.axis,
+                freq_hz: t.freq_hz,
+                rate_amplitude_dps: t.rate_amplitude_dps,
+                main_amplitude_v: main.norm(),
+                main_phase_deg: deg(main),
+                cross_amplitude_v: cross.norm(),
+                cross_phase_deg: deg(cross),
+                sigma_v: sigma.as_ref().map(|s| s[k]),
+            }
+        })
+        .collect()
 }
