@@ -225,6 +225,16 @@ fn robustness_and_step(id: &str, py: &Value, m: &Value, comp: bool) {
         ("peak_time_s", "peak_time_s".into(), 1e-4),
         ("loop_overshoot_pct", loop_of("overshoot_pct"), 1e-6),
         ("loop_settling_time_s", loop_of("settling_time_s"), 1e-6),
+        (
+            "settling_time_0p1_pct_s",
+            "settling_time_0p1_pct_s".into(),
+            settling_tol,
+        ),
+        (
+            "loop_settling_time_0p1_pct_s",
+            loop_of("settling_time_0p1_pct_s"),
+            1e-6,
+        ),
     ] {
         close(pk, f(py, pk), f(m, &vk), tol);
     }

@@ -7,7 +7,8 @@
 //! The metrics are the report's JSON (`report::metrics_json`, a higher layer), kept as a
 //! value here.
 
-use crate::spec::{Objective, Requirement, Requirements, Spec};
+use crate::spec::requirement::SETTLING_PARAMETER_KEY;
+use crate::spec::{Objective, Requirement, Requirements, Spec, DEFAULT_SETTLING_BAND_PCT};
 use crate::synthesis::{why_not_met, ActiveConstraint, ActiveKind, BoundSide, Synthesis};
 use crate::verify::checks::Check;
 use serde::de::{DeserializeOwned, Deserializer};
@@ -123,6 +124,13 @@ impl RequirementsRecord {
             }
             if q == Requirement::CrossErrorPct && at_in_band {
                 m.insert("cross_error_at_hz".into(), num(r.cross_error_at_hz));
+            }
+            // The band is written with the settling requirement, or where it is not the
+            // default.
+            let band = r.settling_band_pct;
+            let settling = r.limit(Requirement::SettlingTimeS).is_some();
+            if q == Requirement::SettlingTimeS && (settling || band != DEFAULT_SETTLING_BAND_PCT) {
+                m.insert(SETTLING_PARAMETER_KEY.into(), num(band));
             }
         }
         if let Some([a, b]) = r.cross_error_band_hz {

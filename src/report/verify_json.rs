@@ -111,6 +111,10 @@ pub fn metrics_json(
     );
     o.insert("overshoot_pct".into(), num(outs.step.overshoot_pct));
     o.insert("settling_time_s".into(), opt(outs.step.settling_time_s));
+    o.insert(
+        "settling_time_0p1_pct_s".into(),
+        opt(outs.step.settling_time_0p1_pct_s),
+    );
     o.insert("peak_time_s".into(), num(outs.step.peak_time_s));
     if comp.is_some() {
         let lc = &m.loop_channels;
@@ -123,6 +127,10 @@ pub fn metrics_json(
         o.insert("loop_peak_hz".into(), num(lc.peak_hz));
         o.insert("loop_overshoot_pct".into(), num(lc.step.overshoot_pct));
         o.insert("loop_settling_time_s".into(), opt(lc.step.settling_time_s));
+        o.insert(
+            "loop_settling_time_0p1_pct_s".into(),
+            opt(lc.step.settling_time_0p1_pct_s),
+        );
     }
     o.insert(
         "poles".into(),

@@ -23,9 +23,12 @@ pub struct Requirements {
     /// Optional band [lo, hi] in Hz over which `cross_error_pct` must hold everywhere
     /// (instead of at the single frequency `cross_error_at_hz`).
     pub cross_error_band_hz: Option<[f64; 2]>,
+    /// The band `settling_time_s` settles to, percent of the final value (default 2).
+    pub settling_band_pct: f64,
 }
 
 pub const DEFAULT_CROSS_ERROR_AT_HZ: f64 = 20.0;
+pub const DEFAULT_SETTLING_BAND_PCT: f64 = 2.0;
 
 impl Requirements {
     /// The limit this spec states for `r` (None: not required; `Stable` is always 0).
@@ -62,6 +65,9 @@ impl serde::Serialize for Requirements {
                 m.serialize_entry("cross_error_at_hz", &self.cross_error_at_hz)?;
                 m.serialize_entry("cross_error_band_hz", &self.cross_error_band_hz)?;
             }
+            if r == Requirement::SettlingTimeS {
+                m.serialize_entry(requirement::SETTLING_PARAMETER_KEY, &self.settling_band_pct)?;
+            }
         }
         m.end()
     }
@@ -74,6 +80,7 @@ impl Default for Requirements {
             limits: [None; Requirement::STATED.len()],
             cross_error_at_hz: DEFAULT_CROSS_ERROR_AT_HZ,
             cross_error_band_hz: None,
+            settling_band_pct: DEFAULT_SETTLING_BAND_PCT,
         }
     }
 }

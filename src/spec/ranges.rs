@@ -63,6 +63,8 @@ pub const BAND_LOWER_EDGE: Range = range(0.0, 1e7, "Hz");
 pub const SAMPLE_RATE: Range = range(1e-6, 1e10, "Hz");
 /// Bound on the compensator's high-frequency gain, dB.
 pub const COMPENSATOR_GAIN_DB: Range = range(-200.0, 200.0, "dB");
+/// The band a settling time is taken to, percent of the final value.
+pub const SETTLING_BAND_PCT: Range = range(1e-6, 50.0, "%");
 /// Main-channel tolerance of the compensator design, percent.
 pub const MAIN_TOLERANCE_PCT: Range = range(1e-6, 100.0, "%");
 /// Nonzero coefficients of a design file's compensator C(s), in magnitude.

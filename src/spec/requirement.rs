@@ -60,6 +60,9 @@ pub enum Requirement {
     MinDamping,
     /// Minimum decay rate −max Re p of the closed-loop poles, 1/s.
     MinDecayRatePerS,
+    /// Maximum settling time of the main-channel step to ±`settling_band_pct` % of its final
+    /// value (the last exit from the band), s.
+    SettlingTimeS,
 }
 
 /// How the optimizer grids a requirement: its constraint g >= 0 from the gridded figure x
@@ -210,7 +213,7 @@ const fn row(
 /// wide on purpose: a limit outside one is absurd (a bandwidth of 1e8 Hz, a gain margin of
 /// 300 dB), not merely hard.
 #[rustfmt::skip]
-pub const ROWS: [Row; 15] = {
+pub const ROWS: [Row; 16] = {
     use Gridded::*;
     use Kind::{Max, Min};
     use Requirement as R;
@@ -238,6 +241,8 @@ pub const ROWS: [Row; 15] = {
         row(R::ComplementaryPeakDb, "complementary_peak_db", "dB", Max, "complementary peak σ_max(T)", Upper, 1.0, DB),
         row(R::MinDamping, "min_damping", "", Min, "least damping ratio of the poles", Lower { back_off: 0.002 }, 0.05, Plausible::closed(0.0, 1.0)),
         row(R::MinDecayRatePerS, "min_decay_rate_per_s", "1/s", Min, "decay rate of the slowest mode", LowerRatio { factor: 1.0005 }, 0.1, Plausible::closed(0.0, 1e9)),
+        // Judged by the exact step response only: the optimizer does not grid it.
+        row(R::SettlingTimeS, "settling_time_s", "s", Max, "settling time of the step", None, 1.0, Plausible::closed(1e-6, 1e4)),
     ]
 };
 
@@ -245,9 +250,13 @@ pub const ROWS: [Row; 15] = {
 /// is taken (`cross_error_at_hz`, `cross_error_band_hz`). Listed after `cross_error_pct`.
 pub const CROSS_ERROR_PARAMETER_KEYS: [&str; 2] = ["cross_error_at_hz", "cross_error_band_hz"];
 
+/// The spec key that qualifies `settling_time_s`: the band it settles to, percent of the
+/// final value (default [`super::DEFAULT_SETTLING_BAND_PCT`]). Listed after it.
+pub const SETTLING_PARAMETER_KEY: &str = "settling_band_pct";
+
 impl Requirement {
     /// The requirements a spec can state, in the order files and tables list them.
-    pub const STATED: [Requirement; 14] = [
+    pub const STATED: [Requirement; 15] = [
         Requirement::BandwidthHz,
         Requirement::GainMarginDb,
         Requirement::PhaseMarginDeg,
@@ -262,6 +271,7 @@ impl Requirement {
         Requirement::ComplementaryPeakDb,
         Requirement::MinDamping,
         Requirement::MinDecayRatePerS,
+        Requirement::SettlingTimeS,
     ];
 
     /// Its row of [`ROWS`].
@@ -317,13 +327,17 @@ impl std::fmt::Display for Requirement {
 }
 
 /// Every key of a `requirements:` mapping, in file order: the stated requirements with the
-/// cross-error parameters after `cross_error_pct`.
+/// cross-error parameters after `cross_error_pct` and the settling band after
+/// `settling_time_s`.
 pub fn requirement_keys() -> Vec<&'static str> {
     let mut v = Vec::new();
     for r in Requirement::STATED {
         v.push(r.key());
         if r == Requirement::CrossErrorPct {
             v.extend(CROSS_ERROR_PARAMETER_KEYS);
+        }
+        if r == Requirement::SettlingTimeS {
+            v.push(SETTLING_PARAMETER_KEY);
         }
     }
     v
@@ -372,6 +386,8 @@ mod tests {
                 "complementary_peak_db",
                 "min_damping",
                 "min_decay_rate_per_s",
+                "settling_time_s",
+                "settling_band_pct",
             ]
         );
     }

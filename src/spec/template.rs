@@ -9,6 +9,7 @@ use crate::spec::ranges::{self, fmt_num, limit_bounds, Range};
 use crate::spec::requirement::CROSS_ERROR_PARAMETER_KEYS;
 use crate::spec::{
     CompensatorSpec, Objective, Requirement, SearchBounds, DEFAULT_CROSS_ERROR_AT_HZ,
+    DEFAULT_SETTLING_BAND_PCT,
 };
 
 /// (key, documentation) of the cross-error parameters (`CROSS_ERROR_PARAMETER_KEYS`).
@@ -63,6 +64,7 @@ fn example_limit(r: Requirement) -> f64 {
         Requirement::SensitivityPeakDb | Requirement::ComplementaryPeakDb => 6.0,
         Requirement::MinDamping => 0.3,
         Requirement::MinDecayRatePerS => 5.0,
+        Requirement::SettlingTimeS => 0.2,
     }
 }
 
@@ -176,8 +178,27 @@ fn requirements_section(active: &[Requirement]) -> String {
             s += &line(2, false, at, &yaml_num(DEFAULT_CROSS_ERROR_AT_HZ), &at_doc);
             s += &line(2, false, band, "[1.0, 30.0]", &band_doc);
         }
+        if r == Requirement::SettlingTimeS {
+            let (key, doc) = settling_parameter();
+            s += &line(2, false, key, &yaml_num(DEFAULT_SETTLING_BAND_PCT), &doc);
+        }
     }
     s
+}
+
+/// The key that qualifies `settling_time_s` and its doc line.
+fn settling_parameter() -> (&'static str, String) {
+    let r = ranges::SETTLING_BAND_PCT;
+    (
+        crate::spec::requirement::SETTLING_PARAMETER_KEY,
+        format!(
+            "{}; band of settling_time_s, ± of the final value (default {}; in [{}, {}])",
+            r.unit,
+            fmt_num(DEFAULT_SETTLING_BAND_PCT),
+            fmt_num(r.lo),
+            fmt_num(r.hi)
+        ),
+    )
 }
 
 /// The `search:`, `objective:`, `compensator:` and `tolerances:` sections (defaults
@@ -564,6 +585,10 @@ pub fn keys_help() -> String {
             for (k, doc) in cross_error_parameters() {
                 s += &format!("    {k:<30} {doc}\n");
             }
+        }
+        if r == Requirement::SettlingTimeS {
+            let (k, doc) = settling_parameter();
+            s += &format!("    {k:<30} {doc}\n");
         }
     }
     let names: Vec<&str> = Objective::ALL.iter().map(|o| o.name()).collect();

@@ -540,6 +540,14 @@ impl Requirements {
             if let Some(x) = self.limit(r) {
                 at(prefix, r.key(), check_limit(r, x))?;
             }
+            if r == Requirement::SettlingTimeS {
+                let key = super::requirement::SETTLING_PARAMETER_KEY;
+                at(
+                    prefix,
+                    key,
+                    ranges::SETTLING_BAND_PCT.check(self.settling_band_pct),
+                )?;
+            }
             if r == Requirement::CrossErrorPct {
                 let at_hz = self.cross_error_at_hz;
                 at(prefix, "cross_error_at_hz", ranges::FREQUENCY.check(at_hz))?;

@@ -151,6 +151,8 @@ impl Fast {
             Requirement::SensitivityPeakDb => self.sensitivity_peak_db,
             Requirement::ComplementaryPeakDb => self.complementary_peak_db,
             Requirement::MinDamping => self.min_damping,
+            // Not gridded (its row says so): the exact step judges it.
+            Requirement::SettlingTimeS => f64::NAN,
         }
     }
 

@@ -133,6 +133,7 @@ fn check_one(ctx: &Context, r: Requirement, limit: f64) -> Check {
         Requirement::ComplementaryPeakDb => check_complementary_peak(ctx, limit),
         Requirement::MinDamping => check_min_damping(ctx, limit),
         Requirement::MinDecayRatePerS => check_min_decay_rate(ctx, limit),
+        Requirement::SettlingTimeS => check_settling_time(ctx, limit),
     }
 }
 
@@ -296,6 +297,27 @@ fn check_overshoot(ctx: &Context, limit: f64) -> Check {
         value: Some(v),
         met: ctx.m.stable && v.is_finite() && v <= limit,
         note: format!("main-channel unit step ({})", ctx.which),
+    }
+}
+
+/// Settling of the main-channel unit step to ±`settling_band_pct` % of its final value (the
+/// last exit from the band, exact modes): an unstable or unsettled loop has none.
+fn check_settling_time(ctx: &Context, limit: f64) -> Check {
+    let band = ctx.req.settling_band_pct;
+    let v = super::step::settling_time_s(ctx.rs, ctx.comp, band);
+    Check {
+        requirement: Requirement::SettlingTimeS,
+        limit,
+        value: v,
+        met: ctx.m.stable && v.is_some_and(|t| t <= limit),
+        note: match v {
+            Some(_) => format!("main-channel unit step ({}) to ±{} %", ctx.which, sig(band)),
+            None => format!(
+                "main-channel unit step ({}) not settled to ±{} %",
+                ctx.which,
+                sig(band)
+            ),
+        },
     }
 }
 

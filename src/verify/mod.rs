@@ -39,5 +39,5 @@ pub use margins::{
 pub use metrics::{verify, ChannelMetrics, Metrics};
 pub use poles::{closed_loop_poles, Pole};
 pub use robustness::{robustness, DiskMargin, Robustness, SigmaPeak};
-pub use step::StepMetrics;
+pub use step::{settling_time_s, StepMetrics};
 pub use step_sim::{simulate_step, simulate_step_samples, simulate_step_uniform};

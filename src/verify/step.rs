@@ -17,6 +17,8 @@ pub struct StepMetrics {
     pub peak_time_s: f64,
     /// Last time |y - y_final| > 2 % y_final, s (None if not settled within the horizon).
     pub settling_time_s: Option<f64>,
+    /// Last time |y - y_final| > 0.1 % y_final, s: the slow creep a 2 % band hides.
+    pub settling_time_0p1_pct_s: Option<f64>,
     /// Final value y(∞) = main(0).
     pub final_value: f64,
 }
@@ -29,6 +31,7 @@ impl StepMetrics {
             overshoot_pct: f64::INFINITY,
             peak_time_s: f64::NAN,
             settling_time_s: None,
+            settling_time_0p1_pct_s: None,
             final_value,
         }
     }
@@ -42,14 +45,7 @@ pub(crate) fn step_metrics(
     comp: Option<&Compensator>,
     cl_roots: &[Complex64],
 ) -> StepMetrics {
-    let (num, den, roots) = main_output_tf(rs, comp, cl_roots);
-    let dden = den.derivative();
-    // y(t) = y_final + Σ r_i e^{p_i t},  r_i = num(p_i) / (p_i den'(p_i)).
-    let final_value = num.ascending()[0] / den.ascending()[0];
-    let residues: Vec<Complex64> = roots
-        .iter()
-        .map(|&p| num.eval(p) / (p * dden.eval(p)))
-        .collect();
+    let (final_value, roots, residues) = main_modes(rs, comp, cl_roots);
     let y0 = final_value + residues.iter().sum::<Complex64>().re;
     let sigma_min = roots.iter().map(|p| -p.re).fold(f64::INFINITY, f64::min);
     if !(sigma_min > 0.0) || !final_value.is_finite() {
@@ -72,7 +68,7 @@ pub(crate) fn step_from_modes(
     poles: &[Complex64],
     residues: &[Complex64],
 ) -> StepMetrics {
-    let samples = sample_modes(final_value, poles, residues, true);
+    let samples = sample_modes(final_value, poles, residues, Some(TIGHT_BAND_FRACTION));
     metrics_from_samples(final_value, poles, residues, samples)
 }
 
@@ -97,12 +93,36 @@ fn metrics_from_samples(
     } else {
         (ts[imax], ys[imax])
     };
-    let overshoot_pct = ((yp - final_value) / final_value * 100.0).max(0.0);
-    let band = 0.02 * final_value.abs();
+    StepMetrics {
+        overshoot_pct: ((yp - final_value) / final_value * 100.0).max(0.0),
+        peak_time_s: tp,
+        settling_time_s: settle(&ts, &ys, &y, final_value, BAND_FRACTION),
+        settling_time_0p1_pct_s: settle(&ts, &ys, &y, final_value, TIGHT_BAND_FRACTION),
+        final_value,
+    }
+}
+
+/// The settling bands every step reports: ±2 % and ±0.1 % of the final value.
+pub const BAND_FRACTION: f64 = 0.02;
+pub const TIGHT_BAND_FRACTION: f64 = 0.001;
+
+/// The last exit of y(t) from ±`fraction`·|y_final| (0 if it never leaves, None if it has
+/// not settled by the last sample), from the samples (ts, ys) of y: the last sample out
+/// of the band is refined by Brent's method on the exact y(t); a short, shallow exit that
+/// falls between samples is found by refining every later local maximum of the deviation
+/// that comes near the band.
+fn settle(
+    ts: &[f64],
+    ys: &[f64],
+    y: &dyn Fn(f64) -> f64,
+    final_value: f64,
+    fraction: f64,
+) -> Option<f64> {
+    let n = ts.len() - 1;
+    let band = fraction * final_value.abs();
     let dev = |t: f64| (y(t) - final_value).abs();
+    let g = |t: f64| dev(t) - band;
     let last_out = (0..=n).rev().find(|&i| (ys[i] - final_value).abs() > band);
-    // A short, shallow exit from the band can fall between samples: refine every later
-    // local maximum of the deviation that comes near the band.
     let start = last_out.map(|i| i + 1).unwrap_or(1);
     for i in (start.max(1)..n).rev() {
         let (d0, d1, d2) = (
@@ -114,35 +134,53 @@ fn metrics_from_samples(
             let (tm, dm) = golden_max(&dev, ts[i - 1], ts[i + 1]);
             if dm > band {
                 // The exit is after the refined maximum, before the next sample.
-                let g = |t: f64| dev(t) - band;
                 let exit = if tm < ts[i] && g(ts[i]) > 0.0 {
                     ts[i]
                 } else {
                     tm
                 };
-                return StepMetrics {
-                    overshoot_pct,
-                    peak_time_s: tp,
-                    settling_time_s: Some(brent(&g, exit, ts[i + 1])),
-                    final_value,
-                };
+                return Some(brent(&g, exit, ts[i + 1]));
             }
         }
     }
-    let settling_time_s = match last_out {
+    match last_out {
         None => Some(0.0),
         Some(i) if i == n => None,
-        Some(i) => {
-            let g = |t: f64| dev(t) - band;
-            Some(brent(&g, ts[i], ts[i + 1]))
-        }
-    };
-    StepMetrics {
-        overshoot_pct,
-        peak_time_s: tp,
-        settling_time_s,
-        final_value,
+        Some(i) => Some(brent(&g, ts[i], ts[i + 1])),
     }
+}
+
+/// The time the main step settles to ±`band_pct` % of its final value for good (see
+/// [`settle`]); None for an unstable loop or one not settled within the horizon. The
+/// modes of [`step_metrics`]; the uniform samples of the simulation where their residues
+/// fail.
+pub fn settling_time_s(rs: &RateSensor, comp: Option<&Compensator>, band_pct: f64) -> Option<f64> {
+    let fraction = band_pct / 100.0;
+    let cl_roots = rs.characteristic_poly().roots();
+    let (final_value, roots, residues) = main_modes(rs, comp, &cl_roots);
+    if !roots.iter().all(|p| p.re < 0.0) || !final_value.is_finite() {
+        return None;
+    }
+    let y0 = final_value + residues.iter().sum::<Complex64>().re;
+    if y0.abs() > 1e-6 * final_value.abs().max(1.0) {
+        let (t, ys) = super::step_sim::simulate_step_samples(rs, comp, None);
+        return uniform_settle(t[1] - t[0], &ys, 1.0, fraction);
+    }
+    settle_modes(final_value, &roots, &residues, fraction)
+}
+
+/// The last exit of a sum of stable modes y(t) = y_final + Σ r_i e^{p_i t} from
+/// ±`fraction`·|y_final| ([`settle`] on the samples of [`step_from_modes`]).
+pub(crate) fn settle_modes(
+    final_value: f64,
+    poles: &[Complex64],
+    residues: &[Complex64],
+    fraction: f64,
+) -> Option<f64> {
+    let (ts, ys) = sample_modes(final_value, poles, residues, Some(fraction));
+    let order = carried_modes(&mirrors(poles, residues));
+    let y = |t: f64| mode_sum(final_value, poles, residues, &order, t);
+    settle(&ts, &ys, &y, final_value, fraction)
 }
 
 /// y(t) = y_final + Σ Re(r_i e^{p_i t}), each mode of `order` ([`carried_modes`]) evaluated
@@ -216,10 +254,10 @@ fn sampling_horizon(
 
 /// Samples (t, y) of a sum of modes on the time grid of [`step_from_modes`].
 ///
-/// With `stop_when_settled`, the samples end at the first (checked every 32 samples)
-/// where the envelope E(t) = Σ |r_i| e^{Re p_i t} of the modes, which only decreases
-/// (all poles stable), bounds every later sample below 0.8 of the 2 % band around the
-/// final value and below the largest sample so far (a margin of 1e-6 relative covers the
+/// With `stop_band` (a fraction of the final value), the samples end at the first (checked
+/// every 32 samples) where the envelope E(t) = Σ |r_i| e^{Re p_i t} of the modes, which
+/// only decreases (all poles stable), bounds every later sample below 0.8 of that band
+/// around the final value and below the largest sample so far (a margin of 1e-6 relative covers the
 /// rounding of the recurrence): no later sample can be the maximum, outside the band, or
 /// a local maximum of the deviation that [`step_from_modes`] refines, so its metrics are
 /// those of the full samples, bit for bit, from a prefix of them.
@@ -227,7 +265,7 @@ fn sample_modes(
     final_value: f64,
     poles: &[Complex64],
     residues: &[Complex64],
-    stop_when_settled: bool,
+    stop_band: Option<f64>,
 ) -> (Vec<f64>, Vec<f64>) {
     let (t_end, modes) = sampling_horizon(final_value, poles, residues);
     // The times t_0 = 0, t_{i+1} = min(t_i + dt, t_end) (at most 400 000), generated as the
@@ -252,7 +290,7 @@ fn sample_modes(
     ys.push(final_value + z.iter().map(|v| v.re).sum::<f64>());
     let stable = poles.iter().all(|p| p.re < 0.0);
     let amplitudes: Vec<f64> = residues.iter().map(|r| r.norm()).collect();
-    let limit = 0.8 * (0.02 * final_value.abs());
+    let limit = 0.8 * (stop_band.unwrap_or(0.0) * final_value.abs());
     let mut y_max = ys[0];
     while t < t_end && ts.len() < 400_000 {
         let (i, t0) = (ts.len() - 1, t);
@@ -269,7 +307,7 @@ fn sample_modes(
                 .fold(f64::INFINITY, f64::min);
         }
         t = (t + dt).min(t_end);
-        if stop_when_settled && stable && i > 0 && i % 32 == 0 {
+        if stop_band.is_some() && stable && i > 0 && i % 32 == 0 {
             let e: f64 = poles
                 .iter()
                 .zip(&amplitudes)
@@ -329,8 +367,20 @@ pub(super) fn step_from_uniform_samples(dt: f64, ys: &[f64], final_value: f64) -
     } else {
         (imax as f64 * dt, ymax)
     };
-    let band = 0.02 * final_value.abs();
-    let settling_time_s = match (0..=n).rev().find(|&i| (ys[i] - final_value).abs() > band) {
+    StepMetrics {
+        overshoot_pct: ((yp - final_value) / final_value * 100.0).max(0.0),
+        peak_time_s: tp,
+        settling_time_s: uniform_settle(dt, ys, final_value, BAND_FRACTION),
+        settling_time_0p1_pct_s: uniform_settle(dt, ys, final_value, TIGHT_BAND_FRACTION),
+        final_value,
+    }
+}
+
+/// The last exit from ±`fraction`·|y_final| of uniform samples, interpolated linearly.
+pub(crate) fn uniform_settle(dt: f64, ys: &[f64], final_value: f64, fraction: f64) -> Option<f64> {
+    let n = ys.len() - 1;
+    let band = fraction * final_value.abs();
+    match (0..=n).rev().find(|&i| (ys[i] - final_value).abs() > band) {
         None => Some(0.0),
         Some(i) if i == n => None,
         Some(i) => {
@@ -340,13 +390,24 @@ pub(super) fn step_from_uniform_samples(dt: f64, ys: &[f64], final_value: f64) -
             );
             Some((i as f64 + e0 / (e0 - e1)) * dt)
         }
-    };
-    StepMetrics {
-        overshoot_pct: ((yp - final_value) / final_value * 100.0).max(0.0),
-        peak_time_s: tp,
-        settling_time_s,
-        final_value,
     }
+}
+
+/// The main output's step as modes, y(t) = y_final + Σ r_i e^{p_i t} with
+/// r_i = num(p_i)/(p_i den'(p_i)): (y_final, the poles p_i, the residues r_i).
+fn main_modes(
+    rs: &RateSensor,
+    comp: Option<&Compensator>,
+    cl_roots: &[Complex64],
+) -> (f64, Vec<Complex64>, Vec<Complex64>) {
+    let (num, den, roots) = main_output_tf(rs, comp, cl_roots);
+    let dden = den.derivative();
+    let final_value = num.ascending()[0] / den.ascending()[0];
+    let residues = roots
+        .iter()
+        .map(|&p| num.eval(p) / (p * dden.eval(p)))
+        .collect();
+    (final_value, roots, residues)
 }
 
 /// The main output as one rational function num/den with den's roots: H·char for the loop
@@ -448,11 +509,11 @@ mod tests {
                 if roots.iter().any(|p| p.re >= 0.0) {
                     continue;
                 }
-                let full = sample_modes(fv, &roots, &res, false);
+                let full = sample_modes(fv, &roots, &res, None);
                 assert_eq!(full, sample_modes_reference(fv, &roots, &res));
                 // The samples that stop when settled are a prefix of them, and the metrics
                 // from it are those from all the samples.
-                let (ts, ys) = sample_modes(fv, &roots, &res, true);
+                let (ts, ys) = sample_modes(fv, &roots, &res, Some(TIGHT_BAND_FRACTION));
                 assert_eq!(
                     (&full.0[..ts.len()], &full.1[..ys.len()]),
                     (&ts[..], &ys[..])
@@ -478,7 +539,7 @@ mod tests {
             [Complex64::new(0.2, 0.1), Complex64::new(0.2, -0.1)],
             [Complex64::new(0.2, 0.1), Complex64::new(0.2, 0.1)],
         ] {
-            let full = sample_modes(1.0, &p, &r, false);
+            let full = sample_modes(1.0, &p, &r, None);
             assert_eq!(full, sample_modes_reference(1.0, &p, &r));
             assert_eq!(
                 step_from_modes(1.0, &p, &r),

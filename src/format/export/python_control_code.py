@@ -271,11 +271,11 @@ def simultaneous_margins(objs):
 
 
 def step_figures(sys_):
-    """Unit step of w_x, main channel: overshoot (%), peak time (s) and settling time (s,
-    the last time outside +-2 % of the final value). python-control's step_response on a
-    grid to five time constants of the slowest pole, then the peak (bounded Brent) and the
-    last band crossing (brentq) refined on the exact response C A^-1 (e^(A t) - I) B + D
-    (scipy's expm)."""
+    """Unit step of w_x, main channel: overshoot (%), peak time (s) and settling times (s,
+    the last time outside +-2 % and +-0.1 % of the final value). python-control's
+    step_response on a grid to ten time constants of the slowest pole, then the peak
+    (bounded Brent) and the last band crossings (brentq) refined on the exact response
+    C A^-1 (e^(A t) - I) B + D (scipy's expm)."""
     from scipy.linalg import expm
     from scipy.optimize import brentq, minimize_scalar
     s = control.ss(sys_[0, 0])
@@ -284,8 +284,8 @@ def step_figures(sys_):
     y = lambda t: float(C @ (expm(A * t) @ Ainv_B - Ainv_B)) + D
     yf = D - float(C @ Ainv_B)
     p = np.linalg.eigvals(A)
-    t_end = 5.0 / float(-p.real.max())
-    dt = min(t_end / 20000, 1.0 / (8 * float(np.abs(p).max())))
+    t_end = 10.0 / float(-p.real.max())
+    dt = min(t_end / 40000, 1.0 / (8 * float(np.abs(p).max())))
     T = np.arange(0.0, t_end + dt / 2, dt)
     ys = np.asarray(control.step_response(s, T).outputs).reshape(-1)
     i = int(np.argmax(ys))
@@ -293,17 +293,19 @@ def step_figures(sys_):
     r = minimize_scalar(lambda t: -y(t), bounds=(lo, hi), method="bounded",
                         options={"xatol": 1e-14, "maxiter": 500})
     t_pk, y_pk = (float(r.x), -float(r.fun)) if -r.fun >= ys[i] else (float(T[i]), float(ys[i]))
-    band = 0.02 * abs(yf)
-    out = np.abs(ys - yf) > band
-    last = int(np.nonzero(out)[0].max()) if out.any() else None
-    if last is None:
-        t_s = 0.0
-    elif last + 1 < len(T):
-        t_s = brentq(lambda t: abs(y(t) - yf) - band, T[last], T[last + 1], xtol=1e-15)
-    else:
-        t_s = float(T[last])
+
+    def settling(fraction):
+        band = fraction * abs(yf)
+        out = np.abs(ys - yf) > band
+        last = int(np.nonzero(out)[0].max()) if out.any() else None
+        if last is None:
+            return 0.0
+        if last + 1 < len(T):
+            return brentq(lambda t: abs(y(t) - yf) - band, T[last], T[last + 1], xtol=1e-15)
+        return None
+
     return {"overshoot_pct": 100 * (y_pk - yf) / yf, "peak_time_s": t_pk,
-            "settling_time_s": t_s}
+            "settling_time_s": settling(0.02), "settling_time_0p1_pct_s": settling(0.001)}
 
 
 def check(objs):
@@ -365,9 +367,11 @@ def check(objs):
         "overshoot_pct": step["overshoot_pct"],
         "peak_time_s": step["peak_time_s"],
         "settling_time_s": step["settling_time_s"],
+        "settling_time_0p1_pct_s": step["settling_time_0p1_pct_s"],
         "loop_overshoot_pct": loop_step["overshoot_pct"],
         "loop_peak_time_s": loop_step["peak_time_s"],
         "loop_settling_time_s": loop_step["settling_time_s"],
+        "loop_settling_time_0p1_pct_s": loop_step["settling_time_0p1_pct_s"],
         "deviations_rel": dev,
     }
 

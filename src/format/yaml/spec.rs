@@ -128,6 +128,12 @@ pub(super) fn requirements(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Require
     let mut req = Requirements::default();
     for r in Requirement::STATED {
         req.set_limit(r, opt(r.key(), Rule::Limit(r))?);
+        if r == Requirement::SettlingTimeS {
+            let key = crate::spec::requirement::SETTLING_PARAMETER_KEY;
+            if let Some(b) = opt(key, Rule::In(ranges::SETTLING_BAND_PCT))? {
+                req.settling_band_pct = b;
+            }
+        }
         if r != Requirement::CrossErrorPct {
             continue;
         }

@@ -81,7 +81,8 @@ pub fn check_unit(req: &Requirements, ul: &UnitLoop, m: &UnitMetrics) -> UnitChe
             Requirement::BandwidthHz
             | Requirement::PeakDb
             | Requirement::CrossErrorPct
-            | Requirement::OvershootPct => {
+            | Requirement::OvershootPct
+            | Requirement::SettlingTimeS => {
                 for ax in [Axis::X, Axis::Y] {
                     out.checks.push(UnitCheck {
                         scope: Scope::Axis(ax),
@@ -178,6 +179,15 @@ fn axis_check(
                     "main-output unit step ({wname}), peak at {} s, {settled}",
                     sig(st.peak_time_s)
                 ),
+            )
+        }
+        Requirement::SettlingTimeS => {
+            let band = req.settling_band_pct;
+            let v = super::step::unit_settling_time_s(ul, which, ax, band);
+            (
+                v,
+                m.stable && v.is_some_and(|t| t <= limit),
+                format!("main-output unit step ({wname}) to ±{} %", sig(band)),
             )
         }
         Requirement::PeakDb => (

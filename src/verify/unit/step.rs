@@ -5,7 +5,9 @@
 //! and left eigenvectors); exact-discretization simulation (matrix exponential) is the
 //! fallback where the modes are unreliable and the second method of the tests.
 
-use super::super::step::{step_from_modes, step_from_uniform_samples, StepMetrics};
+use super::super::step::{
+    settle_modes, step_from_modes, step_from_uniform_samples, uniform_settle, StepMetrics,
+};
 use super::Outputs;
 use crate::model::unit::{Axis, UnitLoop};
 use crate::util::poly::Poly;
@@ -129,6 +131,29 @@ pub fn unit_step_metrics(ul: &UnitLoop, which: Outputs, axis: Axis) -> StepMetri
         return simulate_unit_step(ul, which, axis);
     }
     step_from_modes(final_value, &poles, &residues)
+}
+
+/// The time the main output's step about `axis` settles to ±`band_pct` % of its final value
+/// for good (None: unstable, or not settled within the horizon): from the modes, or from
+/// the simulation where their residues fail, as [`unit_step_metrics`].
+pub fn unit_settling_time_s(
+    ul: &UnitLoop,
+    which: Outputs,
+    axis: Axis,
+    band_pct: f64,
+) -> Option<f64> {
+    let fraction = band_pct / 100.0;
+    let model = main_output_model(ul, which, axis);
+    let (final_value, poles, residues) = modes(&model);
+    if !poles.iter().all(|p| p.re < 0.0) || !final_value.is_finite() {
+        return None;
+    }
+    let y0 = final_value + residues.iter().sum::<Complex64>().re;
+    if !y0.is_finite() || y0.abs() > 1e-6 * final_value.abs().max(1.0) {
+        let (t, y) = simulate_unit_step_samples(ul, which, axis, None);
+        return uniform_settle(t[1] - t[0], &y, final_value, fraction);
+    }
+    settle_modes(final_value, &poles, &residues, fraction)
 }
 
 /// Samples (t, y) of the step response by exact discretization, x_{k+1} = e^{F dt} x_k
