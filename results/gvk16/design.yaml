@@ -147,6 +147,7 @@ metrics:
     '20': 10.31349039488722
   overshoot_pct: 18.32758546101987
   settling_time_s: 0.03580910535648741
+  settling_time_0p1_pct_s: 0.3368871020365268
   peak_time_s: 0.008662731327915934
   poles:
   - re: -10.005000055960057
@@ -260,6 +261,7 @@ catalog_metrics:
       '20': 12.462215638852452
     overshoot_pct: 39.44375520868195
     settling_time_s: 0.03991670846510677
+    settling_time_0p1_pct_s: 0.1273792537629069
     peak_time_s: 0.009307932533696368
     poles:
     - re: -36.532138984908784

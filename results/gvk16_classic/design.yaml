@@ -132,6 +132,7 @@ metrics:
     '20': 9.710670474262399
   overshoot_pct: 11.64777208896707
   settling_time_s: 0.01589320294038944
+  settling_time_0p1_pct_s: 0.6829130235169895
   peak_time_s: 0.008918998903401318
   poles:
   - re: -3.3662168698763355
@@ -245,6 +246,7 @@ catalog_metrics:
       '20': 12.462215638852452
     overshoot_pct: 39.44375520868195
     settling_time_s: 0.03991670846510677
+    settling_time_0p1_pct_s: 0.1273792537629069
     peak_time_s: 0.009307932533696368
     poles:
     - re: -36.532138984908784

@@ -147,6 +147,7 @@ metrics:
     '20': 8.550217045076213
   overshoot_pct: 16.14668274607558
   settling_time_s: 0.03747237563878216
+  settling_time_0p1_pct_s: 0.33285736773819213
   peak_time_s: 0.008350409224652326
   poles:
   - re: -10.138923032484922
@@ -260,6 +261,7 @@ catalog_metrics:
       '20': 10.613040407427174
     overshoot_pct: 25.581048095479808
     settling_time_s: 0.03946502056915846
+    settling_time_0p1_pct_s: 0.09054883801827487
     peak_time_s: 0.00861168282440921
     poles:
     - re: -58.879127924260864

@@ -120,6 +120,7 @@ metrics:
     '20': 8.253544675078626
   overshoot_pct: 14.74597860518534
   settling_time_s: 0.013673787430412221
+  settling_time_0p1_pct_s: 0.666089320658919
   peak_time_s: 0.008294115252824657
   poles:
   - re: -3.3643854708262872
@@ -233,6 +234,7 @@ catalog_metrics:
       '20': 10.613040407427174
     overshoot_pct: 25.581048095479808
     settling_time_s: 0.03946502056915846
+    settling_time_0p1_pct_s: 0.09054883801827487
     peak_time_s: 0.00861168282440921
     poles:
     - re: -58.879127924260864

@@ -132,6 +132,7 @@ metrics:
     '20': 8.08437088828753
   overshoot_pct: 10.893151729523431
   settling_time_s: 0.013828928014942843
+  settling_time_0p1_pct_s: 0.6666027429919639
   peak_time_s: 0.008227536332473709
   poles:
   - re: -3.3644395412255474
@@ -245,6 +246,7 @@ catalog_metrics:
       '20': 10.613040407427174
     overshoot_pct: 25.581048095479808
     settling_time_s: 0.03946502056915846
+    settling_time_0p1_pct_s: 0.09054883801827487
     peak_time_s: 0.00861168282440921
     poles:
     - re: -58.879127924260864

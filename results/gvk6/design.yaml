@@ -147,6 +147,7 @@ metrics:
     '20': 5.872274249229047
   overshoot_pct: 4.635681492588083
   settling_time_s: 0.09309770497148695
+  settling_time_0p1_pct_s: 0.3926345857531524
   peak_time_s: 0.016206376742247796
   poles:
   - re: -10.004999999999995
@@ -260,6 +261,7 @@ catalog_metrics:
       '20': 6.393657152969541
     overshoot_pct: 8.48968301977737
     settling_time_s: 0.08236780470006935
+    settling_time_0p1_pct_s: 0.21716363454270954
     peak_time_s: 0.01621492947122943
     poles:
     - re: -22.228457496551194

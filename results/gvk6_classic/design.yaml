@@ -123,6 +123,7 @@ metrics:
     '20': 5.518306828531084
   overshoot_pct: 1.6944781707654677
   settling_time_s: 0.0106264124331614
+  settling_time_0p1_pct_s: 0.8095545895990028
   peak_time_s: 0.01887342407688481
   poles:
   - re: -3.384156304803151
@@ -236,6 +237,7 @@ catalog_metrics:
       '20': 6.393657152969541
     overshoot_pct: 8.48968301977737
     settling_time_s: 0.08236780470006935
+    settling_time_0p1_pct_s: 0.21716363454270954
     peak_time_s: 0.01621492947122943
     poles:
     - re: -22.228457496551194

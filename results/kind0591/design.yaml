@@ -147,6 +147,7 @@ metrics:
     '20': 2.998499999999992
   overshoot_pct: 32.05964235751328
   settling_time_s: 0.011209845642600604
+  settling_time_0p1_pct_s: 0.022335136704949177
   peak_time_s: 0.004051115031265083
   poles:
   - re: -301.2103110504109
@@ -260,6 +261,7 @@ catalog_metrics:
       '20': 2.6462306331988135
     overshoot_pct: 24.082720345755018
     settling_time_s: 0.008741915365885396
+    settling_time_0p1_pct_s: 0.2519956057899745
     peak_time_s: 0.004089369333838601
     poles:
     - re: -10.126707374599524

@@ -123,6 +123,7 @@ metrics:
     '20': 2.9627109082680074
   overshoot_pct: 31.549737295251745
   settling_time_s: 0.009915833288737751
+  settling_time_0p1_pct_s: 0.015435316531636913
   peak_time_s: 0.0041919773542344226
   poles:
   - re: -471.8477087146899
@@ -236,6 +237,7 @@ catalog_metrics:
       '20': 2.6462306331988135
     overshoot_pct: 24.082720345755018
     settling_time_s: 0.008741915365885396
+    settling_time_0p1_pct_s: 0.2519956057899745
     peak_time_s: 0.004089369333838601
     poles:
     - re: -10.126707374599524

@@ -156,6 +156,7 @@ metrics:
     '20': 3.9964848709433536
   overshoot_pct: 1.6774265860977193
   settling_time_s: 0.009063099013073728
+  settling_time_0p1_pct_s: 0.7780825046295877
   peak_time_s: 0.015041565719522506
   poles:
   - re: -3.378907663866396
@@ -269,6 +270,7 @@ catalog_metrics:
       '20': 7.41290218562352
     overshoot_pct: 27.770969174340564
     settling_time_s: 0.03789509263500436
+    settling_time_0p1_pct_s: 0.06277983520279384
     peak_time_s: 0.013652031957403728
     poles:
     - re: -118.75715409605601

@@ -132,6 +132,7 @@ metrics:
     '20': 3.9119836869758133
   overshoot_pct: 1.2377525236539455
   settling_time_s: 0.009563001546450395
+  settling_time_0p1_pct_s: 0.7511889844696734
   peak_time_s: 0.01965724012174481
   poles:
   - re: -3.374872841404451
@@ -245,6 +246,7 @@ catalog_metrics:
       '20': 7.41290218562352
     overshoot_pct: 27.770969174340564
     settling_time_s: 0.03789509263500436
+    settling_time_0p1_pct_s: 0.06277983520279384
     peak_time_s: 0.013652031957403728
     poles:
     - re: -118.75715409605601

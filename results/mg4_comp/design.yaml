@@ -180,6 +180,7 @@ metrics:
     '20': 0.00247512986662363
   overshoot_pct: 1.5194111318289405
   settling_time_s: 0.00899359136853483
+  settling_time_0p1_pct_s: 0.7780833069084213
   peak_time_s: 0.015036727767753439
   loop_cross_error_pct:
     '20': 3.9964848709433536
@@ -188,6 +189,7 @@ metrics:
   loop_peak_hz: 2.5028735986015533
   loop_overshoot_pct: 1.6774265860977193
   loop_settling_time_s: 0.009063099013073728
+  loop_settling_time_0p1_pct_s: 0.7780825046295877
   poles:
   - re: -3.378907663866396
     im: -0.000052749943871489464
@@ -308,6 +310,7 @@ catalog_metrics:
       '20': 7.41290218562352
     overshoot_pct: 27.770969174340564
     settling_time_s: 0.03789509263500436
+    settling_time_0p1_pct_s: 0.06277983520279384
     peak_time_s: 0.013652031957403728
     poles:
     - re: -118.75715409605601

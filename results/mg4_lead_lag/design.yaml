@@ -155,6 +155,7 @@ metrics:
     '20': 3.9964666654458867
   overshoot_pct: 1.6772664844843082
   settling_time_s: 0.009063041347729516
+  settling_time_0p1_pct_s: 0.778069378925059
   peak_time_s: 0.01504173121873401
   poles:
   - re: -3.378905597580293
@@ -268,6 +269,7 @@ catalog_metrics:
       '20': 7.41290218562352
     overshoot_pct: 27.770969174340564
     settling_time_s: 0.03789509263500436
+    settling_time_0p1_pct_s: 0.06277983520279384
     peak_time_s: 0.013652031957403728
     poles:
     - re: -118.75715409605601

@@ -180,6 +180,7 @@ metrics:
     '20': 0.007607754563918764
   overshoot_pct: 2.0104331127407615
   settling_time_s: 0.013214593107910292
+  settling_time_0p1_pct_s: 0.7774215738455273
   peak_time_s: 0.0129018155333998
   loop_cross_error_pct:
     '20': 4.049351843511309
@@ -188,6 +189,7 @@ metrics:
   loop_peak_hz: 2.654584446335642
   loop_overshoot_pct: 2.136121406323088
   loop_settling_time_s: 0.014528187758067418
+  loop_settling_time_0p1_pct_s: 0.777420768020813
   poles:
   - re: -3.3788038685985304
     im: -0.00005262463369504901
@@ -387,6 +389,7 @@ catalog_metrics:
       '20': 7.41290218562352
     overshoot_pct: 27.770969174340564
     settling_time_s: 0.03789509263500436
+    settling_time_0p1_pct_s: 0.06277983520279384
     peak_time_s: 0.013652031957403728
     poles:
     - re: -118.75715409605601

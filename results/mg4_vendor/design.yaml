@@ -89,6 +89,7 @@ metrics:
     '20': 6.4918983651257385
   overshoot_pct: 31.388138116934766
   settling_time_s: 0.03475315693125104
+  settling_time_0p1_pct_s: 0.06887132592771114
   peak_time_s: 0.00941970915340843
   poles:
   - re: -86.6711145631304
@@ -202,6 +203,7 @@ catalog_metrics:
       '20': 7.41290218562352
     overshoot_pct: 27.770969174340564
     settling_time_s: 0.03789509263500436
+    settling_time_0p1_pct_s: 0.06277983520279384
     peak_time_s: 0.013652031957403728
     poles:
     - re: -118.75715409605601
