@@ -7,9 +7,10 @@
 //! The metrics are the report's JSON (`report::metrics_json`, a higher layer), kept as a
 //! value here.
 
-use crate::spec::{Objective, Requirement, Requirements, Spec};
-use crate::synthesis::{bounds_hit, ActiveConstraint, ActiveKind, BoundSide, Synthesis};
-use crate::verify::checks::{shortfalls, Check};
+use crate::spec::requirement::SETTLING_PARAMETER_KEY;
+use crate::spec::{Objective, Requirement, Requirements, Spec, DEFAULT_SETTLING_BAND_PCT};
+use crate::synthesis::{why_not_met, ActiveConstraint, ActiveKind, BoundSide, Synthesis};
+use crate::verify::checks::Check;
 use serde::de::{DeserializeOwned, Deserializer};
 use serde::{Deserialize, Serialize, Serializer};
 use serde_json::{Map, Value};
@@ -123,6 +124,13 @@ impl RequirementsRecord {
             }
             if q == Requirement::CrossErrorPct && at_in_band {
                 m.insert("cross_error_at_hz".into(), num(r.cross_error_at_hz));
+            }
+            // The band is written with the settling requirement, or where it is not the
+            // default.
+            let band = r.settling_band_pct;
+            let settling = r.limit(Requirement::SettlingTimeS).is_some();
+            if q == Requirement::SettlingTimeS && (settling || band != DEFAULT_SETTLING_BAND_PCT) {
+                m.insert(SETTLING_PARAMETER_KEY.into(), num(band));
             }
         }
         if let Some([a, b]) = r.cross_error_band_hz {
@@ -505,7 +513,7 @@ impl DesignRecord {
 }
 
 fn gyro_record(spec: &Spec) -> GyroRecord {
-    if crate::verify::catalog::catalog_loop(spec).is_some() {
+    if crate::model::catalog::loop_of(&spec.gyro).is_some() {
         return GyroRecord::Catalog(spec.gyro.name.clone());
     }
     let g = &spec.gyro;
@@ -536,13 +544,13 @@ impl DiscreteRecord {
     }
 }
 
-/// Why a synthesis is infeasible, as `design.yaml` records it: the binding requirements,
-/// the search bounds the loop ended on, the compensator that could not be designed.
+/// Why a synthesis is infeasible, as `design.yaml` records it ([`why_not_met`]).
 pub fn infeasibility(spec: &Spec, r: &Synthesis) -> Infeasibility {
+    let w = why_not_met(spec, r);
     Infeasibility {
-        binding: shortfalls(&r.checks)
+        binding: w
+            .binding
             .iter()
-            .filter(|s| s.binding)
             .map(|s| ShortfallRecord {
                 requirement: s.requirement.key().to_string(),
                 limit: Num(s.limit),
@@ -552,8 +560,8 @@ pub fn infeasibility(spec: &Spec, r: &Synthesis) -> Infeasibility {
                 met: s.met,
             })
             .collect(),
-        search_bounds_hit: bounds_hit(spec, &r.controller),
-        compensator: r.compensator_failure.as_ref().map(ToString::to_string),
+        search_bounds_hit: w.search_bounds_hit,
+        compensator: w.compensator.as_ref().map(ToString::to_string),
     }
 }
 
