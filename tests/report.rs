@@ -744,3 +744,74 @@ fn worst_case_comes_first() {
         "{line}"
     );
 }
+
+/// A design on a search bound, or whose slowest mode is far slower than the catalog
+/// loop's, is flagged before the requirements with its times to ±2 % and ±0.1 % (the
+/// design file's own figures); a design without either is not.
+#[test]
+fn slow_creep_is_flagged_first() {
+    let rep_of = |d: &str| {
+        let text =
+            std::fs::read_to_string(root().join("results").join(d).join("design.yaml")).unwrap();
+        let doc: serde_yaml::Value = serde_yaml::from_str(&text).unwrap();
+        let md = output::report_files_of_text("design.yaml", &text, &ReportOptions::default())
+            .unwrap()
+            .files[0]
+            .1
+            .clone();
+        (doc, md)
+    };
+    let sig3 = |x: f64| dtg_synth::util::fmt::sig(x, 3);
+    let (doc, md) = rep_of("mg4");
+    let step = &doc["metrics"];
+    let t01 = step["settling_time_0p1_pct_s"].as_f64().unwrap();
+    let t2 = step["settling_time_s"].as_f64().unwrap();
+    assert!(t01 > 10.0 * t2, "the mg4 design creeps: {t2} s, {t01} s");
+    let at = md
+        .find("Slow creep:")
+        .expect("mg4 sits on search.T1: flagged");
+    assert!(at < md.find("## Requirements").unwrap());
+    let para = &md[at..at + md[at..].find('\n').unwrap()];
+    assert!(
+        para.contains(&format!("±2 % at {} s", sig3(t2)))
+            && para.contains(&format!("±0.1 % only at {} s", sig3(t01)))
+            && para.contains("search bound search.T1"),
+        "{para}"
+    );
+    // Every shipped design: flagged exactly when it sits on a search bound or its slowest
+    // mode (design.yaml's poles) decays 3 times slower than the catalog loop's.
+    let slowest = |poles: &serde_yaml::Value| {
+        -poles
+            .as_sequence()
+            .unwrap()
+            .iter()
+            .map(|p| p["re"].as_f64().unwrap())
+            .fold(f64::NEG_INFINITY, f64::max)
+    };
+    let mut flagged = 0;
+    for e in std::fs::read_dir(root().join("results")).unwrap() {
+        let d = e.unwrap().file_name().to_string_lossy().to_string();
+        if !root().join("results").join(&d).join("design.yaml").exists() {
+            continue;
+        }
+        let (doc, md) = rep_of(&d);
+        if doc["status"].as_str() != Some("met") {
+            continue;
+        }
+        let bounded = doc["active_constraints"]
+            .as_sequence()
+            .into_iter()
+            .flatten()
+            .any(|a| {
+                a["constraint"]
+                    .as_str()
+                    .unwrap_or("")
+                    .starts_with("search.")
+            });
+        let cat = &doc["catalog_metrics"]["metrics"]["poles"];
+        let slower = !cat.is_null() && 3.0 * slowest(&doc["metrics"]["poles"]) < slowest(cat);
+        assert_eq!(md.contains("Slow creep:"), bounded || slower, "{d}");
+        flagged += usize::from(bounded || slower);
+    }
+    assert!(flagged >= 1, "{flagged}");
+}

@@ -276,6 +276,11 @@ fn channels_text(o: &mut String, design: &DesignFile, m: &Metrics) {
         opt_sig(lc.step.settling_time_s, 4, "not settled"),
     ));
     rows.push((
+        "step settling time (0.1 %), s".into(),
+        opt_sig(outs.step.settling_time_0p1_pct_s, 4, "not settled"),
+        opt_sig(lc.step.settling_time_0p1_pct_s, 4, "not settled"),
+    ));
+    rows.push((
         "step peak time, s".into(),
         na(sig(outs.step.peak_time_s, 4)),
         na(sig(lc.step.peak_time_s, 4)),

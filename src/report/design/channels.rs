@@ -47,6 +47,7 @@ pub(crate) fn channel_cells(
     };
     c.push(na(fixed(ch.step.overshoot_pct, 2)));
     c.push(opt_sig(ch.step.settling_time_s, 4, "not settled"));
+    c.push(opt_sig(ch.step.settling_time_0p1_pct_s, 4, "not settled"));
     c.push(na(sig(ch.step.peak_time_s, 4)));
     c
 }
@@ -72,6 +73,7 @@ pub(crate) fn channel_labels(req: &Requirements) -> Vec<String> {
     }
     l.push("step overshoot (main), %".into());
     l.push("step settling time (2 %), s".into());
+    l.push("step settling time (0.1 %), s".into());
     l.push("step peak time, s".into());
     l
 }

@@ -264,11 +264,68 @@ fn catalog_para(x: &Ctx) -> Block {
     Block::Para(s)
 }
 
-/// The opening blocks: verdict, worst case, catalog line.
+/// A slowest mode this many times slower than the catalog loop's is a creep to flag.
+const CREEP_RATIO: f64 = 3.0;
+
+/// The slowest decay rate −max Re p of a verified loop, 1/s.
+fn slowest_decay_per_s(v: &crate::report::verified::Verified) -> f64 {
+    -v.m.poles
+        .iter()
+        .map(|p| p.re)
+        .fold(f64::NEG_INFINITY, f64::max)
+}
+
+/// The slow creep of the step, flagged when the loop sits on a search bound or its slowest
+/// mode decays [`CREEP_RATIO`] times slower than the catalog loop's: the times to ±2 % and
+/// ±0.1 % beside the catalog loop's, and the bound.
+fn creep_para(x: &Ctx) -> Option<Block> {
+    if !x.v.m.stable {
+        return None;
+    }
+    let bounds: Vec<String> = x
+        .rec
+        .active_constraints
+        .iter()
+        .flatten()
+        .filter(|a| a.constraint.starts_with("search."))
+        .map(|a| format!("{} {}", a.constraint, a.kind))
+        .collect();
+    let sigma = slowest_decay_per_s(&x.v);
+    let cat = x.cat.as_ref().filter(|_| !x.cat_same);
+    let slower = cat.is_some_and(|c| sigma * CREEP_RATIO < slowest_decay_per_s(c));
+    if bounds.is_empty() && !slower {
+        return None;
+    }
+    let times = |st: &crate::verify::StepMetrics| {
+        let t = |v: Option<f64>| v.map_or("never".to_string(), |t| format!("{} s", sig(t, 3)));
+        (t(st.settling_time_s), t(st.settling_time_0p1_pct_s))
+    };
+    let (t2, t01) = times(&x.v.m.outputs().step);
+    let mut s = format!(
+        "Slow creep: the step is within ±2 % at {t2} but within ±0.1 % only at {t01}; its \
+         slowest mode decays at {} 1/s",
+        sig(sigma, 3)
+    );
+    if let Some(c) = cat {
+        let (c2, c01) = times(&c.m.loop_channels.step);
+        s += &format!(
+            " (the catalog loop: {c2} and {c01}, slowest mode {} 1/s)",
+            sig(slowest_decay_per_s(c), 3)
+        );
+    }
+    if !bounds.is_empty() {
+        s += &format!("; the loop sits on its search bound {}", bounds.join(", "));
+    }
+    s += ". Bound it with `settling_time_s` and `settling_band_pct` in the spec.";
+    Some(Block::Para(s))
+}
+
+/// The opening blocks: verdict, worst case, catalog line, a slow creep.
 pub(crate) fn verdict_blocks(x: &Ctx) -> Vec<Block> {
     let mut b = vec![verdict_para(x)];
     b.extend(recorded_worst_para(x));
     b.extend(default_box_para(x));
     b.push(catalog_para(x));
+    b.extend(creep_para(x));
     b
 }
