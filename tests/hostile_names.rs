@@ -217,6 +217,7 @@ fn hostile_design(name: &str) -> DesignFile {
         controller: e.lp.into(),
         compensator: None,
         requirements: None,
+        sampling: None,
     }
 }
 

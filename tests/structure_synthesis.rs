@@ -245,6 +245,7 @@ fn cases(structure: Structure) -> Vec<(String, Spec)> {
                 objective,
                 compensator: None,
                 tolerances: None,
+                sampling: None,
             };
             v.push((label, spec));
         }

@@ -43,6 +43,7 @@ fn spec(gyro: &str, req: Requirements, objective: Objective) -> Spec {
         objective,
         compensator: None,
         tolerances: None,
+        sampling: None,
     }
 }
 

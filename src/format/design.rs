@@ -379,6 +379,18 @@ pub struct DesignRecord {
         skip_serializing_if = "Option::is_none"
     )]
     pub compensator_discrete: Option<DiscreteRecord>,
+    #[serde(
+        default,
+        deserialize_with = "lenient",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub sampling: Option<super::sampling::SamplingRecord>,
+    #[serde(
+        default,
+        deserialize_with = "lenient",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub controller_z: Option<super::sampling::ControllerZRecord>,
     #[serde(default, deserialize_with = "lenient")]
     pub requirements: RequirementsRecord,
     #[serde(
@@ -468,6 +480,14 @@ impl DesignRecord {
                 den: nums(&d.c.den),
             }),
             compensator_discrete: None,
+            sampling: spec
+                .sampling
+                .as_ref()
+                .map(super::sampling::SamplingRecord::new),
+            controller_z: spec
+                .sampling
+                .as_ref()
+                .and_then(|s| super::sampling::ControllerZRecord::new(&controller, s)),
             requirements: RequirementsRecord::new(&spec.requirements),
             status: Some(if r.met { "met" } else { "infeasible" }.to_string()),
             objective: Some(ObjectiveRecord {

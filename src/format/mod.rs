@@ -7,5 +7,6 @@ pub mod controller;
 pub mod design;
 pub mod export;
 pub mod record;
+pub mod sampling;
 pub mod unit_record;
 pub mod yaml;

@@ -3,6 +3,7 @@
 
 pub mod ranges;
 pub mod requirement;
+pub mod sampling;
 pub mod sweep;
 pub mod template;
 pub mod validate;
@@ -261,6 +262,8 @@ pub struct Spec {
     pub objective: Objective,
     pub compensator: Option<CompensatorSpec>,
     pub tolerances: Option<Tolerances>,
+    /// The loop runs sampled (`sampling:`); None: analog.
+    pub sampling: Option<sampling::Sampling>,
 }
 
 /// A design file: a gyro, its loop, an optional compensator and optional requirements.
@@ -271,6 +274,8 @@ pub struct DesignFile {
     pub controller: Controller,
     pub compensator: Option<Compensator>,
     pub requirements: Option<Requirements>,
+    /// The loop runs sampled (`sampling:`): judged as a sampled loop; None: analog.
+    pub sampling: Option<sampling::Sampling>,
 }
 
 impl DesignFile {

@@ -54,6 +54,7 @@ pub enum RuleError {
     AtOutsideBand(AtOutsideBandError),
     Order(OrderError),
     SampleRate(SampleRateError),
+    Sampling(super::sampling::SamplingError),
     /// A fixed loop Q(s) with a zero num or den, or not strictly proper.
     NotStrictlyProper,
 }
@@ -70,6 +71,7 @@ impl std::fmt::Display for RuleError {
             RuleError::AtOutsideBand(e) => e.fmt(f),
             RuleError::Order(e) => e.fmt(f),
             RuleError::SampleRate(e) => e.fmt(f),
+            RuleError::Sampling(e) => e.fmt(f),
             RuleError::NotStrictlyProper => {
                 f.write_str("Q(s) must be strictly proper with nonzero num and den")
             }
@@ -97,7 +99,8 @@ rule_from!(
     Bounds(BoundsError),
     AtOutsideBand(AtOutsideBandError),
     Order(OrderError),
-    SampleRate(SampleRateError)
+    SampleRate(SampleRateError),
+    Sampling(super::sampling::SamplingError)
 );
 
 /// A check's error, put on `prefix.key`.
@@ -621,6 +624,11 @@ impl Spec {
         if let Some(t) = &self.tolerances {
             t.validate("tolerances")?;
         }
+        if let Some(s) = &self.sampling {
+            let bw = self.requirements.limit(Requirement::BandwidthHz);
+            let freqs = super::cross_report_freqs(&self.requirements);
+            s.validate("sampling", bw, &freqs)?;
+        }
         Ok(())
     }
 }
@@ -637,6 +645,11 @@ impl DesignFile {
         validate_controller(&self.controller, "controller")?;
         if let Some(r) = &self.requirements {
             r.validate("requirements")?;
+        }
+        if let Some(s) = &self.sampling {
+            let req = self.requirements.clone().unwrap_or_default();
+            let bw = req.limit(Requirement::BandwidthHz);
+            s.validate("sampling", bw, &super::cross_report_freqs(&req))?;
         }
         Ok(())
     }
@@ -675,6 +688,7 @@ mod tests {
                 h_pct: 5.0,
                 k_pct: 10.0,
             }),
+            sampling: None,
         }
     }
 

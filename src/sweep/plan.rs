@@ -386,6 +386,7 @@ mod tests {
                 objective: Objective::MinCrossError,
                 compensator,
                 tolerances,
+                sampling: None,
             };
             let via_value = serde_json::to_string(&inputs_json(&spec)).unwrap();
             assert_eq!(inputs_text(&spec), via_value);

@@ -45,6 +45,7 @@ fn mg4_spec(extra: impl Fn(&mut Requirements)) -> Spec {
         objective: Objective::MinCrossError,
         compensator: None,
         tolerances: None,
+        sampling: None,
     }
 }
 

@@ -240,6 +240,7 @@ mod tests {
                 controller: e.lp.into(),
                 compensator: Some(c.clone()),
                 requirements: None,
+                sampling: None,
             };
             let m = model(&d);
             let cl = m.closed_loop_comp.as_ref().unwrap();

@@ -23,6 +23,7 @@ mod controller;
 mod ctx;
 mod limits;
 mod locator;
+mod sampling;
 mod spec;
 mod sweep;
 mod sweep_points;
@@ -93,7 +94,12 @@ pub fn parse_spec(file: &str, text: &str) -> Result<Spec, InputError> {
         Some(v) => tolerances(&ctx, v, top.path_of("tolerances"))?,
         None => None,
     };
+    let sampling = match top.get("sampling") {
+        Some(v) => Some(sampling::sampling(&ctx, v, top.path_of("sampling"))?),
+        None => None,
+    };
     let spec = Spec {
+        sampling,
         controller,
         name,
         gyro,
@@ -295,7 +301,12 @@ fn design_of_root(file: &str, ctx: &Ctx, root: &Value) -> Result<DesignFile, Inp
         Some(v) => Some(requirements(ctx, v, top.path_of("requirements"))?),
         None => None,
     };
+    let sampling = match top.get("sampling") {
+        Some(v) => Some(sampling::sampling(ctx, v, top.path_of("sampling"))?),
+        None => None,
+    };
     let design = DesignFile {
+        sampling,
         name,
         gyro,
         controller,
@@ -386,6 +397,7 @@ const SPEC_KEYS: &[&str] = &[
     "compensator",
     "tolerances",
     "controller",
+    "sampling",
 ];
 const DESIGN_KEYS: &[&str] = &[
     "name",
@@ -394,6 +406,7 @@ const DESIGN_KEYS: &[&str] = &[
     "controller",
     "compensator",
     "requirements",
+    "sampling",
 ];
 /// Keys that the synthesis writes into design files; accepted and ignored on input.
 const DESIGN_OUTPUT_KEYS: &[&str] = &[
@@ -412,6 +425,7 @@ const DESIGN_OUTPUT_KEYS: &[&str] = &[
     "infeasibility",
     "band_cross_error",
     "active_constraints",
+    "controller_z",
 ];
 
 /// The text of an input file: every reader of the tool's input files (spec, design, sweep,

@@ -193,6 +193,7 @@ impl PointSource for Expansion {
                 objective: self.objectives[o],
                 compensator: comps[c].clone(),
                 tolerances: self.tolerances[t],
+                sampling: None,
             };
             memo.req = Some((r, req, comps));
             memo.bounds = Some(((g, b), bounds));

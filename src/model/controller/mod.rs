@@ -2,6 +2,7 @@
 //! units, and the torquer feedback Q(s) (paper, eq. 2) it gives. Every analysis asks the
 //! controller for Q (its transfer function, or its value at a point) and never rebuilds it.
 
+mod discrete;
 mod fixed;
 mod pi_double_lag;
 mod pi_lead_lag;

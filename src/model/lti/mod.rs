@@ -6,9 +6,11 @@
 //! discretization, the step response). Controllers (`model::controller`) give their
 //! transfer function here; the gyro model, the verifier and the reports ask for it.
 
+pub mod c2d;
 mod ss;
 mod tf;
 
+pub use c2d::Discretization;
 pub use ss::StateSpace;
 pub use tf::TransferFunction;
 

@@ -188,6 +188,11 @@ impl StateSpace {
                 Complex64::from_polar(1.0, w_rad_s * sample_period_s)
             }
         };
+        self.response_at(x)
+    }
+
+    /// C (x I − A)⁻¹ B + D of input 0 to output 0 at a complex point x (s or z).
+    pub fn response_at(&self, x: Complex64) -> Complex64 {
         let n = self.order();
         let d = Complex64::new(self.d[(0, 0)], 0.0);
         if n == 0 {

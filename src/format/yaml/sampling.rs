@@ -1,0 +1,55 @@
+//! `sampling: {rate_hz, delay_samples, discretization, prewarp_hz}` of a spec or design
+//! file, field by field (the rules are `crate::spec::sampling`'s).
+
+use super::ctx::{as_number, describe, Ctx, Rule, R};
+use crate::spec::sampling::{self, Sampling, KEYS, RATE};
+use serde_yaml::Value;
+
+/// The `sampling:` mapping at `path` (null or absent: None, analog).
+pub(super) fn sampling(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Sampling> {
+    let t = ctx.table(v, path, KEYS, &[])?;
+    let rate_hz = ctx.number(
+        ctx.require(&t, "rate_hz")?,
+        &t.path_of("rate_hz"),
+        Rule::In(RATE),
+    )?;
+    let delay_path = t.path_of("delay_samples");
+    let delay_samples = match t.get("delay_samples") {
+        None => 0,
+        Some(d) => {
+            let x = as_number(d).map_err(|e| ctx.at(&delay_path, e.to_string()))?;
+            sampling::check_delay(x).map_err(|e| ctx.at(&delay_path, e.to_string()))?
+        }
+    };
+    let prewarp_hz = match t.get("prewarp_hz") {
+        None => None,
+        Some(p) => Some(ctx.number(p, &t.path_of("prewarp_hz"), Rule::Positive)?),
+    };
+    let dpath = t.path_of("discretization");
+    let name = match t.get("discretization") {
+        None => "tustin".to_string(),
+        Some(Value::String(s)) => s.clone(),
+        Some(other) => {
+            return Err(ctx.at(
+                &dpath,
+                format!(
+                    "expected one of {}, found {}",
+                    sampling::Discretization::NAMES.join(", "),
+                    describe(other)
+                ),
+            ))
+        }
+    };
+    let discretization = sampling::discretization(&name, prewarp_hz).map_err(|e| {
+        let at = match e {
+            sampling::SamplingError::PrewarpUnused { .. } => t.path_of("prewarp_hz"),
+            _ => dpath.clone(),
+        };
+        ctx.at(&at, e.to_string())
+    })?;
+    Ok(Sampling {
+        rate_hz,
+        delay_samples,
+        discretization,
+    })
+}
