@@ -28,6 +28,7 @@ pub mod figures;
 pub mod paper;
 pub mod record_text;
 pub mod results_index;
+pub mod sampled;
 mod svg_set;
 mod verified;
 pub mod verify_json;

@@ -16,6 +16,7 @@
 //!   damping and decay rate of the closed-loop poles.
 //! * `step`: the step response by partial fractions; `step_sim`: by simulation.
 //! * `metrics`: the `verify` entry point and what it reports.
+//! * `sampled`: the same figures of the loop sampled through a hold, with a delay.
 //! * `checks`, `robust`, `catalog`: requirements against metrics, tolerance boxes, Table 1.
 
 pub mod catalog;
@@ -27,6 +28,7 @@ mod metrics;
 mod poles;
 pub mod robust;
 mod robustness;
+pub mod sampled;
 mod step;
 mod step_sim;
 pub mod unit;

@@ -40,6 +40,25 @@ pub(crate) struct Cli {
     pub(crate) json: bool,
 }
 
+/// `verify --rate-hz R [--delay-samples D] [--discretization M] [--prewarp-hz F]`: judge
+/// the design as a sampled loop (in place of the design's own `sampling:`).
+#[derive(clap::Args, Debug, Default)]
+pub(crate) struct SamplingArgs {
+    /// Verify the loop sampled at this rate, Hz (the controller mapped to z, the plant
+    /// through a zero-order hold): says plainly when it is unstable and which mode goes.
+    #[arg(long, value_name = "HZ", conflicts_with = "unit")]
+    pub(crate) rate_hz: Option<f64>,
+    /// Computation delay of the sampled loop, whole samples (default 0).
+    #[arg(long, value_name = "N", requires = "rate_hz")]
+    pub(crate) delay_samples: Option<f64>,
+    /// How the controller is mapped to z: tustin (default), tustin_prewarp, zoh, matched.
+    #[arg(long, value_name = "METHOD", requires = "rate_hz")]
+    pub(crate) discretization: Option<String>,
+    /// Prewarp frequency of tustin_prewarp, Hz.
+    #[arg(long, value_name = "HZ", requires = "rate_hz")]
+    pub(crate) prewarp_hz: Option<f64>,
+}
+
 /// Top-level options that take a value: the first other word is the SPEC or a subcommand.
 pub(crate) const TOP_LEVEL_VALUE_OPTIONS: &[&str] = &["--out"];
 
@@ -56,6 +75,8 @@ pub(crate) enum Command {
         /// the real 2×2 model: per-channel margins and per-axis outputs.
         #[arg(long, value_name = "UNIT.yaml")]
         unit: Option<PathBuf>,
+        #[command(flatten)]
+        sampling: SamplingArgs,
     },
     /// Metrics of the five catalog loops of the paper's Table 1.
     Catalog {

@@ -76,8 +76,13 @@ fn main() -> ExitCode {
         }
     };
     match cli.command {
-        Some(Command::Verify { file, json, unit }) => match unit {
-            None => verify::run_verify(&file, json),
+        Some(Command::Verify {
+            file,
+            json,
+            unit,
+            sampling,
+        }) => match unit {
+            None => verify::run_verify(&file, json, &sampling),
             Some(u) => verify_unit::run_verify_unit(&file, &u, json),
         },
         Some(Command::Catalog { json }) => catalog::run_catalog(json),

@@ -1,6 +1,11 @@
-//! `dtg-synth verify FILE [--json]`: verify a design file against its requirements.
+//! `dtg-synth verify FILE [--json] [--rate-hz R ...]`: verify a design file against its
+//! requirements, as an analog loop or, with `sampling:` or `--rate-hz`, as a sampled one.
+use crate::args::SamplingArgs;
 use crate::{guarded, input_error, EXIT_NOT_MET, EXIT_OK};
-use dtg_synth::spec::{DesignFile, Requirements, DEFAULT_CROSS_ERROR_AT_HZ};
+use dtg_synth::spec::sampling::{self, Sampling};
+use dtg_synth::spec::{
+    DesignFile, InputError, Requirement, Requirements, DEFAULT_CROSS_ERROR_AT_HZ,
+};
 use dtg_synth::{format::yaml, report, verify, verify::checks};
 use std::path::Path;
 use std::process::ExitCode;
@@ -9,7 +14,46 @@ fn requirements_of(design: &DesignFile) -> Requirements {
     design.requirements.clone().unwrap_or_default()
 }
 
-pub(crate) fn run_verify(file: &Path, json: bool) -> ExitCode {
+/// The sampling the command line asks for (None: none asked), checked as the design's
+/// `sampling:` would be; errors name the option.
+fn sampling_of_args(
+    file: &str,
+    a: &SamplingArgs,
+    req: &Requirements,
+) -> Result<Option<Sampling>, InputError> {
+    let Some(rate_hz) = a.rate_hz else {
+        return Ok(None);
+    };
+    let err = |field: &str, message: String| InputError {
+        file: file.to_string(),
+        field: Some(field.to_string()),
+        line: None,
+        message,
+    };
+    let delay_samples = match a.delay_samples {
+        None => 0,
+        Some(d) => sampling::check_delay(d).map_err(|e| err("--delay-samples", e.to_string()))?,
+    };
+    let name = a.discretization.as_deref().unwrap_or("tustin");
+    let discretization = sampling::discretization(name, a.prewarp_hz).map_err(|e| {
+        let flag = match e {
+            sampling::SamplingError::PrewarpUnused { .. } => "--prewarp-hz",
+            _ => "--discretization",
+        };
+        err(flag, e.to_string())
+    })?;
+    let s = Sampling {
+        rate_hz,
+        delay_samples,
+        discretization,
+    };
+    let freqs = dtg_synth::spec::cross_report_freqs(req);
+    s.check(req.limit(Requirement::BandwidthHz), &freqs)
+        .map_err(|(key, e)| err(&format!("--{}", key.replace('_', "-")), e.to_string()))?;
+    Ok(Some(s))
+}
+
+pub(crate) fn run_verify(file: &Path, json: bool, sampling_args: &SamplingArgs) -> ExitCode {
     let design = match yaml::read_design(file) {
         Ok(d) => d,
         // A spec given to `verify` is said to be one (`yaml::parse_design`).
@@ -17,6 +61,14 @@ pub(crate) fn run_verify(file: &Path, json: bool) -> ExitCode {
     };
     let req = requirements_of(&design);
     let name = file.display().to_string();
+    let sampling = match sampling_of_args(&name, sampling_args, &req) {
+        Ok(Some(s)) => Some(s),
+        Ok(None) => design.sampling,
+        Err(e) => return input_error(&e),
+    };
+    if let Some(s) = sampling {
+        return run_verify_sampled(&name, design, s, json);
+    }
     let d2 = design.clone();
     let result = guarded(&name, move || {
         let rs = dtg_synth::model::RateSensor::new(d2.gyro.clone(), d2.controller.clone());
@@ -37,11 +89,65 @@ pub(crate) fn run_verify(file: &Path, json: bool) -> ExitCode {
         };
         (text, checks::all_met(&chk))
     });
+    print_result(result)
+}
+
+fn print_result(result: Result<(String, bool), InputError>) -> ExitCode {
     match result {
         Ok((text, met)) => {
             out!("{text}");
             ExitCode::from(if met { EXIT_OK } else { EXIT_NOT_MET })
         }
+        Err(e) => input_error(&e),
+    }
+}
+
+/// The sampled loop's verification. A compensator or a band cross-error requirement is
+/// refused (not yet on the sampled loop).
+fn run_verify_sampled(name: &str, design: DesignFile, s: Sampling, json: bool) -> ExitCode {
+    let refuse = |field: &str, what: &str| {
+        input_error(&InputError {
+            file: name.to_string(),
+            field: Some(field.to_string()),
+            line: None,
+            message: format!("{what} is not yet verified on a sampled loop (remove it, or verify the analog loop without sampling)"),
+        })
+    };
+    if design.compensator.is_some() {
+        return refuse("compensator", "a decoupling compensator");
+    }
+    let req = requirements_of(&design);
+    if req.cross_error_band_hz.is_some() {
+        return refuse(
+            "requirements.cross_error_band_hz",
+            "a band cross-error requirement",
+        );
+    }
+    let result = guarded(name, move || {
+        let rs = dtg_synth::model::RateSensor::new(design.gyro.clone(), design.controller.clone());
+        let freqs = dtg_synth::spec::cross_report_freqs(&req);
+        let sm = verify::sampled::verify_sampled(&rs, s, &freqs);
+        sm.map(|sm| {
+            let chk = checks::check(&req, &rs, None, &sm.metrics);
+            let text = if json {
+                let v = report::sampled::sampled_verify_json(&design, &sm, &chk);
+                let mut t = serde_json::to_string_pretty(&v).expect("JSON without NaN");
+                t.push('\n');
+                t
+            } else {
+                report::sampled::sampled_verify_text(&design, &sm, &chk)
+            };
+            (text, checks::all_met(&chk))
+        })
+    });
+    match result {
+        Ok(Ok(r)) => print_result(Ok(r)),
+        Ok(Err(e)) => input_error(&InputError {
+            file: name.to_string(),
+            field: Some("sampling".to_string()),
+            line: None,
+            message: format!("the sampled loop cannot be built: {e}"),
+        }),
         Err(e) => input_error(&e),
     }
 }

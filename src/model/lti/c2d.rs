@@ -114,7 +114,10 @@ pub fn zoh(
                 .re
                 / m as f64
         })
-        .collect();
+        .collect::<Vec<f64>>();
+    // D monic: N's coefficient of z^n is the direct term exactly (0 when strictly proper).
+    let mut asc = asc;
+    asc[n] = d.d[(0, 0)];
     Ok(normalized(Poly::from_ascending(&asc), den, sample_period_s))
 }
 

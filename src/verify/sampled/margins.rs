@@ -1,0 +1,59 @@
+//! Margins of the sampled loop on the unit circle, 0 < ω <= Nyquist: loop-at-a-time
+//! (channel x broken at the torquer, y closed) and simultaneous (the complex loop on both
+//! halves), from the analog verifier's crossing search on the sampled responses.
+
+use super::sampled_loop::SampledLoop;
+use crate::verify::grid::sample;
+use crate::verify::margins::{
+    crossings_on, dedup_crossings, summarize, GainCrossing, Margins, PhaseCrossing,
+};
+use num_complex::Complex64;
+use std::f64::consts::TAU;
+
+/// Crossings of one response `l` on the points `pts` (rad/s, the last one Nyquist), on the
+/// half `sign`; at Nyquist the response is real, so a negative value there is a phase
+/// crossing of its own (the grid cannot bracket it).
+fn crossings(
+    l: &dyn Fn(f64) -> Complex64,
+    pts: &[f64],
+    sign: f64,
+    g: &mut Vec<GainCrossing>,
+    p: &mut Vec<PhaseCrossing>,
+) {
+    let samples = sample(l, pts);
+    crossings_on(l, &samples, sign, g, p);
+    let wn = *pts.last().expect("a grid");
+    let v = l(wn);
+    let at_nyquist = p
+        .iter()
+        .any(|c| (c.freq_hz.abs() * TAU - wn).abs() <= 1e-9 * wn);
+    if v.re < 0.0 && v.im.abs() <= 1e-9 * v.norm() && !at_nyquist {
+        p.push(PhaseCrossing {
+            freq_hz: sign * wn / TAU,
+            gain_margin_db: -20.0 * v.norm().log10(),
+        });
+    }
+}
+
+/// Loop-at-a-time margins on the points `pts` (rad/s, up to Nyquist).
+pub fn loop_at_a_time(l: &SampledLoop, pts: &[f64]) -> Margins {
+    let (mut g, mut p) = (Vec::new(), Vec::new());
+    crossings(&|w| l.at(w).loop_at_a_time, pts, 1.0, &mut g, &mut p);
+    dedup_crossings(&mut g, &mut p);
+    summarize(g, p)
+}
+
+/// Simultaneous margins: the complex loop at +ω and at −ω (conj of the second eigen-loop).
+pub fn simultaneous(l: &SampledLoop, pts: &[f64]) -> Margins {
+    let (mut g, mut p) = (Vec::new(), Vec::new());
+    crossings(&|w| l.at(w).complex_pos, pts, 1.0, &mut g, &mut p);
+    crossings(
+        &|w| l.at(w).complex_neg_conj.conj(),
+        pts,
+        -1.0,
+        &mut g,
+        &mut p,
+    );
+    dedup_crossings(&mut g, &mut p);
+    summarize(g, p)
+}

@@ -1,0 +1,120 @@
+//! `verify` of a sampled loop: every figure of the analog `Metrics`, under the same names,
+//! on the sampled loop, with its z-poles and the modes that go unstable.
+
+use super::channels::{bandwidth_hz, peak, sigma_peak};
+use super::margins::{loop_at_a_time, simultaneous};
+use super::poles::{closed_loop, s_poles, z_poles, ZPole};
+use super::sampled_loop::SampledLoop;
+use super::step::{step_metrics, step_samples};
+use crate::model::lti::LtiError;
+use crate::model::RateSensor;
+use crate::spec::sampling::Sampling;
+use crate::verify::channels::with_ends;
+use crate::verify::grid::{grid, search_range_rad_s};
+use crate::verify::{ChannelMetrics, Metrics, Robustness, StepMetrics};
+use num_complex::Complex64;
+use std::f64::consts::TAU;
+
+/// The most samples of a step response.
+pub const MAX_STEP_SAMPLES: usize = 400_000;
+
+/// Everything the verifier reports about a sampled loop.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct SampledMetrics {
+    /// The analog figures' names, on the sampled loop: `poles` are the z-poles mapped to
+    /// s = ln(z)/Ts, every frequency search runs up to Nyquist.
+    pub metrics: Metrics,
+    #[serde(skip)]
+    pub sampling: Sampling,
+    /// The closed-loop poles in z.
+    pub z_poles: Vec<ZPole>,
+    /// The z-poles with |z| >= 1: the modes that go (empty: stable).
+    pub unstable_modes: Vec<ZPole>,
+    /// C(z), descending powers of z (den monic), without the delay.
+    pub controller_z_num: Vec<f64>,
+    pub controller_z_den: Vec<f64>,
+}
+
+fn sens(l: Complex64) -> f64 {
+    (1.0 / (1.0 + l)).norm()
+}
+fn comp(l: Complex64) -> f64 {
+    (l / (1.0 + l)).norm()
+}
+fn disk(l: Complex64) -> f64 {
+    ((1.0 - l) / (2.0 * (1.0 + l))).norm()
+}
+
+/// Verify the loop of `rs` sampled as `sampling`; cross errors at `cross_at_hz` (each
+/// below Nyquist: `Sampling::check`).
+pub fn verify_sampled(
+    rs: &RateSensor,
+    sampling: Sampling,
+    cross_at_hz: &[f64],
+) -> Result<SampledMetrics, LtiError> {
+    let l = SampledLoop::new(rs, sampling)?;
+    let ts = l.sample_period_s();
+    let cl = closed_loop(&l)?;
+    let zp = z_poles(&cl, ts);
+    let poles = s_poles(&zp, ts);
+    let stable = zp.iter().all(|p| p.magnitude < 1.0);
+    let unstable_modes: Vec<ZPole> = zp.iter().copied().filter(|p| p.magnitude >= 1.0).collect();
+
+    let (lo, _) = search_range_rad_s(rs);
+    let hi = l.nyquist_rad_s();
+    let lo = lo.min(1e-3 * hi);
+    let roots: Vec<Complex64> = poles.iter().map(|p| Complex64::new(p.re, p.im)).collect();
+    let pts = with_ends(grid(lo, hi, &roots), lo, hi);
+    let pts: Vec<f64> = pts.into_iter().filter(|&w| w <= hi).collect();
+    let vals: Vec<_> = pts.iter().map(|&w| l.at(w)).collect();
+
+    let dc = l.at(lo * 1e-3).main;
+    let (pk, pk_w) = peak(&l, &pts, &vals, |p| p.main.norm());
+    let (peak_v, peak_w) = if pk > dc.norm() {
+        (pk, pk_w)
+    } else {
+        (dc.norm(), 0.0)
+    };
+    let step = if stable {
+        let decay = poles.iter().map(|p| -p.re).fold(f64::INFINITY, f64::min);
+        let t_end = (10.0 / decay).min(MAX_STEP_SAMPLES as f64 * ts);
+        let count = (t_end / ts).ceil() as usize + 1;
+        step_metrics(&step_samples(&cl, rs.gyro.h, ts, count), ts, dc.re)
+    } else {
+        StepMetrics::unstable(dc.re)
+    };
+    let loop_channels = ChannelMetrics {
+        bandwidth_hz: bandwidth_hz(&l, &pts, &vals),
+        peak_db: 20.0 * peak_v.log10(),
+        peak_hz: peak_w / TAU,
+        cross_error_pct: cross_at_hz
+            .iter()
+            .map(|&f| (f, 100.0 * l.at(TAU * f).cross.norm()))
+            .collect(),
+        step,
+    };
+    let robustness = Robustness::from_peaks(
+        sigma_peak(&l, &pts, &vals, sens),
+        sigma_peak(&l, &pts, &vals, comp),
+        sigma_peak(&l, &pts, &vals, disk),
+        &poles,
+    );
+    let metrics = Metrics {
+        stable,
+        poles,
+        loop_at_a_time: loop_at_a_time(&l, &pts),
+        simultaneous: simultaneous(&l, &pts),
+        robustness,
+        loop_channels,
+        compensated: None,
+        freq_range_hz: [lo / TAU, hi / TAU],
+    };
+    Ok(SampledMetrics {
+        metrics,
+        sampling,
+        z_poles: zp,
+        unstable_modes,
+        controller_z_num: l.controller.num().descending(),
+        controller_z_den: l.controller.den().descending(),
+    })
+}

@@ -1,0 +1,95 @@
+//! The 2×2 loop at one point: plant P (torques to angles) and the scalar feedback k
+//! (the controller with its delay), M_x = −k β, M_y = +k α, i.e. u = −K y with
+//! K = k [[0, 1], [−1, 0]]. The same algebra serves s = jω (the analog loop: the unit
+//! tests check it against `RateSensor`) and z = e^(jωTs).
+
+use super::mat2::Mat2;
+use num_complex::Complex64;
+
+/// Every figure of the loop at one frequency.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LoopPoint {
+    /// Channel x broken at the torquer, y closed: the return ratio seen at M_x.
+    pub loop_at_a_time: Complex64,
+    /// The eigen-loops of L = P K = a I + b J: a + j b is the complex loop L_c at +ω,
+    /// a − j b is conj L_c(−ω) (docs/model.md).
+    pub complex_pos: Complex64,
+    pub complex_neg_conj: Complex64,
+    /// w_x_meas/w_x and w_y_meas/w_x for a body rate on x at ω.
+    pub main: Complex64,
+    pub cross: Complex64,
+    /// σ_max of S = (I + L)⁻¹, T = L (I + L)⁻¹ and (S − T)/2, directly on the 2×2.
+    pub sigma_s: f64,
+    pub sigma_t: f64,
+    pub sigma_disk: f64,
+}
+
+/// The loop at one point: `p` the plant, `k` the feedback, `w_rad_s` the frequency of
+/// the body rate (its angle is −1/(jω) per unit rate), `h` the angular momentum.
+pub fn loop_point(p: &Mat2, k: Complex64, w_rad_s: f64, h: f64) -> LoopPoint {
+    let zero = Complex64::new(0.0, 0.0);
+    let kk = Mat2([[zero, k], [-k, zero]]);
+    // Broken at the input: L_i = K P; channel x with y closed.
+    let li = kk.mul(p).0;
+    let lx = li[0][0] - li[0][1] * li[1][0] / (1.0 + li[1][1]);
+    let l = p.mul(&kk);
+    let a = 0.5 * (l.0[0][0] + l.0[1][1]);
+    let b = 0.5 * (l.0[1][0] - l.0[0][1]);
+    let j = Complex64::new(0.0, 1.0);
+    let s = Mat2::identity().add(&l).inv();
+    let t = Mat2::identity().add(&s.scale(Complex64::new(-1.0, 0.0)));
+    let disk = s
+        .add(&t.scale(Complex64::new(-1.0, 0.0)))
+        .scale(Complex64::new(0.5, 0.0));
+    // Angles y = S d with d = [−1/(jω), 0]; u = −K y; w_x_meas = −M_y/H, w_y_meas = M_x/H.
+    let d0 = -1.0 / Complex64::new(0.0, w_rad_s);
+    let y = [s.0[0][0] * d0, s.0[1][0] * d0];
+    let (ux, uy) = (-k * y[1], k * y[0]);
+    LoopPoint {
+        loop_at_a_time: lx,
+        complex_pos: a + j * b,
+        complex_neg_conj: a - j * b,
+        main: -uy / h,
+        cross: ux / h,
+        sigma_s: s.sigma_max(),
+        sigma_t: t.sigma_max(),
+        sigma_disk: disk.sigma_max(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{catalog, RateSensor};
+
+    /// At s = jω with the continuous plant and Q, the point is the analog loop of
+    /// `RateSensor`: loop-at-a-time, complex loop on both halves, main and cross.
+    #[test]
+    fn at_s_the_point_is_the_analog_loop() {
+        for e in catalog::all() {
+            let rs = RateSensor::new(e.gyro.clone(), e.lp);
+            let (aa, h) = (e.gyro.a, e.gyro.h);
+            for w in [1.0, 30.0, 125.0, 900.0, 2e3, 7e3, 4e4] {
+                let s = Complex64::new(0.0, w);
+                let pm = Mat2([[aa * s * s, h * s], [-h * s, aa * s * s]]).inv();
+                let pt = loop_point(&pm, rs.q(s), w, h);
+                let close = |a: Complex64, b: Complex64| (a - b).norm() <= 1e-9 * b.norm();
+                assert!(close(pt.loop_at_a_time, rs.loop_at_a_time(s)), "{w}");
+                assert!(close(pt.complex_pos, rs.complex_loop(s)), "{w}");
+                assert!(
+                    close(pt.complex_neg_conj, rs.complex_loop(-s).conj()),
+                    "{w}"
+                );
+                let ch = rs.channels(s);
+                assert!(close(pt.main, ch.main), "{w}: {} {}", pt.main, ch.main);
+                assert!(close(pt.cross, ch.cross), "{w}: {} {}", pt.cross, ch.cross);
+                let lc = [rs.complex_loop(s), rs.complex_loop(-s)];
+                let sm = lc
+                    .map(|l| (1.0 / (1.0 + l)).norm())
+                    .into_iter()
+                    .fold(0.0, f64::max);
+                assert!((pt.sigma_s - sm).abs() <= 1e-9 * sm, "{w}");
+            }
+        }
+    }
+}

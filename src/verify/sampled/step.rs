@@ -1,0 +1,44 @@
+//! The main channel's step response in discrete time: a step of w_x makes the case angle
+//! a ramp, whose samples −k·Ts enter the sampled angles exactly; the measured rate is
+//! −M_y[k]/H. Overshoot, peak time and 2 % settling read off the samples.
+
+use crate::model::lti::StateSpace;
+use crate::verify::StepMetrics;
+use nalgebra::DVector;
+
+/// The samples of w_x_meas for a unit step of w_x, k = 0..count.
+pub fn step_samples(cl: &StateSpace, h: f64, sample_period_s: f64, count: usize) -> Vec<f64> {
+    let n = cl.order();
+    let mut x = DVector::<f64>::zeros(n);
+    let mut y = Vec::with_capacity(count);
+    for k in 0..count {
+        let d = -(k as f64) * sample_period_s;
+        let my = (cl.c.row(1) * &x)[(0, 0)] + cl.d[(1, 0)] * d;
+        y.push(-my / h);
+        x = &cl.a * &x + cl.b.column(0) * d;
+    }
+    y
+}
+
+/// Overshoot, peak time and settling time of the samples `y` (period `ts`) against the
+/// final value: settled from the first sample after the last one outside ±2 %.
+pub fn step_metrics(y: &[f64], ts: f64, final_value: f64) -> StepMetrics {
+    let (imax, ymax) =
+        y.iter().enumerate().fold(
+            (0, f64::NEG_INFINITY),
+            |a, (i, &v)| if v > a.1 { (i, v) } else { a },
+        );
+    let band = 0.02 * final_value.abs();
+    let last_out = y.iter().rposition(|v| (v - final_value).abs() > band);
+    let settling_time_s = match last_out {
+        Some(i) if i + 1 < y.len() => Some((i + 1) as f64 * ts),
+        Some(_) => None,
+        None => Some(0.0),
+    };
+    StepMetrics {
+        overshoot_pct: ((ymax - final_value) / final_value * 100.0).max(0.0),
+        peak_time_s: imax as f64 * ts,
+        settling_time_s,
+        final_value,
+    }
+}
