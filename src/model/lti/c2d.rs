@@ -169,6 +169,83 @@ pub fn matched(
     normalized(num.scale(k), den, sample_period_s)
 }
 
+/// A discrete controller as gain·Π(z − z_i)/Π(z − p_i) with its roots given as r − 1:
+/// near z = 1 (a fast sample rate puts every root there) the product of
+/// (δ − (r − 1)), δ = z − 1, keeps its precision where the expanded coefficients lose it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ShiftedZpk {
+    pub gain: f64,
+    pub zeros_minus_one: Vec<Complex64>,
+    pub poles_minus_one: Vec<Complex64>,
+}
+
+impl ShiftedZpk {
+    /// The value at z = 1 + δ.
+    pub fn eval_shifted(&self, delta: Complex64) -> Complex64 {
+        let num: Complex64 = self.zeros_minus_one.iter().map(|r| delta - r).product();
+        let den: Complex64 = self.poles_minus_one.iter().map(|r| delta - r).product();
+        self.gain * num / den
+    }
+}
+
+/// e^w − 1 without cancellation for small w.
+pub fn expm1(w: Complex64) -> Complex64 {
+    let (a, b) = (w.re, w.im);
+    let half = (0.5 * b).sin();
+    Complex64::new(a.exp_m1() * b.cos() - 2.0 * half * half, a.exp() * b.sin())
+}
+
+/// The roots (as r − 1) and gain of a continuous gain·Π(s − z)/Π(s − p) mapped to z by
+/// `method`; `discrete` is its map as [`bilinear`], [`zoh`] or [`matched`] gave it (the
+/// ZOH's zeros are the roots of its numerator).
+pub fn shifted_zpk(
+    method: Discretization,
+    gain: f64,
+    zeros: &[Complex64],
+    poles: &[Complex64],
+    discrete: &TransferFunction,
+    sample_period_s: f64,
+) -> ShiftedZpk {
+    let ts = sample_period_s;
+    let infinite = poles.len().saturating_sub(zeros.len());
+    let minus_two = || std::iter::repeat_n(Complex64::new(-2.0, 0.0), infinite);
+    match method {
+        Discretization::Tustin | Discretization::TustinPrewarp { .. } => {
+            let c = tustin_constant(method, ts);
+            let m1 = |r: &Complex64| 2.0 * r / (c - r);
+            let g: Complex64 = zeros.iter().map(|z| c - z).product::<Complex64>()
+                / poles.iter().map(|p| c - p).product::<Complex64>();
+            ShiftedZpk {
+                gain: gain * g.re,
+                zeros_minus_one: zeros.iter().map(m1).chain(minus_two()).collect(),
+                poles_minus_one: poles.iter().map(m1).collect(),
+            }
+        }
+        Discretization::Matched => ShiftedZpk {
+            gain: discrete.num().leading(),
+            zeros_minus_one: zeros
+                .iter()
+                .map(|z| expm1(z * ts))
+                .chain(minus_two())
+                .collect(),
+            poles_minus_one: poles.iter().map(|p| expm1(p * ts)).collect(),
+        },
+        Discretization::Zoh => {
+            let n = discrete.num();
+            let zeros_minus_one = if n.ascending().iter().all(|&c| c == 0.0) {
+                Vec::new()
+            } else {
+                n.roots().into_iter().map(|r| r - 1.0).collect()
+            };
+            ShiftedZpk {
+                gain: n.leading(),
+                zeros_minus_one,
+                poles_minus_one: poles.iter().map(|p| expm1(p * ts)).collect(),
+            }
+        }
+    }
+}
+
 /// Π (z − r) of roots closed under conjugation: the real parts of the complex product.
 fn poly_of_roots(roots: impl IntoIterator<Item = Complex64>) -> Poly {
     let mut c = vec![Complex64::new(1.0, 0.0)];

@@ -46,12 +46,17 @@ pub fn sampled_plant(g: &Gyro, sample_period_s: f64) -> StateSpace {
     continuous_plant(g).zoh(sample_period_s)
 }
 
-/// C (x I − A)⁻¹ B of a two-input, two-output realization at a complex point x.
-pub fn response_2x2(p: &StateSpace, x: Complex64) -> Mat2 {
+/// C (δ I − (A − I))⁻¹ B + D of a sampled two-input, two-output realization at z = 1 + δ
+/// (`a_minus_i` = A − I: near z = 1 the difference keeps its precision).
+pub fn response_2x2_shifted(p: &StateSpace, a_minus_i: &DMatrix<f64>, delta: Complex64) -> Mat2 {
     let n = p.order();
     let m = DMatrix::from_fn(n, n, |i, j| {
-        let diag = if i == j { x } else { Complex64::new(0.0, 0.0) };
-        diag - p.a[(i, j)]
+        let diag = if i == j {
+            delta
+        } else {
+            Complex64::new(0.0, 0.0)
+        };
+        diag - a_minus_i[(i, j)]
     });
     let b = DMatrix::from_fn(n, 2, |i, j| Complex64::new(p.b[(i, j)], 0.0));
     let inf = Complex64::new(f64::INFINITY, 0.0);

@@ -1,11 +1,13 @@
 //! The sampled rebalance loop: the ZOH plant, the controller mapped to z, the delay z^(−d).
 
 use super::mat2::Mat2;
-use super::plant::{response_2x2, sampled_plant};
+use super::plant::{response_2x2_shifted, sampled_plant};
 use super::point::{loop_point, LoopPoint};
+use crate::model::lti::c2d::ShiftedZpk;
 use crate::model::lti::{LtiError, StateSpace, TransferFunction};
 use crate::model::RateSensor;
 use crate::spec::sampling::Sampling;
+use nalgebra::DMatrix;
 use num_complex::Complex64;
 use std::f64::consts::PI;
 
@@ -18,13 +20,22 @@ pub struct SampledLoop {
     pub plant: StateSpace,
     /// C(z), no delay (den monic).
     pub controller: TransferFunction,
+    /// C(z) with its roots as r − 1, for evaluation near z = 1.
+    controller_shifted: ShiftedZpk,
+    /// Φ − I of the plant.
+    phi_minus_i: DMatrix<f64>,
 }
 
 impl SampledLoop {
     pub fn new(rs: &RateSensor, sampling: Sampling) -> Result<Self, LtiError> {
         let ts = sampling.sample_period_s();
+        let plant = sampled_plant(&rs.gyro, ts);
         Ok(Self {
-            plant: sampled_plant(&rs.gyro, ts),
+            phi_minus_i: &plant.a - DMatrix::identity(plant.order(), plant.order()),
+            controller_shifted: rs
+                .controller
+                .discrete_shifted(sampling.discretization, ts)?,
+            plant,
             controller: rs.controller.discrete(sampling.discretization, ts)?,
             rs: rs.clone(),
             sampling,
@@ -42,29 +53,35 @@ impl SampledLoop {
 
     /// z = e^(jωTs), exactly −1 at Nyquist.
     pub fn z_of(&self, w_rad_s: f64) -> Complex64 {
+        1.0 + self.delta_of(w_rad_s)
+    }
+
+    /// δ = z − 1 = 2j sin(θ/2) e^(jθ/2), θ = ωTs: accurate near z = 1.
+    pub fn delta_of(&self, w_rad_s: f64) -> Complex64 {
         if w_rad_s == self.nyquist_rad_s() {
-            Complex64::new(-1.0, 0.0)
-        } else {
-            Complex64::from_polar(1.0, w_rad_s * self.sample_period_s())
+            return Complex64::new(-2.0, 0.0);
         }
+        let th = w_rad_s * self.sample_period_s();
+        Complex64::new(0.0, 2.0 * (0.5 * th).sin()) * Complex64::from_polar(1.0, 0.5 * th)
     }
 
-    /// The feedback C(z) z^(−d) at z.
-    pub fn feedback_at(&self, z: Complex64) -> Complex64 {
-        self.controller.eval(z) * z.powi(-(self.sampling.delay_samples as i32))
+    /// The feedback C(z) z^(−d) at z = 1 + δ.
+    pub fn feedback_at(&self, delta: Complex64) -> Complex64 {
+        self.controller_shifted.eval_shifted(delta)
+            * (1.0 + delta).powi(-(self.sampling.delay_samples as i32))
     }
 
-    /// The plant's 2×2 response at z.
-    pub fn plant_at(&self, z: Complex64) -> Mat2 {
-        response_2x2(&self.plant, z)
+    /// The plant's 2×2 response at z = 1 + δ: C (δ I − (Φ − I))⁻¹ Γ.
+    pub fn plant_at(&self, delta: Complex64) -> Mat2 {
+        response_2x2_shifted(&self.plant, &self.phi_minus_i, delta)
     }
 
     /// The loop at ω (rad/s, 0 < ω <= Nyquist).
     pub fn at(&self, w_rad_s: f64) -> LoopPoint {
-        let z = self.z_of(w_rad_s);
+        let delta = self.delta_of(w_rad_s);
         loop_point(
-            &self.plant_at(z),
-            self.feedback_at(z),
+            &self.plant_at(delta),
+            self.feedback_at(delta),
             w_rad_s,
             self.rs.gyro.h,
         )
