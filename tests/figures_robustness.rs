@@ -190,6 +190,7 @@ fn figures_parse_and_are_deterministic() {
             texts
                 .iter()
                 .any(|t| t.starts_with(&format!("{k} gain crossover"))
+                    || t.starts_with(&format!("{k} nutation re-crossing"))
                     || t.starts_with(&format!("{k} phase crossover"))),
             "crossing {k} missing"
         );

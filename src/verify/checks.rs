@@ -304,7 +304,16 @@ fn check_overshoot(ctx: &Context, limit: f64) -> Check {
 /// last exit from the band, exact modes): an unstable or unsettled loop has none.
 fn check_settling_time(ctx: &Context, limit: f64) -> Check {
     let band = ctx.req.settling_band_pct;
-    let v = super::step::settling_time_s(ctx.rs, ctx.comp, band);
+    // The 2 % and 0.1 % times are the verified step's own (analog or sampled); another
+    // band from the exact modes of the analog loop.
+    let step = &ctx.m.outputs().step;
+    let v = if band == 2.0 {
+        step.settling_time_s
+    } else if band == 0.1 {
+        step.settling_time_0p1_pct_s
+    } else {
+        super::step::settling_time_s(ctx.rs, ctx.comp, band)
+    };
     Check {
         requirement: Requirement::SettlingTimeS,
         limit,
