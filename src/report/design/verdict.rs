@@ -43,10 +43,12 @@ fn check_words(c: &Check) -> String {
         Kind::Max => "<=",
     };
     let unit = c.unit();
-    let val = c
-        .value
-        .map(|v| format!("{} {unit}", sig(v, 4)))
-        .unwrap_or_else(|| "no value".into());
+    let val = match c.value {
+        Some(v) if v.is_finite() => format!("{} {unit}", sig(v, 4)),
+        // An unstable loop's overshoot or peak: unbounded.
+        Some(_) => "unbounded".into(),
+        None => "no value".into(),
+    };
     let tail = match slack(c) {
         Some((d, _)) if d >= 0.0 => format!("{} {unit} to spare", sig(d, 3)),
         Some((d, _)) => format!("**short by {} {unit}**", sig(-d, 3)),
@@ -129,11 +131,14 @@ fn recorded_worst_para(x: &Ctx) -> Option<Block> {
     let cross = list.iter().find(|c| c.requirement == "cross_error_pct");
     let words = |c: &crate::format::design::CheckRecord| {
         let sign = if c.kind == "min" { ">=" } else { "<=" };
+        let value = if c.value.0.is_finite() {
+            format!("{} {}", sig(c.value.0, 4), c.unit)
+        } else {
+            "unbounded".into()
+        };
         format!(
-            "`{}` {} {} against {sign} {} {} ({}){}",
+            "`{}` {value} against {sign} {} {} ({}){}",
             c.requirement,
-            sig(c.value.0, 4),
-            c.unit,
             sig(c.limit.0, 4),
             c.unit,
             c.note.trim_start_matches("worst over the box "),
