@@ -6,6 +6,9 @@
 //! runs. Without a chromium binary the test says so and passes, except in CI (`CI=true`),
 //! where it fails: .ci/run installs the package.
 
+mod common;
+
+use common::browser::{chromium, load};
 use std::fs;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -22,55 +25,6 @@ requirements:
   phase_margin_deg: 40
   peak_db: 3.5
 ";
-
-/// The chromium binary: `$DTG_CHROMIUM`, else `chromium`, `chromium-browser` or
-/// `google-chrome` on PATH.
-fn chromium() -> Option<PathBuf> {
-    if let Some(p) = std::env::var_os("DTG_CHROMIUM") {
-        return Some(PathBuf::from(p));
-    }
-    let path = std::env::var_os("PATH")?;
-    for name in ["chromium", "chromium-browser", "google-chrome"] {
-        for d in std::env::split_paths(&path) {
-            let p = d.join(name);
-            if p.is_file() {
-                return Some(p);
-            }
-        }
-    }
-    None
-}
-
-/// The page after its script ran (`--dump-dom`), and the console lines Chromium logged.
-fn load(chrome: &Path, page: &Path, fragment: &str) -> (String, Vec<String>) {
-    let url = format!("file://{}{fragment}", page.display());
-    let profile = tempfile::tempdir().unwrap();
-    let o = Command::new(chrome)
-        .args([
-            "--headless",
-            "--no-sandbox",
-            "--disable-gpu",
-            "--no-first-run",
-            "--enable-logging=stderr",
-            "--v=0",
-            "--virtual-time-budget=10000",
-        ])
-        .arg(format!("--user-data-dir={}", profile.path().display()))
-        .arg("--dump-dom")
-        .arg(&url)
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert!(o.status.success(), "chromium failed on {url}: {err}");
-    // The page writes nothing to the console: any console line is an error or a warning
-    // (an uncaught exception is logged as one).
-    let console = err
-        .lines()
-        .filter(|l| l.contains(":CONSOLE"))
-        .map(str::to_string)
-        .collect();
-    (String::from_utf8_lossy(&o.stdout).into_owned(), console)
-}
 
 /// The text of the element with this id (`<span id="count">12</span>` -> `12`).
 fn by_id(dom: &str, id: &str) -> String {

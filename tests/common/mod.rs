@@ -3,6 +3,7 @@
 //! (Aberth), independent of src/poly.rs.
 #![allow(dead_code)]
 
+pub mod browser;
 pub mod cli;
 
 use dtg_synth::model::catalog;
