@@ -155,23 +155,45 @@ fn settle(
 /// modes of [`step_metrics`]; the uniform samples of the simulation where their residues
 /// fail.
 pub fn settling_time_s(rs: &RateSensor, comp: Option<&Compensator>, band_pct: f64) -> Option<f64> {
-    let fraction = band_pct / 100.0;
     let cl_roots = rs.characteristic_poly().roots();
     let (final_value, roots, residues) = main_modes(rs, comp, &cl_roots);
-    if !roots.iter().all(|p| p.re < 0.0) || !final_value.is_finite() {
+    let simulate = || super::step_sim::simulate_step_samples(rs, comp, None);
+    settling_of_modes(
+        final_value,
+        &roots,
+        &residues,
+        band_pct / 100.0,
+        simulate,
+        1.0,
+    )
+}
+
+/// The last exit from ±`fraction`·|y_final| of a step given by its modes (None: an
+/// unstable mode, no finite final value, or not settled within the horizon): from the
+/// modes, or from the uniform samples of `simulate` (whose final value is
+/// `simulated_final`) where the residues fail the check y(0) = 0.
+pub(crate) fn settling_of_modes(
+    final_value: f64,
+    poles: &[Complex64],
+    residues: &[Complex64],
+    fraction: f64,
+    simulate: impl FnOnce() -> (Vec<f64>, Vec<f64>),
+    simulated_final: f64,
+) -> Option<f64> {
+    if !poles.iter().all(|p| p.re < 0.0) || !final_value.is_finite() {
         return None;
     }
     let y0 = final_value + residues.iter().sum::<Complex64>().re;
-    if y0.abs() > 1e-6 * final_value.abs().max(1.0) {
-        let (t, ys) = super::step_sim::simulate_step_samples(rs, comp, None);
-        return uniform_settle(t[1] - t[0], &ys, 1.0, fraction);
+    if !y0.is_finite() || y0.abs() > 1e-6 * final_value.abs().max(1.0) {
+        let (t, ys) = simulate();
+        return uniform_settle(t[1] - t[0], &ys, simulated_final, fraction);
     }
-    settle_modes(final_value, &roots, &residues, fraction)
+    settle_modes(final_value, poles, residues, fraction)
 }
 
 /// The last exit of a sum of stable modes y(t) = y_final + Σ r_i e^{p_i t} from
 /// ±`fraction`·|y_final| ([`settle`] on the samples of [`step_from_modes`]).
-pub(crate) fn settle_modes(
+fn settle_modes(
     final_value: f64,
     poles: &[Complex64],
     residues: &[Complex64],
@@ -377,7 +399,7 @@ pub(super) fn step_from_uniform_samples(dt: f64, ys: &[f64], final_value: f64) -
 }
 
 /// The last exit from ±`fraction`·|y_final| of uniform samples, interpolated linearly.
-pub(crate) fn uniform_settle(dt: f64, ys: &[f64], final_value: f64, fraction: f64) -> Option<f64> {
+fn uniform_settle(dt: f64, ys: &[f64], final_value: f64, fraction: f64) -> Option<f64> {
     let n = ys.len() - 1;
     let band = fraction * final_value.abs();
     match (0..=n).rev().find(|&i| (ys[i] - final_value).abs() > band) {

@@ -6,7 +6,7 @@
 //! fallback where the modes are unreliable and the second method of the tests.
 
 use super::super::step::{
-    settle_modes, step_from_modes, step_from_uniform_samples, uniform_settle, StepMetrics,
+    settling_of_modes, step_from_modes, step_from_uniform_samples, StepMetrics,
 };
 use super::Outputs;
 use crate::model::unit::{Axis, UnitLoop};
@@ -142,18 +142,17 @@ pub fn unit_settling_time_s(
     axis: Axis,
     band_pct: f64,
 ) -> Option<f64> {
-    let fraction = band_pct / 100.0;
     let model = main_output_model(ul, which, axis);
     let (final_value, poles, residues) = modes(&model);
-    if !poles.iter().all(|p| p.re < 0.0) || !final_value.is_finite() {
-        return None;
-    }
-    let y0 = final_value + residues.iter().sum::<Complex64>().re;
-    if !y0.is_finite() || y0.abs() > 1e-6 * final_value.abs().max(1.0) {
-        let (t, y) = simulate_unit_step_samples(ul, which, axis, None);
-        return uniform_settle(t[1] - t[0], &y, final_value, fraction);
-    }
-    settle_modes(final_value, &poles, &residues, fraction)
+    let simulate = || simulate_unit_step_samples(ul, which, axis, None);
+    settling_of_modes(
+        final_value,
+        &poles,
+        &residues,
+        band_pct / 100.0,
+        simulate,
+        final_value,
+    )
 }
 
 /// Samples (t, y) of the step response by exact discretization, x_{k+1} = e^{F dt} x_k
