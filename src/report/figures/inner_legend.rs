@@ -24,7 +24,7 @@ where
 }
 
 /// [`labelled_curve`] for a sampled function: a solid line is written with the points
-/// the canvas needs (`style::canvas_simplified`).
+/// the canvas needs (`super::simplify`).
 pub(super) fn labelled_sampled_curve<'a, 'b: 'a, X, Y>(
     chart: &mut Chart<'a, 'b, X, Y>,
     pts: Vec<(f64, f64)>,
@@ -54,26 +54,12 @@ where
     let style = solid(c, px(2));
     let mut first = true;
     for run in super::style::finite_runs(pts) {
-        let ann = match dash {
-            Dash::Solid => chart
-                .draw_series(LineSeries::new(
-                    if simplify {
-                        super::style::canvas_simplified(chart, run)
-                    } else {
-                        run
-                    },
-                    style,
-                ))
-                .map_err(perr)?,
-            Dash::Dashed => {
-                // drawn as the sampled solid line is, dashed; the legend entry from an
-                // empty series
-                super::style::draw_simplified(chart, &run, style, dash.pattern(), simplify)?;
-                chart
-                    .draw_series(std::iter::empty::<PathElement<(f64, f64)>>())
-                    .map_err(perr)?
-            }
-        };
+        // one polyline (dashed: one element with its dash pattern); the legend entry
+        // from an empty series
+        super::style::draw_simplified(chart, &run, style, dash.pattern(), simplify)?;
+        let ann = chart
+            .draw_series(std::iter::empty::<PathElement<(f64, f64)>>())
+            .map_err(perr)?;
         if first && !label.is_empty() {
             ann.label(label).legend(move |(x, y)| match dash {
                 Dash::Solid => legend_line(x, y, style).into_dyn(),

@@ -20,6 +20,7 @@ mod nichols;
 mod nyquist;
 mod paper_fig4;
 mod sensitivity;
+mod simplify;
 mod step;
 mod style;
 mod svg_canvas;

@@ -4,8 +4,8 @@
 
 use super::axes::{ceil_to, floor_to, tick_label};
 use super::style::{
-    curve, curve_entry, dash_of, font, legend_box, legend_width, px, solid, std_mesh, svg_of,
-    Chart, Dash, Entry, Sample, LEGEND_GAP,
+    curve, curve_entry, dash_of, dashed_line, font, legend_box, legend_width, px, solid, std_mesh,
+    svg_of, Chart, Dash, Entry, Sample, LEGEND_GAP,
 };
 use super::svg_canvas::SvgCanvas;
 use super::{perr, PlotResult, Role, Trace, WIDTH};
@@ -93,8 +93,8 @@ fn up_to(sims: &[(Vec<f64>, Vec<f64>)], t_end: f64) -> Vec<(Vec<f64>, Vec<f64>)>
         .collect()
 }
 
-/// Samples a panel of `span_s` s draws: about two per displayed pixel of its width
-/// (2000, the panel is ~870 px wide), more when a closed-loop mode that lasts at least 1 %
+/// Samples a panel of `span_s` s draws: more than one per displayed pixel of its width
+/// (1500, the panel is ~870 px wide), more when a closed-loop mode that lasts at least 1 %
 /// of the span (time constant 1/σ, so that its oscillation is seen) needs 8 samples a
 /// period (its frequency |p|/2π), at most 3000 (a faster oscillation has less than three
 /// pixels a period: not resolved on screen whatever the sampling).
@@ -104,7 +104,7 @@ fn panel_steps(poles: &[verify::Pole], span_s: f64) -> usize {
         .filter(|p| -p.re > 0.0 && 1.0 / -p.re >= 0.01 * span_s)
         .map(|p| p.freq_hz)
         .fold(0.0, f64::max);
-    ((8.0 * f_hz * span_s).ceil() as usize).clamp(2000, 3000)
+    ((8.0 * f_hz * span_s).ceil() as usize).clamp(1500, 3000)
 }
 
 /// The step responses of a panel over [0, `span_s`] s, one per trace, each on the grid
@@ -291,13 +291,13 @@ fn settling_band(
 ) -> PlotResult<()> {
     let grey = Role::Reference.color();
     for lvl in [0.98, 1.02] {
-        ch.draw_series(DashedLineSeries::new(
+        dashed_line(
+            ch,
             vec![(0.0, lvl), (x_end, lvl)],
             px(4),
             px(4),
             solid(grey, px(1)),
-        ))
-        .map_err(perr)?;
+        )?;
     }
     Ok(())
 }

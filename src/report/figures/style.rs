@@ -1,7 +1,7 @@
 //! Look of the figures: font, palette, line styles, curves with their legend entries,
 //! the legend box and the SVG canvas.
 
-use super::svg_canvas::{DashedPolyline, SvgCanvas};
+use super::svg_canvas::{apply_dashes, Polyline, SvgCanvas};
 use super::{perr, PlotResult, Trace};
 use plotters::chart::MeshStyle;
 use plotters::coord::Shift;
@@ -110,60 +110,12 @@ pub(super) fn finite_runs(pts: Vec<(f64, f64)>) -> Vec<Vec<(f64, f64)>> {
     runs
 }
 
-/// Largest distance, canvas units, of a dropped point from the polyline drawn
-/// ([`canvas_simplified`]): 0.05 displayed px, a tenth of the half unit that the backend's
-/// rounding to whole canvas units already moves every point.
-const SIMPLIFY_TOL: f64 = 0.05 * SCALE as f64;
-
-/// The points of `run` that its solid polyline needs at canvas resolution: a point whose
-/// canvas position (the chart's own mapping, rounded to whole units as the backend
-/// writes it) lies within [`SIMPLIFY_TOL`] of the segment between the points kept around
-/// it is dropped (Douglas-Peucker); the kept points are drawn exactly where they were,
-/// so the line moves by at most 0.05 displayed px, while the SVG writes a fraction of
-/// the points (the curves are sampled for their sharpest bend and their formatting
-/// is most of a figure's time).
-pub(super) fn canvas_simplified<X, Y>(
-    chart: &Chart<'_, '_, X, Y>,
-    run: Vec<(f64, f64)>,
-) -> Vec<(f64, f64)>
-where
-    X: Ranged<ValueType = f64>,
-    Y: Ranged<ValueType = f64>,
-{
-    if run.len() < 3 {
-        return run;
-    }
-    let keep = simplified_keep(chart, &run).1;
-    run.into_iter()
-        .zip(keep)
-        .filter_map(|(p, k)| k.then_some(p))
-        .collect()
-}
-
-/// The backend coordinates of `run` on `chart` and which of them [`canvas_simplified`]
-/// keeps.
-fn simplified_keep<X, Y>(
-    chart: &Chart<'_, '_, X, Y>,
-    run: &[(f64, f64)],
-) -> (Vec<(i32, i32)>, Vec<bool>)
-where
-    X: Ranged<ValueType = f64>,
-    Y: Ranged<ValueType = f64>,
-{
-    let pix: Vec<(i32, i32)> = run.iter().map(|p| chart.backend_coord(p)).collect();
-    let xy: Vec<(f64, f64)> = pix.iter().map(|&(x, y)| (x as f64, y as f64)).collect();
-    (pix, douglas_peucker(&xy, SIMPLIFY_TOL))
-}
-
-/// Draw the solid polyline of `run` that [`canvas_simplified`] keeps, in `style`: the
-/// same element as `chart.draw_series(LineSeries::new(canvas_simplified(chart, run),
-/// style))` (the kept points clamped into the plotting area, as plotters' coordinate
-/// mapping does), from the backend coordinates computed once for the simplification
-/// instead of mapping the kept points again. No series annotation is made (none is
-/// labelled here). `simplify` false: every point kept. `dash`: (drawn, left out) canvas
-/// units along the line, none for solid. Dashed, it is one polyline with a dash pattern laid along its drawn
-/// length: the dropped points shorten that length by far less than a dash
-/// ([`SIMPLIFY_TOL`] is a hundredth of a dash), so the dashes fall where they would.
+/// Draw `run` on `chart` as one polyline in `style`, mapped once to backend coordinates
+/// and clamped into the plotting area as plotters' coordinate mapping does. No series
+/// annotation is made. `dash`: (drawn, left out) canvas units along the line, none for
+/// solid; dashed, it is one polyline with a dash pattern laid along its drawn length.
+/// `simplify`: written with the points the line needs (a sampled function,
+/// [`super::simplify`]); false: through every point (data).
 pub(super) fn draw_simplified<X, Y>(
     chart: &Chart<'_, '_, X, Y>,
     run: &[(f64, f64)],
@@ -175,35 +127,27 @@ where
     X: Ranged<ValueType = f64>,
     Y: Ranged<ValueType = f64>,
 {
-    let (pix, keep) = if run.len() < 3 || !simplify {
-        let pix: Vec<(i32, i32)> = run.iter().map(|p| chart.backend_coord(p)).collect();
-        let n = pix.len();
-        (pix, vec![true; n])
-    } else {
-        simplified_keep(chart, run)
-    };
     let area = chart.plotting_area().strip_coord_spec();
     let (rx, ry) = area.get_pixel_range();
     // the stripped area adds its offset back, then clamps into its rectangle
-    let shifted: Vec<(i32, i32)> = pix
-        .into_iter()
-        .zip(keep)
-        .filter_map(|(p, k)| k.then_some((p.0 - rx.start, p.1 - ry.start)))
+    let points: Vec<(i32, i32)> = run
+        .iter()
+        .map(|p| {
+            let (x, y) = chart.backend_coord(p);
+            (x - rx.start, y - ry.start)
+        })
         .collect();
-    match dash {
-        None => area.draw(&PathElement::new(shifted, style)),
-        Some((on, off)) => area.draw(&DashedPolyline {
-            points: shifted,
-            on,
-            off,
-            style,
-        }),
-    }
+    area.draw(&Polyline {
+        points,
+        style,
+        dash,
+        every_point: !simplify,
+    })
     .map_err(perr)
 }
 
-/// A dashed line through `pts` (finite; a sampled curve is simplified as
-/// [`draw_simplified`] does), `on` canvas units drawn and `off` left out along it.
+/// A dashed line through `pts` (finite), `on` canvas units drawn and `off` left out
+/// along it.
 pub(super) fn dashed_line<X, Y>(
     chart: &Chart<'_, '_, X, Y>,
     pts: Vec<(f64, f64)>,
@@ -216,58 +160,6 @@ where
     Y: Ranged<ValueType = f64>,
 {
     draw_simplified(chart, &pts, style, Some((on, off)), true)
-}
-
-/// Which points of the polyline `xy` to keep so that every dropped one lies within
-/// `tol` of the segment between the kept points around it (the ends always kept). In
-/// pieces of [`DP_PIECE`] segments, each end kept: the recursion's cost grows with the
-/// square of a piece's length where a long stretch is nearly straight.
-fn douglas_peucker(xy: &[(f64, f64)], tol: f64) -> Vec<bool> {
-    let n = xy.len();
-    let mut keep = vec![false; n];
-    if n == 0 {
-        return keep;
-    }
-    keep[0] = true;
-    keep[n - 1] = true;
-    let mut stack: Vec<(usize, usize)> = (0..n - 1)
-        .step_by(DP_PIECE)
-        .map(|a| (a, (a + DP_PIECE).min(n - 1)))
-        .collect();
-    for &(a, _) in &stack {
-        keep[a] = true;
-    }
-    while let Some((a, b)) = stack.pop() {
-        let (mut worst, mut at) = (tol * tol, None);
-        for (i, &p) in xy.iter().enumerate().take(b).skip(a + 1) {
-            let d = segment_distance2(p, xy[a], xy[b]);
-            if d > worst {
-                (worst, at) = (d, Some(i));
-            }
-        }
-        if let Some(i) = at {
-            keep[i] = true;
-            stack.push((a, i));
-            stack.push((i, b));
-        }
-    }
-    keep
-}
-
-/// Segments of a piece of [`douglas_peucker`].
-const DP_PIECE: usize = 64;
-
-/// Squared distance from `p` to the segment from `a` to `b`.
-fn segment_distance2(p: (f64, f64), a: (f64, f64), b: (f64, f64)) -> f64 {
-    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
-    let len2 = dx * dx + dy * dy;
-    let t = if len2 > 0.0 {
-        (((p.0 - a.0) * dx + (p.1 - a.1) * dy) / len2).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    let (ex, ey) = (p.0 - a.0 - t * dx, p.1 - a.1 - t * dy);
-    ex * ex + ey * ey
 }
 
 /// Line style of a series: solid, or dashed (channel "cross", "loop alone").
@@ -440,13 +332,15 @@ pub(super) fn svg_of(
     let canvas = (px(size.0), px(size.1));
     // the figures are 30-150 kB: one allocation for most
     let mut buf = String::with_capacity(1 << 18);
+    let mut dashes = Vec::new();
     {
         // rectangle outlines (legend border) one displayed pixel wide
-        let root = SvgCanvas::new(&mut buf, canvas, px(1)).into_drawing_area();
+        let root = SvgCanvas::new(&mut buf, &mut dashes, canvas, px(1)).into_drawing_area();
         root.fill(&WHITE).map_err(perr)?;
         draw(&root)?;
         root.present().map_err(perr)?;
     }
+    let mut buf = apply_dashes(&buf, &dashes);
     // the root element with the displayed size (plotters writes the canvas size there)
     let canvas_root = format!("<svg width=\"{}\" height=\"{}\" ", canvas.0, canvas.1);
     if buf.starts_with(&canvas_root) {
@@ -459,44 +353,6 @@ pub(super) fn svg_of(
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// Douglas-Peucker keeps the ends and a bend, drops collinear and repeated points,
-    /// and every dropped point of a random walk lies within the tolerance of the polyline
-    /// kept (the distance to the segment between its kept neighbours, recomputed here).
-    #[test]
-    fn simplification_stays_within_the_tolerance() {
-        let line: Vec<(f64, f64)> = (0..50).map(|i| (i as f64, 2.0 * i as f64)).collect();
-        let k = douglas_peucker(&line, 0.5);
-        assert_eq!(k.iter().filter(|&&b| b).count(), 2);
-        assert!(k[0] && k[49]);
-        let bend = [(0.0, 0.0), (5.0, 0.0), (5.0, 0.0), (10.0, 0.0), (10.0, 7.0)];
-        assert_eq!(
-            douglas_peucker(&bend, 0.5),
-            [true, false, false, true, true]
-        );
-        let mut rng = crate::util::rng::SplitMix64::new(7);
-        let (mut x, mut y) = (0.0, 0.0);
-        let walk: Vec<(f64, f64)> = (0..3000)
-            .map(|_| {
-                x += (rng.uniform_open0() * 4.0).round();
-                y += (rng.normal() * 2.0).round();
-                (x, y)
-            })
-            .collect();
-        let keep = douglas_peucker(&walk, 0.5);
-        let kept: Vec<usize> = (0..walk.len()).filter(|&i| keep[i]).collect();
-        assert!(kept.len() < walk.len() && kept.len() > 10, "{}", kept.len());
-        for w in kept.windows(2) {
-            for p in &walk[w[0] + 1..w[1]] {
-                let (a, b) = (walk[w[0]], walk[w[1]]);
-                let (dx, dy) = (b.0 - a.0, b.1 - a.1);
-                let t = (((p.0 - a.0) * dx + (p.1 - a.1) * dy) / (dx * dx + dy * dy).max(1e-300))
-                    .clamp(0.0, 1.0);
-                let d = ((p.0 - a.0 - t * dx).powi(2) + (p.1 - a.1 - t * dy).powi(2)).sqrt();
-                assert!(d <= 0.5, "{d}");
-            }
-        }
-    }
 
     /// Runs split at every non-finite point (no empty run); a finite curve is one run.
     #[test]
