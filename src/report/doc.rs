@@ -1,7 +1,7 @@
 //! The document model of the reports: a title and [`Block`]s, rendered as Markdown or as
 //! one self-contained HTML file (inline marks `code` and **bold**, escaping).
 
-use crate::util::quote::md_cell;
+use crate::util::quote::{html_text, md_cell};
 use std::fmt::Write as _;
 
 /// A block of a report. Text may use two inline marks: `code` and **bold**.
@@ -33,20 +33,6 @@ pub struct Doc {
     pub blocks: Vec<Block>,
 }
 
-fn html_escape(s: &str) -> String {
-    let mut o = String::with_capacity(s.len());
-    for c in s.chars() {
-        match c {
-            '&' => o.push_str("&amp;"),
-            '<' => o.push_str("&lt;"),
-            '>' => o.push_str("&gt;"),
-            '"' => o.push_str("&quot;"),
-            _ => o.push(c),
-        }
-    }
-    o
-}
-
 /// Inline marks to HTML: `code` and **bold**; everything else escaped.
 fn html_inline(s: &str) -> String {
     let mut o = String::new();
@@ -56,23 +42,23 @@ fn html_inline(s: &str) -> String {
         let bold = rest.find("**");
         match (code, bold) {
             (Some(c), b) if b.is_none_or(|b| c < b) => {
-                o += &html_escape(&rest[..c]);
+                o += &html_text(&rest[..c]);
                 let after = &rest[c + 1..];
                 match after.find('`') {
                     Some(e) => {
                         o += "<code>";
-                        o += &html_escape(&after[..e]);
+                        o += &html_text(&after[..e]);
                         o += "</code>";
                         rest = &after[e + 1..];
                     }
                     None => {
-                        o += &html_escape(&rest[c..]);
+                        o += &html_text(&rest[c..]);
                         rest = "";
                     }
                 }
             }
             (_, Some(b)) => {
-                o += &html_escape(&rest[..b]);
+                o += &html_text(&rest[..b]);
                 let after = &rest[b + 2..];
                 match after.find("**") {
                     Some(e) => {
@@ -82,13 +68,13 @@ fn html_inline(s: &str) -> String {
                         rest = &after[e + 2..];
                     }
                     None => {
-                        o += &html_escape(&rest[b..]);
+                        o += &html_text(&rest[b..]);
                         rest = "";
                     }
                 }
             }
             _ => {
-                o += &html_escape(rest);
+                o += &html_text(rest);
                 rest = "";
             }
         }
@@ -173,7 +159,7 @@ impl Doc {
         let mut pieces: Vec<Cow<'_, str>> = Vec::new();
         let mut o = String::with_capacity(1 << 16);
         o += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
-        let _ = writeln!(o, "<title>{}</title>", html_escape(&self.title));
+        let _ = writeln!(o, "<title>{}</title>", html_text(&self.title));
         let _ = writeln!(o, "<style>{HTML_STYLE}</style>\n</head>\n<body>");
         let _ = writeln!(o, "<h1>{}</h1>", html_inline(&self.title));
         for b in &self.blocks {
@@ -214,14 +200,14 @@ impl Doc {
                 }
                 Block::Figure { file, caption, svg } => {
                     let id = file.trim_end_matches(".svg");
-                    let _ = writeln!(o, "<figure id=\"{}\">", html_escape(id));
+                    let _ = writeln!(o, "<figure id=\"{}\">", html_text(id));
                     pieces.push(Cow::Owned(std::mem::take(&mut o)));
                     pieces.push(Cow::Borrowed(svg.trim_end()));
                     let _ = writeln!(
                         o,
                         "\n<figcaption>{} (<code>{}</code>)</figcaption>\n</figure>",
                         html_inline(caption),
-                        html_escape(file)
+                        html_text(file)
                     );
                 }
             }
