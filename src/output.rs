@@ -312,7 +312,7 @@ pub fn run_spec_with(
     format: SummaryFormat,
     overwrite: Overwrite,
 ) -> Result<(Synthesis, String), RunError> {
-    let spec = crate::format::yaml::read_spec(spec_path).map_err(RunError::Input)?;
+    let spec = crate::format::yaml::read_spec_to_synthesize(spec_path).map_err(RunError::Input)?;
     let spec_file = spec_path.display().to_string();
     let dir = out_dir(&spec, out);
     let design_path = dir.join("design.yaml");

@@ -1,5 +1,6 @@
 //! `dtg-synth verify` of a sampled loop through the binary: a design's `sampling:` or the
-//! `--rate-hz` options; an unstable loop is said to be, with the mode that goes.
+//! `--rate-hz` options; an unstable loop is said to be, with the mode that goes. The
+//! synthesis refuses a spec with `sampling:` (it would give the analog loop's verdict).
 
 use std::process::{Command, Output};
 
@@ -94,5 +95,33 @@ fn bad_options_name_the_option() {
         assert_eq!(o.status.code(), Some(1), "{args:?}: {err}");
         assert!(err.contains(phrase), "{args:?}: {err}");
     }
+    let _ = std::fs::remove_dir_all(d);
+}
+
+/// A spec with `sampling:` is refused by the synthesis (exit 1, file, line and field), and
+/// nothing is written: its verdict would be the analog loop's.
+#[test]
+fn synthesis_refuses_a_sampled_spec() {
+    let d = tmp("synth");
+    let spec = d.join("s.yaml");
+    std::fs::write(
+        &spec,
+        "name: s\ngyro: MG-4\nrequirements: {bandwidth_hz: 60, phase_margin_deg: 45}\n\
+         sampling: {rate_hz: 2000, delay_samples: 1}\n",
+    )
+    .unwrap();
+    let out = d.join("out");
+    let o = Command::new(BIN)
+        .arg(&spec)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.contains("s.yaml:4"), "{err}");
+    assert!(err.contains("`sampling`"), "{err}");
+    assert!(err.contains("dtg-synth verify"), "{err}");
+    assert!(!out.exists());
     let _ = std::fs::remove_dir_all(d);
 }

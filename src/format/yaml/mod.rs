@@ -326,6 +326,26 @@ pub fn read_spec(path: &Path) -> Result<Spec, InputError> {
     parse_spec(&path.display().to_string(), &text)
 }
 
+/// Read a spec to synthesize ([`read_spec`]). A spec with `sampling:` is refused: the
+/// synthesis searches the analog loop, and its verdict would not be the sampled loop's
+/// (the sampled loop's margins can be far smaller). Its design is judged sampled by
+/// `dtg-synth verify`.
+pub fn read_spec_to_synthesize(path: &Path) -> Result<Spec, InputError> {
+    let text = read_text(path)?;
+    let file = path.display().to_string();
+    let spec = parse_spec(&file, &text)?;
+    if spec.sampling.is_some() {
+        let ctx = Ctx::new(&file, limits::strip_bom(&text));
+        return Err(ctx.at(
+            &["sampling".to_string()],
+            "synthesis on a sampled loop is not available yet: remove `sampling:` to \
+             synthesize the analog loop, then judge its design at the rate with \
+             `dtg-synth verify DESIGN.yaml --rate-hz RATE --delay-samples D`",
+        ));
+    }
+    Ok(spec)
+}
+
 /// Read a gyro from a YAML file (`dtg-synth init --gyro-file`): the inline gyro table
 /// itself (`name`, `A`, `H`, `angle_sensor_gain`, `torquer_gain`, `amplifier_gain`,
 /// `rate_range_dps`), or any file with a top-level `gyro:` (a spec or design file), whose
