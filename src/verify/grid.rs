@@ -18,26 +18,18 @@ pub fn search_range_rad_s(rs: &RateSensor) -> (f64, f64) {
 }
 
 /// The rate loop's crossover, where |Q(jω)| = H ω (|L| ≈ 1 below nutation; about K/H for
-/// the paper's loop): bisection in ln ω over 1e-6..1e12 rad/s, None without a sign change.
+/// the paper's loop): Brent's method in ln ω over 1e-6..1e12 rad/s, None without a sign
+/// change.
 pub(crate) fn rate_crossover_rad_s(q: impl Fn(Complex64) -> Complex64, h: f64) -> Option<f64> {
     let g = |lw: f64| {
         let w = lw.exp();
         q(Complex64::new(0.0, w)).norm().ln() - (h * w).ln()
     };
-    let (mut lo, mut hi) = (1e-6f64.ln(), 1e12f64.ln());
-    let (glo, ghi) = (g(lo), g(hi));
-    if !(glo > 0.0 && ghi < 0.0) {
+    let (lo, hi) = (1e-6f64.ln(), 1e12f64.ln());
+    if !(g(lo) > 0.0 && g(hi) < 0.0) {
         return None;
     }
-    for _ in 0..80 {
-        let mid = 0.5 * (lo + hi);
-        if g(mid) > 0.0 {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    Some((0.5 * (lo + hi)).exp())
+    Some(crate::util::roots::brent(&g, lo, hi).exp())
 }
 
 /// A frequency grid in rad/s: log-spaced (50 points a decade) plus dense clusters around
@@ -47,8 +39,18 @@ pub(crate) fn grid(lo: f64, hi: f64, roots: &[Complex64]) -> Vec<f64> {
     let decades = (hi / lo).log10().min(60.0);
     let n = ((decades * 50.0).ceil() as usize).max(2) + 1;
     let (ln_lo, step) = (lo.ln(), decades * std::f64::consts::LN_10 / (n - 1) as f64);
-    let log = (0..n).map(|i| (ln_lo + step * i as f64).exp());
-    let mut extra: Vec<f64> = Vec::new();
+    // each decade's first point exact, the others by the constant ratio from it
+    let ratio = step.exp();
+    let log = (0..n).scan(0.0, |w, i| {
+        *w = if i % 50 == 0 {
+            (ln_lo + step * i as f64).exp()
+        } else {
+            *w * ratio
+        };
+        Some(*w)
+    });
+    // (damped frequency, half-power half-width) of each cluster, a conjugate pair once
+    let mut clusters: Vec<(f64, f64)> = Vec::new();
     for r in roots {
         let wn = r.norm();
         if wn <= 0.0 || !wn.is_finite() {
@@ -57,12 +59,17 @@ pub(crate) fn grid(lo: f64, hi: f64, roots: &[Complex64]) -> Vec<f64> {
         let zeta = (-r.re / wn).abs();
         let wd = r.im.abs();
         if zeta < 0.3 && wd > lo && wd < hi {
-            let half = (zeta * wn).max(1e-9 * wn);
-            for k in -40..=40 {
-                let x = wd + half * k as f64 * 0.25;
-                if x > lo && x < hi {
-                    extra.push(x);
-                }
+            clusters.push((wd, (zeta * wn).max(1e-9 * wn)));
+        }
+    }
+    clusters.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+    clusters.dedup();
+    let mut extra: Vec<f64> = Vec::with_capacity(81 * clusters.len());
+    for (wd, half) in clusters {
+        for k in -40..=40 {
+            let x = wd + half * k as f64 * 0.25;
+            if x > lo && x < hi {
+                extra.push(x);
             }
         }
     }
