@@ -5,6 +5,7 @@
 
 pub mod browser;
 pub mod cli;
+pub mod raster;
 
 use dtg_synth::model::catalog;
 use dtg_synth::model::{Gyro, LoopParams, RateSensor};
