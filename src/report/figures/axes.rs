@@ -19,6 +19,47 @@ pub(super) fn decade_label(v: f64) -> String {
     }
 }
 
+/// The tick labels of a logarithmic axis over [lo, hi], one format for all its ticks:
+/// plain decimals ("0.001" ... "10000") when every decade of the axis lies within
+/// 1e-3 ..= 1e4, else powers of ten for all ("10⁻⁵", "10⁻⁴", ... "10²"), so that an
+/// axis never mixes "0.001" with "1e-4". A key point between decades keeps its linear
+/// label ([`tick_label`]).
+pub(super) fn log_axis_labels(lo: f64, hi: f64) -> impl Fn(&f64) -> String {
+    let k_lo = (lo * (1.0 + 1e-6)).log10().ceil() as i32;
+    let k_hi = (hi * (1.0 - 1e-6)).log10().floor() as i32;
+    let powers = k_lo < -3 || k_hi > 4;
+    move |v: &f64| {
+        let v = *v;
+        if !(v.is_finite() && v > 0.0) {
+            return String::new();
+        }
+        let k = v.log10().round() as i32;
+        if (v / 10f64.powi(k) - 1.0).abs() > 1e-6 {
+            return tick_label(v);
+        }
+        if powers {
+            power_of_ten(k)
+        } else if k < 0 {
+            format!("{:.*}", (-k) as usize, 10f64.powi(k))
+        } else {
+            format!("{}", 10i64.pow(k as u32))
+        }
+    }
+}
+
+/// "10" with the exponent `k` in superscript digits.
+fn power_of_ten(k: i32) -> String {
+    const SUP: [char; 10] = ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
+    let mut s = String::from("10");
+    if k < 0 {
+        s.push('⁻');
+    }
+    for d in k.unsigned_abs().to_string().bytes() {
+        s.push(SUP[(d - b'0') as usize]);
+    }
+    s
+}
+
 /// A linear tick: up to 3 significant decimals, no trailing zeros, never "-0".
 pub(super) fn tick_label(v: f64) -> String {
     if !v.is_finite() {
@@ -79,5 +120,20 @@ mod tests {
         assert_eq!(tick_label(-0.0001), "0");
         assert_eq!(tick_label(12.5), "12.5");
         assert_eq!(tick_label(20.0), "20");
+    }
+
+    /// One format per axis: decimals within 1e-3..1e4, powers of ten for every tick of
+    /// an axis reaching past them.
+    #[test]
+    fn log_axis_labels_use_one_format_per_axis() {
+        let f = log_axis_labels(0.1 * (1.0 - 1e-9), 1e4 * (1.0 + 1e-9));
+        let got: Vec<String> = [0.1, 1.0, 10.0, 1e4].iter().map(&f).collect();
+        assert_eq!(got, ["0.1", "1", "10", "10000"]);
+        let f = log_axis_labels(1e-5, 100.0);
+        let got: Vec<String> = [1e-5, 1e-3, 1.0, 10.0, 100.0].iter().map(&f).collect();
+        assert_eq!(got, ["10⁻⁵", "10⁻³", "10⁰", "10¹", "10²"]);
+        assert_eq!(f(&20.0), "20");
+        let f = log_axis_labels(1.0, 1e5);
+        assert_eq!(f(&1e5), "10⁵");
     }
 }

@@ -1,11 +1,11 @@
 //! Bode plot of the main and cross channels: magnitude panel above, phase panel below.
 
-use super::axes::{ceil_to, decade_label, finite_extent, floor_to, tick_label};
+use super::axes::{ceil_to, finite_extent, floor_to, log_axis_labels, tick_label};
 use super::grid::{closed_loop_roots, db, freq_range_hz, grid_hz, wrapped_runs};
 use super::style::dashed_line;
 use super::style::{
-    curve, curve_entry, font, legend_box, legend_width, px, solid, std_mesh, svg_of, Chart, Dash,
-    Entry, Sample, LEGEND_GAP,
+    figure_width, font, legend_box, px, role_curve, role_entry, solid, std_mesh, svg_of, Chart,
+    Dash, Entry, Sample, LEGEND_GAP, TITLE_FONT, TWO_PANEL_H,
 };
 use super::svg_canvas::SvgCanvas;
 use super::{perr, PlotResult, Role, Trace, WIDTH};
@@ -87,22 +87,29 @@ pub fn bode_svg(traces: &[Trace], req: Option<&Requirements>) -> PlotResult<Stri
     };
     let mut entries: Vec<Entry> = Vec::new();
     for t in traces {
-        let c = t.role.color();
-        entries.push(curve_entry(format!("main, {}", t.label), c, Dash::Solid));
-        entries.push(curve_entry(format!("cross, {}", t.label), c, Dash::Dashed));
+        entries.push(role_entry(
+            format!("main, {}", t.label),
+            t.role,
+            Dash::Solid,
+        ));
+        entries.push(role_entry(
+            format!("cross, {}", t.label),
+            t.role,
+            Dash::Dashed,
+        ));
     }
     entries.push((
         "-3 dB (bandwidth)".into(),
         Sample::Line(solid(Role::Reference.color(), px(1)), Dash::Dashed),
     ));
     entries.extend(req.map(requirement_entries).unwrap_or_default());
-    let lw = legend_width(&entries);
-    let width = WIDTH + LEGEND_GAP + lw;
-    svg_of((width, 860), |root| {
-        let (top, bottom) = root.split_vertically(px(460));
-        magnitude_panel(&top, &data, lw)?;
-        phase_panel(&bottom, &data, lw)?;
-        legend_box(root, ((width - 12 - lw) as i32, 40), &entries)
+    let width = figure_width(&entries);
+    let side = width - WIDTH;
+    svg_of((width, TWO_PANEL_H), |root| {
+        let (top, bottom) = root.split_vertically(px(TWO_PANEL_H * 53 / 100));
+        magnitude_panel(&top, &data, side)?;
+        phase_panel(&bottom, &data, side)?;
+        legend_box(root, ((WIDTH + LEGEND_GAP) as i32, 40), &entries)
     })
 }
 
@@ -146,7 +153,7 @@ fn requirement_entries(r: &Requirements) -> Vec<Entry> {
     v
 }
 
-/// Main (solid) and cross (dashed) curve of trace `i`, labelled with the trace.
+/// Main (solid) and cross (dashed) curve of trace `t`, with the markers of its role.
 fn channel_pair<'a, 'b: 'a, X, Y>(
     ch: &mut Chart<'a, 'b, X, Y>,
     t: &Trace,
@@ -157,17 +164,16 @@ where
     X: Ranged<ValueType = f64>,
     Y: Ranged<ValueType = f64>,
 {
-    let c = t.role.color();
-    curve(ch, main, c, Dash::Solid)?;
-    curve(ch, cross, c, Dash::Dashed)
+    role_curve(ch, main, t.role, Dash::Solid)?;
+    role_curve(ch, cross, t.role, Dash::Dashed)
 }
 
 /// Upper panel: magnitudes in dB (clipped below the axis), with the -3 dB line.
-/// Both panels leave a right margin of `legend_w` px for the figure's legend.
+/// Both panels leave a right margin of `side_w` px for the figure's legend.
 fn magnitude_panel(
     area: &DrawingArea<SvgCanvas, Shift>,
     d: &BodeData,
-    legend_w: u32,
+    side_w: u32,
 ) -> PlotResult<()> {
     let (ymin, ymax) = finite_extent(
         d.resp
@@ -179,15 +185,15 @@ fn magnitude_panel(
     let ymin = floor_to(ymin.max(-140.0).min(rmin - 10.0), 20.0).min(-20.0);
     let ymax = ceil_to(ymax.max(rmax + 2.0), 10.0).max(10.0);
     let clip = |y: f64| if y < ymin { f64::NAN } else { y };
-    let xfmt = |v: &f64| decade_label(*v);
     let (lo, hi) = (d.lo, d.hi);
+    let xfmt = log_axis_labels(lo, hi);
     let mut ch = ChartBuilder::on(area)
         .caption(
             "Bode: magnitude of w_x,meas/w_x (main, solid) and w_y,meas/w_x (cross, dashed)",
-            font(18),
+            font(TITLE_FONT),
         )
         .margin(px(12))
-        .margin_right(px(12 + LEGEND_GAP + legend_w))
+        .margin_right(px(12 + side_w))
         .x_label_area_size(px(40))
         .y_label_area_size(px(70))
         .build_cartesian_2d((lo..hi).log_scale(), ymin..ymax)
@@ -222,17 +228,16 @@ fn magnitude_panel(
 /// Lower panel: phases wrapped into (-180°, 180] (no jump drawn at a wrap), with the
 /// ±180° references; drawn in quarter turns (deg / 90) so that the ticks fall on
 /// multiples of 90°.
-fn phase_panel(
-    area: &DrawingArea<SvgCanvas, Shift>,
-    d: &BodeData,
-    legend_w: u32,
-) -> PlotResult<()> {
+fn phase_panel(area: &DrawingArea<SvgCanvas, Shift>, d: &BodeData, side_w: u32) -> PlotResult<()> {
     let q = |v: f64| v / 90.0;
-    let xfmt = |v: &f64| decade_label(*v);
+    let xfmt = log_axis_labels(d.lo, d.hi);
     let mut ch = ChartBuilder::on(area)
-        .caption("Bode: phase (wrapped into (-180, 180] deg)", font(18))
+        .caption(
+            "Bode: phase (wrapped into (-180, 180] deg)",
+            font(TITLE_FONT),
+        )
         .margin(px(12))
-        .margin_right(px(12 + LEGEND_GAP + legend_w))
+        .margin_right(px(12 + side_w))
         .x_label_area_size(px(40))
         .y_label_area_size(px(70))
         .build_cartesian_2d((d.lo..d.hi).log_scale(), -2.0 - 1e-9..2.0 + 1e-9)
@@ -255,11 +260,10 @@ fn phase_panel(
         )?;
     }
     for (t, r) in d.traces.iter().zip(&d.resp).rev() {
-        let c = t.role.color();
         for (ph, dash) in [(&r.ph_main, Dash::Solid), (&r.ph_cross, Dash::Dashed)] {
             for run in wrapped_runs(&d.f, ph, 180.0) {
                 let run = run.into_iter().map(|(x, y)| (x, q(y))).collect();
-                curve(&mut ch, run, c, dash)?;
+                role_curve(&mut ch, run, t.role, dash)?;
             }
         }
     }

@@ -1,37 +1,21 @@
 //! Cross-channel error vs frequency, past the nutation frequency, with the requirement
-//! marked.
+//! marked over its band (or at its frequency) and each trace's value there annotated.
 
-use super::axes::decade_label;
-use super::grid::{closed_loop_roots, freq_range_hz, grid_hz, requirement_freqs_hz};
-use super::style::dashed_line;
+use super::axes::log_axis_labels;
+use super::grid::{closed_loop_roots, freq_range_hz, grid_hz};
 use super::style::{
-    curve, curve_entry, dash_of, font, legend_box, legend_width, px, solid, std_mesh, svg_of,
-    Chart, Dash, Entry, Sample, LEGEND_GAP,
+    dash_of, figure_width, font, legend_box, px, role_curve, role_entry, solid, std_mesh, svg_of,
+    Chart, Dash, Entry, Sample, LEGEND_GAP, ONE_PANEL_H, TITLE_FONT,
 };
 use super::{perr, PlotResult, Role, Trace, WIDTH};
 use crate::spec::Requirement;
 use crate::spec::Requirements;
+use crate::util::fmt::sig;
 use crate::verify;
 use plotters::prelude::*;
 use std::f64::consts::TAU;
 
 type ErrorChart<'a, 'b> = Chart<'a, 'b, LogCoord<f64>, LogCoord<f64>>;
-
-/// Frequency axis of the cross-error figure, Hz: from the common lower end (at or below
-/// the requirement band) to the decade above twice the highest nutation frequency (the
-/// error above it only falls).
-fn cross_range_hz(traces: &[Trace], req: Option<&Requirements>) -> (f64, f64) {
-    let (lo, _) = freq_range_hz(traces, req);
-    let nut = traces
-        .iter()
-        .map(|t| t.rs.gyro.nutation_rad_s() / TAU)
-        .fold(0.0, f64::max);
-    let top = requirement_freqs_hz(req)
-        .into_iter()
-        .fold(2.0 * nut, |a, b| a.max(2.0 * b))
-        .max(100.0);
-    (lo, 10f64.powf(top.log10().ceil()) * (1.0 + 1e-9))
-}
 
 /// Percent axis: the decades around the curves and the limit, (0.01, 100) if none.
 fn percent_range(curves: &[Vec<f64>], limit: Option<f64>) -> (f64, f64) {
@@ -58,16 +42,30 @@ fn percent_range(curves: &[Vec<f64>], limit: Option<f64>) -> (f64, f64) {
     }
 }
 
-/// Cross-channel error |w_y,meas/w_x| in percent vs frequency (both logarithmic), from
-/// below the requirement band to past the nutation frequency, with the requirement
-/// (limit at its frequency or over its band) marked.
+/// Where the requirement is evaluated for a trace and the value there, (Hz, %): the
+/// verifier's worst over the band ([`verify::worst_cross_error_pct`]) or the value at
+/// the requirement's frequency ([`verify::outputs_hz`]), as the check takes them.
+fn achieved(t: &Trace, r: &Requirements) -> (f64, f64) {
+    match r.cross_error_band_hz {
+        Some(band) => verify::worst_cross_error_pct(t.rs, t.comp, band),
+        None => {
+            let f = r.cross_error_at_hz;
+            (f, 100.0 * verify::outputs_hz(t.rs, t.comp, f).1.norm())
+        }
+    }
+}
+
+/// Cross-channel error |w_y,meas/w_x| in percent vs frequency (both logarithmic) on the
+/// frequency axis of the other figures, with the requirement (limit at its frequency or
+/// over its band) marked and each trace's value where the requirement is evaluated
+/// marked and given in the legend.
 pub fn cross_error_svg(traces: &[Trace], req: Option<&Requirements>) -> PlotResult<String> {
-    let (lo, hi) = cross_range_hz(traces, req);
+    let (lo, hi) = freq_range_hz(traces, req);
     let mut roots = Vec::new();
     for t in traces {
         roots.extend(closed_loop_roots(t));
     }
-    let f = grid_hz(lo, hi, 700, &roots);
+    let f = grid_hz(lo, hi, 900, &roots);
     let curves: Vec<Vec<f64>> = traces
         .iter()
         .map(|t| {
@@ -77,6 +75,10 @@ pub fn cross_error_svg(traces: &[Trace], req: Option<&Requirements>) -> PlotResu
         })
         .collect();
     let limit = req.and_then(|r| r.limit(Requirement::CrossErrorPct));
+    let at: Vec<Option<(f64, f64)>> = traces
+        .iter()
+        .map(|t| req.filter(|_| limit.is_some()).map(|r| achieved(t, r)))
+        .collect();
     // at most 6 decades below the largest value, so the fall past the nutation does not
     // squash the band
     let top = curves.iter().flatten().fold(0.0f64, |a, &b| a.max(b));
@@ -88,21 +90,30 @@ pub fn cross_error_svg(traces: &[Trace], req: Option<&Requirements>) -> PlotResu
     let (ylo, yhi) = percent_range(&kept, limit);
     let mut entries: Vec<Entry> = traces
         .iter()
-        .map(|t| curve_entry(t.label.clone(), t.role.color(), dash_of(t)))
+        .zip(&at)
+        .map(|(t, a)| {
+            let label = match (a, req.and_then(|r| r.cross_error_band_hz)) {
+                (Some((fa, v)), Some(_)) => {
+                    format!("{}: max {} % at {} Hz", t.label, sig(*v, 3), sig(*fa, 3))
+                }
+                (Some((_, v)), None) => format!("{}: {} %", t.label, sig(*v, 3)),
+                (None, _) => t.label.clone(),
+            };
+            role_entry(label, t.role, dash_of(t))
+        })
         .collect();
     if let (Some(r), Some(l)) = (req, limit) {
         entries.push(requirement_entry(r, l));
     }
-    let lw = legend_width(&entries);
-    let width = WIDTH + LEGEND_GAP + lw;
-    svg_of((width, 560), |root| {
+    let width = figure_width(&entries);
+    svg_of((width, ONE_PANEL_H), |root| {
         let mut ch = ChartBuilder::on(root)
             .caption(
                 "Cross-channel error |w_y,meas / w_x| vs frequency of the case oscillation",
-                font(18),
+                font(TITLE_FONT),
             )
             .margin(px(12))
-            .margin_right(px(12 + LEGEND_GAP + lw))
+            .margin_right(px(width - WIDTH + 12))
             .x_label_area_size(px(44))
             .y_label_area_size(px(70))
             .build_cartesian_2d((lo..hi).log_scale(), (ylo..yhi).log_scale())
@@ -110,25 +121,36 @@ pub fn cross_error_svg(traces: &[Trace], req: Option<&Requirements>) -> PlotResu
         std_mesh(&mut ch.configure_mesh())
             .x_desc("frequency, Hz")
             .y_desc("cross-channel error, % of the input rate")
-            .x_label_formatter(&|v| decade_label(*v))
-            .y_label_formatter(&|v| decade_label(*v))
+            .x_label_formatter(&log_axis_labels(lo, hi))
+            .y_label_formatter(&log_axis_labels(ylo, yhi))
             .draw()
             .map_err(perr)?;
-        for (t, v) in traces.iter().zip(&curves) {
+        // drawn last to first, so the first trace (the design) lies on top
+        for (t, v) in traces.iter().zip(&curves).rev() {
             let pts: Vec<(f64, f64)> = f
                 .iter()
                 .zip(v)
                 .map(|(&x, &y)| (x, if y >= ylo { y } else { f64::NAN }))
                 .collect();
-            curve(&mut ch, pts, t.role.color(), dash_of(t))?;
+            role_curve(&mut ch, pts, t.role, dash_of(t))?;
         }
         if let (Some(r), Some(l)) = (req, limit) {
             match r.cross_error_band_hz {
                 Some([a, b]) => band_requirement(&mut ch, l, a, b, ylo)?,
-                None => point_requirement(&mut ch, l, r.cross_error_at_hz, (lo, hi), (ylo, yhi))?,
+                None => point_requirement(&mut ch, l, r.cross_error_at_hz, (ylo, yhi))?,
             }
         }
-        legend_box(root, ((width - 12 - lw) as i32, 40), &entries)
+        for (t, a) in traces.iter().zip(&at) {
+            if let Some(p) = a.filter(|p| p.1 >= ylo && p.1 <= yhi) {
+                ch.draw_series(std::iter::once(Circle::new(
+                    p,
+                    px(4),
+                    solid(t.role.color(), px(2)).filled(),
+                )))
+                .map_err(perr)?;
+            }
+        }
+        legend_box(root, ((WIDTH + LEGEND_GAP) as i32, 40), &entries)
     })
 }
 
@@ -140,7 +162,7 @@ fn requirement_entry(r: &Requirements, l: f64) -> Entry {
     match r.cross_error_band_hz {
         Some([a, b]) => (
             format!(
-                "requirement: <= {} % over {}-{} Hz",
+                "requirement: <= {} % over {}-{} Hz (marked: worst)",
                 short(l),
                 short(a),
                 short(b)
@@ -149,7 +171,7 @@ fn requirement_entry(r: &Requirements, l: f64) -> Entry {
         ),
         None => (
             format!(
-                "requirement: <= {} % at {} Hz",
+                "requirement: <= {} % at {} Hz (marked: value there)",
                 short(l),
                 crate::util::fmt::hz_key(r.cross_error_at_hz)
             ),
@@ -174,34 +196,26 @@ fn band_requirement(ch: &mut ErrorChart, l: f64, a: f64, b: f64, ylo: f64) -> Pl
     Ok(())
 }
 
-/// The limit `l` (%) at one frequency `at` (Hz): a dashed level, a triangle at the
-/// point and a thin vertical over the axis range `y`.
-fn point_requirement(
-    ch: &mut ErrorChart,
-    l: f64,
-    at: f64,
-    x: (f64, f64),
-    y: (f64, f64),
-) -> PlotResult<()> {
+/// The limit `l` (%) at one frequency `at` (Hz): a triangle at the point on a short
+/// level (a fifth of a decade each side) and a thin vertical over the axis range `y`.
+fn point_requirement(ch: &mut ErrorChart, l: f64, at: f64, y: (f64, f64)) -> PlotResult<()> {
     let red = Role::Requirement.color();
     let (ylo, yhi) = y;
-    dashed_line(
-        ch,
-        vec![(x.0, l), (x.1, l)],
-        px(6),
-        px(4),
-        solid(red, px(1)),
-    )?;
+    ch.draw_series(LineSeries::new(
+        vec![(at, ylo), (at, yhi)],
+        solid(red.mix(0.4), px(1)),
+    ))
+    .map_err(perr)?;
+    ch.draw_series(LineSeries::new(
+        vec![(at / 1.6, l), (at * 1.6, l)],
+        solid(red, px(3)),
+    ))
+    .map_err(perr)?;
     ch.draw_series(std::iter::once(TriangleMarker::new(
         (at, l),
         px(8),
         solid(red, px(2)).filled(),
     )))
-    .map_err(perr)?;
-    ch.draw_series(LineSeries::new(
-        vec![(at, ylo), (at, yhi)],
-        solid(red.mix(0.4), px(1)),
-    ))
     .map_err(perr)?;
     Ok(())
 }

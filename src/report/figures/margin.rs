@@ -3,18 +3,19 @@
 //! margin and every phase crossover with its gain margin (the verifier's crossings, not
 //! recomputed here), the minimum ones heavier and in the title.
 
-use super::axes::{ceil_to, decade_label, finite_extent, floor_to, tick_label};
+use super::axes::{ceil_to, finite_extent, floor_to, log_axis_labels, tick_label};
 use super::grid::{db, freq_range_hz, grid_hz, wrapped_runs};
 use super::nyquist::Marks;
 use super::style::dashed_line;
 use super::style::{
-    curve, curve_entry, finite_runs, font, legend_box, legend_height, legend_width, px, pxi, solid,
-    std_mesh, svg_of, Chart, Dash, Entry, Sample, FONT,
+    curve_markers, figure_width, finite_runs, font, legend_box, legend_height, px, pxi, role_curve,
+    role_entry, solid, std_mesh, svg_of, Chart, Dash, Entry, Sample, FONT, LEGEND_GAP, NOTE_FONT,
+    TWO_PANEL_H,
 };
 use super::svg_canvas::SvgCanvas;
-use super::{loop_label, perr, PlotResult, Role, Trace};
+use super::{loop_label, perr, PlotResult, Role, Trace, WIDTH};
 use crate::model::RateSensor;
-use crate::spec::Requirements;
+use crate::spec::{Requirement, Requirements};
 use crate::util::fmt::{fixed, sig};
 use crate::verify::Margins;
 use num_complex::Complex64;
@@ -23,13 +24,6 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::f64::consts::TAU;
-
-/// Width of the margin figure (plots and the legend and list of crossings beside them),
-/// px, at least.
-const MARGIN_WIDTH: u32 = 1080;
-/// Width of the plots, px.
-const PLOT_W: u32 = 800;
-const PANEL_H: u32 = 370;
 
 type BodeChart<'a, 'b> = Chart<'a, 'b, LogCoord<f64>, RangedCoordf64>;
 
@@ -156,29 +150,51 @@ pub fn margin_svg(
         .collect();
     let mm = margin_marks(marks);
     let title_h = 16 + 22 * marks.len().max(1) as u32;
-    let height = title_h + 2 * PANEL_H;
+    let panel_h = (TWO_PANEL_H - title_h) / 2;
+    let gm_req = req.and_then(|r| r.limit(Requirement::GainMarginDb));
+    let pm_req = req.and_then(|r| r.limit(Requirement::PhaseMarginDeg));
     // the legend, at the top of the column beside the plots
     let mut entries: Vec<Entry> = vec![(
         "0 dB and -180 deg (references)".into(),
         Sample::Line(solid(Role::Reference.color(), px(1)), Dash::Dashed),
     )];
     for &i in &loops {
-        let c = traces[i].role.color();
-        entries.push(curve_entry(
+        entries.push(role_entry(
             format!("L_x, {}", loop_label(traces, i)),
-            c,
+            traces[i].role,
             Dash::Solid,
         ));
     }
-    let width = MARGIN_WIDTH.max(PLOT_W + 16 + legend_width(&entries));
-    svg_of((width, height), |root| {
+    let red = Role::Requirement.color();
+    if let Some(g) = gm_req {
+        entries.push((
+            format!(
+                "requirement GM >= {} dB: gain <= -{} dB",
+                fixed(g, 1),
+                fixed(g, 1)
+            ),
+            Sample::Line(solid(red, px(2)), Dash::Dashed),
+        ));
+    }
+    if let Some(p) = pm_req {
+        entries.push((
+            format!(
+                "requirement PM >= {} deg: -180 +/- {}",
+                fixed(p, 1),
+                fixed(p, 1)
+            ),
+            Sample::Line(solid(red, px(2)), Dash::Dashed),
+        ));
+    }
+    let width = figure_width(&entries);
+    svg_of((width, TWO_PANEL_H), |root| {
         let (title, body) = root.split_vertically(px(title_h));
         for (k, &(ti, m)) in marks.iter().enumerate() {
             let Some(t) = traces.get(ti) else { continue };
             title
                 .draw(&Text::new(
                     title_of(traces, ti, m),
-                    (px(PLOT_W / 2) as i32, pxi(8 + 22 * k as i32)),
+                    (px(WIDTH / 2) as i32, pxi(8 + 22 * k as i32)),
                     font(16)
                         .into_font()
                         .color(&t.role.color())
@@ -186,8 +202,8 @@ pub fn margin_svg(
                 ))
                 .map_err(perr)?;
         }
-        let (plots, side) = body.split_horizontally(px(PLOT_W));
-        let (top, bottom) = plots.split_vertically(px(PANEL_H));
+        let (plots, side) = body.split_horizontally(px(WIDTH));
+        let (top, bottom) = plots.split_vertically(px(panel_h));
         let ctx = Panels {
             traces,
             loops: &loops,
@@ -195,10 +211,12 @@ pub fn margin_svg(
             resp: &resp,
             marks: &mm,
             range: (lo, hi),
+            gm_req,
+            pm_req,
         };
         gain_panel(&top, &ctx)?;
         phase_panel(&bottom, &ctx)?;
-        legend_box(&side, (8, 10), &entries)?;
+        legend_box(&side, (LEGEND_GAP as i32, 10), &entries)?;
         let list_top = 10 + legend_height(entries.len()) as i32 + 24;
         side_list(&side, list_top, traces, &mm)
     })
@@ -212,6 +230,10 @@ struct Panels<'p, 'a> {
     resp: &'p [(Vec<f64>, Vec<f64>)],
     marks: &'p [MarginMark],
     range: (f64, f64),
+    /// The minimum gain margin required, dB.
+    gm_req: Option<f64>,
+    /// The minimum phase margin required, deg.
+    pm_req: Option<f64>,
 }
 
 fn panel_chart<'a, 'b>(
@@ -231,7 +253,7 @@ fn panel_chart<'a, 'b>(
     std_mesh(&mut ch.configure_mesh())
         .x_desc("frequency, Hz")
         .y_desc(y_desc)
-        .x_label_formatter(&|v| decade_label(*v))
+        .x_label_formatter(&log_axis_labels(range.0, range.1))
         .y_labels(y_labels)
         .y_label_formatter(&|v| tick_label(*v * y_unit))
         .draw()
@@ -269,7 +291,16 @@ fn gain_panel(area: &DrawingArea<SvgCanvas, Shift>, p: &Panels) -> PlotResult<()
                 .map(|(&x, &y)| (x, if y >= ymin && y <= ymax { y } else { f64::NAN }))
                 .collect();
         curves.extend(finite_runs(pts.clone()));
-        curve(&mut ch, pts, t.role.color(), Dash::Solid)?;
+        role_curve(&mut ch, pts, t.role, Dash::Solid)?;
+    }
+    if let Some(g) = p.gm_req {
+        requirement_level(
+            &mut ch,
+            p.range,
+            -g,
+            &format!("GM limit: -{} dB", fixed(g, 1)),
+        )?;
+        curves.push(vec![(p.range.0, -g), (p.range.1, -g)]);
     }
     let pix = to_pixels(&ch, &curves);
     for m in p.marks {
@@ -329,8 +360,24 @@ fn phase_panel(area: &DrawingArea<SvgCanvas, Shift>, p: &Panels) -> PlotResult<(
         for run in wrapped_runs(p.f, &p.resp[k].1, 0.0) {
             let run: Vec<(f64, f64)> = run.into_iter().map(|(x, y)| (x, q(y))).collect();
             curves.push(run.clone());
+            curve_markers(&ch, &run, p.traces[i].role)?;
             ch.draw_series(LineSeries::new(run, solid(c, px(2))))
                 .map_err(perr)?;
+        }
+    }
+    if let Some(pm) = p.pm_req {
+        for (y, s) in [
+            (
+                -180.0 + pm,
+                format!("PM limit: -180 + {} deg", fixed(pm, 1)),
+            ),
+            (
+                -180.0 - pm,
+                format!("PM limit: -180 - {} deg", fixed(pm, 1)),
+            ),
+        ] {
+            requirement_level(&mut ch, p.range, q(y), &s)?;
+            curves.push(vec![(p.range.0, q(y)), (p.range.1, q(y))]);
         }
     }
     let pix = to_pixels(&ch, &curves);
@@ -362,6 +409,28 @@ fn phase_panel(area: &DrawingArea<SvgCanvas, Shift>, p: &Panels) -> PlotResult<(
             }
         }
     }
+    Ok(())
+}
+
+/// A requirement level `y` (red, dashed) over the frequency range, labelled `s` just
+/// above it at the left end.
+fn requirement_level(ch: &mut BodeChart, range: (f64, f64), y: f64, s: &str) -> PlotResult<()> {
+    let red = Role::Requirement.color();
+    dashed_line(
+        ch,
+        vec![(range.0, y), (range.1, y)],
+        px(8),
+        px(4),
+        solid(red, px(2)),
+    )?;
+    let style = font(12)
+        .into_font()
+        .color(&red)
+        .pos(Pos::new(HPos::Left, VPos::Bottom));
+    ch.draw_series(std::iter::once(
+        EmptyElement::at((range.0 * 1.15, y)) + Text::new(s.to_string(), (0, -pxi(3)), style),
+    ))
+    .map_err(perr)?;
     Ok(())
 }
 
@@ -495,8 +564,8 @@ fn side_list(
     let text = |s: &str, y: i32, c: RGBColor| {
         side.draw(&Text::new(
             s.to_string(),
-            (pxi(8), pxi(y)),
-            (FONT, px(13)).into_font().color(&c),
+            (pxi(LEGEND_GAP as i32 + 4), pxi(y)),
+            (FONT, px(NOTE_FONT)).into_font().color(&c),
         ))
         .map_err(perr)
     };

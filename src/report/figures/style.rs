@@ -67,6 +67,18 @@ pub enum Role {
 }
 
 impl Role {
+    /// The marker along the role's curves, so that the roles stay apart printed in grey:
+    /// none for the design, hollow squares for the catalog loop, hollow circles for the
+    /// loop alone, hollow triangles for design B.
+    pub(super) fn marker(self) -> Option<Marker> {
+        match self {
+            Role::Design | Role::Requirement | Role::Reference => None,
+            Role::Catalog => Some(Marker::Square),
+            Role::LoopAlone => Some(Marker::Circle),
+            Role::SecondDesign => Some(Marker::Triangle),
+        }
+    }
+
     /// The colour of the role.
     pub fn color(self) -> RGBColor {
         match self {
@@ -316,6 +328,145 @@ where
     Ok(())
 }
 
+/// A hollow marker along a curve (white inside, so it reads over other lines).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Marker {
+    Square,
+    Circle,
+    Triangle,
+}
+
+/// Arc length between two markers along a curve, displayed px.
+const MARKER_EVERY: f64 = 90.0;
+
+/// Half the size of a marker, displayed px.
+const MARKER_R: i32 = 4;
+
+/// Draw `marker` centred at `c` (canvas units of `area`) in colour `col`.
+fn draw_marker(
+    area: &DrawingArea<SvgCanvas, Shift>,
+    c: (i32, i32),
+    marker: Marker,
+    col: RGBColor,
+) -> PlotResult<()> {
+    let r = pxi(MARKER_R);
+    let outline: Vec<(i32, i32)> = match marker {
+        Marker::Square => vec![
+            (c.0 - r, c.1 - r),
+            (c.0 + r, c.1 - r),
+            (c.0 + r, c.1 + r),
+            (c.0 - r, c.1 + r),
+            (c.0 - r, c.1 - r),
+        ],
+        Marker::Triangle => vec![
+            (c.0, c.1 - r - pxi(1)),
+            (c.0 + r + pxi(1), c.1 + r),
+            (c.0 - r - pxi(1), c.1 + r),
+            (c.0, c.1 - r - pxi(1)),
+        ],
+        Marker::Circle => {
+            area.draw(&Circle::new(c, r, WHITE.filled()))
+                .map_err(perr)?;
+            return area
+                .draw(&Circle::new(c, r, solid(col, px(2))))
+                .map_err(perr);
+        }
+    };
+    area.draw(&Polygon::new(outline.clone(), WHITE.filled()))
+        .map_err(perr)?;
+    area.draw(&PathElement::new(outline, solid(col, px(2))))
+        .map_err(perr)
+}
+
+/// Markers of `role` along `pts` (data coordinates of `chart`), one every
+/// [`MARKER_EVERY`] px of drawn length, the first after a role-dependent offset so that
+/// the markers of curves lying on one another do not coincide.
+pub(super) fn curve_markers<X, Y>(
+    chart: &Chart<'_, '_, X, Y>,
+    pts: &[(f64, f64)],
+    role: Role,
+) -> PlotResult<()>
+where
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    let Some(marker) = role.marker() else {
+        return Ok(());
+    };
+    let offset = match marker {
+        Marker::Square => 0.25,
+        Marker::Circle => 0.5,
+        Marker::Triangle => 0.75,
+    } * MARKER_EVERY;
+    let area = chart.plotting_area().strip_coord_spec();
+    let (rx, ry) = area.get_pixel_range();
+    let step = MARKER_EVERY * SCALE as f64;
+    for run in finite_runs(pts.to_vec()) {
+        let pix: Vec<(f64, f64)> = run
+            .iter()
+            .map(|p| chart.backend_coord(p))
+            .map(|(x, y)| (x as f64, y as f64))
+            .collect();
+        let mut next = offset * SCALE as f64;
+        let mut s = 0.0;
+        for w in pix.windows(2) {
+            let d = ((w[1].0 - w[0].0).powi(2) + (w[1].1 - w[0].1).powi(2)).sqrt();
+            while d > 0.0 && s + d >= next {
+                let t = (next - s) / d;
+                let c = (
+                    (w[0].0 + t * (w[1].0 - w[0].0)).round() as i32,
+                    (w[0].1 + t * (w[1].1 - w[0].1)).round() as i32,
+                );
+                let r = pxi(MARKER_R);
+                if rx.start + r <= c.0
+                    && c.0 + r <= rx.end
+                    && ry.start + r <= c.1
+                    && c.1 + r <= ry.end
+                {
+                    draw_marker(
+                        &area,
+                        (c.0 - rx.start, c.1 - ry.start),
+                        marker,
+                        role.color(),
+                    )?;
+                }
+                next += step;
+            }
+            s += d;
+        }
+    }
+    Ok(())
+}
+
+/// Draw one curve of `role` (its colour, `dash`, and its markers along it); its legend
+/// entry is [`role_entry`].
+pub(super) fn role_curve<'a, 'b: 'a, X, Y>(
+    chart: &mut Chart<'a, 'b, X, Y>,
+    pts: Vec<(f64, f64)>,
+    role: Role,
+    dash: Dash,
+) -> PlotResult<()>
+where
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    let markers = role.marker().is_some().then(|| pts.clone());
+    curve(chart, pts, role.color(), dash)?;
+    if let Some(m) = markers {
+        curve_markers(chart, &m, role)?;
+    }
+    Ok(())
+}
+
+/// The entry of a curve drawn by [`role_curve`].
+pub(super) fn role_entry(label: impl Into<String>, role: Role, dash: Dash) -> Entry {
+    let st = solid(role.color(), px(2));
+    match role.marker() {
+        Some(m) => (label.into(), Sample::Marked(st, dash, m)),
+        None => (label.into(), Sample::Line(st, dash)),
+    }
+}
+
 /// The sample drawn before a legend entry's text.
 #[derive(Clone, Copy)]
 pub(super) enum Sample {
@@ -325,6 +476,8 @@ pub(super) enum Sample {
     Triangle(RGBColor),
     /// A cross marker of the colour.
     Cross(RGBColor),
+    /// A line of the style with a marker on it.
+    Marked(ShapeStyle, Dash, Marker),
 }
 
 /// One legend entry: text and sample.
@@ -392,26 +545,33 @@ pub(super) fn legend_box(
         let yc = y0 + pxi(LEGEND_PAD + LEGEND_ROW * k as i32 + LEGEND_ROW / 2);
         let xs = x0 + pxi(LEGEND_PAD);
         let xe = xs + pxi(LEGEND_SAMPLE);
-        match *sample {
-            Sample::Line(st, Dash::Solid) => {
-                area.draw(&PathElement::new(vec![(xs, yc), (xe, yc)], st))
-            }
-            Sample::Line(st, Dash::Dashed) => {
-                area.draw(&plotters::element::DashedPathElement::new(
-                    vec![(xs, yc), (xe, yc)],
-                    px(7),
-                    px(5),
-                    st,
-                ))
-            }
-            Sample::Triangle(c) => area.draw(&TriangleMarker::new(
-                ((xs + xe) / 2, yc),
-                px(6),
-                solid(c, px(2)).filled(),
+        let line = |st: ShapeStyle, dash: Dash| match dash {
+            Dash::Solid => area.draw(&PathElement::new(vec![(xs, yc), (xe, yc)], st)),
+            Dash::Dashed => area.draw(&plotters::element::DashedPathElement::new(
+                vec![(xs, yc), (xe, yc)],
+                px(7),
+                px(5),
+                st,
             )),
-            Sample::Cross(c) => area.draw(&Cross::new(((xs + xe) / 2, yc), px(5), solid(c, px(2)))),
+        };
+        match *sample {
+            Sample::Line(st, dash) => line(st, dash).map_err(perr)?,
+            Sample::Triangle(c) => area
+                .draw(&TriangleMarker::new(
+                    ((xs + xe) / 2, yc),
+                    px(6),
+                    solid(c, px(2)).filled(),
+                ))
+                .map_err(perr)?,
+            Sample::Cross(c) => area
+                .draw(&Cross::new(((xs + xe) / 2, yc), px(5), solid(c, px(2))))
+                .map_err(perr)?,
+            Sample::Marked(st, dash, m) => {
+                line(st, dash).map_err(perr)?;
+                let c = RGBColor(st.color.0, st.color.1, st.color.2);
+                draw_marker(area, ((xs + xe) / 2, yc), m, c)?;
+            }
         }
-        .map_err(perr)?;
         area.draw(&Text::new(
             label.clone(),
             (xe + pxi(LEGEND_PAD), yc),
@@ -429,6 +589,29 @@ pub(super) fn legend_box(
 
 /// Gap between a plotting area and the legend beside it, displayed px.
 pub(super) const LEGEND_GAP: u32 = 14;
+
+/// Width of the column beside the plots that holds the legend and the notes, displayed
+/// px, at least: with the plots' [`super::WIDTH`] every frequency-response figure
+/// (Bode, margin, sensitivity, cross error) has one canvas width unless a legend entry
+/// is longer.
+pub(super) const SIDE_W: u32 = 380;
+
+/// Height of a figure of one panel, displayed px.
+pub(super) const ONE_PANEL_H: u32 = 600;
+
+/// Height of a figure of two panels (magnitude or gain above, phase below), displayed px.
+pub(super) const TWO_PANEL_H: u32 = 880;
+
+/// Width of a figure whose plots are [`super::WIDTH`] wide with the side column holding
+/// `entries`, displayed px.
+pub(super) fn figure_width(entries: &[Entry]) -> u32 {
+    super::WIDTH + LEGEND_GAP + SIDE_W.max(legend_width(entries) + 12)
+}
+
+/// Font sizes of every figure, displayed px: titles, axis titles, tick labels and
+/// legend entries, annotations on the data.
+pub(super) const TITLE_FONT: u32 = 18;
+pub(super) const NOTE_FONT: u32 = 13;
 
 /// The SVG text of a white figure of `size` displayed px on which `draw` draws: the
 /// canvas is SCALE times larger (so whole canvas units are sub-pixel positions) and the
