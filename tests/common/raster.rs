@@ -4,7 +4,9 @@
 //!
 //! Text boxes are estimated, not measured: the width from per-character advances of
 //! DejaVu Sans (the `sans-serif` of Debian's fontconfig, which rsvg-convert and Chromium
-//! draw with), the height from the font's ascent (0.76 em above the baseline) and
+//! draw with; within 2 % of the font's own advances, PIL `getlength` on DejaVuSans.ttf,
+//! for labels such as "PM 69.5 deg", "1e-4", "L_x, catalog loop (Table 1)"), the
+//! height from the font's ascent (0.76 em above the baseline) and
 //! descent (0.24 em below), placed by `text-anchor` and the `dy` plotters writes
 //! (0.76em: top at y; 0.5ex: centred; -0.5ex: bottom at y) and turned by a
 //! `rotate(angle, cx, cy)` transform. Two boxes overlap when they share more than
@@ -95,7 +97,7 @@ pub struct Figure {
 fn advance_em(c: char) -> f64 {
     match c {
         '0'..='9' => 0.636,
-        ' ' | '.' | ',' | ':' | ';' | '!' | '\'' => 0.318,
+        ' ' | '.' | ',' | ':' | ';' | '!' | '\'' => 0.3178,
         'i' | 'j' | 'l' | '|' => 0.278,
         '(' | ')' | '[' | ']' | '/' | '\\' => 0.39,
         '-' => 0.361,

@@ -93,9 +93,7 @@ pub fn cross_error_svg(traces: &[Trace], req: Option<&Requirements>) -> PlotResu
         .zip(&at)
         .map(|(t, a)| {
             let label = match (a, req.and_then(|r| r.cross_error_band_hz)) {
-                (Some((fa, v)), Some(_)) => {
-                    format!("{}: max {} % at {} Hz", t.label, sig(*v, 3), sig(*fa, 3))
-                }
+                (Some((_, v)), Some(_)) => format!("{}: max {} %", t.label, sig(*v, 3)),
                 (Some((_, v)), None) => format!("{}: {} %", t.label, sig(*v, 3)),
                 (None, _) => t.label.clone(),
             };
@@ -162,7 +160,7 @@ fn requirement_entry(r: &Requirements, l: f64) -> Entry {
     match r.cross_error_band_hz {
         Some([a, b]) => (
             format!(
-                "requirement: <= {} % over {}-{} Hz (marked: worst)",
+                "requirement: <= {} % over {}-{} Hz (dots: worst)",
                 short(l),
                 short(a),
                 short(b)
@@ -171,7 +169,7 @@ fn requirement_entry(r: &Requirements, l: f64) -> Entry {
         ),
         None => (
             format!(
-                "requirement: <= {} % at {} Hz (marked: value there)",
+                "requirement: <= {} % at {} Hz (dots: values)",
                 short(l),
                 crate::util::fmt::hz_key(r.cross_error_at_hz)
             ),

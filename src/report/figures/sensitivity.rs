@@ -16,7 +16,7 @@ use super::style::{
     TITLE_FONT,
 };
 use super::svg_canvas::SvgCanvas;
-use super::{perr, PlotResult, Role, Trace, WIDTH};
+use super::{loop_label, perr, PlotResult, Role, Trace, WIDTH};
 use crate::model::RateSensor;
 use crate::spec::Requirement;
 use crate::spec::Requirements;
@@ -132,33 +132,25 @@ pub fn sensitivity_svg(traces: &[Trace], req: Option<&Requirements>) -> PlotResu
     let ytop = axis_top_db(&rob, req);
     let mut entries: Vec<Entry> = Vec::new();
     for (k, &(i, _)) in loops.iter().enumerate() {
-        let t = &traces[i];
+        // S and T are of the loop: the compensator acts after it
+        let (role, label) = (traces[i].role, loop_label(traces, i));
         let r = &rob[k];
         entries.push(role_entry(
-            format!(
-                "S, {}: peak {} dB",
-                t.label,
-                fixed(r.sensitivity.peak_db, 2)
-            ),
-            t.role,
+            format!("S, {label}: peak {} dB", fixed(r.sensitivity.peak_db, 2)),
+            role,
             Dash::Solid,
         ));
         entries.push(role_entry(
-            format!(
-                "T, {}: peak {} dB",
-                t.label,
-                fixed(r.complementary.peak_db, 2)
-            ),
-            t.role,
+            format!("T, {label}: peak {} dB", fixed(r.complementary.peak_db, 2)),
+            role,
             Dash::Dashed,
         ));
         entries.push((
             format!(
-                "(S - T)/2, {}: peak {} dB = 1/alpha",
-                t.label,
+                "(S-T)/2, {label}: 1/alpha {} dB",
                 fixed(db(1.0 / r.disk.alpha), 2)
             ),
-            Sample::Line(solid(t.role.color().mix(0.7), px(1)), Dash::Solid),
+            Sample::Line(solid(role.color().mix(0.7), px(1)), Dash::Solid),
         ));
     }
     entries.extend(requirement_entries(req));
@@ -327,9 +319,9 @@ fn requirement_entries(req: Option<&Requirements>) -> Vec<Entry> {
     if let (Some(a), Some(l)) = (disk_alpha_limit(req), disk_limit_db(req)) {
         v.push((
             format!(
-                "requirement: disk alpha >= {}, (S - T)/2 <= {} dB",
-                fixed(a, 3),
-                fixed(l, 2)
+                "requirement: (S-T)/2 <= {} dB (alpha >= {})",
+                fixed(l, 2),
+                fixed(a, 3)
             ),
             Sample::Line(solid(red, px(1)), Dash::Dashed),
         ));

@@ -594,7 +594,7 @@ pub(super) const LEGEND_GAP: u32 = 14;
 /// px, at least: with the plots' [`super::WIDTH`] every frequency-response figure
 /// (Bode, margin, sensitivity, cross error) has one canvas width unless a legend entry
 /// is longer.
-pub(super) const SIDE_W: u32 = 380;
+pub(super) const SIDE_W: u32 = 400;
 
 /// Height of a figure of one panel, displayed px.
 pub(super) const ONE_PANEL_H: u32 = 600;
