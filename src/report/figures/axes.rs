@@ -25,8 +25,8 @@ pub(super) fn decade_label(v: f64) -> String {
 /// axis never mixes "0.001" with "1e-4". A key point between decades keeps its linear
 /// label ([`tick_label`]).
 pub(super) fn log_axis_labels(lo: f64, hi: f64) -> impl Fn(&f64) -> String {
-    let k_lo = (lo * (1.0 + 1e-6)).log10().ceil() as i32;
-    let k_hi = (hi * (1.0 - 1e-6)).log10().floor() as i32;
+    let k_lo = (lo * (1.0 - 1e-6)).log10().ceil() as i32;
+    let k_hi = (hi * (1.0 + 1e-6)).log10().floor() as i32;
     let powers = k_lo < -3 || k_hi > 4;
     move |v: &f64| {
         let v = *v;

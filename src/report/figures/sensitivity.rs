@@ -349,6 +349,7 @@ fn requirement_lines(
             ch,
             (at(0.01), l),
             HPos::Left,
+            false,
             &format!("S limit {} dB", fixed(l, 1)),
         )?;
     }
@@ -364,6 +365,7 @@ fn requirement_lines(
             ch,
             (at(0.99), l),
             HPos::Right,
+            false,
             &format!("T limit {} dB", fixed(l, 1)),
         )?;
     }
@@ -379,20 +381,28 @@ fn requirement_lines(
             ch,
             (at(0.3), l),
             HPos::Left,
+            true,
             &format!("disk limit 1/alpha {} dB", fixed(l, 2)),
         )?;
     }
     Ok(())
 }
 
-/// A red label just above the level `p` (data), anchored at its `h` side.
-fn line_label(ch: &mut SensChart, p: (f64, f64), h: HPos, s: &str) -> PlotResult<()> {
+/// A red label just above (or, `below`, just under) the level `p` (data), anchored at
+/// its `h` side: the disk limit's label goes under its line, so that it stays off the
+/// peak limits above it.
+fn line_label(ch: &mut SensChart, p: (f64, f64), h: HPos, below: bool, s: &str) -> PlotResult<()> {
+    let (v, dy) = if below {
+        (VPos::Top, pxi(3))
+    } else {
+        (VPos::Bottom, -pxi(3))
+    };
     let style = font(12)
         .into_font()
         .color(&Role::Requirement.color())
-        .pos(Pos::new(h, VPos::Bottom));
+        .pos(Pos::new(h, v));
     ch.draw_series(std::iter::once(
-        EmptyElement::at(p) + Text::new(s.to_string(), (0, -pxi(3)), style),
+        EmptyElement::at(p) + Text::new(s.to_string(), (0, dy), style),
     ))
     .map_err(perr)?;
     Ok(())
