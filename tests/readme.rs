@@ -462,6 +462,34 @@ fn every_relative_link_resolves() {
     }
 }
 
+/// The README shows at least one figure: an image link `![...](results/.../NAME.svg)` to a
+/// shipped figure that is an SVG document with text in it.
+#[test]
+fn readme_shows_a_shipped_figure() {
+    let text = std::fs::read_to_string(root().join("README.md")).unwrap();
+    let images: Vec<&str> = text
+        .match_indices("![")
+        .filter_map(|(i, _)| {
+            let rest = &text[i..];
+            let open = rest.find("](")?;
+            let close = rest[open..].find(')')? + open;
+            Some(&rest[open + 2..close])
+        })
+        .filter(|t| t.starts_with("results/") && t.ends_with(".svg"))
+        .collect();
+    assert!(
+        !images.is_empty(),
+        "README.md shows no results/**/*.svg figure"
+    );
+    for t in images {
+        let svg = std::fs::read_to_string(root().join(t)).unwrap_or_else(|e| panic!("{t}: {e}"));
+        assert!(
+            svg.contains("<svg") && svg.contains("</svg>") && svg.contains("<text"),
+            "{t} is not a figure"
+        );
+    }
+}
+
 #[test]
 fn matcher() {
     let e = |v: &[&str]| v.iter().map(|s| s.to_string()).collect::<Vec<_>>();

@@ -743,6 +743,66 @@ fn worst_case_comes_first() {
         line.contains("`cross_error_pct` 0.3009 % against <= 0.2000 %"),
         "{line}"
     );
+    // the first line is the honest verdict: not met over the box, met only nominally
+    assert!(
+        md.starts_with(
+            "# mg4_comp: NOT MET over the default manufacturing tolerances (met nominally)\n\n\
+             **Verdict: NOT MET over the default manufacturing tolerances** — all 9 \
+             requirements pass on the nominal plant (re-verified), but 3 fail on some unit \
+             inside the box: `bandwidth_hz`, `cross_error_pct`, `disk_margin_deg`"
+        ),
+        "{}",
+        &md[..400.min(md.len())]
+    );
+    let md = rep_of("mg4_robust");
+    assert!(
+        md.starts_with("# mg4_robust: met\n\n**Verdict: met**"),
+        "{}",
+        &md[..300]
+    );
+}
+
+/// Every committed design's title says "met" only when its report shows no failure:
+/// neither nominal nor over a tolerance box (recorded or the default manufacturing box).
+#[test]
+fn no_title_says_met_over_a_failing_box() {
+    let mut dirs: Vec<PathBuf> = std::fs::read_dir(root().join("results"))
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .map(|e| e.path())
+        .filter(|p| p.join("design.yaml").is_file())
+        .collect();
+    dirs.sort();
+    assert!(dirs.len() >= 10, "{dirs:?}");
+    for d in &dirs {
+        let text = std::fs::read_to_string(d.join("design.yaml")).unwrap();
+        let md = output::report_files_of_text("design.yaml", &text, &ReportOptions::default())
+            .unwrap()
+            .files[0]
+            .1
+            .clone();
+        let title = md.lines().next().unwrap();
+        let opening: String = md.split("## Requirements").next().unwrap().into();
+        let box_fails = opening.contains("**the design does not hold on every unit")
+            || opening.contains("requirement(s) fail**")
+            || opening.contains("**some plants of the box are unstable**");
+        let nominal_fails =
+            opening.contains("**Verdict: NOT MET**") || opening.contains("**Verdict: infeasible**");
+        let says_met = title.ends_with(": met");
+        assert_eq!(
+            says_met,
+            !box_fails && !nominal_fails,
+            "{}: {title}\n{opening}",
+            d.display()
+        );
+        if box_fails && !nominal_fails {
+            assert!(
+                title.contains("NOT MET over the"),
+                "{}: {title}",
+                d.display()
+            );
+        }
+    }
 }
 
 /// A design on a search bound, or whose slowest mode is far slower than the catalog

@@ -86,6 +86,8 @@ pub(crate) struct Ctx<'a> {
     /// The design is the catalog loop itself (no compensator).
     pub(crate) cat_same: bool,
     pub(crate) met: bool,
+    /// The default manufacturing box's worst case, computed once when a section asks.
+    pub(crate) default_box: std::sync::OnceLock<crate::verify::robust::BoxWorst>,
 }
 
 /// The whole report of a design file: `design` is the parsed file, `doc` the same file as
@@ -177,6 +179,7 @@ pub fn design_report_doc(
         cat,
         cat_same,
         met,
+        default_box: std::sync::OnceLock::new(),
     };
     // The figures (most of the time, drawn in parallel) beside the other sections, each a
     // pure function of the context: the blocks in the same order whatever the timing.

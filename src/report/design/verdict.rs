@@ -72,22 +72,127 @@ fn tightest(checks: &[Check]) -> Option<&Check> {
         .map(|(c, _)| c)
 }
 
-/// The verdict in a few words, for the report's title: "met", "NOT MET", "infeasible".
-pub(crate) fn verdict_word(x: &Ctx) -> &'static str {
-    if x.rec.status.as_deref() == Some("infeasible") {
-        "infeasible"
-    } else if x.met {
-        "met"
-    } else {
-        "NOT MET"
+/// Where the design was checked beyond its nominal plant.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum BoxKind {
+    /// The design file's own `tolerances:`, worst case recorded by the synthesis.
+    Recorded,
+    /// The default manufacturing box ([`DEFAULT_BOX`]), for a compensated design
+    /// without tolerances.
+    Default,
+}
+
+impl BoxKind {
+    /// "over the tolerance box" / "over the default manufacturing tolerances".
+    fn over(self) -> &'static str {
+        match self {
+            Self::Recorded => "over the tolerance box",
+            Self::Default => "over the default manufacturing tolerances",
+        }
     }
 }
 
-/// The verdict paragraph: met, not met or infeasible, and by how much.
+/// The worst case over a box, as the verdict reads it: which box, the requirements that
+/// fail on some plant of it, and whether every plant is stable.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct BoxVerdict {
+    pub(crate) kind: BoxKind,
+    pub(crate) failing: Vec<String>,
+    pub(crate) all_stable: bool,
+}
+
+impl BoxVerdict {
+    /// Every requirement holds on every plant of the box.
+    fn holds(&self) -> bool {
+        self.failing.is_empty() && self.all_stable
+    }
+}
+
+/// The default manufacturing box's worst case of a compensated design without
+/// tolerances (None for any other design), computed once per report.
+fn default_box<'c>(x: &'c Ctx) -> Option<&'c crate::verify::robust::BoxWorst> {
+    if x.rec.robust.is_some() || x.design.compensator.is_none() {
+        return None;
+    }
+    Some(x.default_box.get_or_init(|| {
+        crate::verify::robust::box_worst(
+            &x.design.gyro,
+            &x.design.controller,
+            x.design.compensator.as_ref(),
+            &x.v.req,
+            &DEFAULT_BOX,
+            DEFAULT_BOX_PER_AXIS,
+            None,
+        )
+    }))
+}
+
+/// The worst case over the design's box (recorded, or the default box), None when the
+/// design has neither.
+pub(crate) fn box_verdict(x: &Ctx) -> Option<BoxVerdict> {
+    if let Some(r) = &x.rec.robust {
+        let list = r.worst_checks.as_ref()?;
+        return Some(BoxVerdict {
+            kind: BoxKind::Recorded,
+            failing: list
+                .iter()
+                .filter(|c| !c.met)
+                .map(|c| c.requirement.clone())
+                .collect(),
+            all_stable: r.all_stable,
+        });
+    }
+    let bw = default_box(x)?;
+    Some(BoxVerdict {
+        kind: BoxKind::Default,
+        failing: bw
+            .checks
+            .iter()
+            .filter(|c| !c.met)
+            .map(|c| c.requirement.to_string())
+            .collect(),
+        all_stable: bw.all_stable,
+    })
+}
+
+/// The verdict in a few words, for the report's title: "met", "NOT MET", "infeasible",
+/// or, for a design met on its nominal plant that fails somewhere over its box,
+/// "NOT MET over the tolerance box (met nominally)".
+pub(crate) fn verdict_word(x: &Ctx) -> String {
+    if x.rec.status.as_deref() == Some("infeasible") {
+        "infeasible".into()
+    } else if !x.met {
+        "NOT MET".into()
+    } else {
+        match box_verdict(x) {
+            Some(b) if !b.holds() => format!("NOT MET {} (met nominally)", b.kind.over()),
+            _ => "met".into(),
+        }
+    }
+}
+
+/// The verdict paragraph: met, not met or infeasible, and by how much; a design met on
+/// its nominal plant but failing over its box is not met, and says which requirements
+/// fail there.
 fn verdict_para(x: &Ctx) -> Block {
     let chk = &x.v.chk;
     let failed: Vec<&Check> = chk.iter().filter(|c| !c.met).collect();
-    let head = match verdict_word(x) {
+    if let Some(b) = box_verdict(x).filter(|b| x.met && !b.holds()) {
+        let mut what: Vec<String> = b.failing.iter().map(|r| format!("`{r}`")).collect();
+        if !b.all_stable {
+            what.push("stability".into());
+        }
+        return Block::Para(format!(
+            "**Verdict: NOT MET {}** — all {} requirements pass on the nominal plant \
+             (re-verified), but {} fail on some unit inside the box: {} (the worst case \
+             below).",
+            b.kind.over(),
+            chk.len(),
+            what.len(),
+            what.join(", ")
+        ));
+    }
+    let head = match verdict_word(x).as_str() {
         "infeasible" => format!(
             "**Verdict: infeasible** — the synthesis found no loop meeting every \
              requirement; the best loop found fails {} of {}",
@@ -177,18 +282,7 @@ fn recorded_worst_para(x: &Ctx) -> Option<Block> {
 /// A compensated design without tolerances: its fixed compensator checked over the
 /// default manufacturing box.
 fn default_box_para(x: &Ctx) -> Option<Block> {
-    if x.rec.robust.is_some() || x.design.compensator.is_none() {
-        return None;
-    }
-    let bw = crate::verify::robust::box_worst(
-        &x.design.gyro,
-        &x.design.controller,
-        x.design.compensator.as_ref(),
-        &x.v.req,
-        &DEFAULT_BOX,
-        DEFAULT_BOX_PER_AXIS,
-        None,
-    );
+    let bw = default_box(x)?;
     let t = &DEFAULT_BOX;
     let failing: Vec<&Check> = bw.checks.iter().filter(|c| !c.met).collect();
     let cross = bw
