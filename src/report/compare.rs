@@ -336,10 +336,7 @@ fn comparison_figures(
             comp: vb.comp.as_ref(),
         },
     ];
-    let settling = [
-        va.m.outputs().step.settling_time_s,
-        vb.m.outputs().step.settling_time_s,
-    ];
+    let steps = [va.m.outputs().step.clone(), vb.m.outputs().step.clone()];
     let req = a.requirements.as_ref().or(b.requirements.as_ref());
     let decay = [
         va.m.robustness.min_decay_rate_per_s,
@@ -349,7 +346,7 @@ fn comparison_figures(
         &traces,
         &[(0, &va.m.loop_at_a_time), (1, &vb.m.loop_at_a_time)],
         req,
-        &settling,
+        &steps,
         &decay,
     )?;
     blocks.push(Block::Heading(2, "Figures".into()));

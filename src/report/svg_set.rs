@@ -20,7 +20,7 @@ pub const FIGURE_FILES: [&str; 7] = [
 type Draw<'a> = Box<dyn Fn() -> Result<String, FigureError> + Send + Sync + 'a>;
 
 /// The seven figures for `traces`; crossings marked for the traces in `marks`; the step
-/// horizon from the traces' settling times and the decay rates -max Re p of their
+/// horizon and marks from the traces' step metrics and the decay rates -max Re p of their
 /// closed-loop poles; the verifier's robustness of the loops in `robustness` (the
 /// sensitivity figure's peaks). Each figure is a pure function of these inputs: they are drawn in
 /// parallel (rayon), and returned in the order of [`FIGURE_FILES`], the same bytes as one
@@ -29,7 +29,7 @@ pub(crate) fn figures(
     traces: &[crate::report::figures::Trace],
     marks: &[crate::report::figures::Marks],
     req: Option<&Requirements>,
-    settling: &[Option<f64>],
+    steps: &[crate::verify::StepMetrics],
     decay_per_s: &[f64],
 ) -> Result<Vec<(String, String)>, FigureError> {
     use crate::report::figures;
@@ -39,7 +39,7 @@ pub(crate) fn figures(
     let jobs: [(usize, Draw); 7] = [
         (
             4,
-            Box::new(|| figures::step_svg(traces, settling, decay_per_s)),
+            Box::new(|| figures::step_svg(traces, steps, decay_per_s)),
         ),
         (0, Box::new(|| figures::bode_svg(traces, req))),
         (1, Box::new(|| figures::margin_svg(traces, marks, req))),

@@ -24,7 +24,7 @@ pub fn simulate_step_samples(
     comp: Option<&Compensator>,
     horizon_s: Option<f64>,
 ) -> (Vec<f64>, Vec<f64>) {
-    let sys = step_system(rs, comp);
+    let sys = step_system(rs, comp, false);
     let poles = closed_loop_poles(rs);
     let sigma_min = poles.iter().map(|p| -p.re).fold(f64::INFINITY, f64::min);
     let w_max = poles.iter().map(|p| p.freq_hz * TAU).fold(0.0, f64::max);
@@ -49,7 +49,19 @@ pub fn simulate_step_uniform(
     steps: usize,
 ) -> (Vec<f64>, Vec<f64>) {
     let steps = steps.max(1);
-    step_samples(&step_system(rs, comp), t_end_s / steps as f64, steps)
+    step_samples(&step_system(rs, comp, false), t_end_s / steps as f64, steps)
+}
+
+/// The cross output's response w_y,meas (with the compensator: y_c = y - C·x) to the
+/// same unit step of w_x, sampled as [`simulate_step_uniform`].
+pub fn simulate_cross_step_uniform(
+    rs: &RateSensor,
+    comp: Option<&Compensator>,
+    t_end_s: f64,
+    steps: usize,
+) -> (Vec<f64>, Vec<f64>) {
+    let steps = steps.max(1);
+    step_samples(&step_system(rs, comp, true), t_end_s / steps as f64, steps)
 }
 
 /// The state-space model of [`simulate_step_samples`]: x' = F x with the constant input
@@ -59,14 +71,19 @@ struct StepSystem {
     n: usize,
     /// First compensator state.
     s0: usize,
-    /// The main and cross outputs as rows over the states.
+    /// The output drawn (main, or cross) and the one driving the compensator (the
+    /// other), as rows over the states.
     out_main: Vec<f64>,
     out_cross: Vec<f64>,
     /// The compensator's output row over its states and its direct term.
     c_out: Option<(Vec<f64>, f64)>,
+    /// The sign of the compensator's term in the output: x_c = x + C·y, y_c = y - C·x.
+    c_sign: f64,
 }
 
-fn step_system(rs: &RateSensor, comp: Option<&Compensator>) -> StepSystem {
+/// `cross`: the output is the cross channel (its compensator term driven by the main
+/// output), else the main channel.
+fn step_system(rs: &RateSensor, comp: Option<&Compensator>, cross: bool) -> StepSystem {
     use nalgebra::DMatrix;
     let (a, h) = (rs.gyro.a, rs.gyro.h);
     // Q per channel, realized from the controller: x_q' = A_q x_q + B_q e, u = C_q x_q + D_q e.
@@ -114,7 +131,11 @@ fn step_system(rs: &RateSensor, comp: Option<&Compensator>) -> StepSystem {
         }
         r
     };
-    let (out_main, out_cross) = (out(2, qa), out(3, qb));
+    let (out_main, out_cross) = if cross {
+        (out(3, qb), out(2, qa))
+    } else {
+        (out(2, qa), out(3, qb))
+    };
     // Compensator C = num/den in controllable canonical form, one copy on y (for x_c).
     let mut c_out: Option<(Vec<f64>, f64)> = None;
     if let Some(c) = comp {
@@ -149,6 +170,7 @@ fn step_system(rs: &RateSensor, comp: Option<&Compensator>) -> StepSystem {
         out_main,
         out_cross,
         c_out,
+        c_sign: if cross { -1.0 } else { 1.0 },
     }
 }
 
@@ -173,7 +195,7 @@ fn step_samples(sys: &StepSystem, dt: f64, steps: usize) -> (Vec<f64>, Vec<f64>)
             for (j, cj) in cv.iter().enumerate() {
                 cy += cj * x[sys.s0 + j];
             }
-            v += cy;
+            v += sys.c_sign * cy;
         }
         t.push(i as f64 * dt);
         y.push(v);
@@ -232,6 +254,56 @@ impl RowBlocks {
 
 #[cfg(test)]
 mod tests {
+    use crate::model::{catalog, Compensator, RateSensor};
+    use num_complex::Complex64;
+
+    /// The cross output's step response by simulation against partial fractions of the
+    /// cross channel N_Q² A s / (H char): the step's transform N_Q² A / (H char) has the
+    /// residue N_Q(p)² A / (H char'(p)) at each (simple) closed-loop pole p.
+    #[test]
+    fn cross_step_matches_partial_fractions() {
+        let e = catalog::find("MG-4").unwrap();
+        let rs = RateSensor::new(e.gyro.clone(), e.lp);
+        let (n, _) = rs.controller.num_den();
+        let ch = rs.characteristic_poly();
+        let d = ch.derivative();
+        let roots = ch.roots();
+        let (a, h) = (e.gyro.a, e.gyro.h);
+        let y = |t: f64| {
+            roots
+                .iter()
+                .map(|&p| {
+                    let np = n.eval(p);
+                    np * np * a / (h * d.eval(p)) * (p * t).exp()
+                })
+                .sum::<Complex64>()
+                .re
+        };
+        let (ts, ys) = super::simulate_cross_step_uniform(&rs, None, 0.2, 2000);
+        let peak = ys.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        assert!(peak > 1e-3, "{peak}");
+        for i in (0..=2000).step_by(50) {
+            assert!(
+                (ys[i] - y(ts[i])).abs() < 1e-6 * peak.max(1.0),
+                "t {}: {} vs {}",
+                ts[i],
+                ys[i],
+                y(ts[i])
+            );
+        }
+        // With a compensator C: y_c = y - C·x; a constant C = c gives y - c·x exactly.
+        let c = 0.01;
+        let comp = Compensator {
+            num: vec![c],
+            den: vec![1.0],
+        };
+        let (_, xs) = super::simulate_step_uniform(&rs, None, 0.2, 2000);
+        let (_, yc) = super::simulate_cross_step_uniform(&rs, Some(&comp), 0.2, 2000);
+        for i in (0..=2000).step_by(50) {
+            assert!((yc[i] - (ys[i] - c * xs[i])).abs() < 1e-9, "{i}");
+        }
+    }
+
     #[test]
     fn mat_vec_is_nalgebras_product_bit_for_bit() {
         // Wide-ranging entries (10^-6..10^6, both signs) so rounding differs with any other

@@ -66,18 +66,19 @@ pub(crate) fn figure_section(x: &Ctx) -> Result<Vec<Block>, FigureError> {
             .filter(|_| !cat_same)
             .map(|c| (c, "catalog loop (Table 1)")),
     );
-    let mut settling: Vec<Option<f64>> = traces
+    let mut steps: Vec<crate::verify::StepMetrics> = traces
         .iter()
         .map(|t| match t.role {
             Role::Catalog => cat
                 .as_ref()
-                .and_then(|c| c.m.outputs().step.settling_time_s),
-            Role::LoopAlone => v.m.loop_channels.step.settling_time_s,
-            _ => v.m.outputs().step.settling_time_s,
+                .map(|c| c.m.outputs().step.clone())
+                .unwrap_or_else(|| crate::verify::StepMetrics::unstable(f64::NAN)),
+            Role::LoopAlone => v.m.loop_channels.step.clone(),
+            _ => v.m.outputs().step.clone(),
         })
         .collect();
     if !v.m.stable {
-        settling.push(None);
+        steps.push(crate::verify::StepMetrics::unstable(f64::NAN));
     }
     let mut decay: Vec<f64> = vec![v.m.robustness.min_decay_rate_per_s];
     decay.extend(cat.as_ref().map(|c| c.m.robustness.min_decay_rate_per_s));
@@ -85,7 +86,7 @@ pub(crate) fn figure_section(x: &Ctx) -> Result<Vec<Block>, FigureError> {
         &traces,
         &[(0, &v.m.loop_at_a_time)],
         Some(req),
-        &settling,
+        &steps,
         &decay,
     )?;
     let beside = if traces.len() > 1 + usize::from(design.compensator.is_some()) {
@@ -124,7 +125,14 @@ pub(crate) fn figure_section(x: &Ctx) -> Result<Vec<Block>, FigureError> {
         ),
         format!(
             "Main-channel response to a unit step of w_x (exact-discretization simulation of \
-             eq. 1), with the ±2 % settling band{beside}."
+             eq. 1), with the ±2 % settling band, the overshoot and the verifier's settling \
+             times to ±2 % and ±0.1 % marked, the whole horizon with the ±0.1 % band, and \
+             the cross channel w_y,meas for the same step{beside}{}.",
+            if design.compensator.is_some() {
+                " (compensated outputs beside the loop alone: what the compensator does)"
+            } else {
+                ""
+            }
         ),
         "Nichols chart of the loop-at-a-time loop L_x: gain (dB) against phase (wrapped into \
          [-360°, 0°)), with the critical point (-180°, 0 dB), the M-circles |L_x/(1 + L_x)| = \

@@ -31,7 +31,26 @@ const FIG_W: u32 = 1060;
 const FIG_H: u32 = 680;
 const PLOT_W: u32 = 740;
 
+/// Spacing of the phase ticks and gridlines, degrees (MATLAB's Nichols grid).
+pub const PHASE_TICK_DEG: f64 = 45.0;
+
+/// The chart's abscissa is the phase in units of [`PHASE_TICK_DEG`], so that the axis's
+/// whole-number ticks fall every 45° (labelled in degrees); every point is drawn
+/// through [`at`].
 type NicholsChart<'a, 'b> = Chart<'a, 'b, RangedCoordf64, RangedCoordf64>;
+
+/// The chart point of Nichols point (phase deg, gain dB).
+fn at(p: (f64, f64)) -> (f64, f64) {
+    (p.0 / PHASE_TICK_DEG, p.1)
+}
+
+/// The phase ticks of the window: every [`PHASE_TICK_DEG`] from its lower to its upper
+/// end, both included (-360, -315, ..., -45, 0).
+pub fn phase_ticks_deg() -> Vec<f64> {
+    let (lo, hi) = NICHOLS_PHASE_DEG;
+    let n = ((hi - lo) / PHASE_TICK_DEG).round() as usize;
+    (0..=n).map(|i| lo + PHASE_TICK_DEG * i as f64).collect()
+}
 
 /// `deg` wrapped into the window [`NICHOLS_PHASE_DEG`] (its upper end excluded).
 pub fn wrap_phase_deg(deg: f64) -> f64 {
@@ -137,15 +156,18 @@ pub fn nichols_svg(traces: &[Trace], marks: &[Marks]) -> PlotResult<String> {
             .margin(px(12))
             .x_label_area_size(px(48))
             .y_label_area_size(px(64))
-            .build_cartesian_2d(NICHOLS_PHASE_DEG.0..NICHOLS_PHASE_DEG.1, g.0..g.1)
+            .build_cartesian_2d(
+                NICHOLS_PHASE_DEG.0 / PHASE_TICK_DEG..NICHOLS_PHASE_DEG.1 / PHASE_TICK_DEG,
+                g.0..g.1,
+            )
             .map_err(perr)?;
         ch.configure_mesh()
-            .x_desc("open-loop phase arg L_x, deg")
+            .x_desc("open-loop phase arg L_x, deg (ticks every 45 deg)")
             .y_desc("open-loop gain |L_x|, dB")
-            .x_labels(9)
+            .x_labels(phase_ticks_deg().len())
             .max_light_lines(1)
             .y_labels(((g.1 - g.0) / 10.0) as usize + 1)
-            .x_label_formatter(&|v| format!("{v:.0}"))
+            .x_label_formatter(&|v| format!("{:.0}", v * PHASE_TICK_DEG))
             .y_label_formatter(&|v| format!("{v:.0}"))
             .label_style((FONT, px(14)))
             .axis_desc_style((FONT, px(15)))
@@ -155,9 +177,10 @@ pub fn nichols_svg(traces: &[Trace], marks: &[Marks]) -> PlotResult<String> {
             .set_all_tick_mark_size(px(5))
             .draw()
             .map_err(perr)?;
+        reference_lines(&mut ch, g)?;
         m_circles(&mut ch, g)?;
         for (k, &(i, rs)) in loops.iter().enumerate() {
-            let run = nichols_runs(&curves[k], g);
+            let run = nichols_runs(&curves[k], g).into_iter().map(at).collect();
             labelled_sampled_curve(
                 &mut ch,
                 run,
@@ -169,7 +192,7 @@ pub fn nichols_svg(traces: &[Trace], marks: &[Marks]) -> PlotResult<String> {
         }
         let red = RGBColor(200, 0, 0);
         ch.draw_series(std::iter::once(Cross::new(
-            (-180.0, 0.0),
+            at((-180.0, 0.0)),
             px(7),
             solid(red, px(2)),
         )))
@@ -182,6 +205,38 @@ pub fn nichols_svg(traces: &[Trace], marks: &[Marks]) -> PlotResult<String> {
     })
 }
 
+/// The -180° gridline (the phase crossovers lie on it) and the 0 dB line (the gain
+/// crossovers), darker than the grid, each labelled.
+fn reference_lines(ch: &mut NicholsChart, g: (f64, f64)) -> PlotResult<()> {
+    let c = RGBColor(90, 90, 90);
+    ch.draw_series(std::iter::once(PathElement::new(
+        vec![at((-180.0, g.0)), at((-180.0, g.1))],
+        solid(c, px(2)),
+    )))
+    .map_err(perr)?;
+    ch.draw_series(std::iter::once(PathElement::new(
+        vec![
+            at((NICHOLS_PHASE_DEG.0, 0.0)),
+            at((NICHOLS_PHASE_DEG.1, 0.0)),
+        ],
+        solid(c, px(1)),
+    )))
+    .map_err(perr)?;
+    ch.draw_series(std::iter::once(Text::new(
+        "-180 deg".to_string(),
+        at((-180.0, g.0)),
+        (FONT, px(12))
+            .into_font()
+            .color(&c)
+            .pos(plotters::style::text_anchor::Pos::new(
+                plotters::style::text_anchor::HPos::Left,
+                plotters::style::text_anchor::VPos::Bottom,
+            )),
+    )))
+    .map_err(perr)?;
+    Ok(())
+}
+
 /// The M-circles of [`M_CIRCLES_DB`], thin grey, each labelled at its top.
 fn m_circles(ch: &mut NicholsChart, g: (f64, f64)) -> PlotResult<()> {
     let grey = RGBColor(150, 150, 150);
@@ -190,7 +245,7 @@ fn m_circles(ch: &mut NicholsChart, g: (f64, f64)) -> PlotResult<()> {
             .map(|i| m_circle_point(m, TAU * i as f64 / 720.0))
             .collect();
         let run = nichols_runs(&pts, g);
-        for r in super::style::finite_runs(run) {
+        for r in super::style::finite_runs(run.into_iter().map(at).collect()) {
             dashed_line(ch, r, px(5), px(4), solid(grey, px(1)))?;
         }
         // Label at the contour's highest point within the band (its top, near -180°).
@@ -200,7 +255,7 @@ fn m_circles(ch: &mut NicholsChart, g: (f64, f64)) -> PlotResult<()> {
         );
         if top.0.is_finite() {
             ch.draw_series(std::iter::once(
-                EmptyElement::at(top)
+                EmptyElement::at(at(top))
                     + Text::new(
                         format!("{} dB", fixed(m, if m < 1.0 { 1 } else { 0 })),
                         (px(3) as i32, -(px(16) as i32)),
@@ -232,7 +287,7 @@ fn frequency_ticks(
             continue;
         }
         ch.draw_series(std::iter::once(
-            EmptyElement::at(p)
+            EmptyElement::at(at(p))
                 + Circle::new((0, 0), px(3), c.filled())
                 + Text::new(
                     format!("{} Hz", super::axes::decade_label(f)),
@@ -313,12 +368,12 @@ fn marker(
     );
     if gain {
         ch.draw_series(std::iter::once(
-            EmptyElement::at(p) + Circle::new((0, 0), r as u32, solid(c, px(2))) + num,
+            EmptyElement::at(at(p)) + Circle::new((0, 0), r as u32, solid(c, px(2))) + num,
         ))
         .map_err(perr)?;
     } else {
         ch.draw_series(std::iter::once(
-            EmptyElement::at(p) + Rectangle::new([(-r, -r), (r, r)], solid(c, px(2))) + num,
+            EmptyElement::at(at(p)) + Rectangle::new([(-r, -r), (r, r)], solid(c, px(2))) + num,
         ))
         .map_err(perr)?;
     }
@@ -350,6 +405,7 @@ fn side_panel(
         "grey dashed: M-circles |L_x/(1 + L_x)| =",
         "  0.5, 1, 3, 6 dB (closed-loop magnitude)",
         "phase wrapped into [-360, 0) deg",
+        "dark lines: -180 deg and 0 dB",
     ] {
         text(s, y, grey)?;
         y += step;
@@ -365,6 +421,18 @@ fn side_panel(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn phase_ticks_every_45_deg_with_minus_180() {
+        let t = phase_ticks_deg();
+        assert_eq!(t.len(), 9);
+        assert_eq!(t[0], -360.0);
+        assert_eq!(t[8], 0.0);
+        assert!(t.contains(&-180.0));
+        for w in t.windows(2) {
+            assert_eq!(w[1] - w[0], 45.0);
+        }
+    }
 
     #[test]
     fn wrap_into_window() {

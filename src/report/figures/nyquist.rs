@@ -70,6 +70,60 @@ fn log_polar_axis_label(x: f64) -> String {
 /// Marked crossings of one trace: (index of the trace, its loop-at-a-time margins).
 pub type Marks<'a> = (usize, &'a Margins);
 
+/// The Nyquist count of a loop L_x: N clockwise encirclements of -1 by L_x(jω), ω from
+/// -∞ to ∞ (indented to the right of the open-loop poles on the imaginary axis), equals
+/// Z - P, Z the closed-loop poles not in the open left half-plane (the verifier's poles,
+/// so Z = 0 exactly when the verifier calls the loop stable) and P the open-loop poles
+/// of L_x in the open right half-plane.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Encirclement {
+    /// N = Z - P, clockwise.
+    pub clockwise: i64,
+    /// Z: closed-loop poles with Re p >= 0.
+    pub closed_loop_unstable: usize,
+    /// P: open-loop poles of L_x with Re p > 0.
+    pub open_loop_unstable: usize,
+}
+
+/// Roots with Re p > 0 beyond rounding (relative to |p|): the poles on the imaginary
+/// axis (the integrators at the origin, exact) are not counted in P.
+fn right_half_plane(roots: &[Complex64]) -> usize {
+    roots
+        .iter()
+        .filter(|r| r.re > 1e-9 * r.norm().max(1e-300))
+        .count()
+}
+
+/// The Nyquist count of `rs`'s loop-at-a-time loop from its poles: Z from the verifier's
+/// closed-loop poles, P from the denominator of L_x.
+pub fn encirclement(rs: &RateSensor) -> Encirclement {
+    let z = verify::closed_loop_poles(rs)
+        .iter()
+        .filter(|p| !(p.re < 0.0))
+        .count();
+    let p = right_half_plane(&rs.loop_at_a_time_tf().1.roots());
+    Encirclement {
+        clockwise: z as i64 - p as i64,
+        closed_loop_unstable: z,
+        open_loop_unstable: p,
+    }
+}
+
+/// The line the figure states for a loop's count.
+fn encirclement_line(label: &str, e: Encirclement) -> String {
+    format!(
+        "{label}: N = {} - {} = {}, {}",
+        e.closed_loop_unstable,
+        e.open_loop_unstable,
+        e.clockwise,
+        if e.closed_loop_unstable == 0 {
+            "stable".to_string()
+        } else {
+            format!("UNSTABLE ({} poles)", e.closed_loop_unstable)
+        }
+    )
+}
+
 /// Frequency grid, Hz: the verifier's search ranges of all traces, with clusters at the
 /// lightly damped poles of L_x.
 fn nyquist_grid_hz(traces: &[Trace]) -> Vec<f64> {
@@ -144,9 +198,18 @@ pub fn nyquist_svg(traces: &[Trace], marks: &[Marks]) -> PlotResult<String> {
         )))
         .map_err(perr)?;
         let lines = mark_crossings(&mut ch, traces, marks)?;
+        let mut counts: Vec<(RGBColor, String)> = Vec::new();
+        let mut seen: Vec<&RateSensor> = Vec::new();
+        for (i, t) in traces.iter().enumerate() {
+            if !seen.contains(&t.rs) {
+                seen.push(t.rs);
+                let e = encirclement(t.rs);
+                counts.push((t.role.color(), encirclement_line(&loop_label(traces, i), e)));
+            }
+        }
         legend_box(&side, (4, MARGIN as i32), &entries)?;
         let list_top = MARGIN as i32 + legend_height(entries.len()) as i32 + 28;
-        side_panel(&side, list_top, &lines)
+        side_panel(&side, list_top, &counts, &lines)
     })
 }
 
@@ -214,8 +277,71 @@ fn loop_curves<'a, 'b: 'a>(
         for run in finite_runs(neg) {
             dashed_line(ch, run, px(4), px(4), solid(c.mix(0.45), px(1)))?;
         }
+        let arrows = direction_arrows(&pos, ARROWS);
         curve(ch, pos, c, Dash::Solid)?;
+        for (p, u) in arrows {
+            arrowhead(ch, p, u, c)?;
+        }
     }
+    Ok(())
+}
+
+/// Arrowheads drawn along each ω > 0 curve, at equal arc lengths.
+const ARROWS: usize = 5;
+
+/// Where to draw `n` arrows along a curve (log-polar points, in order of increasing
+/// frequency): at arc lengths k/(n + 1) of its drawn length (the parts on the outer ring
+/// or at the origin, where the view clamps the radius, and the breaks not counted),
+/// each with the unit direction of the curve there (towards higher frequency).
+fn direction_arrows(pts: &[(f64, f64)], n: usize) -> Vec<((f64, f64), (f64, f64))> {
+    let drawn = |p: &(f64, f64)| {
+        let r = p.0.hypot(p.1);
+        r.is_finite() && r > 1e-9 && r < NYQ_RHO_MAX - 1e-9
+    };
+    // segments (i, i + 1) with both ends drawn, and their lengths
+    let segs: Vec<(usize, f64)> = (1..pts.len())
+        .filter(|&i| drawn(&pts[i - 1]) && drawn(&pts[i]))
+        .map(|i| {
+            let (a, b) = (pts[i - 1], pts[i]);
+            (i, (b.0 - a.0).hypot(b.1 - a.1))
+        })
+        .filter(|(_, l)| *l > 0.0)
+        .collect();
+    let total: f64 = segs.iter().map(|s| s.1).sum();
+    if !(total > 0.0) {
+        return Vec::new();
+    }
+    let mut out = Vec::with_capacity(n);
+    let (mut k, mut acc) = (1, 0.0);
+    for &(i, l) in &segs {
+        while k <= n && acc + l >= total * k as f64 / (n + 1) as f64 {
+            let f = (total * k as f64 / (n + 1) as f64 - acc) / l;
+            let (a, b) = (pts[i - 1], pts[i]);
+            let p = (a.0 + f * (b.0 - a.0), a.1 + f * (b.1 - a.1));
+            out.push((p, ((b.0 - a.0) / l, (b.1 - a.1) / l)));
+            k += 1;
+        }
+        acc += l;
+    }
+    out
+}
+
+/// A filled arrowhead at `p` pointing along the unit vector `u` (the plot is square, so
+/// the data direction is the drawn one).
+fn arrowhead(ch: &mut PlaneChart, p: (f64, f64), u: (f64, f64), c: RGBColor) -> PlotResult<()> {
+    let d = 0.075;
+    let nrm = (-u.1, u.0);
+    let tip = (p.0 + d * u.0, p.1 + d * u.1);
+    let b1 = (
+        p.0 - d * u.0 + 0.6 * d * nrm.0,
+        p.1 - d * u.1 + 0.6 * d * nrm.1,
+    );
+    let b2 = (
+        p.0 - d * u.0 - 0.6 * d * nrm.0,
+        p.1 - d * u.1 - 0.6 * d * nrm.1,
+    );
+    ch.draw_series(std::iter::once(Polygon::new(vec![tip, b1, b2], c.filled())))
+        .map_err(perr)?;
     Ok(())
 }
 
@@ -313,6 +439,7 @@ fn mark_phase_crossing(
 fn side_panel(
     side: &DrawingArea<SvgCanvas, Shift>,
     mut y: i32,
+    counts: &[(RGBColor, String)],
     lines: &[(RGBColor, String)],
 ) -> PlotResult<()> {
     let text = |s: &str, y: i32, c: RGBColor, size: u32| {
@@ -323,7 +450,24 @@ fn side_panel(
         ))
         .map_err(perr)
     };
-    text("solid: w > 0; thin dashed: w < 0", y, BLACK, 13)?;
+    text("Encirclements of -1, N = Z - P (clockwise,", y, BLACK, 14)?;
+    y += 19;
+    text("w from -inf to inf):", y, BLACK, 14)?;
+    y += 19;
+    for (c, s) in counts {
+        text(s, y, *c, 14)?;
+        y += 19;
+    }
+    text(
+        "(Z closed-loop unstable poles, P open-loop RHP poles)",
+        y,
+        RGBColor(60, 60, 60),
+        12,
+    )?;
+    y += 26;
+    text("solid: w > 0, arrows towards higher w;", y, BLACK, 13)?;
+    y += 18;
+    text("thin dashed: w < 0 (mirror image)", y, BLACK, 13)?;
     y += 18;
     text("circles: gain crossovers (|L_x| = 1)", y, BLACK, 13)?;
     y += 18;
@@ -360,6 +504,81 @@ fn side_panel(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    use crate::model::catalog;
+
+    /// The winding of L_x(jω) around -1 from the frequency response alone (the argument
+    /// principle): clockwise turns of 1 + L_x over ω > 0 on a dense grid, doubled (ω < 0
+    /// is the mirror image), and the indentation of the contour to the right of the
+    /// poles at the origin (each turning 1 + L_x by -π/2 at each end: -mπ in all).
+    fn winding_from_frequency_response(rs: &RateSensor) -> f64 {
+        let f = grid_hz(1e-6, 1e7, 40000, &rs.loop_at_a_time_tf().1.roots());
+        let mut turn = 0.0;
+        let mut prev: Option<Complex64> = None;
+        for &fh in &f {
+            let v = 1.0 + rs.loop_at_a_time(Complex64::new(0.0, TAU * fh));
+            if let Some(p) = prev {
+                turn += (v / p).arg();
+            }
+            prev = Some(v);
+        }
+        let m = rs
+            .loop_at_a_time_tf()
+            .1
+            .ascending()
+            .iter()
+            .take_while(|&&c| c == 0.0)
+            .count();
+        let total = 2.0 * turn - m as f64 * std::f64::consts::PI;
+        -total / TAU
+    }
+
+    /// The stated count N = Z - P agrees with the winding of the frequency response and
+    /// with the verifier's verdict: the MG-4 catalog loop is stable (N = 0, Z = 0); at 30
+    /// times its gain it is unstable (Z > 0, the verifier says unstable) and N counts
+    /// the encirclements.
+    #[test]
+    fn encirclement_count_agrees_with_the_verdict_and_the_curve() {
+        let e = catalog::find("MG-4").unwrap();
+        let stable = RateSensor::new(e.gyro.clone(), e.lp);
+        let mut lp = e.lp;
+        lp.k *= 30.0;
+        let unstable = RateSensor::new(e.gyro, lp);
+        for (rs, is_stable) in [(&stable, true), (&unstable, false)] {
+            let n = encirclement(rs);
+            let m = verify::verify(rs, None, &[]);
+            assert_eq!(m.stable, is_stable);
+            assert_eq!(n.closed_loop_unstable == 0, m.stable, "{n:?}");
+            let w = winding_from_frequency_response(rs);
+            assert!((w - n.clockwise as f64).abs() < 0.05, "{w} vs {n:?}");
+        }
+        let n = encirclement(&unstable);
+        assert!(n.closed_loop_unstable > 0 && n.clockwise != 0, "{n:?}");
+        assert_eq!(encirclement(&stable).clockwise, 0);
+    }
+
+    /// Arrows along a quarter circle traversed counter-clockwise point along it, at equal
+    /// arc lengths.
+    #[test]
+    fn arrows_follow_the_curve() {
+        let pts: Vec<(f64, f64)> = (0..=900)
+            .map(|i| {
+                let a = std::f64::consts::FRAC_PI_2 * i as f64 / 900.0;
+                (a.cos(), a.sin())
+            })
+            .collect();
+        let arr = direction_arrows(&pts, 3);
+        assert_eq!(arr.len(), 3);
+        for (k, (p, u)) in arr.iter().enumerate() {
+            let a = std::f64::consts::FRAC_PI_2 * (k + 1) as f64 / 4.0;
+            assert!((p.0 - a.cos()).abs() < 1e-3 && (p.1 - a.sin()).abs() < 1e-3);
+            // tangent of a counter-clockwise circle: (-sin, cos)
+            assert!(
+                (u.0 + a.sin()).abs() < 1e-2 && (u.1 - a.cos()).abs() < 1e-2,
+                "{u:?}"
+            );
+        }
+    }
 
     #[test]
     fn log_polar_axis_labels() {

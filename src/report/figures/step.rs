@@ -1,6 +1,8 @@
-//! Main-channel step response in two panels: the transient with the ±2 % settling band
-//! above, the whole horizon to the slowest closed-loop mode (output zoomed around 1)
-//! below.
+//! Step response to a unit step of w_x in three panels: the main channel's transient
+//! with the ±2 % settling band, its overshoot and its settling times (the verifier's,
+//! at ±2 % and ±0.1 %) marked; the whole horizon to the slowest closed-loop mode (output
+//! zoomed around 1, with the ±0.1 % band); and the cross channel w_y,meas for the same
+//! step (compensated outputs beside the loop alone where a compensator acts).
 
 use super::axes::{ceil_to, floor_to, tick_label};
 use super::style::{
@@ -10,7 +12,7 @@ use super::style::{
 use super::svg_canvas::SvgCanvas;
 use super::{perr, PlotResult, Role, Trace, WIDTH};
 use crate::util::fmt::{short, sig};
-use crate::verify;
+use crate::verify::{self, StepMetrics};
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -120,6 +122,71 @@ fn panel_sims(traces: &[Trace], span_s: f64) -> Vec<(Vec<f64>, Vec<f64>)> {
         .collect()
 }
 
+/// The cross output's step responses over [0, `span_s`] s, on the grid of
+/// [`panel_steps`], in parallel.
+fn cross_sims(traces: &[Trace], span_s: f64) -> Vec<(Vec<f64>, Vec<f64>)> {
+    traces
+        .par_iter()
+        .map(|t| {
+            let n = panel_steps(&verify::closed_loop_poles(t.rs), span_s);
+            verify::simulate_cross_step_uniform(t.rs, t.comp, span_s, n)
+        })
+        .collect()
+}
+
+/// Output axis of the cross panel: symmetric about 0, the finite samples' largest |y|
+/// rounded up (1-2-5 steps), at least 0.001, at most 10.
+fn cross_range(sims: &[(Vec<f64>, Vec<f64>)]) -> (f64, f64) {
+    let m = sims
+        .iter()
+        .flat_map(|(_, y)| y.iter().copied())
+        .filter(|v| v.is_finite())
+        .fold(0.0f64, |a, v| a.max(v.abs()))
+        .clamp(1e-3, 10.0);
+    let e = 10f64.powf(m.log10().floor());
+    let top = [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .map(|k| k * e)
+        .find(|v| *v >= m * 1.05)
+        .unwrap_or(10.0 * e);
+    (-top, top)
+}
+
+/// The value of a sampled curve at `t` s (linear interpolation; None outside).
+fn value_at(ts: &[f64], ys: &[f64], t: f64) -> Option<f64> {
+    let i = ts.partition_point(|&a| a < t);
+    if i == 0 || i >= ts.len() {
+        return (i == 0 && ts.first() == Some(&t)).then(|| ys[0]);
+    }
+    let (t0, t1) = (ts[i - 1], ts[i]);
+    let f = if t1 > t0 { (t - t0) / (t1 - t0) } else { 0.0 };
+    Some(ys[i - 1] + f * (ys[i] - ys[i - 1]))
+}
+
+/// A time in the unit of a panel: ms below 2 s.
+fn time_words(t: f64) -> String {
+    if t < 2.0 {
+        format!("{} ms", sig(1e3 * t, 3))
+    } else {
+        format!("{} s", sig(t, 3))
+    }
+}
+
+/// The key line of a trace's step markers: the verifier's overshoot and settling times.
+fn marker_line(label: &str, m: &StepMetrics) -> String {
+    let t = |v: Option<f64>| v.map_or("never".to_string(), time_words);
+    let os = if m.overshoot_pct.is_finite() {
+        format!("{} %", sig(m.overshoot_pct, 3))
+    } else {
+        "unbounded".into()
+    };
+    format!(
+        "{label}: overshoot {os}, ±2 % at {}, ±0.1 % at {}",
+        t(m.settling_time_s),
+        t(m.settling_time_0p1_pct_s)
+    )
+}
+
 /// Every `len / 1500`-th sample of each of `sims` (at most ~3000 points a curve), for
 /// the simulator's own fine grid.
 fn thinned(sims: Vec<(Vec<f64>, Vec<f64>)>) -> Vec<(Vec<f64>, Vec<f64>)> {
@@ -134,16 +201,23 @@ fn thinned(sims: Vec<(Vec<f64>, Vec<f64>)>) -> Vec<(Vec<f64>, Vec<f64>)> {
         .collect()
 }
 
-/// Main-channel unit step response of every trace (w_x steps from 0 to 1) by the
-/// verifier's exact-discretization simulation over [`step_horizon_s`], in two panels:
-/// above, the transient over [`transient_horizon_s`] (3 settling times) with the ±2 %
-/// band around 1; below, the whole horizon (5 time constants of the slowest closed-loop
-/// mode), the output axis zoomed to 1 ± a few % so that the slow creep is seen.
+/// Unit step response of every trace (w_x steps from 0 to 1) by the verifier's
+/// exact-discretization simulation over [`step_horizon_s`], in three panels: the main
+/// channel's transient over [`transient_horizon_s`] (3 settling times) with the ±2 %
+/// band around 1; its whole horizon (5 time constants of the slowest closed-loop mode),
+/// the output axis zoomed to 1 ± a few % so that the slow creep is seen, with the ±0.1 %
+/// band; the cross channel over the transient's span. `steps` holds the verifier's step
+/// metrics of each trace (in the order of `traces`; an extra one with no settling time
+/// stands for an unstable loop): its overshoot (a triangle at the peak) and settling
+/// times (a circle where the curve last leaves ±2 %, a square ±0.1 %) are marked, not
+/// recomputed from the samples drawn.
 pub fn step_svg(
     traces: &[Trace],
-    settling: &[Option<f64>],
+    steps: &[StepMetrics],
     decay_per_s: &[f64],
 ) -> PlotResult<String> {
+    let settling: Vec<Option<f64>> = steps.iter().map(|m| m.settling_time_s).collect();
+    let settling = &settling[..];
     let long_s = step_horizon_s(settling, decay_per_s);
     // Settled: each panel simulated on its own grid (a few samples a pixel), one
     // simulation per trace and panel, in parallel (each a pure function of its trace);
@@ -202,25 +276,162 @@ pub fn step_svg(
         "±2 % settling band".into(),
         Sample::Line(solid(Role::Reference.color(), px(1)), Dash::Dashed),
     ));
+    entries.push((
+        "±0.1 % band (bottom panel)".into(),
+        Sample::Line(solid(Role::Reference.color().mix(0.6), px(1)), Dash::Solid),
+    ));
+    let key: Vec<(RGBColor, String)> = traces
+        .iter()
+        .zip(steps)
+        .map(|(t, m)| (t.role.color(), marker_line(&t.label, m)))
+        .collect();
     let lw = legend_width(&entries);
     let width = WIDTH + LEGEND_GAP + lw;
-    svg_of((width, 900), |root| {
-        let (a, b) = root.split_vertically(px(470));
+    let cross = cross_sims(traces, t_top);
+    let cross_y = cross_range(&cross);
+    let marks: Vec<Option<&StepMetrics>> = (0..traces.len()).map(|i| steps.get(i)).collect();
+    svg_of((width, 1420), |root| {
+        let (a, rest) = root.split_vertically(px(470));
+        let (b, rest) = rest.split_vertically(px(430));
+        let (c, k) = rest.split_vertically(px(430));
         let cap = "Main-channel step response: w_x,meas for a unit step of w_x (transient, 3 \
                    settling times)";
-        panel(&a, traces, &top, t_top, output_range(&top), cap, "", lw)?;
+        let top_y = output_range(&top);
+        let ch = panel(&a, traces, &top, t_top, top_y, cap, "", lw, Bands::Settling)?;
+        step_markers(ch, traces, &top, &marks, t_top, top_y)?;
         let cap = format!("Whole horizon, to {reach}; {zoom_text}");
-        panel(&b, traces, &sims, t_end, bottom_y, &cap, &zoom_text, lw)?;
-        legend_box(root, ((width - 12 - lw) as i32, 40), &entries)
+        let ch = panel(
+            &b,
+            traces,
+            &sims,
+            t_end,
+            bottom_y,
+            &cap,
+            &zoom_text,
+            lw,
+            Bands::Both,
+        )?;
+        step_markers(ch, traces, &sims, &marks, t_end, bottom_y)?;
+        let cap = "Cross channel: w_y,meas for the same unit step of w_x (transient span)";
+        panel(
+            &c,
+            traces,
+            &cross,
+            t_top,
+            cross_y,
+            cap,
+            "cross",
+            lw,
+            Bands::None,
+        )?;
+        legend_box(root, ((width - 12 - lw) as i32, 40), &entries)?;
+        marker_key(&k, &key)
     })
+}
+
+/// The reference bands a panel draws.
+#[derive(Clone, Copy, PartialEq)]
+enum Bands {
+    /// ±2 % around 1.
+    Settling,
+    /// ±2 % and ±0.1 % around 1.
+    Both,
+    /// None (the cross channel, around 0).
+    None,
+}
+
+type StepChart<'a, 'b> = Chart<'a, 'b, RangedCoordf64, RangedCoordf64>;
+
+/// The verifier's step marks of each trace inside the panel's span and output range:
+/// a triangle at the overshoot's peak, a circle at the ±2 % settling time, a square at
+/// the ±0.1 % one (on the curve, from its samples at those times).
+fn step_markers(
+    mut ch: StepChart,
+    traces: &[Trace],
+    sims: &[(Vec<f64>, Vec<f64>)],
+    marks: &[Option<&StepMetrics>],
+    t_end: f64,
+    (ymin, ymax): (f64, f64),
+) -> PlotResult<()> {
+    let scale = if t_end < 2.0 { 1e3 } else { 1.0 };
+    let r = px(6) as i32;
+    for ((t, (ts, ys)), m) in traces.iter().zip(sims).zip(marks) {
+        let Some(m) = m else { continue };
+        let c = t.role.color();
+        let inside = |tt: f64, y: f64| tt <= t_end && (ymin..=ymax).contains(&y);
+        if m.overshoot_pct.is_finite() && m.overshoot_pct > 0.0 && m.peak_time_s.is_finite() {
+            let y = m.final_value * (1.0 + m.overshoot_pct / 100.0);
+            if inside(m.peak_time_s, y) {
+                ch.draw_series(std::iter::once(
+                    EmptyElement::at((m.peak_time_s * scale, y))
+                        + Polygon::new(vec![(0, 0), (-r, -2 * r), (r, -2 * r)], c.filled()),
+                ))
+                .map_err(perr)?;
+            }
+        }
+        for (ts_at, square) in [
+            (m.settling_time_s, false),
+            (m.settling_time_0p1_pct_s, true),
+        ] {
+            let Some(tt) = ts_at else { continue };
+            let Some(y) = value_at(ts, ys, tt) else {
+                continue;
+            };
+            if !inside(tt, y) {
+                continue;
+            }
+            let p = (tt * scale, y);
+            if square {
+                ch.draw_series(std::iter::once(
+                    EmptyElement::at(p)
+                        + PathElement::new(
+                            vec![(-r, -r), (r, -r), (r, r), (-r, r), (-r, -r)],
+                            solid(c, px(2)),
+                        ),
+                ))
+                .map_err(perr)?;
+            } else {
+                ch.draw_series(std::iter::once(
+                    EmptyElement::at(p) + Circle::new((0, 0), r as u32, solid(c, px(2))),
+                ))
+                .map_err(perr)?;
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The key to the step marks under the panels: the shapes, then one line a trace with
+/// the verifier's values.
+fn marker_key(area: &DrawingArea<SvgCanvas, Shift>, key: &[(RGBColor, String)]) -> PlotResult<()> {
+    let text = |s: &str, y: i32, c: RGBColor| {
+        area.draw(&Text::new(
+            s.to_string(),
+            (px(82) as i32, y),
+            font(14).into_font().color(&c),
+        ))
+        .map_err(perr)
+    };
+    let mut y = px(6) as i32;
+    text(
+        "Marks (the verifier's step metrics): triangle = overshoot peak, circle = last exit \
+         from ±2 %, square = from ±0.1 %",
+        y,
+        BLACK,
+    )?;
+    for (c, s) in key {
+        y += px(20) as i32;
+        text(s, y, *c)?;
+    }
+    Ok(())
 }
 
 /// One panel over [0, `t_end`] s and outputs `y`; samples outside `y` are not drawn.
 /// Every panel leaves a right margin of `legend_w` px for the figure's legend, so that
 /// their time axes line up.
 #[allow(clippy::too_many_arguments)]
-fn panel(
-    area: &DrawingArea<SvgCanvas, Shift>,
+fn panel<'a, 'b>(
+    area: &'a DrawingArea<SvgCanvas<'b>, Shift>,
     traces: &[Trace],
     sims: &[(Vec<f64>, Vec<f64>)],
     t_end: f64,
@@ -228,7 +439,8 @@ fn panel(
     caption: &str,
     y_note: &str,
     legend_w: u32,
-) -> PlotResult<()> {
+    bands: Bands,
+) -> PlotResult<StepChart<'a, 'b>> {
     // time unit: ms below 2 s
     let (scale, unit) = if t_end < 2.0 { (1e3, "ms") } else { (1.0, "s") };
     let mut ch = ChartBuilder::on(area)
@@ -239,10 +451,10 @@ fn panel(
         .y_label_area_size(px(70))
         .build_cartesian_2d(0.0..t_end * scale, ymin..ymax)
         .map_err(perr)?;
-    let y_desc = if y_note.is_empty() {
-        "w_x,meas / step of w_x, (°/s)/(°/s)".to_string()
-    } else {
-        format!("w_x,meas / step, {y_note}")
+    let y_desc = match (bands, y_note) {
+        (Bands::None, _) => "w_y,meas / step of w_x, (°/s)/(°/s)".to_string(),
+        (_, "") => "w_x,meas / step of w_x, (°/s)/(°/s)".to_string(),
+        _ => format!("w_x,meas / step, {y_note}"),
     };
     std_mesh(&mut ch.configure_mesh())
         .x_desc(format!("time, {unit}"))
@@ -251,10 +463,28 @@ fn panel(
         .y_label_formatter(&|v| tick_label(*v))
         .draw()
         .map_err(perr)?;
-    settling_band(&mut ch, t_end * scale)?;
+    if bands != Bands::None {
+        settling_band(&mut ch, t_end * scale)?;
+    }
+    if bands == Bands::Both {
+        fine_band(&mut ch, t_end * scale)?;
+    }
     for (t, (ts, ys)) in traces.iter().zip(sims) {
         let pts = clipped(ts, ys, (ymin, ymax), scale);
         curve(&mut ch, pts, t.role.color(), dash_of(t))?;
+    }
+    Ok(ch)
+}
+
+/// Thin solid levels 0.999 and 1.001 from 0 to `x_end` (the ±0.1 % band).
+fn fine_band(ch: &mut StepChart, x_end: f64) -> PlotResult<()> {
+    let c = Role::Reference.color().mix(0.6);
+    for lvl in [0.999, 1.001] {
+        ch.draw_series(std::iter::once(PathElement::new(
+            vec![(0.0, lvl), (x_end, lvl)],
+            solid(c, px(1)),
+        )))
+        .map_err(perr)?;
     }
     Ok(())
 }
