@@ -5,9 +5,11 @@
 
 use super::axes::{ceil_to, finite_extent, floor_to};
 use super::grid::{db, grid_hz};
-use super::inner_legend::{labelled_sampled_curve, legend};
+use super::inner_legend::labelled_sampled_curve;
 use super::style::dashed_line;
-use super::style::{px, solid, svg_of, Chart, Dash, FONT};
+use super::style::{
+    curve_entry, legend_box, legend_height, px, solid, svg_of, Chart, Dash, Entry, Sample, FONT,
+};
 use super::svg_canvas::SvgCanvas;
 use super::{perr, Marks, PlotResult, Trace};
 use crate::model::RateSensor;
@@ -196,12 +198,22 @@ pub fn nichols_svg(traces: &[Trace], marks: &[Marks]) -> PlotResult<String> {
             px(7),
             solid(red, px(2)),
         )))
-        .map_err(perr)?
-        .label("critical point (-180 deg, 0 dB)")
-        .legend(move |(x, y)| Cross::new((x + px(12) as i32, y), px(5), solid(red, px(2))));
+        .map_err(perr)?;
         let lines = mark_crossings(&mut ch, traces, marks)?;
-        legend(&mut ch, SeriesLabelPosition::UpperLeft)?;
-        side_panel(&side, &lines)
+        // the legend beside the chart, off the data
+        let mut entries: Vec<Entry> = loops
+            .iter()
+            .map(|&(i, _)| {
+                curve_entry(
+                    format!("L_x, {}", traces[i].label),
+                    traces[i].role.color(),
+                    Dash::Solid,
+                )
+            })
+            .collect();
+        entries.push(("critical point (-180 deg, 0 dB)".into(), Sample::Cross(red)));
+        legend_box(&side, (4, 40), &entries)?;
+        side_panel(&side, 40 + legend_height(entries.len()) as i32 + 24, &lines)
     })
 }
 
@@ -383,10 +395,11 @@ fn marker(
 /// Side panel: the key to the marks and contours and the crossing list.
 fn side_panel(
     side: &DrawingArea<SvgCanvas, Shift>,
+    top: i32,
     lines: &[(RGBColor, String)],
 ) -> PlotResult<()> {
     let step = px(18) as i32;
-    let mut y = px(60) as i32;
+    let mut y = px(top as u32) as i32;
     let text = |s: &str, y: i32, c: RGBColor| {
         side.draw(&Text::new(
             s.to_string(),
