@@ -336,7 +336,7 @@ fn comparison_figures(
             comp: vb.comp.as_ref(),
         },
     ];
-    let steps = [va.m.outputs().step.clone(), vb.m.outputs().step.clone()];
+    let steps = [va.m.outputs().step, vb.m.outputs().step];
     let req = a.requirements.as_ref().or(b.requirements.as_ref());
     let decay = [
         va.m.robustness.min_decay_rate_per_s,

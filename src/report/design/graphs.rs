@@ -71,10 +71,10 @@ pub(crate) fn figure_section(x: &Ctx) -> Result<Vec<Block>, FigureError> {
         .map(|t| match t.role {
             Role::Catalog => cat
                 .as_ref()
-                .map(|c| c.m.outputs().step.clone())
+                .map(|c| c.m.outputs().step)
                 .unwrap_or_else(|| crate::verify::StepMetrics::unstable(f64::NAN)),
-            Role::LoopAlone => v.m.loop_channels.step.clone(),
-            _ => v.m.outputs().step.clone(),
+            Role::LoopAlone => v.m.loop_channels.step,
+            _ => v.m.outputs().step,
         })
         .collect();
     if !v.m.stable {

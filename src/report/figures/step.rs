@@ -201,28 +201,15 @@ fn thinned(sims: Vec<(Vec<f64>, Vec<f64>)>) -> Vec<(Vec<f64>, Vec<f64>)> {
         .collect()
 }
 
-/// Unit step response of every trace (w_x steps from 0 to 1) by the verifier's
-/// exact-discretization simulation over [`step_horizon_s`], in three panels: the main
-/// channel's transient over [`transient_horizon_s`] (3 settling times) with the ±2 %
-/// band around 1; its whole horizon (5 time constants of the slowest closed-loop mode),
-/// the output axis zoomed to 1 ± a few % so that the slow creep is seen, with the ±0.1 %
-/// band; the cross channel over the transient's span. `steps` holds the verifier's step
-/// metrics of each trace (in the order of `traces`; an extra one with no settling time
-/// stands for an unstable loop): its overshoot (a triangle at the peak) and settling
-/// times (a circle where the curve last leaves ±2 %, a square ±0.1 %) are marked, not
-/// recomputed from the samples drawn.
-pub fn step_svg(
-    traces: &[Trace],
-    steps: &[StepMetrics],
-    decay_per_s: &[f64],
-) -> PlotResult<String> {
-    let settling: Vec<Option<f64>> = steps.iter().map(|m| m.settling_time_s).collect();
-    let settling = &settling[..];
-    let long_s = step_horizon_s(settling, decay_per_s);
-    // Settled: each panel simulated on its own grid (a few samples a pixel), one
-    // simulation per trace and panel, in parallel (each a pure function of its trace);
-    // not settled: the simulator's default horizon, thinned.
-    let (sims, top) = match (long_s, transient_horizon_s(settling)) {
+/// Sampled curves (t, y), one per trace.
+type Sims = Vec<(Vec<f64>, Vec<f64>)>;
+
+/// The main output's samples of the whole horizon and of the transient panel. Settled:
+/// each panel simulated on its own grid (a few samples a pixel), one simulation per
+/// trace and panel, in parallel (each a pure function of its trace); not settled: the
+/// simulator's default horizon, thinned.
+fn main_sims(traces: &[Trace], settling: &[Option<f64>], long_s: Option<f64>) -> (Sims, Sims) {
+    match (long_s, transient_horizon_s(settling)) {
         (Some(long), Some(h)) => {
             let (top, sims) = rayon::join(
                 || panel_sims(traces, h.min(long)),
@@ -243,7 +230,28 @@ pub fn step_svg(
             let top = up_to(&sims, t_end);
             (sims, top)
         }
-    };
+    }
+}
+
+/// Unit step response of every trace (w_x steps from 0 to 1) by the verifier's
+/// exact-discretization simulation over [`step_horizon_s`], in three panels: the main
+/// channel's transient over [`transient_horizon_s`] (3 settling times) with the ±2 %
+/// band around 1; its whole horizon (5 time constants of the slowest closed-loop mode),
+/// the output axis zoomed to 1 ± a few % so that the slow creep is seen, with the ±0.1 %
+/// band; the cross channel over the transient's span. `steps` holds the verifier's step
+/// metrics of each trace (in the order of `traces`; an extra one with no settling time
+/// stands for an unstable loop): its overshoot (a triangle at the peak) and settling
+/// times (a circle where the curve last leaves ±2 %, a square ±0.1 %) are marked, not
+/// recomputed from the samples drawn.
+pub fn step_svg(
+    traces: &[Trace],
+    steps: &[StepMetrics],
+    decay_per_s: &[f64],
+) -> PlotResult<String> {
+    let settling: Vec<Option<f64>> = steps.iter().map(|m| m.settling_time_s).collect();
+    let settling = &settling[..];
+    let long_s = step_horizon_s(settling, decay_per_s);
+    let (sims, top) = main_sims(traces, settling, long_s);
     let t_end = sims
         .iter()
         .filter_map(|(t, _)| t.last().copied())
