@@ -875,3 +875,48 @@ fn slow_creep_is_flagged_first() {
     }
     assert!(flagged >= 1, "{flagged}");
 }
+
+/// The step figure marks the verifier's step metrics (as the design file records them:
+/// overshoot, settling to ±2 % and ±0.1 %) and draws the cross channel; the Nyquist figure
+/// states the encirclement count of each loop, zero for the stable mg4_comp and its
+/// catalog loop; the Nichols chart's phase ticks are every 45°.
+#[test]
+fn step_nyquist_nichols_state_the_verifiers_figures() {
+    let text = std::fs::read_to_string(root().join("results/mg4_comp/design.yaml")).unwrap();
+    let doc: serde_yaml::Value = serde_yaml::from_str(&text).unwrap();
+    let rep =
+        output::report_files_of_text("design.yaml", &text, &ReportOptions::default()).unwrap();
+    let file = |n: &str| &rep.files.iter().find(|f| f.0 == n).unwrap().1;
+    let step = svg_texts(file("step.svg"), "step.svg");
+    let m = &doc["metrics"];
+    let ms = |k: &str| m[k].as_f64().unwrap() * 1e3;
+    // 1.52 %, 8.99 ms, 778 ms for the compensated outputs
+    let line = format!(
+        "this design, compensated outputs: overshoot {:.2} %, ±2 % at {:.2} ms, ±0.1 % at {:.0} ms",
+        m["overshoot_pct"].as_f64().unwrap(),
+        ms("settling_time_s"),
+        ms("settling_time_0p1_pct_s")
+    );
+    assert!(step.contains(&line), "{line:?} not in {step:?}");
+    assert!(
+        step.iter()
+            .any(|t| t.starts_with("Cross channel: w_y,meas")),
+        "{step:?}"
+    );
+    assert!(step
+        .iter()
+        .any(|t| t.starts_with("this design, loop alone: overshoot")));
+    let nyq = svg_texts(file("nyquist.svg"), "nyquist.svg");
+    assert!(
+        nyq.contains(&"this design: N = 0 - 0 = 0, stable".to_string()),
+        "{nyq:?}"
+    );
+    assert!(nyq.contains(&"catalog loop (Table 1): N = 0 - 0 = 0, stable".to_string()));
+    let nic = svg_texts(file("nichols.svg"), "nichols.svg");
+    for t in [
+        "-360", "-315", "-270", "-225", "-180", "-135", "-90", "-45", "0",
+    ] {
+        assert!(nic.iter().any(|s| s == t), "no phase tick {t} in {nic:?}");
+    }
+    assert!(!nic.iter().any(|s| s == "-350" || s == "-300"), "{nic:?}");
+}
