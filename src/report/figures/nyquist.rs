@@ -452,7 +452,7 @@ fn side_panel(
     };
     text("Encirclements of -1, N = Z - P (clockwise,", y, BLACK, 14)?;
     y += 19;
-    text("w from -inf to inf):", y, BLACK, 14)?;
+    text("w from -∞ to +∞):", y, BLACK, 14)?;
     y += 19;
     for (c, s) in counts {
         text(s, y, *c, 14)?;
