@@ -743,6 +743,66 @@ fn worst_case_comes_first() {
         line.contains("`cross_error_pct` 0.3009 % against <= 0.2000 %"),
         "{line}"
     );
+    // the first line is the honest verdict: not met over the box, met only nominally
+    assert!(
+        md.starts_with(
+            "# mg4_comp: NOT MET over the default manufacturing tolerances (met nominally)\n\n\
+             **Verdict: NOT MET over the default manufacturing tolerances** — all 9 \
+             requirements pass on the nominal plant (re-verified), but 3 fail on some unit \
+             inside the box: `bandwidth_hz`, `cross_error_pct`, `disk_margin_deg`"
+        ),
+        "{}",
+        &md[..400.min(md.len())]
+    );
+    let md = rep_of("mg4_robust");
+    assert!(
+        md.starts_with("# mg4_robust: met\n\n**Verdict: met**"),
+        "{}",
+        &md[..300]
+    );
+}
+
+/// Every committed design's title says "met" only when its report shows no failure:
+/// neither nominal nor over a tolerance box (recorded or the default manufacturing box).
+#[test]
+fn no_title_says_met_over_a_failing_box() {
+    let mut dirs: Vec<PathBuf> = std::fs::read_dir(root().join("results"))
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .map(|e| e.path())
+        .filter(|p| p.join("design.yaml").is_file())
+        .collect();
+    dirs.sort();
+    assert!(dirs.len() >= 10, "{dirs:?}");
+    for d in &dirs {
+        let text = std::fs::read_to_string(d.join("design.yaml")).unwrap();
+        let md = output::report_files_of_text("design.yaml", &text, &ReportOptions::default())
+            .unwrap()
+            .files[0]
+            .1
+            .clone();
+        let title = md.lines().next().unwrap();
+        let opening: String = md.split("## Requirements").next().unwrap().into();
+        let box_fails = opening.contains("**the design does not hold on every unit")
+            || opening.contains("requirement(s) fail**")
+            || opening.contains("**some plants of the box are unstable**");
+        let nominal_fails =
+            opening.contains("**Verdict: NOT MET**") || opening.contains("**Verdict: infeasible**");
+        let says_met = title.ends_with(": met");
+        assert_eq!(
+            says_met,
+            !box_fails && !nominal_fails,
+            "{}: {title}\n{opening}",
+            d.display()
+        );
+        if box_fails && !nominal_fails {
+            assert!(
+                title.contains("NOT MET over the"),
+                "{}: {title}",
+                d.display()
+            );
+        }
+    }
 }
 
 /// A design on a search bound, or whose slowest mode is far slower than the catalog
@@ -814,4 +874,49 @@ fn slow_creep_is_flagged_first() {
         flagged += usize::from(bounded || slower);
     }
     assert!(flagged >= 1, "{flagged}");
+}
+
+/// The step figure marks the verifier's step metrics (as the design file records them:
+/// overshoot, settling to ±2 % and ±0.1 %) and draws the cross channel; the Nyquist figure
+/// states the encirclement count of each loop, zero for the stable mg4_comp and its
+/// catalog loop; the Nichols chart's phase ticks are every 45°.
+#[test]
+fn step_nyquist_nichols_state_the_verifiers_figures() {
+    let text = std::fs::read_to_string(root().join("results/mg4_comp/design.yaml")).unwrap();
+    let doc: serde_yaml::Value = serde_yaml::from_str(&text).unwrap();
+    let rep =
+        output::report_files_of_text("design.yaml", &text, &ReportOptions::default()).unwrap();
+    let file = |n: &str| &rep.files.iter().find(|f| f.0 == n).unwrap().1;
+    let step = svg_texts(file("step.svg"), "step.svg");
+    let m = &doc["metrics"];
+    let ms = |k: &str| m[k].as_f64().unwrap() * 1e3;
+    // 1.52 %, 8.99 ms, 778 ms for the compensated outputs
+    let line = format!(
+        "this design, compensated outputs: overshoot {:.2} %, ±2 % at {:.2} ms, ±0.1 % at {:.0} ms",
+        m["overshoot_pct"].as_f64().unwrap(),
+        ms("settling_time_s"),
+        ms("settling_time_0p1_pct_s")
+    );
+    assert!(step.contains(&line), "{line:?} not in {step:?}");
+    assert!(
+        step.iter()
+            .any(|t| t.starts_with("Cross channel: w_y,meas")),
+        "{step:?}"
+    );
+    assert!(step
+        .iter()
+        .any(|t| t.starts_with("this design, loop alone: overshoot")));
+    let nyq = svg_texts(file("nyquist.svg"), "nyquist.svg");
+    assert!(
+        nyq.contains(&"this design: N = 0 - 0 = 0, stable".to_string()),
+        "{nyq:?}"
+    );
+    assert!(nyq.contains(&"catalog loop (Table 1): N = 0 - 0 = 0, stable".to_string()));
+    let nic = svg_texts(file("nichols.svg"), "nichols.svg");
+    for t in [
+        "-360", "-315", "-270", "-225", "-180", "-135", "-90", "-45", "0",
+    ] {
+        assert!(nic.iter().any(|s| s == t), "no phase tick {t} in {nic:?}");
+    }
+    assert!(!nic.iter().any(|s| s == "-350" || s == "-300"), "{nic:?}");
 }
