@@ -110,6 +110,17 @@ pub fn matlab_comment(s: &str) -> String {
     format!("% {}", comment_text(s))
 }
 
+/// A C comment `/* TEXT */` (no newline): see [`comment_text`], with `*/` and `/*` broken
+/// up (`*\/`, `/\*`) so that the comment cannot end early nor nest, and `??` as `?\?`
+/// (no trigraph).
+pub fn c_comment(s: &str) -> String {
+    let t = comment_text(s)
+        .replace("*/", "*\\/")
+        .replace("/*", "/\\*")
+        .replace("??", "?\\?");
+    format!("/* {t} */")
+}
+
 /// Plain text for Markdown (a table cell, a heading, a list item): `\`, `|`, `` ` ``, `*`,
 /// `_`, `[`, `]`, `<`, `>` and `&` backslash-escaped (`&` as `&amp;`), line breaks and
 /// other hidden characters as `\u{XXXX}`. The text renders as itself, on one line.
@@ -258,6 +269,21 @@ pub fn json_in_script(json: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A C comment cannot be closed, nested or spliced from its text, and hides nothing.
+    #[test]
+    fn c_comment_stays_one_comment() {
+        let c = c_comment("x */ int main(void){return 3;} /* ??/ \\ \u{202E}\n");
+        assert!(c.starts_with("/* ") && c.ends_with(" */"), "{c}");
+        assert_eq!(c.matches("*/").count(), 1, "{c}");
+        assert_eq!(c.matches("/*").count(), 1, "{c}");
+        assert!(
+            !c.contains("??") && !c.contains('\n') && !c.contains('\u{202E}'),
+            "{c}"
+        );
+        assert!(c.contains("int main(void){return 3;}"), "{c}");
+        assert_eq!(c_comment("/*/"), "/* /\\*\\/ */");
+    }
 
     /// Strings a name could hold if the parser let it through.
     const HOSTILE: &[&str] = &[

@@ -1,5 +1,6 @@
-//! `dtg-synth export DESIGN.yaml --to python-control|matlab|json-ss [--out FILE]`: the
-//! design as a python-control script, a MATLAB script or a JSON state-space file.
+//! `dtg-synth export DESIGN.yaml --to python-control|matlab|json-ss|c [--out FILE]`: the
+//! design as a python-control script, a MATLAB script, a JSON state-space file or its
+//! controller as a C difference equation.
 use crate::{guarded, input_error, EXIT_INPUT, EXIT_OK};
 use dtg_synth::format::{export, yaml};
 use dtg_synth::util::io::{refuse_overwriting_inputs, write_atomic};
@@ -15,15 +16,21 @@ pub(crate) enum ExportTo {
     Matlab,
     /// JSON file of the state-space matrices (format dtg-synth-ss, version 1).
     JsonSs,
+    /// C difference equation of the controller at the design's `sampling:` (double and
+    /// fixed point, with a test vector: `cc -DDTG_TEST_MAIN FILE.c -lm`).
+    C,
 }
 
-impl From<ExportTo> for export::Target {
-    fn from(t: ExportTo) -> Self {
-        match t {
+impl ExportTo {
+    /// The export of `design` as text, or why there is none (for C: no `sampling:`).
+    fn text(self, design: &dtg_synth::spec::DesignFile) -> Result<String, String> {
+        let target = match self {
             ExportTo::PythonControl => export::Target::PythonControl,
             ExportTo::Matlab => export::Target::Matlab,
             ExportTo::JsonSs => export::Target::JsonSs,
-        }
+            ExportTo::C => return export::c::source(design).map_err(|e| e.to_string()),
+        };
+        Ok(export::export(design, target))
     }
 }
 
@@ -38,8 +45,16 @@ pub(crate) fn run_export(file: &Path, to: ExportTo, out: Option<&Path>) -> ExitC
         Err(e) => return input_error(&e),
     };
     let name = file.display().to_string();
-    let text = match guarded(&name, move || export::export(&design, to.into())) {
-        Ok(t) => t,
+    let text = match guarded(&name, move || to.text(&design)) {
+        Ok(Ok(t)) => t,
+        Ok(Err(message)) => {
+            return input_error(&dtg_synth::spec::InputError {
+                file: name,
+                field: Some("sampling".into()),
+                line: None,
+                message,
+            })
+        }
         Err(e) => return input_error(&e),
     };
     match out {

@@ -1,6 +1,7 @@
 //! `dtg-synth export`: a design as a python-control script, a MATLAB script or a JSON file
 //! of state-space matrices, each rebuilding the real 2×2 plant (eqs. 1-2), the loop Q(s),
-//! the compensator, the closed loop and the loop-at-a-time L_x.
+//! the compensator, the closed loop and the loop-at-a-time L_x; or, at the design's
+//! sampling, its controller as a C difference equation ([`c`]).
 //!
 //! The realizations are the model's (`model::realization`), not the target tool's, so that every export
 //! carries the same matrices; the scripts rebuild the interconnection themselves with the
@@ -8,6 +9,7 @@
 //! round-trip formatting (`{:e}`): parsing them back gives the same f64. The output is a
 //! pure function of the design (deterministic bytes).
 
+pub mod c;
 mod json_ss;
 mod matlab;
 mod python_control;

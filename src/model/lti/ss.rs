@@ -236,19 +236,25 @@ impl StateSpace {
 
     /// Unit-step response of a sampled system from rest: y[0..count].
     pub(super) fn step_samples(&self, count: usize) -> Vec<f64> {
+        self.response(&vec![1.0; count])
+    }
+
+    /// The outputs y[k] of a discrete system from rest for the inputs `u` (input 0 to
+    /// output 0): x[k+1] = A x[k] + B u[k], y[k] = C x[k] + D u[k].
+    pub fn response(&self, u: &[f64]) -> Vec<f64> {
         let n = self.order();
         let d = self.d[(0, 0)];
         let mut x = nalgebra::DVector::<f64>::zeros(n);
         let b = self.b.column(0).into_owned();
-        let mut y = Vec::with_capacity(count);
-        for _ in 0..count {
+        let mut y = Vec::with_capacity(u.len());
+        for &uk in u {
             y.push(if n == 0 {
-                d
+                d * uk
             } else {
-                (&self.c * &x)[(0, 0)] + d
+                (&self.c * &x)[(0, 0)] + d * uk
             });
             if n > 0 {
-                x = &self.a * &x + &b;
+                x = &self.a * &x + &b * uk;
             }
         }
         y
