@@ -10,12 +10,11 @@ use common::cli::{run, s, stderr};
 use common::raster::{check_figure, parse, rasterise, rsvg_or_skip, text_overlaps};
 use std::path::{Path, PathBuf};
 
-/// Figures whose overlaps are known and being fixed in their own files (file names):
-/// their findings are printed, not failed on. nichols.svg (figures/nichols.rs): the
-/// frequency labels of two loops along the curves fall on one another ("100 Hz" over
-/// "100 Hz"); fig4_cross_error.svg (figures/paper_fig4.rs): plotters writes the 10 Hz
-/// tick label twice with `x_labels(12)` on a 1-20 Hz log axis.
-const KNOWN: &[&str] = &["nichols.svg", "fig4_cross_error.svg"];
+/// Figures whose overlaps are known (path endings): their findings are printed, not failed
+/// on. mg4_vendor/nichols.svg: the catalog loop's "100 Hz" label, placed above left of its
+/// dot, touches the design's crossing number "4" (the labels do not yet avoid the
+/// crossing numbers).
+const KNOWN: &[&str] = &["mg4_vendor/nichols.svg"];
 
 /// The SVG files of `dir`'s subfolders.
 fn figures_under(dir: &Path) -> Vec<PathBuf> {
@@ -42,8 +41,8 @@ fn check_all(rsvg: &Path, files: &[PathBuf]) {
     let mut failures = Vec::new();
     for f in files {
         let found = check_figure(rsvg, f, png_dir.path());
-        let name = f.file_name().unwrap().to_str().unwrap();
-        if KNOWN.contains(&name) {
+        let name = f.to_str().unwrap();
+        if KNOWN.iter().any(|k| name.ends_with(k)) {
             for x in &found {
                 eprintln!("known: {x}");
             }

@@ -8,7 +8,8 @@ use super::grid::{db, grid_hz};
 use super::inner_legend::labelled_sampled_curve;
 use super::style::dashed_line;
 use super::style::{
-    curve_entry, legend_box, legend_height, px, solid, svg_of, Chart, Dash, Entry, Sample, FONT,
+    curve_entry, legend_box, legend_height, px, pxi, solid, svg_of, Chart, Dash, Entry, Sample,
+    FONT,
 };
 use super::svg_canvas::SvgCanvas;
 use super::{perr, Marks, PlotResult, Trace};
@@ -190,7 +191,7 @@ pub fn nichols_svg(traces: &[Trace], marks: &[Marks]) -> PlotResult<String> {
                 Dash::Solid,
                 &format!("L_x, {}", traces[i].label),
             )?;
-            frequency_ticks(&mut ch, rs, traces[i].role.color(), g)?;
+            frequency_ticks(&mut ch, rs, traces[i].role.color(), g, k % 2 == 1)?;
         }
         let red = RGBColor(200, 0, 0);
         ch.draw_series(std::iter::once(Cross::new(
@@ -280,13 +281,22 @@ fn m_circles(ch: &mut NicholsChart, g: (f64, f64)) -> PlotResult<()> {
     Ok(())
 }
 
-/// Dots with labels ("10 Hz") at the decade frequencies along the curve of `rs`.
+/// Dots with labels ("10 Hz") at the decade frequencies along the curve of `rs`: below
+/// right of the dot, or (`left`, the second loop drawn, whose dots fall near the first's)
+/// above left, so that two loops' labels of one decade do not cover each other.
 fn frequency_ticks(
     ch: &mut NicholsChart,
     rs: &RateSensor,
     c: RGBColor,
     g: (f64, f64),
+    left: bool,
 ) -> PlotResult<()> {
+    use plotters::style::text_anchor::{HPos, Pos, VPos};
+    let (offset, anchor) = if left {
+        ((-pxi(6), -pxi(2)), Pos::new(HPos::Right, VPos::Bottom))
+    } else {
+        ((pxi(6), pxi(2)), Pos::new(HPos::Left, VPos::Top))
+    };
     let (lo, hi) = verify::search_range_rad_s(rs);
     let (k0, k1) = (
         (lo / TAU).log10().ceil() as i32,
@@ -303,8 +313,8 @@ fn frequency_ticks(
                 + Circle::new((0, 0), px(3), c.filled())
                 + Text::new(
                     format!("{} Hz", super::axes::decade_label(f)),
-                    (px(6) as i32, px(2) as i32),
-                    (FONT, px(12)).into_font().color(&c),
+                    offset,
+                    (FONT, px(12)).into_font().color(&c).pos(anchor),
                 ),
         ))
         .map_err(perr)?;

@@ -145,11 +145,14 @@ pub fn sensitivity_svg(traces: &[Trace], req: Option<&Requirements>) -> PlotResu
             role,
             Dash::Dashed,
         ));
+        // an unstable loop has no disk margin (alpha = 0)
+        let disk = if r.disk.alpha > 0.0 {
+            format!("1/alpha {} dB", fixed(db(1.0 / r.disk.alpha), 2))
+        } else {
+            "no disk margin (unstable)".to_string()
+        };
         entries.push((
-            format!(
-                "(S-T)/2, {label}: 1/alpha {} dB",
-                fixed(db(1.0 / r.disk.alpha), 2)
-            ),
+            format!("(S-T)/2, {label}: {disk}"),
             Sample::Line(solid(role.color().mix(0.7), px(1)), Dash::Solid),
         ));
     }
