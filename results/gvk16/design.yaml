@@ -75,7 +75,7 @@ checks:
 - requirement: peak_db
   kind: max
   limit: 3.5
-  value: 1.377659156402605
+  value: 1.3776591564026066
   unit: dB
   met: true
   note: max |main| (loop outputs), at 44.00 Hz
@@ -89,7 +89,7 @@ checks:
 - requirement: sensitivity_peak_db
   kind: max
   limit: 8.0
-  value: 7.8026153326703955
+  value: 7.802615332670396
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 96.56 Hz
@@ -123,8 +123,8 @@ metrics:
   stable: true
   bandwidth_hz: 96.81406188462961
   bandwidth_above_range: false
-  peak_db: 1.377659156402605
-  peak_hz: 44.001941214261336
+  peak_db: 1.3776591564026066
+  peak_hz: 44.0019412254551
   gain_margin_db: 8.246205024122172
   gain_margin_hz: 130.58089082385453
   phase_margin_deg: 49.84340319993535
@@ -133,7 +133,7 @@ metrics:
   simultaneous_phase_margin_deg: 25.151523932613316
   disk_margin_db: 3.917922576754412
   disk_margin_deg: 25.00997883974302
-  sensitivity_peak_db: 7.8026153326703955
+  sensitivity_peak_db: 7.802615332670396
   complementary_peak_db: 7.293286743485048
   min_damping: 0.04600324354647246
   min_decay_rate_per_s: 10.005000055960057
@@ -141,7 +141,7 @@ metrics:
   simultaneous_phase_margin_hz: 206.30776215875966
   disk_margin_alpha: 0.44357205230725805
   disk_margin_hz: 205.13002627188132
-  sensitivity_peak_hz: 96.56385297926586
+  sensitivity_peak_hz: 96.56385327084767
   complementary_peak_hz: 207.61813295561112
   cross_error_pct:
     '20': 10.31349039488722
@@ -238,7 +238,7 @@ catalog_metrics:
     bandwidth_hz: 93.0486470446698
     bandwidth_above_range: false
     peak_db: 3.518992635849024
-    peak_hz: 46.40597573253007
+    peak_hz: 46.40597639106346
     gain_margin_db: 7.152143474519873
     gain_margin_hz: 100.65842420897407
     phase_margin_deg: 38.31474549719471

@@ -72,7 +72,7 @@ checks:
 - requirement: peak_db
   kind: max
   limit: 3.5
-  value: 0.7527955594008628
+  value: 0.7527955594008645
   unit: dB
   met: true
   note: max |main| (loop outputs), at 40.30 Hz
@@ -108,8 +108,8 @@ metrics:
   stable: true
   bandwidth_hz: 93.04723008835752
   bandwidth_above_range: false
-  peak_db: 0.7527955594008628
-  peak_hz: 40.303243493278714
+  peak_db: 0.7527955594008645
+  peak_hz: 40.30324386047856
   gain_margin_db: 8.257578339043864
   gain_margin_hz: 143.93598102001323
   phase_margin_deg: 40.077317293053284
@@ -223,7 +223,7 @@ catalog_metrics:
     bandwidth_hz: 93.0486470446698
     bandwidth_above_range: false
     peak_db: 3.518992635849024
-    peak_hz: 46.40597573253007
+    peak_hz: 46.40597639106346
     gain_margin_db: 7.152143474519873
     gain_margin_hz: 100.65842420897407
     phase_margin_deg: 38.31474549719471

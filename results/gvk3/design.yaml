@@ -82,7 +82,7 @@ checks:
 - requirement: disk_margin_deg
   kind: min
   limit: 28.0
-  value: 28.009440554577
+  value: 28.009440554576994
   unit: deg
   met: true
   note: balanced disk margin of the 2×2 loop, alpha = 0.4988, at 246.6 Hz
@@ -113,7 +113,7 @@ active_constraints:
 - constraint: disk_margin_deg
   kind: min
   limit: 28.0
-  value: 28.009440554577
+  value: 28.009440554576994
   unit: deg
   sensitivity: 0.029938825529749535
   sensitivity_unit: '% per deg'
@@ -124,23 +124,23 @@ metrics:
   bandwidth_hz: 97.04936752020734
   bandwidth_above_range: false
   peak_db: 1.0347264299440142
-  peak_hz: 44.17493049412832
+  peak_hz: 44.174931001697644
   gain_margin_db: 9.87880795211054
   gain_margin_hz: 147.88802901974407
   phase_margin_deg: 52.33158444921962
   phase_margin_hz: 52.02984883491314
   simultaneous_gain_margin_db: 7.037365666334404
   simultaneous_phase_margin_deg: 28.086594712706187
-  disk_margin_db: 4.426146146161943
-  disk_margin_deg: 28.009440554577
+  disk_margin_db: 4.42614614616194
+  disk_margin_deg: 28.009440554576994
   sensitivity_peak_db: 6.725550348767553
   complementary_peak_db: 6.427245145679732
   min_damping: 0.03639203490069578
   min_decay_rate_per_s: 10.138923032484922
   simultaneous_gain_margin_hz: 147.888029019744
   simultaneous_phase_margin_hz: 247.3966914385649
-  disk_margin_alpha: 0.49883102080215236
-  disk_margin_hz: 246.6173542218423
+  disk_margin_alpha: 0.49883102080215225
+  disk_margin_hz: 246.61735430442334
   sensitivity_peak_hz: 243.72714417346282
   complementary_peak_hz: 249.15652151606952
   cross_error_pct:
@@ -235,10 +235,10 @@ catalog_metrics:
   met: false
   metrics:
     stable: true
-    bandwidth_hz: 97.54377197484452
+    bandwidth_hz: 97.5437719748445
     bandwidth_above_range: false
-    peak_db: 1.9351277269865486
-    peak_hz: 39.11891918131622
+    peak_db: 1.935127726986547
+    peak_hz: 39.11891841227549
     gain_margin_db: 9.81482797336151
     gain_margin_hz: 150.9876363134611
     phase_margin_deg: 48.06155708352367

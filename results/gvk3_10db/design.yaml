@@ -72,7 +72,7 @@ checks:
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.9371999001753077
+  value: 0.9371999001753042
   unit: dB
   met: true
   note: max |main| (loop outputs), at 45.32 Hz
@@ -96,8 +96,8 @@ metrics:
   stable: true
   bandwidth_hz: 97.04941211714441
   bandwidth_above_range: false
-  peak_db: 0.9371999001753077
-  peak_hz: 45.321332910006674
+  peak_db: 0.9371999001753042
+  peak_hz: 45.32133239673526
   gain_margin_db: 9.882042978667434
   gain_margin_hz: 146.60278915932886
   phase_margin_deg: 52.791172593776096
@@ -106,7 +106,7 @@ metrics:
   simultaneous_phase_margin_deg: 28.701421924147326
   disk_margin_db: 4.532368633099933
   disk_margin_deg: 28.62627236140943
-  sensitivity_peak_db: 6.581243573241999
+  sensitivity_peak_db: 6.5812435732419985
   complementary_peak_db: 6.255141764848037
   min_damping: 0.03621183191971936
   min_decay_rate_per_s: 3.3643854708262872
@@ -114,8 +114,8 @@ metrics:
   simultaneous_phase_margin_hz: 247.6974856780827
   disk_margin_alpha: 0.5102819676487786
   disk_margin_hz: 246.93509792477803
-  sensitivity_peak_hz: 102.00242778022739
-  complementary_peak_hz: 249.52429918862484
+  sensitivity_peak_hz: 102.00242715980382
+  complementary_peak_hz: 249.52429950601882
   cross_error_pct:
     '20': 8.253544675078626
   overshoot_pct: 14.74597860518534
@@ -208,10 +208,10 @@ catalog_metrics:
   met: false
   metrics:
     stable: true
-    bandwidth_hz: 97.54377197484452
+    bandwidth_hz: 97.5437719748445
     bandwidth_above_range: false
-    peak_db: 1.9351277269865486
-    peak_hz: 39.11891918131622
+    peak_db: 1.935127726986547
+    peak_hz: 39.11891841227549
     gain_margin_db: 9.81482797336151
     gain_margin_hz: 150.9876363134611
     phase_margin_deg: 48.06155708352367

@@ -44,7 +44,7 @@ checks:
 - requirement: bandwidth_hz
   kind: min
   limit: 97.0
-  value: 97.0494819090791
+  value: 97.04948190907913
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
@@ -80,7 +80,7 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 97.0
-  value: 97.0494819090791
+  value: 97.04948190907913
   unit: Hz
   sensitivity: 0.006024567291710548
   sensitivity_unit: '% per Hz'
@@ -106,10 +106,10 @@ active_constraints:
   objective_change: -0.014337170412723138
 metrics:
   stable: true
-  bandwidth_hz: 97.0494819090791
+  bandwidth_hz: 97.04948190907913
   bandwidth_above_range: false
   peak_db: 0.5601598912536503
-  peak_hz: 41.403474547682485
+  peak_hz: 41.40347483342003
   gain_margin_db: 9.578227638435447
   gain_margin_hz: 164.2120718970017
   phase_margin_deg: 45.090760406380184
@@ -220,10 +220,10 @@ catalog_metrics:
   met: false
   metrics:
     stable: true
-    bandwidth_hz: 97.54377197484452
+    bandwidth_hz: 97.5437719748445
     bandwidth_above_range: false
-    peak_db: 1.9351277269865486
-    peak_hz: 39.11891918131622
+    peak_db: 1.935127726986547
+    peak_hz: 39.11891841227549
     gain_margin_db: 9.81482797336151
     gain_margin_hz: 150.9876363134611
     phase_margin_deg: 48.06155708352367

@@ -47,7 +47,7 @@ checks:
 - requirement: bandwidth_hz
   kind: min
   limit: 52.0
-  value: 52.026229500538946
+  value: 52.02622950053893
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
@@ -75,7 +75,7 @@ checks:
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.3454841875672168
+  value: 0.345484187567215
   unit: dB
   met: true
   note: max |main| (loop outputs), at 5.174 Hz
@@ -104,7 +104,7 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 52.0
-  value: 52.026229500538946
+  value: 52.02622950053893
   unit: Hz
   sensitivity: 0.033485053564165174
   sensitivity_unit: '% per Hz'
@@ -121,10 +121,10 @@ active_constraints:
   objective_change: -0.043639057048006503
 metrics:
   stable: true
-  bandwidth_hz: 52.026229500538946
+  bandwidth_hz: 52.02622950053893
   bandwidth_above_range: false
-  peak_db: 0.3454841875672168
-  peak_hz: 5.174097543895372
+  peak_db: 0.345484187567215
+  peak_hz: 5.174097512837183
   gain_margin_db: 17.13397310464569
   gain_margin_hz: 185.87652893967027
   phase_margin_deg: 61.49117494258826
@@ -238,24 +238,24 @@ catalog_metrics:
     bandwidth_hz: 52.97758290505053
     bandwidth_above_range: false
     peak_db: 0.6866855495770129
-    peak_hz: 8.488951828883867
+    peak_hz: 8.48895170102076
     gain_margin_db: 16.998781199711182
     gain_margin_hz: 195.7346994397237
     phase_margin_deg: 55.773945173184075
     phase_margin_hz: 326.7475282154163
     simultaneous_gain_margin_db: 13.45035036010038
     simultaneous_phase_margin_deg: 27.69957674635623
-    disk_margin_db: 4.370997351900079
-    disk_margin_deg: 27.687788322059276
-    sensitivity_peak_db: 6.718037600938651
+    disk_margin_db: 4.370997351900075
+    disk_margin_deg: 27.687788322059266
+    sensitivity_peak_db: 6.71803760093865
     complementary_peak_db: 6.6041030699909244
     min_damping: 0.014607049452167998
     min_decay_rate_per_s: 22.228457496551194
     simultaneous_gain_margin_hz: 195.7346994397237
     simultaneous_phase_margin_hz: 325.53452105750637
-    disk_margin_alpha: 0.49287205704895987
-    disk_margin_hz: 325.3810244907433
-    sensitivity_peak_hz: 324.0114989956032
+    disk_margin_alpha: 0.49287205704895964
+    disk_margin_hz: 325.3810244394576
+    sensitivity_peak_hz: 324.01149893126683
     complementary_peak_hz: 326.5991274597268
     cross_error_pct:
       '20': 6.393657152969541

@@ -100,7 +100,7 @@ metrics:
   bandwidth_hz: 52.02624148843408
   bandwidth_above_range: false
   peak_db: 0.11848091637902047
-  peak_hz: 2.316399775778013
+  peak_hz: 2.3163999310048453
   gain_margin_db: 16.448162625474872
   gain_margin_hz: 213.70078803762632
   phase_margin_deg: 46.569556815531996
@@ -110,7 +110,7 @@ metrics:
   disk_margin_db: 3.6014405015130464
   disk_margin_deg: 23.10378363307126
   sensitivity_peak_db: 8.188305468978953
-  complementary_peak_db: 8.067693031079983
+  complementary_peak_db: 8.067693031079989
   min_damping: 0.014894209800247945
   min_decay_rate_per_s: 3.384156304803151
   simultaneous_gain_margin_hz: 213.70078803762627
@@ -118,7 +118,7 @@ metrics:
   disk_margin_alpha: 0.4087912907021725
   disk_margin_hz: 323.6356196045486
   sensitivity_peak_hz: 322.53464914194586
-  complementary_peak_hz: 324.65868912068123
+  complementary_peak_hz: 324.6586893133993
   cross_error_pct:
     '20': 5.518306828531084
   overshoot_pct: 1.6944781707654677
@@ -214,24 +214,24 @@ catalog_metrics:
     bandwidth_hz: 52.97758290505053
     bandwidth_above_range: false
     peak_db: 0.6866855495770129
-    peak_hz: 8.488951828883867
+    peak_hz: 8.48895170102076
     gain_margin_db: 16.998781199711182
     gain_margin_hz: 195.7346994397237
     phase_margin_deg: 55.773945173184075
     phase_margin_hz: 326.7475282154163
     simultaneous_gain_margin_db: 13.45035036010038
     simultaneous_phase_margin_deg: 27.69957674635623
-    disk_margin_db: 4.370997351900079
-    disk_margin_deg: 27.687788322059276
-    sensitivity_peak_db: 6.718037600938651
+    disk_margin_db: 4.370997351900075
+    disk_margin_deg: 27.687788322059266
+    sensitivity_peak_db: 6.71803760093865
     complementary_peak_db: 6.6041030699909244
     min_damping: 0.014607049452167998
     min_decay_rate_per_s: 22.228457496551194
     simultaneous_gain_margin_hz: 195.7346994397237
     simultaneous_phase_margin_hz: 325.53452105750637
-    disk_margin_alpha: 0.49287205704895987
-    disk_margin_hz: 325.3810244907433
-    sensitivity_peak_hz: 324.0114989956032
+    disk_margin_alpha: 0.49287205704895964
+    disk_margin_hz: 325.3810244394576
+    sensitivity_peak_hz: 324.01149893126683
     complementary_peak_hz: 326.5991274597268
     cross_error_pct:
       '20': 6.393657152969541

@@ -82,14 +82,14 @@ checks:
 - requirement: disk_margin_deg
   kind: min
   limit: 30.0
-  value: 36.02115198295059
+  value: 36.0211519829506
   unit: deg
   met: true
   note: balanced disk margin of the 2×2 loop, alpha = 0.6502, at 766.3 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 6.0
-  value: 5.241144078460758
+  value: 5.241144078460759
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 205.6 Hz
@@ -124,24 +124,24 @@ metrics:
   bandwidth_hz: 206.82914355128952
   bandwidth_above_range: false
   peak_db: 2.778947759118809
-  peak_hz: 79.70259994388444
+  peak_hz: 79.70260073911754
   gain_margin_db: 13.005555183130708
   gain_margin_hz: 377.3405359214833
   phase_margin_deg: 45.010454343674155
   phase_margin_hz: 110.87112583115383
   simultaneous_gain_margin_db: 10.13539590343198
   simultaneous_phase_margin_deg: 36.039758196417324
-  disk_margin_db: 5.860646473142939
-  disk_margin_deg: 36.02115198295059
-  sensitivity_peak_db: 5.241144078460758
+  disk_margin_db: 5.860646473142941
+  disk_margin_deg: 36.0211519829506
+  sensitivity_peak_db: 5.241144078460759
   complementary_peak_db: 4.543181864910553
   min_damping: 0.02142543670030527
   min_decay_rate_per_s: 104.08385156070057
   simultaneous_gain_margin_hz: 377.34053592148337
   simultaneous_phase_margin_hz: 766.9380435538183
-  disk_margin_alpha: 0.6502475631947494
-  disk_margin_hz: 766.2996906237496
-  sensitivity_peak_hz: 205.58413775648472
+  disk_margin_alpha: 0.6502475631947495
+  disk_margin_hz: 766.299690463753
+  sensitivity_peak_hz: 205.5841393611929
   complementary_peak_hz: 772.0163496777669
   cross_error_pct:
     '20': 2.998499999999992
@@ -238,7 +238,7 @@ catalog_metrics:
     bandwidth_hz: 198.75342443098165
     bandwidth_above_range: false
     peak_db: 2.140271488859329
-    peak_hz: 113.1096599964249
+    peak_hz: 113.10966111570055
     gain_margin_db: 10.925326268445318
     gain_margin_hz: 263.66188554271037
     phase_margin_deg: 45.58650419317743
@@ -248,15 +248,15 @@ catalog_metrics:
     disk_margin_db: 5.131443971107598
     disk_margin_deg: 32.036261373302764
     sensitivity_peak_db: 6.523304328748183
-    complementary_peak_db: 3.8476908638608895
+    complementary_peak_db: 3.847690863860888
     min_damping: 0.013831491812416703
     min_decay_rate_per_s: 10.126707374599524
     simultaneous_gain_margin_hz: 263.66188554271037
     simultaneous_phase_margin_hz: 123.82544561963297
     disk_margin_alpha: 0.5741757513179037
     disk_margin_hz: 164.1070212862261
-    sensitivity_peak_hz: 174.22593228448912
-    complementary_peak_hz: 144.4813879490005
+    sensitivity_peak_hz: 174.22593203114127
+    complementary_peak_hz: 144.48138967561562
     cross_error_pct:
       '20': 2.6462306331988135
     overshoot_pct: 24.082720345755018

@@ -100,7 +100,7 @@ metrics:
   bandwidth_hz: 198.098771979018
   bandwidth_above_range: false
   peak_db: 2.993160104502635
-  peak_hz: 73.4292268306173
+  peak_hz: 73.42922704281467
   gain_margin_db: 13.779614803543348
   gain_margin_hz: 450.48729573388664
   phase_margin_deg: 46.079898506411325
@@ -116,9 +116,9 @@ metrics:
   simultaneous_gain_margin_hz: 450.48729573388647
   simultaneous_phase_margin_hz: 760.2545929324322
   disk_margin_alpha: 0.48251955579013167
-  disk_margin_hz: 759.4455898393363
+  disk_margin_hz: 759.4455899709376
   sensitivity_peak_hz: 754.6883538022004
-  complementary_peak_hz: 763.7009565558352
+  complementary_peak_hz: 763.7009569009107
   cross_error_pct:
     '20': 2.9627109082680074
   overshoot_pct: 31.549737295251745
@@ -214,7 +214,7 @@ catalog_metrics:
     bandwidth_hz: 198.75342443098165
     bandwidth_above_range: false
     peak_db: 2.140271488859329
-    peak_hz: 113.1096599964249
+    peak_hz: 113.10966111570055
     gain_margin_db: 10.925326268445318
     gain_margin_hz: 263.66188554271037
     phase_margin_deg: 45.58650419317743
@@ -224,15 +224,15 @@ catalog_metrics:
     disk_margin_db: 5.131443971107598
     disk_margin_deg: 32.036261373302764
     sensitivity_peak_db: 6.523304328748183
-    complementary_peak_db: 3.8476908638608895
+    complementary_peak_db: 3.847690863860888
     min_damping: 0.013831491812416703
     min_decay_rate_per_s: 10.126707374599524
     simultaneous_gain_margin_hz: 263.66188554271037
     simultaneous_phase_margin_hz: 123.82544561963297
     disk_margin_alpha: 0.5741757513179037
     disk_margin_hz: 164.1070212862261
-    sensitivity_peak_hz: 174.22593228448912
-    complementary_peak_hz: 144.4813879490005
+    sensitivity_peak_hz: 174.22593203114127
+    complementary_peak_hz: 144.48138967561562
     cross_error_pct:
       '20': 2.6462306331988135
     overshoot_pct: 24.082720345755018

@@ -47,7 +47,7 @@ checks:
 - requirement: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.03071265639752
+  value: 60.03071265639754
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
@@ -75,7 +75,7 @@ checks:
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.10790280575257959
+  value: 0.10790280575258147
   unit: dB
   met: true
   note: max |main| (loop outputs), at 2.503 Hz
@@ -104,7 +104,7 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.03071265639752
+  value: 60.03071265639754
   unit: Hz
   sensitivity: 0.015296111191531238
   sensitivity_unit: '% per Hz'
@@ -130,10 +130,10 @@ active_constraints:
   objective_change: -0.008821624387792824
 metrics:
   stable: true
-  bandwidth_hz: 60.03071265639752
+  bandwidth_hz: 60.03071265639754
   bandwidth_above_range: false
-  peak_db: 0.10790280575257959
-  peak_hz: 2.5028735986015533
+  peak_db: 0.10790280575258147
+  peak_hz: 2.5028741531519154
   gain_margin_db: 18.544668215816568
   gain_margin_hz: 218.5613499421525
   phase_margin_deg: 69.49616713062203
@@ -247,25 +247,25 @@ catalog_metrics:
     bandwidth_hz: 60.29307754702355
     bandwidth_above_range: false
     peak_db: 2.4842353338988357
-    peak_hz: 20.985891426656814
+    peak_hz: 20.985891093680184
     gain_margin_db: 17.409759620127346
     gain_margin_hz: 148.16518863250744
     phase_margin_deg: 48.99025835440469
     phase_margin_hz: 33.358138864812624
     simultaneous_gain_margin_db: 15.189372487356279
     simultaneous_phase_margin_deg: 48.19843323505296
-    disk_margin_db: 8.08032226961098
-    disk_margin_deg: 46.9472165979365
-    sensitivity_peak_db: 3.59834796357707
-    complementary_peak_db: 2.525966548509307
+    disk_margin_db: 8.080322269610981
+    disk_margin_deg: 46.94721659793652
+    sensitivity_peak_db: 3.598347963577071
+    complementary_peak_db: 2.525966548509305
     min_damping: 0.005801673807188284
     min_decay_rate_per_s: 17.335415116096602
     simultaneous_gain_margin_hz: 148.16518863250747
     simultaneous_phase_margin_hz: 35.5523509244601
-    disk_margin_alpha: 0.8685295529588655
-    disk_margin_hz: 46.6872091424409
-    sensitivity_peak_hz: 63.732196485962916
-    complementary_peak_hz: -20.405279339958437
+    disk_margin_alpha: 0.8685295529588657
+    disk_margin_hz: 46.68720845868136
+    sensitivity_peak_hz: 63.73219677306775
+    complementary_peak_hz: -20.405279074852995
     cross_error_pct:
       '20': 7.41290218562352
     overshoot_pct: 27.770969174340564

@@ -57,7 +57,7 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 3.996484870943355
+  value: 3.9964848709433536
   unit: '%'
 implied_amplifier_gain_a_per_v: 4.793959735332079
 checks:
@@ -71,7 +71,7 @@ checks:
 - requirement: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.76608852176272
+  value: 60.7660885217627
   unit: Hz
   met: true
   note: -3 dB of the main channel (compensated outputs)
@@ -92,7 +92,7 @@ checks:
 - requirement: cross_error_pct
   kind: max
   limit: 0.2
-  value: 0.0024920896526952185
+  value: 0.002492089652695097
   unit: '%'
   met: true
   note: worst over [0.1, 20] Hz, at 13.26 Hz (compensated outputs)
@@ -128,7 +128,7 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.76608852176272
+  value: 60.7660885217627
   unit: Hz
   sensitivity: 0.015296111191531238
   sensitivity_unit: '% per Hz'
@@ -154,10 +154,10 @@ active_constraints:
   objective_change: -0.008821624387792824
 metrics:
   stable: true
-  bandwidth_hz: 60.76608852176272
+  bandwidth_hz: 60.7660885217627
   bandwidth_above_range: false
   peak_db: 0.1076626727691869
-  peak_hz: 2.4717353237626667
+  peak_hz: 2.4717345920929312
   gain_margin_db: 18.544668215816568
   gain_margin_hz: 218.5613499421525
   phase_margin_deg: 69.49616713062203
@@ -184,9 +184,9 @@ metrics:
   peak_time_s: 0.015036727767753439
   loop_cross_error_pct:
     '20': 3.9964848709433536
-  loop_bandwidth_hz: 60.03071265639752
-  loop_peak_db: 0.10790280575257959
-  loop_peak_hz: 2.5028735986015533
+  loop_bandwidth_hz: 60.03071265639754
+  loop_peak_db: 0.10790280575258147
+  loop_peak_hz: 2.5028741531519154
   loop_overshoot_pct: 1.6774265860977193
   loop_settling_time_s: 0.009063099013073728
   loop_settling_time_0p1_pct_s: 0.7780825046295877
@@ -272,10 +272,10 @@ band_cross_error:
   band_hz:
   - 0.1
   - 20.0
-  loop_worst_pct: 3.996484870943355
-  loop_worst_at_hz: 20.000000000000007
-  compensated_worst_pct: 0.0024920896526952185
-  compensated_worst_at_hz: 13.25529982500941
+  loop_worst_pct: 3.9964848709433536
+  loop_worst_at_hz: 20.0
+  compensated_worst_pct: 0.002492089652695097
+  compensated_worst_at_hz: 13.255301186655455
 catalog_metrics:
   loop:
     K: 0.312
@@ -287,25 +287,25 @@ catalog_metrics:
     bandwidth_hz: 60.29307754702355
     bandwidth_above_range: false
     peak_db: 2.4842353338988357
-    peak_hz: 20.985891426656814
+    peak_hz: 20.985891093680184
     gain_margin_db: 17.409759620127346
     gain_margin_hz: 148.16518863250744
     phase_margin_deg: 48.99025835440469
     phase_margin_hz: 33.358138864812624
     simultaneous_gain_margin_db: 15.189372487356279
     simultaneous_phase_margin_deg: 48.19843323505296
-    disk_margin_db: 8.08032226961098
-    disk_margin_deg: 46.9472165979365
-    sensitivity_peak_db: 3.59834796357707
-    complementary_peak_db: 2.525966548509307
+    disk_margin_db: 8.080322269610981
+    disk_margin_deg: 46.94721659793652
+    sensitivity_peak_db: 3.598347963577071
+    complementary_peak_db: 2.525966548509305
     min_damping: 0.005801673807188284
     min_decay_rate_per_s: 17.335415116096602
     simultaneous_gain_margin_hz: 148.16518863250747
     simultaneous_phase_margin_hz: 35.5523509244601
-    disk_margin_alpha: 0.8685295529588655
-    disk_margin_hz: 46.6872091424409
-    sensitivity_peak_hz: 63.732196485962916
-    complementary_peak_hz: -20.405279339958437
+    disk_margin_alpha: 0.8685295529588657
+    disk_margin_hz: 46.68720845868136
+    sensitivity_peak_hz: 63.73219677306775
+    complementary_peak_hz: -20.405279074852995
     cross_error_pct:
       '20': 7.41290218562352
     overshoot_pct: 27.770969174340564

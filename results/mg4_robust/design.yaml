@@ -57,7 +57,7 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 4.049351843511313
+  value: 4.049351843511309
   unit: '%'
 implied_amplifier_gain_a_per_v: 4.802828205342625
 checks:
@@ -71,7 +71,7 @@ checks:
 - requirement: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 62.366587487160366
+  value: 62.36658748716033
   unit: Hz
   met: true
   note: -3 dB of the main channel (compensated outputs)
@@ -92,7 +92,7 @@ checks:
 - requirement: cross_error_pct
   kind: max
   limit: 0.35
-  value: 0.019888965455911893
+  value: 0.019888965455911924
   unit: '%'
   met: true
   note: worst over [0.1, 20] Hz, at 11.99 Hz (compensated outputs)
@@ -128,7 +128,7 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 62.366587487160366
+  value: 62.36658748716033
   unit: Hz
   sensitivity: 0.015666388317755714
   sensitivity_unit: '% per Hz'
@@ -154,10 +154,10 @@ active_constraints:
   objective_change: -0.009641525796425113
 metrics:
   stable: true
-  bandwidth_hz: 62.366587487160366
+  bandwidth_hz: 62.36658748716033
   bandwidth_above_range: false
   peak_db: 0.10843908905714962
-  peak_hz: 2.6132877508233707
+  peak_hz: 2.61328775082667
   gain_margin_db: 18.223398106227528
   gain_margin_hz: 203.21881405320684
   phase_margin_deg: 68.0845795632479
@@ -186,7 +186,7 @@ metrics:
     '20': 4.049351843511309
   loop_bandwidth_hz: 61.625369094800014
   loop_peak_db: 0.10871102746802686
-  loop_peak_hz: 2.654584446335642
+  loop_peak_hz: 2.6545844730350896
   loop_overshoot_pct: 2.136121406323088
   loop_settling_time_s: 0.014528187758067418
   loop_settling_time_0p1_pct_s: 0.777420768020813
@@ -272,10 +272,10 @@ band_cross_error:
   band_hz:
   - 0.1
   - 20.0
-  loop_worst_pct: 4.049351843511313
-  loop_worst_at_hz: 20.000000000000014
-  compensated_worst_pct: 0.019888965455911893
-  compensated_worst_at_hz: 11.99047719396768
+  loop_worst_pct: 4.049351843511309
+  loop_worst_at_hz: 20.0
+  compensated_worst_pct: 0.019888965455911924
+  compensated_worst_at_hz: 11.990476369578241
 robust:
   tolerances:
     A_pct: 5.0
@@ -317,14 +317,14 @@ robust:
   - requirement: cross_error_pct
     kind: max
     limit: 0.35
-    value: 0.29767033017115313
+    value: 0.2976703301711541
     unit: '%'
     met: true
     note: worst over the box at A×0.9500, H×1.0200, K×1.0000
   - requirement: peak_db
     kind: max
     limit: 3.0
-    value: 0.11028927108158107
+    value: 0.11028927108158297
     unit: dB
     met: true
     note: worst over the box at A×0.9500, H×1.0200, K×1.0000
@@ -349,12 +349,12 @@ robust:
     unit: dB
     met: true
     note: worst over the box at A×1.0500, H×0.9800, K×1.0000
-  worst_band_cross_pct: 0.29767033017115313
+  worst_band_cross_pct: 0.2976703301711541
   worst_band_cross_at:
     A_factor: 0.95
     H_factor: 1.02
     K_factor: 1.0
-    freq_hz: 20.0
+    freq_hz: 19.999999999999996
 catalog_metrics:
   loop:
     K: 0.312
@@ -366,25 +366,25 @@ catalog_metrics:
     bandwidth_hz: 60.29307754702355
     bandwidth_above_range: false
     peak_db: 2.4842353338988357
-    peak_hz: 20.985891426656814
+    peak_hz: 20.985891093680184
     gain_margin_db: 17.409759620127346
     gain_margin_hz: 148.16518863250744
     phase_margin_deg: 48.99025835440469
     phase_margin_hz: 33.358138864812624
     simultaneous_gain_margin_db: 15.189372487356279
     simultaneous_phase_margin_deg: 48.19843323505296
-    disk_margin_db: 8.08032226961098
-    disk_margin_deg: 46.9472165979365
-    sensitivity_peak_db: 3.59834796357707
-    complementary_peak_db: 2.525966548509307
+    disk_margin_db: 8.080322269610981
+    disk_margin_deg: 46.94721659793652
+    sensitivity_peak_db: 3.598347963577071
+    complementary_peak_db: 2.525966548509305
     min_damping: 0.005801673807188284
     min_decay_rate_per_s: 17.335415116096602
     simultaneous_gain_margin_hz: 148.16518863250747
     simultaneous_phase_margin_hz: 35.5523509244601
-    disk_margin_alpha: 0.8685295529588655
-    disk_margin_hz: 46.6872091424409
-    sensitivity_peak_hz: 63.732196485962916
-    complementary_peak_hz: -20.405279339958437
+    disk_margin_alpha: 0.8685295529588657
+    disk_margin_hz: 46.68720845868136
+    sensitivity_peak_hz: 63.73219677306775
+    complementary_peak_hz: -20.405279074852995
     cross_error_pct:
       '20': 7.41290218562352
     overshoot_pct: 27.770969174340564

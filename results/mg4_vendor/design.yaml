@@ -56,7 +56,7 @@ checks:
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 2.4947217232255956
+  value: 2.4947217232255974
   unit: dB
   met: true
   note: max |main| (loop outputs), at 37.80 Hz
@@ -65,8 +65,8 @@ metrics:
   stable: true
   bandwidth_hz: 87.69230442453889
   bandwidth_above_range: false
-  peak_db: 2.4947217232255956
-  peak_hz: 37.79847838994736
+  peak_db: 2.4947217232255974
+  peak_hz: 37.7984791480007
   gain_margin_db: 13.783110957807256
   gain_margin_hz: 148.16518863250747
   phase_margin_deg: 45.00000000086271
@@ -76,15 +76,15 @@ metrics:
   disk_margin_db: 6.337519355077481
   disk_margin_deg: 38.52392015315354
   sensitivity_peak_db: 5.08693820948027
-  complementary_peak_db: 2.8130971851146285
+  complementary_peak_db: 2.81309718511463
   min_damping: 0.008855327318539472
   min_decay_rate_per_s: 26.407050667786294
   simultaneous_gain_margin_hz: 148.16518863250747
   simultaneous_phase_margin_hz: 51.58519860503408
   disk_margin_alpha: 0.6988996994258643
-  disk_margin_hz: 70.16303585495604
-  sensitivity_peak_hz: 79.74380033858652
-  complementary_peak_hz: 49.20015304743698
+  disk_margin_hz: 70.16303639795606
+  sensitivity_peak_hz: 79.74380065024414
+  complementary_peak_hz: 49.20015330177944
   cross_error_pct:
     '20': 6.4918983651257385
   overshoot_pct: 31.388138116934766
@@ -180,25 +180,25 @@ catalog_metrics:
     bandwidth_hz: 60.29307754702355
     bandwidth_above_range: false
     peak_db: 2.4842353338988357
-    peak_hz: 20.985891426656814
+    peak_hz: 20.985891093680184
     gain_margin_db: 17.409759620127346
     gain_margin_hz: 148.16518863250744
     phase_margin_deg: 48.99025835440469
     phase_margin_hz: 33.358138864812624
     simultaneous_gain_margin_db: 15.189372487356279
     simultaneous_phase_margin_deg: 48.19843323505296
-    disk_margin_db: 8.08032226961098
-    disk_margin_deg: 46.9472165979365
-    sensitivity_peak_db: 3.59834796357707
-    complementary_peak_db: 2.525966548509307
+    disk_margin_db: 8.080322269610981
+    disk_margin_deg: 46.94721659793652
+    sensitivity_peak_db: 3.598347963577071
+    complementary_peak_db: 2.525966548509305
     min_damping: 0.005801673807188284
     min_decay_rate_per_s: 17.335415116096602
     simultaneous_gain_margin_hz: 148.16518863250747
     simultaneous_phase_margin_hz: 35.5523509244601
-    disk_margin_alpha: 0.8685295529588655
-    disk_margin_hz: 46.6872091424409
-    sensitivity_peak_hz: 63.732196485962916
-    complementary_peak_hz: -20.405279339958437
+    disk_margin_alpha: 0.8685295529588657
+    disk_margin_hz: 46.68720845868136
+    sensitivity_peak_hz: 63.73219677306775
+    complementary_peak_hz: -20.405279074852995
     cross_error_pct:
       '20': 7.41290218562352
     overshoot_pct: 27.770969174340564
