@@ -19,6 +19,16 @@ pub(super) fn decade_label(v: f64) -> String {
     }
 }
 
+/// The ticks of a logarithmic axis over [lo, hi]: 1-9 times each power of ten within it,
+/// each once (plotters' own key points of a log axis give a decade's end twice).
+pub(super) fn log_ticks(lo: f64, hi: f64) -> Vec<f64> {
+    let (k0, k1) = (lo.log10().floor() as i32, hi.log10().ceil() as i32);
+    (k0..=k1)
+        .flat_map(|k| (1..=9).map(move |m| f64::from(m) * 10f64.powi(k)))
+        .filter(|f| (lo..=hi).contains(f))
+        .collect()
+}
+
 /// The tick labels of a logarithmic axis over [lo, hi], one format for all its ticks:
 /// plain decimals ("0.001" ... "10000") when every decade of the axis lies within
 /// 1e-3 ..= 1e4, else powers of ten for all ("10⁻⁵", "10⁻⁴", ... "10²"), so that an

@@ -1,7 +1,7 @@
 //! The paper's Fig. 4 redrawn from the model: cross-channel error vs frequency of catalog
 //! loops on log-log axes, with the values the paper prints marked beside the curves.
 
-use super::axes::decade_label;
+use super::axes::{decade_label, log_ticks};
 use super::inner_legend::{labelled_curve, legend};
 use super::style::{px, solid, svg_of, Dash, Role, FONT};
 use super::{perr, FigureError, PlotResult, WIDTH};
@@ -34,13 +34,7 @@ pub fn paper_fig4_svg(curves: &[Fig4Curve], points: &[Fig4Point]) -> PlotResult<
     let ylo = 10f64.powf(ylo.log10().floor()) * (1.0 - 1e-9);
     let yhi = 10f64.powf((yhi * 1.5).log10().ceil()) * (1.0 + 1e-9);
     let (xlo, xhi) = (xlo * (1.0 - 1e-9), xhi * (1.0 + 1e-9));
-    // the frequency ticks: 1-9 times each power of ten within the range, each once
-    // (plotters' own key points of a log axis give a decade's end twice)
-    let x_ticks: Vec<f64> = (-3..=6)
-        .flat_map(|k| (1..=9).map(move |m| f64::from(m) * 10f64.powi(k)))
-        .filter(|f| (xlo..=xhi).contains(f))
-        .collect();
-    let n_ticks = x_ticks.len();
+    let x_ticks = log_ticks(xlo, xhi);
     svg_of((WIDTH, 600), |root| {
         let mut ch = ChartBuilder::on(root)
             .caption(
@@ -51,7 +45,7 @@ pub fn paper_fig4_svg(curves: &[Fig4Curve], points: &[Fig4Point]) -> PlotResult<
             .x_label_area_size(px(48))
             .y_label_area_size(px(72))
             .build_cartesian_2d(
-                (xlo..xhi).log_scale().with_key_points(x_ticks.clone()),
+                (xlo..xhi).log_scale().with_key_points(x_ticks),
                 (ylo..yhi).log_scale(),
             )
             .map_err(perr)?;
@@ -62,7 +56,7 @@ pub fn paper_fig4_svg(curves: &[Fig4Curve], points: &[Fig4Point]) -> PlotResult<
             .y_label_formatter(&|v| decade_label(*v))
             .label_style((FONT, px(15)))
             .axis_desc_style((FONT, px(16)))
-            .x_labels(n_ticks)
+            .x_labels(log_ticks(xlo, xhi).len())
             .max_light_lines(4)
             .light_line_style(solid(RGBColor(238, 238, 238), px(1)))
             .bold_line_style(solid(RGBColor(212, 212, 212), px(1)))
