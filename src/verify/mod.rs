@@ -42,6 +42,4 @@ pub use metrics::{verify, ChannelMetrics, Metrics};
 pub use poles::{closed_loop_poles, Pole};
 pub use robustness::{robustness, DiskMargin, Robustness, SigmaPeak};
 pub use step::{settling_time_s, StepMetrics};
-pub use step_sim::{
-    simulate_cross_step_uniform, simulate_step, simulate_step_samples, simulate_step_uniform,
-};
+pub use step_sim::{simulate_step, simulate_step_samples, simulate_step_uniform, StepOutput};

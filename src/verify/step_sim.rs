@@ -24,7 +24,7 @@ pub fn simulate_step_samples(
     comp: Option<&Compensator>,
     horizon_s: Option<f64>,
 ) -> (Vec<f64>, Vec<f64>) {
-    let sys = step_system(rs, comp, false);
+    let sys = step_system(rs, comp, StepOutput::Main);
     let poles = closed_loop_poles(rs);
     let sigma_min = poles.iter().map(|p| -p.re).fold(f64::INFINITY, f64::min);
     let w_max = poles.iter().map(|p| p.freq_hz * TAU).fold(0.0, f64::max);
@@ -38,30 +38,29 @@ pub fn simulate_step_samples(
     step_samples(&sys, dt, steps)
 }
 
-/// The samples t_i = i·`t_end_s`/`steps`, i = 0..=`steps`, of the same simulation as
-/// [`simulate_step_samples`] with that step: the exact discretization is exact at any
-/// step length, so a figure asks for the samples it draws (a few per pixel) rather than
-/// the 40 a period of the fastest pole that the step metrics use.
+/// Which output of a unit step of w_x a simulation gives.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StepOutput {
+    /// The main channel w_x,meas (with the compensator: x_c = x + C·y).
+    Main,
+    /// The cross channel w_y,meas (with the compensator: y_c = y − C·x).
+    Cross,
+}
+
+/// The samples t_i = i·`t_end_s`/`steps`, i = 0..=`steps`, of `output` in the same
+/// simulation as [`simulate_step_samples`] with that step: the exact discretization is
+/// exact at any step length, so a figure asks for the samples it draws (a few per pixel)
+/// rather than the 40 a period of the fastest pole that the step metrics use.
 pub fn simulate_step_uniform(
     rs: &RateSensor,
     comp: Option<&Compensator>,
+    output: StepOutput,
     t_end_s: f64,
     steps: usize,
 ) -> (Vec<f64>, Vec<f64>) {
     let steps = steps.max(1);
-    step_samples(&step_system(rs, comp, false), t_end_s / steps as f64, steps)
-}
-
-/// The cross output's response w_y,meas (with the compensator: y_c = y - C·x) to the
-/// same unit step of w_x, sampled as [`simulate_step_uniform`].
-pub fn simulate_cross_step_uniform(
-    rs: &RateSensor,
-    comp: Option<&Compensator>,
-    t_end_s: f64,
-    steps: usize,
-) -> (Vec<f64>, Vec<f64>) {
-    let steps = steps.max(1);
-    step_samples(&step_system(rs, comp, true), t_end_s / steps as f64, steps)
+    let sys = step_system(rs, comp, output);
+    step_samples(&sys, t_end_s / steps as f64, steps)
 }
 
 /// The state-space model of [`simulate_step_samples`]: x' = F x with the constant input
@@ -81,9 +80,9 @@ struct StepSystem {
     c_sign: f64,
 }
 
-/// `cross`: the output is the cross channel (its compensator term driven by the main
-/// output), else the main channel.
-fn step_system(rs: &RateSensor, comp: Option<&Compensator>, cross: bool) -> StepSystem {
+/// `output`: the main channel, or the cross channel (its compensator term driven by the
+/// main output).
+fn step_system(rs: &RateSensor, comp: Option<&Compensator>, output: StepOutput) -> StepSystem {
     use nalgebra::DMatrix;
     let (a, h) = (rs.gyro.a, rs.gyro.h);
     // Q per channel, realized from the controller: x_q' = A_q x_q + B_q e, u = C_q x_q + D_q e.
@@ -131,7 +130,7 @@ fn step_system(rs: &RateSensor, comp: Option<&Compensator>, cross: bool) -> Step
         }
         r
     };
-    let (out_main, out_cross) = if cross {
+    let (out_main, out_cross) = if output == StepOutput::Cross {
         (out(3, qb), out(2, qa))
     } else {
         (out(2, qa), out(3, qb))
@@ -170,7 +169,10 @@ fn step_system(rs: &RateSensor, comp: Option<&Compensator>, cross: bool) -> Step
         out_main,
         out_cross,
         c_out,
-        c_sign: if cross { -1.0 } else { 1.0 },
+        c_sign: match output {
+            StepOutput::Main => 1.0,
+            StepOutput::Cross => -1.0,
+        },
     }
 }
 
@@ -279,7 +281,7 @@ mod tests {
                 .sum::<Complex64>()
                 .re
         };
-        let (ts, ys) = super::simulate_cross_step_uniform(&rs, None, 0.2, 2000);
+        let (ts, ys) = super::simulate_step_uniform(&rs, None, super::StepOutput::Cross, 0.2, 2000);
         let peak = ys.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         assert!(peak > 1e-3, "{peak}");
         for i in (0..=2000).step_by(50) {
@@ -297,8 +299,9 @@ mod tests {
             num: vec![c],
             den: vec![1.0],
         };
-        let (_, xs) = super::simulate_step_uniform(&rs, None, 0.2, 2000);
-        let (_, yc) = super::simulate_cross_step_uniform(&rs, Some(&comp), 0.2, 2000);
+        let (_, xs) = super::simulate_step_uniform(&rs, None, super::StepOutput::Main, 0.2, 2000);
+        let (_, yc) =
+            super::simulate_step_uniform(&rs, Some(&comp), super::StepOutput::Cross, 0.2, 2000);
         for i in (0..=2000).step_by(50) {
             assert!((yc[i] - (ys[i] - c * xs[i])).abs() < 1e-9, "{i}");
         }

@@ -109,27 +109,19 @@ fn panel_steps(poles: &[verify::Pole], span_s: f64) -> usize {
     ((8.0 * f_hz * span_s).ceil() as usize).clamp(1500, 3000)
 }
 
-/// The step responses of a panel over [0, `span_s`] s, one per trace, each on the grid
-/// of [`panel_steps`] ([`verify::simulate_step_uniform`]: the exact discretization,
-/// exact at any step), in parallel.
-fn panel_sims(traces: &[Trace], span_s: f64) -> Vec<(Vec<f64>, Vec<f64>)> {
+/// The step responses (`output`) of a panel over [0, `span_s`] s, one per trace, each on
+/// the grid of [`panel_steps`] ([`verify::simulate_step_uniform`]: the exact
+/// discretization, exact at any step), in parallel.
+fn panel_sims(
+    traces: &[Trace],
+    span_s: f64,
+    output: verify::StepOutput,
+) -> Vec<(Vec<f64>, Vec<f64>)> {
     traces
         .par_iter()
         .map(|t| {
             let n = panel_steps(&verify::closed_loop_poles(t.rs), span_s);
-            verify::simulate_step_uniform(t.rs, t.comp, span_s, n)
-        })
-        .collect()
-}
-
-/// The cross output's step responses over [0, `span_s`] s, on the grid of
-/// [`panel_steps`], in parallel.
-fn cross_sims(traces: &[Trace], span_s: f64) -> Vec<(Vec<f64>, Vec<f64>)> {
-    traces
-        .par_iter()
-        .map(|t| {
-            let n = panel_steps(&verify::closed_loop_poles(t.rs), span_s);
-            verify::simulate_cross_step_uniform(t.rs, t.comp, span_s, n)
+            verify::simulate_step_uniform(t.rs, t.comp, output, span_s, n)
         })
         .collect()
 }
@@ -212,8 +204,8 @@ fn main_sims(traces: &[Trace], settling: &[Option<f64>], long_s: Option<f64>) ->
     match (long_s, transient_horizon_s(settling)) {
         (Some(long), Some(h)) => {
             let (top, sims) = rayon::join(
-                || panel_sims(traces, h.min(long)),
-                || panel_sims(traces, long),
+                || panel_sims(traces, h.min(long), verify::StepOutput::Main),
+                || panel_sims(traces, long, verify::StepOutput::Main),
             );
             (sims, top)
         }
@@ -295,7 +287,7 @@ pub fn step_svg(
         .collect();
     let lw = legend_width(&entries);
     let width = WIDTH + LEGEND_GAP + lw;
-    let cross = cross_sims(traces, t_top);
+    let cross = panel_sims(traces, t_top, verify::StepOutput::Cross);
     let cross_y = cross_range(&cross);
     let marks: Vec<Option<&StepMetrics>> = (0..traces.len()).map(|i| steps.get(i)).collect();
     svg_of((width, 1420), |root| {
