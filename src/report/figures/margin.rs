@@ -13,7 +13,7 @@ use super::style::{
     TWO_PANEL_H,
 };
 use super::svg_canvas::SvgCanvas;
-use super::{loop_label, perr, PlotResult, Role, Trace, WIDTH};
+use super::{distinct_loops, loop_label, perr, PlotResult, Role, Trace, WIDTH};
 use crate::model::RateSensor;
 use crate::spec::{Requirement, Requirements};
 use crate::util::fmt::{fixed, sig};
@@ -113,17 +113,6 @@ fn loop_response(rs: &RateSensor, f: &[f64]) -> (Vec<f64>, Vec<f64>) {
             (db(z.norm()), z.arg().to_degrees())
         })
         .unzip()
-}
-
-/// The distinct loops of `traces` (index of the first trace of each).
-fn distinct_loops(traces: &[Trace]) -> Vec<usize> {
-    let mut v: Vec<usize> = Vec::new();
-    for (i, t) in traces.iter().enumerate() {
-        if !v.iter().any(|&j| traces[j].rs == t.rs) {
-            v.push(i);
-        }
-    }
-    v
 }
 
 /// Open-loop gain and phase of the loop-at-a-time loop L_x of every distinct loop of

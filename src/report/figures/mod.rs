@@ -98,6 +98,17 @@ fn loop_label(traces: &[Trace], i: usize) -> String {
     }
 }
 
+/// The distinct loops of `traces` (index of the first trace of each).
+pub(super) fn distinct_loops(traces: &[Trace]) -> Vec<usize> {
+    let mut v: Vec<usize> = Vec::new();
+    for (i, t) in traces.iter().enumerate() {
+        if !v.iter().any(|&j| traces[j].rs == t.rs) {
+            v.push(i);
+        }
+    }
+    v
+}
+
 fn perr<E: std::fmt::Debug>(e: E) -> FigureError {
     FigureError::Plot(format!("{e:?}"))
 }

@@ -12,7 +12,7 @@ use super::style::{
     FONT,
 };
 use super::svg_canvas::SvgCanvas;
-use super::{perr, Marks, PlotResult, Trace};
+use super::{distinct_loops, perr, Marks, PlotResult, Trace};
 use crate::model::RateSensor;
 use crate::util::fmt::{fixed, sig};
 use crate::verify;
@@ -144,12 +144,10 @@ fn gain_range_db(curves: &[Vec<(f64, f64)>]) -> (f64, f64) {
 /// `marks` numbered and listed beside the chart.
 pub fn nichols_svg(traces: &[Trace], marks: &[Marks]) -> PlotResult<String> {
     let f = nichols_grid_hz(traces);
-    let mut loops: Vec<(usize, &RateSensor)> = Vec::new();
-    for (i, t) in traces.iter().enumerate() {
-        if !loops.iter().any(|(_, r)| *r == t.rs) {
-            loops.push((i, t.rs));
-        }
-    }
+    let loops: Vec<(usize, &RateSensor)> = distinct_loops(traces)
+        .into_iter()
+        .map(|i| (i, traces[i].rs))
+        .collect();
     let curves: Vec<Vec<(f64, f64)>> = loops.iter().map(|(_, r)| nichols_curve(r, &f)).collect();
     let g = gain_range_db(&curves);
     svg_of((FIG_W, FIG_H), |root| {

@@ -9,7 +9,7 @@ use super::style::{
     std_mesh, svg_of, Chart, Dash, Entry, Sample,
 };
 use super::svg_canvas::SvgCanvas;
-use super::{loop_label, perr, PlotResult, Role, Trace};
+use super::{distinct_loops, loop_label, perr, PlotResult, Role, Trace};
 use crate::model::RateSensor;
 use crate::verify::{self, GainCrossing, Margins, PhaseCrossing};
 use num_complex::Complex64;
@@ -148,15 +148,14 @@ pub fn nyquist_svg(traces: &[Trace], marks: &[Marks]) -> PlotResult<String> {
     let height = TITLE_H + 2 * MARGIN + XLAB + INNER;
     let plot_w = 2 * MARGIN + YLAB + INNER;
     // the legend, at the top of the column beside the plot
-    let mut entries: Vec<Entry> = Vec::new();
-    let mut seen: Vec<&RateSensor> = Vec::new();
-    for (i, t) in traces.iter().enumerate() {
-        if !seen.contains(&t.rs) {
-            seen.push(t.rs);
+    let loops = distinct_loops(traces);
+    let mut entries: Vec<Entry> = loops
+        .iter()
+        .map(|&i| {
             let label = format!("L_x, {}", loop_label(traces, i));
-            entries.push(curve_entry(label, t.role.color(), Dash::Solid));
-        }
-    }
+            curve_entry(label, traces[i].role.color(), Dash::Solid)
+        })
+        .collect();
     entries.push((
         "-1 (critical point)".into(),
         Sample::Cross(Role::Requirement.color()),
@@ -198,15 +197,14 @@ pub fn nyquist_svg(traces: &[Trace], marks: &[Marks]) -> PlotResult<String> {
         )))
         .map_err(perr)?;
         let lines = mark_crossings(&mut ch, traces, marks)?;
-        let mut counts: Vec<(RGBColor, String)> = Vec::new();
-        let mut seen: Vec<&RateSensor> = Vec::new();
-        for (i, t) in traces.iter().enumerate() {
-            if !seen.contains(&t.rs) {
-                seen.push(t.rs);
-                let e = encirclement(t.rs);
-                counts.push((t.role.color(), encirclement_line(&loop_label(traces, i), e)));
-            }
-        }
+        let counts: Vec<(RGBColor, String)> = loops
+            .iter()
+            .map(|&i| {
+                let e = encirclement(traces[i].rs);
+                let line = encirclement_line(&loop_label(traces, i), e);
+                (traces[i].role.color(), line)
+            })
+            .collect();
         legend_box(&side, (4, MARGIN as i32), &entries)?;
         let list_top = MARGIN as i32 + legend_height(entries.len()) as i32 + 28;
         side_panel(&side, list_top, &counts, &lines)
@@ -261,12 +259,7 @@ fn loop_curves<'a, 'b: 'a>(
     traces: &[Trace],
     f: &[f64],
 ) -> PlotResult<()> {
-    let mut seen: Vec<&RateSensor> = Vec::new();
-    for t in traces {
-        if seen.contains(&t.rs) {
-            continue;
-        }
-        seen.push(t.rs);
+    for t in distinct_loops(traces).into_iter().map(|i| &traces[i]) {
         let c = t.role.color();
         let z: Vec<Complex64> = f
             .iter()
