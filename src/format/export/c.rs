@@ -10,7 +10,7 @@
 //! (b scaled by IN_LSB/OUT_LSB), states and products in 64 bits, the output rounded and
 //! saturated to 32 bits.
 
-use super::num;
+use super::{num, nums};
 use crate::model::lti::StateSpace;
 use crate::model::RateSensor;
 use crate::spec::sampling::Sampling;
@@ -70,6 +70,19 @@ pub struct DiscreteController {
     pub u: Vec<f64>,
 }
 
+impl DiscreteController {
+    /// The fixed-point input's least significant bit, rad: a 32-bit word spans the full
+    /// scale.
+    pub fn in_lsb_rad(&self) -> f64 {
+        self.in_full_scale_rad / 2f64.powi(31)
+    }
+
+    /// The fixed-point output's least significant bit, N·m.
+    pub fn out_lsb_nm(&self) -> f64 {
+        self.out_full_scale_nm / 2f64.powi(31)
+    }
+}
+
 /// The discrete controller of `design` at its `sampling:`, with its fixed-point scaling and
 /// test vector.
 pub fn discrete_controller(design: &DesignFile) -> Result<DiscreteController, CExportError> {
@@ -104,12 +117,7 @@ pub fn discrete_controller(design: &DesignFile) -> Result<DiscreteController, CE
     // integer bits so that every coefficient fits a signed word
     let int_bits = (largest.log2().floor() as i64 + 1).max(0) as u32;
     let frac_bits = WORD_BITS - 1 - int_bits;
-    let ss = StateSpace::from_tf(&crate::model::lti::TransferFunction::discrete(
-        tf.num().clone(),
-        tf.den().clone(),
-        ts,
-    ))
-    .map_err(|e| CExportError::Discretization(e.to_string()))?;
+    let ss = StateSpace::from_tf(&tf).map_err(|e| CExportError::Discretization(e.to_string()))?;
     let (e, u) = test_vector(&ss, sampling, in_fs, out_fs);
     Ok(DiscreteController {
         sampling,
@@ -183,8 +191,8 @@ fn header(o: &mut String, design: &DesignFile, c: &DiscreteController) {
         "M_y = +C alpha); the DAC holds it for one sample.".into(),
         format!(
             "Fixed point: {WORD_BITS}-bit signals, IN_LSB = {} rad, OUT_LSB = {} N.m",
-            num(c.in_full_scale_rad / 2f64.powi(31)),
-            num(c.out_full_scale_nm / 2f64.powi(31))
+            num(c.in_lsb_rad()),
+            num(c.out_lsb_nm())
         ),
         format!(
             "(full scales {} rad and {} N.m = 2 H x rate range), coefficients in Q{}.",
@@ -210,14 +218,13 @@ fn coefficients(o: &mut String, c: &DiscreteController) {
     let _ = writeln!(
         o,
         "static const double DTG_IN_LSB = {};",
-        num(c.in_full_scale_rad / 2f64.powi(31))
+        num(c.in_lsb_rad())
     );
     let _ = writeln!(
         o,
         "static const double DTG_OUT_LSB = {};",
-        num(c.out_full_scale_nm / 2f64.powi(31))
+        num(c.out_lsb_nm())
     );
-    let list = |v: &[f64]| v.iter().map(|&x| num(x)).collect::<Vec<_>>().join(", ");
     let _ = writeln!(
         o,
         "/* C(z) = (b0 z^n + ... + bn)/(z^n + a1 z^(n-1) + ... + an) */"
@@ -225,12 +232,12 @@ fn coefficients(o: &mut String, c: &DiscreteController) {
     let _ = writeln!(
         o,
         "static const double dtg_b[DTG_ORDER + 1] = {{{}}};",
-        list(&c.b)
+        nums(&c.b, ", ")
     );
     let _ = writeln!(
         o,
         "static const double dtg_a[DTG_ORDER + 1] = {{{}}};",
-        list(&c.a)
+        nums(&c.a, ", ")
     );
     let q = |x: f64| (x * 2f64.powi(c.frac_bits as i32)).round() as i64;
     let ratio = c.in_full_scale_rad / c.out_full_scale_nm;
@@ -321,7 +328,7 @@ fn test_data(o: &mut String, c: &DiscreteController) {
     let _ = writeln!(o, "#define DTG_TEST_N {}", c.e.len());
     let rows = |v: &[f64]| {
         v.chunks(4)
-            .map(|ch| ch.iter().map(|&x| num(x)).collect::<Vec<_>>().join(", "))
+            .map(|ch| nums(ch, ", "))
             .collect::<Vec<_>>()
             .join(",\n    ")
     };
