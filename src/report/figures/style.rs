@@ -122,8 +122,29 @@ pub(super) fn finite_runs(pts: Vec<(f64, f64)>) -> Vec<Vec<(f64, f64)>> {
     runs
 }
 
-/// Draw `run` on `chart` as one polyline in `style`, mapped once to backend coordinates
-/// and clamped into the plotting area as plotters' coordinate mapping does. No series
+/// The plotting area of `chart` (its own coordinates stripped) and `run` mapped once to
+/// backend coordinates relative to it (the area adds its offset back and clamps into its
+/// rectangle, as plotters' coordinate mapping does).
+type AreaPoints<'b> = (DrawingArea<SvgCanvas<'b>, Shift>, Vec<(i32, i32)>);
+
+fn area_points<'b, X, Y>(chart: &Chart<'_, 'b, X, Y>, run: &[(f64, f64)]) -> AreaPoints<'b>
+where
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    let area = chart.plotting_area().strip_coord_spec();
+    let (rx, ry) = area.get_pixel_range();
+    let points = run
+        .iter()
+        .map(|p| {
+            let (x, y) = chart.backend_coord(p);
+            (x - rx.start, y - ry.start)
+        })
+        .collect();
+    (area, points)
+}
+
+/// Draw `run` on `chart` as one polyline in `style` ([`area_points`]). No series
 /// annotation is made. `dash`: (drawn, left out) canvas units along the line, none for
 /// solid; dashed, it is one polyline with a dash pattern laid along its drawn length.
 /// `simplify`: written with the points the line needs (a sampled function,
@@ -139,16 +160,18 @@ where
     X: Ranged<ValueType = f64>,
     Y: Ranged<ValueType = f64>,
 {
-    let area = chart.plotting_area().strip_coord_spec();
-    let (rx, ry) = area.get_pixel_range();
-    // the stripped area adds its offset back, then clamps into its rectangle
-    let points: Vec<(i32, i32)> = run
-        .iter()
-        .map(|p| {
-            let (x, y) = chart.backend_coord(p);
-            (x - rx.start, y - ry.start)
-        })
-        .collect();
+    let (area, points) = area_points(chart, run);
+    draw_points(&area, points, style, dash, simplify)
+}
+
+/// [`draw_simplified`] of points already on `area`.
+fn draw_points(
+    area: &DrawingArea<SvgCanvas, Shift>,
+    points: Vec<(i32, i32)>,
+    style: ShapeStyle,
+    dash: Option<(u32, u32)>,
+    simplify: bool,
+) -> PlotResult<()> {
     area.draw(&Polyline {
         points,
         style,
@@ -282,6 +305,22 @@ where
     X: Ranged<ValueType = f64>,
     Y: Ranged<ValueType = f64>,
 {
+    if role.marker().is_none() {
+        return Ok(());
+    }
+    for run in finite_runs(pts.to_vec()) {
+        let (area, points) = area_points(chart, &run);
+        markers_along(&area, &points, role)?;
+    }
+    Ok(())
+}
+
+/// [`curve_markers`] along one run of points already on `area`.
+fn markers_along(
+    area: &DrawingArea<SvgCanvas, Shift>,
+    points: &[(i32, i32)],
+    role: Role,
+) -> PlotResult<()> {
     let Some(marker) = role.marker() else {
         return Ok(());
     };
@@ -290,48 +329,33 @@ where
         Marker::Circle => 0.5,
         Marker::Triangle => 0.75,
     } * MARKER_EVERY;
-    let area = chart.plotting_area().strip_coord_spec();
-    let (rx, ry) = area.get_pixel_range();
+    let (w, h) = area.dim_in_pixel();
+    let (w, h) = (w as i32, h as i32);
     let step = MARKER_EVERY * SCALE as f64;
-    for run in finite_runs(pts.to_vec()) {
-        let pix: Vec<(f64, f64)> = run
-            .iter()
-            .map(|p| chart.backend_coord(p))
-            .map(|(x, y)| (x as f64, y as f64))
-            .collect();
-        let mut next = offset * SCALE as f64;
-        let mut s = 0.0;
-        for w in pix.windows(2) {
-            let d = ((w[1].0 - w[0].0).powi(2) + (w[1].1 - w[0].1).powi(2)).sqrt();
-            while d > 0.0 && s + d >= next {
-                let t = (next - s) / d;
-                let c = (
-                    (w[0].0 + t * (w[1].0 - w[0].0)).round() as i32,
-                    (w[0].1 + t * (w[1].1 - w[0].1)).round() as i32,
-                );
-                let r = pxi(MARKER_R);
-                if rx.start + r <= c.0
-                    && c.0 + r <= rx.end
-                    && ry.start + r <= c.1
-                    && c.1 + r <= ry.end
-                {
-                    draw_marker(
-                        &area,
-                        (c.0 - rx.start, c.1 - ry.start),
-                        marker,
-                        role.color(),
-                    )?;
-                }
-                next += step;
+    let pix: Vec<(f64, f64)> = points.iter().map(|&(x, y)| (x as f64, y as f64)).collect();
+    let mut next = offset * SCALE as f64;
+    let mut s = 0.0;
+    for seg in pix.windows(2) {
+        let d = ((seg[1].0 - seg[0].0).powi(2) + (seg[1].1 - seg[0].1).powi(2)).sqrt();
+        while d > 0.0 && s + d >= next {
+            let t = (next - s) / d;
+            let c = (
+                (seg[0].0 + t * (seg[1].0 - seg[0].0)).round() as i32,
+                (seg[0].1 + t * (seg[1].1 - seg[0].1)).round() as i32,
+            );
+            let r = pxi(MARKER_R);
+            if r <= c.0 && c.0 + r <= w && r <= c.1 && c.1 + r <= h {
+                draw_marker(area, c, marker, role.color())?;
             }
-            s += d;
+            next += step;
         }
+        s += d;
     }
     Ok(())
 }
 
-/// Draw one curve of `role` (its colour, `dash`, and its markers along it); its legend
-/// entry is [`role_entry`].
+/// Draw one curve of `role` (its colour, `dash`, and its markers along it, drawn over
+/// the whole curve); its legend entry is [`role_entry`].
 pub(super) fn role_curve<'a, 'b: 'a, X, Y>(
     chart: &mut Chart<'a, 'b, X, Y>,
     pts: Vec<(f64, f64)>,
@@ -342,10 +366,16 @@ where
     X: Ranged<ValueType = f64>,
     Y: Ranged<ValueType = f64>,
 {
-    let markers = role.marker().is_some().then(|| pts.clone());
-    curve(chart, pts, role.color(), dash)?;
-    if let Some(m) = markers {
-        curve_markers(chart, &m, role)?;
+    let style = solid(role.color(), px(2));
+    let runs: Vec<AreaPoints> = finite_runs(pts)
+        .iter()
+        .map(|run| area_points(chart, run))
+        .collect();
+    for (area, points) in &runs {
+        draw_points(area, points.clone(), style, dash.pattern(), true)?;
+    }
+    for (area, points) in &runs {
+        markers_along(area, points, role)?;
     }
     Ok(())
 }
