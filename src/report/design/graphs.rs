@@ -97,7 +97,7 @@ pub(crate) fn figure_section(x: &Ctx) -> Result<Vec<Block>, FigureError> {
     let captions = [
         format!(
             "Closed-loop Bode plot of the main channel w_x,meas/w_x (solid) and the cross \
-             channel w_y,meas/w_x (dashed){beside}{}, phase wrapped into (-180°, 180]; the \
+             channel w_y,meas/w_x (dashed){beside}{}, phase unwrapped along frequency; the \
              requirements in red: minimum bandwidth (the main channel stays out of the shade \
              below -3 dB), peak limit, cross-error limit as a cross magnitude.",
             if design.compensator.is_some() {

@@ -1,7 +1,7 @@
 //! Bode plot of the main and cross channels: magnitude panel above, phase panel below.
 
 use super::axes::{ceil_to, finite_extent, floor_to, log_axis_labels, tick_label};
-use super::grid::{closed_loop_roots, db, freq_range_hz, grid_hz, wrapped_runs};
+use super::grid::{closed_loop_roots, db, freq_range_hz, grid_hz, unwrapped_deg};
 use super::style::dashed_line;
 use super::style::{
     figure_width, font, legend_box, px, role_curve, role_entry, solid, std_mesh, svg_of, Chart,
@@ -19,8 +19,8 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::f64::consts::TAU;
 
-/// Frequency response of one trace's outputs on the grid: dB and degrees (any branch:
-/// the phase panel wraps them).
+/// Frequency response of one trace's outputs on the grid: dB, and degrees unwrapped
+/// along the grid (continuous from the lowest frequency's value in (-180°, 180]).
 struct Resp {
     mag_main: Vec<f64>,
     mag_cross: Vec<f64>,
@@ -39,8 +39,10 @@ fn responses(traces: &[Trace], f: &[f64]) -> Vec<Resp> {
             Resp {
                 mag_main: m.iter().map(|z| db(z.norm())).collect(),
                 mag_cross: c.iter().map(|z| db(z.norm())).collect(),
-                ph_main: m.iter().map(|z| z.arg().to_degrees()).collect(),
-                ph_cross: c.iter().map(|z| z.arg().to_degrees()).collect(),
+                ph_main: unwrapped_deg(&m.iter().map(|z| z.arg().to_degrees()).collect::<Vec<_>>()),
+                ph_cross: unwrapped_deg(
+                    &c.iter().map(|z| z.arg().to_degrees()).collect::<Vec<_>>(),
+                ),
             }
         })
         .collect()
@@ -63,8 +65,8 @@ impl BodeData<'_, '_> {
     }
 }
 
-/// Closed-loop Bode plot (magnitude in dB above, phase in degrees wrapped into
-/// (-180°, 180] below) of the main channel (solid) and the cross channel (dashed) of
+/// Closed-loop Bode plot (magnitude in dB above, phase in degrees unwrapped along
+/// frequency below) of the main channel (solid) and the cross channel (dashed) of
 /// every trace, with the requirements of `req` drawn on the magnitude: the -3 dB line
 /// and the minimum bandwidth (the shaded region the main channel must stay out of), the
 /// peak limit, the cross-error limit as a cross magnitude at its frequency or over its
@@ -225,49 +227,54 @@ fn magnitude_panel(
     Ok(())
 }
 
-/// Lower panel: phases wrapped into (-180°, 180] (no jump drawn at a wrap), with the
-/// ±180° references; drawn in quarter turns (deg / 90) so that the ticks fall on
-/// multiples of 90°.
+/// Lower panel: the phases unwrapped along frequency (no wrap, so no jump), the axis
+/// on multiples of 90° (of 180° when the phases span more than two turns); drawn in
+/// units of that step so that the ticks fall on its multiples.
 fn phase_panel(area: &DrawingArea<SvgCanvas, Shift>, d: &BodeData, side_w: u32) -> PlotResult<()> {
-    let q = |v: f64| v / 90.0;
+    let (lo, hi, step) = phase_axis_deg(
+        d.resp
+            .iter()
+            .flat_map(|r| r.ph_main.iter().chain(&r.ph_cross))
+            .copied(),
+    );
+    let q = |v: f64| v / step;
     let xfmt = log_axis_labels(d.lo, d.hi);
     let mut ch = ChartBuilder::on(area)
-        .caption(
-            "Bode: phase (wrapped into (-180, 180] deg)",
-            font(TITLE_FONT),
-        )
+        .caption("Bode: phase (unwrapped), deg", font(TITLE_FONT))
         .margin(px(12))
         .margin_right(px(12 + side_w))
         .x_label_area_size(px(40))
         .y_label_area_size(px(70))
-        .build_cartesian_2d((d.lo..d.hi).log_scale(), -2.0 - 1e-9..2.0 + 1e-9)
+        .build_cartesian_2d((d.lo..d.hi).log_scale(), q(lo) - 1e-9..q(hi) + 1e-9)
         .map_err(perr)?;
     std_mesh(&mut ch.configure_mesh())
         .x_desc("frequency, Hz")
         .y_desc("phase, deg")
         .x_label_formatter(&xfmt)
-        .y_labels(5)
-        .y_label_formatter(&|v| tick_label(*v * 90.0))
+        .y_labels(((hi - lo) / step).round() as usize + 1)
+        .y_label_formatter(&|v| tick_label(*v * step))
         .draw()
         .map_err(perr)?;
-    for level in [-2.0, 2.0] {
-        dashed_line(
-            &ch,
-            vec![(d.lo, level), (d.hi, level)],
-            px(6),
-            px(4),
-            solid(Role::Reference.color(), px(1)),
-        )?;
-    }
     for (t, r) in d.traces.iter().zip(&d.resp).rev() {
         for (ph, dash) in [(&r.ph_main, Dash::Solid), (&r.ph_cross, Dash::Dashed)] {
-            for run in wrapped_runs(&d.f, ph, 180.0) {
-                let run = run.into_iter().map(|(x, y)| (x, q(y))).collect();
-                role_curve(&mut ch, run, t.role, dash)?;
-            }
+            role_curve(&mut ch, d.points(ph, q), t.role, dash)?;
         }
     }
     Ok(())
+}
+
+/// Phase axis of `phases_deg`, deg: bounds on multiples of the tick step (90°, or 180°
+/// past two turns), at least one step apart, and the step.
+fn phase_axis_deg(phases_deg: impl Iterator<Item = f64>) -> (f64, f64, f64) {
+    let (pmin, pmax) = finite_extent(phases_deg);
+    let (pmin, pmax) = if pmin <= pmax {
+        (pmin, pmax)
+    } else {
+        (-180.0, 180.0)
+    };
+    let step = if pmax - pmin > 720.0 { 180.0 } else { 90.0 };
+    let lo = floor_to(pmin, step);
+    (lo, ceil_to(pmax, step).max(lo + step), step)
 }
 
 /// Magnitude levels the requirements draw, dB: the peak limit and the cross-error limit.
@@ -334,4 +341,60 @@ fn requirements<'a, 'b: 'a>(
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{catalog, RateSensor};
+
+    /// The drawn phase is the response's argument on a continuous branch: equal to
+    /// arg of the output mod 360°, with no step over 45° between grid points, and the
+    /// main channel's starting at 0° (w_x,meas/w_x -> 1 at DC).
+    #[test]
+    fn phase_is_unwrapped_on_the_responses_branch() {
+        let e = catalog::find("MG-4").unwrap();
+        let rs = RateSensor::new(e.gyro, e.lp);
+        let t = [Trace {
+            label: String::new(),
+            role: Role::Design,
+            rs: &rs,
+            comp: None,
+        }];
+        let (lo, hi) = freq_range_hz(&t, None);
+        let f = grid_hz(lo, hi, 900, &closed_loop_roots(&t[0]));
+        let r = &responses(&t, &f)[0];
+        assert!(r.ph_main[0].abs() < 1.0, "{}", r.ph_main[0]);
+        let mut turned = 0.0f64;
+        for (i, &fh) in f.iter().enumerate() {
+            let (m, c) = verify::outputs_at(&rs, None, TAU * fh);
+            for (u, z) in [(r.ph_main[i], m), (r.ph_cross[i], c)] {
+                let d = (u - z.arg().to_degrees()).rem_euclid(360.0);
+                assert!(d.min(360.0 - d) < 1e-9, "{fh} Hz: {u} vs {}", z.arg());
+            }
+            if i > 0 {
+                for ph in [&r.ph_main, &r.ph_cross] {
+                    assert!((ph[i] - ph[i - 1]).abs() < 45.0, "{fh} Hz");
+                }
+            }
+            turned = turned.max(-r.ph_main[i]);
+        }
+        // the main channel rolls off past -180°: a wrapped phase would have jumped
+        assert!(turned > 180.0, "{turned}");
+    }
+
+    #[test]
+    fn phase_axis_is_on_quarter_turns() {
+        assert_eq!(
+            phase_axis_deg([-10.0, -250.0, 80.0].into_iter()),
+            (-270.0, 90.0, 90.0)
+        );
+        assert_eq!(
+            phase_axis_deg([0.0, -800.0].into_iter()),
+            (-900.0, 0.0, 180.0)
+        );
+        let (lo, hi, _) = phase_axis_deg([0.0].into_iter());
+        assert_eq!((lo, hi), (0.0, 90.0));
+        assert_eq!(phase_axis_deg(std::iter::empty()).0, -180.0);
+    }
 }

@@ -146,6 +146,27 @@ fn wrapped_runs_0(f_hz: &[f64], p_deg: &[f64]) -> Vec<Vec<(f64, f64)>> {
     runs
 }
 
+/// Phases `p_deg` (any branch) made continuous along the grid: each step taken as the
+/// change in (-180°, 180], the first finite value in (-180°, 180]. A non-finite value
+/// stays non-finite and the next finite one continues from the last finite one.
+pub(super) fn unwrapped_deg(p_deg: &[f64]) -> Vec<f64> {
+    let mut prev: Option<f64> = None;
+    p_deg
+        .iter()
+        .map(|&p| {
+            if !p.is_finite() {
+                return p;
+            }
+            let u = match prev {
+                None => wrap_window_deg(p + 180.0) + 180.0,
+                Some(q) => q + wrap_window_deg(p - q + 180.0) + 180.0,
+            };
+            prev = Some(u);
+            u
+        })
+        .collect()
+}
+
 /// Magnitude in dB.
 pub(super) fn db(x: f64) -> f64 {
     20.0 * x.log10()
@@ -205,6 +226,28 @@ mod tests {
                 wrap_window_deg(p)
             );
         }
+    }
+
+    #[test]
+    fn unwrapped_phase_is_continuous_and_on_the_true_branch() {
+        // -90° falling to -880° (2.2 turns), given on the branch (-180°, 180]
+        let truth: Vec<f64> = (0..301).map(|i| -90.0 - 790.0 * i as f64 / 300.0).collect();
+        let given: Vec<f64> = truth
+            .iter()
+            .map(|p| wrap_window_deg(p + 180.0) + 180.0)
+            .collect();
+        let u = unwrapped_deg(&given);
+        for (a, b) in u.iter().zip(&truth) {
+            assert!((a - b).abs() < 1e-9, "{a} vs {b}");
+        }
+        // a gap keeps its place and the curve continues from the last finite value
+        let mut g = given.clone();
+        g[150] = f64::NAN;
+        let u = unwrapped_deg(&g);
+        assert!(u[150].is_nan());
+        assert!((u[151] - truth[151]).abs() < 1e-9);
+        // the first value is taken in (-180°, 180]
+        assert_eq!(unwrapped_deg(&[540.0, 530.0]), vec![180.0, 170.0]);
     }
 
     #[test]
