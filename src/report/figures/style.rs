@@ -30,7 +30,9 @@ pub(super) fn font(size: u32) -> (&'static str, u32) {
     (FONT, px(size))
 }
 
-/// The grid, axes, ticks and label fonts shared by every Cartesian chart, in display px.
+/// The grid, axes, ticks and label fonts shared by every Cartesian chart, in display px:
+/// a light line between two bold ones on a linear axis (the minor lines of a log axis
+/// stay each decade's 2-9).
 pub(super) fn std_mesh<'m, 'a, 'b, 'c, X, Y>(
     m: &'m mut MeshStyle<'a, 'b, X, Y, SvgCanvas<'c>>,
 ) -> &'m mut MeshStyle<'a, 'b, X, Y, SvgCanvas<'c>>
@@ -42,6 +44,7 @@ where
         .axis_desc_style(font(16))
         .light_line_style(solid(RGBColor(235, 235, 235), px(1)))
         .bold_line_style(solid(RGBColor(205, 205, 205), px(1)))
+        .y_max_light_lines(1)
         .axis_style(solid(BLACK, px(1)))
         .set_all_tick_mark_size(px(5))
 }
