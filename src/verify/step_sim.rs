@@ -24,7 +24,7 @@ pub fn simulate_step_samples(
     comp: Option<&Compensator>,
     horizon_s: Option<f64>,
 ) -> (Vec<f64>, Vec<f64>) {
-    let sys = step_system(rs, comp, StepOutput::Main);
+    let sys = step_system(rs, comp, &[StepOutput::Main]);
     let poles = closed_loop_poles(rs);
     let sigma_min = poles.iter().map(|p| -p.re).fold(f64::INFINITY, f64::min);
     let w_max = poles.iter().map(|p| p.freq_hz * TAU).fold(0.0, f64::max);
@@ -35,7 +35,8 @@ pub fn simulate_step_samples(
     let dt_max = TAU / (40.0 * w_max.max(1e-300));
     let steps = ((t_end / dt_max).ceil() as usize).clamp(2000, 2_000_000);
     let dt = (t_end / steps as f64).min(dt_max);
-    step_samples(&sys, dt, steps)
+    let (t, mut y) = step_samples(&sys, dt, steps);
+    (t, y.swap_remove(0))
 }
 
 /// Which output of a unit step of w_x a simulation gives.
@@ -47,42 +48,34 @@ pub enum StepOutput {
     Cross,
 }
 
-/// The samples t_i = i·`t_end_s`/`steps`, i = 0..=`steps`, of `output` in the same
-/// simulation as [`simulate_step_samples`] with that step: the exact discretization is
-/// exact at any step length, so a figure asks for the samples it draws (a few per pixel)
-/// rather than the 40 a period of the fastest pole that the step metrics use.
+/// The samples t_i = i·`t_end_s`/`steps`, i = 0..=`steps`, of each of `outputs` (in
+/// its order) in one simulation, as [`simulate_step_samples`] with that step: the exact
+/// discretization is exact at any step length, so a figure asks for the samples it draws
+/// (a few per pixel) rather than the 40 a period of the fastest pole that the step
+/// metrics use.
 pub fn simulate_step_uniform(
     rs: &RateSensor,
     comp: Option<&Compensator>,
-    output: StepOutput,
+    outputs: &[StepOutput],
     t_end_s: f64,
     steps: usize,
-) -> (Vec<f64>, Vec<f64>) {
+) -> (Vec<f64>, Vec<Vec<f64>>) {
     let steps = steps.max(1);
-    let sys = step_system(rs, comp, output);
+    let sys = step_system(rs, comp, outputs);
     step_samples(&sys, t_end_s / steps as f64, steps)
 }
 
-/// The state-space model of [`simulate_step_samples`]: x' = F x with the constant input
-/// w_x = 1 as the last state, and the main output's compensator term.
+/// The state-space model of a step simulation: x' = F x with the constant input w_x = 1
+/// as the last state, and each output asked for as one row over the states.
 struct StepSystem {
     f: nalgebra::DMatrix<f64>,
-    n: usize,
-    /// First compensator state.
-    s0: usize,
-    /// The output drawn (main, or cross) and the one driving the compensator (the
-    /// other), as rows over the states.
-    out_main: Vec<f64>,
-    out_cross: Vec<f64>,
-    /// The compensator's output row over its states and its direct term.
-    c_out: Option<(Vec<f64>, f64)>,
-    /// The sign of the compensator's term in the output: x_c = x + C·y, y_c = y - C·x.
-    c_sign: f64,
+    rows: Vec<Vec<f64>>,
 }
 
-/// `output`: the main channel, or the cross channel (its compensator term driven by the
-/// main output).
-fn step_system(rs: &RateSensor, comp: Option<&Compensator>, output: StepOutput) -> StepSystem {
+/// The model of `outputs`: eq. (1) with Q on each channel and, with a compensator, one
+/// copy of it per output (on y for the main one, on x for the cross one), each output's
+/// compensator term folded into its row.
+fn step_system(rs: &RateSensor, comp: Option<&Compensator>, outputs: &[StepOutput]) -> StepSystem {
     use nalgebra::DMatrix;
     let (a, h) = (rs.gyro.a, rs.gyro.h);
     // Q per channel, realized from the controller: x_q' = A_q x_q + B_q e, u = C_q x_q + D_q e.
@@ -92,13 +85,12 @@ fn step_system(rs: &RateSensor, comp: Option<&Compensator>, output: StepOutput) 
         .expect("a controller's Q is proper (checked when it is read)");
     let nq = q.order();
     let dq = q.d[(0, 0)];
-    // State order: 0 p, 1 q, 2 α, 3 β, the states of Q on α, of Q on β, then the
-    // compensator's states (controllable form, driven by the loop's outputs).
-    let cdeg = comp
-        .map(|c| Poly::from_descending(&c.den).degree())
-        .unwrap_or(0);
+    // State order: 0 p, 1 q, 2 α, 3 β, the states of Q on α, of Q on β, then one copy of
+    // the compensator's states per output (controllable form, driven by the other output).
+    let comp = comp.map(|c| (c, Poly::from_descending(&c.den).degree()));
+    let cdeg = comp.map_or(0, |(_, d)| d);
     let (qa, qb, s0) = (4, 4 + nq, 4 + 2 * nq);
-    let n = s0 + cdeg;
+    let n = s0 + cdeg * outputs.len();
     let mut f = DMatrix::<f64>::zeros(n + 1, n + 1); // last column: input w_x (constant 1)
                                                      // Torque rows: A p' = −H q − u_β, A q' = H p + u_α, u = C_q x_q + D_q e.
     f[(0, 1)] = -h / a;
@@ -121,7 +113,7 @@ fn step_system(rs: &RateSensor, comp: Option<&Compensator>, output: StepOutput) 
             }
         }
     }
-    // Outputs: main x = −u_α/H, cross y = −u_β/H, as rows over the states.
+    // Loop outputs: main x = −u_α/H, cross y = −u_β/H, as rows over the states.
     let out = |e: usize, base: usize| {
         let mut r = vec![0.0; n + 1];
         r[e] = -dq / h;
@@ -130,81 +122,70 @@ fn step_system(rs: &RateSensor, comp: Option<&Compensator>, output: StepOutput) 
         }
         r
     };
-    let (out_main, out_cross) = if output == StepOutput::Cross {
-        (out(3, qb), out(2, qa))
-    } else {
-        (out(2, qa), out(3, qb))
-    };
-    // Compensator C = num/den in controllable canonical form, one copy on y (for x_c).
-    let mut c_out: Option<(Vec<f64>, f64)> = None;
-    if let Some(c) = comp {
-        let den = Poly::from_descending(&c.den);
-        let num = Poly::from_descending(&c.num);
-        let d = den.ascending();
-        let lead = d[cdeg];
-        let nasc: Vec<f64> = (0..=cdeg)
-            .map(|i| num.ascending().get(i).copied().unwrap_or(0.0) / lead)
-            .collect();
-        let dn: Vec<f64> = d.iter().map(|x| x / lead).collect();
-        if cdeg > 0 {
-            for i in 0..cdeg - 1 {
-                f[(s0 + i, s0 + i + 1)] = 1.0;
+    let (x_row, y_row) = (out(2, qa), out(3, qb));
+    let mut rows = Vec::with_capacity(outputs.len());
+    for (k, &o) in outputs.iter().enumerate() {
+        // x_c = x + C·y; y_c = y − C·x
+        let (mut row, drive, sign) = match o {
+            StepOutput::Main => (x_row.clone(), &y_row, 1.0),
+            StepOutput::Cross => (y_row.clone(), &x_row, -1.0),
+        };
+        if let Some((c, _)) = comp {
+            let s = s0 + k * cdeg;
+            let den = Poly::from_descending(&c.den);
+            let num = Poly::from_descending(&c.num);
+            let d = den.ascending();
+            let lead = d[cdeg];
+            let nasc: Vec<f64> = (0..=cdeg)
+                .map(|i| num.ascending().get(i).copied().unwrap_or(0.0) / lead)
+                .collect();
+            let dn: Vec<f64> = d.iter().map(|x| x / lead).collect();
+            if cdeg > 0 {
+                for i in 0..cdeg - 1 {
+                    f[(s + i, s + i + 1)] = 1.0;
+                }
+                for i in 0..cdeg {
+                    f[(s + cdeg - 1, s + i)] = -dn[i];
+                }
+                // input: the other output into the last state
+                for (j, v) in drive.iter().enumerate() {
+                    f[(s + cdeg - 1, j)] += v;
+                }
             }
+            // C's output: Σ (b_i − b_n a_i) x_i + b_n (its input)
             for i in 0..cdeg {
-                f[(s0 + cdeg - 1, s0 + i)] = -dn[i];
+                row[s + i] += sign * (nasc[i] - nasc[cdeg] * dn[i]);
             }
-            // input: the cross output y into the last state
-            for (j, v) in out_cross.iter().enumerate() {
-                f[(s0 + cdeg - 1, j)] += v;
+            for (r, v) in row.iter_mut().zip(drive) {
+                *r += sign * nasc[cdeg] * v;
             }
         }
-        // y_C = Σ (b_i − b_n a_i) x_i + b_n u
-        let cvec: Vec<f64> = (0..cdeg).map(|i| nasc[i] - nasc[cdeg] * dn[i]).collect();
-        c_out = Some((cvec, nasc[cdeg]));
+        rows.push(row);
     }
-    StepSystem {
-        f,
-        n,
-        s0,
-        out_main,
-        out_cross,
-        c_out,
-        c_sign: match output {
-            StepOutput::Main => 1.0,
-            StepOutput::Cross => -1.0,
-        },
-    }
+    StepSystem { f, rows }
 }
 
-/// Samples (i·dt, y_i), i = 0..=steps, of [`StepSystem`] from rest.
-fn step_samples(sys: &StepSystem, dt: f64, steps: usize) -> (Vec<f64>, Vec<f64>) {
-    let (n, c_out) = (sys.n, &sys.c_out);
-    let row = |r: &[f64], x: &nalgebra::DVector<f64>| {
-        r.iter().zip(x.iter()).map(|(a, b)| a * b).sum::<f64>()
-    };
-    let out_main = |x: &nalgebra::DVector<f64>| row(&sys.out_main, x);
-    let out_cross = |x: &nalgebra::DVector<f64>| row(&sys.out_cross, x);
+/// Samples (i·dt, y_i), i = 0..=steps, of each output of [`StepSystem`] from rest.
+fn step_samples(sys: &StepSystem, dt: f64, steps: usize) -> (Vec<f64>, Vec<Vec<f64>>) {
+    let n = sys.f.nrows();
     let phi = RowBlocks::new(&(&sys.f * dt).exp());
-    let mut x = nalgebra::DVector::<f64>::zeros(n + 1);
-    x[n] = 1.0;
+    let mut x = vec![0.0; n];
+    x[n - 1] = 1.0;
     let mut next = x.clone();
-    let mut t = Vec::with_capacity(steps + 1);
-    let mut y = Vec::with_capacity(steps + 1);
-    for i in 0..=steps {
-        let mut v = out_main(&x);
-        if let Some((cv, d)) = c_out {
-            let mut cy = d * out_cross(&x);
-            for (j, cj) in cv.iter().enumerate() {
-                cy += cj * x[sys.s0 + j];
-            }
-            v += sys.c_sign * cy;
+    let t = (0..=steps).map(|i| i as f64 * dt).collect();
+    let mut ys: Vec<Vec<f64>> = sys
+        .rows
+        .iter()
+        .map(|_| Vec::with_capacity(steps + 1))
+        .collect();
+    for _ in 0..=steps {
+        for (y, r) in ys.iter_mut().zip(&sys.rows) {
+            y.push(r.iter().zip(&x).map(|(a, b)| a * b).sum::<f64>());
         }
-        t.push(i as f64 * dt);
-        y.push(v);
-        phi.mul_into(x.as_slice(), next.as_mut_slice());
+        phi.mul_into(&x, &mut next);
         std::mem::swap(&mut x, &mut next);
     }
-    (t, y)
+    (t, ys)
 }
 
 /// A matrix stored for [`RowBlocks::mul_into`]: its rows in blocks of four (the last
@@ -281,7 +262,9 @@ mod tests {
                 .sum::<Complex64>()
                 .re
         };
-        let (ts, ys) = super::simulate_step_uniform(&rs, None, super::StepOutput::Cross, 0.2, 2000);
+        let (ts, ys) =
+            super::simulate_step_uniform(&rs, None, &[super::StepOutput::Cross], 0.2, 2000);
+        let ys = &ys[0];
         let peak = ys.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         assert!(peak > 1e-3, "{peak}");
         for i in (0..=2000).step_by(50) {
@@ -299,11 +282,41 @@ mod tests {
             num: vec![c],
             den: vec![1.0],
         };
-        let (_, xs) = super::simulate_step_uniform(&rs, None, super::StepOutput::Main, 0.2, 2000);
+        let (_, xs) =
+            super::simulate_step_uniform(&rs, None, &[super::StepOutput::Main], 0.2, 2000);
         let (_, yc) =
-            super::simulate_step_uniform(&rs, Some(&comp), super::StepOutput::Cross, 0.2, 2000);
+            super::simulate_step_uniform(&rs, Some(&comp), &[super::StepOutput::Cross], 0.2, 2000);
         for i in (0..=2000).step_by(50) {
-            assert!((yc[i] - (ys[i] - c * xs[i])).abs() < 1e-9, "{i}");
+            assert!((yc[0][i] - (ys[i] - c * xs[0][i])).abs() < 1e-9, "{i}");
+        }
+    }
+
+    /// Both outputs of one simulation are each output's own simulation: with a dynamic
+    /// compensator (one copy per output, driven by the other output), in either order.
+    #[test]
+    fn outputs_of_one_simulation_are_their_own_simulations() {
+        use super::StepOutput::{Cross, Main};
+        let e = catalog::find("MG-4").unwrap();
+        let rs = RateSensor::new(e.gyro.clone(), e.lp);
+        let comp = Compensator {
+            num: vec![0.002, 0.05],
+            den: vec![0.01, 1.0],
+        };
+        for c in [None, Some(&comp)] {
+            let (t, both) = super::simulate_step_uniform(&rs, c, &[Cross, Main], 0.1, 1500);
+            let (t1, main) = super::simulate_step_uniform(&rs, c, &[Main], 0.1, 1500);
+            let (_, cross) = super::simulate_step_uniform(&rs, c, &[Cross], 0.1, 1500);
+            assert_eq!(t, t1);
+            let peak = main[0].iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            for i in 0..t.len() {
+                assert!((both[1][i] - main[0][i]).abs() < 1e-12 * peak, "{i}");
+                assert!((both[0][i] - cross[0][i]).abs() < 1e-12 * peak, "{i}");
+            }
+            // the compensator acts: its cross output differs from the loop's own
+            if c.is_some() {
+                let (_, plain) = super::simulate_step_uniform(&rs, None, &[Cross], 0.1, 1500);
+                assert!((0..t.len()).any(|i| (plain[0][i] - cross[0][i]).abs() > 1e-6));
+            }
         }
     }
 

@@ -121,7 +121,8 @@ fn panel_sims(
         .par_iter()
         .map(|t| {
             let n = panel_steps(&verify::closed_loop_poles(t.rs), span_s);
-            verify::simulate_step_uniform(t.rs, t.comp, output, span_s, n)
+            let (t, mut y) = verify::simulate_step_uniform(t.rs, t.comp, &[output], span_s, n);
+            (t, y.swap_remove(0))
         })
         .collect()
 }
