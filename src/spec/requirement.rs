@@ -241,8 +241,7 @@ pub const ROWS: [Row; 16] = {
         row(R::ComplementaryPeakDb, "complementary_peak_db", "dB", Max, "complementary peak σ_max(T)", Upper, 1.0, DB),
         row(R::MinDamping, "min_damping", "", Min, "least damping ratio of the poles", Lower { back_off: 0.002 }, 0.05, Plausible::closed(0.0, 1.0)),
         row(R::MinDecayRatePerS, "min_decay_rate_per_s", "1/s", Min, "decay rate of the slowest mode", LowerRatio { factor: 1.0005 }, 0.1, Plausible::closed(0.0, 1e9)),
-        // Judged by the exact step response only: the optimizer does not grid it.
-        row(R::SettlingTimeS, "settling_time_s", "s", Max, "settling time of the step", None, 1.0, Plausible::closed(1e-6, 1e4)),
+        row(R::SettlingTimeS, "settling_time_s", "s", Max, "settling time of the step", UpperRatio { factor: 0.9995 }, 0.1, Plausible::closed(1e-6, 1e4)),
     ]
 };
 

@@ -97,6 +97,8 @@ pub(super) struct Fast {
     pub(super) peak_db: f64,
     pub(super) cross_pct: f64,
     pub(super) overshoot_pct: f64,
+    /// Settling time of the main step to the spec's band, s (infinite: not settled).
+    pub(super) settling_s: f64,
     /// Simultaneous margins of the complex loop over ±ω (infinite: no crossing).
     pub(super) sim_gm_db: f64,
     pub(super) sim_pm_deg: f64,
@@ -123,6 +125,7 @@ impl Fast {
             peak_db: x,
             cross_pct: x,
             overshoot_pct: x,
+            settling_s: x,
             sim_gm_db: x,
             sim_pm_deg: x,
             disk_gm_db: x,
@@ -151,8 +154,7 @@ impl Fast {
             Requirement::SensitivityPeakDb => self.sensitivity_peak_db,
             Requirement::ComplementaryPeakDb => self.complementary_peak_db,
             Requirement::MinDamping => self.min_damping,
-            // Not gridded (its row says so): the exact step judges it.
-            Requirement::SettlingTimeS => f64::NAN,
+            Requirement::SettlingTimeS => self.settling_s,
         }
     }
 
@@ -166,6 +168,7 @@ impl Fast {
             peak_db: self.peak_db.max(f.peak_db),
             cross_pct: self.cross_pct.max(f.cross_pct),
             overshoot_pct: self.overshoot_pct.max(f.overshoot_pct),
+            settling_s: self.settling_s.max(f.settling_s),
             sim_gm_db: self.sim_gm_db.min(f.sim_gm_db),
             sim_pm_deg: self.sim_pm_deg.min(f.sim_pm_deg),
             disk_gm_db: self.disk_gm_db.min(f.disk_gm_db),
@@ -485,6 +488,7 @@ impl<'a> Evaluator<'a> {
             peak_db: 10.0 * sw.peak_sq.log10(),
             cross_pct: 100.0 * cross,
             overshoot_pct: 0.0,
+            settling_s: 0.0,
             sim_gm_db: sw.sim_gm_db,
             sim_pm_deg: sw.sim_pm_deg,
             disk_gm_db: disk_gm.unwrap_or(f64::INFINITY),
@@ -507,13 +511,19 @@ impl<'a> Evaluator<'a> {
                 .map(|p| -p.re / p.norm())
                 .fold(f64::INFINITY, f64::min);
             f.decay_per_s = -roots.iter().map(|p| p.re).fold(f64::NEG_INFINITY, f64::max);
-            if self.needs.overshoot && stable {
+            if (self.needs.overshoot || self.needs.settling_band.is_some()) && stable {
                 let num = frequency::main_num(pl, g);
                 let den = cp.map(|c| c * pg.h);
+                let st = &self.settings.step;
                 // bounded, so that the merit and its differences stay finite
-                f.overshoot_pct =
-                    super::step_fast::overshoot_pct(&num, &den, &roots, &self.settings.step)
+                if self.needs.overshoot {
+                    f.overshoot_pct = super::step_fast::overshoot_pct(&num, &den, &roots, st)
                         .min(OVERSHOOT_CAP_PCT);
+                }
+                if let Some(band) = self.needs.settling_band {
+                    f.settling_s = super::step_fast::settling_time_s(&num, &den, &roots, band, st)
+                        .min(SETTLING_CAP_S);
+                }
             }
         }
         f
@@ -599,8 +609,12 @@ fn needs_of(r: &Requirements) -> Needs {
             .into_iter()
             .any(has),
         simultaneous,
-        roots: has(R::MinDamping) || has(R::MinDecayRatePerS) || has(R::OvershootPct),
+        roots: has(R::MinDamping)
+            || has(R::MinDecayRatePerS)
+            || has(R::OvershootPct)
+            || has(R::SettlingTimeS),
         overshoot: has(R::OvershootPct),
+        settling_band: has(R::SettlingTimeS).then_some(r.settling_band_pct / 100.0),
     }
 }
 
@@ -616,6 +630,10 @@ const LAG_TABLES: usize = 8;
 
 /// Largest overshoot the evaluator reports, percent (a bound, not a figure).
 const OVERSHOOT_CAP_PCT: f64 = 1e6;
+
+/// Largest settling time the evaluator reports, s (a bound, not a figure: a loop not
+/// settled within the scan).
+const SETTLING_CAP_S: f64 = 1e6;
 
 /// Merit of an unstable loop (or one whose objective is not finite): above any merit a
 /// stable loop reaches, and the SLP's marker of a point it must not step to.

@@ -137,10 +137,12 @@ pub(super) struct Needs {
     pub(super) complex: bool,
     /// Simultaneous margins: the complex loop's crossings too (not only its peaks).
     pub(super) simultaneous: bool,
-    /// Damping, decay or overshoot: the roots of the characteristic polynomial.
+    /// Damping, decay, overshoot or settling: the roots of the characteristic polynomial.
     pub(super) roots: bool,
     /// Step overshoot.
     pub(super) overshoot: bool,
+    /// Settling time of the step to ± this fraction of its final value.
+    pub(super) settling_band: Option<f64>,
 }
 
 /// Figures of one plant's sweep (margins in dB/deg, peaks as squared magnitudes).

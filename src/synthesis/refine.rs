@@ -108,7 +108,8 @@ pub(super) fn loop_requirements(spec: &Spec) -> Requirements {
 }
 
 /// Tighten every violated limit by twice the verifier's miss (relative for the bandwidth,
-/// the cross error and the decay rate, absolute for the others), plus a small floor.
+/// the cross error, the settling time and the decay rate, absolute for the others), plus
+/// a small floor.
 fn tighten_by_misses(ev: &mut Evaluator, checks: &[Check]) {
     let rs = &ev.settings.refinement;
     for c in checks.iter().filter(|c| !c.met) {
@@ -116,10 +117,12 @@ fn tighten_by_misses(ev: &mut Evaluator, checks: &[Check]) {
             continue;
         }
         let miss = c.value.map(|v| (v - c.limit).abs()).unwrap_or(0.0);
-        // Relative for the figures constrained as ratios (bandwidth, cross error, decay
-        // rate), absolute for those in dB, degrees, percent or the damping ratio.
+        // Relative for the figures constrained as ratios (bandwidth, cross error, settling
+        // time, decay rate), absolute for those in dB, degrees, percent or the damping ratio.
         let rel = match c.requirement {
-            Requirement::BandwidthHz | Requirement::CrossErrorPct => miss / c.limit,
+            Requirement::BandwidthHz | Requirement::CrossErrorPct | Requirement::SettlingTimeS => {
+                miss / c.limit
+            }
             Requirement::MinDecayRatePerS if c.limit > 0.0 => miss / c.limit,
             // a zero decay-rate limit is no constraint of the optimizer's (stability is)
             Requirement::MinDecayRatePerS => continue,

@@ -150,7 +150,8 @@ fn figure(r: Requirement, f: &Fast) -> Option<f64> {
         Requirement::ComplementaryPeakDb => Some(f.complementary_peak_db),
         Requirement::MinDamping => Some(f.min_damping),
         Requirement::MinDecayRatePerS => Some(f.decay_per_s),
-        Requirement::Stable | Requirement::SettlingTimeS => None,
+        Requirement::SettlingTimeS => Some(f.settling_s),
+        Requirement::Stable => None,
     }
 }
 

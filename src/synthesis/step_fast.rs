@@ -1,4 +1,5 @@
-//! The optimizer's own step overshoot (not the verifier's): the main-channel unit step
+//! The optimizer's own step overshoot and settling time (not the verifier's): the
+//! main-channel unit step
 //! y(t) = y_f + Σ r_i e^{p_i t} by partial fractions over the closed-loop poles p_i (the
 //! roots of the characteristic polynomial the evaluator computes anyway for the damping),
 //! r_i = num(p_i)/(p_i den'(p_i)).
@@ -8,6 +9,11 @@
 //! it lasts. The scan stops as soon as the envelope bound y ≤ y_f + Σ |r_i| e^{Re p_i t}
 //! shows that no later time can exceed the maximum found (or at `max_samples`); the
 //! maximum is refined by a parabola through its neighbours and Newton steps on y'.
+//!
+//! Settling time to ±b: the envelope bound |y/y_f − 1| ≤ Σ |r_i| e^{Re p_i t} gives a time
+//! t_b after which the step stays inside (bisection); the scan runs back from t_b, the step
+//! set by the fastest mode visible at each sample, to the first sample outside the band,
+//! and the last exit is bisected between it and the sample after.
 //!
 //! Fallback (residues spoilt by a near-repeated pole: y(0) ≠ 0): exact discretization of
 //! a controllable canonical realization in frequency-scaled time (a step input is constant,
@@ -44,20 +50,12 @@ struct Mode {
     r: Complex64,
 }
 
-/// Overshoot, percent, of the step of num/den (ascending coefficients, num of lower
-/// degree) whose poles (roots of den) are `roots`; infinite if a pole is not in the open
-/// left half-plane or the final value is not finite.
-pub(super) fn overshoot_pct(
-    num: &[f64],
-    den: &[f64],
-    roots: &[Complex64],
-    st: &StepSettings,
-) -> f64 {
+/// The modes of the step of num/den (ascending coefficients, num of lower degree) whose
+/// poles are `roots`, normalized by the final value; None where the residues fail the
+/// check y(0) = 0 (a near-repeated pole: the fallback). The caller has checked that the
+/// poles are stable and the final value finite and nonzero.
+fn modes_of(num: &[f64], den: &[f64], roots: &[Complex64], st: &StepSettings) -> Option<Vec<Mode>> {
     let y_f = num[0] / den[0];
-    let sigma_min = roots.iter().map(|p| -p.re).fold(f64::INFINITY, f64::min);
-    if !(sigma_min > 0.0) || !y_f.is_finite() || y_f == 0.0 {
-        return f64::INFINITY;
-    }
     let mut modes = Vec::with_capacity(roots.len());
     let mut y0 = 1.0;
     for &p in roots {
@@ -74,13 +72,135 @@ pub(super) fn overshoot_pct(
     }
     let ok =
         y0.is_finite() && y0.abs() <= st.residue_check && modes.iter().all(|m| m.r.is_finite());
-    let peak = if ok {
-        peak_of_modes(&modes, st)
-    } else {
-        peak_by_discretization(num, den, roots, sigma_min, st)
+    ok.then_some(modes)
+}
+
+/// The slowest decay rate −max Re p of `roots` when the step has a finite nonzero final
+/// value and every pole is in the open left half-plane.
+fn stable_decay(num: &[f64], den: &[f64], roots: &[Complex64]) -> Option<f64> {
+    let y_f = num[0] / den[0];
+    let sigma_min = roots.iter().map(|p| -p.re).fold(f64::INFINITY, f64::min);
+    (sigma_min > 0.0 && y_f.is_finite() && y_f != 0.0).then_some(sigma_min)
+}
+
+/// Overshoot, percent, of the step of num/den (ascending coefficients, num of lower
+/// degree) whose poles (roots of den) are `roots`; infinite if a pole is not in the open
+/// left half-plane or the final value is not finite.
+pub(super) fn overshoot_pct(
+    num: &[f64],
+    den: &[f64],
+    roots: &[Complex64],
+    st: &StepSettings,
+) -> f64 {
+    let Some(sigma_min) = stable_decay(num, den, roots) else {
+        return f64::INFINITY;
+    };
+    let peak = match modes_of(num, den, roots, st) {
+        Some(modes) => peak_of_modes(&modes, st),
+        None => {
+            let (_, ys) = discretized_step(num, den, roots, sigma_min, st);
+            ys.iter().fold(
+                0.0f64,
+                |m, &y| if y.is_nan() { f64::INFINITY } else { m.max(y) },
+            )
+        }
     };
     100.0 * (peak - 1.0).max(0.0)
 }
+
+/// Settling time, s, of the step of num/den (as [`overshoot_pct`]) to ±`band` (a fraction
+/// of the final value): the last time |y/y_f − 1| > band (see the module doc); infinite
+/// for an unstable loop or one not settled within the scan or the fallback's horizon.
+pub(super) fn settling_time_s(
+    num: &[f64],
+    den: &[f64],
+    roots: &[Complex64],
+    band: f64,
+    st: &StepSettings,
+) -> f64 {
+    let Some(sigma_min) = stable_decay(num, den, roots) else {
+        return f64::INFINITY;
+    };
+    match modes_of(num, den, roots, st) {
+        Some(modes) => settling_of_modes(&modes, band, st),
+        None => {
+            let (dt, ys) = discretized_step(num, den, roots, sigma_min, st);
+            match ys.iter().rposition(|y| !((y - 1.0).abs() <= band)) {
+                None => 0.0,
+                Some(k) if k + 1 == ys.len() => f64::INFINITY,
+                // samples are at (k + 1)·dt; the exit between the last outside and the next
+                Some(k) => {
+                    let (a, b) = ((ys[k] - 1.0).abs() - band, (ys[k + 1] - 1.0).abs() - band);
+                    dt * (k as f64 + 1.0 + a / (a - b))
+                }
+            }
+        }
+    }
+}
+
+/// [`settling_time_s`] from the modes.
+fn settling_of_modes(modes: &[Mode], band: f64, st: &StepSettings) -> f64 {
+    let envelope = |t: f64| {
+        modes
+            .iter()
+            .map(|m| m.r.norm() * (m.p.re * t).exp())
+            .sum::<f64>()
+    };
+    let outside = |t: f64| (y_at(modes, t) - 1.0).abs() > band;
+    // t_b: the envelope is within the band from there on.
+    let slowest = modes.iter().map(|m| -m.p.re).fold(f64::INFINITY, f64::min);
+    let mut hi = 1.0 / slowest;
+    while envelope(hi) > band {
+        hi *= 2.0;
+        if !hi.is_finite() {
+            return f64::INFINITY;
+        }
+    }
+    let mut lo = 0.0;
+    for _ in 0..BISECTIONS {
+        let mid = 0.5 * (lo + hi);
+        if envelope(mid) > band {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    // Back from t_b: a mode below a hundredth of the band no longer sets the step.
+    let visible = 0.01 * band;
+    let (mut t, mut inside_at) = (hi, hi);
+    for _ in 0..st.max_samples {
+        let h = modes
+            .iter()
+            .filter(|m| m.r.norm() * (m.p.re * t).exp() > visible)
+            .map(|m| TAU / (st.samples_per_period * m.p.norm()))
+            .fold(f64::INFINITY, f64::min);
+        if !h.is_finite() {
+            return 0.0;
+        }
+        t = (t - h).max(0.0);
+        if outside(t) {
+            let (mut a, mut b) = (t, inside_at);
+            for _ in 0..BISECTIONS {
+                let mid = 0.5 * (a + b);
+                if outside(mid) {
+                    a = mid;
+                } else {
+                    b = mid;
+                }
+            }
+            return b;
+        }
+        if t == 0.0 {
+            return 0.0;
+        }
+        inside_at = t;
+    }
+    // not resolved within the scan: the envelope's bound
+    hi
+}
+
+/// Bisection steps of the settling time (a 2^-60 bracket).
+const BISECTIONS: usize = 60;
 
 /// y/y_f at t from the modes.
 fn y_at(modes: &[Mode], t: f64) -> f64 {
@@ -184,15 +304,16 @@ fn refine_parabola(modes: &[Mode], [(t0, y0), (t1, y1), (t2, y2)]: [(f64, f64); 
 /// Newton steps of the peak refinement (quadratic convergence from the parabola's vertex).
 const NEWTON_STEPS: usize = 3;
 
-/// Maximum of y/y_f by exact discretization of a controllable canonical realization in
-/// frequency-scaled time (the fallback of the module doc).
-fn peak_by_discretization(
+/// Samples of y/y_f at k·dt, k = 1..=`fallback_samples` (dt returned, s), by exact
+/// discretization of a controllable canonical realization in frequency-scaled time (the
+/// fallback of the module doc); a non-finite sample is NaN.
+fn discretized_step(
     num: &[f64],
     den: &[f64],
     roots: &[Complex64],
     sigma_min: f64,
     st: &StepSettings,
-) -> f64 {
+) -> (f64, Vec<f64>) {
     use nalgebra::{DMatrix, DVector};
     let n = den.len() - 1;
     let y_f = num[0] / den[0];
@@ -219,17 +340,18 @@ fn peak_by_discretization(
     let phi = e.view((0, 0), (n, n)).into_owned();
     let gamma: DVector<f64> = e.view((0, n), (n, 1)).column(0).into_owned();
     let mut x = DVector::<f64>::zeros(n);
-    let mut peak = 0.0f64;
-    for _ in 0..steps {
-        x = &phi * &x + &gamma;
-        let y: f64 = a.iter().zip(x.iter()).map(|(ai, xi)| ai * xi).sum();
-        let y = y / y_f;
-        if !y.is_finite() {
-            return f64::INFINITY;
-        }
-        peak = peak.max(y);
-    }
-    peak
+    let ys = (0..steps)
+        .map(|_| {
+            x = &phi * &x + &gamma;
+            let y = a.iter().zip(x.iter()).map(|(ai, xi)| ai * xi).sum::<f64>() / y_f;
+            if y.is_finite() {
+                y
+            } else {
+                f64::NAN
+            }
+        })
+        .collect();
+    (dtau / c, ys)
 }
 
 #[cfg(test)]
@@ -251,7 +373,8 @@ mod tests {
             let want = 100.0 * (-std::f64::consts::PI * zeta / (1.0f64 - zeta * zeta).sqrt()).exp();
             let got = overshoot_pct(&num, &den, &roots, &st);
             assert!((got - want).abs() < 1e-9 * want, "{zeta}: {got} vs {want}");
-            let fb = 100.0 * (peak_by_discretization(&num, &den, &roots, zeta * w, &st) - 1.0);
+            let (_, ys) = discretized_step(&num, &den, &roots, zeta * w, &st);
+            let fb = 100.0 * (ys.iter().fold(0.0f64, |m, &y| m.max(y)) - 1.0);
             assert!((fb - want).abs() < 0.05, "fallback {zeta}: {fb} vs {want}");
         }
     }
@@ -265,6 +388,67 @@ mod tests {
         let got = overshoot_pct(&[1.0, 2.0], &[1.0, 2.0, 1.0], &roots, &st);
         let want = 100.0 * (-2.0f64).exp();
         assert!((got - want).abs() < 0.05, "{got} vs {want}");
+    }
+
+    /// First order 1/(1 + τs): y = 1 − e^{−t/τ} settles to ±b at τ ln(1/b); the double
+    /// pole of [`double_pole_falls_back`] (the fallback) at the root of (1 + t) e^{−t} = b.
+    #[test]
+    fn settling_by_closed_forms() {
+        let st = StepSettings::default();
+        for (tau, b) in [(0.01, 0.02), (2.0, 0.001)] {
+            let roots = [Complex64::new(-1.0 / tau, 0.0)];
+            let got = settling_time_s(&[1.0], &[1.0, tau], &roots, b, &st);
+            let want = tau * (1.0 / b).ln();
+            assert!(
+                (got - want).abs() < 1e-9 * want,
+                "{tau} {b}: {got} vs {want}"
+            );
+        }
+        let roots = [Complex64::new(-1.0, 0.0), Complex64::new(-1.0, 0.0)];
+        let g = |t: f64| (1.0 + t) * (-t).exp();
+        for b in [0.02, 0.001] {
+            let (mut lo, mut hi) = (1.0, 100.0);
+            for _ in 0..100 {
+                let m = 0.5 * (lo + hi);
+                if g(m) > b {
+                    lo = m;
+                } else {
+                    hi = m;
+                }
+            }
+            let got = settling_time_s(&[1.0], &[1.0, 2.0, 1.0], &roots, b, &st);
+            assert!((got - hi).abs() < 0.01 * hi, "{b}: {got} vs {hi}");
+        }
+        assert!(
+            settling_time_s(&[1.0], &[-1.0, 1.0], &[Complex64::new(1.0, 0.0)], 0.02, &st)
+                .is_infinite()
+        );
+    }
+
+    /// An underdamped second order re-enters the band several times: the last exit is
+    /// where |y − 1| = b for the last time, checked on a dense grid.
+    #[test]
+    fn settling_is_the_last_exit() {
+        let st = StepSettings::default();
+        let (zeta, w) = (0.05, 100.0);
+        let wd = w * (1.0f64 - zeta * zeta).sqrt();
+        let roots = [
+            Complex64::new(-zeta * w, wd),
+            Complex64::new(-zeta * w, -wd),
+        ];
+        let (num, den) = ([w * w], [w * w, 2.0 * zeta * w, 1.0]);
+        let y = |t: f64| {
+            1.0 - (-zeta * w * t).exp() * ((wd * t).cos() + zeta * w / wd * (wd * t).sin())
+        };
+        let b = 0.02;
+        let got = settling_time_s(&num, &den, &roots, b, &st);
+        let dt = 1e-6;
+        let last = (0..2_000_000)
+            .map(|k| k as f64 * dt)
+            .filter(|&t| (y(t) - 1.0).abs() > b)
+            .last()
+            .unwrap();
+        assert!((got - last).abs() < 2.0 * dt, "{got} vs {last}");
     }
 
     /// Unstable or marginal poles: infinite.

@@ -30,6 +30,7 @@ fn mg4_spec(extra: impl Fn(&mut Requirements)) -> Spec {
         r.set_limit(Requirement::ComplementaryPeakDb, Some(100.0));
         r.set_limit(Requirement::MinDamping, Some(0.0));
         r.set_limit(Requirement::MinDecayRatePerS, Some(0.0));
+        r.set_limit(Requirement::SettlingTimeS, Some(1e3));
         r
     };
     extra(&mut r);
@@ -119,6 +120,8 @@ fn compare(spec: &Spec, lp: LoopParams) {
     );
     let os = m.loop_channels.step.overshoot_pct;
     close("overshoot", f.overshoot_pct, os, 1e-3 * os.max(1.0));
+    let ts = m.loop_channels.step.settling_time_s.unwrap();
+    close("settling", f.settling_s, ts, 1e-6 * ts);
     // the loop-at-a-time figures, as before
     let lat = &m.loop_at_a_time;
     close("gm", f.gm_db, lat.gain_margin_db.unwrap(), 0.02);
@@ -143,6 +146,25 @@ fn gridded_figures_close_to_the_verifier() {
     compare(&spec, r.paper_loop().unwrap());
 }
 
+/// A settling requirement the search bounds alone would miss: MG-4 to ±0.1 % within
+/// 0.1 s (the design without it creeps, T1 on its bound, to 0.78 s) is met, the
+/// verifier's settling time within the limit.
+#[test]
+fn tight_settling_limit_is_met() {
+    let spec = mg4_spec(|r| {
+        r.set_limit(Requirement::SettlingTimeS, Some(0.1));
+        r.settling_band_pct = 0.1;
+    });
+    let r = synthesize(&spec);
+    assert!(r.met, "{:?}", r.checks);
+    let c = r
+        .checks
+        .iter()
+        .find(|c| c.requirement == Requirement::SettlingTimeS)
+        .unwrap();
+    assert!(c.met && c.value.unwrap() <= 0.1, "{c:?}");
+}
+
 /// MG-4 without the requirements that need roots: no warm state, so `merits` runs in
 /// parallel.
 fn mg4_without_roots() -> Spec {
@@ -150,6 +172,7 @@ fn mg4_without_roots() -> Spec {
         r.set_limit(Requirement::OvershootPct, None);
         r.set_limit(Requirement::MinDamping, None);
         r.set_limit(Requirement::MinDecayRatePerS, None);
+        r.set_limit(Requirement::SettlingTimeS, None);
     })
 }
 
