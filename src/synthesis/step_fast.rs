@@ -146,8 +146,8 @@ fn settling_of_modes(modes: &[Mode], band: f64, st: &StepSettings) -> f64 {
             .map(|m| m.r.norm() * (m.p.re * t).exp())
             .sum::<f64>()
     };
-    let outside = |t: f64| (y_at(modes, t) - 1.0).abs() > band;
-    // t_b: the envelope is within the band from there on.
+    // t_b: the envelope is within the band from there on (any such time bounds the last
+    // exit; a closer one only saves samples of the scan).
     let slowest = modes.iter().map(|m| -m.p.re).fold(f64::INFINITY, f64::min);
     let mut hi = 1.0 / slowest;
     while envelope(hi) > band {
@@ -157,7 +157,7 @@ fn settling_of_modes(modes: &[Mode], band: f64, st: &StepSettings) -> f64 {
         }
     }
     let mut lo = 0.0;
-    for _ in 0..BISECTIONS {
+    for _ in 0..ENVELOPE_BISECTIONS {
         let mid = 0.5 * (lo + hi);
         if envelope(mid) > band {
             lo = mid;
@@ -165,30 +165,38 @@ fn settling_of_modes(modes: &[Mode], band: f64, st: &StepSettings) -> f64 {
             hi = mid;
         }
     }
-    // Back from t_b: a mode below a hundredth of the band no longer sets the step.
+    // Back from t_b, the modes advanced by e^{-p h}: a mode below a hundredth of the band
+    // no longer sets the step h.
     let visible = 0.01 * band;
+    let mut z: Vec<Complex64> = modes.iter().map(|m| m.r * (m.p * hi).exp()).collect();
+    let mut back = vec![Complex64::new(0.0, 0.0); modes.len()];
+    let mut h_back = f64::NAN;
     let (mut t, mut inside_at) = (hi, hi);
     for _ in 0..st.max_samples {
         let h = modes
             .iter()
-            .filter(|m| m.r.norm() * (m.p.re * t).exp() > visible)
-            .map(|m| TAU / (st.samples_per_period * m.p.norm()))
-            .fold(f64::INFINITY, f64::min);
-        if !h.is_finite() {
+            .zip(&z)
+            .filter(|(_, z)| z.norm() > visible)
+            .map(|(m, _)| TAU / (st.samples_per_period * m.p.norm()))
+            .fold(f64::INFINITY, f64::min)
+            .min(t);
+        if !(h > 0.0) {
             return 0.0;
         }
-        t = (t - h).max(0.0);
-        if outside(t) {
-            let (mut a, mut b) = (t, inside_at);
-            for _ in 0..BISECTIONS {
-                let mid = 0.5 * (a + b);
-                if outside(mid) {
-                    a = mid;
-                } else {
-                    b = mid;
-                }
+        if h != h_back {
+            for (b, m) in back.iter_mut().zip(modes) {
+                *b = (-m.p * h).exp();
             }
-            return b;
+            h_back = h;
+        }
+        let mut y = 1.0;
+        for (z, b) in z.iter_mut().zip(&back) {
+            *z *= b;
+            y += z.re;
+        }
+        t = if h == t { 0.0 } else { t - h };
+        if (y - 1.0).abs() > band {
+            return last_exit(modes, band, t, inside_at);
         }
         if t == 0.0 {
             return 0.0;
@@ -199,8 +207,44 @@ fn settling_of_modes(modes: &[Mode], band: f64, st: &StepSettings) -> f64 {
     hi
 }
 
-/// Bisection steps of the settling time (a 2^-60 bracket).
-const BISECTIONS: usize = 60;
+/// The time in [a, b] where |y/y_f − 1| falls to `band` (outside at a, inside at b), by
+/// the Illinois variant of regula falsi on the exact modes.
+fn last_exit(modes: &[Mode], band: f64, a: f64, b: f64) -> f64 {
+    let g = |t: f64| (y_at(modes, t) - 1.0).abs() - band;
+    let (mut a, mut b) = (a, b);
+    let (mut ga, mut gb) = (g(a), g(b));
+    let mut side = 0;
+    for _ in 0..EXIT_STEPS {
+        if !(ga > 0.0 && gb <= 0.0) || b - a <= 1e-13 * b {
+            break;
+        }
+        let c = (b - gb * (b - a) / (gb - ga)).clamp(a, b);
+        let gc = g(c);
+        if gc > 0.0 {
+            (a, ga) = (c, gc);
+            if side == -1 {
+                gb *= 0.5;
+            }
+            side = -1;
+        } else {
+            (b, gb) = (c, gc);
+            if side == 1 {
+                ga *= 0.5;
+            }
+            side = 1;
+        }
+        if gc.abs() <= 1e-12 * band {
+            break;
+        }
+    }
+    b
+}
+
+/// Bisections of the envelope's bound (a 2^-12 bracket: it only starts the scan).
+const ENVELOPE_BISECTIONS: usize = 12;
+
+/// At most this many steps of [`last_exit`] (it converges in a few).
+const EXIT_STEPS: usize = 60;
 
 /// y/y_f at t from the modes.
 fn y_at(modes: &[Mode], t: f64) -> f64 {

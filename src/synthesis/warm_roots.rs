@@ -9,8 +9,9 @@
 use crate::util::poly::Poly;
 use num_complex::Complex64;
 
-/// Aberth sweeps before falling back to the eigenvalues.
-const MAX_SWEEPS: usize = 16;
+/// Aberth sweeps before falling back to the eigenvalues (a near-double pair converges
+/// linearly: a few dozen sweeps of two roots still cost less than the eigenvalues).
+const MAX_SWEEPS: usize = 48;
 /// Converged when every correction is below this relative to its root.
 const REL_TOL: f64 = 1e-13;
 
@@ -47,15 +48,21 @@ impl WarmRoots {
     }
 }
 
-/// Aberth–Ehrlich iteration (Gauss–Seidel order) from `z`; None unless every root converges
-/// within MAX_SWEEPS and the roots stay finite and distinct.
+/// Aberth–Ehrlich iteration (Gauss–Seidel order) from `z`, a root no longer moved once its
+/// correction is below the tolerance; None unless every root converges within MAX_SWEEPS
+/// and the roots stay finite and distinct.
 fn aberth(c: &[f64], mut z: Vec<Complex64>) -> Option<Vec<Complex64>> {
     let n = z.len();
+    let mut done = vec![false; n];
     for _ in 0..MAX_SWEEPS {
         let mut converged = true;
         for k in 0..n {
+            if done[k] {
+                continue;
+            }
             let (p, dp) = eval_with_derivative(c, z[k]);
             if p == Complex64::new(0.0, 0.0) {
+                done[k] = true;
                 continue;
             }
             let ratio = p / dp;
@@ -72,6 +79,8 @@ fn aberth(c: &[f64], mut z: Vec<Complex64>) -> Option<Vec<Complex64>> {
             z[k] -= w;
             if w.norm_sqr() > REL_TOL * REL_TOL * z[k].norm_sqr() {
                 converged = false;
+            } else {
+                done[k] = true;
             }
         }
         if converged {
