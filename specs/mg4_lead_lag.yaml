@@ -15,6 +15,8 @@ requirements:
   disk_margin_deg: 40         # min, balanced disk margin of the 2×2 loop
   sensitivity_peak_db: 4.5    # max, peak of sigma_max of S = (I + L)^-1
   complementary_peak_db: 4.5  # max, peak of sigma_max of T = L (I + L)^-1
+  settling_time_s: 0.2        # max, s, settled for good within ...
+  settling_band_pct: 0.1      # ... ± this % of the final value (as specs/mg4.yaml)
 search:
   K: [0.03, 6.0]
   T1: [5.0e-4, 0.3]
