@@ -257,3 +257,46 @@ fn paper_writes_csv_svg_and_readme() {
     // Only the three files: no temporary leftovers.
     assert_eq!(std::fs::read_dir(&out).unwrap().count(), 3);
 }
+
+/// The crossings tables print one phase-margin definition, the distance of arg L to
+/// -180° in [0°, 180°], and name the gain crossings the nutation resonance adds: the MG-4
+/// catalog loop's 475.5 and 477.5 Hz crossings (verifier's signed margins -108.5° and
+/// -179.4°) read 108.54 and 179.35, named, beside its 48.99° minimum.
+#[test]
+fn crossing_tables_print_unsigned_margins_and_name_recrossings() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = write(dir.path(), "mg4.yaml", MG4_EASY);
+    let o = run(&["verify", p.to_str().unwrap()]);
+    let out = String::from_utf8_lossy(&o.stdout);
+    let rows: Vec<&str> = out
+        .lines()
+        .skip_while(|l| !l.contains("gain crossovers (|L| = 1)"))
+        .skip(2)
+        .take_while(|l| !l.contains("phase crossovers"))
+        .collect();
+    assert_eq!(rows.len(), 3, "{out}");
+    let e = catalog::find("MG-4").unwrap();
+    let m = verify::verify(&RateSensor::new(e.gyro, e.lp), None, &[20.0]);
+    for (row, c) in rows.iter().zip(&m.loop_at_a_time.gain_crossings) {
+        let pm: f64 = row.split_whitespace().nth(1).unwrap().parse().unwrap();
+        let signed = c.phase_margin_deg;
+        assert!((0.0..=180.0).contains(&pm), "{row}");
+        assert!((pm - signed.abs()).abs() < 0.006, "{row} vs {signed}");
+        let recrossing = c.freq_hz > 400.0;
+        assert_eq!(row.contains("nutation re-crossing"), recrossing, "{row}");
+        assert_eq!(row.contains("<- minimum"), !recrossing, "{row}");
+    }
+    // the simultaneous table: every margin unsigned too
+    let sim: Vec<f64> = out
+        .lines()
+        .skip_while(|l| !l.contains("margins, simultaneous"))
+        .skip_while(|l| !l.contains("gain crossovers (|L| = 1)"))
+        .skip(2)
+        .take_while(|l| !l.contains("phase crossovers"))
+        .map(|l| l.split_whitespace().nth(1).unwrap().parse().unwrap())
+        .collect();
+    assert!(
+        !sim.is_empty() && sim.iter().all(|v| (0.0..=180.0).contains(v)),
+        "{out}"
+    );
+}

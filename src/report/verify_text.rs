@@ -2,7 +2,7 @@
 
 use super::cells::{bw_text, opt_sig};
 use super::verify_json::{cross_list, report_freqs};
-use crate::model::RateSensor;
+use crate::model::{Gyro, RateSensor};
 use crate::spec::DesignFile;
 use crate::util::fmt::{fixed, hz_key, sci, sig};
 use crate::verify::checks::{self, Check};
@@ -25,11 +25,12 @@ fn poly_text(c: &[f64]) -> String {
     terms.join(" + ")
 }
 
-/// One table of crossings, (frequency, margin) each, the minimum (at `min_f`) marked.
+/// One table of crossings, (frequency, margin, what it is) each, the minimum (at `min_f`)
+/// marked.
 fn crossings_rows(
     out: &mut String,
     [title, freq_hdr, margin_hdr]: [&str; 3],
-    rows: &[(f64, f64)],
+    rows: &[(f64, f64, &str)],
     min_f: Option<f64>,
 ) {
     let _ = writeln!(out, "  {title}: {}", rows.len());
@@ -37,28 +38,49 @@ fn crossings_rows(
         return;
     }
     let _ = writeln!(out, "    {:>18}  {:>18}", freq_hdr, margin_hdr);
-    for &(f, margin) in rows {
+    for &(f, margin, what) in rows {
         let mark = if Some(f) == min_f { "  <- minimum" } else { "" };
+        let what = if what.is_empty() {
+            String::new()
+        } else {
+            format!("  ({what})")
+        };
         let _ = writeln!(
             out,
-            "    {:>18}  {:>18}{}",
+            "    {:>18}  {:>18}{mark}{what}",
             sig(f, 5),
             fixed(margin, 2),
-            mark
         );
     }
 }
 
-fn margins_text(out: &mut String, mg: &Margins, neg_freqs: bool) {
+/// The crossings of `mg` and its margins. Phase margins unsigned (the distance of arg L
+/// to -180°, [`super::crossing::pm_unsigned_deg`]); with `gyro` (the loop-at-a-time loop)
+/// the gain crossings the nutation resonance adds are named.
+fn margins_text(out: &mut String, mg: &Margins, neg_freqs: bool, gyro: Option<&Gyro>) {
     let freq_hdr = if neg_freqs {
         "freq (Hz, signed)"
     } else {
         "freq (Hz)"
     };
-    let gains: Vec<(f64, f64)> = mg
+    let first_hz = mg
         .gain_crossings
         .iter()
-        .map(|c| (c.freq_hz, c.phase_margin_deg))
+        .map(|c| c.freq_hz)
+        .fold(f64::INFINITY, f64::min);
+    let gains: Vec<(f64, f64, &str)> = mg
+        .gain_crossings
+        .iter()
+        .map(|c| {
+            let what = gyro
+                .filter(|g| super::crossing::is_nutation_recrossing(g, c.freq_hz, first_hz))
+                .map_or("", |_| "nutation re-crossing");
+            (
+                c.freq_hz,
+                super::crossing::pm_unsigned_deg(c.phase_margin_deg),
+                what,
+            )
+        })
         .collect();
     crossings_rows(
         out,
@@ -66,10 +88,10 @@ fn margins_text(out: &mut String, mg: &Margins, neg_freqs: bool) {
         &gains,
         mg.phase_margin_hz,
     );
-    let phases: Vec<(f64, f64)> = mg
+    let phases: Vec<(f64, f64, &str)> = mg
         .phase_crossings
         .iter()
-        .map(|c| (c.freq_hz, c.gain_margin_db))
+        .map(|c| (c.freq_hz, c.gain_margin_db, ""))
         .collect();
     crossings_rows(
         out,
@@ -100,7 +122,7 @@ pub fn verify_text(design: &DesignFile, m: &Metrics, checks: &[Check]) -> String
     let mut o = String::new();
     loop_text(&mut o, design);
     poles_text(&mut o, m);
-    margins_sections_text(&mut o, m);
+    margins_sections_text(&mut o, &design.gyro, m);
     channels_text(&mut o, design, m);
     requirements_text(&mut o, checks);
     o
@@ -188,7 +210,7 @@ fn poles_text(o: &mut String, m: &Metrics) {
 }
 
 /// Loop-at-a-time and simultaneous margins, every crossing.
-fn margins_sections_text(o: &mut String, m: &Metrics) {
+fn margins_sections_text(o: &mut String, gyro: &Gyro, m: &Metrics) {
     let _ = writeln!(
         o,
         "margins, loop-at-a-time (classical, one channel broken, the other closed; what a \
@@ -197,9 +219,9 @@ fn margins_sections_text(o: &mut String, m: &Metrics) {
     let _ = writeln!(
         o,
         "  L_x(s) = Q (Q + H s)/(A² s⁴ + H s (Q + H s)), omega > 0; every crossing listed, \
-         the margin is the minimum"
+         the margin is the minimum; phase margins are the distance of arg L to -180 deg"
     );
-    margins_text(o, &m.loop_at_a_time, false);
+    margins_text(o, &m.loop_at_a_time, false, Some(gyro));
     let _ = writeln!(o);
     let _ = writeln!(
         o,
@@ -210,7 +232,7 @@ fn margins_sections_text(o: &mut String, m: &Metrics) {
         "  complex loop L(s) = Q/(s (H + j A s)), both frequency halves (negative frequencies \
          signed)"
     );
-    margins_text(o, &m.simultaneous, true);
+    margins_text(o, &m.simultaneous, true, None);
     let _ = writeln!(o);
     let _ = writeln!(
         o,
