@@ -4,21 +4,21 @@ gyro: GVK-16
 controller:
   structure: pi_double_lag
   params:
-    K: 0.5323696241934255
-    T1: 0.10277791370749076
+    K: 0.5323696241934999
+    T1: 0.10277791370749244
     T2: 0.0012044545438432462
   num:
-  - 0.054715839295841166
-  - 0.5323696241934255
+  - 0.05471583929584971
+  - 0.5323696241934999
   den:
-  - 1.4910102409145053e-7
-  - 0.00024758265034343263
-  - 0.10277791370749076
+  - 1.4910102409145297e-7
+  - 0.00024758265034343664
+  - 0.10277791370749244
   - 0.0
-  implied_amplifier_gain_a_per_v: 4.761803436434933
+  implied_amplifier_gain_a_per_v: 4.761803436435598
 loop:
-  K: 0.5323696241934255
-  T1: 0.10277791370749076
+  K: 0.5323696241934999
+  T1: 0.10277791370749244
   T2: 0.0012044545438432462
 requirements:
   bandwidth_hz: 93.0
@@ -33,70 +33,70 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 10.31349039488722
+  value: 10.313490394887207
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.761803436434933
+implied_amplifier_gain_a_per_v: 4.761803436435598
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -10.005000055960057
+  value: -10.00500005595985
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 93.0
-  value: 96.81406188462961
+  value: 96.8140618846434
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 8.0
-  value: 8.246205024122172
+  value: 8.246205024120698
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 130.6 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 40.0
-  value: 49.84340319993535
+  value: 49.84340319993234
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 50.59 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 11.0
-  value: 10.31349039488722
+  value: 10.313490394887207
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.5
-  value: 1.3776591564026066
+  value: 1.3776591564030363
   unit: dB
   met: true
   note: max |main| (loop outputs), at 44.00 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 25.0
-  value: 25.00997883974302
+  value: 25.00997883974216
   unit: deg
   met: true
   note: balanced disk margin of the 2×2 loop, alpha = 0.4436, at 205.1 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 8.0
-  value: 7.802615332670396
+  value: 7.802615332671804
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 96.56 Hz
 - requirement: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.005000055960057
+  value: 10.00500005595985
   unit: 1/s
   met: true
   note: -max Re p over the closed-loop poles (slowest mode)
@@ -104,128 +104,128 @@ active_constraints:
 - constraint: disk_margin_deg
   kind: min
   limit: 25.0
-  value: 25.00997883974302
+  value: 25.00997883974216
   unit: deg
-  sensitivity: 0.03910417304729877
+  sensitivity: 0.039104173047040246
   sensitivity_unit: '% per deg'
   relaxed_limit: 22.5
-  objective_change: -0.09776043261824692
+  objective_change: -0.09776043261760062
 - constraint: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.005000055960057
+  value: 10.00500005595985
   unit: 1/s
-  sensitivity: 0.058214086206858896
+  sensitivity: 0.058214086207833506
   sensitivity_unit: '% per 1/s'
   relaxed_limit: 9.0
-  objective_change: -0.058214086206858896
+  objective_change: -0.058214086207833506
 metrics:
   stable: true
-  bandwidth_hz: 96.81406188462961
+  bandwidth_hz: 96.8140618846434
   bandwidth_above_range: false
-  peak_db: 1.3776591564026066
-  peak_hz: 44.0019412254551
-  gain_margin_db: 8.246205024122172
-  gain_margin_hz: 130.58089082385453
-  phase_margin_deg: 49.84340319993535
-  phase_margin_hz: 50.59278978012853
-  simultaneous_gain_margin_db: 5.608865899707924
-  simultaneous_phase_margin_deg: 25.151523932613316
-  disk_margin_db: 3.917922576754412
-  disk_margin_deg: 25.00997883974302
-  sensitivity_peak_db: 7.802615332670396
-  complementary_peak_db: 7.293286743485048
-  min_damping: 0.04600324354647246
-  min_decay_rate_per_s: 10.005000055960057
-  simultaneous_gain_margin_hz: 130.58089082385453
-  simultaneous_phase_margin_hz: 206.30776215875966
-  disk_margin_alpha: 0.44357205230725805
-  disk_margin_hz: 205.13002627188132
-  sensitivity_peak_hz: 96.56385327084767
-  complementary_peak_hz: 207.61813295561112
+  peak_db: 1.3776591564030363
+  peak_hz: 44.00194122132322
+  gain_margin_db: 8.246205024120698
+  gain_margin_hz: 130.58089082385456
+  phase_margin_deg: 49.84340319993234
+  phase_margin_hz: 50.59278978013438
+  simultaneous_gain_margin_db: 5.60886589970671
+  simultaneous_phase_margin_deg: 25.15152393261252
+  disk_margin_db: 3.917922576754267
+  disk_margin_deg: 25.00997883974216
+  sensitivity_peak_db: 7.802615332671804
+  complementary_peak_db: 7.293286743485282
+  min_damping: 0.04600324354648174
+  min_decay_rate_per_s: 10.00500005595985
+  simultaneous_gain_margin_hz: 130.58089082385456
+  simultaneous_phase_margin_hz: 206.30776215875647
+  disk_margin_alpha: 0.44357205230724234
+  disk_margin_hz: 205.13002618822827
+  sensitivity_peak_hz: 96.56385284124205
+  complementary_peak_hz: 207.61813330537325
   cross_error_pct:
-    '20': 10.31349039488722
-  overshoot_pct: 18.32758546101987
-  settling_time_s: 0.03580910535648741
-  settling_time_0p1_pct_s: 0.3368871020365268
-  peak_time_s: 0.008662731327915934
+    '20': 10.313490394887207
+  overshoot_pct: 18.327585461022935
+  settling_time_s: 0.03580910535648505
+  settling_time_0p1_pct_s: 0.3368871020365193
+  peak_time_s: 0.008662731375738255
   poles:
-  - re: -10.005000055960057
-    im: -0.00206790372654256
-    freq_hz: 1.5923452485528498
+  - re: -10.00500005595985
+    im: -0.0020679037309930975
+    freq_hz: 1.5923452485528171
     damping: 0.9999999786402369
-  - re: -10.005000055960057
-    im: 0.00206790372654256
-    freq_hz: 1.5923452485528498
+  - re: -10.00500005595985
+    im: 0.0020679037309930975
+    freq_hz: 1.5923452485528171
     damping: 0.9999999786402369
-  - re: -182.92377081320012
-    im: -324.4198723359774
-    freq_hz: 59.2751981993843
-    damping: 0.4911535215116695
-  - re: -182.92377081320012
-    im: 324.4198723359774
-    freq_hz: 59.2751981993843
-    damping: 0.4911535215116695
-  - re: -209.36915807958712
-    im: -529.3437476902517
-    freq_hz: 90.59820835966498
-    damping: 0.3678012738074189
-  - re: -209.36915807958712
-    im: 529.3437476902517
-    freq_hz: 90.59820835966498
-    damping: 0.3678012738074189
-  - re: -1197.7490613947245
-    im: -109.24541883816995
-    freq_hz: 191.4189639766604
-    damping: 0.9958662388742819
-  - re: -1197.7490613947245
-    im: 109.24541883816995
-    freq_hz: 191.4189639766604
-    damping: 0.9958662388742819
-  - re: -60.4556913254264
-    im: -1312.7701798055166
-    freq_hz: 209.1552979902269
-    damping: 0.04600324354647246
-  - re: -60.4556913254264
-    im: 1312.7701798055166
-    freq_hz: 209.1552979902269
-    damping: 0.04600324354647246
+  - re: -182.92377081319185
+    im: -324.41987233600963
+    freq_hz: 59.275198199388115
+    damping: 0.4911535215116157
+  - re: -182.92377081319185
+    im: 324.41987233600963
+    freq_hz: 59.275198199388115
+    damping: 0.4911535215116157
+  - re: -209.3691580795632
+    im: -529.3437476903065
+    freq_hz: 90.59820835967167
+    damping: 0.36780127380734967
+  - re: -209.3691580795632
+    im: 529.3437476903065
+    freq_hz: 90.59820835967167
+    damping: 0.36780127380734967
+  - re: -1197.7490613947507
+    im: -109.2454188381744
+    freq_hz: 191.41896397666457
+    damping: 0.9958662388742818
+  - re: -1197.7490613947507
+    im: 109.2454188381744
+    freq_hz: 191.41896397666457
+    damping: 0.9958662388742818
+  - re: -60.45569132543789
+    im: -1312.7701798055004
+    freq_hz: 209.15529799022445
+    damping: 0.04600324354648174
+  - re: -60.45569132543789
+    im: 1312.7701798055004
+    freq_hz: 209.15529799022445
+    damping: 0.04600324354648174
   loop_at_a_time:
-    gain_margin_db: 8.246205024122172
-    gain_margin_hz: 130.58089082385453
-    phase_margin_deg: 49.84340319993535
-    phase_margin_hz: 50.59278978012853
+    gain_margin_db: 8.246205024120698
+    gain_margin_hz: 130.58089082385456
+    phase_margin_deg: 49.84340319993234
+    phase_margin_hz: 50.59278978013438
     gain_crossings:
-    - freq_hz: 50.59278978012853
-      phase_margin_deg: 49.84340319993535
-    - freq_hz: 208.64838305257547
-      phase_margin_deg: -51.46488904484477
-    - freq_hz: 223.68302524571658
-      phase_margin_deg: -176.12215892650235
+    - freq_hz: 50.59278978013438
+      phase_margin_deg: 49.84340319993234
+    - freq_hz: 208.6483830525727
+      phase_margin_deg: -51.464889044843346
+    - freq_hz: 223.68302524571646
+      phase_margin_deg: -176.12215892650198
     phase_crossings:
-    - freq_hz: 130.58089082385453
-      gain_margin_db: 8.246205024122172
+    - freq_hz: 130.58089082385456
+      gain_margin_db: 8.246205024120698
   simultaneous:
-    gain_margin_db: 5.608865899707924
-    gain_margin_hz: 130.58089082385453
-    phase_margin_deg: 25.151523932613316
-    phase_margin_hz: 206.30776215875966
+    gain_margin_db: 5.60886589970671
+    gain_margin_hz: 130.58089082385456
+    phase_margin_deg: 25.15152393261252
+    phase_margin_hz: 206.30776215875647
     gain_crossings:
-    - freq_hz: -42.91435960915701
-      phase_margin_deg: -51.94916938512688
-    - freq_hz: 64.05572367553829
-      phase_margin_deg: 36.89050374274754
-    - freq_hz: 206.30776215875966
-      phase_margin_deg: -25.151523932613316
-    - freq_hz: 236.85178377245066
-      phase_margin_deg: 147.9393314082917
+    - freq_hz: -42.914359609161444
+      phase_margin_deg: -51.94916938512364
+    - freq_hz: 64.05572367554743
+      phase_margin_deg: 36.890503742741316
+    - freq_hz: 206.30776215875647
+      phase_margin_deg: -25.15152393261252
+    - freq_hz: 236.85178377245222
+      phase_margin_deg: 147.93933140829142
     phase_crossings:
     - freq_hz: -130.58089082385456
-      gain_margin_db: 17.18338354964223
-    - freq_hz: 130.58089082385453
-      gain_margin_db: 5.608865899707924
+      gain_margin_db: 17.183383549641018
+    - freq_hz: 130.58089082385456
+      gain_margin_db: 5.60886589970671
   freq_range_hz:
-  - 0.0015485325334084461
+  - 0.001548532533408421
   - 224161.89167872586
 catalog_metrics:
   loop:

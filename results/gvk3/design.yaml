@@ -4,21 +4,21 @@ gyro: GVK-3
 controller:
   structure: pi_double_lag
   params:
-    K: 10.056442025225238
-    T1: 0.10143168304587073
+    K: 10.056442025225229
+    T1: 0.1014316830458711
     T2: 0.001064827731281913
   num:
-  - 1.0200418400718207
-  - 10.056442025225238
+  - 1.0200418400718234
+  - 10.056442025225229
   den:
-  - 1.1500913514503625e-7
-  - 0.00021601453787568122
-  - 0.10143168304587073
+  - 1.1500913514503667e-7
+  - 0.000216014537875682
+  - 0.1014316830458711
   - 0.0
-  implied_amplifier_gain_a_per_v: 4.677414895453599
+  implied_amplifier_gain_a_per_v: 4.677414895453595
 loop:
-  K: 10.056442025225238
-  T1: 0.10143168304587073
+  K: 10.056442025225229
+  T1: 0.1014316830458711
   T2: 0.001064827731281913
 requirements:
   bandwidth_hz: 97.0
@@ -33,49 +33,49 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 8.550217045076213
+  value: 8.550217045076211
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.677414895453599
+implied_amplifier_gain_a_per_v: 4.677414895453595
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -10.138923032484922
+  value: -10.13892303248488
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 97.0
-  value: 97.04936752020734
+  value: 97.0493675202073
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 8.0
-  value: 9.87880795211054
+  value: 9.878807952110542
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 147.9 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 52.33158444921962
+  value: 52.33158444921965
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 52.03 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 9.0
-  value: 8.550217045076213
+  value: 8.550217045076211
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 1.0347264299440142
+  value: 1.0347264299440109
   unit: dB
   met: true
   note: max |main| (loop outputs), at 44.17 Hz
@@ -89,14 +89,14 @@ checks:
 - requirement: sensitivity_peak_db
   kind: max
   limit: 7.0
-  value: 6.725550348767553
+  value: 6.725550348767552
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 243.7 Hz
 - requirement: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.138923032484922
+  value: 10.13892303248488
   unit: 1/s
   met: true
   note: -max Re p over the closed-loop poles (slowest mode)
@@ -104,128 +104,128 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 97.0
-  value: 97.04936752020734
+  value: 97.0493675202073
   unit: Hz
-  sensitivity: 0.002803691446699082
+  sensitivity: 0.00280369144681017
   sensitivity_unit: '% per Hz'
   relaxed_limit: 87.3
-  objective_change: -0.027195807032981096
+  objective_change: -0.027195807034058654
 - constraint: disk_margin_deg
   kind: min
   limit: 28.0
   value: 28.009440554576994
   unit: deg
-  sensitivity: 0.029938825529749535
+  sensitivity: 0.029938825529751675
   sensitivity_unit: '% per deg'
   relaxed_limit: 25.2
-  objective_change: -0.0838287114832987
+  objective_change: -0.0838287114833047
 metrics:
   stable: true
-  bandwidth_hz: 97.04936752020734
+  bandwidth_hz: 97.0493675202073
   bandwidth_above_range: false
-  peak_db: 1.0347264299440142
-  peak_hz: 44.174931001697644
-  gain_margin_db: 9.87880795211054
-  gain_margin_hz: 147.88802901974407
-  phase_margin_deg: 52.33158444921962
-  phase_margin_hz: 52.02984883491314
-  simultaneous_gain_margin_db: 7.037365666334404
+  peak_db: 1.0347264299440109
+  peak_hz: 44.17493049413138
+  gain_margin_db: 9.878807952110542
+  gain_margin_hz: 147.888029019744
+  phase_margin_deg: 52.33158444921965
+  phase_margin_hz: 52.02984883491311
+  simultaneous_gain_margin_db: 7.037365666334412
   simultaneous_phase_margin_deg: 28.086594712706187
   disk_margin_db: 4.42614614616194
   disk_margin_deg: 28.009440554576994
-  sensitivity_peak_db: 6.725550348767553
-  complementary_peak_db: 6.427245145679732
-  min_damping: 0.03639203490069578
-  min_decay_rate_per_s: 10.138923032484922
-  simultaneous_gain_margin_hz: 147.888029019744
-  simultaneous_phase_margin_hz: 247.3966914385649
+  sensitivity_peak_db: 6.725550348767552
+  complementary_peak_db: 6.427245145679727
+  min_damping: 0.036392034900695876
+  min_decay_rate_per_s: 10.13892303248488
+  simultaneous_gain_margin_hz: 147.88802901974407
+  simultaneous_phase_margin_hz: 247.39669143856486
   disk_margin_alpha: 0.49883102080215225
-  disk_margin_hz: 246.61735430442334
-  sensitivity_peak_hz: 243.72714417346282
-  complementary_peak_hz: 249.15652151606952
+  disk_margin_hz: 246.61735433529805
+  sensitivity_peak_hz: 243.72714363164104
+  complementary_peak_hz: 249.1565212994259
   cross_error_pct:
-    '20': 8.550217045076213
-  overshoot_pct: 16.14668274607558
-  settling_time_s: 0.03747237563878216
-  settling_time_0p1_pct_s: 0.33285736773819213
-  peak_time_s: 0.008350409224652326
+    '20': 8.550217045076211
+  overshoot_pct: 16.146682746075527
+  settling_time_s: 0.03747237563878246
+  settling_time_0p1_pct_s: 0.332857367738212
+  peak_time_s: 0.008350409178520979
   poles:
-  - re: -10.138923032484922
-    im: -0.0018129835585567588
-    freq_hz: 1.6136597440462448
-    damping: 0.9999999840127386
-  - re: -10.138923032484922
-    im: 0.0018129835585567588
-    freq_hz: 1.6136597440462448
-    damping: 0.9999999840127386
-  - re: -215.06573787538605
-    im: -340.56650243800925
-    freq_hz: 64.10582790693715
-    damping: 0.5339417084241339
-  - re: -215.06573787538605
-    im: 340.56650243800925
-    freq_hz: 64.10582790693715
-    damping: 0.5339417084241339
+  - re: -10.13892303248488
+    im: -0.0018129835791502588
+    freq_hz: 1.6136597440462388
+    damping: 0.9999999840127383
+  - re: -10.13892303248488
+    im: 0.0018129835791502588
+    freq_hz: 1.6136597440462388
+    damping: 0.9999999840127383
+  - re: -215.06573787538602
+    im: -340.56650243800857
+    freq_hz: 64.10582790693707
+    damping: 0.5339417084241347
+  - re: -215.06573787538602
+    im: 340.56650243800857
+    freq_hz: 64.10582790693707
+    damping: 0.5339417084241347
   - re: -255.5868577562144
-    im: -541.6563003619153
-    freq_hz: 95.32254313626368
-    damping: 0.4267396825856559
+    im: -541.6563003619157
+    freq_hz: 95.32254313626372
+    damping: 0.4267396825856557
   - re: -255.5868577562144
-    im: 541.6563003619153
-    freq_hz: 95.32254313626368
-    damping: 0.4267396825856559
-  - re: -1340.2200629380725
-    im: -115.74605077578364
-    freq_hz: 214.0966447864312
+    im: 541.6563003619157
+    freq_hz: 95.32254313626372
+    damping: 0.4267396825856557
+  - re: -1340.2200629380723
+    im: -115.74605077578434
+    freq_hz: 214.09664478643117
     damping: 0.9962914087715017
-  - re: -1340.2200629380725
-    im: 115.74605077578364
-    freq_hz: 214.0966447864312
+  - re: -1340.2200629380723
+    im: 115.74605077578434
+    freq_hz: 214.09664478643117
     damping: 0.9962914087715017
-  - re: -57.22650447047102
-    im: -1571.4591735961135
-    freq_hz: 250.2712774154813
-    damping: 0.03639203490069578
-  - re: -57.22650447047102
-    im: 1571.4591735961135
-    freq_hz: 250.2712774154813
-    damping: 0.03639203490069578
+  - re: -57.22650447047117
+    im: -1571.4591735961133
+    freq_hz: 250.27127741548125
+    damping: 0.036392034900695876
+  - re: -57.22650447047117
+    im: 1571.4591735961133
+    freq_hz: 250.27127741548125
+    damping: 0.036392034900695876
   loop_at_a_time:
-    gain_margin_db: 9.87880795211054
-    gain_margin_hz: 147.88802901974407
-    phase_margin_deg: 52.33158444921962
-    phase_margin_hz: 52.02984883491314
-    gain_crossings:
-    - freq_hz: 52.02984883491314
-      phase_margin_deg: 52.33158444921962
-    - freq_hz: 249.84087081577405
-      phase_margin_deg: -57.161029182899995
-    - freq_hz: 263.3194561615596
-      phase_margin_deg: -176.71363279855717
-    phase_crossings:
-    - freq_hz: 147.88802901974407
-      gain_margin_db: 9.87880795211054
-  simultaneous:
-    gain_margin_db: 7.037365666334404
+    gain_margin_db: 9.878807952110542
     gain_margin_hz: 147.888029019744
-    phase_margin_deg: 28.086594712706187
-    phase_margin_hz: 247.3966914385649
+    phase_margin_deg: 52.33158444921965
+    phase_margin_hz: 52.02984883491311
     gain_crossings:
-    - freq_hz: -44.84593839466121
-      phase_margin_deg: -54.59320839444217
-    - freq_hz: 63.80410556076473
-      phase_margin_deg: 42.35772547484095
-    - freq_hz: 247.3966914385649
+    - freq_hz: 52.02984883491311
+      phase_margin_deg: 52.33158444921965
+    - freq_hz: 249.84087081577408
+      phase_margin_deg: -57.16102918290011
+    - freq_hz: 263.3194561615595
+      phase_margin_deg: -176.71363279855694
+    phase_crossings:
+    - freq_hz: 147.888029019744
+      gain_margin_db: 9.878807952110542
+  simultaneous:
+    gain_margin_db: 7.037365666334412
+    gain_margin_hz: 147.88802901974407
+    phase_margin_deg: 28.086594712706187
+    phase_margin_hz: 247.39669143856486
+    gain_crossings:
+    - freq_hz: -44.84593839466116
+      phase_margin_deg: -54.59320839444223
+    - freq_hz: 63.80410556076466
+      phase_margin_deg: 42.357725474841004
+    - freq_hz: 247.39669143856486
       phase_margin_deg: -28.086594712706187
     - freq_hz: 276.06547181837675
-      phase_margin_deg: 146.53773062478888
+      phase_margin_deg: 146.5377306247889
     phase_crossings:
     - freq_hz: -147.88802901974404
-      gain_margin_db: 18.052162364800807
-    - freq_hz: 147.888029019744
-      gain_margin_db: 7.037365666334404
+      gain_margin_db: 18.05216236480081
+    - freq_hz: 147.88802901974407
+      gain_margin_db: 7.037365666334412
   freq_range_hz:
-  - 0.001569085105488393
+  - 0.0015690851054883876
   - 263688.6631108325
 catalog_metrics:
   loop:

@@ -4,22 +4,22 @@ gyro: GVK-6
 controller:
   structure: pi_double_lag
   params:
-    K: 4.2606539051735535
+    K: 4.260653905173481
     T1: 0.10478806239654105
-    T2: 0.0008492722371027444
+    T2: 0.0008492722371028018
   num:
-  - 0.4464656672653926
-  - 4.2606539051735535
+  - 0.446465667265385
+  - 4.260653905173481
   den:
-  - 7.55797871127194e-8
-  - 0.00017798718434634478
+  - 7.557978711272962e-8
+  - 0.0001779871843463568
   - 0.10478806239654105
   - 0.0
-  implied_amplifier_gain_a_per_v: 29.878358381301215
+  implied_amplifier_gain_a_per_v: 29.878358381300703
 loop:
-  K: 4.2606539051735535
+  K: 4.260653905173481
   T1: 0.10478806239654105
-  T2: 0.0008492722371027444
+  T2: 0.0008492722371028018
 requirements:
   bandwidth_hz: 52.0
   gain_margin_db: 10.0
@@ -33,70 +33,70 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 5.872274249229047
+  value: 5.872274249229101
   unit: '%'
-implied_amplifier_gain_a_per_v: 29.878358381301215
+implied_amplifier_gain_a_per_v: 29.878358381300703
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -10.004999999999995
+  value: -10.005000000000003
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 52.0
-  value: 52.02622950053893
+  value: 52.02622950053896
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 17.13397310464569
+  value: 17.133973104645825
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 185.9 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 61.49117494258826
+  value: 61.491174942595194
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 327.8 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 6.0
-  value: 5.872274249229047
+  value: 5.872274249229101
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.345484187567215
+  value: 0.3454841875672261
   unit: dB
   met: true
   note: max |main| (loop outputs), at 5.174 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 30.0
-  value: 30.537644567746813
+  value: 30.537644567750327
   unit: deg
   met: true
   note: balanced disk margin of the 2×2 loop, alpha = 0.5460, at 326.3 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 6.0
-  value: 5.939839797085575
+  value: 5.939839797084673
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 324.8 Hz
 - requirement: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.004999999999995
+  value: 10.005000000000003
   unit: 1/s
   met: true
   note: -max Re p over the closed-loop poles (slowest mode)
@@ -104,126 +104,126 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 52.0
-  value: 52.02622950053893
+  value: 52.02622950053896
   unit: Hz
-  sensitivity: 0.033485053564165174
+  sensitivity: 0.033485053563694585
   sensitivity_unit: '% per Hz'
   relaxed_limit: 46.8
-  objective_change: -0.17412227853365891
+  objective_change: -0.17412227853121184
 - constraint: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.004999999999995
+  value: 10.005000000000003
   unit: 1/s
-  sensitivity: 0.043639057048006503
+  sensitivity: 0.0436390570490333
   sensitivity_unit: '% per 1/s'
   relaxed_limit: 9.0
-  objective_change: -0.043639057048006503
+  objective_change: -0.0436390570490333
 metrics:
   stable: true
-  bandwidth_hz: 52.02622950053893
+  bandwidth_hz: 52.02622950053896
   bandwidth_above_range: false
-  peak_db: 0.345484187567215
-  peak_hz: 5.174097512837183
-  gain_margin_db: 17.13397310464569
-  gain_margin_hz: 185.87652893967027
-  phase_margin_deg: 61.49117494258826
-  phase_margin_hz: 327.7524447670089
-  simultaneous_gain_margin_db: 13.700850701945544
-  simultaneous_phase_margin_deg: 30.547802118120785
-  disk_margin_db: 4.865584251778328
-  disk_margin_deg: 30.537644567746813
-  sensitivity_peak_db: 5.939839797085575
-  complementary_peak_db: 5.830763050442681
-  min_damping: 0.014282042613729024
-  min_decay_rate_per_s: 10.004999999999995
-  simultaneous_gain_margin_hz: 185.87652893967027
-  simultaneous_phase_margin_hz: 326.43650402795583
-  disk_margin_alpha: 0.5459685035940749
-  disk_margin_hz: 326.3006278920232
-  sensitivity_peak_hz: 324.76451219828925
-  complementary_peak_hz: 327.62456968256737
+  peak_db: 0.3454841875672261
+  peak_hz: 5.174097346208966
+  gain_margin_db: 17.133973104645825
+  gain_margin_hz: 185.8765289396576
+  phase_margin_deg: 61.491174942595194
+  phase_margin_hz: 327.75244476701016
+  simultaneous_gain_margin_db: 13.700850701945832
+  simultaneous_phase_margin_deg: 30.54780211812431
+  disk_margin_db: 4.865584251778948
+  disk_margin_deg: 30.537644567750327
+  sensitivity_peak_db: 5.939839797084673
+  complementary_peak_db: 5.830763050441786
+  min_damping: 0.0142820426137284
+  min_decay_rate_per_s: 10.005000000000003
+  simultaneous_gain_margin_hz: 185.8765289396576
+  simultaneous_phase_margin_hz: 326.43650402795697
+  disk_margin_alpha: 0.5459685035941407
+  disk_margin_hz: 326.3006278685263
+  sensitivity_peak_hz: 324.7645122333104
+  complementary_peak_hz: 327.6245698306497
   cross_error_pct:
-    '20': 5.872274249229047
-  overshoot_pct: 4.635681492588083
-  settling_time_s: 0.09309770497148695
-  settling_time_0p1_pct_s: 0.3926345857531524
-  peak_time_s: 0.016206376742247796
+    '20': 5.872274249229101
+  overshoot_pct: 4.635681492588484
+  settling_time_s: 0.09309770497148986
+  settling_time_0p1_pct_s: 0.3926345857531589
+  peak_time_s: 0.016206376671525517
   poles:
-  - re: -10.004999999999995
-    im: -0.0024164893253236907
-    freq_hz: 1.592345252079822
+  - re: -10.005000000000003
+    im: -0.002416489331981856
+    freq_hz: 1.5923452520798231
     damping: 0.9999999708320731
-  - re: -10.004999999999995
-    im: 0.0024164893253236907
-    freq_hz: 1.592345252079822
+  - re: -10.005000000000003
+    im: 0.002416489331981856
+    freq_hz: 1.5923452520798231
     damping: 0.9999999708320731
-  - re: -291.11198041329567
-    im: -153.04725632220786
-    freq_hz: 52.3447149912766
-    damping: 0.8851306322666649
-  - re: -291.11198041329567
-    im: 153.04725632220786
-    freq_hz: 52.3447149912766
-    damping: 0.8851306322666649
-  - re: -476.7630579959835
-    im: -302.09761225968134
-    freq_hz: 89.82967527926118
-    damping: 0.8447007865471696
-  - re: -476.7630579959835
-    im: 302.09761225968134
-    freq_hz: 89.82967527926118
-    damping: 0.8447007865471696
-  - re: -1547.658627055755
-    im: -103.42535296275445
-    freq_hz: 246.8669159941041
-    damping: 0.9977745285262216
-  - re: -1547.658627055755
-    im: 103.42535296275445
-    freq_hz: 246.8669159941041
-    damping: 0.9977745285262216
-  - re: -29.418805914124203
-    im: -2059.6357384306916
-    freq_hz: 327.8346457665027
-    damping: 0.014282042613729024
-  - re: -29.418805914124203
-    im: 2059.6357384306916
-    freq_hz: 327.8346457665027
-    damping: 0.014282042613729024
+  - re: -291.11198041328356
+    im: -153.0472563222204
+    freq_hz: 52.34471499127583
+    damping: 0.885130632266641
+  - re: -291.11198041328356
+    im: 153.0472563222204
+    freq_hz: 52.34471499127583
+    damping: 0.885130632266641
+  - re: -476.76305799592814
+    im: -302.097612259679
+    freq_hz: 89.82967527925354
+    damping: 0.8447007865471433
+  - re: -476.76305799592814
+    im: 302.097612259679
+    freq_hz: 89.82967527925354
+    damping: 0.8447007865471433
+  - re: -1547.6586270556647
+    im: -103.42535296275642
+    freq_hz: 246.86691599408977
+    damping: 0.9977745285262214
+  - re: -1547.6586270556647
+    im: 103.42535296275642
+    freq_hz: 246.86691599408977
+    damping: 0.9977745285262214
+  - re: -29.418805914123027
+    im: -2059.6357384306993
+    freq_hz: 327.83464576650397
+    damping: 0.0142820426137284
+  - re: -29.418805914123027
+    im: 2059.6357384306993
+    freq_hz: 327.83464576650397
+    damping: 0.0142820426137284
   loop_at_a_time:
-    gain_margin_db: 17.13397310464569
-    gain_margin_hz: 185.87652893967027
-    phase_margin_deg: 61.49117494258826
-    phase_margin_hz: 327.7524447670089
+    gain_margin_db: 17.133973104645825
+    gain_margin_hz: 185.8765289396576
+    phase_margin_deg: 61.491174942595194
+    phase_margin_hz: 327.75244476701016
     gain_crossings:
-    - freq_hz: 33.07706640934765
-      phase_margin_deg: 67.7723707105692
-    - freq_hz: 327.7524447670089
-      phase_margin_deg: -61.49117494258826
+    - freq_hz: 33.07706640934698
+      phase_margin_deg: 67.77237071056821
+    - freq_hz: 327.75244476701016
+      phase_margin_deg: -61.491174942595194
     - freq_hz: 334.9654799319502
-      phase_margin_deg: -178.51214734684214
+      phase_margin_deg: -178.51214734684197
     phase_crossings:
-    - freq_hz: 185.87652893967027
-      gain_margin_db: 17.13397310464569
+    - freq_hz: 185.8765289396576
+      gain_margin_db: 17.133973104645825
   simultaneous:
-    gain_margin_db: 13.700850701945544
-    gain_margin_hz: 185.87652893967027
-    phase_margin_deg: 30.547802118120785
-    phase_margin_hz: 326.43650402795583
+    gain_margin_db: 13.700850701945832
+    gain_margin_hz: 185.8765289396576
+    phase_margin_deg: 30.54780211812431
+    phase_margin_hz: 326.43650402795697
     gain_crossings:
-    - freq_hz: -30.334590758820745
-      phase_margin_deg: -68.74427237399561
-    - freq_hz: 36.70078994738769
-      phase_margin_deg: 65.46904693436514
-    - freq_hz: 326.43650402795583
-      phase_margin_deg: -30.547802118120785
-    - freq_hz: 342.6943547139364
-      phase_margin_deg: 147.08993557036922
+    - freq_hz: -30.334590758820198
+      phase_margin_deg: -68.7442723739947
+    - freq_hz: 36.70078994738684
+      phase_margin_deg: 65.46904693436413
+    - freq_hz: 326.43650402795697
+      phase_margin_deg: -30.54780211812431
+    - freq_hz: 342.6943547139355
+      phase_margin_deg: 147.0899355703661
     phase_crossings:
-    - freq_hz: -185.87652893967027
-      gain_margin_db: 24.562006558612012
-    - freq_hz: 185.87652893967027
-      gain_margin_db: 13.700850701945544
+    - freq_hz: -185.87652893965756
+      gain_margin_db: 24.562006558611348
+    - freq_hz: 185.8765289396576
+      gain_margin_db: 13.700850701945832
   freq_range_hz:
   - 0.001518827044340395
   - 335063.0380882007

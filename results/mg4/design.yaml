@@ -4,22 +4,22 @@ gyro: MG-4
 controller:
   structure: pi_double_lag
   params:
-    K: 0.37392885935590214
-    T1: 0.2999999999999999
-    T2: 0.0007264280412262578
+    K: 0.6073246692118903
+    T1: 0.05300972741243095
+    T2: 0.0007326797625336298
   num:
-  - 0.1121786578067706
-  - 0.37392885935590214
+  - 0.032194115165767104
+  - 0.6073246692118903
   den:
-  - 1.5830930972394524e-7
-  - 0.0004358568247357545
-  - 0.2999999999999999
+  - 2.8456662490580915e-8
+  - 0.00007767830898502471
+  - 0.05300972741243095
   - 0.0
-  implied_amplifier_gain_a_per_v: 4.793959735332079
+  implied_amplifier_gain_a_per_v: 7.786213707844747
 loop:
-  K: 0.37392885935590214
-  T1: 0.2999999999999999
-  T2: 0.0007264280412262578
+  K: 0.6073246692118903
+  T1: 0.05300972741243095
+  T2: 0.0007326797625336298
 requirements:
   bandwidth_hz: 60.0
   gain_margin_db: 10.0
@@ -30,211 +30,211 @@ requirements:
   disk_margin_deg: 40.0
   sensitivity_peak_db: 4.5
   complementary_peak_db: 4.5
+  settling_time_s: 0.2
+  settling_band_pct: 0.1
 status: met
 objective:
   name: min_cross_error
-  value: 3.9964848709433536
+  value: 4.686314615238889
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.793959735332079
+implied_amplifier_gain_a_per_v: 7.786213707844747
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -3.378907663866396
+  value: -19.80534554449762
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.03071265639754
+  value: 108.92278919980326
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 18.544668215816568
+  value: 13.977202511939847
   unit: dB
   met: true
-  note: loop-at-a-time, minimum over phase crossovers, at 218.6 Hz
+  note: loop-at-a-time, minimum over phase crossovers, at 214.2 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 69.49616713062203
+  value: 56.95382492647258
   unit: deg
   met: true
-  note: loop-at-a-time, minimum over gain crossovers, at 38.61 Hz
+  note: loop-at-a-time, minimum over gain crossovers, at 60.38 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 5.0
-  value: 3.9964848709433536
+  value: 4.686314615238889
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.10790280575258147
+  value: 0.5925315933242956
   unit: dB
   met: true
-  note: max |main| (loop outputs), at 2.503 Hz
+  note: max |main| (loop outputs), at 40.43 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 40.0
-  value: 40.10171160176597
+  value: 40.34181444868081
   unit: deg
   met: true
-  note: balanced disk margin of the 2×2 loop, alpha = 0.7300, at 470.2 Hz
+  note: balanced disk margin of the 2×2 loop, alpha = 0.7347, at 465.4 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 4.5
-  value: 3.859706964355566
+  value: 4.490909517400224
   unit: dB
   met: true
-  note: max sigma_max of (I + L)^-1, 2×2 loop, at 467.8 Hz
+  note: max sigma_max of (I + L)^-1, 2×2 loop, at 125.2 Hz
 - requirement: complementary_peak_db
   kind: max
   limit: 4.5
-  value: 3.790753689020019
+  value: 3.726880674352973
   unit: dB
   met: true
-  note: max sigma_max of L (I + L)^-1, 2×2 loop, at 472.0 Hz
-active_constraints:
-- constraint: bandwidth_hz
-  kind: min
-  limit: 60.0
-  value: 60.03071265639754
-  unit: Hz
-  sensitivity: 0.015296111191531238
-  sensitivity_unit: '% per Hz'
-  relaxed_limit: 54.0
-  objective_change: -0.09177666714918743
-- constraint: disk_margin_deg
-  kind: min
-  limit: 40.0
-  value: 40.10171160176597
-  unit: deg
-  sensitivity: 0.008358958527310646
-  sensitivity_unit: '% per deg'
-  relaxed_limit: 36.0
-  objective_change: -0.033435834109242585
-- constraint: search.T1
+  note: max sigma_max of L (I + L)^-1, 2×2 loop, at 468.5 Hz
+- requirement: settling_time_s
   kind: max
-  limit: 0.3
-  value: 0.2999999999999999
+  limit: 0.2
+  value: 0.19989999997819652
   unit: s
-  sensitivity: -0.09255700079366046
-  sensitivity_unit: '% per unit relative change'
-  relaxed_limit: 0.33
-  objective_change: -0.008821624387792824
+  met: true
+  note: main-channel unit step (loop outputs) to ±0.1000 %
+active_constraints:
+- constraint: sensitivity_peak_db
+  kind: max
+  limit: 4.5
+  value: 4.490909517400224
+  unit: dB
+  sensitivity: -0.042722284458614784
+  sensitivity_unit: '% per dB'
+  relaxed_limit: 4.95
+  objective_change: -0.019225028006376654
+- constraint: settling_time_s
+  kind: max
+  limit: 0.2
+  value: 0.19989999997819652
+  unit: s
+  sensitivity: -2.970616857946777
+  sensitivity_unit: '% per s'
+  relaxed_limit: 0.22000000000000003
+  objective_change: -0.05941233715893555
 metrics:
   stable: true
-  bandwidth_hz: 60.03071265639754
+  bandwidth_hz: 108.92278919980326
   bandwidth_above_range: false
-  peak_db: 0.10790280575258147
-  peak_hz: 2.5028741531519154
-  gain_margin_db: 18.544668215816568
-  gain_margin_hz: 218.5613499421525
-  phase_margin_deg: 69.49616713062203
-  phase_margin_hz: 38.610120730063734
-  simultaneous_gain_margin_db: 15.504556725654774
-  simultaneous_phase_margin_deg: 40.1053250118884
-  disk_margin_db: 6.646692409683689
-  disk_margin_deg: 40.10171160176597
-  sensitivity_peak_db: 3.859706964355566
-  complementary_peak_db: 3.790753689020019
-  min_damping: 0.010115869005366084
-  min_decay_rate_per_s: 3.378907663866396
-  simultaneous_gain_margin_hz: 218.56134994215242
-  simultaneous_phase_margin_hz: 470.2813213909055
-  disk_margin_alpha: 0.7299514898230917
-  disk_margin_hz: 470.2032905611218
-  sensitivity_peak_hz: 467.8405375703034
-  complementary_peak_hz: 471.99380226753715
+  peak_db: 0.5925315933242956
+  peak_hz: 40.42678760761271
+  gain_margin_db: 13.977202511939847
+  gain_margin_hz: 214.1996511406211
+  phase_margin_deg: 56.95382492647258
+  phase_margin_hz: 60.37651417008898
+  simultaneous_gain_margin_db: 11.161276325076043
+  simultaneous_phase_margin_deg: 40.352414285284
+  disk_margin_db: 6.69436314127431
+  disk_margin_deg: 40.34181444868081
+  sensitivity_peak_db: 4.490909517400224
+  complementary_peak_db: 3.726880674352973
+  min_damping: 0.01715911191444734
+  min_decay_rate_per_s: 19.80534554449762
+  simultaneous_gain_margin_hz: 214.1996511406211
+  simultaneous_phase_margin_hz: 465.65597224807493
+  disk_margin_alpha: 0.7347039328596787
+  disk_margin_hz: 465.4268617928207
+  sensitivity_peak_hz: 125.20694833650604
+  complementary_peak_hz: 468.53114027077726
   cross_error_pct:
-    '20': 3.9964848709433536
-  overshoot_pct: 1.6774265860977193
-  settling_time_s: 0.009063099013073728
-  settling_time_0p1_pct_s: 0.7780825046295877
-  peak_time_s: 0.015041565719522506
+    '20': 4.686314615238889
+  overshoot_pct: 12.37470435799013
+  settling_time_s: 0.04849957212900526
+  settling_time_0p1_pct_s: 0.19989999997819652
+  peak_time_s: 0.007098556627943678
   poles:
-  - re: -3.378907663866396
-    im: -0.000052749943871489464
-    freq_hz: 0.5377698570209579
-    damping: 0.99999999987814
-  - re: -3.378907663866396
-    im: 0.000052749943871489464
-    freq_hz: 0.5377698570209579
-    damping: 0.99999999987814
-  - re: -360.49382536344876
-    im: -193.58735927280657
-    freq_hz: 65.12371806644592
-    damping: 0.8810058142282373
-  - re: -360.49382536344876
-    im: 193.58735927280657
-    freq_hz: 65.12371806644592
-    damping: 0.8810058142282373
-  - re: -532.5215816054443
-    im: -335.4510121181002
-    freq_hz: 100.16734900016118
-    damping: 0.8461184493909709
-  - re: -532.5215816054443
-    im: 335.4510121181002
-    freq_hz: 100.16734900016118
-    damping: 0.8461184493909709
-  - re: -1826.7935931950317
-    im: -108.31569262355953
-    freq_hz: 291.25385553207917
-    damping: 0.9982468037528567
-  - re: -1826.7935931950317
-    im: 108.31569262355953
-    freq_hz: 291.25385553207917
-    damping: 0.9982468037528567
-  - re: -30.00977521300808
-    im: -2966.451987028287
-    freq_hz: 472.14965552571687
-    damping: 0.010115869005366084
-  - re: -30.00977521300808
-    im: 2966.451987028287
-    freq_hz: 472.14965552571687
-    damping: 0.010115869005366084
+  - re: -19.80534554449762
+    im: -0.006853097706713562
+    freq_hz: 3.152118831754033
+    damping: 0.9999999401341759
+  - re: -19.80534554449762
+    im: 0.006853097706713562
+    freq_hz: 3.152118831754033
+    damping: 0.9999999401341759
+  - re: -336.3141874386078
+    im: -407.0861437819182
+    freq_hz: 84.04019416409056
+    damping: 0.636910301019506
+  - re: -336.3141874386078
+    im: 407.0861437819182
+    freq_hz: 84.04019416409056
+    damping: 0.636910301019506
+  - re: -410.14067105719556
+    im: -594.587494330561
+    freq_hz: 114.96118144956523
+    damping: 0.5678083187620772
+  - re: -410.14067105719556
+    im: 594.587494330561
+    freq_hz: 114.96118144956523
+    damping: 0.5678083187620772
+  - re: -1912.8822634475798
+    im: -133.79231893331553
+    freq_hz: 305.1884299559016
+    damping: 0.9975629411130903
+  - re: -1912.8822634475798
+    im: 133.79231893331553
+    freq_hz: 305.1884299559016
+    damping: 0.9975629411130903
+  - re: -50.56306318480598
+    im: -2946.284115286961
+    freq_hz: 468.98472857176966
+    damping: 0.01715911191444734
+  - re: -50.56306318480598
+    im: 2946.284115286961
+    freq_hz: 468.98472857176966
+    damping: 0.01715911191444734
   loop_at_a_time:
-    gain_margin_db: 18.544668215816568
-    gain_margin_hz: 218.5613499421525
-    phase_margin_deg: 69.49616713062203
-    phase_margin_hz: 38.610120730063734
+    gain_margin_db: 13.977202511939847
+    gain_margin_hz: 214.1996511406211
+    phase_margin_deg: 56.95382492647258
+    phase_margin_hz: 60.37651417008898
     gain_crossings:
-    - freq_hz: 38.610120730063734
-      phase_margin_deg: 69.49616713062203
-    - freq_hz: 472.06065647158596
-      phase_margin_deg: -80.54106467663763
-    - freq_hz: 477.4149291646407
-      phase_margin_deg: -178.9063964033627
+    - freq_hz: 60.37651417008898
+      phase_margin_deg: 56.95382492647258
+    - freq_hz: 468.71865774969933
+      phase_margin_deg: -81.27439705310348
+    - freq_hz: 477.33674948888626
+      phase_margin_deg: -178.21318206619355
     phase_crossings:
-    - freq_hz: 218.5613499421525
-      gain_margin_db: 18.544668215816568
+    - freq_hz: 214.1996511406211
+      gain_margin_db: 13.977202511939847
   simultaneous:
-    gain_margin_db: 15.504556725654774
-    gain_margin_hz: 218.56134994215242
-    phase_margin_deg: 40.1053250118884
-    phase_margin_hz: 470.2813213909055
+    gain_margin_db: 11.161276325076043
+    gain_margin_hz: 214.1996511406211
+    phase_margin_deg: 40.352414285284
+    phase_margin_hz: 465.65597224807493
     gain_crossings:
-    - freq_hz: -35.93531775661431
-      phase_margin_deg: -70.52488893288296
-    - freq_hz: 41.96210705599673
-      phase_margin_deg: 67.59090314460794
-    - freq_hz: 470.2813213909055
-      phase_margin_deg: -40.1053250118884
-    - freq_hz: 484.1167202229387
-      phase_margin_deg: 138.63655050590614
+    - freq_hz: -54.49567296675739
+      phase_margin_deg: -58.679791169024156
+    - freq_hz: 68.4936523588527
+      phase_margin_deg: 52.488414042582576
+    - freq_hz: 465.65597224807493
+      phase_margin_deg: -40.352414285284
+    - freq_hz: 487.89732362887986
+      phase_margin_deg: 137.64687085840328
     phase_crossings:
-    - freq_hz: -218.56134994215245
-      gain_margin_db: 24.094310484406854
-    - freq_hz: 218.56134994215242
-      gain_margin_db: 15.504556725654774
+    - freq_hz: -214.19965114062106
+      gain_margin_db: 19.551317414123503
+    - freq_hz: 214.1996511406211
+      gain_margin_db: 11.161276325076043
   freq_range_hz:
-  - 0.0005305164769729847
+  - 0.003002372410890251
   - 477464.829275686
 catalog_metrics:
   loop:
@@ -351,9 +351,9 @@ catalog_metrics:
     - 0.010610329539459692
     - 477464.829275686
 search_record:
-  convex_solves: 117
+  convex_solves: 90
   clarabel_iterations: 0
   outer_iterations: 11
-  evaluations: 673
+  evaluations: 651
   grid_refinements: 0
   grid_points: 385

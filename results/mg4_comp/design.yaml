@@ -4,43 +4,43 @@ gyro: MG-4
 controller:
   structure: pi_double_lag
   params:
-    K: 0.37392885935590214
-    T1: 0.2999999999999999
-    T2: 0.0007264280412262578
+    K: 0.6073246692118902
+    T1: 0.05300972741243036
+    T2: 0.0007326797625336298
   num:
-  - 0.1121786578067706
-  - 0.37392885935590214
+  - 0.032194115165766736
+  - 0.6073246692118902
   den:
-  - 1.5830930972394524e-7
-  - 0.0004358568247357545
-  - 0.2999999999999999
+  - 2.8456662490580598e-8
+  - 0.00007767830898502384
+  - 0.05300972741243036
   - 0.0
-  implied_amplifier_gain_a_per_v: 4.793959735332079
+  implied_amplifier_gain_a_per_v: 7.786213707844746
 loop:
-  K: 0.37392885935590214
-  T1: 0.2999999999999999
-  T2: 0.0007264280412262578
+  K: 0.6073246692118902
+  T1: 0.05300972741243036
+  T2: 0.0007326797625336298
 compensator:
   num:
-  - -2.661082574905619e-7
-  - 0.0003380374191535674
-  - -0.000025094180822316458
+  - -5.123064386694982e-7
+  - 0.00034828145322776606
+  - -0.00014406497746691834
   den:
-  - 2.7052285038409658e-6
-  - 0.003289515772171318
+  - 2.7427756847640824e-7
+  - 0.0010474303193557235
   - 1.0
 compensator_discrete:
   method: tustin
   sample_rate_hz: 10000.0
   form: C(z) = (b0 + b1 z^-1 + ...)/(1 + a1 z^-1 + ...); y[k] = sum b_i x[k-i] - sum_{i>=1} a_i y[k-i]
   b:
-  - -0.08676487599557282
-  - 0.18529893256872898
-  - -0.0985341439422228
+  - -1.503551884418078
+  - 3.1129120676251705
+  - -1.6093645600984245
   a:
   - 1.0
-  - -1.8819890430119577
-  - 0.8854706895042662
+  - -1.6513949533557748
+  - 0.6817763229922306
 requirements:
   bandwidth_hz: 60.0
   gain_margin_db: 10.0
@@ -51,231 +51,231 @@ requirements:
   disk_margin_deg: 40.0
   sensitivity_peak_db: 4.5
   complementary_peak_db: 4.5
+  settling_time_s: 0.2
+  settling_band_pct: 0.1
   cross_error_band_hz:
   - 0.1
   - 20.0
 status: met
 objective:
   name: min_cross_error
-  value: 3.9964848709433536
+  value: 4.686314615238892
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.793959735332079
+implied_amplifier_gain_a_per_v: 7.786213707844746
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -3.378907663866396
+  value: -19.805345544497865
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.7660885217627
+  value: 112.81640348216654
   unit: Hz
   met: true
   note: -3 dB of the main channel (compensated outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 18.544668215816568
+  value: 13.977202511939842
   unit: dB
   met: true
-  note: loop-at-a-time, minimum over phase crossovers, at 218.6 Hz
+  note: loop-at-a-time, minimum over phase crossovers, at 214.2 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 69.49616713062203
+  value: 56.95382492647252
   unit: deg
   met: true
-  note: loop-at-a-time, minimum over gain crossovers, at 38.61 Hz
+  note: loop-at-a-time, minimum over gain crossovers, at 60.38 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 0.2
-  value: 0.002492089652695097
+  value: 0.014422919805586546
   unit: '%'
   met: true
-  note: worst over [0.1, 20] Hz, at 13.26 Hz (compensated outputs)
+  note: worst over [0.1, 20] Hz, at 9.340 Hz (compensated outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.1076626727691869
+  value: 0.5742800247584133
   unit: dB
   met: true
-  note: max |main| (compensated outputs), at 2.472 Hz
+  note: max |main| (compensated outputs), at 42.44 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 40.0
-  value: 40.10171160176597
+  value: 40.34181444868081
   unit: deg
   met: true
-  note: balanced disk margin of the 2×2 loop, alpha = 0.7300, at 470.2 Hz
+  note: balanced disk margin of the 2×2 loop, alpha = 0.7347, at 465.4 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 4.5
-  value: 3.859706964355566
+  value: 4.490909517400224
   unit: dB
   met: true
-  note: max sigma_max of (I + L)^-1, 2×2 loop, at 467.8 Hz
+  note: max sigma_max of (I + L)^-1, 2×2 loop, at 125.2 Hz
 - requirement: complementary_peak_db
   kind: max
   limit: 4.5
-  value: 3.790753689020019
+  value: 3.7268806743529708
   unit: dB
   met: true
-  note: max sigma_max of L (I + L)^-1, 2×2 loop, at 472.0 Hz
-active_constraints:
-- constraint: bandwidth_hz
-  kind: min
-  limit: 60.0
-  value: 60.7660885217627
-  unit: Hz
-  sensitivity: 0.015296111191531238
-  sensitivity_unit: '% per Hz'
-  relaxed_limit: 54.0
-  objective_change: -0.09177666714918743
-- constraint: disk_margin_deg
-  kind: min
-  limit: 40.0
-  value: 40.10171160176597
-  unit: deg
-  sensitivity: 0.008358958527310646
-  sensitivity_unit: '% per deg'
-  relaxed_limit: 36.0
-  objective_change: -0.033435834109242585
-- constraint: search.T1
+  note: max sigma_max of L (I + L)^-1, 2×2 loop, at 468.5 Hz
+- requirement: settling_time_s
   kind: max
-  limit: 0.3
-  value: 0.2999999999999999
+  limit: 0.2
+  value: 0.19990687724028344
   unit: s
-  sensitivity: -0.09255700079366046
-  sensitivity_unit: '% per unit relative change'
-  relaxed_limit: 0.33
-  objective_change: -0.008821624387792824
+  met: true
+  note: main-channel unit step (compensated outputs) to ±0.1000 %
+active_constraints:
+- constraint: sensitivity_peak_db
+  kind: max
+  limit: 4.5
+  value: 4.490909517400224
+  unit: dB
+  sensitivity: -0.04272228446488022
+  sensitivity_unit: '% per dB'
+  relaxed_limit: 4.95
+  objective_change: -0.019225028009196097
+- constraint: settling_time_s
+  kind: max
+  limit: 0.2
+  value: 0.19990687724028344
+  unit: s
+  sensitivity: -2.970616857978975
+  sensitivity_unit: '% per s'
+  relaxed_limit: 0.22000000000000003
+  objective_change: -0.05941233715957951
 metrics:
   stable: true
-  bandwidth_hz: 60.7660885217627
+  bandwidth_hz: 112.81640348216654
   bandwidth_above_range: false
-  peak_db: 0.1076626727691869
-  peak_hz: 2.4717345920929312
-  gain_margin_db: 18.544668215816568
-  gain_margin_hz: 218.5613499421525
-  phase_margin_deg: 69.49616713062203
-  phase_margin_hz: 38.610120730063734
-  simultaneous_gain_margin_db: 15.504556725654774
-  simultaneous_phase_margin_deg: 40.1053250118884
-  disk_margin_db: 6.646692409683689
-  disk_margin_deg: 40.10171160176597
-  sensitivity_peak_db: 3.859706964355566
-  complementary_peak_db: 3.790753689020019
-  min_damping: 0.010115869005366084
-  min_decay_rate_per_s: 3.378907663866396
-  simultaneous_gain_margin_hz: 218.56134994215242
-  simultaneous_phase_margin_hz: 470.2813213909055
-  disk_margin_alpha: 0.7299514898230917
-  disk_margin_hz: 470.2032905611218
-  sensitivity_peak_hz: 467.8405375703034
-  complementary_peak_hz: 471.99380226753715
+  peak_db: 0.5742800247584133
+  peak_hz: 42.439382936962225
+  gain_margin_db: 13.977202511939842
+  gain_margin_hz: 214.19965114062103
+  phase_margin_deg: 56.95382492647252
+  phase_margin_hz: 60.37651417008896
+  simultaneous_gain_margin_db: 11.161276325076042
+  simultaneous_phase_margin_deg: 40.352414285284
+  disk_margin_db: 6.69436314127431
+  disk_margin_deg: 40.34181444868081
+  sensitivity_peak_db: 4.490909517400224
+  complementary_peak_db: 3.7268806743529708
+  min_damping: 0.017159111914447498
+  min_decay_rate_per_s: 19.805345544497865
+  simultaneous_gain_margin_hz: 214.19965114062103
+  simultaneous_phase_margin_hz: 465.6559722480749
+  disk_margin_alpha: 0.7347039328596788
+  disk_margin_hz: 465.4268622192452
+  sensitivity_peak_hz: 125.20694807024957
+  complementary_peak_hz: 468.5311401943302
   cross_error_pct:
-    '20': 0.00247512986662363
-  overshoot_pct: 1.5194111318289405
-  settling_time_s: 0.00899359136853483
-  settling_time_0p1_pct_s: 0.7780833069084213
-  peak_time_s: 0.015036727767753439
+    '20': 0.01440385401189278
+  overshoot_pct: 12.911665818792573
+  settling_time_s: 0.04870827632249447
+  settling_time_0p1_pct_s: 0.19990687724028344
+  peak_time_s: 0.006888872187772863
   loop_cross_error_pct:
-    '20': 3.9964848709433536
-  loop_bandwidth_hz: 60.03071265639754
-  loop_peak_db: 0.10790280575258147
-  loop_peak_hz: 2.5028741531519154
-  loop_overshoot_pct: 1.6774265860977193
-  loop_settling_time_s: 0.009063099013073728
-  loop_settling_time_0p1_pct_s: 0.7780825046295877
+    '20': 4.686314615238892
+  loop_bandwidth_hz: 108.92278919980326
+  loop_peak_db: 0.5925315933243009
+  loop_peak_hz: 40.42678807453091
+  loop_overshoot_pct: 12.374704357990197
+  loop_settling_time_s: 0.04849957212900602
+  loop_settling_time_0p1_pct_s: 0.1998999999781944
   poles:
-  - re: -3.378907663866396
-    im: -0.000052749943871489464
-    freq_hz: 0.5377698570209579
-    damping: 0.99999999987814
-  - re: -3.378907663866396
-    im: 0.000052749943871489464
-    freq_hz: 0.5377698570209579
-    damping: 0.99999999987814
-  - re: -360.49382536344876
-    im: -193.58735927280657
-    freq_hz: 65.12371806644592
-    damping: 0.8810058142282373
-  - re: -360.49382536344876
-    im: 193.58735927280657
-    freq_hz: 65.12371806644592
-    damping: 0.8810058142282373
-  - re: -532.5215816054443
-    im: -335.4510121181002
-    freq_hz: 100.16734900016118
-    damping: 0.8461184493909709
-  - re: -532.5215816054443
-    im: 335.4510121181002
-    freq_hz: 100.16734900016118
-    damping: 0.8461184493909709
-  - re: -1826.7935931950317
-    im: -108.31569262355953
-    freq_hz: 291.25385553207917
-    damping: 0.9982468037528567
-  - re: -1826.7935931950317
-    im: 108.31569262355953
-    freq_hz: 291.25385553207917
-    damping: 0.9982468037528567
-  - re: -30.00977521300808
-    im: -2966.451987028287
-    freq_hz: 472.14965552571687
-    damping: 0.010115869005366084
-  - re: -30.00977521300808
-    im: 2966.451987028287
-    freq_hz: 472.14965552571687
-    damping: 0.010115869005366084
+  - re: -19.805345544497865
+    im: -0.00685309769269534
+    freq_hz: 3.152118831754071
+    damping: 0.9999999401341763
+  - re: -19.805345544497865
+    im: 0.00685309769269534
+    freq_hz: 3.152118831754071
+    damping: 0.9999999401341763
+  - re: -336.31418743860786
+    im: -407.0861437819186
+    freq_hz: 84.04019416409062
+    damping: 0.6369103010195056
+  - re: -336.31418743860786
+    im: 407.0861437819186
+    freq_hz: 84.04019416409062
+    damping: 0.6369103010195056
+  - re: -410.1406710571966
+    im: -594.5874943305586
+    freq_hz: 114.96118144956499
+    damping: 0.5678083187620797
+  - re: -410.1406710571966
+    im: 594.5874943305586
+    freq_hz: 114.96118144956499
+    damping: 0.5678083187620797
+  - re: -1912.8822634475773
+    im: -133.79231893330095
+    freq_hz: 305.18842995590103
+    damping: 0.9975629411130907
+  - re: -1912.8822634475773
+    im: 133.79231893330095
+    freq_hz: 305.18842995590103
+    damping: 0.9975629411130907
+  - re: -50.56306318480645
+    im: -2946.284115286961
+    freq_hz: 468.98472857176966
+    damping: 0.017159111914447498
+  - re: -50.56306318480645
+    im: 2946.284115286961
+    freq_hz: 468.98472857176966
+    damping: 0.017159111914447498
   loop_at_a_time:
-    gain_margin_db: 18.544668215816568
-    gain_margin_hz: 218.5613499421525
-    phase_margin_deg: 69.49616713062203
-    phase_margin_hz: 38.610120730063734
+    gain_margin_db: 13.977202511939842
+    gain_margin_hz: 214.19965114062103
+    phase_margin_deg: 56.95382492647252
+    phase_margin_hz: 60.37651417008896
     gain_crossings:
-    - freq_hz: 38.610120730063734
-      phase_margin_deg: 69.49616713062203
-    - freq_hz: 472.06065647158596
-      phase_margin_deg: -80.54106467663763
-    - freq_hz: 477.4149291646407
-      phase_margin_deg: -178.9063964033627
+    - freq_hz: 60.37651417008896
+      phase_margin_deg: 56.95382492647252
+    - freq_hz: 468.7186577496994
+      phase_margin_deg: -81.27439705310348
+    - freq_hz: 477.3367494888862
+      phase_margin_deg: -178.21318206619296
     phase_crossings:
-    - freq_hz: 218.5613499421525
-      gain_margin_db: 18.544668215816568
+    - freq_hz: 214.19965114062103
+      gain_margin_db: 13.977202511939842
   simultaneous:
-    gain_margin_db: 15.504556725654774
-    gain_margin_hz: 218.56134994215242
-    phase_margin_deg: 40.1053250118884
-    phase_margin_hz: 470.2813213909055
+    gain_margin_db: 11.161276325076042
+    gain_margin_hz: 214.19965114062103
+    phase_margin_deg: 40.352414285284
+    phase_margin_hz: 465.6559722480749
     gain_crossings:
-    - freq_hz: -35.93531775661431
-      phase_margin_deg: -70.52488893288296
-    - freq_hz: 41.96210705599673
-      phase_margin_deg: 67.59090314460794
-    - freq_hz: 470.2813213909055
-      phase_margin_deg: -40.1053250118884
-    - freq_hz: 484.1167202229387
-      phase_margin_deg: 138.63655050590614
+    - freq_hz: -54.49567296675738
+      phase_margin_deg: -58.679791169024156
+    - freq_hz: 68.49365235885271
+      phase_margin_deg: 52.48841404258252
+    - freq_hz: 465.6559722480749
+      phase_margin_deg: -40.352414285284
+    - freq_hz: 487.8973236288799
+      phase_margin_deg: 137.64687085840328
     phase_crossings:
-    - freq_hz: -218.56134994215245
-      gain_margin_db: 24.094310484406854
-    - freq_hz: 218.56134994215242
-      gain_margin_db: 15.504556725654774
+    - freq_hz: -214.19965114062103
+      gain_margin_db: 19.5513174141235
+    - freq_hz: 214.19965114062103
+      gain_margin_db: 11.161276325076042
   freq_range_hz:
-  - 0.0005305164769729847
+  - 0.003002372410890284
   - 477464.829275686
 band_cross_error:
   band_hz:
   - 0.1
   - 20.0
-  loop_worst_pct: 3.9964848709433536
+  loop_worst_pct: 4.686314615238892
   loop_worst_at_hz: 20.0
-  compensated_worst_pct: 0.002492089652695097
-  compensated_worst_at_hz: 13.255301186655455
+  compensated_worst_pct: 0.014422919805586546
+  compensated_worst_at_hz: 9.340016646060244
 catalog_metrics:
   loop:
     K: 0.312
@@ -391,9 +391,9 @@ catalog_metrics:
     - 0.010610329539459692
     - 477464.829275686
 search_record:
-  convex_solves: 138
+  convex_solves: 178
   clarabel_iterations: 0
   outer_iterations: 11
-  evaluations: 672
+  evaluations: 859
   grid_refinements: 0
   grid_points: 385

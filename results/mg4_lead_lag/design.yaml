@@ -4,21 +4,21 @@ gyro: MG-4
 controller:
   structure: pi_lead_lag
   params:
-    K: 0.3739455431220021
-    T1: 0.3
-    T2: 0.0007326797625336298
-    T3: 1.006018508219265e-7
-    T4: 0.0007201299055448875
+    K: 0.36007865989071547
+    T1: 0.04631751320828368
+    T2: 0.0006697938253946078
+    T3: 1.5964827135516441e-6
+    T4: 0.0007835313055300894
   num:
-  - 1.128588412340518e-8
-  - 0.11218370055621436
-  - 0.3739455431220021
+  - 2.6626055816027333e-8
+  - 0.016678522944865333
+  - 0.36007865989071547
   den:
-  - 1.5828738245639803e-7
-  - 0.00043584290042355514
-  - 0.3
+  - 2.4307636139014625e-8
+  - 0.00006731440594753527
+  - 0.04631751320828368
   - 0.0
-  implied_amplifier_gain_a_per_v: 4.794173629769258
+  implied_amplifier_gain_a_per_v: 4.6163930755219935
 requirements:
   bandwidth_hz: 60.0
   gain_margin_db: 10.0
@@ -29,212 +29,221 @@ requirements:
   disk_margin_deg: 40.0
   sensitivity_peak_db: 4.5
   complementary_peak_db: 4.5
+  settling_time_s: 0.2
+  settling_band_pct: 0.1
 status: met
 objective:
   name: min_cross_error
-  value: 3.9964666654458867
+  value: 4.591444122807497
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.794173629769258
+implied_amplifier_gain_a_per_v: 4.6163930755219935
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -3.378905597580293
+  value: -23.88486632858172
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.03071608534882
+  value: 60.030453091695136
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 18.546617457301235
+  value: 18.7757701333135
   unit: dB
   met: true
-  note: loop-at-a-time, minimum over phase crossovers, at 218.6 Hz
+  note: loop-at-a-time, minimum over phase crossovers, at 216.7 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 69.49745927792215
+  value: 65.67334674794951
   unit: deg
   met: true
-  note: loop-at-a-time, minimum over gain crossovers, at 38.61 Hz
+  note: loop-at-a-time, minimum over gain crossovers, at 37.39 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 5.0
-  value: 3.9964666654458867
+  value: 4.591444122807497
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.10789745148532134
+  value: 0.665146258518205
   unit: dB
   met: true
-  note: max |main| (loop outputs), at 2.503 Hz
+  note: max |main| (loop outputs), at 9.372 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 40.0
-  value: 40.08049753483894
+  value: 40.002130528105475
   unit: deg
   met: true
-  note: balanced disk margin of the 2×2 loop, alpha = 0.7295, at 470.2 Hz
+  note: balanced disk margin of the 2×2 loop, alpha = 0.7280, at 470.5 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 4.5
-  value: 3.8634958640330703
+  value: 3.8755268120033577
   unit: dB
   met: true
-  note: max sigma_max of (I + L)^-1, 2×2 loop, at 467.8 Hz
+  note: max sigma_max of (I + L)^-1, 2×2 loop, at 468.2 Hz
 - requirement: complementary_peak_db
   kind: max
   limit: 4.5
-  value: 3.7945876659630873
+  value: 3.8102514572887918
   unit: dB
   met: true
-  note: max sigma_max of L (I + L)^-1, 2×2 loop, at 472.0 Hz
+  note: max sigma_max of L (I + L)^-1, 2×2 loop, at 472.2 Hz
+- requirement: settling_time_s
+  kind: max
+  limit: 0.2
+  value: 0.1999000000000075
+  unit: s
+  met: true
+  note: main-channel unit step (loop outputs) to ±0.1000 %
 active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.03071608534882
+  value: 60.030453091695136
   unit: Hz
-  sensitivity: 0.01529587118016892
+  sensitivity: 0.010970209339077521
   sensitivity_unit: '% per Hz'
   relaxed_limit: 54.0
-  objective_change: -0.09177522708101352
+  objective_change: -0.06582125603446512
 - constraint: disk_margin_deg
   kind: min
   limit: 40.0
-  value: 40.08049753483894
+  value: 40.002130528105475
   unit: deg
-  sensitivity: 0.008516191281649306
+  sensitivity: 0.012404283005242772
   sensitivity_unit: '% per deg'
   relaxed_limit: 36.0
-  objective_change: -0.03406476512659722
-- constraint: search.T1
+  objective_change: -0.04961713202097109
+- constraint: settling_time_s
   kind: max
-  limit: 0.3
-  value: 0.3
+  limit: 0.2
+  value: 0.1999000000000075
   unit: s
-  sensitivity: -0.09254272488892602
-  sensitivity_unit: '% per unit relative change'
-  relaxed_limit: 0.33
-  objective_change: -0.008820263748745715
+  sensitivity: -5.177785954061893
+  sensitivity_unit: '% per s'
+  relaxed_limit: 0.22000000000000003
+  objective_change: -0.10355571908123787
 metrics:
   stable: true
-  bandwidth_hz: 60.03071608534882
+  bandwidth_hz: 60.030453091695136
   bandwidth_above_range: false
-  peak_db: 0.10789745148532134
-  peak_hz: 2.5028071013087607
-  gain_margin_db: 18.546617457301235
-  gain_margin_hz: 218.60678485860637
-  phase_margin_deg: 69.49745927792215
-  phase_margin_hz: 38.61174852523656
-  simultaneous_gain_margin_db: 15.505975268501192
-  simultaneous_phase_margin_deg: 40.08410674865189
-  disk_margin_db: 6.642488609795933
-  disk_margin_deg: 40.08049753483894
-  sensitivity_peak_db: 3.8634958640330703
-  complementary_peak_db: 3.7945876659630873
-  min_damping: 0.010113087847129453
-  min_decay_rate_per_s: 3.378905597580293
-  simultaneous_gain_margin_hz: 218.6067848586064
-  simultaneous_phase_margin_hz: 470.28029873455523
-  disk_margin_alpha: 0.7295319421414851
-  disk_margin_hz: 470.20233181146335
-  sensitivity_peak_hz: 467.84243348940703
-  complementary_peak_hz: 471.99127027306633
+  peak_db: 0.665146258518205
+  peak_hz: 9.37181156185386
+  gain_margin_db: 18.7757701333135
+  gain_margin_hz: 216.70106218075475
+  phase_margin_deg: 65.67334674794951
+  phase_margin_hz: 37.38886105548678
+  simultaneous_gain_margin_db: 15.748587333175333
+  simultaneous_phase_margin_deg: 40.00537314304813
+  disk_margin_db: 6.626970671904812
+  disk_margin_deg: 40.002130528105475
+  sensitivity_peak_db: 3.8755268120033577
+  complementary_peak_db: 3.8102514572887918
+  min_damping: 0.009718150740825743
+  min_decay_rate_per_s: 23.88486632858172
+  simultaneous_gain_margin_hz: 216.70106218075475
+  simultaneous_phase_margin_hz: 470.53839183363516
+  disk_margin_alpha: 0.7279825795699035
+  disk_margin_hz: 470.4674029770499
+  sensitivity_peak_hz: 468.21022266112203
+  complementary_peak_hz: 472.18108945216727
   cross_error_pct:
-    '20': 3.9964666654458867
-  overshoot_pct: 1.6772664844843082
-  settling_time_s: 0.009063041347729516
-  settling_time_0p1_pct_s: 0.778069378925059
-  peak_time_s: 0.01504173121873401
+    '20': 4.591444122807497
+  overshoot_pct: 8.275512038587161
+  settling_time_s: 0.07451312096375147
+  settling_time_0p1_pct_s: 0.1999000000000075
+  peak_time_s: 0.015030286480533813
   poles:
-  - re: -3.378905597580293
-    im: -0.000052747479914092416
-    freq_hz: 0.5377695281613047
-    damping: 0.9999999998781512
-  - re: -3.378905597580293
-    im: 0.000052747479914092416
-    freq_hz: 0.5377695281613047
-    damping: 0.9999999998781512
-  - re: -360.50602467445447
-    im: -193.58058979860397
-    freq_hz: 65.12491891550349
-    damping: 0.8810193823932632
-  - re: -360.50602467445447
-    im: 193.58058979860397
-    freq_hz: 65.12491891550349
-    damping: 0.8810193823932632
-  - re: -532.5577464703476
-    im: -335.4331411839823
-    freq_hz: 100.1707032832892
-    damping: 0.84614757663158
-  - re: -532.5577464703476
-    im: 335.4331411839823
-    freq_hz: 100.1707032832892
-    damping: 0.84614757663158
-  - re: -1827.047075250723
-    im: -108.2882035424791
-    freq_hz: 291.2938688509506
-    damping: 0.9982481760937129
-  - re: -1827.047075250723
-    im: 108.2882035424791
-    freq_hz: 291.2938688509506
-    damping: 0.9982481760937129
-  - re: -30.001358036544236
-    im: -2966.43559940964
-    freq_hz: 472.1470339389067
-    damping: 0.010113087847129453
-  - re: -30.001358036544236
-    im: 2966.43559940964
-    freq_hz: 472.1470339389067
-    damping: 0.010113087847129453
+  - re: -23.88486632858172
+    im: -0.02252171760303923
+    freq_hz: 3.8013962312188885
+    damping: 0.9999995554433595
+  - re: -23.88486632858172
+    im: 0.02252171760303923
+    freq_hz: 3.8013962312188885
+    damping: 0.9999995554433595
+  - re: -337.3569212625684
+    im: -151.29719650610045
+    freq_hz: 58.844413305021206
+    damping: 0.9124404270442362
+  - re: -337.3569212625684
+    im: 151.29719650610045
+    freq_hz: 58.844413305021206
+    damping: 0.9124404270442362
+  - re: -543.3302795614759
+    im: -287.6641247239776
+    freq_hz: 97.84579276128883
+    damping: 0.883775349796361
+  - re: -543.3302795614759
+    im: 287.6641247239776
+    freq_hz: 97.84579276128883
+    damping: 0.883775349796361
+  - re: -1835.8572790099317
+    im: -103.95267842650951
+    freq_hz: 292.6537920619792
+    damping: 0.9984007338739266
+  - re: -1835.8572790099317
+    im: 103.95267842650951
+    freq_hz: 292.6537920619792
+    damping: 0.9984007338739266
+  - re: -28.84058870754753
+    im: -2967.563228491037
+    freq_hz: 472.32466102871626
+    damping: 0.009718150740825743
+  - re: -28.84058870754753
+    im: 2967.563228491037
+    freq_hz: 472.32466102871626
+    damping: 0.009718150740825743
   loop_at_a_time:
-    gain_margin_db: 18.546617457301235
-    gain_margin_hz: 218.60678485860637
-    phase_margin_deg: 69.49745927792215
-    phase_margin_hz: 38.61174852523656
+    gain_margin_db: 18.7757701333135
+    gain_margin_hz: 216.70106218075475
+    phase_margin_deg: 65.67334674794951
+    phase_margin_hz: 37.38886105548678
     gain_crossings:
-    - freq_hz: 38.61174852523656
-      phase_margin_deg: 69.49745927792215
-    - freq_hz: 472.0581049049685
-      phase_margin_deg: -80.49823018804739
-    - freq_hz: 477.4149154186431
-      phase_margin_deg: -178.90671326020316
+    - freq_hz: 37.38886105548678
+      phase_margin_deg: 65.67334674794951
+    - freq_hz: 472.2424561694887
+      phase_margin_deg: -80.32282048666144
+    - freq_hz: 477.41829916273076
+      phase_margin_deg: -178.94716550936846
     phase_crossings:
-    - freq_hz: 218.60678485860637
-      gain_margin_db: 18.546617457301235
+    - freq_hz: 216.70106218075475
+      gain_margin_db: 18.7757701333135
   simultaneous:
-    gain_margin_db: 15.505975268501192
-    gain_margin_hz: 218.6067848586064
-    phase_margin_deg: 40.08410674865189
-    phase_margin_hz: 470.28029873455523
+    gain_margin_db: 15.748587333175333
+    gain_margin_hz: 216.70106218075475
+    phase_margin_deg: 40.00537314304813
+    phase_margin_hz: 470.53839183363516
     gain_crossings:
-    - freq_hz: -35.936740274346185
-      phase_margin_deg: -70.52611991440767
-    - freq_hz: 41.96401986404454
-      phase_margin_deg: 67.59222317791361
-    - freq_hz: 470.28029873455523
-      phase_margin_deg: -40.08410674865189
-    - freq_hz: 484.1176095487371
-      phase_margin_deg: 138.65804591366398
+    - freq_hz: -34.886160575243565
+      phase_margin_deg: -66.29716008489254
+    - freq_hz: 40.503807267235004
+      phase_margin_deg: 64.22357331481271
+    - freq_hz: 470.53839183363516
+      phase_margin_deg: -40.00537314304813
+    - freq_hz: 483.89642256734544
+      phase_margin_deg: 138.7958492663608
     phase_crossings:
-    - freq_hz: -218.60678485860637
-      gain_margin_db: 24.097820421438534
-    - freq_hz: 218.6067848586064
-      gain_margin_db: 15.505975268501192
+    - freq_hz: -216.70106218075477
+      gain_margin_db: 24.25290781237721
+    - freq_hz: 216.70106218075475
+      gain_margin_db: 15.748587333175333
   freq_range_hz:
-  - 0.0005305164769729845
-  - 1582027982.503151
+  - 0.003436172023661909
+  - 99690990.5387127
 catalog_metrics:
   loop:
     K: 0.312
@@ -350,9 +359,9 @@ catalog_metrics:
     - 0.010610329539459692
     - 477464.829275686
 search_record:
-  convex_solves: 89
+  convex_solves: 102
   clarabel_iterations: 0
-  outer_iterations: 41
-  evaluations: 584
+  outer_iterations: 116
+  evaluations: 687
   grid_refinements: 0
-  grid_points: 484
+  grid_points: 436

@@ -4,43 +4,43 @@ gyro: MG-4
 controller:
   structure: pi_double_lag
   params:
-    K: 0.3746206000167247
-    T1: 0.3
-    T2: 0.0007811284668619958
+    K: 0.5547049431550628
+    T1: 0.05130605474805388
+    T2: 0.000783438514210627
   num:
-  - 0.1123861800050174
-  - 0.3746206000167247
+  - 0.02845972218252977
+  - 0.5547049431550628
   den:
-  - 1.8304850452265158e-7
-  - 0.0004686770801171974
-  - 0.3
+  - 3.14904202131105e-8
+  - 0.00008039027860364883
+  - 0.05130605474805388
   - 0.0
-  implied_amplifier_gain_a_per_v: 4.802828205342625
+  implied_amplifier_gain_a_per_v: 7.111601835321318
 loop:
-  K: 0.3746206000167247
-  T1: 0.3
-  T2: 0.0007811284668619958
+  K: 0.5547049431550628
+  T1: 0.05130605474805388
+  T2: 0.000783438514210627
 compensator:
   num:
-  - -2.455142222061557e-7
-  - 0.0003418067198500925
-  - -0.000016421759603788128
+  - 2.7019573575317227e-6
+  - 0.00035596934891302844
+  - 0.0005490312263003727
   den:
-  - 2.84238431562037e-6
-  - 0.00337187444346338
+  - 0.000023807920588934504
+  - 0.009758672161505274
   - 1.0
 compensator_discrete:
   method: tustin
   sample_rate_hz: 10000.0
   form: C(z) = (b0 + b1 z^-1 + ...)/(1 + a1 z^-1 + ...); y[k] = sum b_i x[k-i] - sum_{i>=1} a_i y[k-i]
   b:
-  - -0.0758007605840398
-  - 0.16294406534419048
-  - -0.08714335925452364
+  - 0.11193174547970586
+  - -0.2223982713435109
+  - 0.11046675181788479
   a:
   - 1.0
-  - -1.884788460379639
-  - 0.8881068850950626
+  - -1.9594265846914087
+  - 0.9598381351988596
 requirements:
   bandwidth_hz: 60.0
   gain_margin_db: 10.0
@@ -51,231 +51,231 @@ requirements:
   disk_margin_deg: 40.0
   sensitivity_peak_db: 4.5
   complementary_peak_db: 4.5
+  settling_time_s: 0.2
+  settling_band_pct: 0.1
   cross_error_band_hz:
   - 0.1
   - 20.0
 status: met
 objective:
   name: min_cross_error
-  value: 4.049351843511309
+  value: 4.746259402725932
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.802828205342625
+implied_amplifier_gain_a_per_v: 7.111601835321318
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -3.3788038685985304
+  value: -20.60185218768368
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 62.36658748716033
+  value: 100.88095253456164
   unit: Hz
   met: true
   note: -3 dB of the main channel (compensated outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 18.223398106227528
+  value: 14.504478077478817
   unit: dB
   met: true
-  note: loop-at-a-time, minimum over phase crossovers, at 203.2 Hz
+  note: loop-at-a-time, minimum over phase crossovers, at 200.0 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 68.0845795632479
+  value: 57.074271173476646
   unit: deg
   met: true
-  note: loop-at-a-time, minimum over gain crossovers, at 38.51 Hz
+  note: loop-at-a-time, minimum over gain crossovers, at 55.26 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 0.35
-  value: 0.019888965455911924
+  value: 0.07008508145047154
   unit: '%'
   met: true
-  note: worst over [0.1, 20] Hz, at 11.99 Hz (compensated outputs)
+  note: worst over [0.1, 20] Hz, at 3.616 Hz (compensated outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.10843908905714962
+  value: 0.5963676607970885
   unit: dB
   met: true
-  note: max |main| (compensated outputs), at 2.613 Hz
+  note: max |main| (compensated outputs), at 36.56 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 40.0
-  value: 43.286416275973096
+  value: 43.43848075503007
   unit: deg
   met: true
-  note: balanced disk margin of the 2×2 loop, alpha = 0.7936, at 471.1 Hz
+  note: balanced disk margin of the 2×2 loop, alpha = 0.7967, at 467.8 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 4.5
-  value: 3.3138465388188667
+  value: 4.30492162904317
   unit: dB
   met: true
-  note: max sigma_max of (I + L)^-1, 2×2 loop, at 468.5 Hz
+  note: max sigma_max of (I + L)^-1, 2×2 loop, at 114.1 Hz
 - requirement: complementary_peak_db
   kind: max
   limit: 4.5
-  value: 3.2524998581917375
+  value: 3.214459872943759
   unit: dB
   met: true
-  note: max sigma_max of L (I + L)^-1, 2×2 loop, at 472.9 Hz
-active_constraints:
-- constraint: bandwidth_hz
-  kind: min
-  limit: 60.0
-  value: 62.36658748716033
-  unit: Hz
-  sensitivity: 0.015666388317755714
-  sensitivity_unit: '% per Hz'
-  relaxed_limit: 54.0
-  objective_change: -0.09399832990653428
-- constraint: disk_margin_deg
-  kind: min
-  limit: 40.0
-  value: 43.286416275973096
-  unit: deg
-  sensitivity: 0.010626957748491473
-  sensitivity_unit: '% per deg'
-  relaxed_limit: 36.0
-  objective_change: -0.04250783099396589
-- constraint: search.T1
+  note: max sigma_max of L (I + L)^-1, 2×2 loop, at 470.6 Hz
+- requirement: settling_time_s
   kind: max
-  limit: 0.3
-  value: 0.3
+  limit: 0.2
+  value: 0.19899821234237922
   unit: s
-  sensitivity: -0.10115945449079516
-  sensitivity_unit: '% per unit relative change'
-  relaxed_limit: 0.33
-  objective_change: -0.009641525796425113
+  met: true
+  note: main-channel unit step (compensated outputs) to ±0.1000 %
+active_constraints:
+- constraint: sensitivity_peak_db
+  kind: max
+  limit: 4.5
+  value: 4.30492162904317
+  unit: dB
+  sensitivity: -0.042357714616412655
+  sensitivity_unit: '% per dB'
+  relaxed_limit: 4.95
+  objective_change: -0.019060971577385694
+- constraint: settling_time_s
+  kind: max
+  limit: 0.2
+  value: 0.19899821234237922
+  unit: s
+  sensitivity: -3.5714604305282354
+  sensitivity_unit: '% per s'
+  relaxed_limit: 0.22000000000000003
+  objective_change: -0.07142920861056472
 metrics:
   stable: true
-  bandwidth_hz: 62.36658748716033
+  bandwidth_hz: 100.88095253456164
   bandwidth_above_range: false
-  peak_db: 0.10843908905714962
-  peak_hz: 2.61328775082667
-  gain_margin_db: 18.223398106227528
-  gain_margin_hz: 203.21881405320684
-  phase_margin_deg: 68.0845795632479
-  phase_margin_hz: 38.50680219185777
-  simultaneous_gain_margin_db: 15.354771326435408
-  simultaneous_phase_margin_deg: 43.28923713443538
-  disk_margin_db: 7.293470437405965
-  disk_margin_deg: 43.286416275973096
-  sensitivity_peak_db: 3.3138465388188667
-  complementary_peak_db: 3.2524998581917375
-  min_damping: 0.009437379410981899
-  min_decay_rate_per_s: 3.3788038685985304
-  simultaneous_gain_margin_hz: 203.21881405320684
-  simultaneous_phase_margin_hz: 471.1173020003123
-  disk_margin_alpha: 0.7936012190651781
-  disk_margin_hz: 471.0532079574118
-  sensitivity_peak_hz: 468.5251024307115
-  complementary_peak_hz: 472.87068793406957
+  peak_db: 0.5963676607970885
+  peak_hz: 36.55636861161106
+  gain_margin_db: 14.504478077478817
+  gain_margin_hz: 200.0231232723773
+  phase_margin_deg: 57.074271173476646
+  phase_margin_hz: 55.25887751278518
+  simultaneous_gain_margin_db: 11.796292836451418
+  simultaneous_phase_margin_deg: 43.44518449684466
+  disk_margin_db: 7.325178562605336
+  disk_margin_deg: 43.43848075503007
+  sensitivity_peak_db: 4.30492162904317
+  complementary_peak_db: 3.214459872943759
+  min_damping: 0.014434688784321813
+  min_decay_rate_per_s: 20.60185218768368
+  simultaneous_gain_margin_hz: 200.0231232723773
+  simultaneous_phase_margin_hz: 467.94104193559536
+  disk_margin_alpha: 0.7966747433861964
+  disk_margin_hz: 467.78851127002025
+  sensitivity_peak_hz: 114.0982878917948
+  complementary_peak_hz: 470.61081123166724
   cross_error_pct:
-    '20': 0.007607754563918764
-  overshoot_pct: 2.0104331127407615
-  settling_time_s: 0.013214593107910292
-  settling_time_0p1_pct_s: 0.7774215738455273
-  peak_time_s: 0.0129018155333998
+    '20': 0.006814143279059665
+  overshoot_pct: 12.662176412952908
+  settling_time_s: 0.05369668575047092
+  settling_time_0p1_pct_s: 0.19899821234237922
+  peak_time_s: 0.007670916937920233
   loop_cross_error_pct:
-    '20': 4.049351843511309
-  loop_bandwidth_hz: 61.625369094800014
-  loop_peak_db: 0.10871102746802686
-  loop_peak_hz: 2.6545844730350896
-  loop_overshoot_pct: 2.136121406323088
-  loop_settling_time_s: 0.014528187758067418
-  loop_settling_time_0p1_pct_s: 0.777420768020813
+    '20': 4.746259402725932
+  loop_bandwidth_hz: 99.6109410426937
+  loop_peak_db: 0.6107006879706861
+  loop_peak_hz: 35.311713312333666
+  loop_overshoot_pct: 12.523883674058922
+  loop_settling_time_s: 0.0536871938849583
+  loop_settling_time_0p1_pct_s: 0.19899330359350947
   poles:
-  - re: -3.3788038685985304
-    im: -0.00005262463369504901
-    freq_hz: 0.5377533374906986
-    damping: 0.9999999998787107
-  - re: -3.3788038685985304
-    im: 0.00005262463369504901
-    freq_hz: 0.5377533374906986
-    damping: 0.9999999998787107
-  - re: -342.28526473449955
-    im: -218.69774201154962
-    freq_hz: 64.646673933307
-    damping: 0.8426789580267409
-  - re: -342.28526473449955
-    im: 218.69774201154962
-    freq_hz: 64.646673933307
-    damping: 0.8426789580267409
-  - re: -469.31265381942853
-    im: -346.4598133200963
-    freq_hz: 92.84188290277207
-    damping: 0.8045229844073675
-  - re: -469.31265381942853
-    im: 346.4598133200963
-    freq_hz: 92.84188290277207
-    damping: 0.8045229844073675
-  - re: -1717.37372163152
-    im: -99.62617804512175
-    freq_hz: 273.7880400308
-    damping: 0.9983216100419607
-  - re: -1717.37372163152
-    im: 99.62617804512175
-    freq_hz: 273.7880400308
-    damping: 0.9983216100419607
-  - re: -28.047857693349208
-    im: -2971.864054111925
-    freq_hz: 473.0079188974904
-    damping: 0.009437379410981899
-  - re: -28.047857693349208
-    im: 2971.864054111925
-    freq_hz: 473.0079188974904
-    damping: 0.009437379410981899
+  - re: -20.60185218768368
+    im: -0.00853485192674812
+    freq_hz: 3.2788868938871665
+    damping: 0.9999999141877288
+  - re: -20.60185218768368
+    im: 0.00853485192674812
+    freq_hz: 3.2788868938871665
+    damping: 0.9999999141877288
+  - re: -316.8024839181044
+    im: -373.99775979693067
+    freq_hz: 78.00835293955633
+    damping: 0.6463497740866897
+  - re: -316.8024839181044
+    im: 373.99775979693067
+    freq_hz: 78.00835293955633
+    damping: 0.6463497740866897
+  - re: -383.33170217345645
+    im: -534.1699477519011
+    freq_hz: 104.64128597573323
+    damping: 0.5830312068114695
+  - re: -383.33170217345645
+    im: 534.1699477519011
+    freq_hz: 104.64128597573323
+    damping: 0.5830312068114695
+  - re: -1789.4009105021435
+    im: -118.83895508420315
+    freq_hz: 285.4193676147383
+    damping: 0.9978019447649019
+  - re: -1789.4009105021435
+    im: 118.83895508420315
+    freq_hz: 285.4193676147383
+    damping: 0.9978019447649019
+  - re: -42.711760750271544
+    im: -2958.6582322773047
+    freq_hz: 470.93414711839927
+    damping: 0.014434688784321813
+  - re: -42.711760750271544
+    im: 2958.6582322773047
+    freq_hz: 470.93414711839927
+    damping: 0.014434688784321813
   loop_at_a_time:
-    gain_margin_db: 18.223398106227528
-    gain_margin_hz: 203.21881405320684
-    phase_margin_deg: 68.0845795632479
-    phase_margin_hz: 38.50680219185777
+    gain_margin_db: 14.504478077478817
+    gain_margin_hz: 200.0231232723773
+    phase_margin_deg: 57.074271173476646
+    phase_margin_hz: 55.25887751278518
     gain_crossings:
-    - freq_hz: 38.50680219185777
-      phase_margin_deg: 68.0845795632479
-    - freq_hz: 472.923426519627
-      phase_margin_deg: -86.89706430425645
-    - freq_hz: 477.4255470281544
-      phase_margin_deg: -178.9723803613637
+    - freq_hz: 55.25887751278518
+      phase_margin_deg: 57.074271173476646
+    - freq_hz: 470.7320385223603
+      phase_margin_deg: -87.38269877069547
+    - freq_hz: 477.379507475738
+      phase_margin_deg: -178.46727289732559
     phase_crossings:
-    - freq_hz: 203.21881405320684
-      gain_margin_db: 18.223398106227528
+    - freq_hz: 200.0231232723773
+      gain_margin_db: 14.504478077478817
   simultaneous:
-    gain_margin_db: 15.354771326435408
-    gain_margin_hz: 203.21881405320684
-    phase_margin_deg: 43.28923713443538
-    phase_margin_hz: 471.1173020003123
+    gain_margin_db: 11.796292836451418
+    gain_margin_hz: 200.0231232723773
+    phase_margin_deg: 43.44518449684466
+    phase_margin_hz: 467.94104193559536
     gain_crossings:
-    - freq_hz: -35.864261523927965
-      phase_margin_deg: -69.1865418737757
-    - freq_hz: 41.806230179563435
-      phase_margin_deg: 66.08248350245398
-    - freq_hz: 471.1173020003123
-      phase_margin_deg: -43.28923713443538
-    - freq_hz: 483.38791597116136
-      phase_margin_deg: 135.64837019396194
+    - freq_hz: -50.272106971409286
+      phase_margin_deg: -58.67020298803345
+    - freq_hz: 61.954278577139874
+      phase_margin_deg: 53.21338604908125
+    - freq_hz: 467.94104193559536
+      phase_margin_deg: -43.44518449684466
+    - freq_hz: 486.06239395373876
+      phase_margin_deg: 134.99921189553402
     phase_crossings:
-    - freq_hz: -203.21881405320684
-      gain_margin_db: 23.250871100692095
-    - freq_hz: 203.21881405320684
-      gain_margin_db: 15.354771326435408
+    - freq_hz: -200.02312327237726
+      gain_margin_db: 19.550889445565332
+    - freq_hz: 200.0231232723773
+      gain_margin_db: 11.796292836451418
   freq_range_hz:
-  - 0.0005305164769729845
+  - 0.0031020694121473517
   - 477464.829275686
 band_cross_error:
   band_hz:
   - 0.1
   - 20.0
-  loop_worst_pct: 4.049351843511309
+  loop_worst_pct: 4.746259402725932
   loop_worst_at_hz: 20.0
-  compensated_worst_pct: 0.019888965455911924
-  compensated_worst_at_hz: 11.990476369578241
+  compensated_worst_pct: 0.07008508145047154
+  compensated_worst_at_hz: 3.615801752766026
 robust:
   tolerances:
     A_pct: 5.0
@@ -289,72 +289,79 @@ robust:
   - requirement: stable
     kind: max
     limit: 0.0
-    value: -3.3778698907578204
+    value: -20.577055130519625
     unit: 1/s
     met: true
     note: worst over the box at A×1.0500, H×0.9800, K×1.0000
   - requirement: bandwidth_hz
     kind: min
     limit: 60.0
-    value: 60.753378561825436
+    value: 98.76133400848873
     unit: Hz
     met: true
-    note: worst over the box at A×1.0500, H×1.0200, K×1.0000
+    note: worst over the box at A×0.9500, H×1.0200, K×1.0000
   - requirement: gain_margin_db
     kind: min
     limit: 10.0
-    value: 17.712981238553283
+    value: 13.978596049622665
     unit: dB
     met: true
     note: worst over the box at A×1.0500, H×0.9800, K×1.0000
   - requirement: phase_margin_deg
     kind: min
     limit: 45.0
-    value: 67.69791711038593
+    value: 56.6051078590347
     unit: deg
     met: true
-    note: loop-at-a-time, minimum over gain crossovers, at 39.24 Hz
+    note: loop-at-a-time, minimum over gain crossovers, at 56.24 Hz
   - requirement: cross_error_pct
     kind: max
     limit: 0.35
-    value: 0.2976703301711541
+    value: 0.3342357197391247
     unit: '%'
     met: true
     note: worst over the box at A×0.9500, H×1.0200, K×1.0000
   - requirement: peak_db
     kind: max
     limit: 3.0
-    value: 0.11028927108158297
+    value: 0.6293790692275615
     unit: dB
     met: true
-    note: worst over the box at A×0.9500, H×1.0200, K×1.0000
+    note: max |main| (compensated outputs), at 39.57 Hz
   - requirement: disk_margin_deg
     kind: min
     limit: 40.0
-    value: 40.20152069804279
+    value: 40.29083219707235
     unit: deg
     met: true
     note: worst over the box at A×1.0500, H×0.9800, K×1.0000
   - requirement: sensitivity_peak_db
     kind: max
     limit: 4.5
-    value: 3.845825703047776
+    value: 4.494353980507366
     unit: dB
     met: true
     note: worst over the box at A×1.0500, H×0.9800, K×1.0000
   - requirement: complementary_peak_db
     kind: max
     limit: 4.5
-    value: 3.7698998280803053
+    value: 3.73588603298049
     unit: dB
     met: true
     note: worst over the box at A×1.0500, H×0.9800, K×1.0000
-  worst_band_cross_pct: 0.2976703301711541
+  - requirement: settling_time_s
+    kind: max
+    limit: 0.2
+    value: 0.19990493243064822
+    unit: s
+    met: true
+    note: worst over the box at A×0.9500, H×1.0200, K×1.0000
+  worst_band_cross_pct: 0.3342357197391247
   worst_band_cross_at:
     A_factor: 0.95
     H_factor: 1.02
     K_factor: 1.0
-    freq_hz: 19.999999999999996
+    freq_hz: 19.65842526373221
 catalog_metrics:
   loop:
     K: 0.312
@@ -470,9 +477,9 @@ catalog_metrics:
     - 0.010610329539459692
     - 477464.829275686
 search_record:
-  convex_solves: 114
+  convex_solves: 180
   clarabel_iterations: 0
   outer_iterations: 12
-  evaluations: 603
+  evaluations: 848
   grid_refinements: 0
   grid_points: 862
