@@ -682,9 +682,13 @@ fn report_reads_verdict_first_with_one_margin_definition() {
     ] {
         assert!(at(s) > appendix, "{s} before the appendix");
     }
-    // binding rows flagged: mg4's bandwidth and disk margin bind
-    assert!(md.contains("| `bandwidth_hz` | Hz | >= 60.00 | 60.03 | +0.03071 | pass | **binds** |"));
-    assert!(md.contains("| `phase_margin_deg` | deg | >= 45.00 | 69.50 | +24.50 | pass |  |"));
+    // binding rows flagged: mg4's sensitivity peak and settling time bind
+    assert!(md.contains(
+        "| `sensitivity_peak_db` | dB | <= 4.500 | 4.491 | +0.009090 | pass | **binds** |"
+    ));
+    assert!(md
+        .contains("| `settling_time_s` | s | <= 0.2000 | 0.1999 | +1.000e-4 | pass | **binds** |"));
+    assert!(md.contains("| `phase_margin_deg` | deg | >= 45.00 | 56.95 | +11.95 | pass |  |"));
     // one phase-margin definition: unsigned, nutation re-crossings named
     assert!(
         !md.contains("phase margin -") && !md.contains("H/A ="),
@@ -692,11 +696,11 @@ fn report_reads_verdict_first_with_one_margin_definition() {
     );
     assert!(md.contains("nutation H/(2πA) = 477.46 Hz"));
     assert!(
-        md.contains("| nutation re-crossing (\\|L_x\\| = 1) | 472.061 | phase margin 80.54 deg |")
+        md.contains("| nutation re-crossing (\\|L_x\\| = 1) | 468.719 | phase margin 81.27 deg |")
     );
     let margin = &rep.files.iter().find(|f| f.0 == "margin.svg").unwrap().1;
     assert!(
-        margin.contains("nutation re-crossing, 80.5 deg"),
+        margin.contains("nutation re-crossing, 81.3 deg"),
         "margin.svg"
     );
     assert!(!margin.contains("PM -"));
@@ -728,7 +732,7 @@ fn worst_case_comes_first() {
         "{}",
         &md[w..w + 300]
     );
-    assert!(md[w..].contains("`cross_error_pct` 0.2977 % against <= 0.3500 %"));
+    assert!(md[w..].contains("`cross_error_pct` 0.3342 % against <= 0.3500 %"));
     let md = rep_of("mg4_comp");
     let w = md
         .find("**Over the default manufacturing tolerances**")
@@ -740,16 +744,17 @@ fn worst_case_comes_first() {
         "{line}"
     );
     assert!(
-        line.contains("`cross_error_pct` 0.3009 % against <= 0.2000 %"),
+        line.contains("`cross_error_pct` 0.3365 % against <= 0.2000 %"),
         "{line}"
     );
     // the first line is the honest verdict: not met over the box, met only nominally
     assert!(
         md.starts_with(
             "# mg4_comp: NOT MET over the default manufacturing tolerances (met nominally)\n\n\
-             **Verdict: NOT MET over the default manufacturing tolerances** — all 9 \
-             requirements pass on the nominal plant (re-verified), but 3 fail on some unit \
-             inside the box: `bandwidth_hz`, `cross_error_pct`, `disk_margin_deg`"
+             **Verdict: NOT MET over the default manufacturing tolerances** — all 10 \
+             requirements pass on the nominal plant (re-verified), but 4 fail on some unit \
+             inside the box: `cross_error_pct`, `disk_margin_deg`, `sensitivity_peak_db`, \
+             `settling_time_s`"
         ),
         "{}",
         &md[..400.min(md.len())]
@@ -822,14 +827,18 @@ fn slow_creep_is_flagged_first() {
         (doc, md)
     };
     let sig3 = |x: f64| dtg_synth::util::fmt::sig(x, 3);
-    let (doc, md) = rep_of("mg4");
+    // mg4_classic: classical requirements only, no settling limit
+    let (doc, md) = rep_of("mg4_classic");
     let step = &doc["metrics"];
     let t01 = step["settling_time_0p1_pct_s"].as_f64().unwrap();
     let t2 = step["settling_time_s"].as_f64().unwrap();
-    assert!(t01 > 10.0 * t2, "the mg4 design creeps: {t2} s, {t01} s");
+    assert!(
+        t01 > 10.0 * t2,
+        "the mg4_classic design creeps: {t2} s, {t01} s"
+    );
     let at = md
         .find("Slow creep:")
-        .expect("mg4 sits on search.T1: flagged");
+        .expect("mg4_classic sits on search.T1: flagged");
     assert!(at < md.find("## Requirements").unwrap());
     let para = &md[at..at + md[at..].find('\n').unwrap()];
     assert!(
@@ -890,12 +899,13 @@ fn step_nyquist_nichols_state_the_verifiers_figures() {
     let step = svg_texts(file("step.svg"), "step.svg");
     let m = &doc["metrics"];
     let ms = |k: &str| m[k].as_f64().unwrap() * 1e3;
-    // 1.52 %, 8.99 ms, 778 ms for the compensated outputs
+    // the compensated outputs' overshoot and settling times, as design.yaml records them
+    let sig3 = |x: f64| dtg_synth::util::fmt::sig(x, 3);
     let line = format!(
-        "this design, compensated outputs: overshoot {:.2} %, ±2 % at {:.2} ms, ±0.1 % at {:.0} ms",
-        m["overshoot_pct"].as_f64().unwrap(),
-        ms("settling_time_s"),
-        ms("settling_time_0p1_pct_s")
+        "this design, compensated outputs: overshoot {} %, ±2 % at {} ms, ±0.1 % at {} ms",
+        sig3(m["overshoot_pct"].as_f64().unwrap()),
+        sig3(ms("settling_time_s")),
+        sig3(ms("settling_time_0p1_pct_s"))
     );
     assert!(step.contains(&line), "{line:?} not in {step:?}");
     assert!(
