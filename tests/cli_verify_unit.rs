@@ -95,7 +95,8 @@ fn nominal_unit_gives_the_plain_verifiers_figures() {
         .iter()
         .filter(|c| c["scope"].get("channel").is_some())
         .count();
-    assert_eq!((n_axis, n_channel), (6, 4), "{checks:?}");
+    // per axis: bandwidth, cross error, peak, settling; per channel: the two margins
+    assert_eq!((n_axis, n_channel), (8, 4), "{checks:?}");
     // equal channels: both axes' step equals the plain verifier's
     for ax in 0..2 {
         let st = &um["loop_outputs"][ax]["step"];
@@ -106,7 +107,7 @@ fn nominal_unit_gives_the_plain_verifiers_figures() {
 }
 
 /// An overshoot requirement is checked per axis on the unit: results/mg4 with
-/// overshoot_pct 1.75 (its nominal 1.68 % meets it, exit 0) on examples/unit_mg4.yaml,
+/// overshoot_pct 12.5 (its nominal 12.37 % meets it, exit 0) on examples/unit_mg4.yaml,
 /// whose y axis overshoots more: that check fails with the library's figure.
 #[test]
 fn overshoot_is_checked_per_axis() {
@@ -115,7 +116,7 @@ fn overshoot_is_checked_per_axis() {
     let text = std::fs::read_to_string("results/mg4/design.yaml").unwrap();
     let text = text.replacen(
         "requirements:\n",
-        "requirements:\n  overshoot_pct: 1.75\n",
+        "requirements:\n  overshoot_pct: 12.5\n",
         1,
     );
     std::fs::write(&design, text).unwrap();
@@ -125,7 +126,7 @@ fn overshoot_is_checked_per_axis() {
     let pv = json_of(&plain)["metrics"]["overshoot_pct"]
         .as_f64()
         .unwrap();
-    assert!(pv < 1.75, "{pv}");
+    assert!(pv < 12.5, "{pv}");
     let j = json_of(&run(&[
         "verify",
         dz,
@@ -150,7 +151,7 @@ fn overshoot_is_checked_per_axis() {
         let v = m.loop_outputs[i].step.overshoot_pct;
         assert_eq!(c["scope"]["axis"], *ax);
         assert_eq!(c["value"].as_f64().unwrap(), v);
-        assert_eq!(c["met"], Value::Bool(v <= 1.75));
+        assert_eq!(c["met"], Value::Bool(v <= 12.5));
     }
     assert_eq!(
         (os[0]["met"].clone(), os[1]["met"].clone()),
@@ -206,13 +207,26 @@ fn asymmetric_unit_misses_what_the_library_says() {
             )
         })
         .collect();
-    let bw = m.loop_outputs[0].bandwidth_hz.unwrap();
-    assert!(bw < 60.0, "{bw}");
+    // the failures are where the library's figures miss the spec: the disk margin and the
+    // sensitivity peak of the loop, the settling time about x (y settles in time)
+    assert!(m.loop_outputs[0].bandwidth_hz.unwrap() >= 60.0);
     assert!(m.robustness.disk.phase_margin_deg < 40.0);
-    assert_eq!(failed.len(), 2, "{failed:?}");
-    assert_eq!(failed[0].0, "bandwidth_hz");
-    assert_eq!(failed[0].1["axis"], "x");
-    assert_eq!(failed[1].0, "disk_margin_deg");
+    assert!(m.robustness.sensitivity.peak_db > 4.5);
+    let settling: Vec<&Value> = j["checks"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|c| c["requirement"] == "settling_time_s")
+        .collect();
+    assert_eq!(settling.len(), 2);
+    assert!(settling[0]["value"].as_f64().unwrap() > 0.2 && settling[1]["met"] == true);
+    let names: Vec<&str> = failed.iter().map(|f| f.0.as_str()).collect();
+    assert_eq!(
+        names,
+        ["disk_margin_deg", "sensitivity_peak_db", "settling_time_s"],
+        "{failed:?}"
+    );
+    assert_eq!(failed[2].1["axis"], "x");
 }
 
 #[test]
@@ -343,6 +357,7 @@ fn calibrated_unit_file_is_verified_with_its_compensator() {
         "{w:?} < {predicted}"
     );
     for v in w {
-        assert!((v / predicted - 1.0).abs() < 1e-6, "{v} vs {predicted}");
+        // the grid's maximum is below the peak by O(h²) of its 400 log points
+        assert!((v / predicted - 1.0).abs() < 1e-5, "{v} vs {predicted}");
     }
 }

@@ -197,6 +197,9 @@ fn robustness_and_step(id: &str, py: &Value, m: &Value, comp: bool) {
     // of |y - y_f| = 2 % of its exact matrix-exponential response to 4e-15, the verifier's
     // lies 2.5e-6 inside the band there: the verifier's error, bounded here.
     let settling_tol = if comp { 2e-5 } else { 1e-6 };
+    // Its overshoot likewise comes from the sampled response (the peak refined between
+    // samples): 1.4e-6 relative from python's on the loop of the 0.2 s settling spec.
+    let overshoot_tol = if comp { 5e-6 } else { 1e-6 };
     let loop_of = |k: &str| {
         if comp {
             format!("loop_{k}")
@@ -220,7 +223,7 @@ fn robustness_and_step(id: &str, py: &Value, m: &Value, comp: bool) {
         ),
         ("min_damping", "min_damping".into(), 1e-6),
         ("min_decay_rate_per_s", "min_decay_rate_per_s".into(), 1e-6),
-        ("overshoot_pct", "overshoot_pct".into(), 1e-6),
+        ("overshoot_pct", "overshoot_pct".into(), overshoot_tol),
         ("settling_time_s", "settling_time_s".into(), settling_tol),
         ("peak_time_s", "peak_time_s".into(), 1e-4),
         ("loop_overshoot_pct", loop_of("overshoot_pct"), 1e-6),
