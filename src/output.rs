@@ -423,6 +423,9 @@ fn report_doc_of_text(
     // the typed design and the generic value, from one load of the text
     let (design, doc) =
         crate::format::yaml::parse_design_and_value(file, text).map_err(RunError::Input)?;
+    if design.sampling.is_some() {
+        crate::format::yaml::check_sampled_design(file, text, &design).map_err(RunError::Input)?;
+    }
     design_report_doc_of(file, &design, &doc, opts)
 }
 
@@ -437,9 +440,20 @@ fn design_report_doc_of(
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_else(|| "design.yaml".into());
-    report::design_report_doc(design, doc, &source, opts).map_err(|m| RunError::Output {
-        path: file.to_string(),
-        error: std::io::Error::other(m),
+    report::design_report_doc(design, doc, &source, opts).map_err(|e| match e {
+        report::ReportError::Sampled(e) => {
+            RunError::Input(crate::verify::sampled::unbuildable(file, &e))
+        }
+        report::ReportError::NotSampled(n) => RunError::Input(crate::spec::InputError {
+            file: file.to_string(),
+            field: Some(n.field().to_string()),
+            line: None,
+            message: n.to_string(),
+        }),
+        m @ report::ReportError::Figure(_) => RunError::Output {
+            path: file.to_string(),
+            error: std::io::Error::other(m),
+        },
     })
 }
 

@@ -43,8 +43,8 @@ pub use cells::controller_params_text;
 pub use compare::{compare, compare_json, Comparison};
 pub use design::bench::bench_freqs;
 pub use design::{
-    active_lines, design_report, design_report_doc, why_not_met_lines, ReportDoc, ReportFiles,
-    ReportOptions,
+    active_lines, design_report, design_report_doc, why_not_met_lines, ReportDoc, ReportError,
+    ReportFiles, ReportOptions,
 };
 pub use doc::{Block, Doc};
 pub use svg_set::FIGURE_FILES;

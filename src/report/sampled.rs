@@ -67,24 +67,29 @@ pub fn stability_line(sm: &SampledMetrics) -> String {
     )
 }
 
-/// The text report: the sampling, C(z), the verdict, then the analog report's sections on
-/// the sampled figures.
-pub fn sampled_verify_text(design: &DesignFile, sm: &SampledMetrics, checks: &[Check]) -> String {
-    let mut o = String::new();
+/// "controller_z: num [..], den [..] (descending powers of z), times z^-1": C(z) exactly
+/// (shortest round-trip numbers), with its delay.
+pub fn controller_z_text(sm: &SampledMetrics) -> String {
     let fmt = |v: &[f64]| {
         v.iter()
             .map(|x| format!("{x:e}"))
             .collect::<Vec<_>>()
             .join(", ")
     };
-    let _ = writeln!(o, "{}", stability_line(sm));
-    let _ = writeln!(
-        o,
+    format!(
         "controller_z: num [{}], den [{}] (descending powers of z), times z^-{}",
         fmt(&sm.controller_z_num),
         fmt(&sm.controller_z_den),
         sm.sampling.delay_samples
-    );
+    )
+}
+
+/// The text report: the sampling, C(z), the verdict, then the analog report's sections on
+/// the sampled figures.
+pub fn sampled_verify_text(design: &DesignFile, sm: &SampledMetrics, checks: &[Check]) -> String {
+    let mut o = String::new();
+    let _ = writeln!(o, "{}", stability_line(sm));
+    let _ = writeln!(o, "{}", controller_z_text(sm));
     let _ = writeln!(
         o,
         "(the figures below are of the sampled loop, on the unit circle up to Nyquist, {} Hz; \

@@ -1,7 +1,10 @@
 //! One design re-verified from its file: the loop, compensator, requirements, metrics
-//! and checks every report section reads.
+//! and checks every report section reads; for a design with `sampling:`, its sampled
+//! loop.
 
+use crate::model::lti::LtiError;
 use crate::model::{catalog, Compensator, Controller, Gyro, RateSensor};
+use crate::spec::sampling::Sampling;
 use crate::spec::{DesignFile, Requirements};
 use crate::verify::checks::{self, Check};
 use crate::verify::{self, Metrics};
@@ -46,5 +49,54 @@ pub(crate) fn catalog_of(design: &DesignFile) -> Option<Verified> {
         .map(|e| {
             let req = requirements_or_default(design);
             verified(&e.gyro, e.lp.into(), None, &req)
+        })
+}
+
+/// A design's sampled loop as `verify` judges it: the sampled verification
+/// ([`verify::sampled::verify_sampled`]) and its checks ([`checks::check`], no
+/// compensator), and the analog loop's loop-at-a-time margins (drawn beside it).
+pub(crate) struct SampledVerified {
+    pub(crate) v: Verified,
+    pub(crate) sm: verify::sampled::SampledMetrics,
+    pub(crate) sampled_loop: verify::sampled::SampledLoop,
+    pub(crate) analog_margins: verify::Margins,
+}
+
+pub(crate) fn verified_sampled(
+    gyro: &Gyro,
+    controller: Controller,
+    req: &Requirements,
+    s: Sampling,
+) -> Result<SampledVerified, LtiError> {
+    let rs = RateSensor::new(gyro.clone(), controller);
+    let cross_hz = crate::spec::cross_report_freqs(req);
+    let sm = verify::sampled::verify_sampled(&rs, s, &cross_hz)?;
+    let sampled_loop = verify::sampled::SampledLoop::new(&rs, s)?;
+    let chk = checks::check(req, &rs, None, &sm.metrics);
+    let analog_margins = verify::loop_at_a_time_margins(&rs);
+    Ok(SampledVerified {
+        v: Verified {
+            rs,
+            comp: None,
+            req: req.clone(),
+            m: sm.metrics.clone(),
+            chk,
+        },
+        sm,
+        sampled_loop,
+        analog_margins,
+    })
+}
+
+/// [`catalog_of`] on the sampled loop at the design's sampling `s` (None also when that
+/// loop cannot be built).
+pub(crate) fn catalog_of_sampled(design: &DesignFile, s: Sampling) -> Option<Verified> {
+    catalog::find(&design.gyro.name)
+        .filter(|e| e.gyro == design.gyro)
+        .and_then(|e| {
+            let req = requirements_or_default(design);
+            verified_sampled(&e.gyro, e.lp.into(), &req, s)
+                .ok()
+                .map(|x| x.v)
         })
 }

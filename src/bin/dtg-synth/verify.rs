@@ -54,19 +54,23 @@ fn sampling_of_args(
 }
 
 pub(crate) fn run_verify(file: &Path, json: bool, sampling_args: &SamplingArgs) -> ExitCode {
-    let design = match yaml::read_design(file) {
+    let name = file.display().to_string();
+    // A spec given to `verify` is said to be one (`yaml::parse_design`).
+    let read = yaml::read_text(file).and_then(|t| Ok((yaml::parse_design(&name, &t)?, t)));
+    let (design, text) = match read {
         Ok(d) => d,
-        // A spec given to `verify` is said to be one (`yaml::parse_design`).
         Err(e) => return input_error(&e),
     };
     let req = requirements_of(&design);
-    let name = file.display().to_string();
     let sampling = match sampling_of_args(&name, sampling_args, &req) {
         Ok(Some(s)) => Some(s),
         Ok(None) => design.sampling,
         Err(e) => return input_error(&e),
     };
     if let Some(s) = sampling {
+        if let Err(e) = yaml::check_sampled_design(&name, &text, &design) {
+            return input_error(&e);
+        }
         return run_verify_sampled(&name, design, s, json);
     }
     let d2 = design.clone();
@@ -102,36 +106,9 @@ fn print_result(result: Result<(String, bool), InputError>) -> ExitCode {
     }
 }
 
-/// The sampled loop's verification. A compensator, a band cross-error requirement or a
-/// settling band other than 2 % or 0.1 % is refused (not yet on the sampled loop).
+/// The sampled loop's verification (the design passed `yaml::check_sampled_design`).
 fn run_verify_sampled(name: &str, design: DesignFile, s: Sampling, json: bool) -> ExitCode {
-    let refuse = |field: &str, what: &str| {
-        input_error(&InputError {
-            file: name.to_string(),
-            field: Some(field.to_string()),
-            line: None,
-            message: format!("{what} is not yet verified on a sampled loop (remove it, or verify the analog loop without sampling)"),
-        })
-    };
-    if design.compensator.is_some() {
-        return refuse("compensator", "a decoupling compensator");
-    }
     let req = requirements_of(&design);
-    if req.cross_error_band_hz.is_some() {
-        return refuse(
-            "requirements.cross_error_band_hz",
-            "a band cross-error requirement",
-        );
-    }
-    let settling = req
-        .limit(dtg_synth::spec::Requirement::SettlingTimeS)
-        .is_some();
-    if settling && ![2.0, 0.1].contains(&req.settling_band_pct) {
-        return refuse(
-            "requirements.settling_band_pct",
-            "a settling band other than 2 % or 0.1 %",
-        );
-    }
     let result = guarded(name, move || {
         let rs = dtg_synth::model::RateSensor::new(design.gyro.clone(), design.controller.clone());
         let freqs = dtg_synth::spec::cross_report_freqs(&req);
@@ -151,12 +128,7 @@ fn run_verify_sampled(name: &str, design: DesignFile, s: Sampling, json: bool) -
     });
     match result {
         Ok(Ok(r)) => print_result(Ok(r)),
-        Ok(Err(e)) => input_error(&InputError {
-            file: name.to_string(),
-            field: Some("sampling".to_string()),
-            line: None,
-            message: format!("the sampled loop cannot be built: {e}"),
-        }),
+        Ok(Err(e)) => input_error(&verify::sampled::unbuildable(name, &e)),
         Err(e) => input_error(&e),
     }
 }

@@ -346,6 +346,22 @@ pub fn read_spec_to_synthesize(path: &Path) -> Result<Spec, InputError> {
     Ok(spec)
 }
 
+/// A design file (`design`, parsed from `text`) to be judged on its sampled loop: refused
+/// when it carries what the sampled verifier does not verify yet
+/// ([`crate::verify::sampled::not_sampled`]), the error naming the field and its line.
+/// `verify` and `report` of a sampled design both call it before anything is computed.
+pub fn check_sampled_design(file: &str, text: &str, design: &DesignFile) -> Result<(), InputError> {
+    let req = design.requirements.clone().unwrap_or_default();
+    match crate::verify::sampled::not_sampled(design.compensator.is_some(), &req) {
+        None => Ok(()),
+        Some(n) => {
+            let ctx = Ctx::new(file, limits::strip_bom(text));
+            let path: Vec<String> = n.field().split('.').map(str::to_string).collect();
+            Err(ctx.at(&path, n.to_string()))
+        }
+    }
+}
+
 /// Read a gyro from a YAML file (`dtg-synth init --gyro-file`): the inline gyro table
 /// itself (`name`, `A`, `H`, `angle_sensor_gain`, `torquer_gain`, `amplifier_gain`,
 /// `rate_range_dps`), or any file with a top-level `gyro:` (a spec or design file), whose

@@ -98,6 +98,9 @@ pub(crate) fn active_blocks(x: &Ctx) -> Vec<Block> {
         return Vec::new();
     };
     let mut b = vec![Block::Heading(2, "What sets the design".into())];
+    if x.sampled.is_some() {
+        b.push(Block::Para(super::robust::ANALOG_RECORD.into()));
+    }
     let (what, lower) = objective_words(&obj.name);
     let mut intro = format!(
         "As recorded in the design file by the synthesis (not recomputed here): the \

@@ -37,7 +37,8 @@ pub fn bench_freqs(req: &Requirements) -> Vec<f64> {
 }
 
 /// The test-bench plan section (paper, second half) for the loop's own outputs.
-pub(crate) fn bench_blocks(v: &Verified, opts: &ReportOptions) -> Vec<Block> {
+/// The section; of a sampled design (`sampled`), said to be of its analog loop.
+pub(crate) fn bench_blocks(v: &Verified, opts: &ReportOptions, sampled: bool) -> Vec<Block> {
     let mut adcs = testbench::table2();
     adcs.extend(opts.extra_adcs.iter().cloned());
     let bo = BenchOptions {
@@ -49,6 +50,14 @@ pub(crate) fn bench_blocks(v: &Verified, opts: &ReportOptions) -> Vec<Block> {
     let freqs = bench_freqs(&v.req);
     let plan = testbench::bench_plan(&v.rs, &freqs, &bo);
     let mut b = vec![Block::Heading(2, "Test-bench plan".into())];
+    if sampled {
+        b.push(Block::Para(
+            "**Of the analog loop**: the plan's rates and voltages are the analog loop's \
+             outputs, without the sampling (hold, controller in z, delay); the sampled loop's \
+             outputs at the test frequencies are not in this plan."
+                .into(),
+        ));
+    }
     b.extend(intro(v, opts, &bo, &plan));
     b.extend(points_table(&plan));
     b.extend(summary(&plan));

@@ -1,12 +1,13 @@
 //! The traces of the design report's figures: the design (compensated and loop alone)
 //! and the catalog loop of its gyro.
 
-use super::Ctx;
+use super::{Ctx, Sampled};
 use crate::report::doc::Block;
 use crate::report::figures::FigureError;
 use crate::report::figures::Role;
 use crate::report::svg_set::{figure_blocks_owned, figures};
 use crate::report::verified::Verified;
+use crate::util::fmt::sig_trimmed;
 
 pub(crate) fn traces_of<'a>(
     main: &'a Verified,
@@ -51,6 +52,9 @@ pub(crate) fn traces_of<'a>(
 /// The figures section, its blocks holding the SVGs
 /// ([`crate::report::svg_set::take_figures`] gives the files).
 pub(crate) fn figure_section(x: &Ctx) -> Result<Vec<Block>, FigureError> {
+    if let Some(sd) = &x.sampled {
+        return sampled_figure_section(x, sd);
+    }
     let design = x.design;
     let v = &x.v;
     let cat = &x.cat;
@@ -150,3 +154,46 @@ pub(crate) fn figure_section(x: &Ctx) -> Result<Vec<Block>, FigureError> {
 
     Ok(b)
 }
+
+/// The figures section of a sampled design: the sampled loop beside the analog one, its
+/// frequency axis ending at Nyquist; the analog loop's own figures are not drawn.
+fn sampled_figure_section(x: &Ctx, sd: &Sampled) -> Result<Vec<Block>, FigureError> {
+    use crate::report::figures::{sampled_svg, SampledFigure};
+    let s = &sd.sm.sampling;
+    let svg = sampled_svg(&SampledFigure {
+        l: &sd.sampled_loop,
+        analog: &sd.analog_margins,
+        sampled: &sd.sm.metrics.loop_at_a_time,
+        sampling_text: crate::report::sampled::sampling_text(s),
+        req: Some(&x.v.req),
+    })?;
+    let nyq = sig_trimmed(s.nyquist_hz(), 6);
+    Ok(vec![
+        Block::Heading(2, "Figures".into()),
+        Block::Para(format!(
+            "The figures of the analog loop (Bode, margin, Nyquist, cross error, step, \
+             Nichols, sensitivity) are not drawn for a sampled design: they show the loop \
+             without its hold and delay, and their frequency axes run past the Nyquist \
+             frequency, {nyq} Hz. `dtg-synth report` of the design without `sampling:` \
+             draws them for the analog loop."
+        )),
+        Block::Figure {
+            file: SAMPLED_SVG.into(),
+            caption: format!(
+                "Open loop, loop at a time: gain and phase of L_x of the sampled loop \
+                 ({}; solid, blue) and of the analog loop (dashed, green), the phase \
+                 wrapped into (-360°, 0], up to the Nyquist frequency {nyq} Hz (the \
+                 vertical line, the end of the axis): the sampled loop's L_x is the \
+                 response its margins are taken on. At every gain crossover a drop line \
+                 and the phase margin as a segment from -180°, at every phase crossover \
+                 the gain margin as a segment from 0 dB (the verifier's crossings of each \
+                 loop; filled marks set the minimum margins, given in the title).",
+                crate::report::sampled::sampling_text(s)
+            ),
+            svg,
+        },
+    ])
+}
+
+/// The figure file of a sampled design's report.
+pub(crate) const SAMPLED_SVG: &str = "sampled.svg";

@@ -13,7 +13,9 @@ mod summary;
 mod verdict;
 
 use super::doc::{Block, Doc};
-use super::verified::{catalog_of, requirements_or_default, verified, Verified};
+use super::verified::{
+    catalog_of, catalog_of_sampled, requirements_or_default, verified, verified_sampled, Verified,
+};
 use crate::format::design::DesignRecord;
 use crate::report::figures::FigureError;
 use crate::spec::DesignFile;
@@ -59,6 +61,43 @@ impl Default for ReportOptions {
     }
 }
 
+/// Why a design report could not be made.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ReportError {
+    /// A figure could not be drawn.
+    Figure(FigureError),
+    /// The design has `sampling:` and carries what its sampled loop is not verified for.
+    NotSampled(crate::verify::sampled::NotSampled),
+    /// The design's sampled loop cannot be built (its controller has no map to z).
+    Sampled(crate::model::lti::LtiError),
+}
+
+impl std::fmt::Display for ReportError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Figure(e) => e.fmt(f),
+            Self::NotSampled(n) => write!(f, "field `{}`: {n}", n.field()),
+            Self::Sampled(e) => write!(f, "the sampled loop cannot be built: {e}"),
+        }
+    }
+}
+
+impl std::error::Error for ReportError {}
+
+impl From<FigureError> for ReportError {
+    fn from(e: FigureError) -> Self {
+        Self::Figure(e)
+    }
+}
+
+/// The sampled loop of a design with `sampling:`, which its report is the report of.
+pub(crate) struct Sampled {
+    pub(crate) sm: crate::verify::sampled::SampledMetrics,
+    pub(crate) sampled_loop: crate::verify::sampled::SampledLoop,
+    /// The analog loop's loop-at-a-time margins, drawn beside the sampled loop's.
+    pub(crate) analog_margins: crate::verify::Margins,
+}
+
 /// The files of a report: (file name, contents), and whether every requirement is met.
 #[derive(Debug, Clone)]
 pub struct ReportFiles {
@@ -88,6 +127,9 @@ pub(crate) struct Ctx<'a> {
     pub(crate) met: bool,
     /// The default manufacturing box's worst case, computed once when a section asks.
     pub(crate) default_box: std::sync::OnceLock<crate::verify::robust::BoxWorst>,
+    /// The design's sampled loop (`sampling:`): `v` and `cat` are then the sampled
+    /// loops' verifications.
+    pub(crate) sampled: Option<Sampled>,
 }
 
 /// The whole report of a design file: `design` is the parsed file, `doc` the same file as
@@ -99,7 +141,7 @@ pub fn design_report(
     doc: &Value,
     source: &str,
     opts: &ReportOptions,
-) -> Result<ReportFiles, FigureError> {
+) -> Result<ReportFiles, ReportError> {
     design_report_doc(design, doc, source, opts).map(ReportDoc::into_files)
 }
 
@@ -148,25 +190,48 @@ impl ReportDoc {
 }
 
 /// [`design_report`] before its files are made. The design and its catalog loop are
-/// verified in parallel.
+/// verified in parallel; a design with `sampling:` on its sampled loop, as `verify` does
+/// (refused as `verify` refuses it: [`crate::verify::sampled::not_sampled`]).
 pub fn design_report_doc(
     design: &DesignFile,
     doc: &Value,
     source: &str,
     opts: &ReportOptions,
-) -> Result<ReportDoc, FigureError> {
+) -> Result<ReportDoc, ReportError> {
     let req = requirements_or_default(design);
-    let (v, cat) = rayon::join(
-        || {
-            verified(
-                &design.gyro,
-                design.controller.clone(),
-                design.compensator.as_ref(),
-                &req,
-            )
-        },
-        || catalog_of(design),
-    );
+    let (v, cat, sampled) = match design.sampling {
+        None => {
+            let (v, cat) = rayon::join(
+                || {
+                    verified(
+                        &design.gyro,
+                        design.controller.clone(),
+                        design.compensator.as_ref(),
+                        &req,
+                    )
+                },
+                || catalog_of(design),
+            );
+            (v, cat, None)
+        }
+        Some(s) => {
+            if let Some(n) = crate::verify::sampled::not_sampled(design.compensator.is_some(), &req)
+            {
+                return Err(ReportError::NotSampled(n));
+            }
+            let (sv, cat) = rayon::join(
+                || verified_sampled(&design.gyro, design.controller.clone(), &req, s),
+                || catalog_of_sampled(design, s),
+            );
+            let sv = sv.map_err(ReportError::Sampled)?;
+            let sampled = Sampled {
+                sm: sv.sm,
+                sampled_loop: sv.sampled_loop,
+                analog_margins: sv.analog_margins,
+            };
+            (sv.v, cat, Some(sampled))
+        }
+    };
     let cat_same = cat
         .as_ref()
         .is_some_and(|c| c.rs.controller == design.controller && design.compensator.is_none());
@@ -180,6 +245,7 @@ pub fn design_report_doc(
         cat_same,
         met,
         default_box: std::sync::OnceLock::new(),
+        sampled,
     };
     // The figures (most of the time, drawn in parallel) beside the other sections, each a
     // pure function of the context: the blocks in the same order whatever the timing.
@@ -198,7 +264,7 @@ pub fn design_report_doc(
             let mut after = channel_section(&x);
             let (stability, poles) = stability_section(&x);
             after.extend(stability);
-            after.extend(robust_blocks(&x.rec));
+            after.extend(robust_blocks(&x.rec, x.sampled.is_some()));
             let mut appendix = vec![
                 Block::Heading(2, "Appendix".into()),
                 Block::Para(
@@ -207,7 +273,7 @@ pub fn design_report_doc(
             ];
             let mut sub = search_blocks(&x.rec);
             sub.extend(poles);
-            sub.extend(bench_blocks(&x.v, opts));
+            sub.extend(bench_blocks(&x.v, opts, x.sampled.is_some()));
             sub.extend(provenance(&x, source));
             appendix.extend(sub.into_iter().map(demoted));
             (b, middle, after, appendix)

@@ -86,6 +86,15 @@ pub(crate) fn requirement_table(x: &Ctx) -> Vec<Block> {
         right[7] = true;
     }
     b.push(Block::Table { head, right, rows });
+    if let Some(sd) = &x.sampled {
+        b.push(Block::Para(format!(
+            "Every value is the sampled loop's ({}), as `dtg-synth verify` checks it: \
+             margins and channels on the unit circle up to Nyquist, `stable` every \
+             closed-loop z-pole inside the unit circle (max Re of the z-poles mapped to \
+             s = ln(z)/Ts), the step response the discrete one.",
+            crate::report::sampled::sampling_text(&sd.sm.sampling)
+        )));
+    }
     b.push(Block::Para(
         "Margin to the limit: achieved - limit for a minimum, limit - achieved for a maximum \
          (negative: violated). Binds: within 0.5 % (or 0.05 of its unit) of its limit, or \

@@ -5,7 +5,13 @@ use crate::format::design::{BoxPoint, DesignRecord, RobustRecord};
 use crate::report::cells::{pass, rec_count, rec_num};
 use crate::report::doc::Block;
 
-pub(crate) fn robust_blocks(rec: &DesignRecord) -> Vec<Block> {
+/// What a record of the synthesis is in the report of a sampled design.
+pub(crate) const ANALOG_RECORD: &str = "**Of the analog loop**: the synthesis searched and \
+     recorded this without the sampling (hold, controller in z, delay); it is not re-verified \
+     on the sampled loop and is no part of this report's verdict.";
+
+/// The section; of a sampled design (`sampled`), said to be of its analog loop.
+pub(crate) fn robust_blocks(rec: &DesignRecord, sampled: bool) -> Vec<Block> {
     let Some(r) = &rec.robust else {
         return Vec::new();
     };
@@ -13,6 +19,9 @@ pub(crate) fn robust_blocks(rec: &DesignRecord) -> Vec<Block> {
         2,
         "Robustness over the tolerance box".into(),
     )];
+    if sampled {
+        b.push(Block::Para(ANALOG_RECORD.into()));
+    }
     let t = &r.tolerances;
     let pct = |x: Option<f64>| rec_num(x.unwrap_or(f64::NAN));
     b.push(Block::Para(format!(

@@ -41,6 +41,39 @@ pub(crate) fn poles_table(m: &Metrics) -> Block {
     }
 }
 
+/// The closed-loop z-poles of a sampled loop: |z| and the oscillation frequency.
+fn z_poles_table(z: &[crate::verify::sampled::ZPole]) -> Block {
+    Block::Table {
+        head: vec![
+            "#".into(),
+            "re z".into(),
+            "im z".into(),
+            "|z|".into(),
+            "frequency |arg z|/(2π Ts), Hz".into(),
+            "".into(),
+        ],
+        right: vec![true, true, true, true, true, false],
+        rows: z
+            .iter()
+            .enumerate()
+            .map(|(i, p)| {
+                vec![
+                    format!("{}", i + 1),
+                    sig(p.re, 6),
+                    sig(p.im, 6),
+                    sig(p.magnitude, 6),
+                    sig(p.freq_hz, 5),
+                    if p.magnitude >= 1.0 {
+                        "**unstable**".into()
+                    } else {
+                        String::new()
+                    },
+                ]
+            })
+            .collect(),
+    }
+}
+
 /// Every crossing of L_x with its margin, phase margins unsigned (distance to -180°)
 /// and the crossings the nutation resonance of `g` adds named as such.
 pub(crate) fn crossings_table(mg: &Margins, g: &crate::model::Gyro) -> Block {
@@ -101,9 +134,14 @@ pub(crate) fn stability_section(x: &Ctx) -> (Vec<Block>, Vec<Block>) {
         v.m.poles
             .iter()
             .min_by(|a, b| a.damping.total_cmp(&b.damping));
+    let what = if x.sampled.is_some() {
+        "Closed-loop z-poles of the sampled loop mapped to s = ln(z)/Ts (a pole at z = 0 \
+         left out; the z-poles follow)"
+    } else {
+        "Roots of the characteristic polynomial A²s⁴D_Q² + (H s D_Q + N_Q)²"
+    };
     poles.push(Block::Para(format!(
-        "Roots of the characteristic polynomial A²s⁴D_Q² + (H s D_Q + N_Q)²: {} ({} poles, \
-         max Re p = {} 1/s{}).",
+        "{what}: {} ({} poles, max Re p = {} 1/s{}).",
         if v.m.stable {
             "**stable**, all in the open left half-plane"
         } else {
@@ -120,15 +158,24 @@ pub(crate) fn stability_section(x: &Ctx) -> (Vec<Block>, Vec<Block>) {
             .unwrap_or_default()
     )));
     poles.push(poles_table(&v.m));
+    if let Some(sd) = &x.sampled {
+        poles.push(z_poles_table(&sd.sm.z_poles));
+    }
     let mut b: Vec<Block> = vec![Block::Heading(2, "Stability margins".into())];
-    b.push(Block::Para(
+    let lx = match &x.sampled {
+        Some(sd) => format!(
+            "L_x(e^(jωTs)) of the sampled loop (the plant through the hold, C(z) z^-{}), \
+             0 < ω <= Nyquist",
+            sd.sm.sampling.delay_samples
+        ),
+        None => "L_x(s) = Q (Q + H s)/(A² s⁴ + H s (Q + H s)), ω > 0".into(),
+    };
+    b.push(Block::Para(format!(
         "Loop-at-a-time (classical; what a bench measures by breaking one channel while the \
-         other stays closed), L_x(s) = Q (Q + H s)/(A² s⁴ + H s (Q + H s)), ω > 0. Every \
-         crossing counts; the margin is the minimum. A phase margin is the distance of arg \
-         L_x to -180° (mod 360°), unsigned; a nutation re-crossing is a gain crossover the \
-         nutation resonance adds near H/(2πA)."
-            .into(),
-    ));
+         other stays closed), {lx}. Every crossing counts; the margin is the minimum. A \
+         phase margin is the distance of arg L_x to -180° (mod 360°), unsigned; a nutation \
+         re-crossing is a gain crossover the nutation resonance adds near H/(2πA)."
+    )));
     b.push(crossings_table(&v.m.loop_at_a_time, &x.design.gyro));
     let mg = |m: &Margins| {
         format!(
@@ -141,7 +188,12 @@ pub(crate) fn stability_section(x: &Ctx) -> (Vec<Block>, Vec<Block>) {
         format!("loop-at-a-time: {}", mg(&v.m.loop_at_a_time)),
         format!(
             "simultaneous (the same gain/phase change in both channels; complex loop \
-             L = Q/(s (H + j A s)) over both frequency halves): {}",
+             {} over both frequency halves): {}",
+            if x.sampled.is_some() {
+                "of the sampled 2×2 loop"
+            } else {
+                "L = Q/(s (H + j A s))"
+            },
             mg(&v.m.simultaneous)
         ),
     ];

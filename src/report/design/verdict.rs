@@ -130,6 +130,10 @@ fn default_box<'c>(x: &'c Ctx) -> Option<&'c crate::verify::robust::BoxWorst> {
 /// The worst case over the design's box (recorded, or the default box), None when the
 /// design has neither.
 pub(crate) fn box_verdict(x: &Ctx) -> Option<BoxVerdict> {
+    // a recorded box is the analog loop's; a sampled design has no compensator
+    if x.sampled.is_some() {
+        return None;
+    }
     if let Some(r) = &x.rec.robust {
         let list = r.worst_checks.as_ref()?;
         return Some(BoxVerdict {
@@ -157,8 +161,12 @@ pub(crate) fn box_verdict(x: &Ctx) -> Option<BoxVerdict> {
 
 /// The verdict in a few words, for the report's title: "met", "NOT MET", "infeasible",
 /// or, for a design met on its nominal plant that fails somewhere over its box,
-/// "NOT MET over the tolerance box (met nominally)".
+/// "NOT MET over the tolerance box (met nominally)". A sampled design's is its sampled
+/// loop's, `verify`'s: "met" or "NOT MET".
 pub(crate) fn verdict_word(x: &Ctx) -> String {
+    if x.sampled.is_some() {
+        return if x.met { "met" } else { "NOT MET" }.into();
+    }
     if x.rec.status.as_deref() == Some("infeasible") {
         "infeasible".into()
     } else if !x.met {
@@ -192,6 +200,11 @@ fn verdict_para(x: &Ctx) -> Block {
             what.join(", ")
         ));
     }
+    let on = if x.sampled.is_some() {
+        "re-verified on the sampled loop"
+    } else {
+        "re-verified"
+    };
     let head = match verdict_word(x).as_str() {
         "infeasible" => format!(
             "**Verdict: infeasible** — the synthesis found no loop meeting every \
@@ -200,13 +213,18 @@ fn verdict_para(x: &Ctx) -> Block {
             chk.len()
         ),
         "met" => format!(
-            "**Verdict: met** — all {} requirements pass (re-verified)",
+            "**Verdict: met** — all {} requirements pass ({on})",
             chk.len()
         ),
         _ => format!(
-            "**Verdict: NOT MET** — {} of {} requirements fail",
+            "**Verdict: NOT MET** — {} of {} requirements fail{}",
             failed.len(),
-            chk.len()
+            chk.len(),
+            if x.sampled.is_some() {
+                format!(" ({on})")
+            } else {
+                String::new()
+            }
         ),
     };
     let detail = if failed.is_empty() {
@@ -339,8 +357,13 @@ fn catalog_para(x: &Ctx) -> Block {
             .and_then(|c| c.value)
     };
     let mut s = format!(
-        "Against the catalog loop (Table 1) of {}: it {}",
+        "Against the catalog loop (Table 1) of {}{}: it {}",
         x.design.gyro.name,
+        if x.sampled.is_some() {
+            " at the same sampling"
+        } else {
+            ""
+        },
         if failing.is_empty() {
             format!("meets all {} requirements too", cat.chk.len())
         } else {
@@ -419,9 +442,34 @@ fn creep_para(x: &Ctx) -> Option<Block> {
     Some(Block::Para(s))
 }
 
-/// The opening blocks: verdict, worst case, catalog line, a slow creep.
+/// The sampling of a sampled design, right under its verdict: the sampled loop's
+/// stability line, C(z) with its delay, and what every figure of the report is.
+fn sampling_blocks(x: &Ctx) -> Vec<Block> {
+    use crate::report::sampled::{controller_z_text, stability_line};
+    let Some(sd) = &x.sampled else {
+        return Vec::new();
+    };
+    let sm = &sd.sm;
+    vec![
+        Block::Para(format!("Sampling: {}.", stability_line(sm))),
+        Block::Para(format!("C(z) with its delay: `{}`.", controller_z_text(sm))),
+        Block::Para(format!(
+            "This is the report of the sampled loop (`sampling:` of the design file): the \
+             plant through a zero-order hold, the controller mapped to z, the delay; every \
+             requirement, margin, channel and pole below is the sampled loop's, on the unit \
+             circle up to Nyquist, {} Hz, the poles the z-poles mapped to s = ln(z)/Ts \
+             (`dtg-synth verify` gives the same figures). Sections of the analog loop say \
+             so.",
+            sig(sm.sampling.nyquist_hz(), 6)
+        )),
+    ]
+}
+
+/// The opening blocks: verdict, the sampling of a sampled design, worst case, catalog
+/// line, a slow creep.
 pub(crate) fn verdict_blocks(x: &Ctx) -> Vec<Block> {
     let mut b = vec![verdict_para(x)];
+    b.extend(sampling_blocks(x));
     b.extend(recorded_worst_para(x));
     b.extend(default_box_para(x));
     b.push(catalog_para(x));

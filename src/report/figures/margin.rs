@@ -25,7 +25,7 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::f64::consts::TAU;
 
-type BodeChart<'a, 'b> = Chart<'a, 'b, LogCoord<f64>, RangedCoordf64>;
+pub(super) type BodeChart<'a, 'b> = Chart<'a, 'b, LogCoord<f64>, RangedCoordf64>;
 
 /// What a mark stands for.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -225,7 +225,7 @@ struct Panels<'p, 'a> {
     pm_req: Option<f64>,
 }
 
-fn panel_chart<'a, 'b>(
+pub(super) fn panel_chart<'a, 'b>(
     area: &'a DrawingArea<SvgCanvas<'b>, Shift>,
     range: (f64, f64),
     y: (f64, f64),
@@ -251,7 +251,7 @@ fn panel_chart<'a, 'b>(
 }
 
 /// A reference line at level `y` over the frequency range.
-fn level(ch: &mut BodeChart, range: (f64, f64), y: f64) -> PlotResult<()> {
+pub(super) fn level(ch: &mut BodeChart, range: (f64, f64), y: f64) -> PlotResult<()> {
     let st = solid(Role::Reference.color(), px(1));
     dashed_line(ch, vec![(range.0, y), (range.1, y)], px(6), px(4), st)?;
     Ok(())
@@ -403,7 +403,12 @@ fn phase_panel(area: &DrawingArea<SvgCanvas, Shift>, p: &Panels) -> PlotResult<(
 
 /// A requirement level `y` (red, dashed) over the frequency range, labelled `s` just
 /// above it at the left end.
-fn requirement_level(ch: &mut BodeChart, range: (f64, f64), y: f64, s: &str) -> PlotResult<()> {
+pub(super) fn requirement_level(
+    ch: &mut BodeChart,
+    range: (f64, f64),
+    y: f64,
+    s: &str,
+) -> PlotResult<()> {
     let red = Role::Requirement.color();
     dashed_line(
         ch,
@@ -424,7 +429,7 @@ fn requirement_level(ch: &mut BodeChart, range: (f64, f64), y: f64, s: &str) -> 
 }
 
 /// A thin dotted vertical at `f` between the levels `y`.
-fn drop_line(ch: &mut BodeChart, f: f64, y: (f64, f64), c: RGBColor) -> PlotResult<()> {
+pub(super) fn drop_line(ch: &mut BodeChart, f: f64, y: (f64, f64), c: RGBColor) -> PlotResult<()> {
     dashed_line(
         ch,
         vec![(f, y.0), (f, y.1)],
@@ -436,7 +441,7 @@ fn drop_line(ch: &mut BodeChart, f: f64, y: (f64, f64), c: RGBColor) -> PlotResu
 }
 
 /// A mark at `p`: filled when it sets the minimum margin.
-fn dot(ch: &mut BodeChart, p: (f64, f64), c: RGBColor, minimum: bool) -> PlotResult<()> {
+pub(super) fn dot(ch: &mut BodeChart, p: (f64, f64), c: RGBColor, minimum: bool) -> PlotResult<()> {
     let st = if minimum {
         solid(c, px(2)).filled()
     } else {
@@ -448,11 +453,11 @@ fn dot(ch: &mut BodeChart, p: (f64, f64), c: RGBColor, minimum: bool) -> PlotRes
 }
 
 /// A pixel box (x0, y0, x1, y1), backend coordinates.
-type PixBox = (i32, i32, i32, i32);
+pub(super) type PixBox = (i32, i32, i32, i32);
 
 /// `curves` (data coordinates) in the backend coordinates of `ch`, for [`mark_label`]
 /// (mapped once for all the labels of a panel).
-fn to_pixels(ch: &BodeChart, curves: &[Vec<(f64, f64)>]) -> Vec<Vec<(i32, i32)>> {
+pub(super) fn to_pixels(ch: &BodeChart, curves: &[Vec<(f64, f64)>]) -> Vec<Vec<(i32, i32)>> {
     curves
         .iter()
         .map(|cv| cv.iter().map(|q| ch.backend_coord(q)).collect())
@@ -464,7 +469,7 @@ fn to_pixels(ch: &BodeChart, curves: &[Vec<(f64, f64)>]) -> Vec<Vec<(i32, i32)>>
 /// plotting area, crosses none of the curves `pix` (backend coordinates,
 /// [`to_pixels`]) and none of the labels already `placed`; the nearest place if none is
 /// free.
-fn mark_label(
+pub(super) fn mark_label(
     ch: &mut BodeChart,
     p: (f64, f64),
     pix: &[Vec<(i32, i32)>],

@@ -64,6 +64,8 @@ pub enum Role {
     Requirement,
     /// Reference lines: 0 dB, -3 dB, -180°, settling band (grey).
     Reference,
+    /// The analog loop beside the design's sampled loop (drawn dashed).
+    Analog,
 }
 
 impl Role {
@@ -72,7 +74,7 @@ impl Role {
     /// loop alone, hollow triangles for design B.
     pub(super) fn marker(self) -> Option<Marker> {
         match self {
-            Role::Design | Role::Requirement | Role::Reference => None,
+            Role::Design | Role::Requirement | Role::Reference | Role::Analog => None,
             Role::Catalog => Some(Marker::Square),
             Role::LoopAlone => Some(Marker::Circle),
             Role::SecondDesign => Some(Marker::Triangle),
@@ -88,6 +90,7 @@ impl Role {
             Role::SecondDesign => RGBColor(204, 121, 167),
             Role::Requirement => RGBColor(200, 0, 0),
             Role::Reference => RGBColor(120, 120, 120),
+            Role::Analog => RGBColor(0, 158, 115),
         }
     }
 }
@@ -604,6 +607,7 @@ mod tests {
             Role::SecondDesign,
             Role::Requirement,
             Role::Reference,
+            Role::Analog,
         ];
         for (i, a) in all.iter().enumerate() {
             for b in &all[i + 1..] {

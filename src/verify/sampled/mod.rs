@@ -10,6 +10,7 @@
 //! * `margins`, `channels`, `step`: margins, outputs and sensitivities on the unit circle
 //!   up to Nyquist, and the discrete step response.
 //! * `metrics`: the entry point.
+//! * `refusal`: what a design may carry that the sampled loop is not verified for yet.
 
 mod channels;
 mod margins;
@@ -18,6 +19,7 @@ mod metrics;
 mod plant;
 mod point;
 mod poles;
+mod refusal;
 mod sampled_loop;
 mod step;
 
@@ -26,5 +28,6 @@ pub use metrics::{verify_sampled, SampledMetrics, MAX_STEP_SAMPLES};
 pub use plant::{continuous_plant, sampled_plant};
 pub use point::LoopPoint;
 pub use poles::{closed_loop, ZPole};
+pub use refusal::{not_sampled, unbuildable, NotSampled, SAMPLED_SETTLING_BANDS_PCT};
 pub use sampled_loop::SampledLoop;
 pub use step::step_samples;
