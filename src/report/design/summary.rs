@@ -122,6 +122,8 @@ pub(crate) fn loop_section(x: &Ctx) -> Vec<Block> {
             o["unit"].as_str().unwrap_or(""),
             if design.compensator.is_some() {
                 " (of the loop alone; the compensator is designed for it afterwards)"
+            } else if x.sampled.is_some() {
+                " (of the analog loop: the synthesis does not sample)"
             } else {
                 ""
             }
