@@ -2,7 +2,8 @@
 //! magnitude/phase of the main and cross channels, the loop-at-a-time Nyquist plot in a
 //! log-polar view with every crossing marked, the open-loop L_x gain and phase with its
 //! margins (MATLAB `margin`), the cross-channel error past the nutation frequency with
-//! the requirement, and the main-channel step response.
+//! the requirement, and the main-channel step response; for a design with `sampling:`,
+//! L_x of its analog and its sampled loop up to the Nyquist frequency (`sampled`).
 //!
 //! Everything is a pure function of the traces given: no clock, no randomness, fixed
 //! frequency grids and fixed number formats, so the same design gives the same bytes.
