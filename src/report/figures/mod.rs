@@ -2,7 +2,8 @@
 //! magnitude/phase of the main and cross channels, the loop-at-a-time Nyquist plot in a
 //! log-polar view with every crossing marked, the open-loop L_x gain and phase with its
 //! margins (MATLAB `margin`), the cross-channel error past the nutation frequency with
-//! the requirement, and the main-channel step response.
+//! the requirement, and the main-channel step response; for a design with `sampling:`,
+//! L_x of its analog and its sampled loop up to the Nyquist frequency (`sampled`).
 //!
 //! Everything is a pure function of the traces given: no clock, no randomness, fixed
 //! frequency grids and fixed number formats, so the same design gives the same bytes.
@@ -19,6 +20,7 @@ mod margin;
 mod nichols;
 mod nyquist;
 mod paper_fig4;
+mod sampled;
 mod sensitivity;
 mod simplify;
 mod step;
@@ -34,6 +36,7 @@ pub use margin::{margin_marks, margin_svg, MarginMark, MarkKind};
 pub use nichols::{m_circle_point, nichols_curve, nichols_point, nichols_svg, wrap_phase_deg};
 pub use nyquist::{log_polar_radius, nyquist_svg, Marks};
 pub use paper_fig4::{paper_fig4_svg, Fig4Curve, Fig4Point};
+pub use sampled::{sampled_curves, sampled_lo_hz, sampled_svg, SampledCurves, SampledFigure};
 pub use sensitivity::{sensitivity_svg, sigma_max_db};
 pub use step::{step_horizon_s, step_svg};
 pub use style::Role;
