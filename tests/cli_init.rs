@@ -77,7 +77,7 @@ fn init_spec_synthesizes_as_is_for_every_catalog_gyro() {
         assert_eq!(s.gyro, e.gyro, "{name}");
         let expected = [
             (Requirement::BandwidthHz, 50.0),
-            (Requirement::MinDecayRatePerS, 5.0),
+            (Requirement::SettlingTimeS, 0.2),
             (Requirement::GainMarginDb, 6.0),
             (Requirement::PhaseMarginDeg, 35.0),
             (Requirement::PeakDb, 3.5),
@@ -88,6 +88,10 @@ fn init_spec_synthesizes_as_is_for_every_catalog_gyro() {
             let want = expected.iter().find(|(q, _)| *q == r).map(|(_, v)| *v);
             assert_eq!(s.requirements.limit(r), want, "{name} {r}");
         }
+        assert_eq!(
+            s.requirements.settling_band_pct,
+            dtg_synth::spec::template::TEMPLATE_SETTLING_BAND_PCT
+        );
         assert_eq!(s.search, SearchBounds::default_for(&e.gyro));
         assert_eq!(s.objective, Objective::MinCrossError);
         assert!(s.compensator.is_none() && s.tolerances.is_none());

@@ -36,17 +36,21 @@ fn cross_error_parameters() -> [(&'static str, String); 2] {
 /// The requirements the template states (the others are written commented out): a
 /// bandwidth every catalog loop of Table 1 has (53 to 199 Hz), the classical margins and
 /// peak, the robustness of the coupled loop, without which the optimizer drives a design
-/// to a fragile corner (disk margin ~20°, |S| peaks ~9 dB), and a decay rate, without
-/// which a loop without a bandwidth floor can end with a slow integrator (T1 on its bound).
+/// to a fragile corner (disk margin ~20°, |S| peaks ~9 dB), and settling to
+/// [`TEMPLATE_SETTLING_BAND_PCT`], without which the least cross error ends with a slow
+/// integrator (T1 on its bound, or a step creeping to 0.1 % for ~0.6 s).
 const TEMPLATE_ACTIVE: [Requirement; 7] = [
     Requirement::BandwidthHz,
-    Requirement::MinDecayRatePerS,
+    Requirement::SettlingTimeS,
     Requirement::GainMarginDb,
     Requirement::PhaseMarginDeg,
     Requirement::PeakDb,
     Requirement::DiskMarginDeg,
     Requirement::SensitivityPeakDb,
 ];
+
+/// The settling band the template states with its settling time, % of the final value.
+pub const TEMPLATE_SETTLING_BAND_PCT: f64 = 0.1;
 
 /// The value the template writes for a requirement (active or commented out): a moderate
 /// level of each, valid all together.
@@ -180,7 +184,12 @@ fn requirements_section(active: &[Requirement]) -> String {
         }
         if r == Requirement::SettlingTimeS {
             let (key, doc) = settling_parameter();
-            s += &line(2, false, key, &yaml_num(DEFAULT_SETTLING_BAND_PCT), &doc);
+            let band = if on {
+                TEMPLATE_SETTLING_BAND_PCT
+            } else {
+                DEFAULT_SETTLING_BAND_PCT
+            };
+            s += &line(2, on, key, &yaml_num(band), &doc);
         }
     }
     s
@@ -548,6 +557,10 @@ pub fn sweep_template_for(g: &TemplateGyro, name: &str, file: Option<&str>) -> S
             yaml_num(example_limit(r))
         };
         s += &line(2, true, r.key(), &v, &requirement_doc(r));
+        if r == Requirement::SettlingTimeS {
+            let (key, doc) = settling_parameter();
+            s += &line(2, true, key, &yaml_num(TEMPLATE_SETTLING_BAND_PCT), &doc);
+        }
     }
     s += &line(
         0,
