@@ -117,7 +117,11 @@ fn a_changed_spec_does_not_overwrite_committed_results_without_force() {
     let spec = d.path().join("specs/mg4.yaml");
     let edited = fs::read_to_string(&spec)
         .unwrap()
-        .replace("bandwidth_hz: 60 ", "bandwidth_hz: 61 ");
+        .replace("settling_time_s: 0.2 ", "settling_time_s: 0.19");
+    assert!(
+        edited.contains("settling_time_s: 0.19"),
+        "a binding limit edited"
+    );
     fs::write(&spec, edited).unwrap();
     let before = snapshot(&d.path().join("results/mg4"));
     let o = run(d.path(), &["specs/mg4.yaml"]);
@@ -137,17 +141,17 @@ fn a_changed_spec_does_not_overwrite_committed_results_without_force() {
     let o = run(d.path(), &["specs/mg4.yaml", "--force"]);
     assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
     let design = fs::read_to_string(d.path().join("results/mg4/design.yaml")).unwrap();
-    assert!(design.contains("bandwidth_hz: 61.0"));
+    assert!(design.contains("settling_time_s: 0.19"));
     // Without the marker (and outside git), the spec's own folder takes a changed spec.
     fs::remove_file(d.path().join("results/.dtg-synth-committed")).unwrap();
     let edited = fs::read_to_string(&spec)
         .unwrap()
-        .replace("bandwidth_hz: 61 ", "bandwidth_hz: 62 ");
+        .replace("settling_time_s: 0.19", "settling_time_s: 0.18");
     fs::write(&spec, edited).unwrap();
     let o = run(d.path(), &["specs/mg4.yaml"]);
     assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
     let design = fs::read_to_string(d.path().join("results/mg4/design.yaml")).unwrap();
-    assert!(design.contains("bandwidth_hz: 62.0"));
+    assert!(design.contains("settling_time_s: 0.18"));
 }
 
 #[test]
