@@ -40,6 +40,17 @@ fn effect(change: f64, what: &str, unit: &str) -> String {
     )
 }
 
+/// Whether the requirement of key `key` is constrained as a ratio of its limit.
+fn constrained_as_ratio(key: &str) -> bool {
+    use crate::spec::requirement::Gridded;
+    crate::spec::Requirement::from_key(key).is_some_and(|r| {
+        matches!(
+            r.row().gridded,
+            Gridded::LowerRatio { .. } | Gridded::UpperRatio { .. }
+        )
+    })
+}
+
 /// One line per active constraint, e.g. "T1 ends on its upper bound 0.3 s: raising it 10 %
 /// (to 0.33 s) lowers cross error by 0.0077 % (3.912 % -> 3.904 %)".
 pub fn active_lines(list: &[ActiveConstraintRecord], objective: &ObjectiveRecord) -> Vec<String> {
@@ -77,13 +88,24 @@ pub fn active_lines(list: &[ActiveConstraintRecord], objective: &ObjectiveRecord
                 } else {
                     a.sensitivity.0
                 };
+                // A limit the optimizer holds as a ratio (bandwidth, cross error,
+                // settling time, decay rate) by 1 % of itself: one unit can be several
+                // times the limit (1 s against 0.2 s), past any first-order reading.
+                let (step, by) = if constrained_as_ratio(&a.constraint) {
+                    let step = 0.01 * a.limit.0.abs();
+                    (
+                        step,
+                        format!("1 % ({})", with_unit(&sig_trimmed(step, 3), &a.unit)),
+                    )
+                } else {
+                    (1.0, with_unit("1", &a.unit))
+                };
                 format!(
-                    "{} binds at {limit} (achieved {}): relaxing it by {} {}; relaxing it \
+                    "{} binds at {limit} (achieved {}): relaxing it by {by} {}; relaxing it \
                      10 % (to {relaxed}): {}",
                     a.constraint,
                     sig_trimmed(a.value.0, 5),
-                    with_unit("1", &a.unit),
-                    effect(per_unit, what, ou),
+                    effect(per_unit * step, what, ou),
                     before_after(change)
                 )
             }
@@ -182,4 +204,57 @@ pub(crate) fn active_blocks(x: &Ctx) -> Vec<Block> {
         });
     }
     b
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::format::design::Num;
+
+    fn record(
+        constraint: &str,
+        unit: &str,
+        limit: f64,
+        sensitivity: f64,
+    ) -> ActiveConstraintRecord {
+        ActiveConstraintRecord {
+            constraint: constraint.into(),
+            kind: "max".into(),
+            limit: Num(limit),
+            value: Num(limit),
+            unit: unit.into(),
+            sensitivity: Num(sensitivity),
+            sensitivity_unit: format!("%/{unit}"),
+            relaxed_limit: Num(1.1 * limit),
+            objective_change: Num(-0.1 * limit * sensitivity),
+        }
+    }
+
+    /// A limit held as a ratio is relaxed by 1 % of itself (settling: 0.002 s of 0.2 s,
+    /// the first-order change sensitivity × 0.002 s), an absolute one by one unit.
+    #[test]
+    fn ratio_limits_are_relaxed_by_one_percent() {
+        let obj = ObjectiveRecord {
+            name: "min_cross_error".into(),
+            value: Num(4.6863),
+            unit: "%".into(),
+        };
+        let lines = active_lines(
+            &[
+                record("settling_time_s", "s", 0.2, -2.97),
+                record("sensitivity_peak_db", "dB", 4.5, -0.0427),
+            ],
+            &obj,
+        );
+        assert!(
+            lines[0].contains("relaxing it by 1 % (0.002 s) lowers cross error by 0.00594 %"),
+            "{}",
+            lines[0]
+        );
+        assert!(
+            lines[1].contains("relaxing it by 1 dB lowers cross error by 0.0427 %"),
+            "{}",
+            lines[1]
+        );
+    }
 }
