@@ -1,5 +1,5 @@
 //! An in-plot legend (plotters' series labels) for the figures whose data leave a known
-//! corner free (Nichols: upper left; paper Fig. 4: upper left; sensitivity: lower right
+//! corner free (paper Fig. 4: upper left; sensitivity: lower right
 //! below the curves' floor). The other figures put their legend beside the plot
 //! (`style::legend_box`).
 
@@ -21,22 +21,6 @@ where
     Y: Ranged<ValueType = f64>,
 {
     labelled_curve_with(chart, pts, c, dash, label, false)
-}
-
-/// [`labelled_curve`] for a sampled function: a solid line is written with the points
-/// the canvas needs (`super::simplify`).
-pub(super) fn labelled_sampled_curve<'a, 'b: 'a, X, Y>(
-    chart: &mut Chart<'a, 'b, X, Y>,
-    pts: Vec<(f64, f64)>,
-    c: RGBColor,
-    dash: Dash,
-    label: &str,
-) -> PlotResult<()>
-where
-    X: Ranged<ValueType = f64>,
-    Y: Ranged<ValueType = f64>,
-{
-    labelled_curve_with(chart, pts, c, dash, label, true)
 }
 
 fn labelled_curve_with<'a, 'b: 'a, X, Y>(

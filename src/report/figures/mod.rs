@@ -15,6 +15,7 @@ mod calibration;
 mod cross_error;
 mod grid;
 mod inner_legend;
+mod labels;
 mod margin;
 mod nichols;
 mod nyquist;

@@ -3,13 +3,15 @@
 
 use super::axes::decade_label;
 use super::grid::{db, grid_hz};
+use super::labels::{around, text_size, Placer};
 use super::style::dashed_line;
 use super::style::{
-    curve, curve_entry, finite_runs, font, legend_box, legend_height, legend_width, px, pxi, solid,
-    std_mesh, svg_of, Chart, Dash, Entry, Sample,
+    figure_width, finite_runs, font, legend_box, legend_height, px, pxi, role_curve_pixels,
+    role_entry, solid, std_mesh, svg_of, Chart, Dash, Entry, Sample, LEGEND_GAP, NOTE_FONT,
+    TITLE_FONT, TWO_PANEL_H,
 };
 use super::svg_canvas::SvgCanvas;
-use super::{distinct_loops, loop_label, perr, PlotResult, Role, Trace};
+use super::{distinct_loops, loop_label, perr, PlotResult, Role, Trace, WIDTH};
 use crate::model::RateSensor;
 use crate::verify::{self, GainCrossing, Margins, PhaseCrossing};
 use num_complex::Complex64;
@@ -19,18 +21,17 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::f64::consts::TAU;
 
-/// Width of the Nyquist figure (square plot and the list of crossings beside it), px.
-const NYQ_WIDTH: u32 = 1060;
 const NYQ_DB_PER_UNIT: f64 = 40.0;
 const NYQ_RHO_MAX: f64 = 3.0;
 
-// The plotting area is square (644 × 644 px) so that circles stay circles: no chart
-// caption (the title is drawn on the figure), fixed margins and label areas.
+// The plotting area is square so that circles stay circles, as high as a two-panel
+// figure allows: no chart caption (the title is drawn on the figure), fixed margins and
+// label areas.
 const TITLE_H: u32 = 36;
 const MARGIN: u32 = 12;
 const XLAB: u32 = 56;
 const YLAB: u32 = 70;
-const INNER: u32 = 644;
+const INNER: u32 = TWO_PANEL_H - TITLE_H - 2 * MARGIN - XLAB;
 
 type PlaneChart<'a, 'b> = Chart<'a, 'b, RangedCoordf64, RangedCoordf64>;
 
@@ -145,7 +146,6 @@ fn nyquist_grid_hz(traces: &[Trace]) -> Vec<f64> {
 pub fn nyquist_svg(traces: &[Trace], marks: &[Marks]) -> PlotResult<String> {
     let f = nyquist_grid_hz(traces);
     let lim = NYQ_RHO_MAX + 0.15;
-    let height = TITLE_H + 2 * MARGIN + XLAB + INNER;
     let plot_w = 2 * MARGIN + YLAB + INNER;
     // the legend, at the top of the column beside the plot
     let loops = distinct_loops(traces);
@@ -153,26 +153,36 @@ pub fn nyquist_svg(traces: &[Trace], marks: &[Marks]) -> PlotResult<String> {
         .iter()
         .map(|&i| {
             let label = format!("L_x, {}", loop_label(traces, i));
-            curve_entry(label, traces[i].role.color(), Dash::Solid)
+            role_entry(label, traces[i].role, Dash::Solid)
         })
         .collect();
     entries.push((
         "-1 (critical point)".into(),
         Sample::Cross(Role::Requirement.color()),
     ));
-    let width = NYQ_WIDTH.max(plot_w + 16 + legend_width(&entries));
+    let width = figure_width(&entries);
+    let n_lines: usize = marks
+        .iter()
+        .map(|(_, m)| 1 + m.gain_crossings.len() + m.phase_crossings.len())
+        .sum();
+    let list_top = MARGIN as i32 + legend_height(entries.len()) as i32 + 28;
+    let side_h = list_top as u32 + SIDE_FIXED_H + 18 * n_lines as u32 + 18 * loops.len() as u32;
+    let height = TWO_PANEL_H.max(side_h);
     svg_of((width, height), |root| {
         let (title, body) = root.split_vertically(px(TITLE_H));
         title
             .draw(&Text::new(
                 "Nyquist, loop-at-a-time L_x(jw), log-polar view".to_string(),
                 (px(plot_w / 2) as i32, pxi(12)),
-                TextStyle::from(font(18).into_font()).pos(Pos::new(HPos::Center, VPos::Top)),
+                TextStyle::from(font(TITLE_FONT).into_font())
+                    .pos(Pos::new(HPos::Center, VPos::Top)),
             ))
             .map_err(perr)?;
-        let (plot, side) = body.split_horizontally(px(plot_w));
+        let (plot, side) = body.split_horizontally(px(WIDTH));
+        let (plot, _) = plot.split_vertically(px(INNER + 2 * MARGIN + XLAB));
         let mut ch = ChartBuilder::on(&plot)
             .margin(px(MARGIN))
+            .margin_right(px(MARGIN + WIDTH - plot_w))
             .x_label_area_size(px(XLAB))
             .y_label_area_size(px(YLAB))
             .build_cartesian_2d(-lim..lim, -lim..lim)
@@ -187,8 +197,10 @@ pub fn nyquist_svg(traces: &[Trace], marks: &[Marks]) -> PlotResult<String> {
             .disable_mesh()
             .draw()
             .map_err(perr)?;
+        let (rx, ry) = ch.plotting_area().get_pixel_range();
+        let mut placer = Placer::new((rx.start, ry.start, rx.end, ry.end));
         db_rings_and_axes(&mut ch, lim)?;
-        loop_curves(&mut ch, traces, &f)?;
+        loop_curves(&mut ch, traces, &f, &mut placer)?;
         // critical point
         ch.draw_series(std::iter::once(Cross::new(
             (-1.0, 0.0),
@@ -196,7 +208,17 @@ pub fn nyquist_svg(traces: &[Trace], marks: &[Marks]) -> PlotResult<String> {
             solid(Role::Requirement.color(), px(2)),
         )))
         .map_err(perr)?;
-        let lines = mark_crossings(&mut ch, traces, marks)?;
+        placer.take_around(ch.backend_coord(&(-1.0, 0.0)), pxi(8));
+        // every mark is kept free before any label is placed
+        for &(ti, mg) in marks {
+            let Some(t) = traces.get(ti) else { continue };
+            let freqs = mg.gain_crossings.iter().map(|g| g.freq_hz);
+            for f in freqs.chain(mg.phase_crossings.iter().map(|p| p.freq_hz)) {
+                placer.take_around(ch.backend_coord(&at_hz(t.rs, f)), pxi(MARK_R + 1));
+            }
+        }
+        ring_labels(&mut ch, &mut placer)?;
+        let lines = mark_crossings(&mut ch, traces, marks, &mut placer)?;
         let counts: Vec<(RGBColor, String)> = loops
             .iter()
             .map(|&i| {
@@ -205,24 +227,26 @@ pub fn nyquist_svg(traces: &[Trace], marks: &[Marks]) -> PlotResult<String> {
                 (traces[i].role.color(), line)
             })
             .collect();
-        legend_box(&side, (4, MARGIN as i32), &entries)?;
-        let list_top = MARGIN as i32 + legend_height(entries.len()) as i32 + 28;
+        legend_box(&side, (LEGEND_GAP as i32, MARGIN as i32), &entries)?;
         side_panel(&side, list_top, &counts, &lines)
     })
 }
+
+/// The dB rings: level and label.
+const RINGS: [(f64, &str); 6] = [
+    (-20.0, "-20 dB"),
+    (0.0, "0 dB"),
+    (20.0, "+20 dB"),
+    (40.0, "+40 dB"),
+    (60.0, "+60 dB"),
+    (80.0, "+80 dB"),
+];
 
 /// Rings at -20 to +80 dB (0 dB, the unit circle, heavier) and the axes through the
 /// origin.
 fn db_rings_and_axes(ch: &mut PlaneChart, lim: f64) -> PlotResult<()> {
     let grey = RGBColor(170, 170, 170);
-    for (dbv, label) in [
-        (-20.0, "-20 dB"),
-        (0.0, "0 dB"),
-        (20.0, "+20 dB"),
-        (40.0, "+40 dB"),
-        (60.0, "+60 dB"),
-        (80.0, "+80 dB"),
-    ] {
+    for (dbv, _) in RINGS {
         let rho = 1.0 + dbv / NYQ_DB_PER_UNIT;
         let ring: Vec<(f64, f64)> = (0..=240)
             .map(|i| {
@@ -238,13 +262,6 @@ fn db_rings_and_axes(ch: &mut PlaneChart, lim: f64) -> PlotResult<()> {
         };
         ch.draw_series(LineSeries::new(ring, solid(c, w)))
             .map_err(perr)?;
-        let a = 0.62f64; // label angle, rad (upper right quadrant)
-        ch.draw_series(std::iter::once(Text::new(
-            label.to_string(),
-            (rho * a.cos(), rho * a.sin()),
-            font(12).into_font().color(&RGBColor(110, 110, 110)),
-        )))
-        .map_err(perr)?;
     }
     for seg in [vec![(-lim, 0.0), (lim, 0.0)], vec![(0.0, -lim), (0.0, lim)]] {
         ch.draw_series(LineSeries::new(seg, solid(grey, px(1))))
@@ -253,13 +270,50 @@ fn db_rings_and_axes(ch: &mut PlaneChart, lim: f64) -> PlotResult<()> {
     Ok(())
 }
 
-/// L_x(jω) of every distinct loop on the grid `f` (Hz): ω > 0 solid, ω < 0 thin dashed.
+/// The label of each ring at the first angle (from 0.62 rad, 35°, in the upper right
+/// quarter, then the others) where it covers no curve, mark or label ([`Placer`]).
+fn ring_labels(ch: &mut PlaneChart, placer: &mut Placer) -> PlotResult<()> {
+    const ANGLES_RAD: [f64; 12] = [
+        0.62, 0.45, 0.8, 0.3, 1.0, 0.15, 1.2, -0.62, -0.3, -1.0, 2.52, -2.52,
+    ];
+    for (dbv, label) in RINGS {
+        let rho = 1.0 + dbv / NYQ_DB_PER_UNIT;
+        let at = |a: f64| (rho * a.cos(), rho * a.sin());
+        let a0 = ch.backend_coord(&at(ANGLES_RAD[0]));
+        let offsets: Vec<(i32, i32)> = ANGLES_RAD
+            .iter()
+            .map(|&a| {
+                let p = ch.backend_coord(&at(a));
+                (p.0 - a0.0, p.1 - a0.1)
+            })
+            .collect();
+        let tl = placer.place(a0, text_size(label, px(LABEL_FONT)), &offsets);
+        ch.draw_series(std::iter::once(
+            EmptyElement::at(at(ANGLES_RAD[0]))
+                + Text::new(
+                    label.to_string(),
+                    (tl.0 - a0.0, tl.1 - a0.1),
+                    font(LABEL_FONT)
+                        .into_font()
+                        .color(&RGBColor(110, 110, 110))
+                        .pos(Pos::new(HPos::Left, VPos::Top)),
+                ),
+        ))
+        .map_err(perr)?;
+    }
+    Ok(())
+}
+
+/// L_x(jω) of every distinct loop on the grid `f` (Hz): ω > 0 solid with the markers
+/// of its role, ω < 0 thin dashed; the ω > 0 curves are kept clear of labels in
+/// `placer`. Drawn last to first, so that the first loop (the design) lies on top.
 fn loop_curves<'a, 'b: 'a>(
     ch: &mut PlaneChart<'a, 'b>,
     traces: &[Trace],
     f: &[f64],
+    placer: &mut Placer,
 ) -> PlotResult<()> {
-    for t in distinct_loops(traces).into_iter().map(|i| &traces[i]) {
+    for t in distinct_loops(traces).into_iter().rev().map(|i| &traces[i]) {
         let c = t.role.color();
         let z: Vec<Complex64> = f
             .iter()
@@ -271,7 +325,9 @@ fn loop_curves<'a, 'b: 'a>(
             dashed_line(ch, run, px(4), px(4), solid(c.mix(0.45), px(1)))?;
         }
         let arrows = direction_arrows(&pos, ARROWS);
-        curve(ch, pos, c, Dash::Solid)?;
+        for pix in role_curve_pixels(ch, pos, t.role, Dash::Solid)? {
+            placer.take_line(&pix);
+        }
         for (p, u) in arrows {
             arrowhead(ch, p, u, c)?;
         }
@@ -338,12 +394,29 @@ fn arrowhead(ch: &mut PlaneChart, p: (f64, f64), u: (f64, f64), c: RGBColor) -> 
     Ok(())
 }
 
-/// Mark the crossings of `marks` on the plot, numbered from 1; returns the lines of the
-/// crossing list (color, text).
+/// Font of the labels on the plot, displayed px.
+const LABEL_FONT: u32 = 12;
+
+/// The log-polar point of L_x of `rs` at `f` Hz.
+fn at_hz(rs: &RateSensor, f: f64) -> (f64, f64) {
+    log_polar(rs.loop_at_a_time(Complex64::new(0.0, TAU * f)))
+}
+
+/// Half-size of a crossing mark, displayed px.
+const MARK_R: i32 = 6;
+
+/// Height of the side panel's fixed lines (the count's heading, the key and the note on
+/// the view), displayed px.
+const SIDE_FIXED_H: u32 = 2 * 19 + 26 + 6 * 18 + 28 + 10 + 6 * 17 + 18;
+
+/// Mark the crossings of `marks` on the plot, numbered from 1 (each number placed clear
+/// of the other labels, the marks and the curves, [`Placer`]); returns the lines of the crossing
+/// list (color, text).
 fn mark_crossings(
     ch: &mut PlaneChart,
     traces: &[Trace],
     marks: &[Marks],
+    placer: &mut Placer,
 ) -> PlotResult<Vec<(RGBColor, String)>> {
     let mut lines: Vec<(RGBColor, String)> = Vec::new();
     let mut n = 0;
@@ -359,10 +432,12 @@ fn mark_crossings(
         for g in &mg.gain_crossings {
             n += 1;
             lines.push((c, mark_gain_crossing(ch, t.rs, c, n, g, first)?));
+            number(ch, placer, at_hz(t.rs, g.freq_hz), n, c)?;
         }
         for pc in &mg.phase_crossings {
             n += 1;
             lines.push((c, mark_phase_crossing(ch, t.rs, c, n, pc)?));
+            number(ch, placer, at_hz(t.rs, pc.freq_hz), n, c)?;
         }
     }
     Ok(lines)
@@ -378,12 +453,10 @@ fn mark_gain_crossing(
     first_hz: f64,
 ) -> PlotResult<String> {
     let p = log_polar(rs.loop_at_a_time(Complex64::new(0.0, TAU * g.freq_hz)));
-    ch.draw_series(std::iter::once(Circle::new(p, px(6), solid(c, px(2)))))
-        .map_err(perr)?;
-    ch.draw_series(std::iter::once(Text::new(
-        format!("{n}"),
-        (p.0 + 0.07, p.1 + 0.07),
-        font(14).into_font().color(&c),
+    ch.draw_series(std::iter::once(Circle::new(
+        p,
+        px(MARK_R as u32),
+        solid(c, px(2)),
     )))
     .map_err(perr)?;
     Ok(format!(
@@ -406,25 +479,49 @@ fn mark_phase_crossing(
     pc: &PhaseCrossing,
 ) -> PlotResult<String> {
     let p = log_polar(rs.loop_at_a_time(Complex64::new(0.0, TAU * pc.freq_hz)));
-    let d = 0.05;
+    let r = pxi(MARK_R);
     // a closed path, not a Rectangle: the SVG backend writes no stroke width for rects
-    let sq = [(-d, -d), (d, -d), (d, d), (-d, d), (-d, -d)].map(|(a, b)| (p.0 + a, p.1 + b));
-    ch.draw_series(std::iter::once(PathElement::new(
-        sq.to_vec(),
-        solid(c, px(2)),
-    )))
-    .map_err(perr)?;
-    ch.draw_series(std::iter::once(Text::new(
-        format!("{n}"),
-        (p.0 + 0.07, p.1 - 0.09),
-        font(14).into_font().color(&c),
-    )))
+    ch.draw_series(std::iter::once(
+        EmptyElement::at(p)
+            + PathElement::new(
+                vec![(-r, -r), (r, -r), (r, r), (-r, r), (-r, -r)],
+                solid(c, px(2)),
+            ),
+    ))
     .map_err(perr)?;
     Ok(format!(
         "{n} phase crossover {} Hz: GM {} dB",
         crate::util::fmt::sig(pc.freq_hz, 4),
         crate::util::fmt::fixed(pc.gain_margin_db, 2)
     ))
+}
+
+/// The number `n` of the crossing at `p` (plot coordinates), at the first free place
+/// around its mark (above right first).
+fn number(
+    ch: &mut PlaneChart,
+    placer: &mut Placer,
+    p: (f64, f64),
+    n: usize,
+    c: RGBColor,
+) -> PlotResult<()> {
+    let s = format!("{n}");
+    let a = ch.backend_coord(&p);
+    let wh = text_size(&s, px(14));
+    let tl = placer.place(a, wh, &around(wh, pxi(MARK_R + 2), 2));
+    ch.draw_series(std::iter::once(
+        EmptyElement::at(p)
+            + Text::new(
+                s,
+                (tl.0 - a.0, tl.1 - a.1),
+                font(14)
+                    .into_font()
+                    .color(&c)
+                    .pos(Pos::new(HPos::Left, VPos::Top)),
+            ),
+    ))
+    .map_err(perr)?;
+    Ok(())
 }
 
 /// Side panel below the legend, from `y` px down: the key to the marks, the crossing
@@ -438,7 +535,7 @@ fn side_panel(
     let text = |s: &str, y: i32, c: RGBColor, size: u32| {
         side.draw(&Text::new(
             s.to_string(),
-            (pxi(4), pxi(y)),
+            (pxi(LEGEND_GAP as i32 + 4), pxi(y)),
             font(size).into_font().color(&c),
         ))
         .map_err(perr)
@@ -458,25 +555,35 @@ fn side_panel(
         12,
     )?;
     y += 26;
-    text("solid: w > 0, arrows towards higher w;", y, BLACK, 13)?;
+    text(
+        "solid: w > 0, arrows towards higher w;",
+        y,
+        BLACK,
+        NOTE_FONT,
+    )?;
     y += 18;
-    text("thin dashed: w < 0 (mirror image)", y, BLACK, 13)?;
+    text("thin dashed: w < 0 (mirror image)", y, BLACK, NOTE_FONT)?;
     y += 18;
-    text("circles: gain crossovers (|L_x| = 1)", y, BLACK, 13)?;
+    text("circles: gain crossovers (|L_x| = 1)", y, BLACK, NOTE_FONT)?;
     y += 18;
     text(
         "squares: phase crossovers (arg L_x = 180 deg)",
         y,
         BLACK,
-        13,
+        NOTE_FONT,
     )?;
     y += 18;
-    text("PM = |wrap(arg L_x + 180 deg)|", y, BLACK, 13)?;
+    text("PM = |wrap(arg L_x + 180 deg)|", y, BLACK, NOTE_FONT)?;
     y += 18;
-    text("GM = |20 log10 |L_x|| at a phase crossover", y, BLACK, 13)?;
+    text(
+        "GM = |20 log10 |L_x|| at a phase crossover",
+        y,
+        BLACK,
+        NOTE_FONT,
+    )?;
     y += 28;
     for (c, s) in lines {
-        text(s, y, *c, 13)?;
+        text(s, y, *c, NOTE_FONT)?;
         y += 18;
     }
     y += 10;
@@ -488,7 +595,7 @@ fn side_panel(
         "frequency, is drawn on that ring). The",
         "nutation loops near 0 dB stay readable.",
     ] {
-        text(s, y, RGBColor(60, 60, 60), 13)?;
+        text(s, y, RGBColor(60, 60, 60), NOTE_FONT)?;
         y += 17;
     }
     Ok(())

@@ -6,8 +6,8 @@
 
 use super::axes::{ceil_to, floor_to, tick_label};
 use super::style::{
-    curve, curve_entry, dash_of, dashed_line, font, legend_box, legend_width, px, solid, std_mesh,
-    svg_of, Chart, Dash, Entry, Sample, LEGEND_GAP,
+    dash_of, dashed_line, figure_width, font, legend_box, px, role_curve, role_entry, solid,
+    std_mesh, svg_of, Chart, Dash, Entry, Sample, LEGEND_GAP,
 };
 use super::svg_canvas::SvgCanvas;
 use super::{perr, PlotResult, Role, Trace, WIDTH};
@@ -270,7 +270,7 @@ pub fn step_svg(
     };
     let mut entries: Vec<Entry> = traces
         .iter()
-        .map(|t| curve_entry(t.label.clone(), t.role.color(), dash_of(t)))
+        .map(|t| role_entry(t.label.clone(), t.role, dash_of(t)))
         .collect();
     entries.push((
         "±2 % settling band".into(),
@@ -285,8 +285,9 @@ pub fn step_svg(
         .zip(steps)
         .map(|(t, m)| (t.role.color(), marker_line(&t.label, m)))
         .collect();
-    let lw = legend_width(&entries);
-    let width = WIDTH + LEGEND_GAP + lw;
+    let width = figure_width(&entries);
+    // every panel's plot WIDTH wide, the legend's column beside them
+    let right = width - WIDTH;
     let cross = panel_sims(traces, t_top, verify::StepOutput::Cross);
     let cross_y = cross_range(&cross);
     let marks: Vec<Option<&StepMetrics>> = (0..traces.len()).map(|i| steps.get(i)).collect();
@@ -297,7 +298,17 @@ pub fn step_svg(
         let cap = "Main-channel step response: w_x,meas for a unit step of w_x (transient, 3 \
                    settling times)";
         let top_y = output_range(&top);
-        let ch = panel(&a, traces, &top, t_top, top_y, cap, "", lw, Bands::Settling)?;
+        let ch = panel(
+            &a,
+            traces,
+            &top,
+            t_top,
+            top_y,
+            cap,
+            "",
+            right,
+            Bands::Settling,
+        )?;
         step_markers(ch, traces, &top, &marks, t_top, top_y)?;
         let cap = format!("Whole horizon, to {reach}; {zoom_text}");
         let ch = panel(
@@ -308,7 +319,7 @@ pub fn step_svg(
             bottom_y,
             &cap,
             &zoom_text,
-            lw,
+            right,
             Bands::Both,
         )?;
         step_markers(ch, traces, &sims, &marks, t_end, bottom_y)?;
@@ -321,10 +332,10 @@ pub fn step_svg(
             cross_y,
             cap,
             "cross",
-            lw,
+            right,
             Bands::None,
         )?;
-        legend_box(root, ((width - 12 - lw) as i32, 40), &entries)?;
+        legend_box(root, ((WIDTH + LEGEND_GAP) as i32, 40), &entries)?;
         marker_key(&k, &key)
     })
 }
@@ -342,9 +353,10 @@ enum Bands {
 
 type StepChart<'a, 'b> = Chart<'a, 'b, RangedCoordf64, RangedCoordf64>;
 
-/// The verifier's step marks of each trace inside the panel's span and output range:
-/// a triangle at the overshoot's peak, a circle at the ±2 % settling time, a square at
-/// the ±0.1 % one (on the curve, from its samples at those times).
+/// The verifier's step marks of each trace inside the panel's span and output range,
+/// filled (the markers of a curve's role are hollow): a triangle at the overshoot's
+/// peak, a circle at the ±2 % settling time, a square at the ±0.1 % one (on the curve,
+/// from its samples at those times).
 fn step_markers(
     mut ch: StepChart,
     traces: &[Trace],
@@ -383,16 +395,12 @@ fn step_markers(
             let p = (tt * scale, y);
             if square {
                 ch.draw_series(std::iter::once(
-                    EmptyElement::at(p)
-                        + PathElement::new(
-                            vec![(-r, -r), (r, -r), (r, r), (-r, r), (-r, -r)],
-                            solid(c, px(2)),
-                        ),
+                    EmptyElement::at(p) + Rectangle::new([(-r, -r), (r, r)], c.filled()),
                 ))
                 .map_err(perr)?;
             } else {
                 ch.draw_series(std::iter::once(
-                    EmptyElement::at(p) + Circle::new((0, 0), r as u32, solid(c, px(2))),
+                    EmptyElement::at(p) + Circle::new((0, 0), r as u32, c.filled()),
                 ))
                 .map_err(perr)?;
             }
@@ -414,8 +422,8 @@ fn marker_key(area: &DrawingArea<SvgCanvas, Shift>, key: &[(RGBColor, String)]) 
     };
     let mut y = px(6) as i32;
     text(
-        "Marks (the verifier's step metrics): triangle = overshoot peak, circle = last exit \
-         from ±2 %, square = from ±0.1 %",
+        "Filled marks (the verifier's step metrics): triangle = overshoot peak, circle = last \
+         exit from ±2 %, square = from ±0.1 %; hollow marks along a curve: its legend entry",
         y,
         BLACK,
     )?;
@@ -427,7 +435,7 @@ fn marker_key(area: &DrawingArea<SvgCanvas, Shift>, key: &[(RGBColor, String)]) 
 }
 
 /// One panel over [0, `t_end`] s and outputs `y`; samples outside `y` are not drawn.
-/// Every panel leaves a right margin of `legend_w` px for the figure's legend, so that
+/// Every panel leaves the `right` px beside its plot for the figure's legend, so that
 /// their time axes line up.
 #[allow(clippy::too_many_arguments)]
 fn panel<'a, 'b>(
@@ -438,7 +446,7 @@ fn panel<'a, 'b>(
     (ymin, ymax): (f64, f64),
     caption: &str,
     y_note: &str,
-    legend_w: u32,
+    right: u32,
     bands: Bands,
 ) -> PlotResult<StepChart<'a, 'b>> {
     // time unit: ms below 2 s
@@ -446,7 +454,7 @@ fn panel<'a, 'b>(
     let mut ch = ChartBuilder::on(area)
         .caption(caption, font(16))
         .margin(px(12))
-        .margin_right(px(12 + LEGEND_GAP + legend_w))
+        .margin_right(px(12 + right))
         .x_label_area_size(px(44))
         .y_label_area_size(px(70))
         .build_cartesian_2d(0.0..t_end * scale, ymin..ymax)
@@ -469,9 +477,10 @@ fn panel<'a, 'b>(
     if bands == Bands::Both {
         fine_band(&mut ch, t_end * scale)?;
     }
-    for (t, (ts, ys)) in traces.iter().zip(sims) {
+    // drawn last to first, so that the first trace (the design) lies on top
+    for (t, (ts, ys)) in traces.iter().zip(sims).rev() {
         let pts = clipped(ts, ys, (ymin, ymax), scale);
-        curve(&mut ch, pts, t.role.color(), dash_of(t))?;
+        role_curve(&mut ch, pts, t.role, dash_of(t))?;
     }
     Ok(ch)
 }

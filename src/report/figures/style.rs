@@ -1,7 +1,7 @@
 //! Look of the figures: font, palette, line styles, curves with their legend entries,
 //! the legend box and the SVG canvas.
 
-use super::svg_canvas::{apply_dashes, Polyline, SvgCanvas};
+use super::svg_canvas::{apply_extras, MarkerShape, Markers, Polyline, SvgCanvas};
 use super::{perr, PlotResult, Trace};
 use plotters::chart::MeshStyle;
 use plotters::coord::Shift;
@@ -225,7 +225,7 @@ pub(super) fn dash_of(t: &Trace) -> Dash {
 
 pub(super) type Chart<'a, 'b, X, Y> = ChartContext<'a, SvgCanvas<'b>, Cartesian2d<X, Y>>;
 
-/// Draw one curve (split at non-finite points); its legend entry is [`curve_entry`].
+/// Draw one curve (split at non-finite points) in colour `c`.
 pub(super) fn curve<'a, 'b: 'a, X, Y>(
     chart: &mut Chart<'a, 'b, X, Y>,
     pts: Vec<(f64, f64)>,
@@ -257,40 +257,27 @@ const MARKER_EVERY: f64 = 90.0;
 /// Half the size of a marker, displayed px.
 const MARKER_R: i32 = 4;
 
-/// Draw `marker` centred at `c` (canvas units of `area`) in colour `col`.
-fn draw_marker(
+/// Draw `marker` centred at each of `centres` (canvas units of `area`) in colour `col`,
+/// all as one element.
+fn draw_markers(
     area: &DrawingArea<SvgCanvas, Shift>,
-    c: (i32, i32),
+    centres: Vec<(i32, i32)>,
     marker: Marker,
     col: RGBColor,
 ) -> PlotResult<()> {
-    let r = pxi(MARKER_R);
-    let outline: Vec<(i32, i32)> = match marker {
-        Marker::Square => vec![
-            (c.0 - r, c.1 - r),
-            (c.0 + r, c.1 - r),
-            (c.0 + r, c.1 + r),
-            (c.0 - r, c.1 + r),
-            (c.0 - r, c.1 - r),
-        ],
-        Marker::Triangle => vec![
-            (c.0, c.1 - r - pxi(1)),
-            (c.0 + r + pxi(1), c.1 + r),
-            (c.0 - r - pxi(1), c.1 + r),
-            (c.0, c.1 - r - pxi(1)),
-        ],
-        Marker::Circle => {
-            area.draw(&Circle::new(c, r, WHITE.filled()))
-                .map_err(perr)?;
-            return area
-                .draw(&Circle::new(c, r, solid(col, px(2))))
-                .map_err(perr);
-        }
+    let shape = match marker {
+        Marker::Square => MarkerShape::Square,
+        Marker::Circle => MarkerShape::Circle,
+        Marker::Triangle => MarkerShape::Triangle,
     };
-    area.draw(&Polygon::new(outline.clone(), WHITE.filled()))
-        .map_err(perr)?;
-    area.draw(&PathElement::new(outline, solid(col, px(2))))
-        .map_err(perr)
+    area.draw(&Markers {
+        centres,
+        shape,
+        r: pxi(MARKER_R),
+        color: col,
+        stroke: px(2),
+    })
+    .map_err(perr)
 }
 
 /// Markers of `role` along `pts` (data coordinates of `chart`), one every
@@ -335,6 +322,7 @@ fn markers_along(
     let pix: Vec<(f64, f64)> = points.iter().map(|&(x, y)| (x as f64, y as f64)).collect();
     let mut next = offset * SCALE as f64;
     let mut s = 0.0;
+    let mut centres = Vec::new();
     for seg in pix.windows(2) {
         let d = ((seg[1].0 - seg[0].0).powi(2) + (seg[1].1 - seg[0].1).powi(2)).sqrt();
         while d > 0.0 && s + d >= next {
@@ -345,13 +333,13 @@ fn markers_along(
             );
             let r = pxi(MARKER_R);
             if r <= c.0 && c.0 + r <= w && r <= c.1 && c.1 + r <= h {
-                draw_marker(area, c, marker, role.color())?;
+                centres.push(c);
             }
             next += step;
         }
         s += d;
     }
-    Ok(())
+    draw_markers(area, centres, marker, role.color())
 }
 
 /// Draw one curve of `role` (its colour, `dash`, and its markers along it, drawn over
@@ -362,6 +350,21 @@ pub(super) fn role_curve<'a, 'b: 'a, X, Y>(
     role: Role,
     dash: Dash,
 ) -> PlotResult<()>
+where
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    role_curve_pixels(chart, pts, role, dash).map(drop)
+}
+
+/// [`role_curve`], returning the curve's runs in backend coordinates (clamped to the
+/// plotting area), for labels to keep off it.
+pub(super) fn role_curve_pixels<'a, 'b: 'a, X, Y>(
+    chart: &mut Chart<'a, 'b, X, Y>,
+    pts: Vec<(f64, f64)>,
+    role: Role,
+    dash: Dash,
+) -> PlotResult<Vec<Vec<(i32, i32)>>>
 where
     X: Ranged<ValueType = f64>,
     Y: Ranged<ValueType = f64>,
@@ -377,7 +380,13 @@ where
     for (area, points) in &runs {
         markers_along(area, points, role)?;
     }
-    Ok(())
+    Ok(runs
+        .into_iter()
+        .map(|(area, points)| {
+            let (x0, y0) = area.get_base_pixel();
+            points.into_iter().map(|(x, y)| (x + x0, y + y0)).collect()
+        })
+        .collect())
 }
 
 /// The entry of a curve drawn by [`role_curve`].
@@ -404,11 +413,6 @@ pub(super) enum Sample {
 
 /// One legend entry: text and sample.
 pub(super) type Entry = (String, Sample);
-
-/// The entry of a curve drawn by [`curve`] in colour `c`.
-pub(super) fn curve_entry(label: impl Into<String>, c: RGBColor, dash: Dash) -> Entry {
-    (label.into(), Sample::Line(solid(c, px(2)), dash))
-}
 
 const LEGEND_FONT: u32 = 14;
 const LEGEND_ROW: i32 = 20;
@@ -491,7 +495,7 @@ pub(super) fn legend_box(
             Sample::Marked(st, dash, m) => {
                 line(st, dash).map_err(perr)?;
                 let c = RGBColor(st.color.0, st.color.1, st.color.2);
-                draw_marker(area, ((xs + xe) / 2, yc), m, c)?;
+                draw_markers(area, vec![((xs + xe) / 2, yc)], m, c)?;
             }
         }
         area.draw(&Text::new(
@@ -545,15 +549,16 @@ pub(super) fn svg_of(
     let canvas = (px(size.0), px(size.1));
     // the figures are 30-150 kB: one allocation for most
     let mut buf = String::with_capacity(1 << 18);
-    let mut dashes = Vec::new();
+    let (mut dashes, mut inserts) = (Vec::new(), Vec::new());
     {
         // rectangle outlines (legend border) one displayed pixel wide
-        let root = SvgCanvas::new(&mut buf, &mut dashes, canvas, px(1)).into_drawing_area();
+        let root =
+            SvgCanvas::new(&mut buf, &mut dashes, &mut inserts, canvas, px(1)).into_drawing_area();
         root.fill(&WHITE).map_err(perr)?;
         draw(&root)?;
         root.present().map_err(perr)?;
     }
-    let mut buf = apply_dashes(&buf, &dashes);
+    let mut buf = apply_extras(&buf, &dashes, &inserts);
     // the root element with the displayed size (plotters writes the canvas size there)
     let canvas_root = format!("<svg width=\"{}\" height=\"{}\" ", canvas.0, canvas.1);
     if buf.starts_with(&canvas_root) {
