@@ -109,22 +109,27 @@ fn panel_steps(poles: &[verify::Pole], span_s: f64) -> usize {
     ((8.0 * f_hz * span_s).ceil() as usize).clamp(1500, 3000)
 }
 
-/// The step responses (`output`) of a panel over [0, `span_s`] s, one per trace, each on
-/// the grid of [`panel_steps`] ([`verify::simulate_step_uniform`]: the exact
-/// discretization, exact at any step), in parallel.
+/// The step responses (each of `outputs`, in one simulation) of a panel over [0,
+/// `span_s`] s, one per trace, each on the grid of [`panel_steps`]
+/// ([`verify::simulate_step_uniform`]: the exact discretization, exact at any step), in
+/// parallel.
 fn panel_sims(
     traces: &[Trace],
     span_s: f64,
-    output: verify::StepOutput,
-) -> Vec<(Vec<f64>, Vec<f64>)> {
+    outputs: &[verify::StepOutput],
+) -> Vec<(Vec<f64>, Vec<Vec<f64>>)> {
     traces
         .par_iter()
         .map(|t| {
             let n = panel_steps(&verify::closed_loop_poles(t.rs), span_s);
-            let (t, mut y) = verify::simulate_step_uniform(t.rs, t.comp, &[output], span_s, n);
-            (t, y.swap_remove(0))
+            verify::simulate_step_uniform(t.rs, t.comp, outputs, span_s, n)
         })
         .collect()
+}
+
+/// Output `k` of each of `sims` ([`panel_sims`]).
+fn output_of(sims: &[(Vec<f64>, Vec<Vec<f64>>)], k: usize) -> Sims {
+    sims.iter().map(|(t, ys)| (t.clone(), ys[k].clone())).collect()
 }
 
 /// Output axis of the cross panel: symmetric about 0, the finite samples' largest |y|
@@ -197,18 +202,24 @@ fn thinned(sims: Vec<(Vec<f64>, Vec<f64>)>) -> Vec<(Vec<f64>, Vec<f64>)> {
 /// Sampled curves (t, y), one per trace.
 type Sims = Vec<(Vec<f64>, Vec<f64>)>;
 
-/// The main output's samples of the whole horizon and of the transient panel. Settled:
-/// each panel simulated on its own grid (a few samples a pixel), one simulation per
-/// trace and panel, in parallel (each a pure function of its trace); not settled: the
-/// simulator's default horizon, thinned.
-fn main_sims(traces: &[Trace], settling: &[Option<f64>], long_s: Option<f64>) -> (Sims, Sims) {
+/// The main output's samples of the whole horizon and of the transient panel, and the
+/// cross output's over the transient panel. Settled: each panel simulated on its own grid
+/// (a few samples a pixel), the transient panel's main and cross outputs in one
+/// simulation, one per trace and panel, in parallel (each a pure function of its trace);
+/// not settled: the simulator's default horizon, thinned, and the cross output over it.
+fn main_sims(
+    traces: &[Trace],
+    settling: &[Option<f64>],
+    long_s: Option<f64>,
+) -> (Sims, Sims, Sims) {
+    use verify::StepOutput::{Cross, Main};
     match (long_s, transient_horizon_s(settling)) {
         (Some(long), Some(h)) => {
             let (top, sims) = rayon::join(
-                || panel_sims(traces, h.min(long), verify::StepOutput::Main),
-                || panel_sims(traces, long, verify::StepOutput::Main),
+                || panel_sims(traces, h.min(long), &[Main, Cross]),
+                || panel_sims(traces, long, &[Main]),
             );
-            (sims, top)
+            (output_of(&sims, 0), output_of(&top, 0), output_of(&top, 1))
         }
         _ => {
             let sims: Vec<(Vec<f64>, Vec<f64>)> = traces
@@ -219,9 +230,12 @@ fn main_sims(traces: &[Trace], settling: &[Option<f64>], long_s: Option<f64>) ->
             let t_end = sims
                 .iter()
                 .filter_map(|(t, _)| t.last().copied())
-                .fold(0.0, f64::max);
+                .fold(0.0, f64::max)
+                .max(1e-6);
             let top = up_to(&sims, t_end);
-            (sims, top)
+            let t_top = transient_horizon_s(settling).map_or(t_end, |h| h.min(t_end));
+            let cross = output_of(&panel_sims(traces, t_top, &[Cross]), 0);
+            (sims, top, cross)
         }
     }
 }
@@ -244,7 +258,7 @@ pub fn step_svg(
     let settling: Vec<Option<f64>> = steps.iter().map(|m| m.settling_time_s).collect();
     let settling = &settling[..];
     let long_s = step_horizon_s(settling, decay_per_s);
-    let (sims, top) = main_sims(traces, settling, long_s);
+    let (sims, top, cross) = main_sims(traces, settling, long_s);
     let t_end = sims
         .iter()
         .filter_map(|(t, _)| t.last().copied())
@@ -289,7 +303,6 @@ pub fn step_svg(
     let width = figure_width(&entries);
     // every panel's plot WIDTH wide, the legend's column beside them
     let right = width - WIDTH;
-    let cross = panel_sims(traces, t_top, verify::StepOutput::Cross);
     let cross_y = cross_range(&cross);
     let marks: Vec<Option<&StepMetrics>> = (0..traces.len()).map(|i| steps.get(i)).collect();
     svg_of((width, 1420), |root| {
@@ -465,7 +478,9 @@ fn panel<'a, 'b>(
         (_, "") => "w_x,meas / step of w_x, (°/s)/(°/s)".to_string(),
         _ => format!("w_x,meas / step, {y_note}"),
     };
+    // linear time: one light line between bold ones, as on the linear y axes
     std_mesh(&mut ch.configure_mesh())
+        .x_max_light_lines(1)
         .x_desc(format!("time, {unit}"))
         .y_desc(y_desc)
         .x_label_formatter(&|v| tick_label(*v))
