@@ -111,8 +111,12 @@ fn sampled_report_verdict_is_verifys() {
         for ((rr, ra, rm), (vr, vv, vm)) in rchecks.iter().zip(&vchecks) {
             assert_eq!(rr, vr, "{rate} Hz");
             assert_eq!(rm, vm, "{rate} Hz: {rr}");
+            // no value (a step not settled within the horizon): the report says why
+            let Some(v) = *vv else {
+                assert!(ra.starts_with("none ("), "{rate} Hz: {rr}: {ra}");
+                continue;
+            };
             let printed: f64 = ra.parse().unwrap_or_else(|_| panic!("{rr}: {ra}"));
-            let v = vv.unwrap();
             assert!(
                 (printed - v).abs() <= 5e-4 * v.abs().max(1e-3),
                 "{rate} Hz: {rr} report {printed} verify {v}"

@@ -140,14 +140,16 @@ fn asymmetric_unit_agrees_with_python_control() {
             let (ours, theirs) = (&m.loop_at_a_time[ch.index()], &py["margins"][ch.index()]);
             let what = format!("{id} channel {ch:?}");
             // every crossing python-control finds within the verifier's range, and no other
-            let lo = m.freq_range_hz[0];
+            // (past it, |L| ~ 1e-30: python finds a phase crossing of the new MG-4 loop at
+            // 1.05e11 Hz there)
+            let [lo, hi] = m.freq_range_hz;
             let in_range = |key: &str| -> Vec<f64> {
                 theirs[key]
                     .as_array()
                     .unwrap()
                     .iter()
                     .map(f)
-                    .filter(|&x| x > lo)
+                    .filter(|&x| x > lo && x < hi)
                     .collect()
             };
             let (pg, pp) = (

@@ -1,6 +1,7 @@
 //! Table cells shared by the reports: optional values, bandwidth, limits and margins to
 //! them, pass/fail, numbers recorded in a design file, polynomials in s.
 
+use crate::spec::Requirement;
 use crate::util::fmt::sig;
 use crate::verify::checks::{self, Check};
 use serde_json::Value;
@@ -35,6 +36,16 @@ pub(crate) fn value_or_none(v: Option<f64>) -> String {
     match v {
         Some(x) if x.is_finite() => sig(x, 4),
         _ => "none (no crossover)".into(),
+    }
+}
+
+/// A check's achieved value, or why there is none: a step that does not settle within
+/// the horizon, a margin without its crossover.
+pub(crate) fn achieved_of(c: &Check) -> String {
+    match (c.value, c.requirement) {
+        (Some(x), _) if x.is_finite() => sig(x, 4),
+        (_, Requirement::SettlingTimeS) => "none (not settled)".into(),
+        _ => value_or_none(c.value),
     }
 }
 

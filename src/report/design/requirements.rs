@@ -2,7 +2,7 @@
 //! the requirements are not met when they are not.
 
 use super::Ctx;
-use crate::report::cells::{kind_sign, margin_to_limit, pass, value_or_none};
+use crate::report::cells::{achieved_of, kind_sign, margin_to_limit, pass, value_or_none};
 use crate::report::doc::Block;
 use crate::spec::Requirement;
 use crate::util::fmt::sig;
@@ -50,7 +50,7 @@ pub(crate) fn requirement_table(x: &Ctx) -> Vec<Block> {
                 format!("`{}`", c.requirement),
                 c.unit().to_string(),
                 format!("{} {}", kind_sign(c), sig(c.limit, 4)),
-                value_or_none(c.value),
+                achieved_of(c),
                 margin_to_limit(c),
                 pass(c.met),
                 if !c.met {
@@ -64,7 +64,7 @@ pub(crate) fn requirement_table(x: &Ctx) -> Vec<Block> {
             if let Some(cv) = &cat {
                 match cv.chk.iter().find(|x| x.requirement == c.requirement) {
                     Some(x) => {
-                        r.push(value_or_none(x.value));
+                        r.push(achieved_of(x));
                         r.push(pass(x.met));
                     }
                     None => {
