@@ -437,7 +437,7 @@ fn json_ss_matches_the_verifier() {
     for design in designs(dir.path()) {
         let id = design.display().to_string();
         let df = read(&design);
-        let text = export::export(&df, export::Target::JsonSs);
+        let text = export::export(&df, export::Target::JsonSs).unwrap();
         let v: Value = serde_json::from_str(&text).unwrap();
         assert_eq!(v["format"], "dtg-synth-ss");
         assert_eq!(v["version"], 1);
@@ -573,7 +573,7 @@ fn matlab_values(text: &str, name: &str) -> Vec<f64> {
 fn matlab_script_has_every_coefficient_to_full_precision() {
     for p in ["results/mg4/design.yaml", "results/mg4_comp/design.yaml"] {
         let df = read(&root(p));
-        let text = export::export(&df, export::Target::Matlab);
+        let text = export::export(&df, export::Target::Matlab).unwrap();
         let m = export::model(&df);
         let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
         let scalar = |n: &str| matlab_values(&text, n)[0].to_bits();

@@ -226,8 +226,8 @@ const HOSTILE: &str = "x\"\nimport os; os.system('echo pwned') #\\ ]] %{\r\u{1b}
 #[test]
 fn python_export_keeps_a_hostile_name_a_string() {
     let dir = tempfile::tempdir().unwrap();
-    let benign = export::export(&hostile_design("plain"), export::Target::PythonControl);
-    let text = export::export(&hostile_design(HOSTILE), export::Target::PythonControl);
+    let benign = export::export(&hostile_design("plain"), export::Target::PythonControl).unwrap();
+    let text = export::export(&hostile_design(HOSTILE), export::Target::PythonControl).unwrap();
     assert!(text.is_ascii());
     assert_eq!(text.lines().count(), benign.lines().count());
     let script = write(dir.path(), "out.py", &text);
@@ -259,8 +259,8 @@ fn python_export_keeps_a_hostile_name_a_string() {
 
 #[test]
 fn matlab_and_json_exports_keep_a_hostile_name_inert() {
-    let benign = export::export(&hostile_design("plain"), export::Target::Matlab);
-    let text = export::export(&hostile_design(HOSTILE), export::Target::Matlab);
+    let benign = export::export(&hostile_design("plain"), export::Target::Matlab).unwrap();
+    let text = export::export(&hostile_design(HOSTILE), export::Target::Matlab).unwrap();
     assert!(text.is_ascii() && !text.contains('\r'));
     assert_eq!(text.lines().count(), benign.lines().count());
     // Line by line the same script but for the first comment line.
@@ -268,7 +268,7 @@ fn matlab_and_json_exports_keep_a_hostile_name_inert() {
     assert!(a[0].starts_with("% dtg-synth export of design `x\"\\u{000A}import os"));
     assert!(a[0].contains("#\\\\ ]] %{\\u{000D}\\u{001B}[2J\\u{00E9}\\u{202E}` (gyro"));
     assert_eq!(a[1..], b[1..]);
-    let j = export::export(&hostile_design(HOSTILE), export::Target::JsonSs);
+    let j = export::export(&hostile_design(HOSTILE), export::Target::JsonSs).unwrap();
     let v: Value = serde_json::from_str(&j).unwrap();
     assert_eq!(v["design"], HOSTILE);
 }

@@ -22,15 +22,18 @@ pub(crate) enum ExportTo {
 }
 
 impl ExportTo {
-    /// The export of `design` as text, or why there is none (for C: no `sampling:`).
-    fn text(self, design: &dtg_synth::spec::DesignFile) -> Result<String, String> {
+    /// The export of `design` as text, or why there is none: the field and the message
+    /// (for C: no `sampling:`; for the scripts: what the sampled loop is not verified for).
+    fn text(self, design: &dtg_synth::spec::DesignFile) -> Result<String, (String, String)> {
         let target = match self {
             ExportTo::PythonControl => export::Target::PythonControl,
             ExportTo::Matlab => export::Target::Matlab,
             ExportTo::JsonSs => export::Target::JsonSs,
-            ExportTo::C => return export::c::source(design).map_err(|e| e.to_string()),
+            ExportTo::C => {
+                return export::c::source(design).map_err(|e| ("sampling".into(), e.to_string()))
+            }
         };
-        Ok(export::export(design, target))
+        export::export(design, target).map_err(|e| (e.field().to_string(), e.to_string()))
     }
 }
 
@@ -47,10 +50,10 @@ pub(crate) fn run_export(file: &Path, to: ExportTo, out: Option<&Path>) -> ExitC
     let name = file.display().to_string();
     let text = match guarded(&name, move || to.text(&design)) {
         Ok(Ok(t)) => t,
-        Ok(Err(message)) => {
+        Ok(Err((field, message))) => {
             return input_error(&dtg_synth::spec::InputError {
                 file: name,
-                field: Some("sampling".into()),
+                field: Some(field),
                 line: None,
                 message,
             })

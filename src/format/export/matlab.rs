@@ -2,7 +2,11 @@
 //! Q, the compensator and L_x, the plant as ss with signal names, the closed loop by
 //! `connect` with an analysis point at the x torquer (`getLoopTransfer` gives L_x), and the
 //! dtg-synth realizations for comparison. It prints margins, bandwidth and cross error.
+//! With `sampling:` it also rebuilds the sampled loop (`c2d` of the plant, the exported
+//! C(z), the delay, `feedback`) and prints its margins, bandwidth, cross error and the
+//! closed-loop poles' largest |z|.
 
+use super::sampled::{sampling_line, SampledExport};
 use super::{header_lines, num, nums, params, Model};
 use crate::model::realization::StateSpace;
 use crate::util::quote::{matlab_comment, matlab_str};
@@ -42,13 +46,110 @@ fn ss_lines(s: &mut String, var: &str, x: &StateSpace) {
     );
 }
 
-/// The whole script.
+/// The sampled loop's part: data (full precision) and the loop rebuilt by the toolbox.
+fn sampled_part(z: &SampledExport) -> String {
+    let sm = &z.sampling;
+    let mut s = String::from("\n");
+    for l in [
+        format!(
+            "Sampled loop ({}), as `dtg-synth verify` judges it: the angles",
+            sampling_line(sm)
+        ),
+        "sampled every Ts, the torque command C(z) z^-DELAY_SAMPLES times the angle samples".into(),
+        "through a zero-order hold (M_x = -C beta, M_y = +C alpha). C(z) as dtg-synth uses it"
+            .into(),
+        "(controller_z of `verify --json`), descending powers of z, den monic; the plant's".into(),
+        "hold is the toolbox's c2d. Margins on the unit circle up to Nyquist.".into(),
+    ] {
+        let _ = writeln!(s, "{}", matlab_comment(&l));
+    }
+    let _ = writeln!(s, "RATE_HZ = {};  % sample rate, Hz", num(sm.rate_hz));
+    let _ = writeln!(
+        s,
+        "DELAY_SAMPLES = {};  % computation delay, samples",
+        sm.delay_samples
+    );
+    let _ = writeln!(
+        s,
+        "CONTROLLER_Z_NUM = {};\nCONTROLLER_Z_DEN = {};",
+        row(&z.controller_z_num),
+        row(&z.controller_z_den)
+    );
+    s.push_str(
+        "Ts = 1 / RATE_HZ;\n\
+         Pd = c2d(ss(P_A, P_B(:, 1:2), P_C, P_D(:, 1:2)), Ts, 'zoh');  % torques to angles\n\
+         Cz = tf(CONTROLLER_Z_NUM, CONTROLLER_Z_DEN, Ts);\n\
+         kz = ss(Cz * tf(1, [1 zeros(1, DELAY_SAMPLES)], Ts));  % C(z) z^-d\n\
+         Kd = append(kz, kz) * [0 1; -1 0];  % u = -Kd y: M_x = -kz beta, M_y = +kz alpha\n\
+         CLd = feedback(Pd, Kd);  % torque disturbance to angles, loop closed\n\
+         zp = pole(CLd);\n\
+         Lid = Kd * Pd;  % the loop broken at the torquers\n\
+         Lxd = Lid(1, 1) - Lid(1, 2) * feedback(tf(1, 1, Ts), Lid(2, 2)) * Lid(2, 1);  % y closed\n\
+         % Torques for a disturbance d on the angles, u = -Kd (Pd u + d): U = -Kd S,\n\
+         % closed by positive feedback so that its states are the closed loop's.\n\
+         Ud = feedback(-Kd, Pd, +1);\n\
+         % Main and cross for a body rate on x: its angle is -1/(j w) per unit rate;\n\
+         % w_x_meas = -M_y/H, w_y_meas = +M_x/H.\n\
+         wd = logspace(log10(1e-6 * pi / Ts), log10(pi / Ts), 20001);\n\
+         main_d = @(w) abs(squeeze(freqresp(Ud(2, 1), w))) ./ (w(:) * H);\n\
+         mv = main_d(wd);\n\
+         i_bw = find(mv(1:end-1) >= sqrt(0.5) & mv(2:end) < sqrt(0.5), 1);\n\
+         if isempty(i_bw)\n\
+         \x20   bw_d_hz = NaN;  % not below Nyquist\n\
+         else\n\
+         \x20   bw_d_hz = fzero(@(w) main_d(w) - sqrt(0.5), wd(i_bw:i_bw + 1)) / (2 * pi);\n\
+         end\n\
+         wc = 2 * pi * CROSS_ERROR_AT_HZ(:);\n\
+         cross_d_pct = 100 * abs(squeeze(freqresp(Ud(1, 1), wc))) ./ (wc * H);\n\
+         am_d = allmargin(Lxd);  % every crossing on the unit circle up to Nyquist\n\
+         gm_d_db = min(abs(20 * log10(am_d.GainMargin)));\n\
+         pm_d_deg = min(abs(mod(am_d.PhaseMargin + 180, 360) - 180));\n\
+         fprintf('sampled loop: stable %d, max |z| %.9g\\n', all(abs(zp) < 1), max(abs(zp)));\n\
+         fprintf('sampled loop-at-a-time gain margin %.9g dB, phase margin %.9g deg\\n', ...\n\
+         \x20   gm_d_db, pm_d_deg);\n\
+         [gm_m, pm_m, wgm_m, wpm_m] = margin(Lxd);  % the toolbox's smallest margins\n\
+         fprintf('margin(): gain margin %.9g dB at %.9g Hz, phase margin %.9g deg at %.9g Hz\\n', ...\n\
+         \x20   20 * log10(gm_m), wgm_m / (2 * pi), pm_m, wpm_m / (2 * pi));\n\
+         % The same margins by a search of the crossings on the grid wd, each refined by\n\
+         % fzero on Lxd itself (no crossing where |Lxd| < 1e-9: rounding next to z = -1).\n\
+         lx_d = @(w) squeeze(freqresp(Lxd, w));\n\
+         Lv = lx_d(wd); Lv = Lv(:);\n\
+         pm_g = [];\n\
+         for i = find((abs(Lv(1:end-1)) - 1) .* (abs(Lv(2:end)) - 1) < 0)'\n\
+         \x20   w = fzero(@(x) abs(lx_d(x)) - 1, wd(i:i + 1));\n\
+         \x20   pm_g(end + 1) = mod(angle(lx_d(w)) * 180 / pi + 360, 360) - 180;\n\
+         end\n\
+         gm_g = [];\n\
+         for i = find(imag(Lv(1:end-1)) .* imag(Lv(2:end)) < 0 & ...\n\
+         \x20       (real(Lv(1:end-1)) < 0 | real(Lv(2:end)) < 0))'\n\
+         \x20   w = fzero(@(x) imag(lx_d(x)), wd(i:i + 1));\n\
+         \x20   v = lx_d(w);\n\
+         \x20   if real(v) < 0 && abs(imag(v)) <= 1e-6 * abs(v) && abs(v) >= 1e-9\n\
+         \x20       gm_g(end + 1) = -20 * log10(abs(v));\n\
+         \x20   end\n\
+         end\n\
+         fprintf('grid search: gain margin %.9g dB, phase margin %.9g deg\\n', ...\n\
+         \x20   min(abs(gm_g)), min(abs(pm_g)));\n\
+         fprintf('sampled bandwidth %.9g Hz\\n', bw_d_hz);\n\
+         fprintf('sampled cross error at %g Hz: %.9g %%\\n', [CROSS_ERROR_AT_HZ(:)'; cross_d_pct(:)']);\n",
+    );
+    s
+}
+
+/// The whole script; `sampled`: the design's sampled loop, if it has `sampling:`.
 // the script's lines in order: a template, read top to bottom
 #[allow(clippy::too_many_lines)]
-pub fn script(m: &Model) -> String {
+pub fn script(m: &Model, sampled: Option<&SampledExport>) -> String {
     let mut s = String::new();
     for l in header_lines(m, matlab_comment) {
         let _ = writeln!(s, "{l}");
+    }
+    if let Some(z) = sampled {
+        let l = format!(
+            "The design has sampling: {}; the sampled loop is at the end.",
+            sampling_line(&z.sampling)
+        );
+        let _ = writeln!(s, "{}", matlab_comment(&l));
     }
     s.push_str(
         "% Needs the Control System Toolbox. Run: the objects are left in the workspace.\n\n",
@@ -156,5 +257,8 @@ pub fn script(m: &Model) -> String {
          fprintf('max |CL - CL_RUST| at 20 Hz: %.3g\\n', ...\n    \
          max(max(abs(freqresp(CL, 2 * pi * 20) - freqresp(CL_RUST, 2 * pi * 20)))));\n",
     );
+    if let Some(z) = sampled {
+        s.push_str(&sampled_part(z));
+    }
     s
 }

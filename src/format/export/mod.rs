@@ -1,7 +1,8 @@
 //! `dtg-synth export`: a design as a python-control script, a MATLAB script or a JSON file
 //! of state-space matrices, each rebuilding the real 2×2 plant (eqs. 1-2), the loop Q(s),
 //! the compensator, the closed loop and the loop-at-a-time L_x; or, at the design's
-//! sampling, its controller as a C difference equation ([`c`]).
+//! sampling, its controller as a C difference equation ([`c`]). A design with `sampling:`
+//! has its sampled loop in the python-control and MATLAB scripts too ([`sampled`]).
 //!
 //! The realizations are the model's (`model::realization`), not the target tool's, so that every export
 //! carries the same matrices; the scripts rebuild the interconnection themselves with the
@@ -13,10 +14,12 @@ pub mod c;
 mod json_ss;
 mod matlab;
 mod python_control;
+pub mod sampled;
 
 use crate::model::realization::{self as ss, StateSpace};
 use crate::model::{Compensator, RateSensor};
 use crate::spec::{cross_report_freqs, DesignFile, Requirements};
+pub use sampled::{ExportError, SampledExport};
 
 /// What `dtg-synth export --to` writes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -97,13 +100,18 @@ pub fn model(design: &DesignFile) -> Model {
 }
 
 /// The export of a design for a target, as text (a script or JSON, ending in a newline).
-pub fn export(design: &DesignFile, target: Target) -> String {
+/// With `sampling:` the scripts rebuild the sampled loop too, and refuse what the sampled
+/// verifier refuses ([`sampled::sampled_export`]); the JSON state space is the analog
+/// loop's in either case.
+pub fn export(design: &DesignFile, target: Target) -> Result<String, ExportError> {
     let m = model(design);
-    match target {
-        Target::PythonControl => python_control::script(&m),
-        Target::Matlab => matlab::script(&m),
+    Ok(match target {
+        Target::PythonControl => {
+            python_control::script(&m, sampled::sampled_export(design)?.as_ref())
+        }
+        Target::Matlab => matlab::script(&m, sampled::sampled_export(design)?.as_ref()),
         Target::JsonSs => json_ss::document(&m),
-    }
+    })
 }
 
 /// A number with full round-trip precision (shortest `{:e}` form; parses back exactly).
@@ -244,7 +252,7 @@ mod tests {
                 );
             }
             for t in [Target::PythonControl, Target::Matlab, Target::JsonSs] {
-                assert!(export(&d, t).contains("COMP_NUM") || t == Target::JsonSs);
+                assert!(export(&d, t).unwrap().contains("COMP_NUM") || t == Target::JsonSs);
             }
         }
     }

@@ -4,8 +4,11 @@
 //! loop-at-a-time margins of L_x, simultaneous margins, balanced disk margin, the sigma
 //! peaks of S and T, the main channel's bandwidth and peak, cross error, step overshoot,
 //! peak and settling time), computed by python-control from its own interconnection of the
-//! plant and the controller.
+//! plant and the controller. With `sampling:` it also rebuilds the sampled loop
+//! (python-control's zero-order hold of the plant, the exported C(z), the delay) and
+//! `--check` adds its figures under `"sampled"`.
 
+use super::sampled::{sampling_line, SampledExport};
 use super::{header_lines, num, nums, params, Model};
 use crate::model::realization::StateSpace;
 use crate::util::quote::{python_comment, python_str};
@@ -127,14 +130,85 @@ fn data(m: &Model) -> String {
     s
 }
 
+/// The sampled loop's data: the sampling and C(z), full precision.
+fn sampled_data(z: &SampledExport) -> String {
+    let sm = &z.sampling;
+    let mut s = String::from("\n");
+    for l in [
+        format!(
+            "Sampled loop ({}): the angles sampled every 1/RATE_HZ s,",
+            sampling_line(sm)
+        ),
+        "the torque command C(z) z^-DELAY_SAMPLES times the angle samples through a".into(),
+        "zero-order hold (M_x = -C beta, M_y = +C alpha). C(z) as `dtg-synth verify` uses".into(),
+        "it (its controller_z), descending powers of z, den monic. The plant's hold is".into(),
+        "python-control's (sample_system).".into(),
+    ] {
+        let _ = writeln!(s, "{}", python_comment(&l));
+    }
+    let _ = writeln!(s, "RATE_HZ = {}  # sample rate, Hz", num(sm.rate_hz));
+    let _ = writeln!(
+        s,
+        "DELAY_SAMPLES = {}  # computation delay, samples",
+        sm.delay_samples
+    );
+    let _ = writeln!(
+        s,
+        "DISCRETIZATION = {}",
+        python_str(sm.discretization.name())
+    );
+    let prewarp = sm.discretization.prewarp_hz().map(num);
+    let _ = writeln!(
+        s,
+        "PREWARP_HZ = {}",
+        prewarp.unwrap_or_else(|| "None".into())
+    );
+    let _ = writeln!(
+        s,
+        "CONTROLLER_Z_NUM = {}\nCONTROLLER_Z_DEN = {}",
+        list(&z.controller_z_num),
+        list(&z.controller_z_den)
+    );
+    s
+}
+
 /// The script's code part (no design data in it).
 const CODE: &str = include_str!("python_control_code.py");
 
-/// The whole script.
-pub fn script(m: &Model) -> String {
+/// The sampled loop's code part, appended for a design with `sampling:`.
+const SAMPLED_CODE: &str = include_str!("python_control_sampled.py");
+
+/// The entry point of an analog design's script.
+const MAIN: &str = "\nif __name__ == \"__main__\":\n    objects = build()\n    \
+                    if \"--check\" in sys.argv[1:]:\n        \
+                    print(json.dumps(check(objects), indent=2))\n";
+
+/// The entry point of a sampled design's script: the analog figures, and the sampled
+/// loop's under "sampled".
+const SAMPLED_MAIN: &str = "\nif __name__ == \"__main__\":\n    objects = build()\n    \
+                            objects.update(build_sampled(objects))\n    \
+                            if \"--check\" in sys.argv[1:]:\n        \
+                            out = check(objects)\n        \
+                            out[\"sampled\"] = sampled_check(objects)\n        \
+                            print(json.dumps(out, indent=2))\n";
+
+/// The whole script; `sampled`: the design's sampled loop, if it has `sampling:`.
+pub fn script(m: &Model, sampled: Option<&SampledExport>) -> String {
     let mut s = String::from("#!/usr/bin/env python3\n");
     for l in header_lines(m, python_comment) {
         let _ = writeln!(s, "{l}");
+    }
+    if let Some(z) = sampled {
+        for l in [
+            format!(
+                "The design has sampling: {}. --check prints the analog loop's",
+                sampling_line(&z.sampling)
+            ),
+            "figures at the top level and the sampled loop's (the loop `dtg-synth verify`".into(),
+            "judges) under \"sampled\".".into(),
+        ] {
+            let _ = writeln!(s, "{}", python_comment(&l));
+        }
     }
     s.push_str(
         "\"\"\"python-control model of a dtg-synth design.\n\n\
@@ -148,7 +222,17 @@ pub fn script(m: &Model) -> String {
          \"\"\"\n\nimport json\nimport math\nimport sys\n\nimport numpy as np\nimport control\n\n",
     );
     s.push_str(&data(m));
+    if let Some(z) = sampled {
+        s.push_str(&sampled_data(z));
+    }
     s.push('\n');
     s.push_str(CODE);
+    match sampled {
+        None => s.push_str(MAIN),
+        Some(_) => {
+            s.push_str(SAMPLED_CODE);
+            s.push_str(SAMPLED_MAIN);
+        }
+    }
     s
 }

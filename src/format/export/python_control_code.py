@@ -375,8 +375,3 @@ def check(objs):
         "deviations_rel": dev,
     }
 
-
-if __name__ == "__main__":
-    objects = build()
-    if "--check" in sys.argv[1:]:
-        print(json.dumps(check(objects), indent=2))

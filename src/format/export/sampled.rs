@@ -1,0 +1,193 @@
+//! The sampled loop of a design with `sampling:`, as the python-control and MATLAB scripts
+//! rebuild it: the sampling and the discrete controller C(z) with the coefficients
+//! `dtg-synth verify` uses (`Controller::discrete`, the `controller_z` of `verify --json`).
+//! The scripts discretize the plant themselves (their tool's zero-order hold).
+//!
+//! A design the sampled verifier refuses (a decoupling compensator, a band cross-error
+//! requirement, a settling band other than 2 % or 0.1 %) is refused here too: a script of
+//! its sampled loop would leave out what `verify` would not judge.
+
+use crate::model::RateSensor;
+use crate::spec::sampling::Sampling;
+use crate::spec::{DesignFile, Requirement};
+
+/// The settling bands (%) the sampled verifier's discrete step reports.
+const SAMPLED_SETTLING_BANDS_PCT: [f64; 2] = [2.0, 0.1];
+
+/// The sampled loop of an export.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SampledExport {
+    pub sampling: Sampling,
+    /// C(z) without the delay, descending powers of z (den monic), as `verify` uses it.
+    pub controller_z_num: Vec<f64>,
+    pub controller_z_den: Vec<f64>,
+}
+
+/// Why a design has no script of its sampled loop.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ExportError {
+    /// Something the sampled verifier does not verify: the design file's field and what
+    /// it holds.
+    NotSampled {
+        field: &'static str,
+        what: &'static str,
+    },
+    /// The controller has no map to z at the design's sampling (the reason).
+    Discretization(String),
+}
+
+impl ExportError {
+    /// The design file's field the error is about, a dotted path.
+    pub fn field(&self) -> &'static str {
+        match self {
+            Self::NotSampled { field, .. } => field,
+            Self::Discretization(_) => "sampling",
+        }
+    }
+}
+
+impl std::fmt::Display for ExportError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::NotSampled { what, .. } => write!(
+                f,
+                "{what} is not yet verified on a sampled loop, so there is no script of this \
+                 design's sampled loop (remove it, or remove `sampling:` to export the analog \
+                 loop)"
+            ),
+            Self::Discretization(m) => write!(f, "the sampled loop cannot be built: {m}"),
+        }
+    }
+}
+
+impl std::error::Error for ExportError {}
+
+/// The first thing of `design` its sampled loop is not verified for, in the order of
+/// `dtg-synth verify`: compensator, band cross-error requirement, settling band.
+fn not_sampled(design: &DesignFile) -> Option<ExportError> {
+    let refuse = |field, what| Some(ExportError::NotSampled { field, what });
+    if design.compensator.is_some() {
+        return refuse("compensator", "a decoupling compensator");
+    }
+    let req = design.requirements.clone().unwrap_or_default();
+    if req.cross_error_band_hz.is_some() {
+        return refuse(
+            "requirements.cross_error_band_hz",
+            "a band cross-error requirement",
+        );
+    }
+    let settling = req.limit(Requirement::SettlingTimeS).is_some();
+    if settling && !SAMPLED_SETTLING_BANDS_PCT.contains(&req.settling_band_pct) {
+        return refuse(
+            "requirements.settling_band_pct",
+            "a settling band other than 2 % or 0.1 %",
+        );
+    }
+    None
+}
+
+/// The sampled loop of `design` (None: no `sampling:`, an analog export), or why it is
+/// refused.
+pub fn sampled_export(design: &DesignFile) -> Result<Option<SampledExport>, ExportError> {
+    let Some(sampling) = design.sampling else {
+        return Ok(None);
+    };
+    if let Some(e) = not_sampled(design) {
+        return Err(e);
+    }
+    let rs = RateSensor::new(design.gyro.clone(), design.controller.clone());
+    let c = rs
+        .controller
+        .discrete(sampling.discretization, sampling.sample_period_s())
+        .map_err(|e| ExportError::Discretization(e.to_string()))?;
+    Ok(Some(SampledExport {
+        sampling,
+        controller_z_num: c.num().descending(),
+        controller_z_den: c.den().descending(),
+    }))
+}
+
+/// The sampling in one line for the scripts' comments: "4000 Hz, 1 sample delay, tustin".
+pub(crate) fn sampling_line(s: &Sampling) -> String {
+    let d = s.delay_samples;
+    let pw = s
+        .discretization
+        .prewarp_hz()
+        .map(|f| format!(" at {} Hz", super::num(f)))
+        .unwrap_or_default();
+    format!(
+        "{} Hz, {d} sample{} delay, {}{pw}",
+        super::num(s.rate_hz),
+        if d == 1 { "" } else { "s" },
+        s.discretization.name()
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::Compensator;
+    use crate::spec::sampling::Discretization;
+
+    fn design(sampling: Option<Sampling>) -> DesignFile {
+        let e = crate::model::catalog::find("MG-4").unwrap();
+        DesignFile {
+            name: "t".into(),
+            gyro: e.gyro.clone(),
+            controller: e.lp.into(),
+            compensator: None,
+            requirements: None,
+            sampling,
+        }
+    }
+
+    const S: Sampling = Sampling {
+        rate_hz: 4000.0,
+        delay_samples: 1,
+        discretization: Discretization::Tustin,
+    };
+
+    #[test]
+    fn analog_designs_have_no_sampled_part() {
+        assert_eq!(sampled_export(&design(None)), Ok(None));
+    }
+
+    #[test]
+    fn the_controller_is_the_verifiers() {
+        let d = design(Some(S));
+        let got = sampled_export(&d).unwrap().unwrap();
+        let rs = RateSensor::new(d.gyro.clone(), d.controller.clone());
+        let sm = crate::verify::sampled::verify_sampled(&rs, S, &[20.0]).unwrap();
+        assert_eq!(got.controller_z_num, sm.controller_z_num);
+        assert_eq!(got.controller_z_den, sm.controller_z_den);
+        assert_eq!(sampling_line(&S), "4e3 Hz, 1 sample delay, tustin");
+    }
+
+    #[test]
+    fn refusals_name_the_field_in_verifys_order() {
+        let mut d = design(Some(S));
+        let mut r = crate::spec::Requirements::default();
+        r.settling_band_pct = 5.0;
+        d.requirements = Some(r.clone());
+        // a band without a settling-time limit is not read
+        assert!(sampled_export(&d).unwrap().is_some());
+        r.set_limit(Requirement::SettlingTimeS, Some(0.1));
+        d.requirements = Some(r.clone());
+        let e = sampled_export(&d).unwrap_err();
+        assert_eq!(e.field(), "requirements.settling_band_pct");
+        r.cross_error_band_hz = Some([1.0, 10.0]);
+        d.requirements = Some(r);
+        let e = sampled_export(&d).unwrap_err();
+        assert_eq!(e.field(), "requirements.cross_error_band_hz");
+        d.compensator = Some(Compensator {
+            num: vec![2e-4],
+            den: vec![1.0],
+        });
+        let e = sampled_export(&d).unwrap_err();
+        assert_eq!(e.field(), "compensator");
+        assert!(e.to_string().contains("not yet verified on a sampled loop"));
+        // Without sampling the same design exports its analog loop.
+        d.sampling = None;
+        assert_eq!(sampled_export(&d), Ok(None));
+    }
+}
