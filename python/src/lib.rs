@@ -186,7 +186,7 @@ impl NativeDesignFile {
     fn export_json_ss(&self, py: Python<'_>) -> PyResult<String> {
         py.detach(|| {
             guarded(&self.file, || {
-                Ok(export::export(&self.design, export::Target::JsonSs))
+                export::export(&self.design, export::Target::JsonSs).map_err(value_error)
             })
         })
     }
