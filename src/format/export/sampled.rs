@@ -9,10 +9,7 @@
 
 use crate::model::RateSensor;
 use crate::spec::sampling::Sampling;
-use crate::spec::{DesignFile, Requirement};
-
-/// The settling bands (%) the sampled verifier's discrete step reports.
-const SAMPLED_SETTLING_BANDS_PCT: [f64; 2] = [2.0, 0.1];
+use crate::spec::DesignFile;
 
 /// The sampled loop of an export.
 #[derive(Debug, Clone, PartialEq)]
@@ -62,28 +59,16 @@ impl std::fmt::Display for ExportError {
 
 impl std::error::Error for ExportError {}
 
-/// The first thing of `design` its sampled loop is not verified for, in the order of
-/// `dtg-synth verify`: compensator, band cross-error requirement, settling band.
+/// The first thing of `design` its sampled loop is not verified for
+/// ([`crate::verify::sampled::not_sampled`], the rule `verify` and `report` apply).
 fn not_sampled(design: &DesignFile) -> Option<ExportError> {
-    let refuse = |field, what| Some(ExportError::NotSampled { field, what });
-    if design.compensator.is_some() {
-        return refuse("compensator", "a decoupling compensator");
-    }
     let req = design.requirements.clone().unwrap_or_default();
-    if req.cross_error_band_hz.is_some() {
-        return refuse(
-            "requirements.cross_error_band_hz",
-            "a band cross-error requirement",
-        );
-    }
-    let settling = req.limit(Requirement::SettlingTimeS).is_some();
-    if settling && !SAMPLED_SETTLING_BANDS_PCT.contains(&req.settling_band_pct) {
-        return refuse(
-            "requirements.settling_band_pct",
-            "a settling band other than 2 % or 0.1 %",
-        );
-    }
-    None
+    crate::verify::sampled::not_sampled(design.compensator.is_some(), &req).map(|n| {
+        ExportError::NotSampled {
+            field: n.field(),
+            what: n.what(),
+        }
+    })
 }
 
 /// The sampled loop of `design` (None: no `sampling:`, an analog export), or why it is

@@ -24,7 +24,8 @@ impl NotSampled {
         }
     }
 
-    fn what(&self) -> &'static str {
+    /// What it is, in words.
+    pub fn what(&self) -> &'static str {
         match self {
             Self::Compensator => "a decoupling compensator",
             Self::CrossErrorBand => "a band cross-error requirement",
