@@ -156,7 +156,7 @@ mod tests {
         d.requirements = Some(r.clone());
         // a band without a settling-time limit is not read
         assert!(sampled_export(&d).unwrap().is_some());
-        r.set_limit(Requirement::SettlingTimeS, Some(0.1));
+        r.set_limit(crate::spec::Requirement::SettlingTimeS, Some(0.1));
         d.requirements = Some(r.clone());
         let e = sampled_export(&d).unwrap_err();
         assert_eq!(e.field(), "requirements.settling_band_pct");
