@@ -77,17 +77,27 @@ fn verify_checks(f: &Path) -> (Option<i32>, Vec<VerifyCheck>) {
 }
 
 /// The report and `verify` of a sampled MG-4 design agree on the exit code, the verdict
-/// and every check (its value to the report's four digits): not met at 2 kHz with one
-/// sample delay (the nutation mode goes unstable), met at 20 kHz without delay.
+/// and every check (its value to the report's four digits). The design's sensitivity
+/// limit relaxed to 5 dB (its analog peak binds at 4.49 dB, which any sampling lag
+/// raises): not met at 2 kHz with one sample delay, nor at 4 kHz with one (gain margin,
+/// disk margin, sensitivity peak 6.4 dB), met at 20 kHz without delay.
 #[test]
 fn sampled_report_verdict_is_verifys() {
     let d = tmp("verdict");
-    for (rate, delay, met) in [(2000, 1, false), (20000, 0, true), (4000, 1, true)] {
+    for (rate, delay, met) in [(2000, 1, false), (20000, 0, true), (4000, 1, false)] {
         let f = mg4_design(
             &d,
             &format!("mg4_{rate}_{delay}"),
             &format!("sampling:\n  rate_hz: {rate}\n  delay_samples: {delay}\n"),
         );
+        let text = std::fs::read_to_string(&f).unwrap();
+        let relaxed = text.replacen(
+            "  sensitivity_peak_db: 4.5\n",
+            "  sensitivity_peak_db: 5.0\n",
+            1,
+        );
+        assert_ne!(relaxed, text, "the design's sensitivity limit");
+        std::fs::write(&f, relaxed).unwrap();
         let out = d.join(format!("out_{rate}_{delay}"));
         let o = run(&["report", s(&f), "--out", s(&out)]);
         let (vcode, vchecks) = verify_checks(&f);
