@@ -488,9 +488,9 @@ mod tests {
         let got = settling_time_s(&num, &den, &roots, b, &st);
         let dt = 1e-6;
         let last = (0..2_000_000)
+            .rev()
             .map(|k| k as f64 * dt)
-            .filter(|&t| (y(t) - 1.0).abs() > b)
-            .last()
+            .find(|&t| (y(t) - 1.0).abs() > b)
             .unwrap();
         assert!((got - last).abs() < 2.0 * dt, "{got} vs {last}");
     }
