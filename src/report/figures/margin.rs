@@ -586,30 +586,39 @@ fn side_list(
             y += 18;
             last = m.trace;
         }
-        let s = match m.kind {
-            MarkKind::GainCrossover => {
-                let first = marks
-                    .iter()
-                    .filter(|o| o.trace == m.trace && o.kind == MarkKind::GainCrossover)
-                    .map(|o| o.freq_hz)
-                    .fold(f64::INFINITY, f64::min);
-                format!(
-                    "{} {} Hz: PM {} deg",
-                    crate::report::crossing::gain_crossing_name(&t.rs.gyro, m.freq_hz, first),
-                    sig(m.freq_hz, 4),
-                    fixed(crate::report::crossing::pm_unsigned_deg(m.value), 1)
-                )
-            }
-            MarkKind::PhaseCrossover => format!(
-                "phase crossover {} Hz: GM {} dB",
-                sig(m.freq_hz, 4),
-                fixed(m.value, 2)
-            ),
-        };
+        let s = mark_line(&t.rs.gyro, m, first_gain_crossing(marks, m.trace));
         text(&s, y, c)?;
         y += 18;
     }
     Ok(())
+}
+
+/// The lowest gain crossover of trace `trace` among `marks`, Hz (infinite: none).
+pub(super) fn first_gain_crossing(marks: &[MarginMark], trace: usize) -> f64 {
+    marks
+        .iter()
+        .filter(|o| o.trace == trace && o.kind == MarkKind::GainCrossover)
+        .map(|o| o.freq_hz)
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// A crossing's line in a figure's list, e.g. "gain crossover 60.38 Hz: PM 57.0 deg" (a
+/// nutation re-crossing named as such, `first_hz` its trace's lowest gain crossover) or
+/// "phase crossover 214.2 Hz: GM 13.98 dB".
+pub(super) fn mark_line(gyro: &crate::model::Gyro, m: &MarginMark, first_hz: f64) -> String {
+    match m.kind {
+        MarkKind::GainCrossover => format!(
+            "{} {} Hz: PM {} deg",
+            crate::report::crossing::gain_crossing_name(gyro, m.freq_hz, first_hz),
+            sig(m.freq_hz, 4),
+            fixed(crate::report::crossing::pm_unsigned_deg(m.value), 1)
+        ),
+        MarkKind::PhaseCrossover => format!(
+            "phase crossover {} Hz: GM {} dB",
+            sig(m.freq_hz, 4),
+            fixed(m.value, 2)
+        ),
+    }
 }
 
 #[cfg(test)]

@@ -7,8 +7,8 @@
 use super::axes::{ceil_to, finite_extent, floor_to};
 use super::grid::{db, grid_hz, requirement_freqs_hz, wrap_window_deg, wrapped_runs};
 use super::margin::{
-    dot, drop_line, level, margin_marks, mark_label, panel_chart, requirement_level, to_pixels,
-    BodeChart, MarginMark, MarkKind,
+    dot, drop_line, first_gain_crossing, level, margin_marks, mark_label, mark_line, panel_chart,
+    requirement_level, to_pixels, BodeChart, MarginMark, MarkKind,
 };
 use super::style::{
     figure_width, font, legend_box, legend_height, px, pxi, role_curve, role_entry, solid, svg_of,
@@ -334,15 +334,6 @@ fn pm_label(p: &Panels, m: &MarginMark) -> String {
     }
 }
 
-/// The lowest gain crossover of one loop's marks, Hz.
-fn first_gain_crossing(marks: &[MarginMark], trace: usize) -> f64 {
-    marks
-        .iter()
-        .filter(|o| o.trace == trace && o.kind == MarkKind::GainCrossover)
-        .map(|o| o.freq_hz)
-        .fold(f64::INFINITY, f64::min)
-}
-
 /// Lower panel: arg L_x wrapped into (-360°, 0], the -180° line, phase margins as
 /// segments from -180°.
 fn phase_panel(area: &DrawingArea<SvgCanvas, Shift>, p: &Panels) -> PlotResult<()> {
@@ -450,19 +441,7 @@ fn side_list(
         y += 18;
         let first = first_gain_crossing(marks, trace);
         for m in marks.iter().filter(|m| m.trace == trace) {
-            let s = match m.kind {
-                MarkKind::GainCrossover => format!(
-                    "{} {} Hz: PM {} deg",
-                    gain_crossing_name(gyro, m.freq_hz, first),
-                    sig(m.freq_hz, 4),
-                    fixed(pm_unsigned_deg(m.value), 1)
-                ),
-                MarkKind::PhaseCrossover => format!(
-                    "phase crossover {} Hz: GM {} dB",
-                    sig(m.freq_hz, 4),
-                    fixed(m.value, 2)
-                ),
-            };
+            let s = mark_line(gyro, m, first);
             text(&s, y, c)?;
             y += 18;
         }
