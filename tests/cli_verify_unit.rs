@@ -359,5 +359,8 @@ fn calibrated_unit_file_is_verified_with_its_compensator() {
     // the grid's maximum is below the peak by O(h²) of its 400 log points (the two axes'
     // worst differ: 0.03162 % and 0.03168 % on the loop of results/mg4_comp)
     let worst = w[0].max(w[1]);
-    assert!((worst / predicted - 1.0).abs() < 1e-5, "{w:?} vs {predicted}");
+    assert!(
+        (worst / predicted - 1.0).abs() < 1e-5,
+        "{w:?} vs {predicted}"
+    );
 }

@@ -129,7 +129,9 @@ fn panel_sims(
 
 /// Output `k` of each of `sims` ([`panel_sims`]).
 fn output_of(sims: &[(Vec<f64>, Vec<Vec<f64>>)], k: usize) -> Sims {
-    sims.iter().map(|(t, ys)| (t.clone(), ys[k].clone())).collect()
+    sims.iter()
+        .map(|(t, ys)| (t.clone(), ys[k].clone()))
+        .collect()
 }
 
 /// Output axis of the cross panel: symmetric about 0, the finite samples' largest |y|
