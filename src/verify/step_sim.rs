@@ -87,8 +87,17 @@ fn step_system(rs: &RateSensor, comp: Option<&Compensator>, outputs: &[StepOutpu
     let dq = q.d[(0, 0)];
     // State order: 0 p, 1 q, 2 α, 3 β, the states of Q on α, of Q on β, then one copy of
     // the compensator's states per output (controllable form, driven by the other output).
-    let comp = comp.map(|c| (c, Poly::from_descending(&c.den).degree()));
-    let cdeg = comp.map_or(0, |(_, d)| d);
+    // C = num/den, both over den's leading coefficient, ascending (n_i and d_i, d_cdeg = 1).
+    let comp: Option<(Vec<f64>, Vec<f64>)> = comp.map(|c| {
+        let d = Poly::from_descending(&c.den).ascending().to_vec();
+        let num = Poly::from_descending(&c.num);
+        let lead = d[d.len() - 1];
+        let nasc = (0..d.len())
+            .map(|i| num.ascending().get(i).copied().unwrap_or(0.0) / lead)
+            .collect();
+        (nasc, d.iter().map(|x| x / lead).collect())
+    });
+    let cdeg = comp.as_ref().map_or(0, |(_, dn)| dn.len() - 1);
     let (qa, qb, s0) = (4, 4 + nq, 4 + 2 * nq);
     let n = s0 + cdeg * outputs.len();
     let mut f = DMatrix::<f64>::zeros(n + 1, n + 1); // last column: input w_x (constant 1)
@@ -130,16 +139,8 @@ fn step_system(rs: &RateSensor, comp: Option<&Compensator>, outputs: &[StepOutpu
             StepOutput::Main => (x_row.clone(), &y_row, 1.0),
             StepOutput::Cross => (y_row.clone(), &x_row, -1.0),
         };
-        if let Some((c, _)) = comp {
+        if let Some((nasc, dn)) = &comp {
             let s = s0 + k * cdeg;
-            let den = Poly::from_descending(&c.den);
-            let num = Poly::from_descending(&c.num);
-            let d = den.ascending();
-            let lead = d[cdeg];
-            let nasc: Vec<f64> = (0..=cdeg)
-                .map(|i| num.ascending().get(i).copied().unwrap_or(0.0) / lead)
-                .collect();
-            let dn: Vec<f64> = d.iter().map(|x| x / lead).collect();
             if cdeg > 0 {
                 for i in 0..cdeg - 1 {
                     f[(s + i, s + i + 1)] = 1.0;
