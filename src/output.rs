@@ -155,7 +155,7 @@ pub fn summary_text_with(
     s += &active_summary(spec, r);
     s += &format!(
         "wrote {out_dir}/design.yaml, {out_dir}/report.md, {out_dir}/report.html and the figures ({})\n",
-        report::FIGURE_FILES.join(", ")
+        report::figure_files(spec.sampling.is_some()).join(", ")
     );
     s
 }
@@ -163,6 +163,9 @@ pub fn summary_text_with(
 /// "What sets the design": one line per active constraint (the report's words); for an
 /// infeasible design, what binds and why it is not met (the report's list).
 fn active_summary(spec: &Spec, r: &Synthesis) -> String {
+    if r.met && r.analog_optimum.is_some() {
+        return sampled_binding_summary(r);
+    }
     let Some(list) = ActiveConstraintRecord::list(r, spec.objective) else {
         // the compensator's failure has its own line above
         let inf = crate::format::design::Infeasibility {
@@ -197,6 +200,24 @@ fn active_summary(spec: &Spec, r: &Synthesis) -> String {
         s += &format!("  {l}\n");
     }
     s
+}
+
+/// "What sets the design" of a sampled synthesis: the requirements at their limits by
+/// the verifier's tolerance (the objective's sensitivities are the analog search's and
+/// are not given for the sampled loop).
+fn sampled_binding_summary(r: &Synthesis) -> String {
+    let at: Vec<String> = checks::shortfalls(&r.checks)
+        .iter()
+        .filter(|s| s.binding && s.met)
+        .map(|s| s.requirement.to_string())
+        .collect();
+    if at.is_empty() {
+        return "what sets the design (sampled loop): no requirement is at its limit\n".into();
+    }
+    format!(
+        "what sets the design (sampled loop): at their limits: {}\n",
+        at.join(", ")
+    )
 }
 
 /// Keys of `design.yaml` the JSON summary repeats, in this order (those present).
@@ -321,7 +342,7 @@ pub fn run_spec_with(
     planned.extend(
         ["report.md", "report.html"]
             .iter()
-            .chain(report::FIGURE_FILES.iter())
+            .chain(report::figure_files(spec.sampling.is_some()).iter())
             .map(|n| dir.join(n)),
     );
     refuse_overwriting_inputs(&[spec_path], &planned)?;

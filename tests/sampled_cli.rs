@@ -1,6 +1,7 @@
 //! `dtg-synth verify` of a sampled loop through the binary: a design's `sampling:` or the
 //! `--rate-hz` options; an unstable loop is said to be, with the mode that goes. The
-//! synthesis refuses a spec with `sampling:` (it would give the analog loop's verdict).
+//! synthesis of a spec with `sampling:` searches the sampled loop, and `verify` of its
+//! design agrees; what the sampled loop is not verified for is refused.
 
 use std::process::{Command, Output};
 
@@ -98,15 +99,17 @@ fn bad_options_name_the_option() {
     let _ = std::fs::remove_dir_all(d);
 }
 
-/// A spec with `sampling:` is refused by the synthesis (exit 1, file, line and field), and
-/// nothing is written: its verdict would be the analog loop's.
+/// A spec with `sampling:` is synthesized on its sampled loop: the design carries its
+/// sampling, C(z) and the analog optimum, and `verify` of it judges the sampled loop with
+/// the synthesis's verdict and figures.
 #[test]
-fn synthesis_refuses_a_sampled_spec() {
+fn synthesis_of_a_sampled_spec_is_judged_sampled() {
     let d = tmp("synth");
     let spec = d.join("s.yaml");
     std::fs::write(
         &spec,
-        "name: s\ngyro: MG-4\nrequirements: {bandwidth_hz: 60, phase_margin_deg: 45}\n\
+        "name: s\ngyro: MG-4\nrequirements: {bandwidth_hz: 60, phase_margin_deg: 45, \
+         gain_margin_db: 8, disk_margin_deg: 35}\n\
          sampling: {rate_hz: 2000, delay_samples: 1}\n",
     )
     .unwrap();
@@ -117,11 +120,85 @@ fn synthesis_refuses_a_sampled_spec() {
         .arg(&out)
         .output()
         .unwrap();
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(1), "{err}");
-    assert!(err.contains("s.yaml:4"), "{err}");
-    assert!(err.contains("`sampling`"), "{err}");
-    assert!(err.contains("dtg-synth verify"), "{err}");
-    assert!(!out.exists());
+    let so = String::from_utf8_lossy(&o.stdout);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{so}{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    assert!(so.contains("(sampled loop)"), "{so}");
+    assert!(
+        so.contains("sampled.svg") && !so.contains("bode.svg"),
+        "{so}"
+    );
+    let design = out.join("design.yaml");
+    let text = std::fs::read_to_string(&design).unwrap();
+    for key in ["sampling:", "controller_z:", "analog_optimum:"] {
+        assert!(text.contains(key), "{key}: {text}");
+    }
+    let v = verify(&design, &["--json"]);
+    assert_eq!(
+        v.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&v.stdout)
+    );
+    let j: serde_json::Value = serde_json::from_slice(&v.stdout).unwrap();
+    let y: serde_yaml::Value = serde_yaml::from_str(&text).unwrap();
+    for k in [
+        "phase_margin_deg",
+        "gain_margin_db",
+        "disk_margin_deg",
+        "bandwidth_hz",
+    ] {
+        let (a, b) = (
+            j["metrics"][k].as_f64().unwrap(),
+            y["metrics"][k].as_f64().unwrap(),
+        );
+        assert!(
+            (a - b).abs() <= 1e-9 * b.abs(),
+            "{k}: verify {a} vs design {b}"
+        );
+    }
+    assert!(out.join("sampled.svg").exists() && !out.join("bode.svg").exists());
+    let _ = std::fs::remove_dir_all(d);
+}
+
+/// What the sampled loop is not searched or verified for is refused (exit 1, file, line
+/// and field) and nothing is written.
+#[test]
+fn synthesis_refuses_what_the_sampled_loop_is_not_verified_for() {
+    let d = tmp("refuse");
+    for (extra, line, field) in [
+        (
+            "compensator: {order: 2, band_hz: [0.1, 20]}\n",
+            5,
+            "`compensator`",
+        ),
+        ("tolerances: {A_pct: 2}\n", 5, "`tolerances`"),
+    ] {
+        let spec = d.join("s.yaml");
+        std::fs::write(
+            &spec,
+            format!(
+                "name: s\ngyro: MG-4\nrequirements: {{bandwidth_hz: 60, phase_margin_deg: 45}}\n\
+                 sampling: {{rate_hz: 2000, delay_samples: 1}}\n{extra}"
+            ),
+        )
+        .unwrap();
+        let out = d.join("out");
+        let o = Command::new(BIN)
+            .arg(&spec)
+            .arg("--out")
+            .arg(&out)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(1), "{err}");
+        assert!(err.contains(&format!("s.yaml:{line}")), "{err}");
+        assert!(err.contains(field), "{err}");
+        assert!(!out.exists());
+    }
     let _ = std::fs::remove_dir_all(d);
 }

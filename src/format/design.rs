@@ -238,6 +238,17 @@ pub struct ActiveConstraintRecord {
     pub objective_change: Num,
 }
 
+/// The analog loop's optimum for a sampled spec: its controller, whether the analog loop
+/// meets the spec, and its objective on the analog loop.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(default)]
+pub struct AnalogOptimumRecord {
+    pub controller: ControllerRecord,
+    /// `met` or `infeasible`, on the analog loop.
+    pub status: String,
+    pub objective: Num,
+}
+
 impl ActiveConstraintRecord {
     pub fn new(a: &ActiveConstraint, objective: Objective) -> Self {
         let ou = objective_unit(objective);
@@ -276,8 +287,10 @@ impl ActiveConstraintRecord {
     }
 
     /// The records of a synthesis (None when it is infeasible: nothing was computed).
+    /// None for an unmet design and for a sampled synthesis (whose sensitivities are not
+    /// computed).
     pub fn list(r: &Synthesis, objective: Objective) -> Option<Vec<Self>> {
-        r.met.then(|| {
+        (r.met && r.analog_optimum.is_none()).then(|| {
             r.active_constraints
                 .iter()
                 .map(|a| Self::new(a, objective))
@@ -399,6 +412,13 @@ pub struct DesignRecord {
         skip_serializing_if = "Option::is_none"
     )]
     pub controller_z: Option<super::sampling::ControllerZRecord>,
+    /// A sampled synthesis's analog optimum, the point its search started from.
+    #[serde(
+        default,
+        deserialize_with = "lenient",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub analog_optimum: Option<AnalogOptimumRecord>,
     #[serde(default, deserialize_with = "lenient")]
     pub requirements: RequirementsRecord,
     #[serde(
@@ -496,6 +516,11 @@ impl DesignRecord {
                 .sampling
                 .as_ref()
                 .and_then(|s| super::sampling::ControllerZRecord::new(&controller, s)),
+            analog_optimum: r.analog_optimum.as_ref().map(|a| AnalogOptimumRecord {
+                controller: ControllerRecord::new(&spec.gyro, &a.controller),
+                status: if a.met { "met" } else { "infeasible" }.to_string(),
+                objective: Num(a.objective_value),
+            }),
             requirements: RequirementsRecord::new(&spec.requirements),
             status: Some(if r.met { "met" } else { "infeasible" }.to_string()),
             objective: Some(ObjectiveRecord {

@@ -47,7 +47,7 @@ pub use design::{
     ReportFiles, ReportOptions,
 };
 pub use doc::{Block, Doc};
-pub use svg_set::FIGURE_FILES;
+pub use svg_set::{figure_files, FIGURE_FILES};
 pub use verify_json::{checks_json, metrics_json, status, verify_json};
 pub use verify_text::verify_text;
 

@@ -16,6 +16,18 @@ pub const FIGURE_FILES: [&str; 7] = [
     "sensitivity.svg",
 ];
 
+/// The figure file of a sampled design's report: its one figure.
+pub const SAMPLED_FIGURE_FILES: [&str; 1] = ["sampled.svg"];
+
+/// The figure files of a report: a sampled design's, or an analog one's.
+pub fn figure_files(sampled: bool) -> &'static [&'static str] {
+    if sampled {
+        &SAMPLED_FIGURE_FILES
+    } else {
+        &FIGURE_FILES
+    }
+}
+
 /// A figure's drawing: its SVG text, or the plotting error.
 type Draw<'a> = Box<dyn Fn() -> Result<String, FigureError> + Send + Sync + 'a>;
 

@@ -43,6 +43,7 @@ mod lp2;
 mod objective;
 mod outer;
 mod refine;
+mod sampled;
 mod search;
 pub mod sensitivity;
 pub mod settings;
@@ -56,6 +57,7 @@ mod warm_roots;
 
 pub use cancel::synthesize_cancellable;
 pub use objective::{bounds_hit, objective_value};
+pub use sampled::AnalogOptimum;
 pub use search::search_key;
 pub use sensitivity::{ActiveConstraint, ActiveKind, BoundSide, LoopParam};
 pub use settings::Settings;
@@ -112,6 +114,9 @@ pub struct Synthesis {
     /// (`sensitivity`). Empty when the design is infeasible. With a compensator the
     /// objective is the loop's alone (the compensator is designed after it).
     pub active_constraints: Vec<ActiveConstraint>,
+    /// With `sampling:`, the analog loop's optimum the sampled search started from (the
+    /// design itself is the sampled loop's optimum, judged sampled).
+    pub analog_optimum: Option<AnalogOptimum>,
 }
 
 impl Synthesis {

@@ -94,6 +94,7 @@ pub(super) fn verified(
         band_cross: None,
         robust: None,
         active_constraints: Vec::new(),
+        analog_optimum: None,
     }
 }
 

@@ -39,7 +39,8 @@ pub fn search_key(spec: &Spec) -> String {
             &spec.search,
             spec.objective,
             &spec.compensator,
-            &spec.tolerances
+            &spec.tolerances,
+            &spec.sampling
         )
     )
 }
@@ -62,14 +63,9 @@ pub(super) struct LoopSearch<'a> {
 impl<'a> LoopSearch<'a> {
     /// Search the loop for `spec` in its structure, verify it, design its compensator.
     pub(super) fn run(spec: &'a Spec, settings: &'a Settings) -> LoopSearch<'a> {
-        let mut found = match &spec.controller {
-            SearchedController::PiDoubleLag => Self::run_shape(spec, settings, Shape::DoubleLag),
-            SearchedController::PiLeadLag => super::lead_lag::search(spec, settings),
-            SearchedController::Fixed(f) => LoopSearch {
-                partial: super::gain::search(spec, f),
-                ev: None,
-                multipliers: OnceLock::new(),
-            },
+        let mut found = match spec.sampling {
+            Some(s) => super::sampled::search(spec, settings, s),
+            None => Self::run_analog(spec, settings),
         };
         cancel::point();
         if let Some(cs) = &spec.compensator {
@@ -77,6 +73,29 @@ impl<'a> LoopSearch<'a> {
             add_compensator(spec, cs, settings, &mut found.partial, &cross_hz);
         }
         found
+    }
+
+    /// The analog loop's search in the spec's structure (no compensator yet), judged on
+    /// the analog loop whatever the spec's sampling.
+    pub(super) fn run_analog(spec: &'a Spec, settings: &'a Settings) -> LoopSearch<'a> {
+        match &spec.controller {
+            SearchedController::PiDoubleLag => Self::run_shape(spec, settings, Shape::DoubleLag),
+            SearchedController::PiLeadLag => super::lead_lag::search(spec, settings),
+            SearchedController::Fixed(f) => LoopSearch {
+                partial: super::gain::search(spec, f),
+                ev: None,
+                multipliers: OnceLock::new(),
+            },
+        }
+    }
+
+    /// A search's result without a gridded problem behind it (no active constraints).
+    pub(super) fn sampled(partial: Synthesis) -> Self {
+        LoopSearch {
+            partial,
+            ev: None,
+            multipliers: OnceLock::new(),
+        }
     }
 
     /// The loop alone (no compensator yet): K, T1 and T2 searched at a fixed shape.

@@ -19,15 +19,25 @@ pub struct CatalogComparison {
     pub checks: Vec<Check>,
 }
 
+/// The catalog loop verified against the spec's requirements: on the sampled loop when
+/// the spec has `sampling:` (None also when that loop cannot be built).
 pub fn compare_catalog(spec: &Spec) -> Option<CatalogComparison> {
-    catalog_loop(spec).map(|lp| {
+    catalog_loop(spec).and_then(|lp| {
         let rs = RateSensor::new(spec.gyro.clone(), lp);
-        let metrics = verify::verify(&rs, None, &spec::cross_report_freqs(&spec.requirements));
+        let cross_hz = spec::cross_report_freqs(&spec.requirements);
+        let metrics = match spec.sampling {
+            Some(s) => {
+                verify::sampled::verify_sampled(&rs, s, &cross_hz)
+                    .ok()?
+                    .metrics
+            }
+            None => verify::verify(&rs, None, &cross_hz),
+        };
         let checks = checks::check(&spec.requirements, &rs, None, &metrics);
-        CatalogComparison {
+        Some(CatalogComparison {
             lp,
             metrics,
             checks,
-        }
+        })
     })
 }

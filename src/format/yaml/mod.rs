@@ -326,22 +326,41 @@ pub fn read_spec(path: &Path) -> Result<Spec, InputError> {
     parse_spec(&path.display().to_string(), &text)
 }
 
-/// Read a spec to synthesize ([`read_spec`]). A spec with `sampling:` is refused: the
-/// synthesis searches the analog loop, and its verdict would not be the sampled loop's
-/// (the sampled loop's margins can be far smaller). Its design is judged sampled by
-/// `dtg-synth verify`.
+/// Read a spec to synthesize ([`read_spec`]). A spec with `sampling:` is synthesized on
+/// its sampled loop; it is refused, naming the field and its line, when it asks for what
+/// the sampled verifier does not verify yet ([`crate::verify::sampled::not_sampled`]), for
+/// a tolerance box (judged on the analog loop), or when its fixed loop has no map to z.
 pub fn read_spec_to_synthesize(path: &Path) -> Result<Spec, InputError> {
     let text = read_text(path)?;
     let file = path.display().to_string();
     let spec = parse_spec(&file, &text)?;
-    if spec.sampling.is_some() {
-        let ctx = Ctx::new(&file, limits::strip_bom(&text));
-        return Err(ctx.at(
-            &["sampling".to_string()],
-            "synthesis on a sampled loop is not available yet: remove `sampling:` to \
-             synthesize the analog loop, then judge its design at the rate with \
-             `dtg-synth verify DESIGN.yaml --rate-hz RATE --delay-samples D`",
-        ));
+    let Some(s) = spec.sampling else {
+        return Ok(spec);
+    };
+    let ctx = Ctx::new(&file, limits::strip_bom(&text));
+    let refuse = |field: &str, why: String| {
+        let path: Vec<String> = field.split('.').map(str::to_string).collect();
+        Err(ctx.at(&path, why))
+    };
+    if let Some(n) =
+        crate::verify::sampled::not_sampled(spec.compensator.is_some(), &spec.requirements)
+    {
+        return refuse(n.field(), n.to_string());
+    }
+    if spec.tolerances.is_some() {
+        return refuse(
+            "tolerances",
+            "a tolerance box is not yet searched on a sampled loop (remove `tolerances:` \
+             or `sampling:`)"
+                .to_string(),
+        );
+    }
+    if let crate::spec::SearchedController::Fixed(f) = &spec.controller {
+        let c = crate::model::Controller::Fixed(f.clone());
+        let rs = crate::model::RateSensor::new(spec.gyro.clone(), c);
+        if let Err(e) = crate::verify::sampled::SampledLoop::new(&rs, s) {
+            return refuse("sampling", format!("the sampled loop cannot be built: {e}"));
+        }
     }
     Ok(spec)
 }
@@ -462,6 +481,7 @@ const DESIGN_OUTPUT_KEYS: &[&str] = &[
     "band_cross_error",
     "active_constraints",
     "controller_z",
+    "analog_optimum",
 ];
 
 /// The text of an input file: every reader of the tool's input files (spec, design, sweep,

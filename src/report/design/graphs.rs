@@ -196,4 +196,4 @@ fn sampled_figure_section(x: &Ctx, sd: &Sampled) -> Result<Vec<Block>, FigureErr
 }
 
 /// The figure file of a sampled design's report.
-pub(crate) const SAMPLED_SVG: &str = "sampled.svg";
+pub(crate) const SAMPLED_SVG: &str = crate::report::svg_set::SAMPLED_FIGURE_FILES[0];

@@ -2,6 +2,7 @@
 //! sequence of sections, one file each.
 
 mod active;
+mod analog_optimum;
 pub mod bench;
 mod channels;
 mod graphs;
@@ -22,6 +23,7 @@ use crate::spec::DesignFile;
 use crate::verify::checks;
 use active::active_blocks;
 pub use active::active_lines;
+use analog_optimum::analog_optimum_blocks;
 use bench::bench_blocks;
 use channels::channel_section;
 use graphs::figure_section;
@@ -261,6 +263,7 @@ pub fn design_report_doc(
             let mut middle = loop_section(&x);
             middle.insert(1, gyro_para(&x));
             middle.extend(active_blocks(&x));
+            middle.extend(analog_optimum_blocks(&x));
             let mut after = channel_section(&x);
             let (stability, poles) = stability_section(&x);
             after.extend(stability);

@@ -1,13 +1,12 @@
 //! The sampled rebalance loop: the ZOH plant, the controller mapped to z, the delay z^(−d).
 
 use super::mat2::Mat2;
-use super::plant::{response_2x2_shifted, sampled_plant};
+use super::plant::{sampled_plant, ZohPlant};
 use super::point::{loop_point, LoopPoint};
 use crate::model::lti::c2d::ShiftedZpk;
 use crate::model::lti::{LtiError, StateSpace, TransferFunction};
 use crate::model::RateSensor;
 use crate::spec::sampling::Sampling;
-use nalgebra::DMatrix;
 use num_complex::Complex64;
 use std::f64::consts::PI;
 
@@ -22,8 +21,8 @@ pub struct SampledLoop {
     pub controller: TransferFunction,
     /// C(z) with its roots as r − 1, for evaluation near z = 1.
     controller_shifted: ShiftedZpk,
-    /// Φ − I of the plant.
-    phi_minus_i: DMatrix<f64>,
+    /// The plant's response in closed form.
+    plant_z: ZohPlant,
 }
 
 impl SampledLoop {
@@ -31,7 +30,7 @@ impl SampledLoop {
         let ts = sampling.sample_period_s();
         let plant = sampled_plant(&rs.gyro, ts);
         Ok(Self {
-            phi_minus_i: &plant.a - DMatrix::identity(plant.order(), plant.order()),
+            plant_z: ZohPlant::new(&rs.gyro, ts),
             controller_shifted: rs
                 .controller
                 .discrete_shifted(sampling.discretization, ts)?,
@@ -71,9 +70,9 @@ impl SampledLoop {
             * (1.0 + delta).powi(-(self.sampling.delay_samples as i32))
     }
 
-    /// The plant's 2×2 response at z = 1 + δ: C (δ I − (Φ − I))⁻¹ Γ.
+    /// The plant's 2×2 response at z = 1 + δ: C (δ I − (Φ − I))⁻¹ Γ ([`ZohPlant`]).
     pub fn plant_at(&self, delta: Complex64) -> Mat2 {
-        response_2x2_shifted(&self.plant, &self.phi_minus_i, delta)
+        self.plant_z.at(delta)
     }
 
     /// The loop at ω (rad/s, 0 < ω <= Nyquist).

@@ -1,0 +1,121 @@
+//! A sampled synthesis's analog optimum beside the sampled design: the analog loop's
+//! optimum for the same spec on the analog loop, and the same parameters carried to the
+//! design's rate unchanged (what an analog design discretized afterwards would give).
+
+use super::{verified, verified_sampled, Ctx};
+use crate::report::cells::{achieved_of, kind_sign, pass};
+use crate::report::doc::Block;
+use crate::report::sampled::{sampling_text, stability_line};
+use crate::util::fmt::sig;
+use crate::verify::checks::{self, Check};
+
+/// The section; nothing for a design without `sampling:` or without `analog_optimum`.
+pub(crate) fn analog_optimum_blocks(x: &Ctx) -> Vec<Block> {
+    let (Some(rec), Some(s)) = (&x.rec.analog_optimum, x.design.sampling) else {
+        return Vec::new();
+    };
+    let values: Vec<f64> = x
+        .design
+        .controller
+        .named_params()
+        .iter()
+        .map(|(p, v)| {
+            rec.controller
+                .params
+                .get(p.name)
+                .and_then(|x| x.as_f64())
+                .unwrap_or(*v)
+        })
+        .collect();
+    let analog_c = x.design.controller.with_params(&values);
+    let req = &x.v.req;
+    let analog = verified(&x.design.gyro, analog_c.clone(), None, req);
+    let at_rate = verified_sampled(&x.design.gyro, analog_c.clone(), req, s);
+    let mut b = vec![
+        Block::Heading(2, "The analog optimum beside the sampled design".into()),
+        Block::Para(format!(
+            "This design was searched on the sampled loop ({}), every point judged by the \
+             sampled verifier. The search started from the analog loop's optimum for the \
+             same spec, set beside it here: on the analog loop, and with the same \
+             parameters carried to this rate unchanged (an analog design discretized \
+             afterwards). Every figure is recomputed from the parameters.",
+            sampling_text(&s)
+        )),
+    ];
+    let mut rows: Vec<Vec<String>> = x
+        .design
+        .controller
+        .named_params()
+        .iter()
+        .zip(analog_c.named_params())
+        .map(|((p, v), (_, a))| {
+            vec![
+                format!("`{}`", p.name),
+                p.unit.to_string(),
+                String::new(),
+                sig(*v, 5),
+                sig(a, 5),
+                sig(a, 5),
+            ]
+        })
+        .collect();
+    let at_rate_chk: Option<&[Check]> = at_rate.as_ref().ok().map(|a| &a.v.chk[..]);
+    for c in &x.v.chk {
+        let of = |chk: Option<&[Check]>| {
+            chk.and_then(|l| l.iter().find(|o| o.requirement == c.requirement))
+                .map(|o| format!("{} ({})", achieved_of(o), pass(o.met)))
+                .unwrap_or_else(|| "-".into())
+        };
+        rows.push(vec![
+            format!("`{}`", c.requirement),
+            c.unit().to_string(),
+            format!("{} {}", kind_sign(c), sig(c.limit, 4)),
+            of(Some(&x.v.chk)),
+            of(Some(&analog.chk)),
+            of(at_rate_chk),
+        ]);
+    }
+    let verdict = |chk: &[Check]| {
+        let fails = chk.iter().filter(|c| !c.met).count();
+        if fails == 0 {
+            "met".to_string()
+        } else {
+            format!("not met ({fails} of {} fail)", chk.len())
+        }
+    };
+    rows.push(vec![
+        "verdict".into(),
+        String::new(),
+        String::new(),
+        verdict(&x.v.chk),
+        verdict(&analog.chk),
+        at_rate_chk.map_or_else(|| "-".into(), verdict),
+    ]);
+    b.push(Block::Table {
+        head: [
+            "",
+            "unit",
+            "limit",
+            "sampled design",
+            "analog optimum, analog loop",
+            "analog optimum at this rate",
+        ]
+        .map(String::from)
+        .to_vec(),
+        right: vec![false, false, true, true, true, true],
+        rows,
+    });
+    b.push(Block::Para(match &at_rate {
+        Ok(a) => format!(
+            "The analog optimum at this rate: {}.{}",
+            stability_line(&a.sm),
+            if checks::all_met(&a.v.chk) {
+                ""
+            } else {
+                " Carried to the rate unchanged, it does not meet the spec."
+            }
+        ),
+        Err(e) => format!("The analog optimum has no sampled loop at this rate: {e}."),
+    }));
+    b
+}

@@ -1,0 +1,234 @@
+//! Synthesis on the sampled loop: the structure's parameters searched with the exact
+//! sampled verifier (`verify::sampled`) as the judge of every point, so the design is the
+//! sampled loop's optimum, not an analog design carried to the rate.
+//!
+//! The hold and the delay add phase lag roughly in proportion to frequency, so the sampled
+//! optimum lies near the analog one with less gain: the analog optimum (the gridded
+//! search of the analog loop) and derated copies of it start the search, then Nelder–Mead
+//! (argmin) over the parameters in log scale (a parameter whose range starts at 0, T3, on
+//! √(T3/max)) ranks points by [`score`] (met designs by their objective, the others by
+//! their shortfalls), and a second, smaller simplex polishes the best point. Points
+//! outside the search box are projected onto it. The answer is the best point verified.
+
+use super::objective::{objective_value, score, UNMET_SCORE};
+use super::refine::loop_requirements;
+use super::search::LoopSearch;
+use super::{SearchRecord, Settings, Synthesis};
+use crate::model::{Controller, RateSensor};
+use crate::spec::sampling::Sampling;
+use crate::spec::Spec;
+use crate::verify::checks;
+use std::cell::RefCell;
+
+/// Gain factors of the starts derated from the analog optimum.
+const DERATED_GAINS: [f64; 3] = [0.7, 0.5, 0.35];
+/// The simplex's edge in the coordinates (ln of a parameter), and its iterations: the
+/// search, then the polish.
+const STAGES: [(f64, u64); 2] = [(0.3, 80), (0.04, 50)];
+/// Nelder–Mead stops when its scores' standard deviation falls below this.
+const SD_TOLERANCE: f64 = 1e-7;
+
+/// The analog loop's optimum for the same spec, shown beside the sampled one.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AnalogOptimum {
+    pub controller: Controller,
+    /// The analog loop meets the spec (judged analog).
+    pub met: bool,
+    /// The objective of the analog loop.
+    pub objective_value: f64,
+}
+
+/// The design `controller` judged on its sampled loop at `s`: None when that loop cannot
+/// be built (the controller has no map to z there).
+pub(super) fn judged(
+    spec: &Spec,
+    controller: Controller,
+    s: Sampling,
+    cross_hz: &[f64],
+    rec: &SearchRecord,
+) -> Option<Synthesis> {
+    let rs = RateSensor::new(spec.gyro.clone(), controller.clone());
+    let sm = crate::verify::sampled::verify_sampled(&rs, s, cross_hz).ok()?;
+    let chk = checks::check(&loop_requirements(spec), &rs, None, &sm.metrics);
+    Some(Synthesis {
+        controller,
+        met: checks::all_met(&chk),
+        objective_value: objective_value(spec, &sm.metrics, &rs),
+        metrics: sm.metrics,
+        checks: chk,
+        record: rec.clone(),
+        compensator: None,
+        compensator_failure: None,
+        band_cross: None,
+        robust: None,
+        active_constraints: Vec::new(),
+        analog_optimum: None,
+    })
+}
+
+/// How a parameter is searched: its log, or √(x/max) where its range starts at 0.
+#[derive(Debug, Clone, Copy)]
+enum Coord {
+    Log { lo: f64, hi: f64 },
+    Root { hi: f64 },
+}
+
+impl Coord {
+    fn of(x: f64, c: Coord) -> f64 {
+        match c {
+            Coord::Log { lo, hi } => x.clamp(lo, hi).ln(),
+            Coord::Root { hi } => (x.clamp(0.0, hi) / hi).sqrt(),
+        }
+    }
+    fn value(u: f64, c: Coord) -> f64 {
+        match c {
+            Coord::Log { lo, hi } => u.exp().clamp(lo, hi),
+            Coord::Root { hi } => (u.clamp(0.0, 1.0).powi(2) * hi).min(hi),
+        }
+    }
+}
+
+/// Every point judged, the best kept.
+struct Judge<'a> {
+    spec: &'a Spec,
+    s: Sampling,
+    cross_hz: Vec<f64>,
+    template: Controller,
+    coords: Vec<Coord>,
+    best: RefCell<Option<(f64, Synthesis)>>,
+    evaluations: RefCell<usize>,
+}
+
+impl Judge<'_> {
+    fn controller(&self, u: &[f64]) -> Controller {
+        let v: Vec<f64> = u
+            .iter()
+            .zip(&self.coords)
+            .map(|(&u, &c)| Coord::value(u, c))
+            .collect();
+        self.template.with_params(&v)
+    }
+
+    fn coordinates(&self, c: &Controller) -> Vec<f64> {
+        c.params()
+            .iter()
+            .zip(&self.coords)
+            .map(|(&x, &c)| Coord::of(x, c))
+            .collect()
+    }
+
+    fn cost(&self, u: &[f64]) -> f64 {
+        super::cancel::point();
+        *self.evaluations.borrow_mut() += 1;
+        let c = self.controller(u);
+        let Some(d) = judged(
+            self.spec,
+            c,
+            self.s,
+            &self.cross_hz,
+            &SearchRecord::default(),
+        ) else {
+            return 2.0 * UNMET_SCORE;
+        };
+        let sc = score(self.spec, &d);
+        let mut best = self.best.borrow_mut();
+        if best.as_ref().is_none_or(|(b, _)| sc < *b) {
+            *best = Some((sc, d));
+        }
+        sc
+    }
+
+    fn best_coordinates(&self) -> Option<Vec<f64>> {
+        let best = self.best.borrow();
+        best.as_ref().map(|(_, d)| self.coordinates(&d.controller))
+    }
+}
+
+impl argmin::core::CostFunction for &Judge<'_> {
+    type Param = Vec<f64>;
+    type Output = f64;
+    fn cost(&self, u: &Vec<f64>) -> Result<f64, argmin::core::Error> {
+        Ok(Judge::cost(self, u))
+    }
+}
+
+/// The search box of each parameter of `c`'s structure, as coordinates.
+fn coords(spec: &Spec, c: &Controller) -> Vec<Coord> {
+    c.named_params()
+        .into_iter()
+        .map(|(p, x)| {
+            let [lo, hi] = spec.search.range(p.name).unwrap_or([x, x]);
+            if lo > 0.0 {
+                Coord::Log { lo, hi }
+            } else {
+                Coord::Root { hi: hi.max(x) }
+            }
+        })
+        .collect()
+}
+
+/// Nelder–Mead from `u0` with edge `edge`, at most `iters` iterations.
+fn nelder_mead(judge: &Judge, u0: &[f64], edge: f64, iters: u64) {
+    let mut simplex = vec![u0.to_vec()];
+    for i in 0..u0.len() {
+        let mut v = u0.to_vec();
+        // Toward less gain first: the sampled loop's lag asks for it.
+        v[i] += if i == 0 { -edge } else { edge };
+        simplex.push(v);
+    }
+    let Ok(solver) =
+        argmin::solver::neldermead::NelderMead::new(simplex).with_sd_tolerance(SD_TOLERANCE)
+    else {
+        return;
+    };
+    // The answer is read from `best`, which every evaluation updates.
+    let _ = argmin::core::Executor::new(judge, solver)
+        .configure(|st| st.max_iters(iters))
+        .run();
+}
+
+/// The loop for a spec with `sampling` `s` (no compensator: refused on sampled loops).
+pub(super) fn search<'a>(spec: &'a Spec, settings: &'a Settings, s: Sampling) -> LoopSearch<'a> {
+    let analog = LoopSearch::run_analog(spec, settings);
+    let a = analog.partial();
+    let judge = Judge {
+        spec,
+        s,
+        cross_hz: crate::spec::cross_report_freqs(&spec.requirements),
+        template: a.controller.clone(),
+        coords: coords(spec, &a.controller),
+        best: RefCell::new(None),
+        evaluations: RefCell::new(0),
+    };
+    let u0 = judge.coordinates(&a.controller);
+    judge.cost(&u0);
+    for g in DERATED_GAINS {
+        let mut u = u0.clone();
+        u[0] = judge.coordinates(&a.controller.scaled(&[g]))[0];
+        judge.cost(&u);
+    }
+    for (edge, iters) in STAGES {
+        if let Some(u) = judge.best_coordinates() {
+            nelder_mead(&judge, &u, edge, iters);
+        }
+    }
+    let mut record = a.record.clone();
+    record.evaluations += *judge.evaluations.borrow();
+    record.outer_iterations += 1;
+    let analog_optimum = AnalogOptimum {
+        controller: a.controller.clone(),
+        met: a.met,
+        objective_value: a.objective_value,
+    };
+    let mut partial = match judge.best.into_inner() {
+        Some((_, d)) => d,
+        // No point of the box has a sampled loop: the analog optimum, unmet.
+        None => Synthesis {
+            met: false,
+            ..a.clone()
+        },
+    };
+    partial.record = record;
+    partial.analog_optimum = Some(analog_optimum);
+    LoopSearch::sampled(partial)
+}
