@@ -44,6 +44,7 @@ mod objective;
 mod outer;
 mod refine;
 mod sampled;
+mod sampled_slp;
 mod search;
 pub mod sensitivity;
 pub mod settings;

@@ -4,11 +4,12 @@
 //!
 //! The hold and the delay add phase lag roughly in proportion to frequency, so the sampled
 //! optimum lies near the analog one with less gain: the analog optimum (the gridded
-//! search of the analog loop) and derated copies of it start the search, then Nelder–Mead
-//! (argmin) over the parameters in log scale (a parameter whose range starts at 0, T3, on
-//! √(T3/max)) ranks points by [`score`] (met designs by their objective, the others by
-//! their shortfalls), and a second, smaller simplex polishes the best point. Points
-//! outside the search box are projected onto it. The answer is the best point verified.
+//! search of the analog loop) and derated copies of it start the search over the
+//! parameters in log scale (a parameter whose range starts at 0, T3, on √(T3/max)):
+//! Nelder–Mead (argmin) ranking points by [`score`] (met designs by their objective, the
+//! others by their shortfalls), then the SLP of `sampled_slp`, then a small simplex to
+//! polish ([`STAGES`]). Points outside the search box are projected onto it. The answer is
+//! the best point verified.
 
 use super::objective::{objective_value, score, UNMET_SCORE};
 use super::refine::loop_requirements;
@@ -22,9 +23,31 @@ use std::cell::RefCell;
 
 /// Gain factors of the starts derated from the analog optimum.
 const DERATED_GAINS: [f64; 3] = [0.7, 0.5, 0.35];
-/// The simplex's edge in the coordinates (ln of a parameter), and its iterations: the
-/// search, then the polish.
-const STAGES: [(f64, u64); 2] = [(0.3, 80), (0.04, 50)];
+/// One stage of the local search, each from the best point so far.
+#[derive(Debug, Clone, Copy)]
+enum Stage {
+    /// Nelder–Mead with a simplex of edge `edge` in the coordinates, `iters` iterations.
+    Simplex { edge: f64, iters: u64 },
+    /// The SLP on the verifier's figures (`sampled_slp`).
+    Slp,
+}
+
+/// A simplex to reach the region of the optimum (it copes with the settling time's jumps
+/// as the step's extrema cross the band), the SLP to reach the vertex of the active
+/// constraints, a small simplex to polish. On specs/mg4.yaml and mg4_classic.yaml at
+/// 4 kHz/1 this reached the best of the orders tried (simplex alone, SLP first) in about
+/// 200 evaluations, where the simplex alone needs about 260.
+const STAGES: [Stage; 3] = [
+    Stage::Simplex {
+        edge: 0.3,
+        iters: 40,
+    },
+    Stage::Slp,
+    Stage::Simplex {
+        edge: 0.03,
+        iters: 30,
+    },
+];
 /// Nelder–Mead stops when its scores' standard deviation falls below this.
 const SD_TOLERANCE: f64 = 1e-7;
 
@@ -117,25 +140,40 @@ impl Judge<'_> {
             .collect()
     }
 
-    fn cost(&self, u: &[f64]) -> f64 {
+    /// The design at coordinates `u`, judged; kept if best.
+    fn judge(&self, u: &[f64]) -> Option<Synthesis> {
         super::cancel::point();
         *self.evaluations.borrow_mut() += 1;
         let c = self.controller(u);
-        let Some(d) = judged(
+        let d = judged(
             self.spec,
             c,
             self.s,
             &self.cross_hz,
             &SearchRecord::default(),
-        ) else {
-            return 2.0 * UNMET_SCORE;
-        };
+        )?;
         let sc = score(self.spec, &d);
         let mut best = self.best.borrow_mut();
         if best.as_ref().is_none_or(|(b, _)| sc < *b) {
-            *best = Some((sc, d));
+            *best = Some((sc, d.clone()));
         }
-        sc
+        Some(d)
+    }
+
+    fn cost(&self, u: &[f64]) -> f64 {
+        self.judge(u)
+            .map_or(2.0 * UNMET_SCORE, |d| score(self.spec, &d))
+    }
+
+    /// The coordinates' search box.
+    fn bounds(&self) -> Vec<[f64; 2]> {
+        self.coords
+            .iter()
+            .map(|&c| match c {
+                Coord::Log { lo, hi } => [lo.ln(), hi.ln()],
+                Coord::Root { .. } => [0.0, 1.0],
+            })
+            .collect()
     }
 
     fn best_coordinates(&self) -> Option<Vec<f64>> {
@@ -207,13 +245,21 @@ pub(super) fn search<'a>(spec: &'a Spec, settings: &'a Settings, s: Sampling) ->
         u[0] = judge.coordinates(&a.controller.scaled(&[g]))[0];
         judge.cost(&u);
     }
-    for (edge, iters) in STAGES {
-        if let Some(u) = judge.best_coordinates() {
-            nelder_mead(&judge, &u, edge, iters);
+    let mut solves = 0;
+    for stage in STAGES {
+        let Some(u) = judge.best_coordinates() else {
+            break;
+        };
+        match stage {
+            Stage::Simplex { edge, iters } => nelder_mead(&judge, &u, edge, iters),
+            Stage::Slp => {
+                solves += super::sampled_slp::refine(spec, &u, &judge.bounds(), &|u| judge.judge(u))
+            }
         }
     }
     let mut record = a.record.clone();
     record.evaluations += *judge.evaluations.borrow();
+    record.convex_solves += solves;
     record.outer_iterations += 1;
     let analog_optimum = AnalogOptimum {
         controller: a.controller.clone(),

@@ -9,13 +9,17 @@ use nalgebra::DVector;
 /// The samples of w_x_meas for a unit step of w_x, k = 0..count.
 pub fn step_samples(cl: &StateSpace, h: f64, sample_period_s: f64, count: usize) -> Vec<f64> {
     let n = cl.order();
-    let mut x = DVector::<f64>::zeros(n);
+    let (c1, d1) = (cl.c.row(1).transpose(), cl.d[(1, 0)]);
+    let b0 = cl.b.column(0);
+    let (mut x, mut next) = (DVector::<f64>::zeros(n), DVector::<f64>::zeros(n));
     let mut y = Vec::with_capacity(count);
     for k in 0..count {
         let d = -(k as f64) * sample_period_s;
-        let my = (cl.c.row(1) * &x)[(0, 0)] + cl.d[(1, 0)] * d;
-        y.push(-my / h);
-        x = &cl.a * &x + cl.b.column(0) * d;
+        y.push(-(c1.dot(&x) + d1 * d) / h);
+        // x ← A x + b d, without allocating
+        next.gemv(1.0, &cl.a, &x, 0.0);
+        next.axpy(d, &b0, 1.0);
+        std::mem::swap(&mut x, &mut next);
     }
     y
 }
