@@ -38,7 +38,7 @@ fn crossings(
 /// Loop-at-a-time margins on the points `pts` (rad/s, up to Nyquist).
 pub fn loop_at_a_time(l: &SampledLoop, pts: &[f64]) -> Margins {
     let (mut g, mut p) = (Vec::new(), Vec::new());
-    crossings(&|w| l.at(w).loop_at_a_time, pts, 1.0, &mut g, &mut p);
+    crossings(&|w| l.gains_at(w).loop_at_a_time, pts, 1.0, &mut g, &mut p);
     dedup_crossings(&mut g, &mut p);
     summarize(g, p)
 }
@@ -46,9 +46,9 @@ pub fn loop_at_a_time(l: &SampledLoop, pts: &[f64]) -> Margins {
 /// Simultaneous margins: the complex loop at +ω and at −ω (conj of the second eigen-loop).
 pub fn simultaneous(l: &SampledLoop, pts: &[f64]) -> Margins {
     let (mut g, mut p) = (Vec::new(), Vec::new());
-    crossings(&|w| l.at(w).complex_pos, pts, 1.0, &mut g, &mut p);
+    crossings(&|w| l.gains_at(w).complex_pos, pts, 1.0, &mut g, &mut p);
     crossings(
-        &|w| l.at(w).complex_neg_conj.conj(),
+        &|w| l.gains_at(w).complex_neg_conj.conj(),
         pts,
         -1.0,
         &mut g,

@@ -24,9 +24,16 @@ pub struct LoopPoint {
     pub sigma_disk: f64,
 }
 
-/// The loop at one point: `p` the plant, `k` the feedback, `w_rad_s` the frequency of
-/// the body rate (its angle is −1/(jω) per unit rate), `h` the angular momentum.
-pub fn loop_point(p: &Mat2, k: Complex64, w_rad_s: f64, h: f64) -> LoopPoint {
+/// The return ratios of [`LoopPoint`] alone: what the margins' crossing searches read.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LoopGains {
+    pub loop_at_a_time: Complex64,
+    pub complex_pos: Complex64,
+    pub complex_neg_conj: Complex64,
+}
+
+/// L = P K and the return ratios of the loop with plant `p` and feedback `k`.
+fn loop_gains_of(p: &Mat2, k: Complex64) -> (Mat2, LoopGains) {
     let zero = Complex64::new(0.0, 0.0);
     let kk = Mat2([[zero, k], [-k, zero]]);
     // Broken at the input: L_i = K P; channel x with y closed.
@@ -36,6 +43,23 @@ pub fn loop_point(p: &Mat2, k: Complex64, w_rad_s: f64, h: f64) -> LoopPoint {
     let a = 0.5 * (l.0[0][0] + l.0[1][1]);
     let b = 0.5 * (l.0[1][0] - l.0[0][1]);
     let j = Complex64::new(0.0, 1.0);
+    let g = LoopGains {
+        loop_at_a_time: lx,
+        complex_pos: a + j * b,
+        complex_neg_conj: a - j * b,
+    };
+    (l, g)
+}
+
+/// [`LoopGains`] of the loop with plant `p` and feedback `k`.
+pub fn loop_gains(p: &Mat2, k: Complex64) -> LoopGains {
+    loop_gains_of(p, k).1
+}
+
+/// The loop at one point: `p` the plant, `k` the feedback, `w_rad_s` the frequency of
+/// the body rate (its angle is −1/(jω) per unit rate), `h` the angular momentum.
+pub fn loop_point(p: &Mat2, k: Complex64, w_rad_s: f64, h: f64) -> LoopPoint {
+    let (l, g) = loop_gains_of(p, k);
     let s = Mat2::identity().add(&l).inv();
     let t = Mat2::identity().add(&s.scale(Complex64::new(-1.0, 0.0)));
     let disk = s
@@ -46,9 +70,9 @@ pub fn loop_point(p: &Mat2, k: Complex64, w_rad_s: f64, h: f64) -> LoopPoint {
     let y = [s.0[0][0] * d0, s.0[1][0] * d0];
     let (ux, uy) = (-k * y[1], k * y[0]);
     LoopPoint {
-        loop_at_a_time: lx,
-        complex_pos: a + j * b,
-        complex_neg_conj: a - j * b,
+        loop_at_a_time: g.loop_at_a_time,
+        complex_pos: g.complex_pos,
+        complex_neg_conj: g.complex_neg_conj,
         main: -uy / h,
         cross: ux / h,
         sigma_s: s.sigma_max(),

@@ -2,7 +2,7 @@
 
 use super::mat2::Mat2;
 use super::plant::{sampled_plant, ZohPlant};
-use super::point::{loop_point, LoopPoint};
+use super::point::{loop_gains, loop_point, LoopGains, LoopPoint};
 use crate::model::lti::c2d::ShiftedZpk;
 use crate::model::lti::{LtiError, StateSpace, TransferFunction};
 use crate::model::RateSensor;
@@ -73,6 +73,13 @@ impl SampledLoop {
     /// The plant's 2×2 response at z = 1 + δ: C (δ I − (Φ − I))⁻¹ Γ ([`ZohPlant`]).
     pub fn plant_at(&self, delta: Complex64) -> Mat2 {
         self.plant_z.at(delta)
+    }
+
+    /// The return ratios at ω (rad/s, 0 < ω <= Nyquist): [`SampledLoop::at`]'s, without
+    /// the sensitivities and outputs.
+    pub fn gains_at(&self, w_rad_s: f64) -> LoopGains {
+        let delta = self.delta_of(w_rad_s);
+        loop_gains(&self.plant_at(delta), self.feedback_at(delta))
     }
 
     /// The loop at ω (rad/s, 0 < ω <= Nyquist).
