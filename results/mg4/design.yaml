@@ -1,4 +1,4 @@
-generated_by: dtg-synth 0.1.0 from /tmp/s1/mg4.yaml; regenerate with `dtg-synth /tmp/s1/mg4.yaml`
+generated_by: dtg-synth 0.1.0 from specs/mg4.yaml; regenerate with `dtg-synth specs/mg4.yaml`
 name: mg4
 gyro: MG-4
 controller:
