@@ -379,6 +379,7 @@ pub fn design_file_of(spec: &Spec, r: &Synthesis) -> crate::spec::DesignFile {
         compensator: r.compensator.as_ref().map(|d| d.c.clone()),
         requirements: Some(spec.requirements.clone()),
         sampling: spec.sampling,
+        electronics: spec.electronics,
     }
 }
 

@@ -218,6 +218,7 @@ fn hostile_design(name: &str) -> DesignFile {
         compensator: None,
         requirements: None,
         sampling: None,
+        electronics: None,
     }
 }
 

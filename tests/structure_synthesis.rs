@@ -246,6 +246,7 @@ fn cases(structure: Structure) -> Vec<(String, Spec)> {
                 compensator: None,
                 tolerances: None,
                 sampling: None,
+                electronics: None,
             };
             v.push((label, spec));
         }

@@ -44,6 +44,7 @@ fn spec(gyro: &str, req: Requirements, objective: Objective) -> Spec {
         compensator: None,
         tolerances: None,
         sampling: None,
+        electronics: None,
     }
 }
 

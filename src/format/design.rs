@@ -399,6 +399,12 @@ pub struct DesignRecord {
         skip_serializing_if = "Option::is_none"
     )]
     pub controller_z: Option<super::sampling::ControllerZRecord>,
+    #[serde(
+        default,
+        deserialize_with = "lenient",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub electronics: Option<super::electronics::ElectronicsRecord>,
     #[serde(default, deserialize_with = "lenient")]
     pub requirements: RequirementsRecord,
     #[serde(
@@ -496,6 +502,10 @@ impl DesignRecord {
                 .sampling
                 .as_ref()
                 .and_then(|s| super::sampling::ControllerZRecord::new(&controller, s)),
+            electronics: spec
+                .electronics
+                .as_ref()
+                .map(super::electronics::ElectronicsRecord::new),
             requirements: RequirementsRecord::new(&spec.requirements),
             status: Some(if r.met { "met" } else { "infeasible" }.to_string()),
             objective: Some(ObjectiveRecord {

@@ -5,6 +5,7 @@
 
 pub mod controller;
 pub mod design;
+pub mod electronics;
 pub mod export;
 pub mod record;
 pub mod sampling;

@@ -25,6 +25,7 @@ pub mod compare;
 mod crossing;
 pub mod design;
 pub mod doc;
+mod electronics;
 pub mod figures;
 pub mod paper;
 pub mod record_text;

@@ -250,7 +250,7 @@ pub fn verify_json(design: &DesignFile, m: &Metrics, checks: &[Check]) -> Value 
             "at_hz": num(f),
         });
     }
-    json!({
+    let mut v = json!({
         "name": design.name,
         "gyro": gyro_json(&design.gyro),
         "controller": controller_json(&design.gyro, &design.controller),
@@ -259,5 +259,9 @@ pub fn verify_json(design: &DesignFile, m: &Metrics, checks: &[Check]) -> Value 
         "metrics": metrics,
         "checks": checks_json(checks),
         "status": status(checks),
-    })
+    });
+    if design.electronics.is_some() {
+        v["electronics"] = super::electronics::electronics_json(design, m);
+    }
+    v
 }

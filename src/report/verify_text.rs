@@ -124,6 +124,7 @@ pub fn verify_text(design: &DesignFile, m: &Metrics, checks: &[Check]) -> String
     poles_text(&mut o, m);
     margins_sections_text(&mut o, &design.gyro, m);
     channels_text(&mut o, design, m);
+    super::electronics::electronics_text(&mut o, design, m);
     requirements_text(&mut o, checks);
     o
 }

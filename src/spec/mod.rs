@@ -1,6 +1,7 @@
 //! What users write: synthesis specs and design files, as validated domain values.
 //! Parsing (YAML) lives in `crate::format::yaml` only; this module has no serde_yaml in it.
 
+pub mod electronics;
 pub mod ranges;
 pub mod requirement;
 pub mod sampling;
@@ -26,6 +27,9 @@ pub struct Requirements {
     pub cross_error_band_hz: Option<[f64; 2]>,
     /// The band `settling_time_s` settles to, percent of the final value (default 2).
     pub settling_band_pct: f64,
+    /// The electronics `rate_noise_dps_rms` and `rate_range_dps` are judged with: the
+    /// file's `electronics:` (the parser puts it here; None: not stated).
+    pub electronics: Option<electronics::Electronics>,
 }
 
 pub const DEFAULT_CROSS_ERROR_AT_HZ: f64 = 20.0;
@@ -45,6 +49,12 @@ impl Requirements {
         if r != Requirement::Stable {
             self.limits[r as usize - 1] = limit;
         }
+    }
+
+    /// These requirements judged with `electronics` (a file's `electronics:`).
+    pub fn with_electronics(mut self, electronics: Option<electronics::Electronics>) -> Self {
+        self.electronics = electronics;
+        self
     }
 
     /// The stated requirements with their limits, in the order of `Requirement::STATED`.
@@ -82,6 +92,7 @@ impl Default for Requirements {
             cross_error_at_hz: DEFAULT_CROSS_ERROR_AT_HZ,
             cross_error_band_hz: None,
             settling_band_pct: DEFAULT_SETTLING_BAND_PCT,
+            electronics: None,
         }
     }
 }
@@ -271,6 +282,8 @@ pub struct Spec {
     pub tolerances: Option<Tolerances>,
     /// The loop runs sampled (`sampling:`); None: analog.
     pub sampling: Option<sampling::Sampling>,
+    /// Pickoff noise, converters and torquer limit (`electronics:`); None: not stated.
+    pub electronics: Option<electronics::Electronics>,
 }
 
 /// A design file: a gyro, its loop, an optional compensator and optional requirements.
@@ -283,6 +296,8 @@ pub struct DesignFile {
     pub requirements: Option<Requirements>,
     /// The loop runs sampled (`sampling:`): judged as a sampled loop; None: analog.
     pub sampling: Option<sampling::Sampling>,
+    /// Pickoff noise, converters and torquer limit (`electronics:`); None: not stated.
+    pub electronics: Option<electronics::Electronics>,
 }
 
 impl DesignFile {

@@ -63,6 +63,10 @@ pub enum Requirement {
     /// Maximum settling time of the main-channel step to ±`settling_band_pct` % of its final
     /// value (the last exit from the band), s.
     SettlingTimeS,
+    /// Maximum rms rate noise at the output over `electronics.noise_band_hz`, °/s.
+    RateNoiseDpsRms,
+    /// Minimum largest measurable rate, the torque limit over H, °/s.
+    RateRangeDps,
 }
 
 /// How the optimizer grids a requirement: its constraint g >= 0 from the gridded figure x
@@ -213,7 +217,7 @@ const fn row(
 /// wide on purpose: a limit outside one is absurd (a bandwidth of 1e8 Hz, a gain margin of
 /// 300 dB), not merely hard.
 #[rustfmt::skip]
-pub const ROWS: [Row; 16] = {
+pub const ROWS: [Row; 18] = {
     use Gridded::*;
     use Kind::{Max, Min};
     use Requirement as R;
@@ -242,6 +246,10 @@ pub const ROWS: [Row; 16] = {
         row(R::MinDamping, "min_damping", "", Min, "least damping ratio of the poles", Lower { back_off: 0.002 }, 0.05, Plausible::closed(0.0, 1.0)),
         row(R::MinDecayRatePerS, "min_decay_rate_per_s", "1/s", Min, "decay rate of the slowest mode", LowerRatio { factor: 1.0005 }, 0.1, Plausible::closed(0.0, 1e9)),
         row(R::SettlingTimeS, "settling_time_s", "s", Max, "settling time of the step", UpperRatio { factor: 0.9995 }, 0.1, Plausible::closed(1e-6, 1e4)),
+        // Verified only: the optimizer grids no noise integral, and the range does not
+        // depend on the controller.
+        row(R::RateNoiseDpsRms, "rate_noise_dps_rms", "°/s", Max, "rms rate noise over the noise band", None, 1.0, Plausible::closed(1e-12, 1e6)),
+        row(R::RateRangeDps, "rate_range_dps", "°/s", Min, "largest measurable rate (torque limit / H)", None, 1.0, Plausible::closed(1e-6, 1e7)),
     ]
 };
 
@@ -255,7 +263,7 @@ pub const SETTLING_PARAMETER_KEY: &str = "settling_band_pct";
 
 impl Requirement {
     /// The requirements a spec can state, in the order files and tables list them.
-    pub const STATED: [Requirement; 15] = [
+    pub const STATED: [Requirement; 17] = [
         Requirement::BandwidthHz,
         Requirement::GainMarginDb,
         Requirement::PhaseMarginDeg,
@@ -271,6 +279,8 @@ impl Requirement {
         Requirement::MinDamping,
         Requirement::MinDecayRatePerS,
         Requirement::SettlingTimeS,
+        Requirement::RateNoiseDpsRms,
+        Requirement::RateRangeDps,
     ];
 
     /// Its row of [`ROWS`].
@@ -387,6 +397,8 @@ mod tests {
                 "min_decay_rate_per_s",
                 "settling_time_s",
                 "settling_band_pct",
+                "rate_noise_dps_rms",
+                "rate_range_dps",
             ]
         );
     }

@@ -69,6 +69,8 @@ fn example_limit(r: Requirement) -> f64 {
         Requirement::MinDamping => 0.3,
         Requirement::MinDecayRatePerS => 5.0,
         Requirement::SettlingTimeS => 0.2,
+        Requirement::RateNoiseDpsRms => 0.01,
+        Requirement::RateRangeDps => 100.0,
     }
 }
 

@@ -55,6 +55,7 @@ pub enum RuleError {
     Order(OrderError),
     SampleRate(SampleRateError),
     Sampling(super::sampling::SamplingError),
+    Electronics(super::electronics::ElectronicsError),
     /// A fixed loop Q(s) with a zero num or den, or not strictly proper.
     NotStrictlyProper,
 }
@@ -72,6 +73,7 @@ impl std::fmt::Display for RuleError {
             RuleError::Order(e) => e.fmt(f),
             RuleError::SampleRate(e) => e.fmt(f),
             RuleError::Sampling(e) => e.fmt(f),
+            RuleError::Electronics(e) => e.fmt(f),
             RuleError::NotStrictlyProper => {
                 f.write_str("Q(s) must be strictly proper with nonzero num and den")
             }
@@ -637,6 +639,11 @@ impl Spec {
             let freqs = super::cross_report_freqs(&self.requirements);
             s.validate("sampling", bw, &freqs)?;
         }
+        super::electronics::validate(
+            self.electronics.as_ref(),
+            &self.requirements,
+            self.sampling.as_ref(),
+        )?;
         Ok(())
     }
 }
@@ -659,6 +666,11 @@ impl DesignFile {
             let bw = req.limit(Requirement::BandwidthHz);
             s.validate("sampling", bw, &super::cross_report_freqs(&req))?;
         }
+        super::electronics::validate(
+            self.electronics.as_ref(),
+            &self.requirements.clone().unwrap_or_default(),
+            self.sampling.as_ref(),
+        )?;
         Ok(())
     }
 }
@@ -697,6 +709,7 @@ mod tests {
                 k_pct: 10.0,
             }),
             sampling: None,
+            electronics: None,
         }
     }
 

@@ -387,6 +387,7 @@ mod tests {
                 compensator,
                 tolerances,
                 sampling: None,
+                electronics: None,
             };
             let via_value = serde_json::to_string(&inputs_json(&spec)).unwrap();
             assert_eq!(inputs_text(&spec), via_value);

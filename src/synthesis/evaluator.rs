@@ -155,6 +155,8 @@ impl Fast {
             Requirement::ComplementaryPeakDb => self.complementary_peak_db,
             Requirement::MinDamping => self.min_damping,
             Requirement::SettlingTimeS => self.settling_s,
+            // Verified only (`Gridded::None`): no gridded figure.
+            Requirement::RateNoiseDpsRms | Requirement::RateRangeDps => f64::NAN,
         }
     }
 

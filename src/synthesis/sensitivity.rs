@@ -151,7 +151,7 @@ fn figure(r: Requirement, f: &Fast) -> Option<f64> {
         Requirement::MinDamping => Some(f.min_damping),
         Requirement::MinDecayRatePerS => Some(f.decay_per_s),
         Requirement::SettlingTimeS => Some(f.settling_s),
-        Requirement::Stable => None,
+        Requirement::Stable | Requirement::RateNoiseDpsRms | Requirement::RateRangeDps => None,
     }
 }
 

@@ -47,6 +47,7 @@ fn mg4_spec(extra: impl Fn(&mut Requirements)) -> Spec {
         compensator: None,
         tolerances: None,
         sampling: None,
+        electronics: None,
     }
 }
 

@@ -134,6 +134,80 @@ fn check_one(ctx: &Context, r: Requirement, limit: f64) -> Check {
         Requirement::MinDamping => check_min_damping(ctx, limit),
         Requirement::MinDecayRatePerS => check_min_decay_rate(ctx, limit),
         Requirement::SettlingTimeS => check_settling_time(ctx, limit),
+        Requirement::RateNoiseDpsRms => check_rate_noise(ctx, limit),
+        Requirement::RateRangeDps => check_rate_range(ctx, limit),
+    }
+}
+
+/// The electronics figures of the loop (None: no `electronics:`, or a sampled loop that
+/// cannot be built), and why not.
+fn electronics_of(ctx: &Context) -> Result<verify::electronics::ElectronicsFigures, String> {
+    let e = ctx
+        .req
+        .electronics
+        .as_ref()
+        .ok_or_else(|| "no `electronics:` to judge it with".to_string())?;
+    verify::electronics::electronics_figures(e, ctx.rs, ctx.m).map_err(|e| e.to_string())
+}
+
+/// The rms rate noise over the noise band (the loop's outputs, before any compensator);
+/// an unstable loop has no steady-state noise and never meets it.
+fn check_rate_noise(ctx: &Context, limit: f64) -> Check {
+    let noise = electronics_of(ctx).and_then(|f| {
+        f.noise
+            .ok_or_else(|| "no noise source and band in `electronics:`".to_string())
+    });
+    let (value, note) = match noise {
+        Ok(n) => {
+            let adc = match n.adc_rad_per_rthz {
+                Some(_) => " and ADC quantization",
+                None => "",
+            };
+            (
+                Some(n.rms_dps),
+                format!(
+                    "pickoff noise{adc} through the {} loop, rms over [{}, {}] Hz \
+                     (one-sided), loop outputs",
+                    if n.rate_hz.is_some() {
+                        "sampled"
+                    } else {
+                        "analog"
+                    },
+                    fmt_hz(n.band_hz[0]),
+                    fmt_hz(n.band_hz[1])
+                ),
+            )
+        }
+        Err(why) => (None, why),
+    };
+    Check {
+        requirement: Requirement::RateNoiseDpsRms,
+        limit,
+        value,
+        met: ctx.m.stable && value.is_some_and(|v| v.is_finite() && v <= limit),
+        note,
+    }
+}
+
+/// The largest measurable rate, torque limit / H (no dependence on the controller).
+fn check_rate_range(ctx: &Context, limit: f64) -> Check {
+    let t = electronics_of(ctx).and_then(|f| {
+        f.torquer
+            .ok_or_else(|| "no torque limit in `electronics:`".to_string())
+    });
+    let (value, note) = match t {
+        Ok(t) => (
+            Some(t.max_rate_dps),
+            format!("torque limit {} N·m over H", sig(t.torque_limit_nm)),
+        ),
+        Err(why) => (None, why),
+    };
+    Check {
+        requirement: Requirement::RateRangeDps,
+        limit,
+        value,
+        met: value.is_some_and(|v| v >= limit),
+        note,
     }
 }
 

@@ -45,6 +45,9 @@ pub struct Metrics {
     pub compensated: Option<ChannelMetrics>,
     /// Frequency range the analysis searched, Hz.
     pub freq_range_hz: [f64; 2],
+    /// The sampling of the loop these figures are of (None: the analog loop).
+    #[serde(skip)]
+    pub sampling: Option<crate::spec::sampling::Sampling>,
 }
 
 impl Metrics {
@@ -103,5 +106,6 @@ pub fn verify(rs: &RateSensor, comp: Option<&Compensator>, cross_at_hz: &[f64]) 
         loop_channels,
         compensated,
         freq_range_hz: [lo / TAU, hi / TAU],
+        sampling: None,
     }
 }

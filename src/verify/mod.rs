@@ -16,12 +16,14 @@
 //!   damping and decay rate of the closed-loop poles.
 //! * `step`: the step response by partial fractions; `step_sim`: by simulation.
 //! * `metrics`: the `verify` entry point and what it reports.
+//! * `electronics`: rate noise, resolution and range from `electronics:`.
 //! * `sampled`: the same figures of the loop sampled through a hold, with a delay.
 //! * `checks`, `robust`, `catalog`: requirements against metrics, tolerance boxes, Table 1.
 
 pub mod catalog;
 mod channels;
 pub mod checks;
+pub mod electronics;
 mod grid;
 mod margins;
 mod metrics;

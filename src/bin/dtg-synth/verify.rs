@@ -20,6 +20,7 @@ fn sampling_of_args(
     file: &str,
     a: &SamplingArgs,
     req: &Requirements,
+    electronics: Option<&dtg_synth::spec::electronics::Electronics>,
 ) -> Result<Option<Sampling>, InputError> {
     let Some(rate_hz) = a.rate_hz else {
         return Ok(None);
@@ -50,6 +51,11 @@ fn sampling_of_args(
     let freqs = dtg_synth::spec::cross_report_freqs(req);
     s.check(req.limit(Requirement::BandwidthHz), &freqs)
         .map_err(|(key, e)| err(&format!("--{}", key.replace('_', "-")), e.to_string()))?;
+    if let Some(e) = electronics {
+        // The file's noise band, at the rate asked for.
+        e.check(req, Some(&s))
+            .map_err(|(field, e)| err(&format!("--rate-hz (with {field})"), e.to_string()))?;
+    }
     Ok(Some(s))
 }
 
@@ -62,7 +68,7 @@ pub(crate) fn run_verify(file: &Path, json: bool, sampling_args: &SamplingArgs) 
         Err(e) => return input_error(&e),
     };
     let req = requirements_of(&design);
-    let sampling = match sampling_of_args(&name, sampling_args, &req) {
+    let sampling = match sampling_of_args(&name, sampling_args, &req, design.electronics.as_ref()) {
         Ok(Some(s)) => Some(s),
         Ok(None) => design.sampling,
         Err(e) => return input_error(&e),

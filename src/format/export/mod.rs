@@ -237,6 +237,7 @@ mod tests {
                 compensator: Some(c.clone()),
                 requirements: None,
                 sampling: None,
+                electronics: None,
             };
             let m = model(&d);
             let cl = m.closed_loop_comp.as_ref().unwrap();

@@ -123,6 +123,7 @@ mod tests {
             compensator: None,
             requirements: None,
             sampling,
+            electronics: None,
         }
     }
 

@@ -21,6 +21,7 @@ mod adc;
 mod compensator;
 mod controller;
 mod ctx;
+mod electronics;
 mod limits;
 mod locator;
 mod sampling;
@@ -63,10 +64,19 @@ pub fn parse_spec(file: &str, text: &str) -> Result<Spec, InputError> {
         Some(v) => controller::spec_controller(&ctx, v, top.path_of("controller"))?,
         None => SearchedController::PiDoubleLag,
     };
+    let electronics = match top.get("electronics") {
+        Some(v) => Some(electronics::electronics(
+            &ctx,
+            v,
+            top.path_of("electronics"),
+        )?),
+        None => None,
+    };
     let requirements = match top.get("requirements") {
         Some(v) => requirements(&ctx, v, top.path_of("requirements"))?,
         None => Requirements::default(),
-    };
+    }
+    .with_electronics(electronics);
     let search = match top.get("search") {
         Some(v) => search(
             &ctx,
@@ -100,6 +110,7 @@ pub fn parse_spec(file: &str, text: &str) -> Result<Spec, InputError> {
     };
     let spec = Spec {
         sampling,
+        electronics,
         controller,
         name,
         gyro,
@@ -297,8 +308,18 @@ fn design_of_root(file: &str, ctx: &Ctx, root: &Value) -> Result<DesignFile, Inp
         Some(v) => compensator(ctx, v, top.path_of("compensator"))?,
         None => None,
     };
+    let electronics = match top.get("electronics") {
+        Some(v) => Some(electronics::electronics(
+            ctx,
+            v,
+            top.path_of("electronics"),
+        )?),
+        None => None,
+    };
     let requirements = match top.get("requirements") {
-        Some(v) => Some(requirements(ctx, v, top.path_of("requirements"))?),
+        Some(v) => {
+            Some(requirements(ctx, v, top.path_of("requirements"))?.with_electronics(electronics))
+        }
         None => None,
     };
     let sampling = match top.get("sampling") {
@@ -307,6 +328,7 @@ fn design_of_root(file: &str, ctx: &Ctx, root: &Value) -> Result<DesignFile, Inp
     };
     let design = DesignFile {
         sampling,
+        electronics,
         name,
         gyro,
         controller,
@@ -434,6 +456,7 @@ const SPEC_KEYS: &[&str] = &[
     "tolerances",
     "controller",
     "sampling",
+    "electronics",
 ];
 const DESIGN_KEYS: &[&str] = &[
     "name",
@@ -443,6 +466,7 @@ const DESIGN_KEYS: &[&str] = &[
     "compensator",
     "requirements",
     "sampling",
+    "electronics",
 ];
 /// Keys that the synthesis writes into design files; accepted and ignored on input.
 const DESIGN_OUTPUT_KEYS: &[&str] = &[

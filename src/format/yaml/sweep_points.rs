@@ -194,6 +194,7 @@ impl PointSource for Expansion {
                 compensator: comps[c].clone(),
                 tolerances: self.tolerances[t],
                 sampling: None,
+                electronics: None,
             };
             memo.req = Some((r, req, comps));
             memo.bounds = Some(((g, b), bounds));

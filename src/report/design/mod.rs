@@ -4,6 +4,7 @@
 mod active;
 pub mod bench;
 mod channels;
+mod electronics;
 mod graphs;
 mod requirements;
 mod robust;
@@ -262,6 +263,7 @@ pub fn design_report_doc(
             middle.insert(1, gyro_para(&x));
             middle.extend(active_blocks(&x));
             let mut after = channel_section(&x);
+            after.extend(electronics::electronics_blocks(&x));
             let (stability, poles) = stability_section(&x);
             after.extend(stability);
             after.extend(robust_blocks(&x.rec, x.sampled.is_some()));

@@ -108,6 +108,7 @@ pub fn verify_sampled(
         loop_channels,
         compensated: None,
         freq_range_hz: [lo / TAU, hi / TAU],
+        sampling: Some(sampling),
     };
     Ok(SampledMetrics {
         metrics,

@@ -100,6 +100,9 @@ pub fn check_unit(req: &Requirements, ul: &UnitLoop, m: &UnitMetrics) -> UnitChe
                 scope: Scope::Loop,
                 check: loop_check(r, limit, m),
             }),
+            // The electronics requirements are the design's (`verify`), not judged per
+            // unit here.
+            Requirement::RateNoiseDpsRms | Requirement::RateRangeDps => {}
         }
     }
     out
