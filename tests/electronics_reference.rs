@@ -130,8 +130,9 @@ fn python_input(c: &Case) -> Value {
 }
 
 /// Noise power gain at every frequency (both channels) and the rms over the band, within
-/// [`GAIN_TOL`] and [`RMS_TOL`] of python-control's; the angle density (the ADC's on a
-/// sampled loop) to 1e-12.
+/// [`GAIN_TOL`] and [`RMS_TOL`] of python-control's (the gain plus 1e-12 of the case's
+/// largest: at Nyquist the Tustin map's zeros at z = −1 make it 0, python-control's
+/// rounding 1e-25); the angle density (the ADC's on a sampled loop) to 1e-12.
 #[test]
 fn rate_noise_against_python_control() {
     let cs = cases();
@@ -143,6 +144,16 @@ fn rate_noise_against_python_control() {
         let sl = c
             .sampling
             .map(|s| sampled::SampledLoop::new(&c.rs, s).unwrap());
+        let largest = ["gain_x", "gain_y"]
+            .iter()
+            .flat_map(|k| {
+                p[*k]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .map(|x| x.as_f64().unwrap())
+            })
+            .fold(0.0, f64::max);
         for (i, &f) in c.f_hz.iter().enumerate() {
             let g = match &sl {
                 Some(l) => transfer::sampled(l, TAU * f),
@@ -150,7 +161,7 @@ fn rate_noise_against_python_control() {
             };
             for (ch, key) in [(0, "gain_x"), (1, "gain_y")] {
                 let want = p[key][i].as_f64().unwrap();
-                let r = rel(g[ch], want);
+                let r = (g[ch] - want).abs() / (want.abs() + 1e-12 * largest / GAIN_TOL);
                 worst[0] = worst[0].max(r);
                 assert!(
                     r < GAIN_TOL,
