@@ -286,8 +286,47 @@ fn other_sections(gyro: &Gyro) -> String {
     for key in ["A_pct", "H_pct", "K_pct"] {
         s += &sub_line(key, "5", "%, in [0, 50): relative spread (default 0)");
     }
+    s += "# electronics:                     # pickoff noise, converters, torquer limit \
+          (default: none)\n";
+    for (key, value, doc) in ELECTRONICS_LINES {
+        s += &sub_line(key, value, doc);
+    }
     s
 }
+
+/// The template's `electronics:` lines: key, example value, what it is.
+const ELECTRONICS_LINES: [(&str, &str, &str); 6] = [
+    (
+        "pickoff_noise_rad_per_rthz",
+        "5.0e-8",
+        "rad/√Hz, white, each axis, in [1e-15, 1e-2]",
+    ),
+    (
+        "adc_bits",
+        "16",
+        "bits of the pickoff's ADC, 1 to 32 (enters on a sampled loop)",
+    ),
+    (
+        "adc_range_rad",
+        "2.0e-3",
+        "rad, ± full scale at the angle (or adc_range_v, V at the pickoff)",
+    ),
+    (
+        "dac_bits",
+        "16",
+        "bits of the torque DAC over ± the torque limit",
+    ),
+    (
+        "torquer_current_limit_a",
+        "0.35",
+        "A, times torquer_gain (or torque_limit_nm, N·m)",
+    ),
+    (
+        "noise_band_hz",
+        "[0.1, 100]",
+        "[lo, hi] Hz, 0 < lo < hi: the band of rate_noise_dps_rms",
+    ),
+];
 
 /// The gyro of a template: a catalog gyro (written by its name) or an inline one
 /// (written as a table of its parameters).
@@ -618,7 +657,10 @@ pub fn keys_help() -> String {
          cross_error_at_hz]), max_gain_db (default {}), main_tolerance_pct (default {}), \
          sample_rate_hz (default none); default: no compensator\n\
          \x20 tolerances               A_pct, H_pct, K_pct, each % in [0, 50) (default 0); \
-         default: none\n",
+         default: none\n\
+         \x20 electronics              pickoff_noise_rad_per_rthz, adc_bits with adc_range_v \
+         or adc_range_rad, dac_bits, torquer_current_limit_a or torque_limit_nm, \
+         noise_band_hz; default: none (docs/specs-and-requirements.md)\n",
         ranges::LOOP_GAIN.unit,
         ranges::TIME_CONSTANT.unit,
         ranges::TIME_CONSTANT.unit,
