@@ -198,3 +198,100 @@ fn verify_rate_option_against_the_band() {
     );
     assert!(err.contains("Nyquist frequency 75 Hz"), "{err}");
 }
+
+/// A synthesis of a spec with `electronics:` writes it into design.yaml; `verify` and
+/// `report` of that design read it back: the same block, both requirement rows checked,
+/// the report's section with the rms `verify --json` gives.
+#[test]
+fn synthesis_writes_and_report_reads_electronics() {
+    let dir = tempfile::tempdir().unwrap();
+    let spec = dir.path().join("q.yaml");
+    std::fs::write(
+        &spec,
+        format!(
+            "name: q\ngyro: MG-4\nrequirements:\n  bandwidth_hz: 50\n  \
+             rate_noise_dps_rms: 1.0\n  rate_range_dps: 50\n{GOOD}"
+        ),
+    )
+    .unwrap();
+    let bin = env!("CARGO_BIN_EXE_dtg-synth");
+    let out = dir.path().join("out");
+    let o = std::process::Command::new(bin)
+        .arg(&spec)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let design = out.join("design.yaml");
+    let text = std::fs::read_to_string(&design).unwrap();
+    let d = parse_design("design.yaml", &text).unwrap();
+    assert_eq!(d.electronics, design_with(GOOD).unwrap());
+    let o = std::process::Command::new(bin)
+        .args(["verify", "--json"])
+        .arg(&design)
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(0));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let keys: Vec<&str> = v["checks"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c["requirement"].as_str().unwrap())
+        .collect();
+    assert!(keys.contains(&"rate_noise_dps_rms") && keys.contains(&"rate_range_dps"));
+    let rms = v["electronics"]["rate_noise"]["rate_noise_dps_rms"]
+        .as_f64()
+        .unwrap();
+    // 2e-3 N·m of torque over H = 1.5e-3 N·m·s: 76.4 °/s.
+    let max = v["electronics"]["torquer"]["max_rate_dps"]
+        .as_f64()
+        .unwrap();
+    assert!((max - (2e-3 / 1.5e-3f64).to_degrees()).abs() < 1e-12);
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(md.contains("## Electronics: rate noise, resolution and range"));
+    let row = md
+        .lines()
+        .find(|l| l.starts_with("| rate noise rms over [0.1, 100] Hz"))
+        .unwrap();
+    let shown: f64 = row.split('|').nth(2).unwrap().trim().parse().unwrap();
+    assert!((shown / rms - 1.0).abs() < 1e-3, "{row} vs {rms}");
+}
+
+/// A verified-only row the design misses makes the synthesis infeasible (exit 2), the
+/// row named with its shortfall: 2e-3 N·m over H is 76.4 °/s, short of 150.
+#[test]
+fn a_missed_rate_range_is_infeasible() {
+    let dir = tempfile::tempdir().unwrap();
+    let spec = dir.path().join("q.yaml");
+    std::fs::write(
+        &spec,
+        format!("name: q\ngyro: MG-4\nrequirements:\n  rate_range_dps: 150\n{GOOD}"),
+    )
+    .unwrap();
+    let out = dir.path().join("out");
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_dtg-synth"))
+        .arg(&spec)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    let text = std::fs::read_to_string(out.join("design.yaml")).unwrap();
+    assert!(text.contains("status: infeasible"), "{text}");
+    let v = dtg_synth::format::yaml::parse_value("design.yaml", &text).unwrap();
+    let binding = v["infeasibility"]["binding"].as_array().unwrap();
+    let b = binding
+        .iter()
+        .find(|b| b["requirement"] == "rate_range_dps")
+        .expect("rate_range_dps among the binding rows");
+    let max = (2e-3 / 1.5e-3f64).to_degrees();
+    assert!((b["achieved"].as_f64().unwrap() - max).abs() < 1e-9);
+    assert!((b["shortfall"].as_f64().unwrap() - (150.0 - max)).abs() < 1e-9);
+}

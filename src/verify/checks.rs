@@ -589,7 +589,12 @@ pub fn shortfalls(checks: &[Check]) -> Vec<Shortfall> {
                     }
                 }
             };
-            let tol = (0.005 * c.limit.abs()).max(0.05);
+            // The electronics figures span decades of °/s: 0.5 % of the limit alone.
+            let floor = match c.requirement {
+                Requirement::RateNoiseDpsRms | Requirement::RateRangeDps => 0.0,
+                _ => 0.05,
+            };
+            let tol = (0.005 * c.limit.abs()).max(floor);
             Shortfall {
                 requirement: c.requirement,
                 limit: c.limit,
