@@ -265,7 +265,8 @@ fn synthesis_writes_and_report_reads_electronics() {
 }
 
 /// A verified-only row the design misses makes the synthesis infeasible (exit 2), the
-/// row named with its shortfall: 2e-3 N·m over H is 76.4 °/s, short of 150.
+/// row named with its shortfall: 2e-3 N·m over H is 76.4 °/s, short of 150. The grid is
+/// not refined for it.
 #[test]
 fn a_missed_rate_range_is_infeasible() {
     let dir = tempfile::tempdir().unwrap();
@@ -294,4 +295,6 @@ fn a_missed_rate_range_is_infeasible() {
     let max = (2e-3 / 1.5e-3f64).to_degrees();
     assert!((b["achieved"].as_f64().unwrap() - max).abs() < 1e-9);
     assert!((b["shortfall"].as_f64().unwrap() - (150.0 - max)).abs() < 1e-9);
+    // The grid missed nothing: no refinement for a row the optimizer does not grid.
+    assert_eq!(v["search_record"]["grid_refinements"], 0);
 }

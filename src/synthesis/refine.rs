@@ -49,7 +49,14 @@ pub(super) fn verify_and_refine<'a>(
                 .constraints(&fast)
                 .iter()
                 .all(|(_, v)| *v >= -refine.believed_tolerance);
-        if result.met || !believed || rec.grid_refinements >= refine.max_refinements {
+        // A verified-only row (no gridded constraint) that fails is no miss of the grid.
+        let grid_missed = result.checks.iter().any(|c| {
+            !c.met
+                && (c.requirement == Requirement::Stable
+                    || c.requirement.row().gridded != crate::spec::requirement::Gridded::None)
+        });
+        if result.met || !believed || !grid_missed || rec.grid_refinements >= refine.max_refinements
+        {
             break;
         }
         // The grid missed a violation: tighten the violated limits by the miss, densify.
