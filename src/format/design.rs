@@ -419,6 +419,12 @@ pub struct DesignRecord {
         skip_serializing_if = "Option::is_none"
     )]
     pub analog_optimum: Option<AnalogOptimumRecord>,
+    #[serde(
+        default,
+        deserialize_with = "lenient",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub electronics: Option<super::electronics::ElectronicsRecord>,
     #[serde(default, deserialize_with = "lenient")]
     pub requirements: RequirementsRecord,
     #[serde(
@@ -521,6 +527,10 @@ impl DesignRecord {
                 status: if a.met { "met" } else { "infeasible" }.to_string(),
                 objective: Num(a.objective_value),
             }),
+            electronics: spec
+                .electronics
+                .as_ref()
+                .map(super::electronics::ElectronicsRecord::new),
             requirements: RequirementsRecord::new(&spec.requirements),
             status: Some(if r.met { "met" } else { "infeasible" }.to_string()),
             objective: Some(ObjectiveRecord {

@@ -5,6 +5,7 @@ mod active;
 mod analog_optimum;
 pub mod bench;
 mod channels;
+mod electronics;
 mod graphs;
 mod requirements;
 mod robust;
@@ -265,6 +266,7 @@ pub fn design_report_doc(
             middle.extend(active_blocks(&x));
             middle.extend(analog_optimum_blocks(&x));
             let mut after = channel_section(&x);
+            after.extend(electronics::electronics_blocks(&x));
             let (stability, poles) = stability_section(&x);
             after.extend(stability);
             after.extend(robust_blocks(&x.rec, x.sampled.is_some()));
