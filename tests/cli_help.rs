@@ -11,11 +11,12 @@ const BIN: &str = env!("CARGO_BIN_EXE_dtg-synth");
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 
 /// Every subcommand (the expectation, written out by hand).
-const SUBCOMMANDS: [&str; 15] = [
+const SUBCOMMANDS: [&str; 16] = [
     "verify",
     "catalog",
     "index",
     "sweep",
+    "min-rate",
     "report",
     "compare",
     "bench",

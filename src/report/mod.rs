@@ -26,6 +26,7 @@ mod crossing;
 pub mod design;
 pub mod doc;
 pub mod figures;
+pub mod min_rate;
 pub mod paper;
 pub mod record_text;
 pub mod results_index;

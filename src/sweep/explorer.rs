@@ -62,20 +62,32 @@ impl Explorer {
     pub(super) fn create(out: &Path, man: &Manifest) -> Result<Explorer, SweepError> {
         let path = out.join(EXPLORER_HTML);
         let mut file = AtomicFile::create(&path).map_err(werr(&path))?;
-        // Swept requirement levels with one number each (a band [lo, hi] is no axis).
+        // Swept requirement levels with one number each (a band [lo, hi] is no axis), and
+        // swept numeric sampling keys (`sampling.rate_hz`: a lower rate is harder, as a
+        // lower "max" limit).
+        let numeric_sampling =
+            |k: &str| k.starts_with("sampling.") && k != "sampling.discretization";
         let req_axes: Vec<String> = man
             .axes
             .iter()
-            .filter(|(k, n)| *n > 1 && Requirement::from_key(k).is_some())
+            .filter(|(k, n)| *n > 1 && (Requirement::from_key(k).is_some() || numeric_sampling(k)))
             .map(|(k, _)| k.clone())
             .collect();
         let mut axes: Vec<Value> = req_axes
             .iter()
             .map(|k| {
                 let r = Requirement::from_key(k);
-                json!({"key": format!("req.{k}"), "label": format!("required {k}"),
-                       "kind": "requirement",
-                       "bound": r.map(|r| r.kind().as_str()).unwrap_or("min")})
+                let bound = match (r, k.as_str()) {
+                    (Some(r), _) => r.kind().as_str(),
+                    (None, "sampling.rate_hz") => "max",
+                    (None, _) => "min",
+                };
+                let label = match k.strip_prefix("sampling.") {
+                    Some(s) => format!("sampling {s}"),
+                    None => format!("required {k}"),
+                };
+                json!({"key": format!("req.{k}"), "label": label,
+                       "kind": "requirement", "bound": bound})
             })
             .collect();
         axes.extend(

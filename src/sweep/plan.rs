@@ -107,16 +107,43 @@ pub fn fnv1a64(bytes: &[u8]) -> u64 {
     h
 }
 
-/// The canonical JSON of a spec's inputs (what the id hashes, and `inputs` in results).
+/// The canonical JSON of a spec's inputs (what the id hashes, and `inputs` in results);
+/// `sampling` only for a sampled spec, so an analog spec's id is what it was before
+/// sampling axes existed.
 pub fn inputs_json(spec: &Spec) -> Value {
-    json!({
+    let mut v = json!({
         "gyro": spec.gyro,
         "requirements": spec.requirements,
         "search": spec.search,
         "objective": spec.objective.name(),
         "compensator": spec.compensator,
         "tolerances": spec.tolerances,
-    })
+    });
+    if let Some(s) = spec.sampling.map(SamplingInputs::of) {
+        v["sampling"] = serde_json::to_value(s).unwrap_or(Value::Null);
+    }
+    v
+}
+
+/// `sampling` of [`inputs_json`]: the keys of a spec's `sampling:`.
+#[derive(Serialize)]
+struct SamplingInputs {
+    rate_hz: f64,
+    delay_samples: usize,
+    discretization: &'static str,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    prewarp_hz: Option<f64>,
+}
+
+impl SamplingInputs {
+    fn of(s: crate::spec::sampling::Sampling) -> SamplingInputs {
+        SamplingInputs {
+            rate_hz: s.rate_hz,
+            delay_samples: s.delay_samples,
+            discretization: s.discretization.name(),
+            prewarp_hz: s.discretization.prewarp_hz(),
+        }
+    }
 }
 
 /// A spec of the sweep with its id.
@@ -140,6 +167,8 @@ fn inputs_text(spec: &Spec) -> String {
         objective: &'a str,
         compensator: &'a Option<crate::spec::CompensatorSpec>,
         tolerances: &'a Option<crate::spec::Tolerances>,
+        #[serde(skip_serializing_if = "Option::is_none")]
+        sampling: Option<SamplingInputs>,
     }
     serde_json::to_string(&Inputs {
         gyro: &spec.gyro,
@@ -148,6 +177,7 @@ fn inputs_text(spec: &Spec) -> String {
         objective: spec.objective.name(),
         compensator: &spec.compensator,
         tolerances: &spec.tolerances,
+        sampling: spec.sampling.map(SamplingInputs::of),
     })
     .unwrap_or_default()
 }
@@ -360,8 +390,16 @@ mod tests {
             r
         };
         let search = SearchBounds::default_for(&gyro);
-        for (compensator, tolerances) in [
-            (None, None),
+        let sampled = crate::spec::sampling::Sampling {
+            rate_hz: 4000.0,
+            delay_samples: 1,
+            discretization: crate::spec::sampling::Discretization::TustinPrewarp {
+                prewarp_hz: 400.0,
+            },
+        };
+        for (compensator, tolerances, sampling) in [
+            (None, None, None),
+            (None, None, Some(sampled)),
             (
                 Some(CompensatorSpec {
                     order: 2,
@@ -375,6 +413,7 @@ mod tests {
                     h_pct: 0.0,
                     k_pct: 2.5,
                 }),
+                None,
             ),
         ] {
             let spec = Spec {
@@ -386,7 +425,7 @@ mod tests {
                 objective: Objective::MinCrossError,
                 compensator,
                 tolerances,
-                sampling: None,
+                sampling,
             };
             let via_value = serde_json::to_string(&inputs_json(&spec)).unwrap();
             assert_eq!(inputs_text(&spec), via_value);

@@ -41,8 +41,12 @@ impl Row {
         }
         x.as_f64()
     }
+    /// A requirement's limit, or a sampling value for an axis `sampling.<key>`.
     pub(super) fn req(&self, key: &str) -> Option<f64> {
-        self.f(&["inputs", "requirements", key])
+        match key.strip_prefix("sampling.") {
+            Some(k) => self.f(&["inputs", "sampling", k]),
+            None => self.f(&["inputs", "requirements", key]),
+        }
     }
 }
 
@@ -90,8 +94,17 @@ const METRIC_COLUMNS: [&str; 17] = [
     Requirement::MinDecayRatePerS.key(),
 ];
 
-/// The header line of summary.csv.
-pub(super) fn csv_header() -> String {
+/// The sampling columns of summary.csv, after `tolerances_pct`: only in a sweep with
+/// sampling axes ([`sampled`]).
+const SAMPLING_COLUMNS: [&str; 4] = ["rate_hz", "delay_samples", "discretization", "prewarp_hz"];
+
+/// Whether the sweep of `man` has sampling axes (and summary.csv its sampling columns).
+pub(super) fn sampled(man: &Manifest) -> bool {
+    man.axes.iter().any(|(k, _)| k.starts_with("sampling."))
+}
+
+/// The header line of summary.csv (`sampled`: with the sampling columns).
+pub(super) fn csv_header(sampled: bool) -> String {
     let mut head: Vec<String> = ["id", "gyro", "compensator", "objective"]
         .iter()
         .map(|s| s.to_string())
@@ -102,28 +115,27 @@ pub(super) fn csv_header() -> String {
             .map(|k| format!("req_{k}")),
     );
     head.extend(
-        [
-            "search_K",
-            "search_T1",
-            "search_T2",
-            "tolerances_pct",
-            "status",
-            "K",
-            "T1",
-            "T2",
-        ]
-        .into_iter()
-        .chain(METRIC_COLUMNS)
-        .chain(["objective_value", "failed"])
-        .map(|s| s.to_string()),
+        ["search_K", "search_T1", "search_T2", "tolerances_pct"]
+            .into_iter()
+            .map(|s| s.to_string()),
+    );
+    if sampled {
+        head.extend(SAMPLING_COLUMNS.iter().map(|k| format!("sampling_{k}")));
+    }
+    head.extend(
+        ["status", "K", "T1", "T2"]
+            .into_iter()
+            .chain(METRIC_COLUMNS)
+            .chain(["objective_value", "failed"])
+            .map(|s| s.to_string()),
     );
     let mut s = head.join(",");
     s.push('\n');
     s
 }
 
-/// One row of summary.csv, with its newline.
-pub(super) fn csv_row(r: &Row) -> String {
+/// One row of summary.csv, with its newline (`sampled`: with the sampling columns).
+pub(super) fn csv_row(r: &Row, sampled: bool) -> String {
     let mut s = String::new();
     let v = &r.v;
     let inp = &v["inputs"];
@@ -147,6 +159,12 @@ pub(super) fn csv_row(r: &Row) -> String {
             .join(";"),
         _ => String::new(),
     });
+    let discretization_at = f.len() + 2;
+    if sampled {
+        for k in SAMPLING_COLUMNS {
+            f.push(cell(inp.get("sampling").and_then(|s| s.get(k))));
+        }
+    }
     let status_at = f.len();
     f.push(r.status.clone());
     for k in ["K", "T1", "T2"] {
@@ -175,7 +193,9 @@ pub(super) fn csv_row(r: &Row) -> String {
     f.push(failed);
     // Text cells (names, labels, status, messages) guarded against formulas; the
     // others are numbers.
-    let text = |i: usize| i < 4 || i == status_at || i == f.len() - 1;
+    let text = |i: usize| {
+        i < 4 || i == status_at || i == f.len() - 1 || (sampled && i == discretization_at)
+    };
     let cells: Vec<String> = f
         .iter()
         .enumerate()
@@ -234,7 +254,8 @@ pub(super) fn write_summaries(out: &Path, man: &Manifest) -> Result<Vec<PathBuf>
     let csv_path = out.join("summary.csv");
     let mut csv =
         AtomicFile::create(&csv_path).map_err(|e| io_err(&csv_path, "cannot write", e))?;
-    csv.write_all(csv_header().as_bytes())
+    let with_sampling = sampled(man);
+    csv.write_all(csv_header(with_sampling).as_bytes())
         .map_err(|e| io_err(&csv_path, "cannot write", e))?;
     let mut explorer = Explorer::create(out, man)?;
     let mut acc: HashMap<String, GyroAcc> = HashMap::new();
@@ -242,7 +263,7 @@ pub(super) fn write_summaries(out: &Path, man: &Manifest) -> Result<Vec<PathBuf>
     let mut rows = 0usize;
     scan_jsonl(&out.join("results.jsonl"), "result", |l| {
         let r = Row::of(l.id, l.value);
-        csv.write_all(csv_row(&r).as_bytes())
+        csv.write_all(csv_row(&r, with_sampling).as_bytes())
             .map_err(|e| io_err(&csv_path, "cannot write", e))?;
         explorer.add(&r)?;
         rows += 1;

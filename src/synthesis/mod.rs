@@ -40,6 +40,7 @@ mod frequency;
 mod gain;
 mod lead_lag;
 mod lp2;
+pub mod min_rate;
 mod objective;
 mod outer;
 mod refine;

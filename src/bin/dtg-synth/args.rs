@@ -102,6 +102,13 @@ pub(crate) enum Command {
     /// scripts, `sweep status DIR...` to see what they did. `dtg-synth init --sweep` prints
     /// a small sweep file. Exit 0 done, 130 interrupted, 1 error.
     Sweep(SweepArgs),
+    /// The lowest sample rate at which the synthesis still meets a spec, for a delay.
+    ///
+    /// A log scan of rates from just above the lowest valid one (the Nyquist frequency
+    /// above the required bandwidth and the cross-error frequencies) up to --top-hz, then a
+    /// bisection to --resolution-pct; the spec synthesized on the sampled loop at each
+    /// (docs/digital.md). Exit 0 met at some rate, 2 not met up to the top, 1 error.
+    MinRate(crate::min_rate::MinRateArgs),
     /// Regenerate report.md, report.html and the figures of a design file.
     ///
     /// From the design file alone (default: into the design's folder).

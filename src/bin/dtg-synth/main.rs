@@ -54,6 +54,7 @@ mod completions;
 mod export;
 mod index;
 mod init;
+mod min_rate;
 mod paper;
 mod parse;
 mod report;
@@ -89,6 +90,7 @@ fn main() -> ExitCode {
         Some(Command::CalibrationStudy(a)) => calibration_study::run_calibration_study(&a),
         Some(Command::Paper { out }) => paper::run_paper(&out),
         Some(Command::Sweep(a)) => sweep::run_sweep(a.with_capped_jobs()),
+        Some(Command::MinRate(a)) => min_rate::run_min_rate(&a),
         Some(Command::Index { specs, results }) => index::run_index(&specs, &results),
         Some(Command::Report {
             design,

@@ -27,10 +27,12 @@ mod sampling;
 mod spec;
 mod sweep;
 mod sweep_points;
+mod sweep_sampling;
 mod unit;
 
 pub use adc::{parse_adcs, read_adcs};
 pub use limits::{MAX_INPUT_BYTES, MAX_NESTING_DEPTH};
+pub use sampling::read_spec_to_sample;
 pub use sweep::{parse_sweep, plan_sweep, read_sweep, read_sweep_plan};
 pub use unit::{parse_unit, parse_unit_file, read_unit, read_unit_file, UnitFile};
 

@@ -3,6 +3,7 @@
 
 use super::ctx::{as_number, describe, Ctx, Rule, R};
 use crate::spec::sampling::{self, Sampling, KEYS, RATE};
+use crate::spec::InputError;
 use serde_yaml::Value;
 
 /// The `sampling:` mapping at `path` (null or absent: None, analog).
@@ -52,4 +53,22 @@ pub(super) fn sampling(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Sampling> {
         delay_samples,
         discretization,
     })
+}
+
+/// Read a spec to be synthesized on sampled loops at rates of the caller's choosing
+/// (`dtg-synth min-rate`): refused, naming the field and its line, when it carries what
+/// the sampled loop is not judged for yet ([`crate::verify::sampled::not_sampled`]).
+pub fn read_spec_to_sample(path: &std::path::Path) -> Result<crate::spec::Spec, InputError> {
+    let text = super::read_text(path)?;
+    let file = path.display().to_string();
+    let spec = super::parse_spec(&file, &text)?;
+    let not = crate::verify::sampled::not_sampled(spec.compensator.is_some(), &spec.requirements);
+    match not {
+        None => Ok(spec),
+        Some(n) => {
+            let ctx = Ctx::new(&file, super::limits::strip_bom(&text));
+            let p: Vec<String> = n.field().split('.').map(str::to_string).collect();
+            Err(ctx.at(&p, n.to_string()))
+        }
+    }
 }

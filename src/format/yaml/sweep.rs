@@ -4,6 +4,7 @@ use super::ctx::{as_number, describe, fmt_num, is_none, Ctx, Rule, Table, R};
 use super::read_text;
 use super::spec::{gyro, objective, requirements, spec_name, tolerances, SEARCH_KEYS};
 use super::sweep_points::{combos, element_error, mapping_of, Axis, Expansion};
+use super::sweep_sampling::{sweep_sampling, SamplingAxes};
 use crate::model::catalog;
 use crate::model::Gyro;
 use crate::spec::requirement::CROSS_ERROR_PARAMETER_KEYS;
@@ -30,6 +31,7 @@ pub(super) const SWEEP_KEYS: &[&str] = &[
     "objective",
     "compensator",
     "tolerances",
+    "sampling",
     "map",
 ];
 pub(super) const RANGE_KEYS: &[&str] = &["from", "to", "steps", "log"];
@@ -76,6 +78,7 @@ pub fn plan_sweep(file: &str, text: &str) -> Result<SweepPlan, InputError> {
         None => vec![Value::Null],
     };
     let tolerance_values = sweep_tolerances(&ctx, &top)?;
+    let mut sampling_axes = sweep_sampling(&ctx, &top)?;
 
     // Size first, from the axis lengths alone: a typo in `steps` must not allocate a
     // billion specs (nor a billion requirement combinations).
@@ -91,8 +94,12 @@ pub fn plan_sweep(file: &str, text: &str) -> Result<SweepPlan, InputError> {
             ("compensator".to_string(), comp_values.len()),
             ("tolerances".to_string(), tolerance_values.len()),
         ])
+        .chain(SamplingAxes::dims(sampling_axes.as_ref()))
         .collect();
     let specs = sweep_size(&ctx, &dims)?;
+    if let Some(sa) = sampling_axes.as_mut() {
+        sa.expand(&ctx, &comp_values, &comp_path)?;
+    }
 
     let ex = Expansion {
         file: file.to_string(),
@@ -107,6 +114,7 @@ pub fn plan_sweep(file: &str, text: &str) -> Result<SweepPlan, InputError> {
         comp_values,
         comp_path,
         tolerances: tolerance_values,
+        samplings: SamplingAxes::samplings_of(sampling_axes.as_ref()),
         specs,
     };
     // Every requirement combination, then (for each) the compensators: the default band
@@ -115,6 +123,9 @@ pub fn plan_sweep(file: &str, text: &str) -> Result<SweepPlan, InputError> {
     let mut first_comps = Vec::new();
     for r in 0..combos(&ex.req_axes) {
         let req = ex.requirements_at(&ctx, r)?;
+        if let Some(sa) = &sampling_axes {
+            sa.check_with(&ctx, &req, &ex.req_axes, r)?;
+        }
         if comp_error.is_none() {
             match ex.compensators_for(&ctx, &req) {
                 Ok(c) if r == 0 => first_comps = c,
@@ -134,7 +145,8 @@ pub fn plan_sweep(file: &str, text: &str) -> Result<SweepPlan, InputError> {
             .map(|(v, c)| compensator_label(v, c.as_ref()))
             .collect(),
     );
-    let (map, map_values) = sweep_map(&ctx, &top, &ex.req_axes)?;
+    let sampling_map_axes = SamplingAxes::numeric_axes(sampling_axes.as_ref());
+    let (map, map_values) = sweep_map(&ctx, &top, &ex.req_axes, &sampling_map_axes)?;
     for g in &ex.gyros {
         for b in 0..combos(&ex.search_axes) {
             ex.bounds_at(&ctx, g, b)?;
@@ -204,7 +216,7 @@ fn sweep_tolerances(ctx: &Ctx, top: &Table) -> R<Vec<Option<Tolerances>>> {
 }
 
 /// [`sweep_list`], refusing an empty list (it would make a sweep of no specs).
-fn nonempty_list(ctx: &Ctx, v: &Value, path: &[String]) -> R<Vec<Value>> {
+pub(super) fn nonempty_list(ctx: &Ctx, v: &Value, path: &[String]) -> R<Vec<Value>> {
     let list = sweep_list(v);
     if list.is_empty() {
         return Err(ctx.at(
@@ -243,9 +255,14 @@ fn sweep_size(ctx: &Ctx, dims: &[(String, usize)]) -> R<usize> {
     }
 }
 
-/// The map axes (given, or the first two swept scalar requirements) and their values.
-fn sweep_map(ctx: &Ctx, top: &Table, req_axes: &[Axis]) -> R<MapAxes> {
-    let scalar_axes: Vec<&Axis> = req_axes.iter().filter(|(k, _)| k != BAND_KEY).collect();
+/// The map axes (given, or the first two swept scalar requirements, then numeric sampling
+/// axes `sampling.<key>`) and their values.
+fn sweep_map(ctx: &Ctx, top: &Table, req_axes: &[Axis], sampling_axes: &[Axis]) -> R<MapAxes> {
+    let scalar_axes: Vec<&Axis> = req_axes
+        .iter()
+        .filter(|(k, _)| k != BAND_KEY)
+        .chain(sampling_axes)
+        .collect();
     let map: Vec<String> = match top.get("map") {
         Some(v) => map_keys(ctx, v, &top.path_of("map"), &scalar_axes)?,
         None => scalar_axes
@@ -258,7 +275,7 @@ fn sweep_map(ctx: &Ctx, top: &Table, req_axes: &[Axis]) -> R<MapAxes> {
     let map_values: Vec<Vec<Option<f64>>> = map
         .iter()
         .map(|k| {
-            let (_, vals) = req_axes.iter().find(|(kk, _)| kk == k).expect("map key");
+            let (_, vals) = scalar_axes.iter().find(|(kk, _)| kk == k).expect("map key");
             vals.iter()
                 .map(|v| v.as_ref().and_then(|x| as_number(x).ok()))
                 .collect()
@@ -267,7 +284,7 @@ fn sweep_map(ctx: &Ctx, top: &Table, req_axes: &[Axis]) -> R<MapAxes> {
     Ok((map, map_values))
 }
 
-/// `map:` one or two distinct keys of swept scalar requirements.
+/// `map:` one or two distinct keys of swept scalar requirements or sampling axes.
 fn map_keys(ctx: &Ctx, v: &Value, map_path: &[String], scalar_axes: &[&Axis]) -> R<Vec<String>> {
     let list = sweep_list(v);
     if list.is_empty() || list.len() > 2 {
@@ -292,7 +309,8 @@ fn map_keys(ctx: &Ctx, v: &Value, map_path: &[String], scalar_axes: &[&Axis]) ->
             return Err(ctx.at(
                 map_path,
                 format!(
-                    "{s:?} is not a (scalar) requirement of this sweep (given: {})",
+                    "{s:?} is not a (scalar) requirement or sampling axis of this sweep \
+                     (given: {})",
                     if given.is_empty() {
                         "none".to_string()
                     } else {
@@ -366,7 +384,12 @@ fn sweep_requirement_axes(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Vec<Axis
 /// The values of one swept key: a scalar, `none`, a list (of scalars / `none`), or a range
 /// `{from, to, steps, log}`. For a pair-valued key (`[lo, hi]`): one pair, or a list of
 /// pairs / `none`.
-fn sweep_values(ctx: &Ctx, v: &Value, path: &[String], pair: bool) -> R<Vec<Option<Value>>> {
+pub(super) fn sweep_values(
+    ctx: &Ctx,
+    v: &Value,
+    path: &[String],
+    pair: bool,
+) -> R<Vec<Option<Value>>> {
     let item = |x: &Value| -> Option<Value> {
         if is_none(x) {
             None

@@ -1,12 +1,13 @@
 //! The specs of a sweep file, built one at a time from their index: a mixed-radix decode
-//! over the axes (gyro, requirements, search, objective, compensator, tolerances; the last
-//! varies fastest). Nothing of the size of the product is ever held: a shard builds only
+//! over the axes (gyro, requirements, search, objective, compensator, tolerances, sampling;
+//! the last varies fastest). Nothing of the size of the product is ever held: a shard builds only
 //! its own specs, and a whole pass keeps only the last requirement combination and search
 //! bounds it built.
 
 use super::ctx::{describe, Ctx, R};
 use super::spec::{compensator_spec, requirements, search};
 use crate::model::Gyro;
+use crate::spec::sampling::Sampling;
 use crate::spec::sweep::{PointSource, SweepPoint};
 use crate::spec::{
     CompensatorSpec, InputError, Objective, Requirements, SearchBounds, Spec, Tolerances,
@@ -33,6 +34,8 @@ pub(super) struct Expansion {
     pub(super) comp_values: Vec<Value>,
     pub(super) comp_path: Vec<String>,
     pub(super) tolerances: Vec<Option<Tolerances>>,
+    /// The samplings, in product order (`[None]`: an analog sweep).
+    pub(super) samplings: Vec<Option<Sampling>>,
     /// Number of specs (checked against the limit before this is built).
     pub(super) specs: usize,
 }
@@ -80,7 +83,7 @@ fn describe_value(v: &Value) -> String {
     }
 }
 
-fn describe_combo(combo: &[(String, Option<Value>)]) -> String {
+pub(super) fn describe_combo(combo: &[(String, Option<Value>)]) -> String {
     combo
         .iter()
         .map(|(k, v)| match v {
@@ -169,6 +172,7 @@ impl PointSource for Expansion {
                 k /= n;
                 d
             };
+            let s = digit(self.samplings.len());
             let (t, c, o) = (digit(n_tol), digit(n_comp), digit(n_obj));
             let (b, r) = (digit(n_search), digit(n_req));
             let g = k;
@@ -193,7 +197,7 @@ impl PointSource for Expansion {
                 objective: self.objectives[o],
                 compensator: comps[c].clone(),
                 tolerances: self.tolerances[t],
-                sampling: None,
+                sampling: self.samplings[s],
             };
             memo.req = Some((r, req, comps));
             memo.bounds = Some(((g, b), bounds));

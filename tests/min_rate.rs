@@ -1,0 +1,225 @@
+//! `dtg-synth min-rate` through the binary: its refusals (each naming the file and the
+//! option or field), and on the MG-4 spec the rate it finds: the design there is met by
+//! `dtg-synth verify` at that rate, and the synthesis at 2 % below it and at the bracket's
+//! lower end does not meet the spec.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+const BIN: &str = env!("CARGO_BIN_EXE_dtg-synth");
+const ROOT: &str = env!("CARGO_MANIFEST_DIR");
+
+fn bin(args: &[&str]) -> Output {
+    Command::new(BIN)
+        .args(args)
+        .current_dir(ROOT)
+        .output()
+        .unwrap()
+}
+
+fn text(b: &[u8]) -> String {
+    String::from_utf8_lossy(b).into_owned()
+}
+
+fn tmp() -> tempfile::TempDir {
+    tempfile::tempdir().unwrap()
+}
+
+fn s(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+/// specs/mg4.yaml with `extra` appended.
+fn mg4_with(dir: &Path, name: &str, extra: &str) -> PathBuf {
+    let base = std::fs::read_to_string(Path::new(ROOT).join("specs/mg4.yaml")).unwrap();
+    let p = dir.join(format!("{name}.yaml"));
+    std::fs::write(&p, format!("{base}{extra}")).unwrap();
+    p
+}
+
+#[test]
+fn bad_options_are_refused_naming_the_option() {
+    for (args, flag, says) in [
+        (
+            vec!["--discretization", "bilinear"],
+            "--discretization",
+            "unknown discretization",
+        ),
+        (
+            vec!["--delay-samples", "-1"],
+            "--delay-samples",
+            "whole number",
+        ),
+        (
+            vec!["--delay-samples", "1.5"],
+            "--delay-samples",
+            "whole number",
+        ),
+        (
+            vec!["--discretization", "direct"],
+            "--discretization",
+            "not",
+        ),
+        (
+            vec!["--discretization", "tustin_prewarp"],
+            "--discretization",
+            "prewarp_hz",
+        ),
+        (
+            vec!["--top-hz", "100"],
+            "--top-hz",
+            "not above the lowest valid rate",
+        ),
+        (vec!["--top-hz", "nan"], "--top-hz", ""),
+        (
+            vec!["--resolution-pct", "0"],
+            "--resolution-pct",
+            "[0.01, 20]",
+        ),
+    ] {
+        let mut a = vec!["min-rate", "specs/mg4.yaml"];
+        a.extend(args.iter());
+        let o = bin(&a);
+        let e = text(&o.stderr);
+        assert_eq!(o.status.code(), Some(1), "{args:?}: {e}");
+        assert!(e.contains("specs/mg4.yaml"), "{args:?}: {e}");
+        assert!(e.contains(&format!("field `{flag}`")), "{args:?}: {e}");
+        assert!(e.contains(says), "{args:?}: {e}");
+        assert!(o.stdout.is_empty(), "{args:?}");
+    }
+}
+
+#[test]
+fn bad_specs_are_refused_naming_field_and_line() {
+    let d = tmp();
+    // What the sampled loop is not judged for: a compensator.
+    let f = mg4_with(d.path(), "comp", "compensator: {order: 2}\n");
+    let o = bin(&["min-rate", s(&f)]);
+    let e = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{e}");
+    assert!(e.contains("comp.yaml:"), "{e}");
+    assert!(e.contains("field `compensator`"), "{e}");
+    // A bad sampling block of the spec.
+    let f = mg4_with(
+        d.path(),
+        "samp",
+        "sampling: {rate_hz: 4000, delay_samples: -2}\n",
+    );
+    let o = bin(&["min-rate", s(&f)]);
+    let e = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{e}");
+    assert!(e.contains("field `sampling.delay_samples`"), "{e}");
+    let o = bin(&["min-rate", "no/such/spec.yaml"]);
+    assert_eq!(o.status.code(), Some(1));
+}
+
+/// The found rate's design meets the spec by `verify` at that rate; 2 % below it (and at
+/// the bracket's lower end) the synthesis does not.
+#[test]
+fn mg4_min_rate_end_to_end() {
+    let o = bin(&["min-rate", "specs/mg4.yaml", "--json"]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["status"], "met");
+    assert_eq!(v["delay_samples"], 1);
+    assert_eq!(v["discretization"], "tustin");
+    let rate = v["rate_hz"].as_f64().unwrap();
+    let lo = v["bracket_hz"][0].as_f64().unwrap();
+    assert!(
+        lo < rate && rate <= lo * 1.005 * (1.0 + 1e-12),
+        "{lo} {rate}"
+    );
+    assert_eq!(v["at"]["met"], true);
+    assert_eq!(v["below"]["met"], false);
+    let failing: Vec<&serde_json::Value> = v["below"]["checks"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|c| c["met"] == false)
+        .collect();
+    assert!(!failing.is_empty());
+    // The probes: the scan rises to the first met rate, each bisection step in the bracket.
+    let probes = v["probes"].as_array().unwrap();
+    let scans: Vec<&serde_json::Value> = probes.iter().filter(|p| p["scan"] == true).collect();
+    assert_eq!(scans.last().unwrap()["met"], true);
+    assert!(scans[..scans.len() - 1].iter().all(|p| p["met"] == false));
+
+    let d = tmp();
+    let at = |r: f64, tag: &str| {
+        let f = mg4_with(
+            d.path(),
+            tag,
+            &format!("sampling: {{rate_hz: {r:?}, delay_samples: 1}}\n"),
+        );
+        let out = d.path().join(format!("out-{tag}"));
+        let o = bin(&[s(&f), "--out", s(&out), "--json"]);
+        (o, out)
+    };
+    // The synthesis at the rate found is the search's: met, the same loop.
+    let (o, out) = at(rate, "at");
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stdout));
+    let design = out.join("design.yaml");
+    let k = v["at"]["controller"]["params"]["K"].as_f64().unwrap();
+    let dtext = std::fs::read_to_string(&design).unwrap();
+    assert!(dtext.contains("K:"), "{dtext}");
+    // `verify` judges that design at the rate found, independently: met.
+    let r = format!("{rate:?}");
+    let o = bin(&[
+        "verify",
+        s(&design),
+        "--rate-hz",
+        &r,
+        "--delay-samples",
+        "1",
+        "--json",
+    ]);
+    let vj: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(o.status.code(), Some(0), "{vj:#}");
+    let vk = vj["loop"]["K"]
+        .as_f64()
+        .or_else(|| vj["controller"]["params"]["K"].as_f64())
+        .expect("K in verify --json");
+    assert!((vk / k - 1.0).abs() < 1e-9, "{vk} {k}");
+    // 2 % below, and at the bracket's lower end: the synthesis does not meet the spec.
+    for (rr, tag) in [(0.98 * rate, "below2"), (lo, "lo")] {
+        let (o, _) = at(rr, tag);
+        assert_eq!(o.status.code(), Some(2), "{tag}: {}", text(&o.stdout));
+    }
+    // The text report says the same.
+    let o = bin(&["min-rate", "specs/mg4.yaml"]);
+    let t = text(&o.stdout);
+    assert_eq!(o.status.code(), Some(0), "{t}");
+    assert!(t.starts_with("mg4: lowest sample rate "), "{t}");
+    assert!(t.contains("just below, at "), "{t}");
+    assert!(t.contains("is not met: achieved"), "{t}");
+}
+
+/// A top below the rate needed: "not met at any rate up to" it, exit 2.
+#[test]
+fn not_met_up_to_the_top() {
+    let o = bin(&[
+        "min-rate",
+        "specs/mg4.yaml",
+        "--top-hz",
+        "400",
+        "--delay-samples",
+        "3",
+    ]);
+    let t = text(&o.stdout);
+    assert_eq!(o.status.code(), Some(2), "{t}{}", text(&o.stderr));
+    assert!(t.contains("not met at any rate up to 400 Hz"), "{t}");
+    let o = bin(&[
+        "min-rate",
+        "specs/mg4.yaml",
+        "--top-hz",
+        "400",
+        "--delay-samples",
+        "3",
+        "--json",
+    ]);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["status"], "not_met");
+    assert_eq!(v["rate_hz"], serde_json::Value::Null);
+    assert_eq!(v["top_hz"], 400.0);
+    assert_eq!(v["at_top"]["met"], false);
+}
