@@ -19,6 +19,7 @@ fn bench_min_rate(c: &mut Criterion) {
         top_hz: mr::DEFAULT_TOP_HZ,
         scan_per_decade: mr::DEFAULT_SCAN_PER_DECADE,
         resolution: mr::DEFAULT_RESOLUTION,
+        per_round: mr::DEFAULT_PER_ROUND,
     };
     let settings = synthesis::Settings::default();
     let run = || mr::min_rate_of_spec(&spec, 1, disc, &search, &settings).expect("search");

@@ -138,11 +138,18 @@ fn mg4_min_rate_end_to_end() {
         .filter(|c| c["met"] == false)
         .collect();
     assert!(!failing.is_empty());
-    // The probes: the scan rises to the first met rate, each bisection step in the bracket.
+    // The probes: every scan rate below the first met one is not met, and every rate
+    // met is at or above the rate found.
     let probes = v["probes"].as_array().unwrap();
-    let scans: Vec<&serde_json::Value> = probes.iter().filter(|p| p["scan"] == true).collect();
-    assert_eq!(scans.last().unwrap()["met"], true);
-    assert!(scans[..scans.len() - 1].iter().all(|p| p["met"] == false));
+    let first = probes.iter().position(|p| p["met"] == true).unwrap();
+    assert_eq!(probes[first]["scan"], true);
+    assert!(probes[..first].iter().all(|p| p["met"] == false));
+    for p in probes {
+        let r = p["rate_hz"].as_f64().unwrap();
+        if p["met"] == true {
+            assert!(r >= rate, "met at {r} below the rate found {rate}");
+        }
+    }
 
     let d = tmp();
     let at = |r: f64, tag: &str| {
@@ -207,7 +214,7 @@ fn not_met_up_to_the_top() {
     ]);
     let t = text(&o.stdout);
     assert_eq!(o.status.code(), Some(2), "{t}{}", text(&o.stderr));
-    assert!(t.contains("not met at any rate up to 400 Hz"), "{t}");
+    assert!(t.contains("not met at any rate up to 400.00 Hz"), "{t}");
     let o = bin(&[
         "min-rate",
         "specs/mg4.yaml",

@@ -161,7 +161,11 @@ fn rate_and_delay_axes_map_and_verdicts() {
     // Resumed: nothing run again.
     let o = bin(&["sweep", s(&f), "--out", s(&out)]);
     assert_eq!(o.status.code(), Some(0));
-    assert!(text(&o.stderr).contains("6 resumed"), "{}", text(&o.stderr));
+    assert!(
+        text(&o.stderr).contains("6 done already"),
+        "{}",
+        text(&o.stderr)
+    );
 }
 
 /// A range of rates, and the default map: the swept requirement first, then the rate.

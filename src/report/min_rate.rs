@@ -174,10 +174,11 @@ pub fn min_rate_text(rep: &MinRateReport) -> String {
             let _ = writeln!(
                 s,
                 "searched: {scans} scan rates from {} up ({} per decade, log, to at most {}), \
-                 then {steps} bisection steps: {} syntheses",
+                 then {steps} rates in the bracket ({} per round): {} syntheses",
                 hz(se.from_hz),
                 sig(se.scan_per_decade, 3),
                 hz(se.top_hz),
+                se.per_round,
                 res.probes.len()
             );
             s += "feasibility need not be monotone in the rate: a window met below a scan \
@@ -240,6 +241,7 @@ pub fn min_rate_json(rep: &MinRateReport) -> Value {
         "discretization": rep.discretization.name(),
         "prewarp_hz": rep.discretization.prewarp_hz().map(num),
         "search": {
+            "per_round": se.per_round,
             "from_hz": num(se.from_hz),
             "top_hz": num(se.top_hz),
             "scan_per_decade": num(se.scan_per_decade),

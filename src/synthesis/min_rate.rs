@@ -26,6 +26,8 @@ pub struct RateSearch {
     /// The bisection stops when the bracket's upper end is within this fraction above its
     /// lower end (0.005: 0.5 % of the rate).
     pub resolution: f64,
+    /// Rates evaluated at once (in parallel) per round of the scan and of the refinement.
+    pub per_round: usize,
 }
 
 /// Default top of the scan, Hz: the rate the paper asks of the bench's ADC.
@@ -34,6 +36,9 @@ pub const DEFAULT_TOP_HZ: f64 = 200e3;
 pub const DEFAULT_SCAN_PER_DECADE: f64 = 8.0;
 /// Default resolution of the bisection, relative to the rate.
 pub const DEFAULT_RESOLUTION: f64 = 0.005;
+/// Default rates per round: two, one per core of a small machine (a bracket shrinks 3×
+/// per round instead of 2×).
+pub const DEFAULT_PER_ROUND: usize = 2;
 
 /// One rate tried, in the order tried.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -135,29 +140,55 @@ impl RateSearch {
 }
 
 /// The lowest rate at which `feasible(rate)` holds, found by a scan up from
-/// `search.from_hz` that stops at the first rate met, then a bisection in log rate
-/// between it and the scan's rate below it until they are within `search.resolution`.
+/// `search.from_hz` that stops at the first rate met, then a search in log rate between
+/// it and the scan's rate below it until they are within `search.resolution`: each round
+/// of the scan takes the next `search.per_round` rates, each round of the refinement
+/// `per_round` rates evenly spaced in log inside the bracket (1: a bisection), evaluated
+/// in parallel (rayon); the lowest rate met of a round and the rate below it are the next
+/// bracket. The rates tried depend on `per_round`, not on the number of threads.
 /// `feasible` returns its verdict and what it found at that rate.
-pub fn min_rate<T>(
+pub fn min_rate<T: Send>(
     search: &RateSearch,
-    mut feasible: impl FnMut(f64) -> (bool, T),
+    feasible: impl Fn(f64) -> (bool, T) + Sync,
 ) -> Result<MinRateSearch<T>, RateSearchError> {
+    use rayon::prelude::*;
     search.check()?;
+    let k = search.per_round.max(1);
     let mut probes = Vec::new();
+    // Evaluate `rates` (ascending) in parallel: the lowest met with its outcome, and the
+    // highest rate below it (or below all) not met, with its outcome.
+    let mut round = |rates: Vec<f64>, scan: bool| {
+        let out: Vec<(f64, bool, T)> = rates
+            .into_par_iter()
+            .map(|r| {
+                let (met, t) = feasible(r);
+                (r, met, t)
+            })
+            .collect();
+        probes.extend(
+            out.iter()
+                .map(|&(rate_hz, met, _)| Probe { rate_hz, met, scan }),
+        );
+        let mut miss = None;
+        for (r, met, t) in out {
+            if met {
+                return (miss, Some((r, t)));
+            }
+            miss = Some((r, t));
+        }
+        (miss, None)
+    };
     let mut last_miss: Option<(f64, T)> = None;
     let mut first_met: Option<(f64, T)> = None;
-    for rate_hz in search.scan_rates() {
-        let (met, t) = feasible(rate_hz);
-        probes.push(Probe {
-            rate_hz,
-            met,
-            scan: true,
-        });
-        if met {
-            first_met = Some((rate_hz, t));
+    for chunk in search.scan_rates().chunks(k) {
+        let (miss, met) = round(chunk.to_vec(), true);
+        if miss.is_some() {
+            last_miss = miss;
+        }
+        if met.is_some() {
+            first_met = met;
             break;
         }
-        last_miss = Some((rate_hz, t));
     }
     let Some((mut hi, mut at)) = first_met else {
         let (top_hz, at_top) = last_miss.expect("the scan has at least two rates");
@@ -179,17 +210,16 @@ pub fn min_rate<T>(
         });
     };
     while hi > lo * (1.0 + search.resolution) {
-        let mid = (lo * hi).sqrt();
-        let (met, t) = feasible(mid);
-        probes.push(Probe {
-            rate_hz: mid,
-            met,
-            scan: false,
-        });
-        if met {
-            (hi, at) = (mid, t);
-        } else {
-            (lo, below) = (mid, t);
+        let ratio = hi / lo;
+        let rates = (1..=k)
+            .map(|i| lo * ratio.powf(i as f64 / (k + 1) as f64))
+            .collect();
+        let (miss, met) = round(rates, false);
+        if let Some(m) = miss {
+            (lo, below) = m;
+        }
+        if let Some(m) = met {
+            (hi, at) = m;
         }
     }
     Ok(MinRateSearch {
@@ -264,6 +294,7 @@ mod tests {
             top_hz,
             scan_per_decade: DEFAULT_SCAN_PER_DECADE,
             resolution: DEFAULT_RESOLUTION,
+            per_round: 1,
         }
     }
 
@@ -301,7 +332,7 @@ mod tests {
         for p in &s.probes {
             assert_eq!(p.met, p.rate_hz >= edge);
         }
-        // The scan stopped at its first met rate: nothing above it was scanned.
+        // With one rate per round the scan stopped at its first met rate.
         let scanned: Vec<&Probe> = s.probes.iter().filter(|p| p.scan).collect();
         assert!(scanned.last().unwrap().met);
         assert!(scanned[..scanned.len() - 1].iter().all(|p| !p.met));
@@ -355,14 +386,37 @@ mod tests {
         }
     }
 
+    /// Several rates per round: the same answer to the resolution on a monotone function
+    /// and on the window, with fewer rounds; the bracket's ends keep their verdicts.
+    #[test]
+    fn rounds_of_several_rates_find_the_same_edges() {
+        for k in [2, 3, 5] {
+            let mut se = search(120.0, 200e3);
+            se.per_round = k;
+            let s = min_rate(&se, |r| (r >= 3170.0, r)).unwrap();
+            let (rate, below) = found(&s);
+            let below = below.unwrap();
+            assert!(rate >= 3170.0 && below < 3170.0 && rate <= below * 1.005 + 1e-9);
+            let f = |r: f64| ((500.0..700.0).contains(&r) || r >= 5000.0, r);
+            let s = min_rate(&se, f).unwrap();
+            let (rate, below) = found(&s);
+            assert!((500.0..500.0 * 1.005).contains(&rate), "{k}: {rate}");
+            assert!(!f(below.unwrap()).0);
+            // The lowest met scan rate has every scan rate below it missed.
+            let first = s.probes.iter().position(|p| p.scan && p.met).unwrap();
+            assert!(s.probes[..first].iter().all(|p| !p.met));
+        }
+    }
+
     #[test]
     fn never_feasible_says_up_to_the_top() {
-        let mut calls = 0;
+        let calls = std::sync::atomic::AtomicUsize::new(0);
         let s = min_rate(&search(120.0, 200e3), |r| {
-            calls += 1;
+            calls.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
             (false, r)
         })
         .unwrap();
+        let calls = calls.into_inner();
         match s.outcome {
             MinRate::NotMet { top_hz, at_top } => {
                 assert_eq!(top_hz, 200e3);

@@ -86,6 +86,7 @@ fn resolve(
         top_hz: a.top_hz,
         scan_per_decade: mr::DEFAULT_SCAN_PER_DECADE,
         resolution: r / 100.0,
+        per_round: mr::DEFAULT_PER_ROUND,
     };
     if search.top_hz <= search.from_hz {
         let e = mr::RateSearchError::TopTooLow {
