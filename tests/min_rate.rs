@@ -99,6 +99,13 @@ fn bad_specs_are_refused_naming_field_and_line() {
     assert_eq!(o.status.code(), Some(1), "{e}");
     assert!(e.contains("comp.yaml:"), "{e}");
     assert!(e.contains("field `compensator`"), "{e}");
+    // A tolerance box (judged on the analog loop only).
+    let f = mg4_with(d.path(), "tol", "tolerances: {A_pct: 5}\n");
+    let o = bin(&["min-rate", s(&f)]);
+    let e = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{e}");
+    assert!(e.contains("tol.yaml:"), "{e}");
+    assert!(e.contains("field `tolerances`"), "{e}");
     // A bad sampling block of the spec.
     let f = mg4_with(
         d.path(),

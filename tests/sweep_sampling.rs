@@ -243,6 +243,12 @@ fn bad_sampling_values_name_file_line_field_and_value() {
             "compensator",
         ),
         (
+            "sampling:\n  rate_hz: 4000\ntolerances: [none, {A_pct: 5}]\n",
+            11,
+            "tolerances",
+            "value 2 of 2: with sampling: a tolerance box",
+        ),
+        (
             "sampling:\n  rate_hz: 4000\nmap: [sampling.delay_samples]\n",
             11,
             "map",

@@ -63,12 +63,21 @@ pub fn read_spec_to_sample(path: &std::path::Path) -> Result<crate::spec::Spec, 
     let file = path.display().to_string();
     let spec = super::parse_spec(&file, &text)?;
     let not = crate::verify::sampled::not_sampled(spec.compensator.is_some(), &spec.requirements);
-    match not {
+    let refused = match not {
+        Some(n) => Some((n.field(), n.to_string())),
+        None if spec.tolerances.is_some() => Some((
+            "tolerances",
+            "a tolerance box is not yet searched on a sampled loop (remove `tolerances:`)"
+                .to_string(),
+        )),
+        None => None,
+    };
+    match refused {
         None => Ok(spec),
-        Some(n) => {
+        Some((field, why)) => {
             let ctx = Ctx::new(&file, super::limits::strip_bom(&text));
-            let p: Vec<String> = n.field().split('.').map(str::to_string).collect();
-            Err(ctx.at(&p, n.to_string()))
+            let p: Vec<String> = field.split('.').map(str::to_string).collect();
+            Err(ctx.at(&p, why))
         }
     }
 }

@@ -98,7 +98,7 @@ pub fn plan_sweep(file: &str, text: &str) -> Result<SweepPlan, InputError> {
         .collect();
     let specs = sweep_size(&ctx, &dims)?;
     if let Some(sa) = sampling_axes.as_mut() {
-        sa.expand(&ctx, &comp_values, &comp_path)?;
+        sa.expand(&ctx, &comp_values, &comp_path, &tolerance_values)?;
     }
 
     let ex = Expansion {

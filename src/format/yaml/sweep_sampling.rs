@@ -138,13 +138,23 @@ pub(super) fn sweep_sampling(ctx: &Ctx, top: &Table) -> R<Option<SamplingAxes>> 
 
 impl SamplingAxes {
     /// Build and check every combination (once the sweep's size is known to be within
-    /// its limit), and refuse a compensator among `comp_values` (at `comp_path`).
+    /// its limit), and refuse a compensator among `comp_values` (at `comp_path`) and a
+    /// tolerance box among `tolerances` (neither is judged on a sampled loop yet).
     pub(super) fn expand(
         &mut self,
         ctx: &Ctx,
         comp_values: &[Value],
         comp_path: &[String],
+        tolerances: &[Option<crate::spec::Tolerances>],
     ) -> R<()> {
+        if let Some(i) = tolerances.iter().position(Option::is_some) {
+            let e = ctx.at(
+                &["tolerances".to_string()],
+                "with sampling: a tolerance box is not yet searched on a sampled loop \
+                 (remove `tolerances:` or `sampling:`)",
+            );
+            return Err(element_error(e, i, tolerances.len()));
+        }
         if let Some(i) = comp_values.iter().position(|v| !is_none(v)) {
             let e = ctx.at(
                 comp_path,
