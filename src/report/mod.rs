@@ -27,6 +27,7 @@ pub mod design;
 pub mod doc;
 mod electronics;
 pub mod figures;
+pub mod min_rate;
 pub mod paper;
 pub mod record_text;
 pub mod results_index;
