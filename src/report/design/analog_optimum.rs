@@ -42,55 +42,12 @@ pub(crate) fn analog_optimum_blocks(x: &Ctx) -> Vec<Block> {
             sampling_text(&s)
         )),
     ];
-    let mut rows: Vec<Vec<String>> = x
-        .design
-        .controller
-        .named_params()
-        .iter()
-        .zip(analog_c.named_params())
-        .map(|((p, v), (_, a))| {
-            vec![
-                format!("`{}`", p.name),
-                p.unit.to_string(),
-                String::new(),
-                sig(*v, 5),
-                sig(a, 5),
-                sig(a, 5),
-            ]
-        })
-        .collect();
-    let at_rate_chk: Option<&[Check]> = at_rate.as_ref().ok().map(|a| &a.v.chk[..]);
-    for c in &x.v.chk {
-        let of = |chk: Option<&[Check]>| {
-            chk.and_then(|l| l.iter().find(|o| o.requirement == c.requirement))
-                .map(|o| format!("{} ({})", achieved_of(o), pass(o.met)))
-                .unwrap_or_else(|| "-".into())
-        };
-        rows.push(vec![
-            format!("`{}`", c.requirement),
-            c.unit().to_string(),
-            format!("{} {}", kind_sign(c), sig(c.limit, 4)),
-            of(Some(&x.v.chk)),
-            of(Some(&analog.chk)),
-            of(at_rate_chk),
-        ]);
-    }
-    let verdict = |chk: &[Check]| {
-        let fails = chk.iter().filter(|c| !c.met).count();
-        if fails == 0 {
-            "met".to_string()
-        } else {
-            format!("not met ({fails} of {} fail)", chk.len())
-        }
-    };
-    rows.push(vec![
-        "verdict".into(),
-        String::new(),
-        String::new(),
-        verdict(&x.v.chk),
-        verdict(&analog.chk),
-        at_rate_chk.map_or_else(|| "-".into(), verdict),
-    ]);
+    let rows = comparison_rows(
+        x,
+        &analog_c,
+        &analog.chk,
+        at_rate.as_ref().ok().map(|a| &a.v.chk[..]),
+    );
     b.push(Block::Table {
         head: [
             "",
@@ -118,4 +75,64 @@ pub(crate) fn analog_optimum_blocks(x: &Ctx) -> Vec<Block> {
         Err(e) => format!("The analog optimum has no sampled loop at this rate: {e}."),
     }));
     b
+}
+
+/// The rows of the comparison: the parameters, then every requirement of the design's
+/// checks, then the verdicts: the sampled design, the analog optimum on the analog loop
+/// (`analog_chk`) and at the rate (`at_rate_chk`, None when it has no sampled loop).
+fn comparison_rows(
+    x: &Ctx,
+    analog_c: &crate::model::Controller,
+    analog_chk: &[Check],
+    at_rate_chk: Option<&[Check]>,
+) -> Vec<Vec<String>> {
+    let mut rows: Vec<Vec<String>> = x
+        .design
+        .controller
+        .named_params()
+        .iter()
+        .zip(analog_c.named_params())
+        .map(|((p, v), (_, a))| {
+            vec![
+                format!("`{}`", p.name),
+                p.unit.to_string(),
+                String::new(),
+                sig(*v, 5),
+                sig(a, 5),
+                sig(a, 5),
+            ]
+        })
+        .collect();
+    for c in &x.v.chk {
+        let of = |chk: Option<&[Check]>| {
+            chk.and_then(|l| l.iter().find(|o| o.requirement == c.requirement))
+                .map(|o| format!("{} ({})", achieved_of(o), pass(o.met)))
+                .unwrap_or_else(|| "-".into())
+        };
+        rows.push(vec![
+            format!("`{}`", c.requirement),
+            c.unit().to_string(),
+            format!("{} {}", kind_sign(c), sig(c.limit, 4)),
+            of(Some(&x.v.chk)),
+            of(Some(analog_chk)),
+            of(at_rate_chk),
+        ]);
+    }
+    let verdict = |chk: &[Check]| {
+        let fails = chk.iter().filter(|c| !c.met).count();
+        if fails == 0 {
+            "met".to_string()
+        } else {
+            format!("not met ({fails} of {} fail)", chk.len())
+        }
+    };
+    rows.push(vec![
+        "verdict".into(),
+        String::new(),
+        String::new(),
+        verdict(&x.v.chk),
+        verdict(analog_chk),
+        at_rate_chk.map_or_else(|| "-".into(), verdict),
+    ]);
+    rows
 }
