@@ -271,7 +271,6 @@ fn gain_panel(area: &DrawingArea<SvgCanvas, Shift>, p: &Panels) -> PlotResult<()
             .iter()
             .map(|m| vec![(m.freq_hz, ymin), (m.freq_hz, ymax)]),
     );
-    let mut placed = Vec::new();
     for (k, &i) in p.loops.iter().enumerate().rev() {
         let t = &p.traces[i];
         let pts: Vec<(f64, f64)> =
@@ -292,58 +291,22 @@ fn gain_panel(area: &DrawingArea<SvgCanvas, Shift>, p: &Panels) -> PlotResult<()
         curves.push(vec![(p.range.0, -g), (p.range.1, -g)]);
     }
     let pix = to_pixels(&ch, &curves);
-    for m in p.marks {
-        let c = p.traces[m.trace].role.color();
-        let w = if m.minimum { px(3) } else { px(1) };
-        match m.kind {
-            MarkKind::GainCrossover => {
-                drop_line(&mut ch, m.freq_hz, (0.0, ymin), c)?;
-                dot(&mut ch, (m.freq_hz, 0.0), c, m.minimum)?;
-            }
-            MarkKind::PhaseCrossover => {
-                let g = -m.value;
-                ch.draw_series(LineSeries::new(
-                    vec![(m.freq_hz, 0.0), (m.freq_hz, g)],
-                    solid(c, w),
-                ))
-                .map_err(perr)?;
-                dot(&mut ch, (m.freq_hz, g), c, m.minimum)?;
-                mark_label(
-                    &mut ch,
-                    (m.freq_hz, g),
-                    &pix,
-                    &mut placed,
-                    format!("GM {} dB", fixed(m.value, 1)),
-                    c,
-                )?;
-            }
-        }
-    }
-    Ok(())
+    draw_marks(
+        &mut ch,
+        MarkPanel::Gain { bottom: ymin },
+        p.marks,
+        &pix,
+        |i| p.traces[i].role.color(),
+        |m| -m.value,
+        |m| pm_label(p.traces, p.marks, m),
+    )
 }
 
 /// Lower panel: arg L_x wrapped into (-360°, 0] (no jumps drawn at the wraps), the
 /// -180° line, phase margins as segments from -180°.
 fn phase_panel(area: &DrawingArea<SvgCanvas, Shift>, p: &Panels) -> PlotResult<()> {
-    // drawn in quarter turns (deg / 90), so that the ticks fall on multiples of 90°
-    let q = |d: f64| d / 90.0;
-    let mut ch = panel_chart(
-        area,
-        p.range,
-        (-4.0 - 1e-9, 1e-9),
-        "phase of L_x, deg (wrapped)",
-        5,
-        90.0,
-    )?;
-    level(&mut ch, p.range, q(-180.0))?;
-    // what the PM labels must not cover: the curves and the -180° line
-    let mut curves = vec![vec![(p.range.0, q(-180.0)), (p.range.1, q(-180.0))]];
-    curves.extend(
-        p.marks
-            .iter()
-            .map(|m| vec![(m.freq_hz, -4.0), (m.freq_hz, 0.0)]),
-    );
-    let mut placed = Vec::new();
+    let q = quarter_turns;
+    let (mut ch, mut curves) = phase_chart(area, p.range, p.marks)?;
     for (k, &i) in p.loops.iter().enumerate().rev() {
         let c = p.traces[i].role.color();
         for run in wrapped_runs(p.f, &p.resp[k].1, 0.0) {
@@ -370,33 +333,112 @@ fn phase_panel(area: &DrawingArea<SvgCanvas, Shift>, p: &Panels) -> PlotResult<(
         }
     }
     let pix = to_pixels(&ch, &curves);
-    for m in p.marks {
-        let c = p.traces[m.trace].role.color();
-        let w = if m.minimum { px(3) } else { px(1) };
-        match m.kind {
-            MarkKind::GainCrossover => {
-                let ph = q(m.value - 180.0);
-                drop_line(&mut ch, m.freq_hz, (0.0, ph), c)?;
-                ch.draw_series(LineSeries::new(
-                    vec![(m.freq_hz, q(-180.0)), (m.freq_hz, ph)],
-                    solid(c, w),
-                ))
-                .map_err(perr)?;
-                dot(&mut ch, (m.freq_hz, ph), c, m.minimum)?;
-                mark_label(
-                    &mut ch,
-                    (m.freq_hz, ph),
-                    &pix,
-                    &mut placed,
-                    pm_label(p.traces, p.marks, m),
-                    c,
-                )?;
-            }
-            MarkKind::PhaseCrossover => {
-                drop_line(&mut ch, m.freq_hz, (0.0, q(-180.0)), c)?;
-                dot(&mut ch, (m.freq_hz, q(-180.0)), c, m.minimum)?;
-            }
+    draw_marks(
+        &mut ch,
+        MarkPanel::Phase,
+        p.marks,
+        &pix,
+        |i| p.traces[i].role.color(),
+        |m| q(m.value - 180.0),
+        |m| pm_label(p.traces, p.marks, m),
+    )
+}
+
+/// Polylines in data coordinates (what a panel's labels must not cover).
+pub(super) type Curves = Vec<Vec<(f64, f64)>>;
+
+/// Degrees in quarter turns: the phase panels are drawn in deg / 90, so that the ticks
+/// fall on multiples of 90°.
+pub(super) fn quarter_turns(deg: f64) -> f64 {
+    deg / 90.0
+}
+
+/// The phase panel's chart over `range` (Hz), wrapped phase in quarter turns, with its
+/// -180° line; and what its labels must not cover so far: the -180° line and the drop
+/// line of each of `marks`.
+pub(super) fn phase_chart<'a, 'b>(
+    area: &'a DrawingArea<SvgCanvas<'b>, Shift>,
+    range: (f64, f64),
+    marks: &[MarginMark],
+) -> PlotResult<(BodeChart<'a, 'b>, Curves)> {
+    let q = quarter_turns;
+    let mut ch = panel_chart(
+        area,
+        range,
+        (-4.0 - 1e-9, 1e-9),
+        "phase of L_x, deg (wrapped)",
+        5,
+        90.0,
+    )?;
+    level(&mut ch, range, q(-180.0))?;
+    let mut curves = vec![vec![(range.0, q(-180.0)), (range.1, q(-180.0))]];
+    curves.extend(
+        marks
+            .iter()
+            .map(|m| vec![(m.freq_hz, -4.0), (m.freq_hz, 0.0)]),
+    );
+    Ok((ch, curves))
+}
+
+/// The panel [`draw_marks`] draws on.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) enum MarkPanel {
+    /// The gain panel (dB) down to `bottom`: a gain crossover on 0 dB with a drop line
+    /// from 0 dB to the bottom; a phase crossover's gain margin as a segment from 0 dB,
+    /// labelled.
+    Gain { bottom: f64 },
+    /// The phase panel (quarter turns, 0 at its top): a phase crossover on -180° with a
+    /// drop line from the top; a gain crossover's phase margin as a segment from -180°
+    /// with a drop line from the top, labelled.
+    Phase,
+}
+
+/// The crossing marks of a gain or phase panel (heavier and filled for the minimum
+/// margins): `color` of a trace's marks; `margin_end` where the segment of a mark's
+/// margin ends (a phase crossover's gain on the gain panel, a gain crossover's phase on
+/// the phase panel, in the panel's units); `pm_label` the label of a gain crossover (a
+/// phase crossover's is its gain margin). The labels are placed clear of `pix`
+/// ([`mark_label`]) and of each other.
+pub(super) fn draw_marks(
+    ch: &mut BodeChart,
+    panel: MarkPanel,
+    marks: &[MarginMark],
+    pix: &[Vec<(i32, i32)>],
+    color: impl Fn(usize) -> RGBColor,
+    margin_end: impl Fn(&MarginMark) -> f64,
+    pm_label: impl Fn(&MarginMark) -> String,
+) -> PlotResult<()> {
+    // the level a margin is measured from: 0 dB, or -180° in quarter turns
+    let (reference, margin_kind) = match panel {
+        MarkPanel::Gain { .. } => (0.0, MarkKind::PhaseCrossover),
+        MarkPanel::Phase => (-2.0, MarkKind::GainCrossover),
+    };
+    let mut placed = Vec::new();
+    for m in marks {
+        let c = color(m.trace);
+        let f = m.freq_hz;
+        if m.kind != margin_kind {
+            let bottom = match panel {
+                MarkPanel::Gain { bottom } => (0.0, bottom),
+                MarkPanel::Phase => (0.0, reference),
+            };
+            drop_line(ch, f, bottom, c)?;
+            dot(ch, (f, reference), c, m.minimum)?;
+            continue;
         }
+        let end = margin_end(m);
+        if panel == MarkPanel::Phase {
+            drop_line(ch, f, (0.0, end), c)?;
+        }
+        let w = if m.minimum { px(3) } else { px(1) };
+        ch.draw_series(LineSeries::new(vec![(f, reference), (f, end)], solid(c, w)))
+            .map_err(perr)?;
+        dot(ch, (f, end), c, m.minimum)?;
+        let label = match m.kind {
+            MarkKind::GainCrossover => pm_label(m),
+            MarkKind::PhaseCrossover => format!("GM {} dB", fixed(m.value, 1)),
+        };
+        mark_label(ch, (f, end), pix, &mut placed, label, c)?;
     }
     Ok(())
 }

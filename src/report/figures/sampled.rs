@@ -7,8 +7,8 @@
 use super::axes::{ceil_to, finite_extent, floor_to};
 use super::grid::{db, grid_hz, requirement_freqs_hz, wrap_window_deg, wrapped_runs};
 use super::margin::{
-    dot, drop_line, first_gain_crossing, level, margin_marks, mark_label, mark_line, panel_chart,
-    requirement_level, to_pixels, BodeChart, MarginMark, MarkKind,
+    draw_marks, first_gain_crossing, level, margin_marks, mark_line, panel_chart, phase_chart,
+    quarter_turns, requirement_level, to_pixels, BodeChart, MarginMark, MarkPanel,
 };
 use super::style::{
     figure_width, font, legend_box, legend_height, px, pxi, role_curve, role_entry, solid, svg_of,
@@ -291,36 +291,16 @@ fn gain_panel(area: &DrawingArea<SvgCanvas, Shift>, p: &Panels) -> PlotResult<()
         (p.range.1, ymax - 0.06 * (ymax - ymin)),
     ]);
     let pix = to_pixels(&ch, &curves);
-    let mut placed = Vec::new();
-    for m in p.marks {
-        let c = role_of(m.trace).color();
-        let w = if m.minimum { px(3) } else { px(1) };
-        match m.kind {
-            MarkKind::GainCrossover => {
-                drop_line(&mut ch, m.freq_hz, (0.0, ymin), c)?;
-                dot(&mut ch, (m.freq_hz, 0.0), c, m.minimum)?;
-            }
-            MarkKind::PhaseCrossover => {
-                // a gain beyond the panel (a zero at z = -1 at Nyquist) at its edge
-                let g = (-m.value).clamp(ymin, ymax);
-                ch.draw_series(LineSeries::new(
-                    vec![(m.freq_hz, 0.0), (m.freq_hz, g)],
-                    solid(c, w),
-                ))
-                .map_err(perr)?;
-                dot(&mut ch, (m.freq_hz, g), c, m.minimum)?;
-                mark_label(
-                    &mut ch,
-                    (m.freq_hz, g),
-                    &pix,
-                    &mut placed,
-                    format!("GM {} dB", fixed(m.value, 1)),
-                    c,
-                )?;
-            }
-        }
-    }
-    Ok(())
+    // a gain beyond the panel (a zero at z = -1 at Nyquist) at its edge
+    draw_marks(
+        &mut ch,
+        MarkPanel::Gain { bottom: ymin },
+        p.marks,
+        &pix,
+        |i| role_of(i).color(),
+        |m| (-m.value).clamp(ymin, ymax),
+        |m| pm_label(p, m),
+    )
 }
 
 /// The label of a gain-crossover mark: its phase margin unsigned, a crossing the
@@ -337,22 +317,8 @@ fn pm_label(p: &Panels, m: &MarginMark) -> String {
 /// Lower panel: arg L_x wrapped into (-360°, 0], the -180° line, phase margins as
 /// segments from -180°.
 fn phase_panel(area: &DrawingArea<SvgCanvas, Shift>, p: &Panels) -> PlotResult<()> {
-    let q = |d: f64| d / 90.0;
-    let mut ch = panel_chart(
-        area,
-        p.range,
-        (-4.0 - 1e-9, 1e-9),
-        "phase of L_x, deg (wrapped)",
-        5,
-        90.0,
-    )?;
-    level(&mut ch, p.range, q(-180.0))?;
-    let mut curves = vec![vec![(p.range.0, q(-180.0)), (p.range.1, q(-180.0))]];
-    curves.extend(
-        p.marks
-            .iter()
-            .map(|m| vec![(m.freq_hz, -4.0), (m.freq_hz, 0.0)]),
-    );
+    let q = quarter_turns;
+    let (mut ch, mut curves) = phase_chart(area, p.range, p.marks)?;
     for (k, r) in p.resp.iter().enumerate() {
         for run in wrapped_runs(p.f, &r.1, 0.0) {
             let run: Vec<(f64, f64)> = run.into_iter().map(|(x, y)| (x, q(y))).collect();
@@ -377,36 +343,15 @@ fn phase_panel(area: &DrawingArea<SvgCanvas, Shift>, p: &Panels) -> PlotResult<(
     }
     nyquist_line(&mut ch, p, (-4.0, 0.0), false)?;
     let pix = to_pixels(&ch, &curves);
-    let mut placed = Vec::new();
-    for m in p.marks {
-        let c = role_of(m.trace).color();
-        let w = if m.minimum { px(3) } else { px(1) };
-        match m.kind {
-            MarkKind::GainCrossover => {
-                let ph = q(wrap_window_deg(m.value - 180.0));
-                drop_line(&mut ch, m.freq_hz, (0.0, ph), c)?;
-                ch.draw_series(LineSeries::new(
-                    vec![(m.freq_hz, q(-180.0)), (m.freq_hz, ph)],
-                    solid(c, w),
-                ))
-                .map_err(perr)?;
-                dot(&mut ch, (m.freq_hz, ph), c, m.minimum)?;
-                mark_label(
-                    &mut ch,
-                    (m.freq_hz, ph),
-                    &pix,
-                    &mut placed,
-                    pm_label(p, m),
-                    c,
-                )?;
-            }
-            MarkKind::PhaseCrossover => {
-                drop_line(&mut ch, m.freq_hz, (0.0, q(-180.0)), c)?;
-                dot(&mut ch, (m.freq_hz, q(-180.0)), c, m.minimum)?;
-            }
-        }
-    }
-    Ok(())
+    draw_marks(
+        &mut ch,
+        MarkPanel::Phase,
+        p.marks,
+        &pix,
+        |i| role_of(i).color(),
+        |m| q(wrap_window_deg(m.value - 180.0)),
+        |m| pm_label(p, m),
+    )
 }
 
 /// The list of crossings beside the plots, from `y` px down.
