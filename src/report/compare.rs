@@ -348,6 +348,7 @@ fn comparison_figures(
         req,
         &steps,
         &decay,
+        &[(0, &va.m.robustness), (1, &vb.m.robustness)],
     )?;
     blocks.push(Block::Heading(2, "Figures".into()));
     let which = if a.requirements.is_some() { "A" } else { "B" };

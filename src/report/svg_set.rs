@@ -21,8 +21,8 @@ type Draw<'a> = Box<dyn Fn() -> Result<String, FigureError> + Send + Sync + 'a>;
 
 /// The seven figures for `traces`; crossings marked for the traces in `marks`; the step
 /// horizon and marks from the traces' step metrics and the decay rates -max Re p of their
-/// closed-loop poles; the verifier's robustness of the loops in `robustness` (the
-/// sensitivity figure's peaks). Each figure is a pure function of these inputs: they are drawn in
+/// closed-loop poles; the verifier's robustness of the loops in `robustness` (trace
+/// index, the robustness of its loop: the sensitivity figure's peaks). Each figure is a pure function of these inputs: they are drawn in
 /// parallel (rayon), and returned in the order of [`FIGURE_FILES`], the same bytes as one
 /// after the other. The first figure (in that order) that fails gives the error.
 pub(crate) fn figures(
@@ -31,22 +31,45 @@ pub(crate) fn figures(
     req: Option<&Requirements>,
     steps: &[crate::verify::StepMetrics],
     decay_per_s: &[f64],
+    robustness: &[(usize, &crate::verify::Robustness)],
 ) -> Result<Vec<(String, String)>, FigureError> {
     use crate::report::figures;
     use rayon::prelude::*;
     // The step response (the longest to draw: two simulations) first, so that it starts
     // first; the others in their order.
+    // L_x of the loops, drawn by the Nyquist and Nichols figures alike, and the outputs
+    // the Bode and cross-error figures draw
+    let (sweep, outputs) = (
+        figures::LoopSweep::new(traces),
+        figures::ChannelSweep::new(traces, req),
+    );
+    let (sweep, outputs) = (&sweep, &outputs);
     let jobs: [(usize, Draw); 7] = [
         (
             4,
             Box::new(|| figures::step_svg(traces, steps, decay_per_s)),
         ),
-        (0, Box::new(|| figures::bode_svg(traces, req))),
-        (1, Box::new(|| figures::margin_svg(traces, marks, req))),
-        (2, Box::new(|| figures::nyquist_svg(traces, marks))),
-        (3, Box::new(|| figures::cross_error_svg(traces, req))),
-        (5, Box::new(|| figures::nichols_svg(traces, marks))),
-        (6, Box::new(|| figures::sensitivity_svg(traces, req))),
+        (0, Box::new(|| figures::bode_svg_with(traces, req, outputs))),
+        (
+            1,
+            Box::new(|| figures::margin_svg_with(traces, marks, req, sweep)),
+        ),
+        (
+            2,
+            Box::new(|| figures::nyquist_svg_with(traces, marks, sweep)),
+        ),
+        (
+            3,
+            Box::new(|| figures::cross_error_svg_with(traces, req, outputs)),
+        ),
+        (
+            5,
+            Box::new(|| figures::nichols_svg_with(traces, marks, sweep)),
+        ),
+        (
+            6,
+            Box::new(|| figures::sensitivity_svg_with(traces, req, robustness)),
+        ),
     ];
     let mut drawn: Vec<(usize, Result<String, FigureError>)> =
         jobs.par_iter().map(|(i, draw)| (*i, draw())).collect();

@@ -49,6 +49,30 @@ pub(crate) fn traces_of<'a>(
     t
 }
 
+/// The verifier's step metrics of each of `traces` (of the design `v`, compensated or
+/// its loop alone, or of the catalog loop `cat`), and one with no settling time after
+/// them when the design is unstable.
+fn trace_steps(
+    traces: &[crate::report::figures::Trace],
+    v: &Verified,
+    cat: Option<&Verified>,
+) -> Vec<crate::verify::StepMetrics> {
+    let mut steps: Vec<crate::verify::StepMetrics> = traces
+        .iter()
+        .map(|t| match t.role {
+            Role::Catalog => cat
+                .map(|c| c.m.outputs().step)
+                .unwrap_or_else(|| crate::verify::StepMetrics::unstable(f64::NAN)),
+            Role::LoopAlone => v.m.loop_channels.step,
+            _ => v.m.outputs().step,
+        })
+        .collect();
+    if !v.m.stable {
+        steps.push(crate::verify::StepMetrics::unstable(f64::NAN));
+    }
+    steps
+}
+
 /// The figures section, its blocks holding the SVGs
 /// ([`crate::report::svg_set::take_figures`] gives the files).
 pub(crate) fn figure_section(x: &Ctx) -> Result<Vec<Block>, FigureError> {
@@ -70,28 +94,21 @@ pub(crate) fn figure_section(x: &Ctx) -> Result<Vec<Block>, FigureError> {
             .filter(|_| !cat_same)
             .map(|c| (c, "catalog loop (Table 1)")),
     );
-    let mut steps: Vec<crate::verify::StepMetrics> = traces
-        .iter()
-        .map(|t| match t.role {
-            Role::Catalog => cat
-                .as_ref()
-                .map(|c| c.m.outputs().step)
-                .unwrap_or_else(|| crate::verify::StepMetrics::unstable(f64::NAN)),
-            Role::LoopAlone => v.m.loop_channels.step,
-            _ => v.m.outputs().step,
-        })
-        .collect();
-    if !v.m.stable {
-        steps.push(crate::verify::StepMetrics::unstable(f64::NAN));
-    }
+    let steps = trace_steps(&traces, v, cat.as_ref());
     let mut decay: Vec<f64> = vec![v.m.robustness.min_decay_rate_per_s];
     decay.extend(cat.as_ref().map(|c| c.m.robustness.min_decay_rate_per_s));
+    // the verifier's robustness of the design's loop and the catalog loop
+    let mut robustness = vec![(0, &v.m.robustness)];
+    if let (Some(c), Some(i)) = (cat, traces.iter().position(|t| t.role == Role::Catalog)) {
+        robustness.push((i, &c.m.robustness));
+    }
     let figs = figures(
         &traces,
         &[(0, &v.m.loop_at_a_time)],
         Some(req),
         &steps,
         &decay,
+        &robustness,
     )?;
     let beside = if traces.len() > 1 + usize::from(design.compensator.is_some()) {
         " beside the catalog loop of the same gyro"

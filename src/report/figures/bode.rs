@@ -1,7 +1,7 @@
 //! Bode plot of the main and cross channels: magnitude panel above, phase panel below.
 
 use super::axes::{ceil_to, finite_extent, floor_to, log_axis_labels, tick_label};
-use super::grid::{closed_loop_roots, db, freq_range_hz, grid_hz, unwrapped_deg};
+use super::grid::{db, freq_range_hz, unwrapped_deg, ChannelSweep};
 use super::style::dashed_line;
 use super::style::{
     figure_width, font, legend_box, px, role_curve, role_entry, solid, std_mesh, svg_of, Chart,
@@ -12,12 +12,9 @@ use super::{perr, PlotResult, Role, Trace, WIDTH};
 use crate::spec::Requirement;
 use crate::spec::Requirements;
 use crate::util::fmt::{fixed, hz_key};
-use crate::verify;
-use num_complex::Complex64;
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
-use std::f64::consts::TAU;
 
 /// Frequency response of one trace's outputs on the grid: dB, and degrees unwrapped
 /// along the grid (continuous from the lowest frequency's value in (-180°, 180]).
@@ -28,22 +25,15 @@ struct Resp {
     ph_cross: Vec<f64>,
 }
 
-fn responses(traces: &[Trace], f: &[f64]) -> Vec<Resp> {
-    traces
+fn responses(sweep: &ChannelSweep) -> Vec<Resp> {
+    sweep
+        .outputs
         .iter()
-        .map(|t| {
-            let (m, c): (Vec<Complex64>, Vec<Complex64>) = f
-                .iter()
-                .map(|&fh| verify::outputs_at(t.rs, t.comp, TAU * fh))
-                .unzip();
-            Resp {
-                mag_main: m.iter().map(|z| db(z.norm())).collect(),
-                mag_cross: c.iter().map(|z| db(z.norm())).collect(),
-                ph_main: unwrapped_deg(&m.iter().map(|z| z.arg().to_degrees()).collect::<Vec<_>>()),
-                ph_cross: unwrapped_deg(
-                    &c.iter().map(|z| z.arg().to_degrees()).collect::<Vec<_>>(),
-                ),
-            }
+        .map(|(m, c)| Resp {
+            mag_main: m.iter().map(|z| db(z.norm())).collect(),
+            mag_cross: c.iter().map(|z| db(z.norm())).collect(),
+            ph_main: unwrapped_deg(&m.iter().map(|z| z.arg().to_degrees()).collect::<Vec<_>>()),
+            ph_cross: unwrapped_deg(&c.iter().map(|z| z.arg().to_degrees()).collect::<Vec<_>>()),
         })
         .collect()
 }
@@ -72,17 +62,22 @@ impl BodeData<'_, '_> {
 /// peak limit, the cross-error limit as a cross magnitude at its frequency or over its
 /// band. The frequency axis covers the requirements and the nutation frequency.
 pub fn bode_svg(traces: &[Trace], req: Option<&Requirements>) -> PlotResult<String> {
+    bode_svg_with(traces, req, &ChannelSweep::new(traces, req))
+}
+
+/// [`bode_svg`] on the outputs of `sweep` ([`ChannelSweep::new`] of the same traces and
+/// requirements).
+pub fn bode_svg_with(
+    traces: &[Trace],
+    req: Option<&Requirements>,
+    sweep: &ChannelSweep,
+) -> PlotResult<String> {
     let (lo, hi) = freq_range_hz(traces, req);
-    let mut roots = Vec::new();
-    for t in traces {
-        roots.extend(closed_loop_roots(t));
-    }
-    let f = grid_hz(lo, hi, 900, &roots);
-    let resp = responses(traces, &f);
+    let resp = responses(sweep);
     let data = BodeData {
         traces,
         req,
-        f,
+        f: sweep.f_hz.clone(),
         resp,
         lo,
         hi,
@@ -347,6 +342,8 @@ fn requirements<'a, 'b: 'a>(
 mod tests {
     use super::*;
     use crate::model::{catalog, RateSensor};
+    use crate::verify;
+    use std::f64::consts::TAU;
 
     /// The drawn phase is the response's argument on a continuous branch: equal to
     /// arg of the output mod 360°, with no step over 45° between grid points, and the
@@ -361,9 +358,9 @@ mod tests {
             rs: &rs,
             comp: None,
         }];
-        let (lo, hi) = freq_range_hz(&t, None);
-        let f = grid_hz(lo, hi, 900, &closed_loop_roots(&t[0]));
-        let r = &responses(&t, &f)[0];
+        let sweep = ChannelSweep::new(&t, None);
+        let f = &sweep.f_hz;
+        let r = &responses(&sweep)[0];
         assert!(r.ph_main[0].abs() < 1.0, "{}", r.ph_main[0]);
         let mut turned = 0.0f64;
         for (i, &fh) in f.iter().enumerate() {

@@ -2,7 +2,7 @@
 //! marked over its band (or at its frequency) and each trace's value there annotated.
 
 use super::axes::log_axis_labels;
-use super::grid::{closed_loop_roots, freq_range_hz, grid_hz};
+use super::grid::{freq_range_hz, ChannelSweep};
 use super::style::{
     dash_of, figure_width, font, legend_box, px, role_curve, role_entry, solid, std_mesh, svg_of,
     Chart, Dash, Entry, Sample, LEGEND_GAP, ONE_PANEL_H, TITLE_FONT,
@@ -13,7 +13,6 @@ use crate::spec::Requirements;
 use crate::util::fmt::sig;
 use crate::verify;
 use plotters::prelude::*;
-use std::f64::consts::TAU;
 
 type ErrorChart<'a, 'b> = Chart<'a, 'b, LogCoord<f64>, LogCoord<f64>>;
 
@@ -60,19 +59,22 @@ fn achieved(t: &Trace, r: &Requirements) -> (f64, f64) {
 /// over its band) marked and each trace's value where the requirement is evaluated
 /// marked and given in the legend.
 pub fn cross_error_svg(traces: &[Trace], req: Option<&Requirements>) -> PlotResult<String> {
+    cross_error_svg_with(traces, req, &ChannelSweep::new(traces, req))
+}
+
+/// [`cross_error_svg`] on the outputs of `sweep` ([`ChannelSweep::new`] of the same
+/// traces and requirements).
+pub fn cross_error_svg_with(
+    traces: &[Trace],
+    req: Option<&Requirements>,
+    sweep: &ChannelSweep,
+) -> PlotResult<String> {
     let (lo, hi) = freq_range_hz(traces, req);
-    let mut roots = Vec::new();
-    for t in traces {
-        roots.extend(closed_loop_roots(t));
-    }
-    let f = grid_hz(lo, hi, 900, &roots);
-    let curves: Vec<Vec<f64>> = traces
+    let f = &sweep.f_hz;
+    let curves: Vec<Vec<f64>> = sweep
+        .outputs
         .iter()
-        .map(|t| {
-            f.iter()
-                .map(|&fh| 100.0 * verify::outputs_at(t.rs, t.comp, TAU * fh).1.norm())
-                .collect()
-        })
+        .map(|(_, cross)| cross.iter().map(|z| 100.0 * z.norm()).collect())
         .collect();
     let limit = req.and_then(|r| r.limit(Requirement::CrossErrorPct));
     let at: Vec<Option<(f64, f64)>> = traces

@@ -37,6 +37,99 @@ pub(super) fn grid_hz(lo: f64, hi: f64, n: usize, roots: &[Complex64]) -> Vec<f6
     v
 }
 
+/// The loop-at-a-time loop L_x of every distinct loop of some traces on the grid of the
+/// Nyquist and Nichols figures, with the roots of its denominator: computed once for
+/// the figures that draw or count them.
+pub struct LoopSweep {
+    /// One entry a distinct loop, in the order of [`super::distinct_loops`], on one grid
+    /// (Hz): the verifier's search ranges of all traces, with clusters at the lightly
+    /// damped poles of L_x ([`grid_hz`], 2000 points).
+    pub(super) loops: Vec<LoopCurve>,
+}
+
+/// L_x of one loop on a [`LoopSweep`]'s grid.
+pub(super) struct LoopCurve {
+    /// The index of the loop's first trace.
+    pub(super) trace: usize,
+    /// Roots of the denominator of L_x, rad/s.
+    pub(super) den_roots: Vec<Complex64>,
+    /// L_x(j 2π f) at each f of the sweep's grid.
+    pub(super) lx: Vec<Complex64>,
+}
+
+impl LoopSweep {
+    /// The sweep of the distinct loops of `traces`.
+    pub fn new(traces: &[Trace]) -> Self {
+        let mut loops: Vec<LoopCurve> = super::distinct_loops(traces)
+            .into_iter()
+            .map(|i| LoopCurve {
+                trace: i,
+                den_roots: traces[i].rs.loop_at_a_time_tf().1.roots(),
+                lx: Vec::new(),
+            })
+            .collect();
+        let mut roots = Vec::new();
+        let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
+        for t in traces {
+            if let Some(l) = loops.iter().find(|l| traces[l.trace].rs == t.rs) {
+                roots.extend_from_slice(&l.den_roots);
+            }
+            let (a, b) = crate::verify::search_range_rad_s(t.rs);
+            lo = lo.min(a / TAU);
+            hi = hi.max(b / TAU);
+        }
+        let f_hz = grid_hz(lo.max(1e-4), hi.min(1e7), 2000, &roots);
+        for l in &mut loops {
+            let rs = traces[l.trace].rs;
+            l.lx = f_hz
+                .iter()
+                .map(|&f| rs.loop_at_a_time(Complex64::new(0.0, TAU * f)))
+                .collect();
+        }
+        LoopSweep { loops }
+    }
+
+    /// The curve of the loop of trace `i` of the traces the sweep was made of.
+    pub(super) fn of(&self, traces: &[Trace], i: usize) -> Option<&LoopCurve> {
+        self.loops
+            .iter()
+            .find(|l| traces[l.trace].rs == traces[i].rs)
+    }
+}
+
+/// The outputs (main, cross) of every trace on the grid of the Bode and cross-error
+/// figures: computed once for both.
+pub struct ChannelSweep {
+    /// Hz, ascending: the frequency axis of the figures ([`freq_range_hz`]) with
+    /// clusters at the lightly damped poles of the drawn outputs ([`grid_hz`], 900
+    /// points).
+    pub(super) f_hz: Vec<f64>,
+    /// Per trace (in their order), the main and the cross output at each f
+    /// ([`crate::verify::outputs_at`]).
+    pub(super) outputs: Vec<(Vec<Complex64>, Vec<Complex64>)>,
+}
+
+impl ChannelSweep {
+    /// The sweep of `traces` on the frequency axis the requirements `req` widen.
+    pub fn new(traces: &[Trace], req: Option<&Requirements>) -> Self {
+        let (lo, hi) = freq_range_hz(traces, req);
+        let mut roots = Vec::new();
+        for t in traces {
+            roots.extend(closed_loop_roots(t));
+        }
+        let f_hz = grid_hz(lo, hi, 900, &roots);
+        let outputs = traces
+            .iter()
+            .map(|t| {
+                f_hz.iter()
+                    .map(|&f| crate::verify::outputs_at(t.rs, t.comp, TAU * f))
+                    .unzip()
+            })
+            .collect();
+        ChannelSweep { f_hz, outputs }
+    }
+}
+
 /// Poles of the drawn outputs, rad/s: the closed loop's and the compensator's.
 pub(super) fn closed_loop_roots(t: &Trace) -> Vec<Complex64> {
     let mut r = t.rs.characteristic_poly().roots();

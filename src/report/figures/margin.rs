@@ -4,7 +4,7 @@
 //! recomputed here), the minimum ones heavier and in the title.
 
 use super::axes::{ceil_to, finite_extent, floor_to, log_axis_labels, tick_label};
-use super::grid::{db, freq_range_hz, grid_hz, wrapped_runs};
+use super::grid::{db, freq_range_hz, grid_hz, wrapped_runs, LoopSweep};
 use super::nyquist::Marks;
 use super::style::dashed_line;
 use super::style::{
@@ -126,13 +126,41 @@ pub fn margin_svg(
     marks: &[Marks],
     req: Option<&Requirements>,
 ) -> PlotResult<String> {
-    let (lo, hi) = freq_range_hz(traces, req);
     let loops = distinct_loops(traces);
     let mut roots = Vec::new();
     for &i in &loops {
         roots.extend(traces[i].rs.loop_at_a_time_tf().1.roots());
     }
-    let f = grid_hz(lo, hi, 1200, &roots);
+    margin_figure(traces, marks, req, &loops, &roots)
+}
+
+/// [`margin_svg`] with the roots of L_x's denominators from `sweep` ([`LoopSweep::new`]
+/// of the same traces).
+pub fn margin_svg_with(
+    traces: &[Trace],
+    marks: &[Marks],
+    req: Option<&Requirements>,
+    sweep: &LoopSweep,
+) -> PlotResult<String> {
+    let loops: Vec<usize> = sweep.loops.iter().map(|l| l.trace).collect();
+    let mut roots = Vec::new();
+    for l in &sweep.loops {
+        roots.extend_from_slice(&l.den_roots);
+    }
+    margin_figure(traces, marks, req, &loops, &roots)
+}
+
+/// [`margin_svg`] of the distinct loops `loops` (the index of each one's first trace)
+/// with `roots`, those of their L_x's denominators.
+fn margin_figure(
+    traces: &[Trace],
+    marks: &[Marks],
+    req: Option<&Requirements>,
+    loops: &[usize],
+    roots: &[Complex64],
+) -> PlotResult<String> {
+    let (lo, hi) = freq_range_hz(traces, req);
+    let f = grid_hz(lo, hi, 1200, roots);
     let resp: Vec<(Vec<f64>, Vec<f64>)> = loops
         .iter()
         .map(|&i| loop_response(traces[i].rs, &f))
@@ -147,7 +175,7 @@ pub fn margin_svg(
         "0 dB and -180 deg (references)".into(),
         Sample::Line(solid(Role::Reference.color(), px(1)), Dash::Dashed),
     )];
-    for &i in &loops {
+    for &i in loops {
         entries.push(role_entry(
             format!("L_x, {}", loop_label(traces, i)),
             traces[i].role,
@@ -195,7 +223,7 @@ pub fn margin_svg(
         let (top, bottom) = plots.split_vertically(px(panel_h));
         let ctx = Panels {
             traces,
-            loops: &loops,
+            loops,
             f: &f,
             resp: &resp,
             marks: &mm,

@@ -28,17 +28,20 @@ mod step;
 mod style;
 mod svg_canvas;
 
-pub use bode::bode_svg;
+pub use bode::{bode_svg, bode_svg_with};
 pub use calibration::{
     coverage_svg, loglog_svg, palette, CoverageGroup, LegendAt, LogLogChart, Mark, Series,
 };
-pub use cross_error::cross_error_svg;
-pub use margin::{margin_marks, margin_svg, MarginMark, MarkKind};
-pub use nichols::{m_circle_point, nichols_curve, nichols_point, nichols_svg, wrap_phase_deg};
-pub use nyquist::{log_polar_radius, nyquist_svg, Marks};
+pub use cross_error::{cross_error_svg, cross_error_svg_with};
+pub use grid::{ChannelSweep, LoopSweep};
+pub use margin::{margin_marks, margin_svg, margin_svg_with, MarginMark, MarkKind};
+pub use nichols::{
+    m_circle_point, nichols_curve, nichols_point, nichols_svg, nichols_svg_with, wrap_phase_deg,
+};
+pub use nyquist::{log_polar_radius, nyquist_svg, nyquist_svg_with, Marks};
 pub use paper_fig4::{paper_fig4_svg, Fig4Curve, Fig4Point};
 pub use sampled::{sampled_curves, sampled_lo_hz, sampled_svg, SampledCurves, SampledFigure};
-pub use sensitivity::{sensitivity_svg, sigma_max_db};
+pub use sensitivity::{sensitivity_svg, sensitivity_svg_with, sigma_max_db};
 pub use step::{step_horizon_s, step_svg};
 pub use style::Role;
 

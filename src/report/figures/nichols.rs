@@ -4,7 +4,7 @@
 //! frequency ticks along the curve and the verifier's gain and phase crossovers marked.
 
 use super::axes::{ceil_to, finite_extent, floor_to};
-use super::grid::{db, grid_hz};
+use super::grid::{db, LoopSweep};
 use super::labels::{around, text_size, Placer};
 use super::style::dashed_line;
 use super::style::{
@@ -12,7 +12,7 @@ use super::style::{
     std_mesh, svg_of, Chart, Dash, Entry, Sample, LEGEND_GAP, NOTE_FONT, ONE_PANEL_H, TITLE_FONT,
 };
 use super::svg_canvas::SvgCanvas;
-use super::{distinct_loops, loop_label, perr, Marks, PlotResult, Role, Trace, WIDTH};
+use super::{loop_label, perr, Marks, PlotResult, Role, Trace, WIDTH};
 use crate::model::RateSensor;
 use crate::util::fmt::{fixed, sig};
 use crate::verify;
@@ -94,20 +94,6 @@ fn nichols_runs(pts: &[(f64, f64)], g: (f64, f64)) -> Vec<(f64, f64)> {
     out
 }
 
-/// Frequency grid, Hz: the verifier's search ranges with clusters at the lightly damped
-/// poles of L_x (as the Nyquist plot).
-fn nichols_grid_hz(traces: &[Trace]) -> Vec<f64> {
-    let mut roots = Vec::new();
-    let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
-    for t in traces {
-        roots.extend(t.rs.loop_at_a_time_tf().1.roots());
-        let (a, b) = verify::search_range_rad_s(t.rs);
-        lo = lo.min(a / TAU);
-        hi = hi.max(b / TAU);
-    }
-    grid_hz(lo.max(1e-4), hi.min(1e7), 2000, &roots)
-}
-
 /// The Nichols points of L_x(j 2π f) for every f (Hz).
 pub fn nichols_curve(rs: &RateSensor, f_hz: &[f64]) -> Vec<(f64, f64)> {
     f_hz.iter()
@@ -141,12 +127,26 @@ fn gain_range_db(curves: &[Vec<(f64, f64)>]) -> (f64, f64) {
 /// `marks` numbered and listed beside the chart. The labels on the chart are placed
 /// clear of each other and of the marks ([`Placer`]).
 pub fn nichols_svg(traces: &[Trace], marks: &[Marks]) -> PlotResult<String> {
-    let f = nichols_grid_hz(traces);
-    let loops: Vec<(usize, &RateSensor)> = distinct_loops(traces)
-        .into_iter()
-        .map(|i| (i, traces[i].rs))
+    nichols_svg_with(traces, marks, &LoopSweep::new(traces))
+}
+
+/// [`nichols_svg`] on the sweep of L_x of `traces` ([`LoopSweep::new`] of the same
+/// traces).
+pub fn nichols_svg_with(
+    traces: &[Trace],
+    marks: &[Marks],
+    sweep: &LoopSweep,
+) -> PlotResult<String> {
+    let loops: Vec<(usize, &RateSensor)> = sweep
+        .loops
+        .iter()
+        .map(|l| (l.trace, traces[l.trace].rs))
         .collect();
-    let curves: Vec<Vec<(f64, f64)>> = loops.iter().map(|(_, r)| nichols_curve(r, &f)).collect();
+    let curves: Vec<Vec<(f64, f64)>> = sweep
+        .loops
+        .iter()
+        .map(|l| l.lx.iter().map(|&z| nichols_point(z)).collect())
+        .collect();
     let g = gain_range_db(&curves);
     let red = Role::Requirement.color();
     // the legend beside the chart, off the data

@@ -2,7 +2,7 @@
 //! and phase crossovers marked, numbered and listed beside the plot.
 
 use super::axes::decade_label;
-use super::grid::{db, grid_hz};
+use super::grid::{db, LoopSweep};
 use super::labels::{around, text_size, Placer};
 use super::style::dashed_line;
 use super::style::{
@@ -98,11 +98,16 @@ fn right_half_plane(roots: &[Complex64]) -> usize {
 /// The Nyquist count of `rs`'s loop-at-a-time loop from its poles: Z from the verifier's
 /// closed-loop poles, P from the denominator of L_x.
 pub fn encirclement(rs: &RateSensor) -> Encirclement {
+    encirclement_with(rs, &rs.loop_at_a_time_tf().1.roots())
+}
+
+/// [`encirclement`] with the roots of L_x's denominator given.
+fn encirclement_with(rs: &RateSensor, lx_den_roots: &[Complex64]) -> Encirclement {
     let z = verify::closed_loop_poles(rs)
         .iter()
         .filter(|p| !(p.re < 0.0))
         .count();
-    let p = right_half_plane(&rs.loop_at_a_time_tf().1.roots());
+    let p = right_half_plane(lx_den_roots);
     Encirclement {
         clockwise: z as i64 - p as i64,
         closed_loop_unstable: z,
@@ -125,26 +130,21 @@ fn encirclement_line(label: &str, e: Encirclement) -> String {
     )
 }
 
-/// Frequency grid, Hz: the verifier's search ranges of all traces, with clusters at the
-/// lightly damped poles of L_x.
-fn nyquist_grid_hz(traces: &[Trace]) -> Vec<f64> {
-    let mut roots = Vec::new();
-    let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
-    for t in traces {
-        roots.extend(t.rs.loop_at_a_time_tf().1.roots());
-        let (a, b) = verify::search_range_rad_s(t.rs);
-        lo = lo.min(a / TAU);
-        hi = hi.max(b / TAU);
-    }
-    grid_hz(lo.max(1e-4), hi.min(1e7), 2000, &roots)
-}
-
 /// Nyquist plot of the loop-at-a-time loop L_x(jω) of every trace (ω > 0 solid; the
 /// mirror image ω < 0 thin), in the log-polar view of [`log_polar_radius`], with the
 /// gain crossovers (circles, on the unit circle) and phase crossovers (squares, on the
 /// negative real axis) of `marks` numbered and listed.
 pub fn nyquist_svg(traces: &[Trace], marks: &[Marks]) -> PlotResult<String> {
-    let f = nyquist_grid_hz(traces);
+    nyquist_svg_with(traces, marks, &LoopSweep::new(traces))
+}
+
+/// [`nyquist_svg`] on the sweep of L_x of `traces` ([`LoopSweep::new`] of the same
+/// traces).
+pub fn nyquist_svg_with(
+    traces: &[Trace],
+    marks: &[Marks],
+    sweep: &LoopSweep,
+) -> PlotResult<String> {
     let lim = NYQ_RHO_MAX + 0.15;
     let plot_w = 2 * MARGIN + YLAB + INNER;
     // the legend, at the top of the column beside the plot
@@ -200,7 +200,7 @@ pub fn nyquist_svg(traces: &[Trace], marks: &[Marks]) -> PlotResult<String> {
         let (rx, ry) = ch.plotting_area().get_pixel_range();
         let mut placer = Placer::new((rx.start, ry.start, rx.end, ry.end));
         db_rings_and_axes(&mut ch, lim)?;
-        loop_curves(&mut ch, traces, &f, &mut placer)?;
+        loop_curves(&mut ch, traces, sweep, &mut placer)?;
         // critical point
         ch.draw_series(std::iter::once(Cross::new(
             (-1.0, 0.0),
@@ -222,7 +222,10 @@ pub fn nyquist_svg(traces: &[Trace], marks: &[Marks]) -> PlotResult<String> {
         let counts: Vec<(RGBColor, String)> = loops
             .iter()
             .map(|&i| {
-                let e = encirclement(traces[i].rs);
+                let e = match sweep.of(traces, i) {
+                    Some(l) => encirclement_with(traces[i].rs, &l.den_roots),
+                    None => encirclement(traces[i].rs),
+                };
                 let line = encirclement_line(&loop_label(traces, i), e);
                 (traces[i].role.color(), line)
             })
@@ -304,22 +307,19 @@ fn ring_labels(ch: &mut PlaneChart, placer: &mut Placer) -> PlotResult<()> {
     Ok(())
 }
 
-/// L_x(jω) of every distinct loop on the grid `f` (Hz): ω > 0 solid with the markers
+/// L_x(jω) of every distinct loop on the grid of `sweep`: ω > 0 solid with the markers
 /// of its role, ω < 0 thin dashed; the ω > 0 curves are kept clear of labels in
 /// `placer`. Drawn last to first, so that the first loop (the design) lies on top.
 fn loop_curves<'a, 'b: 'a>(
     ch: &mut PlaneChart<'a, 'b>,
     traces: &[Trace],
-    f: &[f64],
+    sweep: &LoopSweep,
     placer: &mut Placer,
 ) -> PlotResult<()> {
-    for t in distinct_loops(traces).into_iter().rev().map(|i| &traces[i]) {
+    for l in sweep.loops.iter().rev() {
+        let t = &traces[l.trace];
         let c = t.role.color();
-        let z: Vec<Complex64> = f
-            .iter()
-            .map(|&fh| t.rs.loop_at_a_time(Complex64::new(0.0, TAU * fh)))
-            .collect();
-        let pos: Vec<(f64, f64)> = z.iter().map(|&v| log_polar(v)).collect();
+        let pos: Vec<(f64, f64)> = l.lx.iter().map(|&v| log_polar(v)).collect();
         let neg: Vec<(f64, f64)> = pos.iter().map(|&(x, y)| (x, -y)).collect();
         for run in finite_runs(neg) {
             dashed_line(ch, run, px(4), px(4), solid(c.mix(0.45), px(1)))?;
@@ -605,6 +605,7 @@ fn side_panel(
 mod tests {
     use super::*;
 
+    use super::super::grid::grid_hz;
     use crate::model::catalog;
 
     /// The winding of L_x(jω) around -1 from the frequency response alone (the argument

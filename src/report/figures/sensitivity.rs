@@ -106,6 +106,27 @@ fn disk_limit_db(req: Option<&Requirements>) -> Option<f64> {
     disk_alpha_limit(req).map(|a| db(1.0 / a))
 }
 
+/// The robustness of each of `loops` (trace index, loop): the one `known` for one of
+/// its traces, else computed ([`verify::robustness`]).
+fn loop_robustness(
+    traces: &[Trace],
+    loops: &[(usize, &RateSensor)],
+    known: &[(usize, &Robustness)],
+) -> Vec<Robustness> {
+    loops
+        .iter()
+        .map(|&(_, rs)| {
+            let given = known
+                .iter()
+                .find(|(j, _)| traces.get(*j).is_some_and(|t| t.rs == rs));
+            match given {
+                Some((_, r)) => **r,
+                None => verify::robustness(rs, &verify::closed_loop_poles(rs)),
+            }
+        })
+        .collect()
+}
+
 /// σ_max of S (solid), T (dashed) and (S − T)/2 (thin) of every distinct loop of
 /// `traces` vs frequency on the frequency axis of the other figures, with the
 /// verifier's peaks marked (S: triangle, T: diamond, disk: circle) and given in the
@@ -113,16 +134,24 @@ fn disk_limit_db(req: Option<&Requirements>) -> Option<f64> {
 /// disk-margin requirement as its limit 1/α on (S − T)/2, and the disk margins listed
 /// beside the chart.
 pub fn sensitivity_svg(traces: &[Trace], req: Option<&Requirements>) -> PlotResult<String> {
+    sensitivity_svg_with(traces, req, &[])
+}
+
+/// [`sensitivity_svg`] with the verifier's robustness of some traces' loops already
+/// known: (trace index, its loop's robustness); a loop none of whose traces is in
+/// `known` has its robustness computed here.
+pub fn sensitivity_svg_with(
+    traces: &[Trace],
+    req: Option<&Requirements>,
+    known: &[(usize, &Robustness)],
+) -> PlotResult<String> {
     let mut loops: Vec<(usize, &RateSensor)> = Vec::new();
     for (i, t) in traces.iter().enumerate() {
         if !loops.iter().any(|(_, r)| *r == t.rs) {
             loops.push((i, t.rs));
         }
     }
-    let rob: Vec<Robustness> = loops
-        .iter()
-        .map(|(_, rs)| verify::robustness(rs, &verify::closed_loop_poles(rs)))
-        .collect();
+    let rob = loop_robustness(traces, &loops, known);
     let (flo, fhi) = freq_range_hz(traces, req);
     let mut roots = Vec::new();
     for (_, rs) in &loops {

@@ -113,25 +113,37 @@ fn panel_steps(poles: &[verify::Pole], span_s: f64) -> usize {
 /// `span_s`] s, one per trace, each on the grid of [`panel_steps`]
 /// ([`verify::simulate_step_uniform`]: the exact discretization, exact at any step), in
 /// parallel.
+/// `poles` holds each trace's closed-loop poles ([`verify::closed_loop_poles`]).
 fn panel_sims(
     traces: &[Trace],
+    poles: &[Vec<verify::Pole>],
     span_s: f64,
     outputs: &[verify::StepOutput],
 ) -> Vec<(Vec<f64>, Vec<Vec<f64>>)> {
     traces
         .par_iter()
-        .map(|t| {
-            let n = panel_steps(&verify::closed_loop_poles(t.rs), span_s);
+        .zip(poles)
+        .map(|(t, p)| {
+            let n = panel_steps(p, span_s);
             verify::simulate_step_uniform(t.rs, t.comp, outputs, span_s, n)
         })
         .collect()
 }
 
-/// Output `k` of each of `sims` ([`panel_sims`]).
-fn output_of(sims: &[(Vec<f64>, Vec<Vec<f64>>)], k: usize) -> Sims {
-    sims.iter()
-        .map(|(t, ys)| (t.clone(), ys[k].clone()))
-        .collect()
+/// Each output of `sims` ([`panel_sims`], every simulation with the same outputs), in
+/// their order: the samples moved, the times copied only for the outputs before the last.
+fn outputs_of(sims: Vec<(Vec<f64>, Vec<Vec<f64>>)>) -> Vec<Sims> {
+    let n = sims.first().map_or(0, |(_, ys)| ys.len());
+    let mut out: Vec<Sims> = (0..n).map(|_| Vec::with_capacity(sims.len())).collect();
+    for (t, ys) in sims {
+        let last = ys.len().saturating_sub(1);
+        let mut t = Some(t);
+        for (i, y) in ys.into_iter().enumerate() {
+            let ti = if i == last { t.take() } else { t.clone() };
+            out[i].push((ti.unwrap_or_default(), y));
+        }
+    }
+    out
 }
 
 /// Output axis of the cross panel: symmetric about 0, the finite samples' largest |y|
@@ -215,13 +227,24 @@ fn main_sims(
     long_s: Option<f64>,
 ) -> (Sims, Sims, Sims) {
     use verify::StepOutput::{Cross, Main};
+    let poles: Vec<Vec<verify::Pole>> = traces
+        .iter()
+        .map(|t| verify::closed_loop_poles(t.rs))
+        .collect();
     match (long_s, transient_horizon_s(settling)) {
         (Some(long), Some(h)) => {
             let (top, sims) = rayon::join(
-                || panel_sims(traces, h.min(long), &[Main, Cross]),
-                || panel_sims(traces, long, &[Main]),
+                || panel_sims(traces, &poles, h.min(long), &[Main, Cross]),
+                || panel_sims(traces, &poles, long, &[Main]),
             );
-            (output_of(&sims, 0), output_of(&top, 0), output_of(&top, 1))
+            let mut top = outputs_of(top).into_iter();
+            let (main_top, cross) = (top.next(), top.next());
+            let sims = outputs_of(sims).into_iter().next();
+            (
+                sims.unwrap_or_default(),
+                main_top.unwrap_or_default(),
+                cross.unwrap_or_default(),
+            )
         }
         _ => {
             let sims: Vec<(Vec<f64>, Vec<f64>)> = traces
@@ -236,7 +259,10 @@ fn main_sims(
                 .max(1e-6);
             let top = up_to(&sims, t_end);
             let t_top = transient_horizon_s(settling).map_or(t_end, |h| h.min(t_end));
-            let cross = output_of(&panel_sims(traces, t_top, &[Cross]), 0);
+            let cross = outputs_of(panel_sims(traces, &poles, t_top, &[Cross]))
+                .into_iter()
+                .next()
+                .unwrap_or_default();
             (sims, top, cross)
         }
     }
