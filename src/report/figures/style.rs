@@ -113,19 +113,14 @@ pub(super) fn finite_runs(pts: Vec<(f64, f64)>) -> Vec<Vec<(f64, f64)>> {
     if !pts.is_empty() && pts.iter().all(|p| p.0.is_finite() && p.1.is_finite()) {
         return vec![pts];
     }
-    let mut runs = Vec::new();
-    let mut cur = Vec::new();
-    for p in pts {
-        if p.0.is_finite() && p.1.is_finite() {
-            cur.push(p);
-        } else if !cur.is_empty() {
-            runs.push(std::mem::take(&mut cur));
-        }
-    }
-    if !cur.is_empty() {
-        runs.push(cur);
-    }
-    runs
+    finite_spans(&pts).into_iter().map(<[_]>::to_vec).collect()
+}
+
+/// The runs of [`finite_runs`] as slices of `pts`.
+fn finite_spans(pts: &[(f64, f64)]) -> Vec<&[(f64, f64)]> {
+    pts.split(|p| !(p.0.is_finite() && p.1.is_finite()))
+        .filter(|run| !run.is_empty())
+        .collect()
 }
 
 /// The plotting area of `chart` (its own coordinates stripped) and `run` mapped once to
@@ -243,8 +238,8 @@ where
     Y: Ranged<ValueType = f64>,
 {
     let style = solid(c, px(2));
-    for run in finite_runs(pts) {
-        draw_simplified(chart, &run, style, dash.pattern(), true)?;
+    for run in finite_spans(&pts) {
+        draw_simplified(chart, run, style, dash.pattern(), true)?;
     }
     Ok(())
 }
@@ -301,8 +296,8 @@ where
     if role.marker().is_none() {
         return Ok(());
     }
-    for run in finite_runs(pts.to_vec()) {
-        let (area, points) = area_points(chart, &run);
+    for run in finite_spans(pts) {
+        let (area, points) = area_points(chart, run);
         markers_along(&area, &points, role)?;
     }
     Ok(())
@@ -376,8 +371,8 @@ where
     Y: Ranged<ValueType = f64>,
 {
     let style = solid(role.color(), px(2));
-    let runs: Vec<AreaPoints> = finite_runs(pts)
-        .iter()
+    let runs: Vec<AreaPoints> = finite_spans(&pts)
+        .into_iter()
         .map(|run| area_points(chart, run))
         .collect();
     for (area, points) in &runs {
