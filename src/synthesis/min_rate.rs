@@ -469,6 +469,7 @@ mod tests {
             compensator: None,
             tolerances: None,
             sampling: None,
+            electronics: None,
         };
         spec.requirements
             .set_limit(Requirement::BandwidthHz, Some(60.0));

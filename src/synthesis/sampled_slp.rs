@@ -87,13 +87,13 @@ fn lp_step(
     let mut a = Triplets::zeros(m + m + 2 * n, n + m);
     let mut b = Vec::with_capacity(2 * m + 2 * n);
     let mut q = vec![0.0; n + m];
-    for j in 0..n {
-        q[j] = (grad[j].objective - f.objective) / DIFF_STEP / norm;
+    for (qj, gj) in q.iter_mut().zip(grad) {
+        *qj = (gj.objective - f.objective) / DIFF_STEP / norm;
     }
     // −(∇g·d) − t <= g
     for i in 0..m {
-        for j in 0..n {
-            let dg = (grad[j].g[i] - f.g[i]) / DIFF_STEP;
+        for (j, gj) in grad.iter().enumerate() {
+            let dg = (gj.g[i] - f.g[i]) / DIFF_STEP;
             a.rows.push(i);
             a.cols.push(j);
             a.vals.push(-dg);
