@@ -15,14 +15,10 @@ use std::fmt::Write as _;
 pub(crate) fn figures_of(
     design: &DesignFile,
     m: &Metrics,
-) -> Option<Result<(Electronics, ElectronicsFigures), String>> {
+) -> Option<Result<(Electronics, ElectronicsFigures), crate::model::lti::LtiError>> {
     let e = design.electronics?;
     let rs = RateSensor::new(design.gyro.clone(), design.controller.clone());
-    Some(
-        electronics_figures(&e, &rs, m)
-            .map(|f| (e, f))
-            .map_err(|x| x.to_string()),
-    )
+    Some(electronics_figures(&e, &rs, m).map(|f| (e, f)))
 }
 
 /// (what, value with its unit) rows, inputs first.

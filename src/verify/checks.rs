@@ -139,24 +139,37 @@ fn check_one(ctx: &Context, r: Requirement, limit: f64) -> Check {
     }
 }
 
-/// The electronics figures of the loop (None: no `electronics:`, or a sampled loop that
-/// cannot be built), and why not.
-fn electronics_of(ctx: &Context) -> Result<verify::electronics::ElectronicsFigures, String> {
-    let e = ctx
-        .req
-        .electronics
-        .as_ref()
-        .ok_or_else(|| "no `electronics:` to judge it with".to_string())?;
-    verify::electronics::electronics_figures(e, ctx.rs, ctx.m).map_err(|e| e.to_string())
+/// Why an electronics requirement has no figure.
+#[derive(Debug, Clone, PartialEq)]
+enum NotJudged {
+    NoBlock,
+    NoNoise,
+    NoTorqueLimit,
+    /// The sampled loop cannot be built.
+    Loop(crate::model::lti::LtiError),
+}
+
+impl std::fmt::Display for NotJudged {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::NoBlock => f.write_str("no `electronics:` to judge it with"),
+            Self::NoNoise => f.write_str("no noise source and band in `electronics:`"),
+            Self::NoTorqueLimit => f.write_str("no torque limit in `electronics:`"),
+            Self::Loop(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+/// The electronics figures of the loop, or why there are none.
+fn electronics_of(ctx: &Context) -> Result<verify::electronics::ElectronicsFigures, NotJudged> {
+    let e = ctx.req.electronics.as_ref().ok_or(NotJudged::NoBlock)?;
+    verify::electronics::electronics_figures(e, ctx.rs, ctx.m).map_err(NotJudged::Loop)
 }
 
 /// The rms rate noise over the noise band (the loop's outputs, before any compensator);
 /// an unstable loop has no steady-state noise and never meets it.
 fn check_rate_noise(ctx: &Context, limit: f64) -> Check {
-    let noise = electronics_of(ctx).and_then(|f| {
-        f.noise
-            .ok_or_else(|| "no noise source and band in `electronics:`".to_string())
-    });
+    let noise = electronics_of(ctx).and_then(|f| f.noise.ok_or(NotJudged::NoNoise));
     let (value, note) = match noise {
         Ok(n) => {
             let adc = match n.adc_rad_per_rthz {
@@ -178,7 +191,7 @@ fn check_rate_noise(ctx: &Context, limit: f64) -> Check {
                 ),
             )
         }
-        Err(why) => (None, why),
+        Err(why) => (None, why.to_string()),
     };
     Check {
         requirement: Requirement::RateNoiseDpsRms,
@@ -191,16 +204,13 @@ fn check_rate_noise(ctx: &Context, limit: f64) -> Check {
 
 /// The largest measurable rate, torque limit / H (no dependence on the controller).
 fn check_rate_range(ctx: &Context, limit: f64) -> Check {
-    let t = electronics_of(ctx).and_then(|f| {
-        f.torquer
-            .ok_or_else(|| "no torque limit in `electronics:`".to_string())
-    });
+    let t = electronics_of(ctx).and_then(|f| f.torquer.ok_or(NotJudged::NoTorqueLimit));
     let (value, note) = match t {
         Ok(t) => (
             Some(t.max_rate_dps),
             format!("torque limit {} N·m over H", sig(t.torque_limit_nm)),
         ),
-        Err(why) => (None, why),
+        Err(why) => (None, why.to_string()),
     };
     Check {
         requirement: Requirement::RateRangeDps,
