@@ -445,9 +445,6 @@ fn report_doc_of_text(
     // the typed design and the generic value, from one load of the text
     let (design, doc) =
         crate::format::yaml::parse_design_and_value(file, text).map_err(RunError::Input)?;
-    if design.sampling.is_some() {
-        crate::format::yaml::check_sampled_design(file, text, &design).map_err(RunError::Input)?;
-    }
     design_report_doc_of(file, &design, &doc, opts)
 }
 
@@ -466,12 +463,6 @@ fn design_report_doc_of(
         report::ReportError::Sampled(e) => {
             RunError::Input(crate::verify::sampled::unbuildable(file, &e))
         }
-        report::ReportError::NotSampled(n) => RunError::Input(crate::spec::InputError {
-            file: file.to_string(),
-            field: Some(n.field().to_string()),
-            line: None,
-            message: n.to_string(),
-        }),
         m @ report::ReportError::Figure(_) => RunError::Output {
             path: file.to_string(),
             error: std::io::Error::other(m),

@@ -424,8 +424,11 @@ fn matlab_script_has_the_sampled_loop_to_full_precision() {
     }
 }
 
+/// A compensator, which the scripts do not rebuild, is refused by the exports of a
+/// sampled design (file and field named, nothing written) while `verify` judges it; a
+/// band cross error is exported.
 #[test]
-fn what_the_sampled_verifier_refuses_is_not_exported() {
+fn a_compensator_is_not_exported_on_a_sampled_loop() {
     let dir = tempfile::tempdir().unwrap();
     let samp = "  rate_hz: 4000\n  delay_samples: 1\n";
     let comp = std::fs::read_to_string(root("results/mg4_comp/design.yaml")).unwrap();
@@ -433,34 +436,32 @@ fn what_the_sampled_verifier_refuses_is_not_exported() {
         "{}requirements:\n  cross_error_pct: 5\n  cross_error_band_hz: [1, 20]\n",
         catalog_text()
     );
-    for (name, text, field) in [
-        ("comp.yaml", comp.as_str(), "compensator"),
-        (
-            "band.yaml",
-            band.as_str(),
-            "requirements.cross_error_band_hz",
-        ),
-    ] {
-        let p = with_sampling(dir.path(), name, text, samp);
-        let d = p.to_str().unwrap();
-        // verify refuses it on the same field
-        let v = run(&["verify", d]);
-        assert_eq!(v.status.code(), Some(1), "{name}: verify");
-        assert!(String::from_utf8_lossy(&v.stderr).contains(field));
-        for to in ["python-control", "matlab"] {
-            let out = dir.path().join(format!("{name}.{to}"));
-            let o = run(&["export", d, "--to", to, "--out", out.to_str().unwrap()]);
-            let err = String::from_utf8_lossy(&o.stderr);
-            assert_eq!(o.status.code(), Some(1), "{name} {to}: {err}");
-            assert!(
-                err.contains(name) && err.contains(field),
-                "{name} {to}: {err}"
-            );
-            assert!(err.contains("sampled loop"), "{name} {to}: {err}");
-            assert!(!out.exists(), "{name} {to}: a file was written");
-            let o = run(&["export", d, "--to", to]);
-            assert_eq!(o.status.code(), Some(1));
-            assert!(o.stdout.is_empty(), "{name} {to}: output on stdout");
-        }
+    let p = with_sampling(dir.path(), "comp.yaml", &comp, samp);
+    let d = p.to_str().unwrap();
+    let v = run(&["verify", d]);
+    assert!(matches!(v.status.code(), Some(0 | 2)), "verify");
+    for to in ["python-control", "matlab"] {
+        let out = dir.path().join(format!("comp.{to}"));
+        let o = run(&["export", d, "--to", to, "--out", out.to_str().unwrap()]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(1), "{to}: {err}");
+        assert!(
+            err.contains("comp.yaml") && err.contains("compensator"),
+            "{to}: {err}"
+        );
+        assert!(err.contains("sampled loop"), "{to}: {err}");
+        assert!(!out.exists(), "{to}: a file was written");
+        let o = run(&["export", d, "--to", to]);
+        assert_eq!(o.status.code(), Some(1));
+        assert!(o.stdout.is_empty(), "{to}: output on stdout");
+    }
+    let p = with_sampling(dir.path(), "band.yaml", &band, samp);
+    let d = p.to_str().unwrap();
+    for to in ["python-control", "matlab"] {
+        let out = dir.path().join(format!("band.{to}"));
+        let o = run(&["export", d, "--to", to, "--out", out.to_str().unwrap()]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(0), "{to}: {err}");
+        assert!(out.exists(), "{to}");
     }
 }

@@ -324,64 +324,80 @@ fn sampled_figure_ends_at_nyquist_and_rasterises() {
     let _ = std::fs::remove_dir_all(analog);
 }
 
-/// What the sampled verifier does not verify is refused by `verify` and `report` alike:
-/// the same message naming the file, line and field, exit 1, and no report written.
+/// A compensator, a band cross error and any settling band are judged on the sampled
+/// loop by `verify` and `report` alike (the same checks, the same exit code); a band
+/// whose top is not below Nyquist is refused by both, naming the file, line and field,
+/// exit 1, nothing written, and by `verify --rate-hz` on the option.
 #[test]
-fn verify_and_report_refuse_alike() {
-    let d = tmp("refuse");
+fn verify_and_report_judge_alike() {
+    let d = tmp("judge");
     let cases = [
         (
             "comp",
-            "compensator:\n  num: [0.0, 1.0e-3]\n  den: [1.0e-3, 1.0]\nsampling:\n  rate_hz: 20000\n",
-            "compensator",
-            4,
+            "compensator:\n  num: [0.0, 1.0e-3]\n  den: [1.0e-3, 1.0]\nrequirements:\n  cross_error_pct: 5.0\nsampling:\n  rate_hz: 20000\n",
+            "cross_error_pct",
         ),
         (
             "band",
             "requirements:\n  cross_error_band_hz: [1.0, 10.0]\n  cross_error_pct: 5.0\nsampling:\n  rate_hz: 20000\n",
-            "requirements.cross_error_band_hz",
-            5,
+            "cross_error_pct",
         ),
         (
             "settle",
             "requirements:\n  settling_time_s: 0.5\n  settling_band_pct: 5.0\nsampling:\n  rate_hz: 20000\n",
-            "requirements.settling_band_pct",
-            6,
+            "settling_time_s",
         ),
     ];
-    for (tag, extra, field, line) in cases {
+    for (tag, extra, key) in cases {
         let f = d.join(format!("{tag}.yaml"));
         std::fs::write(&f, format!("{MG4_DESIGN}{extra}")).unwrap();
-        let v = run(&["verify", s(&f)]);
+        let v = run(&["verify", s(&f), "--json"]);
         let out = d.join(format!("out_{tag}"));
         let r = run(&["report", s(&f), "--out", s(&out)]);
-        assert_eq!(v.status.code(), Some(1), "{tag}: {}", stderr(&v));
-        assert_eq!(r.status.code(), Some(1), "{tag}: {}", stderr(&r));
-        let want = format!("{}:{line}: field `{field}`: ", f.display());
-        assert!(stderr(&v).contains(&want), "{tag}: {}", stderr(&v));
-        assert!(
-            stderr(&v).contains("not yet verified on a sampled loop"),
-            "{tag}: {}",
-            stderr(&v)
-        );
-        assert_eq!(stderr(&v), stderr(&r), "{tag}");
-        assert!(r.stdout.is_empty(), "{tag}");
-        assert!(!out.exists(), "{tag}: the report wrote {}", out.display());
-        // without `sampling:` the analog loop is judged; `--rate-hz` samples it and
-        // refuses it the same way
-        let plain = extra.replace("sampling:\n  rate_hz: 20000\n", "");
-        let f = d.join(format!("{tag}_analog.yaml"));
-        std::fs::write(&f, format!("{MG4_DESIGN}{plain}")).unwrap();
-        let a = run(&["verify", s(&f)]);
-        assert!(
-            matches!(a.status.code(), Some(0 | 2)),
-            "{tag}: {}",
-            stderr(&a)
-        );
-        let v = run(&["verify", s(&f), "--rate-hz", "20000"]);
-        assert_eq!(v.status.code(), Some(1), "{tag}: {}", stderr(&v));
-        let want = format!("{}:{line}: field `{field}`: ", f.display());
-        assert!(stderr(&v).contains(&want), "{tag}: {}", stderr(&v));
+        let code = v.status.code();
+        assert!(matches!(code, Some(0 | 2)), "{tag}: {}", stderr(&v));
+        assert_eq!(r.status.code(), code, "{tag}: {}", stderr(&r));
+        let j: serde_json::Value = serde_json::from_slice(&v.stdout).unwrap();
+        let check = j["checks"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|c| c["requirement"] == key)
+            .unwrap_or_else(|| panic!("{tag}: no {key} check"))
+            .clone();
+        let value = check["value"].as_f64().unwrap();
+        assert!(value.is_finite() && value > 0.0, "{tag}: {check}");
+        let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+        assert!(md.contains(key), "{tag}: the report has no {key}");
     }
+    // the band's top at or above Nyquist (20 kHz: 10 kHz)
+    let band = "requirements:\n  cross_error_band_hz: [1.0, 12000.0]\n  cross_error_pct: 5.0\n";
+    let f = d.join("nyquist.yaml");
+    std::fs::write(
+        &f,
+        format!("{MG4_DESIGN}{band}sampling:\n  rate_hz: 20000\n"),
+    )
+    .unwrap();
+    let v = run(&["verify", s(&f)]);
+    let out = d.join("out_nyquist");
+    let r = run(&["report", s(&f), "--out", s(&out)]);
+    assert_eq!(v.status.code(), Some(1), "{}", stderr(&v));
+    assert_eq!(r.status.code(), Some(1), "{}", stderr(&r));
+    let want = format!(
+        "{}:6: field `requirements.cross_error_band_hz`: ",
+        f.display()
+    );
+    assert!(stderr(&v).contains(&want), "{}", stderr(&v));
+    assert!(stderr(&v).contains("Nyquist"), "{}", stderr(&v));
+    assert_eq!(stderr(&v), stderr(&r));
+    assert!(!out.exists());
+    let f = d.join("nyquist_analog.yaml");
+    std::fs::write(&f, format!("{MG4_DESIGN}{band}")).unwrap();
+    let a = run(&["verify", s(&f)]);
+    assert!(matches!(a.status.code(), Some(0 | 2)), "{}", stderr(&a));
+    let v = run(&["verify", s(&f), "--rate-hz", "20000"]);
+    assert_eq!(v.status.code(), Some(1), "{}", stderr(&v));
+    assert!(stderr(&v).contains("--rate-hz"), "{}", stderr(&v));
+    assert!(stderr(&v).contains("cross_error_band_hz"), "{}", stderr(&v));
     let _ = std::fs::remove_dir_all(d);
 }

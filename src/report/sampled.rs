@@ -84,12 +84,34 @@ pub fn controller_z_text(sm: &SampledMetrics) -> String {
     )
 }
 
+/// "compensator_z: num [..], den [..] (descending powers of z), on the measured-rate
+/// samples": the compensator's C(z) exactly, when the design has one.
+pub fn compensator_z_text(sm: &SampledMetrics) -> Option<String> {
+    let (n, d) = sm.compensator_z.as_ref()?;
+    let fmt = |v: &[f64]| {
+        v.iter()
+            .map(|x| format!("{x:e}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    Some(format!(
+        "compensator_z: num [{}], den [{}] (descending powers of z, {}), on the measured-rate \
+         samples: x_c = x + C·y, y_c = y - C·x",
+        fmt(n),
+        fmt(d),
+        sm.sampling.discretization.name()
+    ))
+}
+
 /// The text report: the sampling, C(z), the verdict, then the analog report's sections on
 /// the sampled figures.
 pub fn sampled_verify_text(design: &DesignFile, sm: &SampledMetrics, checks: &[Check]) -> String {
     let mut o = String::new();
     let _ = writeln!(o, "{}", stability_line(sm));
     let _ = writeln!(o, "{}", controller_z_text(sm));
+    if let Some(t) = compensator_z_text(sm) {
+        let _ = writeln!(o, "{t}");
+    }
     let _ = writeln!(
         o,
         "(the figures below are of the sampled loop, on the unit circle up to Nyquist, {} Hz; \
@@ -120,11 +142,12 @@ fn zpole_json(p: &ZPole) -> Value {
 }
 
 /// The analog `verify --json` with the sampled figures under the same keys, and
-/// `sampling`, `controller_z`, `z_poles`, `unstable_modes` and `stability` added.
+/// `sampling`, `controller_z`, `z_poles`, `unstable_modes` and `stability` added (and
+/// `compensator_z`, the compensator's C(z), with a compensator).
 pub fn sampled_verify_json(design: &DesignFile, sm: &SampledMetrics, checks: &[Check]) -> Value {
     let mut v = super::verify_json(design, &sm.metrics, checks);
     let s = &sm.sampling;
-    v["metrics"]["bandwidth_above_range"] = json!(sm.metrics.loop_channels.bandwidth_hz.is_none());
+    v["metrics"]["bandwidth_above_range"] = json!(sm.metrics.outputs().bandwidth_hz.is_none());
     v["sampling"] = sampling_json(s);
     v["controller_z"] = json!({
         "num": sm.controller_z_num.iter().map(|&x| num(x)).collect::<Vec<_>>(),
@@ -132,6 +155,13 @@ pub fn sampled_verify_json(design: &DesignFile, sm: &SampledMetrics, checks: &[C
         "rate_hz": num(s.rate_hz),
         "delay_samples": s.delay_samples,
     });
+    if let Some((n, d)) = &sm.compensator_z {
+        v["compensator_z"] = json!({
+            "num": n.iter().map(|&x| num(x)).collect::<Vec<_>>(),
+            "den": d.iter().map(|&x| num(x)).collect::<Vec<_>>(),
+            "rate_hz": num(s.rate_hz),
+        });
+    }
     v["z_poles"] = Value::Array(sm.z_poles.iter().map(zpole_json).collect());
     v["unstable_modes"] = Value::Array(sm.unstable_modes.iter().map(zpole_json).collect());
     v["stability"] = json!(stability_line(sm));

@@ -53,8 +53,8 @@ pub(crate) fn catalog_of(design: &DesignFile) -> Option<Verified> {
 }
 
 /// A design's sampled loop as `verify` judges it: the sampled verification
-/// ([`verify::sampled::verify_sampled`]) and its checks ([`checks::check`], no
-/// compensator), and the analog loop's loop-at-a-time margins (drawn beside it).
+/// ([`verify::sampled::verify_sampled_with`], its compensator in z if any) and its checks
+/// ([`checks::check`]), and the analog loop's loop-at-a-time margins (drawn beside it).
 pub(crate) struct SampledVerified {
     pub(crate) v: Verified,
     pub(crate) sm: verify::sampled::SampledMetrics,
@@ -65,19 +65,20 @@ pub(crate) struct SampledVerified {
 pub(crate) fn verified_sampled(
     gyro: &Gyro,
     controller: Controller,
+    comp: Option<&Compensator>,
     req: &Requirements,
     s: Sampling,
 ) -> Result<SampledVerified, LtiError> {
     let rs = RateSensor::new(gyro.clone(), controller);
     let cross_hz = crate::spec::cross_report_freqs(req);
-    let sm = verify::sampled::verify_sampled(&rs, s, &cross_hz)?;
+    let sm = verify::sampled::verify_sampled_with(&rs, s, comp, &cross_hz)?;
     let sampled_loop = verify::sampled::SampledLoop::new(&rs, s)?;
-    let chk = checks::check(req, &rs, None, &sm.metrics);
+    let chk = checks::check(req, &rs, comp, &sm.metrics);
     let analog_margins = verify::loop_at_a_time_margins(&rs);
     Ok(SampledVerified {
         v: Verified {
             rs,
-            comp: None,
+            comp: comp.cloned(),
             req: req.clone(),
             m: sm.metrics.clone(),
             chk,
@@ -95,7 +96,7 @@ pub(crate) fn catalog_of_sampled(design: &DesignFile, s: Sampling) -> Option<Ver
         .filter(|e| e.gyro == design.gyro)
         .and_then(|e| {
             let req = requirements_or_default(design);
-            verified_sampled(&e.gyro, e.lp.into(), &req, s)
+            verified_sampled(&e.gyro, e.lp.into(), None, &req, s)
                 .ok()
                 .map(|x| x.v)
         })

@@ -243,7 +243,7 @@ pub fn verify_json(design: &DesignFile, m: &Metrics, checks: &[Check]) -> Value 
         .as_ref()
         .and_then(|r| r.cross_error_band_hz)
     {
-        let (f, v) = verify::worst_cross_error_pct(&rs, comp, band);
+        let (f, v) = checks::band_cross_error_of(&rs, comp, m, band);
         metrics["cross_error_band"] = json!({
             "band_hz": [num(band[0]), num(band[1])],
             "worst_pct": num(v),

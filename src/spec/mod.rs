@@ -357,6 +357,22 @@ impl std::fmt::Display for InputError {
 
 impl std::error::Error for InputError {}
 
+/// The band cross error of `req` on the loop sampled as `s` is taken on the unit circle:
+/// the band's top (`requirements.cross_error_band_hz`) must lie below Nyquist.
+pub fn check_band_below_nyquist(
+    req: &Requirements,
+    s: &sampling::Sampling,
+) -> Result<(), sampling::SamplingError> {
+    match req.cross_error_band_hz {
+        Some([_, top]) if top >= s.nyquist_hz() => Err(sampling::SamplingError::NyquistBelow {
+            rate_hz: s.rate_hz,
+            what: "the top of the cross-error band (requirements.cross_error_band_hz)",
+            freq_hz: top,
+        }),
+        _ => Ok(()),
+    }
+}
+
 /// Cross-error frequencies the report gives: 20 Hz and the requirement's.
 pub fn cross_report_freqs(req: &Requirements) -> Vec<f64> {
     let mut v = vec![DEFAULT_CROSS_ERROR_AT_HZ];

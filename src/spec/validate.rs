@@ -638,6 +638,7 @@ impl Spec {
             let bw = self.requirements.limit(Requirement::BandwidthHz);
             let freqs = super::cross_report_freqs(&self.requirements);
             s.validate("sampling", bw, &freqs)?;
+            band_below_nyquist(&self.requirements, s)?;
         }
         super::electronics::validate(
             self.electronics.as_ref(),
@@ -646,6 +647,14 @@ impl Spec {
         )?;
         Ok(())
     }
+}
+
+/// [`super::check_band_below_nyquist`] as a [`SpecError`] on the band's field.
+fn band_below_nyquist(req: &Requirements, s: &super::sampling::Sampling) -> Result<(), SpecError> {
+    super::check_band_below_nyquist(req, s).map_err(|e| SpecError {
+        field: "requirements.cross_error_band_hz".to_string(),
+        rule: RuleError::Sampling(e),
+    })
 }
 
 impl DesignFile {
@@ -665,6 +674,7 @@ impl DesignFile {
             let req = self.requirements.clone().unwrap_or_default();
             let bw = req.limit(Requirement::BandwidthHz);
             s.validate("sampling", bw, &super::cross_report_freqs(&req))?;
+            band_below_nyquist(&req, s)?;
         }
         super::electronics::validate(
             self.electronics.as_ref(),

@@ -52,7 +52,40 @@ pub fn cross_error_at(rs: &RateSensor, comp: Option<&Compensator>, m: &Metrics, 
         .iter()
         .find(|(f, _)| *f == f_hz)
         .map(|&(_, v)| v)
-        .unwrap_or_else(|| 100.0 * verify::outputs_hz(rs, comp, f_hz).1.norm())
+        .unwrap_or_else(|| 100.0 * outputs_of(rs, comp, m, f_hz).1.norm())
+}
+
+/// The outputs (main, cross) at `f_hz` of the loop `m` is of: the sampled loop's when `m`
+/// has a sampling (NaN where that loop cannot be built, which `m` shows it can).
+fn outputs_of(
+    rs: &RateSensor,
+    comp: Option<&Compensator>,
+    m: &Metrics,
+    f_hz: f64,
+) -> (num_complex::Complex64, num_complex::Complex64) {
+    match m.sampling {
+        None => verify::outputs_hz(rs, comp, f_hz),
+        Some(s) => verify::sampled::outputs_hz(rs, s, comp, f_hz).unwrap_or_else(|_| {
+            let nan = num_complex::Complex64::new(f64::NAN, f64::NAN);
+            (nan, nan)
+        }),
+    }
+}
+
+/// The worst cross error over `band` Hz of the loop `m` is of, percent, and where:
+/// (Hz, percent), on the unit circle when `m` has a sampling.
+pub fn band_cross_error_of(
+    rs: &RateSensor,
+    comp: Option<&Compensator>,
+    m: &Metrics,
+    band: [f64; 2],
+) -> (f64, f64) {
+    match m.sampling {
+        None => verify::worst_cross_error_pct(rs, comp, band),
+        Some(s) => {
+            verify::sampled::worst_cross_error_pct(rs, s, comp, band).unwrap_or((band[1], f64::NAN))
+        }
+    }
 }
 
 /// Bandwidth of the outputs as checked: (value, above_range). `above_range` is true when
@@ -66,7 +99,7 @@ pub fn bandwidth_value(
         Some(b) => (Some(b), false),
         None => {
             let top = m.freq_range_hz[1];
-            let main_top = verify::outputs_hz(rs, comp, top).0.norm();
+            let main_top = outputs_of(rs, comp, m, top).0.norm();
             if main_top.is_finite() && main_top >= std::f64::consts::FRAC_1_SQRT_2 {
                 (Some(top), true)
             } else {
@@ -334,7 +367,7 @@ fn check_cross_error(ctx: &Context, limit: f64) -> Check {
     let (req, rs, comp, which) = (ctx.req, ctx.rs, ctx.comp, ctx.which);
     let (value, note) = match req.cross_error_band_hz {
         Some(band) => {
-            let (f, v) = verify::worst_cross_error_pct(rs, comp, band);
+            let (f, v) = band_cross_error_of(rs, comp, ctx.m, band);
             (
                 v,
                 format!(
@@ -389,12 +422,16 @@ fn check_overshoot(ctx: &Context, limit: f64) -> Check {
 fn check_settling_time(ctx: &Context, limit: f64) -> Check {
     let band = ctx.req.settling_band_pct;
     // The 2 % and 0.1 % times are the verified step's own (analog or sampled); another
-    // band from the exact modes of the analog loop.
+    // band from the exact modes of the analog loop, or the samples of the sampled one.
     let step = &ctx.m.outputs().step;
     let v = if band == 2.0 {
         step.settling_time_s
     } else if band == 0.1 {
         step.settling_time_0p1_pct_s
+    } else if let Some(s) = ctx.m.sampling {
+        verify::sampled::settling_time_s(ctx.rs, s, ctx.comp, band)
+            .ok()
+            .flatten()
     } else {
         super::step::settling_time_s(ctx.rs, ctx.comp, band)
     };

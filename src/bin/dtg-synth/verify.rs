@@ -51,6 +51,12 @@ fn sampling_of_args(
     let freqs = dtg_synth::spec::cross_report_freqs(req);
     s.check(req.limit(Requirement::BandwidthHz), &freqs)
         .map_err(|(key, e)| err(&format!("--{}", key.replace('_', "-")), e.to_string()))?;
+    dtg_synth::spec::check_band_below_nyquist(req, &s).map_err(|e| {
+        err(
+            "--rate-hz (with requirements.cross_error_band_hz)",
+            e.to_string(),
+        )
+    })?;
     if let Some(e) = electronics {
         // The file's noise band, at the rate asked for.
         e.check(req, Some(&s))
@@ -63,7 +69,7 @@ pub(crate) fn run_verify(file: &Path, json: bool, sampling_args: &SamplingArgs) 
     let name = file.display().to_string();
     // A spec given to `verify` is said to be one (`yaml::parse_design`).
     let read = yaml::read_text(file).and_then(|t| Ok((yaml::parse_design(&name, &t)?, t)));
-    let (design, text) = match read {
+    let (design, _text) = match read {
         Ok(d) => d,
         Err(e) => return input_error(&e),
     };
@@ -74,9 +80,6 @@ pub(crate) fn run_verify(file: &Path, json: bool, sampling_args: &SamplingArgs) 
         Err(e) => return input_error(&e),
     };
     if let Some(s) = sampling {
-        if let Err(e) = yaml::check_sampled_design(&name, &text, &design) {
-            return input_error(&e);
-        }
         return run_verify_sampled(&name, design, s, json);
     }
     let d2 = design.clone();
@@ -112,15 +115,16 @@ fn print_result(result: Result<(String, bool), InputError>) -> ExitCode {
     }
 }
 
-/// The sampled loop's verification (the design passed `yaml::check_sampled_design`).
+/// The sampled loop's verification, with the design's compensator in z if it has one.
 fn run_verify_sampled(name: &str, design: DesignFile, s: Sampling, json: bool) -> ExitCode {
     let req = requirements_of(&design);
     let result = guarded(name, move || {
         let rs = dtg_synth::model::RateSensor::new(design.gyro.clone(), design.controller.clone());
         let freqs = dtg_synth::spec::cross_report_freqs(&req);
-        let sm = verify::sampled::verify_sampled(&rs, s, &freqs);
+        let comp = design.compensator.as_ref();
+        let sm = verify::sampled::verify_sampled_with(&rs, s, comp, &freqs);
         sm.map(|sm| {
-            let chk = checks::check(&req, &rs, None, &sm.metrics);
+            let chk = checks::check(&req, &rs, comp, &sm.metrics);
             let text = if json {
                 let v = report::sampled::sampled_verify_json(&design, &sm, &chk);
                 let mut t = serde_json::to_string_pretty(&v).expect("JSON without NaN");

@@ -23,8 +23,8 @@ pub struct SampledExport {
 /// Why a design has no script of its sampled loop.
 #[derive(Debug, Clone, PartialEq)]
 pub enum ExportError {
-    /// Something the sampled verifier does not verify: the design file's field and what
-    /// it holds.
+    /// Something the scripts of the sampled loop do not rebuild (a compensator): the
+    /// design file's field and what it holds.
     NotSampled {
         field: &'static str,
         what: &'static str,
@@ -48,9 +48,9 @@ impl std::fmt::Display for ExportError {
         match self {
             Self::NotSampled { what, .. } => write!(
                 f,
-                "{what} is not yet verified on a sampled loop, so there is no script of this \
-                 design's sampled loop (remove it, or remove `sampling:` to export the analog \
-                 loop)"
+                "{what} is not yet in the scripts of a sampled loop, so there is no script of \
+                 this design's sampled loop (remove it, or remove `sampling:` to export the \
+                 analog loop; `dtg-synth verify` judges the sampled loop with it)"
             ),
             Self::Discretization(m) => write!(f, "the sampled loop cannot be built: {m}"),
         }
@@ -59,11 +59,10 @@ impl std::fmt::Display for ExportError {
 
 impl std::error::Error for ExportError {}
 
-/// The first thing of `design` its sampled loop is not verified for
-/// ([`crate::verify::sampled::not_sampled`], the rule `verify` and `report` apply).
+/// What of `design` the scripts of its sampled loop do not rebuild: its compensator
+/// (their cross error would be the loop's, not the compensated outputs' `verify` gives).
 fn not_sampled(design: &DesignFile) -> Option<ExportError> {
-    let req = design.requirements.clone().unwrap_or_default();
-    crate::verify::sampled::not_sampled(design.compensator.is_some(), &req).map(|n| {
+    crate::verify::sampled::not_sampled(design.compensator.is_some()).map(|n| {
         ExportError::NotSampled {
             field: n.field(),
             what: n.what(),

@@ -352,7 +352,7 @@ pub fn read_spec(path: &Path) -> Result<Spec, InputError> {
 
 /// Read a spec to synthesize ([`read_spec`]). A spec with `sampling:` is synthesized on
 /// its sampled loop; it is refused, naming the field and its line, when it asks for what
-/// the sampled verifier does not verify yet ([`crate::verify::sampled::not_sampled`]), for
+/// the sampled synthesis does not do yet ([`crate::verify::sampled::not_sampled`]), for
 /// a tolerance box (judged on the analog loop), or when its fixed loop has no map to z.
 pub fn read_spec_to_synthesize(path: &Path) -> Result<Spec, InputError> {
     let text = read_text(path)?;
@@ -366,9 +366,7 @@ pub fn read_spec_to_synthesize(path: &Path) -> Result<Spec, InputError> {
         let path: Vec<String> = field.split('.').map(str::to_string).collect();
         Err(ctx.at(&path, why))
     };
-    if let Some(n) =
-        crate::verify::sampled::not_sampled(spec.compensator.is_some(), &spec.requirements)
-    {
+    if let Some(n) = crate::verify::sampled::not_sampled(spec.compensator.is_some()) {
         return refuse(n.field(), n.to_string());
     }
     if spec.tolerances.is_some() {
@@ -387,22 +385,6 @@ pub fn read_spec_to_synthesize(path: &Path) -> Result<Spec, InputError> {
         }
     }
     Ok(spec)
-}
-
-/// A design file (`design`, parsed from `text`) to be judged on its sampled loop: refused
-/// when it carries what the sampled verifier does not verify yet
-/// ([`crate::verify::sampled::not_sampled`]), the error naming the field and its line.
-/// `verify` and `report` of a sampled design both call it before anything is computed.
-pub fn check_sampled_design(file: &str, text: &str, design: &DesignFile) -> Result<(), InputError> {
-    let req = design.requirements.clone().unwrap_or_default();
-    match crate::verify::sampled::not_sampled(design.compensator.is_some(), &req) {
-        None => Ok(()),
-        Some(n) => {
-            let ctx = Ctx::new(file, limits::strip_bom(text));
-            let path: Vec<String> = n.field().split('.').map(str::to_string).collect();
-            Err(ctx.at(&path, n.to_string()))
-        }
-    }
 }
 
 /// Read a gyro from a YAML file (`dtg-synth init --gyro-file`): the inline gyro table

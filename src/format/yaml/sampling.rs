@@ -57,12 +57,12 @@ pub(super) fn sampling(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Sampling> {
 
 /// Read a spec to be synthesized on sampled loops at rates of the caller's choosing
 /// (`dtg-synth min-rate`): refused, naming the field and its line, when it carries what
-/// the sampled loop is not judged for yet ([`crate::verify::sampled::not_sampled`]).
+/// the sampled synthesis does not do yet ([`crate::verify::sampled::not_sampled`]).
 pub fn read_spec_to_sample(path: &std::path::Path) -> Result<crate::spec::Spec, InputError> {
     let text = super::read_text(path)?;
     let file = path.display().to_string();
     let spec = super::parse_spec(&file, &text)?;
-    let not = crate::verify::sampled::not_sampled(spec.compensator.is_some(), &spec.requirements);
+    let not = crate::verify::sampled::not_sampled(spec.compensator.is_some());
     let refused = match not {
         Some(n) => Some((n.field(), n.to_string())),
         None if spec.tolerances.is_some() => Some((

@@ -55,8 +55,8 @@ impl SamplingAxes {
     }
 
     /// Every sampling checked against requirement combination `r` of `req_axes` (`req`):
-    /// the Nyquist frequency above its bandwidth and cross-error frequencies, and nothing
-    /// the sampled loop is not yet judged for.
+    /// the Nyquist frequency above its bandwidth, its cross-error frequencies and the top
+    /// of its cross-error band.
     pub(super) fn check_with(
         &self,
         ctx: &Ctx,
@@ -68,18 +68,21 @@ impl SamplingAxes {
             1 => String::new(),
             _ => describe_combo(&combo_at(req_axes, r)),
         };
-        if let Some(n) = crate::verify::sampled::not_sampled(false, req) {
-            let path: Vec<String> = n.field().split('.').map(str::to_string).collect();
-            return Err(ctx.at(&path, format!("with sampling: {n}")));
-        }
         let bw = req.limit(Requirement::BandwidthHz);
         let freqs = cross_report_freqs(req);
         for (k, s) in self.samplings.iter().enumerate() {
+            let combo = describe_combo(&combo_at(&self.axes, k));
+            let sep = if with.is_empty() { "" } else { ", " };
             if let Err((key, e)) = s.check(bw, &freqs) {
-                let combo = describe_combo(&combo_at(&self.axes, k));
                 let mut p = self.path.clone();
                 p.push(key.to_string());
-                let sep = if with.is_empty() { "" } else { ", " };
+                return Err(ctx.at(&p, format!("with {combo}{sep}{with}: {e}")));
+            }
+            if let Err(e) = crate::spec::check_band_below_nyquist(req, s) {
+                let p = [
+                    "requirements".to_string(),
+                    "cross_error_band_hz".to_string(),
+                ];
                 return Err(ctx.at(&p, format!("with {combo}{sep}{with}: {e}")));
             }
         }

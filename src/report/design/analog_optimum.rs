@@ -30,7 +30,7 @@ pub(crate) fn analog_optimum_blocks(x: &Ctx) -> Vec<Block> {
     let analog_c = x.design.controller.with_params(&values);
     let req = &x.v.req;
     let analog = verified(&x.design.gyro, analog_c.clone(), None, req);
-    let at_rate = verified_sampled(&x.design.gyro, analog_c.clone(), req, s);
+    let at_rate = verified_sampled(&x.design.gyro, analog_c.clone(), None, req, s);
     let mut b = vec![
         Block::Heading(2, "The analog optimum beside the sampled design".into()),
         Block::Para(format!(

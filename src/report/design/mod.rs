@@ -69,8 +69,6 @@ impl Default for ReportOptions {
 pub enum ReportError {
     /// A figure could not be drawn.
     Figure(FigureError),
-    /// The design has `sampling:` and carries what its sampled loop is not verified for.
-    NotSampled(crate::verify::sampled::NotSampled),
     /// The design's sampled loop cannot be built (its controller has no map to z).
     Sampled(crate::model::lti::LtiError),
 }
@@ -79,7 +77,6 @@ impl std::fmt::Display for ReportError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             Self::Figure(e) => e.fmt(f),
-            Self::NotSampled(n) => write!(f, "field `{}`: {n}", n.field()),
             Self::Sampled(e) => write!(f, "the sampled loop cannot be built: {e}"),
         }
     }
@@ -193,8 +190,8 @@ impl ReportDoc {
 }
 
 /// [`design_report`] before its files are made. The design and its catalog loop are
-/// verified in parallel; a design with `sampling:` on its sampled loop, as `verify` does
-/// (refused as `verify` refuses it: [`crate::verify::sampled::not_sampled`]).
+/// verified in parallel; a design with `sampling:` on its sampled loop (with its
+/// compensator in z, if any), as `verify` does.
 pub fn design_report_doc(
     design: &DesignFile,
     doc: &Value,
@@ -218,12 +215,16 @@ pub fn design_report_doc(
             (v, cat, None)
         }
         Some(s) => {
-            if let Some(n) = crate::verify::sampled::not_sampled(design.compensator.is_some(), &req)
-            {
-                return Err(ReportError::NotSampled(n));
-            }
             let (sv, cat) = rayon::join(
-                || verified_sampled(&design.gyro, design.controller.clone(), &req, s),
+                || {
+                    verified_sampled(
+                        &design.gyro,
+                        design.controller.clone(),
+                        design.compensator.as_ref(),
+                        &req,
+                        s,
+                    )
+                },
                 || catalog_of_sampled(design, s),
             );
             let sv = sv.map_err(ReportError::Sampled)?;

@@ -2,12 +2,14 @@
 //! on the sampled loop, with its z-poles and the modes that go unstable.
 
 use super::channels::{bandwidth_hz, peak, sigma_peak};
+use super::compensator::SampledCompensator;
 use super::margins::{loop_at_a_time, simultaneous};
+use super::outputs::compensated_channels;
 use super::poles::{closed_loop, s_poles, z_poles, ZPole};
 use super::sampled_loop::SampledLoop;
-use super::step::{step_metrics, step_samples};
+use super::step::{main_step, step_metrics};
 use crate::model::lti::LtiError;
-use crate::model::RateSensor;
+use crate::model::{Compensator, RateSensor};
 use crate::spec::sampling::Sampling;
 use crate::verify::channels::with_ends;
 use crate::verify::grid::{grid, search_range_rad_s};
@@ -33,6 +35,8 @@ pub struct SampledMetrics {
     /// C(z), descending powers of z (den monic), without the delay.
     pub controller_z_num: Vec<f64>,
     pub controller_z_den: Vec<f64>,
+    /// The compensator's C(z) (num, den: descending powers of z, den monic), if any.
+    pub compensator_z: Option<(Vec<f64>, Vec<f64>)>,
 }
 
 fn sens(l: Complex64) -> f64 {
@@ -52,7 +56,22 @@ pub fn verify_sampled(
     sampling: Sampling,
     cross_at_hz: &[f64],
 ) -> Result<SampledMetrics, LtiError> {
+    verify_sampled_with(rs, sampling, None, cross_at_hz)
+}
+
+/// [`verify_sampled`] with the decoupling compensator `compensator` (if any) on the measured-rate
+/// samples, mapped to z by the loop's discretization ([`SampledCompensator`]): the
+/// figures of the compensated outputs in `metrics.compensated`.
+pub fn verify_sampled_with(
+    rs: &RateSensor,
+    sampling: Sampling,
+    compensator: Option<&Compensator>,
+    cross_at_hz: &[f64],
+) -> Result<SampledMetrics, LtiError> {
     let l = SampledLoop::new(rs, sampling)?;
+    let sc = compensator
+        .map(|c| SampledCompensator::new(c, sampling.discretization, l.sample_period_s()))
+        .transpose()?;
     let ts = l.sample_period_s();
     let cl = closed_loop(&l)?;
     let zp = z_poles(&cl, ts);
@@ -75,14 +94,14 @@ pub fn verify_sampled(
     } else {
         (dc.norm(), 0.0)
     };
-    let step = if stable {
-        let decay = poles.iter().map(|p| -p.re).fold(f64::INFINITY, f64::min);
-        let t_end = (10.0 / decay).min(MAX_STEP_SAMPLES as f64 * ts);
-        let count = (t_end / ts).ceil() as usize + 1;
-        step_metrics(&step_samples(&cl, rs.gyro.h, ts, count), ts, dc.re)
-    } else {
-        StepMetrics::unstable(dc.re)
-    };
+    let decay = poles.iter().map(|p| -p.re).fold(f64::INFINITY, f64::min);
+    let step = match stable {
+        true => {
+            main_step(&cl, None, rs.gyro.h, ts, decay, 0.001)?.map(|y| step_metrics(&y, ts, dc.re))
+        }
+        false => None,
+    }
+    .unwrap_or_else(|| StepMetrics::unstable(dc.re));
     let loop_channels = ChannelMetrics {
         bandwidth_hz: bandwidth_hz(&l, &pts, &vals),
         peak_db: 20.0 * peak_v.log10(),
@@ -99,6 +118,18 @@ pub fn verify_sampled(
         sigma_peak(&l, &pts, &vals, disk),
         &poles,
     );
+    let compensated = match &sc {
+        Some(c) => Some(compensated_channels(
+            &l,
+            c,
+            &cl,
+            &poles,
+            [lo, hi],
+            cross_at_hz,
+            stable.then_some(decay),
+        )?),
+        None => None,
+    };
     let metrics = Metrics {
         stable,
         poles,
@@ -106,7 +137,7 @@ pub fn verify_sampled(
         simultaneous: simultaneous(&l, &pts),
         robustness,
         loop_channels,
-        compensated: None,
+        compensated,
         freq_range_hz: [lo / TAU, hi / TAU],
         sampling: Some(sampling),
     };
@@ -117,5 +148,6 @@ pub fn verify_sampled(
         unstable_modes,
         controller_z_num: l.controller.num().descending(),
         controller_z_den: l.controller.den().descending(),
+        compensator_z: sc.map(|c| (c.tf.num().descending(), c.tf.den().descending())),
     })
 }

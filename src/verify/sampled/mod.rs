@@ -8,14 +8,19 @@
 //! * `sampled_loop`: plant, controller and delay at one sampling.
 //! * `poles`: the closed loop in state space, its z-poles and their map to s.
 //! * `margins`, `channels`, `step`: margins, outputs and sensitivities on the unit circle
-//!   up to Nyquist, and the discrete step response.
+//!   up to Nyquist, and the discrete step response (settling to any band).
+//! * `compensator`: the decoupling compensator in z, on the measured-rate samples.
+//! * `outputs`: the compensated outputs, the worst cross error over a band, the settling
+//!   time to any band.
 //! * `metrics`: the entry point.
-//! * `refusal`: what a design may carry that the sampled loop is not verified for yet.
+//! * `refusal`: what the sampled synthesis does not do yet.
 
 mod channels;
+mod compensator;
 mod margins;
 mod mat2;
 mod metrics;
+mod outputs;
 mod plant;
 mod point;
 mod poles;
@@ -23,11 +28,13 @@ mod refusal;
 mod sampled_loop;
 mod step;
 
+pub use compensator::{compensated_closed_loop, SampledCompensator};
 pub use mat2::Mat2;
-pub use metrics::{verify_sampled, SampledMetrics, MAX_STEP_SAMPLES};
+pub use metrics::{verify_sampled, verify_sampled_with, SampledMetrics, MAX_STEP_SAMPLES};
+pub use outputs::{outputs_hz, settling_time_s, worst_cross_error_pct};
 pub use plant::{continuous_plant, sampled_plant};
 pub use point::LoopPoint;
 pub use poles::{closed_loop, ZPole};
-pub use refusal::{not_sampled, unbuildable, NotSampled, SAMPLED_SETTLING_BANDS_PCT};
+pub use refusal::{not_sampled, unbuildable, NotSampled};
 pub use sampled_loop::SampledLoop;
 pub use step::step_samples;

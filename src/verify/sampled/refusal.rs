@@ -1,26 +1,22 @@
-//! What a design may carry that the sampled verifier does not verify yet: a decoupling
-//! compensator, a band cross-error requirement, a settling band other than 2 % or
-//! 0.1 %. `verify` and `report` of a sampled design refuse it alike.
+//! What a sampled spec may not carry yet: a decoupling compensator is judged on the
+//! sampled loop (`verify`, `report`) but not yet designed for it, so the synthesis, the
+//! minimum-rate search and a sampled sweep refuse a spec that asks for one.
 
 use crate::model::lti::LtiError;
-use crate::spec::{InputError, Requirement, Requirements};
+use crate::spec::InputError;
 
-/// One thing the sampled loop is not yet verified for.
+/// One thing the sampled synthesis does not do yet.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum NotSampled {
+    /// A compensator to design on a sampled loop.
     Compensator,
-    CrossErrorBand,
-    /// A settling band (%) other than the two the discrete step reports.
-    SettlingBand(f64),
 }
 
 impl NotSampled {
-    /// The design file's field, a dotted path.
+    /// The spec's field, a dotted path.
     pub fn field(&self) -> &'static str {
         match self {
             Self::Compensator => "compensator",
-            Self::CrossErrorBand => "requirements.cross_error_band_hz",
-            Self::SettlingBand(_) => "requirements.settling_band_pct",
         }
     }
 
@@ -28,8 +24,6 @@ impl NotSampled {
     pub fn what(&self) -> &'static str {
         match self {
             Self::Compensator => "a decoupling compensator",
-            Self::CrossErrorBand => "a band cross-error requirement",
-            Self::SettlingBand(_) => "a settling band other than 2 % or 0.1 %",
         }
     }
 }
@@ -38,8 +32,9 @@ impl std::fmt::Display for NotSampled {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(
             f,
-            "{} is not yet verified on a sampled loop (remove it, or verify the analog loop \
-             without sampling)",
+            "{} is not yet designed for a sampled loop (remove `compensator:` or \
+             `sampling:`; `dtg-synth verify` and `report` judge a sampled design that \
+             carries one)",
             self.what()
         )
     }
@@ -47,23 +42,10 @@ impl std::fmt::Display for NotSampled {
 
 impl std::error::Error for NotSampled {}
 
-/// The settling bands (%) the discrete step response reports.
-pub const SAMPLED_SETTLING_BANDS_PCT: [f64; 2] = [2.0, 0.1];
-
-/// The first thing of a design (`has_compensator`, its requirements `req`) that its
-/// sampled loop is not verified for, in the order compensator, band, settling band.
-pub fn not_sampled(has_compensator: bool, req: &Requirements) -> Option<NotSampled> {
-    if has_compensator {
-        return Some(NotSampled::Compensator);
-    }
-    if req.cross_error_band_hz.is_some() {
-        return Some(NotSampled::CrossErrorBand);
-    }
-    let settling = req.limit(Requirement::SettlingTimeS).is_some();
-    if settling && !SAMPLED_SETTLING_BANDS_PCT.contains(&req.settling_band_pct) {
-        return Some(NotSampled::SettlingBand(req.settling_band_pct));
-    }
-    None
+/// What a spec to synthesize on its sampled loop asks for that the sampled synthesis does
+/// not do yet (`has_compensator`: the spec has `compensator:`).
+pub fn not_sampled(has_compensator: bool) -> Option<NotSampled> {
+    has_compensator.then_some(NotSampled::Compensator)
 }
 
 /// The error of a design file `file` whose sampled loop cannot be built (the controller
@@ -82,24 +64,10 @@ mod tests {
     use super::*;
 
     #[test]
-    fn refusals_in_order() {
-        let mut r = Requirements::default();
-        assert_eq!(not_sampled(false, &r), None);
-        r.settling_band_pct = 5.0;
-        // a band without a settling-time limit is not read
-        assert_eq!(not_sampled(false, &r), None);
-        r.set_limit(Requirement::SettlingTimeS, Some(0.1));
-        assert_eq!(not_sampled(false, &r), Some(NotSampled::SettlingBand(5.0)));
-        r.cross_error_band_hz = Some([1.0, 10.0]);
-        assert_eq!(not_sampled(false, &r), Some(NotSampled::CrossErrorBand));
-        assert_eq!(not_sampled(true, &r), Some(NotSampled::Compensator));
-        r.cross_error_band_hz = None;
-        for b in SAMPLED_SETTLING_BANDS_PCT {
-            r.settling_band_pct = b;
-            assert_eq!(not_sampled(false, &r), None);
-        }
-        assert!(NotSampled::Compensator
-            .to_string()
-            .contains("not yet verified on a sampled loop"));
+    fn only_a_compensator_is_refused() {
+        assert_eq!(not_sampled(false), None);
+        assert_eq!(not_sampled(true), Some(NotSampled::Compensator));
+        let m = NotSampled::Compensator.to_string();
+        assert!(m.contains("not yet designed for a sampled loop"), "{m}");
     }
 }

@@ -1,8 +1,11 @@
 //! The main channel's step response in discrete time: a step of w_x makes the case angle
 //! a ramp, whose samples −k·Ts enter the sampled angles exactly; the measured rate is
-//! −M_y[k]/H. Overshoot, peak time and 2 % and 0.1 % settling read off the samples.
+//! −M_y[k]/H. Overshoot, peak time and the settling to any band read off the samples:
+//! the first sample after the last one outside the band.
 
-use crate::model::lti::StateSpace;
+use super::compensator::{compensated_closed_loop, SampledCompensator};
+use super::metrics::MAX_STEP_SAMPLES;
+use crate::model::lti::{LtiError, StateSpace};
 use crate::verify::StepMetrics;
 use nalgebra::DVector;
 
@@ -24,6 +27,45 @@ pub fn step_samples(cl: &StateSpace, h: f64, sample_period_s: f64, count: usize)
     y
 }
 
+/// Samples of a step that decays at `decay_per_s` (its slowest mode) long enough to judge
+/// its settling to ±`fraction` of the final value: ten time constants, or ln(1/fraction)
+/// + 3 for a band narrower than e^−7, at most [`MAX_STEP_SAMPLES`].
+pub(super) fn horizon_samples(decay_per_s: f64, ts: f64, fraction: f64) -> usize {
+    let constants = 10f64.max((1.0 / fraction).ln() + 3.0);
+    let t_end = (constants / decay_per_s).min(MAX_STEP_SAMPLES as f64 * ts);
+    (t_end / ts).ceil() as usize + 1
+}
+
+/// The samples of the main output (compensated by `comp`, if any) for a unit step of
+/// w_x, long enough for the band ±`fraction` ([`horizon_samples`]); `loop_decay_per_s`
+/// is the slowest decay of the closed loop `cl` (stable). None: the compensator has a
+/// pole on or outside the unit circle.
+pub(super) fn main_step(
+    cl: &StateSpace,
+    comp: Option<&SampledCompensator>,
+    h: f64,
+    ts: f64,
+    loop_decay_per_s: f64,
+    fraction: f64,
+) -> Result<Option<Vec<f64>>, LtiError> {
+    let Some(c) = comp else {
+        let count = horizon_samples(loop_decay_per_s, ts, fraction);
+        return Ok(Some(step_samples(cl, h, ts, count)));
+    };
+    let mut decay = loop_decay_per_s;
+    for p in c.z_poles() {
+        if p.norm() >= 1.0 {
+            return Ok(None);
+        }
+        if p.norm() > 0.0 {
+            decay = decay.min(-p.norm().ln() / ts);
+        }
+    }
+    let ccl = compensated_closed_loop(cl, c)?;
+    let count = horizon_samples(decay, ts, fraction);
+    Ok(Some(step_samples(&ccl, h, ts, count)))
+}
+
 /// Overshoot, peak time and settling times of the samples `y` (period `ts`) against the
 /// final value: settled from the first sample after the last one outside ±2 % (±0.1 %).
 pub fn step_metrics(y: &[f64], ts: f64, final_value: f64) -> StepMetrics {
@@ -43,7 +85,7 @@ pub fn step_metrics(y: &[f64], ts: f64, final_value: f64) -> StepMetrics {
 
 /// The first sample time after the last sample outside ±`fraction`·|final value| (None:
 /// the last sample is still outside).
-fn settled(y: &[f64], ts: f64, final_value: f64, fraction: f64) -> Option<f64> {
+pub(super) fn settled(y: &[f64], ts: f64, final_value: f64, fraction: f64) -> Option<f64> {
     let band = fraction * final_value.abs();
     match y.iter().rposition(|v| (v - final_value).abs() > band) {
         Some(i) if i + 1 < y.len() => Some((i + 1) as f64 * ts),
