@@ -3,9 +3,8 @@
 //! `dtg-synth verify` uses (`Controller::discrete`, the `controller_z` of `verify --json`).
 //! The scripts discretize the plant themselves (their tool's zero-order hold).
 //!
-//! A design the sampled verifier refuses (a decoupling compensator, a band cross-error
-//! requirement, a settling band other than 2 % or 0.1 %) is refused here too: a script of
-//! its sampled loop would leave out what `verify` would not judge.
+//! A design with a decoupling compensator is refused here: the scripts do not rebuild it,
+//! so their cross error would be the loop's, not the compensated outputs' `verify` gives.
 
 use crate::model::RateSensor;
 use crate::spec::sampling::Sampling;
@@ -148,29 +147,26 @@ mod tests {
         assert_eq!(sampling_line(&S), "4e3 Hz, 1 sample delay, tustin");
     }
 
+    /// Any settling band and a band cross error are exported; a compensator, which the
+    /// scripts do not rebuild, is refused on its field.
     #[test]
-    fn refusals_name_the_field_in_verifys_order() {
+    fn only_a_compensator_is_refused() {
         let mut d = design(Some(S));
         let mut r = crate::spec::Requirements::default();
         r.settling_band_pct = 5.0;
-        d.requirements = Some(r.clone());
-        // a band without a settling-time limit is not read
-        assert!(sampled_export(&d).unwrap().is_some());
         r.set_limit(crate::spec::Requirement::SettlingTimeS, Some(0.1));
-        d.requirements = Some(r.clone());
-        let e = sampled_export(&d).unwrap_err();
-        assert_eq!(e.field(), "requirements.settling_band_pct");
         r.cross_error_band_hz = Some([1.0, 10.0]);
         d.requirements = Some(r);
-        let e = sampled_export(&d).unwrap_err();
-        assert_eq!(e.field(), "requirements.cross_error_band_hz");
+        assert!(sampled_export(&d).unwrap().is_some());
         d.compensator = Some(Compensator {
             num: vec![2e-4],
             den: vec![1.0],
         });
         let e = sampled_export(&d).unwrap_err();
         assert_eq!(e.field(), "compensator");
-        assert!(e.to_string().contains("not yet verified on a sampled loop"));
+        assert!(e
+            .to_string()
+            .contains("not yet in the scripts of a sampled loop"));
         // Without sampling the same design exports its analog loop.
         d.sampling = None;
         assert_eq!(sampled_export(&d), Ok(None));
