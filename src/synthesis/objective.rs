@@ -12,7 +12,8 @@ use crate::verify::checks;
 pub fn objective_value(spec: &Spec, m: &verify::Metrics, rs: &RateSensor) -> f64 {
     match spec.objective {
         Objective::MinCrossError => match spec.requirements.cross_error_band_hz {
-            Some(band) => verify::worst_cross_error_pct(rs, None, band).1,
+            // on the unit circle when `m` is of a sampled loop
+            Some(band) => checks::band_cross_error_of(rs, None, m, band).1,
             None => m
                 .outputs()
                 .cross_error_pct

@@ -215,16 +215,9 @@ pub fn design_report_doc(
             (v, cat, None)
         }
         Some(s) => {
+            let comp = design.compensator.as_ref();
             let (sv, cat) = rayon::join(
-                || {
-                    verified_sampled(
-                        &design.gyro,
-                        design.controller.clone(),
-                        design.compensator.as_ref(),
-                        &req,
-                        s,
-                    )
-                },
+                || verified_sampled(&design.gyro, design.controller.clone(), comp, &req, s),
                 || catalog_of_sampled(design, s),
             );
             let sv = sv.map_err(ReportError::Sampled)?;
