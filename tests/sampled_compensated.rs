@@ -448,3 +448,21 @@ fn compensated_figures_tend_to_the_analog_ones() {
         );
     }
 }
+
+/// A spec to synthesize on its sampled loop with a band whose top is not below Nyquist is
+/// refused on the band's field and line; below Nyquist it is read.
+#[test]
+fn a_band_above_nyquist_is_refused_on_its_line() {
+    let text = |top: f64| {
+        format!(
+            "name: s\ngyro: MG-4\nrequirements:\n  cross_error_pct: 5\n  cross_error_band_hz: \
+             [0.1, {top}]\nsampling:\n  rate_hz: 2000\n"
+        )
+    };
+    let e = dtg_synth::format::yaml::parse_spec("s.yaml", &text(1000.0)).unwrap_err();
+    assert_eq!(e.field.as_deref(), Some("requirements.cross_error_band_hz"));
+    assert_eq!(e.line, Some(5), "{e}");
+    assert!(e.message.contains("Nyquist"), "{e}");
+    let s = dtg_synth::format::yaml::parse_spec("s.yaml", &text(999.0)).unwrap();
+    assert_eq!(s.requirements.cross_error_band_hz, Some([0.1, 999.0]));
+}

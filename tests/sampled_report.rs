@@ -384,7 +384,7 @@ fn verify_and_report_judge_alike() {
     assert_eq!(v.status.code(), Some(1), "{}", stderr(&v));
     assert_eq!(r.status.code(), Some(1), "{}", stderr(&r));
     let want = format!(
-        "{}:6: field `requirements.cross_error_band_hz`: ",
+        "{}:5: field `requirements.cross_error_band_hz`: ",
         f.display()
     );
     assert!(stderr(&v).contains(&want), "{}", stderr(&v));
