@@ -1,7 +1,9 @@
 //! Benchmark of `dtg-synth min-rate specs/mg4.yaml`: the lowest sample rate at which the
 //! synthesis meets the MG-4 spec with one sample of delay (tustin), the whole search (log
 //! scan, bisection to 0.5 %, one synthesis of the sampled loop per rate).
-//! `cargo bench --bench min_rate`.
+//! `cargo bench --bench min_rate`. With `DTG_SYNTH_ITERS=N` in the environment the bench
+//! binary only runs N searches and exits, a fixed amount of work for
+//! `valgrind --tool=callgrind` or `perf stat`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use dtg_synth::spec::sampling::Discretization;
@@ -23,6 +25,15 @@ fn bench_min_rate(c: &mut Criterion) {
     };
     let settings = synthesis::Settings::default();
     let run = || mr::min_rate_of_spec(&spec, 1, disc, &search, &settings).expect("search");
+    if let Some(n) = std::env::var("DTG_SYNTH_ITERS")
+        .ok()
+        .and_then(|v| v.parse::<usize>().ok())
+    {
+        for _ in 0..n {
+            black_box(run());
+        }
+        std::process::exit(0);
+    }
     let r = run();
     let found = match &r.outcome {
         MinRate::Met { rate_hz, .. } => format!("met from {rate_hz:.1} Hz"),
