@@ -109,6 +109,17 @@ pub(crate) fn sample<F: Fn(f64) -> Complex64 + ?Sized>(
     f: &F,
     base: &[f64],
 ) -> Vec<(f64, Complex64)> {
+    let vals: Vec<Complex64> = base.iter().map(|&w| f(w)).collect();
+    sample_on(f, base, &vals)
+}
+
+/// [`sample`] given `base_vals[i] = f(base[i])`: callers that sample several functions
+/// of one response share its evaluations on the grid.
+pub(crate) fn sample_on<F: Fn(f64) -> Complex64 + ?Sized>(
+    f: &F,
+    base: &[f64],
+    base_vals: &[Complex64],
+) -> Vec<(f64, Complex64)> {
     let mut out: Vec<(f64, Complex64)> = Vec::with_capacity(base.len() * 2);
     fn push_refined<F: Fn(f64) -> Complex64 + ?Sized>(
         f: &F,
@@ -126,10 +137,10 @@ pub(crate) fn sample<F: Fn(f64) -> Complex64 + ?Sized>(
             out.push((w1, v1));
         }
     }
-    let mut prev = (base[0], f(base[0]));
+    let mut prev = (base[0], base_vals[0]);
     out.push(prev);
-    for &w in &base[1..] {
-        let cur = (w, f(w));
+    for (&w, &v) in base[1..].iter().zip(&base_vals[1..]) {
+        let cur = (w, v);
         push_refined(f, &mut out, prev, cur, 0);
         prev = cur;
     }

@@ -2,28 +2,30 @@
 //! (channel x broken at the torquer, y closed) and simultaneous (the complex loop on both
 //! halves), from the analog verifier's crossing search on the sampled responses.
 
+use super::point::LoopPoint;
 use super::sampled_loop::SampledLoop;
-use crate::verify::grid::sample;
+use crate::verify::grid::sample_on;
 use crate::verify::margins::{
     crossings_on, dedup_crossings, summarize, GainCrossing, Margins, PhaseCrossing,
 };
 use num_complex::Complex64;
 use std::f64::consts::TAU;
 
-/// Crossings of one response `l` on the points `pts` (rad/s, the last one Nyquist), on the
-/// half `sign`; at Nyquist the response is real, so a negative value there is a phase
-/// crossing of its own (the grid cannot bracket it).
+/// Crossings of one response `l` on the points `pts` (rad/s, the last one Nyquist), with
+/// `vals[i] = l(pts[i])`, on the half `sign`; at Nyquist the response is real, so a
+/// negative value there is a phase crossing of its own (the grid cannot bracket it).
 fn crossings(
     l: &dyn Fn(f64) -> Complex64,
     pts: &[f64],
+    vals: &[Complex64],
     sign: f64,
     g: &mut Vec<GainCrossing>,
     p: &mut Vec<PhaseCrossing>,
 ) {
-    let samples = sample(l, pts);
+    let samples = sample_on(l, pts, vals);
     crossings_on(l, &samples, sign, g, p);
     let wn = *pts.last().expect("a grid");
-    let v = l(wn);
+    let v = *vals.last().expect("a grid");
     let at_nyquist = p
         .iter()
         .any(|c| (c.freq_hz.abs() * TAU - wn).abs() <= 1e-9 * wn);
@@ -35,21 +37,41 @@ fn crossings(
     }
 }
 
-/// Loop-at-a-time margins on the points `pts` (rad/s, up to Nyquist).
-pub fn loop_at_a_time(l: &SampledLoop, pts: &[f64]) -> Margins {
+/// Loop-at-a-time margins on the points `pts` (rad/s, up to Nyquist), `vals` the loop
+/// there.
+pub fn loop_at_a_time(l: &SampledLoop, pts: &[f64], vals: &[LoopPoint]) -> Margins {
     let (mut g, mut p) = (Vec::new(), Vec::new());
-    crossings(&|w| l.gains_at(w).loop_at_a_time, pts, 1.0, &mut g, &mut p);
+    let v: Vec<Complex64> = vals.iter().map(|x| x.loop_at_a_time).collect();
+    crossings(
+        &|w| l.gains_at(w).loop_at_a_time,
+        pts,
+        &v,
+        1.0,
+        &mut g,
+        &mut p,
+    );
     dedup_crossings(&mut g, &mut p);
     summarize(g, p)
 }
 
-/// Simultaneous margins: the complex loop at +ω and at −ω (conj of the second eigen-loop).
-pub fn simultaneous(l: &SampledLoop, pts: &[f64]) -> Margins {
+/// Simultaneous margins: the complex loop at +ω and at −ω (conj of the second eigen-loop),
+/// on the points `pts` with `vals` the loop there.
+pub fn simultaneous(l: &SampledLoop, pts: &[f64], vals: &[LoopPoint]) -> Margins {
     let (mut g, mut p) = (Vec::new(), Vec::new());
-    crossings(&|w| l.gains_at(w).complex_pos, pts, 1.0, &mut g, &mut p);
+    let pos: Vec<Complex64> = vals.iter().map(|x| x.complex_pos).collect();
+    let neg: Vec<Complex64> = vals.iter().map(|x| x.complex_neg_conj.conj()).collect();
+    crossings(
+        &|w| l.gains_at(w).complex_pos,
+        pts,
+        &pos,
+        1.0,
+        &mut g,
+        &mut p,
+    );
     crossings(
         &|w| l.gains_at(w).complex_neg_conj.conj(),
         pts,
+        &neg,
         -1.0,
         &mut g,
         &mut p,

@@ -102,8 +102,8 @@ pub fn verify_sampled(
     let metrics = Metrics {
         stable,
         poles,
-        loop_at_a_time: loop_at_a_time(&l, &pts),
-        simultaneous: simultaneous(&l, &pts),
+        loop_at_a_time: loop_at_a_time(&l, &pts, &vals),
+        simultaneous: simultaneous(&l, &pts, &vals),
         robustness,
         loop_channels,
         compensated: None,
