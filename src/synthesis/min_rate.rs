@@ -10,7 +10,8 @@
 //! the bisection keeps the met end. [`min_rate`] is generic over the feasibility function
 //! (tested on synthetic ones); [`min_rate_of_spec`] runs it on the synthesis.
 
-use super::{synthesize_with, Settings, Synthesis};
+use super::search::LoopSearch;
+use super::{on_pool, Settings, Synthesis};
 use crate::spec::sampling::{Discretization, Sampling};
 use crate::spec::{cross_report_freqs, Requirement, Spec};
 
@@ -257,6 +258,11 @@ pub fn first_rate_hz(spec: &Spec, discretization: Discretization, resolution: f6
 /// [`min_rate`] on the synthesis: at each rate, `spec` with `sampling: {rate, delay_samples,
 /// discretization}` synthesized with `settings`; met when the synthesis meets the spec on
 /// the sampled loop. A rate that `Sampling::check` refuses (above its range) is not met.
+///
+/// The analog search, which does not read the sampling, is run once for all rates. Where
+/// the verdict is the loop's alone (no compensator, no tolerance box), a rate's search
+/// stops at its first met design (the whole search's verdict, `sampled::search`), and the
+/// rate found is then synthesized in full: every outcome is the synthesis at its rate.
 pub fn min_rate_of_spec(
     spec: &Spec,
     delay_samples: usize,
@@ -264,24 +270,39 @@ pub fn min_rate_of_spec(
     search: &RateSearch,
     settings: &Settings,
 ) -> Result<MinRateSearch<Option<Synthesis>>, RateSearchError> {
+    search.check()?;
     let bw = spec.requirements.limit(Requirement::BandwidthHz);
     let freqs = cross_report_freqs(&spec.requirements);
-    min_rate(search, |rate_hz| {
+    let analog = on_pool(|| LoopSearch::run_analog(spec, settings).partial().clone());
+    let verdict_is_the_loops = spec.compensator.is_none() && spec.tolerances.is_none();
+    let at_rate = |rate_hz: f64| {
         let sampling = Sampling {
             rate_hz,
             delay_samples,
             discretization,
         };
-        if sampling.check(bw, &freqs).is_err() {
-            return (false, None);
-        }
-        let at = Spec {
+        sampling.check(bw, &freqs).ok()?;
+        Some(Spec {
             sampling: Some(sampling),
             ..spec.clone()
+        })
+    };
+    let synthesize = |at: &Spec, stop_at_met: bool| {
+        on_pool(|| LoopSearch::run_from(at, settings, Some(&analog), stop_at_met).finish(at))
+    };
+    let mut found = min_rate(search, |rate_hz| {
+        let Some(at) = at_rate(rate_hz) else {
+            return (false, None);
         };
-        let r = synthesize_with(&at, settings);
+        let r = synthesize(&at, verdict_is_the_loops);
         (r.met, Some(r))
-    })
+    })?;
+    if verdict_is_the_loops {
+        if let MinRate::Met { rate_hz, at, .. } = &mut found.outcome {
+            *at = at_rate(*rate_hz).map(|s| synthesize(&s, false));
+        }
+    }
+    Ok(found)
 }
 
 #[cfg(test)]

@@ -20,6 +20,7 @@ use crate::spec::sampling::Sampling;
 use crate::spec::Spec;
 use crate::verify::checks;
 use std::cell::RefCell;
+use std::collections::HashMap;
 
 /// Gain factors of the starts derated from the analog optimum.
 const DERATED_GAINS: [f64; 3] = [0.7, 0.5, 0.35];
@@ -120,6 +121,11 @@ struct Judge<'a> {
     coords: Vec<Coord>,
     best: RefCell<Option<(f64, Synthesis)>>,
     evaluations: RefCell<usize>,
+    /// The designs judged, by their parameters' bits: a point the search comes back to,
+    /// or one projected onto the box where another was, is judged once.
+    seen: RefCell<HashMap<Vec<u64>, Option<Synthesis>>>,
+    /// Stop at the first met design (only "met?" is asked): every later point is refused.
+    stop_at_met: bool,
 }
 
 impl Judge<'_> {
@@ -143,15 +149,25 @@ impl Judge<'_> {
     /// The design at coordinates `u`, judged; kept if best.
     fn judge(&self, u: &[f64]) -> Option<Synthesis> {
         super::cancel::point();
+        if self.stopped() {
+            return None;
+        }
         *self.evaluations.borrow_mut() += 1;
         let c = self.controller(u);
+        let key: Vec<u64> = c.params().iter().map(|x| x.to_bits()).collect();
+        if let Some(d) = self.seen.borrow().get(&key) {
+            // Already weighed against the best.
+            return d.clone();
+        }
         let d = judged(
             self.spec,
             c,
             self.s,
             &self.cross_hz,
             &SearchRecord::default(),
-        )?;
+        );
+        self.seen.borrow_mut().insert(key, d.clone());
+        let d = d?;
         let sc = score(self.spec, &d);
         let mut best = self.best.borrow_mut();
         if best.as_ref().is_none_or(|(b, _)| sc < *b) {
@@ -163,6 +179,11 @@ impl Judge<'_> {
     fn cost(&self, u: &[f64]) -> f64 {
         self.judge(u)
             .map_or(2.0 * UNMET_SCORE, |d| score(self.spec, &d))
+    }
+
+    /// A met design was found and the search stops there.
+    fn stopped(&self) -> bool {
+        self.stop_at_met && self.best.borrow().as_ref().is_some_and(|(_, d)| d.met)
     }
 
     /// The coordinates' search box.
@@ -186,6 +207,9 @@ impl argmin::core::CostFunction for &Judge<'_> {
     type Param = Vec<f64>;
     type Output = f64;
     fn cost(&self, u: &Vec<f64>) -> Result<f64, argmin::core::Error> {
+        if self.stopped() {
+            return Err(argmin::core::Error::msg("a met design was found"));
+        }
         Ok(Judge::cost(self, u))
     }
 }
@@ -225,10 +249,26 @@ fn nelder_mead(judge: &Judge, u0: &[f64], edge: f64, iters: u64) {
         .run();
 }
 
-/// The loop for a spec with `sampling` `s` (no compensator: refused on sampled loops).
-pub(super) fn search<'a>(spec: &'a Spec, settings: &'a Settings, s: Sampling) -> LoopSearch<'a> {
-    let analog = LoopSearch::run_analog(spec, settings);
-    let a = analog.partial();
+/// The loop for a spec with `sampling` `s` (no compensator: refused on sampled loops),
+/// from `analog`, the analog search's design of the spec (it does not read the sampling),
+/// or from that search run here. With `stop_at_met` the search stops at the first design
+/// that meets the spec: its verdict is the whole search's (the search is deterministic and
+/// its best is met once a met point is judged), not its design.
+pub(super) fn search<'a>(
+    spec: &'a Spec,
+    settings: &'a Settings,
+    s: Sampling,
+    analog: Option<&Synthesis>,
+    stop_at_met: bool,
+) -> LoopSearch<'a> {
+    let run;
+    let a = match analog {
+        Some(a) => a,
+        None => {
+            run = LoopSearch::run_analog(spec, settings);
+            run.partial()
+        }
+    };
     let judge = Judge {
         spec,
         s,
@@ -237,6 +277,8 @@ pub(super) fn search<'a>(spec: &'a Spec, settings: &'a Settings, s: Sampling) ->
         coords: coords(spec, &a.controller),
         best: RefCell::new(None),
         evaluations: RefCell::new(0),
+        seen: RefCell::new(HashMap::new()),
+        stop_at_met,
     };
     let u0 = judge.coordinates(&a.controller);
     judge.cost(&u0);
@@ -250,6 +292,9 @@ pub(super) fn search<'a>(spec: &'a Spec, settings: &'a Settings, s: Sampling) ->
         let Some(u) = judge.best_coordinates() else {
             break;
         };
+        if judge.stopped() {
+            break;
+        }
         match stage {
             Stage::Simplex { edge, iters } => nelder_mead(&judge, &u, edge, iters),
             Stage::Slp => {

@@ -63,8 +63,20 @@ pub(super) struct LoopSearch<'a> {
 impl<'a> LoopSearch<'a> {
     /// Search the loop for `spec` in its structure, verify it, design its compensator.
     pub(super) fn run(spec: &'a Spec, settings: &'a Settings) -> LoopSearch<'a> {
+        Self::run_from(spec, settings, None, false)
+    }
+
+    /// [`LoopSearch::run`], the sampled search from `analog` (the analog search's design of
+    /// the spec) when given, stopped at its first met design with `stop_at_met`
+    /// (`sampled::search`).
+    pub(super) fn run_from(
+        spec: &'a Spec,
+        settings: &'a Settings,
+        analog: Option<&Synthesis>,
+        stop_at_met: bool,
+    ) -> LoopSearch<'a> {
         let mut found = match spec.sampling {
-            Some(s) => super::sampled::search(spec, settings, s),
+            Some(s) => super::sampled::search(spec, settings, s, analog, stop_at_met),
             None => Self::run_analog(spec, settings),
         };
         cancel::point();
