@@ -133,8 +133,8 @@ pub fn verify_sampled_with(
     let metrics = Metrics {
         stable,
         poles,
-        loop_at_a_time: loop_at_a_time(&l, &pts),
-        simultaneous: simultaneous(&l, &pts),
+        loop_at_a_time: loop_at_a_time(&l, &pts, &vals),
+        simultaneous: simultaneous(&l, &pts, &vals),
         robustness,
         loop_channels,
         compensated,
