@@ -4,26 +4,12 @@
 
 mod common;
 
+use common::{cplx, floats};
+
 use dtg_synth::model::lti::{StateSpace, Time, TransferFunction};
 use dtg_synth::model::{catalog, Controller};
 use num_complex::Complex64;
 use serde_json::{json, Value};
-
-fn cplx(v: &Value) -> Vec<Complex64> {
-    v.as_array()
-        .unwrap()
-        .iter()
-        .map(|p| Complex64::new(p[0].as_f64().unwrap(), p[1].as_f64().unwrap()))
-        .collect()
-}
-
-fn floats(v: &Value) -> Vec<f64> {
-    v.as_array()
-        .unwrap()
-        .iter()
-        .map(|x| x.as_f64().unwrap())
-        .collect()
-}
 
 /// Each reference pole has one of ours within `rel` of its magnitude (or 1e-9 absolute).
 fn same_poles(ours: &[Complex64], theirs: &[Complex64], rel: f64, id: &str) {

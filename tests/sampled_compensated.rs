@@ -8,7 +8,7 @@
 
 mod common;
 
-use common::{catalog_loops, run_python_json};
+use common::{catalog_loops, cplx, floats, run_python_json};
 use dtg_synth::model::{Compensator, RateSensor};
 use dtg_synth::spec::sampling::{Discretization, Sampling};
 use dtg_synth::verify;
@@ -86,22 +86,6 @@ fn cases() -> Vec<(String, RateSensor, Compensator, Sampling)> {
         v.push((format!("{} {}", rs.gyro.name, s.rate_hz), rs, c, s));
     }
     v
-}
-
-fn cplx(v: &Value) -> Vec<C> {
-    v.as_array()
-        .unwrap()
-        .iter()
-        .map(|p| C::new(p[0].as_f64().unwrap(), p[1].as_f64().unwrap()))
-        .collect()
-}
-
-fn floats(v: &Value) -> Vec<f64> {
-    v.as_array()
-        .unwrap()
-        .iter()
-        .map(|x| x.as_f64().unwrap())
-        .collect()
 }
 
 /// The compensated main output's step samples, ours.

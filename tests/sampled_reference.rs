@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{catalog_loops, random_loops, run_python_json};
+use common::{catalog_loops, cplx, floats, random_loops, run_python_json};
 use dtg_synth::model::RateSensor;
 use dtg_synth::spec::sampling::{Discretization, Sampling};
 use dtg_synth::verify;
@@ -46,22 +46,6 @@ fn cases() -> Vec<(String, RateSensor, Sampling)> {
         v.push((format!("random {i}"), rs, s));
     }
     v
-}
-
-fn cplx(v: &Value) -> Vec<C> {
-    v.as_array()
-        .unwrap()
-        .iter()
-        .map(|p| C::new(p[0].as_f64().unwrap(), p[1].as_f64().unwrap()))
-        .collect()
-}
-
-fn floats(v: &Value) -> Vec<f64> {
-    v.as_array()
-        .unwrap()
-        .iter()
-        .map(|x| x.as_f64().unwrap())
-        .collect()
 }
 
 #[test]

@@ -235,3 +235,21 @@ pub fn run_python_json(name: &str, args: &[&str], input: &serde_json::Value) -> 
     );
     serde_json::from_slice(&out.stdout).unwrap_or_else(|e| panic!("JSON from {name}: {e}"))
 }
+
+/// A JSON array of [re, im] pairs (a python script's complex numbers).
+pub fn cplx(v: &serde_json::Value) -> Vec<C> {
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|p| C::new(p[0].as_f64().unwrap(), p[1].as_f64().unwrap()))
+        .collect()
+}
+
+/// A JSON array of numbers.
+pub fn floats(v: &serde_json::Value) -> Vec<f64> {
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect()
+}
