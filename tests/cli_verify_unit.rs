@@ -1,7 +1,7 @@
 //! `dtg-synth verify DESIGN --unit UNIT.yaml [--json]`: the design on one unit with the 2×2
 //! verifier. A unit equal to the catalog gyro gives the plain verifier's figures and verdict
 //! (exit 0); examples/unit_mg4.yaml (torquer gains ±2 %, A +3 %, H −1 %) misses the x-axis
-//! bandwidth and the disk margin of results/mg4 (exit 2), as the library says; a missing or
+//! bandwidth and the disk margin of the MG-4 design of tests/data (exit 2), as the library says; a missing or
 //! malformed unit file is an input error (exit 1); an overshoot requirement is checked per
 //! axis.
 
@@ -11,6 +11,9 @@ use dtg_synth::verify::unit::verify_unit;
 use serde_json::Value;
 use std::path::Path;
 use std::process::{Command, Output};
+
+/// The MG-4 design these cases are about (a fixture: see its header).
+const MG4: &str = "tests/data/mg4_design.yaml";
 
 const BIN: &str = env!("CARGO_BIN_EXE_dtg-synth");
 
@@ -37,7 +40,7 @@ fn nominal_unit_gives_the_plain_verifiers_figures() {
     )
     .unwrap();
     let u = unit.to_str().unwrap();
-    let o = run(&["verify", "results/mg4/design.yaml", "--unit", u, "--json"]);
+    let o = run(&["verify", MG4, "--unit", u, "--json"]);
     assert_eq!(
         o.status.code(),
         Some(0),
@@ -45,7 +48,7 @@ fn nominal_unit_gives_the_plain_verifiers_figures() {
         String::from_utf8_lossy(&o.stderr)
     );
     let ours = json_of(&o);
-    let plain = json_of(&run(&["verify", "results/mg4/design.yaml", "--json"]));
+    let plain = json_of(&run(&["verify", MG4, "--json"]));
     let pm = &plain["metrics"];
     let um = &ours["metrics"];
     let close = |a: &Value, b: &Value, what: &str| {
@@ -106,14 +109,14 @@ fn nominal_unit_gives_the_plain_verifiers_figures() {
     }
 }
 
-/// An overshoot requirement is checked per axis on the unit: results/mg4 with
+/// An overshoot requirement is checked per axis on the unit: the MG-4 design of tests/data with
 /// overshoot_pct 12.5 (its nominal 12.37 % meets it, exit 0) on examples/unit_mg4.yaml,
 /// whose y axis overshoots more: that check fails with the library's figure.
 #[test]
 fn overshoot_is_checked_per_axis() {
     let dir = tempfile::tempdir().unwrap();
     let design = dir.path().join("design.yaml");
-    let text = std::fs::read_to_string("results/mg4/design.yaml").unwrap();
+    let text = std::fs::read_to_string(MG4).unwrap();
     let text = text.replacen(
         "requirements:\n",
         "requirements:\n  overshoot_pct: 12.5\n",
@@ -162,12 +165,7 @@ fn overshoot_is_checked_per_axis() {
 
 #[test]
 fn asymmetric_unit_misses_what_the_library_says() {
-    let o = run(&[
-        "verify",
-        "results/mg4/design.yaml",
-        "--unit",
-        "examples/unit_mg4.yaml",
-    ]);
+    let o = run(&["verify", MG4, "--unit", "examples/unit_mg4.yaml"]);
     assert_eq!(o.status.code(), Some(2));
     let text = String::from_utf8(o.stdout).unwrap();
     for want in [
@@ -178,7 +176,7 @@ fn asymmetric_unit_misses_what_the_library_says() {
         assert!(text.contains(want), "{want}\n{text}");
     }
     // the figures printed are the library's
-    let d = yaml::read_design(Path::new("results/mg4/design.yaml")).unwrap();
+    let d = yaml::read_design(Path::new(MG4)).unwrap();
     let u = yaml::read_unit(Path::new("examples/unit_mg4.yaml"))
         .unwrap()
         .into_unit(d.gyro.implied_amplifier_gain(d.controller.gain()));
@@ -190,7 +188,7 @@ fn asymmetric_unit_misses_what_the_library_says() {
     );
     let j = json_of(&run(&[
         "verify",
-        "results/mg4/design.yaml",
+        MG4,
         "--unit",
         "examples/unit_mg4.yaml",
         "--json",
@@ -231,12 +229,7 @@ fn asymmetric_unit_misses_what_the_library_says() {
 
 #[test]
 fn bad_unit_file_is_an_input_error() {
-    let o = run(&[
-        "verify",
-        "results/mg4/design.yaml",
-        "--unit",
-        "no/such/unit.yaml",
-    ]);
+    let o = run(&["verify", MG4, "--unit", "no/such/unit.yaml"]);
     assert_eq!(o.status.code(), Some(1));
     let dir = tempfile::tempdir().unwrap();
     let bad = dir.path().join("bad.yaml");
@@ -245,12 +238,7 @@ fn bad_unit_file_is_an_input_error() {
         "A: -1\nH: 1.5e-3\nangle_sensor_gain: 6\ntorquer_gain: 0.013\n",
     )
     .unwrap();
-    let o = run(&[
-        "verify",
-        "results/mg4/design.yaml",
-        "--unit",
-        bad.to_str().unwrap(),
-    ]);
+    let o = run(&["verify", MG4, "--unit", bad.to_str().unwrap()]);
     assert_eq!(
         o.status.code(),
         Some(1),
@@ -269,7 +257,7 @@ fn calibrated_unit_file_is_verified_with_its_compensator() {
     let dir = tempfile::tempdir().unwrap();
     let rec = dir.path().join("rec.csv");
     let cal = dir.path().join("cal");
-    let design = "results/mg4/design.yaml";
+    let design = MG4;
     let o = run(&[
         "bench-sim",
         "--design",
@@ -357,7 +345,7 @@ fn calibrated_unit_file_is_verified_with_its_compensator() {
         "{w:?} < {predicted}"
     );
     // the grid's maximum is below the peak by O(h²) of its 400 log points (the two axes'
-    // worst differ: 0.03162 % and 0.03168 % on the loop of results/mg4_comp)
+    // worst differ: 0.03162 % and 0.03168 % on the loop of tests/data/mg4_comp_design.yaml)
     let worst = w[0].max(w[1]);
     assert!(
         (worst / predicted - 1.0).abs() < 1e-5,

@@ -3,6 +3,7 @@
 
 use dtg_synth::model::{Compensator, RateSensor};
 use dtg_synth::util::poly::Poly;
+use dtg_synth::verify::checks;
 use dtg_synth::{format::yaml, output, synthesis, synthesis::compensator, verify, verify::robust};
 use std::path::Path;
 use std::process::Command;
@@ -100,8 +101,12 @@ fn compensators_are_proper_stable_and_tustin_matches() {
     }
 }
 
+/// The tolerance box is worth its cost: the design synthesized over the box meets every
+/// requirement on its 9×9 sample, where the design synthesized for the nominal plant alone
+/// (the same spec without `tolerances:`) does not. (Neither search minimizes the
+/// compensated worst cross error over the box: the figures are printed, not ranked.)
 #[test]
-fn robust_design_not_worse_than_nominal_on_the_same_box() {
+fn robust_design_holds_over_the_box_where_the_nominal_one_fails() {
     let rspec = spec("mg4_robust.yaml");
     let tol = rspec.tolerances.unwrap();
     let mut nspec = rspec.clone();
@@ -130,6 +135,8 @@ fn robust_design_not_worse_than_nominal_on_the_same_box() {
         rb.samples,
         nominal_design.band_cross.unwrap().compensated.1
     );
-    assert!(rw <= nw * (1.0 + 1e-6), "robust {rw} > nominal {nw}");
     assert!(robust_design.met, "{:?}", rb.checks);
+    assert!(checks::all_met(&rb.checks), "{:?}", rb.checks);
+    let failing: Vec<_> = nb.checks.iter().filter(|c| !c.met).collect();
+    assert!(nominal_design.met && !failing.is_empty(), "{:?}", nb.checks);
 }

@@ -682,13 +682,22 @@ fn report_reads_verdict_first_with_one_margin_definition() {
     ] {
         assert!(at(s) > appendix, "{s} before the appendix");
     }
-    // binding rows flagged: mg4's sensitivity peak and settling time bind
-    assert!(md.contains(
-        "| `sensitivity_peak_db` | dB | <= 4.500 | 4.491 | +0.009090 | pass | **binds** |"
-    ));
-    assert!(md
-        .contains("| `settling_time_s` | s | <= 0.2000 | 0.1999 | +1.000e-4 | pass | **binds** |"));
-    assert!(md.contains("| `phase_margin_deg` | deg | >= 45.00 | 56.95 | +11.95 | pass |  |"));
+    // binding rows flagged: mg4's bandwidth, disk margin and settling time bind (the first
+    // and last polished onto their limits, to a margin of rounding size)
+    let row = |key: &str| {
+        md.lines()
+            .find(|l| l.starts_with(&format!("| `{key}` |")))
+            .unwrap_or_else(|| panic!("no row {key}"))
+    };
+    for key in ["bandwidth_hz", "disk_margin_deg", "settling_time_s"] {
+        assert!(row(key).contains("| pass | **binds** |"), "{}", row(key));
+    }
+    assert!(row("bandwidth_hz").starts_with("| `bandwidth_hz` | Hz | >= 60.00 | 60.00 | +"));
+    assert!(row("settling_time_s").starts_with("| `settling_time_s` | s | <= 0.2000 | 0.2000 | +"));
+    assert!(
+        md.contains("| `disk_margin_deg` | deg | >= 40.00 | 40.09 | +0.09059 | pass | **binds** |")
+    );
+    assert!(md.contains("| `phase_margin_deg` | deg | >= 45.00 | 65.80 | +20.80 | pass |  |"));
     // one phase-margin definition: unsigned, nutation re-crossings named
     assert!(
         !md.contains("phase margin -") && !md.contains("H/A ="),
@@ -696,11 +705,11 @@ fn report_reads_verdict_first_with_one_margin_definition() {
     );
     assert!(md.contains("nutation H/(2πA) = 477.46 Hz"));
     assert!(
-        md.contains("| nutation re-crossing (\\|L_x\\| = 1) | 468.719 | phase margin 81.27 deg |")
+        md.contains("| nutation re-crossing (\\|L_x\\| = 1) | 472.184 | phase margin 80.51 deg |")
     );
     let margin = &rep.files.iter().find(|f| f.0 == "margin.svg").unwrap().1;
     assert!(
-        margin.contains("nutation re-crossing, 81.3 deg"),
+        margin.contains("nutation re-crossing, 80.5 deg"),
         "margin.svg"
     );
     assert!(!margin.contains("PM -"));
@@ -732,7 +741,7 @@ fn worst_case_comes_first() {
         "{}",
         &md[w..w + 300]
     );
-    assert!(md[w..].contains("`cross_error_pct` 0.3342 % against <= 0.3500 %"));
+    assert!(md[w..].contains("`cross_error_pct` 0.3344 % against <= 0.3500 %"));
     let md = rep_of("mg4_comp");
     let w = md
         .find("**Over the default manufacturing tolerances**")
@@ -744,7 +753,7 @@ fn worst_case_comes_first() {
         "{line}"
     );
     assert!(
-        line.contains("`cross_error_pct` 0.3365 % against <= 0.2000 %"),
+        line.contains("`cross_error_pct` 0.3363 % against <= 0.2000 %"),
         "{line}"
     );
     // the first line is the honest verdict: not met over the box, met only nominally
@@ -753,7 +762,7 @@ fn worst_case_comes_first() {
             "# mg4_comp: NOT MET over the default manufacturing tolerances (met nominally)\n\n\
              **Verdict: NOT MET over the default manufacturing tolerances** — all 10 \
              requirements pass on the nominal plant (re-verified), but 4 fail on some unit \
-             inside the box: `cross_error_pct`, `disk_margin_deg`, `sensitivity_peak_db`, \
+             inside the box: `bandwidth_hz`, `cross_error_pct`, `disk_margin_deg`, \
              `settling_time_s`"
         ),
         "{}",

@@ -28,21 +28,21 @@ const METHODS: [Discretization; 4] = [
 const BANDS_PCT: [f64; 4] = [5.0, 1.0, 0.5, 0.05];
 const BAND_HZ: [f64; 2] = [0.1, 20.0];
 
-/// The compensator of results/mg4_comp (designed for MG-4 over [0.1, 20] Hz).
+/// The compensator of tests/data/mg4_comp_design.yaml (designed for MG-4 over [0.1, 20] Hz).
 fn mg4_comp() -> Compensator {
     let d = dtg_synth::format::yaml::read_design(&std::path::PathBuf::from(concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/results/mg4_comp/design.yaml"
+        "/tests/data/mg4_comp_design.yaml"
     )))
     .unwrap();
     d.compensator.unwrap()
 }
 
-/// The loop of results/mg4_comp.
+/// The loop of tests/data/mg4_comp_design.yaml.
 fn mg4_comp_loop() -> RateSensor {
     let d = dtg_synth::format::yaml::read_design(&std::path::PathBuf::from(concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/results/mg4_comp/design.yaml"
+        "/tests/data/mg4_comp_design.yaml"
     )))
     .unwrap();
     RateSensor::new(d.gyro, d.controller)
@@ -56,7 +56,7 @@ fn lead() -> Compensator {
     }
 }
 
-/// (id, loop, compensator, sampling): results/mg4_comp at 2-20 kHz, every map and delays
+/// (id, loop, compensator, sampling): tests/data/mg4_comp_design.yaml at 2-20 kHz, every map and delays
 /// 0-2; the catalog loops with either compensator.
 fn cases() -> Vec<(String, RateSensor, Compensator, Sampling)> {
     let mut v = Vec::new();

@@ -24,7 +24,7 @@ fn tmp(tag: &str) -> PathBuf {
 
 /// The synthesized MG-4 design of results/ with `extra` appended.
 fn mg4_design(dir: &Path, name: &str, extra: &str) -> PathBuf {
-    let src = format!("{}/results/mg4/design.yaml", env!("CARGO_MANIFEST_DIR"));
+    let src = format!("{}/tests/data/mg4_design.yaml", env!("CARGO_MANIFEST_DIR"));
     let text = std::fs::read_to_string(src).unwrap();
     let p = dir.join(format!("{name}.yaml"));
     std::fs::write(&p, format!("{text}{extra}")).unwrap();

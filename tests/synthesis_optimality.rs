@@ -2,27 +2,23 @@
 //! same bounds, every candidate judged by the verifier (exact crossings, polynomial roots)
 //! and its requirement checks — the optimizer's gridded shortcuts play no part.
 //!
-//! The brute force is a log grid of the box, then a pattern search (all 26 neighbour
-//! directions, step halved down to 1/64 of a grid cell) from each of its best few distinct
-//! grid points, still judged by the verifier: the optimum of such specs lies on the
-//! boundary of the feasible set, which a grid alone only approaches to within a cell.
-//! Every returned design must be feasible and within 1 % of the brute-force optimum (or
-//! better), and the optimizer must not call "infeasible" a spec the brute force meets.
-//! The cases run in parallel threads; `--nocapture` shows the table.
+//! The brute force (tests/common/brute_force.rs) is a log grid of the box, then a pattern
+//! search (all 26 neighbour directions, step halved down to 1/64 of a grid cell) from each
+//! of its best few distinct grid points, still judged by the verifier: the optimum of such
+//! specs lies on the boundary of the feasible set, which a grid alone only approaches to
+//! within a cell. Every returned design must be feasible and within 1 % of the brute-force
+//! optimum (or better), and the optimizer must not call "infeasible" a spec the brute force
+//! meets. The cases run in parallel threads; `--nocapture` shows the table.
 
-use dtg_synth::model::{LoopParams, RateSensor};
+mod common;
+
+use common::brute_force::{brute_force, judged, DENSE};
 use dtg_synth::spec::Requirement;
-use dtg_synth::spec::{cross_report_freqs, Objective, Requirements, SearchBounds, Spec};
-use dtg_synth::{model::catalog, synthesis, verify, verify::checks};
+use dtg_synth::spec::{Objective, Requirements, SearchBounds, Spec};
+use dtg_synth::{model::catalog, synthesis};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 
-/// Points per axis (ln K, ln T1, ln T2) of the brute force's grid of a full box.
-const GRID: [usize; 3] = [24, 12, 10];
-/// Distinct grid points the pattern search starts from.
-const REFINE_STARTS: usize = 3;
-/// Halvings of the pattern-search step (from one grid cell down to 1/64 of it).
-const REFINE_HALVINGS: u32 = 6;
 /// Relative optimality tolerance.
 const TOLERANCE: f64 = 0.01;
 
@@ -55,107 +51,6 @@ fn case(label: &str, s: Spec) -> Case {
     }
 }
 
-/// Verifier's objective, as a value to minimize (the phase margin negated); None when a
-/// requirement fails.
-fn judged(s: &Spec, x: [f64; 3]) -> Option<f64> {
-    let lp = LoopParams {
-        k: x[0].exp(),
-        t1: x[1].exp(),
-        t2: x[2].exp(),
-    };
-    let rs = RateSensor::new(s.gyro.clone(), lp);
-    let m = verify::verify(&rs, None, &cross_report_freqs(&s.requirements));
-    if !checks::all_met(&checks::check(&s.requirements, &rs, None, &m)) {
-        return None;
-    }
-    let v = synthesis::objective_value(s, &m, &rs);
-    Some(match s.objective {
-        Objective::MaxPhaseMargin => -v,
-        _ => v,
-    })
-}
-
-/// ln bounds of the box, per axis.
-fn ln_box(s: &Spec) -> [[f64; 2]; 3] {
-    let b = &s.search;
-    [b.k, b.t1, b.t2].map(|a| [a[0].ln(), a[1].ln()])
-}
-
-/// Best verifier-feasible objective (to minimize) and its point (ln K, ln T1, ln T2).
-fn brute_force(s: &Spec) -> Option<(f64, [f64; 3])> {
-    let bx = ln_box(s);
-    let step: [f64; 3] =
-        std::array::from_fn(|a| (bx[a][1] - bx[a][0]) / (GRID[a] - 1).max(1) as f64);
-    let n: [usize; 3] = std::array::from_fn(|a| if step[a] > 0.0 { GRID[a] } else { 1 });
-    let mut pts: Vec<(f64, [usize; 3])> = Vec::new();
-    for i in 0..n[0] {
-        for j in 0..n[1] {
-            for k in 0..n[2] {
-                let c = [i, j, k];
-                let x = std::array::from_fn(|a| bx[a][0] + step[a] * c[a] as f64);
-                if let Some(v) = judged(s, x) {
-                    pts.push((v, c));
-                }
-            }
-        }
-    }
-    pts.sort_by(|a, b| a.0.total_cmp(&b.0));
-    // Distinct starts: no two in neighbouring cells.
-    let mut starts: Vec<(f64, [usize; 3])> = Vec::new();
-    for p in &pts {
-        let near = |q: &(f64, [usize; 3])| (0..3).all(|a| p.1[a].abs_diff(q.1[a]) <= 1);
-        if !starts.iter().any(near) {
-            starts.push(*p);
-        }
-        if starts.len() == REFINE_STARTS {
-            break;
-        }
-    }
-    starts
-        .iter()
-        .map(|&(v, c)| {
-            let x = std::array::from_fn(|a| bx[a][0] + step[a] * c[a] as f64);
-            pattern_search(s, &bx, step, (v, x))
-        })
-        .min_by(|a, b| a.0.total_cmp(&b.0))
-}
-
-/// Pattern search from a feasible point over all 26 neighbour directions, step halved when
-/// no neighbour improves; every point judged by the verifier.
-fn pattern_search(
-    s: &Spec,
-    bx: &[[f64; 2]; 3],
-    cell: [f64; 3],
-    mut best: (f64, [f64; 3]),
-) -> (f64, [f64; 3]) {
-    let dirs: Vec<[f64; 3]> = (0..27)
-        .map(|d| [d / 9, (d / 3) % 3, d % 3].map(|x| x as f64 - 1.0))
-        .filter(|d| d.iter().any(|&x| x != 0.0))
-        .collect();
-    let mut h = 1.0;
-    for _ in 0..=REFINE_HALVINGS {
-        loop {
-            let mut moved = false;
-            for d in &dirs {
-                let x: [f64; 3] = std::array::from_fn(|a| {
-                    (best.1[a] + h * cell[a] * d[a]).clamp(bx[a][0], bx[a][1])
-                });
-                if let Some(v) = judged(s, x) {
-                    if v < best.0 - 1e-12 * best.0.abs() {
-                        best = (v, x);
-                        moved = true;
-                    }
-                }
-            }
-            if !moved {
-                break;
-            }
-        }
-        h *= 0.5;
-    }
-    best
-}
-
 /// One row of the table: the case's outcome, and what is wrong with it (if anything).
 struct Row {
     label: String,
@@ -169,7 +64,7 @@ struct Row {
 fn run_case(c: &Case) -> Row {
     let s = &c.spec;
     let r = synthesis::synthesize(s);
-    let bf = brute_force(s);
+    let bf = brute_force(s, &DENSE);
     let sign = if s.objective == Objective::MaxPhaseMargin {
         -1.0
     } else {

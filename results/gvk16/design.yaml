@@ -4,22 +4,22 @@ gyro: GVK-16
 controller:
   structure: pi_double_lag
   params:
-    K: 0.5323696241934999
-    T1: 0.10277791370749244
-    T2: 0.0012044545438432462
+    K: 0.5332168496932198
+    T1: 0.10282302069090202
+    T2: 0.0012044545438432452
   num:
-  - 0.05471583929584971
-  - 0.5323696241934999
+  - 0.05482696716874353
+  - 0.5332168496932198
   den:
-  - 1.4910102409145297e-7
-  - 0.00024758265034343664
-  - 0.10277791370749244
+  - 1.4916646127710318e-7
+  - 0.0002476913089656899
+  - 0.10282302069090202
   - 0.0
-  implied_amplifier_gain_a_per_v: 4.761803436435598
+  implied_amplifier_gain_a_per_v: 4.7693814820502665
 loop:
-  K: 0.5323696241934999
-  T1: 0.10277791370749244
-  T2: 0.0012044545438432462
+  K: 0.5332168496932198
+  T1: 0.10282302069090202
+  T2: 0.0012044545438432452
 requirements:
   bandwidth_hz: 93.0
   gain_margin_db: 8.0
@@ -33,70 +33,70 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 10.313490394887207
+  value: 10.313151171634981
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.761803436435598
+implied_amplifier_gain_a_per_v: 4.7693814820502665
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -10.00500005595985
+  value: -10.000024405111212
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 93.0
-  value: 96.8140618846434
+  value: 96.97095861432348
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 8.0
-  value: 8.246205024120698
+  value: 8.22945720423492
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 130.6 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 40.0
-  value: 49.84340319993234
+  value: 49.809416553466605
   unit: deg
   met: true
-  note: loop-at-a-time, minimum over gain crossovers, at 50.59 Hz
+  note: loop-at-a-time, minimum over gain crossovers, at 50.66 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 11.0
-  value: 10.313490394887207
+  value: 10.313151171634981
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.5
-  value: 1.3776591564030363
+  value: 1.3825178203397481
   unit: dB
   met: true
-  note: max |main| (loop outputs), at 44.00 Hz
+  note: max |main| (loop outputs), at 44.08 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 25.0
-  value: 25.00997883974216
+  value: 25.000008962684284
   unit: deg
   met: true
-  note: balanced disk margin of the 2×2 loop, alpha = 0.4436, at 205.1 Hz
+  note: balanced disk margin of the 2×2 loop, alpha = 0.4434, at 205.1 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 8.0
-  value: 7.802615332671804
+  value: 7.81860880393144
   unit: dB
   met: true
-  note: max sigma_max of (I + L)^-1, 2×2 loop, at 96.56 Hz
+  note: max sigma_max of (I + L)^-1, 2×2 loop, at 96.63 Hz
 - requirement: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.00500005595985
+  value: 10.000024405111212
   unit: 1/s
   met: true
   note: -max Re p over the closed-loop poles (slowest mode)
@@ -104,128 +104,128 @@ active_constraints:
 - constraint: disk_margin_deg
   kind: min
   limit: 25.0
-  value: 25.00997883974216
+  value: 25.000008962684284
   unit: deg
-  sensitivity: 0.039104173047040246
+  sensitivity: 0.03920426500791568
   sensitivity_unit: '% per deg'
   relaxed_limit: 22.5
-  objective_change: -0.09776043261760062
+  objective_change: -0.0980106625197892
 - constraint: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.00500005595985
+  value: 10.000024405111212
   unit: 1/s
-  sensitivity: 0.058214086207833506
+  sensitivity: 0.05811580722808154
   sensitivity_unit: '% per 1/s'
   relaxed_limit: 9.0
-  objective_change: -0.058214086207833506
+  objective_change: -0.05811580722808154
 metrics:
   stable: true
-  bandwidth_hz: 96.8140618846434
+  bandwidth_hz: 96.97095861432348
   bandwidth_above_range: false
-  peak_db: 1.3776591564030363
-  peak_hz: 44.00194122132322
-  gain_margin_db: 8.246205024120698
-  gain_margin_hz: 130.58089082385456
-  phase_margin_deg: 49.84340319993234
-  phase_margin_hz: 50.59278978013438
-  simultaneous_gain_margin_db: 5.60886589970671
-  simultaneous_phase_margin_deg: 25.15152393261252
-  disk_margin_db: 3.917922576754267
-  disk_margin_deg: 25.00997883974216
-  sensitivity_peak_db: 7.802615332671804
-  complementary_peak_db: 7.293286743485282
-  min_damping: 0.04600324354648174
-  min_decay_rate_per_s: 10.00500005595985
-  simultaneous_gain_margin_hz: 130.58089082385456
-  simultaneous_phase_margin_hz: 206.30776215875647
-  disk_margin_alpha: 0.44357205230724234
-  disk_margin_hz: 205.13002618822827
-  sensitivity_peak_hz: 96.56385284124205
-  complementary_peak_hz: 207.61813330537325
+  peak_db: 1.3825178203397481
+  peak_hz: 44.07600618919967
+  gain_margin_db: 8.22945720423492
+  gain_margin_hz: 130.5815782447148
+  phase_margin_deg: 49.809416553466605
+  phase_margin_hz: 50.65968137304743
+  simultaneous_gain_margin_db: 5.595081604822578
+  simultaneous_phase_margin_deg: 25.1423398670467
+  disk_margin_db: 3.9162548556677845
+  disk_margin_deg: 25.000008962684284
+  sensitivity_peak_db: 7.81860880393144
+  complementary_peak_db: 7.296012708259067
+  min_damping: 0.046112947883841
+  min_decay_rate_per_s: 10.000024405111212
+  simultaneous_gain_margin_hz: 130.58157824471482
+  simultaneous_phase_margin_hz: 206.27181135905192
+  disk_margin_alpha: 0.44338948940245565
+  disk_margin_hz: 205.0876416547366
+  sensitivity_peak_hz: 96.63005263758808
+  complementary_peak_hz: 207.5817543411802
   cross_error_pct:
-    '20': 10.313490394887207
-  overshoot_pct: 18.327585461022935
-  settling_time_s: 0.03580910535648505
-  settling_time_0p1_pct_s: 0.3368871020365193
-  peak_time_s: 0.008662731375738255
+    '20': 10.313151171634981
+  overshoot_pct: 18.36105663267047
+  settling_time_s: 0.03578084089310553
+  settling_time_0p1_pct_s: 0.3368353034266849
+  peak_time_s: 0.00864886918406814
   poles:
-  - re: -10.00500005595985
-    im: -0.0020679037309930975
-    freq_hz: 1.5923452485528171
-    damping: 0.9999999786402369
-  - re: -10.00500005595985
-    im: 0.0020679037309930975
-    freq_hz: 1.5923452485528171
-    damping: 0.9999999786402369
-  - re: -182.92377081319185
-    im: -324.41987233600963
-    freq_hz: 59.275198199388115
-    damping: 0.4911535215116157
-  - re: -182.92377081319185
-    im: 324.41987233600963
-    freq_hz: 59.275198199388115
-    damping: 0.4911535215116157
-  - re: -209.3691580795632
-    im: -529.3437476903065
-    freq_hz: 90.59820835967167
-    damping: 0.36780127380734967
-  - re: -209.3691580795632
-    im: 529.3437476903065
-    freq_hz: 90.59820835967167
-    damping: 0.36780127380734967
-  - re: -1197.7490613947507
-    im: -109.2454188381744
-    freq_hz: 191.41896397666457
-    damping: 0.9958662388742818
-  - re: -1197.7490613947507
-    im: 109.2454188381744
-    freq_hz: 191.41896397666457
-    damping: 0.9958662388742818
-  - re: -60.45569132543789
-    im: -1312.7701798055004
-    freq_hz: 209.15529799022445
-    damping: 0.04600324354648174
-  - re: -60.45569132543789
-    im: 1312.7701798055004
-    freq_hz: 209.15529799022445
-    damping: 0.04600324354648174
+  - re: -10.000024405111212
+    im: -0.0020613193512764244
+    freq_hz: 1.5915533489257225
+    damping: 0.9999999787549171
+  - re: -10.000024405111212
+    im: 0.0020613193512764244
+    freq_hz: 1.5915533489257225
+    damping: 0.9999999787549171
+  - re: -182.8318065257641
+    im: -324.78658219807636
+    freq_hz: 59.31886288724675
+    damping: 0.49054523884429435
+  - re: -182.8318065257641
+    im: 324.78658219807636
+    freq_hz: 59.31886288724675
+    damping: 0.49054523884429435
+  - re: -209.09477363839915
+    im: -529.9715539691341
+    freq_hz: 90.67509423830437
+    damping: 0.3670077994269583
+  - re: -209.09477363839915
+    im: 529.9715539691341
+    freq_hz: 90.67509423830437
+    damping: 0.3670077994269583
+  - re: -1197.9844845802843
+    im: -109.32075282801999
+    freq_hz: 191.4573670979934
+    damping: 0.9958621877985024
+  - re: -1197.9844845802843
+    im: 109.32075282801999
+    freq_hz: 191.4573670979934
+    damping: 0.9958621877985024
+  - re: -60.591592519340715
+    im: -1312.5844239629607
+    freq_hz: 209.12676161053375
+    damping: 0.046112947883841
+  - re: -60.591592519340715
+    im: 1312.5844239629607
+    freq_hz: 209.12676161053375
+    damping: 0.046112947883841
   loop_at_a_time:
-    gain_margin_db: 8.246205024120698
-    gain_margin_hz: 130.58089082385456
-    phase_margin_deg: 49.84340319993234
-    phase_margin_hz: 50.59278978013438
+    gain_margin_db: 8.22945720423492
+    gain_margin_hz: 130.5815782447148
+    phase_margin_deg: 49.809416553466605
+    phase_margin_hz: 50.65968137304743
     gain_crossings:
-    - freq_hz: 50.59278978013438
-      phase_margin_deg: 49.84340319993234
-    - freq_hz: 208.6483830525727
-      phase_margin_deg: -51.464889044843346
-    - freq_hz: 223.68302524571646
-      phase_margin_deg: -176.12215892650198
+    - freq_hz: 50.65968137304743
+      phase_margin_deg: 49.809416553466605
+    - freq_hz: 208.61723661195072
+      phase_margin_deg: -51.44917701314603
+    - freq_hz: 223.68148177946136
+      phase_margin_deg: -176.11560998028557
     phase_crossings:
-    - freq_hz: 130.58089082385456
-      gain_margin_db: 8.246205024120698
+    - freq_hz: 130.5815782447148
+      gain_margin_db: 8.22945720423492
   simultaneous:
-    gain_margin_db: 5.60886589970671
-    gain_margin_hz: 130.58089082385456
-    phase_margin_deg: 25.15152393261252
-    phase_margin_hz: 206.30776215875647
+    gain_margin_db: 5.595081604822578
+    gain_margin_hz: 130.58157824471482
+    phase_margin_deg: 25.1423398670467
+    phase_margin_hz: 206.27181135905192
     gain_crossings:
-    - freq_hz: -42.914359609161444
-      phase_margin_deg: -51.94916938512364
-    - freq_hz: 64.05572367554743
-      phase_margin_deg: 36.890503742741316
-    - freq_hz: 206.30776215875647
-      phase_margin_deg: -25.15152393261252
-    - freq_hz: 236.85178377245222
-      phase_margin_deg: 147.93933140829142
+    - freq_hz: -42.96480457235872
+      phase_margin_deg: -51.91293044784118
+    - freq_hz: 64.1596116579828
+      phase_margin_deg: 36.8204243445696
+    - freq_hz: 206.27181135905192
+      phase_margin_deg: -25.1423398670467
+    - freq_hz: 236.8695687011719
+      phase_margin_deg: 147.9358630823945
     phase_crossings:
-    - freq_hz: -130.58089082385456
-      gain_margin_db: 17.183383549641018
-    - freq_hz: 130.58089082385456
-      gain_margin_db: 5.60886589970671
+    - freq_hz: -130.5815782447148
+      gain_margin_db: 17.169679890708007
+    - freq_hz: 130.58157824471482
+      gain_margin_db: 5.595081604822578
   freq_range_hz:
-  - 0.001548532533408421
+  - 0.00154785321441133
   - 224161.89167872586
 catalog_metrics:
   loop:
@@ -342,9 +342,9 @@ catalog_metrics:
     - 0.005305164769729846
     - 224161.89167872586
 search_record:
-  convex_solves: 91
+  convex_solves: 161
   clarabel_iterations: 0
-  outer_iterations: 12
-  evaluations: 656
+  outer_iterations: 21
+  evaluations: 1349
   grid_refinements: 0
   grid_points: 385

@@ -4,21 +4,21 @@ gyro: GVK-16
 controller:
   structure: pi_double_lag
   params:
-    K: 0.5130618778297394
-    T1: 0.2999999999999999
+    K: 0.5128405037033498
+    T1: 0.3
     T2: 0.0011016662601493468
   num:
-  - 0.15391856334892176
-  - 0.5130618778297394
+  - 0.15385215111100492
+  - 0.5128405037033498
   den:
-  - 3.641005646254343e-7
-  - 0.0006609997560896078
-  - 0.2999999999999999
+  - 3.6410056462543443e-7
+  - 0.000660999756089608
+  - 0.3
   - 0.0
-  implied_amplifier_gain_a_per_v: 4.589104452859924
+  implied_amplifier_gain_a_per_v: 4.587124362283987
 loop:
-  K: 0.5130618778297394
-  T1: 0.2999999999999999
+  K: 0.5128405037033498
+  T1: 0.3
   T2: 0.0011016662601493468
 requirements:
   bandwidth_hz: 93.0
@@ -30,187 +30,187 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 9.710670474262399
+  value: 9.710397111563983
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.589104452859924
+implied_amplifier_gain_a_per_v: 4.587124362283987
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -3.3662168698763355
+  value: -3.36623134637292
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 93.0
-  value: 93.04723008835752
+  value: 93.00000104179763
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 8.0
-  value: 8.257578339043864
+  value: 8.262236521278126
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 143.9 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 40.0
-  value: 40.077317293053284
+  value: 40.08268648840357
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 205.9 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 11.0
-  value: 9.710670474262399
+  value: 9.710397111563983
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.5
-  value: 0.7527955594008645
+  value: 0.7516458783165623
   unit: dB
   met: true
-  note: max |main| (loop outputs), at 40.30 Hz
+  note: max |main| (loop outputs), at 40.28 Hz
 active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 93.0
-  value: 93.04723008835752
+  value: 93.00000104179763
   unit: Hz
-  sensitivity: 0.007560711733030992
+  sensitivity: 0.007409143251556677
   sensitivity_unit: '% per Hz'
   relaxed_limit: 83.7
-  objective_change: -0.07031461911718823
+  objective_change: -0.06890503223947711
 - constraint: phase_margin_deg
   kind: min
   limit: 40.0
-  value: 40.077317293053284
+  value: 40.08268648840357
   unit: deg
-  sensitivity: 0.015504216054708087
+  sensitivity: 0.015498096335494396
   sensitivity_unit: '% per deg'
   relaxed_limit: 36.0
-  objective_change: -0.062016864218832346
+  objective_change: -0.06199238534197758
 - constraint: search.T1
   kind: max
   limit: 0.3
-  value: 0.2999999999999999
+  value: 0.3
   unit: s
-  sensitivity: -0.1925450616567812
+  sensitivity: -0.19261174231227682
   sensitivity_unit: '% per unit relative change'
   relaxed_limit: 0.33
-  objective_change: -0.018351504446942647
+  objective_change: -0.018357859792207405
 metrics:
   stable: true
-  bandwidth_hz: 93.04723008835752
+  bandwidth_hz: 93.00000104179763
   bandwidth_above_range: false
-  peak_db: 0.7527955594008645
-  peak_hz: 40.30324386047856
-  gain_margin_db: 8.257578339043864
-  gain_margin_hz: 143.93598102001323
-  phase_margin_deg: 40.077317293053284
-  phase_margin_hz: 205.90394005738952
-  simultaneous_gain_margin_db: 5.50905821709433
-  simultaneous_phase_margin_deg: 19.60113517330501
-  disk_margin_db: 3.0063204443644675
-  disk_margin_deg: 19.44646950271216
-  sensitivity_peak_db: 9.743252547026158
-  complementary_peak_db: 9.372899491535849
-  min_damping: 0.04307518149649592
-  min_decay_rate_per_s: 3.3662168698763355
+  peak_db: 0.7516458783165623
+  peak_hz: 40.27922464635774
+  gain_margin_db: 8.262236521278126
+  gain_margin_hz: 143.9359810200132
+  phase_margin_deg: 40.08268648840357
+  phase_margin_hz: 205.91422831424137
+  simultaneous_gain_margin_db: 5.512806782835088
+  simultaneous_phase_margin_deg: 19.604070911168947
+  disk_margin_db: 3.0068302676854635
+  disk_margin_deg: 19.449640630936155
+  sensitivity_peak_db: 9.741754404096843
+  complementary_peak_db: 9.371671989971679
+  min_damping: 0.04304657317809311
+  min_decay_rate_per_s: 3.36623134637292
   simultaneous_gain_margin_hz: 143.9359810200132
-  simultaneous_phase_margin_hz: 204.23634216026093
-  disk_margin_alpha: 0.3427010616759109
-  disk_margin_hz: 203.02008993628806
-  sensitivity_peak_hz: 201.23276453113195
-  complementary_peak_hz: 204.75169326077625
+  simultaneous_phase_margin_hz: 204.2474714399641
+  disk_margin_alpha: 0.342758033607193
+  disk_margin_hz: 203.03303033250717
+  sensitivity_peak_hz: 201.2466882746418
+  complementary_peak_hz: 204.76363033708975
   cross_error_pct:
-    '20': 9.710670474262399
-  overshoot_pct: 11.64777208896707
-  settling_time_s: 0.01589320294038944
-  settling_time_0p1_pct_s: 0.6829130235169895
-  peak_time_s: 0.008918998903401318
+    '20': 9.710397111563983
+  overshoot_pct: 11.642043421020484
+  settling_time_s: 0.015895286821603457
+  settling_time_0p1_pct_s: 0.6830421308634623
+  peak_time_s: 0.008923725009559657
   poles:
-  - re: -3.3662168698763355
-    im: -0.00008015226798093254
-    freq_hz: 0.535750054512019
-    damping: 0.9999999997165232
-  - re: -3.3662168698763355
-    im: 0.00008015226798093254
-    freq_hz: 0.535750054512019
-    damping: 0.9999999997165232
-  - re: -210.10716407312194
-    im: -321.6071394600582
-    freq_hz: 61.14039679258797
-    damping: 0.5469312516027228
-  - re: -210.10716407312194
-    im: 321.6071394600582
-    freq_hz: 61.14039679258797
-    damping: 0.5469312516027228
-  - re: -263.74508041378806
-    im: -554.1024597845986
-    freq_hz: 97.66863136609095
-    damping: 0.4297831624842174
-  - re: -263.74508041378806
-    im: 554.1024597845986
-    freq_hz: 97.66863136609095
-    damping: 0.4297831624842174
-  - re: -1282.4452229285819
-    im: -117.51314969928553
-    freq_hz: 204.96259364626073
-    damping: 0.9958280330211617
-  - re: -1282.4452229285819
-    im: 117.51314969928553
-    freq_hz: 204.96259364626073
-    damping: 0.9958280330211617
-  - re: -55.768150514466484
-    im: -1293.468453447841
-    freq_hz: 206.0531497050615
-    damping: 0.04307518149649592
-  - re: -55.768150514466484
-    im: 1293.468453447841
-    freq_hz: 206.0531497050615
-    damping: 0.04307518149649592
+  - re: -3.36623134637292
+    im: -0.00008018858445430286
+    freq_hz: 0.535752358518146
+    damping: 0.9999999997162687
+  - re: -3.36623134637292
+    im: 0.00008018858445430286
+    freq_hz: 0.535752358518146
+    damping: 0.9999999997162687
+  - re: -210.1314455731481
+    im: -321.49959151707105
+    freq_hz: 61.12818192858496
+    damping: 0.5471037614219171
+  - re: -210.1314455731481
+    im: 321.49959151707105
+    freq_hz: 61.12818192858496
+    damping: 0.5471037614219171
+  - re: -263.8203683070602
+    im: -553.9082183955868
+    freq_hz: 97.64587051792428
+    damping: 0.4300060563921696
+  - re: -263.8203683070602
+    im: 553.9082183955868
+    freq_hz: 97.64587051792428
+    damping: 0.4300060563921696
+  - re: -1282.3799455182082
+    im: -117.49145710291043
+    freq_hz: 204.95193274382814
+    damping: 0.9958291415882459
+  - re: -1282.3799455182082
+    im: 117.49145710291043
+    freq_hz: 204.95193274382814
+    damping: 0.9958291415882459
+  - re: -55.73384405504499
+    im: -1293.5334542611577
+    freq_hz: 206.0632501958939
+    damping: 0.04304657317809311
+  - re: -55.73384405504499
+    im: 1293.5334542611577
+    freq_hz: 206.0632501958939
+    damping: 0.04304657317809311
   loop_at_a_time:
-    gain_margin_db: 8.257578339043864
-    gain_margin_hz: 143.93598102001323
-    phase_margin_deg: 40.077317293053284
-    phase_margin_hz: 205.90394005738952
-    gain_crossings:
-    - freq_hz: 49.89111217187466
-      phase_margin_deg: 54.317613791156674
-    - freq_hz: 205.90394005738952
-      phase_margin_deg: -40.077317293053284
-    - freq_hz: 223.5847634816921
-      phase_margin_deg: -176.3693755559477
-    phase_crossings:
-    - freq_hz: 143.93598102001323
-      gain_margin_db: 8.257578339043864
-  simultaneous:
-    gain_margin_db: 5.50905821709433
+    gain_margin_db: 8.262236521278126
     gain_margin_hz: 143.9359810200132
-    phase_margin_deg: 19.60113517330501
-    phase_margin_hz: 204.23634216026093
+    phase_margin_deg: 40.08268648840357
+    phase_margin_hz: 205.91422831424137
     gain_crossings:
-    - freq_hz: -42.21105621594482
-      phase_margin_deg: -56.70491852917132
-    - freq_hz: 63.66959013033283
-      phase_margin_deg: 41.95458581218935
-    - freq_hz: 204.23634216026093
-      phase_margin_deg: -19.60113517330501
-    - freq_hz: 237.97112237123116
-      phase_margin_deg: 152.39445740608411
+    - freq_hz: 49.87257085586885
+      phase_margin_deg: 54.32734415106387
+    - freq_hz: 205.91422831424137
+      phase_margin_deg: -40.08268648840357
+    - freq_hz: 223.58526833710243
+      phase_margin_deg: -176.37105530962282
+    phase_crossings:
+    - freq_hz: 143.9359810200132
+      gain_margin_db: 8.262236521278126
+  simultaneous:
+    gain_margin_db: 5.512806782835088
+    gain_margin_hz: 143.9359810200132
+    phase_margin_deg: 19.604070911168947
+    phase_margin_hz: 204.2474714399641
+    gain_crossings:
+    - freq_hz: -42.197214379277106
+      phase_margin_deg: -56.71479835928801
+    - freq_hz: 63.640007740466594
+      phase_margin_deg: 41.97401376684408
+    - freq_hz: 204.2474714399641
+      phase_margin_deg: -19.604070911168947
+    - freq_hz: 237.96590843998325
+      phase_margin_deg: 152.39556835577088
     phase_crossings:
     - freq_hz: -143.93598102001323
-      gain_margin_db: 18.742031257911616
+      gain_margin_db: 18.745779823652377
     - freq_hz: 143.9359810200132
-      gain_margin_db: 5.50905821709433
+      gain_margin_db: 5.512806782835088
   freq_range_hz:
-  - 0.0005305164769729847
+  - 0.0005305164769729845
   - 224161.89167872586
 catalog_metrics:
   loop:
@@ -327,9 +327,9 @@ catalog_metrics:
     - 0.005305164769729846
     - 224161.89167872586
 search_record:
-  convex_solves: 93
+  convex_solves: 188
   clarabel_iterations: 0
-  outer_iterations: 12
-  evaluations: 644
+  outer_iterations: 28
+  evaluations: 1462
   grid_refinements: 0
   grid_points: 385

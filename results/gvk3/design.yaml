@@ -4,21 +4,21 @@ gyro: GVK-3
 controller:
   structure: pi_double_lag
   params:
-    K: 10.056442025225229
-    T1: 0.1014316830458711
+    K: 10.052595396975486
+    T1: 0.10280275170697614
     T2: 0.001064827731281913
   num:
-  - 1.0200418400718234
-  - 10.056442025225229
+  - 1.033434468605962
+  - 10.052595396975486
   den:
-  - 1.1500913514503667e-7
-  - 0.000216014537875682
-  - 0.1014316830458711
+  - 1.1656373244839447e-7
+  - 0.00021893444173935443
+  - 0.10280275170697614
   - 0.0
-  implied_amplifier_gain_a_per_v: 4.677414895453595
+  implied_amplifier_gain_a_per_v: 4.67562576603511
 loop:
-  K: 10.056442025225229
-  T1: 0.1014316830458711
+  K: 10.052595396975486
+  T1: 0.10280275170697614
   T2: 0.001064827731281913
 requirements:
   bandwidth_hz: 97.0
@@ -33,70 +33,70 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 8.550217045076211
+  value: 8.543455838505674
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.677414895453595
+implied_amplifier_gain_a_per_v: 4.67562576603511
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -10.13892303248488
+  value: -10.000000000009743
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 97.0
-  value: 97.0493675202073
+  value: 97.00000000024018
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 8.0
-  value: 9.878807952110542
+  value: 9.883925017517456
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 147.9 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 52.33158444921965
+  value: 52.36238083258766
   unit: deg
   met: true
-  note: loop-at-a-time, minimum over gain crossovers, at 52.03 Hz
+  note: loop-at-a-time, minimum over gain crossovers, at 52.01 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 9.0
-  value: 8.550217045076211
+  value: 8.543455838505674
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 1.0347264299440109
+  value: 1.029965033700622
   unit: dB
   met: true
-  note: max |main| (loop outputs), at 44.17 Hz
+  note: max |main| (loop outputs), at 44.16 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 28.0
-  value: 28.009440554576994
+  value: 28.00620192456858
   unit: deg
   met: true
   note: balanced disk margin of the 2×2 loop, alpha = 0.4988, at 246.6 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 7.0
-  value: 6.725550348767552
+  value: 6.726362573172744
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 243.7 Hz
 - requirement: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.13892303248488
+  value: 10.000000000009743
   unit: 1/s
   met: true
   note: -max Re p over the closed-loop poles (slowest mode)
@@ -104,128 +104,137 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 97.0
-  value: 97.0493675202073
+  value: 97.00000000024018
   unit: Hz
-  sensitivity: 0.00280369144681017
+  sensitivity: 0.002989758659380428
   sensitivity_unit: '% per Hz'
   relaxed_limit: 87.3
-  objective_change: -0.027195807034058654
+  objective_change: -0.029000658995990157
 - constraint: disk_margin_deg
   kind: min
   limit: 28.0
-  value: 28.009440554576994
+  value: 28.00620192456858
   unit: deg
-  sensitivity: 0.029938825529751675
+  sensitivity: 0.029918930634035622
   sensitivity_unit: '% per deg'
   relaxed_limit: 25.2
-  objective_change: -0.0838287114833047
+  objective_change: -0.08377300577529975
+- constraint: min_decay_rate_per_s
+  kind: min
+  limit: 10.0
+  value: 10.000000000009743
+  unit: 1/s
+  sensitivity: 0.04695916228531572
+  sensitivity_unit: '% per 1/s'
+  relaxed_limit: 9.0
+  objective_change: -0.04695916228531572
 metrics:
   stable: true
-  bandwidth_hz: 97.0493675202073
+  bandwidth_hz: 97.00000000024018
   bandwidth_above_range: false
-  peak_db: 1.0347264299440109
-  peak_hz: 44.17493049413138
-  gain_margin_db: 9.878807952110542
-  gain_margin_hz: 147.888029019744
-  phase_margin_deg: 52.33158444921965
-  phase_margin_hz: 52.02984883491311
-  simultaneous_gain_margin_db: 7.037365666334412
-  simultaneous_phase_margin_deg: 28.086594712706187
-  disk_margin_db: 4.42614614616194
-  disk_margin_deg: 28.009440554576994
-  sensitivity_peak_db: 6.725550348767552
-  complementary_peak_db: 6.427245145679727
-  min_damping: 0.036392034900695876
-  min_decay_rate_per_s: 10.13892303248488
-  simultaneous_gain_margin_hz: 147.88802901974407
-  simultaneous_phase_margin_hz: 247.39669143856486
-  disk_margin_alpha: 0.49883102080215225
-  disk_margin_hz: 246.61735433529805
-  sensitivity_peak_hz: 243.72714363164104
-  complementary_peak_hz: 249.1565212994259
+  peak_db: 1.029965033700622
+  peak_hz: 44.15734403413768
+  gain_margin_db: 9.883925017517456
+  gain_margin_hz: 147.90917742727896
+  phase_margin_deg: 52.36238083258766
+  phase_margin_hz: 52.01239999500183
+  simultaneous_gain_margin_db: 7.041586295404142
+  simultaneous_phase_margin_deg: 28.083264721879402
+  disk_margin_db: 4.425590050367823
+  disk_margin_deg: 28.00620192456858
+  sensitivity_peak_db: 6.726362573172744
+  complementary_peak_db: 6.428253432691431
+  min_damping: 0.03636819086239932
+  min_decay_rate_per_s: 10.000000000009743
+  simultaneous_gain_margin_hz: 147.909177427279
+  simultaneous_phase_margin_hz: 247.40414068753225
+  disk_margin_alpha: 0.49877098017091603
+  disk_margin_hz: 246.62578645829421
+  sensitivity_peak_hz: 243.73826313908654
+  complementary_peak_hz: 249.1627703010076
   cross_error_pct:
-    '20': 8.550217045076211
-  overshoot_pct: 16.146682746075527
-  settling_time_s: 0.03747237563878246
-  settling_time_0p1_pct_s: 0.332857367738212
-  peak_time_s: 0.008350409178520979
+    '20': 8.543455838505674
+  overshoot_pct: 16.094803479303987
+  settling_time_s: 0.037283539574296656
+  settling_time_0p1_pct_s: 0.3360957190467283
+  peak_time_s: 0.00835178341090547
   poles:
-  - re: -10.13892303248488
-    im: -0.0018129835791502588
-    freq_hz: 1.6136597440462388
-    damping: 0.9999999840127383
-  - re: -10.13892303248488
-    im: 0.0018129835791502588
-    freq_hz: 1.6136597440462388
-    damping: 0.9999999840127383
-  - re: -215.06573787538602
-    im: -340.56650243800857
-    freq_hz: 64.10582790693707
-    damping: 0.5339417084241347
-  - re: -215.06573787538602
-    im: 340.56650243800857
-    freq_hz: 64.10582790693707
-    damping: 0.5339417084241347
-  - re: -255.5868577562144
-    im: -541.6563003619157
-    freq_hz: 95.32254313626372
-    damping: 0.4267396825856557
-  - re: -255.5868577562144
-    im: 541.6563003619157
-    freq_hz: 95.32254313626372
-    damping: 0.4267396825856557
-  - re: -1340.2200629380723
-    im: -115.74605077578434
-    freq_hz: 214.09664478643117
-    damping: 0.9962914087715017
-  - re: -1340.2200629380723
-    im: 115.74605077578434
-    freq_hz: 214.09664478643117
-    damping: 0.9962914087715017
-  - re: -57.22650447047117
-    im: -1571.4591735961133
-    freq_hz: 250.27127741548125
-    damping: 0.036392034900695876
-  - re: -57.22650447047117
-    im: 1571.4591735961133
-    freq_hz: 250.27127741548125
-    damping: 0.036392034900695876
+  - re: -10.000000000009743
+    im: -0.0017393671098468071
+    freq_hz: 1.5915494549958558
+    damping: 0.9999999848730106
+  - re: -10.000000000009743
+    im: 0.0017393671098468071
+    freq_hz: 1.5915494549958558
+    damping: 0.9999999848730106
+  - re: -215.153347987919
+    im: -340.5285056590517
+    freq_hz: 64.10816154189837
+    damping: 0.5341397730251306
+  - re: -215.153347987919
+    im: 340.5285056590517
+    freq_hz: 64.10816154189837
+    damping: 0.5341397730251306
+  - re: -255.7203643909047
+    im: -541.5714912017463
+    freq_hz: 95.31940681256539
+    damping: 0.42697663994178414
+  - re: -255.7203643909047
+    im: 541.5714912017463
+    freq_hz: 95.31940681256539
+    damping: 0.42697663994178414
+  - re: -1340.1742825543802
+    im: -115.73024590996336
+    freq_hz: 214.08916920680701
+    damping: 0.9962921639773559
+  - re: -1340.1742825543802
+    im: 115.73024590996336
+    freq_hz: 214.08916920680701
+    damping: 0.9962921639773559
+  - re: -57.19009113941614
+    im: -1571.490254727985
+    freq_hz: 250.2760100207413
+    damping: 0.03636819086239932
+  - re: -57.19009113941614
+    im: 1571.490254727985
+    freq_hz: 250.2760100207413
+    damping: 0.03636819086239932
   loop_at_a_time:
-    gain_margin_db: 9.878807952110542
-    gain_margin_hz: 147.888029019744
-    phase_margin_deg: 52.33158444921965
-    phase_margin_hz: 52.02984883491311
+    gain_margin_db: 9.883925017517456
+    gain_margin_hz: 147.90917742727896
+    phase_margin_deg: 52.36238083258766
+    phase_margin_hz: 52.01239999500183
     gain_crossings:
-    - freq_hz: 52.02984883491311
-      phase_margin_deg: 52.33158444921965
-    - freq_hz: 249.84087081577408
-      phase_margin_deg: -57.16102918290011
-    - freq_hz: 263.3194561615595
-      phase_margin_deg: -176.71363279855694
+    - freq_hz: 52.01239999500183
+      phase_margin_deg: 52.36238083258766
+    - freq_hz: 249.8463547888789
+      phase_margin_deg: -57.153632014747416
+    - freq_hz: 263.31974110650884
+      phase_margin_deg: -176.71537841517863
     phase_crossings:
-    - freq_hz: 147.888029019744
-      gain_margin_db: 9.878807952110542
+    - freq_hz: 147.90917742727896
+      gain_margin_db: 9.883925017517456
   simultaneous:
-    gain_margin_db: 7.037365666334412
-    gain_margin_hz: 147.88802901974407
-    phase_margin_deg: 28.086594712706187
-    phase_margin_hz: 247.39669143856486
+    gain_margin_db: 7.041586295404142
+    gain_margin_hz: 147.909177427279
+    phase_margin_deg: 28.083264721879402
+    phase_margin_hz: 247.40414068753225
     gain_crossings:
-    - freq_hz: -44.84593839466116
-      phase_margin_deg: -54.59320839444223
-    - freq_hz: 63.80410556076466
-      phase_margin_deg: 42.357725474841004
-    - freq_hz: 247.39669143856486
-      phase_margin_deg: -28.086594712706187
-    - freq_hz: 276.06547181837675
-      phase_margin_deg: 146.5377306247889
+    - freq_hz: -44.832306221778744
+      phase_margin_deg: -54.62890018070641
+    - freq_hz: 63.77892884582587
+      phase_margin_deg: 42.3922859920942
+    - freq_hz: 247.40414068753225
+      phase_margin_deg: -28.083264721879402
+    - freq_hz: 276.06121786520845
+      phase_margin_deg: 146.54280806032205
     phase_crossings:
-    - freq_hz: -147.88802901974404
-      gain_margin_db: 18.05216236480081
-    - freq_hz: 147.88802901974407
-      gain_margin_db: 7.037365666334412
+    - freq_hz: -147.909177427279
+      gain_margin_db: 18.05841572633871
+    - freq_hz: 147.909177427279
+      gain_margin_db: 7.041586295404142
   freq_range_hz:
-  - 0.0015690851054883876
+  - 0.0015481583950743138
   - 263688.6631108325
 catalog_metrics:
   loop:
@@ -342,9 +351,9 @@ catalog_metrics:
     - 0.007957747154594767
     - 263688.6631108325
 search_record:
-  convex_solves: 73
+  convex_solves: 120
   clarabel_iterations: 0
-  outer_iterations: 12
-  evaluations: 599
+  outer_iterations: 21
+  evaluations: 1269
   grid_refinements: 0
   grid_points: 385

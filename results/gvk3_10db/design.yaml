@@ -4,22 +4,22 @@ gyro: GVK-3
 controller:
   structure: pi_double_lag
   params:
-    K: 10.132373688694784
-    T1: 0.2999999999999999
-    T2: 0.0010816986955165936
+    K: 10.128564394765693
+    T1: 0.3
+    T2: 0.0010777891684742157
   num:
-  - 3.039712106608434
-  - 10.132373688694784
+  - 3.038569318429708
+  - 10.128564394765693
   den:
-  - 3.510216203646899e-7
-  - 0.0006490192173099559
-  - 0.2999999999999999
+  - 3.4848884750410236e-7
+  - 0.0006466735010845294
+  - 0.3
   - 0.0
-  implied_amplifier_gain_a_per_v: 4.712731948230132
+  implied_amplifier_gain_a_per_v: 4.710960183611951
 loop:
-  K: 10.132373688694784
-  T1: 0.2999999999999999
-  T2: 0.0010816986955165936
+  K: 10.128564394765693
+  T1: 0.3
+  T2: 0.0010777891684742157
 requirements:
   bandwidth_hz: 97.0
   gain_margin_db: 10.0
@@ -30,175 +30,175 @@ requirements:
 status: infeasible
 objective:
   name: min_cross_error
-  value: 8.253544675078626
+  value: 8.247590421188018
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.712731948230132
+implied_amplifier_gain_a_per_v: 4.710960183611951
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -3.3643854708262872
+  value: -3.364398203798283
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 97.0
-  value: 97.04941211714441
+  value: 97.0494257466374
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 9.882042978667434
+  value: 9.882650602191518
   unit: dB
   met: false
-  note: loop-at-a-time, minimum over phase crossovers, at 146.6 Hz
+  note: loop-at-a-time, minimum over phase crossovers, at 147.1 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 52.791172593776096
+  value: 52.90413327092115
   unit: deg
   met: true
-  note: loop-at-a-time, minimum over gain crossovers, at 52.19 Hz
+  note: loop-at-a-time, minimum over gain crossovers, at 52.21 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 9.0
-  value: 8.253544675078626
+  value: 8.247590421188018
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.9371999001753042
+  value: 0.9224782993963001
   unit: dB
   met: true
-  note: max |main| (loop outputs), at 45.32 Hz
+  note: max |main| (loop outputs), at 45.20 Hz
 infeasibility:
   binding:
   - requirement: bandwidth_hz
     limit: 97.0
-    achieved: 97.04941211714441
+    achieved: 97.0494257466374
     shortfall: 0.0
     unit: Hz
     met: true
   - requirement: gain_margin_db
     limit: 10.0
-    achieved: 9.882042978667434
-    shortfall: 0.11795702133256647
+    achieved: 9.882650602191518
+    shortfall: 0.11734939780848208
     unit: dB
     met: false
   search_bounds_hit:
   - search.T1 max 0.3000
 metrics:
   stable: true
-  bandwidth_hz: 97.04941211714441
+  bandwidth_hz: 97.0494257466374
   bandwidth_above_range: false
-  peak_db: 0.9371999001753042
-  peak_hz: 45.32133239673526
-  gain_margin_db: 9.882042978667434
-  gain_margin_hz: 146.60278915932886
-  phase_margin_deg: 52.791172593776096
-  phase_margin_hz: 52.191756033820226
-  simultaneous_gain_margin_db: 7.052807613982692
-  simultaneous_phase_margin_deg: 28.701421924147326
-  disk_margin_db: 4.532368633099933
-  disk_margin_deg: 28.62627236140943
-  sensitivity_peak_db: 6.5812435732419985
-  complementary_peak_db: 6.255141764848037
-  min_damping: 0.03621183191971936
-  min_decay_rate_per_s: 3.3643854708262872
-  simultaneous_gain_margin_hz: 146.60278915932886
-  simultaneous_phase_margin_hz: 247.6974856780827
-  disk_margin_alpha: 0.5102819676487786
-  disk_margin_hz: 246.93509792477803
-  sensitivity_peak_hz: 102.00242715980382
-  complementary_peak_hz: 249.52429950601882
+  peak_db: 0.9224782993963001
+  peak_hz: 45.20361802273457
+  gain_margin_db: 9.882650602191518
+  gain_margin_hz: 147.13650127990465
+  phase_margin_deg: 52.90413327092115
+  phase_margin_hz: 52.210787005515066
+  simultaneous_gain_margin_db: 7.048068190416674
+  simultaneous_phase_margin_deg: 28.49980241781566
+  disk_margin_db: 4.497448821791512
+  disk_margin_deg: 28.423888869151117
+  sensitivity_peak_db: 6.608351051068021
+  complementary_peak_db: 6.311008898624404
+  min_damping: 0.036267706500174066
+  min_decay_rate_per_s: 3.364398203798283
+  simultaneous_gain_margin_hz: 147.13650127990462
+  simultaneous_phase_margin_hz: 247.60252089918447
+  disk_margin_alpha: 0.5065214608352975
+  disk_margin_hz: 246.83409958339564
+  sensitivity_peak_hz: 243.88926866114815
+  complementary_peak_hz: 249.40695166815226
   cross_error_pct:
-    '20': 8.253544675078626
-  overshoot_pct: 14.74597860518534
-  settling_time_s: 0.013673787430412221
-  settling_time_0p1_pct_s: 0.666089320658919
-  peak_time_s: 0.008294115252824657
+    '20': 8.247590421188018
+  overshoot_pct: 14.606644568989738
+  settling_time_s: 0.013680162153348193
+  settling_time_0p1_pct_s: 0.66620986595605
+  peak_time_s: 0.008290181692974206
   poles:
-  - re: -3.3643854708262872
-    im: -0.00006423739859926585
-    freq_hz: 0.5354585782461596
-    damping: 0.999999999817722
-  - re: -3.3643854708262872
-    im: 0.00006423739859926585
-    freq_hz: 0.5354585782461596
-    damping: 0.999999999817722
-  - re: -213.43674159881877
-    im: -345.04805781487886
-    freq_hz: 64.57326270298095
-    damping: 0.5260615778256379
-  - re: -213.43674159881877
-    im: 345.04805781487886
-    freq_hz: 64.57326270298095
-    damping: 0.5260615778256379
-  - re: -249.89216134889102
-    im: -542.5732867544003
-    freq_hz: 95.07185020003402
-    damping: 0.4183317420972969
-  - re: -249.89216134889102
-    im: 542.5732867544003
-    freq_hz: 95.07185020003402
-    damping: 0.4183317420972969
-  - re: -1325.2251316770398
-    im: -114.45728655981634
-    freq_hz: 211.7013293832705
-    damping: 0.9962910059679401
-  - re: -1325.2251316770398
-    im: 114.45728655981634
-    freq_hz: 211.7013293832705
-    damping: 0.9962910059679401
-  - re: -57.02529065268195
-    im: -1573.736727110722
-    freq_hz: 250.63235985263915
-    damping: 0.03621183191971936
-  - re: -57.02529065268195
-    im: 1573.736727110722
-    freq_hz: 250.63235985263915
-    damping: 0.03621183191971936
+  - re: -3.364398203798283
+    im: -0.00006426447126133465
+    freq_hz: 0.5354606047616749
+    damping: 0.9999999998175697
+  - re: -3.364398203798283
+    im: 0.00006426447126133465
+    freq_hz: 0.5354606047616749
+    damping: 0.9999999998175697
+  - re: -214.43310530609398
+    im: -345.08897478106576
+    freq_hz: 64.6623553575588
+    damping: 0.5277891360946279
+  - re: -214.43310530609398
+    im: 345.08897478106576
+    freq_hz: 64.6623553575588
+    damping: 0.5277891360946279
+  - re: -251.69890554467327
+    im: -543.7433389438523
+    freq_hz: 95.36146076432013
+    damping: 0.42007667109104413
+  - re: -251.69890554467327
+    im: 543.7433389438523
+    freq_hz: 95.36146076432013
+    damping: 0.42007667109104413
+  - re: -1329.0669606857805
+    im: -114.86243908715467
+    freq_hz: 212.31605646858614
+    damping: 0.9962862913505598
+  - re: -1329.0669606857805
+    im: 114.86243908715467
+    freq_hz: 212.31605646858614
+    damping: 0.9962862913505598
+  - re: -57.08712156244096
+    im: -1573.0127443877027
+    freq_hz: 250.51756673686538
+    damping: 0.036267706500174066
+  - re: -57.08712156244096
+    im: 1573.0127443877027
+    freq_hz: 250.51756673686538
+    damping: 0.036267706500174066
   loop_at_a_time:
-    gain_margin_db: 9.882042978667434
-    gain_margin_hz: 146.60278915932886
-    phase_margin_deg: 52.791172593776096
-    phase_margin_hz: 52.191756033820226
+    gain_margin_db: 9.882650602191518
+    gain_margin_hz: 147.13650127990465
+    phase_margin_deg: 52.90413327092115
+    phase_margin_hz: 52.210787005515066
     gain_crossings:
-    - freq_hz: 52.191756033820226
-      phase_margin_deg: 52.791172593776096
-    - freq_hz: 250.1881054955465
-      phase_margin_deg: -58.40477067372677
-    - freq_hz: 263.3314328901841
-      phase_margin_deg: -176.7199703712584
+    - freq_hz: 52.210787005515066
+      phase_margin_deg: 52.90413327092115
+    - freq_hz: 250.07772337205756
+      phase_margin_deg: -57.997677015223644
+    - freq_hz: 263.32771488391427
+      phase_margin_deg: -176.71841659115321
     phase_crossings:
-    - freq_hz: 146.60278915932886
-      gain_margin_db: 9.882042978667434
+    - freq_hz: 147.13650127990465
+      gain_margin_db: 9.882650602191518
   simultaneous:
-    gain_margin_db: 7.052807613982692
-    gain_margin_hz: 146.60278915932886
-    phase_margin_deg: 28.701421924147326
-    phase_margin_hz: 247.6974856780827
+    gain_margin_db: 7.048068190416674
+    gain_margin_hz: 147.13650127990462
+    phase_margin_deg: 28.49980241781566
+    phase_margin_hz: 247.60252089918447
     gain_crossings:
-    - freq_hz: -44.994262183460684
-      phase_margin_deg: -55.3167764058623
-    - freq_hz: 63.954172821138485
-      phase_margin_deg: 42.53889349333633
-    - freq_hz: 247.6974856780827
-      phase_margin_deg: -28.701421924147326
-    - freq_hz: 275.87919721864773
-      phase_margin_deg: 146.0343716184336
+    - freq_hz: -45.002511301535186
+      phase_margin_deg: -55.42689988115603
+    - freq_hz: 64.00372392893743
+      phase_margin_deg: 42.65838819455041
+    - freq_hz: 247.60252089918447
+      phase_margin_deg: -28.49980241781566
+    - freq_hz: 275.93690954706796
+      phase_margin_deg: 146.1968773368148
     phase_crossings:
-    - freq_hz: -146.60278915932886
-      gain_margin_db: 17.944566960416036
-    - freq_hz: 146.60278915932886
-      gain_margin_db: 7.052807613982692
+    - freq_hz: -147.13650127990462
+      gain_margin_db: 17.99080227838307
+    - freq_hz: 147.13650127990462
+      gain_margin_db: 7.048068190416674
   freq_range_hz:
-  - 0.0005305164769729847
+  - 0.0005305164769729845
   - 263688.6631108325
 catalog_metrics:
   loop:
@@ -315,9 +315,9 @@ catalog_metrics:
     - 0.007957747154594767
     - 263688.6631108325
 search_record:
-  convex_solves: 75
+  convex_solves: 145
   clarabel_iterations: 0
-  outer_iterations: 11
-  evaluations: 585
+  outer_iterations: 19
+  evaluations: 1389
   grid_refinements: 0
   grid_points: 385

@@ -4,20 +4,20 @@ gyro: GVK-3
 controller:
   structure: pi_double_lag
   params:
-    K: 10.122984838555254
+    K: 10.118353560861603
     T1: 0.3
     T2: 0.0009660775441921617
   num:
-  - 3.036895451566576
-  - 10.122984838555254
+  - 3.035506068258481
+  - 10.118353560861603
   den:
   - 2.7999174641770746e-7
   - 0.000579646526515297
   - 0.3
   - 0.0
-  implied_amplifier_gain_a_per_v: 4.7083650411884905
+  implied_amplifier_gain_a_per_v: 4.7062109585402805
 loop:
-  K: 10.122984838555254
+  K: 10.118353560861603
   T1: 0.3
   T2: 0.0009660775441921617
 requirements:
@@ -30,185 +30,185 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 8.08437088828753
+  value: 8.084121730622464
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.7083650411884905
+implied_amplifier_gain_a_per_v: 4.7062109585402805
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -3.3644395412255474
+  value: -3.3644540463295414
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 97.0
-  value: 97.04948190907913
+  value: 97.00000045556486
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 8.0
-  value: 9.578227638435447
+  value: 9.582955295094441
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 164.2 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 45.090760406380184
+  value: 45.09501263060588
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 246.2 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 9.0
-  value: 8.08437088828753
+  value: 8.084121730622464
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.5601598912536503
+  value: 0.559048477720252
   unit: dB
   met: true
-  note: max |main| (loop outputs), at 41.40 Hz
+  note: max |main| (loop outputs), at 41.37 Hz
 active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 97.0
-  value: 97.04948190907913
+  value: 97.00000045556486
   unit: Hz
-  sensitivity: 0.006024567291710548
+  sensitivity: 0.005944294004006909
   sensitivity_unit: '% per Hz'
   relaxed_limit: 87.3
-  objective_change: -0.05843830272959232
+  objective_change: -0.057659651838867024
 - constraint: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 45.090760406380184
+  value: 45.09501263060588
   unit: deg
-  sensitivity: 0.010961803537318158
+  sensitivity: 0.01095738704349158
   sensitivity_unit: '% per deg'
   relaxed_limit: 40.5
-  objective_change: -0.04932811591793171
+  objective_change: -0.049308241695712116
 - constraint: search.T1
   kind: max
   limit: 0.3
   value: 0.3
   unit: s
-  sensitivity: -0.1504264333794967
+  sensitivity: -0.1504819507836713
   sensitivity_unit: '% per unit relative change'
   relaxed_limit: 0.33
-  objective_change: -0.014337170412723138
+  objective_change: -0.014342461786497286
 metrics:
   stable: true
-  bandwidth_hz: 97.04948190907913
+  bandwidth_hz: 97.00000045556486
   bandwidth_above_range: false
-  peak_db: 0.5601598912536503
-  peak_hz: 41.40347483342003
-  gain_margin_db: 9.578227638435447
+  peak_db: 0.559048477720252
+  peak_hz: 41.37137429793488
+  gain_margin_db: 9.582955295094441
   gain_margin_hz: 164.2120718970017
-  phase_margin_deg: 45.090760406380184
-  phase_margin_hz: 246.1926570001273
-  simultaneous_gain_margin_db: 6.633815250311654
-  simultaneous_phase_margin_deg: 22.130135433569535
-  disk_margin_db: 3.4249476129854495
-  disk_margin_deg: 22.02872052228172
-  sensitivity_peak_db: 8.680566680301617
-  complementary_peak_db: 8.367303001200225
-  min_damping: 0.03712017414092864
-  min_decay_rate_per_s: 3.3644395412255474
+  phase_margin_deg: 45.09501263060588
+  phase_margin_hz: 246.20256313445725
+  simultaneous_gain_margin_db: 6.637789964516663
+  simultaneous_phase_margin_deg: 22.13251138277883
+  disk_margin_db: 3.425360416165664
+  disk_margin_deg: 22.03124473139488
+  sensitivity_peak_db: 8.679506127952244
+  complementary_peak_db: 8.366465894967007
+  min_damping: 0.03709594495828927
+  min_decay_rate_per_s: 3.3644540463295414
   simultaneous_gain_margin_hz: 164.21207189700172
-  simultaneous_phase_margin_hz: 244.2683977013429
-  disk_margin_alpha: 0.389280851057699
-  disk_margin_hz: 243.30626204053388
-  sensitivity_peak_hz: 241.20704597596108
-  complementary_peak_hz: 245.2875928951617
+  simultaneous_phase_margin_hz: 244.27934899170737
+  disk_margin_alpha: 0.3893265760616406
+  disk_margin_hz: 243.31858795582136
+  sensitivity_peak_hz: 241.22057318314438
+  complementary_peak_hz: 245.29873970766326
   cross_error_pct:
-    '20': 8.08437088828753
-  overshoot_pct: 10.893151729523431
-  settling_time_s: 0.013828928014942843
-  settling_time_0p1_pct_s: 0.6666027429919639
-  peak_time_s: 0.008227536332473709
+    '20': 8.084121730622464
+  overshoot_pct: 10.884878992937463
+  settling_time_s: 0.01383147583444435
+  settling_time_0p1_pct_s: 0.6667397323645943
+  peak_time_s: 0.008229968141899973
   poles:
-  - re: -3.3644395412255474
-    im: -0.00006435282429578184
-    freq_hz: 0.5354671838178263
-    damping: 0.9999999998170722
-  - re: -3.3644395412255474
-    im: 0.00006435282429578184
-    freq_hz: 0.5354671838178263
-    damping: 0.9999999998170722
-  - re: -245.0499114278335
-    im: -347.16633686755733
-    freq_hz: 67.6312867130001
-    damping: 0.5766695652779008
-  - re: -245.0499114278335
-    im: 347.16633686755733
-    freq_hz: 67.6312867130001
-    damping: 0.5766695652779008
-  - re: -311.6392388232236
-    im: -584.8675611727793
-    freq_hz: 105.4741169151205
-    damping: 0.4702473627726705
-  - re: -311.6392388232236
-    im: 584.8675611727793
-    freq_hz: 105.4741169151205
-    damping: 0.4702473627726705
-  - re: -1452.7008467125256
-    im: -128.11839557189663
-    freq_hz: 232.10193882498615
-    damping: 0.9961335168441542
-  - re: -1452.7008467125256
-    im: 128.11839557189663
-    freq_hz: 232.10193882498615
-    damping: 0.9961335168441542
-  - re: -57.47275387296696
-    im: -1547.2218406416596
-    freq_hz: 246.4178329891243
-    damping: 0.03712017414092864
-  - re: -57.47275387296696
-    im: 1547.2218406416596
-    freq_hz: 246.4178329891243
-    damping: 0.03712017414092864
+  - re: -3.3644540463295414
+    im: -0.00006438367708783679
+    freq_hz: 0.5354694923769205
+    damping: 0.9999999998168982
+  - re: -3.3644540463295414
+    im: 0.00006438367708783679
+    freq_hz: 0.5354694923769205
+    damping: 0.9999999998168982
+  - re: -245.0775191311077
+    im: -347.0346691900127
+    freq_hz: 67.61670213738113
+    damping: 0.5768589324448982
+  - re: -245.0775191311077
+    im: 347.0346691900127
+    freq_hz: 67.61670213738113
+    damping: 0.5768589324448982
+  - re: -311.7244348756284
+    im: -584.6489013957435
+    freq_hz: 105.44978408219418
+    damping: 0.4704844597340549
+  - re: -311.7244348756284
+    im: 584.6489013957435
+    freq_hz: 105.44978408219418
+    damping: 0.4704844597340549
+  - re: -1452.6233037865481
+    im: -128.09309689637342
+    freq_hz: 232.08929149196496
+    damping: 0.9961346245744952
+  - re: -1452.6233037865481
+    im: 128.09309689637342
+    freq_hz: 232.08929149196496
+    damping: 0.9961346245744952
+  - re: -57.43747853816141
+    im: -1547.2835340347813
+    freq_hz: 246.42743670128115
+    damping: 0.03709594495828927
+  - re: -57.43747853816141
+    im: 1547.2835340347813
+    freq_hz: 246.42743670128115
+    damping: 0.03709594495828927
   loop_at_a_time:
-    gain_margin_db: 9.578227638435447
+    gain_margin_db: 9.582955295094441
     gain_margin_hz: 164.2120718970017
-    phase_margin_deg: 45.090760406380184
-    phase_margin_hz: 246.1926570001273
+    phase_margin_deg: 45.09501263060588
+    phase_margin_hz: 246.20256313445725
     gain_crossings:
-    - freq_hz: 53.20263162621064
-      phase_margin_deg: 55.9886241059577
-    - freq_hz: 246.1926570001273
-      phase_margin_deg: -45.090760406380184
-    - freq_hz: 263.1887648399928
-      phase_margin_deg: -176.72509940062494
+    - freq_hz: 53.181400894789306
+      phase_margin_deg: 55.999181442788526
+    - freq_hz: 246.20256313445725
+      phase_margin_deg: -45.09501263060588
+    - freq_hz: 263.18922685461297
+      phase_margin_deg: -176.7266888863132
     phase_crossings:
     - freq_hz: 164.2120718970017
-      gain_margin_db: 9.578227638435447
+      gain_margin_db: 9.582955295094441
   simultaneous:
-    gain_margin_db: 6.633815250311654
+    gain_margin_db: 6.637789964516663
     gain_margin_hz: 164.21207189700172
-    phase_margin_deg: 22.130135433569535
-    phase_margin_hz: 244.2683977013429
+    phase_margin_deg: 22.13251138277883
+    phase_margin_hz: 244.27934899170737
     gain_crossings:
-    - freq_hz: -45.57577109361161
-      phase_margin_deg: -58.40520329793674
-    - freq_hz: 66.14616262587076
-      phase_margin_deg: 45.78855572396293
-    - freq_hz: 244.2683977013429
-      phase_margin_deg: -22.130135433569535
-    - freq_hz: 277.8879529597618
-      phase_margin_deg: 151.21303993929052
+    - freq_hz: -45.55960195510982
+      phase_margin_deg: -58.415414189240835
+    - freq_hz: 66.11406752836903
+      phase_margin_deg: 45.80755921493477
+    - freq_hz: 244.27934899170737
+      phase_margin_deg: -22.13251138277883
+    - freq_hz: 277.88218708107064
+      phase_margin_deg: 151.21408068347415
     phase_crossings:
     - freq_hz: -164.2120718970017
-      gain_margin_db: 19.30625800403918
+      gain_margin_db: 19.310232718244183
     - freq_hz: 164.21207189700172
-      gain_margin_db: 6.633815250311654
+      gain_margin_db: 6.637789964516663
   freq_range_hz:
   - 0.0005305164769729845
   - 263688.6631108325
@@ -327,9 +327,9 @@ catalog_metrics:
     - 0.007957747154594767
     - 263688.6631108325
 search_record:
-  convex_solves: 60
+  convex_solves: 102
   clarabel_iterations: 0
-  outer_iterations: 12
-  evaluations: 545
+  outer_iterations: 21
+  evaluations: 1286
   grid_refinements: 0
   grid_points: 385

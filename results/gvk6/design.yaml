@@ -4,21 +4,21 @@ gyro: GVK-6
 controller:
   structure: pi_double_lag
   params:
-    K: 4.260653905173481
-    T1: 0.10478806239654105
+    K: 4.258988200662864
+    T1: 0.10483994756509737
     T2: 0.0008492722371028018
   num:
-  - 0.446465667265385
-  - 4.260653905173481
+  - 0.44651209963786304
+  - 4.258988200662864
   den:
-  - 7.557978711272962e-8
-  - 0.0001779871843463568
-  - 0.10478806239654105
+  - 7.561720998232096e-8
+  - 0.00017807531361270138
+  - 0.10483994756509737
   - 0.0
-  implied_amplifier_gain_a_per_v: 29.878358381300703
+  implied_amplifier_gain_a_per_v: 29.86667742400325
 loop:
-  K: 4.260653905173481
-  T1: 0.10478806239654105
+  K: 4.258988200662864
+  T1: 0.10483994756509737
   T2: 0.0008492722371028018
 requirements:
   bandwidth_hz: 52.0
@@ -33,70 +33,70 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 5.872274249229101
+  value: 5.871184734486323
   unit: '%'
-implied_amplifier_gain_a_per_v: 29.878358381300703
+implied_amplifier_gain_a_per_v: 29.86667742400325
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -10.005000000000003
+  value: -10.000000000000831
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 52.0
-  value: 52.02622950053896
+  value: 52.0000000000156
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 17.133973104645825
+  value: 17.13758399065754
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 185.9 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 61.491174942595194
+  value: 61.49182353407741
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 327.8 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 6.0
-  value: 5.872274249229101
+  value: 5.871184734486323
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.3454841875672261
+  value: 0.3454216208806352
   unit: dB
   met: true
-  note: max |main| (loop outputs), at 5.174 Hz
+  note: max |main| (loop outputs), at 5.170 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 30.0
-  value: 30.537644567750327
+  value: 30.538066414080074
   unit: deg
   met: true
   note: balanced disk margin of the 2×2 loop, alpha = 0.5460, at 326.3 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 6.0
-  value: 5.939839797084673
+  value: 5.939704336135407
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 324.8 Hz
 - requirement: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.005000000000003
+  value: 10.000000000000831
   unit: 1/s
   met: true
   note: -max Re p over the closed-loop poles (slowest mode)
@@ -104,128 +104,128 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 52.0
-  value: 52.02622950053896
+  value: 52.0000000000156
   unit: Hz
-  sensitivity: 0.033485053563694585
+  sensitivity: 0.03283455500367083
   sensitivity_unit: '% per Hz'
   relaxed_limit: 46.8
-  objective_change: -0.17412227853121184
+  objective_change: -0.17073968601908832
 - constraint: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.005000000000003
+  value: 10.000000000000831
   unit: 1/s
-  sensitivity: 0.0436390570490333
+  sensitivity: 0.04368520164658155
   sensitivity_unit: '% per 1/s'
   relaxed_limit: 9.0
-  objective_change: -0.0436390570490333
+  objective_change: -0.04368520164658155
 metrics:
   stable: true
-  bandwidth_hz: 52.02622950053896
+  bandwidth_hz: 52.0000000000156
   bandwidth_above_range: false
-  peak_db: 0.3454841875672261
-  peak_hz: 5.174097346208966
-  gain_margin_db: 17.133973104645825
-  gain_margin_hz: 185.8765289396576
-  phase_margin_deg: 61.491174942595194
-  phase_margin_hz: 327.75244476701016
-  simultaneous_gain_margin_db: 13.700850701945832
-  simultaneous_phase_margin_deg: 30.54780211812431
-  disk_margin_db: 4.865584251778948
-  disk_margin_deg: 30.537644567750327
-  sensitivity_peak_db: 5.939839797084673
-  complementary_peak_db: 5.830763050441786
-  min_damping: 0.0142820426137284
-  min_decay_rate_per_s: 10.005000000000003
-  simultaneous_gain_margin_hz: 185.8765289396576
-  simultaneous_phase_margin_hz: 326.43650402795697
-  disk_margin_alpha: 0.5459685035941407
-  disk_margin_hz: 326.3006278685263
-  sensitivity_peak_hz: 324.7645122333104
-  complementary_peak_hz: 327.6245698306497
+  peak_db: 0.3454216208806352
+  peak_hz: 5.1703262176550435
+  gain_margin_db: 17.13758399065754
+  gain_margin_hz: 185.8772867709318
+  phase_margin_deg: 61.49182353407741
+  phase_margin_hz: 327.7554858721027
+  simultaneous_gain_margin_db: 13.704273821722396
+  simultaneous_phase_margin_deg: 30.54821464419416
+  disk_margin_db: 4.8656585014799285
+  disk_margin_deg: 30.538066414080074
+  sensitivity_peak_db: 5.939704336135407
+  complementary_peak_db: 5.830677660923022
+  min_damping: 0.014275696749877335
+  min_decay_rate_per_s: 10.000000000000831
+  simultaneous_gain_margin_hz: 185.8772867709318
+  simultaneous_phase_margin_hz: 326.44011557750025
+  disk_margin_alpha: 0.5459764148739433
+  disk_margin_hz: 326.304362918806
+  sensitivity_peak_hz: 324.7689152310712
+  complementary_peak_hz: 327.6277240982108
   cross_error_pct:
-    '20': 5.872274249229101
-  overshoot_pct: 4.635681492588484
-  settling_time_s: 0.09309770497148986
-  settling_time_0p1_pct_s: 0.3926345857531589
-  peak_time_s: 0.016206376671525517
+    '20': 5.871184734486323
+  overshoot_pct: 4.6325629445773
+  settling_time_s: 0.09312255285071629
+  settling_time_0p1_pct_s: 0.3928199946144526
+  peak_time_s: 0.01621109928857863
   poles:
-  - re: -10.005000000000003
-    im: -0.002416489331981856
-    freq_hz: 1.5923452520798231
-    damping: 0.9999999708320731
-  - re: -10.005000000000003
-    im: 0.002416489331981856
-    freq_hz: 1.5923452520798231
-    damping: 0.9999999708320731
-  - re: -291.11198041328356
-    im: -153.0472563222204
-    freq_hz: 52.34471499127583
-    damping: 0.885130632266641
-  - re: -291.11198041328356
-    im: 153.0472563222204
-    freq_hz: 52.34471499127583
-    damping: 0.885130632266641
-  - re: -476.76305799592814
-    im: -302.097612259679
-    freq_hz: 89.82967527925354
-    damping: 0.8447007865471433
-  - re: -476.76305799592814
-    im: 302.097612259679
-    freq_hz: 89.82967527925354
-    damping: 0.8447007865471433
-  - re: -1547.6586270556647
-    im: -103.42535296275642
-    freq_hz: 246.86691599408977
-    damping: 0.9977745285262214
-  - re: -1547.6586270556647
-    im: 103.42535296275642
-    freq_hz: 246.86691599408977
-    damping: 0.9977745285262214
-  - re: -29.418805914123027
-    im: -2059.6357384306993
-    freq_hz: 327.83464576650397
-    damping: 0.0142820426137284
-  - re: -29.418805914123027
-    im: 2059.6357384306993
-    freq_hz: 327.83464576650397
-    damping: 0.0142820426137284
+  - re: -10.000000000000831
+    im: -0.0024138092367298183
+    freq_hz: 1.5915494772847
+    damping: 0.9999999708676262
+  - re: -10.000000000000831
+    im: 0.0024138092367298183
+    freq_hz: 1.5915494772847
+    damping: 0.9999999708676262
+  - re: -291.07591838063416
+    im: -152.8801404767042
+    freq_hz: 52.3272621264253
+    damping: 0.8853161687184137
+  - re: -291.07591838063416
+    im: 152.8801404767042
+    freq_hz: 52.3272621264253
+    damping: 0.8853161687184137
+  - re: -476.87768622843737
+    im: -301.8935488461613
+    freq_hz: 89.82771008085412
+    damping: 0.8449223624332205
+  - re: -476.87768622843737
+    im: 301.8935488461613
+    freq_hz: 89.82771008085412
+    damping: 0.8449223624332205
+  - re: -1547.5978663305473
+    im: -103.40722239952096
+    freq_hz: 246.857074750884
+    damping: 0.9977751320011332
+  - re: -1547.5978663305473
+    im: 103.40722239952096
+    freq_hz: 246.857074750884
+    damping: 0.9977751320011332
+  - re: -29.40600043938061
+    im: -2059.654558115544
+    freq_hz: 327.8376116058983
+    damping: 0.014275696749877335
+  - re: -29.40600043938061
+    im: 2059.654558115544
+    freq_hz: 327.8376116058983
+    damping: 0.014275696749877335
   loop_at_a_time:
-    gain_margin_db: 17.133973104645825
-    gain_margin_hz: 185.8765289396576
-    phase_margin_deg: 61.491174942595194
-    phase_margin_hz: 327.75244476701016
+    gain_margin_db: 17.13758399065754
+    gain_margin_hz: 185.8772867709318
+    phase_margin_deg: 61.49182353407741
+    phase_margin_hz: 327.7554858721027
     gain_crossings:
-    - freq_hz: 33.07706640934698
-      phase_margin_deg: 67.77237071056821
-    - freq_hz: 327.75244476701016
-      phase_margin_deg: -61.491174942595194
-    - freq_hz: 334.9654799319502
-      phase_margin_deg: -178.51214734684197
+    - freq_hz: 33.06474909558674
+      phase_margin_deg: 67.77962101271662
+    - freq_hz: 327.7554858721027
+      phase_margin_deg: -61.49182353407741
+    - freq_hz: 334.965556323135
+      phase_margin_deg: -178.51274689549075
     phase_crossings:
-    - freq_hz: 185.8765289396576
-      gain_margin_db: 17.133973104645825
+    - freq_hz: 185.8772867709318
+      gain_margin_db: 17.13758399065754
   simultaneous:
-    gain_margin_db: 13.700850701945832
-    gain_margin_hz: 185.8765289396576
-    phase_margin_deg: 30.54780211812431
-    phase_margin_hz: 326.43650402795697
+    gain_margin_db: 13.704273821722396
+    gain_margin_hz: 185.8772867709318
+    phase_margin_deg: 30.54821464419416
+    phase_margin_hz: 326.44011557750025
     gain_crossings:
-    - freq_hz: -30.334590758820198
-      phase_margin_deg: -68.7442723739947
-    - freq_hz: 36.70078994738684
-      phase_margin_deg: 65.46904693436413
-    - freq_hz: 326.43650402795697
-      phase_margin_deg: -30.54780211812431
-    - freq_hz: 342.6943547139355
-      phase_margin_deg: 147.0899355703661
+    - freq_hz: -30.32412303109329
+      phase_margin_deg: -68.75093864322992
+    - freq_hz: 36.685694968957165
+      phase_margin_deg: 65.47813432194009
+    - freq_hz: 326.44011557750025
+      phase_margin_deg: -30.54821464419416
+    - freq_hz: 342.69153081468204
+      phase_margin_deg: 147.09045665219912
     phase_crossings:
-    - freq_hz: -185.87652893965756
-      gain_margin_db: 24.562006558611348
-    - freq_hz: 185.8765289396576
-      gain_margin_db: 13.700850701945832
+    - freq_hz: -185.8772867709318
+      gain_margin_db: 24.565486436408207
+    - freq_hz: 185.8772867709318
+      gain_margin_db: 13.704273821722396
   freq_range_hz:
-  - 0.001518827044340395
+  - 0.001518075378596242
   - 335063.0380882007
 catalog_metrics:
   loop:
@@ -342,9 +342,9 @@ catalog_metrics:
     - 0.003183098861837907
     - 335063.0380882007
 search_record:
-  convex_solves: 57
+  convex_solves: 96
   clarabel_iterations: 0
-  outer_iterations: 14
-  evaluations: 550
+  outer_iterations: 23
+  evaluations: 1284
   grid_refinements: 0
   grid_points: 385

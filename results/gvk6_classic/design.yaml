@@ -4,22 +4,22 @@ gyro: GVK-6
 controller:
   structure: pi_double_lag
   params:
-    K: 4.48419230821549
+    K: 4.487886963993407
     T1: 0.3
-    T2: 0.0007429094185875874
+    T2: 0.0007395754674583007
   num:
-  - 1.3452576924646469
-  - 4.48419230821549
+  - 1.3463660891980223
+  - 4.487886963993407
   den:
-  - 1.6557432126784412e-7
-  - 0.0004457456511525524
+  - 1.6409156161984922e-7
+  - 0.00044374528047498043
   - 0.3
   - 0.0
-  implied_amplifier_gain_a_per_v: 31.445948865466267
+  implied_amplifier_gain_a_per_v: 31.47185809252039
 loop:
-  K: 4.48419230821549
+  K: 4.487886963993407
   T1: 0.3
-  T2: 0.0007429094185875874
+  T2: 0.0007395754674583007
 requirements:
   bandwidth_hz: 52.0
   gain_margin_db: 10.0
@@ -30,176 +30,176 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 5.518306828531084
+  value: 5.515476793879393
   unit: '%'
-implied_amplifier_gain_a_per_v: 31.445948865466267
+implied_amplifier_gain_a_per_v: 31.47185809252039
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -3.384156304803151
+  value: -3.384114357809729
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 52.0
-  value: 52.02624148843408
+  value: 52.00000009652452
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 16.448162625474872
+  value: 16.41959952698428
   unit: dB
   met: true
-  note: loop-at-a-time, minimum over phase crossovers, at 213.7 Hz
+  note: loop-at-a-time, minimum over phase crossovers, at 214.7 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 46.569556815531996
+  value: 46.06289556545079
   unit: deg
   met: true
-  note: loop-at-a-time, minimum over gain crossovers, at 324.8 Hz
+  note: loop-at-a-time, minimum over gain crossovers, at 324.7 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 6.0
-  value: 5.518306828531084
+  value: 5.515476793879393
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.11848091637902047
+  value: 0.11834359035621597
   unit: dB
   met: true
-  note: max |main| (loop outputs), at 2.316 Hz
+  note: max |main| (loop outputs), at 2.313 Hz
 active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 52.0
-  value: 52.02624148843408
+  value: 52.00000009652452
   unit: Hz
-  sensitivity: 0.03083098126986302
+  sensitivity: 0.030151214364185684
   sensitivity_unit: '% per Hz'
   relaxed_limit: 46.8
-  objective_change: -0.16032110260328772
+  objective_change: -0.15678631469376555
 - constraint: search.T1
   kind: max
   limit: 0.3
   value: 0.3
   unit: s
-  sensitivity: -0.1331094153626593
+  sensitivity: -0.1330211814116897
   sensitivity_unit: '% per unit relative change'
   relaxed_limit: 0.33
-  objective_change: -0.01268668231186363
+  objective_change: -0.01267827271813187
 metrics:
   stable: true
-  bandwidth_hz: 52.02624148843408
+  bandwidth_hz: 52.00000009652452
   bandwidth_above_range: false
-  peak_db: 0.11848091637902047
-  peak_hz: 2.3163999310048453
-  gain_margin_db: 16.448162625474872
-  gain_margin_hz: 213.70078803762632
-  phase_margin_deg: 46.569556815531996
-  phase_margin_hz: 324.84558272254867
-  simultaneous_gain_margin_db: 12.724814159340667
-  simultaneous_phase_margin_deg: 23.118839307047494
-  disk_margin_db: 3.6014405015130464
-  disk_margin_deg: 23.10378363307126
-  sensitivity_peak_db: 8.188305468978953
-  complementary_peak_db: 8.067693031079989
-  min_damping: 0.014894209800247945
-  min_decay_rate_per_s: 3.384156304803151
-  simultaneous_gain_margin_hz: 213.70078803762627
-  simultaneous_phase_margin_hz: 323.82249207430743
-  disk_margin_alpha: 0.4087912907021725
-  disk_margin_hz: 323.6356196045486
-  sensitivity_peak_hz: 322.53464914194586
-  complementary_peak_hz: 324.6586893133993
+  peak_db: 0.11834359035621597
+  peak_hz: 2.31250924040281
+  gain_margin_db: 16.41959952698428
+  gain_margin_hz: 214.6665327350421
+  phase_margin_deg: 46.06289556545079
+  phase_margin_hz: 324.7454321173306
+  simultaneous_gain_margin_db: 12.68752714887489
+  simultaneous_phase_margin_deg: 22.86728046439407
+  disk_margin_db: 3.5599967786159707
+  disk_margin_deg: 22.85209498027705
+  sensitivity_peak_db: 8.278226889468177
+  complementary_peak_db: 8.15761062042215
+  min_damping: 0.014872038527395054
+  min_decay_rate_per_s: 3.384114357809729
+  simultaneous_gain_margin_hz: 214.66653273504213
+  simultaneous_phase_margin_hz: 323.7354494607527
+  disk_margin_alpha: 0.4042170208390146
+  disk_margin_hz: 323.5473684237906
+  sensitivity_peak_hz: 322.4631812039309
+  complementary_peak_hz: 324.55700197817396
   cross_error_pct:
-    '20': 5.518306828531084
-  overshoot_pct: 1.6944781707654677
-  settling_time_s: 0.0106264124331614
-  settling_time_0p1_pct_s: 0.8095545895990028
-  peak_time_s: 0.01887342407688481
+    '20': 5.515476793879393
+  overshoot_pct: 1.688578791373363
+  settling_time_s: 0.010641347913357028
+  settling_time_0p1_pct_s: 0.8093169797067123
+  peak_time_s: 0.018880228542523417
   poles:
-  - re: -3.384156304803151
-    im: -0.00008421989002901266
-    freq_hz: 0.538605204271814
-    damping: 0.9999999996903305
-  - re: -3.384156304803151
-    im: 0.00008421989002901266
-    freq_hz: 0.538605204271814
-    damping: 0.9999999996903305
-  - re: -317.632407380668
-    im: -139.86428121509
-    freq_hz: 55.23670887643813
-    damping: 0.9152023853176345
-  - re: -317.632407380668
-    im: 139.86428121509
-    freq_hz: 55.23670887643813
-    damping: 0.9152023853176345
-  - re: -597.2993514477488
-    im: -325.8192350168059
-    freq_hz: 108.2867460052463
-    damping: 0.8778834695419402
-  - re: -597.2993514477488
-    im: 325.8192350168059
-    freq_hz: 108.2867460052463
-    damping: 0.8778834695419402
-  - re: -1743.399166140645
-    im: -121.73947164573556
-    freq_hz: 278.14625425231776
-    damping: 0.9975708492621559
-  - re: -1743.399166140645
-    im: 121.73947164573556
-    freq_hz: 278.14625425231776
-    damping: 0.9975708492621559
-  - re: -30.403163508091517
-    im: -2041.0475915188917
-    freq_hz: 324.8788504283955
-    damping: 0.014894209800247945
-  - re: -30.403163508091517
-    im: 2041.0475915188917
-    freq_hz: 324.8788504283955
-    damping: 0.014894209800247945
+  - re: -3.384114357809729
+    im: -0.00008414723032767114
+    freq_hz: 0.5385985282001774
+    damping: 0.999999999690857
+  - re: -3.384114357809729
+    im: 0.00008414723032767114
+    freq_hz: 0.5385985282001774
+    damping: 0.999999999690857
+  - re: -318.01318353107587
+    im: -138.75301042034025
+    freq_hz: 55.22121124588311
+    damping: 0.9165566814895645
+  - re: -318.01318353107587
+    im: 138.75301042034025
+    freq_hz: 55.22121124588311
+    damping: 0.9165566814895645
+  - re: -602.2957459689367
+    im: -325.9497109962173
+    freq_hz: 108.99538701770201
+    damping: 0.8794715794587559
+  - re: -602.2957459689367
+    im: 325.9497109962173
+    freq_hz: 108.99538701770201
+    damping: 0.8794715794587559
+  - re: -1750.2127567508894
+    im: -122.33691842092809
+    freq_hz: 279.23466098945045
+    damping: 0.997566028201352
+  - re: -1750.2127567508894
+    im: 122.33691842092809
+    freq_hz: 279.23466098945045
+    damping: 0.997566028201352
+  - re: -30.34831273201162
+    im: -2040.4032915925977
+    freq_hz: 324.7761883417052
+    damping: 0.014872038527395054
+  - re: -30.34831273201162
+    im: 2040.4032915925977
+    freq_hz: 324.7761883417052
+    damping: 0.014872038527395054
   loop_at_a_time:
-    gain_margin_db: 16.448162625474872
-    gain_margin_hz: 213.70078803762632
-    phase_margin_deg: 46.569556815531996
-    phase_margin_hz: 324.84558272254867
+    gain_margin_db: 16.41959952698428
+    gain_margin_hz: 214.6665327350421
+    phase_margin_deg: 46.06289556545079
+    phase_margin_hz: 324.7454321173306
     gain_crossings:
-    - freq_hz: 34.95349415319757
-      phase_margin_deg: 71.04005044600054
-    - freq_hz: 324.84558272254867
-      phase_margin_deg: -46.569556815531996
-    - freq_hz: 334.9026274270311
-      phase_margin_deg: -178.46550275210302
+    - freq_hz: 34.988974541594665
+      phase_margin_deg: 71.10464038790418
+    - freq_hz: 324.7454321173306
+      phase_margin_deg: -46.06289556545079
+    - freq_hz: 334.9002951726308
+      phase_margin_deg: -178.4676426940477
     phase_crossings:
-    - freq_hz: 213.70078803762632
-      gain_margin_db: 16.448162625474872
+    - freq_hz: 214.6665327350421
+      gain_margin_db: 16.41959952698428
   simultaneous:
-    gain_margin_db: 12.724814159340667
-    gain_margin_hz: 213.70078803762627
-    phase_margin_deg: 23.118839307047494
-    phase_margin_hz: 323.82249207430743
+    gain_margin_db: 12.68752714887489
+    gain_margin_hz: 214.66653273504213
+    phase_margin_deg: 22.86728046439407
+    phase_margin_hz: 323.7354494607527
     gain_crossings:
-    - freq_hz: -31.88205866221743
-      phase_margin_deg: -72.11739185536919
-    - freq_hz: 39.09958096333014
-      phase_margin_deg: 68.5361611691164
-    - freq_hz: 323.82249207430743
-      phase_margin_deg: -23.118839307047494
-    - freq_hz: 344.72619519214345
-      phase_margin_deg: 153.63004211966626
+    - freq_hz: -31.910778859979203
+      phase_margin_deg: -72.1781652538242
+    - freq_hz: 39.14627442778895
+      phase_margin_deg: 68.60386370382626
+    - freq_hz: 323.7354494607527
+      phase_margin_deg: -22.86728046439407
+    - freq_hz: 344.79247731555796
+      phase_margin_deg: 153.8514577702719
     phase_crossings:
-    - freq_hz: -213.70078803762632
-      gain_margin_db: 25.830851275362967
-    - freq_hz: 213.70078803762627
-      gain_margin_db: 12.724814159340667
+    - freq_hz: -214.66653273504213
+      gain_margin_db: 25.878231504327736
+    - freq_hz: 214.66653273504213
+      gain_margin_db: 12.68752714887489
   freq_range_hz:
   - 0.0005305164769729845
   - 335063.0380882007
@@ -318,9 +318,9 @@ catalog_metrics:
     - 0.003183098861837907
     - 335063.0380882007
 search_record:
-  convex_solves: 61
+  convex_solves: 189
   clarabel_iterations: 0
-  outer_iterations: 11
-  evaluations: 546
+  outer_iterations: 33
+  evaluations: 1507
   grid_refinements: 0
   grid_points: 385

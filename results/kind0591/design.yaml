@@ -4,22 +4,22 @@ gyro: KIND 05-91
 controller:
   structure: pi_double_lag
   params:
-    K: 3.0981789961815296
-    T1: 0.0049392543983504565
-    T2: 0.00038729833462074144
+    K: 2.909367929336713
+    T1: 0.004156884980713562
+    T2: 0.00034608082975208894
   num:
-  - 0.015302694233766623
-  - 3.0981789961815296
+  - 0.012093907848829497
+  - 2.909367929336713
   den:
-  - 7.408881597525675e-10
-  - 3.825930005498608e-6
-  - 0.0049392543983504565
+  - 4.978781814977577e-10
+  - 2.8772364066186914e-6
+  - 0.004156884980713562
   - 0.0
-  implied_amplifier_gain_a_per_v: 31.10621482109969
+  implied_amplifier_gain_a_per_v: 29.210521378882657
 loop:
-  K: 3.0981789961815296
-  T1: 0.0049392543983504565
-  T2: 0.00038729833462074144
+  K: 2.909367929336713
+  T1: 0.004156884980713562
+  T2: 0.00034608082975208894
 requirements:
   bandwidth_hz: 198.0
   gain_margin_db: 10.0
@@ -33,199 +33,199 @@ requirements:
 status: met
 objective:
   name: min_gain
-  value: 3.0981789961815296
+  value: 2.909367929336713
   unit: N·m/rad
-implied_amplifier_gain_a_per_v: 31.10621482109969
+implied_amplifier_gain_a_per_v: 29.210521378882657
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -104.08385156070057
+  value: -103.73743213704998
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 198.0
-  value: 206.82914355128952
+  value: 198.01020849182422
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 13.005555183130708
+  value: 13.750386574083482
   unit: dB
   met: true
-  note: loop-at-a-time, minimum over phase crossovers, at 377.3 Hz
+  note: loop-at-a-time, minimum over phase crossovers, at 419.8 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 45.010454343674155
+  value: 45.38076988883279
   unit: deg
   met: true
-  note: loop-at-a-time, minimum over gain crossovers, at 110.9 Hz
+  note: loop-at-a-time, minimum over gain crossovers, at 107.8 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 3.0
-  value: 2.998499999999992
+  value: 2.9798347042908766
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 2.778947759118809
+  value: 2.999996669490954
   unit: dB
   met: true
-  note: max |main| (loop outputs), at 79.70 Hz
+  note: max |main| (loop outputs), at 74.19 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 30.0
-  value: 36.0211519829506
+  value: 30.735118192142135
   unit: deg
   met: true
-  note: balanced disk margin of the 2×2 loop, alpha = 0.6502, at 766.3 Hz
+  note: balanced disk margin of the 2×2 loop, alpha = 0.5497, at 762.9 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 6.0
-  value: 5.241144078460759
+  value: 5.918078718811928
   unit: dB
   met: true
-  note: max sigma_max of (I + L)^-1, 2×2 loop, at 205.6 Hz
+  note: max sigma_max of (I + L)^-1, 2×2 loop, at 757.3 Hz
 - requirement: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 104.08385156070057
+  value: 103.73743213704998
   unit: 1/s
   met: true
   note: -max Re p over the closed-loop poles (slowest mode)
 active_constraints:
-- constraint: phase_margin_deg
+- constraint: bandwidth_hz
   kind: min
-  limit: 45.0
-  value: 45.010454343674155
-  unit: deg
-  sensitivity: 2.0428777590952188e-10
-  sensitivity_unit: N·m/rad per deg
-  relaxed_limit: 40.5
-  objective_change: -9.192949915928485e-10
-- constraint: cross_error_pct
+  limit: 198.0
+  value: 198.01020849182422
+  unit: Hz
+  sensitivity: 0.015090714653643467
+  sensitivity_unit: N·m/rad per Hz
+  relaxed_limit: 178.2
+  objective_change: -0.29879615014214067
+- constraint: peak_db
   kind: max
   limit: 3.0
-  value: 2.998499999999992
-  unit: '%'
-  sensitivity: -5.78563757539307
-  sensitivity_unit: N·m/rad per %
+  value: 2.999996669490954
+  unit: dB
+  sensitivity: -0.12415071317887051
+  sensitivity_unit: N·m/rad per dB
   relaxed_limit: 3.3
-  objective_change: -1.7356912726179214
+  objective_change: -0.037245213953661156
 metrics:
   stable: true
-  bandwidth_hz: 206.82914355128952
+  bandwidth_hz: 198.01020849182422
   bandwidth_above_range: false
-  peak_db: 2.778947759118809
-  peak_hz: 79.70260073911754
-  gain_margin_db: 13.005555183130708
-  gain_margin_hz: 377.3405359214833
-  phase_margin_deg: 45.010454343674155
-  phase_margin_hz: 110.87112583115383
-  simultaneous_gain_margin_db: 10.13539590343198
-  simultaneous_phase_margin_deg: 36.039758196417324
-  disk_margin_db: 5.860646473142941
-  disk_margin_deg: 36.0211519829506
-  sensitivity_peak_db: 5.241144078460759
-  complementary_peak_db: 4.543181864910553
-  min_damping: 0.02142543670030527
-  min_decay_rate_per_s: 104.08385156070057
-  simultaneous_gain_margin_hz: 377.34053592148337
-  simultaneous_phase_margin_hz: 766.9380435538183
-  disk_margin_alpha: 0.6502475631947495
-  disk_margin_hz: 766.299690463753
-  sensitivity_peak_hz: 205.5841393611929
-  complementary_peak_hz: 772.0163496777669
+  peak_db: 2.999996669490954
+  peak_hz: 74.19450409419206
+  gain_margin_db: 13.750386574083482
+  gain_margin_hz: 419.84874950139596
+  phase_margin_deg: 45.38076988883279
+  phase_margin_hz: 107.82680095417923
+  simultaneous_gain_margin_db: 10.621622297138696
+  simultaneous_phase_margin_deg: 30.757133757877114
+  disk_margin_db: 4.9003772083321
+  disk_margin_deg: 30.735118192142135
+  sensitivity_peak_db: 5.918078718811928
+  complementary_peak_db: 5.756391869273393
+  min_damping: 0.021473559770657978
+  min_decay_rate_per_s: 103.73743213704998
+  simultaneous_gain_margin_hz: 419.84874950139607
+  simultaneous_phase_margin_hz: 763.6576186109885
+  disk_margin_alpha: 0.5496736546070287
+  disk_margin_hz: 762.9445535217335
+  sensitivity_peak_hz: 757.3496360344461
+  complementary_peak_hz: 767.7422907361059
   cross_error_pct:
-    '20': 2.998499999999992
-  overshoot_pct: 32.05964235751328
-  settling_time_s: 0.011209845642600604
-  settling_time_0p1_pct_s: 0.022335136704949177
-  peak_time_s: 0.004051115031265083
+    '20': 2.9798347042908766
+  overshoot_pct: 32.21564143056688
+  settling_time_s: 0.010080950672232155
+  settling_time_0p1_pct_s: 0.01743590239649655
+  peak_time_s: 0.004199779153324827
   poles:
-  - re: -301.2103110504109
-    im: -14.078722809045283
-    freq_hz: 47.99144703312975
-    damping: 0.9989094490280033
-  - re: -301.2103110504109
-    im: 14.078722809045283
-    freq_hz: 47.99144703312975
-    damping: 0.9989094490280033
-  - re: -490.221034132741
-    im: -586.7258009539361
-    freq_hz: 121.68473502079843
-    damping: 0.6411741027049208
-  - re: -490.221034132741
-    im: 586.7258009539361
-    freq_hz: 121.68473502079843
-    damping: 0.6411741027049208
-  - re: -725.4101644290932
-    im: -957.3718262794863
-    freq_hz: 191.17024502283516
-    damping: 0.6039256445175557
-  - re: -725.4101644290932
-    im: 957.3718262794863
-    freq_hz: 191.17024502283516
-    damping: 0.6039256445175557
-  - re: -3543.05243377028
-    im: -258.70951998022014
-    freq_hz: 565.3955813630238
-    damping: 0.9973447388975089
-  - re: -3543.05243377028
-    im: 258.70951998022014
-    freq_hz: 565.3955813630238
-    damping: 0.9973447388975089
-  - re: -104.08385156070057
-    im: -4856.841914702755
-    freq_hz: 773.1678800130387
-    damping: 0.02142543670030527
-  - re: -104.08385156070057
-    im: 4856.841914702755
-    freq_hz: 773.1678800130387
-    damping: 0.02142543670030527
+  - re: -434.907463808698
+    im: -75.65584203505159
+    freq_hz: 70.25718410360045
+    damping: 0.9852041970632678
+  - re: -434.907463808698
+    im: 75.65584203505159
+    freq_hz: 70.25718410360045
+    damping: 0.9852041970632678
+  - re: -449.13765382205474
+    im: -469.3968726068978
+    freq_hz: 103.39659304012363
+    damping: 0.6913426799927279
+  - re: -449.13765382205474
+    im: 469.3968726068978
+    freq_hz: 103.39659304012363
+    damping: 0.6913426799927279
+  - re: -927.3957345671769
+    im: -829.4955439013032
+    freq_hz: 198.02646852340027
+    damping: 0.7453529644763829
+  - re: -927.3957345671769
+    im: 829.4955439013032
+    freq_hz: 198.02646852340027
+    damping: 0.7453529644763829
+  - re: -3863.8184934775263
+    im: -282.7212612368915
+    freq_hz: 616.5898442401633
+    damping: 0.9973336703341898
+  - re: -3863.8184934775263
+    im: 282.7212612368915
+    freq_hz: 616.5898442401633
+    damping: 0.9973336703341898
+  - re: -103.73743213704998
+    im: -4829.823890764564
+    freq_hz: 768.8676346448935
+    damping: 0.021473559770657978
+  - re: -103.73743213704998
+    im: 4829.823890764564
+    freq_hz: 768.8676346448935
+    damping: 0.021473559770657978
   loop_at_a_time:
-    gain_margin_db: 13.005555183130708
-    gain_margin_hz: 377.3405359214833
-    phase_margin_deg: 45.010454343674155
-    phase_margin_hz: 110.87112583115383
+    gain_margin_db: 13.750386574083482
+    gain_margin_hz: 419.84874950139596
+    phase_margin_deg: 45.38076988883279
+    phase_margin_hz: 107.82680095417923
     gain_crossings:
-    - freq_hz: 110.87112583115383
-      phase_margin_deg: 45.010454343674155
-    - freq_hz: 772.5626312889102
-      phase_margin_deg: -72.74026633623077
-    - freq_hz: 792.6835077649573
-      phase_margin_deg: -177.83735380318112
+    - freq_hz: 107.82680095417923
+      phase_margin_deg: 45.38076988883279
+    - freq_hz: 768.396336930735
+      phase_margin_deg: -62.10457297703272
+    - freq_hz: 792.5935534134967
+      phase_margin_deg: -177.85782993243967
     phase_crossings:
-    - freq_hz: 377.3405359214833
-      gain_margin_db: 13.005555183130708
+    - freq_hz: 419.84874950139596
+      gain_margin_db: 13.750386574083482
   simultaneous:
-    gain_margin_db: 10.13539590343198
-    gain_margin_hz: 377.34053592148337
-    phase_margin_deg: 36.039758196417324
-    phase_margin_hz: 766.9380435538183
+    gain_margin_db: 10.621622297138696
+    gain_margin_hz: 419.84874950139607
+    phase_margin_deg: 30.757133757877114
+    phase_margin_hz: 763.6576186109885
     gain_crossings:
-    - freq_hz: -99.70865693414764
-      phase_margin_deg: -44.813826901973755
-    - freq_hz: 126.82102591448216
-      phase_margin_deg: 41.44204646378236
-    - freq_hz: 766.9380435538183
-      phase_margin_deg: -36.039758196417324
-    - freq_hz: 815.3459389734602
-      phase_margin_deg: 141.23327516997168
+    - freq_hz: -97.30015857650274
+      phase_margin_deg: -44.62792402483399
+    - freq_hz: 122.86269371525461
+      phase_margin_deg: 42.77566578262184
+    - freq_hz: 763.6576186109885
+      phase_margin_deg: -30.757133757877114
+    - freq_hz: 817.814934284138
+      phase_margin_deg: 146.01987111492105
     phase_crossings:
-    - freq_hz: -377.3405359214833
-      gain_margin_db: 19.126262936815543
-    - freq_hz: 377.34053592148337
-      gain_margin_db: 10.13539590343198
+    - freq_hz: -419.84874950139607
+      gain_margin_db: 20.85931034975784
+    - freq_hz: 419.84874950139607
+      gain_margin_db: 10.621622297138696
   freq_range_hz:
-  - 0.03222246320113572
+  - 0.03828706924303091
   - 793046.3450064728
 catalog_metrics:
   loop:
@@ -342,9 +342,9 @@ catalog_metrics:
     - 0.0015915494309189536
     - 793046.3450064728
 search_record:
-  convex_solves: 99
+  convex_solves: 189
   clarabel_iterations: 0
-  outer_iterations: 13
-  evaluations: 676
+  outer_iterations: 27
+  evaluations: 1640
   grid_refinements: 0
   grid_points: 385

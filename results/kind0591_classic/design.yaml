@@ -4,21 +4,21 @@ gyro: KIND 05-91
 controller:
   structure: pi_double_lag
   params:
-    K: 2.9083992807404444
-    T1: 0.003948547797648966
+    K: 2.90644024310202
+    T1: 0.003940328645932572
     T2: 0.0003230954808342688
   num:
-  - 0.011483953574651519
-  - 2.9083992807404444
+  - 0.011452329747586119
+  - 2.90644024310202
   den:
-  - 4.121916280502731e-10
-  - 2.5515158985569715e-6
-  - 0.003948547797648966
+  - 4.113336251335578e-10
+  - 2.5462047570052555e-6
+  - 0.003940328645932572
   - 0.0
-  implied_amplifier_gain_a_per_v: 29.200795991369922
+  implied_amplifier_gain_a_per_v: 29.1811269387753
 loop:
-  K: 2.9083992807404444
-  T1: 0.003948547797648966
+  K: 2.90644024310202
+  T1: 0.003940328645932572
   T2: 0.0003230954808342688
 requirements:
   bandwidth_hz: 198.0
@@ -30,178 +30,178 @@ requirements:
 status: met
 objective:
   name: min_gain
-  value: 2.9083992807404444
+  value: 2.90644024310202
   unit: N·m/rad
-implied_amplifier_gain_a_per_v: 29.200795991369922
+implied_amplifier_gain_a_per_v: 29.1811269387753
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -104.96768287276146
+  value: -104.90701147700483
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 198.0
-  value: 198.098771979018
+  value: 198.0301467923296
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 13.779614803543348
+  value: 13.784207472904953
   unit: dB
   met: true
-  note: loop-at-a-time, minimum over phase crossovers, at 450.5 Hz
+  note: loop-at-a-time, minimum over phase crossovers, at 450.4 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 46.079898506411325
+  value: 46.04322342266573
   unit: deg
   met: true
-  note: loop-at-a-time, minimum over gain crossovers, at 109.0 Hz
+  note: loop-at-a-time, minimum over gain crossovers, at 108.9 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 3.0
-  value: 2.9627109082680074
+  value: 2.9623972792415603
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 2.993160104502635
+  value: 2.9999978202404627
   unit: dB
   met: true
-  note: max |main| (loop outputs), at 73.43 Hz
+  note: max |main| (loop outputs), at 73.46 Hz
 active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 198.0
-  value: 198.098771979018
+  value: 198.0301467923296
   unit: Hz
-  sensitivity: 0.014767964020746415
+  sensitivity: 0.01476207864760137
   sensitivity_unit: N·m/rad per Hz
   relaxed_limit: 178.2
-  objective_change: -0.292405687610779
+  objective_change: -0.29228915722250715
 - constraint: peak_db
   kind: max
   limit: 3.0
-  value: 2.993160104502635
+  value: 2.9999978202404627
   unit: dB
-  sensitivity: -0.13595643568188764
+  sensitivity: -0.13593743914442682
   sensitivity_unit: N·m/rad per dB
   relaxed_limit: 3.3
-  objective_change: -0.0407869307045663
+  objective_change: -0.04078123174332805
 metrics:
   stable: true
-  bandwidth_hz: 198.098771979018
+  bandwidth_hz: 198.0301467923296
   bandwidth_above_range: false
-  peak_db: 2.993160104502635
-  peak_hz: 73.42922704281467
-  gain_margin_db: 13.779614803543348
-  gain_margin_hz: 450.48729573388664
-  phase_margin_deg: 46.079898506411325
-  phase_margin_hz: 108.95245108112545
-  simultaneous_gain_margin_db: 10.50710098232691
-  simultaneous_phase_margin_deg: 27.153789385648565
-  disk_margin_db: 4.275391505317028
-  disk_margin_deg: 27.127925134763355
-  sensitivity_peak_db: 6.910635597519438
-  complementary_peak_db: 6.742234145912532
-  min_damping: 0.021842544612584027
-  min_decay_rate_per_s: 104.96768287276146
-  simultaneous_gain_margin_hz: 450.48729573388647
-  simultaneous_phase_margin_hz: 760.2545929324322
-  disk_margin_alpha: 0.48251955579013167
-  disk_margin_hz: 759.4455899709376
-  sensitivity_peak_hz: 754.6883538022004
-  complementary_peak_hz: 763.7009569009107
+  peak_db: 2.9999978202404627
+  peak_hz: 73.46379915013071
+  gain_margin_db: 13.784207472904953
+  gain_margin_hz: 450.39535069396044
+  phase_margin_deg: 46.04322342266573
+  phase_margin_hz: 108.91393422595175
+  simultaneous_gain_margin_db: 10.51173866037788
+  simultaneous_phase_margin_deg: 27.16169117234091
+  disk_margin_db: 4.276744969360277
+  disk_margin_deg: 27.135870705039704
+  sensitivity_peak_db: 6.9082204953021495
+  complementary_peak_db: 6.739946603531823
+  min_damping: 0.021829265067708367
+  min_decay_rate_per_s: 104.90701147700483
+  simultaneous_gain_margin_hz: 450.39535069396055
+  simultaneous_phase_margin_hz: 760.279028777221
+  disk_margin_alpha: 0.48266630644278946
+  disk_margin_hz: 759.4712654827779
+  sensitivity_peak_hz: 754.7151053913677
+  complementary_peak_hz: 763.7253004544707
   cross_error_pct:
-    '20': 2.9627109082680074
-  overshoot_pct: 31.549737295251745
-  settling_time_s: 0.009915833288737751
-  settling_time_0p1_pct_s: 0.015435316531636913
-  peak_time_s: 0.0041919773542344226
+    '20': 2.9623972792415603
+  overshoot_pct: 31.600426814434847
+  settling_time_s: 0.009904254393141321
+  settling_time_0p1_pct_s: 0.015459986782262675
+  peak_time_s: 0.004192993570990872
   poles:
-  - re: -471.8477087146899
-    im: -125.30644169508606
-    freq_hz: 77.6998873226407
-    damping: 0.9664994096670388
-  - re: -471.8477087146899
-    im: 125.30644169508606
-    freq_hz: 77.6998873226407
-    damping: 0.9664994096670388
-  - re: -432.7385545232428
-    im: -444.3092454146082
-    freq_hz: 98.71114471890697
-    damping: 0.6977173673240165
-  - re: -432.7385545232428
-    im: 444.3092454146082
-    freq_hz: 98.71114471890697
-    damping: 0.6977173673240165
-  - re: -1087.0713785620865
-    im: -800.6486008481157
-    freq_hz: 214.87463800565672
-    damping: 0.8051801040722284
-  - re: -1087.0713785620865
-    im: 800.6486008481157
-    freq_hz: 214.87463800565672
-    damping: 0.8051801040722284
-  - re: -4093.495301080867
-    im: -303.29480849171335
-    freq_hz: 653.2858041690159
-    damping: 0.9972664453028777
-  - re: -4093.495301080867
-    im: 303.29480849171335
-    freq_hz: 653.2858041690159
-    damping: 0.9972664453028777
-  - re: -104.96768287276146
-    im: -4804.506154220295
-    freq_hz: 764.8433774734128
-    damping: 0.021842544612584027
-  - re: -104.96768287276146
-    im: 4804.506154220295
-    freq_hz: 764.8433774734128
-    damping: 0.021842544612584027
+  - re: -473.2092885544283
+    im: -127.31864841727224
+    freq_hz: 77.99194200106915
+    damping: 0.9656587008617363
+  - re: -473.2092885544283
+    im: 127.31864841727224
+    freq_hz: 77.99194200106915
+    damping: 0.9656587008617363
+  - re: -431.2719068914745
+    im: -444.3423237304028
+    freq_hz: 98.55220015397055
+    damping: 0.6964741090631088
+  - re: -431.2719068914745
+    im: 444.3423237304028
+    freq_hz: 98.55220015397055
+    damping: 0.6964741090631088
+  - re: -1087.579896054089
+    im: -798.4190149135092
+    freq_hz: 214.72962642247614
+    damping: 0.8061007665696751
+  - re: -1087.579896054089
+    im: 798.4190149135092
+    freq_hz: 214.72962642247614
+    damping: 0.8061007665696751
+  - re: -4093.1525227766538
+    im: -303.18980530370203
+    freq_hz: 653.2301637359973
+    damping: 0.9972678743173404
+  - re: -4093.1525227766538
+    im: 303.18980530370203
+    freq_hz: 653.2301637359973
+    damping: 0.9972678743173404
+  - re: -104.90701147700483
+    im: -4804.651608560451
+    freq_hz: 764.8663108801724
+    damping: 0.021829265067708367
+  - re: -104.90701147700483
+    im: 4804.651608560451
+    freq_hz: 764.8663108801724
+    damping: 0.021829265067708367
   loop_at_a_time:
-    gain_margin_db: 13.779614803543348
-    gain_margin_hz: 450.48729573388664
-    phase_margin_deg: 46.079898506411325
-    phase_margin_hz: 108.95245108112545
+    gain_margin_db: 13.784207472904953
+    gain_margin_hz: 450.39535069396044
+    phase_margin_deg: 46.04322342266573
+    phase_margin_hz: 108.91393422595175
     gain_crossings:
-    - freq_hz: 108.95245108112545
-      phase_margin_deg: 46.079898506411325
-    - freq_hz: 764.4714840353023
-      phase_margin_deg: -54.852015391306054
-    - freq_hz: 792.4920318370032
-      phase_margin_deg: -177.84101599022188
+    - freq_hz: 108.91393422595175
+      phase_margin_deg: 46.04322342266573
+    - freq_hz: 764.4946403650262
+      phase_margin_deg: -54.86756111260593
+    - freq_hz: 792.4927751672161
+      phase_margin_deg: -177.8421046159885
     phase_crossings:
-    - freq_hz: 450.48729573388664
-      gain_margin_db: 13.779614803543348
+    - freq_hz: 450.39535069396044
+      gain_margin_db: 13.784207472904953
   simultaneous:
-    gain_margin_db: 10.50710098232691
-    gain_margin_hz: 450.48729573388647
-    phase_margin_deg: 27.153789385648565
-    phase_margin_hz: 760.2545929324322
+    gain_margin_db: 10.51173866037788
+    gain_margin_hz: 450.39535069396055
+    phase_margin_deg: 27.16169117234091
+    phase_margin_hz: 760.279028777221
     gain_crossings:
-    - freq_hz: -98.21050431830902
-      phase_margin_deg: -45.13505533274815
-    - freq_hz: 124.42699938224791
-      phase_margin_deg: 43.6984223923109
-    - freq_hz: 760.2545929324322
-      phase_margin_deg: -27.153789385648565
-    - freq_hz: 820.2833668420664
-      phase_margin_deg: 149.15792296033476
+    - freq_hz: -98.18300120880521
+      phase_margin_deg: -45.09359654366733
+    - freq_hz: 124.36952362313704
+      phase_margin_deg: 43.668183990022385
+    - freq_hz: 760.279028777221
+      phase_margin_deg: -27.16169117234091
+    - freq_hz: 820.2665380824176
+      phase_margin_deg: 149.15304433153594
     phase_crossings:
-    - freq_hz: -450.4872957338865
-      gain_margin_db: 21.705542860478126
-    - freq_hz: 450.48729573388647
-      gain_margin_db: 10.50710098232691
+    - freq_hz: -450.39535069396044
+      gain_margin_db: 21.70720725742231
+    - freq_hz: 450.39535069396055
+      gain_margin_db: 10.51173866037788
   freq_range_hz:
-  - 0.04030720944714382
+  - 0.04039128646190058
   - 793046.3450064728
 catalog_metrics:
   loop:
@@ -318,9 +318,9 @@ catalog_metrics:
     - 0.0015915494309189536
     - 793046.3450064728
 search_record:
-  convex_solves: 72
+  convex_solves: 161
   clarabel_iterations: 0
-  outer_iterations: 11
-  evaluations: 565
+  outer_iterations: 19
+  evaluations: 1310
   grid_refinements: 0
   grid_points: 385

@@ -4,22 +4,22 @@ gyro: MG-4
 controller:
   structure: pi_double_lag
   params:
-    K: 0.6073246692118903
-    T1: 0.05300972741243095
-    T2: 0.0007326797625336298
+    K: 0.36037161946857843
+    T1: 0.04635155051460875
+    T2: 0.0007201695757443853
   num:
-  - 0.032194115165767104
-  - 0.6073246692118903
+  - 0.016703783323829175
+  - 0.36037161946857843
   den:
-  - 2.8456662490580915e-8
-  - 0.00007767830898502471
-  - 0.05300972741243095
+  - 2.4039963661757236e-8
+  - 0.00006676195293840045
+  - 0.04635155051460875
   - 0.0
-  implied_amplifier_gain_a_per_v: 7.786213707844747
+  implied_amplifier_gain_a_per_v: 4.620148967545878
 loop:
-  K: 0.6073246692118903
-  T1: 0.05300972741243095
-  T2: 0.0007326797625336298
+  K: 0.36037161946857843
+  T1: 0.04635155051460875
+  T2: 0.0007201695757443853
 requirements:
   bandwidth_hz: 60.0
   gain_margin_db: 10.0
@@ -35,206 +35,215 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 4.686314615238889
+  value: 4.584844880510251
   unit: '%'
-implied_amplifier_gain_a_per_v: 7.786213707844747
+implied_amplifier_gain_a_per_v: 4.620148967545878
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -19.80534554449762
+  value: -23.863817475427535
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 108.92278919980326
+  value: 60.00000000003751
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 13.977202511939847
+  value: 18.737697145163715
   unit: dB
   met: true
-  note: loop-at-a-time, minimum over phase crossovers, at 214.2 Hz
+  note: loop-at-a-time, minimum over phase crossovers, at 217.5 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 56.95382492647258
+  value: 65.8033447746044
   unit: deg
   met: true
-  note: loop-at-a-time, minimum over gain crossovers, at 60.38 Hz
+  note: loop-at-a-time, minimum over gain crossovers, at 37.44 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 5.0
-  value: 4.686314615238889
+  value: 4.584844880510251
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.5925315933242956
+  value: 0.6628911503239117
   unit: dB
   met: true
-  note: max |main| (loop outputs), at 40.43 Hz
+  note: max |main| (loop outputs), at 9.331 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 40.0
-  value: 40.34181444868081
+  value: 40.090585113485346
   unit: deg
   met: true
-  note: balanced disk margin of the 2×2 loop, alpha = 0.7347, at 465.4 Hz
+  note: balanced disk margin of the 2×2 loop, alpha = 0.7297, at 470.4 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 4.5
-  value: 4.490909517400224
+  value: 3.860593297299963
   unit: dB
   met: true
-  note: max sigma_max of (I + L)^-1, 2×2 loop, at 125.2 Hz
+  note: max sigma_max of (I + L)^-1, 2×2 loop, at 468.1 Hz
 - requirement: complementary_peak_db
   kind: max
   limit: 4.5
-  value: 3.726880674352973
+  value: 3.7935733897840866
   unit: dB
   met: true
-  note: max sigma_max of L (I + L)^-1, 2×2 loop, at 468.5 Hz
+  note: max sigma_max of L (I + L)^-1, 2×2 loop, at 472.1 Hz
 - requirement: settling_time_s
   kind: max
   limit: 0.2
-  value: 0.19989999997819652
+  value: 0.19999999997487922
   unit: s
   met: true
   note: main-channel unit step (loop outputs) to ±0.1000 %
 active_constraints:
-- constraint: sensitivity_peak_db
-  kind: max
-  limit: 4.5
-  value: 4.490909517400224
-  unit: dB
-  sensitivity: -0.042722284458614784
-  sensitivity_unit: '% per dB'
-  relaxed_limit: 4.95
-  objective_change: -0.019225028006376654
+- constraint: bandwidth_hz
+  kind: min
+  limit: 60.0
+  value: 60.00000000003751
+  unit: Hz
+  sensitivity: 0.010785910520705398
+  sensitivity_unit: '% per Hz'
+  relaxed_limit: 54.0
+  objective_change: -0.06471546312423239
+- constraint: disk_margin_deg
+  kind: min
+  limit: 40.0
+  value: 40.090585113485346
+  unit: deg
+  sensitivity: 0.014381558069022428
+  sensitivity_unit: '% per deg'
+  relaxed_limit: 36.0
+  objective_change: -0.05752623227608971
 - constraint: settling_time_s
   kind: max
   limit: 0.2
-  value: 0.19989999997819652
+  value: 0.19999999997487922
   unit: s
-  sensitivity: -2.970616857946777
+  sensitivity: -5.156459345775833
   sensitivity_unit: '% per s'
   relaxed_limit: 0.22000000000000003
-  objective_change: -0.05941233715893555
+  objective_change: -0.10312918691551667
 metrics:
   stable: true
-  bandwidth_hz: 108.92278919980326
+  bandwidth_hz: 60.00000000003751
   bandwidth_above_range: false
-  peak_db: 0.5925315933242956
-  peak_hz: 40.42678760761271
-  gain_margin_db: 13.977202511939847
-  gain_margin_hz: 214.1996511406211
-  phase_margin_deg: 56.95382492647258
-  phase_margin_hz: 60.37651417008898
-  simultaneous_gain_margin_db: 11.161276325076043
-  simultaneous_phase_margin_deg: 40.352414285284
-  disk_margin_db: 6.69436314127431
-  disk_margin_deg: 40.34181444868081
-  sensitivity_peak_db: 4.490909517400224
-  complementary_peak_db: 3.726880674352973
-  min_damping: 0.01715911191444734
-  min_decay_rate_per_s: 19.80534554449762
-  simultaneous_gain_margin_hz: 214.1996511406211
-  simultaneous_phase_margin_hz: 465.65597224807493
-  disk_margin_alpha: 0.7347039328596787
-  disk_margin_hz: 465.4268617928207
-  sensitivity_peak_hz: 125.20694833650604
-  complementary_peak_hz: 468.53114027077726
+  peak_db: 0.6628911503239117
+  peak_hz: 9.33109763110703
+  gain_margin_db: 18.737697145163715
+  gain_margin_hz: 217.53573664772242
+  phase_margin_deg: 65.8033447746044
+  phase_margin_hz: 37.44101127276935
+  simultaneous_gain_margin_db: 15.70279820435702
+  simultaneous_phase_margin_deg: 40.094000453641
+  disk_margin_db: 6.644487410685272
+  disk_margin_deg: 40.090585113485346
+  sensitivity_peak_db: 3.860593297299963
+  complementary_peak_db: 3.7935733897840866
+  min_damping: 0.009866851795041234
+  min_decay_rate_per_s: 23.863817475427535
+  simultaneous_gain_margin_hz: 217.53573664772247
+  simultaneous_phase_margin_hz: 470.4492055439657
+  disk_margin_alpha: 0.7297314357280346
+  disk_margin_hz: 470.37523599927135
+  sensitivity_peak_hz: 468.07368641290077
+  complementary_peak_hz: 472.1201937843347
   cross_error_pct:
-    '20': 4.686314615238889
-  overshoot_pct: 12.37470435799013
-  settling_time_s: 0.04849957212900526
-  settling_time_0p1_pct_s: 0.19989999997819652
-  peak_time_s: 0.007098556627943678
+    '20': 4.584844880510251
+  overshoot_pct: 8.223890690688783
+  settling_time_s: 0.07450787698978283
+  settling_time_0p1_pct_s: 0.19999999997487922
+  peak_time_s: 0.015082858234317707
   poles:
-  - re: -19.80534554449762
-    im: -0.006853097706713562
-    freq_hz: 3.152118831754033
-    damping: 0.9999999401341759
-  - re: -19.80534554449762
-    im: 0.006853097706713562
-    freq_hz: 3.152118831754033
-    damping: 0.9999999401341759
-  - re: -336.3141874386078
-    im: -407.0861437819182
-    freq_hz: 84.04019416409056
-    damping: 0.636910301019506
-  - re: -336.3141874386078
-    im: 407.0861437819182
-    freq_hz: 84.04019416409056
-    damping: 0.636910301019506
-  - re: -410.14067105719556
-    im: -594.587494330561
-    freq_hz: 114.96118144956523
-    damping: 0.5678083187620772
-  - re: -410.14067105719556
-    im: 594.587494330561
-    freq_hz: 114.96118144956523
-    damping: 0.5678083187620772
-  - re: -1912.8822634475798
-    im: -133.79231893331553
-    freq_hz: 305.1884299559016
-    damping: 0.9975629411130903
-  - re: -1912.8822634475798
-    im: 133.79231893331553
-    freq_hz: 305.1884299559016
-    damping: 0.9975629411130903
-  - re: -50.56306318480598
-    im: -2946.284115286961
-    freq_hz: 468.98472857176966
-    damping: 0.01715911191444734
-  - re: -50.56306318480598
-    im: 2946.284115286961
-    freq_hz: 468.98472857176966
-    damping: 0.01715911191444734
+  - re: -23.863817475427535
+    im: -0.022444549928256844
+    freq_hz: 3.7980461921125386
+    damping: 0.9999995577053552
+  - re: -23.863817475427535
+    im: 0.022444549928256844
+    freq_hz: 3.7980461921125386
+    damping: 0.9999995577053552
+  - re: -338.7302573997052
+    im: -148.08960302830764
+    freq_hz: 58.83756507261333
+    damping: 0.9162614865761414
+  - re: -338.7302573997052
+    im: 148.08960302830764
+    freq_hz: 58.83756507261333
+    damping: 0.9162614865761414
+  - re: -553.8777874633033
+    im: -288.0174500585151
+    freq_hz: 99.35841251419232
+    damping: 0.8872161451955091
+  - re: -553.8777874633033
+    im: 288.0174500585151
+    freq_hz: 99.35841251419232
+    damping: 0.8872161451955091
+  - re: -1831.3734547514257
+    im: -107.15428995942725
+    freq_hz: 291.9706333370822
+    damping: 0.9982926523794066
+  - re: -1831.3734547514257
+    im: 107.15428995942725
+    freq_hz: 291.9706333370822
+    damping: 0.9982926523794066
+  - re: -29.278387327600655
+    im: -2967.203998379291
+    freq_hz: 472.2681728419818
+    damping: 0.009866851795041234
+  - re: -29.278387327600655
+    im: 2967.203998379291
+    freq_hz: 472.2681728419818
+    damping: 0.009866851795041234
   loop_at_a_time:
-    gain_margin_db: 13.977202511939847
-    gain_margin_hz: 214.1996511406211
-    phase_margin_deg: 56.95382492647258
-    phase_margin_hz: 60.37651417008898
+    gain_margin_db: 18.737697145163715
+    gain_margin_hz: 217.53573664772242
+    phase_margin_deg: 65.8033447746044
+    phase_margin_hz: 37.44101127276935
     gain_crossings:
-    - freq_hz: 60.37651417008898
-      phase_margin_deg: 56.95382492647258
-    - freq_hz: 468.71865774969933
-      phase_margin_deg: -81.27439705310348
-    - freq_hz: 477.33674948888626
-      phase_margin_deg: -178.21318206619355
+    - freq_hz: 37.44101127276935
+      phase_margin_deg: 65.8033447746044
+    - freq_hz: 472.183742641263
+      phase_margin_deg: -80.5091320111203
+    - freq_hz: 477.41713869337786
+      phase_margin_deg: -178.9317527488344
     phase_crossings:
-    - freq_hz: 214.1996511406211
-      gain_margin_db: 13.977202511939847
+    - freq_hz: 217.53573664772242
+      gain_margin_db: 18.737697145163715
   simultaneous:
-    gain_margin_db: 11.161276325076043
-    gain_margin_hz: 214.1996511406211
-    phase_margin_deg: 40.352414285284
-    phase_margin_hz: 465.65597224807493
+    gain_margin_db: 15.70279820435702
+    gain_margin_hz: 217.53573664772247
+    phase_margin_deg: 40.094000453641
+    phase_margin_hz: 470.4492055439657
     gain_crossings:
-    - freq_hz: -54.49567296675739
-      phase_margin_deg: -58.679791169024156
-    - freq_hz: 68.4936523588527
-      phase_margin_deg: 52.488414042582576
-    - freq_hz: 465.65597224807493
-      phase_margin_deg: -40.352414285284
-    - freq_hz: 487.89732362887986
-      phase_margin_deg: 137.64687085840328
+    - freq_hz: -34.92925239740152
+      phase_margin_deg: -66.42269822065555
+    - freq_hz: 40.56942878955582
+      phase_margin_deg: 64.35771668393734
+    - freq_hz: 470.4492055439657
+      phase_margin_deg: -40.094000453641
+    - freq_hz: 483.97342881679606
+      phase_margin_deg: 138.67917327488323
     phase_crossings:
-    - freq_hz: -214.19965114062106
-      gain_margin_db: 19.551317414123503
-    - freq_hz: 214.1996511406211
-      gain_margin_db: 11.161276325076043
+    - freq_hz: -217.53573664772247
+      gain_margin_db: 24.245403554112773
+    - freq_hz: 217.53573664772247
+      gain_margin_db: 15.70279820435702
   freq_range_hz:
-  - 0.003002372410890251
+  - 0.003433648741518022
   - 477464.829275686
 catalog_metrics:
   loop:
@@ -351,9 +360,9 @@ catalog_metrics:
     - 0.010610329539459692
     - 477464.829275686
 search_record:
-  convex_solves: 90
+  convex_solves: 173
   clarabel_iterations: 0
-  outer_iterations: 11
-  evaluations: 651
+  outer_iterations: 22
+  evaluations: 1233
   grid_refinements: 0
   grid_points: 385

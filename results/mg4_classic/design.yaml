@@ -4,22 +4,22 @@ gyro: MG-4
 controller:
   structure: pi_double_lag
   params:
-    K: 0.4098653439717757
+    K: 0.4097028446392818
     T1: 0.3
-    T2: 0.0005124616672162839
+    T2: 0.0005124616672294931
   num:
-  - 0.12295960319153271
-  - 0.4098653439717757
+  - 0.12291085339178454
+  - 0.4097028446392818
   den:
-  - 7.8785088109828e-8
-  - 0.00030747700032977035
+  - 7.878508811388951e-8
+  - 0.00030747700033769587
   - 0.3
   - 0.0
-  implied_amplifier_gain_a_per_v: 5.254683897074048
+  implied_amplifier_gain_a_per_v: 5.252600572298484
 loop:
-  K: 0.4098653439717757
+  K: 0.4097028446392818
   T1: 0.3
-  T2: 0.0005124616672162839
+  T2: 0.0005124616672294931
 requirements:
   bandwidth_hz: 60.0
   gain_margin_db: 10.0
@@ -30,185 +30,185 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 3.9119836869758133
+  value: 3.9115720752066347
   unit: '%'
-implied_amplifier_gain_a_per_v: 5.254683897074048
+implied_amplifier_gain_a_per_v: 5.252600572298484
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -3.374872841404451
+  value: -3.374889732355154
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.030543717228824
+  value: 60.000000093718455
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 17.818342167968456
+  value: 17.822002473775495
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 310.0 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 45.12139867556823
+  value: 45.12263572087147
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 464.8 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 5.0
-  value: 3.9119836869758133
+  value: 3.9115720752066347
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.09659811032048334
+  value: 0.096632298987281
   unit: dB
   met: true
-  note: max |main| (loop outputs), at 2.271 Hz
+  note: max |main| (loop outputs), at 2.270 Hz
 active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.030543717228824
+  value: 60.000000093718455
   unit: Hz
-  sensitivity: 0.01373247673471861
+  sensitivity: 0.013624308670488666
   sensitivity_unit: '% per Hz'
   relaxed_limit: 54.0
-  objective_change: -0.08239486040831165
+  objective_change: -0.081745852022932
 - constraint: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 45.12139867556823
+  value: 45.12263572087147
   unit: deg
-  sensitivity: 0.0014119363946681128
+  sensitivity: 0.0014105104183462622
   sensitivity_unit: '% per deg'
   relaxed_limit: 40.5
-  objective_change: -0.006353713776006508
+  objective_change: -0.00634729688255818
 - constraint: search.T1
   kind: max
   limit: 0.3
   value: 0.3
   unit: s
-  sensitivity: -0.08068073653014142
+  sensitivity: -0.0806861053859077
   sensitivity_unit: '% per unit relative change'
   relaxed_limit: 0.33
-  objective_change: -0.007689695505433146
+  objective_change: -0.007690207212041574
 metrics:
   stable: true
-  bandwidth_hz: 60.030543717228824
+  bandwidth_hz: 60.000000093718455
   bandwidth_above_range: false
-  peak_db: 0.09659811032048334
-  peak_hz: 2.270544546901237
-  gain_margin_db: 17.818342167968456
-  gain_margin_hz: 310.03848930750866
-  phase_margin_deg: 45.12139867556823
-  phase_margin_hz: 464.7587494272968
-  simultaneous_gain_margin_db: 13.964295991590781
-  simultaneous_phase_margin_deg: 22.42754268094768
-  disk_margin_db: 3.488519568169574
-  disk_margin_deg: 22.416917764954615
-  sensitivity_peak_db: 8.425610799351272
-  complementary_peak_db: 8.325637481864165
-  min_damping: 0.012324918708227182
-  min_decay_rate_per_s: 3.374872841404451
-  simultaneous_gain_margin_hz: 310.03848930750877
-  simultaneous_phase_margin_hz: 463.5902735571016
-  disk_margin_alpha: 0.396317520105168
-  disk_margin_hz: 463.40280975556993
-  sensitivity_peak_hz: 462.15302961301506
-  complementary_peak_hz: 464.5690758820222
+  peak_db: 0.096632298987281
+  peak_hz: 2.2700070025953076
+  gain_margin_db: 17.822002473775495
+  gain_margin_hz: 310.0384892995035
+  phase_margin_deg: 45.12263572087147
+  phase_margin_hz: 464.7641865594992
+  simultaneous_gain_margin_db: 13.967740369702417
+  simultaneous_phase_margin_deg: 22.428218777386405
+  disk_margin_db: 3.488632060331589
+  disk_margin_deg: 22.417603735044704
+  sensitivity_peak_db: 8.425335162498657
+  complementary_peak_db: 8.325407445491305
+  min_damping: 0.012319421259189525
+  min_decay_rate_per_s: 3.374889732355154
+  simultaneous_gain_margin_hz: 310.0384892995035
+  simultaneous_phase_margin_hz: 463.59619617608854
+  disk_margin_alpha: 0.39632996267697285
+  disk_margin_hz: 463.4089038604596
+  sensitivity_peak_hz: 462.1596327792912
+  complementary_peak_hz: 464.5746844532444
   cross_error_pct:
-    '20': 3.9119836869758133
-  overshoot_pct: 1.2377525236539455
-  settling_time_s: 0.009563001546450395
-  settling_time_0p1_pct_s: 0.7511889844696734
-  peak_time_s: 0.01965724012174481
+    '20': 3.9115720752066347
+  overshoot_pct: 1.2380310634097387
+  settling_time_s: 0.009568813590577048
+  settling_time_0p1_pct_s: 0.7513072004254694
+  peak_time_s: 0.019657232206473807
   poles:
-  - re: -3.374872841404451
-    im: -0.00004790748993169801
-    freq_hz: 0.5371276950702262
-    damping: 0.9999999998992462
-  - re: -3.374872841404451
-    im: 0.00004790748993169801
-    freq_hz: 0.5371276950702262
-    damping: 0.9999999998992462
-  - re: -390.9005197143604
-    im: -104.4219159040971
-    freq_hz: 64.39526864580573
-    damping: 0.9661229975128541
-  - re: -390.9005197143604
-    im: 104.4219159040971
-    freq_hz: 64.39526864580573
-    damping: 0.9661229975128541
-  - re: -988.1258752611476
-    im: -349.03195688984385
-    freq_hz: 166.78770211944274
-    damping: 0.9429059543742256
-  - re: -988.1258752611476
-    im: 349.03195688984385
-    freq_hz: 166.78770211944274
-    damping: 0.9429059543742256
-  - re: -2484.3370580849664
-    im: -164.70010566864335
-    freq_hz: 396.26246562881266
-    damping: 0.9978096776669578
-  - re: -2484.3370580849664
-    im: 164.70010566864335
-    freq_hz: 396.26246562881266
-    damping: 0.9978096776669578
-  - re: -35.99260588487052
-    im: -2920.0900167754558
-    freq_hz: 464.78206282299766
-    damping: 0.012324918708227182
-  - re: -35.99260588487052
-    im: 2920.0900167754558
-    freq_hz: 464.78206282299766
-    damping: 0.012324918708227182
+  - re: -3.374889732355154
+    im: -0.00004792769044214626
+    freq_hz: 0.5371303833485696
+    damping: 0.9999999998991621
+  - re: -3.374889732355154
+    im: 0.00004792769044214626
+    freq_hz: 0.5371303833485696
+    damping: 0.9999999998991621
+  - re: -390.70889112298767
+    im: -104.24801854835381
+    freq_hz: 64.35866313610848
+    damping: 0.9661986172812325
+  - re: -390.70889112298767
+    im: 104.24801854835381
+    freq_hz: 64.35866313610848
+    damping: 0.9661986172812325
+  - re: -988.4234198420702
+    im: -348.7947672290777
+    freq_hz: 166.81978904083516
+    damping: 0.9430084646441637
+  - re: -988.4234198420702
+    im: 348.7947672290777
+    freq_hz: 166.81978904083516
+    damping: 0.9430084646441637
+  - re: -2484.2467600393193
+    im: -164.6710467645567
+    freq_hz: 396.2478198074973
+    damping: 0.9978102893092621
+  - re: -2484.2467600393193
+    im: 164.6710467645567
+    freq_hz: 396.2478198074973
+    damping: 0.9978102893092621
+  - re: -35.97697094942587
+    im: -2920.1242501561414
+    freq_hz: 464.7874801588971
+    damping: 0.012319421259189525
+  - re: -35.97697094942587
+    im: 2920.1242501561414
+    freq_hz: 464.7874801588971
+    damping: 0.012319421259189525
   loop_at_a_time:
-    gain_margin_db: 17.818342167968456
-    gain_margin_hz: 310.03848930750866
-    phase_margin_deg: 45.12139867556823
-    phase_margin_hz: 464.7587494272968
+    gain_margin_db: 17.822002473775495
+    gain_margin_hz: 310.0384892995035
+    phase_margin_deg: 45.12263572087147
+    phase_margin_hz: 464.7641865594992
     gain_crossings:
-    - freq_hz: 42.85180739470782
-      phase_margin_deg: 73.88859388421523
-    - freq_hz: 464.7587494272968
-      phase_margin_deg: -45.12139867556823
-    - freq_hz: 477.2894330650199
-      phase_margin_deg: -178.70677842017778
+    - freq_hz: 42.83530285474408
+      phase_margin_deg: 73.89402491106472
+    - freq_hz: 464.7641865594992
+      phase_margin_deg: -45.12263572087147
+    - freq_hz: 477.28957238780475
+      phase_margin_deg: -178.70730427424456
     phase_crossings:
-    - freq_hz: 310.03848930750866
-      gain_margin_db: 17.818342167968456
+    - freq_hz: 310.0384892995035
+      gain_margin_db: 17.822002473775495
   simultaneous:
-    gain_margin_db: 13.964295991590781
-    gain_margin_hz: 310.03848930750877
-    phase_margin_deg: 22.42754268094768
-    phase_margin_hz: 463.5902735571016
+    gain_margin_db: 13.967740369702417
+    gain_margin_hz: 310.0384892995035
+    phase_margin_deg: 22.428218777386405
+    phase_margin_hz: 463.59619617608854
     gain_crossings:
-    - freq_hz: -39.5265534357409
-      phase_margin_deg: -74.72481611170917
-    - freq_hz: 47.17026947934189
-      phase_margin_deg: 72.08311281792814
-    - freq_hz: 463.5902735571016
-      phase_margin_deg: -22.42754268094768
-    - freq_hz: 489.6315056904724
-      phase_margin_deg: 154.71119749655202
+    - freq_hz: -39.51241583686386
+      phase_margin_deg: -74.72967427276592
+    - freq_hz: 47.150281020480605
+      phase_margin_deg: 72.09004863276807
+    - freq_hz: 463.59619617608854
+      phase_margin_deg: -22.428218777386405
+    - freq_hz: 489.62695614466946
+      phase_margin_deg: 154.71167852716374
     phase_crossings:
-    - freq_hz: -310.03848930750866
-      gain_margin_db: 27.412868175247326
-    - freq_hz: 310.03848930750877
-      gain_margin_db: 13.964295991590781
+    - freq_hz: -310.0384892995035
+      gain_margin_db: 27.416312552855366
+    - freq_hz: 310.0384892995035
+      gain_margin_db: 13.967740369702417
   freq_range_hz:
   - 0.0005305164769729845
   - 477464.829275686
@@ -327,9 +327,9 @@ catalog_metrics:
     - 0.010610329539459692
     - 477464.829275686
 search_record:
-  convex_solves: 57
+  convex_solves: 98
   clarabel_iterations: 0
-  outer_iterations: 12
-  evaluations: 538
+  outer_iterations: 20
+  evaluations: 1090
   grid_refinements: 0
   grid_points: 385

@@ -4,43 +4,43 @@ gyro: MG-4
 controller:
   structure: pi_double_lag
   params:
-    K: 0.6073246692118902
-    T1: 0.05300972741243036
-    T2: 0.0007326797625336298
+    K: 0.35975034991881
+    T1: 0.046309793167734176
+    T2: 0.0007264280412262578
   num:
-  - 0.032194115165766736
-  - 0.6073246692118902
+  - 0.016659964296760085
+  - 0.35975034991881
   den:
-  - 2.8456662490580598e-8
-  - 0.00007767830898502384
-  - 0.05300972741243036
+  - 2.4437571299475585e-8
+  - 0.00006728146468086054
+  - 0.046309793167734176
   - 0.0
-  implied_amplifier_gain_a_per_v: 7.786213707844746
+  implied_amplifier_gain_a_per_v: 4.612183973318077
 loop:
-  K: 0.6073246692118902
-  T1: 0.05300972741243036
-  T2: 0.0007326797625336298
+  K: 0.35975034991881
+  T1: 0.046309793167734176
+  T2: 0.0007264280412262578
 compensator:
   num:
-  - -5.123064386694982e-7
-  - 0.00034828145322776606
-  - -0.00014406497746691834
+  - -3.708771478039164e-7
+  - 0.0003616009458273384
+  - -0.00029276996542484913
   den:
-  - 2.7427756847640824e-7
-  - 0.0010474303193557235
+  - 2.7124400558424117e-6
+  - 0.0032938974215008044
   - 1.0
 compensator_discrete:
   method: tustin
   sample_rate_hz: 10000.0
   form: C(z) = (b0 + b1 z^-1 + ...)/(1 + a1 z^-1 + ...); y[k] = sum b_i x[k-i] - sum_{i>=1} a_i y[k-i]
   b:
-  - -1.503551884418078
-  - 3.1129120676251705
-  - -1.6093645600984245
+  - -0.12251477752949774
+  - 0.2575857185313508
+  - -0.13507195769311034
   a:
   - 1.0
-  - -1.6513949533557748
-  - 0.6817763229922306
+  - -1.8821413995997802
+  - 0.8856140620218549
 requirements:
   bandwidth_hz: 60.0
   gain_margin_db: 10.0
@@ -59,223 +59,223 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 4.686314615238892
+  value: 4.591537960877849
   unit: '%'
-implied_amplifier_gain_a_per_v: 7.786213707844746
+implied_amplifier_gain_a_per_v: 4.612183973318077
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -19.805345544497865
+  value: -23.89181568204732
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 112.81640348216654
+  value: 60.767543133053735
   unit: Hz
   met: true
   note: -3 dB of the main channel (compensated outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 13.977202511939842
+  value: 18.717721034783462
   unit: dB
   met: true
-  note: loop-at-a-time, minimum over phase crossovers, at 214.2 Hz
+  note: loop-at-a-time, minimum over phase crossovers, at 215.6 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 56.95382492647252
+  value: 65.66298247017798
   unit: deg
   met: true
-  note: loop-at-a-time, minimum over gain crossovers, at 60.38 Hz
+  note: loop-at-a-time, minimum over gain crossovers, at 37.36 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 0.2
-  value: 0.014422919805586546
+  value: 0.029276276141613416
   unit: '%'
   met: true
-  note: worst over [0.1, 20] Hz, at 9.340 Hz (compensated outputs)
+  note: worst over [0.1, 20] Hz, at 8.059 Hz (compensated outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.5742800247584133
+  value: 0.6623546722143963
   unit: dB
   met: true
-  note: max |main| (compensated outputs), at 42.44 Hz
+  note: max |main| (compensated outputs), at 9.291 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 40.0
-  value: 40.34181444868081
+  value: 40.48223573021625
   unit: deg
   met: true
-  note: balanced disk margin of the 2×2 loop, alpha = 0.7347, at 465.4 Hz
+  note: balanced disk margin of the 2×2 loop, alpha = 0.7375, at 470.5 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 4.5
-  value: 4.490909517400224
+  value: 3.790072598085027
   unit: dB
   met: true
-  note: max sigma_max of (I + L)^-1, 2×2 loop, at 125.2 Hz
+  note: max sigma_max of (I + L)^-1, 2×2 loop, at 468.2 Hz
 - requirement: complementary_peak_db
   kind: max
   limit: 4.5
-  value: 3.7268806743529708
+  value: 3.7240601282379537
   unit: dB
   met: true
-  note: max sigma_max of L (I + L)^-1, 2×2 loop, at 468.5 Hz
+  note: max sigma_max of L (I + L)^-1, 2×2 loop, at 472.2 Hz
 - requirement: settling_time_s
   kind: max
   limit: 0.2
-  value: 0.19990687724028344
+  value: 0.19990291418633394
   unit: s
   met: true
   note: main-channel unit step (compensated outputs) to ±0.1000 %
 active_constraints:
-- constraint: sensitivity_peak_db
-  kind: max
-  limit: 4.5
-  value: 4.490909517400224
-  unit: dB
-  sensitivity: -0.04272228446488022
-  sensitivity_unit: '% per dB'
-  relaxed_limit: 4.95
-  objective_change: -0.019225028009196097
+- constraint: bandwidth_hz
+  kind: min
+  limit: 60.0
+  value: 60.767543133053735
+  unit: Hz
+  sensitivity: 0.01059050170748728
+  sensitivity_unit: '% per Hz'
+  relaxed_limit: 54.0
+  objective_change: -0.06354301024492368
 - constraint: settling_time_s
   kind: max
   limit: 0.2
-  value: 0.19990687724028344
+  value: 0.19990291418633394
   unit: s
-  sensitivity: -2.970616857978975
+  sensitivity: -5.217894725408143
   sensitivity_unit: '% per s'
   relaxed_limit: 0.22000000000000003
-  objective_change: -0.05941233715957951
+  objective_change: -0.10435789450816288
 metrics:
   stable: true
-  bandwidth_hz: 112.81640348216654
+  bandwidth_hz: 60.767543133053735
   bandwidth_above_range: false
-  peak_db: 0.5742800247584133
-  peak_hz: 42.439382936962225
-  gain_margin_db: 13.977202511939842
-  gain_margin_hz: 214.19965114062103
-  phase_margin_deg: 56.95382492647252
-  phase_margin_hz: 60.37651417008896
-  simultaneous_gain_margin_db: 11.161276325076042
-  simultaneous_phase_margin_deg: 40.352414285284
-  disk_margin_db: 6.69436314127431
-  disk_margin_deg: 40.34181444868081
-  sensitivity_peak_db: 4.490909517400224
-  complementary_peak_db: 3.7268806743529708
-  min_damping: 0.017159111914447498
-  min_decay_rate_per_s: 19.805345544497865
-  simultaneous_gain_margin_hz: 214.19965114062103
-  simultaneous_phase_margin_hz: 465.6559722480749
-  disk_margin_alpha: 0.7347039328596788
-  disk_margin_hz: 465.4268622192452
-  sensitivity_peak_hz: 125.20694807024957
-  complementary_peak_hz: 468.5311401943302
+  peak_db: 0.6623546722143963
+  peak_hz: 9.290697679015027
+  gain_margin_db: 18.717721034783462
+  gain_margin_hz: 215.62837927765693
+  phase_margin_deg: 65.66298247017798
+  phase_margin_hz: 37.3631267628172
+  simultaneous_gain_margin_db: 15.70345843409555
+  simultaneous_phase_margin_deg: 40.485541418829655
+  disk_margin_db: 6.7223214379252285
+  disk_margin_deg: 40.48223573021625
+  sensitivity_peak_db: 3.790072598085027
+  complementary_peak_db: 3.7240601282379537
+  min_damping: 0.009772651575900028
+  min_decay_rate_per_s: 23.89181568204732
+  simultaneous_gain_margin_hz: 215.628379277657
+  simultaneous_phase_margin_hz: 470.56451305430136
+  disk_margin_alpha: 0.7374867317496475
+  disk_margin_hz: 470.492490832085
+  sensitivity_peak_hz: 468.17423072307736
+  complementary_peak_hz: 472.2393163499711
   cross_error_pct:
-    '20': 0.01440385401189278
-  overshoot_pct: 12.911665818792573
-  settling_time_s: 0.04870827632249447
-  settling_time_0p1_pct_s: 0.19990687724028344
-  peak_time_s: 0.006888872187772863
+    '20': 0.029275083740847366
+  overshoot_pct: 8.110110025675098
+  settling_time_s: 0.07455570532999302
+  settling_time_0p1_pct_s: 0.19990291418633394
+  peak_time_s: 0.014950745156691253
   loop_cross_error_pct:
-    '20': 4.686314615238892
-  loop_bandwidth_hz: 108.92278919980326
-  loop_peak_db: 0.5925315933243009
-  loop_peak_hz: 40.42678807453091
-  loop_overshoot_pct: 12.374704357990197
-  loop_settling_time_s: 0.04849957212900602
-  loop_settling_time_0p1_pct_s: 0.1998999999781944
+    '20': 4.591537960877849
+  loop_bandwidth_hz: 60.030457563004944
+  loop_peak_db: 0.6657983519121645
+  loop_peak_hz: 9.369745371302129
+  loop_overshoot_pct: 8.27813475709748
+  loop_settling_time_s: 0.07455179975512682
+  loop_settling_time_0p1_pct_s: 0.19989999998523988
   poles:
-  - re: -19.805345544497865
-    im: -0.00685309769269534
-    freq_hz: 3.152118831754071
-    damping: 0.9999999401341763
-  - re: -19.805345544497865
-    im: 0.00685309769269534
-    freq_hz: 3.152118831754071
-    damping: 0.9999999401341763
-  - re: -336.31418743860786
-    im: -407.0861437819186
-    freq_hz: 84.04019416409062
-    damping: 0.6369103010195056
-  - re: -336.31418743860786
-    im: 407.0861437819186
-    freq_hz: 84.04019416409062
-    damping: 0.6369103010195056
-  - re: -410.1406710571966
-    im: -594.5874943305586
-    freq_hz: 114.96118144956499
-    damping: 0.5678083187620797
-  - re: -410.1406710571966
-    im: 594.5874943305586
-    freq_hz: 114.96118144956499
-    damping: 0.5678083187620797
-  - re: -1912.8822634475773
-    im: -133.79231893330095
-    freq_hz: 305.18842995590103
-    damping: 0.9975629411130907
-  - re: -1912.8822634475773
-    im: 133.79231893330095
-    freq_hz: 305.18842995590103
-    damping: 0.9975629411130907
-  - re: -50.56306318480645
-    im: -2946.284115286961
-    freq_hz: 468.98472857176966
-    damping: 0.017159111914447498
-  - re: -50.56306318480645
-    im: 2946.284115286961
-    freq_hz: 468.98472857176966
-    damping: 0.017159111914447498
+  - re: -23.89181568204732
+    im: -0.02256720929903612
+    freq_hz: 3.8025022615146047
+    damping: 0.999999553905246
+  - re: -23.89181568204732
+    im: 0.02256720929903612
+    freq_hz: 3.8025022615146047
+    damping: 0.999999553905246
+  - re: -337.5138945490486
+    im: -150.6730518785578
+    freq_hz: 58.82664621847171
+    damping: 0.9131406961427375
+  - re: -337.5138945490486
+    im: 150.6730518785578
+    freq_hz: 58.82664621847171
+    damping: 0.9131406961427375
+  - re: -545.2724115404488
+    im: -288.71511759087616
+    freq_hz: 98.1972355711796
+    damping: 0.883760109167177
+  - re: -545.2724115404488
+    im: 288.71511759087616
+    freq_hz: 98.1972355711796
+    damping: 0.883760109167177
+  - re: -1817.5135438556747
+    im: -106.00348242123216
+    freq_hz: 289.7578329661754
+    damping: 0.9983035201497596
+  - re: -1817.5135438556747
+    im: 106.00348242123216
+    freq_hz: 289.7578329661754
+    damping: 0.9983035201497596
+  - re: -29.006017413578697
+    im: -2967.9388494996265
+    freq_hz: 472.3846967147689
+    damping: 0.009772651575900028
+  - re: -29.006017413578697
+    im: 2967.9388494996265
+    freq_hz: 472.3846967147689
+    damping: 0.009772651575900028
   loop_at_a_time:
-    gain_margin_db: 13.977202511939842
-    gain_margin_hz: 214.19965114062103
-    phase_margin_deg: 56.95382492647252
-    phase_margin_hz: 60.37651417008896
+    gain_margin_db: 18.717721034783462
+    gain_margin_hz: 215.62837927765693
+    phase_margin_deg: 65.66298247017798
+    phase_margin_hz: 37.3631267628172
     gain_crossings:
-    - freq_hz: 60.37651417008896
-      phase_margin_deg: 56.95382492647252
-    - freq_hz: 468.7186577496994
-      phase_margin_deg: -81.27439705310348
-    - freq_hz: 477.3367494888862
-      phase_margin_deg: -178.21318206619296
+    - freq_hz: 37.3631267628172
+      phase_margin_deg: 65.66298247017798
+    - freq_hz: 472.30090023206986
+      phase_margin_deg: -81.29062623798023
+    - freq_hz: 477.4186413603617
+      phase_margin_deg: -178.9409428447677
     phase_crossings:
-    - freq_hz: 214.19965114062103
-      gain_margin_db: 13.977202511939842
+    - freq_hz: 215.62837927765693
+      gain_margin_db: 18.717721034783462
   simultaneous:
-    gain_margin_db: 11.161276325076042
-    gain_margin_hz: 214.19965114062103
-    phase_margin_deg: 40.352414285284
-    phase_margin_hz: 465.6559722480749
+    gain_margin_db: 15.70345843409555
+    gain_margin_hz: 215.628379277657
+    phase_margin_deg: 40.485541418829655
+    phase_margin_hz: 470.56451305430136
     gain_crossings:
-    - freq_hz: -54.49567296675738
-      phase_margin_deg: -58.679791169024156
-    - freq_hz: 68.49365235885271
-      phase_margin_deg: 52.48841404258252
-    - freq_hz: 465.6559722480749
-      phase_margin_deg: -40.352414285284
-    - freq_hz: 487.8973236288799
-      phase_margin_deg: 137.64687085840328
+    - freq_hz: -34.86293440332756
+      phase_margin_deg: -66.28734954889899
+    - freq_hz: 40.47487694443809
+      phase_margin_deg: 64.21313554606812
+    - freq_hz: 470.56451305430136
+      phase_margin_deg: -40.485541418829655
+    - freq_hz: 483.8732234326886
+      phase_margin_deg: 138.31405596613695
     phase_crossings:
-    - freq_hz: -214.19965114062103
-      gain_margin_db: 19.5513174141235
-    - freq_hz: 214.19965114062103
-      gain_margin_db: 11.161276325076042
+    - freq_hz: -215.62837927765693
+      gain_margin_db: 24.158689217868666
+    - freq_hz: 215.628379277657
+      gain_margin_db: 15.70345843409555
   freq_range_hz:
-  - 0.003002372410890284
+  - 0.003436744848231901
   - 477464.829275686
 band_cross_error:
   band_hz:
   - 0.1
   - 20.0
-  loop_worst_pct: 4.686314615238892
+  loop_worst_pct: 4.591537960877849
   loop_worst_at_hz: 20.0
-  compensated_worst_pct: 0.014422919805586546
-  compensated_worst_at_hz: 9.340016646060244
+  compensated_worst_pct: 0.029276276141613416
+  compensated_worst_at_hz: 8.05949113535528
 catalog_metrics:
   loop:
     K: 0.312
@@ -391,9 +391,9 @@ catalog_metrics:
     - 0.010610329539459692
     - 477464.829275686
 search_record:
-  convex_solves: 178
+  convex_solves: 144
   clarabel_iterations: 0
   outer_iterations: 11
-  evaluations: 859
+  evaluations: 798
   grid_refinements: 0
   grid_points: 385

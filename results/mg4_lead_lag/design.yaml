@@ -4,21 +4,21 @@ gyro: MG-4
 controller:
   structure: pi_lead_lag
   params:
-    K: 0.36007865989071547
-    T1: 0.04631751320828368
-    T2: 0.0006697938253946078
-    T3: 1.5964827135516441e-6
-    T4: 0.0007835313055300894
+    K: 0.3604015034408039
+    T1: 0.046352195454852016
+    T2: 0.00071489215776306
+    T3: 1.4898012124484611e-7
+    T4: 0.0007252363106833362
   num:
-  - 2.6626055816027333e-8
-  - 0.016678522944865333
-  - 0.36007865989071547
+  - 2.48877265595206e-9
+  - 0.016705454622370344
+  - 0.3604015034408039
   den:
-  - 2.4307636139014625e-8
-  - 0.00006731440594753527
-  - 0.04631751320828368
+  - 2.4032025828506528e-8
+  - 0.00006675311624952405
+  - 0.046352195454852016
   - 0.0
-  implied_amplifier_gain_a_per_v: 4.6163930755219935
+  implied_amplifier_gain_a_per_v: 4.620532095394922
 requirements:
   bandwidth_hz: 60.0
   gain_margin_db: 10.0
@@ -34,77 +34,77 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 4.591444122807497
+  value: 4.584690866788891
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.6163930755219935
+implied_amplifier_gain_a_per_v: 4.620532095394922
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -23.88486632858172
+  value: -23.86323803631108
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.030453091695136
+  value: 60.00000000003552
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 18.7757701333135
+  value: 18.74048366435514
   unit: dB
   met: true
-  note: loop-at-a-time, minimum over phase crossovers, at 216.7 Hz
+  note: loop-at-a-time, minimum over phase crossovers, at 217.6 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 65.67334674794951
+  value: 65.80708328663351
   unit: deg
   met: true
-  note: loop-at-a-time, minimum over gain crossovers, at 37.39 Hz
+  note: loop-at-a-time, minimum over gain crossovers, at 37.44 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 5.0
-  value: 4.591444122807497
+  value: 4.584690866788891
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.665146258518205
+  value: 0.662800612327814
   unit: dB
   met: true
-  note: max |main| (loop outputs), at 9.372 Hz
+  note: max |main| (loop outputs), at 9.330 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 40.0
-  value: 40.002130528105475
+  value: 40.05680021071133
   unit: deg
   met: true
-  note: balanced disk margin of the 2×2 loop, alpha = 0.7280, at 470.5 Hz
+  note: balanced disk margin of the 2×2 loop, alpha = 0.7291, at 470.4 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 4.5
-  value: 3.8755268120033577
+  value: 3.8666416329069597
   unit: dB
   met: true
-  note: max sigma_max of (I + L)^-1, 2×2 loop, at 468.2 Hz
+  note: max sigma_max of (I + L)^-1, 2×2 loop, at 468.1 Hz
 - requirement: complementary_peak_db
   kind: max
   limit: 4.5
-  value: 3.8102514572887918
+  value: 3.7996757036240965
   unit: dB
   met: true
-  note: max sigma_max of L (I + L)^-1, 2×2 loop, at 472.2 Hz
+  note: max sigma_max of L (I + L)^-1, 2×2 loop, at 472.1 Hz
 - requirement: settling_time_s
   kind: max
   limit: 0.2
-  value: 0.1999000000000075
+  value: 0.1999999999767144
   unit: s
   met: true
   note: main-channel unit step (loop outputs) to ±0.1000 %
@@ -112,138 +112,138 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.030453091695136
+  value: 60.00000000003552
   unit: Hz
-  sensitivity: 0.010970209339077521
+  sensitivity: 0.010723537591797798
   sensitivity_unit: '% per Hz'
   relaxed_limit: 54.0
-  objective_change: -0.06582125603446512
+  objective_change: -0.0643412255507868
 - constraint: disk_margin_deg
   kind: min
   limit: 40.0
-  value: 40.002130528105475
+  value: 40.05680021071133
   unit: deg
-  sensitivity: 0.012404283005242772
+  sensitivity: 0.014209073514467032
   sensitivity_unit: '% per deg'
   relaxed_limit: 36.0
-  objective_change: -0.04961713202097109
+  objective_change: -0.05683629405786813
 - constraint: settling_time_s
   kind: max
   limit: 0.2
-  value: 0.1999000000000075
+  value: 0.1999999999767144
   unit: s
-  sensitivity: -5.177785954061893
+  sensitivity: -5.156934346202229
   sensitivity_unit: '% per s'
   relaxed_limit: 0.22000000000000003
-  objective_change: -0.10355571908123787
+  objective_change: -0.1031386869240446
 metrics:
   stable: true
-  bandwidth_hz: 60.030453091695136
+  bandwidth_hz: 60.00000000003552
   bandwidth_above_range: false
-  peak_db: 0.665146258518205
-  peak_hz: 9.37181156185386
-  gain_margin_db: 18.7757701333135
-  gain_margin_hz: 216.70106218075475
-  phase_margin_deg: 65.67334674794951
-  phase_margin_hz: 37.38886105548678
-  simultaneous_gain_margin_db: 15.748587333175333
-  simultaneous_phase_margin_deg: 40.00537314304813
-  disk_margin_db: 6.626970671904812
-  disk_margin_deg: 40.002130528105475
-  sensitivity_peak_db: 3.8755268120033577
-  complementary_peak_db: 3.8102514572887918
-  min_damping: 0.009718150740825743
-  min_decay_rate_per_s: 23.88486632858172
-  simultaneous_gain_margin_hz: 216.70106218075475
-  simultaneous_phase_margin_hz: 470.53839183363516
-  disk_margin_alpha: 0.7279825795699035
-  disk_margin_hz: 470.4674029770499
-  sensitivity_peak_hz: 468.21022266112203
-  complementary_peak_hz: 472.18108945216727
+  peak_db: 0.662800612327814
+  peak_hz: 9.330340933788461
+  gain_margin_db: 18.74048366435514
+  gain_margin_hz: 217.6187754955557
+  phase_margin_deg: 65.80708328663351
+  phase_margin_hz: 37.44418272046452
+  simultaneous_gain_margin_db: 15.704634107412133
+  simultaneous_phase_margin_deg: 40.060210834911345
+  disk_margin_db: 6.637794273692369
+  disk_margin_deg: 40.05680021071133
+  sensitivity_peak_db: 3.8666416329069597
+  complementary_peak_db: 3.7996757036240965
+  min_damping: 0.009863937417285046
+  min_decay_rate_per_s: 23.86323803631108
+  simultaneous_gain_margin_hz: 217.6187754955557
+  simultaneous_phase_margin_hz: 470.4466514430643
+  disk_margin_alpha: 0.7290633504176655
+  disk_margin_hz: 470.37275038410854
+  sensitivity_peak_hz: 468.07528584972187
+  complementary_peak_hz: 472.1155237749742
   cross_error_pct:
-    '20': 4.591444122807497
-  overshoot_pct: 8.275512038587161
-  settling_time_s: 0.07451312096375147
-  settling_time_0p1_pct_s: 0.1999000000000075
-  peak_time_s: 0.015030286480533813
+    '20': 4.584690866788891
+  overshoot_pct: 8.222486864915336
+  settling_time_s: 0.0745045841682783
+  settling_time_0p1_pct_s: 0.1999999999767144
+  peak_time_s: 0.015083358196249298
   poles:
-  - re: -23.88486632858172
-    im: -0.02252171760303923
-    freq_hz: 3.8013962312188885
-    damping: 0.9999995554433595
-  - re: -23.88486632858172
-    im: 0.02252171760303923
-    freq_hz: 3.8013962312188885
-    damping: 0.9999995554433595
-  - re: -337.3569212625684
-    im: -151.29719650610045
-    freq_hz: 58.844413305021206
-    damping: 0.9124404270442362
-  - re: -337.3569212625684
-    im: 151.29719650610045
-    freq_hz: 58.844413305021206
-    damping: 0.9124404270442362
-  - re: -543.3302795614759
-    im: -287.6641247239776
-    freq_hz: 97.84579276128883
-    damping: 0.883775349796361
-  - re: -543.3302795614759
-    im: 287.6641247239776
-    freq_hz: 97.84579276128883
-    damping: 0.883775349796361
-  - re: -1835.8572790099317
-    im: -103.95267842650951
-    freq_hz: 292.6537920619792
-    damping: 0.9984007338739266
-  - re: -1835.8572790099317
-    im: 103.95267842650951
-    freq_hz: 292.6537920619792
-    damping: 0.9984007338739266
-  - re: -28.84058870754753
-    im: -2967.563228491037
-    freq_hz: 472.32466102871626
-    damping: 0.009718150740825743
-  - re: -28.84058870754753
-    im: 2967.563228491037
-    freq_hz: 472.32466102871626
-    damping: 0.009718150740825743
+  - re: -23.86323803631108
+    im: -0.022440783481737184
+    freq_hz: 3.79795397098996
+    damping: 0.9999995578323143
+  - re: -23.86323803631108
+    im: 0.022440783481737184
+    freq_hz: 3.79795397098996
+    damping: 0.9999995578323143
+  - re: -338.76083984537945
+    im: -148.04588314854993
+    freq_hz: 58.83923809000666
+    damping: 0.9163181566844781
+  - re: -338.76083984537945
+    im: 148.04588314854993
+    freq_hz: 58.83923809000666
+    damping: 0.9163181566844781
+  - re: -554.0489493276781
+    im: -287.99276947355924
+    freq_hz: 99.38077047791113
+    damping: 0.8872906556904815
+  - re: -554.0489493276781
+    im: 287.99276947355924
+    freq_hz: 99.38077047791113
+    damping: 0.8872906556904815
+  - re: -1831.73081871708
+    im: -107.14348158569798
+    freq_hz: 292.02731203665934
+    damping: 0.9982936602039159
+  - re: -1831.73081871708
+    im: 107.14348158569798
+    freq_hz: 292.02731203665934
+    damping: 0.9982936602039159
+  - re: -29.269444118963875
+    im: -2967.1741544772253
+    freq_hz: 472.263409226625
+    damping: 0.009863937417285046
+  - re: -29.269444118963875
+    im: 2967.1741544772253
+    freq_hz: 472.263409226625
+    damping: 0.009863937417285046
   loop_at_a_time:
-    gain_margin_db: 18.7757701333135
-    gain_margin_hz: 216.70106218075475
-    phase_margin_deg: 65.67334674794951
-    phase_margin_hz: 37.38886105548678
+    gain_margin_db: 18.74048366435514
+    gain_margin_hz: 217.6187754955557
+    phase_margin_deg: 65.80708328663351
+    phase_margin_hz: 37.44418272046452
     gain_crossings:
-    - freq_hz: 37.38886105548678
-      phase_margin_deg: 65.67334674794951
-    - freq_hz: 472.2424561694887
-      phase_margin_deg: -80.32282048666144
-    - freq_hz: 477.41829916273076
-      phase_margin_deg: -178.94716550936846
+    - freq_hz: 37.44418272046452
+      phase_margin_deg: 65.80708328663351
+    - freq_hz: 472.1790644359798
+      phase_margin_deg: -80.44101186882983
+    - freq_hz: 477.4171051411435
+      phase_margin_deg: -178.93210064224434
     phase_crossings:
-    - freq_hz: 216.70106218075475
-      gain_margin_db: 18.7757701333135
+    - freq_hz: 217.6187754955557
+      gain_margin_db: 18.74048366435514
   simultaneous:
-    gain_margin_db: 15.748587333175333
-    gain_margin_hz: 216.70106218075475
-    phase_margin_deg: 40.00537314304813
-    phase_margin_hz: 470.53839183363516
+    gain_margin_db: 15.704634107412133
+    gain_margin_hz: 217.6187754955557
+    phase_margin_deg: 40.060210834911345
+    phase_margin_hz: 470.4466514430643
     gain_crossings:
-    - freq_hz: -34.886160575243565
-      phase_margin_deg: -66.29716008489254
-    - freq_hz: 40.503807267235004
-      phase_margin_deg: 64.22357331481271
-    - freq_hz: 470.53839183363516
-      phase_margin_deg: -40.00537314304813
-    - freq_hz: 483.89642256734544
-      phase_margin_deg: 138.7958492663608
+    - freq_hz: -34.93200358522796
+      phase_margin_deg: -66.42630399347877
+    - freq_hz: 40.57318951742527
+      phase_margin_deg: 64.36153077562021
+    - freq_hz: 470.4466514430643
+      phase_margin_deg: -40.060210834911345
+    - freq_hz: 483.9756479054791
+      phase_margin_deg: 138.71312187970943
     phase_crossings:
-    - freq_hz: -216.70106218075477
-      gain_margin_db: 24.25290781237721
-    - freq_hz: 216.70106218075475
-      gain_margin_db: 15.748587333175333
+    - freq_hz: -217.61877549555578
+      gain_margin_db: 24.251052488645463
+    - freq_hz: 217.6187754955557
+      gain_margin_db: 15.704634107412133
   freq_range_hz:
-  - 0.003436172023661909
-  - 99690990.5387127
+  - 0.003433600966040875
+  - 1068296506.6884801
 catalog_metrics:
   loop:
     K: 0.312
@@ -359,9 +359,9 @@ catalog_metrics:
     - 0.010610329539459692
     - 477464.829275686
 search_record:
-  convex_solves: 102
+  convex_solves: 219
   clarabel_iterations: 0
-  outer_iterations: 116
-  evaluations: 687
+  outer_iterations: 50
+  evaluations: 1374
   grid_refinements: 0
-  grid_points: 436
+  grid_points: 478

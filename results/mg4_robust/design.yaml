@@ -4,43 +4,43 @@ gyro: MG-4
 controller:
   structure: pi_double_lag
   params:
-    K: 0.5547049431550628
-    T1: 0.05130605474805388
-    T2: 0.000783438514210627
+    K: 0.5548487398883176
+    T1: 0.05130972681566553
+    T2: 0.0007831731890163141
   num:
-  - 0.02845972218252977
-  - 0.5547049431550628
+  - 0.028469137267685837
+  - 0.5548487398883176
   den:
-  - 3.14904202131105e-8
-  - 0.00008039027860364883
-  - 0.05130605474805388
+  - 3.147134655892123e-8
+  - 0.00008036880475556132
+  - 0.05130972681566553
   - 0.0
-  implied_amplifier_gain_a_per_v: 7.111601835321318
+  implied_amplifier_gain_a_per_v: 7.113445383183559
 loop:
-  K: 0.5547049431550628
-  T1: 0.05130605474805388
-  T2: 0.000783438514210627
+  K: 0.5548487398883176
+  T1: 0.05130972681566553
+  T2: 0.0007831731890163141
 compensator:
   num:
-  - 2.7019573575317227e-6
-  - 0.00035596934891302844
-  - 0.0005490312263003727
+  - 2.6756693456236777e-6
+  - 0.00035647872896553623
+  - 0.00046515884934028725
   den:
-  - 0.000023807920588934504
-  - 0.009758672161505274
+  - 0.000023555353182957822
+  - 0.00970677148859657
   - 1.0
 compensator_discrete:
   method: tustin
   sample_rate_hz: 10000.0
   form: C(z) = (b0 + b1 z^-1 + ...)/(1 + a1 z^-1 + ...); y[k] = sum b_i x[k-i] - sum_{i>=1} a_i y[k-i]
   b:
-  - 0.11193174547970586
-  - -0.2223982713435109
-  - 0.11046675181788479
+  - 0.11202732449785743
+  - -0.22257179576870553
+  - 0.11054466473885932
   a:
   - 1.0
-  - -1.9594265846914087
-  - 0.9598381351988596
+  - -1.959211856780274
+  - 0.9596277749371024
 requirements:
   bandwidth_hz: 60.0
   gain_margin_db: 10.0
@@ -59,77 +59,77 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 4.746259402725932
+  value: 4.7459928163692435
   unit: '%'
-implied_amplifier_gain_a_per_v: 7.111601835321318
+implied_amplifier_gain_a_per_v: 7.113445383183559
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -20.60185218768368
+  value: -20.599983537636454
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 100.88095253456164
+  value: 100.90742110270162
   unit: Hz
   met: true
   note: -3 dB of the main channel (compensated outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 14.504478077478817
+  value: 14.503758198141853
   unit: dB
   met: true
-  note: loop-at-a-time, minimum over phase crossovers, at 200.0 Hz
+  note: loop-at-a-time, minimum over phase crossovers, at 200.1 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 57.074271173476646
+  value: 57.07767932621712
   unit: deg
   met: true
-  note: loop-at-a-time, minimum over gain crossovers, at 55.26 Hz
+  note: loop-at-a-time, minimum over gain crossovers, at 55.27 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 0.35
-  value: 0.07008508145047154
+  value: 0.06361066664489894
   unit: '%'
   met: true
-  note: worst over [0.1, 20] Hz, at 3.616 Hz (compensated outputs)
+  note: worst over [0.1, 20] Hz, at 3.820 Hz (compensated outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.5963676607970885
+  value: 0.5960096704544977
   unit: dB
   met: true
-  note: max |main| (compensated outputs), at 36.56 Hz
+  note: max |main| (compensated outputs), at 36.55 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 40.0
-  value: 43.43848075503007
+  value: 43.42351980253737
   unit: deg
   met: true
-  note: balanced disk margin of the 2×2 loop, alpha = 0.7967, at 467.8 Hz
+  note: balanced disk margin of the 2×2 loop, alpha = 0.7964, at 467.8 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 4.5
-  value: 4.30492162904317
+  value: 4.304967691193349
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 114.1 Hz
 - requirement: complementary_peak_db
   kind: max
   limit: 4.5
-  value: 3.214459872943759
+  value: 3.2168137205239757
   unit: dB
   met: true
   note: max sigma_max of L (I + L)^-1, 2×2 loop, at 470.6 Hz
 - requirement: settling_time_s
   kind: max
   limit: 0.2
-  value: 0.19899821234237922
+  value: 0.1989981788521798
   unit: s
   met: true
   note: main-channel unit step (compensated outputs) to ±0.1000 %
@@ -137,145 +137,145 @@ active_constraints:
 - constraint: sensitivity_peak_db
   kind: max
   limit: 4.5
-  value: 4.30492162904317
+  value: 4.304967691193349
   unit: dB
-  sensitivity: -0.042357714616412655
+  sensitivity: -0.04238015996917649
   sensitivity_unit: '% per dB'
   relaxed_limit: 4.95
-  objective_change: -0.019060971577385694
+  objective_change: -0.01907107198612942
 - constraint: settling_time_s
   kind: max
   limit: 0.2
-  value: 0.19899821234237922
+  value: 0.1989981788521798
   unit: s
-  sensitivity: -3.5714604305282354
+  sensitivity: -3.569704988450718
   sensitivity_unit: '% per s'
   relaxed_limit: 0.22000000000000003
-  objective_change: -0.07142920861056472
+  objective_change: -0.07139409976901437
 metrics:
   stable: true
-  bandwidth_hz: 100.88095253456164
+  bandwidth_hz: 100.90742110270162
   bandwidth_above_range: false
-  peak_db: 0.5963676607970885
-  peak_hz: 36.55636861161106
-  gain_margin_db: 14.504478077478817
-  gain_margin_hz: 200.0231232723773
-  phase_margin_deg: 57.074271173476646
-  phase_margin_hz: 55.25887751278518
-  simultaneous_gain_margin_db: 11.796292836451418
-  simultaneous_phase_margin_deg: 43.44518449684466
-  disk_margin_db: 7.325178562605336
-  disk_margin_deg: 43.43848075503007
-  sensitivity_peak_db: 4.30492162904317
-  complementary_peak_db: 3.214459872943759
-  min_damping: 0.014434688784321813
-  min_decay_rate_per_s: 20.60185218768368
-  simultaneous_gain_margin_hz: 200.0231232723773
-  simultaneous_phase_margin_hz: 467.94104193559536
-  disk_margin_alpha: 0.7966747433861964
-  disk_margin_hz: 467.78851127002025
-  sensitivity_peak_hz: 114.0982878917948
-  complementary_peak_hz: 470.61081123166724
+  peak_db: 0.5960096704544977
+  peak_hz: 36.550891046580084
+  gain_margin_db: 14.503758198141853
+  gain_margin_hz: 200.09218038223682
+  phase_margin_deg: 57.07767932621712
+  phase_margin_hz: 55.27386120469046
+  simultaneous_gain_margin_db: 11.794933599338327
+  simultaneous_phase_margin_deg: 43.430236079316046
+  disk_margin_db: 7.322055411505801
+  disk_margin_deg: 43.42351980253737
+  sensitivity_peak_db: 4.304967691193349
+  complementary_peak_db: 3.2168137205239757
+  min_damping: 0.014444364765882503
+  min_decay_rate_per_s: 20.599983537636454
+  simultaneous_gain_margin_hz: 200.09218038223688
+  simultaneous_phase_margin_hz: 467.9326850422907
+  disk_margin_alpha: 0.7963722089689325
+  disk_margin_hz: 467.77990854678865
+  sensitivity_peak_hz: 114.14285173128093
+  complementary_peak_hz: 470.6030538782484
   cross_error_pct:
-    '20': 0.006814143279059665
-  overshoot_pct: 12.662176412952908
-  settling_time_s: 0.05369668575047092
-  settling_time_0p1_pct_s: 0.19899821234237922
-  peak_time_s: 0.007670916937920233
+    '20': 0.006812314212099947
+  overshoot_pct: 12.65738442675568
+  settling_time_s: 0.053683503776046866
+  settling_time_0p1_pct_s: 0.1989981788521798
+  peak_time_s: 0.0076686426887430745
   loop_cross_error_pct:
-    '20': 4.746259402725932
-  loop_bandwidth_hz: 99.6109410426937
-  loop_peak_db: 0.6107006879706861
-  loop_peak_hz: 35.311713312333666
-  loop_overshoot_pct: 12.523883674058922
-  loop_settling_time_s: 0.0536871938849583
-  loop_settling_time_0p1_pct_s: 0.19899330359350947
+    '20': 4.7459928163692435
+  loop_bandwidth_hz: 99.63579693137656
+  loop_peak_db: 0.6103781247321454
+  loop_peak_hz: 35.31130089247386
+  loop_overshoot_pct: 12.519445267159016
+  loop_settling_time_s: 0.05367434542913509
+  loop_settling_time_0p1_pct_s: 0.19899318908875377
   poles:
-  - re: -20.60185218768368
-    im: -0.00853485192674812
-    freq_hz: 3.2788868938871665
-    damping: 0.9999999141877288
-  - re: -20.60185218768368
-    im: 0.00853485192674812
-    freq_hz: 3.2788868938871665
-    damping: 0.9999999141877288
-  - re: -316.8024839181044
-    im: -373.99775979693067
-    freq_hz: 78.00835293955633
-    damping: 0.6463497740866897
-  - re: -316.8024839181044
-    im: 373.99775979693067
-    freq_hz: 78.00835293955633
-    damping: 0.6463497740866897
-  - re: -383.33170217345645
-    im: -534.1699477519011
-    freq_hz: 104.64128597573323
-    damping: 0.5830312068114695
-  - re: -383.33170217345645
-    im: 534.1699477519011
-    freq_hz: 104.64128597573323
-    damping: 0.5830312068114695
-  - re: -1789.4009105021435
-    im: -118.83895508420315
-    freq_hz: 285.4193676147383
-    damping: 0.9978019447649019
-  - re: -1789.4009105021435
-    im: 118.83895508420315
-    freq_hz: 285.4193676147383
-    damping: 0.9978019447649019
-  - re: -42.711760750271544
-    im: -2958.6582322773047
-    freq_hz: 470.93414711839927
-    damping: 0.014434688784321813
-  - re: -42.711760750271544
-    im: 2958.6582322773047
-    freq_hz: 470.93414711839927
-    damping: 0.014434688784321813
+  - re: -20.599983537636454
+    im: -0.008530106045668938
+    freq_hz: 3.2785894887079086
+    damping: 0.9999999142675841
+  - re: -20.599983537636454
+    im: 0.008530106045668938
+    freq_hz: 3.2785894887079086
+    damping: 0.9999999142675841
+  - re: -316.9116898877105
+    im: -374.0806124032395
+    freq_hz: 78.02964884424189
+    damping: 0.6463961163008229
+  - re: -316.9116898877105
+    im: 374.0806124032395
+    freq_hz: 78.02964884424189
+    damping: 0.6463961163008229
+  - re: -383.49882310044853
+    im: -534.3602404208249
+    freq_hz: 104.68139945404954
+    damping: 0.583061878086113
+  - re: -383.49882310044853
+    im: 534.3602404208249
+    freq_hz: 104.68139945404954
+    damping: 0.583061878086113
+  - re: -1789.9633470986707
+    im: -118.89988375906597
+    freq_hz: 285.50932804089956
+    damping: 0.997801075708664
+  - re: -1789.9633470986707
+    im: 118.89988375906597
+    freq_hz: 285.50932804089956
+    damping: 0.997801075708664
+  - re: -42.73972579949769
+    im: -2958.611725635429
+    freq_hz: 470.9268103952283
+    damping: 0.014444364765882503
+  - re: -42.73972579949769
+    im: 2958.611725635429
+    freq_hz: 470.9268103952283
+    damping: 0.014444364765882503
   loop_at_a_time:
-    gain_margin_db: 14.504478077478817
-    gain_margin_hz: 200.0231232723773
-    phase_margin_deg: 57.074271173476646
-    phase_margin_hz: 55.25887751278518
+    gain_margin_db: 14.503758198141853
+    gain_margin_hz: 200.09218038223682
+    phase_margin_deg: 57.07767932621712
+    phase_margin_hz: 55.27386120469046
     gain_crossings:
-    - freq_hz: 55.25887751278518
-      phase_margin_deg: 57.074271173476646
-    - freq_hz: 470.7320385223603
-      phase_margin_deg: -87.38269877069547
-    - freq_hz: 477.379507475738
-      phase_margin_deg: -178.46727289732559
+    - freq_hz: 55.27386120469046
+      phase_margin_deg: 57.07767932621712
+    - freq_hz: 470.72449683223266
+      phase_margin_deg: -87.35307530081946
+    - freq_hz: 477.37936510502635
+      phase_margin_deg: -178.46635758167096
     phase_crossings:
-    - freq_hz: 200.0231232723773
-      gain_margin_db: 14.504478077478817
+    - freq_hz: 200.09218038223682
+      gain_margin_db: 14.503758198141853
   simultaneous:
-    gain_margin_db: 11.796292836451418
-    gain_margin_hz: 200.0231232723773
-    phase_margin_deg: 43.44518449684466
-    phase_margin_hz: 467.94104193559536
+    gain_margin_db: 11.794933599338327
+    gain_margin_hz: 200.09218038223688
+    phase_margin_deg: 43.430236079316046
+    phase_margin_hz: 467.9326850422907
     gain_crossings:
-    - freq_hz: -50.272106971409286
-      phase_margin_deg: -58.67020298803345
-    - freq_hz: 61.954278577139874
-      phase_margin_deg: 53.21338604908125
-    - freq_hz: 467.94104193559536
-      phase_margin_deg: -43.44518449684466
-    - freq_hz: 486.06239395373876
-      phase_margin_deg: 134.99921189553402
+    - freq_hz: -50.284444671292306
+      phase_margin_deg: -58.67381309361508
+    - freq_hz: 61.97344877738103
+      phase_margin_deg: 53.215414306500975
+    - freq_hz: 467.9326850422907
+      phase_margin_deg: -43.430236079316046
+    - freq_hz: 486.0692552019476
+      phase_margin_deg: 135.01247950262655
     phase_crossings:
-    - freq_hz: -200.02312327237726
-      gain_margin_db: 19.550889445565332
-    - freq_hz: 200.0231232723773
-      gain_margin_db: 11.796292836451418
+    - freq_hz: -200.09218038223688
+      gain_margin_db: 19.552577771404618
+    - freq_hz: 200.09218038223688
+      gain_margin_db: 11.794933599338327
   freq_range_hz:
-  - 0.0031020694121473517
+  - 0.0031018474072893186
   - 477464.829275686
 band_cross_error:
   band_hz:
   - 0.1
   - 20.0
-  loop_worst_pct: 4.746259402725932
+  loop_worst_pct: 4.7459928163692435
   loop_worst_at_hz: 20.0
-  compensated_worst_pct: 0.07008508145047154
-  compensated_worst_at_hz: 3.615801752766026
+  compensated_worst_pct: 0.06361066664489894
+  compensated_worst_at_hz: 3.8204274811018033
 robust:
   tolerances:
     A_pct: 5.0
@@ -289,79 +289,79 @@ robust:
   - requirement: stable
     kind: max
     limit: 0.0
-    value: -20.577055130519625
+    value: -20.575197998748177
     unit: 1/s
     met: true
     note: worst over the box at A×1.0500, H×0.9800, K×1.0000
   - requirement: bandwidth_hz
     kind: min
     limit: 60.0
-    value: 98.76133400848873
+    value: 98.78699543365548
     unit: Hz
     met: true
     note: worst over the box at A×0.9500, H×1.0200, K×1.0000
   - requirement: gain_margin_db
     kind: min
     limit: 10.0
-    value: 13.978596049622665
+    value: 13.977573356379018
     unit: dB
     met: true
     note: worst over the box at A×1.0500, H×0.9800, K×1.0000
   - requirement: phase_margin_deg
     kind: min
     limit: 45.0
-    value: 56.6051078590347
+    value: 56.60851493649173
     unit: deg
     met: true
-    note: loop-at-a-time, minimum over gain crossovers, at 56.24 Hz
+    note: loop-at-a-time, minimum over gain crossovers, at 56.25 Hz
   - requirement: cross_error_pct
     kind: max
     limit: 0.35
-    value: 0.3342357197391247
+    value: 0.3344387697786083
     unit: '%'
     met: true
     note: worst over the box at A×0.9500, H×1.0200, K×1.0000
   - requirement: peak_db
     kind: max
     limit: 3.0
-    value: 0.6293790692275615
+    value: 0.6289895044114656
     unit: dB
     met: true
     note: max |main| (compensated outputs), at 39.57 Hz
   - requirement: disk_margin_deg
     kind: min
     limit: 40.0
-    value: 40.29083219707235
+    value: 40.27492372462796
     unit: deg
     met: true
     note: worst over the box at A×1.0500, H×0.9800, K×1.0000
   - requirement: sensitivity_peak_db
     kind: max
     limit: 4.5
-    value: 4.494353980507366
+    value: 4.494469223980366
     unit: dB
     met: true
     note: worst over the box at A×1.0500, H×0.9800, K×1.0000
   - requirement: complementary_peak_db
     kind: max
     limit: 4.5
-    value: 3.73588603298049
+    value: 3.738680192818035
     unit: dB
     met: true
     note: worst over the box at A×1.0500, H×0.9800, K×1.0000
   - requirement: settling_time_s
     kind: max
     limit: 0.2
-    value: 0.19990493243064822
+    value: 0.19990500550155926
     unit: s
     met: true
     note: worst over the box at A×0.9500, H×1.0200, K×1.0000
-  worst_band_cross_pct: 0.3342357197391247
+  worst_band_cross_pct: 0.3344387697786083
   worst_band_cross_at:
     A_factor: 0.95
     H_factor: 1.02
     K_factor: 1.0
-    freq_hz: 19.65842526373221
+    freq_hz: 19.530022964048623
 catalog_metrics:
   loop:
     K: 0.312
@@ -477,9 +477,9 @@ catalog_metrics:
     - 0.010610329539459692
     - 477464.829275686
 search_record:
-  convex_solves: 180
+  convex_solves: 136
   clarabel_iterations: 0
   outer_iterations: 12
-  evaluations: 848
+  evaluations: 756
   grid_refinements: 0
   grid_points: 862

@@ -91,6 +91,16 @@ pub enum Gridded {
 }
 
 impl Gridded {
+    /// The same constraint with no back-off of its own: at the limit itself.
+    pub fn without_back_off(self) -> Self {
+        match self {
+            Gridded::Lower { .. } => Gridded::Lower { back_off: 0.0 },
+            Gridded::LowerRatio { .. } => Gridded::LowerRatio { factor: 1.0 },
+            Gridded::UpperRatio { .. } => Gridded::UpperRatio { factor: 1.0 },
+            g => g,
+        }
+    }
+
     /// The normalized constraint g of figure x against limit v (see the variants).
     pub fn constraint(self, x: f64, v: f64, t: f64, back_off: f64, scale: f64) -> Option<f64> {
         Some(match self {

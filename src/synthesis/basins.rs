@@ -1,11 +1,13 @@
-//! Multi-basin seeding (issue 10 item 3): the merit is not convex in (K, T1, T2), not even
-//! at fixed T2 — along K the cross error can rise and then fall, so both ends of the
-//! feasible K interval are local minima, and an SLP run goes down to the nearer one. So the
-//! search scans (ln K, ln T1, ln T2) coarsely with the optimizer's merit, takes the discrete
-//! local minima of the scan (the basins), solves each of the best few locally — SLP at the
-//! basin's T2 from the basin and from the far end of its nearly feasible K run, then Brent
-//! in T2 around it (`outer::refine_t2`) — and keeps the best by merit. Deterministic: the
-//! scan order and every tie are fixed.
+//! Multi-basin seeding: the merit is not convex in (K, T1, T2), not even at fixed T2 —
+//! along K the cross error can rise and then fall, so both ends of the feasible K interval
+//! are local minima, and an SLP run goes down to the nearer one. So the search scans
+//! (ln K, ln T1, ln T2) coarsely with the optimizer's merit, takes the discrete local minima
+//! of the scan (the basins), solves each of the best few locally — SLP at the basin's T2
+//! from the basin and from the far end of its nearly feasible K run, then Brent in T2
+//! around it (`outer::refine_t2`) — and scans again, narrower, around the best point found,
+//! for the basins between the first scan's points. The scans' points lie on a lattice of
+//! the gyro's default search box, so a search bound that does not bind moves none of them.
+//! Deterministic: the scan order and every tie are fixed.
 
 use super::evaluator::{Evaluator, UNSTABLE_MERIT};
 use super::outer::{refine_t2, Point};
@@ -103,6 +105,7 @@ fn lt(a: (f64, usize), b: (f64, usize)) -> bool {
 }
 
 /// n log-spaced points over [lo, hi] (ln), bounds included; one point for a touching bound.
+#[cfg(test)]
 fn axis(lo: f64, hi: f64, n: usize) -> Vec<f64> {
     if hi > lo && n > 1 {
         (0..n)
@@ -113,14 +116,35 @@ fn axis(lo: f64, hi: f64, n: usize) -> Vec<f64> {
     }
 }
 
-/// The coarse scan of the box by the merit.
-fn scan(ev: &mut Evaluator, bx: &Box2, lt2: [f64; 2]) -> Scan {
+/// The scan's points of one axis over [lo, hi] (ln): the points of a lattice fixed by the
+/// reference range `r` (the default search range: its n points, bounds included), not by
+/// [lo, hi], so that moving a bound moves no point inside the box. Its spacing is the
+/// reference's times the power of two that brings [lo, hi] nearest n points; a touching
+/// bound, or a range between two lattice points, is its midpoint.
+fn lattice(lo: f64, hi: f64, r: [f64; 2], n: usize) -> Vec<f64> {
+    let (width, width0) = (hi - lo, r[1] - r[0]);
+    if !(width > 0.0 && width0 > 0.0 && n > 1) {
+        return vec![0.5 * (lo + hi)];
+    }
+    let s = width0 / (n - 1) as f64 * (width / width0).log2().round().exp2();
+    let eps = 1e-9 * s;
+    let first = ((lo - r[0] - eps) / s).ceil() as i64;
+    let last = ((hi - r[0] + eps) / s).floor() as i64;
+    let v: Vec<f64> = (first..=last)
+        .map(|j| (r[0] + j as f64 * s).clamp(lo, hi))
+        .collect();
+    if v.is_empty() {
+        vec![0.5 * (lo + hi)]
+    } else {
+        v
+    }
+}
+
+/// The coarse scan by the merit of the ranges (ln K, ln T1, ln T2) `r`, on the lattice of
+/// the reference ranges `reference`.
+fn scan(ev: &mut Evaluator, r: &[[f64; 2]; 3], reference: &[[f64; 2]; 3]) -> Scan {
     let n = ev.settings.basins.scan_points;
-    let axes = [
-        axis(bx.lnk[0], bx.lnk[1], n[0]),
-        axis(bx.lnt1[0], bx.lnt1[1], n[1]),
-        axis(lt2[0], lt2[1], n[2]),
-    ];
+    let axes = [0, 1, 2].map(|a| lattice(r[a][0], r[a][1], reference[a], n[a]));
     let n = [axes[0].len(), axes[1].len(), axes[2].len()];
     let mut s = Scan {
         n,
@@ -146,29 +170,81 @@ fn scan(ev: &mut Evaluator, bx: &Box2, lt2: [f64; 2]) -> Scan {
     s
 }
 
-/// Search the box: the best (ln T2, u = (ln kp, ln ki)) over the basins solved.
+/// The ranges (ln K, ln T1, ln T2) of the bounds `b`.
+fn ranges(b: &SearchBounds) -> [[f64; 2]; 3] {
+    [b.ln_range("K"), b.ln_range("T1"), b.ln_range("T2")]
+}
+
+/// The ranges `full` narrowed `factor` times on each axis around the point `p`, moved
+/// inside `full` where they would stick out.
+fn zoomed(full: &[[f64; 2]; 3], p: &Point, factor: f64) -> [[f64; 2]; 3] {
+    let c = [p.u[0], p.u[0] - p.u[1], p.lt2];
+    std::array::from_fn(|a| {
+        let [lo, hi] = full[a];
+        let half = 0.5 * (hi - lo) / factor;
+        let mid = c[a].clamp(lo + half, hi - half);
+        [mid - half, mid + half]
+    })
+}
+
+/// Search the box: every point the basins' local solves led to, best merit first.
 /// `scan_ev` is the optimizer's evaluator on the scan's coarser frequency grid (it only ranks
-/// the basins; every local solve uses `ev`).
+/// the basins; every local solve uses `ev`). The box is scanned, the best few basins are
+/// solved; then, with `zoom`, a scan `zoom_factor` times narrower, centred on the best point
+/// so far when it is nearly feasible, is solved the same way.
 pub(super) fn search(
     ev: &mut Evaluator,
     scan_ev: &mut Evaluator,
     bx: &Box2,
     rec: &mut SearchRecord,
     b: &SearchBounds,
-) -> (f64, [f64; 2]) {
-    let lt2 = b.ln_range("T2");
+    reference: &SearchBounds,
+    zoom: bool,
+) -> Vec<Point> {
+    let full = ranges(b);
+    let reference = ranges(reference);
     let bs = ev.settings.basins.clone();
-    let sc = scan(scan_ev, bx, lt2);
-    ev.evaluations += scan_ev.evaluations;
+    let mut solved = solve_scan(ev, scan_ev, bx, rec, [&full, &reference], full[2]);
+    let factor = bs.zoom_factor;
+    if zoom && factor > 1.0 {
+        // Only around a point that is feasible or nearly so: a spec far from feasible in
+        // the whole box is not searched again in a corner of it.
+        let near = |p: &Point| {
+            let (_, _, g) = ev.merit(p.u, p.lt2.exp());
+            let violation: f64 = g.iter().map(|(_, v)| (-v).max(0.0)).sum();
+            violation <= bs.near_feasible_violation
+        };
+        if let Some(best) = solved.first().copied().filter(near) {
+            let z = zoomed(&full, &best, factor);
+            solved.extend(solve_scan(ev, scan_ev, bx, rec, [&z, &reference], full[2]));
+            solved.sort_by(|a, b| a.merit.total_cmp(&b.merit));
+        }
+    }
+    solved
+}
+
+/// Scan the ranges `r[0]` on the lattice of `r[1]`, solve the best few of its basins
+/// (within T2's bounds `lt2`): the solved points, best merit first.
+fn solve_scan(
+    ev: &mut Evaluator,
+    scan_ev: &mut Evaluator,
+    bx: &Box2,
+    rec: &mut SearchRecord,
+    r: [&[[f64; 2]; 3]; 2],
+    lt2: [f64; 2],
+) -> Vec<Point> {
+    let bs = ev.settings.basins.clone();
+    let evals = scan_ev.evaluations;
+    let sc = scan(scan_ev, r[0], r[1]);
+    ev.evaluations += scan_ev.evaluations - evals;
     let minima = sc.local_minima();
     let step_lt2 = if sc.n[2] > 1 {
         sc.axes[2][1] - sc.axes[2][0]
     } else {
-        0.0
+        0.5 * (r[0][2][1] - r[0][2][0])
     };
-    let mut best: Option<Point> = None;
     let chosen: Vec<[usize; 3]> = match minima.first() {
-        // Every scan point unstable: start from the middle of the box all the same.
+        // Every scan point unstable: start from the middle of the ranges all the same.
         None => vec![sc.n.map(|n| n / 2)],
         Some(&c0) => {
             let m0 = sc.key(c0).0;
@@ -180,6 +256,7 @@ pub(super) fn search(
                 .collect()
         }
     };
+    let mut solved = Vec::with_capacity(chosen.len());
     for &c in &chosen {
         super::cancel::point();
         let (u0, seed_lt2) = sc.point(c);
@@ -204,17 +281,40 @@ pub(super) fn search(
             }
         }
         let here = here.expect("at least one start");
-        let bracket = [
-            (seed_lt2 - step_lt2).max(lt2[0]),
-            (seed_lt2 + step_lt2).min(lt2[1]),
-        ];
-        let p = refine_t2(ev, bx, rec, bracket, here);
-        if best.is_none_or(|q| p.merit < q.merit) {
-            best = Some(p);
-        }
+        let p = refine_t2_extending(ev, bx, rec, seed_lt2, step_lt2, lt2, here);
+        solved.push(p);
     }
-    let best = best.expect("at least one basin");
-    (best.lt2, best.u)
+    solved.sort_by(|a, b| a.merit.total_cmp(&b.merit));
+    solved
+}
+
+/// Brent in ln T2 over one scan step `step` either side of `seed` (within T2's bounds
+/// `lt2`); while the best point lies on an edge of the bracket that is no bound, again
+/// over the next step past that edge (`bracket_extensions` times at most).
+fn refine_t2_extending(
+    ev: &mut Evaluator,
+    bx: &Box2,
+    rec: &mut SearchRecord,
+    seed: f64,
+    step: f64,
+    lt2: [f64; 2],
+    start: Point,
+) -> Point {
+    let mut bracket = [(seed - step).max(lt2[0]), (seed + step).min(lt2[1])];
+    let mut p = refine_t2(ev, bx, rec, bracket, start);
+    let os = &ev.settings.outer;
+    for _ in 0..os.bracket_extensions {
+        let tol = os.brent_eps * p.lt2.abs() + os.brent_t;
+        bracket = if p.lt2 - bracket[0] <= 2.0 * tol && bracket[0] > lt2[0] {
+            [(bracket[0] - step).max(lt2[0]), bracket[0]]
+        } else if bracket[1] - p.lt2 <= 2.0 * tol && bracket[1] < lt2[1] {
+            [bracket[1], (bracket[1] + step).min(lt2[1])]
+        } else {
+            break;
+        };
+        p = refine_t2(ev, bx, rec, bracket, p);
+    }
+    p
 }
 
 #[cfg(test)]
@@ -253,6 +353,26 @@ mod tests {
         // Unstable points are never minima.
         let u = line(&[UNSTABLE_MERIT; 3], &[0.0; 3]);
         assert!(u.local_minima().is_empty());
+    }
+
+    #[test]
+    fn lattice_points_do_not_move_with_a_bound() {
+        let r = [0.0, 8.0];
+        let ints = |n: i32| (0..n).map(f64::from).collect::<Vec<_>>();
+        assert_eq!(lattice(0.0, 8.0, r, 9), ints(9));
+        // an upper bound moved to 7.3 drops the point 8 and moves none
+        assert_eq!(lattice(0.0, 7.3, r, 9), ints(8));
+        // a range a quarter as wide: the spacing a quarter, on the same lattice
+        let q = lattice(2.1, 4.1, r, 9);
+        assert_eq!(q.len(), 8, "{q:?}");
+        assert!(
+            q.iter().all(|x| (4.0 * x - (4.0 * x).round()).abs() < 1e-9),
+            "{q:?}"
+        );
+        assert_eq!((q[0], q[7]), (2.25, 4.0));
+        // a touching bound, or no lattice point inside: the midpoint
+        assert_eq!(lattice(3.3, 3.3, r, 9), vec![3.3]);
+        assert_eq!(lattice(3.01, 3.1, r, 2), vec![0.5 * (3.01 + 3.1)]);
     }
 
     #[test]

@@ -85,6 +85,8 @@ pub(super) struct Evaluator<'a> {
     /// scan: its points are far apart (warm starts rarely converge), three quarters are
     /// unstable (no roots needed then), and without state its points are independent.
     warm_starts: bool,
+    /// Constraints at the user's limits, without the back-offs (`polish`).
+    pub(super) at_limits: bool,
 }
 
 /// Gridded figures of one candidate (worst case over the plant set in `eval`).
@@ -337,6 +339,7 @@ impl<'a> Evaluator<'a> {
             lag_store: Vec::new(),
             warm: Vec::new(),
             warm_starts: true,
+            at_limits: false,
         }
     }
 
@@ -344,6 +347,16 @@ impl<'a> Evaluator<'a> {
     pub(super) fn without_warm_starts(self) -> Self {
         Self {
             warm_starts: false,
+            ..self
+        }
+    }
+
+    /// This evaluator with its constraints at the user's limits: no back-off (the
+    /// settings' nor the rows') and no tightening learnt from the verifier.
+    pub(super) fn at_limits(self) -> Self {
+        Self {
+            at_limits: true,
+            tighten: Tightening::default(),
             ..self
         }
     }
@@ -535,7 +548,11 @@ impl<'a> Evaluator<'a> {
     /// stated requirement's row (`Row::gridded`, `Row::scale`) on its gridded figure.
     pub(super) fn constraints(&self, f: &Fast) -> Vec<(Requirement, f64)> {
         let r = self.req;
-        let back_off = self.settings.constraints.back_off;
+        let back_off = if self.at_limits {
+            0.0
+        } else {
+            self.settings.constraints.back_off
+        };
         r.stated()
             .filter_map(|(req, v)| {
                 // With a compensator the cross-error requirement is on the compensated
@@ -547,7 +564,12 @@ impl<'a> Evaluator<'a> {
                     return None;
                 }
                 let row = req.row();
-                let g = row.gridded.constraint(
+                let gridded = if self.at_limits {
+                    row.gridded.without_back_off()
+                } else {
+                    row.gridded
+                };
+                let g = gridded.constraint(
                     f.figure(req),
                     v,
                     self.tighten.get(req),

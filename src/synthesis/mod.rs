@@ -12,15 +12,22 @@
 //!   enumeration (`lp2`; Clarabel with `slp.exact_lp: false`). A step is kept only if it lowers the merit (objective plus
 //!   weighted violation), as in a trust-region method.
 //! * **Basins, then T2 by argmin.** What stays non-convex — the starting points and T2 — is
-//!   searched by a coarse log scan of (ln K, ln T1, ln T2) with the merit: each of the best
-//!   few discrete local minima of the scan (basins, feasible or nearly so) is solved by the
-//!   SLP at its T2, from the basin and from the far end of its K run (both ends of a
-//!   feasible K interval can be local minima), then by Brent's method (argmin) in T2
-//!   around it; the best basin's result wins (`basins`).
-//! * **Verification.** The best design is verified by `verify::verify` (exact crossings,
-//!   roots of the characteristic polynomial), which shares none of this module's grids.
-//!   Where the verifier finds a violation the grid missed, the grid is refined, the
-//!   violated limit tightened by the miss, and the inner problem solved again.
+//!   searched by a coarse log scan of (ln K, ln T1, ln T2) with the merit, on a lattice
+//!   fixed by the gyro's default search box (so that moving a bound moves no scan point
+//!   inside the box): each of the best few discrete local minima of the scan (basins,
+//!   feasible or nearly so) is solved by the SLP at its T2, from the basin and from the far
+//!   end of its K run (both ends of a feasible K interval can be local minima), then by
+//!   Brent's method (argmin) in T2 around it; a second scan, three times narrower and
+//!   centred on the best point found, is solved the same way (`basins`).
+//! * **Verification.** The best few distinct points are verified by `verify::verify`
+//!   (exact crossings, roots of the characteristic polynomial), which shares none of this
+//!   module's grids, and the best verified design is kept. Where the verifier finds a
+//!   violation the grid missed, the grid is refined, the violated limit tightened by the
+//!   miss, and the inner problem solved again.
+//! * **At the user's limits** (`polish`). The gridded constraints keep small back-offs
+//!   from the limits; a met design is then moved onto the limits that bind as far as the
+//!   exact verifier still meets them, and an unmet one is solved again without the
+//!   back-offs before it is called infeasible.
 //!
 //! * **Two parts** (`search`): what reads only the spec's [`search_key`] (the steps above and
 //!   the compensator's design) and what reads the rest (the requirement checks, the
@@ -43,6 +50,7 @@ mod lp2;
 pub mod min_rate;
 mod objective;
 mod outer;
+mod polish;
 mod refine;
 mod sampled;
 mod sampled_slp;

@@ -4,6 +4,7 @@
 //! the grid densified, and the inner problem solved again from the same point.
 
 use super::evaluator::Evaluator;
+use super::frequency::Shape;
 use super::objective::objective_value;
 use super::slp::{solve_inner, Box2};
 use super::{SearchRecord, Synthesis};
@@ -24,7 +25,6 @@ pub(super) fn verify_and_refine<'a>(
     mut best_u: [f64; 2],
     cross_hz: &[f64],
 ) -> Synthesis {
-    let b = &spec.search;
     let settings = ev.settings;
     let refine = &settings.refinement;
     let mut ppd = settings.grid.points_per_decade;
@@ -32,15 +32,7 @@ pub(super) fn verify_and_refine<'a>(
     loop {
         super::cancel::point();
         let t2 = best_lt2.exp();
-        // exp(ln x) can land a rounding error outside the search bounds (a touching bound
-        // min == max, or a design on a bound, read back as out of range): clamp.
-        let clamp = |x: f64, name: &str| {
-            let [lo, hi] = b.range(name).expect("a searched parameter");
-            x.clamp(lo, hi)
-        };
-        let k = clamp(best_u[0].exp(), "K");
-        let t1 = clamp((best_u[0] - best_u[1]).exp(), "T1");
-        let controller = ev.shape.controller(k, t1, clamp(t2, "T2"));
+        let (controller, [k, t1, _]) = controller_at(spec, ev.shape, best_u, best_lt2);
         result = verified(spec, controller, cross_hz, rec);
         // Did the optimizer believe this point feasible?
         let fast = ev.eval(k, k / t1, t2);
@@ -63,11 +55,9 @@ pub(super) fn verify_and_refine<'a>(
         rec.grid_refinements += 1;
         tighten_by_misses(ev, &result.checks);
         ppd *= refine.density_factor;
-        let tighten = ev.tighten;
-        let evals = ev.evaluations;
+        let (tighten, evals, at_limits) = (ev.tighten, ev.evaluations, ev.at_limits);
         *ev = Evaluator::new(spec, settings, ppd, ev.shape);
-        ev.tighten = tighten;
-        ev.evaluations = evals;
+        (ev.tighten, ev.evaluations, ev.at_limits) = (tighten, evals, at_limits);
         best_u = solve_inner(ev, best_lt2.exp(), best_u, bx, rec).0;
     }
     result.record = SearchRecord {
@@ -76,6 +66,26 @@ pub(super) fn verify_and_refine<'a>(
         ..rec.clone()
     };
     result
+}
+
+/// The loop of u = (ln kp, ln ki) and ln T2 in `shape`, and its (K, T1, T2), clamped to
+/// the search bounds: exp(ln x) can land a rounding error outside them (a touching bound
+/// min == max, or a design on a bound, read back as out of range).
+pub(super) fn controller_at(
+    spec: &Spec,
+    shape: Shape,
+    u: [f64; 2],
+    lt2: f64,
+) -> (Controller, [f64; 3]) {
+    let b = &spec.search;
+    let clamp = |x: f64, name: &str| {
+        let [lo, hi] = b.range(name).expect("a searched parameter");
+        x.clamp(lo, hi)
+    };
+    let k = clamp(u[0].exp(), "K");
+    let t1 = clamp((u[0] - u[1]).exp(), "T1");
+    let t2 = clamp(lt2.exp(), "T2");
+    (shape.controller(k, t1, t2), [k, t1, t2])
 }
 
 /// The design of `controller` for `spec` as the verifier judges it: the loop alone,

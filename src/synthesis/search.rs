@@ -7,6 +7,8 @@
 
 use super::evaluator::Evaluator;
 use super::frequency::Shape;
+use super::objective::score;
+use super::outer::Point;
 use super::sensitivity::{self, ActiveKind};
 use super::slp::Box2;
 use super::{basins, cancel, refine, BandCross, Settings, Synthesis, BOX_SAMPLES_PER_AXIS};
@@ -122,9 +124,45 @@ impl<'a> LoopSearch<'a> {
         let cross_hz = cross_report_freqs(&spec.requirements);
         let scan_ppd = settings.grid.points_per_decade * settings.basins.scan_grid_factor;
         let mut scan_ev = Evaluator::new(spec, settings, scan_ppd, shape).without_warm_starts();
-        let (best_lt2, best_u) = basins::search(&mut ev, &mut scan_ev, &bx, &mut rec, b);
-        let partial =
-            refine::verify_and_refine(spec, &mut ev, &bx, &mut rec, best_lt2, best_u, &cross_hz);
+        // A compensator or a tolerance box judges the loop by more than the loop alone's
+        // verification: there the gridded merit's best basin of one scan is kept, with its
+        // back-offs (the final checks are of the compensated outputs, or over the box).
+        let judged_alone = spec.compensator.is_none() && spec.tolerances.is_none();
+        let reference = crate::spec::SearchBounds::default_for(&spec.gyro);
+        let solved = basins::search(
+            &mut ev,
+            &mut scan_ev,
+            &bx,
+            &mut rec,
+            b,
+            &reference,
+            judged_alone,
+        );
+        let n = if !judged_alone {
+            1
+        } else {
+            settings.basins.verified_candidates.max(1)
+        };
+        // The verifier ranks the candidates; the best is then refined where the grid missed.
+        let best = distinct(&solved, n)
+            .into_iter()
+            .map(|p| {
+                let c = refine::controller_at(spec, shape, p.u, p.lt2).0;
+                (score(spec, &refine::verified(spec, c, &cross_hz, &rec)), p)
+            })
+            .min_by(|a, b| a.0.total_cmp(&b.0))
+            .map(|(_, p)| p)
+            .expect("at least one solved point");
+        let mut partial =
+            refine::verify_and_refine(spec, &mut ev, &bx, &mut rec, best.lt2, best.u, &cross_hz);
+        if !partial.met && judged_alone && near_miss(spec, &partial) {
+            if let Some(found) = super::polish::rescue(spec, &ev, &bx, &partial, &cross_hz) {
+                (partial, ev) = found;
+            }
+        }
+        if judged_alone {
+            partial = super::polish::polish(spec, &ev, &bx, partial, &cross_hz);
+        }
         LoopSearch {
             partial,
             ev: Some(ev),
@@ -223,6 +261,30 @@ fn add_compensator(
         }
         Err(why) => result.compensator_failure = Some(why),
     }
+}
+
+/// The design misses its spec by little: the relative shortfalls of its failing checks sum
+/// to at most 1 % (`score`), so that the back-offs may be what stands between it and the
+/// spec. A grossly infeasible spec is not searched again.
+fn near_miss(spec: &Spec, s: &Synthesis) -> bool {
+    score(spec, s) - super::objective::UNMET_SCORE <= 0.01
+}
+
+/// The first `n` of the points `solved` (best merit first) that are not the same point as
+/// one before them (within 1e-6 in every log coordinate).
+fn distinct(solved: &[Point], n: usize) -> Vec<Point> {
+    let mut v: Vec<Point> = Vec::with_capacity(n);
+    for p in solved {
+        let same = |q: &Point| {
+            (p.lt2 - q.lt2).abs() < 1e-6
+                && (p.u[0] - q.u[0]).abs() < 1e-6
+                && (p.u[1] - q.u[1]).abs() < 1e-6
+        };
+        if v.len() < n && !v.iter().any(same) {
+            v.push(*p);
+        }
+    }
+    v
 }
 
 /// The K, T1, T2 the gridded search varies (the shape held fixed), where the structure

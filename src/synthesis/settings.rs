@@ -136,6 +136,15 @@ pub struct BasinSettings {
     /// decade, half the nutation cluster): it only ranks the basins, the local solves use
     /// the full grid.
     pub scan_grid_factor: f64,
+    /// A second scan, this many times narrower on each log axis, is centred on the best
+    /// point the first scan's basins led to, and its basins are solved too (3; 1: none).
+    /// The first scan's points move with the search bounds, so one scan alone ties the
+    /// basin it finds to bounds that do not bind; the zoomed scan is placed by the optimum.
+    pub zoom_factor: f64,
+    /// The exact verifier judges this many of the best distinct solved points, and the
+    /// best verified design is kept (3): the gridded merit alone can rank two basins
+    /// within its back-offs the wrong way round.
+    pub verified_candidates: usize,
 }
 
 /// The T2 refinement of each basin (`outer::refine_t2`).
@@ -147,6 +156,9 @@ pub struct OuterSettings {
     pub brent_t: f64,
     /// Brent's iteration limit (12).
     pub brent_max_iters: u64,
+    /// When Brent's best T2 lies on an edge of its bracket that is not a search bound,
+    /// the bracket moves one width past that edge, at most this many times (2).
+    pub bracket_extensions: usize,
 }
 
 /// Exact re-verification and grid refinement (`refine::verify_and_refine`).
@@ -162,6 +174,8 @@ pub struct RefinementSettings {
     pub tighten_floor: f64,
     /// The grid "believed" a point feasible when every g >= -this (1e-9).
     pub believed_tolerance: f64,
+    /// Bisections of the polish's step back onto the user's limits (`polish`) (10).
+    pub polish_bisections: usize,
 }
 
 impl Default for GridSettings {
@@ -230,6 +244,8 @@ impl Default for BasinSettings {
             merit_window: 3.0,
             near_feasible_violation: 0.05,
             scan_grid_factor: 0.5,
+            zoom_factor: 3.0,
+            verified_candidates: 3,
         }
     }
 }
@@ -240,6 +256,7 @@ impl Default for OuterSettings {
             brent_eps: 1e-3,
             brent_t: 1e-4,
             brent_max_iters: 12,
+            bracket_extensions: 2,
         }
     }
 }
@@ -252,6 +269,7 @@ impl Default for RefinementSettings {
             miss_factor: 2.0,
             tighten_floor: 1e-4,
             believed_tolerance: 1e-9,
+            polish_bisections: 10,
         }
     }
 }

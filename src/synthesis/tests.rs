@@ -166,6 +166,29 @@ fn tight_settling_limit_is_met() {
     assert!(c.met && c.value.unwrap() <= 0.1, "{c:?}");
 }
 
+/// No margin hidden in the design: in `tight_settling_limit_is_met` the gain margin and
+/// the settling time bind. The gridded problem alone keeps 0.01 dB and 0.05 % from them;
+/// polished, the gain margin binds at the user's 10 dB to 1e-5 dB, and the settling time,
+/// whose exact figure the step onto both limits reaches second, within 2e-4 of 0.1 s.
+#[test]
+fn a_binding_limit_binds_at_the_users_number() {
+    let spec = mg4_spec(|r| {
+        r.set_limit(Requirement::SettlingTimeS, Some(0.1));
+        r.settling_band_pct = 0.1;
+    });
+    let r = synthesize(&spec);
+    let value = |req: Requirement| {
+        let c = r.checks.iter().find(|c| c.requirement == req).unwrap();
+        assert!(c.met, "{c:?}");
+        c.value.unwrap()
+    };
+    assert!(r.met);
+    let gm = value(Requirement::GainMarginDb);
+    assert!((10.0..10.0 + 1e-5).contains(&gm), "{gm}");
+    let ts = value(Requirement::SettlingTimeS);
+    assert!((0.1 * (1.0 - 2e-4)..=0.1).contains(&ts), "{ts}");
+}
+
 /// MG-4 without the requirements that need roots: no warm state, so `merits` runs in
 /// parallel.
 fn mg4_without_roots() -> Spec {

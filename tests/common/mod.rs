@@ -1,9 +1,11 @@
 //! Helpers shared by tests/model_consistency.rs and tests/verifier_second_methods.rs:
 //! a deterministic generator of loops and a hand-written complex polynomial root finder
-//! (Aberth), independent of src/poly.rs.
+//! (Aberth), independent of src/poly.rs; the dense reference optimum of
+//! tests/synthesis_optimality.rs and tests/optimum_family.rs (`brute_force`).
 #![allow(dead_code)]
 
 pub mod browser;
+pub mod brute_force;
 pub mod cli;
 pub mod raster;
 

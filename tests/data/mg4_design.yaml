@@ -1,0 +1,363 @@
+# A test fixture, not a result: the MG-4 design that specs/mg4.yaml gave an earlier, more
+# local search (K 0.6073 N·m/rad, T1 0.0530 s; cross error 4.686 %), kept as it is so that
+# the cases of the tests that read it (what examples/unit_mg4.yaml's asymmetry makes it
+# miss, where it goes unstable when sampled) do not move with the search. Every figure
+# the tests compare is recomputed from it.
+name: mg4
+gyro: MG-4
+controller:
+  structure: pi_double_lag
+  params:
+    K: 0.6073246692118903
+    T1: 0.05300972741243095
+    T2: 0.0007326797625336298
+  num:
+  - 0.032194115165767104
+  - 0.6073246692118903
+  den:
+  - 2.8456662490580915e-8
+  - 0.00007767830898502471
+  - 0.05300972741243095
+  - 0.0
+  implied_amplifier_gain_a_per_v: 7.786213707844747
+loop:
+  K: 0.6073246692118903
+  T1: 0.05300972741243095
+  T2: 0.0007326797625336298
+requirements:
+  bandwidth_hz: 60.0
+  gain_margin_db: 10.0
+  phase_margin_deg: 45.0
+  cross_error_pct: 5.0
+  cross_error_at_hz: 20.0
+  peak_db: 3.0
+  disk_margin_deg: 40.0
+  sensitivity_peak_db: 4.5
+  complementary_peak_db: 4.5
+  settling_time_s: 0.2
+  settling_band_pct: 0.1
+status: met
+objective:
+  name: min_cross_error
+  value: 4.686314615238889
+  unit: '%'
+implied_amplifier_gain_a_per_v: 7.786213707844747
+checks:
+- requirement: stable
+  kind: max
+  limit: 0.0
+  value: -19.80534554449762
+  unit: 1/s
+  met: true
+  note: max real part of the closed-loop poles; stable if < 0
+- requirement: bandwidth_hz
+  kind: min
+  limit: 60.0
+  value: 108.92278919980326
+  unit: Hz
+  met: true
+  note: -3 dB of the main channel (loop outputs)
+- requirement: gain_margin_db
+  kind: min
+  limit: 10.0
+  value: 13.977202511939847
+  unit: dB
+  met: true
+  note: loop-at-a-time, minimum over phase crossovers, at 214.2 Hz
+- requirement: phase_margin_deg
+  kind: min
+  limit: 45.0
+  value: 56.95382492647258
+  unit: deg
+  met: true
+  note: loop-at-a-time, minimum over gain crossovers, at 60.38 Hz
+- requirement: cross_error_pct
+  kind: max
+  limit: 5.0
+  value: 4.686314615238889
+  unit: '%'
+  met: true
+  note: at 20 Hz (loop outputs)
+- requirement: peak_db
+  kind: max
+  limit: 3.0
+  value: 0.5925315933242956
+  unit: dB
+  met: true
+  note: max |main| (loop outputs), at 40.43 Hz
+- requirement: disk_margin_deg
+  kind: min
+  limit: 40.0
+  value: 40.34181444868081
+  unit: deg
+  met: true
+  note: balanced disk margin of the 2×2 loop, alpha = 0.7347, at 465.4 Hz
+- requirement: sensitivity_peak_db
+  kind: max
+  limit: 4.5
+  value: 4.490909517400224
+  unit: dB
+  met: true
+  note: max sigma_max of (I + L)^-1, 2×2 loop, at 125.2 Hz
+- requirement: complementary_peak_db
+  kind: max
+  limit: 4.5
+  value: 3.726880674352973
+  unit: dB
+  met: true
+  note: max sigma_max of L (I + L)^-1, 2×2 loop, at 468.5 Hz
+- requirement: settling_time_s
+  kind: max
+  limit: 0.2
+  value: 0.19989999997819652
+  unit: s
+  met: true
+  note: main-channel unit step (loop outputs) to ±0.1000 %
+active_constraints:
+- constraint: sensitivity_peak_db
+  kind: max
+  limit: 4.5
+  value: 4.490909517400224
+  unit: dB
+  sensitivity: -0.042722284458614784
+  sensitivity_unit: '% per dB'
+  relaxed_limit: 4.95
+  objective_change: -0.019225028006376654
+- constraint: settling_time_s
+  kind: max
+  limit: 0.2
+  value: 0.19989999997819652
+  unit: s
+  sensitivity: -2.970616857946777
+  sensitivity_unit: '% per s'
+  relaxed_limit: 0.22000000000000003
+  objective_change: -0.05941233715893555
+metrics:
+  stable: true
+  bandwidth_hz: 108.92278919980326
+  bandwidth_above_range: false
+  peak_db: 0.5925315933242956
+  peak_hz: 40.42678760761271
+  gain_margin_db: 13.977202511939847
+  gain_margin_hz: 214.1996511406211
+  phase_margin_deg: 56.95382492647258
+  phase_margin_hz: 60.37651417008898
+  simultaneous_gain_margin_db: 11.161276325076043
+  simultaneous_phase_margin_deg: 40.352414285284
+  disk_margin_db: 6.69436314127431
+  disk_margin_deg: 40.34181444868081
+  sensitivity_peak_db: 4.490909517400224
+  complementary_peak_db: 3.726880674352973
+  min_damping: 0.01715911191444734
+  min_decay_rate_per_s: 19.80534554449762
+  simultaneous_gain_margin_hz: 214.1996511406211
+  simultaneous_phase_margin_hz: 465.65597224807493
+  disk_margin_alpha: 0.7347039328596787
+  disk_margin_hz: 465.4268617928207
+  sensitivity_peak_hz: 125.20694833650604
+  complementary_peak_hz: 468.53114027077726
+  cross_error_pct:
+    '20': 4.686314615238889
+  overshoot_pct: 12.37470435799013
+  settling_time_s: 0.04849957212900526
+  settling_time_0p1_pct_s: 0.19989999997819652
+  peak_time_s: 0.007098556627943678
+  poles:
+  - re: -19.80534554449762
+    im: -0.006853097706713562
+    freq_hz: 3.152118831754033
+    damping: 0.9999999401341759
+  - re: -19.80534554449762
+    im: 0.006853097706713562
+    freq_hz: 3.152118831754033
+    damping: 0.9999999401341759
+  - re: -336.3141874386078
+    im: -407.0861437819182
+    freq_hz: 84.04019416409056
+    damping: 0.636910301019506
+  - re: -336.3141874386078
+    im: 407.0861437819182
+    freq_hz: 84.04019416409056
+    damping: 0.636910301019506
+  - re: -410.14067105719556
+    im: -594.587494330561
+    freq_hz: 114.96118144956523
+    damping: 0.5678083187620772
+  - re: -410.14067105719556
+    im: 594.587494330561
+    freq_hz: 114.96118144956523
+    damping: 0.5678083187620772
+  - re: -1912.8822634475798
+    im: -133.79231893331553
+    freq_hz: 305.1884299559016
+    damping: 0.9975629411130903
+  - re: -1912.8822634475798
+    im: 133.79231893331553
+    freq_hz: 305.1884299559016
+    damping: 0.9975629411130903
+  - re: -50.56306318480598
+    im: -2946.284115286961
+    freq_hz: 468.98472857176966
+    damping: 0.01715911191444734
+  - re: -50.56306318480598
+    im: 2946.284115286961
+    freq_hz: 468.98472857176966
+    damping: 0.01715911191444734
+  loop_at_a_time:
+    gain_margin_db: 13.977202511939847
+    gain_margin_hz: 214.1996511406211
+    phase_margin_deg: 56.95382492647258
+    phase_margin_hz: 60.37651417008898
+    gain_crossings:
+    - freq_hz: 60.37651417008898
+      phase_margin_deg: 56.95382492647258
+    - freq_hz: 468.71865774969933
+      phase_margin_deg: -81.27439705310348
+    - freq_hz: 477.33674948888626
+      phase_margin_deg: -178.21318206619355
+    phase_crossings:
+    - freq_hz: 214.1996511406211
+      gain_margin_db: 13.977202511939847
+  simultaneous:
+    gain_margin_db: 11.161276325076043
+    gain_margin_hz: 214.1996511406211
+    phase_margin_deg: 40.352414285284
+    phase_margin_hz: 465.65597224807493
+    gain_crossings:
+    - freq_hz: -54.49567296675739
+      phase_margin_deg: -58.679791169024156
+    - freq_hz: 68.4936523588527
+      phase_margin_deg: 52.488414042582576
+    - freq_hz: 465.65597224807493
+      phase_margin_deg: -40.352414285284
+    - freq_hz: 487.89732362887986
+      phase_margin_deg: 137.64687085840328
+    phase_crossings:
+    - freq_hz: -214.19965114062106
+      gain_margin_db: 19.551317414123503
+    - freq_hz: 214.1996511406211
+      gain_margin_db: 11.161276325076043
+  freq_range_hz:
+  - 0.003002372410890251
+  - 477464.829275686
+catalog_metrics:
+  loop:
+    K: 0.312
+    T1: 0.015
+    T2: 0.001
+  met: false
+  metrics:
+    stable: true
+    bandwidth_hz: 60.29307754702355
+    bandwidth_above_range: false
+    peak_db: 2.4842353338988357
+    peak_hz: 20.985891093680184
+    gain_margin_db: 17.409759620127346
+    gain_margin_hz: 148.16518863250744
+    phase_margin_deg: 48.99025835440469
+    phase_margin_hz: 33.358138864812624
+    simultaneous_gain_margin_db: 15.189372487356279
+    simultaneous_phase_margin_deg: 48.19843323505296
+    disk_margin_db: 8.080322269610981
+    disk_margin_deg: 46.94721659793652
+    sensitivity_peak_db: 3.598347963577071
+    complementary_peak_db: 2.525966548509305
+    min_damping: 0.005801673807188284
+    min_decay_rate_per_s: 17.335415116096602
+    simultaneous_gain_margin_hz: 148.16518863250747
+    simultaneous_phase_margin_hz: 35.5523509244601
+    disk_margin_alpha: 0.8685295529588657
+    disk_margin_hz: 46.68720845868136
+    sensitivity_peak_hz: 63.73219677306775
+    complementary_peak_hz: -20.405279074852995
+    cross_error_pct:
+      '20': 7.41290218562352
+    overshoot_pct: 27.770969174340564
+    settling_time_s: 0.03789509263500436
+    settling_time_0p1_pct_s: 0.06277983520279384
+    peak_time_s: 0.013652031957403728
+    poles:
+    - re: -118.75715409605601
+      im: -8.868327042753902
+      freq_hz: 18.95341521582587
+      damping: 0.997223344008805
+    - re: -118.75715409605601
+      im: 8.868327042753902
+      freq_hz: 18.95341521582587
+      damping: 0.997223344008805
+    - re: -194.51514517090595
+      im: -127.14623420558564
+      freq_hz: 36.985056514237854
+      damping: 0.837042032050691
+    - re: -194.51514517090595
+      im: 127.14623420558564
+      freq_hz: 36.985056514237854
+      damping: 0.837042032050691
+    - re: -314.34580062707425
+      im: -196.710010542195
+      freq_hz: 59.01797295819678
+      damping: 0.8477025811343094
+    - re: -314.34580062707425
+      im: 196.710010542195
+      freq_hz: 59.01797295819678
+      damping: 0.8477025811343094
+    - re: -1355.0464849898658
+      im: -66.38419095847216
+      freq_hz: 215.92099170568602
+      damping: 0.9988021289722323
+    - re: -1355.0464849898658
+      im: 66.38419095847216
+      freq_hz: 215.92099170568602
+      damping: 0.9988021289722323
+    - re: -17.335415116096602
+      im: -2987.952087579125
+      freq_hz: 475.55534798566407
+      damping: 0.005801673807188284
+    - re: -17.335415116096602
+      im: 2987.952087579125
+      freq_hz: 475.55534798566407
+      damping: 0.005801673807188284
+    loop_at_a_time:
+      gain_margin_db: 17.409759620127346
+      gain_margin_hz: 148.16518863250744
+      phase_margin_deg: 48.99025835440469
+      phase_margin_hz: 33.358138864812624
+      gain_crossings:
+      - freq_hz: 33.358138864812624
+        phase_margin_deg: 48.99025835440469
+      - freq_hz: 475.51657052736084
+        phase_margin_deg: -108.53510966371584
+      - freq_hz: 477.4533457911128
+        phase_margin_deg: -179.3511558322718
+      phase_crossings:
+      - freq_hz: 148.16518863250744
+        gain_margin_db: 17.409759620127346
+    simultaneous:
+      gain_margin_db: 15.189372487356279
+      gain_margin_hz: 148.16518863250747
+      phase_margin_deg: 48.19843323505296
+      phase_margin_hz: 35.5523509244601
+      gain_crossings:
+      - freq_hz: -31.527867133181097
+        phase_margin_deg: -48.99001607041566
+      - freq_hz: 35.5523509244601
+        phase_margin_deg: 48.19843323505296
+      - freq_hz: 474.08712771362644
+        phase_margin_deg: -54.16744680531053
+      - freq_hz: 480.71375066085227
+        phase_margin_deg: 125.3729704598205
+      phase_crossings:
+      - freq_hz: -148.16518863250747
+        gain_margin_db: 20.763898914333573
+      - freq_hz: 148.16518863250747
+        gain_margin_db: 15.189372487356279
+    freq_range_hz:
+    - 0.010610329539459692
+    - 477464.829275686
+search_record:
+  convex_solves: 90
+  clarabel_iterations: 0
+  outer_iterations: 11
+  evaluations: 651
+  grid_refinements: 0
+  grid_points: 385
