@@ -3,8 +3,11 @@
 //! figures still meet them; the design it finds therefore stops short of the limits that
 //! bind. Once the verifier meets the design, the inner problem at its T2 is solved again
 //! at the limits themselves, and the step towards that solution is taken as far as the
-//! exact verifier still meets the spec (bisection): a requirement the report calls
-//! binding binds at the user's number, and no margin is hidden in the design.
+//! exact verifier still meets the spec (bisection): the limit the step meets first binds
+//! at the user's number, to the bisection's resolution, and no back-off is left hidden in
+//! the design. A second or third limit that binds is reached as far as that step allows
+//! (T2 is not moved): on results/mg4 the bandwidth and the settling time bind to 4e-11,
+//! the disk margin 0.09° above its 40°.
 //!
 //! A design the verifier does not meet is solved again at the limits too (`rescue`): where
 //! the feasible set is thinner than the back-offs, the gridded problem with them has no
