@@ -31,8 +31,6 @@ use dtg_synth::spec::requirement::Kind;
 use dtg_synth::spec::{cross_report_freqs, Objective, Requirement, Requirements};
 use dtg_synth::spec::{SearchBounds, Spec};
 use dtg_synth::{synthesis, verify, verify::checks};
-use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::Mutex;
 use std::time::Instant;
 
 /// Specs of the default (CI) run: every mix and every gyro; 130 s in release on two cores
@@ -429,22 +427,7 @@ fn run_case(c: &Case) -> Row {
 
 /// Run the specs on every core, in order of their index in the table.
 fn run_all(cases: &[Case]) -> Vec<Row> {
-    let next = AtomicUsize::new(0);
-    let rows: Mutex<Vec<(usize, Row)>> = Mutex::new(Vec::new());
-    let workers = std::thread::available_parallelism().map_or(2, |n| n.get());
-    std::thread::scope(|sc| {
-        for _ in 0..workers {
-            sc.spawn(|| loop {
-                let i = next.fetch_add(1, Ordering::Relaxed);
-                let Some(c) = cases.get(i) else { break };
-                let row = run_case(c);
-                rows.lock().unwrap().push((i, row));
-            });
-        }
-    });
-    let mut rows = rows.into_inner().unwrap();
-    rows.sort_by_key(|r| r.0);
-    rows.into_iter().map(|r| r.1).collect()
+    common::parallel_map(cases, run_case)
 }
 
 fn print_table(rows: &[Row]) {

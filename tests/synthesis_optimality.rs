@@ -16,8 +16,6 @@ use common::brute_force::{brute_force, judged, DENSE};
 use dtg_synth::spec::Requirement;
 use dtg_synth::spec::{Objective, Requirements, SearchBounds, Spec};
 use dtg_synth::{model::catalog, synthesis};
-use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::Mutex;
 
 /// Relative optimality tolerance.
 const TOLERANCE: f64 = 0.01;
@@ -106,28 +104,14 @@ fn run_case(c: &Case) -> Row {
 
 /// Run the cases on every core, print the table, fail on any bad row.
 fn run_all(cases: &[Case]) {
-    let next = AtomicUsize::new(0);
-    let rows: Mutex<Vec<(usize, Row)>> = Mutex::new(Vec::new());
-    let workers = std::thread::available_parallelism().map_or(2, |n| n.get());
-    std::thread::scope(|sc| {
-        for _ in 0..workers {
-            sc.spawn(|| loop {
-                let i = next.fetch_add(1, Ordering::Relaxed);
-                let Some(c) = cases.get(i) else { break };
-                let row = run_case(c);
-                rows.lock().unwrap().push((i, row));
-            });
-        }
-    });
-    let mut rows = rows.into_inner().unwrap();
-    rows.sort_by_key(|r| r.0);
+    let rows = common::parallel_map(cases, run_case);
     let f = |x: Option<f64>| x.map_or("infeasible".to_string(), |v| format!("{v:.5}"));
     eprintln!(
         "{:<44} {:<15} {:>12} {:>12} {:>8} {:>6}",
         "spec", "objective", "optimizer", "brute force", "gap %", "evals"
     );
     let mut bad = Vec::new();
-    for (_, r) in &rows {
+    for r in &rows {
         let gap = match (r.optimizer, r.brute) {
             (Some(o), Some(b)) if r.objective == Objective::MaxPhaseMargin => {
                 format!("{:+.2}", 100.0 * (b - o) / b)
