@@ -128,8 +128,10 @@ pub(crate) fn sample_on<F: Fn(f64) -> Complex64 + ?Sized>(
         (w1, v1): (f64, Complex64),
         depth: u32,
     ) {
-        if depth < 12 && turns_quickly(v0, v1) {
-            let wm = (w0 * w1).sqrt();
+        // An interval with no float strictly inside (its midpoint rounds to an end) is not
+        // split: its halves would be itself and a point, repeated samples.
+        let wm = (w0 * w1).sqrt();
+        if depth < 12 && wm > w0 && wm < w1 && turns_quickly(v0, v1) {
             let vm = f(wm);
             push_refined(f, out, (w0, v0), (wm, vm), depth + 1);
             push_refined(f, out, (wm, vm), (w1, v1), depth + 1);
