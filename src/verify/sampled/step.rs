@@ -9,8 +9,69 @@ use crate::model::lti::{LtiError, StateSpace};
 use crate::verify::StepMetrics;
 use nalgebra::DVector;
 
-/// The samples of w_x_meas for a unit step of w_x, k = 0..count.
+/// Samples computed per block: the state is stepped [`BLOCK`] samples at a time by A^BLOCK,
+/// and the samples inside a block read off it by the rows c A^r.
+const BLOCK: usize = 4;
+/// Responses longer than this are stepped one sample at a time: they are of rates far above
+/// the loop's frequencies, where A is near I and A^BLOCK's rounding, relative to A − I,
+/// would move the settling of a long ramp-driven response.
+const MAX_BLOCKED_SAMPLES: usize = 50_000;
+
+/// The samples of w_x_meas for a unit step of w_x, k = 0..count. The loop
+/// x[k + 1] = A x[k] + b d[k] (d the ramp of the case angle) is stepped a block of r
+/// samples at once, x[k + r] = A^r x[k] + Σ_{i<r} A^(r−1−i) b d[k + i], and the samples
+/// in between are c A^r x[k] plus the Markov parameters c A^j b on the ramp: one product
+/// by A^BLOCK per block instead of one by A per sample (the same samples to rounding), up
+/// to [`MAX_BLOCKED_SAMPLES`].
 pub fn step_samples(cl: &StateSpace, h: f64, sample_period_s: f64, count: usize) -> Vec<f64> {
+    if count > MAX_BLOCKED_SAMPLES {
+        return step_samples_one_by_one(cl, h, sample_period_s, count);
+    }
+    let n = cl.order();
+    let (c1, d1) = (cl.c.row(1).transpose().into_owned(), cl.d[(1, 0)]);
+    // A^j b and (c A^j)ᵀ for j < BLOCK, c A^j b, and A^BLOCK.
+    let mut a_b = vec![cl.b.column(0).into_owned()];
+    let mut c_a = vec![c1.clone()];
+    let at = cl.a.transpose();
+    for j in 1..BLOCK {
+        a_b.push(&cl.a * &a_b[j - 1]);
+        c_a.push(&at * &c_a[j - 1]);
+    }
+    let markov: Vec<f64> = a_b.iter().map(|v| c1.dot(v)).collect();
+    let a2 = &cl.a * &cl.a;
+    let a_block = &a2 * &a2;
+    debug_assert_eq!(BLOCK, 4);
+    let (mut x, mut next) = (DVector::<f64>::zeros(n), DVector::<f64>::zeros(n));
+    let mut y = Vec::with_capacity(count);
+    let mut k = 0;
+    while k < count {
+        let d = |i: usize| -((k + i) as f64) * sample_period_s;
+        let m = BLOCK.min(count - k);
+        for r in 0..m {
+            let v = c_a[r].dot(&x) + (0..r).map(|i| markov[r - 1 - i] * d(i)).sum::<f64>();
+            y.push(-(v + d1 * d(r)) / h);
+        }
+        if m < BLOCK {
+            break;
+        }
+        // x ← A^BLOCK x + Σ A^(BLOCK−1−i) b d[k + i], without allocating
+        next.gemv(1.0, &a_block, &x, 0.0);
+        for (i, v) in a_b.iter().rev().enumerate() {
+            next.axpy(d(i), v, 1.0);
+        }
+        std::mem::swap(&mut x, &mut next);
+        k += BLOCK;
+    }
+    y
+}
+
+/// [`step_samples`] one sample at a time: x ← A x + b d.
+fn step_samples_one_by_one(
+    cl: &StateSpace,
+    h: f64,
+    sample_period_s: f64,
+    count: usize,
+) -> Vec<f64> {
     let n = cl.order();
     let (c1, d1) = (cl.c.row(1).transpose(), cl.d[(1, 0)]);
     let b0 = cl.b.column(0);
