@@ -92,7 +92,7 @@ fn bad_options_are_refused_naming_the_option() {
 #[test]
 fn bad_specs_are_refused_naming_field_and_line() {
     let d = tmp();
-    // What the sampled loop is not judged for: a compensator.
+    // What the minimum-rate search does not design: a compensator.
     let f = mg4_with(d.path(), "comp", "compensator: {order: 2}\n");
     let o = bin(&["min-rate", s(&f)]);
     let e = text(&o.stderr);

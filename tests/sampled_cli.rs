@@ -170,20 +170,22 @@ fn synthesis_of_a_sampled_spec_is_judged_sampled() {
 #[test]
 fn synthesis_refuses_what_the_sampled_loop_is_not_verified_for() {
     let d = tmp("refuse");
-    for (extra, line, field) in [
+    for (map, extra, line, field) in [
+        // a compensator on a loop whose map of C is not linear
         (
+            "matched",
             "compensator: {order: 2, band_hz: [0.1, 20]}\n",
-            5,
-            "`compensator`",
+            4,
+            "`sampling.discretization`",
         ),
-        ("tolerances: {A_pct: 2}\n", 5, "`tolerances`"),
+        ("tustin", "tolerances: {A_pct: 2}\n", 5, "`tolerances`"),
     ] {
         let spec = d.join("s.yaml");
         std::fs::write(
             &spec,
             format!(
                 "name: s\ngyro: MG-4\nrequirements: {{bandwidth_hz: 60, phase_margin_deg: 45}}\n\
-                 sampling: {{rate_hz: 2000, delay_samples: 1}}\n{extra}"
+                 sampling: {{rate_hz: 2000, delay_samples: 1, discretization: {map}}}\n{extra}"
             ),
         )
         .unwrap();

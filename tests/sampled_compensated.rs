@@ -85,7 +85,40 @@ fn cases() -> Vec<(String, RateSensor, Compensator, Sampling)> {
         let c = if i % 2 == 0 { mg4_comp() } else { lead() };
         v.push((format!("{} {}", rs.gyro.name, s.rate_hz), rs, c, s));
     }
+    for m in SYNTHESIZED_METHODS {
+        let (spec, syn) = synthesized(m);
+        let c = syn.compensator.expect("a compensator").c;
+        let rs = RateSensor::new(spec.gyro, syn.controller);
+        let s = spec.sampling.unwrap();
+        v.push((format!("synthesized mg4_comp 4 kHz {}", m.name()), rs, c, s));
+    }
     v
+}
+
+/// The maps a compensator is designed for on a sampled loop (linear in C).
+const SYNTHESIZED_METHODS: [Discretization; 3] = [
+    Discretization::Tustin,
+    Discretization::TustinPrewarp { prewarp_hz: 20.0 },
+    Discretization::Zoh,
+];
+
+/// specs/mg4_comp.yaml at 4 kHz with one sample of delay, discretized by `m`.
+fn sampled_comp_spec(m: Discretization) -> dtg_synth::spec::Spec {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/specs/mg4_comp.yaml");
+    let mut spec = dtg_synth::format::yaml::read_spec(std::path::Path::new(path)).unwrap();
+    spec.sampling = Some(Sampling {
+        rate_hz: 4000.0,
+        delay_samples: 1,
+        discretization: m,
+    });
+    spec
+}
+
+/// [`sampled_comp_spec`] and its synthesis.
+fn synthesized(m: Discretization) -> (dtg_synth::spec::Spec, dtg_synth::synthesis::Synthesis) {
+    let spec = sampled_comp_spec(m);
+    let syn = dtg_synth::synthesis::synthesize(&spec);
+    (spec, syn)
 }
 
 /// The compensated main output's step samples, ours.
@@ -449,4 +482,63 @@ fn a_band_above_nyquist_is_refused_on_its_line() {
     assert!(e.message.contains("Nyquist"), "{e}");
     let s = dtg_synth::format::yaml::parse_spec("s.yaml", &text(999.0)).unwrap();
     assert_eq!(s.requirements.cross_error_band_hz, Some([0.1, 999.0]));
+}
+
+/// The compensator designed on the sampled loop: the spec is met on the compensated
+/// outputs; the SOCP's worst cross error over its band grid is what the exact verifier
+/// finds at those frequencies (C(z) of the mapped basis is C(z) of the map: the maps are
+/// linear), so the verifier's worst over the whole band is at least it and, between the
+/// grid's points, within 2 % above it; and it beats the loop alone by far.
+#[test]
+fn a_compensator_is_designed_on_the_sampled_loop() {
+    for m in SYNTHESIZED_METHODS {
+        let (spec, syn) = synthesized(m);
+        assert!(syn.met, "{}: {:?}", m.name(), syn.checks);
+        let d = syn.compensator.as_ref().unwrap();
+        let bc = syn.band_cross.as_ref().unwrap();
+        let exact = bc.compensated.1;
+        assert!(
+            exact >= d.design_worst_pct * (1.0 - 1e-6) && exact <= 1.02 * d.design_worst_pct,
+            "{}: verifier {exact} vs SOCP {}",
+            m.name(),
+            d.design_worst_pct
+        );
+        assert!(exact < 0.05 * bc.loop_only.1, "{}: {bc:?}", m.name());
+        // The figures the synthesis reports are the sampled verifier's of its design.
+        let s = spec.sampling.unwrap();
+        let rs = RateSensor::new(spec.gyro.clone(), syn.controller.clone());
+        let (_, band) = worst_cross_error_pct(&rs, s, Some(&d.c), BAND_HZ).unwrap();
+        assert!((band - exact).abs() <= 1e-12 * exact, "{}", m.name());
+        eprintln!(
+            "{}: compensated band worst {exact:.5} % (SOCP {:.5} %), loop alone {:.4} %",
+            m.name(),
+            d.design_worst_pct,
+            bc.loop_only.1
+        );
+    }
+}
+
+/// The matched map is not linear in C: no compensator is designed for it, and the spec
+/// is refused on its line.
+#[test]
+fn a_compensator_on_a_matched_loop_is_refused_on_its_line() {
+    let d = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/specs/mg4_comp.yaml"))
+        .unwrap()
+        + "sampling:\n  rate_hz: 4000\n  discretization: matched\n";
+    let f = d.path().join("m.yaml");
+    std::fs::write(&f, &text).unwrap();
+    let e = dtg_synth::format::yaml::read_spec_to_synthesize(&f)
+        .unwrap_err()
+        .to_string();
+    let line = text
+        .lines()
+        .position(|l| l.contains("discretization"))
+        .unwrap()
+        + 1;
+    assert!(
+        e.contains(&format!("m.yaml:{line}: field `sampling.discretization`"))
+            && e.contains("matched"),
+        "{e}"
+    );
 }

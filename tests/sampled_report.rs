@@ -347,6 +347,11 @@ fn verify_and_report_judge_alike() {
             "requirements:\n  settling_time_s: 0.5\n  settling_band_pct: 5.0\nsampling:\n  rate_hz: 20000\n",
             "settling_time_s",
         ),
+        (
+            "band4k",
+            "requirements:\n  cross_error_band_hz: [1.0, 20.0]\n  cross_error_pct: 5.0\nsampling:\n  rate_hz: 4000\n  delay_samples: 1\n",
+            "cross_error_pct",
+        ),
     ];
     for (tag, extra, key) in cases {
         let f = d.join(format!("{tag}.yaml"));
@@ -369,6 +374,26 @@ fn verify_and_report_judge_alike() {
         assert!(value.is_finite() && value > 0.0, "{tag}: {check}");
         let md = std::fs::read_to_string(out.join("report.md")).unwrap();
         assert!(md.contains(key), "{tag}: the report has no {key}");
+        if tag.starts_with("band") {
+            // The channels table's band row is the checked figure, on the unit circle.
+            let row = md
+                .lines()
+                .find(|l| l.starts_with("| worst cross error over"))
+                .unwrap_or_else(|| panic!("{tag}: no band row"));
+            let cell: f64 = row
+                .split('|')
+                .nth(2)
+                .unwrap()
+                .split_whitespace()
+                .next()
+                .unwrap()
+                .parse()
+                .unwrap();
+            assert!(
+                (cell - value).abs() <= 5e-4 * value,
+                "{tag}: {row} vs {value}"
+            );
+        }
     }
     // the band's top at or above Nyquist (20 kHz: 10 kHz)
     let band = "requirements:\n  cross_error_band_hz: [1.0, 12000.0]\n  cross_error_pct: 5.0\n";

@@ -15,12 +15,21 @@
 //! term of the cross channel is about (A/H)·s (DESIGN.md), which β_1 ≈ A/(Hτ) captures; the
 //! higher terms fit the loop's own phase and magnitude through the band. τ, the one
 //! non-convex parameter, is searched by Brent's method (argmin) after a log scan.
+//!
+//! On a sampled loop the compensator runs in z, mapped by the loop's discretization, on
+//! the measured-rate samples (`verify::sampled`). Tustin (prewarped or not) and the
+//! zero-order hold are linear maps of C, so C(z) = Σ β_k b_k(z) with b_k the mapped basis
+//! functions, and the design is the same SOCP with the sampled loop's outputs and b_k on
+//! the unit circle up to Nyquist. The matched map places C's zeros, which move with β: it
+//! is not linear, and no compensator is designed for it.
 
+use crate::model::lti::c2d::Discretization;
 use crate::model::unit::{Axis, UnitLoop};
 use crate::model::{Channels, Compensator, RateSensor};
 use crate::spec::CompensatorSpec;
 use crate::util::conic::{self, Cone, ConicLimits, Triplets};
 use crate::util::poly::Poly;
+use crate::verify::sampled::{SampledCompensator, SampledLoop};
 use num_complex::Complex64;
 use std::f64::consts::PI;
 
@@ -174,6 +183,8 @@ pub enum CompensatorError {
         tau_s: f64,
         why: UnusableCoefficient,
     },
+    /// The sampled loop's discretization does not map C linearly (matched).
+    NotLinearMap,
 }
 
 impl std::fmt::Display for CompensatorError {
@@ -187,6 +198,10 @@ impl std::fmt::Display for CompensatorError {
                 "no compensator a design file can hold: at every τ searched the best one was \
                  unusable (last, at τ = {} s: {why})",
                 crate::util::fmt::sig(*tau_s, 4)
+            ),
+            Self::NotLinearMap => f.write_str(
+                "no compensator is designed for a loop discretized by `matched` (its map of \
+                 C is not linear in C's coefficients): use tustin, tustin_prewarp or zoh",
             ),
         }
     }
@@ -202,13 +217,15 @@ pub enum Plant<'a> {
     Symmetric(&'a RateSensor),
     /// A unit's asymmetric 2×2 loop: two sets, a rate about x and a rate about y.
     Unit(&'a UnitLoop),
+    /// The sampled loop (one set): its outputs at z = e^(jωTs), ω = Im s <= Nyquist.
+    Sampled(&'a SampledLoop),
 }
 
 impl Plant<'_> {
     /// Number of response sets.
     pub fn sets(&self) -> usize {
         match self {
-            Plant::Symmetric(_) => 1,
+            Plant::Symmetric(_) | Plant::Sampled(_) => 1,
             Plant::Unit(_) => 2,
         }
     }
@@ -219,6 +236,13 @@ impl Plant<'_> {
     pub fn response(&self, k: usize, s: Complex64) -> Channels {
         match self {
             Plant::Symmetric(rs) => rs.channels(s),
+            Plant::Sampled(l) => {
+                let p = l.at(s.im);
+                Channels {
+                    main: p.main,
+                    cross: p.cross,
+                }
+            }
             Plant::Unit(ul) if k == 0 => ul.channels(Axis::X, s),
             Plant::Unit(ul) => {
                 let c = ul.channels(Axis::Y, s);
@@ -226,6 +250,75 @@ impl Plant<'_> {
                     main: c.main,
                     cross: -c.cross,
                 }
+            }
+        }
+    }
+}
+
+/// The basis functions b_k of one τ as the outputs see them at ω: (τs)^k/(τs + 1)^n at
+/// s = jω, or on the sampled loop `l` the b_k mapped to z by its discretization, at
+/// e^(jωTs).
+enum Basis<'a> {
+    Analog {
+        tau: f64,
+        n: usize,
+    },
+    Sampled {
+        l: &'a SampledLoop,
+        mapped: Vec<SampledCompensator>,
+    },
+}
+
+impl<'a> Basis<'a> {
+    /// The basis of order `n` at `tau` for `plants` (sampled when one of them is; they are
+    /// then all of the one sampling).
+    fn new(plants: &[Plant<'a>], n: usize, tau: f64) -> Result<Self, CompensatorError> {
+        let Some(l) = plants.iter().find_map(|p| match p {
+            Plant::Sampled(l) => Some(*l),
+            _ => None,
+        }) else {
+            return Ok(Basis::Analog { tau, n });
+        };
+        let method = l.sampling.discretization;
+        if method == Discretization::Matched {
+            return Err(CompensatorError::NotLinearMap);
+        }
+        let mapped = (0..=n)
+            .map(|k| {
+                let mut e = vec![0.0; n + 1];
+                e[k] = 1.0;
+                SampledCompensator::new(&from_basis(&e, tau), method, l.sample_period_s())
+            })
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(|_| CompensatorError::Infeasible)?;
+        Ok(Basis::Sampled { l, mapped })
+    }
+
+    /// b_0 .. b_n at ω (rad/s).
+    fn at(&self, w: f64) -> Vec<Complex64> {
+        match self {
+            Basis::Analog { tau, n } => {
+                let ts = Complex64::new(0.0, tau * w);
+                let den = (ts + 1.0).powi(*n as i32);
+                (0..=*n).map(|k| ts.powi(k as i32) / den).collect()
+            }
+            Basis::Sampled { l, mapped } => {
+                let delta = l.delta_of(w);
+                mapped.iter().map(|b| b.at(delta)).collect()
+            }
+        }
+    }
+
+    /// The frequencies above the band where |C| is bounded: `high`, and on a sampled
+    /// loop only those below Nyquist, then Nyquist itself.
+    fn high(&self, high: Vec<f64>) -> Vec<f64> {
+        match self {
+            Basis::Analog { .. } => high,
+            Basis::Sampled { l, .. } => {
+                let top = l.nyquist_rad_s();
+                let mut v: Vec<f64> = high.into_iter().filter(|&w| w < top).collect();
+                v.push(top);
+                v
             }
         }
     }
@@ -244,7 +337,12 @@ fn solve_fixed_tau(
     let nv = n + 2; // β_0..β_n, t
     let it = n + 1;
     let band = band_grid(spec, settings.band_points);
-    let high = high_grid(spec, settings.high_intervals, settings.high_decades);
+    let basis_at = Basis::new(plants, n, tau).ok()?;
+    let high = basis_at.high(high_grid(
+        spec,
+        settings.high_intervals,
+        settings.high_decades,
+    ));
     let g_max = 10f64.powf(spec.max_gain_db / 20.0);
     let tol = spec.main_tolerance_pct / 100.0;
     let (mut ri, mut ci, mut vv, mut b) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
@@ -269,10 +367,8 @@ fn solve_fixed_tau(
         .flat_map(|p| (0..p.sets()).map(move |k| (p, k)))
     {
         for &w in &band {
-            let s = Complex64::new(0.0, w);
-            let ch = p.response(k, s);
-            let den = (tau * s + 1.0).powi(n as i32);
-            let basis: Vec<Complex64> = (0..=n).map(|k| (tau * s).powi(k as i32) / den).collect();
+            let ch = p.response(k, Complex64::new(0.0, w));
+            let basis = basis_at.at(w);
             // r = cross - Σ β_k basis_k main
             let re: Vec<(usize, f64)> = (0..=n).map(|k| (k, -(basis[k] * ch.main).re)).collect();
             let im: Vec<(usize, f64)> = (0..=n).map(|k| (k, -(basis[k] * ch.main).im)).collect();
@@ -284,14 +380,9 @@ fn solve_fixed_tau(
         }
     }
     for &w in &high {
-        let s = Complex64::new(0.0, w);
-        let den = (tau * s + 1.0).powi(n as i32);
-        let re: Vec<(usize, f64)> = (0..=n)
-            .map(|k| (k, ((tau * s).powi(k as i32) / den).re))
-            .collect();
-        let im: Vec<(usize, f64)> = (0..=n)
-            .map(|k| (k, ((tau * s).powi(k as i32) / den).im))
-            .collect();
+        let basis = basis_at.at(w);
+        let re: Vec<(usize, f64)> = (0..=n).map(|k| (k, basis[k].re)).collect();
+        let im: Vec<(usize, f64)> = (0..=n).map(|k| (k, basis[k].im)).collect();
         soc((g_max, &[]), (0.0, re), (0.0, im));
     }
     // |C(∞)| = |β_n| <= g_max
@@ -354,6 +445,8 @@ pub fn design_plants_or_reason(
     spec: &CompensatorSpec,
     settings: &CompensatorSettings,
 ) -> Result<CompensatorDesign, CompensatorError> {
+    // A map that is not linear is refused before any solve.
+    Basis::new(plants, spec.order, 1.0)?;
     let hi = spec.band_hz[1];
     let (lt_lo, lt_hi) = (
         (1.0 / (2.0 * PI * settings.tau_fast_factor * hi)).ln(),
@@ -436,6 +529,49 @@ pub fn design_plants_or_reason(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// On a sampled loop the mapped basis is linear: Σ β_k b_k(z) is C(z) of the map of
+    /// C(s) = Σ β_k b_k(s) itself, for Tustin, prewarped Tustin and the ZOH, up to Nyquist.
+    #[test]
+    fn the_mapped_basis_sums_to_the_mapped_compensator() {
+        use crate::spec::sampling::Sampling;
+        let e = &crate::model::catalog::all()[0];
+        let rs = RateSensor::new(e.gyro.clone(), crate::model::Controller::from(e.lp));
+        let (beta, tau) = ([-2.2e-4, 0.1, -0.03], 1.8e-3);
+        for method in [
+            Discretization::Tustin,
+            Discretization::TustinPrewarp { prewarp_hz: 20.0 },
+            Discretization::Zoh,
+        ] {
+            let s = Sampling {
+                rate_hz: 4000.0,
+                delay_samples: 1,
+                discretization: method,
+            };
+            let l = SampledLoop::new(&rs, s).unwrap();
+            let basis = Basis::new(&[Plant::Sampled(&l)], 2, tau).unwrap();
+            let whole = SampledCompensator::new(&from_basis(&beta, tau), method, 2.5e-4).unwrap();
+            for w in [0.6, 60.0, 600.0, 6000.0, l.nyquist_rad_s()] {
+                let sum: Complex64 = basis.at(w).iter().zip(beta).map(|(b, x)| b * x).sum();
+                let want = whole.at(l.delta_of(w));
+                assert!(
+                    (sum - want).norm() <= 1e-9 * want.norm(),
+                    "{}: {w} rad/s: {sum} vs {want}",
+                    method.name()
+                );
+            }
+        }
+        let s = Sampling {
+            rate_hz: 4000.0,
+            delay_samples: 1,
+            discretization: Discretization::Matched,
+        };
+        let l = SampledLoop::new(&rs, s).unwrap();
+        assert!(matches!(
+            Basis::new(&[Plant::Sampled(&l)], 2, tau),
+            Err(CompensatorError::NotLinearMap)
+        ));
+    }
 
     #[test]
     fn basis_is_proper_and_stable() {

@@ -242,6 +242,9 @@ fn add_compensator(
     result: &mut Synthesis,
     cross_hz: &[f64],
 ) {
+    if let Some(s) = spec.sampling {
+        return add_sampled_compensator(spec, cs, s, settings, result, cross_hz);
+    }
     let c = &result.controller;
     let plants: Vec<RateSensor> = plant_set(&spec.gyro, spec.tolerances.as_ref())
         .into_iter()
@@ -261,6 +264,47 @@ fn add_compensator(
         }
         Err(why) => result.compensator_failure = Some(why),
     }
+}
+
+/// [`add_compensator`] on the sampled loop at `s` (no tolerance box there): the compensator
+/// designed in z on the loop's outputs on the unit circle, then the sampled verifier on
+/// the compensated outputs.
+fn add_sampled_compensator(
+    spec: &Spec,
+    cs: &crate::spec::CompensatorSpec,
+    s: crate::spec::sampling::Sampling,
+    settings: &Settings,
+    result: &mut Synthesis,
+    cross_hz: &[f64],
+) {
+    use super::compensator::{design_plants_or_reason, CompensatorError, Plant};
+    let rs = RateSensor::new(spec.gyro.clone(), result.controller.clone());
+    let Ok(l) = verify::sampled::SampledLoop::new(&rs, s) else {
+        result.compensator_failure = Some(CompensatorError::Infeasible);
+        return;
+    };
+    let d = match design_plants_or_reason(&[Plant::Sampled(&l)], cs, &settings.compensator) {
+        Ok(d) => d,
+        Err(why) => {
+            result.compensator_failure = Some(why);
+            return;
+        }
+    };
+    result.record.convex_solves += d.convex_solves;
+    match verify::sampled::verify_sampled_with(&rs, s, Some(&d.c), cross_hz) {
+        Ok(m) => result.metrics = m.metrics,
+        Err(_) => {
+            result.compensator_failure = Some(CompensatorError::Infeasible);
+            return;
+        }
+    }
+    let band = |c| checks::band_cross_error_of(&rs, c, &result.metrics, cs.band_hz);
+    result.band_cross = Some(BandCross {
+        band_hz: cs.band_hz,
+        loop_only: band(None),
+        compensated: band(Some(&d.c)),
+    });
+    result.compensator = Some(d);
 }
 
 /// The design misses its spec by little: the relative shortfalls of its failing checks sum

@@ -352,7 +352,7 @@ pub fn read_spec(path: &Path) -> Result<Spec, InputError> {
 
 /// Read a spec to synthesize ([`read_spec`]). A spec with `sampling:` is synthesized on
 /// its sampled loop; it is refused, naming the field and its line, when it asks for what
-/// the sampled synthesis does not do yet ([`crate::verify::sampled::not_sampled`]), for
+/// the sampled synthesis does not do yet ([`crate::verify::sampled::not_synthesized`]), for
 /// a tolerance box (judged on the analog loop), or when its fixed loop has no map to z.
 pub fn read_spec_to_synthesize(path: &Path) -> Result<Spec, InputError> {
     let text = read_text(path)?;
@@ -366,7 +366,9 @@ pub fn read_spec_to_synthesize(path: &Path) -> Result<Spec, InputError> {
         let path: Vec<String> = field.split('.').map(str::to_string).collect();
         Err(ctx.at(&path, why))
     };
-    if let Some(n) = crate::verify::sampled::not_sampled(spec.compensator.is_some()) {
+    if let Some(n) =
+        crate::verify::sampled::not_synthesized(spec.compensator.is_some(), s.discretization)
+    {
         return refuse(n.field(), n.to_string());
     }
     if spec.tolerances.is_some() {

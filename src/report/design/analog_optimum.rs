@@ -42,6 +42,15 @@ pub(crate) fn analog_optimum_blocks(x: &Ctx) -> Vec<Block> {
             sampling_text(&s)
         )),
     ];
+    if x.design.compensator.is_some() {
+        b.push(Block::Para(
+            "The two analog-optimum columns are of the loop alone: no compensator is \
+             designed for them here, so their output figures (cross error, bandwidth, \
+             peak, step) are of an uncompensated loop, where the sampled design's are of \
+             its compensated outputs."
+                .into(),
+        ));
+    }
     let rows = comparison_rows(
         x,
         &analog_c,

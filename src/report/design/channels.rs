@@ -8,7 +8,7 @@ use crate::report::verified::Verified;
 use crate::report::verify_json::cross_list;
 use crate::spec::Requirements;
 use crate::util::fmt::{fixed, hz_key, short, sig};
-use crate::verify::{self, checks, ChannelMetrics};
+use crate::verify::{checks, ChannelMetrics};
 
 /// Channel figures of one set of outputs: (bandwidth, peak dB, peak Hz, cross at the
 /// report frequencies, overshoot, settling, peak time).
@@ -35,7 +35,8 @@ pub(crate) fn channel_cells(
         );
     }
     if let Some(band) = v.req.cross_error_band_hz {
-        let (f, p) = verify::worst_cross_error_pct(&v.rs, comp, band);
+        // on the unit circle when the outputs are of a sampled loop
+        let (f, p) = checks::band_cross_error_of(&v.rs, comp, &v.m, band);
         c.push(format!("{} (at {} Hz)", sig(p, 4), sig(f, 4)));
     }
     let na = |s: String| {

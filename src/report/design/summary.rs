@@ -122,25 +122,43 @@ pub(crate) fn loop_section(x: &Ctx) -> Vec<Block> {
             o["unit"].as_str().unwrap_or(""),
             if design.compensator.is_some() {
                 " (of the loop alone; the compensator is designed for it afterwards)"
+            } else if x.sampled.is_some() && doc.get("analog_optimum").is_some() {
+                " (of the sampled loop)"
             } else if x.sampled.is_some() {
-                " (of the analog loop: the synthesis does not sample)"
+                " (of the analog loop: the synthesis that wrote it did not sample)"
             } else {
                 ""
             }
         )));
     }
-    if let Some(c) = &design.compensator {
-        b.push(Block::Heading(3, "Decoupling compensator".into()));
-        b.push(Block::Para(format!(
-            "C(s) = ({}) / ({}), on the measured rates: x_c = x + C·y, y_c = y - C·x.",
-            poly_s(&c.num),
-            poly_s(&c.den)
-        )));
-        if let Some(d) = doc.get("compensator_discrete").filter(|d| d.is_object()) {
-            b.push(Block::Para(discrete(c, d)));
-        }
-    }
+    b.extend(compensator_blocks(design, doc));
+    b
+}
 
+/// The compensator's subsection: C(s), where it runs on a sampled loop, its firmware form.
+fn compensator_blocks(design: &crate::spec::DesignFile, doc: &serde_json::Value) -> Vec<Block> {
+    let Some(c) = &design.compensator else {
+        return Vec::new();
+    };
+    let mut b = Vec::new();
+    b.push(Block::Heading(3, "Decoupling compensator".into()));
+    b.push(Block::Para(format!(
+        "C(s) = ({}) / ({}), on the measured rates: x_c = x + C·y, y_c = y - C·x.",
+        poly_s(&c.num),
+        poly_s(&c.den)
+    )));
+    if let Some(s) = design.sampling {
+        b.push(Block::Para(format!(
+            "On the sampled loop it runs at the loop's rate, {} Hz, mapped to z by the \
+             loop's discretization ({}): the `compensator_z` above, the C(z) every figure \
+             of this report is of.",
+            sig(s.rate_hz, 6),
+            s.discretization.name()
+        )));
+    }
+    if let Some(d) = doc.get("compensator_discrete").filter(|d| d.is_object()) {
+        b.push(Block::Para(discrete(c, d)));
+    }
     b
 }
 

@@ -1,15 +1,20 @@
-//! What a sampled spec may not carry yet: a decoupling compensator is judged on the
-//! sampled loop (`verify`, `report`) but not yet designed for it, so the synthesis, the
-//! minimum-rate search and a sampled sweep refuse a spec that asks for one.
+//! What a sampled spec may not carry yet. A decoupling compensator is designed on the
+//! sampled loop by the synthesis (for the linear maps: Tustin and the zero-order hold) and
+//! judged there (`verify`, `report`), but the minimum-rate search and a sampled sweep
+//! refuse a spec that asks for one, and so does the synthesis when the loop's
+//! discretization is `matched`.
 
+use crate::model::lti::c2d::Discretization;
 use crate::model::lti::LtiError;
 use crate::spec::InputError;
 
-/// One thing the sampled synthesis does not do yet.
+/// One thing a sampled command does not do yet.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum NotSampled {
-    /// A compensator to design on a sampled loop.
+    /// A compensator in a minimum-rate search or a sampled sweep.
     Compensator,
+    /// A compensator to design on a loop discretized by `matched` (not a linear map of C).
+    MatchedCompensator,
 }
 
 impl NotSampled {
@@ -17,35 +22,47 @@ impl NotSampled {
     pub fn field(&self) -> &'static str {
         match self {
             Self::Compensator => "compensator",
+            Self::MatchedCompensator => "sampling.discretization",
         }
     }
 
     /// What it is, in words.
     pub fn what(&self) -> &'static str {
-        match self {
-            Self::Compensator => "a decoupling compensator",
-        }
+        "a decoupling compensator"
     }
 }
 
 impl std::fmt::Display for NotSampled {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(
-            f,
-            "{} is not yet designed for a sampled loop (remove `compensator:` or \
-             `sampling:`; `dtg-synth verify` and `report` judge a sampled design that \
-             carries one)",
-            self.what()
-        )
+        match self {
+            Self::Compensator => write!(
+                f,
+                "{} is designed on a sampled loop by the synthesis (`dtg-synth SPEC.yaml`), \
+                 not yet by a minimum-rate search or a sampled sweep (remove `compensator:`)",
+                self.what()
+            ),
+            Self::MatchedCompensator => write!(
+                f,
+                "{} is not designed on a loop discretized by `matched` (its map of C is not \
+                 linear in C's coefficients): use tustin, tustin_prewarp or zoh",
+                self.what()
+            ),
+        }
     }
 }
 
 impl std::error::Error for NotSampled {}
 
-/// What a spec to synthesize on its sampled loop asks for that the sampled synthesis does
-/// not do yet (`has_compensator`: the spec has `compensator:`).
+/// What a spec searched at many samplings (a minimum-rate search, a sampled sweep) asks
+/// for that they do not do yet (`has_compensator`: the spec has `compensator:`).
 pub fn not_sampled(has_compensator: bool) -> Option<NotSampled> {
     has_compensator.then_some(NotSampled::Compensator)
+}
+
+/// What a spec to synthesize on its sampled loop, discretized by `d`, asks for that the
+/// sampled synthesis does not do yet.
+pub fn not_synthesized(has_compensator: bool, d: Discretization) -> Option<NotSampled> {
+    (has_compensator && d == Discretization::Matched).then_some(NotSampled::MatchedCompensator)
 }
 
 /// The error of a design file `file` whose sampled loop cannot be built (the controller
@@ -68,6 +85,18 @@ mod tests {
         assert_eq!(not_sampled(false), None);
         assert_eq!(not_sampled(true), Some(NotSampled::Compensator));
         let m = NotSampled::Compensator.to_string();
-        assert!(m.contains("not yet designed for a sampled loop"), "{m}");
+        assert!(m.contains("not yet by a minimum-rate search"), "{m}");
+        for d in [
+            Discretization::Tustin,
+            Discretization::TustinPrewarp { prewarp_hz: 50.0 },
+            Discretization::Zoh,
+        ] {
+            assert_eq!(not_synthesized(true, d), None);
+        }
+        assert_eq!(not_synthesized(false, Discretization::Matched), None);
+        assert_eq!(
+            not_synthesized(true, Discretization::Matched),
+            Some(NotSampled::MatchedCompensator)
+        );
     }
 }
