@@ -185,6 +185,8 @@ pub enum CompensatorError {
     },
     /// The sampled loop's discretization does not map C linearly (matched).
     NotLinearMap,
+    /// The sampled loop, or the compensator's map to z, cannot be built.
+    NoSampledLoop(crate::model::lti::LtiError),
 }
 
 impl std::fmt::Display for CompensatorError {
@@ -203,6 +205,9 @@ impl std::fmt::Display for CompensatorError {
                 "no compensator is designed for a loop discretized by `matched` (its map of \
                  C is not linear in C's coefficients): use tustin, tustin_prewarp or zoh",
             ),
+            Self::NoSampledLoop(e) => {
+                write!(f, "no compensator: the sampled loop cannot be built: {e}")
+            }
         }
     }
 }
@@ -290,7 +295,7 @@ impl<'a> Basis<'a> {
                 SampledCompensator::new(&from_basis(&e, tau), method, l.sample_period_s())
             })
             .collect::<Result<Vec<_>, _>>()
-            .map_err(|_| CompensatorError::Infeasible)?;
+            .map_err(CompensatorError::NoSampledLoop)?;
         Ok(Basis::Sampled { l, mapped })
     }
 

@@ -279,9 +279,12 @@ fn add_sampled_compensator(
 ) {
     use super::compensator::{design_plants_or_reason, CompensatorError, Plant};
     let rs = RateSensor::new(spec.gyro.clone(), result.controller.clone());
-    let Ok(l) = verify::sampled::SampledLoop::new(&rs, s) else {
-        result.compensator_failure = Some(CompensatorError::Infeasible);
-        return;
+    let l = match verify::sampled::SampledLoop::new(&rs, s) {
+        Ok(l) => l,
+        Err(e) => {
+            result.compensator_failure = Some(CompensatorError::NoSampledLoop(e));
+            return;
+        }
     };
     let d = match design_plants_or_reason(&[Plant::Sampled(&l)], cs, &settings.compensator) {
         Ok(d) => d,
@@ -293,8 +296,8 @@ fn add_sampled_compensator(
     result.record.convex_solves += d.convex_solves;
     match verify::sampled::verify_sampled_with(&rs, s, Some(&d.c), cross_hz) {
         Ok(m) => result.metrics = m.metrics,
-        Err(_) => {
-            result.compensator_failure = Some(CompensatorError::Infeasible);
+        Err(e) => {
+            result.compensator_failure = Some(CompensatorError::NoSampledLoop(e));
             return;
         }
     }
