@@ -374,6 +374,17 @@ fn verify_and_report_judge_alike() {
         assert!(value.is_finite() && value > 0.0, "{tag}: {check}");
         let md = std::fs::read_to_string(out.join("report.md")).unwrap();
         assert!(md.contains(key), "{tag}: the report has no {key}");
+        if tag == "comp" {
+            // The report gives the compensator's C(z) the figures are of, verify's.
+            let num: Vec<String> = j["compensator_z"]["num"]
+                .as_array()
+                .unwrap_or_else(|| panic!("{tag}: no compensator_z in {}", j["compensator_z"]))
+                .iter()
+                .map(|x| format!("{:e}", x.as_f64().unwrap()))
+                .collect();
+            let want = format!("compensator_z: num [{}]", num.join(", "));
+            assert!(md.contains(&want), "{tag}: the report has no {want}");
+        }
         if tag.starts_with("band") {
             // The channels table's band row is the checked figure, on the unit circle.
             let row = md

@@ -131,12 +131,20 @@ pub(crate) fn loop_section(x: &Ctx) -> Vec<Block> {
             }
         )));
     }
-    b.extend(compensator_blocks(design, doc));
+    b.extend(compensator_blocks(
+        design,
+        doc,
+        x.sampled.as_ref().map(|s| &s.sm),
+    ));
     b
 }
 
 /// The compensator's subsection: C(s), where it runs on a sampled loop, its firmware form.
-fn compensator_blocks(design: &crate::spec::DesignFile, doc: &serde_json::Value) -> Vec<Block> {
+fn compensator_blocks(
+    design: &crate::spec::DesignFile,
+    doc: &serde_json::Value,
+    sampled: Option<&crate::verify::sampled::SampledMetrics>,
+) -> Vec<Block> {
     let Some(c) = &design.compensator else {
         return Vec::new();
     };
@@ -147,13 +155,14 @@ fn compensator_blocks(design: &crate::spec::DesignFile, doc: &serde_json::Value)
         poly_s(&c.num),
         poly_s(&c.den)
     )));
-    if let Some(s) = design.sampling {
+    if let Some(sm) = sampled {
+        let s = sm.sampling;
         b.push(Block::Para(format!(
             "On the sampled loop it runs at the loop's rate, {} Hz, mapped to z by the \
-             loop's discretization ({}): the `compensator_z` above, the C(z) every figure \
-             of this report is of.",
+             loop's discretization ({}), the C(z) every figure of this report is of: {}.",
             sig(s.rate_hz, 6),
-            s.discretization.name()
+            s.discretization.name(),
+            crate::report::sampled::compensator_z_text(sm).unwrap_or_default()
         )));
     }
     if let Some(d) = doc.get("compensator_discrete").filter(|d| d.is_object()) {
