@@ -23,7 +23,6 @@
 //! the unit circle up to Nyquist. The matched map places C's zeros, which move with β: it
 //! is not linear, and no compensator is designed for it.
 
-use crate::model::lti::c2d::Discretization;
 use crate::model::unit::{Axis, UnitLoop};
 use crate::model::{Channels, Compensator, RateSensor};
 use crate::spec::CompensatorSpec;
@@ -285,7 +284,7 @@ impl<'a> Basis<'a> {
             return Ok(Basis::Analog { tau, n });
         };
         let method = l.sampling.discretization;
-        if method == Discretization::Matched {
+        if !method.is_linear() {
             return Err(CompensatorError::NotLinearMap);
         }
         let mapped = (0..=n)
@@ -539,6 +538,7 @@ mod tests {
     /// C(s) = Σ β_k b_k(s) itself, for Tustin, prewarped Tustin and the ZOH, up to Nyquist.
     #[test]
     fn the_mapped_basis_sums_to_the_mapped_compensator() {
+        use crate::model::lti::c2d::Discretization;
         use crate::spec::sampling::Sampling;
         let e = &crate::model::catalog::all()[0];
         let rs = RateSensor::new(e.gyro.clone(), crate::model::Controller::from(e.lp));

@@ -35,6 +35,13 @@ impl Discretization {
         }
     }
 
+    /// The map is linear in the system it maps (the map of a sum of systems of one
+    /// denominator is the sum of their maps): Tustin, prewarped Tustin and the ZOH; the
+    /// matched map places the zeros, which move with the numerator.
+    pub fn is_linear(&self) -> bool {
+        !matches!(self, Discretization::Matched)
+    }
+
     /// The prewarp frequency, Hz, of `tustin_prewarp`.
     pub fn prewarp_hz(&self) -> Option<f64> {
         match self {

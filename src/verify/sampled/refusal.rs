@@ -62,7 +62,7 @@ pub fn not_sampled(has_compensator: bool) -> Option<NotSampled> {
 /// What a spec to synthesize on its sampled loop, discretized by `d`, asks for that the
 /// sampled synthesis does not do yet.
 pub fn not_synthesized(has_compensator: bool, d: Discretization) -> Option<NotSampled> {
-    (has_compensator && d == Discretization::Matched).then_some(NotSampled::MatchedCompensator)
+    (has_compensator && !d.is_linear()).then_some(NotSampled::MatchedCompensator)
 }
 
 /// The error of a design file `file` whose sampled loop cannot be built (the controller
