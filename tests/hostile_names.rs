@@ -219,6 +219,7 @@ fn hostile_design(name: &str) -> DesignFile {
         requirements: None,
         sampling: None,
         electronics: None,
+        controller_z: None,
     }
 }
 

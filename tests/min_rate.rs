@@ -58,7 +58,7 @@ fn bad_options_are_refused_naming_the_option() {
         (
             vec!["--discretization", "direct"],
             "--discretization",
-            "not",
+            "not with `direct`",
         ),
         (
             vec!["--discretization", "tustin_prewarp"],

@@ -84,7 +84,7 @@ fn bad_options_name_the_option() {
         ),
         (
             &["--rate-hz", "4000", "--discretization", "direct"][..],
-            "not available yet",
+            "no `controller_z` at 4000 Hz",
         ),
         (
             &["--rate-hz", "4000", "--discretization", "foo"][..],

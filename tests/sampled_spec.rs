@@ -126,7 +126,7 @@ fn bad_blocks_name_file_line_and_field() {
         design_with(&b("  rate_hz: 4000\n  discretization: direct\n")),
         "sampling.discretization",
         6,
-        "not available yet",
+        "the file needs `controller_z",
     );
     check(
         design_with(&b("  rate_hz: 4000\n  discretization: tustin_prewarp\n")),

@@ -1,9 +1,11 @@
 //! The sampled loop in a written design: `sampling:` as the spec gave it, and
 //! `controller_z:`, the discrete controller exactly (descending powers of z, its delay
-//! apart) so that any tool rebuilds the loop. `controller_z` is output only: a design is
-//! judged from its controller and `sampling:`.
+//! apart) so that any tool rebuilds the loop. With a map, `controller_z` is output only (a
+//! design is judged from its controller and `sampling:`); with `direct` it is the
+//! controller the loop is judged with.
 
 use super::design::Num;
+use crate::model::controller::ControllerZ;
 use crate::model::Controller;
 use crate::spec::sampling::Sampling;
 use serde::{Deserialize, Serialize};
@@ -40,9 +42,13 @@ pub struct ControllerZRecord {
 }
 
 impl ControllerZRecord {
-    /// The controller mapped to z as `s` says (None where the map has no answer).
-    pub fn new(c: &Controller, s: &Sampling) -> Option<Self> {
-        let tf = c.discrete(s.discretization, s.sample_period_s()).ok()?;
+    /// C(z) at `s`: `given` (a direct design's), else the controller mapped to z as `s`
+    /// says (None where the map has no answer).
+    pub fn new(c: &Controller, given: Option<&ControllerZ>, s: &Sampling) -> Option<Self> {
+        let tf = match given {
+            Some(cz) => cz.tf.clone(),
+            None => c.discrete(s.discretization, s.sample_period_s()).ok()?,
+        };
         let nums = |v: Vec<f64>| v.into_iter().map(Num).collect();
         Some(Self {
             num: nums(tf.num().descending()),

@@ -2,7 +2,7 @@
 //! keys on the sampled figures, with the sampling, the discrete controller and, for an
 //! unstable loop, the modes that go.
 
-use crate::spec::sampling::Sampling;
+use crate::spec::sampling::{Discretization, Sampling};
 use crate::spec::DesignFile;
 use crate::util::fmt::{num, sig};
 use crate::verify::checks::Check;
@@ -84,6 +84,15 @@ pub fn controller_z_text(sm: &SampledMetrics) -> String {
     )
 }
 
+/// With `discretization: direct`, what C(z) and the design's `controller` are: C(z) was
+/// searched itself, and the controller is the mapped design the search started from.
+pub fn direct_text(sm: &SampledMetrics) -> Option<&'static str> {
+    (sm.sampling.discretization == Discretization::Direct).then_some(
+        "C(z) searched directly (discretization direct): the loop is judged with controller_z; \
+         the controller's parameters are of the mapped design the search started from",
+    )
+}
+
 /// "compensator_z: num [..], den [..] (descending powers of z), on the measured-rate
 /// samples": the compensator's C(z) exactly, when the design has one.
 pub fn compensator_z_text(sm: &SampledMetrics) -> Option<String> {
@@ -109,6 +118,9 @@ pub fn sampled_verify_text(design: &DesignFile, sm: &SampledMetrics, checks: &[C
     let mut o = String::new();
     let _ = writeln!(o, "{}", stability_line(sm));
     let _ = writeln!(o, "{}", controller_z_text(sm));
+    if let Some(t) = direct_text(sm) {
+        let _ = writeln!(o, "{t}");
+    }
     if let Some(t) = compensator_z_text(sm) {
         let _ = writeln!(o, "{t}");
     }

@@ -1,6 +1,7 @@
 //! `sampling:` of a spec or design file: the loop runs in a DSP at `rate_hz`, the torque
 //! command leaves through a zero-order hold `delay_samples` after the angle sample, and
-//! the controller is the continuous structure mapped to z by `discretization`.
+//! the controller is the continuous structure mapped to z by `discretization`, or C(z)
+//! searched itself (`direct`).
 
 use super::ranges::{fmt_num, Range, ValueError};
 use super::validate::{RuleError, SpecError};
@@ -39,6 +40,18 @@ impl Sampling {
     /// The Nyquist frequency, Hz.
     pub fn nyquist_hz(&self) -> f64 {
         0.5 * self.rate_hz
+    }
+
+    /// The sampling a continuous loop is carried to this rate at (a catalog loop, an
+    /// analog optimum beside a design): `direct` maps nothing, so Tustin there.
+    pub fn mapped(&self) -> Sampling {
+        match self.discretization {
+            Discretization::Direct => Sampling {
+                discretization: Discretization::Tustin,
+                ..*self
+            },
+            _ => *self,
+        }
     }
 
     /// [`Sampling::check`] as a [`SpecError`] on a field under `prefix`.
@@ -112,8 +125,8 @@ pub fn check_delay(d: f64) -> Result<usize, SamplingError> {
     Ok(d as usize)
 }
 
-/// The discretization named `name` (`prewarp_hz` for `tustin_prewarp`): `direct` is
-/// refused as not yet available, any other name as unknown.
+/// The discretization named `name` (`prewarp_hz` for `tustin_prewarp` only): any other
+/// name is refused as unknown.
 pub fn discretization(
     name: &str,
     prewarp_hz: Option<f64>,
@@ -122,12 +135,12 @@ pub fn discretization(
         ("tustin", None) => Ok(Discretization::Tustin),
         ("zoh", None) => Ok(Discretization::Zoh),
         ("matched", None) => Ok(Discretization::Matched),
+        ("direct", None) => Ok(Discretization::Direct),
         ("tustin_prewarp", Some(prewarp_hz)) => Ok(Discretization::TustinPrewarp { prewarp_hz }),
         ("tustin_prewarp", None) => Err(SamplingError::PrewarpMissing),
-        ("tustin" | "zoh" | "matched", Some(_)) => Err(SamplingError::PrewarpUnused {
+        ("tustin" | "zoh" | "matched" | "direct", Some(_)) => Err(SamplingError::PrewarpUnused {
             discretization: name.to_string(),
         }),
-        ("direct", _) => Err(SamplingError::DirectNotYet),
         _ => Err(SamplingError::UnknownDiscretization(name.to_string())),
     }
 }
@@ -145,8 +158,6 @@ pub enum SamplingError {
         freq_hz: f64,
     },
     UnknownDiscretization(String),
-    /// `direct` (searching the discrete coefficients) is not available yet.
-    DirectNotYet,
     PrewarpMissing,
     PrewarpUnused {
         discretization: String,
@@ -181,13 +192,9 @@ impl std::fmt::Display for SamplingError {
             ),
             SamplingError::UnknownDiscretization(s) => write!(
                 f,
-                "unknown discretization {} (expected one of {}, direct)",
+                "unknown discretization {} (expected one of {})",
                 crate::util::fmt::quoted(s),
                 Discretization::NAMES.join(", ")
-            ),
-            SamplingError::DirectNotYet => f.write_str(
-                "`direct` (searching the discrete coefficients on the sampled loop) is not \
-                 available yet: use tustin, tustin_prewarp, zoh or matched",
             ),
             SamplingError::PrewarpMissing => {
                 f.write_str("tustin_prewarp needs `prewarp_hz` (the frequency kept exact)")
@@ -248,10 +255,10 @@ mod tests {
             let pw = (n == "tustin_prewarp").then_some(100.0);
             assert_eq!(discretization(n, pw).unwrap().name(), n);
         }
-        assert_eq!(
-            discretization("direct", None),
-            Err(SamplingError::DirectNotYet)
-        );
+        assert!(matches!(
+            discretization("direct", Some(100.0)),
+            Err(SamplingError::PrewarpUnused { .. })
+        ));
         assert!(matches!(
             discretization("bilinear", None),
             Err(SamplingError::UnknownDiscretization(_))

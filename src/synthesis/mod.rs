@@ -42,6 +42,7 @@ mod basins;
 mod batch;
 mod cancel;
 pub mod compensator;
+mod direct;
 mod evaluator;
 mod frequency;
 mod gain;
@@ -127,6 +128,9 @@ pub struct Synthesis {
     /// With `sampling:`, the analog loop's optimum the sampled search started from (the
     /// design itself is the sampled loop's optimum, judged sampled).
     pub analog_optimum: Option<AnalogOptimum>,
+    /// With `discretization: direct`, C(z) as searched (`controller` is then the mapped
+    /// design the search started from); None: C(z) is `controller` mapped.
+    pub controller_z: Option<crate::model::controller::ControllerZ>,
 }
 
 impl Synthesis {

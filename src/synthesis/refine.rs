@@ -112,6 +112,7 @@ pub(super) fn verified(
         robust: None,
         active_constraints: Vec::new(),
         analog_optimum: None,
+        controller_z: None,
     }
 }
 

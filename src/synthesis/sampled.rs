@@ -9,14 +9,16 @@
 //! Nelder–Mead (argmin) ranking points by [`score`] (met designs by their objective, the
 //! others by their shortfalls), then the SLP of `sampled_slp`, then a small simplex to
 //! polish ([`STAGES`]). Points outside the search box are projected onto it. The answer is
-//! the best point verified.
+//! the best point verified. With `discretization: direct` the same stages search C(z)'s
+//! own coefficients from the best mapped design (`direct`).
 
 use super::objective::{objective_value, score, UNMET_SCORE};
 use super::refine::loop_requirements;
 use super::search::LoopSearch;
 use super::{SearchRecord, Settings, Synthesis};
+use crate::model::controller::ControllerZ;
 use crate::model::{Controller, RateSensor};
-use crate::spec::sampling::Sampling;
+use crate::spec::sampling::{Discretization, Sampling};
 use crate::spec::Spec;
 use crate::verify::checks;
 use std::cell::RefCell;
@@ -62,17 +64,26 @@ pub struct AnalogOptimum {
     pub objective_value: f64,
 }
 
-/// The design `controller` judged on its sampled loop at `s`: None when that loop cannot
-/// be built (the controller has no map to z there).
+/// The design `controller` judged on its sampled loop at `s`, with C(z) `controller_z`
+/// where given (a direct design), else `controller` mapped: None when that loop cannot be
+/// built (the controller has no map to z there).
 pub(super) fn judged(
     spec: &Spec,
     controller: Controller,
+    controller_z: Option<ControllerZ>,
     s: Sampling,
     cross_hz: &[f64],
     rec: &SearchRecord,
 ) -> Option<Synthesis> {
     let rs = RateSensor::new(spec.gyro.clone(), controller.clone());
-    let sm = crate::verify::sampled::verify_sampled(&rs, s, cross_hz).ok()?;
+    let sm = crate::verify::sampled::verify_sampled_controller(
+        &rs,
+        s,
+        controller_z.as_ref(),
+        None,
+        cross_hz,
+    )
+    .ok()?;
     let chk = checks::check(&loop_requirements(spec), &rs, None, &sm.metrics);
     Some(Synthesis {
         controller,
@@ -87,6 +98,7 @@ pub(super) fn judged(
         robust: None,
         active_constraints: Vec::new(),
         analog_optimum: None,
+        controller_z,
     })
 }
 
@@ -112,13 +124,66 @@ impl Coord {
     }
 }
 
+/// The coordinates a search moves in: each point's design, and the point of a design.
+pub(super) trait Space {
+    /// The controller at coordinates `u` (projected onto the box), C(z) where the space
+    /// searches it directly, and the bits that identify the design.
+    fn point(&self, u: &[f64]) -> (Controller, Option<ControllerZ>, Vec<u64>);
+    /// The coordinates of a design of this space.
+    fn coordinates(&self, d: &Synthesis) -> Vec<f64>;
+    /// The coordinates' search box.
+    fn bounds(&self) -> Vec<[f64; 2]>;
+}
+
+/// The structure's parameters, each on its [`Coord`].
+struct Params {
+    template: Controller,
+    coords: Vec<Coord>,
+}
+
+impl Params {
+    fn of(&self, c: &Controller) -> Vec<f64> {
+        c.params()
+            .iter()
+            .zip(&self.coords)
+            .map(|(&x, &c)| Coord::of(x, c))
+            .collect()
+    }
+}
+
+impl Space for Params {
+    fn point(&self, u: &[f64]) -> (Controller, Option<ControllerZ>, Vec<u64>) {
+        let v: Vec<f64> = u
+            .iter()
+            .zip(&self.coords)
+            .map(|(&u, &c)| Coord::value(u, c))
+            .collect();
+        let c = self.template.with_params(&v);
+        let key = c.params().iter().map(|x| x.to_bits()).collect();
+        (c, None, key)
+    }
+
+    fn coordinates(&self, d: &Synthesis) -> Vec<f64> {
+        self.of(&d.controller)
+    }
+
+    fn bounds(&self) -> Vec<[f64; 2]> {
+        self.coords
+            .iter()
+            .map(|&c| match c {
+                Coord::Log { lo, hi } => [lo.ln(), hi.ln()],
+                Coord::Root { .. } => [0.0, 1.0],
+            })
+            .collect()
+    }
+}
+
 /// Every point judged, the best kept.
 struct Judge<'a> {
     spec: &'a Spec,
     s: Sampling,
     cross_hz: Vec<f64>,
-    template: Controller,
-    coords: Vec<Coord>,
+    space: &'a dyn Space,
     best: RefCell<Option<(f64, Synthesis)>>,
     evaluations: RefCell<usize>,
     /// The designs judged, by their parameters' bits: a point the search comes back to,
@@ -129,23 +194,6 @@ struct Judge<'a> {
 }
 
 impl Judge<'_> {
-    fn controller(&self, u: &[f64]) -> Controller {
-        let v: Vec<f64> = u
-            .iter()
-            .zip(&self.coords)
-            .map(|(&u, &c)| Coord::value(u, c))
-            .collect();
-        self.template.with_params(&v)
-    }
-
-    fn coordinates(&self, c: &Controller) -> Vec<f64> {
-        c.params()
-            .iter()
-            .zip(&self.coords)
-            .map(|(&x, &c)| Coord::of(x, c))
-            .collect()
-    }
-
     /// The design at coordinates `u`, judged; kept if best.
     fn judge(&self, u: &[f64]) -> Option<Synthesis> {
         super::cancel::point();
@@ -153,8 +201,7 @@ impl Judge<'_> {
             return None;
         }
         *self.evaluations.borrow_mut() += 1;
-        let c = self.controller(u);
-        let key: Vec<u64> = c.params().iter().map(|x| x.to_bits()).collect();
+        let (c, cz, key) = self.space.point(u);
         if let Some(d) = self.seen.borrow().get(&key) {
             // Already weighed against the best.
             return d.clone();
@@ -162,6 +209,7 @@ impl Judge<'_> {
         let d = judged(
             self.spec,
             c,
+            cz,
             self.s,
             &self.cross_hz,
             &SearchRecord::default(),
@@ -186,20 +234,9 @@ impl Judge<'_> {
         self.stop_at_met && self.best.borrow().as_ref().is_some_and(|(_, d)| d.met)
     }
 
-    /// The coordinates' search box.
-    fn bounds(&self) -> Vec<[f64; 2]> {
-        self.coords
-            .iter()
-            .map(|&c| match c {
-                Coord::Log { lo, hi } => [lo.ln(), hi.ln()],
-                Coord::Root { .. } => [0.0, 1.0],
-            })
-            .collect()
-    }
-
     fn best_coordinates(&self) -> Option<Vec<f64>> {
         let best = self.best.borrow();
-        best.as_ref().map(|(_, d)| self.coordinates(&d.controller))
+        best.as_ref().map(|(_, d)| self.space.coordinates(d))
     }
 }
 
@@ -261,6 +298,9 @@ pub(super) fn search<'a>(
     analog: Option<&Synthesis>,
     stop_at_met: bool,
 ) -> LoopSearch<'a> {
+    if s.discretization == Discretization::Direct {
+        return super::direct::search(spec, settings, s, analog, stop_at_met);
+    }
     let run;
     let a = match analog {
         Some(a) => a,
@@ -269,23 +309,70 @@ pub(super) fn search<'a>(
             run.partial()
         }
     };
+    let params = Params {
+        template: a.controller.clone(),
+        coords: coords(spec, &a.controller),
+    };
+    let u0 = params.of(&a.controller);
+    let mut starts = vec![u0.clone()];
+    for g in DERATED_GAINS {
+        let mut u = u0.clone();
+        u[0] = params.of(&a.controller.scaled(&[g]))[0];
+        starts.push(u);
+    }
+    let found = descend(spec, s, &params, &starts, stop_at_met);
+    let mut record = a.record.clone();
+    record.evaluations += found.evaluations;
+    record.convex_solves += found.convex_solves;
+    record.outer_iterations += 1;
+    let analog_optimum = AnalogOptimum {
+        controller: a.controller.clone(),
+        met: a.met,
+        objective_value: a.objective_value,
+    };
+    let mut partial = match found.best {
+        Some(d) => d,
+        // No point of the box has a sampled loop: the analog optimum, unmet.
+        None => Synthesis {
+            met: false,
+            controller_z: None,
+            ..a.clone()
+        },
+    };
+    partial.record = record;
+    partial.analog_optimum = Some(analog_optimum);
+    LoopSearch::sampled(partial)
+}
+
+/// What [`descend`] found.
+pub(super) struct Descent {
+    /// The best design judged (None: no point has a sampled loop).
+    pub best: Option<Synthesis>,
+    pub evaluations: usize,
+    pub convex_solves: usize,
+}
+
+/// The search over `space` on the sampled loop at `s`: every start judged, then the
+/// [`STAGES`] from the best point so far; with `stop_at_met`, up to the first met design.
+pub(super) fn descend(
+    spec: &Spec,
+    s: Sampling,
+    space: &dyn Space,
+    starts: &[Vec<f64>],
+    stop_at_met: bool,
+) -> Descent {
     let judge = Judge {
         spec,
         s,
         cross_hz: crate::spec::cross_report_freqs(&spec.requirements),
-        template: a.controller.clone(),
-        coords: coords(spec, &a.controller),
+        space,
         best: RefCell::new(None),
         evaluations: RefCell::new(0),
         seen: RefCell::new(HashMap::new()),
         stop_at_met,
     };
-    let u0 = judge.coordinates(&a.controller);
-    judge.cost(&u0);
-    for g in DERATED_GAINS {
-        let mut u = u0.clone();
-        u[0] = judge.coordinates(&a.controller.scaled(&[g]))[0];
-        judge.cost(&u);
+    for u in starts {
+        judge.cost(u);
     }
     let mut solves = 0;
     for stage in STAGES {
@@ -298,28 +385,14 @@ pub(super) fn search<'a>(
         match stage {
             Stage::Simplex { edge, iters } => nelder_mead(&judge, &u, edge, iters),
             Stage::Slp => {
-                solves += super::sampled_slp::refine(spec, &u, &judge.bounds(), &|u| judge.judge(u))
+                solves += super::sampled_slp::refine(spec, &u, &space.bounds(), &|u| judge.judge(u))
             }
         }
     }
-    let mut record = a.record.clone();
-    record.evaluations += *judge.evaluations.borrow();
-    record.convex_solves += solves;
-    record.outer_iterations += 1;
-    let analog_optimum = AnalogOptimum {
-        controller: a.controller.clone(),
-        met: a.met,
-        objective_value: a.objective_value,
-    };
-    let mut partial = match judge.best.into_inner() {
-        Some((_, d)) => d,
-        // No point of the box has a sampled loop: the analog optimum, unmet.
-        None => Synthesis {
-            met: false,
-            ..a.clone()
-        },
-    };
-    partial.record = record;
-    partial.analog_optimum = Some(analog_optimum);
-    LoopSearch::sampled(partial)
+    let evaluations = *judge.evaluations.borrow();
+    Descent {
+        best: judge.best.into_inner().map(|(_, d)| d),
+        evaluations,
+        convex_solves: solves,
+    }
 }

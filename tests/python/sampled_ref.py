@@ -3,13 +3,13 @@
 
 Used by tests/sampled_reference.rs. Reads JSON from stdin, a list of cases:
 
-    {"id", "A", "H", "num", "den" (Q(s), descending), "rate_hz", "delay",
-     "method": tustin | tustin_prewarp | zoh | matched, "prewarp_hz",
+    {"id", "A", "H", "num", "den" (Q(s), descending; C(z) with direct), "rate_hz",
+     "delay", "method": tustin | tustin_prewarp | zoh | matched | direct, "prewarp_hz",
      "w": [rad/s ...] (0 < w <= Nyquist), "dense": n, "step_count": n}
 
 For each: the plant's ZOH discretization (control.sample_system), the controller mapped
 to z (sample_system 'bilinear' with or without prewarp_frequency, 'zoh'; matched by hand:
-python-control's has no integrator rule), the delay z^-d, the 2x2 loop u = -K y with
+python-control's has no integrator rule; direct: num/den are C(z)), the delay z^-d, the 2x2 loop u = -K y with
 K = k [[0, 1], [-1, 0]] closed by control.feedback; writes the controller's num/den, the
 closed-loop poles, the loop-at-a-time margins (control.stability_margins of channel x
 with channel y closed by control.feedback), main and cross at w, and the peaks of
@@ -86,6 +86,9 @@ def case(c):
             Q, ts, method="bilinear", prewarp_frequency=2 * np.pi * c["prewarp_hz"])
     elif m == "zoh":
         Cd = control.sample_system(Q, ts, method="zoh")
+    elif m == "direct":
+        # num/den are C(z) itself (a direct design's controller_z).
+        Cd = control.tf(c["num"], c["den"], ts)
     else:
         n, d = matched(np.array(c["num"], float), np.array(c["den"], float), ts)
         Cd = control.tf(n, d, ts)

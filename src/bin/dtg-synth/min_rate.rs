@@ -67,6 +67,14 @@ fn resolve(
         (None, Some(s)) => s.discretization,
         (None, None) => Discretization::Tustin,
     };
+    if discretization == Discretization::Direct {
+        return Err(err(
+            "--discretization",
+            "the minimum rate is searched with a map of the structure, not with `direct` \
+             (give --discretization tustin, tustin_prewarp, zoh or matched)"
+                .to_string(),
+        ));
+    }
     if let Some(p) = discretization.prewarp_hz() {
         if !(p.is_finite() && p > 0.0) {
             return Err(err("--prewarp-hz", format!("must be > 0 Hz, found {p}")));

@@ -79,10 +79,16 @@ pub fn sampled_export(design: &DesignFile) -> Result<Option<SampledExport>, Expo
         return Err(e);
     }
     let rs = RateSensor::new(design.gyro.clone(), design.controller.clone());
-    let c = rs
-        .controller
-        .discrete(sampling.discretization, sampling.sample_period_s())
+    let given = design
+        .controller_z_at(&sampling)
         .map_err(|e| ExportError::Discretization(e.to_string()))?;
+    let c = match given {
+        Some(cz) => cz.tf.clone(),
+        None => rs
+            .controller
+            .discrete(sampling.discretization, sampling.sample_period_s())
+            .map_err(|e| ExportError::Discretization(e.to_string()))?,
+    };
     Ok(Some(SampledExport {
         sampling,
         controller_z_num: c.num().descending(),
@@ -122,6 +128,7 @@ mod tests {
             requirements: None,
             sampling,
             electronics: None,
+            controller_z: None,
         }
     }
 

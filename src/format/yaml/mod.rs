@@ -328,8 +328,27 @@ fn design_of_root(file: &str, ctx: &Ctx, root: &Value) -> Result<DesignFile, Inp
         Some(v) => Some(sampling::sampling(ctx, v, top.path_of("sampling"))?),
         None => None,
     };
+    let controller_z = match sampling {
+        Some(s) if s.discretization == crate::spec::sampling::Discretization::Direct => {
+            // An output key of mapped designs, read here: C(z) is the design.
+            let path = vec!["controller_z".to_string()];
+            let v = root
+                .get("controller_z")
+                .filter(|v| !v.is_null())
+                .ok_or_else(|| {
+                    ctx.at(
+                        &["sampling".to_string(), "discretization".to_string()],
+                        "`direct` judges the design's own C(z): the file needs \
+                         `controller_z: {num, den, rate_hz, delay_samples}`",
+                    )
+                })?;
+            Some(sampling::controller_z(ctx, v, path, &s)?)
+        }
+        _ => None,
+    };
     let design = DesignFile {
         sampling,
+        controller_z,
         electronics,
         name,
         gyro,
@@ -378,6 +397,15 @@ pub fn read_spec_to_synthesize(path: &Path) -> Result<Spec, InputError> {
         );
     }
     if let crate::spec::SearchedController::Fixed(f) = &spec.controller {
+        if s.discretization == crate::spec::sampling::Discretization::Direct {
+            return refuse(
+                "sampling.discretization",
+                "`direct` searches the discrete coefficients of a structure, and a `fixed` \
+                 loop has none to search (use pi_double_lag or pi_lead_lag, or a map: tustin, \
+                 tustin_prewarp, zoh, matched)"
+                    .to_string(),
+            );
+        }
         let c = crate::model::Controller::Fixed(f.clone());
         let rs = crate::model::RateSensor::new(spec.gyro.clone(), c);
         if let Err(e) = crate::verify::sampled::SampledLoop::new(&rs, s) {

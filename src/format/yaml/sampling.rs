@@ -1,7 +1,8 @@
 //! `sampling: {rate_hz, delay_samples, discretization, prewarp_hz}` of a spec or design
 //! file, field by field (the rules are `crate::spec::sampling`'s).
 
-use super::ctx::{as_number, describe, Ctx, Rule, R};
+use super::ctx::{as_number, checked_number, describe, fmt_num, Ctx, Rule, R};
+use crate::model::controller::ControllerZ;
 use crate::spec::sampling::{self, Sampling, KEYS, RATE};
 use crate::spec::InputError;
 use serde_yaml::Value;
@@ -80,4 +81,72 @@ pub fn read_spec_to_sample(path: &std::path::Path) -> Result<crate::spec::Spec, 
             Err(ctx.at(&p, why))
         }
     }
+}
+
+/// Keys of `controller_z:`.
+const CONTROLLER_Z_KEYS: &[&str] = &["num", "den", "rate_hz", "delay_samples"];
+/// The most coefficients of a written C(z) (a structure's is of degree 3).
+const MAX_CONTROLLER_Z_COEFFICIENTS: usize = 65;
+
+/// `controller_z: {num, den, rate_hz, delay_samples}` at `path` of a design file judged
+/// with it at `s` (`direct`): C(z) as written, its rate and delay the sampling's.
+pub(super) fn controller_z(
+    ctx: &Ctx,
+    v: &Value,
+    path: Vec<String>,
+    s: &Sampling,
+) -> R<ControllerZ> {
+    let t = ctx.table(v, path, CONTROLLER_Z_KEYS, &[])?;
+    let list = |key: &str| -> R<Vec<f64>> {
+        let p = t.path_of(key);
+        let seq = match ctx.require(&t, key)? {
+            Value::Sequence(q) if !q.is_empty() && q.len() <= MAX_CONTROLLER_Z_COEFFICIENTS => q,
+            other => {
+                return Err(ctx.at(
+                    &p,
+                    format!(
+                        "expected a list of 1 to {MAX_CONTROLLER_Z_COEFFICIENTS} coefficients \
+                         in descending powers of z, found {}",
+                        describe(other)
+                    ),
+                ))
+            }
+        };
+        seq.iter()
+            .enumerate()
+            .map(|(i, x)| {
+                checked_number(x, Rule::Finite)
+                    .map_err(|m| ctx.at(&p, format!("element {}: {m}", i + 1)))
+            })
+            .collect()
+    };
+    let (num, den) = (list("num")?, list("den")?);
+    let rate_path = t.path_of("rate_hz");
+    let rate_hz = ctx.number(ctx.require(&t, "rate_hz")?, &rate_path, Rule::In(RATE))?;
+    if rate_hz != s.rate_hz {
+        return Err(ctx.at(
+            &rate_path,
+            format!(
+                "C(z) is written at {} Hz and the loop is sampled at {} Hz (sampling.rate_hz): \
+                 `direct` judges C(z) at its own rate",
+                fmt_num(rate_hz),
+                fmt_num(s.rate_hz)
+            ),
+        ));
+    }
+    let delay_path = t.path_of("delay_samples");
+    let delay = as_number(ctx.require(&t, "delay_samples")?)
+        .map_err(|e| ctx.at(&delay_path, e.to_string()))?;
+    if delay != s.delay_samples as f64 {
+        return Err(ctx.at(
+            &delay_path,
+            format!(
+                "must be sampling.delay_samples, {}, found {}",
+                s.delay_samples,
+                fmt_num(delay)
+            ),
+        ));
+    }
+    ControllerZ::from_coefficients(&num, &den, s.sample_period_s())
+        .map_err(|e| ctx.at(&t.path_of("num"), e.to_string()))
 }

@@ -26,7 +26,8 @@ impl Controller {
 
     /// Q mapped to z with sample period `sample_period_s` (N/D with D monic, descending
     /// powers of z; no delay): Tustin and prewarped Tustin from num/den, the zero-order
-    /// hold from the realization and the exact poles, matched from the zero-pole-gain form.
+    /// hold from the realization and the exact poles, matched from the zero-pole-gain form;
+    /// `direct` is refused (no map: [`super::ControllerZ`] is given).
     pub fn discrete(
         &self,
         method: Discretization,
@@ -45,6 +46,7 @@ impl Controller {
                 let z = self.zpk();
                 Ok(c2d::matched(z.gain, &z.zeros, &z.poles, sample_period_s))
             }
+            Discretization::Direct => Err(LtiError::NoMap),
         }
     }
 }

@@ -2,11 +2,13 @@
 //! units, and the torquer feedback Q(s) (paper, eq. 2) it gives. Every analysis asks the
 //! controller for Q (its transfer function, or its value at a point) and never rebuilds it.
 
+mod controller_z;
 mod discrete;
 mod fixed;
 mod pi_double_lag;
 mod pi_lead_lag;
 
+pub use controller_z::{ControllerZ, ControllerZError};
 pub use fixed::FixedLoop;
 pub use pi_double_lag::LoopParams;
 pub use pi_lead_lag::PiLeadLag;

@@ -1,5 +1,6 @@
 //! Continuous-to-discrete maps of a controller: Tustin (bilinear), Tustin with prewarping,
 //! zero-order hold and matched pole-zero. Each gives N(z)/D(z) in descending powers of z.
+//! `direct` is no map: its C(z) is searched itself (`model::controller::ControllerZ`).
 
 use super::{LtiError, StateSpace, TransferFunction};
 use crate::util::poly::Poly;
@@ -19,11 +20,14 @@ pub enum Discretization {
     /// matched at s = 0 (after removing the poles and zeros at the origin, with a factor
     /// Ts/(z − 1) for each integrator: an integrator keeps its gain).
     Matched,
+    /// No map: the discrete coefficients of the structure are searched on the sampled loop
+    /// and the design gives C(z) itself (`controller_z`).
+    Direct,
 }
 
 impl Discretization {
     /// The names in spec and design files, in the order messages list them.
-    pub const NAMES: [&'static str; 4] = ["tustin", "tustin_prewarp", "zoh", "matched"];
+    pub const NAMES: [&'static str; 5] = ["tustin", "tustin_prewarp", "zoh", "matched", "direct"];
 
     /// The name in spec and design files.
     pub fn name(&self) -> &'static str {
@@ -32,6 +36,7 @@ impl Discretization {
             Discretization::TustinPrewarp { .. } => "tustin_prewarp",
             Discretization::Zoh => "zoh",
             Discretization::Matched => "matched",
+            Discretization::Direct => "direct",
         }
     }
 
@@ -197,7 +202,8 @@ pub fn expm1(w: Complex64) -> Complex64 {
 
 /// The roots (as r − 1) and gain of a continuous gain·Π(s − z)/Π(s − p) mapped to z by
 /// `method`; `discrete` is its map as [`bilinear`], [`zoh`] or [`matched`] gave it (the
-/// ZOH's zeros are the roots of its numerator).
+/// ZOH's zeros are the roots of its numerator; with `direct`, C(z) given as `discrete`,
+/// every root is its own).
 pub fn shifted_zpk(
     method: Discretization,
     gain: f64,
@@ -230,7 +236,7 @@ pub fn shifted_zpk(
                 .collect(),
             poles_minus_one: poles.iter().map(|p| expm1(p * ts)).collect(),
         },
-        Discretization::Zoh => {
+        Discretization::Zoh | Discretization::Direct => {
             let n = discrete.num();
             let zeros_minus_one = if n.ascending().iter().all(|&c| c == 0.0) {
                 Vec::new()
@@ -240,14 +246,22 @@ pub fn shifted_zpk(
             ShiftedZpk {
                 gain: n.leading(),
                 zeros_minus_one,
-                poles_minus_one: poles.iter().map(|p| expm1(p * ts)).collect(),
+                poles_minus_one: match method {
+                    Discretization::Zoh => poles.iter().map(|p| expm1(p * ts)).collect(),
+                    _ => discrete
+                        .den()
+                        .roots()
+                        .into_iter()
+                        .map(|r| r - 1.0)
+                        .collect(),
+                },
             }
         }
     }
 }
 
 /// Π (z − r) of roots closed under conjugation: the real parts of the complex product.
-fn poly_of_roots(roots: impl IntoIterator<Item = Complex64>) -> Poly {
+pub fn poly_of_roots(roots: impl IntoIterator<Item = Complex64>) -> Poly {
     let mut c = vec![Complex64::new(1.0, 0.0)];
     for r in roots {
         let mut next = vec![Complex64::new(0.0, 0.0); c.len() + 1];

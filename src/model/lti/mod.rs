@@ -50,6 +50,8 @@ pub enum LtiError {
         input_delay_s: f64,
         sample_period_s: f64,
     },
+    /// `direct` maps no continuous system: its C(z) is given (a design's `controller_z`).
+    NoMap,
 }
 
 impl std::fmt::Display for LtiError {
@@ -70,6 +72,11 @@ impl std::fmt::Display for LtiError {
             LtiError::FractionalDelay { input_delay_s, sample_period_s } => write!(
                 f,
                 "input delay {input_delay_s} s is not a whole number of samples of {sample_period_s} s"
+            ),
+            LtiError::NoMap => write!(
+                f,
+                "the discretization `direct` maps no continuous system: C(z) must be given \
+                 (`controller_z:`)"
             ),
         }
     }

@@ -30,7 +30,14 @@ pub(crate) fn analog_optimum_blocks(x: &Ctx) -> Vec<Block> {
     let analog_c = x.design.controller.with_params(&values);
     let req = &x.v.req;
     let analog = verified(&x.design.gyro, analog_c.clone(), None, req);
-    let at_rate = verified_sampled(&x.design.gyro, analog_c.clone(), None, req, s);
+    let at_rate = verified_sampled(
+        &x.design.gyro,
+        analog_c.clone(),
+        None,
+        None,
+        req,
+        s.mapped(),
+    );
     let mut b = vec![
         Block::Heading(2, "The analog optimum beside the sampled design".into()),
         Block::Para(format!(
@@ -38,8 +45,13 @@ pub(crate) fn analog_optimum_blocks(x: &Ctx) -> Vec<Block> {
              sampled verifier. The search started from the analog loop's optimum for the \
              same spec, set beside it here: on the analog loop, and with the same \
              parameters carried to this rate unchanged (an analog design discretized \
-             afterwards). Every figure is recomputed from the parameters.",
-            sampling_text(&s)
+             afterwards{}). Every figure is recomputed from the parameters.",
+            sampling_text(&s),
+            if s.mapped() == s {
+                ""
+            } else {
+                ", by Tustin: direct maps nothing"
+            }
         )),
     ];
     let rows = comparison_rows(

@@ -217,7 +217,10 @@ pub fn design_report_doc(
         Some(s) => {
             let comp = design.compensator.as_ref();
             let (sv, cat) = rayon::join(
-                || verified_sampled(&design.gyro, design.controller.clone(), comp, &req, s),
+                || {
+                    let cz = design.controller_z_at(&s).ok().flatten();
+                    verified_sampled(&design.gyro, design.controller.clone(), cz, comp, &req, s)
+                },
                 || catalog_of_sampled(design, s),
             );
             let sv = sv.map_err(ReportError::Sampled)?;

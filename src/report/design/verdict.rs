@@ -445,24 +445,26 @@ fn creep_para(x: &Ctx) -> Option<Block> {
 /// The sampling of a sampled design, right under its verdict: the sampled loop's
 /// stability line, C(z) with its delay, and what every figure of the report is.
 fn sampling_blocks(x: &Ctx) -> Vec<Block> {
-    use crate::report::sampled::{controller_z_text, stability_line};
+    use crate::report::sampled::{controller_z_text, direct_text, stability_line};
     let Some(sd) = &x.sampled else {
         return Vec::new();
     };
     let sm = &sd.sm;
-    vec![
+    let mut b = vec![
         Block::Para(format!("Sampling: {}.", stability_line(sm))),
         Block::Para(format!("C(z) with its delay: `{}`.", controller_z_text(sm))),
-        Block::Para(format!(
-            "This is the report of the sampled loop (`sampling:` of the design file): the \
+    ];
+    b.extend(direct_text(sm).map(|t| Block::Para(format!("{t}."))));
+    b.push(Block::Para(format!(
+        "This is the report of the sampled loop (`sampling:` of the design file): the \
              plant through a zero-order hold, the controller mapped to z, the delay; every \
              requirement, margin, channel and pole below is the sampled loop's, on the unit \
              circle up to Nyquist, {} Hz, the poles the z-poles mapped to s = ln(z)/Ts \
              (`dtg-synth verify` gives the same figures). Sections of the analog loop say \
              so.",
-            sig(sm.sampling.nyquist_hz(), 6)
-        )),
-    ]
+        sig(sm.sampling.nyquist_hz(), 6)
+    )));
+    b
 }
 
 /// The opening blocks: verdict, the sampling of a sampled design, worst case, catalog

@@ -74,7 +74,9 @@ fn zoh(num: &Poly, den: &Poly, ts: f64) -> Result<TransferFunction, LtiError> {
 impl SampledCompensator {
     /// C(s) = num/den mapped to z by `method` with period `sample_period_s` (the maps of
     /// the loop's controller: `model::lti::c2d`), from num/den (Tustin) or from its
-    /// realization and poles (ZOH) or its poles and zeros (matched).
+    /// realization and poles (ZOH) or its poles and zeros (matched). With `direct` (the
+    /// loop's C(z) searched, not mapped) the compensator, a continuous design, is mapped by
+    /// Tustin.
     pub fn new(
         c: &Compensator,
         method: Discretization,
@@ -88,7 +90,9 @@ impl SampledCompensator {
             false => merged(num.roots()),
         };
         let tf = match method {
-            Discretization::Tustin | Discretization::TustinPrewarp { .. } => {
+            Discretization::Tustin
+            | Discretization::TustinPrewarp { .. }
+            | Discretization::Direct => {
                 c2d::bilinear(&num, &den, c2d::tustin_constant(method, ts), ts)
             }
             Discretization::Zoh => zoh(&num, &den, ts)?,

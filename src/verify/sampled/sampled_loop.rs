@@ -1,8 +1,10 @@
-//! The sampled rebalance loop: the ZOH plant, the controller mapped to z, the delay z^(−d).
+//! The sampled rebalance loop: the ZOH plant, the controller in z (mapped, or given as
+//! searched directly), the delay z^(−d).
 
 use super::mat2::Mat2;
 use super::plant::{sampled_plant, ZohPlant};
 use super::point::{loop_gains, loop_point, LoopGains, LoopPoint};
+use crate::model::controller::ControllerZ;
 use crate::model::lti::c2d::ShiftedZpk;
 use crate::model::lti::{LtiError, StateSpace, TransferFunction};
 use crate::model::RateSensor;
@@ -26,19 +28,29 @@ pub struct SampledLoop {
 }
 
 impl SampledLoop {
+    /// The loop with `rs`'s controller mapped to z by `sampling.discretization`.
     pub fn new(rs: &RateSensor, sampling: Sampling) -> Result<Self, LtiError> {
+        let cz = ControllerZ::mapped(
+            &rs.controller,
+            sampling.discretization,
+            sampling.sample_period_s(),
+        )?;
+        Ok(Self::with_controller(rs, sampling, cz))
+    }
+
+    /// The loop with the controller `cz` itself (C(z) at `sampling`'s rate: a direct
+    /// design's, or a design file's `controller_z`); `rs` gives the gyro and the
+    /// continuous structure the frequency grid starts from.
+    pub fn with_controller(rs: &RateSensor, sampling: Sampling, cz: ControllerZ) -> Self {
         let ts = sampling.sample_period_s();
-        let plant = sampled_plant(&rs.gyro, ts);
-        Ok(Self {
+        Self {
             plant_z: ZohPlant::new(&rs.gyro, ts),
-            controller_shifted: rs
-                .controller
-                .discrete_shifted(sampling.discretization, ts)?,
-            plant,
-            controller: rs.controller.discrete(sampling.discretization, ts)?,
+            controller_shifted: cz.shifted,
+            plant: sampled_plant(&rs.gyro, ts),
+            controller: cz.tf,
             rs: rs.clone(),
             sampling,
-        })
+        }
     }
 
     pub fn sample_period_s(&self) -> f64 {
