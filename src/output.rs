@@ -401,7 +401,6 @@ pub fn design_file_of(spec: &Spec, r: &Synthesis) -> crate::spec::DesignFile {
         requirements: Some(spec.requirements.clone()),
         sampling: spec.sampling,
         electronics: spec.electronics,
-        controller_z: r.controller_z.clone(),
     }
 }
 

@@ -219,7 +219,6 @@ fn hostile_design(name: &str) -> DesignFile {
         requirements: None,
         sampling: None,
         electronics: None,
-        controller_z: None,
     }
 }
 

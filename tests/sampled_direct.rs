@@ -13,9 +13,7 @@ use dtg_synth::format::yaml::{parse_design, parse_spec, read_spec_to_synthesize}
 use dtg_synth::model::RateSensor;
 use dtg_synth::spec::Spec;
 use dtg_synth::synthesis::{synthesize, Synthesis};
-use dtg_synth::verify::sampled::{
-    closed_loop, step_samples, verify_sampled_controller, SampledLoop,
-};
+use dtg_synth::verify::sampled::{closed_loop, step_samples, verify_sampled, SampledLoop};
 use num_complex::Complex64 as C;
 use serde_json::{json, Value};
 use std::f64::consts::TAU;
@@ -63,14 +61,20 @@ fn direct_is_never_worse_than_the_mapped_designs() {
         "direct {} vs mapped {best_mapped}",
         d.objective_value
     );
-    assert!(t.controller_z.is_none() && m.controller_z.is_none());
+    assert!(t.controller.as_discrete().is_none() && m.controller.as_discrete().is_none());
     let cz = d
-        .controller_z
-        .as_ref()
-        .expect("a direct design carries C(z)");
-    // Biproper, third order, the integrator's pole at z = 1 exactly.
+        .controller
+        .as_discrete()
+        .expect("a direct design's controller is C(z)");
+    // Biproper, third order, the integrator's pole at z = 1 (its coefficients' root).
     assert_eq!((cz.tf.num().degree(), cz.tf.den().degree()), (3, 3));
-    assert!(cz.shifted.poles_minus_one.contains(&C::new(0.0, 0.0)));
+    let nearest = cz
+        .shifted
+        .poles_minus_one
+        .iter()
+        .map(|r| r.norm())
+        .fold(f64::INFINITY, f64::min);
+    assert!(nearest < 1e-12, "{nearest}");
     let den_at_1: f64 = cz.tf.den().ascending().iter().sum();
     assert!(den_at_1.abs() < 1e-12, "{den_at_1}");
 }
@@ -78,10 +82,10 @@ fn direct_is_never_worse_than_the_mapped_designs() {
 #[test]
 fn direct_controller_matches_python_control() {
     let (sp, d) = &designs()[2];
-    let cz = d.controller_z.clone().unwrap();
+    let cz = d.controller.as_discrete().unwrap().clone();
     let samp = sp.sampling.unwrap();
     let rs = RateSensor::new(sp.gyro.clone(), d.controller.clone());
-    let sm = verify_sampled_controller(&rs, samp, Some(&cz), None, &[20.0]).unwrap();
+    let sm = verify_sampled(&rs, samp, &[20.0]).unwrap();
     let m = &sm.metrics;
     let wn = TAU * samp.nyquist_hz();
     let mut w = vec![TAU * 20.0, 0.1 * wn, 0.5 * wn, 0.93 * wn, wn];
@@ -129,7 +133,7 @@ fn direct_controller_matches_python_control() {
     };
     close(m.loop_at_a_time.gain_margin_db, &r["gm_db"], "GM dB");
     close(m.loop_at_a_time.phase_margin_deg, &r["pm_deg"], "PM deg");
-    let l = SampledLoop::with_controller(&rs, samp, cz);
+    let l = SampledLoop::new(&rs, samp).unwrap();
     let (main, cross, lx) = (cplx(&r["main"]), cplx(&r["cross"]), cplx(&r["lx"]));
     for (i, &wi) in w.iter().enumerate() {
         let p = l.at(wi);
@@ -180,17 +184,15 @@ fn direct_design_round_trips_through_verify() {
     let text = serde_yaml::to_string(&v).unwrap();
     let design = parse_design("design.yaml", &text).unwrap();
     let samp = design.sampling.unwrap();
-    let cz = design
-        .controller_z_at(&samp)
-        .unwrap()
-        .expect("controller_z read");
+    // The design read back is the synthesis's controller itself: C(z) as its written
+    // coefficients give it, the form every point of the search was judged in.
+    assert_eq!(design.controller, d.controller);
     let rs = RateSensor::new(design.gyro.clone(), design.controller.clone());
-    let sm = verify_sampled_controller(&rs, samp, Some(cz), None, &[20.0]).unwrap();
+    let sm = verify_sampled(&rs, samp, &[20.0]).unwrap();
     let (a, b) = (&sm.metrics, &d.metrics);
-    // C(z) from the written coefficients' roots: the crossings to about 1e-8.
     let near = |x: f64, y: f64, what: &str| {
         assert!(
-            (x - y).abs() <= 1e-7 * y.abs().max(1.0),
+            (x - y).abs() <= 1e-12 * y.abs().max(1.0),
             "{what}: {x} vs {y}"
         )
     };
@@ -246,9 +248,10 @@ fn direct_design_round_trips_through_verify() {
     let first = String::from_utf8_lossy(&o.stdout);
     let first = first.lines().next().unwrap_or("");
     assert!(first.contains("1 sample delay, direct): stable"), "{first}");
-    let note = "C(z) searched directly (discretization direct): the loop is judged with \
-                controller_z; the controller's parameters are of the mapped design the search \
-                started from";
+    let note = "C(z) searched directly (discretization direct): the design is this C(z) itself, \
+                with no K, T1, T2; the catalog loop and the analog optimum beside it are carried \
+                to the rate by Tustin, and an analog-loop figure of C(z) is of its Tustin \
+                equivalent (the continuous controller whose Tustin map it is)";
     assert!(String::from_utf8_lossy(&o.stdout).contains(note));
     let rep = dir.path().join("rep");
     let o = run(&["report", s(&dfile), "--out", s(&rep)]);
@@ -339,8 +342,199 @@ fn refusals_name_file_line_and_field() {
     ]);
     assert_eq!(o.status.code(), Some(1));
     assert!(
-        stderr(&o).contains("no `controller_z` at 8000 Hz"),
+        stderr(&o).contains("the controller is C(z) at 4000 Hz, and the loop asks for 8000 Hz"),
         "{}",
         stderr(&o)
     );
+    // Nor is C(z) itself mapped by another discretization.
+    let o = run(&[
+        "verify",
+        s(&f),
+        "--rate-hz",
+        "4000",
+        "--discretization",
+        "tustin",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        stderr(&o).contains("it maps by no `tustin`"),
+        "{}",
+        stderr(&o)
+    );
+    // A direct design names no loop beside C(z).
+    let mut with_loop: Value = serde_yaml::from_str(&text).unwrap();
+    with_loop["loop"] = json!({"K": 0.4, "T1": 0.046, "T2": 2.6e-4});
+    let e = parse_design("d.yaml", &serde_yaml::to_string(&with_loop).unwrap()).unwrap_err();
+    assert_eq!(e.field.as_deref(), Some("loop"), "{e}");
+}
+
+/// specs/mg4.yaml at 4 kHz/1 with `direct` and the cross error judged as the worst over
+/// [1, 20] Hz (in place of `cross_error_at_hz`).
+fn mg4_band_text() -> String {
+    let text = mg4_text("direct");
+    let at = text
+        .lines()
+        .find(|l| l.trim_start().starts_with("cross_error_at_hz:"))
+        .unwrap()
+        .to_string();
+    text.replace(&at, "  cross_error_band_hz: [1, 20]")
+}
+
+/// The check named `name` of a checks list as `verify --json` and design files write it.
+fn check_value(checks: &Value, name: &str) -> f64 {
+    checks
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["requirement"] == name)
+        .and_then(|c| c["value"].as_f64())
+        .unwrap_or_else(|| panic!("{name} has no value: {checks}"))
+}
+
+/// With a band, the cross error of a direct design is the band's worst on its own C(z):
+/// a number (not "no crossover"), met, and what `verify` computes for the written design
+/// (to 1e-9: the design read back is the C(z) judged). The summary gives the design's
+/// C(z), not the mapped start's K, T1, T2, and the catalog loop's column has figures.
+#[test]
+fn direct_band_cross_error_is_the_written_designs() {
+    let sp = parse_spec("mg4_band.yaml", &mg4_band_text()).unwrap();
+    let d = synthesize(&sp);
+    assert!(d.met, "{:?}", d.checks);
+    let c = d
+        .checks
+        .iter()
+        .find(|c| c.requirement == dtg_synth::Requirement::CrossErrorPct)
+        .unwrap();
+    let value = c.value.expect("a band cross error, not \"no crossover\"");
+    assert!(value.is_finite() && c.met, "{c:?}");
+    assert!(c.note.contains("worst over [1, 20] Hz"), "{}", c.note);
+    let cz = d.controller.as_discrete().expect("the design is C(z)");
+    // The band's worst on the design's own loop.
+    let rs = RateSensor::new(sp.gyro.clone(), d.controller.clone());
+    let (_, band) = dtg_synth::verify::sampled::worst_cross_error_pct(
+        &rs,
+        sp.sampling.unwrap(),
+        None,
+        [1.0, 20.0],
+    )
+    .unwrap();
+    assert_eq!(band, value);
+
+    let dir = tempfile::tempdir().unwrap();
+    let spec_path = dir.path().join("mg4_band.yaml");
+    std::fs::write(&spec_path, mg4_band_text()).unwrap();
+    let out = dir.path().join("out");
+    let o = run(&[s(&spec_path), "--out", s(&out)]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let summary = String::from_utf8_lossy(&o.stdout).to_string();
+    let first = summary.lines().next().unwrap();
+    let num = cz.tf.num().descending();
+    let printed: f64 = first
+        .split_once("C(z) = [")
+        .and_then(|(_, r)| r.split(',').next())
+        .and_then(|x| x.trim().parse().ok())
+        .unwrap_or(f64::NAN);
+    assert!(
+        first.starts_with("mg4: met — C(z) = [")
+            && (printed - num[0]).abs() <= 1e-7 * num[0].abs()
+            && !first.contains("K = ")
+            && !first.contains("T1"),
+        "{first}"
+    );
+    let row = summary
+        .lines()
+        .find(|l| l.starts_with("cross_error_pct"))
+        .unwrap();
+    assert!(!row.contains("no crossover"), "{row}");
+    // The catalog loop, carried to the rate by Tustin, has its figures in the last column.
+    let catalog = dtg_synth::verify::sampled::verify_sampled(
+        &RateSensor::new(
+            sp.gyro.clone(),
+            dtg_synth::model::Controller::from(dtg_synth::model::catalog::find("MG-4").unwrap().lp),
+        ),
+        sp.sampling.unwrap().mapped(),
+        &[20.0],
+    )
+    .unwrap();
+    let cat_bw = format!("{:.2}", catalog.metrics.loop_channels.bandwidth_hz.unwrap());
+    let bw_row = summary
+        .lines()
+        .find(|l| l.starts_with("bandwidth_hz"))
+        .unwrap();
+    assert!(bw_row.ends_with(&format!("{cat_bw} (pass)")), "{bw_row}");
+
+    let written: Value =
+        serde_yaml::from_str(&std::fs::read_to_string(out.join("design.yaml")).unwrap()).unwrap();
+    assert_eq!(written["controller"], json!({"structure": "discrete"}));
+    assert!(written.get("loop").is_none_or(Value::is_null));
+    let o = run(&["verify", s(&out.join("design.yaml")), "--json"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let j: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let (v, w) = (
+        check_value(&j["checks"], "cross_error_pct"),
+        check_value(&written["checks"], "cross_error_pct"),
+    );
+    assert!((v - value).abs() <= 1e-9 * value, "{v} vs {value}");
+    assert!((w - value).abs() <= 1e-9 * value, "{w} vs {value}");
+    // Every check of the written design as `verify` gives it.
+    for k in written["checks"].as_array().unwrap() {
+        let name = k["requirement"].as_str().unwrap();
+        let (a, b) = (
+            check_value(&j["checks"], name),
+            k["value"].as_f64().unwrap(),
+        );
+        assert!(
+            (a - b).abs() <= 1e-9 * b.abs().max(1e-9),
+            "{name}: {a} vs {b}"
+        );
+    }
+
+    // The report gives the design's C(z) and no K, T1, T2 of it; the catalog loop's
+    // column has its figures.
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(
+        md.contains("Torquer feedback of each channel: C(z) itself (`discrete`"),
+        "{md}"
+    );
+    let k_row = md.lines().find(|l| l.starts_with("| K, N·m/rad")).unwrap();
+    assert_eq!(k_row, "| K, N·m/rad | - | 0.31200 |");
+    let bw = md
+        .lines()
+        .find(|l| l.starts_with("| `bandwidth_hz`"))
+        .unwrap();
+    assert!(bw.contains(&format!("| {cat_bw} | pass |")), "{bw}");
+}
+
+/// specs/mg4_comp.yaml's compensator on a direct loop at 4 kHz/1: designed on the loop of
+/// the design's own C(z), met, the compensated band worst far below the loop alone's, and
+/// what the verifier gives for that loop and compensator.
+#[test]
+fn a_compensator_is_designed_on_a_direct_loop() {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/specs/mg4_comp.yaml"))
+        .unwrap()
+        + "sampling: {rate_hz: 4000, delay_samples: 1, discretization: direct}\n";
+    let dir = tempfile::tempdir().unwrap();
+    let f = dir.path().join("mg4_comp_direct.yaml");
+    std::fs::write(&f, &text).unwrap();
+    let sp = read_spec_to_synthesize(&f).unwrap();
+    let d = synthesize(&sp);
+    assert!(d.met, "{:?} {:?}", d.compensator_failure, d.checks);
+    assert!(d.controller.as_discrete().is_some());
+    let comp = d.compensator.as_ref().expect("a compensator");
+    let bc = d.band_cross.unwrap();
+    eprintln!(
+        "direct + compensator: compensated {:.5} %, loop alone {:.4} %",
+        bc.compensated.1, bc.loop_only.1
+    );
+    assert!(bc.compensated.1 < 0.05 * bc.loop_only.1, "{bc:?}");
+    assert!(bc.compensated.1 <= 0.2, "{bc:?}");
+    let rs = RateSensor::new(sp.gyro.clone(), d.controller.clone());
+    let s = sp.sampling.unwrap();
+    let w = |c| {
+        dtg_synth::verify::sampled::worst_cross_error_pct(&rs, s, c, [0.1, 20.0])
+            .unwrap()
+            .1
+    };
+    assert!((w(Some(&comp.c)) - bc.compensated.1).abs() <= 1e-12 * bc.compensated.1);
+    assert!((w(None) - bc.loop_only.1).abs() <= 1e-12 * bc.loop_only.1);
 }

@@ -235,6 +235,7 @@ fn cases(structure: Structure) -> Vec<(String, Spec)> {
                     })
                 }
                 Structure::PiDoubleLag => SearchedController::PiDoubleLag,
+                Structure::Discrete => unreachable!("no spec searches C(z) as a structure"),
             };
             let spec = Spec {
                 name: "t".into(),

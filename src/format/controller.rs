@@ -19,13 +19,17 @@ pub struct LoopRecord {
 /// The controller as written: its structure, named parameters (in the structure's
 /// order), num/den in descending powers of s — Q(s) = num/den itself, or for a `fixed`
 /// loop the num/den that its gain factor K multiplies (Q = K·num/den, as it is read) —
-/// and the amplifier gain its loop gain implies (where it has one).
+/// and the amplifier gain its loop gain implies (where it has one). C(z) itself is
+/// `structure: discrete` alone: its coefficients are the design's `controller_z`.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 #[serde(default)]
 pub struct ControllerRecord {
     pub structure: String,
+    #[serde(skip_serializing_if = "Map::is_empty")]
     pub params: Map<String, Value>,
+    #[serde(skip_serializing_if = "Vec::is_empty")]
     pub num: Vec<Num>,
+    #[serde(skip_serializing_if = "Vec::is_empty")]
     pub den: Vec<Num>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub implied_amplifier_gain_a_per_v: Option<Num>,
@@ -35,6 +39,8 @@ impl ControllerRecord {
     pub fn new(gyro: &crate::model::Gyro, c: &crate::model::Controller) -> Self {
         let (n, d) = match c {
             crate::model::Controller::Fixed(f) => (f.num.clone(), f.den.clone()),
+            // C(z)'s coefficients are `controller_z`'s, written once.
+            crate::model::Controller::Discrete(_) => (Vec::new(), Vec::new()),
             _ => {
                 let (n, d) = c.num_den();
                 (n.descending(), d.descending())

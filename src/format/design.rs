@@ -518,9 +518,10 @@ impl DesignRecord {
                 .sampling
                 .as_ref()
                 .map(super::sampling::SamplingRecord::new),
-            controller_z: spec.sampling.as_ref().and_then(|s| {
-                super::sampling::ControllerZRecord::new(&controller, r.controller_z.as_ref(), s)
-            }),
+            controller_z: spec
+                .sampling
+                .as_ref()
+                .and_then(|s| super::sampling::ControllerZRecord::new(&controller, s)),
             analog_optimum: r.analog_optimum.as_ref().map(|a| AnalogOptimumRecord {
                 controller: ControllerRecord::new(&spec.gyro, &a.controller),
                 status: if a.met { "met" } else { "infeasible" }.to_string(),

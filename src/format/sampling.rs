@@ -5,7 +5,6 @@
 //! controller the loop is judged with.
 
 use super::design::Num;
-use crate::model::controller::ControllerZ;
 use crate::model::Controller;
 use crate::spec::sampling::Sampling;
 use serde::{Deserialize, Serialize};
@@ -42,13 +41,10 @@ pub struct ControllerZRecord {
 }
 
 impl ControllerZRecord {
-    /// C(z) at `s`: `given` (a direct design's), else the controller mapped to z as `s`
-    /// says (None where the map has no answer).
-    pub fn new(c: &Controller, given: Option<&ControllerZ>, s: &Sampling) -> Option<Self> {
-        let tf = match given {
-            Some(cz) => cz.tf.clone(),
-            None => c.discrete(s.discretization, s.sample_period_s()).ok()?,
-        };
+    /// C(z) at `s`: the controller mapped to z as `s` says, or C(z) itself where the
+    /// controller is one (None where the loop has no C(z) there).
+    pub fn new(c: &Controller, s: &Sampling) -> Option<Self> {
+        let tf = c.discrete(s.discretization, s.sample_period_s()).ok()?;
         let nums = |v: Vec<f64>| v.into_iter().map(Num).collect();
         Some(Self {
             num: nums(tf.num().descending()),

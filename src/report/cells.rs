@@ -159,8 +159,22 @@ pub(crate) fn robustness_rows(m: &crate::verify::Metrics) -> Vec<(String, String
 }
 
 /// A controller's parameters in one line, `K = 0.37393 N·m/rad, T1 = 0.3 s, ...`, and the
-/// amplifier gain its loop gain implies where it has one.
+/// amplifier gain its loop gain implies where it has one; of C(z) itself, its coefficients
+/// and rate, with its integrator's gain.
 pub fn controller_params_text(c: &crate::model::Controller, g: &crate::model::Gyro) -> String {
+    if let crate::model::Controller::Discrete(cz) = c {
+        let list = |v: Vec<f64>| v.iter().map(|&x| sig(x, 8)).collect::<Vec<_>>().join(", ");
+        let mut s = format!(
+            "C(z) = [{}]/[{}] (descending powers of z) at {} Hz",
+            list(cz.tf.num().descending()),
+            list(cz.tf.den().descending()),
+            sig(cz.rate_hz(), 6)
+        );
+        if let Some(k) = cz.integrator_gain() {
+            s += &format!(", integrator gain {} N·m/(rad·s)", sig(k, 5));
+        }
+        return s;
+    }
     let parts: Vec<String> = c
         .named_params()
         .into_iter()

@@ -84,12 +84,14 @@ pub fn controller_z_text(sm: &SampledMetrics) -> String {
     )
 }
 
-/// With `discretization: direct`, what C(z) and the design's `controller` are: C(z) was
-/// searched itself, and the controller is the mapped design the search started from.
+/// With `discretization: direct`, what the design is: C(z) itself, searched, with no
+/// continuous parameters; the continuous loops set beside it are carried by Tustin.
 pub fn direct_text(sm: &SampledMetrics) -> Option<&'static str> {
     (sm.sampling.discretization == Discretization::Direct).then_some(
-        "C(z) searched directly (discretization direct): the loop is judged with controller_z; \
-         the controller's parameters are of the mapped design the search started from",
+        "C(z) searched directly (discretization direct): the design is this C(z) itself, \
+         with no K, T1, T2; the catalog loop and the analog optimum beside it are carried to \
+         the rate by Tustin, and an analog-loop figure of C(z) is of its Tustin equivalent \
+         (the continuous controller whose Tustin map it is)",
     )
 }
 
@@ -108,7 +110,8 @@ pub fn compensator_z_text(sm: &SampledMetrics) -> Option<String> {
          samples: x_c = x + C·y, y_c = y - C·x",
         fmt(n),
         fmt(d),
-        sm.sampling.discretization.name()
+        // Beside C(z) itself (`direct`) the continuous compensator is mapped by Tustin.
+        sm.sampling.mapped().discretization.name()
     ))
 }
 

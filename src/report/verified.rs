@@ -2,7 +2,6 @@
 //! and checks every report section reads; for a design with `sampling:`, its sampled
 //! loop.
 
-use crate::model::controller::ControllerZ;
 use crate::model::lti::LtiError;
 use crate::model::{catalog, Compensator, Controller, Gyro, RateSensor};
 use crate::spec::sampling::Sampling;
@@ -63,22 +62,20 @@ pub(crate) struct SampledVerified {
     pub(crate) analog_margins: verify::Margins,
 }
 
-/// `controller_z`: C(z) where the design gives it (`direct`), else `controller` mapped.
+/// The sampled loop of `controller` at `s` (its C(z) mapped, or itself where it is one),
+/// verified. The analog margins of C(z) itself are those of its Tustin equivalent
+/// ([`Controller::Discrete`]).
 pub(crate) fn verified_sampled(
     gyro: &Gyro,
     controller: Controller,
-    controller_z: Option<&ControllerZ>,
     comp: Option<&Compensator>,
     req: &Requirements,
     s: Sampling,
 ) -> Result<SampledVerified, LtiError> {
     let rs = RateSensor::new(gyro.clone(), controller);
     let cross_hz = crate::spec::cross_report_freqs(req);
-    let sm = verify::sampled::verify_sampled_controller(&rs, s, controller_z, comp, &cross_hz)?;
-    let sampled_loop = match controller_z {
-        Some(cz) => verify::sampled::SampledLoop::with_controller(&rs, s, cz.clone()),
-        None => verify::sampled::SampledLoop::new(&rs, s)?,
-    };
+    let sm = verify::sampled::verify_sampled_with(&rs, s, comp, &cross_hz)?;
+    let sampled_loop = verify::sampled::SampledLoop::new(&rs, s)?;
     let chk = checks::check(req, &rs, comp, &sm.metrics);
     let analog_margins = verify::loop_at_a_time_margins(&rs);
     Ok(SampledVerified {
@@ -103,7 +100,7 @@ pub(crate) fn catalog_of_sampled(design: &DesignFile, s: Sampling) -> Option<Ver
         .filter(|e| e.gyro == design.gyro)
         .and_then(|e| {
             let req = requirements_or_default(design);
-            verified_sampled(&e.gyro, e.lp.into(), None, None, &req, s.mapped())
+            verified_sampled(&e.gyro, e.lp.into(), None, &req, s.mapped())
                 .ok()
                 .map(|x| x.v)
         })

@@ -146,13 +146,22 @@ fn loop_text(o: &mut String, design: &DesignFile) {
             .map(|r| format!(", range ±{} °/s", sig(r, 4)))
             .unwrap_or_default()
     );
-    let _ = writeln!(
-        o,
-        "controller: {} Q(s) = {}, {}",
-        c.structure().name(),
-        c.structure().formula(),
-        super::controller_params_text(c, g)
-    );
+    let _ = match c {
+        // C(z) itself: no Q(s) of its own (the analog figures are of its Tustin equivalent).
+        crate::model::Controller::Discrete(_) => writeln!(
+            o,
+            "controller: {} {}",
+            c.structure().name(),
+            super::controller_params_text(c, g)
+        ),
+        _ => writeln!(
+            o,
+            "controller: {} Q(s) = {}, {}",
+            c.structure().name(),
+            c.structure().formula(),
+            super::controller_params_text(c, g)
+        ),
+    };
     match comp {
         None => {
             let _ = writeln!(o, "compensator: none");

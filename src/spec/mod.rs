@@ -291,6 +291,8 @@ pub struct Spec {
 pub struct DesignFile {
     pub name: String,
     pub gyro: Gyro,
+    /// The loop's controller; with `sampling: {discretization: direct}`, C(z) itself as
+    /// `controller_z:` gives it ([`Controller::Discrete`]).
     pub controller: Controller,
     pub compensator: Option<Compensator>,
     pub requirements: Option<Requirements>,
@@ -298,33 +300,9 @@ pub struct DesignFile {
     pub sampling: Option<sampling::Sampling>,
     /// Pickoff noise, converters and torquer limit (`electronics:`); None: not stated.
     pub electronics: Option<electronics::Electronics>,
-    /// C(z) as written (`controller_z:`), read where `sampling` is `direct`: the loop is
-    /// judged with it (`controller` is the mapped design the direct search started from).
-    pub controller_z: Option<crate::model::controller::ControllerZ>,
 }
 
 impl DesignFile {
-    /// The C(z) the loop at `s` is judged with: None where `s` maps the controller, the
-    /// file's `controller_z` where `s` is `direct` (at the same rate).
-    pub fn controller_z_at(
-        &self,
-        s: &sampling::Sampling,
-    ) -> Result<Option<&crate::model::controller::ControllerZ>, NoControllerZ> {
-        if s.discretization != sampling::Discretization::Direct {
-            return Ok(None);
-        }
-        let at_rate = |cz: &&crate::model::controller::ControllerZ| match cz.tf.time() {
-            crate::model::lti::Time::Discrete { sample_period_s } => {
-                (sample_period_s * s.rate_hz - 1.0).abs() <= 1e-12
-            }
-            crate::model::lti::Time::Continuous => false,
-        };
-        match self.controller_z.as_ref().filter(at_rate) {
-            Some(cz) => Ok(Some(cz)),
-            None => Err(NoControllerZ { rate_hz: s.rate_hz }),
-        }
-    }
-
     /// The paper's loop K, T1, T2 of the design: what bench records carry and what the
     /// unit, bench and calibration models close each channel with.
     pub fn paper_loop(&self) -> Result<LoopParams, NotPaperLoop> {
@@ -334,25 +312,6 @@ impl DesignFile {
         })
     }
 }
-
-/// A loop judged with `discretization: direct` whose design file has no C(z) at its rate.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct NoControllerZ {
-    pub rate_hz: f64,
-}
-
-impl std::fmt::Display for NoControllerZ {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(
-            f,
-            "`direct` judges the design's own C(z), and the file has no `controller_z` at \
-             {} Hz (a design synthesized with discretization direct at that rate carries it)",
-            ranges::fmt_num(self.rate_hz)
-        )
-    }
-}
-
-impl std::error::Error for NoControllerZ {}
 
 /// A design whose controller is not the paper's `pi_double_lag`, given to a command that
 /// needs K, T1, T2.

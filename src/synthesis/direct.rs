@@ -38,8 +38,6 @@ const GAIN_SPAN: f64 = 1e3;
 /// C(z) = g·Π(z − z_i)/((z − 1)^m Π(z − p_j)): coordinates [ln g, ln(1 − z_i)…,
 /// ln(1 − p_j)…].
 struct DirectSpace {
-    /// The mapped design's controller: the continuous structure each point's loop names.
-    template: Controller,
     /// Poles fixed at z = 1 (integrators).
     integrators: usize,
     zeros: usize,
@@ -77,7 +75,6 @@ impl DirectSpace {
         let mut bounds = vec![[g - GAIN_SPAN.ln(), g + GAIN_SPAN.ln()]];
         bounds.extend(roots.map(|_| [lo.ln(), 2f64.ln()]));
         Some(Self {
-            template: template.clone(),
             integrators,
             zeros: start.zeros_minus_one.len(),
             bounds,
@@ -85,16 +82,25 @@ impl DirectSpace {
         })
     }
 
+    /// The coordinates of C(z) `z`: its integrators are the poles nearest z = 1 (of a
+    /// point's C(z), computed from its coefficients, within rounding of it).
     fn of(&self, z: &ShiftedZpk) -> Vec<f64> {
+        let mut poles = z.poles_minus_one.clone();
+        poles.sort_by(|a, b| a.norm().total_cmp(&b.norm()));
+        let free = poles.iter().skip(self.integrators);
         let mut u = vec![z.gain.ln()];
-        let free = z.poles_minus_one.iter().filter(|r| r.re != 0.0);
-        u.extend(z.zeros_minus_one.iter().chain(free).map(|r| (-r.re).ln()));
+        u.extend(
+            z.zeros_minus_one
+                .iter()
+                .chain(free)
+                .map(|r| (-r.re).max(f64::MIN_POSITIVE).ln()),
+        );
         u
     }
 }
 
 impl Space for DirectSpace {
-    fn point(&self, u: &[f64]) -> (Controller, Option<ControllerZ>, Vec<u64>) {
+    fn point(&self, u: &[f64]) -> (Controller, Vec<u64>) {
         let v: Vec<f64> = u
             .iter()
             .zip(&self.bounds)
@@ -110,12 +116,12 @@ impl Space for DirectSpace {
                 .collect(),
         };
         let key = v.iter().map(|x| x.to_bits()).collect();
-        let cz = ControllerZ::from_shifted(z, self.sample_period_s);
-        (self.template.clone(), Some(cz), key)
+        let cz = coefficient_form(ControllerZ::from_shifted(z, self.sample_period_s));
+        (Controller::Discrete(cz), key)
     }
 
     fn coordinates(&self, d: &Synthesis) -> Vec<f64> {
-        match &d.controller_z {
+        match d.controller.as_discrete() {
             Some(cz) => self.of(&cz.shifted),
             None => vec![0.0; self.bounds.len()],
         }
@@ -124,6 +130,15 @@ impl Space for DirectSpace {
     fn bounds(&self) -> Vec<[f64; 2]> {
         self.bounds.clone()
     }
+}
+
+/// C(z) as its coefficients give it, the roots computed from them: what a design file
+/// writes and reads back (`controller_z:`) and what a DSP runs, so that every figure of a
+/// point judged is the written design's exactly. Expanding roots into coefficients rounds
+/// them; a pair of close roots recomputed moves by about the square root of that.
+fn coefficient_form(cz: ControllerZ) -> ControllerZ {
+    let (num, den) = (cz.tf.num().descending(), cz.tf.den().descending());
+    ControllerZ::from_coefficients(&num, &den, cz.sample_period_s()).unwrap_or(cz)
 }
 
 /// The direct search of `spec` at `s` (`s.discretization` is `direct`): the sampled
@@ -181,9 +196,10 @@ pub(super) fn search<'a>(
             }
             match found.and_then(|f| f.best) {
                 Some(d) => d,
-                // No direct coordinates: the mapped optimum's C(z) as the design's.
+                // No direct coordinates: the mapped optimum's C(z) as the design's (the
+                // same loop, judged with its map).
                 None => Synthesis {
-                    controller_z: Some(cz),
+                    controller: Controller::Discrete(cz),
                     ..start.clone()
                 },
             }

@@ -102,7 +102,8 @@ pub struct SearchRecord {
 /// Outcome of a synthesis.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Synthesis {
-    /// The loop found, in the spec's structure.
+    /// The loop found, in the spec's structure; with `discretization: direct`, C(z)
+    /// itself ([`Controller::Discrete`]).
     pub controller: Controller,
     /// All requirements met, as the verifier says.
     pub met: bool,
@@ -128,9 +129,6 @@ pub struct Synthesis {
     /// With `sampling:`, the analog loop's optimum the sampled search started from (the
     /// design itself is the sampled loop's optimum, judged sampled).
     pub analog_optimum: Option<AnalogOptimum>,
-    /// With `discretization: direct`, C(z) as searched (`controller` is then the mapped
-    /// design the search started from); None: C(z) is `controller` mapped.
-    pub controller_z: Option<crate::model::controller::ControllerZ>,
 }
 
 impl Synthesis {

@@ -112,7 +112,6 @@ pub(super) fn verified(
         robust: None,
         active_constraints: Vec::new(),
         analog_optimum: None,
-        controller_z: None,
     }
 }
 

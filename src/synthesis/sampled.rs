@@ -16,7 +16,6 @@ use super::objective::{objective_value, score, UNMET_SCORE};
 use super::refine::loop_requirements;
 use super::search::LoopSearch;
 use super::{SearchRecord, Settings, Synthesis};
-use crate::model::controller::ControllerZ;
 use crate::model::{Controller, RateSensor};
 use crate::spec::sampling::{Discretization, Sampling};
 use crate::spec::Spec;
@@ -64,26 +63,18 @@ pub struct AnalogOptimum {
     pub objective_value: f64,
 }
 
-/// The design `controller` judged on its sampled loop at `s`, with C(z) `controller_z`
-/// where given (a direct design), else `controller` mapped: None when that loop cannot be
-/// built (the controller has no map to z there).
+/// The design `controller` judged on its sampled loop at `s` (C(z) `controller` mapped, or
+/// itself where it is one): None when that loop cannot be built (the controller has no
+/// map to z there).
 pub(super) fn judged(
     spec: &Spec,
     controller: Controller,
-    controller_z: Option<ControllerZ>,
     s: Sampling,
     cross_hz: &[f64],
     rec: &SearchRecord,
 ) -> Option<Synthesis> {
     let rs = RateSensor::new(spec.gyro.clone(), controller.clone());
-    let sm = crate::verify::sampled::verify_sampled_controller(
-        &rs,
-        s,
-        controller_z.as_ref(),
-        None,
-        cross_hz,
-    )
-    .ok()?;
+    let sm = crate::verify::sampled::verify_sampled(&rs, s, cross_hz).ok()?;
     let chk = checks::check(&loop_requirements(spec), &rs, None, &sm.metrics);
     Some(Synthesis {
         controller,
@@ -98,7 +89,6 @@ pub(super) fn judged(
         robust: None,
         active_constraints: Vec::new(),
         analog_optimum: None,
-        controller_z,
     })
 }
 
@@ -126,9 +116,9 @@ impl Coord {
 
 /// The coordinates a search moves in: each point's design, and the point of a design.
 pub(super) trait Space {
-    /// The controller at coordinates `u` (projected onto the box), C(z) where the space
-    /// searches it directly, and the bits that identify the design.
-    fn point(&self, u: &[f64]) -> (Controller, Option<ControllerZ>, Vec<u64>);
+    /// The controller at coordinates `u` (projected onto the box) and the bits that
+    /// identify the design.
+    fn point(&self, u: &[f64]) -> (Controller, Vec<u64>);
     /// The coordinates of a design of this space.
     fn coordinates(&self, d: &Synthesis) -> Vec<f64>;
     /// The coordinates' search box.
@@ -152,7 +142,7 @@ impl Params {
 }
 
 impl Space for Params {
-    fn point(&self, u: &[f64]) -> (Controller, Option<ControllerZ>, Vec<u64>) {
+    fn point(&self, u: &[f64]) -> (Controller, Vec<u64>) {
         let v: Vec<f64> = u
             .iter()
             .zip(&self.coords)
@@ -160,7 +150,7 @@ impl Space for Params {
             .collect();
         let c = self.template.with_params(&v);
         let key = c.params().iter().map(|x| x.to_bits()).collect();
-        (c, None, key)
+        (c, key)
     }
 
     fn coordinates(&self, d: &Synthesis) -> Vec<f64> {
@@ -201,7 +191,7 @@ impl Judge<'_> {
             return None;
         }
         *self.evaluations.borrow_mut() += 1;
-        let (c, cz, key) = self.space.point(u);
+        let (c, key) = self.space.point(u);
         if let Some(d) = self.seen.borrow().get(&key) {
             // Already weighed against the best.
             return d.clone();
@@ -209,7 +199,6 @@ impl Judge<'_> {
         let d = judged(
             self.spec,
             c,
-            cz,
             self.s,
             &self.cross_hz,
             &SearchRecord::default(),
@@ -335,7 +324,6 @@ pub(super) fn search<'a>(
         // No point of the box has a sampled loop: the analog optimum, unmet.
         None => Synthesis {
             met: false,
-            controller_z: None,
             ..a.clone()
         },
     };

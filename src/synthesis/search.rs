@@ -338,7 +338,7 @@ fn distinct(solved: &[Point], n: usize) -> Vec<Point> {
 /// has them (its first three parameters).
 pub(super) fn searched_triple(c: &Controller) -> Option<[f64; 3]> {
     match c {
-        Controller::Fixed(_) => None,
+        Controller::Fixed(_) | Controller::Discrete(_) => None,
         _ => {
             let p = c.params();
             Some([p[0], p[1], p[2]])

@@ -27,7 +27,8 @@ pub fn compare_catalog(spec: &Spec) -> Option<CatalogComparison> {
         let cross_hz = spec::cross_report_freqs(&spec.requirements);
         let metrics = match spec.sampling {
             Some(s) => {
-                verify::sampled::verify_sampled(&rs, s, &cross_hz)
+                // Beside C(z) itself (`direct`), the catalog loop carried by Tustin.
+                verify::sampled::verify_sampled(&rs, s.mapped(), &cross_hz)
                     .ok()?
                     .metrics
             }

@@ -118,22 +118,11 @@ fn print_result(result: Result<(String, bool), InputError>) -> ExitCode {
 /// The sampled loop's verification, with the design's compensator in z if it has one.
 fn run_verify_sampled(name: &str, design: DesignFile, s: Sampling, json: bool) -> ExitCode {
     let req = requirements_of(&design);
-    let cz = match design.controller_z_at(&s) {
-        Ok(cz) => cz.cloned(),
-        Err(e) => {
-            return input_error(&InputError {
-                file: name.to_string(),
-                field: Some("sampling.discretization".to_string()),
-                line: None,
-                message: e.to_string(),
-            })
-        }
-    };
     let result = guarded(name, move || {
         let rs = dtg_synth::model::RateSensor::new(design.gyro.clone(), design.controller.clone());
         let freqs = dtg_synth::spec::cross_report_freqs(&req);
         let comp = design.compensator.as_ref();
-        let sm = verify::sampled::verify_sampled_controller(&rs, s, cz.as_ref(), comp, &freqs);
+        let sm = verify::sampled::verify_sampled_with(&rs, s, comp, &freqs);
         sm.map(|sm| {
             let chk = checks::check(&req, &rs, comp, &sm.metrics);
             let text = if json {

@@ -89,16 +89,10 @@ pub fn discrete_controller(design: &DesignFile) -> Result<DiscreteController, CE
     let sampling = design.sampling.ok_or(CExportError::NoSampling)?;
     let rs = RateSensor::new(design.gyro.clone(), design.controller.clone());
     let ts = sampling.sample_period_s();
-    let given = design
-        .controller_z_at(&sampling)
+    let tf = rs
+        .controller
+        .discrete(sampling.discretization, ts)
         .map_err(|e| CExportError::Discretization(e.to_string()))?;
-    let tf = match given {
-        Some(cz) => cz.tf.clone(),
-        None => rs
-            .controller
-            .discrete(sampling.discretization, ts)
-            .map_err(|e| CExportError::Discretization(e.to_string()))?,
-    };
     let a = tf.den().descending();
     let lead = a[0];
     let a: Vec<f64> = a.iter().map(|x| x / lead).collect();

@@ -238,7 +238,6 @@ mod tests {
                 requirements: None,
                 sampling: None,
                 electronics: None,
-                controller_z: None,
             };
             let m = model(&d);
             let cl = m.closed_loop_comp.as_ref().unwrap();

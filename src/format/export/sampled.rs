@@ -79,16 +79,10 @@ pub fn sampled_export(design: &DesignFile) -> Result<Option<SampledExport>, Expo
         return Err(e);
     }
     let rs = RateSensor::new(design.gyro.clone(), design.controller.clone());
-    let given = design
-        .controller_z_at(&sampling)
+    let c = rs
+        .controller
+        .discrete(sampling.discretization, sampling.sample_period_s())
         .map_err(|e| ExportError::Discretization(e.to_string()))?;
-    let c = match given {
-        Some(cz) => cz.tf.clone(),
-        None => rs
-            .controller
-            .discrete(sampling.discretization, sampling.sample_period_s())
-            .map_err(|e| ExportError::Discretization(e.to_string()))?,
-    };
     Ok(Some(SampledExport {
         sampling,
         controller_z_num: c.num().descending(),
@@ -128,7 +122,6 @@ mod tests {
             requirements: None,
             sampling,
             electronics: None,
-            controller_z: None,
         }
     }
 

@@ -14,13 +14,22 @@ const SPEC_CONTROLLER_KEYS: &[&str] = &["structure", "num", "den"];
 /// Written by the tool beside the controller; accepted and ignored on input.
 const CONTROLLER_OUTPUT_KEYS: &[&str] = &["implied_amplifier_gain_a_per_v"];
 
-/// `structure:` of a controller table: one of the closed set (default `pi_double_lag`).
+/// `structure:` of a controller table: one of the closed set [`Structure::ALL`] (default
+/// `pi_double_lag`); `discrete` is C(z) itself, which only `controller_z:` of a `direct`
+/// design gives.
 fn structure(ctx: &Ctx, t: &Table) -> R<Structure> {
     let Some(v) = t.get("structure") else {
         return Ok(Structure::PiDoubleLag);
     };
     let names = Structure::ALL.map(|s| s.name()).join(", ");
     match v {
+        Value::String(s) if s == Structure::Discrete.name() => Err(ctx.at(
+            &t.path_of("structure"),
+            format!(
+                "`{s}` is C(z) itself: a design file gives it as `controller_z:` with \
+                 `sampling: {{discretization: direct}}` (a spec names one of {names})"
+            ),
+        )),
         Value::String(s) => Structure::from_name(s).ok_or_else(|| {
             ctx.at(
                 &t.path_of("structure"),
@@ -57,6 +66,7 @@ pub(super) fn spec_controller(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Sear
             Controller::Fixed(f) => SearchedController::Fixed(f),
             _ => unreachable!("`fixed` builds a fixed loop"),
         },
+        Structure::Discrete => unreachable!("`structure` refuses `discrete`"),
     })
 }
 
@@ -159,6 +169,7 @@ fn controller(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Controller> {
             t4: values[4],
         }),
         Structure::Fixed => fixed(ctx, &t, values[0])?,
+        Structure::Discrete => unreachable!("`structure` refuses `discrete`"),
     };
     if s != Structure::Fixed {
         check_written_polynomials(ctx, &t, &c)?;

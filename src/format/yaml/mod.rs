@@ -42,7 +42,7 @@ use crate::spec::{
 };
 use crate::util::fmt::yaml_float_text;
 use compensator::compensator;
-use ctx::{name_or_file_stem, Ctx, R};
+use ctx::{name_or_file_stem, Ctx, Table, R};
 use serde_yaml::Value;
 use spec::{compensator_spec, gyro, objective, requirements, search, spec_name, tolerances};
 use std::path::Path;
@@ -141,9 +141,17 @@ fn has_top_key(root: &Value, key: &str) -> bool {
 const SPEC_NOT_DESIGN_KEYS: &[&str] = &["requirements", "search", "objective", "tolerances"];
 
 /// A mapping without `loop:` and with a key of a spec or a sweep file (`name:` and
-/// `gyro:` alone say nothing: the error is then the missing `loop`).
+/// `gyro:` alone say nothing: the error is then the missing `loop`). A design whose
+/// controller is C(z) itself (`controller: {structure: discrete}`) has no `loop:` and is
+/// no spec.
 fn looks_like_spec_or_sweep(root: &Value) -> bool {
+    let discrete = root
+        .get("controller")
+        .and_then(|c| c.get("structure"))
+        .and_then(Value::as_str)
+        == Some(crate::model::Structure::Discrete.name());
     !has_top_key(root, DESIGN_ONLY_KEY)
+        && !discrete
         && (has_top_key(root, SWEEP_ONLY_KEY)
             || SPEC_NOT_DESIGN_KEYS.iter().any(|k| has_top_key(root, k)))
 }
@@ -305,7 +313,16 @@ fn design_of_root(file: &str, ctx: &Ctx, root: &Value) -> Result<DesignFile, Inp
 
     let name = name_or_file_stem(ctx, &top, file, "design")?;
     let gyro = gyro(ctx, ctx.require(&top, "gyro")?, top.path_of("gyro"))?;
-    let controller = controller::design_controller(ctx, &top)?;
+    let sampling = match top.get("sampling") {
+        Some(v) => Some(sampling::sampling(ctx, v, top.path_of("sampling"))?),
+        None => None,
+    };
+    let controller = match sampling {
+        Some(s) if s.discretization == crate::spec::sampling::Discretization::Direct => {
+            direct_controller(ctx, root, &top, &s)?
+        }
+        _ => controller::design_controller(ctx, &top)?,
+    };
     let compensator = match top.get("compensator") {
         Some(v) => compensator(ctx, v, top.path_of("compensator"))?,
         None => None,
@@ -324,31 +341,8 @@ fn design_of_root(file: &str, ctx: &Ctx, root: &Value) -> Result<DesignFile, Inp
         }
         None => None,
     };
-    let sampling = match top.get("sampling") {
-        Some(v) => Some(sampling::sampling(ctx, v, top.path_of("sampling"))?),
-        None => None,
-    };
-    let controller_z = match sampling {
-        Some(s) if s.discretization == crate::spec::sampling::Discretization::Direct => {
-            // An output key of mapped designs, read here: C(z) is the design.
-            let path = vec!["controller_z".to_string()];
-            let v = root
-                .get("controller_z")
-                .filter(|v| !v.is_null())
-                .ok_or_else(|| {
-                    ctx.at(
-                        &["sampling".to_string(), "discretization".to_string()],
-                        "`direct` judges the design's own C(z): the file needs \
-                         `controller_z: {num, den, rate_hz, delay_samples}`",
-                    )
-                })?;
-            Some(sampling::controller_z(ctx, v, path, &s)?)
-        }
-        _ => None,
-    };
     let design = DesignFile {
         sampling,
-        controller_z,
         electronics,
         name,
         gyro,
@@ -362,6 +356,50 @@ fn design_of_root(file: &str, ctx: &Ctx, root: &Value) -> Result<DesignFile, Inp
     Ok(design)
 }
 
+/// The controller of a design file sampled with `direct` at `s`: C(z) as `controller_z:`
+/// writes it (an output key of mapped designs, read here: C(z) is the design). The file's
+/// `controller:`, where given, must say `structure: discrete` (what a direct synthesis
+/// writes), and `loop:` is refused: no K, T1, T2 stands beside C(z).
+fn direct_controller(
+    ctx: &Ctx,
+    root: &Value,
+    top: &Table,
+    s: &crate::spec::sampling::Sampling,
+) -> Result<crate::model::Controller, InputError> {
+    let discrete = crate::model::Structure::Discrete.name();
+    let not_beside = |field: &str| {
+        ctx.at(
+            &[field.to_string()],
+            format!(
+                "with discretization direct the design's controller is C(z) itself \
+                 (`controller_z:`): `{field}` gives no loop beside it (omit it, or give \
+                 `controller: {{structure: {discrete}}}`)"
+            ),
+        )
+    };
+    if top.get("loop").is_some_and(|v| !v.is_null()) {
+        return Err(not_beside("loop"));
+    }
+    if let Some(v) = top.get("controller").filter(|v| !v.is_null()) {
+        let structure = v.get("structure").and_then(Value::as_str);
+        if structure != Some(discrete) {
+            return Err(not_beside("controller"));
+        }
+    }
+    let v = root
+        .get("controller_z")
+        .filter(|v| !v.is_null())
+        .ok_or_else(|| {
+            ctx.at(
+                &["sampling".to_string(), "discretization".to_string()],
+                "`direct` judges the design's own C(z): the file needs \
+                 `controller_z: {num, den, rate_hz, delay_samples}`",
+            )
+        })?;
+    let cz = sampling::controller_z(ctx, v, vec!["controller_z".to_string()], s)?;
+    Ok(crate::model::Controller::Discrete(cz))
+}
+
 /// Read and parse a spec file. A missing file, a directory or an unreadable file is an
 /// `InputError` with `field` None.
 pub fn read_spec(path: &Path) -> Result<Spec, InputError> {
@@ -372,7 +410,8 @@ pub fn read_spec(path: &Path) -> Result<Spec, InputError> {
 /// Read a spec to synthesize ([`read_spec`]). A spec with `sampling:` is synthesized on
 /// its sampled loop; it is refused, naming the field and its line, when it asks for what
 /// the sampled synthesis does not do yet ([`crate::verify::sampled::not_synthesized`]), for
-/// a tolerance box (judged on the analog loop), or when its fixed loop has no map to z.
+/// a tolerance box (judged on the analog loop), for `min_gain` with `direct` (C(z) has no
+/// K), or when its fixed loop has no map to z.
 pub fn read_spec_to_synthesize(path: &Path) -> Result<Spec, InputError> {
     let text = read_text(path)?;
     let file = path.display().to_string();
@@ -395,6 +434,16 @@ pub fn read_spec_to_synthesize(path: &Path) -> Result<Spec, InputError> {
             "tolerances",
             "a tolerance box is not yet searched on a sampled loop (remove `tolerances:` \
              or `sampling:`)"
+                .to_string(),
+        );
+    }
+    if s.discretization == crate::spec::sampling::Discretization::Direct
+        && matches!(spec.objective, crate::spec::Objective::MinGain)
+    {
+        return refuse(
+            "objective",
+            "`min_gain` minimizes the loop gain K, and C(z) searched with discretization \
+             direct has none (use a map, or another objective)"
                 .to_string(),
         );
     }

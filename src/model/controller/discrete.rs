@@ -1,6 +1,6 @@
 //! A controller's difference equation at a sample rate: Q(s) mapped to z.
 
-use super::Controller;
+use super::{Controller, ControllerZ};
 use crate::model::lti::c2d::{self, Discretization};
 use crate::model::lti::{LtiError, TransferFunction};
 
@@ -12,6 +12,9 @@ impl Controller {
         method: Discretization,
         sample_period_s: f64,
     ) -> Result<c2d::ShiftedZpk, LtiError> {
+        if let Controller::Discrete(cz) = self {
+            return own(cz, method, sample_period_s).map(|cz| cz.shifted.clone());
+        }
         let tf = self.discrete(method, sample_period_s)?;
         let z = self.zpk();
         Ok(c2d::shifted_zpk(
@@ -27,12 +30,17 @@ impl Controller {
     /// Q mapped to z with sample period `sample_period_s` (N/D with D monic, descending
     /// powers of z; no delay): Tustin and prewarped Tustin from num/den, the zero-order
     /// hold from the realization and the exact poles, matched from the zero-pole-gain form;
-    /// `direct` is refused (no map: [`super::ControllerZ`] is given).
+    /// `direct` maps nothing: [`Controller::Discrete`] gives its own C(z) with `direct` at
+    /// its period (and refuses every map and every other period), any other controller is
+    /// refused.
     pub fn discrete(
         &self,
         method: Discretization,
         sample_period_s: f64,
     ) -> Result<TransferFunction, LtiError> {
+        if let Controller::Discrete(cz) = self {
+            return own(cz, method, sample_period_s).map(|cz| cz.tf.clone());
+        }
         match method {
             Discretization::Tustin | Discretization::TustinPrewarp { .. } => {
                 let (n, d) = self.num_den();
@@ -49,4 +57,26 @@ impl Controller {
             Discretization::Direct => Err(LtiError::NoMap),
         }
     }
+}
+
+/// C(z) itself at `sample_period_s` with `direct` (to 1e-12 relative of the period: a rate
+/// written to a file and read back); any map or other period refused.
+fn own(
+    cz: &ControllerZ,
+    method: Discretization,
+    sample_period_s: f64,
+) -> Result<&ControllerZ, LtiError> {
+    if method != Discretization::Direct {
+        return Err(LtiError::NotMapped {
+            method: method.name(),
+        });
+    }
+    let ts = cz.sample_period_s();
+    if (sample_period_s / ts - 1.0).abs() > 1e-12 {
+        return Err(LtiError::OtherRate {
+            rate_hz: 1.0 / sample_period_s,
+            its_rate_hz: 1.0 / ts,
+        });
+    }
+    Ok(cz)
 }

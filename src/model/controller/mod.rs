@@ -13,6 +13,7 @@ pub use fixed::FixedLoop;
 pub use pi_double_lag::LoopParams;
 pub use pi_lead_lag::PiLeadLag;
 
+use super::lti::c2d::poly_of_roots;
 use super::lti::{LtiError, StateSpace, TransferFunction};
 use crate::util::poly::Poly;
 use num_complex::Complex64;
@@ -27,6 +28,9 @@ pub enum Structure {
     PiLeadLag,
     /// K · num(s)/den(s) as given (a vendor's loop).
     Fixed,
+    /// C(z) itself at its sample rate, searched with `discretization: direct`: a design's
+    /// controller, never a spec's (not in [`Structure::ALL`]).
+    Discrete,
 }
 
 /// One parameter of a structure.
@@ -65,6 +69,7 @@ const T2: Param = Param {
 };
 
 impl Structure {
+    /// The structures a spec names and searches.
     pub const ALL: [Structure; 3] = [
         Structure::PiDoubleLag,
         Structure::PiLeadLag,
@@ -77,6 +82,7 @@ impl Structure {
             Structure::PiDoubleLag => "pi_double_lag",
             Structure::PiLeadLag => "pi_lead_lag",
             Structure::Fixed => "fixed",
+            Structure::Discrete => "discrete",
         }
     }
 
@@ -114,6 +120,8 @@ impl Structure {
                 default_search: [0.1, 10.0],
                 per_catalog_gain: false,
             }],
+            // Its coefficients are C(z)'s (`controller_z`), not named parameters.
+            Structure::Discrete => &[],
         }
     }
 
@@ -123,6 +131,7 @@ impl Structure {
             Structure::PiDoubleLag => "K (T1 s + 1)/(T1 s (T2 s + 1)^2)",
             Structure::PiLeadLag => "K (T1 s + 1)(T3 s + 1)/(T1 s (T4 s + 1)(T2 s + 1))",
             Structure::Fixed => "K · num(s)/den(s)",
+            Structure::Discrete => "C(z) = num(z)/den(z), at its sample rate",
         }
     }
 }
@@ -133,6 +142,13 @@ pub enum Controller {
     PiDoubleLag(LoopParams),
     PiLeadLag(PiLeadLag),
     Fixed(FixedLoop),
+    /// C(z) itself at its sample rate (a `direct` design): the sampled loop is built from
+    /// it ([`Controller::discrete`] with `direct` at its rate gives it, any other map or
+    /// rate is refused). It has no named parameters. Its s-domain forms ([`Controller::q`],
+    /// `num_den`, `zpk`, `state_space`) are those of the continuous controller whose
+    /// Tustin map is C(z) ([`ControllerZ::continuous_zpk`]), what an analog-loop figure
+    /// of it means.
+    Discrete(ControllerZ),
 }
 
 impl From<LoopParams> for Controller {
@@ -147,6 +163,7 @@ impl Controller {
             Controller::PiDoubleLag(_) => Structure::PiDoubleLag,
             Controller::PiLeadLag(_) => Structure::PiLeadLag,
             Controller::Fixed(_) => Structure::Fixed,
+            Controller::Discrete(_) => Structure::Discrete,
         }
     }
 
@@ -156,11 +173,12 @@ impl Controller {
             Controller::PiDoubleLag(p) => vec![p.k, p.t1, p.t2],
             Controller::PiLeadLag(p) => vec![p.k, p.t1, p.t2, p.t3, p.t4],
             Controller::Fixed(f) => vec![f.k],
+            Controller::Discrete(_) => Vec::new(),
         }
     }
 
     /// The same structure with the parameter values `values` (in the order of
-    /// [`Structure::params`]; missing ones keep their value).
+    /// [`Structure::params`]; missing ones keep their value). C(z) has none: unchanged.
     pub fn with_params(&self, values: &[f64]) -> Self {
         let mut v = self.params();
         for (slot, x) in v.iter_mut().zip(values) {
@@ -183,6 +201,7 @@ impl Controller {
                 k: v[0],
                 ..f.clone()
             }),
+            Controller::Discrete(_) => self.clone(),
         }
     }
 
@@ -221,23 +240,41 @@ impl Controller {
             .collect()
     }
 
-    /// The gain parameter K (the loop gain, or the factor on a fixed loop).
+    /// The gain parameter K (the loop gain, or the factor on a fixed loop; of C(z), its
+    /// integrator's gain, [`ControllerZ::gain`], K/T1 of a mapped PI loop).
     pub fn gain(&self) -> f64 {
-        self.params()[0]
+        match self {
+            Controller::Discrete(cz) => cz.gain(),
+            _ => self.params()[0],
+        }
     }
 
-    /// The same controller with its gain parameter set to `k` (every structure's first).
+    /// The same controller with its gain parameter set to `k` (every structure's first; C(z)
+    /// scaled).
     pub fn with_gain(&self, k: f64) -> Self {
-        self.with_params(&[k])
+        match self {
+            Controller::Discrete(cz) => Controller::Discrete(cz.with_gain(k)),
+            _ => self.with_params(&[k]),
+        }
     }
 
     /// The loop gain K = K_as·K_amp·K_tq where the structure has one (a fixed loop's K is
-    /// a factor on a gain the file does not separate).
+    /// a factor on a gain the file does not separate; C(z) itself has no K: its mid-band
+    /// gain is no single coefficient).
     pub fn loop_gain(&self) -> Option<f64> {
         match self {
             Controller::PiDoubleLag(p) => Some(p.k),
             Controller::PiLeadLag(p) => Some(p.k),
             Controller::Fixed(_) => None,
+            Controller::Discrete(_) => None,
+        }
+    }
+
+    /// C(z) itself, where the controller is one ([`Controller::Discrete`]).
+    pub fn as_discrete(&self) -> Option<&ControllerZ> {
+        match self {
+            Controller::Discrete(cz) => Some(cz),
+            _ => None,
         }
     }
 
@@ -255,6 +292,7 @@ impl Controller {
             Controller::PiDoubleLag(p) => p.q(s),
             Controller::PiLeadLag(p) => p.q(s),
             Controller::Fixed(f) => f.q(s),
+            Controller::Discrete(_) => self.zpk().eval(s),
         }
     }
 
@@ -264,6 +302,11 @@ impl Controller {
             Controller::PiDoubleLag(p) => p.num_den(),
             Controller::PiLeadLag(p) => p.num_den(),
             Controller::Fixed(f) => f.num_den(),
+            Controller::Discrete(cz) => {
+                let z = cz.continuous_zpk();
+                let n = poly_of_roots(z.zeros.iter().copied()).scale(z.gain);
+                (n, poly_of_roots(z.poles.iter().copied()))
+            }
         }
     }
 
@@ -274,7 +317,8 @@ impl Controller {
     }
 
     /// Q in zero-pole-gain form: from the time constants where the structure has them,
-    /// else from the roots of num and den.
+    /// C(z)'s from its roots ([`ControllerZ::continuous_zpk`]), else from the roots of num
+    /// and den.
     pub fn zpk(&self) -> Zpk {
         let real = |t: f64| Complex64::new(-1.0 / t, 0.0);
         let origin = Complex64::new(0.0, 0.0);
@@ -312,6 +356,7 @@ impl Controller {
                     rounding: 1e-6,
                 }
             }
+            Controller::Discrete(cz) => cz.continuous_zpk(),
         }
     }
 
@@ -322,7 +367,9 @@ impl Controller {
     pub fn state_space(&self) -> Result<StateSpace, LtiError> {
         let z = self.zpk();
         match self {
-            Controller::Fixed(_) => StateSpace::from_tf(&self.transfer_function()),
+            Controller::Fixed(_) | Controller::Discrete(_) => {
+                StateSpace::from_tf(&self.transfer_function())
+            }
             _ => match StateSpace::from_zpk(z.gain, &z.zeros, &z.poles) {
                 Some(ss) => Ok(ss),
                 None => StateSpace::from_tf(&self.transfer_function()),
@@ -358,6 +405,13 @@ pub struct Zpk {
 }
 
 impl Zpk {
+    /// The value at s.
+    pub fn eval(&self, s: Complex64) -> Complex64 {
+        let num: Complex64 = self.zeros.iter().map(|z| s - z).product();
+        let den: Complex64 = self.poles.iter().map(|p| s - p).product();
+        self.gain * num / den
+    }
+
     /// An upper bound of |Q(jω)| over ω in [a, b] (0 ≤ a ≤ b, rad/s): each |jω − z| is
     /// convex in ω, so at most its larger end value; each |jω − p| is at least the distance
     /// of p to the segment j[a, b]. ∞ where a pole lies on the segment.

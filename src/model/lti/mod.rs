@@ -52,6 +52,11 @@ pub enum LtiError {
     },
     /// `direct` maps no continuous system: its C(z) is given (a design's `controller_z`).
     NoMap,
+    /// A controller that is C(z) itself (searched with `direct`) asked for the map
+    /// `method`: it is judged only as it is, with `direct`.
+    NotMapped { method: &'static str },
+    /// A controller that is C(z) at `its_rate_hz` asked for its C(z) at another rate.
+    OtherRate { rate_hz: f64, its_rate_hz: f64 },
 }
 
 impl std::fmt::Display for LtiError {
@@ -77,6 +82,15 @@ impl std::fmt::Display for LtiError {
                 f,
                 "the discretization `direct` maps no continuous system: C(z) must be given \
                  (`controller_z:`)"
+            ),
+            LtiError::NotMapped { method } => write!(
+                f,
+                "the controller is C(z) itself (searched with discretization direct): it maps \
+                 by no `{method}`, and is judged with `direct` only"
+            ),
+            LtiError::OtherRate { rate_hz, its_rate_hz } => write!(
+                f,
+                "the controller is C(z) at {its_rate_hz} Hz, and the loop asks for {rate_hz} Hz"
             ),
         }
     }

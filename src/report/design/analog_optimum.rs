@@ -14,30 +14,12 @@ pub(crate) fn analog_optimum_blocks(x: &Ctx) -> Vec<Block> {
     let (Some(rec), Some(s)) = (&x.rec.analog_optimum, x.design.sampling) else {
         return Vec::new();
     };
-    let values: Vec<f64> = x
-        .design
-        .controller
-        .named_params()
-        .iter()
-        .map(|(p, v)| {
-            rec.controller
-                .params
-                .get(p.name)
-                .and_then(|x| x.as_f64())
-                .unwrap_or(*v)
-        })
-        .collect();
-    let analog_c = x.design.controller.with_params(&values);
+    let Some(analog_c) = analog_controller(&x.design.controller, &rec.controller) else {
+        return Vec::new();
+    };
     let req = &x.v.req;
     let analog = verified(&x.design.gyro, analog_c.clone(), None, req);
-    let at_rate = verified_sampled(
-        &x.design.gyro,
-        analog_c.clone(),
-        None,
-        None,
-        req,
-        s.mapped(),
-    );
+    let at_rate = verified_sampled(&x.design.gyro, analog_c.clone(), None, req, s.mapped());
     let mut b = vec![
         Block::Heading(2, "The analog optimum beside the sampled design".into()),
         Block::Para(format!(
@@ -98,6 +80,45 @@ pub(crate) fn analog_optimum_blocks(x: &Ctx) -> Vec<Block> {
     b
 }
 
+/// The analog optimum of the record `rec`: its structure's parameters as written, those it
+/// omits the design's (the design is in its structure, or is C(z) itself searched from it);
+/// None for a structure a record cannot rebuild that way (a fixed loop beside C(z)).
+fn analog_controller(
+    design: &crate::model::Controller,
+    rec: &crate::format::controller::ControllerRecord,
+) -> Option<crate::model::Controller> {
+    use crate::model::controller::{LoopParams, PiLeadLag};
+    use crate::model::{Controller, Structure};
+    let structure = Structure::from_name(&rec.structure)?;
+    let template = match structure {
+        _ if design.structure() == structure => design.clone(),
+        Structure::PiDoubleLag => Controller::PiDoubleLag(LoopParams {
+            k: 1.0,
+            t1: 1.0,
+            t2: 1.0,
+        }),
+        Structure::PiLeadLag => Controller::PiLeadLag(PiLeadLag {
+            k: 1.0,
+            t1: 1.0,
+            t2: 1.0,
+            t3: 0.0,
+            t4: 1.0,
+        }),
+        Structure::Fixed | Structure::Discrete => return None,
+    };
+    let values: Vec<f64> = template
+        .named_params()
+        .iter()
+        .map(|(p, v)| {
+            rec.params
+                .get(p.name)
+                .and_then(|x| x.as_f64())
+                .unwrap_or(*v)
+        })
+        .collect();
+    Some(template.with_params(&values))
+}
+
 /// The rows of the comparison: the parameters, then every requirement of the design's
 /// checks, then the verdicts: the sampled design, the analog optimum on the analog loop
 /// (`analog_chk`) and at the rate (`at_rate_chk`, None when it has no sampled loop).
@@ -107,20 +128,20 @@ fn comparison_rows(
     analog_chk: &[Check],
     at_rate_chk: Option<&[Check]>,
 ) -> Vec<Vec<String>> {
-    let mut rows: Vec<Vec<String>> = x
-        .design
-        .controller
+    let design = x.design.controller.named_params();
+    let mut rows: Vec<Vec<String>> = analog_c
         .named_params()
         .iter()
-        .zip(analog_c.named_params())
-        .map(|((p, v), (_, a))| {
+        .map(|(p, a)| {
+            let v = design.iter().find(|(q, _)| q.name == p.name);
             vec![
                 format!("`{}`", p.name),
                 p.unit.to_string(),
                 String::new(),
-                sig(*v, 5),
-                sig(a, 5),
-                sig(a, 5),
+                // C(z) itself has no parameters: its coefficients are given above.
+                v.map_or_else(|| "-".into(), |(_, v)| sig(*v, 5)),
+                sig(*a, 5),
+                sig(*a, 5),
             ]
         })
         .collect();

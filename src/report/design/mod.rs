@@ -217,10 +217,7 @@ pub fn design_report_doc(
         Some(s) => {
             let comp = design.compensator.as_ref();
             let (sv, cat) = rayon::join(
-                || {
-                    let cz = design.controller_z_at(&s).ok().flatten();
-                    verified_sampled(&design.gyro, design.controller.clone(), cz, comp, &req, s)
-                },
+                || verified_sampled(&design.gyro, design.controller.clone(), comp, &req, s),
                 || catalog_of_sampled(design, s),
             );
             let sv = sv.map_err(ReportError::Sampled)?;

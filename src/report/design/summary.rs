@@ -53,11 +53,20 @@ pub(crate) fn loop_section(x: &Ctx) -> Vec<Block> {
     let mut b: Vec<Block> = Vec::new();
     b.push(Block::Heading(2, "Loop".into()));
     let c = &design.controller;
-    b.push(Block::Para(format!(
-        "Torquer feedback of each channel Q(s) = {} (`{}`), K = K_as·K_amp·K_tq.",
-        c.structure().formula(),
-        c.structure().name()
-    )));
+    b.push(Block::Para(match c {
+        crate::model::Controller::Discrete(_) => format!(
+            "Torquer feedback of each channel: C(z) itself (`{}`, searched with \
+             discretization direct), {}; it has no K, T1, T2 (the catalog loop's are of its \
+             analog form, carried to the rate by Tustin).",
+            c.structure().name(),
+            crate::report::controller_params_text(c, g)
+        ),
+        _ => format!(
+            "Torquer feedback of each channel Q(s) = {} (`{}`), K = K_as·K_amp·K_tq.",
+            c.structure().formula(),
+            c.structure().name()
+        ),
+    }));
     let amp = |k: f64| g.implied_amplifier_gain(k);
     let mut head = vec!["parameter".to_string(), "this design".to_string()];
     if cat.is_some() {

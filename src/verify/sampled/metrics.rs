@@ -8,7 +8,6 @@ use super::outputs::compensated_channels;
 use super::poles::{closed_loop, s_poles, z_poles, ZPole};
 use super::sampled_loop::SampledLoop;
 use super::step::{main_step, step_metrics};
-use crate::model::controller::ControllerZ;
 use crate::model::lti::LtiError;
 use crate::model::{Compensator, RateSensor};
 use crate::spec::sampling::Sampling;
@@ -69,22 +68,7 @@ pub fn verify_sampled_with(
     compensator: Option<&Compensator>,
     cross_at_hz: &[f64],
 ) -> Result<SampledMetrics, LtiError> {
-    verify_sampled_controller(rs, sampling, None, compensator, cross_at_hz)
-}
-
-/// [`verify_sampled_with`] with the controller `controller_z` itself where given (a
-/// direct design's C(z)), else `rs`'s controller mapped by the discretization.
-pub fn verify_sampled_controller(
-    rs: &RateSensor,
-    sampling: Sampling,
-    controller_z: Option<&ControllerZ>,
-    compensator: Option<&Compensator>,
-    cross_at_hz: &[f64],
-) -> Result<SampledMetrics, LtiError> {
-    let l = match controller_z {
-        Some(cz) => SampledLoop::with_controller(rs, sampling, cz.clone()),
-        None => SampledLoop::new(rs, sampling)?,
-    };
+    let l = SampledLoop::new(rs, sampling)?;
     let sc = compensator
         .map(|c| SampledCompensator::new(c, sampling.discretization, l.sample_period_s()))
         .transpose()?;

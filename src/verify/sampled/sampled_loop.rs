@@ -28,29 +28,20 @@ pub struct SampledLoop {
 }
 
 impl SampledLoop {
-    /// The loop with `rs`'s controller mapped to z by `sampling.discretization`.
+    /// The loop with `rs`'s controller mapped to z by `sampling.discretization`, or with
+    /// its own C(z) where it is one ([`crate::model::Controller::Discrete`], `direct` at
+    /// its rate; refused otherwise): the one place the loop's C(z) comes from.
     pub fn new(rs: &RateSensor, sampling: Sampling) -> Result<Self, LtiError> {
-        let cz = ControllerZ::mapped(
-            &rs.controller,
-            sampling.discretization,
-            sampling.sample_period_s(),
-        )?;
-        Ok(Self::with_controller(rs, sampling, cz))
-    }
-
-    /// The loop with the controller `cz` itself (C(z) at `sampling`'s rate: a direct
-    /// design's, or a design file's `controller_z`); `rs` gives the gyro and the
-    /// continuous structure the frequency grid starts from.
-    pub fn with_controller(rs: &RateSensor, sampling: Sampling, cz: ControllerZ) -> Self {
         let ts = sampling.sample_period_s();
-        Self {
+        let cz = ControllerZ::mapped(&rs.controller, sampling.discretization, ts)?;
+        Ok(Self {
             plant_z: ZohPlant::new(&rs.gyro, ts),
             controller_shifted: cz.shifted,
             plant: sampled_plant(&rs.gyro, ts),
             controller: cz.tf,
             rs: rs.clone(),
             sampling,
-        }
+        })
     }
 
     pub fn sample_period_s(&self) -> f64 {
