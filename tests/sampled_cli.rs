@@ -84,7 +84,7 @@ fn bad_options_name_the_option() {
         ),
         (
             &["--rate-hz", "4000", "--discretization", "direct"][..],
-            "no `controller_z` at 4000 Hz",
+            "`direct` maps no continuous controller",
         ),
         (
             &["--rate-hz", "4000", "--discretization", "foo"][..],

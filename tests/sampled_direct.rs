@@ -361,6 +361,12 @@ fn refusals_name_file_line_and_field() {
         "{}",
         stderr(&o)
     );
+    // The scripts rebuild a continuous loop, which C(z) itself is not; C is its own.
+    let o = run(&["export", s(&f), "--to", "python-control"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("`--to c` writes"), "{}", stderr(&o));
+    let o = run(&["export", s(&f), "--to", "c"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     // A direct design names no loop beside C(z).
     let mut with_loop: Value = serde_yaml::from_str(&text).unwrap();
     with_loop["loop"] = json!({"K": 0.4, "T1": 0.046, "T2": 2.6e-4});

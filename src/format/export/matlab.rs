@@ -159,9 +159,8 @@ pub fn script(m: &Model, sampled: Option<&SampledExport>) -> String {
     }
     let _ = writeln!(
         s,
-        "\n% Q(s) = {} ({}), N*m/rad",
-        m.rs.controller.structure().formula(),
-        m.rs.controller.structure().name()
+        "\n% Q(s) = {}, N*m/rad",
+        super::q_formula(&m.rs.controller)
     );
     let _ = writeln!(s, "Q_NUM = {};\nQ_DEN = {};", row(&m.q_num), row(&m.q_den));
     let _ = writeln!(s, "Q = tf(Q_NUM, Q_DEN);");

@@ -102,8 +102,12 @@ pub fn model(design: &DesignFile) -> Model {
 /// The export of a design for a target, as text (a script or JSON, ending in a newline).
 /// With `sampling:` the scripts rebuild the sampled loop too, and refuse what the sampled
 /// verifier refuses ([`sampled::sampled_export`]); the JSON state space is the analog
-/// loop's in either case.
+/// loop's in either case. C(z) itself (`direct`) is refused: there is no continuous loop to
+/// rebuild (`--to c` exports it).
 pub fn export(design: &DesignFile, target: Target) -> Result<String, ExportError> {
+    if design.controller.as_discrete().is_some() {
+        return Err(ExportError::DiscreteController);
+    }
     let m = model(design);
     Ok(match target {
         Target::PythonControl => {
@@ -183,6 +187,17 @@ pub(crate) fn params(m: &Model) -> Vec<(String, f64, String)> {
         ));
     }
     v
+}
+
+/// What an exported Q(s) is: the structure's formula and name; of C(z) itself its Tustin
+/// equivalent (`Controller::Discrete`), the design being the C(z) exported beside it.
+fn q_formula(c: &crate::model::Controller) -> String {
+    match c {
+        crate::model::Controller::Discrete(_) => "the Tustin equivalent of C(z) (discrete: the \
+             design is C(z) itself, CONTROLLER_Z_NUM/DEN)"
+            .to_string(),
+        _ => format!("{} ({})", c.structure().formula(), c.structure().name()),
+    }
 }
 
 #[cfg(test)]

@@ -59,9 +59,8 @@ fn data(m: &Model) -> String {
     let _ = writeln!(s, "GYRO = {}", python_str(&m.rs.gyro.name));
     let _ = writeln!(
         s,
-        "\n# Q(s) = {} ({}), N*m/rad",
-        m.rs.controller.structure().formula(),
-        m.rs.controller.structure().name()
+        "\n# Q(s) = {}, N*m/rad",
+        super::q_formula(&m.rs.controller)
     );
     let _ = writeln!(s, "Q_NUM = {}\nQ_DEN = {}", list(&m.q_num), list(&m.q_den));
     let _ = writeln!(

@@ -30,6 +30,10 @@ pub enum ExportError {
     },
     /// The controller has no map to z at the design's sampling (the reason).
     Discretization(String),
+    /// The controller is C(z) itself (`direct`): the scripts rebuild the loop from a
+    /// continuous Q(s), and its Tustin equivalent is no design (a zero of C(z) near
+    /// z = −1 puts one of it near s = ∞, beyond what their analog figures resolve).
+    DiscreteController,
 }
 
 impl ExportError {
@@ -38,6 +42,7 @@ impl ExportError {
         match self {
             Self::NotSampled { field, .. } => field,
             Self::Discretization(_) => "sampling",
+            Self::DiscreteController => "controller",
         }
     }
 }
@@ -52,6 +57,12 @@ impl std::fmt::Display for ExportError {
                  analog loop; `dtg-synth verify` judges the sampled loop with it)"
             ),
             Self::Discretization(m) => write!(f, "the sampled loop cannot be built: {m}"),
+            Self::DiscreteController => write!(
+                f,
+                "the controller is C(z) itself (discretization direct), and the scripts \
+                 rebuild the loop from a continuous Q(s): `--to c` writes its difference \
+                 equation, `dtg-synth verify --json` its figures"
+            ),
         }
     }
 }

@@ -377,15 +377,6 @@ fn direct_controller(
             ),
         )
     };
-    if top.get("loop").is_some_and(|v| !v.is_null()) {
-        return Err(not_beside("loop"));
-    }
-    if let Some(v) = top.get("controller").filter(|v| !v.is_null()) {
-        let structure = v.get("structure").and_then(Value::as_str);
-        if structure != Some(discrete) {
-            return Err(not_beside("controller"));
-        }
-    }
     let v = root
         .get("controller_z")
         .filter(|v| !v.is_null())
@@ -397,6 +388,15 @@ fn direct_controller(
             )
         })?;
     let cz = sampling::controller_z(ctx, v, vec!["controller_z".to_string()], s)?;
+    if top.get("loop").is_some_and(|v| !v.is_null()) {
+        return Err(not_beside("loop"));
+    }
+    if let Some(v) = top.get("controller").filter(|v| !v.is_null()) {
+        let structure = v.get("structure").and_then(Value::as_str);
+        if structure != Some(discrete) {
+            return Err(not_beside("controller"));
+        }
+    }
     Ok(crate::model::Controller::Discrete(cz))
 }
 

@@ -85,7 +85,8 @@ impl ControllerZ {
 
     /// The continuous controller whose Tustin map at C(z)'s period is C(z): s = c (z − 1)/
     /// (z + 1), c = 2/Ts, inverted, each root r to s = c (r − 1)/(r + 1) (a root at z = −1
-    /// to s = ∞), and a zero at s = c for each pole C(z) has above its zeros. This is what
+    /// to s = ∞; the integrator's pole to s = 0), and a zero at s = c for each pole C(z) has
+    /// above its zeros. This is what
     /// the s-domain forms of a [`Controller::Discrete`] are: on s = jω below Nyquist it is
     /// C(z) at the frequency Tustin warps ω to, 2/Ts·atan(ωTs/2).
     pub fn continuous_zpk(&self) -> Zpk {
@@ -100,7 +101,18 @@ impl ControllerZ {
             }
         };
         let z: Vec<_> = self.shifted.zeros_minus_one.iter().map(factor).collect();
-        let p: Vec<_> = self.shifted.poles_minus_one.iter().map(factor).collect();
+        // The integrator's pole (within rounding of z = 1, as `integrator_gain` counts it)
+        // at s = 0 exactly.
+        let origin = Complex64::new(0.0, 0.0);
+        let p: Vec<_> = self
+            .shifted
+            .poles_minus_one
+            .iter()
+            .map(|d| match d.norm() <= INTEGRATOR_TOLERANCE {
+                true => factor(&origin),
+                false => factor(d),
+            })
+            .collect();
         let excess = p.len().saturating_sub(z.len());
         let k: Complex64 = z.iter().map(|f| f.0).product::<Complex64>()
             / p.iter().map(|f| f.0).product::<Complex64>();

@@ -80,8 +80,8 @@ impl std::fmt::Display for LtiError {
             ),
             LtiError::NoMap => write!(
                 f,
-                "the discretization `direct` maps no continuous system: C(z) must be given \
-                 (`controller_z:`)"
+                "the discretization `direct` maps no continuous controller: it judges a \
+                 design's own C(z) (the `controller_z:` of a design synthesized with direct)"
             ),
             LtiError::NotMapped { method } => write!(
                 f,
