@@ -19,8 +19,9 @@
 //! factor in [`TIGHTNESS`] (a lower bound times it, an upper bound over it), so that most
 //! specs are feasible and some are not. Search bounds: `SearchBounds::default_for`.
 //!
-//! Size: `DTG_OPTIMUM_FAMILY_SPECS` specs (default [`CI_SPECS`]; the full run is 60). The
-//! specs run in parallel threads; `--nocapture` prints a row per spec and the counts.
+//! Size: `DTG_OPTIMUM_FAMILY_SPECS` specs (default [`CI_SPECS`]; the full run is 60), or
+//! only the indices `DTG_OPTIMUM_FAMILY_ONLY` lists (comma-separated: `4,55`). The specs run
+//! in parallel threads; `--nocapture` prints a row per spec and the counts.
 
 mod common;
 
@@ -56,19 +57,10 @@ const REFERENCE: [Dense; 2] = [
 ];
 /// The (spec, property) failures still open, by spec index (of the full 60-spec run): the
 /// test fails on any other, and on one of these that passes (so that the list stays the
-/// true state). (d) of 04, 11 and 53 and (a) of 55 and 57 are basins the scan misses; (b)
-/// of 23, 35 and 40 a looser limit whose search lands in another basin.
-const KNOWN: [(usize, char); 9] = [
-    (4, 'd'),
-    (11, 'd'),
-    (23, 'b'),
-    (35, 'b'),
-    (40, 'b'),
-    (53, 'd'),
-    (55, 'a'),
-    (55, 'd'),
-    (57, 'a'),
-];
+/// true state). (d) of 04 and 53 are basins the scans miss (04's optimum at T1 0.14 s lies
+/// between two scan points that both fail its 0.1 % settling); (b) of 11 a looser
+/// sensitivity peak whose search lands in another basin.
+const KNOWN: [(usize, char); 3] = [(4, 'd'), (11, 'b'), (53, 'd')];
 /// (a): largest relative change of the objective in the shrunk box.
 const TOL_A: f64 = 1e-3;
 /// (b): largest relative worsening of the objective when a limit is loosened.
@@ -471,8 +463,15 @@ fn optimum_is_a_property_of_the_spec() {
         .map_or(CI_SPECS, |v| {
             v.parse().expect("DTG_OPTIMUM_FAMILY_SPECS: a count")
         });
+    let only: Option<Vec<usize>> = std::env::var("DTG_OPTIMUM_FAMILY_ONLY").ok().map(|v| {
+        v.split(',')
+            .map(|i| i.trim().parse().expect("DTG_OPTIMUM_FAMILY_ONLY: indices"))
+            .collect()
+    });
+    let indices: Vec<usize> = only.clone().unwrap_or_else(|| (0..n).collect());
+    let n = indices.len();
     let t0 = Instant::now();
-    let cases: Vec<Case> = (0..n).map(case).collect();
+    let cases: Vec<Case> = indices.iter().map(|&i| case(i)).collect();
     let rows = run_all(&cases);
     print_table(&rows);
     let counts: [usize; 4] =
@@ -486,8 +485,8 @@ fn optimum_is_a_property_of_the_spec() {
     eprintln!("counts (a) (b) (c) (d): {counts:?} of {n} specs");
     let failed: Vec<(usize, char)> = rows
         .iter()
-        .enumerate()
-        .flat_map(|(i, r)| {
+        .zip(&indices)
+        .flat_map(|(r, &i)| {
             "abcd"
                 .chars()
                 .zip(&r.fails)
@@ -495,7 +494,11 @@ fn optimum_is_a_property_of_the_spec() {
                 .map(move |(p, _)| (i, p))
         })
         .collect();
-    let known: Vec<(usize, char)> = KNOWN.iter().copied().filter(|k| k.0 < n).collect();
+    let known: Vec<(usize, char)> = KNOWN
+        .iter()
+        .copied()
+        .filter(|k| indices.contains(&k.0))
+        .collect();
     let new: Vec<_> = failed.iter().filter(|f| !known.contains(f)).collect();
     let fixed: Vec<_> = known.iter().filter(|k| !failed.contains(k)).collect();
     assert!(

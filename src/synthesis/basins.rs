@@ -209,15 +209,20 @@ pub(super) fn search(
     if zoom && factor > 1.0 {
         // Only around a point that is feasible or nearly so: a spec far from feasible in
         // the whole box is not searched again in a corner of it.
-        let near = |p: &Point| {
+        let near = |ev: &mut Evaluator, p: &Point| {
             let (_, _, g) = ev.merit(p.u, p.lt2.exp());
             let violation: f64 = g.iter().map(|(_, v)| (-v).max(0.0)).sum();
             violation <= bs.near_feasible_violation
         };
-        if let Some(best) = solved.first().copied().filter(near) {
-            let z = zoomed(&full, &best, factor);
+        let mut f = factor;
+        for _ in 0..bs.zoom_levels {
+            let Some(best) = solved.first().copied().filter(|p| near(ev, p)) else {
+                break;
+            };
+            let z = zoomed(&full, &best, f);
             solved.extend(solve_scan(ev, scan_ev, bx, rec, [&z, &reference], full[2]));
             solved.sort_by(|a, b| a.merit.total_cmp(&b.merit));
+            f *= factor;
         }
     }
     solved

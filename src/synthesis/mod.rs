@@ -18,8 +18,12 @@
 //!   feasible or nearly so) is solved by the SLP at its T2, from the basin and from the far
 //!   end of its K run (both ends of a feasible K interval can be local minima), then by
 //!   Brent's method (argmin) in T2 around it; a second scan, three times narrower and
-//!   centred on the best point found, is solved the same way (`basins`).
-//! * **Verification.** The best few distinct points are verified by `verify::verify`
+//!   centred on the best point found, and a third, nine times narrower, are solved the
+//!   same way (`basins`).
+//! * **All three coordinates at once** (`slp3`). The best few distinct points go on by a
+//!   trust-region SLP in (ln kp, ln ki, ln T2) to their basins' optima: Brent's tolerance
+//!   in T2 would otherwise leave each where its route stopped.
+//! * **Verification.** The best few distinct points and their moved ones are verified by `verify::verify`
 //!   (exact crossings, roots of the characteristic polynomial), which shares none of this
 //!   module's grids, and the best verified design is kept. Where the verifier finds a
 //!   violation the grid missed, the grid is refined, the violated limit tightened by the
@@ -59,6 +63,7 @@ pub mod sensitivity;
 pub mod settings;
 mod shared;
 mod slp;
+mod slp3;
 mod step_fast;
 #[cfg(test)]
 mod tests;

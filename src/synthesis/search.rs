@@ -143,8 +143,18 @@ impl<'a> LoopSearch<'a> {
         } else {
             settings.basins.verified_candidates.max(1)
         };
-        // The verifier ranks the candidates; the best is then refined where the grid missed.
-        let best = distinct(&solved, n)
+        // The candidates, and each one moved on to its basin's optimum in all three
+        // coordinates (the verifier may still prefer the first: the grid's back-offs),
+        // are ranked by the verifier; the best is then refined where the grid missed.
+        let lt2 = b.ln_range("T2");
+        let mut candidates: Vec<Point> = distinct(&solved, n);
+        for p in candidates.clone().into_iter().filter(|_| judged_alone) {
+            let q = super::slp3::solve_full(&mut ev, p, &bx, lt2, &mut rec);
+            if q != p {
+                candidates.push(q);
+            }
+        }
+        let best = candidates
             .into_iter()
             .map(|p| {
                 let c = refine::controller_at(spec, shape, p.u, p.lt2).0;

@@ -137,10 +137,15 @@ pub struct BasinSettings {
     /// the full grid.
     pub scan_grid_factor: f64,
     /// A second scan, this many times narrower on each log axis, is centred on the best
-    /// point the first scan's basins led to, and its basins are solved too (3; 1: none).
+    /// point the first scan's basins led to, and its basins are solved too (3; 1: none);
+    /// `zoom_levels` such scans, each narrower again.
     /// The first scan's points move with the search bounds, so one scan alone ties the
     /// basin it finds to bounds that do not bind; the zoomed scan is placed by the optimum.
     pub zoom_factor: f64,
+    /// Zoomed scans, each `zoom_factor` times narrower than the one before and centred on
+    /// the best point so far (2: a third and a ninth of the box's log widths; the second
+    /// finds the thin feasible pockets between the first one's points).
+    pub zoom_levels: usize,
     /// The exact verifier judges this many of the best distinct solved points, and the
     /// best verified design is kept (3): the gridded merit alone can rank two basins
     /// within its back-offs the wrong way round.
@@ -176,6 +181,9 @@ pub struct RefinementSettings {
     pub believed_tolerance: f64,
     /// Bisections of the polish's step back onto the user's limits (`polish`) (10).
     pub polish_bisections: usize,
+    /// First trust radius of the final SLP in (ln kp, ln ki, ln T2) (`slp3`) (0.1: a
+    /// factor 1.1 on each; the point is already in its basin).
+    pub full_trust_radius: f64,
 }
 
 impl Default for GridSettings {
@@ -245,6 +253,7 @@ impl Default for BasinSettings {
             near_feasible_violation: 0.05,
             scan_grid_factor: 0.5,
             zoom_factor: 3.0,
+            zoom_levels: 2,
             verified_candidates: 3,
         }
     }
@@ -270,6 +279,7 @@ impl Default for RefinementSettings {
             tighten_floor: 1e-4,
             believed_tolerance: 1e-9,
             polish_bisections: 10,
+            full_trust_radius: 0.1,
         }
     }
 }

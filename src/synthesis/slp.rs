@@ -24,11 +24,12 @@ impl Box2 {
     }
 }
 
-/// The linear model at u: gradient of the objective, constraint values and gradients.
-struct Linearization {
-    grad_f: [f64; 2],
-    g: Vec<f64>,
-    grad_g: Vec<[f64; 2]>,
+/// The linear model at a point of N coordinates: gradient of the objective, constraint
+/// values and gradients.
+pub(super) struct Linearization<const N: usize = 2> {
+    pub(super) grad_f: [f64; N],
+    pub(super) g: Vec<f64>,
+    pub(super) grad_g: Vec<[f64; N]>,
 }
 
 /// One LP of the sequential-linear-programming step (exactly by `lp2`, or by Clarabel):
@@ -42,35 +43,45 @@ fn lp_step(
     s: &Settings,
     rec: &mut SearchRecord,
 ) -> Option<([f64; 2], f64)> {
-    let (grad_f, g, grad_g) = (lin.grad_f, &lin.g, &lin.grad_g);
     let mu = s.constraints.violation_weight;
-    let m = g.len();
+    let rows = step_rows(u, rho, bx);
     let d = if s.slp.exact_lp {
-        exact_step(lin, u, rho, bx, mu, rec)?
+        let lp = super::lp2::StepLp {
+            grad_f: lin.grad_f,
+            g: &lin.g,
+            grad_g: &lin.grad_g,
+            mu,
+            rows: &rows,
+        };
+        rec.convex_solves += 1;
+        lp.solve()?
     } else {
-        clarabel_step(lin, u, rho, bx, s, rec)?
+        elastic_lp(lin, &rows, mu, &s.slp.lp_limits, rec)?
     };
-    // Predicted merit decrease of the linear model.
-    let viol0: f64 = g.iter().map(|v| (-v).max(0.0)).sum();
-    let viol1: f64 = (0..m)
-        .map(|i| (-(g[i] + grad_g[i][0] * d[0] + grad_g[i][1] * d[1])).max(0.0))
-        .sum();
-    let pred = -(grad_f[0] * d[0] + grad_f[1] * d[1]) + mu * (viol0 - viol1);
-    Some((d, pred))
+    Some((d, predicted_decrease(lin, d, mu)))
 }
 
-/// The step's LP by vertex enumeration (`lp2`): the rows of the trust region and the box
-/// on d; None when they leave no point.
-fn exact_step(
-    lin: &Linearization,
-    u: [f64; 2],
-    rho: f64,
-    bx: &Box2,
+/// The merit decrease the linear model `lin` predicts for the step d (violation weight mu).
+pub(super) fn predicted_decrease<const N: usize>(
+    lin: &Linearization<N>,
+    d: [f64; N],
     mu: f64,
-    rec: &mut SearchRecord,
-) -> Option<[f64; 2]> {
+) -> f64 {
+    let dot = |a: &[f64; N]| a.iter().zip(&d).map(|(x, y)| x * y).sum::<f64>();
+    let viol0: f64 = lin.g.iter().map(|v| (-v).max(0.0)).sum();
+    let viol1: f64 = lin
+        .g
+        .iter()
+        .zip(&lin.grad_g)
+        .map(|(g, a)| (-(g + dot(a))).max(0.0))
+        .sum();
+    -dot(&lin.grad_f) + mu * (viol0 - viol1)
+}
+
+/// The rows n·d <= r of the step: the trust region |d_j| <= rho and the box on u + d.
+fn step_rows(u: [f64; 2], rho: f64, bx: &Box2) -> [([f64; 2], f64); 8] {
     let t1 = u[0] - u[1];
-    let rows = [
+    [
         ([1.0, 0.0], rho),
         ([-1.0, 0.0], rho),
         ([0.0, 1.0], rho),
@@ -79,42 +90,27 @@ fn exact_step(
         ([-1.0, 0.0], u[0] - bx.lnk[0]),
         ([1.0, -1.0], bx.lnt1[1] - t1),
         ([-1.0, 1.0], t1 - bx.lnt1[0]),
-    ];
-    let lp = super::lp2::StepLp {
-        grad_f: lin.grad_f,
-        g: &lin.g,
-        grad_g: &lin.grad_g,
-        mu,
-        rows: &rows,
-    };
-    rec.convex_solves += 1;
-    lp.solve()
+    ]
 }
 
-/// The step's LP with the slacks as variables, by Clarabel.
-fn clarabel_step(
-    lin: &Linearization,
-    u: [f64; 2],
-    rho: f64,
-    bx: &Box2,
-    s: &Settings,
+/// The step's LP over the polytope `rows` (n·d <= r) with the elastic slacks as
+/// variables, by Clarabel: min ∇f·d + mu Σ s, g_i + ∇g_i·d + s_i >= 0, s >= 0.
+pub(super) fn elastic_lp<const N: usize>(
+    lin: &Linearization<N>,
+    rows: &[([f64; N], f64)],
+    mu: f64,
+    limits: &crate::util::conic::ConicLimits,
     rec: &mut SearchRecord,
-) -> Option<[f64; 2]> {
-    let (grad_f, g, grad_g) = (lin.grad_f, &lin.g, &lin.grad_g);
-    let mu = s.constraints.violation_weight;
-    let m = g.len();
-    let n = 2 + m;
-    let mut q = vec![0.0; n];
-    q[0] = grad_f[0];
-    q[1] = grad_f[1];
-    for qi in q.iter_mut().skip(2) {
-        *qi = mu;
-    }
+) -> Option<[f64; N]> {
+    let m = lin.g.len();
+    let n = N + m;
+    let mut q = vec![mu; n];
+    q[..N].copy_from_slice(&lin.grad_f);
     // Rows of A x <= b.
     let (mut ri, mut ci, mut vv, mut b) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     let mut row = 0;
-    let mut push = |entries: &[(usize, f64)], rhs: f64| {
-        for &(c, v) in entries {
+    let mut push = |entries: &mut dyn Iterator<Item = (usize, f64)>, rhs: f64| {
+        for (c, v) in entries {
             ri.push(row);
             ci.push(c);
             vv.push(v);
@@ -124,22 +120,16 @@ fn clarabel_step(
     };
     for i in 0..m {
         // -(∇g_i·d) - s_i <= g_i
+        let a = lin.grad_g[i];
         push(
-            &[(0, -grad_g[i][0]), (1, -grad_g[i][1]), (2 + i, -1.0)],
-            g[i],
+            &mut (0..N).map(|j| (j, -a[j])).chain([(N + i, -1.0)]),
+            lin.g[i],
         );
-        push(&[(2 + i, -1.0)], 0.0);
+        push(&mut [(N + i, -1.0)].into_iter(), 0.0);
     }
-    for j in 0..2 {
-        push(&[(j, 1.0)], rho);
-        push(&[(j, -1.0)], rho);
+    for (a, r) in rows {
+        push(&mut (0..N).map(|j| (j, a[j])), *r);
     }
-    // ln K bounds on u0 + d0, ln T1 bounds on (u0 + d0) - (u1 + d1).
-    push(&[(0, 1.0)], bx.lnk[1] - u[0]);
-    push(&[(0, -1.0)], u[0] - bx.lnk[0]);
-    let t1 = u[0] - u[1];
-    push(&[(0, 1.0), (1, -1.0)], bx.lnt1[1] - t1);
-    push(&[(0, -1.0), (1, 1.0)], t1 - bx.lnt1[0]);
     let a = Triplets {
         nrows: b.len(),
         ncols: n,
@@ -148,13 +138,13 @@ fn clarabel_step(
         vals: vv,
     };
     let cones = [Cone::Nonnegative(a.nrows)];
-    let sol = conic::solve(&Triplets::zeros(n, n), &q, &a, &b, &cones, &s.slp.lp_limits)?;
+    let sol = conic::solve(&Triplets::zeros(n, n), &q, &a, &b, &cones, limits)?;
     rec.convex_solves += 1;
     rec.clarabel_iterations += sol.iterations as usize;
     if !sol.status.is_solved() {
         return None;
     }
-    Some([sol.x[0], sol.x[1]])
+    Some(std::array::from_fn(|j| sol.x[j]))
 }
 
 /// Inner problem at fixed T2 from a start u: trust-region SLP with Clarabel LPs.
