@@ -4,22 +4,22 @@ gyro: GVK-16
 controller:
   structure: pi_double_lag
   params:
-    K: 0.5332168496932198
-    T1: 0.10282302069090202
-    T2: 0.0012044545438432452
+    K: 0.5117147246142604
+    T1: 0.1029455694258675
+    T2: 0.0012015502721658775
   num:
-  - 0.05482696716874353
-  - 0.5332168496932198
+  - 0.05267876370901601
+  - 0.5117147246142604
   den:
-  - 1.4916646127710318e-7
-  - 0.0002476913089656899
-  - 0.10282302069090202
+  - 1.486248921489592e-7
+  - 0.00024738855392384464
+  - 0.1029455694258675
   - 0.0
-  implied_amplifier_gain_a_per_v: 4.7693814820502665
+  implied_amplifier_gain_a_per_v: 4.577054781880683
 loop:
-  K: 0.5332168496932198
-  T1: 0.10282302069090202
-  T2: 0.0012044545438432452
+  K: 0.5117147246142604
+  T1: 0.1029455694258675
+  T2: 0.0012015502721658775
 requirements:
   bandwidth_hz: 93.0
   gain_margin_db: 8.0
@@ -33,199 +33,208 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 10.313151171634981
+  value: 10.305639509241042
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.7693814820502665
+implied_amplifier_gain_a_per_v: 4.577054781880683
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -10.000024405111212
+  value: -10.00000000493049
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 93.0
-  value: 96.97095861432348
+  value: 93.00000119774467
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 8.0
-  value: 8.22945720423492
+  value: 8.655203449732605
   unit: dB
   met: true
-  note: loop-at-a-time, minimum over phase crossovers, at 130.6 Hz
+  note: loop-at-a-time, minimum over phase crossovers, at 130.9 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 40.0
-  value: 49.809416553466605
+  value: 50.78594165680224
   unit: deg
   met: true
-  note: loop-at-a-time, minimum over gain crossovers, at 50.66 Hz
+  note: loop-at-a-time, minimum over gain crossovers, at 48.97 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 11.0
-  value: 10.313151171634981
+  value: 10.305639509241042
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.5
-  value: 1.3825178203397481
+  value: 1.2455268039941212
   unit: dB
   met: true
-  note: max |main| (loop outputs), at 44.08 Hz
+  note: max |main| (loop outputs), at 42.08 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 25.0
-  value: 25.000008962684284
+  value: 25.09864345499859
   unit: deg
   met: true
-  note: balanced disk margin of the 2×2 loop, alpha = 0.4434, at 205.1 Hz
+  note: balanced disk margin of the 2×2 loop, alpha = 0.4452, at 206.1 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 8.0
-  value: 7.81860880393144
+  value: 7.64396888934116
   unit: dB
   met: true
-  note: max sigma_max of (I + L)^-1, 2×2 loop, at 96.63 Hz
+  note: max sigma_max of (I + L)^-1, 2×2 loop, at 203.5 Hz
 - requirement: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.000024405111212
+  value: 10.00000000493049
   unit: 1/s
   met: true
   note: -max Re p over the closed-loop poles (slowest mode)
 active_constraints:
+- constraint: bandwidth_hz
+  kind: min
+  limit: 93.0
+  value: 93.00000119774467
+  unit: Hz
+  sensitivity: 0.003292927806928845
+  sensitivity_unit: '% per Hz'
+  relaxed_limit: 83.7
+  objective_change: -0.030624228604438263
 - constraint: disk_margin_deg
   kind: min
   limit: 25.0
-  value: 25.000008962684284
+  value: 25.09864345499859
   unit: deg
-  sensitivity: 0.03920426500791568
+  sensitivity: 0.042615252377669624
   sensitivity_unit: '% per deg'
   relaxed_limit: 22.5
-  objective_change: -0.0980106625197892
+  objective_change: -0.10653813094417405
 - constraint: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.000024405111212
+  value: 10.00000000493049
   unit: 1/s
-  sensitivity: 0.05811580722808154
+  sensitivity: 0.0600610888821466
   sensitivity_unit: '% per 1/s'
   relaxed_limit: 9.0
-  objective_change: -0.05811580722808154
+  objective_change: -0.0600610888821466
 metrics:
   stable: true
-  bandwidth_hz: 96.97095861432348
+  bandwidth_hz: 93.00000119774467
   bandwidth_above_range: false
-  peak_db: 1.3825178203397481
-  peak_hz: 44.07600618919967
-  gain_margin_db: 8.22945720423492
-  gain_margin_hz: 130.5815782447148
-  phase_margin_deg: 49.809416553466605
-  phase_margin_hz: 50.65968137304743
-  simultaneous_gain_margin_db: 5.595081604822578
-  simultaneous_phase_margin_deg: 25.1423398670467
-  disk_margin_db: 3.9162548556677845
-  disk_margin_deg: 25.000008962684284
-  sensitivity_peak_db: 7.81860880393144
-  complementary_peak_db: 7.296012708259067
-  min_damping: 0.046112947883841
-  min_decay_rate_per_s: 10.000024405111212
-  simultaneous_gain_margin_hz: 130.58157824471482
-  simultaneous_phase_margin_hz: 206.27181135905192
-  disk_margin_alpha: 0.44338948940245565
-  disk_margin_hz: 205.0876416547366
-  sensitivity_peak_hz: 96.63005263758808
-  complementary_peak_hz: 207.5817543411802
+  peak_db: 1.2455268039941212
+  peak_hz: 42.077203840248664
+  gain_margin_db: 8.655203449732605
+  gain_margin_hz: 130.90285784894635
+  phase_margin_deg: 50.78594165680224
+  phase_margin_hz: 48.972224090429805
+  simultaneous_gain_margin_db: 5.9444481736434165
+  simultaneous_phase_margin_deg: 25.22314036725379
+  disk_margin_db: 3.9327600026297644
+  disk_margin_deg: 25.09864345499859
+  sensitivity_peak_db: 7.64396888934116
+  complementary_peak_db: 7.276249042954365
+  min_damping: 0.043418703492090226
+  min_decay_rate_per_s: 10.00000000493049
+  simultaneous_gain_margin_hz: 130.90285784894635
+  simultaneous_phase_margin_hz: 207.10061731509376
+  disk_margin_alpha: 0.4451959402895079
+  disk_margin_hz: 206.06397585700225
+  sensitivity_peak_hz: 203.49065037927872
+  complementary_peak_hz: 208.39619510669326
   cross_error_pct:
-    '20': 10.313151171634981
-  overshoot_pct: 18.36105663267047
-  settling_time_s: 0.03578084089310553
-  settling_time_0p1_pct_s: 0.3368353034266849
-  peak_time_s: 0.00864886918406814
+    '20': 10.305639509241042
+  overshoot_pct: 17.385706052846103
+  settling_time_s: 0.04404891873781346
+  settling_time_0p1_pct_s: 0.34119966503431964
+  peak_time_s: 0.008989155706491935
   poles:
-  - re: -10.000024405111212
-    im: -0.0020613193512764244
-    freq_hz: 1.5915533489257225
-    damping: 0.9999999787549171
-  - re: -10.000024405111212
-    im: 0.0020613193512764244
-    freq_hz: 1.5915533489257225
-    damping: 0.9999999787549171
-  - re: -182.8318065257641
-    im: -324.78658219807636
-    freq_hz: 59.31886288724675
-    damping: 0.49054523884429435
-  - re: -182.8318065257641
-    im: 324.78658219807636
-    freq_hz: 59.31886288724675
-    damping: 0.49054523884429435
-  - re: -209.09477363839915
-    im: -529.9715539691341
-    freq_hz: 90.67509423830437
-    damping: 0.3670077994269583
-  - re: -209.09477363839915
-    im: 529.9715539691341
-    freq_hz: 90.67509423830437
-    damping: 0.3670077994269583
-  - re: -1197.9844845802843
-    im: -109.32075282801999
-    freq_hz: 191.4573670979934
-    damping: 0.9958621877985024
-  - re: -1197.9844845802843
-    im: 109.32075282801999
-    freq_hz: 191.4573670979934
-    damping: 0.9958621877985024
-  - re: -60.591592519340715
-    im: -1312.5844239629607
-    freq_hz: 209.12676161053375
-    damping: 0.046112947883841
-  - re: -60.591592519340715
-    im: 1312.5844239629607
-    freq_hz: 209.12676161053375
-    damping: 0.046112947883841
+  - re: -10.00000000493049
+    im: -0.002153246901593007
+    freq_hz: 1.5915494685995384
+    damping: 0.9999999768176399
+  - re: -10.00000000493049
+    im: 0.002153246901593007
+    freq_hz: 1.5915494685995384
+    damping: 0.9999999768176399
+  - re: -185.80990532220224
+    im: -315.43037423805094
+    freq_hz: 58.264979601361105
+    damping: 0.5075529951232443
+  - re: -185.80990532220224
+    im: 315.43037423805094
+    freq_hz: 58.264979601361105
+    damping: 0.5075529951232443
+  - re: -217.20636241451604
+    im: -514.8434227608678
+    freq_hz: 88.9336337862074
+    damping: 0.38871082601193824
+  - re: -217.20636241451604
+    im: 514.8434227608678
+    freq_hz: 88.9336337862074
+    damping: 0.38871082601193824
+  - re: -1194.2773774774157
+    im: -107.64777173799355
+    freq_hz: 190.84572423228067
+    damping: 0.9959623083670102
+  - re: -1194.2773774774157
+    im: 107.64777173799355
+    freq_hz: 190.84572423228067
+    damping: 0.9959623083670102
+  - re: -57.222643720608104
+    im: -1316.6832741936337
+    freq_hz: 209.75445769771306
+    damping: 0.043418703492090226
+  - re: -57.222643720608104
+    im: 1316.6832741936337
+    freq_hz: 209.75445769771306
+    damping: 0.043418703492090226
   loop_at_a_time:
-    gain_margin_db: 8.22945720423492
-    gain_margin_hz: 130.5815782447148
-    phase_margin_deg: 49.809416553466605
-    phase_margin_hz: 50.65968137304743
+    gain_margin_db: 8.655203449732605
+    gain_margin_hz: 130.90285784894635
+    phase_margin_deg: 50.78594165680224
+    phase_margin_hz: 48.972224090429805
     gain_crossings:
-    - freq_hz: 50.65968137304743
-      phase_margin_deg: 49.809416553466605
-    - freq_hz: 208.61723661195072
-      phase_margin_deg: -51.44917701314603
-    - freq_hz: 223.68148177946136
-      phase_margin_deg: -176.11560998028557
+    - freq_hz: 48.972224090429805
+      phase_margin_deg: 50.78594165680224
+    - freq_hz: 209.312954178506
+      phase_margin_deg: -51.54013554068638
+    - freq_hz: 223.71665176715373
+      phase_margin_deg: -176.2816543951122
     phase_crossings:
-    - freq_hz: 130.5815782447148
-      gain_margin_db: 8.22945720423492
+    - freq_hz: 130.90285784894635
+      gain_margin_db: 8.655203449732605
   simultaneous:
-    gain_margin_db: 5.595081604822578
-    gain_margin_hz: 130.58157824471482
-    phase_margin_deg: 25.1423398670467
-    phase_margin_hz: 206.27181135905192
+    gain_margin_db: 5.9444481736434165
+    gain_margin_hz: 130.90285784894635
+    phase_margin_deg: 25.22314036725379
+    phase_margin_hz: 207.10061731509376
     gain_crossings:
-    - freq_hz: -42.96480457235872
-      phase_margin_deg: -51.91293044784118
-    - freq_hz: 64.1596116579828
-      phase_margin_deg: 36.8204243445696
-    - freq_hz: 206.27181135905192
-      phase_margin_deg: -25.1423398670467
-    - freq_hz: 236.8695687011719
-      phase_margin_deg: 147.9358630823945
+    - freq_hz: -41.684485654558664
+      phase_margin_deg: -52.93842380337503
+    - freq_hz: 61.57450483369183
+      phase_margin_deg: 38.69800077002495
+    - freq_hz: 207.10061731509376
+      phase_margin_deg: -25.22314036725379
+    - freq_hz: 236.45615657911833
+      phase_margin_deg: 148.13874016136148
     phase_crossings:
-    - freq_hz: -130.5815782447148
-      gain_margin_db: 17.169679890708007
-    - freq_hz: 130.58157824471482
-      gain_margin_db: 5.595081604822578
+    - freq_hz: -130.90285784894638
+      gain_margin_db: 17.55678109966254
+    - freq_hz: 130.90285784894635
+      gain_margin_db: 5.9444481736434165
   freq_range_hz:
-  - 0.00154785321441133
+  - 0.0015460106149250547
   - 224161.89167872586
 catalog_metrics:
   loop:
@@ -342,9 +351,9 @@ catalog_metrics:
     - 0.005305164769729846
     - 224161.89167872586
 search_record:
-  convex_solves: 161
-  clarabel_iterations: 0
-  outer_iterations: 21
-  evaluations: 1349
+  convex_solves: 252
+  clarabel_iterations: 408
+  outer_iterations: 28
+  evaluations: 1833
   grid_refinements: 0
   grid_points: 385

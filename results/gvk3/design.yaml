@@ -4,22 +4,22 @@ gyro: GVK-3
 controller:
   structure: pi_double_lag
   params:
-    K: 10.052595396975486
-    T1: 0.10280275170697614
-    T2: 0.001064827731281913
+    K: 10.052679516134175
+    T1: 0.10280272192702616
+    T2: 0.0010649250750342314
   num:
-  - 1.033434468605962
-  - 10.052595396975486
+  - 1.0334428169186536
+  - 10.052679516134175
   den:
-  - 1.1656373244839447e-7
-  - 0.00021893444173935443
-  - 0.10280275170697614
+  - 1.1658501155019272e-7
+  - 0.00021895439272372313
+  - 0.10280272192702616
   - 0.0
-  implied_amplifier_gain_a_per_v: 4.67562576603511
+  implied_amplifier_gain_a_per_v: 4.675664891225198
 loop:
-  K: 10.052595396975486
-  T1: 0.10280275170697614
-  T2: 0.001064827731281913
+  K: 10.052679516134175
+  T1: 0.10280272192702616
+  T2: 0.0010649250750342314
 requirements:
   bandwidth_hz: 97.0
   gain_margin_db: 8.0
@@ -33,70 +33,70 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 8.543455838505674
+  value: 8.543611432375222
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.67562576603511
+implied_amplifier_gain_a_per_v: 4.675664891225198
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -10.000000000009743
+  value: -10.00000000000052
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 97.0
-  value: 97.00000000024018
+  value: 97.00000000001947
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 8.0
-  value: 9.883925017517456
+  value: 9.883933943532359
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 147.9 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 52.36238083258766
+  value: 52.35957104521238
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 52.01 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 9.0
-  value: 8.543455838505674
+  value: 8.543611432375222
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 1.029965033700622
+  value: 1.0303251531264657
   unit: dB
   met: true
   note: max |main| (loop outputs), at 44.16 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 28.0
-  value: 28.00620192456858
+  value: 28.011354343256194
   unit: deg
   met: true
-  note: balanced disk margin of the 2×2 loop, alpha = 0.4988, at 246.6 Hz
+  note: balanced disk margin of the 2×2 loop, alpha = 0.4989, at 246.6 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 7.0
-  value: 6.726362573172744
+  value: 6.724888804442395
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 243.7 Hz
 - requirement: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.000000000009743
+  value: 10.00000000000052
   unit: 1/s
   met: true
   note: -max Re p over the closed-loop poles (slowest mode)
@@ -104,137 +104,137 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 97.0
-  value: 97.00000000024018
+  value: 97.00000000001947
   unit: Hz
-  sensitivity: 0.002989758659380428
+  sensitivity: 0.002992050928244291
   sensitivity_unit: '% per Hz'
   relaxed_limit: 87.3
-  objective_change: -0.029000658995990157
+  objective_change: -0.029022894003969624
 - constraint: disk_margin_deg
   kind: min
   limit: 28.0
-  value: 28.00620192456858
+  value: 28.011354343256194
   unit: deg
-  sensitivity: 0.029918930634035622
+  sensitivity: 0.02991548587120161
   sensitivity_unit: '% per deg'
   relaxed_limit: 25.2
-  objective_change: -0.08377300577529975
+  objective_change: -0.08376336043936451
 - constraint: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.000000000009743
+  value: 10.00000000000052
   unit: 1/s
-  sensitivity: 0.04695916228531572
+  sensitivity: 0.046960224706572136
   sensitivity_unit: '% per 1/s'
   relaxed_limit: 9.0
-  objective_change: -0.04695916228531572
+  objective_change: -0.046960224706572136
 metrics:
   stable: true
-  bandwidth_hz: 97.00000000024018
+  bandwidth_hz: 97.00000000001947
   bandwidth_above_range: false
-  peak_db: 1.029965033700622
-  peak_hz: 44.15734403413768
-  gain_margin_db: 9.883925017517456
-  gain_margin_hz: 147.90917742727896
-  phase_margin_deg: 52.36238083258766
-  phase_margin_hz: 52.01239999500183
-  simultaneous_gain_margin_db: 7.041586295404142
-  simultaneous_phase_margin_deg: 28.083264721879402
-  disk_margin_db: 4.425590050367823
-  disk_margin_deg: 28.00620192456858
-  sensitivity_peak_db: 6.726362573172744
-  complementary_peak_db: 6.428253432691431
-  min_damping: 0.03636819086239932
-  min_decay_rate_per_s: 10.000000000009743
-  simultaneous_gain_margin_hz: 147.909177427279
-  simultaneous_phase_margin_hz: 247.40414068753225
-  disk_margin_alpha: 0.49877098017091603
-  disk_margin_hz: 246.62578645829421
-  sensitivity_peak_hz: 243.73826313908654
-  complementary_peak_hz: 249.1627703010076
+  peak_db: 1.0303251531264657
+  peak_hz: 44.1604888139463
+  gain_margin_db: 9.883933943532359
+  gain_margin_hz: 147.89551373715543
+  phase_margin_deg: 52.35957104521238
+  phase_margin_hz: 52.011896805362504
+  simultaneous_gain_margin_db: 7.041727760419936
+  simultaneous_phase_margin_deg: 28.088397815701
+  disk_margin_db: 4.426474765141561
+  disk_margin_deg: 28.011354343256194
+  sensitivity_peak_db: 6.724888804442395
+  complementary_peak_db: 6.426798980050288
+  min_damping: 0.03636690994334232
+  min_decay_rate_per_s: 10.00000000000052
+  simultaneous_gain_margin_hz: 147.89551373715543
+  simultaneous_phase_margin_hz: 247.40658153330844
+  disk_margin_alpha: 0.49886650073306377
+  disk_margin_hz: 246.62837945230493
+  sensitivity_peak_hz: 243.7401688748783
+  complementary_peak_hz: 249.1657926912072
   cross_error_pct:
-    '20': 8.543455838505674
-  overshoot_pct: 16.094803479303987
-  settling_time_s: 0.037283539574296656
-  settling_time_0p1_pct_s: 0.3360957190467283
-  peak_time_s: 0.00835178341090547
+    '20': 8.543611432375222
+  overshoot_pct: 16.09831793831389
+  settling_time_s: 0.03728255497758475
+  settling_time_0p1_pct_s: 0.33609462082676006
+  peak_time_s: 0.008351869828497536
   poles:
-  - re: -10.000000000009743
-    im: -0.0017393671098468071
-    freq_hz: 1.5915494549958558
-    damping: 0.9999999848730106
-  - re: -10.000000000009743
-    im: 0.0017393671098468071
-    freq_hz: 1.5915494549958558
-    damping: 0.9999999848730106
-  - re: -215.153347987919
-    im: -340.5285056590517
-    freq_hz: 64.10816154189837
-    damping: 0.5341397730251306
-  - re: -215.153347987919
-    im: 340.5285056590517
-    freq_hz: 64.10816154189837
-    damping: 0.5341397730251306
-  - re: -255.7203643909047
-    im: -541.5714912017463
-    freq_hz: 95.31940681256539
-    damping: 0.42697663994178414
-  - re: -255.7203643909047
-    im: 541.5714912017463
-    freq_hz: 95.31940681256539
-    damping: 0.42697663994178414
-  - re: -1340.1742825543802
-    im: -115.73024590996336
-    freq_hz: 214.08916920680701
-    damping: 0.9962921639773559
-  - re: -1340.1742825543802
-    im: 115.73024590996336
-    freq_hz: 214.08916920680701
-    damping: 0.9962921639773559
-  - re: -57.19009113941614
-    im: -1571.490254727985
-    freq_hz: 250.2760100207413
-    damping: 0.03636819086239932
-  - re: -57.19009113941614
-    im: 1571.490254727985
-    freq_hz: 250.2760100207413
-    damping: 0.03636819086239932
+  - re: -10.00000000000052
+    im: -0.0017393480064112753
+    freq_hz: 1.591549454993859
+    damping: 0.999999984873343
+  - re: -10.00000000000052
+    im: 0.0017393480064112753
+    freq_hz: 1.591549454993859
+    damping: 0.999999984873343
+  - re: -215.12812009980004
+    im: -340.5279907443035
+    freq_hz: 64.10594770058361
+    damping: 0.5340955861360489
+  - re: -215.12812009980004
+    im: 340.5279907443035
+    freq_hz: 64.10594770058361
+    damping: 0.5340955861360489
+  - re: -255.67354891051275
+    im: -541.5419280727315
+    freq_hz: 95.31197090056273
+    damping: 0.42693177722039244
+  - re: -255.67354891051275
+    im: 541.5419280727315
+    freq_hz: 95.31197090056273
+    damping: 0.42693177722039244
+  - re: -1340.0759743800468
+    im: -115.71990014244264
+    freq_hz: 214.07343932619665
+    damping: 0.9962922822774166
+  - re: -1340.0759743800468
+    im: 115.71990014244264
+    freq_hz: 214.07343932619665
+    damping: 0.9962922822774166
+  - re: -57.18875478860228
+    im: -1571.5089571938236
+    freq_hz: 250.27897690665995
+    damping: 0.03636690994334232
+  - re: -57.18875478860228
+    im: 1571.5089571938236
+    freq_hz: 250.27897690665995
+    damping: 0.03636690994334232
   loop_at_a_time:
-    gain_margin_db: 9.883925017517456
-    gain_margin_hz: 147.90917742727896
-    phase_margin_deg: 52.36238083258766
-    phase_margin_hz: 52.01239999500183
+    gain_margin_db: 9.883933943532359
+    gain_margin_hz: 147.89551373715543
+    phase_margin_deg: 52.35957104521238
+    phase_margin_hz: 52.011896805362504
     gain_crossings:
-    - freq_hz: 52.01239999500183
-      phase_margin_deg: 52.36238083258766
-    - freq_hz: 249.8463547888789
-      phase_margin_deg: -57.153632014747416
-    - freq_hz: 263.31974110650884
-      phase_margin_deg: -176.71537841517863
+    - freq_hz: 52.011896805362504
+      phase_margin_deg: 52.35957104521238
+    - freq_hz: 249.84919969879826
+      phase_margin_deg: -57.164003507345456
+    - freq_hz: 263.3198376951754
+      phase_margin_deg: -176.71540818228164
     phase_crossings:
-    - freq_hz: 147.90917742727896
-      gain_margin_db: 9.883925017517456
+    - freq_hz: 147.89551373715543
+      gain_margin_db: 9.883933943532359
   simultaneous:
-    gain_margin_db: 7.041586295404142
-    gain_margin_hz: 147.909177427279
-    phase_margin_deg: 28.083264721879402
-    phase_margin_hz: 247.40414068753225
+    gain_margin_db: 7.041727760419936
+    gain_margin_hz: 147.89551373715543
+    phase_margin_deg: 28.088397815701
+    phase_margin_hz: 247.40658153330844
     gain_crossings:
-    - freq_hz: -44.832306221778744
-      phase_margin_deg: -54.62890018070641
-    - freq_hz: 63.77892884582587
-      phase_margin_deg: 42.3922859920942
-    - freq_hz: 247.40414068753225
-      phase_margin_deg: -28.083264721879402
-    - freq_hz: 276.06121786520845
-      phase_margin_deg: 146.54280806032205
+    - freq_hz: -44.83207638045066
+      phase_margin_deg: -54.626168363749514
+    - freq_hz: 63.77765310511896
+      phase_margin_deg: 42.38930376845093
+    - freq_hz: 247.40658153330844
+      phase_margin_deg: -28.088397815701
+    - freq_hz: 276.05974078520364
+      phase_margin_deg: 146.53867722012578
     phase_crossings:
-    - freq_hz: -147.909177427279
-      gain_margin_db: 18.05841572633871
-    - freq_hz: 147.909177427279
-      gain_margin_db: 7.041586295404142
+    - freq_hz: -147.89551373715543
+      gain_margin_db: 18.057243840851342
+    - freq_hz: 147.89551373715543
+      gain_margin_db: 7.041727760419936
   freq_range_hz:
-  - 0.0015481583950743138
+  - 0.0015481588435457036
   - 263688.6631108325
 catalog_metrics:
   loop:
@@ -351,9 +351,9 @@ catalog_metrics:
     - 0.007957747154594767
     - 263688.6631108325
 search_record:
-  convex_solves: 120
-  clarabel_iterations: 0
-  outer_iterations: 21
-  evaluations: 1269
+  convex_solves: 172
+  clarabel_iterations: 127
+  outer_iterations: 29
+  evaluations: 1682
   grid_refinements: 0
   grid_points: 385

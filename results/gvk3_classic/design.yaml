@@ -327,9 +327,9 @@ catalog_metrics:
     - 0.007957747154594767
     - 263688.6631108325
 search_record:
-  convex_solves: 102
-  clarabel_iterations: 0
-  outer_iterations: 21
-  evaluations: 1286
+  convex_solves: 143
+  clarabel_iterations: 102
+  outer_iterations: 29
+  evaluations: 1608
   grid_refinements: 0
   grid_points: 385

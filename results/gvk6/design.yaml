@@ -4,22 +4,22 @@ gyro: GVK-6
 controller:
   structure: pi_double_lag
   params:
-    K: 4.258988200662864
-    T1: 0.10483994756509737
-    T2: 0.0008492722371028018
+    K: 4.263566042631451
+    T1: 0.10483486114340199
+    T2: 0.0008457362256460643
   num:
-  - 0.44651209963786304
-  - 4.258988200662864
+  - 0.4469703540549921
+  - 4.263566042631451
   den:
-  - 7.561720998232096e-8
-  - 0.00017807531361270138
-  - 0.10483994756509737
+  - 7.498520632297325e-8
+  - 0.00017732527955910009
+  - 0.10483486114340199
   - 0.0
-  implied_amplifier_gain_a_per_v: 29.86667742400325
+  implied_amplifier_gain_a_per_v: 29.898780102604846
 loop:
-  K: 4.258988200662864
-  T1: 0.10483994756509737
-  T2: 0.0008492722371028018
+  K: 4.263566042631451
+  T1: 0.10483486114340199
+  T2: 0.0008457362256460643
 requirements:
   bandwidth_hz: 52.0
   gain_margin_db: 10.0
@@ -33,70 +33,70 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 5.871184734486323
+  value: 5.86793088436873
   unit: '%'
-implied_amplifier_gain_a_per_v: 29.86667742400325
+implied_amplifier_gain_a_per_v: 29.898780102604846
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -10.000000000000831
+  value: -10.000000000000835
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 52.0
-  value: 52.0000000000156
+  value: 52.00000000001563
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 17.13758399065754
+  value: 17.12882660418263
   unit: dB
   met: true
-  note: loop-at-a-time, minimum over phase crossovers, at 185.9 Hz
+  note: loop-at-a-time, minimum over phase crossovers, at 186.7 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 61.49182353407741
+  value: 61.056866562699554
   unit: deg
   met: true
-  note: loop-at-a-time, minimum over gain crossovers, at 327.8 Hz
+  note: loop-at-a-time, minimum over gain crossovers, at 327.7 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 6.0
-  value: 5.871184734486323
+  value: 5.86793088436873
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.3454216208806352
+  value: 0.3448608373580676
   unit: dB
   met: true
-  note: max |main| (loop outputs), at 5.170 Hz
+  note: max |main| (loop outputs), at 5.161 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 30.0
-  value: 30.538066414080074
+  value: 30.321006068052284
   unit: deg
   met: true
-  note: balanced disk margin of the 2×2 loop, alpha = 0.5460, at 326.3 Hz
+  note: balanced disk margin of the 2×2 loop, alpha = 0.5419, at 326.2 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 6.0
-  value: 5.939704336135407
+  value: 5.995912291593748
   unit: dB
   met: true
-  note: max sigma_max of (I + L)^-1, 2×2 loop, at 324.8 Hz
+  note: max sigma_max of (I + L)^-1, 2×2 loop, at 324.7 Hz
 - requirement: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.000000000000831
+  value: 10.000000000000835
   unit: 1/s
   met: true
   note: -max Re p over the closed-loop poles (slowest mode)
@@ -104,128 +104,137 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 52.0
-  value: 52.0000000000156
+  value: 52.00000000001563
   unit: Hz
-  sensitivity: 0.03283455500367083
+  sensitivity: 0.03393921051767943
   sensitivity_unit: '% per Hz'
   relaxed_limit: 46.8
-  objective_change: -0.17073968601908832
+  objective_change: -0.17648389469193304
+- constraint: sensitivity_peak_db
+  kind: max
+  limit: 6.0
+  value: 5.995912291593748
+  unit: dB
+  sensitivity: -0.05468096560327242
+  sensitivity_unit: '% per dB'
+  relaxed_limit: 6.6
+  objective_change: -0.03280857936196346
 - constraint: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.000000000000831
+  value: 10.000000000000835
   unit: 1/s
-  sensitivity: 0.04368520164658155
+  sensitivity: 0.04307058072158654
   sensitivity_unit: '% per 1/s'
   relaxed_limit: 9.0
-  objective_change: -0.04368520164658155
+  objective_change: -0.04307058072158654
 metrics:
   stable: true
-  bandwidth_hz: 52.0000000000156
+  bandwidth_hz: 52.00000000001563
   bandwidth_above_range: false
-  peak_db: 0.3454216208806352
-  peak_hz: 5.1703262176550435
-  gain_margin_db: 17.13758399065754
-  gain_margin_hz: 185.8772867709318
-  phase_margin_deg: 61.49182353407741
-  phase_margin_hz: 327.7554858721027
-  simultaneous_gain_margin_db: 13.704273821722396
-  simultaneous_phase_margin_deg: 30.54821464419416
-  disk_margin_db: 4.8656585014799285
-  disk_margin_deg: 30.538066414080074
-  sensitivity_peak_db: 5.939704336135407
-  complementary_peak_db: 5.830677660923022
-  min_damping: 0.014275696749877335
-  min_decay_rate_per_s: 10.000000000000831
-  simultaneous_gain_margin_hz: 185.8772867709318
-  simultaneous_phase_margin_hz: 326.44011557750025
-  disk_margin_alpha: 0.5459764148739433
-  disk_margin_hz: 326.304362918806
-  sensitivity_peak_hz: 324.7689152310712
-  complementary_peak_hz: 327.6277240982108
+  peak_db: 0.3448608373580676
+  peak_hz: 5.161331247052479
+  gain_margin_db: 17.12882660418263
+  gain_margin_hz: 186.66076186984571
+  phase_margin_deg: 61.056866562699554
+  phase_margin_hz: 327.68053314110756
+  simultaneous_gain_margin_db: 13.68603550305616
+  simultaneous_phase_margin_deg: 30.33128621014731
+  disk_margin_db: 4.827495893544213
+  disk_margin_deg: 30.321006068052284
+  sensitivity_peak_db: 5.995912291593748
+  complementary_peak_db: 5.88641079275542
+  min_damping: 0.014309567448450916
+  min_decay_rate_per_s: 10.000000000000835
+  simultaneous_gain_margin_hz: 186.6607618698457
+  simultaneous_phase_margin_hz: 326.3720228224796
+  disk_margin_alpha: 0.5419077735833351
+  disk_margin_hz: 326.2348348506194
+  sensitivity_peak_hz: 324.71140089613476
+  complementary_peak_hz: 327.5511523335728
   cross_error_pct:
-    '20': 5.871184734486323
-  overshoot_pct: 4.6325629445773
-  settling_time_s: 0.09312255285071629
-  settling_time_0p1_pct_s: 0.3928199946144526
-  peak_time_s: 0.01621109928857863
+    '20': 5.86793088436873
+  overshoot_pct: 4.612765569771316
+  settling_time_s: 0.09305037262887142
+  settling_time_0p1_pct_s: 0.3927098818133728
+  peak_time_s: 0.016218223460511428
   poles:
-  - re: -10.000000000000831
-    im: -0.0024138092367298183
-    freq_hz: 1.5915494772847
-    damping: 0.9999999708676262
-  - re: -10.000000000000831
-    im: 0.0024138092367298183
-    freq_hz: 1.5915494772847
-    damping: 0.9999999708676262
-  - re: -291.07591838063416
-    im: -152.8801404767042
-    freq_hz: 52.3272621264253
-    damping: 0.8853161687184137
-  - re: -291.07591838063416
-    im: 152.8801404767042
-    freq_hz: 52.3272621264253
-    damping: 0.8853161687184137
-  - re: -476.87768622843737
-    im: -301.8935488461613
-    freq_hz: 89.82771008085412
-    damping: 0.8449223624332205
-  - re: -476.87768622843737
-    im: 301.8935488461613
-    freq_hz: 89.82771008085412
-    damping: 0.8449223624332205
-  - re: -1547.5978663305473
-    im: -103.40722239952096
-    freq_hz: 246.857074750884
-    damping: 0.9977751320011332
-  - re: -1547.5978663305473
-    im: 103.40722239952096
-    freq_hz: 246.857074750884
-    damping: 0.9977751320011332
-  - re: -29.40600043938061
-    im: -2059.654558115544
-    freq_hz: 327.8376116058983
-    damping: 0.014275696749877335
-  - re: -29.40600043938061
-    im: 2059.654558115544
-    freq_hz: 327.8376116058983
-    damping: 0.014275696749877335
+  - re: -10.000000000000835
+    im: -0.002411154736814613
+    freq_hz: 1.5915494771827792
+    damping: 0.9999999709316654
+  - re: -10.000000000000835
+    im: 0.002411154736814613
+    freq_hz: 1.5915494771827792
+    damping: 0.9999999709316654
+  - re: -291.7480718653223
+    im: -152.09170041629923
+    freq_hz: 52.36386839036773
+    damping: 0.8867402123300134
+  - re: -291.7480718653223
+    im: 152.09170041629923
+    freq_hz: 52.36386839036773
+    damping: 0.8867402123300134
+  - re: -480.3253586097558
+    im: -302.0935150398116
+    freq_hz: 90.30874760987058
+    damping: 0.8464977882914909
+  - re: -480.3253586097558
+    im: 302.0935150398116
+    freq_hz: 90.30874760987058
+    damping: 0.8464977882914909
+  - re: -1553.2611300907342
+    im: -103.91848746841059
+    freq_hz: 247.76183161535562
+    damping: 0.9977694512293979
+  - re: -1553.2611300907342
+    im: 103.91848746841059
+    freq_hz: 247.76183161535562
+    damping: 0.9977694512293979
+  - re: -29.46895541481629
+    im: -2059.1774195848907
+    freq_hz: 327.7618236133628
+    damping: 0.014309567448450916
+  - re: -29.46895541481629
+    im: 2059.1774195848907
+    freq_hz: 327.7618236133628
+    damping: 0.014309567448450916
   loop_at_a_time:
-    gain_margin_db: 17.13758399065754
-    gain_margin_hz: 185.8772867709318
-    phase_margin_deg: 61.49182353407741
-    phase_margin_hz: 327.7554858721027
+    gain_margin_db: 17.12882660418263
+    gain_margin_hz: 186.66076186984571
+    phase_margin_deg: 61.056866562699554
+    phase_margin_hz: 327.68053314110756
     gain_crossings:
-    - freq_hz: 33.06474909558674
-      phase_margin_deg: 67.77962101271662
-    - freq_hz: 327.7554858721027
-      phase_margin_deg: -61.49182353407741
-    - freq_hz: 334.965556323135
-      phase_margin_deg: -178.51274689549075
+    - freq_hz: 33.10642121295181
+      phase_margin_deg: 67.84041919122322
+    - freq_hz: 327.68053314110756
+      phase_margin_deg: -61.056866562699554
+    - freq_hz: 334.9640958679284
+      phase_margin_deg: -178.5099642307675
     phase_crossings:
-    - freq_hz: 185.8772867709318
-      gain_margin_db: 17.13758399065754
+    - freq_hz: 186.66076186984571
+      gain_margin_db: 17.12882660418263
   simultaneous:
-    gain_margin_db: 13.704273821722396
-    gain_margin_hz: 185.8772867709318
-    phase_margin_deg: 30.54821464419416
-    phase_margin_hz: 326.44011557750025
+    gain_margin_db: 13.68603550305616
+    gain_margin_hz: 186.6607618698457
+    phase_margin_deg: 30.33128621014731
+    phase_margin_hz: 326.3720228224796
     gain_crossings:
-    - freq_hz: -30.32412303109329
-      phase_margin_deg: -68.75093864322992
-    - freq_hz: 36.685694968957165
-      phase_margin_deg: 65.47813432194009
-    - freq_hz: 326.44011557750025
-      phase_margin_deg: -30.54821464419416
-    - freq_hz: 342.69153081468204
-      phase_margin_deg: 147.09045665219912
+    - freq_hz: -30.358476782914813
+      phase_margin_deg: -68.80888981220022
+    - freq_hz: 36.738956322105246
+      phase_margin_deg: 65.54017344292298
+    - freq_hz: 326.3720228224796
+      phase_margin_deg: -30.33128621014731
+    - freq_hz: 342.7458086174143
+      phase_margin_deg: 147.28431998875985
     phase_crossings:
-    - freq_hz: -185.8772867709318
-      gain_margin_db: 24.565486436408207
-    - freq_hz: 185.8772867709318
-      gain_margin_db: 13.704273821722396
+    - freq_hz: -186.66076186984571
+      gain_margin_db: 24.60603723334207
+    - freq_hz: 186.6607618698457
+      gain_margin_db: 13.68603550305616
   freq_range_hz:
-  - 0.001518075378596242
+  - 0.0015181490332131958
   - 335063.0380882007
 catalog_metrics:
   loop:
@@ -342,9 +351,9 @@ catalog_metrics:
     - 0.003183098861837907
     - 335063.0380882007
 search_record:
-  convex_solves: 96
-  clarabel_iterations: 0
-  outer_iterations: 23
-  evaluations: 1284
+  convex_solves: 155
+  clarabel_iterations: 342
+  outer_iterations: 30
+  evaluations: 1663
   grid_refinements: 0
   grid_points: 385

@@ -4,22 +4,22 @@ gyro: GVK-6
 controller:
   structure: pi_double_lag
   params:
-    K: 4.487886963993407
-    T1: 0.3
-    T2: 0.0007395754674583007
+    K: 4.499046211330864
+    T1: 0.2999999999999999
+    T2: 0.0007328093895671374
   num:
-  - 1.3463660891980223
-  - 4.487886963993407
+  - 1.3497138633992587
+  - 4.499046211330864
   den:
-  - 1.6409156161984922e-7
-  - 0.00044374528047498043
-  - 0.3
+  - 1.611028804313281e-7
+  - 0.00043968563374028225
+  - 0.2999999999999999
   - 0.0
-  implied_amplifier_gain_a_per_v: 31.47185809252039
+  implied_amplifier_gain_a_per_v: 31.55011368394715
 loop:
-  K: 4.487886963993407
-  T1: 0.3
-  T2: 0.0007395754674583007
+  K: 4.499046211330864
+  T1: 0.2999999999999999
+  T2: 0.0007328093895671374
 requirements:
   bandwidth_hz: 52.0
   gain_margin_db: 10.0
@@ -30,178 +30,187 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 5.515476793879393
+  value: 5.511404537183608
   unit: '%'
-implied_amplifier_gain_a_per_v: 31.47185809252039
+implied_amplifier_gain_a_per_v: 31.55011368394715
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -3.384114357809729
+  value: -3.3839869226021873
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 52.0
-  value: 52.00000009652452
+  value: 52.00000009579184
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 16.41959952698428
+  value: 16.35071056137146
   unit: dB
   met: true
-  note: loop-at-a-time, minimum over phase crossovers, at 214.7 Hz
+  note: loop-at-a-time, minimum over phase crossovers, at 216.7 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 46.06289556545079
+  value: 45.02096672357152
   unit: deg
   met: true
-  note: loop-at-a-time, minimum over gain crossovers, at 324.7 Hz
+  note: loop-at-a-time, minimum over gain crossovers, at 324.5 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 6.0
-  value: 5.515476793879393
+  value: 5.511404537183608
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.11834359035621597
+  value: 0.11798286237159271
   unit: dB
   met: true
-  note: max |main| (loop outputs), at 2.313 Hz
+  note: max |main| (loop outputs), at 2.306 Hz
 active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 52.0
-  value: 52.00000009652452
+  value: 52.00000009579184
   unit: Hz
-  sensitivity: 0.030151214364185684
+  sensitivity: 0.030534139795012214
   sensitivity_unit: '% per Hz'
   relaxed_limit: 46.8
-  objective_change: -0.15678631469376555
+  objective_change: -0.15877752693406352
+- constraint: phase_margin_deg
+  kind: min
+  limit: 45.0
+  value: 45.02096672357152
+  unit: deg
+  sensitivity: 0.003945146482976261
+  sensitivity_unit: '% per deg'
+  relaxed_limit: 40.5
+  objective_change: -0.017753159173393172
 - constraint: search.T1
   kind: max
   limit: 0.3
-  value: 0.3
+  value: 0.2999999999999999
   unit: s
-  sensitivity: -0.1330211814116897
+  sensitivity: -0.1314436672066726
   sensitivity_unit: '% per unit relative change'
   relaxed_limit: 0.33
-  objective_change: -0.01267827271813187
+  objective_change: -0.012527919555607815
 metrics:
   stable: true
-  bandwidth_hz: 52.00000009652452
+  bandwidth_hz: 52.00000009579184
   bandwidth_above_range: false
-  peak_db: 0.11834359035621597
-  peak_hz: 2.31250924040281
-  gain_margin_db: 16.41959952698428
-  gain_margin_hz: 214.6665327350421
-  phase_margin_deg: 46.06289556545079
-  phase_margin_hz: 324.7454321173306
-  simultaneous_gain_margin_db: 12.68752714887489
-  simultaneous_phase_margin_deg: 22.86728046439407
-  disk_margin_db: 3.5599967786159707
-  disk_margin_deg: 22.85209498027705
-  sensitivity_peak_db: 8.278226889468177
-  complementary_peak_db: 8.15761062042215
-  min_damping: 0.014872038527395054
-  min_decay_rate_per_s: 3.384114357809729
-  simultaneous_gain_margin_hz: 214.66653273504213
-  simultaneous_phase_margin_hz: 323.7354494607527
-  disk_margin_alpha: 0.4042170208390146
-  disk_margin_hz: 323.5473684237906
-  sensitivity_peak_hz: 322.4631812039309
-  complementary_peak_hz: 324.55700197817396
+  peak_db: 0.11798286237159271
+  peak_hz: 2.306138921660904
+  gain_margin_db: 16.35071056137146
+  gain_margin_hz: 216.65347348496314
+  phase_margin_deg: 45.02096672357152
+  phase_margin_hz: 324.5295803702649
+  simultaneous_gain_margin_db: 12.601637481169972
+  simultaneous_phase_margin_deg: 22.349897981048798
+  disk_margin_db: 3.4749953589074773
+  disk_margin_deg: 22.334423328281932
+  sensitivity_peak_db: 8.466722257318455
+  complementary_peak_db: 8.346053385423966
+  min_damping: 0.014832868324456419
+  min_decay_rate_per_s: 3.3839869226021873
+  simultaneous_gain_margin_hz: 216.65347348496306
+  simultaneous_phase_margin_hz: 323.54597409342523
+  disk_margin_alpha: 0.3948213972847943
+  disk_margin_hz: 323.35514486351457
+  sensitivity_peak_hz: 322.30455294978543
+  complementary_peak_hz: 324.3377344493887
   cross_error_pct:
-    '20': 5.515476793879393
-  overshoot_pct: 1.688578791373363
-  settling_time_s: 0.010641347913357028
-  settling_time_0p1_pct_s: 0.8093169797067123
-  peak_time_s: 0.018880228542523417
+    '20': 5.511404537183608
+  overshoot_pct: 1.6772343424312326
+  settling_time_s: 0.01065846636727035
+  settling_time_0p1_pct_s: 0.808593740116984
+  peak_time_s: 0.018891945471100128
   poles:
-  - re: -3.384114357809729
-    im: -0.00008414723032767114
-    freq_hz: 0.5385985282001774
-    damping: 0.999999999690857
-  - re: -3.384114357809729
-    im: 0.00008414723032767114
-    freq_hz: 0.5385985282001774
-    damping: 0.999999999690857
-  - re: -318.01318353107587
-    im: -138.75301042034025
-    freq_hz: 55.22121124588311
-    damping: 0.9165566814895645
-  - re: -318.01318353107587
-    im: 138.75301042034025
-    freq_hz: 55.22121124588311
-    damping: 0.9165566814895645
-  - re: -602.2957459689367
-    im: -325.9497109962173
-    freq_hz: 108.99538701770201
-    damping: 0.8794715794587559
-  - re: -602.2957459689367
-    im: 325.9497109962173
-    freq_hz: 108.99538701770201
-    damping: 0.8794715794587559
-  - re: -1750.2127567508894
-    im: -122.33691842092809
-    freq_hz: 279.23466098945045
-    damping: 0.997566028201352
-  - re: -1750.2127567508894
-    im: 122.33691842092809
-    freq_hz: 279.23466098945045
-    damping: 0.997566028201352
-  - re: -30.34831273201162
-    im: -2040.4032915925977
-    freq_hz: 324.7761883417052
-    damping: 0.014872038527395054
-  - re: -30.34831273201162
-    im: 2040.4032915925977
-    freq_hz: 324.7761883417052
-    damping: 0.014872038527395054
+  - re: -3.3839869226021873
+    im: -0.00008392655114511432
+    freq_hz: 0.5385782462561072
+    damping: 0.9999999996924531
+  - re: -3.3839869226021873
+    im: 0.00008392655114511432
+    freq_hz: 0.5385782462561072
+    damping: 0.9999999996924531
+  - re: -318.9027740360436
+    im: -136.85352235336092
+    freq_hz: 55.231091590940785
+    damping: 0.9189561783326965
+  - re: -318.9027740360436
+    im: 136.85352235336092
+    freq_hz: 55.231091590940785
+    damping: 0.9189561783326965
+  - re: -612.3331855689999
+    im: -326.7082439846947
+    freq_hz: 110.45974595481727
+    damping: 0.8822748274505062
+  - re: -612.3331855689999
+    im: 326.7082439846947
+    freq_hz: 110.45974595481727
+    damping: 0.8822748274505062
+  - re: -1764.3549478778612
+    im: -123.6072262144397
+    freq_hz: 281.4940831345342
+    damping: 0.9975549332921491
+  - re: -1764.3549478778612
+    im: 123.6072262144397
+    freq_hz: 281.4940831345342
+    damping: 0.9975549332921491
+  - re: -30.2477772381785
+    im: -2039.0155785512886
+    freq_hz: 324.55511366342887
+    damping: 0.014832868324456419
+  - re: -30.2477772381785
+    im: 2039.0155785512886
+    freq_hz: 324.55511366342887
+    damping: 0.014832868324456419
   loop_at_a_time:
-    gain_margin_db: 16.41959952698428
-    gain_margin_hz: 214.6665327350421
-    phase_margin_deg: 46.06289556545079
-    phase_margin_hz: 324.7454321173306
+    gain_margin_db: 16.35071056137146
+    gain_margin_hz: 216.65347348496314
+    phase_margin_deg: 45.02096672357152
+    phase_margin_hz: 324.5295803702649
     gain_crossings:
-    - freq_hz: 34.988974541594665
-      phase_margin_deg: 71.10464038790418
-    - freq_hz: 324.7454321173306
-      phase_margin_deg: -46.06289556545079
-    - freq_hz: 334.9002951726308
-      phase_margin_deg: -178.4676426940477
+    - freq_hz: 35.088460632611906
+      phase_margin_deg: 71.22361499753518
+    - freq_hz: 324.5295803702649
+      phase_margin_deg: -45.02096672357152
+    - freq_hz: 334.8951715405745
+      phase_margin_deg: -178.47136037122704
     phase_crossings:
-    - freq_hz: 214.6665327350421
-      gain_margin_db: 16.41959952698428
+    - freq_hz: 216.65347348496314
+      gain_margin_db: 16.35071056137146
   simultaneous:
-    gain_margin_db: 12.68752714887489
-    gain_margin_hz: 214.66653273504213
-    phase_margin_deg: 22.86728046439407
-    phase_margin_hz: 323.7354494607527
+    gain_margin_db: 12.601637481169972
+    gain_margin_hz: 216.65347348496306
+    phase_margin_deg: 22.349897981048798
+    phase_margin_hz: 323.54597409342523
     gain_crossings:
-    - freq_hz: -31.910778859979203
-      phase_margin_deg: -72.1781652538242
-    - freq_hz: 39.14627442778895
-      phase_margin_deg: 68.60386370382626
-    - freq_hz: 323.7354494607527
-      phase_margin_deg: -22.86728046439407
-    - freq_hz: 344.79247731555796
-      phase_margin_deg: 153.8514577702719
+    - freq_hz: -31.992103640484004
+      phase_margin_deg: -72.29072710148739
+    - freq_hz: 39.27547753043546
+      phase_margin_deg: 68.72504860730797
+    - freq_hz: 323.54597409342523
+      phase_margin_deg: -22.349897981048798
+    - freq_hz: 344.9362014346493
+      phase_margin_deg: 154.3039616482782
     phase_crossings:
-    - freq_hz: -214.66653273504213
-      gain_margin_db: 25.878231504327736
-    - freq_hz: 214.66653273504213
-      gain_margin_db: 12.68752714887489
+    - freq_hz: -216.65347348496311
+      gain_margin_db: 25.968221428398735
+    - freq_hz: 216.65347348496306
+      gain_margin_db: 12.601637481169972
   freq_range_hz:
-  - 0.0005305164769729845
+  - 0.0005305164769729847
   - 335063.0380882007
 catalog_metrics:
   loop:
@@ -318,9 +327,9 @@ catalog_metrics:
     - 0.003183098861837907
     - 335063.0380882007
 search_record:
-  convex_solves: 189
-  clarabel_iterations: 0
-  outer_iterations: 33
-  evaluations: 1507
+  convex_solves: 343
+  clarabel_iterations: 89
+  outer_iterations: 60
+  evaluations: 2119
   grid_refinements: 0
   grid_points: 385

@@ -342,9 +342,9 @@ catalog_metrics:
     - 0.0015915494309189536
     - 793046.3450064728
 search_record:
-  convex_solves: 189
-  clarabel_iterations: 0
-  outer_iterations: 27
-  evaluations: 1640
+  convex_solves: 407
+  clarabel_iterations: 164
+  outer_iterations: 53
+  evaluations: 2474
   grid_refinements: 0
   grid_points: 385

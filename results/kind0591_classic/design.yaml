@@ -318,9 +318,9 @@ catalog_metrics:
     - 0.0015915494309189536
     - 793046.3450064728
 search_record:
-  convex_solves: 161
-  clarabel_iterations: 0
-  outer_iterations: 19
-  evaluations: 1310
+  convex_solves: 231
+  clarabel_iterations: 160
+  outer_iterations: 26
+  evaluations: 1676
   grid_refinements: 0
   grid_points: 385

@@ -4,22 +4,22 @@ gyro: MG-4
 controller:
   structure: pi_double_lag
   params:
-    K: 0.36037161946857843
-    T1: 0.04635155051460875
-    T2: 0.0007201695757443853
+    K: 0.36053067031713026
+    T1: 0.0463548100290349
+    T2: 0.0007188750317767586
   num:
-  - 0.016703783323829175
-  - 0.36037161946857843
+  - 0.016712330732191187
+  - 0.36053067031713026
   den:
-  - 2.4039963661757236e-8
-  - 0.00006676195293840045
-  - 0.04635155051460875
+  - 2.395529951242496e-8
+  - 0.00006664663106525615
+  - 0.0463548100290349
   - 0.0
-  implied_amplifier_gain_a_per_v: 4.620148967545878
+  implied_amplifier_gain_a_per_v: 4.62218808098885
 loop:
-  K: 0.36037161946857843
-  T1: 0.04635155051460875
-  T2: 0.0007201695757443853
+  K: 0.36053067031713026
+  T1: 0.0463548100290349
+  T2: 0.0007188750317767586
 requirements:
   bandwidth_hz: 60.0
   gain_margin_db: 10.0
@@ -35,77 +35,77 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 4.584844880510251
+  value: 4.583640002952548
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.620148967545878
+implied_amplifier_gain_a_per_v: 4.62218808098885
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -23.863817475427535
+  value: -23.860880894371306
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.00000000003751
+  value: 60.000000000039776
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 18.737697145163715
+  value: 18.740967215735964
   unit: dB
   met: true
-  note: loop-at-a-time, minimum over phase crossovers, at 217.5 Hz
+  note: loop-at-a-time, minimum over phase crossovers, at 217.9 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 65.8033447746044
+  value: 65.83080209646906
   unit: deg
   met: true
-  note: loop-at-a-time, minimum over gain crossovers, at 37.44 Hz
+  note: loop-at-a-time, minimum over gain crossovers, at 37.46 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 5.0
-  value: 4.584844880510251
+  value: 4.583640002952548
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.6628911503239117
+  value: 0.6623272748343676
   unit: dB
   met: true
-  note: max |main| (loop outputs), at 9.331 Hz
+  note: max |main| (loop outputs), at 9.325 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 40.0
-  value: 40.090585113485346
+  value: 40.00884073594674
   unit: deg
   met: true
-  note: balanced disk margin of the 2×2 loop, alpha = 0.7297, at 470.4 Hz
+  note: balanced disk margin of the 2×2 loop, alpha = 0.7281, at 470.4 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 4.5
-  value: 3.860593297299963
+  value: 3.875437944526443
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 468.1 Hz
 - requirement: complementary_peak_db
   kind: max
   limit: 4.5
-  value: 3.7935733897840866
+  value: 3.808202452716569
   unit: dB
   met: true
   note: max sigma_max of L (I + L)^-1, 2×2 loop, at 472.1 Hz
 - requirement: settling_time_s
   kind: max
   limit: 0.2
-  value: 0.19999999997487922
+  value: 0.19999999997182039
   unit: s
   met: true
   note: main-channel unit step (loop outputs) to ±0.1000 %
@@ -113,137 +113,137 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.00000000003751
+  value: 60.000000000039776
   unit: Hz
-  sensitivity: 0.010785910520705398
+  sensitivity: 0.010733231662921526
   sensitivity_unit: '% per Hz'
   relaxed_limit: 54.0
-  objective_change: -0.06471546312423239
+  objective_change: -0.06439938997752916
 - constraint: disk_margin_deg
   kind: min
   limit: 40.0
-  value: 40.090585113485346
+  value: 40.00884073594674
   unit: deg
-  sensitivity: 0.014381558069022428
+  sensitivity: 0.014448422057419598
   sensitivity_unit: '% per deg'
   relaxed_limit: 36.0
-  objective_change: -0.05752623227608971
+  objective_change: -0.05779368822967839
 - constraint: settling_time_s
   kind: max
   limit: 0.2
-  value: 0.19999999997487922
+  value: 0.19999999997182039
   unit: s
-  sensitivity: -5.156459345775833
+  sensitivity: -5.148366637147669
   sensitivity_unit: '% per s'
   relaxed_limit: 0.22000000000000003
-  objective_change: -0.10312918691551667
+  objective_change: -0.1029673327429534
 metrics:
   stable: true
-  bandwidth_hz: 60.00000000003751
+  bandwidth_hz: 60.000000000039776
   bandwidth_above_range: false
-  peak_db: 0.6628911503239117
-  peak_hz: 9.33109763110703
-  gain_margin_db: 18.737697145163715
-  gain_margin_hz: 217.53573664772242
-  phase_margin_deg: 65.8033447746044
-  phase_margin_hz: 37.44101127276935
-  simultaneous_gain_margin_db: 15.70279820435702
-  simultaneous_phase_margin_deg: 40.094000453641
-  disk_margin_db: 6.644487410685272
-  disk_margin_deg: 40.090585113485346
-  sensitivity_peak_db: 3.860593297299963
-  complementary_peak_db: 3.7935733897840866
-  min_damping: 0.009866851795041234
-  min_decay_rate_per_s: 23.863817475427535
-  simultaneous_gain_margin_hz: 217.53573664772247
-  simultaneous_phase_margin_hz: 470.4492055439657
-  disk_margin_alpha: 0.7297314357280346
-  disk_margin_hz: 470.37523599927135
-  sensitivity_peak_hz: 468.07368641290077
-  complementary_peak_hz: 472.1201937843347
+  peak_db: 0.6623272748343676
+  peak_hz: 9.324604400883073
+  gain_margin_db: 18.740967215735964
+  gain_margin_hz: 217.93399996936324
+  phase_margin_deg: 65.83080209646906
+  phase_margin_hz: 37.46016154076696
+  simultaneous_gain_margin_db: 15.701794466178441
+  simultaneous_phase_margin_deg: 40.012279840568965
+  disk_margin_db: 6.628298704010006
+  disk_margin_deg: 40.00884073594674
+  sensitivity_peak_db: 3.875437944526443
+  complementary_peak_db: 3.808202452716569
+  min_damping: 0.009887212768326662
+  min_decay_rate_per_s: 23.860880894371306
+  simultaneous_gain_margin_hz: 217.93399996936324
+  simultaneous_phase_margin_hz: 470.42441701457483
+  disk_margin_alpha: 0.7281152141730222
+  disk_margin_hz: 470.3500245466221
+  sensitivity_peak_hz: 468.0518111851913
+  complementary_peak_hz: 472.09467809950337
   cross_error_pct:
-    '20': 4.584844880510251
-  overshoot_pct: 8.223890690688783
-  settling_time_s: 0.07450787698978283
-  settling_time_0p1_pct_s: 0.19999999997487922
-  peak_time_s: 0.015082858234317707
+    '20': 4.583640002952548
+  overshoot_pct: 8.21341609452272
+  settling_time_s: 0.07449080029010623
+  settling_time_0p1_pct_s: 0.19999999997182039
+  peak_time_s: 0.015089977298808883
   poles:
-  - re: -23.863817475427535
-    im: -0.022444549928256844
-    freq_hz: 3.7980461921125386
-    damping: 0.9999995577053552
-  - re: -23.863817475427535
-    im: 0.022444549928256844
-    freq_hz: 3.7980461921125386
-    damping: 0.9999995577053552
-  - re: -338.7302573997052
-    im: -148.08960302830764
-    freq_hz: 58.83756507261333
-    damping: 0.9162614865761414
-  - re: -338.7302573997052
-    im: 148.08960302830764
-    freq_hz: 58.83756507261333
-    damping: 0.9162614865761414
-  - re: -553.8777874633033
-    im: -288.0174500585151
-    freq_hz: 99.35841251419232
-    damping: 0.8872161451955091
-  - re: -553.8777874633033
-    im: 288.0174500585151
-    freq_hz: 99.35841251419232
-    damping: 0.8872161451955091
-  - re: -1831.3734547514257
-    im: -107.15428995942725
-    freq_hz: 291.9706333370822
-    damping: 0.9982926523794066
-  - re: -1831.3734547514257
-    im: 107.15428995942725
-    freq_hz: 291.9706333370822
-    damping: 0.9982926523794066
-  - re: -29.278387327600655
-    im: -2967.203998379291
-    freq_hz: 472.2681728419818
-    damping: 0.009866851795041234
-  - re: -29.278387327600655
-    im: 2967.203998379291
-    freq_hz: 472.2681728419818
-    damping: 0.009866851795041234
+  - re: -23.860880894371306
+    im: -0.022425464923567433
+    freq_hz: 3.797578818072432
+    damping: 0.9999995583485282
+  - re: -23.860880894371306
+    im: 0.022425464923567433
+    freq_hz: 3.797578818072432
+    damping: 0.9999995583485282
+  - re: -338.9861269987132
+    im: -147.59394048723027
+    freq_hz: 58.84334393501883
+    damping: 0.9168635591308522
+  - re: -338.9861269987132
+    im: 147.59394048723027
+    freq_hz: 58.84334393501883
+    damping: 0.9168635591308522
+  - re: -555.6565398502873
+    im: -287.9236877306221
+    freq_hz: 99.6028001603493
+    damping: 0.8878815137339591
+  - re: -555.6565398502873
+    im: 287.9236877306221
+    freq_hz: 99.6028001603493
+    damping: 0.8878815137339591
+  - re: -1834.283921673584
+    im: -107.39881646049443
+    freq_hz: 292.4353310973878
+    damping: 0.9982902957478711
+  - re: -1834.283921673584
+    im: 107.39881646049443
+    freq_hz: 292.4353310973878
+    damping: 0.9982902957478711
+  - re: -29.33725545606752
+    im: -2967.0466437521823
+    freq_hz: 472.2432228363024
+    damping: 0.009887212768326662
+  - re: -29.33725545606752
+    im: 2967.0466437521823
+    freq_hz: 472.2432228363024
+    damping: 0.009887212768326662
   loop_at_a_time:
-    gain_margin_db: 18.737697145163715
-    gain_margin_hz: 217.53573664772242
-    phase_margin_deg: 65.8033447746044
-    phase_margin_hz: 37.44101127276935
+    gain_margin_db: 18.740967215735964
+    gain_margin_hz: 217.93399996936324
+    phase_margin_deg: 65.83080209646906
+    phase_margin_hz: 37.46016154076696
     gain_crossings:
-    - freq_hz: 37.44101127276935
-      phase_margin_deg: 65.8033447746044
-    - freq_hz: 472.183742641263
-      phase_margin_deg: -80.5091320111203
-    - freq_hz: 477.41713869337786
-      phase_margin_deg: -178.9317527488344
+    - freq_hz: 37.46016154076696
+      phase_margin_deg: 65.83080209646906
+    - freq_hz: 472.1586527651925
+      phase_margin_deg: -80.34603589741948
+    - freq_hz: 477.41681274960905
+      phase_margin_deg: -178.9297662264581
     phase_crossings:
-    - freq_hz: 217.53573664772242
-      gain_margin_db: 18.737697145163715
+    - freq_hz: 217.93399996936324
+      gain_margin_db: 18.740967215735964
   simultaneous:
-    gain_margin_db: 15.70279820435702
-    gain_margin_hz: 217.53573664772247
-    phase_margin_deg: 40.094000453641
-    phase_margin_hz: 470.4492055439657
+    gain_margin_db: 15.701794466178441
+    gain_margin_hz: 217.93399996936324
+    phase_margin_deg: 40.012279840568965
+    phase_margin_hz: 470.42441701457483
     gain_crossings:
-    - freq_hz: -34.92925239740152
-      phase_margin_deg: -66.42269822065555
-    - freq_hz: 40.56942878955582
-      phase_margin_deg: 64.35771668393734
-    - freq_hz: 470.4492055439657
-      phase_margin_deg: -40.094000453641
-    - freq_hz: 483.97342881679606
-      phase_margin_deg: 138.67917327488323
+    - freq_hz: -34.94563407950279
+      phase_margin_deg: -66.44919685995649
+    - freq_hz: 40.59254747908588
+      phase_margin_deg: 64.38580320256779
+    - freq_hz: 470.42441701457483
+      phase_margin_deg: -40.012279840568965
+    - freq_hz: 483.99494177185716
+      phase_margin_deg: 138.7552392293698
     phase_crossings:
-    - freq_hz: -217.53573664772247
-      gain_margin_db: 24.245403554112773
-    - freq_hz: 217.53573664772247
-      gain_margin_db: 15.70279820435702
+    - freq_hz: -217.93399996936319
+      gain_margin_db: 24.262694480074572
+    - freq_hz: 217.93399996936324
+      gain_margin_db: 15.701794466178441
   freq_range_hz:
-  - 0.003433648741518022
+  - 0.0034334072988802394
   - 477464.829275686
 catalog_metrics:
   loop:
@@ -360,9 +360,9 @@ catalog_metrics:
     - 0.010610329539459692
     - 477464.829275686
 search_record:
-  convex_solves: 173
-  clarabel_iterations: 0
-  outer_iterations: 22
-  evaluations: 1233
+  convex_solves: 254
+  clarabel_iterations: 174
+  outer_iterations: 31
+  evaluations: 1675
   grid_refinements: 0
   grid_points: 385

@@ -4,22 +4,22 @@ gyro: MG-4
 controller:
   structure: pi_double_lag
   params:
-    K: 0.4097028446392818
+    K: 0.40980674481224033
     T1: 0.3
-    T2: 0.0005124616672294931
+    T2: 0.0005119542460701395
   num:
-  - 0.12291085339178454
-  - 0.4097028446392818
+  - 0.1229420234436721
+  - 0.40980674481224033
   den:
-  - 7.878508811388951e-8
-  - 0.00030747700033769587
+  - 7.86291450207735e-8
+  - 0.00030717254764208373
   - 0.3
   - 0.0
-  implied_amplifier_gain_a_per_v: 5.252600572298484
+  implied_amplifier_gain_a_per_v: 5.253932625797953
 loop:
-  K: 0.4097028446392818
+  K: 0.40980674481224033
   T1: 0.3
-  T2: 0.0005124616672294931
+  T2: 0.0005119542460701395
 requirements:
   bandwidth_hz: 60.0
   gain_margin_db: 10.0
@@ -30,49 +30,49 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 3.9115720752066347
+  value: 3.9114207221468105
   unit: '%'
-implied_amplifier_gain_a_per_v: 5.252600572298484
+implied_amplifier_gain_a_per_v: 5.253932625797953
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -3.374889732355154
+  value: -3.374879077025989
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.000000093718455
+  value: 60.000000093629865
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 17.822002473775495
+  value: 17.814507678468104
   unit: dB
   met: true
-  note: loop-at-a-time, minimum over phase crossovers, at 310.0 Hz
+  note: loop-at-a-time, minimum over phase crossovers, at 310.3 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 45.12263572087147
+  value: 45.01143937757172
   unit: deg
   met: true
-  note: loop-at-a-time, minimum over gain crossovers, at 464.8 Hz
+  note: loop-at-a-time, minimum over gain crossovers, at 464.7 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 5.0
-  value: 3.9115720752066347
+  value: 3.9114207221468105
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.096632298987281
+  value: 0.09660408585366285
   unit: dB
   met: true
   note: max |main| (loop outputs), at 2.270 Hz
@@ -80,135 +80,135 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.000000093718455
+  value: 60.000000093629865
   unit: Hz
-  sensitivity: 0.013624308670488666
+  sensitivity: 0.013619360659218514
   sensitivity_unit: '% per Hz'
   relaxed_limit: 54.0
-  objective_change: -0.081745852022932
+  objective_change: -0.08171616395531109
 - constraint: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 45.12263572087147
+  value: 45.01143937757172
   unit: deg
-  sensitivity: 0.0014105104183462622
+  sensitivity: 0.0014097767907915277
   sensitivity_unit: '% per deg'
   relaxed_limit: 40.5
-  objective_change: -0.00634729688255818
+  objective_change: -0.0063439955585618745
 - constraint: search.T1
   kind: max
   limit: 0.3
   value: 0.3
   unit: s
-  sensitivity: -0.0806861053859077
+  sensitivity: -0.08065986861044268
   sensitivity_unit: '% per unit relative change'
   relaxed_limit: 0.33
-  objective_change: -0.007690207212041574
+  objective_change: -0.007687706580254516
 metrics:
   stable: true
-  bandwidth_hz: 60.000000093718455
+  bandwidth_hz: 60.000000093629865
   bandwidth_above_range: false
-  peak_db: 0.096632298987281
-  peak_hz: 2.2700070025953076
-  gain_margin_db: 17.822002473775495
-  gain_margin_hz: 310.0384892995035
-  phase_margin_deg: 45.12263572087147
-  phase_margin_hz: 464.7641865594992
-  simultaneous_gain_margin_db: 13.967740369702417
-  simultaneous_phase_margin_deg: 22.428218777386405
-  disk_margin_db: 3.488632060331589
-  disk_margin_deg: 22.417603735044704
-  sensitivity_peak_db: 8.425335162498657
-  complementary_peak_db: 8.325407445491305
-  min_damping: 0.012319421259189525
-  min_decay_rate_per_s: 3.374889732355154
-  simultaneous_gain_margin_hz: 310.0384892995035
-  simultaneous_phase_margin_hz: 463.59619617608854
-  disk_margin_alpha: 0.39632996267697285
-  disk_margin_hz: 463.4089038604596
-  sensitivity_peak_hz: 462.1596327792912
-  complementary_peak_hz: 464.5746844532444
+  peak_db: 0.09660408585366285
+  peak_hz: 2.269602476428378
+  gain_margin_db: 17.814507678468104
+  gain_margin_hz: 310.3463092794602
+  phase_margin_deg: 45.01143937757172
+  phase_margin_hz: 464.7365342995155
+  simultaneous_gain_margin_db: 13.958188066266
+  simultaneous_phase_margin_deg: 22.37295102423684
+  disk_margin_db: 3.4795672419139905
+  disk_margin_deg: 22.362316189412777
+  sensitivity_peak_db: 8.445666575268543
+  complementary_peak_db: 8.34574317398456
+  min_damping: 0.01231473004359154
+  min_decay_rate_per_s: 3.374879077025989
+  simultaneous_gain_margin_hz: 310.3463092794601
+  simultaneous_phase_margin_hz: 463.5719735993779
+  disk_margin_alpha: 0.39532721580754326
+  disk_margin_hz: 463.3844167920914
+  sensitivity_peak_hz: 462.13944831744845
+  complementary_peak_hz: 464.5466998375821
   cross_error_pct:
-    '20': 3.9115720752066347
-  overshoot_pct: 1.2380310634097387
-  settling_time_s: 0.009568813590577048
-  settling_time_0p1_pct_s: 0.7513072004254694
-  peak_time_s: 0.019657232206473807
+    '20': 3.9114207221468105
+  overshoot_pct: 1.2377330504418138
+  settling_time_s: 0.009569913326758338
+  settling_time_0p1_pct_s: 0.7512326448706201
+  peak_time_s: 0.01965785880710132
   poles:
-  - re: -3.374889732355154
-    im: -0.00004792769044214626
-    freq_hz: 0.5371303833485696
-    damping: 0.9999999998991621
-  - re: -3.374889732355154
-    im: 0.00004792769044214626
-    freq_hz: 0.5371303833485696
-    damping: 0.9999999998991621
-  - re: -390.70889112298767
-    im: -104.24801854835381
-    freq_hz: 64.35866313610848
-    damping: 0.9661986172812325
-  - re: -390.70889112298767
-    im: 104.24801854835381
-    freq_hz: 64.35866313610848
-    damping: 0.9661986172812325
-  - re: -988.4234198420702
-    im: -348.7947672290777
-    freq_hz: 166.81978904083516
-    damping: 0.9430084646441637
-  - re: -988.4234198420702
-    im: 348.7947672290777
-    freq_hz: 166.81978904083516
-    damping: 0.9430084646441637
-  - re: -2484.2467600393193
-    im: -164.6710467645567
-    freq_hz: 396.2478198074973
-    damping: 0.9978102893092621
-  - re: -2484.2467600393193
-    im: 164.6710467645567
-    freq_hz: 396.2478198074973
-    damping: 0.9978102893092621
-  - re: -35.97697094942587
-    im: -2920.1242501561414
-    freq_hz: 464.7874801588971
-    damping: 0.012319421259189525
-  - re: -35.97697094942587
-    im: 2920.1242501561414
-    freq_hz: 464.7874801588971
-    damping: 0.012319421259189525
+  - re: -3.374879077025989
+    im: -0.00004791495502139312
+    freq_hz: 0.5371286875002341
+    damping: 0.999999999899215
+  - re: -3.374879077025989
+    im: 0.00004791495502139312
+    freq_hz: 0.5371286875002341
+    damping: 0.999999999899215
+  - re: -390.6691156637915
+    im: -104.06733193121211
+    freq_hz: 64.34513840441836
+    damping: 0.9663033200805476
+  - re: -390.6691156637915
+    im: 104.06733193121211
+    freq_hz: 64.34513840441836
+    damping: 0.9663033200805476
+  - re: -990.1794897374665
+    im: -348.9742888483242
+    freq_hz: 167.09286868540397
+    damping: 0.9431399531277216
+  - re: -990.1794897374665
+    im: 348.9742888483242
+    freq_hz: 167.09286868540397
+    damping: 0.9431399531277216
+  - re: -2486.414533707246
+    im: -164.8541549089237
+    freq_hz: 396.5940037927152
+    damping: 0.9978092453003119
+  - re: -2486.414533707246
+    im: 164.8541549089237
+    freq_hz: 396.5940037927152
+    damping: 0.9978092453003119
+  - re: -35.96108779394098
+    im: -2919.9471500768636
+    freq_hz: 464.7592648078973
+    damping: 0.01231473004359154
+  - re: -35.96108779394098
+    im: 2919.9471500768636
+    freq_hz: 464.7592648078973
+    damping: 0.01231473004359154
   loop_at_a_time:
-    gain_margin_db: 17.822002473775495
-    gain_margin_hz: 310.0384892995035
-    phase_margin_deg: 45.12263572087147
-    phase_margin_hz: 464.7641865594992
+    gain_margin_db: 17.814507678468104
+    gain_margin_hz: 310.3463092794602
+    phase_margin_deg: 45.01143937757172
+    phase_margin_hz: 464.7365342995155
     gain_crossings:
-    - freq_hz: 42.83530285474408
-      phase_margin_deg: 73.89402491106472
-    - freq_hz: 464.7641865594992
-      phase_margin_deg: -45.12263572087147
-    - freq_hz: 477.28957238780475
-      phase_margin_deg: -178.70730427424456
+    - freq_hz: 42.84739462197349
+      phase_margin_deg: 73.90532129235856
+    - freq_hz: 464.7365342995155
+      phase_margin_deg: -45.01143937757172
+    - freq_hz: 477.2889936729408
+      phase_margin_deg: -178.70774807230077
     phase_crossings:
-    - freq_hz: 310.0384892995035
-      gain_margin_db: 17.822002473775495
+    - freq_hz: 310.3463092794602
+      gain_margin_db: 17.814507678468104
   simultaneous:
-    gain_margin_db: 13.967740369702417
-    gain_margin_hz: 310.0384892995035
-    phase_margin_deg: 22.428218777386405
-    phase_margin_hz: 463.59619617608854
+    gain_margin_db: 13.958188066266
+    gain_margin_hz: 310.3463092794601
+    phase_margin_deg: 22.37295102423684
+    phase_margin_hz: 463.5719735993779
     gain_crossings:
-    - freq_hz: -39.51241583686386
-      phase_margin_deg: -74.72967427276592
-    - freq_hz: 47.150281020480605
-      phase_margin_deg: 72.09004863276807
-    - freq_hz: 463.59619617608854
-      phase_margin_deg: -22.428218777386405
-    - freq_hz: 489.62695614466946
-      phase_margin_deg: 154.71167852716374
+    - freq_hz: -39.52258006496423
+      phase_margin_deg: -74.74039092877581
+    - freq_hz: 47.16531076363434
+      phase_margin_deg: 72.10167689656862
+    - freq_hz: 463.5719735993779
+      phase_margin_deg: -22.37295102423684
+    - freq_hz: 489.6460814413958
+      phase_margin_deg: 154.76101360633936
     phase_crossings:
-    - freq_hz: -310.0384892995035
-      gain_margin_db: 27.416312552855366
-    - freq_hz: 310.0384892995035
-      gain_margin_db: 13.967740369702417
+    - freq_hz: -310.3463092794602
+      gain_margin_db: 27.426138785575787
+    - freq_hz: 310.3463092794601
+      gain_margin_db: 13.958188066266
   freq_range_hz:
   - 0.0005305164769729845
   - 477464.829275686
@@ -327,9 +327,9 @@ catalog_metrics:
     - 0.010610329539459692
     - 477464.829275686
 search_record:
-  convex_solves: 98
-  clarabel_iterations: 0
-  outer_iterations: 20
-  evaluations: 1090
+  convex_solves: 238
+  clarabel_iterations: 161
+  outer_iterations: 46
+  evaluations: 1728
   grid_refinements: 0
   grid_points: 385

@@ -4,21 +4,20 @@ gyro: MG-4
 controller:
   structure: pi_lead_lag
   params:
-    K: 0.3604015034408039
-    T1: 0.046352195454852016
-    T2: 0.00071489215776306
-    T3: 1.4898012124484611e-7
-    T4: 0.0007252363106833362
+    K: 0.36053067038071074
+    T1: 0.04635481003035759
+    T2: 0.0007188750307434441
+    T3: 0.0
+    T4: 0.0007188750317767586
   num:
-  - 2.48877265595206e-9
-  - 0.016705454622370344
-  - 0.3604015034408039
+  - 0.016712330735615316
+  - 0.36053067038071074
   den:
-  - 2.4032025828506528e-8
-  - 0.00006675311624952405
-  - 0.046352195454852016
+  - 2.3955299478675035e-8
+  - 0.00006664663101925875
+  - 0.04635481003035759
   - 0.0
-  implied_amplifier_gain_a_per_v: 4.620532095394922
+  implied_amplifier_gain_a_per_v: 4.6221880818039836
 requirements:
   bandwidth_hz: 60.0
   gain_margin_db: 10.0
@@ -34,77 +33,77 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 4.584690866788891
+  value: 4.583640002471723
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.620532095394922
+implied_amplifier_gain_a_per_v: 4.6221880818039836
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -23.86323803631108
+  value: -23.86088089318635
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.00000000003552
+  value: 60.00000000003954
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 18.74048366435514
+  value: 18.740967217033035
   unit: dB
   met: true
-  note: loop-at-a-time, minimum over phase crossovers, at 217.6 Hz
+  note: loop-at-a-time, minimum over phase crossovers, at 217.9 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 65.80708328663351
+  value: 65.83080210743273
   unit: deg
   met: true
-  note: loop-at-a-time, minimum over gain crossovers, at 37.44 Hz
+  note: loop-at-a-time, minimum over gain crossovers, at 37.46 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 5.0
-  value: 4.584690866788891
+  value: 4.583640002471723
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.662800612327814
+  value: 0.6623272746090575
   unit: dB
   met: true
-  note: max |main| (loop outputs), at 9.330 Hz
+  note: max |main| (loop outputs), at 9.325 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 40.0
-  value: 40.05680021071133
+  value: 40.008840703271886
   unit: deg
   met: true
-  note: balanced disk margin of the 2×2 loop, alpha = 0.7291, at 470.4 Hz
+  note: balanced disk margin of the 2×2 loop, alpha = 0.7281, at 470.4 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 4.5
-  value: 3.8666416329069597
+  value: 3.875437950468638
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 468.1 Hz
 - requirement: complementary_peak_db
   kind: max
   limit: 4.5
-  value: 3.7996757036240965
+  value: 3.8082024585726346
   unit: dB
   met: true
   note: max sigma_max of L (I + L)^-1, 2×2 loop, at 472.1 Hz
 - requirement: settling_time_s
   kind: max
   limit: 0.2
-  value: 0.1999999999767144
+  value: 0.19999999997187803
   unit: s
   met: true
   note: main-channel unit step (loop outputs) to ±0.1000 %
@@ -112,138 +111,138 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.00000000003552
+  value: 60.00000000003954
   unit: Hz
-  sensitivity: 0.010723537591797798
+  sensitivity: 0.010733235754550707
   sensitivity_unit: '% per Hz'
   relaxed_limit: 54.0
-  objective_change: -0.0643412255507868
+  objective_change: -0.06439941452730424
 - constraint: disk_margin_deg
   kind: min
   limit: 40.0
-  value: 40.05680021071133
+  value: 40.008840703271886
   unit: deg
-  sensitivity: 0.014209073514467032
+  sensitivity: 0.014448416833484712
   sensitivity_unit: '% per deg'
   relaxed_limit: 36.0
-  objective_change: -0.05683629405786813
+  objective_change: -0.05779366733393885
 - constraint: settling_time_s
   kind: max
   limit: 0.2
-  value: 0.1999999999767144
+  value: 0.19999999997187803
   unit: s
-  sensitivity: -5.156934346202229
+  sensitivity: -5.148366733394385
   sensitivity_unit: '% per s'
   relaxed_limit: 0.22000000000000003
-  objective_change: -0.1031386869240446
+  objective_change: -0.10296733466788772
 metrics:
   stable: true
-  bandwidth_hz: 60.00000000003552
+  bandwidth_hz: 60.00000000003954
   bandwidth_above_range: false
-  peak_db: 0.662800612327814
-  peak_hz: 9.330340933788461
-  gain_margin_db: 18.74048366435514
-  gain_margin_hz: 217.6187754955557
-  phase_margin_deg: 65.80708328663351
-  phase_margin_hz: 37.44418272046452
-  simultaneous_gain_margin_db: 15.704634107412133
-  simultaneous_phase_margin_deg: 40.060210834911345
-  disk_margin_db: 6.637794273692369
-  disk_margin_deg: 40.05680021071133
-  sensitivity_peak_db: 3.8666416329069597
-  complementary_peak_db: 3.7996757036240965
-  min_damping: 0.009863937417285046
-  min_decay_rate_per_s: 23.86323803631108
-  simultaneous_gain_margin_hz: 217.6187754955557
-  simultaneous_phase_margin_hz: 470.4466514430643
-  disk_margin_alpha: 0.7290633504176655
-  disk_margin_hz: 470.37275038410854
-  sensitivity_peak_hz: 468.07528584972187
-  complementary_peak_hz: 472.1155237749742
+  peak_db: 0.6623272746090575
+  peak_hz: 9.32460486132058
+  gain_margin_db: 18.740967217033035
+  gain_margin_hz: 217.93400012859914
+  phase_margin_deg: 65.83080210743273
+  phase_margin_hz: 37.460161548420494
+  simultaneous_gain_margin_db: 15.701794465767724
+  simultaneous_phase_margin_deg: 40.01227980790361
+  disk_margin_db: 6.6282986975429345
+  disk_margin_deg: 40.008840703271886
+  sensitivity_peak_db: 3.875437950468638
+  complementary_peak_db: 3.8082024585726346
+  min_damping: 0.009887212776454084
+  min_decay_rate_per_s: 23.86088089318635
+  simultaneous_gain_margin_hz: 217.93400012859914
+  simultaneous_phase_margin_hz: 470.42441700465673
+  disk_margin_alpha: 0.7281152135271542
+  disk_margin_hz: 470.35002454503314
+  sensitivity_peak_hz: 468.05181120484355
+  complementary_peak_hz: 472.0946780350688
   cross_error_pct:
-    '20': 4.584690866788891
-  overshoot_pct: 8.222486864915336
-  settling_time_s: 0.0745045841682783
-  settling_time_0p1_pct_s: 0.1999999999767144
-  peak_time_s: 0.015083358196249298
+    '20': 4.583640002471723
+  overshoot_pct: 8.21341609034587
+  settling_time_s: 0.07449080028325124
+  settling_time_0p1_pct_s: 0.19999999997187803
+  peak_time_s: 0.015089977183374464
   poles:
-  - re: -23.86323803631108
-    im: -0.022440783481737184
-    freq_hz: 3.79795397098996
-    damping: 0.9999995578323143
-  - re: -23.86323803631108
-    im: 0.022440783481737184
-    freq_hz: 3.79795397098996
-    damping: 0.9999995578323143
-  - re: -338.76083984537945
-    im: -148.04588314854993
-    freq_hz: 58.83923809000666
-    damping: 0.9163181566844781
-  - re: -338.76083984537945
-    im: 148.04588314854993
-    freq_hz: 58.83923809000666
-    damping: 0.9163181566844781
-  - re: -554.0489493276781
-    im: -287.99276947355924
-    freq_hz: 99.38077047791113
-    damping: 0.8872906556904815
-  - re: -554.0489493276781
-    im: 287.99276947355924
-    freq_hz: 99.38077047791113
-    damping: 0.8872906556904815
-  - re: -1831.73081871708
-    im: -107.14348158569798
-    freq_hz: 292.02731203665934
-    damping: 0.9982936602039159
-  - re: -1831.73081871708
-    im: 107.14348158569798
-    freq_hz: 292.02731203665934
-    damping: 0.9982936602039159
-  - re: -29.269444118963875
-    im: -2967.1741544772253
-    freq_hz: 472.263409226625
-    damping: 0.009863937417285046
-  - re: -29.269444118963875
-    im: 2967.1741544772253
-    freq_hz: 472.263409226625
-    damping: 0.009863937417285046
+  - re: -23.86088089318635
+    im: -0.02242546491475831
+    freq_hz: 3.7975788178838394
+    damping: 0.9999995583485286
+  - re: -23.86088089318635
+    im: 0.02242546491475831
+    freq_hz: 3.7975788178838394
+    damping: 0.9999995583485286
+  - re: -338.98612710028397
+    im: -147.59394028910336
+    freq_hz: 58.84334393725243
+    damping: 0.9168635593707702
+  - re: -338.98612710028397
+    im: 147.59394028910336
+    freq_hz: 58.84334393725243
+    damping: 0.9168635593707702
+  - re: -555.6565405623675
+    im: -287.92368769325867
+    freq_hz: 99.602800258238
+    damping: 0.8878815139991876
+  - re: -555.6565405623675
+    im: 287.92368769325867
+    freq_hz: 99.602800258238
+    damping: 0.8878815139991876
+  - re: -1834.2839228371422
+    im: -107.39881655826274
+    freq_hz: 292.43533128316676
+    damping: 0.9982902957469297
+  - re: -1834.2839228371422
+    im: 107.39881655826274
+    freq_hz: 292.43533128316676
+    damping: 0.9982902957469297
+  - re: -29.33725547956267
+    im: -2967.046643689192
+    freq_hz: 472.24322282631465
+    damping: 0.009887212776454084
+  - re: -29.33725547956267
+    im: 2967.046643689192
+    freq_hz: 472.24322282631465
+    damping: 0.009887212776454084
   loop_at_a_time:
-    gain_margin_db: 18.74048366435514
-    gain_margin_hz: 217.6187754955557
-    phase_margin_deg: 65.80708328663351
-    phase_margin_hz: 37.44418272046452
+    gain_margin_db: 18.740967217033035
+    gain_margin_hz: 217.93400012859914
+    phase_margin_deg: 65.83080210743273
+    phase_margin_hz: 37.460161548420494
     gain_crossings:
-    - freq_hz: 37.44418272046452
-      phase_margin_deg: 65.80708328663351
-    - freq_hz: 472.1790644359798
-      phase_margin_deg: -80.44101186882983
-    - freq_hz: 477.4171051411435
-      phase_margin_deg: -178.93210064224434
+    - freq_hz: 37.460161548420494
+      phase_margin_deg: 65.83080210743273
+    - freq_hz: 472.15865275514926
+      phase_margin_deg: -80.34603583222565
+    - freq_hz: 477.41681274947854
+      phase_margin_deg: -178.92976622566698
     phase_crossings:
-    - freq_hz: 217.6187754955557
-      gain_margin_db: 18.74048366435514
+    - freq_hz: 217.93400012859914
+      gain_margin_db: 18.740967217033035
   simultaneous:
-    gain_margin_db: 15.704634107412133
-    gain_margin_hz: 217.6187754955557
-    phase_margin_deg: 40.060210834911345
-    phase_margin_hz: 470.4466514430643
+    gain_margin_db: 15.701794465767724
+    gain_margin_hz: 217.93400012859914
+    phase_margin_deg: 40.01227980790361
+    phase_margin_hz: 470.42441700465673
     gain_crossings:
-    - freq_hz: -34.93200358522796
-      phase_margin_deg: -66.42630399347877
-    - freq_hz: 40.57318951742527
-      phase_margin_deg: 64.36153077562021
-    - freq_hz: 470.4466514430643
-      phase_margin_deg: -40.060210834911345
-    - freq_hz: 483.9756479054791
-      phase_margin_deg: 138.71312187970943
+    - freq_hz: -34.94563408604969
+      phase_margin_deg: -66.44919687053743
+    - freq_hz: 40.592547488325806
+      phase_margin_deg: 64.38580321378244
+    - freq_hz: 470.42441700465673
+      phase_margin_deg: -40.01227980790361
+    - freq_hz: 483.99494178046285
+      phase_margin_deg: 138.75523925977188
     phase_crossings:
-    - freq_hz: -217.61877549555578
-      gain_margin_db: 24.251052488645463
-    - freq_hz: 217.6187754955557
-      gain_margin_db: 15.704634107412133
+    - freq_hz: -217.93400012859922
+      gain_margin_db: 24.262694486982063
+    - freq_hz: 217.93400012859914
+      gain_margin_db: 15.701794465767724
   freq_range_hz:
-  - 0.003433600966040875
-  - 1068296506.6884801
+  - 0.0034334072987822705
+  - 477464.829275686
 catalog_metrics:
   loop:
     K: 0.312
@@ -359,9 +358,9 @@ catalog_metrics:
     - 0.010610329539459692
     - 477464.829275686
 search_record:
-  convex_solves: 219
-  clarabel_iterations: 0
-  outer_iterations: 50
-  evaluations: 1374
+  convex_solves: 198
+  clarabel_iterations: 92
+  outer_iterations: 63
+  evaluations: 1497
   grid_refinements: 0
-  grid_points: 478
+  grid_points: 385
