@@ -196,12 +196,22 @@ pub(super) fn search<'a>(
             }
             match found.and_then(|f| f.best) {
                 Some(d) => d,
-                // No direct coordinates: the mapped optimum's C(z) as the design's (the
-                // same loop, judged with its map).
-                None => Synthesis {
-                    controller: Controller::Discrete(cz),
-                    ..start.clone()
-                },
+                // No direct coordinates: the mapped optimum's C(z) as the design's, in its
+                // coefficient form and judged as such (what its design file gives).
+                None => {
+                    let cross_hz = crate::spec::cross_report_freqs(&spec.requirements);
+                    let c = Controller::Discrete(coefficient_form(cz));
+                    match super::sampled::judged(spec, c, s, &cross_hz, &start.record) {
+                        Some(d) => Synthesis {
+                            band_cross: start.band_cross,
+                            ..d
+                        },
+                        None => Synthesis {
+                            met: false,
+                            ..start.clone()
+                        },
+                    }
+                }
             }
         }
     };
