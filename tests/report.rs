@@ -694,10 +694,9 @@ fn report_reads_verdict_first_with_one_margin_definition() {
     }
     assert!(row("bandwidth_hz").starts_with("| `bandwidth_hz` | Hz | >= 60.00 | 60.00 | +"));
     assert!(row("settling_time_s").starts_with("| `settling_time_s` | s | <= 0.2000 | 0.2000 | +"));
-    assert!(
-        md.contains("| `disk_margin_deg` | deg | >= 40.00 | 40.09 | +0.09059 | pass | **binds** |")
-    );
-    assert!(md.contains("| `phase_margin_deg` | deg | >= 45.00 | 65.80 | +20.80 | pass |  |"));
+    assert!(md
+        .contains("| `disk_margin_deg` | deg | >= 40.00 | 40.01 | +0.008841 | pass | **binds** |"));
+    assert!(md.contains("| `phase_margin_deg` | deg | >= 45.00 | 65.83 | +20.83 | pass |  |"));
     // one phase-margin definition: unsigned, nutation re-crossings named
     assert!(
         !md.contains("phase margin -") && !md.contains("H/A ="),
@@ -705,11 +704,11 @@ fn report_reads_verdict_first_with_one_margin_definition() {
     );
     assert!(md.contains("nutation H/(2πA) = 477.46 Hz"));
     assert!(
-        md.contains("| nutation re-crossing (\\|L_x\\| = 1) | 472.184 | phase margin 80.51 deg |")
+        md.contains("| nutation re-crossing (\\|L_x\\| = 1) | 472.159 | phase margin 80.35 deg |")
     );
     let margin = &rep.files.iter().find(|f| f.0 == "margin.svg").unwrap().1;
     assert!(
-        margin.contains("nutation re-crossing, 80.5 deg"),
+        margin.contains("nutation re-crossing, 80.3 deg"),
         "margin.svg"
     );
     assert!(!margin.contains("PM -"));

@@ -7,7 +7,7 @@
 //! at the user's number, to the bisection's resolution, and no back-off is left hidden in
 //! the design. A second or third limit that binds is reached as far as that step allows
 //! (T2 is not moved): on results/mg4 the bandwidth and the settling time bind to 4e-11,
-//! the disk margin 0.09° above its 40°.
+//! the disk margin 0.009° above its 40°.
 //!
 //! A design the verifier does not meet is solved again at the limits too (`rescue`): where
 //! the feasible set is thinner than the back-offs, the gridded problem with them has no
