@@ -261,8 +261,9 @@ fn solve_scan(
                 .collect()
         }
     };
-    let mut solved = Vec::with_capacity(chosen.len());
-    for &c in &chosen {
+    // The basins are solved apart from one another (`fork`), each from the evaluator as
+    // the scan left it.
+    let solve = |ev: &mut Evaluator, rec: &mut SearchRecord, &c: &[usize; 3]| {
         super::cancel::point();
         let (u0, seed_lt2) = sc.point(c);
         let t2 = seed_lt2.exp();
@@ -286,9 +287,9 @@ fn solve_scan(
             }
         }
         let here = here.expect("at least one start");
-        let p = refine_t2_extending(ev, bx, rec, seed_lt2, step_lt2, lt2, here);
-        solved.push(p);
-    }
+        refine_t2_extending(ev, bx, rec, seed_lt2, step_lt2, lt2, here)
+    };
+    let mut solved = super::fork::solve_each(ev, rec, &chosen, solve);
     solved.sort_by(|a, b| a.merit.total_cmp(&b.merit));
     solved
 }

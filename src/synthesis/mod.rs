@@ -19,7 +19,8 @@
 //!   end of its K run (both ends of a feasible K interval can be local minima), then by
 //!   Brent's method (argmin) in T2 around it; a second scan, three times narrower and
 //!   centred on the best point found, and a third, nine times narrower, are solved the
-//!   same way (`basins`).
+//!   same way (`basins`). The basins of a scan, and the candidates' solves below, are
+//!   independent: each runs on its own copy of the evaluator, in parallel (`fork`).
 //! * **All three coordinates at once** (`slp3`). The best few distinct points go on by a
 //!   trust-region SLP in (ln kp, ln ki, ln T2) to their basins' optima: Brent's tolerance
 //!   in T2 would otherwise leave each where its route stopped. Not for the phase-margin
@@ -49,6 +50,7 @@ mod cancel;
 pub mod compensator;
 mod direct;
 mod evaluator;
+mod fork;
 mod frequency;
 mod gain;
 mod lead_lag;
@@ -103,6 +105,18 @@ pub struct SearchRecord {
     pub grid_refinements: usize,
     /// Frequency points of the final optimizer grid.
     pub grid_points: usize,
+}
+
+impl SearchRecord {
+    /// Add the counts of `other` (work done beside this record's: `fork`); the grid's size
+    /// stays this record's.
+    fn add_counts(&mut self, other: &SearchRecord) {
+        self.convex_solves += other.convex_solves;
+        self.clarabel_iterations += other.clarabel_iterations;
+        self.outer_iterations += other.outer_iterations;
+        self.evaluations += other.evaluations;
+        self.grid_refinements += other.grid_refinements;
+    }
 }
 
 /// Outcome of a synthesis.

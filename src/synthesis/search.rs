@@ -18,6 +18,7 @@ use crate::spec::{cross_report_freqs, SearchedController, Spec};
 use crate::verify;
 use crate::verify::checks;
 use crate::verify::robust::plant_set;
+use rayon::prelude::*;
 use std::sync::OnceLock;
 
 /// What [`LoopSearch::run`] reads of a spec, as exact text (`{:?}` of f64 is its shortest
@@ -154,24 +155,28 @@ impl<'a> LoopSearch<'a> {
         let lt2 = b.ln_range("T2");
         let mut candidates: Vec<Point> = distinct(&solved, n);
         let smooth = spec.objective != crate::spec::Objective::MaxPhaseMargin;
-        for p in candidates
-            .clone()
-            .into_iter()
-            .filter(|_| judged_alone && smooth)
-        {
-            let q = super::slp3::solve_full(&mut ev, p, &bx, lt2, &mut rec);
-            if q != p {
-                candidates.push(q);
+        if judged_alone && smooth {
+            let moved = super::fork::solve_each(&mut ev, &mut rec, &candidates, |ev, rec, &p| {
+                super::slp3::solve_full(ev, p, &bx, lt2, rec)
+            });
+            for (i, q) in moved.into_iter().enumerate() {
+                if q != candidates[i] {
+                    candidates.push(q);
+                }
             }
         }
-        let best = candidates
-            .into_iter()
+        let scores: Vec<f64> = candidates
+            .par_iter()
             .map(|p| {
                 let c = refine::controller_at(spec, shape, p.u, p.lt2).0;
-                (score(spec, &refine::verified(spec, c, &cross_hz, &rec)), p)
+                score(spec, &refine::verified(spec, c, &cross_hz, &rec))
             })
-            .min_by(|a, b| a.0.total_cmp(&b.0))
-            .map(|(_, p)| p)
+            .collect();
+        let best = candidates
+            .iter()
+            .zip(scores)
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+            .map(|(&p, _)| p)
             .expect("at least one solved point");
         let mut partial =
             refine::verify_and_refine(spec, &mut ev, &bx, &mut rec, best.lt2, best.u, &cross_hz);

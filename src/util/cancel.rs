@@ -21,6 +21,26 @@ pub fn point() {
     }
 }
 
+/// The check installed on this thread (None outside `run_cancellable`): what work handed
+/// to other threads carries with [`with_check`].
+pub fn installed() -> Option<fn() -> bool> {
+    CHECK.get()
+}
+
+/// `f()` with `check` installed on this thread, the previous one restored afterwards (also
+/// when `f` unwinds). A cancellation unwinds on through the caller, as a panic of work on
+/// another thread does in rayon, to the `run_cancellable` that installed the check.
+pub fn with_check<T>(check: Option<fn() -> bool>, f: impl FnOnce() -> T) -> T {
+    struct Restore(Option<fn() -> bool>);
+    impl Drop for Restore {
+        fn drop(&mut self) {
+            CHECK.set(self.0);
+        }
+    }
+    let _restore = Restore(CHECK.replace(check));
+    f()
+}
+
 /// `f()`, or None as soon as `cancelled()` (polled at every [`point`]) returns true. A
 /// panic of `f` is passed on.
 pub fn run_cancellable<T>(cancelled: fn() -> bool, f: impl FnOnce() -> T) -> Option<T> {
@@ -51,5 +71,26 @@ mod tests {
         assert_eq!(r, None);
         // no check installed outside: a point is a no-op
         point();
+    }
+
+    #[test]
+    fn a_check_carried_to_another_thread_cancels_there() {
+        let r: Option<()> = run_cancellable(
+            || true,
+            || {
+                let check = installed();
+                let joined =
+                    std::thread::scope(|s| s.spawn(move || with_check(check, point)).join());
+                // the other thread unwound with the cancellation: pass it on
+                if let Err(p) = joined {
+                    std::panic::resume_unwind(p);
+                }
+                unreachable!("cancelled on the other thread");
+            },
+        );
+        assert_eq!(r, None);
+        // restored after the unwinding
+        assert!(installed().is_none());
+        assert_eq!(with_check(None, || 3), 3);
     }
 }
