@@ -1,7 +1,10 @@
 //! Real polynomials: the algebra behind the closed-loop polynomial and the transfer
-//! functions, and their roots (companion-matrix eigenvalues with nalgebra, Newton-polished).
+//! functions, and their roots (companion-matrix eigenvalues by the Francis QR iteration,
+//! Newton-polished).
 
 use num_complex::Complex64;
+
+mod hqr;
 
 /// A real polynomial, coefficients stored in ascending powers of s.
 #[derive(Debug, Clone, PartialEq)]
@@ -113,8 +116,8 @@ impl Poly {
     /// The coefficients of a DTG loop span twenty decades (A² ~ 1e-13 against K² ~ 0.1), so
     /// the polynomial is first rescaled, s = c·σ with c the geometric mean of the root
     /// magnitudes, and normalized to be monic; the roots are the eigenvalues of its
-    /// balanced companion matrix (nalgebra's real Schur form), scaled back and polished by
-    /// Newton steps on the original polynomial.
+    /// balanced companion matrix (the Francis double-shift QR iteration, `hqr`), scaled
+    /// back and polished by Newton steps on the original polynomial.
     pub fn roots(&self) -> Vec<Complex64> {
         // Roots at the origin come out exactly.
         let zeros = self.c.iter().take_while(|&&a| a == 0.0).count();
@@ -129,39 +132,65 @@ impl Poly {
         let b: Vec<f64> = (0..=n)
             .map(|i| c[i] * scale.powi(i as i32 - n as i32) / c[n])
             .collect();
-        let mut companion = nalgebra::DMatrix::<f64>::from_fn(n, n, |i, j| {
-            if i == 0 {
-                -b[n - 1 - j]
-            } else if i == j + 1 {
-                1.0
-            } else {
-                0.0
-            }
-        });
-        // Balanced (a diagonal similarity by powers of 2, nalgebra's Parlett-Reinsch) so
-        // that the small roots of a polynomial whose roots span decades keep their
-        // accuracy; only where its norms cannot overflow (its loop needs them finite).
-        if b.iter().all(|x| x.abs() < 1e100) {
-            nalgebra::linalg::balancing::balance_parlett_reinsch(&mut companion);
+        // Balanced (a diagonal similarity by powers of 2, Parlett-Reinsch) so that the small
+        // roots of a polynomial whose roots span decades keep their accuracy; only where
+        // its norms cannot overflow (its loop needs them finite).
+        let balance = b.iter().all(|x| x.abs() < 1e100);
+        let start = roots.len();
+        roots.resize(start + n, Complex64::new(0.0, 0.0));
+        if n > hqr::MAX_DEGREE || !hqr::companion_eigenvalues(&b, balance, &mut roots[start..]) {
+            roots.truncate(start);
+            roots.extend(schur_eigenvalues(&b, balance));
         }
-        let eig: Vec<Complex64> = nalgebra::linalg::Schur::try_new(companion, f64::EPSILON, 10_000)
-            .map(|s| s.complex_eigenvalues().iter().copied().collect())
-            .unwrap_or_else(|| vec![Complex64::new(f64::NAN, f64::NAN); n]);
-        let p = Poly::from_ascending(c);
-        roots.extend(eig.into_iter().map(|z| polish(&p, z * scale)));
+        for z in &mut roots[start..] {
+            *z = polish(c, *z * scale);
+        }
         roots
     }
 }
 
-/// Newton polish of a root r of p (up to 4 steps), a step kept only if it lowers |p|.
-fn polish(p: &Poly, mut r: Complex64) -> Complex64 {
+/// The eigenvalues of the companion matrix of the monic polynomial of ascending
+/// coefficients `b` by nalgebra's real Schur form: the fallback of `hqr` (degrees above
+/// its arrays, no convergence). NaN if that does not converge either.
+fn schur_eigenvalues(b: &[f64], balance: bool) -> Vec<Complex64> {
+    let n = b.len() - 1;
+    let mut companion = nalgebra::DMatrix::<f64>::from_fn(n, n, |i, j| {
+        if i == 0 {
+            -b[n - 1 - j]
+        } else if i == j + 1 {
+            1.0
+        } else {
+            0.0
+        }
+    });
+    if balance {
+        nalgebra::linalg::balancing::balance_parlett_reinsch(&mut companion);
+    }
+    nalgebra::linalg::Schur::try_new(companion, f64::EPSILON, 10_000)
+        .map(|s| s.complex_eigenvalues().iter().copied().collect())
+        .unwrap_or_else(|| vec![Complex64::new(f64::NAN, f64::NAN); n])
+}
+
+/// Newton polish of a root r of the polynomial of ascending coefficients `c` (up to 4
+/// steps), a step kept only if it lowers |p|.
+fn polish(c: &[f64], mut r: Complex64) -> Complex64 {
+    let eval = |s: Complex64| {
+        c.iter()
+            .rev()
+            .fold(Complex64::new(0.0, 0.0), |acc, &a| acc * s + a)
+    };
     for _ in 0..4 {
-        let (v, dv) = p.eval_with_derivative(r);
+        let mut v = Complex64::new(0.0, 0.0);
+        let mut dv = Complex64::new(0.0, 0.0);
+        for &a in c.iter().rev() {
+            dv = dv * r + v;
+            v = v * r + a;
+        }
         if dv.norm() == 0.0 {
             break;
         }
         let next = r - v / dv;
-        if !next.re.is_finite() || !next.im.is_finite() || p.eval(next).norm() >= v.norm() {
+        if !next.re.is_finite() || !next.im.is_finite() || eval(next).norm() >= v.norm() {
             break;
         }
         r = next;
@@ -274,5 +303,137 @@ mod tests {
             let worst = worst_relative_mismatch(&known, &found);
             assert!(worst <= 1e-11, "case {case}: {worst} {found:?} {known:?}");
         }
+    }
+
+    /// The roots by nalgebra's real Schur form, the rest of [`Poly::roots`] unchanged.
+    fn schur_roots(p: &Poly) -> Vec<Complex64> {
+        let zeros = p.c.iter().take_while(|&&a| a == 0.0).count();
+        let c = &p.c[zeros..];
+        let n = c.len() - 1;
+        let scale = (c[0].abs() / c[n].abs()).powf(1.0 / n as f64);
+        let b: Vec<f64> = (0..=n)
+            .map(|i| c[i] * scale.powi(i as i32 - n as i32) / c[n])
+            .collect();
+        let balance = b.iter().all(|x| x.abs() < 1e100);
+        let mut r = vec![Complex64::new(0.0, 0.0); zeros];
+        r.extend(
+            schur_eigenvalues(&b, balance)
+                .into_iter()
+                .map(|z| polish(c, z * scale)),
+        );
+        r
+    }
+
+    /// The largest componentwise backward error |p(z)| / Σ|c_i||z|^i of the roots z.
+    fn backward_error(p: &Poly, roots: &[Complex64]) -> f64 {
+        roots
+            .iter()
+            .map(|&z| {
+                let m =
+                    p.c.iter()
+                        .rev()
+                        .fold(0.0, |acc, a| acc * z.norm() + a.abs());
+                p.eval(z).norm() / m
+            })
+            .fold(0.0, f64::max)
+    }
+
+    /// Every non-real root's conjugate is a root too, exactly.
+    fn conjugates_exact(r: &[Complex64]) -> bool {
+        r.iter().all(|z| z.im == 0.0 || r.contains(&z.conj()))
+    }
+
+    /// On the catalog's characteristic polynomials, at nominal and scaled gains, the QR
+    /// roots are the Schur roots: to 1e-11 relative (as `roots_equal_known_roots`), but for the near-double roots
+    /// (conditioned as sqrt(eps)), which agree to 1e-7.
+    #[test]
+    fn roots_equal_schur_roots_on_the_catalog() {
+        use crate::model::{catalog, Controller, RateSensor};
+        let mut worst: f64 = 0.0;
+        for e in catalog::all() {
+            for f in [0.3, 1.0, 3.0] {
+                let c = Controller::from(e.lp).scaled(&[f, 1.0 / f, f]);
+                let p = RateSensor::new(e.gyro.clone(), c).characteristic_poly();
+                let (new, old) = (p.roots(), schur_roots(&p));
+                assert!(conjugates_exact(&new), "{}: {new:?}", e.gyro.name);
+                for z in &new {
+                    let d = old
+                        .iter()
+                        .map(|y| (z - y).norm() / z.norm())
+                        .fold(f64::INFINITY, f64::min);
+                    let sep = new
+                        .iter()
+                        .filter(|y| *y != z && **y != z.conj())
+                        .map(|y| (z - y).norm() / z.norm())
+                        .fold(f64::INFINITY, f64::min);
+                    let tol = if sep < 1e-3 { 1e-7 } else { 1e-11 };
+                    assert!(d <= tol, "{}: {z} {d:e} {old:?}", e.gyro.name);
+                    if sep >= 1e-3 {
+                        worst = worst.max(d);
+                    }
+                }
+                let max_re = |r: &[Complex64]| r.iter().map(|z| z.re).fold(f64::MIN, f64::max);
+                assert!((max_re(&new) - max_re(&old)).abs() <= 1e-12 * max_re(&old).abs());
+            }
+        }
+        eprintln!("worst relative difference of separated roots {worst:e}");
+    }
+
+    /// On random polynomials with clusters of close and near-double roots (relative
+    /// separations 1e-8 to 1e-2), degrees 2 to 16, coefficients scaled over twenty decades:
+    /// the QR roots are backward stable (every root an exact root of the polynomial with
+    /// coefficients perturbed by 1e-15 relative) and as close to the known roots as the
+    /// Schur roots are, at worst and on average.
+    #[test]
+    fn roots_as_accurate_as_schur_on_clusters() {
+        let mut rng = crate::util::rng::SplitMix64::new(29);
+        let mut u = || rng.uniform_open0();
+        let (mut worst_new, mut worst_old): (f64, f64) = (0.0, 0.0);
+        let (mut worst_b_new, mut worst_b_old): (f64, f64) = (0.0, 0.0);
+        let (mut log_new, mut log_old) = (0.0, 0.0);
+        for case in 0..2000 {
+            let degree = 2 + case % 15;
+            let mut known: Vec<Complex64> = Vec::new();
+            let mut p = Poly::from_descending(&[1.0]);
+            let w0 = 10f64.powf(6.0 * u() - 3.0);
+            let zeta0 = 10f64.powf(-3.0 * u());
+            while known.len() < degree {
+                // around one centre: a cluster of real roots or of complex pairs
+                let w = w0 * (1.0 + 10f64.powf(-8.0 + 6.0 * u()) * (2.0 * u() - 1.0));
+                if known.len() + 2 <= degree && u() < 0.5 {
+                    let zeta = zeta0 * (1.0 + 10f64.powf(-8.0 + 6.0 * u()) * (u() - 0.5));
+                    let r = Complex64::new(-zeta * w, w * (1.0 - zeta * zeta).abs().sqrt());
+                    p = p.mul(&Poly::from_descending(&[1.0, -2.0 * r.re, r.norm_sqr()]));
+                    known.extend([r, r.conj()]);
+                } else {
+                    p = p.mul(&Poly::from_descending(&[1.0, w]));
+                    known.push(Complex64::new(-w, 0.0));
+                }
+            }
+            let p = p.scale(10f64.powf(20.0 * u() - 10.0));
+            let (new, old) = (p.roots(), schur_roots(&p));
+            assert!(conjugates_exact(&new), "case {case}: {new:?}");
+            let e_new = worst_relative_mismatch(&known, &new);
+            let e_old = worst_relative_mismatch(&known, &old);
+            let (b_new, b_old) = (backward_error(&p, &new), backward_error(&p, &old));
+            assert!(
+                b_new <= 1e-15,
+                "case {case}: backward error {b_new:e} ({b_old:e})"
+            );
+            worst_new = worst_new.max(e_new);
+            worst_old = worst_old.max(e_old);
+            worst_b_new = worst_b_new.max(b_new);
+            worst_b_old = worst_b_old.max(b_old);
+            log_new += e_new.max(1e-17).log10();
+            log_old += e_old.max(1e-17).log10();
+        }
+        eprintln!("worst relative error: QR {worst_new:e}, Schur {worst_old:e}");
+        eprintln!("worst backward error: QR {worst_b_new:e}, Schur {worst_b_old:e}");
+        eprintln!(
+            "mean log10 error: QR {}, Schur {}",
+            log_new / 2000.0,
+            log_old / 2000.0
+        );
+        assert!(worst_new <= 2.0 * worst_old && log_new <= log_old + 0.1 * 2000.0);
     }
 }
