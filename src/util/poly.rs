@@ -174,26 +174,30 @@ fn schur_eigenvalues(b: &[f64], balance: bool) -> Vec<Complex64> {
 /// Newton polish of a root r of the polynomial of ascending coefficients `c` (up to 4
 /// steps), a step kept only if it lowers |p|.
 fn polish(c: &[f64], mut r: Complex64) -> Complex64 {
-    let eval = |s: Complex64| {
-        c.iter()
-            .rev()
-            .fold(Complex64::new(0.0, 0.0), |acc, &a| acc * s + a)
-    };
-    for _ in 0..4 {
+    // p and p' at z by Horner; the value at a step's end is the next step's start.
+    let eval = |z: Complex64| {
         let mut v = Complex64::new(0.0, 0.0);
         let mut dv = Complex64::new(0.0, 0.0);
         for &a in c.iter().rev() {
-            dv = dv * r + v;
-            v = v * r + a;
+            dv = dv * z + v;
+            v = v * z + a;
         }
-        if dv.norm() == 0.0 {
+        (v, dv)
+    };
+    let (mut v, mut dv) = eval(r);
+    for _ in 0..4 {
+        if dv == Complex64::new(0.0, 0.0) {
             break;
         }
         let next = r - v / dv;
-        if !next.re.is_finite() || !next.im.is_finite() || eval(next).norm() >= v.norm() {
+        if !next.re.is_finite() || !next.im.is_finite() {
             break;
         }
-        r = next;
+        let (nv, ndv) = eval(next);
+        if nv.norm() >= v.norm() {
+            break;
+        }
+        (r, v, dv) = (next, nv, ndv);
     }
     r
 }
