@@ -1,9 +1,11 @@
 //! `dtg-synth export` of a design with `sampling:`: the python-control script rebuilds the
 //! sampled loop itself (python-control's zero-order hold of the plant, the exported C(z),
-//! the delay, `control.feedback`) and its `--check` figures under "sampled" (z-poles and
-//! stability, loop-at-a-time margins and crossings up to Nyquist, bandwidth, cross error)
-//! agree with `dtg-synth verify --json`'s sampled figures; the MATLAB script carries every
-//! coefficient to full precision; what the sampled verifier refuses, export refuses.
+//! the delay, `control.feedback`, the compensator's C(z) on the measured rates) and its
+//! `--check` figures under "sampled" (z-poles and stability, loop-at-a-time margins and
+//! crossings up to Nyquist, bandwidth, cross error, of the compensated outputs and of the
+//! loop's) agree with `dtg-synth verify --json`'s sampled figures; so do those of C(z)
+//! itself (`direct`), whose scripts have the sampled loop only. The MATLAB script carries
+//! every coefficient to full precision, the same as the python script's.
 //!
 //! Python policy as tests/export.rs: .venv's python3 with python-control 0.10.2, numpy and
 //! scipy is required (`.ci/run` installs them); missing, the test FAILS and says so.
@@ -12,7 +14,7 @@ mod common;
 use dtg_synth::format::{export, yaml};
 use dtg_synth::model::{catalog, RateSensor};
 use dtg_synth::spec::DesignFile;
-use dtg_synth::verify::sampled::verify_sampled;
+use dtg_synth::verify::sampled::{verify_sampled_with, SampledMetrics};
 use num_complex::Complex64;
 use serde_json::Value;
 use std::path::{Path, PathBuf};
@@ -47,10 +49,27 @@ fn with_sampling(dir: &Path, name: &str, text: &str, sampling: &str) -> PathBuf 
     p
 }
 
+/// `spec` (a path under the repository) with `sampling` (a flow mapping) appended,
+/// synthesized by `dtg-synth` into `dir/name`: its design file.
+fn synthesized(dir: &Path, spec: &str, name: &str, sampling: &str) -> PathBuf {
+    let text = std::fs::read_to_string(root(spec)).unwrap();
+    let sp = dir.join(format!("{name}.yaml"));
+    std::fs::write(&sp, format!("{text}\nsampling: {sampling}\n")).unwrap();
+    let out = dir.join(name);
+    let o = run(&[sp.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    assert!(
+        matches!(o.status.code(), Some(0 | 2)),
+        "{name}: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    out.join("design.yaml")
+}
+
 /// The cases: (id, design file, stable on the sampled loop per docs/digital.md).
 fn cases(dir: &Path) -> Vec<(String, PathBuf, bool)> {
     let cat = catalog_text();
     let mg4 = std::fs::read_to_string(root("results/mg4/design.yaml")).unwrap();
+    let comp = std::fs::read_to_string(root("results/mg4_comp/design.yaml")).unwrap();
     let s = |rate: &str, d: u32, m: &str| {
         format!("  rate_hz: {rate}\n  delay_samples: {d}\n  discretization: {m}\n")
     };
@@ -82,14 +101,42 @@ fn cases(dir: &Path) -> Vec<(String, PathBuf, bool)> {
             s("2000", 1, "tustin"),
             false,
         ),
+        // The analog mg4_comp design, its compensator mapped by the hold.
+        ("mg4_comp 4 kHz d1 zoh", &comp, s("4000", 1, "zoh"), true),
     ];
-    v.into_iter()
+    let mut out: Vec<(String, PathBuf, bool)> = v
+        .into_iter()
         .enumerate()
         .map(|(i, (id, text, samp, stable))| {
             let p = with_sampling(dir, &format!("case{i}.yaml"), text, &samp);
             (id.to_string(), p, stable)
         })
-        .collect()
+        .collect();
+    // Designed on the sampled loop: C(z) itself, a compensator, and both.
+    let at = |m: &str| format!("{{rate_hz: 4000, delay_samples: 1, discretization: {m}}}");
+    for (id, spec, name, m) in [
+        (
+            "mg4 synthesized 4 kHz d1 direct",
+            "specs/mg4.yaml",
+            "direct",
+            "direct",
+        ),
+        (
+            "mg4_comp synthesized 4 kHz d1 tustin",
+            "specs/mg4_comp.yaml",
+            "comp_tustin",
+            "tustin",
+        ),
+        (
+            "mg4_comp synthesized 4 kHz d1 direct",
+            "specs/mg4_comp.yaml",
+            "comp_direct",
+            "direct",
+        ),
+    ] {
+        out.push((id.to_string(), synthesized(dir, spec, name, &at(m)), true));
+    }
+    out
 }
 
 fn read(p: &Path) -> DesignFile {
@@ -161,12 +208,40 @@ fn bits(v: &[f64]) -> Vec<u64> {
     v.iter().map(|x| x.to_bits()).collect()
 }
 
-/// The library's sampled verification of a design: its C(z).
-fn controller_z(df: &DesignFile) -> (Vec<f64>, Vec<f64>) {
+/// The library's sampled verification of a design (with its compensator, if any).
+fn sampled_of(df: &DesignFile) -> SampledMetrics {
     let rs = RateSensor::new(df.gyro.clone(), df.controller.clone());
     let freqs = dtg_synth::spec::cross_report_freqs(&df.requirements.clone().unwrap_or_default());
-    let sm = verify_sampled(&rs, df.sampling.unwrap(), &freqs).unwrap();
+    verify_sampled_with(&rs, df.sampling.unwrap(), df.compensator.as_ref(), &freqs).unwrap()
+}
+
+/// The library's sampled verification of a design: its C(z).
+fn controller_z(df: &DesignFile) -> (Vec<f64>, Vec<f64>) {
+    let sm = sampled_of(df);
     (sm.controller_z_num, sm.controller_z_den)
+}
+
+/// The `controller_z` num and den of a design file of C(z) itself, as its text has them.
+fn file_controller_z(p: &Path) -> (Vec<f64>, Vec<f64>) {
+    let v: serde_yaml::Value = serde_yaml::from_str(&std::fs::read_to_string(p).unwrap()).unwrap();
+    let list = |k: &str| -> Vec<f64> {
+        v["controller_z"][k]
+            .as_sequence()
+            .unwrap_or_else(|| panic!("no controller_z.{k} in {}", p.display()))
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect()
+    };
+    (list("num"), list("den"))
+}
+
+/// `NAME = [...]` of a Python script, or None for `NAME = None`.
+fn python_opt_values(text: &str, name: &str) -> Option<Vec<f64>> {
+    let none = format!("{name} = None");
+    match text.lines().any(|l| l == none) {
+        true => None,
+        false => Some(python_values(text, name)),
+    }
 }
 
 /// One-to-one match of two z-pole sets within `tol` (absolute: |z| is about 1; a
@@ -196,7 +271,8 @@ const NOISE_FLOOR_DB: f64 = 180.0;
 
 /// Python's sampled figures against verify --json's: stability and max |z| (1e-9), every
 /// z-pole (1e-6), loop-at-a-time margins (1e-6 relative or 1e-4 dB; 1e-4 deg) and every
-/// crossing above python's noise floor, bandwidth and cross error (1e-6 relative).
+/// crossing above python's noise floor, bandwidth and cross error (1e-6 relative) of the
+/// outputs (compensated, if any) and, with a compensator, of the loop's.
 fn compare(id: &str, ps: &Value, vj: &Value, stable: bool) {
     let m = &vj["metrics"];
     assert_eq!(ps["stable"], m["stable"], "{id}: stable");
@@ -280,6 +356,21 @@ fn compare(id: &str, ps: &Value, vj: &Value, stable: bool) {
         f(&m["cross_error_pct"], "20"),
     );
     assert!(rel(a, b) < 1e-6, "{id}: cross error {a} vs {b}");
+    // With a compensator, the loop's own figures beside the compensated ones.
+    assert_eq!(
+        ps["loop_cross_error_pct"].is_null(),
+        m["loop_cross_error_pct"].is_null(),
+        "{id}: loop_cross_error_pct"
+    );
+    if !m["loop_cross_error_pct"].is_null() {
+        let (a, b) = (
+            f(&ps["loop_cross_error_pct"], "20"),
+            f(&m["loop_cross_error_pct"], "20"),
+        );
+        assert!(rel(a, b) < 1e-6, "{id}: loop cross error {a} vs {b}");
+        let (a, b) = (f(ps, "loop_bandwidth_hz"), f(m, "loop_bandwidth_hz"));
+        assert!(rel(a, b) < 1e-6, "{id}: loop bandwidth {a} vs {b}");
+    }
 }
 
 #[test]
@@ -303,12 +394,31 @@ fn python_control_script_rebuilds_the_sampled_loop_as_verify() {
             "{id}: {}",
             String::from_utf8_lossy(&o.stderr)
         );
-        // The script's C(z) is the verifier's, bit for bit.
+        // The script's C(z) and compensator C(z) are the verifier's, bit for bit; C(z)
+        // itself is the design file's.
         let text = std::fs::read_to_string(&script).unwrap();
         let df = read(&design);
         let (num, den) = controller_z(&df);
         assert_eq!(bits(&python_values(&text, "CONTROLLER_Z_NUM")), bits(&num));
         assert_eq!(bits(&python_values(&text, "CONTROLLER_Z_DEN")), bits(&den));
+        let direct = df.controller.as_discrete().is_some();
+        if direct {
+            let (n, d) = file_controller_z(&design);
+            assert_eq!(bits(&python_values(&text, "CONTROLLER_Z_NUM")), bits(&n));
+            assert_eq!(bits(&python_values(&text, "CONTROLLER_Z_DEN")), bits(&d));
+        }
+        let cz = sampled_of(&df).compensator_z;
+        assert_eq!(cz.is_some(), df.compensator.is_some(), "{id}");
+        assert_eq!(
+            python_opt_values(&text, "COMPENSATOR_Z_NUM").map(|v| bits(&v)),
+            cz.as_ref().map(|c| bits(&c.0)),
+            "{id}"
+        );
+        assert_eq!(
+            python_opt_values(&text, "COMPENSATOR_Z_DEN").map(|v| bits(&v)),
+            cz.as_ref().map(|c| bits(&c.1)),
+            "{id}"
+        );
         let s = df.sampling.unwrap();
         assert_eq!(
             python_values(&text, "RATE_HZ")[0].to_bits(),
@@ -334,32 +444,69 @@ fn python_control_script_rebuilds_the_sampled_loop_as_verify() {
         let v = run(&["verify", d, "--json"]);
         assert!(matches!(v.status.code(), Some(0 | 2)), "{id}: verify");
         let vj: Value = serde_json::from_slice(&v.stdout).unwrap();
+        let vm = &vj["metrics"];
         eprintln!(
-            "{id}: python max|z| {} gm {} dB pm {} deg bw {} Hz cross {} % \
-             (verify stable {} gm {} pm {} bw {} cross {})",
+            "{id}: python max|z| {} gm {} dB pm {} deg bw {} Hz cross {} % loop bw {} cross {} \
+             (verify stable {} gm {} pm {} bw {} cross {} loop bw {} cross {})",
             ps["max_abs_z"],
             ps["loop_at_a_time"]["gain_margin_db"],
             ps["loop_at_a_time"]["phase_margin_deg"],
             ps["bandwidth_hz"],
             ps["cross_error_pct"]["20"],
-            vj["metrics"]["stable"],
-            vj["metrics"]["gain_margin_db"],
-            vj["metrics"]["phase_margin_deg"],
-            vj["metrics"]["bandwidth_hz"],
-            vj["metrics"]["cross_error_pct"]["20"]
+            ps["loop_bandwidth_hz"],
+            ps["loop_cross_error_pct"]["20"],
+            vm["stable"],
+            vm["gain_margin_db"],
+            vm["phase_margin_deg"],
+            vm["bandwidth_hz"],
+            vm["cross_error_pct"]["20"],
+            vm["loop_bandwidth_hz"],
+            vm["loop_cross_error_pct"]["20"]
         );
         compare(&id, ps, &vj, stable);
-        // python-control's own map of Q(s) gives the same C(z) (no matched map there).
-        let dev = &ps["deviations_rel"]["controller_z_vs_sample_system"];
-        match s.discretization.name() {
-            "matched" => assert!(dev.is_null(), "{id}: {dev}"),
-            _ => assert!(dev.as_f64().unwrap() < 1e-9, "{id}: C(z) deviates by {dev}"),
+        // python-control's own map of Q(s) gives the same C(z), and of Cc(s) the same
+        // compensator C(z) (no matched map there; C(z) itself has no Q(s)).
+        let devs = &ps["deviations_rel"];
+        let (dev, cdev) = (
+            &devs["controller_z_vs_sample_system"],
+            &devs["compensator_z_vs_sample_system"],
+        );
+        let matched = s.discretization.name() == "matched";
+        match matched || direct {
+            true => assert!(dev.is_null(), "{id}: {dev}"),
+            false => assert!(dev.as_f64().unwrap() < 1e-9, "{id}: C(z) deviates by {dev}"),
         }
-        // The top level stays the analog loop's figures.
-        assert!(pj["loop_at_a_time"]["phase_margin_deg"].is_number(), "{id}");
-        verdicts.push(stable);
+        match matched || cz.is_none() {
+            true => assert!(cdev.is_null(), "{id}: {cdev}"),
+            false => assert!(
+                cdev.as_f64().unwrap() < 1e-9,
+                "{id}: Cc(z) deviates by {cdev}"
+            ),
+        }
+        // The top level is the analog loop's figures; C(z) itself has none.
+        assert_eq!(
+            pj["loop_at_a_time"]["phase_margin_deg"].is_number(),
+            !direct,
+            "{id}"
+        );
+        assert_eq!(text.contains("\nQ_NUM = "), !direct, "{id}");
+        assert_eq!(
+            text.contains("# The controller is C(z) itself"),
+            direct,
+            "{id}"
+        );
+        verdicts.push((stable, direct, cz.is_some()));
     }
-    assert!(verdicts.contains(&true) && verdicts.contains(&false));
+    assert!(verdicts.iter().any(|v| v.0), "no stable case");
+    assert!(verdicts.iter().any(|v| !v.0), "no unstable case");
+    assert!(
+        verdicts.iter().any(|v| v.1 && v.2),
+        "no C(z) itself with a compensator"
+    );
+    assert!(
+        verdicts.iter().any(|v| !v.1 && v.2),
+        "no mapped C(z) with a compensator"
+    );
 }
 
 #[test]
@@ -385,7 +532,46 @@ fn matlab_script_has_the_sampled_loop_to_full_precision() {
     for (id, design, _) in cases(dir.path()) {
         let df = read(&design);
         let text = export::export(&df, export::Target::Matlab).unwrap();
+        let py = export::export(&df, export::Target::PythonControl).unwrap();
         let (num, den) = controller_z(&df);
+        // C(z) itself as the design file has it, and the compensator's C(z).
+        let direct = df.controller.as_discrete().is_some();
+        if direct {
+            let (n, d) = file_controller_z(&design);
+            assert_eq!(bits(&matlab_values(&text, "CONTROLLER_Z_NUM")), bits(&n));
+            assert_eq!(bits(&matlab_values(&text, "CONTROLLER_Z_DEN")), bits(&d));
+        }
+        let cz = sampled_of(&df).compensator_z.unwrap_or_default();
+        assert_eq!(
+            bits(&matlab_values(&text, "COMPENSATOR_Z_NUM")),
+            bits(&cz.0),
+            "{id}"
+        );
+        assert_eq!(
+            bits(&matlab_values(&text, "COMPENSATOR_Z_DEN")),
+            bits(&cz.1),
+            "{id}"
+        );
+        // The same data as the python script's, name for name.
+        for name in [
+            "RATE_HZ",
+            "DELAY_SAMPLES",
+            "CONTROLLER_Z_NUM",
+            "CONTROLLER_Z_DEN",
+            "COMPENSATOR_Z_NUM",
+            "COMPENSATOR_Z_DEN",
+            "CROSS_ERROR_AT_HZ",
+        ] {
+            let p = python_opt_values(&py, name).unwrap_or_default();
+            assert_eq!(bits(&matlab_values(&text, name)), bits(&p), "{id}: {name}");
+        }
+        assert_eq!(text.contains("\nQ_NUM = "), !direct, "{id}");
+        assert_eq!(text.contains("connect("), !direct, "{id}");
+        assert_eq!(
+            text.contains("% The controller is C(z) itself"),
+            direct,
+            "{id}"
+        );
         assert_eq!(
             bits(&matlab_values(&text, "CONTROLLER_Z_NUM")),
             bits(&num),
@@ -415,6 +601,10 @@ fn matlab_script_has_the_sampled_loop_to_full_precision() {
             "kz = ss(Cz * tf(1, [1 zeros(1, DELAY_SAMPLES)], Ts));",
             "Kd = append(kz, kz) * [0 1; -1 0];",
             "CLd = feedback(Pd, Kd);",
+            "Wd = ([0 -1; 1 0] / H) * Ud;",
+            "compd = [1 Ccz; -Ccz 1];",
+            "Wcd = compd * Wd;",
+            "outs = {Wd, Wcd};",
             "allmargin(Lxd)",
             "margin(Lxd)",
             "max(abs(zp))",
@@ -424,11 +614,11 @@ fn matlab_script_has_the_sampled_loop_to_full_precision() {
     }
 }
 
-/// A compensator, which the scripts do not rebuild, is refused by the exports of a
-/// sampled design (file and field named, nothing written) while `verify` judges it; a
-/// band cross error is exported.
+/// A compensated sampled design and one with a band cross error are exported (exit 0, the
+/// file written); the JSON state space, of a continuous loop, refuses C(z) itself on its
+/// field, nothing written.
 #[test]
-fn a_compensator_is_not_exported_on_a_sampled_loop() {
+fn compensated_designs_export_and_json_refuses_c_z_itself() {
     let dir = tempfile::tempdir().unwrap();
     let samp = "  rate_hz: 4000\n  delay_samples: 1\n";
     let comp = std::fs::read_to_string(root("results/mg4_comp/design.yaml")).unwrap();
@@ -436,32 +626,44 @@ fn a_compensator_is_not_exported_on_a_sampled_loop() {
         "{}requirements:\n  cross_error_pct: 5\n  cross_error_band_hz: [1, 20]\n",
         catalog_text()
     );
-    let p = with_sampling(dir.path(), "comp.yaml", &comp, samp);
-    let d = p.to_str().unwrap();
-    let v = run(&["verify", d]);
-    assert!(matches!(v.status.code(), Some(0 | 2)), "verify");
-    for to in ["python-control", "matlab"] {
-        let out = dir.path().join(format!("comp.{to}"));
-        let o = run(&["export", d, "--to", to, "--out", out.to_str().unwrap()]);
-        let err = String::from_utf8_lossy(&o.stderr);
-        assert_eq!(o.status.code(), Some(1), "{to}: {err}");
-        assert!(
-            err.contains("comp.yaml") && err.contains("compensator"),
-            "{to}: {err}"
-        );
-        assert!(err.contains("sampled loop"), "{to}: {err}");
-        assert!(!out.exists(), "{to}: a file was written");
-        let o = run(&["export", d, "--to", to]);
-        assert_eq!(o.status.code(), Some(1));
-        assert!(o.stdout.is_empty(), "{to}: output on stdout");
+    for (name, text) in [("comp.yaml", &comp), ("band.yaml", &band)] {
+        let p = with_sampling(dir.path(), name, text, samp);
+        let d = p.to_str().unwrap();
+        for to in ["python-control", "matlab"] {
+            let out = dir.path().join(format!("{name}.{to}"));
+            let o = run(&["export", d, "--to", to, "--out", out.to_str().unwrap()]);
+            let err = String::from_utf8_lossy(&o.stderr);
+            assert_eq!(o.status.code(), Some(0), "{name} {to}: {err}");
+            let t = std::fs::read_to_string(&out).unwrap();
+            let has = t.contains("COMPENSATOR_Z_NUM = [") && !t.contains("COMPENSATOR_Z_NUM = [];");
+            assert_eq!(has, name == "comp.yaml", "{name} {to}");
+        }
     }
-    let p = with_sampling(dir.path(), "band.yaml", &band, samp);
-    let d = p.to_str().unwrap();
-    for to in ["python-control", "matlab"] {
-        let out = dir.path().join(format!("band.{to}"));
-        let o = run(&["export", d, "--to", to, "--out", out.to_str().unwrap()]);
-        let err = String::from_utf8_lossy(&o.stderr);
-        assert_eq!(o.status.code(), Some(0), "{to}: {err}");
-        assert!(out.exists(), "{to}");
-    }
+    let direct = synthesized(
+        dir.path(),
+        "specs/mg4.yaml",
+        "direct",
+        "{rate_hz: 4000, delay_samples: 1, discretization: direct}",
+    );
+    let d = direct.to_str().unwrap();
+    let out = dir.path().join("direct.json");
+    let o = run(&[
+        "export",
+        d,
+        "--to",
+        "json-ss",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("design.yaml") && err.contains("field `controller`"),
+        "{err}"
+    );
+    assert!(
+        err.contains("`--to python-control` and `--to matlab`"),
+        "{err}"
+    );
+    assert!(!out.exists(), "a file was written");
 }

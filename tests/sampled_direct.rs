@@ -361,10 +361,16 @@ fn refusals_name_file_line_and_field() {
         "{}",
         stderr(&o)
     );
-    // The scripts rebuild a continuous loop, which C(z) itself is not; C is its own.
-    let o = run(&["export", s(&f), "--to", "python-control"]);
+    // The JSON state space is of a continuous loop, which C(z) itself is not; the scripts
+    // rebuild its sampled loop (tests/export_sampled.rs), C is its own.
+    let o = run(&["export", s(&f), "--to", "json-ss"]);
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("`--to c` writes"), "{}", stderr(&o));
+    assert!(stderr(&o).contains("field `controller`"), "{}", stderr(&o));
+    for to in ["python-control", "matlab"] {
+        let o = run(&["export", s(&f), "--to", to]);
+        assert_eq!(o.status.code(), Some(0), "{to}: {}", stderr(&o));
+    }
     let o = run(&["export", s(&f), "--to", "c"]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     // A direct design names no loop beside C(z).

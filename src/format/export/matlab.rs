@@ -3,8 +3,9 @@
 //! `connect` with an analysis point at the x torquer (`getLoopTransfer` gives L_x), and the
 //! dtg-synth realizations for comparison. It prints margins, bandwidth and cross error.
 //! With `sampling:` it also rebuilds the sampled loop (`c2d` of the plant, the exported
-//! C(z), the delay, `feedback`) and prints its margins, bandwidth, cross error and the
-//! closed-loop poles' largest |z|.
+//! C(z), the delay, `feedback`, the compensator's C(z) on the measured rates) and prints
+//! its margins, bandwidth, cross error (compensated and the loop's) and the closed-loop
+//! poles' largest |z|; of C(z) itself (`direct`) it has the plant and the sampled loop only.
 
 use super::sampled::{sampling_line, SampledExport};
 use super::{header_lines, num, nums, params, Model};
@@ -46,6 +47,84 @@ fn ss_lines(s: &mut String, var: &str, x: &StateSpace) {
     );
 }
 
+/// The sampled loop rebuilt by the toolbox: c2d of the plant, C(z), the delay, the
+/// feedback, the compensator (if any) on the measured rates, and the printed figures.
+const SAMPLED_CODE: &str = "Ts = 1 / RATE_HZ;\n\
+                            Pd = c2d(ss(P_A, P_B(:, 1:2), P_C, P_D(:, 1:2)), Ts, 'zoh');  % torques to angles\n\
+                            Cz = tf(CONTROLLER_Z_NUM, CONTROLLER_Z_DEN, Ts);\n\
+                            kz = ss(Cz * tf(1, [1 zeros(1, DELAY_SAMPLES)], Ts));  % C(z) z^-d\n\
+                            Kd = append(kz, kz) * [0 1; -1 0];  % u = -Kd y: M_x = -kz beta, M_y = +kz alpha\n\
+                            CLd = feedback(Pd, Kd);  % torque disturbance to angles, loop closed\n\
+                            zp = pole(CLd);\n\
+                            Lid = Kd * Pd;  % the loop broken at the torquers\n\
+                            Lxd = Lid(1, 1) - Lid(1, 2) * feedback(tf(1, 1, Ts), Lid(2, 2)) * Lid(2, 1);  % y closed\n\
+                            % Torques for a disturbance d on the angles, u = -Kd (Pd u + d): U = -Kd S,\n\
+                            % closed by positive feedback so that its states are the closed loop's.\n\
+                            Ud = feedback(-Kd, Pd, +1);\n\
+                            Wd = ([0 -1; 1 0] / H) * Ud;  % measured rates: w_x_meas = -M_y/H, w_y_meas = +M_x/H\n\
+                            % The compensator on the measured-rate samples, outside the loop.\n\
+                            if isempty(COMPENSATOR_Z_NUM)\n\
+                            \x20   Wcd = [];\n\
+                            else\n\
+                            \x20   Ccz = tf(COMPENSATOR_Z_NUM, COMPENSATOR_Z_DEN, Ts);\n\
+                            \x20   compd = [1 Ccz; -Ccz 1];  % x_c = x + Cc y, y_c = y - Cc x\n\
+                            \x20   Wcd = compd * Wd;\n\
+                            end\n\
+                            wd = logspace(log10(1e-6 * pi / Ts), log10(pi / Ts), 20001);\n\
+                            am_d = allmargin(Lxd);  % every crossing on the unit circle up to Nyquist\n\
+                            gm_d_db = min(abs(20 * log10(am_d.GainMargin)));\n\
+                            pm_d_deg = min(abs(mod(am_d.PhaseMargin + 180, 360) - 180));\n\
+                            fprintf('sampled loop: stable %d, max |z| %.9g\\n', all(abs(zp) < 1), max(abs(zp)));\n\
+                            fprintf('sampled loop-at-a-time gain margin %.9g dB, phase margin %.9g deg\\n', ...\n\
+                            \x20   gm_d_db, pm_d_deg);\n\
+                            [gm_m, pm_m, wgm_m, wpm_m] = margin(Lxd);  % the toolbox's smallest margins\n\
+                            fprintf('margin(): gain margin %.9g dB at %.9g Hz, phase margin %.9g deg at %.9g Hz\\n', ...\n\
+                            \x20   20 * log10(gm_m), wgm_m / (2 * pi), pm_m, wpm_m / (2 * pi));\n\
+                            % The same margins by a search of the crossings on the grid wd, each refined by\n\
+                            % fzero on Lxd itself (no crossing where |Lxd| < 1e-9: rounding next to z = -1).\n\
+                            lx_d = @(w) squeeze(freqresp(Lxd, w));\n\
+                            Lv = lx_d(wd); Lv = Lv(:);\n\
+                            pm_g = [];\n\
+                            for i = find((abs(Lv(1:end-1)) - 1) .* (abs(Lv(2:end)) - 1) < 0)'\n\
+                            \x20   w = fzero(@(x) abs(lx_d(x)) - 1, wd(i:i + 1));\n\
+                            \x20   pm_g(end + 1) = mod(angle(lx_d(w)) * 180 / pi + 360, 360) - 180;\n\
+                            end\n\
+                            gm_g = [];\n\
+                            for i = find(imag(Lv(1:end-1)) .* imag(Lv(2:end)) < 0 & ...\n\
+                            \x20       (real(Lv(1:end-1)) < 0 | real(Lv(2:end)) < 0))'\n\
+                            \x20   w = fzero(@(x) imag(lx_d(x)), wd(i:i + 1));\n\
+                            \x20   v = lx_d(w);\n\
+                            \x20   if real(v) < 0 && abs(imag(v)) <= 1e-6 * abs(v) && abs(v) >= 1e-9\n\
+                            \x20       gm_g(end + 1) = -20 * log10(abs(v));\n\
+                            \x20   end\n\
+                            end\n\
+                            fprintf('grid search: gain margin %.9g dB, phase margin %.9g deg\\n', ...\n\
+                            \x20   min(abs(gm_g)), min(abs(pm_g)));\n\
+                            % Main and cross for a body rate on x: its angle is -1/(j w) per unit rate.\n\
+                            wc = 2 * pi * CROSS_ERROR_AT_HZ(:);\n\
+                            outs = {Wd, Wcd};\n\
+                            out_names = {'loop outputs', 'compensated outputs'};\n\
+                            for k = 1:2\n\
+                            \x20   W = outs{k};\n\
+                            \x20   if isempty(W)\n\
+                            \x20       continue\n\
+                            \x20   end\n\
+                            \x20   main_d = @(w) abs(squeeze(freqresp(W(1, 1), w))) ./ w(:);\n\
+                            \x20   mv = main_d(wd);\n\
+                            \x20   i_bw = find(mv(1:end-1) >= sqrt(0.5) & mv(2:end) < sqrt(0.5), 1);\n\
+                            \x20   if isempty(i_bw)\n\
+                            \x20       bw_d_hz = NaN;  % not below Nyquist\n\
+                            \x20   else\n\
+                            \x20       bw_d_hz = fzero(@(w) main_d(w) - sqrt(0.5), wd(i_bw:i_bw + 1)) / (2 * pi);\n\
+                            \x20   end\n\
+                            \x20   cross_d_pct = 100 * abs(squeeze(freqresp(W(2, 1), wc))) ./ wc;\n\
+                            \x20   fprintf('sampled bandwidth (%s) %.9g Hz\\n', out_names{k}, bw_d_hz);\n\
+                            \x20   for j = 1:numel(wc)\n\
+                            \x20       fprintf('sampled cross error (%s) at %g Hz: %.9g %%\\n', out_names{k}, ...\n\
+                            \x20           CROSS_ERROR_AT_HZ(j), cross_d_pct(j));\n\
+                            \x20   end\n\
+                            end\n";
+
 /// The sampled loop's part: data (full precision) and the loop rebuilt by the toolbox.
 fn sampled_part(z: &SampledExport) -> String {
     let sm = &z.sampling;
@@ -75,71 +154,61 @@ fn sampled_part(z: &SampledExport) -> String {
         row(&z.controller_z_num),
         row(&z.controller_z_den)
     );
-    s.push_str(
-        "Ts = 1 / RATE_HZ;\n\
-         Pd = c2d(ss(P_A, P_B(:, 1:2), P_C, P_D(:, 1:2)), Ts, 'zoh');  % torques to angles\n\
-         Cz = tf(CONTROLLER_Z_NUM, CONTROLLER_Z_DEN, Ts);\n\
-         kz = ss(Cz * tf(1, [1 zeros(1, DELAY_SAMPLES)], Ts));  % C(z) z^-d\n\
-         Kd = append(kz, kz) * [0 1; -1 0];  % u = -Kd y: M_x = -kz beta, M_y = +kz alpha\n\
-         CLd = feedback(Pd, Kd);  % torque disturbance to angles, loop closed\n\
-         zp = pole(CLd);\n\
-         Lid = Kd * Pd;  % the loop broken at the torquers\n\
-         Lxd = Lid(1, 1) - Lid(1, 2) * feedback(tf(1, 1, Ts), Lid(2, 2)) * Lid(2, 1);  % y closed\n\
-         % Torques for a disturbance d on the angles, u = -Kd (Pd u + d): U = -Kd S,\n\
-         % closed by positive feedback so that its states are the closed loop's.\n\
-         Ud = feedback(-Kd, Pd, +1);\n\
-         % Main and cross for a body rate on x: its angle is -1/(j w) per unit rate;\n\
-         % w_x_meas = -M_y/H, w_y_meas = +M_x/H.\n\
-         wd = logspace(log10(1e-6 * pi / Ts), log10(pi / Ts), 20001);\n\
-         main_d = @(w) abs(squeeze(freqresp(Ud(2, 1), w))) ./ (w(:) * H);\n\
-         mv = main_d(wd);\n\
-         i_bw = find(mv(1:end-1) >= sqrt(0.5) & mv(2:end) < sqrt(0.5), 1);\n\
-         if isempty(i_bw)\n\
-         \x20   bw_d_hz = NaN;  % not below Nyquist\n\
-         else\n\
-         \x20   bw_d_hz = fzero(@(w) main_d(w) - sqrt(0.5), wd(i_bw:i_bw + 1)) / (2 * pi);\n\
-         end\n\
-         wc = 2 * pi * CROSS_ERROR_AT_HZ(:);\n\
-         cross_d_pct = 100 * abs(squeeze(freqresp(Ud(1, 1), wc))) ./ (wc * H);\n\
-         am_d = allmargin(Lxd);  % every crossing on the unit circle up to Nyquist\n\
-         gm_d_db = min(abs(20 * log10(am_d.GainMargin)));\n\
-         pm_d_deg = min(abs(mod(am_d.PhaseMargin + 180, 360) - 180));\n\
-         fprintf('sampled loop: stable %d, max |z| %.9g\\n', all(abs(zp) < 1), max(abs(zp)));\n\
-         fprintf('sampled loop-at-a-time gain margin %.9g dB, phase margin %.9g deg\\n', ...\n\
-         \x20   gm_d_db, pm_d_deg);\n\
-         [gm_m, pm_m, wgm_m, wpm_m] = margin(Lxd);  % the toolbox's smallest margins\n\
-         fprintf('margin(): gain margin %.9g dB at %.9g Hz, phase margin %.9g deg at %.9g Hz\\n', ...\n\
-         \x20   20 * log10(gm_m), wgm_m / (2 * pi), pm_m, wpm_m / (2 * pi));\n\
-         % The same margins by a search of the crossings on the grid wd, each refined by\n\
-         % fzero on Lxd itself (no crossing where |Lxd| < 1e-9: rounding next to z = -1).\n\
-         lx_d = @(w) squeeze(freqresp(Lxd, w));\n\
-         Lv = lx_d(wd); Lv = Lv(:);\n\
-         pm_g = [];\n\
-         for i = find((abs(Lv(1:end-1)) - 1) .* (abs(Lv(2:end)) - 1) < 0)'\n\
-         \x20   w = fzero(@(x) abs(lx_d(x)) - 1, wd(i:i + 1));\n\
-         \x20   pm_g(end + 1) = mod(angle(lx_d(w)) * 180 / pi + 360, 360) - 180;\n\
-         end\n\
-         gm_g = [];\n\
-         for i = find(imag(Lv(1:end-1)) .* imag(Lv(2:end)) < 0 & ...\n\
-         \x20       (real(Lv(1:end-1)) < 0 | real(Lv(2:end)) < 0))'\n\
-         \x20   w = fzero(@(x) imag(lx_d(x)), wd(i:i + 1));\n\
-         \x20   v = lx_d(w);\n\
-         \x20   if real(v) < 0 && abs(imag(v)) <= 1e-6 * abs(v) && abs(v) >= 1e-9\n\
-         \x20       gm_g(end + 1) = -20 * log10(abs(v));\n\
-         \x20   end\n\
-         end\n\
-         fprintf('grid search: gain margin %.9g dB, phase margin %.9g deg\\n', ...\n\
-         \x20   min(abs(gm_g)), min(abs(pm_g)));\n\
-         fprintf('sampled bandwidth %.9g Hz\\n', bw_d_hz);\n\
-         fprintf('sampled cross error at %g Hz: %.9g %%\\n', [CROSS_ERROR_AT_HZ(:)'; cross_d_pct(:)']);\n",
-    );
+    for l in [
+        "The compensator's C(z) as `dtg-synth verify` maps Cc(s) (its compensator_z: the",
+        "loop's map, Tustin for C(z) itself), on the measured-rate samples ([]: none).",
+    ] {
+        let _ = writeln!(s, "{}", matlab_comment(l));
+    }
+    let (cn, cd) = z
+        .compensator_z
+        .as_ref()
+        .map(|(n, d)| (row(n), row(d)))
+        .unwrap_or_else(|| ("[]".into(), "[]".into()));
+    let _ = writeln!(s, "COMPENSATOR_Z_NUM = {cn};\nCOMPENSATOR_Z_DEN = {cd};");
+    s.push_str(SAMPLED_CODE);
     s
 }
 
-/// The whole script; `sampled`: the design's sampled loop, if it has `sampling:`.
+/// The script of C(z) itself (`direct`): the parameters, the plant and the sampled loop.
+fn direct_script(m: &Model, z: &SampledExport) -> String {
+    let mut s = String::new();
+    for l in header_lines(m, matlab_comment) {
+        let _ = writeln!(s, "{l}");
+    }
+    let l = format!(
+        "The design has sampling: {}; the sampled loop is at the end.",
+        sampling_line(&z.sampling)
+    );
+    let _ = writeln!(s, "{}", matlab_comment(&l));
+    s.push_str(
+        "% Needs the Control System Toolbox. Run: the objects are left in the workspace.\n\n",
+    );
+    for (name, v, comment) in params(m) {
+        let _ = writeln!(s, "{name} = {};  % {comment}", num(v));
+    }
+    s.push('\n');
+    for l in super::python_control::DIRECT_LEFT_OUT {
+        let _ = writeln!(s, "{}", matlab_comment(l));
+    }
+    let _ = writeln!(s, "CROSS_ERROR_AT_HZ = {};\n", row(&m.cross_at_hz));
+    let _ = writeln!(
+        s,
+        "% Plant, eqs. 1-2 (states alpha, beta rad; p = alpha' + w_x, q = beta' + w_y rad/s)"
+    );
+    ss_lines(&mut s, "P", &m.plant);
+    s.push_str(&sampled_part(z));
+    s
+}
+
+/// The whole script; `sampled`: the design's sampled loop, if it has `sampling:` (of C(z)
+/// itself, the sampled loop only).
 // the script's lines in order: a template, read top to bottom
 #[allow(clippy::too_many_lines)]
 pub fn script(m: &Model, sampled: Option<&SampledExport>) -> String {
+    if let Some(z) = sampled.filter(|z| z.is_direct()) {
+        return direct_script(m, z);
+    }
     let mut s = String::new();
     for l in header_lines(m, matlab_comment) {
         let _ = writeln!(s, "{l}");

@@ -2,7 +2,8 @@
 //! of state-space matrices, each rebuilding the real 2×2 plant (eqs. 1-2), the loop Q(s),
 //! the compensator, the closed loop and the loop-at-a-time L_x; or, at the design's
 //! sampling, its controller as a C difference equation ([`c`]). A design with `sampling:`
-//! has its sampled loop in the python-control and MATLAB scripts too ([`sampled`]).
+//! has its sampled loop in the python-control and MATLAB scripts too ([`sampled`]), with
+//! its compensator in z; of C(z) itself (`direct`) the scripts have the sampled loop only.
 //!
 //! The realizations are the model's (`model::realization`), not the target tool's, so that every export
 //! carries the same matrices; the scripts rebuild the interconnection themselves with the
@@ -100,12 +101,12 @@ pub fn model(design: &DesignFile) -> Model {
 }
 
 /// The export of a design for a target, as text (a script or JSON, ending in a newline).
-/// With `sampling:` the scripts rebuild the sampled loop too, and refuse what the sampled
-/// verifier refuses ([`sampled::sampled_export`]); the JSON state space is the analog
-/// loop's in either case. C(z) itself (`direct`) is refused: there is no continuous loop to
-/// rebuild (`--to c` exports it).
+/// With `sampling:` the scripts rebuild the sampled loop too ([`sampled::sampled_export`]);
+/// of C(z) itself (`direct`) only the sampled loop, there being no continuous Q(s). The
+/// JSON state space is the analog loop's, and refuses C(z) itself.
 pub fn export(design: &DesignFile, target: Target) -> Result<String, ExportError> {
-    if design.controller.as_discrete().is_some() {
+    let continuous = target == Target::JsonSs || design.sampling.is_none();
+    if continuous && design.controller.as_discrete().is_some() {
         return Err(ExportError::DiscreteController);
     }
     let m = model(design);
@@ -138,13 +139,32 @@ pub(crate) fn header_lines(m: &Model, comment: fn(&str) -> String) -> Vec<String
             m.design.name, g.name
         ),
         "Model: paper eqs. 1-4 (Podchezertsev & Nguyen 2021); see docs/model.md.".to_string(),
-        "Feedback u = -C y with C(s) = Q(s) [[0, 1], [-1, 0]] (M_x_tq = -Q beta,".to_string(),
-        "M_y_tq = +Q alpha); measured rates w_x_meas = -Q alpha/H, w_y_meas = -Q beta/H;"
-            .to_string(),
-        "compensator: x_c = x + Cc y, y_c = y - Cc x. Main = w_x_meas/w_x,".to_string(),
-        "cross = w_y_meas/w_x. L_x: loop-at-a-time loop (channel x broken at the".to_string(),
-        "torquer, channel y closed). Polynomials in descending powers of s.".to_string(),
     ];
+    let direct = m.rs.controller.as_discrete().is_some();
+    v.extend(
+        match direct {
+            false => [
+                "Feedback u = -C y with C(s) = Q(s) [[0, 1], [-1, 0]] (M_x_tq = -Q beta,",
+                "M_y_tq = +Q alpha); measured rates w_x_meas = -Q alpha/H, w_y_meas = -Q beta/H;",
+            ],
+            true => [
+                "Feedback u = -C y on the angle samples, C = C(z) z^-d [[0, 1], [-1, 0]]",
+                "(M_x_tq = -C beta, M_y_tq = +C alpha); w_x_meas = -M_y/H, w_y_meas = +M_x/H;",
+            ],
+        }
+        .map(String::from),
+    );
+    v.extend(
+        [
+            "compensator: x_c = x + Cc y, y_c = y - Cc x. Main = w_x_meas/w_x,",
+            "cross = w_y_meas/w_x. L_x: loop-at-a-time loop (channel x broken at the",
+            match direct {
+                false => "torquer, channel y closed). Polynomials in descending powers of s.",
+                true => "torquer, channel y closed). Polynomials in descending powers of s or z.",
+            },
+        ]
+        .map(String::from),
+    );
     if let Some(r) = g.rate_range_dps {
         v.push(format!("Measuring range of the gyro: +-{} deg/s.", num(r)));
     }

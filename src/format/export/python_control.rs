@@ -5,8 +5,10 @@
 //! peaks of S and T, the main channel's bandwidth and peak, cross error, step overshoot,
 //! peak and settling time), computed by python-control from its own interconnection of the
 //! plant and the controller. With `sampling:` it also rebuilds the sampled loop
-//! (python-control's zero-order hold of the plant, the exported C(z), the delay) and
-//! `--check` adds its figures under `"sampled"`.
+//! (python-control's zero-order hold of the plant, the exported C(z), the delay, the
+//! compensator's C(z) on the measured rates) and `--check` adds its figures under
+//! `"sampled"`; of C(z) itself (`direct`) the script has the plant and the sampled loop
+//! only, and `--check` prints `"sampled"` alone.
 
 use super::sampled::{sampling_line, SampledExport};
 use super::{header_lines, num, nums, params, Model};
@@ -168,10 +170,73 @@ fn sampled_data(z: &SampledExport) -> String {
         list(&z.controller_z_num),
         list(&z.controller_z_den)
     );
+    for l in [
+        "The compensator's C(z) as `dtg-synth verify` maps Cc(s) (its compensator_z: the",
+        "loop's map, Tustin for C(z) itself), on the measured-rate samples (None: none).",
+    ] {
+        let _ = writeln!(s, "{}", python_comment(l));
+    }
+    let _ = writeln!(
+        s,
+        "COMPENSATOR_Z_NUM = {}\nCOMPENSATOR_Z_DEN = {}",
+        opt_list(z.compensator_z.as_ref().map(|c| &c.0)),
+        opt_list(z.compensator_z.as_ref().map(|c| &c.1))
+    );
     s
 }
 
-/// The script's code part (no design data in it).
+/// The data part of C(z) itself (`direct`): the gyro's parameters, the compensator, the
+/// plant; no Q(s), so none of the analog loop.
+fn direct_data(m: &Model) -> String {
+    let mut s = String::new();
+    for (name, v, comment) in params(m) {
+        let _ = writeln!(s, "{name} = {}  # {comment}", num(v));
+    }
+    let _ = writeln!(s, "NAME = {}", python_str(&m.design.name));
+    let _ = writeln!(s, "GYRO = {}", python_str(&m.rs.gyro.name));
+    s.push('\n');
+    for l in DIRECT_LEFT_OUT {
+        let _ = writeln!(s, "{}", python_comment(l));
+    }
+    let _ = writeln!(
+        s,
+        "# Compensator Cc(s) on the measured rates (None: no compensator)"
+    );
+    let _ = writeln!(
+        s,
+        "COMP_NUM = {}\nCOMP_DEN = {}",
+        opt_list(m.comp.as_ref().map(|c| &c.num)),
+        opt_list(m.comp.as_ref().map(|c| &c.den))
+    );
+    let _ = writeln!(
+        s,
+        "# Frequencies of the cross error `dtg-synth verify` reports, Hz"
+    );
+    let _ = writeln!(s, "CROSS_ERROR_AT_HZ = {}\n", list(&m.cross_at_hz));
+    let _ = writeln!(
+        s,
+        "\ndef _mat(rows, r, c):\n    return np.array(rows, dtype=float).reshape(r, c)\n\n"
+    );
+    let _ = writeln!(
+        s,
+        "# The plant built by dtg-synth. Units: alpha, beta rad; p = alpha' + w_x,"
+    );
+    let _ = writeln!(s, "# q = beta' + w_y rad/s; M N*m; w rad/s.");
+    s.push_str(&ss_dict("PLANT", &m.plant));
+    s
+}
+
+/// What a script of C(z) itself leaves out, as comment lines.
+pub(crate) const DIRECT_LEFT_OUT: [&str; 3] = [
+    "The controller is C(z) itself (discretization direct): there is no continuous Q(s),",
+    "so the analog loop (Q, L_x, the continuous closed loop and its figures) is left out;",
+    "the sampled loop is rebuilt below.",
+];
+
+/// The code every script has: the plant from its dict, the phase wrap.
+const BASE_CODE: &str = include_str!("python_control_base.py");
+
+/// The script's code part of the analog loop (no design data in it).
 const CODE: &str = include_str!("python_control_code.py");
 
 /// The sampled loop's code part, appended for a design with `sampling:`.
@@ -191,8 +256,58 @@ const SAMPLED_MAIN: &str = "\nif __name__ == \"__main__\":\n    objects = build(
                             out[\"sampled\"] = sampled_check(objects)\n        \
                             print(json.dumps(out, indent=2))\n";
 
-/// The whole script; `sampled`: the design's sampled loop, if it has `sampling:`.
+/// The entry point of a script of C(z) itself: the sampled loop's figures only.
+const DIRECT_MAIN: &str = "\nif __name__ == \"__main__\":\n    \
+                           objects = {\"P\": ss_of(PLANT, \"P\")}\n    \
+                           objects.update(build_sampled(objects))\n    \
+                           if \"--check\" in sys.argv[1:]:\n        \
+                           print(json.dumps({\"sampled\": sampled_check(objects)}, indent=2))\n";
+
+/// The imports of every script.
+const IMPORTS: &str =
+    "import json\nimport math\nimport sys\n\nimport numpy as np\nimport control\n\n";
+
+/// The script of C(z) itself (`direct`): the plant, the sampled loop and its figures.
+fn direct_script(m: &Model, z: &SampledExport) -> String {
+    let mut s = String::from("#!/usr/bin/env python3\n");
+    for l in header_lines(m, python_comment) {
+        let _ = writeln!(s, "{l}");
+    }
+    for l in [
+        format!(
+            "The design has sampling: {}. --check prints the sampled loop's",
+            sampling_line(&z.sampling)
+        ),
+        "figures (the loop `dtg-synth verify` judges) under \"sampled\".".into(),
+    ] {
+        let _ = writeln!(s, "{}", python_comment(&l));
+    }
+    s.push_str(
+        "\"\"\"python-control model of a dtg-synth design whose controller is C(z) itself.\n\n\
+         python3 FILE          builds the objects (import it to use them: build_sampled())\n\
+         python3 FILE --check  prints JSON: the sampled loop's figures (z-poles, stability,\n\
+         \x20                     loop-at-a-time margins, bandwidth, cross error)\n\n\
+         Needs python-control 0.10.2 with numpy and scipy:\n\
+         \x20   python3 -m venv .venv && .venv/bin/pip install -r requirements-test.txt\n\
+         (requirements-test.txt of the dtg-synth repository), then run .venv/bin/python3 FILE.\n\
+         \"\"\"\n\n",
+    );
+    s.push_str(IMPORTS);
+    s.push_str(&direct_data(m));
+    s.push_str(&sampled_data(z));
+    s.push('\n');
+    s.push_str(BASE_CODE);
+    s.push_str(SAMPLED_CODE);
+    s.push_str(DIRECT_MAIN);
+    s
+}
+
+/// The whole script; `sampled`: the design's sampled loop, if it has `sampling:` (of C(z)
+/// itself, the sampled loop only).
 pub fn script(m: &Model, sampled: Option<&SampledExport>) -> String {
+    if let Some(z) = sampled.filter(|z| z.is_direct()) {
+        return direct_script(m, z);
+    }
     let mut s = String::from("#!/usr/bin/env python3\n");
     for l in header_lines(m, python_comment) {
         let _ = writeln!(s, "{l}");
@@ -218,12 +333,15 @@ pub fn script(m: &Model, sampled: Option<&SampledExport>) -> String {
          Needs python-control 0.10.2 with numpy, scipy and slycot (the disk margin):\n\
          \x20   python3 -m venv .venv && .venv/bin/pip install -r requirements-test.txt\n\
          (requirements-test.txt of the dtg-synth repository), then run .venv/bin/python3 FILE.\n\
-         \"\"\"\n\nimport json\nimport math\nimport sys\n\nimport numpy as np\nimport control\n\n",
+         \"\"\"\n\n",
     );
+    s.push_str(IMPORTS);
     s.push_str(&data(m));
     if let Some(z) = sampled {
         s.push_str(&sampled_data(z));
     }
+    s.push('\n');
+    s.push_str(BASE_CODE);
     s.push('\n');
     s.push_str(CODE);
     match sampled {

@@ -1,10 +1,4 @@
 
-def ss_of(d, name):
-    """A python-control state-space system from one of the dicts above."""
-    return control.ss(d["A"], d["B"], d["C"], d["D"], states=d["states"],
-                      inputs=d["inputs"], outputs=d["outputs"], name=name)
-
-
 def named(sys_, inputs, outputs, name):
     """sys_ with signal names (for control.interconnect)."""
     return control.ss(sys_.A, sys_.B, sys_.C, sys_.D, inputs=inputs, outputs=outputs,
@@ -72,15 +66,6 @@ def rel_dev(a, b, ws):
     """max over ws of max |a - b| / max |b| of two systems' responses."""
     return max(float(np.abs(resp(a, w) - resp(b, w)).max() / np.abs(resp(b, w)).max())
                for w in ws)
-
-
-def wrap_deg(x):
-    y = math.fmod(x, 360.0)
-    if y <= -180.0:
-        y += 360.0
-    elif y > 180.0:
-        y -= 360.0
-    return y
 
 
 def refine(f, w0):
@@ -275,15 +260,19 @@ def step_figures(sys_):
     the last time outside +-2 % and +-0.1 % of the final value). python-control's
     step_response on a grid to ten time constants of the slowest pole, then the peak
     (bounded Brent) and the last band crossings (brentq) refined on the exact response
-    C A^-1 (e^(A t) - I) B + D (scipy's expm)."""
+    C A^-1 (e^(A t) - I) B + D (scipy's expm). Every figure None for an unstable loop
+    (no final value to settle to)."""
     from scipy.linalg import expm
     from scipy.optimize import brentq, minimize_scalar
     s = control.ss(sys_[0, 0])
     A, B, C, D = s.A, s.B[:, 0], s.C[0, :], float(s.D[0, 0])
+    p = np.linalg.eigvals(A)
+    if p.real.max() >= 0:
+        return {"overshoot_pct": None, "peak_time_s": None, "settling_time_s": None,
+                "settling_time_0p1_pct_s": None}
     Ainv_B = np.linalg.solve(A, B)
     y = lambda t: float(C @ (expm(A * t) @ Ainv_B - Ainv_B)) + D
     yf = D - float(C @ Ainv_B)
-    p = np.linalg.eigvals(A)
     t_end = 10.0 / float(-p.real.max())
     dt = min(t_end / 40000, 1.0 / (8 * float(np.abs(p).max())))
     T = np.arange(0.0, t_end + dt / 2, dt)

@@ -9,8 +9,11 @@ def build_sampled(objs):
     first two inputs of P) discretized by python-control's zero-order hold
     (sample_system), the exported C(z) times z^-DELAY_SAMPLES, the feedback u = -K y with
     K = k [[0, 1], [-1, 0]]; the closed loop (control.feedback), the loop broken at the
-    torquers K Pd, the loop-at-a-time L_x (channel x broken, channel y closed), and
-    U = -K S (S = (I + Pd K)^-1): the torques for a disturbance on the sampled angles."""
+    torquers K Pd, the loop-at-a-time L_x (channel x broken, channel y closed),
+    U = -K S (S = (I + Pd K)^-1): the torques for a disturbance on the sampled angles, and
+    the measured rates W = M U (w_x_meas = -M_y/H, w_y_meas = +M_x/H). With a compensator,
+    its C(z) (COMPENSATOR_Z_NUM/DEN) on the measured-rate samples, x_c = x + Cc y,
+    y_c = y - Cc x: the compensated rates Wc, outside the loop."""
     ts = 1.0 / RATE_HZ
     P = objs["P"]
     Pt = control.ss(P.A, P.B[:, 0:2], P.C, P.D[:, 0:2], inputs=["M_x", "M_y"],
@@ -28,7 +31,15 @@ def build_sampled(objs):
     # its states are the closed loop's (-K times S would keep the controller's integrator
     # at z = 1, unobservable, and lose the precision of the response next to z = 1).
     Ud = control.feedback(-1.0 * Kd, Pd, sign=1)
-    return dict(Pd=Pd, Cz=Cz, Kd=Kd, CLd=control.feedback(Pd, Kd), Lid=Lid, Lxd=Lxd, Ud=Ud)
+    Wd = control.ss([], [], [], np.array([[0.0, -1.0], [1.0, 0.0]]) / H, ts) * Ud
+    out = dict(Pd=Pd, Cz=Cz, Kd=Kd, CLd=control.feedback(Pd, Kd), Lid=Lid, Lxd=Lxd, Ud=Ud,
+               Wd=Wd, Ccz=None, Wcd=None)
+    if COMPENSATOR_Z_NUM is not None:
+        Ccz = control.tf(COMPENSATOR_Z_NUM, COMPENSATOR_Z_DEN, ts, name="Ccz")
+        cz = control.ss(Ccz)
+        comp = control.ss([], [], [], np.eye(2), ts) + control.append(cz, cz) * J
+        out.update(Ccz=Ccz, Wcd=comp * Wd)
+    return out
 
 
 def zval(sys_, w):
@@ -119,16 +130,15 @@ def sampled_margins(Lid, grid):
     }
 
 
-def sampled_channels(Ud, grid):
-    """Main and cross channel of the sampled loop for a body rate on x: its angle is
-    -1/(j w) per unit rate, a disturbance on the sampled angles; w_x_meas = -M_y/H,
-    w_y_meas = +M_x/H with the torques U = -K S. The main channel's -3 dB bandwidth (the
-    lowest fall below 1/sqrt(2) on the grid, refined by brentq; None: not below
-    Nyquist) and the cross error at CROSS_ERROR_AT_HZ, keyed like `verify --json`."""
+def sampled_channels(W, grid):
+    """Main and cross channel of measured rates W (the loop's Wd or the compensated Wcd)
+    for a body rate on x: its angle is -1/(j w) per unit rate, a disturbance on the
+    sampled angles. The main channel's -3 dB bandwidth (the lowest fall below 1/sqrt(2)
+    on the grid, refined by brentq; None: not below Nyquist) and the cross error at
+    CROSS_ERROR_AT_HZ, keyed like `verify --json`."""
     from scipy.optimize import brentq
-    main = lambda w: abs(zval(Ud, w)[1, 0] / (1j * w)) / H
-    fr = on_grid(Ud, grid, 1, 0)
-    mv = np.abs(fr / (1j * grid)) / H
+    main = lambda w: abs(zval(W, w)[0, 0]) / w
+    mv = np.abs(on_grid(W, grid, 0, 0)) / grid
     target = math.sqrt(0.5)
     bw = None
     for i in range(1, len(grid)):
@@ -136,29 +146,35 @@ def sampled_channels(Ud, grid):
             bw = brentq(lambda w: main(w) - target, grid[i - 1], grid[i],
                         xtol=1e-15 * grid[i], rtol=1e-15) / (2 * math.pi)
             break
-    cross = {f"{f:g}": 100 * float(abs(zval(Ud, 2 * math.pi * f)[0, 0])) / (2 * math.pi * f * H)
+    cross = {f"{f:g}": 100 * float(abs(zval(W, 2 * math.pi * f)[1, 0])) / (2 * math.pi * f)
              for f in CROSS_ERROR_AT_HZ}
     return bw, cross
 
 
-def controller_z_check():
-    """How far the exported C(z) is from python-control's own map of Q(s) (sample_system:
-    bilinear, with prewarp, or zoh): the largest difference of the coefficients (den
-    monic, both padded to one length) over the largest coefficient, of num and of den;
-    None for `matched` (python-control has no such map)."""
+def sample_system_of(num, den):
+    """python-control's own map of num/den (descending powers of s) to z as DISCRETIZATION
+    maps it (sample_system: bilinear, with prewarp, or zoh; C(z) itself, `direct`, maps a
+    compensator by bilinear), den monic; None where python-control has no such map."""
     ts = 1.0 / RATE_HZ
-    Q = control.tf(Q_NUM, Q_DEN)
-    if DISCRETIZATION == "tustin":
-        Cp = control.sample_system(Q, ts, method="bilinear")
+    G = control.tf(num, den)
+    if DISCRETIZATION in ("tustin", "direct"):
+        Gz = control.sample_system(G, ts, method="bilinear")
     elif DISCRETIZATION == "tustin_prewarp":
-        Cp = control.sample_system(Q, ts, method="bilinear",
+        Gz = control.sample_system(G, ts, method="bilinear",
                                    prewarp_frequency=2 * math.pi * PREWARP_HZ)
     elif DISCRETIZATION == "zoh":
-        Cp = control.sample_system(Q, ts, method="zoh")
+        Gz = control.sample_system(G, ts, method="zoh")
     else:
         return None
-    pn, pd = np.asarray(Cp.num[0][0], float), np.asarray(Cp.den[0][0], float)
-    pn, pd = pn / pd[0], pd / pd[0]
+    pn, pd = np.asarray(Gz.num[0][0], float), np.asarray(Gz.den[0][0], float)
+    return pn / pd[0], pd / pd[0]
+
+
+def coefficient_dev(num, den, mapped):
+    """The largest difference of the coefficients of num/den and mapped (both padded to
+    one length) over the largest coefficient of mapped, of num and of den; None: no map."""
+    if mapped is None:
+        return None
 
     def dev(a, b):
         a, b = np.trim_zeros(np.asarray(a, float), "f"), np.trim_zeros(b, "f")
@@ -166,20 +182,39 @@ def controller_z_check():
         a, b = np.pad(a, (n - len(a), 0)), np.pad(b, (n - len(b), 0))
         return float(np.abs(a - b).max() / np.abs(b).max())
 
-    return max(dev(CONTROLLER_Z_NUM, pn), dev(CONTROLLER_Z_DEN, pd))
+    return max(dev(num, mapped[0]), dev(den, mapped[1]))
+
+
+def controller_z_check():
+    """How far the exported C(z) is from python-control's own map of Q(s)
+    (sample_system_of); None for `matched` (python-control has no such map) and for C(z)
+    itself (`direct`: no Q(s))."""
+    if DISCRETIZATION == "direct":
+        return None
+    return coefficient_dev(CONTROLLER_Z_NUM, CONTROLLER_Z_DEN, sample_system_of(Q_NUM, Q_DEN))
+
+
+def compensator_z_check():
+    """How far the exported compensator C(z) is from python-control's own map of Cc(s),
+    COMP_NUM/DEN (sample_system_of); None without a compensator or a map."""
+    if COMPENSATOR_Z_NUM is None:
+        return None
+    mapped = sample_system_of(COMP_NUM, COMP_DEN)
+    return coefficient_dev(COMPENSATOR_Z_NUM, COMPENSATOR_Z_DEN, mapped)
 
 
 def sampled_check(objs):
     """The sampled loop's figures `dtg-synth verify --json` reports for the design, from
     python-control's objects: closed-loop z-poles and stability (every |z| < 1), the
     loop-at-a-time margins on the unit circle up to Nyquist, the main channel's
-    bandwidth and the cross error."""
+    bandwidth and the cross error; with a compensator those two of the compensated
+    outputs, and the loop's under loop_bandwidth_hz, loop_cross_error_pct (as `verify`)."""
     grid = sampled_grid()
     CLd = objs["CLd"]
     zp = np.sort_complex(CLd.poles())
     mags = np.abs(zp)
-    bw, cross = sampled_channels(objs["Ud"], grid)
-    return {
+    bw, cross = sampled_channels(objs["Wd"], grid)
+    out = {
         "rate_hz": RATE_HZ,
         "delay_samples": DELAY_SAMPLES,
         "discretization": DISCRETIZATION,
@@ -191,5 +226,10 @@ def sampled_check(objs):
         "loop_at_a_time": sampled_margins(objs["Lid"], grid),
         "bandwidth_hz": bw,
         "cross_error_pct": cross,
-        "deviations_rel": {"controller_z_vs_sample_system": controller_z_check()},
+        "deviations_rel": {"controller_z_vs_sample_system": controller_z_check(),
+                           "compensator_z_vs_sample_system": compensator_z_check()},
     }
+    if objs["Wcd"] is not None:
+        out["loop_bandwidth_hz"], out["loop_cross_error_pct"] = bw, cross
+        out["bandwidth_hz"], out["cross_error_pct"] = sampled_channels(objs["Wcd"], grid)
+    return out

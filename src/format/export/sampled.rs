@@ -1,14 +1,14 @@
 //! The sampled loop of a design with `sampling:`, as the python-control and MATLAB scripts
-//! rebuild it: the sampling and the discrete controller C(z) with the coefficients
-//! `dtg-synth verify` uses (`Controller::discrete`, the `controller_z` of `verify --json`).
-//! The scripts discretize the plant themselves (their tool's zero-order hold).
-//!
-//! A design with a decoupling compensator is refused here: the scripts do not rebuild it,
-//! so their cross error would be the loop's, not the compensated outputs' `verify` gives.
+//! rebuild it: the sampling, the discrete controller C(z) with the coefficients
+//! `dtg-synth verify` uses (`Controller::discrete`, the `controller_z` of `verify --json`;
+//! of a `direct` design C(z) itself) and the decoupling compensator's C(z), mapped as the
+//! verifier maps it (`SampledCompensator`, the `compensator_z` of `verify --json`). The
+//! scripts discretize the plant themselves (their tool's zero-order hold).
 
 use crate::model::RateSensor;
-use crate::spec::sampling::Sampling;
+use crate::spec::sampling::{Discretization, Sampling};
 use crate::spec::DesignFile;
+use crate::verify::sampled::SampledCompensator;
 
 /// The sampled loop of an export.
 #[derive(Debug, Clone, PartialEq)]
@@ -17,22 +17,27 @@ pub struct SampledExport {
     /// C(z) without the delay, descending powers of z (den monic), as `verify` uses it.
     pub controller_z_num: Vec<f64>,
     pub controller_z_den: Vec<f64>,
+    /// The compensator's C(z) (num, den: descending powers of z, den monic), if any.
+    pub compensator_z: Option<(Vec<f64>, Vec<f64>)>,
 }
 
-/// Why a design has no script of its sampled loop.
+impl SampledExport {
+    /// The controller is C(z) itself (`direct`): there is no continuous loop to rebuild.
+    pub fn is_direct(&self) -> bool {
+        matches!(self.sampling.discretization, Discretization::Direct)
+    }
+}
+
+/// Why a design has no export.
 #[derive(Debug, Clone, PartialEq)]
 pub enum ExportError {
-    /// Something the scripts of the sampled loop do not rebuild (a compensator): the
-    /// design file's field and what it holds.
-    NotSampled {
-        field: &'static str,
-        what: &'static str,
-    },
     /// The controller has no map to z at the design's sampling (the reason).
     Discretization(String),
-    /// The controller is C(z) itself (`direct`): the scripts rebuild the loop from a
-    /// continuous Q(s), and its Tustin equivalent is no design (a zero of C(z) near
-    /// z = −1 puts one of it near s = ∞, beyond what their analog figures resolve).
+    /// The compensator has no map to z at the design's sampling (the reason).
+    CompensatorZ(String),
+    /// The controller is C(z) itself (`direct`) and the export is of the continuous loop
+    /// (the JSON state space): its Tustin equivalent is no design (a zero of C(z) near
+    /// z = −1 puts one of it near s = ∞).
     DiscreteController,
 }
 
@@ -40,8 +45,8 @@ impl ExportError {
     /// The design file's field the error is about, a dotted path.
     pub fn field(&self) -> &'static str {
         match self {
-            Self::NotSampled { field, .. } => field,
             Self::Discretization(_) => "sampling",
+            Self::CompensatorZ(_) => "compensator",
             Self::DiscreteController => "controller",
         }
     }
@@ -50,18 +55,15 @@ impl ExportError {
 impl std::fmt::Display for ExportError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            Self::NotSampled { what, .. } => write!(
-                f,
-                "{what} is not yet in the scripts of a sampled loop, so there is no script of \
-                 this design's sampled loop (remove it, or remove `sampling:` to export the \
-                 analog loop; `dtg-synth verify` judges the sampled loop with it)"
-            ),
             Self::Discretization(m) => write!(f, "the sampled loop cannot be built: {m}"),
+            Self::CompensatorZ(m) => {
+                write!(f, "the compensator cannot be mapped to z: {m}")
+            }
             Self::DiscreteController => write!(
                 f,
-                "the controller is C(z) itself (discretization direct), and the scripts \
-                 rebuild the loop from a continuous Q(s): `--to c` writes its difference \
-                 equation, `dtg-synth verify --json` its figures"
+                "the controller is C(z) itself (discretization direct), and the JSON state \
+                 space is of a continuous loop: `--to python-control` and `--to matlab` \
+                 rebuild its sampled loop, `--to c` writes its difference equation"
             ),
         }
     }
@@ -69,35 +71,31 @@ impl std::fmt::Display for ExportError {
 
 impl std::error::Error for ExportError {}
 
-/// What of `design` the scripts of its sampled loop do not rebuild: its compensator
-/// (their cross error would be the loop's, not the compensated outputs' `verify` gives).
-fn not_sampled(design: &DesignFile) -> Option<ExportError> {
-    crate::verify::sampled::not_sampled(design.compensator.is_some()).map(|n| {
-        ExportError::NotSampled {
-            field: n.field(),
-            what: n.what(),
-        }
-    })
-}
-
-/// The sampled loop of `design` (None: no `sampling:`, an analog export), or why it is
-/// refused.
+/// The sampled loop of `design` (None: no `sampling:`, an analog export), or why it cannot
+/// be built.
 pub fn sampled_export(design: &DesignFile) -> Result<Option<SampledExport>, ExportError> {
     let Some(sampling) = design.sampling else {
         return Ok(None);
     };
-    if let Some(e) = not_sampled(design) {
-        return Err(e);
-    }
     let rs = RateSensor::new(design.gyro.clone(), design.controller.clone());
+    let ts = sampling.sample_period_s();
     let c = rs
         .controller
-        .discrete(sampling.discretization, sampling.sample_period_s())
+        .discrete(sampling.discretization, ts)
         .map_err(|e| ExportError::Discretization(e.to_string()))?;
+    let compensator_z = match &design.compensator {
+        Some(comp) => {
+            let sc = SampledCompensator::new(comp, sampling.discretization, ts)
+                .map_err(|e| ExportError::CompensatorZ(e.to_string()))?;
+            Some((sc.tf.num().descending(), sc.tf.den().descending()))
+        }
+        None => None,
+    };
     Ok(Some(SampledExport {
         sampling,
         controller_z_num: c.num().descending(),
         controller_z_den: c.den().descending(),
+        compensator_z,
     }))
 }
 
@@ -158,26 +156,27 @@ mod tests {
         assert_eq!(sampling_line(&S), "4e3 Hz, 1 sample delay, tustin");
     }
 
-    /// Any settling band and a band cross error are exported; a compensator, which the
-    /// scripts do not rebuild, is refused on its field.
+    /// Any settling band, a band cross error and a compensator are exported; the
+    /// compensator's C(z) is the verifier's.
     #[test]
-    fn only_a_compensator_is_refused() {
+    fn a_compensator_is_mapped_as_the_verifier_maps_it() {
         let mut d = design(Some(S));
         let mut r = crate::spec::Requirements::default();
         r.settling_band_pct = 5.0;
         r.set_limit(crate::spec::Requirement::SettlingTimeS, Some(0.1));
         r.cross_error_band_hz = Some([1.0, 10.0]);
         d.requirements = Some(r);
-        assert!(sampled_export(&d).unwrap().is_some());
-        d.compensator = Some(Compensator {
-            num: vec![2e-4],
-            den: vec![1.0],
-        });
-        let e = sampled_export(&d).unwrap_err();
-        assert_eq!(e.field(), "compensator");
-        assert!(e
-            .to_string()
-            .contains("not yet in the scripts of a sampled loop"));
+        assert_eq!(sampled_export(&d).unwrap().unwrap().compensator_z, None);
+        let comp = Compensator {
+            num: vec![1e-6, 2e-4],
+            den: vec![1e-3, 1.0],
+        };
+        d.compensator = Some(comp.clone());
+        let got = sampled_export(&d).unwrap().unwrap();
+        let rs = RateSensor::new(d.gyro.clone(), d.controller.clone());
+        let sm = crate::verify::sampled::verify_sampled_with(&rs, S, Some(&comp), &[20.0]).unwrap();
+        assert_eq!(got.compensator_z, sm.compensator_z);
+        assert!(got.compensator_z.is_some() && !got.is_direct());
         // Without sampling the same design exports its analog loop.
         d.sampling = None;
         assert_eq!(sampled_export(&d), Ok(None));
