@@ -10,10 +10,13 @@
 //! the bisection keeps the met end. [`min_rate`] is generic over the feasibility function
 //! (tested on synthetic ones); [`min_rate_of_spec`] runs it on the synthesis.
 
+use super::sampled::{search_with_memo, Judged};
 use super::search::LoopSearch;
 use super::{on_pool, Settings, Synthesis};
 use crate::spec::sampling::{Discretization, Sampling};
 use crate::spec::{cross_report_freqs, Requirement, Spec};
+use std::collections::HashMap;
+use std::sync::Mutex;
 
 /// Where and how finely the rate is searched.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -262,7 +265,9 @@ pub fn first_rate_hz(spec: &Spec, discretization: Discretization, resolution: f6
 /// The analog search, which does not read the sampling, is run once for all rates. Where
 /// the verdict is the loop's alone (no compensator, no tolerance box), a rate's search
 /// stops at its first met design (the whole search's verdict, `sampled::search`), and the
-/// rate found is then synthesized in full: every outcome is the synthesis at its rate.
+/// rate found is then synthesized in full from the designs its stopped search judged
+/// (`sampled::search_with_memo`: the same synthesis, without judging them again): every
+/// outcome is the synthesis at its rate.
 pub fn min_rate_of_spec(
     spec: &Spec,
     delay_samples: usize,
@@ -287,22 +292,53 @@ pub fn min_rate_of_spec(
             ..spec.clone()
         })
     };
-    let synthesize = |at: &Spec, stop_at_met: bool| {
-        on_pool(|| LoopSearch::run_from(at, settings, Some(&analog), stop_at_met).finish(at))
-    };
+    // The designs judged at each met rate (by the rate's bits), for the full synthesis.
+    let memos = Mutex::new(HashMap::new());
     let mut found = min_rate(search, |rate_hz| {
         let Some(at) = at_rate(rate_hz) else {
             return (false, None);
         };
-        let r = synthesize(&at, verdict_is_the_loops);
+        if !verdict_is_the_loops {
+            let r =
+                on_pool(|| LoopSearch::run_from(&at, settings, Some(&analog), false).finish(&at));
+            return (r.met, Some(r));
+        }
+        let (r, memo) = on_pool(|| loop_search(&at, settings, &analog, true, Judged::new()));
+        if r.met {
+            memos
+                .lock()
+                .expect("no panic holding it")
+                .insert(rate_hz.to_bits(), memo);
+        }
         (r.met, Some(r))
     })?;
     if verdict_is_the_loops {
         if let MinRate::Met { rate_hz, at, .. } = &mut found.outcome {
-            *at = at_rate(*rate_hz).map(|s| synthesize(&s, false));
+            let memo = memos
+                .into_inner()
+                .expect("no panic holding it")
+                .remove(&rate_hz.to_bits())
+                .unwrap_or_default();
+            *at = at_rate(*rate_hz)
+                .map(|s| on_pool(|| loop_search(&s, settings, &analog, false, memo).0));
         }
     }
     Ok(found)
+}
+
+/// The synthesis of `at` (sampled, no compensator: `LoopSearch::run_from`'s) from the
+/// analog optimum `analog` and the designs of `memo`, and the designs it judged.
+fn loop_search(
+    at: &Spec,
+    settings: &Settings,
+    analog: &Synthesis,
+    stop_at_met: bool,
+    memo: Judged,
+) -> (Synthesis, Judged) {
+    let s = at.sampling.expect("a sampled spec");
+    let (found, memo) = search_with_memo(at, settings, s, Some(analog), stop_at_met, memo);
+    super::cancel::point();
+    (found.finish(at), memo)
 }
 
 #[cfg(test)]

@@ -178,7 +178,7 @@ struct Judge<'a> {
     evaluations: RefCell<usize>,
     /// The designs judged, by their parameters' bits: a point the search comes back to,
     /// or one projected onto the box where another was, is judged once.
-    seen: RefCell<HashMap<Vec<u64>, Option<Synthesis>>>,
+    seen: RefCell<Judged>,
     /// Stop at the first met design (only "met?" is asked): every later point is refused.
     stop_at_met: bool,
 }
@@ -192,19 +192,25 @@ impl Judge<'_> {
         }
         *self.evaluations.borrow_mut() += 1;
         let (c, key) = self.space.point(u);
-        if let Some(d) = self.seen.borrow().get(&key) {
-            // Already weighed against the best.
-            return d.clone();
-        }
-        let d = judged(
-            self.spec,
-            c,
-            self.s,
-            &self.cross_hz,
-            &SearchRecord::default(),
-        );
-        self.seen.borrow_mut().insert(key, d.clone());
+        let known = self.seen.borrow().get(&key).cloned();
+        let d = match known {
+            Some(d) => d,
+            None => {
+                let d = judged(
+                    self.spec,
+                    c,
+                    self.s,
+                    &self.cross_hz,
+                    &SearchRecord::default(),
+                );
+                self.seen.borrow_mut().insert(key, d.clone());
+                d
+            }
+        };
         let d = d?;
+        // A design seen before is weighed again: that never changes the best (it was
+        // weighed when first judged), and a design from an earlier search's memo is
+        // weighed here as when this search first judges it.
         let sc = score(self.spec, &d);
         let mut best = self.best.borrow_mut();
         if best.as_ref().is_none_or(|(b, _)| sc < *b) {
@@ -287,8 +293,28 @@ pub(super) fn search<'a>(
     analog: Option<&Synthesis>,
     stop_at_met: bool,
 ) -> LoopSearch<'a> {
+    search_with_memo(spec, settings, s, analog, stop_at_met, Judged::new()).0
+}
+
+/// The designs a search judged, by their parameters' bits (None: no sampled loop).
+pub(super) type Judged = HashMap<Vec<u64>, Option<Synthesis>>;
+
+/// [`search`] starting from `memo`, the designs an earlier search of the same spec,
+/// sampling and analog optimum judged, and what this one judged. The search is
+/// deterministic, so a full search after one stopped at its first met design passes
+/// through the same points up to there: with that search's memo it judges only the rest,
+/// the same result. With `discretization: direct` the memo is not used (empty).
+pub(super) fn search_with_memo<'a>(
+    spec: &'a Spec,
+    settings: &'a Settings,
+    s: Sampling,
+    analog: Option<&Synthesis>,
+    stop_at_met: bool,
+    memo: Judged,
+) -> (LoopSearch<'a>, Judged) {
     if s.discretization == Discretization::Direct {
-        return super::direct::search(spec, settings, s, analog, stop_at_met);
+        let found = super::direct::search(spec, settings, s, analog, stop_at_met);
+        return (found, Judged::new());
     }
     let run;
     let a = match analog {
@@ -309,7 +335,7 @@ pub(super) fn search<'a>(
         u[0] = params.of(&a.controller.scaled(&[g]))[0];
         starts.push(u);
     }
-    let found = descend(spec, s, &params, &starts, stop_at_met);
+    let (found, memo) = descend_with_memo(spec, s, &params, &starts, stop_at_met, memo);
     let mut record = a.record.clone();
     record.evaluations += found.evaluations;
     record.convex_solves += found.convex_solves;
@@ -329,7 +355,7 @@ pub(super) fn search<'a>(
     };
     partial.record = record;
     partial.analog_optimum = Some(analog_optimum);
-    LoopSearch::sampled(partial)
+    (LoopSearch::sampled(partial), memo)
 }
 
 /// What [`descend`] found.
@@ -349,6 +375,19 @@ pub(super) fn descend(
     starts: &[Vec<f64>],
     stop_at_met: bool,
 ) -> Descent {
+    descend_with_memo(spec, s, space, starts, stop_at_met, Judged::new()).0
+}
+
+/// [`descend`] with the designs of `memo` (of the same space) known, and every design
+/// judged.
+fn descend_with_memo(
+    spec: &Spec,
+    s: Sampling,
+    space: &dyn Space,
+    starts: &[Vec<f64>],
+    stop_at_met: bool,
+    memo: Judged,
+) -> (Descent, Judged) {
     let judge = Judge {
         spec,
         s,
@@ -356,7 +395,7 @@ pub(super) fn descend(
         space,
         best: RefCell::new(None),
         evaluations: RefCell::new(0),
-        seen: RefCell::new(HashMap::new()),
+        seen: RefCell::new(memo),
         stop_at_met,
     };
     for u in starts {
@@ -378,9 +417,10 @@ pub(super) fn descend(
         }
     }
     let evaluations = *judge.evaluations.borrow();
-    Descent {
+    let descent = Descent {
         best: judge.best.into_inner().map(|(_, d)| d),
         evaluations,
         convex_solves: solves,
-    }
+    };
+    (descent, judge.seen.into_inner())
 }
