@@ -40,8 +40,8 @@ pub fn sigma_peak(
     f: fn(num_complex::Complex64) -> f64,
 ) -> (f64, f64) {
     // The eigen-loops alone (the same values as `at`'s, without its outputs).
-    let pos = |w: f64| f(l.gains_at(w).complex_pos);
-    let neg = |w: f64| f(l.gains_at(w).complex_neg_conj);
+    let pos = |w: f64| f(l.eigen_loops_at(w).0);
+    let neg = |w: f64| f(l.eigen_loops_at(w).1);
     let vp: Vec<f64> = vals.iter().map(|p| f(p.complex_pos)).collect();
     let vn: Vec<f64> = vals.iter().map(|p| f(p.complex_neg_conj)).collect();
     let (wp, mp) = band_max_on(&pos, pts, &vp);

@@ -42,14 +42,7 @@ fn crossings(
 pub fn loop_at_a_time(l: &SampledLoop, pts: &[f64], vals: &[LoopPoint]) -> Margins {
     let (mut g, mut p) = (Vec::new(), Vec::new());
     let v: Vec<Complex64> = vals.iter().map(|x| x.loop_at_a_time).collect();
-    crossings(
-        &|w| l.gains_at(w).loop_at_a_time,
-        pts,
-        &v,
-        1.0,
-        &mut g,
-        &mut p,
-    );
+    crossings(&|w| l.loop_at_a_time_at(w), pts, &v, 1.0, &mut g, &mut p);
     dedup_crossings(&mut g, &mut p);
     summarize(g, p)
 }
@@ -60,16 +53,9 @@ pub fn simultaneous(l: &SampledLoop, pts: &[f64], vals: &[LoopPoint]) -> Margins
     let (mut g, mut p) = (Vec::new(), Vec::new());
     let pos: Vec<Complex64> = vals.iter().map(|x| x.complex_pos).collect();
     let neg: Vec<Complex64> = vals.iter().map(|x| x.complex_neg_conj.conj()).collect();
+    crossings(&|w| l.eigen_loops_at(w).0, pts, &pos, 1.0, &mut g, &mut p);
     crossings(
-        &|w| l.gains_at(w).complex_pos,
-        pts,
-        &pos,
-        1.0,
-        &mut g,
-        &mut p,
-    );
-    crossings(
-        &|w| l.gains_at(w).complex_neg_conj.conj(),
+        &|w| l.eigen_loops_at(w).1.conj(),
         pts,
         &neg,
         -1.0,

@@ -97,12 +97,19 @@ impl ZohPlant {
             / (delta * (delta - self.nutation_minus_1))
     }
 
-    /// The 2×2 response (torques [M_x, M_y] to angles [α, β]) at z = 1 + δ.
-    pub fn at(&self, delta: Complex64) -> Mat2 {
+    /// The 2×2 response's diagonal and cross term (d, a) at z = 1 + δ: the response is
+    /// [[d, a], [−a, d]].
+    pub fn parts(&self, delta: Complex64) -> (Complex64, Complex64) {
         let g = self.g(delta);
         let gc = self.g(delta.conj()).conj();
         let diag = 0.5 * (g + gc);
         let across = Complex64::new(0.0, 0.5) * (g - gc);
+        (diag, across)
+    }
+
+    /// The 2×2 response (torques [M_x, M_y] to angles [α, β]) at z = 1 + δ.
+    pub fn at(&self, delta: Complex64) -> Mat2 {
+        let (diag, across) = self.parts(delta);
         Mat2([[diag, across], [-across, diag]])
     }
 }

@@ -51,9 +51,48 @@ fn loop_gains_of(p: &Mat2, k: Complex64) -> (Mat2, LoopGains) {
     (l, g)
 }
 
-/// [`LoopGains`] of the loop with plant `p` and feedback `k`.
+/// [`LoopGains`] of the loop with plant `p` and feedback `k`: the reference of the
+/// closed forms below.
+#[cfg(test)]
 pub fn loop_gains(p: &Mat2, k: Complex64) -> LoopGains {
     loop_gains_of(p, k).1
+}
+
+/// The products of the feedback `k` with a plant of the two axes' symmetry,
+/// P = [[d, a], [−a, d]] (`diag` d, `across` a: the ZOH plant's form, and s = jω's): the
+/// entries of L = P K = K P = [[−a k, d k], [−d k, −a k]] are ∓(a k) and ±(d k), which
+/// [`loop_gains_of`]'s products give with their exact zeros: (a k, d k).
+fn symmetric_products(diag: Complex64, across: Complex64, k: Complex64) -> (Complex64, Complex64) {
+    (across * k, diag * k)
+}
+
+/// The eigen-loops (`complex_pos`, `complex_neg_conj`) of the plant of diagonal `diag`
+/// and cross term `across` ([`symmetric_products`]) with feedback `k`: [`loop_gains`]'s
+/// values without its 2×2 products.
+pub fn eigen_loops(diag: Complex64, across: Complex64, k: Complex64) -> (Complex64, Complex64) {
+    let (ak, dk) = symmetric_products(diag, across, k);
+    // a_L = −a k, b_L = −d k; a_L ± j b_L
+    (
+        Complex64::new(-ak.re + dk.im, -ak.im - dk.re),
+        Complex64::new(-ak.re - dk.im, -ak.im + dk.re),
+    )
+}
+
+/// The loop-at-a-time return ratio of that plant with feedback `k`:
+/// L_x = −a k − (d k)(−d k)/(1 − a k), [`loop_gains`]'s value.
+pub fn loop_at_a_time(diag: Complex64, across: Complex64, k: Complex64) -> Complex64 {
+    let (ak, dk) = symmetric_products(diag, across, k);
+    -ak - dk * (-dk) / (1.0 + (-ak))
+}
+
+/// [`LoopGains`] of that plant with feedback `k`: [`loop_gains`]'s values.
+pub fn symmetric_loop_gains(diag: Complex64, across: Complex64, k: Complex64) -> LoopGains {
+    let (complex_pos, complex_neg_conj) = eigen_loops(diag, across, k);
+    LoopGains {
+        loop_at_a_time: loop_at_a_time(diag, across, k),
+        complex_pos,
+        complex_neg_conj,
+    }
 }
 
 /// The loop at one point: `p` the plant, `k` the feedback, `w_rad_s` the frequency of
@@ -85,6 +124,30 @@ pub fn loop_point(p: &Mat2, k: Complex64, w_rad_s: f64, h: f64) -> LoopPoint {
 mod tests {
     use super::*;
     use crate::model::{catalog, RateSensor};
+
+    /// The closed forms of a plant of the axes' symmetry are the 2×2 products' values,
+    /// to the bit: on the ZOH plants of the catalog over the unit circle.
+    #[test]
+    fn symmetric_gains_are_the_products_to_the_bit() {
+        let mut tried = 0;
+        for e in catalog::all() {
+            let rs = RateSensor::new(e.gyro.clone(), e.lp);
+            for rate_hz in [500.0, 4e3, 1e5] {
+                let zp = super::super::plant::ZohPlant::new(&e.gyro, 1.0 / rate_hz);
+                for i in 1..=60 {
+                    let th = std::f64::consts::PI * (i as f64 / 60.0).powi(3);
+                    let delta = Complex64::from_polar(1.0, th) - 1.0;
+                    let p = zp.at(delta);
+                    let k = rs.q(Complex64::new(0.0, th * rate_hz)) * (1.0 + delta).powi(-1);
+                    let [[d, a], [m, d2]] = p.0;
+                    assert_eq!((d, -a), (d2, m), "the plant's symmetry");
+                    assert_eq!(symmetric_loop_gains(d, a, k), loop_gains(&p, k));
+                    tried += 1;
+                }
+            }
+        }
+        assert!(tried > 0);
+    }
 
     /// At s = jω with the continuous plant and Q, the point is the analog loop of
     /// `RateSensor`: loop-at-a-time, complex loop on both halves, main and cross.

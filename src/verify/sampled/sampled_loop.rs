@@ -3,7 +3,9 @@
 
 use super::mat2::Mat2;
 use super::plant::{sampled_plant, ZohPlant};
-use super::point::{loop_gains, loop_point, LoopGains, LoopPoint};
+use super::point::{
+    eigen_loops, loop_at_a_time, loop_point, symmetric_loop_gains, LoopGains, LoopPoint,
+};
 use crate::model::controller::ControllerZ;
 use crate::model::lti::c2d::ShiftedZpk;
 use crate::model::lti::{LtiError, StateSpace, TransferFunction};
@@ -79,10 +81,26 @@ impl SampledLoop {
     }
 
     /// The return ratios at ω (rad/s, 0 < ω <= Nyquist): [`SampledLoop::at`]'s, without
-    /// the sensitivities and outputs.
+    /// the outputs, from the plant's symmetric form ([`symmetric_loop_gains`]).
     pub fn gains_at(&self, w_rad_s: f64) -> LoopGains {
         let delta = self.delta_of(w_rad_s);
-        loop_gains(&self.plant_at(delta), self.feedback_at(delta))
+        let (d, a) = self.plant_z.parts(delta);
+        symmetric_loop_gains(d, a, self.feedback_at(delta))
+    }
+
+    /// The eigen-loops (`complex_pos`, `complex_neg_conj`) at ω alone: [`SampledLoop::gains_at`]'s,
+    /// for the searches that read nothing else.
+    pub fn eigen_loops_at(&self, w_rad_s: f64) -> (Complex64, Complex64) {
+        let delta = self.delta_of(w_rad_s);
+        let (d, a) = self.plant_z.parts(delta);
+        eigen_loops(d, a, self.feedback_at(delta))
+    }
+
+    /// The loop-at-a-time return ratio at ω alone: [`SampledLoop::gains_at`]'s.
+    pub fn loop_at_a_time_at(&self, w_rad_s: f64) -> Complex64 {
+        let delta = self.delta_of(w_rad_s);
+        let (d, a) = self.plant_z.parts(delta);
+        loop_at_a_time(d, a, self.feedback_at(delta))
     }
 
     /// The loop at ω (rad/s, 0 < ω <= Nyquist).
