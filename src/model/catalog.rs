@@ -123,4 +123,43 @@ mod tests {
         assert!(find("MG-5").is_none());
         assert_eq!(all().len(), 5);
     }
+
+    /// On the catalog's characteristic polynomials, at nominal and scaled gains, the roots
+    /// (`Poly::roots`, a Francis QR) are nalgebra's Schur roots: to 1e-11 relative (as
+    /// `roots_equal_known_roots`), but for the near-double roots (conditioned as
+    /// sqrt(eps)), which agree to 1e-7.
+    #[test]
+    fn roots_equal_schur_roots_on_the_catalog() {
+        use crate::model::{Controller, RateSensor};
+        use crate::util::poly::tests::{conjugates_exact, schur_roots};
+        use num_complex::Complex64;
+        let mut worst: f64 = 0.0;
+        for e in all() {
+            for f in [0.3, 1.0, 3.0] {
+                let c = Controller::from(e.lp).scaled(&[f, 1.0 / f, f]);
+                let p = RateSensor::new(e.gyro.clone(), c).characteristic_poly();
+                let (new, old) = (p.roots(), schur_roots(&p));
+                assert!(conjugates_exact(&new), "{}: {new:?}", e.gyro.name);
+                for z in &new {
+                    let d = old
+                        .iter()
+                        .map(|y| (z - y).norm() / z.norm())
+                        .fold(f64::INFINITY, f64::min);
+                    let sep = new
+                        .iter()
+                        .filter(|y| *y != z && **y != z.conj())
+                        .map(|y| (z - y).norm() / z.norm())
+                        .fold(f64::INFINITY, f64::min);
+                    let tol = if sep < 1e-3 { 1e-7 } else { 1e-11 };
+                    assert!(d <= tol, "{}: {z} {d:e} {old:?}", e.gyro.name);
+                    if sep >= 1e-3 {
+                        worst = worst.max(d);
+                    }
+                }
+                let max_re = |r: &[Complex64]| r.iter().map(|z| z.re).fold(f64::MIN, f64::max);
+                assert!((max_re(&new) - max_re(&old)).abs() <= 1e-12 * max_re(&old).abs());
+            }
+        }
+        eprintln!("worst relative difference of separated roots {worst:e}");
+    }
 }

@@ -203,7 +203,7 @@ fn polish(c: &[f64], mut r: Complex64) -> Complex64 {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
     #[test]
@@ -310,7 +310,7 @@ mod tests {
     }
 
     /// The roots by nalgebra's real Schur form, the rest of [`Poly::roots`] unchanged.
-    fn schur_roots(p: &Poly) -> Vec<Complex64> {
+    pub(crate) fn schur_roots(p: &Poly) -> Vec<Complex64> {
         let zeros = p.c.iter().take_while(|&&a| a == 0.0).count();
         let c = &p.c[zeros..];
         let n = c.len() - 1;
@@ -343,44 +343,8 @@ mod tests {
     }
 
     /// Every non-real root's conjugate is a root too, exactly.
-    fn conjugates_exact(r: &[Complex64]) -> bool {
+    pub(crate) fn conjugates_exact(r: &[Complex64]) -> bool {
         r.iter().all(|z| z.im == 0.0 || r.contains(&z.conj()))
-    }
-
-    /// On the catalog's characteristic polynomials, at nominal and scaled gains, the QR
-    /// roots are the Schur roots: to 1e-11 relative (as `roots_equal_known_roots`), but for the near-double roots
-    /// (conditioned as sqrt(eps)), which agree to 1e-7.
-    #[test]
-    fn roots_equal_schur_roots_on_the_catalog() {
-        use crate::model::{catalog, Controller, RateSensor};
-        let mut worst: f64 = 0.0;
-        for e in catalog::all() {
-            for f in [0.3, 1.0, 3.0] {
-                let c = Controller::from(e.lp).scaled(&[f, 1.0 / f, f]);
-                let p = RateSensor::new(e.gyro.clone(), c).characteristic_poly();
-                let (new, old) = (p.roots(), schur_roots(&p));
-                assert!(conjugates_exact(&new), "{}: {new:?}", e.gyro.name);
-                for z in &new {
-                    let d = old
-                        .iter()
-                        .map(|y| (z - y).norm() / z.norm())
-                        .fold(f64::INFINITY, f64::min);
-                    let sep = new
-                        .iter()
-                        .filter(|y| *y != z && **y != z.conj())
-                        .map(|y| (z - y).norm() / z.norm())
-                        .fold(f64::INFINITY, f64::min);
-                    let tol = if sep < 1e-3 { 1e-7 } else { 1e-11 };
-                    assert!(d <= tol, "{}: {z} {d:e} {old:?}", e.gyro.name);
-                    if sep >= 1e-3 {
-                        worst = worst.max(d);
-                    }
-                }
-                let max_re = |r: &[Complex64]| r.iter().map(|z| z.re).fold(f64::MIN, f64::max);
-                assert!((max_re(&new) - max_re(&old)).abs() <= 1e-12 * max_re(&old).abs());
-            }
-        }
-        eprintln!("worst relative difference of separated roots {worst:e}");
     }
 
     /// On random polynomials with clusters of close and near-double roots (relative
