@@ -8,6 +8,7 @@
 
 mod common;
 
+use common::sampled::assert_poles_match;
 use common::{catalog_loops, cplx, floats, run_python_json};
 use dtg_synth::model::{Compensator, RateSensor};
 use dtg_synth::spec::sampling::{Discretization, Sampling};
@@ -16,7 +17,6 @@ use dtg_synth::verify::sampled::{
     closed_loop, compensated_closed_loop, settling_time_s, step_samples, verify_sampled_with,
     worst_cross_error_pct, SampledCompensator, SampledLoop,
 };
-use num_complex::Complex64 as C;
 use serde_json::{json, Value};
 
 const METHODS: [Discretization; 4] = [
@@ -193,15 +193,7 @@ fn compensated_sampled_loops_match_python_control() {
         }
         // The loop's z-poles and margins (the compensator is outside the loop).
         let pp = cplx(&r["poles"]);
-        assert_eq!(pp.len(), sm.z_poles.len(), "{id}");
-        for p in &pp {
-            let near = sm
-                .z_poles
-                .iter()
-                .map(|q| (C::new(q.re, q.im) - p).norm())
-                .fold(f64::INFINITY, f64::min);
-            assert!(near <= 1e-6, "{id}: pole {p} nearest {near}");
-        }
+        assert_poles_match(id, &pp, &sm);
         let max_py = pp.iter().map(|p| p.norm()).fold(0.0, f64::max);
         assert_eq!(m.stable, max_py < 1.0, "{id}");
         let close = |a: Option<f64>, b: &Value, what: &str| match (a, b.as_f64()) {

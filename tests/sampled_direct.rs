@@ -8,6 +8,7 @@
 mod common;
 
 use common::cli::{run, s, stderr};
+use common::sampled::{assert_poles_match, probe_w};
 use common::{cplx, floats, run_python_json};
 use dtg_synth::format::yaml::{parse_design, parse_spec, read_spec_to_synthesize};
 use dtg_synth::model::RateSensor;
@@ -16,7 +17,6 @@ use dtg_synth::synthesis::{synthesize, Synthesis};
 use dtg_synth::verify::sampled::{closed_loop, step_samples, verify_sampled, SampledLoop};
 use num_complex::Complex64 as C;
 use serde_json::{json, Value};
-use std::f64::consts::TAU;
 use std::sync::OnceLock;
 
 const STEP_COUNT: usize = 200;
@@ -87,15 +87,7 @@ fn direct_controller_matches_python_control() {
     let rs = RateSensor::new(sp.gyro.clone(), d.controller.clone());
     let sm = verify_sampled(&rs, samp, &[20.0]).unwrap();
     let m = &sm.metrics;
-    let wn = TAU * samp.nyquist_hz();
-    let mut w = vec![TAU * 20.0, 0.1 * wn, 0.5 * wn, 0.93 * wn, wn];
-    for f in [
-        m.robustness.sensitivity.freq_hz,
-        m.robustness.complementary.freq_hz,
-        m.robustness.disk.freq_hz,
-    ] {
-        w.push((TAU * f.abs()).clamp(1e-3 * wn, wn));
-    }
+    let w = probe_w(&sm, samp);
     let input = json!([{
         "id": "mg4 direct", "A": rs.gyro.a, "H": rs.gyro.h,
         "num": cz.tf.num().descending(), "den": cz.tf.den().descending(),
@@ -116,15 +108,7 @@ fn direct_controller_matches_python_control() {
         }
     }
     let pp = cplx(&r["poles"]);
-    assert_eq!(pp.len(), sm.z_poles.len());
-    for p in &pp {
-        let near = sm
-            .z_poles
-            .iter()
-            .map(|q| (C::new(q.re, q.im) - p).norm())
-            .fold(f64::INFINITY, f64::min);
-        assert!(near <= 1e-6, "pole {p} nearest {near}");
-    }
+    assert_poles_match("mg4 direct", &pp, &sm);
     let max_py = pp.iter().map(|p| p.norm()).fold(0.0, f64::max);
     assert!(m.stable && max_py < 1.0, "{max_py}");
     let close = |a: Option<f64>, b: &Value, what: &str| {

@@ -6,6 +6,7 @@
 
 mod common;
 
+use common::sampled::{assert_poles_match, probe_w};
 use common::{catalog_loops, cplx, floats, random_loops, run_python_json};
 use dtg_synth::model::RateSensor;
 use dtg_synth::spec::sampling::{Discretization, Sampling};
@@ -13,7 +14,6 @@ use dtg_synth::verify;
 use dtg_synth::verify::sampled::{closed_loop, step_samples, verify_sampled, SampledLoop};
 use num_complex::Complex64 as C;
 use serde_json::{json, Value};
-use std::f64::consts::TAU;
 
 const METHODS: [Discretization; 4] = [
     Discretization::Tustin,
@@ -55,16 +55,7 @@ fn sampled_loops_match_python_control() {
     let mut ours = Vec::new();
     for (id, rs, s) in &cases {
         let sm = verify_sampled(rs, *s, &[20.0]).unwrap();
-        let m = &sm.metrics;
-        let wn = TAU * s.nyquist_hz();
-        let mut w = vec![TAU * 20.0, 0.1 * wn, 0.5 * wn, 0.93 * wn, wn];
-        for f in [
-            m.robustness.sensitivity.freq_hz,
-            m.robustness.complementary.freq_hz,
-            m.robustness.disk.freq_hz,
-        ] {
-            w.push((TAU * f.abs()).clamp(1e-3 * wn, wn));
-        }
+        let w = probe_w(&sm, *s);
         let (n, d) = (rs.controller.num_den().0, rs.controller.num_den().1);
         input.push(json!({
             "id": id, "A": rs.gyro.a, "H": rs.gyro.h,
@@ -92,15 +83,7 @@ fn sampled_loops_match_python_control() {
         }
         // Closed-loop poles: each python pole has one of ours within 1e-6.
         let pp = cplx(&r["poles"]);
-        assert_eq!(pp.len(), sm.z_poles.len(), "{id}");
-        for p in &pp {
-            let near = sm
-                .z_poles
-                .iter()
-                .map(|q| (C::new(q.re, q.im) - p).norm())
-                .fold(f64::INFINITY, f64::min);
-            assert!(near <= 1e-6, "{id}: pole {p} nearest {near}");
-        }
+        assert_poles_match(id, &pp, sm);
         let max_py = pp.iter().map(|p| p.norm()).fold(0.0, f64::max);
         assert_eq!(m.stable, max_py < 1.0, "{id}: max |z| {max_py}");
         if m.stable {

@@ -1,13 +1,15 @@
 //! Helpers shared by tests/model_consistency.rs and tests/verifier_second_methods.rs:
 //! a deterministic generator of loops and a hand-written complex polynomial root finder
 //! (Aberth), independent of src/poly.rs; the dense reference optimum of
-//! tests/synthesis_optimality.rs and tests/optimum_family.rs (`brute_force`).
+//! tests/synthesis_optimality.rs and tests/optimum_family.rs (`brute_force`); the probe
+//! frequencies and pole check of the sampled references (`sampled`).
 #![allow(dead_code)]
 
 pub mod browser;
 pub mod brute_force;
 pub mod cli;
 pub mod raster;
+pub mod sampled;
 
 use dtg_synth::model::catalog;
 use dtg_synth::model::{Gyro, LoopParams, RateSensor};
