@@ -103,45 +103,15 @@ fn intersect(a: &Line, b: &Line) -> Option<[f64; 2]> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::util::conic::{self, Cone, ConicLimits, Triplets};
+    use crate::synthesis::slp::{elastic_lp, Linearization};
+    use crate::synthesis::SearchRecord;
+    use crate::util::conic::ConicLimits;
     use crate::util::rng::SplitMix64;
 
-    /// The same LP with the slacks as variables, by Clarabel: its optimal value.
-    fn clarabel_value(lp: &StepLp) -> Option<f64> {
-        let m = lp.g.len();
-        let n = 2 + m;
-        let mut q = vec![lp.mu; n];
-        q[0] = lp.grad_f[0];
-        q[1] = lp.grad_f[1];
-        let mut a = Triplets::zeros(0, n);
-        let mut b = Vec::new();
-        let mut push = |e: &[(usize, f64)], rhs: f64, a: &mut Triplets| {
-            for &(c, v) in e {
-                a.rows.push(b.len());
-                a.cols.push(c);
-                a.vals.push(v);
-            }
-            b.push(rhs);
-        };
-        for i in 0..m {
-            let gg = lp.grad_g[i];
-            push(&[(0, -gg[0]), (1, -gg[1]), (2 + i, -1.0)], lp.g[i], &mut a);
-            push(&[(2 + i, -1.0)], 0.0, &mut a);
-        }
-        for &(nn, r) in lp.rows {
-            push(&[(0, nn[0]), (1, nn[1])], r, &mut a);
-        }
-        a.nrows = b.len();
-        let cones = [Cone::Nonnegative(a.nrows)];
-        let lim = ConicLimits::with_max_iter(200);
-        let s = conic::solve(&Triplets::zeros(n, n), &q, &a, &b, &cones, &lim)?;
-        s.status
-            .is_solved()
-            .then(|| q.iter().zip(&s.x).map(|(c, x)| c * x).sum())
-    }
-
     /// Random step LPs (trust region and a box corner, 1 to 7 constraints, some violated):
-    /// the enumerated vertex is in P and its value equals Clarabel's optimum.
+    /// the enumerated vertex is in P and its value equals that of the same LP with the
+    /// slacks as variables, by Clarabel (`slp::elastic_lp`, the step's LP with `exact_lp`
+    /// off).
     #[test]
     fn vertex_enumeration_matches_clarabel() {
         let mut rng = SplitMix64::new(7);
@@ -170,7 +140,15 @@ mod tests {
             };
             let d = lp.solve().expect("P holds d = 0");
             assert!(lp.inside(d));
-            let want = clarabel_value(&lp).expect("solved");
+            let lin = Linearization {
+                grad_f: lp.grad_f,
+                g: g.clone(),
+                grad_g: grad_g.clone(),
+            };
+            let lim = ConicLimits::with_max_iter(200);
+            let mut rec = SearchRecord::default();
+            let dc = elastic_lp(&lin, &rows, lp.mu, &lim, &mut rec).expect("solved");
+            let want = lp.value(dc);
             let got = lp.value(d);
             assert!(
                 (got - want).abs() <= 1e-6 * (1.0 + want.abs()),
