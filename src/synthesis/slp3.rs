@@ -167,14 +167,13 @@ pub(super) fn solve_full(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::catalog;
-    use crate::spec::{Objective, Requirements, SearchBounds, Spec};
+    use crate::spec::{Requirements, Spec};
     use crate::synthesis::frequency::Shape;
+    use crate::synthesis::tests::mg4_with;
     use crate::synthesis::Settings;
 
     /// specs/mg4.yaml's requirements on MG-4.
     fn mg4() -> Spec {
-        let gyro = catalog::find("MG-4").unwrap().gyro;
         let mut r = Requirements::default();
         r.set_limit(Requirement::BandwidthHz, Some(60.0));
         r.set_limit(Requirement::GainMarginDb, Some(10.0));
@@ -186,23 +185,10 @@ mod tests {
         r.set_limit(Requirement::ComplementaryPeakDb, Some(4.5));
         r.set_limit(Requirement::SettlingTimeS, Some(0.2));
         r.settling_band_pct = 0.1;
-        Spec {
-            controller: Default::default(),
-            name: "mg4".into(),
-            search: SearchBounds {
-                k: [0.03, 6.0],
-                t1: [5.0e-4, 0.3],
-                t2: [3.0e-5, 5.0e-3],
-                ..SearchBounds::default_for(&gyro)
-            },
-            gyro,
-            requirements: r,
-            objective: Objective::MinCrossError,
-            compensator: None,
-            tolerances: None,
-            sampling: None,
-            electronics: None,
-        }
+        let mut spec = mg4_with("mg4", r);
+        spec.search.t1 = [5.0e-4, 0.3];
+        spec.search.t2 = [3.0e-5, 5.0e-3];
+        spec
     }
 
     /// Starts a few per cent apart in each coordinate, in one basin, stop at one point:

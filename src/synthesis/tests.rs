@@ -13,30 +13,33 @@ use crate::verify;
 /// MG-4 of specs/mg4.yaml with every robustness requirement stated (loosely, so that all
 /// figures are computed) and an overshoot limit.
 fn mg4_spec(extra: impl Fn(&mut Requirements)) -> Spec {
-    let gyro = catalog::find("MG-4").unwrap().gyro;
-    let mut r = {
-        let mut r = Requirements::default();
-        r.set_limit(Requirement::BandwidthHz, Some(60.0));
-        r.set_limit(Requirement::GainMarginDb, Some(10.0));
-        r.set_limit(Requirement::PhaseMarginDeg, Some(45.0));
-        r.set_limit(Requirement::CrossErrorPct, Some(5.0));
-        r.set_limit(Requirement::PeakDb, Some(3.0));
-        r.set_limit(Requirement::OvershootPct, Some(100.0));
-        r.set_limit(Requirement::SimultaneousGainMarginDb, Some(0.0));
-        r.set_limit(Requirement::SimultaneousPhaseMarginDeg, Some(0.0));
-        r.set_limit(Requirement::DiskMarginDb, Some(0.0));
-        r.set_limit(Requirement::DiskMarginDeg, Some(0.0));
-        r.set_limit(Requirement::SensitivityPeakDb, Some(100.0));
-        r.set_limit(Requirement::ComplementaryPeakDb, Some(100.0));
-        r.set_limit(Requirement::MinDamping, Some(0.0));
-        r.set_limit(Requirement::MinDecayRatePerS, Some(0.0));
-        r.set_limit(Requirement::SettlingTimeS, Some(1e3));
-        r
-    };
+    let mut r = Requirements::default();
+    r.set_limit(Requirement::BandwidthHz, Some(60.0));
+    r.set_limit(Requirement::GainMarginDb, Some(10.0));
+    r.set_limit(Requirement::PhaseMarginDeg, Some(45.0));
+    r.set_limit(Requirement::CrossErrorPct, Some(5.0));
+    r.set_limit(Requirement::PeakDb, Some(3.0));
+    r.set_limit(Requirement::OvershootPct, Some(100.0));
+    r.set_limit(Requirement::SimultaneousGainMarginDb, Some(0.0));
+    r.set_limit(Requirement::SimultaneousPhaseMarginDeg, Some(0.0));
+    r.set_limit(Requirement::DiskMarginDb, Some(0.0));
+    r.set_limit(Requirement::DiskMarginDeg, Some(0.0));
+    r.set_limit(Requirement::SensitivityPeakDb, Some(100.0));
+    r.set_limit(Requirement::ComplementaryPeakDb, Some(100.0));
+    r.set_limit(Requirement::MinDamping, Some(0.0));
+    r.set_limit(Requirement::MinDecayRatePerS, Some(0.0));
+    r.set_limit(Requirement::SettlingTimeS, Some(1e3));
     extra(&mut r);
+    mg4_with("mg4_all", r)
+}
+
+/// A spec `name` on MG-4 with the requirements `r`, minimizing the cross error over
+/// specs/mg4.yaml's gain range (K in [0.03, 6]; T1, T2 the gyro's default ranges).
+pub(super) fn mg4_with(name: &str, r: Requirements) -> Spec {
+    let gyro = catalog::find("MG-4").unwrap().gyro;
     Spec {
         controller: Default::default(),
-        name: "mg4_all".into(),
+        name: name.into(),
         search: SearchBounds {
             k: [0.03, 6.0],
             ..SearchBounds::default_for(&gyro)
