@@ -2,7 +2,7 @@
 //! each step an LP (linearized constraints, elastic slacks, trust region) solved by
 //! Clarabel, kept only if the merit drops as predicted (a trust-region method).
 
-use super::evaluator::{Evaluator, UNSTABLE_MERIT};
+use super::evaluator::{Evaluator, Merit, UNSTABLE_MERIT};
 use super::settings::Settings;
 use super::SearchRecord;
 use crate::util::conic::{self, Cone, Triplets};
@@ -13,8 +13,25 @@ pub(super) struct Box2 {
     pub(super) lnt1: [f64; 2],
 }
 
-impl Box2 {
-    /// Inside the box, with a rounding `slack`.
+/// A search box in N coordinates, as the SLP of those coordinates sees it.
+pub(super) trait Region<const N: usize> {
+    /// The rows n·d <= r of the box on x + d.
+    fn box_rows(&self, x: [f64; N]) -> Vec<([f64; N], f64)>;
+    /// x inside the box, with a rounding `slack`.
+    fn contains(&self, x: [f64; N], slack: f64) -> bool;
+}
+
+impl Region<2> for Box2 {
+    fn box_rows(&self, u: [f64; 2]) -> Vec<([f64; 2], f64)> {
+        let t1 = u[0] - u[1];
+        vec![
+            ([1.0, 0.0], self.lnk[1] - u[0]),
+            ([-1.0, 0.0], u[0] - self.lnk[0]),
+            ([1.0, -1.0], self.lnt1[1] - t1),
+            ([-1.0, 1.0], t1 - self.lnt1[0]),
+        ]
+    }
+
     fn contains(&self, u: [f64; 2], slack: f64) -> bool {
         let t1 = u[0] - u[1];
         u[0] >= self.lnk[0] - slack
@@ -78,19 +95,71 @@ pub(super) fn predicted_decrease<const N: usize>(
     -dot(&lin.grad_f) + mu * (viol0 - viol1)
 }
 
-/// The rows n·d <= r of the step: the trust region |d_j| <= rho and the box on u + d.
-fn step_rows(u: [f64; 2], rho: f64, bx: &Box2) -> [([f64; 2], f64); 8] {
-    let t1 = u[0] - u[1];
-    [
-        ([1.0, 0.0], rho),
-        ([-1.0, 0.0], rho),
-        ([0.0, 1.0], rho),
-        ([0.0, -1.0], rho),
-        ([1.0, 0.0], bx.lnk[1] - u[0]),
-        ([-1.0, 0.0], u[0] - bx.lnk[0]),
-        ([1.0, -1.0], bx.lnt1[1] - t1),
-        ([-1.0, 1.0], t1 - bx.lnt1[0]),
-    ]
+/// The rows n·d <= r of a step from x: the trust region |d_j| <= rho (+d_j, then -d_j,
+/// coordinate by coordinate) and the box on x + d.
+pub(super) fn step_rows<const N: usize>(
+    x: [f64; N],
+    rho: f64,
+    region: &impl Region<N>,
+) -> Vec<([f64; N], f64)> {
+    let mut v = Vec::with_capacity(2 * N + 6);
+    for j in 0..N {
+        for side in [1.0, -1.0] {
+            let mut e = [0.0; N];
+            e[j] = side;
+            v.push((e, rho));
+        }
+    }
+    v.extend(region.box_rows(x));
+    v
+}
+
+/// The points of the differences at x: a step h up in each coordinate, down instead where
+/// the point up leaves `region` by more than `slack`.
+pub(super) fn difference_points<const N: usize>(
+    x: [f64; N],
+    h: f64,
+    slack: f64,
+    region: &impl Region<N>,
+) -> [[f64; N]; N] {
+    std::array::from_fn(|j| {
+        let mut up = x;
+        up[j] += h;
+        if !region.contains(up, slack) {
+            up[j] -= 2.0 * h;
+        }
+        up
+    })
+}
+
+/// The linear model at x (objective `obj`, constraints `g`) by differences to the points
+/// `ups` (`difference_points`), whose merits `value(j)` gives, taken in order; Err(j) at
+/// the first point j that is unstable or changes the set of constraints (the constraints
+/// are piecewise smooth), the later ones not taken.
+pub(super) fn differences<const N: usize>(
+    x: [f64; N],
+    obj: f64,
+    g: &[(crate::spec::Requirement, f64)],
+    ups: &[[f64; N]; N],
+    mut value: impl FnMut(usize) -> Merit,
+) -> Result<Linearization<N>, usize> {
+    let mut lin = Linearization {
+        grad_f: [0.0; N],
+        g: g.iter().map(|x| x.1).collect(),
+        grad_g: vec![[0.0; N]; g.len()],
+    };
+    for (j, up) in ups.iter().enumerate() {
+        let (m2, o2, g2) = value(j);
+        if m2 >= UNSTABLE_MERIT || g2.len() != g.len() {
+            return Err(j);
+        }
+        let step = up[j] - x[j];
+        lin.grad_f[j] = (o2 - obj) / step;
+        for i in 0..g.len() {
+            lin.grad_g[i][j] = (g2[i].1 - g[i].1) / step;
+        }
+    }
+    Ok(lin)
 }
 
 /// The step's LP over the polytope `rows` (n·d <= r) with the elastic slacks as
@@ -204,9 +273,9 @@ pub(super) fn solve_inner(
     (u, merit)
 }
 
-/// Forward differences in u of the objective and the constraints at u (the constraints
-/// are piecewise smooth); None when a differenced point is unstable or changes the set of
-/// constraints.
+/// Forward differences in u of the objective and the constraints at u (backward where the
+/// forward point leaves the box); None when a differenced point is unstable or changes the
+/// set of constraints.
 fn linearize(
     ev: &mut Evaluator,
     u: [f64; 2],
@@ -216,45 +285,22 @@ fn linearize(
     bx: &Box2,
 ) -> Option<Linearization> {
     let sl = &ev.settings.slp;
-    let (h, box_slack) = (sl.difference_step, sl.box_slack);
-    let mut grad_f = [0.0; 2];
-    let mut grad_g = vec![[0.0; 2]; g.len()];
-    let ups = [0, 1].map(|j| {
-        let mut up = u;
-        up[j] += h;
-        if !bx.contains(up, box_slack) {
-            up[j] -= 2.0 * h;
-        }
-        up
-    });
+    let ups = difference_points(u, sl.difference_step, sl.box_slack, bx);
     // Both differenced points at once (in parallel: `batch`), unless the evaluations carry
     // warm state: then one after the other, the second only if the first is usable.
     let mut both = if ev.carries_warm_state() {
         Vec::new()
     } else {
-        ev.merits(&[(ups[0], t2), (ups[1], t2)])
+        ev.merits(&ups.map(|up| (up, t2)))
     }
     .into_iter();
-    for (j, up) in ups.into_iter().enumerate() {
-        let step = up[j] - u[j];
-        let (m2, o2, g2) = match both.next() {
-            Some(r) => r,
-            None => ev.merit(up, t2),
-        };
-        if m2 >= UNSTABLE_MERIT || g2.len() != g.len() {
-            // The record counts the evaluations the method needs: not the second point's,
-            // evaluated alongside the first but unused.
-            ev.evaluations -= both.len();
-            return None;
-        }
-        grad_f[j] = (o2 - obj) / step;
-        for i in 0..g.len() {
-            grad_g[i][j] = (g2[i].1 - g[i].1) / step;
-        }
+    let lin = differences(u, obj, g, &ups, |j| {
+        both.next().unwrap_or_else(|| ev.merit(ups[j], t2))
+    });
+    if lin.is_err() {
+        // The record counts the evaluations the method needs: not the second point's,
+        // evaluated alongside the first but unused.
+        ev.evaluations -= both.len();
     }
-    Some(Linearization {
-        grad_f,
-        g: g.iter().map(|x| x.1).collect(),
-        grad_g,
-    })
+    lin.ok()
 }

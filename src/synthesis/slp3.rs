@@ -8,7 +8,10 @@
 
 use super::evaluator::{Evaluator, UNSTABLE_MERIT};
 use super::outer::Point;
-use super::slp::{elastic_lp, predicted_decrease, Box2, Linearization};
+use super::slp::{
+    difference_points, differences, elastic_lp, predicted_decrease, step_rows, Box2, Linearization,
+    Region,
+};
 use super::SearchRecord;
 use crate::spec::Requirement;
 
@@ -22,37 +25,32 @@ fn merit_at(ev: &mut Evaluator, x: [f64; 3]) -> super::evaluator::Merit {
     ev.merit([x[0], x[1]], x[2].exp())
 }
 
-/// The rows n·d <= r of a step from x: the trust region |d_j| <= rho and the box (ln K,
-/// ln T1 = ln kp − ln ki, ln T2 within `lt2`) on x + d.
-fn rows(x: [f64; 3], rho: f64, bx: &Box2, lt2: [f64; 2]) -> Vec<([f64; 3], f64)> {
-    let t1 = x[0] - x[1];
-    let mut v = Vec::with_capacity(12);
-    for j in 0..3 {
-        let mut e = [0.0; 3];
-        e[j] = 1.0;
-        v.push((e, rho));
-        v.push((e.map(|a| -a), rho));
-    }
-    v.extend([
-        ([1.0, 0.0, 0.0], bx.lnk[1] - x[0]),
-        ([-1.0, 0.0, 0.0], x[0] - bx.lnk[0]),
-        ([1.0, -1.0, 0.0], bx.lnt1[1] - t1),
-        ([-1.0, 1.0, 0.0], t1 - bx.lnt1[0]),
-        ([0.0, 0.0, 1.0], lt2[1] - x[2]),
-        ([0.0, 0.0, -1.0], x[2] - lt2[0]),
-    ]);
-    v
+/// The box of x: `bx` on (ln kp, ln ki) (ln K, ln T1 = ln kp − ln ki), ln T2 within `lt2`.
+struct Box3<'a> {
+    bx: &'a Box2,
+    lt2: [f64; 2],
 }
 
-/// Inside the box (with the SLP's rounding slack).
-fn inside(x: [f64; 3], bx: &Box2, lt2: [f64; 2], slack: f64) -> bool {
-    let t1 = x[0] - x[1];
-    x[0] >= bx.lnk[0] - slack
-        && x[0] <= bx.lnk[1] + slack
-        && t1 >= bx.lnt1[0] - slack
-        && t1 <= bx.lnt1[1] + slack
-        && x[2] >= lt2[0] - slack
-        && x[2] <= lt2[1] + slack
+impl Region<3> for Box3<'_> {
+    fn box_rows(&self, x: [f64; 3]) -> Vec<([f64; 3], f64)> {
+        let mut v: Vec<_> = self
+            .bx
+            .box_rows([x[0], x[1]])
+            .into_iter()
+            .map(|(n, r)| ([n[0], n[1], 0.0], r))
+            .collect();
+        v.extend([
+            ([0.0, 0.0, 1.0], self.lt2[1] - x[2]),
+            ([0.0, 0.0, -1.0], x[2] - self.lt2[0]),
+        ]);
+        v
+    }
+
+    fn contains(&self, x: [f64; 3], slack: f64) -> bool {
+        self.bx.contains([x[0], x[1]], slack)
+            && x[2] >= self.lt2[0] - slack
+            && x[2] <= self.lt2[1] + slack
+    }
 }
 
 /// Forward differences at x of the objective and the constraints (backward where the
@@ -63,19 +61,10 @@ fn linearize(
     x: [f64; 3],
     obj: f64,
     g: &[(Requirement, f64)],
-    bx: &Box2,
-    lt2: [f64; 2],
+    region: &Box3,
 ) -> Option<Linearization<3>> {
     let sl = &ev.settings.slp;
-    let (h, slack) = (sl.difference_step, sl.box_slack);
-    let ups = [0, 1, 2].map(|j| {
-        let mut up = x;
-        up[j] += h;
-        if !inside(up, bx, lt2, slack) {
-            up[j] -= 2.0 * h;
-        }
-        up
-    });
+    let ups = difference_points(x, sl.difference_step, sl.box_slack, region);
     // The three points at once (in parallel: `batch`), unless the evaluations carry warm
     // state: then one after the other.
     let values: Vec<_> = if ev.carries_warm_state() {
@@ -83,22 +72,8 @@ fn linearize(
     } else {
         ev.merits(&ups.map(|up| ([up[0], up[1]], up[2].exp())))
     };
-    let mut lin = Linearization {
-        grad_f: [0.0; 3],
-        g: g.iter().map(|x| x.1).collect(),
-        grad_g: vec![[0.0; 3]; g.len()],
-    };
-    for (j, (up, (m2, o2, g2))) in ups.iter().zip(values).enumerate() {
-        if m2 >= UNSTABLE_MERIT || g2.len() != g.len() {
-            return None;
-        }
-        let step = up[j] - x[j];
-        lin.grad_f[j] = (o2 - obj) / step;
-        for (i, gi) in g2.iter().enumerate() {
-            lin.grad_g[i][j] = (gi.1 - g[i].1) / step;
-        }
-    }
-    Some(lin)
+    let mut values = values.into_iter();
+    differences(x, obj, g, &ups, |_| values.next().expect("a merit a point")).ok()
 }
 
 /// The trust-region SLP in (ln kp, ln ki, ln T2) from `start`, within the box `bx` and ln T2
@@ -119,6 +94,7 @@ pub(super) fn solve_full(
     let sl = &s.slp;
     let mu = s.constraints.violation_weight;
     let mut rho = s.refinement.full_trust_radius;
+    let region = Box3 { bx, lt2 };
     let mut kept: Option<Linearization<3>> = None;
     for _ in 0..sl.max_steps {
         if rho < sl.min_trust_radius {
@@ -126,12 +102,12 @@ pub(super) fn solve_full(
         }
         let lin = match kept.take() {
             Some(lin) => lin,
-            None => match linearize(ev, x, obj, &g, bx, lt2) {
+            None => match linearize(ev, x, obj, &g, &region) {
                 Some(lin) => lin,
                 None => break,
             },
         };
-        let Some(d) = elastic_lp(&lin, &rows(x, rho, bx, lt2), mu, &sl.lp_limits, rec) else {
+        let Some(d) = elastic_lp(&lin, &step_rows(x, rho, &region), mu, &sl.lp_limits, rec) else {
             break;
         };
         let pred = predicted_decrease(&lin, d, mu);
