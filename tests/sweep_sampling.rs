@@ -237,10 +237,11 @@ fn bad_sampling_values_name_file_line_field_and_value() {
             "missing",
         ),
         (
-            "sampling:\n  rate_hz: 4000\ncompensator: [none, {order: 2}]\n",
-            11,
+            "sampling:\n  rate_hz: 4000\n  discretization: matched\ncompensator: [none, {order: 2}]\n",
+            12,
             "compensator",
-            "compensator",
+            "value 2 of 2: with sampling: a decoupling compensator is not designed on a loop \
+             discretized by `matched`",
         ),
         (
             "sampling:\n  rate_hz: 4000\ntolerances: [none, {A_pct: 5}]\n",
@@ -265,4 +266,77 @@ fn bad_sampling_values_name_file_line_field_and_value() {
         assert!(e.contains(says), "{sampling}: {e}");
         assert!(!d.path().join("never").exists());
     }
+}
+
+/// A sampled sweep with a compensator: each point's verdict is its synthesis's, the
+/// compensator designed on the sampled loop (the record of the spec synthesized alone at
+/// that rate), and the compensated cross error meets a limit the loop alone misses.
+#[test]
+fn a_compensator_is_designed_at_each_rate() {
+    let d = tempfile::tempdir().unwrap();
+    let requirements = "\
+requirements:
+  bandwidth_hz: 60
+  gain_margin_db: 10
+  phase_margin_deg: 45
+  cross_error_pct: 0.2
+  cross_error_band_hz: [0.1, 20]
+  peak_db: 3
+";
+    let compensator = "compensator: {order: 2, band_hz: [0.1, 20], max_gain_db: 20}\n";
+    let f = d.path().join("comp.yaml");
+    fs::write(
+        &f,
+        format!(
+            "name: comp_rates\ngyros: MG-4\n{requirements}{compensator}\
+             sampling:\n  rate_hz: [1000, 4000]\n  delay_samples: 1\n"
+        ),
+    )
+    .unwrap();
+    let out = run_sweep(d.path(), &f, &[]);
+    let rows = lines(&out);
+    assert_eq!(rows.len(), 2);
+    for (i, row) in rows.iter().enumerate() {
+        let rate = row["inputs"]["sampling"]["rate_hz"].as_f64().unwrap();
+        assert_eq!(row["compensator_designed"], true, "{row:#}");
+        let bc = &row["metrics"]["band_cross"];
+        let compensated = bc["compensated_worst_pct"].as_f64().unwrap();
+        let alone = bc["loop_worst_pct"].as_f64().unwrap();
+        assert!(alone > 0.2 && compensated < alone, "{bc}");
+        // The same spec synthesized alone at this rate: the same verdict and cross error.
+        let spec = d.path().join(format!("one{i}.yaml"));
+        fs::write(
+            &spec,
+            format!(
+                "name: one\ngyro: MG-4\n{requirements}{compensator}\
+                 sampling: {{rate_hz: {rate:?}, delay_samples: 1}}\n"
+            ),
+        )
+        .unwrap();
+        let o = bin(&[
+            s(&spec),
+            "--out",
+            s(&d.path().join(format!("one{i}"))),
+            "--json",
+        ]);
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        let met = v["status"] == "met";
+        assert_eq!(o.status.code(), Some(if met { 0 } else { 2 }), "{v:#}");
+        assert_eq!(
+            row["status"],
+            if met { "met" } else { "infeasible" },
+            "{row:#}"
+        );
+        let cross = v["checks"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|c| c["requirement"] == "cross_error_pct")
+            .unwrap()["value"]
+            .as_f64()
+            .unwrap();
+        let rec = row["metrics"]["cross_error_req_pct"].as_f64().unwrap();
+        assert!((rec - cross).abs() <= 1e-9 * cross, "{rec} {cross}");
+    }
+    assert!(rows.iter().any(|r| r["status"] == "met"));
 }

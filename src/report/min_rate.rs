@@ -4,7 +4,7 @@
 use super::cells::controller_params_text;
 use super::design::why_not_met_lines;
 use super::sampled::sampling_text;
-use super::verify_json::checks_json;
+use super::verify_json::{checks_json, comp_json};
 use crate::spec::sampling::{Discretization, Sampling};
 use crate::spec::Spec;
 use crate::synthesis::min_rate::{MinRate, MinRateSearch};
@@ -103,6 +103,23 @@ fn check_cell(c: &Check) -> String {
     format!("{v} {}", if c.met { "pass" } else { "FAIL" })
 }
 
+/// The line of the compensator designed on the loop at `rate_hz`, when the spec asks for
+/// one.
+fn compensator_line(rep: &MinRateReport, rate_hz: f64, r: &Synthesis) -> String {
+    if rep.spec.compensator.is_none() {
+        return String::new();
+    }
+    match &r.compensator {
+        Some(d) => format!(
+            "its compensator at {}: C(s) = ({}) / ({}), designed on the sampled loop\n",
+            hz(rate_hz),
+            super::verify_text::poly_text(&d.c.num),
+            super::verify_text::poly_text(&d.c.den)
+        ),
+        None => format!("no compensator could be designed at {}\n", hz(rate_hz)),
+    }
+}
+
 /// The lines saying why `r` misses its spec (the report's words), indented.
 fn why_lines(r: &Synthesis) -> String {
     why_not_met_lines(&r.checks, None, |k| k.to_string(), "")
@@ -143,6 +160,7 @@ pub fn min_rate_text(rep: &MinRateReport) -> String {
                     hz(*top_hz),
                     controller_params_text(&r.controller, &rep.spec.gyro)
                 );
+                s += &compensator_line(rep, *top_hz, r);
                 s += &table(&[(*top_hz, r)]);
             }
         }
@@ -194,6 +212,7 @@ pub fn min_rate_text(rep: &MinRateReport) -> String {
                     hz(*rate_hz),
                     controller_params_text(&r.controller, &rep.spec.gyro)
                 );
+                s += &compensator_line(rep, *rate_hz, r);
                 let mut cols = vec![(*rate_hz, r)];
                 if let Some((lo, Some(b))) = below {
                     cols.push((*lo, b));
@@ -215,10 +234,18 @@ fn synthesis_json(rate_hz: f64, r: Option<&Synthesis>) -> Value {
                 .into_iter()
                 .map(|(p, x)| (p.name.to_string(), num(x)))
                 .collect();
+            let mut controller =
+                json!({"structure": r.controller.structure().name(), "params": params});
+            if let Some(cz) = r.controller.as_discrete() {
+                let list = |v: Vec<f64>| v.into_iter().map(num).collect::<Vec<_>>();
+                controller["num"] = json!(list(cz.tf.num().descending()));
+                controller["den"] = json!(list(cz.tf.den().descending()));
+            }
             json!({
                 "rate_hz": num(rate_hz),
                 "met": r.met,
-                "controller": {"structure": r.controller.structure().name(), "params": params},
+                "controller": controller,
+                "compensator": comp_json(r.compensator.as_ref().map(|d| &d.c)),
                 "checks": checks_json(&r.checks),
             })
         }

@@ -10,7 +10,8 @@ use crate::verify::{Margins, Metrics};
 use std::f64::consts::PI;
 use std::fmt::Write as _;
 
-fn poly_text(c: &[f64]) -> String {
+/// A polynomial's coefficients (descending powers of s) as "a·s^2 + b·s + c".
+pub(super) fn poly_text(c: &[f64]) -> String {
     let n = c.len();
     let mut terms = Vec::new();
     for (i, &x) in c.iter().enumerate() {

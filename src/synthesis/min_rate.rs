@@ -256,8 +256,10 @@ pub fn first_rate_hz(spec: &Spec, discretization: Discretization, resolution: f6
 }
 
 /// [`min_rate`] on the synthesis: at each rate, `spec` with `sampling: {rate, delay_samples,
-/// discretization}` synthesized with `settings`; met when the synthesis meets the spec on
-/// the sampled loop. A rate that `Sampling::check` refuses (above its range) is not met.
+/// discretization}` synthesized with `settings` (with `direct`, C(z) searched at that
+/// rate); met when the synthesis meets the spec on the sampled loop, with its compensator
+/// designed there when the spec has one (`Synthesis::met`). A rate that `Sampling::check`
+/// refuses (above its range) is not met.
 ///
 /// The analog search, which does not read the sampling, is run once for all rates. Where
 /// the verdict is the loop's alone (no compensator, no tolerance box), a rate's search

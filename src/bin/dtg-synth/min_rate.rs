@@ -18,8 +18,8 @@ pub(crate) struct MinRateArgs {
     /// Computation delay, whole samples (default: the spec's, else 1).
     #[arg(long, value_name = "N", allow_negative_numbers = true)]
     pub(crate) delay_samples: Option<f64>,
-    /// How the controller is mapped to z: tustin, tustin_prewarp, zoh, matched (default:
-    /// the spec's, else tustin).
+    /// How the controller is mapped to z: tustin, tustin_prewarp, zoh, matched, or direct
+    /// (C(z) searched at each rate) (default: the spec's, else tustin).
     #[arg(long, value_name = "METHOD")]
     pub(crate) discretization: Option<String>,
     /// Prewarp frequency of tustin_prewarp, Hz.
@@ -36,19 +36,41 @@ pub(crate) struct MinRateArgs {
     pub(crate) json: bool,
 }
 
+/// The error of option `flag` of the run on `file`.
+fn option_error(file: &str, flag: &str, message: String) -> InputError {
+    InputError {
+        file: file.to_string(),
+        field: Some(flag.to_string()),
+        line: None,
+        message,
+    }
+}
+
+/// The discretization of `--discretization` (and `--prewarp-hz`), if given.
+fn flag_discretization(file: &str, a: &MinRateArgs) -> Result<Option<Discretization>, InputError> {
+    let Some(name) = &a.discretization else {
+        return Ok(None);
+    };
+    sampling::discretization(name, a.prewarp_hz)
+        .map(Some)
+        .map_err(|e| {
+            let flag = match e {
+                sampling::SamplingError::PrewarpUnused { .. } => "--prewarp-hz",
+                _ => "--discretization",
+            };
+            option_error(file, flag, e.to_string())
+        })
+}
+
 /// The delay and discretization asked for (else the spec's, else 1 sample and tustin), and
 /// the search; errors name the option.
 fn resolve(
     file: &str,
     a: &MinRateArgs,
     spec: &dtg_synth::spec::Spec,
+    flag: Option<Discretization>,
 ) -> Result<(usize, Discretization, RateSearch), InputError> {
-    let err = |field: &str, message: String| InputError {
-        file: file.to_string(),
-        field: Some(field.to_string()),
-        line: None,
-        message,
-    };
+    let err = |field: &str, message: String| option_error(file, field, message);
     let delay_samples = match (a.delay_samples, spec.sampling) {
         (Some(d), _) => {
             sampling::check_delay(d).map_err(|e| err("--delay-samples", e.to_string()))?
@@ -56,25 +78,11 @@ fn resolve(
         (None, Some(s)) => s.delay_samples,
         (None, None) => 1,
     };
-    let discretization = match (&a.discretization, spec.sampling) {
-        (Some(name), _) => sampling::discretization(name, a.prewarp_hz).map_err(|e| {
-            let flag = match e {
-                sampling::SamplingError::PrewarpUnused { .. } => "--prewarp-hz",
-                _ => "--discretization",
-            };
-            err(flag, e.to_string())
-        })?,
+    let discretization = match (flag, spec.sampling) {
+        (Some(d), _) => d,
         (None, Some(s)) => s.discretization,
         (None, None) => Discretization::Tustin,
     };
-    if discretization == Discretization::Direct {
-        return Err(err(
-            "--discretization",
-            "the minimum rate is searched with a map of the structure, not with `direct` \
-             (give --discretization tustin, tustin_prewarp, zoh or matched)"
-                .to_string(),
-        ));
-    }
     if let Some(p) = discretization.prewarp_hz() {
         if !(p.is_finite() && p > 0.0) {
             return Err(err("--prewarp-hz", format!("must be > 0 Hz, found {p}")));
@@ -108,11 +116,15 @@ fn resolve(
 
 pub(crate) fn run_min_rate(a: &MinRateArgs) -> ExitCode {
     let name = a.spec.display().to_string();
-    let spec = match yaml::read_spec_to_sample(&a.spec) {
+    let flag = match flag_discretization(&name, a) {
+        Ok(f) => f,
+        Err(e) => return input_error(&e),
+    };
+    let spec = match yaml::read_spec_to_sample(&a.spec, flag) {
         Ok(s) => s,
         Err(e) => return input_error(&e),
     };
-    let (delay, disc, search) = match resolve(&name, a, &spec) {
+    let (delay, disc, search) = match resolve(&name, a, &spec, flag) {
         Ok(x) => x,
         Err(e) => return input_error(&e),
     };

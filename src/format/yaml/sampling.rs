@@ -57,18 +57,42 @@ pub(super) fn sampling(ctx: &Ctx, v: &Value, path: Vec<String>) -> R<Sampling> {
 }
 
 /// Read a spec to be synthesized on sampled loops at rates of the caller's choosing
-/// (`dtg-synth min-rate`): refused, naming the field and its line, when it carries what
-/// the sampled synthesis does not do yet ([`crate::verify::sampled::not_sampled`]).
-pub fn read_spec_to_sample(path: &std::path::Path) -> Result<crate::spec::Spec, InputError> {
+/// (`dtg-synth min-rate`), discretized by `flag` (else the spec's, else tustin): refused,
+/// naming the field and its line, when it carries what the sampled synthesis does not do
+/// there ([`crate::verify::sampled::not_synthesized`], a tolerance box, `min_gain` or a
+/// `fixed` loop with `direct`).
+pub fn read_spec_to_sample(
+    path: &std::path::Path,
+    flag: Option<sampling::Discretization>,
+) -> Result<crate::spec::Spec, InputError> {
+    use crate::spec::{Objective, SearchedController};
     let text = super::read_text(path)?;
     let file = path.display().to_string();
     let spec = super::parse_spec(&file, &text)?;
-    let not = crate::verify::sampled::not_sampled(spec.compensator.is_some());
+    let d = flag
+        .or(spec.sampling.map(|s| s.discretization))
+        .unwrap_or(sampling::Discretization::Tustin);
+    let direct = d == sampling::Discretization::Direct;
+    let not = crate::verify::sampled::not_synthesized(spec.compensator.is_some(), d);
     let refused = match not {
+        Some(n) if flag.is_some() => Some(("compensator", n.to_string())),
         Some(n) => Some((n.field(), n.to_string())),
         None if spec.tolerances.is_some() => Some((
             "tolerances",
             "a tolerance box is not yet searched on a sampled loop (remove `tolerances:`)"
+                .to_string(),
+        )),
+        None if direct && matches!(spec.objective, Objective::MinGain) => Some((
+            "objective",
+            "`min_gain` minimizes the loop gain K, and C(z) searched with discretization \
+             direct has none (use a map, or another objective)"
+                .to_string(),
+        )),
+        None if direct && matches!(spec.controller, SearchedController::Fixed(_)) => Some((
+            "controller",
+            "`direct` searches the discrete coefficients of a structure, and a `fixed` loop \
+             has none to search (use pi_double_lag or pi_lead_lag, or a map: tustin, \
+             tustin_prewarp, zoh, matched)"
                 .to_string(),
         )),
         None => None,

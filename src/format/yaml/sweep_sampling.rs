@@ -141,8 +141,9 @@ pub(super) fn sweep_sampling(ctx: &Ctx, top: &Table) -> R<Option<SamplingAxes>> 
 
 impl SamplingAxes {
     /// Build and check every combination (once the sweep's size is known to be within
-    /// its limit), and refuse a compensator among `comp_values` (at `comp_path`) and a
-    /// tolerance box among `tolerances` (neither is judged on a sampled loop yet).
+    /// its limit), and refuse a tolerance box among `tolerances` (not judged on a sampled
+    /// loop yet) and a compensator among `comp_values` (at `comp_path`) with a sampling
+    /// whose loop it is not designed on (`matched`).
     pub(super) fn expand(
         &mut self,
         ctx: &Ctx,
@@ -158,16 +159,6 @@ impl SamplingAxes {
             );
             return Err(element_error(e, i, tolerances.len()));
         }
-        if let Some(i) = comp_values.iter().position(|v| !is_none(v)) {
-            let e = ctx.at(
-                comp_path,
-                format!(
-                    "with sampling: {}",
-                    crate::verify::sampled::NotSampled::Compensator
-                ),
-            );
-            return Err(element_error(e, i, comp_values.len()));
-        }
         let n = combos(&self.axes);
         self.samplings = (0..n)
             .map(|k| {
@@ -180,6 +171,16 @@ impl SamplingAxes {
                 })
             })
             .collect::<R<Vec<Sampling>>>()?;
+        if let Some(i) = comp_values.iter().position(|v| !is_none(v)) {
+            let refused = self
+                .samplings
+                .iter()
+                .find_map(|s| crate::verify::sampled::not_synthesized(true, s.discretization));
+            if let Some(why) = refused {
+                let e = ctx.at(comp_path, format!("with sampling: {why}"));
+                return Err(element_error(e, i, comp_values.len()));
+            }
+        }
         Ok(())
     }
 }

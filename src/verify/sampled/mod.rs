@@ -35,6 +35,6 @@ pub use outputs::{outputs_hz, settling_time_s, worst_cross_error_pct};
 pub use plant::{continuous_plant, sampled_plant};
 pub use point::LoopPoint;
 pub use poles::{closed_loop, ZPole};
-pub use refusal::{not_sampled, not_synthesized, unbuildable, NotSampled};
+pub use refusal::{not_synthesized, unbuildable, NotSampled};
 pub use sampled_loop::SampledLoop;
 pub use step::step_samples;

@@ -1,8 +1,7 @@
 //! What a sampled spec may not carry yet. A decoupling compensator is designed on the
-//! sampled loop by the synthesis (for the linear maps: Tustin and the zero-order hold) and
-//! judged there (`verify`, `report`), but the minimum-rate search and a sampled sweep
-//! refuse a spec that asks for one, and so does the synthesis when the loop's
-//! discretization is `matched`.
+//! sampled loop (by the synthesis, at each rate of a minimum-rate search, at each point of
+//! a sampled sweep) for the linear maps and `direct`, and judged there (`verify`,
+//! `report`); a spec that asks for one on a loop discretized by `matched` is refused.
 
 use crate::model::lti::c2d::Discretization;
 use crate::model::lti::LtiError;
@@ -11,8 +10,6 @@ use crate::spec::InputError;
 /// One thing a sampled command does not do yet.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum NotSampled {
-    /// A compensator in a minimum-rate search or a sampled sweep.
-    Compensator,
     /// A compensator to design on a loop discretized by `matched` (not a linear map of C).
     MatchedCompensator,
 }
@@ -21,7 +18,6 @@ impl NotSampled {
     /// The spec's field, a dotted path.
     pub fn field(&self) -> &'static str {
         match self {
-            Self::Compensator => "compensator",
             Self::MatchedCompensator => "sampling.discretization",
         }
     }
@@ -35,12 +31,6 @@ impl NotSampled {
 impl std::fmt::Display for NotSampled {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            Self::Compensator => write!(
-                f,
-                "{} is designed on a sampled loop by the synthesis (`dtg-synth SPEC.yaml`), \
-                 not yet by a minimum-rate search or a sampled sweep (remove `compensator:`)",
-                self.what()
-            ),
             Self::MatchedCompensator => write!(
                 f,
                 "{} is not designed on a loop discretized by `matched` (its map of C is not \
@@ -53,14 +43,8 @@ impl std::fmt::Display for NotSampled {
 
 impl std::error::Error for NotSampled {}
 
-/// What a spec searched at many samplings (a minimum-rate search, a sampled sweep) asks
-/// for that they do not do yet (`has_compensator`: the spec has `compensator:`).
-pub fn not_sampled(has_compensator: bool) -> Option<NotSampled> {
-    has_compensator.then_some(NotSampled::Compensator)
-}
-
 /// What a spec to synthesize on its sampled loop, discretized by `d`, asks for that the
-/// sampled synthesis does not do yet.
+/// sampled synthesis does not do yet (`has_compensator`: the spec has `compensator:`).
 pub fn not_synthesized(has_compensator: bool, d: Discretization) -> Option<NotSampled> {
     (has_compensator && !d.is_linear()).then_some(NotSampled::MatchedCompensator)
 }
@@ -81,15 +65,12 @@ mod tests {
     use super::*;
 
     #[test]
-    fn only_a_compensator_is_refused() {
-        assert_eq!(not_sampled(false), None);
-        assert_eq!(not_sampled(true), Some(NotSampled::Compensator));
-        let m = NotSampled::Compensator.to_string();
-        assert!(m.contains("not yet by a minimum-rate search"), "{m}");
+    fn only_a_compensator_on_matched_is_refused() {
         for d in [
             Discretization::Tustin,
             Discretization::TustinPrewarp { prewarp_hz: 50.0 },
             Discretization::Zoh,
+            Discretization::Direct,
         ] {
             assert_eq!(not_synthesized(true, d), None);
         }
