@@ -4,21 +4,21 @@ gyro: GVK-3
 controller:
   structure: pi_double_lag
   params:
-    K: 10.052679516134175
-    T1: 0.10280272192702616
+    K: 10.05267951613417
+    T1: 0.1028027219270262
     T2: 0.0010649250750342314
   num:
-  - 1.0334428169186536
-  - 10.052679516134175
+  - 1.0334428169186534
+  - 10.05267951613417
   den:
-  - 1.1658501155019272e-7
-  - 0.00021895439272372313
-  - 0.10280272192702616
+  - 1.1658501155019276e-7
+  - 0.00021895439272372322
+  - 0.1028027219270262
   - 0.0
-  implied_amplifier_gain_a_per_v: 4.675664891225198
+  implied_amplifier_gain_a_per_v: 4.675664891225195
 loop:
-  K: 10.052679516134175
-  T1: 0.10280272192702616
+  K: 10.05267951613417
+  T1: 0.1028027219270262
   T2: 0.0010649250750342314
 requirements:
   bandwidth_hz: 97.0
@@ -35,12 +35,12 @@ objective:
   name: min_cross_error
   value: 8.543611432375222
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.675664891225198
+implied_amplifier_gain_a_per_v: 4.675664891225195
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -10.00000000000052
+  value: -10.000000000000519
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
@@ -54,14 +54,14 @@ checks:
 - requirement: gain_margin_db
   kind: min
   limit: 8.0
-  value: 9.883933943532359
+  value: 9.883933943532368
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 147.9 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 52.35957104521238
+  value: 52.359571045212405
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 52.01 Hz
@@ -75,28 +75,28 @@ checks:
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 1.0303251531264657
+  value: 1.0303251531264639
   unit: dB
   met: true
   note: max |main| (loop outputs), at 44.16 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 28.0
-  value: 28.011354343256194
+  value: 28.011354343256198
   unit: deg
   met: true
   note: balanced disk margin of the 2×2 loop, alpha = 0.4989, at 246.6 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 7.0
-  value: 6.724888804442395
+  value: 6.724888804442394
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 243.7 Hz
 - requirement: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.00000000000052
+  value: 10.000000000000519
   unit: 1/s
   met: true
   note: -max Re p over the closed-loop poles (slowest mode)
@@ -106,135 +106,135 @@ active_constraints:
   limit: 97.0
   value: 97.00000000001947
   unit: Hz
-  sensitivity: 0.002992050928244291
+  sensitivity: 0.002992050928039505
   sensitivity_unit: '% per Hz'
   relaxed_limit: 87.3
-  objective_change: -0.029022894003969624
+  objective_change: -0.029022894001983202
 - constraint: disk_margin_deg
   kind: min
   limit: 28.0
-  value: 28.011354343256194
+  value: 28.011354343256198
   unit: deg
-  sensitivity: 0.02991548587120161
+  sensitivity: 0.029915485871154
   sensitivity_unit: '% per deg'
   relaxed_limit: 25.2
-  objective_change: -0.08376336043936451
+  objective_change: -0.08376336043923122
 - constraint: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.00000000000052
+  value: 10.000000000000519
   unit: 1/s
-  sensitivity: 0.046960224706572136
+  sensitivity: 0.04696022470645852
   sensitivity_unit: '% per 1/s'
   relaxed_limit: 9.0
-  objective_change: -0.046960224706572136
+  objective_change: -0.04696022470645852
 metrics:
   stable: true
   bandwidth_hz: 97.00000000001947
   bandwidth_above_range: false
-  peak_db: 1.0303251531264657
-  peak_hz: 44.1604888139463
-  gain_margin_db: 9.883933943532359
-  gain_margin_hz: 147.89551373715543
-  phase_margin_deg: 52.35957104521238
-  phase_margin_hz: 52.011896805362504
-  simultaneous_gain_margin_db: 7.041727760419936
+  peak_db: 1.0303251531264639
+  peak_hz: 44.16048885369035
+  gain_margin_db: 9.883933943532368
+  gain_margin_hz: 147.89551373715545
+  phase_margin_deg: 52.359571045212405
+  phase_margin_hz: 52.011896805362454
+  simultaneous_gain_margin_db: 7.041727760419942
   simultaneous_phase_margin_deg: 28.088397815701
-  disk_margin_db: 4.426474765141561
-  disk_margin_deg: 28.011354343256194
-  sensitivity_peak_db: 6.724888804442395
+  disk_margin_db: 4.426474765141562
+  disk_margin_deg: 28.011354343256198
+  sensitivity_peak_db: 6.724888804442394
   complementary_peak_db: 6.426798980050288
-  min_damping: 0.03636690994334232
-  min_decay_rate_per_s: 10.00000000000052
+  min_damping: 0.03636690994334221
+  min_decay_rate_per_s: 10.000000000000519
   simultaneous_gain_margin_hz: 147.89551373715543
-  simultaneous_phase_margin_hz: 247.40658153330844
-  disk_margin_alpha: 0.49886650073306377
-  disk_margin_hz: 246.62837945230493
-  sensitivity_peak_hz: 243.7401688748783
-  complementary_peak_hz: 249.1657926912072
+  simultaneous_phase_margin_hz: 247.40658153330838
+  disk_margin_alpha: 0.4988665007330639
+  disk_margin_hz: 246.6283793979822
+  sensitivity_peak_hz: 243.74016892814006
+  complementary_peak_hz: 249.1657927311071
   cross_error_pct:
     '20': 8.543611432375222
-  overshoot_pct: 16.09831793831389
-  settling_time_s: 0.03728255497758475
-  settling_time_0p1_pct_s: 0.33609462082676006
-  peak_time_s: 0.008351869828497536
+  overshoot_pct: 16.0983179383139
+  settling_time_s: 0.03728255497758459
+  settling_time_0p1_pct_s: 0.3360946208267694
+  peak_time_s: 0.008351869865923268
   poles:
-  - re: -10.00000000000052
-    im: -0.0017393480064112753
-    freq_hz: 1.591549454993859
+  - re: -10.000000000000519
+    im: -0.001739348004242504
+    freq_hz: 1.5915494549938587
     damping: 0.999999984873343
-  - re: -10.00000000000052
-    im: 0.0017393480064112753
-    freq_hz: 1.591549454993859
+  - re: -10.000000000000519
+    im: 0.001739348004242504
+    freq_hz: 1.5915494549938587
     damping: 0.999999984873343
-  - re: -215.12812009980004
-    im: -340.5279907443035
-    freq_hz: 64.10594770058361
-    damping: 0.5340955861360489
-  - re: -215.12812009980004
-    im: 340.5279907443035
-    freq_hz: 64.10594770058361
-    damping: 0.5340955861360489
+  - re: -215.12812009979996
+    im: -340.52799074430334
+    freq_hz: 64.10594770058358
+    damping: 0.534095586136049
+  - re: -215.12812009979996
+    im: 340.52799074430334
+    freq_hz: 64.10594770058358
+    damping: 0.534095586136049
   - re: -255.67354891051275
-    im: -541.5419280727315
-    freq_hz: 95.31197090056273
-    damping: 0.42693177722039244
+    im: -541.5419280727314
+    freq_hz: 95.31197090056271
+    damping: 0.42693177722039255
   - re: -255.67354891051275
-    im: 541.5419280727315
-    freq_hz: 95.31197090056273
-    damping: 0.42693177722039244
+    im: 541.5419280727314
+    freq_hz: 95.31197090056271
+    damping: 0.42693177722039255
   - re: -1340.0759743800468
-    im: -115.71990014244264
-    freq_hz: 214.07343932619665
-    damping: 0.9962922822774166
+    im: -115.71990014243977
+    freq_hz: 214.07343932619662
+    damping: 0.9962922822774168
   - re: -1340.0759743800468
-    im: 115.71990014244264
-    freq_hz: 214.07343932619665
-    damping: 0.9962922822774166
-  - re: -57.18875478860228
+    im: 115.71990014243977
+    freq_hz: 214.07343932619662
+    damping: 0.9962922822774168
+  - re: -57.18875478860212
     im: -1571.5089571938236
     freq_hz: 250.27897690665995
-    damping: 0.03636690994334232
-  - re: -57.18875478860228
+    damping: 0.03636690994334221
+  - re: -57.18875478860212
     im: 1571.5089571938236
     freq_hz: 250.27897690665995
-    damping: 0.03636690994334232
+    damping: 0.03636690994334221
   loop_at_a_time:
-    gain_margin_db: 9.883933943532359
-    gain_margin_hz: 147.89551373715543
-    phase_margin_deg: 52.35957104521238
-    phase_margin_hz: 52.011896805362504
+    gain_margin_db: 9.883933943532368
+    gain_margin_hz: 147.89551373715545
+    phase_margin_deg: 52.359571045212405
+    phase_margin_hz: 52.011896805362454
     gain_crossings:
-    - freq_hz: 52.011896805362504
-      phase_margin_deg: 52.35957104521238
+    - freq_hz: 52.011896805362454
+      phase_margin_deg: 52.359571045212405
     - freq_hz: 249.84919969879826
-      phase_margin_deg: -57.164003507345456
+      phase_margin_deg: -57.1640035073454
     - freq_hz: 263.3198376951754
-      phase_margin_deg: -176.71540818228164
+      phase_margin_deg: -176.71540818228166
     phase_crossings:
-    - freq_hz: 147.89551373715543
-      gain_margin_db: 9.883933943532359
+    - freq_hz: 147.89551373715545
+      gain_margin_db: 9.883933943532368
   simultaneous:
-    gain_margin_db: 7.041727760419936
+    gain_margin_db: 7.041727760419942
     gain_margin_hz: 147.89551373715543
     phase_margin_deg: 28.088397815701
-    phase_margin_hz: 247.40658153330844
+    phase_margin_hz: 247.40658153330838
     gain_crossings:
-    - freq_hz: -44.83207638045066
+    - freq_hz: -44.83207638045063
       phase_margin_deg: -54.626168363749514
-    - freq_hz: 63.77765310511896
-      phase_margin_deg: 42.38930376845093
-    - freq_hz: 247.40658153330844
+    - freq_hz: 63.777653105118944
+      phase_margin_deg: 42.38930376845096
+    - freq_hz: 247.40658153330838
       phase_margin_deg: -28.088397815701
     - freq_hz: 276.05974078520364
       phase_margin_deg: 146.53867722012578
     phase_crossings:
     - freq_hz: -147.89551373715543
-      gain_margin_db: 18.057243840851342
+      gain_margin_db: 18.057243840851346
     - freq_hz: 147.89551373715543
-      gain_margin_db: 7.041727760419936
+      gain_margin_db: 7.041727760419942
   freq_range_hz:
-  - 0.0015481588435457036
+  - 0.001548158843545703
   - 263688.6631108325
 catalog_metrics:
   loop:
@@ -258,61 +258,61 @@ catalog_metrics:
     disk_margin_deg: 26.037346312969454
     sensitivity_peak_db: 7.311468578170014
     complementary_peak_db: 7.010565319484127
-    min_damping: 0.03695943152032056
-    min_decay_rate_per_s: 57.82759064123296
+    min_damping: 0.03695943152032055
+    min_decay_rate_per_s: 57.82759064123295
     simultaneous_gain_margin_hz: 150.98763631346114
-    simultaneous_phase_margin_hz: 246.3446793885337
+    simultaneous_phase_margin_hz: 246.34467938853365
     disk_margin_alpha: 0.4624229919407459
     disk_margin_hz: 245.51436670453614
     sensitivity_peak_hz: 242.8799708805363
     complementary_peak_hz: 247.88775138140107
     cross_error_pct:
       '20': 10.613040407427174
-    overshoot_pct: 25.581048095479808
-    settling_time_s: 0.03946502056915846
-    settling_time_0p1_pct_s: 0.09054883801827487
-    peak_time_s: 0.00861168282440921
+    overshoot_pct: 25.58104809547974
+    settling_time_s: 0.039465020569158515
+    settling_time_0p1_pct_s: 0.0905488380182749
+    peak_time_s: 0.008611682867309591
     poles:
-    - re: -58.879127924260864
-      im: -0.4403586430220463
+    - re: -58.87912792426086
+      im: -0.44035864302217004
       freq_hz: 9.3711663352107
       damping: 0.9999720332437647
-    - re: -58.879127924260864
-      im: 0.4403586430220463
+    - re: -58.87912792426086
+      im: 0.44035864302217004
       freq_hz: 9.3711663352107
       damping: 0.9999720332437647
-    - re: -210.6648779902549
-      im: -310.08422211832317
-      freq_hz: 59.66334727177166
-      damping: 0.5619590284681071
-    - re: -210.6648779902549
-      im: 310.08422211832317
-      freq_hz: 59.66334727177166
-      damping: 0.5619590284681071
-    - re: -273.370604709154
-      im: -523.0288956655007
-      freq_hz: 93.92713574241573
-      damping: 0.4632131352839167
-    - re: -273.370604709154
-      im: 523.0288956655007
-      freq_hz: 93.92713574241573
-      damping: 0.4632131352839167
+    - re: -210.66487799025492
+      im: -310.08422211832305
+      freq_hz: 59.663347271771656
+      damping: 0.5619590284681073
+    - re: -210.66487799025492
+      im: 310.08422211832305
+      freq_hz: 59.663347271771656
+      damping: 0.5619590284681073
+    - re: -273.37060470915407
+      im: -523.0288956655011
+      freq_hz: 93.92713574241579
+      damping: 0.46321313528391656
+    - re: -273.37060470915407
+      im: 523.0288956655011
+      freq_hz: 93.92713574241579
+      damping: 0.46321313528391656
     - re: -1399.2577987350974
-      im: -120.13467510550002
-      freq_hz: 223.5180728437907
-      damping: 0.9963346251835838
+      im: -120.13467510550412
+      freq_hz: 223.51807284379075
+      damping: 0.9963346251835835
     - re: -1399.2577987350974
-      im: 120.13467510550002
-      freq_hz: 223.5180728437907
-      damping: 0.9963346251835838
-    - re: -57.82759064123296
+      im: 120.13467510550412
+      freq_hz: 223.51807284379075
+      damping: 0.9963346251835835
+    - re: -57.82759064123295
       im: -1563.5543766431097
       freq_hz: 249.0175448880126
-      damping: 0.03695943152032056
-    - re: -57.82759064123296
+      damping: 0.03695943152032055
+    - re: -57.82759064123295
       im: 1563.5543766431097
       freq_hz: 249.0175448880126
-      damping: 0.03695943152032056
+      damping: 0.03695943152032055
     loop_at_a_time:
       gain_margin_db: 9.81482797336151
       gain_margin_hz: 150.9876363134611
@@ -323,8 +323,8 @@ catalog_metrics:
         phase_margin_deg: 48.06155708352367
       - freq_hz: 248.63776676114094
         phase_margin_deg: -53.17181710698253
-      - freq_hz: 263.27590866289034
-        phase_margin_deg: -176.69109662651584
+      - freq_hz: 263.2759086628904
+        phase_margin_deg: -176.69109662651593
       phase_crossings:
       - freq_hz: 150.9876363134611
         gain_margin_db: 9.81482797336151
@@ -332,13 +332,13 @@ catalog_metrics:
       gain_margin_db: 6.952319544434865
       gain_margin_hz: 150.98763631346114
       phase_margin_deg: 26.11993645728421
-      phase_margin_hz: 246.3446793885337
+      phase_margin_hz: 246.34467938853365
       gain_crossings:
       - freq_hz: -44.37388402117472
         phase_margin_deg: -48.675057667342685
       - freq_hz: 62.96443831389139
         phase_margin_deg: 39.627664654065825
-      - freq_hz: 246.3446793885337
+      - freq_hz: 246.34467938853365
         phase_margin_deg: -26.11993645728421
       - freq_hz: 276.72006610437285
         phase_margin_deg: 148.16330985542848

@@ -4,20 +4,20 @@ gyro: GVK-6
 controller:
   structure: pi_double_lag
   params:
-    K: 4.263566042631451
+    K: 4.263566042631452
     T1: 0.10483486114340199
     T2: 0.0008457362256460643
   num:
-  - 0.4469703540549921
-  - 4.263566042631451
+  - 0.4469703540549922
+  - 4.263566042631452
   den:
   - 7.498520632297325e-8
   - 0.00017732527955910009
   - 0.10483486114340199
   - 0.0
-  implied_amplifier_gain_a_per_v: 29.898780102604846
+  implied_amplifier_gain_a_per_v: 29.898780102604853
 loop:
-  K: 4.263566042631451
+  K: 4.263566042631452
   T1: 0.10483486114340199
   T2: 0.0008457362256460643
 requirements:
@@ -33,9 +33,9 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 5.86793088436873
+  value: 5.867930884368732
   unit: '%'
-implied_amplifier_gain_a_per_v: 29.898780102604846
+implied_amplifier_gain_a_per_v: 29.898780102604853
 checks:
 - requirement: stable
   kind: max
@@ -47,7 +47,7 @@ checks:
 - requirement: bandwidth_hz
   kind: min
   limit: 52.0
-  value: 52.00000000001563
+  value: 52.00000000001565
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
@@ -68,28 +68,28 @@ checks:
 - requirement: cross_error_pct
   kind: max
   limit: 6.0
-  value: 5.86793088436873
+  value: 5.867930884368732
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.3448608373580676
+  value: 0.34486083735806394
   unit: dB
   met: true
   note: max |main| (loop outputs), at 5.161 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 30.0
-  value: 30.321006068052284
+  value: 30.32100606805229
   unit: deg
   met: true
   note: balanced disk margin of the 2×2 loop, alpha = 0.5419, at 326.2 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 6.0
-  value: 5.995912291593748
+  value: 5.995912291593751
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 324.7 Hz
@@ -104,135 +104,135 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 52.0
-  value: 52.00000000001563
+  value: 52.00000000001565
   unit: Hz
-  sensitivity: 0.03393921051767943
+  sensitivity: 0.03393921051764241
   sensitivity_unit: '% per Hz'
   relaxed_limit: 46.8
-  objective_change: -0.17648389469193304
+  objective_change: -0.17648389469174056
 - constraint: sensitivity_peak_db
   kind: max
   limit: 6.0
-  value: 5.995912291593748
+  value: 5.995912291593751
   unit: dB
-  sensitivity: -0.05468096560327242
+  sensitivity: -0.05468096560278757
   sensitivity_unit: '% per dB'
   relaxed_limit: 6.6
-  objective_change: -0.03280857936196346
+  objective_change: -0.032808579361672544
 - constraint: min_decay_rate_per_s
   kind: min
   limit: 10.0
   value: 10.000000000000835
   unit: 1/s
-  sensitivity: 0.04307058072158654
+  sensitivity: 0.043070580720754696
   sensitivity_unit: '% per 1/s'
   relaxed_limit: 9.0
-  objective_change: -0.04307058072158654
+  objective_change: -0.043070580720754696
 metrics:
   stable: true
-  bandwidth_hz: 52.00000000001563
+  bandwidth_hz: 52.00000000001565
   bandwidth_above_range: false
-  peak_db: 0.3448608373580676
-  peak_hz: 5.161331247052479
+  peak_db: 0.34486083735806394
+  peak_hz: 5.1613306071276845
   gain_margin_db: 17.12882660418263
   gain_margin_hz: 186.66076186984571
   phase_margin_deg: 61.056866562699554
   phase_margin_hz: 327.68053314110756
-  simultaneous_gain_margin_db: 13.68603550305616
-  simultaneous_phase_margin_deg: 30.33128621014731
-  disk_margin_db: 4.827495893544213
-  disk_margin_deg: 30.321006068052284
-  sensitivity_peak_db: 5.995912291593748
-  complementary_peak_db: 5.88641079275542
-  min_damping: 0.014309567448450916
+  simultaneous_gain_margin_db: 13.686035503056155
+  simultaneous_phase_margin_deg: 30.33128621014737
+  disk_margin_db: 4.827495893544214
+  disk_margin_deg: 30.32100606805229
+  sensitivity_peak_db: 5.995912291593751
+  complementary_peak_db: 5.886410792755418
+  min_damping: 0.014309567448451025
   min_decay_rate_per_s: 10.000000000000835
   simultaneous_gain_margin_hz: 186.6607618698457
   simultaneous_phase_margin_hz: 326.3720228224796
-  disk_margin_alpha: 0.5419077735833351
-  disk_margin_hz: 326.2348348506194
-  sensitivity_peak_hz: 324.71140089613476
-  complementary_peak_hz: 327.5511523335728
+  disk_margin_alpha: 0.5419077735833352
+  disk_margin_hz: 326.23483473419236
+  sensitivity_peak_hz: 324.7114008106289
+  complementary_peak_hz: 327.5511523095149
   cross_error_pct:
-    '20': 5.86793088436873
-  overshoot_pct: 4.612765569771316
-  settling_time_s: 0.09305037262887142
-  settling_time_0p1_pct_s: 0.3927098818133728
-  peak_time_s: 0.016218223460511428
+    '20': 5.867930884368732
+  overshoot_pct: 4.61276556977126
+  settling_time_s: 0.09305037262887143
+  settling_time_0p1_pct_s: 0.3927098818133625
+  peak_time_s: 0.016218223090336263
   poles:
   - re: -10.000000000000835
-    im: -0.002411154736814613
+    im: -0.002411154736213862
     freq_hz: 1.5915494771827792
     damping: 0.9999999709316654
   - re: -10.000000000000835
-    im: 0.002411154736814613
+    im: 0.002411154736213862
     freq_hz: 1.5915494771827792
     damping: 0.9999999709316654
-  - re: -291.7480718653223
-    im: -152.09170041629923
-    freq_hz: 52.36386839036773
-    damping: 0.8867402123300134
-  - re: -291.7480718653223
-    im: 152.09170041629923
-    freq_hz: 52.36386839036773
-    damping: 0.8867402123300134
-  - re: -480.3253586097558
-    im: -302.0935150398116
-    freq_hz: 90.30874760987058
-    damping: 0.8464977882914909
-  - re: -480.3253586097558
-    im: 302.0935150398116
-    freq_hz: 90.30874760987058
-    damping: 0.8464977882914909
+  - re: -291.74807186532325
+    im: -152.09170041629937
+    freq_hz: 52.36386839036788
+    damping: 0.886740212330014
+  - re: -291.74807186532325
+    im: 152.09170041629937
+    freq_hz: 52.36386839036788
+    damping: 0.886740212330014
+  - re: -480.32535860975327
+    im: -302.0935150398096
+    freq_hz: 90.30874760987005
+    damping: 0.8464977882914912
+  - re: -480.32535860975327
+    im: 302.0935150398096
+    freq_hz: 90.30874760987005
+    damping: 0.8464977882914912
   - re: -1553.2611300907342
-    im: -103.91848746841059
+    im: -103.91848746841026
     freq_hz: 247.76183161535562
     damping: 0.9977694512293979
   - re: -1553.2611300907342
-    im: 103.91848746841059
+    im: 103.91848746841026
     freq_hz: 247.76183161535562
     damping: 0.9977694512293979
-  - re: -29.46895541481629
+  - re: -29.468955414816513
     im: -2059.1774195848907
     freq_hz: 327.7618236133628
-    damping: 0.014309567448450916
-  - re: -29.46895541481629
+    damping: 0.014309567448451025
+  - re: -29.468955414816513
     im: 2059.1774195848907
     freq_hz: 327.7618236133628
-    damping: 0.014309567448450916
+    damping: 0.014309567448451025
   loop_at_a_time:
     gain_margin_db: 17.12882660418263
     gain_margin_hz: 186.66076186984571
     phase_margin_deg: 61.056866562699554
     phase_margin_hz: 327.68053314110756
     gain_crossings:
-    - freq_hz: 33.10642121295181
-      phase_margin_deg: 67.84041919122322
+    - freq_hz: 33.106421212951815
+      phase_margin_deg: 67.8404191912232
     - freq_hz: 327.68053314110756
       phase_margin_deg: -61.056866562699554
-    - freq_hz: 334.9640958679284
-      phase_margin_deg: -178.5099642307675
+    - freq_hz: 334.96409586792845
+      phase_margin_deg: -178.50996423076802
     phase_crossings:
     - freq_hz: 186.66076186984571
       gain_margin_db: 17.12882660418263
   simultaneous:
-    gain_margin_db: 13.68603550305616
+    gain_margin_db: 13.686035503056155
     gain_margin_hz: 186.6607618698457
-    phase_margin_deg: 30.33128621014731
+    phase_margin_deg: 30.33128621014737
     phase_margin_hz: 326.3720228224796
     gain_crossings:
-    - freq_hz: -30.358476782914813
+    - freq_hz: -30.358476782914817
       phase_margin_deg: -68.80888981220022
-    - freq_hz: 36.738956322105246
-      phase_margin_deg: 65.54017344292298
+    - freq_hz: 36.73895632210525
+      phase_margin_deg: 65.54017344292296
     - freq_hz: 326.3720228224796
-      phase_margin_deg: -30.33128621014731
+      phase_margin_deg: -30.33128621014737
     - freq_hz: 342.7458086174143
       phase_margin_deg: 147.28431998875985
     phase_crossings:
     - freq_hz: -186.66076186984571
-      gain_margin_db: 24.60603723334207
+      gain_margin_db: 24.606037233342064
     - freq_hz: 186.6607618698457
-      gain_margin_db: 13.68603550305616
+      gain_margin_db: 13.686035503056155
   freq_range_hz:
   - 0.0015181490332131958
   - 335063.0380882007
@@ -257,62 +257,62 @@ catalog_metrics:
     disk_margin_db: 4.370997351900075
     disk_margin_deg: 27.687788322059266
     sensitivity_peak_db: 6.71803760093865
-    complementary_peak_db: 6.6041030699909244
-    min_damping: 0.014607049452167998
+    complementary_peak_db: 6.604103069990925
+    min_damping: 0.014607049452167974
     min_decay_rate_per_s: 22.228457496551194
     simultaneous_gain_margin_hz: 195.7346994397237
     simultaneous_phase_margin_hz: 325.53452105750637
     disk_margin_alpha: 0.49287205704895964
     disk_margin_hz: 325.3810244394576
     sensitivity_peak_hz: 324.01149893126683
-    complementary_peak_hz: 326.5991274597268
+    complementary_peak_hz: 326.59912758062853
     cross_error_pct:
       '20': 6.393657152969541
     overshoot_pct: 8.48968301977737
-    settling_time_s: 0.08236780470006935
+    settling_time_s: 0.08236780470006952
     settling_time_0p1_pct_s: 0.21716363454270954
-    peak_time_s: 0.01621492947122943
+    peak_time_s: 0.016214929472345627
     poles:
     - re: -22.228457496551194
-      im: -0.029298477514763503
+      im: -0.029298477516598313
       freq_hz: 3.5377719609420044
       damping: 0.9999991313578662
     - re: -22.228457496551194
-      im: 0.029298477514763503
+      im: 0.029298477516598313
       freq_hz: 3.5377719609420044
       damping: 0.9999991313578662
-    - re: -285.515745306932
-      im: -124.71090314270677
-      freq_hz: 49.58693129976729
-      damping: 0.9163955301339266
-    - re: -285.515745306932
-      im: 124.71090314270677
-      freq_hz: 49.58693129976729
-      damping: 0.9163955301339266
-    - re: -534.3484758627476
-      im: -286.82981673286565
-      freq_hz: 96.52188172508764
-      damping: 0.8810872700285557
-    - re: -534.3484758627476
-      im: 286.82981673286565
-      freq_hz: 96.52188172508764
-      damping: 0.8810872700285557
-    - re: -1627.91258777756
-      im: -110.10829800094426
-      freq_hz: 259.6823101686107
-      damping: 0.9977203880314038
-    - re: -1627.91258777756
-      im: 110.10829800094426
-      freq_hz: 259.6823101686107
-      damping: 0.9977203880314038
-    - re: -29.994733556209237
+    - re: -285.515745306933
+      im: -124.71090314270663
+      freq_hz: 49.586931299767436
+      damping: 0.9163955301339272
+    - re: -285.515745306933
+      im: 124.71090314270663
+      freq_hz: 49.586931299767436
+      damping: 0.9163955301339272
+    - re: -534.3484758627474
+      im: -286.829816732866
+      freq_hz: 96.52188172508761
+      damping: 0.8810872700285555
+    - re: -534.3484758627474
+      im: 286.829816732866
+      freq_hz: 96.52188172508761
+      damping: 0.8810872700285555
+    - re: -1627.9125877775598
+      im: -110.10829800093994
+      freq_hz: 259.6823101686106
+      damping: 0.997720388031404
+    - re: -1627.9125877775598
+      im: 110.10829800093994
+      freq_hz: 259.6823101686106
+      damping: 0.997720388031404
+    - re: -29.994733556209187
       im: -2053.2232438280075
       freq_hz: 326.81549602657844
-      damping: 0.014607049452167998
-    - re: -29.994733556209237
+      damping: 0.014607049452167974
+    - re: -29.994733556209187
       im: 2053.2232438280075
       freq_hz: 326.81549602657844
-      damping: 0.014607049452167998
+      damping: 0.014607049452167974
     loop_at_a_time:
       gain_margin_db: 16.998781199711182
       gain_margin_hz: 195.7346994397237

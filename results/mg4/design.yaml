@@ -4,22 +4,22 @@ gyro: MG-4
 controller:
   structure: pi_double_lag
   params:
-    K: 0.36053067031713026
-    T1: 0.0463548100290349
-    T2: 0.0007188750317767586
+    K: 0.36053067031734953
+    T1: 0.046354810029642236
+    T2: 0.0007188750317767484
   num:
-  - 0.016712330732191187
-  - 0.36053067031713026
+  - 0.016712330732420313
+  - 0.36053067031734953
   den:
-  - 2.395529951242496e-8
-  - 0.00006664663106525615
-  - 0.0463548100290349
+  - 2.3955299512738144e-8
+  - 0.0000666466310661284
+  - 0.046354810029642236
   - 0.0
-  implied_amplifier_gain_a_per_v: 4.62218808098885
+  implied_amplifier_gain_a_per_v: 4.622188080991661
 loop:
-  K: 0.36053067031713026
-  T1: 0.0463548100290349
-  T2: 0.0007188750317767586
+  K: 0.36053067031734953
+  T1: 0.046354810029642236
+  T2: 0.0007188750317767484
 requirements:
   bandwidth_hz: 60.0
   gain_margin_db: 10.0
@@ -35,77 +35,77 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 4.583640002952548
+  value: 4.583640002942059
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.62218808098885
+implied_amplifier_gain_a_per_v: 4.622188080991661
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -23.860880894371306
+  value: -23.860880894021317
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.000000000039776
+  value: 60.00000000003969
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 18.740967215735964
+  value: 18.740967215733257
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 217.9 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 65.83080209646906
+  value: 65.83080209653103
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 37.46 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 5.0
-  value: 4.583640002952548
+  value: 4.583640002942059
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.6623272748343676
+  value: 0.6623272748258702
   unit: dB
   met: true
   note: max |main| (loop outputs), at 9.325 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 40.0
-  value: 40.00884073594674
+  value: 40.00884073594019
   unit: deg
   met: true
   note: balanced disk margin of the 2×2 loop, alpha = 0.7281, at 470.4 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 4.5
-  value: 3.875437944526443
+  value: 3.875437944527649
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 468.1 Hz
 - requirement: complementary_peak_db
   kind: max
   limit: 4.5
-  value: 3.808202452716569
+  value: 3.8082024527177296
   unit: dB
   met: true
   note: max sigma_max of L (I + L)^-1, 2×2 loop, at 472.1 Hz
 - requirement: settling_time_s
   kind: max
   limit: 0.2
-  value: 0.19999999997182039
+  value: 0.19999999997383427
   unit: s
   met: true
   note: main-channel unit step (loop outputs) to ±0.1000 %
@@ -113,137 +113,137 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.000000000039776
+  value: 60.00000000003969
   unit: Hz
-  sensitivity: 0.010733231662921526
+  sensitivity: 0.01073323160439893
   sensitivity_unit: '% per Hz'
   relaxed_limit: 54.0
-  objective_change: -0.06439938997752916
+  objective_change: -0.06439938962639358
 - constraint: disk_margin_deg
   kind: min
   limit: 40.0
-  value: 40.00884073594674
+  value: 40.00884073594019
   unit: deg
-  sensitivity: 0.014448422057419598
+  sensitivity: 0.014448418588142652
   sensitivity_unit: '% per deg'
   relaxed_limit: 36.0
-  objective_change: -0.05779368822967839
+  objective_change: -0.05779367435257061
 - constraint: settling_time_s
   kind: max
   limit: 0.2
-  value: 0.19999999997182039
+  value: 0.19999999997383427
   unit: s
-  sensitivity: -5.148366637147669
+  sensitivity: -5.148366648070443
   sensitivity_unit: '% per s'
   relaxed_limit: 0.22000000000000003
-  objective_change: -0.1029673327429534
+  objective_change: -0.10296733296140888
 metrics:
   stable: true
-  bandwidth_hz: 60.000000000039776
+  bandwidth_hz: 60.00000000003969
   bandwidth_above_range: false
-  peak_db: 0.6623272748343676
-  peak_hz: 9.324604400883073
-  gain_margin_db: 18.740967215735964
-  gain_margin_hz: 217.93399996936324
-  phase_margin_deg: 65.83080209646906
-  phase_margin_hz: 37.46016154076696
-  simultaneous_gain_margin_db: 15.701794466178441
-  simultaneous_phase_margin_deg: 40.012279840568965
-  disk_margin_db: 6.628298704010006
-  disk_margin_deg: 40.00884073594674
-  sensitivity_peak_db: 3.875437944526443
-  complementary_peak_db: 3.808202452716569
-  min_damping: 0.009887212768326662
-  min_decay_rate_per_s: 23.860880894371306
-  simultaneous_gain_margin_hz: 217.93399996936324
-  simultaneous_phase_margin_hz: 470.42441701457483
-  disk_margin_alpha: 0.7281152141730222
-  disk_margin_hz: 470.3500245466221
-  sensitivity_peak_hz: 468.0518111851913
-  complementary_peak_hz: 472.09467809950337
+  peak_db: 0.6623272748258702
+  peak_hz: 9.324604553591385
+  gain_margin_db: 18.740967215733257
+  gain_margin_hz: 217.93399996941207
+  phase_margin_deg: 65.83080209653103
+  phase_margin_hz: 37.46016154078466
+  simultaneous_gain_margin_db: 15.701794466175297
+  simultaneous_phase_margin_deg: 40.01227984056243
+  disk_margin_db: 6.628298704008707
+  disk_margin_deg: 40.00884073594019
+  sensitivity_peak_db: 3.875437944527649
+  complementary_peak_db: 3.8082024527177296
+  min_damping: 0.009887212768332244
+  min_decay_rate_per_s: 23.860880894021317
+  simultaneous_gain_margin_hz: 217.93399996941207
+  simultaneous_phase_margin_hz: 470.42441701457017
+  disk_margin_alpha: 0.7281152141728927
+  disk_margin_hz: 470.3500245922439
+  sensitivity_peak_hz: 468.05181119149063
+  complementary_peak_hz: 472.0946780646756
   cross_error_pct:
-    '20': 4.583640002952548
-  overshoot_pct: 8.21341609452272
-  settling_time_s: 0.07449080029010623
-  settling_time_0p1_pct_s: 0.19999999997182039
-  peak_time_s: 0.015089977298808883
+    '20': 4.583640002942059
+  overshoot_pct: 8.213416094426806
+  settling_time_s: 0.07449080029045949
+  settling_time_0p1_pct_s: 0.19999999997383427
+  peak_time_s: 0.015089977191479696
   poles:
-  - re: -23.860880894371306
-    im: -0.022425464923567433
-    freq_hz: 3.797578818072432
-    damping: 0.9999995583485282
-  - re: -23.860880894371306
-    im: 0.022425464923567433
-    freq_hz: 3.797578818072432
-    damping: 0.9999995583485282
-  - re: -338.9861269987132
-    im: -147.59394048723027
-    freq_hz: 58.84334393501883
-    damping: 0.9168635591308522
-  - re: -338.9861269987132
-    im: 147.59394048723027
-    freq_hz: 58.84334393501883
-    damping: 0.9168635591308522
-  - re: -555.6565398502873
-    im: -287.9236877306221
-    freq_hz: 99.6028001603493
-    damping: 0.8878815137339591
-  - re: -555.6565398502873
-    im: 287.9236877306221
-    freq_hz: 99.6028001603493
-    damping: 0.8878815137339591
-  - re: -1834.283921673584
-    im: -107.39881646049443
-    freq_hz: 292.4353310973878
-    damping: 0.9982902957478711
-  - re: -1834.283921673584
-    im: 107.39881646049443
-    freq_hz: 292.4353310973878
-    damping: 0.9982902957478711
-  - re: -29.33725545606752
-    im: -2967.0466437521823
-    freq_hz: 472.2432228363024
-    damping: 0.009887212768326662
-  - re: -29.33725545606752
-    im: 2967.0466437521823
-    freq_hz: 472.2432228363024
-    damping: 0.009887212768326662
+  - re: -23.860880894021317
+    im: -0.022425464928236376
+    freq_hz: 3.7975788180167305
+    damping: 0.999999558348528
+  - re: -23.860880894021317
+    im: 0.022425464928236376
+    freq_hz: 3.7975788180167305
+    damping: 0.999999558348528
+  - re: -338.9861269991883
+    im: -147.59394048793354
+    freq_hz: 58.843343935132836
+    damping: 0.9168635591303607
+  - re: -338.9861269991883
+    im: 147.59394048793354
+    freq_hz: 58.843343935132836
+    damping: 0.9168635591303607
+  - re: -555.6565398500181
+    im: -287.9236877313866
+    freq_hz: 99.60280016036724
+    damping: 0.887881513733369
+  - re: -555.6565398500181
+    im: 287.9236877313866
+    freq_hz: 99.60280016036724
+    damping: 0.887881513733369
+  - re: -1834.2839216737511
+    im: -107.39881646052534
+    freq_hz: 292.4353310974147
+    damping: 0.9982902957478703
+  - re: -1834.2839216737511
+    im: 107.39881646052534
+    freq_hz: 292.4353310974147
+    damping: 0.9982902957478703
+  - re: -29.337255456083852
+    im: -2967.0466437521586
+    freq_hz: 472.2432228362987
+    damping: 0.009887212768332244
+  - re: -29.337255456083852
+    im: 2967.0466437521586
+    freq_hz: 472.2432228362987
+    damping: 0.009887212768332244
   loop_at_a_time:
-    gain_margin_db: 18.740967215735964
-    gain_margin_hz: 217.93399996936324
-    phase_margin_deg: 65.83080209646906
-    phase_margin_hz: 37.46016154076696
+    gain_margin_db: 18.740967215733257
+    gain_margin_hz: 217.93399996941207
+    phase_margin_deg: 65.83080209653103
+    phase_margin_hz: 37.46016154078466
     gain_crossings:
-    - freq_hz: 37.46016154076696
-      phase_margin_deg: 65.83080209646906
-    - freq_hz: 472.1586527651925
-      phase_margin_deg: -80.34603589741948
+    - freq_hz: 37.46016154078466
+      phase_margin_deg: 65.83080209653103
+    - freq_hz: 472.15865276518866
+      phase_margin_deg: -80.346035897408
     - freq_hz: 477.41681274960905
-      phase_margin_deg: -178.9297662264581
+      phase_margin_deg: -178.92976622645813
     phase_crossings:
-    - freq_hz: 217.93399996936324
-      gain_margin_db: 18.740967215735964
+    - freq_hz: 217.93399996941207
+      gain_margin_db: 18.740967215733257
   simultaneous:
-    gain_margin_db: 15.701794466178441
-    gain_margin_hz: 217.93399996936324
-    phase_margin_deg: 40.012279840568965
-    phase_margin_hz: 470.42441701457483
+    gain_margin_db: 15.701794466175297
+    gain_margin_hz: 217.93399996941207
+    phase_margin_deg: 40.01227984056243
+    phase_margin_hz: 470.42441701457017
     gain_crossings:
-    - freq_hz: -34.94563407950279
-      phase_margin_deg: -66.44919685995649
-    - freq_hz: 40.59254747908588
-      phase_margin_deg: 64.38580320256779
-    - freq_hz: 470.42441701457483
-      phase_margin_deg: -40.012279840568965
-    - freq_hz: 483.99494177185716
-      phase_margin_deg: 138.7552392293698
+    - freq_hz: -34.94563407951779
+      phase_margin_deg: -66.44919686002459
+    - freq_hz: 40.592547479107274
+      phase_margin_deg: 64.38580320262292
+    - freq_hz: 470.42441701457017
+      phase_margin_deg: -40.01227984056243
+    - freq_hz: 483.99494177186114
+      phase_margin_deg: 138.75523922937538
     phase_crossings:
-    - freq_hz: -217.93399996936319
-      gain_margin_db: 24.262694480074572
-    - freq_hz: 217.93399996936324
-      gain_margin_db: 15.701794466178441
+    - freq_hz: -217.933999969412
+      gain_margin_db: 24.262694480073673
+    - freq_hz: 217.93399996941207
+      gain_margin_db: 15.701794466175297
   freq_range_hz:
-  - 0.0034334072988802394
+  - 0.003433407298835255
   - 477464.829275686
 catalog_metrics:
   loop:
@@ -277,43 +277,43 @@ catalog_metrics:
     complementary_peak_hz: -20.405279074852995
     cross_error_pct:
       '20': 7.41290218562352
-    overshoot_pct: 27.770969174340564
-    settling_time_s: 0.03789509263500436
-    settling_time_0p1_pct_s: 0.06277983520279384
-    peak_time_s: 0.013652031957403728
+    overshoot_pct: 27.7709691743405
+    settling_time_s: 0.03789509263500446
+    settling_time_0p1_pct_s: 0.06277983520279387
+    peak_time_s: 0.013652031925690275
     poles:
-    - re: -118.75715409605601
-      im: -8.868327042753902
-      freq_hz: 18.95341521582587
-      damping: 0.997223344008805
-    - re: -118.75715409605601
-      im: 8.868327042753902
-      freq_hz: 18.95341521582587
-      damping: 0.997223344008805
-    - re: -194.51514517090595
-      im: -127.14623420558564
-      freq_hz: 36.985056514237854
-      damping: 0.837042032050691
-    - re: -194.51514517090595
-      im: 127.14623420558564
-      freq_hz: 36.985056514237854
-      damping: 0.837042032050691
-    - re: -314.34580062707425
-      im: -196.710010542195
-      freq_hz: 59.01797295819678
-      damping: 0.8477025811343094
-    - re: -314.34580062707425
-      im: 196.710010542195
-      freq_hz: 59.01797295819678
-      damping: 0.8477025811343094
-    - re: -1355.0464849898658
-      im: -66.38419095847216
+    - re: -118.75715409605573
+      im: -8.868327042755325
+      freq_hz: 18.953415215825842
+      damping: 0.9972233440088042
+    - re: -118.75715409605573
+      im: 8.868327042755325
+      freq_hz: 18.953415215825842
+      damping: 0.9972233440088042
+    - re: -194.51514517090618
+      im: -127.14623420558556
+      freq_hz: 36.985056514237876
+      damping: 0.8370420320506915
+    - re: -194.51514517090618
+      im: 127.14623420558556
+      freq_hz: 36.985056514237876
+      damping: 0.8370420320506915
+    - re: -314.3458006270751
+      im: -196.71001054219664
+      freq_hz: 59.017972958197035
+      damping: 0.8477025811343081
+    - re: -314.3458006270751
+      im: 196.71001054219664
+      freq_hz: 59.017972958197035
+      damping: 0.8477025811343081
+    - re: -1355.0464849898656
+      im: -66.38419095847631
       freq_hz: 215.92099170568602
-      damping: 0.9988021289722323
-    - re: -1355.0464849898658
-      im: 66.38419095847216
+      damping: 0.9988021289722322
+    - re: -1355.0464849898656
+      im: 66.38419095847631
       freq_hz: 215.92099170568602
-      damping: 0.9988021289722323
+      damping: 0.9988021289722322
     - re: -17.335415116096602
       im: -2987.952087579125
       freq_hz: 475.55534798566407
@@ -343,13 +343,13 @@ catalog_metrics:
       phase_margin_deg: 48.19843323505296
       phase_margin_hz: 35.5523509244601
       gain_crossings:
-      - freq_hz: -31.527867133181097
+      - freq_hz: -31.527867133181104
         phase_margin_deg: -48.99001607041566
       - freq_hz: 35.5523509244601
         phase_margin_deg: 48.19843323505296
       - freq_hz: 474.08712771362644
         phase_margin_deg: -54.16744680531053
-      - freq_hz: 480.71375066085227
+      - freq_hz: 480.7137506608522
         phase_margin_deg: 125.3729704598205
       phase_crossings:
       - freq_hz: -148.16518863250747
@@ -363,6 +363,6 @@ search_record:
   convex_solves: 254
   clarabel_iterations: 174
   outer_iterations: 31
-  evaluations: 1675
+  evaluations: 1676
   grid_refinements: 0
   grid_points: 385
