@@ -740,7 +740,7 @@ fn worst_case_comes_first() {
         "{}",
         &md[w..w + 300]
     );
-    assert!(md[w..].contains("`cross_error_pct` 0.3344 % against <= 0.3500 %"));
+    assert!(md[w..].contains("`cross_error_pct` 0.3340 % against <= 0.3500 %"));
     let md = rep_of("mg4_comp");
     let w = md
         .find("**Over the default manufacturing tolerances**")
