@@ -201,7 +201,7 @@ pub(super) fn search<'a>(
                 None => {
                     let cross_hz = crate::spec::cross_report_freqs(&spec.requirements);
                     let c = Controller::Discrete(coefficient_form(cz));
-                    match super::sampled::judged(spec, c, s, &cross_hz, &start.record) {
+                    match super::sampled_judge::judged(spec, c, s, &cross_hz, &start.record) {
                         Some(d) => Synthesis {
                             band_cross: start.band_cross,
                             ..d

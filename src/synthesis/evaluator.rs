@@ -618,7 +618,7 @@ impl<'a> Evaluator<'a> {
 }
 
 /// The figures the requirements `r` need beyond the loop-at-a-time ones.
-fn needs_of(r: &Requirements) -> Needs {
+pub(super) fn needs_of(r: &Requirements) -> Needs {
     use Requirement as R;
     let has = |q: R| r.limit(q).is_some();
     let simultaneous = has(R::SimultaneousGainMarginDb) || has(R::SimultaneousPhaseMarginDeg);

@@ -10,7 +10,8 @@
 //! the bisection keeps the met end. [`min_rate`] is generic over the feasibility function
 //! (tested on synthetic ones); [`min_rate_of_spec`] runs it on the synthesis.
 
-use super::sampled::{search_with_memo, Judged};
+use super::sampled::search_with_memo;
+use super::sampled_judge::Judged;
 use super::search::LoopSearch;
 use super::{on_pool, Settings, Synthesis};
 use crate::spec::sampling::{Discretization, Sampling};

@@ -61,6 +61,7 @@ mod outer;
 mod polish;
 mod refine;
 mod sampled;
+mod sampled_judge;
 mod sampled_slp;
 mod search;
 pub mod sensitivity;

@@ -96,13 +96,25 @@ pub(super) fn verified(
     cross_hz: &[f64],
     rec: &SearchRecord,
 ) -> Synthesis {
-    let rs = RateSensor::new(spec.gyro.clone(), controller.clone());
+    let rs = RateSensor::new(spec.gyro.clone(), controller);
     let metrics = verify::verify(&rs, None, cross_hz);
-    let chk = checks::check(&loop_requirements(spec), &rs, None, &metrics);
+    judged_by(spec, &rs, metrics, rec)
+}
+
+/// The design of `rs`'s controller for `spec` with the verifier's `metrics` of its loop
+/// alone (analog or sampled), checked against the loop's requirements
+/// ([`loop_requirements`]), with the search record `rec`.
+pub(super) fn judged_by(
+    spec: &Spec,
+    rs: &RateSensor,
+    metrics: verify::Metrics,
+    rec: &SearchRecord,
+) -> Synthesis {
+    let chk = checks::check(&loop_requirements(spec), rs, None, &metrics);
     Synthesis {
-        controller,
+        controller: rs.controller.clone(),
         met: checks::all_met(&chk),
-        objective_value: objective_value(spec, &metrics, &rs),
+        objective_value: objective_value(spec, &metrics, rs),
         metrics,
         checks: chk,
         record: rec.clone(),

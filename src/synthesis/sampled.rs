@@ -6,22 +6,19 @@
 //! optimum lies near the analog one with less gain: the analog optimum (the gridded
 //! search of the analog loop) and derated copies of it start the search over the
 //! parameters in log scale (a parameter whose range starts at 0, T3, on √(T3/max)):
-//! Nelder–Mead (argmin) ranking points by [`score`] (met designs by their objective, the
-//! others by their shortfalls), then the SLP of `sampled_slp`, then a small simplex to
-//! polish ([`STAGES`]). Points outside the search box are projected onto it. The answer is
-//! the best point verified. With `discretization: direct` the same stages search C(z)'s
-//! own coefficients from the best mapped design (`direct`).
+//! Nelder–Mead (argmin) ranking points by `objective::score` (met designs by their
+//! objective, the others by their shortfalls), then the SLP of `sampled_slp`, then a small
+//! simplex to polish ([`STAGES`]), every point judged by `sampled_judge`. Points outside
+//! the search box are projected onto it. The answer is the best point verified. With
+//! `discretization: direct` the same stages search C(z)'s own coefficients from the best
+//! mapped design (`direct`).
 
-use super::objective::{objective_value, score, UNMET_SCORE};
-use super::refine::loop_requirements;
+use super::sampled_judge::{Judge, Judged};
 use super::search::LoopSearch;
-use super::{SearchRecord, Settings, Synthesis};
-use crate::model::{Controller, RateSensor};
+use super::{Settings, Synthesis};
+use crate::model::Controller;
 use crate::spec::sampling::{Discretization, Sampling};
 use crate::spec::Spec;
-use crate::verify::checks;
-use std::cell::RefCell;
-use std::collections::HashMap;
 
 /// Gain factors of the starts derated from the analog optimum.
 const DERATED_GAINS: [f64; 3] = [0.7, 0.5, 0.35];
@@ -61,35 +58,6 @@ pub struct AnalogOptimum {
     pub met: bool,
     /// The objective of the analog loop.
     pub objective_value: f64,
-}
-
-/// The design `controller` judged on its sampled loop at `s` (C(z) `controller` mapped, or
-/// itself where it is one): None when that loop cannot be built (the controller has no
-/// map to z there).
-pub(super) fn judged(
-    spec: &Spec,
-    controller: Controller,
-    s: Sampling,
-    cross_hz: &[f64],
-    rec: &SearchRecord,
-) -> Option<Synthesis> {
-    let rs = RateSensor::new(spec.gyro.clone(), controller.clone());
-    let sm = crate::verify::sampled::verify_sampled(&rs, s, cross_hz).ok()?;
-    let chk = checks::check(&loop_requirements(spec), &rs, None, &sm.metrics);
-    Some(Synthesis {
-        controller,
-        met: checks::all_met(&chk),
-        objective_value: objective_value(spec, &sm.metrics, &rs),
-        metrics: sm.metrics,
-        checks: chk,
-        record: rec.clone(),
-        compensator: None,
-        compensator_failure: None,
-        band_cross: None,
-        robust: None,
-        active_constraints: Vec::new(),
-        analog_optimum: None,
-    })
 }
 
 /// How a parameter is searched: its log, or √(x/max) where its range starts at 0.
@@ -168,84 +136,6 @@ impl Space for Params {
     }
 }
 
-/// Every point judged, the best kept.
-struct Judge<'a> {
-    spec: &'a Spec,
-    s: Sampling,
-    cross_hz: Vec<f64>,
-    space: &'a dyn Space,
-    best: RefCell<Option<(f64, Synthesis)>>,
-    evaluations: RefCell<usize>,
-    /// The designs judged, by their parameters' bits: a point the search comes back to,
-    /// or one projected onto the box where another was, is judged once.
-    seen: RefCell<Judged>,
-    /// Stop at the first met design (only "met?" is asked): every later point is refused.
-    stop_at_met: bool,
-}
-
-impl Judge<'_> {
-    /// The design at coordinates `u`, judged; kept if best.
-    fn judge(&self, u: &[f64]) -> Option<Synthesis> {
-        super::cancel::point();
-        if self.stopped() {
-            return None;
-        }
-        *self.evaluations.borrow_mut() += 1;
-        let (c, key) = self.space.point(u);
-        let known = self.seen.borrow().get(&key).cloned();
-        let d = match known {
-            Some(d) => d,
-            None => {
-                let d = judged(
-                    self.spec,
-                    c,
-                    self.s,
-                    &self.cross_hz,
-                    &SearchRecord::default(),
-                );
-                self.seen.borrow_mut().insert(key, d.clone());
-                d
-            }
-        };
-        let d = d?;
-        // A design seen before is weighed again: that never changes the best (it was
-        // weighed when first judged), and a design from an earlier search's memo is
-        // weighed here as when this search first judges it.
-        let sc = score(self.spec, &d);
-        let mut best = self.best.borrow_mut();
-        if best.as_ref().is_none_or(|(b, _)| sc < *b) {
-            *best = Some((sc, d.clone()));
-        }
-        Some(d)
-    }
-
-    fn cost(&self, u: &[f64]) -> f64 {
-        self.judge(u)
-            .map_or(2.0 * UNMET_SCORE, |d| score(self.spec, &d))
-    }
-
-    /// A met design was found and the search stops there.
-    fn stopped(&self) -> bool {
-        self.stop_at_met && self.best.borrow().as_ref().is_some_and(|(_, d)| d.met)
-    }
-
-    fn best_coordinates(&self) -> Option<Vec<f64>> {
-        let best = self.best.borrow();
-        best.as_ref().map(|(_, d)| self.space.coordinates(d))
-    }
-}
-
-impl argmin::core::CostFunction for &Judge<'_> {
-    type Param = Vec<f64>;
-    type Output = f64;
-    fn cost(&self, u: &Vec<f64>) -> Result<f64, argmin::core::Error> {
-        if self.stopped() {
-            return Err(argmin::core::Error::msg("a met design was found"));
-        }
-        Ok(Judge::cost(self, u))
-    }
-}
-
 /// The search box of each parameter of `c`'s structure, as coordinates.
 fn coords(spec: &Spec, c: &Controller) -> Vec<Coord> {
     c.named_params()
@@ -270,6 +160,7 @@ fn nelder_mead(judge: &Judge, u0: &[f64], edge: f64, iters: u64) {
         v[i] += if i == 0 { -edge } else { edge };
         simplex.push(v);
     }
+    judge.prefetch(&simplex);
     let Ok(solver) =
         argmin::solver::neldermead::NelderMead::new(simplex).with_sd_tolerance(SD_TOLERANCE)
     else {
@@ -295,9 +186,6 @@ pub(super) fn search<'a>(
 ) -> LoopSearch<'a> {
     search_with_memo(spec, settings, s, analog, stop_at_met, Judged::new()).0
 }
-
-/// The designs a search judged, by their parameters' bits (None: no sampled loop).
-pub(super) type Judged = HashMap<Vec<u64>, Option<Synthesis>>;
 
 /// [`search`] starting from `memo`, the designs an earlier search of the same spec,
 /// sampling and analog optimum judged, and what this one judged. The search is
@@ -388,16 +276,8 @@ fn descend_with_memo(
     stop_at_met: bool,
     memo: Judged,
 ) -> (Descent, Judged) {
-    let judge = Judge {
-        spec,
-        s,
-        cross_hz: crate::spec::cross_report_freqs(&spec.requirements),
-        space,
-        best: RefCell::new(None),
-        evaluations: RefCell::new(0),
-        seen: RefCell::new(memo),
-        stop_at_met,
-    };
+    let judge = Judge::new(spec, s, space, stop_at_met, memo);
+    judge.prefetch(starts);
     for u in starts {
         judge.cost(u);
     }
@@ -412,15 +292,21 @@ fn descend_with_memo(
         match stage {
             Stage::Simplex { edge, iters } => nelder_mead(&judge, &u, edge, iters),
             Stage::Slp => {
-                solves += super::sampled_slp::refine(spec, &u, &space.bounds(), &|u| judge.judge(u))
+                solves += super::sampled_slp::refine(
+                    spec,
+                    &u,
+                    &space.bounds(),
+                    &|u| judge.judge(u),
+                    &|us| judge.prefetch(us),
+                )
             }
         }
     }
-    let evaluations = *judge.evaluations.borrow();
+    let evaluations = judge.evaluations();
     let descent = Descent {
-        best: judge.best.into_inner().map(|(_, d)| d),
+        best: judge.answer(),
         evaluations,
         convex_solves: solves,
     };
-    (descent, judge.seen.into_inner())
+    (descent, judge.into_memo())
 }

@@ -137,12 +137,15 @@ fn lp_step(
 }
 
 /// Trust-region SLP from u0 within `bounds` (per coordinate), every point judged by
-/// `judge` (which keeps the best design it has seen). Returns the convex solves made.
+/// `judge` (which keeps the best design it has seen); the difference points of each
+/// linearization, independent, handed to `prefetch` first (which may judge them ahead, in
+/// parallel). Returns the convex solves made.
 pub(super) fn refine(
     spec: &Spec,
     u0: &[f64],
     bounds: &[[f64; 2]],
     judge: &dyn Fn(&[f64]) -> Option<Synthesis>,
+    prefetch: &dyn Fn(&[Vec<f64>]),
 ) -> usize {
     let n = u0.len();
     let eval = |u: &[f64]| judge(u).map(|d| figures(spec, &d));
@@ -154,16 +157,22 @@ pub(super) fn refine(
     let mut r = TRUST[0];
     let mut solves = 0;
     for _ in 0..MAX_ITERS {
+        // Difference inward at an upper bound.
+        let steps: Vec<(Vec<f64>, f64)> = (0..n)
+            .map(|j| {
+                let mut v = u.clone();
+                let h = if v[j] + DIFF_STEP > bounds[j][1] {
+                    -DIFF_STEP
+                } else {
+                    DIFF_STEP
+                };
+                v[j] += h;
+                (v, h)
+            })
+            .collect();
+        prefetch(&steps.iter().map(|(v, _)| v.clone()).collect::<Vec<_>>());
         let mut grad = Vec::with_capacity(n);
-        for j in 0..n {
-            let mut v = u.clone();
-            // Difference inward at an upper bound.
-            let h = if v[j] + DIFF_STEP > bounds[j][1] {
-                -DIFF_STEP
-            } else {
-                DIFF_STEP
-            };
-            v[j] += h;
+        for (v, h) in steps {
             let Some(mut fj) = eval(&v) else {
                 return solves;
             };

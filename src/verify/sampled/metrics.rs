@@ -13,8 +13,11 @@ use crate::model::{Compensator, RateSensor};
 use crate::spec::sampling::Sampling;
 use crate::verify::channels::with_ends;
 use crate::verify::grid::{grid, search_range_rad_s};
+use crate::verify::margins::{summarize, Margins};
+use crate::verify::Pole;
 use crate::verify::{ChannelMetrics, Metrics, Robustness, StepMetrics};
 use num_complex::Complex64;
+use rayon::prelude::*;
 use std::f64::consts::TAU;
 
 /// The most samples of a step response.
@@ -49,6 +52,111 @@ fn disk(l: Complex64) -> f64 {
     ((1.0 - l) / (2.0 * (1.0 + l))).norm()
 }
 
+/// The figures of the sampled verifier that only some requirements read. A search that
+/// judges many points against a spec without those requirements leaves them out (the
+/// peaks as NaN, the margins without crossings) and verifies its answer with all of them.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OptionalFigures {
+    /// The peaks of σ_max of S, T and (S − T)/2: the disk margin and the 2×2 peaks.
+    pub sigma_peaks: bool,
+    /// The simultaneous margins.
+    pub simultaneous: bool,
+}
+
+impl OptionalFigures {
+    /// Every figure.
+    pub const ALL: OptionalFigures = OptionalFigures {
+        sigma_peaks: true,
+        simultaneous: true,
+    };
+}
+
+/// The figures of the loop on the unit circle, 0 < ω <= Nyquist.
+struct FrequencyFigures {
+    bandwidth_hz: Option<f64>,
+    /// The main channel's peak (its DC value where that is larger), ω rad/s.
+    peak: (f64, f64),
+    cross_error_pct: Vec<(f64, f64)>,
+    /// The peaks (value, ω rad/s) of σ_max of S, T and (S − T)/2.
+    robustness: ((f64, f64), (f64, f64), (f64, f64)),
+    loop_at_a_time: Margins,
+    simultaneous: Margins,
+}
+
+/// [`FrequencyFigures`] of `l` on the grid over `[lo, hi]` (rad/s) placed by the
+/// closed-loop `poles`, `dc` the main channel at DC, the `optional` ones where asked. The
+/// figures read the same grid values but not each other: the grid values and the figures
+/// are computed in parallel, each a pure function of the loop, so they are the same on
+/// any number of threads.
+fn frequency_figures(
+    l: &SampledLoop,
+    poles: &[Pole],
+    [lo, hi]: [f64; 2],
+    dc: Complex64,
+    cross_at_hz: &[f64],
+    optional: OptionalFigures,
+) -> FrequencyFigures {
+    let roots: Vec<Complex64> = poles.iter().map(|p| Complex64::new(p.re, p.im)).collect();
+    let pts = with_ends(grid(lo, hi, &roots), lo, hi);
+    let pts: Vec<f64> = pts.into_iter().filter(|&w| w <= hi).collect();
+    let vals: Vec<_> = pts.par_iter().with_min_len(64).map(|&w| l.at(w)).collect();
+    let (pts, vals) = (&pts[..], &vals[..]);
+    let ((main, robustness), (loop_at_a_time, simultaneous)) = rayon::join(
+        || {
+            rayon::join(
+                || {
+                    let (pk, pk_w) = peak(l, pts, vals, |p| p.main.norm());
+                    let bandwidth = bandwidth_hz(l, pts, vals);
+                    (
+                        bandwidth,
+                        if pk > dc.norm() {
+                            (pk, pk_w)
+                        } else {
+                            (dc.norm(), 0.0)
+                        },
+                    )
+                },
+                || {
+                    if !optional.sigma_peaks {
+                        let none = (f64::NAN, f64::NAN);
+                        return (none, none, none);
+                    }
+                    let ((s, t), d) = rayon::join(
+                        || {
+                            rayon::join(
+                                || sigma_peak(l, pts, vals, sens),
+                                || sigma_peak(l, pts, vals, comp),
+                            )
+                        },
+                        || sigma_peak(l, pts, vals, disk),
+                    );
+                    (s, t, d)
+                },
+            )
+        },
+        || {
+            rayon::join(
+                || loop_at_a_time(l, pts, vals),
+                || match optional.simultaneous {
+                    true => simultaneous(l, pts, vals),
+                    false => summarize(Vec::new(), Vec::new()),
+                },
+            )
+        },
+    );
+    FrequencyFigures {
+        bandwidth_hz: main.0,
+        peak: main.1,
+        cross_error_pct: cross_at_hz
+            .iter()
+            .map(|&f| (f, 100.0 * l.at(TAU * f).cross.norm()))
+            .collect(),
+        robustness,
+        loop_at_a_time,
+        simultaneous,
+    }
+}
+
 /// Verify the loop of `rs` sampled as `sampling`; cross errors at `cross_at_hz` (each
 /// below Nyquist: `Sampling::check`).
 pub fn verify_sampled(
@@ -68,6 +176,17 @@ pub fn verify_sampled_with(
     compensator: Option<&Compensator>,
     cross_at_hz: &[f64],
 ) -> Result<SampledMetrics, LtiError> {
+    verify_sampled_figures(rs, sampling, compensator, cross_at_hz, OptionalFigures::ALL)
+}
+
+/// [`verify_sampled_with`] with only the [`OptionalFigures`] that `optional` asks for.
+pub fn verify_sampled_figures(
+    rs: &RateSensor,
+    sampling: Sampling,
+    compensator: Option<&Compensator>,
+    cross_at_hz: &[f64],
+    optional: OptionalFigures,
+) -> Result<SampledMetrics, LtiError> {
     let l = SampledLoop::new(rs, sampling)?;
     let sc = compensator
         .map(|c| SampledCompensator::new(c, sampling.discretization, l.sample_period_s()))
@@ -82,42 +201,35 @@ pub fn verify_sampled_with(
     let (lo, _) = search_range_rad_s(rs);
     let hi = l.nyquist_rad_s();
     let lo = lo.min(1e-3 * hi);
-    let roots: Vec<Complex64> = poles.iter().map(|p| Complex64::new(p.re, p.im)).collect();
-    let pts = with_ends(grid(lo, hi, &roots), lo, hi);
-    let pts: Vec<f64> = pts.into_iter().filter(|&w| w <= hi).collect();
-    let vals: Vec<_> = pts.iter().map(|&w| l.at(w)).collect();
-
     let dc = l.at(lo * 1e-3).main;
-    let (pk, pk_w) = peak(&l, &pts, &vals, |p| p.main.norm());
-    let (peak_v, peak_w) = if pk > dc.norm() {
-        (pk, pk_w)
-    } else {
-        (dc.norm(), 0.0)
-    };
     let decay = poles.iter().map(|p| -p.re).fold(f64::INFINITY, f64::min);
-    let step = match stable {
-        true => {
-            main_step(&cl, None, rs.gyro.h, ts, decay, 0.001)?.map(|y| step_metrics(&y, ts, dc.re))
-        }
-        false => None,
-    }
-    .unwrap_or_else(|| StepMetrics::unstable(dc.re));
+    // The step response and the frequency figures are independent: on two threads where
+    // there are (pure functions of the loop, the same figures whatever the threads).
+    let (step, freq) = rayon::join(
+        || match stable {
+            true => main_step(&cl, None, rs.gyro.h, ts, decay, 0.001)
+                .map(|y| y.map(|y| step_metrics(&y, ts, dc.re))),
+            false => Ok(None),
+        },
+        || frequency_figures(&l, &poles, [lo, hi], dc, cross_at_hz, optional),
+    );
+    let step = step?.unwrap_or_else(|| StepMetrics::unstable(dc.re));
+    let FrequencyFigures {
+        bandwidth_hz,
+        peak: (peak_v, peak_w),
+        cross_error_pct,
+        robustness: (sens_peak, comp_peak, disk_peak),
+        loop_at_a_time,
+        simultaneous,
+    } = freq;
     let loop_channels = ChannelMetrics {
-        bandwidth_hz: bandwidth_hz(&l, &pts, &vals),
+        bandwidth_hz,
         peak_db: 20.0 * peak_v.log10(),
         peak_hz: peak_w / TAU,
-        cross_error_pct: cross_at_hz
-            .iter()
-            .map(|&f| (f, 100.0 * l.at(TAU * f).cross.norm()))
-            .collect(),
+        cross_error_pct,
         step,
     };
-    let robustness = Robustness::from_peaks(
-        sigma_peak(&l, &pts, &vals, sens),
-        sigma_peak(&l, &pts, &vals, comp),
-        sigma_peak(&l, &pts, &vals, disk),
-        &poles,
-    );
+    let robustness = Robustness::from_peaks(sens_peak, comp_peak, disk_peak, &poles);
     let compensated = match &sc {
         Some(c) => Some(compensated_channels(
             &l,
@@ -133,8 +245,8 @@ pub fn verify_sampled_with(
     let metrics = Metrics {
         stable,
         poles,
-        loop_at_a_time: loop_at_a_time(&l, &pts, &vals),
-        simultaneous: simultaneous(&l, &pts, &vals),
+        loop_at_a_time,
+        simultaneous,
         robustness,
         loop_channels,
         compensated,

@@ -30,7 +30,10 @@ mod step;
 
 pub use compensator::{compensated_closed_loop, SampledCompensator};
 pub use mat2::Mat2;
-pub use metrics::{verify_sampled, verify_sampled_with, SampledMetrics, MAX_STEP_SAMPLES};
+pub use metrics::{
+    verify_sampled, verify_sampled_figures, verify_sampled_with, OptionalFigures, SampledMetrics,
+    MAX_STEP_SAMPLES,
+};
 pub use outputs::{outputs_hz, settling_time_s, worst_cross_error_pct};
 pub use plant::{continuous_plant, sampled_plant};
 pub use point::LoopPoint;
