@@ -58,7 +58,7 @@ impl Evaluator<'_> {
                 let kp = u[0].exp();
                 // no warm state: each point's roots, if asked for, start cold
                 let mut warm = vec![WarmRoots::default(); this.plant_grids.len()];
-                let f = this.worst_case([kp, u[1].exp(), t2], [&t.1, &t.2], &mut warm);
+                let f = this.worst_case([kp, u[1].exp(), t2], [&t.1, &t.2], &mut warm, None);
                 this.merit_of(kp, &f)
             })
             .collect()

@@ -6,7 +6,9 @@
 //! `constraints`. Only the figures the spec asks for are computed.
 
 use super::frequency::{self, Gains, Needs, PlantPoint, Shape};
+use super::root_figures::RootFigures;
 use super::settings::Settings;
+use super::sweep_memo::SweepMemo;
 use crate::spec::{Objective, Requirement, Requirements, Spec};
 use crate::verify::robust::plant_set;
 use num_complex::Complex64;
@@ -87,6 +89,8 @@ pub(super) struct Evaluator<'a> {
     warm_starts: bool,
     /// Constraints at the user's limits, without the back-offs (`polish`).
     pub(super) at_limits: bool,
+    /// The last sweeps' figures (`eval` only: its points may repeat).
+    memo: SweepMemo,
 }
 
 /// Gridded figures of one candidate (worst case over the plant set in `eval`).
@@ -340,6 +344,7 @@ impl<'a> Evaluator<'a> {
             warm: Vec::new(),
             warm_starts: true,
             at_limits: false,
+            memo: SweepMemo::default(),
         }
     }
 
@@ -407,22 +412,28 @@ impl<'a> Evaluator<'a> {
             warm.clear();
         }
         warm.resize_with(self.plant_grids.len(), Default::default);
-        let f = self.worst_case([kp, ki, t2], [&self.lag, &self.cross_lag], &mut warm);
+        let mut memo = std::mem::take(&mut self.memo);
+        let lag = [&self.lag[..], &self.cross_lag[..]];
+        let f = self.worst_case([kp, ki, t2], lag, &mut warm, Some(&mut memo));
         self.warm = warm;
+        self.memo = memo;
         f
     }
 
     /// Worst case over the plant set at (kp, ki, T2) with the lag factors of T2 (on the
-    /// grid, at the cross frequencies) and the warm roots per plant; no count, no state.
+    /// grid, at the cross frequencies) and the warm roots per plant; no count. With a
+    /// `memo`, a plant's sweep kept there is not done again, and a new one is kept.
     pub(super) fn worst_case(
         &self,
         x: [f64; 3],
         lag: [&[[Complex64; 2]]; 2],
         warm: &mut [super::warm_roots::WarmRoots],
+        mut memo: Option<&mut SweepMemo>,
     ) -> Fast {
         let [kp, ki, t2] = x;
         let mut worst: Option<Fast> = None;
-        for (pg, wr) in self.plant_grids.iter().zip(warm.iter_mut()) {
+        let plants = self.plant_grids.iter().zip(warm.iter_mut());
+        for (i, (pg, wr)) in plants.enumerate() {
             let g = Gains {
                 kpk: kp * pg.kf,
                 kik: ki * pg.kf,
@@ -434,7 +445,13 @@ impl<'a> Evaluator<'a> {
             let f = if worst.is_some_and(|w| !w.stable) {
                 self.unstable_one(pg, &g, wr)
             } else {
-                self.eval_one(pg, &g, lag, wr)
+                let key = SweepMemo::key(x, i);
+                let known = memo.as_deref().and_then(|m| m.get(key));
+                let f = self.eval_one(pg, &g, lag, wr, known);
+                if let (None, Some(m), true) = (known, memo.as_deref_mut(), f.stable) {
+                    m.put(key, f);
+                }
+                f
             };
             worst = Some(match worst {
                 None => f,
@@ -463,19 +480,54 @@ impl<'a> Evaluator<'a> {
         Fast::unstable()
     }
 
+    /// One plant's figures: its frequency sweep and, when the spec needs them, its pole
+    /// figures, which read the characteristic polynomial only. Inside rayon's pool the two
+    /// run at once (`rayon::join`): the same computations, so the same values, with the
+    /// pole figures on the pool's other thread whenever it is idle (a basin's local solve
+    /// is one chain of evaluations). Outside the pool, one after the other (a join from
+    /// there is a round trip to the pool).
+    ///
+    /// `known`: this plant's figures at this point from an earlier evaluation (its sweep
+    /// then), whose pole figures alone are computed again.
     fn eval_one(
         &self,
         pg: &PlantGrid,
         g: &Gains,
         lag: [&[[Complex64; 2]]; 2],
         warm: &mut super::warm_roots::WarmRoots,
+        known: Option<Fast>,
     ) -> Fast {
-        let pl = (pg.a, pg.h);
-        let cp = frequency::char_poly(pl, g);
-        let stable = hurwitz_ascending(&cp);
-        if !stable {
+        let cp = frequency::char_poly((pg.a, pg.h), g);
+        if !hurwitz_ascending(&cp) {
             return self.unstable_one(pg, g, warm);
         }
+        let sweep = || self.swept(pg, g, lag);
+        let poles = || {
+            self.needs.roots.then(|| {
+                let warm = self.warm_starts.then_some(warm);
+                RootFigures::of(pg, g, &cp, self.needs, &self.settings.step, warm)
+            })
+        };
+        let (mut f, poles) = if let Some(f) = known {
+            (f, poles())
+        } else if self.needs.roots && rayon::current_thread_index().is_some() {
+            rayon::join(sweep, poles)
+        } else {
+            (sweep(), poles())
+        };
+        if let Some(p) = poles {
+            f.min_damping = p.min_damping;
+            f.decay_per_s = p.decay_per_s;
+            f.overshoot_pct = p.overshoot_pct;
+            f.settling_s = p.settling_s;
+        }
+        f
+    }
+
+    /// The figures of a stable plant's frequency sweep (the pole figures at their values
+    /// without roots: none asked for).
+    fn swept(&self, pg: &PlantGrid, g: &Gains, lag: [&[[Complex64; 2]]; 2]) -> Fast {
+        let pl = (pg.a, pg.h);
         let sw = frequency::sweep(pl, &pg.pts, lag[0], g, self.needs);
         let bw = if sw.bw_rad_s.is_nan() {
             self.grid[self.grid.len() - 1] / TAU
@@ -488,15 +540,15 @@ impl<'a> Evaluator<'a> {
             .zip(lag[1])
             .map(|(pt, lag)| frequency::cross_abs(pl, pt, lag, g))
             .fold(0.0, f64::max);
-        // Balanced disk margin from the peak of |(1 - L)/(2(1 + L))|; none if unstable.
-        let alpha = if stable && sw.disk_peak_sq > 0.0 {
+        // Balanced disk margin from the peak of |(1 - L)/(2(1 + L))|.
+        let alpha = if sw.disk_peak_sq > 0.0 {
             1.0 / sw.disk_peak_sq.sqrt()
         } else {
             0.0
         };
         let (disk_gm, disk_pm) = crate::verify::DiskMargin::margins_of_alpha(alpha);
-        let mut f = Fast {
-            stable,
+        Fast {
+            stable: true,
             gm_db: sw.gm_db,
             pm_deg: sw.pm_deg,
             bw_hz: bw,
@@ -512,36 +564,7 @@ impl<'a> Evaluator<'a> {
             complementary_peak_db: 10.0 * sw.t_peak_sq.log10(),
             min_damping: f64::INFINITY,
             decay_per_s: f64::INFINITY,
-        };
-        if self.needs.roots {
-            let n = cp.iter().rposition(|&x| x != 0.0).map_or(0, |i| i + 1);
-            // Cold starts (the basin scan) take the companion eigenvalues afresh.
-            let roots = if self.warm_starts {
-                warm.roots(&cp[..n])
-            } else {
-                crate::util::poly::Poly::from_ascending(&cp[..n]).roots()
-            };
-            f.min_damping = roots
-                .iter()
-                .map(|p| -p.re / p.norm())
-                .fold(f64::INFINITY, f64::min);
-            f.decay_per_s = -roots.iter().map(|p| p.re).fold(f64::NEG_INFINITY, f64::max);
-            if (self.needs.overshoot || self.needs.settling_band.is_some()) && stable {
-                let num = frequency::main_num(pl, g);
-                let den = cp.map(|c| c * pg.h);
-                let st = &self.settings.step;
-                // bounded, so that the merit and its differences stay finite
-                if self.needs.overshoot {
-                    f.overshoot_pct = super::step_fast::overshoot_pct(&num, &den, &roots, st)
-                        .min(OVERSHOOT_CAP_PCT);
-                }
-                if let Some(band) = self.needs.settling_band {
-                    f.settling_s = super::step_fast::settling_time_s(&num, &den, &roots, band, st)
-                        .min(SETTLING_CAP_S);
-                }
-            }
         }
-        f
     }
 
     /// Normalized constraint values g_i >= 0 when met, with the optimizer's back-off: each
@@ -651,13 +674,6 @@ pub(super) type LagFactors = Vec<[Complex64; 2]>;
 /// T2 values whose lag factors the evaluator keeps besides the current one (the basin
 /// scan's T2 axis has 7 points by default).
 const LAG_TABLES: usize = 8;
-
-/// Largest overshoot the evaluator reports, percent (a bound, not a figure).
-const OVERSHOOT_CAP_PCT: f64 = 1e6;
-
-/// Largest settling time the evaluator reports, s (a bound, not a figure: a loop not
-/// settled within the scan).
-const SETTLING_CAP_S: f64 = 1e6;
 
 /// Merit of an unstable loop (or one whose objective is not finite): above any merit a
 /// stable loop reaches, and the SLP's marker of a point it must not step to.

@@ -60,6 +60,7 @@ mod objective;
 mod outer;
 mod polish;
 mod refine;
+mod root_figures;
 mod sampled;
 mod sampled_slp;
 mod search;
@@ -69,6 +70,7 @@ mod shared;
 mod slp;
 mod slp3;
 mod step_fast;
+mod sweep_memo;
 #[cfg(test)]
 mod tests;
 mod verdict;

@@ -140,10 +140,17 @@ pub(super) fn settling_time_s(
 
 /// [`settling_time_s`] from the modes.
 fn settling_of_modes(modes: &[Mode], band: f64, st: &StepSettings) -> f64 {
+    // |r| of each mode and the step its period sets, once (not per bisection or sample)
+    let weights: Vec<f64> = modes.iter().map(|m| m.r.norm()).collect();
+    let steps: Vec<f64> = modes
+        .iter()
+        .map(|m| TAU / (st.samples_per_period * m.p.norm()))
+        .collect();
     let envelope = |t: f64| {
         modes
             .iter()
-            .map(|m| m.r.norm() * (m.p.re * t).exp())
+            .zip(&weights)
+            .map(|(m, w)| w * (m.p.re * t).exp())
             .sum::<f64>()
     };
     // t_b: the envelope is within the band from there on (any such time bounds the last
@@ -173,11 +180,11 @@ fn settling_of_modes(modes: &[Mode], band: f64, st: &StepSettings) -> f64 {
     let mut h_back = f64::NAN;
     let (mut t, mut inside_at) = (hi, hi);
     for _ in 0..st.max_samples {
-        let h = modes
+        let h = steps
             .iter()
             .zip(&z)
             .filter(|(_, z)| z.norm() > visible)
-            .map(|(m, _)| TAU / (st.samples_per_period * m.p.norm()))
+            .map(|(&h, _)| h)
             .fold(f64::INFINITY, f64::min)
             .min(t);
         if !(h > 0.0) {
