@@ -60,6 +60,7 @@ mod objective;
 mod outer;
 mod polish;
 mod refine;
+mod root_figures;
 mod sampled;
 mod sampled_judge;
 mod sampled_slp;
@@ -70,6 +71,7 @@ mod shared;
 mod slp;
 mod slp3;
 mod step_fast;
+mod sweep_memo;
 #[cfg(test)]
 mod tests;
 mod verdict;
