@@ -6,6 +6,7 @@
 //! scipy is required (`.ci/run` installs them); missing, the test FAILS and says so.
 
 mod common;
+use common::cli::{export_to, run};
 use dtg_synth::format::{export, yaml};
 use dtg_synth::model::{catalog, Compensator, RateSensor};
 use dtg_synth::spec::DesignFile;
@@ -15,16 +16,6 @@ use num_complex::Complex64;
 use serde_json::Value;
 use std::f64::consts::TAU;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-const BIN: &str = env!("CARGO_BIN_EXE_dtg-synth");
-
-fn run(args: &[&str]) -> Output {
-    Command::new(BIN)
-        .args(args)
-        .output()
-        .expect("run dtg-synth")
-}
 
 fn root(p: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join(p)
@@ -334,14 +325,7 @@ fn python_control_export_agrees_with_verify() {
     for design in designs(dir.path()).into_iter().chain(structures) {
         let d = design.to_str().unwrap();
         let script = dir.path().join("out.py");
-        let o = run(&[
-            "export",
-            d,
-            "--to",
-            "python-control",
-            "--out",
-            script.to_str().unwrap(),
-        ]);
+        let o = export_to(&design, "python-control", &script);
         assert_eq!(
             o.status.code(),
             Some(0),
@@ -544,7 +528,7 @@ fn exports_are_deterministic_and_stdout_equals_out() {
         assert!(!a.stdout.is_empty());
         assert_eq!(a.stdout, b.stdout, "{to}: two runs differ");
         let out = dir.path().join(format!("x.{to}"));
-        let o = run(&["export", d, "--to", to, "--out", out.to_str().unwrap()]);
+        let o = export_to(Path::new(d), to, &out);
         assert_eq!(o.status.code(), Some(0));
         assert!(o.stdout.is_empty());
         assert_eq!(
@@ -674,14 +658,7 @@ fn json_ss_read_by_python_control_agrees_with_verify() {
     for design in designs(dir.path()) {
         let d = design.to_str().unwrap();
         let out = dir.path().join("ss.json");
-        let o = run(&[
-            "export",
-            d,
-            "--to",
-            "json-ss",
-            "--out",
-            out.to_str().unwrap(),
-        ]);
+        let o = export_to(&design, "json-ss", &out);
         assert_eq!(
             o.status.code(),
             Some(0),

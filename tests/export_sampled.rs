@@ -11,6 +11,7 @@
 //! scipy is required (`.ci/run` installs them); missing, the test FAILS and says so.
 
 mod common;
+use common::cli::{export_to, run};
 use dtg_synth::format::{export, yaml};
 use dtg_synth::model::{catalog, RateSensor};
 use dtg_synth::spec::DesignFile;
@@ -18,16 +19,6 @@ use dtg_synth::verify::sampled::{verify_sampled_with, SampledMetrics};
 use num_complex::Complex64;
 use serde_json::Value;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-const BIN: &str = env!("CARGO_BIN_EXE_dtg-synth");
-
-fn run(args: &[&str]) -> Output {
-    Command::new(BIN)
-        .args(args)
-        .output()
-        .expect("run dtg-synth")
-}
 
 fn root(p: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join(p)
@@ -380,14 +371,7 @@ fn python_control_script_rebuilds_the_sampled_loop_as_verify() {
     for (id, design, stable) in cases(dir.path()) {
         let d = design.to_str().unwrap();
         let script = dir.path().join("out.py");
-        let o = run(&[
-            "export",
-            d,
-            "--to",
-            "python-control",
-            "--out",
-            script.to_str().unwrap(),
-        ]);
+        let o = export_to(&design, "python-control", &script);
         assert_eq!(
             o.status.code(),
             Some(0),
@@ -628,10 +612,9 @@ fn compensated_designs_export_and_json_refuses_c_z_itself() {
     );
     for (name, text) in [("comp.yaml", &comp), ("band.yaml", &band)] {
         let p = with_sampling(dir.path(), name, text, samp);
-        let d = p.to_str().unwrap();
         for to in ["python-control", "matlab"] {
             let out = dir.path().join(format!("{name}.{to}"));
-            let o = run(&["export", d, "--to", to, "--out", out.to_str().unwrap()]);
+            let o = export_to(&p, to, &out);
             let err = String::from_utf8_lossy(&o.stderr);
             assert_eq!(o.status.code(), Some(0), "{name} {to}: {err}");
             let t = std::fs::read_to_string(&out).unwrap();
@@ -645,16 +628,8 @@ fn compensated_designs_export_and_json_refuses_c_z_itself() {
         "direct",
         "{rate_hz: 4000, delay_samples: 1, discretization: direct}",
     );
-    let d = direct.to_str().unwrap();
     let out = dir.path().join("direct.json");
-    let o = run(&[
-        "export",
-        d,
-        "--to",
-        "json-ss",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let o = export_to(&direct, "json-ss", &out);
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(1), "{err}");
     assert!(

@@ -29,3 +29,8 @@ pub fn s(p: &Path) -> &str {
 pub fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
+
+/// `dtg-synth export DESIGN --to FORMAT --out OUT`.
+pub fn export_to(design: &Path, format: &str, out: &Path) -> Output {
+    run(&["export", s(design), "--to", format, "--out", s(out)])
+}
