@@ -1,4 +1,4 @@
-//! Benchmark of the whole `dtg-synth specs/mg4.yaml` path (issue 16) through the library
+//! Benchmark of the whole `dtg-synth specs/mg4.yaml` path through the library
 //! call the CLI makes (`output::run_spec`: parse, synthesis, design.yaml, the report's
 //! verification, figures, report.md/html, the atomic writes), into a temporary folder;
 //! and of the report alone from the written design.yaml (`dtg-synth report`'s path,

@@ -42,7 +42,7 @@ fn bench_synthesis(c: &mut Criterion) {
     g.bench_function("MG-4 with overshoot", |b| {
         b.iter(|| synthesis::synthesize(black_box(&with_os)))
     });
-    // With the robustness requirements of issue 10 (complex loop at ±ω, poles' damping).
+    // With the robustness requirements (complex loop at ±ω, poles' damping).
     let mut robust = spec.clone();
     robust
         .requirements

@@ -1,4 +1,4 @@
-//! The active constraints of a synthesis and their sensitivities (issue 10 item 4), checked
+//! The active constraints of a synthesis and their sensitivities, checked
 //! by finite differences: relax one constraint (a requirement's limit or a search bound) by
 //! a small step, synthesize again, and compare the change of the objective with the one the
 //! Lagrange multiplier predicts.

@@ -1,4 +1,4 @@
-//! Output is written atomically (issue 7): a run killed while writing leaves the earlier
+//! Output is written atomically: a run killed while writing leaves the earlier
 //! files intact, and `io::write_atomic` leaves no temporary file when it fails.
 
 use dtg_synth::util::io::{write_atomic, TEMP_PREFIX};

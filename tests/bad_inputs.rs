@@ -1,4 +1,4 @@
-//! Catalogue of bad inputs through the binary (issue 7): for `dtg-synth SPEC.yaml` and
+//! Catalogue of bad inputs through the binary: for `dtg-synth SPEC.yaml` and
 //! `dtg-synth verify FILE`, each hostile input with the exit status it must give (1: input
 //! error, 2: requirement not met) and what its message must say (file, line, field and the
 //! reason). After every failure, nothing is left behind: the output folder has no
@@ -262,7 +262,7 @@ fn catalogue() -> Vec<Case> {
         ),
         // ------------------------------------------------------------ absurd but finite
         case(
-            "time constants of 1e300 s (issue 7)",
+            "time constants of 1e300 s",
             Verify,
             "name: d\ngyro: MG-4\nloop: {K: 0.3, T1: 1e300, T2: 1e300}\n",
             1,

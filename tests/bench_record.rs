@@ -1,4 +1,4 @@
-//! `dtg-synth bench-sim` and bench records (issue 15, parts 1-2): determinism from the
+//! `dtg-synth bench-sim` and bench records: determinism from the
 //! seed, the record read back to the same bytes, the fitted amplitudes of the noisy,
 //! quantised record against the unit's frequency response (eq. 2 solve: an independent
 //! method), and bad records and unit files through the binary (exit 1, file:line:column).

@@ -1,4 +1,4 @@
-//! Per-unit calibration (issue 15): the fit recovers a noise-free unit exactly, its 95 %
+//! Per-unit calibration: the fit recovers a noise-free unit exactly, its 95 %
 //! intervals cover the true parameters at about the stated rate over many noisy simulated
 //! units, and `dtg-synth calibrate` end to end on a bench-sim record.
 

@@ -1,4 +1,4 @@
-//! The closed-loop calibration study (issue 15, point 4): a reduced study checked against
+//! The closed-loop calibration study: a reduced study checked against
 //! independent references (coverage counts recomputed from the per-unit CSV, the binomial
 //! band by direct summation, the compensator counts from their CSV, the resolution
 //! threshold against the closed form σ = LSB·sqrt(n² + 1/12)·sqrt(2/N) written out here and

@@ -1,4 +1,4 @@
-//! Numeric command-line options (issue 12, item 12), through the binary: `sweep --jobs` is
+//! Numeric command-line options, through the binary: `sweep --jobs` is
 //! capped (with a note), and the `bench` and `report` numbers outside their plausible
 //! ranges are input errors (exit 1) instead of printing "inf".
 

@@ -1,4 +1,4 @@
-//! Decoupling compensator and robust synthesis (issue 4), end to end: the spec files in
+//! Decoupling compensator and robust synthesis, end to end: the spec files in
 //! specs/, the synthesis, design.yaml, and `dtg-synth verify` reading C from num/den alone.
 
 use dtg_synth::model::{Compensator, RateSensor};

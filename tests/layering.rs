@@ -1,4 +1,4 @@
-//! The library's layers import only downward (issue 11). Each top-level module of `src/`
+//! The library's layers import only downward. Each top-level module of `src/`
 //! has a rank; a file may name (`crate::x`, `use crate::{x, ..}`) only modules of a lower
 //! rank or its own. Same-rank siblings (`report`, `sweep`) do not import each other.
 //! The binary (`src/bin/`) sits on top and may use everything.

@@ -1,4 +1,4 @@
-//! What a run writes, through the binary (issue 12, items 8, 9 and 12): every design it
+//! What a run writes, through the binary: every design it
 //! writes reads back; no output replaces an input; a run whose files cannot all be written
 //! (a full disk) replaces none of the previous run's; `report` does not print a stale
 //! `compensator_discrete`.

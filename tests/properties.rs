@@ -1,4 +1,4 @@
-//! Property test of the synthesis on valid-but-extreme specs (issue 7).
+//! Property test of the synthesis on valid-but-extreme specs.
 //!
 //! Specs are generated inside the plausible ranges that `yaml.rs` accepts
 //! (docs/hostile-input.md): tiny and huge A, H and loop gains, time-constant bounds

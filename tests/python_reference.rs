@@ -1,6 +1,6 @@
 //! python-control as the independent reference for the loop-at-a-time margins and (second
 //! part, `robustness_agrees_with_python_control`, tests/python/robustness_ref.py) for the
-//! robustness metrics of the 2×2 loop (issue 10).
+//! robustness metrics of the 2×2 loop.
 //!
 //! Acceptance: "Loop-at-a-time margins agree with python-control's `stability_margins`
 //! within 0.05 dB and 0.1° on the five catalog loops and on at least 30 randomized loops
@@ -530,7 +530,7 @@ fn known_missed_close_gain_crossing_pairs() {
 }
 
 // ---------------------------------------------------------------------------------------
-// Robustness metrics of the 2×2 loop (issue 10, item 1).
+// Robustness metrics of the 2×2 loop.
 
 const TOL_PEAK_DB: f64 = 1e-3;
 const TOL_DISK_DEG: f64 = 0.01;
@@ -846,7 +846,7 @@ fn compare_robustness(id: &str, py: &Value, m: &verify::Metrics, dev: &mut Dev) 
 /// Robustness metrics of `verify::verify` against tests/python/robustness_ref.py
 /// (python-control 0.10.2 on the real 2×2 MIMO loop of eqs. 1-4: P from eqs. 1-2 with
 /// w = 0 as a 4-state system, C = Q·[[0, 1], [−1, 0]], L = P C, S = feedback(I, L),
-/// T = feedback(L, I); see the script's docstring). Acceptance of issue 10, item 1:
+/// T = feedback(L, I); see the script's docstring). Compared, on
 /// 5 catalog + 45 random loops (`test_loops`, most of them unstable) + 40 random stable
 /// loops near the catalog ones (`near_catalog_stable_loops`), per loop:
 ///

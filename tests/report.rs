@@ -1,4 +1,4 @@
-//! Design reports (issue 5): regenerated from the design file alone, byte for byte;
+//! Design reports: regenerated from the design file alone, byte for byte;
 //! figures are well-formed SVG with labelled axes; `report`, `compare` and `bench` on the
 //! command line.
 

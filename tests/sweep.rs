@@ -1,4 +1,4 @@
-//! Sweeps end to end through the binary (issue 6): a sweep killed with SIGKILL and resumed,
+//! Sweeps end to end through the binary: a sweep killed with SIGKILL and resumed,
 //! one stopped by SIGINT and resumed, and three shards merged, each equal to an
 //! uninterrupted, unsharded run. Small sweep: 2 gyros × 3 bandwidths × 2 cross errors ×
 //! compensator off/on = 24 specs, a few seconds.

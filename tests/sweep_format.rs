@@ -1,4 +1,4 @@
-//! The sweep file format (issue 6): expansion, ids, and errors that name file, field, line.
+//! The sweep file format: expansion, ids, and errors that name file, field, line.
 
 use dtg_synth::format::yaml::parse_sweep;
 use dtg_synth::spec::Requirement;

@@ -1,5 +1,5 @@
 //! Hostile or careless output folders of `dtg-synth sweep` and `dtg-synth sweep merge`,
-//! through the binary (issue 12, items 3, 4, 5 and 10):
+//! through the binary:
 //! - a symbolic link at `.sweep.lock`, `results.jsonl` or `timings.jsonl` is refused
 //!   (exit 1, the path named), its target untouched;
 //! - a `results.jsonl` (or `timings.jsonl`) whose complete lines are not this sweep's is

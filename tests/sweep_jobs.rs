@@ -1,4 +1,4 @@
-//! Job scripts of sharded sweeps (issue 13) through the binary: `sweep slurm` writes
+//! Job scripts of sharded sweeps through the binary: `sweep slurm` writes
 //! sweep.sbatch, merge.sbatch and submit.sh with `#!`, `exec`, the shard count in one
 //! place, absolute paths and a merge dependency that cannot hang; `sweep k8s` its
 //! manifests; `sweep status` reads a hand-made jobs directory. (The scripts run on a real

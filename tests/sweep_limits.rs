@@ -1,4 +1,4 @@
-//! Sweep size and memory (issue 12, items 1, 2 and 12): a sweep over the limit is refused
+//! Sweep size and memory: a sweep over the limit is refused
 //! from its axis lengths before anything is built; a shard builds only its own specs, so
 //! its memory does not grow with the sweep; empty lists are refused.
 //!

@@ -1,4 +1,4 @@
-//! File names of a sweep's figures (issue 12, item 11), through the binary: gyros whose
+//! File names of a sweep's figures, through the binary: gyros whose
 //! slugs collide get distinct figures, a long gyro name gives short file names, a shard
 //! writes figures only for the gyros it holds results for, and an ordinary sweep keeps the
 //! plain `<slug>-feasibility.svg` names.

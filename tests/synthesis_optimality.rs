@@ -149,7 +149,7 @@ fn mg4_req() -> Requirements {
     }
 }
 
-/// Classical margins and a bandwidth (the issue's family when T1's upper bound binds).
+/// Classical margins and a bandwidth (the family where T1's upper bound binds).
 fn margins_bw(bw_hz: f64, gm_db: f64, pm_deg: f64) -> Requirements {
     {
         let mut r = Requirements::default();
@@ -175,8 +175,8 @@ fn with_bounds(mut s: Spec, k: [f64; 2], t1: [f64; 2], t2: [f64; 2]) -> Spec {
     s
 }
 
-/// The issue's failing family (issue 10 item 3): T1's upper bound binding at 0.04-0.06 s,
-/// gain margin 10 dB or less, bandwidth binding; MG-4 and KIND 05-91.
+/// A family where T1's upper bound binds at 0.04-0.06 s, with a
+/// gain margin of 10 dB or less and the bandwidth binding; MG-4 and KIND 05-91.
 fn issue_family() -> Vec<Case> {
     let cross = Objective::MinCrossError;
     let mg4 = |t1_max: f64, gm_db: f64, pm_deg: f64, bw_hz: f64| {

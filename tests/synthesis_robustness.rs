@@ -1,4 +1,4 @@
-//! The robustness requirements of issue 10 (simultaneous and disk margins, σ peaks of S
+//! The robustness requirements (simultaneous and disk margins, σ peaks of S
 //! and T, least damping, decay rate) and the step overshoot as constraints of the
 //! synthesis: on MG-4 (specs/mg4_classic.yaml plus one requirement), each limit is violated by the
 //! plain mg4 design, binds the new one, and the verifier (an independent, exact judge)
@@ -93,7 +93,7 @@ fn impossible_disk_margin_is_infeasible_with_its_shortfall() {
     assert!((d.shortfall - (85.0 - achieved)).abs() < 1e-12, "{d:?}");
 }
 
-/// MG-4 with an overshoot limit of 20 % (issue 16's case): met. A limit just below the
+/// MG-4 with an overshoot limit of 20 %: met. A limit just below the
 /// plain design's overshoot binds: with T1 at its upper bound (0.3 s), the slow pole-zero
 /// pair near 1/T1 leaves little room, so the limit is taken 0.0125 % below.
 #[test]

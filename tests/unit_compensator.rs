@@ -1,4 +1,4 @@
-//! The unit-specific decoupling compensator (issue 15): designed by the SOCP on the unit's
+//! The unit-specific decoupling compensator: designed by the SOCP on the unit's
 //! fitted asymmetric loop (from a simulated bench record), it lowers the unit's TRUE worst
 //! cross error over 0.1-20 Hz (true UnitLoop, both axes, 400 log points) below what the
 //! nominal design's compensator (results/mg4_comp/design.yaml) gives, for every unit.

@@ -1,4 +1,4 @@
-//! The asymmetric 2×2 model of a unit (`model::unit`, issue 15 part 6):
+//! The asymmetric 2×2 model of a unit (`model::unit`):
 //! * equal channels reduce to the symmetric model: `RateSensor::channels` (the paper's
 //!   closed forms, eqs. 3-4) to 1e-10 relative at many frequencies, for rates about x and
 //!   about y, and the poles (state-matrix eigenvalues) equal the verifier's (roots of the

@@ -922,7 +922,7 @@ fn settling_time_catches_shallow_late_excursion() {
 }
 
 // ---------------------------------------------------------------------------------------
-// Check 10: robustness of the 2×2 loop from the real matrices, by hand (issue 10).
+// Check 10: robustness of the 2×2 loop from the real matrices, by hand.
 
 type M2 = [[C; 2]; 2];
 

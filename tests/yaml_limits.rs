@@ -1,4 +1,4 @@
-//! Bounds on the input files, through the binary (issue 12, items 6, 7 and part of 12):
+//! Bounds on the input files, through the binary:
 //! non-regular files (a FIFO, `/dev/zero`), files over `MAX_INPUT_BYTES`, nesting deeper
 //! than `MAX_NESTING_DEPTH` (flow brackets and block indentation), overlong coefficient
 //! lists are refused fast with exit 1 and a message naming the file and the limit, by

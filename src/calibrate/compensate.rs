@@ -1,4 +1,4 @@
-//! The unit-specific decoupling compensator (issue 15): the SOCP of
+//! The unit-specific decoupling compensator: the SOCP of
 //! [`crate::synthesis::compensator`] on the fitted unit's asymmetric loop (both axes), and
 //! the worst compensated cross error of a loop over a band.
 

@@ -1,4 +1,4 @@
-//! Per-unit calibration from acceptance-test records (issue 15): demodulation of each test
+//! Per-unit calibration from acceptance-test records: demodulation of each test
 //! and a weighted nonlinear least-squares fit of the unit's identifiable parameters to the
 //! torquer currents of the real 2×2 loop ([`UnitLoop::current_response`]).
 //!

@@ -1,4 +1,4 @@
-//! The ADC-resolution sweep of the calibration study (issue 15, point 4): an idealised ADC
+//! The ADC-resolution sweep of the calibration study: an idealised ADC
 //! (one range holding every signal, LSB set directly, the same noise in LSB as the study)
 //! records the bench tests of simulated units; at each LSB the fit's relative 95 %
 //! uncertainty of the smallest cross error is measured, and the unit compensator is

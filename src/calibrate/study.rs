@@ -1,4 +1,4 @@
-//! The closed-loop calibration study (issue 15, point 4): simulated units drawn in the
+//! The closed-loop calibration study: simulated units drawn in the
 //! tolerance box are "tested" on the bench ([`simulate_bench`]) with the ADC modules of
 //! Table 2, calibrated ([`fit`]) and given their own compensator ([`unit_compensator`]);
 //! the study checks the coverage of the fitted intervals, compares the unit's TRUE worst
@@ -104,7 +104,7 @@ impl UnitDeviation {
     }
 }
 
-/// Tolerance box: A ±5 %, H ±2 %, every gain ±3 % per channel (issue 15).
+/// Tolerance box: A ±5 %, H ±2 %, every gain ±3 % per channel.
 pub const BOX_PCT: [f64; 3] = [5.0, 2.0, 3.0];
 
 /// `n` units drawn uniformly and independently in the box, in the order of

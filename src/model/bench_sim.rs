@@ -1,5 +1,5 @@
 //! Time-domain simulation of a unit's acceptance test on the rotary-vibration bench (paper,
-//! second half; issue 15): the case oscillates as γ·sin ωt about x, then about y, at each
+//! second half): the case oscillates as γ·sin ωt about x, then about y, at each
 //! test frequency of the bench plan (eq. 5: w = γω·cos ωt); the ADC records the bench
 //! angle and the voltages U = R·J on the measuring resistors R_x, R_y.
 //!

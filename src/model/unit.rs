@@ -1,6 +1,6 @@
 //! One physical unit: its true parameters, and the real 2×2 model of its rate sensor with
 //! per-channel gains (paper, eqs. 1-2 with K_x ≠ K_y), for acceptance-test simulation and
-//! per-unit calibration (issue 15).
+//! per-unit calibration.
 //!
 //! One A and one H: eqs. 1-2 have a single equatorial moment of inertia and a single
 //! angular momentum, because a DTG rotor is a body of revolution about its spin axis (the

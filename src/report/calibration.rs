@@ -1,4 +1,4 @@
-//! results/calibration/ (issue 15, point 4): the README, CSV data and SVG figures of the
+//! results/calibration/: the README, CSV data and SVG figures of the
 //! closed-loop calibration study ([`crate::calibrate::study`]), all generated
 //! from the study's numbers, deterministically, and written all-or-none with
 //! [`crate::util::io::write_all_atomic`].

@@ -232,7 +232,7 @@ impl Objective {
     }
 }
 
-/// Spec key `compensator:` (issue 4): a decoupling compensator to design.
+/// Spec key `compensator:`, a decoupling compensator to design.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct CompensatorSpec {
     /// Order of C(s) (numerator and denominator degree), 1..=4.
@@ -257,7 +257,7 @@ impl CompensatorSpec {
     pub const DEFAULT_MAIN_TOLERANCE_PCT: f64 = 1.0;
 }
 
-/// Spec key `tolerances:` (issue 4): relative parameter spread, percent (each >= 0).
+/// Spec key `tolerances:`, the relative parameter spread, percent (each >= 0).
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
 pub struct Tolerances {
     #[serde(rename = "A_pct")]

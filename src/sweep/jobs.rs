@@ -1,4 +1,4 @@
-//! Batch-system job scripts of a sharded sweep (issue 13): `dtg-synth sweep slurm` (a Slurm
+//! Batch-system job scripts of a sharded sweep: `dtg-synth sweep slurm` (a Slurm
 //! job array, its merge, and a submit script) and `dtg-synth sweep k8s` (a Kubernetes
 //! indexed Job and its merge Job). Pure functions returning the texts; the binary writes
 //! them. Shard `i` of `N` writes `DIR/shard-i-of-N`; the merge writes `DIR/merged`.

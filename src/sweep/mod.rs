@@ -1,4 +1,4 @@
-//! Design-space sweeps (issue 6): `dtg-synth sweep SWEEP.yaml` and `dtg-synth sweep merge`.
+//! Design-space sweeps: `dtg-synth sweep SWEEP.yaml` and `dtg-synth sweep merge`.
 //!
 //! A sweep file (parsed by `crate::format::yaml::parse_sweep`) expands to a list of specs, the
 //! product of its axes in a fixed order: gyro, then the requirement keys in the order

@@ -1,4 +1,4 @@
-//! Decoupling compensator design (issue 4): `x_c = x + C·y`, `y_c = y - C·x`.
+//! Decoupling compensator design: `x_c = x + C·y`, `y_c = y - C·x`.
 //!
 //! With the basis chosen here, C(s) = Σ β_k (τs)^k / (τs + 1)^n, the compensated cross
 //! channel `cross - C·main` and the main-channel change `C·cross` are affine in the

@@ -1,4 +1,4 @@
-//! What sets the design (issue 10 item 4): the constraints active at the returned loop —
+//! What sets the design: the constraints active at the returned loop —
 //! requirements and search bounds — and what relaxing each one is worth to the objective.
 //!
 //! At the loop x = (ln K, ln T1, ln T2) the optimizer's evaluator (its grid, worst case over

@@ -1,4 +1,4 @@
-//! Worst case of a design over the parameter-tolerance box (issue 4), by the verifier on
+//! Worst case of a design over the parameter-tolerance box, by the verifier on
 //! a sample of the box denser than the corner set the design used.
 
 use crate::model::{Compensator, Controller, Gyro, RateSensor};

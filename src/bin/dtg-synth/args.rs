@@ -194,7 +194,7 @@ pub(crate) enum Command {
     /// Closed-loop calibration study: coverage, unit vs fixed compensators, ADC resolution.
     ///
     /// Simulated units in the tolerance box, tested with the Table 2 ADC modules and
-    /// calibrated (issue 15); writes README.md, CSV data and SVG figures (docs/calibration.md).
+    /// calibrated; writes README.md, CSV data and SVG figures (docs/calibration.md).
     CalibrationStudy(crate::calibration_study::CalibrationStudyArgs),
     /// Reproduce the paper's cross-channel figures (Fig. 4 CSV and SVG, comparison README.md).
     Paper {

@@ -1,5 +1,5 @@
 //! `dtg-synth bench-sim --design DESIGN.yaml --unit UNIT.yaml [--adc NAME] [--seed N]
-//! --out RECORD`: simulate the acceptance test of one unit (issue 15) and write its bench
+//! --out RECORD`: simulate the acceptance test of one unit and write its bench
 //! record (docs/bench-record.md).
 use crate::{input_error, EXIT_INPUT, EXIT_OK};
 use dtg_synth::format::record::{self, HeaderAdc, Record, Setup};

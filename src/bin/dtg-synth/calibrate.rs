@@ -1,5 +1,5 @@
 //! `dtg-synth calibrate RECORD --design DESIGN.yaml [--out DIR]`: fit one unit's
-//! identifiable parameters to its bench record (issue 15; docs/calibration.md) and print
+//! identifiable parameters to its bench record (docs/calibration.md) and print
 //! them beside the design's nominal ones, with each test's measured errors and residuals;
 //! a fit the library's judgement (`calibrate::judge`) refuses exits 1 and writes
 //! nothing.

@@ -1,4 +1,4 @@
-//! `dtg-synth calibration-study [--out DIR]`: the closed-loop calibration study of issue 15
+//! `dtg-synth calibration-study [--out DIR]`: the closed-loop calibration study
 //! (coverage of the fitted intervals with the Table 2 modules, unit-specific against fixed
 //! compensators, ADC-resolution sweep), written as README.md, CSV and SVG into DIR.
 use crate::{input_error, EXIT_INPUT, EXIT_OK};

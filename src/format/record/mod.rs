@@ -1,4 +1,4 @@
-//! Bench records (issue 15; docs/bench-record.md): what an acceptance test of one unit
+//! Bench records (docs/bench-record.md): what an acceptance test of one unit
 //! leaves behind, as CSV under a JSON header in `#` comment lines, in two forms:
 //! (a) `time_series`, the samples as the ADC records them (bench angle or rate, the
 //! voltages on R_x and R_y); (b) `frequency_response`, one row per test (frequency, main and

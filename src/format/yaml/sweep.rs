@@ -1,4 +1,4 @@
-//! Sweep files (issue 6): `dtg-synth sweep SWEEP.yaml`.
+//! Sweep files: `dtg-synth sweep SWEEP.yaml`.
 
 use super::ctx::{as_number, describe, fmt_num, is_none, Ctx, Rule, Table, R};
 use super::read_text;

@@ -1,4 +1,4 @@
-//! The report of one calibration (`dtg-synth calibrate --out DIR`, issue 15 point 3): the
+//! The report of one calibration (`dtg-synth calibrate --out DIR`): the
 //! measured main and cross errors of every bench test beside the curves of the fitted model
 //! and of the design's nominal gyro, as `DIR/calibration.md` with two figures.
 //!

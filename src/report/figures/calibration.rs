@@ -1,4 +1,4 @@
-//! Figures of the calibration study (results/calibration/, issue 15): a log-log chart of
+//! Figures of the calibration study (results/calibration/): a log-log chart of
 //! curves, marked points, reference lines (compensators per unit, the ADC-resolution
 //! sweep) and the coverage chart (fraction covered per parameter and module with the
 //! binomial acceptance band). Plain data in, SVG out, in the report figures' style.

@@ -1,5 +1,5 @@
 //! The verifier of one real (possibly asymmetric) unit, on the real 2×2 model only
-//! (`model::unit::UnitLoop`, issue 15 point 6). With K_x ≠ K_y the two channels are no
+//! (`model::unit::UnitLoop`). With K_x ≠ K_y the two channels are no
 //! longer one complex-coefficient loop, so nothing here uses `RateSensor` or its complex
 //! loop: every figure comes from the 2×2 matrices at s = jω or from the state matrix F.
 //!
