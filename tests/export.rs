@@ -449,9 +449,11 @@ fn json_ss_matches_the_verifier() {
                 let r = resp(&ss["closed_loop_compensated"], s);
                 check_close(&id, "compensated main", r[(0, 0)], mc, 1e-9);
                 check_close(&id, "compensated cross", r[(1, 0)], cc, 1e-9);
+                // The realization's LU solve against the rational function: rounding times
+                // the conditioning of (sI - A) (1.1e-12 on results/mg4_comp).
                 let rc = resp(&ss["compensator"], s);
-                check_close(&id, "compensator", rc[(0, 1)], c.eval(s), 1e-12);
-                check_close(&id, "compensator", rc[(1, 0)], -c.eval(s), 1e-12);
+                check_close(&id, "compensator", rc[(0, 1)], c.eval(s), 1e-10);
+                check_close(&id, "compensator", rc[(1, 0)], -c.eval(s), 1e-10);
             }
             // Plant: [[A s², H s], [−H s, A s²]]^-1 (hand inverse); rate inputs −I/s.
             let p = resp(&ss["plant"], s);

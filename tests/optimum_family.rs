@@ -19,9 +19,10 @@
 //! factor in [`TIGHTNESS`] (a lower bound times it, an upper bound over it), so that most
 //! specs are feasible and some are not. Search bounds: `SearchBounds::default_for`.
 //!
-//! Size: `DTG_OPTIMUM_FAMILY_SPECS` specs (default [`CI_SPECS`]; the full run is 60), or
-//! only the indices `DTG_OPTIMUM_FAMILY_ONLY` lists (comma-separated: `4,55`). The specs run
-//! in parallel threads; `--nocapture` prints a row per spec and the counts.
+//! Size: `DTG_OPTIMUM_FAMILY_SPECS` specs (default [`CI_SPECS`] and [`CI_EXTRA`]; the full
+//! run is 60), or only the indices `DTG_OPTIMUM_FAMILY_ONLY` lists (comma-separated:
+//! `4,55`). The specs run in parallel threads; `--nocapture` prints a row per spec and the
+//! counts.
 
 mod common;
 
@@ -34,9 +35,13 @@ use dtg_synth::spec::{SearchBounds, Spec};
 use dtg_synth::{synthesis, verify, verify::checks};
 use std::time::Instant;
 
-/// Specs of the default (CI) run: every mix and every gyro; 130 s in release on two cores
-/// that another build shared (the full 60: 270 s).
+/// Specs of the default (CI) run: every mix and every gyro; 52 s in release on two cores
+/// that another build shared (the full 60: 107 s on the two cores alone).
 const CI_SPECS: usize = 30;
+/// Specs of the full run the CI run adds to its first [`CI_SPECS`]: 53, MG-4 at least gain,
+/// whose optimum at the user's limits lies at another T2 than the one the damping's
+/// back-off holds the search at (the polish in T2 finds it: K 0.2566 against 0.2630).
+const CI_EXTRA: [usize; 1] = [53];
 /// Seed of the generator; spec `i` draws from its own stream, so a smaller run is a prefix
 /// of a larger one. Chosen among eight for a CI prefix with about the full run's share of
 /// infeasible specs (synthesis status only: 4 of 20, 5 of 30, 13 of 60).
@@ -57,18 +62,11 @@ const REFERENCE: [Dense; 2] = [
 ];
 /// The (spec, property) failures still open, by spec index (of the full 60-spec run): the
 /// test fails on any other, and on one of these that passes (so that the list stays the
-/// true state). (d) of 04 and 53 are basins the scans miss (04's optimum at T1 0.14 s lies
-/// between two scan points that both fail its 0.1 % settling); (b) of 11 and 40 a looser
-/// limit whose search lands in another basin; (a) of 47 and 55 phase-margin objectives,
-/// which the solve in all three coordinates leaves out (`synthesis::search`).
-const KNOWN: [(usize, char); 6] = [
-    (4, 'd'),
-    (11, 'b'),
-    (40, 'b'),
-    (47, 'a'),
-    (53, 'd'),
-    (55, 'a'),
-];
+/// true state). All three are phase-margin objectives, which neither the solve in all
+/// three coordinates nor the polish in T2 takes (`synthesis::search`, `synthesis::polish`):
+/// (a) of 47 and 55 a shrunk box whose search ends higher in the same basin, (b) of 40 a
+/// looser disk margin whose search ends lower.
+const KNOWN: [(usize, char); 3] = [(40, 'b'), (47, 'a'), (55, 'a')];
 /// (a): largest relative change of the objective in the shrunk box.
 const TOL_A: f64 = 1e-3;
 /// (b): largest relative worsening of the objective when a limit is loosened.
@@ -476,7 +474,11 @@ fn optimum_is_a_property_of_the_spec() {
             .map(|i| i.trim().parse().expect("DTG_OPTIMUM_FAMILY_ONLY: indices"))
             .collect()
     });
-    let indices: Vec<usize> = only.clone().unwrap_or_else(|| (0..n).collect());
+    let ci = std::env::var("DTG_OPTIMUM_FAMILY_SPECS").is_err();
+    let indices: Vec<usize> = only.clone().unwrap_or_else(|| {
+        let extra = CI_EXTRA.iter().copied().filter(|&i| ci && i >= n);
+        (0..n).chain(extra).collect()
+    });
     let n = indices.len();
     let t0 = Instant::now();
     let cases: Vec<Case> = indices.iter().map(|&i| case(i)).collect();

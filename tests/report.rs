@@ -752,7 +752,7 @@ fn worst_case_comes_first() {
         "{line}"
     );
     assert!(
-        line.contains("`cross_error_pct` 0.3363 % against <= 0.2000 %"),
+        line.contains("`cross_error_pct` 0.3365 % against <= 0.2000 %"),
         "{line}"
     );
     // the first line is the honest verdict: not met over the box, met only nominally
@@ -761,7 +761,7 @@ fn worst_case_comes_first() {
             "# mg4_comp: NOT MET over the default manufacturing tolerances (met nominally)\n\n\
              **Verdict: NOT MET over the default manufacturing tolerances** — all 10 \
              requirements pass on the nominal plant (re-verified), but 4 fail on some unit \
-             inside the box: `bandwidth_hz`, `cross_error_pct`, `disk_margin_deg`, \
+             inside the box: `cross_error_pct`, `disk_margin_deg`, `sensitivity_peak_db`, \
              `settling_time_s`"
         ),
         "{}",

@@ -4,22 +4,22 @@ gyro: GVK-16
 controller:
   structure: pi_double_lag
   params:
-    K: 0.5117147246142456
-    T1: 0.10294556942586672
-    T2: 0.001201550272165792
+    K: 0.5116913214948222
+    T1: 0.10294572896649244
+    T2: 0.0012012112825780991
   num:
-  - 0.05267876370901409
-  - 0.5117147246142456
+  - 0.05267643609711232
+  - 0.5116913214948222
   den:
-  - 1.4862489214893693e-7
-  - 0.0002473885539238252
-  - 0.10294556942586672
+  - 1.485412720374556e-7
+  - 0.0002473191422555555
+  - 0.10294572896649244
   - 0.0
-  implied_amplifier_gain_a_per_v: 4.577054781880551
+  implied_amplifier_gain_a_per_v: 4.576845451653151
 loop:
-  K: 0.5117147246142456
-  T1: 0.10294556942586672
-  T2: 0.001201550272165792
+  K: 0.5116913214948222
+  T1: 0.10294572896649244
+  T2: 0.0012012112825780991
 requirements:
   bandwidth_hz: 93.0
   gain_margin_db: 8.0
@@ -33,70 +33,70 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 10.305639509240871
+  value: 10.304942761773402
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.577054781880551
+implied_amplifier_gain_a_per_v: 4.576845451653151
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -10.000000004930579
+  value: -10.000000000689736
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 93.0
-  value: 93.00000119774306
+  value: 93.00000011763257
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 8.0
-  value: 8.655203449732715
+  value: 8.65492871758066
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 130.9 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 40.0
-  value: 50.78594165680494
+  value: 50.79518359852602
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 48.97 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 11.0
-  value: 10.305639509240871
+  value: 10.304942761773402
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.5
-  value: 1.2455268039937502
+  value: 1.2442607427237908
   unit: dB
   met: true
-  note: max |main| (loop outputs), at 42.08 Hz
+  note: max |main| (loop outputs), at 42.07 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 25.0
-  value: 25.0986434549945
+  value: 25.081998820504925
   unit: deg
   met: true
-  note: balanced disk margin of the 2×2 loop, alpha = 0.4452, at 206.1 Hz
+  note: balanced disk margin of the 2×2 loop, alpha = 0.4449, at 206.1 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 8.0
-  value: 7.643968889342477
+  value: 7.6493554128417625
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 203.5 Hz
 - requirement: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.000000004930579
+  value: 10.000000000689736
   unit: 1/s
   met: true
   note: -max Re p over the closed-loop poles (slowest mode)
@@ -104,137 +104,137 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 93.0
-  value: 93.00000119774306
+  value: 93.00000011763257
   unit: Hz
-  sensitivity: 0.003292927806902539
+  sensitivity: 0.003282967684756195
   sensitivity_unit: '% per Hz'
   relaxed_limit: 83.7
-  objective_change: -0.030624228604193615
+  objective_change: -0.030531599468232615
 - constraint: disk_margin_deg
   kind: min
   limit: 25.0
-  value: 25.0986434549945
+  value: 25.081998820504925
   unit: deg
-  sensitivity: 0.0426152523776758
+  sensitivity: 0.042629043988272615
   sensitivity_unit: '% per deg'
   relaxed_limit: 22.5
-  objective_change: -0.1065381309441895
+  objective_change: -0.10657260997068153
 - constraint: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.000000004930579
+  value: 10.000000000689736
   unit: 1/s
-  sensitivity: 0.060061088884311026
+  sensitivity: 0.06005672088793133
   sensitivity_unit: '% per 1/s'
   relaxed_limit: 9.0
-  objective_change: -0.060061088884311026
+  objective_change: -0.06005672088793133
 metrics:
   stable: true
-  bandwidth_hz: 93.00000119774306
+  bandwidth_hz: 93.00000011763257
   bandwidth_above_range: false
-  peak_db: 1.2455268039937502
-  peak_hz: 42.07720354954668
-  gain_margin_db: 8.655203449732715
-  gain_margin_hz: 130.9028578489558
-  phase_margin_deg: 50.78594165680494
-  phase_margin_hz: 48.97222409042929
-  simultaneous_gain_margin_db: 5.944448173643425
-  simultaneous_phase_margin_deg: 25.223140367249698
-  disk_margin_db: 3.9327600026290805
-  disk_margin_deg: 25.0986434549945
-  sensitivity_peak_db: 7.643968889342477
-  complementary_peak_db: 7.276249042955688
-  min_damping: 0.043418703492089324
-  min_decay_rate_per_s: 10.000000004930579
-  simultaneous_gain_margin_hz: 130.90285784895576
-  simultaneous_phase_margin_hz: 207.10061731509225
-  disk_margin_alpha: 0.44519594028943293
-  disk_margin_hz: 206.0639758248014
-  sensitivity_peak_hz: 203.49065050875743
-  complementary_peak_hz: 208.39619510051085
+  peak_db: 1.2442607427237908
+  peak_hz: 42.06924624292873
+  gain_margin_db: 8.65492871758066
+  gain_margin_hz: 130.94024338255846
+  phase_margin_deg: 50.79518359852602
+  phase_margin_hz: 48.97313299991294
+  simultaneous_gain_margin_db: 5.943872506132636
+  simultaneous_phase_margin_deg: 25.20657874469157
+  disk_margin_db: 3.929973816473961
+  disk_margin_deg: 25.081998820504925
+  sensitivity_peak_db: 7.6493554128417625
+  complementary_peak_db: 7.281602548107702
+  min_damping: 0.043420262267035284
+  min_decay_rate_per_s: 10.000000000689736
+  simultaneous_gain_margin_hz: 130.94024338255844
+  simultaneous_phase_margin_hz: 207.09305659000046
+  disk_margin_alpha: 0.44489105205519763
+  disk_margin_hz: 206.05589813870978
+  sensitivity_peak_hz: 203.48497988301526
+  complementary_peak_hz: 208.38644886445493
   cross_error_pct:
-    '20': 10.305639509240871
-  overshoot_pct: 17.38570605284262
-  settling_time_s: 0.04404891873781799
-  settling_time_0p1_pct_s: 0.34119966503432475
-  peak_time_s: 0.008989155731087823
+    '20': 10.304942761773402
+  overshoot_pct: 17.372713480330155
+  settling_time_s: 0.04405605509511227
+  settling_time_0p1_pct_s: 0.34120526116962036
+  peak_time_s: 0.008989037387158266
   poles:
-  - re: -10.000000004930579
-    im: -0.0021532468999677493
-    freq_hz: 1.5915494685995524
-    damping: 0.9999999768176399
-  - re: -10.000000004930579
-    im: 0.0021532468999677493
-    freq_hz: 1.5915494685995524
-    damping: 0.9999999768176399
-  - re: -185.80990532222128
-    im: -315.4303742380475
-    freq_hz: 58.264979601362164
-    damping: 0.507552995123287
-  - re: -185.80990532222128
-    im: 315.4303742380475
-    freq_hz: 58.264979601362164
-    damping: 0.507552995123287
-  - re: -217.20636241455264
-    im: -514.8434227608825
-    freq_hz: 88.93363378621181
-    damping: 0.3887108260119844
-  - re: -217.20636241455264
-    im: 514.8434227608825
-    freq_hz: 88.93363378621181
-    damping: 0.3887108260119844
-  - re: -1194.2773774774805
-    im: -107.64777173799867
-    freq_hz: 190.84572423229102
-    damping: 0.9959623083670102
-  - re: -1194.2773774774805
-    im: 107.64777173799867
-    freq_hz: 190.84572423229102
-    damping: 0.9959623083670102
-  - re: -57.22264372060633
-    im: -1316.6832741936203
-    freq_hz: 209.75445769771088
-    damping: 0.043418703492089324
-  - re: -57.22264372060633
-    im: 1316.6832741936203
-    freq_hz: 209.75445769771088
-    damping: 0.043418703492089324
+  - re: -10.000000000689736
+    im: -0.0021533674006332286
+    freq_hz: 1.591549467928731
+    damping: 0.999999976815045
+  - re: -10.000000000689736
+    im: 0.0021533674006332286
+    freq_hz: 1.591549467928731
+    damping: 0.999999976815045
+  - re: -185.87988660176563
+    im: -315.43102710550477
+    freq_hz: 58.27072296894518
+    damping: 0.5076941089232464
+  - re: -185.87988660176563
+    im: 315.43102710550477
+    freq_hz: 58.27072296894518
+    damping: 0.5076941089232464
+  - re: -217.34068650996238
+    im: -514.9334767272389
+    freq_hz: 88.95515032211951
+    damping: 0.38885713157459756
+  - re: -217.34068650996238
+    im: 514.9334767272389
+    freq_hz: 88.95515032211951
+    damping: 0.38885713157459756
+  - re: -1194.5434144716974
+    im: -107.67589214954596
+    freq_hz: 190.88829615229204
+    damping: 0.9959619996784101
+  - re: -1194.5434144716974
+    im: 107.67589214954596
+    freq_hz: 190.88829615229204
+    damping: 0.9959619996784101
+  - re: -57.22203861062838
+    im: -1316.6219933857683
+    freq_hz: 209.74470957055857
+    damping: 0.043420262267035284
+  - re: -57.22203861062838
+    im: 1316.6219933857683
+    freq_hz: 209.74470957055857
+    damping: 0.043420262267035284
   loop_at_a_time:
-    gain_margin_db: 8.655203449732715
-    gain_margin_hz: 130.9028578489558
-    phase_margin_deg: 50.78594165680494
-    phase_margin_hz: 48.97222409042929
+    gain_margin_db: 8.65492871758066
+    gain_margin_hz: 130.94024338255846
+    phase_margin_deg: 50.79518359852602
+    phase_margin_hz: 48.97313299991294
     gain_crossings:
-    - freq_hz: 48.97222409042929
-      phase_margin_deg: 50.78594165680494
-    - freq_hz: 209.31295417850407
-      phase_margin_deg: -51.54013554067802
-    - freq_hz: 223.71665176715368
-      phase_margin_deg: -176.28165439511207
+    - freq_hz: 48.97313299991294
+      phase_margin_deg: 50.79518359852602
+    - freq_hz: 209.30386977451337
+      phase_margin_deg: -51.50645268370215
+    - freq_hz: 223.71631666443898
+      phase_margin_deg: -176.28180507074623
     phase_crossings:
-    - freq_hz: 130.9028578489558
-      gain_margin_db: 8.655203449732715
+    - freq_hz: 130.94024338255846
+      gain_margin_db: 8.65492871758066
   simultaneous:
-    gain_margin_db: 5.944448173643425
-    gain_margin_hz: 130.90285784895576
-    phase_margin_deg: 25.223140367249698
-    phase_margin_hz: 207.10061731509225
+    gain_margin_db: 5.943872506132636
+    gain_margin_hz: 130.94024338255844
+    phase_margin_deg: 25.20657874469157
+    phase_margin_hz: 207.09305659000046
     gain_crossings:
-    - freq_hz: -41.68448565455815
-      phase_margin_deg: -52.93842380337776
-    - freq_hz: 61.57450483369161
-      phase_margin_deg: 38.698000770028216
-    - freq_hz: 207.10061731509225
-      phase_margin_deg: -25.223140367249698
-    - freq_hz: 236.4561565791192
-      phase_margin_deg: 148.13874016136478
+    - freq_hz: -41.68464456940745
+      phase_margin_deg: -52.94756759329192
+    - freq_hz: 61.57794048888308
+      phase_margin_deg: 38.70799832638889
+    - freq_hz: 207.09305659000046
+      phase_margin_deg: -25.20657874469157
+    - freq_hz: 236.4603284690684
+      phase_margin_deg: 148.151672766606
     phase_crossings:
-    - freq_hz: -130.9028578489558
-      gain_margin_db: 17.55678109966365
-    - freq_hz: 130.90285784895576
-      gain_margin_db: 5.944448173643425
+    - freq_hz: -130.94024338255846
+      gain_margin_db: 17.560602623848112
+    - freq_hz: 130.94024338255844
+      gain_margin_db: 5.943872506132636
   freq_range_hz:
-  - 0.0015460106149250666
+  - 0.0015460082189878736
   - 224161.89167872586
 catalog_metrics:
   loop:
@@ -351,9 +351,9 @@ catalog_metrics:
     - 0.005305164769729846
     - 224161.89167872586
 search_record:
-  convex_solves: 252
+  convex_solves: 303
   clarabel_iterations: 408
-  outer_iterations: 28
-  evaluations: 1833
+  outer_iterations: 38
+  evaluations: 2435
   grid_refinements: 0
   grid_points: 385

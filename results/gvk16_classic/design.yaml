@@ -327,9 +327,9 @@ catalog_metrics:
     - 0.005305164769729846
     - 224161.89167872586
 search_record:
-  convex_solves: 230
+  convex_solves: 229
   clarabel_iterations: 156
   outer_iterations: 36
-  evaluations: 1746
+  evaluations: 2179
   grid_refinements: 0
   grid_points: 385

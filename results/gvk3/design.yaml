@@ -351,9 +351,9 @@ catalog_metrics:
     - 0.007957747154594767
     - 263688.6631108325
 search_record:
-  convex_solves: 172
+  convex_solves: 171
   clarabel_iterations: 127
   outer_iterations: 29
-  evaluations: 1682
+  evaluations: 2117
   grid_refinements: 0
   grid_points: 385

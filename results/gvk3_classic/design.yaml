@@ -327,9 +327,9 @@ catalog_metrics:
     - 0.007957747154594767
     - 263688.6631108325
 search_record:
-  convex_solves: 143
+  convex_solves: 164
   clarabel_iterations: 102
-  outer_iterations: 29
-  evaluations: 1608
+  outer_iterations: 35
+  evaluations: 2145
   grid_refinements: 0
   grid_points: 385

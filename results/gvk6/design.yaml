@@ -5,20 +5,20 @@ controller:
   structure: pi_double_lag
   params:
     K: 4.263566042631452
-    T1: 0.10483486114340199
+    T1: 0.10483486114340194
     T2: 0.0008457362256460643
   num:
-  - 0.4469703540549922
+  - 0.446970354054992
   - 4.263566042631452
   den:
-  - 7.498520632297325e-8
-  - 0.00017732527955910009
-  - 0.10483486114340199
+  - 7.498520632297321e-8
+  - 0.0001773252795591
+  - 0.10483486114340194
   - 0.0
   implied_amplifier_gain_a_per_v: 29.898780102604853
 loop:
   K: 4.263566042631452
-  T1: 0.10483486114340199
+  T1: 0.10483486114340194
   T2: 0.0008457362256460643
 requirements:
   bandwidth_hz: 52.0
@@ -40,14 +40,14 @@ checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -10.000000000000835
+  value: -10.000000000000837
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 52.0
-  value: 52.00000000001565
+  value: 52.000000000015646
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
@@ -61,7 +61,7 @@ checks:
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 61.056866562699554
+  value: 61.05686656269961
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 327.7 Hz
@@ -75,28 +75,28 @@ checks:
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.34486083735806394
+  value: 0.3448608373580676
   unit: dB
   met: true
   note: max |main| (loop outputs), at 5.161 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 30.0
-  value: 30.32100606805229
+  value: 30.321006068052284
   unit: deg
   met: true
   note: balanced disk margin of the 2×2 loop, alpha = 0.5419, at 326.2 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 6.0
-  value: 5.995912291593751
+  value: 5.995912291593748
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 324.7 Hz
 - requirement: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.000000000000835
+  value: 10.000000000000837
   unit: 1/s
   met: true
   note: -max Re p over the closed-loop poles (slowest mode)
@@ -104,93 +104,93 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 52.0
-  value: 52.00000000001565
+  value: 52.000000000015646
   unit: Hz
-  sensitivity: 0.03393921051764241
+  sensitivity: 0.03393921051765122
   sensitivity_unit: '% per Hz'
   relaxed_limit: 46.8
-  objective_change: -0.17648389469174056
+  objective_change: -0.17648389469178635
 - constraint: sensitivity_peak_db
   kind: max
   limit: 6.0
-  value: 5.995912291593751
+  value: 5.995912291593748
   unit: dB
-  sensitivity: -0.05468096560278757
+  sensitivity: -0.054680965602765585
   sensitivity_unit: '% per dB'
   relaxed_limit: 6.6
-  objective_change: -0.032808579361672544
+  objective_change: -0.03280857936165935
 - constraint: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.000000000000835
+  value: 10.000000000000837
   unit: 1/s
-  sensitivity: 0.043070580720754696
+  sensitivity: 0.043070580720789974
   sensitivity_unit: '% per 1/s'
   relaxed_limit: 9.0
-  objective_change: -0.043070580720754696
+  objective_change: -0.043070580720789974
 metrics:
   stable: true
-  bandwidth_hz: 52.00000000001565
+  bandwidth_hz: 52.000000000015646
   bandwidth_above_range: false
-  peak_db: 0.34486083735806394
-  peak_hz: 5.1613306071276845
+  peak_db: 0.3448608373580676
+  peak_hz: 5.161330622618887
   gain_margin_db: 17.12882660418263
   gain_margin_hz: 186.66076186984571
-  phase_margin_deg: 61.056866562699554
-  phase_margin_hz: 327.68053314110756
-  simultaneous_gain_margin_db: 13.686035503056155
+  phase_margin_deg: 61.05686656269961
+  phase_margin_hz: 327.6805331411076
+  simultaneous_gain_margin_db: 13.68603550305616
   simultaneous_phase_margin_deg: 30.33128621014737
-  disk_margin_db: 4.827495893544214
-  disk_margin_deg: 30.32100606805229
-  sensitivity_peak_db: 5.995912291593751
-  complementary_peak_db: 5.886410792755418
+  disk_margin_db: 4.827495893544213
+  disk_margin_deg: 30.321006068052284
+  sensitivity_peak_db: 5.995912291593748
+  complementary_peak_db: 5.88641079275542
   min_damping: 0.014309567448451025
-  min_decay_rate_per_s: 10.000000000000835
-  simultaneous_gain_margin_hz: 186.6607618698457
-  simultaneous_phase_margin_hz: 326.3720228224796
-  disk_margin_alpha: 0.5419077735833352
-  disk_margin_hz: 326.23483473419236
-  sensitivity_peak_hz: 324.7114008106289
-  complementary_peak_hz: 327.5511523095149
+  min_decay_rate_per_s: 10.000000000000837
+  simultaneous_gain_margin_hz: 186.66076186984571
+  simultaneous_phase_margin_hz: 326.37202282247966
+  disk_margin_alpha: 0.5419077735833351
+  disk_margin_hz: 326.2348348508375
+  sensitivity_peak_hz: 324.711400782127
+  complementary_peak_hz: 327.55115234153664
   cross_error_pct:
     '20': 5.867930884368732
-  overshoot_pct: 4.61276556977126
-  settling_time_s: 0.09305037262887143
-  settling_time_0p1_pct_s: 0.3927098818133625
-  peak_time_s: 0.016218223090336263
+  overshoot_pct: 4.612765569771238
+  settling_time_s: 0.09305037262887086
+  settling_time_0p1_pct_s: 0.3927098818133635
+  peak_time_s: 0.01621822306397466
   poles:
-  - re: -10.000000000000835
-    im: -0.002411154736213862
-    freq_hz: 1.5915494771827792
+  - re: -10.000000000000837
+    im: -0.0024111547408704995
+    freq_hz: 1.5915494771827794
     damping: 0.9999999709316654
-  - re: -10.000000000000835
-    im: 0.002411154736213862
-    freq_hz: 1.5915494771827792
+  - re: -10.000000000000837
+    im: 0.0024111547408704995
+    freq_hz: 1.5915494771827794
     damping: 0.9999999709316654
-  - re: -291.74807186532325
-    im: -152.09170041629937
-    freq_hz: 52.36386839036788
-    damping: 0.886740212330014
-  - re: -291.74807186532325
-    im: 152.09170041629937
-    freq_hz: 52.36386839036788
-    damping: 0.886740212330014
-  - re: -480.32535860975327
-    im: -302.0935150398096
-    freq_hz: 90.30874760987005
-    damping: 0.8464977882914912
-  - re: -480.32535860975327
-    im: 302.0935150398096
-    freq_hz: 90.30874760987005
-    damping: 0.8464977882914912
-  - re: -1553.2611300907342
-    im: -103.91848746841026
-    freq_hz: 247.76183161535562
-    damping: 0.9977694512293979
-  - re: -1553.2611300907342
-    im: 103.91848746841026
-    freq_hz: 247.76183161535562
-    damping: 0.9977694512293979
+  - re: -291.7480718653219
+    im: -152.0917004163001
+    freq_hz: 52.36386839036774
+    damping: 0.8867402123300121
+  - re: -291.7480718653219
+    im: 152.0917004163001
+    freq_hz: 52.36386839036774
+    damping: 0.8867402123300121
+  - re: -480.3253586097569
+    im: -302.0935150398097
+    freq_hz: 90.30874760987057
+    damping: 0.8464977882914929
+  - re: -480.3253586097569
+    im: 302.0935150398097
+    freq_hz: 90.30874760987057
+    damping: 0.8464977882914929
+  - re: -1553.2611300907324
+    im: -103.91848746839541
+    freq_hz: 247.76183161535513
+    damping: 0.9977694512293986
+  - re: -1553.2611300907324
+    im: 103.91848746839541
+    freq_hz: 247.76183161535513
+    damping: 0.9977694512293986
   - re: -29.468955414816513
     im: -2059.1774195848907
     freq_hz: 327.7618236133628
@@ -202,39 +202,39 @@ metrics:
   loop_at_a_time:
     gain_margin_db: 17.12882660418263
     gain_margin_hz: 186.66076186984571
-    phase_margin_deg: 61.056866562699554
-    phase_margin_hz: 327.68053314110756
+    phase_margin_deg: 61.05686656269961
+    phase_margin_hz: 327.6805331411076
     gain_crossings:
-    - freq_hz: 33.106421212951815
+    - freq_hz: 33.10642121295181
       phase_margin_deg: 67.8404191912232
-    - freq_hz: 327.68053314110756
-      phase_margin_deg: -61.056866562699554
+    - freq_hz: 327.6805331411076
+      phase_margin_deg: -61.05686656269961
     - freq_hz: 334.96409586792845
       phase_margin_deg: -178.50996423076802
     phase_crossings:
     - freq_hz: 186.66076186984571
       gain_margin_db: 17.12882660418263
   simultaneous:
-    gain_margin_db: 13.686035503056155
-    gain_margin_hz: 186.6607618698457
+    gain_margin_db: 13.68603550305616
+    gain_margin_hz: 186.66076186984571
     phase_margin_deg: 30.33128621014737
-    phase_margin_hz: 326.3720228224796
+    phase_margin_hz: 326.37202282247966
     gain_crossings:
-    - freq_hz: -30.358476782914817
-      phase_margin_deg: -68.80888981220022
+    - freq_hz: -30.358476782914824
+      phase_margin_deg: -68.80888981220016
     - freq_hz: 36.73895632210525
       phase_margin_deg: 65.54017344292296
-    - freq_hz: 326.3720228224796
+    - freq_hz: 326.37202282247966
       phase_margin_deg: -30.33128621014737
     - freq_hz: 342.7458086174143
       phase_margin_deg: 147.28431998875985
     phase_crossings:
     - freq_hz: -186.66076186984571
-      gain_margin_db: 24.606037233342064
-    - freq_hz: 186.6607618698457
-      gain_margin_db: 13.686035503056155
+      gain_margin_db: 24.60603723334207
+    - freq_hz: 186.66076186984571
+      gain_margin_db: 13.68603550305616
   freq_range_hz:
-  - 0.0015181490332131958
+  - 0.0015181490332131964
   - 335063.0380882007
 catalog_metrics:
   loop:
@@ -354,6 +354,6 @@ search_record:
   convex_solves: 155
   clarabel_iterations: 342
   outer_iterations: 30
-  evaluations: 1663
+  evaluations: 2137
   grid_refinements: 0
   grid_points: 385

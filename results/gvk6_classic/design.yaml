@@ -327,9 +327,9 @@ catalog_metrics:
     - 0.003183098861837907
     - 335063.0380882007
 search_record:
-  convex_solves: 343
+  convex_solves: 578
   clarabel_iterations: 89
-  outer_iterations: 60
-  evaluations: 2119
+  outer_iterations: 103
+  evaluations: 3226
   grid_refinements: 0
   grid_points: 385

@@ -4,22 +4,22 @@ gyro: KIND 05-91
 controller:
   structure: pi_double_lag
   params:
-    K: 2.909367929336713
-    T1: 0.004156884980713562
-    T2: 0.00034608082975208894
+    K: 2.9090572790205953
+    T1: 0.004146909958417293
+    T2: 0.0003448403488419463
   num:
-  - 0.012093907848829497
-  - 2.909367929336713
+  - 0.012063598599976822
+  - 2.9090572790205953
   den:
-  - 4.978781814977577e-10
-  - 2.8772364066186914e-6
-  - 0.004156884980713562
+  - 4.931292428048287e-10
+  - 2.8600437533535206e-6
+  - 0.004146909958417293
   - 0.0
-  implied_amplifier_gain_a_per_v: 29.210521378882657
+  implied_amplifier_gain_a_per_v: 29.207402399805172
 loop:
-  K: 2.909367929336713
-  T1: 0.004156884980713562
-  T2: 0.00034608082975208894
+  K: 2.9090572790205953
+  T1: 0.004146909958417293
+  T2: 0.0003448403488419463
 requirements:
   bandwidth_hz: 198.0
   gain_margin_db: 10.0
@@ -33,70 +33,70 @@ requirements:
 status: met
 objective:
   name: min_gain
-  value: 2.909367929336713
+  value: 2.9090572790205953
   unit: N·m/rad
-implied_amplifier_gain_a_per_v: 29.210521378882657
+implied_amplifier_gain_a_per_v: 29.207402399805172
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -103.73743213704998
+  value: -103.8469134907288
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 198.0
-  value: 198.01020849182422
+  value: 198.00000000002007
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 13.750386574083482
+  value: 13.755988900973888
   unit: dB
   met: true
-  note: loop-at-a-time, minimum over phase crossovers, at 419.8 Hz
+  note: loop-at-a-time, minimum over phase crossovers, at 421.4 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 45.38076988883279
+  value: 45.425078746132954
   unit: deg
   met: true
-  note: loop-at-a-time, minimum over gain crossovers, at 107.8 Hz
+  note: loop-at-a-time, minimum over gain crossovers, at 107.9 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 3.0
-  value: 2.9798347042908766
+  value: 2.979071529171831
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 2.999996669490954
+  value: 2.998463287819057
   unit: dB
   met: true
-  note: max |main| (loop outputs), at 74.19 Hz
+  note: max |main| (loop outputs), at 74.13 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 30.0
-  value: 30.735118192142135
+  value: 30.549269651638053
   unit: deg
   met: true
-  note: balanced disk margin of the 2×2 loop, alpha = 0.5497, at 762.9 Hz
+  note: balanced disk margin of the 2×2 loop, alpha = 0.5462, at 762.8 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 6.0
-  value: 5.918078718811928
+  value: 5.965780252968639
   unit: dB
   met: true
-  note: max sigma_max of (I + L)^-1, 2×2 loop, at 757.3 Hz
+  note: max sigma_max of (I + L)^-1, 2×2 loop, at 757.2 Hz
 - requirement: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 103.73743213704998
+  value: 103.8469134907288
   unit: 1/s
   met: true
   note: -max Re p over the closed-loop poles (slowest mode)
@@ -104,128 +104,128 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 198.0
-  value: 198.01020849182422
+  value: 198.00000000002007
   unit: Hz
-  sensitivity: 0.015090714653643467
+  sensitivity: 0.015115790787393989
   sensitivity_unit: N·m/rad per Hz
   relaxed_limit: 178.2
-  objective_change: -0.29879615014214067
+  objective_change: -0.29929265759040097
 - constraint: peak_db
   kind: max
   limit: 3.0
-  value: 2.999996669490954
+  value: 2.998463287819057
   unit: dB
-  sensitivity: -0.12415071317887051
+  sensitivity: -0.1244667334314723
   sensitivity_unit: N·m/rad per dB
   relaxed_limit: 3.3
-  objective_change: -0.037245213953661156
+  objective_change: -0.037340020029441694
 metrics:
   stable: true
-  bandwidth_hz: 198.01020849182422
+  bandwidth_hz: 198.00000000002007
   bandwidth_above_range: false
-  peak_db: 2.999996669490954
-  peak_hz: 74.19450409419206
-  gain_margin_db: 13.750386574083482
-  gain_margin_hz: 419.84874950139596
-  phase_margin_deg: 45.38076988883279
-  phase_margin_hz: 107.82680095417923
-  simultaneous_gain_margin_db: 10.621622297138696
-  simultaneous_phase_margin_deg: 30.757133757877114
-  disk_margin_db: 4.9003772083321
-  disk_margin_deg: 30.735118192142135
-  sensitivity_peak_db: 5.918078718811928
-  complementary_peak_db: 5.756391869273393
-  min_damping: 0.021473559770657978
-  min_decay_rate_per_s: 103.73743213704998
-  simultaneous_gain_margin_hz: 419.84874950139607
-  simultaneous_phase_margin_hz: 763.6576186109883
-  disk_margin_alpha: 0.5496736546070287
-  disk_margin_hz: 762.9445535217335
-  sensitivity_peak_hz: 757.3496360344461
-  complementary_peak_hz: 767.7422907361059
+  peak_db: 2.998463287819057
+  peak_hz: 74.12709802213475
+  gain_margin_db: 13.755988900973888
+  gain_margin_hz: 421.4090354354196
+  phase_margin_deg: 45.425078746132954
+  phase_margin_hz: 107.87506871126546
+  simultaneous_gain_margin_db: 10.619409010584837
+  simultaneous_phase_margin_deg: 30.571483333971003
+  disk_margin_db: 4.867630515393878
+  disk_margin_deg: 30.549269651638053
+  sensitivity_peak_db: 5.965780252968639
+  complementary_peak_db: 5.803658326729582
+  min_damping: 0.021501730723306193
+  min_decay_rate_per_s: 103.8469134907288
+  simultaneous_gain_margin_hz: 421.4090354354196
+  simultaneous_phase_margin_hz: 763.4893831797925
+  disk_margin_alpha: 0.5461865255130436
+  disk_margin_hz: 762.7712869117859
+  sensitivity_peak_hz: 757.2191089125562
+  complementary_peak_hz: 767.5434064953319
   cross_error_pct:
-    '20': 2.9798347042908766
-  overshoot_pct: 32.21564143056702
-  settling_time_s: 0.010080950672232162
-  settling_time_0p1_pct_s: 0.01743590239649656
-  peak_time_s: 0.004199779153502363
+    '20': 2.979071529171831
+  overshoot_pct: 32.168582569103684
+  settling_time_s: 0.010074931808829162
+  settling_time_0p1_pct_s: 0.01740992925019838
+  peak_time_s: 0.004199626471925954
   poles:
-  - re: -434.9074638086985
-    im: -75.65584203505112
-    freq_hz: 70.25718410360051
-    damping: 0.9852041970632681
-  - re: -434.9074638086985
-    im: 75.65584203505112
-    freq_hz: 70.25718410360051
-    damping: 0.9852041970632681
-  - re: -449.13765382205276
-    im: -469.39687260689624
-    freq_hz: 103.39659304012324
-    damping: 0.6913426799927276
-  - re: -449.13765382205276
-    im: 469.39687260689624
-    freq_hz: 103.39659304012324
-    damping: 0.6913426799927276
-  - re: -927.3957345671762
-    im: -829.4955439013036
-    freq_hz: 198.02646852340024
-    damping: 0.7453529644763824
-  - re: -927.3957345671762
-    im: 829.4955439013036
-    freq_hz: 198.02646852340024
-    damping: 0.7453529644763824
-  - re: -3863.818493477528
-    im: -282.72126123690674
-    freq_hz: 616.5898442401638
-    damping: 0.9973336703341896
-  - re: -3863.818493477528
-    im: 282.72126123690674
-    freq_hz: 616.5898442401638
-    damping: 0.9973336703341896
-  - re: -103.73743213704998
-    im: -4829.823890764564
-    freq_hz: 768.8676346448935
-    damping: 0.021473559770657978
-  - re: -103.73743213704998
-    im: 4829.823890764564
-    freq_hz: 768.8676346448935
-    damping: 0.021473559770657978
+  - re: -436.9678470627723
+    im: -77.69617385791179
+    freq_hz: 70.63639829443207
+    damping: 0.9845574592064883
+  - re: -436.9678470627723
+    im: 77.69617385791179
+    freq_hz: 70.63639829443207
+    damping: 0.9845574592064883
+  - re: -448.6199240410059
+    im: -467.73714330791876
+    freq_hz: 103.14884186528471
+    damping: 0.6922043639994253
+  - re: -448.6199240410059
+    im: 467.73714330791876
+    freq_hz: 103.14884186528471
+    damping: 0.6922043639994253
+  - re: -934.8964891773873
+    im: -828.0789180030571
+    freq_hz: 198.7682853714282
+    damping: 0.7485771548202328
+  - re: -934.8964891773873
+    im: 828.0789180030571
+    freq_hz: 198.7682853714282
+    damping: 0.7485771548202328
+  - re: -3875.454166651472
+    im: -283.7644471389821
+    freq_hz: 618.4488983164523
+    damping: 0.997330076951736
+  - re: -3875.454166651472
+    im: 283.7644471389821
+    freq_hz: 618.4488983164523
+    damping: 0.997330076951736
+  - re: -103.8469134907288
+    im: -4828.583641443067
+    freq_hz: 768.6706628211622
+    damping: 0.021501730723306193
+  - re: -103.8469134907288
+    im: 4828.583641443067
+    freq_hz: 768.6706628211622
+    damping: 0.021501730723306193
   loop_at_a_time:
-    gain_margin_db: 13.750386574083482
-    gain_margin_hz: 419.84874950139596
-    phase_margin_deg: 45.38076988883279
-    phase_margin_hz: 107.82680095417923
+    gain_margin_db: 13.755988900973888
+    gain_margin_hz: 421.4090354354196
+    phase_margin_deg: 45.425078746132954
+    phase_margin_hz: 107.87506871126546
     gain_crossings:
-    - freq_hz: 107.82680095417923
-      phase_margin_deg: 45.38076988883279
-    - freq_hz: 768.396336930735
-      phase_margin_deg: -62.10457297703272
-    - freq_hz: 792.5935534134967
-      phase_margin_deg: -177.85782993243967
+    - freq_hz: 107.87506871126546
+      phase_margin_deg: 45.425078746132954
+    - freq_hz: 768.203415319612
+      phase_margin_deg: -61.731360354740275
+    - freq_hz: 792.5887434398581
+      phase_margin_deg: -177.85620613415725
     phase_crossings:
-    - freq_hz: 419.84874950139596
-      gain_margin_db: 13.750386574083482
+    - freq_hz: 421.4090354354196
+      gain_margin_db: 13.755988900973888
   simultaneous:
-    gain_margin_db: 10.621622297138696
-    gain_margin_hz: 419.84874950139607
-    phase_margin_deg: 30.757133757877114
-    phase_margin_hz: 763.6576186109883
+    gain_margin_db: 10.619409010584837
+    gain_margin_hz: 421.4090354354196
+    phase_margin_deg: 30.571483333971003
+    phase_margin_hz: 763.4893831797925
     gain_crossings:
-    - freq_hz: -97.30015857650274
-      phase_margin_deg: -44.62792402483399
-    - freq_hz: 122.86269371525461
-      phase_margin_deg: 42.77566578262184
-    - freq_hz: 763.6576186109883
-      phase_margin_deg: -30.757133757877114
-    - freq_hz: 817.814934284138
-      phase_margin_deg: 146.01987111492105
+    - freq_hz: -97.3384315044535
+      phase_margin_deg: -44.662763547979466
+    - freq_hz: 122.93174959801351
+      phase_margin_deg: 42.83212591342058
+    - freq_hz: 763.4893831797925
+      phase_margin_deg: -30.571483333971003
+    - freq_hz: 817.938339496344
+      phase_margin_deg: 146.18239653266158
     phase_crossings:
-    - freq_hz: -419.84874950139607
-      gain_margin_db: 20.85931034975784
-    - freq_hz: 419.84874950139607
-      gain_margin_db: 10.621622297138696
+    - freq_hz: -421.4090354354195
+      gain_margin_db: 20.904654128603998
+    - freq_hz: 421.4090354354196
+      gain_margin_db: 10.619409010584837
   freq_range_hz:
-  - 0.03828706924303091
+  - 0.03837916537561821
   - 793046.3450064728
 catalog_metrics:
   loop:
@@ -342,9 +342,9 @@ catalog_metrics:
     - 0.0015915494309189536
     - 793046.3450064728
 search_record:
-  convex_solves: 407
+  convex_solves: 513
   clarabel_iterations: 164
-  outer_iterations: 53
-  evaluations: 2474
-  grid_refinements: 0
+  outer_iterations: 80
+  evaluations: 3099
+  grid_refinements: 1
   grid_points: 385

@@ -4,22 +4,22 @@ gyro: KIND 05-91
 controller:
   structure: pi_double_lag
   params:
-    K: 2.90644024310202
-    T1: 0.003940328645932572
-    T2: 0.0003230954808342688
+    K: 2.906092069969085
+    T1: 0.003944557170818152
+    T2: 0.0003235435503701267
   num:
-  - 0.011452329747586119
-  - 2.90644024310202
+  - 0.01146324631365432
+  - 2.906092069969085
   den:
-  - 4.113336251335578e-10
-  - 2.5462047570052555e-6
-  - 0.003940328645932572
+  - 4.129179368014676e-10
+  - 2.5524720633688944e-6
+  - 0.003944557170818152
   - 0.0
-  implied_amplifier_gain_a_per_v: 29.1811269387753
+  implied_amplifier_gain_a_per_v: 29.177631224589202
 loop:
-  K: 2.90644024310202
-  T1: 0.003940328645932572
-  T2: 0.0003230954808342688
+  K: 2.906092069969085
+  T1: 0.003944557170818152
+  T2: 0.0003235435503701267
 requirements:
   bandwidth_hz: 198.0
   gain_margin_db: 10.0
@@ -30,178 +30,178 @@ requirements:
 status: met
 objective:
   name: min_gain
-  value: 2.90644024310202
+  value: 2.906092069969085
   unit: N·m/rad
-implied_amplifier_gain_a_per_v: 29.1811269387753
+implied_amplifier_gain_a_per_v: 29.177631224589202
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -104.90701147700528
+  value: -104.89178759242846
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 198.0
-  value: 198.0301467923296
+  value: 198.00653114872992
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 13.784207472904953
+  value: 13.78611296263066
   unit: dB
   met: true
-  note: loop-at-a-time, minimum over phase crossovers, at 450.4 Hz
+  note: loop-at-a-time, minimum over phase crossovers, at 449.8 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 46.04322342266573
+  value: 46.03103857624561
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 108.9 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 3.0
-  value: 2.9623972792415603
+  value: 2.9628155965043153
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 2.9999978202404627
+  value: 2.9999959883275293
   unit: dB
   met: true
-  note: max |main| (loop outputs), at 73.46 Hz
+  note: max |main| (loop outputs), at 73.47 Hz
 active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 198.0
-  value: 198.0301467923296
+  value: 198.00653114872992
   unit: Hz
-  sensitivity: 0.01476207864760137
+  sensitivity: 0.01482093431175819
   sensitivity_unit: N·m/rad per Hz
   relaxed_limit: 178.2
-  objective_change: -0.29228915722250715
+  objective_change: -0.29345449937281215
 - constraint: peak_db
   kind: max
   limit: 3.0
-  value: 2.9999978202404627
+  value: 2.9999959883275293
   unit: dB
-  sensitivity: -0.13593743914442682
+  sensitivity: -0.13616528771892106
   sensitivity_unit: N·m/rad per dB
   relaxed_limit: 3.3
-  objective_change: -0.04078123174332805
+  objective_change: -0.040849586315676326
 metrics:
   stable: true
-  bandwidth_hz: 198.0301467923296
+  bandwidth_hz: 198.00653114872992
   bandwidth_above_range: false
-  peak_db: 2.9999978202404627
-  peak_hz: 73.46379915013071
-  gain_margin_db: 13.784207472904953
-  gain_margin_hz: 450.39535069396044
-  phase_margin_deg: 46.04322342266573
-  phase_margin_hz: 108.91393422595175
-  simultaneous_gain_margin_db: 10.51173866037788
-  simultaneous_phase_margin_deg: 27.16169117234091
-  disk_margin_db: 4.276744969360277
-  disk_margin_deg: 27.135870705039704
-  sensitivity_peak_db: 6.9082204953021495
-  complementary_peak_db: 6.739946603531823
-  min_damping: 0.02182926506770846
-  min_decay_rate_per_s: 104.90701147700528
-  simultaneous_gain_margin_hz: 450.39535069396055
-  simultaneous_phase_margin_hz: 760.279028777221
-  disk_margin_alpha: 0.48266630644278946
-  disk_margin_hz: 759.4712654827779
-  sensitivity_peak_hz: 754.7151053913677
-  complementary_peak_hz: 763.7253004544707
+  peak_db: 2.9999959883275293
+  peak_hz: 73.46524577159596
+  gain_margin_db: 13.78611296263066
+  gain_margin_hz: 449.75778400441664
+  phase_margin_deg: 46.03103857624561
+  phase_margin_hz: 108.87942142231184
+  simultaneous_gain_margin_db: 10.516354807320049
+  simultaneous_phase_margin_deg: 27.235795618723103
+  disk_margin_db: 4.289386971954511
+  disk_margin_deg: 27.210058853022776
+  sensitivity_peak_db: 6.886284009207774
+  complementary_peak_db: 6.718126495736408
+  min_damping: 0.02182354718676462
+  min_decay_rate_per_s: 104.89178759242846
+  simultaneous_gain_margin_hz: 449.75778400441664
+  simultaneous_phase_margin_hz: 760.3548420604466
+  disk_margin_alpha: 0.484036761145587
+  disk_margin_hz: 759.5491585407262
+  sensitivity_peak_hz: 754.7761455441757
+  complementary_peak_hz: 763.8148056057224
   cross_error_pct:
-    '20': 2.9623972792415603
-  overshoot_pct: 31.600426814434755
-  settling_time_s: 0.009904254393141302
-  settling_time_0p1_pct_s: 0.015459986782262635
-  peak_time_s: 0.004192993564364869
+    '20': 2.9628155965043153
+  overshoot_pct: 31.610999446414034
+  settling_time_s: 0.009908227815986744
+  settling_time_0p1_pct_s: 0.015448474765846668
+  peak_time_s: 0.004193505188543301
   poles:
-  - re: -473.2092885544298
-    im: -127.31864841726942
-    freq_hz: 77.99194200106926
-    damping: 0.965658700861738
-  - re: -473.2092885544298
-    im: 127.31864841726942
-    freq_hz: 77.99194200106926
-    damping: 0.965658700861738
-  - re: -431.2719068914747
-    im: -444.34232373040425
-    freq_hz: 98.55220015397074
-    damping: 0.6964741090631077
-  - re: -431.2719068914747
-    im: 444.34232373040425
-    freq_hz: 98.55220015397074
-    damping: 0.6964741090631077
-  - re: -1087.5798960540847
-    im: -798.4190149135093
-    freq_hz: 214.7296264224756
-    damping: 0.806100766569674
-  - re: -1087.5798960540847
-    im: 798.4190149135093
-    freq_hz: 214.7296264224756
-    damping: 0.806100766569674
-  - re: -4093.1525227766556
-    im: -303.18980530370857
-    freq_hz: 653.2301637359976
-    damping: 0.9972678743173402
-  - re: -4093.1525227766556
-    im: 303.18980530370857
-    freq_hz: 653.2301637359976
-    damping: 0.9972678743173402
-  - re: -104.90701147700528
-    im: -4804.651608560451
-    freq_hz: 764.8663108801724
-    damping: 0.02182926506770846
-  - re: -104.90701147700528
-    im: 4804.651608560451
-    freq_hz: 764.8663108801724
-    damping: 0.02182926506770846
+  - re: -472.6447525664197
+    im: -126.23001416336409
+    freq_hz: 77.86029617501778
+    damping: 0.9661374589212999
+  - re: -472.6447525664197
+    im: 126.23001416336409
+    freq_hz: 77.86029617501778
+    damping: 0.9661374589212999
+  - re: -431.60496485175565
+    im: -444.63710897673576
+    freq_hz: 98.62278532754998
+    damping: 0.6965131170349509
+  - re: -431.60496485175565
+    im: 444.63710897673576
+    freq_hz: 98.62278532754998
+    damping: 0.6965131170349509
+  - re: -1084.0742920851142
+    im: -798.8000887118471
+    freq_hz: 214.31610168564512
+    damping: 0.8050528210767167
+  - re: -1084.0742920851142
+    im: 798.8000887118471
+    freq_hz: 214.31610168564512
+    damping: 0.8050528210767167
+  - re: -4088.3322440012053
+    im: -302.7494792652864
+    freq_hz: 652.4599118646416
+    damping: 0.9972693705812862
+  - re: -4088.3322440012053
+    im: 302.7494792652864
+    freq_hz: 652.4599118646416
+    damping: 0.9972693705812862
+  - re: -104.89178759242846
+    im: -4805.21362822392
+    freq_hz: 764.955684894553
+    damping: 0.02182354718676462
+  - re: -104.89178759242846
+    im: 4805.21362822392
+    freq_hz: 764.955684894553
+    damping: 0.02182354718676462
   loop_at_a_time:
-    gain_margin_db: 13.784207472904953
-    gain_margin_hz: 450.39535069396044
-    phase_margin_deg: 46.04322342266573
-    phase_margin_hz: 108.91393422595175
+    gain_margin_db: 13.78611296263066
+    gain_margin_hz: 449.75778400441664
+    phase_margin_deg: 46.03103857624561
+    phase_margin_hz: 108.87942142231184
     gain_crossings:
-    - freq_hz: 108.91393422595175
-      phase_margin_deg: 46.04322342266573
-    - freq_hz: 764.4946403650262
-      phase_margin_deg: -54.86756111260593
-    - freq_hz: 792.4927751672161
-      phase_margin_deg: -177.8421046159885
+    - freq_hz: 108.87942142231184
+      phase_margin_deg: 46.03103857624561
+    - freq_hz: 764.5816125517106
+      phase_margin_deg: -55.01683591241925
+    - freq_hz: 792.4951290363887
+      phase_margin_deg: -177.8423121822237
     phase_crossings:
-    - freq_hz: 450.39535069396044
-      gain_margin_db: 13.784207472904953
+    - freq_hz: 449.75778400441664
+      gain_margin_db: 13.78611296263066
   simultaneous:
-    gain_margin_db: 10.51173866037788
-    gain_margin_hz: 450.39535069396055
-    phase_margin_deg: 27.16169117234091
-    phase_margin_hz: 760.279028777221
+    gain_margin_db: 10.516354807320049
+    gain_margin_hz: 449.75778400441664
+    phase_margin_deg: 27.235795618723103
+    phase_margin_hz: 760.3548420604466
     gain_crossings:
-    - freq_hz: -98.18300120880521
-      phase_margin_deg: -45.09359654366733
-    - freq_hz: 124.36952362313704
-      phase_margin_deg: 43.668183990022385
-    - freq_hz: 760.279028777221
-      phase_margin_deg: -27.16169117234091
-    - freq_hz: 820.2665380824176
-      phase_margin_deg: 149.15304433153594
+    - freq_hz: -98.15490944767255
+      phase_margin_deg: -45.08527580246823
+    - freq_hz: 124.32261460230868
+      phase_margin_deg: 43.65244049399121
+    - freq_hz: 760.3548420604466
+      phase_margin_deg: -27.235795618723103
+    - freq_hz: 820.2122476659355
+      phase_margin_deg: 149.08915321669284
     phase_crossings:
-    - freq_hz: -450.39535069396044
-      gain_margin_db: 21.70720725742231
-    - freq_hz: 450.39535069396055
-      gain_margin_db: 10.51173866037788
+    - freq_hz: -449.7577840044167
+      gain_margin_db: 21.691221912727666
+    - freq_hz: 449.75778400441664
+      gain_margin_db: 10.516354807320049
   freq_range_hz:
-  - 0.04039128646190058
+  - 0.040347987416515144
   - 793046.3450064728
 catalog_metrics:
   loop:
@@ -318,9 +318,9 @@ catalog_metrics:
     - 0.0015915494309189536
     - 793046.3450064728
 search_record:
-  convex_solves: 231
-  clarabel_iterations: 160
-  outer_iterations: 26
-  evaluations: 1676
-  grid_refinements: 0
+  convex_solves: 264
+  clarabel_iterations: 153
+  outer_iterations: 41
+  evaluations: 2277
+  grid_refinements: 1
   grid_points: 385

@@ -327,9 +327,9 @@ catalog_metrics:
     - 0.010610329539459692
     - 477464.829275686
 search_record:
-  convex_solves: 238
+  convex_solves: 366
   clarabel_iterations: 161
-  outer_iterations: 46
-  evaluations: 1728
+  outer_iterations: 75
+  evaluations: 2496
   grid_refinements: 0
   grid_points: 385

@@ -4,43 +4,43 @@ gyro: MG-4
 controller:
   structure: pi_double_lag
   params:
-    K: 0.3597503499188101
-    T1: 0.04630979316773453
-    T2: 0.0007264280412262578
+    K: 0.60732466921189
+    T1: 0.0530097274124302
+    T2: 0.0007326797625336298
   num:
-  - 0.01665996429676022
-  - 0.3597503499188101
+  - 0.03219411516576663
+  - 0.60732466921189
   den:
-  - 2.443757129947577e-8
-  - 0.00006728146468086106
-  - 0.04630979316773453
+  - 2.8456662490580512e-8
+  - 0.00007767830898502361
+  - 0.0530097274124302
   - 0.0
-  implied_amplifier_gain_a_per_v: 4.6121839733180785
+  implied_amplifier_gain_a_per_v: 7.786213707844744
 loop:
-  K: 0.3597503499188101
-  T1: 0.04630979316773453
-  T2: 0.0007264280412262578
+  K: 0.60732466921189
+  T1: 0.0530097274124302
+  T2: 0.0007326797625336298
 compensator:
   num:
-  - -3.7087714780163714e-7
-  - 0.00036160094582770626
-  - -0.0002927699653958932
+  - -5.123064386695672e-7
+  - 0.0003482814532273824
+  - -0.00014406497746823107
   den:
-  - 2.712440055842484e-6
-  - 0.003293897421500848
+  - 2.7427756847640824e-7
+  - 0.0010474303193557235
   - 1.0
 compensator_discrete:
   method: tustin
   sample_rate_hz: 10000.0
   form: C(z) = (b0 + b1 z^-1 + ...)/(1 + a1 z^-1 + ...); y[k] = sum b_i x[k-i] - sum_{i>=1} a_i y[k-i]
   b:
-  - -0.12251477752869662
-  - 0.25758571852976114
-  - -0.13507195769232166
+  - -1.5035518844183455
+  - 3.1129120676255893
+  - -1.6093645600985758
   a:
   - 1.0
-  - -1.8821413995997818
-  - 0.8856140620218562
+  - -1.6513949533557748
+  - 0.6817763229922306
 requirements:
   bandwidth_hz: 60.0
   gain_margin_db: 10.0
@@ -59,223 +59,223 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 4.591537960877845
+  value: 4.686314615238895
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.6121839733180785
+implied_amplifier_gain_a_per_v: 7.786213707844744
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -23.891815682047124
+  value: -19.80534554449791
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.767543133053636
+  value: 112.8164034821636
   unit: Hz
   met: true
   note: -3 dB of the main channel (compensated outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 18.717721034783466
+  value: 13.977202511939842
   unit: dB
   met: true
-  note: loop-at-a-time, minimum over phase crossovers, at 215.6 Hz
+  note: loop-at-a-time, minimum over phase crossovers, at 214.2 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 65.66298247017802
+  value: 56.95382492647252
   unit: deg
   met: true
-  note: loop-at-a-time, minimum over gain crossovers, at 37.36 Hz
+  note: loop-at-a-time, minimum over gain crossovers, at 60.38 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 0.2
-  value: 0.029276276143943306
+  value: 0.014422919805606596
   unit: '%'
   met: true
-  note: worst over [0.1, 20] Hz, at 8.059 Hz (compensated outputs)
+  note: worst over [0.1, 20] Hz, at 9.340 Hz (compensated outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.6623546722143909
+  value: 0.5742800247584637
   unit: dB
   met: true
-  note: max |main| (compensated outputs), at 9.291 Hz
+  note: max |main| (compensated outputs), at 42.44 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 40.0
-  value: 40.48223573021625
+  value: 40.34181444868081
   unit: deg
   met: true
-  note: balanced disk margin of the 2×2 loop, alpha = 0.7375, at 470.5 Hz
+  note: balanced disk margin of the 2×2 loop, alpha = 0.7347, at 465.4 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 4.5
-  value: 3.790072598085027
+  value: 4.490909517400224
   unit: dB
   met: true
-  note: max sigma_max of (I + L)^-1, 2×2 loop, at 468.2 Hz
+  note: max sigma_max of (I + L)^-1, 2×2 loop, at 125.2 Hz
 - requirement: complementary_peak_db
   kind: max
   limit: 4.5
-  value: 3.7240601282379524
+  value: 3.726880674352972
   unit: dB
   met: true
-  note: max sigma_max of L (I + L)^-1, 2×2 loop, at 472.2 Hz
+  note: max sigma_max of L (I + L)^-1, 2×2 loop, at 468.5 Hz
 - requirement: settling_time_s
   kind: max
   limit: 0.2
-  value: 0.1999029141863594
+  value: 0.1999068772402605
   unit: s
   met: true
   note: main-channel unit step (compensated outputs) to ±0.1000 %
 active_constraints:
-- constraint: bandwidth_hz
-  kind: min
-  limit: 60.0
-  value: 60.767543133053636
-  unit: Hz
-  sensitivity: 0.010590503829185166
-  sensitivity_unit: '% per Hz'
-  relaxed_limit: 54.0
-  objective_change: -0.063543022975111
+- constraint: sensitivity_peak_db
+  kind: max
+  limit: 4.5
+  value: 4.490909517400224
+  unit: dB
+  sensitivity: -0.04272228446286875
+  sensitivity_unit: '% per dB'
+  relaxed_limit: 4.95
+  objective_change: -0.01922502800829094
 - constraint: settling_time_s
   kind: max
   limit: 0.2
-  value: 0.1999029141863594
+  value: 0.1999068772402605
   unit: s
-  sensitivity: -5.217889850571182
+  sensitivity: -2.9706168580099703
   sensitivity_unit: '% per s'
   relaxed_limit: 0.22000000000000003
-  objective_change: -0.10435779701142366
+  objective_change: -0.05941233716019942
 metrics:
   stable: true
-  bandwidth_hz: 60.767543133053636
+  bandwidth_hz: 112.8164034821636
   bandwidth_above_range: false
-  peak_db: 0.6623546722143909
-  peak_hz: 9.290698599058828
-  gain_margin_db: 18.717721034783466
-  gain_margin_hz: 215.62837927765702
-  phase_margin_deg: 65.66298247017802
-  phase_margin_hz: 37.36312676281722
-  simultaneous_gain_margin_db: 15.703458434095545
-  simultaneous_phase_margin_deg: 40.485541418829655
-  disk_margin_db: 6.722321437925225
-  disk_margin_deg: 40.48223573021625
-  sensitivity_peak_db: 3.790072598085027
-  complementary_peak_db: 3.7240601282379524
-  min_damping: 0.009772651575899962
-  min_decay_rate_per_s: 23.891815682047124
-  simultaneous_gain_margin_hz: 215.628379277657
-  simultaneous_phase_margin_hz: 470.5645130543014
-  disk_margin_alpha: 0.7374867317496474
-  disk_margin_hz: 470.4924908164076
-  sensitivity_peak_hz: 468.1742305684778
-  complementary_peak_hz: 472.239316294905
+  peak_db: 0.5742800247584637
+  peak_hz: 42.439381779249494
+  gain_margin_db: 13.977202511939842
+  gain_margin_hz: 214.199651140621
+  phase_margin_deg: 56.95382492647252
+  phase_margin_hz: 60.37651417008895
+  simultaneous_gain_margin_db: 11.161276325076042
+  simultaneous_phase_margin_deg: 40.352414285284
+  disk_margin_db: 6.69436314127431
+  disk_margin_deg: 40.34181444868081
+  sensitivity_peak_db: 4.490909517400224
+  complementary_peak_db: 3.726880674352972
+  min_damping: 0.01715911191444755
+  min_decay_rate_per_s: 19.80534554449791
+  simultaneous_gain_margin_hz: 214.199651140621
+  simultaneous_phase_margin_hz: 465.6559722480749
+  disk_margin_alpha: 0.7347039328596787
+  disk_margin_hz: 465.426861897772
+  sensitivity_peak_hz: 125.20694864000578
+  complementary_peak_hz: 468.5311402470823
   cross_error_pct:
-    '20': 0.029275083742505984
-  overshoot_pct: 8.11011002567492
-  settling_time_s: 0.07455570532999327
-  settling_time_0p1_pct_s: 0.1999029141863594
-  peak_time_s: 0.0149507451566889
+    '20': 0.014403854011726128
+  overshoot_pct: 12.911665818793105
+  settling_time_s: 0.04870827632249847
+  settling_time_0p1_pct_s: 0.1999068772402605
+  peak_time_s: 0.006888872187773027
   loop_cross_error_pct:
-    '20': 4.591537960877845
-  loop_bandwidth_hz: 60.03045756300493
-  loop_peak_db: 0.6657983519121592
-  loop_peak_hz: 9.369745454253108
-  loop_overshoot_pct: 8.278134757097265
-  loop_settling_time_s: 0.07455179975512645
-  loop_settling_time_0p1_pct_s: 0.19989999998523597
+    '20': 4.686314615238895
+  loop_bandwidth_hz: 108.92278919980319
+  loop_peak_db: 0.5925315933242992
+  loop_peak_hz: 40.42678591591291
+  loop_overshoot_pct: 12.374704357990263
+  loop_settling_time_s: 0.04849957212900599
+  loop_settling_time_0p1_pct_s: 0.19989999997819635
   poles:
-  - re: -23.891815682047124
-    im: -0.02256720929031746
-    freq_hz: 3.8025022615145723
-    damping: 0.9999995539052463
-  - re: -23.891815682047124
-    im: 0.02256720929031746
-    freq_hz: 3.8025022615145723
-    damping: 0.9999995539052463
-  - re: -337.51389454905205
-    im: -150.67305187855695
-    freq_hz: 58.82664621847215
-    damping: 0.91314069614274
-  - re: -337.51389454905205
-    im: 150.67305187855695
-    freq_hz: 58.82664621847215
-    damping: 0.91314069614274
-  - re: -545.272411540447
-    im: -288.71511759087275
-    freq_hz: 98.19723557117909
-    damping: 0.8837601091671785
-  - re: -545.272411540447
-    im: 288.71511759087275
-    freq_hz: 98.19723557117909
-    damping: 0.8837601091671785
-  - re: -1817.5135438556752
-    im: -106.00348242123681
-    freq_hz: 289.7578329661755
-    damping: 0.9983035201497595
-  - re: -1817.5135438556752
-    im: 106.00348242123681
-    freq_hz: 289.7578329661755
-    damping: 0.9983035201497595
-  - re: -29.0060174135785
-    im: -2967.9388494996265
-    freq_hz: 472.3846967147689
-    damping: 0.009772651575899962
-  - re: -29.0060174135785
-    im: 2967.9388494996265
-    freq_hz: 472.3846967147689
-    damping: 0.009772651575899962
+  - re: -19.80534554449791
+    im: -0.006853097708086969
+    freq_hz: 3.1521188317540796
+    damping: 0.9999999401341759
+  - re: -19.80534554449791
+    im: 0.006853097708086969
+    freq_hz: 3.1521188317540796
+    damping: 0.9999999401341759
+  - re: -336.31418743860615
+    im: -407.0861437819186
+    freq_hz: 84.04019416409044
+    damping: 0.6369103010195037
+  - re: -336.31418743860615
+    im: 407.0861437819186
+    freq_hz: 84.04019416409044
+    damping: 0.6369103010195037
+  - re: -410.1406710571979
+    im: -594.5874943305603
+    freq_hz: 114.96118144956533
+    damping: 0.5678083187620798
+  - re: -410.1406710571979
+    im: 594.5874943305603
+    freq_hz: 114.96118144956533
+    damping: 0.5678083187620798
+  - re: -1912.8822634475782
+    im: -133.79231893330194
+    freq_hz: 305.1884299559012
+    damping: 0.9975629411130907
+  - re: -1912.8822634475782
+    im: 133.79231893330194
+    freq_hz: 305.1884299559012
+    damping: 0.9975629411130907
+  - re: -50.56306318480661
+    im: -2946.2841152869614
+    freq_hz: 468.9847285717698
+    damping: 0.01715911191444755
+  - re: -50.56306318480661
+    im: 2946.2841152869614
+    freq_hz: 468.9847285717698
+    damping: 0.01715911191444755
   loop_at_a_time:
-    gain_margin_db: 18.717721034783466
-    gain_margin_hz: 215.62837927765702
-    phase_margin_deg: 65.66298247017802
-    phase_margin_hz: 37.36312676281722
+    gain_margin_db: 13.977202511939842
+    gain_margin_hz: 214.199651140621
+    phase_margin_deg: 56.95382492647252
+    phase_margin_hz: 60.37651417008895
     gain_crossings:
-    - freq_hz: 37.36312676281722
-      phase_margin_deg: 65.66298247017802
-    - freq_hz: 472.30090023206986
-      phase_margin_deg: -81.29062623798023
-    - freq_hz: 477.4186413603616
-      phase_margin_deg: -178.94094284476625
+    - freq_hz: 60.37651417008895
+      phase_margin_deg: 56.95382492647252
+    - freq_hz: 468.71865774969933
+      phase_margin_deg: -81.27439705310343
+    - freq_hz: 477.33674948888626
+      phase_margin_deg: -178.21318206619355
     phase_crossings:
-    - freq_hz: 215.62837927765702
-      gain_margin_db: 18.717721034783466
+    - freq_hz: 214.199651140621
+      gain_margin_db: 13.977202511939842
   simultaneous:
-    gain_margin_db: 15.703458434095545
-    gain_margin_hz: 215.628379277657
-    phase_margin_deg: 40.485541418829655
-    phase_margin_hz: 470.5645130543014
+    gain_margin_db: 11.161276325076042
+    gain_margin_hz: 214.199651140621
+    phase_margin_deg: 40.352414285284
+    phase_margin_hz: 465.6559722480749
     gain_crossings:
-    - freq_hz: -34.86293440332757
-      phase_margin_deg: -66.28734954889899
-    - freq_hz: 40.47487694443807
-      phase_margin_deg: 64.21313554606817
-    - freq_hz: 470.5645130543014
-      phase_margin_deg: -40.485541418829655
-    - freq_hz: 483.8732234326886
-      phase_margin_deg: 138.31405596613695
+    - freq_hz: -54.495672966757375
+      phase_margin_deg: -58.6797911690241
+    - freq_hz: 68.49365235885269
+      phase_margin_deg: 52.48841404258252
+    - freq_hz: 465.6559722480749
+      phase_margin_deg: -40.352414285284
+    - freq_hz: 487.89732362887986
+      phase_margin_deg: 137.64687085840328
     phase_crossings:
-    - freq_hz: -215.628379277657
-      gain_margin_db: 24.158689217868663
-    - freq_hz: 215.628379277657
-      gain_margin_db: 15.703458434095545
+    - freq_hz: -214.19965114062103
+      gain_margin_db: 19.551317414123503
+    - freq_hz: 214.199651140621
+      gain_margin_db: 11.161276325076042
   freq_range_hz:
-  - 0.003436744848231875
+  - 0.0030023724108902937
   - 477464.829275686
 band_cross_error:
   band_hz:
   - 0.1
   - 20.0
-  loop_worst_pct: 4.591537960877845
+  loop_worst_pct: 4.686314615238895
   loop_worst_at_hz: 20.0
-  compensated_worst_pct: 0.029276276143943306
-  compensated_worst_at_hz: 8.059490890605858
+  compensated_worst_pct: 0.014422919805606596
+  compensated_worst_at_hz: 9.340016671038985
 catalog_metrics:
   loop:
     K: 0.312
@@ -391,9 +391,9 @@ catalog_metrics:
     - 0.010610329539459692
     - 477464.829275686
 search_record:
-  convex_solves: 145
+  convex_solves: 120
   clarabel_iterations: 0
   outer_iterations: 11
-  evaluations: 801
+  evaluations: 866
   grid_refinements: 0
   grid_points: 385

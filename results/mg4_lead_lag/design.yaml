@@ -4,20 +4,20 @@ gyro: MG-4
 controller:
   structure: pi_lead_lag
   params:
-    K: 0.3605306703813177
-    T1: 0.046354810031013036
-    T2: 0.0007188750307373684
+    K: 0.360530670380906
+    T1: 0.04635481003099583
+    T2: 0.0007188750304968067
     T3: 0.0
-    T4: 0.0007188750317767484
+    T4: 0.0007188750320239517
   num:
-  - 0.01671233073587976
-  - 0.3605306703813177
+  - 0.016712330735854472
+  - 0.360530670380906
   den:
-  - 2.3955299478810954e-8
-  - 0.000066646631019919
-  - 0.046354810031013036
+  - 2.3955299479023384e-8
+  - 0.00006664663102020214
+  - 0.04635481003099583
   - 0.0
-  implied_amplifier_gain_a_per_v: 4.622188081811766
+  implied_amplifier_gain_a_per_v: 4.622188081806487
 requirements:
   bandwidth_hz: 60.0
   gain_margin_db: 10.0
@@ -33,77 +33,77 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 4.583640002457718
+  value: 4.5836400024609585
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.622188081811766
+implied_amplifier_gain_a_per_v: 4.622188081806487
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -23.860880892806165
+  value: -23.860880892818805
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.00000000003947
+  value: 60.000000000039485
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 18.74096721703776
+  value: 18.740967217029457
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 217.9 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 65.83080210756317
+  value: 65.83080210749182
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 37.46 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 5.0
-  value: 4.583640002457718
+  value: 4.5836400024609585
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.662327274598671
+  value: 0.6623272746002383
   unit: dB
   met: true
   note: max |main| (loop outputs), at 9.325 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 40.0
-  value: 40.00884070307316
+  value: 40.00884070328326
   unit: deg
   met: true
   note: balanced disk margin of the 2×2 loop, alpha = 0.7281, at 470.4 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 4.5
-  value: 3.8754379505047964
+  value: 3.8754379504665875
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 468.1 Hz
 - requirement: complementary_peak_db
   kind: max
   limit: 4.5
-  value: 3.8082024586082386
+  value: 3.8082024585705847
   unit: dB
   met: true
   note: max sigma_max of L (I + L)^-1, 2×2 loop, at 472.1 Hz
 - requirement: settling_time_s
   kind: max
   limit: 0.2
-  value: 0.1999999999740303
+  value: 0.19999999997400086
   unit: s
   met: true
   note: main-channel unit step (loop outputs) to ±0.1000 %
@@ -111,137 +111,137 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.00000000003947
+  value: 60.000000000039485
   unit: Hz
-  sensitivity: 0.010733232932747706
+  sensitivity: 0.0107332344802399
   sensitivity_unit: '% per Hz'
   relaxed_limit: 54.0
-  objective_change: -0.06439939759648623
+  objective_change: -0.0643994068814394
 - constraint: disk_margin_deg
   kind: min
   limit: 40.0
-  value: 40.00884070307316
+  value: 40.00884070328326
   unit: deg
-  sensitivity: 0.014448417920933158
+  sensitivity: 0.0144484103034623
   sensitivity_unit: '% per deg'
   relaxed_limit: 36.0
-  objective_change: -0.05779367168373263
+  objective_change: -0.0577936412138492
 - constraint: settling_time_s
   kind: max
   limit: 0.2
-  value: 0.1999999999740303
+  value: 0.19999999997400086
   unit: s
-  sensitivity: -5.14836660504601
+  sensitivity: -5.148366592234589
   sensitivity_unit: '% per s'
   relaxed_limit: 0.22000000000000003
-  objective_change: -0.10296733210092023
+  objective_change: -0.1029673318446918
 metrics:
   stable: true
-  bandwidth_hz: 60.00000000003947
+  bandwidth_hz: 60.000000000039485
   bandwidth_above_range: false
-  peak_db: 0.662327274598671
-  peak_hz: 9.324604754934676
-  gain_margin_db: 18.74096721703776
-  gain_margin_hz: 217.93400012958583
-  phase_margin_deg: 65.83080210756317
-  phase_margin_hz: 37.46016154848428
-  simultaneous_gain_margin_db: 15.70179446576196
-  simultaneous_phase_margin_deg: 40.012279807705
-  disk_margin_db: 6.628298697503602
-  disk_margin_deg: 40.00884070307316
-  sensitivity_peak_db: 3.8754379505047964
-  complementary_peak_db: 3.8082024586082386
-  min_damping: 0.009887212776507556
-  min_decay_rate_per_s: 23.860880892806165
-  simultaneous_gain_margin_hz: 217.9340001295858
-  simultaneous_phase_margin_hz: 470.4244170045937
-  disk_margin_alpha: 0.7281152135232262
-  disk_margin_hz: 470.3500245598969
-  sensitivity_peak_hz: 468.0518111348301
-  complementary_peak_hz: 472.09467802498824
+  peak_db: 0.6623272746002383
+  peak_hz: 9.324604093985922
+  gain_margin_db: 18.740967217029457
+  gain_margin_hz: 217.93400012856168
+  phase_margin_deg: 65.83080210749182
+  phase_margin_hz: 37.460161548434854
+  simultaneous_gain_margin_db: 15.701794465764642
+  simultaneous_phase_margin_deg: 40.01227980791498
+  disk_margin_db: 6.628298697545186
+  disk_margin_deg: 40.00884070328326
+  sensitivity_peak_db: 3.8754379504665875
+  complementary_peak_db: 3.8082024585705847
+  min_damping: 0.00988721277645543
+  min_decay_rate_per_s: 23.860880892818805
+  simultaneous_gain_margin_hz: 217.93400012856165
+  simultaneous_phase_margin_hz: 470.4244170046575
+  disk_margin_alpha: 0.7281152135273791
+  disk_margin_hz: 470.35002455791374
+  sensitivity_peak_hz: 468.0518112048444
+  complementary_peak_hz: 472.0946780050315
   cross_error_pct:
-    '20': 4.583640002457718
-  overshoot_pct: 8.21341609021926
-  settling_time_s: 0.07449080028358797
-  settling_time_0p1_pct_s: 0.1999999999740303
-  peak_time_s: 0.015089977129134326
+    '20': 4.5836400024609585
+  overshoot_pct: 8.213416090247394
+  settling_time_s: 0.07449080028362678
+  settling_time_0p1_pct_s: 0.19999999997400086
+  peak_time_s: 0.015089977268359245
   poles:
-  - re: -23.860880892806165
-    im: -0.02242546491064693
-    freq_hz: 3.79757881782333
-    damping: 0.9999995583485287
-  - re: -23.860880892806165
-    im: 0.02242546491064693
-    freq_hz: 3.79757881782333
-    damping: 0.9999995583485287
-  - re: -338.9861271013847
-    im: -147.59394028868994
-    freq_hz: 58.843343937386784
-    damping: 0.9168635593716539
-  - re: -338.9861271013847
-    im: 147.59394028868994
-    freq_hz: 58.843343937386784
-    damping: 0.9168635593716539
-  - re: -555.6565405662584
-    im: -287.923687693865
-    freq_hz: 99.60280025883225
-    damping: 0.8878815140001077
-  - re: -555.6565405662584
-    im: 287.923687693865
-    freq_hz: 99.60280025883225
-    damping: 0.8878815140001077
-  - re: -1834.2839228441533
-    im: -107.39881655890848
-    freq_hz: 292.4353312842867
-    damping: 0.9982902957469223
-  - re: -1834.2839228441533
-    im: 107.39881655890848
-    freq_hz: 292.4353312842867
-    damping: 0.9982902957469223
-  - re: -29.33725547971743
-    im: -2967.0466436887964
-    freq_hz: 472.24322282625195
-    damping: 0.009887212776507556
-  - re: -29.33725547971743
-    im: 2967.0466436887964
-    freq_hz: 472.24322282625195
-    damping: 0.009887212776507556
+  - re: -23.860880892818805
+    im: -0.02242546491367969
+    freq_hz: 3.7975788178253427
+    damping: 0.9999995583485286
+  - re: -23.860880892818805
+    im: 0.02242546491367969
+    freq_hz: 3.7975788178253427
+    damping: 0.9999995583485286
+  - re: -338.98612710072797
+    im: -147.59394028995362
+    freq_hz: 58.843343937371245
+    damping: 0.9168635593701199
+  - re: -338.98612710072797
+    im: 147.59394028995362
+    freq_hz: 58.843343937371245
+    damping: 0.9168635593701199
+  - re: -555.6565405616869
+    im: -287.92368769408426
+    freq_hz: 99.60280025820231
+    damping: 0.8878815139984184
+  - re: -555.6565405616869
+    im: 287.92368769408426
+    freq_hz: 99.60280025820231
+    damping: 0.8878815139984184
+  - re: -1834.2839228366656
+    im: -107.3988165582114
+    freq_hz: 292.43533128309053
+    damping: 0.9982902957469305
+  - re: -1834.2839228366656
+    im: 107.3988165582114
+    freq_hz: 292.43533128309053
+    damping: 0.9982902957469305
+  - re: -29.337255479566753
+    im: -2967.046643689201
+    freq_hz: 472.2432228263161
+    damping: 0.00988721277645543
+  - re: -29.337255479566753
+    im: 2967.046643689201
+    freq_hz: 472.2432228263161
+    damping: 0.00988721277645543
   loop_at_a_time:
-    gain_margin_db: 18.74096721703776
-    gain_margin_hz: 217.93400012958583
-    phase_margin_deg: 65.83080210756317
-    phase_margin_hz: 37.46016154848428
+    gain_margin_db: 18.740967217029457
+    gain_margin_hz: 217.93400012856168
+    phase_margin_deg: 65.83080210749182
+    phase_margin_hz: 37.460161548434854
     gain_crossings:
-    - freq_hz: 37.46016154848428
-      phase_margin_deg: 65.83080210756317
-    - freq_hz: 472.15865275508605
-      phase_margin_deg: -80.34603583182889
-    - freq_hz: 477.41681274947763
-      phase_margin_deg: -178.92976622566073
+    - freq_hz: 37.460161548434854
+      phase_margin_deg: 65.83080210749182
+    - freq_hz: 472.1586527551508
+      phase_margin_deg: -80.3460358322489
+    - freq_hz: 477.4168127494784
+      phase_margin_deg: -178.9297662256654
     phase_crossings:
-    - freq_hz: 217.93400012958583
-      gain_margin_db: 18.74096721703776
+    - freq_hz: 217.93400012856168
+      gain_margin_db: 18.740967217029457
   simultaneous:
-    gain_margin_db: 15.70179446576196
-    gain_margin_hz: 217.9340001295858
-    phase_margin_deg: 40.012279807705
-    phase_margin_hz: 470.4244170045937
+    gain_margin_db: 15.701794465764642
+    gain_margin_hz: 217.93400012856165
+    phase_margin_deg: 40.01227980791498
+    phase_margin_hz: 470.4244170046575
     gain_crossings:
-    - freq_hz: -34.94563408610411
-      phase_margin_deg: -66.44919687067215
-    - freq_hz: 40.59254748840285
-      phase_margin_deg: 64.38580321390707
-    - freq_hz: 470.4244170045937
-      phase_margin_deg: -40.012279807705
-    - freq_hz: 483.99494178051765
-      phase_margin_deg: 138.75523925995626
+    - freq_hz: -34.94563408606182
+      phase_margin_deg: -66.44919687060315
+    - freq_hz: 40.59254748834317
+      phase_margin_deg: 64.3858032138342
+    - freq_hz: 470.4244170046575
+      phase_margin_deg: -40.01227980791498
+    - freq_hz: 483.9949417804623
+      phase_margin_deg: 138.75523925976077
     phase_crossings:
-    - freq_hz: -217.93400012958577
-      gain_margin_db: 24.26269448702163
-    - freq_hz: 217.9340001295858
-      gain_margin_db: 15.70179446576196
+    - freq_hz: -217.93400012856165
+      gain_margin_db: 24.262694486977253
+    - freq_hz: 217.93400012856165
+      gain_margin_db: 15.701794465764642
   freq_range_hz:
-  - 0.003433407298733723
+  - 0.003433407298734998
   - 477464.829275686
 catalog_metrics:
   loop:
@@ -358,9 +358,9 @@ catalog_metrics:
     - 0.010610329539459692
     - 477464.829275686
 search_record:
-  convex_solves: 201
-  clarabel_iterations: 92
-  outer_iterations: 63
-  evaluations: 1507
+  convex_solves: 435
+  clarabel_iterations: 83
+  outer_iterations: 85
+  evaluations: 2633
   grid_refinements: 0
   grid_points: 385

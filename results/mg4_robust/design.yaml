@@ -4,43 +4,43 @@ gyro: MG-4
 controller:
   structure: pi_double_lag
   params:
-    K: 0.554904379013467
-    T1: 0.05131121792364224
-    T2: 0.0007831731894262596
+    K: 0.5549043791681052
+    T1: 0.0513112179278649
+    T2: 0.0007831731890481961
   num:
-  - 0.028472819518343375
-  - 0.554904379013467
+  - 0.028472819528621223
+  - 0.5549043791681052
   den:
-  - 3.1472261178221436e-8
-  - 0.0000803711403892095
-  - 0.05131121792364224
+  - 3.1472261150426056e-8
+  - 0.00008037114035702585
+  - 0.0513112179278649
   - 0.0
-  implied_amplifier_gain_a_per_v: 7.114158705300859
+  implied_amplifier_gain_a_per_v: 7.1141587072834
 loop:
-  K: 0.554904379013467
-  T1: 0.05131121792364224
-  T2: 0.0007831731894262596
+  K: 0.5549043791681052
+  T1: 0.0513112179278649
+  T2: 0.0007831731890481961
 compensator:
   num:
-  - 2.38974818635673e-6
-  - 0.00036426389456281546
-  - 0.0012164965082799772
+  - 2.4276709539565467e-6
+  - 0.00036368968889618006
+  - 0.0013850485360538103
   den:
-  - 0.00001972298539026723
-  - 0.008882113575105247
+  - 0.00002002535722087386
+  - 0.00894994016088909
   - 1.0
 compensator_discrete:
   method: tustin
   sample_rate_hz: 10000.0
   form: C(z) = (b0 + b1 z^-1 + ...)/(1 + a1 z^-1 + ...); y[k] = sum b_i x[k-i] - sum_{i>=1} a_i y[k-i]
   b:
-  - 0.11938588214732913
-  - -0.23696515580682784
-  - 0.11757987679344631
+  - 0.11945380156443366
+  - -0.2371306951951529
+  - 0.11767757007739779
   a:
   - 1.0
-  - -1.955467051640425
-  - 0.955962847512824
+  - -1.9558008127248543
+  - 0.9562892047638001
 requirements:
   bandwidth_hz: 60.0
   gain_margin_db: 10.0
@@ -59,77 +59,77 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 4.745976505973093
+  value: 4.7459765056046255
   unit: '%'
-implied_amplifier_gain_a_per_v: 7.114158705300859
+implied_amplifier_gain_a_per_v: 7.1141587072834
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -20.599225441223744
+  value: -20.59922543910323
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 100.98671925164722
+  value: 100.98814730020871
   unit: Hz
   met: true
   note: -3 dB of the main channel (compensated outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 14.502853670413787
+  value: 14.502853670206619
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 200.1 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 57.07564059423305
+  value: 57.07564060095581
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 55.28 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 0.35
-  value: 0.140826249439795
+  value: 0.15562589867125345
   unit: '%'
   met: true
-  note: worst over [0.1, 20] Hz, at 4.053 Hz (compensated outputs)
+  note: worst over [0.1, 20] Hz, at 3.796 Hz (compensated outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.5946554250683034
+  value: 0.5946356462092475
   unit: dB
   met: true
-  note: max |main| (compensated outputs), at 36.43 Hz
+  note: max |main| (compensated outputs), at 36.44 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 40.0
-  value: 43.42341758591468
+  value: 43.423417564679895
   unit: deg
   met: true
   note: balanced disk margin of the 2×2 loop, alpha = 0.7964, at 467.8 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 4.5
-  value: 4.305389101854665
+  value: 4.305389101538181
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 114.1 Hz
 - requirement: complementary_peak_db
   kind: max
   limit: 4.5
-  value: 3.216825569802839
+  value: 3.2168255731484834
   unit: dB
   met: true
   note: max sigma_max of L (I + L)^-1, 2×2 loop, at 470.6 Hz
 - requirement: settling_time_s
   kind: max
   limit: 0.2
-  value: 0.19899768160179448
+  value: 0.19899752904573428
   unit: s
   met: true
   note: main-channel unit step (compensated outputs) to ±0.1000 %
@@ -137,145 +137,145 @@ active_constraints:
 - constraint: sensitivity_peak_db
   kind: max
   limit: 4.5
-  value: 4.305389101854665
+  value: 4.305389101538181
   unit: dB
-  sensitivity: -0.042397941206678495
+  sensitivity: -0.04239794202707095
   sensitivity_unit: '% per dB'
   relaxed_limit: 4.95
-  objective_change: -0.019079073543005323
+  objective_change: -0.01907907391218193
 - constraint: settling_time_s
   kind: max
   limit: 0.2
-  value: 0.19899768160179448
+  value: 0.19899752904573428
   unit: s
-  sensitivity: -3.5692345775891066
+  sensitivity: -3.569234808559112
   sensitivity_unit: '% per s'
   relaxed_limit: 0.22000000000000003
-  objective_change: -0.07138469155178215
+  objective_change: -0.07138469617118225
 metrics:
   stable: true
-  bandwidth_hz: 100.98671925164722
+  bandwidth_hz: 100.98814730020871
   bandwidth_above_range: false
-  peak_db: 0.5946554250683034
-  peak_hz: 36.432684258429305
-  gain_margin_db: 14.502853670413787
-  gain_margin_hz: 200.09227182394457
-  phase_margin_deg: 57.07564059423305
-  phase_margin_hz: 55.27877339280025
-  simultaneous_gain_margin_db: 11.794067719240735
-  simultaneous_phase_margin_deg: 43.4301354147276
-  disk_margin_db: 7.322034076083717
-  disk_margin_deg: 43.42341758591468
-  sensitivity_peak_db: 4.305389101854665
-  complementary_peak_db: 3.216825569802839
-  min_damping: 0.014445947491175636
-  min_decay_rate_per_s: 20.599225441223744
-  simultaneous_gain_margin_hz: 200.0922718239446
-  simultaneous_phase_margin_hz: 467.93167393748865
-  disk_margin_alpha: 0.7963701420933377
-  disk_margin_hz: 467.77886263201015
-  sensitivity_peak_hz: 114.1471198577597
-  complementary_peak_hz: 470.6023205567038
+  peak_db: 0.5946356462092475
+  peak_hz: 36.43790939982687
+  gain_margin_db: 14.502853670206619
+  gain_margin_hz: 200.09227192231563
+  phase_margin_deg: 57.07564060095581
+  phase_margin_hz: 55.278773409713885
+  simultaneous_gain_margin_db: 11.794067718087211
+  simultaneous_phase_margin_deg: 43.43013539350932
+  disk_margin_db: 7.322034071651439
+  disk_margin_deg: 43.423417564679895
+  sensitivity_peak_db: 4.305389101538181
+  complementary_peak_db: 3.2168255731484834
+  min_damping: 0.01444594750353726
+  min_decay_rate_per_s: 20.59922543910323
+  simultaneous_gain_margin_hz: 200.09227192231563
+  simultaneous_phase_margin_hz: 467.93167392648735
+  disk_margin_alpha: 0.796370141663959
+  disk_margin_hz: 467.7788625173953
+  sensitivity_peak_hz: 114.14711967123918
+  complementary_peak_hz: 470.60232055086465
   cross_error_pct:
-    '20': 0.006816593164393971
-  overshoot_pct: 12.651762584863956
-  settling_time_s: 0.05367676183016844
-  settling_time_0p1_pct_s: 0.19899768160179448
-  peak_time_s: 0.007663014634640991
+    '20': 0.0068185440262398585
+  overshoot_pct: 12.65247924917039
+  settling_time_s: 0.053676698868270485
+  settling_time_0p1_pct_s: 0.19899752904573428
+  peak_time_s: 0.007662903191715183
   loop_cross_error_pct:
-    '20': 4.745976505973093
-  loop_bandwidth_hz: 99.64595463681349
-  loop_peak_db: 0.6104907582163698
-  loop_peak_hz: 35.32418872046134
-  loop_overshoot_pct: 12.521252327445653
-  loop_settling_time_s: 0.05366907323502475
-  loop_settling_time_0p1_pct_s: 0.1989931423274665
+    '20': 4.7459765056046255
+  loop_bandwidth_hz: 99.64595466304321
+  loop_peak_db: 0.6104907576514295
+  loop_peak_hz: 35.32418669773474
+  loop_overshoot_pct: 12.52125231945104
+  loop_settling_time_s: 0.05366907322129604
+  loop_settling_time_0p1_pct_s: 0.19899314232836463
   poles:
-  - re: -20.599225441223744
-    im: -0.008528182611333295
-    freq_hz: 3.278468833800079
-    damping: 0.9999999142999353
-  - re: -20.599225441223744
-    im: 0.008528182611333295
-    freq_hz: 3.278468833800079
-    damping: 0.9999999142999353
-  - re: -316.90491195006433
-    im: -374.1202279515391
-    freq_hz: 78.03376243871043
-    damping: 0.6463482171139576
-  - re: -316.90491195006433
-    im: 374.1202279515391
-    freq_hz: 78.03376243871043
-    damping: 0.6463482171139576
-  - re: -383.48024507841706
-    im: -534.4096340364699
-    freq_hz: 104.68606238703504
-    damping: 0.5830076630132209
-  - re: -383.48024507841706
-    im: 534.4096340364699
-    freq_hz: 104.68606238703504
-    damping: 0.5830076630132209
-  - re: -1789.9848367146012
-    im: -118.90543547733672
-    freq_hz: 285.5127992632784
-    damping: 0.9978009236635607
-  - re: -1789.9848367146012
-    im: 118.90543547733672
-    freq_hz: 285.5127992632784
-    damping: 0.9978009236635607
-  - re: -42.74434890293786
-    im: -2958.607501209794
-    freq_hz: 470.92614875575435
-    damping: 0.014445947491175636
-  - re: -42.74434890293786
-    im: 2958.607501209794
-    freq_hz: 470.92614875575435
-    damping: 0.014445947491175636
+  - re: -20.59922543910323
+    im: -0.008528182596646217
+    freq_hz: 3.2784688334625876
+    damping: 0.9999999142999356
+  - re: -20.59922543910323
+    im: 0.008528182596646217
+    freq_hz: 3.2784688334625876
+    damping: 0.9999999142999356
+  - re: -316.9049121119243
+    im: -374.1202280338811
+    freq_hz: 78.03376246536065
+    damping: 0.6463482172233396
+  - re: -316.9049121119243
+    im: 374.1202280338811
+    freq_hz: 78.03376246536065
+    damping: 0.6463482172233396
+  - re: -383.4802453335031
+    im: -534.4096342631506
+    freq_hz: 104.68606244001573
+    damping: 0.583007663105975
+  - re: -383.4802453335031
+    im: 534.4096342631506
+    freq_hz: 104.68606244001573
+    damping: 0.583007663105975
+  - re: -1789.9848374968562
+    im: -118.9054355591706
+    freq_hz: 285.5127993883676
+    damping: 0.9978009236624594
+  - re: -1789.9848374968562
+    im: 118.9054355591706
+    freq_hz: 285.5127993883676
+    damping: 0.9978009236624594
+  - re: -42.744348938619524
+    im: -2958.607501147293
+    freq_hz: 470.9261487458901
+    damping: 0.01444594750353726
+  - re: -42.744348938619524
+    im: 2958.607501147293
+    freq_hz: 470.9261487458901
+    damping: 0.01444594750353726
   loop_at_a_time:
-    gain_margin_db: 14.502853670413787
-    gain_margin_hz: 200.09227182394457
-    phase_margin_deg: 57.07564059423305
-    phase_margin_hz: 55.27877339280025
+    gain_margin_db: 14.502853670206619
+    gain_margin_hz: 200.09227192231563
+    phase_margin_deg: 57.07564060095581
+    phase_margin_hz: 55.278773409713885
     gain_crossings:
-    - freq_hz: 55.27877339280025
-      phase_margin_deg: 57.07564059423305
-    - freq_hz: 470.72379010240553
-      phase_margin_deg: -87.352929324586
-    - freq_hz: 477.3793479460888
-      phase_margin_deg: -178.46620188217875
+    - freq_hz: 55.278773409713885
+      phase_margin_deg: 57.07564060095581
+    - freq_hz: 470.72379009228985
+      phase_margin_deg: -87.35292928248924
+    - freq_hz: 477.3793479459014
+      phase_margin_deg: -178.4662018810162
     phase_crossings:
-    - freq_hz: 200.09227182394457
-      gain_margin_db: 14.502853670413787
+    - freq_hz: 200.09227192231563
+      gain_margin_db: 14.502853670206619
   simultaneous:
-    gain_margin_db: 11.794067719240735
-    gain_margin_hz: 200.0922718239446
-    phase_margin_deg: 43.4301354147276
-    phase_margin_hz: 467.93167393748865
+    gain_margin_db: 11.794067718087211
+    gain_margin_hz: 200.09227192231563
+    phase_margin_deg: 43.43013539350932
+    phase_margin_hz: 467.93167392648735
     gain_crossings:
-    - freq_hz: -50.288592015748
-      phase_margin_deg: -58.672002078552
-    - freq_hz: 61.979516112859244
-      phase_margin_deg: 53.21264729395898
-    - freq_hz: 467.93167393748865
-      phase_margin_deg: -43.4301354147276
-    - freq_hz: 486.07007862312184
-      phase_margin_deg: 135.01242164141883
+    - freq_hz: -50.28859202958113
+      phase_margin_deg: -58.67200208535894
+    - freq_hz: 61.979516134697285
+      phase_margin_deg: 53.21264729937134
+    - freq_hz: 467.93167392648735
+      phase_margin_deg: -43.43013539350932
+    - freq_hz: 486.0700786321594
+      phase_margin_deg: 135.0124216603836
     phase_crossings:
-    - freq_hz: -200.0922718239446
-      gain_margin_db: 19.551715927022897
-    - freq_hz: 200.0922718239446
-      gain_margin_db: 11.794067719240735
+    - freq_hz: -200.09227192231563
+      gain_margin_db: 19.55171593021091
+    - freq_hz: 200.09227192231563
+      gain_margin_db: 11.794067718087211
   freq_range_hz:
-  - 0.003101757267362832
+  - 0.003101757267107573
   - 477464.829275686
 band_cross_error:
   band_hz:
   - 0.1
   - 20.0
-  loop_worst_pct: 4.745976505973093
+  loop_worst_pct: 4.7459765056046255
   loop_worst_at_hz: 20.0
-  compensated_worst_pct: 0.140826249439795
-  compensated_worst_at_hz: 4.0534367047031505
+  compensated_worst_pct: 0.15562589867125345
+  compensated_worst_at_hz: 3.795626962621015
 robust:
   tolerances:
     A_pct: 5.0
@@ -289,74 +289,74 @@ robust:
   - requirement: stable
     kind: max
     limit: 0.0
-    value: -20.574444570059416
+    value: -20.574444567951442
     unit: 1/s
     met: true
     note: worst over the box at A×1.0500, H×0.9800, K×1.0000
   - requirement: bandwidth_hz
     kind: min
     limit: 60.0
-    value: 98.85750583677851
+    value: 98.85884241042096
     unit: Hz
     met: true
     note: worst over the box at A×0.9500, H×1.0200, K×1.0000
   - requirement: gain_margin_db
     kind: min
     limit: 10.0
-    value: 13.976659405350036
+    value: 13.976659404719525
     unit: dB
     met: true
     note: worst over the box at A×1.0500, H×0.9800, K×1.0000
   - requirement: phase_margin_deg
     kind: min
     limit: 45.0
-    value: 56.60643772840773
+    value: 56.606437735163354
     unit: deg
     met: true
     note: loop-at-a-time, minimum over gain crossovers, at 56.26 Hz
   - requirement: cross_error_pct
     kind: max
     limit: 0.35
-    value: 0.33395714167178164
+    value: 0.333957142611936
     unit: '%'
     met: true
     note: worst over the box at A×1.0500, H×0.9800, K×1.0000
   - requirement: peak_db
     kind: max
     limit: 3.0
-    value: 0.627393847556459
+    value: 0.6273886516775333
     unit: dB
     met: true
-    note: max |main| (compensated outputs), at 39.48 Hz
+    note: max |main| (compensated outputs), at 39.49 Hz
   - requirement: disk_margin_deg
     kind: min
     limit: 40.0
-    value: 40.27479021831293
+    value: 40.274790195755685
     unit: deg
     met: true
     note: worst over the box at A×1.0500, H×0.9800, K×1.0000
   - requirement: sensitivity_peak_db
     kind: max
     limit: 4.5
-    value: 4.494917539314722
+    value: 4.494917539072554
     unit: dB
     met: true
     note: worst over the box at A×1.0500, H×0.9800, K×1.0000
   - requirement: complementary_peak_db
     kind: max
     limit: 4.5
-    value: 3.7386980515132433
+    value: 3.738698055481395
     unit: dB
     met: true
     note: worst over the box at A×1.0500, H×0.9800, K×1.0000
   - requirement: settling_time_s
     kind: max
     limit: 0.2
-    value: 0.19990461517099736
+    value: 0.19990447400142863
     unit: s
     met: true
     note: worst over the box at A×0.9500, H×1.0200, K×1.0000
-  worst_band_cross_pct: 0.33395714167178164
+  worst_band_cross_pct: 0.333957142611936
   worst_band_cross_at:
     A_factor: 1.05
     H_factor: 0.98
@@ -477,9 +477,9 @@ catalog_metrics:
     - 0.010610329539459692
     - 477464.829275686
 search_record:
-  convex_solves: 142
+  convex_solves: 111
   clarabel_iterations: 0
   outer_iterations: 12
-  evaluations: 776
+  evaluations: 823
   grid_refinements: 0
   grid_points: 862

@@ -4,7 +4,7 @@
 //! (ln K, ln T1, ln T2) coarsely with the optimizer's merit, takes the discrete local minima
 //! of the scan (the basins), solves each of the best few locally — SLP at the basin's T2
 //! from the basin and from the far end of its nearly feasible K run, then Brent in T2
-//! around it (`outer::refine_t2`) — and scans again, narrower, around the best point found,
+//! around each (`outer::refine_t2`) — and scans again, narrower, around the best point found,
 //! for the basins between the first scan's points. The scans' points lie on a lattice of
 //! the gyro's default search box, so a search bound that does not bind moves none of them.
 //! Deterministic: the scan order and every tie are fixed.
@@ -261,35 +261,32 @@ fn solve_scan(
                 .collect()
         }
     };
-    // The basins are solved apart from one another (`fork`), each from the evaluator as
-    // the scan left it.
-    let solve = |ev: &mut Evaluator, rec: &mut SearchRecord, &c: &[usize; 3]| {
-        super::cancel::point();
-        let (u0, seed_lt2) = sc.point(c);
-        let t2 = seed_lt2.exp();
-        // SLP at the basin's T2, from the basin and from the far end of its K run.
-        let mut starts = vec![u0];
+    // SLP at each basin's T2 from the basin and from the far end of its K run, then Brent
+    // in T2 from each: the two ends are two local minima of the merit, and the one the
+    // fixed-T2 solve prefers need not be the better once T2 moves. The starts are solved
+    // apart from one another (`fork`), each from the evaluator as the scan left it.
+    let mut starts: Vec<([usize; 3], [f64; 2])> = Vec::new();
+    for &c in &chosen {
+        starts.push((c, sc.point(c).0));
         if let Some(e) = sc.far_end_along_k(c, bs.near_feasible_violation) {
             if !chosen.contains(&e) {
-                starts.push(sc.point(e).0);
+                starts.push((c, sc.point(e).0));
             }
         }
-        let mut here: Option<Point> = None;
-        for u in starts {
-            rec.outer_iterations += 1;
-            let (u, merit) = solve_inner(ev, t2, u, bx, rec);
-            if here.is_none_or(|h| merit < h.merit) {
-                here = Some(Point {
-                    lt2: seed_lt2,
-                    u,
-                    merit,
-                });
-            }
-        }
-        let here = here.expect("at least one start");
+    }
+    let solve = |ev: &mut Evaluator, rec: &mut SearchRecord, &(c, u): &([usize; 3], [f64; 2])| {
+        super::cancel::point();
+        let seed_lt2 = sc.point(c).1;
+        rec.outer_iterations += 1;
+        let (u, merit) = solve_inner(ev, seed_lt2.exp(), u, bx, rec);
+        let here = Point {
+            lt2: seed_lt2,
+            u,
+            merit,
+        };
         refine_t2_extending(ev, bx, rec, seed_lt2, step_lt2, lt2, here)
     };
-    let mut solved = super::fork::solve_each(ev, rec, &chosen, solve);
+    let mut solved = super::fork::solve_each(ev, rec, &starts, solve);
     solved.sort_by(|a, b| a.merit.total_cmp(&b.merit));
     solved
 }
@@ -297,7 +294,7 @@ fn solve_scan(
 /// Brent in ln T2 over one scan step `step` either side of `seed` (within T2's bounds
 /// `lt2`); while the best point lies on an edge of the bracket that is no bound, again
 /// over the next step past that edge (`bracket_extensions` times at most).
-fn refine_t2_extending(
+pub(super) fn refine_t2_extending(
     ev: &mut Evaluator,
     bx: &Box2,
     rec: &mut SearchRecord,

@@ -6,8 +6,12 @@
 //! exact verifier still meets the spec (bisection): the limit the step meets first binds
 //! at the user's number, to the bisection's resolution, and no back-off is left hidden in
 //! the design. A second or third limit that binds is reached as far as that step allows
-//! (T2 is not moved): on results/mg4 the bandwidth and the settling time bind to 4e-11,
+//! (the step does not move T2): on results/mg4 the bandwidth and the settling time bind to 4e-11,
 //! the disk margin 0.009° above its 40°.
+//!
+//! Before that step, the optimum at the limits is looked for in T2 as well
+//! ([`onto_limits_in_t2`]): where a back-off held the design at another T2 (the damping's
+//! 0.002 on a limit of 0.006), the fixed-T2 step alone stops 2 % short of it in K.
 //!
 //! A design the verifier does not meet is solved again at the limits too (`rescue`): where
 //! the feasible set is thinner than the back-offs, the gridded problem with them has no
@@ -15,6 +19,7 @@
 
 use super::evaluator::Evaluator;
 use super::objective::score;
+use super::outer::Point;
 use super::refine::{controller_at, verified, verify_and_refine};
 use super::search::searched_triple;
 use super::slp::{solve_inner, Box2};
@@ -30,9 +35,11 @@ pub(super) fn polish(
     design: Synthesis,
     cross_hz: &[f64],
 ) -> Synthesis {
-    let Some([k, t1, t2]) = searched_triple(&design.controller).filter(|_| design.met) else {
+    let Some(_) = searched_triple(&design.controller).filter(|_| design.met) else {
         return design;
     };
+    let design = onto_limits_in_t2(spec, ev, bx, design, cross_hz);
+    let [k, t1, t2] = searched_triple(&design.controller).expect("a searched triple");
     let u0 = [k.ln(), (k / t1).ln()];
     let lt2 = t2.ln();
     let mut e = ev.clone().at_limits();
@@ -43,30 +50,111 @@ pub(super) fn polish(
         let u = [u0[0] + t * (u1[0] - u0[0]), u0[1] + t * (u1[1] - u0[1])];
         verified(spec, controller_at(spec, e.shape, u, lt2).0, cross_hz, &rec)
     };
-    let better = |s: &Synthesis, than: &Synthesis| s.met && score(spec, s) < score(spec, than);
     let mut best = design;
+    largest_met_step(
+        spec,
+        ev.settings.refinement.polish_bisections,
+        &mut best,
+        at,
+    );
+    best.record = rec;
+    best
+}
+
+/// The design `design` (met) moved in all three coordinates towards the optimum at the
+/// user's limits: the inner solve at the limits, Brent in ln T2 around the design's T2
+/// (`basins::refine_t2_extending`, [`T2_STEP`] either side), that point's misses of the
+/// verifier refined away (`verify_and_refine`: at the limits it may miss them by the last
+/// digits), and failing that, the straight step towards it as far as the verifier still
+/// meets the spec (bisection). Where a limit binds only after T2 moves (a back-off held
+/// the design at another T2), the fixed-T2 step of [`polish`] cannot reach it. `design`
+/// itself when nothing is better. Not for the phase-margin objective, whose gridded figure
+/// kinks (`search`).
+fn onto_limits_in_t2(
+    spec: &Spec,
+    ev: &Evaluator,
+    bx: &Box2,
+    design: Synthesis,
+    cross_hz: &[f64],
+) -> Synthesis {
+    let smooth = spec.objective != crate::spec::Objective::MaxPhaseMargin;
+    let Some([k, t1, t2]) = searched_triple(&design.controller).filter(|_| smooth) else {
+        return design;
+    };
+    let x0 = [k.ln(), (k / t1).ln(), t2.ln()];
+    let mut e = ev.clone().at_limits();
+    let shape = e.shape;
+    let mut rec = design.record.clone();
+    let (u, merit) = solve_inner(&mut e, t2, [x0[0], x0[1]], bx, &mut rec);
+    let start = Point {
+        lt2: x0[2],
+        u,
+        merit,
+    };
+    let lt2 = spec.search.ln_range("T2");
+    let p = super::basins::refine_t2_extending(&mut e, bx, &mut rec, x0[2], T2_STEP, lt2, start);
+    if p.lt2 == x0[2] {
+        return design;
+    }
+    let refined = verify_and_refine(spec, &mut e, bx, &mut rec, p.lt2, p.u, cross_hz);
+    rec.evaluations = design.record.evaluations + e.evaluations - ev.evaluations;
+    let mut best = design;
+    if refined.met && score(spec, &refined) < score(spec, &best) {
+        best = refined;
+    } else {
+        let x1 = [p.u[0], p.u[1], p.lt2];
+        let at = |t: f64| {
+            let x: [f64; 3] = std::array::from_fn(|i| x0[i] + t * (x1[i] - x0[i]));
+            verified(
+                spec,
+                controller_at(spec, shape, [x[0], x[1]], x[2]).0,
+                cross_hz,
+                &rec,
+            )
+        };
+        largest_met_step(
+            spec,
+            ev.settings.refinement.polish_bisections,
+            &mut best,
+            at,
+        );
+    }
+    best.record = rec;
+    best
+}
+
+/// The best of `at(1)` and, when that is not met, of the met steps a bisection of [0, 1]
+/// finds (`at(0)` met), into `best` where better by the objective.
+fn largest_met_step(
+    spec: &Spec,
+    bisections: usize,
+    best: &mut Synthesis,
+    at: impl Fn(f64) -> Synthesis,
+) {
+    let better = |s: &Synthesis, than: &Synthesis| s.met && score(spec, s) < score(spec, than);
     let whole = at(1.0);
-    if better(&whole, &best) {
-        best = whole;
+    if better(&whole, best) {
+        *best = whole;
     } else if !whole.met {
-        // Met at 0, not at 1: the largest met step, to 2^-n of the whole.
         let (mut lo, mut hi) = (0.0, 1.0);
-        for _ in 0..ev.settings.refinement.polish_bisections {
+        for _ in 0..bisections {
             let mid = 0.5 * (lo + hi);
             let s = at(mid);
             if s.met {
                 lo = mid;
-                if better(&s, &best) {
-                    best = s;
+                if better(&s, best) {
+                    *best = s;
                 }
             } else {
                 hi = mid;
             }
         }
     }
-    best.record = rec;
-    best
 }
+
+/// How far the Brent bracket of [`onto_limits_in_t2`] reaches either side of the design's
+/// ln T2 at first (a factor 1.3 in T2), before its extensions.
+const T2_STEP: f64 = 0.25;
 
 /// The design `design`, which the verifier does not meet, solved again from its point at
 /// the user's limits and refined by the verifier's misses (`verify_and_refine`): the

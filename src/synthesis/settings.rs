@@ -121,7 +121,9 @@ pub struct SlpSettings {
 /// fall, so both ends of the feasible K interval are local minima): one start is not enough.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BasinSettings {
-    /// Points of the scan along ln K, ln T1 and ln T2, bounds included (9, 6, 7).
+    /// Points of the scan along ln K, ln T1 and ln T2, bounds included (9, 8, 7: with 6
+    /// along T1, a factor 3.6 apart on MG-4's box, an optimum between two T1 points that
+    /// both fail a settling limit, or a looser limit's basin, was missed).
     pub scan_points: [usize; 3],
     /// At most this many basins get a local solve, best merit first (3).
     pub max_basins: usize,
@@ -247,7 +249,7 @@ impl Default for SlpSettings {
 impl Default for BasinSettings {
     fn default() -> Self {
         Self {
-            scan_points: [9, 6, 7],
+            scan_points: [9, 8, 7],
             max_basins: 3,
             merit_window: 3.0,
             near_feasible_violation: 0.05,
