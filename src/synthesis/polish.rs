@@ -40,23 +40,14 @@ pub(super) fn polish(
     };
     let design = onto_limits_in_t2(spec, ev, bx, design, cross_hz);
     let [k, t1, t2] = searched_triple(&design.controller).expect("a searched triple");
-    let u0 = [k.ln(), (k / t1).ln()];
-    let lt2 = t2.ln();
+    let x0 = [k.ln(), (k / t1).ln(), t2.ln()];
     let mut e = ev.clone().at_limits();
     let mut rec = design.record.clone();
-    let (u1, _) = solve_inner(&mut e, t2, u0, bx, &mut rec);
+    let (u1, _) = solve_inner(&mut e, t2, [x0[0], x0[1]], bx, &mut rec);
     rec.evaluations += e.evaluations - ev.evaluations;
-    let at = |t: f64| {
-        let u = [u0[0] + t * (u1[0] - u0[0]), u0[1] + t * (u1[1] - u0[1])];
-        verified(spec, controller_at(spec, e.shape, u, lt2).0, cross_hz, &rec)
-    };
     let mut best = design;
-    largest_met_step(
-        spec,
-        ev.settings.refinement.polish_bisections,
-        &mut best,
-        at,
-    );
+    let x1 = [u1[0], u1[1], x0[2]];
+    step_towards(spec, ev, e.shape, [x0, x1], cross_hz, &rec, &mut best);
     best.record = rec;
     best
 }
@@ -103,41 +94,40 @@ fn onto_limits_in_t2(
         best = refined;
     } else {
         let x1 = [p.u[0], p.u[1], p.lt2];
-        let at = |t: f64| {
-            let x: [f64; 3] = std::array::from_fn(|i| x0[i] + t * (x1[i] - x0[i]));
-            verified(
-                spec,
-                controller_at(spec, shape, [x[0], x[1]], x[2]).0,
-                cross_hz,
-                &rec,
-            )
-        };
-        largest_met_step(
-            spec,
-            ev.settings.refinement.polish_bisections,
-            &mut best,
-            at,
-        );
+        step_towards(spec, ev, shape, [x0, x1], cross_hz, &rec, &mut best);
     }
     best.record = rec;
     best
 }
 
-/// The best of `at(1)` and, when that is not met, of the met steps a bisection of [0, 1]
-/// finds (`at(0)` met), into `best` where better by the objective.
-fn largest_met_step(
+/// The design at x1 = (ln kp, ln ki, ln T2) when the verifier meets it, else the largest
+/// met step from x0 (met) towards it, to 2^-n of the whole by bisection: into `best` where
+/// better by the objective.
+fn step_towards(
     spec: &Spec,
-    bisections: usize,
+    ev: &Evaluator,
+    shape: super::frequency::Shape,
+    [x0, x1]: [[f64; 3]; 2],
+    cross_hz: &[f64],
+    rec: &super::SearchRecord,
     best: &mut Synthesis,
-    at: impl Fn(f64) -> Synthesis,
 ) {
+    let at = |t: f64| {
+        let x: [f64; 3] = std::array::from_fn(|i| x0[i] + t * (x1[i] - x0[i]));
+        verified(
+            spec,
+            controller_at(spec, shape, [x[0], x[1]], x[2]).0,
+            cross_hz,
+            rec,
+        )
+    };
     let better = |s: &Synthesis, than: &Synthesis| s.met && score(spec, s) < score(spec, than);
     let whole = at(1.0);
     if better(&whole, best) {
         *best = whole;
     } else if !whole.met {
         let (mut lo, mut hi) = (0.0, 1.0);
-        for _ in 0..bisections {
+        for _ in 0..ev.settings.refinement.polish_bisections {
             let mid = 0.5 * (lo + hi);
             let s = at(mid);
             if s.met {
