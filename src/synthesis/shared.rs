@@ -71,18 +71,24 @@ impl<'a> SharedSearches<'a> {
     /// The synthesis of `spec` (as `synthesize_with(spec, settings)`), its search shared.
     pub fn synthesize(&self, spec: &'a Spec) -> Synthesis {
         let key = search_key(spec);
-        let take = match self.lock().get_mut(&key) {
-            None => return LoopSearch::run(spec, self.settings).finish(spec),
-            Some(slot) => match &slot.search {
-                State::Done(s) => Take::Shared(s.clone()),
-                State::Running => Take::Alone,
-                State::Absent => {
-                    slot.search = State::Running;
-                    Take::Search
-                }
-            },
+        // The lock is held for the look-up alone (a guard in a `match` scrutinee would
+        // live through every arm, a whole search among them).
+        let take = {
+            let mut slots = self.lock();
+            match slots.get_mut(&key) {
+                None => Take::Unshared,
+                Some(slot) => match &slot.search {
+                    State::Done(s) => Take::Shared(s.clone()),
+                    State::Running => Take::Alone,
+                    State::Absent => {
+                        slot.search = State::Running;
+                        Take::Search
+                    }
+                },
+            }
         };
         let result = match take {
+            Take::Unshared => return LoopSearch::run(spec, self.settings).finish(spec),
             Take::Alone => LoopSearch::run(spec, self.settings).finish(spec),
             Take::Shared(s) => s.finish(spec),
             Take::Search => self.search(&key, spec).finish(spec),
@@ -123,10 +129,69 @@ impl<'a> SharedSearches<'a> {
 
 /// What a spec of a shared key does with the key's slot.
 enum Take<'a> {
+    /// No other spec has the key.
+    Unshared,
     /// Another thread is searching the key: search alone.
     Alone,
     /// Search and keep the result for the key's other specs.
     Search,
     /// The key's search, done.
     Shared(Arc<LoopSearch<'a>>),
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::spec::{Requirement, Requirements};
+    use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+    use std::sync::OnceLock;
+
+    static SHARED: OnceLock<SharedSearches<'static>> = OnceLock::new();
+    static CHECKS: AtomicUsize = AtomicUsize::new(0);
+    static HELD: AtomicBool = AtomicBool::new(false);
+
+    /// The cancellation check, called at the searches' cancellation points (on any
+    /// thread): notes whether the slots' lock is held there; never cancels.
+    fn note_lock() -> bool {
+        if let Some(s) = SHARED.get() {
+            CHECKS.fetch_add(1, Ordering::Relaxed);
+            if s.slots.try_lock().is_err() {
+                HELD.store(true, Ordering::Relaxed);
+            }
+        }
+        false
+    }
+
+    #[test]
+    fn no_search_runs_under_the_lock() {
+        let spec = |bw: f64| -> &'static Spec {
+            let mut r = Requirements::default();
+            r.set_limit(Requirement::BandwidthHz, Some(bw));
+            r.set_limit(Requirement::PhaseMarginDeg, Some(40.0));
+            r.set_limit(Requirement::CrossErrorPct, Some(8.0));
+            Box::leak(Box::new(crate::synthesis::tests::mg4_with("lock", r)))
+        };
+        // A key of its own (searched alone) and a key of two specs (searched once, shared).
+        let (alone, pair) = (spec(40.0), spec(60.0));
+        let settings: &'static Settings = Box::leak(Box::new(Settings::default()));
+        let shared = SHARED.get_or_init(|| SharedSearches::new(settings, [alone, pair, pair]));
+        assert_eq!(shared.shared_keys(), 1);
+        for s in [alone, pair, pair] {
+            let done = crate::util::cancel::run_cancellable(note_lock, || shared.synthesize(s));
+            assert!(done.is_some());
+        }
+        assert!(
+            CHECKS.load(Ordering::Relaxed) > 0,
+            "no cancellation point reached"
+        );
+        assert!(
+            !HELD.load(Ordering::Relaxed),
+            "a search ran holding the slots' lock"
+        );
+        assert_eq!(
+            shared.shared_keys(),
+            0,
+            "every key released after its last spec"
+        );
+    }
 }
