@@ -4,8 +4,8 @@
 //! (ln K, ln T1, ln T2) coarsely with the optimizer's merit, takes the discrete local minima
 //! of the scan (the basins), solves each of the best few locally — SLP at the basin's T2
 //! from the basin and from the far end of its nearly feasible K run, then Brent in T2
-//! around each (`outer::refine_t2`) — and scans again, narrower, around the best point found,
-//! for the basins between the first scan's points. The scans' points lie on a lattice of
+//! around each distinct end of those (`outer::refine_t2`) — and scans again, narrower,
+//! around the best point found, for the basins between the first scan's points. The scans' points lie on a lattice of
 //! the gyro's default search box, so a search bound that does not bind moves none of them.
 //! Deterministic: the scan order and every tie are fixed.
 
@@ -204,7 +204,16 @@ pub(super) fn search(
     let full = ranges(b);
     let reference = ranges(reference);
     let bs = ev.settings.basins.clone();
-    let mut solved = solve_scan(ev, scan_ev, bx, rec, [&full, &reference], full[2]);
+    let mut seen = Vec::new();
+    let mut solved = solve_scan(
+        ev,
+        scan_ev,
+        bx,
+        rec,
+        [&full, &reference],
+        full[2],
+        &mut seen,
+    );
     let factor = bs.zoom_factor;
     if zoom && factor > 1.0 {
         // Only around a point that is feasible or nearly so: a spec far from feasible in
@@ -220,7 +229,15 @@ pub(super) fn search(
                 break;
             };
             let z = zoomed(&full, &best, f);
-            solved.extend(solve_scan(ev, scan_ev, bx, rec, [&z, &reference], full[2]));
+            solved.extend(solve_scan(
+                ev,
+                scan_ev,
+                bx,
+                rec,
+                [&z, &reference],
+                full[2],
+                &mut seen,
+            ));
             solved.sort_by(|a, b| a.merit.total_cmp(&b.merit));
             f *= factor;
         }
@@ -229,7 +246,8 @@ pub(super) fn search(
 }
 
 /// Scan the ranges `r[0]` on the lattice of `r[1]`, solve the best few of its basins
-/// (within T2's bounds `lt2`): the solved points, best merit first.
+/// (within T2's bounds `lt2`): the solved points, best merit first. `seen` holds the
+/// fixed-T2 solves' ends so far, refined in T2 once each.
 fn solve_scan(
     ev: &mut Evaluator,
     scan_ev: &mut Evaluator,
@@ -237,6 +255,7 @@ fn solve_scan(
     rec: &mut SearchRecord,
     r: [&[[f64; 2]; 3]; 2],
     lt2: [f64; 2],
+    seen: &mut Vec<Point>,
 ) -> Vec<Point> {
     let bs = ev.settings.basins.clone();
     let evals = scan_ev.evaluations;
@@ -274,22 +293,39 @@ fn solve_scan(
             }
         }
     }
-    let solve = |ev: &mut Evaluator, rec: &mut SearchRecord, &(c, u): &([usize; 3], [f64; 2])| {
+    let slp = |ev: &mut Evaluator, rec: &mut SearchRecord, &(c, u): &([usize; 3], [f64; 2])| {
         super::cancel::point();
-        let seed_lt2 = sc.point(c).1;
+        let lt2 = sc.point(c).1;
         rec.outer_iterations += 1;
-        let (u, merit) = solve_inner(ev, seed_lt2.exp(), u, bx, rec);
-        let here = Point {
-            lt2: seed_lt2,
-            u,
-            merit,
-        };
-        refine_t2_extending(ev, bx, rec, seed_lt2, step_lt2, lt2, here)
+        let (u, merit) = solve_inner(ev, lt2.exp(), u, bx, rec);
+        Point { lt2, u, merit }
     };
-    let mut solved = super::fork::solve_each(ev, rec, &starts, solve);
+    let fixed_t2 = super::fork::solve_each(ev, rec, &starts, slp);
+    // A fixed-T2 solve that ends where one before it did (in this scan or an earlier one:
+    // two scans share lattice points of T2, two starts one basin) is not refined again.
+    let mut fresh = Vec::new();
+    for p in fixed_t2 {
+        if !seen.iter().any(|q| same_point(q, &p)) {
+            seen.push(p);
+            fresh.push(p);
+        }
+    }
+    let mut solved = super::fork::solve_each(ev, rec, &fresh, |ev, rec, &p| {
+        super::cancel::point();
+        refine_t2_extending(ev, bx, rec, p.lt2, step_lt2, lt2, p)
+    });
     solved.sort_by(|a, b| a.merit.total_cmp(&b.merit));
     solved
 }
+
+/// Whether two fixed-T2 solves ended at one point (to 1e-9 in ln T2, ln kp and ln ki).
+fn same_point(a: &Point, b: &Point) -> bool {
+    let close = |x: f64, y: f64| (x - y).abs() <= SAME_POINT_LN;
+    close(a.lt2, b.lt2) && close(a.u[0], b.u[0]) && close(a.u[1], b.u[1])
+}
+
+/// [`same_point`]'s tolerance on each log coordinate.
+const SAME_POINT_LN: f64 = 1e-9;
 
 /// Brent in ln T2 over one scan step `step` either side of `seed` (within T2's bounds
 /// `lt2`); while the best point lies on an edge of the bracket that is no bound, again
