@@ -475,7 +475,7 @@ impl<'a> Evaluator<'a> {
         if self.carries_warm_state() {
             let cp = frequency::char_poly((pg.a, pg.h), g);
             let n = cp.iter().rposition(|&x| x != 0.0).map_or(0, |i| i + 1);
-            warm.roots(&cp[..n]);
+            warm.roots(&frequency::char_factor((pg.a, pg.h), g), &cp[..n]);
         }
         Fast::unstable()
     }

@@ -489,6 +489,26 @@ pub(super) fn char_poly(pl: (f64, f64), g: &Gains) -> [f64; 11] {
     c
 }
 
+/// The factor p of [`char_poly`] = p·p̄ (ascending, complex coefficients), with
+/// p = H s D + N + j A s² D: the two axes' coupling makes the polynomial a sum of two
+/// squares, (H s D + N)² + (A s² D)². Its 5 roots and their conjugates are the loop's 10
+/// poles: half the degree, and a pole pair near the real axis (a near-double root of the
+/// product) is two well-separated roots of p and p̄.
+pub(super) fn char_factor(pl: (f64, f64), g: &Gains) -> [Complex64; 6] {
+    let (a, h) = pl;
+    let d = g.shape.den(g.t2);
+    let n = g.shape.num(g.kpk, g.kik);
+    let mut p = [Complex64::new(0.0, 0.0); 6];
+    for (i, &di) in d.iter().enumerate() {
+        p[i + 1].re += h * di;
+        p[i + 2].im += a * di;
+    }
+    for (i, &ni) in n.iter().enumerate() {
+        p[i].re += ni;
+    }
+    p
+}
+
 /// Main-channel numerator over T1² (ascending): N (A² s³ D + H² s D + H N), with D, N as
 /// in [`char_poly`]; the denominator is H times the characteristic polynomial.
 pub(super) fn main_num(pl: (f64, f64), g: &Gains) -> [f64; 11] {
@@ -558,6 +578,44 @@ mod tests {
                 for (i, x) in got.iter().enumerate() {
                     let y = want.get(i).copied().unwrap_or(0.0);
                     assert!((x - y).abs() <= 1e-12 * scale, "{shape:?} coefficient {i}");
+                }
+            }
+        }
+    }
+
+    /// p·p̄ of `char_factor` is `char_poly`, coefficient by coefficient, for every shape.
+    #[test]
+    fn char_factor_times_its_conjugate_is_char_poly() {
+        for e in catalog::all() {
+            let (k, t1, t2) = (e.lp.k, e.lp.t1, e.lp.t2);
+            let shapes = [
+                Shape::DoubleLag,
+                Shape::LeadLag {
+                    t3: 3.0 * t2,
+                    t4: 0.7 * t2,
+                },
+            ];
+            for shape in shapes {
+                let g = Gains {
+                    kpk: k,
+                    kik: k / t1,
+                    t2,
+                    shape,
+                };
+                let pl = (e.gyro.a, e.gyro.h);
+                let p = char_factor(pl, &g);
+                let mut prod = [Complex64::new(0.0, 0.0); 11];
+                for (i, a) in p.iter().enumerate() {
+                    for (j, b) in p.iter().enumerate() {
+                        prod[i + j] += a * b.conj();
+                    }
+                }
+                let want = char_poly(pl, &g);
+                let scale = want.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+                for (i, (x, y)) in prod.iter().zip(want).enumerate() {
+                    let what = format!("{} {shape:?} coefficient {i}", e.gyro.name);
+                    assert!((x.re - y).abs() <= 1e-14 * scale, "{what}");
+                    assert!(x.im.abs() <= 1e-14 * scale, "{what}");
                 }
             }
         }

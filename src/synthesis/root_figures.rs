@@ -26,8 +26,9 @@ pub(super) struct RootFigures {
 
 impl RootFigures {
     /// The figures of plant `pg` with the gains `g`, whose characteristic polynomial over
-    /// T1² is `cp` (ascending, `frequency::char_poly`): the roots from the last ones in
-    /// `warm` when `warm_starts`, else cold (the companion eigenvalues afresh).
+    /// T1² is `cp` (ascending, `frequency::char_poly`): the roots, those of its factor
+    /// (`frequency::char_factor`) and their conjugates, from the last ones in `warm` when
+    /// `warm_starts`, else cold (`warm_roots::cold_roots`).
     pub(super) fn of(
         pg: &PlantGrid,
         g: &Gains,
@@ -37,9 +38,10 @@ impl RootFigures {
         warm: Option<&mut WarmRoots>,
     ) -> Self {
         let n = cp.iter().rposition(|&x| x != 0.0).map_or(0, |i| i + 1);
+        let p = frequency::char_factor((pg.a, pg.h), g);
         let roots = match warm {
-            Some(w) => w.roots(&cp[..n]),
-            None => crate::util::poly::Poly::from_ascending(&cp[..n]).roots(),
+            Some(w) => w.roots(&p, &cp[..n]),
+            None => super::warm_roots::cold_roots(&p, &cp[..n]),
         };
         let mut f = RootFigures {
             min_damping: roots

@@ -174,7 +174,7 @@ fn settling_of_modes(modes: &[Mode], band: f64, st: &StepSettings) -> f64 {
     }
     // Back from t_b, the modes advanced by e^{-p h}: a mode below a hundredth of the band
     // no longer sets the step h.
-    let visible = 0.01 * band;
+    let visible_sq = (0.01 * band).powi(2);
     let mut z: Vec<Complex64> = modes.iter().map(|m| m.r * (m.p * hi).exp()).collect();
     let mut back = vec![Complex64::new(0.0, 0.0); modes.len()];
     let mut h_back = f64::NAN;
@@ -183,7 +183,7 @@ fn settling_of_modes(modes: &[Mode], band: f64, st: &StepSettings) -> f64 {
         let h = steps
             .iter()
             .zip(&z)
-            .filter(|(_, z)| z.norm() > visible)
+            .filter(|(_, z)| z.norm_sqr() > visible_sq)
             .map(|(&h, _)| h)
             .fold(f64::INFINITY, f64::min)
             .min(t);

@@ -1,29 +1,31 @@
 //! The optimizer's roots of the characteristic polynomial, warm-started: consecutive
 //! evaluations (finite differences, trust-region steps) move the roots a little, so the
-//! Aberth–Ehrlich iteration from the last roots converges in a few sweeps, about ten times
-//! cheaper than the companion-matrix eigenvalues (`Poly::roots`), which remain the cold
-//! start and the fallback whenever the iteration does not converge. Deterministic: the
-//! result depends only on the sequence of polynomials evaluated. The verifier computes its
-//! poles from `Poly::roots` alone.
+//! Aberth–Ehrlich iteration from the last roots converges in a few sweeps. The roots are
+//! those of the polynomial's complex factor p (`frequency::char_factor`: the product is
+//! p·p̄), five where the product has ten, and the ten are them and their conjugates: exact
+//! conjugate pairs whatever the iteration. Cold, the roots of p by Laguerre's method
+//! (`complex_roots`), and failing that the companion-matrix eigenvalues of the product
+//! (`Poly::roots`). Deterministic: the result depends only on the sequence of polynomials
+//! evaluated. The verifier computes its poles from `Poly::roots` alone.
 
-use crate::util::poly::Poly;
+use crate::util::poly::{complex_roots, Poly};
 use num_complex::Complex64;
 
-/// Aberth sweeps before falling back to the eigenvalues (a near-double pair converges
-/// linearly: a few dozen sweeps of two roots still cost less than the eigenvalues).
+/// Aberth sweeps before falling back to the cold roots (a near-double pair converges
+/// linearly: a few dozen sweeps of two roots still cost less than the cold roots).
 const MAX_SWEEPS: usize = 48;
 /// Converged when every correction is below this relative to its root.
 const REL_TOL: f64 = 1e-13;
 
-/// The last roots found, per plant.
+/// The last roots of p found, per plant.
 #[derive(Debug, Clone, Default)]
 pub(super) struct WarmRoots {
     last: Vec<Complex64>,
 }
 
-/// p(z) and p'(z) of ascending real coefficients, by Horner.
-fn eval_with_derivative(c: &[f64], z: Complex64) -> (Complex64, Complex64) {
-    let mut p = Complex64::new(c[c.len() - 1], 0.0);
+/// p(z) and p'(z) of ascending complex coefficients, by Horner.
+fn eval_with_derivative(c: &[Complex64], z: Complex64) -> (Complex64, Complex64) {
+    let mut p = c[c.len() - 1];
     let mut dp = Complex64::new(0.0, 0.0);
     for &a in c[..c.len() - 1].iter().rev() {
         dp = dp * z + p;
@@ -32,26 +34,59 @@ fn eval_with_derivative(c: &[f64], z: Complex64) -> (Complex64, Complex64) {
     (p, dp)
 }
 
+/// The roots `r` of p and their conjugates: the roots of p·p̄.
+fn with_conjugates(r: &[Complex64]) -> Vec<Complex64> {
+    r.iter()
+        .copied()
+        .chain(r.iter().map(|z| z.conj()))
+        .collect()
+}
+
+/// `p` without its highest zero coefficients.
+fn trimmed(p: &[Complex64]) -> &[Complex64] {
+    &p[..p
+        .iter()
+        .rposition(|x| x.norm_sqr() != 0.0)
+        .map_or(1, |i| i + 1)]
+}
+
+/// The roots of cp = p·p̄ (both ascending), cold.
+pub(super) fn cold_roots(p: &[Complex64], cp: &[f64]) -> Vec<Complex64> {
+    match complex_roots(trimmed(p)) {
+        Some(r) => with_conjugates(&r),
+        None => Poly::from_ascending(cp).roots(),
+    }
+}
+
 impl WarmRoots {
-    /// The roots of the polynomial of ascending coefficients `c` (no trailing zeros).
-    pub(super) fn roots(&mut self, c: &[f64]) -> Vec<Complex64> {
-        let n = c.len() - 1;
-        if self.last.len() == n && n > 0 && c[0] != 0.0 {
-            if let Some(r) = aberth(c, self.last.clone()) {
+    /// The roots of cp = p·p̄ (both ascending), from the last ones.
+    pub(super) fn roots(&mut self, p: &[Complex64], cp: &[f64]) -> Vec<Complex64> {
+        let p = trimmed(p);
+        let n = p.len() - 1;
+        let zero = Complex64::new(0.0, 0.0);
+        if self.last.len() == n && n > 0 && p[0] != zero {
+            if let Some(r) = aberth(p, self.last.clone()) {
                 self.last.clone_from(&r);
-                return r;
+                return with_conjugates(&r);
             }
         }
-        let r = Poly::from_ascending(c).roots();
-        self.last.clone_from(&r);
-        r
+        match complex_roots(p) {
+            Some(r) => {
+                self.last.clone_from(&r);
+                with_conjugates(&r)
+            }
+            None => {
+                self.last.clear();
+                Poly::from_ascending(cp).roots()
+            }
+        }
     }
 }
 
 /// Aberth–Ehrlich iteration (Gauss–Seidel order) from `z`, a root no longer moved once its
 /// correction is below the tolerance; None unless every root converges within MAX_SWEEPS
 /// and the roots stay finite and distinct.
-fn aberth(c: &[f64], mut z: Vec<Complex64>) -> Option<Vec<Complex64>> {
+fn aberth(c: &[Complex64], mut z: Vec<Complex64>) -> Option<Vec<Complex64>> {
     let n = z.len();
     let mut done = vec![false; n];
     for _ in 0..MAX_SWEEPS {
@@ -84,8 +119,6 @@ fn aberth(c: &[f64], mut z: Vec<Complex64>) -> Option<Vec<Complex64>> {
             }
         }
         if converged {
-            // A real polynomial: conjugate pairs stay paired; the eigenvalue path returns
-            // exact conjugates, keep that property so that damping and decay are symmetric.
             return Some(z);
         }
     }
@@ -94,20 +127,33 @@ fn aberth(c: &[f64], mut z: Vec<Complex64>) -> Option<Vec<Complex64>> {
 
 #[cfg(test)]
 mod tests {
+    use super::super::frequency::{char_factor, char_poly, Gains, Shape};
     use super::*;
-    use crate::model::{catalog, RateSensor};
+    use crate::model::catalog;
 
-    /// Warm-started roots of perturbed catalog polynomials equal the eigenvalue roots.
+    /// Warm-started roots of perturbed catalog loops, and the cold ones of the factor, equal
+    /// the eigenvalue roots of the characteristic polynomial, in exact conjugate pairs.
     #[test]
     fn warm_roots_match_the_eigenvalues() {
         for e in catalog::all() {
             let mut w = WarmRoots::default();
             for step in 0..6 {
                 let f = 1.0 + 1e-5 * step as f64;
-                let c = crate::model::Controller::from(e.lp).scaled(&[f, 1.0 / f, f]);
-                let p = RateSensor::new(e.gyro.clone(), c).characteristic_poly();
-                let warm = w.roots(p.ascending());
-                let cold = p.roots();
+                let g = Gains {
+                    kpk: e.lp.k * f,
+                    kik: e.lp.k * f / (e.lp.t1 / f),
+                    t2: e.lp.t2 * f,
+                    shape: Shape::DoubleLag,
+                };
+                let pl = (e.gyro.a, e.gyro.h);
+                let (p, cp) = (char_factor(pl, &g), char_poly(pl, &g));
+                let warm = w.roots(&p, &cp);
+                let cold = Poly::from_ascending(&cp).roots();
+                for r in [&warm, &cold_roots(&p, &cp)] {
+                    assert_eq!(r.len(), 10);
+                    let conj: Vec<Complex64> = r.iter().map(|z| z.conj()).collect();
+                    assert_eq!(conj[..5], r[5..]);
+                }
                 assert_eq!(warm.len(), cold.len());
                 for a in &warm {
                     // the nearest eigenvalue root; near-double roots (KIND 05-91 at -10.13)

@@ -1,10 +1,13 @@
 //! Real polynomials: the algebra behind the closed-loop polynomial and the transfer
 //! functions, and their roots (companion-matrix eigenvalues by the Francis QR iteration,
-//! Newton-polished).
+//! Newton-polished); the roots of complex ones by Laguerre's method (`laguerre`).
 
 use num_complex::Complex64;
 
 mod hqr;
+mod laguerre;
+
+pub use laguerre::complex_roots;
 
 /// A real polynomial, coefficients stored in ascending powers of s.
 #[derive(Debug, Clone, PartialEq)]
