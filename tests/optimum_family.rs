@@ -62,11 +62,11 @@ const REFERENCE: [Dense; 2] = [
 ];
 /// The (spec, property) failures still open, by spec index (of the full 60-spec run): the
 /// test fails on any other, and on one of these that passes (so that the list stays the
-/// true state). All three are phase-margin objectives, which neither the solve in all
-/// three coordinates nor the polish in T2 takes (`synthesis::search`, `synthesis::polish`):
-/// (a) of 47 and 55 a shrunk box whose search ends higher in the same basin, (b) of 40 a
-/// looser disk margin whose search ends lower.
-const KNOWN: [(usize, char); 3] = [(40, 'b'), (47, 'a'), (55, 'a')];
+/// true state). (b) of 40 (GVK-3, maximum phase margin): with its disk margin (inactive)
+/// loosened by 0.2 dB the search stops 0.1 % lower on the binding bandwidth, short of the
+/// settling limit that binds in the spec's own design; every loop on the line between the
+/// two designs meets the spec (the bandwidth to 3e-7) with the phase margin rising.
+const KNOWN: [(usize, char); 1] = [(40, 'b')];
 /// (a): largest relative change of the objective in the shrunk box.
 const TOL_A: f64 = 1e-3;
 /// (b): largest relative worsening of the objective when a limit is loosened.

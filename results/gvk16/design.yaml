@@ -4,22 +4,22 @@ gyro: GVK-16
 controller:
   structure: pi_double_lag
   params:
-    K: 0.5116913214948222
-    T1: 0.10294572896649244
-    T2: 0.0012012112825780991
+    K: 0.5116913214952884
+    T1: 0.10294572896648942
+    T2: 0.0012012112825849528
   num:
-  - 0.05267643609711232
-  - 0.5116913214948222
+  - 0.05267643609715876
+  - 0.5116913214952884
   den:
-  - 1.485412720374556e-7
-  - 0.0002473191422555555
-  - 0.10294572896649244
+  - 1.485412720391463e-7
+  - 0.0002473191422569594
+  - 0.10294572896648942
   - 0.0
-  implied_amplifier_gain_a_per_v: 4.576845451653151
+  implied_amplifier_gain_a_per_v: 4.57684545165732
 loop:
-  K: 0.5116913214948222
-  T1: 0.10294572896649244
-  T2: 0.0012012112825780991
+  K: 0.5116913214952884
+  T1: 0.10294572896648942
+  T2: 0.0012012112825849528
 requirements:
   bandwidth_hz: 93.0
   gain_margin_db: 8.0
@@ -33,70 +33,70 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 10.304942761773402
+  value: 10.304942761787492
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.576845451653151
+implied_amplifier_gain_a_per_v: 4.57684545165732
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -10.000000000689736
+  value: -10.000000000689722
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 93.0
-  value: 93.00000011763257
+  value: 93.00000011763144
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 8.0
-  value: 8.65492871758066
+  value: 8.654928717586383
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 130.9 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 40.0
-  value: 50.79518359852602
+  value: 50.79518359833946
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 48.97 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 11.0
-  value: 10.304942761773402
+  value: 10.304942761787492
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.5
-  value: 1.2442607427237908
+  value: 1.2442607427493426
   unit: dB
   met: true
   note: max |main| (loop outputs), at 42.07 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 25.0
-  value: 25.081998820504925
+  value: 25.081998820841598
   unit: deg
   met: true
   note: balanced disk margin of the 2×2 loop, alpha = 0.4449, at 206.1 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 8.0
-  value: 7.6493554128417625
+  value: 7.649355412732765
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 203.5 Hz
 - requirement: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.000000000689736
+  value: 10.000000000689722
   unit: 1/s
   met: true
   note: -max Re p over the closed-loop poles (slowest mode)
@@ -104,137 +104,137 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 93.0
-  value: 93.00000011763257
+  value: 93.00000011763144
   unit: Hz
-  sensitivity: 0.003282967684756195
+  sensitivity: 0.0032829676848336103
   sensitivity_unit: '% per Hz'
   relaxed_limit: 83.7
-  objective_change: -0.030531599468232615
+  objective_change: -0.030531599468952578
 - constraint: disk_margin_deg
   kind: min
   limit: 25.0
-  value: 25.081998820504925
+  value: 25.081998820841598
   unit: deg
-  sensitivity: 0.042629043988272615
+  sensitivity: 0.04262904398804174
   sensitivity_unit: '% per deg'
   relaxed_limit: 22.5
-  objective_change: -0.10657260997068153
+  objective_change: -0.10657260997010434
 - constraint: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.000000000689736
+  value: 10.000000000689722
   unit: 1/s
-  sensitivity: 0.06005672088793133
+  sensitivity: 0.06005672088967074
   sensitivity_unit: '% per 1/s'
   relaxed_limit: 9.0
-  objective_change: -0.06005672088793133
+  objective_change: -0.06005672088967074
 metrics:
   stable: true
-  bandwidth_hz: 93.00000011763257
+  bandwidth_hz: 93.00000011763144
   bandwidth_above_range: false
-  peak_db: 1.2442607427237908
-  peak_hz: 42.06924624292873
-  gain_margin_db: 8.65492871758066
-  gain_margin_hz: 130.94024338255846
-  phase_margin_deg: 50.79518359852602
-  phase_margin_hz: 48.97313299991294
-  simultaneous_gain_margin_db: 5.943872506132636
-  simultaneous_phase_margin_deg: 25.20657874469157
-  disk_margin_db: 3.929973816473961
-  disk_margin_deg: 25.081998820504925
-  sensitivity_peak_db: 7.6493554128417625
-  complementary_peak_db: 7.281602548107702
-  min_damping: 0.043420262267035284
-  min_decay_rate_per_s: 10.000000000689736
-  simultaneous_gain_margin_hz: 130.94024338255844
-  simultaneous_phase_margin_hz: 207.09305659000046
-  disk_margin_alpha: 0.44489105205519763
-  disk_margin_hz: 206.05589813870978
-  sensitivity_peak_hz: 203.48497988301526
-  complementary_peak_hz: 208.38644886445493
+  peak_db: 1.2442607427493426
+  peak_hz: 42.06924557761902
+  gain_margin_db: 8.654928717586383
+  gain_margin_hz: 130.9402433818024
+  phase_margin_deg: 50.79518359833946
+  phase_margin_hz: 48.973132999894
+  simultaneous_gain_margin_db: 5.943872506144419
+  simultaneous_phase_margin_deg: 25.206578745026604
+  disk_margin_db: 3.9299738165303126
+  disk_margin_deg: 25.081998820841598
+  sensitivity_peak_db: 7.649355412732765
+  complementary_peak_db: 7.281602547999377
+  min_damping: 0.04342026226700294
+  min_decay_rate_per_s: 10.000000000689722
+  simultaneous_gain_margin_hz: 130.9402433818024
+  simultaneous_phase_margin_hz: 207.09305659015368
+  disk_margin_alpha: 0.4448910520613644
+  disk_margin_hz: 206.05589858047554
+  sensitivity_peak_hz: 203.48498001397078
+  complementary_peak_hz: 208.38644903986875
   cross_error_pct:
-    '20': 10.304942761773402
-  overshoot_pct: 17.372713480330155
-  settling_time_s: 0.04405605509511227
-  settling_time_0p1_pct_s: 0.34120526116962036
-  peak_time_s: 0.008989037387158266
+    '20': 10.304942761787492
+  overshoot_pct: 17.37271348059261
+  settling_time_s: 0.04405605509496989
+  settling_time_0p1_pct_s: 0.34120526116952044
+  peak_time_s: 0.00898903734284652
   poles:
-  - re: -10.000000000689736
-    im: -0.0021533674006332286
-    freq_hz: 1.591549467928731
-    damping: 0.999999976815045
-  - re: -10.000000000689736
-    im: 0.0021533674006332286
-    freq_hz: 1.591549467928731
-    damping: 0.999999976815045
-  - re: -185.87988660176563
-    im: -315.43102710550477
-    freq_hz: 58.27072296894518
-    damping: 0.5076941089232464
-  - re: -185.87988660176563
-    im: 315.43102710550477
-    freq_hz: 58.27072296894518
-    damping: 0.5076941089232464
-  - re: -217.34068650996238
-    im: -514.9334767272389
-    freq_hz: 88.95515032211951
-    damping: 0.38885713157459756
-  - re: -217.34068650996238
-    im: 514.9334767272389
-    freq_hz: 88.95515032211951
-    damping: 0.38885713157459756
-  - re: -1194.5434144716974
-    im: -107.67589214954596
-    freq_hz: 190.88829615229204
-    damping: 0.9959619996784101
-  - re: -1194.5434144716974
-    im: 107.67589214954596
-    freq_hz: 190.88829615229204
-    damping: 0.9959619996784101
-  - re: -57.22203861062838
-    im: -1316.6219933857683
-    freq_hz: 209.74470957055857
-    damping: 0.043420262267035284
-  - re: -57.22203861062838
-    im: 1316.6219933857683
-    freq_hz: 209.74470957055857
-    damping: 0.043420262267035284
+  - re: -10.000000000689722
+    im: -0.002153367405655005
+    freq_hz: 1.591549467928729
+    damping: 0.9999999768150449
+  - re: -10.000000000689722
+    im: 0.002153367405655005
+    freq_hz: 1.591549467928729
+    damping: 0.9999999768150449
+  - re: -185.87988660035134
+    im: -315.43102710548845
+    freq_hz: 58.270722968828665
+    damping: 0.5076941089203987
+  - re: -185.87988660035134
+    im: 315.43102710548845
+    freq_hz: 58.270722968828665
+    damping: 0.5076941089203987
+  - re: -217.34068650724666
+    im: -514.9334767254119
+    freq_hz: 88.95515032168353
+    damping: 0.3888571315716445
+  - re: -217.34068650724666
+    im: 514.9334767254119
+    freq_hz: 88.95515032168353
+    damping: 0.3888571315716445
+  - re: -1194.5434144663152
+    im: -107.6758921489784
+    freq_hz: 190.88829615143078
+    damping: 0.9959619996784164
+  - re: -1194.5434144663152
+    im: 107.6758921489784
+    freq_hz: 190.88829615143078
+    damping: 0.9959619996784164
+  - re: -57.222038610639636
+    im: -1316.6219933870098
+    freq_hz: 209.74470957075604
+    damping: 0.04342026226700294
+  - re: -57.222038610639636
+    im: 1316.6219933870098
+    freq_hz: 209.74470957075604
+    damping: 0.04342026226700294
   loop_at_a_time:
-    gain_margin_db: 8.65492871758066
-    gain_margin_hz: 130.94024338255846
-    phase_margin_deg: 50.79518359852602
-    phase_margin_hz: 48.97313299991294
+    gain_margin_db: 8.654928717586383
+    gain_margin_hz: 130.9402433818024
+    phase_margin_deg: 50.79518359833946
+    phase_margin_hz: 48.973132999894
     gain_crossings:
-    - freq_hz: 48.97313299991294
-      phase_margin_deg: 50.79518359852602
-    - freq_hz: 209.30386977451337
-      phase_margin_deg: -51.50645268370215
-    - freq_hz: 223.71631666443898
-      phase_margin_deg: -176.28180507074623
+    - freq_hz: 48.973132999894
+      phase_margin_deg: 50.79518359833946
+    - freq_hz: 209.3038697746974
+      phase_margin_deg: -51.506452684383476
+    - freq_hz: 223.7163166644458
+      phase_margin_deg: -176.2818050707433
     phase_crossings:
-    - freq_hz: 130.94024338255846
-      gain_margin_db: 8.65492871758066
+    - freq_hz: 130.9402433818024
+      gain_margin_db: 8.654928717586383
   simultaneous:
-    gain_margin_db: 5.943872506132636
-    gain_margin_hz: 130.94024338255844
-    phase_margin_deg: 25.20657874469157
-    phase_margin_hz: 207.09305659000046
+    gain_margin_db: 5.943872506144419
+    gain_margin_hz: 130.9402433818024
+    phase_margin_deg: 25.206578745026604
+    phase_margin_hz: 207.09305659015368
     gain_crossings:
-    - freq_hz: -41.68464456940745
-      phase_margin_deg: -52.94756759329192
-    - freq_hz: 61.57794048888308
-      phase_margin_deg: 38.70799832638889
-    - freq_hz: 207.09305659000046
-      phase_margin_deg: -25.20657874469157
-    - freq_hz: 236.4603284690684
-      phase_margin_deg: 148.151672766606
+    - freq_hz: -41.684644569403815
+      phase_margin_deg: -52.94756759310735
+    - freq_hz: 61.57794048881276
+      phase_margin_deg: 38.70799832618735
+    - freq_hz: 207.09305659015368
+      phase_margin_deg: -25.206578745026604
+    - freq_hz: 236.4603284689839
+      phase_margin_deg: 148.15167276634452
     phase_crossings:
-    - freq_hz: -130.94024338255846
-      gain_margin_db: 17.560602623848112
-    - freq_hz: 130.94024338255844
-      gain_margin_db: 5.943872506132636
+    - freq_hz: -130.9402433818024
+      gain_margin_db: 17.56060262377096
+    - freq_hz: 130.9402433818024
+      gain_margin_db: 5.943872506144419
   freq_range_hz:
-  - 0.0015460082189878736
+  - 0.0015460082189879191
   - 224161.89167872586
 catalog_metrics:
   loop:

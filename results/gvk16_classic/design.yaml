@@ -82,28 +82,28 @@ active_constraints:
   limit: 93.0
   value: 93.00000104179763
   unit: Hz
-  sensitivity: 0.007409143251556677
+  sensitivity: 0.007481753292449403
   sensitivity_unit: '% per Hz'
   relaxed_limit: 83.7
-  objective_change: -0.06890503223947711
+  objective_change: -0.06958030561977946
 - constraint: phase_margin_deg
   kind: min
   limit: 40.0
   value: 40.08268648840357
   unit: deg
-  sensitivity: 0.015498096335494396
+  sensitivity: 0.015366368399540134
   sensitivity_unit: '% per deg'
   relaxed_limit: 36.0
-  objective_change: -0.06199238534197758
+  objective_change: -0.061465473598160535
 - constraint: search.T1
   kind: max
   limit: 0.3
   value: 0.3
   unit: s
-  sensitivity: -0.19261174231227682
+  sensitivity: -0.19261002906817612
   sensitivity_unit: '% per unit relative change'
   relaxed_limit: 0.33
-  objective_change: -0.018357859792207405
+  objective_change: -0.018357696502604118
 metrics:
   stable: true
   bandwidth_hz: 93.00000104179763
@@ -328,7 +328,7 @@ catalog_metrics:
     - 224161.89167872586
 search_record:
   convex_solves: 229
-  clarabel_iterations: 156
+  clarabel_iterations: 155
   outer_iterations: 36
   evaluations: 2179
   grid_refinements: 0

@@ -4,22 +4,22 @@ gyro: GVK-3
 controller:
   structure: pi_double_lag
   params:
-    K: 10.05267951613417
-    T1: 0.1028027219270262
-    T2: 0.0010649250750342314
+    K: 10.052679516134349
+    T1: 0.10280272192702611
+    T2: 0.0010649250750344387
   num:
-  - 1.0334428169186534
-  - 10.05267951613417
+  - 1.033442816918671
+  - 10.052679516134349
   den:
-  - 1.1658501155019276e-7
-  - 0.00021895439272372322
-  - 0.1028027219270262
+  - 1.1658501155023804e-7
+  - 0.00021895439272376564
+  - 0.10280272192702611
   - 0.0
-  implied_amplifier_gain_a_per_v: 4.675664891225195
+  implied_amplifier_gain_a_per_v: 4.675664891225279
 loop:
-  K: 10.05267951613417
-  T1: 0.1028027219270262
-  T2: 0.0010649250750342314
+  K: 10.052679516134349
+  T1: 0.10280272192702611
+  T2: 0.0010649250750344387
 requirements:
   bandwidth_hz: 97.0
   gain_margin_db: 8.0
@@ -33,70 +33,70 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 8.543611432375222
+  value: 8.543611432375553
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.675664891225195
+implied_amplifier_gain_a_per_v: 4.675664891225279
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -10.000000000000519
+  value: -10.000000000000522
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 97.0
-  value: 97.00000000001947
+  value: 97.00000000001943
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 8.0
-  value: 9.883933943532368
+  value: 9.883933943532384
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 147.9 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 52.359571045212405
+  value: 52.35957104520641
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 52.01 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 9.0
-  value: 8.543611432375222
+  value: 8.543611432375553
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 1.0303251531264639
+  value: 1.030325153127233
   unit: dB
   met: true
   note: max |main| (loop outputs), at 44.16 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 28.0
-  value: 28.011354343256198
+  value: 28.011354343267175
   unit: deg
   met: true
   note: balanced disk margin of the 2×2 loop, alpha = 0.4989, at 246.6 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 7.0
-  value: 6.724888804442394
+  value: 6.7248888044392565
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 243.7 Hz
 - requirement: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.000000000000519
+  value: 10.000000000000522
   unit: 1/s
   met: true
   note: -max Re p over the closed-loop poles (slowest mode)
@@ -104,137 +104,137 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 97.0
-  value: 97.00000000001947
+  value: 97.00000000001943
   unit: Hz
-  sensitivity: 0.002992050928039505
+  sensitivity: 0.0029920509279545565
   sensitivity_unit: '% per Hz'
   relaxed_limit: 87.3
-  objective_change: -0.029022894001983202
+  objective_change: -0.0290228940011592
 - constraint: disk_margin_deg
   kind: min
   limit: 28.0
-  value: 28.011354343256198
+  value: 28.011354343267175
   unit: deg
-  sensitivity: 0.029915485871154
+  sensitivity: 0.02991548587079179
   sensitivity_unit: '% per deg'
   relaxed_limit: 25.2
-  objective_change: -0.08376336043923122
+  objective_change: -0.08376336043821703
 - constraint: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.000000000000519
+  value: 10.000000000000522
   unit: 1/s
-  sensitivity: 0.04696022470645852
+  sensitivity: 0.046960224706393335
   sensitivity_unit: '% per 1/s'
   relaxed_limit: 9.0
-  objective_change: -0.04696022470645852
+  objective_change: -0.046960224706393335
 metrics:
   stable: true
-  bandwidth_hz: 97.00000000001947
+  bandwidth_hz: 97.00000000001943
   bandwidth_above_range: false
-  peak_db: 1.0303251531264639
-  peak_hz: 44.16048885369035
-  gain_margin_db: 9.883933943532368
-  gain_margin_hz: 147.89551373715545
-  phase_margin_deg: 52.359571045212405
-  phase_margin_hz: 52.011896805362454
-  simultaneous_gain_margin_db: 7.041727760419942
-  simultaneous_phase_margin_deg: 28.088397815701
-  disk_margin_db: 4.426474765141562
-  disk_margin_deg: 28.011354343256198
-  sensitivity_peak_db: 6.724888804442394
-  complementary_peak_db: 6.426798980050288
-  min_damping: 0.03636690994334221
-  min_decay_rate_per_s: 10.000000000000519
-  simultaneous_gain_margin_hz: 147.89551373715543
-  simultaneous_phase_margin_hz: 247.40658153330838
-  disk_margin_alpha: 0.4988665007330639
-  disk_margin_hz: 246.6283793979822
-  sensitivity_peak_hz: 243.74016892814006
-  complementary_peak_hz: 249.1657927311071
+  peak_db: 1.030325153127233
+  peak_hz: 44.160489555511006
+  gain_margin_db: 9.883933943532384
+  gain_margin_hz: 147.89551373712638
+  phase_margin_deg: 52.35957104520641
+  phase_margin_hz: 52.01189680536141
+  simultaneous_gain_margin_db: 7.041727760420247
+  simultaneous_phase_margin_deg: 28.08839781571197
+  disk_margin_db: 4.426474765143445
+  disk_margin_deg: 28.011354343267175
+  sensitivity_peak_db: 6.7248888044392565
+  complementary_peak_db: 6.42679898004719
+  min_damping: 0.036366909943339465
+  min_decay_rate_per_s: 10.000000000000522
+  simultaneous_gain_margin_hz: 147.89551373712638
+  simultaneous_phase_margin_hz: 247.4065815333136
+  disk_margin_alpha: 0.4988665007332674
+  disk_margin_hz: 246.62837922304314
+  sensitivity_peak_hz: 243.74016895008816
+  complementary_peak_hz: 249.1657927007035
   cross_error_pct:
-    '20': 8.543611432375222
-  overshoot_pct: 16.0983179383139
-  settling_time_s: 0.03728255497758459
-  settling_time_0p1_pct_s: 0.3360946208267694
-  peak_time_s: 0.008351869865923268
+    '20': 8.543611432375553
+  overshoot_pct: 16.098317938321372
+  settling_time_s: 0.037282554977582455
+  settling_time_0p1_pct_s: 0.33609462082675895
+  peak_time_s: 0.008351869873673801
   poles:
-  - re: -10.000000000000519
-    im: -0.001739348004242504
-    freq_hz: 1.5915494549938587
+  - re: -10.000000000000522
+    im: -0.0017393480012719374
+    freq_hz: 1.5915494549938594
     damping: 0.999999984873343
-  - re: -10.000000000000519
-    im: 0.001739348004242504
-    freq_hz: 1.5915494549938587
+  - re: -10.000000000000522
+    im: 0.0017393480012719374
+    freq_hz: 1.5915494549938594
     damping: 0.999999984873343
-  - re: -215.12812009979996
-    im: -340.52799074430334
-    freq_hz: 64.10594770058358
-    damping: 0.534095586136049
-  - re: -215.12812009979996
-    im: 340.52799074430334
-    freq_hz: 64.10594770058358
-    damping: 0.534095586136049
-  - re: -255.67354891051275
-    im: -541.5419280727314
-    freq_hz: 95.31197090056271
-    damping: 0.42693177722039255
-  - re: -255.67354891051275
-    im: 541.5419280727314
-    freq_hz: 95.31197090056271
-    damping: 0.42693177722039255
-  - re: -1340.0759743800468
-    im: -115.71990014243977
-    freq_hz: 214.07343932619662
-    damping: 0.9962922822774168
-  - re: -1340.0759743800468
-    im: 115.71990014243977
-    freq_hz: 214.07343932619662
-    damping: 0.9962922822774168
-  - re: -57.18875478860212
-    im: -1571.5089571938236
-    freq_hz: 250.27897690665995
-    damping: 0.03636690994334221
-  - re: -57.18875478860212
-    im: 1571.5089571938236
-    freq_hz: 250.27897690665995
-    damping: 0.03636690994334221
+  - re: -215.12812009974647
+    im: -340.5279907443026
+    freq_hz: 64.10594770057894
+    damping: 0.5340955861359549
+  - re: -215.12812009974647
+    im: 340.5279907443026
+    freq_hz: 64.10594770057894
+    damping: 0.5340955861359549
+  - re: -255.6735489104134
+    im: -541.5419280726679
+    freq_hz: 95.31197090054683
+    damping: 0.4269317772202978
+  - re: -255.6735489104134
+    im: 541.5419280726679
+    freq_hz: 95.31197090054683
+    damping: 0.4269317772202978
+  - re: -1340.0759743798367
+    im: -115.7199001424209
+    freq_hz: 214.07343932616308
+    damping: 0.9962922822774167
+  - re: -1340.0759743798367
+    im: 115.7199001424209
+    freq_hz: 214.07343932616308
+    damping: 0.9962922822774167
+  - re: -57.18875478859924
+    im: -1571.5089571938634
+    freq_hz: 250.27897690666626
+    damping: 0.036366909943339465
+  - re: -57.18875478859924
+    im: 1571.5089571938634
+    freq_hz: 250.27897690666626
+    damping: 0.036366909943339465
   loop_at_a_time:
-    gain_margin_db: 9.883933943532368
-    gain_margin_hz: 147.89551373715545
-    phase_margin_deg: 52.359571045212405
-    phase_margin_hz: 52.011896805362454
+    gain_margin_db: 9.883933943532384
+    gain_margin_hz: 147.89551373712638
+    phase_margin_deg: 52.35957104520641
+    phase_margin_hz: 52.01189680536141
     gain_crossings:
-    - freq_hz: 52.011896805362454
-      phase_margin_deg: 52.359571045212405
-    - freq_hz: 249.84919969879826
-      phase_margin_deg: -57.1640035073454
-    - freq_hz: 263.3198376951754
-      phase_margin_deg: -176.71540818228166
+    - freq_hz: 52.01189680536141
+      phase_margin_deg: 52.35957104520641
+    - freq_hz: 249.84919969880437
+      phase_margin_deg: -57.16400350736774
+    - freq_hz: 263.3198376951757
+      phase_margin_deg: -176.7154081822819
     phase_crossings:
-    - freq_hz: 147.89551373715545
-      gain_margin_db: 9.883933943532368
+    - freq_hz: 147.89551373712638
+      gain_margin_db: 9.883933943532384
   simultaneous:
-    gain_margin_db: 7.041727760419942
-    gain_margin_hz: 147.89551373715543
-    phase_margin_deg: 28.088397815701
-    phase_margin_hz: 247.40658153330838
+    gain_margin_db: 7.041727760420247
+    gain_margin_hz: 147.89551373712638
+    phase_margin_deg: 28.08839781571197
+    phase_margin_hz: 247.4065815333136
     gain_crossings:
-    - freq_hz: -44.83207638045063
-      phase_margin_deg: -54.626168363749514
-    - freq_hz: 63.777653105118944
-      phase_margin_deg: 42.38930376845096
-    - freq_hz: 247.40658153330838
-      phase_margin_deg: -28.088397815701
-    - freq_hz: 276.05974078520364
-      phase_margin_deg: 146.53867722012578
+    - freq_hz: -44.83207638045015
+      phase_margin_deg: -54.626168363743716
+    - freq_hz: 63.77765310511623
+      phase_margin_deg: 42.38930376844462
+    - freq_hz: 247.4065815333136
+      phase_margin_deg: -28.08839781571197
+    - freq_hz: 276.0597407852005
+      phase_margin_deg: 146.538677220117
     phase_crossings:
-    - freq_hz: -147.89551373715543
-      gain_margin_db: 18.057243840851346
-    - freq_hz: 147.89551373715543
-      gain_margin_db: 7.041727760419942
+    - freq_hz: -147.89551373712635
+      gain_margin_db: 18.057243840848855
+    - freq_hz: 147.89551373712638
+      gain_margin_db: 7.041727760420247
   freq_range_hz:
-  - 0.001548158843545703
+  - 0.0015481588435457044
   - 263688.6631108325
 catalog_metrics:
   loop:
@@ -351,9 +351,9 @@ catalog_metrics:
     - 0.007957747154594767
     - 263688.6631108325
 search_record:
-  convex_solves: 171
-  clarabel_iterations: 127
-  outer_iterations: 29
-  evaluations: 2117
+  convex_solves: 130
+  clarabel_iterations: 77
+  outer_iterations: 22
+  evaluations: 1987
   grid_refinements: 0
   grid_points: 385

@@ -315,9 +315,9 @@ catalog_metrics:
     - 0.007957747154594767
     - 263688.6631108325
 search_record:
-  convex_solves: 211
-  clarabel_iterations: 253
-  outer_iterations: 26
-  evaluations: 2244
+  convex_solves: 174
+  clarabel_iterations: 176
+  outer_iterations: 20
+  evaluations: 2147
   grid_refinements: 0
   grid_points: 385

@@ -82,28 +82,28 @@ active_constraints:
   limit: 97.0
   value: 97.00000045556486
   unit: Hz
-  sensitivity: 0.005944294004006909
+  sensitivity: 0.005995580669009201
   sensitivity_unit: '% per Hz'
   relaxed_limit: 87.3
-  objective_change: -0.057659651838867024
+  objective_change: -0.05815713248938925
 - constraint: phase_margin_deg
   kind: min
   limit: 45.0
   value: 45.09501263060588
   unit: deg
-  sensitivity: 0.01095738704349158
+  sensitivity: 0.010859321702858603
   sensitivity_unit: '% per deg'
   relaxed_limit: 40.5
-  objective_change: -0.049308241695712116
+  objective_change: -0.048866947662863716
 - constraint: search.T1
   kind: max
   limit: 0.3
   value: 0.3
   unit: s
-  sensitivity: -0.1504819507836713
+  sensitivity: -0.1504799830107673
   sensitivity_unit: '% per unit relative change'
   relaxed_limit: 0.33
-  objective_change: -0.014342461786497286
+  objective_change: -0.01434227423770799
 metrics:
   stable: true
   bandwidth_hz: 97.00000045556486
@@ -327,9 +327,9 @@ catalog_metrics:
     - 0.007957747154594767
     - 263688.6631108325
 search_record:
-  convex_solves: 164
+  convex_solves: 141
   clarabel_iterations: 102
-  outer_iterations: 35
-  evaluations: 2145
+  outer_iterations: 29
+  evaluations: 2077
   grid_refinements: 0
   grid_points: 385

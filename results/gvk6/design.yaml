@@ -4,22 +4,22 @@ gyro: GVK-6
 controller:
   structure: pi_double_lag
   params:
-    K: 4.263566042631452
-    T1: 0.10483486114340194
-    T2: 0.0008457362256460643
+    K: 4.263566042352901
+    T1: 0.10483486114371121
+    T2: 0.0008457362258604842
   num:
-  - 0.446970354054992
-  - 4.263566042631452
+  - 0.4469703540271087
+  - 4.263566042352901
   den:
-  - 7.498520632297321e-8
-  - 0.0001773252795591
-  - 0.10483486114340194
+  - 7.49852063612165e-8
+  - 0.0001773252796045805
+  - 0.10483486114371121
   - 0.0
-  implied_amplifier_gain_a_per_v: 29.898780102604853
+  implied_amplifier_gain_a_per_v: 29.898780100651475
 loop:
-  K: 4.263566042631452
-  T1: 0.10483486114340194
-  T2: 0.0008457362256460643
+  K: 4.263566042352901
+  T1: 0.10483486114371121
+  T2: 0.0008457362258604842
 requirements:
   bandwidth_hz: 52.0
   gain_margin_db: 10.0
@@ -33,70 +33,70 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 5.867930884368732
+  value: 5.867930884565459
   unit: '%'
-implied_amplifier_gain_a_per_v: 29.898780102604853
+implied_amplifier_gain_a_per_v: 29.898780100651475
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -10.000000000000837
+  value: -10.000000000000831
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 52.0
-  value: 52.000000000015646
+  value: 52.00000000001564
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 17.12882660418263
+  value: 17.128826604729007
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 186.7 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 61.05686656269961
+  value: 61.056866589165
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 327.7 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 6.0
-  value: 5.867930884368732
+  value: 5.867930884565459
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.3448608373580676
+  value: 0.3448608373920735
   unit: dB
   met: true
   note: max |main| (loop outputs), at 5.161 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 30.0
-  value: 30.321006068052284
+  value: 30.321006081258787
   unit: deg
   met: true
   note: balanced disk margin of the 2×2 loop, alpha = 0.5419, at 326.2 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 6.0
-  value: 5.995912291593748
+  value: 5.9959122881592535
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 324.7 Hz
 - requirement: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.000000000000837
+  value: 10.000000000000831
   unit: 1/s
   met: true
   note: -max Re p over the closed-loop poles (slowest mode)
@@ -104,137 +104,137 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 52.0
-  value: 52.000000000015646
+  value: 52.00000000001564
   unit: Hz
-  sensitivity: 0.03393921051765122
+  sensitivity: 0.033939210527574565
   sensitivity_unit: '% per Hz'
   relaxed_limit: 46.8
-  objective_change: -0.17648389469178635
+  objective_change: -0.17648389474338774
 - constraint: sensitivity_peak_db
   kind: max
   limit: 6.0
-  value: 5.995912291593748
+  value: 5.9959122881592535
   unit: dB
-  sensitivity: -0.054680965602765585
+  sensitivity: -0.05468096564291593
   sensitivity_unit: '% per dB'
   relaxed_limit: 6.6
-  objective_change: -0.03280857936165935
+  objective_change: -0.03280857938574956
 - constraint: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 10.000000000000837
+  value: 10.000000000000831
   unit: 1/s
-  sensitivity: 0.043070580720789974
+  sensitivity: 0.04307058072807933
   sensitivity_unit: '% per 1/s'
   relaxed_limit: 9.0
-  objective_change: -0.043070580720789974
+  objective_change: -0.04307058072807933
 metrics:
   stable: true
-  bandwidth_hz: 52.000000000015646
+  bandwidth_hz: 52.00000000001564
   bandwidth_above_range: false
-  peak_db: 0.3448608373580676
-  peak_hz: 5.161330622618887
-  gain_margin_db: 17.12882660418263
-  gain_margin_hz: 186.66076186984571
-  phase_margin_deg: 61.05686656269961
-  phase_margin_hz: 327.6805331411076
-  simultaneous_gain_margin_db: 13.68603550305616
-  simultaneous_phase_margin_deg: 30.33128621014737
-  disk_margin_db: 4.827495893544213
-  disk_margin_deg: 30.321006068052284
-  sensitivity_peak_db: 5.995912291593748
-  complementary_peak_db: 5.88641079275542
-  min_damping: 0.014309567448451025
-  min_decay_rate_per_s: 10.000000000000837
-  simultaneous_gain_margin_hz: 186.66076186984571
-  simultaneous_phase_margin_hz: 326.37202282247966
-  disk_margin_alpha: 0.5419077735833351
-  disk_margin_hz: 326.2348348508375
-  sensitivity_peak_hz: 324.711400782127
-  complementary_peak_hz: 327.55115234153664
+  peak_db: 0.3448608373920735
+  peak_hz: 5.1613306246440915
+  gain_margin_db: 17.128826604729007
+  gain_margin_hz: 186.660761822138
+  phase_margin_deg: 61.056866589165
+  phase_margin_hz: 327.68053314568067
+  simultaneous_gain_margin_db: 13.686035504178108
+  simultaneous_phase_margin_deg: 30.331286223345728
+  disk_margin_db: 4.827495895863544
+  disk_margin_deg: 30.321006081258787
+  sensitivity_peak_db: 5.9959122881592535
+  complementary_peak_db: 5.886410789349532
+  min_damping: 0.014309567446423178
+  min_decay_rate_per_s: 10.000000000000831
+  simultaneous_gain_margin_hz: 186.660761822138
+  simultaneous_phase_margin_hz: 326.3720228266313
+  disk_margin_alpha: 0.5419077738307542
+  disk_margin_hz: 326.23483482975587
+  sensitivity_peak_hz: 324.7114008120031
+  complementary_peak_hz: 327.55115229721684
   cross_error_pct:
-    '20': 5.867930884368732
-  overshoot_pct: 4.612765569771238
-  settling_time_s: 0.09305037262887086
-  settling_time_0p1_pct_s: 0.3927098818133635
-  peak_time_s: 0.01621822306397466
+    '20': 5.867930884565459
+  overshoot_pct: 4.6127655709659034
+  settling_time_s: 0.09305037263316714
+  settling_time_0p1_pct_s: 0.3927098818200563
+  peak_time_s: 0.016218223115336893
   poles:
-  - re: -10.000000000000837
-    im: -0.0024111547408704995
-    freq_hz: 1.5915494771827794
+  - re: -10.000000000000831
+    im: -0.00241115474275141
+    freq_hz: 1.5915494771827785
     damping: 0.9999999709316654
-  - re: -10.000000000000837
-    im: 0.0024111547408704995
-    freq_hz: 1.5915494771827794
+  - re: -10.000000000000831
+    im: 0.00241115474275141
+    freq_hz: 1.5915494771827785
     damping: 0.9999999709316654
-  - re: -291.7480718653219
-    im: -152.0917004163001
-    freq_hz: 52.36386839036774
-    damping: 0.8867402123300121
-  - re: -291.7480718653219
-    im: 152.0917004163001
-    freq_hz: 52.36386839036774
-    damping: 0.8867402123300121
-  - re: -480.3253586097569
-    im: -302.0935150398097
-    freq_hz: 90.30874760987057
-    damping: 0.8464977882914929
-  - re: -480.3253586097569
-    im: 302.0935150398097
-    freq_hz: 90.30874760987057
-    damping: 0.8464977882914929
-  - re: -1553.2611300907324
-    im: -103.91848746839541
-    freq_hz: 247.76183161535513
-    damping: 0.9977694512293986
-  - re: -1553.2611300907324
-    im: 103.91848746839541
-    freq_hz: 247.76183161535513
-    damping: 0.9977694512293986
-  - re: -29.468955414816513
-    im: -2059.1774195848907
-    freq_hz: 327.7618236133628
-    damping: 0.014309567448451025
-  - re: -29.468955414816513
-    im: 2059.1774195848907
-    freq_hz: 327.7618236133628
-    damping: 0.014309567448451025
+  - re: -291.74807182477326
+    im: -152.09170046437265
+    freq_hz: 52.36386838818195
+    damping: 0.886740212243783
+  - re: -291.74807182477326
+    im: 152.09170046437265
+    freq_hz: 52.36386838818195
+    damping: 0.886740212243783
+  - re: -480.3253583992821
+    im: -302.09351502764514
+    freq_hz: 90.30874758048375
+    damping: 0.8464977881960178
+  - re: -480.3253583992821
+    im: 302.09351502764514
+    freq_hz: 90.30874758048375
+    damping: 0.8464977881960178
+  - re: -1553.2611297459662
+    im: -103.91848743726604
+    freq_hz: 247.76183156027557
+    damping: 0.9977694512297436
+  - re: -1553.2611297459662
+    im: 103.91848743726604
+    freq_hz: 247.76183156027557
+    damping: 0.9977694512297436
+  - re: -29.46895541105622
+    im: -2059.1774196140072
+    freq_hz: 327.76182361798783
+    damping: 0.014309567446423178
+  - re: -29.46895541105622
+    im: 2059.1774196140072
+    freq_hz: 327.76182361798783
+    damping: 0.014309567446423178
   loop_at_a_time:
-    gain_margin_db: 17.12882660418263
-    gain_margin_hz: 186.66076186984571
-    phase_margin_deg: 61.05686656269961
-    phase_margin_hz: 327.6805331411076
+    gain_margin_db: 17.128826604729007
+    gain_margin_hz: 186.660761822138
+    phase_margin_deg: 61.056866589165
+    phase_margin_hz: 327.68053314568067
     gain_crossings:
-    - freq_hz: 33.10642121295181
-      phase_margin_deg: 67.8404191912232
-    - freq_hz: 327.6805331411076
-      phase_margin_deg: -61.05686656269961
-    - freq_hz: 334.96409586792845
-      phase_margin_deg: -178.50996423076802
+    - freq_hz: 33.106421210417224
+      phase_margin_deg: 67.84041918753395
+    - freq_hz: 327.68053314568067
+      phase_margin_deg: -61.056866589165
+    - freq_hz: 334.9640958680177
+      phase_margin_deg: -178.50996423093363
     phase_crossings:
-    - freq_hz: 186.66076186984571
-      gain_margin_db: 17.12882660418263
+    - freq_hz: 186.660761822138
+      gain_margin_db: 17.128826604729007
   simultaneous:
-    gain_margin_db: 13.68603550305616
-    gain_margin_hz: 186.66076186984571
-    phase_margin_deg: 30.33128621014737
-    phase_margin_hz: 326.37202282247966
+    gain_margin_db: 13.686035504178108
+    gain_margin_hz: 186.660761822138
+    phase_margin_deg: 30.331286223345728
+    phase_margin_hz: 326.3720228266313
     gain_crossings:
-    - freq_hz: -30.358476782914824
-      phase_margin_deg: -68.80888981220016
-    - freq_hz: 36.73895632210525
-      phase_margin_deg: 65.54017344292296
-    - freq_hz: 326.37202282247966
-      phase_margin_deg: -30.33128621014737
-    - freq_hz: 342.7458086174143
-      phase_margin_deg: 147.28431998875985
+    - freq_hz: -30.358476780825512
+      phase_margin_deg: -68.80888980868394
+    - freq_hz: 36.738956318865284
+      phase_margin_deg: 65.5401734391584
+    - freq_hz: 326.3720228266313
+      phase_margin_deg: -30.331286223345728
+    - freq_hz: 342.74580861410715
+      phase_margin_deg: 147.28431997696813
     phase_crossings:
-    - freq_hz: -186.66076186984571
-      gain_margin_db: 24.60603723334207
-    - freq_hz: 186.66076186984571
-      gain_margin_db: 13.68603550305616
+    - freq_hz: -186.660761822138
+      gain_margin_db: 24.60603723087745
+    - freq_hz: 186.660761822138
+      gain_margin_db: 13.686035504178108
   freq_range_hz:
-  - 0.0015181490332131964
+  - 0.0015181490332087176
   - 335063.0380882007
 catalog_metrics:
   loop:
@@ -351,9 +351,9 @@ catalog_metrics:
     - 0.003183098861837907
     - 335063.0380882007
 search_record:
-  convex_solves: 155
-  clarabel_iterations: 342
-  outer_iterations: 30
-  evaluations: 2137
+  convex_solves: 82
+  clarabel_iterations: 134
+  outer_iterations: 16
+  evaluations: 1898
   grid_refinements: 0
   grid_points: 385

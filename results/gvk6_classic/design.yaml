@@ -4,22 +4,22 @@ gyro: GVK-6
 controller:
   structure: pi_double_lag
   params:
-    K: 4.499046211330864
-    T1: 0.2999999999999999
-    T2: 0.0007328093895671374
+    K: 4.499147746899118
+    T1: 0.3
+    T2: 0.0007327481846533146
   num:
-  - 1.3497138633992587
-  - 4.499046211330864
+  - 1.3497443240697355
+  - 4.499147746899118
   den:
-  - 1.611028804313281e-7
-  - 0.00043968563374028225
-  - 0.2999999999999999
+  - 1.6107597063381843e-7
+  - 0.00043964891079198876
+  - 0.3
   - 0.0
-  implied_amplifier_gain_a_per_v: 31.55011368394715
+  implied_amplifier_gain_a_per_v: 31.55082571458007
 loop:
-  K: 4.499046211330864
-  T1: 0.2999999999999999
-  T2: 0.0007328093895671374
+  K: 4.499147746899118
+  T1: 0.3
+  T2: 0.0007327481846533146
 requirements:
   bandwidth_hz: 52.0
   gain_margin_db: 10.0
@@ -30,49 +30,49 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 5.511404537183608
+  value: 5.511367962399625
   unit: '%'
-implied_amplifier_gain_a_per_v: 31.55011368394715
+implied_amplifier_gain_a_per_v: 31.55082571458007
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -3.383986922602187
+  value: -3.3839857659598906
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 52.0
-  value: 52.00000009579184
+  value: 52.00000009578538
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 16.35071056137146
+  value: 16.350065203493713
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 216.7 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 45.02096672357152
+  value: 45.01147490652852
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 324.5 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 6.0
-  value: 5.511404537183608
+  value: 5.511367962399625
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.11798286237159271
+  value: 0.11797959484869724
   unit: dB
   met: true
   note: max |main| (loop outputs), at 2.306 Hz
@@ -80,137 +80,137 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 52.0
-  value: 52.00000009579184
+  value: 52.00000009578538
   unit: Hz
-  sensitivity: 0.030534139795012214
+  sensitivity: 0.030603777174016605
   sensitivity_unit: '% per Hz'
   relaxed_limit: 46.8
-  objective_change: -0.15877752693406352
+  objective_change: -0.15913964130488636
 - constraint: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 45.02096672357152
+  value: 45.01147490652852
   unit: deg
-  sensitivity: 0.003945146482976261
+  sensitivity: 0.003852793000516718
   sensitivity_unit: '% per deg'
   relaxed_limit: 40.5
-  objective_change: -0.017753159173393172
+  objective_change: -0.01733756850232523
 - constraint: search.T1
   kind: max
   limit: 0.3
-  value: 0.2999999999999999
+  value: 0.3
   unit: s
-  sensitivity: -0.1314436672066726
+  sensitivity: -0.1314118561443116
   sensitivity_unit: '% per unit relative change'
   relaxed_limit: 0.33
-  objective_change: -0.012527919555607815
+  objective_change: -0.012524887637534423
 metrics:
   stable: true
-  bandwidth_hz: 52.00000009579184
+  bandwidth_hz: 52.00000009578538
   bandwidth_above_range: false
-  peak_db: 0.11798286237159271
-  peak_hz: 2.306138921660904
-  gain_margin_db: 16.35071056137146
-  gain_margin_hz: 216.65347348496314
-  phase_margin_deg: 45.02096672357152
-  phase_margin_hz: 324.5295803702649
-  simultaneous_gain_margin_db: 12.60163748116997
-  simultaneous_phase_margin_deg: 22.349897981048798
-  disk_margin_db: 3.4749953589074773
-  disk_margin_deg: 22.334423328281925
-  sensitivity_peak_db: 8.466722257318455
-  complementary_peak_db: 8.346053385423966
-  min_damping: 0.014832868324456438
-  min_decay_rate_per_s: 3.383986922602187
-  simultaneous_gain_margin_hz: 216.65347348496311
-  simultaneous_phase_margin_hz: 323.54597409342523
-  disk_margin_alpha: 0.3948213972847942
-  disk_margin_hz: 323.35514483597524
-  sensitivity_peak_hz: 322.30455294978543
-  complementary_peak_hz: 324.3377344493887
+  peak_db: 0.11797959484869724
+  peak_hz: 2.3060818558729177
+  gain_margin_db: 16.350065203493713
+  gain_margin_hz: 216.67161451522568
+  phase_margin_deg: 45.01147490652852
+  phase_margin_hz: 324.5276048161735
+  simultaneous_gain_margin_db: 12.60083967293765
+  simultaneous_phase_margin_deg: 22.34518529328807
+  disk_margin_db: 3.474222573619543
+  disk_margin_deg: 22.329708047122104
+  sensitivity_peak_db: 8.468461222036169
+  complementary_peak_db: 8.347792310342259
+  min_damping: 0.014832464624297156
+  min_decay_rate_per_s: 3.3839857659598906
+  simultaneous_gain_margin_hz: 216.67161451522574
+  simultaneous_phase_margin_hz: 323.54424104767986
+  disk_margin_alpha: 0.39473589359577665
+  disk_margin_hz: 323.3533870148331
+  sensitivity_peak_hz: 322.30310186938436
+  complementary_peak_hz: 324.33572832767254
   cross_error_pct:
-    '20': 5.511404537183608
-  overshoot_pct: 1.6772343424312326
-  settling_time_s: 0.010658466367270358
-  settling_time_0p1_pct_s: 0.8085937401169857
-  peak_time_s: 0.018891945357666414
+    '20': 5.511367962399625
+  overshoot_pct: 1.6771335633083755
+  settling_time_s: 0.010658621880919554
+  settling_time_0p1_pct_s: 0.8085871669559206
+  peak_time_s: 0.01889204865079494
   poles:
-  - re: -3.383986922602187
-    im: -0.00008392655571081628
-    freq_hz: 0.5385782462561072
-    damping: 0.999999999692453
-  - re: -3.383986922602187
-    im: 0.00008392655571081628
-    freq_hz: 0.5385782462561072
-    damping: 0.999999999692453
-  - re: -318.90277403604335
-    im: -136.85352235336094
-    freq_hz: 55.23109159094075
-    damping: 0.9189561783326965
-  - re: -318.90277403604335
-    im: 136.85352235336094
-    freq_hz: 55.23109159094075
-    damping: 0.9189561783326965
-  - re: -612.3331855689994
-    im: -326.7082439846956
-    freq_hz: 110.45974595481727
-    damping: 0.8822748274505056
-  - re: -612.3331855689994
-    im: 326.7082439846956
-    freq_hz: 110.45974595481727
-    damping: 0.8822748274505056
-  - re: -1764.3549478778618
-    im: -123.60722621444096
-    freq_hz: 281.4940831345343
-    damping: 0.9975549332921491
-  - re: -1764.3549478778618
-    im: 123.60722621444096
-    freq_hz: 281.4940831345343
-    damping: 0.9975549332921491
-  - re: -30.247777238178543
-    im: -2039.0155785512889
-    freq_hz: 324.55511366342887
-    damping: 0.014832868324456438
-  - re: -30.247777238178543
-    im: 2039.0155785512889
-    freq_hz: 324.55511366342887
-    damping: 0.014832868324456438
+  - re: -3.3839857659598906
+    im: -0.0000839245463624478
+    freq_hz: 0.5385780621707604
+    damping: 0.9999999996924676
+  - re: -3.3839857659598906
+    im: 0.0000839245463624478
+    freq_hz: 0.5385780621707604
+    damping: 0.9999999996924676
+  - re: -318.91058695736854
+    im: -136.83627102545742
+    freq_hz: 55.231151595702684
+    damping: 0.9189776937867083
+  - re: -318.91058695736854
+    im: 136.83627102545742
+    freq_hz: 55.231151595702684
+    damping: 0.9189776937867083
+  - re: -612.4253048828618
+    im: -326.71527899711924
+    freq_hz: 110.47320842112582
+    damping: 0.882300024953645
+  - re: -612.4253048828618
+    im: 326.71527899711924
+    freq_hz: 110.47320842112582
+    damping: 0.882300024953645
+  - re: -1764.4839948875842
+    im: -123.61880942536013
+    freq_hz: 281.5147002243379
+    damping: 0.9975548330836872
+  - re: -1764.4839948875842
+    im: 123.61880942536013
+    freq_hz: 281.5147002243379
+    damping: 0.9975548330836872
+  - re: -30.24676537612271
+    im: -2039.0028754238788
+    freq_hz: 324.5530897316285
+    damping: 0.014832464624297156
+  - re: -30.24676537612271
+    im: 2039.0028754238788
+    freq_hz: 324.5530897316285
+    damping: 0.014832464624297156
   loop_at_a_time:
-    gain_margin_db: 16.35071056137146
-    gain_margin_hz: 216.65347348496314
-    phase_margin_deg: 45.02096672357152
-    phase_margin_hz: 324.5295803702649
+    gain_margin_db: 16.350065203493713
+    gain_margin_hz: 216.67161451522568
+    phase_margin_deg: 45.01147490652852
+    phase_margin_hz: 324.5276048161735
     gain_crossings:
-    - freq_hz: 35.088460632611906
-      phase_margin_deg: 71.22361499753518
-    - freq_hz: 324.5295803702649
-      phase_margin_deg: -45.02096672357152
-    - freq_hz: 334.8951715405745
-      phase_margin_deg: -178.47136037122704
+    - freq_hz: 35.08936541302564
+      phase_margin_deg: 71.22469337320997
+    - freq_hz: 324.5276048161735
+      phase_margin_deg: -45.01147490652852
+    - freq_hz: 334.89512435263197
+      phase_margin_deg: -178.4713979641947
     phase_crossings:
-    - freq_hz: 216.65347348496314
-      gain_margin_db: 16.35071056137146
+    - freq_hz: 216.67161451522568
+      gain_margin_db: 16.350065203493713
   simultaneous:
-    gain_margin_db: 12.60163748116997
-    gain_margin_hz: 216.65347348496311
-    phase_margin_deg: 22.349897981048798
-    phase_margin_hz: 323.54597409342523
+    gain_margin_db: 12.60083967293765
+    gain_margin_hz: 216.67161451522574
+    phase_margin_deg: 22.34518529328807
+    phase_margin_hz: 323.54424104767986
     gain_crossings:
-    - freq_hz: -31.992103640484004
-      phase_margin_deg: -72.29072710148739
-    - freq_hz: 39.27547753043546
-      phase_margin_deg: 68.72504860730797
-    - freq_hz: 323.54597409342523
-      phase_margin_deg: -22.349897981048798
-    - freq_hz: 344.9362014346494
-      phase_margin_deg: 154.30396164827818
+    - freq_hz: -31.99284308085463
+      phase_margin_deg: -72.29174710087273
+    - freq_hz: 39.27665310418167
+      phase_margin_deg: 68.72614716645303
+    - freq_hz: 323.54424104767986
+      phase_margin_deg: -22.34518529328807
+    - freq_hz: 344.9375140081914
+      phase_margin_deg: 154.3080809657667
     phase_crossings:
-    - freq_hz: -216.65347348496311
-      gain_margin_db: 25.968221428398735
-    - freq_hz: 216.65347348496311
-      gain_margin_db: 12.60163748116997
+    - freq_hz: -216.67161451522577
+      gain_margin_db: 25.969040047318437
+    - freq_hz: 216.67161451522574
+      gain_margin_db: 12.60083967293765
   freq_range_hz:
-  - 0.0005305164769729847
+  - 0.0005305164769729845
   - 335063.0380882007
 catalog_metrics:
   loop:
@@ -327,9 +327,9 @@ catalog_metrics:
     - 0.003183098861837907
     - 335063.0380882007
 search_record:
-  convex_solves: 578
-  clarabel_iterations: 89
-  outer_iterations: 103
-  evaluations: 3226
+  convex_solves: 161
+  clarabel_iterations: 247
+  outer_iterations: 24
+  evaluations: 2062
   grid_refinements: 0
   grid_points: 385

@@ -4,21 +4,21 @@ gyro: KIND 05-91
 controller:
   structure: pi_double_lag
   params:
-    K: 2.9090572790205953
-    T1: 0.004146909958417293
+    K: 2.9090572790205935
+    T1: 0.00414690995841729
     T2: 0.0003448403488419463
   num:
-  - 0.012063598599976822
-  - 2.9090572790205953
+  - 0.012063598599976804
+  - 2.9090572790205935
   den:
-  - 4.931292428048287e-10
-  - 2.8600437533535206e-6
-  - 0.004146909958417293
+  - 4.931292428048284e-10
+  - 2.8600437533535185e-6
+  - 0.00414690995841729
   - 0.0
-  implied_amplifier_gain_a_per_v: 29.207402399805172
+  implied_amplifier_gain_a_per_v: 29.207402399805154
 loop:
-  K: 2.9090572790205953
-  T1: 0.004146909958417293
+  K: 2.9090572790205935
+  T1: 0.00414690995841729
   T2: 0.0003448403488419463
 requirements:
   bandwidth_hz: 198.0
@@ -33,56 +33,56 @@ requirements:
 status: met
 objective:
   name: min_gain
-  value: 2.9090572790205953
+  value: 2.9090572790205935
   unit: N·m/rad
-implied_amplifier_gain_a_per_v: 29.207402399805172
+implied_amplifier_gain_a_per_v: 29.207402399805154
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -103.8469134907288
+  value: -103.84691349072864
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 198.0
-  value: 198.00000000002007
+  value: 198.00000000001995
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 13.755988900973888
+  value: 13.755988900973895
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 421.4 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 45.425078746132954
+  value: 45.425078746132925
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 107.9 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 3.0
-  value: 2.979071529171831
+  value: 2.9790715291718306
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 2.998463287819057
+  value: 2.998463287819061
   unit: dB
   met: true
   note: max |main| (loop outputs), at 74.13 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 30.0
-  value: 30.549269651638053
+  value: 30.54926965163806
   unit: deg
   met: true
   note: balanced disk margin of the 2×2 loop, alpha = 0.5462, at 762.8 Hz
@@ -96,7 +96,7 @@ checks:
 - requirement: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 103.8469134907288
+  value: 103.84691349072864
   unit: 1/s
   met: true
   note: -max Re p over the closed-loop poles (slowest mode)
@@ -104,128 +104,128 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 198.0
-  value: 198.00000000002007
+  value: 198.00000000001995
   unit: Hz
-  sensitivity: 0.015115790787393989
+  sensitivity: 0.015115790787468575
   sensitivity_unit: N·m/rad per Hz
   relaxed_limit: 178.2
-  objective_change: -0.29929265759040097
+  objective_change: -0.2992926575918778
 - constraint: peak_db
   kind: max
   limit: 3.0
-  value: 2.998463287819057
+  value: 2.998463287819061
   unit: dB
-  sensitivity: -0.1244667334314723
+  sensitivity: -0.12446673343139696
   sensitivity_unit: N·m/rad per dB
   relaxed_limit: 3.3
-  objective_change: -0.037340020029441694
+  objective_change: -0.037340020029419094
 metrics:
   stable: true
-  bandwidth_hz: 198.00000000002007
+  bandwidth_hz: 198.00000000001995
   bandwidth_above_range: false
-  peak_db: 2.998463287819057
-  peak_hz: 74.12709802213475
-  gain_margin_db: 13.755988900973888
+  peak_db: 2.998463287819061
+  peak_hz: 74.12710032452847
+  gain_margin_db: 13.755988900973895
   gain_margin_hz: 421.4090354354196
-  phase_margin_deg: 45.425078746132954
-  phase_margin_hz: 107.87506871126546
-  simultaneous_gain_margin_db: 10.619409010584837
+  phase_margin_deg: 45.425078746132925
+  phase_margin_hz: 107.8750687112654
+  simultaneous_gain_margin_db: 10.619409010584844
   simultaneous_phase_margin_deg: 30.571483333971003
-  disk_margin_db: 4.867630515393878
-  disk_margin_deg: 30.549269651638053
+  disk_margin_db: 4.8676305153938815
+  disk_margin_deg: 30.54926965163806
   sensitivity_peak_db: 5.965780252968639
   complementary_peak_db: 5.803658326729582
-  min_damping: 0.021501730723306193
-  min_decay_rate_per_s: 103.8469134907288
-  simultaneous_gain_margin_hz: 421.4090354354196
-  simultaneous_phase_margin_hz: 763.4893831797925
-  disk_margin_alpha: 0.5461865255130436
-  disk_margin_hz: 762.7712869117859
-  sensitivity_peak_hz: 757.2191089125562
-  complementary_peak_hz: 767.5434064953319
+  min_damping: 0.021501730723306155
+  min_decay_rate_per_s: 103.84691349072864
+  simultaneous_gain_margin_hz: 421.4090354354195
+  simultaneous_phase_margin_hz: 763.4893831797926
+  disk_margin_alpha: 0.5461865255130437
+  disk_margin_hz: 762.771287317588
+  sensitivity_peak_hz: 757.2191092193162
+  complementary_peak_hz: 767.543406305467
   cross_error_pct:
-    '20': 2.979071529171831
-  overshoot_pct: 32.168582569103684
-  settling_time_s: 0.010074931808829162
-  settling_time_0p1_pct_s: 0.01740992925019838
-  peak_time_s: 0.004199626471925954
+    '20': 2.9790715291718306
+  overshoot_pct: 32.16858256910314
+  settling_time_s: 0.010074931808829174
+  settling_time_0p1_pct_s: 0.017409929250198353
+  peak_time_s: 0.004199626496461292
   poles:
-  - re: -436.9678470627723
-    im: -77.69617385791179
-    freq_hz: 70.63639829443207
-    damping: 0.9845574592064883
-  - re: -436.9678470627723
-    im: 77.69617385791179
-    freq_hz: 70.63639829443207
-    damping: 0.9845574592064883
-  - re: -448.6199240410059
-    im: -467.73714330791876
-    freq_hz: 103.14884186528471
-    damping: 0.6922043639994253
-  - re: -448.6199240410059
-    im: 467.73714330791876
-    freq_hz: 103.14884186528471
-    damping: 0.6922043639994253
-  - re: -934.8964891773873
-    im: -828.0789180030571
-    freq_hz: 198.7682853714282
-    damping: 0.7485771548202328
-  - re: -934.8964891773873
-    im: 828.0789180030571
-    freq_hz: 198.7682853714282
-    damping: 0.7485771548202328
-  - re: -3875.454166651472
-    im: -283.7644471389821
-    freq_hz: 618.4488983164523
-    damping: 0.997330076951736
-  - re: -3875.454166651472
-    im: 283.7644471389821
-    freq_hz: 618.4488983164523
-    damping: 0.997330076951736
-  - re: -103.8469134907288
-    im: -4828.583641443067
-    freq_hz: 768.6706628211622
-    damping: 0.021501730723306193
-  - re: -103.8469134907288
-    im: 4828.583641443067
-    freq_hz: 768.6706628211622
-    damping: 0.021501730723306193
+  - re: -436.9678470627731
+    im: -77.69617385790993
+    freq_hz: 70.63639829443214
+    damping: 0.9845574592064891
+  - re: -436.9678470627731
+    im: 77.69617385790993
+    freq_hz: 70.63639829443214
+    damping: 0.9845574592064891
+  - re: -448.61992404100323
+    im: -467.7371433079153
+    freq_hz: 103.14884186528403
+    damping: 0.6922043639994259
+  - re: -448.61992404100323
+    im: 467.7371433079153
+    freq_hz: 103.14884186528403
+    damping: 0.6922043639994259
+  - re: -934.8964891773845
+    im: -828.0789180030633
+    freq_hz: 198.76828537142853
+    damping: 0.7485771548202294
+  - re: -934.8964891773845
+    im: 828.0789180030633
+    freq_hz: 198.76828537142853
+    damping: 0.7485771548202294
+  - re: -3875.454166651477
+    im: -283.7644471390205
+    freq_hz: 618.4488983164534
+    damping: 0.9973300769517354
+  - re: -3875.454166651477
+    im: 283.7644471390205
+    freq_hz: 618.4488983164534
+    damping: 0.9973300769517354
+  - re: -103.84691349072864
+    im: -4828.583641443069
+    freq_hz: 768.6706628211625
+    damping: 0.021501730723306155
+  - re: -103.84691349072864
+    im: 4828.583641443069
+    freq_hz: 768.6706628211625
+    damping: 0.021501730723306155
   loop_at_a_time:
-    gain_margin_db: 13.755988900973888
+    gain_margin_db: 13.755988900973895
     gain_margin_hz: 421.4090354354196
-    phase_margin_deg: 45.425078746132954
-    phase_margin_hz: 107.87506871126546
+    phase_margin_deg: 45.425078746132925
+    phase_margin_hz: 107.8750687112654
     gain_crossings:
-    - freq_hz: 107.87506871126546
-      phase_margin_deg: 45.425078746132954
+    - freq_hz: 107.8750687112654
+      phase_margin_deg: 45.425078746132925
     - freq_hz: 768.203415319612
       phase_margin_deg: -61.731360354740275
     - freq_hz: 792.5887434398581
-      phase_margin_deg: -177.85620613415725
+      phase_margin_deg: -177.85620613415705
     phase_crossings:
     - freq_hz: 421.4090354354196
-      gain_margin_db: 13.755988900973888
+      gain_margin_db: 13.755988900973895
   simultaneous:
-    gain_margin_db: 10.619409010584837
-    gain_margin_hz: 421.4090354354196
+    gain_margin_db: 10.619409010584844
+    gain_margin_hz: 421.4090354354195
     phase_margin_deg: 30.571483333971003
-    phase_margin_hz: 763.4893831797925
+    phase_margin_hz: 763.4893831797926
     gain_crossings:
-    - freq_hz: -97.3384315044535
+    - freq_hz: -97.33843150445347
       phase_margin_deg: -44.662763547979466
-    - freq_hz: 122.93174959801351
-      phase_margin_deg: 42.83212591342058
-    - freq_hz: 763.4893831797925
+    - freq_hz: 122.93174959801347
+      phase_margin_deg: 42.832125913420555
+    - freq_hz: 763.4893831797926
       phase_margin_deg: -30.571483333971003
-    - freq_hz: 817.938339496344
-      phase_margin_deg: 146.18239653266158
+    - freq_hz: 817.9383394963438
+      phase_margin_deg: 146.1823965326616
     phase_crossings:
-    - freq_hz: -421.4090354354195
-      gain_margin_db: 20.904654128603998
-    - freq_hz: 421.4090354354196
-      gain_margin_db: 10.619409010584837
+    - freq_hz: -421.40903543541947
+      gain_margin_db: 20.904654128604
+    - freq_hz: 421.4090354354195
+      gain_margin_db: 10.619409010584844
   freq_range_hz:
-  - 0.03837916537561821
+  - 0.038379165375618245
   - 793046.3450064728
 catalog_metrics:
   loop:
@@ -342,9 +342,9 @@ catalog_metrics:
     - 0.0015915494309189536
     - 793046.3450064728
 search_record:
-  convex_solves: 513
+  convex_solves: 430
   clarabel_iterations: 164
-  outer_iterations: 80
-  evaluations: 3099
+  outer_iterations: 60
+  evaluations: 2851
   grid_refinements: 1
   grid_points: 385

@@ -4,22 +4,22 @@ gyro: KIND 05-91
 controller:
   structure: pi_double_lag
   params:
-    K: 2.906092069969085
-    T1: 0.003944557170818152
-    T2: 0.0003235435503701267
+    K: 2.9060920699695454
+    T1: 0.003944557169962327
+    T2: 0.0003235435502764695
   num:
-  - 0.01146324631365432
-  - 2.906092069969085
+  - 0.01146324631116903
+  - 2.9060920699695454
   den:
-  - 4.129179368014676e-10
-  - 2.5524720633688944e-6
-  - 0.003944557170818152
+  - 4.1291793647282203e-10
+  - 2.5524720620762285e-6
+  - 0.003944557169962327
   - 0.0
-  implied_amplifier_gain_a_per_v: 29.177631224589202
+  implied_amplifier_gain_a_per_v: 29.177631224593828
 loop:
-  K: 2.906092069969085
-  T1: 0.003944557170818152
-  T2: 0.0003235435503701267
+  K: 2.9060920699695454
+  T1: 0.003944557169962327
+  T2: 0.0003235435502764695
 requirements:
   bandwidth_hz: 198.0
   gain_margin_db: 10.0
@@ -30,49 +30,49 @@ requirements:
 status: met
 objective:
   name: min_gain
-  value: 2.906092069969085
+  value: 2.9060920699695454
   unit: N·m/rad
-implied_amplifier_gain_a_per_v: 29.177631224589202
+implied_amplifier_gain_a_per_v: 29.177631224593828
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -104.89178759242846
+  value: -104.89178759260211
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 198.0
-  value: 198.00653114872992
+  value: 198.0065311487297
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 13.78611296263066
+  value: 13.786112962479432
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 449.8 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 46.03103857624561
+  value: 46.031038578978894
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 108.9 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 3.0
-  value: 2.9628155965043153
+  value: 2.9628155964313856
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 2.9999959883275293
+  value: 2.9999959883271736
   unit: dB
   met: true
   note: max |main| (loop outputs), at 73.47 Hz
@@ -80,128 +80,128 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 198.0
-  value: 198.00653114872992
+  value: 198.0065311487297
   unit: Hz
-  sensitivity: 0.01482093431175819
+  sensitivity: 0.014820934310860831
   sensitivity_unit: N·m/rad per Hz
   relaxed_limit: 178.2
-  objective_change: -0.29345449937281215
+  objective_change: -0.2934544993550445
 - constraint: peak_db
   kind: max
   limit: 3.0
-  value: 2.9999959883275293
+  value: 2.9999959883271736
   unit: dB
-  sensitivity: -0.13616528771892106
+  sensitivity: -0.1361652877697963
   sensitivity_unit: N·m/rad per dB
   relaxed_limit: 3.3
-  objective_change: -0.040849586315676326
+  objective_change: -0.040849586330938895
 metrics:
   stable: true
-  bandwidth_hz: 198.00653114872992
+  bandwidth_hz: 198.0065311487297
   bandwidth_above_range: false
-  peak_db: 2.9999959883275293
-  peak_hz: 73.46524577159596
-  gain_margin_db: 13.78611296263066
-  gain_margin_hz: 449.75778400441664
-  phase_margin_deg: 46.03103857624561
-  phase_margin_hz: 108.87942142231184
-  simultaneous_gain_margin_db: 10.516354807320049
-  simultaneous_phase_margin_deg: 27.235795618723103
-  disk_margin_db: 4.289386971954511
-  disk_margin_deg: 27.210058853022776
-  sensitivity_peak_db: 6.886284009207774
-  complementary_peak_db: 6.718126495736408
-  min_damping: 0.02182354718676462
-  min_decay_rate_per_s: 104.89178759242846
-  simultaneous_gain_margin_hz: 449.75778400441664
-  simultaneous_phase_margin_hz: 760.3548420604466
-  disk_margin_alpha: 0.484036761145587
-  disk_margin_hz: 759.5491585407262
-  sensitivity_peak_hz: 754.7761455441757
-  complementary_peak_hz: 763.8148056057224
+  peak_db: 2.9999959883271736
+  peak_hz: 73.46524736673054
+  gain_margin_db: 13.786112962479432
+  gain_margin_hz: 449.7577841378095
+  phase_margin_deg: 46.031038578978894
+  phase_margin_hz: 108.879421427177
+  simultaneous_gain_margin_db: 10.5163548065815
+  simultaneous_phase_margin_deg: 27.235795603286988
+  disk_margin_db: 4.289386969320549
+  disk_margin_deg: 27.210058837570813
+  sensitivity_peak_db: 6.88628401376672
+  complementary_peak_db: 6.718126500276211
+  min_damping: 0.021823547187311103
+  min_decay_rate_per_s: 104.89178759260211
+  simultaneous_gain_margin_hz: 449.7577841378095
+  simultaneous_phase_margin_hz: 760.3548420455321
+  disk_margin_alpha: 0.48403676086010305
+  disk_margin_hz: 759.5491581268034
+  sensitivity_peak_hz: 754.7761452364776
+  complementary_peak_hz: 763.8148053630896
   cross_error_pct:
-    '20': 2.9628155965043153
-  overshoot_pct: 31.610999446414034
-  settling_time_s: 0.009908227815986744
-  settling_time_0p1_pct_s: 0.015448474765846668
-  peak_time_s: 0.004193505188543301
+    '20': 2.9628155964313856
+  overshoot_pct: 31.61099944402894
+  settling_time_s: 0.009908227815327702
+  settling_time_0p1_pct_s: 0.015448474768620775
+  peak_time_s: 0.004193505189351579
   poles:
-  - re: -472.6447525664197
-    im: -126.23001416336409
-    freq_hz: 77.86029617501778
-    damping: 0.9661374589212999
-  - re: -472.6447525664197
-    im: 126.23001416336409
-    freq_hz: 77.86029617501778
-    damping: 0.9661374589212999
-  - re: -431.60496485175565
-    im: -444.63710897673576
-    freq_hz: 98.62278532754998
-    damping: 0.6965131170349509
-  - re: -431.60496485175565
-    im: 444.63710897673576
-    freq_hz: 98.62278532754998
-    damping: 0.6965131170349509
-  - re: -1084.0742920851142
-    im: -798.8000887118471
-    freq_hz: 214.31610168564512
-    damping: 0.8050528210767167
-  - re: -1084.0742920851142
-    im: 798.8000887118471
-    freq_hz: 214.31610168564512
-    damping: 0.8050528210767167
-  - re: -4088.3322440012053
-    im: -302.7494792652864
-    freq_hz: 652.4599118646416
-    damping: 0.9972693705812862
-  - re: -4088.3322440012053
-    im: 302.7494792652864
-    freq_hz: 652.4599118646416
-    damping: 0.9972693705812862
-  - re: -104.89178759242846
-    im: -4805.21362822392
-    freq_hz: 764.955684894553
-    damping: 0.02182354718676462
-  - re: -104.89178759242846
-    im: 4805.21362822392
-    freq_hz: 764.955684894553
-    damping: 0.02182354718676462
+  - re: -472.64475268532567
+    im: -126.23001440753227
+    freq_hz: 77.86029620332853
+    damping: 0.9661374588130598
+  - re: -472.64475268532567
+    im: 126.23001440753227
+    freq_hz: 77.86029620332853
+    damping: 0.9661374588130598
+  - re: -431.6049647675613
+    im: -444.6371088967282
+    freq_hz: 98.62278530907983
+    damping: 0.6965131170295238
+  - re: -431.6049647675613
+    im: 444.6371088967282
+    freq_hz: 98.62278530907983
+    damping: 0.6965131170295238
+  - re: -1084.0742928436327
+    im: -798.8000885887241
+    freq_hz: 214.31610177120848
+    damping: 0.8050528213185975
+  - re: -1084.0742928436327
+    im: 798.8000885887241
+    freq_hz: 214.31610177120848
+    damping: 0.8050528213185975
+  - re: -4088.332244997192
+    im: -302.7494793539088
+    freq_hz: 652.4599120237665
+    damping: 0.9972693705810192
+  - re: -4088.332244997192
+    im: 302.7494793539088
+    freq_hz: 652.4599120237665
+    damping: 0.9972693705810192
+  - re: -104.89178759260211
+    im: -4805.213628111491
+    freq_hz: 764.9556848766641
+    damping: 0.021823547187311103
+  - re: -104.89178759260211
+    im: 4805.213628111491
+    freq_hz: 764.9556848766641
+    damping: 0.021823547187311103
   loop_at_a_time:
-    gain_margin_db: 13.78611296263066
-    gain_margin_hz: 449.75778400441664
-    phase_margin_deg: 46.03103857624561
-    phase_margin_hz: 108.87942142231184
+    gain_margin_db: 13.786112962479432
+    gain_margin_hz: 449.7577841378095
+    phase_margin_deg: 46.031038578978894
+    phase_margin_hz: 108.879421427177
     gain_crossings:
-    - freq_hz: 108.87942142231184
-      phase_margin_deg: 46.03103857624561
-    - freq_hz: 764.5816125517106
-      phase_margin_deg: -55.01683591241925
-    - freq_hz: 792.4951290363887
-      phase_margin_deg: -177.8423121822237
+    - freq_hz: 108.879421427177
+      phase_margin_deg: 46.031038578978894
+    - freq_hz: 764.5816125343456
+      phase_margin_deg: -55.01683588130879
+    - freq_hz: 792.4951290359254
+      phase_margin_deg: -177.84231218223505
     phase_crossings:
-    - freq_hz: 449.75778400441664
-      gain_margin_db: 13.78611296263066
+    - freq_hz: 449.7577841378095
+      gain_margin_db: 13.786112962479432
   simultaneous:
-    gain_margin_db: 10.516354807320049
-    gain_margin_hz: 449.75778400441664
-    phase_margin_deg: 27.235795618723103
-    phase_margin_hz: 760.3548420604466
+    gain_margin_db: 10.5163548065815
+    gain_margin_hz: 449.7577841378095
+    phase_margin_deg: 27.235795603286988
+    phase_margin_hz: 760.3548420455321
     gain_crossings:
-    - freq_hz: -98.15490944767255
-      phase_margin_deg: -45.08527580246823
-    - freq_hz: 124.32261460230868
-      phase_margin_deg: 43.65244049399121
-    - freq_hz: 760.3548420604466
-      phase_margin_deg: -27.235795618723103
-    - freq_hz: 820.2122476659355
-      phase_margin_deg: 149.08915321669284
+    - freq_hz: -98.15490945163103
+      phase_margin_deg: -45.08527580438806
+    - freq_hz: 124.32261460902231
+      phase_margin_deg: 43.652440497659796
+    - freq_hz: 760.3548420455321
+      phase_margin_deg: -27.235795603286988
+    - freq_hz: 820.2122476766436
+      phase_margin_deg: 149.08915323009094
     phase_crossings:
-    - freq_hz: -449.7577840044167
-      gain_margin_db: 21.691221912727666
-    - freq_hz: 449.75778400441664
-      gain_margin_db: 10.516354807320049
+    - freq_hz: -449.7577841378094
+      gain_margin_db: 21.69122191629649
+    - freq_hz: 449.7577841378095
+      gain_margin_db: 10.5163548065815
   freq_range_hz:
-  - 0.040347987416515144
+  - 0.040347987425269176
   - 793046.3450064728
 catalog_metrics:
   loop:
@@ -318,9 +318,9 @@ catalog_metrics:
     - 0.0015915494309189536
     - 793046.3450064728
 search_record:
-  convex_solves: 264
+  convex_solves: 221
   clarabel_iterations: 153
-  outer_iterations: 41
-  evaluations: 2277
+  outer_iterations: 30
+  evaluations: 2148
   grid_refinements: 1
   grid_points: 385

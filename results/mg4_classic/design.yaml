@@ -4,22 +4,22 @@ gyro: MG-4
 controller:
   structure: pi_double_lag
   params:
-    K: 0.40980674481224033
+    K: 0.4098069300744268
     T1: 0.3
-    T2: 0.0005119542460701395
+    T2: 0.0005119533417107772
   num:
-  - 0.1229420234436721
-  - 0.40980674481224033
+  - 0.12294207902232804
+  - 0.4098069300744268
   den:
-  - 7.86291450207735e-8
-  - 0.00030717254764208373
+  - 7.862886722664954e-8
+  - 0.0003071720050264663
   - 0.3
   - 0.0
-  implied_amplifier_gain_a_per_v: 5.253932625797953
+  implied_amplifier_gain_a_per_v: 5.25393500095419
 loop:
-  K: 0.40980674481224033
+  K: 0.4098069300744268
   T1: 0.3
-  T2: 0.0005119542460701395
+  T2: 0.0005119533417107772
 requirements:
   bandwidth_hz: 60.0
   gain_margin_db: 10.0
@@ -30,49 +30,49 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 3.9114207221468105
+  value: 3.9114204525811544
   unit: '%'
-implied_amplifier_gain_a_per_v: 5.253932625797953
+implied_amplifier_gain_a_per_v: 5.25393500095419
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -3.374879077025989
+  value: -3.374879058031526
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.000000093629865
+  value: 60.00000009363005
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 17.814507678468104
+  value: 17.814494270551812
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 310.3 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 45.01143937757172
+  value: 45.01124104980363
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 464.7 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 5.0
-  value: 3.9114207221468105
+  value: 3.9114204525811544
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.09660408585366285
+  value: 0.09660403556534664
   unit: dB
   met: true
   note: max |main| (loop outputs), at 2.270 Hz
@@ -80,135 +80,135 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.000000093629865
+  value: 60.00000009363005
   unit: Hz
-  sensitivity: 0.013619360659218514
+  sensitivity: 0.013653881341872509
   sensitivity_unit: '% per Hz'
   relaxed_limit: 54.0
-  objective_change: -0.08171616395531109
+  objective_change: -0.08192328805123505
 - constraint: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 45.01143937757172
+  value: 45.01124104980363
   unit: deg
-  sensitivity: 0.0014097767907915277
+  sensitivity: 0.0013591837370172085
   sensitivity_unit: '% per deg'
   relaxed_limit: 40.5
-  objective_change: -0.0063439955585618745
+  objective_change: -0.006116326816577438
 - constraint: search.T1
   kind: max
   limit: 0.3
   value: 0.3
   unit: s
-  sensitivity: -0.08065986861044268
+  sensitivity: -0.08064442485711308
   sensitivity_unit: '% per unit relative change'
   relaxed_limit: 0.33
-  objective_change: -0.007687706580254516
+  objective_change: -0.007686234633347819
 metrics:
   stable: true
-  bandwidth_hz: 60.000000093629865
+  bandwidth_hz: 60.00000009363005
   bandwidth_above_range: false
-  peak_db: 0.09660408585366285
-  peak_hz: 2.269602476428378
-  gain_margin_db: 17.814507678468104
-  gain_margin_hz: 310.3463092794602
-  phase_margin_deg: 45.01143937757172
-  phase_margin_hz: 464.7365342995155
-  simultaneous_gain_margin_db: 13.958188066266004
-  simultaneous_phase_margin_deg: 22.37295102423684
-  disk_margin_db: 3.4795672419139905
-  disk_margin_deg: 22.362316189412777
-  sensitivity_peak_db: 8.445666575268543
-  complementary_peak_db: 8.34574317398456
-  min_damping: 0.012314730043591482
-  min_decay_rate_per_s: 3.374879077025989
-  simultaneous_gain_margin_hz: 310.3463092794602
-  simultaneous_phase_margin_hz: 463.5719735993779
-  disk_margin_alpha: 0.39532721580754326
-  disk_margin_hz: 463.3844167920914
-  sensitivity_peak_hz: 462.13944831744845
-  complementary_peak_hz: 464.5466998375821
+  peak_db: 0.09660403556534664
+  peak_hz: 2.269601624618242
+  gain_margin_db: 17.814494270551812
+  gain_margin_hz: 310.34685844120185
+  phase_margin_deg: 45.01124104980363
+  phase_margin_hz: 464.73648495721085
+  simultaneous_gain_margin_db: 13.958170993256067
+  simultaneous_phase_margin_deg: 22.3728524507261
+  disk_margin_db: 3.4795510774697407
+  disk_margin_deg: 22.36221758067076
+  sensitivity_peak_db: 8.445702887034045
+  complementary_peak_db: 8.345779494268772
+  min_damping: 0.012314721588832605
+  min_decay_rate_per_s: 3.374879058031526
+  simultaneous_gain_margin_hz: 310.34685844120173
+  simultaneous_phase_margin_hz: 463.57193037969466
+  disk_margin_alpha: 0.39532542751776095
+  disk_margin_hz: 463.38437317747014
+  sensitivity_peak_hz: 462.1394123619278
+  complementary_peak_hz: 464.5466500609514
   cross_error_pct:
-    '20': 3.9114207221468105
-  overshoot_pct: 1.2377330504418138
-  settling_time_s: 0.009569913326758312
-  settling_time_0p1_pct_s: 0.7512326448706222
-  peak_time_s: 0.019657858706444487
+    '20': 3.9114204525811544
+  overshoot_pct: 1.2377325205777945
+  settling_time_s: 0.009569915286054529
+  settling_time_0p1_pct_s: 0.751232511948163
+  peak_time_s: 0.019657859951867033
   poles:
-  - re: -3.374879077025989
-    im: -0.000047914969610741214
-    freq_hz: 0.5371286875002341
-    damping: 0.999999999899215
-  - re: -3.374879077025989
-    im: 0.000047914969610741214
-    freq_hz: 0.5371286875002341
-    damping: 0.999999999899215
-  - re: -390.66911566379156
-    im: -104.06733193121251
-    freq_hz: 64.34513840441839
-    damping: 0.9663033200805473
-  - re: -390.66911566379156
-    im: 104.06733193121251
-    freq_hz: 64.34513840441839
-    damping: 0.9663033200805473
-  - re: -990.1794897374654
-    im: -348.9742888483256
-    freq_hz: 167.09286868540391
-    damping: 0.9431399531277209
-  - re: -990.1794897374654
-    im: 348.9742888483256
-    freq_hz: 167.09286868540391
-    damping: 0.9431399531277209
-  - re: -2486.414533707245
-    im: -164.85415490890233
-    freq_hz: 396.5940037927149
-    damping: 0.9978092453003125
-  - re: -2486.414533707245
-    im: 164.85415490890233
-    freq_hz: 396.5940037927149
-    damping: 0.9978092453003125
-  - re: -35.96108779394081
-    im: -2919.9471500768636
-    freq_hz: 464.7592648078973
-    damping: 0.012314730043591482
-  - re: -35.96108779394081
-    im: 2919.9471500768636
-    freq_hz: 464.7592648078973
-    damping: 0.012314730043591482
+  - re: -3.374879058031526
+    im: -0.0000479149088026784
+    freq_hz: 0.5371286844771713
+    damping: 0.9999999998992153
+  - re: -3.374879058031526
+    im: 0.0000479149088026784
+    freq_hz: 0.5371286844771713
+    damping: 0.9999999998992153
+  - re: -390.66904452275963
+    im: -104.06701032986768
+    freq_hz: 64.34511428832984
+    damping: 0.966303506279759
+  - re: -390.66904452275963
+    im: 104.06701032986768
+    freq_hz: 64.34511428832984
+    damping: 0.966303506279759
+  - re: -990.1826232961962
+    im: -348.9746098859348
+    freq_hz: 167.0933560331626
+    damping: 0.9431401870342037
+  - re: -990.1826232961962
+    im: 348.9746098859348
+    freq_hz: 167.0933560331626
+    damping: 0.9431401870342037
+  - re: -2486.4184008534758
+    im: -164.85448152899917
+    freq_hz: 396.5946213588351
+    damping: 0.9978092434401106
+  - re: -2486.4184008534758
+    im: 164.85448152899917
+    freq_hz: 396.5946213588351
+    damping: 0.9978092434401106
+  - re: -35.961059208895314
+    im: -2919.9468340579974
+    freq_hz: 464.7592144597213
+    damping: 0.012314721588832605
+  - re: -35.961059208895314
+    im: 2919.9468340579974
+    freq_hz: 464.7592144597213
+    damping: 0.012314721588832605
   loop_at_a_time:
-    gain_margin_db: 17.814507678468104
-    gain_margin_hz: 310.3463092794602
-    phase_margin_deg: 45.01143937757172
-    phase_margin_hz: 464.7365342995155
+    gain_margin_db: 17.814494270551812
+    gain_margin_hz: 310.34685844120185
+    phase_margin_deg: 45.01124104980363
+    phase_margin_hz: 464.73648495721085
     gain_crossings:
-    - freq_hz: 42.84739462197349
-      phase_margin_deg: 73.90532129235856
-    - freq_hz: 464.7365342995155
-      phase_margin_deg: -45.01143937757172
-    - freq_hz: 477.2889936729408
-      phase_margin_deg: -178.70774807230077
+    - freq_hz: 42.847416181997964
+      phase_margin_deg: 73.90534143031118
+    - freq_hz: 464.73648495721085
+      phase_margin_deg: -45.01124104980363
+    - freq_hz: 477.2889926395825
+      phase_margin_deg: -178.70774887121482
     phase_crossings:
-    - freq_hz: 310.3463092794602
-      gain_margin_db: 17.814507678468104
+    - freq_hz: 310.34685844120185
+      gain_margin_db: 17.814494270551812
   simultaneous:
-    gain_margin_db: 13.958188066266004
-    gain_margin_hz: 310.3463092794602
-    phase_margin_deg: 22.37295102423684
-    phase_margin_hz: 463.5719735993779
+    gain_margin_db: 13.958170993256067
+    gain_margin_hz: 310.34685844120173
+    phase_margin_deg: 22.3728524507261
+    phase_margin_hz: 463.57193037969466
     gain_crossings:
-    - freq_hz: -39.52258006496423
-      phase_margin_deg: -74.74039092877581
-    - freq_hz: 47.16531076363434
-      phase_margin_deg: 72.10167689656862
-    - freq_hz: 463.5719735993779
-      phase_margin_deg: -22.37295102423684
-    - freq_hz: 489.6460814413958
-      phase_margin_deg: 154.76101360633936
+    - freq_hz: -39.52259818773018
+      phase_margin_deg: -74.74041003281422
+    - freq_hz: 47.165337563162176
+      phase_margin_deg: 72.10169762665618
+    - freq_hz: 463.57193037969466
+      phase_margin_deg: -22.3728524507261
+    - freq_hz: 489.64611556155876
+      phase_margin_deg: 154.7611015943418
     phase_crossings:
-    - freq_hz: -310.3463092794602
-      gain_margin_db: 27.426138785575787
-    - freq_hz: 310.3463092794602
-      gain_margin_db: 13.958188066266004
+    - freq_hz: -310.34685844120173
+      gain_margin_db: 27.426156309676234
+    - freq_hz: 310.34685844120173
+      gain_margin_db: 13.958170993256067
   freq_range_hz:
   - 0.0005305164769729845
   - 477464.829275686
@@ -327,9 +327,9 @@ catalog_metrics:
     - 0.010610329539459692
     - 477464.829275686
 search_record:
-  convex_solves: 366
-  clarabel_iterations: 161
-  outer_iterations: 75
-  evaluations: 2496
+  convex_solves: 240
+  clarabel_iterations: 242
+  outer_iterations: 46
+  evaluations: 2136
   grid_refinements: 0
   grid_points: 385

@@ -4,20 +4,20 @@ gyro: MG-4
 controller:
   structure: pi_lead_lag
   params:
-    K: 0.360530670380906
-    T1: 0.04635481003099583
-    T2: 0.0007188750304968067
+    K: 0.3605306703801842
+    T1: 0.04635481002851919
+    T2: 0.0007188750304919267
     T3: 0.0
-    T4: 0.0007188750320239517
+    T4: 0.000718875032026067
   num:
-  - 0.016712330735854472
-  - 0.360530670380906
+  - 0.01671233073492811
+  - 0.3605306703801842
   den:
-  - 2.3955299479023384e-8
-  - 0.00006664663102020214
-  - 0.04635481003099583
+  - 2.3955299477651373e-8
+  - 0.0000666466310165132
+  - 0.04635481002851919
   - 0.0
-  implied_amplifier_gain_a_per_v: 4.622188081806487
+  implied_amplifier_gain_a_per_v: 4.622188081797233
 requirements:
   bandwidth_hz: 60.0
   gain_margin_db: 10.0
@@ -33,77 +33,77 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 4.5836400024609585
+  value: 4.583640002502462
   unit: '%'
-implied_amplifier_gain_a_per_v: 4.622188081806487
+implied_amplifier_gain_a_per_v: 4.622188081797233
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -23.860880892818805
+  value: -23.860880894244833
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.000000000039485
+  value: 60.000000000039456
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 18.740967217029457
+  value: 18.740967217044144
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 217.9 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 65.83080210749182
+  value: 65.83080210726895
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 37.46 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 5.0
-  value: 4.5836400024609585
+  value: 4.583640002502462
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.6623272746002383
+  value: 0.6623272746343335
   unit: dB
   met: true
   note: max |main| (loop outputs), at 9.325 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 40.0
-  value: 40.00884070328326
+  value: 40.00884070321991
   unit: deg
   met: true
   note: balanced disk margin of the 2×2 loop, alpha = 0.7281, at 470.4 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 4.5
-  value: 3.8754379504665875
+  value: 3.875437950478038
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 468.1 Hz
 - requirement: complementary_peak_db
   kind: max
   limit: 4.5
-  value: 3.8082024585705847
+  value: 3.8082024585819902
   unit: dB
   met: true
   note: max sigma_max of L (I + L)^-1, 2×2 loop, at 472.1 Hz
 - requirement: settling_time_s
   kind: max
   limit: 0.2
-  value: 0.19999999997400086
+  value: 0.19999999996576567
   unit: s
   met: true
   note: main-channel unit step (loop outputs) to ±0.1000 %
@@ -111,137 +111,137 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 60.0
-  value: 60.000000000039485
+  value: 60.000000000039456
   unit: Hz
-  sensitivity: 0.0107332344802399
+  sensitivity: 0.010733233313633246
   sensitivity_unit: '% per Hz'
   relaxed_limit: 54.0
-  objective_change: -0.0643994068814394
+  objective_change: -0.06439939988179948
 - constraint: disk_margin_deg
   kind: min
   limit: 40.0
-  value: 40.00884070328326
+  value: 40.00884070321991
   unit: deg
-  sensitivity: 0.0144484103034623
+  sensitivity: 0.014448417797099192
   sensitivity_unit: '% per deg'
   relaxed_limit: 36.0
-  objective_change: -0.0577936412138492
+  objective_change: -0.05779367118839677
 - constraint: settling_time_s
   kind: max
   limit: 0.2
-  value: 0.19999999997400086
+  value: 0.19999999996576567
   unit: s
-  sensitivity: -5.148366592234589
+  sensitivity: -5.148365716564102
   sensitivity_unit: '% per s'
   relaxed_limit: 0.22000000000000003
-  objective_change: -0.1029673318446918
+  objective_change: -0.10296731433128206
 metrics:
   stable: true
-  bandwidth_hz: 60.000000000039485
+  bandwidth_hz: 60.000000000039456
   bandwidth_above_range: false
-  peak_db: 0.6623272746002383
-  peak_hz: 9.324604093985922
-  gain_margin_db: 18.740967217029457
-  gain_margin_hz: 217.93400012856168
-  phase_margin_deg: 65.83080210749182
-  phase_margin_hz: 37.460161548434854
-  simultaneous_gain_margin_db: 15.701794465764642
-  simultaneous_phase_margin_deg: 40.01227980791498
-  disk_margin_db: 6.628298697545186
-  disk_margin_deg: 40.00884070328326
-  sensitivity_peak_db: 3.8754379504665875
-  complementary_peak_db: 3.8082024585705847
-  min_damping: 0.00988721277645543
-  min_decay_rate_per_s: 23.860880892818805
-  simultaneous_gain_margin_hz: 217.93400012856165
-  simultaneous_phase_margin_hz: 470.4244170046575
-  disk_margin_alpha: 0.7281152135273791
-  disk_margin_hz: 470.35002455791374
-  sensitivity_peak_hz: 468.0518112048444
-  complementary_peak_hz: 472.0946780050315
+  peak_db: 0.6623272746343335
+  peak_hz: 9.32460486144325
+  gain_margin_db: 18.740967217044144
+  gain_margin_hz: 217.9340001288011
+  phase_margin_deg: 65.83080210726895
+  phase_margin_hz: 37.46016154838351
+  simultaneous_gain_margin_db: 15.7017944657764
+  simultaneous_phase_margin_deg: 40.012279807851655
+  disk_margin_db: 6.628298697532646
+  disk_margin_deg: 40.00884070321991
+  sensitivity_peak_db: 3.875437950478038
+  complementary_peak_db: 3.8082024585819902
+  min_damping: 0.009887212776455155
+  min_decay_rate_per_s: 23.860880894244833
+  simultaneous_gain_margin_hz: 217.93400012880107
+  simultaneous_phase_margin_hz: 470.42441700464906
+  disk_margin_alpha: 0.7281152135261268
+  disk_margin_hz: 470.3500246074258
+  sensitivity_peak_hz: 468.0518113548926
+  complementary_peak_hz: 472.0946779851836
   cross_error_pct:
-    '20': 4.5836400024609585
-  overshoot_pct: 8.213416090247394
-  settling_time_s: 0.07449080028362678
-  settling_time_0p1_pct_s: 0.19999999997400086
-  peak_time_s: 0.015089977268359245
+    '20': 4.583640002502462
+  overshoot_pct: 8.213416090627348
+  settling_time_s: 0.07449080028216637
+  settling_time_0p1_pct_s: 0.19999999996576567
+  peak_time_s: 0.015089977028757338
   poles:
-  - re: -23.860880892818805
-    im: -0.02242546491367969
-    freq_hz: 3.7975788178253427
-    damping: 0.9999995583485286
-  - re: -23.860880892818805
-    im: 0.02242546491367969
-    freq_hz: 3.7975788178253427
-    damping: 0.9999995583485286
-  - re: -338.98612710072797
-    im: -147.59394028995362
-    freq_hz: 58.843343937371245
-    damping: 0.9168635593701199
-  - re: -338.98612710072797
-    im: 147.59394028995362
-    freq_hz: 58.843343937371245
-    damping: 0.9168635593701199
-  - re: -555.6565405616869
-    im: -287.92368769408426
-    freq_hz: 99.60280025820231
-    damping: 0.8878815139984184
-  - re: -555.6565405616869
-    im: 287.92368769408426
-    freq_hz: 99.60280025820231
-    damping: 0.8878815139984184
-  - re: -1834.2839228366656
-    im: -107.3988165582114
-    freq_hz: 292.43533128309053
-    damping: 0.9982902957469305
-  - re: -1834.2839228366656
-    im: 107.3988165582114
-    freq_hz: 292.43533128309053
-    damping: 0.9982902957469305
-  - re: -29.337255479566753
-    im: -2967.046643689201
-    freq_hz: 472.2432228263161
-    damping: 0.00988721277645543
-  - re: -29.337255479566753
-    im: 2967.046643689201
-    freq_hz: 472.2432228263161
-    damping: 0.00988721277645543
+  - re: -23.860880894244833
+    im: -0.022425464921550134
+    freq_hz: 3.797578818052303
+    damping: 0.9999995583485283
+  - re: -23.860880894244833
+    im: 0.022425464921550134
+    freq_hz: 3.797578818052303
+    damping: 0.9999995583485283
+  - re: -338.9861270990717
+    im: -147.59394028653224
+    freq_hz: 58.843343936912184
+    damping: 0.916863559372793
+  - re: -338.9861270990717
+    im: 147.59394028653224
+    freq_hz: 58.843343936912184
+    damping: 0.916863559372793
+  - re: -555.6565405647424
+    im: -287.92368769084874
+    freq_hz: 99.60280025839717
+    damping: 0.8878815140015637
+  - re: -555.6565405647424
+    im: 287.92368769084874
+    freq_hz: 99.60280025839717
+    damping: 0.8878815140015637
+  - re: -1834.2839228391927
+    im: -107.39881655836952
+    freq_hz: 292.4353312834935
+    damping: 0.9982902957469302
+  - re: -1834.2839228391927
+    im: 107.39881655836952
+    freq_hz: 292.4353312834935
+    damping: 0.9982902957469302
+  - re: -29.33725547956522
+    im: -2967.0466436891284
+    freq_hz: 472.24322282630453
+    damping: 0.009887212776455155
+  - re: -29.33725547956522
+    im: 2967.0466436891284
+    freq_hz: 472.24322282630453
+    damping: 0.009887212776455155
   loop_at_a_time:
-    gain_margin_db: 18.740967217029457
-    gain_margin_hz: 217.93400012856168
-    phase_margin_deg: 65.83080210749182
-    phase_margin_hz: 37.460161548434854
+    gain_margin_db: 18.740967217044144
+    gain_margin_hz: 217.9340001288011
+    phase_margin_deg: 65.83080210726895
+    phase_margin_hz: 37.46016154838351
     gain_crossings:
-    - freq_hz: 37.460161548434854
-      phase_margin_deg: 65.83080210749182
-    - freq_hz: 472.1586527551508
-      phase_margin_deg: -80.3460358322489
-    - freq_hz: 477.4168127494784
-      phase_margin_deg: -178.9297662256654
+    - freq_hz: 37.46016154838351
+      phase_margin_deg: 65.83080210726895
+    - freq_hz: 472.1586527551393
+      phase_margin_deg: -80.34603583212152
+    - freq_hz: 477.4168127494785
+      phase_margin_deg: -178.9297662256665
     phase_crossings:
-    - freq_hz: 217.93400012856168
-      gain_margin_db: 18.740967217029457
+    - freq_hz: 217.9340001288011
+      gain_margin_db: 18.740967217044144
   simultaneous:
-    gain_margin_db: 15.701794465764642
-    gain_margin_hz: 217.93400012856165
-    phase_margin_deg: 40.01227980791498
-    phase_margin_hz: 470.4244170046575
+    gain_margin_db: 15.7017944657764
+    gain_margin_hz: 217.93400012880107
+    phase_margin_deg: 40.012279807851655
+    phase_margin_hz: 470.42441700464906
     gain_crossings:
-    - freq_hz: -34.94563408606182
-      phase_margin_deg: -66.44919687060315
-    - freq_hz: 40.59254748834317
-      phase_margin_deg: 64.3858032138342
-    - freq_hz: 470.4244170046575
-      phase_margin_deg: -40.01227980791498
-    - freq_hz: 483.9949417804623
-      phase_margin_deg: 138.75523925976077
+    - freq_hz: -34.94563408601845
+      phase_margin_deg: -66.44919687035417
+    - freq_hz: 40.59254748828109
+      phase_margin_deg: 64.38580321363993
+    - freq_hz: 470.42441700464906
+      phase_margin_deg: -40.012279807851655
+    - freq_hz: 483.99494178046973
+      phase_margin_deg: 138.75523925982176
     phase_crossings:
-    - freq_hz: -217.93400012856165
-      gain_margin_db: 24.262694486977253
-    - freq_hz: 217.93400012856165
-      gain_margin_db: 15.701794465764642
+    - freq_hz: -217.93400012880107
+      gain_margin_db: 24.262694487000008
+    - freq_hz: 217.93400012880107
+      gain_margin_db: 15.7017944657764
   freq_range_hz:
-  - 0.003433407298734998
+  - 0.0034334072989184367
   - 477464.829275686
 catalog_metrics:
   loop:
@@ -358,9 +358,9 @@ catalog_metrics:
     - 0.010610329539459692
     - 477464.829275686
 search_record:
-  convex_solves: 435
-  clarabel_iterations: 83
+  convex_solves: 428
+  clarabel_iterations: 92
   outer_iterations: 85
-  evaluations: 2633
+  evaluations: 2612
   grid_refinements: 0
   grid_points: 385

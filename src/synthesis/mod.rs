@@ -23,8 +23,10 @@
 //!   independent: each runs on its own copy of the evaluator, in parallel (`fork`).
 //! * **All three coordinates at once** (`slp3`). The best few distinct points go on by a
 //!   trust-region SLP in (ln kp, ln ki, ln T2) to their basins' optima: Brent's tolerance
-//!   in T2 would otherwise leave each where its route stopped. Not for the phase-margin
-//!   objective, whose gridded value kinks at the grid's points.
+//!   in T2 would otherwise leave each where its route stopped. The gridded phase margin
+//!   is read at its crossing refined on the exact |L| (`frequency::at_gain_crossing`), so
+//!   that it does not kink where a crossing passes a grid point: a phase-margin objective
+//!   goes on this way too.
 //! * **Verification.** The best few distinct points and their moved ones are verified by `verify::verify`
 //!   (exact crossings, roots of the characteristic polynomial), which shares none of this
 //!   module's grids, and the best verified design is kept. Where the verifier finds a

@@ -59,8 +59,7 @@ pub(super) fn polish(
 /// digits), and failing that, the straight step towards it as far as the verifier still
 /// meets the spec (bisection). Where a limit binds only after T2 moves (a back-off held
 /// the design at another T2), the fixed-T2 step of [`polish`] cannot reach it. `design`
-/// itself when nothing is better. Not for the phase-margin objective, whose gridded figure
-/// kinks (`search`).
+/// itself when nothing is better.
 fn onto_limits_in_t2(
     spec: &Spec,
     ev: &Evaluator,
@@ -68,8 +67,7 @@ fn onto_limits_in_t2(
     design: Synthesis,
     cross_hz: &[f64],
 ) -> Synthesis {
-    let smooth = spec.objective != crate::spec::Objective::MaxPhaseMargin;
-    let Some([k, t1, t2]) = searched_triple(&design.controller).filter(|_| smooth) else {
+    let Some([k, t1, t2]) = searched_triple(&design.controller) else {
         return design;
     };
     let x0 = [k.ln(), (k / t1).ln(), t2.ln()];

@@ -147,15 +147,9 @@ impl<'a> LoopSearch<'a> {
         // The candidates, and each one moved on to its basin's optimum in all three
         // coordinates (the verifier may still prefer the first: the grid's back-offs),
         // are ranked by the verifier; the best is then refined where the grid missed.
-        // Not for the phase-margin objective: the gridded phase margin kinks where a
-        // crossing passes a grid point, and the solve in three coordinates stops on such
-        // a kink (a false optimum where the report's sensitivities vanish: on
-        // mg4_classic's limits, 2.6e-11 deg per Hz of bandwidth where a re-synthesis
-        // gains 0.11 deg).
         let lt2 = b.ln_range("T2");
         let mut candidates: Vec<Point> = distinct(&solved, n);
-        let smooth = spec.objective != crate::spec::Objective::MaxPhaseMargin;
-        if judged_alone && smooth {
+        if judged_alone {
             let moved = super::fork::solve_each(&mut ev, &mut rec, &candidates, |ev, rec, &p| {
                 super::slp3::solve_full(ev, p, &bx, lt2, rec)
             });
