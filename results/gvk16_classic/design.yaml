@@ -82,28 +82,28 @@ active_constraints:
   limit: 93.0
   value: 93.00000104179763
   unit: Hz
-  sensitivity: 0.007481753292449403
+  sensitivity: 0.007481753293064618
   sensitivity_unit: '% per Hz'
   relaxed_limit: 83.7
-  objective_change: -0.06958030561977946
+  objective_change: -0.06958030562550095
 - constraint: phase_margin_deg
   kind: min
   limit: 40.0
   value: 40.08268648840357
   unit: deg
-  sensitivity: 0.015366368399540134
+  sensitivity: 0.015366368397888958
   sensitivity_unit: '% per deg'
   relaxed_limit: 36.0
-  objective_change: -0.061465473598160535
+  objective_change: -0.06146547359155583
 - constraint: search.T1
   kind: max
   limit: 0.3
   value: 0.3
   unit: s
-  sensitivity: -0.19261002906817612
+  sensitivity: -0.19261002904220623
   sensitivity_unit: '% per unit relative change'
   relaxed_limit: 0.33
-  objective_change: -0.018357696502604118
+  objective_change: -0.018357696500128924
 metrics:
   stable: true
   bandwidth_hz: 93.00000104179763

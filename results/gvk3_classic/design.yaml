@@ -82,28 +82,28 @@ active_constraints:
   limit: 97.0
   value: 97.00000045556486
   unit: Hz
-  sensitivity: 0.005995580669009201
+  sensitivity: 0.005995580670175747
   sensitivity_unit: '% per Hz'
   relaxed_limit: 87.3
-  objective_change: -0.05815713248938925
+  objective_change: -0.05815713250070475
 - constraint: phase_margin_deg
   kind: min
   limit: 45.0
   value: 45.09501263060588
   unit: deg
-  sensitivity: 0.010859321702858603
+  sensitivity: 0.01085932170113586
   sensitivity_unit: '% per deg'
   relaxed_limit: 40.5
-  objective_change: -0.048866947662863716
+  objective_change: -0.04886694765511137
 - constraint: search.T1
   kind: max
   limit: 0.3
   value: 0.3
   unit: s
-  sensitivity: -0.1504799830107673
+  sensitivity: -0.1504799830045604
   sensitivity_unit: '% per unit relative change'
   relaxed_limit: 0.33
-  objective_change: -0.01434227423770799
+  objective_change: -0.014342274237116412
 metrics:
   stable: true
   bandwidth_hz: 97.00000045556486

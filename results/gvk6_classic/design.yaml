@@ -4,22 +4,22 @@ gyro: GVK-6
 controller:
   structure: pi_double_lag
   params:
-    K: 4.499147746899118
-    T1: 0.3
-    T2: 0.0007327481846533146
+    K: 4.4991477469160435
+    T1: 0.2999999999999999
+    T2: 0.0007327481846431112
   num:
-  - 1.3497443240697355
-  - 4.499147746899118
+  - 1.3497443240748126
+  - 4.4991477469160435
   den:
-  - 1.6107597063381843e-7
-  - 0.00043964891079198876
-  - 0.3
+  - 1.6107597062933243e-7
+  - 0.00043964891078586654
+  - 0.2999999999999999
   - 0.0
-  implied_amplifier_gain_a_per_v: 31.55082571458007
+  implied_amplifier_gain_a_per_v: 31.55082571469876
 loop:
-  K: 4.499147746899118
-  T1: 0.3
-  T2: 0.0007327481846533146
+  K: 4.4991477469160435
+  T1: 0.2999999999999999
+  T2: 0.0007327481846431112
 requirements:
   bandwidth_hz: 52.0
   gain_margin_db: 10.0
@@ -30,49 +30,49 @@ requirements:
 status: met
 objective:
   name: min_cross_error
-  value: 5.511367962399625
+  value: 5.511367962393527
   unit: '%'
-implied_amplifier_gain_a_per_v: 31.55082571458007
+implied_amplifier_gain_a_per_v: 31.55082571469876
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -3.3839857659598906
+  value: -3.3839857659597006
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 52.0
-  value: 52.00000009578538
+  value: 52.00000009578533
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 16.350065203493713
+  value: 16.350065203386098
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 216.7 Hz
 - requirement: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 45.01147490652852
+  value: 45.011474904946226
   unit: deg
   met: true
   note: loop-at-a-time, minimum over gain crossovers, at 324.5 Hz
 - requirement: cross_error_pct
   kind: max
   limit: 6.0
-  value: 5.511367962399625
+  value: 5.511367962393527
   unit: '%'
   met: true
   note: at 20 Hz (loop outputs)
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 0.11797959484869724
+  value: 0.11797959484815117
   unit: dB
   met: true
   note: max |main| (loop outputs), at 2.306 Hz
@@ -80,137 +80,137 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 52.0
-  value: 52.00000009578538
+  value: 52.00000009578533
   unit: Hz
-  sensitivity: 0.030603777174016605
+  sensitivity: 0.030603777194673637
   sensitivity_unit: '% per Hz'
   relaxed_limit: 46.8
-  objective_change: -0.15913964130488636
+  objective_change: -0.1591396414123029
 - constraint: phase_margin_deg
   kind: min
   limit: 45.0
-  value: 45.01147490652852
+  value: 45.011474904946226
   unit: deg
-  sensitivity: 0.003852793000516718
+  sensitivity: 0.0038527929738922336
   sensitivity_unit: '% per deg'
   relaxed_limit: 40.5
-  objective_change: -0.01733756850232523
+  objective_change: -0.017337568382515052
 - constraint: search.T1
   kind: max
   limit: 0.3
-  value: 0.3
+  value: 0.2999999999999999
   unit: s
-  sensitivity: -0.1314118561443116
+  sensitivity: -0.1314118561516552
   sensitivity_unit: '% per unit relative change'
   relaxed_limit: 0.33
-  objective_change: -0.012524887637534423
+  objective_change: -0.012524887638234342
 metrics:
   stable: true
-  bandwidth_hz: 52.00000009578538
+  bandwidth_hz: 52.00000009578533
   bandwidth_above_range: false
-  peak_db: 0.11797959484869724
-  peak_hz: 2.3060818558729177
-  gain_margin_db: 16.350065203493713
-  gain_margin_hz: 216.67161451522568
-  phase_margin_deg: 45.01147490652852
-  phase_margin_hz: 324.5276048161735
-  simultaneous_gain_margin_db: 12.60083967293765
-  simultaneous_phase_margin_deg: 22.34518529328807
-  disk_margin_db: 3.474222573619543
-  disk_margin_deg: 22.329708047122104
-  sensitivity_peak_db: 8.468461222036169
-  complementary_peak_db: 8.347792310342259
-  min_damping: 0.014832464624297156
-  min_decay_rate_per_s: 3.3839857659598906
-  simultaneous_gain_margin_hz: 216.67161451522574
-  simultaneous_phase_margin_hz: 323.54424104767986
-  disk_margin_alpha: 0.39473589359577665
-  disk_margin_hz: 323.3533870148331
-  sensitivity_peak_hz: 322.30310186938436
-  complementary_peak_hz: 324.33572832767254
+  peak_db: 0.11797959484815117
+  peak_hz: 2.3060816485339983
+  gain_margin_db: 16.350065203386098
+  gain_margin_hz: 216.6716145182503
+  phase_margin_deg: 45.011474904946226
+  phase_margin_hz: 324.5276048158441
+  simultaneous_gain_margin_db: 12.600839672804621
+  simultaneous_phase_margin_deg: 22.34518529250238
+  disk_margin_db: 3.4742225734907044
+  disk_margin_deg: 22.32970804633596
+  sensitivity_peak_db: 8.468461222326123
+  complementary_peak_db: 8.347792310632205
+  min_damping: 0.014832464624229848
+  min_decay_rate_per_s: 3.3839857659597006
+  simultaneous_gain_margin_hz: 216.6716145182503
+  simultaneous_phase_margin_hz: 323.5442410473909
+  disk_margin_alpha: 0.39473589358152134
+  disk_margin_hz: 323.3533871142634
+  sensitivity_peak_hz: 322.30310203270267
+  complementary_peak_hz: 324.3357284258923
   cross_error_pct:
-    '20': 5.511367962399625
-  overshoot_pct: 1.6771335633083755
-  settling_time_s: 0.010658621880919554
-  settling_time_0p1_pct_s: 0.8085871669559206
-  peak_time_s: 0.01889204865079494
+    '20': 5.511367962393527
+  overshoot_pct: 1.6771335632915445
+  settling_time_s: 0.010658621880945525
+  settling_time_0p1_pct_s: 0.8085871669548199
+  peak_time_s: 0.01889204860258472
   poles:
-  - re: -3.3839857659598906
-    im: -0.0000839245463624478
-    freq_hz: 0.5385780621707604
+  - re: -3.3839857659597006
+    im: -0.00008392454524474273
+    freq_hz: 0.5385780621707302
     damping: 0.9999999996924676
-  - re: -3.3839857659598906
-    im: 0.0000839245463624478
-    freq_hz: 0.5385780621707604
+  - re: -3.3839857659597006
+    im: 0.00008392454524474273
+    freq_hz: 0.5385780621707302
     damping: 0.9999999996924676
-  - re: -318.91058695736854
-    im: -136.83627102545742
-    freq_hz: 55.231151595702684
-    damping: 0.9189776937867083
-  - re: -318.91058695736854
-    im: 136.83627102545742
-    freq_hz: 55.231151595702684
-    damping: 0.9189776937867083
-  - re: -612.4253048828618
-    im: -326.71527899711924
-    freq_hz: 110.47320842112582
-    damping: 0.882300024953645
-  - re: -612.4253048828618
-    im: 326.71527899711924
-    freq_hz: 110.47320842112582
-    damping: 0.882300024953645
-  - re: -1764.4839948875842
-    im: -123.61880942536013
-    freq_hz: 281.5147002243379
-    damping: 0.9975548330836872
-  - re: -1764.4839948875842
-    im: 123.61880942536013
-    freq_hz: 281.5147002243379
-    damping: 0.9975548330836872
-  - re: -30.24676537612271
-    im: -2039.0028754238788
-    freq_hz: 324.5530897316285
-    damping: 0.014832464624297156
-  - re: -30.24676537612271
-    im: 2039.0028754238788
-    freq_hz: 324.5530897316285
-    damping: 0.014832464624297156
+  - re: -318.91058695867144
+    im: -136.83627102258106
+    freq_hz: 55.23115159571274
+    damping: 0.9189776937902956
+  - re: -318.91058695867144
+    im: 136.83627102258106
+    freq_hz: 55.23115159571274
+    damping: 0.9189776937902956
+  - re: -612.4253048982227
+    im: -326.7152789982864
+    freq_hz: 110.47320842337027
+    damping: 0.8823000249578495
+  - re: -612.4253048982227
+    im: 326.7152789982864
+    freq_hz: 110.47320842337027
+    damping: 0.8823000249578495
+  - re: -1764.483994909098
+    im: -123.61880942725944
+    freq_hz: 281.5147002277747
+    damping: 0.9975548330836717
+  - re: -1764.483994909098
+    im: 123.61880942725944
+    freq_hz: 281.5147002277747
+    damping: 0.9975548330836717
+  - re: -30.246765375954013
+    im: -2039.0028754217612
+    freq_hz: 324.55308973129115
+    damping: 0.014832464624229848
+  - re: -30.246765375954013
+    im: 2039.0028754217612
+    freq_hz: 324.55308973129115
+    damping: 0.014832464624229848
   loop_at_a_time:
-    gain_margin_db: 16.350065203493713
-    gain_margin_hz: 216.67161451522568
-    phase_margin_deg: 45.01147490652852
-    phase_margin_hz: 324.5276048161735
+    gain_margin_db: 16.350065203386098
+    gain_margin_hz: 216.6716145182503
+    phase_margin_deg: 45.011474904946226
+    phase_margin_hz: 324.5276048158441
     gain_crossings:
-    - freq_hz: 35.08936541302564
-      phase_margin_deg: 71.22469337320997
-    - freq_hz: 324.5276048161735
-      phase_margin_deg: -45.01147490652852
-    - freq_hz: 334.89512435263197
-      phase_margin_deg: -178.4713979641947
+    - freq_hz: 35.08936541317646
+      phase_margin_deg: 71.22469337338977
+    - freq_hz: 324.5276048158441
+      phase_margin_deg: -45.011474904946226
+    - freq_hz: 334.89512435262407
+      phase_margin_deg: -178.47139796420058
     phase_crossings:
-    - freq_hz: 216.67161451522568
-      gain_margin_db: 16.350065203493713
+    - freq_hz: 216.6716145182503
+      gain_margin_db: 16.350065203386098
   simultaneous:
-    gain_margin_db: 12.60083967293765
-    gain_margin_hz: 216.67161451522574
-    phase_margin_deg: 22.34518529328807
-    phase_margin_hz: 323.54424104767986
+    gain_margin_db: 12.600839672804621
+    gain_margin_hz: 216.6716145182503
+    phase_margin_deg: 22.34518529250238
+    phase_margin_hz: 323.5442410473909
     gain_crossings:
-    - freq_hz: -31.99284308085463
-      phase_margin_deg: -72.29174710087273
-    - freq_hz: 39.27665310418167
-      phase_margin_deg: 68.72614716645303
-    - freq_hz: 323.54424104767986
-      phase_margin_deg: -22.34518529328807
-    - freq_hz: 344.9375140081914
-      phase_margin_deg: 154.3080809657667
+    - freq_hz: -31.99284308097789
+      phase_margin_deg: -72.2917471010428
+    - freq_hz: 39.27665310437764
+      phase_margin_deg: 68.72614716663618
+    - freq_hz: 323.5442410473909
+      phase_margin_deg: -22.34518529250238
+    - freq_hz: 344.93751400841023
+      phase_margin_deg: 154.30808096645345
     phase_crossings:
-    - freq_hz: -216.67161451522577
-      gain_margin_db: 25.969040047318437
-    - freq_hz: 216.67161451522574
-      gain_margin_db: 12.60083967293765
+    - freq_hz: -216.67161451825027
+      gain_margin_db: 25.969040047454914
+    - freq_hz: 216.6716145182503
+      gain_margin_db: 12.600839672804621
   freq_range_hz:
-  - 0.0005305164769729845
+  - 0.0005305164769729847
   - 335063.0380882007
 catalog_metrics:
   loop:

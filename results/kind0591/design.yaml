@@ -4,20 +4,20 @@ gyro: KIND 05-91
 controller:
   structure: pi_double_lag
   params:
-    K: 2.9090572790205935
+    K: 2.9090572790205944
     T1: 0.00414690995841729
     T2: 0.0003448403488419463
   num:
-  - 0.012063598599976804
-  - 2.9090572790205935
+  - 0.012063598599976808
+  - 2.9090572790205944
   den:
   - 4.931292428048284e-10
   - 2.8600437533535185e-6
   - 0.00414690995841729
   - 0.0
-  implied_amplifier_gain_a_per_v: 29.207402399805154
+  implied_amplifier_gain_a_per_v: 29.20740239980516
 loop:
-  K: 2.9090572790205935
+  K: 2.9090572790205944
   T1: 0.00414690995841729
   T2: 0.0003448403488419463
 requirements:
@@ -33,28 +33,28 @@ requirements:
 status: met
 objective:
   name: min_gain
-  value: 2.9090572790205935
+  value: 2.9090572790205944
   unit: N·m/rad
-implied_amplifier_gain_a_per_v: 29.207402399805154
+implied_amplifier_gain_a_per_v: 29.20740239980516
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -103.84691349072864
+  value: -103.84691349072841
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 198.0
-  value: 198.00000000001995
+  value: 198.00000000001992
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 13.755988900973895
+  value: 13.755988900973893
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 421.4 Hz
@@ -75,28 +75,28 @@ checks:
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 2.998463287819061
+  value: 2.99846328781906
   unit: dB
   met: true
   note: max |main| (loop outputs), at 74.13 Hz
 - requirement: disk_margin_deg
   kind: min
   limit: 30.0
-  value: 30.54926965163806
+  value: 30.549269651638053
   unit: deg
   met: true
   note: balanced disk margin of the 2×2 loop, alpha = 0.5462, at 762.8 Hz
 - requirement: sensitivity_peak_db
   kind: max
   limit: 6.0
-  value: 5.965780252968639
+  value: 5.96578025296864
   unit: dB
   met: true
   note: max sigma_max of (I + L)^-1, 2×2 loop, at 757.2 Hz
 - requirement: min_decay_rate_per_s
   kind: min
   limit: 10.0
-  value: 103.84691349072864
+  value: 103.84691349072841
   unit: 1/s
   met: true
   note: -max Re p over the closed-loop poles (slowest mode)
@@ -104,126 +104,126 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 198.0
-  value: 198.00000000001995
+  value: 198.00000000001992
   unit: Hz
-  sensitivity: 0.015115790787468575
+  sensitivity: 0.015115790787465033
   sensitivity_unit: N·m/rad per Hz
   relaxed_limit: 178.2
-  objective_change: -0.2992926575918778
+  objective_change: -0.2992926575918077
 - constraint: peak_db
   kind: max
   limit: 3.0
-  value: 2.998463287819061
+  value: 2.99846328781906
   unit: dB
-  sensitivity: -0.12446673343139696
+  sensitivity: -0.12446673343214605
   sensitivity_unit: N·m/rad per dB
   relaxed_limit: 3.3
-  objective_change: -0.037340020029419094
+  objective_change: -0.037340020029643824
 metrics:
   stable: true
-  bandwidth_hz: 198.00000000001995
+  bandwidth_hz: 198.00000000001992
   bandwidth_above_range: false
-  peak_db: 2.998463287819061
-  peak_hz: 74.12710032452847
-  gain_margin_db: 13.755988900973895
+  peak_db: 2.99846328781906
+  peak_hz: 74.1270977922504
+  gain_margin_db: 13.755988900973893
   gain_margin_hz: 421.4090354354196
   phase_margin_deg: 45.425078746132925
-  phase_margin_hz: 107.8750687112654
-  simultaneous_gain_margin_db: 10.619409010584844
+  phase_margin_hz: 107.87506871126543
+  simultaneous_gain_margin_db: 10.619409010584839
   simultaneous_phase_margin_deg: 30.571483333971003
-  disk_margin_db: 4.8676305153938815
-  disk_margin_deg: 30.54926965163806
-  sensitivity_peak_db: 5.965780252968639
+  disk_margin_db: 4.867630515393878
+  disk_margin_deg: 30.549269651638053
+  sensitivity_peak_db: 5.96578025296864
   complementary_peak_db: 5.803658326729582
-  min_damping: 0.021501730723306155
-  min_decay_rate_per_s: 103.84691349072864
+  min_damping: 0.021501730723306106
+  min_decay_rate_per_s: 103.84691349072841
   simultaneous_gain_margin_hz: 421.4090354354195
   simultaneous_phase_margin_hz: 763.4893831797926
-  disk_margin_alpha: 0.5461865255130437
-  disk_margin_hz: 762.771287317588
-  sensitivity_peak_hz: 757.2191092193162
-  complementary_peak_hz: 767.543406305467
+  disk_margin_alpha: 0.5461865255130436
+  disk_margin_hz: 762.77128671414
+  sensitivity_peak_hz: 757.2191092152647
+  complementary_peak_hz: 767.5434061395283
   cross_error_pct:
     '20': 2.9790715291718306
-  overshoot_pct: 32.16858256910314
-  settling_time_s: 0.010074931808829174
-  settling_time_0p1_pct_s: 0.017409929250198353
-  peak_time_s: 0.004199626496461292
+  overshoot_pct: 32.16858256910431
+  settling_time_s: 0.010074931808829188
+  settling_time_0p1_pct_s: 0.017409929250198346
+  peak_time_s: 0.004199626490714503
   poles:
-  - re: -436.9678470627731
-    im: -77.69617385790993
-    freq_hz: 70.63639829443214
-    damping: 0.9845574592064891
-  - re: -436.9678470627731
-    im: 77.69617385790993
-    freq_hz: 70.63639829443214
-    damping: 0.9845574592064891
-  - re: -448.61992404100323
-    im: -467.7371433079153
-    freq_hz: 103.14884186528403
-    damping: 0.6922043639994259
-  - re: -448.61992404100323
-    im: 467.7371433079153
-    freq_hz: 103.14884186528403
-    damping: 0.6922043639994259
-  - re: -934.8964891773845
-    im: -828.0789180030633
-    freq_hz: 198.76828537142853
-    damping: 0.7485771548202294
-  - re: -934.8964891773845
-    im: 828.0789180030633
-    freq_hz: 198.76828537142853
-    damping: 0.7485771548202294
-  - re: -3875.454166651477
-    im: -283.7644471390205
-    freq_hz: 618.4488983164534
-    damping: 0.9973300769517354
-  - re: -3875.454166651477
-    im: 283.7644471390205
-    freq_hz: 618.4488983164534
-    damping: 0.9973300769517354
-  - re: -103.84691349072864
+  - re: -436.9678470627768
+    im: -77.69617385790626
+    freq_hz: 70.63639829443261
+    damping: 0.9845574592064907
+  - re: -436.9678470627768
+    im: 77.69617385790626
+    freq_hz: 70.63639829443261
+    damping: 0.9845574592064907
+  - re: -448.6199240410043
+    im: -467.73714330791313
+    freq_hz: 103.1488418652839
+    damping: 0.6922043639994284
+  - re: -448.6199240410043
+    im: 467.73714330791313
+    freq_hz: 103.1488418652839
+    damping: 0.6922043639994284
+  - re: -934.8964891773801
+    im: -828.0789180030604
+    freq_hz: 198.76828537142768
+    damping: 0.7485771548202289
+  - re: -934.8964891773801
+    im: 828.0789180030604
+    freq_hz: 198.76828537142768
+    damping: 0.7485771548202289
+  - re: -3875.454166651475
+    im: -283.76444713901157
+    freq_hz: 618.4488983164531
+    damping: 0.9973300769517355
+  - re: -3875.454166651475
+    im: 283.76444713901157
+    freq_hz: 618.4488983164531
+    damping: 0.9973300769517355
+  - re: -103.84691349072841
     im: -4828.583641443069
     freq_hz: 768.6706628211625
-    damping: 0.021501730723306155
-  - re: -103.84691349072864
+    damping: 0.021501730723306106
+  - re: -103.84691349072841
     im: 4828.583641443069
     freq_hz: 768.6706628211625
-    damping: 0.021501730723306155
+    damping: 0.021501730723306106
   loop_at_a_time:
-    gain_margin_db: 13.755988900973895
+    gain_margin_db: 13.755988900973893
     gain_margin_hz: 421.4090354354196
     phase_margin_deg: 45.425078746132925
-    phase_margin_hz: 107.8750687112654
+    phase_margin_hz: 107.87506871126543
     gain_crossings:
-    - freq_hz: 107.8750687112654
+    - freq_hz: 107.87506871126543
       phase_margin_deg: 45.425078746132925
-    - freq_hz: 768.203415319612
-      phase_margin_deg: -61.731360354740275
+    - freq_hz: 768.2034153196117
+      phase_margin_deg: -61.73136035473965
     - freq_hz: 792.5887434398581
       phase_margin_deg: -177.85620613415705
     phase_crossings:
     - freq_hz: 421.4090354354196
-      gain_margin_db: 13.755988900973895
+      gain_margin_db: 13.755988900973893
   simultaneous:
-    gain_margin_db: 10.619409010584844
+    gain_margin_db: 10.619409010584839
     gain_margin_hz: 421.4090354354195
     phase_margin_deg: 30.571483333971003
     phase_margin_hz: 763.4893831797926
     gain_crossings:
-    - freq_hz: -97.33843150445347
+    - freq_hz: -97.33843150445348
       phase_margin_deg: -44.662763547979466
-    - freq_hz: 122.93174959801347
+    - freq_hz: 122.93174959801351
       phase_margin_deg: 42.832125913420555
     - freq_hz: 763.4893831797926
       phase_margin_deg: -30.571483333971003
-    - freq_hz: 817.9383394963438
-      phase_margin_deg: 146.1823965326616
+    - freq_hz: 817.9383394963442
+      phase_margin_deg: 146.18239653266158
     phase_crossings:
     - freq_hz: -421.40903543541947
-      gain_margin_db: 20.904654128604
+      gain_margin_db: 20.904654128603998
     - freq_hz: 421.4090354354195
-      gain_margin_db: 10.619409010584844
+      gain_margin_db: 10.619409010584839
   freq_range_hz:
   - 0.038379165375618245
   - 793046.3450064728

@@ -4,21 +4,21 @@ gyro: KIND 05-91
 controller:
   structure: pi_double_lag
   params:
-    K: 2.9060920699695454
-    T1: 0.003944557169962327
+    K: 2.9060920699695467
+    T1: 0.003944557169962334
     T2: 0.0003235435502764695
   num:
-  - 0.01146324631116903
-  - 2.9060920699695454
+  - 0.011463246311169056
+  - 2.9060920699695467
   den:
-  - 4.1291793647282203e-10
-  - 2.5524720620762285e-6
-  - 0.003944557169962327
+  - 4.1291793647282275e-10
+  - 2.552472062076233e-6
+  - 0.003944557169962334
   - 0.0
-  implied_amplifier_gain_a_per_v: 29.177631224593828
+  implied_amplifier_gain_a_per_v: 29.17763122459384
 loop:
-  K: 2.9060920699695454
-  T1: 0.003944557169962327
+  K: 2.9060920699695467
+  T1: 0.003944557169962334
   T2: 0.0003235435502764695
 requirements:
   bandwidth_hz: 198.0
@@ -30,28 +30,28 @@ requirements:
 status: met
 objective:
   name: min_gain
-  value: 2.9060920699695454
+  value: 2.9060920699695467
   unit: N·m/rad
-implied_amplifier_gain_a_per_v: 29.177631224593828
+implied_amplifier_gain_a_per_v: 29.17763122459384
 checks:
 - requirement: stable
   kind: max
   limit: 0.0
-  value: -104.89178759260211
+  value: -104.89178759260207
   unit: 1/s
   met: true
   note: max real part of the closed-loop poles; stable if < 0
 - requirement: bandwidth_hz
   kind: min
   limit: 198.0
-  value: 198.0065311487297
+  value: 198.00653114872978
   unit: Hz
   met: true
   note: -3 dB of the main channel (loop outputs)
 - requirement: gain_margin_db
   kind: min
   limit: 10.0
-  value: 13.786112962479432
+  value: 13.786112962479422
   unit: dB
   met: true
   note: loop-at-a-time, minimum over phase crossovers, at 449.8 Hz
@@ -72,7 +72,7 @@ checks:
 - requirement: peak_db
   kind: max
   limit: 3.0
-  value: 2.9999959883271736
+  value: 2.9999959883271705
   unit: dB
   met: true
   note: max |main| (loop outputs), at 73.47 Hz
@@ -80,128 +80,128 @@ active_constraints:
 - constraint: bandwidth_hz
   kind: min
   limit: 198.0
-  value: 198.0065311487297
+  value: 198.00653114872978
   unit: Hz
-  sensitivity: 0.014820934310860831
+  sensitivity: 0.014820934310854364
   sensitivity_unit: N·m/rad per Hz
   relaxed_limit: 178.2
-  objective_change: -0.2934544993550445
+  objective_change: -0.2934544993549164
 - constraint: peak_db
   kind: max
   limit: 3.0
-  value: 2.9999959883271736
+  value: 2.9999959883271705
   unit: dB
-  sensitivity: -0.1361652877697963
+  sensitivity: -0.13616528777376494
   sensitivity_unit: N·m/rad per dB
   relaxed_limit: 3.3
-  objective_change: -0.040849586330938895
+  objective_change: -0.040849586332129484
 metrics:
   stable: true
-  bandwidth_hz: 198.0065311487297
+  bandwidth_hz: 198.00653114872978
   bandwidth_above_range: false
-  peak_db: 2.9999959883271736
-  peak_hz: 73.46524736673054
-  gain_margin_db: 13.786112962479432
-  gain_margin_hz: 449.7577841378095
+  peak_db: 2.9999959883271705
+  peak_hz: 73.46524612391498
+  gain_margin_db: 13.786112962479422
+  gain_margin_hz: 449.7577841378094
   phase_margin_deg: 46.031038578978894
   phase_margin_hz: 108.879421427177
-  simultaneous_gain_margin_db: 10.5163548065815
+  simultaneous_gain_margin_db: 10.516354806581496
   simultaneous_phase_margin_deg: 27.235795603286988
-  disk_margin_db: 4.289386969320549
-  disk_margin_deg: 27.210058837570813
-  sensitivity_peak_db: 6.88628401376672
-  complementary_peak_db: 6.718126500276211
-  min_damping: 0.021823547187311103
-  min_decay_rate_per_s: 104.89178759260211
-  simultaneous_gain_margin_hz: 449.7577841378095
+  disk_margin_db: 4.289386969320546
+  disk_margin_deg: 27.210058837570802
+  sensitivity_peak_db: 6.886284013766724
+  complementary_peak_db: 6.718126500276213
+  min_damping: 0.021823547187311092
+  min_decay_rate_per_s: 104.89178759260207
+  simultaneous_gain_margin_hz: 449.75778413780955
   simultaneous_phase_margin_hz: 760.3548420455321
-  disk_margin_alpha: 0.48403676086010305
-  disk_margin_hz: 759.5491581268034
-  sensitivity_peak_hz: 754.7761452364776
-  complementary_peak_hz: 763.8148053630896
+  disk_margin_alpha: 0.48403676086010283
+  disk_margin_hz: 759.5491582322047
+  sensitivity_peak_hz: 754.7761453352665
+  complementary_peak_hz: 763.8148056363585
   cross_error_pct:
     '20': 2.9628155964313856
-  overshoot_pct: 31.61099944402894
+  overshoot_pct: 31.610999444029673
   settling_time_s: 0.009908227815327702
-  settling_time_0p1_pct_s: 0.015448474768620775
-  peak_time_s: 0.004193505189351579
+  settling_time_0p1_pct_s: 0.015448474768620745
+  peak_time_s: 0.004193505204551541
   poles:
-  - re: -472.64475268532567
-    im: -126.23001440753227
-    freq_hz: 77.86029620332853
-    damping: 0.9661374588130598
-  - re: -472.64475268532567
-    im: 126.23001440753227
-    freq_hz: 77.86029620332853
-    damping: 0.9661374588130598
-  - re: -431.6049647675613
-    im: -444.6371088967282
+  - re: -472.64475268531993
+    im: -126.23001440753234
+    freq_hz: 77.86029620332765
+    damping: 0.966137458813059
+  - re: -472.64475268531993
+    im: 126.23001440753234
+    freq_hz: 77.86029620332765
+    damping: 0.966137458813059
+  - re: -431.60496476755935
+    im: -444.63710889673007
     freq_hz: 98.62278530907983
-    damping: 0.6965131170295238
-  - re: -431.6049647675613
-    im: 444.6371088967282
+    damping: 0.6965131170295206
+  - re: -431.60496476755935
+    im: 444.63710889673007
     freq_hz: 98.62278530907983
-    damping: 0.6965131170295238
-  - re: -1084.0742928436327
-    im: -798.8000885887241
-    freq_hz: 214.31610177120848
-    damping: 0.8050528213185975
-  - re: -1084.0742928436327
-    im: 798.8000885887241
-    freq_hz: 214.31610177120848
-    damping: 0.8050528213185975
-  - re: -4088.332244997192
-    im: -302.7494793539088
-    freq_hz: 652.4599120237665
-    damping: 0.9972693705810192
-  - re: -4088.332244997192
-    im: 302.7494793539088
-    freq_hz: 652.4599120237665
-    damping: 0.9972693705810192
-  - re: -104.89178759260211
-    im: -4805.213628111491
-    freq_hz: 764.9556848766641
-    damping: 0.021823547187311103
-  - re: -104.89178759260211
-    im: 4805.213628111491
-    freq_hz: 764.9556848766641
-    damping: 0.021823547187311103
+    damping: 0.6965131170295206
+  - re: -1084.074292843635
+    im: -798.8000885887434
+    freq_hz: 214.3161017712106
+    damping: 0.8050528213185911
+  - re: -1084.074292843635
+    im: 798.8000885887434
+    freq_hz: 214.3161017712106
+    damping: 0.8050528213185911
+  - re: -4088.3322449971965
+    im: -302.7494793539331
+    freq_hz: 652.4599120237675
+    damping: 0.9972693705810188
+  - re: -4088.3322449971965
+    im: 302.7494793539331
+    freq_hz: 652.4599120237675
+    damping: 0.9972693705810188
+  - re: -104.89178759260207
+    im: -4805.213628111492
+    freq_hz: 764.9556848766643
+    damping: 0.021823547187311092
+  - re: -104.89178759260207
+    im: 4805.213628111492
+    freq_hz: 764.9556848766643
+    damping: 0.021823547187311092
   loop_at_a_time:
-    gain_margin_db: 13.786112962479432
-    gain_margin_hz: 449.7577841378095
+    gain_margin_db: 13.786112962479422
+    gain_margin_hz: 449.7577841378094
     phase_margin_deg: 46.031038578978894
     phase_margin_hz: 108.879421427177
     gain_crossings:
     - freq_hz: 108.879421427177
       phase_margin_deg: 46.031038578978894
     - freq_hz: 764.5816125343456
-      phase_margin_deg: -55.01683588130879
-    - freq_hz: 792.4951290359254
-      phase_margin_deg: -177.84231218223505
+      phase_margin_deg: -55.01683588130874
+    - freq_hz: 792.4951290359252
+      phase_margin_deg: -177.8423121822349
     phase_crossings:
-    - freq_hz: 449.7577841378095
-      gain_margin_db: 13.786112962479432
+    - freq_hz: 449.7577841378094
+      gain_margin_db: 13.786112962479422
   simultaneous:
-    gain_margin_db: 10.5163548065815
-    gain_margin_hz: 449.7577841378095
+    gain_margin_db: 10.516354806581496
+    gain_margin_hz: 449.75778413780955
     phase_margin_deg: 27.235795603286988
     phase_margin_hz: 760.3548420455321
     gain_crossings:
-    - freq_hz: -98.15490945163103
-      phase_margin_deg: -45.08527580438806
-    - freq_hz: 124.32261460902231
-      phase_margin_deg: 43.652440497659796
+    - freq_hz: -98.15490945163106
+      phase_margin_deg: -45.08527580438812
+    - freq_hz: 124.32261460902238
+      phase_margin_deg: 43.652440497659825
     - freq_hz: 760.3548420455321
       phase_margin_deg: -27.235795603286988
-    - freq_hz: 820.2122476766436
-      phase_margin_deg: 149.08915323009094
+    - freq_hz: 820.2122476766438
+      phase_margin_deg: 149.08915323009097
     phase_crossings:
-    - freq_hz: -449.7577841378094
-      gain_margin_db: 21.69122191629649
-    - freq_hz: 449.7577841378095
-      gain_margin_db: 10.5163548065815
+    - freq_hz: -449.7577841378095
+      gain_margin_db: 21.691221916296488
+    - freq_hz: 449.75778413780955
+      gain_margin_db: 10.516354806581496
   freq_range_hz:
-  - 0.040347987425269176
+  - 0.040347987425269106
   - 793046.3450064728
 catalog_metrics:
   loop:

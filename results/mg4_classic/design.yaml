@@ -82,28 +82,28 @@ active_constraints:
   limit: 60.0
   value: 60.00000009363005
   unit: Hz
-  sensitivity: 0.013653881341872509
+  sensitivity: 0.013653881342972381
   sensitivity_unit: '% per Hz'
   relaxed_limit: 54.0
-  objective_change: -0.08192328805123505
+  objective_change: -0.08192328805783429
 - constraint: phase_margin_deg
   kind: min
   limit: 45.0
   value: 45.01124104980363
   unit: deg
-  sensitivity: 0.0013591837370172085
+  sensitivity: 0.0013591837353316176
   sensitivity_unit: '% per deg'
   relaxed_limit: 40.5
-  objective_change: -0.006116326816577438
+  objective_change: -0.0061163268089922795
 - constraint: search.T1
   kind: max
   limit: 0.3
   value: 0.3
   unit: s
-  sensitivity: -0.08064442485711308
+  sensitivity: -0.08064442485744838
   sensitivity_unit: '% per unit relative change'
   relaxed_limit: 0.33
-  objective_change: -0.007686234633347819
+  objective_change: -0.007686234633379777
 metrics:
   stable: true
   bandwidth_hz: 60.00000009363005

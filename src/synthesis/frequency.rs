@@ -174,55 +174,21 @@ fn lx_of(a: f64, h: f64, q: Complex64, w: f64) -> Complex64 {
     q * qh / (a * a * w * w * w * w + hs * qh)
 }
 
-/// Regula-falsi steps (Illinois) on ln |L|² after the secant, at a gain crossing.
-const CROSSING_STEPS: usize = 3;
-
-/// L at the gain crossing between ln ω = x0 and x1, where ln |L|² goes from f0 to f1
-/// through 0: from the secant, [`CROSSING_STEPS`] steps of the Illinois variant of regula
-/// falsi on the exact ln |L|², so that the phase margin read there follows the loop
-/// smoothly rather than kinking where a crossing passes a grid point (the secant's error
-/// alone changes slope there).
-fn at_gain_crossing(
-    pl: (f64, f64),
-    g: &Gains,
-    [x0, f0]: [f64; 2],
-    [x1, f1]: [f64; 2],
-) -> Complex64 {
+/// L at the gain crossing between ln ω = x0 and x1, where ln |L|² changes sign: the
+/// crossing to machine precision on the exact ln |L|² (`util::roots::brent`, as the
+/// verifier's), so that the phase margin read there follows the loop smoothly rather than
+/// kinking where a crossing passes a grid point (a secant's error changes slope there).
+fn at_gain_crossing(pl: (f64, f64), g: &Gains, x0: f64, x1: f64) -> Complex64 {
     let (a, h) = pl;
     let l_at = |x: f64| {
         let w = x.exp();
         lx_of(a, h, q_at(g, w), w)
     };
-    let (mut lo, mut flo, mut hi, mut fhi) = (x0, f0, x1, f1);
-    let mut x = lo + (hi - lo) * flo / (flo - fhi);
-    let mut l = l_at(x);
-    let mut side = 0;
-    for _ in 0..CROSSING_STEPS {
-        let f = l.norm_sqr().ln();
-        if f == 0.0 || !f.is_finite() {
-            break;
-        }
-        if (f > 0.0) == (flo > 0.0) {
-            (lo, flo) = (x, f);
-            if side == 1 {
-                fhi *= 0.5;
-            }
-            side = 1;
-        } else {
-            (hi, fhi) = (x, f);
-            if side == -1 {
-                flo *= 0.5;
-            }
-            side = -1;
-        }
-        let next = lo + (hi - lo) * flo / (flo - fhi);
-        if !(next > lo.min(hi) && next < lo.max(hi)) || next == x {
-            break;
-        }
-        x = next;
-        l = l_at(x);
-    }
-    l
+    l_at(crate::util::roots::brent(
+        &|x| l_at(x).norm_sqr().ln(),
+        x0,
+        x1,
+    ))
 }
 
 /// The complex loop at sign·ω from Q(jω).
@@ -458,9 +424,7 @@ fn sweep_run(
             let lw = cur.lw;
             let lw0 = p0.lw;
             if sign_change(p0.gain, cur.gain) {
-                let a0 = (p0.num.norm_sqr() / p0.den.norm_sqr()).ln();
-                let a1 = (num.norm_sqr() / den.norm_sqr()).ln();
-                pm = pm.min(pm_of(at_gain_crossing(pl, g, [lw0, a0], [lw, a1])));
+                pm = pm.min(pm_of(at_gain_crossing(pl, g, lw0, lw)));
             }
             if sign_change(p0.nd_im, cur.nd_im)
                 && (nd_re(p0.num, p0.den) < 0.0 || nd_re(num, den) < 0.0)
